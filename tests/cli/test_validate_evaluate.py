@@ -1,0 +1,67 @@
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tpsim.cli.main import main
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "tpsim.cli.main", *args], capture_output=True, text=True, timeout=120)
+
+
+def test_validate_corrupted_copy_of_real_file(real_train: Path, tmp_path: Path) -> None:
+    src = sorted(real_train.glob("*.txt"))[0]
+    bad = tmp_path / src.name
+    lines = src.read_text().splitlines()
+    parts = lines[99].split()
+    parts[4] = "12.3.4"
+    lines[99] = " ".join(parts)
+    bad.write_text("\n".join(lines) + "\n")
+    r = run_cli("validate", str(bad))
+    assert r.returncode == 1
+    assert r.stderr.strip() == f"tpsim: error: {bad}:100: position_y is not a number: '12.3.4'"
+    assert "Traceback" not in r.stderr
+
+
+def test_validate_ok_and_folder(real_train: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["validate", str(real_train)]) == 0
+    assert "53 files valid" in capsys.readouterr().out
+    shutil.copy(sorted(real_train.glob("*.txt"))[0], tmp_path / "a.txt")
+    (tmp_path / "b.txt").write_text("0 1 1 1 1\n0 1 1 1 1\n")
+    assert main(["validate", str(tmp_path)]) == 1
+    assert "b.txt:2: object_id 1 appears twice in frame 0" in capsys.readouterr().err
+
+
+def test_evaluate_writes_results(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    data = tmp_path / "d.txt"
+    data.write_text("".join(f"{f} 1 1 {2.0 * f:.3f} 0 0 4 2 1.5 0\n{f} 2 3 0 {0.5 * f:.3f} 0 .5 .5 1.7 0\n" for f in range(12)))
+    rc = main(["evaluate", "--model", "cv", "--data", str(data), "--obs", "4", "--pred", "4", "--out", str(tmp_path / "res"),
+               "--name", "x", "--export", str(tmp_path / "pred.txt"), "--no-progress"])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "WSADE 0.000 m" in out
+    d = json.loads((tmp_path / "res" / "x.json").read_text())
+    assert d["groups"]["total"]["count"] == 4 and d["windows"] == 2
+    assert (tmp_path / "res" / "x.md").read_text().startswith("# cv")
+    assert main(["validate", str(tmp_path / "pred.txt")]) == 0
+
+
+def test_evaluate_missing_data_says_how_to_get_it(tmp_path: Path) -> None:
+    r = run_cli("evaluate", "--data", str(tmp_path / "none"))
+    assert r.returncode == 1 and "download the ApolloScape" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_evaluate_real_cv_6_6(real_train: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    rc = main(["evaluate", "--model", "cv", "--data", str(real_train), "--split", "test", "--obs", "6", "--pred", "6",
+               "--out", str(tmp_path), "--no-progress"])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "WSADE" in out and "WSFDE" in out
+    d = json.loads((tmp_path / "cv_test_o6p6.json").read_text())
+    assert d["sources"] == 10 and d["wsade"] > 0

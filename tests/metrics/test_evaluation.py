@@ -1,0 +1,55 @@
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from tpsim.datasets import cut_windows
+from tpsim.format import Tracks
+from tpsim.metrics import evaluate_windows, predictions_to_tracks
+from tpsim.models import make_predictor
+
+
+def _straight(n_frames: int = 10) -> Tracks:
+    f = np.arange(n_frames)
+    rows = dict(
+        frame=np.r_[f, f], object_id=np.r_[np.full(n_frames, 1), np.full(n_frames, 2)],
+        object_type=np.r_[np.full(n_frames, 1), np.full(n_frames, 3)],
+        x=np.r_[2.0 * f, np.zeros(n_frames)], y=np.r_[np.zeros(n_frames), 0.5 * f],
+    )
+    return Tracks.from_columns(**rows, length=np.ones(2 * n_frames), source="straight.txt")
+
+
+def test_cv_is_exact_on_straight_lines_and_still_is_not() -> None:
+    ws = cut_windows(_straight(), obs=4, pred=6)
+    cv = evaluate_windows(make_predictor("cv"), ws)
+    still = evaluate_windows(make_predictor("still"), ws)
+    assert cv.groups["total"]["ade"] == pytest.approx(0.0, abs=1e-12)
+    # car at 4 m/s: errors 2, 4, ..., 12 m -> ADE 7, FDE 12
+    assert still.groups["vehicle"]["ade"] == pytest.approx(7.0)
+    assert still.groups["vehicle"]["fde"] == pytest.approx(12.0)
+    assert still.groups["pedestrian"]["fde"] == pytest.approx(3.0)
+    assert still.wsade == pytest.approx((0.2 * 7.0 + 0.58 * 1.75) / 0.78)
+
+
+def test_report_serialises_and_best_of_k() -> None:
+    ws = cut_windows(_straight(), obs=4, pred=6)
+    r = evaluate_windows(make_predictor("kalman"), ws, samples=5, seed=0)
+    d = json.loads(json.dumps(r.to_dict()))
+    assert d["samples"] == 5 and d["best_of"]["total"]["count"] == 2
+    assert d["best_of"]["total"]["ade"] <= d["groups"]["total"]["ade"] + 1e-9 or d["best_of"]["total"]["ade"] < 1.0
+    assert "WSADE" in r.to_markdown()
+    again = evaluate_windows(make_predictor("kalman"), ws, samples=5, seed=0)
+    assert again.to_dict() == r.to_dict()
+
+
+def test_predictions_export_layout() -> None:
+    ws = cut_windows(_straight(), obs=4, pred=6)
+    preds: list = []
+    evaluate_windows(make_predictor("cv"), ws, predictions=preds)
+    (t,) = predictions_to_tracks(ws, preds)
+    assert not t.has_box and len(t) == 2 * 6
+    assert t.frame.min() == 4 and t.frame.max() == 9
+    car = t.select(t.object_id == 1)
+    assert np.allclose(car.x, 2.0 * np.arange(4, 10))

@@ -1,0 +1,9 @@
+"""tpsim: trajectory prediction of heterogeneous traffic.
+
+Layers, each importing only from those above it in this list:
+``format`` (the trajectory text format) -> ``simulators`` (SUMO, highway-env) ->
+``datasets`` (windows, splits) -> ``models`` (predictors) -> ``metrics`` (scores) ->
+``cli`` / ``envs`` / ``sweep`` on top.
+"""
+
+__version__ = "0.1.0"

@@ -1,0 +1,1 @@
+"""The ``tpsim`` command line: one module per command, assembled in ``main``."""

@@ -1,0 +1,55 @@
+"""Pieces several commands share: data location defaults, result writing, tables."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+from typing import Any
+
+from tpsim.errors import TpsimError
+
+
+def default_data() -> Path:
+    """The real training files: ``$TPSIM_APOLLO_DIR/prediction_train``."""
+    from tpsim.datasets.splits import apollo_dir
+
+    return apollo_dir() / "prediction_train"
+
+
+def require_data(path: Path) -> Path:
+    """``path`` if it exists, else a clear error that says how to get the real data."""
+    if not path.exists():
+        from tpsim.datasets.splits import DOWNLOAD_HINT
+
+        raise TpsimError(f"{path}: no such file or folder; {DOWNLOAD_HINT}")
+    return path
+
+
+def slug(text: str) -> str:
+    """A file-name-safe version of ``text``."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-") or "run"
+
+
+def write_result(out_dir: Path, name: str, data: dict[str, Any], markdown: str) -> tuple[Path, Path]:
+    """Write ``<out_dir>/<name>.json`` and ``.md`` atomically."""
+    from tpsim.format.io import write_atomic
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    j, m = out_dir / f"{name}.json", out_dir / f"{name}.md"
+    write_atomic(j, (json.dumps(data, indent=2, sort_keys=True) + "\n").encode())
+    write_atomic(m, markdown.encode())
+    return j, m
+
+
+def print_table(title: str, header: list[str], rows: list[list[str]]) -> None:
+    """A rich table on stdout."""
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=title)
+    for i, h in enumerate(header):
+        table.add_column(h, justify="left" if i == 0 else "right")
+    for r in rows:
+        table.add_row(*r)
+    Console().print(table)

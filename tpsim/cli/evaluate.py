@@ -1,0 +1,64 @@
+"""``tpsim evaluate``: score a predictor on real or synthetic data."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tpsim.cli.common import default_data, print_table, require_data, slug, write_result
+
+
+def evaluate(
+    model: str = typer.Option("cv", "--model", "-m", help="Predictor name (still, cv, cv-window, kalman, trafficpredict, ...) or checkpoint path."),
+    data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
+    split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
+    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    samples: int = typer.Option(0, min=0, help="Also report best-of-K ADE/FDE from K samples of the predicted distribution."),
+    seed: int = typer.Option(0, help="Seed for --samples."),
+    out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
+    name: str = typer.Option(None, help="Result name [default: <model>_<split>_o<obs>p<pred>]."),
+    export: Path = typer.Option(None, help="Also write the predictions in the ApolloScape result layout (a file, or a folder for several sources)."),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+) -> None:
+    """Predict every evaluation window and print ADE/FDE per category, WSADE and WSFDE."""
+    from tpsim.datasets.splits import load_split
+    from tpsim.datasets.windows import cut_windows
+    from tpsim.errors import TpsimError
+    from tpsim.format.io import write_tracks
+    from tpsim.metrics.evaluation import evaluate_windows, predictions_to_tracks
+    from tpsim.models.registry import make_predictor
+
+    data = require_data(data or default_data())
+    predictor = make_predictor(model, obs, pred)
+    tracks = load_split(data, split)
+    windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
+    if not windows:
+        raise TpsimError(f"{data}: no window of {obs}+{pred} frames with a scored agent in split {split!r}")
+    collected: list = []
+    report = evaluate_windows(predictor, windows, samples=samples, seed=seed, progress=progress, predictions=collected)
+    report.meta.update({"data": str(data), "split": split})
+    print_table(
+        f"{report.model} on {data.name} ({split}): {report.windows} windows, obs {obs} / pred {pred}",
+        report.header(), report.rows(),
+    )
+    typer.echo(f"WSADE {report.wsade:.3f} m  WSFDE {report.wsfde:.3f} m")
+    if samples:
+        d = report.to_dict()
+        typer.echo(f"best of {samples}: WSADE {d['best_of_wsade'] or float('nan'):.3f} m  WSFDE {d['best_of_wsfde'] or float('nan'):.3f} m")
+    name = name or slug(f"{report.model}_{split}_o{obs}p{pred}")
+    j, m = write_result(out, name, report.to_dict(), report.to_markdown())
+    typer.echo(f"wrote {j} and {m}")
+    if export is not None:
+        parts = predictions_to_tracks(windows, collected)
+        if len(parts) == 1 and export.suffix:
+            write_tracks(parts[0], export, layout="result")
+        else:
+            for part in parts:
+                write_tracks(part, export / f"{Path(part.source).name.removesuffix('.gz').removesuffix('.txt')}_pred.txt", layout="result")
+        typer.echo(f"wrote predictions to {export}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("evaluate")(evaluate)

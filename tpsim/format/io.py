@@ -1,0 +1,190 @@
+"""Read and write the ApolloScape trajectory text format (10 or 5 columns, ``.gz`` transparent)."""
+
+from __future__ import annotations
+
+import gzip
+import math
+import os
+import tempfile
+from collections.abc import Iterable
+from pathlib import Path
+
+import numpy as np
+
+from tpsim.errors import FormatError
+from tpsim.format.tracks import AgentType, Tracks
+
+FULL_COLUMNS = (
+    "frame_id", "object_id", "object_type", "position_x", "position_y", "position_z",
+    "object_length", "object_width", "object_height", "heading",
+)
+RESULT_COLUMNS = FULL_COLUMNS[:5]  # the test and result layout
+_VALID_TYPES = {int(t) for t in AgentType}
+
+
+def _read_text(path: Path) -> str:
+    try:
+        if path.suffix == ".gz":
+            with gzip.open(path, "rt", encoding="utf-8", newline=None) as fh:
+                return fh.read()
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise FormatError(str(path), 0, "no such file") from None
+    except (UnicodeDecodeError, OSError, EOFError) as exc:
+        raise FormatError(str(path), 0, f"cannot read: {exc}") from None
+
+
+def read_tracks(path: str | os.PathLike[str]) -> Tracks:
+    """Read one trajectory file, checking it fully.
+
+    Accepts the 10-column layout and the 5-column test/result layout; blank lines are
+    skipped. Raises ``FormatError`` (``FILE:LINE: what is wrong``) on a wrong column count, a
+    non-numeric, NaN or infinite field, a non-integer id, an unknown object type, a repeated
+    (frame, object) pair or frame ids going backwards.
+    """
+    path = Path(path)
+    text = _read_text(path)
+    lines = text.splitlines()
+    numbered = [(i + 1, ln) for i, ln in enumerate(lines) if ln.strip()]
+    src = str(path)
+    if not numbered:
+        return Tracks.empty(source=src)
+    ncol = len(numbered[0][1].split())
+    if ncol not in (10, 5):
+        raise FormatError(src, numbered[0][0], f"expected 10 or 5 columns, found {ncol}")
+    values = _parse_numbers(src, numbered, ncol)
+    return _checked_tracks(src, values, [n for n, _ in numbered])
+
+
+def _parse_numbers(src: str, numbered: list[tuple[int, str]], ncol: int) -> np.ndarray:
+    tokens = " ".join(ln for _, ln in numbered).split()
+    if len(tokens) == ncol * len(numbered):
+        try:
+            values = np.array(tokens, dtype=np.float64).reshape(len(numbered), ncol)
+        except ValueError:
+            values = None
+        if values is not None and np.isfinite(values).all():
+            return values
+    # Slow path, only taken for a broken file: find the first offending line and field.
+    names = FULL_COLUMNS if ncol == 10 else RESULT_COLUMNS
+    for lineno, ln in numbered:
+        parts = ln.split()
+        if len(parts) != ncol:
+            raise FormatError(src, lineno, f"expected {ncol} columns like the first line, found {len(parts)}")
+        for name, part in zip(names, parts, strict=True):
+            try:
+                v = float(part)
+            except ValueError:
+                raise FormatError(src, lineno, f"{name} is not a number: {part!r}") from None
+            if not math.isfinite(v):
+                raise FormatError(src, lineno, f"{name} is {part} (NaN or infinite)")
+    raise AssertionError("unreachable: fast parse failed but every line parsed")  # pragma: no cover
+
+
+def _checked_tracks(src: str, values: np.ndarray, linenos: list[int]) -> Tracks:
+    ints = values[:, :3]
+    bad = np.nonzero((ints != np.round(ints)).any(axis=1) | (ints[:, :2] < 0).any(axis=1))[0]
+    if len(bad):
+        row = bad[0]
+        col = int(np.nonzero((ints[row] != np.round(ints[row])) | (np.r_[ints[row, :2], 0] < 0))[0][0])
+        raise FormatError(src, linenos[row], f"{FULL_COLUMNS[col]} must be a non-negative integer, found {values[row, col]:g}")
+    frame = values[:, 0].astype(np.int64)
+    oid = values[:, 1].astype(np.int64)
+    otype = values[:, 2].astype(np.int64)
+    bad = np.nonzero(~np.isin(otype, list(_VALID_TYPES)))[0]
+    if len(bad):
+        raise FormatError(src, linenos[bad[0]], f"object_type {otype[bad[0]]} is unknown (expected 1-5)")
+    back = np.nonzero(np.diff(frame) < 0)[0]
+    if len(back):
+        r = back[0] + 1
+        raise FormatError(src, linenos[r], f"frame_id {frame[r]} goes backwards (previous line has {frame[r - 1]})")
+    key = frame * (1 << 32) + oid
+    order = np.argsort(key, kind="stable")
+    dup = np.nonzero(np.diff(key[order]) == 0)[0]
+    if len(dup):
+        first, second = sorted((order[dup[0]], order[dup[0] + 1]))
+        raise FormatError(
+            src, linenos[second],
+            f"object_id {oid[second]} appears twice in frame {frame[second]} (first on line {linenos[first]})",
+        )
+    cols = dict(frame=frame, object_id=oid, object_type=otype, x=values[:, 3], y=values[:, 4])
+    if values.shape[1] == 10:
+        cols.update(z=values[:, 5], length=values[:, 6], width=values[:, 7], height=values[:, 8], heading=values[:, 9])
+    return Tracks.from_columns(**cols, source=src)
+
+
+def find_track_files(path: str | os.PathLike[str]) -> list[Path]:
+    """``path`` itself if it is a file, else the ``*.txt`` / ``*.txt.gz`` files under it, sorted by name."""
+    path = Path(path)
+    if path.is_file():
+        return [path]
+    if not path.is_dir():
+        raise FormatError(str(path), 0, "no such file or folder")
+    files = [p for p in path.rglob("*") if p.is_file() and (p.name.endswith(".txt") or p.name.endswith(".txt.gz"))]
+    return sorted(files, key=lambda p: (p.name, str(p)))
+
+
+def read_folder(path: str | os.PathLike[str]) -> list[Tracks]:
+    """Read every trajectory file of ``find_track_files(path)``, in that order."""
+    return [read_tracks(p) for p in find_track_files(path)]
+
+
+def format_tracks(tracks: Tracks, layout: str = "full", decimals: int = 3) -> str:
+    """The file text of ``tracks``: ``layout`` is ``"full"`` (10 columns) or ``"result"`` (5)."""
+    if layout not in ("full", "result"):
+        raise ValueError(f"layout must be 'full' or 'result', not {layout!r}")
+    t = tracks.sorted()
+    f = f"{{:.{decimals}f}}"
+    floats = [t.x, t.y] if layout == "result" else [t.x, t.y, t.z, t.length, t.width, t.height, t.heading]
+    # Round once so that -0.000 never appears and the text is stable across platforms.
+    floats = [np.round(c, decimals) + 0.0 for c in floats]
+    rows = zip(t.frame.tolist(), t.object_id.tolist(), t.object_type.tolist(), *(c.tolist() for c in floats), strict=True)
+    return "".join(f"{r[0]} {r[1]} {r[2]} " + " ".join(f.format(v) for v in r[3:]) + "\n" for r in rows)
+
+
+def write_tracks(
+    tracks: Tracks, path: str | os.PathLike[str], layout: str = "full", decimals: int = 3
+) -> Path:
+    """Write ``tracks`` atomically (temporary file, then rename); ``.gz`` paths are gzipped.
+
+    Floats are written with ``decimals`` places (1 mm by default, the real data's precision),
+    so ``read_tracks(write_tracks(t))`` equals ``t`` rounded to that grid.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = format_tracks(tracks, layout, decimals).encode()
+    if path.suffix == ".gz":
+        data = gzip.compress(data, mtime=0)  # mtime=0: byte-identical output for identical input
+    write_atomic(path, data)
+    return path
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write bytes to ``path`` through a temporary file in the same folder, then rename."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def validate_paths(paths: Iterable[str | os.PathLike[str]]) -> tuple[int, list[FormatError]]:
+    """Check every trajectory file under ``paths``; returns (files checked, errors found)."""
+    errors: list[FormatError] = []
+    count = 0
+    for p in paths:
+        try:
+            files = find_track_files(p)
+        except FormatError as exc:
+            errors.append(exc)
+            continue
+        for f in files:
+            count += 1
+            try:
+                read_tracks(f)
+            except FormatError as exc:
+                errors.append(exc)
+    return count, errors

@@ -1,0 +1,82 @@
+"""ADE / FDE per category and the ApolloScape challenge's weighted sums (WSADE / WSFDE)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from tpsim.format.tracks import Category, category_of
+
+SCORED = (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)
+# ApolloScape trajectory challenge weights.
+CATEGORY_WEIGHTS = {Category.VEHICLE: 0.20, Category.PEDESTRIAN: 0.58, Category.BICYCLE: 0.22}
+GROUPS = ("vehicle", "pedestrian", "bicycle", "total")
+
+
+def displacement_errors(pred: np.ndarray, truth: np.ndarray) -> np.ndarray:
+    """``[N, P]`` Euclidean distance [m] between predicted and true positions ``[N, P, 2]``."""
+    return np.linalg.norm(np.asarray(pred) - np.asarray(truth), axis=-1)
+
+
+def weighted_score(per_category: dict[str, float]) -> float:
+    """0.20 vehicle + 0.58 pedestrian + 0.22 bicycle.
+
+    Categories with no scored agent (NaN) are left out and the remaining weights rescaled to
+    sum to 1, so data without pedestrians (a highway) still gets a score; on data with all
+    three classes this is exactly the challenge's formula.
+    """
+    num = den = 0.0
+    for cat, w in CATEGORY_WEIGHTS.items():
+        v = per_category.get(GROUPS[int(cat)], math.nan)
+        if not math.isnan(v):
+            num += w * v
+            den += w
+    return num / den if den else math.nan
+
+
+class DisplacementMetric:
+    """Streaming ADE / FDE: ``update`` per batch of scored agents, ``compute`` at the end.
+
+    ADE of a category is the mean displacement over every predicted point of its scored
+    agents; FDE the mean over their last points. Errors divided by ``scale`` (one per agent)
+    give the normalised columns.
+    """
+
+    def __init__(self, pred: int) -> None:
+        self.pred = pred
+        self._sum = np.zeros((4, pred))  # per group, per step [m]
+        self._sum_norm = np.zeros((4, pred))
+        self._count = np.zeros(4, dtype=np.int64)
+
+    def update(self, errors: np.ndarray, object_type: np.ndarray, scale: np.ndarray | float = 1.0) -> None:
+        """Add ``errors`` ``[N, pred]`` [m] of agents with ApolloScape types ``[N]``."""
+        errors = np.asarray(errors, dtype=np.float64)
+        if errors.size == 0:
+            return
+        if errors.shape[1] != self.pred:
+            raise ValueError(f"errors have {errors.shape[1]} steps, metric expects {self.pred}")
+        norm = errors / np.broadcast_to(np.asarray(scale, dtype=np.float64), (len(errors),))[:, None]
+        cats = category_of(object_type)
+        for g in (*SCORED, 3):
+            sel = cats == g if g != 3 else np.isin(cats, SCORED)
+            self._sum[g] += errors[sel].sum(axis=0)
+            self._sum_norm[g] += norm[sel].sum(axis=0)
+            self._count[g] += int(sel.sum())
+
+    def compute(self) -> dict[str, dict[str, float]]:
+        """``{group: {ade, fde, ade_norm, fde_norm, count}}`` for vehicle, pedestrian, bicycle, total."""
+        out = {}
+        for g, name in enumerate(GROUPS):
+            n = self._count[g]
+            per_step = self._sum[g] / n if n else np.full(self.pred, math.nan)
+            per_step_norm = self._sum_norm[g] / n if n else np.full(self.pred, math.nan)
+            out[name] = {
+                "ade": float(per_step.mean()),
+                "fde": float(per_step[-1]),
+                "ade_norm": float(per_step_norm.mean()),
+                "fde_norm": float(per_step_norm[-1]),
+                "count": int(n),
+                "per_step": [float(v) for v in per_step],
+            }
+        return out

@@ -1,0 +1,1 @@
+"""Simulated traffic (SUMO, highway-env) logged into the trajectory format."""
