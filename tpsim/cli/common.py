@@ -45,11 +45,14 @@ def write_result(out_dir: Path, name: str, data: dict[str, Any], markdown: str) 
 def print_table(title: str, header: list[str], rows: list[list[str]]) -> None:
     """A rich table on stdout."""
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
 
-    table = Table(title=title)
+    table = Table()
     for i, h in enumerate(header):
-        table.add_column(h, justify="left" if i == 0 else "right")
+        table.add_column(escape(h), justify="left" if i == 0 else "right", no_wrap=True)
     for r in rows:
-        table.add_row(*r)
-    Console().print(table)
+        table.add_row(*(escape(c) for c in r))
+    console = Console(width=max(120, Console().width))
+    console.print(escape(title), highlight=False)
+    console.print(table)

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import gzip
+import io
 import math
 import os
 import tempfile
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 import numpy as np
@@ -44,28 +45,29 @@ def read_tracks(path: str | os.PathLike[str]) -> Tracks:
     """
     path = Path(path)
     text = _read_text(path)
-    lines = text.splitlines()
-    numbered = [(i + 1, ln) for i, ln in enumerate(lines) if ln.strip()]
     src = str(path)
-    if not numbered:
+    if not text.strip():
         return Tracks.empty(source=src)
+    try:
+        # numpy's C parser is the fast path; any irregularity falls through to a line-by-line check
+        values = np.loadtxt(io.StringIO(text), dtype=np.float64, comments=None, ndmin=2)
+    except ValueError:
+        values = None
+    if values is None or values.shape[1] not in (10, 5) or not np.isfinite(values).all():
+        _raise_first_bad_line(src, _numbered(text))
+    return _checked_tracks(src, values, lambda: [n for n, _ in _numbered(text)])
+
+
+def _numbered(text: str) -> list[tuple[int, str]]:
+    return [(i + 1, ln) for i, ln in enumerate(text.splitlines()) if ln.strip()]
+
+
+def _raise_first_bad_line(src: str, numbered: list[tuple[int, str]]) -> None:
+    if not numbered:
+        return
     ncol = len(numbered[0][1].split())
     if ncol not in (10, 5):
         raise FormatError(src, numbered[0][0], f"expected 10 or 5 columns, found {ncol}")
-    values = _parse_numbers(src, numbered, ncol)
-    return _checked_tracks(src, values, [n for n, _ in numbered])
-
-
-def _parse_numbers(src: str, numbered: list[tuple[int, str]], ncol: int) -> np.ndarray:
-    tokens = " ".join(ln for _, ln in numbered).split()
-    if len(tokens) == ncol * len(numbered):
-        try:
-            values = np.array(tokens, dtype=np.float64).reshape(len(numbered), ncol)
-        except ValueError:
-            values = None
-        if values is not None and np.isfinite(values).all():
-            return values
-    # Slow path, only taken for a broken file: find the first offending line and field.
     names = FULL_COLUMNS if ncol == 10 else RESULT_COLUMNS
     for lineno, ln in numbered:
         parts = ln.split()
@@ -78,31 +80,33 @@ def _parse_numbers(src: str, numbered: list[tuple[int, str]], ncol: int) -> np.n
                 raise FormatError(src, lineno, f"{name} is not a number: {part!r}") from None
             if not math.isfinite(v):
                 raise FormatError(src, lineno, f"{name} is {part} (NaN or infinite)")
-    raise AssertionError("unreachable: fast parse failed but every line parsed")  # pragma: no cover
+    raise FormatError(src, 0, "cannot be parsed")  # pragma: no cover - loadtxt and the check disagree
 
 
-def _checked_tracks(src: str, values: np.ndarray, linenos: list[int]) -> Tracks:
+def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], list[int]]) -> Tracks:
+    """Semantic checks; ``line_numbers`` maps rows to file lines, computed only on error."""
     ints = values[:, :3]
     bad = np.nonzero((ints != np.round(ints)).any(axis=1) | (ints[:, :2] < 0).any(axis=1))[0]
     if len(bad):
         row = bad[0]
         col = int(np.nonzero((ints[row] != np.round(ints[row])) | (np.r_[ints[row, :2], 0] < 0))[0][0])
-        raise FormatError(src, linenos[row], f"{FULL_COLUMNS[col]} must be a non-negative integer, found {values[row, col]:g}")
+        raise FormatError(src, line_numbers()[row], f"{FULL_COLUMNS[col]} must be a non-negative integer, found {values[row, col]:g}")
     frame = values[:, 0].astype(np.int64)
     oid = values[:, 1].astype(np.int64)
     otype = values[:, 2].astype(np.int64)
     bad = np.nonzero(~np.isin(otype, list(_VALID_TYPES)))[0]
     if len(bad):
-        raise FormatError(src, linenos[bad[0]], f"object_type {otype[bad[0]]} is unknown (expected 1-5)")
+        raise FormatError(src, line_numbers()[bad[0]], f"object_type {otype[bad[0]]} is unknown (expected 1-5)")
     back = np.nonzero(np.diff(frame) < 0)[0]
     if len(back):
         r = back[0] + 1
-        raise FormatError(src, linenos[r], f"frame_id {frame[r]} goes backwards (previous line has {frame[r - 1]})")
+        raise FormatError(src, line_numbers()[r], f"frame_id {frame[r]} goes backwards (previous line has {frame[r - 1]})")
     key = frame * (1 << 32) + oid
     order = np.argsort(key, kind="stable")
     dup = np.nonzero(np.diff(key[order]) == 0)[0]
     if len(dup):
         first, second = sorted((order[dup[0]], order[dup[0] + 1]))
+        linenos = line_numbers()
         raise FormatError(
             src, linenos[second],
             f"object_id {oid[second]} appears twice in frame {frame[second]} (first on line {linenos[first]})",
