@@ -1,0 +1,99 @@
+"""Overhead of ``tpsim generate`` over bare SUMO stepping, and simulation speed.
+
+Run: ``.venv/bin/python -m benchmarks.sumo_overhead`` (writes results/sumo_overhead.md/.json).
+
+In one run and on the same scenario (``crossroad``, 600 s logged after a 120 s warm-up):
+- bare: a worker process builds the demand, starts libsumo and only steps it;
+- generate: ``generate_scenario`` end to end (worker, subscriptions, conversion, recording,
+  writing the files).
+Both are timed from the caller, repeated and interleaved, the fastest of each kept. The ratio
+generate / bare is the overhead (target <= 1.10). The stepping loops alone (inside the
+worker) are compared too. Then simulated seconds per wall second at density 1 and 4.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+import time
+from pathlib import Path
+
+from tpsim.simulators.process import run_in_process
+from tpsim.simulators.scenario import generate_scenario, load_scenario
+from tpsim.simulators.sumo.generate import resolve
+from tpsim.simulators.sumo.runner import simulate, simulated_seconds
+
+SCENARIO = "crossroad"
+DURATION = 600.0  # [s]
+REPEATS = 3
+RESULTS = Path(__file__).resolve().parents[1] / "results"
+
+
+def _timed(fn, *args, **kwargs) -> tuple[float, object]:
+    t0 = time.perf_counter()
+    out = fn(*args, **kwargs)
+    return time.perf_counter() - t0, out
+
+
+def main() -> dict:
+    name, _, table, source = load_scenario(SCENARIO)
+    scen, net = resolve(table, source=source, duration=DURATION)
+    sim_s = simulated_seconds(scen)
+    bare, gen, loop_bare, loop_rec = [], [], [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(REPEATS):
+            t, res = _timed(run_in_process, simulate, scen, str(net), record=False)
+            bare.append(t)
+            loop_bare.append(res["wall_s"])
+            t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, out=Path(tmp) / f"g{i}", progress=False)
+            gen.append(t)
+            res = run_in_process(simulate, scen, str(net), record=True)
+            loop_rec.append(res["wall_s"])
+        speed = {}
+        for density in (1.0, 4.0):
+            t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, density=density,
+                          out=Path(tmp) / f"d{density:g}", progress=False)
+            speed[f"{density:g}"] = {"wall_s": round(t, 3), "sim_s_per_wall_s": round(sim_s / t, 1)}
+    data = {
+        "scenario": SCENARIO,
+        "duration_s": DURATION,
+        "simulated_s": sim_s,
+        "repeats": REPEATS,
+        "bare_wall_s": round(min(bare), 3),
+        "generate_wall_s": round(min(gen), 3),
+        "overhead_ratio": round(min(gen) / min(bare), 3),
+        "loop_bare_s": round(min(loop_bare), 3),
+        "loop_recording_s": round(min(loop_rec), 3),
+        "loop_overhead_ratio": round(min(loop_rec) / min(loop_bare), 3),
+        "sim_speed": speed,
+    }
+    md = [
+        "<!-- produced by: .venv/bin/python -m benchmarks.sumo_overhead -->",
+        "# SUMO overhead of `tpsim generate`",
+        "",
+        f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, "
+        f"fastest of {REPEATS} interleaved runs each, 2-core shared machine.",
+        "",
+        "| what | wall [s] |",
+        "|---|---:|",
+        f"| bare SUMO stepping, in a worker (end to end) | {data['bare_wall_s']} |",
+        f"| `tpsim generate` (end to end, files written) | {data['generate_wall_s']} |",
+        f"| **overhead ratio** (target <= 1.10) | **{data['overhead_ratio']}** |",
+        f"| stepping loop only, bare | {data['loop_bare_s']} |",
+        f"| stepping loop with subscriptions + recording | {data['loop_recording_s']} |",
+        f"| loop overhead ratio | {data['loop_overhead_ratio']} |",
+        "",
+        "| density | wall [s] | simulated s per wall s |",
+        "|---:|---:|---:|",
+        *(f"| {d} | {v['wall_s']} | {v['sim_s_per_wall_s']} |" for d, v in speed.items()),
+        "",
+    ]
+    RESULTS.mkdir(exist_ok=True)
+    (RESULTS / "sumo_overhead.json").write_text(json.dumps(data, indent=2) + "\n")
+    (RESULTS / "sumo_overhead.md").write_text("\n".join(md))
+    print("\n".join(md))
+    return data
+
+
+if __name__ == "__main__":
+    main()

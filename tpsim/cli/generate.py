@@ -1,0 +1,39 @@
+"""``tpsim generate``: simulate a scenario (SUMO or highway-env) into the trajectory format."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+
+def generate(
+    scenario: str | None = typer.Option(None, "--scenario", "-s", help="Scenario name (scenarios/NAME.toml) or path to a .toml file."),
+    duration: float | None = typer.Option(None, "--duration", help="Logged simulated time [s] (default: the scenario's)."),
+    density: float = typer.Option(1.0, "--density", help="Multiply every class's demand by this factor."),
+    seed: int | None = typer.Option(None, "--seed", help="Random seed (default: the scenario's)."),
+    out: Path | None = typer.Option(None, "--out", "-o", help="Output folder (default: runs/<scenario>)."),
+    net: Path | None = typer.Option(None, "--net", help="A SUMO .net.xml to run with random demand for every permitted class."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing output folder."),
+    progress: bool = typer.Option(True, "--progress/--no-progress", help="Show a progress bar."),
+    list_: bool = typer.Option(False, "--list", help="List the known scenarios and exit."),
+) -> None:
+    """Simulate a scenario and write one 10-column file per simulated minute plus metadata.json."""
+    from tpsim.simulators.scenario import generate_scenario, list_scenarios
+
+    if list_:
+        for name in list_scenarios():
+            typer.echo(name)
+        return
+    if out is None:
+        stem = scenario if scenario is not None else (net.name.split(".")[0] if net else "run")
+        out = Path("runs") / Path(stem).stem
+    path = generate_scenario(
+        scenario, duration=duration, density=density, seed=seed, out=out, overwrite=overwrite,
+        progress=progress, net=net,
+    )
+    typer.echo(f"wrote {path}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("generate")(generate)

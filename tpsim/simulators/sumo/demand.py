@@ -1,0 +1,207 @@
+"""Demand for a SUMO scenario: vTypes, vehicle/bicycle flows and pedestrian flows in one route file.
+
+Origin-destination pairs come from the scenario (``demand.od``) or, by default, from the
+network with sumolib: every fringe edge where a class can enter, to every fringe edge of
+another road where it can leave, kept only when sumolib finds a route for that class.
+Arrivals are Poisson flows (``period="exp(rate)"``), so SUMO's ``--seed`` fixes them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from tpsim.errors import TpsimError
+from tpsim.simulators.sumo.config import VCLASS, SumoScenario, VTypeConfig
+
+_VTYPE_ATTRS = (
+    ("length", "length"), ("width", "width"), ("height", "height"), ("max_speed", "maxSpeed"),
+    ("speed_factor", "speedFactor"), ("speed_dev", "speedDev"), ("accel", "accel"), ("decel", "decel"),
+    ("sigma", "sigma"), ("tau", "tau"), ("min_gap", "minGap"), ("car_follow_model", "carFollowModel"),
+    ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"),
+    ("jm_crossing_gap", "jmCrossingGap"),
+)
+
+
+@dataclass
+class DemandInfo:
+    """What ``write_demand`` produced: the route file and what each class got."""
+
+    route_file: Path
+    od_pairs: dict[str, int] = field(default_factory=dict)  # class -> number of OD pairs used
+    skipped: dict[str, str] = field(default_factory=dict)  # class -> why it has no demand
+
+
+def read_net(path: Path) -> Any:
+    """The network as a ``sumolib.net.Net`` (with sidewalk/crossing connections for walking routes)."""
+    import sumolib
+
+    try:
+        return sumolib.net.readNet(str(path), withPedestrianConnections=True)
+    except Exception as exc:  # sumolib raises whatever its XML parser raises
+        raise TpsimError(f"{path}: cannot read SUMO network: {exc}") from None
+
+
+def _allows(edge: Any, vclass: str) -> bool:
+    return any(lane.allows(vclass) for lane in edge.getLanes())
+
+
+def has_sidewalks(net: Any) -> bool:
+    """Whether some lane is reserved for pedestrians (allows them, forbids cars)."""
+    return any(
+        lane.allows("pedestrian") and not lane.allows("passenger") for e in net.getEdges() for lane in e.getLanes()
+    )
+
+
+def _no_normal(conns: dict) -> bool:
+    # walking areas (ids starting with ':') link sidewalks; they do not make an edge inner
+    return not any(not other.getID().startswith(":") for other in conns)
+
+
+def fringe_edges(net: Any, vclass: str) -> tuple[list[Any], list[Any]]:
+    """Edges permitting ``vclass`` where traffic can enter (no incoming road) and leave (no outgoing).
+
+    On networks without dead ends (a closed grid) every permitting edge is a candidate.
+    """
+    edges = [e for e in net.getEdges() if not e.getID().startswith(":") and _allows(e, vclass)]
+    sources = [e for e in edges if _no_normal(e.getIncoming())]
+    sinks = [e for e in edges if _no_normal(e.getOutgoing())]
+    return sources or edges, sinks or edges
+
+
+def _same_road(a: Any, b: Any) -> bool:
+    return a.getID() == b.getID() or (a.getFromNode() == b.getToNode() and a.getToNode() == b.getFromNode())
+
+
+def auto_od_pairs(net: Any, vclass: str, max_pairs: int, rng: np.random.Generator) -> list[tuple[str, str, float]]:
+    """Fringe-to-fringe pairs (different roads) with a route for ``vclass``; a random subset
+    of at most ``max_pairs`` when there are more; weight 1 each."""
+    walk = vclass == "pedestrian"
+    sources, sinks = fringe_edges(net, vclass)
+    if walk:  # pedestrians walk both ways, so every fringe edge is an origin and a destination
+        sources = sinks = sorted({e.getID(): e for e in sources + sinks}.values(), key=lambda e: e.getID())
+    pairs = [(a, b) for a in sources for b in sinks if not _same_road(a, b)]
+    order = rng.permutation(len(pairs)) if len(pairs) > max_pairs else np.arange(len(pairs))
+    out: list[tuple[str, str, float]] = []
+    for i in order:
+        a, b = pairs[i]
+        route, _ = net.getShortestPath(a, b, vClass=vclass, ignoreDirection=walk)
+        if route is not None:
+            out.append((a.getID(), b.getID(), 1.0))
+            if len(out) >= max_pairs:
+                break
+    return sorted(out)
+
+
+def along_edges(net: Any) -> list[str]:
+    """Fringe edges with a sidewalk-like lane, for pedestrians walking along one road."""
+    sources, sinks = fringe_edges(net, "pedestrian")
+    return sorted({e.getID() for e in sources + sinks})
+
+
+def vtype_xml(name: str, vt: VTypeConfig) -> str:
+    """One ``<vType>`` element for class ``name`` (``car``, ``bus``, ...)."""
+    attrs = [f'id="{name}"', f'vClass="{VCLASS[name]}"']
+    for key, xml in _VTYPE_ATTRS:
+        value = getattr(vt, key)
+        if value is None or (name == "pedestrian" and key in ("car_follow_model", "lane_change_model")):
+            continue
+        attrs.append(f"{xml}={quoteattr(str(value))}")
+    return f"    <vType {' '.join(attrs)}/>"
+
+
+def _check_edges(net: Any, od: list[tuple[str, str, float]], where: str) -> None:
+    for a, b, _ in od:
+        for e in (a, b):
+            if not net.hasEdge(e):
+                raise TpsimError(f"{where}: edge {e!r} is not in the network")
+
+
+def write_demand(
+    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario"
+) -> DemandInfo:
+    """Write ``folder/demand.rou.xml`` for ``scen`` on the network ``net_path``.
+
+    Every rate is multiplied by ``density``. Flows run from 0 to warm-up + duration. Raises
+    ``TpsimError`` when the scenario asks for pedestrians on a network without sidewalks
+    (unless ``scen.random_demand``, which then leaves pedestrians out and says so in ``skipped``).
+    """
+    net = read_net(net_path)
+    rng = np.random.default_rng(scen.seed)
+    d = scen.demand
+    end = scen.warmup + scen.duration
+    info = DemandInfo(route_file=folder / "demand.rou.xml")
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
+    lines += [vtype_xml(name, vt) for name, vt in scen.vtypes.items()]
+
+    def flows(cls: str, per_hour: float, od: list[tuple[str, str, float]]) -> None:
+        rate = per_hour * density / 3600.0  # [1/s] over all pairs
+        if rate <= 0:
+            return
+        if not od:
+            info.skipped[cls] = "no origin-destination pair with a route for this class"
+            return
+        info.od_pairs[cls] = len(od)
+        total = sum(w for _, _, w in od)
+        for i, (a, b, w) in enumerate(od):
+            r = rate * w / total
+            if cls == "pedestrian":
+                lines.append(
+                    f'    <personFlow id="ped_x{i}" type="pedestrian" begin="0" end="{end:g}" period="exp({r:.9g})">'
+                    f'<walk from="{a}" to="{b}"/></personFlow>'
+                )
+            else:
+                lines.append(
+                    f'    <flow id="{cls}_{i}" type="{cls}" begin="0" end="{end:g}" period="exp({r:.9g})" '
+                    f'from="{a}" to="{b}" departLane="best" departSpeed="desired"/>'
+                )
+
+    def vehicle_od(vclass: str) -> list[tuple[str, str, float]]:
+        if d.od and not scen.random_demand:
+            _check_edges(net, d.od, f"{source}: demand.od")
+            return [p for p in d.od if net.getShortestPath(net.getEdge(p[0]), net.getEdge(p[1]), vClass=vclass)[0]]
+        return auto_od_pairs(net, vclass, d.max_od_pairs, rng)
+
+    motor = d.vehicles_per_hour
+    flows("car", motor * (1 - d.bus_share - d.truck_share), vehicle_od("passenger"))
+    flows("bus", motor * d.bus_share, vehicle_od("bus"))
+    flows("truck", motor * d.truck_share, vehicle_od("truck"))
+    flows("bicycle", d.bicycles_per_hour, vehicle_od("bicycle"))
+
+    walkers = d.pedestrians_crossing_per_hour + d.pedestrians_along_per_hour
+    if walkers > 0 and not has_sidewalks(net):
+        if not scen.random_demand:
+            raise TpsimError(
+                f"{source}: the scenario asks for pedestrians but network {net_path.name} has no sidewalks "
+                "(lanes reserved for pedestrians); rebuild it with sidewalks (netconvert --sidewalks.guess "
+                "--crossings.guess) or set demand.pedestrians_*_per_hour = 0"
+            )
+        info.skipped["pedestrian"] = "the network has no sidewalks"
+    elif walkers > 0:
+        if d.pedestrian_od and not scen.random_demand:
+            _check_edges(net, d.pedestrian_od, f"{source}: demand.pedestrian_od")
+            ped_od = list(d.pedestrian_od)
+        else:
+            ped_od = auto_od_pairs(net, "pedestrian", d.max_od_pairs, rng)
+        flows("pedestrian", d.pedestrians_crossing_per_hour, ped_od)
+        along = along_edges(net)
+        rate = d.pedestrians_along_per_hour * density / 3600.0 / max(len(along), 1)
+        for i, e in enumerate(along if rate > 0 else []):
+            length = net.getEdge(e).getLength()
+            lines.append(
+                f'    <personFlow id="ped_a{i}" type="pedestrian" begin="0" end="{end:g}" period="exp({rate:.9g})" '
+                f'departPos="0"><walk edges="{e}" arrivalPos="{max(length - 0.5, 0.0):.2f}"/></personFlow>'
+            )
+        if along and rate > 0:
+            info.od_pairs["pedestrian_along"] = len(along)
+    lines.append("</routes>")
+    folder.mkdir(parents=True, exist_ok=True)
+    info.route_file.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    if not math.isfinite(end):
+        raise TpsimError(f"{source}: duration and warmup must be finite")
+    return info

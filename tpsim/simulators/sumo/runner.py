@@ -1,0 +1,198 @@
+"""Run a SUMO scenario through libsumo and log every road user at 2 Hz.
+
+``simulate`` runs in a worker process of its own (``tpsim.simulators.process``): libsumo holds
+one simulation per process and a SUMO crash kills its process. The state is read in bulk
+with variable subscriptions (position, angle, type) and ``getAllSubscriptionResults``;
+subscriptions are made once per agent, when it is first seen at a logged frame.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tpsim.errors import TpsimError
+from tpsim.format.tracks import FRAME_DT
+from tpsim.simulators.sumo.config import SumoScenario
+from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
+from tpsim.simulators.sumo.demand import write_demand
+from tpsim.simulators.sumo.tools import sumo_binary
+
+_INVALID = -1e9  # SUMO reports INVALID_DOUBLE_VALUE (-2^30) for agents off the network (teleporting)
+
+
+class SumoError(TpsimError):
+    """SUMO refused the scenario or failed while running it."""
+
+
+def sumo_command(scen: SumoScenario, net_path: Path, route_file: Path, stats_file: Path) -> list[str]:
+    """The SUMO command line (``libsumo.start`` argument) for a scenario; also used by gym envs."""
+    end = scen.warmup + scen.duration
+    cmd = [
+        str(sumo_binary("sumo")), "--net-file", str(net_path), "--route-files", str(route_file),
+        "--step-length", f"{scen.step_length:g}", "--begin", "0", "--end", f"{end + 1:g}",
+        "--seed", str(scen.seed), "--pedestrian.model", scen.pedestrian_model,
+        "--collision.action", scen.collision_action, "--time-to-teleport", f"{scen.time_to_teleport:g}",
+        "--statistic-output", str(stats_file), "--no-step-log", "true", "--no-warnings", "true",
+        "--duration-log.disable", "true",
+    ]
+    if scen.lateral_resolution > 0:
+        cmd += ["--lateral-resolution", f"{scen.lateral_resolution:g}"]
+    return cmd
+
+
+def read_statistics(path: Path) -> dict[str, Any]:
+    """Collisions, teleports and counts from SUMO's ``--statistic-output`` file."""
+    root = ET.parse(path).getroot()
+
+    def attr(tag: str, name: str) -> int:
+        el = root.find(tag)
+        return int(float(el.get(name, 0))) if el is not None else 0
+
+    return {
+        "collisions": attr("safety", "collisions"),
+        "emergency_stops": attr("safety", "emergencyStops"),
+        "teleports": attr("teleports", "total"),
+        "teleports_jam": attr("teleports", "jam"),
+        "person_teleports": attr("personTeleports", "total"),
+        "vehicles_inserted": attr("vehicles", "inserted"),
+        "persons_loaded": attr("persons", "loaded"),
+    }
+
+
+class _TypeTable:
+    """Per vType id: (object_type, length, width, height, reported-at-front), looked up once."""
+
+    def __init__(self, ls: Any) -> None:
+        self._ls = ls
+        self._cache: dict[str, tuple[int, float, float, float, bool]] = {}
+
+    def __call__(self, type_id: str) -> tuple[int, float, float, float, bool]:
+        row = self._cache.get(type_id)
+        if row is None:
+            vt = self._ls.vehicletype
+            vclass = vt.getVehicleClass(type_id)
+            row = (
+                object_type_of_vclass(vclass), vt.getLength(type_id), vt.getWidth(type_id),
+                vt.getHeight(type_id), vclass != "pedestrian",
+            )
+            self._cache[type_id] = row
+        return row
+
+
+def _frame_arrays(results: dict[str, dict[int, Any]], types: _TypeTable, c: Any) -> tuple[list, np.ndarray]:
+    """Subscription results -> keys and an ``[N, 8]`` array (type, x, y, angle, l, w, h, front)."""
+    keys, rows = [], []
+    for key, r in results.items():
+        x, y = r[c.VAR_POSITION]
+        if x < _INVALID:
+            continue
+        otype, length, width, height, front = types(r[c.VAR_TYPE])
+        keys.append(key)
+        rows.append((otype, x, y, r[c.VAR_ANGLE], length, width, height, front))
+    return keys, np.array(rows, dtype=np.float64).reshape(-1, 8)
+
+
+def simulate(
+    scen: SumoScenario,
+    net_path: str,
+    *,
+    density: float = 1.0,
+    source: str = "scenario",
+    record: bool = True,
+    report: Callable[[float], None] | None = None,
+) -> dict[str, Any]:
+    """Run one scenario in this process (call it through ``run_in_process``).
+
+    Logs every vehicle and person from the warm-up's end every ``FRAME_DT`` [s] into a
+    ``TrackRecorder``. With ``record=False`` it only steps SUMO (the benchmark's baseline).
+    ``report(seconds)`` is called once per simulated second. Returns ``{"columns": {name:
+    [M] array}, "sumo": statistics, "demand": ..., "wall_s": ...}``.
+    """
+    import libsumo
+
+    from tpsim.simulators.recording import TrackRecorder
+
+    c = libsumo.constants
+    variables = (c.VAR_POSITION, c.VAR_ANGLE, c.VAR_TYPE)
+    n_frames = max(1, round(scen.duration / FRAME_DT))
+    spf = scen.steps_per_frame
+    warm_steps = round(scen.warmup / scen.step_length)
+    total_steps = warm_steps + (n_frames - 1) * spf
+    steps_per_second = round(1.0 / scen.step_length)
+    recorder = TrackRecorder()
+    with tempfile.TemporaryDirectory(prefix="tpsim-sumo-") as tmp:
+        folder = Path(tmp)
+        info = write_demand(scen, Path(net_path), folder, density=density, source=source)
+        stats_file = folder / "statistics.xml"
+        try:
+            libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
+        except libsumo.TraCIException as exc:
+            raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
+        types = _TypeTable(libsumo)
+        seen_v: set[str] = set()
+        seen_p: set[str] = set()
+        t0 = time.perf_counter()
+        try:
+            # Step straight to each logged frame (and to each second of the warm-up, for the
+            # progress bar): libsumo evaluates subscriptions once per step() call, not per step.
+            stops = sorted({*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)})
+            done = 0
+            for stop in stops:
+                if stop > 0:
+                    libsumo.simulation.step(stop * scen.step_length)
+                if report is not None:
+                    report((stop - done) * scen.step_length)
+                done = stop
+                if not record or stop < warm_steps:
+                    continue
+                frame = (stop - warm_steps) // spf
+                # subscribe newcomers once; SUMO drops a subscription when its agent leaves
+                for domain, seen in ((libsumo.vehicle, seen_v), (libsumo.person, seen_p)):
+                    for aid in domain.getIDList():
+                        if aid not in seen:
+                            seen.add(aid)
+                            domain.subscribe(aid, variables)
+                vkeys, v = _frame_arrays(libsumo.vehicle.getAllSubscriptionResults(), types, c)
+                pkeys, p = _frame_arrays(libsumo.person.getAllSubscriptionResults(), types, c)
+                a = np.concatenate([v, p])
+                keys = [("v", k) for k in vkeys] + [("p", k) for k in pkeys]
+                cx, cy, heading = sumo_to_centre(a[:, 1], a[:, 2], a[:, 3], a[:, 4], a[:, 7])
+                if scen.log_radius > 0:
+                    seen_now = np.hypot(cx - scen.log_centre[0], cy - scen.log_centre[1]) <= scen.log_radius
+                    keys = [k for k, s in zip(keys, seen_now, strict=True) if s]
+                    a, cx, cy, heading = a[seen_now], cx[seen_now], cy[seen_now], heading[seen_now]
+                recorder.record(frame, keys, a[:, 0].astype(np.int64), cx, cy, a[:, 4], a[:, 5], a[:, 6], heading)
+        except libsumo.TraCIException as exc:
+            raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {exc}") from None
+        finally:
+            wall = time.perf_counter() - t0
+            libsumo.close()
+        stats = read_statistics(stats_file)
+    return {
+        "columns": recorder.tracks().columns() if record else {},
+        "sumo": stats,
+        "demand": {"od_pairs": info.od_pairs, "skipped": info.skipped},
+        "wall_s": wall,
+        "simulated_s": total_steps * scen.step_length,
+    }
+
+
+def sumo_version() -> str:
+    """The SUMO version of the installed libsumo, e.g. ``"1.28.0"``."""
+    import libsumo
+
+    return str(libsumo.getVersion()[1]).replace("SUMO", "").strip()
+
+
+def simulated_seconds(scen: SumoScenario) -> float:
+    """[s] SUMO runs for a scenario: warm-up plus the logged frames."""
+    n_frames = max(1, round(scen.duration / FRAME_DT))
+    return scen.warmup + (n_frames - 1) * FRAME_DT if math.isfinite(scen.duration) else math.inf
