@@ -7,3 +7,7 @@ Layers, each importing only from those above it in this list:
 """
 
 __version__ = "0.1.0"
+
+from tpsim.envs.registration import register_envs as _register_envs  # noqa: E402
+
+_register_envs()  # gymnasium ids only (strings); nothing heavy is imported

@@ -1,0 +1,55 @@
+"""Every registered id passes gymnasium's and Stable-Baselines3's env checkers; make_vec works."""
+
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import tpsim  # noqa: F401
+from tpsim.envs.registration import ENV_IDS
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_env_checkers(env_id):
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    env = gym.make(env_id, predictor="cv", density=0.5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "env is wrapped" notes; errors still raise
+        check_env(env, skip_render_check=True)
+        sb3_check_env(env, warn=False)
+    env.close()
+
+
+def test_reregistration_is_a_no_op():
+    from tpsim.envs import register_envs
+
+    register_envs()
+    assert all(i in gym.registry for i in ENV_IDS)
+
+
+def test_second_sumo_env_in_one_process_is_refused():
+    from tpsim.errors import TpsimError
+
+    a = gym.make("tpsim/Crossroad-v0", predictor="none", density=0.3)
+    b = gym.make("tpsim/Crossroad-v0", predictor="none", density=0.3)
+    a.reset(seed=0)
+    with pytest.raises(TpsimError, match="one simulation per process"):
+        b.reset(seed=0)
+    b.close()  # closing the env that never started leaves the other's simulation alone
+    a.step(np.zeros(1, np.float32))
+    a.close()
+
+
+def test_async_vector_env_with_two_sumo_envs_steps():
+    envs = gym.make_vec("tpsim/Crossroad-v0", num_envs=2, vectorization_mode="async",
+                        vector_kwargs={"context": "fork"}, predictor="cv", density=0.5)
+    obs, _ = envs.reset(seed=[0, 1])
+    assert obs["pred_xy"].shape == (2, 8, 6, 2)
+    for _ in range(3):
+        obs, reward, term, trunc, info = envs.step(np.zeros((2, 1), np.float32))
+    assert reward.shape == (2,) and obs["ego"].shape == (2, 4)
+    assert not np.array_equal(obs["ego"][0], obs["ego"][1])  # two different simulations
+    envs.close()

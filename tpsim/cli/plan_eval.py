@@ -1,0 +1,59 @@
+"""``tpsim plan-eval``: closed-loop metrics of a planner fed by a predictor in a tpsim env."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tpsim.cli.common import print_table, slug, write_result
+
+
+def plan_eval(
+    env: str = typer.Option("tpsim/Crossroad-v0", "--env", help="Gymnasium id (tpsim/Crossroad-v0, tpsim/HighwayPredict-v0, tpsim/IntersectionPredict-v0)."),
+    planner: str = typer.Option("predictive", help="Planner: predictive."),
+    predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
+    episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
+    seed: int = typer.Option(0, help="First episode seed."),
+    density: float = typer.Option(1.0, min=0.0, help="Traffic density factor."),
+    max_steps: int = typer.Option(None, min=1, help="Cut episodes after this many 0.5 s steps [default: the env's time limit]."),
+    out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
+    name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+) -> None:
+    """Run the planner for --episodes seeded episodes and print collision rate (by class), TTC, progress, comfort and latency."""
+    import gymnasium as gym
+
+    import tpsim  # noqa: F401  (registers the ids)
+    from tpsim.errors import TpsimError
+    from tpsim.planning.closed_loop import episode_dicts, evaluate
+
+    if env not in gym.registry:
+        raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
+    summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
+                             planner=planner, progress=progress)
+    c = summary["collision_rate_by_class"]
+    rows = [
+        ["collision rate", f"{summary['collision_rate']:.3f}"],
+        *[[f"  with {k}", f"{v:.3f}"] for k, v in c.items()],
+        ["min TTC [s]", f"{summary['min_ttc']:.2f}"],
+        ["mean episode min TTC [s]", f"{summary['mean_episode_min_ttc']:.2f}"],
+        [f"steps with TTC < {summary['ttc_bound']} s", f"{summary['share_steps_ttc_under_bound']:.3f}"],
+        ["route completion", f"{summary['route_completion']:.3f}"],
+        ["mean progress", f"{summary['mean_progress']:.3f}"],
+        ["mean speed [m/s]", f"{summary['mean_speed']:.2f}"],
+        ["hard-braking rate", f"{summary['hard_braking_rate']:.3f}"],
+        ["predictor latency [ms/step]", f"{summary['latency_ms_mean']:.2f} (p95 {summary['latency_ms_p95']:.2f})"],
+    ]
+    print_table(f"{planner} + {predictor} on {env}, density {density}: {episodes} episodes from seed {seed}", ["metric", "value"], rows)
+    name = name or slug(f"plan_{env.split('/')[-1]}_{predictor}_d{density:g}")
+    md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --planner {planner} --predictor {predictor} "
+                    f"--episodes {episodes} --seed {seed} --density {density:g} -->",
+                    f"# {planner} + {predictor} on {env} (density {density:g})", "", "| metric | value |", "|---|---|",
+                    *[f"| {a.strip()} | {b} |" for a, b in rows]]) + "\n"
+    j, m = write_result(out, name, {**summary, "episodes_detail": episode_dicts(logs)}, md)
+    typer.echo(f"wrote {j} and {m}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("plan-eval")(plan_eval)

@@ -1,0 +1,452 @@
+"""``tpsim/Crossroad-v0``: an ego vehicle driven through the SUMO crossroad by the agent.
+
+One env step is 0.5 s (five SUMO steps of 0.1 s). The ego follows a random route through the
+junction (straight or turning); the agent commands only its acceleration (``Box([-1], [1])``,
+see ``tpsim.envs.road_users.action_to_accel``). SUMO's safety checks are off for the ego
+(speed mode 32: no safe speed, no acceleration limits, no right of way, no red lights, so what
+the agent commands is what happens); every other car, bus, truck, bicycle and pedestrian is
+driven by SUMO, whose collision detection stays on (``--collision.action warn``,
+``--collision.check-junctions``, ``--collision.mingap-factor 0``).
+
+Reward per step: ``progress / (v_ref * dt) - 0.1 * (a / a_lim)^2 - 10 * collision`` where
+``progress`` [m] is the distance the ego covered along its route, ``a`` the commanded
+acceleration and ``a_lim`` the limit on its side (``A_MIN`` or ``A_MAX``).
+Terminated on a collision involving the ego or on arrival; truncated after ``duration`` s.
+
+libsumo holds one simulation per process and is not thread-safe: one ``CrossroadEnv`` may be
+running per process (a second one raises on ``reset``). Use
+``gymnasium.make_vec(..., vectorization_mode="async")`` for several.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from dataclasses import dataclass, replace
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from tpsim.envs.ego import ego_observation, ego_reward, ego_space
+from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
+from tpsim.errors import TpsimError
+from tpsim.format.tracks import FRAME_DT, AgentType
+
+EGO = "ego"
+SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
+_ACTIVE: CrossroadEnv | None = None  # the env owning this process's libsumo simulation
+
+
+@dataclass(frozen=True)
+class CrossroadConfig:
+    """Settings of the SUMO ego env (``default_config()`` merged with the user's dict)."""
+
+    network: str = "crossroad"  # sumo_nets/<name>.net.xml or a path
+    density: float = 1.0  # multiplies every demand rate of tpsim.simulators.sumo.config.DemandConfig
+    duration: float = 40.0  # [s] time limit (truncation)
+    warmup: float = 40.0  # [s] simulated before the ego enters, so the junction is busy
+    step_length: float = 0.1  # [s] SUMO step
+    ego_speed: float = 8.0  # [m/s] speed at which the ego enters
+    v_ref: float = 11.11  # [m/s] the speed the progress reward is normalised by (the limit)
+    v_max: float = 15.0  # [m/s] the ego never goes faster
+    path_ahead: float = 100.0  # [m] of route given to the planner
+    collision_penalty: float = 10.0
+    comfort_weight: float = 0.1
+
+
+def default_config() -> dict[str, Any]:
+    """Every key of ``CrossroadConfig`` with its default."""
+    from dataclasses import asdict
+
+    return asdict(CrossroadConfig())
+
+
+def make_config(config: dict[str, Any] | None) -> CrossroadConfig:
+    """Merge ``config`` into the defaults; unknown keys are errors naming the key."""
+    merged = default_config()
+    for key, value in (config or {}).items():
+        if key not in merged:
+            raise TpsimError(f"Crossroad config: unknown key {key!r} (known: {', '.join(sorted(merged))})")
+        merged[key] = value
+    cfg = CrossroadConfig(**merged)
+    if cfg.density < 0 or cfg.duration <= 0 or cfg.warmup < 0:
+        raise TpsimError("Crossroad config: density and warmup must be >= 0 and duration > 0")
+    if abs(FRAME_DT / cfg.step_length - round(FRAME_DT / cfg.step_length)) > 1e-9:
+        raise TpsimError(f"Crossroad config: step_length must divide {FRAME_DT} s, not {cfg.step_length}")
+    return cfg
+
+
+def _poisson_times(rng: np.random.Generator, rate_per_hour: float, horizon: float) -> np.ndarray:
+    """Departure times [s] of a Poisson stream of ``rate_per_hour`` over ``[0, horizon)``."""
+    if rate_per_hour <= 0:
+        return np.zeros(0)
+    n = rng.poisson(rate_per_hour * horizon / 3600.0)
+    return np.sort(rng.uniform(0.0, horizon, n))
+
+
+class CrossroadEnv(gym.Env):
+    """The ego drives one route through the crossroad; observation ``[4]``: speed [m/s],
+    last acceleration [m/s^2], route progress [0-1], time left [s]."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, config: dict[str, Any] | None = None, render_mode: str | None = None) -> None:
+        if render_mode is not None:
+            raise TpsimError(f"Crossroad: render mode {render_mode!r} is not supported (none are)")
+        self.config = make_config(config)
+        self.render_mode = None
+        c = self.config
+        self.dt = FRAME_DT
+        self.substeps = round(FRAME_DT / c.step_length)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
+        self.observation_space = ego_space(c.v_max, c.duration)
+        from tpsim.simulators.sumo.tools import resolve_network
+
+        self.net_file = resolve_network(c.network)
+        self._tmp: str | None = None
+        self._started = False
+        self._types: dict[str, tuple[int, float, float]] = {}  # SUMO vType id -> (AgentType, length, width)
+
+    # -- the libsumo simulation -------------------------------------------------------
+    def _sumo_args(self, seed: int) -> list[str]:
+        from tpsim.simulators.sumo.config import SumoScenario
+        from tpsim.simulators.sumo.tools import sumo_binary
+
+        scen = SumoScenario()
+        return [
+            str(sumo_binary("sumo")), "-n", str(self.net_file), "--step-length", str(self.config.step_length),
+            "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true",
+            "--collision.action", "warn", "--collision.check-junctions", "true",
+            "--collision.mingap-factor", "0", "--time-to-teleport", "-1",
+            "--lateral-resolution", "0", "--pedestrian.model", scen.pedestrian_model,
+            "--save-state.rng", "true", "--save-state.transportables", "true", "--begin", "0",
+        ]
+
+    def _start(self, seed: int) -> None:
+        global _ACTIVE
+        import libsumo
+
+        if _ACTIVE is not None and _ACTIVE is not self:
+            raise TpsimError(
+                "libsumo runs one simulation per process and another CrossroadEnv holds it: close it, "
+                "or use gymnasium.make_vec(..., vectorization_mode='async')"
+            )
+        if self._tmp is None:
+            self._tmp = tempfile.mkdtemp(prefix="tpsim-crossroad-")
+        args = self._sumo_args(seed) + ["-r", self._write_types()]
+        if self._started and libsumo.simulation.isLoaded():
+            libsumo.load(args[1:])
+        else:
+            libsumo.start(args)
+        _ACTIVE, self._started = self, True
+
+    def close(self) -> None:
+        global _ACTIVE
+        if _ACTIVE is self:
+            import libsumo
+
+            libsumo.close()
+            _ACTIVE = None
+        self._started = False
+        if self._tmp is not None:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+            self._tmp = None
+
+    # -- demand -------------------------------------------------------------------
+    def _write_types(self) -> str:
+        """A route file with one vType per class (tpsim.simulators.sumo.config.default_vtypes) and the ego's.
+
+        The types live in a file rather than being made over TraCI because a loaded state
+        (the oracle's lookahead) keeps only what the input files define. Drivers are
+        deterministic (sigma 0, one speed factor per class): SUMO's saved state does not
+        replay Krauss dawdling or per-agent speed factors, and the lookahead must match what
+        then happens.
+        """
+        from tpsim.simulators.sumo.config import VCLASS, default_vtypes
+        from tpsim.simulators.sumo.convert import object_type_of_vclass
+
+        self._types = {}
+        lines = ["<routes>"]
+        vtypes = default_vtypes()
+        vtypes["ego"] = replace(vtypes["car"], max_speed=self.config.v_max)
+        for name, vt in vtypes.items():
+            vclass = VCLASS.get(name, "passenger")
+            attrs = {"id": name, "vClass": vclass, "length": vt.length, "width": vt.width, "height": vt.height,
+                     "speedFactor": vt.speed_factor, "speedDev": 0.0}
+            if vt.max_speed is not None:
+                attrs["maxSpeed"] = attrs["desiredMaxSpeed"] = vt.max_speed
+            if vclass != "pedestrian":
+                attrs["sigma"] = 0.0
+            lines.append("    <vType " + " ".join(f'{k}="{v}"' for k, v in attrs.items()) + "/>")
+            self._types[name] = (object_type_of_vclass(vclass), vt.length, vt.width)
+        lines.append("</routes>\n")
+        path = os.path.join(self._tmp or tempfile.gettempdir(), "vtypes.rou.xml")
+        with open(path, "w", encoding="utf-8") as fh:
+            fh.write("\n".join(lines))
+        return path
+
+    def _arms(self) -> tuple[list[str], list[str]]:
+        """Fringe edges into and out of the network (for routes)."""
+        import libsumo
+
+        edges = [e for e in libsumo.edge.getIDList() if not e.startswith(":")]
+        fringe = {j for j in libsumo.junction.getIDList() if sum(1 for e in edges if libsumo.edge.getToJunction(e) == j) <= 1}
+        into = sorted(e for e in edges if libsumo.edge.getFromJunction(e) in fringe)
+        out = sorted(e for e in edges if libsumo.edge.getToJunction(e) in fringe)
+        return into, out
+
+    def _add_demand(self, rng: np.random.Generator, horizon: float) -> None:
+        """Poisson arrivals of every class at ``density`` times the default SUMO demand rates."""
+        import libsumo
+
+        from tpsim.simulators.sumo.config import DemandConfig
+
+        d, dens = DemandConfig(), self.config.density
+        into, out = self._arms()
+        pairs = [(a, b) for a in into for b in out
+                 if libsumo.edge.getFromJunction(a) != libsumo.edge.getToJunction(b)]
+        self._routes = pairs
+        for i, (a, b) in enumerate(pairs):
+            libsumo.route.add(f"r{i}", [a, b])
+        car_share = 1.0 - d.bus_share - d.truck_share
+        streams = [("car", d.vehicles_per_hour * car_share), ("bus", d.vehicles_per_hour * d.bus_share),
+                   ("truck", d.vehicles_per_hour * d.truck_share), ("bicycle", d.bicycles_per_hour)]
+        for cls, rate in streams:
+            for n, t in enumerate(_poisson_times(rng, rate * dens, horizon)):
+                r = int(rng.integers(len(pairs)))
+                libsumo.vehicle.add(f"{cls}{n}", f"r{r}", typeID=cls, depart=f"{t:.1f}",
+                                    departLane="best", departSpeed="max")
+        walk = [(a, b) for a in into for b in out]  # sidewalks of any two arms
+        rate = (d.pedestrians_crossing_per_hour + d.pedestrians_along_per_hour) * dens
+        for n, t in enumerate(_poisson_times(rng, rate, horizon)):
+            a, b = walk[int(rng.integers(len(walk)))]
+            pid = f"ped{n}"
+            libsumo.person.add(pid, a, float(rng.uniform(5.0, 30.0)), depart=float(round(t, 1)), typeID="pedestrian")
+            libsumo.person.appendWalkingStage(pid, [a, b] if a != b else [a], float(rng.uniform(20.0, 60.0)))
+
+    # -- the ego ----------------------------------------------------------------------
+    def _insert_ego(self, rng: np.random.Generator) -> None:
+        import libsumo
+
+        c = self.config
+        r = int(rng.integers(len(self._routes)))
+        libsumo.vehicle.add(EGO, f"r{r}", typeID="ego", depart="now", departLane="best", departPos="5",
+                            departSpeed=str(c.ego_speed))
+        for _ in range(round(20.0 / c.step_length)):
+            libsumo.simulationStep()
+            if EGO in libsumo.vehicle.getIDList():
+                break
+        else:
+            raise TpsimError("Crossroad: the ego could not enter the network within 20 s")
+        libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
+        libsumo.vehicle.setLaneChangeMode(EGO, 0)
+        self._path = self._route_polyline()
+        self._s = self._project(self._ego_centre()[0], 0.0, len(self._path_s))
+        self._s0 = self._s
+        self._route_length = float(self._path_s[-1] - self._s0)
+
+    def _route_polyline(self) -> np.ndarray:
+        """``[P, 2]`` lane centre lines the ego will drive (its lanes and the junction's internal lane)."""
+        import libsumo
+
+        edges = libsumo.vehicle.getRoute(EGO)
+        lane = libsumo.vehicle.getLaneID(EGO)
+        pts = list(libsumo.lane.getShape(lane))
+        for nxt in edges[1:]:
+            links = [lk for lk in libsumo.lane.getLinks(lane) if libsumo.lane.getEdgeID(lk[0]) == nxt]
+            if not links:
+                break
+            via, lane = links[0][4], links[0][0]
+            if via:
+                pts += list(libsumo.lane.getShape(via))
+            pts += list(libsumo.lane.getShape(lane))
+        p = np.array(pts, dtype=np.float64)
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(p, axis=0), axis=1) > 1e-6])
+        p = p[keep]
+        self._path_s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])
+        return p
+
+    def _project(self, xy: np.ndarray, s_prev: float, window: int = 12) -> float:
+        """Arc length [m] of the point of the route closest to ``xy``, searching forward from ``s_prev``."""
+        p, s = self._path, self._path_s
+        i0 = max(int(np.searchsorted(s, s_prev)) - 1, 0)
+        i1 = min(i0 + window, len(p) - 1)
+        best, best_d = s_prev, np.inf
+        for i in range(i0, max(i1, i0 + 1)):
+            if i + 1 >= len(p):
+                break
+            a, b = p[i], p[i + 1]
+            ab = b - a
+            u = float(np.clip(np.dot(xy - a, ab) / max(np.dot(ab, ab), 1e-12), 0.0, 1.0))
+            d = float(np.linalg.norm(a + u * ab - xy))
+            if d < best_d:
+                best, best_d = s[i] + u * (s[i + 1] - s[i]), d
+        return max(best, s_prev)
+
+    def _ego_centre(self) -> tuple[np.ndarray, float]:
+        import libsumo
+
+        from tpsim.simulators.sumo.convert import sumo_to_centre
+
+        x, y = libsumo.vehicle.getPosition(EGO)
+        cx, cy, h = sumo_to_centre(np.array([x]), np.array([y]), np.array([libsumo.vehicle.getAngle(EGO)]),
+                                   np.array([self._types["ego"][1]]))
+        return np.array([cx[0], cy[0]]), float(h[0])
+
+    # -- gymnasium API --------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        import libsumo
+
+        rng = self.np_random
+        self._start(int(rng.integers(2**31 - 1)))
+        c = self.config
+        self._add_demand(rng, c.warmup + c.duration + 30.0)
+        for _ in range(round(c.warmup / c.step_length)):
+            libsumo.simulationStep()
+        self._insert_ego(rng)
+        self._t0 = libsumo.simulation.getTime()
+        self._accel = 0.0
+        self._collided = False
+        self._other: int = -1
+        self._arrived = False
+        self._last_users: RoadUsers | None = None
+        self._last_users = self.road_users()
+        return self._obs(), self._info(0.0)
+
+    def step(self, action: np.ndarray):
+        import libsumo
+
+        if not self._started or _ACTIVE is not self:
+            raise TpsimError("Crossroad: call reset() before step()")
+        c = self.config
+        a = action_to_accel(action)
+        s_before = self._s
+        done = self._collided or self._arrived
+        v = float(self._last_users.ego_speed) if self._last_users else 0.0
+        for _ in range(self.substeps):
+            if done:
+                break
+            v = float(np.clip(v + a * c.step_length, 0.0, c.v_max))
+            libsumo.vehicle.setSpeed(EGO, v)
+            libsumo.simulationStep()
+            for col in libsumo.simulation.getCollisions():
+                if EGO in (col.collider, col.victim):
+                    self._collided = True
+                    other_type = col.victimType if col.collider == EGO else col.colliderType
+                    self._other = int(self._types.get(other_type, (AgentType.OTHER,))[0])
+            if EGO not in libsumo.vehicle.getIDList():
+                self._arrived = not self._collided
+                done = True
+            done = done or self._collided
+        self._accel = a
+        if EGO in libsumo.vehicle.getIDList():
+            self._s = self._project(self._ego_centre()[0], self._s)
+        elif self._arrived:
+            self._s = self._s0 + self._route_length
+        self._last_users = self.road_users()
+        progress = self._s - s_before
+        reward = ego_reward(progress, a, self._collided, c.v_ref, self.dt, c.comfort_weight, c.collision_penalty)
+        terminated = bool(self._collided or self._arrived)
+        truncated = bool(not terminated and self._elapsed() >= c.duration - 1e-6)
+        return self._obs(), float(reward), terminated, truncated, self._info(progress)
+
+    def _elapsed(self) -> float:
+        import libsumo
+
+        return float(libsumo.simulation.getTime() - self._t0)
+
+    def _obs(self) -> np.ndarray:
+        frac = (self._s - self._s0) / max(self._route_length, 1e-6)
+        return ego_observation(self.observation_space, self._last_users.ego_speed, self._accel, frac,
+                               self.config.duration - self._elapsed())
+
+    def _info(self, progress: float) -> dict[str, Any]:
+        return {
+            "collision": bool(self._collided), "collision_type": int(self._other), "arrived": bool(self._arrived),
+            "progress": float(self._s - self._s0), "step_progress": float(progress),
+            "route_length": float(self._route_length), "accel": float(self._accel),
+        }
+
+    # -- tpsim.envs.road_users protocol ---------------------------------------------
+    def road_users(self) -> RoadUsers:
+        """Every vehicle and person now (ego excluded), box centres, right-handed frame."""
+        import libsumo
+
+        from tpsim.simulators.sumo.convert import sumo_to_centre
+
+        if EGO not in libsumo.vehicle.getIDList():
+            if self._last_users is None:
+                raise TpsimError("Crossroad: no ego in the simulation")
+            return self._last_users  # arrived or gone: the last pose stands
+        keys: list[str] = []
+        rows: list[tuple[float, float, float, float, float, float, int, bool]] = []
+        for vid in libsumo.vehicle.getIDList():
+            if vid == EGO:
+                continue
+            ty, ln, wd = self._types.get(libsumo.vehicle.getTypeID(vid), (int(AgentType.OTHER), 4.5, 1.8))
+            x, y = libsumo.vehicle.getPosition(vid)
+            rows.append((x, y, libsumo.vehicle.getAngle(vid), libsumo.vehicle.getSpeed(vid), ln, wd, ty, True))
+            keys.append(vid)
+        for pid in libsumo.person.getIDList():
+            ty, ln, wd = self._types["pedestrian"]
+            x, y = libsumo.person.getPosition(pid)
+            rows.append((x, y, libsumo.person.getAngle(pid), libsumo.person.getSpeed(pid), ln, wd, ty, False))
+            keys.append(pid)
+        arr = np.array([r[:6] for r in rows], dtype=np.float64).reshape(-1, 6)
+        cx, cy, heading = sumo_to_centre(arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 4], np.array([r[7] for r in rows], dtype=bool))
+        speed = arr[:, 3]
+        ego_xy, ego_h = self._ego_centre()
+        ahead = resample_path(self._path, self._s, 1.0, int(self.config.path_ahead) + 1)
+        return RoadUsers(
+            time=float(libsumo.simulation.getTime()), keys=tuple(keys),
+            object_type=np.array([r[6] for r in rows], dtype=np.int64), xy=np.stack([cx, cy], axis=1),
+            heading=heading, velocity=speed[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1),
+            length=arr[:, 4], width=arr[:, 5], ego_xy=ego_xy, ego_heading=ego_h,
+            ego_speed=float(libsumo.vehicle.getSpeed(EGO)), ego_length=self._types["ego"][1],
+            ego_width=self._types["ego"][2], ego_path=ahead, stop_distance=self._stop_distance(),
+        )
+
+    def _stop_distance(self) -> float:
+        """[m] to the next red or yellow signal on the ego's route (inf if none)."""
+        import libsumo
+
+        for _tls, _idx, dist, state in libsumo.vehicle.getNextTLS(EGO):
+            if state in "rRyYu":
+                return float(dist)
+        return float("inf")
+
+    def lookahead(self, steps: int) -> list[RoadUsers]:
+        """Snapshots after each of the next ``steps`` env steps with the ego holding its speed.
+
+        The simulation state (with its random number generators) is saved, run forward and
+        loaded back, so the episode continues exactly as if nothing had happened.
+        """
+        import libsumo
+
+        if EGO not in libsumo.vehicle.getIDList():
+            return [self.road_users() for _ in range(steps)]
+        state = os.path.join(self._tmp or tempfile.gettempdir(), "lookahead.xml")
+        libsumo.simulation.saveState(state)
+        saved = (self._s, self._last_users)
+        v = libsumo.vehicle.getSpeed(EGO)
+        out: list[RoadUsers] = []
+        for _ in range(steps):
+            for _ in range(self.substeps):
+                if EGO in libsumo.vehicle.getIDList():
+                    libsumo.vehicle.setSpeed(EGO, v)
+                libsumo.simulationStep()
+            if EGO in libsumo.vehicle.getIDList():
+                self._s = self._project(self._ego_centre()[0], self._s)
+                self._last_users = self.road_users()
+            out.append(self._last_users)
+        libsumo.simulation.loadState(state)
+        self._s, self._last_users = saved
+        # TraCI overrides live outside the saved state: restore them
+        libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
+        libsumo.vehicle.setLaneChangeMode(EGO, 0)
+        libsumo.vehicle.setSpeed(EGO, v)
+        return out
