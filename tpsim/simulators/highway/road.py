@@ -1,0 +1,194 @@
+"""``MixedRoad``: a highway-env road that also carries pedestrians and crosswalks.
+
+The class is mixed into whatever road class the highway-env environment builds (``Road``, or
+``RegulatedRoad`` for the intersection), so highway-env's own vehicle logic is untouched. On top
+of it the road steps the pedestrians, tells vehicles how hard to brake for an occupied
+crosswalk on their path, tells pedestrians whether a crosswalk is clear, and counts collisions
+(distinct pairs of road users whose boxes overlapped at some simulation step).
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from typing import Any
+
+import numpy as np
+from highway_env import utils
+from highway_env.road.lane import StraightLane
+from highway_env.road.road import Road
+from highway_env.vehicle.objects import Obstacle
+
+from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian
+
+VEHICLE_HORIZON = 120.0  # [m] how far along its path a vehicle looks for an occupied crosswalk
+PEDESTRIAN_HORIZON = 100.0  # [m] how far a waiting pedestrian looks for approaching vehicles
+COMFORT_BRAKE = 2.5  # [m/s2] a pedestrian only steps out if every vehicle can stop at this
+REACTION_TIME = 0.8  # [s]
+STOP_MARGIN = 1.0  # [m] a vehicle this far or more before the crosswalk, stopped, lets people go
+
+
+class MixedRoadMixin:
+    """Pedestrians, crosswalks and collision counts on top of a highway-env road."""
+
+    def init_mixed(self, crosswalks: list[Crosswalk]) -> None:
+        """Attach the crosswalks (matched to the straight lanes they cross) and empty counters."""
+        self.pedestrians: list[Pedestrian] = []
+        self.crosswalks = crosswalks
+        for cw in crosswalks:
+            cw.lanes = _lanes_across(self.network, cw)
+        self.collision_pairs: dict[str, set[frozenset[int]]] = {
+            "vehicle_vehicle": set(), "vehicle_bicycle": set(), "vehicle_pedestrian": set(),
+            "vehicle_obstacle": set(),
+        }
+        self._next_uid = 1
+        # id(vehicle) -> (lane index, longitudinal [m]) of a line it must stop at this frame
+        self.give_way: dict[int, tuple[tuple[str, str, int], float]] = {}
+
+    def uid(self, obj: Any) -> int:
+        """A stable id for a road user, attached to the object when first seen."""
+        uid = getattr(obj, "tpsim_id", None)
+        if uid is None:
+            uid = obj.tpsim_id = self._next_uid
+            self._next_uid += 1
+        return uid
+
+    # -- stepping --------------------------------------------------------------------------
+    def step(self, dt: float) -> None:
+        """Vehicles (highway-env), then pedestrians, then the collision count."""
+        super().step(dt)  # type: ignore[misc]
+        for p in self.pedestrians:
+            p.step(dt)
+        self._count_collisions()
+
+    def _count_collisions(self) -> None:
+        from tpsim.simulators.highway.vehicles import Bicycle
+
+        vehicles = self.vehicles
+        for i, a in enumerate(vehicles):
+            if not a.crashed:
+                continue
+            for b in vehicles[i + 1:] + self.objects:
+                if _overlap(a, b):
+                    if isinstance(b, Obstacle):
+                        kind = "vehicle_obstacle"
+                    elif isinstance(a, Bicycle) or isinstance(b, Bicycle):
+                        kind = "vehicle_bicycle"
+                    else:
+                        kind = "vehicle_vehicle"
+                    self.collision_pairs[kind].add(frozenset((self.uid(a), self.uid(b))))
+        for p in self.pedestrians:
+            for v in vehicles:
+                if _overlap(p, v):
+                    self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
+
+    def collision_counts(self) -> dict[str, int]:
+        """Distinct colliding pairs so far, by kind (bicycle pairs are not in vehicle_vehicle)."""
+        return {k: len(v) for k, v in sorted(self.collision_pairs.items())}
+
+    def remove_pedestrian(self, p: Pedestrian) -> None:
+        p.release()
+        self.pedestrians.remove(p)
+
+    # -- yielding --------------------------------------------------------------------------
+    def crosswalk_acceleration(self, vehicle: Any) -> float | None:
+        """IDM acceleration [m/s2] to stop before the first occupied crosswalk on the path (or a
+        give-way line it was told to respect), or None."""
+        acc = None
+        stop = self.give_way.get(id(vehicle))
+        if stop is not None:
+            d = path_distance(vehicle, stop[0], stop[1], VEHICLE_HORIZON)
+            if d is not None and d - vehicle.LENGTH / 2 > -0.5:
+                acc = vehicle.yield_acceleration(max(d - vehicle.LENGTH / 2, 0.0))
+        for cw in self.crosswalks:
+            if not cw.users:
+                continue
+            for lane_index, s_centre in cw.lanes:
+                d = path_distance(vehicle, lane_index, s_centre - cw.width / 2, VEHICLE_HORIZON)
+                if d is None:
+                    continue
+                gap = d - vehicle.LENGTH / 2
+                if gap < -0.5:
+                    continue  # already on it: clearing the crosswalk beats stopping on it
+                a = vehicle.yield_acceleration(max(gap, 0.0))
+                acc = a if acc is None else min(acc, a)
+        return acc
+
+    def crosswalk_clear(self, cw: Crosswalk) -> bool:
+        """Whether a pedestrian may step onto ``cw``: no vehicle on it, all others can stop."""
+        strip = cw.polygon(margin=0.5)
+        zero = np.zeros(2)
+        for v in self.vehicles:
+            if np.linalg.norm(v.position - cw.centre) < v.diagonal / 2 + cw.half_length + cw.width:
+                if utils.are_polygons_intersecting(v.polygon(), strip, zero, zero)[0]:
+                    return False
+            for lane_index, s_centre in cw.lanes:
+                d = path_distance(v, lane_index, s_centre - cw.width / 2, PEDESTRIAN_HORIZON)
+                if d is None:
+                    continue
+                if d + v.LENGTH / 2 < -cw.width - 0.5:
+                    continue  # its rear is past the far edge
+                gap = d - v.LENGTH / 2
+                speed = max(v.speed, 0.0)
+                if gap < STOP_MARGIN or gap < speed * speed / (2 * COMFORT_BRAKE) + speed * REACTION_TIME + STOP_MARGIN:
+                    return False
+        return True
+
+
+def path_distance(vehicle: Any, lane_index: tuple, s_target: float, horizon: float) -> float | None:
+    """Distance [m] from ``vehicle``'s centre along its planned path to ``s_target`` on a lane.
+
+    The path is the lane the vehicle follows (its target lane) and then its route; ``None`` when
+    the lane is not on the path within ``horizon`` metres. Negative when already past.
+    """
+    net = vehicle.road.network
+    current = getattr(vehicle, "target_lane_index", None) or vehicle.lane_index
+    if current is None:
+        return None
+    for index in (vehicle.lane_index, current):  # where it is, and the lane it already steers for
+        if index is not None and index[:2] == lane_index[:2]:
+            d = s_target - net.get_lane(index).local_coordinates(vehicle.position)[0]
+            return d if d <= horizon else None
+    lane = net.get_lane(current)
+    s_v = lane.local_coordinates(vehicle.position)[0]
+    dist = lane.length - s_v
+    route = getattr(vehicle, "route", None) or []
+    roads = [r[:2] for r in route]
+    start = roads.index(current[:2]) + 1 if current[:2] in roads else 0
+    for _from, _to in roads[start:]:
+        if dist > horizon:
+            return None
+        if (_from, _to) == lane_index[:2]:
+            return dist + s_target
+        dist += net.graph[_from][_to][0].length
+    return None
+
+
+def _lanes_across(network: Any, cw: Crosswalk) -> list[tuple[tuple[str, str, int], float]]:
+    lanes = []
+    for index, lane in network.lanes_dict().items():
+        if not isinstance(lane, StraightLane) or abs(float(np.dot(lane.direction, cw.across))) > 0.3:
+            continue
+        s, lat = lane.local_coordinates(cw.centre)
+        if 0 <= s <= lane.length and abs(lat) <= cw.half_length:
+            lanes.append((index, float(s)))
+    return lanes
+
+
+def _overlap(a: Any, b: Any) -> bool:
+    if np.linalg.norm(a.position - b.position) > (a.diagonal + b.diagonal) / 2:
+        return False
+    zero = np.zeros(2)
+    return bool(utils.are_polygons_intersecting(a.polygon(), b.polygon(), zero, zero)[0])
+
+
+@cache
+def mixed_road_class(base: type[Road]) -> type:
+    """``MixedRoadMixin`` on top of highway-env's road class ``base``."""
+    return type(f"Mixed{base.__name__}", (MixedRoadMixin, base), {})
+
+
+def make_mixed(road: Road, crosswalks: list[Crosswalk]) -> MixedRoadMixin:
+    """Turn the road an environment just built into a mixed road, in place."""
+    road.__class__ = mixed_road_class(type(road))
+    road.init_mixed(crosswalks)  # type: ignore[attr-defined]
+    return road  # type: ignore[return-value]
