@@ -6,7 +6,12 @@ from tpsim.metrics.displacement import (
     displacement_errors,
     weighted_score,
 )
-from tpsim.metrics.evaluation import EvalReport, evaluate_tracks, evaluate_windows, predictions_to_tracks
+from tpsim.metrics.evaluation import (
+    EvalReport,
+    evaluate_tracks,
+    evaluate_windows,
+    predictions_to_tracks,
+)
 
 __all__ = [
     "CATEGORY_WEIGHTS",

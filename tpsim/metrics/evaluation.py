@@ -11,7 +11,12 @@ import numpy as np
 
 from tpsim.datasets.windows import Window, cut_windows
 from tpsim.format.tracks import Tracks
-from tpsim.metrics.displacement import GROUPS, DisplacementMetric, displacement_errors, weighted_score
+from tpsim.metrics.displacement import (
+    GROUPS,
+    DisplacementMetric,
+    displacement_errors,
+    weighted_score,
+)
 from tpsim.models.base import Prediction, Predictor
 
 NORMALISATION_NOTE = (

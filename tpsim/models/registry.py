@@ -18,15 +18,49 @@ _PHYSICS: dict[str, Callable[[int, int], Predictor]] = {
 }
 
 
+PRETRAINED_DIR = Path(__file__).resolve().parents[1] / "pretrained"
+
+
+def pretrained_path(kind: str, obs: int, pred: int) -> Path:
+    """Where the shipped checkpoint of ``kind`` for ``obs``/``pred`` lies (it may not exist)."""
+    return PRETRAINED_DIR / f"{kind}_o{obs}p{pred}.safetensors"
+
+
+def shipped_checkpoints() -> list[str]:
+    """Names of the shipped checkpoints, ``<kind>_o<obs>p<pred>``."""
+    return sorted(p.name.removesuffix(".safetensors") for p in PRETRAINED_DIR.glob("*.safetensors"))
+
+
 def available_predictors() -> list[str]:
     """Names ``make_predictor`` accepts besides checkpoint paths."""
-    return sorted(_PHYSICS)
+    from tpsim.models.zoo import KINDS
+
+    return sorted(_PHYSICS) + list(KINDS)
+
+
+def _learned(path: Path, name: str | None = None) -> Predictor:
+    from tpsim.models.checkpoint import load_model
+    from tpsim.models.learned import LearnedPredictor
+
+    model, header = load_model(path)
+    return LearnedPredictor(model, header, name=name)
 
 
 def make_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
     """A predictor from a registered name or a checkpoint path."""
     if spec in _PHYSICS:
         return _PHYSICS[spec](obs, pred)
+    from tpsim.models.zoo import KINDS
+
+    if spec in KINDS:
+        path = pretrained_path(spec, obs, pred)
+        if not path.exists():
+            shipped = ", ".join(shipped_checkpoints()) or "none"
+            raise TpsimError(
+                f"no shipped {spec!r} checkpoint for obs {obs} / pred {pred} (shipped: {shipped}); "
+                f"train one with `tpsim train --model {spec} --obs {obs} --pred {pred}` and pass its path"
+            )
+        return _learned(path, name=spec)
     if Path(spec).suffix in (".pt", ".safetensors") or Path(spec).exists():
-        raise TpsimError(f"{spec}: checkpoints are not supported yet")
+        return _learned(Path(spec))
     raise TpsimError(f"unknown model {spec!r} (known: {', '.join(available_predictors())}, or a checkpoint path)")

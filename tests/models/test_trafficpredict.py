@@ -1,0 +1,91 @@
+import numpy as np
+import pytest
+import torch
+
+from tests.models.conftest import TINY, TINY_BASE, make_tracks
+from tpsim.datasets.windows import Scene, cut_windows
+from tpsim.models.learned import LearnedPredictor
+from tpsim.models.zoo import KINDS, build_model
+
+
+def _predictor(kind: str, **extra) -> LearnedPredictor:
+    torch.manual_seed(0)
+    hp = TINY if KINDS[kind][0] == "tp" else TINY_BASE
+    model = build_model(kind, {**hp, **extra})
+    for p in model.out.parameters():  # the head starts at zero (pure CV prior): make the network matter
+        torch.nn.init.normal_(p, std=0.3)
+    return LearnedPredictor(model)
+
+
+def _scene() -> Scene:
+    return cut_windows(make_tracks(), 4, 6, stride=1)[9].scene()  # agent 5 gone in the last observed frame
+
+
+@pytest.mark.parametrize("kind", list(KINDS))
+def test_shapes_and_absent_agents(kind):
+    s = _scene()
+    p = _predictor(kind).predict(s, 6)
+    assert p.mean.shape == (s.n_agents, 6, 2) and p.gaussian.shape == (s.n_agents, 6, 5)
+    cur = s.current
+    assert not cur.all()
+    assert np.isfinite(p.gaussian[cur]).all() and np.isnan(p.mean[~cur]).all()
+    assert (p.gaussian[cur][..., 2:4] > 0).all() and (np.abs(p.gaussian[cur][..., 4]) < 1).all()
+
+
+@pytest.mark.parametrize("kind", ["trafficpredict", "sl", "tp-nosa"])
+def test_permutation_equivariance(kind):
+    s = _scene()
+    perm = np.random.default_rng(1).permutation(s.n_agents)
+    sp = Scene(positions=s.positions[perm], present=s.present[perm], object_type=s.object_type[perm],
+               object_id=s.object_id[perm], heading=s.heading[perm])
+    pr = _predictor(kind)
+    a, b = pr.predict(s, 6).mean, pr.predict(sp, 6).mean
+    np.testing.assert_allclose(a[perm], b, atol=1e-4)
+
+
+@pytest.mark.parametrize("kind", ["trafficpredict", "sl"])
+def test_translation_invariance(kind):
+    s = _scene()
+    shift = np.array([12345.0, -678.0])
+    st = Scene(positions=s.positions + shift, present=s.present, object_type=s.object_type,
+               object_id=s.object_id, heading=s.heading)
+    pr = _predictor(kind)
+    np.testing.assert_allclose(pr.predict(s, 6).mean + shift, pr.predict(st, 6).mean, atol=1e-3)
+
+
+def test_batch_equals_single_scenes():
+    ws = cut_windows(make_tracks(), 4, 6, stride=1)
+    scenes = [ws[0].scene(), ws[13].scene()]  # different agent counts: padding
+    pr = _predictor("trafficpredict")
+    batch = pr.predict_batch(scenes, 6)
+    for s, p in zip(scenes, batch, strict=True):
+        np.testing.assert_allclose(p.mean, pr.predict(s, 6).mean, atol=1e-5, equal_nan=True)
+
+
+@pytest.mark.parametrize("sampling", ["path", "autoregressive"])
+def test_sample_is_seeded_and_spread(sampling):
+    s = _scene()
+    pr = _predictor("trafficpredict")
+    pr.sampling = sampling
+    a = pr.sample(s, 6, 5, np.random.default_rng(3))
+    b = pr.sample(s, 6, 5, np.random.default_rng(3))
+    assert a.shape == (5, s.n_agents, 6, 2)
+    np.testing.assert_array_equal(a, b)
+    cur = s.current
+    assert np.isnan(a[:, ~cur]).all()
+    assert a[:, cur].std(axis=0).mean() > 0
+
+
+def test_full_graph_option_runs():
+    s = _scene()
+    p = _predictor("trafficpredict", full_graph=True).predict(s, 4)
+    assert np.isfinite(p.mean[s.current]).all()
+
+
+def test_untrained_model_is_constant_velocity():
+    from tpsim.models.physics import ConstantVelocity
+
+    s = cut_windows(make_tracks(), 4, 6, stride=1)[2].scene()
+    torch.manual_seed(0)
+    p = LearnedPredictor(build_model("trafficpredict", TINY)).predict(s, 6).mean
+    np.testing.assert_allclose(p, ConstantVelocity().predict(s, 6).mean, atol=1e-4)

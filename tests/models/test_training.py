@@ -1,0 +1,43 @@
+import numpy as np
+import torch
+
+from tests.models.conftest import TINY, make_tracks
+from tpsim.models.checkpoint import read_tensors
+from tpsim.models.training import TrainConfig, split_train_val, train
+
+
+def _tracks():
+    return [make_tracks(seed=i, source=f"tiny_{i}_frame.txt") for i in range(3)]
+
+
+def _cfg(**kw):
+    base = {"model": "trafficpredict", "epochs": 4, "batch_size": 4, "lr": 1e-2, "hparams": TINY, "val_every": 3}
+    return TrainConfig(**{**base, **kw})
+
+
+def test_short_training_lowers_loss(tmp_path):
+    s = train(_cfg(), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    h = s["history"]
+    assert len(h) == 4 and h[-1]["train_loss"] < h[0]["train_loss"]
+    assert (tmp_path / "run" / "best.safetensors").exists() and (tmp_path / "run" / "log.json").exists()
+    header, _ = read_tensors(tmp_path / "run" / "best.safetensors")
+    assert header["kind"] == "trafficpredict" and header["training"]["data"]["val"]["files"] == ["tiny_2_frame.txt"]
+
+
+def test_deterministic_and_resume_matches(tmp_path):
+    a = train(_cfg(epochs=2), _tracks(), tmp_path / "a", progress=False, log=lambda m: None)
+    b1 = train(_cfg(epochs=1), _tracks(), tmp_path / "b", progress=False, log=lambda m: None)
+    assert b1["epochs_done"] == 1
+    b = train(_cfg(epochs=2), _tracks(), tmp_path / "b", resume=True, progress=False, log=lambda m: None)
+    assert b["epochs_done"] == 2
+    _, wa = read_tensors(tmp_path / "a" / "last.safetensors")
+    _, wb = read_tensors(tmp_path / "b" / "last.safetensors")
+    for k in wa:
+        assert torch.equal(wa[k], wb[k]), k
+    assert a["history"][-1]["train_loss"] == b["history"][-1]["train_loss"]
+
+
+def test_validation_files_are_carved_from_train():
+    tr, val = split_train_val(_tracks(), 3)
+    assert [t.source for t in val] == ["tiny_2_frame.txt"] and len(tr) == 2
+    assert np.all([t.source != "tiny_2_frame.txt" for t in tr])

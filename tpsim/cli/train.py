@@ -1,0 +1,54 @@
+"""``tpsim train``: train TrafficPredict, an ablation or a learned baseline on trajectory files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tpsim.cli.common import default_data, require_data
+
+
+def train(
+    model: str = typer.Option("trafficpredict", "--model", "-m", help="trafficpredict, tp-nocl, tp-nosa, ed, sl or sa."),
+    data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
+    split: str = typer.Option("train", help="Files to train on: train, test or all (validation is carved out of them)."),
+    epochs: int = typer.Option(10, min=1, help="Training epochs."),
+    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    seed: int = typer.Option(0, help="Seed (initialisation, order, augmentation)."),
+    batch_size: int = typer.Option(8, min=1, help="Scenes per batch."),
+    lr: float = typer.Option(1e-3, help="Initial learning rate (staircase decay per epoch)."),
+    max_minutes: float = typer.Option(None, help="Stop after this many minutes (at the end of a batch)."),
+    threads: int = typer.Option(2, min=1, help="CPU threads for torch."),
+    full_graph: bool = typer.Option(False, help="Spatial edges between all agents instead of the class-pair radius (TP family)."),
+    out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
+    resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+) -> None:
+    """Train a model; keeps best.safetensors (lowest validation ADE) and last.safetensors in --out."""
+    import torch
+
+    from tpsim.datasets.splits import load_split
+    from tpsim.models.training import TrainConfig
+    from tpsim.models.training import train as run_training
+    from tpsim.models.zoo import KINDS
+
+    if model not in KINDS:
+        from tpsim.errors import TpsimError
+
+        raise TpsimError(f"unknown model {model!r} (choose from {', '.join(KINDS)})")
+    data = require_data(data or default_data())
+    torch.set_num_threads(threads)
+    out = out or Path("runs") / f"{model}_o{obs}p{pred}"
+    hparams = {"full_graph": True} if full_graph and KINDS[model][0] == "tp" else {}
+    cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
+                      max_minutes=max_minutes, hparams=hparams)
+    tracks = load_split(data, split)
+    summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
+                           data={"source": str(data), "split": split})
+    typer.echo(f"best epoch {summary['best_epoch']} (validation ADE {summary['best_val_ade']}) -> {out / 'best.safetensors'}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("train")(train)

@@ -1,0 +1,116 @@
+"""Self-describing checkpoints that load without executing code.
+
+The format is safetensors: the tensors of the model's ``state_dict`` plus one metadata entry
+``tpsim`` holding a JSON header (format, model kind, hyper-parameters, obs / pred, class map,
+tpsim version, training summary). A ``.pt`` file is read only with
+``torch.load(weights_only=True)`` and must hold ``{"header": str, "state_dict": {name: tensor}}``;
+anything carrying a pickled object is refused.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pickle
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from tpsim.errors import TpsimError
+from tpsim.format.io import write_atomic
+from tpsim.models.core import StepModel
+from tpsim.models.graph import CLASS_MAP
+
+FORMAT = "tpsim-checkpoint/1"
+
+
+def make_header(model: StepModel, obs: int, pred: int, training: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The JSON header describing ``model`` (everything needed to rebuild it, and its provenance)."""
+    from tpsim import __version__
+
+    return {
+        "format": FORMAT, "kind": model.kind, "hparams": model.hparams(), "obs": obs, "pred": pred,
+        "class_map": CLASS_MAP, "tpsim_version": __version__, "training": training or {},
+    }
+
+
+def save_checkpoint(path: str | os.PathLike[str], model: StepModel, header: dict[str, Any], half: bool = False) -> None:
+    """Write ``model`` with ``header`` as safetensors, atomically; ``half`` stores float16 weights."""
+    from safetensors.torch import save
+
+    tensors = {}
+    for k, v in model.state_dict().items():
+        v = v.detach().contiguous()
+        tensors[k] = v.half() if half and v.is_floating_point() else v
+    header = {**header, "dtype": "float16" if half else "float32"}
+    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(header, sort_keys=True)}))
+
+
+def save_tensors(path: str | os.PathLike[str], tensors: dict[str, torch.Tensor], meta: dict[str, Any]) -> None:
+    """Write a dict of tensors plus a JSON header (optimizer state for ``--resume``)."""
+    from safetensors.torch import save
+
+    tensors = {k: v.detach().contiguous() for k, v in tensors.items()}
+    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(meta, sort_keys=True)}))
+
+
+def read_tensors(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
+    """``(header, tensors)`` of a checkpoint file (``.safetensors``, or ``.pt`` with weights only)."""
+    path = Path(path)
+    if not path.is_file():
+        raise TpsimError(f"{path}: no such checkpoint file")
+    if path.suffix == ".pt":
+        return _read_pt(path)
+    from safetensors import SafetensorError, safe_open
+
+    try:
+        with safe_open(str(path), framework="pt") as f:
+            meta = f.metadata() or {}
+            tensors = {k: f.get_tensor(k) for k in f.keys()}  # noqa: SIM118 (safe_open has no iterator)
+    except (SafetensorError, OSError, ValueError) as exc:
+        raise TpsimError(f"{path}: not a safetensors checkpoint ({exc})") from None
+    if "tpsim" not in meta:
+        raise TpsimError(f"{path}: safetensors file without a tpsim header (not written by tpsim)")
+    try:
+        header = json.loads(meta["tpsim"])
+    except json.JSONDecodeError as exc:
+        raise TpsimError(f"{path}: corrupt tpsim header ({exc})") from None
+    return header, tensors
+
+
+def _read_pt(path: Path) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
+    try:
+        obj = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else "unsupported object"
+        raise TpsimError(
+            f"{path}: refused: the checkpoint carries a pickle payload that weights_only loading does not "
+            f"allow ({first}); only tensors and plain containers are accepted"
+        ) from None
+    except (RuntimeError, EOFError, OSError) as exc:
+        raise TpsimError(f"{path}: cannot read checkpoint ({exc})") from None
+    if not isinstance(obj, dict) or not isinstance(obj.get("header"), str) or not isinstance(obj.get("state_dict"), dict):
+        raise TpsimError(f"{path}: a .pt checkpoint must hold {{'header': json string, 'state_dict': tensors}}")
+    try:
+        header = json.loads(obj["header"])
+    except json.JSONDecodeError as exc:
+        raise TpsimError(f"{path}: corrupt tpsim header ({exc})") from None
+    return header, obj["state_dict"]
+
+
+def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]:
+    """Rebuild the model of a checkpoint (float32, eval mode) and return it with its header."""
+    from tpsim.models.zoo import build_model
+
+    header, tensors = read_tensors(path)
+    if header.get("format") != FORMAT:
+        raise TpsimError(f"{path}: unsupported checkpoint format {header.get('format')!r} (expected {FORMAT})")
+    model = build_model(str(header.get("kind")), header.get("hparams") or {})
+    state = {k: v.float() if v.is_floating_point() else v for k, v in tensors.items()}
+    try:
+        model.load_state_dict(state, strict=True)
+    except RuntimeError as exc:
+        raise TpsimError(f"{path}: weights do not match model {header.get('kind')!r}: {str(exc).splitlines()[0]}") from None
+    model.eval()
+    return model, header

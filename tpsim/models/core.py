@@ -1,0 +1,202 @@
+"""Building blocks shared by the learned models: per-class layers, masked updates, the
+segment softmax over spatial edges, the step-by-step rollout and the Gaussian NLL.
+
+A learned model is a ``StepModel``: ``init_state`` and ``step`` advance every agent of a padded
+batch by one frame; ``rollout`` drives the steps over the observed frames and then feeds the
+model its own predicted positions (or, in training, the true ones where teacher forcing is on).
+Each step outputs a bivariate Gaussian over the next position whose mean is the current
+position plus the current displacement plus a learned correction (a constant-velocity prior).
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import nn
+
+from tpsim.models.graph import N_CLASSES, Graph
+
+DISP_SCALE = 1.0  # [m] per frame: displacements enter the networks in metres per 0.5 s
+REL_SCALE = 10.0  # [m]: relative positions on spatial edges are divided by this
+# the mean correction is integrated twice over a rollout (it changes the displacement fed back), so
+# its raw output is scaled down to keep Adam's first steps from throwing the model off the CV prior
+CORRECTION_SCALE = 0.1  # [m per unit of raw output]
+LOG_SIGMA_MIN, LOG_SIGMA_MAX = math.log(0.01), math.log(50.0)  # [m]
+
+
+class MultiLinear(nn.Module):
+    """``K`` linear maps; row ``m`` of the input goes through map ``group[m]``.
+
+    Rows are split by group (a loop over the ``K`` classes, not over agents), so the cost is
+    that of one linear map over all rows.
+    """
+
+    def __init__(self, n_in: int, n_out: int, groups: int, bias: bool = True) -> None:
+        super().__init__()
+        self.groups, self.n_out = groups, n_out
+        bound = 1.0 / math.sqrt(n_in)
+        self.weight = nn.Parameter(torch.empty(groups, n_in, n_out).uniform_(-bound, bound))
+        self.bias = nn.Parameter(torch.empty(groups, n_out).uniform_(-bound, bound)) if bias else None
+
+    def forward(self, x: torch.Tensor, group: torch.Tensor) -> torch.Tensor:
+        """``x`` ``[M, n_in]``, ``group`` ``[M]`` long -> ``[M, n_out]``."""
+        if self.groups == 1:
+            y = x @ self.weight[0]
+            return y if self.bias is None else y + self.bias[0]
+        out = x.new_zeros(x.shape[0], self.n_out)
+        for k in range(self.groups):
+            rows = (group == k).nonzero().squeeze(1)
+            if rows.numel() == 0:
+                continue
+            y = x[rows] @ self.weight[k]
+            out = out.index_copy(0, rows, y if self.bias is None else y + self.bias[k])
+        return out
+
+
+class MultiLSTMCell(nn.Module):
+    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)`` ``[M, H]``."""
+
+    def __init__(self, n_in: int, hidden: int, groups: int) -> None:
+        super().__init__()
+        self.hidden = hidden
+        self.x2g = MultiLinear(n_in, 4 * hidden, groups)
+        self.h2g = MultiLinear(hidden, 4 * hidden, groups, bias=False)
+
+    def forward(
+        self, x: torch.Tensor, state: tuple[torch.Tensor, torch.Tensor], group: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        h, c = state
+        gates = self.x2g(x, group) + self.h2g(h, group)
+        i, f, g, o = gates.chunk(4, dim=-1)
+        c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
+        return torch.sigmoid(o) * torch.tanh(c), c
+
+
+def masked(new: torch.Tensor, old: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """``new`` where ``mask`` ``[M]`` holds, else ``old`` (absent agents keep their state)."""
+    return torch.where(mask.view(-1, *([1] * (new.dim() - 1))), new, old)
+
+
+def segment_softmax(score: torch.Tensor, seg: torch.Tensor, mask: torch.Tensor, n_seg: int) -> torch.Tensor:
+    """Softmax of ``score`` ``[E]`` within each segment ``seg`` ``[E]`` over edges where ``mask``; 0 elsewhere."""
+    neg = torch.full_like(score, -1e30)
+    s = torch.where(mask, score, neg)
+    mx = torch.full((n_seg,), -1e30, dtype=s.dtype).scatter_reduce(0, seg, s.detach(), "amax")
+    ex = torch.where(mask, torch.exp(s - mx[seg]), torch.zeros_like(s))
+    den = torch.zeros(n_seg, dtype=s.dtype).index_add(0, seg, ex)
+    return ex / den[seg].clamp_min(1e-12)
+
+
+class StepModel(nn.Module):
+    """A model advanced one frame at a time over a ``Graph``; subclasses give ``init_state``/``step``."""
+
+    kind = "step"
+
+    def zero_output(self, head: nn.Module) -> None:
+        """Start at the constant-velocity prior with unit sigmas: the output head begins at zero
+        (a random correction would be integrated twice over the rollout)."""
+        for p in head.parameters():
+            nn.init.zeros_(p)
+
+    def radius(self):  # -> np.ndarray [4, 4] | None
+        """Spatial-edge radius [m] per class pair, or ``None`` for the full graph."""
+        return None
+
+    def init_state(self, g: Graph) -> dict[str, torch.Tensor]:
+        raise NotImplementedError
+
+    def step(
+        self, state: dict[str, torch.Tensor], g: Graph, t: int, pos: torch.Tensor, disp: torch.Tensor,
+        active: torch.Tensor, edge_active: torch.Tensor,
+    ) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+        """One frame: ``pos``/``disp`` ``[M, 2]`` metres, ``active`` ``[M]``, ``edge_active`` ``[E]``;
+        returns the new state and ``[M, 5]`` raw outputs (mean correction, log sigmas, rho)."""
+        raise NotImplementedError
+
+    def rollout(
+        self, g: Graph, pred: int, teacher: torch.Tensor | None = None, generator: torch.Generator | None = None,
+        observed: bool = False,
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """``([B, N, pred, 5], [B, N, pred, 2])``: the Gaussian (mu_x, mu_y, sigma_x, sigma_y, rho)
+        of each future position given the previous ones, and the path taken (the means, or the
+        draws), metres relative to ``g.origin``. With ``observed`` the Gaussians of the one-step
+        predictions made inside the observed frames come first: ``[B, N, obs - 1 + pred, 5]``.
+
+        After the observed frames the model is fed its own means; with ``teacher`` ``[B]`` bool the
+        true positions (where present in ``g.pos``) of those scenes instead; with ``generator`` a draw
+        from each step's Gaussian (autoregressive sampling).
+        """
+        b, n, t_all = g.present.shape
+        m, obs = b * n, g.obs
+        pos = g.pos.reshape(m, t_all, 2)
+        present = g.present.reshape(m, t_all)
+        cur = present[:, obs - 1]
+        tf = None if teacher is None else teacher.view(b, 1).expand(b, n).reshape(m)
+        state = self.init_state(g)
+        prev = torch.zeros(m, 2)
+        prev_ok = torch.zeros(m, dtype=torch.bool)
+        nxt = torch.zeros(m, 2)
+        outs, path = [], []
+        for t in range(obs + pred - 1):
+            if t < obs:
+                p, act = pos[:, t], present[:, t]
+            else:
+                p, act = nxt, cur
+                if tf is not None and t < t_all:
+                    p = torch.where((tf & present[:, t]).unsqueeze(1), pos[:, t], p)
+            disp = torch.where((prev_ok & act).unsqueeze(1), p - prev, torch.zeros_like(p))
+            if g.src.numel():
+                d = (p[g.dst] - p[g.src]).norm(dim=1)
+                edge_act = act[g.src] & act[g.dst] & (d < g.radius)
+            else:
+                edge_act = torch.zeros(0, dtype=torch.bool)
+            state, raw = self.step(state, g, t, p, disp, act, edge_act)
+            prev, prev_ok = p, act
+            if t >= obs - 1 or observed:
+                mu = p + disp + CORRECTION_SCALE * raw[:, :2]
+                ls = raw[:, 2:4].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX)
+                rho = 0.95 * torch.tanh(raw[:, 4:5])
+                out = torch.cat([mu, ls.exp(), rho], dim=1)
+                outs.append(out)
+            if t >= obs - 1:
+                nxt = mu if generator is None else _draw(out, generator)
+                path.append(nxt)
+        return torch.stack(outs, dim=1).view(b, n, -1, 5), torch.stack(path, dim=1).view(b, n, pred, 2)
+
+
+def _draw(g5: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
+    z = torch.randn(g5.shape[0], 2, generator=generator)
+    sx, sy, rho = g5[:, 2], g5[:, 3], g5[:, 4]
+    x = sx * z[:, 0]
+    y = sy * (rho * z[:, 0] + torch.sqrt(1 - rho**2) * z[:, 1])
+    return g5[:, :2] + torch.stack([x, y], dim=1)
+
+
+def gaussian_nll(g5: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Negative log-likelihood ``[...]`` of ``target`` ``[..., 2]`` under ``g5`` ``[..., 5]``."""
+    sx, sy, rho = g5[..., 2], g5[..., 3], g5[..., 4]
+    dx = (target[..., 0] - g5[..., 0]) / sx
+    dy = (target[..., 1] - g5[..., 1]) / sy
+    one = 1 - rho**2
+    z = dx**2 + dy**2 - 2 * rho * dx * dy
+    return z / (2 * one) + torch.log(2 * math.pi * sx * sy * torch.sqrt(one))
+
+
+def observed_mask(g: Graph) -> torch.Tensor:
+    """``[B, N, obs - 1]`` one-step targets inside the observed frames: frame t + 1 of a scored-class
+    agent present at t - 1, t and t + 1 (so its input displacement is real)."""
+    pr = g.present[:, :, : g.obs]
+    ok = pr[:, :, 1:].clone()
+    ok[:, :, 1:] &= pr[:, :, 1:-1] & pr[:, :, :-2]
+    ok[:, :, 0] = False
+    return ok & (g.valid & (g.category < N_CLASSES - 1)).unsqueeze(-1)
+
+
+def loss_mask(g: Graph, pred: int) -> torch.Tensor:
+    """``[B, N, pred]`` future positions that count in the loss: scored classes (not ``other``),
+    current in the last observed frame and present at that future frame."""
+    obs = g.obs
+    fut = g.present[:, :, obs:obs + pred]
+    keep = g.valid & g.current & (g.category < N_CLASSES - 1)
+    return fut & keep.unsqueeze(-1)

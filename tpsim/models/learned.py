@@ -1,0 +1,73 @@
+"""``LearnedPredictor``: any ``StepModel`` behind the ``Predictor`` interface."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import torch
+
+from tpsim.datasets.windows import Scene
+from tpsim.models.base import Prediction, Predictor
+from tpsim.models.core import StepModel
+from tpsim.models.graph import Graph, graph_of_scenes
+
+
+class LearnedPredictor(Predictor):
+    """Predicts by rolling the model forward on its own means.
+
+    ``sampling="path"`` (default) draws one standard-normal pair per agent and sample and maps it
+    through every step's Gaussian: the models are trained with the NLL of each step around their
+    own mean rollout, so those Gaussians are the marginals of the whole path and each sample is a
+    smooth path. ``"autoregressive"`` draws each step and feeds the draw back; with these
+    marginal sigmas the noise is integrated twice and the spread explodes (see the README).
+    """
+
+    def __init__(
+        self, model: StepModel, header: dict[str, Any] | None = None, name: str | None = None, sampling: str = "path"
+    ) -> None:
+        if sampling not in ("path", "autoregressive"):
+            raise ValueError(f"sampling must be 'path' or 'autoregressive', not {sampling!r}")
+        self.sampling = sampling
+        self.model = model.eval()
+        self.header = header or {}
+        self.name = name or self.header.get("name") or model.kind
+
+    def _run(self, g: Graph, pred: int, generator: torch.Generator | None = None) -> tuple[np.ndarray, np.ndarray]:
+        with torch.no_grad():
+            gauss, path = self.model.rollout(g, pred, generator=generator)
+        gauss, path = gauss.double().numpy(), path.double().numpy()  # [B, N, pred, 5], [B, N, pred, 2]
+        gauss[..., :2] += g.origin[:, None, None, :]
+        path += g.origin[:, None, None, :]
+        gone = ~g.current.numpy()
+        gauss[gone] = np.nan
+        path[gone] = np.nan
+        return gauss, path
+
+    def predict_batch(self, scenes: Sequence[Scene], pred: int) -> list[Prediction]:
+        if not scenes:
+            return []
+        gauss, _ = self._run(graph_of_scenes(scenes, self.model.radius()), pred)
+        res = []
+        for b, s in enumerate(scenes):
+            g = gauss[b, : s.n_agents]
+            res.append(Prediction(mean=g[..., :2].copy(), gaussian=g.copy()))
+        return res
+
+    def predict(self, scene: Scene, pred: int) -> Prediction:
+        return self.predict_batch([scene], pred)[0]
+
+    def sample(self, scene: Scene, pred: int, k: int, rng: np.random.Generator) -> np.ndarray:
+        """``[k, N, pred, 2]`` futures (NaN for agents not current); see the class docstring."""
+        if self.sampling == "autoregressive":
+            g = graph_of_scenes([scene], self.model.radius()).repeat(k)
+            gen = torch.Generator().manual_seed(int(rng.integers(0, 2**62)))
+            _, path = self._run(g, pred, generator=gen)
+            return path[:, : scene.n_agents]
+        gauss = self.predict(scene, pred).gaussian  # [N, pred, 5]
+        z = rng.standard_normal((k, gauss.shape[0], 1, 2))
+        sx, sy, rho = gauss[..., 2], gauss[..., 3], gauss[..., 4]
+        x = sx * z[..., 0]
+        y = sy * (rho * z[..., 0] + np.sqrt(np.clip(1 - rho**2, 0.0, 1.0)) * z[..., 1])
+        return gauss[..., :2] + np.stack([x, y], axis=-1)

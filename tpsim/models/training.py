@@ -1,0 +1,286 @@
+"""Training loop for the learned models (no CLI here): windows -> padded graphs -> Gaussian NLL.
+
+Deterministic for a seed on CPU: the model is initialised under ``seed``, and epoch ``e``
+draws its order, rotations and teacher-forcing choices from ``numpy.random.default_rng([seed,
+e])``, so a run resumed at an epoch boundary continues exactly as an uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from tpsim.datasets.windows import Window, cut_windows
+from tpsim.errors import TpsimError
+from tpsim.format.io import write_atomic
+from tpsim.format.tracks import Tracks, category_of
+from tpsim.models.checkpoint import (
+    load_model,
+    make_header,
+    read_tensors,
+    save_checkpoint,
+    save_tensors,
+)
+from tpsim.models.core import StepModel, gaussian_nll, loss_mask, observed_mask
+from tpsim.models.graph import graph_of_windows
+from tpsim.models.zoo import build_model
+
+
+@dataclass
+class TrainConfig:
+    """Everything that defines a training run (saved as ``config.json`` next to the checkpoints)."""
+
+    model: str = "trafficpredict"
+    obs: int = 4
+    pred: int = 6
+    epochs: int = 10
+    batch_size: int = 8  # scenes per batch (the paper's 8)
+    lr: float = 1e-3
+    lr_decay: float = 0.9  # staircase: lr * lr_decay ** (epoch // decay_every)
+    decay_every: int = 1
+    clip: float = 10.0  # gradients clipped to [-clip, clip]
+    seed: int = 0
+    teacher_start: float = 0.0  # probability a scene is teacher-forced, linear to teacher_end
+    teacher_end: float = 0.0
+    rotate: bool = True  # random rotation of each training scene about its origin
+    val_every: int = 8  # train files with sorted index % val_every == val_every - 1 validate
+    max_minutes: float | None = None  # wall-clock cap; stops mid-epoch (not deterministic)
+    max_batches: int | None = None  # batches per epoch cap (deterministic)
+    nll_weight: float = 1.0  # loss = nll_weight * NLL + ade_weight * mean displacement error [m]
+    ade_weight: float = 1.0
+    observed_weight: float = 0.0  # weight of the one-step NLL inside the observed frames
+    # target share of the loss per class (vehicle, pedestrian, bicycle): the challenge's WSADE
+    # weights (0.20, 0.58, 0.22); each point is weighted by share / (the class's share of training
+    # points). None: every point alike (the default: the share did not help, see results/tp_experiments.md)
+    class_share: tuple[float, float, float] | None = None
+    hparams: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> TrainConfig:
+        unknown = sorted(set(d) - set(cls.__dataclass_fields__))
+        if unknown:
+            raise TpsimError(f"unknown training option(s): {', '.join(unknown)}")
+        return cls(**d)
+
+
+def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks], list[Tracks]]:
+    """Carve validation files out of the training files: sorted by source, every ``val_every``-th."""
+    order = sorted(range(len(tracks)), key=lambda i: tracks[i].source)
+    val = [tracks[i] for k, i in enumerate(order) if val_every > 1 and k % val_every == val_every - 1]
+    train = [tracks[i] for k, i in enumerate(order) if not (val_every > 1 and k % val_every == val_every - 1)]
+    if not train:
+        train, val = val, []
+    return train, val
+
+
+def windows_of(tracks: Sequence[Tracks], obs: int, pred: int, stride: int | None) -> list[Window]:
+    """All windows of ``tracks`` (``stride`` 1 for training, ``None`` = ``pred`` for validation)."""
+    return [w for t in tracks for w in cut_windows(t, obs, pred, stride=stride)]
+
+
+def batch_loss(
+    model: StepModel, windows: Sequence[Window], pred: int, rotation=None, teacher=None, ade_weight: float = 0.0,
+    observed_weight: float = 0.0, nll_weight: float = 1.0, class_weight: torch.Tensor | None = None,
+) -> tuple[torch.Tensor, torch.Tensor, int]:
+    """(loss, summed displacement error [m], count) over the loss positions of ``windows``.
+
+    The loss is ``nll_weight`` times the mean Gaussian NLL plus ``ade_weight`` times the mean displacement error of
+    the means (the NLL alone lets the model widen its sigmas rather than move its means), plus
+    ``observed_weight`` times the one-step NLL inside the observed frames (free extra signal).
+    """
+    g = graph_of_windows(windows, model.radius(), rotation)
+    gauss, _ = model.rollout(g, pred, teacher=teacher, observed=observed_weight > 0)
+    if observed_weight > 0:
+        o = g.obs - 1
+        om = observed_mask(g)
+        obs_nll = gaussian_nll(gauss[:, :, :o], g.pos[:, :, 1:g.obs])[om].mean() if om.any() else 0.0
+        gauss = gauss[:, :, o:]
+    target = g.pos[:, :, g.obs:g.obs + pred]
+    mask = loss_mask(g, pred)
+    n = int(mask.sum())
+    if n == 0:
+        zero = gauss.sum() * 0
+        return zero, zero.detach(), 0
+    dist = (gauss[..., :2] - target).norm(dim=-1)[mask]
+    if class_weight is None:
+        nll = gaussian_nll(gauss, target)[mask].mean()
+        ade = dist.mean()
+    else:
+        w = class_weight[g.category].unsqueeze(-1).expand_as(mask)[mask]
+        w = w / w.sum()
+        nll = (gaussian_nll(gauss, target)[mask] * w).sum()
+        ade = (dist * w).sum()
+    loss = nll_weight * nll + ade_weight * ade if ade_weight else nll
+    if observed_weight > 0:
+        loss = loss + observed_weight * obs_nll
+    return loss, dist.sum().detach(), n
+
+
+def evaluate_loss(model: StepModel, windows: Sequence[Window], pred: int, batch_size: int = 32) -> dict[str, float]:
+    """Validation: mean NLL and ADE [m] of the rollout on its own means."""
+    model.eval()
+    tot_nll = tot_err = 0.0
+    count = 0
+    with torch.no_grad():
+        for lo in range(0, len(windows), batch_size):
+            nll, err, n = batch_loss(model, windows[lo:lo + batch_size], pred)
+            tot_nll += float(nll) * n
+            tot_err += float(err)
+            count += n
+    model.train()
+    return {"nll": tot_nll / max(count, 1), "ade": tot_err / max(count, 1), "points": count}
+
+
+def _optim_tensors(opt: torch.optim.Optimizer) -> tuple[dict[str, torch.Tensor], dict[str, Any]]:
+    sd = opt.state_dict()
+    tensors = {f"{i}.{k}": v for i, st in sd["state"].items() for k, v in st.items() if torch.is_tensor(v)}
+    return tensors, {"param_groups": sd["param_groups"]}
+
+
+def _load_optim(opt: torch.optim.Optimizer, meta: dict[str, Any], tensors: dict[str, torch.Tensor]) -> None:
+    state: dict[int, dict[str, torch.Tensor]] = {}
+    for key, v in tensors.items():
+        i, name = key.split(".", 1)
+        state.setdefault(int(i), {})[name] = v
+    opt.load_state_dict({"state": state, "param_groups": meta["param_groups"]})
+
+
+def class_weights(windows: Sequence[Window], share: Sequence[float] | None) -> torch.Tensor | None:
+    """``[4]`` loss weight per Category so that each scored class gets ``share`` of the loss (0 for other)."""
+    if share is None:
+        return None
+    counts = np.zeros(3)
+    for w in windows:
+        cat = category_of(w.object_type)
+        fut = w.present[:, w.obs:].sum(axis=1) * w.present[:, w.obs - 1]
+        np.add.at(counts, cat[cat < 3], fut[cat < 3])
+    freq = counts / max(counts.sum(), 1)
+    weight = np.where(freq > 0, np.asarray(share) / np.maximum(freq, 1e-9), 0.0)
+    return torch.tensor([*weight, 0.0], dtype=torch.float32)
+
+
+def data_summary(tracks: Sequence[Tracks]) -> dict[str, Any]:
+    """What a model was trained on: file names and row counts (stored in the checkpoint)."""
+    return {"files": sorted(Path(t.source).name for t in tracks), "rows": int(sum(len(t) for t in tracks))}
+
+
+def train(
+    cfg: TrainConfig,
+    tracks: Sequence[Tracks],
+    out: str | Path,
+    resume: bool = False,
+    progress: bool = True,
+    log: Callable[[str], None] = print,
+    data: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Train ``cfg.model`` on ``tracks``; writes ``last.safetensors``, ``last.optim.safetensors``,
+    ``best.safetensors`` (lowest validation ADE), ``config.json`` and ``log.json`` under ``out``.
+
+    Returns the training summary stored in the checkpoints' header.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    train_tracks, val_tracks = split_train_val(tracks, cfg.val_every)
+    train_w = windows_of(train_tracks, cfg.obs, cfg.pred, stride=1)
+    val_w = windows_of(val_tracks, cfg.obs, cfg.pred, stride=None)
+    if not train_w:
+        raise TpsimError(f"no training window of {cfg.obs}+{cfg.pred} frames in the data")
+    cw = class_weights(train_w, cfg.class_share)
+    summary: dict[str, Any] = {
+        "data": {**(data or {}), "train": data_summary(train_tracks), "val": data_summary(val_tracks),
+                 "train_windows": len(train_w), "val_windows": len(val_w)},
+        "config": asdict(cfg), "history": [], "best_epoch": None, "best_val_ade": None, "epochs_done": 0,
+    }
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(cfg.seed)
+        model = build_model(cfg.model, cfg.hparams)
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, betas=(0.9, 0.999))
+    start = 0
+    last, last_opt = out / "last.safetensors", out / "last.optim.safetensors"
+    if resume:
+        if not last.exists() or not last_opt.exists():
+            raise TpsimError(f"{out}: nothing to resume (no last.safetensors / last.optim.safetensors)")
+        model, header = load_model(last)
+        model.train()
+        opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, betas=(0.9, 0.999))
+        meta, tensors = read_tensors(last_opt)
+        _load_optim(opt, meta, tensors)
+        prev = header.get("training", {})
+        if prev.get("config", {}).get("model") != cfg.model:
+            raise TpsimError(f"{out}: the run to resume trained {prev.get('config', {}).get('model')!r}, not {cfg.model!r}")
+        summary.update({k: prev[k] for k in ("history", "best_epoch", "best_val_ade", "epochs_done") if k in prev})
+        start = int(summary["epochs_done"])
+        log(f"resuming {cfg.model} after epoch {start}")
+    write_atomic(out / "config.json", (json.dumps(asdict(cfg), indent=2, sort_keys=True) + "\n").encode())
+    model.train()
+    t0 = time.monotonic()
+    n_batches = math.ceil(len(train_w) / cfg.batch_size)
+    if cfg.max_batches:
+        n_batches = min(n_batches, cfg.max_batches)
+    for epoch in range(start, cfg.epochs):
+        rng = np.random.default_rng([cfg.seed, epoch])
+        lr = cfg.lr * cfg.lr_decay ** (epoch // max(cfg.decay_every, 1))
+        for group in opt.param_groups:
+            group["lr"] = lr
+        frac = epoch / max(cfg.epochs - 1, 1)
+        p_teacher = cfg.teacher_start + (cfg.teacher_end - cfg.teacher_start) * frac
+        order = rng.permutation(len(train_w))
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=n_batches, desc=f"{cfg.model} epoch {epoch + 1}/{cfg.epochs}", unit="batch", leave=False)
+        tot, cnt, stopped = 0.0, 0, False
+        te = time.monotonic()
+        for bi in range(n_batches):
+            idx = order[bi * cfg.batch_size:(bi + 1) * cfg.batch_size]
+            rot = rng.uniform(0, 2 * np.pi, len(idx)) if cfg.rotate else None
+            teacher = torch.from_numpy(rng.random(len(idx)) < p_teacher)
+            loss, _, n = batch_loss(model, [train_w[i] for i in idx], cfg.pred, rot, teacher, cfg.ade_weight, cfg.observed_weight, cfg.nll_weight, cw)
+            if n == 0:
+                continue
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_value_(model.parameters(), cfg.clip)
+            opt.step()
+            tot += float(loss.detach())
+            cnt += 1
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix(loss=f"{tot / cnt:.3f}")
+            if cfg.max_minutes is not None and time.monotonic() - t0 > cfg.max_minutes * 60:
+                stopped = True
+                break
+        if bar is not None:
+            bar.close()
+        val = evaluate_loss(model, val_w, cfg.pred) if val_w else {"nll": float("nan"), "ade": float("nan"), "points": 0}
+        rec = {"epoch": epoch + 1, "lr": lr, "teacher": p_teacher, "train_loss": tot / max(cnt, 1), "batches": cnt,
+               "seconds": round(time.monotonic() - te, 1), "val_nll": val["nll"], "val_ade": val["ade"]}
+        summary["history"].append(rec)
+        summary["epochs_done"] = epoch + 1
+        log(f"{cfg.model} epoch {epoch + 1}: train loss {rec['train_loss']:.3f}  val nll {val['nll']:.3f}  "
+            f"val ADE {val['ade']:.3f} m  ({rec['seconds']} s)")
+        best = summary["best_val_ade"]
+        improved = best is None or (val["ade"] == val["ade"] and val["ade"] < best) or not val_w
+        if improved:
+            summary["best_epoch"], summary["best_val_ade"] = epoch + 1, val["ade"] if val_w else None
+        header = make_header(model, cfg.obs, cfg.pred, summary)
+        if improved:
+            save_checkpoint(out / "best.safetensors", model, header)
+        save_checkpoint(last, model, header)
+        tensors, meta = _optim_tensors(opt)
+        save_tensors(last_opt, tensors, meta)
+        write_atomic(out / "log.json", (json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n").encode())
+        if stopped:
+            summary["stopped_early"] = f"max_minutes {cfg.max_minutes} reached in epoch {epoch + 1}"
+            log(summary["stopped_early"])
+            break
+    return summary

@@ -1,0 +1,40 @@
+"""The learned model kinds by name and how to build each from its hyper-parameters."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from tpsim.errors import TpsimError
+
+if TYPE_CHECKING:  # torch stays out of `import tpsim.models`
+    from tpsim.models.core import StepModel
+
+# kind -> (builder name, fixed hyper-parameters that define the variant)
+KINDS: dict[str, tuple[str, dict[str, Any]]] = {
+    "trafficpredict": ("tp", {}),
+    "tp-nocl": ("tp", {"category_layer": False}),
+    "tp-nosa": ("tp", {"self_attention": False}),
+    "ed": ("ed", {}),
+    "sl": ("sl", {}),
+    "sa": ("tp", {"category_layer": False, "per_class": False, "class_pairs": False}),
+}
+LABELS = {"trafficpredict": "TP", "tp-nocl": "TP-NoCL", "tp-nosa": "TP-NoSA", "ed": "ED", "sl": "SL", "sa": "SA"}
+
+
+def build_model(kind: str, hparams: dict[str, Any] | None = None) -> StepModel:
+    """A fresh model of ``kind`` (one of ``KINDS``); ``hparams`` override the defaults."""
+    from tpsim.models.baselines import EDConfig, EncoderDecoder, SLConfig, SocialLSTM
+    from tpsim.models.trafficpredict import TPConfig, TrafficPredict
+
+    if kind not in KINDS:
+        raise TpsimError(f"unknown model kind {kind!r} (choose from {', '.join(KINDS)})")
+    family, fixed = KINDS[kind]
+    params = {**(hparams or {}), **fixed}
+    config_cls, model_cls = {"tp": (TPConfig, TrafficPredict), "ed": (EDConfig, EncoderDecoder), "sl": (SLConfig, SocialLSTM)}[family]
+    known = set(config_cls.__dataclass_fields__)
+    unknown = sorted(set(params) - known)
+    if unknown:
+        raise TpsimError(f"model {kind!r}: unknown hyper-parameter(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})")
+    model = model_cls(config_cls(**params))
+    model.kind = kind
+    return model
