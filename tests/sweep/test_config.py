@@ -1,0 +1,72 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tpsim.errors import TpsimError
+from tpsim.sweep.config import default_config, load_sweep, resolve_sweep
+
+
+def test_defaults_and_seed_count() -> None:
+    s = resolve_sweep({"seeds": 3, "densities": "0.5, 1,2"})
+    assert s.models == ("cv",) and s.scenarios == ("crossroad",)
+    assert s.seeds == (0, 1, 2)
+    assert s.densities == (0.5, 1.0, 2.0)
+    assert (s.obs, s.pred, s.executor, s.workers) == (4, 6, "local", 2)
+    assert s.out == "results/sweeps/sweep"
+
+
+def test_name_follows_out_folder() -> None:
+    s = resolve_sweep({"out": "/tmp/x/my-sweep"})
+    assert s.name == "my-sweep" and s.out == "/tmp/x/my-sweep"
+
+
+def test_resolved_toml_round_trips(tmp_path: Path) -> None:
+    s = resolve_sweep({"models": ["cv", "kalman"], "scenarios": ["crossroad", "hw-intersection"],
+                       "densities": [0.5, 4], "seeds": [1, 5], "duration": 90, "executor": "ray",
+                       "ray_address": "auto", "out": str(tmp_path / "o")})
+    p = tmp_path / "sweep.toml"
+    p.write_text(s.to_toml())
+    assert resolve_sweep(load_sweep(p), str(p)) == s
+
+
+def test_unknown_key_is_named(tmp_path: Path) -> None:
+    p = tmp_path / "s.toml"
+    p.write_text('models = ["cv"]\ndensity = [1, 2]\n')
+    with pytest.raises(TpsimError, match=r"s\.toml: unknown key 'density'"):
+        resolve_sweep(load_sweep(p), str(p))
+
+
+def test_malformed_toml_names_file_and_line(tmp_path: Path) -> None:
+    p = tmp_path / "bad.toml"
+    p.write_text('models = ["cv"]\ndensities = 0.5, 1\nseeds = 2\n')
+    with pytest.raises(TpsimError, match=r"bad\.toml: not valid TOML: .*line"):
+        load_sweep(p)
+
+
+@pytest.mark.parametrize(("key", "value", "message"), [
+    ("densities", [1, -2], "densities must be a non-empty list of positive numbers"),
+    ("densities", "1,x", "densities must be numbers"),
+    ("seeds", 0, "seeds must be a count"),
+    ("models", [], "models must be a non-empty list"),
+    ("executor", "dask", "executor must be one of local, ray"),
+    ("workers", 0, "workers must be an integer >= 1"),
+    ("duration", -5, "duration must be a positive number"),
+    ("real_split", "val", "real_split must be"),
+])
+def test_bad_values(key: str, value: object, message: str) -> None:
+    with pytest.raises(TpsimError, match=message):
+        resolve_sweep({key: value})
+
+
+def test_every_default_key_is_accepted() -> None:
+    resolve_sweep({k: v for k, v in default_config().items() if v is not None})
+
+
+def test_committed_sweep_files_resolve() -> None:
+    root = Path(__file__).resolve().parents[2] / "sweeps"
+    files = sorted(root.glob("*.toml"))
+    assert {p.name for p in files} >= {"density.toml", "demo.toml"}
+    for p in files:
+        resolve_sweep(load_sweep(p), str(p))

@@ -1,0 +1,104 @@
+"""Whole sweeps with a test generator (no simulator): files, tables, findings, resume."""
+
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from tests.sweep.fakes import CALLS_FILE, fail_dense_generate, fake_generate
+from tpsim.errors import TpsimError
+from tpsim.sweep import resolve_sweep, run_sweep
+from tpsim.sweep.report import COLUMNS
+
+
+def fake_sweep(out: Path, **kw: object):
+    cfg = {"models": ["cv", "kalman"], "scenarios": ["fakecross"], "densities": [0.5, 2], "seeds": 1,
+           "duration": 40, "out": str(out), "workers": 1, "real_data": False, "overlay_windows": 2}
+    return resolve_sweep({**cfg, **kw})
+
+
+@pytest.fixture(scope="module")
+def done(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    out = tmp_path_factory.mktemp("sweep") / "full"
+    summary = run_sweep(fake_sweep(out, real_data=True, workers=2), command="tpsim sweep (test)",
+                        generate=fake_generate, progress=False)
+    return out, summary
+
+
+def test_outputs_exist_and_are_not_empty(done: tuple[Path, dict]) -> None:
+    out, summary = done
+    assert summary["cells"] == 2 and summary["generated"] == 2
+    for name in ("table.csv", "table.json", "details.json", "report.md", "sweep.toml"):
+        assert (out / name).stat().st_size > 100, name
+    pngs = sorted(p.name for p in (out / "plots").glob("*.png"))
+    assert pngs == sorted([
+        "error_vs_density_ade.png", "error_vs_density_fde.png", "error_vs_horizon.png", "traffic_per_cell.png",
+        "overlay_fakecross_d2_s0.png", "overlay_apollo-test.png",
+    ])
+    for p in (out / "plots").glob("*.png"):
+        assert 10_000 < p.stat().st_size < 300_000, p.name
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_table_is_tidy_and_matches_the_report(done: tuple[Path, dict]) -> None:
+    out, _ = done
+    rows = list(csv.DictReader((out / "table.csv").open()))
+    assert tuple(rows[0]) == COLUMNS
+    # 2 cells + real data, 2 models, 4 categories
+    assert len(rows) == 3 * 2 * 4
+    assert [r["scenario"] for r in rows[::8]] == ["fakecross", "fakecross", "apollo-test"]
+    assert rows[-1]["density"] == "" and rows[-1]["seed"] == ""
+    j = json.loads((out / "table.json").read_text())
+    assert j["columns"] == list(COLUMNS) and len(j["rows"]) == len(rows)
+    total = [r for r in j["rows"] if r["category"] == "total"]
+    assert all(r["scored_agents"] > 0 and r["ade_m"] > 0 for r in total)
+    # the per-category counts add up to the total
+    for t in total:
+        parts = [r["scored_agents"] for r in j["rows"] if r["category"] != "total"
+                 and (r["scenario"], r["density"], r["model"]) == (t["scenario"], t["density"], t["model"])]
+        assert sum(parts) == t["scored_agents"]
+    report = (out / "report.md").read_text()
+    assert report.startswith("# Sweep `full`\n\nProduced by `tpsim sweep (test)`")
+    dense_cv = next(r for r in total if r["density"] == 2 and r["model"] == "cv")
+    assert f"{dense_cv['wsade_m']:.2f} ± " not in report  # one seed: no spread shown
+    assert f"| fakecross | 2 | {dense_cv['agents_per_frame']:.1f} | {dense_cv['wsade_m']:.2f} |" in report
+    real_cv = next(r for r in total if r["scenario"] == "apollo-test" and r["model"] == "cv")
+    assert f"real apollo-test WSADE {real_cv['wsade_m']:.2f} m" in report
+
+
+def test_interrupted_sweep_resumes(tmp_path: Path, done: tuple[Path, dict]) -> None:
+    out = tmp_path / "resume"
+    with pytest.raises(RuntimeError, match="simulated crash while generating fakecross_d2_s0"):
+        run_sweep(fake_sweep(out), generate=fail_dense_generate, progress=False)
+    assert sorted(p.name for p in (out / "cells").iterdir()) == ["fakecross_d0.5_s0"]
+    assert not (out / "table.csv").exists()
+    summary = run_sweep(fake_sweep(out), generate=fake_generate, progress=False)
+    assert (summary["reused"], summary["generated"]) == (1, 1)
+    assert (out / CALLS_FILE).read_text().split() == ["fakecross_d0.5_s0", "fakecross_d2_s0"]
+    # a killed run: the dense cell is gone, its half-written temporary folder is left behind
+    shutil.rmtree(out / "cells" / "fakecross_d2_s0")
+    partial = out / "cells" / ".fakecross_d2_s0.x1y2.partial" / "fakecross_d2_s0"
+    partial.mkdir(parents=True)
+    (partial / "fakecross_0_frame.txt").write_text("0 1 1 0.0")
+    summary = run_sweep(fake_sweep(out), generate=fake_generate, progress=False)
+    assert (summary["reused"], summary["generated"]) == (1, 1)
+    assert sorted(p.name for p in (out / "cells").iterdir()) == ["fakecross_d0.5_s0", "fakecross_d2_s0"]
+    # same tables as the uninterrupted sweep (its real-data rows aside)
+    full = [ln for ln in (done[0] / "table.csv").read_text().splitlines() if not ln.startswith("apollo")]
+    assert (out / "table.csv").read_text().splitlines() == full
+
+
+def test_unknown_model_fails_before_any_cell(tmp_path: Path) -> None:
+    with pytest.raises(TpsimError, match="unknown model 'nope'"):
+        run_sweep(fake_sweep(tmp_path / "o", models=["cv", "nope"]), generate=fake_generate, progress=False)
+    assert not (tmp_path / "o").exists()
+
+
+def test_unknown_scenario_fails_before_any_cell(tmp_path: Path) -> None:
+    with pytest.raises(TpsimError, match="unknown scenario 'atlantis'"):
+        run_sweep(fake_sweep(tmp_path / "o", scenarios=["atlantis"]), progress=False)
+    assert not (tmp_path / "o").exists()

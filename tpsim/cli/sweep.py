@@ -1,0 +1,59 @@
+"""``tpsim sweep``: every model on every (scenario, density, seed) cell, then a report with plots."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+
+import typer
+
+
+def sweep(
+    config: Path = typer.Option(None, "--config", "-c", help="Sweep TOML (see sweeps/*.toml); flags given here override it."),
+    model: list[str] = typer.Option(None, "--model", "-m", help="Predictor name or checkpoint path (repeat for several)."),
+    scenario: list[str] = typer.Option(None, "--scenario", "-s", help="Scenario name or TOML path (repeat for several)."),
+    density: str = typer.Option(None, help="Densities, comma-separated (1 = the scenario's own), e.g. 0.5,1,2,4."),
+    seeds: int = typer.Option(None, min=1, help="Seeds per (scenario, density): 0 .. N-1."),
+    duration: float = typer.Option(None, help="Simulated seconds per cell [default: the scenario's own]."),
+    obs: int = typer.Option(None, min=1, help="Observed frames (2 per second) [default: 4]."),
+    pred: int = typer.Option(None, min=1, help="Predicted frames [default: 6]."),
+    executor: str = typer.Option(None, help="local (process pool, the default) or ray."),
+    ray_address: str = typer.Option(None, help="Address of an existing Ray cluster [default: start a local one]."),
+    workers: int = typer.Option(None, min=1, help="Worker processes / Ray CPUs [default: 2]."),
+    out: Path = typer.Option(None, help="Output folder [default: results/sweeps/<name>]."),
+    real: bool = typer.Option(None, "--real/--no-real", help="Also score the models on the real test split [default: on]."),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+) -> None:
+    """Generate each cell (cached), score every model on it, write table.csv/json, report.md and plots."""
+    from tpsim.sweep.run import run_sweep, sweep_from_args
+
+    flags = {
+        "models": model or None, "scenarios": scenario or None, "densities": density, "seeds": seeds,
+        "duration": duration, "obs": obs, "pred": pred, "executor": executor, "ray_address": ray_address,
+        "workers": workers, "out": None if out is None else str(out), "real_data": real,
+    }
+    spec = sweep_from_args(config, flags)
+    command = shlex.join(["tpsim", *sys.argv[1:]]) if sys.argv[1:2] == ["sweep"] else _command(config, flags)
+    run_sweep(spec, command=command, progress=progress, echo=typer.echo)
+
+
+def _command(config: Path | None, flags: dict) -> str:
+    """The equivalent command line (when called in-process, e.g. from tests)."""
+    parts = ["tpsim", "sweep"] + (["--config", str(config)] if config else [])
+    names = {"models": "--model", "scenarios": "--scenario", "densities": "--density", "real_data": None}
+    for key, value in flags.items():
+        if value is None:
+            continue
+        if key == "real_data":
+            parts.append("--real" if value else "--no-real")
+        elif isinstance(value, list):
+            for v in value:
+                parts += [names[key], str(v)]
+        else:
+            parts += [names.get(key) or f"--{key.replace('_', '-')}", str(value)]
+    return shlex.join(parts)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("sweep")(sweep)

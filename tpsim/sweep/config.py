@@ -1,0 +1,183 @@
+"""The ``Sweep`` config: models x scenarios x densities x seeds, from TOML and/or CLI flags.
+
+Like highway-env's ``default_config()``, the user's dict is merged over the defaults; an
+unknown key is an error that names it, and the resolved config is written beside the results
+(``sweep.toml``) so that ``tpsim sweep --config <out>/sweep.toml`` reruns exactly that sweep.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from tpsim.errors import TpsimError
+
+EXECUTORS = ("local", "ray")
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A resolved sweep; build it with ``resolve_sweep`` (which checks every field)."""
+
+    name: str
+    models: tuple[str, ...]  # predictor names or checkpoint paths (``make_predictor`` specs)
+    scenarios: tuple[str, ...]  # scenario names or TOML paths (``generate_scenario`` specs)
+    densities: tuple[float, ...]  # traffic density multipliers (1 = the scenario's own)
+    seeds: tuple[int, ...]
+    duration: float | None  # [s] simulated per cell; None = the scenario's own duration
+    obs: int  # observed frames (2 per second)
+    pred: int  # predicted frames
+    executor: str  # "local" or "ray"
+    ray_address: str | None  # existing Ray cluster; None starts a local instance
+    workers: int  # processes (local) or CPUs of the local Ray instance
+    out: str  # output folder
+    real_data: bool  # also score the models on the real data's test split
+    real_split: str
+    real_dir: str | None  # None = $TPSIM_APOLLO_DIR/prediction_train
+    overlay_windows: int  # windows per trajectory-overlay figure
+    seed: int  # picks the overlay windows
+
+    @property
+    def out_dir(self) -> Path:
+        return Path(self.out)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
+
+    def to_toml(self) -> str:
+        """The resolved config as TOML (``None`` fields are left out: they mean the default)."""
+        lines = ["# Resolved sweep config, written by tpsim sweep; rerun with tpsim sweep --config <this file>"]
+        for key, value in self.to_dict().items():
+            if value is not None:
+                lines.append(f"{key} = {_toml_value(value)}")
+        return "\n".join(lines) + "\n"
+
+
+def default_config() -> dict[str, Any]:
+    """Every key a sweep TOML may set, with its default."""
+    return {
+        "name": None,  # default: the name of the out folder
+        "models": ["cv"],
+        "scenarios": ["crossroad"],
+        "densities": [1.0],
+        "seeds": 1,  # a count n (seeds 0..n-1) or an explicit list
+        "duration": None,
+        "obs": 4,
+        "pred": 6,
+        "executor": "local",
+        "ray_address": None,
+        "workers": 2,
+        "out": None,  # default: results/sweeps/<name>
+        "real_data": True,
+        "real_split": "test",
+        "real_dir": None,
+        "overlay_windows": 4,
+        "seed": 0,
+    }
+
+
+def load_sweep(path: str | Path) -> dict[str, Any]:
+    """The user's dict from a sweep TOML file (top-level keys of ``default_config()``)."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise TpsimError(f"{path}: no such sweep file") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise TpsimError(f"{path}: not valid TOML: {exc}") from None
+    return data
+
+
+def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
+    """Merge ``user`` over ``default_config()`` and check every field; ``source`` names it in errors."""
+    defaults = default_config()
+    unknown = sorted(set(user) - set(defaults))
+    if unknown:
+        raise TpsimError(f"{source}: unknown key {unknown[0]!r} (known: {', '.join(defaults)})")
+    cfg = {**defaults, **{k: v for k, v in user.items() if v is not None}}
+
+    def bad(key: str, why: str) -> TpsimError:
+        return TpsimError(f"{source}: {key} {why} (got {cfg[key]!r})")
+
+    models = _str_list(cfg["models"], "models", bad)
+    scenarios = _str_list(cfg["scenarios"], "scenarios", bad)
+    densities = cfg["densities"]
+    if isinstance(densities, str):
+        try:
+            densities = [float(v) for v in densities.split(",") if v.strip()]
+        except ValueError:
+            raise bad("densities", "must be numbers separated by commas") from None
+    if isinstance(densities, int | float) and not isinstance(densities, bool):
+        densities = [densities]
+    if not isinstance(densities, list) or not densities or not all(
+        isinstance(d, int | float) and not isinstance(d, bool) and math.isfinite(d) and d > 0 for d in densities
+    ):
+        raise bad("densities", "must be a non-empty list of positive numbers")
+    if len(set(densities)) != len(densities):
+        raise bad("densities", "must not repeat a value")
+    seeds = cfg["seeds"]
+    if isinstance(seeds, int) and not isinstance(seeds, bool):
+        if seeds < 1:
+            raise bad("seeds", "must be a count >= 1 or a list of seeds")
+        seeds = list(range(seeds))
+    if not isinstance(seeds, list) or not seeds or not all(
+        isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds
+    ) or len(set(seeds)) != len(seeds):
+        raise bad("seeds", "must be a count >= 1 or a list of distinct non-negative integers")
+    duration = cfg["duration"]
+    if duration is not None and (
+        not isinstance(duration, int | float) or isinstance(duration, bool) or not duration > 0
+    ):
+        raise bad("duration", "must be a positive number of seconds")
+    for key in ("obs", "pred", "workers", "overlay_windows"):
+        v = cfg[key]
+        lo = 0 if key == "overlay_windows" else 1
+        if not isinstance(v, int) or isinstance(v, bool) or v < lo:
+            raise bad(key, f"must be an integer >= {lo}")
+    if not isinstance(cfg["seed"], int) or isinstance(cfg["seed"], bool):
+        raise bad("seed", "must be an integer")
+    if cfg["executor"] not in EXECUTORS:
+        raise bad("executor", f"must be one of {', '.join(EXECUTORS)}")
+    for key in ("ray_address", "real_dir", "name", "out"):
+        if cfg[key] is not None and (not isinstance(cfg[key], str) or not cfg[key]):
+            raise bad(key, "must be a non-empty string")
+    if not isinstance(cfg["real_data"], bool):
+        raise bad("real_data", "must be true or false")
+    if cfg["real_split"] not in ("train", "test", "all"):
+        raise bad("real_split", "must be train, test or all")
+    name = cfg["name"] or (Path(cfg["out"]).name if cfg["out"] else "sweep")
+    out = cfg["out"] or f"results/sweeps/{name}"
+    return Sweep(
+        name=name, models=tuple(models), scenarios=tuple(scenarios),
+        densities=tuple(float(d) for d in densities), seeds=tuple(seeds),
+        duration=None if duration is None else float(duration), obs=cfg["obs"], pred=cfg["pred"],
+        executor=cfg["executor"], ray_address=cfg["ray_address"], workers=cfg["workers"], out=out,
+        real_data=cfg["real_data"], real_split=cfg["real_split"], real_dir=cfg["real_dir"],
+        overlay_windows=cfg["overlay_windows"], seed=cfg["seed"],
+    )
+
+
+def _str_list(value: Any, key: str, bad: Any) -> list[str]:
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list) or not value or not all(isinstance(v, str) and v for v in value):
+        raise bad(key, "must be a non-empty list of strings")
+    if len(set(value)) != len(value):
+        raise bad(key, "must not repeat an entry")
+    return list(value)
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float):
+        return repr(value)
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {value!r} as TOML")

@@ -1,0 +1,115 @@
+"""One sweep task: make (or reuse) a cell's data, or load the real test split, and score every model.
+
+``run_task`` is what an executor runs, in a worker process or a Ray task: it takes and
+returns plain picklable values, and its result holds no timings, so the tables are the same
+whichever executor ran it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from tpsim.format.tracks import Tracks
+from tpsim.sweep.cells import Cell, Generator, ensure_cell
+
+
+@dataclass(frozen=True)
+class Task:
+    """A synthetic cell (``cell`` set) or the real data (``real_dir`` set), and the models to score."""
+
+    models: tuple[str, ...]  # as the user named them (the table's model column)
+    model_specs: tuple[str, ...]  # what make_predictor loads: the same, checkpoint paths made absolute
+    obs: int
+    pred: int
+    cells_dir: str = ""
+    cell: Cell | None = None
+    real_dir: str | None = None
+    real_split: str = "test"
+    generate: Generator | None = None  # None: the scenario generator
+
+    @property
+    def label(self) -> str:
+        return self.cell.name if self.cell is not None else real_label(self.real_split)
+
+
+def real_label(split: str) -> str:
+    """The scenario column of the real data's rows."""
+    return f"apollo-{split}"
+
+
+def read_cell(folder: Path) -> list[Tracks]:
+    """The trajectory files a cell's ``metadata.json`` lists, in order."""
+    from tpsim.format.io import read_tracks
+
+    meta = json.loads((folder / "metadata.json").read_text(encoding="utf-8"))
+    return [read_tracks(folder / f) for f in meta["files"]]
+
+
+def load_task_tracks(task: Task) -> tuple[list[Tracks], bool]:
+    """The task's tracks and whether a cached cell was reused."""
+    if task.cell is not None:
+        folder, reused = ensure_cell(task.cell, Path(task.cells_dir), task.generate)
+        return read_cell(folder), reused
+    from tpsim.datasets.splits import load_split
+
+    return load_split(task.real_dir, task.real_split), False
+
+
+def score_tracks(
+    tracks: list[Tracks], models: tuple[str, ...], obs: int, pred: int, specs: tuple[str, ...] | None = None
+) -> dict[str, Any]:
+    """Per model name (loaded from ``specs`` when given): the ``EvalReport`` groups (ade, fde, count, per_step ... per category), WSADE, WSFDE.
+
+    A model that gets no window (no agent stays ``obs + pred`` frames) scores NaN with count 0.
+    """
+    from tpsim.datasets.windows import cut_windows
+    from tpsim.metrics.displacement import GROUPS
+    from tpsim.metrics.evaluation import evaluate_windows
+    from tpsim.models.registry import make_predictor
+
+    windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
+    out: dict[str, Any] = {}
+    for spec, load in zip(models, specs or models, strict=True):
+        predictor = make_predictor(load, obs, pred)
+        if "torch" in sys.modules:
+            # One thread in every worker: results must not depend on how many threads a worker has.
+            sys.modules["torch"].set_num_threads(1)
+        if not windows:
+            empty = {"ade": math.nan, "fde": math.nan, "count": 0, "per_step": [math.nan] * pred}
+            out[spec] = {"groups": {g: dict(empty) for g in GROUPS}, "wsade": math.nan, "wsfde": math.nan, "windows": 0}
+            continue
+        report = evaluate_windows(predictor, windows)
+        out[spec] = {
+            "groups": {g: {k: v[k] for k in ("ade", "fde", "count", "per_step")} for g, v in report.groups.items()},
+            "wsade": report.wsade, "wsfde": report.wsfde, "windows": report.windows,
+        }
+    return out
+
+
+def run_task(task: Task) -> dict[str, Any]:
+    """Generate or load the task's data, score every model; a plain dict (see ``report.tidy_rows``)."""
+    from tpsim.datasets.stats import compute_stats
+    from tpsim.errors import TpsimError
+
+    try:
+        tracks, reused = load_task_tracks(task)
+        scores = score_tracks(tracks, task.models, task.obs, task.pred, task.model_specs)
+    except TpsimError as exc:
+        # Re-raised as a plain TpsimError (subclasses with extra init args do not unpickle).
+        raise TpsimError(f"{task.label}: {exc}") from None
+    cell = task.cell
+    return {
+        "scenario": cell.label if cell else real_label(task.real_split),
+        "density": cell.density if cell else None,
+        "seed": cell.seed if cell else None,
+        "cell": task.label,
+        "real": cell is None,
+        "reused": reused,
+        "stats": compute_stats(tracks).to_dict(),
+        "models": scores,
+    }

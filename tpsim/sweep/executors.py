@@ -1,0 +1,107 @@
+"""Where the tasks run: a local process pool, or Ray tasks on a local instance or a cluster.
+
+Both return the results in task order, so the tables built from them do not depend on the
+executor or on which task finished first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from tpsim.errors import TpsimError
+from tpsim.sweep.evaluation import Task, run_task
+
+Progress = Callable[[dict[str, Any]], None]
+
+
+def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = None) -> list[dict[str, Any]]:
+    """Run ``tasks`` in a ``ProcessPoolExecutor`` of ``workers`` spawned processes.
+
+    Spawn, not fork: a forked child would inherit the parent's threads and simulator state.
+    On the first failure the queued tasks are cancelled (running ones finish: their cells are
+    written atomically either way) and the error is raised.
+    """
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    ctx = multiprocessing.get_context("spawn")
+    results: list[dict[str, Any] | None] = [None] * len(tasks)
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        futures = {pool.submit(run_task, t): i for i, t in enumerate(tasks)}
+        pending = set(futures)
+        try:
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for f in done:
+                    results[futures[f]] = f.result()  # raises the task's error
+                    if on_done is not None:
+                        on_done(results[futures[f]])
+        except BaseException:
+            for f in pending:
+                f.cancel()
+            raise
+    return results  # type: ignore[return-value]
+
+
+def run_ray(
+    tasks: Sequence[Task], workers: int, address: str | None = None, on_done: Progress | None = None
+) -> list[dict[str, Any]]:
+    """Run ``tasks`` as Ray tasks (one CPU each) on ``address``, or on a local instance of ``workers`` CPUs.
+
+    A Ray instance this function starts is shut down at the end; a cluster it only connected
+    to is left running. The cluster's workers must have tpsim installed.
+    """
+    try:
+        import ray
+    except ImportError:
+        raise TpsimError("the ray executor needs Ray: pip install 'tpsim[ray]'") from None
+    started = False
+    if not ray.is_initialized():
+        quiet = {"log_to_driver": False, "configure_logging": False}
+        try:
+            if address:
+                ray.init(address=address, **quiet)
+            else:
+                ray.init(num_cpus=workers, include_dashboard=False, **quiet)
+        except (ConnectionError, RuntimeError, ValueError) as exc:
+            raise TpsimError(f"cannot start Ray{f' at {address}' if address else ''}: {exc}") from None
+        started = True
+    try:
+        remote = ray.remote(num_cpus=1, max_retries=0)(run_task)
+        refs = [remote.remote(t) for t in tasks]
+        index = {ref: i for i, ref in enumerate(refs)}
+        results: list[dict[str, Any] | None] = [None] * len(tasks)
+        pending = list(refs)
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            try:
+                value = ray.get(done[0])
+            except ray.exceptions.RayTaskError as exc:
+                for ref in pending:
+                    ray.cancel(ref)
+                cause = getattr(exc, "cause", None)
+                if isinstance(cause, TpsimError):
+                    raise TpsimError(str(cause)) from None
+                raise
+            results[index[done[0]]] = value
+            if on_done is not None:
+                on_done(value)
+        return results  # type: ignore[return-value]
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def run_tasks(
+    tasks: Sequence[Task], executor: str, workers: int, address: str | None = None,
+    on_done: Progress | None = None,
+) -> list[dict[str, Any]]:
+    """Dispatch to ``run_local`` or ``run_ray``."""
+    if executor == "local":
+        if address:
+            raise TpsimError("--ray-address needs --executor ray")
+        return run_local(tasks, workers, on_done)
+    if executor == "ray":
+        return run_ray(tasks, workers, address, on_done)
+    raise TpsimError(f"unknown executor {executor!r} (choose local or ray)")

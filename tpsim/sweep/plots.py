@@ -1,0 +1,292 @@
+"""Sweep figures (matplotlib, Agg): error vs density, error vs horizon, traffic per cell, overlays.
+
+The figure functions read the sweep's ``table.json`` rows and ``details.json`` records, so
+``tpsim plot --sweep DIR`` can redraw them without rerunning anything.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tpsim.format.tracks import FRAME_DT
+
+CLASS_COLOURS = {0: "tab:blue", 1: "tab:red", 2: "tab:green", 3: "0.6"}  # Category -> colour
+CATEGORIES = ("vehicle", "pedestrian", "bicycle", "total")
+DPI = 100
+_MODEL_STYLES = (("tab:orange", "o", ":"), ("tab:purple", "s", "-."), ("tab:brown", "^", (0, (1, 1))),
+                 ("tab:olive", "D", (0, (3, 1, 1, 1))), ("tab:cyan", "v", (0, (5, 2))))
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")  # files only; never a window
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(fig: Any, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    fig.savefig(tmp, dpi=DPI, metadata={"Software": None})
+    tmp.replace(path)
+    _pyplot().close(fig)
+    return path
+
+
+def model_style(i: int) -> tuple[str, str, Any]:
+    """(colour, marker, linestyle) of the i-th model."""
+    return _MODEL_STYLES[i % len(_MODEL_STYLES)]
+
+
+def _models(rows: Sequence[dict[str, Any]]) -> list[str]:
+    return list(dict.fromkeys(r["model"] for r in rows))
+
+
+def error_vs_density(rows: Sequence[dict[str, Any]], path: Path, metric: str = "ade") -> Path:
+    """Rows: scenarios; columns: the three classes and the weighted score. Mean over seeds, bar = min..max.
+
+    The real-data score of each model is a dashed horizontal line of the model's colour.
+    """
+    plt = _pyplot()
+    synth = sorted({r["scenario"] for r in rows if r["density"] is not None})
+    real = sorted({r["scenario"] for r in rows if r["density"] is None})
+    models = _models(rows)
+    fields = [(g, f"{metric}_m") for g in CATEGORIES[:3]] + [("total", f"ws{metric}_m")]
+    fig, axes = plt.subplots(len(synth), 4, figsize=(13, 2.7 * len(synth) + 0.6), squeeze=False, sharex=True)
+    for i, sc in enumerate(synth):
+        for j, (g, field) in enumerate(fields):
+            ax = axes[i, j]
+            for k, m in enumerate(models):
+                colour, marker, _ = model_style(k)
+                by_d: dict[float, list[float]] = {}
+                for r in rows:
+                    if r["scenario"] == sc and r["model"] == m and r["category"] == g and r[field] is not None:
+                        by_d.setdefault(r["density"], []).append(r[field])
+                if by_d:
+                    d = np.array(sorted(by_d))
+                    mean = np.array([np.mean(by_d[x]) for x in d])
+                    lo = mean - np.array([np.min(by_d[x]) for x in d])
+                    hi = np.array([np.max(by_d[x]) for x in d]) - mean
+                    ax.errorbar(d, mean, yerr=[lo, hi], color=colour, marker=marker, capsize=3, label=m)
+                for rs in real:
+                    rv = [r[field] for r in rows if r["scenario"] == rs and r["model"] == m and r["category"] == g]
+                    if rv and rv[0] is not None:
+                        ax.axhline(rv[0], color=colour, ls="--", lw=1, label=f"{m} ({rs})")
+            ax.set_xscale("log", base=2)
+            ax.grid(alpha=0.3)
+            if i == 0:
+                ax.set_title(f"{'WS' + metric.upper() if g == 'total' else g + ' ' + metric.upper()} [m]")
+            if j == 0:
+                ax.set_ylabel(sc)
+            if i == len(synth) - 1:
+                ax.set_xlabel("density (× scenario's own)")
+    dens = sorted({r["density"] for r in rows if r["density"] is not None})
+    for ax in axes[-1]:
+        ax.set_xticks(dens, [f"{d:g}" for d in dens])
+    handles, labels = axes[0, 3].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), fontsize=8, frameon=False)
+    fig.suptitle(f"{metric.upper()} vs density (mean over seeds, bars: min-max; dashed: real data)")
+    fig.tight_layout(rect=(0, 0.06, 1, 0.97))
+    return _save(fig, path)
+
+
+def error_vs_horizon(det: Sequence[dict[str, Any]], path: Path) -> Path:
+    """Mean error [m] at each predicted step (0.5 s ... pred x 0.5 s), mean over seeds.
+
+    Rows: scenarios (darker line = denser traffic) and the real data; columns: classes and all.
+    """
+    plt = _pyplot()
+    names = list(dict.fromkeys(d["scenario"] for d in det))
+    models = list(det[0]["per_step"]) if det else []
+    fig, axes = plt.subplots(len(names), 4, figsize=(13, 2.5 * len(names) + 0.6), squeeze=False, sharex=True)
+    for i, sc in enumerate(names):
+        mine = [d for d in det if d["scenario"] == sc]
+        dens = sorted({d["density"] for d in mine}, key=lambda x: x or 0.0)
+        for j, g in enumerate(CATEGORIES):
+            ax = axes[i, j]
+            for k, m in enumerate(models):
+                colour, marker, _ = model_style(k)
+                for n, den in enumerate(dens):
+                    curves = [d["per_step"][m][g] for d in mine if d["density"] == den]
+                    arr = np.array([[np.nan if v is None else v for v in c] for c in curves], dtype=float)
+                    if np.isnan(arr).all():
+                        continue
+                    mean = np.nanmean(arr, axis=0)
+                    t = FRAME_DT * np.arange(1, len(mean) + 1)
+                    alpha = 0.35 + 0.65 * (n + 1) / len(dens)
+                    label = m if den is None else f"{m}, density {den:g}"
+                    ax.plot(t, mean, color=colour, marker=marker, ms=3, alpha=alpha, label=label)
+            ax.grid(alpha=0.3)
+            if i == 0:
+                ax.set_title(f"{g} error [m]")
+            if j == 0:
+                ax.set_ylabel(sc)
+            if i == len(names) - 1:
+                ax.set_xlabel("prediction horizon [s]")
+    handles: dict[str, Any] = {}
+    for ax in axes.ravel():
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(lab, h)
+    fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=min(len(handles), 5), fontsize=7, frameon=False)
+    fig.suptitle("Displacement error vs prediction horizon (mean over seeds)")
+    fig.tight_layout(rect=(0, 0.02 + 0.012 * math.ceil(len(handles) / 5), 1, 0.97))
+    return _save(fig, path)
+
+
+def traffic_per_cell(det: Sequence[dict[str, Any]], path: Path) -> Path:
+    """Agents per frame and median moving speed per class against density (seeds: min-max bars)."""
+    plt = _pyplot()
+    synth = sorted({d["scenario"] for d in det if not d["real"]})
+    real = [d for d in det if d["real"]]
+    panels = [("agents per frame", lambda s: s["agents_per_frame_mean"])] + [
+        (f"{g} median speed [m/s]", lambda s, g=g: s["classes"][g]["speed_median"]) for g in CATEGORIES[:3]
+    ]
+    fig, axes = plt.subplots(1, 4, figsize=(13, 3.4), squeeze=False)
+    for j, (title, fn) in enumerate(panels):
+        ax = axes[0, j]
+        for k, sc in enumerate(synth):
+            colour = f"C{k}"
+            by_d: dict[float, list[float]] = {}
+            for d in det:
+                if d["scenario"] == sc and fn(d["stats"]) is not None:
+                    by_d.setdefault(d["density"], []).append(fn(d["stats"]))
+            if by_d:
+                x = np.array(sorted(by_d))
+                mean = np.array([np.mean(by_d[v]) for v in x])
+                err = [mean - [np.min(by_d[v]) for v in x], [np.max(by_d[v]) for v in x] - mean]
+                ax.errorbar(x, mean, yerr=err, color=colour, marker="o", capsize=3, label=sc)
+        for r in real:
+            v = fn(r["stats"])
+            if v is not None:
+                ax.axhline(v, color="k", ls="--", lw=1, label=r["scenario"])
+        ax.set_xscale("log", base=2)
+        dens = sorted({d["density"] for d in det if not d["real"]})
+        ax.set_xticks(dens, [f"{v:g}" for v in dens])
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("density")
+        ax.grid(alpha=0.3)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=max(len(labels), 1), fontsize=8, frameon=False)
+    fig.suptitle("Traffic per cell (mean over seeds; dashed: real data)")
+    fig.tight_layout(rect=(0, 0.08, 1, 0.95))
+    return _save(fig, path)
+
+
+def select_windows(windows: Sequence[Any], n: int, rng: np.random.Generator) -> list[Any]:
+    """``n`` windows drawn without replacement, preferring those with >= 2 scored agents that move."""
+    def moving(w: Any) -> int:
+        s = w.scored
+        if not s.any():
+            return 0
+        step = np.linalg.norm(w.positions[s, -1] - w.positions[s, 0], axis=-1)
+        return int((step > 1.0).sum())
+
+    good = [w for w in windows if moving(w) >= 2] or [w for w in windows if moving(w) >= 1] or list(windows)
+    if not good:
+        return []
+    pick = rng.choice(len(good), size=min(n, len(good)), replace=False)
+    return [good[i] for i in sorted(pick)]
+
+
+def shown_agents(w: Any, max_agents: int) -> np.ndarray:
+    """Indices of up to ``max_agents`` scored agents of ``w``: the one that travels farthest in
+    the window and its nearest scored neighbours at the last observed frame (a local view, as in
+    the paper's Fig. 5)."""
+    s = np.nonzero(w.scored)[0]
+    travel = np.linalg.norm(np.diff(w.positions[s], axis=1), axis=-1).sum(axis=1)
+    focus = s[int(np.argmax(travel))]
+    now = w.positions[s, w.obs - 1]
+    dist = np.linalg.norm(now - w.positions[focus, w.obs - 1], axis=-1)
+    return np.sort(s[np.argsort(dist, kind="stable")[:max_agents]])
+
+
+def overlays(
+    windows: Sequence[Any], predictions: dict[str, Sequence[Any]], path: Path, title: str, max_agents: int = 6
+) -> Path:
+    """Fig. 5-style panels: per window, the observed path (solid), ground truth (dashed) and
+    every model's predicted path (model's marker) of ``shown_agents``, coloured by class; other
+    agents in grey. ``predictions[model][i]`` is the
+    ``Prediction`` for ``windows[i]``.
+    """
+    from tpsim.format.tracks import CATEGORY_NAMES, category_of
+
+    plt = _pyplot()
+    n = max(len(windows), 1)
+    cols = min(n, 2)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6 * cols, 5 * rows), squeeze=False)
+    models = list(predictions)
+    for i, w in enumerate(windows):
+        ax = axes[i // cols, i % cols]
+        cats = category_of(w.object_type)
+        o = w.obs
+        shown = shown_agents(w, max_agents)
+        pts = [w.positions[shown].reshape(-1, 2)] + [predictions[m][i].mean[shown].reshape(-1, 2) for m in models]
+        pts = np.concatenate(pts)
+        pts = pts[np.isfinite(pts).all(axis=1)]
+        centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
+        half = (pts.max(axis=0) - pts.min(axis=0)).max() / 2 + 5.0  # [m] square view, 5 m margin
+        lo, hi = centre - half, centre + half
+        for a in np.setdiff1d(np.arange(len(w.object_id)), shown):
+            p = w.positions[a]
+            ax.plot(p[:, 0], p[:, 1], color="0.75", lw=0.8, zorder=1)
+        for a in shown:
+            c = CLASS_COLOURS[int(cats[a])]
+            p = w.positions[a]
+            ax.plot(p[:o, 0], p[:o, 1], color=c, lw=2, marker=".", ms=4, zorder=3)
+            ax.plot(p[o - 1:, 0], p[o - 1:, 1], color=c, lw=1.5, ls="--", zorder=3)
+            for k, m in enumerate(models):
+                _, marker, ls = model_style(k)
+                q = predictions[m][i].mean[a]
+                q = np.vstack([p[o - 1:o], q])
+                ax.plot(q[:, 0], q[:, 1], color=c, ls=ls, lw=1.2, marker=marker, ms=3, mfc="none", zorder=4)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_title(f"{Path(w.source).name} frame {w.start_frame}", fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+    for j in range(len(windows), rows * cols):
+        axes[j // cols, j % cols].axis("off")
+    from matplotlib.lines import Line2D
+
+    legend = [Line2D([], [], color="k", lw=2, marker=".", label="observed"),
+              Line2D([], [], color="k", ls="--", label="ground truth")]
+    legend += [Line2D([], [], color="k", ls=model_style(k)[2], marker=model_style(k)[1], mfc="none", label=m)
+               for k, m in enumerate(models)]
+    legend += [Line2D([], [], color=CLASS_COLOURS[c], lw=3, label=CATEGORY_NAMES[c]) for c in range(3)]
+    legend.append(Line2D([], [], color="0.75", label="other agents"))
+    fig.legend(handles=legend, loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.suptitle(title)
+    fig.tight_layout(rect=(0, 0.05 if rows > 1 else 0.1, 1, 0.96))
+    return _save(fig, path)
+
+
+def overlay_figure(
+    tracks: Sequence[Any], models: Sequence[str], path: Path, title: str, obs: int = 4, pred: int = 6,
+    windows: int = 4, seed: int = 0,
+) -> Path | None:
+    """Cut windows from ``tracks``, pick ``windows`` of them with ``seed``, predict with every model, draw.
+
+    Returns None when the data has no window.
+    """
+    from tpsim.datasets.windows import cut_windows
+    from tpsim.models.registry import make_predictor
+
+    all_windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
+    chosen = select_windows(all_windows, windows, np.random.default_rng(seed))
+    if not chosen:
+        return None
+    preds = {}
+    for m in models:
+        predictor = make_predictor(m, obs, pred)
+        preds[m] = predictor.predict_batch([w.scene() for w in chosen], pred)
+    return overlays(chosen, preds, path, title)

@@ -1,0 +1,200 @@
+"""Run a sweep end to end: check the config, run the tasks, write tables, plots and the report."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from tpsim.errors import TpsimError
+from tpsim.format.io import write_atomic
+from tpsim.sweep.cells import Cell, Generator
+from tpsim.sweep.config import Sweep, load_sweep, resolve_sweep
+from tpsim.sweep.evaluation import Task
+
+REPO = Path(__file__).resolve().parents[2]
+DEMO_CONFIG = REPO / "sweeps" / "demo.toml"
+
+
+def cells_of(sweep: Sweep) -> list[Cell]:
+    """Every (scenario, density, seed) of the sweep, in a fixed order."""
+    return [
+        Cell(scenario=s, density=d, seed=k, duration=sweep.duration)
+        for s in sweep.scenarios for d in sweep.densities for k in sweep.seeds
+    ]
+
+
+def check_models(sweep: Sweep) -> None:
+    """Build every model once here, so an unknown name fails before any simulation starts."""
+    from tpsim.models.registry import make_predictor
+
+    for m in sweep.models:
+        make_predictor(m, sweep.obs, sweep.pred)
+
+
+def real_data_dir(sweep: Sweep) -> Path:
+    """The real data folder of the sweep (``real_dir`` or ``$TPSIM_APOLLO_DIR/prediction_train``)."""
+    from tpsim.cli.common import default_data, require_data
+
+    return require_data(Path(sweep.real_dir) if sweep.real_dir else default_data())
+
+
+def tasks_of(sweep: Sweep, generate: Generator | None = None) -> list[Task]:
+    """The cells' tasks, then the real data's (when ``real_data``)."""
+    # Absolute paths: a Ray worker need not start in this process's working folder.
+    cells_dir = str((sweep.out_dir / "cells").resolve())
+    loads = tuple(str(Path(m).resolve()) if Path(m).exists() else m for m in sweep.models)
+    common = {"models": sweep.models, "model_specs": loads, "obs": sweep.obs, "pred": sweep.pred}
+    tasks = [Task(**common, cells_dir=cells_dir, cell=c, generate=generate) for c in cells_of(sweep)]
+    if sweep.real_data:
+        tasks.append(Task(**common, real_dir=str(real_data_dir(sweep).resolve()), real_split=sweep.real_split))
+    return tasks
+
+
+def run_sweep(
+    sweep: Sweep,
+    command: str = "tpsim sweep",
+    generate: Generator | None = None,
+    progress: bool = True,
+    echo: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Run ``sweep``; returns the paths written and how many cells were generated or reused.
+
+    ``generate(cell, out)`` replaces the scenario generator (tests); ``command`` is written at
+    the top of the report.
+    """
+    from tpsim.sweep import report
+    from tpsim.sweep.executors import run_tasks
+
+    if generate is None:
+        from tpsim.simulators.scenario import find_scenario
+
+        for sc in sweep.scenarios:
+            find_scenario(sc)  # an unknown scenario fails here, before any simulation
+    check_models(sweep)
+    out = sweep.out_dir
+    out.mkdir(parents=True, exist_ok=True)
+    tasks = tasks_of(sweep, generate)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(tasks), desc=f"sweep {sweep.name} ({sweep.executor})", unit="cell")
+
+    def done(result: dict[str, Any]) -> None:
+        if bar is not None:
+            bar.set_postfix_str(f"{result['cell']}{' (cached)' if result['reused'] else ''}")
+            bar.update(1)
+
+    try:
+        results = run_tasks(tasks, sweep.executor, sweep.workers, sweep.ray_address, done)
+    finally:
+        if bar is not None:
+            bar.close()
+    rows = report.tidy_rows(results, sweep.models)
+    det = report.details(results, sweep.models)
+    written = report.write_tables(out, rows, det)
+    write_atomic(out / "sweep.toml", sweep.to_toml().encode())
+    figures = draw_figures(sweep, rows, det)
+    report_md = report.markdown(sweep, rows, det, command, figures, model_weights(sweep))
+    write_atomic(out / "report.md", report_md.encode())
+    written += [out / "sweep.toml", out / "report.md", *figures]
+    cells = [r for r in results if not r["real"]]
+    summary = {
+        "out": str(out), "files": [str(p) for p in written], "cells": len(cells),
+        "reused": sum(r["reused"] for r in cells), "generated": sum(not r["reused"] for r in cells),
+    }
+    if echo is not None:
+        echo(f"{len(cells)} cells ({summary['generated']} generated, {summary['reused']} cached); "
+             f"wrote {out / 'table.csv'}, {out / 'report.md'} and {len(figures)} figures in {out / 'plots'}")
+    return summary
+
+
+def model_weights(sweep: Sweep) -> dict[str, str]:
+    """``{model: "<file> (sha256 <hex>)"}`` for the learned models (shipped checkpoints or paths)."""
+    import hashlib
+
+    from tpsim.models.registry import pretrained_path
+    from tpsim.models.zoo import KINDS
+
+    out = {}
+    for m in sweep.models:
+        path = pretrained_path(m, sweep.obs, sweep.pred) if m in KINDS else Path(m)
+        if path.is_file():
+            shown = path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path
+            out[m] = f"`{shown}` (sha256 {hashlib.sha256(path.read_bytes()).hexdigest()[:16]})"
+    return out
+
+
+def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]]) -> list[Path]:
+    """The sweep's figures under ``<out>/plots`` (older PNGs there are removed first)."""
+    from tpsim.sweep import plots
+    from tpsim.sweep.evaluation import read_cell
+
+    pdir = sweep.out_dir / "plots"
+    pdir.mkdir(parents=True, exist_ok=True)
+    for old in pdir.glob("*.png"):
+        old.unlink()
+    figs = [
+        plots.error_vs_density(rows, pdir / "error_vs_density_ade.png", "ade"),
+        plots.error_vs_density(rows, pdir / "error_vs_density_fde.png", "fde"),
+        plots.error_vs_horizon(det, pdir / "error_vs_horizon.png"),
+        plots.traffic_per_cell(det, pdir / "traffic_per_cell.png"),
+    ]
+    if sweep.overlay_windows:
+        dens = max(sweep.densities)
+        for sc in sweep.scenarios:
+            cell = Cell(scenario=sc, density=dens, seed=sweep.seeds[0], duration=sweep.duration)
+            tracks = read_cell(sweep.out_dir / "cells" / cell.name)
+            f = plots.overlay_figure(
+                tracks, sweep.models, pdir / f"overlay_{cell.name}.png",
+                f"{cell.name}: observed (solid), ground truth (dashed), predictions", sweep.obs, sweep.pred,
+                sweep.overlay_windows, sweep.seed,
+            )
+            figs += [f] if f else []
+        if sweep.real_data:
+            from tpsim.datasets.splits import load_split
+            from tpsim.sweep.evaluation import real_label
+
+            name = real_label(sweep.real_split)
+            f = plots.overlay_figure(
+                load_split(real_data_dir(sweep), sweep.real_split), sweep.models, pdir / f"overlay_{name}.png",
+                f"{name} (real): observed (solid), ground truth (dashed), predictions", sweep.obs, sweep.pred,
+                sweep.overlay_windows, sweep.seed,
+            )
+            figs += [f] if f else []
+    return figs
+
+
+def sweep_from_args(config: Path | None, flags: dict[str, Any]) -> Sweep:
+    """A sweep TOML (optional) with CLI flags (those not None) merged over it."""
+    user = load_sweep(config) if config is not None else {}
+    merged = {**user, **{k: v for k, v in flags.items() if v is not None}}
+    return resolve_sweep(merged, str(config) if config else "command line")
+
+
+def run_demo_sweep(out: str | Path = "results/sweeps/demo", progress: bool = True,
+                   echo: Callable[[str], None] | None = print) -> dict[str, Any]:
+    """The demo sweep of ``make demo``: ``sweeps/demo.toml`` (crossroad and hw-intersection, two
+    densities, one seed, CV and the shipped TrafficPredict), report in ``results/sweeps/demo``.
+
+    TrafficPredict is left out, with a message, when its shipped checkpoint is missing.
+    """
+    from tpsim.models.registry import make_predictor
+
+    user = load_sweep(DEMO_CONFIG)
+    models = []
+    for m in user.get("models", ["cv"]):
+        try:
+            make_predictor(m)
+            models.append(m)
+        except TpsimError as exc:
+            if echo is not None:
+                echo(f"demo sweep: leaving out model {m!r}: {exc}")
+    user["models"] = models or ["cv"]
+    user["out"] = str(out)
+    user.setdefault("name", Path(out).name)
+    sweep = resolve_sweep(user, str(DEMO_CONFIG))
+    flags = " ".join(f"--model {m}" for m in sweep.models)
+    command = f"tpsim sweep --config sweeps/demo.toml {flags} --out {out}  (run by make demo)"
+    return run_sweep(sweep, command=command, progress=progress, echo=echo)
