@@ -34,15 +34,34 @@ def real_data_step() -> bool:
         print(f"\nNo ApolloScape data at {data}: skipping the real-data step.\nTo get it: {DOWNLOAD_HINT}.")
         return False
     _run("validate", str(data))
-    for model in ("cv", "kalman"):
+    for model in ("cv", "kalman", "trafficpredict"):
         _run("evaluate", "--model", model, "--data", str(data), "--split", "test", "--out", str(OUT), "--no-progress")
     return True
+
+
+def synthetic_step() -> None:
+    """Generate one simulated minute of the SUMO crossroad and score CV and TP on it."""
+    run = Path("runs/demo/crossroad")
+    _run("generate", "--scenario", "crossroad", "--duration", "60", "--seed", "1", "--out", str(run), "--overwrite", "--no-progress")
+    _run("stats", str(run))
+    for model in ("cv", "trafficpredict"):
+        _run("evaluate", "--model", model, "--data", str(run), "--out", str(OUT), "--name", f"{model}_crossroad_o4p6", "--no-progress")
+
+
+def sweep_step() -> None:
+    """The small stress-test sweep: crossroad and hw-intersection at two densities."""
+    from tpsim.sweep.run import run_demo_sweep
+
+    print("\n$ tpsim sweep --config sweeps/demo.toml", flush=True)
+    run_demo_sweep(progress=False)
 
 
 def main() -> int:
     """Run every demo step in order."""
     real_data_step()
-    print(f"\nDemo finished; results in {OUT}/")
+    synthetic_step()
+    sweep_step()
+    print(f"\nDemo finished: evaluations in {OUT}/, sweep report in results/sweeps/demo/report.md")
     return 0
 
 
