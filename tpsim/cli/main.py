@@ -19,7 +19,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, evaluate, sweep, plot, generate, stats, train, plan_eval):
+for _module in (validate, stats, generate, evaluate, train, sweep, plot, plan_eval):
     _module.register(app)
 
 
