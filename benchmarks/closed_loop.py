@@ -20,7 +20,7 @@ from tpsim.errors import TpsimError
 # (env id, densities, episodes, max steps per episode)
 RUNS = (
     ("tpsim/Crossroad-v0", (1.0, 2.0), 24, 80),
-    ("tpsim/IntersectionPredict-v0", (1.0, 2.0), 6, 40),
+    ("tpsim/IntersectionPredict-v0", (1.0, 2.0), 12, 40),
 )
 PREDICTORS = ("none", "cv", "trafficpredict", "oracle")
 COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.closed_loop"
