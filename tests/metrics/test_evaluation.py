@@ -8,7 +8,7 @@ import pytest
 from tpsim.datasets import cut_windows
 from tpsim.format import Tracks
 from tpsim.metrics import evaluate_windows, predictions_to_tracks
-from tpsim.models import make_predictor
+from tpsim.models import Predictor, make_predictor
 
 
 def _straight(n_frames: int = 10) -> Tracks:
@@ -38,7 +38,6 @@ def test_report_serialises_and_best_of_k() -> None:
     r = evaluate_windows(make_predictor("kalman"), ws, samples=5, seed=0)
     d = json.loads(json.dumps(r.to_dict()))
     assert d["samples"] == 5 and d["best_of"]["total"]["count"] == 2
-    assert d["best_of"]["total"]["ade"] <= d["groups"]["total"]["ade"] + 1e-9 or d["best_of"]["total"]["ade"] < 1.0
     assert "WSADE" in r.to_markdown()
     again = evaluate_windows(make_predictor("kalman"), ws, samples=5, seed=0)
     assert again.to_dict() == r.to_dict()
@@ -53,3 +52,24 @@ def test_predictions_export_layout() -> None:
     assert t.frame.min() == 4 and t.frame.max() == 9
     car = t.select(t.object_id == 1)
     assert np.allclose(car.x, 2.0 * np.arange(4, 10))
+
+
+class _TwoGuesses(Predictor):
+    """Mean is stand-still; samples are stand-still and the exact constant-velocity future."""
+
+    name = "two-guesses"
+
+    def predict(self, scene, pred):
+        return make_predictor("still").predict(scene, pred)
+
+    def sample(self, scene, pred, k, rng):
+        exact = make_predictor("cv").predict(scene, pred).mean
+        return np.stack([self.predict(scene, pred).mean, exact])
+
+
+def test_best_of_k_picks_the_closest_sample() -> None:
+    ws = cut_windows(_straight(), obs=4, pred=6)
+    r = evaluate_windows(_TwoGuesses(), ws, samples=2)
+    assert r.groups["vehicle"]["ade"] == pytest.approx(7.0)  # the mean stands still
+    assert r.best_of["total"]["ade"] == pytest.approx(0.0, abs=1e-12)
+    assert r.best_of["total"]["fde"] == pytest.approx(0.0, abs=1e-12)
