@@ -1,14 +1,19 @@
 """Accuracy on the real ApolloScape data: train TP, TP-NoCL, TP-NoSA, ED, SL, SA on the train
 split, score them and the physics baselines on the test split (paper's Table 2 layout).
 
-Command: nice -n 10 .venv/bin/python -m benchmarks.model_speed && nice -n 10 .venv/bin/python -m benchmarks.accuracy --ship
-(writes results/apolloscape.md and .json, the runs under runs/accuracy/, and with --ship the
-TP checkpoints tpsim/pretrained/trafficpredict_o{4,6}p6.safetensors)
+Command (the two settings run side by side, one thread each, on the 2-core machine):
+    .venv/bin/python -m benchmarks.model_speed
+    .venv/bin/python -m benchmarks.accuracy --ship --settings 4/6 --threads 1 &
+    .venv/bin/python -m benchmarks.accuracy --ship --settings 6/6 --threads 1; wait
+(writes results/apolloscape.md and .json, merging the settings run so far, the runs under
+runs/accuracy/, and with --ship the TP checkpoints tpsim/pretrained/trafficpredict_o{4,6}p6.safetensors).
+The training budget is a number of batches, not a wall-clock time, so the run is reproducible.
 """
 
 from __future__ import annotations
 
 import argparse
+import fcntl
 import json
 import time
 from pathlib import Path
@@ -100,7 +105,7 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
             f"- Speed (results/model_speed.md): one scene of 50 agents, obs 4 / pred 6, one CPU thread: "
             f"{speed['latency_ms']['neighbourhood']:.1f} ms with the class-pair neighbourhood, "
             f"{speed['latency_ms']['full']:.1f} ms with the full graph (target 50 ms); one epoch of the real "
-            f"train split ({speed['epoch']['batches']} batches of 8 scenes, 2 threads): {speed['epoch']['seconds']:.0f} s "
+            f"train split ({speed['epoch']['batches']} batches of 8 scenes, {speed['epoch'].get('threads', 2)} thread(s)): {speed['epoch']['seconds']:.0f} s "
             f"(target 120 s)."
         )
     return out
@@ -111,40 +116,52 @@ def main() -> None:
     ap.add_argument("--data", type=Path, default=None)
     ap.add_argument("--settings", default="4/6,6/6")
     ap.add_argument("--models", default=",".join(LEARNED))
-    ap.add_argument("--epochs", type=int, default=30)
+    ap.add_argument("--epochs", type=int, default=12)
     ap.add_argument("--batches-per-epoch", type=int, default=100, help="an 'epoch' here is this many batches")
-    ap.add_argument("--minutes-graph", type=float, default=4.0, help="wall-clock cap per run of TP, TP-NoCL, TP-NoSA, SA")
-    ap.add_argument("--minutes-rnn", type=float, default=2.0, help="wall-clock cap per run of ED and SL")
+    ap.add_argument("--threads", type=int, default=2, help="torch threads (1 when two settings run side by side)")
     ap.add_argument("--teacher-start", type=float, default=0.0)
     ap.add_argument("--runs", type=Path, default=Path("runs/accuracy"))
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--ship", action="store_true", help="copy the TP checkpoints into tpsim/pretrained (float16)")
+    ap.add_argument("--report-only", action="store_true",
+                    help="train nothing: rewrite apolloscape.md and the closing note from apolloscape.json and model_speed.json")
     args = ap.parse_args()
-    torch.set_num_threads(2)
+    torch.set_num_threads(args.threads)
     data = args.data or apollo_dir() / "prediction_train"
     train_tracks, test_tracks = load_split(data, "train"), load_split(data, "test")
     models = [m for m in args.models.split(",") if m]
     doc: dict = {
         "data": str(data), "settings": {},
-        "training_note": (f"at most {args.epochs} epochs of {args.batches_per_epoch} batches of 8 scenes, capped at "
-                          f"{args.minutes_graph} min of wall time per run for the graph models (TP, TP-NoCL, TP-NoSA, SA) "
-                          f"and {args.minutes_rnn} min for ED and SL (the machine's 2 cores are shared, so the cap, not "
-                          f"the epoch count, ends most runs and the batch counts differ between runs), on the train "
-                          f"split minus every 8th train file (validation); Adam lr 1e-3 with staircase decay 0.9 per "
-                          f"epoch, gradient clip 10, rotation augmentation, teacher forcing {args.teacher_start} -> 0, "
-                          f"seed {args.seed}; best epoch by validation ADE."),
+        "training_note": (f"{args.epochs} epochs of {args.batches_per_epoch} batches of 8 scenes for every model (the same "
+                          f"budget for all, counted in batches so that the run is reproducible), on the train split minus "
+                          f"every 8th train file (validation); Adam lr 1e-3 with staircase decay 0.9 per epoch, gradient clip "
+                          f"10, inputs and outputs in each agent's frame, loss = mean displacement error of the rollout + "
+                          f"Gaussian NLL of the output head's sigmas (TrainConfig defaults), teacher forcing "
+                          f"{args.teacher_start} -> 0, seed {args.seed}; best epoch by validation ADE."),
     }
     json_path, md_path = args.out / "apolloscape.json", args.out / "apolloscape.md"
+    args.out.mkdir(parents=True, exist_ok=True)
+    args.runs.mkdir(parents=True, exist_ok=True)
 
     def flush() -> None:
-        speed_path = args.out / "model_speed.json"
-        speed = json.loads(speed_path.read_text()) if speed_path.exists() else None
-        doc["closing"] = closing(doc, speed)
-        args.out.mkdir(parents=True, exist_ok=True)
-        write_atomic(json_path, (json.dumps(doc, indent=2, sort_keys=True) + "\n").encode())
-        write_atomic(md_path, markdown(doc).encode())
+        # settings may run in separate processes: merge ours into what the file holds, under a lock
+        with open(args.runs / "apolloscape.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            merged = json.loads(json_path.read_text()) if json_path.exists() else {}
+            settings = {**merged.get("settings", {}), **doc["settings"]}
+            full = {**doc, "settings": {k: settings[k] for k in sorted(settings)}}
+            speed_path = args.out / "model_speed.json"
+            speed = json.loads(speed_path.read_text()) if speed_path.exists() else None
+            full["closing"] = closing(full, speed)
+            write_atomic(json_path, (json.dumps(full, indent=2, sort_keys=True) + "\n").encode())
+            write_atomic(md_path, markdown(full).encode())
 
+    if args.report_only:
+        doc = json.loads(json_path.read_text())
+        flush()
+        print(md_path.read_text())
+        return
     for setting in args.settings.split(","):
         obs, pred = (int(v) for v in setting.split("/"))
         windows = [w for t in test_tracks for w in cut_windows(t, obs, pred)]
@@ -155,8 +172,7 @@ def main() -> None:
             doc["normalisation"] = rep.to_dict()["normalisation"]
         flush()
         for kind in models:
-            minutes = args.minutes_rnn if kind in ("ed", "sl") else args.minutes_graph
-            cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=args.epochs, seed=args.seed, max_minutes=minutes,
+            cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=args.epochs, seed=args.seed,
                               max_batches=args.batches_per_epoch, teacher_start=args.teacher_start)
             run = args.runs / f"{kind}_o{obs}p{pred}"
             t0 = time.monotonic()

@@ -53,9 +53,10 @@ def latency_ms(predictor, scene: Scene, pred: int, repeats: int = 30) -> float:
     return 1000 * statistics.median(times)
 
 
-def epoch_seconds(data: Path, kind: str = "trafficpredict", batches: int = 60) -> dict:
-    """Time of ``batches`` training batches, extrapolated to one epoch of the real train split."""
-    torch.set_num_threads(2)
+def epoch_seconds(data: Path, kind: str = "trafficpredict", batches: int = 60, threads: int = 2) -> dict:
+    """Time of ``batches`` training batches (the loss of ``TrainConfig``'s defaults), extrapolated to
+    one epoch of the real train split."""
+    torch.set_num_threads(threads)
     cfg = TrainConfig(model=kind)
     train_tracks, _ = split_train_val(load_split(data, "train"), cfg.val_every)
     wins = windows_of(train_tracks, cfg.obs, cfg.pred, stride=1)
@@ -68,13 +69,14 @@ def epoch_seconds(data: Path, kind: str = "trafficpredict", batches: int = 60) -
     t0 = time.perf_counter()
     for b in range(batches):
         idx = order[b * 8:(b + 1) * 8]
-        loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg.pred, rng.uniform(0, 6.28, len(idx)),
-                                torch.from_numpy(rng.random(len(idx)) < 0.5))
+        loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg.pred, rng.uniform(0, 6.28, len(idx)), None,
+                                cfg.ade_weight, cfg.observed_weight, cfg.nll_weight, None, cfg.nll_trains_mean)
         opt.zero_grad()
         loss.backward()
         opt.step()
     per = (time.perf_counter() - t0) / batches
-    return {"batches": total, "windows": len(wins), "seconds_per_batch": per, "seconds": per * total, "measured_batches": batches}
+    return {"batches": total, "windows": len(wins), "seconds_per_batch": per, "seconds": per * total,
+            "measured_batches": batches, "threads": threads}
 
 
 def main() -> None:
@@ -91,13 +93,15 @@ def main() -> None:
         model = build_model("trafficpredict", {"full_graph": full})
         lat[label] = latency_ms(LearnedPredictor(model), scene, 6)
     lat["cv"] = latency_ms(ConstantVelocity(), scene, 6)
-    epoch = epoch_seconds(data)
-    result = {"scene_agents": scene.n_agents, "obs": 4, "pred": 6, "latency_ms": lat, "epoch": epoch,
+    # torch's intra-op threads pay off only for large operations; TP's are small, so both are timed
+    by_threads = {str(n): epoch_seconds(data, threads=n) for n in (1, 2)}
+    epoch = min(by_threads.values(), key=lambda e: e["seconds"])
+    result = {"scene_agents": scene.n_agents, "obs": 4, "pred": 6, "latency_ms": lat, "epoch": epoch, "epoch_by_threads": by_threads,
               "ratio_tp_over_cv": lat["neighbourhood"] / lat["cv"]}
     md = "\n".join([
         "# TrafficPredict speed",
         "",
-        "Command: `nice -n 10 .venv/bin/python -m benchmarks.model_speed`",
+        "Command: `.venv/bin/python -m benchmarks.model_speed` (on an otherwise idle machine)",
         "",
         f"Single scene of {scene.n_agents} agents (mixed classes, 100 m x 100 m), obs 4 / pred 6, one CPU thread, median of 30 calls:",
         "",
@@ -110,9 +114,11 @@ def main() -> None:
         f"Ratio TP (neighbourhood) / CV: {result['ratio_tp_over_cv']:.0f}. Target: at most 50 ms.",
         "",
         f"One training epoch of the real train split (without the validation files): {epoch['windows']} windows, "
-        f"{epoch['batches']} batches of 8 scenes, 2 threads: {epoch['seconds_per_batch'] * 1000:.0f} ms per batch "
-        f"(mean of {epoch['measured_batches']}) -> {epoch['seconds']:.0f} s per epoch (target 120 s). "
-        "The machine is shared with other jobs, so this is an upper bound.",
+        f"{epoch['batches']} batches of 8 scenes, the default loss, mean of {epoch['measured_batches']} batches: "
+        + ", ".join(f"{n} thread{'s' if n != '1' else ''} {e['seconds_per_batch'] * 1000:.0f} ms per batch -> {e['seconds']:.0f} s"
+                    for n, e in by_threads.items())
+        + f" per epoch; best {epoch['seconds']:.0f} s ({epoch['threads']} thread{'s' if epoch['threads'] != 1 else ''}; "
+        "target 120 s). The machine may be shared with other jobs, so these are upper bounds.",
         "",
     ])
     args.out.mkdir(parents=True, exist_ok=True)

@@ -89,3 +89,25 @@ def test_untrained_model_is_constant_velocity():
     torch.manual_seed(0)
     p = LearnedPredictor(build_model("trafficpredict", TINY)).predict(s, 6).mean
     np.testing.assert_allclose(p, ConstantVelocity().predict(s, 6).mean, atol=1e-4)
+
+
+@pytest.mark.parametrize("kind", ["trafficpredict", "ed", "sl"])
+def test_rotation_equivariance_in_agent_frames(kind):
+    """With agent frames, turning the scene turns the predictions (means and Gaussians) with it."""
+    s = _scene()
+    a = 0.7
+    rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+    sr = Scene(positions=s.positions @ rot.T, present=s.present, object_type=s.object_type,
+               object_id=s.object_id, heading=s.heading)
+    pr = _predictor(kind)
+    p, q = pr.predict(s, 6), pr.predict(sr, 6)
+    cur = s.current
+    np.testing.assert_allclose(p.mean[cur] @ rot.T, q.mean[cur], atol=1e-3)
+
+    def cov(g):
+        sx, sy, r = g[..., 2], g[..., 3], g[..., 4]
+        return np.stack([np.stack([sx * sx, r * sx * sy], -1), np.stack([r * sx * sy, sy * sy], -1)], -2)
+    np.testing.assert_allclose(rot @ cov(p.gaussian[cur]) @ rot.T, cov(q.gaussian[cur]), rtol=1e-3, atol=1e-4)
+    # the scene-frame variant is not rotation-equivariant: the test above is not vacuous
+    pr_scene = _predictor(kind, agent_frame=False)
+    assert not np.allclose(pr_scene.predict(s, 6).mean[cur] @ rot.T, pr_scene.predict(sr, 6).mean[cur], atol=1e-3)

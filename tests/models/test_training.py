@@ -16,7 +16,7 @@ def _cfg(**kw):
 
 
 def test_short_training_lowers_loss(tmp_path):
-    s = train(_cfg(), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    s = train(_cfg(lr=3e-3), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
     h = s["history"]
     assert len(h) == 4 and h[-1]["train_loss"] < h[0]["train_loss"]
     assert (tmp_path / "run" / "best.safetensors").exists() and (tmp_path / "run" / "log.json").exists()
@@ -41,3 +41,25 @@ def test_validation_files_are_carved_from_train():
     tr, val = split_train_val(_tracks(), 3)
     assert [t.source for t in val] == ["tiny_2_frame.txt"] and len(tr) == 2
     assert np.all([t.source != "tiny_2_frame.txt" for t in tr])
+
+
+def test_challenge_weights_match_the_metrics():
+    from tpsim.format.tracks import Category
+    from tpsim.metrics.displacement import CATEGORY_WEIGHTS
+    from tpsim.models.training import CHALLENGE_WEIGHTS
+
+    assert CHALLENGE_WEIGHTS == tuple(CATEGORY_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE))
+
+
+def test_select_by_wsade_records_per_class_validation(tmp_path):
+    import pytest
+
+    from tpsim.errors import TpsimError
+
+    s = train(_cfg(epochs=2, lr=3e-3, select_by="wsade"), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    h = s["history"]
+    assert all(np.isfinite(r["val_wsade"]) for r in h)
+    best = min(range(len(h)), key=lambda i: h[i]["val_wsade"])
+    assert s["best_epoch"] == best + 1 and s["best_val_score"] == h[best]["val_wsade"]
+    with pytest.raises(TpsimError, match="select_by"):
+        TrainConfig(select_by="fde")

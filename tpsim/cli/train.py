@@ -19,9 +19,12 @@ def train(
     seed: int = typer.Option(0, help="Seed (initialisation, order, augmentation)."),
     batch_size: int = typer.Option(8, min=1, help="Scenes per batch."),
     lr: float = typer.Option(1e-3, help="Initial learning rate (staircase decay per epoch)."),
-    max_minutes: float = typer.Option(None, help="Stop after this many minutes (at the end of a batch)."),
+    max_batches: int = typer.Option(None, min=1, help="Batches per epoch at most (a reproducible budget)."),
+    max_minutes: float = typer.Option(None, help="Stop after this many minutes (at the end of a batch; not reproducible)."),
     threads: int = typer.Option(2, min=1, help="CPU threads for torch."),
     full_graph: bool = typer.Option(False, help="Spatial edges between all agents instead of the class-pair radius (TP family)."),
+    scene_frame: bool = typer.Option(False, help="The paper's scene-frame inputs instead of each agent's own frame."),
+    paper_loss: bool = typer.Option(False, help="The paper's loss: Gaussian NLL on means and sigmas alike."),
     out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
     resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
@@ -41,9 +44,12 @@ def train(
     data = require_data(data or default_data())
     torch.set_num_threads(threads)
     out = out or Path("runs") / f"{model}_o{obs}p{pred}"
-    hparams = {"full_graph": True} if full_graph and KINDS[model][0] == "tp" else {}
+    hparams: dict = {"full_graph": True} if full_graph and KINDS[model][0] == "tp" else {}
+    if scene_frame:
+        hparams["agent_frame"] = False
+    loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
-                      max_minutes=max_minutes, hparams=hparams)
+                      max_batches=max_batches, max_minutes=max_minutes, hparams=hparams, **loss)
     tracks = load_split(data, split)
     summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
                            data={"source": str(data), "split": split})

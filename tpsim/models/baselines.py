@@ -11,12 +11,12 @@ import numpy as np
 import torch
 from torch import nn
 
-from tpsim.models.core import DISP_SCALE, MultiLSTMCell, StepModel, masked
+from tpsim.models.core import DISP_SCALE, MultiLSTMCell, StepConfig, StepModel, masked
 from tpsim.models.graph import N_CLASSES, Graph
 
 
 @dataclass
-class EDConfig:
+class EDConfig(StepConfig):
     hidden: int = 64
     embed: int = 64
 
@@ -43,16 +43,16 @@ class EncoderDecoder(StepModel):
         m = g.batch * g.n
         return {"h": torch.zeros(m, self.config.hidden), "c": torch.zeros(m, self.config.hidden)}
 
-    def step(self, state, g, t, pos, disp, active, edge_active):
+    def step(self, state, g, t, rel, disp, active, edge_active):
         x = torch.relu(self.emb(disp / DISP_SCALE))
         cell = self.enc if t < g.obs else self.dec
         h, c = cell(x, (state["h"], state["c"]), torch.zeros(x.shape[0], dtype=torch.long))
         h, c = masked(h, state["h"], active), masked(c, state["c"], active)
-        return {"h": h, "c": c}, self.out(h)
+        return {"h": h, "c": c}, h
 
 
 @dataclass
-class SLConfig:
+class SLConfig(StepConfig):
     hidden: int = 64
     embed: int = 64
     grid: int = 4  # cells per side of the occupancy grid
@@ -85,13 +85,12 @@ class SocialLSTM(StepModel):
         m = g.batch * g.n
         return {"h": torch.zeros(m, self.config.hidden), "c": torch.zeros(m, self.config.hidden)}
 
-    def step(self, state, g, t, pos, disp, active, edge_active):
+    def step(self, state, g, t, rel, disp, active, edge_active):
         c = self.config
-        m = pos.shape[0]
+        m = disp.shape[0]
         hprev = state["h"]
         social = torch.zeros(m * c.grid * c.grid, c.hidden)
         if g.src.numel():
-            rel = pos[g.dst] - pos[g.src]
             half = c.grid * c.cell / 2
             ij = torch.floor((rel + half) / c.cell).long()
             inside = edge_active & (ij >= 0).all(dim=1) & (ij < c.grid).all(dim=1)
@@ -102,4 +101,4 @@ class SocialLSTM(StepModel):
         x = torch.cat([torch.relu(self.emb(disp / DISP_SCALE)), torch.relu(self.pool_emb(social))], dim=1)
         h, cc = self.lstm(x, (hprev, state["c"]), torch.zeros(m, dtype=torch.long))
         h, cc = masked(h, hprev, active), masked(cc, state["c"], active)
-        return {"h": h, "c": cc}, self.out(h)
+        return {"h": h, "c": cc}, h

@@ -6,23 +6,30 @@ batch by one frame; ``rollout`` drives the steps over the observed frames and th
 model its own predicted positions (or, in training, the true ones where teacher forcing is on).
 Each step outputs a bivariate Gaussian over the next position whose mean is the current
 position plus the current displacement plus a learned correction (a constant-velocity prior).
+
+With ``agent_frame`` (the default) each agent sees the world in its own frame, fixed for the
+window: x along its last observed direction of motion. Its displacements, the relative
+positions on its spatial edges, its mean correction and its Gaussian are expressed in that
+frame and turned back to the scene's frame on output. The models then learn along-track and
+cross-track motion once instead of for every direction (see results/tp_experiments.md).
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 
 from tpsim.models.graph import N_CLASSES, Graph
 
+MIN_HEADING_STEP = 0.05  # [m]: shorter last displacements give the direction of the whole observation
+
 DISP_SCALE = 1.0  # [m] per frame: displacements enter the networks in metres per 0.5 s
 REL_SCALE = 10.0  # [m]: relative positions on spatial edges are divided by this
-# the mean correction is integrated twice over a rollout (it changes the displacement fed back), so
-# its raw output is scaled down to keep Adam's first steps from throwing the model off the CV prior
-CORRECTION_SCALE = 0.1  # [m per unit of raw output]
 LOG_SIGMA_MIN, LOG_SIGMA_MAX = math.log(0.01), math.log(50.0)  # [m]
+RHO_MAX = 0.95
 
 
 class MultiLinear(nn.Module):
@@ -88,10 +95,58 @@ def segment_softmax(score: torch.Tensor, seg: torch.Tensor, mask: torch.Tensor, 
     return ex / den[seg].clamp_min(1e-12)
 
 
+@dataclass
+class StepConfig:
+    """Options every learned model shares (its own config dataclass extends this)."""
+
+    agent_frame: bool = True  # inputs and outputs in each agent's frame (see the module docstring)
+    # [m per unit of raw output]. The correction is integrated twice over a rollout (it changes the
+    # displacement fed back); in scene frames with the paper's NLL, 0.1 was needed to keep Adam's first
+    # steps from throwing the model off the CV prior; in agent frames 1.0 trains faster and stays stable
+    correction_scale: float = 1.0
+
+
+def agent_frames(pos: torch.Tensor, present: torch.Tensor) -> torch.Tensor:
+    """``[M, 2, 2]`` rotations from the scene's frame into each agent's frame.
+
+    ``pos`` ``[M, obs, 2]``, ``present`` ``[M, obs]``. The agent's x axis is its last observed
+    displacement, or, when that is shorter than ``MIN_HEADING_STEP`` or missing, the displacement
+    from its first to its last observed position; an agent that has not moved keeps the scene's axes.
+    """
+    m, obs = present.shape
+    d = torch.zeros(m, 2)
+    if obs >= 2:
+        both = present[:, -1] & present[:, -2]
+        d = torch.where(both.unsqueeze(1), pos[:, -1] - pos[:, -2], d)
+        first = pos[torch.arange(m), present.to(torch.int64).argmax(dim=1)]
+        whole = torch.where(present[:, -1:], pos[:, -1] - first, torch.zeros_like(d))
+        d = torch.where((d.norm(dim=1) < MIN_HEADING_STEP).unsqueeze(1), whole, d)
+    ang = torch.where(d.norm(dim=1) > 1e-6, torch.atan2(d[:, 1], d[:, 0]), torch.zeros(m))
+    c, s = torch.cos(ang), torch.sin(ang)
+    return torch.stack([torch.stack([c, s], dim=1), torch.stack([-s, c], dim=1)], dim=1)
+
+
+def rotate(v: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
+    """``rot @ v`` row by row (``v`` ``[M, 2]``, ``rot`` ``[M, 2, 2]``); ``v`` itself when ``rot`` is None."""
+    return v if rot is None else torch.einsum("mij,mj->mi", rot, v)
+
+
+def gaussian_to_scene(local: torch.Tensor, rot: torch.Tensor) -> torch.Tensor:
+    """``[M, 3]`` (sigma_x, sigma_y, rho) of a Gaussian in the agent frames -> the scene's frame."""
+    sx, sy, rho = local[:, 0], local[:, 1], local[:, 2]
+    cov = torch.stack([torch.stack([sx * sx, rho * sx * sy], 1), torch.stack([rho * sx * sy, sy * sy], 1)], 1)
+    world = rot.transpose(1, 2) @ cov @ rot
+    wx, wy = world[:, 0, 0].sqrt(), world[:, 1, 1].sqrt()
+    # a narrow ellipse turned by 45 degrees has |rho| -> 1, where the NLL is ill-conditioned
+    wr = (world[:, 0, 1] / (wx * wy)).clamp(-RHO_MAX, RHO_MAX)
+    return torch.stack([wx, wy, wr], dim=1)
+
+
 class StepModel(nn.Module):
     """A model advanced one frame at a time over a ``Graph``; subclasses give ``init_state``/``step``."""
 
     kind = "step"
+    config: StepConfig
 
     def zero_output(self, head: nn.Module) -> None:
         """Start at the constant-velocity prior with unit sigmas: the output head begins at zero
@@ -107,20 +162,27 @@ class StepModel(nn.Module):
         raise NotImplementedError
 
     def step(
-        self, state: dict[str, torch.Tensor], g: Graph, t: int, pos: torch.Tensor, disp: torch.Tensor,
+        self, state: dict[str, torch.Tensor], g: Graph, t: int, rel: torch.Tensor, disp: torch.Tensor,
         active: torch.Tensor, edge_active: torch.Tensor,
     ) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
-        """One frame: ``pos``/``disp`` ``[M, 2]`` metres, ``active`` ``[M]``, ``edge_active`` ``[E]``;
-        returns the new state and ``[M, 5]`` raw outputs (mean correction, log sigmas, rho)."""
+        """One frame: ``disp`` ``[M, 2]`` each agent's displacement [m], ``rel`` ``[E, 2]`` the
+        position of ``dst`` relative to ``src`` [m] (both in the agent frames when ``agent_frame``),
+        ``active`` ``[M]``, ``edge_active`` ``[E]``; returns the new state and ``[M, H]`` the final
+        hidden state, which ``head`` maps to the outputs."""
         raise NotImplementedError
+
+    def head(self, h: torch.Tensor, g: Graph) -> torch.Tensor:
+        """``[M, 5]`` raw outputs of hidden ``h``: mean correction, log sigmas, rho (in the agent frames)."""
+        return self.out(h)
 
     def rollout(
         self, g: Graph, pred: int, teacher: torch.Tensor | None = None, generator: torch.Generator | None = None,
-        observed: bool = False,
+        observed: bool = False, detach_spread: bool = False,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """``([B, N, pred, 5], [B, N, pred, 2])``: the Gaussian (mu_x, mu_y, sigma_x, sigma_y, rho)
         of each future position given the previous ones, and the path taken (the means, or the
-        draws), metres relative to ``g.origin``. With ``observed`` the Gaussians of the one-step
+        draws), metres relative to ``g.origin``. With ``detach_spread`` the sigmas and rho come from
+        the hidden state detached: a loss on them trains the output head only, not the network. With ``observed`` the Gaussians of the one-step
         predictions made inside the observed frames come first: ``[B, N, obs - 1 + pred, 5]``.
 
         After the observed frames the model is fed its own means; with ``teacher`` ``[B]`` bool the
@@ -134,6 +196,9 @@ class StepModel(nn.Module):
         cur = present[:, obs - 1]
         tf = None if teacher is None else teacher.view(b, 1).expand(b, n).reshape(m)
         state = self.init_state(g)
+        rot = agent_frames(pos[:, :obs], present[:, :obs]) if self.config.agent_frame else None
+        rot_src = None if rot is None else rot[g.src]
+        scale = self.config.correction_scale
         prev = torch.zeros(m, 2)
         prev_ok = torch.zeros(m, dtype=torch.bool)
         nxt = torch.zeros(m, 2)
@@ -146,18 +211,21 @@ class StepModel(nn.Module):
                 if tf is not None and t < t_all:
                     p = torch.where((tf & present[:, t]).unsqueeze(1), pos[:, t], p)
             disp = torch.where((prev_ok & act).unsqueeze(1), p - prev, torch.zeros_like(p))
-            if g.src.numel():
-                d = (p[g.dst] - p[g.src]).norm(dim=1)
-                edge_act = act[g.src] & act[g.dst] & (d < g.radius)
-            else:
-                edge_act = torch.zeros(0, dtype=torch.bool)
-            state, raw = self.step(state, g, t, p, disp, act, edge_act)
+            rel = p[g.dst] - p[g.src]
+            edge_act = act[g.src] & act[g.dst] & (rel.norm(dim=1) < g.radius)
+            state, h = self.step(state, g, t, rotate(rel, rot_src), rotate(disp, rot), act, edge_act)
             prev, prev_ok = p, act
             if t >= obs - 1 or observed:
-                mu = p + disp + CORRECTION_SCALE * raw[:, :2]
-                ls = raw[:, 2:4].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX)
-                rho = 0.95 * torch.tanh(raw[:, 4:5])
-                out = torch.cat([mu, ls.exp(), rho], dim=1)
+                raw = self.head(h, g)
+                if detach_spread:
+                    raw = torch.cat([raw[:, :2], self.head(h.detach(), g)[:, 2:]], dim=1)
+                corr = scale * raw[:, :2]
+                spread = torch.cat([raw[:, 2:4].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(), RHO_MAX * torch.tanh(raw[:, 4:5])], 1)
+                if rot is not None:
+                    corr = rotate(corr, rot.transpose(1, 2))
+                    spread = gaussian_to_scene(spread, rot)
+                mu = p + disp + corr
+                out = torch.cat([mu, spread], dim=1)
                 outs.append(out)
             if t >= obs - 1:
                 nxt = mu if generator is None else _draw(out, generator)

@@ -17,6 +17,7 @@ from tpsim.models.core import (
     REL_SCALE,
     MultiLinear,
     MultiLSTMCell,
+    StepConfig,
     StepModel,
     masked,
     segment_softmax,
@@ -25,7 +26,7 @@ from tpsim.models.graph import N_CLASSES, Graph, default_radius
 
 
 @dataclass
-class TPConfig:
+class TPConfig(StepConfig):
     """Hyper-parameters (sizes from the paper's implementation details)."""
 
     edge_hidden: int = 128
@@ -79,6 +80,9 @@ class TrafficPredict(StepModel):
         cls = g.category.reshape(-1)
         return cls if self.groups > 1 else torch.zeros_like(cls)
 
+    def head(self, h: torch.Tensor, g: Graph) -> torch.Tensor:
+        return self.out(h, self._group(g))
+
     def init_state(self, g: Graph) -> dict[str, torch.Tensor]:
         c = self.config
         m, e = g.batch * g.n, g.src.numel()
@@ -96,11 +100,11 @@ class TrafficPredict(StepModel):
             })
         return s
 
-    def step(self, state, g, t, pos, disp, active, edge_active):
+    def step(self, state, g, t, rel, disp, active, edge_active):
         c = self.config
         grp = self._group(g)
         cls = g.category.reshape(-1)
-        m = pos.shape[0]
+        m = disp.shape[0]
         relu = torch.relu
         # temporal edge (the agent's own motion), weights per class
         te = relu(self.tem_emb(disp / DISP_SCALE, grp))
@@ -109,7 +113,7 @@ class TrafficPredict(StepModel):
         # spatial edges, one shared set of weights; messages from dst to src
         src, dst = g.src, g.dst
         if src.numel():
-            rel = (pos[dst] - pos[src]) / REL_SCALE
+            rel = rel / REL_SCALE
             feat = rel
             if c.class_pairs:
                 pair = nn.functional.one_hot(cls[src] * N_CLASSES + cls[dst], N_CLASSES * N_CLASSES).to(rel.dtype)
@@ -140,7 +144,7 @@ class TrafficPredict(StepModel):
             h2 = h1
         new["h"] = masked(h2, state["h"], active)
         new["c"] = masked(cc, state["c"], active)
-        return new, self.out(h2, grp)
+        return new, h2
 
     def _category(self, state, g, h1, cc, active):
         """Super node per class per scene: instances -> super node -> guidance h2 per instance."""

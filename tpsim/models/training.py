@@ -21,7 +21,7 @@ import torch
 from tpsim.datasets.windows import Window, cut_windows
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
-from tpsim.format.tracks import Tracks, category_of
+from tpsim.format.tracks import CATEGORY_NAMES, Tracks, category_of
 from tpsim.models.checkpoint import (
     load_model,
     make_header,
@@ -32,6 +32,10 @@ from tpsim.models.checkpoint import (
 from tpsim.models.core import StepModel, gaussian_nll, loss_mask, observed_mask
 from tpsim.models.graph import graph_of_windows
 from tpsim.models.zoo import build_model
+
+# the challenge's WSADE weights of vehicle, pedestrian, bicycle (tpsim.metrics.CATEGORY_WEIGHTS,
+# which this layer must not import; tests/models/test_training.py checks they agree)
+CHALLENGE_WEIGHTS = (0.20, 0.58, 0.22)
 
 
 @dataclass
@@ -56,11 +60,18 @@ class TrainConfig:
     max_batches: int | None = None  # batches per epoch cap (deterministic)
     nll_weight: float = 1.0  # loss = nll_weight * NLL + ade_weight * mean displacement error [m]
     ade_weight: float = 1.0
+    # False: the NLL trains only the output head's sigmas and rho (means and hidden states detached)
+    # and the displacement error alone trains the network; with the NLL on everything (the paper's
+    # loss) no model left constant velocity (results/tp_experiments.md)
+    nll_trains_mean: bool = False
     observed_weight: float = 0.0  # weight of the one-step NLL inside the observed frames
     # target share of the loss per class (vehicle, pedestrian, bicycle): the challenge's WSADE
     # weights (0.20, 0.58, 0.22); each point is weighted by share / (the class's share of training
     # points). None: every point alike (the default: the share did not help, see results/tp_experiments.md)
     class_share: tuple[float, float, float] | None = None
+    # validation score that picks the best epoch: "ade" (every future point alike) or "wsade" (the
+    # per-class ADEs weighted by class_share, or by the challenge's weights when that is None)
+    select_by: str = "ade"
     hparams: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -69,6 +80,10 @@ class TrainConfig:
         if unknown:
             raise TpsimError(f"unknown training option(s): {', '.join(unknown)}")
         return cls(**d)
+
+    def __post_init__(self) -> None:
+        if self.select_by not in ("ade", "wsade"):
+            raise TpsimError(f"select_by must be 'ade' or 'wsade', not {self.select_by!r}")
 
 
 def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks], list[Tracks]]:
@@ -89,15 +104,18 @@ def windows_of(tracks: Sequence[Tracks], obs: int, pred: int, stride: int | None
 def batch_loss(
     model: StepModel, windows: Sequence[Window], pred: int, rotation=None, teacher=None, ade_weight: float = 0.0,
     observed_weight: float = 0.0, nll_weight: float = 1.0, class_weight: torch.Tensor | None = None,
+    nll_trains_mean: bool = True,
 ) -> tuple[torch.Tensor, torch.Tensor, int]:
     """(loss, summed displacement error [m], count) over the loss positions of ``windows``.
 
     The loss is ``nll_weight`` times the mean Gaussian NLL plus ``ade_weight`` times the mean displacement error of
     the means (the NLL alone lets the model widen its sigmas rather than move its means), plus
     ``observed_weight`` times the one-step NLL inside the observed frames (free extra signal).
+    Without ``nll_trains_mean`` the NLL sees the means and the network's hidden states detached, so
+    it fits only the output head's sigmas and rho and the displacement error alone trains the network.
     """
     g = graph_of_windows(windows, model.radius(), rotation)
-    gauss, _ = model.rollout(g, pred, teacher=teacher, observed=observed_weight > 0)
+    gauss, _ = model.rollout(g, pred, teacher=teacher, observed=observed_weight > 0, detach_spread=not nll_trains_mean)
     if observed_weight > 0:
         o = g.obs - 1
         om = observed_mask(g)
@@ -110,13 +128,14 @@ def batch_loss(
         zero = gauss.sum() * 0
         return zero, zero.detach(), 0
     dist = (gauss[..., :2] - target).norm(dim=-1)[mask]
+    g_nll = gauss if nll_trains_mean else torch.cat([gauss[..., :2].detach(), gauss[..., 2:]], dim=-1)
     if class_weight is None:
-        nll = gaussian_nll(gauss, target)[mask].mean()
+        nll = gaussian_nll(g_nll, target)[mask].mean()
         ade = dist.mean()
     else:
         w = class_weight[g.category].unsqueeze(-1).expand_as(mask)[mask]
         w = w / w.sum()
-        nll = (gaussian_nll(gauss, target)[mask] * w).sum()
+        nll = (gaussian_nll(g_nll, target)[mask] * w).sum()
         ade = (dist * w).sum()
     loss = nll_weight * nll + ade_weight * ade if ade_weight else nll
     if observed_weight > 0:
@@ -124,19 +143,36 @@ def batch_loss(
     return loss, dist.sum().detach(), n
 
 
-def evaluate_loss(model: StepModel, windows: Sequence[Window], pred: int, batch_size: int = 32) -> dict[str, float]:
-    """Validation: mean NLL and ADE [m] of the rollout on its own means."""
+def evaluate_loss(
+    model: StepModel, windows: Sequence[Window], pred: int, batch_size: int = 32,
+    weights: Sequence[float] = CHALLENGE_WEIGHTS,
+) -> dict[str, float]:
+    """Validation: mean NLL and ADE [m] of the rollout on its own means, the ADE per class, and
+    ``wsade``, the per-class ADEs weighted by ``weights`` (vehicle, pedestrian, bicycle; rescaled
+    over the classes present)."""
     model.eval()
-    tot_nll = tot_err = 0.0
-    count = 0
+    tot_nll = 0.0
+    err, cnt = np.zeros(3), np.zeros(3)
     with torch.no_grad():
         for lo in range(0, len(windows), batch_size):
-            nll, err, n = batch_loss(model, windows[lo:lo + batch_size], pred)
-            tot_nll += float(nll) * n
-            tot_err += float(err)
-            count += n
+            g = graph_of_windows(windows[lo:lo + batch_size], model.radius())
+            gauss, _ = model.rollout(g, pred)
+            target = g.pos[:, :, g.obs:g.obs + pred]
+            mask = loss_mask(g, pred)
+            if not mask.any():
+                continue
+            tot_nll += float(gaussian_nll(gauss, target)[mask].sum())
+            dist = (gauss[..., :2] - target).norm(dim=-1)
+            cat = g.category.unsqueeze(-1).expand_as(mask)[mask].numpy()
+            np.add.at(err, cat, dist[mask].double().numpy())
+            np.add.at(cnt, cat, 1)
     model.train()
-    return {"nll": tot_nll / max(count, 1), "ade": tot_err / max(count, 1), "points": count}
+    n = cnt.sum()
+    ade_c = np.where(cnt > 0, err / np.maximum(cnt, 1), np.nan)
+    w = np.where(cnt > 0, np.asarray(weights, dtype=float), 0.0)
+    wsade = float(np.nansum(w * ade_c) / w.sum()) if w.sum() > 0 else float("nan")
+    return {"nll": tot_nll / max(n, 1), "ade": float(err.sum() / max(n, 1)), "points": int(n), "wsade": wsade,
+            **{f"ade_{name}": float(v) for name, v in zip(CATEGORY_NAMES[:3], ade_c, strict=True)}}
 
 
 def _optim_tensors(opt: torch.optim.Optimizer) -> tuple[dict[str, torch.Tensor], dict[str, Any]]:
@@ -197,7 +233,8 @@ def train(
     summary: dict[str, Any] = {
         "data": {**(data or {}), "train": data_summary(train_tracks), "val": data_summary(val_tracks),
                  "train_windows": len(train_w), "val_windows": len(val_w)},
-        "config": asdict(cfg), "history": [], "best_epoch": None, "best_val_ade": None, "epochs_done": 0,
+        "config": asdict(cfg), "history": [], "best_epoch": None, "best_val_ade": None, "best_val_score": None,
+        "epochs_done": 0,
     }
     with torch.random.fork_rng(devices=[]):
         torch.manual_seed(cfg.seed)
@@ -216,7 +253,7 @@ def train(
         prev = header.get("training", {})
         if prev.get("config", {}).get("model") != cfg.model:
             raise TpsimError(f"{out}: the run to resume trained {prev.get('config', {}).get('model')!r}, not {cfg.model!r}")
-        summary.update({k: prev[k] for k in ("history", "best_epoch", "best_val_ade", "epochs_done") if k in prev})
+        summary.update({k: prev[k] for k in ("history", "best_epoch", "best_val_ade", "best_val_score", "epochs_done") if k in prev})
         start = int(summary["epochs_done"])
         log(f"resuming {cfg.model} after epoch {start}")
     write_atomic(out / "config.json", (json.dumps(asdict(cfg), indent=2, sort_keys=True) + "\n").encode())
@@ -244,7 +281,8 @@ def train(
             idx = order[bi * cfg.batch_size:(bi + 1) * cfg.batch_size]
             rot = rng.uniform(0, 2 * np.pi, len(idx)) if cfg.rotate else None
             teacher = torch.from_numpy(rng.random(len(idx)) < p_teacher)
-            loss, _, n = batch_loss(model, [train_w[i] for i in idx], cfg.pred, rot, teacher, cfg.ade_weight, cfg.observed_weight, cfg.nll_weight, cw)
+            loss, _, n = batch_loss(model, [train_w[i] for i in idx], cfg.pred, rot, teacher, cfg.ade_weight, cfg.observed_weight, cfg.nll_weight, cw,
+                                 cfg.nll_trains_mean)
             if n == 0:
                 continue
             opt.zero_grad()
@@ -261,17 +299,22 @@ def train(
                 break
         if bar is not None:
             bar.close()
-        val = evaluate_loss(model, val_w, cfg.pred) if val_w else {"nll": float("nan"), "ade": float("nan"), "points": 0}
+        nan = float("nan")
+        val = (evaluate_loss(model, val_w, cfg.pred, weights=cfg.class_share or CHALLENGE_WEIGHTS) if val_w
+               else {"nll": nan, "ade": nan, "wsade": nan, "points": 0})
         rec = {"epoch": epoch + 1, "lr": lr, "teacher": p_teacher, "train_loss": tot / max(cnt, 1), "batches": cnt,
-               "seconds": round(time.monotonic() - te, 1), "val_nll": val["nll"], "val_ade": val["ade"]}
+               "seconds": round(time.monotonic() - te, 1), "val_nll": val["nll"], "val_ade": val["ade"],
+               "val_wsade": val["wsade"]}
         summary["history"].append(rec)
         summary["epochs_done"] = epoch + 1
         log(f"{cfg.model} epoch {epoch + 1}: train loss {rec['train_loss']:.3f}  val nll {val['nll']:.3f}  "
-            f"val ADE {val['ade']:.3f} m  ({rec['seconds']} s)")
-        best = summary["best_val_ade"]
-        improved = best is None or (val["ade"] == val["ade"] and val["ade"] < best) or not val_w
+            f"val ADE {val['ade']:.3f} m  val WSADE {val['wsade']:.3f} m  ({rec['seconds']} s)")
+        score = val[cfg.select_by]
+        best = summary.get("best_val_score")
+        improved = best is None or (score == score and score < best) or not val_w
         if improved:
-            summary["best_epoch"], summary["best_val_ade"] = epoch + 1, val["ade"] if val_w else None
+            summary["best_epoch"] = epoch + 1
+            summary["best_val_ade"], summary["best_val_score"] = (val["ade"], score) if val_w else (None, None)
         header = make_header(model, cfg.obs, cfg.pred, summary)
         if improved:
             save_checkpoint(out / "best.safetensors", model, header)

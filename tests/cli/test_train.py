@@ -1,0 +1,47 @@
+"""`tpsim train` end to end on a tiny hand-made folder, then `tpsim evaluate` on its checkpoint."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import torch
+
+from tests.models.conftest import make_tracks
+from tpsim.cli.main import main
+from tpsim.format.io import write_tracks
+
+
+@pytest.fixture
+def tiny_folder(tmp_path: Path) -> Path:
+    folder = tmp_path / "data"
+    folder.mkdir()
+    for i in range(3):
+        write_tracks(make_tracks(seed=i, source=f"tiny_{i}_frame.txt"), folder / f"tiny_{i}_frame.txt")
+    return folder
+
+
+@pytest.mark.parametrize("flags", [[], ["--scene-frame", "--paper-loss"]])
+def test_train_then_evaluate(tiny_folder: Path, tmp_path: Path, flags: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    args = ["train", "--model", "ed", "--data", str(tiny_folder), "--split", "all", "--epochs", "2",
+            "--max-batches", "2", "--threads", "1", "--out", str(out), "--no-progress", *flags]
+    assert main(args) == 0
+    cfg = json.loads((out / "config.json").read_text())
+    assert cfg["max_batches"] == 2
+    assert cfg["nll_trains_mean"] == ("--paper-loss" in flags)
+    assert cfg["hparams"].get("agent_frame", True) == ("--scene-frame" not in flags)
+    log = json.loads((out / "log.json").read_text())
+    assert [h["batches"] for h in log["history"]] == [2, 2]
+    capsys.readouterr()
+    assert main(["evaluate", "--model", str(out / "best.safetensors"), "--data", str(tiny_folder), "--no-progress",
+                 "--out", str(tmp_path / "eval")]) == 0
+    assert "WSADE" in capsys.readouterr().out
+
+
+def test_train_unknown_model_is_one_line_error(tiny_folder: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["train", "--model", "nope", "--data", str(tiny_folder)]) != 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "unknown model 'nope'" in err[0]
