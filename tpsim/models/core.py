@@ -181,9 +181,10 @@ class StepModel(nn.Module):
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """``([B, N, pred, 5], [B, N, pred, 2])``: the Gaussian (mu_x, mu_y, sigma_x, sigma_y, rho)
         of each future position given the previous ones, and the path taken (the means, or the
-        draws), metres relative to ``g.origin``. With ``detach_spread`` the sigmas and rho come from
-        the hidden state detached: a loss on them trains the output head only, not the network. With ``observed`` the Gaussians of the one-step
-        predictions made inside the observed frames come first: ``[B, N, obs - 1 + pred, 5]``.
+        draws), metres relative to ``g.origin``. With ``observed`` the Gaussians of the one-step
+        predictions made inside the observed frames come first: ``[B, N, obs - 1 + pred, 5]``. With
+        ``detach_spread`` the sigmas and rho come from the hidden state detached: a loss on them
+        trains the output head only, not the network.
 
         After the observed frames the model is fed its own means; with ``teacher`` ``[B]`` bool the
         true positions (where present in ``g.pos``) of those scenes instead; with ``generator`` a draw
