@@ -86,3 +86,17 @@ def test_cli_train_then_evaluate(tmp_path):
                "--no-progress", "--samples", "3"])
     assert rc == 0
     assert main(["train", "--model", "nope", "--data", str(data)]) == 1
+
+
+def test_checkpoint_from_before_agent_frames_keeps_its_frame(tmp_path):
+    """A header whose hparams predate agent frames loads as the scene-frame model it was trained as."""
+    model = build_model("ed", {**TINY_BASE, "agent_frame": False, "correction_scale": 0.1})
+    header = make_header(model, 4, 6)
+    header["hparams"] = {k: v for k, v in header["hparams"].items() if k not in ("agent_frame", "correction_scale")}
+    path = tmp_path / "old.safetensors"
+    save_checkpoint(path, model, header)
+    loaded, _ = load_model(path)
+    assert loaded.config.agent_frame is False and loaded.config.correction_scale == 0.1
+    fresh = tmp_path / "new.safetensors"
+    save_checkpoint(fresh, build_model("ed", TINY_BASE), make_header(build_model("ed", TINY_BASE), 4, 6))
+    assert load_model(fresh)[0].config.agent_frame is True
