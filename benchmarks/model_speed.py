@@ -69,8 +69,7 @@ def epoch_seconds(data: Path, kind: str = "trafficpredict", batches: int = 60, t
     t0 = time.perf_counter()
     for b in range(batches):
         idx = order[b * 8:(b + 1) * 8]
-        loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg.pred, rng.uniform(0, 6.28, len(idx)), None,
-                                cfg.ade_weight, cfg.observed_weight, cfg.nll_weight, None, cfg.nll_trains_mean)
+        loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg, rng.uniform(0, 6.28, len(idx)))
         opt.zero_grad()
         loss.backward()
         opt.step()

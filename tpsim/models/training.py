@@ -102,18 +102,19 @@ def windows_of(tracks: Sequence[Tracks], obs: int, pred: int, stride: int | None
 
 
 def batch_loss(
-    model: StepModel, windows: Sequence[Window], pred: int, rotation=None, teacher=None, ade_weight: float = 0.0,
-    observed_weight: float = 0.0, nll_weight: float = 1.0, class_weight: torch.Tensor | None = None,
-    nll_trains_mean: bool = True,
+    model: StepModel, windows: Sequence[Window], cfg: TrainConfig, rotation: np.ndarray | None = None,
+    teacher: torch.Tensor | None = None, class_weight: torch.Tensor | None = None,
 ) -> tuple[torch.Tensor, torch.Tensor, int]:
     """(loss, summed displacement error [m], count) over the loss positions of ``windows``.
 
-    The loss is ``nll_weight`` times the mean Gaussian NLL plus ``ade_weight`` times the mean displacement error of
-    the means (the NLL alone lets the model widen its sigmas rather than move its means), plus
-    ``observed_weight`` times the one-step NLL inside the observed frames (free extra signal).
-    Without ``nll_trains_mean`` the NLL sees the means and the network's hidden states detached, so
-    it fits only the output head's sigmas and rho and the displacement error alone trains the network.
+    The loss is ``cfg.nll_weight`` times the mean Gaussian NLL plus ``cfg.ade_weight`` times the mean
+    displacement error of the means, plus ``cfg.observed_weight`` times the one-step NLL inside the
+    observed frames. Without ``cfg.nll_trains_mean`` the NLL sees the means and the network's hidden
+    states detached, so it fits only the output head's sigmas and rho and the displacement error
+    alone trains the network.
     """
+    pred, ade_weight, nll_weight = cfg.pred, cfg.ade_weight, cfg.nll_weight
+    observed_weight, nll_trains_mean = cfg.observed_weight, cfg.nll_trains_mean
     g = graph_of_windows(windows, model.radius(), rotation)
     gauss, _ = model.rollout(g, pred, teacher=teacher, observed=observed_weight > 0, detach_spread=not nll_trains_mean)
     if observed_weight > 0:
@@ -281,8 +282,7 @@ def train(
             idx = order[bi * cfg.batch_size:(bi + 1) * cfg.batch_size]
             rot = rng.uniform(0, 2 * np.pi, len(idx)) if cfg.rotate else None
             teacher = torch.from_numpy(rng.random(len(idx)) < p_teacher)
-            loss, _, n = batch_loss(model, [train_w[i] for i in idx], cfg.pred, rot, teacher, cfg.ade_weight, cfg.observed_weight, cfg.nll_weight, cw,
-                                 cfg.nll_trains_mean)
+            loss, _, n = batch_loss(model, [train_w[i] for i in idx], cfg, rot, teacher, cw)
             if n == 0:
                 continue
             opt.zero_grad()
