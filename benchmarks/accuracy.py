@@ -5,9 +5,13 @@ Command (the two settings run side by side, one thread each, on the 2-core machi
     .venv/bin/python -m benchmarks.model_speed
     .venv/bin/python -m benchmarks.accuracy --ship --settings 4/6 --threads 1 &
     .venv/bin/python -m benchmarks.accuracy --ship --settings 6/6 --threads 1; wait
-(writes results/apolloscape.md and .json, merging the settings run so far, the runs under
-runs/accuracy/, and with --ship the TP checkpoints tpsim/pretrained/trafficpredict_o{4,6}p6.safetensors).
-The training budget is a number of batches, not a wall-clock time, so the run is reproducible.
+    .venv/bin/python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed --seeds 1,2 --threads 1 &
+    .venv/bin/python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed --seeds 1,2 --threads 1; wait
+(writes results/apolloscape.md and .json, merging what each run adds into what the file holds, the
+runs under runs/accuracy/, and with --ship the TP checkpoints
+tpsim/pretrained/trafficpredict_o{4,6}p6.safetensors). Seed 0 fills the main table (and is the one
+shipped); every seed, 0 included, goes into the table of seeds. The training budget is a number of
+batches, not a wall-clock time, so the run is reproducible.
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ from __future__ import annotations
 import argparse
 import fcntl
 import json
+import statistics
 import time
 from pathlib import Path
 
@@ -33,6 +38,13 @@ from tpsim.models.zoo import LABELS
 LEARNED = ("ed", "sl", "sa", "tp-nocl", "tp-nosa", "trafficpredict")
 PHYSICS = ("still", "cv", "cv-window", "kalman")
 CATS = ("pedestrian", "bicycle", "vehicle", "total")  # the paper's row order
+MAIN_SEED = 0
+MERGED = ("models", "training", "seeds")  # parts of a setting that a run adds to rather than replaces
+
+
+def _seed_row(report: dict) -> dict:
+    return {"wsade": report["wsade"], "wsfde": report["wsfde"],
+            **{f"ade_{c}": report["groups"][c]["ade"] for c in ("vehicle", "pedestrian", "bicycle")}}
 
 
 def _table(results: dict[str, dict], models: list[str], key: str, digits: int) -> list[str]:
@@ -51,11 +63,28 @@ def _table(results: dict[str, dict], models: list[str], key: str, digits: int) -
     return lines
 
 
+def _seed_stats(rows: dict) -> tuple[list[float], float, float]:
+    """WSADE per seed (in seed order), their mean and sample standard deviation."""
+    vals = [rows[k]["wsade"] for k in sorted(rows, key=int)]
+    return vals, statistics.mean(vals), statistics.stdev(vals) if len(vals) > 1 else 0.0
+
+
+def _seed_line(kind: str, rows: dict, cv: float) -> str:
+    vals, mean, sd = _seed_stats(rows)
+    peds = [rows[k]["ade_pedestrian"] for k in sorted(rows, key=int)]
+    return (f"| {LABELS.get(kind, kind)} ({', '.join(sorted(rows, key=int))}) | {' / '.join(f'{v:.3f}' for v in vals)} | "
+            f"{mean:.3f} | {sd:.3f} | {100 * (mean - cv) / cv:+.1f} % | {' / '.join(f'{v:.3f}' for v in peds)} |")
+
+
 def markdown(doc: dict) -> str:
     lines = [
         "# TrafficPredict and baselines on ApolloScape (real test split)",
         "",
-        "Command: `nice -n 10 .venv/bin/python -m benchmarks.model_speed && nice -n 10 .venv/bin/python -m benchmarks.accuracy --ship`",
+        "Commands (benchmarks/accuracy.py):",
+        "",
+        "```",
+        *(line.strip() for line in __doc__.splitlines() if line.startswith("    .venv/")),
+        "```",
         "",
         f"Training: {doc['training_note']}",
         "",
@@ -74,6 +103,12 @@ def markdown(doc: dict) -> str:
                       for m in LEARNED if m in res.get("training", {})]
         if train_rows:
             lines += ["", "| model | batches | epochs | best epoch | val ADE [m] | train seconds |", "|---|---|---|---|---|---|", *train_rows]
+        seed_rows = [_seed_line(kind, res["seeds"][kind], res["models"]["cv"]["wsade"])
+                     for kind in LEARNED if len(res.get("seeds", {}).get(kind, {})) > 1]
+        if seed_rows:
+            lines += ["", "### seeds (the same budget; seed 0 is the table's)", "",
+                      "| model | WSADE per seed [m] | mean | sd | mean vs CV | pedestrian ADE per seed [m] |",
+                      "|---|---|---|---|---|---|", *seed_rows]
         lines.append("")
     lines += ["## Closing note", ""] + doc.get("closing", []) + [""]
     return "\n".join(lines)
@@ -93,6 +128,14 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
             f"({100 * (tp - cv) / cv:+.1f} %; target -10 %: {'met' if tp <= 0.9 * cv else 'not met'}). "
             f"Ordering by WSADE: {order}."
         )
+        seeds = res.get("seeds", {})
+        if len(seeds.get("trafficpredict", {})) > 1:
+            parts = []
+            for kind in ("trafficpredict", *(k for k in LEARNED if k != "trafficpredict")):
+                if len(seeds.get(kind, {})) > 1:
+                    vals, mean, sd = _seed_stats(seeds[kind])
+                    parts.append(f"{LABELS.get(kind, kind)} {mean:.3f} (sd {sd:.3f}, {100 * (mean - cv) / cv:+.1f} % vs CV)")
+            out.append(f"  Over {len(seeds['trafficpredict'])} seeds, mean WSADE: " + ", ".join(parts) + ".")
         paper = ms.get("tp-nosa", {}).get("wsade"), ms.get("tp-nocl", {}).get("wsade")
         if None not in paper:
             out.append(
@@ -122,7 +165,7 @@ def main() -> None:
     ap.add_argument("--teacher-start", type=float, default=0.0)
     ap.add_argument("--runs", type=Path, default=Path("runs/accuracy"))
     ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--seeds", default="0", help="training seeds; seed 0 fills the main table and is the one shipped")
     ap.add_argument("--ship", action="store_true", help="copy the TP checkpoints into tpsim/pretrained (float16)")
     ap.add_argument("--report-only", action="store_true",
                     help="train nothing: rewrite apolloscape.md and the closing note from apolloscape.json and model_speed.json")
@@ -131,6 +174,7 @@ def main() -> None:
     data = args.data or apollo_dir() / "prediction_train"
     train_tracks, test_tracks = load_split(data, "train"), load_split(data, "test")
     models = [m for m in args.models.split(",") if m]
+    seeds = [int(v) for v in args.seeds.split(",") if v]
     doc: dict = {
         "data": str(data), "settings": {},
         "training_note": (f"{args.epochs} epochs of {args.batches_per_epoch} batches of 8 scenes for every model (the same "
@@ -138,7 +182,8 @@ def main() -> None:
                           f"every 8th train file (validation); Adam lr 1e-3 with staircase decay 0.9 per epoch, gradient clip "
                           f"10, inputs and outputs in each agent's frame, loss = mean displacement error of the rollout + "
                           f"Gaussian NLL of the output head's sigmas (TrainConfig defaults), teacher forcing "
-                          f"{args.teacher_start} -> 0, seed {args.seed}; best epoch by validation ADE."),
+                          f"{args.teacher_start} -> 0, seed {MAIN_SEED} (other seeds: the table of seeds); best epoch by "
+                          f"validation ADE."),
     }
     json_path, md_path = args.out / "apolloscape.json", args.out / "apolloscape.md"
     args.out.mkdir(parents=True, exist_ok=True)
@@ -149,7 +194,12 @@ def main() -> None:
         with open(args.runs / "apolloscape.lock", "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
             merged = json.loads(json_path.read_text()) if json_path.exists() else {}
-            settings = {**merged.get("settings", {}), **doc["settings"]}
+            settings = merged.get("settings", {})
+            for key, ours in doc["settings"].items():
+                base = settings.get(key, {})
+                settings[key] = {**base, **ours, **{part: {**base.get(part, {}), **ours.get(part, {})} for part in MERGED}}
+                for kind, rows in ours.get("seeds", {}).items():
+                    settings[key]["seeds"][kind] = {**base.get("seeds", {}).get(kind, {}), **rows}
             full = {**doc, "settings": {k: settings[k] for k in sorted(settings)}}
             speed_path = args.out / "model_speed.json"
             speed = json.loads(speed_path.read_text()) if speed_path.exists() else None
@@ -165,32 +215,36 @@ def main() -> None:
     for setting in args.settings.split(","):
         obs, pred = (int(v) for v in setting.split("/"))
         windows = [w for t in test_tracks for w in cut_windows(t, obs, pred)]
-        res = doc["settings"][setting] = {"obs": obs, "pred": pred, "windows": len(windows), "models": {}, "training": {}}
+        res = doc["settings"][setting] = {"obs": obs, "pred": pred, "windows": len(windows), "models": {}, "training": {},
+                                          "seeds": {}}
         for name in PHYSICS:
             rep = evaluate_windows(make_predictor(name, obs, pred), windows)
             res["models"][name] = rep.to_dict()
             doc["normalisation"] = rep.to_dict()["normalisation"]
         flush()
-        for kind in models:
-            cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=args.epochs, seed=args.seed,
-                              max_batches=args.batches_per_epoch, teacher_start=args.teacher_start)
-            run = args.runs / f"{kind}_o{obs}p{pred}"
-            t0 = time.monotonic()
-            summary = train(cfg, train_tracks, run, progress=False, data={"source": "apolloscape prediction_train, split train"})
-            seconds = time.monotonic() - t0
-            model, header = load_model(run / "best.safetensors")
-            rep = evaluate_windows(LearnedPredictor(model, header, name=kind), windows)
-            res["models"][kind] = rep.to_dict()
-            res["training"][kind] = {"epochs_done": summary["epochs_done"], "best_epoch": summary["best_epoch"],
-                                     "batches": sum(h["batches"] for h in summary["history"]),
-                                     "best_val_ade": summary["best_val_ade"], "seconds": seconds,
-                                     "history": summary["history"], "stopped_early": summary.get("stopped_early")}
-            print(f"{setting} {kind}: WSADE {rep.wsade:.3f} (cv {res['models']['cv']['wsade']:.3f})", flush=True)
-            if args.ship and kind == "trafficpredict":
-                target = pretrained_path(kind, obs, pred)
-                target.parent.mkdir(parents=True, exist_ok=True)
-                save_checkpoint(target, model, {**header, "name": "trafficpredict"}, half=True)
-            flush()
+        for seed in seeds:
+            for kind in models:
+                cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=args.epochs, seed=seed,
+                                  max_batches=args.batches_per_epoch, teacher_start=args.teacher_start)
+                run = args.runs / (f"{kind}_o{obs}p{pred}" + ("" if seed == MAIN_SEED else f"_s{seed}"))
+                t0 = time.monotonic()
+                summary = train(cfg, train_tracks, run, progress=False, data={"source": "apolloscape prediction_train, split train"})
+                seconds = time.monotonic() - t0
+                model, header = load_model(run / "best.safetensors")
+                rep = evaluate_windows(LearnedPredictor(model, header, name=kind), windows)
+                res["seeds"].setdefault(kind, {})[str(seed)] = _seed_row(rep.to_dict())
+                print(f"{setting} {kind} seed {seed}: WSADE {rep.wsade:.3f} (cv {res['models']['cv']['wsade']:.3f})", flush=True)
+                if seed == MAIN_SEED:
+                    res["models"][kind] = rep.to_dict()
+                    res["training"][kind] = {"epochs_done": summary["epochs_done"], "best_epoch": summary["best_epoch"],
+                                             "batches": sum(h["batches"] for h in summary["history"]),
+                                             "best_val_ade": summary["best_val_ade"], "seconds": seconds,
+                                             "history": summary["history"], "stopped_early": summary.get("stopped_early")}
+                    if args.ship and kind == "trafficpredict":
+                        target = pretrained_path(kind, obs, pred)
+                        target.parent.mkdir(parents=True, exist_ok=True)
+                        save_checkpoint(target, model, {**header, "name": "trafficpredict"}, half=True)
+                flush()
     flush()
     print(md_path.read_text())
 

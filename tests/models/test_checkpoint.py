@@ -100,3 +100,14 @@ def test_checkpoint_from_before_agent_frames_keeps_its_frame(tmp_path):
     fresh = tmp_path / "new.safetensors"
     save_checkpoint(fresh, build_model("ed", TINY_BASE), make_header(build_model("ed", TINY_BASE), 4, 6))
     assert load_model(fresh)[0].config.agent_frame is True
+
+
+def test_checkpoint_from_before_the_shared_base_keeps_independent_class_weights(tmp_path):
+    model = build_model("trafficpredict", {**TINY, "shared_base": False})
+    header = make_header(model, 4, 6)
+    del header["hparams"]["shared_base"]
+    path = tmp_path / "old.safetensors"
+    save_checkpoint(path, model, header)
+    loaded, _ = load_model(path)
+    assert loaded.config.shared_base is False
+    assert build_model("trafficpredict", TINY).config.shared_base is True

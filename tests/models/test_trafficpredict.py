@@ -13,7 +13,7 @@ def _predictor(kind: str, **extra) -> LearnedPredictor:
     hp = TINY if KINDS[kind][0] == "tp" else TINY_BASE
     model = build_model(kind, {**hp, **extra})
     for p in model.out.parameters():  # the head starts at zero (pure CV prior): make the network matter
-        torch.nn.init.normal_(p, std=0.3)
+        torch.nn.init.normal_(p, std=0.2)
     return LearnedPredictor(model)
 
 
@@ -111,3 +111,21 @@ def test_rotation_equivariance_in_agent_frames(kind):
     # the scene-frame variant is not rotation-equivariant: the test above is not vacuous
     pr_scene = _predictor(kind, agent_frame=False)
     assert not np.allclose(pr_scene.predict(s, 6).mean[cur] @ rot.T, pr_scene.predict(sr, 6).mean[cur], atol=1e-3)
+
+
+@pytest.mark.parametrize("shared", [True, False])
+def test_per_class_weights_with_a_shared_base(shared):
+    """With a shared base every class starts from the same map, and a batch with no row of a class
+    still moves that class's map (through the base); without it the class's map stays put."""
+    from tpsim.models.core import MultiLinear
+
+    torch.manual_seed(0)
+    layer = MultiLinear(3, 2, groups=3, shared=shared)
+    x = torch.randn(5, 3)
+    before = [layer(x, torch.full((5,), k)).detach() for k in range(3)]
+    assert torch.equal(before[0], before[1]) == shared
+    opt = torch.optim.SGD(layer.parameters(), lr=0.1)
+    layer(x, torch.zeros(5, dtype=torch.long)).sum().backward()
+    opt.step()
+    after = layer(x, torch.full((5,), 2)).detach()
+    assert torch.equal(after, before[2]) != shared

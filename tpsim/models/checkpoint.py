@@ -99,20 +99,22 @@ def _read_pt(path: Path) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
     return header, obj["state_dict"]
 
 
-LEGACY_STEP_OPTIONS = {"agent_frame": False, "correction_scale": 0.1}
+# what a checkpoint that does not record an option was trained with: options added later default to
+# something else, which would silently change an older model
+LEGACY_OPTIONS = {"agent_frame": False, "correction_scale": 0.1, "shared_base": False}
 
 
 def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]:
     """Rebuild the model of a checkpoint (float32, eval mode) and return it with its header."""
-    from tpsim.models.zoo import build_model
+    from tpsim.models.zoo import build_model, hparam_names
 
     header, tensors = read_tensors(path)
     if header.get("format") != FORMAT:
         raise TpsimError(f"{path}: unsupported checkpoint format {header.get('format')!r} (expected {FORMAT})")
-    # checkpoints written before agent frames existed record neither option: they ran in the scene
-    # frame with a 0.1 correction scale, which the current defaults would silently change
-    hparams = {**LEGACY_STEP_OPTIONS, **(header.get("hparams") or {})}
-    model = build_model(str(header.get("kind")), hparams)
+    kind = str(header.get("kind"))
+    known = hparam_names(kind)
+    legacy = {k: v for k, v in LEGACY_OPTIONS.items() if k in known}
+    model = build_model(kind, {**legacy, **(header.get("hparams") or {})})
     state = {k: v.float() if v.is_floating_point() else v for k, v in tensors.items()}
     try:
         model.load_state_dict(state, strict=True)

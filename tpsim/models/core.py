@@ -36,39 +36,53 @@ class MultiLinear(nn.Module):
     """``K`` linear maps; row ``m`` of the input goes through map ``group[m]``.
 
     Rows are split by group (a loop over the ``K`` classes, not over agents), so the cost is
-    that of one linear map over all rows.
+    that of one linear map over all rows. With ``shared`` map ``k`` is a map common to all groups
+    plus an offset of its own (``weight[k]``, starting at zero): every group's map is still its
+    own, but a rare group starts from, and keeps learning with, what all the rows teach.
     """
 
-    def __init__(self, n_in: int, n_out: int, groups: int, bias: bool = True) -> None:
+    def __init__(self, n_in: int, n_out: int, groups: int, bias: bool = True, shared: bool = False) -> None:
         super().__init__()
         self.groups, self.n_out = groups, n_out
         bound = 1.0 / math.sqrt(n_in)
         self.weight = nn.Parameter(torch.empty(groups, n_in, n_out).uniform_(-bound, bound))
         self.bias = nn.Parameter(torch.empty(groups, n_out).uniform_(-bound, bound)) if bias else None
+        self.shared_weight = self.shared_bias = None
+        if shared and groups > 1:
+            self.shared_weight = nn.Parameter(self.weight.detach()[0].clone())
+            nn.init.zeros_(self.weight)
+            if bias:
+                self.shared_bias = nn.Parameter(self.bias.detach()[0].clone())
+                nn.init.zeros_(self.bias)
 
     def forward(self, x: torch.Tensor, group: torch.Tensor) -> torch.Tensor:
         """``x`` ``[M, n_in]``, ``group`` ``[M]`` long -> ``[M, n_out]``."""
+        weight, bias = self.weight, self.bias
+        if self.shared_weight is not None:
+            weight = weight + self.shared_weight
+            bias = None if bias is None else bias + self.shared_bias
         if self.groups == 1:
-            y = x @ self.weight[0]
-            return y if self.bias is None else y + self.bias[0]
+            y = x @ weight[0]
+            return y if bias is None else y + bias[0]
         out = x.new_zeros(x.shape[0], self.n_out)
         for k in range(self.groups):
             rows = (group == k).nonzero().squeeze(1)
             if rows.numel() == 0:
                 continue
-            y = x[rows] @ self.weight[k]
-            out = out.index_copy(0, rows, y if self.bias is None else y + self.bias[k])
+            y = x[rows] @ weight[k]
+            out = out.index_copy(0, rows, y if bias is None else y + bias[k])
         return out
 
 
 class MultiLSTMCell(nn.Module):
-    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)`` ``[M, H]``."""
+    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)`` ``[M, H]``
+    (``shared``: as in ``MultiLinear``)."""
 
-    def __init__(self, n_in: int, hidden: int, groups: int) -> None:
+    def __init__(self, n_in: int, hidden: int, groups: int, shared: bool = False) -> None:
         super().__init__()
         self.hidden = hidden
-        self.x2g = MultiLinear(n_in, 4 * hidden, groups)
-        self.h2g = MultiLinear(hidden, 4 * hidden, groups, bias=False)
+        self.x2g = MultiLinear(n_in, 4 * hidden, groups, shared=shared)
+        self.h2g = MultiLinear(hidden, 4 * hidden, groups, bias=False, shared=shared)
 
     def forward(
         self, x: torch.Tensor, state: tuple[torch.Tensor, torch.Tensor], group: torch.Tensor

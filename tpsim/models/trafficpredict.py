@@ -38,6 +38,10 @@ class TPConfig(StepConfig):
     per_class: bool = True  # node and temporal-edge LSTMs per class (False: shared, as Social Attention)
     class_pairs: bool = True  # spatial-edge feature carries the encoding of the class pair
     full_graph: bool = False  # spatial edges between all pairs instead of the class-pair radius
+    # each class's weights = weights common to all classes + the class's own offset (MultiLinear's
+    # ``shared``); False: independent weights per class (the per-class LSTMs of rare classes then
+    # learn from their own agents only)
+    shared_base: bool = True
 
 
 class TrafficPredict(StepModel):
@@ -54,20 +58,21 @@ class TrafficPredict(StepModel):
         pair_dim = N_CLASSES * N_CLASSES if c.class_pairs else 0
         self.spa_emb = nn.Linear(2 + pair_dim, e)
         self.spa_lstm = MultiLSTMCell(e, eh, 1)
-        self.tem_emb = MultiLinear(2, e, k)
-        self.tem_lstm = MultiLSTMCell(e, eh, k)
+        sb = c.shared_base
+        self.tem_emb = MultiLinear(2, e, k, shared=sb)
+        self.tem_lstm = MultiLSTMCell(e, eh, k, shared=sb)
         self.att_q = nn.Linear(eh, c.attention, bias=False)
         self.att_k = nn.Linear(eh, c.attention, bias=False)
-        self.node_emb = MultiLinear(3, e, k)
+        self.node_emb = MultiLinear(3, e, k, shared=sb)
         self.att_emb = nn.Linear(2 * eh, e)
-        self.node_lstm = MultiLSTMCell(2 * e, nh, k)
+        self.node_lstm = MultiLSTMCell(2 * e, nh, k, shared=sb)
         if c.category_layer:
             self.st_emb = nn.Linear(nh, e)
             self.st_lstm = MultiLSTMCell(e, eh, 1)  # W_st, W_sup: one set for all super nodes
             self.sup_emb = nn.Linear(nh, e)
             self.sup_lstm = MultiLSTMCell(e + eh, nh, 1)
             self.guide = nn.Linear(2 * nh, nh)
-        self.out = MultiLinear(nh, 5, k)
+        self.out = MultiLinear(nh, 5, k, shared=sb)
         self.zero_output(self.out)
 
     def hparams(self) -> dict:

@@ -21,17 +21,28 @@ KINDS: dict[str, tuple[str, dict[str, Any]]] = {
 LABELS = {"trafficpredict": "TP", "tp-nocl": "TP-NoCL", "tp-nosa": "TP-NoSA", "ed": "ED", "sl": "SL", "sa": "SA"}
 
 
-def build_model(kind: str, hparams: dict[str, Any] | None = None) -> StepModel:
-    """A fresh model of ``kind`` (one of ``KINDS``); ``hparams`` override the defaults."""
+def _family(kind: str) -> tuple[type, type, dict[str, Any]]:
+    """(config class, model class, fixed hyper-parameters) of ``kind``."""
     from tpsim.models.baselines import EDConfig, EncoderDecoder, SLConfig, SocialLSTM
     from tpsim.models.trafficpredict import TPConfig, TrafficPredict
 
     if kind not in KINDS:
         raise TpsimError(f"unknown model kind {kind!r} (choose from {', '.join(KINDS)})")
     family, fixed = KINDS[kind]
-    params = {**(hparams or {}), **fixed}
     config_cls, model_cls = {"tp": (TPConfig, TrafficPredict), "ed": (EDConfig, EncoderDecoder), "sl": (SLConfig, SocialLSTM)}[family]
-    known = set(config_cls.__dataclass_fields__)
+    return config_cls, model_cls, fixed
+
+
+def hparam_names(kind: str) -> set[str]:
+    """The hyper-parameters a model of ``kind`` takes."""
+    return set(_family(kind)[0].__dataclass_fields__)
+
+
+def build_model(kind: str, hparams: dict[str, Any] | None = None) -> StepModel:
+    """A fresh model of ``kind`` (one of ``KINDS``); ``hparams`` override the defaults."""
+    config_cls, model_cls, fixed = _family(kind)
+    params = {**(hparams or {}), **fixed}
+    known = hparam_names(kind)
     unknown = sorted(set(params) - known)
     if unknown:
         raise TpsimError(f"model {kind!r}: unknown hyper-parameter(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})")
