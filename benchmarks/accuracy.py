@@ -63,6 +63,14 @@ def _table(results: dict[str, dict], models: list[str], key: str, digits: int) -
     return lines
 
 
+def _seeds_of(res: dict, kind: str) -> dict:
+    """Scores per seed of ``kind`` in a setting: the seeds table, and seed 0 from the main table."""
+    rows = dict(res.get("seeds", {}).get(kind, {}))
+    if kind in res["models"]:
+        rows.setdefault(str(MAIN_SEED), _seed_row(res["models"][kind]))
+    return rows
+
+
 def _seed_stats(rows: dict) -> tuple[list[float], float, float]:
     """WSADE per seed (in seed order), their mean and sample standard deviation."""
     vals = [rows[k]["wsade"] for k in sorted(rows, key=int)]
@@ -103,8 +111,8 @@ def markdown(doc: dict) -> str:
                       for m in LEARNED if m in res.get("training", {})]
         if train_rows:
             lines += ["", "| model | batches | epochs | best epoch | val ADE [m] | train seconds |", "|---|---|---|---|---|---|", *train_rows]
-        seed_rows = [_seed_line(kind, res["seeds"][kind], res["models"]["cv"]["wsade"])
-                     for kind in LEARNED if len(res.get("seeds", {}).get(kind, {})) > 1]
+        seed_rows = [_seed_line(kind, _seeds_of(res, kind), res["models"]["cv"]["wsade"])
+                     for kind in LEARNED if len(_seeds_of(res, kind)) > 1]
         if seed_rows:
             lines += ["", "### seeds (the same budget; seed 0 is the table's)", "",
                       "| model | WSADE per seed [m] | mean | sd | mean vs CV | pedestrian ADE per seed [m] |",
@@ -128,14 +136,14 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
             f"({100 * (tp - cv) / cv:+.1f} %; target -10 %: {'met' if tp <= 0.9 * cv else 'not met'}). "
             f"Ordering by WSADE: {order}."
         )
-        seeds = res.get("seeds", {})
-        if len(seeds.get("trafficpredict", {})) > 1:
+        seeds = {kind: _seeds_of(res, kind) for kind in ("trafficpredict", *(k for k in LEARNED if k != "trafficpredict"))}
+        if len(seeds["trafficpredict"]) > 1:
             parts = []
-            for kind in ("trafficpredict", *(k for k in LEARNED if k != "trafficpredict")):
-                if len(seeds.get(kind, {})) > 1:
-                    vals, mean, sd = _seed_stats(seeds[kind])
+            for kind, rows in seeds.items():
+                if len(rows) > 1:
+                    vals, mean, sd = _seed_stats(rows)
                     parts.append(f"{LABELS.get(kind, kind)} {mean:.3f} (sd {sd:.3f}, {100 * (mean - cv) / cv:+.1f} % vs CV)")
-            out.append(f"  Over {len(seeds['trafficpredict'])} seeds, mean WSADE: " + ", ".join(parts) + ".")
+            out.append(f"  Over seeds {', '.join(sorted(seeds['trafficpredict'], key=int))}, mean WSADE: " + ", ".join(parts) + ".")
         paper = ms.get("tp-nosa", {}).get("wsade"), ms.get("tp-nocl", {}).get("wsade")
         if None not in paper:
             out.append(

@@ -22,7 +22,7 @@ def tiny_folder(tmp_path: Path) -> Path:
     return folder
 
 
-@pytest.mark.parametrize("flags", [[], ["--scene-frame", "--paper-loss"]])
+@pytest.mark.parametrize("flags", [[], ["--scene-frame", "--paper-loss", "--ema", "0.9"]])
 def test_train_then_evaluate(tiny_folder: Path, tmp_path: Path, flags: list[str], capsys: pytest.CaptureFixture[str]) -> None:
     torch.set_num_threads(1)
     out = tmp_path / "run"
@@ -33,6 +33,8 @@ def test_train_then_evaluate(tiny_folder: Path, tmp_path: Path, flags: list[str]
     assert cfg["max_batches"] == 2
     assert cfg["nll_trains_mean"] == ("--paper-loss" in flags)
     assert cfg["hparams"].get("agent_frame", True) == ("--scene-frame" not in flags)
+    assert cfg["ema"] == (0.9 if "--ema" in flags else None)
+    assert (out / "last.ema.safetensors").exists() == ("--ema" in flags)
     log = json.loads((out / "log.json").read_text())
     assert [h["batches"] for h in log["history"]] == [2, 2]
     capsys.readouterr()
@@ -45,3 +47,14 @@ def test_train_unknown_model_is_one_line_error(tiny_folder: Path, capsys: pytest
     assert main(["train", "--model", "nope", "--data", str(tiny_folder)]) != 0
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "unknown model 'nope'" in err[0]
+
+
+def test_independent_class_weights_flag(tiny_folder: Path, tmp_path: Path) -> None:
+    from tpsim.models.checkpoint import load_model
+
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    assert main(["train", "--model", "tp-nocl", "--data", str(tiny_folder), "--split", "all", "--epochs", "1",
+                 "--max-batches", "1", "--threads", "1", "--out", str(out), "--no-progress", "--no-shared-base"]) == 0
+    model, _ = load_model(out / "best.safetensors")
+    assert model.config.shared_base is False and model.node_lstm.x2g.shared_weight is None

@@ -63,3 +63,21 @@ def test_select_by_wsade_records_per_class_validation(tmp_path):
     assert s["best_epoch"] == best + 1 and s["best_val_score"] == h[best]["val_wsade"]
     with pytest.raises(TpsimError, match="select_by"):
         TrainConfig(select_by="fde")
+
+
+def test_weight_average_is_saved_and_resumed(tmp_path):
+    """With ``ema`` the average (not the raw weights) is validated and kept, and a resumed run
+    continues the average exactly as an uninterrupted one."""
+    a = train(_cfg(epochs=2, ema=0.9), _tracks(), tmp_path / "a", progress=False, log=lambda m: None)
+    train(_cfg(epochs=1, ema=0.9), _tracks(), tmp_path / "b", progress=False, log=lambda m: None)
+    b = train(_cfg(epochs=2, ema=0.9), _tracks(), tmp_path / "b", resume=True, progress=False, log=lambda m: None)
+    assert a["history"][-1]["val_ade"] == b["history"][-1]["val_ade"]
+    _, avg_a = read_tensors(tmp_path / "a" / "last.ema.safetensors")
+    _, avg_b = read_tensors(tmp_path / "b" / "last.ema.safetensors")
+    _, raw = read_tensors(tmp_path / "a" / "last.safetensors")
+    for k in avg_a:
+        assert torch.equal(avg_a[k], avg_b[k]), k
+    assert any(not torch.equal(avg_a[k], raw[k]) for k in raw)
+    plain = train(_cfg(epochs=2), _tracks(), tmp_path / "c", progress=False, log=lambda m: None)
+    assert plain["history"][-1]["train_loss"] == a["history"][-1]["train_loss"]  # the average does not touch training
+    assert plain["history"][-1]["val_ade"] != a["history"][-1]["val_ade"]

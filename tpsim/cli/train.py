@@ -25,6 +25,10 @@ def train(
     full_graph: bool = typer.Option(False, help="Spatial edges between all agents instead of the class-pair radius (TP family)."),
     scene_frame: bool = typer.Option(False, help="The paper's scene-frame inputs instead of each agent's own frame."),
     paper_loss: bool = typer.Option(False, help="The paper's loss: Gaussian NLL on means and sigmas alike."),
+    shared_base: bool = typer.Option(True, help="TP family: per-class weights as a shared base plus class offsets "
+                                     "(--no-shared-base: independent weights per class)."),
+    ema: float = typer.Option(None, help="Keep an exponential moving average of the weights with this decay "
+                              "(e.g. 0.99) and validate and save the average."),
     out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
     resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
@@ -47,9 +51,11 @@ def train(
     hparams: dict = {"full_graph": True} if full_graph and KINDS[model][0] == "tp" else {}
     if scene_frame:
         hparams["agent_frame"] = False
+    if not shared_base and KINDS[model][0] == "tp":
+        hparams["shared_base"] = False
     loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
-                      max_batches=max_batches, max_minutes=max_minutes, hparams=hparams, **loss)
+                      max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, **loss)
     tracks = load_split(data, split)
     summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
                            data={"source": str(data), "split": split})

@@ -64,13 +64,17 @@ class MultiLinear(nn.Module):
         if self.groups == 1:
             y = x @ weight[0]
             return y if bias is None else y + bias[0]
+        # unbind once: indexing weight[k] per group would make backward fill a zero tensor of the
+        # whole weight for every group and call
+        weights = weight.unbind(0)
+        biases = None if bias is None else bias.unbind(0)
         out = x.new_zeros(x.shape[0], self.n_out)
         for k in range(self.groups):
             rows = (group == k).nonzero().squeeze(1)
             if rows.numel() == 0:
                 continue
-            y = x[rows] @ weight[k]
-            out = out.index_copy(0, rows, y if bias is None else y + bias[k])
+            y = x[rows] @ weights[k]
+            out = out.index_copy(0, rows, y if biases is None else y + biases[k])
         return out
 
 

@@ -72,6 +72,9 @@ class TrainConfig:
     # validation score that picks the best epoch: "ade" (every future point alike) or "wsade" (the
     # per-class ADEs weighted by class_share, or by the challenge's weights when that is None)
     select_by: str = "ade"
+    # decay of an exponential moving average of the weights, updated after every batch; the average
+    # is what is validated and saved as best.safetensors (None: the weights themselves)
+    ema: float | None = None
     hparams: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -84,6 +87,8 @@ class TrainConfig:
     def __post_init__(self) -> None:
         if self.select_by not in ("ade", "wsade"):
             raise TpsimError(f"select_by must be 'ade' or 'wsade', not {self.select_by!r}")
+        if self.ema is not None and not 0.0 < self.ema < 1.0:
+            raise TpsimError(f"ema must be a decay between 0 and 1, not {self.ema!r}")
 
 
 def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks], list[Tracks]]:
@@ -219,7 +224,8 @@ def train(
     data: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Train ``cfg.model`` on ``tracks``; writes ``last.safetensors``, ``last.optim.safetensors``,
-    ``best.safetensors`` (lowest validation ADE), ``config.json`` and ``log.json`` under ``out``.
+    ``best.safetensors`` (lowest validation ADE), ``config.json`` and ``log.json`` under ``out``
+    (with ``cfg.ema`` also ``last.ema.safetensors``, the running average that resuming continues).
 
     Returns the training summary stored in the checkpoints' header.
     """
@@ -242,7 +248,7 @@ def train(
         model = build_model(cfg.model, cfg.hparams)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, betas=(0.9, 0.999))
     start = 0
-    last, last_opt = out / "last.safetensors", out / "last.optim.safetensors"
+    last, last_opt, last_ema = out / "last.safetensors", out / "last.optim.safetensors", out / "last.ema.safetensors"
     if resume:
         if not last.exists() or not last_opt.exists():
             raise TpsimError(f"{out}: nothing to resume (no last.safetensors / last.optim.safetensors)")
@@ -257,6 +263,17 @@ def train(
         summary.update({k: prev[k] for k in ("history", "best_epoch", "best_val_ade", "best_val_score", "epochs_done") if k in prev})
         start = int(summary["epochs_done"])
         log(f"resuming {cfg.model} after epoch {start}")
+    average = None
+    if cfg.ema is not None:
+        from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
+
+        average = AveragedModel(model, multi_avg_fn=get_ema_multi_avg_fn(cfg.ema), use_buffers=True)
+        if resume and start > 0:
+            if not last_ema.exists():
+                raise TpsimError(f"{out}: nothing to resume the weight average from (no last.ema.safetensors)")
+            average.module.load_state_dict(load_model(last_ema)[0].state_dict())
+            average.n_averaged.fill_(1)  # the next update averages instead of copying
+    scored = model if average is None else average.module
     write_atomic(out / "config.json", (json.dumps(asdict(cfg), indent=2, sort_keys=True) + "\n").encode())
     model.train()
     t0 = time.monotonic()
@@ -289,6 +306,8 @@ def train(
             loss.backward()
             torch.nn.utils.clip_grad_value_(model.parameters(), cfg.clip)
             opt.step()
+            if average is not None:
+                average.update_parameters(model)
             tot += float(loss.detach())
             cnt += 1
             if bar is not None:
@@ -300,7 +319,7 @@ def train(
         if bar is not None:
             bar.close()
         nan = float("nan")
-        val = (evaluate_loss(model, val_w, cfg.pred, weights=cfg.class_share or CHALLENGE_WEIGHTS) if val_w
+        val = (evaluate_loss(scored, val_w, cfg.pred, weights=cfg.class_share or CHALLENGE_WEIGHTS) if val_w
                else {"nll": nan, "ade": nan, "wsade": nan, "points": 0})
         rec = {"epoch": epoch + 1, "lr": lr, "teacher": p_teacher, "train_loss": tot / max(cnt, 1), "batches": cnt,
                "seconds": round(time.monotonic() - te, 1), "val_nll": val["nll"], "val_ade": val["ade"],
@@ -317,8 +336,10 @@ def train(
             summary["best_val_ade"], summary["best_val_score"] = (val["ade"], score) if val_w else (None, None)
         header = make_header(model, cfg.obs, cfg.pred, summary)
         if improved:
-            save_checkpoint(out / "best.safetensors", model, header)
+            save_checkpoint(out / "best.safetensors", scored, header)
         save_checkpoint(last, model, header)
+        if average is not None:
+            save_checkpoint(last_ema, scored, header)
         tensors, meta = _optim_tensors(opt)
         save_tensors(last_opt, tensors, meta)
         write_atomic(out / "log.json", (json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n").encode())
