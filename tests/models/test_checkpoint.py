@@ -111,3 +111,8 @@ def test_checkpoint_from_before_the_shared_base_keeps_independent_class_weights(
     loaded, _ = load_model(path)
     assert loaded.config.shared_base is False
     assert build_model("trafficpredict", TINY).config.shared_base is True
+
+
+def test_shipped_checkpoints_stay_under_5_mb_in_total():
+    total = sum(pretrained_path("trafficpredict", obs, 6).stat().st_size for obs in (4, 6))
+    assert 0 < total < 5_000_000
