@@ -22,6 +22,7 @@ def main(argv: list[str] | None = None) -> None:
 
     from tpsim.datasets import apollo_dir, cut_windows, load_split
     from tpsim.format.tracks import CATEGORY_NAMES, category_of
+    from tpsim.metrics.displacement import displacement_errors
     from tpsim.models.registry import make_predictor
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -42,20 +43,17 @@ def main(argv: list[str] | None = None) -> None:
     print("|---|---|" + "---|" * len(labels))
     for tracks in load_split(apollo_dir() / "prediction_train", "test"):
         windows = cut_windows(tracks, args.obs, args.pred)
+        preds = [p.predict_batch([w.scene() for w in windows], args.pred) for p in predictors]
         err = [[] for _ in names]
         for wi, w in enumerate(windows):
             agents = np.nonzero(w.scored & (category_of(w.object_type) == cat))[0]
-            if not len(agents):
-                continue
-            scene = w.scene()
-            means = [p.predict(scene, args.pred).mean for p in predictors]
-            fut, present = w.positions[:, args.obs:], w.present[:, args.obs:]
-            for i in agents:
-                ade = [float(np.linalg.norm(m[i] - fut[i], axis=-1)[present[i]].mean()) for m in means]
-                for k, v in enumerate(ade):
-                    err[k].append(v)
+            # scored agents are present in every frame of the window: ADE = mean over the horizon
+            ade = [displacement_errors(pr[wi].mean[agents], w.future[agents]).mean(axis=1) for pr in preds]
+            for j, i in enumerate(agents):
+                for k in range(len(names)):
+                    err[k].append(float(ade[k][j]))
                 speed = 2 * np.linalg.norm(np.diff(w.positions[i, :args.obs], axis=0), axis=1)
-                rows.append((Path(tracks.source).name, wi, int(w.object_id[i]), speed, ade))
+                rows.append((Path(tracks.source).name, wi, int(w.object_id[i]), speed, [float(a[j]) for a in ade]))
         if err[0]:
             print(f"| {Path(tracks.source).name} | {len(err[0])} | " + " | ".join(f"{np.mean(e):.3f}" for e in err) + " |")
     if len(names) >= 2 and rows:
