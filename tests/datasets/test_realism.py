@@ -89,7 +89,7 @@ def test_compare_and_strict_json() -> None:
     text = json.dumps(data, allow_nan=False)  # NaN would raise here
     assert json.loads(text)["summaries"]["fast"]["vehicle"]["speed"]["median"] is None
     md = realism_markdown(r)
-    assert all(f"**{c}**" in md for c in CLASSES) and "| moving speed [m/s] | 1.00 / 1.00 | 2.00 / 2.00 | 1.00 |" in md
+    assert all(f"**{c}**" in md for c in CLASSES) and "| moving speed [m/s] | 1.00 / 1.00 | 2.00 / 2.00 | 1.00 |" in md and "\\|acceleration\\|" in md
 
 
 @pytest.mark.parametrize("shift", [0.0, 2.5])

@@ -245,5 +245,5 @@ def realism_markdown(r: Realism) -> str:
         header, rows = realism_rows(r, cls)
         text += f"\n**{cls}** (W1 to `{r.reference}`)\n\n"
         text += "| " + " | ".join(header) + " |\n|---|" + "---:|" * (len(header) - 1) + "\n"
-        text += "".join("| " + " | ".join(row) + " |\n" for row in rows)
+        text += "".join("| " + " | ".join(c.replace("|", "\\|") for c in row) + " |\n" for row in rows)
     return text

@@ -1,0 +1,210 @@
+"""Realism report: the real ApolloScape train split beside SUMO crossroad and highway-env
+hw-intersection at density 1, with and without the observation model, and the issue's targets.
+
+Command (writes results/realism.md, results/realism.json and results/realism/<feature>.png):
+    nice -n 10 .venv/bin/python -m benchmarks.realism --observations none,apollo
+
+Every synthetic cell is made by ``tpsim generate --scenario S --duration D --seed 1 --density 1
+[--observation O]`` (300 s of crossroad, 180 s of hw-intersection) into a temporary folder and
+described by ``tpsim.datasets.realism`` against the real train split (43 files). Cells marked
+"today's behaviour" run the shipped scenario with the behaviour keys named in ``TODAY`` reset to
+their code defaults (today's bytes), so the effect of the behaviour options the shipped scenarios
+opt in to is measured in the same run. CV's WSADE (obs 4 / pred 6) of each cell is set beside
+CV's on the real test split, computed in the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from tpsim.cli.main import main as tpsim_main
+from tpsim.datasets.realism import (
+    CLASSES,
+    FEATURES,
+    Realism,
+    Samples,
+    compare,
+    feature_samples,
+    realism_markdown,
+)
+from tpsim.datasets.realism_plots import write_figures
+from tpsim.datasets.splits import apollo_dir, load_split
+from tpsim.format.io import read_folder, write_atomic
+from tpsim.metrics.evaluation import evaluate_tracks
+from tpsim.models.registry import make_predictor
+from tpsim.simulators.scenario import find_scenario, load_toml, to_toml
+
+RESULTS = Path(__file__).resolve().parents[1] / "results"
+SEED = 1
+SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
+REAL = "real train"
+# keys of the behaviour options (item 4 of issue 14) reset to their code defaults, per scenario:
+# an empty table means the shipped scenario opts in to nothing, and no "today's behaviour" cell runs
+TODAY: dict[str, dict[str, Any]] = {"crossroad": {}, "hw-intersection": {}}
+# targets of issue 14 (with observation "apollo", at density 1)
+MEDIAN_TOL = 0.25  # CV one-step error median per class within 25 % of the real train split's
+W1_RATIO = 0.30  # W1 of CV one-step error and of |acceleration| <= 30 % of the noise-free run's
+WSADE_TOL = 0.30  # CV's WSADE within 30 % of its real test-split figure
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One synthetic run: scenario, observation spec, and whether behaviour keys are reset."""
+
+    scenario: str
+    observation: str
+    today: bool = False  # True: the keys in TODAY[scenario] reset to code defaults
+    overrides: dict[str, Any] = field(default_factory=dict, compare=False)
+
+    @property
+    def label(self) -> str:
+        return f"{self.scenario}{' (today)' if self.today else ''}, obs {self.observation}"
+
+
+def _scenario_arg(cell: Cell, tmp: Path) -> str:
+    """The --scenario argument: the shipped name, or a copy of its file with TODAY's keys reset."""
+    if not cell.today:
+        return cell.scenario
+    table = load_toml(find_scenario(cell.scenario))
+    for key, value in TODAY[cell.scenario].items():
+        *parents, leaf = key.split(".")
+        sub = table
+        for p in parents:
+            sub = sub.setdefault(p, {})
+        sub[leaf] = value
+    path = tmp / f"{cell.scenario}-today.toml"
+    path.write_text(to_toml(table))
+    return str(path)
+
+
+def _generate(cell: Cell, tmp: Path) -> Path:
+    out = tmp / f"{cell.scenario}-{'today' if cell.today else 'shipped'}-{cell.observation.replace('*', 'x')}"
+    argv = ["generate", "--scenario", _scenario_arg(cell, tmp), "--duration", str(SCENARIOS[cell.scenario]),
+            "--seed", str(SEED), "--density", "1", "--out", str(out), "--no-progress"]
+    if cell.observation != "none":
+        argv += ["--observation", cell.observation]
+    if tpsim_main(argv) != 0:
+        raise SystemExit(f"tpsim {' '.join(argv)} failed")
+    return out
+
+
+def _cv_wsade(tracks: list) -> float:
+    return float(evaluate_tracks(make_predictor("cv", 4, 6), tracks, obs=4, pred=6).wsade)
+
+
+def _issue_table(r: Realism, sources: list[str]) -> str:
+    """The issue's 'what was measured' table: v / p / b per metric, one column per source."""
+    rows = (("CV one-step error, median [m]", "cv_error", "median", 3),
+            ("CV one-step error, p90 [m]", "cv_error", "p90", 2),
+            ("abs. change of velocity, median [m/s^2]", "accel", "median", 2),
+            ("heading change of moving agents, median [rad/s]", "heading_rate", "median", 3))
+    text = "| per class (vehicle / pedestrian / bicycle) | " + " | ".join(sources) + " |\n"
+    text += "|---|" + "---|" * len(sources) + "\n"
+    for label, feat, stat, digits in rows:
+        cells = []
+        for s in sources:
+            vals = [getattr(r.get(s, c, feat), stat) for c in CLASSES]
+            cells.append(" / ".join("-" if v != v else f"{v:.{digits}f}" for v in vals))
+        text += f"| {label} | " + " | ".join(cells) + " |\n"
+    return text
+
+
+def _targets(r: Realism, wsade: dict[str, float], real_test: float, cells: list[Cell]) -> tuple[list[dict], str]:
+    """Check the issue's targets on every cell with observation 'apollo' against its 'none' twin."""
+    checks: list[dict] = []
+    for cell in cells:
+        if cell.observation != "apollo":
+            continue
+        twin = Cell(cell.scenario, "none", cell.today).label
+        for c in CLASSES:
+            sim, real = r.get(cell.label, c, "cv_error").median, r.get(REAL, c, "cv_error").median
+            ratio = sim / real if real else float("nan")
+            checks.append({"cell": cell.label, "target": f"CV one-step median, {c}: within {MEDIAN_TOL:.0%} of real",
+                           "value": f"{sim:.3f} m vs {real:.3f} m ({ratio - 1:+.0%})",
+                           "met": bool(abs(ratio - 1) <= MEDIAN_TOL)})
+            for feat in ("cv_error", "accel"):
+                w, w0 = r.get(cell.label, c, feat).w1, r.get(twin, c, feat).w1
+                q = w / w0 if w0 else float("nan")
+                checks.append({"cell": cell.label,
+                               "target": f"W1 of {FEATURES[feat].label}, {c}: <= {W1_RATIO:.0%} of obs none",
+                               "value": f"{w:.3f} vs {w0:.3f} ({q:.0%})", "met": bool(q <= W1_RATIO)})
+        q = wsade[cell.label] / real_test
+        checks.append({"cell": cell.label, "target": f"CV WSADE 4/6 within {WSADE_TOL:.0%} of real test",
+                       "value": f"{wsade[cell.label]:.3f} m vs {real_test:.3f} m ({q - 1:+.0%})",
+                       "met": bool(abs(q - 1) <= WSADE_TOL)})
+    if not checks:
+        return checks, "Not checked: this run has no cell with observation `apollo`.\n"
+    text = "| cell | target | value | met |\n|---|---|---|---|\n"
+    text += "".join(f"| {k['cell']} | {k['target']} | {k['value']} | {'yes' if k['met'] else 'NO'} |\n" for k in checks)
+    met = sum(k["met"] for k in checks)
+    return checks, f"{met} of {len(checks)} checks met.\n\n" + text
+
+
+def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
+    """Generate every cell, describe it, check the targets; write realism.md/.json and the figures."""
+    data_dir = apollo_dir() / "prediction_train"
+    samples: dict[str, Samples] = {REAL: feature_samples(load_split(data_dir, "train"))}
+    real_all = "real, all 53 files"
+    samples[real_all] = feature_samples(load_split(data_dir, "all"))
+    real_test = _cv_wsade(load_split(data_dir, "test"))
+    wsade: dict[str, float] = {}
+    cells = [Cell(s, o, today) for s in SCENARIOS for today in ((False, True) if TODAY[s] else (False,))
+             for o in observations]
+    with tempfile.TemporaryDirectory(prefix="tpsim-realism-") as tmp:
+        for cell in cells:
+            print(f"generating {cell.label}", flush=True)
+            tracks = read_folder(_generate(cell, Path(tmp)))
+            samples[cell.label] = feature_samples(tracks)
+            wsade[cell.label] = _cv_wsade(tracks)
+    r = compare(samples, REAL)
+    checks, targets_md = _targets(r, wsade, real_test, cells)
+    fig_dir = out_dir / "realism"
+    figs = write_figures({k: v for k, v in samples.items() if k != real_all}, fig_dir)
+    labels = [c.label for c in cells]
+    md = (
+        "<!-- produced by: nice -n 10 .venv/bin/python -m benchmarks.realism --observations "
+        f"{','.join(observations)} -->\n"
+        "# Realism: real ApolloScape vs SUMO and highway-env (`tpsim.datasets.realism`)\n\n"
+        f"Reference `{REAL}`: the 43 files of the fixed train split of prediction_train. Synthetic cells: "
+        f"`tpsim generate --scenario S --duration D --seed {SEED} --density 1 [--observation O]`, "
+        + ", ".join(f"{s} {d:g} s" for s, d in SCENARIOS.items())
+        + f"; observations run: {', '.join(f'`{o}`' for o in observations)}. "
+        "`(today)` cells reset the behaviour options the shipped scenario opts in to "
+        "(benchmarks/realism.py `TODAY`) to their code defaults. Definitions: tpsim/datasets/realism.py. "
+        "|acceleration| is |dv|/dt of the same frame triples as the CV one-step error, i.e. exactly "
+        "that error / dt^2 (dt = 0.5 s): their distributions, and so their W1 ratios, coincide.\n\n"
+        "## The issue's table, per source\n\n"
+        f"`{real_all}` is the whole prediction_train folder, on which the issue's 'real' column was measured.\n\n"
+        + _issue_table(r, [REAL, real_all, *labels])
+        + "\n## Targets (issue 14, with observation `apollo`)\n\n" + targets_md
+        + "\n## CV WSADE (obs 4 / pred 6) per cell\n\n| data | CV WSADE [m] |\n|---|---:|\n"
+        + f"| real test split | {real_test:.3f} |\n"
+        + "".join(f"| {k} | {v:.3f} |\n" for k, v in wsade.items())
+        + "\n## All features per class (median / p90; W1 to the real train split)\n"
+        + realism_markdown(r)
+        + "\n## Figures\n\n" + "".join(f"- [{p.stem}](realism/{p.name})\n" for p in figs)
+    )
+    data = {"realism": r.to_dict(), "cv_wsade": wsade, "cv_wsade_real_test": real_test, "targets": checks,
+            "observations": observations, "seed": SEED, "durations": SCENARIOS}
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_atomic(out_dir / "realism.json", (json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n").encode())
+    write_atomic(out_dir / "realism.md", md.encode())
+    print(md)
+    return data
+
+
+def _args() -> argparse.Namespace:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--observations", default="none,apollo", help="comma-separated observation specs")
+    ap.add_argument("--out", type=Path, default=RESULTS, help="folder of realism.md/.json and realism/")
+    return ap.parse_args()
+
+
+if __name__ == "__main__":
+    a = _args()
+    run([o.strip() for o in a.observations.split(",") if o.strip()], a.out)
