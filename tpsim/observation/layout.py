@@ -1,0 +1,79 @@
+"""Rows of ``Tracks`` grouped by track: the index arrays every vectorised step of the model shares."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tpsim.format.tracks import Tracks
+
+
+@dataclass(frozen=True)
+class TrackLayout:
+    """Rows in track order (sorted by object_id, then frame), all arrays ``[M]`` in that order.
+
+    ``order`` maps track-order position -> row of the original ``Tracks``. ``rank`` is the
+    0-based position of a row within its track, ``gap`` the frame difference to the previous
+    row of the same track (0 at a track's first row). ``by_rank`` lists, for each rank k, the
+    track-order positions of rank k: the recursions (AR(1), Markov chains) run one rank at a
+    time over all tracks at once.
+    """
+
+    order: np.ndarray  # int64 [M]
+    start: np.ndarray  # bool [M], first row of a track
+    rank: np.ndarray  # int64 [M]
+    gap: np.ndarray  # int64 [M], frames since the previous row of the track (0 at a start)
+    by_rank: tuple[np.ndarray, ...]  # by_rank[k]: int64 positions of the rows with rank k
+
+    @classmethod
+    def of(cls, tracks: Tracks) -> TrackLayout:
+        """The layout of ``tracks``."""
+        order = np.lexsort((tracks.frame, tracks.object_id))
+        oid, frame = tracks.object_id[order], tracks.frame[order]
+        m = len(order)
+        start = np.ones(m, dtype=bool)
+        start[1:] = oid[1:] != oid[:-1]
+        pos = np.arange(m)
+        first = np.maximum.accumulate(np.where(start, pos, 0)) if m else pos
+        rank = pos - first
+        gap = np.zeros(m, dtype=np.int64)
+        gap[1:] = np.where(start[1:], 0, frame[1:] - frame[:-1])
+        by_rank_order = np.argsort(rank, kind="stable")
+        counts = np.bincount(rank) if m else np.zeros(0, dtype=np.int64)
+        by_rank = tuple(np.split(by_rank_order, np.cumsum(counts)[:-1])) if m else ()
+        return cls(order=order, start=start, rank=rank, gap=gap, by_rank=by_rank)
+
+
+def ar1(layout: TrackLayout, rho: np.ndarray, white: np.ndarray) -> np.ndarray:
+    """Unit-variance AR(1) noise per track: e_k = a e_{k-1} + sqrt(1 - a^2) w_k, a = rho^gap.
+
+    ``rho`` and ``white`` are ``[M]`` in track order (``white`` standard normal); a track's first
+    row is ``w_0``, so the process is stationary with variance 1 and frame gaps decorrelate it
+    as an Ornstein-Uhlenbeck process sampled at the frame times would be.
+    """
+    out = white.copy()
+    a = np.where(layout.start, 0.0, rho ** layout.gap)
+    innov = np.sqrt(1.0 - a * a)
+    for k in range(1, len(layout.by_rank)):
+        p = layout.by_rank[k]
+        out[p] = a[p] * out[p - 1] + innov[p] * white[p]
+    return out
+
+
+def markov_flip(layout: TrackLayout, on: np.ndarray, off: np.ndarray, uniform: np.ndarray) -> np.ndarray:
+    """A two-state Markov chain per track (bool ``[M]``, True = flipped), one step per frame.
+
+    ``on`` / ``off`` [1/frame] are the probabilities to enter / leave the flipped state, ``uniform``
+    are U(0, 1) draws in track order. A track starts in the chain's stationary distribution;
+    over a gap of g frames a step is taken as g single-frame steps would be (closed form).
+    """
+    total = on + off
+    pi = np.divide(on, total, out=np.zeros_like(on), where=total > 0)  # stationary P(flipped)
+    state = uniform < pi
+    for k in range(1, len(layout.by_rank)):
+        p = layout.by_rank[k]
+        lam = (1.0 - total[p]) ** layout.gap[p]  # memory left after gap frames
+        p_flipped = pi[p] + (state[p - 1].astype(np.float64) - pi[p]) * lam
+        state[p] = uniform[p] < p_flipped
+    return state
