@@ -2,8 +2,9 @@ import numpy as np
 import torch
 
 from tests.models.conftest import make_tracks
+from tpsim.datasets.proximity import default_radius
 from tpsim.datasets.windows import cut_windows
-from tpsim.models.graph import default_radius, graph_of_scenes, graph_of_windows
+from tpsim.models.graph import graph_of_scenes, graph_of_windows
 
 
 def test_padding_masks_and_entering_leaving_agents():

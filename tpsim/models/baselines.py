@@ -11,8 +11,9 @@ import numpy as np
 import torch
 from torch import nn
 
+from tpsim.datasets.proximity import N_CLASSES
 from tpsim.models.core import DISP_SCALE, MultiLSTMCell, StepConfig, StepModel, masked
-from tpsim.models.graph import N_CLASSES, Graph
+from tpsim.models.graph import Graph
 
 
 @dataclass

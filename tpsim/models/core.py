@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
-from tpsim.models.graph import N_CLASSES, Graph
+from tpsim.datasets.proximity import N_CLASSES
+from tpsim.models.graph import Graph
 
 MIN_HEADING_STEP = 0.05  # [m]: shorter last displacements give the direction of the whole observation
 

@@ -16,26 +16,9 @@ import numpy as np
 import torch
 
 from tpsim.datasets.windows import Scene, Window
-from tpsim.format.tracks import CATEGORY_NAMES, category_of
+from tpsim.format.tracks import category_of
 
-N_CLASSES = 4  # Category: vehicle, pedestrian, bicycle, other (type 5, context only)
 CLASS_MAP = {"1": "vehicle", "2": "vehicle", "3": "pedestrian", "4": "bicycle", "5": "other"}
-
-# Neighbourhood radius [m] per class pair (symmetric), in the spirit of Trajectron++: vehicles
-# interact over longer distances than pedestrians at 2 Hz.
-_R = {
-    ("vehicle", "vehicle"): 20.0, ("vehicle", "pedestrian"): 10.0, ("vehicle", "bicycle"): 15.0,
-    ("pedestrian", "pedestrian"): 5.0, ("pedestrian", "bicycle"): 7.5, ("bicycle", "bicycle"): 10.0,
-}
-
-
-def default_radius() -> np.ndarray:
-    """``[4, 4]`` neighbourhood radius [m] by (Category, Category); 10 m for pairs with ``other``."""
-    r = np.full((N_CLASSES, N_CLASSES), 10.0)
-    for (a, b), v in _R.items():
-        i, j = CATEGORY_NAMES.index(a), CATEGORY_NAMES.index(b)
-        r[i, j] = r[j, i] = v
-    return r
 
 
 @dataclass

@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
+from tpsim.datasets.proximity import N_CLASSES, default_radius
 from tpsim.models.core import (
     DISP_SCALE,
     REL_SCALE,
@@ -22,7 +23,7 @@ from tpsim.models.core import (
     masked,
     segment_softmax,
 )
-from tpsim.models.graph import N_CLASSES, Graph, default_radius
+from tpsim.models.graph import Graph
 
 
 @dataclass
