@@ -4,9 +4,11 @@ hw-intersection at density 1, with and without the observation model, and the is
 Command (writes results/realism.md, results/realism.json and results/realism/<feature>.png):
     nice -n 10 .venv/bin/python -m benchmarks.realism --observations none,apollo
 
-Every synthetic cell is made by ``tpsim generate --scenario S --duration D --seed 1 --density 1
-[--observation O]`` (300 s of crossroad, 180 s of hw-intersection) into a temporary folder and
-described by ``tpsim.datasets.realism`` against the real train split (43 files). Cells marked
+Every scenario is simulated once by ``tpsim generate --scenario S --duration D --seed 1 --density 1``
+(300 s of crossroad, 180 s of hw-intersection) into a temporary folder; each observation spec is
+then applied to its ground truth with ``tpsim.observation.observe`` (file k of a run seeded by
+(1, k)), and each cell is described by ``tpsim.datasets.realism`` against the real train split
+(43 files). Cells marked
 "today's behaviour" run the shipped scenario with the behaviour keys named in ``TODAY`` reset to
 their code defaults (today's bytes), so the effect of the behaviour options the shipped scenarios
 opt in to is measured in the same run. CV's WSADE (obs 4 / pred 6) of each cell is set beside
@@ -18,9 +20,11 @@ from __future__ import annotations
 import argparse
 import json
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from tpsim.cli.main import main as tpsim_main
 from tpsim.datasets.realism import (
@@ -35,8 +39,10 @@ from tpsim.datasets.realism import (
 from tpsim.datasets.realism_plots import write_figures
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.format.io import read_folder, write_atomic
+from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_tracks
 from tpsim.models.registry import make_predictor
+from tpsim.observation import observation_from_spec, observe
 from tpsim.simulators.scenario import find_scenario, load_toml, to_toml
 
 RESULTS = Path(__file__).resolve().parents[1] / "results"
@@ -59,7 +65,6 @@ class Cell:
     scenario: str
     observation: str
     today: bool = False  # True: the keys in TODAY[scenario] reset to code defaults
-    overrides: dict[str, Any] = field(default_factory=dict, compare=False)
 
     @property
     def label(self) -> str:
@@ -82,15 +87,21 @@ def _scenario_arg(cell: Cell, tmp: Path) -> str:
     return str(path)
 
 
-def _generate(cell: Cell, tmp: Path) -> Path:
-    out = tmp / f"{cell.scenario}-{'today' if cell.today else 'shipped'}-{cell.observation.replace('*', 'x')}"
-    argv = ["generate", "--scenario", _scenario_arg(cell, tmp), "--duration", str(SCENARIOS[cell.scenario]),
+def _generate(scenario: str, today: bool, tmp: Path) -> list[Tracks]:
+    """The ground truth of one scenario run (observation none), one ``Tracks`` per logged minute."""
+    cell = Cell(scenario, "none", today)
+    out = tmp / f"{scenario}-{'today' if today else 'shipped'}"
+    argv = ["generate", "--scenario", _scenario_arg(cell, tmp), "--duration", str(SCENARIOS[scenario]),
             "--seed", str(SEED), "--density", "1", "--out", str(out), "--no-progress"]
-    if cell.observation != "none":
-        argv += ["--observation", cell.observation]
     if tpsim_main(argv) != 0:
         raise SystemExit(f"tpsim {' '.join(argv)} failed")
-    return out
+    return read_folder(out)
+
+
+def _observed(truth: list[Tracks], spec: str) -> list[Tracks]:
+    """``truth`` seen through observation ``spec``; file k is seeded by (SEED, k)."""
+    cfg = observation_from_spec(spec)
+    return [observe(t, cfg, np.random.default_rng([SEED, k])) for k, t in enumerate(truth)]
 
 
 def _cv_wsade(tracks: list) -> float:
@@ -156,9 +167,13 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
     cells = [Cell(s, o, today) for s in SCENARIOS for today in ((False, True) if TODAY[s] else (False,))
              for o in observations]
     with tempfile.TemporaryDirectory(prefix="tpsim-realism-") as tmp:
+        truths = {}
         for cell in cells:
-            print(f"generating {cell.label}", flush=True)
-            tracks = read_folder(_generate(cell, Path(tmp)))
+            key = (cell.scenario, cell.today)
+            if key not in truths:
+                print(f"generating {cell.scenario}{' (today)' if cell.today else ''}", flush=True)
+                truths[key] = _generate(cell.scenario, cell.today, Path(tmp))
+            tracks = _observed(truths[key], cell.observation)
             samples[cell.label] = feature_samples(tracks)
             wsade[cell.label] = _cv_wsade(tracks)
     r = compare(samples, REAL)
@@ -171,7 +186,8 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
         f"{','.join(observations)} -->\n"
         "# Realism: real ApolloScape vs SUMO and highway-env (`tpsim.datasets.realism`)\n\n"
         f"Reference `{REAL}`: the 43 files of the fixed train split of prediction_train. Synthetic cells: "
-        f"`tpsim generate --scenario S --duration D --seed {SEED} --density 1 [--observation O]`, "
+        f"`tpsim generate --scenario S --duration D --seed {SEED} --density 1` seen through "
+        "`tpsim.observation.observe(minute file k, observation_from_spec(O), rng=(1, k))`, "
         + ", ".join(f"{s} {d:g} s" for s, d in SCENARIOS.items())
         + f"; observations run: {', '.join(f'`{o}`' for o in observations)}. "
         "`(today)` cells reset the behaviour options the shipped scenario opts in to "
