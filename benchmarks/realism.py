@@ -151,7 +151,8 @@ def _targets(r: Realism, wsade: dict[str, float], real_test: float, cells: list[
     if not checks:
         return checks, "Not checked: this run has no cell with observation `apollo`.\n"
     text = "| cell | target | value | met |\n|---|---|---|---|\n"
-    text += "".join(f"| {k['cell']} | {k['target']} | {k['value']} | {'yes' if k['met'] else 'NO'} |\n" for k in checks)
+    text += "".join(f"| {k['cell']} | {k['target'].replace('|', chr(92) + '|')} | {k['value']} | "
+                    f"{'yes' if k['met'] else 'NO'} |\n" for k in checks)
     met = sum(k["met"] for k in checks)
     return checks, f"{met} of {len(checks)} checks met.\n\n" + text
 
