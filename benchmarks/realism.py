@@ -49,9 +49,10 @@ RESULTS = Path(__file__).resolve().parents[1] / "results"
 SEED = 1
 SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
 REAL = "real train"
-# keys of the behaviour options (item 4 of issue 14) reset to their code defaults, per scenario:
-# an empty table means the shipped scenario opts in to nothing, and no "today's behaviour" cell runs
-TODAY: dict[str, dict[str, Any]] = {"crossroad": {}, "hw-intersection": {}}
+# the behaviour options (item 4 of issue 14) each shipped scenario opts in to, as dotted key
+# paths: a "(today)" cell removes them, so the code defaults (today's behaviour) apply; an empty
+# tuple means the scenario opts in to nothing and no "(today)" cell runs
+TODAY: dict[str, tuple[str, ...]] = {"crossroad": (), "hw-intersection": ()}
 # targets of issue 14 (with observation "apollo", at density 1)
 MEDIAN_TOL = 0.25  # CV one-step error median per class within 25 % of the real train split's
 W1_RATIO = 0.30  # W1 of CV one-step error and of |acceleration| <= 30 % of the noise-free run's
@@ -72,16 +73,16 @@ class Cell:
 
 
 def _scenario_arg(cell: Cell, tmp: Path) -> str:
-    """The --scenario argument: the shipped name, or a copy of its file with TODAY's keys reset."""
+    """The --scenario argument: the shipped name, or a copy of its file without TODAY's keys."""
     if not cell.today:
         return cell.scenario
     table = load_toml(find_scenario(cell.scenario))
-    for key, value in TODAY[cell.scenario].items():
+    for key in TODAY[cell.scenario]:
         *parents, leaf = key.split(".")
         sub = table
-        for p in parents:
-            sub = sub.setdefault(p, {})
-        sub[leaf] = value
+        for part in parents:
+            sub = sub[part]
+        del sub[leaf]
     path = tmp / f"{cell.scenario}-today.toml"
     path.write_text(to_toml(table))
     return str(path)
@@ -123,6 +124,29 @@ def _issue_table(r: Realism, sources: list[str]) -> str:
             cells.append(" / ".join("-" if v != v else f"{v:.{digits}f}" for v in vals))
         text += f"| {label} | " + " | ".join(cells) + " |\n"
     return text
+
+
+def _behaviour_table(r: Realism, observations: list[str]) -> str:
+    """Per scenario with behaviour options: today's behaviour vs the shipped one, per observation."""
+    text = ""
+    for scen, keys in TODAY.items():
+        if not keys:
+            continue
+        cols = [(o, today) for o in observations for today in (True, False)]
+        text += f"\n**{scen}**: options {', '.join(f'`{k}`' for k in keys)}; cells median / p90 (W1 to real)\n\n"
+        text += "| class | feature | " + " | ".join(
+            f"{'today' if t else 'shipped'}, obs {o}" for o, t in cols) + " |\n"
+        text += "|---|---|" + "---|" * len(cols) + "\n"
+        for c in CLASSES:
+            for feat in ("heading_rate", "cv_error", "speed", "nn_distance"):
+                f = FEATURES[feat]
+                vals = []
+                for o, t in cols:
+                    x = r.get(Cell(scen, o, t).label, c, feat)
+                    vals.append("-" if x.n == 0 else
+                                f"{x.median:.{f.digits}f} / {x.p90:.{f.digits}f} ({x.w1:.{f.digits}f})")
+                text += f"| {c} | {f.label} [{f.unit}] | " + " | ".join(vals) + " |\n"
+    return text or "No shipped scenario opts in to a behaviour option in this run.\n"
 
 
 def _targets(r: Realism, wsade: dict[str, float], real_test: float, cells: list[Cell]) -> tuple[list[dict], str]:
@@ -191,13 +215,15 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
         "`tpsim.observation.observe(minute file k, observation_from_spec(O), rng=(1, k))`, "
         + ", ".join(f"{s} {d:g} s" for s, d in SCENARIOS.items())
         + f"; observations run: {', '.join(f'`{o}`' for o in observations)}. "
-        "`(today)` cells reset the behaviour options the shipped scenario opts in to "
-        "(benchmarks/realism.py `TODAY`) to their code defaults. Definitions: tpsim/datasets/realism.py. "
+        "`(today)` cells remove the behaviour options the shipped scenario opts in to "
+        "(benchmarks/realism.py `TODAY`), so their code defaults (today's behaviour) apply. Definitions: tpsim/datasets/realism.py. "
         "|acceleration| is |dv|/dt of the same frame triples as the CV one-step error, i.e. exactly "
         "that error / dt^2 (dt = 0.5 s): their distributions, and so their W1 ratios, coincide.\n\n"
         "## The issue's table, per source\n\n"
         f"`{real_all}` is the whole prediction_train folder, on which the issue's 'real' column was measured.\n\n"
         + _issue_table(r, [REAL, real_all, *labels])
+        + "\n## Behaviour options: today's behaviour vs the shipped scenarios\n"
+        + _behaviour_table(r, observations)
         + "\n## Targets (issue 14, with observation `apollo`)\n\n" + targets_md
         + "\n## CV WSADE (obs 4 / pred 6) per cell\n\n| data | CV WSADE [m] |\n|---|---:|\n"
         + f"| real test split | {real_test:.3f} |\n"
