@@ -1,0 +1,147 @@
+"""Golden runs: a short run of each backend, pinned by the SHA-256 of its trajectory files.
+
+The scenarios are written out here with every behaviour key explicit, so that tuning the
+shipped ``scenarios/*.toml`` does not move the pin; only a change of what the simulators do
+with the same configuration does (and then the pin must be updated on purpose, saying why).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import pytest
+
+from tpsim.simulators.scenario import generate_scenario
+
+SUMO_CROSSROAD = """
+simulator = "sumo"
+network = "crossroad"
+description = "golden crossroad"
+duration = 30.0
+warmup = 120.0
+step_length = 0.1
+seed = 3
+lateral_resolution = 0.8
+pedestrian_model = "striping"
+collision_action = "warn"
+time_to_teleport = 120.0
+log_radius = 60.0
+log_centre = [0.0, 0.0]
+random_demand = false
+
+[demand]
+vehicles_per_hour = 650.0
+bus_share = 0.04
+truck_share = 0.06
+bicycles_per_hour = 220.0
+pedestrians_crossing_per_hour = 110.0
+pedestrians_along_per_hour = 80.0
+od = []
+pedestrian_od = []
+max_od_pairs = 60
+
+[vtypes.car]
+length = 4.6
+width = 1.8
+height = 1.5
+speed_factor = 0.8
+speed_dev = 0.25
+sigma = 0.5
+car_follow_model = "Krauss"
+lane_change_model = "SL2015"
+
+[vtypes.bus]
+length = 12.0
+width = 2.5
+height = 3.2
+speed_factor = 0.8
+speed_dev = 0.1
+car_follow_model = "Krauss"
+lane_change_model = "SL2015"
+
+[vtypes.truck]
+length = 8.0
+width = 2.4
+height = 3.0
+speed_factor = 0.8
+speed_dev = 0.1
+car_follow_model = "Krauss"
+lane_change_model = "SL2015"
+
+[vtypes.bicycle]
+length = 1.7
+width = 0.65
+height = 1.7
+max_speed = 6.5
+speed_factor = 0.8
+speed_dev = 0.2
+car_follow_model = "Krauss"
+lane_change_model = "SL2015"
+lat_alignment = "arbitrary"
+
+[vtypes.pedestrian]
+length = 0.4
+width = 0.5
+height = 1.7
+max_speed = 1.5
+speed_factor = 1.0
+speed_dev = 0.2
+car_follow_model = "Krauss"
+lane_change_model = "SL2015"
+"""
+
+# tpsim's keys and the keys the scenario sets; the rest is highway-env's own default config
+HW_INTERSECTION = """
+simulator = "highway-env"
+env = "intersection"
+seed = 3
+duration = 30.0
+simulation_frequency = 10
+policy_frequency = 2
+other_vehicles_type = "tpsim.simulators.highway.vehicles.Car"
+neighbour_vehicles_connected_lanes = true
+ego_policy = "idm"
+initial_vehicle_count = 10
+spawn_probability = 0.6
+initial_flow_vehicles = 0
+bicycles_per_minute = 4.0
+pedestrians_per_minute = 10.0
+pedestrian_speed = [1.35, 0.12]
+sidewalk_offset = 6.5
+sidewalk_length = 60.0
+crosswalk_distance = 13.5
+
+[vehicle_mix]
+car = 0.8
+truck = 0.1
+bus = 0.1
+
+[desired_speed]
+car = [8.0, 10.0]
+truck = [6.0, 8.0]
+bus = [6.0, 8.0]
+bicycle = [4.0, 6.0]
+"""
+
+GOLDEN = {
+    "crossroad": (SUMO_CROSSROAD, {
+        "crossroad_0_frame.txt": "952d02d2fe363e7a6ef8da9a05f167c955533905379dfb2141f6eaf0209f6a83",
+    }),
+    "hw-intersection": (HW_INTERSECTION, {
+        "hw-intersection_0_frame.txt": "a354fc73a547990df069802bdd860efa73410e4e7722149fa3453ba08519c1a7",
+    }),
+}
+
+
+def _checksums(folder: Path) -> dict[str, str]:
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.glob("*_frame.txt"))}
+
+
+@pytest.mark.parametrize("name", sorted(GOLDEN))
+def test_trajectory_bytes_are_pinned(name: str, tmp_path: Path) -> None:
+    text, expected = GOLDEN[name]
+    scenario = tmp_path / f"{name}.toml"
+    scenario.write_text(text)
+    out = generate_scenario(scenario, density=1.0, out=tmp_path / "out", progress=False)
+    assert _checksums(out) == expected
