@@ -19,8 +19,7 @@ import time
 from pathlib import Path
 
 from tpsim.simulators.process import run_in_process
-from tpsim.simulators.scenario import generate_scenario, load_scenario
-from tpsim.simulators.sumo.generate import resolve
+from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 from tpsim.simulators.sumo.runner import simulate, simulated_seconds
 
 SCENARIO = "crossroad"
@@ -36,8 +35,7 @@ def _timed(fn, *args, **kwargs) -> tuple[float, object]:
 
 
 def main() -> dict:
-    name, _, table, source = load_scenario(SCENARIO)
-    scen, net = resolve(table, source=source, duration=DURATION)
+    scen, net = resolve_scenario(SCENARIO, duration=DURATION).config
     sim_s = simulated_seconds(scen)
     bare, gen, loop_bare, loop_rec = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:

@@ -62,10 +62,10 @@ def test_malformed_config_is_a_clear_error(tmp_path: Path, capsys: pytest.Captur
     bad.write_text('models = ["cv"\n')
     assert main(["sweep", "--config", str(bad)]) == 1
     err = capsys.readouterr().err
-    assert err.startswith(f"tpsim: error: {bad}: not valid TOML") and "Traceback" not in err
+    assert err.startswith(f"tpsim: error: {bad}: invalid TOML") and "Traceback" not in err
     bad.write_text('models = ["cv"]\nscenario = ["crossroad"]\n')
     assert main(["sweep", "--config", str(bad)]) == 1
-    assert f"{bad}: unknown key 'scenario'" in capsys.readouterr().err
+    assert f"{bad}: scenario: unknown key" in capsys.readouterr().err
 
 
 def test_unknown_model_is_a_clear_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

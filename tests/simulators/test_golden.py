@@ -145,3 +145,25 @@ def test_trajectory_bytes_are_pinned(name: str, tmp_path: Path) -> None:
     scenario.write_text(text)
     out = generate_scenario(scenario, density=1.0, out=tmp_path / "out", progress=False)
     assert _checksums(out) == expected
+
+
+@pytest.mark.parametrize(("name", "drop_seed"), [("crossroad", False), ("hw-intersection", True)])
+def test_resolved_scenario_replays_byte_identical(name: str, drop_seed: bool, tmp_path: Path) -> None:
+    """``tpsim generate --scenario <run>/scenario.toml`` reruns the same traffic, at the run's
+    density, and with the seed it drew when none was given."""
+    import json
+
+    text, _ = GOLDEN[name]
+    if drop_seed:
+        text = text.replace("seed = 3\n", "")
+    scenario = tmp_path / f"{name}.toml"
+    scenario.write_text(text)
+    a = generate_scenario(scenario, density=1.5, duration=10.0, out=tmp_path / "a", progress=False)
+    b = generate_scenario(a / "scenario.toml", out=tmp_path / "b", progress=False)
+    assert _checksums(a) and _checksums(a) == _checksums(b)
+    assert (a / "scenario.toml").read_bytes() == (b / "scenario.toml").read_bytes()
+    meta_a, meta_b = (json.loads((d / "metadata.json").read_text()) for d in (a, b))
+    for key in ("simulator", "seed", "density", "duration_s", "scenario"):
+        assert meta_a[key] == meta_b[key], key
+    assert meta_b["density"] == 1.5 and meta_b["duration_s"] == 10.0
+    assert (meta_b["seed"] == 3) != drop_seed

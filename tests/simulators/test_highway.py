@@ -12,9 +12,9 @@ import pytest
 from tpsim.errors import TpsimError
 from tpsim.format.io import find_track_files, read_tracks
 from tpsim.format.tracks import AgentType, Tracks
-from tpsim.simulators.highway import SCENARIOS, generate, make_env, road_users
-from tpsim.simulators.highway.scenarios import resolve_config
-from tpsim.simulators.scenario import load_scenario
+from tpsim.simulators.highway import SCENARIOS, make_env, road_users
+from tpsim.simulators.highway.envs import resolve_config
+from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 
 DURATION = 20.0  # [s] simulated per run
 SEED = 1
@@ -23,9 +23,7 @@ VEHICLES = (int(AgentType.SMALL_VEHICLE), int(AgentType.BIG_VEHICLE), int(AgentT
 
 
 def _run(name: str, seed: int, out: Path) -> Path:
-    _, _, table, source = load_scenario(name)
-    return generate(table, name=name, source=source, duration=DURATION, density=1.0, seed=seed,
-                    out=out, overwrite=False, progress=False)
+    return generate_scenario(name, duration=DURATION, seed=seed, out=out, progress=False)
 
 
 @pytest.fixture(scope="module", params=SCENARIOS)
@@ -54,9 +52,11 @@ def test_valid_format_classes_and_frames(runs: dict) -> None:
     assert set(np.unique(t.object_type).tolist()) == ALL, runs["name"]
     # frames exactly 0.5 s apart: consecutive frame ids from 0, one per 0.5 s of DURATION
     assert np.array_equal(t.frames, np.arange(int(DURATION / 0.5)))
-    assert meta["frame_dt"] == 0.5 and meta["seed"] == SEED and meta["scenario"] == runs["name"]
-    assert set(meta["collisions"]) >= {"vehicle_vehicle", "vehicle_pedestrian"}
-    assert meta["highway_env_version"]
+    assert meta["frame_dt_s"] == 0.5 and meta["seed"] == SEED and meta["scenario"] == runs["name"]
+    assert meta["duration_s"] == DURATION and meta["density"] == 1.0 and meta["simulator"] == "highway-env"
+    assert set(meta["collision_pairs"]) >= {"vehicle_vehicle", "vehicle_pedestrian"}
+    assert meta["collisions"] == sum(meta["collision_pairs"].values())
+    assert meta["simulator_version"]
     # an id keeps its class and is never reused after it disappears
     for oid in t.object_ids:
         m = t.object_id == oid
@@ -71,9 +71,12 @@ def test_valid_format_classes_and_frames(runs: dict) -> None:
 
 
 def test_resolved_scenario_saved_and_reloadable(runs: dict) -> None:
-    text = (runs["a"] / "scenario.toml").read_text()
-    config = resolve_config(tomllib.loads(text), runs["name"])
-    assert config["duration"] == DURATION and config["env"] == runs["name"][3:]
+    path = runs["a"] / "scenario.toml"
+    table = tomllib.loads(path.read_text())
+    assert (table["simulator"], table["seed"], table["density"], table["name"]) == ("highway-env", SEED, 1.0, runs["name"])
+    replay = resolve_scenario(path)
+    assert replay.config["duration"] == DURATION and replay.config["env"] == runs["name"][3:]
+    assert replay.config == resolve_scenario(runs["name"], duration=DURATION, seed=SEED).config
 
 
 def test_same_seed_byte_identical_other_seed_differs(runs: dict) -> None:
@@ -125,7 +128,7 @@ def test_no_vehicle_drawn_over_a_pedestrian(runs: dict) -> None:
         for i, j in zip(*np.nonzero(near), strict=True):
             hits += _boxes_overlap(pc[i], vc[j])
     assert hits == 0
-    assert meta["collisions"]["vehicle_pedestrian"] == 0
+    assert meta["collision_pairs"]["vehicle_pedestrian"] == 0
 
 
 def test_headings_follow_the_motion(runs: dict) -> None:
@@ -149,14 +152,15 @@ def test_headings_follow_the_motion(runs: dict) -> None:
 
 
 def test_unknown_key_and_bad_values_are_errors(tmp_path: Path) -> None:
-    with pytest.raises(TpsimError, match="unknown key 'vehicles_cont'"):
-        generate({"env": "highway", "vehicles_cont": 3}, name="x", source=None, duration=1.0,
-                 density=1.0, seed=0, out=tmp_path / "x", overwrite=False, progress=False)
+    bad = tmp_path / "x.toml"
+    bad.write_text('simulator = "highway-env"\nenv = "highway"\nvehicles_cont = 3\n')
+    with pytest.raises(TpsimError, match=r"x\.toml: vehicles_cont: unknown key"):
+        generate_scenario(bad, duration=1.0, seed=0, out=tmp_path / "x", progress=False)
     with pytest.raises(TpsimError, match="vehicle_mix.lorry"):
         resolve_config({"vehicle_mix": {"lorry": 1.0}}, "hw-merge")
     with pytest.raises(TpsimError, match="policy_frequency"):
         resolve_config({"policy_frequency": 1}, "hw-merge")
-    with pytest.raises(TpsimError, match="env must be one of"):
+    with pytest.raises(TpsimError, match="env: must be one of"):
         resolve_config({}, "my-own")
     assert not (tmp_path / "x").exists()
 

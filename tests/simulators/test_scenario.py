@@ -7,13 +7,13 @@ from pathlib import Path
 
 import pytest
 
+from tpsim.config import to_toml
 from tpsim.errors import TpsimError
 from tpsim.simulators.scenario import (
     find_scenario,
     generate_scenario,
     list_scenarios,
     load_scenario,
-    to_toml,
 )
 from tpsim.simulators.sumo.config import default_config, scenario_from_table
 
@@ -78,9 +78,9 @@ def test_resolved_config_round_trips_through_toml() -> None:
 
 
 def test_bad_arguments_and_existing_output_are_refused(tmp_path: Path) -> None:
-    with pytest.raises(TpsimError, match="--density must be a positive"):
+    with pytest.raises(TpsimError, match=r"--density: must be in \(0, 100\]"):
         generate_scenario("crossroad", density=0.0, out=tmp_path / "o")
-    with pytest.raises(TpsimError, match="--duration must be a positive"):
+    with pytest.raises(TpsimError, match=r"--duration: must be in \(0, 86400\]"):
         generate_scenario("crossroad", duration=-1.0, out=tmp_path / "o")
     (tmp_path / "exists").mkdir()
     with pytest.raises(TpsimError, match="output folder exists"):

@@ -41,7 +41,8 @@ def test_all_four_classes_at_2hz(crossroad: Path, tracks: Tracks) -> None:
     assert np.array_equal(tracks.frames, np.arange(round(DURATION / FRAME_DT)))  # 0.5 s apart, none missing
     meta = json.loads((crossroad / "metadata.json").read_text())
     assert meta["frames"] == 120 and meta["seed"] == 1 and meta["density"] == 1.0
-    for key in ("collisions", "teleports", "sumo_version", "tpsim_version", "tracks_per_class", "agents_per_frame"):
+    for key in ("collisions", "teleports", "simulator_version", "tpsim_version", "tracks_per_class", "agents_per_frame",
+                "duration_s", "frame_dt_s", "simulator"):
         assert key in meta
     assert meta["agents_per_frame"]["mean"] > 5
     assert str(crossroad.parent) not in (crossroad / "metadata.json").read_text()  # no run-specific paths

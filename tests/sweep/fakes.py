@@ -45,7 +45,7 @@ def fake_generate(cell, out: Path) -> Path:
     with open(out.parents[2] / CALLS_FILE, "a", encoding="utf-8") as fh:
         fh.write(cell.name + "\n")
     tracks = fake_tracks(cell.density, cell.seed, cell.duration or 40.0)
-    meta = {"scenario": cell.scenario, "density": cell.density, "seed": cell.seed, "duration": cell.duration}
+    meta = {"scenario": cell.scenario, "density": cell.density, "seed": cell.seed, "duration_s": cell.duration}
     return write_run(out, tracks, meta, prefix=cell.label)
 
 

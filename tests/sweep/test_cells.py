@@ -43,7 +43,7 @@ def test_other_metadata_is_regenerated(tmp_path: Path) -> None:
     _, reused = ensure_cell(other, cells, fake_generate)
     assert not reused and cached_cell(cells / CELL.name, other)
     meta = json.loads((cells / CELL.name / "metadata.json").read_text())
-    assert meta["duration"] == 30.0
+    assert meta["duration_s"] == 30.0
 
 
 def test_tampered_metadata_is_not_trusted(tmp_path: Path) -> None:

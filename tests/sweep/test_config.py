@@ -34,19 +34,19 @@ def test_resolved_toml_round_trips(tmp_path: Path) -> None:
 def test_unknown_key_is_named(tmp_path: Path) -> None:
     p = tmp_path / "s.toml"
     p.write_text('models = ["cv"]\ndensity = [1, 2]\n')
-    with pytest.raises(TpsimError, match=r"s\.toml: unknown key 'density'"):
+    with pytest.raises(TpsimError, match=r"s\.toml: density: unknown key"):
         resolve_sweep(load_sweep(p), str(p))
 
 
 def test_malformed_toml_names_file_and_line(tmp_path: Path) -> None:
     p = tmp_path / "bad.toml"
     p.write_text('models = ["cv"]\ndensities = 0.5, 1\nseeds = 2\n')
-    with pytest.raises(TpsimError, match=r"bad\.toml: not valid TOML: .*line"):
+    with pytest.raises(TpsimError, match=r"bad\.toml: invalid TOML: .*line"):
         load_sweep(p)
 
 
 @pytest.mark.parametrize(("key", "value", "message"), [
-    ("densities", [1, -2], "densities must be a non-empty list of positive numbers"),
+    ("densities", [1, -2], r"densities\[1\]: must be in \(0, 100\]"),
     ("densities", "1,x", "densities must be numbers"),
     ("seeds", 0, "seeds must be a count"),
     ("models", [], "models must be a non-empty list"),

@@ -7,23 +7,9 @@ import re
 from pathlib import Path
 from typing import Any
 
-from tpsim.errors import TpsimError
+from tpsim.datasets.splits import default_data, require_data
 
-
-def default_data() -> Path:
-    """The real training files: ``$TPSIM_APOLLO_DIR/prediction_train``."""
-    from tpsim.datasets.splits import apollo_dir
-
-    return apollo_dir() / "prediction_train"
-
-
-def require_data(path: Path) -> Path:
-    """``path`` if it exists, else a clear error that says how to get the real data."""
-    if not path.exists():
-        from tpsim.datasets.splits import DOWNLOAD_HINT
-
-        raise TpsimError(f"{path}: no such file or folder; {DOWNLOAD_HINT}")
-    return path
+__all__ = ["default_data", "print_table", "require_data", "slug", "write_result"]
 
 
 def slug(text: str) -> str:

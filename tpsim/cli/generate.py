@@ -10,7 +10,7 @@ import typer
 def generate(
     scenario: str | None = typer.Option(None, "--scenario", "-s", help="Scenario name (scenarios/NAME.toml) or path to a .toml file."),
     duration: float | None = typer.Option(None, "--duration", help="Logged simulated time [s] (default: the scenario's)."),
-    density: float = typer.Option(1.0, "--density", help="Multiply every class's demand by this factor."),
+    density: float | None = typer.Option(None, "--density", help="Multiply every class's demand by this factor (default: the scenario's, 1)."),
     seed: int | None = typer.Option(None, "--seed", help="Random seed (default: the scenario's)."),
     out: Path | None = typer.Option(None, "--out", "-o", help="Output folder (default: runs/<scenario>)."),
     net: Path | None = typer.Option(None, "--net", help="A SUMO .net.xml to run with random demand for every permitted class."),

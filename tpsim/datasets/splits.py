@@ -28,6 +28,18 @@ def apollo_dir() -> Path:
     return Path(__file__).resolve().parents[2].parent / "shared" / "data" / "apolloscape"
 
 
+def default_data() -> Path:
+    """The real training files: ``$TPSIM_APOLLO_DIR/prediction_train``."""
+    return apollo_dir() / "prediction_train"
+
+
+def require_data(path: Path) -> Path:
+    """``path`` if it exists, else a clear error that says how to get the real data."""
+    if not path.exists():
+        raise TpsimError(f"{path}: no such file or folder; {DOWNLOAD_HINT}")
+    return path
+
+
 def split_files(files: list[Path], split: str) -> list[Path]:
     """The files of ``split``: sorted by name, the file with 0-based index i is test when i % 5 == 4."""
     if split not in SPLITS:

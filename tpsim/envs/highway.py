@@ -1,5 +1,5 @@
 """``tpsim/HighwayPredict-v0`` and ``tpsim/IntersectionPredict-v0``: an agent-driven ego in tpsim's
-mixed-traffic highway-env scenarios (``tpsim.simulators.highway.scenarios``: cars, trucks,
+mixed-traffic highway-env scenarios (``tpsim.simulators.highway.envs``: cars, trucks,
 buses, bicycles, pedestrians).
 
 The ego keeps highway-env's lane and route following (steering) and the agent commands its
@@ -26,7 +26,9 @@ from highway_env.vehicle.kinematics import Vehicle
 from tpsim.envs.ego import ego_observation, ego_reward, ego_space
 from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.format.tracks import FRAME_DT, AgentType
-from tpsim.simulators.highway.scenarios import HwHighwayEnv, HwIntersectionEnv, road_users, scaled
+from tpsim.simulators.highway.config import merge_config, scaled
+from tpsim.simulators.highway.envs import HwHighwayEnv, HwIntersectionEnv
+from tpsim.simulators.highway.records import road_users
 
 # tpsim's keys on top of the scenario's (units in comments)
 EGO_DEFAULTS: dict[str, Any] = {
@@ -68,9 +70,9 @@ class EgoAccelMixin:
         return config
 
     def __init__(self, config: dict | None = None, render_mode: str | None = None, density: float = 1.0) -> None:
-        base = self.default_config()
-        base.update(config or {})
-        super().__init__(scaled(base, density), render_mode=render_mode)  # type: ignore[call-arg]
+        where = f"{type(self).__name__} config"
+        merged = merge_config(self.default_config(), dict(config or {}), where)
+        super().__init__(scaled(merged, density, where), render_mode=render_mode)  # type: ignore[call-arg]
         self.density = density
 
     def define_spaces(self) -> None:

@@ -24,20 +24,26 @@ import os
 import shutil
 import tempfile
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Annotated, Any
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from tpsim.config import Range, from_table, to_table
 from tpsim.envs.ego import ego_observation, ego_reward, ego_space
 from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT, AgentType
+from tpsim.simulators.base import DENSITY_RANGE
 
 EGO = "ego"
 SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
 _ACTIVE: CrossroadEnv | None = None  # the env owning this process's libsumo simulation
+
+
+Speed = Annotated[float, Range(0, 100, lo_open=True)]  # [m/s]
+Weight = Annotated[float, Range(0, 1000)]
 
 
 @dataclass(frozen=True)
@@ -45,38 +51,30 @@ class CrossroadConfig:
     """Settings of the SUMO ego env (``default_config()`` merged with the user's dict)."""
 
     network: str = "crossroad"  # sumo_nets/<name>.net.xml or a path
-    density: float = 1.0  # multiplies every demand rate of tpsim.simulators.sumo.config.DemandConfig
-    duration: float = 40.0  # [s] time limit (truncation)
-    warmup: float = 40.0  # [s] simulated before the ego enters, so the junction is busy
-    step_length: float = 0.1  # [s] SUMO step
-    ego_speed: float = 8.0  # [m/s] speed at which the ego enters
-    v_ref: float = 11.11  # [m/s] the speed the progress reward is normalised by (the limit)
-    v_max: float = 15.0  # [m/s] the ego never goes faster
-    path_ahead: float = 100.0  # [m] of route given to the planner
-    collision_penalty: float = 10.0
-    comfort_weight: float = 0.1
+    density: Annotated[float, DENSITY_RANGE] = 1.0  # multiplies every demand rate of the SUMO DemandConfig
+    duration: Annotated[float, Range(0, 3600, lo_open=True)] = 40.0  # [s] time limit (truncation)
+    warmup: Annotated[float, Range(0, 3600)] = 40.0  # [s] simulated before the ego enters, so the junction is busy
+    step_length: Annotated[float, Range(0, 0.5, lo_open=True)] = 0.1  # [s] SUMO step
+    ego_speed: Annotated[float, Range(0, 100)] = 8.0  # [m/s] speed at which the ego enters
+    v_ref: Speed = 11.11  # [m/s] the speed the progress reward is normalised by (the limit)
+    v_max: Speed = 15.0  # [m/s] the ego never goes faster
+    path_ahead: Annotated[float, Range(1, 1000)] = 100.0  # [m] of route given to the planner
+    collision_penalty: Weight = 10.0
+    comfort_weight: Weight = 0.1
+
+    def check(self, source: str) -> None:
+        if abs(FRAME_DT / self.step_length - round(FRAME_DT / self.step_length)) > 1e-9:
+            raise TpsimError(f"{source}: step_length must divide {FRAME_DT} s, not {self.step_length}")
 
 
 def default_config() -> dict[str, Any]:
     """Every key of ``CrossroadConfig`` with its default."""
-    from dataclasses import asdict
-
-    return asdict(CrossroadConfig())
+    return to_table(CrossroadConfig())
 
 
 def make_config(config: dict[str, Any] | None) -> CrossroadConfig:
-    """Merge ``config`` into the defaults; unknown keys are errors naming the key."""
-    merged = default_config()
-    for key, value in (config or {}).items():
-        if key not in merged:
-            raise TpsimError(f"Crossroad config: unknown key {key!r} (known: {', '.join(sorted(merged))})")
-        merged[key] = value
-    cfg = CrossroadConfig(**merged)
-    if cfg.density < 0 or cfg.duration <= 0 or cfg.warmup < 0:
-        raise TpsimError("Crossroad config: density and warmup must be >= 0 and duration > 0")
-    if abs(FRAME_DT / cfg.step_length - round(FRAME_DT / cfg.step_length)) > 1e-9:
-        raise TpsimError(f"Crossroad config: step_length must divide {FRAME_DT} s, not {cfg.step_length}")
-    return cfg
+    """Merge ``config`` into the defaults; unknown keys and out-of-range values are errors naming the key."""
+    return from_table(CrossroadConfig, dict(config or {}), "Crossroad config")
 
 
 def _poisson_times(rng: np.random.Generator, rate_per_hour: float, horizon: float) -> np.ndarray:

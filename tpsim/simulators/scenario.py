@@ -1,166 +1,37 @@
 """Scenario files (``scenarios/<name>.toml``) and the dispatcher behind ``tpsim generate``.
 
-A scenario file is strict TOML with a top-level ``simulator = "sumo"`` or ``"highway-env"``;
-the rest of the file is that simulator's configuration, a dataclass tree loaded with
-``config_from_table`` (unknown keys are errors naming the key). ``generate_scenario`` loads a
-file and hands its table to ``tpsim.simulators.sumo.generate`` or
-``tpsim.simulators.highway.generate``, both imported only when needed, so importing this
-module has no side effects and is cheap (process pools import it in every worker).
+A scenario file is strict TOML: the keys common to every simulator (``simulator``, ``name``,
+``seed``, ``duration``, ``density``: ``tpsim.simulators.base.CommonConfig``) and the backend's
+own keys beside them. ``resolve_scenario`` decides every common value (flags over the file over
+the backend's defaults), has the backend named by ``simulator`` build and check its part
+(``tpsim.simulators.base.SIMULATORS``, imported only when needed, so importing this module has
+no side effects and is cheap), and ``generate_scenario`` runs it and writes the output folder.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import math
 import os
-import tomllib
-import types
-import typing
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from tpsim.config import from_table, load_toml
 from tpsim.errors import TpsimError
+from tpsim.simulators.base import (
+    COMMON_KEYS,
+    DENSITY_RANGE,
+    DURATION_RANGE,
+    SEED_RANGE,
+    SIMULATORS,
+    CommonConfig,
+    Scenario,
+    get_simulator,
+    write_recording,
+)
 
 SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
-SIMULATORS = ("sumo", "highway-env")
-
-
-# ---------------------------------------------------------------------------- TOML in and out
-
-
-def load_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
-    """Parse a TOML file; a syntax error names the file and line (``FILE: ... (at line L, ...)``)."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise TpsimError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise TpsimError(f"{path}: cannot read: {exc}") from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise TpsimError(f"{path}: invalid TOML: {exc}") from None
-
-
-def _toml_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
-    if isinstance(v, list | tuple):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    raise TypeError(f"cannot write {type(v).__name__} as TOML")
-
-
-def to_toml(table: dict[str, Any], _prefix: str = "") -> str:
-    """Write a table of scalars, lists and nested tables as TOML (keys in the given order)."""
-    lines = [f"{k} = {_toml_value(v)}" for k, v in table.items() if not isinstance(v, dict)]
-    text = "\n".join(lines) + ("\n" if lines else "")
-    for k, v in table.items():
-        if isinstance(v, dict):
-            name = f"{_prefix}{k}"
-            sub = to_toml(v, f"{name}.")
-            scalars = any(not isinstance(x, dict) for x in v.values()) or not v
-            text += ("\n" if text else "") + (f"[{name}]\n" if scalars else "") + sub
-    return text
-
-
-# ---------------------------------------------------------------------------- dataclass configs
-
-
-def _check_value(value: Any, hint: Any, source: str, key: str) -> Any:
-    where = f"{source}: {key}"
-    origin = typing.get_origin(hint)
-    if origin in (types.UnionType, typing.Union):
-        errors = []
-        for option in typing.get_args(hint):
-            if option is type(None):
-                if value is None:
-                    return None
-                continue
-            try:
-                return _check_value(value, option, source, key)
-            except TpsimError as exc:
-                errors.append(str(exc))
-        raise TpsimError(errors[0] if errors else f"{where}: unexpected value {value!r}")
-    if dataclasses.is_dataclass(hint):
-        if not isinstance(value, dict):
-            raise TpsimError(f"{where}: expected a table, found {value!r}")
-        return config_from_table(hint, value, source, f"{key}.")
-    if origin is dict:
-        _, vhint = typing.get_args(hint)
-        if not isinstance(value, dict):
-            raise TpsimError(f"{where}: expected a table, found {value!r}")
-        return {str(k): _check_value(v, vhint, source, f"{key}.{k}") for k, v in value.items()}
-    if origin in (list, tuple):
-        if not isinstance(value, list | tuple):
-            raise TpsimError(f"{where}: expected a list, found {value!r}")
-        args = typing.get_args(hint)
-        if origin is tuple and args and args[-1] is not Ellipsis:
-            if len(value) != len(args):
-                raise TpsimError(f"{where}: expected {len(args)} items, found {len(value)}")
-            return tuple(
-                _check_value(v, a, source, f"{key}[{i}]") for i, (v, a) in enumerate(zip(value, args, strict=True))
-            )
-        item = args[0] if args else Any
-        out = [_check_value(v, item, source, f"{key}[{i}]") for i, v in enumerate(value)]
-        return tuple(out) if origin is tuple else out
-    expected = {float: "a number", int: "an integer", bool: "true or false", str: "a string"}.get(hint)
-    if expected is None:
-        return value
-    ok = isinstance(value, hint) and not (hint is not bool and isinstance(value, bool))
-    if hint is float and isinstance(value, int) and not isinstance(value, bool):
-        ok, value = True, float(value)
-    if not ok:
-        raise TpsimError(f"{where}: expected {expected}, found {value!r}")
-    return value
-
-
-def config_from_table(cls: type, table: dict[str, Any], source: str, prefix: str = "") -> Any:
-    """Build dataclass ``cls`` from a TOML table: missing keys take the defaults, unknown keys
-    and wrongly typed values raise ``TpsimError("SOURCE: prefix.key: what is wrong")``.
-
-    ``source`` names the file in messages; ``prefix`` is the key path of ``table`` (``"demand."``).
-    A ``check(source)`` method on ``cls``, if any, validates the values afterwards.
-    """
-    hints = typing.get_type_hints(cls)
-    names = {f.name for f in dataclasses.fields(cls) if f.init}
-    unknown = [k for k in table if k not in names]
-    if unknown:
-        raise TpsimError(f"{source}: {prefix}{unknown[0]}: unknown key (known: {', '.join(sorted(names))})")
-    kwargs = {k: _check_value(v, hints[k], source, f"{prefix}{k}") for k, v in table.items()}
-    try:
-        obj = cls(**kwargs)
-    except TypeError as exc:  # a required key is missing
-        raise TpsimError(f"{source}: {prefix.rstrip('.') or 'top level'}: {exc}") from None
-    check = getattr(obj, "check", None)
-    if callable(check):
-        check(source)
-    return obj
-
-
-def config_to_table(obj: Any) -> dict[str, Any]:
-    """The TOML table of a dataclass config (``None`` values left out, tuples as lists)."""
-
-    def conv(v: Any) -> Any:
-        if dataclasses.is_dataclass(v):
-            return config_to_table(v)
-        if isinstance(v, dict):
-            return {k: conv(x) for k, x in v.items()}
-        if isinstance(v, list | tuple):
-            return [conv(x) for x in v]
-        return v
-
-    return {f.name: conv(getattr(obj, f.name)) for f in dataclasses.fields(obj) if getattr(obj, f.name) is not None}
 
 
 # ---------------------------------------------------------------------------- registry
@@ -187,7 +58,7 @@ def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
 
 
 def load_scenario(name_or_path: str | os.PathLike[str]) -> tuple[str, str, dict[str, Any], Path]:
-    """``(name, simulator, table without 'simulator', file)`` of a scenario."""
+    """``(file stem, simulator, the file's table without 'simulator', file)`` of a scenario, unresolved."""
     path = find_scenario(name_or_path)
     table = load_toml(path)
     sim = table.pop("simulator", None)
@@ -198,32 +69,29 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> tuple[str, str, dict[
     return path.stem, sim, table, path
 
 
-def generate_scenario(
+def _draw_seed() -> int:
+    # A run without a seed still records the one it used, so it can be replayed.
+    return int(np.random.SeedSequence().generate_state(1)[0]) % (int(SEED_RANGE.hi) + 1)
+
+
+def resolve_scenario(
     name_or_path: str | os.PathLike[str] | None,
     *,
     duration: float | None = None,
-    density: float = 1.0,
+    density: float | None = None,
     seed: int | None = None,
-    out: str | os.PathLike[str],
-    overwrite: bool = False,
-    progress: bool = True,
     net: str | os.PathLike[str] | None = None,
-) -> Path:
-    """Simulate a scenario and write its output folder; returns ``out``.
+) -> Scenario:
+    """The scenario with every value decided: flags (when given) over the file over the backend.
 
-    ``duration`` [s] and ``seed`` override the file's values when given; ``density`` scales
-    every class's demand. ``net`` runs a user's SUMO network: alone it uses random demand for
-    every class the network permits; with a SUMO scenario it replaces the scenario's network.
-    Writes ``<scenario>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
-    ``scenario.toml`` atomically; an existing ``out`` is refused unless ``overwrite``.
+    ``duration`` [s], ``density`` and ``seed`` override the file's common keys; ``net`` runs a
+    user's SUMO network: alone with random demand for every class the network permits, with a
+    SUMO scenario in place of its network. A seed given nowhere is drawn once and recorded.
     """
-    if not (isinstance(density, int | float) and math.isfinite(density) and density > 0):
-        raise TpsimError(f"--density must be a positive number, not {density!r}")
-    if duration is not None and not (math.isfinite(duration) and duration > 0):
-        raise TpsimError(f"--duration must be a positive number of seconds, not {duration!r}")
-    out = Path(out)
-    if out.exists() and not overwrite:
-        raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
+    for flag, value, rng in (("--duration", duration, DURATION_RANGE), ("--density", density, DENSITY_RANGE),
+                             ("--seed", seed, SEED_RANGE)):
+        if value is not None:
+            rng.check(value, flag)
     if name_or_path is None:
         if net is None:
             raise TpsimError(f"give --scenario NAME (known: {', '.join(list_scenarios())}) or --net FILE.net.xml")
@@ -231,18 +99,51 @@ def generate_scenario(
         if not net_path.is_file():
             raise TpsimError(f"{net_path}: no such SUMO network file")
         name = net_path.name.split(".")[0] or "net"
-        sim, table, source = "sumo", {"network": str(net_path), "random_demand": True}, net_path
+        table: dict[str, Any] = {"simulator": "sumo", "network": str(net_path), "random_demand": True}
+        source = net_path
     else:
-        name, sim, table, source = load_scenario(name_or_path)
+        name, simulator, table, source = load_scenario(name_or_path)
+        table["simulator"] = simulator
         if net is not None:
-            if sim != "sumo":
-                raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {sim})")
+            if simulator != "sumo":
+                raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {simulator})")
             table["network"] = str(net)
-    if sim == "sumo":
-        from tpsim.simulators import sumo as backend
-    else:
-        from tpsim.simulators import highway as backend  # type: ignore[no-redef]
-    return backend.generate(
-        table, name=name, source=source, duration=duration, density=float(density), seed=seed,
-        out=out, overwrite=overwrite, progress=progress,
+    common_table = {k: table.pop(k) for k in COMMON_KEYS if k in table}
+    common = from_table(CommonConfig, common_table, str(source))
+    sim = get_simulator(common.simulator)
+    chosen = next((s for s in (seed, common.seed, sim.default_seed) if s is not None), None)
+    decided = replace(
+        common,
+        name=common.name or name,
+        seed=_draw_seed() if chosen is None else int(chosen),
+        duration=float(duration if duration is not None else common.duration or sim.default_duration),
+        density=float(density if density is not None else common.density),
     )
+    config = sim.build(table, decided, str(source))
+    return Scenario(name=str(decided.name), simulator=decided.simulator, seed=int(decided.seed or 0),
+                    duration=float(decided.duration or 0.0), density=decided.density, config=config,
+                    source=str(source))
+
+
+def generate_scenario(
+    name_or_path: str | os.PathLike[str] | None,
+    *,
+    duration: float | None = None,
+    density: float | None = None,
+    seed: int | None = None,
+    out: str | os.PathLike[str],
+    overwrite: bool = False,
+    progress: bool = True,
+    net: str | os.PathLike[str] | None = None,
+) -> Path:
+    """Simulate a scenario (see ``resolve_scenario``) and write its output folder; returns ``out``.
+
+    Writes ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
+    ``scenario.toml`` atomically; an existing ``out`` is refused unless ``overwrite``.
+    """
+    out = Path(out)
+    if out.exists() and not overwrite:
+        raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
+    scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net)
+    recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
+    return write_recording(out, scenario, recording, overwrite=overwrite)

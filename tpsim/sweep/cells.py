@@ -83,17 +83,18 @@ def scenario_fingerprint(spec: str) -> str | None:
 
 @functools.cache
 def generator_fingerprint() -> str:
-    """SHA-256 over the simulator code (``tpsim/simulators/**/*.py``) and the simulators' versions.
+    """SHA-256 over the simulator code (``tpsim/simulators/**/*.py``, ``tpsim/config.py``) and the
+    simulators' versions.
 
     A change to a generator, or a SUMO / highway-env upgrade, invalidates every cached cell:
     cached data must be what the current code would write.
     """
     from importlib.metadata import PackageNotFoundError, version
 
-    root = Path(__file__).resolve().parents[1] / "simulators"
+    package = Path(__file__).resolve().parents[1]
     h = hashlib.sha256()
-    for f in sorted(root.rglob("*.py")):
-        h.update(f.relative_to(root).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
+    for f in [package / "config.py", *sorted((package / "simulators").rglob("*.py"))]:
+        h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
     for dist in ("eclipse-sumo", "highway-env"):
         try:
             h.update(f"{dist}={version(dist)}\0".encode())
@@ -124,9 +125,8 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
     for field in ("density", "seed"):
         if field in meta and meta[field] != getattr(cell, field):
             return False
-    for field in ("duration", "duration_s"):  # [s] the SUMO and highway-env generators' names
-        if cell.duration is not None and field in meta and meta[field] != cell.duration:
-            return False
+    if cell.duration is not None and meta.get("duration_s") != cell.duration:  # [s] (base.common_metadata)
+        return False
     files = meta.get("files")
     return isinstance(files, list) and bool(files) and all((folder / f).is_file() for f in files)
 

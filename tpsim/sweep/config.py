@@ -1,21 +1,25 @@
 """The ``Sweep`` config: models x scenarios x densities x seeds, from TOML and/or CLI flags.
 
 Like highway-env's ``default_config()``, the user's dict is merged over the defaults; an
-unknown key is an error that names it, and the resolved config is written beside the results
-(``sweep.toml``) so that ``tpsim sweep --config <out>/sweep.toml`` reruns exactly that sweep.
+unknown key is an error that names it, every number is range-checked with ``tpsim.config.Range``
+(densities, seeds and durations with the scenarios' own ranges), and the resolved config is
+written beside the results (``sweep.toml``, ``tpsim.config.to_toml``) so that
+``tpsim sweep --config <out>/sweep.toml`` reruns exactly that sweep.
 """
 
 from __future__ import annotations
 
-import math
-import tomllib
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from tpsim.config import Range, load_toml, to_toml
 from tpsim.errors import TpsimError
+from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
 
 EXECUTORS = ("local", "ray")
+RANGES = {"obs": Range(1, 1000), "pred": Range(1, 1000), "workers": Range(1, 1024), "overlay_windows": Range(0, 1000),
+          "seed": SEED_RANGE}
 
 
 @dataclass(frozen=True)
@@ -50,11 +54,8 @@ class Sweep:
 
     def to_toml(self) -> str:
         """The resolved config as TOML (``None`` fields are left out: they mean the default)."""
-        lines = ["# Resolved sweep config, written by tpsim sweep; rerun with tpsim sweep --config <this file>"]
-        for key, value in self.to_dict().items():
-            if value is not None:
-                lines.append(f"{key} = {_toml_value(value)}")
-        return "\n".join(lines) + "\n"
+        header = "Resolved sweep config, written by tpsim sweep; rerun with tpsim sweep --config <this file>"
+        return to_toml(self.to_dict(), header=header)
 
 
 def default_config() -> dict[str, Any]:
@@ -82,14 +83,7 @@ def default_config() -> dict[str, Any]:
 
 def load_sweep(path: str | Path) -> dict[str, Any]:
     """The user's dict from a sweep TOML file (top-level keys of ``default_config()``)."""
-    path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise TpsimError(f"{path}: no such sweep file") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise TpsimError(f"{path}: not valid TOML: {exc}") from None
-    return data
+    return load_toml(path)
 
 
 def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
@@ -97,7 +91,7 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
     defaults = default_config()
     unknown = sorted(set(user) - set(defaults))
     if unknown:
-        raise TpsimError(f"{source}: unknown key {unknown[0]!r} (known: {', '.join(defaults)})")
+        raise TpsimError(f"{source}: {unknown[0]}: unknown key (known: {', '.join(defaults)})")
     cfg = {**defaults, **{k: v for k, v in user.items() if v is not None}}
 
     def bad(key: str, why: str) -> TpsimError:
@@ -114,9 +108,11 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
     if isinstance(densities, int | float) and not isinstance(densities, bool):
         densities = [densities]
     if not isinstance(densities, list) or not densities or not all(
-        isinstance(d, int | float) and not isinstance(d, bool) and math.isfinite(d) and d > 0 for d in densities
+        isinstance(d, int | float) and not isinstance(d, bool) for d in densities
     ):
         raise bad("densities", "must be a non-empty list of positive numbers")
+    for i, d in enumerate(densities):
+        DENSITY_RANGE.check(d, f"{source}: densities[{i}]")
     if len(set(densities)) != len(densities):
         raise bad("densities", "must not repeat a value")
     seeds = cfg["seeds"]
@@ -128,18 +124,24 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
         isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds
     ) or len(set(seeds)) != len(seeds):
         raise bad("seeds", "must be a count >= 1 or a list of distinct non-negative integers")
+    for i, s in enumerate(seeds):
+        SEED_RANGE.check(s, f"{source}: seeds[{i}]")
     duration = cfg["duration"]
     if duration is not None and (
         not isinstance(duration, int | float) or isinstance(duration, bool) or not duration > 0
     ):
         raise bad("duration", "must be a positive number of seconds")
+    if duration is not None:
+        DURATION_RANGE.check(duration, f"{source}: duration")
     for key in ("obs", "pred", "workers", "overlay_windows"):
         v = cfg[key]
         lo = 0 if key == "overlay_windows" else 1
         if not isinstance(v, int) or isinstance(v, bool) or v < lo:
             raise bad(key, f"must be an integer >= {lo}")
+        RANGES[key].check(v, f"{source}: {key}")
     if not isinstance(cfg["seed"], int) or isinstance(cfg["seed"], bool):
         raise bad("seed", "must be an integer")
+    RANGES["seed"].check(cfg["seed"], f"{source}: seed")
     if cfg["executor"] not in EXECUTORS:
         raise bad("executor", f"must be one of {', '.join(EXECUTORS)}")
     for key in ("ray_address", "real_dir", "name", "out"):
@@ -170,14 +172,3 @@ def _str_list(value: Any, key: str, bad: Any) -> list[str]:
         raise bad(key, "must not repeat an entry")
     return list(value)
 
-
-def _toml_value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, int | float):
-        return repr(value)
-    if isinstance(value, str):
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(value, list):
-        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
-    raise TypeError(f"cannot write {value!r} as TOML")

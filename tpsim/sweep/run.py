@@ -34,7 +34,7 @@ def check_models(sweep: Sweep) -> None:
 
 def real_data_dir(sweep: Sweep) -> Path:
     """The real data folder of the sweep (``real_dir`` or ``$TPSIM_APOLLO_DIR/prediction_train``)."""
-    from tpsim.cli.common import default_data, require_data
+    from tpsim.datasets.splits import default_data, require_data
 
     return require_data(Path(sweep.real_dir) if sweep.real_dir else default_data())
 

@@ -4,21 +4,18 @@ A pedestrian follows a polyline of waypoints (a route on sidewalks); some segmen
 route are crossings of a ``Crosswalk``. At the kerb it waits until every vehicle heading for
 the crosswalk is either past it or far enough away to stop comfortably (gap acceptance), then
 commits and crosses; while anyone is committed on a crosswalk, vehicles yield to it
-(``MixedRoad.crosswalk_acceleration``). Coordinates are highway-env's (y down).
+(``road.MixedRoadMixin.crosswalk_acceleration``). Coordinates are highway-env's (y down).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 from highway_env.vehicle.objects import RoadObject
 
 from tpsim.format.tracks import AgentType
-
-if TYPE_CHECKING:
-    from tpsim.simulators.highway.road import MixedRoad
 
 
 @dataclass
@@ -75,12 +72,12 @@ class Pedestrian(RoadObject):
     HEIGHT = 1.7  # [m]
     CROSSING_SPEEDUP = 1.1  # people walk a little faster on a crossing
 
-    def __init__(self, road: MixedRoad, route: PedestrianRoute, speed: float, segment: int = 0,
+    def __init__(self, road: Any, route: PedestrianRoute, speed: float, segment: int = 0,
                  position: np.ndarray | None = None) -> None:
         start = route.waypoints[segment] if position is None else position
         # road=None: a pedestrian is not on a lane; highway-env must not snap it to one.
         super().__init__(None, start, 0.0, 0.0)
-        self.road = road
+        self.road = road  # a road.MixedRoadMixin (typed Any: road.py imports this module)
         self.route = route
         self.walking_speed = float(speed)  # [m/s]
         self.segment = segment

@@ -1,4 +1,4 @@
-"""``MixedRoad``: a highway-env road that also carries pedestrians and crosswalks.
+"""``MixedRoadMixin``: a highway-env road that also carries pedestrians and crosswalks.
 
 The class is mixed into whatever road class the highway-env environment builds (``Road``, or
 ``RegulatedRoad`` for the intersection), so highway-env's own vehicle logic is untouched. On top

@@ -7,7 +7,7 @@ additions shared through ``MixedVehicle``:
   resets ``target_speed`` to the lane's speed limit after a vehicle has yielded);
 - a lateral offset in the lane (bicycles keep to the right, cars shift left to pass a bicycle
   inside a single lane without touching it);
-- yielding to pedestrians: the road (``MixedRoad``) knows which crosswalk lanes are occupied, and
+- yielding to pedestrians: the road (``road.MixedRoadMixin``) knows which crosswalk lanes are occupied, and
   each vehicle caps its IDM acceleration by the IDM term of a stopped virtual obstacle just
   before the first occupied crosswalk on its path.
 

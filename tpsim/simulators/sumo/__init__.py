@@ -1,6 +1,7 @@
 """SUMO scenarios: networks, demand, the libsumo runner and SUMO -> format conversion.
 
-Nothing here imports libsumo at import time; ``generate`` runs SUMO in a worker process.
+Nothing here imports libsumo at import time; the backend (``backend.SUMO``, the
+``Simulator`` that ``tpsim generate`` uses) runs SUMO in a worker process.
 Public helpers for other users of SUMO (gym envs): ``write_demand`` (a scenario's route file),
 ``sumo_command`` (its command line), ``sumo_to_centre`` (front bumper + angle -> centre +
 heading), ``object_type_of_vclass``.
@@ -19,7 +20,6 @@ from tpsim.simulators.sumo.convert import (
     sumo_to_centre,
 )
 from tpsim.simulators.sumo.demand import write_demand
-from tpsim.simulators.sumo.generate import generate, resolve
 from tpsim.simulators.sumo.runner import SumoError, simulate, sumo_command
 from tpsim.simulators.sumo.tools import NETS_DIR, known_networks, resolve_network
 
@@ -30,11 +30,9 @@ __all__ = [
     "SumoScenario",
     "VTypeConfig",
     "default_config",
-    "generate",
     "heading_from_sumo_angle",
     "known_networks",
     "object_type_of_vclass",
-    "resolve",
     "resolve_network",
     "scenario_from_table",
     "simulate",

@@ -1,41 +1,50 @@
 """The SUMO scenario configuration: dataclasses loaded from a scenario file's TOML table.
 
 ``default_config()`` gives every key with its default; a scenario file overrides any subset
-(highway-env style). Unknown keys are errors naming the key; the resolved table
-(``config_to_table``) is saved as ``scenario.toml`` next to every output.
+(highway-env style). Unknown keys are errors naming the key, every number has its ``Range``
+(``tpsim.config``); the resolved table is saved as ``scenario.toml`` next to every output.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Annotated, Any
 
+from tpsim.config import Range, from_table, to_table
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
 
 CLASSES = ("car", "bus", "truck", "bicycle", "pedestrian")  # the vType ids tpsim writes
 VCLASS = {"car": "passenger", "bus": "bus", "truck": "truck", "bicycle": "bicycle", "pedestrian": "pedestrian"}
 
+Size = Annotated[float, Range(0, 30, lo_open=True)]  # [m] a box side
+Speed = Annotated[float, Range(0, 100, lo_open=True)]  # [m/s]
+Accel = Annotated[float, Range(0, 50, lo_open=True)]  # [m/s^2]
+Share = Annotated[float, Range(0, 1)]
+PerHour = Annotated[float, Range(0, 36_000)]  # [1/h] at density 1; density scales it (see check_arrivals)
+Weight = Annotated[float, Range(0, 1e6, lo_open=True)]
+Seconds = Annotated[float, Range(0, 86_400)]  # [s]
+
 
 @dataclass(frozen=True)
 class VTypeConfig:
     """One SUMO vType; ``None`` leaves SUMO's default for that vehicle class."""
 
-    length: float  # [m]
-    width: float  # [m]
-    height: float  # [m]
-    max_speed: float | None = None  # [m/s]
-    speed_factor: float = 1.0  # desired speed / speed limit
-    speed_dev: float = 0.1  # std of the speed factor across drivers
-    accel: float | None = None  # [m/s^2]
-    decel: float | None = None  # [m/s^2]
-    sigma: float | None = None  # driver imperfection (Krauss), 0..1
-    tau: float | None = None  # [s] desired time headway
-    min_gap: float | None = None  # [m] standstill gap
+    length: Size  # [m]
+    width: Size  # [m]
+    height: Size  # [m]
+    max_speed: Speed | None = None  # [m/s]
+    speed_factor: Annotated[float, Range(0, 5, lo_open=True)] = 1.0  # desired speed / speed limit
+    speed_dev: Annotated[float, Range(0, 2)] = 0.1  # std of the speed factor across drivers
+    accel: Accel | None = None  # [m/s^2]
+    decel: Accel | None = None  # [m/s^2]
+    sigma: Share | None = None  # driver imperfection (Krauss), 0..1
+    tau: Annotated[float, Range(0, 10, lo_open=True)] | None = None  # [s] desired time headway
+    min_gap: Annotated[float, Range(0, 50)] | None = None  # [m] standstill gap
     car_follow_model: str = "Krauss"
     lane_change_model: str = "SL2015"  # the sublane model; needed when lateral_resolution > 0
     lat_alignment: str | None = None  # preferred lateral position in the lane (sublane model)
-    jm_crossing_gap: float | None = None  # [m] pedestrians: gap to vehicles when crossing
+    jm_crossing_gap: Annotated[float, Range(0, 100)] | None = None  # [m] pedestrians: gap to vehicles when crossing
 
     def check(self, source: str) -> None:
         for name in ("length", "width", "height"):
@@ -53,17 +62,17 @@ class DemandConfig:
     (or follow ``od``); arrivals are Poisson (SUMO ``period="exp(rate)"``).
     """
 
-    vehicles_per_hour: float = 600.0  # [veh/h] motor vehicles over all origin-destination pairs
-    bus_share: float = 0.03  # of motor vehicles
-    truck_share: float = 0.05  # of motor vehicles
-    bicycles_per_hour: float = 150.0  # [bic/h]
-    pedestrians_crossing_per_hour: float = 200.0  # [ped/h] walking from one road to another
-    pedestrians_along_per_hour: float = 100.0  # [ped/h] walking along one road's sidewalk
+    vehicles_per_hour: PerHour = 600.0  # [veh/h] motor vehicles over all origin-destination pairs
+    bus_share: Share = 0.03  # of motor vehicles
+    truck_share: Share = 0.05  # of motor vehicles
+    bicycles_per_hour: PerHour = 150.0  # [bic/h]
+    pedestrians_crossing_per_hour: PerHour = 200.0  # [ped/h] walking from one road to another
+    pedestrians_along_per_hour: PerHour = 100.0  # [ped/h] walking along one road's sidewalk
     # [[from_edge, to_edge, weight], ...] for vehicles and bicycles; empty: every fringe pair
-    od: list[tuple[str, str, float]] = field(default_factory=list)
+    od: list[tuple[str, str, Weight]] = field(default_factory=list)
     # [[from_edge, to_edge, weight], ...] for crossing pedestrians; empty: every fringe pair
-    pedestrian_od: list[tuple[str, str, float]] = field(default_factory=list)
-    max_od_pairs: int = 60  # automatic OD pairs kept per class (a random subset on big networks)
+    pedestrian_od: list[tuple[str, str, Weight]] = field(default_factory=list)
+    max_od_pairs: Annotated[int, Range(1, 10_000)] = 60  # automatic OD pairs kept per class (a random subset)
 
     def check(self, source: str) -> None:
         rates = ("vehicles_per_hour", "bicycles_per_hour", "pedestrians_crossing_per_hour", "pedestrians_along_per_hour")
@@ -99,18 +108,18 @@ class SumoScenario:
 
     network: str = "crossroad"  # name in sumo_nets/ or a .net.xml path (relative to the scenario file)
     description: str = ""
-    duration: float = 600.0  # [s] logged after the warm-up
-    warmup: float = 120.0  # [s] simulated before logging starts, so the network fills up
-    step_length: float = 0.1  # [s] SUMO step; FRAME_DT must be a whole number of steps
-    seed: int = 0  # SUMO --seed and tpsim's own demand sampling
-    lateral_resolution: float = 0.8  # [m] sublane width (bicycles ride beside cars); 0 disables
+    duration: Annotated[float, Range(0, 86_400, lo_open=True)] = 600.0  # [s] logged after the warm-up
+    warmup: Seconds = 120.0  # [s] simulated before logging starts, so the network fills up
+    step_length: Annotated[float, Range(0, 0.5, lo_open=True)] = 0.1  # [s] SUMO step; divides FRAME_DT
+    seed: Annotated[int, Range(0, 2**31 - 1)] = 0  # SUMO --seed and tpsim's own demand sampling
+    lateral_resolution: Annotated[float, Range(0, 10)] = 0.8  # [m] sublane width (bicycles beside cars); 0 disables
     pedestrian_model: str = "striping"  # SUMO --pedestrian.model: striping | nonInteracting | jupedsim
     collision_action: str = "warn"  # SUMO --collision.action: none | warn | teleport | remove
-    time_to_teleport: float = 120.0  # [s] SUMO --time-to-teleport for stuck vehicles; < 0 never
+    time_to_teleport: Annotated[float, Range(-1, 86_400)] = 120.0  # [s] SUMO --time-to-teleport; < 0 never
     # a sensor's view like the real data's recording car: log only agents within log_radius
     # [m] of log_centre [m]; 0 logs the whole network
-    log_radius: float = 0.0
-    log_centre: tuple[float, float] = (0.0, 0.0)
+    log_radius: Annotated[float, Range(0, 1e5)] = 0.0
+    log_centre: tuple[Annotated[float, Range(-1e7, 1e7)], Annotated[float, Range(-1e7, 1e7)]] = (0.0, 0.0)
     random_demand: bool = False  # ignore od lists; pick random fringe pairs for every permitted class
     demand: DemandConfig = field(default_factory=DemandConfig)
     vtypes: dict[str, VTypeConfig] = field(default_factory=default_vtypes)
@@ -139,9 +148,7 @@ class SumoScenario:
 
 def default_config() -> dict[str, Any]:
     """The full default table (what a scenario file overrides)."""
-    from tpsim.simulators.scenario import config_to_table
-
-    return config_to_table(SumoScenario())
+    return to_table(SumoScenario())
 
 
 def scenario_from_table(table: dict[str, Any], source: str) -> SumoScenario:
@@ -150,19 +157,17 @@ def scenario_from_table(table: dict[str, Any], source: str) -> SumoScenario:
     ``vtypes`` entries merge key by key with the defaults, so a file can set only
     ``[vtypes.car] speed_factor = 1.1``.
     """
-    from tpsim.simulators.scenario import config_from_table, config_to_table
-
     table = dict(table)
     user_vtypes = table.pop("vtypes", {})
     if not isinstance(user_vtypes, dict):
         raise TpsimError(f"{source}: vtypes: expected a table, found {user_vtypes!r}")
-    scen = config_from_table(SumoScenario, table, source)
-    merged = {k: config_to_table(v) for k, v in default_vtypes().items()}
+    scen = from_table(SumoScenario, table, source)
+    merged = {k: to_table(v) for k, v in default_vtypes().items()}
     for name, sub in user_vtypes.items():
         if name not in merged:
             raise TpsimError(f"{source}: vtypes.{name}: unknown key (known: {', '.join(CLASSES)})")
         if not isinstance(sub, dict):
             raise TpsimError(f"{source}: vtypes.{name}: expected a table, found {sub!r}")
         merged[name] = {**merged[name], **sub}
-    vtypes = {k: config_from_table(VTypeConfig, v, source, f"vtypes.{k}.") for k, v in merged.items()}
+    vtypes = {k: from_table(VTypeConfig, v, source, f"vtypes.{k}.") for k, v in merged.items()}
     return replace(scen, vtypes=vtypes)

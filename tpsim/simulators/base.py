@@ -1,0 +1,169 @@
+"""What every simulator shares: the common part of a scenario, the ``Simulator`` interface, the
+registry of backends by name, and the one path from recorded ground truth to an output folder.
+
+A scenario file is flat TOML. Its *common* keys (``CommonConfig``: ``simulator``, ``name``,
+``seed``, ``duration``, ``density``) mean the same for every backend; every other key belongs to
+the backend named by ``simulator`` and is checked by it (``Simulator.build``). A run's resolved
+``scenario.toml`` holds both parts, so ``tpsim generate --scenario <run>/scenario.toml`` replays
+it byte for byte.
+
+The recorder seam: a backend's ``run`` returns a ``Recording`` (ground-truth ``Tracks`` of every
+road user at 2 Hz plus its own metadata) and never writes files. ``write_recording`` is the only
+way a recording reaches disk, and ``observed_tracks`` inside it is the one place where recorded
+tracks pass before being written: a model of what a sensor sees (an ``[observation]`` table
+common to all backends, to come) transforms them there, for SUMO and highway-env alike.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Annotated, Any, Protocol
+
+from tpsim.config import Range, to_toml
+from tpsim.errors import TpsimError
+from tpsim.format.tracks import FRAME_DT, Tracks
+from tpsim.simulators.recording import write_run
+
+# The backends, by the name a scenario file's ``simulator`` key gives: "module:attribute" of a
+# ``Simulator``, imported on first use so that no simulator library loads before it is needed.
+SIMULATORS: dict[str, str] = {
+    "sumo": "tpsim.simulators.sumo.backend:SUMO",
+    "highway-env": "tpsim.simulators.highway.backend:HIGHWAY",
+}
+
+COMMON_KEYS = ("simulator", "name", "seed", "duration", "density")
+SEED_RANGE = Range(0, 2**31 - 1)  # SUMO's --seed is a signed 32-bit integer
+DURATION_RANGE = Range(0, 86_400, lo_open=True)  # [s] up to a simulated day
+DENSITY_RANGE = Range(0, 100, lo_open=True)  # multiplier of the scenario's own demand
+MAX_ARRIVALS_PER_S = 10.0  # [1/s] per demand key after density: beyond it a run only fills memory
+
+
+@dataclass(frozen=True)
+class CommonConfig:
+    """The part of a scenario every backend shares (top-level keys of the scenario file)."""
+
+    simulator: str  # a key of SIMULATORS
+    name: str | None = None  # output files are <name>_<k>_frame.txt; default: the file's stem
+    seed: Annotated[int, SEED_RANGE] | None = None  # None: the backend's default, else drawn once
+    duration: Annotated[float, DURATION_RANGE] | None = None  # [s] logged; None: the backend's default
+    density: Annotated[float, DENSITY_RANGE] = 1.0  # multiplies every demand rate
+
+    def check(self, source: str) -> None:
+        if self.simulator not in SIMULATORS:
+            raise TpsimError(
+                f"{source}: simulator: unknown simulator {self.simulator!r} (one of: {', '.join(SIMULATORS)})"
+            )
+        if self.name is not None and (not self.name or "/" in self.name or self.name.startswith(".")):
+            raise TpsimError(f"{source}: name: must be a plain file-name prefix, not {self.name!r}")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A resolved scenario: the common part with every value decided, and the backend's config."""
+
+    name: str  # prefix of the trajectory files
+    simulator: str
+    seed: int
+    duration: float  # [s] logged
+    density: float
+    config: Any  # the backend's resolved config (``Simulator.build``)
+    source: str = ""  # the file (or network) it came from, for messages and metadata
+
+    @property
+    def frames(self) -> int:
+        """Logged frames, ``FRAME_DT`` [s] apart."""
+        return max(1, round(self.duration / FRAME_DT))
+
+
+@dataclass(frozen=True)
+class Recording:
+    """What a backend's run returns: ground truth and the backend's own metadata."""
+
+    tracks: Tracks  # every road user at 2 Hz, box centres, right-handed frame
+    metadata: dict[str, Any] = field(default_factory=dict)  # backend-specific keys (versions, counts)
+    collisions: int = 0  # distinct collisions the simulator reported
+
+
+class Simulator(Protocol):
+    """A backend: builds its config from a scenario table and runs it into a ``Recording``."""
+
+    name: str  # the key in SIMULATORS
+    default_seed: int | None  # seed when neither --seed nor the file gives one (None: draw one)
+    default_duration: float  # [s] when neither --duration nor the file gives one
+
+    def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> Any:
+        """The backend's resolved config from the file's non-common keys; ``common`` has seed and
+        duration decided. Raises ``TpsimError`` naming the file and key of anything wrong."""
+        ...
+
+    def table(self, config: Any) -> dict[str, Any]:
+        """The backend part of the resolved ``scenario.toml`` (no common keys)."""
+        ...
+
+    def run(self, scenario: Scenario, *, progress: bool) -> Recording:
+        """Simulate ``scenario`` (its ``config`` is what ``build`` returned)."""
+        ...
+
+
+def get_simulator(name: str) -> Simulator:
+    """The backend registered as ``name`` (``"sumo"``, ``"highway-env"``)."""
+    entry = SIMULATORS.get(name)
+    if entry is None:
+        raise TpsimError(f"unknown simulator {name!r} (one of: {', '.join(SIMULATORS)})")
+    module, attr = entry.split(":")
+    return getattr(importlib.import_module(module), attr)
+
+
+def check_arrivals(per_second: float, key: str, density: float, source: str) -> None:
+    """Refuse a demand of more than ``MAX_ARRIVALS_PER_S`` arrivals per second after density."""
+    if per_second > MAX_ARRIVALS_PER_S:
+        raise TpsimError(
+            f"{source}: {key}: at density {density:g} this inserts {per_second:.3g} road users per second "
+            f"(at most {MAX_ARRIVALS_PER_S:g} per key)"
+        )
+
+
+def resolved_table(scenario: Scenario) -> dict[str, Any]:
+    """The resolved ``scenario.toml`` as a table: the common keys, then the backend's."""
+    common = {"simulator": scenario.simulator, "name": scenario.name, "seed": scenario.seed,
+              "duration": scenario.duration, "density": scenario.density}
+    return {**common, **get_simulator(scenario.simulator).table(scenario.config)}
+
+
+def observed_tracks(tracks: Tracks, scenario: Scenario) -> Tracks:
+    """What gets written of the recorded ground truth: all of it, for now.
+
+    THE SEAM for the observation model: an ``[observation]`` table of ``CommonConfig``
+    (common to every simulator) turns ground truth into what a sensor sees here, with a
+    generator seeded from ``scenario.seed``. Every backend's output passes through this call.
+    """
+    return tracks
+
+
+def common_metadata(scenario: Scenario) -> dict[str, Any]:
+    """The metadata keys every run has, spelled the same for every backend."""
+    return {
+        "simulator": scenario.simulator,
+        "scenario": scenario.name,
+        "seed": scenario.seed,
+        "density": scenario.density,
+        "duration_s": scenario.duration,
+        "frame_dt_s": FRAME_DT,
+    }
+
+
+def write_recording(
+    out: str | os.PathLike[str], scenario: Scenario, recording: Recording, *, overwrite: bool = False
+) -> Path:
+    """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml``."""
+    tracks = observed_tracks(recording.tracks, scenario)
+    metadata = {**common_metadata(scenario), "collisions": recording.collisions, **recording.metadata}
+    if scenario.source:
+        metadata["scenario_file"] = Path(scenario.source).name
+    header = f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate --scenario <this file>"
+    text = to_toml(resolved_table(scenario), header=header)
+    return write_run(out, tracks, metadata, prefix=scenario.name, overwrite=overwrite,
+                     extra_files={"scenario.toml": text})

@@ -1,0 +1,129 @@
+"""The configuration of tpsim's highway-env scenarios: tpsim's keys, their ranges, merging, density.
+
+Configuration is highway-env style: an environment's ``default_config()`` (highway-env's keys
+plus tpsim's ``TPSIM_DEFAULTS``) merged with the user's table through ``tpsim.config.merge``:
+unknown keys are errors naming them, kinds are checked against the defaults, and every number
+is finite and inside ``RANGES`` (``tpsim.config.DEFAULT_RANGE`` for highway-env's own keys).
+highway-env is not imported here.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tpsim.config import Range, deep_copy, merge
+from tpsim.errors import TpsimError
+from tpsim.format.tracks import FRAME_DT
+from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE, check_arrivals
+
+CAR_PATH = "tpsim.simulators.highway.vehicles.Car"
+
+# Keys tpsim adds to every highway-env config (units in comments). Nested tables are closed:
+# their keys are checked too.
+TPSIM_DEFAULTS: dict[str, Any] = {
+    "env": "",  # which highway-env environment: intersection | roundabout | highway | merge
+    "seed": None,  # set from the scenario's common part (tpsim.simulators.base.CommonConfig)
+    "duration": 60.0,  # [s] simulated time written by `tpsim generate` (common part too)
+    "simulation_frequency": 10,  # [Hz] integration steps; a multiple of policy_frequency
+    "policy_frequency": 2,  # [Hz] one env step = one 0.5 s frame (fixed)
+    "other_vehicles_type": CAR_PATH,
+    # highway-env >= 1.12: IDM also sees leaders on the next/previous lane segment, without
+    # which followers run into vehicles just past a segment boundary (roundabout entries)
+    "neighbour_vehicles_connected_lanes": True,
+    "ego_policy": "idm",  # "idm": the ego is one more IDM car; "agent": env.step(action) drives it
+    "spawn_probability": 0.6,  # [1/s] chance per second that a new vehicle enters
+    "initial_flow_vehicles": 0,  # vehicles placed along the entry roads at reset (on top of highway-env's)
+    "vehicle_mix": {"car": 0.8, "truck": 0.1, "bus": 0.1},  # shares of new vehicles
+    "desired_speed": {  # [m/s] range each new road user draws its cruising speed from
+        "car": [8.0, 10.0], "truck": [6.0, 8.0], "bus": [6.0, 8.0], "bicycle": [4.0, 6.0],
+    },
+    "bicycles_per_minute": 4.0,  # [1/min] mean bicycle arrivals
+    "pedestrians_per_minute": 10.0,  # [1/min] mean pedestrian arrivals
+    "pedestrian_speed": [1.35, 0.12],  # [m/s] mean and standard deviation of walking speed
+    "sidewalk_offset": 6.5,  # [m] sidewalk centre line from the road axis (2.5 m beyond the kerb)
+    "sidewalk_length": 60.0,  # [m] how far out pedestrians start and end their walk
+    "crosswalk_distance": 13.5,  # [m] crosswalk centre from the junction centre (junctions only)
+}
+CLOSED_TABLES = ("vehicle_mix", "desired_speed")
+# Keys of highway-env's own config a scenario file may not set: ``observation`` is the common
+# [observation] table of every simulator (tpsim.simulators.base), not highway-env's agent view.
+RESERVED = ("observation",)
+
+# [unit] bounds of tpsim's keys and of highway-env's keys that shape the traffic
+RANGES: dict[str, Range] = {
+    "seed": SEED_RANGE,
+    "duration": DURATION_RANGE,  # [s]
+    "simulation_frequency": Range(2, 1000),  # [Hz]
+    "policy_frequency": Range(2, 2),  # [Hz]
+    "spawn_probability": Range(0, 100),  # [1/s]
+    "initial_flow_vehicles": Range(0, 1000),
+    "vehicles_count": Range(0, 1000),
+    "initial_vehicle_count": Range(0, 1000),
+    "lanes_count": Range(1, 20),
+    "vehicle_mix": Range(0, 1000),  # relative shares
+    "desired_speed": Range(0, 100, lo_open=True),  # [m/s]
+    "bicycles_per_minute": Range(0, 6000),  # [1/min]
+    "pedestrians_per_minute": Range(0, 6000),  # [1/min]
+    "pedestrian_speed": Range(0, 10),  # [m/s]
+    "sidewalk_offset": Range(0, 100),  # [m]
+    "sidewalk_length": Range(0, 10_000),  # [m]
+    "crosswalk_distance": Range(0, 10_000),  # [m]
+}
+SCALED_BY_DENSITY = ("spawn_probability", "initial_flow_vehicles", "bicycles_per_minute", "pedestrians_per_minute",
+                     "vehicles_count", "initial_vehicle_count")
+# arrivals per second per unit of these keys, bounded after density (spawn_probability is
+# bounded by construction: at most one vehicle per frame)
+ARRIVALS_PER_S = {"bicycles_per_minute": 1 / 60, "pedestrians_per_minute": 1 / 60}
+COUNTS = ("initial_flow_vehicles", "vehicles_count", "initial_vehicle_count")  # placed at reset
+MAX_COUNT = 1000  # road users placed at reset per key after density
+
+
+def merge_config(defaults: dict[str, Any], table: dict[str, Any], where: str) -> dict[str, Any]:
+    """``table`` merged over ``defaults`` with tpsim's checks (unknown keys, kinds, ranges)."""
+    reserved = [k for k in RESERVED if k in table]
+    if reserved:
+        raise TpsimError(f"{where}: {reserved[0]}: not a highway-env key here (reserved for tpsim's common table)")
+    return merge(defaults, table, where, ranges=RANGES, closed=CLOSED_TABLES)
+
+
+def scaled(config: dict[str, Any], density: float, where: str = "scenario") -> dict[str, Any]:
+    """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``.
+
+    Refuses (naming the key) a result over ``MAX_ARRIVALS_PER_S`` arrivals per second or
+    ``MAX_COUNT`` road users placed at reset.
+    """
+    DENSITY_RANGE.check(density, f"{where}: density")
+    out = deep_copy(config)
+    for key in SCALED_BY_DENSITY:
+        if key in out:
+            v = out[key] * density
+            out[key] = int(round(v)) if isinstance(config[key], int) else float(v)
+            if key in ARRIVALS_PER_S:
+                check_arrivals(out[key] * ARRIVALS_PER_S[key], key, density, where)
+            elif key in COUNTS and out[key] > MAX_COUNT:
+                raise TpsimError(f"{where}: {key}: at density {density:g} this places {out[key]} road users "
+                                 f"(at most {MAX_COUNT})")
+    return out
+
+
+def validate(c: dict[str, Any], where: str) -> None:
+    """Checks across keys that ``merge`` cannot make one key at a time."""
+    if c["policy_frequency"] != 2:
+        raise TpsimError(f"{where}: policy_frequency must be 2 (frames are {FRAME_DT} s apart)")
+    if c["simulation_frequency"] <= 0 or c["simulation_frequency"] % c["policy_frequency"]:
+        raise TpsimError(f"{where}: simulation_frequency must be a positive multiple of 2")
+    if not c["duration"] > 0:
+        raise TpsimError(f"{where}: duration must be positive, not {c['duration']}")
+    if c["seed"] is not None and (isinstance(c["seed"], bool) or not isinstance(c["seed"], int) or c["seed"] < 0):
+        raise TpsimError(f"{where}: seed must be a non-negative integer, not {c['seed']!r}")
+    if c["ego_policy"] not in ("idm", "agent"):
+        raise TpsimError(f"{where}: ego_policy must be 'idm' or 'agent', not {c['ego_policy']!r}")
+    mix = c["vehicle_mix"]
+    if any(v < 0 for v in mix.values()) or sum(mix.values()) <= 0:
+        raise TpsimError(f"{where}: vehicle_mix shares must be >= 0 and not all zero")
+    for kind, rng in c["desired_speed"].items():
+        if len(rng) != 2 or not 0 < rng[0] <= rng[1]:
+            raise TpsimError(f"{where}: desired_speed.{kind} must be [low, high] with 0 < low <= high")
+    ps = c["pedestrian_speed"]
+    if len(ps) != 2 or ps[0] <= 0 or ps[1] < 0:
+        raise TpsimError(f"{where}: pedestrian_speed must be [mean > 0, std >= 0]")
