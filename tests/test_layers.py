@@ -12,8 +12,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1] / "tpsim"
 # lower rank = lower layer; the top layer's packages may import each other
-RANK = {"errors": 0, "config": 0, "format": 1, "simulators": 2, "datasets": 3, "models": 4, "metrics": 5}
-TOP = 6
+RANK = {"errors": 0, "config": 0, "format": 1, "observation": 2, "simulators": 3, "datasets": 4, "models": 5,
+        "metrics": 6}
+TOP = 7
 
 
 def _modules() -> dict[str, Path]:

@@ -31,7 +31,7 @@ def test_presets_and_specs():
 
 
 def test_spec_from_path_and_round_trip(tmp_path: Path):
-    from tpsim.simulators.scenario import to_toml
+    from tpsim.config import to_toml
 
     apollo = observation_from_spec("apollo")
     path = tmp_path / "obs.toml"
