@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.cli.main import main as tpsim_main
+from tpsim.config import load_toml, to_toml
 from tpsim.datasets.realism import (
     CLASSES,
     FEATURES,
@@ -43,7 +44,7 @@ from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_tracks
 from tpsim.models.registry import make_predictor
 from tpsim.observation import observation_from_spec, observe
-from tpsim.simulators.scenario import find_scenario, load_toml, to_toml
+from tpsim.simulators.scenario import find_scenario
 
 RESULTS = Path(__file__).resolve().parents[1] / "results"
 SEED = 1
