@@ -40,6 +40,9 @@ TPSIM_DEFAULTS: dict[str, Any] = {
     "bicycles_per_minute": 4.0,  # [1/min] mean bicycle arrivals
     "pedestrians_per_minute": 10.0,  # [1/min] mean pedestrian arrivals
     "pedestrian_speed": [1.35, 0.12],  # [m/s] mean and standard deviation of walking speed
+    # [rad, s] walkers drift off their route (pedestrian.Wander): std of the deviation of their
+    # direction and its correlation (and return) time; 0 rad walks the route exactly (as before)
+    "pedestrian_wander": [0.0, 2.0],
     "sidewalk_offset": 6.5,  # [m] sidewalk centre line from the road axis (2.5 m beyond the kerb)
     "sidewalk_length": 60.0,  # [m] how far out pedestrians start and end their walk
     "crosswalk_distance": 13.5,  # [m] crosswalk centre from the junction centre (junctions only)
@@ -65,6 +68,7 @@ RANGES: dict[str, Range] = {
     "bicycles_per_minute": Range(0, 6000),  # [1/min]
     "pedestrians_per_minute": Range(0, 6000),  # [1/min]
     "pedestrian_speed": Range(0, 10),  # [m/s]
+    "pedestrian_wander": Range(0, 60),  # [rad] and [s]; checked further in validate()
     "sidewalk_offset": Range(0, 100),  # [m]
     "sidewalk_length": Range(0, 10_000),  # [m]
     "crosswalk_distance": Range(0, 10_000),  # [m]
@@ -127,3 +131,6 @@ def validate(c: dict[str, Any], where: str) -> None:
     ps = c["pedestrian_speed"]
     if len(ps) != 2 or ps[0] <= 0 or ps[1] < 0:
         raise TpsimError(f"{where}: pedestrian_speed must be [mean > 0, std >= 0]")
+    pw = c["pedestrian_wander"]
+    if len(pw) != 2 or not (0 <= pw[0] <= 1.5 and pw[1] > 0):
+        raise TpsimError(f"{where}: pedestrian_wander must be [sigma in [0, 1.5] rad, tau > 0 s], not {pw!r}")

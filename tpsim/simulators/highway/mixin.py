@@ -20,7 +20,13 @@ from highway_env.envs.common.abstract import AbstractEnv
 
 from tpsim.config import deep_copy
 from tpsim.simulators.highway.config import TPSIM_DEFAULTS, merge_config
-from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian, PedestrianRoute, keep_right
+from tpsim.simulators.highway.pedestrian import (
+    Crosswalk,
+    Pedestrian,
+    PedestrianRoute,
+    Wander,
+    keep_right,
+)
 from tpsim.simulators.highway.records import RoadUser, road_users
 from tpsim.simulators.highway.road import make_mixed
 from tpsim.simulators.highway.vehicles import VEHICLE_CLASSES, Car, MixedVehicle
@@ -260,7 +266,11 @@ class MixedTrafficMixin:
         if initial:  # somewhere along the first (never a crossing) segment
             a, b = route.waypoints[0], route.waypoints[1]
             position = a + rng.uniform(0, 1) * (b - a)
-        p = Pedestrian(self.road, route, speed, position=position)
+        sigma, tau = self.config["pedestrian_wander"]
+        wander = Wander(sigma=float(sigma), tau=float(tau)) if sigma > 0 else None
+        # spawn() derives a stream without drawing from this one: with sigma = 0 nothing changes
+        p = Pedestrian(self.road, route, speed, position=position, wander=wander,
+                       rng=rng.spawn(1)[0] if wander is not None else None)
         for o in self.road.pedestrians:
             if np.linalg.norm(o.position - p.position) < 1.0:
                 return None

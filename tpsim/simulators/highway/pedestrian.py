@@ -62,6 +62,18 @@ def keep_right(points: np.ndarray, offset: float) -> np.ndarray:
     return points + offset * normals
 
 
+@dataclass(frozen=True)
+class Wander:
+    """A walker's drift off its route: its direction of travel deviates from the route's by an
+    angle psi, an Ornstein-Uhlenbeck process (std ``sigma`` [rad], correlation time ``tau``
+    [s]); the offset [m] this builds up from the route (a 2-D vector, so that corners stay
+    continuous) decays back with the same ``tau`` and never exceeds ``max_offset`` [m]."""
+
+    sigma: float = 0.0  # [rad]
+    tau: float = 2.0  # [s]
+    max_offset: float = 1.0  # [m]
+
+
 class Pedestrian(RoadObject):
     """A walker (type 3), 0.5 x 0.5 m, following a ``PedestrianRoute`` at its own speed."""
 
@@ -73,7 +85,8 @@ class Pedestrian(RoadObject):
     CROSSING_SPEEDUP = 1.1  # people walk a little faster on a crossing
 
     def __init__(self, road: Any, route: PedestrianRoute, speed: float, segment: int = 0,
-                 position: np.ndarray | None = None) -> None:
+                 position: np.ndarray | None = None, wander: Wander | None = None,
+                 rng: np.random.Generator | None = None) -> None:
         start = route.waypoints[segment] if position is None else position
         # road=None: a pedestrian is not on a lane; highway-env must not snap it to one.
         super().__init__(None, start, 0.0, 0.0)
@@ -86,6 +99,15 @@ class Pedestrian(RoadObject):
         self.finished = False
         self.collidable = False  # highway-env's own collision physics must not push it around
         self.heading = self._segment_heading()
+        # wandering (None: on the route): where the route puts the walker, the offset [m] from
+        # there and the deviation psi [rad] of the direction of travel
+        self.wander = wander if wander is not None and wander.sigma > 0 else None
+        if self.wander is not None and rng is None:
+            raise ValueError("a wandering pedestrian needs its own random generator")
+        self._rng = rng
+        self._on_route = np.asarray(self.position, dtype=np.float64).copy()
+        self._offset = np.zeros(2)
+        self._psi = 0.0
 
     def _segment_heading(self) -> float:
         wp = self.route.waypoints
@@ -93,7 +115,30 @@ class Pedestrian(RoadObject):
         return float(np.arctan2(d[1], d[0]))
 
     def step(self, dt: float) -> None:
-        """Walk ``dt`` seconds along the route, waiting at kerbs for a gap."""
+        """Walk ``dt`` seconds along the route (waiting at kerbs for a gap), wandering off it if set."""
+        if self.wander is None:
+            self._walk(dt)
+            return
+        shown = self.position
+        self.position = self._on_route
+        self._walk(dt)
+        self._on_route = self.position
+        if self.speed > 0:  # a waiting walker stands where it is
+            w, a = self.wander, float(np.exp(-dt / self.wander.tau))
+            self._psi = self._psi * a + w.sigma * np.sqrt(1 - a * a) * float(self._rng.standard_normal())
+            # y points down in highway-env: (-sin, cos) of the heading is the walker's right
+            right = np.array([-np.sin(self.heading), np.cos(self.heading)])
+            self._offset = self._offset + (self.speed * np.sin(self._psi) * right - self._offset / w.tau) * dt
+            norm = float(np.linalg.norm(self._offset))
+            if norm > w.max_offset:
+                self._offset *= w.max_offset / norm
+        self.position = self._on_route + self._offset
+        moved = self.position - shown
+        if float(np.linalg.norm(moved)) > 1e-6:
+            self.heading = float(np.arctan2(moved[1], moved[0]))
+
+    def _walk(self, dt: float) -> None:
+        """Move ``position`` ``dt`` seconds along the route, waiting at kerbs for a gap."""
         wp = self.route.waypoints
         budget = dt
         self.speed = 0.0
