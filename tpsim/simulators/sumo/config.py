@@ -44,6 +44,8 @@ class VTypeConfig:
     car_follow_model: str = "Krauss"
     lane_change_model: str = "SL2015"  # the sublane model; needed when lateral_resolution > 0
     lat_alignment: str | None = None  # preferred lateral position in the lane (sublane model)
+    # [m] SL2015 lateral imperfection (lcSigma): drivers and riders drift within their lane
+    lc_sigma: Annotated[float, Range(0, 5)] | None = None
     jm_crossing_gap: Annotated[float, Range(0, 100)] | None = None  # [m] pedestrians: gap to vehicles when crossing
 
     def check(self, source: str) -> None:
@@ -121,6 +123,12 @@ class SumoScenario:
     log_radius: Annotated[float, Range(0, 1e5)] = 0.0
     log_centre: tuple[Annotated[float, Range(-1e7, 1e7)], Annotated[float, Range(-1e7, 1e7)]] = (0.0, 0.0)
     random_demand: bool = False  # ignore od lists; pick random fringe pairs for every permitted class
+    # SUMO's driverstate device (perception errors of headway and speeds that grow as awareness
+    # falls): share of vehicles that carry one, and their awareness (1 = no error); 0 = no device
+    driverstate_probability: Share = 0.0
+    driverstate_awareness: Annotated[float, Range(0.1, 1)] = 1.0
+    # SUMO --pedestrian.striping.dawdling: random slow-downs of striping pedestrians, 0..1
+    striping_dawdling: Share | None = None
     demand: DemandConfig = field(default_factory=DemandConfig)
     vtypes: dict[str, VTypeConfig] = field(default_factory=default_vtypes)
 

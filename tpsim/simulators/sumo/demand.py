@@ -23,7 +23,7 @@ _VTYPE_ATTRS = (
     ("length", "length"), ("width", "width"), ("height", "height"), ("max_speed", "maxSpeed"),
     ("speed_factor", "speedFactor"), ("speed_dev", "speedDev"), ("accel", "accel"), ("decel", "decel"),
     ("sigma", "sigma"), ("tau", "tau"), ("min_gap", "minGap"), ("car_follow_model", "carFollowModel"),
-    ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"),
+    ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"), ("lc_sigma", "lcSigma"),
     ("jm_crossing_gap", "jmCrossingGap"),
 )
 

@@ -45,6 +45,11 @@ def sumo_command(scen: SumoScenario, net_path: Path, route_file: Path, stats_fil
     ]
     if scen.lateral_resolution > 0:
         cmd += ["--lateral-resolution", f"{scen.lateral_resolution:g}"]
+    if scen.driverstate_probability > 0:
+        cmd += ["--device.driverstate.probability", f"{scen.driverstate_probability:g}",
+                "--device.driverstate.initialAwareness", f"{scen.driverstate_awareness:g}"]
+    if scen.striping_dawdling is not None:
+        cmd += ["--pedestrian.striping.dawdling", f"{scen.striping_dawdling:g}"]
     return cmd
 
 
