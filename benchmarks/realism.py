@@ -4,14 +4,15 @@ hw-intersection at density 1, with and without the observation model, and the is
 Command (writes results/realism.md, results/realism.json and results/realism/<feature>.png):
     nice -n 10 .venv/bin/python -m benchmarks.realism --observations none,apollo
 
-Every scenario is simulated once by ``tpsim generate --scenario S --duration D --seed 1 --density 1``
+Every scenario variant is simulated once by ``tpsim generate --scenario S --duration D --seed 1 --density 1``
 (300 s of crossroad, 180 s of hw-intersection) into a temporary folder; each observation spec is
 then applied to its ground truth with ``tpsim.observation.observe`` (file k of a run seeded by
 (1, k)), and each cell is described by ``tpsim.datasets.realism`` against the real train split
-(43 files). Cells marked
-"today's behaviour" run the shipped scenario with the behaviour keys named in ``TODAY`` reset to
-their code defaults (today's bytes), so the effect of the behaviour options the shipped scenarios
-opt in to is measured in the same run. CV's WSADE (obs 4 / pred 6) of each cell is set beside
+(43 files). Variant
+"today" is the shipped scenario without the behaviour options it opts in to (``OPT_INS``), so the
+code defaults (today's behaviour) apply; "today + X" adds one option X to it; "shipped" is the file
+as shipped. Each option's effect is thus measured against today's behaviour in the same run.
+CV's WSADE (obs 4 / pred 6) of each cell is set beside
 CV's on the real test split, computed in the same run.
 """
 
@@ -50,10 +51,25 @@ RESULTS = Path(__file__).resolve().parents[1] / "results"
 SEED = 1
 SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
 REAL = "real train"
-# the behaviour options (item 4 of issue 14) each shipped scenario opts in to, as dotted key
-# paths: a "(today)" cell removes them, so the code defaults (today's behaviour) apply; an empty
-# tuple means the scenario opts in to nothing and no "(today)" cell runs
-TODAY: dict[str, tuple[str, ...]] = {"crossroad": (), "hw-intersection": ()}
+# the behaviour options (item 4 of issue 14) each shipped scenario opts in to, as dotted key paths
+OPT_INS: dict[str, tuple[str, ...]] = {
+    "crossroad": ("vtypes.car.lc_sigma", "vtypes.bicycle.lc_sigma"),
+    "hw-intersection": ("pedestrian_wander",),
+}
+_LC = 0.8  # [m] lcSigma tried alone
+# variant -> keys set after removing OPT_INS (None: the shipped file unchanged)
+VARIANTS: dict[str, dict[str, dict[str, Any] | None]] = {
+    "crossroad": {
+        "shipped": None,
+        "today": {},
+        f"today + lc_sigma {_LC:g}": {f"vtypes.{k}.lc_sigma": _LC for k in ("car", "bus", "truck", "bicycle")},
+        "today + driverstate": {"driverstate_probability": 1.0, "driverstate_awareness": 0.5},
+        "today + dawdling 0.2": {"striping_dawdling": 0.2},
+        "today + jupedsim": {"pedestrian_model": "jupedsim"},
+    },
+    "hw-intersection": {"shipped": None, "today": {}},
+}
+MAIN = ("shipped", "today")  # variants in the issue's table, the full tables and the figures
 # targets of issue 14 (with observation "apollo", at density 1)
 MEDIAN_TOL = 0.25  # CV one-step error median per class within 25 % of the real train split's
 W1_RATIO = 0.30  # W1 of CV one-step error and of |acceleration| <= 30 % of the noise-free run's
@@ -62,39 +78,51 @@ WSADE_TOL = 0.30  # CV's WSADE within 30 % of its real test-split figure
 
 @dataclass(frozen=True)
 class Cell:
-    """One synthetic run: scenario, observation spec, and whether behaviour keys are reset."""
+    """One synthetic cell: scenario, behaviour variant and observation spec."""
 
     scenario: str
+    variant: str
     observation: str
-    today: bool = False  # True: the keys in TODAY[scenario] reset to code defaults
 
     @property
     def label(self) -> str:
-        return f"{self.scenario}{' (today)' if self.today else ''}, obs {self.observation}"
+        return f"{self.scenario} ({self.variant}), obs {self.observation}"
 
 
-def _scenario_arg(cell: Cell, tmp: Path) -> str:
-    """The --scenario argument: the shipped name, or a copy of its file without TODAY's keys."""
-    if not cell.today:
-        return cell.scenario
-    table = load_toml(find_scenario(cell.scenario))
-    for key in TODAY[cell.scenario]:
-        *parents, leaf = key.split(".")
-        sub = table
-        for part in parents:
-            sub = sub[part]
-        del sub[leaf]
-    path = tmp / f"{cell.scenario}-today.toml"
+def _set(table: dict[str, Any], key: str, value: Any) -> None:
+    *parents, leaf = key.split(".")
+    for part in parents:
+        table = table.setdefault(part, {})
+    if value is None:
+        table.pop(leaf, None)
+    else:
+        table[leaf] = value
+
+
+def _scenario_arg(scenario: str, variant: str, tmp: Path) -> str:
+    """The --scenario argument: the shipped name, or a copy of its file made into ``variant``."""
+    extra = VARIANTS[scenario][variant]
+    if extra is None:
+        return scenario
+    table = load_toml(find_scenario(scenario))
+    for key in OPT_INS[scenario]:
+        _set(table, key, None)
+    for key, value in extra.items():
+        _set(table, key, value)
+    path = tmp / f"{scenario}-{_slug(variant)}.toml"
     path.write_text(to_toml(table))
     return str(path)
 
 
-def _generate(scenario: str, today: bool, tmp: Path) -> list[Tracks]:
-    """The ground truth of one scenario run (observation none), one ``Tracks`` per logged minute."""
-    cell = Cell(scenario, "none", today)
-    out = tmp / f"{scenario}-{'today' if today else 'shipped'}"
-    argv = ["generate", "--scenario", _scenario_arg(cell, tmp), "--duration", str(SCENARIOS[scenario]),
-            "--seed", str(SEED), "--density", "1", "--out", str(out), "--no-progress"]
+def _slug(text: str) -> str:
+    return "".join(c if c.isalnum() else "-" for c in text)
+
+
+def _generate(scenario: str, variant: str, tmp: Path) -> list[Tracks]:
+    """The ground truth of one scenario variant (observation none), one ``Tracks`` per minute."""
+    out = tmp / f"{scenario}-{_slug(variant)}"
+    argv = ["generate", "--scenario", _scenario_arg(scenario, variant, tmp), "--duration",
+            str(SCENARIOS[scenario]), "--seed", str(SEED), "--density", "1", "--out", str(out), "--no-progress"]
     if tpsim_main(argv) != 0:
         raise SystemExit(f"tpsim {' '.join(argv)} failed")
     return read_folder(out)
@@ -128,35 +156,33 @@ def _issue_table(r: Realism, sources: list[str]) -> str:
 
 
 def _behaviour_table(r: Realism, observations: list[str]) -> str:
-    """Per scenario with behaviour options: today's behaviour vs the shipped one, per observation."""
+    """Per scenario and observation: each behaviour variant's features (median / p90 (W1))."""
     text = ""
-    for scen, keys in TODAY.items():
-        if not keys:
-            continue
-        cols = [(o, today) for o in observations for today in (True, False)]
-        text += f"\n**{scen}**: options {', '.join(f'`{k}`' for k in keys)}; cells median / p90 (W1 to real)\n\n"
-        text += "| class | feature | " + " | ".join(
-            f"{'today' if t else 'shipped'}, obs {o}" for o, t in cols) + " |\n"
-        text += "|---|---|" + "---|" * len(cols) + "\n"
-        for c in CLASSES:
-            for feat in ("heading_rate", "cv_error", "speed", "nn_distance"):
-                f = FEATURES[feat]
-                vals = []
-                for o, t in cols:
-                    x = r.get(Cell(scen, o, t).label, c, feat)
-                    vals.append("-" if x.n == 0 else
-                                f"{x.median:.{f.digits}f} / {x.p90:.{f.digits}f} ({x.w1:.{f.digits}f})")
-                text += f"| {c} | {f.label} [{f.unit}] | " + " | ".join(vals) + " |\n"
-    return text or "No shipped scenario opts in to a behaviour option in this run.\n"
+    for scen, variants in VARIANTS.items():
+        text += f"\n**{scen}**: shipped opts in to {', '.join(f'`{k}`' for k in OPT_INS[scen]) or 'nothing'}\n"
+        for o in observations:
+            text += f"\nobservation `{o}`; cells: median / p90 (W1 to real train)\n\n"
+            text += "| class | feature | " + " | ".join(variants) + " |\n"
+            text += "|---|---|" + "---|" * len(variants) + "\n"
+            for c in CLASSES:
+                for feat in ("heading_rate", "cv_error", "speed", "nn_distance"):
+                    f = FEATURES[feat]
+                    vals = []
+                    for v in variants:
+                        x = r.get(Cell(scen, v, o).label, c, feat)
+                        vals.append("-" if x.n == 0 else
+                                    f"{x.median:.{f.digits}f} / {x.p90:.{f.digits}f} ({x.w1:.{f.digits}f})")
+                    text += f"| {c} | {f.label} [{f.unit}] | " + " | ".join(vals) + " |\n"
+    return text
 
 
 def _targets(r: Realism, wsade: dict[str, float], real_test: float, cells: list[Cell]) -> tuple[list[dict], str]:
     """Check the issue's targets on every cell with observation 'apollo' against its 'none' twin."""
     checks: list[dict] = []
     for cell in cells:
-        if cell.observation != "apollo":
+        if cell.observation != "apollo" or cell.variant != "shipped":
             continue
-        twin = Cell(cell.scenario, "none", cell.today).label
+        twin = Cell(cell.scenario, cell.variant, "none").label
         for c in CLASSES:
             sim, real = r.get(cell.label, c, "cv_error").median, r.get(REAL, c, "cv_error").median
             ratio = sim / real if real else float("nan")
@@ -190,23 +216,22 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
     samples[real_all] = feature_samples(load_split(data_dir, "all"))
     real_test = _cv_wsade(load_split(data_dir, "test"))
     wsade: dict[str, float] = {}
-    cells = [Cell(s, o, today) for s in SCENARIOS for today in ((False, True) if TODAY[s] else (False,))
-             for o in observations]
+    cells = [Cell(s, v, o) for s, vs in VARIANTS.items() for v in vs for o in observations]
     with tempfile.TemporaryDirectory(prefix="tpsim-realism-") as tmp:
-        truths = {}
+        truths: dict[tuple[str, str], list[Tracks]] = {}
         for cell in cells:
-            key = (cell.scenario, cell.today)
+            key = (cell.scenario, cell.variant)
             if key not in truths:
-                print(f"generating {cell.scenario}{' (today)' if cell.today else ''}", flush=True)
-                truths[key] = _generate(cell.scenario, cell.today, Path(tmp))
+                print(f"generating {cell.scenario} ({cell.variant})", flush=True)
+                truths[key] = _generate(cell.scenario, cell.variant, Path(tmp))
             tracks = _observed(truths[key], cell.observation)
             samples[cell.label] = feature_samples(tracks)
             wsade[cell.label] = _cv_wsade(tracks)
     r = compare(samples, REAL)
     checks, targets_md = _targets(r, wsade, real_test, cells)
     fig_dir = out_dir / "realism"
-    figs = write_figures({k: v for k, v in samples.items() if k != real_all}, fig_dir)
-    labels = [c.label for c in cells]
+    labels = [c.label for c in cells if c.variant in MAIN]
+    figs = write_figures({k: samples[k] for k in (REAL, *labels)}, fig_dir)
     md = (
         "<!-- produced by: nice -n 10 .venv/bin/python -m benchmarks.realism --observations "
         f"{','.join(observations)} -->\n"
@@ -216,25 +241,27 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
         "`tpsim.observation.observe(minute file k, observation_from_spec(O), rng=(1, k))`, "
         + ", ".join(f"{s} {d:g} s" for s, d in SCENARIOS.items())
         + f"; observations run: {', '.join(f'`{o}`' for o in observations)}. "
-        "`(today)` cells remove the behaviour options the shipped scenario opts in to "
-        "(benchmarks/realism.py `TODAY`), so their code defaults (today's behaviour) apply. Definitions: tpsim/datasets/realism.py. "
+        "Variant `today`: the shipped file without the behaviour options it opts in to "
+        "(benchmarks/realism.py `OPT_INS`), so their code defaults (today's behaviour) apply; "
+        "`today + X`: with option X alone; `shipped`: the file as shipped. Definitions: tpsim/datasets/realism.py. "
         "|acceleration| is |dv|/dt of the same frame triples as the CV one-step error, i.e. exactly "
         "that error / dt^2 (dt = 0.5 s): their distributions, and so their W1 ratios, coincide.\n\n"
         "## The issue's table, per source\n\n"
         f"`{real_all}` is the whole prediction_train folder, on which the issue's 'real' column was measured.\n\n"
         + _issue_table(r, [REAL, real_all, *labels])
-        + "\n## Behaviour options: today's behaviour vs the shipped scenarios\n"
+        + "\n## Behaviour options: each variant against today's behaviour\n"
         + _behaviour_table(r, observations)
         + "\n## Targets (issue 14, with observation `apollo`)\n\n" + targets_md
         + "\n## CV WSADE (obs 4 / pred 6) per cell\n\n| data | CV WSADE [m] |\n|---|---:|\n"
         + f"| real test split | {real_test:.3f} |\n"
         + "".join(f"| {k} | {v:.3f} |\n" for k, v in wsade.items())
         + "\n## All features per class (median / p90; W1 to the real train split)\n"
-        + realism_markdown(r)
+        + realism_markdown(compare({k: samples[k] for k in (REAL, real_all, *labels)}, REAL))
         + "\n## Figures\n\n" + "".join(f"- [{p.stem}](realism/{p.name})\n" for p in figs)
     )
     data = {"realism": r.to_dict(), "cv_wsade": wsade, "cv_wsade_real_test": real_test, "targets": checks,
-            "observations": observations, "seed": SEED, "durations": SCENARIOS}
+            "observations": observations, "seed": SEED, "durations": SCENARIOS,
+            "opt_ins": OPT_INS, "variants": VARIANTS}
     out_dir.mkdir(parents=True, exist_ok=True)
     write_atomic(out_dir / "realism.json", (json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n").encode())
     write_atomic(out_dir / "realism.md", md.encode())
