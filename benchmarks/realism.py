@@ -6,8 +6,8 @@ Command (writes results/realism.md, results/realism.json and results/realism/<fe
 
 Every scenario variant is simulated once by ``tpsim generate --scenario S --duration D --seed 1 --density 1``
 (300 s of crossroad, 180 s of hw-intersection) into a temporary folder; each observation spec is
-then applied to its ground truth with ``tpsim.observation.observe`` (file k of a run seeded by
-(1, k)), and each cell is described by ``tpsim.datasets.realism`` against the real train split
+then applied to its ground truth with ``tpsim.observation.observe`` (``OBS_DRAWS`` draws pooled,
+draw j of file k seeded by (1, k, j)), and each cell is described by ``tpsim.datasets.realism`` against the real train split
 (43 files). Variant
 "today" is the shipped scenario without the behaviour options it opts in to (``OPT_INS``), so the
 code defaults (today's behaviour) apply; "today + X" adds one option X to it; "shipped" is the file
@@ -49,6 +49,7 @@ from tpsim.simulators.scenario import find_scenario
 
 RESULTS = Path(__file__).resolve().parents[1] / "results"
 SEED = 1
+OBS_DRAWS = 4  # independent observation draws pooled per cell (see _observed)
 SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
 REAL = "real train"
 # the behaviour options (item 4 of issue 14) each shipped scenario opts in to, as dotted key paths
@@ -64,7 +65,7 @@ VARIANTS: dict[str, dict[str, dict[str, Any] | None]] = {
         "today": {},
         f"today + lc_sigma {_LC:g}": {f"vtypes.{k}.lc_sigma": _LC for k in ("car", "bus", "truck", "bicycle")},
         "today + driverstate": {"driverstate_probability": 1.0, "driverstate_awareness": 0.5},
-        "today + dawdling 0.2": {"striping_dawdling": 0.2},
+        "today + dawdling 0.5": {"striping_dawdling": 0.5},  # SUMO's default is 0.2
         "today + jupedsim": {"pedestrian_model": "jupedsim"},
     },
     "hw-intersection": {"shipped": None, "today": {}},
@@ -129,9 +130,12 @@ def _generate(scenario: str, variant: str, tmp: Path) -> list[Tracks]:
 
 
 def _observed(truth: list[Tracks], spec: str) -> list[Tracks]:
-    """``truth`` seen through observation ``spec``; file k is seeded by (SEED, k)."""
+    """``truth`` seen through observation ``spec`` ``OBS_DRAWS`` times (draw j of file k seeded by
+    (SEED, k, j)), pooled: one draw's recorder and noise vary so much that a change of behaviour
+    would be lost in it. ``none`` is drawn once (it is the identity)."""
     cfg = observation_from_spec(spec)
-    return [observe(t, cfg, np.random.default_rng([SEED, k])) for k, t in enumerate(truth)]
+    draws = 1 if cfg.is_identity else OBS_DRAWS
+    return [observe(t, cfg, np.random.default_rng([SEED, k, j])) for j in range(draws) for k, t in enumerate(truth)]
 
 
 def _cv_wsade(tracks: list) -> float:
@@ -238,7 +242,8 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
         "# Realism: real ApolloScape vs SUMO and highway-env (`tpsim.datasets.realism`)\n\n"
         f"Reference `{REAL}`: the 43 files of the fixed train split of prediction_train. Synthetic cells: "
         f"`tpsim generate --scenario S --duration D --seed {SEED} --density 1` seen through "
-        "`tpsim.observation.observe(minute file k, observation_from_spec(O), rng=(1, k))`, "
+        f"`tpsim.observation.observe(minute file k, observation_from_spec(O), rng=(1, k, j))` for j < {OBS_DRAWS} "
+        "(pooled; `none` once), "
         + ", ".join(f"{s} {d:g} s" for s, d in SCENARIOS.items())
         + f"; observations run: {', '.join(f'`{o}`' for o in observations)}. "
         "Variant `today`: the shipped file without the behaviour options it opts in to "
@@ -260,7 +265,7 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
         + "\n## Figures\n\n" + "".join(f"- [{p.stem}](realism/{p.name})\n" for p in figs)
     )
     data = {"realism": r.to_dict(), "cv_wsade": wsade, "cv_wsade_real_test": real_test, "targets": checks,
-            "observations": observations, "seed": SEED, "durations": SCENARIOS,
+            "observations": observations, "seed": SEED, "obs_draws": OBS_DRAWS, "durations": SCENARIOS,
             "opt_ins": OPT_INS, "variants": VARIANTS}
     out_dir.mkdir(parents=True, exist_ok=True)
     write_atomic(out_dir / "realism.json", (json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n").encode())
