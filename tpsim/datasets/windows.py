@@ -49,7 +49,8 @@ class Window:
     metres (NaN where absent), ``heading`` ``[N, T]``, ``present`` ``[N, T]``, with
     ``T = obs + pred``. ``scored`` ``[N]`` marks agents of types 1-4 present in all ``T``
     frames. ``extent`` [m] is the larger side of the source file's bounding box, the unit of
-    the paper's normalised errors.
+    the paper's normalised errors. ``size`` ``[N, 2]`` is each agent's box length and width [m]
+    at its last row in the window (zeros for 5-column files), for drawing.
     """
 
     source: str
@@ -63,6 +64,7 @@ class Window:
     present: np.ndarray
     scored: np.ndarray
     extent: float
+    size: np.ndarray | None = None
 
     def scene(self) -> Scene:
         """The observed part, as given to a predictor."""
@@ -122,6 +124,9 @@ def cut_windows(
         positions[agent, step, 1] = t.y[rows]
         heading[agent, step] = t.heading[rows] if t.has_box else np.nan
         present[agent, step] = True
+        size = np.zeros((n, 2))
+        size[agent, 0] = t.length[rows]  # rows are in frame order: the last row of an agent wins
+        size[agent, 1] = t.width[rows]
         otype = np.zeros(n, dtype=np.int64)
         otype[agent] = t.object_type[rows]
         scored = present.all(axis=1) & np.isin(otype, SCORED_TYPES)
@@ -130,5 +135,6 @@ def cut_windows(
         windows.append(Window(
             source=t.source, start_frame=start, obs=obs, pred=pred, object_id=ids, object_type=otype,
             positions=positions, heading=heading, present=present, scored=scored, extent=extent,
+            size=size,
         ))
     return windows

@@ -14,35 +14,13 @@ from typing import Any
 import numpy as np
 
 from tpsim.format.tracks import FRAME_DT
+from tpsim.viz.style import CLASS_COLOURS, DPI, model_style
+from tpsim.viz.style import pyplot as _pyplot
+from tpsim.viz.style import save_png as _save
 
-CLASS_COLOURS = {0: "tab:blue", 1: "tab:red", 2: "tab:green", 3: "0.6"}  # Category -> colour
+__all__ = ["CLASS_COLOURS", "DPI", "error_vs_density", "error_vs_horizon", "model_style", "overlay_figure",
+           "overlays", "select_windows", "shown_agents", "traffic_per_cell"]
 CATEGORIES = ("vehicle", "pedestrian", "bicycle", "total")
-DPI = 100
-_MODEL_STYLES = (("tab:orange", "o", ":"), ("tab:purple", "s", "-."), ("tab:brown", "^", (0, (1, 1))),
-                 ("tab:olive", "D", (0, (3, 1, 1, 1))), ("tab:cyan", "v", (0, (5, 2))))
-
-
-def _pyplot() -> Any:
-    import matplotlib
-
-    matplotlib.use("Agg")  # files only; never a window
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig: Any, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=DPI, metadata={"Software": None})
-    tmp.replace(path)
-    _pyplot().close(fig)
-    return path
-
-
-def model_style(i: int) -> tuple[str, str, Any]:
-    """(colour, marker, linestyle) of the i-th model."""
-    return _MODEL_STYLES[i % len(_MODEL_STYLES)]
 
 
 def _models(rows: Sequence[dict[str, Any]]) -> list[str]:
@@ -208,14 +186,15 @@ def shown_agents(w: Any, max_agents: int) -> np.ndarray:
 
 
 def overlays(
-    windows: Sequence[Any], predictions: dict[str, Sequence[Any]], path: Path, title: str, max_agents: int = 6
+    windows: Sequence[Any], predictions: dict[str, Sequence[Any]], path: Path, title: str, max_agents: int = 6,
+    road: Any = None,
 ) -> Path:
-    """Fig. 5-style panels: per window, the observed path (solid), ground truth (dashed) and
-    every model's predicted path (model's marker) of ``shown_agents``, coloured by class; other
-    agents in grey. ``predictions[model][i]`` is the
-    ``Prediction`` for ``windows[i]``.
+    """Fig. 5-style panels drawn by ``tpsim.viz.case.draw_window``: per window, the observed path
+    (solid), ground truth (dashed) and every model's predicted path (model's marker) of
+    ``shown_agents``, coloured by class, on the road map ``road`` when there is one; other
+    agents in grey. ``predictions[model][i]`` is the ``Prediction`` for ``windows[i]``.
     """
-    from tpsim.format.tracks import CATEGORY_NAMES, category_of
+    from tpsim.viz.case import draw_window, legend_handles
 
     plt = _pyplot()
     n = max(len(windows), 1)
@@ -223,48 +202,16 @@ def overlays(
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(6 * cols, 5 * rows), squeeze=False)
     models = list(predictions)
+    gaussian = False
     for i, w in enumerate(windows):
         ax = axes[i // cols, i % cols]
-        cats = category_of(w.object_type)
-        o = w.obs
-        shown = shown_agents(w, max_agents)
-        pts = [w.positions[shown].reshape(-1, 2)] + [predictions[m][i].mean[shown].reshape(-1, 2) for m in models]
-        pts = np.concatenate(pts)
-        pts = pts[np.isfinite(pts).all(axis=1)]
-        centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
-        half = (pts.max(axis=0) - pts.min(axis=0)).max() / 2 + 5.0  # [m] square view, 5 m margin
-        lo, hi = centre - half, centre + half
-        for a in np.setdiff1d(np.arange(len(w.object_id)), shown):
-            p = w.positions[a]
-            ax.plot(p[:, 0], p[:, 1], color="0.75", lw=0.8, zorder=1)
-        for a in shown:
-            c = CLASS_COLOURS[int(cats[a])]
-            p = w.positions[a]
-            ax.plot(p[:o, 0], p[:o, 1], color=c, lw=2, marker=".", ms=4, zorder=3)
-            ax.plot(p[o - 1:, 0], p[o - 1:, 1], color=c, lw=1.5, ls="--", zorder=3)
-            for k, m in enumerate(models):
-                _, marker, ls = model_style(k)
-                q = predictions[m][i].mean[a]
-                q = np.vstack([p[o - 1:o], q])
-                ax.plot(q[:, 0], q[:, 1], color=c, ls=ls, lw=1.2, marker=marker, ms=3, mfc="none", zorder=4)
-        ax.set_xlim(lo[0], hi[0])
-        ax.set_ylim(lo[1], hi[1])
-        ax.set_aspect("equal", adjustable="box")
+        preds = {m: predictions[m][i] for m in models}
+        gaussian |= any(p.gaussian is not None for p in preds.values())
+        draw_window(ax, w, shown_agents(w, max_agents), preds, road)
         ax.set_title(f"{Path(w.source).name} frame {w.start_frame}", fontsize=9)
-        ax.grid(alpha=0.3)
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
     for j in range(len(windows), rows * cols):
         axes[j // cols, j % cols].axis("off")
-    from matplotlib.lines import Line2D
-
-    legend = [Line2D([], [], color="k", lw=2, marker=".", label="observed"),
-              Line2D([], [], color="k", ls="--", label="ground truth")]
-    legend += [Line2D([], [], color="k", ls=model_style(k)[2], marker=model_style(k)[1], mfc="none", label=m)
-               for k, m in enumerate(models)]
-    legend += [Line2D([], [], color=CLASS_COLOURS[c], lw=3, label=CATEGORY_NAMES[c]) for c in range(3)]
-    legend.append(Line2D([], [], color="0.75", label="other agents"))
-    fig.legend(handles=legend, loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.legend(handles=legend_handles(models, gaussian), loc="lower center", ncol=5, fontsize=8, frameon=False)
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.05 if rows > 1 else 0.1, 1, 0.96))
     return _save(fig, path)
@@ -289,4 +236,8 @@ def overlay_figure(
     for m in models:
         predictor = make_predictor(m, obs, pred)
         preds[m] = predictor.predict_batch([w.scene() for w in chosen], pred)
-    return overlays(chosen, preds, path, title)
+    from tpsim.viz.maps import map_for_run
+
+    source = Path(chosen[0].source)
+    road = map_for_run(source) if source.exists() else None
+    return overlays(chosen, preds, path, title, road=road)
