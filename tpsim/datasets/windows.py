@@ -50,7 +50,8 @@ class Window:
     ``T = obs + pred``. ``scored`` ``[N]`` marks agents of types 1-4 present in all ``T``
     frames. ``extent`` [m] is the larger side of the source file's bounding box, the unit of
     the paper's normalised errors. ``size`` ``[N, 2]`` is each agent's box length and width [m]
-    at its last row in the window (zeros for 5-column files), for drawing.
+    at the last observed frame where it is present then, else at its last row (zeros for
+    5-column files), for drawing.
     """
 
     source: str
@@ -125,8 +126,10 @@ def cut_windows(
         heading[agent, step] = t.heading[rows] if t.has_box else np.nan
         present[agent, step] = True
         size = np.zeros((n, 2))
-        size[agent, 0] = t.length[rows]  # rows are in frame order: the last row of an agent wins
-        size[agent, 1] = t.width[rows]
+        # rows are in frame order, so the last assignment per agent wins: any row, then observed ones
+        for sel in (slice(None), step < obs):
+            size[agent[sel], 0] = t.length[rows][sel]
+            size[agent[sel], 1] = t.width[rows][sel]
         otype = np.zeros(n, dtype=np.int64)
         otype[agent] = t.object_type[rows]
         scored = present.all(axis=1) & np.isin(otype, SCORED_TYPES)

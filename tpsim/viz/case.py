@@ -83,3 +83,19 @@ def legend_handles(models: Sequence[str], with_gaussian: bool = False) -> list[A
     hs += [Line2D([], [], color=CLASS_COLOURS[c], lw=3, label=CATEGORY_NAMES[c]) for c in range(3)]
     hs.append(Line2D([], [], color=CONTEXT_COLOUR, label="other agents"))
     return hs
+
+
+def case_figure(w: Window, agent: int, predictions: Mapping[str, Prediction], road: RoadMap | None,
+                title: str, path: Any, size: float = 5.0) -> Any:
+    """One agent's case as a PNG at ``path``: ``draw_window`` around it, a legend and ``title``."""
+    from tpsim.viz.style import pyplot, save_png
+
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(size, size + 0.9))
+    draw_window(ax, w, [agent], predictions, road)
+    gaussian = any(p.gaussian is not None for p in predictions.values())
+    ax.legend(handles=legend_handles(list(predictions), gaussian), loc="upper center", bbox_to_anchor=(0.5, -0.01),
+              ncol=4, fontsize=7, frameon=False)
+    ax.set_title(title, fontsize=8)
+    fig.tight_layout()
+    return save_png(fig, path)

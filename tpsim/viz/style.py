@@ -31,6 +31,7 @@ def pyplot() -> Any:
 
 def save_png(fig: Any, path: Path, dpi: int = DPI) -> Path:
     """Write ``fig`` to ``path`` atomically, without a timestamp (same figure, same bytes); closes it."""
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp.png")
     fig.savefig(tmp, dpi=dpi, metadata={"Software": None})

@@ -1,0 +1,147 @@
+"""``tpsim inspect``: the windows and agents where predictions fail most, as a table, figures and a page."""
+
+from __future__ import annotations
+
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+import typer
+
+from tpsim.cli.common import default_data, require_data
+from tpsim.errors import TpsimError
+
+CASES_CSV = "cases.csv"
+BATCH = 32  # scenes per predict_batch call: smaller pads less, larger calls torch less often
+
+
+def inspect(
+    model: list[str] = typer.Option(..., "--model", "-m", help="Predictor name or checkpoint path (repeat for several; the first is ranked)."),
+    data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
+    split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
+    category: str = typer.Option(None, "--class", help="Only agents of this class: vehicle, pedestrian or bicycle."),
+    stratum: str = typer.Option(None, "--stratum", help="Only agents of this stratum (needs tpsim.metrics.strata)."),
+    worst: int = typer.Option(None, min=1, help="Keep the N largest errors [default: 20, or every match of --where]."),
+    where: str = typer.Option(None, help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (fields: the table\'s numeric columns).'),
+    versus: str = typer.Option(None, help="Rank by how much worse the first model is than this one (delta_ade)."),
+    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    max_figures: int = typer.Option(50, min=0, help="Draw at most this many case figures."),
+    out: Path = typer.Option(Path("runs/inspect"), help="Output folder: cases.csv, cases.md, index.html, figures/."),
+    threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),
+) -> None:
+    """Find the cases with the largest errors (or the largest gap to --versus) and write a table and one figure per case."""
+    from tpsim.datasets.splits import load_split
+    from tpsim.datasets.windows import cut_windows
+    from tpsim.format.tracks import CATEGORY_NAMES
+    from tpsim.metrics.cases import SITUATION_FIELDS, error_fields, mine_cases, select_cases
+    from tpsim.metrics.query import parse_where
+    from tpsim.models.registry import make_predictor
+
+    if category is not None and category not in CATEGORY_NAMES[:3]:
+        raise TpsimError(f"--class: unknown class {category!r} (choose from {', '.join(CATEGORY_NAMES[:3])})")
+    strata_fn = _strata_function(stratum)
+    predictors = {m: make_predictor(m, obs, pred) for m in dict.fromkeys([*model, *([versus] if versus else [])])}
+    names = list(predictors)
+    fields = [*error_fields(names, versus), *SITUATION_FIELDS]
+    clauses = parse_where(where, fields) if where is not None else ()
+    if out.exists() and not (out / CASES_CSV).is_file():
+        raise TpsimError(f"{out}: exists and is not an inspect output folder (no {CASES_CSV}); choose another --out")
+    data = require_data(data or default_data())
+    windows = [w for t in load_split(data, split) for w in cut_windows(t, obs, pred)]
+    if not windows:
+        raise TpsimError(f"{data}: no window of {obs}+{pred} frames with a scored agent in split {split!r}")
+    if "torch" in sys.modules:  # only a learned model loads torch
+        sys.modules["torch"].set_num_threads(threads)
+    scenes = [w.scene() for w in windows]
+    preds = {m: [q for lo in range(0, len(scenes), BATCH) for q in p.predict_batch(scenes[lo:lo + BATCH], pred)]
+             for m, p in predictors.items()}
+    cases = mine_cases(windows, preds, versus=versus, strata=strata_fn)
+    limit = worst if worst is not None else (None if where is not None else 20)
+    chosen = select_cases(cases, category=category, stratum=stratum, where=clauses, worst=limit,
+                          key="delta_ade" if versus else "ade")
+    what = f"{names[0]} minus {versus}" if versus else names[0]
+    notes = [f"{len(chosen)} of {len(cases)} scored agents in {len(windows)} windows (obs {obs} / pred {pred}) of "
+             f"{data} (split {split}); ranked by {'delta_ade' if versus else 'ade'} ({what}), largest first."
+             + (f" Class: {category}." if category else "") + (f" Stratum: {stratum}." if stratum else "")
+             + (f" Where: {where}." if where else ""),
+             "ade/fde [m]: per model; speed [m/s] over the last observed step; heading_change [deg] between the "
+             "observed and the future chord (empty when either is under 1 m); nn [m]: nearest other agent at the "
+             "last observed frame."]
+    _write(out, chosen, windows, preds, names, versus, notes, max_figures, strata_fn is not None)
+    typer.echo(f"{len(chosen)} cases; wrote {out / CASES_CSV}, {out / 'cases.md'}, {out / 'index.html'}")
+
+
+def _strata_function(stratum: str | None):  # noqa: ANN202  (a callable or None)
+    if stratum is None:
+        return None
+    raise TpsimError("--stratum: error strata are not available in this version of tpsim")
+
+
+def _columns(names: list[str], versus: str | None, strata: bool) -> list[str]:
+    cols = ["file", "frame", "agent", "class", *(["stratum"] if strata else [])]
+    for m in names:
+        cols += [f"ade_{m}", f"fde_{m}"]
+    if versus:
+        cols += ["delta_ade", "delta_fde"]
+    return [*cols, "speed", "heading_change", "nn"]
+
+
+def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str], versus: str | None,
+           notes: list[str], max_figures: int, strata: bool) -> None:
+    """Everything into a hidden sibling folder, renamed into place when complete."""
+    import csv
+    import io
+    import os
+
+    from tpsim.format.io import write_atomic
+    from tpsim.viz.case import case_figure
+    from tpsim.viz.maps import map_for_run
+    from tpsim.viz.page import cases_page, format_value
+
+    cols = _columns(names, versus, strata)
+    rows = [c.row for c in chosen]
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
+    try:
+        buf = io.StringIO()
+        wr = csv.writer(buf, lineterminator="\n")
+        wr.writerow(["rank", *cols, "figure"])
+        figures: list[str | None] = []
+        roads: dict[str, object] = {}
+        for i, c in enumerate(chosen, start=1):
+            fig = None
+            if i <= max_figures:
+                w = windows[c.window]
+                if w.source not in roads:
+                    roads[w.source] = map_for_run(Path(w.source)) if w.source else None
+                r = c.row
+                errs = ", ".join(f"{m} ADE {r[f'ade_{m}']:.2f} / FDE {r[f'fde_{m}']:.2f} m" for m in names)
+                title = f"#{i} {r['file']} frame {r['frame']} agent {r['agent']} ({r['class']})\n{errs}"
+                fig = f"figures/case_{i:03d}.png"
+                case_figure(w, c.agent, {m: preds[m][c.window] for m in names}, roads[w.source], title, tmp / fig)
+            figures.append(fig)
+            wr.writerow([i, *(format_value(c.row.get(k)) for k in cols), fig or ""])
+        write_atomic(tmp / CASES_CSV, buf.getvalue().encode())
+        md = ["# Worst cases", "", *[f"{n}\n" for n in notes], "| # | " + " | ".join(cols) + " | figure |",
+              "|" + "---|" * (len(cols) + 2)]
+        md += [f"| {i} | " + " | ".join(format_value(r.get(k)) for k in cols) + f" | {f'![]({f})' if f else ''} |"
+               for i, (r, f) in enumerate(zip(rows, figures, strict=True), start=1)]
+        write_atomic(tmp / "cases.md", ("\n".join(md) + "\n").encode())
+        page = cases_page(f"tpsim inspect: {', '.join(names)}", notes, cols, rows, figures)
+        write_atomic(tmp / "index.html", page.encode())
+        if out.exists():
+            trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".old"))
+            os.replace(out, trash / out.name)
+            os.replace(tmp, out)
+            shutil.rmtree(trash, ignore_errors=True)
+        else:
+            os.replace(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def register(app: typer.Typer) -> None:
+    app.command("inspect")(inspect)
