@@ -8,7 +8,18 @@ import click
 import typer
 
 from tpsim import __version__
-from tpsim.cli import evaluate, generate, inspect, plan_eval, plot, stats, sweep, train, validate
+from tpsim.cli import (
+    evaluate,
+    generate,
+    inspect,
+    plan_eval,
+    plot,
+    render,
+    stats,
+    sweep,
+    train,
+    validate,
+)
 from tpsim.errors import TpsimError
 
 app = typer.Typer(
@@ -19,7 +30,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, stats, generate, evaluate, train, sweep, plot, inspect, plan_eval):
+for _module in (validate, stats, generate, evaluate, train, sweep, plot, inspect, render, plan_eval):
     _module.register(app)
 
 

@@ -1,0 +1,74 @@
+"""``tpsim render``: animate a run (boxes, predictions refreshed every frame) on its map into a GIF or MP4."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tpsim.errors import TpsimError
+
+
+def render(
+    path: Path = typer.Argument(..., help="A run folder (with metadata.json) or one trajectory file."),
+    model: list[str] = typer.Option(None, "--model", "-m", help="Predictor name or checkpoint path (repeat for several)."),
+    start: int = typer.Option(None, "--from", help="First frame id [default: the first frame]."),
+    frames: int = typer.Option(None, min=1, help="Frames to draw [default: all from --from]."),
+    out: Path = typer.Option(..., help="Output clip: .gif (Pillow) or .mp4 (imageio-ffmpeg)."),
+    ids: bool = typer.Option(False, "--ids", help="Label every agent with its object id."),
+    fps: float = typer.Option(2.0, min=0.1, help="Frames per second of the clip (2 = real time)."),
+    obs: int = typer.Option(4, min=1, help="Observed frames each prediction uses."),
+    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),
+) -> None:
+    """Draw every frame of a run (or a slice of it) with each model's prediction, on the road map where there is one."""
+    import sys
+
+    from tpsim.models.registry import make_predictor
+    from tpsim.viz.animation import FORMATS, frames_from_tracks, write_clip
+    from tpsim.viz.maps import map_for_run
+
+    if out.suffix not in FORMATS:
+        raise TpsimError(f"{out}: unknown clip format {out.suffix!r} (use {' or '.join(FORMATS)})")
+    predictors = {m: make_predictor(m, obs, pred) for m in dict.fromkeys(model or [])}
+    if "torch" in sys.modules:
+        sys.modules["torch"].set_num_threads(threads)
+    tracks = _read_run(path)
+    clip = frames_from_tracks(tracks, predictors, start, frames, obs, pred)
+    road = map_for_run(path)
+    title = f"{path.name}" + (f": {', '.join(predictors)} predictions" if predictors else "")
+    write_clip(clip, out, road=road, fps=fps, ids=ids, title=title)
+    typer.echo(f"wrote {out} ({len(clip)} frames{', on the road map' if road is not None else ', no map'})")
+
+
+def _read_run(path: Path):  # noqa: ANN202  (Tracks)
+    """One file, or a run folder's per-minute files joined in order (frame ids continued)."""
+    from tpsim.format.io import find_track_files, read_tracks
+    from tpsim.format.tracks import Tracks
+
+    if not path.exists():
+        raise TpsimError(f"{path}: no such file or folder")
+    if path.is_file():
+        return read_tracks(path)
+    if not (path / "metadata.json").is_file():
+        raise TpsimError(f"{path}: not a run folder (no metadata.json); pass one of its trajectory files")
+    files = sorted(find_track_files(path), key=_minute)
+    if not files:
+        raise TpsimError(f"{path}: no trajectory files")
+    parts, offset = [], 0
+    for f in files:
+        t = read_tracks(f)
+        if len(t):
+            parts.append(Tracks.from_columns(**{**t.columns(), "frame": t.frame + offset}, source=str(f)))
+            offset += int(t.frame.max()) + 1
+    return Tracks.concat(parts, source=str(files[0]))
+
+
+def _minute(p: Path) -> tuple[int, str]:
+    """Sort key of ``<name>_<k>_frame.txt``: k as a number (minute 10 after minute 9)."""
+    parts = p.name.split("_")
+    return (int(parts[-2]) if len(parts) >= 3 and parts[-2].isdigit() else -1, p.name)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("render")(render)
