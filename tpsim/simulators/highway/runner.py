@@ -34,8 +34,8 @@ def make_env(
 def simulate(
     name: str, table: dict[str, Any], *, duration: float | None, density: float, seed: int,
     progress: bool = False,
-) -> tuple[Tracks, dict[str, Any], str]:
-    """Run the scenario; returns (tracks, metadata, resolved scenario as TOML text).
+) -> tuple[Tracks, dict[str, Any], str, str]:
+    """Run the scenario; returns (tracks, metadata, resolved scenario as TOML text, road map as JSON).
 
     Frame ``k`` is the state at ``k * 0.5`` s after reset; ``duration`` [s] (None: the
     scenario's own) gives ``round(duration / 0.5)`` frames. Positions are box centres in a
@@ -44,6 +44,7 @@ def simulate(
     import highway_env
     from tqdm import tqdm
 
+    from tpsim.simulators.highway.roadmap import highway_roadmap
     from tpsim.simulators.highway.scenarios import resolve_config, to_toml
 
     config = resolve_config(dict(table), name)
@@ -83,8 +84,9 @@ def simulate(
         "collisions": road.collision_counts(),
     }
     config["duration"] = duration
+    road_json = highway_roadmap(env).to_json()
     env.close()
-    return rec.tracks(source=name), meta, to_toml(config)
+    return rec.tracks(source=name), meta, to_toml(config), road_json
 
 
 def generate(
@@ -94,7 +96,8 @@ def generate(
     """``tpsim generate`` for a highway-env scenario: simulate, then write ``out`` atomically.
 
     Writes ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` (scenario, seed,
-    density, highway-env version, counts, collisions) and the resolved ``scenario.toml``.
+    density, highway-env version, counts, collisions), the resolved ``scenario.toml`` and the
+    road's lanes and crosswalks as ``road.json`` (for drawing).
     A missing ``seed`` is drawn once and recorded, so any run can be repeated.
     """
     out = Path(out)
@@ -106,10 +109,10 @@ def generate(
         seed = resolve_config(dict(table), name)["seed"]
     if seed is None:
         seed = int(np.random.SeedSequence().generate_state(1)[0])
-    tracks, meta, toml_text = simulate(
+    tracks, meta, toml_text, road_json = simulate(
         name, table, duration=duration, density=density, seed=seed, progress=progress
     )
     if source is not None:
         meta["scenario_file"] = Path(source).name
     return write_run(out, tracks, meta, prefix=name, overwrite=overwrite,
-                     extra_files={"scenario.toml": toml_text})
+                     extra_files={"scenario.toml": toml_text, "road.json": road_json})
