@@ -43,6 +43,10 @@ def test_worst_versus(data: Path, tmp_path: Path, capsys: pytest.CaptureFixture[
     assert main(["inspect", "--model", "cv", "--data", str(data), "--class", "pedestrian", "--where",
                  "ade > 0.05 and speed > 0.1", "--max-figures", "2", "--out", str(out)]) == 0
     rows = read_csv(out / "cases.csv")
+    assert main(["inspect", "--model", "cv", "--data", str(data), "--stratum", "moving", "--max-figures", "0",
+                 "--out", str(out)]) == 0
+    moving = read_csv(out / "cases.csv")
+    assert moving and all(r["stratum"].startswith("moving+") and float(r["speed"]) >= 0.5 for r in moving)
     # (the CSV rounds to 1 mm, so a value just above the bound may read as the bound)
     assert rows and all(r["class"] == "pedestrian" and float(r["ade_cv"]) >= 0.05 and float(r["speed"]) >= 0.1 for r in rows)
 
@@ -51,6 +55,7 @@ def test_worst_versus(data: Path, tmp_path: Path, capsys: pytest.CaptureFixture[
     (["--where", "ade >> 3"], "--where: expected a number"),
     (["--where", "wsade > 3"], "--where: unknown field 'wsade'"),
     (["--class", "truck"], "--class: unknown class 'truck'"),
+    (["--stratum", "wobbly"], "--stratum: unknown stratum 'wobbly' (choose from moving, stopped"),
     (["--model", "nope"], "unknown model 'nope'"),
 ])
 def test_bad_input_leaves_nothing(data: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str],

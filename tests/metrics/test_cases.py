@@ -44,9 +44,11 @@ def test_rows_hold_each_agents_errors_and_situation() -> None:
     assert bike["ade_cv"] == pytest.approx(7 * math.sqrt(2))
     assert bike["fde_cv"] == pytest.approx(12 * math.sqrt(2))
     assert bike["ade"] == bike["ade_cv"]  # the first model's alias
-    assert bike["speed"] == pytest.approx(4.0) and car["speed"] == pytest.approx(10.0)
+    # speed and heading change as the error strata define them: net displacement over 4.5 s
+    assert car["speed"] == pytest.approx(10.0) and bike["speed"] == pytest.approx(math.hypot(6, 12) / 4.5)
     assert bike["heading_change"] == pytest.approx(90.0) and car["heading_change"] == pytest.approx(0.0)
-    assert math.isnan(ped["heading_change"])  # standing: no direction
+    assert ped["heading_change"] == 0.0 and ped["speed"] == 0.0  # standing: no direction
+    assert ped["stratum"].startswith("stopped+straight+") and bike["stratum"].startswith("moving+turning+")
     assert ped["nn"] == pytest.approx(math.hypot(6.0, 13.0))  # the bicycle at (6, -10) at the last observed frame
     assert car["nn"] == pytest.approx(math.hypot(9.0, 10.0))  # car (15, 0) to bicycle (6, -10)
     assert car["ade_still"] == pytest.approx(np.mean(5.0 * np.arange(1, 7)))
@@ -62,3 +64,6 @@ def test_selection_ranks_filters_and_compares() -> None:
     assert [c.row["agent"] for c in select_cases(cases, category="pedestrian")] == [2]
     assert [c.row["agent"] for c in select_cases(cases, where=parse_where("speed > 5", ["speed"]))] == [1]
     assert len(select_cases(cases, worst=1)) == 1
+    assert [c.row["agent"] for c in select_cases(cases, stratum="turning")] == [3]
+    assert [c.row["agent"] for c in select_cases(cases, stratum="stopped")] == [2]
+    assert len(select_cases(cases, stratum="all")) == 3

@@ -21,7 +21,7 @@ def inspect(
     data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
     split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
     category: str = typer.Option(None, "--class", help="Only agents of this class: vehicle, pedestrian or bicycle."),
-    stratum: str = typer.Option(None, "--stratum", help="Only agents of this stratum (needs tpsim.metrics.strata)."),
+    stratum: str = typer.Option(None, "--stratum", help="Only agents of this error stratum: moving, stopped, straight, turning, interacting or free."),
     worst: int = typer.Option(None, min=1, help="Keep the N largest errors [default: 20, or every match of --where]."),
     where: str = typer.Option(None, help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (fields: the table\'s numeric columns).'),
     versus: str = typer.Option(None, help="Rank by how much worse the first model is than this one (delta_ade)."),
@@ -41,7 +41,10 @@ def inspect(
 
     if category is not None and category not in CATEGORY_NAMES[:3]:
         raise TpsimError(f"--class: unknown class {category!r} (choose from {', '.join(CATEGORY_NAMES[:3])})")
-    strata_fn = _strata_function(stratum)
+    from tpsim.metrics.strata import STRATA
+
+    if stratum is not None and stratum not in STRATA:
+        raise TpsimError(f"--stratum: unknown stratum {stratum!r} (choose from {', '.join(STRATA[1:])})")
     predictors = {m: make_predictor(m, obs, pred) for m in dict.fromkeys([*model, *([versus] if versus else [])])}
     names = list(predictors)
     fields = [*error_fields(names, versus), *SITUATION_FIELDS]
@@ -57,7 +60,7 @@ def inspect(
     scenes = [w.scene() for w in windows]
     preds = {m: [q for lo in range(0, len(scenes), BATCH) for q in p.predict_batch(scenes[lo:lo + BATCH], pred)]
              for m, p in predictors.items()}
-    cases = mine_cases(windows, preds, versus=versus, strata=strata_fn)
+    cases = mine_cases(windows, preds, versus=versus)
     limit = worst if worst is not None else (None if where is not None else 20)
     chosen = select_cases(cases, category=category, stratum=stratum, where=clauses, worst=limit,
                           key="delta_ade" if versus else "ade")
@@ -66,21 +69,15 @@ def inspect(
              f"{data} (split {split}); ranked by {'delta_ade' if versus else 'ade'} ({what}), largest first."
              + (f" Class: {category}." if category else "") + (f" Stratum: {stratum}." if stratum else "")
              + (f" Where: {where}." if where else ""),
-             "ade/fde [m]: per model; speed [m/s] over the last observed step; heading_change [deg] between the "
-             "observed and the future chord (empty when either is under 1 m); nn [m]: nearest other agent at the "
-             "last observed frame."]
-    _write(out, chosen, windows, preds, names, versus, notes, max_figures, strata_fn is not None)
+             "ade/fde [m]: per model; stratum, speed [m/s] (mean over the window) and heading_change [deg] "
+             "(observed vs future chord, 0 when either is under 0.5 m) as the error strata define them "
+             "(tpsim.metrics.strata); nn [m]: nearest other agent at the last observed frame."]
+    _write(out, chosen, windows, preds, names, versus, notes, max_figures)
     typer.echo(f"{len(chosen)} cases; wrote {out / CASES_CSV}, {out / 'cases.md'}, {out / 'index.html'}")
 
 
-def _strata_function(stratum: str | None):  # noqa: ANN202  (a callable or None)
-    if stratum is None:
-        return None
-    raise TpsimError("--stratum: error strata are not available in this version of tpsim")
-
-
-def _columns(names: list[str], versus: str | None, strata: bool) -> list[str]:
-    cols = ["file", "frame", "agent", "class", *(["stratum"] if strata else [])]
+def _columns(names: list[str], versus: str | None) -> list[str]:
+    cols = ["file", "frame", "agent", "class", "stratum"]
     for m in names:
         cols += [f"ade_{m}", f"fde_{m}"]
     if versus:
@@ -89,7 +86,7 @@ def _columns(names: list[str], versus: str | None, strata: bool) -> list[str]:
 
 
 def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str], versus: str | None,
-           notes: list[str], max_figures: int, strata: bool) -> None:
+           notes: list[str], max_figures: int) -> None:
     """Everything into a hidden sibling folder, renamed into place when complete."""
     import csv
     import io
@@ -100,7 +97,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
     from tpsim.viz.maps import map_for_run
     from tpsim.viz.page import cases_page, format_value
 
-    cols = _columns(names, versus, strata)
+    cols = _columns(names, versus)
     rows = [c.row for c in chosen]
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))

@@ -4,7 +4,7 @@ agent's situation (speed, heading change, nearest neighbour), filtered and ranke
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -15,9 +15,9 @@ from tpsim.datasets.windows import Window
 from tpsim.format.tracks import CATEGORY_NAMES, category_of
 from tpsim.metrics.displacement import displacement_errors
 from tpsim.metrics.query import Clause, matches
+from tpsim.metrics.strata import window_strata
 from tpsim.models.base import Prediction
 
-MIN_CHORD = 1.0  # [m] a path shorter than this has no direction (heading change is then NaN)
 SITUATION_FIELDS = ("speed", "heading_change", "nn")
 
 
@@ -42,37 +42,31 @@ def error_fields(models: Sequence[str], versus: str | None = None) -> list[str]:
 
 
 def situation(w: Window, agents: np.ndarray) -> dict[str, np.ndarray]:
-    """``[n]`` per agent of ``w``: ``speed`` [m/s] over the last observed step, ``heading_change``
-    [deg] between the observed chord (first to last observed point) and the future chord (last
-    observed to last true point), NaN where either is under ``MIN_CHORD``, and ``nn`` [m] the
-    distance to the nearest other agent present at the last observed frame (NaN if alone)."""
+    """``[n]`` per scored agent ``agents`` of ``w`` (in ``np.nonzero(w.scored)`` order): ``speed``
+    [m/s] and ``heading_change`` [deg] as the error strata define them (``tpsim.metrics.strata``:
+    mean speed over the window; angle between the observed and the future chord, 0 where either
+    is too short), ``nn`` [m] the distance to the nearest other agent present at the last observed
+    frame (NaN if alone) and ``stratum`` the agent's three strata joined by ``+``."""
+    st = window_strata(w)
+    masks = st.masks()
+    stratum = np.array(["+".join(name for name in ("stopped", "moving", "straight", "turning", "interacting", "free")
+                                 if masks[name][j]) for j in range(len(agents))], dtype=object)
     o, p = w.obs, w.positions
-    dt = 0.5
-    if o >= 2:
-        speed = np.linalg.norm(p[agents, o - 1] - p[agents, o - 2], axis=-1) / dt
-    else:
-        speed = np.full(len(agents), np.nan)
-    c_obs = p[agents, o - 1] - p[agents, 0]
-    c_fut = p[agents, -1] - p[agents, o - 1]
-    ok = (np.linalg.norm(c_obs, axis=-1) >= MIN_CHORD) & (np.linalg.norm(c_fut, axis=-1) >= MIN_CHORD)
-    turn = np.arctan2(c_fut[:, 1], c_fut[:, 0]) - np.arctan2(c_obs[:, 1], c_obs[:, 0])
-    turn = np.abs(np.degrees(np.mod(turn + np.pi, 2 * np.pi) - np.pi))
-    heading_change = np.where(ok, turn, np.nan)
     now = np.nonzero(w.present[:, o - 1])[0]
     d = np.linalg.norm(p[agents, o - 1][:, None] - p[now, o - 1][None], axis=-1)  # [n, m]
     d[agents[:, None] == now[None]] = np.inf
     nn = d.min(axis=1) if len(now) > 1 else np.full(len(agents), np.inf)
-    return {"speed": speed, "heading_change": heading_change, "nn": np.where(np.isfinite(nn), nn, np.nan)}
+    return {"speed": st.speed, "heading_change": np.degrees(st.heading_change),
+            "nn": np.where(np.isfinite(nn), nn, np.nan), "stratum": stratum}
 
 
 def mine_cases(
     windows: Sequence[Window], predictions: Mapping[str, Sequence[Prediction]], versus: str | None = None,
-    strata: Callable[[Window], Sequence[str]] | None = None,
 ) -> list[Case]:
     """One ``Case`` per scored agent of every window, in window then agent order.
 
     ``predictions[m][i]`` is model ``m``'s ``Prediction`` for ``windows[i]``; the first model is
-    the one ranked. ``strata(w)``, when given, names the stratum of each scored agent of ``w``.
+    the one ranked.
     """
     models = list(predictions)
     first = models[0]
@@ -83,15 +77,12 @@ def mine_cases(
             continue
         err = {m: displacement_errors(predictions[m][i].mean[s], w.future[s]) for m in models}  # [n, P]
         sit = situation(w, s)
-        stratum = list(strata(w)) if strata is not None else None
         cats = category_of(w.object_type[s])
         for j, a in enumerate(s):
             row: dict[str, Any] = {
                 "file": Path(w.source).name, "frame": int(w.start_frame), "agent": int(w.object_id[a]),
-                "class": CATEGORY_NAMES[int(cats[j])],
+                "class": CATEGORY_NAMES[int(cats[j])], "stratum": str(sit["stratum"][j]),
             }
-            if stratum is not None:
-                row["stratum"] = stratum[j]
             for m in models:
                 row[f"ade_{m}"] = float(err[m][j].mean())
                 row[f"fde_{m}"] = float(err[m][j, -1])
@@ -110,10 +101,11 @@ def select_cases(
     where: Sequence[Clause] = (), worst: int | None = None, key: str = "ade",
 ) -> list[Case]:
     """The cases of ``category`` and ``stratum`` that satisfy ``where``, largest ``key`` first
-    (ties: file, frame, agent), at most ``worst`` of them."""
+    (ties: file, frame, agent), at most ``worst`` of them. ``stratum`` is one of the names of
+    ``tpsim.metrics.strata.STRATA`` (an agent is in three: speed, turning, interaction)."""
     keep = [c for c in cases
             if (category is None or c.row["class"] == category)
-            and (stratum is None or stratum in str(c.row.get("stratum", "")).split("+"))
+            and (stratum is None or stratum == "all" or stratum in c.row["stratum"].split("+"))
             and matches(where, c.row)]
 
     def rank(c: Case) -> tuple[float, str, int, int]:
