@@ -121,7 +121,7 @@ def write_clip(
     The view is a square around every agent of every frame (or ``view`` = (lower-left,
     upper-right) [m]), at equal scale with a scale bar; ``fps`` 2 is real time.
     """
-    from matplotlib.animation import FFMpegWriter, PillowWriter
+    from matplotlib.animation import FFMpegWriter
 
     from tpsim.viz.agents import draw_boxes, update_boxes
     from tpsim.viz.axes import frame_axes
@@ -138,7 +138,7 @@ def write_clip(
         writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
         _use_imageio_ffmpeg()
     else:
-        writer = PillowWriter(fps=fps)
+        writer = _gif_writer(fps)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(size, size))
     if road is not None:
@@ -199,6 +199,38 @@ def write_clip(
     finally:
         plt.close(fig)
     return out
+
+
+def _gif_writer(fps: float) -> Any:
+    """matplotlib's Pillow writer with one palette for the whole clip.
+
+    The stock writer lets Pillow pick an adaptive palette per frame (about half of the clip's
+    time) and the palette, hence the colours, may change between frames; here the palette is
+    taken once from a sample of the frames and every frame is mapped to it without dithering
+    (the figures are flat colours), which is faster, steadier and deterministic.
+    """
+    from matplotlib.animation import PillowWriter
+    from PIL import Image
+
+    class SharedPaletteWriter(PillowWriter):
+        def grab_frame(self, **savefig_kwargs: Any) -> None:
+            self.fig.canvas.draw()
+            buf = self.fig.canvas.buffer_rgba()
+            self._frames.append(Image.frombuffer("RGBA", (buf.shape[1], buf.shape[0]), bytes(buf)).convert("RGB"))
+
+        def finish(self) -> None:
+            frames = self._frames
+            sample = frames[:: max(1, len(frames) // 8)]
+            w, h = sample[0].size
+            sheet = Image.new("RGB", (w, h * len(sample)))
+            for i, im in enumerate(sample):
+                sheet.paste(im, (0, i * h))
+            palette = sheet.quantize(colors=255, method=Image.Quantize.FASTOCTREE)
+            out = [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in frames]
+            out[0].save(self.outfile, save_all=True, append_images=out[1:], duration=int(1000 / self.fps), loop=0,
+                        optimize=False)
+
+    return SharedPaletteWriter(fps=fps)
 
 
 def _id_labels(ax: Any, f: ClipFrame) -> list[Any]:
