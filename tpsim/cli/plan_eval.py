@@ -20,6 +20,7 @@ def plan_eval(
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
+    render: int = typer.Option(0, min=0, help="Record the first N episodes as GIF clips (ego, its plan, the predictions it saw) in <out>/<name>_clips/."),
 ) -> None:
     """Run the planner for --episodes seeded episodes and print collision rate (by class), TTC, progress, comfort and latency."""
     import gymnasium as gym
@@ -30,8 +31,9 @@ def plan_eval(
 
     if env not in gym.registry:
         raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
+    clips: list = []
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
-                             planner=planner, progress=progress)
+                             planner=planner, progress=progress, render=render, clips=clips)
     c = summary["collision_rate_by_class"]
     rows = [
         ["collision rate", f"{summary['collision_rate']:.3f}"],
@@ -53,6 +55,23 @@ def plan_eval(
                     *[f"| {a.strip()} | {b} |" for a, b in rows]]) + "\n"
     j, m = write_result(out, name, {**summary, "episodes_detail": episode_dicts(logs)}, md)
     typer.echo(f"wrote {j} and {m}")
+    if clips:
+        from tpsim.viz.animation import write_clip
+
+        for s, frames, road in clips:
+            path = write_clip(frames, out / f"{name}_clips" / f"seed{s}.gif", road=road,
+                              title=f"{planner} + {predictor} on {env}, seed {s}", view=_ego_view(frames))
+            typer.echo(f"wrote {path} ({len(frames)} frames)")
+
+
+def _ego_view(frames: list, margin: float = 25.0):  # noqa: ANN202  ((lower-left, upper-right) [m])
+    """A square around everywhere the ego went, ``margin`` metres wider (the ego's surroundings)."""
+    import numpy as np
+
+    from tpsim.format.geometry import square_view
+
+    ego = np.array([f.xy[f.ego] for f in frames] + [p for f in frames if f.plan is not None for p in f.plan])
+    return square_view(ego, margin=margin)
 
 
 def register(app: typer.Typer) -> None:

@@ -63,14 +63,22 @@ class EpisodeLog:
     steps: int = 0
 
 
-def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None) -> EpisodeLog:
-    """Drive ``env`` (a ``PredictionObservation``-wrapped tpsim env) with ``planner.act(obs)``."""
+def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None,
+                frames: list[Any] | None = None) -> EpisodeLog:
+    """Drive ``env`` (a ``PredictionObservation``-wrapped tpsim env) with ``planner.act(obs)``.
+
+    When ``frames`` is a list, every step's clip frame (``tpsim.planning.render``) is appended.
+    """
     obs, info = env.reset(seed=seed)
     wrapper = _prediction_wrapper(env)
     log = EpisodeLog(seed=seed, route_length=float(info["route_length"]))
     n = 0
     while max_steps is None or n < max_steps:
         action = planner.act(obs)
+        if frames is not None:
+            from tpsim.planning.render import episode_frame
+
+            frames.append(episode_frame(wrapper, planner, obs, n, seed))
         obs, _, terminated, truncated, info = env.step(action)
         users = wrapper.last_users
         log.ttc.append(time_to_collision(users))
@@ -130,8 +138,12 @@ def summarize(logs: list[EpisodeLog], ttc_bound: float = 1.5) -> dict[str, Any]:
 
 def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density: float = 1.0,
              max_steps: int | None = None, planner: str = "predictive", progress: bool = False,
-             env_kwargs: dict[str, Any] | None = None) -> tuple[dict[str, Any], list[EpisodeLog]]:
+             env_kwargs: dict[str, Any] | None = None, render: int = 0,
+             clips: list[Any] | None = None) -> tuple[dict[str, Any], list[EpisodeLog]]:
     """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) and summarize them.
+
+    With ``render = N`` and a list ``clips``, the first N episodes are recorded: ``clips`` gets
+    ``(seed, frames, road map)`` per episode, for ``tpsim.viz.animation.write_clip``.
 
     Latency figures are wall time and vary between runs; every other figure is determined by the seeds.
     """
@@ -154,8 +166,13 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
 
         seeds = tqdm(seeds, desc=f"{env_id} {predictor}", leave=False)
     try:
-        for s in seeds:
-            logs.append(run_episode(env, pl, s, max_steps))
+        for i, s in enumerate(seeds):
+            frames = [] if clips is not None and i < render else None
+            logs.append(run_episode(env, pl, s, max_steps, frames))
+            if frames is not None:
+                from tpsim.planning.render import env_roadmap
+
+                clips.append((s, frames, env_roadmap(env)))
     finally:
         env.close()
     summary = summarize(logs)

@@ -8,7 +8,7 @@ from typing import Any
 # Category value -> colour, used by every figure and clip (vehicle, pedestrian, bicycle, other)
 CLASS_COLOURS = {0: "tab:blue", 1: "tab:red", 2: "tab:green", 3: "0.6"}
 CONTEXT_COLOUR = "0.72"  # other agents' tracks
-EGO_COLOUR = "tab:orange"
+EGO_COLOUR = "m"  # magenta: no class or model uses it
 DPI = 100
 _MODEL_STYLES = (("tab:orange", "o", ":"), ("tab:purple", "s", "-."), ("tab:brown", "^", (0, (1, 1))),
                  ("tab:olive", "D", (0, (3, 1, 1, 1))), ("tab:cyan", "v", (0, (5, 2))))
