@@ -51,6 +51,18 @@ def test_worst_versus(data: Path, tmp_path: Path, capsys: pytest.CaptureFixture[
     assert rows and all(r["class"] == "pedestrian" and float(r["ade_cv"]) >= 0.05 and float(r["speed"]) >= 0.1 for r in rows)
 
 
+def test_same_input_same_bytes(data: Path, tmp_path: Path) -> None:
+    outs = [tmp_path / "one", tmp_path / "two"]
+    for out in outs:
+        assert main(["inspect", "--model", "kalman", "--data", str(data), "--worst", "3", "--max-figures", "1",
+                     "--where", "frame >= 6", "--out", str(out)]) == 0
+    files = sorted(p.relative_to(outs[0]) for p in outs[0].rglob("*") if p.is_file())
+    assert [str(f) for f in files] == ["cases.csv", "cases.md", "figures/case_001.png", "index.html"]
+    for f in files:
+        assert (outs[0] / f).read_bytes() == (outs[1] / f).read_bytes(), f
+    assert all(int(r["frame"]) >= 6 for r in read_csv(outs[0] / "cases.csv"))
+
+
 @pytest.mark.parametrize(("args", "message"), [
     (["--where", "ade >> 3"], "--where: expected a number"),
     (["--where", "wsade > 3"], "--where: unknown field 'wsade'"),

@@ -23,7 +23,7 @@ def inspect(
     category: str = typer.Option(None, "--class", help="Only agents of this class: vehicle, pedestrian or bicycle."),
     stratum: str = typer.Option(None, "--stratum", help="Only agents of this error stratum: moving, stopped, straight, turning, interacting or free."),
     worst: int = typer.Option(None, min=1, help="Keep the N largest errors [default: 20, or every match of --where]."),
-    where: str = typer.Option(None, help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (fields: the table\'s numeric columns).'),
+    where: str = typer.Option(None, help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (FIELD OP NUMBER joined by "and"; fields: the table\'s numeric columns, ade/fde = the first model\'s).'),
     versus: str = typer.Option(None, help="Rank by how much worse the first model is than this one (delta_ade)."),
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, help="Predicted frames."),
@@ -47,7 +47,7 @@ def inspect(
         raise TpsimError(f"--stratum: unknown stratum {stratum!r} (choose from {', '.join(STRATA[1:])})")
     predictors = {m: make_predictor(m, obs, pred) for m in dict.fromkeys([*model, *([versus] if versus else [])])}
     names = list(predictors)
-    fields = [*error_fields(names, versus), *SITUATION_FIELDS]
+    fields = ["frame", "agent", *error_fields(names, versus), *SITUATION_FIELDS]
     clauses = parse_where(where, fields) if where is not None else ()
     if out.exists() and not (out / CASES_CSV).is_file():
         raise TpsimError(f"{out}: exists and is not an inspect output folder (no {CASES_CSV}); choose another --out")
