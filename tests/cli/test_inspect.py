@@ -58,8 +58,9 @@ def test_same_input_same_bytes(data: Path, tmp_path: Path) -> None:
                      "--where", "frame >= 6", "--out", str(out)]) == 0
     files = sorted(p.relative_to(outs[0]) for p in outs[0].rglob("*") if p.is_file())
     assert [str(f) for f in files] == ["cases.csv", "cases.md", "figures/case_001.png", "index.html"]
-    for f in files:
-        assert (outs[0] / f).read_bytes() == (outs[1] / f).read_bytes(), f
+    for f in files:  # the page and the markdown name their --out in the command they quote
+        a, b = ((o / f).read_bytes().replace(str(o).encode(), b"OUT") for o in outs)
+        assert a == b, f
     assert all(int(r["frame"]) >= 6 for r in read_csv(outs[0] / "cases.csv"))
 
 

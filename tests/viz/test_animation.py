@@ -45,3 +45,14 @@ def test_gif_and_mp4(scene: Tracks, tmp_path: Path) -> None:
     assert sorted(p.name for p in tmp_path.iterdir()) == ["c.gif", "c.mp4", "d.gif"]  # no temporary left
     with pytest.raises(TpsimError, match="unknown clip format '.avi'"):
         write_clip(frames, tmp_path / "c.avi")
+
+
+def test_mp4_without_an_encoder_says_how_to_get_one(scene: Tracks, tmp_path: Path,
+                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    monkeypatch.setitem(sys.modules, "imageio_ffmpeg", None)  # as if the video extra were not installed
+    frames = frames_from_tracks(scene, {})
+    with pytest.raises(TpsimError, match=r"pip install 'tpsim\[video\]'"):
+        write_clip(frames, tmp_path / "c.mp4")
+    assert not list(tmp_path.iterdir())

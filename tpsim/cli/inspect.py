@@ -65,7 +65,11 @@ def inspect(
     chosen = select_cases(cases, category=category, stratum=stratum, where=clauses, worst=limit,
                           key="delta_ade" if versus else "ade")
     what = f"{names[0]} minus {versus}" if versus else names[0]
-    notes = [f"{len(chosen)} of {len(cases)} scored agents in {len(windows)} windows (obs {obs} / pred {pred}) of "
+    command = " ".join(["tpsim inspect", *[f"--model {m}" for m in model], *([f"--versus {versus}"] if versus else []),
+                        f"--data {data}", f"--split {split}", *([f"--class {category}"] if category else []),
+                        *([f"--stratum {stratum}"] if stratum else []), *([f"--worst {worst}"] if worst else []),
+                        *([f"--where '{where}'"] if where else []), f"--obs {obs} --pred {pred}", f"--out {out}"])
+    notes = [f"Produced by: {command}", f"{len(chosen)} of {len(cases)} scored agents in {len(windows)} windows (obs {obs} / pred {pred}) of "
              f"{data} (split {split}); ranked by {'delta_ade' if versus else 'ade'} ({what}), largest first."
              + (f" Class: {category}." if category else "") + (f" Stratum: {stratum}." if stratum else "")
              + (f" Where: {where}." if where else ""),

@@ -11,6 +11,29 @@ from tpsim.format.geometry import box_corners
 from tpsim.viz.style import CONTEXT_COLOUR
 
 MIN_BOX = (0.6, 0.6)  # [m] length, width drawn for agents logged without a size (5-column files)
+MIN_CHORD = 1.0  # [m] a recent path at least this long gives the drawn heading
+
+
+def drawn_heading(trail: np.ndarray, heading: np.ndarray) -> np.ndarray:
+    """``[N]`` yaw [rad] to draw: the direction of each agent's recent path ``trail`` ``[N, T, 2]``
+    (first to last finite point, last point = now) where it is at least ``MIN_CHORD`` long, else
+    the logged ``heading`` ``[N]`` (NaN: 0).
+
+    The real data's heading column does not follow the direction of motion (for vehicles moving
+    over 6 m/s the median gap is about 78 degrees), so boxes drawn with it point across the road;
+    the simulators' headings agree with the motion, so for them the choice changes nothing.
+    """
+    trail = np.asarray(trail, dtype=float)
+    h = np.nan_to_num(np.asarray(heading, dtype=float))
+    if trail.ndim != 3 or trail.shape[1] < 2 or len(trail) == 0:
+        return h
+    ok = np.isfinite(trail).all(axis=2)  # [N, T]
+    first = np.argmax(ok, axis=1)
+    last = trail.shape[1] - 1 - np.argmax(ok[:, ::-1], axis=1)
+    rows = np.arange(len(trail))
+    chord = trail[rows, last] - trail[rows, first]
+    long_enough = ok.any(axis=1) & (np.hypot(chord[:, 0], chord[:, 1]) >= MIN_CHORD)
+    return np.where(long_enough, np.arctan2(chord[:, 1], chord[:, 0]), h)
 
 
 def box_arrays(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -123,7 +123,7 @@ def write_clip(
     """
     from matplotlib.animation import FFMpegWriter
 
-    from tpsim.viz.agents import draw_boxes, update_boxes
+    from tpsim.viz.agents import draw_boxes, drawn_heading, update_boxes
     from tpsim.viz.axes import frame_axes
     from tpsim.viz.maps import draw_map
     from tpsim.viz.predictions import path_xy
@@ -178,7 +178,7 @@ def write_clip(
                 colours = [CLASS_COLOURS[int(c)] for c in category_of(f.object_type)]
                 if 0 <= f.ego < len(colours):
                     colours[f.ego] = EGO_COLOUR
-                update_boxes(boxes, heads, f.xy, f.heading, f.length, f.width, colours)
+                update_boxes(boxes, heads, f.xy, drawn_heading(f.trail, f.heading), f.length, f.width, colours)
                 dots.set_offsets(f.xy)
                 dots.set_facecolors(colours)
                 trails.set_segments([t[np.isfinite(t).all(axis=1)] for t in f.trail])

@@ -12,7 +12,7 @@ from tpsim.format.geometry import square_view
 from tpsim.format.roadmap import RoadMap
 from tpsim.format.tracks import CATEGORY_NAMES, category_of
 from tpsim.models.base import Prediction
-from tpsim.viz.agents import draw_boxes, draw_context_tracks
+from tpsim.viz.agents import draw_boxes, draw_context_tracks, drawn_heading
 from tpsim.viz.axes import frame_axes
 from tpsim.viz.maps import draw_map
 from tpsim.viz.predictions import draw_ellipses, draw_paths
@@ -59,14 +59,8 @@ def draw_window(
 
 
 def _heading_now(w: Window) -> np.ndarray:
-    """``[N]`` heading [rad] at the last observed frame; where unknown, the direction of the last move."""
-    o = w.obs
-    h = w.heading[:, o - 1].copy()
-    if o >= 2:
-        d = w.positions[:, o - 1] - w.positions[:, o - 2]
-        guess = np.arctan2(d[:, 1], d[:, 0])
-        h = np.where(np.isfinite(h), h, guess)
-    return np.nan_to_num(h)
+    """``[N]`` yaw [rad] to draw at the last observed frame (``drawn_heading`` of the observed path)."""
+    return drawn_heading(w.positions[:, :w.obs], w.heading[:, w.obs - 1])
 
 
 def legend_handles(models: Sequence[str], with_gaussian: bool = False) -> list[Any]:
