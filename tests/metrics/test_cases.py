@@ -52,6 +52,8 @@ def test_rows_hold_each_agents_errors_and_situation() -> None:
     assert ped["nn"] == pytest.approx(math.hypot(6.0, 13.0))  # the bicycle at (6, -10) at the last observed frame
     assert car["nn"] == pytest.approx(math.hypot(9.0, 10.0))  # car (15, 0) to bicycle (6, -10)
     assert car["ade_still"] == pytest.approx(np.mean(5.0 * np.arange(1, 7)))
+    assert car["travel"] == pytest.approx(30.0) and car["travel_cv"] == pytest.approx(30.0) and car["travel_still"] == 0.0
+    assert bike["travel"] == pytest.approx(12.0) and bike["travel_cv"] == pytest.approx(12.0)
 
 
 def test_selection_ranks_filters_and_compares() -> None:

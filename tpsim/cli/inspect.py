@@ -75,7 +75,8 @@ def inspect(
              + (f" Where: {where}." if where else ""),
              "ade/fde [m]: per model; stratum, speed [m/s] (mean over the window) and heading_change [deg] "
              "(observed vs future chord, 0 when either is under 0.5 m) as the error strata define them "
-             "(tpsim.metrics.strata); nn [m]: nearest other agent at the last observed frame."]
+             "(tpsim.metrics.strata); travel [m]: distance from the last observed to the last true point, "
+             "travel_<model> the same for the model's forecast; nn [m]: nearest other agent at the last observed frame."]
     _write(out, chosen, windows, preds, names, versus, notes, max_figures)
     typer.echo(f"{len(chosen)} cases; wrote {out / CASES_CSV}, {out / 'cases.md'}, {out / 'index.html'}")
 
@@ -86,7 +87,7 @@ def _columns(names: list[str], versus: str | None) -> list[str]:
         cols += [f"ade_{m}", f"fde_{m}"]
     if versus:
         cols += ["delta_ade", "delta_fde"]
-    return [*cols, "speed", "heading_change", "nn"]
+    return [*cols, "travel", *(f"travel_{m}" for m in names), "speed", "heading_change", "nn"]
 
 
 def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str], versus: str | None,

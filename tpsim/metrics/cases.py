@@ -32,13 +32,15 @@ class Case:
 
 def error_fields(models: Sequence[str], versus: str | None = None) -> list[str]:
     """Numeric error columns: ``ade_<m>``, ``fde_<m>`` per model; ``ade``/``fde`` (the first model's);
-    with ``versus``: ``delta_ade``/``delta_fde`` = first model minus ``versus``."""
+    with ``versus``: ``delta_ade``/``delta_fde`` = first model minus ``versus``; ``travel`` and
+    ``travel_<m>``: the true and each model's distance [m] from the last observed point to the
+    last predicted one (a model that is too slow has ``travel_<m>`` < ``travel``)."""
     out = ["ade", "fde"]
     if versus is not None:
         out += ["delta_ade", "delta_fde"]
     for m in models:
         out += [f"ade_{m}", f"fde_{m}"]
-    return out
+    return [*out, "travel", *(f"travel_{m}" for m in models)]
 
 
 def situation(w: Window, agents: np.ndarray) -> dict[str, np.ndarray]:
@@ -83,9 +85,13 @@ def mine_cases(
                 "file": Path(w.source).name, "frame": int(w.start_frame), "agent": int(w.object_id[a]),
                 "class": CATEGORY_NAMES[int(cats[j])], "stratum": str(sit["stratum"][j]),
             }
+            now = w.positions[a, w.obs - 1]
             for m in models:
                 row[f"ade_{m}"] = float(err[m][j].mean())
                 row[f"fde_{m}"] = float(err[m][j, -1])
+            row["travel"] = float(np.linalg.norm(w.positions[a, -1] - now))
+            for m in models:
+                row[f"travel_{m}"] = float(np.linalg.norm(predictions[m][i].mean[a, -1] - now))
             row["ade"], row["fde"] = row[f"ade_{first}"], row[f"fde_{first}"]
             if versus is not None:
                 row["delta_ade"] = row["ade"] - row[f"ade_{versus}"]
