@@ -31,7 +31,7 @@ def test_highway_intersection_map(tmp_path: Path) -> None:
     m = highway_roadmap(env)
     env.close()
     kinds = Counter(k for k, _ in m.areas)
-    assert kinds["road"] >= 8 and kinds["crossing"] == 4
+    assert kinds["road"] >= 8 and kinds["crossing"] == 4 and kinds["sidewalk"] >= 8  # 2 per arm at least
     assert {k for k, _ in m.lines} <= {"divider", "border"} and m.lines
     (tmp_path / "road.json").write_text(m.to_json())
     assert map_for_run(tmp_path).to_json() == m.to_json()
