@@ -16,6 +16,7 @@ def test_render_a_sumo_run_on_its_map(tmp_path: Path, capsys: pytest.CaptureFixt
     gif = tmp_path / "cr.gif"
     assert main(["render", str(run), "--model", "cv", "--from", "10", "--frames", "8", "--ids", "--out", str(gif)]) == 0
     assert "(8 frames, on the road map)" in capsys.readouterr().out
+    assert (run / "signals.json").is_file()  # the crossroad has a traffic light; its states are logged
     with Image.open(gif) as im:
         assert im.n_frames == 8
 

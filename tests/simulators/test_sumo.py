@@ -36,7 +36,8 @@ def _files(folder: Path) -> dict[str, bytes]:
 
 
 def test_all_four_classes_at_2hz(crossroad: Path, tracks: Tracks) -> None:
-    assert sorted(p.name for p in crossroad.iterdir()) == ["crossroad_0_frame.txt", "metadata.json", "scenario.toml"]
+    assert sorted(p.name for p in crossroad.iterdir()) == ["crossroad_0_frame.txt", "metadata.json", "scenario.toml",
+                                                       "signals.json"]
     assert set(np.unique(tracks.object_type)) == {1, 2, 3, 4}
     assert np.array_equal(tracks.frames, np.arange(round(DURATION / FRAME_DT)))  # 0.5 s apart, none missing
     meta = json.loads((crossroad / "metadata.json").read_text())

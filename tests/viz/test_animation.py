@@ -56,3 +56,15 @@ def test_mp4_without_an_encoder_says_how_to_get_one(scene: Tracks, tmp_path: Pat
     with pytest.raises(TpsimError, match=r"pip install 'tpsim\[video\]'"):
         write_clip(frames, tmp_path / "c.mp4")
     assert not list(tmp_path.iterdir())
+
+
+def test_signal_colours_follow_the_frame(scene: Tracks, tmp_path: Path) -> None:
+    from tests.viz.test_maps import fake_sumo_run
+    from tpsim.viz.maps import map_for_run, signal_colours, signal_states
+
+    run = fake_sumo_run(tmp_path)
+    road, states = map_for_run(run), signal_states(run)
+    frames = frames_from_tracks(scene, {}, start=0, n=3, signals=lambda f: signal_colours(road, states, f))
+    assert frames[0].signals.count("limegreen") == 6 and "limegreen" not in frames[1].signals
+    assert set(frames[2].signals) == {"gold"}
+    write_clip(frames, tmp_path / "s.gif", road=road, size=3, dpi=60)

@@ -98,8 +98,9 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
     import os
 
     from tpsim.format.io import write_atomic
+    from tpsim.simulators.recording import FRAMES_PER_FILE
     from tpsim.viz.case import case_figure
-    from tpsim.viz.maps import map_for_run
+    from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
     from tpsim.viz.page import cases_page, format_value
 
     cols = _columns(names, versus)
@@ -117,12 +118,16 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
             if i <= max_figures:
                 w = windows[c.window]
                 if w.source not in roads:
-                    roads[w.source] = map_for_run(Path(w.source)) if w.source else None
+                    road = map_for_run(Path(w.source)) if w.source else None
+                    roads[w.source] = (road, signal_states(Path(w.source)) if road is not None else None)
+                road, states = roads[w.source]
+                lights = (signal_colours(road, states, minute_of(w.source) * FRAMES_PER_FILE + w.start_frame + w.obs - 1)
+                          if road is not None else None)
                 r = c.row
                 errs = ", ".join(f"{m} ADE {r[f'ade_{m}']:.2f} / FDE {r[f'fde_{m}']:.2f} m" for m in names)
                 title = f"#{i} {r['file']} frame {r['frame']} agent {r['agent']} ({r['class']})\n{errs}"
                 fig = f"figures/case_{i:03d}.png"
-                case_figure(w, c.agent, {m: preds[m][c.window] for m in names}, roads[w.source], title, tmp / fig)
+                case_figure(w, c.agent, {m: preds[m][c.window] for m in names}, road, title, tmp / fig, signals=lights)
             figures.append(fig)
             wr.writerow([i, *(format_value(c.row.get(k)) for k in cols), fig or ""])
         write_atomic(tmp / CASES_CSV, buf.getvalue().encode())

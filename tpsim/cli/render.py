@@ -26,25 +26,34 @@ def render(
 
     from tpsim.models.registry import make_predictor
     from tpsim.viz.animation import FORMATS, frames_from_tracks, write_clip
-    from tpsim.viz.maps import map_for_run
+    from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
 
     if out.suffix not in FORMATS:
         raise TpsimError(f"{out}: unknown clip format {out.suffix!r} (use {' or '.join(FORMATS)})")
     predictors = {m: make_predictor(m, obs, pred) for m in dict.fromkeys(model or [])}
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(threads)
+    from tpsim.simulators.recording import FRAMES_PER_FILE
+
     tracks = _read_run(path)
-    clip = frames_from_tracks(tracks, predictors, start, frames, obs, pred)
     road = map_for_run(path)
+    states = signal_states(path)
+    # a run folder's frames are run frames already; one file's restart at its minute
+    offset = minute_of(path) * FRAMES_PER_FILE if path.is_file() else 0
+    lights = (lambda f: signal_colours(road, states, offset + f)) if road is not None and states else None
+    clip = frames_from_tracks(tracks, predictors, start, frames, obs, pred, signals=lights)
     title = f"{path.name}" + (f": {', '.join(predictors)} predictions" if predictors else "")
     write_clip(clip, out, road=road, fps=fps, ids=ids, title=title)
     typer.echo(f"wrote {out} ({len(clip)} frames{', on the road map' if road is not None else ', no map'})")
 
 
 def _read_run(path: Path):  # noqa: ANN202  (Tracks)
-    """One file, or a run folder's per-minute files joined in order (frame ids continued)."""
+    """One file, or a run folder's per-minute files joined in order (frame ids continued:
+    minute k's frame f becomes ``k * FRAMES_PER_FILE + f``, the frame of the whole run)."""
     from tpsim.format.io import find_track_files, read_tracks
     from tpsim.format.tracks import Tracks
+    from tpsim.simulators.recording import FRAMES_PER_FILE
+    from tpsim.viz.maps import minute_of
 
     if not path.exists():
         raise TpsimError(f"{path}: no such file or folder")
@@ -52,22 +61,16 @@ def _read_run(path: Path):  # noqa: ANN202  (Tracks)
         return read_tracks(path)
     if not (path / "metadata.json").is_file():
         raise TpsimError(f"{path}: not a run folder (no metadata.json); pass one of its trajectory files")
-    files = sorted(find_track_files(path), key=_minute)
+    files = sorted(find_track_files(path), key=lambda p: (minute_of(p), p.name))
     if not files:
         raise TpsimError(f"{path}: no trajectory files")
-    parts, offset = [], 0
+    parts = []
     for f in files:
         t = read_tracks(f)
         if len(t):
-            parts.append(Tracks.from_columns(**{**t.columns(), "frame": t.frame + offset}, source=str(f)))
-            offset += int(t.frame.max()) + 1
+            frame = t.frame + minute_of(f) * FRAMES_PER_FILE
+            parts.append(Tracks.from_columns(**{**t.columns(), "frame": frame}, source=str(f)))
     return Tracks.concat(parts, source=str(files[0]))
-
-
-def _minute(p: Path) -> tuple[int, str]:
-    """Sort key of ``<name>_<k>_frame.txt``: k as a number (minute 10 after minute 9)."""
-    parts = p.name.split("_")
-    return (int(parts[-2]) if len(parts) >= 3 and parts[-2].isdigit() else -1, p.name)
 
 
 def register(app: typer.Typer) -> None:

@@ -24,12 +24,14 @@ LINE_KINDS = ("divider", "border")  # dashed line between lanes of one road; sol
 @dataclass(frozen=True, eq=False)
 class RoadMap:
     """Polygons ``areas`` (kind, ``[K, 2]`` m), polylines ``lines`` (kind, ``[K, 2]`` m) and traffic
-    signal positions ``signals`` ``[S, 2]`` m (stop lines of signal-controlled lanes)."""
+    signal positions ``signals`` ``[S, 2]`` m (stop lines of signal-controlled lanes);
+    ``signal_links[i]`` = (traffic light id, its link indices) that signal ``i`` shows, where known."""
 
     areas: tuple[tuple[str, np.ndarray], ...]
     lines: tuple[tuple[str, np.ndarray], ...] = ()
     signals: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     source: str = ""
+    signal_links: tuple[tuple[str, tuple[int, ...]], ...] = ()
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """(lower-left, upper-right) [m] of every area and line."""

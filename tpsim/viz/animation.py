@@ -8,7 +8,7 @@ Pillow writer; MP4 through its FFmpeg writer with the ``imageio-ffmpeg`` binary.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -48,16 +48,18 @@ class ClipFrame:
     ego: int = -1
     plan: np.ndarray | None = None
     label: str = ""
+    signals: list[str] | None = None  # colour of each of the road map's signals, if logged
 
 
 def frames_from_tracks(
     tracks: Tracks, predictors: Mapping[str, Predictor], start: int | None = None, n: int | None = None,
-    obs: int = 4, pred: int = 6, batch: int = 32,
+    obs: int = 4, pred: int = 6, batch: int = 32, signals: Callable[[int], list[str] | None] | None = None,
 ) -> list[ClipFrame]:
     """Clip frames for frame ids ``start .. start + n - 1`` of ``tracks`` (default: all).
 
     Each frame's predictions come from the ``obs`` frames ending at it (agents present then
-    are predicted ``pred`` steps ahead), so they are refreshed every frame.
+    are predicted ``pred`` steps ahead), so they are refreshed every frame. ``signals(frame)``
+    gives the map's signal colours at a frame id.
     """
     from tpsim.datasets.windows import cut_windows
 
@@ -99,6 +101,7 @@ def frames_from_tracks(
             frame=int(f), xy=tracks.positions[rows], heading=tracks.heading[rows], length=tracks.length[rows],
             width=tracks.width[rows], object_type=tracks.object_type[rows], object_id=ids, trail=trail,
             predictions=preds, label=f"{Path(tracks.source).name} frame {f} (t = {f * FRAME_DT:.1f} s)",
+            signals=signals(int(f)) if signals is not None else None,
         ))
     return out
 
@@ -125,7 +128,7 @@ def write_clip(
 
     from tpsim.viz.agents import draw_boxes, drawn_heading, update_boxes
     from tpsim.viz.axes import frame_axes
-    from tpsim.viz.maps import draw_map
+    from tpsim.viz.maps import draw_map, draw_signals
     from tpsim.viz.predictions import path_xy
     from tpsim.viz.style import pyplot
 
@@ -141,8 +144,10 @@ def write_clip(
         writer = _gif_writer(fps)
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(size, size))
+    lights = None
     if road is not None:
-        draw_map(ax, road)
+        draw_map(ax, road, with_signals=False)
+        lights = draw_signals(ax, road, frames[0].signals)
     if view is None:
         view = square_view(np.concatenate([f.xy for f in frames] + [f.trail.reshape(-1, 2) for f in frames]),
                            margin=5.0)
@@ -188,6 +193,8 @@ def write_clip(
                     lines[m].set_data(*path_xy(f.xy, p) if len(p) else ([], []))
                 plan.set_data(*(f.plan.T if f.plan is not None else ([], [])))
                 text.set_text(f.label)
+                if lights is not None and f.signals is not None:
+                    lights.set_facecolors(f.signals)
                 for lab in labels:
                     lab.remove()
                 labels = _id_labels(ax, f) if ids else []

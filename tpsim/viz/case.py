@@ -21,19 +21,20 @@ from tpsim.viz.style import CLASS_COLOURS, CONTEXT_COLOUR, model_style
 
 def draw_window(
     ax: Any, w: Window, shown: Sequence[int], predictions: Mapping[str, Prediction], road: RoadMap | None = None,
-    ellipses: bool = True, margin: float = 5.0,
+    ellipses: bool = True, margin: float = 5.0, signals: list[str] | None = None,
 ) -> None:
     """Draw window ``w`` on ``ax``: the map (if any), every other agent's track in grey and
     every agent's box at the last observed frame; for the ``shown`` agents the observed path
     (solid, dots), ground truth (dashed) and each model's mean path (model's marker and line
     style) with its 1-sigma ellipses per step. Colours are the class colours; the view is a
     square around the shown agents and their predictions, at equal scale, with a scale bar.
+    ``signals`` colours the map's traffic signals (their state at the last observed frame).
     """
     o = w.obs
     shown = np.asarray(shown, dtype=np.int64)
     cats = category_of(w.object_type)
     if road is not None:
-        draw_map(ax, road)
+        draw_map(ax, road, signals=signals)
     others = np.setdiff1d(np.arange(len(w.object_id)), shown)
     draw_context_tracks(ax, w.positions[others])
     now = w.present[:, o - 1]
@@ -80,13 +81,13 @@ def legend_handles(models: Sequence[str], with_gaussian: bool = False) -> list[A
 
 
 def case_figure(w: Window, agent: int, predictions: Mapping[str, Prediction], road: RoadMap | None,
-                title: str, path: Any, size: float = 5.0) -> Any:
+                title: str, path: Any, size: float = 5.0, signals: list[str] | None = None) -> Any:
     """One agent's case as a PNG at ``path``: ``draw_window`` around it, a legend and ``title``."""
     from tpsim.viz.style import pyplot, save_png
 
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(size, size + 0.9))
-    draw_window(ax, w, [agent], predictions, road)
+    draw_window(ax, w, [agent], predictions, road, signals=signals)
     gaussian = any(p.gaussian is not None for p in predictions.values())
     ax.legend(handles=legend_handles(list(predictions), gaussian), loc="upper center", bbox_to_anchor=(0.5, -0.01),
               ncol=4, fontsize=7, frameon=False)

@@ -15,6 +15,10 @@ _AREA_STYLE = {
 }
 BACKGROUND = "#f4f6f1"
 ROAD_JSON = "road.json"
+SIGNALS_JSON = "signals.json"  # written by SUMO runs (tpsim.simulators.sumo.generate)
+UNKNOWN_SIGNAL = "gold"  # a signal whose state was not logged
+# SUMO's signal letters -> what a driver sees, most permissive first
+_SIGNAL_STATES = (("Ggs", "limegreen"), ("yu", "gold"), ("r", "red"))
 
 
 def run_folder(path: Path) -> Path:
@@ -49,8 +53,52 @@ def map_for_run(path: Path) -> RoadMap | None:
     return None
 
 
-def draw_map(ax: Any, road: RoadMap, zorder: float = 0.0) -> list[Any]:
-    """Draw ``road`` on ``ax`` (one collection per kind, so a clip redraws it cheaply); returns the artists."""
+def minute_of(path: str | Path) -> int:
+    """``k`` of a run's file ``<name>_<k>_frame.txt`` (0 for any other name)."""
+    parts = Path(path).name.split("_")
+    return int(parts[-2]) if len(parts) >= 3 and parts[-2].isdigit() else 0
+
+
+def signal_states(path: Path) -> dict[str, list[str]] | None:
+    """Traffic light id -> SUMO state string per run frame, from the run holding ``path`` (or None)."""
+    f = run_folder(Path(path)) / SIGNALS_JSON
+    if not f.is_file():
+        return None
+    try:
+        return {str(k): list(v) for k, v in json.loads(f.read_text(encoding="utf-8"))["traffic_lights"].items()}
+    except (OSError, ValueError, KeyError, AttributeError):
+        return None
+
+
+def signal_colours(road: RoadMap, states: dict[str, list[str]] | None, run_frame: int) -> list[str] | None:
+    """Colour of each of ``road``'s signals at ``run_frame`` (green if any of its links is green,
+    else yellow, else red; grey when off), or None when the run logged no states."""
+    if not states or not road.signal_links:
+        return None
+    out = []
+    for tl, links in road.signal_links:
+        seq = states.get(tl)
+        state = seq[run_frame] if seq is not None and 0 <= run_frame < len(seq) else ""
+        letters = {state[i] for i in links if i < len(state)}
+        out.append(next((c for chars, c in _SIGNAL_STATES if letters & set(chars)), "0.5" if letters else UNKNOWN_SIGNAL))
+    return out
+
+
+def draw_signals(ax: Any, road: RoadMap, colours: list[str] | None = None, zorder: float = 0.2) -> Any:
+    """A square at each signal's stop line, in its state's colour (gold when unknown); None if no signal."""
+    if not len(road.signals):
+        return None
+    return ax.scatter(road.signals[:, 0], road.signals[:, 1], s=14, marker="s", c=colours or UNKNOWN_SIGNAL,
+                      edgecolors="k", linewidths=0.5, zorder=zorder)
+
+
+def draw_map(ax: Any, road: RoadMap, zorder: float = 0.0, signals: list[str] | None = None,
+             with_signals: bool = True) -> list[Any]:
+    """Draw ``road`` on ``ax`` (one collection per kind, so a clip redraws it cheaply); returns the artists.
+
+    ``signals`` colours the signals (see ``signal_colours``); ``with_signals=False`` leaves them
+    to the caller (a clip recolours them every frame).
+    """
     from matplotlib.collections import LineCollection, PolyCollection
 
     ax.set_facecolor(BACKGROUND)
@@ -70,7 +118,6 @@ def draw_map(ax: Any, road: RoadMap, zorder: float = 0.0) -> list[Any]:
             lc = LineCollection(lines, colors="white", linewidths=0.8, linestyles=style, zorder=zorder + 0.1)
             ax.add_collection(lc)
             artists.append(lc)
-    if len(road.signals):
-        artists.append(ax.scatter(road.signals[:, 0], road.signals[:, 1], s=14, marker="s", c="gold",
-                                  edgecolors="k", linewidths=0.5, zorder=zorder + 0.2))
+    if with_signals and len(road.signals):
+        artists.append(draw_signals(ax, road, signals, zorder + 0.2))
     return artists

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -15,6 +16,8 @@ from tpsim.simulators.scenario import config_to_table, to_toml
 from tpsim.simulators.sumo.config import SumoScenario, scenario_from_table
 from tpsim.simulators.sumo.runner import simulate, simulated_seconds, sumo_version
 from tpsim.simulators.sumo.tools import resolve_network
+
+SIGNALS_FILE = "signals.json"
 
 
 def resolve(
@@ -47,7 +50,8 @@ def generate(
 
     ``table`` is the scenario file's table without ``simulator``; ``source`` names the file in
     messages. Files: ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` (no
-    timestamps, no absolute paths: identical runs give identical bytes) and ``scenario.toml``.
+    timestamps, no absolute paths: identical runs give identical bytes), ``scenario.toml`` and,
+    where the network has traffic lights, ``signals.json`` (their states per logged frame).
     """
     scen, net_path = resolve(table, source=Path(source), duration=duration, seed=seed)
     result = run_in_process(
@@ -80,7 +84,8 @@ def generate(
     }
     resolved = {"simulator": "sumo", **config_to_table(scen)}
     header = f"# resolved scenario {name!r} as simulated (density {density:g} scales every demand rate)\n"
-    return write_run(
-        out, tracks, metadata, prefix=name, overwrite=overwrite,
-        extra_files={"scenario.toml": header + to_toml(resolved)},
-    )
+    extra = {"scenario.toml": header + to_toml(resolved)}
+    if result["signals"]:
+        # signal states per logged frame (run frame = minute file k * 120 + frame id), for drawing
+        extra[SIGNALS_FILE] = json.dumps({"traffic_lights": result["signals"]}, sort_keys=True) + "\n"
+    return write_run(out, tracks, metadata, prefix=name, overwrite=overwrite, extra_files=extra)

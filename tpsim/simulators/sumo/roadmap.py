@@ -27,7 +27,7 @@ def sumo_roadmap(net_path: str) -> RoadMap:
     Normal lanes become ribbons of their width (road, bike lane or sidewalk by their
     permissions), junction outlines the junction areas, walking areas and crossings their own
     shapes; dividers separate neighbouring road lanes; signals sit at the stop line of every
-    lane a traffic light controls.
+    lane a traffic light controls, with the light's link indices of that lane.
     """
     import sumolib
 
@@ -56,9 +56,16 @@ def sumo_roadmap(net_path: str) -> RoadMap:
             for ln in road[:-1]:  # the left boundary of every road lane but the leftmost
                 r = ribbon(np.asarray(ln.getShape(), dtype=float)[:, :2], ln.getWidth())
                 lines.append(("divider", r[: len(r) // 2]))
-    stops = {tuple(np.round(conn[0].getShape()[-1][:2], 2)) for tls in net.getTrafficLights()
-             for conn in tls.getConnections() if not conn[0].getEdge().getFunction()}
+    stops: dict[tuple[float, float], tuple[str, set[int]]] = {}
+    for tls in net.getTrafficLights():
+        for in_lane, _, link in tls.getConnections():
+            if not in_lane.getEdge().getFunction():  # a road lane's stop line (not a crossing's)
+                key = tuple(float(v) for v in np.round(in_lane.getShape()[-1][:2], 2))
+                stops.setdefault(key, (tls.getID(), set()))[1].add(int(link))
     order = {k: i for i, k in enumerate(("junction", "road", "bike", "sidewalk", "walkingarea", "crossing"))}
     areas.sort(key=lambda a: order[a[0]])  # stable: network order within a kind
-    signals = np.array(sorted(stops), dtype=float).reshape(-1, 2)
-    return RoadMap(areas=tuple(areas), lines=tuple(lines), signals=signals, source=str(Path(net_path)))
+    keys = sorted(stops)
+    signals = np.array(keys, dtype=float).reshape(-1, 2)
+    links = tuple((stops[k][0], tuple(sorted(stops[k][1]))) for k in keys)
+    return RoadMap(areas=tuple(areas), lines=tuple(lines), signals=signals, source=str(Path(net_path)),
+                   signal_links=links)

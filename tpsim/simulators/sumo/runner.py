@@ -114,7 +114,9 @@ def simulate(
     Logs every vehicle and person from the warm-up's end every ``FRAME_DT`` [s] into a
     ``TrackRecorder``. With ``record=False`` it only steps SUMO (the benchmark's baseline).
     ``report(seconds)`` is called once per simulated second. Returns ``{"columns": {name:
-    [M] array}, "sumo": statistics, "demand": ..., "wall_s": ...}``.
+    [M] array}, "signals": {traffic light id: [state string per logged frame]}, "sumo":
+    statistics, "demand": ..., "wall_s": ...}`` (a state string has one of SUMO's signal letters
+    ``rygGsuoO`` per controlled link, in link-index order).
     """
     import libsumo
 
@@ -137,6 +139,7 @@ def simulate(
         except libsumo.TraCIException as exc:
             raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
         types = _TypeTable(libsumo)
+        signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
         seen_v: set[str] = set()
         seen_p: set[str] = set()
         t0 = time.perf_counter()
@@ -170,6 +173,8 @@ def simulate(
                     keys = [k for k, s in zip(keys, seen_now, strict=True) if s]
                     a, cx, cy, heading = a[seen_now], cx[seen_now], cy[seen_now], heading[seen_now]
                 recorder.record(frame, keys, a[:, 0].astype(np.int64), cx, cy, a[:, 4], a[:, 5], a[:, 6], heading)
+                for tl, states in signals.items():
+                    states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
         except libsumo.TraCIException as exc:
             raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {exc}") from None
         finally:
@@ -178,6 +183,7 @@ def simulate(
         stats = read_statistics(stats_file)
     return {
         "columns": recorder.tracks().columns() if record else {},
+        "signals": signals,
         "sumo": stats,
         "demand": {"od_pairs": info.od_pairs, "skipped": info.skipped},
         "wall_s": wall,
