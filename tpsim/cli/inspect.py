@@ -18,11 +18,11 @@ BATCH = 32  # scenes per predict_batch call: smaller pads less, larger calls tor
 
 def inspect(
     model: list[str] = typer.Option(..., "--model", "-m", help="Predictor name or checkpoint path (repeat for several; the first is ranked)."),
-    data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
+    data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder (default: $TPSIM_APOLLO_DIR/prediction_train)."),
     split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
     category: str = typer.Option(None, "--class", help="Only agents of this class: vehicle, pedestrian or bicycle."),
     stratum: str = typer.Option(None, "--stratum", help="Only agents of this error stratum: moving, stopped, straight, turning, interacting or free."),
-    worst: int = typer.Option(None, min=1, help="Keep the N largest errors [default: 20, or every match of --where]."),
+    worst: int = typer.Option(None, min=1, help="Keep the N largest errors (default: 20, or every match of --where)."),
     where: str = typer.Option(None, help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (FIELD OP NUMBER joined by "and"; fields: the table\'s numeric columns, ade/fde = the first model\'s).'),
     versus: str = typer.Option(None, help="Rank by how much worse the first model is than this one (delta_ade)."),
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),

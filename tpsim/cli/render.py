@@ -12,8 +12,8 @@ from tpsim.errors import TpsimError
 def render(
     path: Path = typer.Argument(..., help="A run folder (with metadata.json) or one trajectory file."),
     model: list[str] = typer.Option(None, "--model", "-m", help="Predictor name or checkpoint path (repeat for several)."),
-    start: int = typer.Option(None, "--from", help="First frame id [default: the first frame]."),
-    frames: int = typer.Option(None, min=1, help="Frames to draw [default: all from --from]."),
+    start: int = typer.Option(None, "--from", help="First frame id (default: the first frame)."),
+    frames: int = typer.Option(None, min=1, help="Frames to draw (default: all from --from)."),
     out: Path = typer.Option(..., help="Output clip: .gif (Pillow) or .mp4 (imageio-ffmpeg)."),
     ids: bool = typer.Option(False, "--ids", help="Label every agent with its object id."),
     fps: float = typer.Option(2.0, min=0.1, help="Frames per second of the clip (2 = real time)."),
