@@ -25,8 +25,12 @@ test: $(STAMP)
 	$(PY) -m ruff check tpsim tests benchmarks
 	$(PY) -m pytest
 
+# The measurement benchmarks (minutes each, results/*.md); the long ones (accuracy, closed_loop,
+# sweeps: tens of minutes to hours) have their own commands in the README's results table.
+BENCHMARKS := io_speed model_speed sumo_overhead stats_real_vs_synthetic
+
 bench: $(STAMP)
-	$(PY) -m benchmarks.run_all
+	for b in $(BENCHMARKS); do nice -n 10 $(PY) -m benchmarks.$$b || exit 1; done
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

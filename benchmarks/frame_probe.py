@@ -18,9 +18,10 @@ import numpy as np
 
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
+from tpsim.format.tracks import CHALLENGE_WEIGHTS, Category
 
 OBS, PRED = 4, 6
-WEIGHTS = np.array([0.20, 0.58, 0.22])  # vehicle, pedestrian, bicycle
+WEIGHTS = np.array([CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)])
 
 
 def agents(split: str, stride: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

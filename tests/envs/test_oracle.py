@@ -8,8 +8,8 @@ from tpsim.envs.registration import _wrap
 from tpsim.envs.road_users import to_ego_frame
 
 
-def _oracle_vs_truth(env, warm: int, tol: float, share: float) -> None:
-    obs, _ = env.reset(seed=1)
+def _oracle_vs_truth(env, warm: int, tol: float, share: float, seed: int = 1) -> None:
+    obs, _ = env.reset(seed=seed)
     hold = np.zeros(1, np.float32)  # zero acceleration: the ego holds its speed, as the oracle assumes
     for _ in range(warm):
         obs, *_ = env.step(hold)
@@ -49,7 +49,8 @@ def test_sumo_oracle_matches_future_ground_truth():
     # SUMO's saved state restores everything but a little of the pedestrian model's state
     # (and, rarely, a vehicle that was just being inserted): documented in tpsim.envs.oracle
     env = gym.make("tpsim/Crossroad-v0", predictor="oracle", density=1.0)
-    _oracle_vs_truth(env, warm=3, tol=0.05, share=0.9)
+    # seed 2: a road user is within the observation's radius from the start (seed 1 has none)
+    _oracle_vs_truth(env, warm=3, tol=0.05, share=0.9, seed=2)
     env.close()
 
 

@@ -51,5 +51,5 @@ def test_async_vector_env_with_two_sumo_envs_steps():
     for _ in range(3):
         obs, reward, term, trunc, info = envs.step(np.zeros((2, 1), np.float32))
     assert reward.shape == (2,) and obs["ego"].shape == (2, 4)
-    assert not np.array_equal(obs["ego"][0], obs["ego"][1])  # two different simulations
+    assert not np.array_equal(obs["agent_xy"][0], obs["agent_xy"][1])  # two different simulations
     envs.close()

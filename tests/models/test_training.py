@@ -81,3 +81,13 @@ def test_weight_average_is_saved_and_resumed(tmp_path):
     plain = train(_cfg(epochs=2), _tracks(), tmp_path / "c", progress=False, log=lambda m: None)
     assert plain["history"][-1]["train_loss"] == a["history"][-1]["train_loss"]  # the average does not touch training
     assert plain["history"][-1]["val_ade"] != a["history"][-1]["val_ade"]
+
+
+def test_a_stopped_run_says_so_in_its_checkpoint_and_log(tmp_path):
+    import json
+
+    s = train(_cfg(epochs=3, max_minutes=0.0), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    assert s["epochs_done"] == 1 and s["stopped_early"].startswith("max_minutes 0.0 reached in epoch 1")
+    header, _ = read_tensors(tmp_path / "run" / "last.safetensors")
+    assert header["training"]["stopped_early"] == s["stopped_early"]
+    assert json.loads((tmp_path / "run" / "log.json").read_text())["stopped_early"] == s["stopped_early"]

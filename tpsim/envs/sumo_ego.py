@@ -6,7 +6,9 @@ see ``tpsim.envs.road_users.action_to_accel``). SUMO's safety checks are off for
 (speed mode 32: no safe speed, no acceleration limits, no right of way, no red lights, so what
 the agent commands is what happens); every other car, bus, truck, bicycle and pedestrian is
 driven by SUMO, whose collision detection stays on (``--collision.action warn``,
-``--collision.check-junctions``, ``--collision.mingap-factor 0``).
+``--collision.check-junctions``, ``--collision.mingap-factor 0``). The simulation is built by
+the library (``tpsim.simulators.sumo``): its default demand (``DemandConfig``) at ``density``
+between fringe edges, its vehicle types (made deterministic) and its command line.
 
 Reward per step: ``progress / (v_ref * dt) - 0.1 * (a / a_lim)^2 - 10 * collision`` where
 ``progress`` [m] is the distance the ego covered along its route, ``a`` the commanded
@@ -24,6 +26,7 @@ import os
 import shutil
 import tempfile
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import Annotated, Any
 
 import gymnasium as gym
@@ -36,9 +39,22 @@ from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT, AgentType
 from tpsim.simulators.base import DENSITY_RANGE
+from tpsim.simulators.sumo.config import (
+    VCLASS,
+    DemandConfig,
+    SumoScenario,
+    VTypeConfig,
+    default_vtypes,
+)
+from tpsim.simulators.sumo.convert import object_type_of_vclass
 
 EGO = "ego"
 SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
+EPISODE_SLACK = 60.0  # [s] demand and SUMO's --end beyond warm-up + duration (ego insertion, lookahead)
+# on top of the library's command line: collisions checked on junctions too and at zero gap;
+# saved states (the lookahead) carry the random number generators and the persons
+ENV_OPTIONS = ("--collision.check-junctions", "true", "--collision.mingap-factor", "0",
+               "--save-state.rng", "true", "--save-state.transportables", "true")
 _ACTIVE: CrossroadEnv | None = None  # the env owning this process's libsumo simulation
 
 
@@ -77,12 +93,12 @@ def make_config(config: dict[str, Any] | None) -> CrossroadConfig:
     return from_table(CrossroadConfig, dict(config or {}), "Crossroad config")
 
 
-def _poisson_times(rng: np.random.Generator, rate_per_hour: float, horizon: float) -> np.ndarray:
-    """Departure times [s] of a Poisson stream of ``rate_per_hour`` over ``[0, horizon)``."""
-    if rate_per_hour <= 0:
-        return np.zeros(0)
-    n = rng.poisson(rate_per_hour * horizon / 3600.0)
-    return np.sort(rng.uniform(0.0, horizon, n))
+def _deterministic(vt: VTypeConfig, name: str) -> VTypeConfig:
+    """``vt`` without driver randomness (see ``CrossroadEnv.scenario``)."""
+    if name == "pedestrian":
+        return replace(vt, speed_dev=0.0, desired_max_speed=vt.max_speed)
+    # LC2013: SL2015 is the sublane model, and the env runs without sublanes
+    return replace(vt, speed_dev=0.0, sigma=0.0, desired_max_speed=vt.max_speed, lane_change_model="LC2013")
 
 
 class CrossroadEnv(gym.Env):
@@ -101,31 +117,46 @@ class CrossroadEnv(gym.Env):
         self.substeps = round(FRAME_DT / c.step_length)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.observation_space = ego_space(c.v_max, c.duration)
+        from tpsim.simulators.sumo.demand import auto_od_pairs, read_net
         from tpsim.simulators.sumo.tools import resolve_network
 
         self.net_file = resolve_network(c.network)
+        self._net = read_net(self.net_file)
+        # the ego's routes: the library's fringe-to-fringe pairs for cars, as edge lists
+        pairs = auto_od_pairs(self._net, "passenger", DemandConfig().max_od_pairs, np.random.default_rng(0))
+        self._routes = [self._edges(a, b) for a, b, _ in pairs]
+        if not self._routes:
+            raise TpsimError(f"Crossroad: network {self.net_file.name} has no route for the ego")
         self._tmp: str | None = None
         self._started = False
         self._types: dict[str, tuple[int, float, float]] = {}  # SUMO vType id -> (AgentType, length, width)
 
-    # -- the libsumo simulation -------------------------------------------------------
-    def _sumo_args(self, seed: int) -> list[str]:
-        from tpsim.simulators.sumo.config import SumoScenario
-        from tpsim.simulators.sumo.tools import sumo_binary
+    def _edges(self, a: str, b: str) -> list[str]:
+        path, _ = self._net.getShortestPath(self._net.getEdge(a), self._net.getEdge(b), vClass="passenger")
+        return [e.getID() for e in path]
 
-        scen = SumoScenario()
-        return [
-            str(sumo_binary("sumo")), "-n", str(self.net_file), "--step-length", str(self.config.step_length),
-            "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true",
-            "--collision.action", "warn", "--collision.check-junctions", "true",
-            "--collision.mingap-factor", "0", "--time-to-teleport", "-1",
-            "--lateral-resolution", "0", "--pedestrian.model", scen.pedestrian_model,
-            "--save-state.rng", "true", "--save-state.transportables", "true", "--begin", "0",
-        ]
+    # -- the libsumo simulation -------------------------------------------------------
+    def scenario(self, seed: int) -> SumoScenario:
+        """The SUMO scenario of an episode: the library's default demand at ``density``, its
+        vehicle types made deterministic, and no sublanes or teleports.
+
+        Drivers are deterministic (sigma 0, no speed deviation): SUMO's saved state does not
+        replay Krauss dawdling or per-agent speed factors, and the oracle's lookahead must match
+        what then happens.
+        """
+        c = self.config
+        vtypes = {k: _deterministic(vt, k) for k, vt in default_vtypes().items()}
+        return SumoScenario(
+            network=c.network, duration=c.duration + EPISODE_SLACK, warmup=c.warmup, step_length=c.step_length,
+            seed=seed, lateral_resolution=0.0, collision_action="warn", time_to_teleport=-1.0, vtypes=vtypes,
+        )
 
     def _start(self, seed: int) -> None:
         global _ACTIVE
         import libsumo
+
+        from tpsim.simulators.sumo.demand import write_demand
+        from tpsim.simulators.sumo.runner import sumo_command
 
         if _ACTIVE is not None and _ACTIVE is not self:
             raise TpsimError(
@@ -134,7 +165,15 @@ class CrossroadEnv(gym.Env):
             )
         if self._tmp is None:
             self._tmp = tempfile.mkdtemp(prefix="tpsim-crossroad-")
-        args = self._sumo_args(seed) + ["-r", self._write_types()]
+        scen = self.scenario(seed)
+        # the ego's type lives in the route file too: a loaded state (the lookahead) keeps only
+        # what the input files define
+        ego = replace(scen.vtypes["car"], max_speed=self.config.v_max, desired_max_speed=self.config.v_max)
+        info = write_demand(scen, self.net_file, Path(self._tmp), density=self.config.density, source="Crossroad",
+                            net=self._net, extra_vtypes={EGO: ("passenger", ego)})
+        self._types = {name: (object_type_of_vclass(VCLASS[name]), vt.length, vt.width) for name, vt in scen.vtypes.items()}
+        self._types[EGO] = (object_type_of_vclass("passenger"), ego.length, ego.width)
+        args = sumo_command(scen, self.net_file, info.route_file, Path(self._tmp) / "statistics.xml", extra=ENV_OPTIONS)
         if self._started and libsumo.simulation.isLoaded():
             libsumo.load(args[1:])
         else:
@@ -153,85 +192,13 @@ class CrossroadEnv(gym.Env):
             shutil.rmtree(self._tmp, ignore_errors=True)
             self._tmp = None
 
-    # -- demand -------------------------------------------------------------------
-    def _write_types(self) -> str:
-        """A route file with one vType per class (tpsim.simulators.sumo.config.default_vtypes) and the ego's.
-
-        The types live in a file rather than being made over TraCI because a loaded state
-        (the oracle's lookahead) keeps only what the input files define. Drivers are
-        deterministic (sigma 0, one speed factor per class): SUMO's saved state does not
-        replay Krauss dawdling or per-agent speed factors, and the lookahead must match what
-        then happens.
-        """
-        from tpsim.simulators.sumo.config import VCLASS, default_vtypes
-        from tpsim.simulators.sumo.convert import object_type_of_vclass
-
-        self._types = {}
-        lines = ["<routes>"]
-        vtypes = default_vtypes()
-        vtypes["ego"] = replace(vtypes["car"], max_speed=self.config.v_max)
-        for name, vt in vtypes.items():
-            vclass = VCLASS.get(name, "passenger")
-            attrs = {"id": name, "vClass": vclass, "length": vt.length, "width": vt.width, "height": vt.height,
-                     "speedFactor": vt.speed_factor, "speedDev": 0.0}
-            if vt.max_speed is not None:
-                attrs["maxSpeed"] = attrs["desiredMaxSpeed"] = vt.max_speed
-            if vclass != "pedestrian":
-                attrs["sigma"] = 0.0
-            lines.append("    <vType " + " ".join(f'{k}="{v}"' for k, v in attrs.items()) + "/>")
-            self._types[name] = (object_type_of_vclass(vclass), vt.length, vt.width)
-        lines.append("</routes>\n")
-        path = os.path.join(self._tmp or tempfile.gettempdir(), "vtypes.rou.xml")
-        with open(path, "w", encoding="utf-8") as fh:
-            fh.write("\n".join(lines))
-        return path
-
-    def _arms(self) -> tuple[list[str], list[str]]:
-        """Fringe edges into and out of the network (for routes)."""
-        import libsumo
-
-        edges = [e for e in libsumo.edge.getIDList() if not e.startswith(":")]
-        fringe = {j for j in libsumo.junction.getIDList() if sum(1 for e in edges if libsumo.edge.getToJunction(e) == j) <= 1}
-        into = sorted(e for e in edges if libsumo.edge.getFromJunction(e) in fringe)
-        out = sorted(e for e in edges if libsumo.edge.getToJunction(e) in fringe)
-        return into, out
-
-    def _add_demand(self, rng: np.random.Generator, horizon: float) -> None:
-        """Poisson arrivals of every class at ``density`` times the default SUMO demand rates."""
-        import libsumo
-
-        from tpsim.simulators.sumo.config import DemandConfig
-
-        d, dens = DemandConfig(), self.config.density
-        into, out = self._arms()
-        pairs = [(a, b) for a in into for b in out
-                 if libsumo.edge.getFromJunction(a) != libsumo.edge.getToJunction(b)]
-        self._routes = pairs
-        for i, (a, b) in enumerate(pairs):
-            libsumo.route.add(f"r{i}", [a, b])
-        car_share = 1.0 - d.bus_share - d.truck_share
-        streams = [("car", d.vehicles_per_hour * car_share), ("bus", d.vehicles_per_hour * d.bus_share),
-                   ("truck", d.vehicles_per_hour * d.truck_share), ("bicycle", d.bicycles_per_hour)]
-        for cls, rate in streams:
-            for n, t in enumerate(_poisson_times(rng, rate * dens, horizon)):
-                r = int(rng.integers(len(pairs)))
-                libsumo.vehicle.add(f"{cls}{n}", f"r{r}", typeID=cls, depart=f"{t:.1f}",
-                                    departLane="best", departSpeed="max")
-        walk = [(a, b) for a in into for b in out]  # sidewalks of any two arms
-        rate = (d.pedestrians_crossing_per_hour + d.pedestrians_along_per_hour) * dens
-        for n, t in enumerate(_poisson_times(rng, rate, horizon)):
-            a, b = walk[int(rng.integers(len(walk)))]
-            pid = f"ped{n}"
-            libsumo.person.add(pid, a, float(rng.uniform(5.0, 30.0)), depart=float(round(t, 1)), typeID="pedestrian")
-            libsumo.person.appendWalkingStage(pid, [a, b] if a != b else [a], float(rng.uniform(20.0, 60.0)))
-
     # -- the ego ----------------------------------------------------------------------
     def _insert_ego(self, rng: np.random.Generator) -> None:
         import libsumo
 
         c = self.config
-        r = int(rng.integers(len(self._routes)))
-        libsumo.vehicle.add(EGO, f"r{r}", typeID="ego", depart="now", departLane="best", departPos="5",
+        libsumo.route.add("r_ego", self._routes[int(rng.integers(len(self._routes)))])
+        libsumo.vehicle.add(EGO, "r_ego", typeID=EGO, depart="now", departLane="best", departPos="5",
                             departSpeed=str(c.ego_speed))
         for _ in range(round(20.0 / c.step_length)):
             libsumo.simulationStep()
@@ -302,7 +269,6 @@ class CrossroadEnv(gym.Env):
         rng = self.np_random
         self._start(int(rng.integers(2**31 - 1)))
         c = self.config
-        self._add_demand(rng, c.warmup + c.duration + 30.0)
         for _ in range(round(c.warmup / c.step_length)):
             libsumo.simulationStep()
         self._insert_ego(rng)

@@ -33,6 +33,10 @@ class Category(IntEnum):
 CATEGORY_NAMES = ("vehicle", "pedestrian", "bicycle", "other")
 # index: object_type -> Category (index 0 is unused: types start at 1)
 _CATEGORY_OF_TYPE = np.array([3, 0, 0, 1, 2, 3], dtype=np.int64)
+# object_type (as text, the checkpoint header's JSON keys) -> category name
+CLASS_MAP = {str(t): CATEGORY_NAMES[int(c)] for t, c in enumerate(_CATEGORY_OF_TYPE) if t >= 1}
+# The ApolloScape trajectory challenge's WSADE / WSFDE weights of the scored categories.
+CHALLENGE_WEIGHTS = {Category.VEHICLE: 0.20, Category.PEDESTRIAN: 0.58, Category.BICYCLE: 0.22}
 
 
 def category_of(object_type: np.ndarray | int) -> np.ndarray:

@@ -6,11 +6,11 @@ import math
 
 import numpy as np
 
-from tpsim.format.tracks import Category, category_of
+from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, Category, category_of
 
 SCORED = (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)
-# ApolloScape trajectory challenge weights.
-CATEGORY_WEIGHTS = {Category.VEHICLE: 0.20, Category.PEDESTRIAN: 0.58, Category.BICYCLE: 0.22}
+CATEGORY_WEIGHTS = CHALLENGE_WEIGHTS  # the challenge's weights (defined once, in tpsim.format.tracks)
+WEIGHTS_TEXT = " + ".join(f"{w:.2f} {CATEGORY_NAMES[c]}" for c, w in CHALLENGE_WEIGHTS.items())
 GROUPS = ("vehicle", "pedestrian", "bicycle", "total")
 
 
@@ -20,7 +20,7 @@ def displacement_errors(pred: np.ndarray, truth: np.ndarray) -> np.ndarray:
 
 
 def weighted_score(per_category: dict[str, float]) -> float:
-    """0.20 vehicle + 0.58 pedestrian + 0.22 bicycle.
+    """The challenge's weighted sum (``CHALLENGE_WEIGHTS``: 0.20 vehicle + 0.58 pedestrian + 0.22 bicycle).
 
     Categories with no scored agent (NaN) are left out and the remaining weights rescaled to
     sum to 1, so data without pedestrians (a highway) still gets a score; on data with all

@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.datasets.windows import Window, cut_windows
-from tpsim.format.tracks import Tracks
+from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, Tracks
 from tpsim.metrics.displacement import (
     GROUPS,
     DisplacementMetric,
@@ -113,7 +113,8 @@ class EvalReport:
         ]
         if self.best_of is not None:
             lines.append(f"Best of {self.samples}: WSADE {_f(d['best_of_wsade'])} m, WSFDE {_f(d['best_of_wsfde'])} m.")
-        lines += ["", f"Weights: vehicle 0.20, pedestrian 0.58, bicycle 0.22. Units: {NORMALISATION_NOTE}.", ""]
+        weights = ", ".join(f"{CATEGORY_NAMES[c]} {w:.2f}" for c, w in CHALLENGE_WEIGHTS.items())
+        lines += ["", f"Weights: {weights}. Units: {NORMALISATION_NOTE}.", ""]
         return "\n".join(lines)
 
 

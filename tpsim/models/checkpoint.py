@@ -19,8 +19,8 @@ import torch
 
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
+from tpsim.format.tracks import CLASS_MAP
 from tpsim.models.core import StepModel
-from tpsim.models.graph import CLASS_MAP
 
 FORMAT = "tpsim-checkpoint/1"
 

@@ -18,8 +18,6 @@ import torch
 from tpsim.datasets.windows import Scene, Window
 from tpsim.format.tracks import category_of
 
-CLASS_MAP = {"1": "vehicle", "2": "vehicle", "3": "pedestrian", "4": "bicycle", "5": "other"}
-
 
 @dataclass
 class Graph:

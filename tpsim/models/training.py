@@ -21,7 +21,8 @@ import torch
 from tpsim.datasets.windows import Window, cut_windows
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
-from tpsim.format.tracks import CATEGORY_NAMES, Tracks, category_of
+from tpsim.format.tracks import CATEGORY_NAMES, Category, Tracks, category_of
+from tpsim.format.tracks import CHALLENGE_WEIGHTS as CATEGORY_CHALLENGE_WEIGHTS
 from tpsim.models.checkpoint import (
     load_model,
     make_header,
@@ -33,9 +34,8 @@ from tpsim.models.core import StepModel, gaussian_nll, loss_mask, observed_mask
 from tpsim.models.graph import graph_of_windows
 from tpsim.models.zoo import build_model
 
-# the challenge's WSADE weights of vehicle, pedestrian, bicycle (tpsim.metrics.CATEGORY_WEIGHTS,
-# which this layer must not import; tests/models/test_training.py checks they agree)
-CHALLENGE_WEIGHTS = (0.20, 0.58, 0.22)
+# the challenge's WSADE weights of vehicle, pedestrian, bicycle, in Category order
+CHALLENGE_WEIGHTS = tuple(CATEGORY_CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE))
 
 
 @dataclass
@@ -326,6 +326,8 @@ def train(
                "val_wsade": val["wsade"]}
         summary["history"].append(rec)
         summary["epochs_done"] = epoch + 1
+        if stopped:  # before the checkpoint header and log.json are written, so both record it
+            summary["stopped_early"] = f"max_minutes {cfg.max_minutes} reached in epoch {epoch + 1}"
         log(f"{cfg.model} epoch {epoch + 1}: train loss {rec['train_loss']:.3f}  val nll {val['nll']:.3f}  "
             f"val ADE {val['ade']:.3f} m  val WSADE {val['wsade']:.3f} m  ({rec['seconds']} s)")
         score = val[cfg.select_by]
@@ -344,7 +346,6 @@ def train(
         save_tensors(last_opt, tensors, meta)
         write_atomic(out / "log.json", (json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n").encode())
         if stopped:
-            summary["stopped_early"] = f"max_minutes {cfg.max_minutes} reached in epoch {epoch + 1}"
             log(summary["stopped_early"])
             break
     return summary

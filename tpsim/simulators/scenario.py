@@ -19,6 +19,7 @@ import numpy as np
 
 from tpsim.config import from_table, load_toml
 from tpsim.errors import TpsimError
+from tpsim.resources import data_dir
 from tpsim.simulators.base import (
     COMMON_KEYS,
     DENSITY_RANGE,
@@ -31,7 +32,10 @@ from tpsim.simulators.base import (
     write_recording,
 )
 
-SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+
+def scenarios_dir() -> Path:
+    """The shipped scenarios' folder (``scenarios/``, package data: ``tpsim.resources``)."""
+    return data_dir("scenarios")
 
 
 # ---------------------------------------------------------------------------- registry
@@ -39,7 +43,7 @@ SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 
 def list_scenarios() -> list[str]:
     """Names of the scenario files in ``scenarios/`` (without ``.toml``), sorted."""
-    return sorted(p.stem for p in SCENARIOS_DIR.glob("*.toml"))
+    return sorted(p.stem for p in scenarios_dir().glob("*.toml"))
 
 
 def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
@@ -50,7 +54,7 @@ def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
         if not path.is_file():
             raise TpsimError(f"{path}: no such scenario file")
         return path
-    path = SCENARIOS_DIR / f"{text}.toml"
+    path = scenarios_dir() / f"{text}.toml"
     if not path.is_file():
         known = ", ".join(list_scenarios()) or "none"
         raise TpsimError(f"unknown scenario {text!r} (known: {known}; or give a path to a .toml file)")

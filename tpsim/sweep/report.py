@@ -17,6 +17,8 @@ from typing import Any
 import numpy as np
 
 from tpsim.format.io import write_atomic
+from tpsim.format.tracks import CHALLENGE_WEIGHTS, Category
+from tpsim.metrics.displacement import WEIGHTS_TEXT
 from tpsim.sweep.config import Sweep
 
 COLUMNS = (
@@ -235,7 +237,7 @@ def findings(sweep: Sweep, rows: Sequence[dict[str, Any]], det: Sequence[dict[st
         out.append(
             "**Why (traffic at density " + f"{ref:g}" + " vs the real data):** " + ". ".join(why) + ". "
             "Displacement errors grow with speed (a fixed heading or speed error is multiplied by the distance "
-            "covered) and the weighted score leans on the slow pedestrians (weight 0.58), so a faster mix or "
+            f"covered) and the weighted score leans on the slow pedestrians (weight {CHALLENGE_WEIGHTS[Category.PEDESTRIAN]:.2f}), so a faster mix or "
             "fewer pedestrians raises WSADE."
         )
     for m in sweep.models:
@@ -274,7 +276,7 @@ def markdown(
         + (f"{dur:g} s simulated each." if dur else "the scenario's own duration each."),
         "- Real data: " + (f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for test)."
                            if sweep.real_data else "not scored (real_data = false)."),
-        "- Errors in metres; WSADE/WSFDE = 0.20 vehicle + 0.58 pedestrian + 0.22 bicycle, weights "
+        f"- Errors in metres; WSADE/WSFDE = {WEIGHTS_TEXT}, weights "
         "rescaled over the classes present where one is absent (e.g. no pedestrians on a highway); ± is the sample standard "
         "deviation over seeds.",
         "",

@@ -21,10 +21,9 @@ from tpsim.simulators.sumo.convert import (
 )
 from tpsim.simulators.sumo.demand import write_demand
 from tpsim.simulators.sumo.runner import SumoError, simulate, sumo_command
-from tpsim.simulators.sumo.tools import NETS_DIR, known_networks, resolve_network
+from tpsim.simulators.sumo.tools import known_networks, nets_dir, resolve_network
 
 __all__ = [
-    "NETS_DIR",
     "DemandConfig",
     "SumoError",
     "SumoScenario",
@@ -32,6 +31,7 @@ __all__ = [
     "default_config",
     "heading_from_sumo_angle",
     "known_networks",
+    "nets_dir",
     "object_type_of_vclass",
     "resolve_network",
     "scenario_from_table",

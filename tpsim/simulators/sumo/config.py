@@ -45,6 +45,7 @@ class VTypeConfig:
     lane_change_model: str = "SL2015"  # the sublane model; needed when lateral_resolution > 0
     lat_alignment: str | None = None  # preferred lateral position in the lane (sublane model)
     jm_crossing_gap: Annotated[float, Range(0, 100)] | None = None  # [m] pedestrians: gap to vehicles when crossing
+    desired_max_speed: Speed | None = None  # [m/s] SUMO desiredMaxSpeed (cruising speed where no limit binds)
 
     def check(self, source: str) -> None:
         for name in ("length", "width", "height"):

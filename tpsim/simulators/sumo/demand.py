@@ -24,7 +24,7 @@ _VTYPE_ATTRS = (
     ("speed_factor", "speedFactor"), ("speed_dev", "speedDev"), ("accel", "accel"), ("decel", "decel"),
     ("sigma", "sigma"), ("tau", "tau"), ("min_gap", "minGap"), ("car_follow_model", "carFollowModel"),
     ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"),
-    ("jm_crossing_gap", "jmCrossingGap"),
+    ("jm_crossing_gap", "jmCrossingGap"), ("desired_max_speed", "desiredMaxSpeed"),
 )
 
 
@@ -104,12 +104,14 @@ def along_edges(net: Any) -> list[str]:
     return sorted({e.getID() for e in sources + sinks})
 
 
-def vtype_xml(name: str, vt: VTypeConfig) -> str:
-    """One ``<vType>`` element for class ``name`` (``car``, ``bus``, ...)."""
-    attrs = [f'id="{name}"', f'vClass="{VCLASS[name]}"']
+def vtype_xml(name: str, vt: VTypeConfig, vclass: str | None = None) -> str:
+    """One ``<vType>`` element with id ``name``; its SUMO class is ``vclass`` or, by default,
+    that of tpsim's class ``name`` (``car`` -> ``passenger``, ...)."""
+    vclass = vclass or VCLASS[name]
+    attrs = [f'id="{name}"', f'vClass="{vclass}"']
     for key, xml in _VTYPE_ATTRS:
         value = getattr(vt, key)
-        if value is None or (name == "pedestrian" and key in ("car_follow_model", "lane_change_model")):
+        if value is None or (vclass == "pedestrian" and key in ("car_follow_model", "lane_change_model")):
             continue
         attrs.append(f"{xml}={quoteattr(str(value))}")
     return f"    <vType {' '.join(attrs)}/>"
@@ -123,21 +125,25 @@ def _check_edges(net: Any, od: list[tuple[str, str, float]], where: str) -> None
 
 
 def write_demand(
-    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario"
+    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario",
+    net: Any = None, extra_vtypes: dict[str, tuple[str, VTypeConfig]] | None = None,
 ) -> DemandInfo:
     """Write ``folder/demand.rou.xml`` for ``scen`` on the network ``net_path``.
 
     Every rate is multiplied by ``density``. Flows run from 0 to warm-up + duration. Raises
     ``TpsimError`` when the scenario asks for pedestrians on a network without sidewalks
     (unless ``scen.random_demand``, which then leaves pedestrians out and says so in ``skipped``).
+    ``net`` is the network already read (``read_net``); ``extra_vtypes`` adds vTypes beyond
+    tpsim's classes (id -> (SUMO vClass, config)), e.g. a gym env's ego.
     """
-    net = read_net(net_path)
+    net = read_net(net_path) if net is None else net
     rng = np.random.default_rng(scen.seed)
     d = scen.demand
     end = scen.warmup + scen.duration
     info = DemandInfo(route_file=folder / "demand.rou.xml")
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
     lines += [vtype_xml(name, vt) for name, vt in scen.vtypes.items()]
+    lines += [vtype_xml(name, vt, vclass) for name, (vclass, vt) in (extra_vtypes or {}).items()]
 
     def flows(cls: str, per_hour: float, od: list[tuple[str, str, float]]) -> None:
         rate = per_hour * density / 3600.0  # [1/s] over all pairs

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from tpsim.simulators.sumo.tools import NETS_DIR, run_tool
+from tpsim.simulators.sumo.tools import nets_dir, run_tool
 
 
 def build_network(config: Path) -> Path:
@@ -30,11 +30,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("names", nargs="*", help="networks to rebuild (default: all in sumo_nets/)")
     opts = parser.parse_args(argv)
-    configs = sorted(NETS_DIR.glob("*.netccfg"))
+    nets = nets_dir()
+    configs = sorted(nets.glob("*.netccfg"))
     if opts.names:
-        configs = [NETS_DIR / f"{n}.netccfg" for n in opts.names]
+        configs = [nets / f"{n}.netccfg" for n in opts.names]
     for cfg in configs:
-        print(f"built {build_network(cfg).relative_to(NETS_DIR.parent)}")
+        print(f"built {build_network(cfg).relative_to(nets.parent)}")
     return 0
 
 

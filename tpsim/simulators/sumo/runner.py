@@ -12,7 +12,7 @@ import math
 import tempfile
 import time
 import xml.etree.ElementTree as ET
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -32,8 +32,11 @@ class SumoError(TpsimError):
     """SUMO refused the scenario or failed while running it."""
 
 
-def sumo_command(scen: SumoScenario, net_path: Path, route_file: Path, stats_file: Path) -> list[str]:
-    """The SUMO command line (``libsumo.start`` argument) for a scenario; also used by gym envs."""
+def sumo_command(
+    scen: SumoScenario, net_path: Path, route_file: Path, stats_file: Path, extra: Sequence[str] = ()
+) -> list[str]:
+    """The SUMO command line (``libsumo.start`` argument) for a scenario, ``extra`` options
+    appended (a gym env's collision and saved-state settings)."""
     end = scen.warmup + scen.duration
     cmd = [
         str(sumo_binary("sumo")), "--net-file", str(net_path), "--route-files", str(route_file),
@@ -45,7 +48,7 @@ def sumo_command(scen: SumoScenario, net_path: Path, route_file: Path, stats_fil
     ]
     if scen.lateral_resolution > 0:
         cmd += ["--lateral-resolution", f"{scen.lateral_resolution:g}"]
-    return cmd
+    return [*cmd, *extra]
 
 
 def read_statistics(path: Path) -> dict[str, Any]:

@@ -1,4 +1,5 @@
-"""Where SUMO and the shipped networks live: the ``eclipse-sumo`` wheel and ``sumo_nets/``."""
+"""Where SUMO and the shipped networks live: the ``eclipse-sumo`` wheel and ``sumo_nets/``
+(package data, ``tpsim.resources``)."""
 
 from __future__ import annotations
 
@@ -7,9 +8,12 @@ import subprocess
 from pathlib import Path
 
 from tpsim.errors import TpsimError
+from tpsim.resources import data_dir
 
-REPO_ROOT = Path(__file__).resolve().parents[3]
-NETS_DIR = REPO_ROOT / "sumo_nets"
+
+def nets_dir() -> Path:
+    """The shipped networks' folder (``sumo_nets/``)."""
+    return data_dir("sumo_nets")
 
 
 def sumo_home() -> Path:
@@ -47,13 +51,13 @@ def run_tool(name: str, args: list[str], cwd: Path | None = None) -> str:
 
 def known_networks() -> list[str]:
     """Names of the networks built under ``sumo_nets/``."""
-    return sorted(p.name[: -len(".net.xml")] for p in NETS_DIR.glob("*.net.xml"))
+    return sorted(p.name[: -len(".net.xml")] for p in nets_dir().glob("*.net.xml"))
 
 
 def resolve_network(network: str, base: Path | None = None) -> Path:
     """A network given by name (``sumo_nets/<name>.net.xml``) or by path (relative to ``base``)."""
     if not network.endswith(".xml") and not network.endswith(".xml.gz") and "/" not in network:
-        path = NETS_DIR / f"{network}.net.xml"
+        path = nets_dir() / f"{network}.net.xml"
         if not path.exists():
             raise TpsimError(
                 f"unknown network {network!r} (known: {', '.join(known_networks()) or 'none'}; "
