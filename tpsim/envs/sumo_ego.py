@@ -52,9 +52,10 @@ EGO = "ego"
 SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
 EPISODE_SLACK = 60.0  # [s] demand and SUMO's --end beyond warm-up + duration (ego insertion, lookahead)
 # on top of the library's command line: collisions checked on junctions too and at zero gap;
-# saved states (the lookahead) carry the random number generators and the persons
+# saved states (the lookahead) carry the random number generators and the persons, and the
+# oracle's save / load must not round positions to 1 cm
 ENV_OPTIONS = ("--collision.check-junctions", "true", "--collision.mingap-factor", "0",
-               "--save-state.rng", "true", "--save-state.transportables", "true")
+               "--save-state.rng", "true", "--save-state.transportables", "true", "--save-state.precision", "6")
 _ACTIVE: CrossroadEnv | None = None  # the env owning this process's libsumo simulation
 
 
