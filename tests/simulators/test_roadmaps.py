@@ -6,11 +6,11 @@ from pathlib import Path
 import numpy as np
 
 from tpsim.simulators.sumo.roadmap import sumo_roadmap
-from tpsim.simulators.sumo.tools import NETS_DIR
+from tpsim.simulators.sumo.tools import nets_dir
 
 
 def test_sumo_crossroad_map() -> None:
-    m = sumo_roadmap(str(NETS_DIR / "crossroad.net.xml"))
+    m = sumo_roadmap(str(nets_dir() / "crossroad.net.xml"))
     kinds = Counter(k for k, _ in m.areas)
     # 4 arms x 2 directions x 2 car lanes; one bike lane and one sidewalk per arm side; 4 crossings
     assert kinds["road"] == 16 and kinds["bike"] == 8 and kinds["sidewalk"] == 8 and kinds["crossing"] == 4

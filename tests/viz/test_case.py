@@ -8,7 +8,7 @@ from tpsim.datasets.windows import cut_windows
 from tpsim.format.tracks import Tracks
 from tpsim.models.registry import make_predictor
 from tpsim.simulators.sumo.roadmap import sumo_roadmap
-from tpsim.simulators.sumo.tools import NETS_DIR
+from tpsim.simulators.sumo.tools import nets_dir
 from tpsim.viz.case import case_figure, draw_window
 from tpsim.viz.style import CLASS_COLOURS, pyplot
 
@@ -20,7 +20,7 @@ def test_window_on_the_map(scene: Tracks) -> None:
 
     w = cut_windows(scene, 4, 6)[0]
     preds = {m: make_predictor(m).predict(w.scene(), 6) for m in ("cv", "kalman")}
-    road = sumo_roadmap(str(NETS_DIR / "crossroad.net.xml"))
+    road = sumo_roadmap(str(nets_dir() / "crossroad.net.xml"))
     fig, ax = pyplot().subplots()
     draw_window(ax, w, [2], preds, road)  # agent index 2: the bicycle
     polys = [c for c in ax.collections if isinstance(c, PolyCollection) and not isinstance(c, EllipseCollection)]

@@ -45,9 +45,9 @@ def map_for_run(path: Path) -> RoadMap | None:
     if meta.get("simulator") != "sumo" or not meta.get("network"):
         return None
     from tpsim.simulators.sumo.roadmap import sumo_roadmap
-    from tpsim.simulators.sumo.tools import NETS_DIR
+    from tpsim.simulators.sumo.tools import nets_dir
 
-    for candidate in (NETS_DIR / meta["network"], folder / meta["network"]):
+    for candidate in (nets_dir() / meta["network"], folder / meta["network"]):
         if candidate.is_file():
             return sumo_roadmap(str(candidate))
     return None
