@@ -34,11 +34,11 @@ class HighwaySimulator:
         """Simulate ``scenario.frames`` frames in this process."""
         from tpsim.simulators.highway.runner import simulate
 
-        tracks, meta, collisions = simulate(
+        tracks, meta, collisions, road_json = simulate(
             scenario.config, name=scenario.name, frames=scenario.frames, density=scenario.density,
             seed=scenario.seed, progress=progress, where=scenario.source,
         )
-        return Recording(tracks=tracks, metadata=meta, collisions=collisions)
+        return Recording(tracks=tracks, metadata=meta, collisions=collisions, extra_files={"road.json": road_json})
 
 
 HIGHWAY = HighwaySimulator()

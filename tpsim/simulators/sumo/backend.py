@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -16,6 +17,7 @@ from tpsim.simulators.sumo.config import SumoScenario, scenario_from_table
 from tpsim.simulators.sumo.runner import simulate, simulated_seconds, sumo_version
 from tpsim.simulators.sumo.tools import resolve_network
 
+SIGNALS_FILE = "signals.json"
 RATE_KEYS = ("vehicles_per_hour", "bicycles_per_hour", "pedestrians_crossing_per_hour", "pedestrians_along_per_hour")
 
 
@@ -74,7 +76,12 @@ class SumoSimulator:
             "teleports": result["sumo"]["teleports"],
             "demand": result["demand"],
         }
-        return Recording(tracks=tracks, metadata=metadata, collisions=int(result["sumo"]["collisions"]))
+        extra = {}
+        if result["signals"]:
+            # traffic-light states per logged frame (run frame = minute file k * 120 + frame id), for drawing
+            extra[SIGNALS_FILE] = json.dumps({"traffic_lights": result["signals"]}, sort_keys=True) + "\n"
+        return Recording(tracks=tracks, metadata=metadata, collisions=int(result["sumo"]["collisions"]),
+                         extra_files=extra)
 
 
 SUMO = SumoSimulator()

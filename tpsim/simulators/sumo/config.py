@@ -47,6 +47,7 @@ class VTypeConfig:
     # [m] SL2015 lateral imperfection (lcSigma): drivers and riders drift within their lane
     lc_sigma: Annotated[float, Range(0, 5)] | None = None
     jm_crossing_gap: Annotated[float, Range(0, 100)] | None = None  # [m] pedestrians: gap to vehicles when crossing
+    desired_max_speed: Speed | None = None  # [m/s] SUMO desiredMaxSpeed (cruising speed where no limit binds)
 
     def check(self, source: str) -> None:
         for name in ("length", "width", "height"):
