@@ -70,7 +70,7 @@ def _realism(paths: list[Path], against: Path, split: str, moving_speed: float,
 
 def stats(
     paths: list[Path] = typer.Argument(..., help="Trajectory files or folders; one column per path."),
-    moving_speed: float = typer.Option(0.5, "--moving-speed", help="[m/s] slower steps are left out of the speed percentiles."),
+    moving_speed: float = typer.Option(0.5, "--moving-speed", help="Steps slower than this (m/s) count as standing (left out of speeds and heading changes)."),
     json_out: Path | None = typer.Option(None, "--json", help="Also write the numbers as JSON to this file."),
     against: Path | None = typer.Option(
         None, "--against", help="Reference data (e.g. the real prediction_train): print the realism features "
