@@ -14,6 +14,7 @@ from tpsim.observation.config import (
     list_presets,
     load_config,
     observation_from_spec,
+    observation_from_table,
     preset,
 )
 from tpsim.observation.model import Observation, observe, observe_with_truth
@@ -29,6 +30,7 @@ __all__ = [
     "list_presets",
     "load_config",
     "observation_from_spec",
+    "observation_from_table",
     "observe",
     "observe_with_truth",
     "preset",

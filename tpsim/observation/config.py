@@ -35,8 +35,10 @@ class ClassNoise:
     # along-track noise that grows with speed: the position is taken at t + tau, tau ~ N(0, time_jitter)
     time_jitter: float = 0.0  # [s]
     # heavy tail: with probability outlier_rate a row jumps along its heading by N(0, outlier_sigma)
+    # and along its motion by v * N(0, outlier_time) (a frame stamped far from its true time)
     outlier_rate: float = 0.0  # [1/frame]
     outlier_sigma: float = 0.0  # [m]
+    outlier_time: float = 0.0  # [s]
     # heading: white noise plus a two-state Markov chain "flipped by pi"
     heading_sigma: float = 0.0  # [rad]
     flip_on: float = 0.0  # [1/frame] probability of entering the flipped state
@@ -178,29 +180,56 @@ def _from_dataclass_table(cls: type, table: Any, source: str, prefix: str) -> An
     return cls(**kwargs)
 
 
-def config_from_table(table: dict[str, Any], source: str, base: ObservationConfig | None = None) -> ObservationConfig:
+def config_from_table(
+    table: dict[str, Any], source: str, base: ObservationConfig | None = None, prefix: str = ""
+) -> ObservationConfig:
     """An ``ObservationConfig`` from a TOML table; keys given override ``base`` (default: all zero).
 
     Top-level keys: ``level`` and the tables ``vehicle``, ``pedestrian``, ``bicycle``, ``other``,
     ``recorder``. Unknown keys, wrong types, negative or non-finite values raise
-    ``TpsimError("SOURCE: table.key: ...")``.
+    ``TpsimError("SOURCE: PREFIXtable.key: ...")`` (``prefix`` is the table's own key path,
+    e.g. ``"observation."`` inside a scenario file).
     """
     base = base or ObservationConfig()
     sections = (*CATEGORY_NAMES, "recorder")
     out = base
     for key, value in table.items():
         if key == "level":
-            _check_number(value, f"{source}: level")
+            _check_number(value, f"{source}: {prefix}level")
             out = replace(out, level=float(value))
         elif key in sections:
             cls = RecorderConfig if key == "recorder" else ClassNoise
-            given = _from_dataclass_table(cls, value, source, f"{key}.")
+            given = _from_dataclass_table(cls, value, source, f"{prefix}{key}.")
             merged = replace(getattr(out, key), **{k: getattr(given, k) for k in value})
             out = replace(out, **{key: merged})
         else:
-            raise TpsimError(f"{source}: {key}: unknown key (known: level, {', '.join(sections)})")
-    out.check(source)
+            raise TpsimError(f"{source}: {prefix}{key}: unknown key (known: level, {', '.join(sections)})")
+    check_where = f"{source}: {prefix.rstrip('.')}" if prefix else source
+    for name in CATEGORY_NAMES:
+        getattr(out, name).check(f"{check_where}{'.' if prefix else ': '}{name}")
+    out.recorder.check(f"{check_where}{'.' if prefix else ': '}recorder")
     return out
+
+
+def observation_from_table(table: dict[str, Any], source: str) -> ObservationConfig:
+    """The ``[observation]`` table of a scenario file: ``preset`` (a spec, default ``"none"``)
+    plus any parameter overriding it; errors name ``observation.KEY``."""
+    if not isinstance(table, dict):
+        raise TpsimError(f"{source}: observation: expected a table, found {table!r}")
+    rest = dict(table)
+    spec = rest.pop("preset", "none")
+    if not isinstance(spec, str):
+        raise TpsimError(f"{source}: observation.preset: expected a preset name or path, found {spec!r}")
+    try:
+        base = observation_from_spec(spec)
+    except TpsimError as exc:
+        raise TpsimError(f"{source}: observation.preset: {exc}") from None
+    if not rest:
+        return base
+    if base.is_identity and base.level == 0.0 and "level" not in rest:
+        base = replace(base, level=1.0)  # "none" plus parameters means those parameters at level 1
+    out = config_from_table(rest, source, base, prefix="observation.")
+    return replace(out, name=f"{spec} + overrides")
 
 
 def config_to_table(config: ObservationConfig) -> dict[str, Any]:

@@ -77,3 +77,16 @@ def markov_flip(layout: TrackLayout, on: np.ndarray, off: np.ndarray, uniform: n
         p_flipped = pi[p] + (state[p - 1].astype(np.float64) - pi[p]) * lam
         state[p] = uniform[p] < p_flipped
     return state
+
+
+def velocity(x: np.ndarray, frame: np.ndarray, lay: TrackLayout) -> np.ndarray:
+    """Finite-difference velocity [m/frame] per row in track order (central inside a track, one-sided
+    at its ends, 0 for one-row tracks)."""
+    m = len(x)
+    pos = np.arange(m)
+    end = np.ones(m, dtype=bool)
+    end[:-1] = lay.start[1:]
+    hi = np.where(end, pos, np.minimum(pos + 1, m - 1))
+    lo = np.where(lay.start, pos, np.maximum(pos - 1, 0))
+    span = (frame[hi] - frame[lo]).astype(np.float64)
+    return np.divide(x[hi] - x[lo], span, out=np.zeros(m), where=span > 0)

@@ -13,9 +13,9 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from tpsim.format.tracks import CATEGORY_NAMES, Tracks, category_of
+from tpsim.format.tracks import CATEGORY_NAMES, FPS, Tracks, category_of
 from tpsim.observation.config import ClassNoise, ObservationConfig
-from tpsim.observation.layout import TrackLayout, ar1, markov_flip
+from tpsim.observation.layout import TrackLayout, ar1, markov_flip, velocity
 from tpsim.observation.recorder import occluded, recorder_path
 
 _MIN_SIZE = 0.1  # a jittered box keeps at least this fraction of its true size
@@ -46,20 +46,10 @@ def _params(config: ObservationConfig, cats: np.ndarray) -> dict[str, np.ndarray
     return {f.name: np.array([getattr(t, f.name) for t in table])[cats] for f in fields(ClassNoise)}
 
 
-def _velocity(x: np.ndarray, frame: np.ndarray, layout: TrackLayout) -> np.ndarray:
-    """Finite-difference velocity [m/frame] per row in track order (0 for one-row tracks)."""
-    m = len(x)
-    end = np.ones(m, dtype=bool)
-    end[:-1] = layout.start[1:]
-    nxt = np.minimum(np.arange(m) + 1, m - 1)
-    prv = np.maximum(np.arange(m) - 1, 0)
-    hi = np.where(end, np.arange(m), nxt)
-    lo = np.where(layout.start, np.arange(m), prv)
-    span = (frame[hi] - frame[lo]).astype(np.float64)
-    return np.divide(x[hi] - x[lo], span, out=np.zeros(m), where=span > 0)
-
-
-def observe_with_truth(tracks: Tracks, config: ObservationConfig, rng: np.random.Generator | int) -> Observation:
+def observe_with_truth(
+    tracks: Tracks, config: ObservationConfig, rng: np.random.Generator | int, *,
+    ranges: np.ndarray | None = None,
+) -> Observation:
     """Degrade ``tracks`` (any source: simulated or real) by ``config``, seeded by ``rng``.
 
     Positions [m] are box centres; the AR(1) noise is drawn along / across the true heading,
@@ -68,7 +58,8 @@ def observe_with_truth(tracks: Tracks, config: ObservationConfig, rng: np.random
     ones and the recorder's own vehicle are not observed; a true track unseen for more than
     ``recorder.reid_after`` frames, or cut by ``fragment_rate``, continues under a new id
     (numbered after the largest true id, in order of first appearance). ``config.is_identity``
-    returns ``tracks`` unchanged.
+    returns ``tracks`` unchanged. ``ranges`` ``[M]`` [m] (rows in ``tracks`` order), if given,
+    replaces the distances to the recorder used by ``range_gain`` (calibration passes proxies).
     """
     rng = np.random.default_rng(rng) if not isinstance(rng, np.random.Generator) else rng
     m = len(tracks)
@@ -85,17 +76,19 @@ def observe_with_truth(tracks: Tracks, config: ObservationConfig, rng: np.random
     else:
         rx, ry, ego = recorder_path(t, rec, rng)
         rng_m = np.hypot(t.x - rx, t.y - ry)
+    noise_range = rng_m if ranges is None else np.asarray(ranges, dtype=np.float64)[lay.order]
     # every draw below happens for every row, whatever the parameters, so that changing one
     # parameter does not reshuffle the randomness of the others
-    w_al, w_ac, w_tau, w_out, w_head, w_size = (rng.standard_normal(m) for _ in range(6))
+    w_al, w_ac, w_tau, w_out, w_out_t, w_head, w_size = (rng.standard_normal(m) for _ in range(7))
     u_out, u_flip, u_miss, u_frag = (rng.random(m) for _ in range(4))
-    amp = 1.0 + p["range_gain"] * rng_m
+    amp = 1.0 + p["range_gain"] * noise_range
     e_al = ar1(lay, p["rho"], w_al) * p["sigma_along"] * amp
     e_ac = ar1(lay, p["rho"], w_ac) * p["sigma_across"] * amp
-    e_al += np.where(u_out < p["outlier_rate"], w_out * p["outlier_sigma"], 0.0)
+    outlier = u_out < p["outlier_rate"]
+    e_al += np.where(outlier, w_out * p["outlier_sigma"], 0.0)
     c, s = np.cos(t.heading), np.sin(t.heading)
-    tau = w_tau * p["time_jitter"] * 2.0  # [frames] (FPS = 2)
-    vx, vy = _velocity(t.x, t.frame, lay), _velocity(t.y, t.frame, lay)
+    tau = (w_tau * p["time_jitter"] + np.where(outlier, w_out_t * p["outlier_time"], 0.0)) * FPS  # [frames]
+    vx, vy = velocity(t.x, t.frame, lay), velocity(t.y, t.frame, lay)
     x = t.x + c * e_al - s * e_ac + vx * tau
     y = t.y + s * e_al + c * e_ac + vy * tau
     flipped = markov_flip(lay, p["flip_on"], p["flip_off"], u_flip)
