@@ -14,6 +14,8 @@ def generate(
     seed: int | None = typer.Option(None, "--seed", help="Random seed (default: the scenario's)."),
     out: Path | None = typer.Option(None, "--out", "-o", help="Output folder (default: runs/<scenario>)."),
     net: Path | None = typer.Option(None, "--net", help="A SUMO .net.xml to run with random demand for every permitted class."),
+    observation: str | None = typer.Option(None, "--observation", help="Observation model: none | apollo | PATH.toml, optionally *LEVEL (apollo*2); default: the scenario's [observation] table, else none."),
+    ground_truth: bool = typer.Option(False, "--ground-truth", help="Also write the exact tracks under OUT/ground_truth/ (same file names) with id_map.json."),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing output folder."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Show a progress bar."),
     list_: bool = typer.Option(False, "--list", help="List the known scenarios and exit."),
@@ -30,7 +32,7 @@ def generate(
         out = Path("runs") / Path(stem).stem
     path = generate_scenario(
         scenario, duration=duration, density=density, seed=seed, out=out, overwrite=overwrite,
-        progress=progress, net=net,
+        progress=progress, net=net, observation=observation, ground_truth=ground_truth,
     )
     typer.echo(f"wrote {path}")
 

@@ -117,14 +117,22 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
     return Tracks.from_columns(**cols, source=src)
 
 
+GROUND_TRUTH_DIR = "ground_truth"  # a run's exact tracks beside its observed ones: not the run's data
+
+
 def find_track_files(path: str | os.PathLike[str]) -> list[Path]:
-    """``path`` itself if it is a file, else the ``*.txt`` / ``*.txt.gz`` files under it, sorted by name."""
+    """``path`` itself if it is a file, else the ``*.txt`` / ``*.txt.gz`` files under it, sorted by name.
+
+    ``ground_truth/`` folders below ``path`` are skipped (they repeat an observed run's agents
+    exactly); read one by naming it.
+    """
     path = Path(path)
     if path.is_file():
         return [path]
     if not path.is_dir():
         raise FormatError(str(path), 0, "no such file or folder")
-    files = [p for p in path.rglob("*") if p.is_file() and (p.name.endswith(".txt") or p.name.endswith(".txt.gz"))]
+    files = [p for p in path.rglob("*") if p.is_file() and (p.name.endswith(".txt") or p.name.endswith(".txt.gz"))
+             and GROUND_TRUTH_DIR not in p.relative_to(path).parts[:-1]]
     return sorted(files, key=lambda p: (p.name, str(p)))
 
 

@@ -14,8 +14,11 @@ import numpy as np
 
 from tpsim import __version__
 from tpsim.errors import TpsimError
-from tpsim.format.io import write_atomic, write_tracks
+from tpsim.format.io import GROUND_TRUTH_DIR, write_atomic, write_tracks
 from tpsim.format.tracks import CATEGORY_NAMES, FPS, Tracks, category_of
+from tpsim.observation import NONE, ObservationConfig, config_to_table, observe_with_truth
+
+_OBSERVATION_STREAM = 0x0B5E  # seeds the observation apart from the simulator's own streams
 
 FRAMES_PER_FILE = 60 * FPS  # one file per simulated minute, like the ApolloScape files
 
@@ -83,20 +86,27 @@ def wrap_angle(a: np.ndarray) -> np.ndarray:
     return np.where(w == -np.pi, np.pi, w)
 
 
-def split_minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE) -> list[Tracks]:
-    """Cut a long run into files of ``frames_per_file`` frames, frame ids restarting at 0.
+def minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE, first_frame: int | None = None) -> list[tuple[int, Tracks]]:
+    """Cut a long run into ``(k, part)``: minute ``k`` of ``frames_per_file`` frames, frame ids
+    restarting at 0; empty minutes are left out.
 
-    Object ids stay as they are, so an agent keeps its id across files.
+    Object ids stay as they are, so an agent keeps its id across files. Minutes count from
+    ``first_frame`` (default: the first frame of ``tracks``).
     """
     if len(tracks) == 0:
         return []
-    first = int(tracks.frame.min())
+    first = int(tracks.frame.min()) if first_frame is None else int(first_frame)
     part = (tracks.frame - first) // frames_per_file
     out = []
     for k in np.unique(part):
         sub = tracks.select(part == k)
-        out.append(Tracks.from_columns(**{**sub.columns(), "frame": sub.frame - first - k * frames_per_file}))
+        out.append((int(k), Tracks.from_columns(**{**sub.columns(), "frame": sub.frame - first - k * frames_per_file})))
     return out
+
+
+def split_minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE) -> list[Tracks]:
+    """The parts of ``minutes(tracks, frames_per_file)``, in order."""
+    return [p for _, p in minutes(tracks, frames_per_file)]
 
 
 def summarize(tracks: Tracks) -> dict[str, Any]:
@@ -116,6 +126,22 @@ def summarize(tracks: Tracks) -> dict[str, Any]:
     }
 
 
+def observation_toml(config: ObservationConfig) -> str:
+    """The ``[observation]`` table of a resolved scenario file: the spec and every parameter."""
+    from tpsim.simulators.scenario import to_toml
+
+    return to_toml({"observation": {"preset": config.name, **config_to_table(config)}})
+
+
+def _write_minutes(folder: Path, tracks: Tracks, prefix: str, first_frame: int | None) -> list[str]:
+    files = []
+    for k, part in minutes(tracks, first_frame=first_frame):
+        name = f"{prefix}_{k}_frame.txt"
+        write_tracks(part, folder / name)
+        files.append(name)
+    return files
+
+
 def write_run(
     out: str | os.PathLike[str],
     tracks: Tracks,
@@ -124,29 +150,52 @@ def write_run(
     prefix: str,
     overwrite: bool = False,
     extra_files: dict[str, str] | None = None,
+    observation: ObservationConfig = NONE,
+    seed: int = 0,
+    ground_truth: bool = False,
 ) -> Path:
     """Write a simulated run as an output folder, atomically.
 
     The folder holds ``<prefix>_<k>_frame.txt`` (one per simulated minute, 10 columns),
     ``metadata.json`` (``metadata`` plus counts, tpsim version and file list) and any
-    ``extra_files`` (name -> text, e.g. the resolved scenario). Everything is written into a
-    temporary sibling folder that is renamed into place only when complete, so a crash never
-    leaves a partial output; an existing ``out`` is refused unless ``overwrite``.
+    ``extra_files`` (name -> text, e.g. the resolved scenario). ``observation`` degrades the
+    exact ``tracks`` first (``tpsim.observation``, seeded by ``seed``); ``ground_truth`` then
+    also writes the exact tracks under ``ground_truth/`` with the same file names, plus
+    ``ground_truth/id_map.json`` (observed id -> true id). ``scenario.toml`` in ``extra_files``
+    gets the resolved ``[observation]`` table appended (not for an identity observation, whose
+    output is byte for byte that of a run without one). Everything is written into a temporary
+    sibling folder that is renamed into place only when complete, so a crash never leaves a
+    partial output; an existing ``out`` is refused unless ``overwrite``.
     """
     out = Path(out)
     if out.exists() and not overwrite:
         raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
+    extra = dict(extra_files or {})
+    exact = tracks
+    id_map: dict[int, int] | None = None
+    if not observation.is_identity:
+        rng = np.random.default_rng([int(seed) & 0xFFFFFFFF, _OBSERVATION_STREAM])
+        obs = observe_with_truth(tracks, observation, rng)
+        tracks, id_map = obs.tracks, obs.id_map
+        metadata = {**metadata, "observation": {"preset": observation.name, "level": observation.level,
+                                                "rows_exact": len(exact), "rows_observed": len(tracks)}}
+    if "scenario.toml" in extra and not observation.is_identity:  # none: today's bytes exactly
+        extra["scenario.toml"] = extra["scenario.toml"].rstrip("\n") + "\n\n" + observation_toml(observation)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
     try:
-        files = []
-        for k, part in enumerate(split_minutes(tracks)):
-            name = f"{prefix}_{k}_frame.txt"
-            write_tracks(part, tmp / name)
-            files.append(name)
+        # minutes are cut on the exact run's frames, so the observed and true files line up
+        first = int(exact.frame.min()) if len(exact) else None
+        files = _write_minutes(tmp, tracks, prefix, first)
+        if ground_truth:
+            (tmp / GROUND_TRUTH_DIR).mkdir()
+            _write_minutes(tmp / GROUND_TRUTH_DIR, exact, prefix, first)
+            ids = id_map if id_map is not None else {int(i): int(i) for i in exact.object_ids}
+            text = json.dumps({str(k): v for k, v in ids.items()}, indent=0, sort_keys=False) + "\n"
+            write_atomic(tmp / GROUND_TRUTH_DIR / "id_map.json", text.encode())
         meta = {**metadata, "tpsim_version": __version__, **summarize(tracks), "files": files}
         write_atomic(tmp / "metadata.json", (json.dumps(meta, indent=2, sort_keys=True) + "\n").encode())
-        for name, text in (extra_files or {}).items():
+        for name, text in extra.items():
             write_atomic(tmp / name, text.encode())
         if out.exists():
             trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".old"))

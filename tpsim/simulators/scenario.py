@@ -1,6 +1,7 @@
 """Scenario files (``scenarios/<name>.toml``) and the dispatcher behind ``tpsim generate``.
 
-A scenario file is strict TOML with a top-level ``simulator = "sumo"`` or ``"highway-env"``;
+A scenario file is strict TOML with a top-level ``simulator = "sumo"`` or ``"highway-env"``
+and an optional ``[observation]`` table (``tpsim.observation``: ``preset`` plus overrides);
 the rest of the file is that simulator's configuration, a dataclass tree loaded with
 ``config_from_table`` (unknown keys are errors naming the key). ``generate_scenario`` loads a
 file and hands its table to ``tpsim.simulators.sumo.generate`` or
@@ -208,15 +209,22 @@ def generate_scenario(
     overwrite: bool = False,
     progress: bool = True,
     net: str | os.PathLike[str] | None = None,
+    observation: str | None = None,
+    ground_truth: bool = False,
 ) -> Path:
     """Simulate a scenario and write its output folder; returns ``out``.
 
     ``duration`` [s] and ``seed`` override the file's values when given; ``density`` scales
     every class's demand. ``net`` runs a user's SUMO network: alone it uses random demand for
     every class the network permits; with a SUMO scenario it replaces the scenario's network.
-    Writes ``<scenario>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
+    ``observation`` (a spec: ``"none"``, ``"apollo"``, ``"apollo*2"``, ``"obs.toml"``) replaces
+    the file's ``[observation]`` table (default: that table, else ``none`` = exact tracks);
+    ``ground_truth`` also writes the exact tracks under ``ground_truth/``. Writes
+    ``<scenario>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
     ``scenario.toml`` atomically; an existing ``out`` is refused unless ``overwrite``.
     """
+    from tpsim.observation import observation_from_spec, observation_from_table
+
     if not (isinstance(density, int | float) and math.isfinite(density) and density > 0):
         raise TpsimError(f"--density must be a positive number, not {density!r}")
     if duration is not None and not (math.isfinite(duration) and duration > 0):
@@ -238,11 +246,15 @@ def generate_scenario(
             if sim != "sumo":
                 raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {sim})")
             table["network"] = str(net)
+    obs_table = table.pop("observation", {})
+    obs = observation_from_table(obs_table, str(source))  # checked even when overridden
+    if observation is not None:
+        obs = observation_from_spec(observation)
     if sim == "sumo":
         from tpsim.simulators import sumo as backend
     else:
         from tpsim.simulators import highway as backend  # type: ignore[no-redef]
     return backend.generate(
         table, name=name, source=source, duration=duration, density=float(density), seed=seed,
-        out=out, overwrite=overwrite, progress=progress,
+        out=out, overwrite=overwrite, progress=progress, observation=obs, ground_truth=ground_truth,
     )

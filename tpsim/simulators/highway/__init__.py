@@ -10,18 +10,23 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from tpsim.observation import NONE, ObservationConfig
+
 SCENARIOS = ("hw-intersection", "hw-roundabout", "hw-highway", "hw-merge")
 
 
 def generate(
     table: dict[str, Any], *, name: str, source: Path | None, duration: float | None,
     density: float, seed: int | None, out: Path, overwrite: bool, progress: bool,
+    observation: ObservationConfig = NONE, ground_truth: bool = False,
 ) -> Path:
-    """Simulate scenario ``name`` (its TOML ``table`` minus ``simulator``) and write ``out``."""
+    """Simulate scenario ``name`` (its TOML ``table`` minus ``simulator``) and write ``out``;
+    ``observation`` and ``ground_truth`` as in ``tpsim.simulators.recording.write_run``."""
     from tpsim.simulators.highway.runner import generate as _generate
 
     return _generate(table, name=name, source=source, duration=duration, density=density,
-                     seed=seed, out=out, overwrite=overwrite, progress=progress)
+                     seed=seed, out=out, overwrite=overwrite, progress=progress,
+                     observation=observation, ground_truth=ground_truth)
 
 
 def make_env(name: str, table: dict[str, Any] | None = None, density: float = 1.0,

@@ -9,6 +9,7 @@ import numpy as np
 
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT, Tracks
+from tpsim.observation import NONE, ObservationConfig
 from tpsim.simulators.recording import TrackRecorder, write_run
 
 
@@ -90,12 +91,14 @@ def simulate(
 def generate(
     table: dict[str, Any], *, name: str, source: Path | None, duration: float | None,
     density: float, seed: int | None, out: Path, overwrite: bool, progress: bool,
+    observation: ObservationConfig = NONE, ground_truth: bool = False,
 ) -> Path:
     """``tpsim generate`` for a highway-env scenario: simulate, then write ``out`` atomically.
 
     Writes ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` (scenario, seed,
     density, highway-env version, counts, collisions) and the resolved ``scenario.toml``.
-    A missing ``seed`` is drawn once and recorded, so any run can be repeated.
+    A missing ``seed`` is drawn once and recorded, so any run can be repeated. ``observation``
+    (seeded by that seed) and ``ground_truth`` as in ``write_run``.
     """
     out = Path(out)
     if out.exists() and not overwrite:
@@ -112,4 +115,5 @@ def generate(
     if source is not None:
         meta["scenario_file"] = Path(source).name
     return write_run(out, tracks, meta, prefix=name, overwrite=overwrite,
-                     extra_files={"scenario.toml": toml_text})
+                     extra_files={"scenario.toml": toml_text}, observation=observation, seed=seed,
+                     ground_truth=ground_truth)

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.format.tracks import AgentType, Tracks
+from tpsim.observation import NONE, ObservationConfig
 from tpsim.simulators.process import Progress, run_in_process
 from tpsim.simulators.recording import write_run
 from tpsim.simulators.scenario import config_to_table, to_toml
@@ -42,12 +43,15 @@ def generate(
     out: Path,
     overwrite: bool,
     progress: bool,
+    observation: ObservationConfig = NONE,
+    ground_truth: bool = False,
 ) -> Path:
     """Simulate a SUMO scenario in a worker process and write ``out`` (see ``generate_scenario``).
 
     ``table`` is the scenario file's table without ``simulator``; ``source`` names the file in
     messages. Files: ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` (no
-    timestamps, no absolute paths: identical runs give identical bytes) and ``scenario.toml``.
+    timestamps, no absolute paths: identical runs give identical bytes) and ``scenario.toml``;
+    ``observation`` (seeded by the scenario seed) and ``ground_truth`` as in ``write_run``.
     """
     scen, net_path = resolve(table, source=Path(source), duration=duration, seed=seed)
     result = run_in_process(
@@ -83,4 +87,5 @@ def generate(
     return write_run(
         out, tracks, metadata, prefix=name, overwrite=overwrite,
         extra_files={"scenario.toml": header + to_toml(resolved)},
+        observation=observation, seed=scen.seed, ground_truth=ground_truth,
     )
