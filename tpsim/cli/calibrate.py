@@ -41,7 +41,7 @@ def calibrate(
     split: str = typer.Option("all", "--split", help="train | test | all (the fixed split of tpsim.datasets)."),
     out: Path = typer.Option(Path("observation.toml"), "--out", "-o", help="Where to write the fitted TOML."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulated degradations the fit compares with."),
-    iters: int = typer.Option(250, "--iters", help="Nelder-Mead iterations per class."),
+    iters: int = typer.Option(150, "--iters", help="Nelder-Mead iterations per start and class (two starts and a restart)."),
 ) -> None:
     """Fit the observation model per class (noise, heading flips, boxes, misses, fragments, range)."""
     from tpsim.cli.common import print_table, require_data

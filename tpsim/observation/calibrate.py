@@ -130,7 +130,7 @@ def _detection(files: Sequence[Tracks], range_m: float) -> tuple[dict[int, dict[
     return out, reid_after
 
 
-def calibrate(files: Sequence[Tracks], *, seed: int = 0, iters: int = 200) -> Calibration:
+def calibrate(files: Sequence[Tracks], *, seed: int = 0, iters: int = 150) -> Calibration:
     """Fit every parameter per class from ``files`` (real tracks, one ``Tracks`` per file)."""
     files = [f for f in files if len(f)]
     if not files:

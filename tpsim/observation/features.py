@@ -107,3 +107,26 @@ def cv_one_step(tracks: Tracks) -> tuple[np.ndarray, np.ndarray]:
     """``(category [K], error [K] m)``: |x_{t+1} - (2 x_t - x_{t-1})| over consecutive-frame triples."""
     d = second_differences(tracks, tracks, np.zeros(len(tracks)))
     return d.category, np.hypot(d.along, d.across)
+
+
+@dataclass(frozen=True)
+class Residuals:
+    """Per row (in track order, all ``[M]``) the offset of ``tracks`` from ``smooth(tracks)``, along
+    and across the smoothed heading [m]; ``track`` / ``frame`` locate rows for lags."""
+
+    category: np.ndarray
+    along: np.ndarray
+    across: np.ndarray
+    track: np.ndarray
+    frame: np.ndarray
+
+
+def residuals(tracks: Tracks) -> Residuals:
+    """What smoothing removes from ``tracks``: the fast part of its noise (and of its motion)."""
+    lay = TrackLayout.of(tracks)
+    s = smooth(tracks).select(lay.order)
+    t = tracks.select(lay.order)
+    dx, dy = t.x - s.x, t.y - s.y
+    c, n = np.cos(s.heading), np.sin(s.heading)
+    return Residuals(category=category_of(t.object_type), along=c * dx + n * dy, across=-n * dx + c * dy,
+                     track=np.cumsum(lay.start), frame=t.frame)

@@ -17,7 +17,7 @@ import numpy as np
 
 from tpsim.format.tracks import Tracks
 from tpsim.observation.config import ClassNoise, ObservationConfig
-from tpsim.observation.features import SecondDifferences, second_differences
+from tpsim.observation.features import Residuals, SecondDifferences, residuals, second_differences
 from tpsim.observation.model import observe_with_truth
 
 SPEED_BINS = (0.0, 0.5, 3.0, 8.0, np.inf)  # [m/s] of the smoothed path
@@ -27,22 +27,36 @@ AUTOCORR_WEIGHT = 10.0
 OVERALL_WEIGHT = 4.0  # the pooled CV one-step error quantiles: the figure the model must get right
 _EPS = 1e-3  # [m] keeps log quantiles finite
 
-# parameter vector: log sigma_along, log sigma_across, logit rho, log range_gain, log time_jitter,
-# logit outlier_rate, log outlier_sigma, log outlier_time
-_START = np.array([np.log(0.1), np.log(0.08), 1.4, np.log(0.02), np.log(0.03), -2.5, np.log(1.0), np.log(0.1)])
+# the fitted parameters, their bounds (a search outside them finds degenerate fits, e.g. rare
+# kilometre-sized outliers) and where the search starts
+FITTED = (
+    ("sigma_along", 0.0, 3.0, 0.1),  # [m]
+    ("sigma_across", 0.0, 3.0, 0.08),  # [m]
+    ("rho", 0.0, 0.99, 0.8),
+    ("range_gain", 0.0, 0.3, 0.02),  # [1/m]
+    ("time_jitter", 0.0, 0.5, 0.03),  # [s]
+    ("outlier_rate", 0.0, 0.5, 0.05),
+    ("outlier_sigma", 0.0, 10.0, 1.0),  # [m]
+    ("outlier_time", 0.0, 2.0, 0.1),  # [s]
+)
+_LO = np.array([f[1] for f in FITTED])
+_HI = np.array([f[2] for f in FITTED])
+_START = np.log((np.array([f[3] for f in FITTED]) - _LO) / (_HI - np.array([f[3] for f in FITTED])))
+
+
+def _starts() -> list[np.ndarray]:
+    weak = _START.copy()
+    weak[2] = np.log((0.4 - _LO[2]) / (_HI[2] - 0.4))
+    return [_START.copy(), weak]
 
 
 def _noise(theta: np.ndarray) -> ClassNoise:
-    sig = 1.0 / (1.0 + np.exp(-theta))
-    return ClassNoise(
-        sigma_along=float(np.exp(theta[0])), sigma_across=float(np.exp(theta[1])),
-        rho=float(min(sig[2], 0.99)), range_gain=float(np.exp(theta[3])),
-        time_jitter=float(np.exp(theta[4])), outlier_rate=float(sig[5]), outlier_sigma=float(np.exp(theta[6])),
-        outlier_time=float(np.exp(theta[7])),
-    )
+    """Parameters from the unconstrained search vector (a scaled logistic per parameter)."""
+    v = _LO + (_HI - _LO) / (1.0 + np.exp(-theta))
+    return ClassNoise(**{f[0]: float(x) for f, x in zip(FITTED, v, strict=True)})
 
 
-def _lag1(d: SecondDifferences, v: np.ndarray) -> float:
+def _lag1(d: SecondDifferences | Residuals, v: np.ndarray) -> float:
     """Autocorrelation of ``v`` between consecutive frames of the same track (clipped at its q95)."""
     nxt = (d.track[1:] == d.track[:-1]) & (d.frame[1:] - d.frame[:-1] == 1)
     if nxt.sum() < 10:
@@ -53,9 +67,13 @@ def _lag1(d: SecondDifferences, v: np.ndarray) -> float:
     return float(np.corrcoef(a, b)[0, 1])
 
 
-def summary(d: SecondDifferences, cells: list[tuple[int, int]] | None = None) -> tuple[np.ndarray, list[tuple[int, int]]]:
-    """The statistics vector and its cells: log median and p90 of |along| and |across| per cell,
-    the log median and p90 of the pooled 2-D error, the lag-1 autocorrelations of along and across.
+def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] | None = None
+            ) -> tuple[np.ndarray, list[tuple[int, int]]]:
+    """The statistics vector and its cells: log median and p90 of |along| and |across| second
+    differences per cell, the log median and p90 of the pooled 2-D error, the lag-1
+    autocorrelations of along and across; then the same (pooled) of the smoothing residuals
+    ``res``, which pin down the noise's level and correlation (second differences see only its
+    fast part).
 
     ``cells`` None picks the (speed bin, range bin) cells holding at least ``MIN_CELL`` samples.
     """
@@ -72,11 +90,15 @@ def summary(d: SecondDifferences, cells: list[tuple[int, int]] | None = None) ->
             out.extend(np.log(q + _EPS))
     out.extend(np.log(np.percentile(np.hypot(d.along, d.across), [50, 90]) + _EPS))
     out.extend([_lag1(d, d.along), _lag1(d, d.across)])
+    for v in (res.along, res.across):
+        out.extend(np.log(np.percentile(np.abs(v), [50, 90]) + _EPS))
+    out.extend([_lag1(res, res.along), _lag1(res, res.across)])
     return np.array(out), cells
 
 
 def _weights(n_cells: int) -> np.ndarray:
-    return np.r_[np.ones(4 * n_cells), OVERALL_WEIGHT, OVERALL_WEIGHT, AUTOCORR_WEIGHT, AUTOCORR_WEIGHT]
+    lag = [AUTOCORR_WEIGHT, AUTOCORR_WEIGHT]
+    return np.r_[np.ones(4 * n_cells), OVERALL_WEIGHT, OVERALL_WEIGHT, lag, np.ones(4), lag]
 
 
 def nelder_mead(f: Callable[[np.ndarray], float], x0: np.ndarray, step: float = 0.5, iters: int = 200,
@@ -129,20 +151,22 @@ def fit_position(real: Tracks, proxy: Tracks, ranges: np.ndarray, category: int,
     ``real`` and ``proxy`` (its smoothed paths) are row-aligned tracks of that class only, ids
     unique over all files, ``ranges`` ``[M]`` the rows' distances to the recorder proxy.
     """
-    d_real = second_differences(real, proxy, ranges)
-    target, cells = summary(d_real)
+    target, cells = summary(second_differences(real, proxy, ranges), residuals(real))
     w = _weights(len(cells))
     field = ("vehicle", "pedestrian", "bicycle", "other")[category]
 
     def loss(theta: np.ndarray) -> float:
         cfg = replace(ObservationConfig(), **{field: _noise(theta)})
         obs = observe_with_truth(proxy, cfg, seed, ranges=ranges)
-        stats, _ = summary(second_differences(obs.tracks, obs.truth, ranges), cells)
+        stats, _ = summary(second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells)
         return float(np.sum(w * (stats - target) ** 2))
 
-    theta, best = nelder_mead(loss, _START.copy(), iters=iters)
+    # two starts (a strongly and a weakly correlated noise: the search meets local minima along
+    # the sigma-rho ridge), then a restart from the better end point
+    fits = [nelder_mead(loss, start, iters=iters) for start in _starts()]
+    theta, best = nelder_mead(loss, min(fits, key=lambda f: f[1])[0], iters=max(1, iters // 2))
     noise = _noise(theta)
     cfg = replace(ObservationConfig(), **{field: noise})
     obs = observe_with_truth(proxy, cfg, seed, ranges=ranges)
-    fitted, _ = summary(second_differences(obs.tracks, obs.truth, ranges), cells)
+    fitted, _ = summary(second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells)
     return PositionFit(noise=noise, loss=best, cells=cells, real=target, fitted=fitted)
