@@ -25,8 +25,7 @@ from pathlib import Path
 from tpsim.format.tracks import Tracks
 from tpsim.observation import observation_from_spec, observe
 from tpsim.simulators.process import run_in_process
-from tpsim.simulators.scenario import generate_scenario, load_scenario
-from tpsim.simulators.sumo.generate import resolve
+from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 from tpsim.simulators.sumo.runner import simulate, simulated_seconds
 
 SCENARIO = "crossroad"
@@ -42,8 +41,7 @@ def _timed(fn, *args, **kwargs) -> tuple[float, object]:
 
 
 def main() -> dict:
-    name, _, table, source = load_scenario(SCENARIO)
-    scen, net = resolve(table, source=source, duration=DURATION)
+    scen, net = resolve_scenario(SCENARIO, duration=DURATION).config
     sim_s = simulated_seconds(scen)
     bare, gen, gen_obs, loop_bare, loop_rec = [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:

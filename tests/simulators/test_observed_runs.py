@@ -62,7 +62,11 @@ def test_resolved_scenario_records_and_replays_the_observation(runs: dict[str, P
     assert meta["observation"]["preset"] == "apollo"
     assert "[observation" not in (runs["none"] / "scenario.toml").read_text()
     replay = generate_scenario(runs["apollo"] / "scenario.toml", out=tmp_path / "replay", progress=False)
-    assert (replay / "scenario_0_frame.txt").read_bytes() == (runs["apollo"] / "crossroad_0_frame.txt").read_bytes()
+    def tracks_only(files: dict[str, bytes]) -> dict[str, bytes]:
+        return {k: v for k, v in files.items() if k.endswith("_frame.txt") and not k.startswith("ground_truth")}
+
+    assert tracks_only(_files(replay)) == tracks_only(_files(runs["apollo"])) != {}
+    assert (replay / "scenario.toml").read_text().split("[observation]")[1] == text.split("[observation]")[1]
 
 
 def _scenario(tmp_path: Path, observation: str) -> Path:
@@ -97,7 +101,7 @@ def test_table_overrides_and_cli_spec(tmp_path: Path, capsys: pytest.CaptureFixt
     (t,) = read_folder(out)
     assert np.hypot(t.x, t.y).max() < 30.0 + 5.0  # within range of the fixed recorder at (0, 0), plus noise
     text = (out / "scenario.toml").read_text()
-    assert 'preset = "apollo*2 + overrides"' in text and "level = 2.0" in text and 'mode = "fixed"' in text
+    assert 'preset = "apollo*2"' in text and "level = 2.0" in text and 'mode = "fixed"' in text
     assert main(["generate", "--scenario", str(path), "--duration", "10", "--seed", "3", "--out", str(tmp_path / "n"),
                  "--observation", "none", "--no-progress"]) == 0
     assert "[observation" not in (tmp_path / "n" / "scenario.toml").read_text()

@@ -228,8 +228,9 @@ def observation_from_table(table: dict[str, Any], source: str) -> ObservationCon
         return base
     if base.is_identity and base.level == 0.0 and "level" not in rest:
         base = replace(base, level=1.0)  # "none" plus parameters means those parameters at level 1
-    out = config_from_table(rest, source, base, prefix="observation.")
-    return replace(out, name=f"{spec} + overrides")
+    # the name stays the preset's spec: a resolved scenario writes it back as ``preset`` with
+    # every parameter spelled out, which loads to the same config
+    return replace(config_from_table(rest, source, base, prefix="observation."), name=spec)
 
 
 def config_to_table(config: ObservationConfig) -> dict[str, Any]:
