@@ -80,3 +80,16 @@ def test_override_merges_into_base():
     assert cfg.recorder.mode == "fixed" and cfg.recorder.range == apollo.recorder.range
     assert cfg.pedestrian == apollo.pedestrian
     assert isinstance(NONE, ObservationConfig) and NONE.is_identity
+
+
+def test_unlimited_values_round_trip_by_omission(tmp_path: Path):
+    from tpsim.config import to_toml
+
+    cfg = config_from_table({"vehicle": {"sigma_along": 0.2}, "recorder": {"mode": "moving"}}, "S")
+    assert cfg.recorder.range == float("inf")
+    table = config_to_table(cfg)
+    assert "range" not in table["recorder"] and table["vehicle"]["sigma_along"] == 0.2
+    path = tmp_path / "o.toml"
+    path.write_text(to_toml(table))
+    again = observation_from_spec(str(path))
+    assert again.vehicle == cfg.vehicle and again.recorder == cfg.recorder

@@ -125,6 +125,21 @@ def test_moving_recorder_rides_a_vehicle_and_drops_it():
     assert len(egos) > 1  # the ride is drawn from the generator
 
 
+def test_moving_recorder_prefers_a_driving_car_and_changes_after_a_ride():
+    driving = _lines(2, 40, speed=8.0)  # ids 1, 2 drive
+    parked = Tracks.from_columns(**{**_lines(1, 40).columns(), "object_id": np.full(40, 3), "y": np.full(40, 15.0)})
+    t = Tracks.concat([driving, parked])
+    for seed in range(5):  # the parked car (id 3) never carries the recorder
+        obs = observe_with_truth(t, ObservationConfig(recorder=RecorderConfig(mode="moving")), seed)
+        assert 3 in obs.id_map.values() and len(set(obs.id_map.values())) == 2
+    rides = [observe_with_truth(t, ObservationConfig(recorder=RecorderConfig(mode="moving", ride=5.0)), s)
+             for s in range(3)]
+    # with 5-frame rides both drivers carry it in turn: every true id is missing in some frames
+    for obs in rides:
+        per_id = {i: int((obs.truth.object_id == i).sum()) for i in (1, 2, 3)}
+        assert per_id[3] == 40 and 0 < per_id[1] < 40 and 0 < per_id[2] < 40 and per_id[1] + per_id[2] == 40
+
+
 def test_same_seed_same_bytes(tmp_path: Path):
     t = _lines(20, 30, speed=6.0)
     cfg = observation_from_spec("apollo*2")

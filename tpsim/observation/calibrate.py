@@ -11,7 +11,8 @@ Estimators (all per class, on the files given; each file's ids are its own track
   longest gap a real track bridges under one id;
 - fragmentation: track ends per row inside the inner half of the recorder's range (not at a
   file's last frame), i.e. ends that range cannot explain;
-- recorder range: the 99th percentile of the distance from each frame's centroid of agents.
+- recorder range: the 99th percentile of the distance from each frame's centroid of agents;
+  ride: the median number of frames of a file (each real file is one drive of the recording car).
 """
 
 from __future__ import annotations
@@ -151,7 +152,8 @@ def calibrate(files: Sequence[Tracks], *, seed: int = 0, iters: int = 150) -> Ca
         fits[name] = fit
         noises[name] = replace(fit.noise, **_heading_and_size(real, prox, c), **detection[c])
     config = ObservationConfig(
-        **noises, recorder=RecorderConfig(mode="moving", range=round(range_m, 1), reid_after=reid_after),
+        **noises, recorder=RecorderConfig(mode="moving", range=round(range_m, 1), reid_after=reid_after,
+                                          ride=float(np.median([len(f.frames) for f in files]))),
         level=1.0, name="calibrated",
     )
     config.check("calibrate")

@@ -85,7 +85,9 @@ class RecorderConfig:
     traffic, itself not in the data); when it leaves, the next vehicle then present is taken.
     Agents farther than ``range`` [m] are not seen; ``occlusion`` hides agents behind a larger
     box (as seen from the recorder); a track unseen for more than ``reid_after`` frames (out of
-    range, occluded, missed) is given a new id when it is seen again, as a tracker would.
+    range, occluded, missed) is given a new id when it is seen again, as a tracker would. A
+    ``moving`` recorder changes vehicle at the latest after ``ride`` frames (a real recording is
+    a sequence of drives, one per file), so it does not sit in a queue for a whole run.
     """
 
     mode: str = "none"
@@ -93,6 +95,7 @@ class RecorderConfig:
     position: tuple[float, float] = (0.0, 0.0)  # [m] of a fixed recorder
     occlusion: bool = False
     reid_after: float = math.inf  # [frames] a track unseen for longer comes back under a new id
+    ride: float = math.inf  # [frames] a moving recorder changes vehicle at the latest after this
 
     def check(self, where: str) -> None:
         """Raise ``TpsimError("WHERE.key: ...")`` for an unknown mode or a bad range."""
@@ -100,6 +103,8 @@ class RecorderConfig:
             raise TpsimError(f"{where}.mode: unknown recorder mode {self.mode!r} (one of: {', '.join(RECORDER_MODES)})")
         if math.isnan(self.range) or self.range <= 0:
             raise TpsimError(f"{where}.range: must be a positive number of metres (inf = unlimited), not {self.range!r}")
+        if math.isnan(self.ride) or self.ride < 1:
+            raise TpsimError(f"{where}.ride: must be at least 1 frame (inf = until its vehicle leaves), not {self.ride!r}")
         if math.isnan(self.reid_after) or self.reid_after < 1:
             raise TpsimError(f"{where}.reid_after: must be at least 1 frame (inf = never), not {self.reid_after!r}")
         for i, v in enumerate(self.position):
@@ -234,11 +239,14 @@ def observation_from_table(table: dict[str, Any], source: str) -> ObservationCon
 
 
 def config_to_table(config: ObservationConfig) -> dict[str, Any]:
-    """The TOML table of ``config`` (every parameter, ``name`` left out)."""
+    """The TOML table of ``config`` (every parameter; ``name`` and unlimited (inf) values, which
+    are the defaults and TOML files do not carry, left out)."""
     table: dict[str, Any] = {"level": config.level}
     for name in (*CATEGORY_NAMES, "recorder"):
         sub = getattr(config, name)
-        table[name] = {f.name: (list(v) if isinstance(v := getattr(sub, f.name), tuple) else v) for f in fields(sub)}
+        values = {f.name: getattr(sub, f.name) for f in fields(sub)}
+        table[name] = {k: list(v) if isinstance(v, tuple) else v for k, v in values.items()
+                       if not (isinstance(v, float) and math.isinf(v))}
     return table
 
 

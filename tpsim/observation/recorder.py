@@ -14,9 +14,10 @@ def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generat
     """Recorder position per row and the ego rows: ``(rx [M], ry [M], is_ego bool [M])`` [m].
 
     ``fixed``: ``config.position`` everywhere. ``moving``: the recorder rides one vehicle; at
-    the first frame, and whenever its vehicle's track ends, it takes a vehicle present then,
-    drawn with probability proportional to how long that vehicle stays (a car that passes
-    through, like ApolloScape's). Frames without any vehicle keep the last recorder position.
+    the first frame, whenever its vehicle's track ends and after ``config.ride`` frames, it
+    takes a vehicle present then, drawn with probability proportional to the distance that
+    vehicle drives during the next ride (a car that passes through, like ApolloScape's, not one
+    parked in a queue for the whole run). Frames without any vehicle keep the last position.
     The ego vehicle's own rows are flagged (a recorder does not see itself).
     """
     m = len(tracks)
@@ -28,6 +29,15 @@ def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generat
     veh = category_of(tracks.object_type) == Category.VEHICLE
     ids, inv = np.unique(tracks.object_id[veh], return_inverse=True)
     vf = tracks.frame[veh]
+    # distance driven by each vehicle up to each of its rows, rows ordered by (vehicle, frame)
+    vorder = np.lexsort((vf, inv))
+    vx, vy, vi = tracks.x[veh][vorder], tracks.y[veh][vorder], inv[vorder]
+    step = np.r_[0.0, np.hypot(np.diff(vx), np.diff(vy)) * (vi[1:] == vi[:-1])]
+    driven = np.cumsum(step)
+    start_row = np.searchsorted(vi, np.arange(len(ids)))
+    end_row = np.r_[start_row[1:], len(vi)] - 1
+    sorted_f = vf[vorder]
+    ride = int(min(config.ride, frames[-1] - f0 + 1))
     first = np.full(len(ids), np.iinfo(np.int64).max)
     last = np.full(len(ids), np.iinfo(np.int64).min)
     np.minimum.at(first, inv, vf)
@@ -43,10 +53,13 @@ def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generat
             t = int(later.min())
             continue
         cand = np.flatnonzero(present)
-        stay = (last[cand] - t + 1).astype(np.float64)
-        pick = cand[rng.choice(len(cand), p=stay / stay.sum())]
-        ego_of_frame[t - f0 : last[pick] - f0 + 1] = pick
-        t = int(last[pick]) + 1
+        stop = np.minimum(last[cand], t + ride - 1)  # last frame of the ride on each candidate
+        ahead = np.array([driven[_row(sorted_f, start_row[c], end_row[c], e)] - driven[_row(sorted_f, start_row[c], end_row[c], t)]
+                          for c, e in zip(cand, stop, strict=True)]) + 1e-3  # [m] driven during the ride
+        k = rng.choice(len(cand), p=ahead / ahead.sum())
+        pick, end = cand[k], int(stop[k])
+        ego_of_frame[t - f0 : end - f0 + 1] = pick
+        t = end + 1
     # the ego's position in each frame (rows of the ego id at that frame)
     rx = np.full(len(ego_of_frame), np.nan)
     ry = np.full(len(ego_of_frame), np.nan)
@@ -58,6 +71,11 @@ def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generat
     is_ego[rows] = True
     rx, ry = _fill(rx, config.position[0]), _fill(ry, config.position[1])
     return rx[tracks.frame - f0], ry[tracks.frame - f0], is_ego
+
+
+def _row(frames: np.ndarray, lo: int, hi: int, frame: int) -> int:
+    """The last row in ``frames[lo:hi + 1]`` (one vehicle's sorted frames) at or before ``frame``."""
+    return lo + max(0, int(np.searchsorted(frames[lo : hi + 1], frame, side="right")) - 1)
 
 
 def _fill(v: np.ndarray, default: float) -> np.ndarray:
