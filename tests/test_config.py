@@ -120,7 +120,7 @@ def _scenario(tmp_path: Path, text: str) -> Path:
     ('simulator = "highway-env"\nenv = "merge"\nspawn_probability = nan\n', r"s.toml: spawn_probability: must be a finite"),
     ('simulator = "highway-env"\nenv = "merge"\ndensity = 90\npedestrians_per_minute = 6000.0\n',
      r"s.toml: pedestrians_per_minute: at density 90 this inserts"),
-    ('simulator = "highway-env"\nenv = "merge"\nobservation = { type = "Kinematics" }\n', r"s.toml: observation: not"),
+    ('simulator = "highway-env"\nenv = "merge"\nobservation = { type = "Kinematics" }\n', r"s.toml: observation.type: unknown key"),
     ('simulator = "highway-env"\nenv = "merge"\nseed = -3\n', r"s.toml: seed: must be in \[0, 2147483647\]"),
 ])
 def test_hostile_scenario_numbers_are_refused_naming_the_key(tmp_path: Path, text: str, message: str) -> None:

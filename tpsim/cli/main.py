@@ -9,6 +9,7 @@ import typer
 
 from tpsim import __version__
 from tpsim.cli import (
+    calibrate,
     evaluate,
     generate,
     inspect,
@@ -30,7 +31,8 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, stats, generate, evaluate, train, sweep, plot, inspect, render, plan_eval):
+for _module in (validate, stats, calibrate, generate, evaluate, train, sweep, plot, inspect, render,
+                plan_eval):
     _module.register(app)
 
 

@@ -10,8 +10,9 @@ it byte for byte.
 The recorder seam: a backend's ``run`` returns a ``Recording`` (ground-truth ``Tracks`` of every
 road user at 2 Hz plus its own metadata) and never writes files. ``write_recording`` is the only
 way a recording reaches disk, and ``observed_tracks`` inside it is the one place where recorded
-tracks pass before being written: a model of what a sensor sees (an ``[observation]`` table
-common to all backends, to come) transforms them there, for SUMO and highway-env alike.
+tracks pass before being written: the observation model (``tpsim.observation``: the
+``[observation]`` table common to all backends, or ``--observation SPEC``) turns ground truth
+into what a perception stack on a recording car would log there, for SUMO and highway-env alike.
 """
 
 from __future__ import annotations
@@ -22,9 +23,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Protocol
 
+import numpy as np
+
 from tpsim.config import Range, to_toml
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT, Tracks
+from tpsim.observation import (
+    NONE,
+    Observation,
+    ObservationConfig,
+    config_to_table,
+    observe_with_truth,
+)
 from tpsim.simulators.recording import write_run
 
 # The backends, by the name a scenario file's ``simulator`` key gives: "module:attribute" of a
@@ -34,7 +44,10 @@ SIMULATORS: dict[str, str] = {
     "highway-env": "tpsim.simulators.highway.backend:HIGHWAY",
 }
 
-COMMON_KEYS = ("simulator", "name", "seed", "duration", "density")
+# ``observation`` is a table parsed by tpsim.observation (a preset plus overrides), kept beside
+# CommonConfig in ``Scenario.observation``
+COMMON_KEYS = ("simulator", "name", "seed", "duration", "density", "observation")
+_OBSERVATION_STREAM = 0x0B5E  # seeds the observation apart from the simulators' own streams
 SEED_RANGE = Range(0, 2**31 - 1)  # SUMO's --seed is a signed 32-bit integer
 DURATION_RANGE = Range(0, 86_400, lo_open=True)  # [s] up to a simulated day
 DENSITY_RANGE = Range(0, 100, lo_open=True)  # multiplier of the scenario's own demand
@@ -71,6 +84,7 @@ class Scenario:
     density: float
     config: Any  # the backend's resolved config (``Simulator.build``)
     source: str = ""  # the file (or network) it came from, for messages and metadata
+    observation: ObservationConfig = NONE  # what a sensor sees of the ground truth (none: all of it)
 
     @property
     def frames(self) -> int:
@@ -132,17 +146,20 @@ def resolved_table(scenario: Scenario) -> dict[str, Any]:
     """The resolved ``scenario.toml`` as a table: the common keys, then the backend's."""
     common = {"simulator": scenario.simulator, "name": scenario.name, "seed": scenario.seed,
               "duration": scenario.duration, "density": scenario.density}
-    return {**common, **get_simulator(scenario.simulator).table(scenario.config)}
+    table = {**common, **get_simulator(scenario.simulator).table(scenario.config)}
+    if not scenario.observation.is_identity:  # none leaves today's file as it was
+        table["observation"] = {"preset": scenario.observation.name, **config_to_table(scenario.observation)}
+    return table
 
 
-def observed_tracks(tracks: Tracks, scenario: Scenario) -> Tracks:
-    """What gets written of the recorded ground truth: all of it, for now.
+def observed_tracks(tracks: Tracks, scenario: Scenario) -> Observation:
+    """What a sensor sees of the recorded ground truth: ``scenario.observation`` applied with a
+    generator seeded from ``scenario.seed`` (an identity observation returns ``tracks`` itself).
 
-    THE SEAM for the observation model: an ``[observation]`` table of ``CommonConfig``
-    (common to every simulator) turns ground truth into what a sensor sees here, with a
-    generator seeded from ``scenario.seed``. Every backend's output passes through this call.
+    Every backend's output passes through this call; the result keeps the truth row-aligned.
     """
-    return tracks
+    rng = np.random.default_rng([int(scenario.seed), _OBSERVATION_STREAM])
+    return observe_with_truth(tracks, scenario.observation, rng)
 
 
 def common_metadata(scenario: Scenario) -> dict[str, Any]:
@@ -158,15 +175,22 @@ def common_metadata(scenario: Scenario) -> dict[str, Any]:
 
 
 def write_recording(
-    out: str | os.PathLike[str], scenario: Scenario, recording: Recording, *, overwrite: bool = False
+    out: str | os.PathLike[str], scenario: Scenario, recording: Recording, *, overwrite: bool = False,
+    ground_truth: bool = False,
 ) -> Path:
-    """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml`` and
-    the recording's ``extra_files``."""
-    tracks = observed_tracks(recording.tracks, scenario)
+    """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml``, the
+    recording's ``extra_files``; with ``ground_truth`` also the exact tracks under ``ground_truth/``
+    (see ``write_run``)."""
+    observed = observed_tracks(recording.tracks, scenario)
+    tracks = observed.tracks
     metadata = {**common_metadata(scenario), "collisions": recording.collisions, **recording.metadata}
+    if not scenario.observation.is_identity:
+        metadata["observation"] = {"preset": scenario.observation.name, "level": scenario.observation.level,
+                                   "rows_exact": len(recording.tracks), "rows_observed": len(tracks)}
     if scenario.source:
         metadata["scenario_file"] = Path(scenario.source).name
     header = f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate --scenario <this file>"
     text = to_toml(resolved_table(scenario), header=header)
     return write_run(out, tracks, metadata, prefix=scenario.name, overwrite=overwrite,
-                     extra_files={**recording.extra_files, "scenario.toml": text})
+                     extra_files={**recording.extra_files, "scenario.toml": text},
+                     ground_truth=(recording.tracks, observed.id_map) if ground_truth else None)

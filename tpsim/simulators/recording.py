@@ -14,7 +14,7 @@ import numpy as np
 
 from tpsim import __version__
 from tpsim.errors import TpsimError
-from tpsim.format.io import write_atomic, write_tracks
+from tpsim.format.io import GROUND_TRUTH_DIR, write_atomic, write_tracks
 from tpsim.format.tracks import CATEGORY_NAMES, FPS, Tracks, category_of
 
 FRAMES_PER_FILE = 60 * FPS  # one file per simulated minute, like the ApolloScape files
@@ -83,20 +83,36 @@ def wrap_angle(a: np.ndarray) -> np.ndarray:
     return np.where(w == -np.pi, np.pi, w)
 
 
-def split_minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE) -> list[Tracks]:
-    """Cut a long run into files of ``frames_per_file`` frames, frame ids restarting at 0.
+def minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE, first_frame: int | None = None) -> list[tuple[int, Tracks]]:
+    """Cut a long run into ``(k, part)``: minute ``k`` of ``frames_per_file`` frames, frame ids
+    restarting at 0; empty minutes are left out.
 
-    Object ids stay as they are, so an agent keeps its id across files.
+    Object ids stay as they are, so an agent keeps its id across files. Minutes count from
+    ``first_frame`` (default: the first frame of ``tracks``).
     """
     if len(tracks) == 0:
         return []
-    first = int(tracks.frame.min())
+    first = int(tracks.frame.min()) if first_frame is None else int(first_frame)
     part = (tracks.frame - first) // frames_per_file
     out = []
     for k in np.unique(part):
         sub = tracks.select(part == k)
-        out.append(Tracks.from_columns(**{**sub.columns(), "frame": sub.frame - first - k * frames_per_file}))
+        out.append((int(k), Tracks.from_columns(**{**sub.columns(), "frame": sub.frame - first - k * frames_per_file})))
     return out
+
+
+def split_minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE) -> list[Tracks]:
+    """The parts of ``minutes(tracks, frames_per_file)``, in order."""
+    return [p for _, p in minutes(tracks, frames_per_file)]
+
+
+def _write_minutes(folder: Path, tracks: Tracks, prefix: str, first_frame: int | None) -> list[str]:
+    files = []
+    for k, part in minutes(tracks, first_frame=first_frame):
+        name = f"{prefix}_{k}_frame.txt"
+        write_tracks(part, folder / name)
+        files.append(name)
+    return files
 
 
 def summarize(tracks: Tracks) -> dict[str, Any]:
@@ -124,14 +140,18 @@ def write_run(
     prefix: str,
     overwrite: bool = False,
     extra_files: dict[str, str] | None = None,
+    ground_truth: tuple[Tracks, dict[int, int]] | None = None,
 ) -> Path:
     """Write a simulated run as an output folder, atomically.
 
     The folder holds ``<prefix>_<k>_frame.txt`` (one per simulated minute, 10 columns),
     ``metadata.json`` (``metadata`` plus counts, tpsim version and file list) and any
-    ``extra_files`` (name -> text, e.g. the resolved scenario). Everything is written into a
-    temporary sibling folder that is renamed into place only when complete, so a crash never
-    leaves a partial output; an existing ``out`` is refused unless ``overwrite``.
+    ``extra_files`` (name -> text, e.g. the resolved scenario). ``ground_truth`` = (exact
+    tracks, observed id -> true id) of an observed run also writes ``ground_truth/`` with the
+    same file names (minutes cut on the exact run's frames, so both line up) and
+    ``ground_truth/id_map.json``. Everything is written into a temporary sibling folder that is
+    renamed into place only when complete, so a crash never leaves a partial output; an
+    existing ``out`` is refused unless ``overwrite``.
     """
     out = Path(out)
     if out.exists() and not overwrite:
@@ -139,11 +159,14 @@ def write_run(
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
     try:
-        files = []
-        for k, part in enumerate(split_minutes(tracks)):
-            name = f"{prefix}_{k}_frame.txt"
-            write_tracks(part, tmp / name)
-            files.append(name)
+        exact = tracks if ground_truth is None else ground_truth[0]
+        first = int(exact.frame.min()) if len(exact) else None
+        files = _write_minutes(tmp, tracks, prefix, first)
+        if ground_truth is not None:
+            (tmp / GROUND_TRUTH_DIR).mkdir()
+            _write_minutes(tmp / GROUND_TRUTH_DIR, exact, prefix, first)
+            id_map = json.dumps({str(k): v for k, v in ground_truth[1].items()}, indent=0) + "\n"
+            write_atomic(tmp / GROUND_TRUTH_DIR / "id_map.json", id_map.encode())
         meta = {**metadata, "tpsim_version": __version__, **summarize(tracks), "files": files}
         write_atomic(tmp / "metadata.json", (json.dumps(meta, indent=2, sort_keys=True) + "\n").encode())
         for name, text in (extra_files or {}).items():
