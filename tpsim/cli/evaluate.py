@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, print_table, require_data, slug, write_result
+from tpsim.cli.options import SEED_MAX
 
 
 def evaluate(
@@ -16,7 +17,7 @@ def evaluate(
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, help="Predicted frames."),
     samples: int = typer.Option(0, min=0, help="Also report best-of-K ADE/FDE from K samples of the predicted distribution."),
-    seed: int = typer.Option(0, help="Seed for --samples."),
+    seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed for --samples."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: <model>_<split>_o<obs>p<pred>]."),
     export: Path = typer.Option(None, help="Also write the predictions in the ApolloScape result layout (a file, or a folder for several sources)."),

@@ -6,12 +6,14 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import DENSITY_MAX, DURATION_MAX, SEED_MAX, number
+
 
 def generate(
     scenario: str | None = typer.Option(None, "--scenario", "-s", help="Scenario name (scenarios/NAME.toml) or path to a .toml file."),
-    duration: float | None = typer.Option(None, "--duration", help="Logged simulated time [s] (default: the scenario's)."),
-    density: float = typer.Option(1.0, "--density", help="Multiply every class's demand by this factor."),
-    seed: int | None = typer.Option(None, "--seed", help="Random seed (default: the scenario's)."),
+    duration: float | None = typer.Option(None, "--duration", callback=number(0.0, DURATION_MAX, lo_open=True), help="Logged simulated time [s] (default: the scenario's)."),
+    density: float = typer.Option(1.0, "--density", callback=number(0.0, DENSITY_MAX, lo_open=True), help="Multiply every class's demand by this factor."),
+    seed: int | None = typer.Option(None, "--seed", min=0, max=SEED_MAX, help="Random seed (default: the scenario's)."),
     out: Path | None = typer.Option(None, "--out", "-o", help="Output folder (default: runs/<scenario>)."),
     net: Path | None = typer.Option(None, "--net", help="A SUMO .net.xml to run with random demand for every permitted class."),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing output folder."),

@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import print_table, slug, write_result
+from tpsim.cli.options import DENSITY_MAX, SEED_MAX, number
 
 
 def plan_eval(
@@ -14,8 +15,8 @@ def plan_eval(
     planner: str = typer.Option("predictive", help="Planner: predictive."),
     predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
-    seed: int = typer.Option(0, help="First episode seed."),
-    density: float = typer.Option(1.0, min=0.0, help="Traffic density factor."),
+    seed: int = typer.Option(0, min=0, max=SEED_MAX, help="First episode seed."),
+    density: float = typer.Option(1.0, callback=number(0.0, DENSITY_MAX), help="Traffic density factor."),
     max_steps: int = typer.Option(None, min=1, help="Cut episodes after this many 0.5 s steps [default: the env's time limit]."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import SEED_MAX
 from tpsim.errors import TpsimError
 
 
@@ -18,7 +19,7 @@ def plot(
     windows: int = typer.Option(4, min=1, help="Windows to draw."),
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, help="Predicted frames."),
-    seed: int = typer.Option(0, help="Picks the windows."),
+    seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Picks the windows."),
 ) -> None:
     """Observed path, ground truth and each model's prediction, coloured by class, on a sample of windows."""
     from tpsim.sweep import plots

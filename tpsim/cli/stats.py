@@ -7,10 +7,12 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import number
+
 
 def stats(
     paths: list[Path] = typer.Argument(..., help="Trajectory files or folders; one column per path."),
-    moving_speed: float = typer.Option(0.5, "--moving-speed", help="[m/s] slower steps are left out of the speed percentiles."),
+    moving_speed: float = typer.Option(0.5, "--moving-speed", callback=number(0.0, 100.0), help="[m/s] slower steps are left out of the speed percentiles."),
     json_out: Path | None = typer.Option(None, "--json", help="Also write the numbers as JSON to this file."),
 ) -> None:
     """Print agents per frame, tracks and track length per class, speeds of moving agents, class shares."""

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import DURATION_MAX, number
+
 
 def sweep(
     config: Path = typer.Option(None, "--config", "-c", help="Sweep TOML (see sweeps/*.toml); flags given here override it."),
@@ -15,7 +17,7 @@ def sweep(
     scenario: list[str] = typer.Option(None, "--scenario", "-s", help="Scenario name or TOML path (repeat for several)."),
     density: str = typer.Option(None, help="Densities, comma-separated (1 = the scenario's own), e.g. 0.5,1,2,4."),
     seeds: int = typer.Option(None, min=1, help="Seeds per (scenario, density): 0 .. N-1."),
-    duration: float = typer.Option(None, help="Simulated seconds per cell [default: the scenario's own]."),
+    duration: float = typer.Option(None, callback=number(0.0, DURATION_MAX, lo_open=True), help="Simulated seconds per cell [default: the scenario's own]."),
     obs: int = typer.Option(None, min=1, help="Observed frames (2 per second) [default: 4]."),
     pred: int = typer.Option(None, min=1, help="Predicted frames [default: 6]."),
     executor: str = typer.Option(None, help="local (process pool, the default) or ray."),

@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, require_data
+from tpsim.cli.options import SEED_MAX, number
 
 
 def train(
@@ -16,18 +17,18 @@ def train(
     epochs: int = typer.Option(10, min=1, help="Training epochs."),
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, help="Predicted frames."),
-    seed: int = typer.Option(0, help="Seed (initialisation, order, augmentation)."),
+    seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed (initialisation, order, augmentation)."),
     batch_size: int = typer.Option(8, min=1, help="Scenes per batch."),
-    lr: float = typer.Option(1e-3, help="Initial learning rate (staircase decay per epoch)."),
+    lr: float = typer.Option(1e-3, callback=number(0.0, 10.0, lo_open=True), help="Initial learning rate (staircase decay per epoch)."),
     max_batches: int = typer.Option(None, min=1, help="Batches per epoch at most (a reproducible budget)."),
-    max_minutes: float = typer.Option(None, help="Stop after this many minutes (at the end of a batch; not reproducible)."),
+    max_minutes: float = typer.Option(None, callback=number(0.0, 1e6, lo_open=True), help="Stop after this many minutes (at the end of a batch; not reproducible)."),
     threads: int = typer.Option(2, min=1, help="CPU threads for torch."),
     full_graph: bool = typer.Option(False, help="Spatial edges between all agents instead of the class-pair radius (TP family)."),
     scene_frame: bool = typer.Option(False, help="The paper's scene-frame inputs instead of each agent's own frame."),
     paper_loss: bool = typer.Option(False, help="The paper's loss: Gaussian NLL on means and sigmas alike."),
     shared_base: bool = typer.Option(True, help="TP family: per-class weights as a shared base plus class offsets "
                                      "(--no-shared-base: independent weights per class)."),
-    ema: float = typer.Option(None, help="Keep an exponential moving average of the weights with this decay "
+    ema: float = typer.Option(None, callback=number(0.0, 1.0, lo_open=True), help="Keep an exponential moving average of the weights with this decay "
                               "(e.g. 0.99) and validate and save the average."),
     out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
     resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
