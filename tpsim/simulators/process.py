@@ -8,7 +8,10 @@ way the worker can die into an exception in the caller:
 - ``fn`` raises: the same exception is raised here (re-created from its class and message if
   it cannot be pickled), with the worker's traceback text attached as ``__cause__``;
 - the worker dies (segfault, abort, ``os._exit``, killed): ``SimulationCrashed``;
-- it runs past ``timeout``: the worker is killed and ``SimulationCrashed`` is raised.
+- it runs past ``timeout``: the worker is killed and ``SimulationCrashed`` is raised;
+- the caller is interrupted (Ctrl-C) or killed: the worker stops too (``tpsim.simulators.lifetime``).
+
+Whatever the ending, the worker's scratch folders (``lifetime.scratch_dir``) are removed.
 
 The worker can report progress: when ``progress`` is given, ``fn`` receives a keyword argument
 ``report(advance: float)`` and the caller shows a tqdm bar.
@@ -17,6 +20,7 @@ The worker can report progress: when ``progress`` is given, ``fn`` receives a ke
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import pickle
 import queue
 import signal
@@ -27,6 +31,13 @@ from dataclasses import dataclass
 from typing import Any
 
 from tpsim.errors import TpsimError
+from tpsim.simulators.lifetime import (
+    EXIT_STOPPED,
+    WorkerStopped,
+    spawning_workers,
+    stop_process,
+    tie_to_parent,
+)
 
 _POLL = 0.1  # [s] how often the caller checks that the worker is still alive
 
@@ -51,11 +62,14 @@ class Progress:
     unit: str = "it"
 
 
-def _worker(fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool) -> None:
+def _worker(fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool, parent: int) -> None:
+    tie_to_parent(parent)
     if with_report:
         kwargs = {**kwargs, "report": lambda advance: q.put(("progress", float(advance)))}
     try:
         result = fn(*args, **kwargs)
+    except WorkerStopped:  # the caller stopped us or died: nobody to report to
+        os._exit(EXIT_STOPPED)
     except BaseException as exc:  # everything goes back to the caller, nothing is swallowed
         tb = traceback.format_exc()
         try:
@@ -98,15 +112,16 @@ def run_in_process(
     """
     ctx = mp.get_context("spawn")
     q = ctx.Queue()
-    proc = ctx.Process(target=_worker, args=(fn, args, kwargs, q, progress is not None), daemon=True)
+    proc = ctx.Process(target=_worker, args=(fn, args, kwargs, q, progress is not None, os.getpid()), daemon=True)
     bar = None
     if progress is not None and show_progress:
         from tqdm import tqdm
 
         bar = tqdm(total=progress.total, desc=progress.desc, unit=progress.unit, leave=False)
     start = time.monotonic()
-    proc.start()
     try:
+        with spawning_workers():
+            proc.start()
         while True:
             try:
                 msg = q.get(timeout=_POLL)
@@ -122,8 +137,7 @@ def run_in_process(
                             "(a crash inside the simulator; no output was written)"
                         ) from None
                 elif timeout is not None and time.monotonic() - start > timeout:
-                    proc.kill()
-                    proc.join()
+                    stop_process(proc, grace=0.0)
                     raise SimulationCrashed(f"{what} worker timed out after {timeout:g} s and was killed") from None
                 else:
                     continue
@@ -149,7 +163,5 @@ def run_in_process(
     finally:
         if bar is not None:
             bar.close()
-        if proc.is_alive():
-            proc.kill()
-            proc.join()
+        stop_process(proc)  # a no-op for a worker that has returned, apart from its scratch folders
         q.close()

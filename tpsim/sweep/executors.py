@@ -18,29 +18,43 @@ Progress = Callable[[dict[str, Any]], None]
 def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = None) -> list[dict[str, Any]]:
     """Run ``tasks`` in a ``ProcessPoolExecutor`` of ``workers`` spawned processes.
 
-    Spawn, not fork: a forked child would inherit the parent's threads and simulator state.
-    On the first failure the queued tasks are cancelled (running ones finish: their cells are
-    written atomically either way) and the error is raised.
+    Spawn, not fork: a forked child would inherit the parent's threads and simulator state. The
+    workers are tied to this process (``tpsim.simulators.lifetime``): they ignore Ctrl-C and stop
+    when it dies. On the first failure, or an interruption, the queued tasks are cancelled and
+    the running ones are stopped (their partial cells are removed; complete cells stay cached),
+    then the error is raised.
     """
     import multiprocessing
+    import os
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    from tpsim.simulators.lifetime import (
+        call_until_stopped,
+        spawning_workers,
+        stop_process,
+        tie_to_parent,
+    )
 
     ctx = multiprocessing.get_context("spawn")
     results: list[dict[str, Any] | None] = [None] * len(tasks)
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        futures = {pool.submit(run_task, t): i for i, t in enumerate(tasks)}
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=tie_to_parent, initargs=(os.getpid(),))
+    try:
+        with spawning_workers():  # the pool starts its processes on submit
+            futures = {pool.submit(call_until_stopped, run_task, t): i for i, t in enumerate(tasks)}
         pending = set(futures)
-        try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for f in done:
-                    results[futures[f]] = f.result()  # raises the task's error
-                    if on_done is not None:
-                        on_done(results[futures[f]])
-        except BaseException:
-            for f in pending:
-                f.cancel()
-            raise
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for f in done:
+                results[futures[f]] = f.result()  # raises the task's error
+                if on_done is not None:
+                    on_done(results[futures[f]])
+    except BaseException:
+        processes = list(getattr(pool, "_processes", {}).values())  # the executor has no public handle
+        pool.shutdown(wait=False, cancel_futures=True)
+        for proc in processes:
+            stop_process(proc)
+        raise
+    pool.shutdown(wait=True)
     return results  # type: ignore[return-value]
 
 

@@ -9,7 +9,6 @@ subscriptions are made once per agent, when it is first seen at a logged frame.
 from __future__ import annotations
 
 import math
-import tempfile
 import time
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
@@ -20,6 +19,7 @@ import numpy as np
 
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
+from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
 from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
 from tpsim.simulators.sumo.demand import write_demand
@@ -128,7 +128,7 @@ def simulate(
     total_steps = warm_steps + (n_frames - 1) * spf
     steps_per_second = round(1.0 / scen.step_length)
     recorder = TrackRecorder()
-    with tempfile.TemporaryDirectory(prefix="tpsim-sumo-") as tmp:
+    with scratch_dir("sumo") as tmp:
         folder = Path(tmp)
         info = write_demand(scen, Path(net_path), folder, density=density, source=source)
         stats_file = folder / "statistics.xml"

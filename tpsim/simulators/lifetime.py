@@ -1,0 +1,137 @@
+"""Worker processes live no longer than their parent and leave no scratch folder behind.
+
+A worker calls ``tie_to_parent(parent_pid)`` first. From then on:
+
+- SIGINT is ignored: Ctrl-C reaches the whole process group, and the parent alone decides what
+  happens (it stops its workers, cleans up and exits 130);
+- SIGTERM raises ``WorkerStopped`` in the worker's main thread, so every ``finally`` runs
+  (libsumo is closed, scratch and partial folders are removed) before ``call_until_stopped``
+  leaves with ``os._exit``;
+- when the parent dies, even by SIGKILL, the worker gets that SIGTERM: from the kernel on Linux
+  (``prctl(PR_SET_PDEATHSIG)``), and on every platform from a watchdog thread that notices the
+  re-parenting (``os.getppid()`` changes).
+
+Scratch folders are named ``tpsim-<kind>-<pid>-*`` after the worker that owns them, so the parent
+removes what a worker that died without cleaning up (segfault, SIGKILL, timeout) left behind.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+import shutil
+import signal
+import sys
+import tempfile
+import threading
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from types import FrameType
+from typing import Any, TypeVar
+
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
+_WATCH_INTERVAL = 0.5  # [s] how often the watchdog checks the parent
+_GRACE = 10.0  # [s] the watchdog waits this long for a clean stop before leaving anyway
+EXIT_STOPPED = 128 + signal.SIGTERM
+
+T = TypeVar("T")
+
+
+class WorkerStopped(BaseException):
+    """The worker was told to stop (SIGTERM) or its parent died; not an error of the task."""
+
+
+def _stop(signum: int, frame: FrameType | None) -> None:
+    raise WorkerStopped()
+
+
+def _set_parent_death_signal(sig: int) -> bool:
+    """Ask Linux to send ``sig`` when the parent dies; False where that is not available."""
+    if not sys.platform.startswith("linux"):
+        return False
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        return libc.prctl(_PR_SET_PDEATHSIG, int(sig), 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
+
+
+def _watch(parent_pid: int) -> None:
+    while os.getppid() == parent_pid:
+        time.sleep(_WATCH_INTERVAL)
+    os.kill(os.getpid(), signal.SIGTERM)
+    time.sleep(_GRACE)
+    os._exit(EXIT_STOPPED)
+
+
+def tie_to_parent(parent_pid: int) -> None:
+    """Make this (worker) process stop when ``parent_pid`` dies or sends SIGTERM (see the module docstring)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _stop)
+    _set_parent_death_signal(signal.SIGTERM)
+    if os.getppid() != parent_pid:  # the parent died before the death signal was armed
+        os._exit(EXIT_STOPPED)
+    threading.Thread(target=_watch, args=(parent_pid,), name="tpsim-parent-watchdog", daemon=True).start()
+
+
+def call_until_stopped(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
+    """``fn(*args, **kwargs)``; a ``WorkerStopped`` ends the process quietly once ``finally`` blocks ran.
+
+    Executors (``ProcessPoolExecutor``) catch every exception of a task and send it back; a stopped
+    worker must not report anything, nor take its next task.
+    """
+    try:
+        return fn(*args, **kwargs)
+    except WorkerStopped:
+        sys.stderr.flush()
+        os._exit(EXIT_STOPPED)
+
+
+@contextlib.contextmanager
+def spawning_workers() -> Iterator[None]:
+    """Around ``Process.start()``: children start with SIGINT ignored (a disposition they inherit).
+
+    Without it a Ctrl-C that lands while a spawned child is still importing prints its traceback.
+    Only the main thread may change signal handlers; elsewhere this does nothing.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def scratch_dir(kind: str) -> tempfile.TemporaryDirectory[str]:
+    """A temporary folder ``tpsim-<kind>-<pid>-*`` owned by this process (see ``remove_scratch``)."""
+    return tempfile.TemporaryDirectory(prefix=f"tpsim-{kind}-{os.getpid()}-")
+
+
+def remove_scratch(pid: int) -> int:
+    """Delete the scratch folders of process ``pid`` (which must have exited); returns how many."""
+    pattern = re.compile(rf"tpsim-[a-z]+-{pid}-.+")
+    removed = 0
+    for path in Path(tempfile.gettempdir()).glob(f"tpsim-*-{pid}-*"):
+        if pattern.fullmatch(path.name) and path.is_dir():
+            shutil.rmtree(path, ignore_errors=True)
+            removed += 1
+    return removed
+
+
+def stop_process(proc: Any, grace: float = 5.0) -> None:
+    """SIGTERM a ``multiprocessing.Process``, SIGKILL it after ``grace`` [s], then remove its scratch folders."""
+    if proc.pid is None:
+        return
+    if proc.is_alive():
+        proc.terminate()
+        proc.join(grace)
+    if proc.is_alive():
+        proc.kill()
+    proc.join()
+    remove_scratch(proc.pid)
