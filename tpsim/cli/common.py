@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import re
 from pathlib import Path
 from typing import Any
@@ -31,13 +30,24 @@ def slug(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-") or "run"
 
 
+def file_name(name: str, option: str = "--name") -> str:
+    """``name`` if it is a plain file name (no folder part, not hidden, not ``.``/``..``), else a TpsimError."""
+    if not name or name in (".", "..") or name.startswith(".") or "/" in name or "\\" in name or "\0" in name:
+        raise TpsimError(f"{option} {name!r}: must be a file name, without a folder (use --out for the folder)")
+    return name
+
+
 def write_result(out_dir: Path, name: str, data: dict[str, Any], markdown: str) -> tuple[Path, Path]:
-    """Write ``<out_dir>/<name>.json`` and ``.md`` atomically."""
+    """Write ``<out_dir>/<name>.json`` (strict JSON) and ``.md`` atomically; ``name`` is a file name only."""
+    file_name(name)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise TpsimError(f"{out_dir}: is a file, not a folder")
     from tpsim.format.io import write_atomic
+    from tpsim.format.jsonio import to_json
 
     out_dir.mkdir(parents=True, exist_ok=True)
     j, m = out_dir / f"{name}.json", out_dir / f"{name}.md"
-    write_atomic(j, (json.dumps(data, indent=2, sort_keys=True) + "\n").encode())
+    write_atomic(j, to_json(data).encode())
     write_atomic(m, markdown.encode())
     return j, m
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import default_data, print_table, require_data, slug, write_result
+from tpsim.cli.common import default_data, file_name, print_table, require_data, slug, write_result
 from tpsim.cli.options import SEED_MAX
 
 
@@ -27,10 +27,12 @@ def evaluate(
     from tpsim.datasets.splits import load_split
     from tpsim.datasets.windows import cut_windows
     from tpsim.errors import TpsimError
-    from tpsim.format.io import write_tracks
+    from tpsim.format.io import check_writable, write_tracks
     from tpsim.metrics.evaluation import evaluate_windows, predictions_to_tracks
     from tpsim.models.registry import make_predictor
 
+    if name is not None:
+        file_name(name)
     data = require_data(data or default_data())
     predictor = make_predictor(model, obs, pred)
     tracks = load_split(data, split)
@@ -49,15 +51,20 @@ def evaluate(
         d = report.to_dict()
         typer.echo(f"best of {samples}: WSADE {d['best_of_wsade'] or float('nan'):.3f} m  WSFDE {d['best_of_wsfde'] or float('nan'):.3f} m")
     name = name or slug(f"{report.model}_{split}_o{obs}p{pred}")
-    j, m = write_result(out, name, report.to_dict(), report.to_markdown())
-    typer.echo(f"wrote {j} and {m}")
+    exports = []
     if export is not None:
         parts = predictions_to_tracks(windows, collected)
         if len(parts) == 1 and export.suffix:
-            write_tracks(parts[0], export, layout="result")
+            exports = [(parts[0], export)]
         else:
-            for part in parts:
-                write_tracks(part, export / f"{Path(part.source).name.removesuffix('.gz').removesuffix('.txt')}_pred.txt", layout="result")
+            exports = [(p, export / f"{Path(p.source).name.removesuffix('.gz').removesuffix('.txt')}_pred.txt") for p in parts]
+        for part, path in exports:  # refuse before writing anything: no file that validate would reject
+            check_writable(part, path, layout="result")
+    j, m = write_result(out, name, report.to_dict(), report.to_markdown())
+    typer.echo(f"wrote {j} and {m}")
+    for part, path in exports:
+        write_tracks(part, path, layout="result")
+    if exports:
         typer.echo(f"wrote predictions to {export}")
 
 

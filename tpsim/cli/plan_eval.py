@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import print_table, slug, write_result
+from tpsim.cli.common import file_name, print_table, slug, write_result
 from tpsim.cli.options import DENSITY_MAX, SEED_MAX, number
 
 
@@ -29,6 +29,8 @@ def plan_eval(
     from tpsim.errors import TpsimError
     from tpsim.planning.closed_loop import episode_dicts, evaluate
 
+    if name is not None:
+        file_name(name)
     if env not in gym.registry:
         raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import typer
@@ -22,7 +21,8 @@ def stats(
 
     from tpsim.datasets.stats import compute_stats, stats_rows
     from tpsim.errors import TpsimError
-    from tpsim.format.io import read_folder, write_atomic
+    from tpsim.format.io import read_folder
+    from tpsim.format.jsonio import write_json
 
     results = {}
     for p in paths:
@@ -43,7 +43,7 @@ def stats(
     if json_out is not None:
         data = {k: v.to_dict() for k, v in results.items()}
         json_out.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(json_out, (json.dumps(data, indent=2, sort_keys=True) + "\n").encode())
+        write_json(json_out, data)
 
 
 def register(app: typer.Typer) -> None:

@@ -17,7 +17,7 @@ def validate(paths: list[Path] = typer.Argument(..., help="Trajectory files or f
     for err in errors[:-1]:
         typer.echo(f"tpsim: error: {err}", err=True)
     if errors:
-        raise TpsimError(f"{errors[-1]}" + (f" ({len(errors)} of {count} files invalid)" if count > 1 else ""))
+        raise TpsimError(f"{errors[-1]}" + (f" ({len(errors)} problems in {count} files)" if len(errors) > 1 or count > 1 else ""))
     typer.echo(f"{count} file{'s' if count != 1 else ''} valid")
 
 

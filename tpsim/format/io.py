@@ -7,6 +7,7 @@ import io
 import math
 import os
 import tempfile
+import zlib
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
@@ -21,6 +22,9 @@ FULL_COLUMNS = (
 )
 RESULT_COLUMNS = FULL_COLUMNS[:5]  # the test and result layout
 _VALID_TYPES = {int(t) for t in AgentType}
+MAX_ID = 2**32 - 1  # frame_id and object_id: exact in float64, and what every reader of the format handles
+MAX_ABS = 1e7  # [m] (and rad) bound on every float column: 10,000 km is beyond any real scene
+_FLOAT_NAMES = ("x", "y", "z", "length", "width", "height", "heading")
 
 
 def _read_text(path: Path) -> str:
@@ -31,7 +35,7 @@ def _read_text(path: Path) -> str:
         return path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise FormatError(str(path), 0, "no such file") from None
-    except (UnicodeDecodeError, OSError, EOFError) as exc:
+    except (UnicodeDecodeError, OSError, EOFError, zlib.error) as exc:  # zlib.error: corrupt deflate data
         raise FormatError(str(path), 0, f"cannot read: {exc}") from None
 
 
@@ -40,8 +44,9 @@ def read_tracks(path: str | os.PathLike[str]) -> Tracks:
 
     Accepts the 10-column layout and the 5-column test/result layout; blank lines are
     skipped. Raises ``FormatError`` (``FILE:LINE: what is wrong``) on a wrong column count, a
-    non-numeric, NaN or infinite field, a non-integer id, an unknown object type, a repeated
-    (frame, object) pair or frame ids going backwards.
+    non-numeric, NaN or infinite field, a float beyond ``MAX_ABS``, a non-integer, negative or
+    too large (> ``MAX_ID``) id, an unknown object type, a repeated (frame, object) pair or
+    frame ids going backwards; an unreadable (e.g. corrupt gzip) file too.
     """
     path = Path(path)
     text = _read_text(path)
@@ -91,19 +96,31 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
         row = bad[0]
         col = int(np.nonzero((ints[row] != np.round(ints[row])) | (np.r_[ints[row, :2], 0] < 0))[0][0])
         raise FormatError(src, line_numbers()[row], f"{FULL_COLUMNS[col]} must be a non-negative integer, found {values[row, col]:g}")
+    bad = np.nonzero((ints[:, :2] > MAX_ID).any(axis=1))[0]
+    if len(bad):
+        row = bad[0]
+        col = int(np.nonzero(ints[row, :2] > MAX_ID)[0][0])
+        raise FormatError(src, line_numbers()[row], f"{FULL_COLUMNS[col]} {values[row, col]:.0f} is beyond the supported bound {MAX_ID} (2^32 - 1)")
+    bad = np.nonzero(~np.isin(ints[:, 2], sorted(_VALID_TYPES)))[0]
+    if len(bad):
+        raise FormatError(src, line_numbers()[bad[0]], f"object_type {values[bad[0], 2]:g} is unknown (expected 1-5)")
+    floats = values[:, 3:]
+    bad = np.nonzero((np.abs(floats) > MAX_ABS).any(axis=1))[0]
+    if len(bad):
+        row = bad[0]
+        col = 3 + int(np.nonzero(np.abs(floats[row]) > MAX_ABS)[0][0])
+        names = FULL_COLUMNS if values.shape[1] == 10 else RESULT_COLUMNS
+        raise FormatError(src, line_numbers()[row], f"{names[col]} {values[row, col]:g} is beyond the bound of +-{MAX_ABS:g}")
     frame = values[:, 0].astype(np.int64)
     oid = values[:, 1].astype(np.int64)
     otype = values[:, 2].astype(np.int64)
-    bad = np.nonzero(~np.isin(otype, list(_VALID_TYPES)))[0]
-    if len(bad):
-        raise FormatError(src, line_numbers()[bad[0]], f"object_type {otype[bad[0]]} is unknown (expected 1-5)")
     back = np.nonzero(np.diff(frame) < 0)[0]
     if len(back):
         r = back[0] + 1
         raise FormatError(src, line_numbers()[r], f"frame_id {frame[r]} goes backwards (previous line has {frame[r - 1]})")
-    key = frame * (1 << 32) + oid
-    order = np.argsort(key, kind="stable")
-    dup = np.nonzero(np.diff(key[order]) == 0)[0]
+    order = np.lexsort((oid, frame))  # stable; no packed key, which would overflow for large ids
+    same = (np.diff(frame[order]) == 0) & (np.diff(oid[order]) == 0)
+    dup = np.nonzero(same)[0]
     if len(dup):
         first, second = sorted((order[dup[0]], order[dup[0] + 1]))
         linenos = line_numbers()
@@ -115,6 +132,28 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
     if values.shape[1] == 10:
         cols.update(z=values[:, 5], length=values[:, 6], width=values[:, 7], height=values[:, 8], heading=values[:, 9])
     return Tracks.from_columns(**cols, source=src)
+
+
+def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "full") -> None:
+    """Raise ``FormatError`` naming ``path`` if ``tracks`` hold a row that ``read_tracks`` would refuse.
+
+    Writers call it before writing, so tpsim never writes a file its own validate rejects.
+    """
+    names = ("x", "y") if layout == "result" else _FLOAT_NAMES
+    for name in names:
+        col = getattr(tracks, name)
+        bad = np.nonzero(~np.isfinite(col) | (np.abs(col) > MAX_ABS))[0]
+        if len(bad):
+            r = bad[0]
+            raise FormatError(
+                str(path), 0,
+                f"not written: row {r + 1} (frame {tracks.frame[r]}, object {tracks.object_id[r]}) has {name} = "
+                f"{col[r]:g}, not finite or beyond +-{MAX_ABS:g}",
+            )
+    for name in ("frame", "object_id"):
+        col = getattr(tracks, name)
+        if len(col) and (col.min() < 0 or col.max() > MAX_ID):
+            raise FormatError(str(path), 0, f"not written: {name} outside 0..{MAX_ID}")
 
 
 def find_track_files(path: str | os.PathLike[str]) -> list[Path]:
@@ -152,9 +191,11 @@ def write_tracks(
     """Write ``tracks`` atomically (temporary file, then rename); ``.gz`` paths are gzipped.
 
     Floats are written with ``decimals`` places (1 mm by default, the real data's precision),
-    so ``read_tracks(write_tracks(t))`` equals ``t`` rounded to that grid.
+    so ``read_tracks(write_tracks(t))`` equals ``t`` rounded to that grid. Tracks that
+    ``read_tracks`` would refuse (non-finite or out-of-bound values) raise ``FormatError``.
     """
     path = Path(path)
+    check_writable(tracks, path, layout)
     path.parent.mkdir(parents=True, exist_ok=True)
     data = format_tracks(tracks, layout, decimals).encode()
     if path.suffix == ".gz":
@@ -185,6 +226,8 @@ def validate_paths(paths: Iterable[str | os.PathLike[str]]) -> tuple[int, list[F
         except FormatError as exc:
             errors.append(exc)
             continue
+        if not files:
+            errors.append(FormatError(str(p), 0, "no trajectory files (*.txt, *.txt.gz) in this folder"))
         for f in files:
             count += 1
             try:

@@ -19,6 +19,7 @@ import torch
 
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import finite_or_none
 from tpsim.models.core import StepModel
 from tpsim.models.graph import CLASS_MAP
 
@@ -44,7 +45,7 @@ def save_checkpoint(path: str | os.PathLike[str], model: StepModel, header: dict
         v = v.detach().contiguous()
         tensors[k] = v.half() if half and v.is_floating_point() else v
     header = {**header, "dtype": "float16" if half else "float32"}
-    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(header, sort_keys=True)}))
+    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(finite_or_none(header), sort_keys=True, allow_nan=False)}))
 
 
 def save_tensors(path: str | os.PathLike[str], tensors: dict[str, torch.Tensor], meta: dict[str, Any]) -> None:
@@ -52,7 +53,7 @@ def save_tensors(path: str | os.PathLike[str], tensors: dict[str, torch.Tensor],
     from safetensors.torch import save
 
     tensors = {k: v.detach().contiguous() for k, v in tensors.items()}
-    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(meta, sort_keys=True)}))
+    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(finite_or_none(meta), sort_keys=True, allow_nan=False)}))
 
 
 def read_tensors(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:

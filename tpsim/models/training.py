@@ -7,7 +7,6 @@ e])``, so a run resumed at an epoch boundary continues exactly as an uninterrupt
 
 from __future__ import annotations
 
-import json
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -20,7 +19,7 @@ import torch
 
 from tpsim.datasets.windows import Window, cut_windows
 from tpsim.errors import TpsimError
-from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import CATEGORY_NAMES, Tracks, category_of
 from tpsim.models.checkpoint import (
     load_model,
@@ -274,7 +273,7 @@ def train(
             average.module.load_state_dict(load_model(last_ema)[0].state_dict())
             average.n_averaged.fill_(1)  # the next update averages instead of copying
     scored = model if average is None else average.module
-    write_atomic(out / "config.json", (json.dumps(asdict(cfg), indent=2, sort_keys=True) + "\n").encode())
+    write_json(out / "config.json", asdict(cfg))
     model.train()
     t0 = time.monotonic()
     n_batches = math.ceil(len(train_w) / cfg.batch_size)
@@ -342,7 +341,7 @@ def train(
             save_checkpoint(last_ema, scored, header)
         tensors, meta = _optim_tensors(opt)
         save_tensors(last_opt, tensors, meta)
-        write_atomic(out / "log.json", (json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n").encode())
+        write_json(out / "log.json", summary)
         if stopped:
             summary["stopped_early"] = f"max_minutes {cfg.max_minutes} reached in epoch {epoch + 1}"
             log(summary["stopped_early"])

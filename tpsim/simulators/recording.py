@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import tempfile
@@ -15,6 +14,7 @@ import numpy as np
 from tpsim import __version__
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic, write_tracks
+from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import CATEGORY_NAMES, FPS, Tracks, category_of
 
 FRAMES_PER_FILE = 60 * FPS  # one file per simulated minute, like the ApolloScape files
@@ -145,7 +145,7 @@ def write_run(
             write_tracks(part, tmp / name)
             files.append(name)
         meta = {**metadata, "tpsim_version": __version__, **summarize(tracks), "files": files}
-        write_atomic(tmp / "metadata.json", (json.dumps(meta, indent=2, sort_keys=True) + "\n").encode())
+        write_json(tmp / "metadata.json", meta)
         for name, text in (extra_files or {}).items():
             write_atomic(tmp / name, text.encode())
         if out.exists():

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import math
 from collections.abc import Sequence
 from pathlib import Path
@@ -17,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import to_json
 from tpsim.sweep.config import Sweep
 
 COLUMNS = (
@@ -81,7 +81,7 @@ def table_csv(rows: Sequence[dict[str, Any]]) -> str:
 
 
 def write_json(path: Path, data: Any) -> None:
-    write_atomic(path, (json.dumps(data, indent=1, sort_keys=True) + "\n").encode())
+    write_atomic(path, to_json(data, indent=1).encode())
 
 
 def write_tables(out: Path, rows: list[dict[str, Any]], det: list[dict[str, Any]]) -> list[Path]:
