@@ -81,6 +81,10 @@ def read_tensors(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str
 
 
 def _read_pt(path: Path) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
+    import zipfile
+
+    if not zipfile.is_zipfile(path):
+        raise TpsimError(f"{path}: not a PyTorch checkpoint (torch.save writes a zip archive; this file is not one)")
     try:
         obj = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
@@ -89,8 +93,10 @@ def _read_pt(path: Path) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
             f"{path}: refused: the checkpoint carries a pickle payload that weights_only loading does not "
             f"allow ({first}); only tensors and plain containers are accepted"
         ) from None
-    except (RuntimeError, EOFError, OSError) as exc:
-        raise TpsimError(f"{path}: cannot read checkpoint ({exc})") from None
+    except (RuntimeError, EOFError, OSError, ValueError, AttributeError, TypeError, IndexError) as exc:
+        # plain text, a truncated archive, a foreign format: torch's message, on one line
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise TpsimError(f"{path}: cannot read checkpoint ({first})") from None
     if not isinstance(obj, dict) or not isinstance(obj.get("header"), str) or not isinstance(obj.get("state_dict"), dict):
         raise TpsimError(f"{path}: a .pt checkpoint must hold {{'header': json string, 'state_dict': tensors}}")
     try:
@@ -106,20 +112,27 @@ LEGACY_OPTIONS = {"agent_frame": False, "correction_scale": 0.1, "shared_base": 
 
 
 def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]:
-    """Rebuild the model of a checkpoint (float32, eval mode) and return it with its header."""
+    """Rebuild the model of a checkpoint (float32, eval mode) and return it with its header.
+
+    The header and tensors are checked against ``tpsim.models.header``'s schema first, and the
+    model's shapes against the tensors on the meta device, so nothing is allocated for a bad file.
+    """
+    from tpsim.models.header import check_header, check_shapes, check_tensors
     from tpsim.models.zoo import build_model, hparam_names
 
     header, tensors = read_tensors(path)
-    if header.get("format") != FORMAT:
-        raise TpsimError(f"{path}: unsupported checkpoint format {header.get('format')!r} (expected {FORMAT})")
-    kind = str(header.get("kind"))
+    header = check_header(str(path), header)
+    tensors = check_tensors(str(path), tensors, header.get("dtype"))
+    kind = header["kind"]
     known = hparam_names(kind)
     legacy = {k: v for k, v in LEGACY_OPTIONS.items() if k in known}
-    model = build_model(kind, {**legacy, **(header.get("hparams") or {})})
-    state = {k: v.float() if v.is_floating_point() else v for k, v in tensors.items()}
+    hparams = {**legacy, **(header.get("hparams") or {})}
+    check_shapes(str(path), kind, hparams, tensors)
+    model = build_model(kind, hparams)
+    state = {k: v.float() for k, v in tensors.items()}
     try:
         model.load_state_dict(state, strict=True)
     except RuntimeError as exc:
-        raise TpsimError(f"{path}: weights do not match model {header.get('kind')!r}: {str(exc).splitlines()[0]}") from None
+        raise TpsimError(f"{path}: weights do not match model {kind!r}: {str(exc).splitlines()[0]}") from None
     model.eval()
     return model, header

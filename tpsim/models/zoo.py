@@ -38,6 +38,13 @@ def hparam_names(kind: str) -> set[str]:
     return set(_family(kind)[0].__dataclass_fields__)
 
 
+def hparam_defaults(kind: str) -> dict[str, Any]:
+    """The hyper-parameters of ``kind`` with their default values (their types are the schema)."""
+    from dataclasses import MISSING, fields
+
+    return {f.name: f.default for f in fields(_family(kind)[0]) if f.default is not MISSING}
+
+
 def build_model(kind: str, hparams: dict[str, Any] | None = None) -> StepModel:
     """A fresh model of ``kind`` (one of ``KINDS``); ``hparams`` override the defaults."""
     config_cls, model_cls, fixed = _family(kind)
