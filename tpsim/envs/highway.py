@@ -25,6 +25,7 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from tpsim.envs.ego import ego_observation, ego_reward, ego_space
 from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
+from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT, AgentType
 from tpsim.simulators.highway.scenarios import HwHighwayEnv, HwIntersectionEnv, road_users, scaled
 
@@ -90,10 +91,17 @@ class EgoAccelMixin:
         self._collided, self._other, self._arrived = False, -1, False
         self._route_length = self._route_total()
         self._ped_hits = set(self.road.collision_pairs["vehicle_pedestrian"])
+        self._ready = True
         return self._ego_obs(), self._ego_info(0.0)
 
+    def close(self) -> None:
+        self._ready = False
+        super().close()  # type: ignore[misc]
+
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
-        a = action_to_accel(action)
+        if not getattr(self, "_ready", False):
+            raise TpsimError(f"{type(self).__name__}: step() needs reset() first (the env is new or closed)")
+        a = action_to_accel(action)  # before anything moves: a bad action leaves the env as it was
         ego = self.vehicle
         ego.commanded_accel = a
         before = np.array(ego.position, dtype=np.float64)

@@ -24,8 +24,21 @@ A_MAX = 3.0  # [m/s^2] full throttle
 
 
 def action_to_accel(action: np.ndarray | float) -> float:
-    """Acceleration [m/s^2] of a normalised action ``u`` in ``[-1, 1]`` (shape ``[1]`` or scalar)."""
-    u = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0], -1.0, 1.0))
+    """Acceleration [m/s^2] of a normalised action ``u`` in ``[-1, 1]`` (shape ``[1]`` or scalar).
+
+    Values outside ``[-1, 1]`` are clipped (what a policy's Gaussian samples need); a non-finite
+    or non-numeric action, or one of another shape, is a ``ValueError`` that says so.
+    """
+    try:
+        a = np.asarray(action, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"action must be a number or an array of shape (1,), got {action!r}") from None
+    if a.shape not in ((), (1,)):
+        raise ValueError(f"action must have shape (1,) (the action space is Box(-1, 1, (1,))), got shape {a.shape}")
+    u = float(a.reshape(-1)[0])
+    if not np.isfinite(u):
+        raise ValueError(f"action must be finite, got {u}")
+    u = float(np.clip(u, -1.0, 1.0))
     return u * (-A_MIN if u < 0 else A_MAX)
 
 

@@ -321,9 +321,9 @@ class CrossroadEnv(gym.Env):
         import libsumo
 
         if not self._started or _ACTIVE is not self:
-            raise TpsimError("Crossroad: call reset() before step()")
+            raise TpsimError("Crossroad: step() needs reset() first (the env is new or closed)")
         c = self.config
-        a = action_to_accel(action)
+        a = action_to_accel(action)  # before anything moves: a bad action leaves the env as it was
         s_before = self._s
         done = self._collided or self._arrived
         v = float(self._last_users.ego_speed) if self._last_users else 0.0
