@@ -28,7 +28,8 @@ def test_generated_once_then_reused(tmp_path: Path) -> None:
     cells = tmp_path / "out" / "cells"
     folder, reused = ensure_cell(CELL, cells, fake_generate)
     assert not reused and folder == cells / CELL.name
-    assert json.loads((folder / "cell.json").read_text()) == CELL.key()
+    record = json.loads((folder / "cell.json").read_text())
+    assert record["key"] == CELL.key() and set(record["sha256"]) == {"metadata.json", "fakecross_0_frame.txt"}
     folder2, reused2 = ensure_cell(CELL, cells, fake_generate)
     assert reused2 and folder2 == folder
     assert calls(tmp_path / "out") == [CELL.name]
@@ -87,3 +88,42 @@ def test_generator_code_change_invalidates(tmp_path: Path, monkeypatch: pytest.M
     assert not cached_cell(folder, CELL)
     _, reused = ensure_cell(CELL, cells, fake_generate)
     assert not reused and cached_cell(folder, CELL)
+
+
+def _cut_at_line(path: Path) -> None:
+    lines = path.read_text().splitlines(keepends=True)
+    path.write_text("".join(lines[: len(lines) // 2]))
+
+
+def _cut_mid_line(path: Path) -> None:
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2 + 3])
+
+
+def _append_row(path: Path) -> None:
+    path.write_text(path.read_text() + "99 1 1 0.000 0.000 0.000 4.000 2.000 1.500 0.000\n")
+
+
+def _emptied(path: Path) -> None:
+    path.write_text("")
+
+
+@pytest.mark.parametrize("damage", [_cut_at_line, _cut_mid_line, _append_row, _emptied, Path.unlink])
+def test_damaged_cell_file_is_regenerated_to_the_same_bytes(tmp_path: Path, damage) -> None:
+    cells = tmp_path / "out" / "cells"
+    folder, _ = ensure_cell(CELL, cells, fake_generate)
+    data_file = folder / "fakecross_0_frame.txt"
+    original = data_file.read_bytes()
+    assert len(original.splitlines()) >= 2, "the fixture must have lines to cut"
+    damage(data_file)
+    assert not cached_cell(folder, CELL)
+    _, reused = ensure_cell(CELL, cells, fake_generate)
+    assert not reused and data_file.read_bytes() == original and cached_cell(folder, CELL)
+
+
+def test_cell_without_recorded_checksums_is_not_trusted(tmp_path: Path) -> None:
+    """A cell.json from before checksums were recorded (the bare key) is regenerated."""
+    cells = tmp_path / "out" / "cells"
+    folder, _ = ensure_cell(CELL, cells, fake_generate)
+    (folder / "cell.json").write_text(json.dumps(CELL.key()))
+    assert not cached_cell(folder, CELL)

@@ -1,7 +1,10 @@
 """Sweep cells: one (scenario, density, seed) each, generated once and cached on disk.
 
 A cell's folder ``<out>/cells/<scenario>_d<density>_s<seed>/`` is the generator's output
-(``<scenario>_<k>_frame.txt`` + ``metadata.json``) plus ``cell.json``, the cell's cache key.
+(``<scenario>_<k>_frame.txt`` + ``metadata.json``) plus ``cell.json``: the cell's cache key and
+the SHA-256 of every file, recorded when the cell was completed. A folder is reused only when its
+key matches and every file still has its recorded checksum: a file cut short (even at a line
+boundary), edited or missing makes the cell regenerate.
 It is built in a hidden ``.<name>.*.partial`` sibling and renamed into place only when
 complete, so an interrupted sweep leaves at worst a partial folder, which the next run deletes
 and regenerates, and never a folder that looks complete but is not.
@@ -22,6 +25,7 @@ from typing import Any
 
 from tpsim import __version__
 from tpsim.errors import TpsimError
+from tpsim.format.jsonio import write_json
 
 CELL_FILE = "cell.json"
 PARTIAL_SUFFIX = ".partial"
@@ -111,14 +115,35 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
     )
 
 
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def file_checksums(folder: Path) -> dict[str, str]:
+    """SHA-256 of every file in ``folder`` (top level, by name) except ``cell.json``."""
+    return {p.name: _sha256(p) for p in sorted(folder.iterdir()) if p.is_file() and p.name != CELL_FILE}
+
+
 def cached_cell(folder: Path, cell: Cell) -> bool:
-    """Whether ``folder`` holds complete data for exactly ``cell``."""
+    """Whether ``folder`` holds complete, unaltered data for exactly ``cell`` (see the module docstring)."""
     try:
-        key = json.loads((folder / CELL_FILE).read_text(encoding="utf-8"))
+        record = json.loads((folder / CELL_FILE).read_text(encoding="utf-8"))
         meta = json.loads((folder / "metadata.json").read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return False
-    if key != cell.key():
+    if not isinstance(record, dict) or not isinstance(meta, dict) or record.get("key") != cell.key():
+        return False
+    sums = record.get("sha256")
+    if not isinstance(sums, dict) or "metadata.json" not in sums:
+        return False
+    try:
+        if any(_sha256(folder / name) != digest for name, digest in sums.items()):
+            return False
+    except OSError:  # a recorded file is gone
         return False
     # The generator's own record must agree too (a hand-edited or foreign folder is not trusted).
     for field in ("density", "seed"):
@@ -128,7 +153,7 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
         if cell.duration is not None and field in meta and meta[field] != cell.duration:
             return False
     files = meta.get("files")
-    return isinstance(files, list) and bool(files) and all((folder / f).is_file() for f in files)
+    return isinstance(files, list) and bool(files) and all(isinstance(f, str) and f in sums for f in files)
 
 
 def ensure_cell(cell: Cell, cells_dir: Path, generate: Generator | None = None) -> tuple[Path, bool]:
@@ -150,7 +175,7 @@ def ensure_cell(cell: Cell, cells_dir: Path, generate: Generator | None = None) 
         generate(cell, data)
         if not (data / "metadata.json").is_file():
             raise TpsimError(f"{cell.name}: the generator wrote no metadata.json into {data}")
-        (data / CELL_FILE).write_text(json.dumps(cell.key(), indent=2, sort_keys=True) + "\n", encoding="utf-8")
+        write_json(data / CELL_FILE, {"key": cell.key(), "sha256": file_checksums(data)})
         if not cached_cell(data, cell):
             raise TpsimError(f"{cell.name}: generated data does not match the cell (see {data}/metadata.json)")
         if final.exists():
