@@ -24,6 +24,8 @@ def _start(tmp_path: Path) -> tuple[subprocess.Popen, Path, Path]:
         [sys.executable, "-m", "tpsim.cli.main", "generate", "--scenario", "crossroad", "--duration", "3600",
          "--seed", "1", "--out", str(out), "--no-progress"],
         env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+        # as from a terminal: a shell's background job (how CI may run pytest) ignores SIGINT and passes that on
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     deadline = time.monotonic() + 60
     while not list(scratch.glob("tpsim-sumo-*")):  # the worker made its scratch folder: SUMO is running

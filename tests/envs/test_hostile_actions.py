@@ -44,7 +44,7 @@ def test_env_refuses_bad_actions_then_steps_and_refuses_step_after_close(env_id:
     env.reset(seed=0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        for action, message in BAD_ACTIONS.values():
+        for action, _ in BAD_ACTIONS.values():
             with pytest.raises(ValueError, match="action must"):
                 env.step(action)
         obs, reward, *_ = env.step(np.array([0.5], dtype=np.float32))  # the refusals changed nothing

@@ -21,6 +21,7 @@ def generate(
     list_: bool = typer.Option(False, "--list", help="List the known scenarios and exit."),
 ) -> None:
     """Simulate a scenario and write one 10-column file per simulated minute plus metadata.json."""
+    from tpsim.format.io import check_output_folder
     from tpsim.simulators.scenario import generate_scenario, list_scenarios
 
     if list_:
@@ -30,6 +31,7 @@ def generate(
     if out is None:
         stem = scenario if scenario is not None else (net.name.split(".")[0] if net else "run")
         out = Path("runs") / Path(stem).stem
+    check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # fail before simulating, not after
     path = generate_scenario(
         scenario, duration=duration, density=density, seed=seed, out=out, overwrite=overwrite,
         progress=progress, net=net,

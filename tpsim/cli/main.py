@@ -117,7 +117,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_INTERRUPTED
     except shown as exc:
         if type(exc).__name__ == "NoArgsIsHelpError":  # bare `tpsim`: the help is the usage
-            print(exc.format_message(), file=sys.stderr)  # type: ignore[attr-defined]
+            text = exc.format_message()  # type: ignore[attr-defined]  (rich help prints itself, returns "")
+            if text.strip():
+                print(text, file=sys.stderr)
             return EXIT_USAGE
         if getattr(exc, "exit_code", 1) == EXIT_USAGE and getattr(exc, "ctx", None) is None:
             # raised by the parser before a context existed: still give the usage line

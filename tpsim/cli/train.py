@@ -32,12 +32,16 @@ def train(
                               "(e.g. 0.99) and validate and save the average."),
     out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
     resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
+    overwrite: bool = typer.Option(False, help="Replace an existing run folder (one that tpsim train wrote)."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Train a model; keeps best.safetensors (lowest validation ADE) and last.safetensors in --out."""
+    import shutil
+
     import torch
 
     from tpsim.datasets.splits import load_split
+    from tpsim.format.io import check_output_folder
     from tpsim.models.training import TrainConfig
     from tpsim.models.training import train as run_training
     from tpsim.models.zoo import KINDS
@@ -57,9 +61,19 @@ def train(
     loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, **loss)
+    if not resume:
+        check_output_folder(out, overwrite=overwrite, marker="config.json")
     tracks = load_split(data, split)
-    summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
-                           data={"source": str(data), "split": split})
+    if out.exists() and not resume:  # --overwrite of a run folder tpsim wrote (checked above)
+        shutil.rmtree(out)
+    created = not out.exists()
+    try:
+        summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
+                               data={"source": str(data), "split": split})
+    except BaseException:
+        if created and out.is_dir() and not (out / "last.safetensors").exists():
+            shutil.rmtree(out, ignore_errors=True)  # nothing to resume: leave no folder behind
+        raise
     typer.echo(f"best epoch {summary['best_epoch']} (validation ADE {summary['best_val_ade']}) -> {out / 'best.safetensors'}")
 
 

@@ -204,10 +204,49 @@ def write_tracks(
     return path
 
 
+def umask_mode(folder: bool = False) -> int:
+    """The mode a plain ``open``/``mkdir`` would give under the current umask (0o644 / 0o755 for 022).
+
+    ``mkstemp``/``mkdtemp`` create 0o600 / 0o700 whatever the umask; outputs renamed into place
+    get this mode instead, like any other file the user creates.
+    """
+    mask = os.umask(0)
+    os.umask(mask)
+    return (0o777 if folder else 0o666) & ~mask
+
+
+def check_output_folder(out: str | os.PathLike[str], *, overwrite: bool, marker: str, option: str = "--out") -> Path:
+    """Refuse an output folder that cannot be written, before any work is done; returns ``out``.
+
+    ``out`` may not exist (its nearest existing ancestor must be a writable folder), or be a folder
+    that tpsim wrote (it holds ``marker``) when ``overwrite`` is set. A file, a foreign folder, a
+    read-only place or a path under a regular file are ``TpsimError``s naming ``option``.
+    """
+    out = Path(out)
+    if out.exists() or out.is_symlink():
+        if not out.is_dir():
+            raise FormatError(str(out), 0, f"{option} exists and is not a folder; refusing to replace it")
+        if not overwrite:
+            raise FormatError(str(out), 0, "output folder exists (pass --overwrite to replace it)")
+        if not (out / marker).is_file():
+            raise FormatError(str(out), 0, f"not an output folder tpsim wrote (no {marker}); refusing to replace it")
+    parent = out.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise FormatError(str(out), 0, f"cannot create {option}: {parent} is not a folder")
+    try:  # a real write: a read-only mount or ACLs are not visible to os.access (nor to root)
+        os.rmdir(tempfile.mkdtemp(dir=parent, prefix=".tpsim-probe-"))
+    except OSError as exc:
+        raise FormatError(str(out), 0, f"cannot write {option} into {parent}: {exc.strerror or exc}") from None
+    return out
+
+
 def write_atomic(path: Path, data: bytes) -> None:
-    """Write bytes to ``path`` through a temporary file in the same folder, then rename."""
+    """Write bytes to ``path`` through a temporary file in the same folder, then rename (umask's mode)."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.fchmod(fd, umask_mode())
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.replace(tmp, path)

@@ -97,6 +97,8 @@ def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Trac
     train = [tracks[i] for k, i in enumerate(order) if not (val_every > 1 and k % val_every == val_every - 1)]
     if not train:
         train, val = val, []
+    if val_every > 1 and not val and len(train) >= 2:  # fewer files than val_every: still hold one out
+        train, val = train[:-1], train[-1:]
     return train, val
 
 
@@ -229,12 +231,17 @@ def train(
     Returns the training summary stored in the checkpoints' header.
     """
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     train_tracks, val_tracks = split_train_val(tracks, cfg.val_every)
     train_w = windows_of(train_tracks, cfg.obs, cfg.pred, stride=1)
     val_w = windows_of(val_tracks, cfg.obs, cfg.pred, stride=None)
     if not train_w:
         raise TpsimError(f"no training window of {cfg.obs}+{cfg.pred} frames in the data")
+    if cfg.val_every > 1 and not val_w:
+        raise TpsimError(
+            f"too little data: {len(tracks)} file(s) leave no validation window of {cfg.obs}+{cfg.pred} frames "
+            "(one file in every val_every is held out; give at least two files long enough for a window)"
+        )
+    out.mkdir(parents=True, exist_ok=True)  # only now: refused data leaves no empty folder
     cw = class_weights(train_w, cfg.class_share)
     summary: dict[str, Any] = {
         "data": {**(data or {}), "train": data_summary(train_tracks), "val": data_summary(val_tracks),

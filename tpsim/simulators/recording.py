@@ -13,7 +13,7 @@ import numpy as np
 
 from tpsim import __version__
 from tpsim.errors import TpsimError
-from tpsim.format.io import write_atomic, write_tracks
+from tpsim.format.io import check_output_folder, umask_mode, write_atomic, write_tracks
 from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import CATEGORY_NAMES, FPS, Tracks, category_of
 
@@ -131,14 +131,16 @@ def write_run(
     ``metadata.json`` (``metadata`` plus counts, tpsim version and file list) and any
     ``extra_files`` (name -> text, e.g. the resolved scenario). Everything is written into a
     temporary sibling folder that is renamed into place only when complete, so a crash never
-    leaves a partial output; an existing ``out`` is refused unless ``overwrite``.
+    leaves a partial output. ``out`` is checked by ``check_output_folder``: an existing folder is
+    replaced only with ``overwrite`` and only if tpsim wrote it (it has a ``metadata.json``).
     """
-    out = Path(out)
-    if out.exists() and not overwrite:
-        raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
+    out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")
+    if len(tracks) == 0:
+        raise TpsimError(f"{out}: the simulation logged no road user; nothing written (more demand or a longer --duration?)")
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
     try:
+        os.chmod(tmp, umask_mode(folder=True))
         files = []
         for k, part in enumerate(split_minutes(tracks)):
             name = f"{prefix}_{k}_frame.txt"

@@ -199,6 +199,9 @@ def write_demand(
             )
         if along and rate > 0:
             info.od_pairs["pedestrian_along"] = len(along)
+    if not info.od_pairs and info.skipped:  # demand was asked for, but the network carries none of it
+        reasons = "; ".join(f"{k}: {v}" for k, v in sorted(info.skipped.items()))
+        raise TpsimError(f"{source}: network {net_path.name} has no route for any class with demand ({reasons})")
     lines.append("</routes>")
     folder.mkdir(parents=True, exist_ok=True)
     info.route_file.write_text("\n".join(lines) + "\n", encoding="utf-8")

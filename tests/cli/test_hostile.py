@@ -1,0 +1,196 @@
+"""The CLI's exception boundary: every hostile command line or input ends in a usage error (exit 2) or
+one line ``tpsim: error: ...`` (exit 1), never a traceback, and leaves no partial output."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import TINY
+from tests.models.conftest import make_tracks
+from tpsim.cli.main import main
+from tpsim.format.io import write_tracks
+
+USAGE_CASES = {
+    "bare tpsim": [],
+    "unknown command": ["nosuch"],
+    "unknown option": ["evaluate", "--bogus"],
+    "option without value": ["evaluate", "--obs"],
+    "--obs abc": ["evaluate", "--obs", "abc"],
+    "--obs 0": ["evaluate", "--obs", "0"],
+    "--pred -3": ["evaluate", "--pred", "-3"],
+    "--epochs 0": ["train", "--epochs", "0"],
+    "--samples -1": ["evaluate", "--samples", "-1"],
+    "--seed -1 (generate)": ["generate", "--scenario", "crossroad", "--seed", "-1"],
+    "--seed -1 (train)": ["train", "--seed", "-1"],
+    "--seed 2^40": ["evaluate", "--seed", str(2**40)],
+    "--density 1e6": ["generate", "--scenario", "crossroad", "--density", "1e6"],
+    "--density nan": ["generate", "--scenario", "crossroad", "--density", "nan"],
+    "--density inf": ["generate", "--scenario", "crossroad", "--density", "inf"],
+    "--density 0": ["generate", "--scenario", "crossroad", "--density", "0"],
+    "--duration inf": ["generate", "--scenario", "crossroad", "--duration", "inf"],
+    "--duration nan": ["generate", "--scenario", "crossroad", "--duration", "nan"],
+    "--duration -5": ["generate", "--scenario", "crossroad", "--duration", "-5"],
+    "sweep --duration nan": ["sweep", "--duration", "nan"],
+    "--lr nan": ["train", "--lr", "nan"],
+    "--lr 0": ["train", "--lr", "0"],
+    "--ema 2": ["train", "--ema", "2"],
+    "--max-minutes inf": ["train", "--max-minutes", "inf"],
+    "plan-eval --density -1": ["plan-eval", "--density", "-1"],
+    "stats --moving-speed inf": ["stats", "--moving-speed", "inf", "x"],
+    "validate without path": ["validate"],
+    "--workers 0": ["sweep", "--workers", "0"],
+    "bool flag given a value": ["generate", "--overwrite=maybe"],
+}
+
+
+@pytest.mark.parametrize("case", list(USAGE_CASES))
+def test_usage_errors_exit_2_with_a_usage_line(case: str, capsys: pytest.CaptureFixture) -> None:
+    assert main(USAGE_CASES[case]) == 2
+    captured = capsys.readouterr()
+    assert "Traceback" not in captured.err + captured.out
+    assert "Usage: tpsim" in (captured.out + captured.err if case == "bare tpsim" else captured.err)  # the help, for bare tpsim
+    if case != "bare tpsim":
+        assert captured.err.rstrip().splitlines()[-1].startswith("Error: ")
+
+
+def _one_line_error(capsys: pytest.CaptureFixture, *fragments: str) -> str:
+    err = capsys.readouterr().err
+    assert err.startswith("tpsim: error: ") and err.count("\n") == 1 and "Traceback" not in err, err
+    for f in fragments:
+        assert f in err, (f, err)
+    return err
+
+
+@pytest.fixture
+def data(tmp_path: Path) -> Path:
+    folder = tmp_path / "data"
+    folder.mkdir()
+    write_tracks(make_tracks(seed=0, source="t_0_frame.txt"), folder / "t_0_frame.txt")
+    return folder
+
+
+@pytest.mark.parametrize("name", ["../../escape", "/abs/escape", "sub/x", "..", ".hidden", "a\\b"])
+def test_name_is_a_file_name_only(tmp_path: Path, data: Path, name: str, capsys: pytest.CaptureFixture) -> None:
+    out = tmp_path / "res"
+    assert main(["evaluate", "--data", str(data), "--out", str(out), "--name", name, "--no-progress"]) == 1
+    _one_line_error(capsys, "must be a file name")
+    assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["data"]
+
+
+def test_evaluate_json_is_strict(tmp_path: Path, data: Path) -> None:
+    # one scored class only: the others' metrics have no value and must be null, not NaN
+    assert main(["evaluate", "--data", str(data), "--out", str(tmp_path / "res"), "--name", "r", "--no-progress"]) == 0
+    text = (tmp_path / "res" / "r.json").read_text()
+    json.loads(text, parse_constant=lambda c: pytest.fail(f"JSON constant {c}"))
+
+
+def test_export_never_writes_rows_validate_rejects(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    """An agent jumping across the bound is valid input, but its constant-velocity forecast is not."""
+    rows = [f"{f} 1 1 {x} 0.0 0 4 2 1.5 0\n" for f, x in enumerate([-9e6, -9e6, -9e6, 9e6] + [9e6] * 6)]
+    (tmp_path / "in.txt").write_text("".join(rows))
+    assert main(["validate", str(tmp_path / "in.txt")]) == 0
+    capsys.readouterr()
+    res, exp = tmp_path / "res", tmp_path / "pred.txt"
+    assert main(["evaluate", "--data", str(tmp_path / "in.txt"), "--out", str(res), "--export", str(exp), "--no-progress"]) == 1
+    _one_line_error(capsys, "pred.txt: not written", "beyond +-1e+07")
+    assert not exp.exists() and not res.exists()  # refused before anything was written
+
+
+def test_validate_refusals(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert main(["validate", str(empty)]) == 1
+    _one_line_error(capsys, "no trajectory files")
+    (tmp_path / "big.txt").write_text(TINY.replace("10.000", "1e308", 1))
+    assert main(["validate", str(tmp_path / "big.txt")]) == 1
+    _one_line_error(capsys, "big.txt:1: position_x 1e+308 is beyond")
+
+
+@pytest.mark.parametrize("command", ["evaluate", "stats", "plot"])
+def test_corrupt_gzip_everywhere(tmp_path: Path, command: str, capsys: pytest.CaptureFixture) -> None:
+    import gzip
+
+    data = gzip.compress(TINY.encode() * 50)
+    (tmp_path / "bad.txt.gz").write_bytes(data[:15] + bytes(40) + data[55:])
+    args = {"evaluate": ["evaluate", "--data", str(tmp_path), "--out", str(tmp_path / "r"), "--no-progress"],
+            "stats": ["stats", str(tmp_path)],
+            "plot": ["plot", "--data", str(tmp_path), "--out", str(tmp_path / "p.png")]}[command]
+    assert main(args) == 1
+    _one_line_error(capsys, "bad.txt.gz: cannot read: ")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.txt.gz"]
+
+
+def _no_simulation(*args: object, **kwargs: object) -> None:
+    raise AssertionError("the simulation started although --out cannot be written")
+
+
+@pytest.mark.parametrize("where", ["under a file", "a file with --overwrite", "foreign folder with --overwrite",
+                                   "unwritable place"])
+def test_generate_refuses_its_out_before_simulating(tmp_path: Path, where: str, capsys: pytest.CaptureFixture,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    import tpsim.simulators.scenario
+
+    monkeypatch.setattr(tpsim.simulators.scenario, "generate_scenario", _no_simulation)
+    (tmp_path / "file").write_text("precious")
+    (tmp_path / "foreign").mkdir()
+    (tmp_path / "foreign" / "notes.txt").write_text("precious")
+    out, extra, fragment = {
+        "under a file": (tmp_path / "file" / "run", [], "is not a folder"),
+        "a file with --overwrite": (tmp_path / "file", ["--overwrite"], "exists and is not a folder"),
+        "foreign folder with --overwrite": (tmp_path / "foreign", ["--overwrite"], "not an output folder tpsim wrote"),
+        "unwritable place": (Path("/proc/tpsim-test/run"), [], "cannot write --out"),
+    }[where]
+    assert main(["generate", "--scenario", "crossroad", "--out", str(out), "--no-progress", *extra]) == 1
+    _one_line_error(capsys, fragment)
+    assert (tmp_path / "file").read_text() == "precious" and (tmp_path / "foreign" / "notes.txt").read_text() == "precious"
+
+
+def test_empty_network_is_an_error(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    net = tmp_path / "empty.net.xml"
+    net.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<net version="1.20">\n'
+                   '    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,0.00,0.00" '
+                   'origBoundary="0.00,0.00,0.00,0.00" projParameter="!"/>\n</net>\n')
+    assert main(["generate", "--net", str(net), "--duration", "5", "--out", str(tmp_path / "run"), "--no-progress"]) == 1
+    _one_line_error(capsys, "has no route for any class")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["empty.net.xml"]
+
+
+def _train(data: Path, out: Path, *extra: str) -> int:
+    return main(["train", "--model", "ed", "--data", str(data), "--split", "all", "--epochs", "1", "--max-batches", "1",
+                 "--threads", "1", "--out", str(out), "--no-progress", *extra])
+
+
+def test_train_refusals_leave_no_folder(tmp_path: Path, data: Path, capsys: pytest.CaptureFixture) -> None:
+    out = tmp_path / "run"
+    assert _train(data, out) == 1  # one file: nothing to validate on
+    _one_line_error(capsys, "too little data")
+    assert not out.exists()
+    short = tmp_path / "short"
+    short.mkdir()
+    write_tracks(make_tracks(n_frames=5, source="s_0"), short / "s_0_frame.txt")
+    assert _train(short, out) == 1
+    _one_line_error(capsys, "no training window")
+    assert not out.exists()
+
+
+def test_train_refuses_existing_folders(tmp_path: Path, data: Path, capsys: pytest.CaptureFixture) -> None:
+    write_tracks(make_tracks(seed=1, source="t_1_frame.txt"), data / "t_1_frame.txt")
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "keep.txt").write_text("precious")
+    assert _train(data, foreign) == 1
+    _one_line_error(capsys, "output folder exists (pass --overwrite")
+    assert _train(data, foreign, "--overwrite") == 1
+    _one_line_error(capsys, "not an output folder tpsim wrote (no config.json)")
+    (tmp_path / "file").write_text("precious")
+    assert _train(data, tmp_path / "file", "--overwrite") == 1
+    _one_line_error(capsys, "exists and is not a folder")
+    assert (foreign / "keep.txt").read_text() == "precious" and (tmp_path / "file").read_text() == "precious"
+    run = tmp_path / "run"
+    assert _train(data, run) == 0
+    assert _train(data, run) == 1
+    capsys.readouterr()
+    assert _train(data, run, "--overwrite") == 0 and (run / "best.safetensors").exists()
