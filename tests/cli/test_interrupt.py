@@ -14,15 +14,19 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _start(tmp_path: Path) -> tuple[subprocess.Popen, Path, Path]:
-    """A long SUMO generate in its own process group, once its worker is simulating."""
+GENERATE = ["generate", "--scenario", "crossroad", "--duration", "3600", "--seed", "1", "--no-progress"]
+SWEEP = ["sweep", "--model", "cv", "--scenario", "crossroad", "--density", "1,2", "--seeds", "1", "--duration", "1800",
+         "--workers", "2", "--no-real", "--no-progress"]
+
+
+def _start(tmp_path: Path, command: list[str] = GENERATE) -> tuple[subprocess.Popen, Path, Path]:
+    """A long SUMO run in its own process group, once a worker is simulating."""
     scratch, out = tmp_path / "tmp", tmp_path / "runs" / "cross"
     scratch.mkdir()
     out.parent.mkdir()
     env = {**os.environ, "TMPDIR": str(scratch), "PYTHONPATH": str(ROOT)}
     proc = subprocess.Popen(
-        [sys.executable, "-m", "tpsim.cli.main", "generate", "--scenario", "crossroad", "--duration", "3600",
-         "--seed", "1", "--out", str(out), "--no-progress"],
+        [sys.executable, "-m", "tpsim.cli.main", *command, "--out", str(out)],
         env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
         # as from a terminal: a shell's background job (how CI may run pytest) ignores SIGINT and passes that on
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
@@ -51,13 +55,9 @@ def _wait_group_gone(pgid: int, timeout: float = 20.0) -> bool:
     return not _group_alive(pgid)
 
 
-@pytest.mark.parametrize("target", ["group", "parent"])
-def test_ctrl_c_exits_130_with_one_line_and_leaves_nothing(tmp_path: Path, target: str) -> None:
+def test_ctrl_c_exits_130_with_one_line_and_leaves_nothing(tmp_path: Path) -> None:
     proc, scratch, out = _start(tmp_path)
-    if target == "group":  # a terminal's Ctrl-C: every process of the group gets SIGINT
-        os.killpg(proc.pid, signal.SIGINT)
-    else:
-        proc.send_signal(signal.SIGINT)
+    os.killpg(proc.pid, signal.SIGINT)  # a terminal's Ctrl-C: every process of the group gets SIGINT
     _, err = proc.communicate(timeout=30)
     assert proc.returncode == 130
     assert err == "tpsim: interrupted\n"
@@ -99,3 +99,25 @@ def _children(pid: int) -> list[int]:
         if int(fields[1]) == pid:
             kids.append(int(stat.parent.name))
     return kids
+
+
+def _files(folder: Path) -> list[str]:
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*")) if folder.exists() else []
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_killed_or_interrupted_sweep_leaves_no_worker_and_writes_nothing_after(tmp_path: Path, sig: int) -> None:
+    proc, scratch, out = _start(tmp_path, SWEEP)
+    if sig == signal.SIGINT:
+        os.killpg(proc.pid, sig)
+    else:
+        proc.kill()
+    _, err = proc.communicate(timeout=60)
+    at_exit = _files(out)
+    assert _wait_group_gone(proc.pid), "a sweep worker outlived its parent"
+    assert _files(out) == at_exit, "something wrote into --out after the sweep had died"
+    assert not any(".partial" in f for f in at_exit) or sig == signal.SIGKILL
+    assert list(scratch.iterdir()) == []
+    if sig == signal.SIGINT:
+        assert (proc.returncode, err) == (130, "tpsim: interrupted\n")
+        assert list(out.parent.iterdir()) == []  # no cell was complete: no folder

@@ -87,8 +87,25 @@ def call_until_stopped(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
     try:
         return fn(*args, **kwargs)
     except WorkerStopped:
-        sys.stderr.flush()
-        os._exit(EXIT_STOPPED)
+        leave_now()
+
+
+def leave_now() -> None:
+    """End a stopped worker at once, but release its multiprocessing semaphores first.
+
+    ``os._exit`` skips the finalizers that unlink them; the resource tracker would then report
+    "leaked semaphore objects" on the terminal after the command has already said it was interrupted.
+    """
+    import multiprocessing.util
+
+    run_finalizers = getattr(multiprocessing.util, "_run_finalizers", None)  # what a normal exit runs
+    if run_finalizers is not None:
+        try:
+            run_finalizers(0)
+        except Exception:  # leaving anyway
+            pass
+    sys.stderr.flush()
+    os._exit(EXIT_STOPPED)
 
 
 @contextlib.contextmanager

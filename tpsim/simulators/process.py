@@ -32,8 +32,8 @@ from typing import Any
 
 from tpsim.errors import TpsimError
 from tpsim.simulators.lifetime import (
-    EXIT_STOPPED,
     WorkerStopped,
+    leave_now,
     spawning_workers,
     stop_process,
     tie_to_parent,
@@ -69,7 +69,7 @@ def _worker(fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_repo
     try:
         result = fn(*args, **kwargs)
     except WorkerStopped:  # the caller stopped us or died: nobody to report to
-        os._exit(EXIT_STOPPED)
+        leave_now()
     except BaseException as exc:  # everything goes back to the caller, nothing is swallowed
         tb = traceback.format_exc()
         try:

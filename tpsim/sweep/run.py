@@ -51,6 +51,15 @@ def tasks_of(sweep: Sweep, generate: Generator | None = None) -> list[Task]:
     return tasks
 
 
+def _remove_empty_folders(root: Path) -> None:
+    """Remove ``root`` and the folders under it that hold no file (deepest first)."""
+    for folder in sorted((p for p in root.rglob("*") if p.is_dir()), key=lambda p: len(p.parts), reverse=True):
+        if not any(folder.iterdir()):
+            folder.rmdir()
+    if root.is_dir() and not any(root.iterdir()):
+        root.rmdir()
+
+
 def run_sweep(
     sweep: Sweep,
     command: str = "tpsim sweep",
@@ -73,6 +82,7 @@ def run_sweep(
             find_scenario(sc)  # an unknown scenario fails here, before any simulation
     check_models(sweep)
     out = sweep.out_dir
+    created = not out.exists()
     out.mkdir(parents=True, exist_ok=True)
     tasks = tasks_of(sweep, generate)
     bar = None
@@ -88,6 +98,10 @@ def run_sweep(
 
     try:
         results = run_tasks(tasks, sweep.executor, sweep.workers, sweep.ray_address, done)
+    except BaseException:
+        if created:  # complete cells stay (a rerun resumes from them); a folder holding none goes
+            _remove_empty_folders(out)
+        raise
     finally:
         if bar is not None:
             bar.close()
