@@ -194,3 +194,27 @@ def test_train_refuses_existing_folders(tmp_path: Path, data: Path, capsys: pyte
     assert _train(data, run) == 1
     capsys.readouterr()
     assert _train(data, run, "--overwrite") == 0 and (run / "best.safetensors").exists()
+
+
+def test_sweep_out_is_a_file(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    (tmp_path / "file").write_text("precious")
+    assert main(["sweep", "--model", "cv", "--scenario", "crossroad", "--density", "1", "--seeds", "1", "--duration", "10",
+                 "--no-real", "--out", str(tmp_path / "file"), "--no-progress"]) == 1
+    _one_line_error(capsys, "file")
+    assert (tmp_path / "file").read_text() == "precious"
+
+
+def test_a_bug_is_one_line_unless_debugging(tmp_path: Path, capsys: pytest.CaptureFixture,
+                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    import tpsim.format.io
+
+    def broken(paths: object) -> None:
+        raise ZeroDivisionError("oops\nsecond line")
+
+    monkeypatch.setattr(tpsim.format.io, "validate_paths", broken)
+    assert main(["validate", str(tmp_path)]) == 70
+    err = capsys.readouterr().err
+    assert err == "tpsim: internal error: ZeroDivisionError: oops second line (a bug in tpsim; TPSIM_DEBUG=1 shows the traceback)\n"
+    monkeypatch.setenv("TPSIM_DEBUG", "1")
+    with pytest.raises(ZeroDivisionError):
+        main(["validate", str(tmp_path)])

@@ -9,7 +9,10 @@ Every way a command can end is decided here, and nowhere else:
   exit 1;
 - Ctrl-C / SIGINT: ``tpsim: interrupted``, exit 130 (commands write through temporary paths, so
   nothing partial is left);
-- SIGTERM: the same, exit 143.
+- SIGTERM: the same, exit 143;
+- an unanticipated ``OSError``: ``tpsim: error: FILE: reason``, exit 1;
+- any other exception is a bug: ``tpsim: internal error: ...`` on one line, exit 70
+  (``TPSIM_DEBUG=1`` re-raises it with its traceback).
 
 typer >= 0.29 vendors click (``typer._click``) and its exceptions are not click's, so both families
 are caught. The command is invoked with click's ``make_context``/``invoke`` rather than through
@@ -18,6 +21,7 @@ typer's ``__call__``, which would swallow a KeyboardInterrupt into a silent exit
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
 from collections.abc import Sequence
@@ -42,6 +46,7 @@ for _module in (validate, stats, generate, evaluate, train, sweep, plot, plan_ev
     _module.register(app)
 
 EXIT_USAGE = 2
+EXIT_INTERNAL = 70  # sysexits.h EX_SOFTWARE
 EXIT_INTERRUPTED = 128 + signal.SIGINT
 EXIT_TERMINATED = 128 + signal.SIGTERM
 
@@ -128,6 +133,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(getattr(exc, "exit_code", 1))
     except BrokenPipeError:  # `tpsim ... | head`: the reader left, nothing to report
         return 1
+    except OSError as exc:  # a file system refusal no command anticipated (disk full, permissions)
+        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
+        print(f"tpsim: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1
+    except Exception as exc:  # a bug: one line by default, the traceback on request
+        if os.environ.get("TPSIM_DEBUG"):
+            raise
+        print(f"tpsim: internal error: {type(exc).__name__}: {_one_line(str(exc))} "
+              "(a bug in tpsim; TPSIM_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return EXIT_INTERNAL
     finally:
         if in_main_thread:
             signal.signal(signal.SIGTERM, previous)
