@@ -28,6 +28,7 @@ import torch
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
 from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import to_json
 from tpsim.metrics.evaluation import evaluate_windows
 from tpsim.models.checkpoint import load_model, save_checkpoint
 from tpsim.models.learned import LearnedPredictor
@@ -212,7 +213,7 @@ def main() -> None:
             speed_path = args.out / "model_speed.json"
             speed = json.loads(speed_path.read_text()) if speed_path.exists() else None
             full["closing"] = closing(full, speed)
-            write_atomic(json_path, (json.dumps(full, indent=2, sort_keys=True) + "\n").encode())
+            write_atomic(json_path, to_json(full).encode())
             write_atomic(md_path, markdown(full).encode())
 
     if args.report_only:

@@ -11,11 +11,11 @@ predictor's collision rate over the baseline's. Sizes are set below and written 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 from pathlib import Path
 
 from tpsim.errors import TpsimError
+from tpsim.format.jsonio import to_json
 
 # (env id, densities, episodes, max steps per episode)
 RUNS = (
@@ -87,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     write_atomic(args.out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
     payload = {"command": COMMAND, "runs": [list(r[:1]) + [list(r[1]), r[2], r[3]] for r in RUNS], "scale": args.scale,
                "missing": missing, "results": rows}
-    write_atomic(args.out / "closed_loop.json", (json.dumps(payload, indent=2, sort_keys=True) + "\n").encode())
+    write_atomic(args.out / "closed_loop.json", to_json(payload).encode())
     print(f"wrote {args.out / 'closed_loop.md'} and {args.out / 'closed_loop.json'}")
     return 0
 

@@ -5,7 +5,6 @@ Command: .venv/bin/python -m benchmarks.io_speed   (writes results/io_speed.md a
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -13,6 +12,7 @@ import numpy as np
 
 from tpsim.datasets.splits import apollo_dir
 from tpsim.format.io import find_track_files, read_folder, write_atomic
+from tpsim.format.jsonio import to_json
 
 
 def _best_of(fn, repeats: int = 5) -> float:
@@ -46,7 +46,7 @@ def main() -> None:
     )
     out = Path("results")
     out.mkdir(exist_ok=True)
-    write_atomic(out / "io_speed.json", (json.dumps(result, indent=2) + "\n").encode())
+    write_atomic(out / "io_speed.json", to_json(result).encode())
     write_atomic(out / "io_speed.md", md.encode())
     print(md)
 

@@ -8,7 +8,6 @@ Command: nice -n 10 .venv/bin/python -m benchmarks.model_speed   (writes results
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import statistics
 import time
@@ -20,6 +19,7 @@ import torch
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import Scene
 from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import to_json
 from tpsim.models.learned import LearnedPredictor
 from tpsim.models.physics import ConstantVelocity
 from tpsim.models.training import TrainConfig, batch_loss, split_train_val, windows_of
@@ -121,7 +121,7 @@ def main() -> None:
         "",
     ])
     args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "model_speed.json", (json.dumps(result, indent=2, sort_keys=True) + "\n").encode())
+    write_atomic(args.out / "model_speed.json", to_json(result).encode())
     write_atomic(args.out / "model_speed.md", md.encode())
     print(md)
 

@@ -7,13 +7,13 @@ scenario, seed 0, density 1; the crossroad is the one tuned to the real data.
 
 from __future__ import annotations
 
-import json
 import tempfile
 from pathlib import Path
 
 from tpsim.datasets.splits import apollo_dir
 from tpsim.datasets.stats import MOVING_SPEED, compute_stats, stats_markdown
 from tpsim.format.io import read_folder
+from tpsim.format.jsonio import to_json
 from tpsim.simulators.scenario import generate_scenario
 
 SCENARIOS = ("crossroad", "tjunction", "roundabout", "arterial")
@@ -38,7 +38,7 @@ def main() -> dict:
     )
     data = {k: v.to_dict() for k, v in named.items()}
     RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "stats_real_vs_synthetic.json").write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    (RESULTS / "stats_real_vs_synthetic.json").write_text(to_json(data))
     (RESULTS / "stats_real_vs_synthetic.md").write_text(md)
     print(md)
     return data

@@ -13,11 +13,11 @@ worker) are compared too. Then simulated seconds per wall second at density 1 an
 
 from __future__ import annotations
 
-import json
 import tempfile
 import time
 from pathlib import Path
 
+from tpsim.format.jsonio import to_json
 from tpsim.simulators.process import run_in_process
 from tpsim.simulators.scenario import generate_scenario, load_scenario
 from tpsim.simulators.sumo.generate import resolve
@@ -89,7 +89,7 @@ def main() -> dict:
         "",
     ]
     RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "sumo_overhead.json").write_text(json.dumps(data, indent=2) + "\n")
+    (RESULTS / "sumo_overhead.json").write_text(to_json(data))
     (RESULTS / "sumo_overhead.md").write_text("\n".join(md))
     print("\n".join(md))
     return data

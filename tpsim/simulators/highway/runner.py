@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.errors import TpsimError
+from tpsim.format.io import check_output_folder
 from tpsim.format.tracks import FRAME_DT, Tracks
 from tpsim.simulators.recording import TrackRecorder, write_run
 
@@ -98,8 +99,7 @@ def generate(
     A missing ``seed`` is drawn once and recorded, so any run can be repeated.
     """
     out = Path(out)
-    if out.exists() and not overwrite:
-        raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
+    check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     if seed is None:
         from tpsim.simulators.highway.scenarios import resolve_config
 

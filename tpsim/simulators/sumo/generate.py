@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from tpsim.format.io import check_output_folder
 from tpsim.format.tracks import AgentType, Tracks
 from tpsim.simulators.process import Progress, run_in_process
 from tpsim.simulators.recording import write_run
@@ -50,6 +51,7 @@ def generate(
     timestamps, no absolute paths: identical runs give identical bytes) and ``scenario.toml``.
     """
     scen, net_path = resolve(table, source=Path(source), duration=duration, seed=seed)
+    check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     result = run_in_process(
         simulate, scen, str(net_path), density=density, source=str(source),
         progress=Progress(total=simulated_seconds(scen), desc=f"sumo {name}", unit="sim s"),
