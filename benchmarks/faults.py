@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import io
-import json
 import os
 import signal
 import subprocess
@@ -31,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
+from tpsim.format.jsonio import to_json
+
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
 SIGNALS = {"SIGINT (group)": (signal.SIGINT, True, 130), "SIGTERM": (signal.SIGTERM, False, 143),
@@ -40,10 +41,10 @@ SIGNALS = {"SIGINT (group)": (signal.SIGINT, True, 130), "SIGTERM": (signal.SIGT
 def _command(kind: str, out: Path) -> list[str]:
     base = [sys.executable, "-m", "tpsim.cli.main"]
     if kind == "generate":
-        return base + ["generate", "--scenario", "crossroad", "--duration", "240", "--seed", "1", "--out", str(out),
+        return base + ["generate", "--scenario", "crossroad", "--duration", "1200", "--seed", "1", "--out", str(out),
                        "--no-progress"]
     return base + ["sweep", "--model", "cv", "--scenario", "crossroad", "--density", "0.5,1", "--seeds", "2",
-                   "--duration", "40", "--workers", "2", "--no-real", "--out", str(out), "--no-progress"]
+                   "--duration", "600", "--workers", "2", "--no-real", "--out", str(out), "--no-progress"]
 
 
 def _group_pids(pgid: int) -> list[int]:
@@ -72,20 +73,16 @@ def one_run(code: Path, kind: str, sig_name: str, delay: float) -> dict:
         parent.mkdir()
         out = parent / "out"
         env = {**os.environ, "TMPDIR": str(scratch), "PYTHONPATH": str(code)}
-        proc = subprocess.Popen(_command(kind, out), cwd=tmp, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                text=True, start_new_session=True,
-                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+        err_file = open(tmp / "stderr.txt", "w+")  # a file, not a pipe: an orphaned worker must not block us
+        proc = subprocess.Popen(_command(kind, out), cwd=tmp, env=env, stdout=subprocess.DEVNULL, stderr=err_file,
+                                start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
         t0 = time.monotonic()
         while time.monotonic() - t0 < delay and proc.poll() is None:
             time.sleep(0.02)
         finished_first = proc.poll() is not None
         if not finished_first:
             os.killpg(proc.pid, sig) if to_group else proc.send_signal(sig)
-        try:
-            _, err = proc.communicate(timeout=120)
-        except subprocess.TimeoutExpired:  # a worker holds the pipe open: stop reading it
-            proc.wait(timeout=60)
-            err = ""
+        proc.wait(timeout=300)
         at_exit = _files(out)
         deadline = time.monotonic() + 15
         while _group_pids(proc.pid) and time.monotonic() < deadline:
@@ -97,6 +94,9 @@ def one_run(code: Path, kind: str, sig_name: str, delay: float) -> dict:
             except ProcessLookupError:
                 pass
         later = _files(out)
+        err_file.seek(0)
+        err = err_file.read()
+        err_file.close()
         leftovers = [p.name for p in parent.iterdir() if p.name != "out" or (kind == "generate" and proc.returncode != 0)]
         partial = [p for p in later if ".partial" in p] if kind == "sweep" else []
         return {
@@ -104,7 +104,8 @@ def one_run(code: Path, kind: str, sig_name: str, delay: float) -> dict:
             "exit": proc.returncode, "exit_ok": finished_first or proc.returncode == expected,
             "processes_left": len(left), "scratch_left": len(list(scratch.iterdir())),
             "output_leftovers": len(leftovers) + len(partial), "written_after_death": len(later - at_exit),
-            "traceback": "Traceback" in (err or ""),
+            "traceback": "Traceback" in err,
+            "stderr_tail": err.strip().splitlines()[-3:] if "Traceback" in err else [],
         }
 
 
@@ -162,8 +163,8 @@ def main() -> None:
     md = ["# Fault injection: killed and interrupted runs", "",
           f"<!-- command: python -m benchmarks.faults --runs {args.runs} --seed {args.seed} --max-delay {args.max_delay:g}"
           f"{f' --baseline {args.baseline}' if args.baseline else ''} -->", "",
-          f"{args.runs} runs per code version, alternating `tpsim generate` (SUMO crossroad, 240 s) and `tpsim sweep` "
-          f"(cv, crossroad, 2 densities x 2 seeds, 2 workers); each gets one signal at a random delay in "
+          f"{args.runs} runs per code version, alternating `tpsim generate` (SUMO crossroad, 1200 s) and `tpsim sweep` "
+          f"(cv, crossroad, 2 densities x 2 seeds of 600 s, 2 workers); each gets one signal at a random delay in "
           f"[0.3, {args.max_delay:g}] s (same schedule for every version). Counted 15 s after the command ended.", ""]
     for label, runs in results.items():
         md += [f"## {label}", "", *_table(runs), ""]
@@ -171,10 +172,12 @@ def main() -> None:
            "the signal); *processes left* = processes of the command's group alive 15 s after it ended; *scratch "
            "folders* = `tpsim-*` folders in TMPDIR; *output leftovers* = hidden temporary or partial folders beside "
            "`--out` (and a partial generate output); *files written after death* = files that appeared in `--out` "
-           "after the command had exited.", ""]
+           "after the command had exited. A signal that lands while the interpreter is still importing, before "
+           "tpsim's `main()` has installed its SIGTERM handler, ends the command with the default action (-15): it "
+           "has no worker and no output yet.", ""]
     RESULTS.mkdir(exist_ok=True)
     (RESULTS / "faults.md").write_text("\n".join(md))
-    (RESULTS / "faults.json").write_text(json.dumps({"schedule": schedule, "results": results}, indent=1, sort_keys=True) + "\n")
+    (RESULTS / "faults.json").write_text(to_json({"schedule": schedule, "results": results}, indent=1))
     print("\n".join(md))
 
 

@@ -4,9 +4,9 @@ A worker calls ``tie_to_parent(parent_pid)`` first. From then on:
 
 - SIGINT is ignored: Ctrl-C reaches the whole process group, and the parent alone decides what
   happens (it stops its workers, cleans up and exits 130);
-- SIGTERM raises ``WorkerStopped`` in the worker's main thread, so every ``finally`` runs
-  (libsumo is closed, scratch and partial folders are removed) before ``call_until_stopped``
-  leaves with ``os._exit``;
+- SIGTERM raises ``WorkerStopped`` in the worker's main thread while it runs a task (inside
+  ``call_until_stopped``), so every ``finally`` runs (libsumo is closed, scratch and partial
+  folders are removed) before the worker leaves with ``os._exit``; an idle worker leaves at once;
 - when the parent dies, even by SIGKILL, the worker gets that SIGTERM: from the kernel on Linux
   (``prctl(PR_SET_PDEATHSIG)``), and on every platform from a watchdog thread that notices the
   re-parenting (``os.getppid()`` changes).
@@ -43,8 +43,20 @@ class WorkerStopped(BaseException):
     """The worker was told to stop (SIGTERM) or its parent died; not an error of the task."""
 
 
+_in_task = 0  # > 0 while ``call_until_stopped`` runs a task in this process
+
+
+_stopping = False  # a first SIGTERM is unwinding the task: later ones must not cut its cleanup short
+
+
 def _stop(signum: int, frame: FrameType | None) -> None:
-    raise WorkerStopped()
+    global _stopping
+    if _stopping:
+        return  # the parent-death signal and the watchdog both send one; the watchdog's grace bounds the wait
+    if _in_task:
+        _stopping = True
+        raise WorkerStopped()  # unwinds the task: its ``finally`` blocks clean up
+    leave_now()  # idle (between tasks, starting up): nothing to clean, and no traceback from the pool's loop
 
 
 def _set_parent_death_signal(sig: int) -> bool:
@@ -84,10 +96,15 @@ def call_until_stopped(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
     Executors (``ProcessPoolExecutor``) catch every exception of a task and send it back; a stopped
     worker must not report anything, nor take its next task.
     """
+    global _in_task
+    _in_task += 1
     try:
         return fn(*args, **kwargs)
     except WorkerStopped:
         leave_now()
+        raise  # not reached
+    finally:
+        _in_task -= 1
 
 
 def leave_now() -> None:

@@ -33,7 +33,7 @@ from typing import Any
 from tpsim.errors import TpsimError
 from tpsim.simulators.lifetime import (
     WorkerStopped,
-    leave_now,
+    call_until_stopped,
     spawning_workers,
     stop_process,
     tie_to_parent,
@@ -64,12 +64,16 @@ class Progress:
 
 def _worker(fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool, parent: int) -> None:
     tie_to_parent(parent)
+    call_until_stopped(_run_and_report, fn, args, kwargs, q, with_report)
+
+
+def _run_and_report(fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool) -> None:
     if with_report:
         kwargs = {**kwargs, "report": lambda advance: q.put(("progress", float(advance)))}
     try:
         result = fn(*args, **kwargs)
     except WorkerStopped:  # the caller stopped us or died: nobody to report to
-        leave_now()
+        raise
     except BaseException as exc:  # everything goes back to the caller, nothing is swallowed
         tb = traceback.format_exc()
         try:
