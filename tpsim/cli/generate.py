@@ -6,13 +6,13 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.options import DENSITY_MAX, DURATION_MAX, SEED_MAX, number
+from tpsim.cli.options import DENSITY_RANGE, DURATION_RANGE, SEED_MAX, number
 
 
 def generate(
     scenario: str | None = typer.Option(None, "--scenario", "-s", help="Scenario name (scenarios/NAME.toml) or path to a .toml file."),
-    duration: float | None = typer.Option(None, "--duration", callback=number(0.0, DURATION_MAX, lo_open=True), help="Logged simulated time [s] (default: the scenario's)."),
-    density: float = typer.Option(1.0, "--density", callback=number(0.0, DENSITY_MAX, lo_open=True), help="Multiply every class's demand by this factor."),
+    duration: float | None = typer.Option(None, "--duration", callback=number(DURATION_RANGE), help="Logged simulated time [s] (default: the scenario's)."),
+    density: float | None = typer.Option(None, "--density", callback=number(DENSITY_RANGE), help="Multiply every class's demand by this factor (default: the scenario's, 1)."),
     seed: int | None = typer.Option(None, "--seed", min=0, max=SEED_MAX, help="Random seed (default: the scenario's)."),
     out: Path | None = typer.Option(None, "--out", "-o", help="Output folder (default: runs/<scenario>)."),
     net: Path | None = typer.Option(None, "--net", help="A SUMO .net.xml to run with random demand for every permitted class."),

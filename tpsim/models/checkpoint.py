@@ -22,8 +22,7 @@ from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import finite_or_none
 from tpsim.models.core import StepModel
 from tpsim.models.graph import CLASS_MAP
-
-FORMAT = "tpsim-checkpoint/1"
+from tpsim.models.header import FORMAT, check_header, check_shapes, check_tensors
 
 
 def make_header(model: StepModel, obs: int, pred: int, training: dict[str, Any] | None = None) -> dict[str, Any]:
@@ -117,7 +116,6 @@ def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]
     The header and tensors are checked against ``tpsim.models.header``'s schema first, and the
     model's shapes against the tensors on the meta device, so nothing is allocated for a bad file.
     """
-    from tpsim.models.header import check_header, check_shapes, check_tensors
     from tpsim.models.zoo import build_model, hparam_names
 
     header, tensors = read_tensors(path)

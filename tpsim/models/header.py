@@ -16,6 +16,7 @@ import torch
 
 from tpsim.errors import TpsimError
 
+FORMAT = "tpsim-checkpoint/1"  # the header's ``format`` field
 HPARAM_INT = (1, 4096)  # sizes: hidden units, embeddings, grid cells per side
 HPARAM_FLOAT = (1e-6, 1e4)  # scales and lengths (correction_scale, cell [m])
 HORIZON = (1, 1000)  # obs / pred frames
@@ -24,7 +25,6 @@ DTYPES = {"float32": torch.float32, "float16": torch.float16}
 
 def check_header(src: str, header: Any) -> dict[str, Any]:
     """``header`` if it follows the schema, else a ``TpsimError`` naming ``src`` and the field."""
-    from tpsim.models.checkpoint import FORMAT
     from tpsim.models.zoo import KINDS
 
     if not isinstance(header, dict):
