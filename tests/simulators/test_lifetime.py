@@ -52,3 +52,20 @@ def test_remove_scratch_takes_only_that_pid(scratch: Path) -> None:
         (scratch / name).mkdir()
     assert remove_scratch(123) == 2
     assert sorted(p.name for p in scratch.iterdir()) == ["other-123-e", "tpsim-sumo-12-d", "tpsim-sumo-1234-c"]
+
+
+def test_a_killed_writers_hidden_folder_is_removed_by_the_next_write(tmp_path: Path) -> None:
+    import numpy as np
+
+    from tpsim.format.tracks import Tracks
+    from tpsim.simulators.recording import write_run
+
+    dead = tmp_path / ".run.999999999.abc123.tmp"  # no such pid: a writer SIGKILLed mid-write
+    alive = tmp_path / f".run.{os.getpid()}.def456.tmp"  # a writer still at work
+    for d in (dead, alive):
+        d.mkdir()
+        (d / "run_0_frame.txt").write_text("0 1 1 0")
+    tracks = Tracks.from_columns(frame=np.array([0, 1]), object_id=np.array([1, 1]), object_type=np.array([1, 1]),
+                                 x=np.array([0.0, 1.0]), y=np.array([0.0, 0.0]))
+    write_run(tmp_path / "run", tracks, {}, prefix="run")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [alive.name, "run"]

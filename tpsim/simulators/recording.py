@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import glob
 import os
+import re
 import shutil
 import tempfile
 from collections.abc import Hashable, Sequence
@@ -116,6 +118,32 @@ def summarize(tracks: Tracks) -> dict[str, Any]:
     }
 
 
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's process: alive
+        return True
+    return True
+
+
+def remove_stale_temporaries(out: Path) -> int:
+    """Delete ``.<out>.<pid>.*.tmp|.old`` siblings of ``out`` left by a writer that was killed; returns how many.
+
+    Only a SIGKILL in the middle of ``write_run`` leaves one (every other ending removes it); the
+    writer's pid is in the name, so a folder whose writer still runs is left alone.
+    """
+    pattern = re.compile(rf"\.{re.escape(out.name)}\.(\d+)\..+\.(tmp|old)")
+    removed = 0
+    for path in out.parent.glob(f".{glob.escape(out.name)}.*"):
+        m = pattern.fullmatch(path.name)
+        if m and path.is_dir() and not _alive(int(m.group(1))):
+            shutil.rmtree(path, ignore_errors=True)
+            removed += 1
+    return removed
+
+
 def write_run(
     out: str | os.PathLike[str],
     tracks: Tracks,
@@ -131,14 +159,16 @@ def write_run(
     ``metadata.json`` (``metadata`` plus counts, tpsim version and file list) and any
     ``extra_files`` (name -> text, e.g. the resolved scenario). Everything is written into a
     temporary sibling folder that is renamed into place only when complete, so a crash never
-    leaves a partial output. ``out`` is checked by ``check_output_folder``: an existing folder is
+    leaves a partial output (a SIGKILL leaves the hidden sibling, which the next write removes:
+    ``remove_stale_temporaries``). ``out`` is checked by ``check_output_folder``: an existing folder is
     replaced only with ``overwrite`` and only if tpsim wrote it (it has a ``metadata.json``).
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")
     if len(tracks) == 0:
         raise TpsimError(f"{out}: the simulation logged no road user; nothing written (more demand or a longer --duration?)")
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
+    remove_stale_temporaries(out)
+    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.{os.getpid()}.", suffix=".tmp"))
     try:
         os.chmod(tmp, umask_mode(folder=True))
         files = []
@@ -151,7 +181,7 @@ def write_run(
         for name, text in (extra_files or {}).items():
             write_atomic(tmp / name, text.encode())
         if out.exists():
-            trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".old"))
+            trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.{os.getpid()}.", suffix=".old"))
             os.replace(out, trash / out.name)
             os.replace(tmp, out)
             shutil.rmtree(trash, ignore_errors=True)
