@@ -31,7 +31,18 @@ import typer
 import typer.main
 
 from tpsim import __version__
-from tpsim.cli import evaluate, generate, plan_eval, plot, stats, sweep, train, validate
+from tpsim.cli import (
+    evaluate,
+    generate,
+    inspect,
+    plan_eval,
+    plot,
+    render,
+    stats,
+    sweep,
+    train,
+    validate,
+)
 from tpsim.errors import TpsimError
 
 app = typer.Typer(
@@ -42,7 +53,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, stats, generate, evaluate, train, sweep, plot, plan_eval):
+for _module in (validate, stats, generate, evaluate, train, sweep, plot, inspect, render, plan_eval):
     _module.register(app)
 
 EXIT_USAGE = 2

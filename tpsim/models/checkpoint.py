@@ -20,8 +20,8 @@ import torch
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import finite_or_none
+from tpsim.format.tracks import CLASS_MAP
 from tpsim.models.core import StepModel
-from tpsim.models.graph import CLASS_MAP
 from tpsim.models.header import FORMAT, check_header, check_shapes, check_tensors
 
 

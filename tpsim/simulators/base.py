@@ -85,6 +85,8 @@ class Recording:
     tracks: Tracks  # every road user at 2 Hz, box centres, right-handed frame
     metadata: dict[str, Any] = field(default_factory=dict)  # backend-specific keys (versions, counts)
     collisions: int = 0  # distinct collisions the simulator reported
+    # name -> text written beside the trajectories for drawing (road.json, signals.json)
+    extra_files: dict[str, str] = field(default_factory=dict)
 
 
 class Simulator(Protocol):
@@ -158,7 +160,8 @@ def common_metadata(scenario: Scenario) -> dict[str, Any]:
 def write_recording(
     out: str | os.PathLike[str], scenario: Scenario, recording: Recording, *, overwrite: bool = False
 ) -> Path:
-    """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml``."""
+    """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml`` and
+    the recording's ``extra_files``."""
     tracks = observed_tracks(recording.tracks, scenario)
     metadata = {**common_metadata(scenario), "collisions": recording.collisions, **recording.metadata}
     if scenario.source:
@@ -166,4 +169,4 @@ def write_recording(
     header = f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate --scenario <this file>"
     text = to_toml(resolved_table(scenario), header=header)
     return write_run(out, tracks, metadata, prefix=scenario.name, overwrite=overwrite,
-                     extra_files={"scenario.toml": text})
+                     extra_files={**recording.extra_files, "scenario.toml": text})

@@ -38,14 +38,17 @@ def env_from_config(config: dict[str, Any], density: float, seed: int | None, wh
 def simulate(
     config: dict[str, Any], *, name: str, frames: int, density: float, seed: int, progress: bool = False,
     where: str = "scenario",
-) -> tuple[Tracks, dict[str, Any], int]:
-    """Run a resolved config for ``frames`` frames; returns (tracks, metadata, collisions).
+) -> tuple[Tracks, dict[str, Any], int, str]:
+    """Run a resolved config for ``frames`` frames; returns (tracks, metadata, collisions, the
+    road's ``RoadMap`` as JSON text for ``road.json``).
 
     Frame ``k`` is the state at ``k * FRAME_DT`` (0.5 s) after reset. Positions are box centres in a
     right-handed frame (highway-env's y and heading negated).
     """
     import highway_env
     from tqdm import tqdm
+
+    from tpsim.simulators.highway.roadmap import highway_roadmap
 
     env = env_from_config(config, density, seed, where)
     rec = TrackRecorder()
@@ -72,5 +75,6 @@ def simulate(
         "spawned": dict(sorted(env.spawned.items())),
         "collision_pairs": counts,
     }
+    road_json = highway_roadmap(env).to_json()
     env.close()
-    return rec.tracks(source=name), meta, int(sum(counts.values()))
+    return rec.tracks(source=name), meta, int(sum(counts.values())), road_json
