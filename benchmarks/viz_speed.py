@@ -15,7 +15,6 @@ jobs (the load average is recorded), so the absolute seconds are upper bounds.
 
 from __future__ import annotations
 
-import json
 import os
 import tempfile
 import time
@@ -24,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import to_json
 
 RENDER_TARGET_S = 30.0
 MINE_TARGET_S = 20.0
@@ -127,7 +127,7 @@ SUMO run itself (`tpsim generate --scenario crossroad --duration 60 --seed 1`) t
 """
     out = Path("results")
     out.mkdir(exist_ok=True)
-    write_atomic(out / "viz_speed.json", (json.dumps(result, indent=2) + "\n").encode())
+    write_atomic(out / "viz_speed.json", to_json(result).encode())
     write_atomic(out / "viz_speed.md", md.encode())
     print(md)
 

@@ -51,6 +51,9 @@ def inspect(
     clauses = parse_where(where, fields) if where is not None else ()
     if out.exists() and not (out / CASES_CSV).is_file():
         raise TpsimError(f"{out}: exists and is not an inspect output folder (no {CASES_CSV}); choose another --out")
+    from tpsim.format.io import check_output_folder
+
+    check_output_folder(out, overwrite=True, marker=CASES_CSV)  # a path under a file, an unwritable place
     data = require_data(data or default_data())
     windows = [w for t in load_split(data, split) for w in cut_windows(t, obs, pred)]
     if not windows:
@@ -97,7 +100,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
     import io
     import os
 
-    from tpsim.format.io import write_atomic
+    from tpsim.format.io import umask_mode, write_atomic
     from tpsim.simulators.recording import FRAMES_PER_FILE
     from tpsim.viz.case import case_figure
     from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
@@ -108,6 +111,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
     try:
+        os.chmod(tmp, umask_mode(folder=True))  # mkdtemp's 0700 would survive the rename
         buf = io.StringIO()
         wr = csv.writer(buf, lineterminator="\n")
         wr.writerow(["rank", *cols, "figure"])

@@ -47,7 +47,7 @@ class RoadMap:
             "areas": [{"kind": k, "points": pts(p)} for k, p in self.areas],
             "lines": [{"kind": k, "points": pts(p)} for k, p in self.lines],
             "signals": pts(self.signals),
-        }, sort_keys=True) + "\n"
+        }, sort_keys=True, allow_nan=False) + "\n"
 
 
 def read_roadmap(path: str | os.PathLike[str]) -> RoadMap:

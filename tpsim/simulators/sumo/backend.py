@@ -79,7 +79,7 @@ class SumoSimulator:
         extra = {}
         if result["signals"]:
             # traffic-light states per logged frame (run frame = minute file k * 120 + frame id), for drawing
-            extra[SIGNALS_FILE] = json.dumps({"traffic_lights": result["signals"]}, sort_keys=True) + "\n"
+            extra[SIGNALS_FILE] = json.dumps({"traffic_lights": result["signals"]}, sort_keys=True, allow_nan=False) + "\n"
         return Recording(tracks=tracks, metadata=metadata, collisions=int(result["sumo"]["collisions"]),
                          extra_files=extra)
 
