@@ -38,8 +38,8 @@ def test_action_to_accel_accepts_scalars_and_clips() -> None:
     assert action_to_accel(np.float32(-7)) == action_to_accel([-1.0]) < 0
 
 
-@pytest.mark.parametrize("env_id", ENV_IDS)
-def test_env_refuses_bad_actions_then_steps_and_refuses_step_after_close(env_id: str) -> None:
+def _bad_actions_then_close(env_id: str) -> None:
+    """The checks of the test below (module level: the SUMO env runs them in a worker of its own)."""
     env = gym.make(env_id, predictor="none", density=0.3).unwrapped
     env.reset(seed=0)
     with warnings.catch_warnings():
@@ -53,3 +53,15 @@ def test_env_refuses_bad_actions_then_steps_and_refuses_step_after_close(env_id:
     with pytest.raises(TpsimError, match="needs reset"):
         env.step(np.array([0.0], dtype=np.float32))
     env.close()  # closing twice is harmless
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_env_refuses_bad_actions_then_steps_and_refuses_step_after_close(env_id: str) -> None:
+    if "Crossroad" in env_id:
+        # libsumo keeps state across close()/start() within a process, and other tests expect this
+        # process's first SUMO env to be theirs: run the SUMO env in a fresh worker
+        from tpsim.simulators.process import run_in_process
+
+        run_in_process(_bad_actions_then_close, env_id, what="Crossroad check")
+    else:
+        _bad_actions_then_close(env_id)
