@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import number
+from tpsim.config import Range
+
 
 def stats(
     paths: list[Path] = typer.Argument(..., help="Trajectory files or folders; one column per path."),
-    moving_speed: float = typer.Option(0.5, "--moving-speed", help="[m/s] slower steps are left out of the speed percentiles."),
+    moving_speed: float = typer.Option(0.5, "--moving-speed", callback=number(Range(0, 100)), help="[m/s] slower steps are left out of the speed percentiles."),
     json_out: Path | None = typer.Option(None, "--json", help="Also write the numbers as JSON to this file."),
 ) -> None:
     """Print agents per frame, tracks and track length per class, speeds of moving agents, class shares."""
@@ -20,7 +22,8 @@ def stats(
 
     from tpsim.datasets.stats import compute_stats, stats_rows
     from tpsim.errors import TpsimError
-    from tpsim.format.io import read_folder, write_atomic
+    from tpsim.format.io import read_folder
+    from tpsim.format.jsonio import write_json
 
     results = {}
     for p in paths:
@@ -41,7 +44,7 @@ def stats(
     if json_out is not None:
         data = {k: v.to_dict() for k, v in results.items()}
         json_out.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(json_out, (json.dumps(data, indent=2, sort_keys=True) + "\n").encode())
+        write_json(json_out, data)
 
 
 def register(app: typer.Typer) -> None:
