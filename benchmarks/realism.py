@@ -19,7 +19,6 @@ CV's on the real test split, computed in the same run.
 from __future__ import annotations
 
 import argparse
-import json
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,6 +40,7 @@ from tpsim.datasets.realism import (
 from tpsim.datasets.realism_plots import write_figures
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.format.io import read_folder, write_atomic
+from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_tracks
 from tpsim.models.registry import make_predictor
@@ -268,7 +268,7 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
             "observations": observations, "seed": SEED, "obs_draws": OBS_DRAWS, "durations": SCENARIOS,
             "opt_ins": OPT_INS, "variants": VARIANTS}
     out_dir.mkdir(parents=True, exist_ok=True)
-    write_atomic(out_dir / "realism.json", (json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n").encode())
+    write_json(out_dir / "realism.json", data)
     write_atomic(out_dir / "realism.md", md.encode())
     print(md)
     return data

@@ -14,6 +14,7 @@ import pytest
 from tpsim.errors import TpsimError
 from tpsim.format.io import read_tracks
 from tpsim.format.tracks import Tracks
+from tpsim.observation import Observation
 from tpsim.simulators import base
 from tpsim.simulators.base import SIMULATORS, Recording, Scenario, get_simulator, write_recording
 
@@ -58,7 +59,8 @@ def test_write_recording_passes_every_track_through_the_observation_seam(
 ) -> None:
     scen = Scenario(name="fake", simulator="sumo", seed=5, duration=2.0, density=0.5, config=None)
     monkeypatch.setattr(base, "get_simulator", lambda name: _Fake())
-    monkeypatch.setattr(base, "observed_tracks", lambda t, s: Tracks.from_columns(**{**t.columns(), "x": t.x + s.seed}))
+    monkeypatch.setattr(base, "observed_tracks",
+                        lambda t, s: Observation(Tracks.from_columns(**{**t.columns(), "x": t.x + s.seed}), t, {}))
     out = write_recording(tmp_path / "o", scen, _recording())
     assert np.allclose(read_tracks(out / "fake_0_frame.txt").x, 5.0)
     meta = json.loads((out / "metadata.json").read_text())

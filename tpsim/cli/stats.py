@@ -3,11 +3,13 @@ with ``--against REAL`` the realism features per class and their W1 distance to 
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
 import typer
+
+from tpsim.cli.options import number
+from tpsim.config import Range
 
 
 def _print(title: str, header: list[str], rows: list[list[str]]) -> None:
@@ -26,10 +28,10 @@ def _print(title: str, header: list[str], rows: list[list[str]]) -> None:
 
 
 def _write_json(path: Path, data: dict[str, Any]) -> None:
-    from tpsim.format.io import write_atomic
+    from tpsim.format.jsonio import write_json
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(path, (json.dumps(data, indent=2, sort_keys=True, allow_nan=False) + "\n").encode())
+    write_json(path, data)
 
 
 def _read(path: Path, split: str | None = None) -> list:
@@ -70,7 +72,7 @@ def _realism(paths: list[Path], against: Path, split: str, moving_speed: float,
 
 def stats(
     paths: list[Path] = typer.Argument(..., help="Trajectory files or folders; one column per path."),
-    moving_speed: float = typer.Option(0.5, "--moving-speed", help="Steps slower than this (m/s) count as standing (left out of speeds and heading changes)."),
+    moving_speed: float = typer.Option(0.5, "--moving-speed", callback=number(Range(0, 100)), help="Steps slower than this (m/s) count as standing (left out of speeds and heading changes)."),
     json_out: Path | None = typer.Option(None, "--json", help="Also write the numbers as JSON to this file."),
     against: Path | None = typer.Option(
         None, "--against", help="Reference data (e.g. the real prediction_train): print the realism features "
@@ -82,13 +84,9 @@ def stats(
     """Print agents per frame, tracks and track length per class, speeds of moving agents, class shares;
     with --against, the realism features (speed, |acceleration|, heading change, CV one-step error,
     nearest neighbour, track duration, gaps) per class and their W1 distance to the reference."""
-    import math
-
     from tpsim.datasets.splits import SPLITS
     from tpsim.errors import TpsimError
 
-    if not (math.isfinite(moving_speed) and moving_speed >= 0):
-        raise TpsimError(f"--moving-speed must be a non-negative number, not {moving_speed!r}")
     if split not in SPLITS:
         raise TpsimError(f"--split: unknown split {split!r} (choose from {', '.join(SPLITS)})")
     if against is None and figures is not None:
