@@ -55,7 +55,7 @@ REAL = "real train"
 # the behaviour options (item 4 of issue 14) each shipped scenario opts in to, as dotted key paths
 OPT_INS: dict[str, tuple[str, ...]] = {
     "crossroad": ("vtypes.car.lc_sigma", "vtypes.bicycle.lc_sigma"),
-    "hw-intersection": ("pedestrian_wander",),
+    "hw-intersection": (),  # pedestrian_wander overshoots the real heading change under apollo
 }
 _LC = 0.8  # [m] lcSigma tried alone
 # variant -> keys set after removing OPT_INS (None: the shipped file unchanged)
@@ -68,7 +68,8 @@ VARIANTS: dict[str, dict[str, dict[str, Any] | None]] = {
         "today + dawdling 0.5": {"striping_dawdling": 0.5},  # SUMO's default is 0.2
         "today + jupedsim": {"pedestrian_model": "jupedsim"},
     },
-    "hw-intersection": {"shipped": None, "today": {}},
+    # shipped = today here (no opt-in), so no separate "today" run
+    "hw-intersection": {"shipped": None, "today + wander 0.35": {"pedestrian_wander": [0.35, 3.0]}},
 }
 MAIN = ("shipped", "today")  # variants in the issue's table, the full tables and the figures
 # targets of issue 14 (with observation "apollo", at density 1)
