@@ -11,7 +11,8 @@ import pytest
 from tpsim.cli.main import main
 from tpsim.errors import TpsimError
 from tpsim.format.io import find_track_files, read_folder
-from tpsim.simulators.scenario import SCENARIOS_DIR, generate_scenario
+from tpsim.resources import data_dir
+from tpsim.simulators.scenario import generate_scenario
 
 DURATION = 30.0  # [s]
 
@@ -70,9 +71,9 @@ def test_resolved_scenario_records_and_replays_the_observation(runs: dict[str, P
 
 
 def _scenario(tmp_path: Path, observation: str) -> Path:
-    text = (SCENARIOS_DIR / "crossroad.toml").read_text() + "\n[observation]\n" + observation + "\n"
+    text = (data_dir("scenarios") / "crossroad.toml").read_text() + "\n[observation]\n" + observation + "\n"
     path = tmp_path / "obs.toml"
-    path.write_text(text.replace('network = "crossroad"', f'network = "{SCENARIOS_DIR.parent / "sumo_nets" / "crossroad.net.xml"}"'))
+    path.write_text(text.replace('network = "crossroad"', f'network = "{data_dir("sumo_nets") / "crossroad.net.xml"}"'))
     return path
 
 

@@ -6,12 +6,14 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import DENSITY_RANGE, DURATION_RANGE, SEED_MAX, number
+
 
 def generate(
     scenario: str | None = typer.Option(None, "--scenario", "-s", help="Scenario name (scenarios/NAME.toml) or path to a .toml file."),
-    duration: float | None = typer.Option(None, "--duration", help="Logged simulated time [s] (default: the scenario's)."),
-    density: float | None = typer.Option(None, "--density", help="Multiply every class's demand by this factor (default: the scenario's, 1)."),
-    seed: int | None = typer.Option(None, "--seed", help="Random seed (default: the scenario's)."),
+    duration: float | None = typer.Option(None, "--duration", callback=number(DURATION_RANGE), help="Logged simulated time [s] (default: the scenario's)."),
+    density: float | None = typer.Option(None, "--density", callback=number(DENSITY_RANGE), help="Multiply every class's demand by this factor (default: the scenario's, 1)."),
+    seed: int | None = typer.Option(None, "--seed", min=0, max=SEED_MAX, help="Random seed (default: the scenario's)."),
     out: Path | None = typer.Option(None, "--out", "-o", help="Output folder (default: runs/<scenario>)."),
     net: Path | None = typer.Option(None, "--net", help="A SUMO .net.xml to run with random demand for every permitted class."),
     observation: str | None = typer.Option(None, "--observation", help="Observation model: none | apollo | PATH.toml, optionally *LEVEL (apollo*2); default: the scenario's [observation] table, else none."),
@@ -21,6 +23,7 @@ def generate(
     list_: bool = typer.Option(False, "--list", help="List the known scenarios and exit."),
 ) -> None:
     """Simulate a scenario and write one 10-column file per simulated minute plus metadata.json."""
+    from tpsim.format.io import check_output_folder
     from tpsim.simulators.scenario import generate_scenario, list_scenarios
 
     if list_:
@@ -30,6 +33,7 @@ def generate(
     if out is None:
         stem = scenario if scenario is not None else (net.name.split(".")[0] if net else "run")
         out = Path("runs") / Path(stem).stem
+    check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # fail before simulating, not after
     path = generate_scenario(
         scenario, duration=duration, density=density, seed=seed, out=out, overwrite=overwrite,
         progress=progress, net=net, observation=observation, ground_truth=ground_truth,

@@ -6,7 +6,9 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import print_table, slug, write_result
+from tpsim.cli.common import file_name, print_table, slug, write_result
+from tpsim.cli.options import DENSITY_RANGE, SEED_MAX, number
+from tpsim.config import Range
 
 
 def plan_eval(
@@ -14,12 +16,13 @@ def plan_eval(
     planner: str = typer.Option("predictive", help="Planner: predictive."),
     predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
-    seed: int = typer.Option(0, help="First episode seed."),
-    density: float = typer.Option(1.0, min=0.0, help="Traffic density factor."),
+    seed: int = typer.Option(0, min=0, max=SEED_MAX, help="First episode seed."),
+    density: float = typer.Option(1.0, callback=number(Range(0, DENSITY_RANGE.hi)), help="Traffic density factor."),
     max_steps: int = typer.Option(None, min=1, help="Cut episodes after this many 0.5 s steps [default: the env's time limit]."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
+    render: int = typer.Option(0, min=0, help="Record the first N episodes as GIF clips (ego, its plan, the predictions it saw) in <out>/<name>_clips/."),
 ) -> None:
     """Run the planner for --episodes seeded episodes and print collision rate (by class), TTC, progress, comfort and latency."""
     import gymnasium as gym
@@ -28,10 +31,13 @@ def plan_eval(
     from tpsim.errors import TpsimError
     from tpsim.planning.closed_loop import episode_dicts, evaluate
 
+    if name is not None:
+        file_name(name)
     if env not in gym.registry:
         raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
+    clips: list = []
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
-                             planner=planner, progress=progress)
+                             planner=planner, progress=progress, render=render, clips=clips)
     c = summary["collision_rate_by_class"]
     rows = [
         ["collision rate", f"{summary['collision_rate']:.3f}"],
@@ -53,6 +59,23 @@ def plan_eval(
                     *[f"| {a.strip()} | {b} |" for a, b in rows]]) + "\n"
     j, m = write_result(out, name, {**summary, "episodes_detail": episode_dicts(logs)}, md)
     typer.echo(f"wrote {j} and {m}")
+    if clips:
+        from tpsim.viz.animation import write_clip
+
+        for s, frames, road in clips:
+            path = write_clip(frames, out / f"{name}_clips" / f"seed{s}.gif", road=road,
+                              title=f"{planner} + {predictor} on {env}, seed {s}", view=_ego_view(frames))
+            typer.echo(f"wrote {path} ({len(frames)} frames)")
+
+
+def _ego_view(frames: list, margin: float = 25.0):  # noqa: ANN202  ((lower-left, upper-right) [m])
+    """A square around everywhere the ego went, ``margin`` metres wider (the ego's surroundings)."""
+    import numpy as np
+
+    from tpsim.format.geometry import square_view
+
+    ego = np.array([f.xy[f.ego] for f in frames] + [p for f in frames if f.plan is not None for p in f.plan])
+    return square_view(ego, margin=margin)
 
 
 def register(app: typer.Typer) -> None:

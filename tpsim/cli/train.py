@@ -7,6 +7,8 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, require_data
+from tpsim.cli.options import SEED_MAX, number
+from tpsim.config import Range
 
 
 def train(
@@ -16,27 +18,31 @@ def train(
     epochs: int = typer.Option(10, min=1, help="Training epochs."),
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, help="Predicted frames."),
-    seed: int = typer.Option(0, help="Seed (initialisation, order, augmentation)."),
+    seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed (initialisation, order, augmentation)."),
     batch_size: int = typer.Option(8, min=1, help="Scenes per batch."),
-    lr: float = typer.Option(1e-3, help="Initial learning rate (staircase decay per epoch)."),
+    lr: float = typer.Option(1e-3, callback=number(Range(0, 10, lo_open=True)), help="Initial learning rate (staircase decay per epoch)."),
     max_batches: int = typer.Option(None, min=1, help="Batches per epoch at most (a reproducible budget)."),
-    max_minutes: float = typer.Option(None, help="Stop after this many minutes (at the end of a batch; not reproducible)."),
+    max_minutes: float = typer.Option(None, callback=number(Range(0, 1e6, lo_open=True)), help="Stop after this many minutes (at the end of a batch; not reproducible)."),
     threads: int = typer.Option(2, min=1, help="CPU threads for torch."),
     full_graph: bool = typer.Option(False, help="Spatial edges between all agents instead of the class-pair radius (TP family)."),
     scene_frame: bool = typer.Option(False, help="The paper's scene-frame inputs instead of each agent's own frame."),
     paper_loss: bool = typer.Option(False, help="The paper's loss: Gaussian NLL on means and sigmas alike."),
     shared_base: bool = typer.Option(True, help="TP family: per-class weights as a shared base plus class offsets "
                                      "(--no-shared-base: independent weights per class)."),
-    ema: float = typer.Option(None, help="Keep an exponential moving average of the weights with this decay "
+    ema: float = typer.Option(None, callback=number(Range(0, 1, lo_open=True)), help="Keep an exponential moving average of the weights with this decay "
                               "(e.g. 0.99) and validate and save the average."),
     out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
     resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
+    overwrite: bool = typer.Option(False, help="Replace an existing run folder (one that tpsim train wrote)."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Train a model; keeps best.safetensors (lowest validation ADE) and last.safetensors in --out."""
+    import shutil
+
     import torch
 
     from tpsim.datasets.splits import load_split
+    from tpsim.format.io import check_output_folder
     from tpsim.models.training import TrainConfig
     from tpsim.models.training import train as run_training
     from tpsim.models.zoo import KINDS
@@ -56,9 +62,19 @@ def train(
     loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, **loss)
+    if not resume:
+        check_output_folder(out, overwrite=overwrite, marker="config.json")
     tracks = load_split(data, split)
-    summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
-                           data={"source": str(data), "split": split})
+    if out.exists() and not resume:  # --overwrite of a run folder tpsim wrote (checked above)
+        shutil.rmtree(out)
+    created = not out.exists()
+    try:
+        summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
+                               data={"source": str(data), "split": split})
+    except BaseException:
+        if created and out.is_dir() and not (out / "last.safetensors").exists():
+            shutil.rmtree(out, ignore_errors=True)  # nothing to resume: leave no folder behind
+        raise
     typer.echo(f"best epoch {summary['best_epoch']} (validation ADE {summary['best_val_ade']}) -> {out / 'best.safetensors'}")
 
 

@@ -7,7 +7,6 @@ e])``, so a run resumed at an epoch boundary continues exactly as an uninterrupt
 
 from __future__ import annotations
 
-import json
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -20,8 +19,9 @@ import torch
 
 from tpsim.datasets.windows import Window, cut_windows
 from tpsim.errors import TpsimError
-from tpsim.format.io import write_atomic
-from tpsim.format.tracks import CATEGORY_NAMES, Tracks, category_of
+from tpsim.format.jsonio import write_json
+from tpsim.format.tracks import CATEGORY_NAMES, Category, Tracks, category_of
+from tpsim.format.tracks import CHALLENGE_WEIGHTS as CATEGORY_CHALLENGE_WEIGHTS
 from tpsim.models.checkpoint import (
     load_model,
     make_header,
@@ -33,9 +33,8 @@ from tpsim.models.core import StepModel, gaussian_nll, loss_mask, observed_mask
 from tpsim.models.graph import graph_of_windows
 from tpsim.models.zoo import build_model
 
-# the challenge's WSADE weights of vehicle, pedestrian, bicycle (tpsim.metrics.CATEGORY_WEIGHTS,
-# which this layer must not import; tests/models/test_training.py checks they agree)
-CHALLENGE_WEIGHTS = (0.20, 0.58, 0.22)
+# the challenge's WSADE weights of vehicle, pedestrian, bicycle, in Category order
+CHALLENGE_WEIGHTS = tuple(CATEGORY_CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE))
 
 
 @dataclass
@@ -98,6 +97,8 @@ def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Trac
     train = [tracks[i] for k, i in enumerate(order) if not (val_every > 1 and k % val_every == val_every - 1)]
     if not train:
         train, val = val, []
+    if val_every > 1 and not val and len(train) >= 2:  # fewer files than val_every: still hold one out
+        train, val = train[:-1], train[-1:]
     return train, val
 
 
@@ -230,12 +231,17 @@ def train(
     Returns the training summary stored in the checkpoints' header.
     """
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     train_tracks, val_tracks = split_train_val(tracks, cfg.val_every)
     train_w = windows_of(train_tracks, cfg.obs, cfg.pred, stride=1)
     val_w = windows_of(val_tracks, cfg.obs, cfg.pred, stride=None)
     if not train_w:
         raise TpsimError(f"no training window of {cfg.obs}+{cfg.pred} frames in the data")
+    if cfg.val_every > 1 and not val_w:
+        raise TpsimError(
+            f"too little data: {len(tracks)} file(s) leave no validation window of {cfg.obs}+{cfg.pred} frames "
+            "(one file in every val_every is held out; give at least two files long enough for a window)"
+        )
+    out.mkdir(parents=True, exist_ok=True)  # only now: refused data leaves no empty folder
     cw = class_weights(train_w, cfg.class_share)
     summary: dict[str, Any] = {
         "data": {**(data or {}), "train": data_summary(train_tracks), "val": data_summary(val_tracks),
@@ -274,7 +280,7 @@ def train(
             average.module.load_state_dict(load_model(last_ema)[0].state_dict())
             average.n_averaged.fill_(1)  # the next update averages instead of copying
     scored = model if average is None else average.module
-    write_atomic(out / "config.json", (json.dumps(asdict(cfg), indent=2, sort_keys=True) + "\n").encode())
+    write_json(out / "config.json", asdict(cfg))
     model.train()
     t0 = time.monotonic()
     n_batches = math.ceil(len(train_w) / cfg.batch_size)
@@ -326,6 +332,8 @@ def train(
                "val_wsade": val["wsade"]}
         summary["history"].append(rec)
         summary["epochs_done"] = epoch + 1
+        if stopped:  # before the checkpoint header and log.json are written, so both record it
+            summary["stopped_early"] = f"max_minutes {cfg.max_minutes} reached in epoch {epoch + 1}"
         log(f"{cfg.model} epoch {epoch + 1}: train loss {rec['train_loss']:.3f}  val nll {val['nll']:.3f}  "
             f"val ADE {val['ade']:.3f} m  val WSADE {val['wsade']:.3f} m  ({rec['seconds']} s)")
         score = val[cfg.select_by]
@@ -342,9 +350,8 @@ def train(
             save_checkpoint(last_ema, scored, header)
         tensors, meta = _optim_tensors(opt)
         save_tensors(last_opt, tensors, meta)
-        write_atomic(out / "log.json", (json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n").encode())
+        write_json(out / "log.json", summary)
         if stopped:
-            summary["stopped_early"] = f"max_minutes {cfg.max_minutes} reached in epoch {epoch + 1}"
             log(summary["stopped_early"])
             break
     return summary

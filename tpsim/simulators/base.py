@@ -99,6 +99,8 @@ class Recording:
     tracks: Tracks  # every road user at 2 Hz, box centres, right-handed frame
     metadata: dict[str, Any] = field(default_factory=dict)  # backend-specific keys (versions, counts)
     collisions: int = 0  # distinct collisions the simulator reported
+    # name -> text written beside the trajectories for drawing (road.json, signals.json)
+    extra_files: dict[str, str] = field(default_factory=dict)
 
 
 class Simulator(Protocol):
@@ -176,8 +178,9 @@ def write_recording(
     out: str | os.PathLike[str], scenario: Scenario, recording: Recording, *, overwrite: bool = False,
     ground_truth: bool = False,
 ) -> Path:
-    """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml``;
-    with ``ground_truth`` also the exact tracks under ``ground_truth/`` (see ``write_run``)."""
+    """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml``, the
+    recording's ``extra_files``; with ``ground_truth`` also the exact tracks under ``ground_truth/``
+    (see ``write_run``)."""
     observed = observed_tracks(recording.tracks, scenario)
     tracks = observed.tracks
     metadata = {**common_metadata(scenario), "collisions": recording.collisions, **recording.metadata}
@@ -189,5 +192,5 @@ def write_recording(
     header = f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate --scenario <this file>"
     text = to_toml(resolved_table(scenario), header=header)
     return write_run(out, tracks, metadata, prefix=scenario.name, overwrite=overwrite,
-                     extra_files={"scenario.toml": text},
+                     extra_files={**recording.extra_files, "scenario.toml": text},
                      ground_truth=(recording.tracks, observed.id_map) if ground_truth else None)

@@ -19,7 +19,9 @@ import numpy as np
 
 from tpsim.config import from_table, load_toml
 from tpsim.errors import TpsimError
+from tpsim.format.io import check_output_folder
 from tpsim.observation import observation_from_spec, observation_from_table
+from tpsim.resources import data_dir
 from tpsim.simulators.base import (
     COMMON_KEYS,
     DENSITY_RANGE,
@@ -32,7 +34,10 @@ from tpsim.simulators.base import (
     write_recording,
 )
 
-SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+
+def scenarios_dir() -> Path:
+    """The shipped scenarios' folder (``scenarios/``, package data: ``tpsim.resources``)."""
+    return data_dir("scenarios")
 
 
 # ---------------------------------------------------------------------------- registry
@@ -40,7 +45,7 @@ SCENARIOS_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 
 def list_scenarios() -> list[str]:
     """Names of the scenario files in ``scenarios/`` (without ``.toml``), sorted."""
-    return sorted(p.stem for p in SCENARIOS_DIR.glob("*.toml"))
+    return sorted(p.stem for p in scenarios_dir().glob("*.toml"))
 
 
 def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
@@ -51,7 +56,7 @@ def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
         if not path.is_file():
             raise TpsimError(f"{path}: no such scenario file")
         return path
-    path = SCENARIOS_DIR / f"{text}.toml"
+    path = scenarios_dir() / f"{text}.toml"
     if not path.is_file():
         known = ", ".join(list_scenarios()) or "none"
         raise TpsimError(f"unknown scenario {text!r} (known: {known}; or give a path to a .toml file)")
@@ -148,13 +153,12 @@ def generate_scenario(
     """Simulate a scenario (see ``resolve_scenario``) and write its output folder; returns ``out``.
 
     Writes ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
-    ``scenario.toml`` atomically; an existing ``out`` is refused unless ``overwrite``.
+    ``scenario.toml`` atomically. ``out`` is checked first (``tpsim.format.io.check_output_folder``):
+    an existing folder is replaced only with ``overwrite`` and only if tpsim wrote it.
     ``ground_truth`` also writes the exact tracks under ``ground_truth/`` (useful with an
     ``observation``: the noisy files beside the true ones).
     """
-    out = Path(out)
-    if out.exists() and not overwrite:
-        raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
+    out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net,
                                 observation=observation)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)

@@ -9,10 +9,9 @@ subscriptions are made once per agent, when it is first seen at a logged frame.
 from __future__ import annotations
 
 import math
-import tempfile
 import time
 import xml.etree.ElementTree as ET
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +19,7 @@ import numpy as np
 
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
+from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
 from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
 from tpsim.simulators.sumo.demand import write_demand
@@ -32,8 +32,11 @@ class SumoError(TpsimError):
     """SUMO refused the scenario or failed while running it."""
 
 
-def sumo_command(scen: SumoScenario, net_path: Path, route_file: Path, stats_file: Path) -> list[str]:
-    """The SUMO command line (``libsumo.start`` argument) for a scenario; also used by gym envs."""
+def sumo_command(
+    scen: SumoScenario, net_path: Path, route_file: Path, stats_file: Path, extra: Sequence[str] = ()
+) -> list[str]:
+    """The SUMO command line (``libsumo.start`` argument) for a scenario, ``extra`` options
+    appended (a gym env's collision and saved-state settings)."""
     end = scen.warmup + scen.duration
     cmd = [
         str(sumo_binary("sumo")), "--net-file", str(net_path), "--route-files", str(route_file),
@@ -45,7 +48,7 @@ def sumo_command(scen: SumoScenario, net_path: Path, route_file: Path, stats_fil
     ]
     if scen.lateral_resolution > 0:
         cmd += ["--lateral-resolution", f"{scen.lateral_resolution:g}"]
-    return cmd
+    return [*cmd, *extra]
 
 
 def read_statistics(path: Path) -> dict[str, Any]:
@@ -114,7 +117,9 @@ def simulate(
     Logs every vehicle and person from the warm-up's end every ``FRAME_DT`` [s] into a
     ``TrackRecorder``. With ``record=False`` it only steps SUMO (the benchmark's baseline).
     ``report(seconds)`` is called once per simulated second. Returns ``{"columns": {name:
-    [M] array}, "sumo": statistics, "demand": ..., "wall_s": ...}``.
+    [M] array}, "signals": {traffic light id: [state string per logged frame]}, "sumo":
+    statistics, "demand": ..., "wall_s": ...}`` (a state string has one of SUMO's signal letters
+    ``rygGsuoO`` per controlled link, in link-index order).
     """
     import libsumo
 
@@ -128,7 +133,7 @@ def simulate(
     total_steps = warm_steps + (n_frames - 1) * spf
     steps_per_second = round(1.0 / scen.step_length)
     recorder = TrackRecorder()
-    with tempfile.TemporaryDirectory(prefix="tpsim-sumo-") as tmp:
+    with scratch_dir("sumo") as tmp:
         folder = Path(tmp)
         info = write_demand(scen, Path(net_path), folder, density=density, source=source)
         stats_file = folder / "statistics.xml"
@@ -137,6 +142,7 @@ def simulate(
         except libsumo.TraCIException as exc:
             raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
         types = _TypeTable(libsumo)
+        signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
         seen_v: set[str] = set()
         seen_p: set[str] = set()
         t0 = time.perf_counter()
@@ -170,6 +176,8 @@ def simulate(
                     keys = [k for k, s in zip(keys, seen_now, strict=True) if s]
                     a, cx, cy, heading = a[seen_now], cx[seen_now], cy[seen_now], heading[seen_now]
                 recorder.record(frame, keys, a[:, 0].astype(np.int64), cx, cy, a[:, 4], a[:, 5], a[:, 6], heading)
+                for tl, states in signals.items():
+                    states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
         except libsumo.TraCIException as exc:
             raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {exc}") from None
         finally:
@@ -178,6 +186,7 @@ def simulate(
         stats = read_statistics(stats_file)
     return {
         "columns": recorder.tracks().columns() if record else {},
+        "signals": signals,
         "sumo": stats,
         "demand": {"od_pairs": info.od_pairs, "skipped": info.skipped},
         "wall_s": wall,
