@@ -8,7 +8,7 @@ import click
 import typer
 
 from tpsim import __version__
-from tpsim.cli import evaluate, generate, plan_eval, plot, stats, sweep, train, validate
+from tpsim.cli import evaluate, generate, plan_eval, plot, predict, stats, sweep, train, validate
 from tpsim.errors import TpsimError
 
 app = typer.Typer(
@@ -19,7 +19,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, stats, generate, evaluate, train, sweep, plot, plan_eval):
+for _module in (validate, stats, generate, evaluate, predict, train, sweep, plot, plan_eval):
     _module.register(app)
 
 

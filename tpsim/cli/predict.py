@@ -1,0 +1,48 @@
+"""``tpsim predict``: forecast beyond every observed sequence of a file, in the challenge's result layout."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tpsim.cli.common import require_data
+
+
+def predict(
+    model: str = typer.Option("trafficpredict", "--model", "-m", help="Predictor name (cv, kalman, trafficpredict, ...) or checkpoint path."),
+    data: Path = typer.Option(..., "--data", "-d", help="Trajectory file or folder (e.g. prediction_test/prediction_test.txt)."),
+    obs: int = typer.Option(6, min=1, help="Observed frames the model looks at (the last ones of each sequence)."),
+    pred: int = typer.Option(6, min=1, help="Frames to predict after each sequence."),
+    out: Path = typer.Option(..., help="Result file (one input file), or a folder for <name>_pred.txt per input file."),
+    threads: int = typer.Option(1, min=1, help="CPU threads for torch (TP's operations are small: more threads pay "
+                               "off only on an idle machine, see results/predict_speed.md)."),
+) -> None:
+    """Predict the frames after each run of consecutive frames for every agent of its last frame.
+
+    Writes `frame_id object_id object_type x y`, frame ids continuing the sequence's numbering.
+    """
+    from tpsim.datasets.splits import load_split
+    from tpsim.format.io import write_tracks
+    from tpsim.models.forecast import forecast_tracks
+    from tpsim.models.registry import make_predictor
+
+    data = require_data(data)
+    predictor = make_predictor(model, obs, pred)
+    if hasattr(predictor, "model"):
+        import torch
+
+        torch.set_num_threads(threads)
+    tracks = load_split(data, "all")
+    results = [forecast_tracks(predictor, t, obs, pred) for t in tracks]
+    single = len(results) == 1 and out.suffix != ""
+    targets = [out] if single else [out / f"{Path(r.source).name.removesuffix('.gz').removesuffix('.txt')}_pred.txt" for r in results]
+    for r, target in zip(results, targets, strict=True):
+        write_tracks(r, target, layout="result")
+    rows = sum(len(r) for r in results)
+    frames = sum(len(r.frames) for r in results)
+    typer.echo(f"{predictor.name}: {frames} predicted frames, {rows} rows -> {out}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("predict")(predict)
