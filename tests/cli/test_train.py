@@ -58,3 +58,21 @@ def test_independent_class_weights_flag(tiny_folder: Path, tmp_path: Path) -> No
                  "--max-batches", "1", "--threads", "1", "--out", str(out), "--no-progress", "--no-shared-base"]) == 0
     model, _ = load_model(out / "best.safetensors")
     assert model.config.shared_base is False and model.node_lstm.x2g.shared_weight is None
+
+
+def test_train_mixes_sources(tiny_folder: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    torch.set_num_threads(1)
+    gen = tmp_path / "gen"
+    write_tracks(make_tracks(n_frames=40, seed=7, source="g.txt"), gen / "g.txt")
+    out = tmp_path / "mix"
+    base = ["train", "--model", "ed", "--data", str(tiny_folder), "--data", str(gen), "--split", "all", "--epochs", "1",
+            "--max-batches", "3", "--threads", "1", "--out", str(out), "--no-progress"]
+    assert main([*base, "--weights", "1"]) == 1
+    assert "1 weight(s) for 2 --data source(s)" in capsys.readouterr().err
+    assert main([*base, "--weights", "0.7,0.3", "--observation", "apollo", "--scene-frame", "--reflect"]) == 0
+    log = json.loads((out / "log.json").read_text())
+    assert [s["path"] for s in log["sources"]] == [str(tiny_folder), str(gen)] and log["weights"] == [0.7, 0.3]
+    cfg = json.loads((out / "config.json").read_text())
+    assert cfg["reflect"] and cfg["observation"] == "apollo" and cfg["weights"] == [0.7, 0.3]
+    assert main([*base, "--observation", "nosuchpreset"]) == 1
+    assert "nosuchpreset" in capsys.readouterr().err

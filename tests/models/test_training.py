@@ -81,3 +81,19 @@ def test_weight_average_is_saved_and_resumed(tmp_path):
     plain = train(_cfg(epochs=2), _tracks(), tmp_path / "c", progress=False, log=lambda m: None)
     assert plain["history"][-1]["train_loss"] == a["history"][-1]["train_loss"]  # the average does not touch training
     assert plain["history"][-1]["val_ade"] != a["history"][-1]["val_ade"]
+
+
+def test_two_sources_with_weights_are_recorded(tmp_path):
+    real = _tracks()
+    synthetic = [make_tracks(n_frames=40, seed=9, source="gen_0.txt")]
+    s = train(_cfg(epochs=1, weights=(0.75, 0.25), val_every=3, observation="apollo", max_batches=4), [real, synthetic],
+              tmp_path / "mix", progress=False, log=lambda m: None,
+              sources=[{"path": "real", "split": "train"}, {"path": "gen", "split": "train"}])
+    assert s["history"][0]["batches"] == 4
+    header, _ = read_tensors(tmp_path / "mix" / "best.safetensors")
+    assert header["weights"] == [0.75, 0.25]
+    real_s, gen_s = header["sources"]
+    assert (real_s["path"], real_s["train_files"], real_s["val_files"]) == ("real", 2, 1)
+    assert (gen_s["path"], gen_s["train_files"], gen_s["val_files"]) == ("gen", 1, 1)  # carved by time
+    assert gen_s["val_windows"] >= 0 and gen_s["train_windows"] > 0
+    assert header["training"]["config"]["observation"] == "apollo"

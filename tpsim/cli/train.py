@@ -11,8 +11,15 @@ from tpsim.cli.common import default_data, require_data
 
 def train(
     model: str = typer.Option("trafficpredict", "--model", "-m", help="trafficpredict, tp-nocl, tp-nosa, ed, sl or sa."),
-    data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
-    split: str = typer.Option("train", help="Files to train on: train, test or all (validation is carved out of them)."),
+    data: list[Path] = typer.Option(None, "--data", "-d", help="Trajectory file or folder; repeat to mix sources "
+                                    "(real files, `tpsim generate` output, sweep cells) [default: $TPSIM_APOLLO_DIR/prediction_train]."),
+    split: str = typer.Option("train", help="Files of each source to train on: train, test or all (validation is carved out of each)."),
+    weights: str = typer.Option(None, help="Share of each --data source in every epoch, e.g. 0.7,0.3 [default: "
+                                "proportional to their windows]."),
+    observation: str = typer.Option(None, help="Augment: observe each training file through this observation spec "
+                                    "(e.g. apollo) at a random level per file and epoch."),
+    max_level: float = typer.Option(2.0, min=0.0, help="With --observation: levels are drawn from U(0, max-level)."),
+    reflect: bool = typer.Option(False, help="Augment: mirror each training scene with probability 1/2 (with --scene-frame)."),
     epochs: int = typer.Option(10, min=1, help="Training epochs."),
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, help="Predicted frames."),
@@ -45,7 +52,10 @@ def train(
         from tpsim.errors import TpsimError
 
         raise TpsimError(f"unknown model {model!r} (choose from {', '.join(KINDS)})")
-    data = require_data(data or default_data())
+    from tpsim.models.sources import parse_weights
+
+    paths = [require_data(d) for d in (data or [default_data()])]
+    shares = parse_weights(weights, len(paths))
     torch.set_num_threads(threads)
     out = out or Path("runs") / f"{model}_o{obs}p{pred}"
     hparams: dict = {"full_graph": True} if full_graph and KINDS[model][0] == "tp" else {}
@@ -55,10 +65,12 @@ def train(
         hparams["shared_base"] = False
     loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
-                      max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, **loss)
-    tracks = load_split(data, split)
-    summary = run_training(cfg, tracks, out, resume=resume, progress=progress, log=typer.echo,
-                           data={"source": str(data), "split": split})
+                      max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, weights=shares,
+                      observation=observation, observation_max_level=max_level, reflect=reflect, **loss)
+    groups = [load_split(p, split) for p in paths]
+    info = {"source": str(paths[0]), "split": split} if len(paths) == 1 else {"sources": [str(p) for p in paths], "split": split}
+    summary = run_training(cfg, groups[0] if len(groups) == 1 else groups, out, resume=resume, progress=progress,
+                           log=typer.echo, data=info, sources=[{"path": str(p), "split": split} for p in paths])
     typer.echo(f"best epoch {summary['best_epoch']} (validation ADE {summary['best_val_ade']}) -> {out / 'best.safetensors'}")
 
 

@@ -25,14 +25,26 @@ from tpsim.models.graph import CLASS_MAP
 FORMAT = "tpsim-checkpoint/1"
 
 
-def make_header(model: StepModel, obs: int, pred: int, training: dict[str, Any] | None = None) -> dict[str, Any]:
-    """The JSON header describing ``model`` (everything needed to rebuild it, and its provenance)."""
+def make_header(
+    model: StepModel, obs: int, pred: int, training: dict[str, Any] | None = None,
+    sources: list[dict[str, Any]] | None = None, weights: list[float] | None = None,
+) -> dict[str, Any]:
+    """The JSON header describing ``model`` (everything needed to rebuild it, and its provenance).
+
+    ``sources`` (one dict per training source: path, split, files and windows) and ``weights``
+    (each source's share of an epoch) are recorded when given.
+    """
     from tpsim import __version__
 
-    return {
+    header = {
         "format": FORMAT, "kind": model.kind, "hparams": model.hparams(), "obs": obs, "pred": pred,
         "class_map": CLASS_MAP, "tpsim_version": __version__, "training": training or {},
     }
+    if sources is not None:
+        header["sources"] = sources
+    if weights is not None:
+        header["weights"] = weights
+    return header
 
 
 def save_checkpoint(path: str | os.PathLike[str], model: StepModel, header: dict[str, Any], half: bool = False) -> None:

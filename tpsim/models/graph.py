@@ -81,12 +81,14 @@ def make_graph(
     obs: int,
     radius: np.ndarray | None,
     rotation: np.ndarray | None = None,
+    reflect: np.ndarray | None = None,
 ) -> Graph:
     """Pad scenes (``positions[b]`` ``[N_b, T, 2]`` metres, NaN where absent) into a ``Graph``.
 
     ``radius`` ``[4, 4]`` [m] limits spatial edges to pairs closer than the radius of their class
     pair in some observed frame; ``None`` joins every pair (full graph). ``rotation`` ``[B]``
-    [rad] turns each scene about its origin (training augmentation).
+    [rad] turns each scene about its origin and ``reflect`` ``[B]`` bool mirrors it first (y -> -y;
+    training augmentation).
     """
     n = max(1, max(len(p) for p in positions))
     pres = _pad([np.asarray(p, dtype=bool) for p in present], n, False)
@@ -97,6 +99,8 @@ def make_graph(
     cnt = last.sum(axis=1, keepdims=True)
     origin = (pos[:, :, obs - 1] * last[..., None]).sum(axis=1) / np.maximum(cnt, 1)
     rel = (pos - origin[:, None, None, :]) * pres[..., None]
+    if reflect is not None:
+        rel[..., 1] *= np.where(np.asarray(reflect, dtype=bool), -1.0, 1.0)[:, None, None]
     if rotation is not None:
         c, s = np.cos(rotation)[:, None, None], np.sin(rotation)[:, None, None]
         rel = np.stack([c * rel[..., 0] - s * rel[..., 1], s * rel[..., 0] + c * rel[..., 1]], axis=-1)
@@ -129,10 +133,11 @@ def graph_of_scenes(scenes: Sequence[Scene], radius: np.ndarray | None) -> Graph
 
 
 def graph_of_windows(
-    windows: Sequence[Window], radius: np.ndarray | None, rotation: np.ndarray | None = None
+    windows: Sequence[Window], radius: np.ndarray | None, rotation: np.ndarray | None = None,
+    reflect: np.ndarray | None = None,
 ) -> Graph:
     """Graph of whole windows (observed + future frames), for training and validation."""
     return make_graph(
         [w.positions for w in windows], [w.present for w in windows], [w.object_type for w in windows],
-        windows[0].obs, radius, rotation,
+        windows[0].obs, radius, rotation, reflect,
     )

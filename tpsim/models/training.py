@@ -22,6 +22,7 @@ from tpsim.datasets.windows import Window, cut_windows
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
 from tpsim.format.tracks import CATEGORY_NAMES, Tracks, category_of
+from tpsim.models.augment import noisy_windows, reflections
 from tpsim.models.checkpoint import (
     load_model,
     make_header,
@@ -31,6 +32,7 @@ from tpsim.models.checkpoint import (
 )
 from tpsim.models.core import StepModel, gaussian_nll, loss_mask, observed_mask
 from tpsim.models.graph import graph_of_windows
+from tpsim.models.sources import mixed_order, split_source
 from tpsim.models.zoo import build_model
 
 # the challenge's WSADE weights of vehicle, pedestrian, bicycle (tpsim.metrics.CATEGORY_WEIGHTS,
@@ -75,6 +77,14 @@ class TrainConfig:
     # decay of an exponential moving average of the weights, updated after every batch; the average
     # is what is validated and saved as best.safetensors (None: the weights themselves)
     ema: float | None = None
+    # share of each training source in every epoch (one per source, summing to 1); None: every
+    # window of every source once, i.e. shares proportional to the sources' window counts
+    weights: tuple[float, ...] | None = None
+    # augmentation: each training file observed through this observation spec (e.g. "apollo") at a
+    # level drawn from U(0, observation_max_level) per file and epoch (None: the files as they are)
+    observation: str | None = None
+    observation_max_level: float = 2.0
+    reflect: bool = False  # mirror each training scene with probability 1/2 (meant for scene frames)
     hparams: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -89,16 +99,17 @@ class TrainConfig:
             raise TpsimError(f"select_by must be 'ade' or 'wsade', not {self.select_by!r}")
         if self.ema is not None and not 0.0 < self.ema < 1.0:
             raise TpsimError(f"ema must be a decay between 0 and 1, not {self.ema!r}")
+        if self.weights is not None:
+            self.weights = tuple(float(w) for w in self.weights)
+        if self.observation is not None:
+            from tpsim.observation import observation_from_spec
+
+            observation_from_spec(self.observation)  # an unknown spec fails before any training
 
 
 def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks], list[Tracks]]:
-    """Carve validation files out of the training files: sorted by source, every ``val_every``-th."""
-    order = sorted(range(len(tracks)), key=lambda i: tracks[i].source)
-    val = [tracks[i] for k, i in enumerate(order) if val_every > 1 and k % val_every == val_every - 1]
-    train = [tracks[i] for k, i in enumerate(order) if not (val_every > 1 and k % val_every == val_every - 1)]
-    if not train:
-        train, val = val, []
-    return train, val
+    """Carve validation out of one source's training files (``tpsim.models.sources.split_source``)."""
+    return split_source(tracks, val_every)
 
 
 def windows_of(tracks: Sequence[Tracks], obs: int, pred: int, stride: int | None) -> list[Window]:
@@ -108,7 +119,7 @@ def windows_of(tracks: Sequence[Tracks], obs: int, pred: int, stride: int | None
 
 def batch_loss(
     model: StepModel, windows: Sequence[Window], cfg: TrainConfig, rotation: np.ndarray | None = None,
-    teacher: torch.Tensor | None = None, class_weight: torch.Tensor | None = None,
+    teacher: torch.Tensor | None = None, class_weight: torch.Tensor | None = None, reflect: np.ndarray | None = None,
 ) -> tuple[torch.Tensor, torch.Tensor, int]:
     """(loss, summed displacement error [m], count) over the loss positions of ``windows``.
 
@@ -120,7 +131,7 @@ def batch_loss(
     """
     pred, ade_weight, nll_weight = cfg.pred, cfg.ade_weight, cfg.nll_weight
     observed_weight, nll_trains_mean = cfg.observed_weight, cfg.nll_trains_mean
-    g = graph_of_windows(windows, model.radius(), rotation)
+    g = graph_of_windows(windows, model.radius(), rotation, reflect)
     gauss, _ = model.rollout(g, pred, teacher=teacher, observed=observed_weight > 0, detach_spread=not nll_trains_mean)
     if observed_weight > 0:
         o = g.obs - 1
@@ -214,16 +225,25 @@ def data_summary(tracks: Sequence[Tracks]) -> dict[str, Any]:
     return {"files": sorted(Path(t.source).name for t in tracks), "rows": int(sum(len(t) for t in tracks))}
 
 
+def source_summary(train_tracks: Sequence[Tracks], val_tracks: Sequence[Tracks], n_train: int, n_val: int,
+                   info: dict[str, Any] | None) -> dict[str, Any]:
+    """One source of a training run as recorded in the checkpoint header."""
+    return {**(info or {}), "train_files": len(train_tracks), "val_files": len(val_tracks), "train_windows": n_train,
+            "val_windows": n_val, "rows": int(sum(len(t) for t in train_tracks) + sum(len(t) for t in val_tracks))}
+
+
 def train(
     cfg: TrainConfig,
-    tracks: Sequence[Tracks],
+    tracks: Sequence[Tracks] | Sequence[Sequence[Tracks]],
     out: str | Path,
     resume: bool = False,
     progress: bool = True,
     log: Callable[[str], None] = print,
     data: dict[str, Any] | None = None,
+    sources: Sequence[dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
-    """Train ``cfg.model`` on ``tracks``; writes ``last.safetensors``, ``last.optim.safetensors``,
+    """Train ``cfg.model`` on ``tracks`` (one source: a list of files; several: a list of such lists,
+    described by ``sources``, one dict each, e.g. ``{"path": ..., "split": ...}``); writes ``last.safetensors``, ``last.optim.safetensors``,
     ``best.safetensors`` (lowest validation ADE), ``config.json`` and ``log.json`` under ``out``
     (with ``cfg.ema`` also ``last.ema.safetensors``, the running average that resuming continues).
 
@@ -231,15 +251,28 @@ def train(
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    train_tracks, val_tracks = split_train_val(tracks, cfg.val_every)
-    train_w = windows_of(train_tracks, cfg.obs, cfg.pred, stride=1)
+    groups = [list(tracks)] if not tracks or isinstance(tracks[0], Tracks) else [list(s) for s in tracks]
+    if cfg.weights is not None and len(cfg.weights) != len(groups):
+        raise TpsimError(f"{len(cfg.weights)} weight(s) for {len(groups)} training source(s)")
+    splits = [split_source(g, cfg.val_every) for g in groups]
+    parts = [tr for tr, _ in splits]
+    train_tracks = [t for tr in parts for t in tr]
+    val_tracks = [v for _, va in splits for v in va]
+    part_w = [windows_of(tr, cfg.obs, cfg.pred, stride=1) for tr in parts]
+    part_val = [len(windows_of(va, cfg.obs, cfg.pred, stride=None)) for _, va in splits]
+    counts = [len(w) for w in part_w]
+    train_w = [w for ws in part_w for w in ws]
     val_w = windows_of(val_tracks, cfg.obs, cfg.pred, stride=None)
     if not train_w:
         raise TpsimError(f"no training window of {cfg.obs}+{cfg.pred} frames in the data")
     cw = class_weights(train_w, cfg.class_share)
+    infos = list(sources) if sources is not None else [None] * len(groups)
+    shares = cfg.weights or tuple(c / sum(counts) for c in counts)
     summary: dict[str, Any] = {
         "data": {**(data or {}), "train": data_summary(train_tracks), "val": data_summary(val_tracks),
                  "train_windows": len(train_w), "val_windows": len(val_w)},
+        "sources": [source_summary(tr, va, c, v, i) for (tr, va), c, v, i in zip(splits, counts, part_val, infos, strict=True)],
+        "weights": [round(w, 6) for w in shares],
         "config": asdict(cfg), "history": [], "best_epoch": None, "best_val_ade": None, "best_val_score": None,
         "epochs_done": 0,
     }
@@ -287,7 +320,13 @@ def train(
             group["lr"] = lr
         frac = epoch / max(cfg.epochs - 1, 1)
         p_teacher = cfg.teacher_start + (cfg.teacher_end - cfg.teacher_start) * frac
-        order = rng.permutation(len(train_w))
+        epoch_w, epoch_counts = train_w, counts
+        if cfg.observation is not None:
+            arng = np.random.default_rng([cfg.seed, epoch, 1])  # its own stream: the order stays the same
+            noisy = [noisy_windows(tr, cfg.observation, cfg.observation_max_level, cfg.obs, cfg.pred, arng) for tr in parts]
+            epoch_w, epoch_counts = [w for ws in noisy for w in ws], [len(ws) for ws in noisy]
+        total = min(n_batches * cfg.batch_size, len(epoch_w)) if cfg.weights is None else n_batches * cfg.batch_size
+        order = mixed_order(epoch_counts, cfg.weights, total, rng)
         bar = None
         if progress:
             from tqdm import tqdm
@@ -299,7 +338,10 @@ def train(
             idx = order[bi * cfg.batch_size:(bi + 1) * cfg.batch_size]
             rot = rng.uniform(0, 2 * np.pi, len(idx)) if cfg.rotate else None
             teacher = torch.from_numpy(rng.random(len(idx)) < p_teacher)
-            loss, _, n = batch_loss(model, [train_w[i] for i in idx], cfg, rot, teacher, cw)
+            refl = reflections(len(idx), rng) if cfg.reflect else None
+            if len(idx) == 0:
+                break
+            loss, _, n = batch_loss(model, [epoch_w[i] for i in idx], cfg, rot, teacher, cw, refl)
             if n == 0:
                 continue
             opt.zero_grad()
@@ -334,7 +376,7 @@ def train(
         if improved:
             summary["best_epoch"] = epoch + 1
             summary["best_val_ade"], summary["best_val_score"] = (val["ade"], score) if val_w else (None, None)
-        header = make_header(model, cfg.obs, cfg.pred, summary)
+        header = make_header(model, cfg.obs, cfg.pred, summary, sources=summary["sources"], weights=summary["weights"])
         if improved:
             save_checkpoint(out / "best.safetensors", scored, header)
         save_checkpoint(last, model, header)
