@@ -19,6 +19,8 @@ def train(
     observation: str = typer.Option(None, help="Augment: observe each training file through this observation spec "
                                     "(e.g. apollo) at a random level per file and epoch."),
     max_level: float = typer.Option(2.0, min=0.0, help="With --observation: levels are drawn from U(0, max-level)."),
+    inputs: str = typer.Option("xy", help="Node inputs: xy (the paper's displacements) or xy+heading+size "
+                               "(also the box heading and size)."),
     reflect: bool = typer.Option(False, help="Augment: mirror each training scene with probability 1/2 (with --scene-frame)."),
     epochs: int = typer.Option(10, min=1, help="Training epochs."),
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
@@ -61,6 +63,8 @@ def train(
     hparams: dict = {"full_graph": True} if full_graph and KINDS[model][0] == "tp" else {}
     if scene_frame:
         hparams["agent_frame"] = False
+    if inputs != "xy":
+        hparams["inputs"] = inputs
     if not shared_base and KINDS[model][0] == "tp":
         hparams["shared_base"] = False
     loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}

@@ -43,7 +43,7 @@ def observed_sequences(tracks: Tracks, obs: int) -> list[ObservedSequence]:
     """One ``ObservedSequence`` per run of consecutive frame ids of ``tracks``, in frame order.
 
     Every agent present in one of the scene's ``obs`` frames is in the scene (NaN positions and
-    ``present`` False where absent); ``heading`` is NaN for files without box columns.
+    ``present`` False where absent); ``heading`` and ``size`` are NaN for files without box columns.
     """
     if obs < 1:
         raise ValueError(f"obs must be >= 1 (got {obs})")
@@ -58,14 +58,16 @@ def observed_sequences(tracks: Tracks, obs: int) -> list[ObservedSequence]:
         n = len(ids)
         positions = np.full((n, obs, 2), np.nan)
         heading = np.full((n, obs), np.nan)
+        size = np.full((n, obs, 2), np.nan)
         present = np.zeros((n, obs), dtype=bool)
         positions[agent, step, 0] = t.x[rows]
         positions[agent, step, 1] = t.y[rows]
         if t.has_box:
             heading[agent, step] = t.heading[rows]
+            size[agent, step, 0], size[agent, step, 1] = t.length[rows], t.width[rows]
         present[agent, step] = True
         otype = np.zeros(n, dtype=np.int64)
         otype[agent] = t.object_type[rows]
-        scene = Scene(positions=positions, present=present, object_type=otype, object_id=ids, heading=heading)
+        scene = Scene(positions=positions, present=present, object_type=otype, object_id=ids, heading=heading, size=size)
         out.append(ObservedSequence(source=t.source, first_frame=first, last_frame=last, scene=scene))
     return out

@@ -17,7 +17,8 @@ class Scene:
 
     ``positions`` is ``[N, obs, 2]`` in metres (NaN where the agent is absent), ``present``
     ``[N, obs]``, ``object_type`` and ``object_id`` ``[N]``, ``heading`` ``[N, obs]`` radians
-    (NaN where absent or unknown). Frames are ``frame_dt`` seconds apart.
+    (NaN where absent or unknown), ``size`` ``[N, obs, 2]`` box length and width [m] (NaN where
+    absent or unknown; ``None``: not given). Frames are ``frame_dt`` seconds apart.
     """
 
     positions: np.ndarray
@@ -26,6 +27,7 @@ class Scene:
     object_id: np.ndarray
     heading: np.ndarray
     frame_dt: float = FRAME_DT
+    size: np.ndarray | None = None
 
     @property
     def n_agents(self) -> int:
@@ -63,6 +65,7 @@ class Window:
     present: np.ndarray
     scored: np.ndarray
     extent: float
+    size: np.ndarray | None = None  # [N, T, 2] box length and width [m], NaN where absent or unknown
 
     def scene(self) -> Scene:
         """The observed part, as given to a predictor."""
@@ -70,6 +73,7 @@ class Window:
         return Scene(
             positions=self.positions[:, :o], present=self.present[:, :o], object_type=self.object_type,
             object_id=self.object_id, heading=self.heading[:, :o],
+            size=None if self.size is None else self.size[:, :o],
         )
 
     @property
@@ -117,10 +121,13 @@ def cut_windows(
         n = len(ids)
         positions = np.full((n, total, 2), np.nan)
         heading = np.full((n, total), np.nan)
+        size = np.full((n, total, 2), np.nan)
         present = np.zeros((n, total), dtype=bool)
         positions[agent, step, 0] = t.x[rows]
         positions[agent, step, 1] = t.y[rows]
         heading[agent, step] = t.heading[rows] if t.has_box else np.nan
+        if t.has_box:
+            size[agent, step, 0], size[agent, step, 1] = t.length[rows], t.width[rows]
         present[agent, step] = True
         otype = np.zeros(n, dtype=np.int64)
         otype[agent] = t.object_type[rows]
@@ -129,6 +136,6 @@ def cut_windows(
             continue
         windows.append(Window(
             source=t.source, start_frame=start, obs=obs, pred=pred, object_id=ids, object_type=otype,
-            positions=positions, heading=heading, present=present, scored=scored, extent=extent,
+            positions=positions, heading=heading, present=present, scored=scored, extent=extent, size=size,
         ))
     return windows

@@ -12,7 +12,7 @@ import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES
-from tpsim.models.core import DISP_SCALE, MultiLSTMCell, StepConfig, StepModel, masked
+from tpsim.models.core import MultiLSTMCell, StepConfig, StepModel, masked, node_input
 from tpsim.models.graph import Graph
 
 
@@ -31,7 +31,7 @@ class EncoderDecoder(StepModel):
     def __init__(self, config: EDConfig | None = None) -> None:
         super().__init__()
         c = self.config = config or EDConfig()
-        self.emb = nn.Linear(2, c.embed)
+        self.emb = nn.Linear(c.n_inputs, c.embed)
         self.enc = MultiLSTMCell(c.embed, c.hidden, 1)
         self.dec = MultiLSTMCell(c.embed, c.hidden, 1)
         self.out = nn.Linear(c.hidden, 5)
@@ -44,8 +44,8 @@ class EncoderDecoder(StepModel):
         m = g.batch * g.n
         return {"h": torch.zeros(m, self.config.hidden), "c": torch.zeros(m, self.config.hidden)}
 
-    def step(self, state, g, t, rel, disp, active, edge_active):
-        x = torch.relu(self.emb(disp / DISP_SCALE))
+    def step(self, state, g, t, rel, disp, active, edge_active, extra=None):
+        x = torch.relu(self.emb(node_input(disp, extra)))
         cell = self.enc if t < g.obs else self.dec
         h, c = cell(x, (state["h"], state["c"]), torch.zeros(x.shape[0], dtype=torch.long))
         h, c = masked(h, state["h"], active), masked(c, state["c"], active)
@@ -69,7 +69,7 @@ class SocialLSTM(StepModel):
     def __init__(self, config: SLConfig | None = None) -> None:
         super().__init__()
         c = self.config = config or SLConfig()
-        self.emb = nn.Linear(2, c.embed)
+        self.emb = nn.Linear(c.n_inputs, c.embed)
         self.pool_emb = nn.Linear(c.grid * c.grid * c.hidden, c.embed)
         self.lstm = MultiLSTMCell(2 * c.embed, c.hidden, 1)
         self.out = nn.Linear(c.hidden, 5)
@@ -86,7 +86,7 @@ class SocialLSTM(StepModel):
         m = g.batch * g.n
         return {"h": torch.zeros(m, self.config.hidden), "c": torch.zeros(m, self.config.hidden)}
 
-    def step(self, state, g, t, rel, disp, active, edge_active):
+    def step(self, state, g, t, rel, disp, active, edge_active, extra=None):
         c = self.config
         m = disp.shape[0]
         hprev = state["h"]
@@ -99,7 +99,7 @@ class SocialLSTM(StepModel):
             slot = g.src * c.grid * c.grid + cell
             social = social.index_add(0, slot, hprev[g.dst] * inside.unsqueeze(1).to(hprev.dtype))
         social = social.view(m, -1)
-        x = torch.cat([torch.relu(self.emb(disp / DISP_SCALE)), torch.relu(self.pool_emb(social))], dim=1)
+        x = torch.cat([torch.relu(self.emb(node_input(disp, extra))), torch.relu(self.pool_emb(social))], dim=1)
         h, cc = self.lstm(x, (hprev, state["c"]), torch.zeros(m, dtype=torch.long))
         h, cc = masked(h, hprev, active), masked(cc, state["c"], active)
         return {"h": h, "c": cc}, h

@@ -31,14 +31,16 @@ def make_header(
 ) -> dict[str, Any]:
     """The JSON header describing ``model`` (everything needed to rebuild it, and its provenance).
 
-    ``sources`` (one dict per training source: path, split, files and windows) and ``weights``
-    (each source's share of an epoch) are recorded when given.
+    ``inputs`` names the node inputs (``StepConfig.inputs``); ``sources`` (one dict per training
+    source: path, split, files and windows) and ``weights`` (each source's share of an epoch) are
+    recorded when given.
     """
     from tpsim import __version__
 
     header = {
         "format": FORMAT, "kind": model.kind, "hparams": model.hparams(), "obs": obs, "pred": pred,
         "class_map": CLASS_MAP, "tpsim_version": __version__, "training": training or {},
+        "inputs": getattr(model.config, "inputs", "xy"),
     }
     if sources is not None:
         header["sources"] = sources

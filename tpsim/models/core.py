@@ -123,6 +123,30 @@ class StepConfig:
     # displacement fed back); in scene frames with the paper's NLL, 0.1 was needed to keep Adam's first
     # steps from throwing the model off the CV prior; in agent frames 1.0 trains faster and stays stable
     correction_scale: float = 1.0
+    # what each agent's node sees per frame besides its displacement (INPUTS): "xy" the paper's
+    # displacement only; "xy+heading+size" also its box heading (a unit vector, in the agent's frame)
+    # and box length and width; in predicted frames the last observed heading and size are held
+    inputs: str = "xy"
+
+    def __post_init__(self) -> None:
+        if self.inputs not in INPUTS:
+            from tpsim.errors import TpsimError
+
+            raise TpsimError(f"unknown inputs {self.inputs!r} (choose from {', '.join(INPUTS)})")
+
+    @property
+    def n_inputs(self) -> int:
+        """Width of the per-frame node input: 2 (the displacement) plus the extra features."""
+        return 2 + INPUTS[self.inputs]
+
+
+INPUTS = {"xy": 0, "xy+heading+size": 4}  # name -> number of extra features per frame (Graph.extra)
+
+
+def node_input(disp: torch.Tensor, extra: torch.Tensor | None) -> torch.Tensor:
+    """``[M, n_inputs]``: the displacement in units of ``DISP_SCALE``, then ``extra`` when given."""
+    x = disp / DISP_SCALE
+    return x if extra is None else torch.cat([x, extra], dim=1)
 
 
 def agent_frames(pos: torch.Tensor, present: torch.Tensor) -> torch.Tensor:
@@ -182,11 +206,12 @@ class StepModel(nn.Module):
 
     def step(
         self, state: dict[str, torch.Tensor], g: Graph, t: int, rel: torch.Tensor, disp: torch.Tensor,
-        active: torch.Tensor, edge_active: torch.Tensor,
+        active: torch.Tensor, edge_active: torch.Tensor, extra: torch.Tensor | None = None,
     ) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
         """One frame: ``disp`` ``[M, 2]`` each agent's displacement [m], ``rel`` ``[E, 2]`` the
         position of ``dst`` relative to ``src`` [m] (both in the agent frames when ``agent_frame``),
-        ``active`` ``[M]``, ``edge_active`` ``[E]``; returns the new state and ``[M, H]`` the final
+        ``active`` ``[M]``, ``edge_active`` ``[E]``, ``extra`` ``[M, n_inputs - 2]`` the further node
+        inputs (``None`` for ``inputs = "xy"``); returns the new state and ``[M, H]`` the final
         hidden state, which ``head`` maps to the outputs."""
         raise NotImplementedError
 
@@ -219,6 +244,7 @@ class StepModel(nn.Module):
         rot = agent_frames(pos[:, :obs], present[:, :obs]) if self.config.agent_frame else None
         rot_src = None if rot is None else rot[g.src]
         scale = self.config.correction_scale
+        ex = None if self.config.inputs == "xy" else _extra_of(g, m, t_all)
         prev = torch.zeros(m, 2)
         prev_ok = torch.zeros(m, dtype=torch.bool)
         nxt = torch.zeros(m, 2)
@@ -233,7 +259,11 @@ class StepModel(nn.Module):
             disp = torch.where((prev_ok & act).unsqueeze(1), p - prev, torch.zeros_like(p))
             rel = p[g.dst] - p[g.src]
             edge_act = act[g.src] & act[g.dst] & (rel.norm(dim=1) < g.radius)
-            state, h = self.step(state, g, t, rotate(rel, rot_src), rotate(disp, rot), act, edge_act)
+            extra = None
+            if ex is not None:  # predicted frames hold the last observed heading and size
+                e_t = ex[:, min(t, obs - 1)]
+                extra = torch.cat([rotate(e_t[:, :2], rot), e_t[:, 2:]], dim=1)
+            state, h = self.step(state, g, t, rotate(rel, rot_src), rotate(disp, rot), act, edge_act, extra)
             prev, prev_ok = p, act
             if t >= obs - 1 or observed:
                 raw = self.head(h, g)
@@ -251,6 +281,12 @@ class StepModel(nn.Module):
                 nxt = mu if generator is None else _draw(out, generator)
                 path.append(nxt)
         return torch.stack(outs, dim=1).view(b, n, -1, 5), torch.stack(path, dim=1).view(b, n, pred, 2)
+
+
+def _extra_of(g: Graph, m: int, t_all: int) -> torch.Tensor:
+    if g.extra is None:
+        raise ValueError("the model takes heading and size inputs but the graph carries none")
+    return g.extra.reshape(m, t_all, -1)
 
 
 def _draw(g5: torch.Tensor, generator: torch.Generator) -> torch.Tensor:

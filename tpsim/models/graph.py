@@ -30,6 +30,8 @@ class Graph:
     (False on padding). ``T`` is ``obs`` for scenes to predict and ``obs + pred`` for training
     windows. ``src``/``dst`` ``[E]`` are flat agent indices ``b * N + i`` of directed spatial edges
     (messages flow from ``dst`` to ``src``), ``radius`` ``[E]`` [m] (inf for the full graph).
+    ``extra`` ``[B, N, T, 4]``: the box heading as a unit vector (cos, sin) in the scene's frame and
+    the box length / 4 m and width / 2 m (0 where absent or unknown); ``None`` when not given.
     """
 
     pos: torch.Tensor
@@ -41,6 +43,7 @@ class Graph:
     src: torch.Tensor
     dst: torch.Tensor
     radius: torch.Tensor
+    extra: torch.Tensor | None = None
 
     @property
     def batch(self) -> int:
@@ -64,6 +67,7 @@ class Graph:
             category=self.category.repeat(k, 1), valid=self.valid.repeat(k, 1),
             origin=np.tile(self.origin, (k, 1)), obs=self.obs,
             src=self.src.repeat(k) + offs, dst=self.dst.repeat(k) + offs, radius=self.radius.repeat(k),
+            extra=None if self.extra is None else self.extra.repeat(k, 1, 1, 1),
         )
 
 
@@ -82,13 +86,16 @@ def make_graph(
     radius: np.ndarray | None,
     rotation: np.ndarray | None = None,
     reflect: np.ndarray | None = None,
+    heading: Sequence[np.ndarray] | None = None,
+    size: Sequence[np.ndarray | None] | None = None,
 ) -> Graph:
     """Pad scenes (``positions[b]`` ``[N_b, T, 2]`` metres, NaN where absent) into a ``Graph``.
 
     ``radius`` ``[4, 4]`` [m] limits spatial edges to pairs closer than the radius of their class
     pair in some observed frame; ``None`` joins every pair (full graph). ``rotation`` ``[B]``
     [rad] turns each scene about its origin and ``reflect`` ``[B]`` bool mirrors it first (y -> -y;
-    training augmentation).
+    training augmentation). ``heading[b]`` ``[N_b, T]`` [rad] and ``size[b]`` ``[N_b, T, 2]`` [m]
+    (NaN where unknown) give ``Graph.extra``, turned and mirrored with the positions.
     """
     n = max(1, max(len(p) for p in positions))
     pres = _pad([np.asarray(p, dtype=bool) for p in present], n, False)
@@ -116,7 +123,8 @@ def make_graph(
         r_pair = np.asarray(radius)[cat[:, :, None], cat[:, None, :]]
         keep = pair & (both & (d < r_pair[..., None])).any(axis=-1)
     b, i, j = np.nonzero(keep)
-    return Graph(
+    extra = None if heading is None else _extra(heading, size, n, rotation, reflect)
+    return Graph(extra=extra,
         pos=torch.from_numpy(rel.astype(np.float32)), present=torch.from_numpy(pres),
         category=torch.from_numpy(cat.astype(np.int64)), valid=torch.from_numpy(valid), origin=origin, obs=obs,
         src=torch.from_numpy(b * n + i), dst=torch.from_numpy(b * n + j),
@@ -124,11 +132,29 @@ def make_graph(
     )
 
 
+BOX_SCALE = (4.0, 2.0)  # [m]: box length and width enter the networks divided by these
+
+
+def _extra(heading: Sequence[np.ndarray], size: Sequence[np.ndarray | None] | None, n: int,
+           rotation: np.ndarray | None, reflect: np.ndarray | None) -> torch.Tensor:
+    """``[B, N, T, 4]`` heading vector and scaled box size (see ``Graph.extra``)."""
+    h = _pad([np.asarray(a, dtype=np.float64) for a in heading], n, np.nan)
+    if reflect is not None:
+        h = np.where(np.asarray(reflect, dtype=bool)[:, None, None], -h, h)
+    if rotation is not None:
+        h = h + np.asarray(rotation)[:, None, None]
+    vec = np.nan_to_num(np.stack([np.cos(h), np.sin(h)], axis=-1), nan=0.0)
+    sizes = [np.full((*np.shape(a), 2), np.nan) if s is None else np.asarray(s, dtype=np.float64)
+             for a, s in zip(heading, size if size is not None else [None] * len(heading), strict=True)]
+    box = np.nan_to_num(_pad(sizes, n, np.nan) / np.asarray(BOX_SCALE), nan=0.0)
+    return torch.from_numpy(np.concatenate([vec, box], axis=-1).astype(np.float32))
+
+
 def graph_of_scenes(scenes: Sequence[Scene], radius: np.ndarray | None) -> Graph:
     """Graph of the observed frames of ``scenes`` (all with the same ``obs``)."""
     return make_graph(
         [s.positions for s in scenes], [s.present for s in scenes], [s.object_type for s in scenes],
-        scenes[0].obs, radius,
+        scenes[0].obs, radius, heading=[s.heading for s in scenes], size=[s.size for s in scenes],
     )
 
 
@@ -139,5 +165,6 @@ def graph_of_windows(
     """Graph of whole windows (observed + future frames), for training and validation."""
     return make_graph(
         [w.positions for w in windows], [w.present for w in windows], [w.object_type for w in windows],
-        windows[0].obs, radius, rotation, reflect,
+        windows[0].obs, radius, rotation, reflect, heading=[w.heading for w in windows],
+        size=[w.size for w in windows],
     )

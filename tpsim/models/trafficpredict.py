@@ -14,13 +14,13 @@ from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES, default_radius
 from tpsim.models.core import (
-    DISP_SCALE,
     REL_SCALE,
     MultiLinear,
     MultiLSTMCell,
     StepConfig,
     StepModel,
     masked,
+    node_input,
     segment_softmax,
 )
 from tpsim.models.graph import Graph
@@ -60,11 +60,11 @@ class TrafficPredict(StepModel):
         self.spa_emb = nn.Linear(2 + pair_dim, e)
         self.spa_lstm = MultiLSTMCell(e, eh, 1)
         sb = c.shared_base
-        self.tem_emb = MultiLinear(2, e, k, shared=sb)
+        self.tem_emb = MultiLinear(c.n_inputs, e, k, shared=sb)
         self.tem_lstm = MultiLSTMCell(e, eh, k, shared=sb)
         self.att_q = nn.Linear(eh, c.attention, bias=False)
         self.att_k = nn.Linear(eh, c.attention, bias=False)
-        self.node_emb = MultiLinear(3, e, k, shared=sb)
+        self.node_emb = MultiLinear(c.n_inputs + 1, e, k, shared=sb)
         self.att_emb = nn.Linear(2 * eh, e)
         self.node_lstm = MultiLSTMCell(2 * e, nh, k, shared=sb)
         if c.category_layer:
@@ -106,14 +106,15 @@ class TrafficPredict(StepModel):
             })
         return s
 
-    def step(self, state, g, t, rel, disp, active, edge_active):
+    def step(self, state, g, t, rel, disp, active, edge_active, extra=None):
         c = self.config
         grp = self._group(g)
         cls = g.category.reshape(-1)
         m = disp.shape[0]
         relu = torch.relu
         # temporal edge (the agent's own motion), weights per class
-        te = relu(self.tem_emb(disp / DISP_SCALE, grp))
+        x_in = node_input(disp, extra)
+        te = relu(self.tem_emb(x_in, grp))
         th, tc = self.tem_lstm(te, (state["th"], state["tc"]), grp)
         th, tc = masked(th, state["th"], active), masked(tc, state["tc"], active)
         # spatial edges, one shared set of weights; messages from dst to src
@@ -138,7 +139,7 @@ class TrafficPredict(StepModel):
             sh, sc = state["sh"], state["sc"]
             big_h = torch.zeros(m, c.edge_hidden)
         # instance node
-        moving = torch.cat([disp / DISP_SCALE, (disp.abs().sum(dim=1, keepdim=True) > 0).to(disp.dtype)], dim=1)
+        moving = torch.cat([x_in, (disp.abs().sum(dim=1, keepdim=True) > 0).to(disp.dtype)], dim=1)
         ei = relu(self.node_emb(moving, grp))
         ai = relu(self.att_emb(torch.cat([th, big_h], dim=1)))
         h1, cc = self.node_lstm(torch.cat([ei, ai], dim=1), (state["h"], state["c"]), grp)
