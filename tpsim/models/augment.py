@@ -11,11 +11,33 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from tpsim.datasets.windows import Window, cut_windows
 from tpsim.format.tracks import Tracks
+
+if TYPE_CHECKING:  # the observation model is imported when augmentation runs
+    from tpsim.observation import ObservationConfig
+
+
+def observed_windows(
+    tracks: Tracks, config: ObservationConfig, seed: int, obs: int, pred: int, stride: int | None = None,
+    exact_future: bool = True,
+) -> list[Window]:
+    """Windows of ``tracks`` observed through ``config`` (seeded by ``seed``); with ``exact_future`` the
+    future frames hold the exact positions of the observed rows (the ground truth to score against),
+    otherwise the observed ones. ``stride`` as in ``cut_windows``."""
+    from tpsim.observation import observe_with_truth
+
+    o = observe_with_truth(tracks, config, seed)
+    seen = cut_windows(o.tracks, obs, pred, stride=stride)
+    if not exact_future:
+        return seen
+    exact = replace(o.tracks, x=o.truth.x, y=o.truth.y)
+    return [replace(w, positions=np.concatenate([w.positions[:, :obs], e.positions[:, obs:]], axis=1))
+            for w, e in zip(seen, cut_windows(exact, obs, pred, stride=stride), strict=True)]
 
 
 def noisy_windows(
@@ -23,18 +45,14 @@ def noisy_windows(
 ) -> list[Window]:
     """Stride-1 windows of every file of ``tracks`` observed through ``spec`` (e.g. ``"apollo"``)
     at a level drawn per file from ``U(0, max_level)``; future positions are the exact ones."""
-    from tpsim.observation import observation_from_spec, observe_with_truth
+    from tpsim.observation import observation_from_spec
 
     base = observation_from_spec(spec)
     out: list[Window] = []
     for t in tracks:
         level = float(rng.uniform(0.0, max_level))
         seed = int(rng.integers(0, 2**63 - 1))
-        o = observe_with_truth(t, replace(base, level=base.level * level), seed)
-        exact = replace(o.tracks, x=o.truth.x, y=o.truth.y)
-        for w, e in zip(cut_windows(o.tracks, obs, pred, stride=1), cut_windows(exact, obs, pred, stride=1), strict=True):
-            pos = np.concatenate([w.positions[:, :obs], e.positions[:, obs:]], axis=1)
-            out.append(replace(w, positions=pos))
+        out.extend(observed_windows(t, replace(base, level=base.level * level), seed, obs, pred, stride=1))
     return out
 
 

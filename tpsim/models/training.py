@@ -84,6 +84,7 @@ class TrainConfig:
     # level drawn from U(0, observation_max_level) per file and epoch (None: the files as they are)
     observation: str | None = None
     observation_max_level: float = 2.0
+    observe_sources: tuple[int, ...] | None = None  # 0-based sources the observation applies to (None: all)
     reflect: bool = False  # mirror each training scene with probability 1/2 (meant for scene frames)
     hparams: dict[str, Any] = field(default_factory=dict)
 
@@ -323,7 +324,8 @@ def train(
         epoch_w, epoch_counts = train_w, counts
         if cfg.observation is not None:
             arng = np.random.default_rng([cfg.seed, epoch, 1])  # its own stream: the order stays the same
-            noisy = [noisy_windows(tr, cfg.observation, cfg.observation_max_level, cfg.obs, cfg.pred, arng) for tr in parts]
+            noisy = [noisy_windows(tr, cfg.observation, cfg.observation_max_level, cfg.obs, cfg.pred, arng)
+                     if cfg.observe_sources is None or s in cfg.observe_sources else part_w[s] for s, tr in enumerate(parts)]
             epoch_w, epoch_counts = [w for ws in noisy for w in ws], [len(ws) for ws in noisy]
         total = min(n_batches * cfg.batch_size, len(epoch_w)) if cfg.weights is None else n_batches * cfg.batch_size
         order = mixed_order(epoch_counts, cfg.weights, total, rng)

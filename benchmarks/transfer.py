@@ -1,0 +1,218 @@
+"""Transfer benchmark: do models trained on real, or on real + synthetic traffic with observation
+noise, predict the real test split and synthetic traffic (exact and observed through `apollo`)?
+
+Models: CV, Kalman, the shipped TP (real only, 1200 batches), and trained here with the budget's
+batches: TP on the real train split only, TP on the mix (real train split + SUMO crossroad +
+highway-env hw-intersection, seed 1, weights 0.6/0.2/0.2, the synthetic sources observed through
+`apollo` at a level drawn from U(0, 2) per file and epoch), ED on the same mix, and with
+``--inputs-compare`` TP on the real split with ``inputs = "xy+heading+size"``. Test sets: the real
+test split; crossroad and hw-intersection at density 1 with seed 101 (no training run used it),
+observed through `none`, through `apollo` (scored against the observed futures) and through
+`apollo` scored against the exact futures ("apollo -> truth").
+
+Command (the reduced budget, about 30 CPU-minutes, 1 thread):
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget reduced --inputs-compare   (writes results/transfer.md and .json)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import torch
+
+from tpsim.datasets.splits import apollo_dir, load_split
+from tpsim.datasets.windows import cut_windows
+from tpsim.format.io import write_atomic
+from tpsim.metrics.evaluation import evaluate_windows
+from tpsim.models.augment import observed_windows
+from tpsim.models.checkpoint import load_model
+from tpsim.models.learned import LearnedPredictor
+from tpsim.models.registry import make_predictor
+from tpsim.models.training import TrainConfig, train
+from tpsim.observation import observation_from_spec
+
+
+@dataclass(frozen=True)
+class Budget:
+    """How much to train: ``epochs`` of ``batches`` batches of 8 scenes per model and seed."""
+
+    seeds: tuple[int, ...]
+    epochs: int
+    batches: int
+    settings: tuple[tuple[int, int], ...]
+    duration: float  # [s] simulated per synthetic training and test source
+
+
+BUDGETS = {
+    "reduced": Budget(seeds=(0,), epochs=2, batches=100, settings=((4, 6), (6, 6)), duration=120.0),
+    "full": Budget(seeds=(0, 1, 2), epochs=12, batches=100, settings=((4, 6), (6, 6)), duration=120.0),
+}
+SCENARIOS = ("crossroad", "hw-intersection")
+TRAIN_SEED, TEST_SEED, OBS_SEED = 1, 101, 7
+MIX_WEIGHTS = (0.6, 0.2, 0.2)
+# label -> (model kind, sources ("real" or "mix"), extra hyper-parameters)
+TRAINED = {
+    "TP real": ("trafficpredict", "real", {}),
+    "TP mix": ("trafficpredict", "mix", {}),
+    "ED mix": ("ed", "mix", {}),
+}
+RICH = {"TP real, xy+heading+size": ("trafficpredict", "real", {"inputs": "xy+heading+size"})}
+COLUMNS = ["real test", *(f"{s} {o}" for s in SCENARIOS for o in ("none", "apollo", "apollo -> truth"))]
+
+
+def generate(scenario: str, seed: int, duration: float, out: Path) -> Path:
+    """``tpsim generate`` into ``out`` (kept between runs), density 1."""
+    if not (out / "metadata.json").exists():
+        subprocess.run([sys.executable, "-m", "tpsim.cli.main", "generate", "--scenario", scenario, "--seed", str(seed),
+                        "--duration", str(duration), "--density", "1", "--out", str(out), "--overwrite", "--no-progress"],
+                       check=True, capture_output=True)
+    return out
+
+
+def build_test_sets(real_test: list, gen: dict[str, Path], obs: int, pred: int) -> dict[str, list]:
+    """Evaluation windows of every column."""
+    apollo = observation_from_spec("apollo")
+    sets = {"real test": [w for t in real_test for w in cut_windows(t, obs, pred)]}
+    for s in SCENARIOS:
+        files = load_split(gen[s], "all")
+        sets[f"{s} none"] = [w for t in files for w in cut_windows(t, obs, pred)]
+        for label, exact in (("apollo", False), ("apollo -> truth", True)):
+            sets[f"{s} {label}"] = [w for k, t in enumerate(files)
+                                    for w in observed_windows(t, apollo, OBS_SEED + k, obs, pred, exact_future=exact)]
+    return sets
+
+
+def score(predictor, sets: dict[str, list]) -> dict[str, dict]:
+    """Per column: WSADE and the ADE per class [m]."""
+    out = {}
+    for name, windows in sets.items():
+        d = evaluate_windows(predictor, windows).to_dict()
+        out[name] = {"wsade": d["wsade"], "windows": d["windows"],
+                     **{f"ade_{g}": d["groups"][g]["ade"] for g in ("vehicle", "pedestrian", "bicycle", "total")}}
+    return out
+
+
+def train_one(label: str, spec: tuple, seed: int, obs: int, pred: int, budget: Budget, sources: dict, runs: Path) -> tuple[Path, float]:
+    """Train (or reuse a finished run of) ``label``; returns its best checkpoint and the training seconds."""
+    kind, which, hp = spec
+    run = runs / f"{label.replace(' ', '_').replace(',', '')}_o{obs}p{pred}_s{seed}"
+    log = run / "log.json"
+    if log.exists() and json.loads(log.read_text()).get("epochs_done") == budget.epochs:
+        return run / "best.safetensors", float(json.loads(log.read_text()).get("seconds", 0.0))
+    mix = which == "mix"
+    cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=budget.epochs, seed=seed, max_batches=budget.batches,
+                      hparams=hp, weights=MIX_WEIGHTS if mix else None, observation="apollo" if mix else None,
+                      observe_sources=(1, 2) if mix else None)
+    groups = [sources["real"], *(sources[s] for s in SCENARIOS)] if mix else sources["real"]
+    names = ["real train split", *(f"{s} seed {TRAIN_SEED}" for s in SCENARIOS)] if mix else ["real train split"]
+    t0 = time.monotonic()
+    train(cfg, groups, run, progress=False, log=lambda m: print(f"  {label}: {m}", flush=True),
+          sources=[{"path": n, "split": "train"} for n in names])
+    seconds = time.monotonic() - t0
+    summary = json.loads(log.read_text())
+    write_atomic(log, (json.dumps({**summary, "seconds": seconds}, indent=2, sort_keys=True) + "\n").encode())
+    return run / "best.safetensors", seconds
+
+
+def _cell(vals: list[float], cv: float | None) -> str:
+    if not vals or any(v is None for v in vals):
+        return "-"
+    m = statistics.mean(vals)
+    text = f"{m:.3f}" + (f" ± {statistics.stdev(vals):.3f}" if len(vals) > 1 else "")
+    return text + (f" ({100 * (m / cv - 1):+.1f} %)" if cv else "")
+
+
+def markdown(doc: dict) -> str:
+    b = doc["budget"]
+    lines = [
+        "# Transfer: real and synthetic test sets", "",
+        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.transfer --budget {doc['budget_name']}`", "",
+        f"**Budget: {doc['budget_name']}** — seeds {list(b['seeds'])}, {b['epochs']} epochs of {b['batches']} batches of 8 scenes "
+        f"per trained model ({b['epochs'] * b['batches']} batches; the shipped TP had 1200), synthetic sources of "
+        f"{b['duration']:.0f} s. {doc['budget_note']}", "",
+        "WSADE [m] per test set (mean ± sd over seeds where there are several), and the change against CV on the same set. "
+        "Mix = real train split + crossroad + hw-intersection (seed 1) with weights 0.6/0.2/0.2, the synthetic sources "
+        "observed through `apollo` at a random level in [0, 2] per file and epoch (futures exact). "
+        "Test synthetic traffic: density 1, seed 101; `apollo` is scored against the observed futures, "
+        "`apollo -> truth` against the exact ones.", "",
+    ]
+    for res in doc["settings"].values():
+        lines += [f"## obs {res['obs']} / pred {res['pred']}", "", "| model | " + " | ".join(COLUMNS) + " |",
+                  "|---|" + "---|" * len(COLUMNS)]
+        cv = {c: res["models"]["CV"]["seeds"]["-"][c]["wsade"] for c in COLUMNS}
+        for label, m in res["models"].items():
+            cells = [_cell([s[c]["wsade"] for s in m["seeds"].values()], None if label == "CV" else cv[c]) for c in COLUMNS]
+            lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        lines += ["", "ADE per class [m] on the real test split and on crossroad (none):", "",
+                  "| model | real vehicle | real pedestrian | real bicycle | crossroad vehicle | crossroad pedestrian | crossroad bicycle |",
+                  "|---|---|---|---|---|---|---|"]
+        for label, m in res["models"].items():
+            cells = [_cell([s[c][f"ade_{g}"] for s in m["seeds"].values()], None) for c in ("real test", "crossroad none")
+                     for g in ("vehicle", "pedestrian", "bicycle")]
+            lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        times = ", ".join(f"{k} {v:.0f} s" for k, v in res.get("train_seconds", {}).items())
+        lines += ["", f"Training time (wall, shared 2-core machine): {times or '-'}.", ""]
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--budget", choices=sorted(BUDGETS), default="reduced")
+    ap.add_argument("--inputs-compare", action="store_true", help="also train TP on the real split with xy+heading+size")
+    ap.add_argument("--settings", default=None, help="e.g. 4/6 (default: the budget's)")
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--runs", type=Path, default=Path("runs/transfer"))
+    ap.add_argument("--out", type=Path, default=Path("results"))
+    args = ap.parse_args()
+    torch.set_num_threads(args.threads)
+    budget = BUDGETS[args.budget]
+    settings = budget.settings if args.settings is None else tuple(tuple(int(v) for v in s.split("/")) for s in args.settings.split(","))
+    real = apollo_dir() / "prediction_train"
+    sources = {"real": load_split(real, "train")}
+    for s in SCENARIOS:
+        sources[s] = load_split(generate(s, TRAIN_SEED, budget.duration, args.runs / "gen" / f"{s}_s{TRAIN_SEED}"), "all")
+    gen_test = {s: generate(s, TEST_SEED, budget.duration, args.runs / "gen" / f"{s}_s{TEST_SEED}") for s in SCENARIOS}
+    real_test = load_split(real, "test")
+    json_path = args.out / "transfer.json"
+    doc = json.loads(json_path.read_text()) if json_path.exists() else {}
+    doc.update({"budget_name": args.budget, "budget": asdict(budget), "settings": doc.get("settings", {}),
+                "budget_note": "A reduced budget: the trained models are far from converged and are compared at equal "
+                               "budget with each other, not with the shipped TP." if args.budget == "reduced" else ""})
+    trained = {**TRAINED, **(RICH if args.inputs_compare else {})}
+
+    def flush() -> None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        write_atomic(json_path, (json.dumps(doc, indent=2, sort_keys=True) + "\n").encode())
+        write_atomic(args.out / "transfer.md", markdown(doc).encode())
+
+    for obs, pred in settings:
+        key = f"{obs}/{pred}"
+        sets = build_test_sets(real_test, gen_test, obs, pred)
+        res = doc["settings"].setdefault(key, {"obs": obs, "pred": pred, "models": {}, "train_seconds": {}})
+        res["windows"] = {c: len(w) for c, w in sets.items()}
+        for label, name in (("CV", "cv"), ("Kalman", "kalman"), ("TP shipped (real, 1200 batches)", "trafficpredict")):
+            res["models"][label] = {"seeds": {"-": score(make_predictor(name, obs, pred), sets)}}
+            print(f"{key} {label}: real test WSADE {res['models'][label]['seeds']['-']['real test']['wsade']:.3f}", flush=True)
+            flush()
+        for label, spec in trained.items():
+            for seed in budget.seeds:
+                path, seconds = train_one(label, spec, seed, obs, pred, budget, sources, args.runs)
+                model, header = load_model(path)
+                row = score(LearnedPredictor(model, header, name=label), sets)
+                res["models"].setdefault(label, {"seeds": {}})["seeds"][str(seed)] = row
+                res["train_seconds"][f"{label} s{seed}"] = seconds
+                print(f"{key} {label} seed {seed}: real test WSADE {row['real test']['wsade']:.3f} ({seconds:.0f} s)", flush=True)
+                flush()
+    flush()
+    print((args.out / "transfer.md").read_text())
+
+
+if __name__ == "__main__":
+    main()
