@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import require_data
+from tpsim.datasets.splits import require_data
 
 
 def predict(
