@@ -158,8 +158,36 @@ def markdown(doc: dict) -> str:
                      for g in ("vehicle", "pedestrian", "bicycle")]
             lines.append(f"| {label} | " + " | ".join(cells) + " |")
         times = ", ".join(f"{k} {v:.0f} s" for k, v in res.get("train_seconds", {}).items())
-        lines += ["", f"Training time (wall, shared 2-core machine): {times or '-'}.", ""]
+        lines += ["", f"Training time (wall, shared 2-core machine): {times or '-'}.", "", *summary(res), ""]
     return "\n".join(lines)
+
+
+def _mean(m: dict, column: str, field: str = "wsade") -> float:
+    return statistics.mean(s[column][field] for s in m["seeds"].values())
+
+
+def summary(res: dict) -> list[str]:
+    """Sentences comparing the rows, computed from the table."""
+    models = res["models"]
+    out = []
+    for a, b in (("TP mix", "TP real"), ("ED mix", "TP mix"), ("TP real, xy+heading+size", "TP real")):
+        if a not in models or b not in models:
+            continue
+        changes = {c: 100 * (_mean(models[a], c) / _mean(models[b], c) - 1) for c in COLUMNS}
+        synth = [v for c, v in changes.items() if c != "real test"]
+        out.append(f"- {a} against {b}: real test {changes['real test']:+.1f} %, synthetic sets {min(synth):+.1f} % to "
+                   f"{max(synth):+.1f} % (mean {statistics.mean(synth):+.1f} %).")
+    for label in models:
+        if label == "CV":
+            continue
+        beat = [c for c in COLUMNS if _mean(models[label], c) <= _mean(models["CV"], c)]
+        out.append(f"- {label} is at or below CV on {len(beat)} of {len(COLUMNS)} sets" + (f" ({', '.join(beat)})." if beat else "."))
+    rich, plain = models.get("TP real, xy+heading+size"), models.get("TP real")
+    if rich and plain:
+        per = ", ".join(f"{g} {100 * (_mean(rich, 'real test', f'ade_{g}') / _mean(plain, 'real test', f'ade_{g}') - 1):+.1f} %"
+                        for g in ("vehicle", "pedestrian", "bicycle"))
+        out.append(f"- Heading and size as inputs, ADE per class on the real test split against xy: {per}.")
+    return ["Summary (computed from the table above):", "", *out] if out else []
 
 
 def main() -> None:
@@ -170,7 +198,13 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--runs", type=Path, default=Path("runs/transfer"))
     ap.add_argument("--out", type=Path, default=Path("results"))
+    ap.add_argument("--report-only", action="store_true", help="train nothing: rewrite transfer.md from transfer.json")
     args = ap.parse_args()
+    if args.report_only:
+        doc = json.loads((args.out / "transfer.json").read_text())
+        write_atomic(args.out / "transfer.md", markdown(doc).encode())
+        print((args.out / "transfer.md").read_text())
+        return
     torch.set_num_threads(args.threads)
     budget = BUDGETS[args.budget]
     settings = budget.settings if args.settings is None else tuple(tuple(int(v) for v in s.split("/")) for s in args.settings.split(","))
