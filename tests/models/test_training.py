@@ -97,3 +97,13 @@ def test_two_sources_with_weights_are_recorded(tmp_path):
     assert (gen_s["path"], gen_s["train_files"], gen_s["val_files"]) == ("gen", 1, 1)  # carved by time
     assert gen_s["val_windows"] >= 0 and gen_s["train_windows"] > 0
     assert header["training"]["config"]["observation"] == "apollo"
+
+
+def test_a_stopped_run_says_so_in_its_checkpoint_and_log(tmp_path):
+    import json
+
+    s = train(_cfg(epochs=3, max_minutes=0.0), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    assert s["epochs_done"] == 1 and s["stopped_early"].startswith("max_minutes 0.0 reached in epoch 1")
+    header, _ = read_tensors(tmp_path / "run" / "last.safetensors")
+    assert header["training"]["stopped_early"] == s["stopped_early"]
+    assert json.loads((tmp_path / "run" / "log.json").read_text())["stopped_early"] == s["stopped_early"]
