@@ -70,8 +70,8 @@ def main() -> None:
     md = "\n".join([
         "# `tpsim predict` on the challenge test file",
         "",
-        "Command: `nice -n 10 .venv/bin/python -m benchmarks.predict_speed` (on a 2-core machine shared with other jobs:"
-        " the figures are upper bounds)",
+        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.predict_speed --threads {args.threads} --repeats {args.repeats}`"
+        " (on a 2-core machine shared with other jobs: the figures are upper bounds)",
         "",
         f"`{data.name}`, obs 6 / pred 6, median of {args.repeats} runs; the ratio is TP / CV at the same thread count.",
         "",

@@ -133,7 +133,8 @@ def markdown(doc: dict) -> str:
     b = doc["budget"]
     lines = [
         "# Transfer: real and synthetic test sets", "",
-        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.transfer --budget {doc['budget_name']}`", "",
+        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.transfer --budget {doc['budget_name']}"
+        + (" --inputs-compare" if doc.get("inputs_compare") else "") + "`", "",
         f"**Budget: {doc['budget_name']}** — seeds {list(b['seeds'])}, {b['epochs']} epochs of {b['batches']} batches of 8 scenes "
         f"per trained model ({b['epochs'] * b['batches']} batches; the shipped TP had 1200), synthetic sources of "
         f"{b['duration']:.0f} s. {doc['budget_note']}", "",
@@ -141,7 +142,9 @@ def markdown(doc: dict) -> str:
         "Mix = real train split + crossroad + hw-intersection (seed 1) with weights 0.6/0.2/0.2, the synthetic sources "
         "observed through `apollo` at a random level in [0, 2] per file and epoch (futures exact). "
         "Test synthetic traffic: density 1, seed 101; `apollo` is scored against the observed futures, "
-        "`apollo -> truth` against the exact ones.", "",
+        "`apollo -> truth` against the exact ones. The `apollo` observation preset is the one of this commit "
+        "(tpsim/observation/presets/apollo.toml; its calibration against the real data was still provisional when "
+        "this ran).", "",
     ]
     for res in doc["settings"].values():
         lines += [f"## obs {res['obs']} / pred {res['pred']}", "", "| model | " + " | ".join(COLUMNS) + " |",
@@ -216,7 +219,7 @@ def main() -> None:
     real_test = load_split(real, "test")
     json_path = args.out / "transfer.json"
     doc = json.loads(json_path.read_text()) if json_path.exists() else {}
-    doc.update({"budget_name": args.budget, "budget": asdict(budget), "settings": doc.get("settings", {}),
+    doc.update({"budget_name": args.budget, "budget": asdict(budget), "inputs_compare": args.inputs_compare, "settings": doc.get("settings", {}),
                 "budget_note": "A reduced budget: the trained models are far from converged and are compared at equal "
                                "budget with each other, not with the shipped TP." if args.budget == "reduced" else ""})
     trained = {**TRAINED, **(RICH if args.inputs_compare else {})}
