@@ -14,16 +14,16 @@ from tpsim.models.zoo import build_model
 RICH = {"inputs": "xy+heading+size"}
 
 
-def _with(s: Scene, heading: np.ndarray | None = None, size: np.ndarray | None = None, turn: float = 0.0) -> Scene:
+def _with(s: Scene, heading: np.ndarray | None = None, box: np.ndarray | None = None, turn: float = 0.0) -> Scene:
     rot = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
     return Scene(positions=s.positions @ rot.T, present=s.present, object_type=s.object_type, object_id=s.object_id,
-                 heading=(s.heading if heading is None else heading) + turn, size=s.size if size is None else size)
+                 heading=(s.heading if heading is None else heading) + turn, box=s.box if box is None else box)
 
 
 @pytest.mark.parametrize("kind", ["trafficpredict", "ed", "sl"])
 def test_heading_and_size_change_the_prediction_only_with_the_option(kind: str) -> None:
     s = _scene()
-    other = _with(s, heading=s.heading + 1.0, size=s.size * 2)
+    other = _with(s, heading=s.heading + 1.0, box=s.box * 2)
     cur = s.current
     rich, plain = _predictor(kind, **RICH), _predictor(kind)
     assert not np.allclose(rich.predict(s, 6).mean[cur], rich.predict(other, 6).mean[cur], atol=1e-4)

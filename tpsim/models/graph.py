@@ -152,7 +152,7 @@ def graph_of_scenes(scenes: Sequence[Scene], radius: np.ndarray | None) -> Graph
     """Graph of the observed frames of ``scenes`` (all with the same ``obs``)."""
     return make_graph(
         [s.positions for s in scenes], [s.present for s in scenes], [s.object_type for s in scenes],
-        scenes[0].obs, radius, heading=[s.heading for s in scenes], size=[s.size for s in scenes],
+        scenes[0].obs, radius, heading=[s.heading for s in scenes], size=[s.box for s in scenes],
     )
 
 
@@ -164,5 +164,5 @@ def graph_of_windows(
     return make_graph(
         [w.positions for w in windows], [w.present for w in windows], [w.object_type for w in windows],
         windows[0].obs, radius, rotation, reflect, heading=[w.heading for w in windows],
-        size=[w.size for w in windows],
+        size=[w.box for w in windows],
     )
