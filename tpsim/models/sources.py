@@ -21,8 +21,8 @@ def split_source(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks]
     """(train, validation) files of one source.
 
     With at least ``val_every`` files, every ``val_every``-th file by sorted source name validates;
-    with fewer (a generated folder of one or two files) the last ``1 / val_every`` of each file's
-    frames validates and the rest trains, so that every source is validated on.
+    with fewer but at least two, the last file; with one (a short generated run) the last
+    ``1 / val_every`` of its frames validates and the rest trains, so that every source is validated on.
     """
     order = sorted(range(len(tracks)), key=lambda i: tracks[i].source)
     if val_every <= 1:
@@ -30,6 +30,8 @@ def split_source(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks]
     if len(tracks) >= val_every:
         val = [tracks[i] for k, i in enumerate(order) if k % val_every == val_every - 1]
         return [tracks[i] for k, i in enumerate(order) if k % val_every != val_every - 1], val
+    if len(tracks) >= 2:
+        return [tracks[i] for i in order[:-1]], [tracks[order[-1]]]
     train, val = [], []
     for i in order:
         t = tracks[i]

@@ -19,6 +19,8 @@ import numpy as np
 
 from tpsim.config import from_table, load_toml
 from tpsim.errors import TpsimError
+from tpsim.format.io import check_output_folder
+from tpsim.observation import observation_from_spec, observation_from_table
 from tpsim.resources import data_dir
 from tpsim.simulators.base import (
     COMMON_KEYS,
@@ -85,12 +87,15 @@ def resolve_scenario(
     density: float | None = None,
     seed: int | None = None,
     net: str | os.PathLike[str] | None = None,
+    observation: str | None = None,
 ) -> Scenario:
     """The scenario with every value decided: flags (when given) over the file over the backend.
 
     ``duration`` [s], ``density`` and ``seed`` override the file's common keys; ``net`` runs a
     user's SUMO network: alone with random demand for every class the network permits, with a
     SUMO scenario in place of its network. A seed given nowhere is drawn once and recorded.
+    ``observation`` (a spec: ``none``, ``apollo``, ``apollo*2``, ``obs.toml``) replaces the
+    file's ``[observation]`` table (which is still checked); neither gives ``none``.
     """
     for flag, value, rng in (("--duration", duration, DURATION_RANGE), ("--density", density, DENSITY_RANGE),
                              ("--seed", seed, SEED_RANGE)):
@@ -112,6 +117,9 @@ def resolve_scenario(
             if simulator != "sumo":
                 raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {simulator})")
             table["network"] = str(net)
+    obs = observation_from_table(table.pop("observation", {}), str(source))
+    if observation is not None:
+        obs = observation_from_spec(observation)
     common_table = {k: table.pop(k) for k in COMMON_KEYS if k in table}
     common = from_table(CommonConfig, common_table, str(source))
     sim = get_simulator(common.simulator)
@@ -126,7 +134,7 @@ def resolve_scenario(
     config = sim.build(table, decided, str(source))
     return Scenario(name=str(decided.name), simulator=decided.simulator, seed=int(decided.seed or 0),
                     duration=float(decided.duration or 0.0), density=decided.density, config=config,
-                    source=str(source))
+                    source=str(source), observation=obs)
 
 
 def generate_scenario(
@@ -139,15 +147,19 @@ def generate_scenario(
     overwrite: bool = False,
     progress: bool = True,
     net: str | os.PathLike[str] | None = None,
+    observation: str | None = None,
+    ground_truth: bool = False,
 ) -> Path:
     """Simulate a scenario (see ``resolve_scenario``) and write its output folder; returns ``out``.
 
     Writes ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
-    ``scenario.toml`` atomically; an existing ``out`` is refused unless ``overwrite``.
+    ``scenario.toml`` atomically. ``out`` is checked first (``tpsim.format.io.check_output_folder``):
+    an existing folder is replaced only with ``overwrite`` and only if tpsim wrote it.
+    ``ground_truth`` also writes the exact tracks under ``ground_truth/`` (useful with an
+    ``observation``: the noisy files beside the true ones).
     """
-    out = Path(out)
-    if out.exists() and not overwrite:
-        raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
-    scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net)
+    out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
+    scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net,
+                                observation=observation)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
-    return write_recording(out, scenario, recording, overwrite=overwrite)
+    return write_recording(out, scenario, recording, overwrite=overwrite, ground_truth=ground_truth)
