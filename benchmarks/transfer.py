@@ -142,9 +142,8 @@ def markdown(doc: dict) -> str:
         "Mix = real train split + crossroad + hw-intersection (seed 1) with weights 0.6/0.2/0.2, the synthetic sources "
         "observed through `apollo` at a random level in [0, 2] per file and epoch (futures exact). "
         "Test synthetic traffic: density 1, seed 101; `apollo` is scored against the observed futures, "
-        "`apollo -> truth` against the exact ones. The `apollo` observation preset is the one of this commit "
-        "(tpsim/observation/presets/apollo.toml; its calibration against the real data was still provisional when "
-        "this ran).", "",
+        "`apollo -> truth` against the exact ones. The `apollo` preset used is stored in transfer.json "
+        f"(`apollo_preset`): {doc.get('apollo_preset_note', 'tpsim/observation/presets/apollo.toml when this ran')}.", "",
     ]
     for res in doc["settings"].values():
         lines += [f"## obs {res['obs']} / pred {res['pred']}", "", "| model | " + " | ".join(COLUMNS) + " |",
@@ -219,6 +218,10 @@ def main() -> None:
     real_test = load_split(real, "test")
     json_path = args.out / "transfer.json"
     doc = json.loads(json_path.read_text()) if json_path.exists() else {}
+    from tpsim.observation.config import PRESETS_DIR
+
+    doc.update({"apollo_preset": (PRESETS_DIR / "apollo.toml").read_text(),
+                "apollo_preset_note": "tpsim/observation/presets/apollo.toml when this ran"})
     doc.update({"budget_name": args.budget, "budget": asdict(budget), "inputs_compare": args.inputs_compare, "settings": doc.get("settings", {}),
                 "budget_note": "A reduced budget: the trained models are far from converged and are compared at equal "
                                "budget with each other, not with the shipped TP." if args.budget == "reduced" else ""})
