@@ -12,13 +12,13 @@ smoothed path >= 0.5 m/s, the same rule on real and simulated data). Runs: SUMO 
 
 from __future__ import annotations
 
-import json
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from tpsim.datasets.splits import apollo_dir, load_split
+from tpsim.format.jsonio import to_json
 from tpsim.format.tracks import Tracks
 from tpsim.observation.features import MOVING, second_differences, smooth
 from tpsim.simulators.scenario import generate_scenario
@@ -83,7 +83,7 @@ def main() -> dict:
             md.append(f"| {name} | " + " | ".join(cells) + " |")
         md.append("")
     RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "observation_cv.json").write_text(json.dumps(data, indent=2) + "\n")
+    (RESULTS / "observation_cv.json").write_text(to_json(data))
     (RESULTS / "observation_cv.md").write_text("\n".join(md))
     print("\n".join(md))
     return data
