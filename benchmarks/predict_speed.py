@@ -10,7 +10,6 @@ Command: nice -n 10 .venv/bin/python -m benchmarks.predict_speed --threads 1,2 -
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import subprocess
 import sys
@@ -22,6 +21,7 @@ import torch
 
 from tpsim.datasets.splits import apollo_dir
 from tpsim.format.io import read_tracks, write_atomic
+from tpsim.format.jsonio import write_json
 from tpsim.models.forecast import forecast_tracks
 from tpsim.models.registry import make_predictor
 
@@ -86,7 +86,7 @@ def main() -> None:
         "",
     ])
     args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "predict_speed.json", (json.dumps(res, indent=2, sort_keys=True) + "\n").encode())
+    write_json(args.out / "predict_speed.json", res)
     write_atomic(args.out / "predict_speed.md", md.encode())
     print(md)
 

@@ -30,6 +30,7 @@ import torch
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
 from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import write_json
 from tpsim.metrics.evaluation import evaluate_windows
 from tpsim.models.augment import observed_windows
 from tpsim.models.checkpoint import load_model
@@ -117,7 +118,7 @@ def train_one(label: str, spec: tuple, seed: int, obs: int, pred: int, budget: B
           sources=[{"path": n, "split": "train"} for n in names])
     seconds = time.monotonic() - t0
     summary = json.loads(log.read_text())
-    write_atomic(log, (json.dumps({**summary, "seconds": seconds}, indent=2, sort_keys=True) + "\n").encode())
+    write_json(log, {**summary, "seconds": seconds})
     return run / "best.safetensors", seconds
 
 
@@ -229,7 +230,7 @@ def main() -> None:
 
     def flush() -> None:
         args.out.mkdir(parents=True, exist_ok=True)
-        write_atomic(json_path, (json.dumps(doc, indent=2, sort_keys=True) + "\n").encode())
+        write_json(json_path, doc)
         write_atomic(args.out / "transfer.md", markdown(doc).encode())
 
     for obs, pred in settings:
