@@ -17,7 +17,8 @@ class Scene:
 
     ``positions`` is ``[N, obs, 2]`` in metres (NaN where the agent is absent), ``present``
     ``[N, obs]``, ``object_type`` and ``object_id`` ``[N]``, ``heading`` ``[N, obs]`` radians
-    (NaN where absent or unknown). Frames are ``frame_dt`` seconds apart.
+    (NaN where absent or unknown), ``box`` ``[N, obs, 2]`` box length and width [m] per frame (NaN
+    where absent or unknown; ``None``: not given). Frames are ``frame_dt`` seconds apart.
     """
 
     positions: np.ndarray
@@ -26,6 +27,7 @@ class Scene:
     object_id: np.ndarray
     heading: np.ndarray
     frame_dt: float = FRAME_DT
+    box: np.ndarray | None = None
 
     @property
     def n_agents(self) -> int:
@@ -51,7 +53,8 @@ class Window:
     frames. ``extent`` [m] is the larger side of the source file's bounding box, the unit of
     the paper's normalised errors. ``size`` ``[N, 2]`` is each agent's box length and width [m]
     at the last observed frame where it is present then, else at its last row (zeros for
-    5-column files), for drawing.
+    5-column files), for drawing; ``box`` ``[N, T, 2]`` the box length and width [m] per frame (NaN
+    where absent or unknown), for models that take them as inputs.
     """
 
     source: str
@@ -66,6 +69,7 @@ class Window:
     scored: np.ndarray
     extent: float
     size: np.ndarray | None = None
+    box: np.ndarray | None = None
 
     def scene(self) -> Scene:
         """The observed part, as given to a predictor."""
@@ -73,6 +77,7 @@ class Window:
         return Scene(
             positions=self.positions[:, :o], present=self.present[:, :o], object_type=self.object_type,
             object_id=self.object_id, heading=self.heading[:, :o],
+            box=None if self.box is None else self.box[:, :o],
         )
 
     @property
@@ -120,10 +125,13 @@ def cut_windows(
         n = len(ids)
         positions = np.full((n, total, 2), np.nan)
         heading = np.full((n, total), np.nan)
+        box = np.full((n, total, 2), np.nan)
         present = np.zeros((n, total), dtype=bool)
         positions[agent, step, 0] = t.x[rows]
         positions[agent, step, 1] = t.y[rows]
         heading[agent, step] = t.heading[rows] if t.has_box else np.nan
+        if t.has_box:
+            box[agent, step, 0], box[agent, step, 1] = t.length[rows], t.width[rows]
         present[agent, step] = True
         size = np.zeros((n, 2))
         # rows are in frame order, so the last assignment per agent wins: any row, then observed ones
@@ -138,6 +146,6 @@ def cut_windows(
         windows.append(Window(
             source=t.source, start_frame=start, obs=obs, pred=pred, object_id=ids, object_type=otype,
             positions=positions, heading=heading, present=present, scored=scored, extent=extent,
-            size=size,
+            size=size, box=box,
         ))
     return windows
