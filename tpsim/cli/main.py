@@ -38,6 +38,7 @@ from tpsim.cli import (
     inspect,
     plan_eval,
     plot,
+    predict,
     render,
     stats,
     sweep,
@@ -54,7 +55,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, stats, calibrate, generate, evaluate, train, sweep, plot, inspect, render,
+for _module in (validate, stats, calibrate, generate, evaluate, predict, train, sweep, plot, inspect, render,
                 plan_eval):
     _module.register(app)
 
