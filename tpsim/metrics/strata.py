@@ -28,11 +28,11 @@ from typing import Any
 import numpy as np
 
 from tpsim.datasets.proximity import default_radius
+from tpsim.datasets.regime import STOPPED_SPEED  # [m/s] mean speed below which an agent is stopped
 from tpsim.datasets.windows import Window
 from tpsim.format.tracks import FRAME_DT, category_of
 from tpsim.metrics.displacement import DisplacementMetric, displacement_errors
 
-STOPPED_SPEED = 0.5  # [m/s] mean speed over the window below which an agent is stopped
 TURNING_ANGLE = 0.35  # [rad] (20 deg) observed-to-future change of direction from which it turns
 MIN_CHORD = 0.5  # [m] shortest chord whose direction counts
 STRATA = ("all", "moving", "stopped", "straight", "turning", "interacting", "free")
