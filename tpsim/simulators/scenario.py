@@ -208,17 +208,23 @@ def generate_scenario(
     overwrite: bool = False,
     progress: bool = True,
     net: str | os.PathLike[str] | None = None,
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
 ) -> Path:
     """Simulate a scenario and write its output folder; returns ``out``.
 
     ``duration`` [s] and ``seed`` override the file's values when given; ``density`` scales
-    every class's demand. ``net`` runs a user's SUMO network: alone it uses random demand for
+    every class's demand, and ``pedestrians`` / ``bicycles`` multiply the pedestrian / bicycle
+    demand on top of it (0 leaves the class out). ``net`` runs a user's SUMO network: alone it uses random demand for
     every class the network permits; with a SUMO scenario it replaces the scenario's network.
     Writes ``<scenario>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
     ``scenario.toml`` atomically; an existing ``out`` is refused unless ``overwrite``.
     """
     if not (isinstance(density, int | float) and math.isfinite(density) and density > 0):
         raise TpsimError(f"--density must be a positive number, not {density!r}")
+    for flag, value in (("pedestrians", pedestrians), ("bicycles", bicycles)):
+        if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
+            raise TpsimError(f"--{flag} must be a non-negative number, not {value!r}")
     if duration is not None and not (math.isfinite(duration) and duration > 0):
         raise TpsimError(f"--duration must be a positive number of seconds, not {duration!r}")
     out = Path(out)
@@ -244,5 +250,5 @@ def generate_scenario(
         from tpsim.simulators import highway as backend  # type: ignore[no-redef]
     return backend.generate(
         table, name=name, source=source, duration=duration, density=float(density), seed=seed,
-        out=out, overwrite=overwrite, progress=progress,
+        out=out, overwrite=overwrite, progress=progress, pedestrians=float(pedestrians), bicycles=float(bicycles),
     )

@@ -16,12 +16,14 @@ SCENARIOS = ("hw-intersection", "hw-roundabout", "hw-highway", "hw-merge")
 def generate(
     table: dict[str, Any], *, name: str, source: Path | None, duration: float | None,
     density: float, seed: int | None, out: Path, overwrite: bool, progress: bool,
+    pedestrians: float = 1.0, bicycles: float = 1.0,
 ) -> Path:
     """Simulate scenario ``name`` (its TOML ``table`` minus ``simulator``) and write ``out``."""
     from tpsim.simulators.highway.runner import generate as _generate
 
     return _generate(table, name=name, source=source, duration=duration, density=density,
-                     seed=seed, out=out, overwrite=overwrite, progress=progress)
+                     seed=seed, out=out, overwrite=overwrite, progress=progress,
+                     pedestrians=pedestrians, bicycles=bicycles)
 
 
 def make_env(name: str, table: dict[str, Any] | None = None, density: float = 1.0,

@@ -13,19 +13,21 @@ from tpsim.simulators.recording import TrackRecorder, write_run
 
 
 def make_env(
-    name: str, table: dict[str, Any] | None = None, density: float = 1.0, seed: int | None = None
+    name: str, table: dict[str, Any] | None = None, density: float = 1.0, seed: int | None = None,
+    pedestrians: float = 1.0, bicycles: float = 1.0,
 ) -> Any:
     """A reset highway-env env for scenario ``name`` (``hw-intersection`` ...) with mixed traffic.
 
     ``table`` overrides the scenario's defaults (highway-env config keys plus tpsim's, see
     ``scenarios.TPSIM_DEFAULTS``; ``{"ego_policy": "agent"}`` lets ``env.step(action)`` drive the
-    ego). ``density`` scales vehicle spawning and bicycle/pedestrian rates. The env is a
+    ego). ``density`` scales vehicle spawning and bicycle/pedestrian rates, ``pedestrians`` and
+    ``bicycles`` the pedestrian and bicycle rates on top of it. The env is a
     ``gymnasium.Env``; ``env.road_users()`` lists every road user in tpsim's frame and
     ``env.advance()`` steps one 0.5 s frame without an agent.
     """
     from tpsim.simulators.highway.scenarios import ENVS, resolve_config, scaled
 
-    config = scaled(resolve_config(dict(table or {}), name), density)
+    config = scaled(resolve_config(dict(table or {}), name), density, pedestrians, bicycles)
     env = ENVS[config["env"]](config=config)
     env.reset(seed=seed)
     return env
@@ -33,7 +35,7 @@ def make_env(
 
 def simulate(
     name: str, table: dict[str, Any], *, duration: float | None, density: float, seed: int,
-    progress: bool = False,
+    progress: bool = False, pedestrians: float = 1.0, bicycles: float = 1.0,
 ) -> tuple[Tracks, dict[str, Any], str]:
     """Run the scenario; returns (tracks, metadata, resolved scenario as TOML text).
 
@@ -51,7 +53,7 @@ def simulate(
     if not duration > 0:
         raise TpsimError(f"--duration must be positive, not {duration}")
     frames = int(round(duration / FRAME_DT))
-    env = make_env(name, table, density, seed)
+    env = make_env(name, table, density, seed, pedestrians, bicycles)
     rec = TrackRecorder()
     for frame in tqdm(range(frames), desc=name, unit="frame", disable=not progress, leave=False):
         if frame:
@@ -75,6 +77,8 @@ def simulate(
         "env": config["env"],
         "seed": int(seed),
         "density": float(density),
+        # recorded only when set, so that runs without them keep their bytes
+        **{k: float(v) for k, v in (("pedestrians", pedestrians), ("bicycles", bicycles)) if v != 1.0},
         "duration": duration,
         "frame_dt": FRAME_DT,
         "highway_env_version": highway_env.__version__,
@@ -90,6 +94,7 @@ def simulate(
 def generate(
     table: dict[str, Any], *, name: str, source: Path | None, duration: float | None,
     density: float, seed: int | None, out: Path, overwrite: bool, progress: bool,
+    pedestrians: float = 1.0, bicycles: float = 1.0,
 ) -> Path:
     """``tpsim generate`` for a highway-env scenario: simulate, then write ``out`` atomically.
 
@@ -107,7 +112,8 @@ def generate(
     if seed is None:
         seed = int(np.random.SeedSequence().generate_state(1)[0])
     tracks, meta, toml_text = simulate(
-        name, table, duration=duration, density=density, seed=seed, progress=progress
+        name, table, duration=duration, density=density, seed=seed, progress=progress,
+        pedestrians=pedestrians, bicycles=bicycles,
     )
     if source is not None:
         meta["scenario_file"] = Path(source).name

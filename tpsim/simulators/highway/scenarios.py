@@ -64,6 +64,8 @@ TPSIM_DEFAULTS: dict[str, Any] = {
 _CLOSED_TABLES = ("vehicle_mix", "desired_speed")
 SCALED_BY_DENSITY = ("spawn_probability", "initial_flow_vehicles", "bicycles_per_minute", "pedestrians_per_minute",
                      "vehicles_count", "initial_vehicle_count")
+# the rates that the per-class multipliers (``pedestrians``, ``bicycles``) scale on top of density
+CLASS_RATES = {"pedestrians_per_minute": "pedestrians", "bicycles_per_minute": "bicycles"}
 
 
 @contextmanager
@@ -624,14 +626,17 @@ def resolve_config(table: dict[str, Any], name: str = "") -> dict[str, Any]:
     return config
 
 
-def scaled(config: dict[str, Any], density: float) -> dict[str, Any]:
-    """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``."""
-    if not (density >= 0 and math.isfinite(density)):
-        raise TpsimError(f"--density must be a non-negative number, not {density}")
+def scaled(config: dict[str, Any], density: float, pedestrians: float = 1.0, bicycles: float = 1.0) -> dict[str, Any]:
+    """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``,
+    and the pedestrian / bicycle rates further by ``pedestrians`` / ``bicycles``."""
+    factors = {"density": density, "pedestrians": pedestrians, "bicycles": bicycles}
+    for name, value in factors.items():
+        if not (value >= 0 and math.isfinite(value)):
+            raise TpsimError(f"--{name} must be a non-negative number, not {value}")
     out = _deep_copy(config)
     for key in SCALED_BY_DENSITY:
         if key in out:
-            v = out[key] * density
+            v = out[key] * density * (factors[CLASS_RATES[key]] if key in CLASS_RATES else 1.0)
             out[key] = int(round(v)) if isinstance(config[key], int) else float(v)
     return out
 

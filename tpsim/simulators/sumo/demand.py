@@ -123,11 +123,13 @@ def _check_edges(net: Any, od: list[tuple[str, str, float]], where: str) -> None
 
 
 def write_demand(
-    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario"
+    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario",
+    pedestrians: float = 1.0, bicycles: float = 1.0,
 ) -> DemandInfo:
     """Write ``folder/demand.rou.xml`` for ``scen`` on the network ``net_path``.
 
-    Every rate is multiplied by ``density``. Flows run from 0 to warm-up + duration. Raises
+    Every rate is multiplied by ``density``, the pedestrian and bicycle rates further by
+    ``pedestrians`` and ``bicycles``. Flows run from 0 to warm-up + duration. Raises
     ``TpsimError`` when the scenario asks for pedestrians on a network without sidewalks
     (unless ``scen.random_demand``, which then leaves pedestrians out and says so in ``skipped``).
     """
@@ -171,9 +173,10 @@ def write_demand(
     flows("car", motor * (1 - d.bus_share - d.truck_share), vehicle_od("passenger"))
     flows("bus", motor * d.bus_share, vehicle_od("bus"))
     flows("truck", motor * d.truck_share, vehicle_od("truck"))
-    flows("bicycle", d.bicycles_per_hour, vehicle_od("bicycle"))
+    flows("bicycle", d.bicycles_per_hour * bicycles, vehicle_od("bicycle"))
 
-    walkers = d.pedestrians_crossing_per_hour + d.pedestrians_along_per_hour
+    crossing, walking_along = d.pedestrians_crossing_per_hour * pedestrians, d.pedestrians_along_per_hour * pedestrians
+    walkers = crossing + walking_along
     if walkers > 0 and not has_sidewalks(net):
         if not scen.random_demand:
             raise TpsimError(
@@ -188,9 +191,9 @@ def write_demand(
             ped_od = list(d.pedestrian_od)
         else:
             ped_od = auto_od_pairs(net, "pedestrian", d.max_od_pairs, rng)
-        flows("pedestrian", d.pedestrians_crossing_per_hour, ped_od)
+        flows("pedestrian", crossing, ped_od)
         along = along_edges(net)
-        rate = d.pedestrians_along_per_hour * density / 3600.0 / max(len(along), 1)
+        rate = walking_along * density / 3600.0 / max(len(along), 1)
         for i, e in enumerate(along if rate > 0 else []):
             length = net.getEdge(e).getLength()
             lines.append(

@@ -42,6 +42,8 @@ def generate(
     out: Path,
     overwrite: bool,
     progress: bool,
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
 ) -> Path:
     """Simulate a SUMO scenario in a worker process and write ``out`` (see ``generate_scenario``).
 
@@ -51,7 +53,7 @@ def generate(
     """
     scen, net_path = resolve(table, source=Path(source), duration=duration, seed=seed)
     result = run_in_process(
-        simulate, scen, str(net_path), density=density, source=str(source),
+        simulate, scen, str(net_path), density=density, source=str(source), pedestrians=pedestrians, bicycles=bicycles,
         progress=Progress(total=simulated_seconds(scen), desc=f"sumo {name}", unit="sim s"),
         show_progress=progress, what=f"SUMO ({name})",
     )
@@ -67,6 +69,8 @@ def generate(
         "network": net_path.name,
         "seed": scen.seed,
         "density": density,
+        # recorded only when set, so that runs without them keep their bytes
+        **{k: float(v) for k, v in (("pedestrians", pedestrians), ("bicycles", bicycles)) if v != 1.0},
         "duration_s": scen.duration,
         "warmup_s": scen.warmup,
         "step_length_s": scen.step_length,
@@ -80,6 +84,8 @@ def generate(
     }
     resolved = {"simulator": "sumo", **config_to_table(scen)}
     header = f"# resolved scenario {name!r} as simulated (density {density:g} scales every demand rate)\n"
+    if (pedestrians, bicycles) != (1.0, 1.0):
+        header += f"# and the pedestrian / bicycle rates are further multiplied by {pedestrians:g} / {bicycles:g}\n"
     return write_run(
         out, tracks, metadata, prefix=name, overwrite=overwrite,
         extra_files={"scenario.toml": header + to_toml(resolved)},

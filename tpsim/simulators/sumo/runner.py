@@ -107,6 +107,8 @@ def simulate(
     density: float = 1.0,
     source: str = "scenario",
     record: bool = True,
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
     report: Callable[[float], None] | None = None,
 ) -> dict[str, Any]:
     """Run one scenario in this process (call it through ``run_in_process``).
@@ -130,7 +132,9 @@ def simulate(
     recorder = TrackRecorder()
     with tempfile.TemporaryDirectory(prefix="tpsim-sumo-") as tmp:
         folder = Path(tmp)
-        info = write_demand(scen, Path(net_path), folder, density=density, source=source)
+        info = write_demand(
+            scen, Path(net_path), folder, density=density, source=source, pedestrians=pedestrians, bicycles=bicycles
+        )
         stats_file = folder / "statistics.xml"
         try:
             libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
