@@ -42,8 +42,10 @@ def test_report_plots_and_resolved_config(both: dict[str, Path]) -> None:
     out = both["local"]
     report = (out / "report.md").read_text()
     assert "Produced by `tpsim sweep --model cv --scenario crossroad" in report
-    assert "## Headline findings" in report and "crossroad, density 0.5 → 2" in report
-    for p in ["error_vs_density_ade", "error_vs_horizon", "traffic_per_cell", "overlay_crossroad_d2_s0"]:
+    assert "## Headline: moving agents, per cell" in report and "crossroad, density 0.5 → 2" in report
+    assert "## Traffic regime per cell" in report and "stopped vehicle frames" in report
+    for p in ["error_vs_density_ade", "error_vs_density_moving_ade", "error_vs_horizon", "traffic_per_cell",
+              "regime_per_cell", "overlay_crossroad_d2_s0"]:
         f = out / "plots" / f"{p}.png"
         assert f.stat().st_size > 10_000 and f"](plots/{p}.png)" in report
     assert 'executor = "local"' in (out / "sweep.toml").read_text()

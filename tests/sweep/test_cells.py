@@ -87,3 +87,22 @@ def test_generator_code_change_invalidates(tmp_path: Path, monkeypatch: pytest.M
     assert not cached_cell(folder, CELL)
     _, reused = ensure_cell(CELL, cells, fake_generate)
     assert not reused and cached_cell(folder, CELL)
+
+
+def test_new_axes_in_name_and_key(tmp_path: Path) -> None:
+    c = Cell("crossroad", 1.0, 2, 60.0, observation="apollo*2", pedestrians=0.5, bicycles=2.0)
+    assert c.name == "crossroad_d1_oapollox2_p0.5_b2_s2"
+    assert c.variant == "obs apollo*2, ped x0.5, bic x2"
+    assert Cell("crossroad", 1.0, 2, 60.0, observation="cfg/my obs.toml").name == "crossroad_d1_omy-obs_s2"
+    key = c.key()
+    assert (key["observation"], key["pedestrians"], key["bicycles"]) == ("apollo*2", 0.5, 2.0)
+    # a cached folder of another multiplier is not reused, even under the same name
+    cells = tmp_path / "out" / "cells"
+    plain = Cell("fakecross", 1.0, 0, 20.0, pedestrians=2.0)
+    folder, _ = ensure_cell(plain, cells, fake_generate)
+    assert cached_cell(folder, plain)
+    assert not cached_cell(folder, Cell("fakecross", 1.0, 0, 20.0, pedestrians=3.0))
+    meta = json.loads((folder / "metadata.json").read_text())
+    meta["pedestrians"] = 1.0  # the generator's record must agree with the key
+    (folder / "metadata.json").write_text(json.dumps(meta))
+    assert not cached_cell(folder, plain)

@@ -24,7 +24,8 @@ def test_name_follows_out_folder() -> None:
 
 def test_resolved_toml_round_trips(tmp_path: Path) -> None:
     s = resolve_sweep({"models": ["cv", "kalman"], "scenarios": ["crossroad", "hw-intersection"],
-                       "densities": [0.5, 4], "seeds": [1, 5], "duration": 90, "executor": "ray",
+                       "densities": [0.5, 4], "observation": ["none", "apollo*2"], "pedestrians": [0, 2.5],
+                       "bicycles": 3, "seeds": [1, 5], "duration": 90, "executor": "ray",
                        "ray_address": "auto", "out": str(tmp_path / "o")})
     p = tmp_path / "sweep.toml"
     p.write_text(s.to_toml())
@@ -54,10 +55,21 @@ def test_malformed_toml_names_file_and_line(tmp_path: Path) -> None:
     ("workers", 0, "workers must be an integer >= 1"),
     ("duration", -5, "duration must be a positive number"),
     ("real_split", "val", "real_split must be"),
+    ("pedestrians", [-1], "pedestrians must be a non-empty list of non-negative numbers"),
+    ("bicycles", "1,1", "bicycles must not repeat a value"),
+    ("observation", [""], "observation must be a non-empty list of strings"),
 ])
 def test_bad_values(key: str, value: object, message: str) -> None:
     with pytest.raises(TpsimError, match=message):
         resolve_sweep({key: value})
+
+
+def test_new_axes_default_and_parse() -> None:
+    s = resolve_sweep({})
+    assert (s.observation, s.pedestrians, s.bicycles) == (("none",), (1.0,), (1.0,))
+    s = resolve_sweep({"observation": "none, apollo,apollo*2", "pedestrians": "0.5,2", "bicycles": 0})
+    assert s.observation == ("none", "apollo", "apollo*2")
+    assert s.pedestrians == (0.5, 2.0) and s.bicycles == (0.0,)
 
 
 def test_every_default_key_is_accepted() -> None:

@@ -1,11 +1,15 @@
-"""Tidy rows and headline findings from hand-made task results (numbers known in advance)."""
+"""Tidy rows, headline and findings from hand-made task results (numbers known in advance)."""
 
 from __future__ import annotations
 
 import math
 
+from tpsim.datasets.regime import PAIRS
+from tpsim.metrics.strata import STRATA
 from tpsim.sweep.config import resolve_sweep
-from tpsim.sweep.report import details, findings, markdown, table_csv, tidy_rows
+from tpsim.sweep.findings import findings, headline
+from tpsim.sweep.report import markdown
+from tpsim.sweep.tables import cell_label, details, regimes, table_csv, tidy_rows
 
 
 def stats(apf: float, vspeed: float) -> dict:
@@ -21,45 +25,84 @@ def scores(ws: float) -> dict:
          "pedestrian": {"ade": math.nan, "fde": math.nan, "count": 0, "per_step": [math.nan] * 3},
          "bicycle": {"ade": ws, "fde": 2 * ws, "count": 1, "per_step": [ws / 2, ws, 1.5 * ws]}}
     g["total"] = {"ade": ws, "fde": 2 * ws, "count": 4, "per_step": [ws / 2, ws, 1.5 * ws]}
-    return {"groups": g, "wsade": ws, "wsfde": 2 * ws, "windows": 2}
+    return {"groups": g, "wsade": ws, "wsfde": 2 * ws}
 
 
-def result(density: float | None, seed: int | None, cv: float, tp: float, apf: float) -> dict:
-    return {"scenario": "x" if density else "apollo-test", "density": density, "seed": seed,
-            "cell": f"x_d{density:g}_s{seed}" if density else "apollo-test", "real": density is None,
-            "reused": False, "stats": stats(apf, 10.0 if density else 5.0), "models": {"cv": scores(cv), "tp": scores(tp)}}
+def model(ws: float) -> dict:
+    """All agents score ``ws``, moving agents ``2 ws``, every other stratum ``ws``."""
+    return {**scores(ws), "windows": 2, "strata": {s: scores(2 * ws if s == "moving" else ws) for s in STRATA}}
+
+
+def regime(stopped: float, speed: float) -> dict:
+    return {"minutes": 2.0, "vehicle_frames": 100, "stopped_share": stopped, "vehicle_moving_speed_median": speed,
+            "encounters_per_minute": {p: float(i) for i, p in enumerate(PAIRS)}, "jammed": stopped > 0.5}
+
+
+def result(density: float | None, seed: int | None, cv: float, tp: float, apf: float, stopped: float = 0.2) -> dict:
+    synth = density is not None
+    return {"scenario": "x" if synth else "apollo-test", "density": density, "seed": seed,
+            "observation": "none" if synth else None, "pedestrians": 1.0 if synth else None,
+            "bicycles": 1.0 if synth else None, "variant": "",
+            "cell": f"x_d{density:g}_s{seed}" if synth else "apollo-test", "real": not synth,
+            "reused": False, "stats": stats(apf, 10.0 if synth else 5.0), "regime": regime(stopped, 6.0),
+            "models": {"cv": model(cv), "tp": model(tp)}}
 
 
 SWEEP = resolve_sweep({"models": ["cv", "tp"], "scenarios": ["x"], "densities": [1, 4], "seeds": 2, "pred": 3})
-RESULTS = [result(4, 1, 2.2, 1.0, 40), result(1, 0, 1.0, 0.9, 10), result(None, None, 1.5, 1.2, 12),
-           result(4, 0, 1.8, 1.4, 44), result(1, 1, 1.0, 1.1, 10)]
+# density 4 is jammed in one seed (0.9) and not in the other (0.3): mean 0.6 > 0.5, a jammed cell
+RESULTS = [result(4, 1, 2.2, 1.0, 40, 0.3), result(1, 0, 1.0, 0.9, 10), result(None, None, 1.5, 1.2, 12),
+           result(4, 0, 1.8, 1.4, 44, 0.9), result(1, 1, 1.0, 1.1, 10)]
 
 
 def test_rows_sorted_and_complete() -> None:
     rows = tidy_rows(RESULTS, SWEEP.models)
-    assert len(rows) == 5 * 2 * 4
-    keys = [(r["scenario"], r["density"], r["seed"]) for r in rows[::8]]
+    per_task = 2 * len(STRATA) * 4
+    assert len(rows) == 5 * per_task
+    keys = [(r["scenario"], r["density"], r["seed"]) for r in rows[::per_task]]
     assert keys == [("x", 1, 0), ("x", 1, 1), ("x", 4, 0), ("x", 4, 1), ("apollo-test", None, None)]
-    assert rows[0]["category"] == "vehicle" and rows[0]["model"] == "cv"
+    assert rows[0]["category"] == "vehicle" and rows[0]["model"] == "cv" and rows[0]["stratum"] == "all"
     ped = rows[1]
     assert ped["category"] == "pedestrian" and ped["ade_m"] is None and ped["scored_agents"] == 0
-    assert ",pedestrian,,,1.0,2.0,0,10.0\n" in table_csv(rows)
+    moving = next(r for r in rows if r["stratum"] == "moving" and r["category"] == "total")
+    assert moving["wsade_m"] == 2.0  # cv at x_d1_s0 scores 1.0, its moving agents 2.0
+    jam = [r for r in rows if r["density"] == 4 and r["seed"] == 0]
+    assert all(r["jammed"] and r["stopped_vehicle_share"] == 0.9 for r in jam)
+    assert "x,1,none,1.0,1.0,0,cv,all,pedestrian,,,1.0,2.0,0,10.0,0.2,6.0,False\n" in table_csv(rows)
     # order of the results does not matter
     assert tidy_rows(RESULTS[::-1], SWEEP.models) == rows
+
+
+def test_regime_per_cell_and_jam_flag() -> None:
+    regs = regimes(details(RESULTS, SWEEP.models))
+    dense = regs[("x", 4, "none", 1.0, 1.0)]
+    assert dense["jammed"] and dense["jammed_seeds"] == 1 and dense["seeds"] == 2
+    assert math.isclose(dense["stopped_share"], 0.6)
+    assert not regs[("x", 1, "none", 1.0, 1.0)]["jammed"]
+    assert cell_label(("x", 4, "apollo*2", 2.0, 1.0)) == "x, density 4, obs apollo*2, ped x2"
+
+
+def test_headline_compares_models_per_cell_on_moving_agents() -> None:
+    rows = tidy_rows(RESULTS, SWEEP.models)
+    det = details(RESULTS, SWEEP.models)
+    text = "\n".join(headline(SWEEP, rows, det))
+    # moving: cv 2.0 at density 1 (both seeds), 4.0 at density 4; tp 2.0 at 1 (mean of 1.8, 2.2), 2.4 at 4
+    assert "tp has the lower WSADE in 1 of 2 synthetic cells (flowing: 0 of 1; jammed: 1 of 1)" in text
+    assert "On the real apollo-test: 2.40 vs 3.00 m (-20.0 %)." in text
+    assert "| x, density 4 | 60 % **jammed** | 6.0 | 0, 1, 2, 3, 4, 5 | 8 | 4.00 | 2.40 | -40.0 % |" in text
+    assert "| x, density 1 | 20 % | 6.0 |" in text
 
 
 def test_findings_follow_the_numbers() -> None:
     rows = tidy_rows(RESULTS, SWEEP.models)
     det = details(RESULTS, SWEEP.models)
     text = "\n".join(findings(SWEEP, rows, det))
-    # cv: mean 1.0 at density 1, mean 2.0 at density 4
-    assert "**x, density 1 → 4** (agents per frame 10.0 → 42.0, vehicle median speed 10.0 → 10.0 m/s): WSADE cv 1.00 → 2.00 m (×2.00); tp 1.00 → 1.20 m (×1.20)" in text
-    # tp lower in 3 of 4 cells (cv wins x_d1_s1: 1.0 < 1.1)
-    assert "lowest WSADE is tp in 3 of 4 cells" in text
-    assert "real apollo-test WSADE 1.50 m; at density 1: x 1.00 m (easier, ×0.67)" in text
-    assert "vehicle median speed 10.0 vs 5.0 m/s" in text and "no pedestrians" in text
-    assert "cells 0.75 m at 0.5 s, 2.25 m at 1.5 s (×3.0)" in text  # cv horizon: mean WSADE 1.5 over 4 cells
+    assert "**x, density 1 → 4** (agents per frame 10.0 → 42.0; 20 % stopped vehicle frames" in text
+    assert "WSADE on moving agents cv 2.00 → 4.00 m (×2.00); tp 2.00 → 2.40 m (×1.20)" in text
+    assert "real apollo-test WSADE 3.00 m moving, 1.50 m all; at density 1: x 2.00 m moving, 1.00 m all" in text
+    # moving per_step = [ws, 2 ws, 3 ws] with ws = 2 * WSADE(all): cv at 0.5 s: mean of 2, 2, 4.4, 3.6
+    assert "**Horizon, cv, moving agents:** mean error over synthetic cells 1.50 m at 0.5 s, 4.50 m at 1.5 s (×3.0)" in text
+    assert "0.50 m synthetic (density 1, mean over cells) vs 0.75 m real" in text
     md = markdown(SWEEP, rows, det, "tpsim sweep --test", [])
-    assert "| x | 4 | 42.0 ± 2.8 | 2.00 ± 0.28 | 4.00 ± 0.57 | 1.20 ± 0.28 | 2.40 ± 0.57 |" in md
-    # one-step error: cv per_step[0] = ws / 2 -> cells at density 1: 0.5, 0.5; real 0.75
-    assert "0.50 m synthetic vs 0.75 m real" in text
+    assert "## Headline: moving agents, per cell" in md
+    assert "| x, density 4 | 42.0 ± 2.8 | 2.00 ± 0.28 | 4.00 ± 0.57 | 1.20 ± 0.28 | 2.40 ± 0.57 |" in md
+    assert "| x, density 4 | 42.0 | 60 % | 6.0 | 0.0 | 1.0 | 2.0 | 3.0 | 4.0 | 5.0 | **jammed** (1 of 2) |" in md

@@ -11,8 +11,9 @@ import pytest
 
 from tests.sweep.fakes import CALLS_FILE, fail_dense_generate, fake_generate
 from tpsim.errors import TpsimError
+from tpsim.metrics.strata import STRATA
 from tpsim.sweep import resolve_sweep, run_sweep
-from tpsim.sweep.report import COLUMNS
+from tpsim.sweep.tables import COLUMNS
 
 
 def fake_sweep(out: Path, **kw: object):
@@ -36,7 +37,8 @@ def test_outputs_exist_and_are_not_empty(done: tuple[Path, dict]) -> None:
         assert (out / name).stat().st_size > 100, name
     pngs = sorted(p.name for p in (out / "plots").glob("*.png"))
     assert pngs == sorted([
-        "error_vs_density_ade.png", "error_vs_density_fde.png", "error_vs_horizon.png", "traffic_per_cell.png",
+        "error_vs_density_ade.png", "error_vs_density_fde.png", "error_vs_density_moving_ade.png",
+        "error_vs_horizon.png", "traffic_per_cell.png", "regime_per_cell.png",
         "overlay_fakecross_d2_s0.png", "overlay_apollo-test.png",
     ])
     for p in (out / "plots").glob("*.png"):
@@ -48,26 +50,32 @@ def test_table_is_tidy_and_matches_the_report(done: tuple[Path, dict]) -> None:
     out, _ = done
     rows = list(csv.DictReader((out / "table.csv").open()))
     assert tuple(rows[0]) == COLUMNS
-    # 2 cells + real data, 2 models, 4 categories
-    assert len(rows) == 3 * 2 * 4
-    assert [r["scenario"] for r in rows[::8]] == ["fakecross", "fakecross", "apollo-test"]
+    # 2 cells + real data, 2 models, 7 strata, 4 categories
+    per_task = 2 * len(STRATA) * 4
+    assert len(rows) == 3 * per_task
+    assert [r["scenario"] for r in rows[::per_task]] == ["fakecross", "fakecross", "apollo-test"]
     assert rows[-1]["density"] == "" and rows[-1]["seed"] == ""
     j = json.loads((out / "table.json").read_text())
     assert j["columns"] == list(COLUMNS) and len(j["rows"]) == len(rows)
-    total = [r for r in j["rows"] if r["category"] == "total"]
+    every = [r for r in j["rows"] if r["stratum"] == "all"]
+    total = [r for r in every if r["category"] == "total"]
     assert all(r["scored_agents"] > 0 and r["ade_m"] > 0 for r in total)
-    # the per-category counts add up to the total
+    # the per-category counts add up to the total, and each pair of strata splits all agents
     for t in total:
-        parts = [r["scored_agents"] for r in j["rows"] if r["category"] != "total"
-                 and (r["scenario"], r["density"], r["model"]) == (t["scenario"], t["density"], t["model"])]
-        assert sum(parts) == t["scored_agents"]
+        same = [r for r in j["rows"] if (r["scenario"], r["density"], r["model"]) == (t["scenario"], t["density"], t["model"])]
+        assert sum(r["scored_agents"] for r in same if r["stratum"] == "all" and r["category"] != "total") == t["scored_agents"]
+        for a, b in (("moving", "stopped"), ("straight", "turning"), ("interacting", "free")):
+            assert sum(r["scored_agents"] for r in same if r["stratum"] in (a, b) and r["category"] == "total") \
+                == t["scored_agents"]
+    assert all(isinstance(r["jammed"], bool) and r["stopped_vehicle_share"] is not None for r in j["rows"])
     report = (out / "report.md").read_text()
     assert report.startswith("# Sweep `full`\n\nProduced by `tpsim sweep (test)`")
     dense_cv = next(r for r in total if r["density"] == 2 and r["model"] == "cv")
     assert f"{dense_cv['wsade_m']:.2f} ± " not in report  # one seed: no spread shown
-    assert f"| fakecross | 2 | {dense_cv['agents_per_frame']:.1f} | {dense_cv['wsade_m']:.2f} |" in report
+    assert f"| fakecross, density 2 | {dense_cv['agents_per_frame']:.1f} | {dense_cv['wsade_m']:.2f} |" in report
     real_cv = next(r for r in total if r["scenario"] == "apollo-test" and r["model"] == "cv")
-    assert f"real apollo-test WSADE {real_cv['wsade_m']:.2f} m" in report
+    assert f"m moving, {real_cv['wsade_m']:.2f} m all" in report
+    assert "## Headline: moving agents, per cell" in report and "kalman vs cv, moving agents:" in report
 
 
 def test_interrupted_sweep_resumes(tmp_path: Path, done: tuple[Path, dict]) -> None:
@@ -102,3 +110,21 @@ def test_unknown_scenario_fails_before_any_cell(tmp_path: Path) -> None:
     with pytest.raises(TpsimError, match="unknown scenario 'atlantis'"):
         run_sweep(fake_sweep(tmp_path / "o", scenarios=["atlantis"]), progress=False)
     assert not (tmp_path / "o").exists()
+
+
+def test_pedestrian_and_bicycle_axes_make_their_own_cells(tmp_path: Path) -> None:
+    out = tmp_path / "axes"
+    sweep = fake_sweep(out, densities=[1], pedestrians=[0.5, 2], bicycles="0,1", models=["cv"], overlay_windows=0)
+    summary = run_sweep(sweep, generate=fake_generate, progress=False)
+    names = sorted(p.name for p in (out / "cells").iterdir())
+    assert summary["cells"] == 4 and names == [
+        "fakecross_d1_p0.5_b0_s0", "fakecross_d1_p0.5_s0", "fakecross_d1_p2_b0_s0", "fakecross_d1_p2_s0"]
+    rows = json.loads((out / "table.json").read_text())["rows"]
+    bic = {(r["pedestrians"], r["bicycles"]): r["scored_agents"] for r in rows
+           if r["category"] == "bicycle" and r["stratum"] == "all"}
+    assert bic[(2.0, 0.0)] == 0 and bic[(2.0, 1.0)] > 0
+    report = (out / "report.md").read_text()
+    assert "fakecross, density 1, ped x2, bic x0" in report
+    # the multipliers are part of the cache key: a rerun reuses every cell, a new value makes a new one
+    again = run_sweep(sweep, generate=fake_generate, progress=False)
+    assert (again["reused"], again["generated"]) == (4, 0)

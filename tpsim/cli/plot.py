@@ -32,12 +32,7 @@ def plot(
         except (OSError, ValueError, KeyError) as exc:
             raise TpsimError(f"{sweep}: not a sweep output folder ({exc})") from None
         pdir = out or sweep / "plots"
-        figs = [
-            plots.error_vs_density(rows, pdir / "error_vs_density_ade.png", "ade"),
-            plots.error_vs_density(rows, pdir / "error_vs_density_fde.png", "fde"),
-            plots.error_vs_horizon(det, pdir / "error_vs_horizon.png"),
-            plots.traffic_per_cell(det, pdir / "traffic_per_cell.png"),
-        ]
+        figs = plots.summary_figures(rows, det, pdir)
         typer.echo("wrote " + ", ".join(str(f) for f in figs))
         return
     from tpsim.format.io import read_folder

@@ -1,4 +1,5 @@
-"""``tpsim sweep``: every model on every (scenario, density, seed) cell, then a report with plots."""
+"""``tpsim sweep``: every model on every (scenario, density, observation, pedestrians, bicycles,
+seed) cell, then a report with plots."""
 
 from __future__ import annotations
 
@@ -14,6 +15,9 @@ def sweep(
     model: list[str] = typer.Option(None, "--model", "-m", help="Predictor name or checkpoint path (repeat for several)."),
     scenario: list[str] = typer.Option(None, "--scenario", "-s", help="Scenario name or TOML path (repeat for several)."),
     density: str = typer.Option(None, help="Densities, comma-separated (1 = the scenario's own), e.g. 0.5,1,2,4."),
+    observation: str = typer.Option(None, help="Observation models, comma-separated, e.g. none,apollo,apollo*2 [default: none]."),
+    pedestrians: str = typer.Option(None, help="Pedestrian demand multipliers (x density), comma-separated, e.g. 0.5,1,2."),
+    bicycles: str = typer.Option(None, help="Bicycle demand multipliers (x density), comma-separated, e.g. 0.5,1,2."),
     seeds: int = typer.Option(None, min=1, help="Seeds per (scenario, density): 0 .. N-1."),
     duration: float = typer.Option(None, help="Simulated seconds per cell [default: the scenario's own]."),
     obs: int = typer.Option(None, min=1, help="Observed frames (2 per second) [default: 4]."),
@@ -29,7 +33,8 @@ def sweep(
     from tpsim.sweep.run import run_sweep, sweep_from_args
 
     flags = {
-        "models": model or None, "scenarios": scenario or None, "densities": density, "seeds": seeds,
+        "models": model or None, "scenarios": scenario or None, "densities": density, "observation": observation,
+        "pedestrians": pedestrians, "bicycles": bicycles, "seeds": seeds,
         "duration": duration, "obs": obs, "pred": pred, "executor": executor, "ray_address": ray_address,
         "workers": workers, "out": None if out is None else str(out), "real_data": real,
     }

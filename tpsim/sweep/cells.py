@@ -1,6 +1,7 @@
-"""Sweep cells: one (scenario, density, seed) each, generated once and cached on disk.
+"""Sweep cells: one (scenario, density, observation, pedestrians, bicycles, seed) each, generated
+once and cached on disk.
 
-A cell's folder ``<out>/cells/<scenario>_d<density>_s<seed>/`` is the generator's output
+A cell's folder ``<out>/cells/<name>/`` (``Cell.name``) is the generator's output
 (``<scenario>_<k>_frame.txt`` + ``metadata.json``) plus ``cell.json``, the cell's cache key.
 It is built in a hidden ``.<name>.*.partial`` sibling and renamed into place only when
 complete, so an interrupted sweep leaves at worst a partial folder, which the next run deletes
@@ -13,6 +14,7 @@ import functools
 import hashlib
 import json
 import os
+import re
 import shutil
 import tempfile
 from collections.abc import Callable
@@ -24,6 +26,7 @@ from tpsim import __version__
 from tpsim.errors import TpsimError
 
 CELL_FILE = "cell.json"
+GENERATOR_CODE = ("simulators", "observation")  # sub-packages whose code a cell's data depends on
 PARTIAL_SUFFIX = ".partial"
 
 # generate(cell, out) writes the cell's data into the folder ``out`` (which must not exist yet).
@@ -38,6 +41,9 @@ class Cell:
     density: float  # traffic density multiplier
     seed: int
     duration: float | None  # [s] simulated; None = the scenario's own
+    observation: str = "none"  # observation model spec ("none": the simulator's exact tracks)
+    pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
+    bicycles: float = 1.0  # bicycle demand multiplier on top of density
 
     @property
     def label(self) -> str:
@@ -45,9 +51,22 @@ class Cell:
         return scenario_label(self.scenario)
 
     @property
+    def variant(self) -> str:
+        """The axes besides scenario and density that differ from their defaults, e.g.
+        ``"obs apollo*2, ped x2"`` ("" for a plain cell)."""
+        parts = [f"obs {self.observation}"] if self.observation != "none" else []
+        parts += [f"{k} x{v:g}" for k, v in (("ped", self.pedestrians), ("bic", self.bicycles)) if v != 1.0]
+        return ", ".join(parts)
+
+    @property
     def name(self) -> str:
-        """The cell's folder name, ``<scenario>_d<density>_s<seed>``."""
-        return f"{self.label}_d{self.density:g}_s{self.seed}"
+        """The cell's folder name, ``<scenario>_d<density>[_o<obs>][_p<ped>][_b<bic>]_s<seed>``
+        (the optional parts only where they differ from the defaults)."""
+        parts = [f"{self.label}_d{self.density:g}"]
+        if self.observation != "none":
+            parts.append(f"o{observation_label(self.observation)}")
+        parts += [f"{k}{v:g}" for k, v in (("p", self.pedestrians), ("b", self.bicycles)) if v != 1.0]
+        return "_".join([*parts, f"s{self.seed}"])
 
     def key(self) -> dict[str, Any]:
         """Everything the cell's data depends on; a cached folder is reused only on an exact match."""
@@ -57,6 +76,10 @@ class Cell:
             "density": self.density,
             "seed": self.seed,
             "duration": self.duration,
+            "observation": self.observation,
+            "observation_sha256": observation_fingerprint(self.observation),
+            "pedestrians": self.pedestrians,
+            "bicycles": self.bicycles,
             "tpsim_version": __version__,
             "generator_sha256": generator_fingerprint(),
         }
@@ -66,6 +89,21 @@ def scenario_label(spec: str) -> str:
     """``crossroad`` for ``crossroad``, ``scenarios/crossroad.toml`` or ``/x/crossroad.toml``."""
     p = Path(spec)
     return p.stem if p.suffix == ".toml" else p.name
+
+
+def observation_label(spec: str) -> str:
+    """A file-name-safe short form of an observation spec: ``apollo*2`` -> ``apollox2``,
+    ``cfg/obs.toml`` -> ``obs``."""
+    head, _, level = spec.partition("*")
+    name = Path(head).stem if head.endswith(".toml") else head
+    return re.sub(r"[^A-Za-z0-9.+-]", "-", name + (f"x{level}" if level else ""))
+
+
+def observation_fingerprint(spec: str) -> str | None:
+    """SHA-256 of an observation spec's TOML file (a path), None for a preset name (presets are
+    part of the code fingerprint)."""
+    head = Path(spec.partition("*")[0])
+    return hashlib.sha256(head.read_bytes()).hexdigest() if head.suffix == ".toml" and head.is_file() else None
 
 
 def scenario_fingerprint(spec: str) -> str | None:
@@ -83,17 +121,20 @@ def scenario_fingerprint(spec: str) -> str | None:
 
 @functools.cache
 def generator_fingerprint() -> str:
-    """SHA-256 over the simulator code (``tpsim/simulators/**/*.py``) and the simulators' versions.
+    """SHA-256 over the code that writes a cell (``tpsim/simulators/**``, ``tpsim/observation/**``:
+    Python files and the TOML presets) and the simulators' versions.
 
-    A change to a generator, or a SUMO / highway-env upgrade, invalidates every cached cell:
-    cached data must be what the current code would write.
+    A change to a generator or to the observation model, or a SUMO / highway-env upgrade,
+    invalidates every cached cell: cached data must be what the current code would write.
     """
     from importlib.metadata import PackageNotFoundError, version
 
-    root = Path(__file__).resolve().parents[1] / "simulators"
+    package = Path(__file__).resolve().parents[1]
     h = hashlib.sha256()
-    for f in sorted(root.rglob("*.py")):
-        h.update(f.relative_to(root).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
+    for sub in GENERATOR_CODE:
+        root = package / sub
+        for f in sorted(p for p in root.rglob("*") if p.suffix in (".py", ".toml") and p.is_file()):
+            h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
     for dist in ("eclipse-sumo", "highway-env"):
         try:
             h.update(f"{dist}={version(dist)}\0".encode())
@@ -106,8 +147,11 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
     """The default generator: ``tpsim.simulators.scenario.generate_scenario`` (SUMO or highway-env)."""
     from tpsim.simulators.scenario import generate_scenario
 
+    if cell.observation != "none":
+        raise TpsimError(f"{cell.name}: observation {cell.observation!r}: no observation model on this branch yet")
     return generate_scenario(
-        cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed, out=out, progress=False
+        cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed, out=out, progress=False,
+        pedestrians=cell.pedestrians, bicycles=cell.bicycles,
     )
 
 
@@ -123,6 +167,9 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
     # The generator's own record must agree too (a hand-edited or foreign folder is not trusted).
     for field in ("density", "seed"):
         if field in meta and meta[field] != getattr(cell, field):
+            return False
+    for field in ("pedestrians", "bicycles"):  # recorded by the generators only when not 1
+        if meta.get(field, 1.0) != getattr(cell, field):
             return False
     for field in ("duration", "duration_s"):  # [s] the SUMO and highway-env generators' names
         if cell.duration is not None and field in meta and meta[field] != cell.duration:

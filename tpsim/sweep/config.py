@@ -1,4 +1,5 @@
-"""The ``Sweep`` config: models x scenarios x densities x seeds, from TOML and/or CLI flags.
+"""The ``Sweep`` config: models x scenarios x densities x observation models x pedestrian and
+bicycle multipliers x seeds, from TOML and/or CLI flags.
 
 Like highway-env's ``default_config()``, the user's dict is merged over the defaults; an
 unknown key is an error that names it, and the resolved config is written beside the results
@@ -26,6 +27,9 @@ class Sweep:
     models: tuple[str, ...]  # predictor names or checkpoint paths (``make_predictor`` specs)
     scenarios: tuple[str, ...]  # scenario names or TOML paths (``generate_scenario`` specs)
     densities: tuple[float, ...]  # traffic density multipliers (1 = the scenario's own)
+    observation: tuple[str, ...]  # observation model specs ("none", "apollo", "apollo*2", a TOML path)
+    pedestrians: tuple[float, ...]  # pedestrian demand multipliers on top of density
+    bicycles: tuple[float, ...]  # bicycle demand multipliers on top of density
     seeds: tuple[int, ...]
     duration: float | None  # [s] simulated per cell; None = the scenario's own duration
     obs: int  # observed frames (2 per second)
@@ -64,6 +68,9 @@ def default_config() -> dict[str, Any]:
         "models": ["cv"],
         "scenarios": ["crossroad"],
         "densities": [1.0],
+        "observation": ["none"],  # observation models (tpsim.observation specs); "none" = exact tracks
+        "pedestrians": [1.0],  # pedestrian demand multipliers (x density)
+        "bicycles": [1.0],  # bicycle demand multipliers (x density)
         "seeds": 1,  # a count n (seeds 0..n-1) or an explicit list
         "duration": None,
         "obs": 4,
@@ -105,20 +112,13 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
 
     models = _str_list(cfg["models"], "models", bad)
     scenarios = _str_list(cfg["scenarios"], "scenarios", bad)
-    densities = cfg["densities"]
-    if isinstance(densities, str):
-        try:
-            densities = [float(v) for v in densities.split(",") if v.strip()]
-        except ValueError:
-            raise bad("densities", "must be numbers separated by commas") from None
-    if isinstance(densities, int | float) and not isinstance(densities, bool):
-        densities = [densities]
-    if not isinstance(densities, list) or not densities or not all(
-        isinstance(d, int | float) and not isinstance(d, bool) and math.isfinite(d) and d > 0 for d in densities
-    ):
-        raise bad("densities", "must be a non-empty list of positive numbers")
-    if len(set(densities)) != len(densities):
-        raise bad("densities", "must not repeat a value")
+    densities = _number_list(cfg["densities"], "densities", bad, positive=True)
+    pedestrians = _number_list(cfg["pedestrians"], "pedestrians", bad, positive=False)
+    bicycles = _number_list(cfg["bicycles"], "bicycles", bad, positive=False)
+    observation = _str_list(
+        [v.strip() for v in cfg["observation"].split(",")] if isinstance(cfg["observation"], str) else cfg["observation"],
+        "observation", bad,
+    )
     seeds = cfg["seeds"]
     if isinstance(seeds, int) and not isinstance(seeds, bool):
         if seeds < 1:
@@ -153,12 +153,33 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
     out = cfg["out"] or f"results/sweeps/{name}"
     return Sweep(
         name=name, models=tuple(models), scenarios=tuple(scenarios),
-        densities=tuple(float(d) for d in densities), seeds=tuple(seeds),
+        densities=tuple(float(d) for d in densities), observation=tuple(observation),
+        pedestrians=tuple(float(v) for v in pedestrians), bicycles=tuple(float(v) for v in bicycles), seeds=tuple(seeds),
         duration=None if duration is None else float(duration), obs=cfg["obs"], pred=cfg["pred"],
         executor=cfg["executor"], ray_address=cfg["ray_address"], workers=cfg["workers"], out=out,
         real_data=cfg["real_data"], real_split=cfg["real_split"], real_dir=cfg["real_dir"],
         overlay_windows=cfg["overlay_windows"], seed=cfg["seed"],
     )
+
+
+def _number_list(value: Any, key: str, bad: Any, positive: bool) -> list[float]:
+    """A list of distinct finite numbers (> 0, or >= 0) from a list, a number or "a,b,c"."""
+    if isinstance(value, str):
+        try:
+            value = [float(v) for v in value.split(",") if v.strip()]
+        except ValueError:
+            raise bad(key, "must be numbers separated by commas") from None
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        value = [value]
+    what = "positive" if positive else "non-negative"
+    if not isinstance(value, list) or not value or not all(
+        isinstance(d, int | float) and not isinstance(d, bool) and math.isfinite(d) and (d > 0 if positive else d >= 0)
+        for d in value
+    ):
+        raise bad(key, f"must be a non-empty list of {what} numbers")
+    if len(set(value)) != len(value):
+        raise bad(key, "must not repeat a value")
+    return [float(v) for v in value]
 
 
 def _str_list(value: Any, key: str, bad: Any) -> list[str]:

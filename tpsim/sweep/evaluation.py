@@ -1,4 +1,5 @@
-"""One sweep task: make (or reuse) a cell's data, or load the real test split, and score every model.
+"""One sweep task: make (or reuse) a cell's data, or load the real test split, and score every model
+(all agents and per error stratum, ``tpsim.metrics.strata``), with the cell's traffic regime.
 
 ``run_task`` is what an executor runs, in a worker process or a Ray task: it takes and
 returns plain picklable values, and its result holds no timings, so the tables are the same
@@ -8,7 +9,6 @@ whichever executor ran it.
 from __future__ import annotations
 
 import json
-import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -60,19 +60,35 @@ def load_task_tracks(task: Task) -> tuple[list[Tracks], bool]:
     return load_split(task.real_dir, task.real_split), False
 
 
+def _scores(groups: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """``{"groups": {g: {ade, fde, count, per_step}}, "wsade", "wsfde"}`` of ``DisplacementMetric`` groups."""
+    from tpsim.metrics.displacement import weighted_score
+
+    return {
+        "groups": {g: {k: v[k] for k in ("ade", "fde", "count", "per_step")} for g, v in groups.items()},
+        "wsade": weighted_score({g: v["ade"] for g, v in groups.items()}),
+        "wsfde": weighted_score({g: v["fde"] for g, v in groups.items()}),
+    }
+
+
 def score_tracks(
     tracks: list[Tracks], models: tuple[str, ...], obs: int, pred: int, specs: tuple[str, ...] | None = None
 ) -> dict[str, Any]:
-    """Per model name (loaded from ``specs`` when given): the ``EvalReport`` groups (ade, fde, count, per_step ... per category), WSADE, WSFDE.
+    """Per model name (loaded from ``specs`` when given): the ``EvalReport`` groups (ade, fde, count,
+    per_step ... per category), WSADE, WSFDE, and ``strata``: the same per error stratum
+    (``tpsim.metrics.strata.STRATA``).
 
     A model that gets no window (no agent stays ``obs + pred`` frames) scores NaN with count 0.
     """
     from tpsim.datasets.windows import cut_windows
-    from tpsim.metrics.displacement import GROUPS
+    from tpsim.metrics.displacement import DisplacementMetric, displacement_errors
     from tpsim.metrics.evaluation import evaluate_windows
+    from tpsim.metrics.strata import STRATA, StrataMetric, window_strata
+    from tpsim.models.base import Prediction
     from tpsim.models.registry import make_predictor
 
     windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
+    strata = [window_strata(w) for w in windows]  # the same for every model
     out: dict[str, Any] = {}
     for spec, load in zip(models, specs or models, strict=True):
         predictor = make_predictor(load, obs, pred)
@@ -80,19 +96,24 @@ def score_tracks(
             # One thread in every worker: results must not depend on how many threads a worker has.
             sys.modules["torch"].set_num_threads(1)
         if not windows:
-            empty = {"ade": math.nan, "fde": math.nan, "count": 0, "per_step": [math.nan] * pred}
-            out[spec] = {"groups": {g: dict(empty) for g in GROUPS}, "wsade": math.nan, "wsfde": math.nan, "windows": 0}
+            empty = _scores(DisplacementMetric(pred).compute())
+            out[spec] = {**empty, "windows": 0, "strata": {name: empty for name in STRATA}}
             continue
-        report = evaluate_windows(predictor, windows)
+        preds: list[Prediction] = []
+        report = evaluate_windows(predictor, windows, predictions=preds)
+        metric = StrataMetric(pred)
+        for w, p, s in zip(windows, preds, strata, strict=True):
+            metric.update_errors(displacement_errors(p.mean[w.scored], w.future[w.scored]), s)
         out[spec] = {
-            "groups": {g: {k: v[k] for k in ("ade", "fde", "count", "per_step")} for g, v in report.groups.items()},
-            "wsade": report.wsade, "wsfde": report.wsfde, "windows": report.windows,
+            **_scores(report.groups), "windows": report.windows,
+            "strata": {name: _scores(groups) for name, groups in metric.compute().items()},
         }
     return out
 
 
 def run_task(task: Task) -> dict[str, Any]:
     """Generate or load the task's data, score every model; a plain dict (see ``report.tidy_rows``)."""
+    from tpsim.datasets.regime import traffic_regime
     from tpsim.datasets.stats import compute_stats
     from tpsim.errors import TpsimError
 
@@ -106,10 +127,15 @@ def run_task(task: Task) -> dict[str, Any]:
     return {
         "scenario": cell.label if cell else real_label(task.real_split),
         "density": cell.density if cell else None,
+        "observation": cell.observation if cell else None,
+        "pedestrians": cell.pedestrians if cell else None,
+        "bicycles": cell.bicycles if cell else None,
+        "variant": cell.variant if cell else "",
         "seed": cell.seed if cell else None,
         "cell": task.label,
         "real": cell is None,
         "reused": reused,
         "stats": compute_stats(tracks).to_dict(),
+        "regime": traffic_regime(tracks).to_dict(),
         "models": scores,
     }

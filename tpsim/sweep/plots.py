@@ -49,7 +49,30 @@ def _models(rows: Sequence[dict[str, Any]]) -> list[str]:
     return list(dict.fromkeys(r["model"] for r in rows))
 
 
-def error_vs_density(rows: Sequence[dict[str, Any]], path: Path, metric: str = "ade") -> Path:
+def summary_figures(rows: Sequence[dict[str, Any]], det: Sequence[dict[str, Any]], pdir: Path) -> list[Path]:
+    """The sweep's summary figures under ``pdir`` from its ``table.json`` rows and ``details.json``
+    records: errors vs density (all agents and moving agents), error vs horizon, traffic and regime
+    per cell. Each line is one series: a scenario with its observation model and multipliers."""
+    from tpsim.sweep.tables import cell_key, series_label
+
+    def by_series(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+        return [{**r, "scenario": series_label(cell_key(r))} for r in records]
+
+    every = by_series([r for r in rows if r["stratum"] == "all"])
+    moving = by_series([r for r in rows if r["stratum"] == "moving"])
+    cells = by_series(det)
+    return [
+        error_vs_density(every, pdir / "error_vs_density_ade.png", "ade"),
+        error_vs_density(every, pdir / "error_vs_density_fde.png", "fde"),
+        error_vs_density(moving, pdir / "error_vs_density_moving_ade.png", "ade", "moving agents"),
+        error_vs_horizon([{**d, "per_step": d["per_step_moving"]} for d in cells], pdir / "error_vs_horizon.png",
+                         "moving agents"),
+        traffic_per_cell(cells, pdir / "traffic_per_cell.png"),
+        regime_per_cell(cells, pdir / "regime_per_cell.png"),
+    ]
+
+
+def error_vs_density(rows: Sequence[dict[str, Any]], path: Path, metric: str = "ade", agents: str = "all agents") -> Path:
     """Rows: scenarios; columns: the three classes and the weighted score. Mean over seeds, bar = min..max.
 
     The real-data score of each model is a dashed horizontal line of the model's colour.
@@ -92,12 +115,12 @@ def error_vs_density(rows: Sequence[dict[str, Any]], path: Path, metric: str = "
         ax.set_xticks(dens, [f"{d:g}" for d in dens])
     handles, labels = axes[0, 3].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), fontsize=8, frameon=False)
-    fig.suptitle(f"{metric.upper()} vs density (mean over seeds, bars: min-max; dashed: real data)")
+    fig.suptitle(f"{metric.upper()} vs density, {agents} (mean over seeds, bars: min-max; dashed: real data)")
     fig.tight_layout(rect=(0, 0.06, 1, 0.97))
     return _save(fig, path)
 
 
-def error_vs_horizon(det: Sequence[dict[str, Any]], path: Path) -> Path:
+def error_vs_horizon(det: Sequence[dict[str, Any]], path: Path, agents: str = "all agents") -> Path:
     """Mean error [m] at each predicted step (0.5 s ... pred x 0.5 s), mean over seeds.
 
     Rows: scenarios (darker line = denser traffic) and the real data; columns: classes and all.
@@ -135,46 +158,65 @@ def error_vs_horizon(det: Sequence[dict[str, Any]], path: Path) -> Path:
         for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
             handles.setdefault(lab, h)
     fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=min(len(handles), 5), fontsize=7, frameon=False)
-    fig.suptitle("Displacement error vs prediction horizon (mean over seeds)")
+    fig.suptitle(f"Displacement error vs prediction horizon, {agents} (mean over seeds)")
     fig.tight_layout(rect=(0, 0.02 + 0.012 * math.ceil(len(handles) / 5), 1, 0.97))
     return _save(fig, path)
 
 
 def traffic_per_cell(det: Sequence[dict[str, Any]], path: Path) -> Path:
     """Agents per frame and median moving speed per class against density (seeds: min-max bars)."""
+    panels = [("agents per frame", lambda d: d["stats"]["agents_per_frame_mean"])] + [
+        (f"{g} median speed [m/s]", lambda d, g=g: d["stats"]["classes"][g]["speed_median"]) for g in CATEGORIES[:3]
+    ]
+    return _per_cell(det, path, panels, "Traffic per cell (mean over seeds; dashed: real data)")
+
+
+def regime_per_cell(det: Sequence[dict[str, Any]], path: Path) -> Path:
+    """The regime against density: stopped vehicle frames, vehicle median moving speed, close
+    encounters per minute of vehicles with vehicles and with pedestrians (seeds: min-max bars)."""
+    from tpsim.datasets.regime import JAMMED_SHARE
+
+    panels = [
+        (f"stopped vehicle frames (jammed > {JAMMED_SHARE:g})", lambda d: d["regime"]["stopped_share"]),
+        ("vehicle median moving speed [m/s]", lambda d: d["regime"]["vehicle_moving_speed_median"]),
+        ("vehicle-vehicle encounters /min", lambda d: d["regime"]["encounters_per_minute"]["vehicle-vehicle"]),
+        ("vehicle-pedestrian encounters /min", lambda d: d["regime"]["encounters_per_minute"]["vehicle-pedestrian"]),
+    ]
+    return _per_cell(det, path, panels, "Traffic regime per cell (mean over seeds; dashed: real data)")
+
+
+def _per_cell(det: Sequence[dict[str, Any]], path: Path, panels: Sequence[tuple[str, Any]], title: str) -> Path:
+    """One panel per ``(title, fn(detail))``: the value against density per series, real data dashed."""
     plt = _pyplot()
     synth = sorted({d["scenario"] for d in det if not d["real"]})
     real = [d for d in det if d["real"]]
-    panels = [("agents per frame", lambda s: s["agents_per_frame_mean"])] + [
-        (f"{g} median speed [m/s]", lambda s, g=g: s["classes"][g]["speed_median"]) for g in CATEGORIES[:3]
-    ]
-    fig, axes = plt.subplots(1, 4, figsize=(13, 3.4), squeeze=False)
-    for j, (title, fn) in enumerate(panels):
+    fig, axes = plt.subplots(1, len(panels), figsize=(13, 3.4), squeeze=False)
+    for j, (name, fn) in enumerate(panels):
         ax = axes[0, j]
         for k, sc in enumerate(synth):
             colour = f"C{k}"
             by_d: dict[float, list[float]] = {}
             for d in det:
-                if d["scenario"] == sc and fn(d["stats"]) is not None:
-                    by_d.setdefault(d["density"], []).append(fn(d["stats"]))
+                if d["scenario"] == sc and fn(d) is not None:
+                    by_d.setdefault(d["density"], []).append(fn(d))
             if by_d:
                 x = np.array(sorted(by_d))
                 mean = np.array([np.mean(by_d[v]) for v in x])
                 err = [mean - [np.min(by_d[v]) for v in x], [np.max(by_d[v]) for v in x] - mean]
                 ax.errorbar(x, mean, yerr=err, color=colour, marker="o", capsize=3, label=sc)
         for r in real:
-            v = fn(r["stats"])
+            v = fn(r)
             if v is not None:
                 ax.axhline(v, color="k", ls="--", lw=1, label=r["scenario"])
         ax.set_xscale("log", base=2)
         dens = sorted({d["density"] for d in det if not d["real"]})
         ax.set_xticks(dens, [f"{v:g}" for v in dens])
-        ax.set_title(title, fontsize=10)
+        ax.set_title(name, fontsize=10)
         ax.set_xlabel("density")
         ax.grid(alpha=0.3)
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=max(len(labels), 1), fontsize=8, frameon=False)
-    fig.suptitle("Traffic per cell (mean over seeds; dashed: real data)")
+    fig.legend(handles, labels, loc="lower center", ncol=min(max(len(labels), 1), 4), fontsize=8, frameon=False)
+    fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.08, 1, 0.95))
     return _save(fig, path)
 

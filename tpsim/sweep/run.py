@@ -17,10 +17,11 @@ DEMO_CONFIG = REPO / "sweeps" / "demo.toml"
 
 
 def cells_of(sweep: Sweep) -> list[Cell]:
-    """Every (scenario, density, seed) of the sweep, in a fixed order."""
+    """Every (scenario, density, observation, pedestrians, bicycles, seed) of the sweep, in a fixed order."""
     return [
-        Cell(scenario=s, density=d, seed=k, duration=sweep.duration)
-        for s in sweep.scenarios for d in sweep.densities for k in sweep.seeds
+        Cell(scenario=s, density=d, seed=k, duration=sweep.duration, observation=o, pedestrians=p, bicycles=b)
+        for s in sweep.scenarios for d in sweep.densities for o in sweep.observation
+        for p in sweep.pedestrians for b in sweep.bicycles for k in sweep.seeds
     ]
 
 
@@ -63,7 +64,7 @@ def run_sweep(
     ``generate(cell, out)`` replaces the scenario generator (tests); ``command`` is written at
     the top of the report.
     """
-    from tpsim.sweep import report
+    from tpsim.sweep import report, tables
     from tpsim.sweep.executors import run_tasks
 
     if generate is None:
@@ -91,9 +92,9 @@ def run_sweep(
     finally:
         if bar is not None:
             bar.close()
-    rows = report.tidy_rows(results, sweep.models)
-    det = report.details(results, sweep.models)
-    written = report.write_tables(out, rows, det)
+    rows = tables.tidy_rows(results, sweep.models)
+    det = tables.details(results, sweep.models)
+    written = tables.write_tables(out, rows, det)
     write_atomic(out / "sweep.toml", sweep.to_toml().encode())
     figures = draw_figures(sweep, rows, det)
     report_md = report.markdown(sweep, rows, det, command, figures, model_weights(sweep))
@@ -135,16 +136,12 @@ def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, A
     pdir.mkdir(parents=True, exist_ok=True)
     for old in pdir.glob("*.png"):
         old.unlink()
-    figs = [
-        plots.error_vs_density(rows, pdir / "error_vs_density_ade.png", "ade"),
-        plots.error_vs_density(rows, pdir / "error_vs_density_fde.png", "fde"),
-        plots.error_vs_horizon(det, pdir / "error_vs_horizon.png"),
-        plots.traffic_per_cell(det, pdir / "traffic_per_cell.png"),
-    ]
+    figs = plots.summary_figures(rows, det, pdir)
     if sweep.overlay_windows:
         dens = max(sweep.densities)
         for sc in sweep.scenarios:
-            cell = Cell(scenario=sc, density=dens, seed=sweep.seeds[0], duration=sweep.duration)
+            cell = Cell(scenario=sc, density=dens, seed=sweep.seeds[0], duration=sweep.duration,
+                        observation=sweep.observation[-1], pedestrians=sweep.pedestrians[-1], bicycles=sweep.bicycles[-1])
             tracks = read_cell(sweep.out_dir / "cells" / cell.name)
             f = plots.overlay_figure(
                 tracks, sweep.models, pdir / f"overlay_{cell.name}.png",
