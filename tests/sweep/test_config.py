@@ -12,7 +12,7 @@ def test_defaults_and_seed_count() -> None:
     s = resolve_sweep({"seeds": 3, "densities": "0.5, 1,2"})
     assert s.models == ("cv",) and s.scenarios == ("crossroad",)
     assert s.seeds == (0, 1, 2)
-    assert s.densities == (0.5, 1.0, 2.0)
+    assert s.densities_of("crossroad") == (0.5, 1.0, 2.0) == s.shared_densities
     assert (s.obs, s.pred, s.executor, s.workers) == (4, 6, "local", 2)
     assert s.out == "results/sweeps/sweep"
 
@@ -58,10 +58,29 @@ def test_malformed_toml_names_file_and_line(tmp_path: Path) -> None:
     ("pedestrians", [-1], "pedestrians must be a non-empty list of non-negative numbers"),
     ("bicycles", "1,1", "bicycles must not repeat a value"),
     ("observation", [""], "observation must be a non-empty list of strings"),
+    ("observation", ["fog"], "observation: .*fog"),
+    ("observation", ["apollo*x"], "observation: .*level"),
 ])
 def test_bad_values(key: str, value: object, message: str) -> None:
     with pytest.raises(TpsimError, match=message):
         resolve_sweep({key: value})
+
+
+def test_densities_per_scenario(tmp_path: Path) -> None:
+    user = {"scenarios": ["crossroad", "hw-intersection"],
+            "densities": {"crossroad": [0.5, 1], "hw-intersection": "0.25,0.5"}}
+    s = resolve_sweep(user)
+    assert s.densities_of("crossroad") == (0.5, 1.0) and s.densities_of("hw-intersection") == (0.25, 0.5)
+    assert s.shared_densities is None
+    p = tmp_path / "sweep.toml"
+    p.write_text(s.to_toml())
+    assert resolve_sweep(load_sweep(p), str(p)) == s
+    with pytest.raises(TpsimError, match="densities: no entry for scenario 'hw-intersection'"):
+        resolve_sweep({**user, "densities": {"crossroad": [1]}})
+    with pytest.raises(TpsimError, match="densities.arterial: not one of the scenarios"):
+        resolve_sweep({**user, "densities": {**user["densities"], "arterial": [1]}})
+    with pytest.raises(TpsimError, match="densities.crossroad must be a non-empty list of positive numbers"):
+        resolve_sweep({**user, "densities": {**user["densities"], "crossroad": [0]}})
 
 
 def test_new_axes_default_and_parse() -> None:

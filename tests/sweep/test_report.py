@@ -98,10 +98,10 @@ def test_findings_follow_the_numbers() -> None:
     text = "\n".join(findings(SWEEP, rows, det))
     assert "**x, density 1 → 4** (agents per frame 10.0 → 42.0; 20 % stopped vehicle frames" in text
     assert "WSADE on moving agents cv 2.00 → 4.00 m (×2.00); tp 2.00 → 2.40 m (×1.20)" in text
-    assert "real apollo-test WSADE 3.00 m moving, 1.50 m all; at density 1: x 2.00 m moving, 1.00 m all" in text
+    assert "real apollo-test WSADE 3.00 m moving, 1.50 m all; x at density 1: 2.00 m moving, 1.00 m all" in text
     # moving per_step = [ws, 2 ws, 3 ws] with ws = 2 * WSADE(all): cv at 0.5 s: mean of 2, 2, 4.4, 3.6
     assert "**Horizon, cv, moving agents:** mean error over synthetic cells 1.50 m at 0.5 s, 4.50 m at 1.5 s (×3.0)" in text
-    assert "0.50 m synthetic (density 1, mean over cells) vs 0.75 m real" in text
+    assert "0.50 m synthetic (the density nearest 1, mean over cells) vs 0.75 m real" in text
     md = markdown(SWEEP, rows, det, "tpsim sweep --test", [])
     assert "## Headline: moving agents, per cell" in md
     assert "| x, density 4 | 42.0 ± 2.8 | 2.00 ± 0.28 | 4.00 ± 0.57 | 1.20 ± 0.28 | 2.40 ± 0.57 |" in md

@@ -94,7 +94,8 @@ def scenario_label(spec: str) -> str:
 def observation_label(spec: str) -> str:
     """A file-name-safe short form of an observation spec: ``apollo*2`` -> ``apollox2``,
     ``cfg/obs.toml`` -> ``obs``."""
-    head, _, level = spec.partition("*")
+    head, star, level = spec.rpartition("*")
+    head, level = (head, level) if star else (spec, "")
     name = Path(head).stem if head.endswith(".toml") else head
     return re.sub(r"[^A-Za-z0-9.+-]", "-", name + (f"x{level}" if level else ""))
 
@@ -102,7 +103,7 @@ def observation_label(spec: str) -> str:
 def observation_fingerprint(spec: str) -> str | None:
     """SHA-256 of an observation spec's TOML file (a path), None for a preset name (presets are
     part of the code fingerprint)."""
-    head = Path(spec.partition("*")[0])
+    head = Path(spec.rpartition("*")[0] if "*" in spec else spec)
     return hashlib.sha256(head.read_bytes()).hexdigest() if head.suffix == ".toml" and head.is_file() else None
 
 

@@ -26,7 +26,8 @@ class Sweep:
     name: str
     models: tuple[str, ...]  # predictor names or checkpoint paths (``make_predictor`` specs)
     scenarios: tuple[str, ...]  # scenario names or TOML paths (``generate_scenario`` specs)
-    densities: tuple[float, ...]  # traffic density multipliers (1 = the scenario's own)
+    # traffic density multipliers (1 = the scenario's own) per scenario, in the order of ``scenarios``
+    densities: tuple[tuple[str, tuple[float, ...]], ...]
     observation: tuple[str, ...]  # observation model specs ("none", "apollo", "apollo*2", a TOML path)
     pedestrians: tuple[float, ...]  # pedestrian demand multipliers on top of density
     bicycles: tuple[float, ...]  # bicycle demand multipliers on top of density
@@ -48,8 +49,20 @@ class Sweep:
     def out_dir(self) -> Path:
         return Path(self.out)
 
+    def densities_of(self, scenario: str) -> tuple[float, ...]:
+        """The densities of ``scenario`` (one of ``scenarios``)."""
+        return dict(self.densities)[scenario]
+
+    @property
+    def shared_densities(self) -> tuple[float, ...] | None:
+        """The densities when every scenario has the same ones, else None."""
+        lists = {d for _, d in self.densities}
+        return next(iter(lists)) if len(lists) == 1 else None
+
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
+        shared = self.shared_densities
+        d["densities"] = list(shared) if shared is not None else {s: list(v) for s, v in self.densities}
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
     def to_toml(self) -> str:
@@ -67,7 +80,7 @@ def default_config() -> dict[str, Any]:
         "name": None,  # default: the name of the out folder
         "models": ["cv"],
         "scenarios": ["crossroad"],
-        "densities": [1.0],
+        "densities": [1.0],  # for every scenario, or a table {scenario = [densities]} with one entry per scenario
         "observation": ["none"],  # observation models (tpsim.observation specs); "none" = exact tracks
         "pedestrians": [1.0],  # pedestrian demand multipliers (x density)
         "bicycles": [1.0],  # bicycle demand multipliers (x density)
@@ -112,13 +125,32 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
 
     models = _str_list(cfg["models"], "models", bad)
     scenarios = _str_list(cfg["scenarios"], "scenarios", bad)
-    densities = _number_list(cfg["densities"], "densities", bad, positive=True)
+    if isinstance(cfg["densities"], dict):
+        table = cfg["densities"]
+        extra = sorted(set(table) - set(scenarios))
+        if extra:
+            raise TpsimError(f"{source}: densities.{extra[0]}: not one of the scenarios ({', '.join(scenarios)})")
+        missing = [s for s in scenarios if s not in table]
+        if missing:
+            raise TpsimError(f"{source}: densities: no entry for scenario {missing[0]!r}")
+        densities = {s: _number_list(table[s], f"densities.{s}", lambda k, why: TpsimError(
+            f"{source}: {k} {why} (got {table[k.split('.', 1)[1]]!r})"), positive=True) for s in scenarios}
+    else:
+        shared = _number_list(cfg["densities"], "densities", bad, positive=True)
+        densities = dict.fromkeys(scenarios, shared)
     pedestrians = _number_list(cfg["pedestrians"], "pedestrians", bad, positive=False)
     bicycles = _number_list(cfg["bicycles"], "bicycles", bad, positive=False)
     observation = _str_list(
         [v.strip() for v in cfg["observation"].split(",")] if isinstance(cfg["observation"], str) else cfg["observation"],
         "observation", bad,
     )
+    from tpsim.observation import observation_from_spec
+
+    for spec in observation:
+        try:
+            observation_from_spec(spec)  # an unknown preset or a bad level fails before any cell
+        except TpsimError as exc:
+            raise TpsimError(f"{source}: observation: {exc}") from None
     seeds = cfg["seeds"]
     if isinstance(seeds, int) and not isinstance(seeds, bool):
         if seeds < 1:
@@ -153,7 +185,7 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
     out = cfg["out"] or f"results/sweeps/{name}"
     return Sweep(
         name=name, models=tuple(models), scenarios=tuple(scenarios),
-        densities=tuple(float(d) for d in densities), observation=tuple(observation),
+        densities=tuple((s, tuple(densities[s])) for s in scenarios), observation=tuple(observation),
         pedestrians=tuple(float(v) for v in pedestrians), bicycles=tuple(float(v) for v in bicycles), seeds=tuple(seeds),
         duration=None if duration is None else float(duration), obs=cfg["obs"], pred=cfg["pred"],
         executor=cfg["executor"], ray_address=cfg["ray_address"], workers=cfg["workers"], out=out,
@@ -201,4 +233,6 @@ def _toml_value(value: Any) -> str:
         return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(value, list):
         return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{_toml_value(str(k))} = {_toml_value(v)}" for k, v in value.items()) + "}"
     raise TypeError(f"cannot write {value!r} as TOML")

@@ -101,11 +101,14 @@ def findings(sweep: Sweep, rows: Sequence[dict[str, Any]], det: Sequence[dict[st
     keys = cell_keys(rows)
     ws_m, ws_all = aggregate(rows, "wsade_m", stratum=st), aggregate(rows, "wsade_m")
     regs = regimes(det)
-    dens = sorted(sweep.densities)
-    lo, hi = dens[0], dens[-1]
     real = [k for k in keys if k[1] is None]
     m0 = sweep.models[0]
+
+    def densities(scenario: str) -> list[float]:
+        return sorted(k[1] for k in keys if k[0] == scenario and k[1] is not None)
+
     for s in _series(keys):
+        lo, hi = densities(s[0])[0], densities(s[0])[-1]
         kl, kh = (s[0], lo, *s[1:]), (s[0], hi, *s[1:])
         if lo != hi and kl in regs and kh in regs:
             parts = []
@@ -130,27 +133,28 @@ def findings(sweep: Sweep, rows: Sequence[dict[str, Any]], det: Sequence[dict[st
                        + (f"; no scored {', '.join(absent)}." if absent else "."))
     if real:
         rk = real[0]
-        ref = min(dens, key=lambda d: (abs(math.log(d)), d))  # the density nearest the scenarios' own
+        # per scenario, the density nearest its own (1)
+        ref = {sc: min(densities(sc), key=lambda d: (abs(math.log(d)), d)) for sc in {s[0] for s in _series(keys)}}
         for m in sweep.models:
             comps = []
             for s in _series(keys):
-                k = (s[0], ref, *s[1:])
+                k = (s[0], ref[s[0]], *s[1:])
                 a, b = ws_m.get((*k, m), (math.nan,) * 3)[0], ws_all.get((*k, m), (math.nan,) * 3)[0]
                 if math.isfinite(a):
-                    comps.append(f"{series_label((s[0], 1.0, *s[1:]))} {a:.2f} m moving, {f2(b)} m all")
+                    comps.append(f"{series_label(k)} at density {ref[s[0]]:g}: {a:.2f} m moving, {f2(b)} m all")
             rv_m, rv = ws_m.get((*rk, m), (math.nan,) * 3)[0], ws_all.get((*rk, m), (math.nan,) * 3)[0]
             if comps:
                 out.append(f"**Synthetic vs real, {m}:** real {rk[0]} WSADE {f2(rv_m)} m moving, {f2(rv)} m all; "
-                           f"at density {ref:g}: {'; '.join(comps)}.")
+                           f"{'; '.join(comps)}.")
         real_det = next((d for d in det if d["real"]), None)
         if real_det is not None:
-            first = [d["per_step"][m0]["total"][0] for d in det if not d["real"] and d["density"] == ref]
+            first = [d["per_step"][m0]["total"][0] for d in det if not d["real"] and d["density"] == ref[d["scenario"]]]
             first = [v for v in first if v is not None]
             rf = real_det["per_step"][m0]["total"][0]
             if first and rf is not None:
                 out.append(f"**Observation noise:** {m0}'s error one step (0.5 s) ahead, which mostly measures noise in "
-                           f"the observed positions: {np.mean(first):.2f} m synthetic (density {ref:g}, mean over cells) "
-                           f"vs {rf:.2f} m real.")
+                           f"the observed positions: {np.mean(first):.2f} m synthetic (the density nearest 1, mean over "
+                           f"cells) vs {rf:.2f} m real.")
     for m in sweep.models:
         steps = [d["per_step_moving"][m]["total"] for d in det if not d["real"]]
         steps = [s for s in steps if s and s[0] is not None and s[-1] is not None]

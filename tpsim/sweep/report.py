@@ -71,7 +71,7 @@ def markdown(
         f"- Models: {', '.join(f'`{m}`' for m in sweep.models)}; observe {sweep.obs} frames "
         f"({sweep.obs / 2:g} s), predict {sweep.pred} frames ({sweep.pred / 2:g} s)."
         + "".join(f" `{m}` weights: {w}." for m, w in (weights or {}).items()),
-        f"- Scenarios: {', '.join(sweep.scenarios)}; densities {', '.join(f'{d:g}' for d in sweep.densities)}; "
+        f"- Scenarios and densities: {'; '.join(f'{s} ' + ', '.join(f'{d:g}' for d in sweep.densities_of(s)) for s in sweep.scenarios)}; "
         f"{'; '.join(axes)}; seeds {', '.join(str(s) for s in sweep.seeds)}: {len(synth)} cells of "
         + (f"{dur:g} s simulated each." if dur else "the scenario's own duration each."),
         "- Real data: " + (f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for test)."

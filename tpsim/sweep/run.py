@@ -20,7 +20,7 @@ def cells_of(sweep: Sweep) -> list[Cell]:
     """Every (scenario, density, observation, pedestrians, bicycles, seed) of the sweep, in a fixed order."""
     return [
         Cell(scenario=s, density=d, seed=k, duration=sweep.duration, observation=o, pedestrians=p, bicycles=b)
-        for s in sweep.scenarios for d in sweep.densities for o in sweep.observation
+        for s in sweep.scenarios for d in sweep.densities_of(s) for o in sweep.observation
         for p in sweep.pedestrians for b in sweep.bicycles for k in sweep.seeds
     ]
 
@@ -138,9 +138,8 @@ def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, A
         old.unlink()
     figs = plots.summary_figures(rows, det, pdir)
     if sweep.overlay_windows:
-        dens = max(sweep.densities)
         for sc in sweep.scenarios:
-            cell = Cell(scenario=sc, density=dens, seed=sweep.seeds[0], duration=sweep.duration,
+            cell = Cell(scenario=sc, density=max(sweep.densities_of(sc)), seed=sweep.seeds[0], duration=sweep.duration,
                         observation=sweep.observation[-1], pedestrians=sweep.pedestrians[-1], bicycles=sweep.bicycles[-1])
             tracks = read_cell(sweep.out_dir / "cells" / cell.name)
             f = plots.overlay_figure(
