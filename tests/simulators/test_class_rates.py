@@ -10,7 +10,8 @@ import pytest
 from tpsim.errors import TpsimError
 from tpsim.format.io import read_folder
 from tpsim.format.tracks import AgentType
-from tpsim.simulators.highway.scenarios import resolve_config, scaled
+from tpsim.simulators.highway.config import scaled
+from tpsim.simulators.highway.envs import resolve_config
 from tpsim.simulators.scenario import generate_scenario
 
 PED, BIC = int(AgentType.PEDESTRIAN), int(AgentType.BICYCLE)
@@ -33,7 +34,11 @@ def test_sumo_multipliers_scale_pedestrians_and_bicycles(tmp_path: Path) -> None
     assert b[BIC] > 1.5 * a[BIC]
     meta = json.loads((more / "metadata.json").read_text())
     assert meta["pedestrians"] == 0.0 and meta["bicycles"] == 3.0
-    assert "pedestrians" not in json.loads((base / "metadata.json").read_text())  # unchanged bytes without them
+    assert json.loads((base / "metadata.json").read_text())["pedestrians"] == 1.0
+    # the resolved scenario records them as common keys: a replay gives the same files
+    again = generate_scenario(more / "scenario.toml", out=tmp_path / "again", progress=False)
+    names = sorted(p.name for p in more.glob("*_frame.txt"))
+    assert names and all((more / n).read_bytes() == (again / n).read_bytes() for n in names)
 
 
 def test_highway_scaled_rates() -> None:
@@ -42,7 +47,9 @@ def test_highway_scaled_rates() -> None:
     assert s["pedestrians_per_minute"] == pytest.approx(config["pedestrians_per_minute"] * 1.0)
     assert s["bicycles_per_minute"] == pytest.approx(config["bicycles_per_minute"] * 6.0)
     assert s["spawn_probability"] == pytest.approx(config["spawn_probability"] * 2.0)
-    assert scaled(config, 2.0) == scaled(config, 2.0, 1.0, 1.0)
+    assert scaled(config, 2.0) == scaled(config, 2.0, pedestrians=1.0, bicycles=1.0)
+    with pytest.raises(TpsimError, match="bicycles"):
+        scaled(config, 1.0, bicycles=-1.0)
 
 
 def test_highway_run_without_pedestrians(tmp_path: Path) -> None:

@@ -35,19 +35,19 @@ def test_resolved_toml_round_trips(tmp_path: Path) -> None:
 def test_unknown_key_is_named(tmp_path: Path) -> None:
     p = tmp_path / "s.toml"
     p.write_text('models = ["cv"]\ndensity = [1, 2]\n')
-    with pytest.raises(TpsimError, match=r"s\.toml: unknown key 'density'"):
+    with pytest.raises(TpsimError, match=r"s\.toml: density: unknown key"):
         resolve_sweep(load_sweep(p), str(p))
 
 
 def test_malformed_toml_names_file_and_line(tmp_path: Path) -> None:
     p = tmp_path / "bad.toml"
     p.write_text('models = ["cv"]\ndensities = 0.5, 1\nseeds = 2\n')
-    with pytest.raises(TpsimError, match=r"bad\.toml: not valid TOML: .*line"):
+    with pytest.raises(TpsimError, match=r"bad\.toml: invalid TOML: .*line"):
         load_sweep(p)
 
 
 @pytest.mark.parametrize(("key", "value", "message"), [
-    ("densities", [1, -2], "densities must be a non-empty list of positive numbers"),
+    ("densities", [1, -2], r"densities\[1\]: must be in \(0, 100\]"),
     ("densities", "1,x", "densities must be numbers"),
     ("seeds", 0, "seeds must be a count"),
     ("models", [], "models must be a non-empty list"),
@@ -55,7 +55,7 @@ def test_malformed_toml_names_file_and_line(tmp_path: Path) -> None:
     ("workers", 0, "workers must be an integer >= 1"),
     ("duration", -5, "duration must be a positive number"),
     ("real_split", "val", "real_split must be"),
-    ("pedestrians", [-1], "pedestrians must be a non-empty list of non-negative numbers"),
+    ("pedestrians", [-1], r"pedestrians\[0\]: must be in \[0, 100\]"),
     ("bicycles", "1,1", "bicycles must not repeat a value"),
     ("observation", [""], "observation must be a non-empty list of strings"),
     ("observation", ["fog"], "observation: .*fog"),
@@ -79,7 +79,7 @@ def test_densities_per_scenario(tmp_path: Path) -> None:
         resolve_sweep({**user, "densities": {"crossroad": [1]}})
     with pytest.raises(TpsimError, match="densities.arterial: not one of the scenarios"):
         resolve_sweep({**user, "densities": {**user["densities"], "arterial": [1]}})
-    with pytest.raises(TpsimError, match="densities.crossroad must be a non-empty list of positive numbers"):
+    with pytest.raises(TpsimError, match=r"densities.crossroad\[0\]: must be in \(0, 100\]"):
         resolve_sweep({**user, "densities": {**user["densities"], "crossroad": [0]}})
 
 

@@ -122,8 +122,8 @@ def scenario_fingerprint(spec: str) -> str | None:
 
 @functools.cache
 def generator_fingerprint() -> str:
-    """SHA-256 over the code that writes a cell (``tpsim/simulators/**``, ``tpsim/observation/**``:
-    Python files and the TOML presets) and the simulators' versions.
+    """SHA-256 over the code that writes a cell (``tpsim/config.py``, ``tpsim/simulators/**``,
+    ``tpsim/observation/**``: Python files and the TOML presets) and the simulators' versions.
 
     A change to a generator or to the observation model, or a SUMO / highway-env upgrade,
     invalidates every cached cell: cached data must be what the current code would write.
@@ -132,10 +132,11 @@ def generator_fingerprint() -> str:
 
     package = Path(__file__).resolve().parents[1]
     h = hashlib.sha256()
+    files = [package / "config.py"]
     for sub in GENERATOR_CODE:
-        root = package / sub
-        for f in sorted(p for p in root.rglob("*") if p.suffix in (".py", ".toml") and p.is_file()):
-            h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
+        files += sorted(p for p in (package / sub).rglob("*") if p.suffix in (".py", ".toml") and p.is_file())
+    for f in files:
+        h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
     for dist in ("eclipse-sumo", "highway-env"):
         try:
             h.update(f"{dist}={version(dist)}\0".encode())
@@ -169,12 +170,11 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
     for field in ("density", "seed"):
         if field in meta and meta[field] != getattr(cell, field):
             return False
-    for field in ("pedestrians", "bicycles"):  # recorded by the generators only when not 1
+    for field in ("pedestrians", "bicycles"):  # (base.common_metadata; a test's generator may leave them out)
         if meta.get(field, 1.0) != getattr(cell, field):
             return False
-    for field in ("duration", "duration_s"):  # [s] the SUMO and highway-env generators' names
-        if cell.duration is not None and field in meta and meta[field] != cell.duration:
-            return False
+    if cell.duration is not None and meta.get("duration_s") != cell.duration:  # [s] (base.common_metadata)
+        return False
     files = meta.get("files")
     return isinstance(files, list) and bool(files) and all((folder / f).is_file() for f in files)
 

@@ -2,21 +2,25 @@
 bicycle multipliers x seeds, from TOML and/or CLI flags.
 
 Like highway-env's ``default_config()``, the user's dict is merged over the defaults; an
-unknown key is an error that names it, and the resolved config is written beside the results
-(``sweep.toml``) so that ``tpsim sweep --config <out>/sweep.toml`` reruns exactly that sweep.
+unknown key is an error that names it, every number is range-checked with ``tpsim.config.Range``
+(densities, seeds and durations with the scenarios' own ranges), and the resolved config is
+written beside the results (``sweep.toml``, ``tpsim.config.to_toml``) so that
+``tpsim sweep --config <out>/sweep.toml`` reruns exactly that sweep.
 """
 
 from __future__ import annotations
 
-import math
-import tomllib
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from tpsim.config import Range, load_toml, to_toml
 from tpsim.errors import TpsimError
+from tpsim.simulators.base import CLASS_DEMAND_RANGE, DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
 
 EXECUTORS = ("local", "ray")
+RANGES = {"obs": Range(1, 1000), "pred": Range(1, 1000), "workers": Range(1, 1024), "overlay_windows": Range(0, 1000),
+          "seed": SEED_RANGE}
 
 
 @dataclass(frozen=True)
@@ -67,11 +71,8 @@ class Sweep:
 
     def to_toml(self) -> str:
         """The resolved config as TOML (``None`` fields are left out: they mean the default)."""
-        lines = ["# Resolved sweep config, written by tpsim sweep; rerun with tpsim sweep --config <this file>"]
-        for key, value in self.to_dict().items():
-            if value is not None:
-                lines.append(f"{key} = {_toml_value(value)}")
-        return "\n".join(lines) + "\n"
+        header = "Resolved sweep config, written by tpsim sweep; rerun with tpsim sweep --config <this file>"
+        return to_toml(self.to_dict(), header=header)
 
 
 def default_config() -> dict[str, Any]:
@@ -102,14 +103,7 @@ def default_config() -> dict[str, Any]:
 
 def load_sweep(path: str | Path) -> dict[str, Any]:
     """The user's dict from a sweep TOML file (top-level keys of ``default_config()``)."""
-    path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise TpsimError(f"{path}: no such sweep file") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise TpsimError(f"{path}: not valid TOML: {exc}") from None
-    return data
+    return load_toml(path)
 
 
 def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
@@ -117,7 +111,7 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
     defaults = default_config()
     unknown = sorted(set(user) - set(defaults))
     if unknown:
-        raise TpsimError(f"{source}: unknown key {unknown[0]!r} (known: {', '.join(defaults)})")
+        raise TpsimError(f"{source}: {unknown[0]}: unknown key (known: {', '.join(defaults)})")
     cfg = {**defaults, **{k: v for k, v in user.items() if v is not None}}
 
     def bad(key: str, why: str) -> TpsimError:
@@ -134,12 +128,12 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
         if missing:
             raise TpsimError(f"{source}: densities: no entry for scenario {missing[0]!r}")
         densities = {s: _number_list(table[s], f"densities.{s}", lambda k, why: TpsimError(
-            f"{source}: {k} {why} (got {table[k.split('.', 1)[1]]!r})"), positive=True) for s in scenarios}
+            f"{source}: {k} {why} (got {table[k.split('.', 1)[1]]!r})"), DENSITY_RANGE, source) for s in scenarios}
     else:
-        shared = _number_list(cfg["densities"], "densities", bad, positive=True)
+        shared = _number_list(cfg["densities"], "densities", bad, DENSITY_RANGE, source)
         densities = dict.fromkeys(scenarios, shared)
-    pedestrians = _number_list(cfg["pedestrians"], "pedestrians", bad, positive=False)
-    bicycles = _number_list(cfg["bicycles"], "bicycles", bad, positive=False)
+    pedestrians = _number_list(cfg["pedestrians"], "pedestrians", bad, CLASS_DEMAND_RANGE, source)
+    bicycles = _number_list(cfg["bicycles"], "bicycles", bad, CLASS_DEMAND_RANGE, source)
     observation = _str_list(
         [v.strip() for v in cfg["observation"].split(",")] if isinstance(cfg["observation"], str) else cfg["observation"],
         "observation", bad,
@@ -160,18 +154,24 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
         isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds
     ) or len(set(seeds)) != len(seeds):
         raise bad("seeds", "must be a count >= 1 or a list of distinct non-negative integers")
+    for i, s in enumerate(seeds):
+        SEED_RANGE.check(s, f"{source}: seeds[{i}]")
     duration = cfg["duration"]
     if duration is not None and (
         not isinstance(duration, int | float) or isinstance(duration, bool) or not duration > 0
     ):
         raise bad("duration", "must be a positive number of seconds")
+    if duration is not None:
+        DURATION_RANGE.check(duration, f"{source}: duration")
     for key in ("obs", "pred", "workers", "overlay_windows"):
         v = cfg[key]
         lo = 0 if key == "overlay_windows" else 1
         if not isinstance(v, int) or isinstance(v, bool) or v < lo:
             raise bad(key, f"must be an integer >= {lo}")
+        RANGES[key].check(v, f"{source}: {key}")
     if not isinstance(cfg["seed"], int) or isinstance(cfg["seed"], bool):
         raise bad("seed", "must be an integer")
+    RANGES["seed"].check(cfg["seed"], f"{source}: seed")
     if cfg["executor"] not in EXECUTORS:
         raise bad("executor", f"must be one of {', '.join(EXECUTORS)}")
     for key in ("ray_address", "real_dir", "name", "out"):
@@ -194,8 +194,8 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
     )
 
 
-def _number_list(value: Any, key: str, bad: Any, positive: bool) -> list[float]:
-    """A list of distinct finite numbers (> 0, or >= 0) from a list, a number or "a,b,c"."""
+def _number_list(value: Any, key: str, bad: Any, rng: Range, source: str) -> list[float]:
+    """A list of distinct numbers within ``rng`` from a list, a number or "a,b,c"."""
     if isinstance(value, str):
         try:
             value = [float(v) for v in value.split(",") if v.strip()]
@@ -203,14 +203,13 @@ def _number_list(value: Any, key: str, bad: Any, positive: bool) -> list[float]:
             raise bad(key, "must be numbers separated by commas") from None
     if isinstance(value, int | float) and not isinstance(value, bool):
         value = [value]
-    what = "positive" if positive else "non-negative"
-    if not isinstance(value, list) or not value or not all(
-        isinstance(d, int | float) and not isinstance(d, bool) and math.isfinite(d) and (d > 0 if positive else d >= 0)
-        for d in value
-    ):
-        raise bad(key, f"must be a non-empty list of {what} numbers")
+    if not isinstance(value, list) or not value or not all(isinstance(d, int | float) and not isinstance(d, bool)
+                                                           for d in value):
+        raise bad(key, "must be a non-empty list of numbers")
     if len(set(value)) != len(value):
         raise bad(key, "must not repeat a value")
+    for i, v in enumerate(value):
+        rng.check(v, f"{source}: {key}[{i}]")
     return [float(v) for v in value]
 
 
@@ -223,16 +222,3 @@ def _str_list(value: Any, key: str, bad: Any) -> list[str]:
         raise bad(key, "must not repeat an entry")
     return list(value)
 
-
-def _toml_value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, int | float):
-        return repr(value)
-    if isinstance(value, str):
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(value, list):
-        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{_toml_value(str(k))} = {_toml_value(v)}" for k, v in value.items()) + "}"
-    raise TypeError(f"cannot write {value!r} as TOML")
