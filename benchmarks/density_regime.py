@@ -27,7 +27,7 @@ RESULTS = Path(__file__).resolve().parents[1] / "results"
 CACHE = RESULTS / "_scratch" / "density_regime" / "cells"
 DENSITIES = {
     "crossroad": (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0),
-    "hw-intersection": (0.25, 0.5, 0.75, 1.0, 1.5),
+    "hw-intersection": (0.125, 0.25, 0.375, 0.5, 0.75, 1.0),
 }
 SEEDS = (0, 1)
 DURATION = 120.0  # [s] simulated per cell, as the density sweep's cells
