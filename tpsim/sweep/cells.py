@@ -149,11 +149,11 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
     """The default generator: ``tpsim.simulators.scenario.generate_scenario`` (SUMO or highway-env)."""
     from tpsim.simulators.scenario import generate_scenario
 
-    if cell.observation != "none":
-        raise TpsimError(f"{cell.name}: observation {cell.observation!r}: no observation model on this branch yet")
+    # An observed cell also keeps its ground truth (ground_truth/), on which its regime is measured.
+    observed = {"observation": cell.observation, "ground_truth": True} if cell.observation != "none" else {}
     return generate_scenario(
         cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed, out=out, progress=False,
-        pedestrians=cell.pedestrians, bicycles=cell.bicycles,
+        pedestrians=cell.pedestrians, bicycles=cell.bicycles, **observed,
     )
 
 

@@ -42,22 +42,30 @@ def real_label(split: str) -> str:
     return f"apollo-{split}"
 
 
-def read_cell(folder: Path) -> list[Tracks]:
-    """The trajectory files a cell's ``metadata.json`` lists, in order."""
+GROUND_TRUTH_DIR = "ground_truth"  # an observed cell's exact tracks, same file names (tpsim.simulators.recording)
+
+
+def read_cell(folder: Path, truth: bool = False) -> list[Tracks]:
+    """The trajectory files a cell's ``metadata.json`` lists, in order; with ``truth`` their exact
+    counterparts under ``ground_truth/`` (an observed cell), or ``[]`` when the cell has none."""
     from tpsim.format.io import read_tracks
 
     meta = json.loads((folder / "metadata.json").read_text(encoding="utf-8"))
-    return [read_tracks(folder / f) for f in meta["files"]]
+    root = folder / GROUND_TRUTH_DIR if truth else folder
+    if truth and not root.is_dir():
+        return []
+    return [read_tracks(root / f) for f in meta["files"]]
 
 
-def load_task_tracks(task: Task) -> tuple[list[Tracks], bool]:
-    """The task's tracks and whether a cached cell was reused."""
+def load_task_tracks(task: Task) -> tuple[list[Tracks], list[Tracks], bool]:
+    """The task's tracks (as observed), their ground truth (``[]`` when the data is exact or real),
+    and whether a cached cell was reused."""
     if task.cell is not None:
         folder, reused = ensure_cell(task.cell, Path(task.cells_dir), task.generate)
-        return read_cell(folder), reused
+        return read_cell(folder), read_cell(folder, truth=True), reused
     from tpsim.datasets.splits import load_split
 
-    return load_split(task.real_dir, task.real_split), False
+    return load_split(task.real_dir, task.real_split), [], False
 
 
 def _scores(groups: dict[str, dict[str, Any]]) -> dict[str, Any]:
@@ -118,7 +126,7 @@ def run_task(task: Task) -> dict[str, Any]:
     from tpsim.errors import TpsimError
 
     try:
-        tracks, reused = load_task_tracks(task)
+        tracks, truth, reused = load_task_tracks(task)
         scores = score_tracks(tracks, task.models, task.obs, task.pred, task.model_specs)
     except TpsimError as exc:
         # Re-raised as a plain TpsimError (subclasses with extra init args do not unpickle).
@@ -136,6 +144,8 @@ def run_task(task: Task) -> dict[str, Any]:
         "real": cell is None,
         "reused": reused,
         "stats": compute_stats(tracks).to_dict(),
-        "regime": traffic_regime(tracks).to_dict(),
+        # the regime describes the traffic: measured on the ground truth where an observation model
+        # degraded the tracks (its fragments and jitter would count as encounters and motion)
+        "regime": {**traffic_regime(truth or tracks).to_dict(), "measured_on": "ground truth" if truth else "tracks"},
         "models": scores,
     }

@@ -83,7 +83,9 @@ def markdown(
         f"displacement over the observed and predicted frames) is at least {STOPPED_SPEED:g} m/s, *turning* when its future direction "
         f"differs from its observed one by at least {TURNING_ANGLE:g} rad, *interacting* when another agent comes "
         "within its class pair's radius in the window. Regime (`tpsim.datasets.regime`): a cell is **jammed** when "
-        f"more than {JAMMED_SHARE:.0%} of its vehicle frames stand (mean over seeds).",
+        f"more than {JAMMED_SHARE:.0%} of its vehicle frames stand (mean over seeds)"
+        + ("; the regime of a cell seen through an observation model is measured on its ground truth."
+           if any(d["regime"].get("measured_on") == "ground truth" for d in det) else "."),
         "",
         f"## Headline: {HEADLINE_STRATUM} agents, per cell",
         "",
