@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from tpsim.datasets.regime import JAMMED_SHARE, PAIRS, STOPPED_SPEED
+from tpsim.metrics.displacement import WEIGHTS_TEXT
 from tpsim.metrics.strata import STRATA, TURNING_ANGLE
 from tpsim.sweep.config import Sweep
 from tpsim.sweep.findings import findings, headline
@@ -76,7 +77,7 @@ def markdown(
         + (f"{dur:g} s simulated each." if dur else "the scenario's own duration each."),
         "- Real data: " + (f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for test)."
                            if sweep.real_data else "not scored (real_data = false)."),
-        "- Errors in metres; WSADE/WSFDE = 0.20 vehicle + 0.58 pedestrian + 0.22 bicycle, weights "
+        f"- Errors in metres; WSADE/WSFDE = {WEIGHTS_TEXT}, weights "
         "rescaled over the classes present where one is absent (e.g. no pedestrians on a highway); ± is the sample standard "
         "deviation over seeds.",
         f"- Strata (`tpsim.metrics.strata`): an agent is *moving* when its mean speed over the window (net "
