@@ -65,3 +65,18 @@ def fail_dense_generate(cell, out: Path) -> Path:
     if cell.density >= 2:
         return failing_generate(cell, out)
     return fake_generate(cell, out)
+
+
+def observed_generate(cell, out: Path) -> Path:
+    """Like ``fake_generate``, but writes jittered tracks with the exact ones under ``ground_truth/``
+    (the layout of an observed run)."""
+    from dataclasses import replace
+
+    out = Path(out)
+    exact = fake_tracks(cell.density, cell.seed, cell.duration or 40.0, cell.pedestrians, cell.bicycles)
+    rng = np.random.default_rng(cell.seed)
+    noisy = replace(exact, x=exact.x + rng.normal(0, 0.3, len(exact)), y=exact.y + rng.normal(0, 0.3, len(exact)))
+    meta = {"scenario": cell.scenario, "density": cell.density, "seed": cell.seed, "duration_s": cell.duration}
+    write_run(out, noisy, meta, prefix=cell.label)
+    write_run(out / "ground_truth", exact, meta, prefix=cell.label)
+    return out

@@ -128,3 +128,16 @@ def test_pedestrian_and_bicycle_axes_make_their_own_cells(tmp_path: Path) -> Non
     # the multipliers are part of the cache key: a rerun reuses every cell, a new value makes a new one
     again = run_sweep(sweep, generate=fake_generate, progress=False)
     assert (again["reused"], again["generated"]) == (4, 0)
+
+
+def test_observed_cells_measure_their_regime_on_the_ground_truth(tmp_path: Path) -> None:
+    from tests.sweep.fakes import fake_tracks, observed_generate
+    from tpsim.datasets.regime import traffic_regime
+
+    out = tmp_path / "observed"
+    run_sweep(fake_sweep(out, densities=[2], models=["cv"], overlay_windows=0), generate=observed_generate, progress=False)
+    (det,) = json.loads((out / "details.json").read_text())
+    assert det["regime"]["measured_on"] == "ground truth"
+    truth = traffic_regime([fake_tracks(2.0, 0, 40.0)])
+    assert det["regime"]["vehicle_moving_speed_median"] == pytest.approx(truth.vehicle_moving_speed_median, abs=1e-4)
+    assert "measured on its ground truth" in (out / "report.md").read_text()
