@@ -46,7 +46,8 @@ def cell_key(r: dict[str, Any]) -> tuple:
 def key_order(key: tuple) -> tuple:
     """Sort key of a cell key: synthetic cells by their axes, the real data last."""
     sc, d, o, p, b = key
-    return (d is None, sc, d or 0.0, o or "", p if p is not None else 1.0, b if b is not None else 1.0)
+    return (d is None, sc, d or 0.0, o not in (None, "none"), o or "", p if p is not None else 1.0,
+            b if b is not None else 1.0)
 
 
 def sort_results(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
