@@ -13,8 +13,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1] / "tpsim"
 # lower rank = lower layer; the top layer's packages may import each other
 RANK = {"errors": 0, "config": 0, "resources": 0, "format": 1, "observation": 2, "simulators": 3, "datasets": 4, "models": 5,
-        "metrics": 6}
-TOP = 7
+        "metrics": 6, "viz": 7}
+TOP = 8
 
 
 def _modules() -> dict[str, Path]:
