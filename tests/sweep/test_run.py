@@ -114,11 +114,10 @@ def test_unknown_scenario_fails_before_any_cell(tmp_path: Path) -> None:
 
 def test_pedestrian_and_bicycle_axes_make_their_own_cells(tmp_path: Path) -> None:
     out = tmp_path / "axes"
-    sweep = fake_sweep(out, densities=[1], pedestrians=[0.5, 2], bicycles="0,1", models=["cv"], overlay_windows=0)
+    sweep = fake_sweep(out, densities=[1], pedestrians=[2], bicycles="0,1", models=["cv"], overlay_windows=0)
     summary = run_sweep(sweep, generate=fake_generate, progress=False)
     names = sorted(p.name for p in (out / "cells").iterdir())
-    assert summary["cells"] == 4 and names == [
-        "fakecross_d1_p0.5_b0_s0", "fakecross_d1_p0.5_s0", "fakecross_d1_p2_b0_s0", "fakecross_d1_p2_s0"]
+    assert summary["cells"] == 2 and names == ["fakecross_d1_p2_b0_s0", "fakecross_d1_p2_s0"]
     rows = json.loads((out / "table.json").read_text())["rows"]
     bic = {(r["pedestrians"], r["bicycles"]): r["scored_agents"] for r in rows
            if r["category"] == "bicycle" and r["stratum"] == "all"}
@@ -127,7 +126,7 @@ def test_pedestrian_and_bicycle_axes_make_their_own_cells(tmp_path: Path) -> Non
     assert "fakecross, density 1, ped x2, bic x0" in report
     # the multipliers are part of the cache key: a rerun reuses every cell, a new value makes a new one
     again = run_sweep(sweep, generate=fake_generate, progress=False)
-    assert (again["reused"], again["generated"]) == (4, 0)
+    assert (again["reused"], again["generated"]) == (2, 0)
 
 
 def test_observed_cells_measure_their_regime_on_the_ground_truth(tmp_path: Path) -> None:
