@@ -35,8 +35,10 @@ class ClassNoise:
     # along-track noise that grows with speed: the position is taken at t + tau, tau ~ N(0, time_jitter)
     time_jitter: float = 0.0  # [s]
     # heavy tail: with probability outlier_rate a row jumps along its heading by N(0, outlier_sigma)
+    # and along its motion by v * N(0, outlier_time) (a frame stamped far from its true time)
     outlier_rate: float = 0.0  # [1/frame]
     outlier_sigma: float = 0.0  # [m]
+    outlier_time: float = 0.0  # [s]
     # heading: white noise plus a two-state Markov chain "flipped by pi"
     heading_sigma: float = 0.0  # [rad]
     flip_on: float = 0.0  # [1/frame] probability of entering the flipped state
@@ -83,7 +85,9 @@ class RecorderConfig:
     traffic, itself not in the data); when it leaves, the next vehicle then present is taken.
     Agents farther than ``range`` [m] are not seen; ``occlusion`` hides agents behind a larger
     box (as seen from the recorder); a track unseen for more than ``reid_after`` frames (out of
-    range, occluded, missed) is given a new id when it is seen again, as a tracker would.
+    range, occluded, missed) is given a new id when it is seen again, as a tracker would. A
+    ``moving`` recorder changes vehicle at the latest after ``ride`` frames (a real recording is
+    a sequence of drives, one per file), so it does not sit in a queue for a whole run.
     """
 
     mode: str = "none"
@@ -91,6 +95,7 @@ class RecorderConfig:
     position: tuple[float, float] = (0.0, 0.0)  # [m] of a fixed recorder
     occlusion: bool = False
     reid_after: float = math.inf  # [frames] a track unseen for longer comes back under a new id
+    ride: float = math.inf  # [frames] a moving recorder changes vehicle at the latest after this
 
     def check(self, where: str) -> None:
         """Raise ``TpsimError("WHERE.key: ...")`` for an unknown mode or a bad range."""
@@ -98,6 +103,8 @@ class RecorderConfig:
             raise TpsimError(f"{where}.mode: unknown recorder mode {self.mode!r} (one of: {', '.join(RECORDER_MODES)})")
         if math.isnan(self.range) or self.range <= 0:
             raise TpsimError(f"{where}.range: must be a positive number of metres (inf = unlimited), not {self.range!r}")
+        if math.isnan(self.ride) or self.ride < 1:
+            raise TpsimError(f"{where}.ride: must be at least 1 frame (inf = until its vehicle leaves), not {self.ride!r}")
         if math.isnan(self.reid_after) or self.reid_after < 1:
             raise TpsimError(f"{where}.reid_after: must be at least 1 frame (inf = never), not {self.reid_after!r}")
         for i, v in enumerate(self.position):
@@ -178,37 +185,68 @@ def _from_dataclass_table(cls: type, table: Any, source: str, prefix: str) -> An
     return cls(**kwargs)
 
 
-def config_from_table(table: dict[str, Any], source: str, base: ObservationConfig | None = None) -> ObservationConfig:
+def config_from_table(
+    table: dict[str, Any], source: str, base: ObservationConfig | None = None, prefix: str = ""
+) -> ObservationConfig:
     """An ``ObservationConfig`` from a TOML table; keys given override ``base`` (default: all zero).
 
     Top-level keys: ``level`` and the tables ``vehicle``, ``pedestrian``, ``bicycle``, ``other``,
     ``recorder``. Unknown keys, wrong types, negative or non-finite values raise
-    ``TpsimError("SOURCE: table.key: ...")``.
+    ``TpsimError("SOURCE: PREFIXtable.key: ...")`` (``prefix`` is the table's own key path,
+    e.g. ``"observation."`` inside a scenario file).
     """
     base = base or ObservationConfig()
     sections = (*CATEGORY_NAMES, "recorder")
     out = base
     for key, value in table.items():
         if key == "level":
-            _check_number(value, f"{source}: level")
+            _check_number(value, f"{source}: {prefix}level")
             out = replace(out, level=float(value))
         elif key in sections:
             cls = RecorderConfig if key == "recorder" else ClassNoise
-            given = _from_dataclass_table(cls, value, source, f"{key}.")
+            given = _from_dataclass_table(cls, value, source, f"{prefix}{key}.")
             merged = replace(getattr(out, key), **{k: getattr(given, k) for k in value})
             out = replace(out, **{key: merged})
         else:
-            raise TpsimError(f"{source}: {key}: unknown key (known: level, {', '.join(sections)})")
-    out.check(source)
+            raise TpsimError(f"{source}: {prefix}{key}: unknown key (known: level, {', '.join(sections)})")
+    check_where = f"{source}: {prefix.rstrip('.')}" if prefix else source
+    for name in CATEGORY_NAMES:
+        getattr(out, name).check(f"{check_where}{'.' if prefix else ': '}{name}")
+    out.recorder.check(f"{check_where}{'.' if prefix else ': '}recorder")
     return out
 
 
+def observation_from_table(table: dict[str, Any], source: str) -> ObservationConfig:
+    """The ``[observation]`` table of a scenario file: ``preset`` (a spec, default ``"none"``)
+    plus any parameter overriding it; errors name ``observation.KEY``."""
+    if not isinstance(table, dict):
+        raise TpsimError(f"{source}: observation: expected a table, found {table!r}")
+    rest = dict(table)
+    spec = rest.pop("preset", "none")
+    if not isinstance(spec, str):
+        raise TpsimError(f"{source}: observation.preset: expected a preset name or path, found {spec!r}")
+    try:
+        base = observation_from_spec(spec)
+    except TpsimError as exc:
+        raise TpsimError(f"{source}: observation.preset: {exc}") from None
+    if not rest:
+        return base
+    if base.is_identity and base.level == 0.0 and "level" not in rest:
+        base = replace(base, level=1.0)  # "none" plus parameters means those parameters at level 1
+    # the name stays the preset's spec: a resolved scenario writes it back as ``preset`` with
+    # every parameter spelled out, which loads to the same config
+    return replace(config_from_table(rest, source, base, prefix="observation."), name=spec)
+
+
 def config_to_table(config: ObservationConfig) -> dict[str, Any]:
-    """The TOML table of ``config`` (every parameter, ``name`` left out)."""
+    """The TOML table of ``config`` (every parameter; ``name`` and unlimited (inf) values, which
+    are the defaults and TOML files do not carry, left out)."""
     table: dict[str, Any] = {"level": config.level}
     for name in (*CATEGORY_NAMES, "recorder"):
         sub = getattr(config, name)
-        table[name] = {f.name: (list(v) if isinstance(v := getattr(sub, f.name), tuple) else v) for f in fields(sub)}
+        values = {f.name: getattr(sub, f.name) for f in fields(sub)}
+        table[name] = {k: list(v) if isinstance(v, tuple) else v for k, v in values.items()
+                       if not (isinstance(v, float) and math.isinf(v))}
     return table
 
 
