@@ -54,10 +54,11 @@ def regime_table(det: Sequence[dict[str, Any]]) -> list[str]:
 
 def markdown(
     sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]], command: str, figures: Sequence[Path],
-    weights: dict[str, str] | None = None,
+    weights: dict[str, str] | None = None, observations: dict[str, str] | None = None,
 ) -> str:
     """The report: command, setup, headline (moving agents, per cell, with its regime), findings,
-    figures, tables; ``weights`` names each learned model's checkpoint file and its SHA-256."""
+    figures, tables; ``weights`` names each learned model's checkpoint file and its SHA-256,
+    ``observations`` each observation spec's preset file and its SHA-256."""
     synth = [d for d in det if not d["real"]]
     dur = sweep.duration
     axes = [f"observation {', '.join(sweep.observation)}"]
@@ -74,7 +75,8 @@ def markdown(
         + "".join(f" `{m}` weights: {w}." for m, w in (weights or {}).items()),
         f"- Scenarios and densities: {'; '.join(f'{s} ' + ', '.join(f'{d:g}' for d in sweep.densities_of(s)) for s in sweep.scenarios)}; "
         f"{'; '.join(axes)}; seeds {', '.join(str(s) for s in sweep.seeds)}: {len(synth)} cells of "
-        + (f"{dur:g} s simulated each." if dur else "the scenario's own duration each."),
+        + (f"{dur:g} s simulated each." if dur else "the scenario's own duration each.")
+        + "".join(f" Observation `{o}`: {f}." for o, f in (observations or {}).items()),
         "- Real data: " + (f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for test)."
                            if sweep.real_data else "not scored (real_data = false)."),
         f"- Errors in metres; WSADE/WSFDE = {WEIGHTS_TEXT}, weights "

@@ -97,7 +97,7 @@ def run_sweep(
     written = tables.write_tables(out, rows, det)
     write_atomic(out / "sweep.toml", sweep.to_toml().encode())
     figures = draw_figures(sweep, rows, det)
-    report_md = report.markdown(sweep, rows, det, command, figures, model_weights(sweep))
+    report_md = report.markdown(sweep, rows, det, command, figures, model_weights(sweep), observation_files(sweep))
     write_atomic(out / "report.md", report_md.encode())
     written += [out / "sweep.toml", out / "report.md", *figures]
     cells = [r for r in results if not r["real"]]
@@ -124,6 +124,22 @@ def model_weights(sweep: Sweep) -> dict[str, str]:
         if path.is_file():
             shown = path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path
             out[m] = f"`{shown}` (sha256 {hashlib.sha256(path.read_bytes()).hexdigest()[:16]})"
+    return out
+
+
+def observation_files(sweep: Sweep) -> dict[str, str]:
+    """``{spec: "<file> (sha256 <hex>)"}`` of the observation presets or files the sweep uses."""
+    import hashlib
+
+    from tpsim.observation.config import PRESETS_DIR
+
+    out = {}
+    for spec in sweep.observation:
+        head = spec.rpartition("*")[0] if "*" in spec else spec
+        path = Path(head) if head.endswith(".toml") else PRESETS_DIR / f"{head}.toml"
+        if head != "none" and path.is_file():
+            shown = path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path
+            out[spec] = f"`{shown}` (sha256 {hashlib.sha256(path.read_bytes()).hexdigest()[:16]})"
     return out
 
 
