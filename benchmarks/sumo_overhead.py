@@ -17,11 +17,11 @@ loops alone (inside the worker) are compared. Then simulated seconds per wall se
 
 from __future__ import annotations
 
-import json
 import tempfile
 import time
 from pathlib import Path
 
+from tpsim.format.jsonio import to_json
 from tpsim.format.tracks import Tracks
 from tpsim.observation import observation_from_spec, observe
 from tpsim.simulators.process import run_in_process
@@ -109,7 +109,7 @@ def main() -> dict:
         "",
     ]
     RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "sumo_overhead.json").write_text(json.dumps(data, indent=2) + "\n")
+    (RESULTS / "sumo_overhead.json").write_text(to_json(data))
     (RESULTS / "sumo_overhead.md").write_text("\n".join(md))
     print("\n".join(md))
     return data

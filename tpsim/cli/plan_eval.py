@@ -6,7 +6,9 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import print_table, slug, write_result
+from tpsim.cli.common import file_name, print_table, slug, write_result
+from tpsim.cli.options import DENSITY_RANGE, SEED_MAX, number
+from tpsim.config import Range
 
 
 def plan_eval(
@@ -14,8 +16,8 @@ def plan_eval(
     planner: str = typer.Option("predictive", help="Planner: predictive."),
     predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
-    seed: int = typer.Option(0, help="First episode seed."),
-    density: float = typer.Option(1.0, min=0.0, help="Traffic density factor."),
+    seed: int = typer.Option(0, min=0, max=SEED_MAX, help="First episode seed."),
+    density: float = typer.Option(1.0, callback=number(Range(0, DENSITY_RANGE.hi)), help="Traffic density factor."),
     max_steps: int = typer.Option(None, min=1, help="Cut episodes after this many 0.5 s steps [default: the env's time limit]."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
@@ -29,6 +31,8 @@ def plan_eval(
     from tpsim.errors import TpsimError
     from tpsim.planning.closed_loop import episode_dicts, evaluate
 
+    if name is not None:
+        file_name(name)
     if env not in gym.registry:
         raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
     clips: list = []

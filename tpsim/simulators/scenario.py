@@ -19,6 +19,7 @@ import numpy as np
 
 from tpsim.config import from_table, load_toml
 from tpsim.errors import TpsimError
+from tpsim.format.io import check_output_folder
 from tpsim.observation import observation_from_spec, observation_from_table
 from tpsim.resources import data_dir
 from tpsim.simulators.base import (
@@ -162,13 +163,12 @@ def generate_scenario(
     """Simulate a scenario (see ``resolve_scenario``) and write its output folder; returns ``out``.
 
     Writes ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
-    ``scenario.toml`` atomically; an existing ``out`` is refused unless ``overwrite``.
+    ``scenario.toml`` atomically. ``out`` is checked first (``tpsim.format.io.check_output_folder``):
+    an existing folder is replaced only with ``overwrite`` and only if tpsim wrote it.
     ``ground_truth`` also writes the exact tracks under ``ground_truth/`` (useful with an
     ``observation``: the noisy files beside the true ones).
     """
-    out = Path(out)
-    if out.exists() and not overwrite:
-        raise TpsimError(f"{out}: output folder exists (pass --overwrite to replace it)")
+    out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net,
                                 pedestrians=pedestrians, bicycles=bicycles, observation=observation)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
