@@ -70,4 +70,4 @@ def test_write_recording_passes_every_track_through_the_observation_seam(
     }
     resolved = tomllib.loads((out / "scenario.toml").read_text())
     assert resolved == {"simulator": "sumo", "name": "fake", "seed": 5, "duration": 2.0, "density": 0.5,
-                        "network": "none"}
+                        "pedestrians": 1.0, "bicycles": 1.0, "network": "none"}

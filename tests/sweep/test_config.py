@@ -12,7 +12,7 @@ def test_defaults_and_seed_count() -> None:
     s = resolve_sweep({"seeds": 3, "densities": "0.5, 1,2"})
     assert s.models == ("cv",) and s.scenarios == ("crossroad",)
     assert s.seeds == (0, 1, 2)
-    assert s.densities == (0.5, 1.0, 2.0)
+    assert s.densities_of("crossroad") == (0.5, 1.0, 2.0) == s.shared_densities
     assert (s.obs, s.pred, s.executor, s.workers) == (4, 6, "local", 2)
     assert s.out == "results/sweeps/sweep"
 
@@ -24,7 +24,8 @@ def test_name_follows_out_folder() -> None:
 
 def test_resolved_toml_round_trips(tmp_path: Path) -> None:
     s = resolve_sweep({"models": ["cv", "kalman"], "scenarios": ["crossroad", "hw-intersection"],
-                       "densities": [0.5, 4], "seeds": [1, 5], "duration": 90, "executor": "ray",
+                       "densities": [0.5, 4], "observation": ["none", "apollo*2"], "pedestrians": [0, 2.5],
+                       "bicycles": 3, "seeds": [1, 5], "duration": 90, "executor": "ray",
                        "ray_address": "auto", "out": str(tmp_path / "o")})
     p = tmp_path / "sweep.toml"
     p.write_text(s.to_toml())
@@ -54,10 +55,40 @@ def test_malformed_toml_names_file_and_line(tmp_path: Path) -> None:
     ("workers", 0, "workers must be an integer >= 1"),
     ("duration", -5, "duration must be a positive number"),
     ("real_split", "val", "real_split must be"),
+    ("pedestrians", [-1], r"pedestrians\[0\]: must be in \[0, 100\]"),
+    ("bicycles", "1,1", "bicycles must not repeat a value"),
+    ("observation", [""], "observation must be a non-empty list of strings"),
+    ("observation", ["fog"], "observation: .*fog"),
+    ("observation", ["apollo*x"], "observation: .*level"),
 ])
 def test_bad_values(key: str, value: object, message: str) -> None:
     with pytest.raises(TpsimError, match=message):
         resolve_sweep({key: value})
+
+
+def test_densities_per_scenario(tmp_path: Path) -> None:
+    user = {"scenarios": ["crossroad", "hw-intersection"],
+            "densities": {"crossroad": [0.5, 1], "hw-intersection": "0.25,0.5"}}
+    s = resolve_sweep(user)
+    assert s.densities_of("crossroad") == (0.5, 1.0) and s.densities_of("hw-intersection") == (0.25, 0.5)
+    assert s.shared_densities is None
+    p = tmp_path / "sweep.toml"
+    p.write_text(s.to_toml())
+    assert resolve_sweep(load_sweep(p), str(p)) == s
+    with pytest.raises(TpsimError, match="densities: no entry for scenario 'hw-intersection'"):
+        resolve_sweep({**user, "densities": {"crossroad": [1]}})
+    with pytest.raises(TpsimError, match="densities.arterial: not one of the scenarios"):
+        resolve_sweep({**user, "densities": {**user["densities"], "arterial": [1]}})
+    with pytest.raises(TpsimError, match=r"densities.crossroad\[0\]: must be in \(0, 100\]"):
+        resolve_sweep({**user, "densities": {**user["densities"], "crossroad": [0]}})
+
+
+def test_new_axes_default_and_parse() -> None:
+    s = resolve_sweep({})
+    assert (s.observation, s.pedestrians, s.bicycles) == (("none",), (1.0,), (1.0,))
+    s = resolve_sweep({"observation": "none, apollo,apollo*2", "pedestrians": "0.5,2", "bicycles": 0})
+    assert s.observation == ("none", "apollo", "apollo*2")
+    assert s.pedestrians == (0.5, 2.0) and s.bicycles == (0.0,)
 
 
 def test_every_default_key_is_accepted() -> None:

@@ -2,7 +2,7 @@
 registry of backends by name, and the one path from recorded ground truth to an output folder.
 
 A scenario file is flat TOML. Its *common* keys (``CommonConfig``: ``simulator``, ``name``,
-``seed``, ``duration``, ``density``) mean the same for every backend; every other key belongs to
+``seed``, ``duration``, ``density``, ``pedestrians``, ``bicycles``) mean the same for every backend; every other key belongs to
 the backend named by ``simulator`` and is checked by it (``Simulator.build``). A run's resolved
 ``scenario.toml`` holds both parts, so ``tpsim generate --scenario <run>/scenario.toml`` replays
 it byte for byte.
@@ -46,11 +46,12 @@ SIMULATORS: dict[str, str] = {
 
 # ``observation`` is a table parsed by tpsim.observation (a preset plus overrides), kept beside
 # CommonConfig in ``Scenario.observation``
-COMMON_KEYS = ("simulator", "name", "seed", "duration", "density", "observation")
+COMMON_KEYS = ("simulator", "name", "seed", "duration", "density", "pedestrians", "bicycles", "observation")
 _OBSERVATION_STREAM = 0x0B5E  # seeds the observation apart from the simulators' own streams
 SEED_RANGE = Range(0, 2**31 - 1)  # SUMO's --seed is a signed 32-bit integer
 DURATION_RANGE = Range(0, 86_400, lo_open=True)  # [s] up to a simulated day
 DENSITY_RANGE = Range(0, 100, lo_open=True)  # multiplier of the scenario's own demand
+CLASS_DEMAND_RANGE = Range(0, 100)  # pedestrian / bicycle demand multiplier on top of density (0: none)
 MAX_ARRIVALS_PER_S = 10.0  # [1/s] per demand key after density: beyond it a run only fills memory
 
 
@@ -63,6 +64,8 @@ class CommonConfig:
     seed: Annotated[int, SEED_RANGE] | None = None  # None: the backend's default, else drawn once
     duration: Annotated[float, DURATION_RANGE] | None = None  # [s] logged; None: the backend's default
     density: Annotated[float, DENSITY_RANGE] = 1.0  # multiplies every demand rate
+    pedestrians: Annotated[float, CLASS_DEMAND_RANGE] = 1.0  # multiplies the pedestrian demand on top of density
+    bicycles: Annotated[float, CLASS_DEMAND_RANGE] = 1.0  # multiplies the bicycle demand on top of density
 
     def check(self, source: str) -> None:
         if self.simulator not in SIMULATORS:
@@ -84,6 +87,8 @@ class Scenario:
     density: float
     config: Any  # the backend's resolved config (``Simulator.build``)
     source: str = ""  # the file (or network) it came from, for messages and metadata
+    pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
+    bicycles: float = 1.0  # bicycle demand multiplier on top of density
     observation: ObservationConfig = NONE  # what a sensor sees of the ground truth (none: all of it)
 
     @property
@@ -145,7 +150,8 @@ def check_arrivals(per_second: float, key: str, density: float, source: str) -> 
 def resolved_table(scenario: Scenario) -> dict[str, Any]:
     """The resolved ``scenario.toml`` as a table: the common keys, then the backend's."""
     common = {"simulator": scenario.simulator, "name": scenario.name, "seed": scenario.seed,
-              "duration": scenario.duration, "density": scenario.density}
+              "duration": scenario.duration, "density": scenario.density,
+              "pedestrians": scenario.pedestrians, "bicycles": scenario.bicycles}
     table = {**common, **get_simulator(scenario.simulator).table(scenario.config)}
     if not scenario.observation.is_identity:  # none leaves today's file as it was
         table["observation"] = {"preset": scenario.observation.name, **config_to_table(scenario.observation)}
@@ -169,6 +175,8 @@ def common_metadata(scenario: Scenario) -> dict[str, Any]:
         "scenario": scenario.name,
         "seed": scenario.seed,
         "density": scenario.density,
+        "pedestrians": scenario.pedestrians,
+        "bicycles": scenario.bicycles,
         "duration_s": scenario.duration,
         "frame_dt_s": FRAME_DT,
     }

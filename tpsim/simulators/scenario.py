@@ -23,6 +23,7 @@ from tpsim.format.io import check_output_folder
 from tpsim.observation import observation_from_spec, observation_from_table
 from tpsim.resources import data_dir
 from tpsim.simulators.base import (
+    CLASS_DEMAND_RANGE,
     COMMON_KEYS,
     DENSITY_RANGE,
     DURATION_RANGE,
@@ -87,18 +88,22 @@ def resolve_scenario(
     density: float | None = None,
     seed: int | None = None,
     net: str | os.PathLike[str] | None = None,
+    pedestrians: float | None = None,
+    bicycles: float | None = None,
     observation: str | None = None,
 ) -> Scenario:
     """The scenario with every value decided: flags (when given) over the file over the backend.
 
-    ``duration`` [s], ``density`` and ``seed`` override the file's common keys; ``net`` runs a
+    ``duration`` [s], ``density``, ``pedestrians``, ``bicycles`` (multipliers of the pedestrian and
+    bicycle demand on top of density) and ``seed`` override the file's common keys; ``net`` runs a
     user's SUMO network: alone with random demand for every class the network permits, with a
     SUMO scenario in place of its network. A seed given nowhere is drawn once and recorded.
     ``observation`` (a spec: ``none``, ``apollo``, ``apollo*2``, ``obs.toml``) replaces the
     file's ``[observation]`` table (which is still checked); neither gives ``none``.
     """
     for flag, value, rng in (("--duration", duration, DURATION_RANGE), ("--density", density, DENSITY_RANGE),
-                             ("--seed", seed, SEED_RANGE)):
+                             ("--seed", seed, SEED_RANGE), ("--pedestrians", pedestrians, CLASS_DEMAND_RANGE),
+                             ("--bicycles", bicycles, CLASS_DEMAND_RANGE)):
         if value is not None:
             rng.check(value, flag)
     if name_or_path is None:
@@ -130,11 +135,14 @@ def resolve_scenario(
         seed=_draw_seed() if chosen is None else int(chosen),
         duration=float(duration if duration is not None else common.duration or sim.default_duration),
         density=float(density if density is not None else common.density),
+        pedestrians=float(pedestrians if pedestrians is not None else common.pedestrians),
+        bicycles=float(bicycles if bicycles is not None else common.bicycles),
     )
     config = sim.build(table, decided, str(source))
     return Scenario(name=str(decided.name), simulator=decided.simulator, seed=int(decided.seed or 0),
                     duration=float(decided.duration or 0.0), density=decided.density, config=config,
-                    source=str(source), observation=obs)
+                    source=str(source), pedestrians=decided.pedestrians, bicycles=decided.bicycles,
+                    observation=obs)
 
 
 def generate_scenario(
@@ -147,6 +155,8 @@ def generate_scenario(
     overwrite: bool = False,
     progress: bool = True,
     net: str | os.PathLike[str] | None = None,
+    pedestrians: float | None = None,
+    bicycles: float | None = None,
     observation: str | None = None,
     ground_truth: bool = False,
 ) -> Path:
@@ -160,6 +170,6 @@ def generate_scenario(
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net,
-                                observation=observation)
+                                pedestrians=pedestrians, bicycles=bicycles, observation=observation)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
     return write_recording(out, scenario, recording, overwrite=overwrite, ground_truth=ground_truth)

@@ -1,6 +1,7 @@
-"""Sweep cells: one (scenario, density, seed) each, generated once and cached on disk.
+"""Sweep cells: one (scenario, density, observation, pedestrians, bicycles, seed) each, generated
+once and cached on disk.
 
-A cell's folder ``<out>/cells/<scenario>_d<density>_s<seed>/`` is the generator's output
+A cell's folder ``<out>/cells/<name>/`` (``Cell.name``) is the generator's output
 (``<scenario>_<k>_frame.txt`` + ``metadata.json``) plus ``cell.json``: the cell's cache key and
 the SHA-256 of every file, recorded when the cell was completed. A folder is reused only when its
 key matches and every file still has its recorded checksum: a file cut short (even at a line
@@ -16,6 +17,7 @@ import functools
 import hashlib
 import json
 import os
+import re
 import shutil
 import tempfile
 from collections.abc import Callable
@@ -28,6 +30,7 @@ from tpsim.errors import TpsimError
 from tpsim.format.jsonio import write_json
 
 CELL_FILE = "cell.json"
+GENERATOR_CODE = ("simulators", "observation")  # sub-packages whose code a cell's data depends on
 PARTIAL_SUFFIX = ".partial"
 
 # generate(cell, out) writes the cell's data into the folder ``out`` (which must not exist yet).
@@ -42,6 +45,9 @@ class Cell:
     density: float  # traffic density multiplier
     seed: int
     duration: float | None  # [s] simulated; None = the scenario's own
+    observation: str = "none"  # observation model spec ("none": the simulator's exact tracks)
+    pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
+    bicycles: float = 1.0  # bicycle demand multiplier on top of density
 
     @property
     def label(self) -> str:
@@ -49,9 +55,22 @@ class Cell:
         return scenario_label(self.scenario)
 
     @property
+    def variant(self) -> str:
+        """The axes besides scenario and density that differ from their defaults, e.g.
+        ``"obs apollo*2, ped x2"`` ("" for a plain cell)."""
+        parts = [f"obs {self.observation}"] if self.observation != "none" else []
+        parts += [f"{k} x{v:g}" for k, v in (("ped", self.pedestrians), ("bic", self.bicycles)) if v != 1.0]
+        return ", ".join(parts)
+
+    @property
     def name(self) -> str:
-        """The cell's folder name, ``<scenario>_d<density>_s<seed>``."""
-        return f"{self.label}_d{self.density:g}_s{self.seed}"
+        """The cell's folder name, ``<scenario>_d<density>[_o<obs>][_p<ped>][_b<bic>]_s<seed>``
+        (the optional parts only where they differ from the defaults)."""
+        parts = [f"{self.label}_d{self.density:g}"]
+        if self.observation != "none":
+            parts.append(f"o{observation_label(self.observation)}")
+        parts += [f"{k}{v:g}" for k, v in (("p", self.pedestrians), ("b", self.bicycles)) if v != 1.0]
+        return "_".join([*parts, f"s{self.seed}"])
 
     def key(self) -> dict[str, Any]:
         """Everything the cell's data depends on; a cached folder is reused only on an exact match."""
@@ -61,6 +80,10 @@ class Cell:
             "density": self.density,
             "seed": self.seed,
             "duration": self.duration,
+            "observation": self.observation,
+            "observation_sha256": observation_fingerprint(self.observation),
+            "pedestrians": self.pedestrians,
+            "bicycles": self.bicycles,
             "tpsim_version": __version__,
             "generator_sha256": generator_fingerprint(),
         }
@@ -70,6 +93,22 @@ def scenario_label(spec: str) -> str:
     """``crossroad`` for ``crossroad``, ``scenarios/crossroad.toml`` or ``/x/crossroad.toml``."""
     p = Path(spec)
     return p.stem if p.suffix == ".toml" else p.name
+
+
+def observation_label(spec: str) -> str:
+    """A file-name-safe short form of an observation spec: ``apollo*2`` -> ``apollox2``,
+    ``cfg/obs.toml`` -> ``obs``."""
+    head, star, level = spec.rpartition("*")
+    head, level = (head, level) if star else (spec, "")
+    name = Path(head).stem if head.endswith(".toml") else head
+    return re.sub(r"[^A-Za-z0-9.+-]", "-", name + (f"x{level}" if level else ""))
+
+
+def observation_fingerprint(spec: str) -> str | None:
+    """SHA-256 of an observation spec's TOML file (a path), None for a preset name (presets are
+    part of the code fingerprint)."""
+    head = Path(spec.rpartition("*")[0] if "*" in spec else spec)
+    return hashlib.sha256(head.read_bytes()).hexdigest() if head.suffix == ".toml" and head.is_file() else None
 
 
 def scenario_fingerprint(spec: str) -> str | None:
@@ -87,17 +126,20 @@ def scenario_fingerprint(spec: str) -> str | None:
 
 @functools.cache
 def generator_fingerprint() -> str:
-    """SHA-256 over the simulator code (``tpsim/simulators/**/*.py``, ``tpsim/config.py``) and the
-    simulators' versions.
+    """SHA-256 over the code that writes a cell (``tpsim/config.py``, ``tpsim/simulators/**``,
+    ``tpsim/observation/**``: Python files and the TOML presets) and the simulators' versions.
 
-    A change to a generator, or a SUMO / highway-env upgrade, invalidates every cached cell:
-    cached data must be what the current code would write.
+    A change to a generator or to the observation model, or a SUMO / highway-env upgrade,
+    invalidates every cached cell: cached data must be what the current code would write.
     """
     from importlib.metadata import PackageNotFoundError, version
 
     package = Path(__file__).resolve().parents[1]
     h = hashlib.sha256()
-    for f in [package / "config.py", *sorted((package / "simulators").rglob("*.py"))]:
+    files = [package / "config.py"]
+    for sub in GENERATOR_CODE:
+        files += sorted(p for p in (package / sub).rglob("*") if p.suffix in (".py", ".toml") and p.is_file())
+    for f in files:
         h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
     for dist in ("eclipse-sumo", "highway-env"):
         try:
@@ -111,8 +153,11 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
     """The default generator: ``tpsim.simulators.scenario.generate_scenario`` (SUMO or highway-env)."""
     from tpsim.simulators.scenario import generate_scenario
 
+    # An observed cell also keeps its ground truth (ground_truth/), on which its regime is measured.
+    observed = {"observation": cell.observation, "ground_truth": True} if cell.observation != "none" else {}
     return generate_scenario(
-        cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed, out=out, progress=False
+        cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed, out=out, progress=False,
+        pedestrians=cell.pedestrians, bicycles=cell.bicycles, **observed,
     )
 
 
@@ -125,8 +170,10 @@ def _sha256(path: Path) -> str:
 
 
 def file_checksums(folder: Path) -> dict[str, str]:
-    """SHA-256 of every file in ``folder`` (top level, by name) except ``cell.json``."""
-    return {p.name: _sha256(p) for p in sorted(folder.iterdir()) if p.is_file() and p.name != CELL_FILE}
+    """SHA-256 of every file under ``folder`` (by relative path, so an observed cell's
+    ``ground_truth/`` files too) except ``cell.json``."""
+    return {p.relative_to(folder).as_posix(): _sha256(p) for p in sorted(folder.rglob("*"))
+            if p.is_file() and p.relative_to(folder).as_posix() != CELL_FILE}
 
 
 def cached_cell(folder: Path, cell: Cell) -> bool:
@@ -149,6 +196,9 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
     # The generator's own record must agree too (a hand-edited or foreign folder is not trusted).
     for field in ("density", "seed"):
         if field in meta and meta[field] != getattr(cell, field):
+            return False
+    for field in ("pedestrians", "bicycles"):  # (base.common_metadata; a test's generator may leave them out)
+        if meta.get(field, 1.0) != getattr(cell, field):
             return False
     if cell.duration is not None and meta.get("duration_s") != cell.duration:  # [s] (base.common_metadata)
         return False

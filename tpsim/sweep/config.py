@@ -1,4 +1,5 @@
-"""The ``Sweep`` config: models x scenarios x densities x seeds, from TOML and/or CLI flags.
+"""The ``Sweep`` config: models x scenarios x densities x observation models x pedestrian and
+bicycle multipliers x seeds, from TOML and/or CLI flags.
 
 Like highway-env's ``default_config()``, the user's dict is merged over the defaults; an
 unknown key is an error that names it, every number is range-checked with ``tpsim.config.Range``
@@ -15,7 +16,7 @@ from typing import Any
 
 from tpsim.config import Range, load_toml, to_toml
 from tpsim.errors import TpsimError
-from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
+from tpsim.simulators.base import CLASS_DEMAND_RANGE, DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
 
 EXECUTORS = ("local", "ray")
 RANGES = {"obs": Range(1, 1000), "pred": Range(1, 1000), "workers": Range(1, 1024), "overlay_windows": Range(0, 1000),
@@ -29,7 +30,11 @@ class Sweep:
     name: str
     models: tuple[str, ...]  # predictor names or checkpoint paths (``make_predictor`` specs)
     scenarios: tuple[str, ...]  # scenario names or TOML paths (``generate_scenario`` specs)
-    densities: tuple[float, ...]  # traffic density multipliers (1 = the scenario's own)
+    # traffic density multipliers (1 = the scenario's own) per scenario, in the order of ``scenarios``
+    densities: tuple[tuple[str, tuple[float, ...]], ...]
+    observation: tuple[str, ...]  # observation model specs ("none", "apollo", "apollo*2", a TOML path)
+    pedestrians: tuple[float, ...]  # pedestrian demand multipliers on top of density
+    bicycles: tuple[float, ...]  # bicycle demand multipliers on top of density
     seeds: tuple[int, ...]
     duration: float | None  # [s] simulated per cell; None = the scenario's own duration
     obs: int  # observed frames (2 per second)
@@ -48,8 +53,20 @@ class Sweep:
     def out_dir(self) -> Path:
         return Path(self.out)
 
+    def densities_of(self, scenario: str) -> tuple[float, ...]:
+        """The densities of ``scenario`` (one of ``scenarios``)."""
+        return dict(self.densities)[scenario]
+
+    @property
+    def shared_densities(self) -> tuple[float, ...] | None:
+        """The densities when every scenario has the same ones, else None."""
+        lists = {d for _, d in self.densities}
+        return next(iter(lists)) if len(lists) == 1 else None
+
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
+        shared = self.shared_densities
+        d["densities"] = list(shared) if shared is not None else {s: list(v) for s, v in self.densities}
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
     def to_toml(self) -> str:
@@ -64,7 +81,10 @@ def default_config() -> dict[str, Any]:
         "name": None,  # default: the name of the out folder
         "models": ["cv"],
         "scenarios": ["crossroad"],
-        "densities": [1.0],
+        "densities": [1.0],  # for every scenario, or a table {scenario = [densities]} with one entry per scenario
+        "observation": ["none"],  # observation models (tpsim.observation specs); "none" = exact tracks
+        "pedestrians": [1.0],  # pedestrian demand multipliers (x density)
+        "bicycles": [1.0],  # bicycle demand multipliers (x density)
         "seeds": 1,  # a count n (seeds 0..n-1) or an explicit list
         "duration": None,
         "obs": 4,
@@ -99,22 +119,32 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
 
     models = _str_list(cfg["models"], "models", bad)
     scenarios = _str_list(cfg["scenarios"], "scenarios", bad)
-    densities = cfg["densities"]
-    if isinstance(densities, str):
+    if isinstance(cfg["densities"], dict):
+        table = cfg["densities"]
+        extra = sorted(set(table) - set(scenarios))
+        if extra:
+            raise TpsimError(f"{source}: densities.{extra[0]}: not one of the scenarios ({', '.join(scenarios)})")
+        missing = [s for s in scenarios if s not in table]
+        if missing:
+            raise TpsimError(f"{source}: densities: no entry for scenario {missing[0]!r}")
+        densities = {s: _number_list(table[s], f"densities.{s}", lambda k, why: TpsimError(
+            f"{source}: {k} {why} (got {table[k.split('.', 1)[1]]!r})"), DENSITY_RANGE, source) for s in scenarios}
+    else:
+        shared = _number_list(cfg["densities"], "densities", bad, DENSITY_RANGE, source)
+        densities = dict.fromkeys(scenarios, shared)
+    pedestrians = _number_list(cfg["pedestrians"], "pedestrians", bad, CLASS_DEMAND_RANGE, source)
+    bicycles = _number_list(cfg["bicycles"], "bicycles", bad, CLASS_DEMAND_RANGE, source)
+    observation = _str_list(
+        [v.strip() for v in cfg["observation"].split(",")] if isinstance(cfg["observation"], str) else cfg["observation"],
+        "observation", bad,
+    )
+    from tpsim.observation import observation_from_spec
+
+    for spec in observation:
         try:
-            densities = [float(v) for v in densities.split(",") if v.strip()]
-        except ValueError:
-            raise bad("densities", "must be numbers separated by commas") from None
-    if isinstance(densities, int | float) and not isinstance(densities, bool):
-        densities = [densities]
-    if not isinstance(densities, list) or not densities or not all(
-        isinstance(d, int | float) and not isinstance(d, bool) for d in densities
-    ):
-        raise bad("densities", "must be a non-empty list of positive numbers")
-    for i, d in enumerate(densities):
-        DENSITY_RANGE.check(d, f"{source}: densities[{i}]")
-    if len(set(densities)) != len(densities):
-        raise bad("densities", "must not repeat a value")
+            observation_from_spec(spec)  # an unknown preset or a bad level fails before any cell
+        except TpsimError as exc:
+            raise TpsimError(f"{source}: observation: {exc}") from None
     seeds = cfg["seeds"]
     if isinstance(seeds, int) and not isinstance(seeds, bool):
         if seeds < 1:
@@ -155,12 +185,32 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
     out = cfg["out"] or f"results/sweeps/{name}"
     return Sweep(
         name=name, models=tuple(models), scenarios=tuple(scenarios),
-        densities=tuple(float(d) for d in densities), seeds=tuple(seeds),
+        densities=tuple((s, tuple(densities[s])) for s in scenarios), observation=tuple(observation),
+        pedestrians=tuple(float(v) for v in pedestrians), bicycles=tuple(float(v) for v in bicycles), seeds=tuple(seeds),
         duration=None if duration is None else float(duration), obs=cfg["obs"], pred=cfg["pred"],
         executor=cfg["executor"], ray_address=cfg["ray_address"], workers=cfg["workers"], out=out,
         real_data=cfg["real_data"], real_split=cfg["real_split"], real_dir=cfg["real_dir"],
         overlay_windows=cfg["overlay_windows"], seed=cfg["seed"],
     )
+
+
+def _number_list(value: Any, key: str, bad: Any, rng: Range, source: str) -> list[float]:
+    """A list of distinct numbers within ``rng`` from a list, a number or "a,b,c"."""
+    if isinstance(value, str):
+        try:
+            value = [float(v) for v in value.split(",") if v.strip()]
+        except ValueError:
+            raise bad(key, "must be numbers separated by commas") from None
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        value = [value]
+    if not isinstance(value, list) or not value or not all(isinstance(d, int | float) and not isinstance(d, bool)
+                                                           for d in value):
+        raise bad(key, "must be a non-empty list of numbers")
+    if len(set(value)) != len(value):
+        raise bad(key, "must not repeat a value")
+    for i, v in enumerate(value):
+        rng.check(v, f"{source}: {key}[{i}]")
+    return [float(v) for v in value]
 
 
 def _str_list(value: Any, key: str, bad: Any) -> list[str]:

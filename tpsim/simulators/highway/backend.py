@@ -21,7 +21,8 @@ class HighwaySimulator:
 
         config = resolve_config({**table, "duration": common.duration, "seed": common.seed}, common.name or "",
                                 source)
-        scaled(config, common.density, source)  # refuses a demand that density makes absurd
+        # refuses a demand that density and the class multipliers make absurd
+        scaled(config, common.density, source, common.pedestrians, common.bicycles)
         return config
 
     def table(self, config: dict[str, Any]) -> dict[str, Any]:
@@ -37,6 +38,7 @@ class HighwaySimulator:
         tracks, meta, collisions, road_json = simulate(
             scenario.config, name=scenario.name, frames=scenario.frames, density=scenario.density,
             seed=scenario.seed, progress=progress, where=scenario.source,
+            pedestrians=scenario.pedestrians, bicycles=scenario.bicycles,
         )
         return Recording(tracks=tracks, metadata=meta, collisions=collisions, extra_files={"road.json": road_json})
 

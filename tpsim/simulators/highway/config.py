@@ -14,7 +14,13 @@ from typing import Any
 from tpsim.config import Range, deep_copy, merge
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
-from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE, check_arrivals
+from tpsim.simulators.base import (
+    CLASS_DEMAND_RANGE,
+    DENSITY_RANGE,
+    DURATION_RANGE,
+    SEED_RANGE,
+    check_arrivals,
+)
 
 CAR_PATH = "tpsim.simulators.highway.vehicles.Car"
 
@@ -78,6 +84,8 @@ SCALED_BY_DENSITY = ("spawn_probability", "initial_flow_vehicles", "bicycles_per
 # arrivals per second per unit of these keys, bounded after density (spawn_probability is
 # bounded by construction: at most one vehicle per frame)
 ARRIVALS_PER_S = {"bicycles_per_minute": 1 / 60, "pedestrians_per_minute": 1 / 60}
+# the rates that the common multipliers (``pedestrians``, ``bicycles``) scale on top of density
+CLASS_RATES = {"pedestrians_per_minute": "pedestrians", "bicycles_per_minute": "bicycles"}
 COUNTS = ("initial_flow_vehicles", "vehicles_count", "initial_vehicle_count")  # placed at reset
 MAX_COUNT = 1000  # road users placed at reset per key after density
 
@@ -90,17 +98,23 @@ def merge_config(defaults: dict[str, Any], table: dict[str, Any], where: str) ->
     return merge(defaults, table, where, ranges=RANGES, closed=CLOSED_TABLES)
 
 
-def scaled(config: dict[str, Any], density: float, where: str = "scenario") -> dict[str, Any]:
-    """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``.
+def scaled(
+    config: dict[str, Any], density: float, where: str = "scenario", pedestrians: float = 1.0, bicycles: float = 1.0
+) -> dict[str, Any]:
+    """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``, and
+    the pedestrian / bicycle rates further by ``pedestrians`` / ``bicycles``.
 
     Refuses (naming the key) a result over ``MAX_ARRIVALS_PER_S`` arrivals per second or
     ``MAX_COUNT`` road users placed at reset.
     """
     DENSITY_RANGE.check(density, f"{where}: density")
+    factors = {"pedestrians": pedestrians, "bicycles": bicycles}
+    for name, value in factors.items():
+        CLASS_DEMAND_RANGE.check(value, f"{where}: {name}")
     out = deep_copy(config)
     for key in SCALED_BY_DENSITY:
         if key in out:
-            v = out[key] * density
+            v = out[key] * density * (factors[CLASS_RATES[key]] if key in CLASS_RATES else 1.0)
             out[key] = int(round(v)) if isinstance(config[key], int) else float(v)
             if key in ARRIVALS_PER_S:
                 check_arrivals(out[key] * ARRIVALS_PER_S[key], key, density, where)

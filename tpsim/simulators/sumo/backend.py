@@ -19,6 +19,9 @@ from tpsim.simulators.sumo.tools import resolve_network
 
 SIGNALS_FILE = "signals.json"
 RATE_KEYS = ("vehicles_per_hour", "bicycles_per_hour", "pedestrians_crossing_per_hour", "pedestrians_along_per_hour")
+# the common multiplier (on top of density) of each class's rate keys
+CLASS_MULTIPLIER = {"bicycles_per_hour": "bicycles", "pedestrians_crossing_per_hour": "pedestrians",
+                    "pedestrians_along_per_hour": "pedestrians"}
 
 
 def resolve(table: dict[str, Any], *, source: Path, duration: float, seed: int) -> tuple[SumoScenario, Path]:
@@ -43,8 +46,8 @@ class SumoSimulator:
         scen, net_path = resolve(table, source=Path(source), duration=common.duration or self.default_duration,
                                  seed=int(common.seed or 0))
         for key in RATE_KEYS:
-            check_arrivals(getattr(scen.demand, key) * common.density / 3600.0, f"demand.{key}", common.density,
-                           source)
+            factor = common.density * (getattr(common, CLASS_MULTIPLIER[key]) if key in CLASS_MULTIPLIER else 1.0)
+            check_arrivals(getattr(scen.demand, key) * factor / 3600.0, f"demand.{key}", common.density, source)
         return scen, net_path
 
     def table(self, config: tuple[SumoScenario, Path]) -> dict[str, Any]:
@@ -56,6 +59,7 @@ class SumoSimulator:
         scen, net_path = scenario.config
         result = run_in_process(
             simulate, scen, str(net_path), density=scenario.density, source=scenario.source,
+            pedestrians=scenario.pedestrians, bicycles=scenario.bicycles,
             progress=Progress(total=simulated_seconds(scen), desc=f"sumo {scenario.name}", unit="sim s"),
             show_progress=progress, what=f"SUMO ({scenario.name})",
         )
