@@ -5,13 +5,19 @@ from tpsim.cli.main import main
 
 def test_plan_eval_writes_results(tmp_path, capsys):
     rc = main(["plan-eval", "--env", "tpsim/Crossroad-v0", "--predictor", "cv", "--episodes", "2", "--seed", "0",
-               "--density", "0.5", "--max-steps", "10", "--out", str(tmp_path), "--name", "run", "--no-progress"])
+               "--density", "1", "--max-steps", "12", "--out", str(tmp_path), "--name", "run", "--no-progress"])
     assert rc == 0
     data = json.loads((tmp_path / "run.json").read_text())
     assert data["episodes"] == 2 and data["predictor"] == "cv"
     assert set(data["collision_rate_by_class"]) == {"vehicle", "pedestrian", "bicycle", "other"}
+    for rate in ("collision_rate", "at_fault_collision_rate", "route_completion", "hard_braking_rate"):
+        lo, hi = data[f"{rate}_ci95"]
+        assert 0.0 <= lo <= data[rate] <= hi <= 1.0
+    assert data["mean_progress_ci95"][0] <= data["mean_progress"] <= data["mean_progress_ci95"][1]
+    assert data["loop_ade_points"] > 0 and data["loop_ade"] > 0
     assert "min TTC" in (tmp_path / "run.md").read_text()
-    assert "collision rate" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "at-fault collision rate" in out and "route completion" in out
 
 
 def test_plan_eval_unknown_env_is_a_one_line_error(tmp_path, capsys):

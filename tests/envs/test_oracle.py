@@ -8,7 +8,7 @@ from tpsim.envs.registration import _wrap
 from tpsim.envs.road_users import to_ego_frame
 
 
-def _oracle_vs_truth(env, warm: int, tol: float, share: float) -> None:
+def _oracle_vs_truth(env, warm: int, tol: float, share: float, walker_tol: float | None = None) -> None:
     obs, _ = env.reset(seed=1)
     hold = np.zeros(1, np.float32)  # zero acceleration: the ego holds its speed, as the oracle assumes
     for _ in range(warm):
@@ -26,9 +26,13 @@ def _oracle_vs_truth(env, warm: int, tol: float, share: float) -> None:
     errs = []
     for t, future in enumerate(truth):
         now = dict(zip(future.keys, future.xy, strict=True))
-        for key, oid in zip(users.keys, ids, strict=True):
+        for key, oid, ty in zip(users.keys, ids, users.object_type, strict=True):
             if key in now:
-                errs.append(np.abs(pred.mean[rows[int(oid)], t] - now[key]).max())
+                err = np.abs(pred.mean[rows[int(oid)], t] - now[key]).max()
+                if walker_tol is not None and ty == 3:
+                    assert err <= walker_tol, f"pedestrian {key}: oracle off by {err:.3f} m"
+                else:
+                    errs.append(err)
     errs = np.array(errs)
     assert errs.size > 10
     assert (errs <= tol).mean() >= share, f"oracle errors {np.percentile(errs, [50, 90, 100])}"
@@ -47,12 +51,41 @@ def test_highway_oracle_equals_future_ground_truth():
 
 def test_sumo_oracle_matches_future_ground_truth():
     # SUMO's saved state restores everything but a little of the pedestrian model's state
+    # and its vehicles' junction entry times (eclipse-sumo/sumo#18248), so vehicles waiting in
+    # the junction may be off by centimetres: walkers are held to 0.5 m, the others to 15 cm
     # (and, rarely, a vehicle that was just being inserted): documented in tpsim.envs.oracle
     env = gym.make("tpsim/Crossroad-v0", predictor="oracle", density=1.0)
-    _oracle_vs_truth(env, warm=3, tol=0.05, share=0.9)
+    _oracle_vs_truth(env, warm=3, tol=0.15, share=0.9, walker_tol=0.5)
     env.close()
 
 
 def test_ego_frame_helper_matches_observation():
     p = to_ego_frame(np.array([[0.0, 1.0]]), np.array([0.0, 0.0]), 0.0)
     np.testing.assert_allclose(p, [[0.0, 1.0]])
+
+
+def test_sumo_lookahead_leaves_the_episode_unchanged():
+    # SUMO's loadState left vehicles that crossed into the junction during a lookahead
+    # registered there, and real vehicles entering it later froze: with a lookahead every
+    # step, the same road users must be there and move as without one (within centimetres:
+    # SUMO does not restore a vehicle's junction entry times, eclipse-sumo/sumo#18248)
+    from tpsim.envs.sumo_ego import CrossroadEnv
+
+    def run(look: bool) -> list:
+        env = CrossroadEnv()
+        env.reset(seed=6)
+        snaps = []
+        for _ in range(40):
+            if look:
+                env.lookahead(6, np.full(6, 1.0))
+            env.step(np.array([-0.2], np.float32))
+            u = env.road_users()
+            snaps.append(dict(zip(u.keys, map(tuple, np.round(u.xy, 3)), strict=True)))
+        env.close()
+        return snaps
+
+    plain, looked = run(False), run(True)
+    assert sum(len(s) for s in plain) > 100
+    assert [set(s) for s in plain] == [set(s) for s in looked]
+    dev = [np.hypot(*np.subtract(s[k], t[k])) for s, t in zip(plain, looked, strict=True) for k in s]
+    assert max(dev) < 0.5 and np.mean(np.array(dev) < 0.01) > 0.95

@@ -21,7 +21,8 @@ def plan_eval(
     name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
-    """Run the planner for --episodes seeded episodes and print collision rate (by class), TTC, progress, comfort and latency."""
+    """Run the planner for --episodes seeded episodes and print at-fault and total collision rates (by class of the
+    other party, nuPlan's fault rules), route completion, progress, TTC, comfort and latency, with 95 % intervals."""
     import gymnasium as gym
 
     import tpsim  # noqa: F401  (registers the ids)
@@ -32,19 +33,7 @@ def plan_eval(
         raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
                              planner=planner, progress=progress)
-    c = summary["collision_rate_by_class"]
-    rows = [
-        ["collision rate", f"{summary['collision_rate']:.3f}"],
-        *[[f"  with {k}", f"{v:.3f}"] for k, v in c.items()],
-        ["min TTC [s]", f"{summary['min_ttc']:.2f}"],
-        ["mean episode min TTC [s]", f"{summary['mean_episode_min_ttc']:.2f}"],
-        [f"steps with TTC < {summary['ttc_bound']} s", f"{summary['share_steps_ttc_under_bound']:.3f}"],
-        ["route completion", f"{summary['route_completion']:.3f}"],
-        ["mean progress", f"{summary['mean_progress']:.3f}"],
-        ["mean speed [m/s]", f"{summary['mean_speed']:.2f}"],
-        ["hard-braking rate", f"{summary['hard_braking_rate']:.3f}"],
-        ["predictor latency [ms/step]", f"{summary['latency_ms_mean']:.2f} (p95 {summary['latency_ms_p95']:.2f})"],
-    ]
+    rows = summary_rows(summary)
     print_table(f"{planner} + {predictor} on {env}, density {density}: {episodes} episodes from seed {seed}", ["metric", "value"], rows)
     name = name or slug(f"plan_{env.split('/')[-1]}_{predictor}_d{density:g}")
     md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --planner {planner} --predictor {predictor} "
@@ -53,6 +42,33 @@ def plan_eval(
                     *[f"| {a.strip()} | {b} |" for a, b in rows]]) + "\n"
     j, m = write_result(out, name, {**summary, "episodes_detail": episode_dicts(logs)}, md)
     typer.echo(f"wrote {j} and {m}")
+
+
+def _ci(summary: dict, name: str, fmt: str = ".3f", sub: str | None = None) -> str:
+    """``value [low, high]`` of a summary entry with a ``_ci95`` sibling."""
+    v = summary[name] if sub is None else summary[name][sub]
+    lo, hi = summary[f"{name}_ci95"] if sub is None else summary[f"{name}_ci95"][sub]
+    return f"{v:{fmt}} [{lo:{fmt}}, {hi:{fmt}}]"
+
+
+def summary_rows(summary: dict) -> list[list[str]]:
+    """The table rows of a ``tpsim.planning.summarize`` result (95 % intervals in brackets)."""
+    return [
+        ["at-fault collision rate", _ci(summary, "at_fault_collision_rate")],
+        *[[f"  with {k}", _ci(summary, "at_fault_rate_by_class", sub=k)] for k in summary["at_fault_rate_by_class"]],
+        ["collision rate (any fault)", _ci(summary, "collision_rate")],
+        *[[f"  with {k}", _ci(summary, "collision_rate_by_class", sub=k)] for k in summary["collision_rate_by_class"]],
+        ["collision kinds (nuPlan)", ", ".join(f"{k} {n}" for k, n in summary["collision_kinds"].items()) or "-"],
+        ["route completion", _ci(summary, "route_completion")],
+        ["mean progress", _ci(summary, "mean_progress")],
+        ["min TTC [s]", f"{summary['min_ttc']:.2f}"],
+        ["mean episode min TTC [s]", _ci(summary, "mean_episode_min_ttc", ".2f")],
+        [f"steps with TTC < {summary['ttc_bound']} s", _ci(summary, "share_steps_ttc_under_bound")],
+        ["mean speed [m/s]", _ci(summary, "mean_speed", ".2f")],
+        ["hard-braking rate", _ci(summary, "hard_braking_rate")],
+        ["loop ADE [m]", _ci(summary, "loop_ade")],
+        ["predictor latency [ms/step]", f"{summary['latency_ms_mean']:.2f} (p95 {summary['latency_ms_p95']:.2f})"],
+    ]
 
 
 def register(app: typer.Typer) -> None:

@@ -179,9 +179,11 @@ class EgoAccelMixin:
         p[0] = [ego.position[0], -ego.position[1]]
         return resample_path(p, 0.0, 1.0, int(self.config["path_ahead"]) + 1)
 
-    def lookahead(self, steps: int) -> list[RoadUsers]:
-        """Snapshots after each of the next ``steps`` env steps of a deep copy, the ego holding its speed."""
-        memo: dict[int, Any] = {}
+    def lookahead(self, steps: int, ego_accel: np.ndarray | None = None) -> list[RoadUsers]:
+        """Snapshots after each of the next ``steps`` env steps of a deep copy, the ego driving
+        ``ego_accel`` ``[steps]`` [m/s^2] (holding its speed if ``None``)."""
+        # the road network and the renderer never change in a lookahead: share them
+        memo: dict[int, Any] = {id(self.road.network): self.road.network, id(getattr(self, "viewer", None)): None}
         sim = copy.deepcopy(self, memo)
         # tpsim's MixedVehicle copies keep pointing at the original road (cheap copies for
         # highway-env's own predictions): point them at the copy's road and road users
@@ -191,9 +193,9 @@ class EgoAccelMixin:
             passing = getattr(v, "_passing", None)
             if passing is not None:
                 v._passing = memo.get(id(passing), passing)
-        sim.vehicle.commanded_accel = 0.0
         out = []
-        for _ in range(steps):
+        for k in range(steps):
+            sim.vehicle.commanded_accel = 0.0 if ego_accel is None else float(ego_accel[k])
             sim.time += 1 / sim.config["policy_frequency"]
             sim._simulate(None)
             out.append(sim.road_users())
@@ -207,9 +209,22 @@ class HighwayPredictEnv(EgoAccelMixin, HwHighwayEnv):
 
 
 class IntersectionPredictEnv(EgoAccelMixin, HwIntersectionEnv):
-    """tpsim's hw-intersection scenario with an agent-driven ego (highway-env picks its exit)."""
+    """tpsim's hw-intersection scenario with an agent-driven ego (highway-env picks its exit).
 
-    EGO_SCENARIO = {"v_ref": 9.0, "v_max": 15.0, "episode_duration": 25.0}
+    With ``yield_to_ego`` (the default) the junction traffic yields to the ego in every conflict
+    highway-env's regulation detects (``tpsim.envs.yielding``); ``False`` gives highway-env's
+    own regulation, which never makes anyone yield to an agent-driven ego.
+    """
+
+    EGO_SCENARIO = {"v_ref": 9.0, "v_max": 15.0, "episode_duration": 25.0, "yield_to_ego": True}
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
+        out = super().reset(seed=seed, options=options)
+        if self.config["yield_to_ego"]:
+            from tpsim.envs.yielding import yield_to_ego
+
+            yield_to_ego(self.road, self.vehicle)
+        return out
 
     def _route_total(self) -> float:
         ego, net = self.vehicle, self.road.network

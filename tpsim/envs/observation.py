@@ -109,6 +109,7 @@ class PredictionObservation(gym.ObservationWrapper):
         self.last_users: RoadUsers | None = None
         self.last_prediction: Prediction | None = None
         self.last_ids: np.ndarray = np.zeros(0, dtype=np.int64)
+        self.last_scene_ids: np.ndarray = np.zeros(0, dtype=np.int64)  # rows of last_prediction
         bind = getattr(predictor, "bind", None)
         if callable(bind):
             bind(self.source, self.history)
@@ -116,6 +117,9 @@ class PredictionObservation(gym.ObservationWrapper):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         self.history.reset()
+        reseed = getattr(self.predictor, "reseed", None)
+        if callable(reseed) and seed is not None:
+            reseed(seed)  # a noisy predictor's noise depends on the episode, not on the order of episodes
         return super().reset(seed=seed, options=options)
 
     def observation(self, observation: Any) -> dict[str, np.ndarray]:
@@ -126,6 +130,7 @@ class PredictionObservation(gym.ObservationWrapper):
         prediction = self.predictor.predict(scene, self.pred)
         self.latencies.append(time.perf_counter() - t0)
         self.last_users, self.last_prediction, self.last_ids = users, prediction, ids
+        self.last_scene_ids = scene.object_id
         out = self._agents(users, ids, scene.object_id, prediction)
         base = self.env.observation_space
         if isinstance(base, spaces.Dict):

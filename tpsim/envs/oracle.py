@@ -1,11 +1,13 @@
 """``oracle``: the simulator's own future, as a predictor (an upper bound for the planners).
 
-The oracle asks the env to look ahead (``env.unwrapped.lookahead(pred)``): the SUMO env saves
-its state, runs the next ``pred`` env steps and restores it; the highway-env envs step a deep
-copy. In both the ego is assumed to **hold its current speed** over the lookahead, so the
-forecast is exact for the other road users only as far as they do not react to what the ego
-really does next (SUMO drivers brake for the ego, highway-env IDM vehicles follow it).
-Agents that leave the simulation during the lookahead keep their last seen position.
+The oracle asks the env to look ahead (``env.unwrapped.lookahead(pred, ego_accel)``): the SUMO
+env saves its state, runs the next ``pred`` env steps and restores it; the highway-env envs step
+a deep copy. The ego follows ``ego_accel`` there: the rest of the plan its planner last shared
+through ``set_ego_plan`` (``tpsim.planning.closed_loop.run_episode`` does this), so the other
+road users react to the motion the ego intends, as SUMO drivers brake for it and highway-env's
+IDM vehicles follow and yield to it. Without a shared plan the ego holds its speed (the
+forecast is then exact only where nobody reacts to what the ego really does). Agents that leave
+the simulation during the lookahead keep their last seen position.
 """
 
 from __future__ import annotations
@@ -27,6 +29,13 @@ class OraclePredictor(Predictor):
     def __init__(self) -> None:
         self._source: LookaheadSource | None = None
         self._history: History | None = None
+        self._plan: np.ndarray | None = None
+
+    def set_ego_plan(self, accels: np.ndarray) -> None:
+        """The ego's planned accelerations ``[P]`` [m/s^2] from now, one per env step; the next
+        forecast (made one step later) assumes the ego drives ``accels[1:]``, then holds the last."""
+        a = np.asarray(accels, dtype=np.float64).reshape(-1)
+        self._plan = a if a.size else None
 
     def bind(self, source: RoadUserSource, history: History) -> None:
         """Attach the env to look ahead in and the history that numbers its road users."""
@@ -39,7 +48,12 @@ class OraclePredictor(Predictor):
             raise TpsimError("oracle predictor is not bound to an env (wrap the env with PredictionObservation)")
         row = {int(i): r for r, i in enumerate(scene.object_id)}
         mean = np.full((scene.n_agents, pred, 2), np.nan)
-        for t, users in enumerate(self._source.lookahead(pred)):
+        plan = None
+        if self._plan is not None:
+            rest = self._plan[1:] if self._plan.size > 1 else self._plan
+            plan = np.concatenate([rest, np.full(max(pred - rest.size, 0), rest[-1])])[:pred]
+            self._plan = None  # a plan is used once: the next one comes with the next action
+        for t, users in enumerate(self._source.lookahead(pred, plan)):
             for j, key in enumerate(users.keys):
                 oid = self._history.object_id(key, allocate=False)
                 if oid is not None and oid in row:
@@ -56,9 +70,15 @@ class OraclePredictor(Predictor):
 
 
 def make_env_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
-    """``oracle``, ``none`` (agents static, i.e. ``still``) or any ``tpsim.models.make_predictor`` spec."""
+    """``oracle``, ``none`` (agents static, i.e. ``still``), ``<spec>+noise<sigma>`` (``spec``'s
+    means plus Gaussian noise of ``sigma`` metres) or any ``tpsim.models.make_predictor`` spec."""
     if spec == "oracle":
         return OraclePredictor()
+    from tpsim.models.noisy import NoisyPredictor, parse_noisy
     from tpsim.models.registry import make_predictor
+
+    noisy = parse_noisy(spec)
+    if noisy is not None:
+        return NoisyPredictor(make_env_predictor(noisy[0], obs, pred), noisy[1])
 
     return make_predictor("still" if spec == "none" else spec, obs, pred)

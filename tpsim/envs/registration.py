@@ -15,7 +15,7 @@ _ENTRY = {
     "tpsim/HighwayPredict-v0": "tpsim.envs.registration:make_highway",
     "tpsim/IntersectionPredict-v0": "tpsim.envs.registration:make_intersection",
 }
-_STEPS = {"tpsim/Crossroad-v0": 80, "tpsim/HighwayPredict-v0": 60, "tpsim/IntersectionPredict-v0": 50}
+_STEPS = {"tpsim/Crossroad-v0": 160, "tpsim/HighwayPredict-v0": 60, "tpsim/IntersectionPredict-v0": 50}
 
 
 def register_envs() -> None:

@@ -1,8 +1,9 @@
 """The protocol envs implement so the prediction wrapper can see every road user.
 
 An env exposes ``env.unwrapped.road_users() -> RoadUsers`` (everyone but the ego, plus the
-ego pose) and, where the simulator can look ahead, ``env.unwrapped.lookahead(steps)`` (the
-same snapshot for each of the next ``steps`` env steps, the ego holding its speed).
+ego pose) and, where the simulator can look ahead, ``env.unwrapped.lookahead(steps, ego_accel)``
+(the same snapshot for each of the next ``steps`` env steps, the ego driving the given
+accelerations, or holding its speed without them).
 Positions are box centres in metres in a right-handed world frame; headings are radians,
 counter-clockwise from +x, like ``tpsim.format.Tracks``.
 """
@@ -82,8 +83,9 @@ class RoadUserSource(Protocol):
 class LookaheadSource(Protocol):
     """Envs that can give the simulator's own future (for the ``oracle`` predictor)."""
 
-    def lookahead(self, steps: int) -> list[RoadUsers]:
-        """Snapshots after each of the next ``steps`` env steps, the ego holding its speed; state unchanged."""
+    def lookahead(self, steps: int, ego_accel: np.ndarray | None = None) -> list[RoadUsers]:
+        """Snapshots after each of the next ``steps`` env steps, the ego driving ``ego_accel``
+        ``[steps]`` [m/s^2] (holding its speed if ``None``); state unchanged."""
 
 
 def road_user_source(env: object) -> RoadUserSource:

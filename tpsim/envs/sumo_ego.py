@@ -46,7 +46,7 @@ class CrossroadConfig:
 
     network: str = "crossroad"  # sumo_nets/<name>.net.xml or a path
     density: float = 1.0  # multiplies every demand rate of tpsim.simulators.sumo.config.DemandConfig
-    duration: float = 40.0  # [s] time limit (truncation)
+    duration: float = 80.0  # [s] time limit (truncation): a 90 s signal cycle may hold the ego 45 s
     warmup: float = 40.0  # [s] simulated before the ego enters, so the junction is busy
     step_length: float = 0.1  # [s] SUMO step
     ego_speed: float = 8.0  # [m/s] speed at which the ego enters
@@ -123,6 +123,7 @@ class CrossroadEnv(gym.Env):
             "--collision.mingap-factor", "0", "--time-to-teleport", "-1",
             "--lateral-resolution", "0", "--pedestrian.model", scen.pedestrian_model,
             "--save-state.rng", "true", "--save-state.transportables", "true", "--begin", "0",
+            "--save-state.precision", "6",  # the oracle's save / load must not round positions to 1 cm
         ]
 
     def _start(self, seed: int) -> None:
@@ -241,6 +242,9 @@ class CrossroadEnv(gym.Env):
                 break
         else:
             raise TpsimError("Crossroad: the ego could not enter the network within 20 s")
+        # a state saved in the step the ego was inserted loads it frozen at its departure
+        # position (the oracle's lookahead saves and loads one at once): let it drive one step
+        libsumo.simulationStep()
         libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
         self._path = self._route_polyline()
@@ -419,8 +423,9 @@ class CrossroadEnv(gym.Env):
                 return float(dist)
         return float("inf")
 
-    def lookahead(self, steps: int) -> list[RoadUsers]:
-        """Snapshots after each of the next ``steps`` env steps with the ego holding its speed.
+    def lookahead(self, steps: int, ego_accel: np.ndarray | None = None) -> list[RoadUsers]:
+        """Snapshots after each of the next ``steps`` env steps with the ego driving ``ego_accel``
+        ``[steps]`` [m/s^2] (one per env step, applied as in ``step``), holding its speed if ``None``.
 
         The simulation state (with its random number generators) is saved, run forward and
         loaded back, so the episode continues exactly as if nothing had happened.
@@ -432,10 +437,12 @@ class CrossroadEnv(gym.Env):
         state = os.path.join(self._tmp or tempfile.gettempdir(), "lookahead.xml")
         libsumo.simulation.saveState(state)
         saved = (self._s, self._last_users)
-        v = libsumo.vehicle.getSpeed(EGO)
+        v = v_now = libsumo.vehicle.getSpeed(EGO)
         out: list[RoadUsers] = []
-        for _ in range(steps):
+        for k in range(steps):
+            a = 0.0 if ego_accel is None else float(ego_accel[k])
             for _ in range(self.substeps):
+                v = float(np.clip(v + a * self.config.step_length, 0.0, self.config.v_max))
                 if EGO in libsumo.vehicle.getIDList():
                     libsumo.vehicle.setSpeed(EGO, v)
                 libsumo.simulationStep()
@@ -443,10 +450,16 @@ class CrossroadEnv(gym.Env):
                 self._s = self._project(self._ego_centre()[0], self._s)
                 self._last_users = self.road_users()
             out.append(self._last_users)
+        # loadState leaves the vehicles that entered a junction during the lookahead registered
+        # on its internal lanes (SUMO 1.28), and real vehicles entering there later freeze:
+        # remove every vehicle and let one step deregister them before loading
+        for vid in libsumo.vehicle.getIDList():
+            libsumo.vehicle.remove(vid)
+        libsumo.simulationStep()
         libsumo.simulation.loadState(state)
         self._s, self._last_users = saved
         # TraCI overrides live outside the saved state: restore them
         libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
-        libsumo.vehicle.setSpeed(EGO, v)
+        libsumo.vehicle.setSpeed(EGO, v_now)
         return out

@@ -9,10 +9,12 @@ from typing import Any
 import numpy as np
 
 from tpsim.envs.road_users import RoadUsers
-from tpsim.format.tracks import CATEGORY_NAMES, category_of
+from tpsim.format.tracks import CATEGORY_NAMES, FRAME_DT, category_of
+from tpsim.planning.fault import Box, Verdict, classify
+from tpsim.planning.loop_ade import LoopADE
+from tpsim.planning.summary import HARD_BRAKE, TTC_CAP, summarize
 
-TTC_CAP = 10.0  # [s] a TTC above this (or none) counts as this in averages
-HARD_BRAKE = -3.0  # [m/s^2] commanded accelerations at or below this are hard braking
+__all__ = ["HARD_BRAKE", "TTC_CAP", "EpisodeLog", "collision_verdict", "evaluate", "run_episode", "summarize", "time_to_collision"]
 
 
 def _discs(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -48,7 +50,8 @@ def time_to_collision(users: RoadUsers) -> float:
 
 @dataclass
 class EpisodeLog:
-    """One episode: per-step TTC [s], speed [m/s], commanded acceleration [m/s^2], latency [s]."""
+    """One episode: per-step TTC [s], speed [m/s], commanded acceleration [m/s^2], latency [s];
+    the collision (class of the other party, nuPlan kind, ego at fault) and the loop ADE sums."""
 
     seed: int
     ttc: list[float] = field(default_factory=list)
@@ -57,10 +60,56 @@ class EpisodeLog:
     latency: list[float] = field(default_factory=list)
     collision: bool = False
     collision_type: int = -1
+    other_class: str = ""  # CATEGORY_NAMES entry or "other"; "" without a collision
+    collision_kind: str = ""  # tpsim.planning.fault.CollisionKind value
+    at_fault: bool = False
     arrived: bool = False
     progress: float = 0.0  # [m]
     route_length: float = 1.0  # [m]
     steps: int = 0
+    ade_total: float = 0.0  # [m] summed over ade_count predicted points
+    ade_count: int = 0
+
+
+def _other_party(users: RoadUsers, collision_type: int) -> int | None:
+    """Row of ``users`` the ego collided with: the nearest box (disc gap) of the reported class."""
+    if len(users) == 0:
+        return None
+    ac, ar = _discs(users.xy, users.heading, users.length, users.width)
+    ec, er = _discs(users.ego_xy[None], np.array([users.ego_heading]), np.array([users.ego_length]), np.array([users.ego_width]))
+    gap = (np.linalg.norm(ac[:, :, None, :] - ec[0][None, None], axis=-1) - ar[:, None, None] - er[0]).reshape(len(users), -1).min(axis=1)
+    if collision_type >= 1:
+        same = category_of(users.object_type) == category_of(np.array([collision_type]))[0]
+        if same.any():
+            gap = np.where(same, gap, np.inf)
+    return int(np.argmin(gap))
+
+
+def collision_verdict(before: RoadUsers, after: RoadUsers, collision_type: int, accel: float, dt: float) -> Verdict | None:
+    """nuPlan's verdict on the ego's collision logged in ``after`` (boxes at contact), with the
+    velocities of ``before`` (one step earlier; the ego's advanced by its commanded ``accel``)."""
+    j = _other_party(after, collision_type)
+    if j is None:
+        return None
+    v_ego = max(0.0, before.ego_speed + accel * dt)
+    ego = Box(after.ego_xy, after.ego_heading, after.ego_length, after.ego_width,
+              v_ego * np.array([np.cos(before.ego_heading), np.sin(before.ego_heading)]))
+    key = after.keys[j]
+    prev = {k: i for i, k in enumerate(before.keys)}.get(key)
+    vel = before.velocity[prev] if prev is not None else after.velocity[j]
+    other = Box(after.xy[j], float(after.heading[j]), float(after.length[j]), float(after.width[j]), vel)
+    return classify(ego, other)
+
+
+def _forecasts(wrapper: Any) -> dict[Any, np.ndarray]:
+    """Key -> ``[pred, 2]`` world-frame forecast of the agents the wrapper put into the observation."""
+    users, p = wrapper.last_users, wrapper.last_prediction
+    if users is None or p is None or len(users) == 0:
+        return {}
+    dist = np.linalg.norm(users.xy - users.ego_xy, axis=1)
+    sel = [j for j in np.argsort(dist, kind="stable") if dist[j] <= wrapper.radius][: wrapper.k]
+    rows = np.searchsorted(wrapper.last_scene_ids, wrapper.last_ids[sel]) if sel else []
+    return {users.keys[j]: p.mean[r] for j, r in zip(sel, rows, strict=True) if np.isfinite(p.mean[r]).all()}
 
 
 def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None) -> EpisodeLog:
@@ -68,21 +117,40 @@ def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None)
     obs, info = env.reset(seed=seed)
     wrapper = _prediction_wrapper(env)
     log = EpisodeLog(seed=seed, route_length=float(info["route_length"]))
+    ade = LoopADE(wrapper.pred)
+    ade.update(wrapper.last_users, _forecasts(wrapper))
+    reset_plan = getattr(planner, "reset", None)
+    if callable(reset_plan):
+        reset_plan()
     n = 0
     while max_steps is None or n < max_steps:
         action = planner.act(obs)
+        share = getattr(wrapper.predictor, "set_ego_plan", None)
+        if callable(share):  # a reactive oracle looks ahead with the ego following this plan
+            share(planner.planned_accels())
+        before = wrapper.last_users
         obs, _, terminated, truncated, info = env.step(action)
         users = wrapper.last_users
+        ade.update(users, _forecasts(wrapper))
         log.ttc.append(time_to_collision(users))
         log.speed.append(float(users.ego_speed))
         log.accel.append(float(info["accel"]))
         log.latency.append(float(wrapper.latencies[-1]))
         n += 1
+        if info["collision"] and not log.collision_kind:
+            verdict = collision_verdict(before, users, int(info["collision_type"]), float(info["accel"]), FRAME_DT)
+            if verdict is not None:
+                log.collision_kind, log.at_fault = verdict.kind.value, verdict.at_fault
         if terminated or truncated:
             break
     log.steps = n
     log.collision, log.collision_type = bool(info["collision"]), int(info["collision_type"])
+    if log.collision:
+        log.other_class = CATEGORY_NAMES[int(category_of(np.array([log.collision_type]))[0])] if log.collision_type >= 1 else "other"
+        if not log.collision_kind:  # no road user to judge against: count it as the ego's
+            log.collision_kind, log.at_fault = "unknown", True
     log.arrived, log.progress = bool(info["arrived"]), float(info["progress"])
+    log.ade_total, log.ade_count = ade.total, ade.count
     return log
 
 
@@ -95,37 +163,6 @@ def _prediction_wrapper(env: Any) -> Any:
             raise TypeError("env is not wrapped in PredictionObservation")
         e = e.env
     return e
-
-
-def summarize(logs: list[EpisodeLog], ttc_bound: float = 1.5) -> dict[str, Any]:
-    """Closed-loop metrics over episodes (rates are shares of episodes or of steps)."""
-    n = max(len(logs), 1)
-    ttc = np.concatenate([np.asarray(lg.ttc) for lg in logs]) if logs else np.zeros(0)
-    speeds = np.concatenate([np.asarray(lg.speed) for lg in logs]) if logs else np.zeros(0)
-    accel = np.concatenate([np.asarray(lg.accel) for lg in logs]) if logs else np.zeros(0)
-    lat = np.concatenate([np.asarray(lg.latency) for lg in logs]) if logs else np.zeros(0)
-    by_class = dict.fromkeys(CATEGORY_NAMES, 0.0)
-    for lg in logs:
-        if lg.collision:
-            name = CATEGORY_NAMES[int(category_of(lg.collision_type))] if lg.collision_type >= 1 else "other"
-            by_class[name] += 1.0 / n
-    per_ep_min = [min(min(lg.ttc, default=TTC_CAP), TTC_CAP) for lg in logs]
-    return {
-        "episodes": len(logs),
-        "steps": int(ttc.size),
-        "collision_rate": sum(lg.collision for lg in logs) / n,
-        "collision_rate_by_class": by_class,
-        "min_ttc": float(min(ttc.min(), TTC_CAP)) if ttc.size else TTC_CAP,
-        "mean_episode_min_ttc": float(np.mean(per_ep_min)) if per_ep_min else TTC_CAP,
-        "ttc_bound": ttc_bound,
-        "share_steps_ttc_under_bound": float((ttc < ttc_bound).mean()) if ttc.size else 0.0,
-        "route_completion": sum(lg.arrived for lg in logs) / n,
-        "mean_progress": float(np.mean([min(lg.progress / max(lg.route_length, 1e-6), 1.0) for lg in logs])) if logs else 0.0,
-        "mean_speed": float(speeds.mean()) if speeds.size else 0.0,
-        "hard_braking_rate": float((accel <= HARD_BRAKE).mean()) if accel.size else 0.0,
-        "latency_ms_mean": float(lat.mean() * 1e3) if lat.size else 0.0,
-        "latency_ms_p95": float(np.percentile(lat, 95) * 1e3) if lat.size else 0.0,
-    }
 
 
 def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density: float = 1.0,
@@ -166,5 +203,6 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
 
 def episode_dicts(logs: list[EpisodeLog]) -> list[dict[str, Any]]:
     """Per-episode outcomes (no per-step lists) for result files."""
-    keep = ("seed", "collision", "collision_type", "arrived", "progress", "route_length", "steps")
+    keep = ("seed", "collision", "collision_type", "other_class", "collision_kind", "at_fault", "arrived", "progress",
+            "route_length", "steps", "ade_total", "ade_count")
     return [{k: v for k, v in asdict(lg).items() if k in keep} for lg in logs]

@@ -28,28 +28,60 @@ class PlannerConfig:
 
     v_des: float = 11.0  # [m/s] cruising speed wanted
     k_speed: float = 0.8  # [1/s] gain from speed error to wanted acceleration
-    candidates: tuple[float, ...] = (A_MAX, 2.0, 1.0, 0.0, -1.0, -2.0, -3.0, -4.5, A_MIN)  # [m/s^2]
+    candidates: tuple[float, ...] = (A_MAX, 2.0, 1.0, 0.5, 0.0, -1.0, -2.0, -3.0, -4.5, A_MIN)  # [m/s^2]
     margins: dict[int, tuple[float, float]] = field(default_factory=_default_margins)
     stop_margin: float = 2.0  # [m] before a required stop (red light)
     dt: float = FRAME_DT  # [s] between predicted steps
+    fallback_brake: float = -5.0  # [m/s^2] the contingency: brake this hard after the first step
+    creep_accel: float = 1.0  # [m/s^2] the strongest first step accepted on the contingency alone
 
 
 class PredictiveSpeedPlanner:
-    """``act(obs) -> action`` for tpsim's ego envs (``Box([-1], [1])``); ``last_accel`` is the choice [m/s^2]."""
+    """``act(obs) -> action`` for tpsim's ego envs (``Box([-1], [1])``); ``last_accel`` is the choice [m/s^2].
+
+    Each step it scores acceleration profiles over the prediction horizon against every agent's
+    predicted future (class-specific margins around both boxes; agents whose centre is behind
+    the ego's rear are ignored: a follower is responsible for its own gap, as in nuPlan's
+    at-fault rule):
+
+    1. the largest constant acceleration up to the speed-tracking wish that stays clear;
+    2. else, gap acceptance by creeping: the largest first-step acceleration up to
+       ``creep_accel`` after which braking at ``fallback_brake`` still stays clear (the ego
+       edges forward while it can always stop short of a predicted conflict, which resolves
+       the deadlock of waiting for a gap that a stopped ego never sees);
+    3. else full braking.
+
+    ``planned_accels()`` is the profile chosen (``[P]`` m/s^2), which a reactive oracle uses to
+    predict the others given the ego's plan.
+    """
 
     def __init__(self, config: PlannerConfig | None = None) -> None:
         self.config = config or PlannerConfig()
         self.last_accel = 0.0
+        self._profile = np.zeros(0)
 
-    def rollout(self, obs: dict[str, np.ndarray], accel: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def reset(self) -> None:
+        """Forget the last plan (new episode)."""
+        self.last_accel, self._profile = 0.0, np.zeros(0)
+
+    def planned_accels(self) -> np.ndarray:
+        """``[P]`` [m/s^2] the profile behind the last action (empty before the first)."""
+        return self._profile.copy()
+
+    def rollout(self, obs: dict[str, np.ndarray], accel: float | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Ego centres ``[P, 2]``, headings ``[P]`` (ego frame) and distances driven ``[P]`` [m]
-        at the ``P`` predicted steps under constant ``accel`` (speed kept >= 0)."""
+        at the ``P`` predicted steps under ``accel`` (a constant or one value per step ``[P]``;
+        speed kept in ``[0, inf)``, the stop inside a step resolved exactly)."""
         pred = obs["pred_xy"].shape[1]
-        v0 = float(obs["ego"][0])
-        t = self.config.dt * np.arange(1, pred + 1)
-        t_stop = v0 / -accel if accel < 0 else np.inf
-        tt = np.minimum(t, t_stop)
-        s = v0 * tt + 0.5 * accel * tt**2
+        dt = self.config.dt
+        acc = np.broadcast_to(np.asarray(accel, dtype=np.float64), (pred,))
+        v, s_now, s = float(obs["ego"][0]), 0.0, np.zeros(pred)
+        for k in range(pred):
+            a = float(acc[k])
+            tau = dt if a >= 0 or v + a * dt >= 0 else v / -a
+            s_now += v * tau + 0.5 * a * tau**2
+            v = max(0.0, v + a * dt)
+            s[k] = s_now
         path = obs["ego_path"].astype(np.float64)
         seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
         arc = np.concatenate([[0.0], np.cumsum(seg)])
@@ -58,7 +90,7 @@ class PredictiveSpeedPlanner:
         d = path[i + 1] - path[i]
         return np.stack([x, y], axis=1), np.arctan2(d[:, 1], d[:, 0]), s
 
-    def first_conflict(self, obs: dict[str, np.ndarray], accel: float) -> float:
+    def first_conflict(self, obs: dict[str, np.ndarray], accel: float | np.ndarray) -> float:
         """Time [s] of the first predicted step where the ego under ``accel`` breaks a margin (inf if none)."""
         c = self.config
         pos, head, s = self.rollout(obs, accel)
@@ -78,19 +110,28 @@ class PredictiveSpeedPlanner:
             ch, sh = np.cos(head)[None], np.sin(head)[None]
             lon = ch * d[..., 0] + sh * d[..., 1]
             lat = -sh * d[..., 0] + ch * d[..., 1]
-            hit |= ((np.abs(lon) < length / 2 + r[:, None] + m[:, :1]) & (np.abs(lat) < width / 2 + r[:, None] + m[:, 1:])).any(axis=0)
+            near = (np.abs(lon) < length / 2 + r[:, None] + m[:, :1]) & (np.abs(lat) < width / 2 + r[:, None] + m[:, 1:])
+            hit |= (near & (lon > -length / 2)).any(axis=0)
         return float(times[hit][0]) if hit.any() else float("inf")
 
     def plan(self, obs: dict[str, np.ndarray]) -> float:
-        """The acceleration [m/s^2]: the largest candidate up to the speed-tracking wish that is
-        conflict-free over the horizon; else the conflict-free one closest below; else full braking."""
+        """The acceleration [m/s^2] of the first step of the chosen profile (see the class doc)."""
         c = self.config
+        pred = obs["pred_xy"].shape[1]
         v = float(obs["ego"][0])
-        wish = float(np.clip(c.k_speed * (c.v_des - v) / c.dt * c.dt, A_MIN, A_MAX))
+        wish = float(np.clip(c.k_speed * (c.v_des - v), A_MIN, A_MAX))
         cands = sorted({min(a, wish) if a > wish else a for a in c.candidates}, reverse=True)
         for a in cands:
             if a <= wish + 1e-9 and self.first_conflict(obs, a) == float("inf"):
+                self._profile = np.full(pred, a)
                 return a
+        for a in cands:
+            if a <= min(wish, c.creep_accel) + 1e-9 and a > c.fallback_brake:
+                profile = np.concatenate([[a], np.full(pred - 1, c.fallback_brake)])
+                if self.first_conflict(obs, profile) == float("inf"):
+                    self._profile = profile
+                    return a
+        self._profile = np.full(pred, A_MIN)
         return A_MIN
 
     def act(self, obs: dict[str, np.ndarray]) -> np.ndarray:
