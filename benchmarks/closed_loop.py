@@ -1,11 +1,16 @@
-"""Closed-loop comparison of the predictive speed planner fed by none / CV / TP / oracle predictions.
+"""The prediction-quality ladder in closed loop: the predictive planner fed by oracle, TP, Kalman, CV,
+CV with 0.5 m / 1 m position noise and no prediction, on the same seeds.
 
-Command (writes results/closed_loop.md and .json):
+Commands (each cell lands in results/closed_loop/cells/ as soon as it is done, so a run can be
+split; ``--report`` assembles results/closed_loop.md, .json and the figure from the cells):
 
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop
+    nice -n 10 .venv/bin/python -m benchmarks.closed_loop --env tpsim/Crossroad-v0 --density 1 --episodes 100
+    nice -n 10 .venv/bin/python -m benchmarks.closed_loop --report
 
-Baseline in the same run: ``none`` (agents assumed static); the ratio column is each
-predictor's collision rate over the baseline's. Sizes are set below and written into the results.
+Baseline in the same run: ``none`` (agents assumed static). Differences to it are paired over
+the same seeds: a percentile bootstrap (2000 resamples, seeded) of the mean per-episode
+difference; "significant" means its 95 % interval excludes 0. Rates carry Wilson intervals,
+means bootstrap intervals (tpsim.planning.summary).
 """
 
 from __future__ import annotations
@@ -14,81 +19,170 @@ import argparse
 import json
 import os
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 from tpsim.errors import TpsimError
 
-# (env id, densities, episodes, max steps per episode)
-RUNS = (
-    ("tpsim/Crossroad-v0", (1.0, 2.0), 24, 80),
-    ("tpsim/IntersectionPredict-v0", (1.0, 2.0), 12, 40),
-)
-PREDICTORS = ("none", "cv", "trafficpredict", "oracle")
+LADDER = ("oracle", "trafficpredict", "kalman", "cv", "cv+noise0.5", "cv+noise1", "none")
+CELLS = Path("results/closed_loop/cells")
 COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.closed_loop"
 
 
-def _available(predictor: str) -> str | None:
-    """``None`` if the predictor can be made, else why not."""
-    if predictor in ("none", "oracle"):
-        return None
-    from tpsim.models.registry import make_predictor
+def _cell_path(root: Path, env: str, density: float, predictor: str) -> Path:
+    return root / f"{env.split('/')[-1]}_d{density:g}_{predictor.replace('+', '_')}.json"
 
-    try:
-        make_predictor(predictor, 4, 6)
-    except TpsimError as exc:
-        return str(exc)
-    return None
+
+def run_cells(env: str, density: float, episodes: int, predictors: tuple[str, ...], root: Path) -> None:
+    """Evaluate every predictor on seeds ``0 .. episodes-1`` and write one cell file each."""
+    from tpsim.format.io import write_atomic
+    from tpsim.planning.closed_loop import episode_dicts, evaluate
+
+    root.mkdir(parents=True, exist_ok=True)
+    for p in predictors:
+        try:
+            summary, logs = evaluate(env, p, episodes, seed=0, density=density)
+        except TpsimError as exc:
+            print(f"{p}: not run ({exc})", flush=True)
+            continue
+        eps = episode_dicts(logs)
+        for e, lg in zip(eps, logs, strict=True):
+            e["min_ttc"] = float(min(min(lg.ttc, default=10.0), 10.0))
+        cell = {**summary, "episodes_detail": eps, "cpu_count": os.cpu_count()}
+        write_atomic(_cell_path(root, env, density, p), (json.dumps(cell, indent=1, sort_keys=True) + "\n").encode())
+        print(f"{env} d{density:g} {p}: at fault {summary['at_fault_collision_rate']:.3f} "
+              f"any {summary['collision_rate']:.3f} completion {summary['route_completion']:.2f} "
+              f"ADE {summary['loop_ade']:.2f} ({summary['wall_s']:.0f} s)", flush=True)
+
+
+def _per_episode(cell: dict[str, Any], key: str) -> np.ndarray:
+    e = cell["episodes_detail"]
+    if key == "progress":
+        return np.array([min(x["progress"] / max(x["route_length"], 1e-6), 1.0) for x in e])
+    if key == "at_fault":
+        return np.array([float(x["collision"] and x["at_fault"]) for x in e])
+    return np.array([float(x[key]) for x in e])
+
+
+def paired_difference(a: np.ndarray, b: np.ndarray, rng: np.random.Generator, resamples: int = 2000) -> tuple[float, float, float]:
+    """Mean of ``a - b`` over paired episodes and its 95 % percentile-bootstrap interval."""
+    d = a - b
+    idx = rng.integers(0, d.size, size=(resamples, d.size))
+    means = d[idx].mean(axis=1)
+    return float(d.mean()), float(np.quantile(means, 0.025)), float(np.quantile(means, 0.975))
+
+
+def _fmt(c: dict[str, Any], name: str, f: str = ".3f") -> str:
+    lo, hi = c[f"{name}_ci95"]
+    return f"{c[name]:{f}} [{lo:{f}}, {hi:{f}}]"
+
+
+def figure(groups: dict[tuple[str, float], dict[str, dict]], path: Path) -> None:
+    """At-fault collision rate, mean episode min TTC and progress vs loop ADE, one point per predictor."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = (("at_fault_collision_rate", "at-fault collision rate"), ("mean_episode_min_ttc", "mean episode min TTC [s]"),
+              ("mean_progress", "route progress"))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    markers = dict(zip(LADDER, "o*sDv^x", strict=True))
+    for gi, ((env, dens), cells) in enumerate(sorted(groups.items())):
+        colour = f"C{gi}"
+        for ax, (key, label) in zip(axes, panels, strict=True):
+            for p, c in cells.items():
+                x, (xlo, xhi) = c["loop_ade"], c["loop_ade_ci95"]
+                y, (ylo, yhi) = c[key], c[f"{key}_ci95"]
+                ax.errorbar([x], [y], xerr=[[x - xlo], [xhi - x]], yerr=[[y - ylo], [yhi - y]], color=colour,
+                            marker=markers.get(p, "o"), capsize=3, ls="none",
+                            label=f"{env.split('/')[-1]} d{dens:g} {p}" if key == panels[0][0] else None)
+            ax.set_xlabel("loop ADE of the predictions seen [m]")
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+    fig.legend(loc="center right", fontsize=7)
+    fig.tight_layout(rect=(0, 0, 0.83, 1))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def report(root: Path, out: Path) -> None:
+    """results/closed_loop.md, .json and closed_loop_ladder.png from the cell files under ``root``."""
+    from tpsim.format.io import write_atomic
+
+    groups: dict[tuple[str, float], dict[str, dict]] = {}
+    for f in sorted(root.glob("*.json")):
+        c = json.loads(f.read_text())
+        groups.setdefault((c["env"], float(c["density"])), {})[c["predictor"]] = c
+    if not groups:
+        raise TpsimError(f"no cells under {root}: run the benchmark first")
+    for g in groups.values():
+        order = {p: i for i, p in enumerate(LADDER)}
+        items = sorted(g.items(), key=lambda kv: order.get(kv[0], 99))
+        g.clear()
+        g.update(items)
+    fig_path = out / "closed_loop_ladder.png"
+    figure(groups, fig_path)
+    rng = np.random.default_rng(0)
+    lines = [f"<!-- produced by: {COMMAND} --env ENV --density D --episodes N (per cell), then {COMMAND} --report -->",
+             "# Closed loop: the prediction-quality ladder", "",
+             "The predictive speed planner (`tpsim.planning.predictive`: constant-acceleration candidates, then gap "
+             "acceptance by creeping with a braking contingency) fed by each predictor, on the same seeds (0 .. N-1) "
+             "of each env and density. Collisions are attributed after nuPlan's at-fault rules (`tpsim.planning.fault`). "
+             "Rates: Wilson 95 % intervals over episodes (step shares over steps); means: bootstrap 95 % intervals over "
+             "episodes. Loop ADE: the predictions of the agents in the planner's observation, scored against what "
+             "those agents then did (every predicted point whose agent was still there). Latency is wall time on "
+             f"{os.cpu_count()} shared CPU cores and varies between runs; everything else is determined by the seeds.", "",
+             f"![ladder]({fig_path.name})", ""]
+    payload: dict[str, Any] = {"command": COMMAND, "cells": []}
+    for (env, dens), cells in sorted(groups.items()):
+        n = {c["episodes"] for c in cells.values()}
+        lines += [f"## {env}, density {dens:g} ({', '.join(map(str, sorted(n)))} episodes per predictor)", "",
+                  "| predictor | at-fault collisions | any collision | at fault: veh / ped / bic | route completion | progress "
+                  "| mean ep. min TTC [s] | loop ADE [m] | hard braking | latency [ms] |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for p, c in cells.items():
+            af = c["at_fault_rate_by_class"]
+            lines.append(f"| {p} | {_fmt(c, 'at_fault_collision_rate')} | {_fmt(c, 'collision_rate')} | "
+                         f"{af['vehicle']:.3f} / {af['pedestrian']:.3f} / {af['bicycle']:.3f} | {_fmt(c, 'route_completion', '.2f')} | "
+                         f"{_fmt(c, 'mean_progress', '.2f')} | {_fmt(c, 'mean_episode_min_ttc', '.2f')} | "
+                         f"{_fmt(c, 'loop_ade', '.2f')} | {c['hard_braking_rate']:.3f} | {c['latency_ms_mean']:.1f} |")
+            payload["cells"].append({k: v for k, v in c.items() if k != "episodes_detail"})
+        base = cells.get("none")
+        if base is not None:
+            lines += ["", "Paired differences to `none` on the same seeds (mean [95 % bootstrap interval]; **bold**: "
+                      "the interval excludes 0):", "", "| predictor | at-fault collision | progress | episode min TTC [s] |",
+                      "|---|---|---|---|"]
+            for p, c in cells.items():
+                if p == "none" or c["episodes"] != base["episodes"]:
+                    continue
+                row = []
+                for key in ("at_fault", "progress", "min_ttc"):
+                    m, lo, hi = paired_difference(_per_episode(c, key), _per_episode(base, key), rng)
+                    s = f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]"
+                    row.append(f"**{s}**" if lo > 0 or hi < 0 else s)
+                lines.append(f"| {p} | " + " | ".join(row) + " |")
+        lines.append("")
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
+    write_atomic(out / "closed_loop.json", (json.dumps(payload, indent=1, sort_keys=True) + "\n").encode())
+    print(f"wrote {out / 'closed_loop.md'}, {out / 'closed_loop.json'} and {fig_path}")
 
 
 def main(argv: list[str] | None = None) -> int:
-    from tpsim.format.io import write_atomic
-    from tpsim.planning.closed_loop import evaluate
-
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--env", default="tpsim/Crossroad-v0")
+    ap.add_argument("--density", type=float, default=1.0)
+    ap.add_argument("--episodes", type=int, default=100)
+    ap.add_argument("--predictor", action="append", help=f"predictors to run (default: {', '.join(LADDER)})")
+    ap.add_argument("--cells", type=Path, default=CELLS)
     ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--scale", type=float, default=1.0, help="multiply every episode count (smoke runs)")
+    ap.add_argument("--report", action="store_true", help="only assemble the report from the cells")
     args = ap.parse_args(argv)
-    rows, missing = [], {}
-    for p in PREDICTORS:
-        why = _available(p)
-        if why:
-            missing[p] = why
-    for env_id, densities, episodes, steps in RUNS:
-        n = max(1, round(episodes * args.scale))
-        for density in densities:
-            for p in PREDICTORS:
-                if p in missing:
-                    continue
-                summary, _ = evaluate(env_id, p, n, seed=0, density=density, max_steps=steps)
-                rows.append(summary)
-                print(f"{env_id} density {density} {p}: collisions {summary['collision_rate']:.3f} "
-                      f"min TTC {summary['min_ttc']:.2f} s ({summary['wall_s']:.0f} s)", flush=True)
-    base = {(r["env"], r["density"]): r for r in rows if r["predictor"] == "none"}
-    lines = [f"<!-- produced by: {COMMAND} -->", "# Closed loop: predictive speed planner with none / CV / TP / oracle", "",
-             "Sizes: " + "; ".join(f"{e}: densities {', '.join(map(str, d))}, {round(n * args.scale)} episodes "
-                                   f"(seeds 0..{round(n * args.scale) - 1}) of at most {s} steps (0.5 s)" for e, d, n, s in RUNS),
-             f"on {os.cpu_count()} shared CPU cores. Baseline: `none` (agents static); ratio = collision rate / baseline's.",
-             "TTC: constant-velocity time until the ego's and an agent's discs touch; TTC < 1.5 s share is over steps.",
-             "Latency: wall time of the predictor per env step (varies between runs; everything else is seeded).", ""]
-    for p, why in missing.items():
-        lines.append(f"- **{p}: not run** ({why})")
-    lines += ["", "| env | density | predictor | collision rate | ratio | veh / ped / bic | min TTC [s] | mean ep. min TTC [s] "
-              "| steps TTC<1.5 s | route completion | progress | mean speed [m/s] | hard braking | latency [ms] |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        b = base.get((r["env"], r["density"]))
-        ratio = "-" if not b or b["collision_rate"] == 0 else f"{r['collision_rate'] / b['collision_rate']:.2f}"
-        c = r["collision_rate_by_class"]
-        lines.append(
-            f"| {r['env']} | {r['density']} | {r['predictor']} | {r['collision_rate']:.3f} | {ratio} | "
-            f"{c['vehicle']:.2f} / {c['pedestrian']:.2f} / {c['bicycle']:.2f} | {r['min_ttc']:.2f} | "
-            f"{r['mean_episode_min_ttc']:.2f} | {r['share_steps_ttc_under_bound']:.3f} | {r['route_completion']:.2f} | "
-            f"{r['mean_progress']:.2f} | {r['mean_speed']:.2f} | {r['hard_braking_rate']:.3f} | {r['latency_ms_mean']:.2f} |")
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
-    payload = {"command": COMMAND, "runs": [list(r[:1]) + [list(r[1]), r[2], r[3]] for r in RUNS], "scale": args.scale,
-               "missing": missing, "results": rows}
-    write_atomic(args.out / "closed_loop.json", (json.dumps(payload, indent=2, sort_keys=True) + "\n").encode())
-    print(f"wrote {args.out / 'closed_loop.md'} and {args.out / 'closed_loop.json'}")
+    if not args.report:
+        run_cells(args.env, args.density, args.episodes, tuple(args.predictor or LADDER), args.cells)
+    report(args.cells, args.out)
     return 0
 
 

@@ -438,6 +438,9 @@ class CrossroadEnv(gym.Env):
         libsumo.simulation.saveState(state)
         saved = (self._s, self._last_users)
         v = v_now = libsumo.vehicle.getSpeed(EGO)
+        # the real run continues from the loaded state, which lacks what SUMO does not save (the
+        # vehicles' junction entry times, eclipse-sumo/sumo#18248): start the lookahead from it too
+        self._load_state(state, v_now)
         out: list[RoadUsers] = []
         for k in range(steps):
             a = 0.0 if ego_accel is None else float(ego_accel[k])
@@ -456,10 +459,15 @@ class CrossroadEnv(gym.Env):
         for vid in libsumo.vehicle.getIDList():
             libsumo.vehicle.remove(vid)
         libsumo.simulationStep()
-        libsumo.simulation.loadState(state)
+        self._load_state(state, v_now)
         self._s, self._last_users = saved
-        # TraCI overrides live outside the saved state: restore them
+        return out
+
+    def _load_state(self, state: str, ego_speed: float) -> None:
+        """Load a saved state and restore the ego's TraCI overrides (they live outside it)."""
+        import libsumo
+
+        libsumo.simulation.loadState(state)
         libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
-        libsumo.vehicle.setSpeed(EGO, v_now)
-        return out
+        libsumo.vehicle.setSpeed(EGO, ego_speed)

@@ -34,6 +34,7 @@ class PlannerConfig:
     dt: float = FRAME_DT  # [s] between predicted steps
     fallback_brake: float = -5.0  # [m/s^2] the contingency: brake this hard after the first step
     creep_accel: float = 1.0  # [m/s^2] the strongest first step accepted on the contingency alone
+    full_margin_speed: float = 5.0  # [m/s] margins are full from this ego speed, half at standstill
 
 
 class PredictiveSpeedPlanner:
@@ -103,14 +104,24 @@ class PredictiveSpeedPlanner:
         if valid.any():
             cls = obs["agent_class"][valid].argmax(axis=1)
             size = obs["agent_size"][valid].astype(np.float64)
-            r = 0.5 * (size[:, 0] + size[:, 1]) / 2  # agent half-extent, orientation unknown
-            m = np.array([c.margins[int(k)] for k in cls])  # [n, 2]
+            # margins shrink to half at walking pace, so a creeping ego can pass close to a stopped car
+            v_step = np.diff(np.concatenate([[0.0], s])) / c.dt  # [P] [m/s]
+            scale = 0.5 + 0.5 * np.minimum(v_step / c.full_margin_speed, 1.0)
+            m = np.array([c.margins[int(k)] for k in cls])[:, :, None] * scale[None, None]  # [n, 2, P]
             fut = obs["pred_xy"][valid].astype(np.float64)  # [n, P, 2]
             d = fut - pos[None]
             ch, sh = np.cos(head)[None], np.sin(head)[None]
             lon = ch * d[..., 0] + sh * d[..., 1]
             lat = -sh * d[..., 0] + ch * d[..., 1]
-            near = (np.abs(lon) < length / 2 + r[:, None] + m[:, :1]) & (np.abs(lat) < width / 2 + r[:, None] + m[:, 1:])
+            # separating-axis test of the ego's box grown by the margins against the agent's box
+            # (held at its current heading) on the four box axes
+            rel = obs["agent_heading"][valid].astype(np.float64)[:, None] - head[None]  # [n, P]
+            cr, sr = np.abs(np.cos(rel)), np.abs(np.sin(rel))
+            a1, a2 = length / 2 + m[:, 0], width / 2 + m[:, 1]
+            b1, b2 = size[:, :1] / 2, size[:, 1:] / 2
+            near = ((np.abs(lon) < a1 + b1 * cr + b2 * sr) & (np.abs(lat) < a2 + b1 * sr + b2 * cr)
+                    & (np.abs(lon * np.cos(rel) + lat * np.sin(rel)) < a1 * cr + a2 * sr + b1)
+                    & (np.abs(-lon * np.sin(rel) + lat * np.cos(rel)) < a1 * sr + a2 * cr + b2))
             hit |= (near & (lon > -length / 2)).any(axis=0)
         return float(times[hit][0]) if hit.any() else float("inf")
 
