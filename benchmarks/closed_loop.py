@@ -56,8 +56,8 @@ def run_cells(env: str, density: float, episodes: int, predictors: tuple[str, ..
               f"ADE {summary['loop_ade']:.2f} ({summary['wall_s']:.0f} s)", flush=True)
 
 
-def _per_episode(cell: dict[str, Any], key: str) -> np.ndarray:
-    e = cell["episodes_detail"]
+def _per_episode(cell: dict[str, Any], key: str, seeds: set[int] | None = None) -> np.ndarray:
+    e = [x for x in cell["episodes_detail"] if seeds is None or x["seed"] in seeds]
     if key == "progress":
         return np.array([min(x["progress"] / max(x["route_length"], 1e-6), 1.0) for x in e])
     if key == "at_fault":
@@ -98,6 +98,7 @@ def figure(groups: dict[tuple[str, float], dict[str, dict]], path: Path) -> None
                 ax.errorbar([x], [y], xerr=[[x - xlo], [xhi - x]], yerr=[[y - ylo], [yhi - y]], color=colour,
                             marker=markers.get(p, "o"), capsize=3, ls="none",
                             label=f"{env.split('/')[-1]} d{dens:g} {p}" if key == panels[0][0] else None)
+                ax.annotate(p, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7, color=colour)
             ax.set_xlabel("loop ADE of the predictions seen [m]")
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
@@ -151,18 +152,20 @@ def report(root: Path, out: Path) -> None:
             payload["cells"].append({k: v for k, v in c.items() if k != "episodes_detail"})
         base = cells.get("none")
         if base is not None:
-            lines += ["", "Paired differences to `none` on the same seeds (mean [95 % bootstrap interval]; **bold**: "
-                      "the interval excludes 0):", "", "| predictor | at-fault collision | progress | episode min TTC [s] |",
-                      "|---|---|---|---|"]
+            lines += ["", "Paired differences to `none` on the seeds both ran (mean [95 % bootstrap interval]; **bold**: "
+                      "the interval excludes 0):", "", "| predictor | seeds | at-fault collision | progress | episode min TTC [s] |",
+                      "|---|---|---|---|---|"]
+            base_seeds = {x["seed"] for x in base["episodes_detail"]}
             for p, c in cells.items():
-                if p == "none" or c["episodes"] != base["episodes"]:
+                common = base_seeds & {x["seed"] for x in c["episodes_detail"]}
+                if p == "none" or not common:
                     continue
                 row = []
                 for key in ("at_fault", "progress", "min_ttc"):
-                    m, lo, hi = paired_difference(_per_episode(c, key), _per_episode(base, key), rng)
+                    m, lo, hi = paired_difference(_per_episode(c, key, common), _per_episode(base, key, common), rng)
                     s = f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]"
                     row.append(f"**{s}**" if lo > 0 or hi < 0 else s)
-                lines.append(f"| {p} | " + " | ".join(row) + " |")
+                lines.append(f"| {p} | {len(common)} | " + " | ".join(row) + " |")
         lines.append("")
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())

@@ -380,6 +380,8 @@ class CrossroadEnv(gym.Env):
 
         from tpsim.simulators.sumo.convert import sumo_to_centre
 
+        if self._last_users is not None and self._last_users.time == float(libsumo.simulation.getTime()):
+            return self._last_users  # step() just read this instant (the prediction wrapper asks again)
         if EGO not in libsumo.vehicle.getIDList():
             if self._last_users is None:
                 raise TpsimError("Crossroad: no ego in the simulation")
