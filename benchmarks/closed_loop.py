@@ -24,6 +24,8 @@ from typing import Any
 import numpy as np
 
 from tpsim.errors import TpsimError
+from tpsim.metrics.intervals import bootstrap_ratio
+from tpsim.planning.summary import BOOTSTRAP_SEED
 
 LADDER = ("oracle", "trafficpredict", "kalman", "cv", "cv+noise0.5", "cv+noise1", "none")
 CELLS = Path("results/closed_loop/cells")
@@ -95,7 +97,7 @@ def figure(groups: dict[tuple[str, float], dict[str, dict]], path: Path) -> None
             for p, c in cells.items():
                 x, (xlo, xhi) = c["loop_ade"], c["loop_ade_ci95"]
                 y, (ylo, yhi) = c[key], c[f"{key}_ci95"]
-                ax.errorbar([x], [y], xerr=[[x - xlo], [xhi - x]], yerr=[[y - ylo], [yhi - y]], color=colour,
+                ax.errorbar([x], [y], xerr=[[max(x - xlo, 0)], [max(xhi - x, 0)]], yerr=[[max(y - ylo, 0)], [max(yhi - y, 0)]], color=colour,
                             marker=markers.get(p, "o"), capsize=3, ls="none",
                             label=f"{env.split('/')[-1]} d{dens:g} {p}" if key == panels[0][0] else None)
                 ax.annotate(p, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7, color=colour)
@@ -116,6 +118,10 @@ def report(root: Path, out: Path) -> None:
     groups: dict[tuple[str, float], dict[str, dict]] = {}
     for f in sorted(root.glob("*.json")):
         c = json.loads(f.read_text())
+        # the pooled ADE's interval from the episodes (cells written before summary.py bootstrapped the ratio)
+        e = c["episodes_detail"]
+        c["loop_ade_ci95"] = list(bootstrap_ratio(np.array([x["ade_total"] for x in e]), np.array([x["ade_count"] for x in e]),
+                                                  np.random.default_rng(BOOTSTRAP_SEED)))
         groups.setdefault((c["env"], float(c["density"])), {})[c["predictor"]] = c
     if not groups:
         raise TpsimError(f"no cells under {root}: run the benchmark first")

@@ -28,3 +28,12 @@ def test_bootstrap_is_seeded_and_covers_the_mean():
 def test_overlap():
     assert intervals_overlap((0.0, 0.1), (0.05, 0.2))
     assert not intervals_overlap((0.0, 0.1), (0.11, 0.2))
+
+
+def test_bootstrap_ratio_brackets_the_pooled_ratio():
+    from tpsim.metrics.intervals import bootstrap_ratio
+
+    rng = np.random.default_rng(2)
+    num, den = rng.uniform(0, 10, 50) * np.arange(1, 51), np.arange(1, 51).astype(float)
+    lo, hi = bootstrap_ratio(num, den, np.random.default_rng(0))
+    assert lo <= num.sum() / den.sum() <= hi

@@ -36,6 +36,21 @@ def bootstrap_mean(values: np.ndarray, rng: np.random.Generator, resamples: int 
     return (float(np.quantile(means, a)), float(np.quantile(means, 1.0 - a)))
 
 
+def bootstrap_ratio(num: np.ndarray, den: np.ndarray, rng: np.random.Generator, resamples: int = 2000,
+                    level: float = 0.95) -> tuple[float, float]:
+    """Percentile bootstrap interval of ``sum(num) / sum(den)`` over units ``[n]`` (e.g. the
+    pooled error of episodes with ``den`` points each), resampling units with replacement."""
+    a, b = np.asarray(num, dtype=np.float64).reshape(-1), np.asarray(den, dtype=np.float64).reshape(-1)
+    keep = b > 0
+    a, b = a[keep], b[keep]
+    if a.size == 0:
+        return (float("nan"), float("nan"))
+    idx = rng.integers(0, a.size, size=(resamples, a.size))
+    ratios = a[idx].sum(axis=1) / b[idx].sum(axis=1)
+    q = (1.0 - level) / 2
+    return (float(np.quantile(ratios, q)), float(np.quantile(ratios, 1.0 - q)))
+
+
 def intervals_overlap(a: tuple[float, float], b: tuple[float, float]) -> bool:
     """Whether two ``(low, high)`` intervals share a point."""
     return a[0] <= b[1] and b[0] <= a[1]

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.format.tracks import CATEGORY_NAMES
-from tpsim.metrics.intervals import bootstrap_mean, wilson
+from tpsim.metrics.intervals import bootstrap_mean, bootstrap_ratio, wilson
 
 TTC_CAP = 10.0  # [s] a TTC above this (or none) counts as this in averages
 HARD_BRAKE = -3.0  # [m/s^2] commanded accelerations at or below this are hard braking
@@ -35,8 +35,8 @@ def summarize(logs: list[Any], ttc_bound: float = 1.5) -> dict[str, Any]:
     """Metrics of ``EpisodeLog``s. Episode rates (collision, at-fault collision, per class of the
     other party, route completion) have Wilson intervals over episodes; step shares (TTC under
     ``ttc_bound``, hard braking) Wilson intervals over steps, which treat steps as independent and
-    are therefore too narrow; means (progress, episode minimum TTC, speed, loop ADE) bootstrap
-    intervals over episodes."""
+    are therefore too narrow; means (progress, episode minimum TTC, speed) bootstrap intervals over episodes, the
+    pooled loop ADE a bootstrap of its ratio over episodes."""
     rng = np.random.default_rng(BOOTSTRAP_SEED)
     n = len(logs)
     ttc, accel, lat = (_steps(logs, name) for name in ("ttc", "accel", "latency"))
@@ -63,7 +63,7 @@ def summarize(logs: list[Any], ttc_bound: float = 1.5) -> dict[str, Any]:
     ade_total, ade_count = sum(lg.ade_total for lg in logs), sum(lg.ade_count for lg in logs)
     out["loop_ade"] = ade_total / ade_count if ade_count else float("nan")
     out["loop_ade_points"] = int(ade_count)
-    out["loop_ade_ci95"] = list(bootstrap_mean(np.array([lg.ade_total / lg.ade_count for lg in logs if lg.ade_count]), rng))
+    out["loop_ade_ci95"] = list(bootstrap_ratio(np.array([lg.ade_total for lg in logs]), np.array([lg.ade_count for lg in logs]), rng))
     out["latency_ms_mean"] = float(lat.mean() * 1e3) if lat.size else 0.0
     out["latency_ms_p95"] = float(np.percentile(lat, 95) * 1e3) if lat.size else 0.0
     return out
