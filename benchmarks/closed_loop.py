@@ -189,6 +189,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--report", action="store_true", help="only assemble the report from the cells")
     args = ap.parse_args(argv)
+    import torch
+
+    torch.set_num_threads(1)  # TP in the loop on one thread (extra threads only spin on a shared machine)
     if not args.report:
         run_cells(args.env, args.density, args.episodes, tuple(args.predictor or LADDER), args.cells)
     report(args.cells, args.out)
