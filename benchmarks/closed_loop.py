@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.errors import TpsimError
-from tpsim.metrics.intervals import bootstrap_ratio
+from tpsim.metrics.intervals import bootstrap_ratio, intervals_overlap
 from tpsim.planning.summary import BOOTSTRAP_SEED
 
 LADDER = ("oracle", "trafficpredict", "kalman", "cv", "cv+noise0.5", "cv+noise1", "none")
@@ -111,6 +111,29 @@ def figure(groups: dict[tuple[str, float], dict[str, dict]], path: Path) -> None
     plt.close(fig)
 
 
+def paired_table(cells: dict[str, dict], ref: str, rng: np.random.Generator) -> list[str]:
+    """Markdown lines: every predictor's paired differences to ``ref`` on the seeds both ran."""
+    base = cells[ref]
+    lines = ["", f"Paired differences to `{ref}` on the seeds both ran (mean [95 % bootstrap interval]; **bold**: "
+             "the interval excludes 0):", "", "| predictor | seeds | at-fault collision | progress | episode min TTC [s] |",
+             "|---|---|---|---|---|"]
+    base_seeds = {x["seed"] for x in base["episodes_detail"]}
+    significant: list[str] = []
+    for p, c in cells.items():
+        common = base_seeds & {x["seed"] for x in c["episodes_detail"]}
+        if p == ref or not common:
+            continue
+        row = []
+        for key in ("at_fault", "progress", "min_ttc"):
+            m, lo, hi = paired_difference(_per_episode(c, key, common), _per_episode(base, key, common), rng)
+            s = f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]"
+            row.append(f"**{s}**" if lo > 0 or hi < 0 else s)
+            if lo > 0 or hi < 0:
+                significant.append(f"{p} {key} {m:+.3f}")
+        lines.append(f"| {p} | {len(common)} | " + " | ".join(row) + " |")
+    return lines + ["", f"Significant paired differences to `{ref}`: " + ("; ".join(significant) or "none") + "."]
+
+
 def report(root: Path, out: Path) -> None:
     """results/closed_loop.md, .json and closed_loop_ladder.png from the cell files under ``root``."""
     from tpsim.format.io import write_atomic
@@ -156,22 +179,13 @@ def report(root: Path, out: Path) -> None:
                          f"{_fmt(c, 'mean_progress', '.2f')} | {_fmt(c, 'mean_episode_min_ttc', '.2f')} | "
                          f"{_fmt(c, 'loop_ade', '.2f')} | {c['hard_braking_rate']:.3f} | {c['latency_ms_mean']:.1f} |")
             payload["cells"].append({k: v for k, v in c.items() if k != "episodes_detail"})
-        base = cells.get("none")
-        if base is not None:
-            lines += ["", "Paired differences to `none` on the seeds both ran (mean [95 % bootstrap interval]; **bold**: "
-                      "the interval excludes 0):", "", "| predictor | seeds | at-fault collision | progress | episode min TTC [s] |",
-                      "|---|---|---|---|---|"]
-            base_seeds = {x["seed"] for x in base["episodes_detail"]}
-            for p, c in cells.items():
-                common = base_seeds & {x["seed"] for x in c["episodes_detail"]}
-                if p == "none" or not common:
-                    continue
-                row = []
-                for key in ("at_fault", "progress", "min_ttc"):
-                    m, lo, hi = paired_difference(_per_episode(c, key, common), _per_episode(base, key, common), rng)
-                    s = f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]"
-                    row.append(f"**{s}**" if lo > 0 or hi < 0 else s)
-                lines.append(f"| {p} | {len(common)} | " + " | ".join(row) + " |")
+        for ref in ("none", "oracle"):
+            if ref in cells:
+                lines += paired_table(cells, ref, rng)
+        if "oracle" in cells and "none" in cells:
+            o, b = cells["oracle"]["at_fault_collision_rate_ci95"], cells["none"]["at_fault_collision_rate_ci95"]
+            lines += ["", f"Wilson intervals of the at-fault rate, oracle {o[0]:.3f}-{o[1]:.3f} vs none {b[0]:.3f}-{b[1]:.3f}: "
+                      + ("overlap." if intervals_overlap(tuple(o), tuple(b)) else "do not overlap.")]
         lines.append("")
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
