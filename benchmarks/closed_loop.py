@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from tpsim.errors import TpsimError
+from tpsim.format.jsonio import to_json
 from tpsim.metrics.intervals import bootstrap_ratio, intervals_overlap
 from tpsim.planning.summary import BOOTSTRAP_SEED
 
@@ -52,7 +53,7 @@ def run_cells(env: str, density: float, episodes: int, predictors: tuple[str, ..
         for e, lg in zip(eps, logs, strict=True):
             e["min_ttc"] = float(min(min(lg.ttc, default=10.0), 10.0))
         cell = {**summary, "episodes_detail": eps, "cpu_count": os.cpu_count()}
-        write_atomic(_cell_path(root, env, density, p), (json.dumps(cell, indent=1, sort_keys=True) + "\n").encode())
+        write_atomic(_cell_path(root, env, density, p), to_json(cell, indent=1).encode())
         print(f"{env} d{density:g} {p}: at fault {summary['at_fault_collision_rate']:.3f} "
               f"any {summary['collision_rate']:.3f} completion {summary['route_completion']:.2f} "
               f"ADE {summary['loop_ade']:.2f} ({summary['wall_s']:.0f} s)", flush=True)
@@ -189,7 +190,7 @@ def report(root: Path, out: Path) -> None:
         lines.append("")
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
-    write_atomic(out / "closed_loop.json", (json.dumps(payload, indent=1, sort_keys=True) + "\n").encode())
+    write_atomic(out / "closed_loop.json", to_json(payload, indent=1).encode())
     print(f"wrote {out / 'closed_loop.md'}, {out / 'closed_loop.json'} and {fig_path}")
 
 

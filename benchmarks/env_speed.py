@@ -11,7 +11,6 @@ stepping rate; the ratio is wrapped steps/s over bare steps/s.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import time
 from pathlib import Path
@@ -48,6 +47,7 @@ def main(argv: list[str] | None = None) -> int:
 
     import tpsim  # noqa: F401
     from tpsim.format.io import write_atomic
+    from tpsim.format.jsonio import to_json
     from tpsim.models.physics import ConstantVelocity
     from tpsim.models.registry import make_predictor
 
@@ -84,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
     lines += [f"| {r['env']} | {r['bare_steps_per_s']:.1f} | {r['cv_steps_per_s']:.1f} | {r['ratio']:.2f} |" for r in rates]
     args.out.mkdir(parents=True, exist_ok=True)
     write_atomic(args.out / "env_speed.md", ("\n".join(lines) + "\n").encode())
-    write_atomic(args.out / "env_speed.json", (json.dumps({"command": COMMAND, "latency": lat, "env": rates}, indent=1) + "\n").encode())
+    write_atomic(args.out / "env_speed.json", to_json({"command": COMMAND, "latency": lat, "env": rates}, indent=1).encode())
     print(f"wrote {args.out / 'env_speed.md'}")
     return 0
 

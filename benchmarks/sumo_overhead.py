@@ -5,19 +5,25 @@ Run: ``.venv/bin/python -m benchmarks.sumo_overhead`` (writes results/sumo_overh
 In one run and on the same scenario (``crossroad``, 600 s logged after a 120 s warm-up):
 - bare: a worker process builds the demand, starts libsumo and only steps it;
 - generate: ``generate_scenario`` end to end (worker, subscriptions, conversion, recording,
-  writing the files).
-Both are timed from the caller, repeated and interleaved, the fastest of each kept. The ratio
-generate / bare is the overhead (target <= 1.10). The stepping loops alone (inside the
-worker) are compared too. Then simulated seconds per wall second at density 1 and 4.
+  writing the files);
+- generate + apollo: the same with ``observation="apollo"`` (the observation model applied to
+  the whole run, ground truth not written).
+All are timed from the caller, repeated and interleaved, the fastest of each kept. The ratios
+generate / bare and generate + apollo / bare are the overheads (target <= 1.10 for both).
+The observation step alone (``observe`` on the run's exact tracks) is timed too, and the stepping
+loops alone (inside the worker) are compared. Then simulated seconds per wall second at density
+1 and 4.
 """
 
 from __future__ import annotations
 
-import json
 import tempfile
 import time
 from pathlib import Path
 
+from tpsim.format.jsonio import to_json
+from tpsim.format.tracks import Tracks
+from tpsim.observation import observation_from_spec, observe
 from tpsim.simulators.process import run_in_process
 from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 from tpsim.simulators.sumo.runner import simulate, simulated_seconds
@@ -37,7 +43,7 @@ def _timed(fn, *args, **kwargs) -> tuple[float, object]:
 def main() -> dict:
     scen, net = resolve_scenario(SCENARIO, duration=DURATION).config
     sim_s = simulated_seconds(scen)
-    bare, gen, loop_bare, loop_rec = [], [], [], []
+    bare, gen, gen_obs, loop_bare, loop_rec = [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(REPEATS):
             t, res = _timed(run_in_process, simulate, scen, str(net), record=False)
@@ -45,8 +51,16 @@ def main() -> dict:
             loop_bare.append(res["wall_s"])
             t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, out=Path(tmp) / f"g{i}", progress=False)
             gen.append(t)
+            t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, out=Path(tmp) / f"o{i}",
+                          progress=False, observation="apollo")
+            gen_obs.append(t)
             res = run_in_process(simulate, scen, str(net), record=True)
             loop_rec.append(res["wall_s"])
+        exact = Tracks.from_columns(**res["columns"])  # the last recording run's exact tracks
+        obs_s = []
+        for i in range(REPEATS):
+            t, observed = _timed(observe, exact, observation_from_spec("apollo"), i)
+            obs_s.append(t)
         speed = {}
         for density in (1.0, 4.0):
             t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, density=density,
@@ -60,6 +74,12 @@ def main() -> dict:
         "bare_wall_s": round(min(bare), 3),
         "generate_wall_s": round(min(gen), 3),
         "overhead_ratio": round(min(gen) / min(bare), 3),
+        "generate_apollo_wall_s": round(min(gen_obs), 3),
+        "apollo_overhead_ratio": round(min(gen_obs) / min(bare), 3),
+        "apollo_over_generate_ratio": round(min(gen_obs) / min(gen), 3),
+        "observe_s": round(min(obs_s), 4),
+        "observe_rows_in": len(exact),
+        "observe_rows_out": len(observed),
         "loop_bare_s": round(min(loop_bare), 3),
         "loop_recording_s": round(min(loop_rec), 3),
         "loop_overhead_ratio": round(min(loop_rec) / min(loop_bare), 3),
@@ -77,6 +97,10 @@ def main() -> dict:
         f"| bare SUMO stepping, in a worker (end to end) | {data['bare_wall_s']} |",
         f"| `tpsim generate` (end to end, files written) | {data['generate_wall_s']} |",
         f"| **overhead ratio** (target <= 1.10) | **{data['overhead_ratio']}** |",
+        f"| `tpsim generate --observation apollo` (end to end) | {data['generate_apollo_wall_s']} |",
+        f"| **overhead ratio with apollo observation** (target <= 1.10) | **{data['apollo_overhead_ratio']}** |",
+        f"| generate with apollo / generate without (the observation model's own share) | {data['apollo_over_generate_ratio']} |",
+        f"| `observe` alone ({data['observe_rows_in']} exact rows -> {data['observe_rows_out']} observed) | {data['observe_s']} |",
         f"| stepping loop only, bare | {data['loop_bare_s']} |",
         f"| stepping loop with subscriptions + recording | {data['loop_recording_s']} |",
         f"| loop overhead ratio | {data['loop_overhead_ratio']} |",
@@ -87,7 +111,7 @@ def main() -> dict:
         "",
     ]
     RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "sumo_overhead.json").write_text(json.dumps(data, indent=2) + "\n")
+    (RESULTS / "sumo_overhead.json").write_text(to_json(data))
     (RESULTS / "sumo_overhead.md").write_text("\n".join(md))
     print("\n".join(md))
     return data

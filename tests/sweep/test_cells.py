@@ -28,7 +28,8 @@ def test_generated_once_then_reused(tmp_path: Path) -> None:
     cells = tmp_path / "out" / "cells"
     folder, reused = ensure_cell(CELL, cells, fake_generate)
     assert not reused and folder == cells / CELL.name
-    assert json.loads((folder / "cell.json").read_text()) == CELL.key()
+    record = json.loads((folder / "cell.json").read_text())
+    assert record["key"] == CELL.key() and set(record["sha256"]) == {"metadata.json", "fakecross_0_frame.txt"}
     folder2, reused2 = ensure_cell(CELL, cells, fake_generate)
     assert reused2 and folder2 == folder
     assert calls(tmp_path / "out") == [CELL.name]
@@ -87,3 +88,61 @@ def test_generator_code_change_invalidates(tmp_path: Path, monkeypatch: pytest.M
     assert not cached_cell(folder, CELL)
     _, reused = ensure_cell(CELL, cells, fake_generate)
     assert not reused and cached_cell(folder, CELL)
+
+
+def test_new_axes_in_name_and_key(tmp_path: Path) -> None:
+    c = Cell("crossroad", 1.0, 2, 60.0, observation="apollo*2", pedestrians=0.5, bicycles=2.0)
+    assert c.name == "crossroad_d1_oapollox2_p0.5_b2_s2"
+    assert c.variant == "obs apollo*2, ped x0.5, bic x2"
+    assert Cell("crossroad", 1.0, 2, 60.0, observation="cfg/my obs.toml").name == "crossroad_d1_omy-obs_s2"
+    key = c.key()
+    assert (key["observation"], key["pedestrians"], key["bicycles"]) == ("apollo*2", 0.5, 2.0)
+    # a cached folder of another multiplier is not reused, even under the same name
+    cells = tmp_path / "out" / "cells"
+    plain = Cell("fakecross", 1.0, 0, 20.0, pedestrians=2.0)
+    folder, _ = ensure_cell(plain, cells, fake_generate)
+    assert cached_cell(folder, plain)
+    assert not cached_cell(folder, Cell("fakecross", 1.0, 0, 20.0, pedestrians=3.0))
+    meta = json.loads((folder / "metadata.json").read_text())
+    meta["pedestrians"] = 1.0  # the generator's record must agree with the key
+    (folder / "metadata.json").write_text(json.dumps(meta))
+    assert not cached_cell(folder, plain)
+
+
+def _cut_at_line(path: Path) -> None:
+    lines = path.read_text().splitlines(keepends=True)
+    path.write_text("".join(lines[: len(lines) // 2]))
+
+
+def _cut_mid_line(path: Path) -> None:
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2 + 3])
+
+
+def _append_row(path: Path) -> None:
+    path.write_text(path.read_text() + "99 1 1 0.000 0.000 0.000 4.000 2.000 1.500 0.000\n")
+
+
+def _emptied(path: Path) -> None:
+    path.write_text("")
+
+
+@pytest.mark.parametrize("damage", [_cut_at_line, _cut_mid_line, _append_row, _emptied, Path.unlink])
+def test_damaged_cell_file_is_regenerated_to_the_same_bytes(tmp_path: Path, damage) -> None:
+    cells = tmp_path / "out" / "cells"
+    folder, _ = ensure_cell(CELL, cells, fake_generate)
+    data_file = folder / "fakecross_0_frame.txt"
+    original = data_file.read_bytes()
+    assert len(original.splitlines()) >= 2, "the fixture must have lines to cut"
+    damage(data_file)
+    assert not cached_cell(folder, CELL)
+    _, reused = ensure_cell(CELL, cells, fake_generate)
+    assert not reused and data_file.read_bytes() == original and cached_cell(folder, CELL)
+
+
+def test_cell_without_recorded_checksums_is_not_trusted(tmp_path: Path) -> None:
+    """A cell.json from before checksums were recorded (the bare key) is regenerated."""
+    cells = tmp_path / "out" / "cells"
+    folder, _ = ensure_cell(CELL, cells, fake_generate)
+    (folder / "cell.json").write_text(json.dumps(CELL.key()))
+    assert not cached_cell(folder, CELL)

@@ -112,8 +112,12 @@ def _forecasts(wrapper: Any) -> dict[Any, np.ndarray]:
     return {users.keys[j]: p.mean[r] for j, r in zip(sel, rows, strict=True) if np.isfinite(p.mean[r]).all()}
 
 
-def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None) -> EpisodeLog:
-    """Drive ``env`` (a ``PredictionObservation``-wrapped tpsim env) with ``planner.act(obs)``."""
+def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None,
+                frames: list[Any] | None = None) -> EpisodeLog:
+    """Drive ``env`` (a ``PredictionObservation``-wrapped tpsim env) with ``planner.act(obs)``.
+
+    When ``frames`` is a list, every step's clip frame (``tpsim.planning.render``) is appended.
+    """
     obs, info = env.reset(seed=seed)
     wrapper = _prediction_wrapper(env)
     log = EpisodeLog(seed=seed, route_length=float(info["route_length"]))
@@ -125,6 +129,10 @@ def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None)
     n = 0
     while max_steps is None or n < max_steps:
         action = planner.act(obs)
+        if frames is not None:
+            from tpsim.planning.render import episode_frame
+
+            frames.append(episode_frame(wrapper, planner, obs, n, seed))
         share = getattr(wrapper.predictor, "set_ego_plan", None)
         if callable(share):  # a reactive oracle looks ahead with the ego following this plan
             share(planner.planned_accels())
@@ -167,8 +175,12 @@ def _prediction_wrapper(env: Any) -> Any:
 
 def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density: float = 1.0,
              max_steps: int | None = None, planner: str = "predictive", progress: bool = False,
-             env_kwargs: dict[str, Any] | None = None) -> tuple[dict[str, Any], list[EpisodeLog]]:
+             env_kwargs: dict[str, Any] | None = None, render: int = 0,
+             clips: list[Any] | None = None) -> tuple[dict[str, Any], list[EpisodeLog]]:
     """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) and summarize them.
+
+    With ``render = N`` and a list ``clips``, the first N episodes are recorded: ``clips`` gets
+    ``(seed, frames, road map)`` per episode, for ``tpsim.viz.animation.write_clip``.
 
     Latency figures are wall time and vary between runs; every other figure is determined by the seeds.
     """
@@ -191,8 +203,13 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
 
         seeds = tqdm(seeds, desc=f"{env_id} {predictor}", leave=False)
     try:
-        for s in seeds:
-            logs.append(run_episode(env, pl, s, max_steps))
+        for i, s in enumerate(seeds):
+            frames = [] if clips is not None and i < render else None
+            logs.append(run_episode(env, pl, s, max_steps, frames))
+            if frames is not None:
+                from tpsim.planning.render import env_roadmap
+
+                clips.append((s, frames, env_roadmap(env)))
     finally:
         env.close()
     summary = summarize(logs)

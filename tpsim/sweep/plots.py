@@ -14,42 +14,43 @@ from typing import Any
 import numpy as np
 
 from tpsim.format.tracks import FRAME_DT
+from tpsim.viz.style import CLASS_COLOURS, DPI, model_style
+from tpsim.viz.style import pyplot as _pyplot
+from tpsim.viz.style import save_png as _save
 
-CLASS_COLOURS = {0: "tab:blue", 1: "tab:red", 2: "tab:green", 3: "0.6"}  # Category -> colour
+__all__ = ["CLASS_COLOURS", "DPI", "error_vs_density", "error_vs_horizon", "model_style", "overlay_figure",
+           "overlays", "select_windows", "shown_agents", "traffic_per_cell"]
 CATEGORIES = ("vehicle", "pedestrian", "bicycle", "total")
-DPI = 100
-_MODEL_STYLES = (("tab:orange", "o", ":"), ("tab:purple", "s", "-."), ("tab:brown", "^", (0, (1, 1))),
-                 ("tab:olive", "D", (0, (3, 1, 1, 1))), ("tab:cyan", "v", (0, (5, 2))))
-
-
-def _pyplot() -> Any:
-    import matplotlib
-
-    matplotlib.use("Agg")  # files only; never a window
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig: Any, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=DPI, metadata={"Software": None})
-    tmp.replace(path)
-    _pyplot().close(fig)
-    return path
-
-
-def model_style(i: int) -> tuple[str, str, Any]:
-    """(colour, marker, linestyle) of the i-th model."""
-    return _MODEL_STYLES[i % len(_MODEL_STYLES)]
 
 
 def _models(rows: Sequence[dict[str, Any]]) -> list[str]:
     return list(dict.fromkeys(r["model"] for r in rows))
 
 
-def error_vs_density(rows: Sequence[dict[str, Any]], path: Path, metric: str = "ade") -> Path:
+def summary_figures(rows: Sequence[dict[str, Any]], det: Sequence[dict[str, Any]], pdir: Path) -> list[Path]:
+    """The sweep's summary figures under ``pdir`` from its ``table.json`` rows and ``details.json``
+    records: errors vs density (all agents and moving agents), error vs horizon, traffic and regime
+    per cell. Each line is one series: a scenario with its observation model and multipliers."""
+    from tpsim.sweep.tables import cell_key, series_label
+
+    def by_series(records: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+        return [{**r, "scenario": series_label(cell_key(r))} for r in records]
+
+    every = by_series([r for r in rows if r["stratum"] == "all"])
+    moving = by_series([r for r in rows if r["stratum"] == "moving"])
+    cells = by_series(det)
+    return [
+        error_vs_density(every, pdir / "error_vs_density_ade.png", "ade"),
+        error_vs_density(every, pdir / "error_vs_density_fde.png", "fde"),
+        error_vs_density(moving, pdir / "error_vs_density_moving_ade.png", "ade", "moving agents"),
+        error_vs_horizon([{**d, "per_step": d["per_step_moving"]} for d in cells], pdir / "error_vs_horizon.png",
+                         "moving agents"),
+        traffic_per_cell(cells, pdir / "traffic_per_cell.png"),
+        regime_per_cell(cells, pdir / "regime_per_cell.png"),
+    ]
+
+
+def error_vs_density(rows: Sequence[dict[str, Any]], path: Path, metric: str = "ade", agents: str = "all agents") -> Path:
     """Rows: scenarios; columns: the three classes and the weighted score. Mean over seeds, bar = min..max.
 
     The real-data score of each model is a dashed horizontal line of the model's colour.
@@ -92,12 +93,12 @@ def error_vs_density(rows: Sequence[dict[str, Any]], path: Path, metric: str = "
         ax.set_xticks(dens, [f"{d:g}" for d in dens])
     handles, labels = axes[0, 3].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), fontsize=8, frameon=False)
-    fig.suptitle(f"{metric.upper()} vs density (mean over seeds, bars: min-max; dashed: real data)")
+    fig.suptitle(f"{metric.upper()} vs density, {agents} (mean over seeds, bars: min-max; dashed: real data)")
     fig.tight_layout(rect=(0, 0.06, 1, 0.97))
     return _save(fig, path)
 
 
-def error_vs_horizon(det: Sequence[dict[str, Any]], path: Path) -> Path:
+def error_vs_horizon(det: Sequence[dict[str, Any]], path: Path, agents: str = "all agents") -> Path:
     """Mean error [m] at each predicted step (0.5 s ... pred x 0.5 s), mean over seeds.
 
     Rows: scenarios (darker line = denser traffic) and the real data; columns: classes and all.
@@ -135,46 +136,65 @@ def error_vs_horizon(det: Sequence[dict[str, Any]], path: Path) -> Path:
         for h, lab in zip(*ax.get_legend_handles_labels(), strict=True):
             handles.setdefault(lab, h)
     fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=min(len(handles), 5), fontsize=7, frameon=False)
-    fig.suptitle("Displacement error vs prediction horizon (mean over seeds)")
+    fig.suptitle(f"Displacement error vs prediction horizon, {agents} (mean over seeds)")
     fig.tight_layout(rect=(0, 0.02 + 0.012 * math.ceil(len(handles) / 5), 1, 0.97))
     return _save(fig, path)
 
 
 def traffic_per_cell(det: Sequence[dict[str, Any]], path: Path) -> Path:
     """Agents per frame and median moving speed per class against density (seeds: min-max bars)."""
+    panels = [("agents per frame", lambda d: d["stats"]["agents_per_frame_mean"])] + [
+        (f"{g} median speed [m/s]", lambda d, g=g: d["stats"]["classes"][g]["speed_median"]) for g in CATEGORIES[:3]
+    ]
+    return _per_cell(det, path, panels, "Traffic per cell (mean over seeds; dashed: real data)")
+
+
+def regime_per_cell(det: Sequence[dict[str, Any]], path: Path) -> Path:
+    """The regime against density: stopped vehicle frames, vehicle median moving speed, close
+    encounters per minute of vehicles with vehicles and with pedestrians (seeds: min-max bars)."""
+    from tpsim.datasets.regime import JAMMED_SHARE
+
+    panels = [
+        (f"stopped vehicle frames (jammed > {JAMMED_SHARE:g})", lambda d: d["regime"]["stopped_share"]),
+        ("vehicle median moving speed [m/s]", lambda d: d["regime"]["vehicle_moving_speed_median"]),
+        ("vehicle-vehicle encounters /min", lambda d: d["regime"]["encounters_per_minute"]["vehicle-vehicle"]),
+        ("vehicle-pedestrian encounters /min", lambda d: d["regime"]["encounters_per_minute"]["vehicle-pedestrian"]),
+    ]
+    return _per_cell(det, path, panels, "Traffic regime per cell (mean over seeds; dashed: real data)")
+
+
+def _per_cell(det: Sequence[dict[str, Any]], path: Path, panels: Sequence[tuple[str, Any]], title: str) -> Path:
+    """One panel per ``(title, fn(detail))``: the value against density per series, real data dashed."""
     plt = _pyplot()
     synth = sorted({d["scenario"] for d in det if not d["real"]})
     real = [d for d in det if d["real"]]
-    panels = [("agents per frame", lambda s: s["agents_per_frame_mean"])] + [
-        (f"{g} median speed [m/s]", lambda s, g=g: s["classes"][g]["speed_median"]) for g in CATEGORIES[:3]
-    ]
-    fig, axes = plt.subplots(1, 4, figsize=(13, 3.4), squeeze=False)
-    for j, (title, fn) in enumerate(panels):
+    fig, axes = plt.subplots(1, len(panels), figsize=(13, 3.4), squeeze=False)
+    for j, (name, fn) in enumerate(panels):
         ax = axes[0, j]
         for k, sc in enumerate(synth):
             colour = f"C{k}"
             by_d: dict[float, list[float]] = {}
             for d in det:
-                if d["scenario"] == sc and fn(d["stats"]) is not None:
-                    by_d.setdefault(d["density"], []).append(fn(d["stats"]))
+                if d["scenario"] == sc and fn(d) is not None:
+                    by_d.setdefault(d["density"], []).append(fn(d))
             if by_d:
                 x = np.array(sorted(by_d))
                 mean = np.array([np.mean(by_d[v]) for v in x])
                 err = [mean - [np.min(by_d[v]) for v in x], [np.max(by_d[v]) for v in x] - mean]
                 ax.errorbar(x, mean, yerr=err, color=colour, marker="o", capsize=3, label=sc)
         for r in real:
-            v = fn(r["stats"])
+            v = fn(r)
             if v is not None:
                 ax.axhline(v, color="k", ls="--", lw=1, label=r["scenario"])
         ax.set_xscale("log", base=2)
         dens = sorted({d["density"] for d in det if not d["real"]})
         ax.set_xticks(dens, [f"{v:g}" for v in dens])
-        ax.set_title(title, fontsize=10)
+        ax.set_title(name, fontsize=10)
         ax.set_xlabel("density")
         ax.grid(alpha=0.3)
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=max(len(labels), 1), fontsize=8, frameon=False)
-    fig.suptitle("Traffic per cell (mean over seeds; dashed: real data)")
+    fig.legend(handles, labels, loc="lower center", ncol=min(max(len(labels), 1), 4), fontsize=8, frameon=False)
+    fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.08, 1, 0.95))
     return _save(fig, path)
 
@@ -208,14 +228,15 @@ def shown_agents(w: Any, max_agents: int) -> np.ndarray:
 
 
 def overlays(
-    windows: Sequence[Any], predictions: dict[str, Sequence[Any]], path: Path, title: str, max_agents: int = 6
+    windows: Sequence[Any], predictions: dict[str, Sequence[Any]], path: Path, title: str, max_agents: int = 6,
+    road: Any = None,
 ) -> Path:
-    """Fig. 5-style panels: per window, the observed path (solid), ground truth (dashed) and
-    every model's predicted path (model's marker) of ``shown_agents``, coloured by class; other
-    agents in grey. ``predictions[model][i]`` is the
-    ``Prediction`` for ``windows[i]``.
+    """Fig. 5-style panels drawn by ``tpsim.viz.case.draw_window``: per window, the observed path
+    (solid), ground truth (dashed) and every model's predicted path (model's marker) of
+    ``shown_agents``, coloured by class, on the road map ``road`` when there is one; other
+    agents in grey. ``predictions[model][i]`` is the ``Prediction`` for ``windows[i]``.
     """
-    from tpsim.format.tracks import CATEGORY_NAMES, category_of
+    from tpsim.viz.case import draw_window, legend_handles
 
     plt = _pyplot()
     n = max(len(windows), 1)
@@ -223,48 +244,16 @@ def overlays(
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(6 * cols, 5 * rows), squeeze=False)
     models = list(predictions)
+    gaussian = False
     for i, w in enumerate(windows):
         ax = axes[i // cols, i % cols]
-        cats = category_of(w.object_type)
-        o = w.obs
-        shown = shown_agents(w, max_agents)
-        pts = [w.positions[shown].reshape(-1, 2)] + [predictions[m][i].mean[shown].reshape(-1, 2) for m in models]
-        pts = np.concatenate(pts)
-        pts = pts[np.isfinite(pts).all(axis=1)]
-        centre = (pts.min(axis=0) + pts.max(axis=0)) / 2
-        half = (pts.max(axis=0) - pts.min(axis=0)).max() / 2 + 5.0  # [m] square view, 5 m margin
-        lo, hi = centre - half, centre + half
-        for a in np.setdiff1d(np.arange(len(w.object_id)), shown):
-            p = w.positions[a]
-            ax.plot(p[:, 0], p[:, 1], color="0.75", lw=0.8, zorder=1)
-        for a in shown:
-            c = CLASS_COLOURS[int(cats[a])]
-            p = w.positions[a]
-            ax.plot(p[:o, 0], p[:o, 1], color=c, lw=2, marker=".", ms=4, zorder=3)
-            ax.plot(p[o - 1:, 0], p[o - 1:, 1], color=c, lw=1.5, ls="--", zorder=3)
-            for k, m in enumerate(models):
-                _, marker, ls = model_style(k)
-                q = predictions[m][i].mean[a]
-                q = np.vstack([p[o - 1:o], q])
-                ax.plot(q[:, 0], q[:, 1], color=c, ls=ls, lw=1.2, marker=marker, ms=3, mfc="none", zorder=4)
-        ax.set_xlim(lo[0], hi[0])
-        ax.set_ylim(lo[1], hi[1])
-        ax.set_aspect("equal", adjustable="box")
+        preds = {m: predictions[m][i] for m in models}
+        gaussian |= any(p.gaussian is not None for p in preds.values())
+        draw_window(ax, w, shown_agents(w, max_agents), preds, road)
         ax.set_title(f"{Path(w.source).name} frame {w.start_frame}", fontsize=9)
-        ax.grid(alpha=0.3)
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
     for j in range(len(windows), rows * cols):
         axes[j // cols, j % cols].axis("off")
-    from matplotlib.lines import Line2D
-
-    legend = [Line2D([], [], color="k", lw=2, marker=".", label="observed"),
-              Line2D([], [], color="k", ls="--", label="ground truth")]
-    legend += [Line2D([], [], color="k", ls=model_style(k)[2], marker=model_style(k)[1], mfc="none", label=m)
-               for k, m in enumerate(models)]
-    legend += [Line2D([], [], color=CLASS_COLOURS[c], lw=3, label=CATEGORY_NAMES[c]) for c in range(3)]
-    legend.append(Line2D([], [], color="0.75", label="other agents"))
-    fig.legend(handles=legend, loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.legend(handles=legend_handles(models, gaussian), loc="lower center", ncol=5, fontsize=8, frameon=False)
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.05 if rows > 1 else 0.1, 1, 0.96))
     return _save(fig, path)
@@ -289,4 +278,8 @@ def overlay_figure(
     for m in models:
         predictor = make_predictor(m, obs, pred)
         preds[m] = predictor.predict_batch([w.scene() for w in chosen], pred)
-    return overlays(chosen, preds, path, title)
+    from tpsim.viz.maps import map_for_run
+
+    source = Path(chosen[0].source)
+    road = map_for_run(source) if source.exists() else None
+    return overlays(chosen, preds, path, title, road=road)

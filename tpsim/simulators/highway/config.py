@@ -14,7 +14,13 @@ from typing import Any
 from tpsim.config import Range, deep_copy, merge
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
-from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE, check_arrivals
+from tpsim.simulators.base import (
+    CLASS_DEMAND_RANGE,
+    DENSITY_RANGE,
+    DURATION_RANGE,
+    SEED_RANGE,
+    check_arrivals,
+)
 
 CAR_PATH = "tpsim.simulators.highway.vehicles.Car"
 
@@ -40,6 +46,9 @@ TPSIM_DEFAULTS: dict[str, Any] = {
     "bicycles_per_minute": 4.0,  # [1/min] mean bicycle arrivals
     "pedestrians_per_minute": 10.0,  # [1/min] mean pedestrian arrivals
     "pedestrian_speed": [1.35, 0.12],  # [m/s] mean and standard deviation of walking speed
+    # [rad, s] walkers drift off their route (pedestrian.Wander): std of the deviation of their
+    # direction and its correlation (and return) time; 0 rad walks the route exactly (as before)
+    "pedestrian_wander": [0.0, 2.0],
     "sidewalk_offset": 6.5,  # [m] sidewalk centre line from the road axis (2.5 m beyond the kerb)
     "sidewalk_length": 60.0,  # [m] how far out pedestrians start and end their walk
     "crosswalk_distance": 13.5,  # [m] crosswalk centre from the junction centre (junctions only)
@@ -65,6 +74,7 @@ RANGES: dict[str, Range] = {
     "bicycles_per_minute": Range(0, 6000),  # [1/min]
     "pedestrians_per_minute": Range(0, 6000),  # [1/min]
     "pedestrian_speed": Range(0, 10),  # [m/s]
+    "pedestrian_wander": Range(0, 60),  # [rad] and [s]; checked further in validate()
     "sidewalk_offset": Range(0, 100),  # [m]
     "sidewalk_length": Range(0, 10_000),  # [m]
     "crosswalk_distance": Range(0, 10_000),  # [m]
@@ -74,6 +84,8 @@ SCALED_BY_DENSITY = ("spawn_probability", "initial_flow_vehicles", "bicycles_per
 # arrivals per second per unit of these keys, bounded after density (spawn_probability is
 # bounded by construction: at most one vehicle per frame)
 ARRIVALS_PER_S = {"bicycles_per_minute": 1 / 60, "pedestrians_per_minute": 1 / 60}
+# the rates that the common multipliers (``pedestrians``, ``bicycles``) scale on top of density
+CLASS_RATES = {"pedestrians_per_minute": "pedestrians", "bicycles_per_minute": "bicycles"}
 COUNTS = ("initial_flow_vehicles", "vehicles_count", "initial_vehicle_count")  # placed at reset
 MAX_COUNT = 1000  # road users placed at reset per key after density
 
@@ -86,17 +98,23 @@ def merge_config(defaults: dict[str, Any], table: dict[str, Any], where: str) ->
     return merge(defaults, table, where, ranges=RANGES, closed=CLOSED_TABLES)
 
 
-def scaled(config: dict[str, Any], density: float, where: str = "scenario") -> dict[str, Any]:
-    """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``.
+def scaled(
+    config: dict[str, Any], density: float, where: str = "scenario", pedestrians: float = 1.0, bicycles: float = 1.0
+) -> dict[str, Any]:
+    """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``, and
+    the pedestrian / bicycle rates further by ``pedestrians`` / ``bicycles``.
 
     Refuses (naming the key) a result over ``MAX_ARRIVALS_PER_S`` arrivals per second or
     ``MAX_COUNT`` road users placed at reset.
     """
     DENSITY_RANGE.check(density, f"{where}: density")
+    factors = {"pedestrians": pedestrians, "bicycles": bicycles}
+    for name, value in factors.items():
+        CLASS_DEMAND_RANGE.check(value, f"{where}: {name}")
     out = deep_copy(config)
     for key in SCALED_BY_DENSITY:
         if key in out:
-            v = out[key] * density
+            v = out[key] * density * (factors[CLASS_RATES[key]] if key in CLASS_RATES else 1.0)
             out[key] = int(round(v)) if isinstance(config[key], int) else float(v)
             if key in ARRIVALS_PER_S:
                 check_arrivals(out[key] * ARRIVALS_PER_S[key], key, density, where)
@@ -127,3 +145,6 @@ def validate(c: dict[str, Any], where: str) -> None:
     ps = c["pedestrian_speed"]
     if len(ps) != 2 or ps[0] <= 0 or ps[1] < 0:
         raise TpsimError(f"{where}: pedestrian_speed must be [mean > 0, std >= 0]")
+    pw = c["pedestrian_wander"]
+    if len(pw) != 2 or not (0 <= pw[0] <= 1.5 and pw[1] > 0):
+        raise TpsimError(f"{where}: pedestrian_wander must be [sigma in [0, 1.5] rad, tau > 0 s], not {pw!r}")

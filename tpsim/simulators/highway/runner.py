@@ -25,21 +25,26 @@ def make_env(
     return env_from_config(resolve_config(dict(table or {}), name, source), density, seed, source or name)
 
 
-def env_from_config(config: dict[str, Any], density: float, seed: int | None, where: str = "scenario") -> Any:
-    """A reset env of a resolved config (``envs.resolve_config``) at ``density``."""
+def env_from_config(
+    config: dict[str, Any], density: float, seed: int | None, where: str = "scenario",
+    pedestrians: float = 1.0, bicycles: float = 1.0,
+) -> Any:
+    """A reset env of a resolved config (``envs.resolve_config``) at ``density``, with the pedestrian
+    and bicycle rates further multiplied by ``pedestrians`` and ``bicycles``."""
     from tpsim.simulators.highway.config import scaled
     from tpsim.simulators.highway.envs import ENVS
 
-    env = ENVS[config["env"]](config=scaled(config, density, where))
+    env = ENVS[config["env"]](config=scaled(config, density, where, pedestrians, bicycles))
     env.reset(seed=seed)
     return env
 
 
 def simulate(
     config: dict[str, Any], *, name: str, frames: int, density: float, seed: int, progress: bool = False,
-    where: str = "scenario",
-) -> tuple[Tracks, dict[str, Any], int]:
-    """Run a resolved config for ``frames`` frames; returns (tracks, metadata, collisions).
+    where: str = "scenario", pedestrians: float = 1.0, bicycles: float = 1.0,
+) -> tuple[Tracks, dict[str, Any], int, str]:
+    """Run a resolved config for ``frames`` frames; returns (tracks, metadata, collisions, the
+    road's ``RoadMap`` as JSON text for ``road.json``).
 
     Frame ``k`` is the state at ``k * FRAME_DT`` (0.5 s) after reset. Positions are box centres in a
     right-handed frame (highway-env's y and heading negated).
@@ -47,7 +52,9 @@ def simulate(
     import highway_env
     from tqdm import tqdm
 
-    env = env_from_config(config, density, seed, where)
+    from tpsim.simulators.highway.roadmap import highway_roadmap
+
+    env = env_from_config(config, density, seed, where, pedestrians, bicycles)
     rec = TrackRecorder()
     for frame in tqdm(range(frames), desc=name, unit="frame", disable=not progress, leave=False):
         if frame:
@@ -72,5 +79,6 @@ def simulate(
         "spawned": dict(sorted(env.spawned.items())),
         "collision_pairs": counts,
     }
+    road_json = highway_roadmap(env).to_json()
     env.close()
-    return rec.tracks(source=name), meta, int(sum(counts.values()))
+    return rec.tracks(source=name), meta, int(sum(counts.values())), road_json

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -16,7 +17,11 @@ from tpsim.simulators.sumo.config import SumoScenario, scenario_from_table
 from tpsim.simulators.sumo.runner import simulate, simulated_seconds, sumo_version
 from tpsim.simulators.sumo.tools import resolve_network
 
+SIGNALS_FILE = "signals.json"
 RATE_KEYS = ("vehicles_per_hour", "bicycles_per_hour", "pedestrians_crossing_per_hour", "pedestrians_along_per_hour")
+# the common multiplier (on top of density) of each class's rate keys
+CLASS_MULTIPLIER = {"bicycles_per_hour": "bicycles", "pedestrians_crossing_per_hour": "pedestrians",
+                    "pedestrians_along_per_hour": "pedestrians"}
 
 
 def resolve(table: dict[str, Any], *, source: Path, duration: float, seed: int) -> tuple[SumoScenario, Path]:
@@ -41,8 +46,8 @@ class SumoSimulator:
         scen, net_path = resolve(table, source=Path(source), duration=common.duration or self.default_duration,
                                  seed=int(common.seed or 0))
         for key in RATE_KEYS:
-            check_arrivals(getattr(scen.demand, key) * common.density / 3600.0, f"demand.{key}", common.density,
-                           source)
+            factor = common.density * (getattr(common, CLASS_MULTIPLIER[key]) if key in CLASS_MULTIPLIER else 1.0)
+            check_arrivals(getattr(scen.demand, key) * factor / 3600.0, f"demand.{key}", common.density, source)
         return scen, net_path
 
     def table(self, config: tuple[SumoScenario, Path]) -> dict[str, Any]:
@@ -54,6 +59,7 @@ class SumoSimulator:
         scen, net_path = scenario.config
         result = run_in_process(
             simulate, scen, str(net_path), density=scenario.density, source=scenario.source,
+            pedestrians=scenario.pedestrians, bicycles=scenario.bicycles,
             progress=Progress(total=simulated_seconds(scen), desc=f"sumo {scenario.name}", unit="sim s"),
             show_progress=progress, what=f"SUMO ({scenario.name})",
         )
@@ -74,7 +80,12 @@ class SumoSimulator:
             "teleports": result["sumo"]["teleports"],
             "demand": result["demand"],
         }
-        return Recording(tracks=tracks, metadata=metadata, collisions=int(result["sumo"]["collisions"]))
+        extra = {}
+        if result["signals"]:
+            # traffic-light states per logged frame (run frame = minute file k * 120 + frame id), for drawing
+            extra[SIGNALS_FILE] = json.dumps({"traffic_lights": result["signals"]}, sort_keys=True, allow_nan=False) + "\n"
+        return Recording(tracks=tracks, metadata=metadata, collisions=int(result["sumo"]["collisions"]),
+                         extra_files=extra)
 
 
 SUMO = SumoSimulator()

@@ -23,8 +23,8 @@ _VTYPE_ATTRS = (
     ("length", "length"), ("width", "width"), ("height", "height"), ("max_speed", "maxSpeed"),
     ("speed_factor", "speedFactor"), ("speed_dev", "speedDev"), ("accel", "accel"), ("decel", "decel"),
     ("sigma", "sigma"), ("tau", "tau"), ("min_gap", "minGap"), ("car_follow_model", "carFollowModel"),
-    ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"),
-    ("jm_crossing_gap", "jmCrossingGap"),
+    ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"), ("lc_sigma", "lcSigma"),
+    ("jm_crossing_gap", "jmCrossingGap"), ("desired_max_speed", "desiredMaxSpeed"),
 )
 
 
@@ -104,12 +104,14 @@ def along_edges(net: Any) -> list[str]:
     return sorted({e.getID() for e in sources + sinks})
 
 
-def vtype_xml(name: str, vt: VTypeConfig) -> str:
-    """One ``<vType>`` element for class ``name`` (``car``, ``bus``, ...)."""
-    attrs = [f'id="{name}"', f'vClass="{VCLASS[name]}"']
+def vtype_xml(name: str, vt: VTypeConfig, vclass: str | None = None) -> str:
+    """One ``<vType>`` element with id ``name``; its SUMO class is ``vclass`` or, by default,
+    that of tpsim's class ``name`` (``car`` -> ``passenger``, ...)."""
+    vclass = vclass or VCLASS[name]
+    attrs = [f'id="{name}"', f'vClass="{vclass}"']
     for key, xml in _VTYPE_ATTRS:
         value = getattr(vt, key)
-        if value is None or (name == "pedestrian" and key in ("car_follow_model", "lane_change_model")):
+        if value is None or (vclass == "pedestrian" and key in ("car_follow_model", "lane_change_model")):
             continue
         attrs.append(f"{xml}={quoteattr(str(value))}")
     return f"    <vType {' '.join(attrs)}/>"
@@ -123,21 +125,27 @@ def _check_edges(net: Any, od: list[tuple[str, str, float]], where: str) -> None
 
 
 def write_demand(
-    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario"
+    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario",
+    pedestrians: float = 1.0, bicycles: float = 1.0, net: Any = None,
+    extra_vtypes: dict[str, tuple[str, VTypeConfig]] | None = None,
 ) -> DemandInfo:
     """Write ``folder/demand.rou.xml`` for ``scen`` on the network ``net_path``.
 
-    Every rate is multiplied by ``density``. Flows run from 0 to warm-up + duration. Raises
+    Every rate is multiplied by ``density``, the pedestrian and bicycle rates further by
+    ``pedestrians`` and ``bicycles``. Flows run from 0 to warm-up + duration. Raises
     ``TpsimError`` when the scenario asks for pedestrians on a network without sidewalks
     (unless ``scen.random_demand``, which then leaves pedestrians out and says so in ``skipped``).
+    ``net`` is the network already read (``read_net``); ``extra_vtypes`` adds vTypes beyond
+    tpsim's classes (id -> (SUMO vClass, config)), e.g. a gym env's ego.
     """
-    net = read_net(net_path)
+    net = read_net(net_path) if net is None else net
     rng = np.random.default_rng(scen.seed)
     d = scen.demand
     end = scen.warmup + scen.duration
     info = DemandInfo(route_file=folder / "demand.rou.xml")
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
     lines += [vtype_xml(name, vt) for name, vt in scen.vtypes.items()]
+    lines += [vtype_xml(name, vt, vclass) for name, (vclass, vt) in (extra_vtypes or {}).items()]
 
     def flows(cls: str, per_hour: float, od: list[tuple[str, str, float]]) -> None:
         rate = per_hour * density / 3600.0  # [1/s] over all pairs
@@ -171,9 +179,10 @@ def write_demand(
     flows("car", motor * (1 - d.bus_share - d.truck_share), vehicle_od("passenger"))
     flows("bus", motor * d.bus_share, vehicle_od("bus"))
     flows("truck", motor * d.truck_share, vehicle_od("truck"))
-    flows("bicycle", d.bicycles_per_hour, vehicle_od("bicycle"))
+    flows("bicycle", d.bicycles_per_hour * bicycles, vehicle_od("bicycle"))
 
-    walkers = d.pedestrians_crossing_per_hour + d.pedestrians_along_per_hour
+    crossing, walking_along = d.pedestrians_crossing_per_hour * pedestrians, d.pedestrians_along_per_hour * pedestrians
+    walkers = crossing + walking_along
     if walkers > 0 and not has_sidewalks(net):
         if not scen.random_demand:
             raise TpsimError(
@@ -188,9 +197,9 @@ def write_demand(
             ped_od = list(d.pedestrian_od)
         else:
             ped_od = auto_od_pairs(net, "pedestrian", d.max_od_pairs, rng)
-        flows("pedestrian", d.pedestrians_crossing_per_hour, ped_od)
+        flows("pedestrian", crossing, ped_od)
         along = along_edges(net)
-        rate = d.pedestrians_along_per_hour * density / 3600.0 / max(len(along), 1)
+        rate = walking_along * density / 3600.0 / max(len(along), 1)
         for i, e in enumerate(along if rate > 0 else []):
             length = net.getEdge(e).getLength()
             lines.append(
@@ -199,6 +208,9 @@ def write_demand(
             )
         if along and rate > 0:
             info.od_pairs["pedestrian_along"] = len(along)
+    if not info.od_pairs and info.skipped:  # demand was asked for, but the network carries none of it
+        reasons = "; ".join(f"{k}: {v}" for k, v in sorted(info.skipped.items()))
+        raise TpsimError(f"{source}: network {net_path.name} has no route for any class with demand ({reasons})")
     lines.append("</routes>")
     folder.mkdir(parents=True, exist_ok=True)
     info.route_file.write_text("\n".join(lines) + "\n", encoding="utf-8")
