@@ -69,7 +69,7 @@ class CrossroadConfig:
 
     network: str = "crossroad"  # sumo_nets/<name>.net.xml or a path
     density: Annotated[float, DENSITY_RANGE] = 1.0  # multiplies every demand rate of the SUMO DemandConfig
-    duration: Annotated[float, Range(0, 3600, lo_open=True)] = 40.0  # [s] time limit (truncation)
+    duration: Annotated[float, Range(0, 3600, lo_open=True)] = 80.0  # [s] time limit (truncation): a 90 s signal cycle may hold the ego 45 s
     warmup: Annotated[float, Range(0, 3600)] = 40.0  # [s] simulated before the ego enters, so the junction is busy
     step_length: Annotated[float, Range(0, 0.5, lo_open=True)] = 0.1  # [s] SUMO step
     ego_speed: Annotated[float, Range(0, 100)] = 8.0  # [m/s] speed at which the ego enters
@@ -207,6 +207,9 @@ class CrossroadEnv(gym.Env):
                 break
         else:
             raise TpsimError("Crossroad: the ego could not enter the network within 20 s")
+        # a state saved in the step the ego was inserted loads it frozen at its departure
+        # position (the oracle's lookahead saves and loads one at once): let it drive one step
+        libsumo.simulationStep()
         libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
         self._path = self._route_polyline()
@@ -343,6 +346,8 @@ class CrossroadEnv(gym.Env):
 
         from tpsim.simulators.sumo.convert import sumo_to_centre
 
+        if self._last_users is not None and self._last_users.time == float(libsumo.simulation.getTime()):
+            return self._last_users  # step() just read this instant (the prediction wrapper asks again)
         if EGO not in libsumo.vehicle.getIDList():
             if self._last_users is None:
                 raise TpsimError("Crossroad: no ego in the simulation")
@@ -384,8 +389,9 @@ class CrossroadEnv(gym.Env):
                 return float(dist)
         return float("inf")
 
-    def lookahead(self, steps: int) -> list[RoadUsers]:
-        """Snapshots after each of the next ``steps`` env steps with the ego holding its speed.
+    def lookahead(self, steps: int, ego_accel: np.ndarray | None = None) -> list[RoadUsers]:
+        """Snapshots after each of the next ``steps`` env steps with the ego driving ``ego_accel``
+        ``[steps]`` [m/s^2] (one per env step, applied as in ``step``), holding its speed if ``None``.
 
         The simulation state (with its random number generators) is saved, run forward and
         loaded back, so the episode continues exactly as if nothing had happened.
@@ -397,10 +403,15 @@ class CrossroadEnv(gym.Env):
         state = os.path.join(self._tmp or tempfile.gettempdir(), "lookahead.xml")
         libsumo.simulation.saveState(state)
         saved = (self._s, self._last_users)
-        v = libsumo.vehicle.getSpeed(EGO)
+        v = v_now = libsumo.vehicle.getSpeed(EGO)
+        # the real run continues from the loaded state, which lacks what SUMO does not save (the
+        # vehicles' junction entry times, eclipse-sumo/sumo#18248): start the lookahead from it too
+        self._load_state(state, v_now)
         out: list[RoadUsers] = []
-        for _ in range(steps):
+        for k in range(steps):
+            a = 0.0 if ego_accel is None else float(ego_accel[k])
             for _ in range(self.substeps):
+                v = float(np.clip(v + a * self.config.step_length, 0.0, self.config.v_max))
                 if EGO in libsumo.vehicle.getIDList():
                     libsumo.vehicle.setSpeed(EGO, v)
                 libsumo.simulationStep()
@@ -408,10 +419,21 @@ class CrossroadEnv(gym.Env):
                 self._s = self._project(self._ego_centre()[0], self._s)
                 self._last_users = self.road_users()
             out.append(self._last_users)
-        libsumo.simulation.loadState(state)
+        # loadState leaves the vehicles that entered a junction during the lookahead registered
+        # on its internal lanes (SUMO 1.28), and real vehicles entering there later freeze:
+        # remove every vehicle and let one step deregister them before loading
+        for vid in libsumo.vehicle.getIDList():
+            libsumo.vehicle.remove(vid)
+        libsumo.simulationStep()
+        self._load_state(state, v_now)
         self._s, self._last_users = saved
-        # TraCI overrides live outside the saved state: restore them
+        return out
+
+    def _load_state(self, state: str, ego_speed: float) -> None:
+        """Load a saved state and restore the ego's TraCI overrides (they live outside it)."""
+        import libsumo
+
+        libsumo.simulation.loadState(state)
         libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
-        libsumo.vehicle.setSpeed(EGO, v)
-        return out
+        libsumo.vehicle.setSpeed(EGO, ego_speed)
