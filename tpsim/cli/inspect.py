@@ -100,7 +100,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
     import io
     import os
 
-    from tpsim.format.io import umask_mode, write_atomic
+    from tpsim.format.io import replace_folder, umask_mode, write_atomic
     from tpsim.simulators.recording import FRAMES_PER_FILE
     from tpsim.viz.case import case_figure
     from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
@@ -142,13 +142,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
         write_atomic(tmp / "cases.md", ("\n".join(md) + "\n").encode())
         page = cases_page(f"tpsim inspect: {', '.join(names)}", notes, cols, rows, figures)
         write_atomic(tmp / "index.html", page.encode())
-        if out.exists():
-            trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".old"))
-            os.replace(out, trash / out.name)
-            os.replace(tmp, out)
-            shutil.rmtree(trash, ignore_errors=True)
-        else:
-            os.replace(tmp, out)
+        replace_folder(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -6,6 +6,7 @@ import gzip
 import io
 import math
 import os
+import shutil
 import tempfile
 import zlib
 from collections.abc import Callable, Iterable
@@ -248,6 +249,21 @@ def check_output_folder(out: str | os.PathLike[str], *, overwrite: bool, marker:
     except OSError as exc:
         raise FormatError(str(out), 0, f"cannot write {option} into {parent}: {exc.strerror or exc}") from None
     return out
+
+
+def replace_folder(tmp: Path, out: Path) -> None:
+    """Move the finished folder ``tmp`` to ``out``, replacing an existing ``out`` (same file system).
+
+    The old folder is first renamed aside, so ``out`` is at every moment either the old or the new
+    complete folder, never a mix.
+    """
+    if out.exists():
+        trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.{os.getpid()}.", suffix=".old"))
+        os.replace(out, trash / out.name)
+        os.replace(tmp, out)
+        shutil.rmtree(trash, ignore_errors=True)
+    else:
+        os.replace(tmp, out)
 
 
 def write_atomic(path: Path, data: bytes) -> None:

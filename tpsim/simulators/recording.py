@@ -18,6 +18,7 @@ from tpsim.errors import TpsimError
 from tpsim.format.io import (
     GROUND_TRUTH_DIR,
     check_output_folder,
+    replace_folder,
     umask_mode,
     write_atomic,
     write_tracks,
@@ -208,13 +209,7 @@ def write_run(
         write_json(tmp / "metadata.json", meta)
         for name, text in (extra_files or {}).items():
             write_atomic(tmp / name, text.encode())
-        if out.exists():
-            trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.{os.getpid()}.", suffix=".old"))
-            os.replace(out, trash / out.name)
-            os.replace(tmp, out)
-            shutil.rmtree(trash, ignore_errors=True)
-        else:
-            os.replace(tmp, out)
+        replace_folder(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
