@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tpsim.datasets.windows import Scene
+from tpsim.datasets.windows import Scene, agent_grid
 from tpsim.format.tracks import Tracks
 
 
@@ -52,22 +52,8 @@ def observed_sequences(tracks: Tracks, obs: int) -> list[ObservedSequence]:
     for first, last in frame_runs(t.frames):
         start = last - obs + 1
         lo, hi = np.searchsorted(t.frame, [max(start, first), last + 1])
-        rows = np.arange(lo, hi)
-        ids, agent = np.unique(t.object_id[rows], return_inverse=True)
-        step = t.frame[rows] - start
-        n = len(ids)
-        positions = np.full((n, obs, 2), np.nan)
-        heading = np.full((n, obs), np.nan)
-        box = np.full((n, obs, 2), np.nan)
-        present = np.zeros((n, obs), dtype=bool)
-        positions[agent, step, 0] = t.x[rows]
-        positions[agent, step, 1] = t.y[rows]
-        if t.has_box:
-            heading[agent, step] = t.heading[rows]
-            box[agent, step, 0], box[agent, step, 1] = t.length[rows], t.width[rows]
-        present[agent, step] = True
-        otype = np.zeros(n, dtype=np.int64)
-        otype[agent] = t.object_type[rows]
-        scene = Scene(positions=positions, present=present, object_type=otype, object_id=ids, heading=heading, box=box)
+        g = agent_grid(t, np.arange(lo, hi), start, obs)
+        scene = Scene(positions=g.positions, present=g.present, object_type=g.object_type, object_id=g.object_id,
+                      heading=g.heading, box=g.box)
         out.append(ObservedSequence(source=t.source, first_frame=first, last_frame=last, scene=scene))
     return out

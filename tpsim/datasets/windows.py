@@ -86,6 +86,45 @@ class Window:
         return self.positions[:, self.obs:]
 
 
+@dataclass(frozen=True, eq=False)
+class AgentGrid:
+    """The rows of ``length`` consecutive frames from ``start`` laid out per agent and frame.
+
+    ``agent`` [R] and ``step`` [R] index each row into the grid; ``positions`` [N, T, 2] and ``box``
+    (length, width) [N, T, 2] in metres and ``heading`` [N, T] in radians are NaN where an agent is
+    absent (heading and box also for files without box columns); ``present`` [N, T].
+    """
+
+    object_id: np.ndarray
+    object_type: np.ndarray
+    agent: np.ndarray
+    step: np.ndarray
+    positions: np.ndarray
+    heading: np.ndarray
+    box: np.ndarray
+    present: np.ndarray
+
+
+def agent_grid(t: Tracks, rows: np.ndarray, start: int, length: int) -> AgentGrid:
+    """Lay the ``rows`` of sorted tracks ``t`` (frames ``start`` .. ``start + length - 1``) out per agent."""
+    ids, agent = np.unique(t.object_id[rows], return_inverse=True)
+    step = t.frame[rows] - start
+    n = len(ids)
+    positions = np.full((n, length, 2), np.nan)
+    heading = np.full((n, length), np.nan)
+    box = np.full((n, length, 2), np.nan)
+    present = np.zeros((n, length), dtype=bool)
+    positions[agent, step, 0] = t.x[rows]
+    positions[agent, step, 1] = t.y[rows]
+    if t.has_box:
+        heading[agent, step] = t.heading[rows]
+        box[agent, step, 0], box[agent, step, 1] = t.length[rows], t.width[rows]
+    present[agent, step] = True
+    otype = np.zeros(n, dtype=np.int64)
+    otype[agent] = t.object_type[rows]
+    return AgentGrid(ids, otype, agent, step, positions, heading, box, present)
+
+
 def scene_extent(tracks: Tracks) -> float:
     """Larger side [m] of the bounding box of the scored agents (types 1-4) of ``tracks``."""
     keep = np.isin(tracks.object_type, SCORED_TYPES)
@@ -120,26 +159,15 @@ def cut_windows(
         if lo == hi:
             continue
         rows = np.arange(lo, hi)
-        ids, agent = np.unique(t.object_id[rows], return_inverse=True)
-        step = t.frame[rows] - start
+        g = agent_grid(t, rows, start, total)
+        ids, agent, step, positions, heading, box, present, otype = (
+            g.object_id, g.agent, g.step, g.positions, g.heading, g.box, g.present, g.object_type)
         n = len(ids)
-        positions = np.full((n, total, 2), np.nan)
-        heading = np.full((n, total), np.nan)
-        box = np.full((n, total, 2), np.nan)
-        present = np.zeros((n, total), dtype=bool)
-        positions[agent, step, 0] = t.x[rows]
-        positions[agent, step, 1] = t.y[rows]
-        heading[agent, step] = t.heading[rows] if t.has_box else np.nan
-        if t.has_box:
-            box[agent, step, 0], box[agent, step, 1] = t.length[rows], t.width[rows]
-        present[agent, step] = True
         size = np.zeros((n, 2))
         # rows are in frame order, so the last assignment per agent wins: any row, then observed ones
         for sel in (slice(None), step < obs):
             size[agent[sel], 0] = t.length[rows][sel]
             size[agent[sel], 1] = t.width[rows][sel]
-        otype = np.zeros(n, dtype=np.int64)
-        otype[agent] = t.object_type[rows]
         scored = present.all(axis=1) & np.isin(otype, SCORED_TYPES)
         if scored.sum() < min_scored:
             continue
