@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -183,7 +184,8 @@ def main(argv: list[str] | None = None) -> int:
               f"route completion {rows[name]['route_completion']:.2f}, progress {rows[name]['mean_progress']:.2f}", flush=True)
     plot(curves, args.out / "learning_curve.png")
     keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_episode_min_ttc")
-    lines = [f"# PPO on {ENV_ID}: {args.timesteps} timesteps, {args.n_envs} async envs, seed {args.seed}, "
+    command = " ".join(["python examples/ppo_crossroad.py", *(argv if argv is not None else sys.argv[1:])])
+    lines = [f"<!-- produced by: {command} -->", f"# PPO on {ENV_ID}: {args.timesteps} timesteps, {args.n_envs} async envs, seed {args.seed}, "
              f"evaluated on {args.eval_episodes} episodes from seed {args.eval_seed}", "",
              "| observation | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
     for name, s in rows.items():
