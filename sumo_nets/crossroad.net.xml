@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T05:00:40.896444+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:06:37.930533+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -20,6 +20,7 @@
     <junctions>
         <no-turnarounds value="true"/>
         <junctions.corner-detail value="5"/>
+        <internal-junctions.vehicle-width value="2.6"/>
     </junctions>
 
     <pedestrian>
@@ -34,7 +35,7 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" internalJunctionsVehicleWidth="2.60" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-120.00,-120.00,120.00,120.00" origBoundary="-120.00,-120.00,120.00,120.00" projParameter="!"/>
 
@@ -50,14 +51,14 @@
         <lane id=":C_2_0" index="0" allow="bicycle" speed="11.00" length="15.59" width="1.50" shape="-7.15,11.40 -5.48,4.81 -1.15,-1.15 0.00,-1.99"/>
     </edge>
     <edge id=":C_3" function="internal">
-        <lane id=":C_3_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.63" width="3.20" shape="-4.80,11.40 -5.21,8.51 -6.45,6.45 -6.71,6.29"/>
+        <lane id=":C_3_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.93" width="3.20" shape="-4.80,11.40 -5.21,8.51 -6.45,6.45 -6.97,6.14"/>
     </edge>
     <edge id=":C_4" function="internal">
         <lane id=":C_4_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="-4.80,11.40 -4.80,-11.40"/>
         <lane id=":C_4_1" index="1" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="-1.60,11.40 -1.60,-11.40"/>
     </edge>
     <edge id=":C_6" function="internal">
-        <lane id=":C_6_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="5.01" width="3.20" shape="-1.60,11.40 -0.43,6.78 -0.28,6.58"/>
+        <lane id=":C_6_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="2.21" width="3.20" shape="-1.60,11.40 -1.06,9.25"/>
     </edge>
     <edge id=":C_28" function="internal">
         <lane id=":C_28_0" index="0" allow="bicycle" speed="5.56" length="5.09" width="1.50" shape="-7.40,9.65 -7.42,9.54 -8.21,8.21 -9.54,7.42 -11.40,7.15"/>
@@ -66,10 +67,10 @@
         <lane id=":C_29_0" index="0" allow="bicycle" speed="11.00" length="12.74" width="1.50" shape="0.00,-1.99 4.81,-5.48 11.40,-7.15"/>
     </edge>
     <edge id=":C_30" function="internal">
-        <lane id=":C_30_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.01" width="3.20" shape="-6.71,6.29 -8.51,5.21 -11.40,4.80"/>
+        <lane id=":C_30_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="4.71" width="3.20" shape="-6.97,6.14 -8.51,5.21 -11.40,4.80"/>
     </edge>
     <edge id=":C_31" function="internal">
-        <lane id=":C_31_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="14.84" width="3.20" shape="-0.28,6.58 2.60,2.60 6.78,-0.43 11.40,-1.60"/>
+        <lane id=":C_31_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="17.64" width="3.20" shape="-1.06,9.25 -0.43,6.78 2.60,2.60 6.78,-0.43 11.40,-1.60"/>
     </edge>
     <edge id=":C_7" function="internal">
         <lane id=":C_7_0" index="0" allow="bicycle" speed="5.56" length="1.77" width="1.50" shape="11.40,7.15 9.65,7.40"/>
@@ -81,14 +82,14 @@
         <lane id=":C_9_0" index="0" allow="bicycle" speed="11.00" length="15.59" width="1.50" shape="11.40,7.15 4.81,5.48 -1.15,1.15 -1.99,-0.00"/>
     </edge>
     <edge id=":C_10" function="internal">
-        <lane id=":C_10_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.63" width="3.20" shape="11.40,4.80 8.51,5.21 6.45,6.45 6.29,6.71"/>
+        <lane id=":C_10_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.93" width="3.20" shape="11.40,4.80 8.51,5.21 6.45,6.45 6.14,6.97"/>
     </edge>
     <edge id=":C_11" function="internal">
         <lane id=":C_11_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="11.40,4.80 -11.40,4.80"/>
         <lane id=":C_11_1" index="1" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="11.40,1.60 -11.40,1.60"/>
     </edge>
     <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="5.01" width="3.20" shape="11.40,1.60 6.78,0.43 6.58,0.28"/>
+        <lane id=":C_13_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="2.21" width="3.20" shape="11.40,1.60 9.25,1.06"/>
     </edge>
     <edge id=":C_32" function="internal">
         <lane id=":C_32_0" index="0" allow="bicycle" speed="5.56" length="5.09" width="1.50" shape="9.65,7.40 9.54,7.42 8.21,8.21 7.42,9.54 7.15,11.40"/>
@@ -97,10 +98,10 @@
         <lane id=":C_33_0" index="0" allow="bicycle" speed="11.00" length="12.74" width="1.50" shape="-1.99,-0.00 -5.48,-4.81 -7.15,-11.40"/>
     </edge>
     <edge id=":C_34" function="internal">
-        <lane id=":C_34_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.01" width="3.20" shape="6.29,6.71 5.21,8.51 4.80,11.40"/>
+        <lane id=":C_34_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="4.71" width="3.20" shape="6.14,6.97 5.21,8.51 4.80,11.40"/>
     </edge>
     <edge id=":C_35" function="internal">
-        <lane id=":C_35_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="14.84" width="3.20" shape="6.58,0.28 2.60,-2.60 -0.43,-6.78 -1.60,-11.40"/>
+        <lane id=":C_35_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="17.64" width="3.20" shape="9.25,1.06 6.78,0.43 2.60,-2.60 -0.43,-6.78 -1.60,-11.40"/>
     </edge>
     <edge id=":C_14" function="internal">
         <lane id=":C_14_0" index="0" allow="bicycle" speed="5.56" length="1.77" width="1.50" shape="7.15,-11.40 7.40,-9.65"/>
@@ -112,14 +113,14 @@
         <lane id=":C_16_0" index="0" allow="bicycle" speed="11.00" length="15.59" width="1.50" shape="7.15,-11.40 5.48,-4.81 1.15,1.15 -0.00,1.99"/>
     </edge>
     <edge id=":C_17" function="internal">
-        <lane id=":C_17_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.63" width="3.20" shape="4.80,-11.40 5.21,-8.51 6.45,-6.45 6.71,-6.29"/>
+        <lane id=":C_17_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.93" width="3.20" shape="4.80,-11.40 5.21,-8.51 6.45,-6.45 6.97,-6.14"/>
     </edge>
     <edge id=":C_18" function="internal">
         <lane id=":C_18_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="4.80,-11.40 4.80,11.40"/>
         <lane id=":C_18_1" index="1" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="1.60,-11.40 1.60,11.40"/>
     </edge>
     <edge id=":C_20" function="internal">
-        <lane id=":C_20_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="5.01" width="3.20" shape="1.60,-11.40 0.43,-6.78 0.28,-6.58"/>
+        <lane id=":C_20_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="2.21" width="3.20" shape="1.60,-11.40 1.06,-9.25"/>
     </edge>
     <edge id=":C_36" function="internal">
         <lane id=":C_36_0" index="0" allow="bicycle" speed="5.56" length="5.09" width="1.50" shape="7.40,-9.65 7.42,-9.54 8.21,-8.21 9.54,-7.42 11.40,-7.15"/>
@@ -128,10 +129,10 @@
         <lane id=":C_37_0" index="0" allow="bicycle" speed="11.00" length="12.74" width="1.50" shape="-0.00,1.99 -4.81,5.48 -11.40,7.15"/>
     </edge>
     <edge id=":C_38" function="internal">
-        <lane id=":C_38_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.01" width="3.20" shape="6.71,-6.29 8.51,-5.21 11.40,-4.80"/>
+        <lane id=":C_38_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="4.71" width="3.20" shape="6.97,-6.14 8.51,-5.21 11.40,-4.80"/>
     </edge>
     <edge id=":C_39" function="internal">
-        <lane id=":C_39_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="14.84" width="3.20" shape="0.28,-6.58 -2.60,-2.60 -6.78,0.43 -11.40,1.60"/>
+        <lane id=":C_39_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="17.64" width="3.20" shape="1.06,-9.25 0.43,-6.78 -2.60,-2.60 -6.78,0.43 -11.40,1.60"/>
     </edge>
     <edge id=":C_21" function="internal">
         <lane id=":C_21_0" index="0" allow="bicycle" speed="5.56" length="1.77" width="1.50" shape="-11.40,-7.15 -9.65,-7.40"/>
@@ -143,14 +144,14 @@
         <lane id=":C_23_0" index="0" allow="bicycle" speed="11.00" length="15.59" width="1.50" shape="-11.40,-7.15 -4.81,-5.48 1.15,-1.15 1.99,0.00"/>
     </edge>
     <edge id=":C_24" function="internal">
-        <lane id=":C_24_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.63" width="3.20" shape="-11.40,-4.80 -8.51,-5.21 -6.45,-6.45 -6.29,-6.71"/>
+        <lane id=":C_24_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.93" width="3.20" shape="-11.40,-4.80 -8.51,-5.21 -6.45,-6.45 -6.14,-6.97"/>
     </edge>
     <edge id=":C_25" function="internal">
         <lane id=":C_25_0" index="0" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="-11.40,-4.80 11.40,-4.80"/>
         <lane id=":C_25_1" index="1" disallow="pedestrian bicycle" speed="11.11" length="22.80" width="3.20" shape="-11.40,-1.60 11.40,-1.60"/>
     </edge>
     <edge id=":C_27" function="internal">
-        <lane id=":C_27_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="5.01" width="3.20" shape="-11.40,-1.60 -6.78,-0.43 -6.58,-0.28"/>
+        <lane id=":C_27_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="2.21" width="3.20" shape="-11.40,-1.60 -9.25,-1.06"/>
     </edge>
     <edge id=":C_40" function="internal">
         <lane id=":C_40_0" index="0" allow="bicycle" speed="5.56" length="5.09" width="1.50" shape="-9.65,-7.40 -9.54,-7.42 -8.21,-8.21 -7.42,-9.54 -7.15,-11.40"/>
@@ -159,10 +160,10 @@
         <lane id=":C_41_0" index="0" allow="bicycle" speed="11.00" length="12.74" width="1.50" shape="1.99,0.00 5.48,4.81 7.15,11.40"/>
     </edge>
     <edge id=":C_42" function="internal">
-        <lane id=":C_42_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="5.01" width="3.20" shape="-6.29,-6.71 -5.21,-8.51 -4.80,-11.40"/>
+        <lane id=":C_42_0" index="0" disallow="pedestrian bicycle" speed="7.01" length="4.71" width="3.20" shape="-6.14,-6.97 -5.21,-8.51 -4.80,-11.40"/>
     </edge>
     <edge id=":C_43" function="internal">
-        <lane id=":C_43_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="14.84" width="3.20" shape="-6.58,-0.28 -2.60,2.60 0.43,6.78 1.60,11.40"/>
+        <lane id=":C_43_0" index="0" disallow="pedestrian bicycle" speed="9.37" length="17.64" width="3.20" shape="-9.25,-1.06 -6.78,-0.43 -2.60,2.60 0.43,6.78 1.60,11.40"/>
     </edge>
     <edge id=":C_c0" function="crossing" crossingEdges="C2N N2C">
         <lane id=":C_c0_0" index="0" allow="pedestrian" speed="2.78" length="15.80" width="4.00" shape="7.90,9.40 -7.90,9.40" outlineShape="8.00,11.40 -8.00,11.40 -8.00,10.33 -8.29,9.46 -8.78,8.77 -9.46,8.29 -10.12,8.07 -7.90,7.40 7.90,7.40 10.12,8.07 9.46,8.29 8.77,8.78 8.29,9.46 8.00,10.33"/>
@@ -266,28 +267,28 @@
         <request index="3"  response="10010000000000000000000000000110" foes="10010000000100010001100100000110" cont="1"/>
         <request index="4"  response="01011001100000000000001000000000" foes="01011111110100010011101100000100" cont="0"/>
         <request index="5"  response="01011000100000000010001000000000" foes="01011111110100010011101100000100" cont="0"/>
-        <request index="6"  response="00111000100011101010001000000000" foes="00111110100011101011101100000000" cont="1"/>
+        <request index="6"  response="00111000100011111010001000000000" foes="00111110100011111011101100000000" cont="1"/>
         <request index="7"  response="00110000000000001000000000000000" foes="00110000100000001000000000000000" cont="1"/>
         <request index="8"  response="10100000000011011000000001111111" foes="10101000100011011000010001111111" cont="0"/>
         <request index="9"  response="01101111111111011001100001110110" foes="01101111111111011001110001110110" cont="1"/>
         <request index="10" response="00110000000011001000001100000000" foes="00111000100011001000001100000000" cont="1"/>
         <request index="11" response="10100000000111011000000001111110" foes="10101000100111011000001001111110" cont="0"/>
         <request index="12" response="10100000000111011000000001111110" foes="10101000100111011000001001111110" cont="0"/>
-        <request index="13" response="01100111010111011000000001110100" foes="01100111010111011000000001110100" cont="1"/>
+        <request index="13" response="01100111110111011000000001110100" foes="01100111110111011000000001110100" cont="1"/>
         <request index="14" response="01100000000000000000000000000000" foes="01100000010000000000000000000100" cont="1"/>
         <request index="15" response="01010000100000000010011010000000" foes="01010110110000100011111111000100" cont="0"/>
         <request index="16" response="11001000100011000010001000111011" foes="11001110110011100011101101111111" cont="1"/>
         <request index="17" response="01100000000000011000000000000000" foes="01100110010000011000000001000100" cont="1"/>
         <request index="18" response="01010000100000000010011000000000" foes="01011110110000010011111101000100" cont="0"/>
         <request index="19" response="01011000100000000010001000000000" foes="01011110110000010011111101000100" cont="0"/>
-        <request index="20" response="11001000100000000010001000111010" foes="11001110110000000011101000111010" cont="1"/>
+        <request index="20" response="11001000100000000010001000111010" foes="11001110110000000011101000111110" cont="1"/>
         <request index="21" response="11000000000000000000000000000010" foes="11000000000000000000001000000010" cont="1"/>
         <request index="22" response="10100000000111111100000000110110" foes="10100001000111111110001000110110" cont="0"/>
         <request index="23" response="10010110000111011001110111110110" foes="10010111000111011011111111110110" cont="1"/>
         <request index="24" response="11000000110000000000000000110010" foes="11000000110000000010001000110010" cont="1"/>
         <request index="25" response="10100000000111111000000001110110" foes="10100000100111111010001001110110" cont="0"/>
         <request index="26" response="10100000000111111000000001110110" foes="10100000100111111010001001110110" cont="0"/>
-        <request index="27" response="10010000000111010001110101110110" foes="10010000000111010001110101110110" cont="1"/>
+        <request index="27" response="10010000000111010001110101110110" foes="10010000000111010001111101110110" cont="1"/>
         <request index="28" response="00000000000000000000000000000000" foes="00001000100011001000010011111111" cont="0"/>
         <request index="29" response="00000000000000000000000000000000" foes="00000110010000100111111111000100" cont="0"/>
         <request index="30" response="00000000000000000000000000000000" foes="00000001001111111110001000110010" cont="0"/>
@@ -300,20 +301,20 @@
 
     <junction id=":C_28_0" type="internal" x="-7.40" y="9.65" incLanes=":C_0_0" intLanes=":C_8_0 :C_11_0 :C_11_1 :C_16_0 :C_20_0 :C_c0_0 :C_c3_0"/>
     <junction id=":C_29_0" type="internal" x="0.00" y="-1.99" incLanes=":C_2_0 :C_16_0 S2C_1 S2C_2 S2C_3" intLanes=":C_37_0 :C_4_0 :C_4_1 :C_8_0 :C_9_0 :C_11_0 :C_11_1 :C_13_0 :C_14_0 :C_15_0 :C_16_0 :C_17_0 :C_18_0 :C_18_1 :C_22_0 :C_23_0 :C_25_0 :C_25_1 :C_27_0 :C_c0_0 :C_c1_0"/>
-    <junction id=":C_30_0" type="internal" x="-6.71" y="6.29" incLanes=":C_3_0 N2C_1" intLanes=":C_1_0 :C_2_0 :C_8_0 :C_11_0 :C_11_1 :C_16_0 :C_20_0 :C_c0_0 :C_c3_0"/>
-    <junction id=":C_31_0" type="internal" x="-0.28" y="6.58" incLanes=":C_6_0 :C_16_0 S2C_1 S2C_2 S2C_3" intLanes=":C_37_0 :C_8_0 :C_9_0 :C_11_0 :C_11_1 :C_13_0 :C_14_0 :C_15_0 :C_16_0 :C_17_0 :C_18_0 :C_18_1 :C_22_0 :C_23_0 :C_25_0 :C_25_1 :C_27_0 :C_c0_0 :C_c1_0"/>
+    <junction id=":C_30_0" type="internal" x="-6.97" y="6.14" incLanes=":C_3_0 N2C_1" intLanes=":C_1_0 :C_2_0 :C_8_0 :C_11_0 :C_11_1 :C_16_0 :C_20_0 :C_c0_0 :C_c3_0"/>
+    <junction id=":C_31_0" type="internal" x="-1.06" y="9.25" incLanes=":C_6_0 :C_16_0 S2C_1 S2C_2 S2C_3" intLanes=":C_37_0 :C_8_0 :C_9_0 :C_11_0 :C_11_1 :C_13_0 :C_14_0 :C_15_0 :C_16_0 :C_17_0 :C_18_0 :C_18_1 :C_22_0 :C_23_0 :C_25_0 :C_25_1 :C_27_0 :C_c0_0 :C_c1_0"/>
     <junction id=":C_32_0" type="internal" x="9.65" y="7.40" incLanes=":C_7_0" intLanes=":C_15_0 :C_18_0 :C_18_1 :C_23_0 :C_27_0 :C_c0_0 :C_c1_0"/>
     <junction id=":C_33_0" type="internal" x="-1.99" y="-0.00" incLanes=":C_9_0 W2C_1 W2C_2 W2C_3" intLanes=":C_1_0 :C_2_0 :C_4_0 :C_4_1 :C_6_0 :C_11_0 :C_11_1 :C_15_0 :C_16_0 :C_18_0 :C_18_1 :C_20_0 :C_21_0 :C_22_0 :C_23_0 :C_24_0 :C_25_0 :C_25_1 :C_c1_0 :C_c2_0"/>
-    <junction id=":C_34_0" type="internal" x="6.29" y="6.71" incLanes=":C_10_0 E2C_1" intLanes=":C_8_0 :C_9_0 :C_15_0 :C_18_0 :C_18_1 :C_23_0 :C_27_0 :C_c0_0 :C_c1_0"/>
-    <junction id=":C_35_0" type="internal" x="6.58" y="0.28" incLanes=":C_13_0 W2C_1 W2C_2 W2C_3" intLanes=":C_1_0 :C_2_0 :C_4_0 :C_4_1 :C_6_0 :C_15_0 :C_16_0 :C_18_0 :C_18_1 :C_20_0 :C_21_0 :C_22_0 :C_23_0 :C_24_0 :C_25_0 :C_25_1 :C_c1_0 :C_c2_0"/>
+    <junction id=":C_34_0" type="internal" x="6.14" y="6.97" incLanes=":C_10_0 E2C_1" intLanes=":C_8_0 :C_9_0 :C_15_0 :C_18_0 :C_18_1 :C_23_0 :C_27_0 :C_c0_0 :C_c1_0"/>
+    <junction id=":C_35_0" type="internal" x="9.25" y="1.06" incLanes=":C_13_0 W2C_1 W2C_2 W2C_3" intLanes=":C_1_0 :C_2_0 :C_4_0 :C_4_1 :C_6_0 :C_15_0 :C_16_0 :C_18_0 :C_18_1 :C_20_0 :C_21_0 :C_22_0 :C_23_0 :C_24_0 :C_25_0 :C_25_1 :C_c1_0 :C_c2_0"/>
     <junction id=":C_36_0" type="internal" x="7.40" y="-9.65" incLanes=":C_14_0" intLanes=":C_2_0 :C_6_0 :C_22_0 :C_25_0 :C_25_1 :C_c1_0 :C_c2_0"/>
     <junction id=":C_37_0" type="internal" x="-0.00" y="1.99" incLanes=":C_16_0 N2C_1 N2C_2 N2C_3" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_8_0 :C_9_0 :C_11_0 :C_11_1 :C_13_0 :C_18_0 :C_18_1 :C_22_0 :C_23_0 :C_25_0 :C_25_1 :C_27_0 :C_c2_0 :C_c3_0"/>
-    <junction id=":C_38_0" type="internal" x="6.71" y="-6.29" incLanes=":C_17_0 S2C_1" intLanes=":C_2_0 :C_6_0 :C_15_0 :C_16_0 :C_22_0 :C_25_0 :C_25_1 :C_c1_0 :C_c2_0"/>
-    <junction id=":C_39_0" type="internal" x="0.28" y="-6.58" incLanes=":C_20_0 N2C_1 N2C_2 N2C_3" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_8_0 :C_9_0 :C_11_0 :C_11_1 :C_13_0 :C_22_0 :C_23_0 :C_25_0 :C_25_1 :C_27_0 :C_c2_0 :C_c3_0"/>
+    <junction id=":C_38_0" type="internal" x="6.97" y="-6.14" incLanes=":C_17_0 S2C_1" intLanes=":C_2_0 :C_6_0 :C_15_0 :C_16_0 :C_22_0 :C_25_0 :C_25_1 :C_c1_0 :C_c2_0"/>
+    <junction id=":C_39_0" type="internal" x="1.06" y="-9.25" incLanes=":C_20_0 N2C_1 N2C_2 N2C_3" intLanes=":C_0_0 :C_1_0 :C_2_0 :C_3_0 :C_4_0 :C_4_1 :C_8_0 :C_9_0 :C_11_0 :C_11_1 :C_13_0 :C_22_0 :C_23_0 :C_25_0 :C_25_1 :C_27_0 :C_c2_0 :C_c3_0"/>
     <junction id=":C_40_0" type="internal" x="-9.65" y="-7.40" incLanes=":C_21_0" intLanes=":C_1_0 :C_4_0 :C_4_1 :C_9_0 :C_13_0 :C_c2_0 :C_c3_0"/>
     <junction id=":C_41_0" type="internal" x="1.99" y="0.00" incLanes=":C_23_0 E2C_1 E2C_2 E2C_3" intLanes=":C_1_0 :C_2_0 :C_4_0 :C_4_1 :C_6_0 :C_7_0 :C_8_0 :C_9_0 :C_10_0 :C_11_0 :C_11_1 :C_15_0 :C_16_0 :C_18_0 :C_18_1 :C_20_0 :C_25_0 :C_25_1 :C_c0_0 :C_c3_0"/>
-    <junction id=":C_42_0" type="internal" x="-6.29" y="-6.71" incLanes=":C_24_0 W2C_1" intLanes=":C_1_0 :C_4_0 :C_4_1 :C_9_0 :C_13_0 :C_22_0 :C_23_0 :C_c2_0 :C_c3_0"/>
-    <junction id=":C_43_0" type="internal" x="-6.58" y="-0.28" incLanes=":C_27_0 E2C_1 E2C_2 E2C_3" intLanes=":C_1_0 :C_2_0 :C_4_0 :C_4_1 :C_6_0 :C_7_0 :C_8_0 :C_9_0 :C_10_0 :C_11_0 :C_11_1 :C_15_0 :C_16_0 :C_18_0 :C_18_1 :C_20_0 :C_c0_0 :C_c3_0"/>
+    <junction id=":C_42_0" type="internal" x="-6.14" y="-6.97" incLanes=":C_24_0 W2C_1" intLanes=":C_1_0 :C_4_0 :C_4_1 :C_9_0 :C_13_0 :C_22_0 :C_23_0 :C_c2_0 :C_c3_0"/>
+    <junction id=":C_43_0" type="internal" x="-9.25" y="-1.06" incLanes=":C_27_0 E2C_1 E2C_2 E2C_3" intLanes=":C_1_0 :C_2_0 :C_4_0 :C_4_1 :C_6_0 :C_7_0 :C_8_0 :C_9_0 :C_10_0 :C_11_0 :C_11_1 :C_15_0 :C_16_0 :C_18_0 :C_18_1 :C_20_0 :C_c0_0 :C_c3_0"/>
 
     <connection from="E2C" to="C2N" fromLane="1" toLane="1" via=":C_7_0" tl="C" linkIndex="7" dir="r" state="o"/>
     <connection from="E2C" to="C2W" fromLane="1" toLane="1" via=":C_8_0" tl="C" linkIndex="8" dir="s" state="o"/>

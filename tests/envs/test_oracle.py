@@ -2,7 +2,6 @@
 
 import gymnasium as gym
 import numpy as np
-import pytest
 
 import tpsim  # noqa: F401
 from tpsim.envs.registration import _wrap
@@ -51,13 +50,11 @@ def test_highway_oracle_equals_future_ground_truth():
 
 
 def test_sumo_oracle_matches_future_ground_truth():
-    # SUMO's saved state restores everything but a little of the pedestrian model's state
-    # and its vehicles' junction entry times (eclipse-sumo/sumo#18248), so vehicles waiting in
-    # the junction may be off by centimetres: walkers are held to 0.5 m, the others to 15 cm
-    # (and, rarely, a vehicle that was just being inserted): documented in tpsim.envs.oracle
+    # the lookahead runs a forked copy of the simulation (tpsim.envs.forked), so the forecast
+    # is the future itself, walkers and vehicles in the junction included
     env = gym.make("tpsim/Crossroad-v0", predictor="oracle", density=1.0)
     # seed 2: a road user is within the observation's radius from the start (seed 1 has none)
-    _oracle_vs_truth(env, warm=3, tol=0.15, share=0.9, walker_tol=0.5, seed=2)
+    _oracle_vs_truth(env, warm=3, tol=1e-6, share=1.0, walker_tol=1e-6, seed=2)
     env.close()
 
 
@@ -66,14 +63,12 @@ def test_ego_frame_helper_matches_observation():
     np.testing.assert_allclose(p, [[0.0, 1.0]])
 
 
-@pytest.mark.xfail(strict=True, reason="known regression: since main builds the crossroad from the library's demand and "
-                   "vtypes (i12), vehicles again diverge after a lookahead (up to 66 m in 40 steps); the remove-and-step "
-                   "workaround held before that merge, the closed-loop results were measured then")
 def test_sumo_lookahead_leaves_the_episode_unchanged():
-    # SUMO's loadState left vehicles that crossed into the junction during a lookahead
-    # registered there, and real vehicles entering it later froze: with a lookahead every
-    # step, the same road users must be there and move as without one (within centimetres:
-    # SUMO does not restore a vehicle's junction entry times, eclipse-sumo/sumo#18248)
+    # SUMO's loadState does not restore the vehicles' junction entry times
+    # (eclipse-sumo/sumo#18248): with a lookahead (save, run, load) every step, two vehicles
+    # merging in the junction waited for each other for good (a truck frozen at seed 6). The
+    # lookahead now runs in a forked copy of the process: the episode must be exactly as
+    # without one
     from tpsim.envs.sumo_ego import CrossroadEnv
 
     def run(look: bool) -> list:
@@ -93,4 +88,5 @@ def test_sumo_lookahead_leaves_the_episode_unchanged():
     assert sum(len(s) for s in plain) > 100
     assert [set(s) for s in plain] == [set(s) for s in looked]
     dev = [np.hypot(*np.subtract(s[k], t[k])) for s, t in zip(plain, looked, strict=True) for k in s]
-    assert max(dev) < 0.5 and np.mean(np.array(dev) < 0.01) > 0.95
+    assert max(dev) == 0.0
+

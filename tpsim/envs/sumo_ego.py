@@ -393,20 +393,43 @@ class CrossroadEnv(gym.Env):
         """Snapshots after each of the next ``steps`` env steps with the ego driving ``ego_accel``
         ``[steps]`` [m/s^2] (one per env step, applied as in ``step``), holding its speed if ``None``.
 
-        The simulation state (with its random number generators) is saved, run forward and
-        loaded back, so the episode continues exactly as if nothing had happened.
+        Where the platform can fork (``tpsim.envs.forked``), a forked copy of the process runs
+        the simulation forward, so the episode is left exactly as it was and the forecast is
+        exact. Elsewhere the state (with its random number generators) is saved, run forward
+        and loaded back; SUMO's loaded state lacks the vehicles' junction entry times
+        (eclipse-sumo/sumo#18248), so the episode may then differ from one without lookahead.
         """
         import libsumo
 
+        from tpsim.envs.forked import can_fork, run_forked
+
         if EGO not in libsumo.vehicle.getIDList():
             return [self.road_users() for _ in range(steps)]
+        if can_fork():
+            return run_forked(lambda: self._run_ahead(steps, ego_accel), "Crossroad")
         state = os.path.join(self._tmp or tempfile.gettempdir(), "lookahead.xml")
         libsumo.simulation.saveState(state)
         saved = (self._s, self._last_users)
-        v = v_now = libsumo.vehicle.getSpeed(EGO)
-        # the real run continues from the loaded state, which lacks what SUMO does not save (the
-        # vehicles' junction entry times, eclipse-sumo/sumo#18248): start the lookahead from it too
+        v_now = libsumo.vehicle.getSpeed(EGO)
+        # the real run continues from the loaded state, which lacks what SUMO does not save:
+        # start the lookahead from it too
         self._load_state(state, v_now)
+        out = self._run_ahead(steps, ego_accel)
+        # loadState leaves the vehicles that entered a junction during the lookahead registered
+        # on its internal lanes (SUMO 1.28), and real vehicles entering there later freeze:
+        # remove every vehicle and let one step deregister them before loading
+        for vid in libsumo.vehicle.getIDList():
+            libsumo.vehicle.remove(vid)
+        libsumo.simulationStep()
+        self._load_state(state, v_now)
+        self._s, self._last_users = saved
+        return out
+
+    def _run_ahead(self, steps: int, ego_accel: np.ndarray | None) -> list[RoadUsers]:
+        """Step the simulation ``steps`` env steps with the ego driving ``ego_accel``; the snapshots."""
+        import libsumo
+
+        v = libsumo.vehicle.getSpeed(EGO)
         out: list[RoadUsers] = []
         for k in range(steps):
             a = 0.0 if ego_accel is None else float(ego_accel[k])
@@ -419,14 +442,6 @@ class CrossroadEnv(gym.Env):
                 self._s = self._project(self._ego_centre()[0], self._s)
                 self._last_users = self.road_users()
             out.append(self._last_users)
-        # loadState leaves the vehicles that entered a junction during the lookahead registered
-        # on its internal lanes (SUMO 1.28), and real vehicles entering there later freeze:
-        # remove every vehicle and let one step deregister them before loading
-        for vid in libsumo.vehicle.getIDList():
-            libsumo.vehicle.remove(vid)
-        libsumo.simulationStep()
-        self._load_state(state, v_now)
-        self._s, self._last_users = saved
         return out
 
     def _load_state(self, state: str, ego_speed: float) -> None:
