@@ -125,8 +125,10 @@ bicycle = [4.0, 6.0]
 """
 
 GOLDEN = {
+    # crossroad pin moved on purpose: the network's internal junctions are now sized for 2.6 m
+    # wide vehicles (sumo_nets/crossroad.netccfg), so turning vehicles wait at other places
     "crossroad": (SUMO_CROSSROAD, {
-        "crossroad_0_frame.txt": "952d02d2fe363e7a6ef8da9a05f167c955533905379dfb2141f6eaf0209f6a83",
+        "crossroad_0_frame.txt": "82d42585ab906c95927a238a152d4f35016f25fa0924f53bc952a9212a9751e6",
     }),
     "hw-intersection": (HW_INTERSECTION, {
         "hw-intersection_0_frame.txt": "a354fc73a547990df069802bdd860efa73410e4e7722149fa3453ba08519c1a7",

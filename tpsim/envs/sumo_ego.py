@@ -218,7 +218,7 @@ class CrossroadEnv(gym.Env):
         self._route_length = float(self._path_s[-1] - self._s0)
 
     def _route_polyline(self) -> np.ndarray:
-        """``[P, 2]`` lane centre lines the ego will drive (its lanes and the junction's internal lane)."""
+        """``[P, 2]`` lane centre lines the ego will drive (its lanes and the junction's internal lanes)."""
         import libsumo
 
         edges = libsumo.vehicle.getRoute(EGO)
@@ -229,8 +229,12 @@ class CrossroadEnv(gym.Env):
             if not links:
                 break
             via, lane = links[0][4], links[0][0]
-            if via:
+            # a connection with an internal junction (a turn that waits inside the junction)
+            # runs over several internal lanes: follow them all, or the path cuts the corner
+            while via:
                 pts += list(libsumo.lane.getShape(via))
+                inner = libsumo.lane.getLinks(via)
+                via = inner[0][4] if inner else ""
             pts += list(libsumo.lane.getShape(lane))
         p = np.array(pts, dtype=np.float64)
         keep = np.concatenate([[True], np.linalg.norm(np.diff(p, axis=0), axis=1) > 1e-6])
