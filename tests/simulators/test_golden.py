@@ -129,7 +129,10 @@ GOLDEN = {
         "crossroad_0_frame.txt": "952d02d2fe363e7a6ef8da9a05f167c955533905379dfb2141f6eaf0209f6a83",
     }),
     "hw-intersection": (HW_INTERSECTION, {
-        "hw-intersection_0_frame.txt": "a354fc73a547990df069802bdd860efa73410e4e7722149fa3453ba08519c1a7",
+        # moved on purpose (2026-12-15): exit queues no longer take vehicles on the same arm's entry lane
+        # for leaders (road.MixedRoadMixin.neighbour_vehicles); drivers wait only for walkers on or
+        # heading into their own lane of a crosswalk
+        "hw-intersection_0_frame.txt": "52be5d36e884949a404b46cb4d73c85a51f941b3e1f8306df7739dd78600905b",
     }),
 }
 

@@ -24,7 +24,10 @@ SPEED_BINS = (0.0, 0.5, 3.0, 8.0, np.inf)  # [m/s] of the smoothed path
 RANGE_BINS = (0.0, 20.0, 35.0, np.inf)  # [m] from the recorder (proxy)
 MIN_CELL = 80  # real samples a cell needs to enter the objective
 AUTOCORR_WEIGHT = 10.0
-OVERALL_WEIGHT = 4.0  # the pooled CV one-step error quantiles: the figure the model must get right
+OVERALL_WEIGHT = 10.0  # the pooled CV one-step error quantiles: the figure the model must get right
+# its body and its tail: with the median and p90 alone the search is free to put the mass above p90
+# into rare, huge outliers (metres), which is what a Wasserstein distance to the real data punishes
+POOLED_QUANTILES = (50, 75, 90, 95, 99)
 _EPS = 1e-3  # [m] keeps log quantiles finite
 
 # the fitted parameters, their bounds (a search outside them finds degenerate fits, e.g. rare
@@ -70,7 +73,7 @@ def _lag1(d: SecondDifferences | Residuals, v: np.ndarray) -> float:
 def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] | None = None
             ) -> tuple[np.ndarray, list[tuple[int, int]]]:
     """The statistics vector and its cells: log median and p90 of |along| and |across| second
-    differences per cell, the log median and p90 of the pooled 2-D error, the lag-1
+    differences per cell, the log ``POOLED_QUANTILES`` of the pooled 2-D error, the lag-1
     autocorrelations of along and across; then the same (pooled) of the smoothing residuals
     ``res``, which pin down the noise's level and correlation (second differences see only its
     fast part).
@@ -88,7 +91,7 @@ def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] |
         for v in (d.along[m], d.across[m]):
             q = np.percentile(np.abs(v), [50, 90]) if len(v) else np.zeros(2)
             out.extend(np.log(q + _EPS))
-    out.extend(np.log(np.percentile(np.hypot(d.along, d.across), [50, 90]) + _EPS))
+    out.extend(np.log(np.percentile(np.hypot(d.along, d.across), POOLED_QUANTILES) + _EPS))
     out.extend([_lag1(d, d.along), _lag1(d, d.across)])
     for v in (res.along, res.across):
         out.extend(np.log(np.percentile(np.abs(v), [50, 90]) + _EPS))
@@ -98,7 +101,7 @@ def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] |
 
 def _weights(n_cells: int) -> np.ndarray:
     lag = [AUTOCORR_WEIGHT, AUTOCORR_WEIGHT]
-    return np.r_[np.ones(4 * n_cells), OVERALL_WEIGHT, OVERALL_WEIGHT, lag, np.ones(4), lag]
+    return np.r_[np.ones(4 * n_cells), np.full(len(POOLED_QUANTILES), OVERALL_WEIGHT), lag, np.ones(4), lag]
 
 
 def nelder_mead(f: Callable[[np.ndarray], float], x0: np.ndarray, step: float = 0.5, iters: int = 200,

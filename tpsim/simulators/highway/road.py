@@ -2,8 +2,9 @@
 
 The class is mixed into whatever road class the highway-env environment builds (``Road``, or
 ``RegulatedRoad`` for the intersection), so highway-env's own vehicle logic is untouched. On top
-of it the road steps the pedestrians, tells vehicles how hard to brake for an occupied
-crosswalk on their path, tells pedestrians whether a crosswalk is clear, and counts collisions
+of it the road steps the pedestrians, tells vehicles how hard to brake for someone on, or
+about to step into, their lane on a crosswalk ahead, tells pedestrians whether a crosswalk is
+clear, and counts collisions
 (distinct pairs of road users whose boxes overlapped at some simulation step).
 """
 
@@ -16,7 +17,7 @@ import numpy as np
 from highway_env import utils
 from highway_env.road.lane import StraightLane
 from highway_env.road.road import Road
-from highway_env.vehicle.objects import Obstacle
+from highway_env.vehicle.objects import Landmark, Obstacle
 
 from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian
 
@@ -25,6 +26,9 @@ PEDESTRIAN_HORIZON = 100.0  # [m] how far a waiting pedestrian looks for approac
 COMFORT_BRAKE = 2.5  # [m/s2] a pedestrian only steps out if every vehicle can stop at this
 REACTION_TIME = 0.8  # [s]
 STOP_MARGIN = 1.0  # [m] a vehicle this far or more before the crosswalk, stopped, lets people go
+LANE_MARGIN = 1.0  # [m] beside its lane a walker still makes a vehicle wait
+CLEAR_MARGIN = 1.5  # [s] a vehicle passes a walker's path only this long before the walker reaches it
+STOPPED = 0.5  # [m/s] below this a vehicle counts as waiting
 
 
 class MixedRoadMixin:
@@ -55,6 +59,8 @@ class MixedRoadMixin:
     # -- stepping --------------------------------------------------------------------------
     def step(self, dt: float) -> None:
         """Vehicles (highway-env), then pedestrians, then the collision count."""
+        for v in self.vehicles:
+            v.tpsim_wait = getattr(v, "tpsim_wait", 0.0) + dt if v.speed < STOPPED else 0.0
         super().step(dt)  # type: ignore[misc]
         for p in self.pedestrians:
             p.step(dt)
@@ -81,6 +87,54 @@ class MixedRoadMixin:
                 if _overlap(p, v):
                     self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
 
+    def neighbour_vehicles(self, vehicle: Any, lane_index: Any = None) -> tuple[Any, Any]:
+        """The vehicles ahead of and behind ``vehicle`` on ``lane_index`` (highway-env's search).
+
+        As highway-env's with ``neighbour_vehicles_connected_lanes``, except that a connected
+        segment running back the way the lane came (a U-turn in the road graph) is not searched:
+        the segment after an intersection's exit lane is the same arm's entry lane, so a queue on
+        the exit took the vehicles just spawned on the entry for its leaders, and the junction
+        gridlocked within two minutes at density 1.
+        """
+        lane_index = lane_index or vehicle.lane_index
+        if not lane_index:
+            return None, None
+        net = self.network
+        lane = net.get_lane(lane_index)
+        s = lane.local_coordinates(vehicle.position)[0]
+        searched = [(lane, 0.0)]
+        if self.neighbour_vehicles_connected_lanes:
+            _from, _to, _id = lane_index
+            end = lane.heading_at(lane.length)
+            for nxt in net.graph.get(_to, {}).values():
+                if nxt:
+                    n = nxt[min(_id, len(nxt) - 1)]
+                    if np.cos(n.heading_at(0.0) - end) > 0:
+                        searched.append((n, lane.length))
+            start = lane.heading_at(0.0)
+            for to_dict in net.graph.values():
+                prev = to_dict.get(_from)
+                if prev:
+                    p = prev[min(_id, len(prev) - 1)]
+                    if np.cos(p.heading_at(p.length) - start) > 0:
+                        searched.append((p, -p.length))
+        s_front = s_rear = None
+        v_front = v_rear = None
+        for v in self.vehicles + self.objects:
+            if v is vehicle or isinstance(v, Landmark):
+                continue
+            for search_lane, offset in searched:
+                s_v, lat_v = search_lane.local_coordinates(v.position)
+                if not search_lane.on_lane(v.position, s_v, lat_v, margin=1):
+                    continue
+                s_v += offset
+                if s <= s_v and (s_front is None or s_v <= s_front):
+                    s_front, v_front = s_v, v
+                if s_v < s and (s_rear is None or s_v > s_rear):
+                    s_rear, v_rear = s_v, v
+                break
+        return v_front, v_rear
+
     def collision_counts(self) -> dict[str, int]:
         """Distinct colliding pairs so far, by kind (bicycle pairs are not in vehicle_vehicle)."""
         return {k: len(v) for k, v in sorted(self.collision_pairs.items())}
@@ -102,6 +156,7 @@ class MixedRoadMixin:
         for cw in self.crosswalks:
             if not cw.users:
                 continue
+            walkers = [p for p in self.pedestrians if id(p) in cw.users]
             for lane_index, s_centre in cw.lanes:
                 d = path_distance(vehicle, lane_index, s_centre - cw.width / 2, VEHICLE_HORIZON)
                 if d is None:
@@ -109,6 +164,10 @@ class MixedRoadMixin:
                 gap = d - vehicle.LENGTH / 2
                 if gap < -0.5:
                     continue  # already on it: clearing the crosswalk beats stopping on it
+                # the time it needs to be past the crosswalk, were it to go on at its speed
+                t_clear = (max(gap, 0.0) + cw.width + vehicle.LENGTH) / max(vehicle.speed, 2.0) + CLEAR_MARGIN
+                if not any(_in_lane_within(self.network.get_lane(lane_index), p, t_clear) for p in walkers):
+                    continue  # the walkers are on the other side and will not reach this lane in time
                 a = vehicle.yield_acceleration(max(gap, 0.0))
                 acc = a if acc is None else min(acc, a)
         return acc
@@ -161,6 +220,17 @@ def path_distance(vehicle: Any, lane_index: tuple, s_target: float, horizon: flo
             return dist + s_target
         dist += net.graph[_from][_to][0].length
     return None
+
+
+def _in_lane_within(lane: Any, walker: Pedestrian, horizon: float) -> bool:
+    """Whether ``walker`` is on ``lane`` (give or take ``LANE_MARGIN``) or reaches it within
+    ``horizon`` seconds at its current velocity: drivers wait for people on or heading into
+    their own lane, not for anyone anywhere on a wide crossing."""
+    half = lane.width_at(0.0) / 2 + LANE_MARGIN
+    lat_now = lane.local_coordinates(walker.position)[1]
+    lat_then = lane.local_coordinates(walker.position + walker.velocity * horizon)[1]
+    lo, hi = min(lat_now, lat_then), max(lat_now, lat_then)
+    return bool(lo <= half and hi >= -half)
 
 
 def _lanes_across(network: Any, cw: Crosswalk) -> list[tuple[tuple[str, str, int], float]]:
