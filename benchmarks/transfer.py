@@ -10,8 +10,10 @@ test split; crossroad and hw-intersection at density 1 with seed 101 (no trainin
 observed through `none`, through `apollo` (scored against the observed futures) and through
 `apollo` scored against the exact futures ("apollo -> truth").
 
-Command (the reduced budget, about 30 CPU-minutes, 1 thread):
-  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget reduced --inputs-compare   (writes results/transfer.md and .json)
+Commands (write results/transfer.md and .json; finished training runs under --runs are reused):
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget reduced --inputs-compare   # about 30 CPU-minutes
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare      # about 3 CPU-hours
+The inputs comparison (``--inputs-compare``) trains the first seed of the budget only.
 """
 
 from __future__ import annotations
@@ -165,8 +167,8 @@ def markdown(doc: dict) -> str:
     return "\n".join(lines)
 
 
-def _mean(m: dict, column: str, field: str = "wsade") -> float:
-    return statistics.mean(s[column][field] for s in m["seeds"].values())
+def _mean(m: dict, column: str, field: str = "wsade", seeds: set[str] | None = None) -> float:
+    return statistics.mean(s[column][field] for k, s in m["seeds"].items() if seeds is None or k in seeds)
 
 
 def summary(res: dict) -> list[str]:
@@ -176,7 +178,8 @@ def summary(res: dict) -> list[str]:
     for a, b in (("TP mix", "TP real"), ("ED mix", "TP mix"), ("TP real, xy+heading+size", "TP real")):
         if a not in models or b not in models:
             continue
-        changes = {c: 100 * (_mean(models[a], c) / _mean(models[b], c) - 1) for c in COLUMNS}
+        same = set(models[a]["seeds"]) & set(models[b]["seeds"])  # compared on the seeds both ran
+        changes = {c: 100 * (_mean(models[a], c, seeds=same) / _mean(models[b], c, seeds=same) - 1) for c in COLUMNS}
         synth = [v for c, v in changes.items() if c != "real test"]
         out.append(f"- {a} against {b}: real test {changes['real test']:+.1f} %, synthetic sets {min(synth):+.1f} % to "
                    f"{max(synth):+.1f} % (mean {statistics.mean(synth):+.1f} %).")
@@ -187,9 +190,11 @@ def summary(res: dict) -> list[str]:
         out.append(f"- {label} is at or below CV on {len(beat)} of {len(COLUMNS)} sets" + (f" ({', '.join(beat)})." if beat else "."))
     rich, plain = models.get("TP real, xy+heading+size"), models.get("TP real")
     if rich and plain:
-        per = ", ".join(f"{g} {100 * (_mean(rich, 'real test', f'ade_{g}') / _mean(plain, 'real test', f'ade_{g}') - 1):+.1f} %"
+        same = set(rich["seeds"]) & set(plain["seeds"])
+        per = ", ".join(f"{g} {100 * (_mean(rich, 'real test', f'ade_{g}', same) / _mean(plain, 'real test', f'ade_{g}', same) - 1):+.1f} %"
                         for g in ("vehicle", "pedestrian", "bicycle"))
-        out.append(f"- Heading and size as inputs, ADE per class on the real test split against xy: {per}.")
+        out.append(f"- Heading and size as inputs, ADE per class on the real test split against xy on the same "
+                   f"seed{'s' if len(same) > 1 else ''} ({', '.join(sorted(same))}): {per}.")
     return ["Summary (computed from the table above):", "", *out] if out else []
 
 
@@ -243,7 +248,9 @@ def main() -> None:
             print(f"{key} {label}: real test WSADE {res['models'][label]['seeds']['-']['real test']['wsade']:.3f}", flush=True)
             flush()
         for label, spec in trained.items():
-            for seed in budget.seeds:
+            # the inputs comparison trains the first seed only: three more TP runs per setting
+            # did not fit the full budget's time on 2 cores
+            for seed in budget.seeds[:1] if label in RICH else budget.seeds:
                 path, seconds = train_one(label, spec, seed, obs, pred, budget, sources, args.runs)
                 model, header = load_model(path)
                 row = score(LearnedPredictor(model, header, name=label), sets)
