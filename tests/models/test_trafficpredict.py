@@ -117,7 +117,7 @@ def test_rotation_equivariance_in_agent_frames(kind):
 def test_per_class_weights_with_a_shared_base(shared):
     """With a shared base every class starts from the same map, and a batch with no row of a class
     still moves that class's map (through the base); without it the class's map stays put."""
-    from tpsim.models.core import MultiLinear
+    from tpsim.models.grouped import MultiLinear
 
     torch.manual_seed(0)
     layer = MultiLinear(3, 2, groups=3, shared=shared)

@@ -12,8 +12,9 @@ import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES
-from tpsim.models.core import MultiLSTMCell, StepConfig, StepModel, masked, node_input
+from tpsim.models.core import StepConfig, StepModel, masked, node_input
 from tpsim.models.graph import Graph
+from tpsim.models.grouped import MultiLSTMCell
 
 
 @dataclass

@@ -1,4 +1,4 @@
-"""Building blocks shared by the learned models: per-class layers, masked updates, the
+"""Building blocks shared by the learned models (the per-class layers are in ``grouped``): masked updates, the
 segment softmax over spatial edges, the step-by-step rollout and the Gaussian NLL.
 
 A learned model is a ``StepModel``: ``init_state`` and ``step`` advance every agent of a padded
@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import torch
 from torch import nn
@@ -33,85 +34,22 @@ LOG_SIGMA_MIN, LOG_SIGMA_MAX = math.log(0.01), math.log(50.0)  # [m]
 RHO_MAX = 0.95
 
 
-class MultiLinear(nn.Module):
-    """``K`` linear maps; row ``m`` of the input goes through map ``group[m]``.
-
-    Rows are split by group (a loop over the ``K`` classes, not over agents), so the cost is
-    that of one linear map over all rows. With ``shared`` map ``k`` is a map common to all groups
-    plus an offset of its own (``weight[k]``, starting at zero): every group's map is still its
-    own, but a rare group starts from, and keeps learning with, what all the rows teach.
-    """
-
-    def __init__(self, n_in: int, n_out: int, groups: int, bias: bool = True, shared: bool = False) -> None:
-        super().__init__()
-        self.groups, self.n_out = groups, n_out
-        bound = 1.0 / math.sqrt(n_in)
-        self.weight = nn.Parameter(torch.empty(groups, n_in, n_out).uniform_(-bound, bound))
-        self.bias = nn.Parameter(torch.empty(groups, n_out).uniform_(-bound, bound)) if bias else None
-        self.shared_weight = self.shared_bias = None
-        if shared and groups > 1:
-            self.shared_weight = nn.Parameter(self.weight.detach()[0].clone())
-            nn.init.zeros_(self.weight)
-            if bias:
-                self.shared_bias = nn.Parameter(self.bias.detach()[0].clone())
-                nn.init.zeros_(self.bias)
-
-    def forward(self, x: torch.Tensor, group: torch.Tensor) -> torch.Tensor:
-        """``x`` ``[M, n_in]``, ``group`` ``[M]`` long -> ``[M, n_out]``."""
-        weight, bias = self.weight, self.bias
-        if self.shared_weight is not None:
-            weight = weight + self.shared_weight
-            bias = None if bias is None else bias + self.shared_bias
-        if self.groups == 1:
-            y = x @ weight[0]
-            return y if bias is None else y + bias[0]
-        # unbind once: indexing weight[k] per group would make backward fill a zero tensor of the
-        # whole weight for every group and call
-        weights = weight.unbind(0)
-        biases = None if bias is None else bias.unbind(0)
-        out = x.new_zeros(x.shape[0], self.n_out)
-        for k in range(self.groups):
-            rows = (group == k).nonzero().squeeze(1)
-            if rows.numel() == 0:
-                continue
-            y = x[rows] @ weights[k]
-            out = out.index_copy(0, rows, y if biases is None else y + biases[k])
-        return out
-
-
-class MultiLSTMCell(nn.Module):
-    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)`` ``[M, H]``
-    (``shared``: as in ``MultiLinear``)."""
-
-    def __init__(self, n_in: int, hidden: int, groups: int, shared: bool = False) -> None:
-        super().__init__()
-        self.hidden = hidden
-        self.x2g = MultiLinear(n_in, 4 * hidden, groups, shared=shared)
-        self.h2g = MultiLinear(hidden, 4 * hidden, groups, bias=False, shared=shared)
-
-    def forward(
-        self, x: torch.Tensor, state: tuple[torch.Tensor, torch.Tensor], group: torch.Tensor
-    ) -> tuple[torch.Tensor, torch.Tensor]:
-        h, c = state
-        gates = self.x2g(x, group) + self.h2g(h, group)
-        i, f, g, o = gates.chunk(4, dim=-1)
-        c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
-        return torch.sigmoid(o) * torch.tanh(c), c
-
-
 def masked(new: torch.Tensor, old: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-    """``new`` where ``mask`` ``[M]`` holds, else ``old`` (absent agents keep their state)."""
-    return torch.where(mask.view(-1, *([1] * (new.dim() - 1))), new, old)
+    """``new`` where ``mask`` ``[M]`` holds, else ``old`` (absent agents keep their state); ``mask``
+    may come already shaped to broadcast (``[M, 1]``), to be shaped once for several states."""
+    return torch.where(mask if mask.dim() == new.dim() else mask.view(-1, *([1] * (new.dim() - 1))), new, old)
 
 
-def segment_softmax(score: torch.Tensor, seg: torch.Tensor, mask: torch.Tensor, n_seg: int) -> torch.Tensor:
-    """Softmax of ``score`` ``[E]`` within each segment ``seg`` ``[E]`` over edges where ``mask``; 0 elsewhere."""
-    neg = torch.full_like(score, -1e30)
-    s = torch.where(mask, score, neg)
-    mx = torch.full((n_seg,), -1e30, dtype=s.dtype).scatter_reduce(0, seg, s.detach(), "amax")
-    ex = torch.where(mask, torch.exp(s - mx[seg]), torch.zeros_like(s))
-    den = torch.zeros(n_seg, dtype=s.dtype).index_add(0, seg, ex)
-    return ex / den[seg].clamp_min(1e-12)
+def segment_softmax(score: torch.Tensor, seg: torch.Tensor, mask: torch.Tensor | None, n_seg: int) -> torch.Tensor:
+    """Softmax of ``score`` ``[E]`` within each segment ``seg`` ``[E]`` over edges where ``mask``
+    (``None``: all); 0 elsewhere."""
+    s = score if mask is None else score.masked_fill(~mask, -1e30)
+    mx = s.new_full((n_seg,), -1e30).scatter_reduce(0, seg, s.detach(), "amax")
+    ex = torch.exp(s - mx.index_select(0, seg))
+    if mask is not None:
+        ex = ex.masked_fill(~mask, 0.0)
+    den = s.new_zeros(n_seg).index_add(0, seg, ex)
+    return ex / den.index_select(0, seg).clamp_min(1e-12)
 
 
 @dataclass
@@ -171,7 +109,7 @@ def agent_frames(pos: torch.Tensor, present: torch.Tensor) -> torch.Tensor:
 
 def rotate(v: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
     """``rot @ v`` row by row (``v`` ``[M, 2]``, ``rot`` ``[M, 2, 2]``); ``v`` itself when ``rot`` is None."""
-    return v if rot is None else torch.einsum("mij,mj->mi", rot, v)
+    return v if rot is None else torch.bmm(rot, v.unsqueeze(2)).squeeze(2)
 
 
 def gaussian_to_scene(local: torch.Tensor, rot: torch.Tensor) -> torch.Tensor:
@@ -201,13 +139,13 @@ class StepModel(nn.Module):
         """Spatial-edge radius [m] per class pair, or ``None`` for the full graph."""
         return None
 
-    def init_state(self, g: Graph) -> dict[str, torch.Tensor]:
+    def init_state(self, g: Graph) -> dict[str, Any]:
         raise NotImplementedError
 
     def step(
-        self, state: dict[str, torch.Tensor], g: Graph, t: int, rel: torch.Tensor, disp: torch.Tensor,
+        self, state: dict[str, Any], g: Graph, t: int, rel: torch.Tensor, disp: torch.Tensor,
         active: torch.Tensor, edge_active: torch.Tensor, extra: torch.Tensor | None = None,
-    ) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+    ) -> tuple[dict[str, Any], torch.Tensor]:
         """One frame: ``disp`` ``[M, 2]`` each agent's displacement [m], ``rel`` ``[E, 2]`` the
         position of ``dst`` relative to ``src`` [m] (both in the agent frames when ``agent_frame``),
         ``active`` ``[M]``, ``edge_active`` ``[E]``, ``extra`` ``[M, n_inputs - 2]`` the further node
@@ -215,8 +153,9 @@ class StepModel(nn.Module):
         hidden state, which ``head`` maps to the outputs."""
         raise NotImplementedError
 
-    def head(self, h: torch.Tensor, g: Graph) -> torch.Tensor:
-        """``[M, 5]`` raw outputs of hidden ``h``: mean correction, log sigmas, rho (in the agent frames)."""
+    def head(self, h: torch.Tensor, g: Graph, state: dict[str, Any]) -> torch.Tensor:
+        """``[M, 5]`` raw outputs of hidden ``h``: mean correction, log sigmas, rho (in the agent
+        frames); ``state`` is the one ``step`` returned."""
         return self.out(h)
 
     def rollout(
@@ -242,13 +181,14 @@ class StepModel(nn.Module):
         tf = None if teacher is None else teacher.view(b, 1).expand(b, n).reshape(m)
         state = self.init_state(g)
         rot = agent_frames(pos[:, :obs], present[:, :obs]) if self.config.agent_frame else None
-        rot_src = None if rot is None else rot[g.src]
+        rot_src = None if rot is None else rot.index_select(0, g.src)
         scale = self.config.correction_scale
         ex = None if self.config.inputs == "xy" else _extra_of(g, m, t_all)
+        rot_back = None if rot is None else rot.transpose(1, 2)
         prev = torch.zeros(m, 2)
         prev_ok = torch.zeros(m, dtype=torch.bool)
         nxt = torch.zeros(m, 2)
-        outs, path = [], []
+        mus, raw_spreads, path = [], [], []
         for t in range(obs + pred - 1):
             if t < obs:
                 p, act = pos[:, t], present[:, t]
@@ -257,8 +197,10 @@ class StepModel(nn.Module):
                 if tf is not None and t < t_all:
                     p = torch.where((tf & present[:, t]).unsqueeze(1), pos[:, t], p)
             disp = torch.where((prev_ok & act).unsqueeze(1), p - prev, torch.zeros_like(p))
-            rel = p[g.dst] - p[g.src]
-            edge_act = act[g.src] & act[g.dst] & (rel.norm(dim=1) < g.radius)
+            rel = p.index_select(0, g.dst) - p.index_select(0, g.src)  # index_select: cheaper than p[g.dst]
+            if t <= obs:  # from frame obs on the present agents stay the current ones
+                both = act.index_select(0, g.src) & act.index_select(0, g.dst)
+            edge_act = both & (torch.linalg.vector_norm(rel, dim=1) < g.radius)
             extra = None
             if ex is not None:  # predicted frames hold the last observed heading and size
                 e_t = ex[:, min(t, obs - 1)]
@@ -266,21 +208,27 @@ class StepModel(nn.Module):
             state, h = self.step(state, g, t, rotate(rel, rot_src), rotate(disp, rot), act, edge_act, extra)
             prev, prev_ok = p, act
             if t >= obs - 1 or observed:
-                raw = self.head(h, g)
-                if detach_spread:
-                    raw = torch.cat([raw[:, :2], self.head(h.detach(), g)[:, 2:]], dim=1)
-                corr = scale * raw[:, :2]
-                spread = torch.cat([raw[:, 2:4].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(), RHO_MAX * torch.tanh(raw[:, 4:5])], 1)
-                if rot is not None:
-                    corr = rotate(corr, rot.transpose(1, 2))
-                    spread = gaussian_to_scene(spread, rot)
-                mu = p + disp + corr
-                out = torch.cat([mu, spread], dim=1)
-                outs.append(out)
+                raw = self.head(h, g, state)
+                raw_spread = self.head(h.detach(), g, state)[:, 2:] if detach_spread else raw[:, 2:]
+                mu = p + disp + rotate(scale * raw[:, :2], rot_back)
+                mus.append(mu)
+                raw_spreads.append(raw_spread)
             if t >= obs - 1:
-                nxt = mu if generator is None else _draw(out, generator)
+                # only sampling needs a step's spread inside the loop; otherwise all are turned at the end
+                nxt = mu if generator is None else _draw(torch.cat([mu, _spread(raw_spread.unsqueeze(1), rot)[:, 0]], 1), generator)
                 path.append(nxt)
-        return torch.stack(outs, dim=1).view(b, n, -1, 5), torch.stack(path, dim=1).view(b, n, pred, 2)
+        out = torch.cat([torch.stack(mus, dim=1), _spread(torch.stack(raw_spreads, dim=1), rot)], dim=2)
+        return out.view(b, n, -1, 5), torch.stack(path, dim=1).view(b, n, pred, 2)
+
+
+def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
+    """``[M, T, 3]`` (sigma_x, sigma_y, rho) in the scene's frame of the raw outputs ``raw`` ``[M, T, 3]``
+    (log sigmas and rho before their limits, in the agent frames ``rot`` ``[M, 2, 2]``)."""
+    local = torch.cat([raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(), RHO_MAX * torch.tanh(raw[..., 2:3])], 2)
+    if rot is None:
+        return local
+    m, t, _ = local.shape
+    return gaussian_to_scene(local.reshape(m * t, 3), rot.repeat_interleave(t, dim=0)).view(m, t, 3)
 
 
 def _extra_of(g: Graph, m: int, t_all: int) -> torch.Tensor:

@@ -35,7 +35,7 @@ class LearnedPredictor(Predictor):
         self.name = name or self.header.get("name") or model.kind
 
     def _run(self, g: Graph, pred: int, generator: torch.Generator | None = None) -> tuple[np.ndarray, np.ndarray]:
-        with torch.no_grad():
+        with torch.inference_mode():  # cheaper per operation than no_grad: no version counters
             gauss, path = self.model.rollout(g, pred, generator=generator)
         gauss, path = gauss.double().numpy(), path.double().numpy()  # [B, N, pred, 5], [B, N, pred, 2]
         gauss[..., :2] += g.origin[:, None, None, :]

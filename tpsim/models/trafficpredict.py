@@ -8,22 +8,22 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES, default_radius
-from tpsim.models.core import (
-    REL_SCALE,
+from tpsim.models.core import REL_SCALE, StepConfig, StepModel, masked, node_input, segment_softmax
+from tpsim.models.graph import Graph
+from tpsim.models.grouped import (
+    GroupedWeights,
+    Grouping,
     MultiLinear,
     MultiLSTMCell,
-    StepConfig,
-    StepModel,
-    masked,
-    node_input,
-    segment_softmax,
+    PreparedLSTM,
+    RowWeights,
 )
-from tpsim.models.graph import Graph
 
 
 @dataclass
@@ -82,18 +82,36 @@ class TrafficPredict(StepModel):
     def radius(self):
         return None if self.config.full_graph else default_radius()
 
-    def _group(self, g: Graph) -> torch.Tensor:
+    def head(self, h: torch.Tensor, g: Graph, state: dict[str, Any]) -> torch.Tensor:
+        plan = state["plan"]
+        return plan.out(h, plan.grouping)
+
+    def _plan(self, g: Graph) -> _Plan:
+        """What the steps of one rollout over ``g`` share (see ``_Plan``)."""
+        c = self.config
         cls = g.category.reshape(-1)
-        return cls if self.groups > 1 else torch.zeros_like(cls)
+        grouping = Grouping.of(cls if self.groups > 1 else torch.zeros_like(cls), self.groups)
+        w = self.spa_emb.weight  # [embed, 2 + pairs]: the relative position, then the class pair's one-hot
+        pair_term = self.spa_emb.bias.expand(g.src.numel(), -1)
+        if c.class_pairs:  # a one-hot times a matrix picks a column: once per rollout, not per frame
+            pair_term = pair_term + w[:, 2:].t()[cls[g.src] * N_CLASSES + cls[g.dst]]
+        group = cls if self.groups > 1 else None
+        prep = {name: getattr(self, name).prepare(group) for name in ("tem_emb", "node_emb", "out")}
+        prep.update({name: getattr(self, name).prepare() for name in ("tem_lstm", "node_lstm")})
+        cat = {}
+        if c.category_layer:
+            onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
+            cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(), "onehot": onehot,
+                   "super_of": (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)}
+        return _Plan(grouping=grouping, spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term, spa_lstm=self.spa_lstm.prepare(),
+                     **prep, **cat)
 
-    def head(self, h: torch.Tensor, g: Graph) -> torch.Tensor:
-        return self.out(h, self._group(g))
-
-    def init_state(self, g: Graph) -> dict[str, torch.Tensor]:
+    def init_state(self, g: Graph) -> dict[str, Any]:
         c = self.config
         m, e = g.batch * g.n, g.src.numel()
         z = torch.zeros
         s = {
+            "plan": self._plan(g),
             "h": z(m, c.node_hidden), "c": z(m, c.node_hidden),
             "th": z(m, c.edge_hidden), "tc": z(m, c.edge_hidden),
             "sh": z(e, c.edge_hidden), "sc": z(e, c.edge_hidden),
@@ -108,66 +126,89 @@ class TrafficPredict(StepModel):
 
     def step(self, state, g, t, rel, disp, active, edge_active, extra=None):
         c = self.config
-        grp = self._group(g)
-        cls = g.category.reshape(-1)
+        plan: _Plan = state["plan"]
+        grp = plan.grouping
         m = disp.shape[0]
-        relu = torch.relu
+        relu, lin = torch.relu, nn.functional.linear  # functional calls skip nn.Module's per-call machinery
+        act = active.unsqueeze(1)
         # temporal edge (the agent's own motion), weights per class
         x_in = node_input(disp, extra)
-        te = relu(self.tem_emb(x_in, grp))
-        th, tc = self.tem_lstm(te, (state["th"], state["tc"]), grp)
-        th, tc = masked(th, state["th"], active), masked(tc, state["tc"], active)
-        # spatial edges, one shared set of weights; messages from dst to src
-        src, dst = g.src, g.dst
-        if src.numel():
-            rel = rel / REL_SCALE
-            feat = rel
-            if c.class_pairs:
-                pair = nn.functional.one_hot(cls[src] * N_CLASSES + cls[dst], N_CLASSES * N_CLASSES).to(rel.dtype)
-                feat = torch.cat([rel, pair], dim=1)
-            se = relu(self.spa_emb(feat))
-            zero = torch.zeros_like(src)
-            sh, sc = self.spa_lstm(se, (state["sh"], state["sc"]), zero)
-            sh, sc = masked(sh, state["sh"], edge_active), masked(sc, state["sc"], edge_active)
-            q = self.att_q(th)[src]
-            k = self.att_k(sh)
-            n_nb = torch.zeros(m).index_add(0, src, edge_active.to(q.dtype))
-            score = (q * k).sum(dim=1) * n_nb[src] / math.sqrt(c.attention)
-            w = segment_softmax(score, src, edge_active, m)
-            big_h = torch.zeros(m, c.edge_hidden).index_add(0, src, w.unsqueeze(1) * sh)
-        else:
-            sh, sc = state["sh"], state["sc"]
-            big_h = torch.zeros(m, c.edge_hidden)
+        te = relu(plan.tem_emb(x_in, grp))
+        th, tc = plan.tem_lstm(te, (state["th"], state["tc"]), grp)
+        th, tc = masked(th, state["th"], act), masked(tc, state["tc"], act)
+        # spatial edges, one shared set of weights; messages from dst to src. Only the edges active in
+        # this frame are computed: the others keep their state and get no attention weight
+        sh, sc = state["sh"], state["sc"]
+        big_h = torch.zeros(m, c.edge_hidden)
+        on = edge_active.nonzero().squeeze(1) if g.src.numel() else g.src
+        if on.numel():
+            every = on.numel() == g.src.numel()
+            rows = (g.src, rel, plan.spa_pair, sh, sc)
+            src, rel, pair, sh_on, sc_on = rows if every else tuple(x.index_select(0, on) for x in rows)
+            se = relu(torch.addmm(pair, rel, plan.spa_rel))
+            sh_on, sc_on = plan.spa_lstm(se, (sh_on, sc_on))
+            sh, sc = (sh_on, sc_on) if every else (sh.index_copy(0, on, sh_on), sc.index_copy(0, on, sc_on))
+            q = lin(th, self.att_q.weight).index_select(0, src)
+            k = lin(sh_on, self.att_k.weight)
+            n_nb = torch.bincount(src, minlength=m).to(q.dtype)  # active edges per agent
+            score = (q * k).sum(dim=1) * n_nb.index_select(0, src) / math.sqrt(c.attention)
+            w = segment_softmax(score, src, None, m)
+            big_h = big_h.index_add(0, src, w.unsqueeze(1) * sh_on)
         # instance node
         moving = torch.cat([x_in, (disp.abs().sum(dim=1, keepdim=True) > 0).to(disp.dtype)], dim=1)
-        ei = relu(self.node_emb(moving, grp))
-        ai = relu(self.att_emb(torch.cat([th, big_h], dim=1)))
-        h1, cc = self.node_lstm(torch.cat([ei, ai], dim=1), (state["h"], state["c"]), grp)
-        new = {"th": th, "tc": tc, "sh": sh, "sc": sc}
+        ei = relu(plan.node_emb(moving, grp))
+        ai = relu(lin(torch.cat([th, big_h], dim=1), self.att_emb.weight, self.att_emb.bias))
+        h1, cc = plan.node_lstm(torch.cat([ei, ai], dim=1), (state["h"], state["c"]), grp)
+        new = {"plan": plan, "th": th, "tc": tc, "sh": sh, "sc": sc}
         if c.category_layer:
             h2, cat_state = self._category(state, g, h1, cc, active)
             new.update(cat_state)
         else:
             h2 = h1
-        new["h"] = masked(h2, state["h"], active)
-        new["c"] = masked(cc, state["c"], active)
+        new["h"] = masked(h2, state["h"], act)
+        new["c"] = masked(cc, state["c"], act)
         return new, h2
 
     def _category(self, state, g, h1, cc, active):
         """Super node per class per scene: instances -> super node -> guidance h2 per instance."""
+        plan: _Plan = state["plan"]
         b, n = g.batch, g.n
+        lin = nn.functional.linear
         d = h1 * torch.softmax(cc, dim=1) if self.config.self_attention else h1
-        onehot = nn.functional.one_hot(g.category, N_CLASSES).to(h1.dtype) * active.view(b, n, 1).to(h1.dtype)
+        onehot = plan.onehot * active.view(b, n, 1).to(h1.dtype)
         cnt = onehot.sum(dim=1)  # [B, K]
-        f = torch.einsum("bnk,bnh->bkh", onehot, d.view(b, n, -1)) / cnt.clamp_min(1).unsqueeze(-1)
+        f = torch.bmm(onehot.transpose(1, 2), d.view(b, n, -1)) / cnt.clamp_min(1).unsqueeze(-1)  # [B, K, H]
         f = f.reshape(b * N_CLASSES, -1)
         ok = (cnt > 0).reshape(-1)
-        u = torch.zeros(b * N_CLASSES, dtype=torch.long)
+        ok_col = ok.unsqueeze(1)
         fuu = torch.where((ok & state["F_ok"]).unsqueeze(1), f - state["F"], torch.zeros_like(f))
-        uh, uc = self.st_lstm(torch.relu(self.st_emb(fuu)), (state["uh"], state["uc"]), u)
-        uh, uc = masked(uh, state["uh"], ok), masked(uc, state["uc"], ok)
-        vh, vc = self.sup_lstm(torch.cat([torch.relu(self.sup_emb(f)), uh], dim=1), (state["vh"], state["vc"]), u)
-        vh, vc = masked(vh, state["vh"], ok), masked(vc, state["vc"], ok)
-        idx = (torch.arange(b).view(b, 1) * N_CLASSES + g.category).reshape(-1)
-        h2 = torch.relu(self.guide(torch.cat([h1, vh[idx]], dim=1)))
-        return h2, {"F": masked(f, state["F"], ok), "F_ok": state["F_ok"] | ok, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
+        uh, uc = plan.st_lstm(torch.relu(lin(fuu, self.st_emb.weight, self.st_emb.bias)), (state["uh"], state["uc"]))
+        uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
+        sup_in = torch.cat([torch.relu(lin(f, self.sup_emb.weight, self.sup_emb.bias)), uh], dim=1)
+        vh, vc = plan.sup_lstm(sup_in, (state["vh"], state["vc"]))
+        vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
+        h2 = torch.relu(lin(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1), self.guide.weight, self.guide.bias))
+        new = {"F": masked(f, state["F"], ok_col), "F_ok": state["F_ok"] | ok, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
+        return h2, new
+
+
+@dataclass(frozen=True, eq=False)
+class _Plan:
+    """What every step of one rollout shares: the agents' grouping by class, the per-class layers'
+    prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
+    ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``, and for
+    the category layer each agent's class one-hot ``[B, N, K]`` and super node ``[M]``."""
+
+    grouping: Grouping
+    tem_emb: GroupedWeights | RowWeights
+    tem_lstm: PreparedLSTM
+    node_emb: GroupedWeights | RowWeights
+    node_lstm: PreparedLSTM
+    out: GroupedWeights | RowWeights
+    spa_rel: torch.Tensor
+    spa_pair: torch.Tensor
+    spa_lstm: PreparedLSTM
+    st_lstm: PreparedLSTM | None = None
+    sup_lstm: PreparedLSTM | None = None
+    onehot: torch.Tensor | None = None
+    super_of: torch.Tensor | None = None
