@@ -34,9 +34,12 @@ LOG_SIGMA_MIN, LOG_SIGMA_MAX = math.log(0.01), math.log(50.0)  # [m]
 RHO_MAX = 0.95
 
 
-def masked(new: torch.Tensor, old: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+def masked(new: torch.Tensor, old: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
     """``new`` where ``mask`` ``[M]`` holds, else ``old`` (absent agents keep their state); ``mask``
-    may come already shaped to broadcast (``[M, 1]``), to be shaped once for several states."""
+    may come already shaped to broadcast (``[M, 1]``), to be shaped once for several states, or be
+    ``None`` where it holds everywhere."""
+    if mask is None:
+        return new
     return torch.where(mask if mask.dim() == new.dim() else mask.view(-1, *([1] * (new.dim() - 1))), new, old)
 
 
@@ -185,7 +188,8 @@ class StepModel(nn.Module):
         scale = self.config.correction_scale
         ex = None if self.config.inputs == "xy" else _extra_of(g, m, t_all)
         rot_back = None if rot is None else rot.transpose(1, 2)
-        prev = torch.zeros(m, 2)
+        prev = zero = torch.zeros(m, 2)
+        cur_col = cur.unsqueeze(1)
         prev_ok = torch.zeros(m, dtype=torch.bool)
         nxt = torch.zeros(m, 2)
         mus, raw_spreads, path = [], [], []
@@ -196,7 +200,9 @@ class StepModel(nn.Module):
                 p, act = nxt, cur
                 if tf is not None and t < t_all:
                     p = torch.where((tf & present[:, t]).unsqueeze(1), pos[:, t], p)
-            disp = torch.where((prev_ok & act).unsqueeze(1), p - prev, torch.zeros_like(p))
+            # from frame obs on both ends of the displacement are the current agents'
+            moved = cur_col if t >= obs else (prev_ok & act).unsqueeze(1)
+            disp = torch.where(moved, p - prev, zero)
             rel = p.index_select(0, g.dst) - p.index_select(0, g.src)  # index_select: cheaper than p[g.dst]
             if t <= obs:  # from frame obs on the present agents stay the current ones
                 both = act.index_select(0, g.src) & act.index_select(0, g.dst)

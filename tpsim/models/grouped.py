@@ -13,10 +13,14 @@ ordinary tensors of the autograd graph: training goes through the same code.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 import torch
 from torch import nn
+
+T = TypeVar("T")
 
 
 @dataclass(frozen=True, eq=False)
@@ -111,6 +115,9 @@ class MultiLinear(nn.Module):
 
     def effective(self) -> tuple[torch.Tensor, torch.Tensor | None]:
         """``([K, n_in, n_out], [K, n_out] | None)``: each group's weight and bias, base included."""
+        return _cached(self, self._effective)
+
+    def _effective(self) -> tuple[torch.Tensor, torch.Tensor | None]:
         weight, bias = self.weight, self.bias
         if self.shared_weight is not None:
             weight = weight + self.shared_weight
@@ -140,12 +147,13 @@ class PreparedLSTM:
     gates: GroupedWeights
 
     def __call__(
-        self, x: torch.Tensor, state: tuple[torch.Tensor, torch.Tensor], grouping: Grouping | None = None
+        self, x: torch.Tensor | Sequence[torch.Tensor], state: tuple[torch.Tensor, torch.Tensor],
+        grouping: Grouping | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
-        """``x`` ``[M, n_in]``, state ``(h, c)`` ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in
-        ``GroupedWeights``)."""
+        """``x`` ``[M, n_in]`` (or its parts, to be concatenated along the features), state ``(h, c)``
+        ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``)."""
         h, c = state
-        gates = self.gates(torch.cat([x, h], dim=1), grouping)
+        gates = self.gates(torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping)
         n = c.shape[1]
         i, f, o = torch.sigmoid(gates[:, : 3 * n]).chunk(3, dim=1)  # the gates come as i, f, o, g
         c = torch.addcmul(f * c, i, torch.tanh(gates[:, 3 * n:]))
@@ -164,6 +172,9 @@ class MultiLSTMCell(nn.Module):
 
     def prepare(self) -> PreparedLSTM:
         """The weights of one rollout (see the module docstring)."""
+        return _cached(self, self._prepare)
+
+    def _prepare(self) -> PreparedLSTM:
         wx, bias = self.x2g.effective()
         wh, _ = self.h2g.effective()
         h = self.hidden
@@ -177,6 +188,19 @@ class MultiLSTMCell(nn.Module):
         self, x: torch.Tensor, state: tuple[torch.Tensor, torch.Tensor], group: torch.Tensor | Grouping
     ) -> tuple[torch.Tensor, torch.Tensor]:
         return self.prepare()(x, state, _grouping(group, self.groups))
+
+
+def _cached(module: nn.Module, build: Callable[[], T]) -> T:
+    """``build()``, kept on ``module`` while no gradient is recorded and none of its parameters
+    changed (same storage, same version counter; optimiser steps and ``load_state_dict`` bump it):
+    inference reuses the prepared weights across rollouts, a rollout under autograd builds its own."""
+    if torch.is_grad_enabled():
+        return build()
+    key = (torch.is_inference_mode_enabled(), *((p.data_ptr(), p._version) for p in module.parameters()))
+    hit = module.__dict__.get("_prepared")
+    if hit is None or hit[0] != key:
+        hit = module.__dict__["_prepared"] = (key, build())
+    return hit[1]
 
 
 def _grouping(group: torch.Tensor | Grouping, groups: int) -> Grouping:

@@ -103,7 +103,9 @@ class TrafficPredict(StepModel):
             onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
             cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(), "onehot": onehot,
                    "super_of": (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)}
-        return _Plan(grouping=grouping, spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term, spa_lstm=self.spa_lstm.prepare(),
+        present = g.present.reshape(-1, g.present.shape[-1])
+        on = torch.cat([present[:, : g.obs].all(dim=0), g.current.all().view(1)]).tolist()
+        return _Plan(grouping=grouping, all_observed=tuple(on[:-1]), all_current=on[-1], spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term, spa_lstm=self.spa_lstm.prepare(),
                      **prep, **cat)
 
     def init_state(self, g: Graph) -> dict[str, Any]:
@@ -130,7 +132,7 @@ class TrafficPredict(StepModel):
         grp = plan.grouping
         m = disp.shape[0]
         relu, lin = torch.relu, nn.functional.linear  # functional calls skip nn.Module's per-call machinery
-        act = active.unsqueeze(1)
+        act = None if plan.everyone(t, g.obs) else active.unsqueeze(1)  # None: no state to keep
         # temporal edge (the agent's own motion), weights per class
         x_in = node_input(disp, extra)
         te = relu(plan.tem_emb(x_in, grp))
@@ -158,7 +160,7 @@ class TrafficPredict(StepModel):
         moving = torch.cat([x_in, (disp.abs().sum(dim=1, keepdim=True) > 0).to(disp.dtype)], dim=1)
         ei = relu(plan.node_emb(moving, grp))
         ai = relu(lin(torch.cat([th, big_h], dim=1), self.att_emb.weight, self.att_emb.bias))
-        h1, cc = plan.node_lstm(torch.cat([ei, ai], dim=1), (state["h"], state["c"]), grp)
+        h1, cc = plan.node_lstm([ei, ai], (state["h"], state["c"]), grp)
         new = {"plan": plan, "th": th, "tc": tc, "sh": sh, "sc": sc}
         if c.category_layer:
             h2, cat_state = self._category(state, g, h1, cc, active)
@@ -184,8 +186,7 @@ class TrafficPredict(StepModel):
         fuu = torch.where((ok & state["F_ok"]).unsqueeze(1), f - state["F"], torch.zeros_like(f))
         uh, uc = plan.st_lstm(torch.relu(lin(fuu, self.st_emb.weight, self.st_emb.bias)), (state["uh"], state["uc"]))
         uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
-        sup_in = torch.cat([torch.relu(lin(f, self.sup_emb.weight, self.sup_emb.bias)), uh], dim=1)
-        vh, vc = plan.sup_lstm(sup_in, (state["vh"], state["vc"]))
+        vh, vc = plan.sup_lstm([torch.relu(lin(f, self.sup_emb.weight, self.sup_emb.bias)), uh], (state["vh"], state["vc"]))
         vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
         h2 = torch.relu(lin(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1), self.guide.weight, self.guide.bias))
         new = {"F": masked(f, state["F"], ok_col), "F_ok": state["F_ok"] | ok, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
@@ -194,12 +195,14 @@ class TrafficPredict(StepModel):
 
 @dataclass(frozen=True, eq=False)
 class _Plan:
-    """What every step of one rollout shares: the agents' grouping by class, the per-class layers'
-    prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
+    """What every step of one rollout shares: the agents' grouping by class, whether all agents
+    are present in each observed frame and current, the per-class layers' prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
     ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``, and for
     the category layer each agent's class one-hot ``[B, N, K]`` and super node ``[M]``."""
 
     grouping: Grouping
+    all_observed: tuple[bool, ...]
+    all_current: bool
     tem_emb: GroupedWeights | RowWeights
     tem_lstm: PreparedLSTM
     node_emb: GroupedWeights | RowWeights
@@ -212,3 +215,8 @@ class _Plan:
     sup_lstm: PreparedLSTM | None = None
     onehot: torch.Tensor | None = None
     super_of: torch.Tensor | None = None
+
+    def everyone(self, t: int, obs: int) -> bool:
+        """Whether every agent is active in frame ``t`` as the rollout feeds it (the present ones up
+        to ``obs - 1``, then the current ones)."""
+        return self.all_observed[t] if t < obs else self.all_current
