@@ -102,6 +102,7 @@ class TrafficPredict(StepModel):
         if c.category_layer:
             onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
             cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(), "onehot": onehot,
+                   "members_all": _members(onehot, None),
                    "super_of": (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)}
         present = g.present.reshape(-1, g.present.shape[-1])
         on = torch.cat([present[:, : g.obs].all(dim=0), g.current.all().view(1)]).tolist()
@@ -163,7 +164,7 @@ class TrafficPredict(StepModel):
         h1, cc = plan.node_lstm([ei, ai], (state["h"], state["c"]), grp)
         new = {"plan": plan, "th": th, "tc": tc, "sh": sh, "sc": sc}
         if c.category_layer:
-            h2, cat_state = self._category(state, g, h1, cc, active)
+            h2, cat_state = self._category(state, g, h1, cc, None if act is None else active)
             new.update(cat_state)
         else:
             h2 = h1
@@ -172,17 +173,14 @@ class TrafficPredict(StepModel):
         return new, h2
 
     def _category(self, state, g, h1, cc, active):
-        """Super node per class per scene: instances -> super node -> guidance h2 per instance."""
+        """Super node per class per scene: instances -> super node -> guidance h2 per instance
+        (``active`` ``[M]``, ``None`` where every agent is)."""
         plan: _Plan = state["plan"]
         b, n = g.batch, g.n
         lin = nn.functional.linear
         d = h1 * torch.softmax(cc, dim=1) if self.config.self_attention else h1
-        onehot = plan.onehot * active.view(b, n, 1).to(h1.dtype)
-        cnt = onehot.sum(dim=1)  # [B, K]
-        f = torch.bmm(onehot.transpose(1, 2), d.view(b, n, -1)) / cnt.clamp_min(1).unsqueeze(-1)  # [B, K, H]
-        f = f.reshape(b * N_CLASSES, -1)
-        ok = (cnt > 0).reshape(-1)
-        ok_col = ok.unsqueeze(1)
+        member, cnt, ok, ok_col = plan.members_all if active is None else _members(plan.onehot, active)
+        f = (torch.bmm(member, d.view(b, n, -1)) / cnt).reshape(b * N_CLASSES, -1)  # the mean of each class
         fuu = torch.where((ok & state["F_ok"]).unsqueeze(1), f - state["F"], torch.zeros_like(f))
         uh, uc = plan.st_lstm(torch.relu(lin(fuu, self.st_emb.weight, self.st_emb.bias)), (state["uh"], state["uc"]))
         uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
@@ -193,12 +191,23 @@ class TrafficPredict(StepModel):
         return h2, new
 
 
+def _members(onehot: torch.Tensor, active: torch.Tensor | None) -> tuple[torch.Tensor, ...]:
+    """The active instances of each super node (class per scene) given the one-hot ``[B, N, K]`` of
+    the agents' classes and ``active`` ``[M]`` (``None``: all): ``[B, K, N]`` membership, ``[B, K, 1]``
+    their count (at least 1), ``[B * K]`` and ``[B * K, 1]`` whether there is any."""
+    w = onehot if active is None else onehot * active.view(*onehot.shape[:2], 1).to(onehot.dtype)
+    cnt = w.sum(dim=1)  # [B, K]
+    ok = (cnt > 0).reshape(-1)
+    return w.transpose(1, 2), cnt.clamp_min(1).unsqueeze(-1), ok, ok.unsqueeze(1)
+
+
 @dataclass(frozen=True, eq=False)
 class _Plan:
     """What every step of one rollout shares: the agents' grouping by class, whether all agents
     are present in each observed frame and current, the per-class layers' prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
     ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``, and for
-    the category layer each agent's class one-hot ``[B, N, K]`` and super node ``[M]``."""
+    the category layer each agent's class one-hot ``[B, N, K]``, the super nodes' members when all
+    agents are active (``_members``) and each agent's super node ``[M]``."""
 
     grouping: Grouping
     all_observed: tuple[bool, ...]
@@ -214,6 +223,7 @@ class _Plan:
     st_lstm: PreparedLSTM | None = None
     sup_lstm: PreparedLSTM | None = None
     onehot: torch.Tensor | None = None
+    members_all: tuple[torch.Tensor, ...] | None = None
     super_of: torch.Tensor | None = None
 
     def everyone(self, t: int, obs: int) -> bool:
