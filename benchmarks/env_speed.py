@@ -22,6 +22,7 @@ from benchmarks.model_speed import latency_ms, synthetic_scene
 AGENTS = (5, 10, 20, 30)
 ENVS = ("tpsim/Crossroad-v0", "tpsim/IntersectionPredict-v0")
 COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.env_speed"
+TARGET_MS = 10.0  # issue 16: TrafficPredict per env step up to 30 agents
 
 
 def steps_per_second(env, seeds: range, steps: int) -> float:
@@ -61,8 +62,9 @@ def main(argv: list[str] | None = None) -> int:
     lat = []
     for n in AGENTS:
         scene = synthetic_scene(n, obs=4, seed=n)
-        lat.append({"agents": n, "tp_ms": latency_ms(tp, scene, 6), "cv_ms": latency_ms(cv, scene, 6)})
-        print(f"{n} agents: TP {lat[-1]['tp_ms']:.2f} ms, CV {lat[-1]['cv_ms']:.3f} ms", flush=True)
+        lat.append({"agents": n, "tp_ms": latency_ms(tp, scene, 6), "cv_ms": latency_ms(cv, scene, 6),
+                    "tp_cpu_ms": latency_ms(tp, scene, 6, clock=time.thread_time)})
+        print(f"{n} agents: TP {lat[-1]['tp_ms']:.2f} ms ({lat[-1]['tp_cpu_ms']:.2f} ms CPU), CV {lat[-1]['cv_ms']:.3f} ms", flush=True)
     rates = []
     for env_id in ENVS:
         wrapped = gym.make(env_id, predictor="cv")
@@ -76,8 +78,12 @@ def main(argv: list[str] | None = None) -> int:
     lines = [f"<!-- produced by: {COMMAND} -->", "# Speed in the loop", "",
              f"On {os.cpu_count()} shared CPU cores (other jobs were running: compare within a table, not across runs).", "",
              "## Predictor latency per env step (one batched call for all agents, one thread)", "",
-             "| agents | TrafficPredict [ms] | CV [ms] | TP / CV |", "|---|---|---|---|"]
-    lines += [f"| {r['agents']} | {r['tp_ms']:.2f} | {r['cv_ms']:.3f} | {r['tp_ms'] / r['cv_ms']:.0f} |" for r in lat]
+             f"Median of 30 calls on a synthetic scene, obs 4 / pred 6. Target: TrafficPredict <= {TARGET_MS:g} ms per step "
+             "up to 30 agents. Wall time, and the CPU time of the predicting thread alone (what other jobs on the "
+             "machine inflate less).", "",
+             "| agents | TrafficPredict [ms] | TrafficPredict CPU [ms] | CV [ms] | TP / CV |", "|---|---|---|---|---|"]
+    lines += [f"| {r['agents']} | {r['tp_ms']:.2f} | {r['tp_cpu_ms']:.2f} | {r['cv_ms']:.3f} | {r['tp_ms'] / r['cv_ms']:.0f} |"
+              for r in lat]
     lines += ["", f"## Env steps per second, CV predictions vs the bare simulator ({args.episodes} episodes x "
               f"<= {args.steps} steps, the same seeds and actions)", "",
               "| env | bare [steps/s] | with CV [steps/s] | ratio |", "|---|---|---|---|"]

@@ -41,15 +41,17 @@ def synthetic_scene(n: int = 50, obs: int = 4, seed: int = 0) -> Scene:
                  heading=np.tile(ang[:, None], (1, obs)))
 
 
-def latency_ms(predictor, scene: Scene, pred: int, repeats: int = 30) -> float:
-    """Median wall time [ms] of ``predictor.predict`` on ``scene`` (after 3 warm-up calls)."""
+def latency_ms(predictor, scene: Scene, pred: int, repeats: int = 30, clock=time.perf_counter) -> float:
+    """Median time [ms] of ``predictor.predict`` on ``scene`` (after 3 warm-up calls) by ``clock``:
+    wall time, or ``time.thread_time`` for the CPU time of this thread alone (less sensitive to
+    other jobs on a shared machine)."""
     for _ in range(3):
         predictor.predict(scene, pred)
     times = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = clock()
         predictor.predict(scene, pred)
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return 1000 * statistics.median(times)
 
 
@@ -82,6 +84,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", type=Path, default=None)
     ap.add_argument("--out", type=Path, default=Path("results"))
+    ap.add_argument("--threads", default="1,2", help="thread counts to time the training epoch with (comma-separated)")
     args = ap.parse_args()
     data = args.data or apollo_dir() / "prediction_train"
     torch.set_num_threads(1)
@@ -93,14 +96,15 @@ def main() -> None:
         lat[label] = latency_ms(LearnedPredictor(model), scene, 6)
     lat["cv"] = latency_ms(ConstantVelocity(), scene, 6)
     # torch's intra-op threads pay off only for large operations; TP's are small, so both are timed
-    by_threads = {str(n): epoch_seconds(data, threads=n) for n in (1, 2)}
+    by_threads = {str(n): epoch_seconds(data, threads=n) for n in map(int, args.threads.split(","))}
     epoch = min(by_threads.values(), key=lambda e: e["seconds"])
     result = {"scene_agents": scene.n_agents, "obs": 4, "pred": 6, "latency_ms": lat, "epoch": epoch, "epoch_by_threads": by_threads,
               "ratio_tp_over_cv": lat["neighbourhood"] / lat["cv"]}
     md = "\n".join([
         "# TrafficPredict speed",
         "",
-        "Command: `.venv/bin/python -m benchmarks.model_speed` (on an otherwise idle machine)",
+        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.model_speed{'' if args.threads == '1,2' else ' --threads ' + args.threads}` "
+        "(the machine may be shared with other jobs: compare within this file)",
         "",
         f"Single scene of {scene.n_agents} agents (mixed classes, 100 m x 100 m), obs 4 / pred 6, one CPU thread, median of 30 calls:",
         "",
