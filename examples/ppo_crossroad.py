@@ -7,7 +7,7 @@ Both runs use the same env seeds and the same PPO seed. Writes a learning-curve 
 evaluates both policies with ``tpsim plan-eval``'s metrics (``tpsim.planning.summary``).
 
     pip install 'tpsim[rl]'
-    nice -n 10 python examples/ppo_crossroad.py --timesteps 20000 --out runs/ppo   # ~20 min on 2 cores
+    nice -n 10 python examples/ppo_crossroad.py --timesteps 20000 --out results/ppo_crossroad   # ~7 min on 2 cores
 
 Stable-Baselines3 steps its own ``VecEnv`` type, so ``SB3VecEnv`` below adapts gymnasium's
 vector env (same-step autoreset, the last observation handed over as SB3 expects).
