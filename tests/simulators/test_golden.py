@@ -126,7 +126,9 @@ bicycle = [4.0, 6.0]
 
 GOLDEN = {
     "crossroad": (SUMO_CROSSROAD, {
-        "crossroad_0_frame.txt": "952d02d2fe363e7a6ef8da9a05f167c955533905379dfb2141f6eaf0209f6a83",
+        # moved on purpose (2026-12-15): sumo_nets/crossroad.net.xml's internal junctions are sized for
+        # 2.6 m wide vehicles (crossroad.netccfg), so waiting trucks and buses keep out of the oncoming lane
+        "crossroad_0_frame.txt": "82d42585ab906c95927a238a152d4f35016f25fa0924f53bc952a9212a9751e6",
     }),
     "hw-intersection": (HW_INTERSECTION, {
         # moved on purpose (2026-12-15): exit queues no longer take vehicles on the same arm's entry lane
