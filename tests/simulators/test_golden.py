@@ -125,13 +125,16 @@ bicycle = [4.0, 6.0]
 """
 
 GOLDEN = {
-    # crossroad pin moved on purpose: the network's internal junctions are now sized for 2.6 m
-    # wide vehicles (sumo_nets/crossroad.netccfg), so turning vehicles wait at other places
     "crossroad": (SUMO_CROSSROAD, {
+        # moved on purpose (2026-12-15): sumo_nets/crossroad.net.xml's internal junctions are sized for
+        # 2.6 m wide vehicles (crossroad.netccfg), so waiting trucks and buses keep out of the oncoming lane
         "crossroad_0_frame.txt": "82d42585ab906c95927a238a152d4f35016f25fa0924f53bc952a9212a9751e6",
     }),
     "hw-intersection": (HW_INTERSECTION, {
-        "hw-intersection_0_frame.txt": "a354fc73a547990df069802bdd860efa73410e4e7722149fa3453ba08519c1a7",
+        # moved on purpose (2026-12-15): exit queues no longer take vehicles on the same arm's entry lane
+        # for leaders (road.MixedRoadMixin.neighbour_vehicles); drivers wait only for walkers on or
+        # heading into their own lane of a crosswalk
+        "hw-intersection_0_frame.txt": "52be5d36e884949a404b46cb4d73c85a51f941b3e1f8306df7739dd78600905b",
     }),
 }
 
