@@ -1,11 +1,12 @@
 """Transfer benchmark: do models trained on real, or on real + synthetic traffic with observation
 noise, predict the real test split and synthetic traffic (exact and observed through `apollo`)?
 
-Models: CV, Kalman, the shipped TP (real only, 1200 batches), and trained here with the budget's
-batches: TP on the real train split only, TP on the mix (real train split + SUMO crossroad +
-highway-env hw-intersection, seed 1, weights 0.6/0.2/0.2, the synthetic sources observed through
-`apollo` at a level drawn from U(0, 2) per file and epoch), ED on the same mix, and with
-``--inputs-compare`` TP on the real split with ``inputs = "xy+heading+size"``. Test sets: the real
+Models: CV, Kalman, the shipped TP, and trained here with the budget's batches: TP on the real
+train split only, TP on the mix (real train split + SUMO crossroad + highway-env hw-intersection,
+seed 1, 2 min each, weights 0.6/0.2/0.2, the synthetic sources observed through `apollo` at a
+level drawn from U(0, 2) per file and epoch), ED on the same mix, TP on the "mix10" (the same with
+10 min of each simulator) where a synthetic file is left exact with probability 0.3 per epoch, and
+with ``--inputs-compare`` TP on the real split with ``inputs = "xy+heading+size"``. Test sets: the real
 test split; crossroad and hw-intersection at density 1 with seed 101 (no training run used it),
 observed through `none`, through `apollo` (scored against the observed futures) and through
 `apollo` scored against the exact futures ("apollo -> truth").
@@ -13,7 +14,10 @@ observed through `none`, through `apollo` (scored against the observed futures) 
 Commands (write results/transfer.md and .json; finished training runs under --runs are reused):
   nice -n 10 .venv/bin/python -m benchmarks.transfer --budget reduced --inputs-compare   # about 30 CPU-minutes
   nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare      # about 3 CPU-hours
-The inputs comparison (``--inputs-compare``) trains the first seed of the budget only.
+The inputs comparison (``--inputs-compare``) trains the first seed of the budget only. With
+``--ship LABEL`` the seed of LABEL with the lowest validation ADE becomes the shipped TP of each
+setting (the shipped checkpoints were made by ``--budget full --inputs-compare --ship "TP mix10,
+exact 0.3"``).
 """
 
 from __future__ import annotations
@@ -35,9 +39,9 @@ from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import write_json
 from tpsim.metrics.evaluation import evaluate_windows
 from tpsim.models.augment import observed_windows
-from tpsim.models.checkpoint import load_model
+from tpsim.models.checkpoint import load_model, save_checkpoint
 from tpsim.models.learned import LearnedPredictor
-from tpsim.models.registry import make_predictor
+from tpsim.models.registry import make_predictor, pretrained_path
 from tpsim.models.training import TrainConfig, train
 from tpsim.observation import observation_from_spec
 
@@ -51,6 +55,7 @@ class Budget:
     batches: int
     settings: tuple[tuple[int, int], ...]
     duration: float  # [s] simulated per synthetic training and test source
+    long_duration: float = 600.0  # [s] per synthetic training source of the "mix10" recipes
 
 
 BUDGETS = {
@@ -60,13 +65,17 @@ BUDGETS = {
 SCENARIOS = ("crossroad", "hw-intersection")
 TRAIN_SEED, TEST_SEED, OBS_SEED = 1, 101, 7
 MIX_WEIGHTS = (0.6, 0.2, 0.2)
-# label -> (model kind, sources ("real" or "mix"), extra hyper-parameters)
+# label -> (model kind, sources, model hyper-parameters, training options). Sources: "real" (the
+# real train split), "mix" (and the synthetic sources of budget.duration), "mix10" (and synthetic
+# sources of budget.long_duration each)
 TRAINED = {
-    "TP real": ("trafficpredict", "real", {}),
-    "TP mix": ("trafficpredict", "mix", {}),
-    "ED mix": ("ed", "mix", {}),
+    "TP real": ("trafficpredict", "real", {}, {}),
+    "TP mix": ("trafficpredict", "mix", {}, {}),
+    "ED mix": ("ed", "mix", {}, {}),
+    "TP mix10, exact 0.3": ("trafficpredict", "mix10", {}, {"observation_exact_share": 0.3}),
 }
-RICH = {"TP real, xy+heading+size": ("trafficpredict", "real", {"inputs": "xy+heading+size"})}
+RECIPE = "TP mix10, exact 0.3"  # the recipe shipped
+RICH = {"TP real, xy+heading+size": ("trafficpredict", "real", {"inputs": "xy+heading+size"}, {})}
 COLUMNS = ["real test", *(f"{s} {o}" for s in SCENARIOS for o in ("none", "apollo", "apollo -> truth"))]
 
 
@@ -104,17 +113,18 @@ def score(predictor, sets: dict[str, list]) -> dict[str, dict]:
 
 def train_one(label: str, spec: tuple, seed: int, obs: int, pred: int, budget: Budget, sources: dict, runs: Path) -> tuple[Path, float]:
     """Train (or reuse a finished run of) ``label``; returns its best checkpoint and the training seconds."""
-    kind, which, hp = spec
-    run = runs / f"{label.replace(' ', '_').replace(',', '')}_o{obs}p{pred}_s{seed}"
+    kind, which, hp, options = spec
+    run = run_dir(runs, label, obs, pred, seed)
     log = run / "log.json"
     if log.exists() and json.loads(log.read_text()).get("epochs_done") == budget.epochs:
         return run / "best.safetensors", float(json.loads(log.read_text()).get("seconds", 0.0))
-    mix = which == "mix"
+    mix = which != "real"
     cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=budget.epochs, seed=seed, max_batches=budget.batches,
                       hparams=hp, weights=MIX_WEIGHTS if mix else None, observation="apollo" if mix else None,
-                      observe_sources=(1, 2) if mix else None)
-    groups = [sources["real"], *(sources[s] for s in SCENARIOS)] if mix else sources["real"]
-    names = ["real train split", *(f"{s} seed {TRAIN_SEED}" for s in SCENARIOS)] if mix else ["real train split"]
+                      observe_sources=(1, 2) if mix else None, **options)
+    seconds_of = budget.long_duration if which == "mix10" else budget.duration
+    groups = [sources["real"], *(sources[(s, seconds_of)] for s in SCENARIOS)] if mix else sources["real"]
+    names = ["real train split", *(f"{s} seed {TRAIN_SEED}, {seconds_of:.0f} s" for s in SCENARIOS)] if mix else ["real train split"]
     t0 = time.monotonic()
     train(cfg, groups, run, progress=False, log=lambda m: print(f"  {label}: {m}", flush=True),
           sources=[{"path": n, "split": "train"} for n in names])
@@ -122,6 +132,35 @@ def train_one(label: str, spec: tuple, seed: int, obs: int, pred: int, budget: B
     summary = json.loads(log.read_text())
     write_json(log, {**summary, "seconds": seconds})
     return run / "best.safetensors", seconds
+
+
+SHIPPED = "TP shipped"
+
+
+def run_dir(runs: Path, label: str, obs: int, pred: int, seed: int) -> Path:
+    """The folder of one training run."""
+    return runs / f"{label.replace(' ', '_').replace(',', '')}_o{obs}p{pred}_s{seed}"
+
+
+def ship(label: str, seeds: tuple[int, ...], obs: int, pred: int, runs: Path) -> dict:
+    """Write the run of ``label`` whose seed has the lowest validation ADE (the test sets play no
+    part in the choice) as the shipped checkpoint; returns what was chosen."""
+    val = {seed: float(json.loads((run_dir(runs, label, obs, pred, seed) / "log.json").read_text())["best_val_ade"])
+           for seed in seeds}
+    seed = min(val, key=val.__getitem__)
+    model, header = load_model(run_dir(runs, label, obs, pred, seed) / "best.safetensors")
+    recipe = f"benchmarks/transfer.py label {label!r}, seed {seed} (lowest validation ADE of seeds {list(seeds)})"
+    save_checkpoint(pretrained_path("trafficpredict", obs, pred), model, {**header, "name": "trafficpredict", "recipe": recipe},
+                    half=True)
+    return {"label": label, "seed": seed, "val_ade": val, "recipe": recipe}
+
+
+def shipped_note(obs: int, pred: int) -> str:
+    """What the shipped checkpoint scored in the table is, from its header."""
+    from tpsim.models.checkpoint import read_tensors
+
+    header, _ = read_tensors(pretrained_path("trafficpredict", obs, pred))
+    return str(header.get("recipe", "real train split only, 1200 batches (benchmarks/accuracy.py --ship)"))
 
 
 def _cell(vals: list[float], cv: float | None) -> str:
@@ -143,7 +182,8 @@ def markdown(doc: dict) -> str:
         f"{b['duration']:.0f} s. {doc['budget_note']}", "",
         "WSADE [m] per test set (mean ± sd over seeds where there are several), and the change against CV on the same set. "
         "Mix = real train split + crossroad + hw-intersection (seed 1) with weights 0.6/0.2/0.2, the synthetic sources "
-        "observed through `apollo` at a random level in [0, 2] per file and epoch (futures exact). "
+        "observed through `apollo` at a random level in [0, 2] per file and epoch (futures exact); mix10 = the same with "
+        "10 min of each simulator instead of 2, and `exact 0.3`: a synthetic file is left exact with probability 0.3 per epoch. "
         "Test synthetic traffic: density 1, seed 101; `apollo` is scored against the observed futures, "
         "`apollo -> truth` against the exact ones. The `apollo` preset used is stored in transfer.json "
         f"(`apollo_preset`): {doc.get('apollo_preset_note', 'tpsim/observation/presets/apollo.toml when this ran')}.", "",
@@ -162,6 +202,10 @@ def markdown(doc: dict) -> str:
             cells = [_cell([s[c][f"ade_{g}"] for s in m["seeds"].values()], None) for c in ("real test", "crossroad none")
                      for g in ("vehicle", "pedestrian", "bicycle")]
             lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        lines += ["", f"{SHIPPED}: {res.get('shipped_note', 'the checkpoint shipped when this ran')}."]
+        if res.get("shipped"):
+            val = ", ".join(f"seed {k} {v:.3f} m" for k, v in res["shipped"]["val_ade"].items())
+            lines += [f"Validation ADE of the candidates: {val}."]
         times = ", ".join(f"{k} {v:.0f} s" for k, v in res.get("train_seconds", {}).items())
         lines += ["", f"Training time (wall, shared 2-core machine): {times or '-'}.", "", *summary(res), ""]
     return "\n".join(lines)
@@ -175,7 +219,8 @@ def summary(res: dict) -> list[str]:
     """Sentences comparing the rows, computed from the table."""
     models = res["models"]
     out = []
-    for a, b in (("TP mix", "TP real"), ("ED mix", "TP mix"), ("TP real, xy+heading+size", "TP real")):
+    for a, b in (("TP mix", "TP real"), ("ED mix", "TP mix"), (RECIPE, "TP mix"), (RECIPE, "TP real"),
+                 ("TP real, xy+heading+size", "TP real")):
         if a not in models or b not in models:
             continue
         same = set(models[a]["seeds"]) & set(models[b]["seeds"])  # compared on the seeds both ran
@@ -207,6 +252,9 @@ def main() -> None:
     ap.add_argument("--runs", type=Path, default=Path("runs/transfer"))
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--report-only", action="store_true", help="train nothing: rewrite transfer.md from transfer.json")
+    ap.add_argument("--ship", default=None, metavar="LABEL",
+                    help="after training, ship the seed of LABEL (e.g. 'TP mix') with the lowest validation ADE as "
+                         "tpsim/pretrained/trafficpredict_o<obs>p<pred>.safetensors (float16) and score it again")
     args = ap.parse_args()
     if args.report_only:
         doc = json.loads((args.out / "transfer.json").read_text())
@@ -219,7 +267,9 @@ def main() -> None:
     real = apollo_dir() / "prediction_train"
     sources = {"real": load_split(real, "train")}
     for s in SCENARIOS:
-        sources[s] = load_split(generate(s, TRAIN_SEED, budget.duration, args.runs / "gen" / f"{s}_s{TRAIN_SEED}"), "all")
+        sources[(s, budget.duration)] = load_split(generate(s, TRAIN_SEED, budget.duration, args.runs / "gen" / f"{s}_s{TRAIN_SEED}"), "all")
+        sources[(s, budget.long_duration)] = load_split(
+            generate(s, TRAIN_SEED, budget.long_duration, args.runs / "gen" / f"{s}_s{TRAIN_SEED}_{budget.long_duration:.0f}s"), "all")
     gen_test = {s: generate(s, TEST_SEED, budget.duration, args.runs / "gen" / f"{s}_s{TEST_SEED}") for s in SCENARIOS}
     real_test = load_split(real, "test")
     json_path = args.out / "transfer.json"
@@ -232,6 +282,8 @@ def main() -> None:
                 "budget_note": "A reduced budget: the trained models are far from converged and are compared at equal "
                                "budget with each other, not with the shipped TP." if args.budget == "reduced" else ""})
     trained = {**TRAINED, **(RICH if args.inputs_compare else {})}
+    if args.ship is not None and (args.ship not in trained or trained[args.ship][0] != "trafficpredict"):
+        ap.error(f"--ship takes a TrafficPredict label of this run: {', '.join(k for k, v in trained.items() if v[0] == 'trafficpredict')}")
 
     def flush() -> None:
         args.out.mkdir(parents=True, exist_ok=True)
@@ -243,8 +295,10 @@ def main() -> None:
         sets = build_test_sets(real_test, gen_test, obs, pred)
         res = doc["settings"].setdefault(key, {"obs": obs, "pred": pred, "models": {}, "train_seconds": {}})
         res["windows"] = {c: len(w) for c, w in sets.items()}
-        for label, name in (("CV", "cv"), ("Kalman", "kalman"), ("TP shipped (real, 1200 batches)", "trafficpredict")):
+        res["models"].pop("TP shipped (real, 1200 batches)", None)  # the row's name before --ship existed
+        for label, name in (("CV", "cv"), ("Kalman", "kalman"), (SHIPPED, "trafficpredict")):
             res["models"][label] = {"seeds": {"-": score(make_predictor(name, obs, pred), sets)}}
+            res["shipped_note"] = shipped_note(obs, pred)
             print(f"{key} {label}: real test WSADE {res['models'][label]['seeds']['-']['real test']['wsade']:.3f}", flush=True)
             flush()
         for label, spec in trained.items():
@@ -258,6 +312,13 @@ def main() -> None:
                 res["train_seconds"][f"{label} s{seed}"] = seconds
                 print(f"{key} {label} seed {seed}: real test WSADE {row['real test']['wsade']:.3f} ({seconds:.0f} s)", flush=True)
                 flush()
+        if args.ship is not None:
+            res["shipped"] = ship(args.ship, budget.seeds, obs, pred, args.runs)
+            res["models"][SHIPPED] = {"seeds": {"-": score(make_predictor("trafficpredict", obs, pred), sets)}}
+            res["shipped_note"] = shipped_note(obs, pred)
+            print(f"{key} shipped {args.ship} seed {res['shipped']['seed']}: real test WSADE "
+                  f"{res['models'][SHIPPED]['seeds']['-']['real test']['wsade']:.3f}", flush=True)
+            flush()
     flush()
     print((args.out / "transfer.md").read_text())
 

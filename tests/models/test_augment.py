@@ -48,3 +48,21 @@ def test_reflection_mirrors_about_the_origin() -> None:
     np.testing.assert_allclose(mirrored.pos[0, ..., 1], -plain.pos[0, ..., 1])
     np.testing.assert_allclose(mirrored.pos[1], plain.pos[1])
     np.testing.assert_allclose(mirrored.pos[..., 0], plain.pos[..., 0])
+
+
+def test_exact_share_leaves_some_files_exact() -> None:
+    t = make_tracks(n_frames=20)
+    clean = cut_windows(t, 4, 6, stride=1)
+
+    def is_exact(windows) -> bool:
+        return len(windows) == len(clean) and all(
+            np.array_equal(a.positions, b.positions, equal_nan=True) for a, b in zip(clean, windows, strict=True))
+
+    draws = [noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(k), exact_share=0.5) for k in range(40)]
+    assert 10 <= sum(map(is_exact, draws)) <= 30  # about half of 40 draws
+    assert is_exact(noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(0), exact_share=1.0))
+    # without the share the random stream is the one runs made before the option existed
+    plain = noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(5))
+    zero = noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(5), exact_share=0.0)
+    assert not is_exact(plain)
+    assert all(np.array_equal(a.positions, b.positions, equal_nan=True) for a, b in zip(plain, zero, strict=True))

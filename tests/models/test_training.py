@@ -63,6 +63,8 @@ def test_select_by_wsade_records_per_class_validation(tmp_path):
     assert s["best_epoch"] == best + 1 and s["best_val_score"] == h[best]["val_wsade"]
     with pytest.raises(TpsimError, match="select_by"):
         TrainConfig(select_by="fde")
+    with pytest.raises(TpsimError, match="observation_exact_share"):
+        TrainConfig(observation_exact_share=1.5)
 
 
 def test_weight_average_is_saved_and_resumed(tmp_path):

@@ -21,6 +21,8 @@ def train(
     observation: str = typer.Option(None, help="Augment: observe each training file through this observation spec "
                                     "(e.g. apollo) at a random level per file and epoch."),
     max_level: float = typer.Option(2.0, min=0.0, help="With --observation: levels are drawn from U(0, max-level)."),
+    exact_share: float = typer.Option(0.0, callback=number(Range(0, 1)), help="With --observation: the chance that a file "
+                                      "is left exact in an epoch instead (clean tracks to learn from as well)."),
     inputs: str = typer.Option("xy", help="Node inputs: xy (the paper's displacements) or xy+heading+size "
                                "(also the box heading and size)."),
     reflect: bool = typer.Option(False, help="Augment: mirror each training scene with probability 1/2 (with --scene-frame)."),
@@ -76,7 +78,8 @@ def train(
     loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, weights=shares,
-                      observation=observation, observation_max_level=max_level, reflect=reflect, **loss)
+                      observation=observation, observation_max_level=max_level, observation_exact_share=exact_share,
+                      reflect=reflect, **loss)
     if not resume:
         check_output_folder(out, overwrite=overwrite, marker="config.json")
     groups = [load_split(p, split) for p in paths]

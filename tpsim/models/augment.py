@@ -41,10 +41,12 @@ def observed_windows(
 
 
 def noisy_windows(
-    tracks: Sequence[Tracks], spec: str, max_level: float, obs: int, pred: int, rng: np.random.Generator
+    tracks: Sequence[Tracks], spec: str, max_level: float, obs: int, pred: int, rng: np.random.Generator,
+    exact_share: float = 0.0,
 ) -> list[Window]:
     """Stride-1 windows of every file of ``tracks`` observed through ``spec`` (e.g. ``"apollo"``)
-    at a level drawn per file from ``U(0, max_level)``; future positions are the exact ones."""
+    at a level drawn per file from ``U(0, max_level)``, or left exact with probability
+    ``exact_share``; future positions are the exact ones."""
     from tpsim.observation import observation_from_spec
 
     base = observation_from_spec(spec)
@@ -52,6 +54,10 @@ def noisy_windows(
     for t in tracks:
         level = float(rng.uniform(0.0, max_level))
         seed = int(rng.integers(0, 2**63 - 1))
+        # drawn only when asked for, so that runs without it keep their random stream
+        if exact_share > 0.0 and rng.random() < exact_share:
+            out.extend(cut_windows(t, obs, pred, stride=1))
+            continue
         out.extend(observed_windows(t, replace(base, level=base.level * level), seed, obs, pred, stride=1))
     return out
 

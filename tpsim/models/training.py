@@ -83,6 +83,9 @@ class TrainConfig:
     # level drawn from U(0, observation_max_level) per file and epoch (None: the files as they are)
     observation: str | None = None
     observation_max_level: float = 2.0
+    # probability that a file is left exact in an epoch instead: a U(0, 2) level is almost never
+    # near 0, and a model that never sees clean tracks smooths them as if they were noisy
+    observation_exact_share: float = 0.0
     observe_sources: tuple[int, ...] | None = None  # 0-based sources the observation applies to (None: all)
     reflect: bool = False  # mirror each training scene with probability 1/2 (meant for scene frames)
     hparams: dict[str, Any] = field(default_factory=dict)
@@ -97,6 +100,8 @@ class TrainConfig:
     def __post_init__(self) -> None:
         if self.select_by not in ("ade", "wsade"):
             raise TpsimError(f"select_by must be 'ade' or 'wsade', not {self.select_by!r}")
+        if not 0.0 <= self.observation_exact_share <= 1.0:
+            raise TpsimError(f"observation_exact_share must be a probability, not {self.observation_exact_share!r}")
         if self.ema is not None and not 0.0 < self.ema < 1.0:
             raise TpsimError(f"ema must be a decay between 0 and 1, not {self.ema!r}")
         if self.weights is not None:
@@ -328,7 +333,8 @@ def train(
         epoch_w, epoch_counts = train_w, counts
         if cfg.observation is not None:
             arng = np.random.default_rng([cfg.seed, epoch, 1])  # its own stream: the order stays the same
-            noisy = [noisy_windows(tr, cfg.observation, cfg.observation_max_level, cfg.obs, cfg.pred, arng)
+            noisy = [noisy_windows(tr, cfg.observation, cfg.observation_max_level, cfg.obs, cfg.pred, arng,
+                                  cfg.observation_exact_share)
                      if cfg.observe_sources is None or s in cfg.observe_sources else part_w[s] for s, tr in enumerate(parts)]
             epoch_w, epoch_counts = [w for ws in noisy for w in ws], [len(ws) for ws in noisy]
         total = min(n_batches * cfg.batch_size, len(epoch_w)) if cfg.weights is None else n_batches * cfg.batch_size
