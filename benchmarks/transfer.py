@@ -13,11 +13,12 @@ observed through `none`, through `apollo` (scored against the observed futures) 
 
 Commands (write results/transfer.md and .json; finished training runs under --runs are reused):
   nice -n 10 .venv/bin/python -m benchmarks.transfer --budget reduced --inputs-compare   # about 30 CPU-minutes
-  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare      # about 3 CPU-hours
-The inputs comparison (``--inputs-compare``) trains the first seed of the budget only. With
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare      # about 2 CPU-hours
+The inputs comparison (``--inputs-compare``) and the recipe's ablations (``--ablations``: mix10
+without the exact share, and with 0.5) train the first seed of the budget only. With
 ``--ship LABEL`` the seed of LABEL with the lowest validation ADE becomes the shipped TP of each
-setting (the shipped checkpoints were made by ``--budget full --inputs-compare --ship "TP mix10,
-exact 0.3"``).
+setting. The shipped checkpoints were made by
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare --ablations --ship "TP mix10, exact 0.3"
 """
 
 from __future__ import annotations
@@ -76,6 +77,12 @@ TRAINED = {
 }
 RECIPE = "TP mix10, exact 0.3"  # the recipe shipped
 RICH = {"TP real, xy+heading+size": ("trafficpredict", "real", {"inputs": "xy+heading+size"}, {})}
+# what the recipe's two changes give apart (--ablations)
+ABLATIONS = {
+    "TP mix10": ("trafficpredict", "mix10", {}, {}),
+    "TP mix10, exact 0.5": ("trafficpredict", "mix10", {}, {"observation_exact_share": 0.5}),
+}
+ONE_SEED = {**RICH, **ABLATIONS}  # trained for the budget's first seed only
 COLUMNS = ["real test", *(f"{s} {o}" for s in SCENARIOS for o in ("none", "apollo", "apollo -> truth"))]
 
 
@@ -176,7 +183,8 @@ def markdown(doc: dict) -> str:
     lines = [
         "# Transfer: real and synthetic test sets", "",
         f"Command: `nice -n 10 .venv/bin/python -m benchmarks.transfer --budget {doc['budget_name']}"
-        + (" --inputs-compare" if doc.get("inputs_compare") else "") + "`", "",
+        + (" --inputs-compare" if doc.get("inputs_compare") else "") + (" --ablations" if doc.get("ablations") else "")
+        + (f" --ship \"{doc['ship']}\"" if doc.get("ship") else "") + "`", "",
         f"**Budget: {doc['budget_name']}** — seeds {list(b['seeds'])}, {b['epochs']} epochs of {b['batches']} batches of 8 scenes "
         f"per trained model ({b['epochs'] * b['batches']} batches; the shipped TP had 1200), synthetic sources of "
         f"{b['duration']:.0f} s. {doc['budget_note']}", "",
@@ -220,6 +228,7 @@ def summary(res: dict) -> list[str]:
     models = res["models"]
     out = []
     for a, b in (("TP mix", "TP real"), ("ED mix", "TP mix"), (RECIPE, "TP mix"), (RECIPE, "TP real"),
+                 ("TP mix10", "TP mix"), (RECIPE, "TP mix10"), ("TP mix10, exact 0.5", RECIPE),
                  ("TP real, xy+heading+size", "TP real")):
         if a not in models or b not in models:
             continue
@@ -247,6 +256,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--budget", choices=sorted(BUDGETS), default="reduced")
     ap.add_argument("--inputs-compare", action="store_true", help="also train TP on the real split with xy+heading+size")
+    ap.add_argument("--ablations", action="store_true", help="also train the recipe's ablations (mix10 without the exact "
+                                                              "share, and with 0.5)")
     ap.add_argument("--settings", default=None, help="e.g. 4/6 (default: the budget's)")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--runs", type=Path, default=Path("runs/transfer"))
@@ -278,10 +289,11 @@ def main() -> None:
 
     doc.update({"apollo_preset": (PRESETS_DIR / "apollo.toml").read_text(),
                 "apollo_preset_note": "tpsim/observation/presets/apollo.toml when this ran"})
-    doc.update({"budget_name": args.budget, "budget": asdict(budget), "inputs_compare": args.inputs_compare, "settings": doc.get("settings", {}),
+    doc.update({"budget_name": args.budget, "budget": asdict(budget), "inputs_compare": args.inputs_compare,
+                "ablations": args.ablations, "ship": args.ship, "settings": doc.get("settings", {}),
                 "budget_note": "A reduced budget: the trained models are far from converged and are compared at equal "
                                "budget with each other, not with the shipped TP." if args.budget == "reduced" else ""})
-    trained = {**TRAINED, **(RICH if args.inputs_compare else {})}
+    trained = {**TRAINED, **(RICH if args.inputs_compare else {}), **(ABLATIONS if args.ablations else {})}
     if args.ship is not None and (args.ship not in trained or trained[args.ship][0] != "trafficpredict"):
         ap.error(f"--ship takes a TrafficPredict label of this run: {', '.join(k for k, v in trained.items() if v[0] == 'trafficpredict')}")
 
@@ -304,7 +316,7 @@ def main() -> None:
         for label, spec in trained.items():
             # the inputs comparison trains the first seed only: three more TP runs per setting
             # did not fit the full budget's time on 2 cores
-            for seed in budget.seeds[:1] if label in RICH else budget.seeds:
+            for seed in budget.seeds[:1] if label in ONE_SEED else budget.seeds:
                 path, seconds = train_one(label, spec, seed, obs, pred, budget, sources, args.runs)
                 model, header = load_model(path)
                 row = score(LearnedPredictor(model, header, name=label), sets)

@@ -6,8 +6,15 @@ futures (``pred_xy``, ``pred_sigma``), once with the predictions filtered out of
 Both runs use the same env seeds and the same PPO seed. Writes a learning-curve plot and
 evaluates both policies with ``tpsim plan-eval``'s metrics (``tpsim.planning.summary``).
 
+Two choices make the comparison meaningful. The collision penalty is raised from the env's 10 to
+100 (``--collision-penalty``): with 10, a crash costs less than the progress reward of waiting for a
+gap, so PPO's best policy drives through whatever it sees and predictions cannot help it.
+Observations and rewards are normalised by SB3's ``VecNormalize`` (positions in metres and
+speeds in m/s span very different ranges); the policy is evaluated on observations normalised with
+the statistics it was trained with.
+
     pip install 'tpsim[rl]'
-    nice -n 10 python examples/ppo_crossroad.py --timesteps 20000 --out results/ppo_crossroad   # ~7 min on 2 cores
+    nice -n 10 python examples/ppo_crossroad.py --timesteps 60000 --eval-episodes 50 --out results/ppo_crossroad   # ~20 min on 2 cores
 
 Stable-Baselines3 steps its own ``VecEnv`` type, so ``SB3VecEnv`` below adapts gymnasium's
 vector env (same-step autoreset, the last observation handed over as SB3 expects).
@@ -27,7 +34,7 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.wrappers import FilterObservation, FlattenObservation
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.vec_env import VecEnv, VecMonitor
+from stable_baselines3.common.vec_env import VecEnv, VecMonitor, VecNormalize
 
 import tpsim  # noqa: F401  (registers the env ids)
 
@@ -107,36 +114,42 @@ class Curve(BaseCallback):
 class PolicyPlanner:
     """A trained policy behind the planner interface of ``tpsim.planning.closed_loop.run_episode``."""
 
-    def __init__(self, model: PPO) -> None:
-        self.model = model
+    def __init__(self, model: PPO, norm: VecNormalize) -> None:
+        self.model, self.norm = model, norm
 
     def act(self, obs: np.ndarray) -> np.ndarray:
-        action, _ = self.model.predict(obs, deterministic=True)
+        action, _ = self.model.predict(self.norm.normalize_obs(obs), deterministic=True)
         return action
 
 
-def train(predictions: bool, timesteps: int, n_envs: int, seed: int, density: float) -> tuple[PPO, list[tuple[int, float]]]:
-    """PPO trained on ``n_envs`` async crossroad envs (env seeds ``seed .. seed + n_envs - 1``)."""
+def train(predictions: bool, timesteps: int, n_envs: int, seed: int, density: float,
+          collision_penalty: float) -> tuple[PPO, VecNormalize, list[tuple[int, float]]]:
+    """PPO trained on ``n_envs`` async crossroad envs (env seeds ``seed .. seed + n_envs - 1``); also
+    returns the observation normalisation it was trained with."""
     venv = gym.make_vec(ENV_ID, num_envs=n_envs, vectorization_mode="async", wrappers=[observation_wrapper(predictions)],
-                        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP}, predictor="cv", density=density)
-    env = VecMonitor(SB3VecEnv(venv))
+                        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP}, predictor="cv", density=density,
+                        config={"collision_penalty": collision_penalty})
+    env = VecNormalize(VecMonitor(SB3VecEnv(venv)), norm_obs=True, norm_reward=True)
     env.seed(seed)
     n_steps = min(256, max(16, timesteps // n_envs))
     model = PPO("MlpPolicy", env, n_steps=n_steps, batch_size=n_steps * n_envs // 4, seed=seed, verbose=0)
     curve = Curve()
     model.learn(total_timesteps=timesteps, callback=curve)
+    env.training = False  # frozen statistics from here on
     env.close()
-    return model, curve.points
+    return model, env, curve.points
 
 
-def evaluate_policy(model: PPO, predictions: bool, episodes: int, seed: int, density: float) -> dict[str, Any]:
+def evaluate_policy(model: PPO, norm: VecNormalize, predictions: bool, episodes: int, seed: int, density: float,
+                    collision_penalty: float) -> dict[str, Any]:
     """plan-eval's metrics of the policy on seeds ``seed .. seed + episodes - 1``."""
     from tpsim.planning.closed_loop import run_episode
     from tpsim.planning.summary import summarize
 
-    env = observation_wrapper(predictions)(gym.make(ENV_ID, predictor="cv", density=density))
+    env = observation_wrapper(predictions)(gym.make(ENV_ID, predictor="cv", density=density,
+                                                    config={"collision_penalty": collision_penalty}))
     try:
-        logs = [run_episode(env, PolicyPlanner(model), s) for s in range(seed, seed + episodes)]
+        logs = [run_episode(env, PolicyPlanner(model, norm), s) for s in range(seed, seed + episodes)]
     finally:
         env.close()
     return summarize(logs)
@@ -173,13 +186,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--density", type=float, default=1.0)
     ap.add_argument("--eval-episodes", type=int, default=20)
     ap.add_argument("--eval-seed", type=int, default=1000, help="first evaluation seed (apart from training's)")
+    ap.add_argument("--collision-penalty", type=float, default=100.0, help="the env's collision_penalty (its default: 10)")
     ap.add_argument("--out", type=Path, default=Path("runs/ppo_crossroad"))
     args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     curves, rows = {}, {}
     for name, predictions in (("with predictions", True), ("without predictions", False)):
-        model, curves[name] = train(predictions, args.timesteps, args.n_envs, args.seed, args.density)
-        rows[name] = evaluate_policy(model, predictions, args.eval_episodes, args.eval_seed, args.density)
+        model, norm, curves[name] = train(predictions, args.timesteps, args.n_envs, args.seed, args.density, args.collision_penalty)
+        rows[name] = evaluate_policy(model, norm, predictions, args.eval_episodes, args.eval_seed, args.density,
+                                     args.collision_penalty)
         print(f"{name}: at-fault collisions {rows[name]['at_fault_collision_rate']:.3f}, "
               f"route completion {rows[name]['route_completion']:.2f}, progress {rows[name]['mean_progress']:.2f}", flush=True)
     plot(curves, args.out / "learning_curve.png")
@@ -187,6 +202,8 @@ def main(argv: list[str] | None = None) -> int:
     command = " ".join(["python examples/ppo_crossroad.py", *(argv if argv is not None else sys.argv[1:])])
     lines = [f"<!-- produced by: {command} -->", f"# PPO on {ENV_ID}: {args.timesteps} timesteps, {args.n_envs} async envs, seed {args.seed}, "
              f"evaluated on {args.eval_episodes} episodes from seed {args.eval_seed}", "",
+             f"Collision penalty {args.collision_penalty:g} (the env's default: 10); observations and rewards normalised "
+             "by VecNormalize. Rates with Wilson 95 % intervals, means with bootstrap 95 % intervals.", "",
              "| observation | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
     for name, s in rows.items():
         lines.append(f"| {name} | " + " | ".join(f"{s[k]:.3f} [{s[k + '_ci95'][0]:.3f}, {s[k + '_ci95'][1]:.3f}]" for k in keys) + " |")
