@@ -3,14 +3,15 @@ split, score them and the physics baselines on the test split (paper's Table 2 l
 
 Command (the two settings run side by side, one thread each, on the 2-core machine):
     .venv/bin/python -m benchmarks.model_speed
-    .venv/bin/python -m benchmarks.accuracy --ship --settings 4/6 --threads 1 &
-    .venv/bin/python -m benchmarks.accuracy --ship --settings 6/6 --threads 1; wait
+    .venv/bin/python -m benchmarks.accuracy --settings 4/6 --threads 1 &
+    .venv/bin/python -m benchmarks.accuracy --settings 6/6 --threads 1; wait
     .venv/bin/python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed --seeds 1,2 --threads 1 &
     .venv/bin/python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed --seeds 1,2 --threads 1; wait
 (writes results/apolloscape.md and .json, merging what each run adds into what the file holds, the
-runs under runs/accuracy/, and with --ship the TP checkpoints
-tpsim/pretrained/trafficpredict_o{4,6}p6.safetensors). Seed 0 fills the main table (and is the one
-shipped); every seed, 0 included, goes into the table of seeds. The training budget is a number of
+runs under runs/accuracy/). Seed 0 fills the main table; every seed, 0 included, goes into the
+table of seeds. ``--ship`` would write seed 0's TP, trained on real data only, as the shipped
+checkpoints tpsim/pretrained/trafficpredict_o{4,6}p6.safetensors; they were made that way until
+the transfer benchmark's recipe beat it (``benchmarks.transfer --ship``). The training budget is a number of
 batches, not a wall-clock time, so the run is reproducible.
 """
 
@@ -174,7 +175,7 @@ def main() -> None:
     ap.add_argument("--teacher-start", type=float, default=0.0)
     ap.add_argument("--runs", type=Path, default=Path("runs/accuracy"))
     ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--seeds", default="0", help="training seeds; seed 0 fills the main table and is the one shipped")
+    ap.add_argument("--seeds", default="0", help="training seeds; seed 0 fills the main table (and is the one --ship writes)")
     ap.add_argument("--ship", action="store_true", help="copy the TP checkpoints into tpsim/pretrained (float16)")
     ap.add_argument("--report-only", action="store_true",
                     help="train nothing: rewrite apolloscape.md and the closing note from apolloscape.json and model_speed.json")
