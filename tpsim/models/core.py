@@ -1,5 +1,5 @@
 """Building blocks shared by the learned models (the per-class layers are in ``grouped``): masked updates, the
-segment softmax over spatial edges, the step-by-step rollout and the Gaussian NLL.
+step-by-step rollout and the Gaussian NLL.
 
 A learned model is a ``StepModel``: ``init_state`` and ``step`` advance every agent of a padded
 batch by one frame; ``rollout`` drives the steps over the observed frames and then feeds the
@@ -41,18 +41,6 @@ def masked(new: torch.Tensor, old: torch.Tensor, mask: torch.Tensor | None) -> t
     if mask is None:
         return new
     return torch.where(mask if mask.dim() == new.dim() else mask.view(-1, *([1] * (new.dim() - 1))), new, old)
-
-
-def segment_softmax(score: torch.Tensor, seg: torch.Tensor, mask: torch.Tensor | None, n_seg: int) -> torch.Tensor:
-    """Softmax of ``score`` ``[E]`` within each segment ``seg`` ``[E]`` over edges where ``mask``
-    (``None``: all); 0 elsewhere."""
-    s = score if mask is None else score.masked_fill(~mask, -1e30)
-    mx = s.new_full((n_seg,), -1e30).scatter_reduce(0, seg, s.detach(), "amax")
-    ex = torch.exp(s - mx.index_select(0, seg))
-    if mask is not None:
-        ex = ex.masked_fill(~mask, 0.0)
-    den = s.new_zeros(n_seg).index_add(0, seg, ex)
-    return ex / den.index_select(0, seg).clamp_min(1e-12)
 
 
 @dataclass

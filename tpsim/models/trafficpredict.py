@@ -14,7 +14,7 @@ import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES, default_radius
-from tpsim.models.core import REL_SCALE, StepConfig, StepModel, masked, node_input, segment_softmax
+from tpsim.models.core import REL_SCALE, StepConfig, StepModel, masked, node_input
 from tpsim.models.graph import Graph
 from tpsim.models.grouped import (
     GroupedWeights,
@@ -106,8 +106,9 @@ class TrafficPredict(StepModel):
                    "super_of": (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)}
         present = g.present.reshape(-1, g.present.shape[-1])
         on = torch.cat([present[:, : g.obs].all(dim=0), g.current.all().view(1)]).tolist()
+        slot, width = _edge_slots(g.src, g.batch * g.n)
         return _Plan(grouping=grouping, all_observed=tuple(on[:-1]), all_current=on[-1], spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term, spa_lstm=self.spa_lstm.prepare(),
-                     **prep, **cat)
+                     att_q=self.att_q.weight / math.sqrt(c.attention), slot=slot, slot_width=width, **prep, **cat)
 
     def init_state(self, g: Graph) -> dict[str, Any]:
         c = self.config
@@ -146,16 +147,16 @@ class TrafficPredict(StepModel):
         on = edge_active.nonzero().squeeze(1) if g.src.numel() else g.src
         if on.numel():
             every = on.numel() == g.src.numel()
-            rows = (g.src, rel, plan.spa_pair, sh, sc)
-            src, rel, pair, sh_on, sc_on = rows if every else tuple(x.index_select(0, on) for x in rows)
+            rows = (g.src, plan.slot, rel, plan.spa_pair, sh, sc)
+            src, slot, rel, pair, sh_on, sc_on = rows if every else tuple(x.index_select(0, on) for x in rows)
             se = relu(torch.addmm(pair, rel, plan.spa_rel))
             sh_on, sc_on = plan.spa_lstm(se, (sh_on, sc_on))
             sh, sc = (sh_on, sc_on) if every else (sh.index_copy(0, on, sh_on), sc.index_copy(0, on, sc_on))
-            q = lin(th, self.att_q.weight).index_select(0, src)
+            q = lin(th, plan.att_q).index_select(0, src)
             k = lin(sh_on, self.att_k.weight)
             n_nb = torch.bincount(src, minlength=m).to(q.dtype)  # active edges per agent
-            score = (q * k).sum(dim=1) * n_nb.index_select(0, src) / math.sqrt(c.attention)
-            w = segment_softmax(score, src, None, m)
+            score = (q * k).sum(dim=1) * n_nb.index_select(0, src)
+            w = _edge_softmax(score, slot, m, plan.slot_width)
             big_h = big_h.index_add(0, src, w.unsqueeze(1) * sh_on)
         # instance node
         moving = torch.cat([x_in, (disp.abs().sum(dim=1, keepdim=True) > 0).to(disp.dtype)], dim=1)
@@ -174,38 +175,82 @@ class TrafficPredict(StepModel):
 
     def _category(self, state, g, h1, cc, active):
         """Super node per class per scene: instances -> super node -> guidance h2 per instance
-        (``active`` ``[M]``, ``None`` where every agent is)."""
+        (``active`` ``[M]``, ``None`` where every agent is).
+
+        Where every agent is active, a super node without members has no agent in its scene at all
+        (padding agents are never present), so no agent ever reads its state: it is left unmasked
+        (its mean ``f`` and ``F`` are 0 anyway), which saves the masks of the usual frame.
+        ``F_ok`` marks the super nodes whose ``F`` holds a previous mean; ``None`` once every super
+        node with members does (after a frame where every agent is active)."""
         plan: _Plan = state["plan"]
         b, n = g.batch, g.n
         lin = nn.functional.linear
         d = h1 * torch.softmax(cc, dim=1) if self.config.self_attention else h1
-        member, cnt, ok, ok_col = plan.members_all if active is None else _members(plan.onehot, active)
-        f = (torch.bmm(member, d.view(b, n, -1)) / cnt).reshape(b * N_CLASSES, -1)  # the mean of each class
-        fuu = torch.where((ok & state["F_ok"]).unsqueeze(1), f - state["F"], torch.zeros_like(f))
+        mean, ok, ok_col = plan.members_all if active is None else _members(plan.onehot, active)
+        f = torch.bmm(mean, d.view(b, n, -1)).reshape(b * N_CLASSES, -1)  # the mean of each class
+        had = state["F_ok"]
+        fresh = _both(ok, had)  # the super nodes with a previous mean to subtract (None: every one)
+        fuu = f - state["F"]
+        if fresh is not None:
+            fuu = torch.where(fresh.unsqueeze(1), fuu, torch.zeros_like(fuu))
         uh, uc = plan.st_lstm(torch.relu(lin(fuu, self.st_emb.weight, self.st_emb.bias)), (state["uh"], state["uc"]))
         uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
         vh, vc = plan.sup_lstm([torch.relu(lin(f, self.sup_emb.weight, self.sup_emb.bias)), uh], (state["vh"], state["vc"]))
         vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
         h2 = torch.relu(lin(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1), self.guide.weight, self.guide.bias))
-        new = {"F": masked(f, state["F"], ok_col), "F_ok": state["F_ok"] | ok, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
+        seen = None if ok is None or had is None else had | ok
+        new = {"F": masked(f, state["F"], ok_col), "F_ok": seen, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
         return h2, new
 
 
-def _members(onehot: torch.Tensor, active: torch.Tensor | None) -> tuple[torch.Tensor, ...]:
+def _edge_slots(src: torch.Tensor, m: int) -> tuple[torch.Tensor, int]:
+    """Each edge's cell ``[E]`` in a table ``[m, width]`` that holds every agent's edges in a row of
+    its own (``width`` the most edges of an agent), so that the softmax over each agent's edges is
+    one dense softmax per frame instead of a scatter per reduction."""
+    if src.numel() == 0:
+        return src, 1
+    count = torch.bincount(src, minlength=m)
+    order = torch.argsort(src, stable=True)
+    first = torch.cumsum(count, 0) - count  # where each agent's edges begin in ``order``
+    rank = torch.empty_like(src)
+    rank[order] = torch.arange(src.numel()) - first.index_select(0, src.index_select(0, order))
+    width = int(count.max())
+    return src * width + rank, width
+
+
+def _edge_softmax(score: torch.Tensor, slot: torch.Tensor, m: int, width: int) -> torch.Tensor:
+    """Softmax of ``score`` ``[E']`` over each agent's edges, given the edges' ``slot`` ``[E']`` (from
+    ``_edge_slots``); empty cells hold -1e30, whose weight is exactly 0 beside any real score."""
+    table = score.new_full((m * width,), -1e30).index_copy(0, slot, score)
+    return torch.softmax(table.view(m, width), dim=1).view(-1).index_select(0, slot)
+
+
+def _both(a: torch.Tensor | None, b: torch.Tensor | None) -> torch.Tensor | None:
+    """``a & b`` of two masks where ``None`` holds everywhere."""
+    return b if a is None else a if b is None else a & b
+
+
+def _members(onehot: torch.Tensor, active: torch.Tensor | None) -> tuple[torch.Tensor | None, ...]:
     """The active instances of each super node (class per scene) given the one-hot ``[B, N, K]`` of
-    the agents' classes and ``active`` ``[M]`` (``None``: all): ``[B, K, N]`` membership, ``[B, K, 1]``
-    their count (at least 1), ``[B * K]`` and ``[B * K, 1]`` whether there is any."""
+    the agents' classes and ``active`` ``[M]`` (``None``: all): ``[B, K, N]`` each member's weight
+    in the mean (1 / their count), and ``[B * K]`` and ``[B * K, 1]`` whether there is any (both
+    ``None`` when every agent is active: see ``TrafficPredict._category``)."""
     w = onehot if active is None else onehot * active.view(*onehot.shape[:2], 1).to(onehot.dtype)
     cnt = w.sum(dim=1)  # [B, K]
+    mean = w.transpose(1, 2) / cnt.clamp_min(1).unsqueeze(-1)
+    if active is None:
+        return mean, None, None
     ok = (cnt > 0).reshape(-1)
-    return w.transpose(1, 2), cnt.clamp_min(1).unsqueeze(-1), ok, ok.unsqueeze(1)
+    return mean, ok, ok.unsqueeze(1)
 
 
 @dataclass(frozen=True, eq=False)
 class _Plan:
     """What every step of one rollout shares: the agents' grouping by class, whether all agents
     are present in each observed frame and current, the per-class layers' prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
-    ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``, and for
+    ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``,
+    the attention query's weight ``att_q`` divided by sqrt(attention), each edge's ``slot`` in the
+    table of ``_edge_softmax`` ``[M, slot_width]``, and for
     the category layer each agent's class one-hot ``[B, N, K]``, the super nodes' members when all
     agents are active (``_members``) and each agent's super node ``[M]``."""
 
@@ -220,6 +265,9 @@ class _Plan:
     spa_rel: torch.Tensor
     spa_pair: torch.Tensor
     spa_lstm: PreparedLSTM
+    att_q: torch.Tensor
+    slot: torch.Tensor
+    slot_width: int
     st_lstm: PreparedLSTM | None = None
     sup_lstm: PreparedLSTM | None = None
     onehot: torch.Tensor | None = None
