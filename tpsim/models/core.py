@@ -74,7 +74,7 @@ INPUTS = {"xy": 0, "xy+heading+size": 4}  # name -> number of extra features per
 
 def node_input(disp: torch.Tensor, extra: torch.Tensor | None) -> torch.Tensor:
     """``[M, n_inputs]``: the displacement in units of ``DISP_SCALE``, then ``extra`` when given."""
-    x = disp / DISP_SCALE
+    x = disp if DISP_SCALE == 1.0 else disp / DISP_SCALE  # (an op per frame saved)
     return x if extra is None else torch.cat([x, extra], dim=1)
 
 
@@ -204,7 +204,7 @@ class StepModel(nn.Module):
             if t >= obs - 1 or observed:
                 raw = self.head(h, g, state)
                 raw_spread = self.head(h.detach(), g, state)[:, 2:] if detach_spread else raw[:, 2:]
-                mu = p + disp + rotate(scale * raw[:, :2], rot_back)
+                mu = p + disp + rotate(raw[:, :2] if scale == 1.0 else scale * raw[:, :2], rot_back)
                 mus.append(mu)
                 raw_spreads.append(raw_spread)
             if t >= obs - 1:

@@ -155,8 +155,9 @@ class PreparedLSTM:
         h, c = state
         gates = self.gates(torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping)
         n = c.shape[1]
-        i, f, o = torch.sigmoid(gates[:, : 3 * n]).chunk(3, dim=1)  # the gates come as i, f, o, g
-        c = torch.addcmul(f * c, i, torch.tanh(gates[:, 3 * n:]))
+        ifo, g = gates.split_with_sizes((3 * n, n), 1)  # the gates come as i, f, o, g
+        i, f, o = torch.sigmoid(ifo).unsafe_chunk(3, 1)  # (unsafe_ and _with_sizes: fewer Python-side checks)
+        c = torch.addcmul(f * c, i, torch.tanh(g))
         return o * torch.tanh(c), c
 
 

@@ -102,13 +102,15 @@ class TrafficPredict(StepModel):
         if c.category_layer:
             onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
             cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(), "onehot": onehot,
+                   **{name: _weights(getattr(self, name)) for name in ("st_emb", "sup_emb", "guide")},
                    "members_all": _members(onehot, None),
                    "super_of": (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)}
         present = g.present.reshape(-1, g.present.shape[-1])
         on = torch.cat([present[:, : g.obs].all(dim=0), g.current.all().view(1)]).tolist()
         slot, width = _edge_slots(g.src, g.batch * g.n)
         return _Plan(grouping=grouping, all_observed=tuple(on[:-1]), all_current=on[-1], spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term, spa_lstm=self.spa_lstm.prepare(),
-                     att_q=self.att_q.weight / math.sqrt(c.attention), slot=slot, slot_width=width, **prep, **cat)
+                     att_q=self.att_q.weight / math.sqrt(c.attention), att_k=self.att_k.weight, att_emb=_weights(self.att_emb),
+                     slot=slot, slot_width=width, **prep, **cat)
 
     def init_state(self, g: Graph) -> dict[str, Any]:
         c = self.config
@@ -153,15 +155,15 @@ class TrafficPredict(StepModel):
             sh_on, sc_on = plan.spa_lstm(se, (sh_on, sc_on))
             sh, sc = (sh_on, sc_on) if every else (sh.index_copy(0, on, sh_on), sc.index_copy(0, on, sc_on))
             q = lin(th, plan.att_q).index_select(0, src)
-            k = lin(sh_on, self.att_k.weight)
+            k = lin(sh_on, plan.att_k)
             n_nb = torch.bincount(src, minlength=m).to(q.dtype)  # active edges per agent
             score = (q * k).sum(dim=1) * n_nb.index_select(0, src)
             w = _edge_softmax(score, slot, m, plan.slot_width)
             big_h = big_h.index_add(0, src, w.unsqueeze(1) * sh_on)
         # instance node
-        moving = torch.cat([x_in, (disp.abs().sum(dim=1, keepdim=True) > 0).to(disp.dtype)], dim=1)
+        moving = torch.cat([x_in, disp.ne(0).any(dim=1, keepdim=True).to(disp.dtype)], dim=1)
         ei = relu(plan.node_emb(moving, grp))
-        ai = relu(lin(torch.cat([th, big_h], dim=1), self.att_emb.weight, self.att_emb.bias))
+        ai = relu(lin(torch.cat([th, big_h], dim=1), *plan.att_emb))
         h1, cc = plan.node_lstm([ei, ai], (state["h"], state["c"]), grp)
         new = {"plan": plan, "th": th, "tc": tc, "sh": sh, "sc": sc}
         if c.category_layer:
@@ -193,14 +195,20 @@ class TrafficPredict(StepModel):
         fuu = f - state["F"]
         if fresh is not None:
             fuu = torch.where(fresh.unsqueeze(1), fuu, torch.zeros_like(fuu))
-        uh, uc = plan.st_lstm(torch.relu(lin(fuu, self.st_emb.weight, self.st_emb.bias)), (state["uh"], state["uc"]))
+        uh, uc = plan.st_lstm(torch.relu(lin(fuu, *plan.st_emb)), (state["uh"], state["uc"]))
         uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
-        vh, vc = plan.sup_lstm([torch.relu(lin(f, self.sup_emb.weight, self.sup_emb.bias)), uh], (state["vh"], state["vc"]))
+        vh, vc = plan.sup_lstm([torch.relu(lin(f, *plan.sup_emb)), uh], (state["vh"], state["vc"]))
         vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
-        h2 = torch.relu(lin(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1), self.guide.weight, self.guide.bias))
+        h2 = torch.relu(lin(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1), *plan.guide))
         seen = None if ok is None or had is None else had | ok
         new = {"F": masked(f, state["F"], ok_col), "F_ok": seen, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
         return h2, new
+
+
+def _weights(layer: nn.Linear) -> tuple[torch.Tensor, torch.Tensor]:
+    """``(weight, bias)`` of ``layer``, for ``nn.functional.linear`` (looked up once per rollout: an
+    ``nn.Module`` attribute costs a Python call per frame)."""
+    return layer.weight, layer.bias
 
 
 def _edge_slots(src: torch.Tensor, m: int) -> tuple[torch.Tensor, int]:
@@ -249,7 +257,8 @@ class _Plan:
     """What every step of one rollout shares: the agents' grouping by class, whether all agents
     are present in each observed frame and current, the per-class layers' prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
     ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``,
-    the attention query's weight ``att_q`` divided by sqrt(attention), each edge's ``slot`` in the
+    the attention query's weight ``att_q`` divided by sqrt(attention), the weights of the plain linear
+    layers a frame uses (``att_k``, ``att_emb``; ``st_emb``, ``sup_emb``, ``guide``), each edge's ``slot`` in the
     table of ``_edge_softmax`` ``[M, slot_width]``, and for
     the category layer each agent's class one-hot ``[B, N, K]``, the super nodes' members when all
     agents are active (``_members``) and each agent's super node ``[M]``."""
@@ -266,10 +275,15 @@ class _Plan:
     spa_pair: torch.Tensor
     spa_lstm: PreparedLSTM
     att_q: torch.Tensor
+    att_k: torch.Tensor
+    att_emb: tuple[torch.Tensor, torch.Tensor]
     slot: torch.Tensor
     slot_width: int
     st_lstm: PreparedLSTM | None = None
     sup_lstm: PreparedLSTM | None = None
+    st_emb: tuple[torch.Tensor, torch.Tensor] | None = None
+    sup_emb: tuple[torch.Tensor, torch.Tensor] | None = None
+    guide: tuple[torch.Tensor, torch.Tensor] | None = None
     onehot: torch.Tensor | None = None
     members_all: tuple[torch.Tensor, ...] | None = None
     super_of: torch.Tensor | None = None
