@@ -191,13 +191,24 @@ class MultiLSTMCell(nn.Module):
         return self.prepare()(x, state, _grouping(group, self.groups))
 
 
-def _cached(module: nn.Module, build: Callable[[], T]) -> T:
+def prepare_linear(layer: nn.Linear, scale: float = 1.0) -> GroupedWeights:
+    """``layer`` with its weight times ``scale`` as a one-group map for one rollout: its weight stored
+    input-major like the prepared per-class maps, with which a small product costs less than through
+    ``nn.functional.linear``'s output-major weight."""
+    def build() -> GroupedWeights:
+        return GroupedWeights(((layer.weight * scale).t().contiguous(),), None if layer.bias is None else (layer.bias,))
+
+    return _cached(layer, build, scale)
+
+
+def _cached(module: nn.Module, build: Callable[[], T], tag: object = None) -> T:
     """``build()``, kept on ``module`` while no gradient is recorded and none of its parameters
     changed (same storage, same version counter; optimiser steps and ``load_state_dict`` bump it):
-    inference reuses the prepared weights across rollouts, a rollout under autograd builds its own."""
+    inference reuses the prepared weights across rollouts, a rollout under autograd builds its own.
+    ``tag`` tells apart builds that differ in something besides the parameters."""
     if torch.is_grad_enabled():
         return build()
-    key = (torch.is_inference_mode_enabled(), *((p.data_ptr(), p._version) for p in module.parameters()))
+    key = (torch.is_inference_mode_enabled(), tag, *((p.data_ptr(), p._version) for p in module.parameters()))
     hit = module.__dict__.get("_prepared")
     if hit is None or hit[0] != key:
         hit = module.__dict__["_prepared"] = (key, build())

@@ -23,6 +23,7 @@ from tpsim.models.grouped import (
     MultiLSTMCell,
     PreparedLSTM,
     RowWeights,
+    prepare_linear,
 )
 
 
@@ -102,14 +103,15 @@ class TrafficPredict(StepModel):
         if c.category_layer:
             onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
             cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(), "onehot": onehot,
-                   **{name: _weights(getattr(self, name)) for name in ("st_emb", "sup_emb", "guide")},
+                   **{name: prepare_linear(getattr(self, name)) for name in ("st_emb", "sup_emb", "guide")},
                    "members_all": _members(onehot, None),
                    "super_of": (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)}
         present = g.present.reshape(-1, g.present.shape[-1])
         on = torch.cat([present[:, : g.obs].all(dim=0), g.current.all().view(1)]).tolist()
         slot, width = _edge_slots(g.src, g.batch * g.n)
         return _Plan(grouping=grouping, all_observed=tuple(on[:-1]), all_current=on[-1], spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term, spa_lstm=self.spa_lstm.prepare(),
-                     att_q=self.att_q.weight / math.sqrt(c.attention), att_k=self.att_k.weight, att_emb=_weights(self.att_emb),
+                     att_q=prepare_linear(self.att_q, 1 / math.sqrt(c.attention)), att_k=prepare_linear(self.att_k),
+                     att_emb=prepare_linear(self.att_emb),
                      slot=slot, slot_width=width, **prep, **cat)
 
     def init_state(self, g: Graph) -> dict[str, Any]:
@@ -135,7 +137,7 @@ class TrafficPredict(StepModel):
         plan: _Plan = state["plan"]
         grp = plan.grouping
         m = disp.shape[0]
-        relu, lin = torch.relu, nn.functional.linear  # functional calls skip nn.Module's per-call machinery
+        relu = torch.relu
         act = None if plan.everyone(t, g.obs) else active.unsqueeze(1)  # None: no state to keep
         # temporal edge (the agent's own motion), weights per class
         x_in = node_input(disp, extra)
@@ -154,8 +156,8 @@ class TrafficPredict(StepModel):
             se = relu(torch.addmm(pair, rel, plan.spa_rel))
             sh_on, sc_on = plan.spa_lstm(se, (sh_on, sc_on))
             sh, sc = (sh_on, sc_on) if every else (sh.index_copy(0, on, sh_on), sc.index_copy(0, on, sc_on))
-            q = lin(th, plan.att_q).index_select(0, src)
-            k = lin(sh_on, plan.att_k)
+            q = plan.att_q(th).index_select(0, src)
+            k = plan.att_k(sh_on)
             n_nb = torch.bincount(src, minlength=m).to(q.dtype)  # active edges per agent
             score = (q * k).sum(dim=1) * n_nb.index_select(0, src)
             w = _edge_softmax(score, slot, m, plan.slot_width)
@@ -163,7 +165,7 @@ class TrafficPredict(StepModel):
         # instance node
         moving = torch.cat([x_in, disp.ne(0).any(dim=1, keepdim=True).to(disp.dtype)], dim=1)
         ei = relu(plan.node_emb(moving, grp))
-        ai = relu(lin(torch.cat([th, big_h], dim=1), *plan.att_emb))
+        ai = relu(plan.att_emb(torch.cat([th, big_h], dim=1)))
         h1, cc = plan.node_lstm([ei, ai], (state["h"], state["c"]), grp)
         new = {"plan": plan, "th": th, "tc": tc, "sh": sh, "sc": sc}
         if c.category_layer:
@@ -186,7 +188,6 @@ class TrafficPredict(StepModel):
         node with members does (after a frame where every agent is active)."""
         plan: _Plan = state["plan"]
         b, n = g.batch, g.n
-        lin = nn.functional.linear
         d = h1 * torch.softmax(cc, dim=1) if self.config.self_attention else h1
         mean, ok, ok_col = plan.members_all if active is None else _members(plan.onehot, active)
         f = torch.bmm(mean, d.view(b, n, -1)).reshape(b * N_CLASSES, -1)  # the mean of each class
@@ -195,20 +196,14 @@ class TrafficPredict(StepModel):
         fuu = f - state["F"]
         if fresh is not None:
             fuu = torch.where(fresh.unsqueeze(1), fuu, torch.zeros_like(fuu))
-        uh, uc = plan.st_lstm(torch.relu(lin(fuu, *plan.st_emb)), (state["uh"], state["uc"]))
+        uh, uc = plan.st_lstm(torch.relu(plan.st_emb(fuu)), (state["uh"], state["uc"]))
         uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
-        vh, vc = plan.sup_lstm([torch.relu(lin(f, *plan.sup_emb)), uh], (state["vh"], state["vc"]))
+        vh, vc = plan.sup_lstm([torch.relu(plan.sup_emb(f)), uh], (state["vh"], state["vc"]))
         vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
-        h2 = torch.relu(lin(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1), *plan.guide))
+        h2 = torch.relu(plan.guide(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1)))
         seen = None if ok is None or had is None else had | ok
         new = {"F": masked(f, state["F"], ok_col), "F_ok": seen, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
         return h2, new
-
-
-def _weights(layer: nn.Linear) -> tuple[torch.Tensor, torch.Tensor]:
-    """``(weight, bias)`` of ``layer``, for ``nn.functional.linear`` (looked up once per rollout: an
-    ``nn.Module`` attribute costs a Python call per frame)."""
-    return layer.weight, layer.bias
 
 
 def _edge_slots(src: torch.Tensor, m: int) -> tuple[torch.Tensor, int]:
@@ -257,8 +252,8 @@ class _Plan:
     """What every step of one rollout shares: the agents' grouping by class, whether all agents
     are present in each observed frame and current, the per-class layers' prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
     ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``,
-    the attention query's weight ``att_q`` divided by sqrt(attention), the weights of the plain linear
-    layers a frame uses (``att_k``, ``att_emb``; ``st_emb``, ``sup_emb``, ``guide``), each edge's ``slot`` in the
+    the plain linear layers a frame uses, prepared (``prepare_linear``: no ``nn.Module`` call per frame;
+    ``att_q`` divided by sqrt(attention)), each edge's ``slot`` in the
     table of ``_edge_softmax`` ``[M, slot_width]``, and for
     the category layer each agent's class one-hot ``[B, N, K]``, the super nodes' members when all
     agents are active (``_members``) and each agent's super node ``[M]``."""
@@ -274,16 +269,16 @@ class _Plan:
     spa_rel: torch.Tensor
     spa_pair: torch.Tensor
     spa_lstm: PreparedLSTM
-    att_q: torch.Tensor
-    att_k: torch.Tensor
-    att_emb: tuple[torch.Tensor, torch.Tensor]
+    att_q: GroupedWeights
+    att_k: GroupedWeights
+    att_emb: GroupedWeights
     slot: torch.Tensor
     slot_width: int
     st_lstm: PreparedLSTM | None = None
     sup_lstm: PreparedLSTM | None = None
-    st_emb: tuple[torch.Tensor, torch.Tensor] | None = None
-    sup_emb: tuple[torch.Tensor, torch.Tensor] | None = None
-    guide: tuple[torch.Tensor, torch.Tensor] | None = None
+    st_emb: GroupedWeights | None = None
+    sup_emb: GroupedWeights | None = None
+    guide: GroupedWeights | None = None
     onehot: torch.Tensor | None = None
     members_all: tuple[torch.Tensor, ...] | None = None
     super_of: torch.Tensor | None = None
