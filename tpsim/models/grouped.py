@@ -156,7 +156,9 @@ class PreparedLSTM:
         gates = self.gates(torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping)
         n = c.shape[1]
         ifo, g = gates.split_with_sizes((3 * n, n), 1)  # the gates come as i, f, o, g
-        i, f, o = torch.sigmoid(ifo).unsafe_chunk(3, 1)  # (unsafe_ and _with_sizes: fewer Python-side checks)
+        # split_with_sizes skips Tensor.split's Python wrapper, unsafe_chunk the bookkeeping for writes
+        # into its views (none are made)
+        i, f, o = torch.sigmoid(ifo).unsafe_chunk(3, 1)
         c = torch.addcmul(f * c, i, torch.tanh(g))
         return o * torch.tanh(c), c
 

@@ -280,7 +280,7 @@ class _Plan:
     sup_emb: GroupedWeights | None = None
     guide: GroupedWeights | None = None
     onehot: torch.Tensor | None = None
-    members_all: tuple[torch.Tensor, ...] | None = None
+    members_all: tuple[torch.Tensor | None, ...] | None = None
     super_of: torch.Tensor | None = None
 
     def everyone(self, t: int, obs: int) -> bool:
