@@ -10,6 +10,12 @@ highway-env's IDM already follows the ego as its leader. What is left to the ego
 careful driver must do anyway: not run into vehicles that cannot stop any more, walkers on a
 crosswalk (tpsim's pedestrians wait at the kerb for approaching vehicles, the ego included)
 and the vehicle ahead.
+
+One more rule, for every pair: a vehicle is never made to yield to the vehicle that follows it
+(whose IDM leader it is). highway-env's regulation can stop a vehicle for a conflict with its own
+follower, which then waits behind it for good: two cars merging into one lane, the second
+following the first, held each other for a whole episode, and a bus turning ahead of the ego
+stopped for the ego behind it (seed 17 at density 1 timed out that way).
 """
 
 from __future__ import annotations
@@ -24,7 +30,12 @@ class EgoPriorityMixin:
     priority_ego: Any = None
 
     def respect_priorities(self, v1: Any, v2: Any) -> Any:
-        """The vehicle that yields in a conflict of ``v1`` and ``v2`` (never the ego)."""
+        """The vehicle that yields in a conflict of ``v1`` and ``v2``: the follower where one
+        follows the other (the ego is never stopped: highway-env skips it), else not the ego."""
+        if self.neighbour_vehicles(v2)[0] is v1:  # type: ignore[attr-defined]
+            return v2
+        if self.neighbour_vehicles(v1)[0] is v2:  # type: ignore[attr-defined]
+            return v1
         if v1 is self.priority_ego:
             return v2
         if v2 is self.priority_ego:
