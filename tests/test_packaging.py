@@ -11,7 +11,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 # import name -> distribution name, where they differ
 DIST = {"yaml": "pyyaml", "sumo": "eclipse-sumo", "highway_env": "highway-env", "stable_baselines3": "stable-baselines3",
-        "PIL": "pillow", "mpl_toolkits": "matplotlib"}
+        "PIL": "pillow", "mpl_toolkits": "matplotlib", "sklearn": "scikit-learn"}
 
 
 def _imported_top_level() -> set[str]:

@@ -39,6 +39,7 @@ from tpsim.cli import (
     plan_eval,
     plot,
     predict,
+    realism,
     render,
     stats,
     sweep,
@@ -55,7 +56,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, stats, calibrate, generate, evaluate, predict, train, sweep, plot, inspect, render,
+for _module in (validate, stats, realism, calibrate, generate, evaluate, predict, train, sweep, plot, inspect, render,
                 plan_eval):
     _module.register(app)
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -55,3 +55,38 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
         os.replace(tmp, path)
         paths.append(path)
     return paths
+
+
+def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]], lags: Sequence[int],
+                           path: str | os.PathLike[str]) -> Path:
+    """The structure function (median of |D2_L|^2 per lag, ``tpsim.datasets.structure``) of every
+    source, one log-log panel per class; written to a temporary name and renamed. ``structure``
+    maps a source's label to class -> one value per lag."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig, axes = plt.subplots(1, len(CLASSES), figsize=(4.2 * len(CLASSES), 3.4))
+    for ax, cls in zip(axes, CLASSES, strict=True):
+        for source, per in structure.items():
+            y = np.asarray(per[cls], dtype=float)
+            ok = np.isfinite(y) & (y > 0)
+            if ok.any():
+                ax.plot(np.asarray(lags)[ok], y[ok], marker="o", markersize=3, linewidth=1.2, label=source)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xticks(list(lags), [str(v) for v in lags])
+        ax.set_title(cls)
+        ax.set_xlabel("lag L [frames of 0.5 s]")
+        ax.set_ylabel("median |p(t+L) - 2p(t) + p(t-L)|^2 [m^2]")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=6)
+    fig.tight_layout()
+    tmp = path.with_name(f".{path.name}.tmp")
+    fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path
