@@ -1,287 +1,237 @@
-"""Realism report: the real ApolloScape train split beside SUMO crossroad and highway-env
-hw-intersection at density 1, with and without the observation model, and the issue's targets.
+"""Realism at three levels (issue 22): SUMO crossroad and highway-env hw-intersection, exact and
+observed, three simulation seeds per cell, against the real ApolloScape train split; TSTR; the
+issue's targets.
 
-Command (writes results/realism.md, results/realism.json and results/realism/<feature>.png):
-    nice -n 10 .venv/bin/python -m benchmarks.realism --observations none,apollo
+Command (writes results/realism.md, results/realism.json and results/realism/*.png; generated
+data and trained models are kept under --runs and reused):
+    /work/bin/heavy .venv/bin/python -m benchmarks.realism
+With calibrated scenarios ("after"): name the scenario files or behaviour overlays that
+``tpsim generate --scenario`` takes, extra generate arguments per scenario, and the previous
+results to compare with (read before they are overwritten), e.g.
+    .venv/bin/python -m benchmarks.realism --scenario crossroad=crossroad.behaviour.toml \\
+        --scenario hw-intersection=hw-intersection.behaviour.toml --compare results/realism.json
 
-Every scenario variant is simulated once by ``tpsim generate --scenario S --duration D --seed 1 --density 1``
-(300 s of crossroad, 180 s of hw-intersection) into a temporary folder; each observation spec is
-then applied to its ground truth with ``tpsim.observation.observe`` (``OBS_DRAWS`` draws pooled,
-draw j of file k seeded by (1, k, j)), and each cell is described by ``tpsim.datasets.realism`` against the real train split
-(43 files). Variant
-"today" is the shipped scenario without the behaviour options it opts in to (``OPT_INS``), so the
-code defaults (today's behaviour) apply; "today + X" adds one option X to it; "shipped" is the file
-as shipped. Each option's effect is thus measured against today's behaviour in the same run.
-CV's WSADE (obs 4 / pred 6) of each cell is set beside
-CV's on the real test split, computed in the same run.
+Per scenario and seed s (1, 2, 3): ``tpsim generate --scenario S --seed s --duration 600 --density 1
+--observation apollo --ground-truth`` once; the observed files are the cell "S, apollo", its
+ground truth the cell "S, exact". Levels (``tpsim.metrics.realism_report``, the code of ``tpsim
+realism``): features, discriminator (classifiers gbt and mlp), models (profile of CV, Kalman,
+cv-window, still, and TP and ED trained on the real train split). Reference: the real train split;
+ceiling: the real test split. TSTR: per seed, TP trained only on that seed's observed crossroad +
+hw-intersection files, scored on the real test split beside TP trained on the real train split
+with the same budget (4 epochs x 300 batches of 8 scenes, training seed 0, one torch thread).
 """
 
 from __future__ import annotations
 
 import argparse
-import tempfile
-from dataclasses import dataclass
+import hashlib
+import json
+import shlex
+import subprocess
+import sys
+import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
+import torch
 
-from tpsim.cli.main import main as tpsim_main
-from tpsim.config import load_toml, to_toml
-from tpsim.datasets.realism import (
-    CLASSES,
-    FEATURES,
-    Realism,
-    Samples,
-    compare,
-    feature_samples,
-    realism_markdown,
-)
-from tpsim.datasets.realism_plots import write_figures
+from benchmarks.realism_targets import compare_markdown, headline, targets, targets_markdown
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.format.io import read_folder, write_atomic
 from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import Tracks
-from tpsim.metrics.evaluation import evaluate_tracks
+from tpsim.metrics.profile import PROFILE_MODELS
+from tpsim.metrics.realism_markdown import fmt, report_markdown
+from tpsim.metrics.realism_report import ReportConfig, Source, realism_report, write_report
+from tpsim.models.checkpoint import load_model
+from tpsim.models.learned import LearnedPredictor
 from tpsim.models.registry import make_predictor
-from tpsim.observation import observation_from_spec, observe
-from tpsim.simulators.scenario import find_scenario
+from tpsim.models.training import TrainConfig, train
 
 RESULTS = Path(__file__).resolve().parents[1] / "results"
-SEED = 1
-OBS_DRAWS = 4  # independent observation draws pooled per cell (see _observed)
-SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
-REAL = "real train"
-# the behaviour options (item 4 of issue 14) each shipped scenario opts in to, as dotted key paths
-OPT_INS: dict[str, tuple[str, ...]] = {
-    "crossroad": ("vtypes.car.lc_sigma", "vtypes.bicycle.lc_sigma"),
-    "hw-intersection": (),  # pedestrian_wander overshoots the real heading change under apollo
-}
-_LC = 0.8  # [m] lcSigma tried alone
-# variant -> keys set after removing OPT_INS (None: the shipped file unchanged)
-VARIANTS: dict[str, dict[str, dict[str, Any] | None]] = {
-    "crossroad": {
-        "shipped": None,
-        "today": {},
-        f"today + lc_sigma {_LC:g}": {f"vtypes.{k}.lc_sigma": _LC for k in ("car", "bus", "truck", "bicycle")},
-        "today + driverstate": {"driverstate_probability": 1.0, "driverstate_awareness": 0.5},
-        "today + dawdling 0.5": {"striping_dawdling": 0.5},  # SUMO's default is 0.2
-        "today + jupedsim": {"pedestrian_model": "jupedsim"},
-    },
-    # shipped = today here (no opt-in), so no separate "today" run
-    "hw-intersection": {"shipped": None, "today + wander 0.35": {"pedestrian_wander": [0.35, 3.0]}},
-}
-MAIN = ("shipped", "today")  # variants in the issue's table, the full tables and the figures
-# targets of issue 14 (with observation "apollo", at density 1)
-MEDIAN_TOL = 0.25  # CV one-step error median per class within 25 % of the real train split's
-W1_RATIO = 0.30  # W1 of CV one-step error and of |acceleration| <= 30 % of the noise-free run's
-WSADE_TOL = 0.30  # CV's WSADE within 30 % of its real test-split figure
+SCENARIOS = ("crossroad", "hw-intersection")
+TP_REAL, ED_REAL = "TP (real train)", "ED (real train)"
+CEILING = "real test split (ceiling)"
 
 
-@dataclass(frozen=True)
-class Cell:
-    """One synthetic cell: scenario, behaviour variant and observation spec."""
-
-    scenario: str
-    variant: str
-    observation: str
-
-    @property
-    def label(self) -> str:
-        return f"{self.scenario} ({self.variant}), obs {self.observation}"
+def _fingerprint(*parts: Any) -> str:
+    return hashlib.sha256(json.dumps(parts, sort_keys=True, default=str).encode()).hexdigest()[:10]
 
 
-def _set(table: dict[str, Any], key: str, value: Any) -> None:
-    *parents, leaf = key.split(".")
-    for part in parents:
-        table = table.setdefault(part, {})
-    if value is None:
-        table.pop(leaf, None)
-    else:
-        table[leaf] = value
+def _scenario_fingerprint(spec: str) -> str:
+    """What the generated data depends on besides the arguments: the scenario file's bytes."""
+    from tpsim.simulators.scenario import find_scenario
+
+    try:
+        return hashlib.sha256(Path(find_scenario(spec)).read_bytes()).hexdigest()[:10]
+    except Exception:  # an overlay the finder does not know: its own bytes, if it is a file
+        return hashlib.sha256(Path(spec).read_bytes()).hexdigest()[:10] if Path(spec).is_file() else spec
 
 
-def _scenario_arg(scenario: str, variant: str, tmp: Path) -> str:
-    """The --scenario argument: the shipped name, or a copy of its file made into ``variant``."""
-    extra = VARIANTS[scenario][variant]
-    if extra is None:
-        return scenario
-    table = load_toml(find_scenario(scenario))
-    for key in OPT_INS[scenario]:
-        _set(table, key, None)
-    for key, value in extra.items():
-        _set(table, key, value)
-    path = tmp / f"{scenario}-{_slug(variant)}.toml"
-    path.write_text(to_toml(table))
-    return str(path)
+def generate(name: str, spec: str, extra: list[str], seed: int, duration: float, observation: str, runs: Path) -> Path:
+    """``tpsim generate`` of one scenario and seed into runs/gen (kept and reused); returns the folder."""
+    obs_args = [] if observation == "scenario" else ["--observation", observation]
+    argv = ["generate", "--scenario", spec, "--seed", str(seed), "--duration", f"{duration:g}", "--density", "1",
+            *obs_args, "--ground-truth", *extra]
+    out = runs / "gen" / f"{name}_{_fingerprint(argv, _scenario_fingerprint(spec))}_s{seed}"
+    if not (out / "metadata.json").exists():
+        print(f"generating {name} seed {seed}: tpsim {' '.join(argv)}", flush=True)
+        done = subprocess.run([sys.executable, "-m", "tpsim.cli.main", *argv, "--out", str(out), "--overwrite",
+                               "--no-progress"], capture_output=True, text=True)
+        if done.returncode != 0:
+            raise SystemExit(f"tpsim {' '.join(argv)} failed: {done.stderr.strip()}")
+    return out
 
 
-def _slug(text: str) -> str:
-    return "".join(c if c.isalnum() else "-" for c in text)
+def trained(label: str, kind: str, groups: list[list[Tracks]], names: list[str], cfg: dict[str, Any], runs: Path,
+            key: str) -> tuple[LearnedPredictor, dict[str, Any]]:
+    """Train ``kind`` on ``groups`` (or reuse the finished run under runs/models); the predictor and its log."""
+    tc = TrainConfig(model=kind, obs=4, pred=6, epochs=cfg["epochs"], max_batches=cfg["batches"], seed=cfg["train_seed"])
+    run = runs / "models" / f"{label.split()[0].lower()}_{_fingerprint(key, cfg)}"
+    log = run / "log.json"
+    if not (log.exists() and json.loads(log.read_text()).get("epochs_done") == tc.epochs):
+        print(f"training {label} ({tc.epochs} x {tc.max_batches} batches) -> {run}", flush=True)
+        t0 = time.process_time()
+        train(tc, groups if len(groups) > 1 else groups[0], run, progress=False,
+              log=lambda m: print(f"  {label}: {m}", flush=True), sources=[{"path": n, "split": "all"} for n in names])
+        write_json(log, {**json.loads(log.read_text()), "cpu_seconds": time.process_time() - t0})
+    model, header = load_model(run / "best.safetensors")
+    summary = json.loads(log.read_text())
+    return LearnedPredictor(model, header, name=label), {"run": str(run), "best_epoch": summary.get("best_epoch"),
+                                                        "cpu_seconds": summary.get("cpu_seconds")}
 
 
-def _generate(scenario: str, variant: str, tmp: Path) -> list[Tracks]:
-    """The ground truth of one scenario variant (observation none), one ``Tracks`` per minute."""
-    out = tmp / f"{scenario}-{_slug(variant)}"
-    argv = ["generate", "--scenario", _scenario_arg(scenario, variant, tmp), "--duration",
-            str(SCENARIOS[scenario]), "--seed", str(SEED), "--density", "1", "--out", str(out), "--no-progress"]
-    if tpsim_main(argv) != 0:
-        raise SystemExit(f"tpsim {' '.join(argv)} failed")
-    return read_folder(out)
+def _wsade(predictor: Any, tracks: list[Tracks]) -> float:
+    from tpsim.metrics.evaluation import evaluate_tracks
+
+    return float(evaluate_tracks(predictor, tracks, obs=4, pred=6).wsade)
 
 
-def _observed(truth: list[Tracks], spec: str) -> list[Tracks]:
-    """``truth`` seen through observation ``spec`` ``OBS_DRAWS`` times (draw j of file k seeded by
-    (SEED, k, j)), pooled: one draw's recorder and noise vary so much that a change of behaviour
-    would be lost in it. ``none`` is drawn once (it is the identity)."""
-    cfg = observation_from_spec(spec)
-    draws = 1 if cfg.is_identity else OBS_DRAWS
-    return [observe(t, cfg, np.random.default_rng([SEED, k, j])) for j in range(draws) for k, t in enumerate(truth)]
+def tstr_markdown(t: dict[str, Any]) -> str:
+    """The TSTR table: WSADE on the real test split of TP trained on synthetic data only, per seed."""
+    per = t["synthetic"]
+    rows = [f"| TP trained on synthetic only (crossroad + hw-intersection, observed), seeds {', '.join(per)} | "
+            f"{fmt([v['wsade'] for v in per.values()])} | {fmt([v['wsade'] / t['tp_real'] for v in per.values()])} | "
+            f"{fmt([v['wsade'] / t['cv'] for v in per.values()])} |",
+            f"| {TP_REAL}, same budget | {t['tp_real']:.3f} | 1.000 | {t['tp_real'] / t['cv']:.3f} |",
+            f"| CV | {t['cv']:.3f} | {t['cv'] / t['tp_real']:.3f} | 1.000 |"]
+    seeds = ", ".join(f"seed {k}: {v['wsade']:.3f} m" for k, v in per.items())
+    return ("| model | WSADE on the real test split [m] | / TP real | / CV |\n|---|---:|---:|---:|\n" + "\n".join(rows)
+            + f"\n\nPer seed: {seeds}. Budget: {t['budget']}.\n")
 
 
-def _cv_wsade(tracks: list) -> float:
-    return float(evaluate_tracks(make_predictor("cv", 4, 6), tracks, obs=4, pred=6).wsade)
-
-
-def _issue_table(r: Realism, sources: list[str]) -> str:
-    """The issue's 'what was measured' table: v / p / b per metric, one column per source."""
-    rows = (("CV one-step error, median [m]", "cv_error", "median", 3),
-            ("CV one-step error, p90 [m]", "cv_error", "p90", 2),
-            ("abs. change of velocity, median [m/s^2]", "accel", "median", 2),
-            ("heading change of moving agents, median [rad/s]", "heading_rate", "median", 3))
-    text = "| per class (vehicle / pedestrian / bicycle) | " + " | ".join(sources) + " |\n"
-    text += "|---|" + "---|" * len(sources) + "\n"
-    for label, feat, stat, digits in rows:
-        cells = []
-        for s in sources:
-            vals = [getattr(r.get(s, c, feat), stat) for c in CLASSES]
-            cells.append(" / ".join("-" if v != v else f"{v:.{digits}f}" for v in vals))
-        text += f"| {label} | " + " | ".join(cells) + " |\n"
-    return text
-
-
-def _behaviour_table(r: Realism, observations: list[str]) -> str:
-    """Per scenario and observation: each behaviour variant's features (median / p90 (W1))."""
-    text = ""
-    for scen, variants in VARIANTS.items():
-        text += f"\n**{scen}**: shipped opts in to {', '.join(f'`{k}`' for k in OPT_INS[scen]) or 'nothing'}\n"
-        for o in observations:
-            text += f"\nobservation `{o}`; cells: median / p90 (W1 to real train)\n\n"
-            text += "| class | feature | " + " | ".join(variants) + " |\n"
-            text += "|---|---|" + "---|" * len(variants) + "\n"
-            for c in CLASSES:
-                for feat in ("heading_rate", "cv_error", "speed", "nn_distance"):
-                    f = FEATURES[feat]
-                    vals = []
-                    for v in variants:
-                        x = r.get(Cell(scen, v, o).label, c, feat)
-                        vals.append("-" if x.n == 0 else
-                                    f"{x.median:.{f.digits}f} / {x.p90:.{f.digits}f} ({x.w1:.{f.digits}f})")
-                    text += f"| {c} | {f.label} [{f.unit}] | " + " | ".join(vals) + " |\n"
-    return text
-
-
-def _targets(r: Realism, wsade: dict[str, float], real_test: float, cells: list[Cell]) -> tuple[list[dict], str]:
-    """Check the issue's targets on every cell with observation 'apollo' against its 'none' twin."""
-    checks: list[dict] = []
-    for cell in cells:
-        if cell.observation != "apollo" or cell.variant != "shipped":
-            continue
-        twin = Cell(cell.scenario, cell.variant, "none").label
-        for c in CLASSES:
-            sim, real = r.get(cell.label, c, "cv_error").median, r.get(REAL, c, "cv_error").median
-            ratio = sim / real if real else float("nan")
-            checks.append({"cell": cell.label, "target": f"CV one-step median, {c}: within {MEDIAN_TOL:.0%} of real",
-                           "value": f"{sim:.3f} m vs {real:.3f} m ({ratio - 1:+.0%})",
-                           "met": bool(abs(ratio - 1) <= MEDIAN_TOL)})
-            for feat in ("cv_error", "accel"):
-                w, w0 = r.get(cell.label, c, feat).w1, r.get(twin, c, feat).w1
-                q = w / w0 if w0 else float("nan")
-                checks.append({"cell": cell.label,
-                               "target": f"W1 of {FEATURES[feat].label}, {c}: <= {W1_RATIO:.0%} of obs none",
-                               "value": f"{w:.3f} vs {w0:.3f} ({q:.0%})", "met": bool(q <= W1_RATIO)})
-        q = wsade[cell.label] / real_test
-        checks.append({"cell": cell.label, "target": f"CV WSADE 4/6 within {WSADE_TOL:.0%} of real test",
-                       "value": f"{wsade[cell.label]:.3f} m vs {real_test:.3f} m ({q - 1:+.0%})",
-                       "met": bool(abs(q - 1) <= WSADE_TOL)})
-    if not checks:
-        return checks, "Not checked: this run has no cell with observation `apollo`.\n"
-    text = "| cell | target | value | met |\n|---|---|---|---|\n"
-    text += "".join(f"| {k['cell']} | {k['target'].replace('|', chr(92) + '|')} | {k['value']} | "
-                    f"{'yes' if k['met'] else 'NO'} |\n" for k in checks)
-    met = sum(k["met"] for k in checks)
-    return checks, f"{met} of {len(checks)} checks met.\n\n" + text
-
-
-def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
-    """Generate every cell, describe it, check the targets; write realism.md/.json and the figures."""
-    data_dir = apollo_dir() / "prediction_train"
-    samples: dict[str, Samples] = {REAL: feature_samples(load_split(data_dir, "train"))}
-    real_all = "real, all 53 files"
-    samples[real_all] = feature_samples(load_split(data_dir, "all"))
-    real_test = _cv_wsade(load_split(data_dir, "test"))
-    wsade: dict[str, float] = {}
-    cells = [Cell(s, v, o) for s, vs in VARIANTS.items() for v in vs for o in observations]
-    with tempfile.TemporaryDirectory(prefix="tpsim-realism-") as tmp:
-        truths: dict[tuple[str, str], list[Tracks]] = {}
-        for cell in cells:
-            key = (cell.scenario, cell.variant)
-            if key not in truths:
-                print(f"generating {cell.scenario} ({cell.variant})", flush=True)
-                truths[key] = _generate(cell.scenario, cell.variant, Path(tmp))
-            tracks = _observed(truths[key], cell.observation)
-            samples[cell.label] = feature_samples(tracks)
-            wsade[cell.label] = _cv_wsade(tracks)
-    r = compare(samples, REAL)
-    checks, targets_md = _targets(r, wsade, real_test, cells)
-    fig_dir = out_dir / "realism"
-    labels = [c.label for c in cells if c.variant in MAIN]
-    figs = write_figures({k: samples[k] for k in (REAL, *labels)}, fig_dir)
-    md = (
-        "<!-- produced by: nice -n 10 .venv/bin/python -m benchmarks.realism --observations "
-        f"{','.join(observations)} -->\n"
-        "# Realism: real ApolloScape vs SUMO and highway-env (`tpsim.datasets.realism`)\n\n"
-        f"Reference `{REAL}`: the 43 files of the fixed train split of prediction_train. Synthetic cells: "
-        f"`tpsim generate --scenario S --duration D --seed {SEED} --density 1` seen through "
-        f"`tpsim.observation.observe(minute file k, observation_from_spec(O), rng=(1, k, j))` for j < {OBS_DRAWS} "
-        "(pooled; `none` once), "
-        + ", ".join(f"{s} {d:g} s" for s, d in SCENARIOS.items())
-        + f"; observations run: {', '.join(f'`{o}`' for o in observations)}. "
-        "Variant `today`: the shipped file without the behaviour options it opts in to "
-        "(benchmarks/realism.py `OPT_INS`), so their code defaults (today's behaviour) apply; "
-        "`today + X`: with option X alone; `shipped`: the file as shipped. Definitions: tpsim/datasets/realism.py. "
-        "|acceleration| is |dv|/dt of the same frame triples as the CV one-step error, i.e. exactly "
-        "that error / dt^2 (dt = 0.5 s): their distributions, and so their W1 ratios, coincide.\n\n"
-        "## The issue's table, per source\n\n"
-        f"`{real_all}` is the whole prediction_train folder, on which the issue's 'real' column was measured.\n\n"
-        + _issue_table(r, [REAL, real_all, *labels])
-        + "\n## Behaviour options: each variant against today's behaviour\n"
-        + _behaviour_table(r, observations)
-        + "\n## Targets (issue 14, with observation `apollo`)\n\n" + targets_md
-        + "\n## CV WSADE (obs 4 / pred 6) per cell\n\n| data | CV WSADE [m] |\n|---|---:|\n"
-        + f"| real test split | {real_test:.3f} |\n"
-        + "".join(f"| {k} | {v:.3f} |\n" for k, v in wsade.items())
-        + "\n## All features per class (median / p90; W1 to the real train split)\n"
-        + realism_markdown(compare({k: samples[k] for k in (REAL, real_all, *labels)}, REAL))
-        + "\n## Figures\n\n" + "".join(f"- [{p.stem}](realism/{p.name})\n" for p in figs)
-    )
-    data = {"realism": r.to_dict(), "cv_wsade": wsade, "cv_wsade_real_test": real_test, "targets": checks,
-            "observations": observations, "seed": SEED, "obs_draws": OBS_DRAWS, "durations": SCENARIOS,
-            "opt_ins": OPT_INS, "variants": VARIANTS}
-    out_dir.mkdir(parents=True, exist_ok=True)
-    write_json(out_dir / "realism.json", data)
-    write_atomic(out_dir / "realism.md", md.encode())
+def run(args: argparse.Namespace) -> dict[str, Any]:
+    """Generate, train, report; write the markdown, JSON and figures."""
+    before = json.loads(Path(args.compare).read_text()) if args.compare else None
+    torch.set_num_threads(1)
+    specs = dict(SCENARIOS_DEFAULT)
+    for item in args.scenario:
+        name, sep, spec = item.partition("=")
+        if not sep or name not in SCENARIOS:
+            raise SystemExit(f"--scenario {item!r}: NAME=SPEC with NAME one of {', '.join(SCENARIOS)}")
+        specs[name] = spec
+    extras = {n: [] for n in SCENARIOS}
+    for item in args.extra:
+        name, _, text = item.partition("=")
+        if name not in SCENARIOS:
+            raise SystemExit(f"--extra {item!r}: NAME=ARGS with NAME one of {', '.join(SCENARIOS)}")
+        extras[name] += shlex.split(text)
+    seeds = [int(s) for s in args.seeds.split(",")]
+    real = apollo_dir() / "prediction_train"
+    real_train, real_test = load_split(real, "train"), load_split(real, "test")
+    gen = {(n, s): generate(n, specs[n], extras[n], s, args.duration, args.observation, args.runs)
+           for n in SCENARIOS for s in seeds}
+    observed = {k: read_folder(v) for k, v in gen.items()}
+    exact = {k: read_folder(v / "ground_truth") if (v / "ground_truth").is_dir() else observed[k] for k, v in gen.items()}
+    budget = {"epochs": args.epochs, "batches": args.batches, "train_seed": 0}
+    tp_real, tp_info = trained(TP_REAL, "trafficpredict", [real_train], ["real train split"], budget, args.runs, "real")
+    ed_real, ed_info = trained(ED_REAL, "ed", [real_train], ["real train split"], budget, args.runs, "real")
+    syn: dict[str, Any] = {}
+    for s in seeds:
+        names = [str(gen[(n, s)]) for n in SCENARIOS]
+        model, info = trained(f"TP-syn seed {s}", "trafficpredict", [observed[(n, s)] for n in SCENARIOS], names, budget,
+                              args.runs, "syn:" + ",".join(Path(p).name for p in names))
+        syn[str(s)] = {"wsade": _wsade(model, real_test), **info}
+        print(f"TSTR seed {s}: {syn[str(s)]['wsade']:.3f} m", flush=True)
+    tstr = {"synthetic": syn, "tp_real": _wsade(tp_real, real_test), "cv": _wsade(make_predictor("cv"), real_test),
+            "tp_real_info": tp_info, "ed_real_info": ed_info,
+            "budget": f"{args.epochs} epochs x {args.batches} batches of 8 scenes, training seed 0, 1 torch thread"}
+    obs_label = "apollo" if args.observation != "scenario" else "observed"
+    sources = [Source(CEILING, "ceiling", (tuple(real_test),), (f"{real} (test)",))]
+    for n in SCENARIOS:
+        for kind, data in (("exact", exact), (obs_label, observed)):
+            sources.append(Source(f"{n}, {kind}", "synthetic", tuple(tuple(data[(n, s)]) for s in seeds),
+                                  tuple(str(gen[(n, s)] / ("ground_truth" if kind == "exact" else "")) for s in seeds)))
+    predictors = {name: make_predictor(name) for name in PROFILE_MODELS} | {TP_REAL: tp_real, ED_REAL: ed_real}
+    cfg = ReportConfig(max_per_side=args.max_windows)
+    report = realism_report(real_train, "real train", sources, cfg, predictors, log=lambda m: print(m, flush=True))
+    setup = {"scenarios": specs, "extra": extras, "seeds": seeds, "duration_s": args.duration,
+             "observation": args.observation, "observed_label": obs_label, "density": 1,
+             "command": " ".join(["/work/bin/heavy .venv/bin/python -m benchmarks.realism", *sys.argv[1:]])}
+    doc = {"setup": setup, "report": report.doc, "tstr": tstr, "targets": targets(report.doc, tstr, seeds, obs_label),
+           "headline": headline(report.doc, tstr, obs_label)}
+    md = markdown(doc, before)
+    write_report(report, md, args.out, stem=args.stem, figures_dir=args.out / args.stem, json_doc=doc)
     print(md)
-    return data
+    return doc
+
+
+def markdown(doc: dict[str, Any], before: dict[str, Any] | None = None) -> str:
+    """results/realism.md from the benchmark's JSON (``before``: a previous run's, set beside it)."""
+    setup, seeds = doc["setup"], doc["setup"]["seeds"]
+    obs, extras = setup["observed_label"], setup["extra"]
+    command = setup["command"]
+    return "\n".join([
+        f"<!-- produced by: {command} -->",
+        "# Realism at three levels: real ApolloScape vs SUMO crossroad and highway-env hw-intersection", "",
+        f"Command: `{command}` (benchmarks/realism.py; the report's code is `tpsim realism`).", "",
+        "Reference: the real train split (43 files of prediction_train); ceiling: the real test split (10 files). "
+        f"Synthetic cells: `tpsim generate --scenario S --seed s --duration {setup['duration_s']:g} --density 1 "
+        + ("" if setup["observation"] == "scenario" else f"--observation {setup['observation']} ")
+        + "--ground-truth` for s in " + ", ".join(map(str, seeds)) + "; `S, exact` is its ground truth, "
+        f"`S, {obs}` the observed files. Scenarios: "
+        + ", ".join(f"{k} = `{v}`" + (f" `{' '.join(extras[k])}`" if extras[k] else "") for k, v in setup["scenarios"].items())
+        + f". Every number is the mean over the {len(seeds)} seeds, ± their standard deviation.", "",
+        "## Targets (issue 22)", "", targets_markdown(doc["targets"], seeds, doc["report"]), "",
+        *(["## Before and after", "", compare_markdown(before, doc), ""] if before else []),
+        "## Train on synthetic, test on real (TSTR)", "", tstr_markdown(doc["tstr"]), "",
+        report_markdown(doc["report"], title="The report", command=None).replace("\n## ", "\n### ").replace(
+            "# The report", "## The report"),
+        "## Figures", "", "Feature histograms and the structure function (pooled over seeds): "
+        + ", ".join(f"[{p}](realism/{p}.png)" for p in ("speed", "accel", "heading_rate", "cv_error", "nn_distance",
+                                                        "duration", "gaps", "structure")), ""])
+
+
+SCENARIOS_DEFAULT = {n: n for n in SCENARIOS}
 
 
 def _args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--observations", default="none,apollo", help="comma-separated observation specs")
-    ap.add_argument("--out", type=Path, default=RESULTS, help="folder of realism.md/.json and realism/")
+    ap.add_argument("--scenario", action="append", default=[], metavar="NAME=SPEC",
+                    help="the --scenario of `tpsim generate` for crossroad or hw-intersection (a file or overlay)")
+    ap.add_argument("--extra", action="append", default=[], metavar="NAME=ARGS",
+                    help="more `tpsim generate` arguments for one scenario (quoted), e.g. hw-intersection='--behaviour f.toml'")
+    ap.add_argument("--observation", default="apollo", help="observation spec of the observed cells; 'scenario': "
+                                                             "the scenario file's own [observation] table")
+    ap.add_argument("--seeds", default="1,2,3", help="simulation seeds (replicates of every cell)")
+    ap.add_argument("--duration", type=float, default=600.0, help="[s] simulated per scenario and seed")
+    ap.add_argument("--epochs", type=int, default=4)
+    ap.add_argument("--batches", type=int, default=300, help="batches of 8 scenes per epoch")
+    ap.add_argument("--max-windows", type=int, default=4000, help="motion windows per side and class in the discriminator")
+    ap.add_argument("--runs", type=Path, default=Path("runs/realism"), help="generated data and models (reused)")
+    ap.add_argument("--out", type=Path, default=RESULTS)
+    ap.add_argument("--stem", default="realism", help="file names: <stem>.md, <stem>.json, <stem>/*.png")
+    ap.add_argument("--compare", default=None, help="a previous <stem>.json to set beside this run (read first)")
+    ap.add_argument("--report-only", action="store_true", help="compute nothing: rewrite <stem>.md from <stem>.json")
     return ap.parse_args()
 
 
 if __name__ == "__main__":
     a = _args()
-    run([o.strip() for o in a.observations.split(",") if o.strip()], a.out)
+    if a.report_only:
+        saved = json.loads((a.out / f"{a.stem}.json").read_text())
+        text = markdown(saved, json.loads(Path(a.compare).read_text()) if a.compare else None)
+        write_atomic(a.out / f"{a.stem}.md", text.encode())
+        print(text)
+    else:
+        run(a)

@@ -200,15 +200,17 @@ def realism_report(reference: Sequence[Tracks], reference_label: str, sources: S
 
 
 def write_report(report: RealismReport, markdown: str, out_dir: str | os.PathLike[str], stem: str = "realism",
-                 figures_dir: str | os.PathLike[str] | None = None, figures: bool = True) -> list[Path]:
-    """Write ``<stem>.md``, ``<stem>.json`` and (with ``figures``) the PNGs (into ``figures_dir``,
-    default ``out_dir/figures``) each through a temporary file; returns the paths written."""
+                 figures_dir: str | os.PathLike[str] | None = None, figures: bool = True,
+                 json_doc: dict[str, Any] | None = None) -> list[Path]:
+    """Write ``<stem>.md``, ``<stem>.json`` (``report.doc``, or ``json_doc`` that holds it) and (with
+    ``figures``) the PNGs (into ``figures_dir``, default ``out_dir/figures``) each through a temporary
+    file; returns the paths written."""
     from tpsim.format.io import write_atomic
     from tpsim.format.jsonio import write_json
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    paths = [write_json(out / f"{stem}.json", report.doc)]
+    paths = [write_json(out / f"{stem}.json", report.doc if json_doc is None else json_doc)]
     write_atomic(out / f"{stem}.md", markdown.encode("utf-8"))
     paths.append(out / f"{stem}.md")
     if figures:
