@@ -45,29 +45,46 @@ def _vpb(get: Callable[[str], Sequence[float | None]], digits: int) -> str:
     return " / ".join(fmt(get(c), digits) for c in CLASSES)
 
 
+def _name(feature: str) -> str:
+    f = FEATURES[feature]
+    return f"{f.label} [{f.unit}]" if f.unit else f.label
+
+
 def features_markdown(doc: dict[str, Any]) -> str:
     """Medians, W1 and likelihoods per feature; the structure function and its per-lag likelihood."""
     feats, ref = doc["features"], doc["reference"]["label"]
     labels = _labels(doc)
     out = []
-    rows = []
-    for name, f in FEATURES.items():
-        row = [f"{f.label} [{f.unit}]" if f.unit else f.label,
-               _vpb(lambda c, n=name: [feats["reference"]["summaries"][c][n]["median"]], f.digits)]
-        row += [_vpb(lambda c, n=name, s=s: [r["summaries"][c][n]["median"] for r in feats["sources"][s]], f.digits)
-                for s in labels]
-        rows.append(row)
+
+    def of(reps: list[dict[str, Any]], *path: str) -> Callable[[str], list[float | None]]:
+        """class -> the value at ``path`` (the class in place of ``"*"``) of every replicate."""
+        def get(c: str) -> list[float | None]:
+            values = []
+            for rep in reps:
+                node: Any = rep
+                for key in path:
+                    node = node[c if key == "*" else key]
+                values.append(node)
+            return values
+        return get
+
+    ref_rep = [feats["reference"]]
+    rows = [[_name(n), _vpb(of(ref_rep, "summaries", "*", n, "median"), f.digits),
+             *(_vpb(of(feats["sources"][s], "summaries", "*", n, "median"), f.digits) for s in labels)]
+            for n, f in FEATURES.items()]
     out.append(f"**Medians** ({VPB})\n\n" + _table(["feature", ref, *labels], rows))
-    rows = [[f"{f.label} [{f.unit}]" if f.unit else f.label,
-             *(_vpb(lambda c, n=name, s=s: [r["summaries"][c][n]["w1"] for r in feats["sources"][s]], f.digits)
-               for s in labels)] for name, f in FEATURES.items()]
+    rows = [[_name(n), *(_vpb(of(feats["sources"][s], "summaries", "*", n, "w1"), f.digits) for s in labels)]
+            for n, f in FEATURES.items()]
     out.append(f"**1-Wasserstein distance to `{ref}`** ({VPB}; 0 = the same distribution)\n\n"
                + _table(["feature", *labels], rows))
-    rows = [[FEATURES[name].label, *(_vpb(lambda c, n=name, s=s: [r["likelihood"][n][c] for r in feats["sources"][s]], 3)
-                                     for s in labels)] for name in feats["sources"][labels[0]][0]["likelihood"]]
-    rows.append(["mean of the features", *(_vpb(lambda c, s=s: [
-        float(np.nanmean([v[c] if v[c] is not None else np.nan for v in r["likelihood"].values()]))
-        for r in feats["sources"][s]], 3) for s in labels)])
+    names = list(feats["sources"][labels[0]][0]["likelihood"]) if labels else []
+    rows = [[FEATURES[n].label, *(_vpb(of(feats["sources"][s], "likelihood", n, "*"), 3) for s in labels)] for n in names]
+
+    def mean_of_features(reps: list[dict[str, Any]]) -> Callable[[str], list[float | None]]:
+        return lambda c: [float(np.nanmean([v[c] if v[c] is not None else np.nan for v in r["likelihood"].values()]))
+                          for r in reps]
+
+    rows.append(["mean of the features", *(_vpb(mean_of_features(feats["sources"][s]), 3) for s in labels)])
     out.append(f"**Likelihood of `{ref}`'s values under each source's histogram** ({VPB}; WOSAC-style, "
                "exp(mean log-probability), tpsim/datasets/likelihood.py; higher is closer, the ceiling row is the "
                "best a simulator can expect)\n\n" + _table(["feature", *labels], rows))
