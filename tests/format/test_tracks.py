@@ -25,3 +25,27 @@ def test_concat_and_select() -> None:
     assert c.object_id.tolist() == [0, 1] and c.has_box
     assert c.select(c.object_type == 3).x.tolist() == [1.0]
     assert c.positions.shape == (2, 2)
+
+
+def _two_agents(**changes: list[float]) -> Tracks:
+    cols = {"frame": [0, 0, 1, 1], "object_id": [1, 2, 1, 2], "object_type": [1, 3, 1, 3],
+            "x": [0.0, 5.0, 1.0, 5.5], "y": [0.0, 0.0, 0.0, 0.1], "length": [4.5, 0.5, 4.5, 0.5],
+            "heading": [np.pi, 0.0, np.pi, 0.1]}
+    cols.update(changes)
+    return Tracks.from_columns(**{k: np.array(v) for k, v in cols.items()})
+
+
+def test_difference_names_the_first_frame_and_agent() -> None:
+    a = _two_agents()
+    assert a.difference(_two_agents()) is None
+    # -pi and pi are the same heading; a move within the tolerance is no difference
+    assert a.difference(_two_agents(heading=[-np.pi, 0.0, np.pi, 0.1], x=[0.0, 5.0, 1.001, 5.5]), atol=2e-3) is None
+    moved = a.difference(_two_agents(x=[0.0, 5.0, 1.0, 5.6]), atol=2e-3)
+    assert moved is not None and moved.startswith("frame 1, agent 2: x")
+    retyped = a.difference(_two_agents(object_type=[1, 4, 1, 4]))
+    assert retyped is not None and retyped.startswith("frame 0, agent 2: type")
+    fewer = a.difference(a.select(np.array([0, 1, 2])))
+    assert fewer is not None and fewer.startswith("frame 1, agent 2: row expected only")
+    nan = a.difference(_two_agents(y=[0.0, 0.0, np.nan, 0.1]))
+    assert nan is not None and nan.startswith("frame 1, agent 1: y")
+    assert not a.equals(_two_agents(x=[0.0, 5.0, 1.0, 5.6]), atol=2e-3)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from enum import IntEnum
 
 import numpy as np
@@ -154,12 +154,49 @@ class Tracks:
         return np.unique(self.object_id)
 
     def equals(self, other: Tracks, atol: float = 0.0) -> bool:
-        """Same rows (and box layout), floats within ``atol``."""
-        if len(self) != len(other) or self.has_box != other.has_box:
-            return False
-        for f in fields(self):
-            if f.name in _INT_COLUMNS and not np.array_equal(getattr(self, f.name), getattr(other, f.name)):
-                return False
-            if f.name in _FLOAT_COLUMNS and not np.allclose(getattr(self, f.name), getattr(other, f.name), rtol=0, atol=atol):
-                return False
-        return True
+        """Same rows (and box layout), floats within ``atol`` (headings modulo 2 pi)."""
+        return self.difference(other, atol) is None
+
+    def difference(self, other: Tracks, atol: float = 0.0) -> str | None:
+        """The first way ``other`` differs from these tracks, or None.
+
+        Rows are compared by (frame, object_id): a row only one side has, another object type,
+        or a float column further apart than ``atol`` ([m] or [rad]; headings modulo 2 pi, so
+        -pi and pi agree). The answer names the first frame and agent that differ, in row order.
+        """
+        if self.has_box != other.has_box:
+            return f"box columns: {self.has_box} vs {other.has_box}"
+        keys_a = np.stack([self.frame, self.object_id], axis=1)
+        keys_b = np.stack([other.frame, other.object_id], axis=1)
+        if len(self) != len(other) or not np.array_equal(keys_a, keys_b):
+            both = np.unique(np.concatenate([keys_a, keys_b]), axis=0)
+            in_a = _rows_in(both, keys_a)
+            in_b = _rows_in(both, keys_b)
+            k = int(np.flatnonzero(in_a != in_b)[0])
+            side = "expected only" if in_a[k] else "actual only"
+            return f"frame {both[k, 0]}, agent {both[k, 1]}: row {side} ({len(self)} vs {len(other)} rows)"
+        bad = np.flatnonzero(self.object_type != other.object_type)
+        if len(bad):
+            i = int(bad[0])
+            return f"frame {self.frame[i]}, agent {self.object_id[i]}: type {self.object_type[i]} vs {other.object_type[i]}"
+        first: tuple[int, str, float] | None = None
+        for name in _FLOAT_COLUMNS:
+            d = np.abs(getattr(self, name) - getattr(other, name))
+            if name == "heading":
+                d = np.abs((d + np.pi) % (2 * np.pi) - np.pi)
+            over = np.flatnonzero(~(d <= atol))  # NaN on one side only counts as a difference
+            both_nan = np.isnan(getattr(self, name)[over]) & np.isnan(getattr(other, name)[over])
+            over = over[~both_nan]
+            if len(over) and (first is None or over[0] < first[0]):
+                first = (int(over[0]), name, float(d[over[0]]))
+        if first is None:
+            return None
+        i, name, d = first
+        a, b = getattr(self, name)[i], getattr(other, name)[i]
+        return f"frame {self.frame[i]}, agent {self.object_id[i]}: {name} {a:.6g} vs {b:.6g} (|d| {d:.3g} > {atol:g})"
+
+
+def _rows_in(rows: np.ndarray, table: np.ndarray) -> np.ndarray:
+    """Whether each ``[K, 2]`` integer row occurs in ``table`` ``[M, 2]``."""
+    view = np.dtype([("a", np.int64), ("b", np.int64)])
+    return np.isin(np.ascontiguousarray(rows, np.int64).view(view).ravel(), np.ascontiguousarray(table, np.int64).view(view).ravel())

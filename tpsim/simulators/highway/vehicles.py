@@ -151,7 +151,10 @@ class MixedVehicle(IDMVehicle):
         slip_angle = np.arcsin(
             np.clip(self.LENGTH / 2 / utils.not_zero(self.speed) * heading_rate_command, -1, 1)
         )
-        steering_angle = np.arctan(2 * np.tan(slip_angle))
+        # arctan(2 tan(slip)) written as arctan2: at a saturated slip of +-pi/2 the tangent's sign
+        # is decided by the last bit of arcsin's result, so a slow car's full lock flipped sides
+        # between CPUs (numpy's SIMD paths); the two-argument form keeps the commanded side.
+        steering_angle = np.arctan2(2 * np.sin(slip_angle), np.cos(slip_angle))
         return float(np.clip(steering_angle, -self.MAX_STEERING_ANGLE, self.MAX_STEERING_ANGLE))
 
     def yield_acceleration(self, gap: float) -> float:
