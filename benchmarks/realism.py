@@ -4,7 +4,7 @@ issue's targets.
 
 Command (writes results/realism.md, results/realism.json and results/realism/*.png; generated
 data and trained models are kept under --runs and reused):
-    /work/bin/heavy .venv/bin/python -m benchmarks.realism
+    nice -n 10 .venv/bin/python -m benchmarks.realism     # (on the shared dev machine: /work/bin/heavy instead of nice -n 10)
 With calibrated scenarios ("after"): name the scenario files or behaviour overlays that
 ``tpsim generate --scenario`` takes, extra generate arguments per scenario, and the previous
 results to compare with (read before they are overwritten), e.g.
@@ -167,7 +167,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     report = realism_report(real_train, "real train", sources, cfg, predictors, log=lambda m: print(m, flush=True))
     setup = {"scenarios": specs, "extra": extras, "seeds": seeds, "duration_s": args.duration,
              "observation": args.observation, "observed_label": obs_label, "density": 1,
-             "command": " ".join(["/work/bin/heavy .venv/bin/python -m benchmarks.realism", *sys.argv[1:]])}
+             "command": " ".join(["nice -n 10 .venv/bin/python -m benchmarks.realism", *sys.argv[1:]])}
     doc = {"setup": setup, "report": report.doc, "tstr": tstr, "targets": targets(report.doc, tstr, seeds, obs_label),
            "headline": headline(report.doc, tstr, obs_label)}
     md = markdown(doc, before)

@@ -7,7 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from tpsim.datasets.structure import LAGS, d2_samples, second_differences, structure_function
+from tpsim.datasets.structure import (
+    LAGS,
+    d2_samples,
+    growth,
+    second_differences,
+    structure_function,
+)
 from tpsim.format.tracks import Tracks
 
 
@@ -73,3 +79,9 @@ def test_a_turning_track_grows_with_the_lag() -> None:
     np.testing.assert_allclose(np.sqrt(s), [2 * r * (1 - math.cos(lag * w)) for lag in LAGS], rtol=1e-9)
     assert np.all(np.diff(s) > 0)
     assert 3.9 < sf.growth("vehicle") < 4.0  # |D2| ~ L^2, so S ~ L^4
+
+
+def test_growth_needs_motion_above_the_rounding() -> None:
+    assert growth((1, 6), [1e-8, 1e-4]) != growth((1, 6), [1e-8, 1e-4])  # NaN: below the 1 mm rounding
+    assert growth((1, 6), [1e-4, 1e-4]) == 0.0
+    assert growth((1, 6), [float("nan"), 1.0]) != growth((1, 6), [float("nan"), 1.0])

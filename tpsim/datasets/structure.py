@@ -35,6 +35,8 @@ import numpy as np
 from tpsim.format.tracks import Tracks, category_of
 
 LAGS = (1, 2, 3, 4, 5, 6)  # [frames]; 0.5 s to 3 s at 2 Hz
+# [m^2] below this S is the files' 1 mm rounding of positions, not motion: no growth is measured from it
+FLOOR = 1e-6
 CLASSES = ("vehicle", "pedestrian", "bicycle")  # Category values 0, 1, 2 (as tpsim.datasets.realism)
 
 
@@ -86,10 +88,7 @@ class StructureFunction:
 
     def growth(self, cls: str, median: bool = False) -> float:
         """Log-log slope of S from the first to the last lag: 0 for white noise, 3-4 for manoeuvres."""
-        s = (self.median_square if median else self.mean_square)[cls]
-        if len(self.lags) < 2 or not (s[0] > 0 and s[-1] > 0):
-            return float("nan")
-        return math.log(s[-1] / s[0]) / math.log(self.lags[-1] / self.lags[0])
+        return growth(self.lags, (self.median_square if median else self.mean_square)[cls])
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready form (NaN as None)."""
@@ -109,6 +108,14 @@ class StructureFunction:
                 for c in self.mean_square
             },
         }
+
+
+def growth(lags: Sequence[int], s: Sequence[float]) -> float:
+    """Log-log slope of ``s`` [m^2] from the first lag to the last; NaN where ``s`` at the first lag is
+    below ``FLOOR`` (the position rounding: standing or perfectly smooth agents) or not finite."""
+    if len(lags) < 2 or not (s[0] >= FLOOR and s[-1] > 0):  # NaN fails both comparisons
+        return float("nan")
+    return math.log(s[-1] / s[0]) / math.log(lags[-1] / lags[0])
 
 
 def structure_function(tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS) -> StructureFunction:

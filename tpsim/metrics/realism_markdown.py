@@ -81,10 +81,12 @@ def features_markdown(doc: dict[str, Any]) -> str:
     rows = [[FEATURES[n].label, *(_vpb(of(feats["sources"][s], "likelihood", n, "*"), 3) for s in labels)] for n in names]
 
     def mean_of_features(reps: list[dict[str, Any]]) -> Callable[[str], list[float | None]]:
-        return lambda c: [float(np.nanmean([v[c] if v[c] is not None else np.nan for v in r["likelihood"].values()]))
-                          for r in reps]
+        # |acceleration| is the CV one-step error / dt^2: the same histogram, counted once
+        return lambda c: [float(np.nanmean([v[c] if v[c] is not None else np.nan for f, v in r["likelihood"].items()
+                                            if f != "accel"])) for r in reps]
 
-    rows.append(["mean of the features", *(_vpb(mean_of_features(feats["sources"][s]), 3) for s in labels)])
+    rows.append(["mean of the features (|acceleration| counted once with the CV error)",
+                 *(_vpb(mean_of_features(feats["sources"][s]), 3) for s in labels)])
     out.append(f"**Likelihood of `{ref}`'s values under each source's histogram** ({VPB}; WOSAC-style, "
                "exp(mean log-probability), tpsim/datasets/likelihood.py; higher is closer, the ceiling row is the "
                "best a simulator can expect)\n\n" + _table(["feature", *labels], rows))
