@@ -61,8 +61,12 @@ def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]
                            path: str | os.PathLike[str]) -> Path:
     """The structure function (median of |D2_L|^2 per lag, ``tpsim.datasets.structure``) of every
     source, one log-log panel per class; written to a temporary name and renamed. ``structure``
-    maps a source's label to class -> one value per lag."""
+    maps a source's label to class -> one value per lag. Values below ``FLOOR`` (the files' 1 mm
+    rounding: standing or perfectly smooth agents) are drawn at it, so that float dust does not
+    stretch the axis over twenty decades."""
     import matplotlib
+
+    from tpsim.datasets.structure import FLOOR
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -73,12 +77,14 @@ def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]
     for ax, cls in zip(axes, CLASSES, strict=True):
         for source, per in structure.items():
             y = np.asarray(per[cls], dtype=float)
-            ok = np.isfinite(y) & (y > 0)
+            ok = np.isfinite(y)
             if ok.any():
-                ax.plot(np.asarray(lags)[ok], y[ok], marker="o", markersize=3, linewidth=1.2, label=source)
+                ax.plot(np.asarray(lags)[ok], np.maximum(y[ok], FLOOR), marker="o", markersize=3, linewidth=1.2,
+                        label=source)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xticks(list(lags), [str(v) for v in lags])
+        ax.set_ylim(bottom=FLOOR / 2)
         ax.set_title(cls)
         ax.set_xlabel("lag L [frames of 0.5 s]")
         ax.set_ylabel("median |p(t+L) - 2p(t) + p(t-L)|^2 [m^2]")
