@@ -171,3 +171,48 @@ def test_output_folder_in_an_unwritable_place(tmp_path: Path) -> None:
     # /proc refuses new entries even to root; a chmod'ed folder would not stop root
     with pytest.raises(FormatError, match="cannot write --out"):
         check_output_folder(Path("/proc/tpsim-test/out"), overwrite=False, marker="metadata.json")
+
+
+@pytest.mark.parametrize("text", ["", "\n\n", "  \r\n\t\n"])
+def test_a_file_without_rows_is_invalid(tmp_path: Path, text: str) -> None:
+    p = tmp_path / "empty.txt"
+    p.write_text(text)
+    with pytest.raises(FormatError, match=re.escape(f"{p}: no trajectory rows")):
+        read_tracks(p)
+    count, errors = validate_paths([tmp_path])
+    assert count == 1 and [str(e) for e in errors] == [f"{p}: no trajectory rows (the file is empty or holds blank lines only)"]
+    with pytest.raises(FormatError, match="not written: no rows"):
+        write_tracks(Tracks.empty(), tmp_path / "out.txt")
+    assert not (tmp_path / "out.txt").exists()
+
+
+def test_a_huge_file_is_refused_before_it_is_read(tmp_path: Path) -> None:
+    from tpsim.format.io import MAX_FILE_BYTES
+
+    p = tmp_path / "sparse.txt"
+    with open(p, "wb") as fh:  # a sparse file: 1 GiB on paper, nothing on disk
+        fh.write(ROW.encode())
+        fh.truncate(2**30)
+    with pytest.raises(FormatError, match=re.escape(f"{p}: larger than {MAX_FILE_BYTES // 2**20} MiB of text")):
+        read_tracks(p)
+
+
+def test_a_huge_gzip_is_refused_while_it_is_read(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import tpsim.format.io
+
+    monkeypatch.setattr(tpsim.format.io, "MAX_FILE_BYTES", 10 * len(ROW))
+    p = tmp_path / "bomb.txt.gz"
+    p.write_bytes(gzip.compress((ROW * 11).encode()))  # small on disk, beyond the bound once inflated
+    with pytest.raises(FormatError, match="larger than"):
+        read_tracks(p)
+    rows = "".join(_row(frame=str(f)) for f in range(10))
+    monkeypatch.setattr(tpsim.format.io, "MAX_FILE_BYTES", len(rows))
+    p.write_bytes(gzip.compress(rows.encode()))  # exactly at the bound: read
+    assert len(read_tracks(p)) == 10
+
+
+def test_nul_bytes_are_named_with_their_line(tmp_path: Path) -> None:
+    p = tmp_path / "nul.txt"
+    p.write_bytes((ROW + ROW.replace("0 1", "1 1", 1)).encode() + bytes(100))
+    with pytest.raises(FormatError, match=re.escape(f"{p}:3: holds a NUL byte")):
+        read_tracks(p)

@@ -59,11 +59,11 @@ def test_gzip_written_deterministically(tiny_file: Path, tmp_path: Path) -> None
     assert gzip.decompress(a).decode() == format_tracks(t)
 
 
-def test_blank_lines_and_empty_file(tmp_path: Path) -> None:
+def test_blank_lines_are_skipped(tmp_path: Path) -> None:
     p = tmp_path / "e.txt"
-    p.write_text("\n\n")
-    assert len(read_tracks(p)) == 0
     p.write_text("0 1 1 1 2\n\n1 1 1 2 2\n")
+    assert len(read_tracks(p)) == 2
+    p.write_bytes(b"0 1 1 1 2\r1 1 1 2 2\r")  # old Mac line ends
     assert len(read_tracks(p)) == 2
 
 

@@ -6,8 +6,6 @@ import gzip
 import io
 import math
 import os
-import shutil
-import tempfile
 import zlib
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -15,7 +13,20 @@ from pathlib import Path
 import numpy as np
 
 from tpsim.errors import FormatError
+from tpsim.format.outputs import (  # re-exported: the writers' helpers live in tpsim.format.outputs
+    check_output_file,
+    check_output_folder,
+    replace_folder,
+    umask_mode,
+    write_atomic,
+)
 from tpsim.format.tracks import AgentType, Tracks
+
+__all__ = [
+    "FULL_COLUMNS", "GROUND_TRUTH_DIR", "MAX_ABS", "MAX_FILE_BYTES", "MAX_ID", "RESULT_COLUMNS", "check_output_file",
+    "check_output_folder", "check_writable", "find_track_files", "format_tracks", "read_folder", "read_tracks",
+    "replace_folder", "umask_mode", "validate_paths", "write_atomic", "write_tracks",
+]
 
 FULL_COLUMNS = (
     "frame_id", "object_id", "object_type", "position_x", "position_y", "position_z",
@@ -26,42 +37,67 @@ _VALID_TYPES = {int(t) for t in AgentType}
 MAX_ID = 2**32 - 1  # frame_id and object_id: exact in float64, and what every reader of the format handles
 MAX_ABS = 1e7  # [m] (and rad) bound on every float column: 10,000 km is beyond any real scene
 _FLOAT_NAMES = ("x", "y", "z", "length", "width", "height", "heading")
+# [bytes] of text one trajectory file may hold (after decompression), so that reading it stays within a
+# few times this in memory: 50x the largest file tpsim writes (a simulated minute of dense traffic) and
+# 60x the largest real one (prediction_test.txt, 4 MB)
+MAX_FILE_BYTES = 256 * 2**20
 
 
-def _read_text(path: Path) -> str:
+def _read_bytes(path: Path) -> bytes:
+    """The bytes of ``path`` (gzip transparent): at most ``MAX_FILE_BYTES``, without NUL bytes, lines ending in LF or CRLF."""
+    too_big = f"larger than {MAX_FILE_BYTES // 2**20} MiB of text, the bound of one trajectory file (split it)"
     try:
-        if path.suffix == ".gz":
-            with gzip.open(path, "rt", encoding="utf-8", newline=None) as fh:
-                return fh.read()
-        return path.read_text(encoding="utf-8")
+        if path.suffix != ".gz" and path.stat().st_size > MAX_FILE_BYTES:
+            raise FormatError(str(path), 0, too_big)
+        with (gzip.open(path, "rb") if path.suffix == ".gz" else open(path, "rb")) as fh:
+            data = fh.read(MAX_FILE_BYTES + 1)
     except FileNotFoundError:
         raise FormatError(str(path), 0, "no such file") from None
-    except (UnicodeDecodeError, OSError, EOFError, zlib.error) as exc:  # zlib.error: corrupt deflate data
+    except (OSError, EOFError, zlib.error) as exc:  # zlib.error: corrupt deflate data
         raise FormatError(str(path), 0, f"cannot read: {exc}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise FormatError(str(path), 0, too_big)
+    nul = data.find(b"\0")
+    if nul >= 0:
+        raise FormatError(str(path), data.count(b"\n", 0, nul) + 1, "holds a NUL byte (not a text file)")
+    if data.count(b"\r") != data.count(b"\r\n"):  # old Mac line ends: numpy's parser takes LF and CRLF only
+        data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+    return data
+
+
+def _decode(path: Path, data: bytes) -> str:
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise FormatError(str(path), data.count(b"\n", 0, exc.start) + 1, f"cannot read: {exc}") from None
 
 
 def read_tracks(path: str | os.PathLike[str]) -> Tracks:
     """Read one trajectory file, checking it fully.
 
     Accepts the 10-column layout and the 5-column test/result layout; blank lines are
-    skipped. Raises ``FormatError`` (``FILE:LINE: what is wrong``) on a wrong column count, a
-    non-numeric, NaN or infinite field, a float beyond ``MAX_ABS``, a non-integer, negative or
-    too large (> ``MAX_ID``) id, an unknown object type, a repeated (frame, object) pair or
-    frame ids going backwards; an unreadable (e.g. corrupt gzip) file too.
+    skipped, but a file without a row (empty, or blank lines only) is refused. A file beyond
+    ``MAX_FILE_BYTES`` of text or holding a NUL byte is refused before it is parsed; parsing
+    needs about the file's size again (plus the values). Raises ``FormatError``
+    (``FILE:LINE: what is wrong``) on a wrong column count, a non-numeric, NaN or infinite
+    field, a float beyond ``MAX_ABS``, a non-integer, negative or too large (> ``MAX_ID``) id,
+    an unknown object type, a repeated (frame, object) pair or frame ids going backwards; an
+    unreadable (e.g. corrupt gzip) file too.
     """
     path = Path(path)
-    text = _read_text(path)
+    data = _read_bytes(path)
     src = str(path)
-    if not text.strip():
-        return Tracks.empty(source=src)
+    if not data.strip():
+        raise FormatError(src, 0, "no trajectory rows (the file is empty or holds blank lines only)")
     try:
-        # numpy's C parser is the fast path; any irregularity falls through to a line-by-line check
-        values = np.loadtxt(io.StringIO(text), dtype=np.float64, comments=None, ndmin=2)
-    except ValueError:
+        # numpy's C parser reads the bytes in chunks (no text copy); any irregularity falls through
+        # to a line-by-line check of the decoded text
+        values = np.loadtxt(io.BytesIO(data), dtype=np.float64, comments=None, ndmin=2, encoding="utf-8")
+    except (ValueError, UnicodeDecodeError):
         values = None
     if values is None or values.shape[1] not in (10, 5) or not np.isfinite(values).all():
-        _raise_first_bad_line(src, _numbered(text))
-    return _checked_tracks(src, values, lambda: [n for n, _ in _numbered(text)])
+        _raise_first_bad_line(src, _numbered(_decode(path, data)))
+    return _checked_tracks(src, values, lambda: [n for n, _ in _numbered(_decode(path, data))])
 
 
 def _numbered(text: str) -> list[tuple[int, str]]:
@@ -143,6 +179,8 @@ def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "
 
     Writers call it before writing, so tpsim never writes a file its own validate rejects.
     """
+    if len(tracks) == 0:
+        raise FormatError(str(path), 0, "not written: no rows (an empty file is not a trajectory file)")
     names = ("x", "y") if layout == "result" else _FLOAT_NAMES
     for name in names:
         col = getattr(tracks, name)
@@ -195,13 +233,14 @@ def format_tracks(tracks: Tracks, layout: str = "full", decimals: int = 3) -> st
 
 
 def write_tracks(
-    tracks: Tracks, path: str | os.PathLike[str], layout: str = "full", decimals: int = 3
+    tracks: Tracks, path: str | os.PathLike[str], layout: str = "full", decimals: int = 3, *, overwrite: bool = True,
 ) -> Path:
     """Write ``tracks`` atomically (temporary file, then rename); ``.gz`` paths are gzipped.
 
     Floats are written with ``decimals`` places (1 mm by default, the real data's precision),
     so ``read_tracks(write_tracks(t))`` equals ``t`` rounded to that grid. Tracks that
-    ``read_tracks`` would refuse (non-finite or out-of-bound values) raise ``FormatError``.
+    ``read_tracks`` would refuse (no row, non-finite or out-of-bound values) raise ``FormatError``;
+    so does an existing ``path`` without ``overwrite``.
     """
     path = Path(path)
     check_writable(tracks, path, layout)
@@ -209,74 +248,8 @@ def write_tracks(
     data = format_tracks(tracks, layout, decimals).encode()
     if path.suffix == ".gz":
         data = gzip.compress(data, mtime=0)  # mtime=0: byte-identical output for identical input
-    write_atomic(path, data)
+    write_atomic(path, data, overwrite=overwrite)
     return path
-
-
-def umask_mode(folder: bool = False) -> int:
-    """The mode a plain ``open``/``mkdir`` would give under the current umask (0o644 / 0o755 for 022).
-
-    ``mkstemp``/``mkdtemp`` create 0o600 / 0o700 whatever the umask; outputs renamed into place
-    get this mode instead, like any other file the user creates.
-    """
-    mask = os.umask(0)
-    os.umask(mask)
-    return (0o777 if folder else 0o666) & ~mask
-
-
-def check_output_folder(out: str | os.PathLike[str], *, overwrite: bool, marker: str, option: str = "--out") -> Path:
-    """Refuse an output folder that cannot be written, before any work is done; returns ``out``.
-
-    ``out`` may not exist (its nearest existing ancestor must be a writable folder), or be a folder
-    that tpsim wrote (it holds ``marker``) when ``overwrite`` is set. A file, a foreign folder, a
-    read-only place or a path under a regular file are ``TpsimError``s naming ``option``.
-    """
-    out = Path(out)
-    if out.exists() or out.is_symlink():
-        if not out.is_dir():
-            raise FormatError(str(out), 0, f"{option} exists and is not a folder; refusing to replace it")
-        if not overwrite:
-            raise FormatError(str(out), 0, "output folder exists (pass --overwrite to replace it)")
-        if not (out / marker).is_file():
-            raise FormatError(str(out), 0, f"not an output folder tpsim wrote (no {marker}); refusing to replace it")
-    parent = out.parent
-    while not parent.exists() and parent != parent.parent:
-        parent = parent.parent
-    if not parent.is_dir():
-        raise FormatError(str(out), 0, f"cannot create {option}: {parent} is not a folder")
-    try:  # a real write: a read-only mount or ACLs are not visible to os.access (nor to root)
-        os.rmdir(tempfile.mkdtemp(dir=parent, prefix=".tpsim-probe-"))
-    except OSError as exc:
-        raise FormatError(str(out), 0, f"cannot write {option} into {parent}: {exc.strerror or exc}") from None
-    return out
-
-
-def replace_folder(tmp: Path, out: Path) -> None:
-    """Move the finished folder ``tmp`` to ``out``, replacing an existing ``out`` (same file system).
-
-    The old folder is first renamed aside, so ``out`` is at every moment either the old or the new
-    complete folder, never a mix.
-    """
-    if out.exists():
-        trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.{os.getpid()}.", suffix=".old"))
-        os.replace(out, trash / out.name)
-        os.replace(tmp, out)
-        shutil.rmtree(trash, ignore_errors=True)
-    else:
-        os.replace(tmp, out)
-
-
-def write_atomic(path: Path, data: bytes) -> None:
-    """Write bytes to ``path`` through a temporary file in the same folder, then rename (umask's mode)."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        os.fchmod(fd, umask_mode())
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def validate_paths(paths: Iterable[str | os.PathLike[str]]) -> tuple[int, list[FormatError]]:

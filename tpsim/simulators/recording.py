@@ -2,11 +2,7 @@
 
 from __future__ import annotations
 
-import glob
 import os
-import re
-import shutil
-import tempfile
 from collections.abc import Hashable, Sequence
 from pathlib import Path
 from typing import Any
@@ -15,15 +11,9 @@ import numpy as np
 
 from tpsim import __version__
 from tpsim.errors import TpsimError
-from tpsim.format.io import (
-    GROUND_TRUTH_DIR,
-    check_output_folder,
-    replace_folder,
-    umask_mode,
-    write_atomic,
-    write_tracks,
-)
+from tpsim.format.io import GROUND_TRUTH_DIR, check_output_folder, write_atomic, write_tracks
 from tpsim.format.jsonio import write_json
+from tpsim.format.outputs import staged_folder
 from tpsim.format.tracks import CATEGORY_NAMES, FPS, Tracks, category_of
 
 FRAMES_PER_FILE = 60 * FPS  # one file per simulated minute, like the ApolloScape files
@@ -141,32 +131,6 @@ def summarize(tracks: Tracks) -> dict[str, Any]:
     }
 
 
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:  # someone else's process: alive
-        return True
-    return True
-
-
-def remove_stale_temporaries(out: Path) -> int:
-    """Delete ``.<out>.<pid>.*.tmp|.old`` siblings of ``out`` left by a writer that was killed; returns how many.
-
-    Only a SIGKILL in the middle of ``write_run`` leaves one (every other ending removes it); the
-    writer's pid is in the name, so a folder whose writer still runs is left alone.
-    """
-    pattern = re.compile(rf"\.{re.escape(out.name)}\.(\d+)\..+\.(tmp|old)")
-    removed = 0
-    for path in out.parent.glob(f".{glob.escape(out.name)}.*"):
-        m = pattern.fullmatch(path.name)
-        if m and path.is_dir() and not _alive(int(m.group(1))):
-            shutil.rmtree(path, ignore_errors=True)
-            removed += 1
-    return removed
-
-
 def write_run(
     out: str | os.PathLike[str],
     tracks: Tracks,
@@ -186,18 +150,14 @@ def write_run(
     same file names (minutes cut on the exact run's frames, so both line up) and
     ``ground_truth/id_map.json``. Everything is written into a temporary sibling folder that is
     renamed into place only when complete, so a crash never leaves a partial output (a SIGKILL
-    leaves the hidden sibling, which the next write removes: ``remove_stale_temporaries``).
+    leaves the hidden sibling, which the next write removes: ``tpsim.format.outputs.staged_folder``).
     ``out`` is checked by ``check_output_folder``: an existing folder is replaced only with
     ``overwrite`` and only if tpsim wrote it (it has a ``metadata.json``).
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")
     if len(tracks) == 0:
         raise TpsimError(f"{out}: the simulation logged no road user; nothing written (more demand or a longer --duration?)")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    remove_stale_temporaries(out)
-    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.{os.getpid()}.", suffix=".tmp"))
-    try:
-        os.chmod(tmp, umask_mode(folder=True))
+    with staged_folder(out, overwrite=overwrite) as tmp:
         exact = tracks if ground_truth is None else ground_truth[0]
         first = int(exact.frame.min()) if len(exact) else None
         files = _write_minutes(tmp, tracks, prefix, first)
@@ -209,8 +169,4 @@ def write_run(
         write_json(tmp / "metadata.json", meta)
         for name, text in (extra_files or {}).items():
             write_atomic(tmp / name, text.encode())
-        replace_folder(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     return out
