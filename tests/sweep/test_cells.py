@@ -94,7 +94,7 @@ def test_new_axes_in_name_and_key(tmp_path: Path) -> None:
     c = Cell("crossroad", 1.0, 2, 60.0, observation="apollo*2", pedestrians=0.5, bicycles=2.0)
     assert c.name == "crossroad_d1_oapollox2_p0.5_b2_s2"
     assert c.variant == "obs apollo*2, ped x0.5, bic x2"
-    assert Cell("crossroad", 1.0, 2, 60.0, observation="cfg/my obs.toml").name == "crossroad_d1_omy-obs_s2"
+    assert Cell("crossroad", 1.0, 2, 60.0, observation="cfg/my obs.toml").name.startswith("crossroad_d1_omy-obs-")
     key = c.key()
     assert (key["observation"], key["pedestrians"], key["bicycles"]) == ("apollo*2", 0.5, 2.0)
     # a cached folder of another multiplier is not reused, even under the same name
@@ -146,3 +146,64 @@ def test_cell_without_recorded_checksums_is_not_trusted(tmp_path: Path) -> None:
     folder, _ = ensure_cell(CELL, cells, fake_generate)
     (folder / "cell.json").write_text(json.dumps(CELL.key()))
     assert not cached_cell(folder, CELL)
+
+
+def test_observation_files_of_one_name_in_two_folders_are_two_cells(tmp_path: Path) -> None:
+    from tpsim.observation.config import PRESETS_DIR
+
+    for folder, level in (("a", "1"), ("b", "2")):
+        (tmp_path / folder).mkdir()
+        text = (PRESETS_DIR / "apollo.toml").read_text()
+        (tmp_path / folder / "obs.toml").write_text(text + f"\n# variant {level}\n")
+    a = Cell("fakecross", 1.0, 0, 20.0, observation=str(tmp_path / "a" / "obs.toml"))
+    b = Cell("fakecross", 1.0, 0, 20.0, observation=str(tmp_path / "b" / "obs.toml"))
+    assert a.name != b.name and a.key() != b.key()
+    cells = tmp_path / "out" / "cells"
+    for cell in (a, b):
+        ensure_cell(cell, cells, fake_generate)
+    assert all(ensure_cell(cell, cells, fake_generate)[1] for cell in (a, b))  # both cached, side by side
+
+
+def test_the_key_covers_every_file_the_scenario_reads(tmp_path: Path) -> None:
+    """The network a scenario names (found through its resolved config), by content."""
+    from tpsim.resources import data_dir
+
+    net = tmp_path / "my.net.xml"
+    net.write_bytes((data_dir("sumo_nets") / "crossroad.net.xml").read_bytes())
+    scenario = tmp_path / "mine.toml"
+    scenario.write_text((data_dir("scenarios") / "crossroad.toml").read_text().replace('network = "crossroad"',
+                                                                                         'network = "my.net.xml"'))
+    cell = Cell(str(scenario), 1.0, 0, 30.0)
+    before = cell.key()
+    assert [name for name, _ in before["input_sha256"]] == ["mine.toml", "my.net.xml"]
+    net.write_bytes(net.read_bytes().replace(b'speed="11.11"', b'speed="11.10"', 1))
+    after = cell.key()
+    assert after["scenario_sha256"] == before["scenario_sha256"] and after["input_sha256"] != before["input_sha256"]
+
+
+def test_referenced_files_are_found_anywhere_in_a_config(tmp_path: Path) -> None:
+    from dataclasses import dataclass
+
+    from tpsim.simulators.scenario import referenced_files
+
+    (tmp_path / "overlay.toml").write_text("x = 1")
+    (tmp_path / "abs.xml").write_text("<a/>")
+
+    @dataclass(frozen=True)
+    class Inner:
+        files: tuple = ("overlay.toml", "not-a-file.toml")
+
+    config = {"inner": Inner(), "nested": [{"add": tmp_path / "abs.xml"}], "name": "crossroad", "n": 3}
+    assert referenced_files(config, tmp_path) == [(tmp_path / "abs.xml").resolve(), (tmp_path / "overlay.toml").resolve()]
+
+
+def test_the_libraries_versions_are_in_the_key(monkeypatch: pytest.MonkeyPatch) -> None:
+    import importlib.metadata
+
+    import tpsim.sweep.cells as cells_mod
+
+    assert {"eclipse-sumo", "highway-env", "numpy"} <= set(cells_mod.LIBRARIES)
+    real = importlib.metadata.version
+    before = cells_mod.generator_fingerprint.__wrapped__()
+    monkeypatch.setattr(importlib.metadata, "version", lambda d: "0.0-test" if d == "numpy" else real(d))
+    assert cells_mod.generator_fingerprint.__wrapped__() != before

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import shutil
 import sys
-import tempfile
 from pathlib import Path
 
 import typer
@@ -98,9 +96,9 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
     """Everything into a hidden sibling folder, renamed into place when complete."""
     import csv
     import io
-    import os
 
-    from tpsim.format.io import replace_folder, umask_mode, write_atomic
+    from tpsim.format.io import write_atomic
+    from tpsim.format.outputs import staged_folder
     from tpsim.simulators.recording import FRAMES_PER_FILE
     from tpsim.viz.case import case_figure
     from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
@@ -108,10 +106,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
 
     cols = _columns(names, versus)
     rows = [c.row for c in chosen]
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
-    try:
-        os.chmod(tmp, umask_mode(folder=True))  # mkdtemp's 0700 would survive the rename
+    with staged_folder(out) as tmp:
         buf = io.StringIO()
         wr = csv.writer(buf, lineterminator="\n")
         wr.writerow(["rank", *cols, "figure"])
@@ -142,10 +137,6 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
         write_atomic(tmp / "cases.md", ("\n".join(md) + "\n").encode())
         page = cases_page(f"tpsim inspect: {', '.join(names)}", notes, cols, rows, figures)
         write_atomic(tmp / "index.html", page.encode())
-        replace_folder(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
 
 
 def register(app: typer.Typer) -> None:

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from tpsim.datasets.realism import CLASSES, FEATURES, Samples
+from tpsim.format.outputs import atomic_output
 
 BINS = 40
 TOP_PERCENTILE = 99.0  # the x range ends at this percentile of the pooled samples (long tails)
@@ -19,7 +20,7 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
 
     Each panel holds one class; each source is a step histogram normalised to a density over
     the same bins (0 to the pooled 99th percentile; larger values fall in the last bin).
-    Each file is written to a temporary name and renamed.
+    Each file is written to a temporary name of this process and renamed.
     """
     import matplotlib
 
@@ -49,9 +50,10 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
                 ax.legend(fontsize=6)
         fig.tight_layout()
         path = out / f"{name}.png"
-        tmp = out / f".{name}.png.tmp"
-        fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
-        plt.close(fig)
-        os.replace(tmp, path)
+        try:
+            with atomic_output(path, suffix=".png") as tmp:
+                fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
+        finally:
+            plt.close(fig)
         paths.append(path)
     return paths

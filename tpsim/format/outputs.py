@@ -56,9 +56,14 @@ def _cut(name: str, limit: int) -> str:
     return raw[:limit].decode("utf-8", errors="ignore")
 
 
+def temp_stem(name: str) -> str:
+    """``name`` as temporary names beside it spell it (cut to leave room for the rest within ``NAME_MAX``)."""
+    return _cut(name, NAME_MAX - _TEMP_RESERVE)
+
+
 def temp_prefix(name: str) -> str:
     """``.<name>.<pid>.``: the start of this process's temporary names for output ``name``."""
-    return f".{_cut(name, NAME_MAX - _TEMP_RESERVE)}.{os.getpid()}."
+    return f".{temp_stem(name)}.{os.getpid()}."
 
 
 def name_max(folder: Path) -> int:
@@ -309,7 +314,7 @@ def remove_stale_temporaries(out: Path) -> int:
     Only a SIGKILL in the middle of a write leaves one (every other ending removes it); the
     writer's pid is in the name, so what a running writer is building is left alone.
     """
-    cut = _cut(out.name, NAME_MAX - _TEMP_RESERVE)
+    cut = temp_stem(out.name)
     pattern = re.compile(rf"\.{re.escape(cut)}\.(\d+)\.[A-Za-z0-9_]+\.(tmp|old)(\.[A-Za-z0-9]+)?")
     removed = 0
     for path in out.parent.glob(f".{glob.escape(cut)}.*"):

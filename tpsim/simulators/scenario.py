@@ -173,3 +173,48 @@ def generate_scenario(
                                 pedestrians=pedestrians, bicycles=bicycles, observation=observation)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
     return write_recording(out, scenario, recording, overwrite=overwrite, ground_truth=ground_truth)
+
+
+def referenced_files(obj: Any, base: Path | None = None) -> list[Path]:
+    """Every existing file named anywhere in ``obj`` (dataclasses, dicts, lists, tuples; ``Path``
+    values and strings), relative names tried against ``base`` first; resolved, sorted, distinct.
+
+    Generic on purpose: whatever file a backend's resolved config points at (a network, an
+    additional or behaviour file) is found without the backend listing it.
+    """
+    import dataclasses
+
+    found: set[Path] = set()
+
+    def visit(v: Any) -> None:
+        if dataclasses.is_dataclass(v) and not isinstance(v, type):
+            for f in dataclasses.fields(v):
+                visit(getattr(v, f.name))
+        elif isinstance(v, dict):
+            for x in v.values():
+                visit(x)
+        elif isinstance(v, list | tuple | set | frozenset):
+            for x in v:
+                visit(x)
+        elif isinstance(v, str | os.PathLike) and 0 < len(os.fspath(v)) < 4096 and "\0" not in os.fspath(v):
+            p = Path(v)
+            for candidate in ([base / p] if base is not None and not p.is_absolute() else []) + [p]:
+                try:
+                    if candidate.is_file():
+                        found.add(candidate.resolve())
+                        break
+                except OSError:  # a string that is no path (too long a component)
+                    continue
+
+    visit(obj)
+    return sorted(found)
+
+
+def scenario_files(name_or_path: str | os.PathLike[str], **flags: Any) -> list[Path]:
+    """The files a run of the scenario reads: its TOML file and every file its resolved config names.
+
+    ``flags`` are ``resolve_scenario``'s keywords (a density or an observation may change what is read).
+    """
+    scenario = resolve_scenario(name_or_path, **flags)
+    source = Path(scenario.source)
+    return sorted({source.resolve(), *referenced_files([scenario.config, scenario.observation], source.parent)})

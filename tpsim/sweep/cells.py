@@ -14,6 +14,7 @@ and regenerates, and never a folder that looks complete but is not.
 from __future__ import annotations
 
 import functools
+import glob
 import hashlib
 import json
 import os
@@ -28,9 +29,10 @@ from typing import Any
 from tpsim import __version__
 from tpsim.errors import TpsimError
 from tpsim.format.jsonio import write_json
+from tpsim.format.outputs import temp_prefix, temp_stem
 
 CELL_FILE = "cell.json"
-GENERATOR_CODE = ("simulators", "observation")  # sub-packages whose code a cell's data depends on
+GENERATOR_CODE = ("format", "simulators", "observation")  # sub-packages whose code a cell's data depends on
 PARTIAL_SUFFIX = ".partial"
 
 # generate(cell, out) writes the cell's data into the folder ``out`` (which must not exist yet).
@@ -73,10 +75,13 @@ class Cell:
         return "_".join([*parts, f"s{self.seed}"])
 
     def key(self) -> dict[str, Any]:
-        """Everything the cell's data depends on; a cached folder is reused only on an exact match."""
+        """Everything the cell's data depends on; a cached folder is reused only on an exact match:
+        the axes, the content of every file the scenario reads (``input_fingerprints``), the code
+        that writes a cell and the libraries' versions (``generator_fingerprint``)."""
         return {
             "scenario": self.scenario,
             "scenario_sha256": scenario_fingerprint(self.scenario),
+            "input_sha256": input_fingerprints(self),
             "density": self.density,
             "seed": self.seed,
             "duration": self.duration,
@@ -97,10 +102,15 @@ def scenario_label(spec: str) -> str:
 
 def observation_label(spec: str) -> str:
     """A file-name-safe short form of an observation spec: ``apollo*2`` -> ``apollox2``,
-    ``cfg/obs.toml`` -> ``obs``."""
+    ``cfg/obs.toml`` -> ``obs-<6 hex digits of the path>`` (two files of one name in different
+    folders give different cells)."""
     head, star, level = spec.rpartition("*")
     head, level = (head, level) if star else (spec, "")
-    name = Path(head).stem if head.endswith(".toml") else head
+    if head.endswith(".toml"):
+        digest = hashlib.sha256(os.path.normpath(head).encode()).hexdigest()[:6]
+        name = f"{Path(head).stem}-{digest}"
+    else:
+        name = head
     return re.sub(r"[^A-Za-z0-9.+-]", "-", name + (f"x{level}" if level else ""))
 
 
@@ -124,12 +134,30 @@ def scenario_fingerprint(spec: str) -> str | None:
         return None  # not a scenario file (a test's own generator): the name alone is the key
 
 
+def input_fingerprints(cell: Cell) -> list[list[str]] | None:
+    """``[[file name, SHA-256], ...]`` of every file a run of ``cell``'s scenario reads (its TOML,
+    the network, additional and behaviour files its config names: ``scenario_files``), by content;
+    None when the scenario is no scenario file (a test's own generator)."""
+    from tpsim.simulators.scenario import scenario_files
+
+    try:
+        files = scenario_files(cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed,
+                               pedestrians=cell.pedestrians, bicycles=cell.bicycles, observation=cell.observation)
+    except TpsimError:
+        return None
+    return [[f.name, _sha256(f)] for f in files]
+
+
+LIBRARIES = ("eclipse-sumo", "libsumo", "sumolib", "highway-env", "gymnasium", "numpy")  # whose versions a cell depends on
+
+
 @functools.cache
 def generator_fingerprint() -> str:
-    """SHA-256 over the code that writes a cell (``tpsim/config.py``, ``tpsim/simulators/**``,
-    ``tpsim/observation/**``: Python files and the TOML presets) and the simulators' versions.
+    """SHA-256 over the code that writes a cell (``tpsim/config.py``, ``tpsim/format/**``,
+    ``tpsim/simulators/**``, ``tpsim/observation/**``: Python files and the TOML presets) and the
+    versions of the libraries it runs (``LIBRARIES``: SUMO, highway-env, gymnasium, numpy).
 
-    A change to a generator or to the observation model, or a SUMO / highway-env upgrade,
+    A change to a generator or to the observation model, or an upgrade of one of those libraries,
     invalidates every cached cell: cached data must be what the current code would write.
     """
     from importlib.metadata import PackageNotFoundError, version
@@ -141,7 +169,7 @@ def generator_fingerprint() -> str:
         files += sorted(p for p in (package / sub).rglob("*") if p.suffix in (".py", ".toml") and p.is_file())
     for f in files:
         h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
-    for dist in ("eclipse-sumo", "highway-env"):
+    for dist in LIBRARIES:
         try:
             h.update(f"{dist}={version(dist)}\0".encode())
         except PackageNotFoundError:
@@ -217,9 +245,9 @@ def ensure_cell(cell: Cell, cells_dir: Path, generate: Generator | None = None) 
     final = cells_dir / cell.name
     if cached_cell(final, cell):
         return final, True
-    for stale in cells_dir.glob(f".{cell.name}.*{PARTIAL_SUFFIX}"):
+    for stale in cells_dir.glob(f".{glob.escape(temp_stem(cell.name))}.*{PARTIAL_SUFFIX}"):
         shutil.rmtree(stale)
-    work = Path(tempfile.mkdtemp(dir=cells_dir, prefix=f".{cell.name}.", suffix=PARTIAL_SUFFIX))
+    work = Path(tempfile.mkdtemp(dir=cells_dir, prefix=temp_prefix(cell.name), suffix=PARTIAL_SUFFIX))
     try:
         data = work / cell.name
         generate(cell, data)

@@ -17,6 +17,7 @@ import numpy as np
 
 from tpsim.errors import TpsimError
 from tpsim.format.geometry import square_view
+from tpsim.format.outputs import atomic_output
 from tpsim.format.roadmap import RoadMap
 from tpsim.format.tracks import FRAME_DT, Tracks, category_of
 from tpsim.models.base import Predictor
@@ -118,8 +119,10 @@ def _pad_last_frame(t: Tracks) -> Tracks:
 def write_clip(
     frames: Sequence[ClipFrame], out: Path, road: RoadMap | None = None, fps: float = 2.0, ids: bool = False,
     title: str = "", size: float = 6.0, dpi: int = 100, view: tuple[np.ndarray, np.ndarray] | None = None,
+    overwrite: bool = True,
 ) -> Path:
-    """Animate ``frames`` into ``out`` (``.gif`` or ``.mp4``), written to a temporary name and renamed.
+    """Animate ``frames`` into ``out`` (``.gif`` or ``.mp4``), written to a temporary name of this
+    process and published whole (without ``overwrite``, only if ``out`` still does not exist).
 
     The view is a square around every agent of every frame (or ``view`` = (lower-left,
     upper-right) [m]), at equal scale with a scale bar; ``fps`` 2 is real time.
@@ -175,10 +178,9 @@ def write_clip(
         ax.set_title(title, fontsize=9)
     labels: list[Any] = []
     fig.tight_layout()
-    tmp = out.with_name(f".{out.stem}.tmp{out.suffix}")
     out.parent.mkdir(parents=True, exist_ok=True)
     try:
-        with writer.saving(fig, str(tmp), dpi):
+        with atomic_output(out, suffix=out.suffix, overwrite=overwrite) as tmp, writer.saving(fig, str(tmp), dpi):
             for f in frames:
                 colours = [CLASS_COLOURS[int(c)] for c in category_of(f.object_type)]
                 if 0 <= f.ego < len(colours):
@@ -199,10 +201,6 @@ def write_clip(
                     lab.remove()
                 labels = _id_labels(ax, f) if ids else []
                 writer.grab_frame()
-        tmp.replace(out)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
     finally:
         plt.close(fig)
     return out

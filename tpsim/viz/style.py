@@ -31,10 +31,13 @@ def pyplot() -> Any:
 
 def save_png(fig: Any, path: Path, dpi: int = DPI) -> Path:
     """Write ``fig`` to ``path`` atomically, without a timestamp (same figure, same bytes); closes it."""
+    from tpsim.format.outputs import atomic_output
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=dpi, metadata={"Software": None})
-    tmp.replace(path)
-    pyplot().close(fig)
+    try:
+        with atomic_output(path, suffix=".png") as tmp:  # a name of this process: concurrent writers never share one
+            fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None})
+    finally:
+        pyplot().close(fig)
     return path
