@@ -140,3 +140,57 @@ def test_observed_cells_measure_their_regime_on_the_ground_truth(tmp_path: Path)
     truth = traffic_regime([fake_tracks(2.0, 0, 40.0)])
     assert det["regime"]["vehicle_moving_speed_median"] == pytest.approx(truth.vehicle_moving_speed_median, abs=1e-4)
     assert "measured on its ground truth" in (out / "report.md").read_text()
+
+
+def _snapshot(out: Path) -> dict[str, bytes]:
+    return {p.relative_to(out).as_posix(): p.read_bytes() for p in sorted(out.rglob("*")) if p.is_file()}
+
+
+@pytest.mark.parametrize("where", ["tpsim.sweep.report.markdown", "tpsim.sweep.plots.traffic_per_cell"])
+def test_an_interrupted_rerun_leaves_the_previous_results_whole(tmp_path: Path, where: str,
+                                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    import importlib
+
+    out = tmp_path / "sw"
+    run_sweep(fake_sweep(out, overlay_windows=0), generate=fake_generate, progress=False)
+    before = _snapshot(out)
+    module, name = where.rsplit(".", 1)
+
+    def interrupted(*args: object, **kwargs: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(importlib.import_module(module), name, interrupted)
+    with pytest.raises(KeyboardInterrupt):  # a rerun with another model set: every table would change
+        run_sweep(fake_sweep(out, models=["cv"], overlay_windows=0), generate=fake_generate, progress=False)
+    assert _snapshot(out) == before  # the old report, tables and every old plot, nothing new
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sw"]  # no staging folder left beside it
+    monkeypatch.undo()
+    summary = run_sweep(fake_sweep(out, models=["cv"], overlay_windows=0), generate=fake_generate, progress=False)
+    assert summary["reused"] == 2 and "kalman" not in (out / "table.csv").read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sw"]
+
+
+def test_a_second_sweep_into_the_same_folder_is_refused(tmp_path: Path) -> None:
+    from tpsim.format.outputs import exclusive
+
+    out = tmp_path / "sw"
+    out.mkdir()
+    with exclusive(out, "sweep"), pytest.raises(TpsimError, match="another tpsim sweep is writing into this folder"):
+        run_sweep(fake_sweep(out), generate=fake_generate, progress=False)
+    assert list(out.iterdir()) == []
+
+
+def test_a_foreign_folder_is_refused_before_any_cell(tmp_path: Path) -> None:
+    out = tmp_path / "thesis"
+    out.mkdir()
+    (out / "thesis.tex").write_text("precious")
+    with pytest.raises(TpsimError, match=r"not an output folder tpsim wrote \(no sweep.toml or cells/\)"):
+        run_sweep(fake_sweep(out), generate=fake_generate, progress=False)
+    assert [p.name for p in out.iterdir()] == ["thesis.tex"]
+
+
+def test_two_scenario_files_of_one_name_are_refused(tmp_path: Path) -> None:
+    sweep = fake_sweep(tmp_path / "o", scenarios=["a/fakecross.toml", "b/fakecross.toml"])
+    with pytest.raises(TpsimError, match="have the same name 'fakecross'"):
+        run_sweep(sweep, generate=fake_generate, progress=False)
+    assert not (tmp_path / "o").exists()

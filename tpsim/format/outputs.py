@@ -154,14 +154,15 @@ def check_output_file(
 
 
 def check_output_folder(
-    out: str | os.PathLike[str], *, overwrite: bool, marker: Marker, option: str = "--out",
+    out: str | os.PathLike[str], *, overwrite: bool, marker: Marker, option: str = "--out", expect: str | None = None,
 ) -> Path:
     """Refuse an output folder that cannot be written, before any work is done; returns the folder to write.
 
     ``out`` may not exist (its nearest existing ancestor must be a writable folder), or be a folder
-    that tpsim wrote (it holds the file ``marker``, or ``marker(folder)`` is true) when
-    ``overwrite`` is set. A file, a foreign folder, a read-only place, a path under a regular file
-    or a name too long are ``TpsimError``s naming ``option``. A symbolic link is written through.
+    that tpsim wrote (it holds the file ``marker``, or ``marker(folder)`` is true; ``expect`` says
+    what that means in the error) when ``overwrite`` is set. A file, a foreign folder, a read-only
+    place, a path under a regular file or a name too long are ``TpsimError``s naming ``option``. A
+    symbolic link is written through.
     """
     shown = Path(out)
     _check_names(shown, shown, option)
@@ -173,8 +174,9 @@ def check_output_folder(
             raise FormatError(str(shown), 0, "output folder exists (pass --overwrite to replace it)")
         ours = marker(target) if callable(marker) else (target / marker).is_file()
         if not ours:
-            what = f"no {marker}" if isinstance(marker, str) else "not one of its outputs"
-            raise FormatError(str(shown), 0, f"not an output folder tpsim wrote ({what}); refusing to replace it")
+            what = f"no {marker}" if isinstance(marker, str) else (expect or "not one of its outputs")
+            verb = "replace it" if isinstance(marker, str) else "write into it"
+            raise FormatError(str(shown), 0, f"not an output folder tpsim wrote ({what}); refusing to {verb}")
     _check_place(target, shown, option)
     return target
 

@@ -61,6 +61,39 @@ def _remove_empty_folders(root: Path) -> None:
         root.rmdir()
 
 
+RESULTS = ("table.csv", "table.json", "details.json", "sweep.toml", "report.md", "plots")  # rewritten by every run
+
+
+def is_sweep_folder(folder: Path) -> bool:
+    """Whether ``folder`` is empty or was written by a sweep (``sweep.toml`` or ``cells/``)."""
+    return (folder / "sweep.toml").is_file() or (folder / "cells").is_dir() or not any(folder.iterdir())
+
+
+def check_sweep(sweep: Sweep, generate: Generator | None = None) -> Path:
+    """Everything a sweep can be refused for, before any cell runs; returns the output folder.
+
+    Unknown scenarios and models, two scenario files of one name (their rows would mix), and an
+    ``out`` that is a file, a folder another command (or no tpsim command) wrote, or unwritable.
+    """
+    from tpsim.format.io import check_output_folder
+    from tpsim.sweep.cells import scenario_label
+
+    if generate is None:
+        from tpsim.simulators.scenario import find_scenario
+
+        for sc in sweep.scenarios:
+            find_scenario(sc)  # an unknown scenario fails here, before any simulation
+    labels: dict[str, str] = {}
+    for sc in sweep.scenarios:
+        other = labels.setdefault(scenario_label(sc), sc)
+        if other != sc:
+            raise TpsimError(f"scenarios {other!r} and {sc!r} have the same name {scenario_label(sc)!r} "
+                             "(their cells and table rows would mix); rename one file")
+    check_models(sweep)
+    return check_output_folder(sweep.out_dir, overwrite=True, marker=is_sweep_folder,
+                               expect="no sweep.toml or cells/")
+
+
 def run_sweep(
     sweep: Sweep,
     command: str = "tpsim sweep",
@@ -71,49 +104,42 @@ def run_sweep(
     """Run ``sweep``; returns the paths written and how many cells were generated or reused.
 
     ``generate(cell, out)`` replaces the scenario generator (tests); ``command`` is written at
-    the top of the report.
+    the top of the report. One sweep at a time writes into a folder (a second one is refused).
+    Cells are cached under ``<out>/cells`` as they complete; the results (tables, ``sweep.toml``,
+    plots, report) are written as one unit: the whole folder is rebuilt beside ``out`` (cells
+    hard-linked) and swapped in at the end, so an interrupted rerun leaves the previous results
+    whole, never a mix.
     """
-    from tpsim.sweep import report, tables
-    from tpsim.sweep.executors import run_tasks
+    from tpsim.format.outputs import exclusive
 
-    if generate is None:
-        from tpsim.simulators.scenario import find_scenario
-
-        for sc in sweep.scenarios:
-            find_scenario(sc)  # an unknown scenario fails here, before any simulation
-    check_models(sweep)
-    out = sweep.out_dir
+    out = check_sweep(sweep, generate)
     created = not out.exists()
     out.mkdir(parents=True, exist_ok=True)
-    tasks = tasks_of(sweep, generate)
-    bar = None
-    if progress:
-        from tqdm import tqdm
+    with exclusive(out, "sweep"):
+        tasks = tasks_of(sweep, generate)
+        bar = None
+        if progress:
+            from tqdm import tqdm
 
-        bar = tqdm(total=len(tasks), desc=f"sweep {sweep.name} ({sweep.executor})", unit="cell")
+            bar = tqdm(total=len(tasks), desc=f"sweep {sweep.name} ({sweep.executor})", unit="cell")
 
-    def done(result: dict[str, Any]) -> None:
-        if bar is not None:
-            bar.set_postfix_str(f"{result['cell']}{' (cached)' if result['reused'] else ''}")
-            bar.update(1)
+        def done(result: dict[str, Any]) -> None:
+            if bar is not None:
+                bar.set_postfix_str(f"{result['cell']}{' (cached)' if result['reused'] else ''}")
+                bar.update(1)
 
-    try:
-        results = run_tasks(tasks, sweep.executor, sweep.workers, sweep.ray_address, done)
-    except BaseException:
-        if created:  # complete cells stay (a rerun resumes from them); a folder holding none goes
-            _remove_empty_folders(out)
-        raise
-    finally:
-        if bar is not None:
-            bar.close()
-    rows = tables.tidy_rows(results, sweep.models)
-    det = tables.details(results, sweep.models)
-    written = tables.write_tables(out, rows, det)
-    write_atomic(out / "sweep.toml", sweep.to_toml().encode())
-    figures = draw_figures(sweep, rows, det)
-    report_md = report.markdown(sweep, rows, det, command, figures, model_weights(sweep), observation_files(sweep))
-    write_atomic(out / "report.md", report_md.encode())
-    written += [out / "sweep.toml", out / "report.md", *figures]
+        from tpsim.sweep.executors import run_tasks
+
+        try:
+            results = run_tasks(tasks, sweep.executor, sweep.workers, sweep.ray_address, done)
+        except BaseException:
+            if created:  # complete cells stay (a rerun resumes from them); a folder holding none goes
+                _remove_empty_folders(out)
+            raise
+        finally:
+            if bar is not None:
+                bar.close()
+        written, figures = _write_results(sweep, out, results, command)
     cells = [r for r in results if not r["real"]]
     summary = {
         "out": str(out), "files": [str(p) for p in written], "cells": len(cells),
@@ -123,6 +149,27 @@ def run_sweep(
         echo(f"{len(cells)} cells ({summary['generated']} generated, {summary['reused']} cached); "
              f"wrote {out / 'table.csv'}, {out / 'report.md'} and {len(figures)} figures in {out / 'plots'}")
     return summary
+
+
+def _write_results(sweep: Sweep, out: Path, results: list[dict[str, Any]], command: str) -> tuple[list[Path], list[Path]]:
+    """Tables, ``sweep.toml``, figures and report in a copy of ``out`` (cells linked), swapped in whole."""
+    from tpsim.format.outputs import link_tree, staged_folder
+    from tpsim.sweep import report, tables
+
+    def left_out(p: Path) -> bool:  # the previous results, and temporaries (hidden) of any run
+        return p.name.startswith(".") or (p.parent == out and p.name in RESULTS)
+
+    rows = tables.tidy_rows(results, sweep.models)
+    det = tables.details(results, sweep.models)
+    with staged_folder(out) as stage:
+        link_tree(out, stage, skip=left_out)
+        written = tables.write_tables(stage, rows, det)
+        write_atomic(stage / "sweep.toml", sweep.to_toml().encode())
+        figures = draw_figures(sweep, rows, det, stage / "plots")
+        report_md = report.markdown(sweep, rows, det, command, figures, model_weights(sweep), observation_files(sweep))
+        write_atomic(stage / "report.md", report_md.encode())
+        written += [stage / "sweep.toml", stage / "report.md", *figures]
+    return [out / p.relative_to(stage) for p in written], [out / p.relative_to(stage) for p in figures]
 
 
 def model_weights(sweep: Sweep) -> dict[str, str]:
@@ -157,12 +204,12 @@ def observation_files(sweep: Sweep) -> dict[str, str]:
     return out
 
 
-def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]]) -> list[Path]:
-    """The sweep's figures under ``<out>/plots`` (older PNGs there are removed first)."""
+def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]], pdir: Path | None = None) -> list[Path]:
+    """The sweep's figures under ``pdir`` (default ``<out>/plots``; older PNGs there are removed first)."""
     from tpsim.sweep import plots
     from tpsim.sweep.evaluation import read_cell
 
-    pdir = sweep.out_dir / "plots"
+    pdir = pdir or sweep.out_dir / "plots"
     pdir.mkdir(parents=True, exist_ok=True)
     for old in pdir.glob("*.png"):
         old.unlink()
