@@ -76,3 +76,59 @@ def test_train_mixes_sources(tiny_folder: Path, tmp_path: Path, capsys: pytest.C
     assert cfg["reflect"] and cfg["observation"] == "apollo" and cfg["weights"] == [0.7, 0.3]
     assert main([*base, "--observation", "nosuchpreset"]) == 1
     assert "nosuchpreset" in capsys.readouterr().err
+
+
+def _snapshot(folder: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+def test_overwrite_keeps_the_old_run_until_the_new_one_is_complete(tiny_folder: Path, tmp_path: Path,
+                                                                   monkeypatch: pytest.MonkeyPatch,
+                                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    import tpsim.models.training
+
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    base = ["train", "--model", "ed", "--split", "all", "--epochs", "1", "--max-batches", "1", "--threads", "1",
+            "--out", str(out), "--no-progress"]
+    assert main([*base, "--data", str(tiny_folder)]) == 0
+    old = _snapshot(out)
+    short = tmp_path / "short"
+    write_tracks(make_tracks(n_frames=5, source="s_0"), short / "s_0_frame.txt")
+    # a user error found once training has started (the second source has no window)
+    assert main([*base, "--data", str(tiny_folder), "--data", str(short), "--weights", "0.5,0.5", "--overwrite"]) == 1
+    err = capsys.readouterr().err
+    assert "no training window" in err and ".tmp" not in err, err
+    assert _snapshot(out) == old
+    real = tpsim.models.training.train
+
+    def interrupted(cfg, groups, folder, **kw):  # Ctrl-C in the middle of an epoch, files already written
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        (Path(folder) / "config.json").write_text("{}")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(tpsim.models.training, "train", interrupted)
+    assert main([*base, "--data", str(tiny_folder), "--overwrite", "--seed", "1"]) == 130
+    assert _snapshot(out) == old and sorted(p.name for p in tmp_path.iterdir()) == ["data", "run", "short"]
+    monkeypatch.setattr(tpsim.models.training, "train", real)
+    assert main([*base, "--data", str(tiny_folder), "--overwrite", "--seed", "1"]) == 0
+    assert json.loads((out / "config.json").read_text())["seed"] == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["data", "run", "short"]
+
+
+def test_train_leaves_no_torch_cache_in_tmpdir(tiny_folder: Path, tmp_path: Path) -> None:
+    """torch creates $TMPDIR/torchinductor_<user> when an optimizer is first built (a fresh process)."""
+    import os
+    import subprocess
+    import sys
+
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    root = Path(__file__).resolve().parents[2]
+    env = {k: v for k, v in os.environ.items() if k != "TORCHINDUCTOR_CACHE_DIR"}
+    proc = subprocess.run([sys.executable, "-m", "tpsim.cli.main", "train", "--model", "ed", "--data", str(tiny_folder),
+                           "--split", "all", "--epochs", "1", "--max-batches", "1", "--threads", "1",
+                           "--out", str(tmp_path / "run"), "--no-progress"],
+                          env={**env, "TMPDIR": str(scratch), "PYTHONPATH": str(root)}, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert list(scratch.iterdir()) == []

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Iterator
 from pathlib import Path
 
 import typer
@@ -53,14 +55,14 @@ def train(
     import torch
 
     from tpsim.datasets.splits import load_split
+    from tpsim.errors import TpsimError
     from tpsim.format.io import check_output_folder
+    from tpsim.format.outputs import staged_folder
     from tpsim.models.training import TrainConfig
     from tpsim.models.training import train as run_training
     from tpsim.models.zoo import KINDS
 
     if model not in KINDS:
-        from tpsim.errors import TpsimError
-
         raise TpsimError(f"unknown model {model!r} (choose from {', '.join(KINDS)})")
     from tpsim.models.sources import parse_weights
 
@@ -81,20 +83,53 @@ def train(
                       observation=observation, observation_max_level=max_level, observation_exact_share=exact_share,
                       reflect=reflect, **loss)
     if not resume:
-        check_output_folder(out, overwrite=overwrite, marker="config.json")
+        out = check_output_folder(out, overwrite=overwrite, marker="config.json")
     groups = [load_split(p, split) for p in paths]
-    if out.exists() and not resume:  # --overwrite of a run folder tpsim wrote (checked above)
-        shutil.rmtree(out)
-    created = not out.exists()
     info = {"source": str(paths[0]), "split": split} if len(paths) == 1 else {"sources": [str(p) for p in paths], "split": split}
-    try:
-        summary = run_training(cfg, groups[0] if len(groups) == 1 else groups, out, resume=resume, progress=progress,
-                               log=typer.echo, data=info, sources=[{"path": str(p), "split": split} for p in paths])
-    except BaseException:
-        if created and out.is_dir() and not (out / "last.safetensors").exists():
-            shutil.rmtree(out, ignore_errors=True)  # nothing to resume: leave no folder behind
-        raise
+
+    def run(folder: Path) -> dict:
+        try:
+            return run_training(cfg, groups[0] if len(groups) == 1 else groups, folder, resume=resume, progress=progress,
+                                log=typer.echo, data=info, sources=[{"path": str(p), "split": split} for p in paths])
+        except TpsimError as exc:  # name the user's folder, never the hidden one the run is built in
+            raise TpsimError(str(exc).replace(str(folder), str(out))) from None
+
+    with private_torch_cache():
+        if out.exists() and not resume:  # --overwrite of a run tpsim wrote (checked above): it stays until
+            with staged_folder(out) as work:  # the new run is complete, then the two are swapped
+                summary = run(work)
+        else:
+            created = not out.exists()
+            try:
+                summary = run(out)
+            except BaseException:
+                if created and out.is_dir() and not (out / "last.safetensors").exists():
+                    shutil.rmtree(out, ignore_errors=True)  # nothing to resume: leave no folder behind
+                raise
     typer.echo(f"best epoch {summary['best_epoch']} (validation ADE {summary['best_val_ade']}) -> {out / 'best.safetensors'}")
+
+
+@contextlib.contextmanager
+def private_torch_cache() -> Iterator[None]:
+    """Point torch's compile cache at a scratch folder of this process, removed at the end.
+
+    Building an optimizer imports ``torch._dynamo``, which creates ``$TMPDIR/torchinductor_<user>``
+    (left behind for good) although tpsim compiles nothing. A ``TORCHINDUCTOR_CACHE_DIR`` the user
+    set is left alone.
+    """
+    import os
+
+    from tpsim.simulators.lifetime import scratch_dir
+
+    if "TORCHINDUCTOR_CACHE_DIR" in os.environ:
+        yield
+        return
+    with scratch_dir("torch") as folder:
+        os.environ["TORCHINDUCTOR_CACHE_DIR"] = folder
+        try:
+            yield
+        finally:
+            os.environ.pop("TORCHINDUCTOR_CACHE_DIR", None)
 
 
 def register(app: typer.Typer) -> None:
