@@ -99,3 +99,105 @@ def test_predict_challenge_test_file(tmp_path: Path) -> None:
     assert check_submission(test_file, out, 6) == 415
     assert len(read_tracks(out).frames) == 415 * 6
     assert main(["validate", str(out)]) == 0
+
+
+def _one_line(capsys: pytest.CaptureFixture[str], *fragments: str) -> str:
+    err = capsys.readouterr().err
+    assert err.startswith("tpsim: error: ") and err.count("\n") == 1, err
+    for f in fragments:
+        assert f in err, (f, err)
+    return err
+
+
+def _predict(data: Path, out: Path, *extra: str) -> int:
+    return main(["predict", "--model", "cv", "--data", str(data), "--obs", "4", "--pred", "3", "--out", str(out), *extra])
+
+
+def test_two_inputs_that_would_write_one_result_are_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    import gzip
+
+    folder = tmp_path / "in"
+    folder.mkdir()
+    text = _fixture(tmp_path).read_text()
+    (folder / "a.txt").write_text(text)
+    (folder / "a.txt.gz").write_bytes(gzip.compress(text.encode()))
+    assert _predict(folder, tmp_path / "o") == 1
+    _one_line(capsys, "a.txt and", "a.txt.gz would both write", "a_pred.txt")
+    assert not (tmp_path / "o").exists()
+    (folder / "a.txt.gz").rename(folder / "b.txt.gz")
+    assert _predict(folder, tmp_path / "o") == 0
+    rows = capsys.readouterr().out
+    written = sum(len(read_tracks(p)) for p in (tmp_path / "o").iterdir())
+    assert f", {written} rows ->" in rows and sorted(p.name for p in (tmp_path / "o").iterdir()) == ["a_pred.txt", "b_pred.txt"]
+
+
+def test_output_paths_are_refused_before_any_work(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    import tpsim.models.forecast
+
+    data = _fixture(tmp_path)
+    original = data.read_bytes()
+    (tmp_path / "r.txt").write_text("precious")
+
+    def no_work(*args: object, **kwargs: object) -> None:
+        raise AssertionError("predicted although --out is refused")
+
+    monkeypatch.setattr(tpsim.models.forecast, "forecast_tracks", no_work)
+    cases = {
+        "the input itself": (data, "is the input file"),
+        "an existing file": (tmp_path / "r.txt", "exists (pass --overwrite to replace it)"),
+        "an unwritable place": (Path("/proc/tpsim-test/r.txt"), "cannot write --out"),
+        "a name too long": (tmp_path / ("r" * 256 + ".txt"), "name too long"),
+        "a device": (Path("/dev/null"), "exists"),
+    }
+    for case, (out, fragment) in cases.items():
+        assert _predict(data, out) == 1, case
+        err = _one_line(capsys, fragment)
+        assert ".tmp" not in err, err
+    assert data.read_bytes() == original and (tmp_path / "r.txt").read_text() == "precious"
+    assert _predict(data, Path("/dev/null"), "--overwrite") == 1
+    _one_line(capsys, "not a regular file")
+
+
+def test_a_folder_needs_a_folder_out_and_in_place_reruns_skip_their_results(tmp_path: Path,
+                                                                           capsys: pytest.CaptureFixture[str]) -> None:
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / "a.txt").write_text(_fixture(tmp_path).read_text())
+    assert _predict(folder, tmp_path / "res.txt") == 1
+    _one_line(capsys, "must be a folder when --data is a folder")
+    assert not (tmp_path / "res.txt").exists()
+    assert _predict(folder, folder) == 0
+    first = (folder / "a_pred.txt").read_bytes()
+    assert _predict(folder, folder) == 1  # the result is there: not read as an input, not replaced silently
+    _one_line(capsys, "a_pred.txt: exists (pass --overwrite")
+    assert _predict(folder, folder, "--overwrite") == 0
+    assert sorted(p.name for p in folder.iterdir()) == ["a.txt", "a_pred.txt"] and (folder / "a_pred.txt").read_bytes() == first
+
+
+def test_an_empty_input_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    empty = tmp_path / "empty.txt"
+    empty.write_text("\n\n")
+    assert _predict(empty, tmp_path / "r.txt") == 1
+    _one_line(capsys, f"{empty}: no trajectory rows")
+    assert not (tmp_path / "r.txt").exists()
+
+
+def test_a_long_input_name_fails_before_the_work(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / ("x" * 248 + ".txt")).write_text(_fixture(tmp_path).read_text())  # its result name has 257 bytes
+    assert _predict(folder, tmp_path / "o") == 1
+    _one_line(capsys, "name too long (257 bytes")
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_symlinked_out_is_written_through(tmp_path: Path) -> None:
+    data = _fixture(tmp_path)
+    (tmp_path / "results").mkdir()
+    target = tmp_path / "results" / "r.txt"
+    target.write_text("old")
+    link = tmp_path / "latest.txt"
+    link.symlink_to(target)
+    assert _predict(data, link, "--overwrite") == 0
+    assert link.is_symlink() and check_submission(data, target, 3) == 4

@@ -14,7 +14,9 @@ def predict(
     data: Path = typer.Option(..., "--data", "-d", help="Trajectory file or folder (e.g. prediction_test/prediction_test.txt)."),
     obs: int = typer.Option(6, min=1, help="Observed frames the model looks at (the last ones of each sequence)."),
     pred: int = typer.Option(6, min=1, help="Frames to predict after each sequence."),
-    out: Path = typer.Option(..., help="Result file (one input file), or a folder for <name>_pred.txt per input file."),
+    out: Path = typer.Option(..., help="Result file (one input file), or a folder for <name>_pred.txt per input file "
+                             "(a folder --data needs a folder)."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace result files that exist."),
     threads: int = typer.Option(1, min=1, help="CPU threads for torch (TP's operations are small: more threads pay "
                                "off only on an idle machine, see results/predict_speed.md)."),
 ) -> None:
@@ -22,23 +24,25 @@ def predict(
 
     Writes `frame_id object_id object_type x y`, frame ids continuing the sequence's numbering.
     """
-    from tpsim.datasets.splits import load_split
-    from tpsim.format.io import write_tracks
+    from tpsim.cli.common import prediction_targets
+    from tpsim.errors import TpsimError
+    from tpsim.format.io import find_track_files, read_tracks, write_tracks
     from tpsim.models.forecast import forecast_tracks
     from tpsim.models.registry import make_predictor
 
     data = require_data(data)
+    files = find_track_files(data)
+    if not files:
+        raise TpsimError(f"{data}: no trajectory files (*.txt, *.txt.gz)")
+    files, targets = prediction_targets(data, files, out, overwrite=overwrite)  # before any work
     predictor = make_predictor(model, obs, pred)
     if hasattr(predictor, "model"):
         import torch
 
         torch.set_num_threads(threads)
-    tracks = load_split(data, "all")
-    results = [forecast_tracks(predictor, t, obs, pred) for t in tracks]
-    single = len(results) == 1 and out.suffix != ""
-    targets = [out] if single else [out / f"{Path(r.source).name.removesuffix('.gz').removesuffix('.txt')}_pred.txt" for r in results]
+    results = [forecast_tracks(predictor, read_tracks(f), obs, pred) for f in files]  # all, before writing any
     for r, target in zip(results, targets, strict=True):
-        write_tracks(r, target, layout="result")
+        write_tracks(r, target, layout="result", overwrite=overwrite)
     rows = sum(len(r) for r in results)
     frames = sum(len(r.frames) for r in results)
     typer.echo(f"{predictor.name}: {frames} predicted frames, {rows} rows -> {out}")
