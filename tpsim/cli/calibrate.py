@@ -40,6 +40,7 @@ def calibrate(
     real_dir: Path = typer.Argument(..., help="Folder (or file) of real trajectory files, 10 columns."),
     split: str = typer.Option("all", "--split", help="train | test | all (the fixed split of tpsim.datasets)."),
     out: Path = typer.Option(Path("observation.toml"), "--out", "-o", help="Where to write the fitted TOML."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace --out if it exists."),
     seed: int = typer.Option(0, "--seed", help="Seed of the simulated degradations the fit compares with."),
     iters: int = typer.Option(150, "--iters", help="Nelder-Mead iterations per start and class (two starts and a restart)."),
 ) -> None:
@@ -47,17 +48,19 @@ def calibrate(
     from tpsim.cli.common import print_table, require_data
     from tpsim.datasets.splits import load_split
     from tpsim.errors import TpsimError
-    from tpsim.format.io import write_atomic
+    from tpsim.format.io import check_output_file, find_track_files, write_atomic
     from tpsim.format.tracks import CATEGORY_NAMES
     from tpsim.observation.calibrate import calibrate as fit
 
     if iters < 1:
         raise TpsimError(f"--iters must be at least 1, not {iters}")
-    files = load_split(require_data(real_dir), split)
+    real_dir = require_data(real_dir)
+    target = check_output_file(out, overwrite=overwrite, inputs=find_track_files(real_dir))  # before the fit
+    files = load_split(real_dir, split)
     result = fit(files, seed=seed, iters=iters)
     command = f"tpsim calibrate {real_dir} --split {split} --out {out} --seed {seed} --iters {iters}"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(out, render(result, command).encode())
+    target.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(target, render(result, command).encode(), overwrite=overwrite)
     rows = []
     for name in CATEGORY_NAMES:
         r, s, f = result.cv_real[name], result.cv_smoothed[name], result.cv_refit[name]

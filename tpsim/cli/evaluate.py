@@ -6,7 +6,16 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import default_data, file_name, print_table, require_data, slug, write_result
+from tpsim.cli.common import (
+    check_results_folder,
+    default_data,
+    file_name,
+    prediction_targets,
+    print_table,
+    require_data,
+    slug,
+    write_result,
+)
 from tpsim.cli.options import SEED_MAX
 
 
@@ -20,14 +29,16 @@ def evaluate(
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed for --samples."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: <model>_<split>_o<obs>p<pred>]."),
-    export: Path = typer.Option(None, help="Also write the predictions in the ApolloScape result layout (a file, or a folder for several sources)."),
+    export: Path = typer.Option(None, help="Also write the predictions in the ApolloScape result layout (a file for "
+                                "one input file, or a folder: <name>_pred.txt per input file)."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace --export files that exist."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
     """Predict every evaluation window and print ADE/FDE per category, WSADE and WSFDE."""
-    from tpsim.datasets.splits import load_split
+    from tpsim.datasets.splits import split_files
     from tpsim.datasets.windows import cut_windows
     from tpsim.errors import TpsimError
-    from tpsim.format.io import check_writable, write_tracks
+    from tpsim.format.io import check_writable, find_track_files, read_tracks, write_tracks
     from tpsim.metrics.evaluation import evaluate_windows, predictions_to_tracks
     from tpsim.models.registry import make_predictor
 
@@ -35,7 +46,16 @@ def evaluate(
         file_name(name)
     data = require_data(data or default_data())
     predictor = make_predictor(model, obs, pred)
-    tracks = load_split(data, split)
+    files = split_files(find_track_files(data), split)
+    if not files:
+        raise TpsimError(f"{data}: no trajectory files in split {split!r}")
+    name = name or slug(f"{predictor.name}_{split}_o{obs}p{pred}")
+    out = check_results_folder(out, [name])  # every output is checked before the work
+    targets = {}
+    if export is not None:
+        files, paths = prediction_targets(data, files, export, overwrite=overwrite, option="--export")
+        targets = {str(f): p for f, p in zip(files, paths, strict=True)}
+    tracks = [read_tracks(f) for f in files]
     windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
     if not windows:
         raise TpsimError(f"{data}: no window of {obs}+{pred} frames with a scored agent in split {split!r}")
@@ -50,20 +70,13 @@ def evaluate(
     if samples:
         d = report.to_dict()
         typer.echo(f"best of {samples}: WSADE {d['best_of_wsade'] or float('nan'):.3f} m  WSFDE {d['best_of_wsfde'] or float('nan'):.3f} m")
-    name = name or slug(f"{report.model}_{split}_o{obs}p{pred}")
-    exports = []
-    if export is not None:
-        parts = predictions_to_tracks(windows, collected)
-        if len(parts) == 1 and export.suffix:
-            exports = [(parts[0], export)]
-        else:
-            exports = [(p, export / f"{Path(p.source).name.removesuffix('.gz').removesuffix('.txt')}_pred.txt") for p in parts]
-        for part, path in exports:  # refuse before writing anything: no file that validate would reject
-            check_writable(part, path, layout="result")
+    exports = [(p, targets[p.source]) for p in predictions_to_tracks(windows, collected)] if export is not None else []
+    for part, path in exports:  # refuse before writing anything: no file that validate would reject
+        check_writable(part, path, layout="result")
     j, m = write_result(out, name, report.to_dict(), report.to_markdown())
     typer.echo(f"wrote {j} and {m}")
     for part, path in exports:
-        write_tracks(part, path, layout="result")
+        write_tracks(part, path, layout="result", overwrite=overwrite)
     if exports:
         typer.echo(f"wrote predictions to {export}")
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import file_name, print_table, slug, write_result
+from tpsim.cli.common import check_results_folder, file_name, print_table, slug, write_result
 from tpsim.cli.options import DENSITY_RANGE, SEED_MAX, number
 from tpsim.config import Range
 
@@ -36,12 +36,13 @@ def plan_eval(
         file_name(name)
     if env not in gym.registry:
         raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
+    name = name or slug(f"plan_{env.split('/')[-1]}_{predictor}_d{density:g}")
+    out = check_results_folder(out, [name])  # before the episodes
     clips: list = []
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
                              planner=planner, progress=progress, render=render, clips=clips)
     rows = summary_rows(summary)
     print_table(f"{planner} + {predictor} on {env}, density {density}: {episodes} episodes from seed {seed}", ["metric", "value"], rows)
-    name = name or slug(f"plan_{env.split('/')[-1]}_{predictor}_d{density:g}")
     md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --planner {planner} --predictor {predictor} "
                     f"--episodes {episodes} --seed {seed} --density {density:g} -->",
                     f"# {planner} + {predictor} on {env} (density {density:g})", "", "| metric | value |", "|---|---|",

@@ -15,6 +15,7 @@ def render(
     start: int = typer.Option(None, "--from", help="First frame id (default: the first frame)."),
     frames: int = typer.Option(None, min=1, help="Frames to draw (default: all from --from)."),
     out: Path = typer.Option(..., help="Output clip: .gif (Pillow) or .mp4 (imageio-ffmpeg)."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace --out if it exists."),
     ids: bool = typer.Option(False, "--ids", help="Label every agent with its object id."),
     fps: float = typer.Option(2.0, min=0.1, help="Frames per second of the clip (2 = real time)."),
     obs: int = typer.Option(4, min=1, help="Observed frames each prediction uses."),
@@ -30,6 +31,9 @@ def render(
 
     if out.suffix not in FORMATS:
         raise TpsimError(f"{out}: unknown clip format {out.suffix!r} (use {' or '.join(FORMATS)})")
+    from tpsim.format.io import check_output_file
+
+    target = check_output_file(out, overwrite=overwrite, inputs=[path] if path.is_file() else [])  # before the work
     predictors = {m: make_predictor(m, obs, pred) for m in dict.fromkeys(model or [])}
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(threads)
@@ -43,7 +47,7 @@ def render(
     lights = (lambda f: signal_colours(road, states, offset + f)) if road is not None and states else None
     clip = frames_from_tracks(tracks, predictors, start, frames, obs, pred, signals=lights)
     title = f"{path.name}" + (f": {', '.join(predictors)} predictions" if predictors else "")
-    write_clip(clip, out, road=road, fps=fps, ids=ids, title=title)
+    write_clip(clip, target, road=road, fps=fps, ids=ids, title=title, overwrite=overwrite)
     typer.echo(f"wrote {out} ({len(clip)} frames{', on the road map' if road is not None else ', no map'})")
 
 
