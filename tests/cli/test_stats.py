@@ -54,8 +54,24 @@ def test_stats_against_prints_w1_writes_json_and_figures(tmp_path: Path, capsys:
     assert sorted(p.name for p in figs.iterdir()) == sorted(
         f"{n}.png" for n in ("speed", "accel", "heading_rate", "cv_error", "nn_distance", "duration", "gaps"))
     first = (figs / "speed.png").read_bytes()
-    assert main(argv) == 0
+    assert main(argv) == 1  # the --json file exists
+    assert "r.json: exists (pass --overwrite" in capsys.readouterr().err
+    assert main([*argv, "--overwrite"]) == 0  # the figures folder is --figures' own: replaced
     assert (figs / "speed.png").read_bytes() == first  # deterministic figures
+
+
+def test_figures_refuse_a_folder_tpsim_did_not_make(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    for i in range(5):
+        _write(tmp_path / "real" / f"r{i}.txt", [(f, 1, 3, 0.5 * f, 0.0) for f in range(6)])
+    run = tmp_path / "run"  # a generate output: its files must not be replaced by figures
+    run.mkdir()
+    (run / "metadata.json").write_text("{}")
+    (run / "speed.png").write_text("precious")
+    for folder in (run, tmp_path / "real"):
+        assert main(["stats", str(tmp_path / "real" / "r0.txt"), "--against", str(tmp_path / "real"),
+                     "--figures", str(folder)]) == 1
+        assert "not an output folder tpsim wrote (it holds other files than the feature PNGs)" in capsys.readouterr().err
+    assert (run / "speed.png").read_text() == "precious" and sorted(p.name for p in run.iterdir()) == ["metadata.json", "speed.png"]
 
 
 def test_stats_against_errors(tmp_path: Path, tiny_file: Path, capsys: pytest.CaptureFixture) -> None:

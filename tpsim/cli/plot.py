@@ -20,6 +20,7 @@ def plot(
     obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, help="Predicted frames."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Picks the windows."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace --out if it exists (with --data)."),
 ) -> None:
     """Observed path, ground truth and each model's prediction, coloured by class, on a sample of windows."""
     from tpsim.sweep import plots
@@ -32,21 +33,25 @@ def plot(
             det = json.loads((sweep / "details.json").read_text(encoding="utf-8"))
         except (OSError, ValueError, KeyError) as exc:
             raise TpsimError(f"{sweep}: not a sweep output folder ({exc})") from None
-        pdir = out or sweep / "plots"
+        from tpsim.format.io import check_output_folder
+
+        pdir = check_output_folder(out or sweep / "plots", overwrite=True, expect="it holds other files than PNGs",
+                                   marker=lambda f: all(p.suffix == ".png" for p in f.iterdir()))
         figs = plots.summary_figures(rows, det, pdir)
         typer.echo("wrote " + ", ".join(str(f) for f in figs))
         return
-    from tpsim.format.io import read_folder
+    from tpsim.format.io import check_output_file, find_track_files, read_folder
     from tpsim.models.registry import make_predictor
 
     models = model or ["cv"]
     for m in models:
         make_predictor(m, obs, pred)  # an unknown model fails before reading any data
+    name = data.name.removesuffix(".gz").removesuffix(".txt")
+    path = check_output_file(out or Path(f"{name}_overlay.png"), overwrite=overwrite,
+                             inputs=find_track_files(data) if data.exists() else [])
     tracks = read_folder(data)
     if not tracks:
         raise TpsimError(f"{data}: no trajectory files")
-    name = data.name.removesuffix(".gz").removesuffix(".txt")
-    path = out or Path(f"{name}_overlay.png")
     f = plots.overlay_figure(tracks, models, path, f"{name}: observed (solid), ground truth (dashed), predictions",
                              obs, pred, windows, seed)
     if f is None:

@@ -28,10 +28,18 @@ def _print(title: str, header: list[str], rows: list[list[str]]) -> None:
 
 
 def _write_json(path: Path, data: dict[str, Any]) -> None:
-    from tpsim.format.jsonio import write_json
+    from tpsim.format.io import write_atomic
+    from tpsim.format.jsonio import to_json
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    write_json(path, data)
+    write_atomic(path, to_json(data).encode())
+
+
+def _is_figures_folder(folder: Path) -> bool:
+    """Whether ``folder`` holds nothing but the figures ``--figures`` writes (one PNG per realism feature)."""
+    from tpsim.datasets.realism import FEATURES
+
+    return all(p.name in {f"{name}.png" for name in FEATURES} for p in folder.iterdir())
 
 
 def _read(path: Path, split: str | None = None) -> list:
@@ -63,9 +71,12 @@ def _realism(paths: list[Path], against: Path, split: str, moving_speed: float,
         _print(f"tpsim stats --against: {cls} (moving: >= {moving_speed:g} m/s; W1 to {ref_name})", header, rows)
     if figures is not None:
         from tpsim.datasets.realism_plots import write_figures
+        from tpsim.format.outputs import staged_folder
 
-        for f in write_figures(samples, figures):
-            print(f"wrote {f}")
+        with staged_folder(figures) as tmp:  # the whole folder, swapped in when complete
+            written = write_figures(samples, tmp)
+        for f in written:
+            print(f"wrote {figures / f.name}")
     if json_out is not None:
         _write_json(json_out, r.to_dict())
 
@@ -79,7 +90,9 @@ def stats(
         "per class and each path's 1-Wasserstein distance to it."),
     split: str = typer.Option("all", "--split", help="Files of the --against reference: train, test or all."),
     figures: Path | None = typer.Option(
-        None, "--figures", help="With --against: write one overlaid histogram per feature (PNG) into this folder."),
+        None, "--figures", help="With --against: write one overlaid histogram per feature (PNG) into this folder "
+        "(new, or one --figures wrote: it is replaced)."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace the --json file if it exists."),
 ) -> None:
     """Print agents per frame, tracks and track length per class, speeds of moving agents, class shares;
     with --against, the realism features (speed, |acceleration|, heading change, CV one-step error,
@@ -91,6 +104,14 @@ def stats(
         raise TpsimError(f"--split: unknown split {split!r} (choose from {', '.join(SPLITS)})")
     if against is None and figures is not None:
         raise TpsimError("--figures needs --against REAL")
+    from tpsim.format.io import check_output_file, check_output_folder, find_track_files
+
+    inputs = [f for p in [*paths, *([against] if against is not None else [])] if p.exists() for f in find_track_files(p)]
+    if json_out is not None:  # every output is checked before the work
+        json_out = check_output_file(json_out, overwrite=overwrite, option="--json", inputs=inputs)
+    if figures is not None:
+        figures = check_output_folder(figures, overwrite=True, marker=_is_figures_folder, option="--figures",
+                                      expect="it holds other files than the feature PNGs")
     if against is not None:
         _realism(paths, against, split, moving_speed, figures, json_out)
         return
