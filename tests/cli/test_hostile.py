@@ -128,7 +128,7 @@ def _no_simulation(*args: object, **kwargs: object) -> None:
 
 
 @pytest.mark.parametrize("where", ["under a file", "a file with --overwrite", "foreign folder with --overwrite",
-                                   "unwritable place"])
+                                   "unwritable place", "a name too long"])
 def test_generate_refuses_its_out_before_simulating(tmp_path: Path, where: str, capsys: pytest.CaptureFixture,
                                                    monkeypatch: pytest.MonkeyPatch) -> None:
     import tpsim.simulators.scenario
@@ -142,6 +142,7 @@ def test_generate_refuses_its_out_before_simulating(tmp_path: Path, where: str, 
         "a file with --overwrite": (tmp_path / "file", ["--overwrite"], "exists and is not a folder"),
         "foreign folder with --overwrite": (tmp_path / "foreign", ["--overwrite"], "not an output folder tpsim wrote"),
         "unwritable place": (Path("/proc/tpsim-test/run"), [], "cannot write --out"),
+        "a name too long": (tmp_path / ("r" * 256), [], "--out: name too long (256 bytes"),
     }[where]
     assert main(["generate", "--scenario", "crossroad", "--out", str(out), "--no-progress", *extra]) == 1
     _one_line_error(capsys, fragment)
@@ -218,3 +219,25 @@ def test_a_bug_is_one_line_unless_debugging(tmp_path: Path, capsys: pytest.Captu
     monkeypatch.setenv("TPSIM_DEBUG", "1")
     with pytest.raises(ZeroDivisionError):
         main(["validate", str(tmp_path)])
+
+
+def test_a_long_out_name_is_written_whole(tmp_path: Path) -> None:
+    """A 250-character name is legal; the temporary sibling it is built in must be too (NAME_MAX)."""
+    out = tmp_path / ("r" * 250)
+    assert main(["generate", "--scenario", "hw-merge", "--duration", "2", "--seed", "1", "--out", str(out), "--no-progress"]) == 0
+    assert (out / "metadata.json").is_file() and [p.name for p in tmp_path.iterdir()] == [out.name]
+
+
+def test_sumos_own_error_lines_end_up_in_the_one_line_error(tmp_path: Path, capfd: pytest.CaptureFixture) -> None:
+    """SUMO writes ``Error: ...`` lines to file descriptor 2 of its worker; they must not reach the terminal."""
+    from tpsim.resources import data_dir
+
+    text = (data_dir("sumo_nets") / "crossroad.net.xml").read_text()
+    start = text.index('<edge id="')
+    end = text.index("</edge>", start) + len("</edge>")
+    bad = tmp_path / "dup.net.xml"  # sumolib reads it; SUMO refuses the repeated edge
+    bad.write_text(text[:end] + text[start:end] + text[end:])
+    assert main(["generate", "--net", str(bad), "--duration", "5", "--out", str(tmp_path / "run"), "--no-progress"]) == 1
+    err = capfd.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("tpsim: error: "), err
+    assert "SUMO could not load the scenario: Another edge with the id" in err

@@ -23,7 +23,6 @@ running per process (a second one raises on ``reset``). Use
 from __future__ import annotations
 
 import os
-import shutil
 import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -39,6 +38,7 @@ from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT, AgentType
 from tpsim.simulators.base import DENSITY_RANGE
+from tpsim.simulators.lifetime import GuardedScratch
 from tpsim.simulators.sumo.config import (
     VCLASS,
     DemandConfig,
@@ -47,6 +47,7 @@ from tpsim.simulators.sumo.config import (
     default_vtypes,
 )
 from tpsim.simulators.sumo.convert import object_type_of_vclass
+from tpsim.simulators.sumo.tools import sumo_messages
 
 EGO = "ego"
 SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
@@ -128,6 +129,7 @@ class CrossroadEnv(gym.Env):
         self._routes = [self._edges(a, b) for a, b, _ in pairs]
         if not self._routes:
             raise TpsimError(f"Crossroad: network {self.net_file.name} has no route for the ego")
+        self._scratch: GuardedScratch | None = None  # demand and statistics files, removed however the process ends
         self._tmp: str | None = None
         self._started = False
         self._types: dict[str, tuple[int, float, float]] = {}  # SUMO vType id -> (AgentType, length, width)
@@ -165,7 +167,8 @@ class CrossroadEnv(gym.Env):
                 "or use gymnasium.make_vec(..., vectorization_mode='async')"
             )
         if self._tmp is None:
-            self._tmp = tempfile.mkdtemp(prefix="tpsim-crossroad-")
+            self._scratch = GuardedScratch("crossroad")
+            self._tmp = str(self._scratch.path)
         scen = self.scenario(seed)
         # the ego's type lives in the route file too: a loaded state (the lookahead) keeps only
         # what the input files define
@@ -175,10 +178,14 @@ class CrossroadEnv(gym.Env):
         self._types = {name: (object_type_of_vclass(VCLASS[name]), vt.length, vt.width) for name, vt in scen.vtypes.items()}
         self._types[EGO] = (object_type_of_vclass("passenger"), ego.length, ego.width)
         args = sumo_command(scen, self.net_file, info.route_file, Path(self._tmp) / "statistics.xml", extra=ENV_OPTIONS)
-        if self._started and libsumo.simulation.isLoaded():
-            libsumo.load(args[1:])
-        else:
-            libsumo.start(args)
+        with sumo_messages(Path(self._tmp) / "sumo.log") as explain:  # SUMO's error lines into the error, not the terminal
+            try:
+                if self._started and libsumo.simulation.isLoaded():
+                    libsumo.load(args[1:])
+                else:
+                    libsumo.start(args)
+            except libsumo.TraCIException as exc:
+                raise TpsimError(f"Crossroad: SUMO could not load the episode: {explain(exc)}") from None
         _ACTIVE, self._started = self, True
 
     def close(self) -> None:
@@ -189,9 +196,10 @@ class CrossroadEnv(gym.Env):
             libsumo.close()
             _ACTIVE = None
         self._started = False
-        if self._tmp is not None:
-            shutil.rmtree(self._tmp, ignore_errors=True)
-            self._tmp = None
+        if self._scratch is not None:
+            self._scratch.cleanup()
+            self._scratch = None
+        self._tmp = None
 
     # -- the ego ----------------------------------------------------------------------
     def _insert_ego(self, rng: np.random.Generator) -> None:

@@ -13,6 +13,9 @@ A worker calls ``tie_to_parent(parent_pid)`` first. From then on:
 
 Scratch folders are named ``tpsim-<kind>-<pid>-*`` after the worker that owns them, so the parent
 removes what a worker that died without cleaning up (segfault, SIGKILL, timeout) left behind.
+A process with no tpsim parent to clean up after it (a gym env in the user's own process) keeps
+its scratch folder in a ``GuardedScratch``: a tiny janitor process removes the folder when its
+owner ends, however it ends (SIGKILL included).
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ import os
 import re
 import shutil
 import signal
+import subprocess
 import sys
 import tempfile
 import threading
@@ -145,6 +149,45 @@ def spawning_workers() -> Iterator[None]:
 def scratch_dir(kind: str) -> tempfile.TemporaryDirectory[str]:
     """A temporary folder ``tpsim-<kind>-<pid>-*`` owned by this process (see ``remove_scratch``)."""
     return tempfile.TemporaryDirectory(prefix=f"tpsim-{kind}-{os.getpid()}-")
+
+
+# The janitor waits for end of file on its stdin, which comes when its owner closes the pipe or
+# dies (the kernel closes the owner's descriptors), then removes the folder. ``-S``: no site
+# import, so it starts in milliseconds; SIGINT ignored: Ctrl-C reaches the whole process group.
+_JANITOR = ("import shutil, signal, sys\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+            "sys.stdin.buffer.read()\nshutil.rmtree(sys.argv[1], ignore_errors=True)\n")
+
+
+class GuardedScratch:
+    """A scratch folder ``tpsim-<kind>-<pid>-*`` of this process, removed on every exit path.
+
+    ``cleanup()`` (e.g. an env's ``close``) removes it; so do garbage collection and the
+    interpreter's exit (``tempfile.TemporaryDirectory``) after an exception nobody caught; and a
+    janitor process removes it when this process is killed (SIGKILL leaves no chance to clean up).
+    """
+
+    def __init__(self, kind: str) -> None:
+        self._dir = scratch_dir(kind)
+        self.path = Path(self._dir.name)
+        try:
+            self._janitor: subprocess.Popen[bytes] | None = subprocess.Popen(
+                [sys.executable, "-S", "-c", _JANITOR, str(self.path)], stdin=subprocess.PIPE,
+                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        except OSError:  # no janitor (a sandbox without process creation): the other paths still clean up
+            self._janitor = None
+
+    def cleanup(self) -> None:
+        """Remove the folder now and let the janitor go."""
+        self._dir.cleanup()
+        if self._janitor is not None:
+            with contextlib.suppress(OSError):
+                self._janitor.stdin.close()  # type: ignore[union-attr]
+            try:
+                self._janitor.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self._janitor.kill()
+                self._janitor.wait()
+            self._janitor = None
 
 
 def remove_scratch(pid: int) -> int:

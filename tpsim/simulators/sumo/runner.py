@@ -23,7 +23,7 @@ from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
 from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
 from tpsim.simulators.sumo.demand import write_demand
-from tpsim.simulators.sumo.tools import sumo_binary
+from tpsim.simulators.sumo.tools import sumo_binary, sumo_messages
 
 _INVALID = -1e9  # SUMO reports INVALID_DOUBLE_VALUE (-2^30) for agents off the network (teleporting)
 
@@ -132,13 +132,6 @@ def simulate(
 
     from tpsim.simulators.recording import TrackRecorder
 
-    c = libsumo.constants
-    variables = (c.VAR_POSITION, c.VAR_ANGLE, c.VAR_TYPE)
-    n_frames = max(1, round(scen.duration / FRAME_DT))
-    spf = scen.steps_per_frame
-    warm_steps = round(scen.warmup / scen.step_length)
-    total_steps = warm_steps + (n_frames - 1) * spf
-    steps_per_second = round(1.0 / scen.step_length)
     recorder = TrackRecorder()
     with scratch_dir("sumo") as tmp:
         folder = Path(tmp)
@@ -146,52 +139,19 @@ def simulate(
             scen, Path(net_path), folder, density=density, source=source, pedestrians=pedestrians, bicycles=bicycles
         )
         stats_file = folder / "statistics.xml"
-        try:
-            libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
-        except libsumo.TraCIException as exc:
-            raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
-        types = _TypeTable(libsumo)
-        signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
-        seen_v: set[str] = set()
-        seen_p: set[str] = set()
-        t0 = time.perf_counter()
-        try:
-            # Step straight to each logged frame (and to each second of the warm-up, for the
-            # progress bar): libsumo evaluates subscriptions once per step() call, not per step.
-            stops = sorted({*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)})
-            done = 0
-            for stop in stops:
-                if stop > 0:
-                    libsumo.simulation.step(stop * scen.step_length)
-                if report is not None:
-                    report((stop - done) * scen.step_length)
-                done = stop
-                if not record or stop < warm_steps:
-                    continue
-                frame = (stop - warm_steps) // spf
-                # subscribe newcomers once; SUMO drops a subscription when its agent leaves
-                for domain, seen in ((libsumo.vehicle, seen_v), (libsumo.person, seen_p)):
-                    for aid in domain.getIDList():
-                        if aid not in seen:
-                            seen.add(aid)
-                            domain.subscribe(aid, variables)
-                vkeys, v = _frame_arrays(libsumo.vehicle.getAllSubscriptionResults(), types, c)
-                pkeys, p = _frame_arrays(libsumo.person.getAllSubscriptionResults(), types, c)
-                a = np.concatenate([v, p])
-                keys = [("v", k) for k in vkeys] + [("p", k) for k in pkeys]
-                cx, cy, heading = sumo_to_centre(a[:, 1], a[:, 2], a[:, 3], a[:, 4], a[:, 7])
-                if scen.log_radius > 0:
-                    seen_now = np.hypot(cx - scen.log_centre[0], cy - scen.log_centre[1]) <= scen.log_radius
-                    keys = [k for k, s in zip(keys, seen_now, strict=True) if s]
-                    a, cx, cy, heading = a[seen_now], cx[seen_now], cy[seen_now], heading[seen_now]
-                recorder.record(frame, keys, a[:, 0].astype(np.int64), cx, cy, a[:, 4], a[:, 5], a[:, 6], heading)
-                for tl, states in signals.items():
-                    states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
-        except libsumo.TraCIException as exc:
-            raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {exc}") from None
-        finally:
-            wall = time.perf_counter() - t0
-            libsumo.close()
+        with sumo_messages(folder / "sumo.log") as explain:  # SUMO's own error lines go into our one-line error
+            try:
+                libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
+            except libsumo.TraCIException as exc:
+                raise SumoError(f"{source}: SUMO could not load the scenario: {explain(exc)}") from None
+            t0 = time.perf_counter()
+            try:
+                signals = _step_and_log(libsumo, scen, recorder, record, report)
+            except libsumo.TraCIException as exc:
+                raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {explain(exc)}") from None
+            finally:
+                wall = time.perf_counter() - t0
+                libsumo.close()
         stats = read_statistics(stats_file)
     return {
         "columns": recorder.tracks().columns() if record else {},
@@ -199,8 +159,57 @@ def simulate(
         "sumo": stats,
         "demand": {"od_pairs": info.od_pairs, "skipped": info.skipped},
         "wall_s": wall,
-        "simulated_s": total_steps * scen.step_length,
+        "simulated_s": (round(scen.warmup / scen.step_length) + (max(1, round(scen.duration / FRAME_DT)) - 1)
+                        * scen.steps_per_frame) * scen.step_length,
     }
+
+
+def _step_and_log(libsumo: Any, scen: SumoScenario, recorder: Any, record: bool,
+                  report: Callable[[float], None] | None) -> dict[str, list[str]]:
+    """Step the started simulation to its end, logging every agent at each frame; returns the signal states."""
+    c = libsumo.constants
+    variables = (c.VAR_POSITION, c.VAR_ANGLE, c.VAR_TYPE)
+    n_frames = max(1, round(scen.duration / FRAME_DT))
+    spf = scen.steps_per_frame
+    warm_steps = round(scen.warmup / scen.step_length)
+    total_steps = warm_steps + (n_frames - 1) * spf
+    steps_per_second = round(1.0 / scen.step_length)
+    types = _TypeTable(libsumo)
+    signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
+    seen_v: set[str] = set()
+    seen_p: set[str] = set()
+    # Step straight to each logged frame (and to each second of the warm-up, for the
+    # progress bar): libsumo evaluates subscriptions once per step() call, not per step.
+    stops = sorted({*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)})
+    done = 0
+    for stop in stops:
+        if stop > 0:
+            libsumo.simulation.step(stop * scen.step_length)
+        if report is not None:
+            report((stop - done) * scen.step_length)
+        done = stop
+        if not record or stop < warm_steps:
+            continue
+        frame = (stop - warm_steps) // spf
+        # subscribe newcomers once; SUMO drops a subscription when its agent leaves
+        for domain, seen in ((libsumo.vehicle, seen_v), (libsumo.person, seen_p)):
+            for aid in domain.getIDList():
+                if aid not in seen:
+                    seen.add(aid)
+                    domain.subscribe(aid, variables)
+        vkeys, v = _frame_arrays(libsumo.vehicle.getAllSubscriptionResults(), types, c)
+        pkeys, p = _frame_arrays(libsumo.person.getAllSubscriptionResults(), types, c)
+        a = np.concatenate([v, p])
+        keys = [("v", k) for k in vkeys] + [("p", k) for k in pkeys]
+        cx, cy, heading = sumo_to_centre(a[:, 1], a[:, 2], a[:, 3], a[:, 4], a[:, 7])
+        if scen.log_radius > 0:
+            seen_now = np.hypot(cx - scen.log_centre[0], cy - scen.log_centre[1]) <= scen.log_radius
+            keys = [k for k, s in zip(keys, seen_now, strict=True) if s]
+            a, cx, cy, heading = a[seen_now], cx[seen_now], cy[seen_now], heading[seen_now]
+        recorder.record(frame, keys, a[:, 0].astype(np.int64), cx, cy, a[:, 4], a[:, 5], a[:, 6], heading)
+        for tl, states in signals.items():
+            states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
+    return signals
 
 
 def sumo_version() -> str:

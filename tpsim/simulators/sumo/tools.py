@@ -3,8 +3,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import subprocess
+import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from tpsim.errors import TpsimError
@@ -47,6 +50,39 @@ def run_tool(name: str, args: list[str], cwd: Path | None = None) -> str:
         errors = [ln for ln in lines if ln.startswith("Error")] or lines[-3:]
         raise TpsimError(f"{name} failed (exit {proc.returncode}): {' / '.join(errors)}")
     return proc.stdout
+
+
+@contextlib.contextmanager
+def sumo_messages(log: Path) -> Iterator[Callable[[BaseException], str]]:
+    """While the block runs, what libsumo writes to this process's stderr (its ``Error: ...`` lines,
+    several per failure) goes to ``log`` instead of the user's terminal.
+
+    Yields ``explain(exc)``: SUMO's own error lines, joined on one line, else ``str(exc)`` (libsumo's
+    exception often says only "Process Error"). The file descriptor is redirected, not
+    ``sys.stderr``: SUMO is C++ and writes to descriptor 2 directly.
+    """
+    sys.stderr.flush()
+    saved = os.dup(2)
+    fd = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o600)
+    try:
+        os.dup2(fd, 2)
+    finally:
+        os.close(fd)
+
+    def explain(exc: BaseException) -> str:
+        try:
+            text = log.read_text(encoding="utf-8", errors="replace")
+        except OSError:
+            text = ""
+        errors = [ln.removeprefix("Error:").strip() for ln in text.splitlines() if ln.startswith("Error:")]
+        return "; ".join(dict.fromkeys(e for e in errors if e)) or str(exc)
+
+    try:
+        yield explain
+    finally:
+        sys.stderr.flush()
+        os.dup2(saved, 2)
+        os.close(saved)
 
 
 def known_networks() -> list[str]:
