@@ -241,3 +241,22 @@ def test_sumos_own_error_lines_end_up_in_the_one_line_error(tmp_path: Path, capf
     err = capfd.readouterr().err
     assert err.count("\n") == 1 and err.startswith("tpsim: error: "), err
     assert "SUMO could not load the scenario: Another edge with the id" in err
+
+
+def test_calibrate_checks_its_out_before_the_fit(tmp_path: Path, data: Path, capsys: pytest.CaptureFixture,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    import tpsim.observation.calibrate
+
+    def no_fit(*args: object, **kwargs: object) -> None:
+        raise AssertionError("fitted although --out is refused")
+
+    monkeypatch.setattr(tpsim.observation.calibrate, "calibrate", no_fit)
+    src = data / "t_0_frame.txt"
+    original = src.read_bytes()
+    (tmp_path / "obs.toml").write_text("precious")
+    for out, extra, fragment in ((src, ["--overwrite"], "is the input file"),
+                                 (tmp_path / "obs.toml", [], "exists (pass --overwrite"),
+                                 (Path("/proc/tpsim-test/obs.toml"), [], "cannot write --out")):
+        assert main(["calibrate", str(data), "--out", str(out), *extra]) == 1
+        assert ".tmp" not in _one_line_error(capsys, fragment)
+    assert src.read_bytes() == original and (tmp_path / "obs.toml").read_text() == "precious"
