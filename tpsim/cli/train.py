@@ -111,7 +111,7 @@ def train(
 
 @contextlib.contextmanager
 def private_torch_cache() -> Iterator[None]:
-    """Point torch's compile cache at a scratch folder of this process, removed at the end.
+    """Point torch's compile cache at a scratch folder of this process, removed however the process ends.
 
     Building an optimizer imports ``torch._dynamo``, which creates ``$TMPDIR/torchinductor_<user>``
     (left behind for good) although tpsim compiles nothing. A ``TORCHINDUCTOR_CACHE_DIR`` the user
@@ -119,17 +119,18 @@ def private_torch_cache() -> Iterator[None]:
     """
     import os
 
-    from tpsim.simulators.lifetime import scratch_dir
+    from tpsim.simulators.lifetime import GuardedScratch
 
     if "TORCHINDUCTOR_CACHE_DIR" in os.environ:
         yield
         return
-    with scratch_dir("torch") as folder:
-        os.environ["TORCHINDUCTOR_CACHE_DIR"] = folder
-        try:
-            yield
-        finally:
-            os.environ.pop("TORCHINDUCTOR_CACHE_DIR", None)
+    scratch = GuardedScratch("torch")  # gone even after a SIGKILL
+    os.environ["TORCHINDUCTOR_CACHE_DIR"] = str(scratch.path)
+    try:
+        yield
+    finally:
+        os.environ.pop("TORCHINDUCTOR_CACHE_DIR", None)
+        scratch.cleanup()
 
 
 def register(app: typer.Typer) -> None:
