@@ -4,7 +4,6 @@ removed after close, after an uncaught exception and after a SIGKILL of the proc
 from __future__ import annotations
 
 import os
-import signal
 import subprocess
 import sys
 import tempfile
