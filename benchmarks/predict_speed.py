@@ -32,7 +32,7 @@ def cli_seconds(model: str, data: Path, out: Path, threads: int) -> float:
     """Wall time [s] of one ``tpsim predict`` process."""
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-m", "tpsim.cli.main", "predict", "--model", model, "--data", str(data),
-                    "--obs", "6", "--pred", "6", "--out", str(out), "--threads", str(threads)], check=True,
+                    "--obs", "6", "--pred", "6", "--out", str(out), "--threads", str(threads), "--overwrite"], check=True,
                    capture_output=True)
     return time.perf_counter() - t0
 

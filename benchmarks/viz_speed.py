@@ -87,7 +87,7 @@ def main() -> None:
         (tmp_path / "png").mkdir()
         naive_s = _timed(lambda: _naive_frames(run, 120, tmp_path / "png"), "naive")
         models = ["--model", "trafficpredict", "--model", "cv"]
-        cli(["evaluate", "--model", "cv", "--data", real, "--split", "test", "--out", str(tmp_path), "--no-progress"])
+        cli(["evaluate", "--model", "cv", "--data", real, "--split", "test", "--out", str(tmp_path / "warm"), "--no-progress"])
         eval_s = sum(_timed(lambda m=m: cli(["evaluate", "--model", m, "--data", real, "--split", "test",
                                              "--out", str(tmp_path / "ev"), "--no-progress"]), f"evaluate {m}")
                      for m in ("trafficpredict", "cv"))
