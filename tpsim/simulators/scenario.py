@@ -211,10 +211,11 @@ def referenced_files(obj: Any, base: Path | None = None) -> list[Path]:
 
 
 def scenario_files(name_or_path: str | os.PathLike[str], **flags: Any) -> list[Path]:
-    """The files a run of the scenario reads: its TOML file and every file its resolved config names.
+    """The files a run of the scenario reads: its TOML file and every file the resolved ``Scenario``
+    names anywhere (its backend config, observation, overlays), found by ``referenced_files``.
 
     ``flags`` are ``resolve_scenario``'s keywords (a density or an observation may change what is read).
     """
     scenario = resolve_scenario(name_or_path, **flags)
     source = Path(scenario.source)
-    return sorted({source.resolve(), *referenced_files([scenario.config, scenario.observation], source.parent)})
+    return sorted({source.resolve(), *referenced_files(scenario, source.parent)})
