@@ -103,14 +103,15 @@ def resolve(path: str | os.PathLike[str]) -> Path:
     return path if path.is_absolute() else ROOT / path
 
 
-def envelope(command: str | None = None, *, threads: int | None = None, files: Sequence[str] = ()) -> dict[str, Any]:
+def envelope(command: str | None = None, *, threads: int | Sequence[int] | None = None, files: Sequence[str] = ()) -> dict[str, Any]:
     """The envelope of a result of this run (``command`` defaults to ``command_line()``)."""
     return provenance.envelope(command or command_line(), threads=threads, files=files, root=ROOT)
 
 
 def write_result(name: str | os.PathLike[str], data: dict[str, Any], markdown: str | None = None, *,
-                 out: str | os.PathLike[str] = RESULTS, command: str | None = None, threads: int | None = None,
-                 files: Sequence[str] = (), env: dict[str, Any] | None = None, indent: int | None = 2) -> Path:
+                 out: str | os.PathLike[str] = RESULTS, command: str | None = None,
+                 threads: int | Sequence[int] | None = None, files: Sequence[str] = (),
+                 env: dict[str, Any] | None = None, indent: int | None = 2) -> Path:
     """Write ``<out>/<name>.json`` (``data`` plus ``"envelope"``) and, when ``markdown`` is given,
     ``<out>/<name>.md`` (the envelope's header line, then ``markdown``), each atomically; ``out``
     relative to the repository root. ``env`` (from ``envelope()`` at the run's start, say) replaces

@@ -2,7 +2,7 @@
 call, one CPU thread) for 5-30 agents against CV, and each env's steps/s with CV predictions
 against the bare simulator stepping the same traffic (same seeds, same actions, same run).
 
-Command: nice -n 10 .venv/bin/python -m benchmarks.env_speed   (writes results/env_speed.md and .json)
+Command: nice -n 10 python -m benchmarks.env_speed   (writes results/env_speed.md and .json)
 
 Baselines in the same run: CV for the latency, the bare env (no prediction wrapper) for the
 stepping rate; the ratio is wrapped steps/s over bare steps/s.
@@ -12,16 +12,15 @@ from __future__ import annotations
 
 import argparse
 import os
-import time
 from pathlib import Path
 
 import numpy as np
 
+from benchmarks._result import timed, write_result
 from benchmarks.model_speed import latency_ms, synthetic_scene
 
 AGENTS = (5, 10, 20, 30)
 ENVS = ("tpsim/Crossroad-v0", "tpsim/IntersectionPredict-v0")
-COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.env_speed"
 TARGET_MS = 10.0  # issue 16: TrafficPredict per env step up to 30 agents
 
 
@@ -29,16 +28,20 @@ def steps_per_second(env, seeds: range, steps: int) -> float:
     """Env steps per second over ``seeds`` (``steps`` steps each of a fixed mild acceleration,
     resets excluded)."""
     action = np.array([0.1], dtype=np.float32)
+
+    def episode() -> int:
+        for n in range(1, steps + 1):
+            _, _, term, trunc, _ = env.step(action)
+            if term or trunc:
+                return n
+        return steps
+
     total, n = 0.0, 0
     for s in seeds:
         env.reset(seed=s)
-        t0 = time.perf_counter()
-        for _ in range(steps):
-            _, _, term, trunc, _ = env.step(action)
-            n += 1
-            if term or trunc:
-                break
-        total += time.perf_counter() - t0
+        t = timed(episode)
+        total += t.best
+        n += t.value
     return n / total
 
 
@@ -47,8 +50,6 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     import tpsim  # noqa: F401
-    from tpsim.format.io import write_atomic
-    from tpsim.format.jsonio import to_json
     from tpsim.models.physics import ConstantVelocity
     from tpsim.models.registry import make_predictor
 
@@ -63,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     for n in AGENTS:
         scene = synthetic_scene(n, obs=4, seed=n)
         lat.append({"agents": n, "tp_ms": latency_ms(tp, scene, 6), "cv_ms": latency_ms(cv, scene, 6),
-                    "tp_cpu_ms": latency_ms(tp, scene, 6, clock=time.thread_time)})
+                    "tp_cpu_ms": latency_ms(tp, scene, 6, thread_cpu=True)})
         print(f"{n} agents: TP {lat[-1]['tp_ms']:.2f} ms ({lat[-1]['tp_cpu_ms']:.2f} ms CPU), CV {lat[-1]['cv_ms']:.3f} ms", flush=True)
     rates = []
     for env_id in ENVS:
@@ -75,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
         wrapped.close()
         rates.append({"env": env_id, "bare_steps_per_s": r_bare, "cv_steps_per_s": r_wrapped, "ratio": r_wrapped / r_bare})
         print(f"{env_id}: bare {r_bare:.1f} steps/s, with CV {r_wrapped:.1f} steps/s ({r_wrapped / r_bare:.2f} x)", flush=True)
-    lines = [f"<!-- produced by: {COMMAND} -->", "# Speed in the loop", "",
+    lines = ["# Speed in the loop", "",
              f"On {os.cpu_count()} shared CPU cores (other jobs were running: compare within a table, not across runs).", "",
              "## Predictor latency per env step (one batched call for all agents, one thread)", "",
              f"Median of 30 calls on a synthetic scene, obs 4 / pred 6. Target: TrafficPredict <= {TARGET_MS:g} ms per step "
@@ -88,9 +89,7 @@ def main(argv: list[str] | None = None) -> int:
               f"<= {args.steps} steps, the same seeds and actions)", "",
               "| env | bare [steps/s] | with CV [steps/s] | ratio |", "|---|---|---|---|"]
     lines += [f"| {r['env']} | {r['bare_steps_per_s']:.1f} | {r['cv_steps_per_s']:.1f} | {r['ratio']:.2f} |" for r in rates]
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "env_speed.md", ("\n".join(lines) + "\n").encode())
-    write_atomic(args.out / "env_speed.json", to_json({"command": COMMAND, "latency": lat, "env": rates}, indent=1).encode())
+    write_result("env_speed", {"latency": lat, "env": rates}, "\n".join(lines), out=args.out, threads=1, indent=1)
     print(f"wrote {args.out / 'env_speed.md'}")
     return 0
 

@@ -2,24 +2,21 @@
 neighbourhood and with the full graph, against constant velocity, and the time of one training
 epoch on the real train split (2 threads).
 
-Command: nice -n 10 .venv/bin/python -m benchmarks.model_speed   (writes results/model_speed.md and .json)
+Command: nice -n 10 python -m benchmarks.model_speed   (writes results/model_speed.md and .json)
 """
 
 from __future__ import annotations
 
 import argparse
 import math
-import statistics
-import time
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from benchmarks._result import timed, write_result
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import Scene
-from tpsim.format.io import write_atomic
-from tpsim.format.jsonio import to_json
 from tpsim.models.learned import LearnedPredictor
 from tpsim.models.physics import ConstantVelocity
 from tpsim.models.training import TrainConfig, batch_loss, split_train_val, windows_of
@@ -41,18 +38,12 @@ def synthetic_scene(n: int = 50, obs: int = 4, seed: int = 0) -> Scene:
                  heading=np.tile(ang[:, None], (1, obs)))
 
 
-def latency_ms(predictor, scene: Scene, pred: int, repeats: int = 30, clock=time.perf_counter) -> float:
-    """Median time [ms] of ``predictor.predict`` on ``scene`` (after 3 warm-up calls) by ``clock``:
-    wall time, or ``time.thread_time`` for the CPU time of this thread alone (less sensitive to
-    other jobs on a shared machine)."""
-    for _ in range(3):
-        predictor.predict(scene, pred)
-    times = []
-    for _ in range(repeats):
-        t0 = clock()
-        predictor.predict(scene, pred)
-        times.append(clock() - t0)
-    return 1000 * statistics.median(times)
+def latency_ms(predictor, scene: Scene, pred: int, repeats: int = 30, thread_cpu: bool = False) -> float:
+    """Median time [ms] of ``predictor.predict`` on ``scene`` (after 3 warm-up calls): wall time,
+    or with ``thread_cpu`` the CPU time of this thread alone (less sensitive to other jobs on a
+    shared machine)."""
+    t = timed(predictor.predict, scene, pred, repeats=repeats, warmup=3)
+    return 1000 * (t.median_thread_cpu if thread_cpu else t.median)
 
 
 def epoch_seconds(data: Path, kind: str = "trafficpredict", batches: int = 60, threads: int = 2) -> dict:
@@ -68,14 +59,16 @@ def epoch_seconds(data: Path, kind: str = "trafficpredict", batches: int = 60, t
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
     rng = np.random.default_rng(0)
     order = rng.permutation(len(wins))
-    t0 = time.perf_counter()
-    for b in range(batches):
-        idx = order[b * 8:(b + 1) * 8]
-        loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg, rng.uniform(0, 6.28, len(idx)))
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-    per = (time.perf_counter() - t0) / batches
+
+    def train_batches() -> None:
+        for b in range(batches):
+            idx = order[b * 8:(b + 1) * 8]
+            loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg, rng.uniform(0, 6.28, len(idx)))
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+
+    per = timed(train_batches).best / batches
     return {"batches": total, "windows": len(wins), "seconds_per_batch": per, "seconds": per * total,
             "measured_batches": batches, "threads": threads}
 
@@ -103,8 +96,7 @@ def main() -> None:
     md = "\n".join([
         "# TrafficPredict speed",
         "",
-        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.model_speed{'' if args.threads == '1,2' else ' --threads ' + args.threads}` "
-        "(the machine may be shared with other jobs: compare within this file)",
+        "The machine may be shared with other jobs: compare within this file.",
         "",
         f"Single scene of {scene.n_agents} agents (mixed classes, 100 m x 100 m), obs 4 / pred 6, one CPU thread, median of 30 calls:",
         "",
@@ -124,9 +116,7 @@ def main() -> None:
         "target 120 s). The machine may be shared with other jobs, so these are upper bounds.",
         "",
     ])
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "model_speed.json", to_json(result).encode())
-    write_atomic(args.out / "model_speed.md", md.encode())
+    write_result("model_speed", result, md, out=args.out, threads=[1, *map(int, args.threads.split(","))])
     print(md)
 
 

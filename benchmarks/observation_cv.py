@@ -1,6 +1,6 @@
 """CV one-step error per class: real train split vs simulated runs without and with observation.
 
-Run: ``.venv/bin/python -m benchmarks.observation_cv`` (writes results/observation_cv.md/.json).
+Run: ``python -m benchmarks.observation_cv`` (writes results/observation_cv.md/.json).
 
 The constant-velocity one-step error (predict t+1 from t-1 and t: |x_{t+1} - 2 x_t + x_{t-1}|)
 over every run of three consecutive frames of one track, per class (vehicle = types 1-2,
@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks._result import write_result
 from tpsim.datasets.splits import apollo_dir, load_split
-from tpsim.format.jsonio import to_json
 from tpsim.format.tracks import Tracks
 from tpsim.observation.features import MOVING, second_differences, smooth
 from tpsim.simulators.scenario import generate_scenario
@@ -27,7 +27,6 @@ RUNS = (("crossroad", 300.0), ("hw-intersection", 180.0))
 OBSERVATIONS = ("none", "apollo")
 CLASSES = ("vehicle", "pedestrian", "bicycle")
 TOLERANCE = 0.25
-RESULTS = Path(__file__).resolve().parents[1] / "results"
 
 
 def cv_errors(files: list[Tracks]) -> dict[str, dict[str, np.ndarray]]:
@@ -59,7 +58,6 @@ def main() -> dict:
     data = {name: {c: {k: _q(v) for k, v in per.items()} for c, per in s.items()} for name, s in sets.items()}
     real = data["real train"]
     md = [
-        "<!-- produced by: .venv/bin/python -m benchmarks.observation_cv -->",
         "# CV one-step error: real vs simulated, without and with the `apollo` observation model",
         "",
         "Median / p90 [m] of |x(t+1) - 2 x(t) + x(t-1)| per class (n = samples); density 1, seed 1;",
@@ -82,9 +80,7 @@ def main() -> dict:
                 cells += [f"{q['median']:.3f} / {q['p90']:.3f} ({q['n']})", f"{ratio:.2f}{flag}"]
             md.append(f"| {name} | " + " | ".join(cells) + " |")
         md.append("")
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "observation_cv.json").write_text(to_json(data))
-    (RESULTS / "observation_cv.md").write_text("\n".join(md))
+    write_result("observation_cv", data, "\n".join(md), threads=1)
     print("\n".join(md))
     return data
 

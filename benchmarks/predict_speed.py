@@ -3,7 +3,7 @@ TrafficPredict against constant velocity in the same run, end to end (a fresh pr
 reading, checkpoint loading, writing) and the forecasting alone (in process), for each number of
 torch threads asked for.
 
-Command: nice -n 10 .venv/bin/python -m benchmarks.predict_speed --threads 1,2 --repeats 1
+Command: nice -n 10 python -m benchmarks.predict_speed --threads 1,2 --repeats 1
 (writes results/predict_speed.md and .json)
 """
 
@@ -14,14 +14,13 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import torch
 
+from benchmarks._result import timed, write_result
 from tpsim.datasets.splits import apollo_dir
-from tpsim.format.io import read_tracks, write_atomic
-from tpsim.format.jsonio import write_json
+from tpsim.format.io import read_tracks
 from tpsim.models.forecast import forecast_tracks
 from tpsim.models.registry import make_predictor
 
@@ -30,20 +29,17 @@ MODELS = ("cv", "trafficpredict")
 
 def cli_seconds(model: str, data: Path, out: Path, threads: int) -> float:
     """Wall time [s] of one ``tpsim predict`` process."""
-    t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "tpsim.cli.main", "predict", "--model", model, "--data", str(data),
-                    "--obs", "6", "--pred", "6", "--out", str(out), "--threads", str(threads)], check=True,
-                   capture_output=True)
-    return time.perf_counter() - t0
+    return timed(subprocess.run, [sys.executable, "-m", "tpsim.cli.main", "predict", "--model", model, "--data",
+                                  str(data), "--obs", "6", "--pred", "6", "--out", str(out), "--threads", str(threads)],
+                 check=True, capture_output=True).best
 
 
 def forecast_seconds(model: str, data: Path) -> tuple[float, int]:
     """(wall time [s] of ``forecast_tracks`` on the read file, rows written)."""
     tracks = read_tracks(data)
     predictor = make_predictor(model, 6, 6)
-    t0 = time.perf_counter()
-    res = forecast_tracks(predictor, tracks, 6, 6)
-    return time.perf_counter() - t0, len(res)
+    t = timed(forecast_tracks, predictor, tracks, 6, 6)
+    return t.best, len(t.value)
 
 
 def main() -> None:
@@ -70,8 +66,7 @@ def main() -> None:
     md = "\n".join([
         "# `tpsim predict` on the challenge test file",
         "",
-        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.predict_speed --threads {args.threads} --repeats {args.repeats}`"
-        " (on a 2-core machine shared with other jobs: the figures are upper bounds)",
+        "On a 2-core machine shared with other jobs: the figures are upper bounds.",
         "",
         f"`{data.name}`, obs 6 / pred 6, median of {args.repeats} runs; the ratio is TP / CV at the same thread count.",
         "",
@@ -85,9 +80,7 @@ def main() -> None:
         " (`--threads`): on a machine shared with other jobs, torch's extra threads wait on each other.",
         "",
     ])
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_json(args.out / "predict_speed.json", res)
-    write_atomic(args.out / "predict_speed.md", md.encode())
+    write_result("predict_speed", res, md, out=args.out, threads=[int(t) for t in args.threads.split(",")])
     print(md)
 
 

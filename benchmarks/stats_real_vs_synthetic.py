@@ -1,6 +1,6 @@
 """``tpsim stats`` of the real ApolloScape training data beside the SUMO scenarios at density 1.
 
-Run: ``.venv/bin/python -m benchmarks.stats_real_vs_synthetic`` (writes
+Run: ``python -m benchmarks.stats_real_vs_synthetic`` (writes
 results/stats_real_vs_synthetic.md/.json). The synthetic columns are 600 s of each SUMO
 scenario, seed 0, density 1; the crossroad is the one tuned to the real data.
 """
@@ -10,15 +10,14 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+from benchmarks._result import write_result
 from tpsim.datasets.splits import apollo_dir
 from tpsim.datasets.stats import MOVING_SPEED, compute_stats, stats_markdown
 from tpsim.format.io import read_folder
-from tpsim.format.jsonio import to_json
 from tpsim.simulators.scenario import generate_scenario
 
 SCENARIOS = ("crossroad", "tjunction", "roundabout", "arterial")
 DURATION = 600.0  # [s]
-RESULTS = Path(__file__).resolve().parents[1] / "results"
 
 
 def main() -> dict:
@@ -28,7 +27,6 @@ def main() -> dict:
             out = generate_scenario(name, duration=DURATION, seed=0, out=Path(tmp) / name, progress=False)
             named[f"sumo {name}"] = compute_stats(read_folder(out))
     md = (
-        "<!-- produced by: .venv/bin/python -m benchmarks.stats_real_vs_synthetic -->\n"
         "# Real vs synthetic traffic (`tpsim stats`)\n\n"
         f"SUMO scenarios: {DURATION:g} s logged, seed 0, density 1. Speeds are over steps between "
         f"consecutive frames of one agent, moving only (>= {MOVING_SPEED} m/s). Track durations and "
@@ -37,9 +35,7 @@ def main() -> dict:
         "agents within 60 m of its centre (`log_radius`).\n\n" + stats_markdown(named)
     )
     data = {k: v.to_dict() for k, v in named.items()}
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "stats_real_vs_synthetic.json").write_text(to_json(data))
-    (RESULTS / "stats_real_vs_synthetic.md").write_text(md)
+    write_result("stats_real_vs_synthetic", data, md, threads=1)
     print(md)
     return data
 

@@ -1,6 +1,6 @@
 """Overhead of ``tpsim generate`` over bare SUMO stepping, and simulation speed.
 
-Run: ``.venv/bin/python -m benchmarks.sumo_overhead`` (writes results/sumo_overhead.md/.json).
+Run: ``python -m benchmarks.sumo_overhead`` (writes results/sumo_overhead.md/.json).
 
 In one run and on the same scenario (``crossroad``, 600 s logged after a 120 s warm-up):
 - bare: a worker process builds the demand, starts libsumo and only steps it;
@@ -18,10 +18,9 @@ loops alone (inside the worker) are compared. Then simulated seconds per wall se
 from __future__ import annotations
 
 import tempfile
-import time
 from pathlib import Path
 
-from tpsim.format.jsonio import to_json
+from benchmarks._result import timed, write_result
 from tpsim.format.tracks import Tracks
 from tpsim.observation import observation_from_spec, observe
 from tpsim.simulators.process import run_in_process
@@ -31,13 +30,11 @@ from tpsim.simulators.sumo.runner import simulate, simulated_seconds
 SCENARIO = "crossroad"
 DURATION = 600.0  # [s]
 REPEATS = 3
-RESULTS = Path(__file__).resolve().parents[1] / "results"
 
 
 def _timed(fn, *args, **kwargs) -> tuple[float, object]:
-    t0 = time.perf_counter()
-    out = fn(*args, **kwargs)
-    return time.perf_counter() - t0, out
+    t = timed(fn, *args, **kwargs)
+    return t.best, t.value
 
 
 def main() -> dict:
@@ -86,7 +83,6 @@ def main() -> dict:
         "sim_speed": speed,
     }
     md = [
-        "<!-- produced by: .venv/bin/python -m benchmarks.sumo_overhead -->",
         "# SUMO overhead of `tpsim generate`",
         "",
         f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, "
@@ -110,9 +106,7 @@ def main() -> dict:
         *(f"| {d} | {v['wall_s']} | {v['sim_s_per_wall_s']} |" for d, v in speed.items()),
         "",
     ]
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "sumo_overhead.json").write_text(to_json(data))
-    (RESULTS / "sumo_overhead.md").write_text("\n".join(md))
+    write_result("sumo_overhead", data, "\n".join(md), threads=1)
     print("\n".join(md))
     return data
 

@@ -1,6 +1,6 @@
 """Speed of clips and failure mining, each against a baseline measured in the same run.
 
-Command: .venv/bin/python -m benchmarks.viz_speed   (writes results/viz_speed.md and .json)
+Command: python -m benchmarks.viz_speed   (writes results/viz_speed.md and .json)
 
 1. ``tpsim render`` of 120 frames (60 s) of the SUMO crossroad at density 1 to GIF, against the
    naive way of drawing the same frames: a fresh figure per frame (map, boxes, predictions
@@ -17,13 +17,11 @@ from __future__ import annotations
 
 import os
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 
-from tpsim.format.io import write_atomic
-from tpsim.format.jsonio import to_json
+from benchmarks._result import timed, write_result
 
 RENDER_TARGET_S = 30.0
 MINE_TARGET_S = 20.0
@@ -34,10 +32,9 @@ CPU: dict[str, float] = {}  # job -> CPU seconds of this process (the wall time'
 
 def _timed(fn, name: str = "") -> float:  # noqa: ANN001
     """Wall seconds of ``fn()``; its CPU seconds go to ``CPU[name]``."""
-    t0, c0 = time.perf_counter(), time.process_time()
-    fn()
-    CPU[name] = time.process_time() - c0
-    return time.perf_counter() - t0
+    t = timed(fn)
+    CPU[name] = t.best_cpu
+    return t.best
 
 
 def _naive_frames(run: Path, frames: int, out: Path) -> None:
@@ -110,8 +107,8 @@ def main() -> None:
     c = CPU
     md = f"""# Clip and failure-mining speed
 
-Command: `.venv/bin/python -m benchmarks.viz_speed` (one CPU, torch 1 thread; load average
-{load:.2f} at the start on a shared 2-core machine, so seconds are upper bounds).
+One CPU, torch 1 thread; load average {load:.2f} at the start on a shared 2-core machine, so
+seconds are upper bounds.
 
 Wall seconds, with this process's CPU seconds in brackets (on a busy machine the wall time
 includes waiting for the CPU; the CPU time is what one free core would need).
@@ -125,10 +122,7 @@ includes waiting for the CPU; the CPU time is what one free core would need).
 Both commands run in-process (imports and model loading after the first call are warm). The
 SUMO run itself (`tpsim generate --scenario crossroad --duration 60 --seed 1`) took {gen_s:.1f} s.
 """
-    out = Path("results")
-    out.mkdir(exist_ok=True)
-    write_atomic(out / "viz_speed.json", to_json(result).encode())
-    write_atomic(out / "viz_speed.md", md.encode())
+    write_result("viz_speed", result, md, threads=1)
     print(md)
 
 

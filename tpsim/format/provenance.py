@@ -70,7 +70,9 @@ def versions() -> dict[str, str]:
     return out
 
 
-def _threads(threads: int | None) -> int | str:
+def _threads(threads: int | Sequence[int] | None) -> int | list[int] | str:
+    if isinstance(threads, Sequence):
+        return [int(t) for t in threads]
     if threads is not None:
         return int(threads)
     if "torch" in sys.modules:  # only ask a torch the run has loaded (importing it costs seconds)
@@ -78,11 +80,12 @@ def _threads(threads: int | None) -> int | str:
     return NOT_RECORDED
 
 
-def envelope(command: str, *, threads: int | None = None, files: Sequence[str] = (),
+def envelope(command: str, *, threads: int | Sequence[int] | None = None, files: Sequence[str] = (),
              root: str | os.PathLike[str] | None = None) -> dict[str, Any]:
     """The envelope of a result written now by ``command`` from the checkout at ``root`` (default:
-    the working folder). ``threads``: what the run used (default: torch's, when torch is loaded);
-    ``files``: globs of the other files this result stands for (figures, pages, tables)."""
+    the working folder). ``threads``: what the run used, a count or the counts it compared
+    (default: torch's, when torch is loaded); ``files``: globs of the other files this result
+    stands for (figures, pages, tables)."""
     root = Path(root) if root is not None else Path.cwd()
     commit = _git(root, "rev-parse", "HEAD")
     status = _git(root, "status", "--porcelain", "--untracked-files=no", "--", ".", ":(exclude)results")
