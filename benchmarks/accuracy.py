@@ -19,17 +19,14 @@ from __future__ import annotations
 
 import argparse
 import fcntl
-import json
 import statistics
-import time
 from pathlib import Path
 
 import torch
 
+from benchmarks._result import envelope, read_result, resolve, timed, write_result
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
-from tpsim.format.io import write_atomic
-from tpsim.format.jsonio import to_json
 from tpsim.metrics.evaluation import evaluate_windows
 from tpsim.models.checkpoint import load_model, save_checkpoint
 from tpsim.models.learned import LearnedPredictor
@@ -195,15 +192,17 @@ def main() -> None:
                           f"{args.teacher_start} -> 0, seed {MAIN_SEED} (other seeds: the table of seeds); best epoch by "
                           f"validation ADE."),
     }
+    args.out, args.runs = resolve(args.out), resolve(args.runs)
     json_path, md_path = args.out / "apolloscape.json", args.out / "apolloscape.md"
     args.out.mkdir(parents=True, exist_ok=True)
     args.runs.mkdir(parents=True, exist_ok=True)
+    env = envelope(threads=args.threads)  # the file's envelope names the run that wrote it last; each setting keeps its own
 
     def flush() -> None:
         # settings may run in separate processes: merge ours into what the file holds, under a lock
         with open(args.runs / "apolloscape.lock", "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
-            merged = json.loads(json_path.read_text()) if json_path.exists() else {}
+            merged = read_result(json_path)
             settings = merged.get("settings", {})
             for key, ours in doc["settings"].items():
                 base = settings.get(key, {})
@@ -211,14 +210,12 @@ def main() -> None:
                 for kind, rows in ours.get("seeds", {}).items():
                     settings[key]["seeds"][kind] = {**base.get("seeds", {}).get(kind, {}), **rows}
             full = {**doc, "settings": {k: settings[k] for k in sorted(settings)}}
-            speed_path = args.out / "model_speed.json"
-            speed = json.loads(speed_path.read_text()) if speed_path.exists() else None
+            speed = read_result(args.out / "model_speed.json") or None
             full["closing"] = closing(full, speed)
-            write_atomic(json_path, to_json(full).encode())
-            write_atomic(md_path, markdown(full).encode())
+            write_result("apolloscape", full, markdown(full), out=args.out, env=env)
 
     if args.report_only:
-        doc = json.loads(json_path.read_text())
+        doc = read_result(json_path)
         flush()
         print(md_path.read_text())
         return
@@ -226,7 +223,7 @@ def main() -> None:
         obs, pred = (int(v) for v in setting.split("/"))
         windows = [w for t in test_tracks for w in cut_windows(t, obs, pred)]
         res = doc["settings"][setting] = {"obs": obs, "pred": pred, "windows": len(windows), "models": {}, "training": {},
-                                          "seeds": {}}
+                                          "seeds": {}, "envelope": env}
         for name in PHYSICS:
             rep = evaluate_windows(make_predictor(name, obs, pred), windows)
             res["models"][name] = rep.to_dict()
@@ -237,9 +234,9 @@ def main() -> None:
                 cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=args.epochs, seed=seed,
                                   max_batches=args.batches_per_epoch, teacher_start=args.teacher_start)
                 run = args.runs / (f"{kind}_o{obs}p{pred}" + ("" if seed == MAIN_SEED else f"_s{seed}"))
-                t0 = time.monotonic()
-                summary = train(cfg, train_tracks, run, progress=False, data={"source": "apolloscape prediction_train, split train"})
-                seconds = time.monotonic() - t0
+                t = timed(train, cfg, train_tracks, run, progress=False,
+                          data={"source": "apolloscape prediction_train, split train"})
+                summary, seconds = t.value, t.best
                 model, header = load_model(run / "best.safetensors")
                 rep = evaluate_windows(LearnedPredictor(model, header, name=kind), windows)
                 res["seeds"].setdefault(kind, {})[str(seed)] = _seed_row(rep.to_dict())

@@ -4,8 +4,8 @@ CV with 0.5 m / 1 m position noise and no prediction, on the same seeds.
 Commands (each cell lands in results/closed_loop/cells/ as soon as it is done, so a run can be
 split; ``--report`` assembles results/closed_loop.md, .json and the figure from the cells):
 
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop --env tpsim/Crossroad-v0 --density 1 --episodes 100
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop --report
+    nice -n 10 python -m benchmarks.closed_loop --env tpsim/Crossroad-v0 --density 1 --episodes 100
+    nice -n 10 python -m benchmarks.closed_loop --report
 
 Baseline in the same run: ``none`` (agents assumed static). Differences to it are paired over
 the same seeds: a percentile bootstrap (2000 resamples, seeded) of the mean per-episode
@@ -23,14 +23,13 @@ from typing import Any
 
 import numpy as np
 
+from benchmarks._result import RESULTS, resolve, write_result
 from tpsim.errors import TpsimError
-from tpsim.format.jsonio import to_json
 from tpsim.metrics.intervals import bootstrap_ratio, intervals_overlap
 from tpsim.planning.summary import BOOTSTRAP_SEED
 
 LADDER = ("oracle", "trafficpredict", "kalman", "cv", "cv+noise0.5", "cv+noise1", "none")
-CELLS = Path("results/closed_loop/cells")
-COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.closed_loop"
+CELLS = RESULTS / "closed_loop" / "cells"
 
 
 def _cell_path(root: Path, env: str, density: float, predictor: str) -> Path:
@@ -39,7 +38,6 @@ def _cell_path(root: Path, env: str, density: float, predictor: str) -> Path:
 
 def run_cells(env: str, density: float, episodes: int, predictors: tuple[str, ...], root: Path) -> None:
     """Evaluate every predictor on seeds ``0 .. episodes-1`` and write one cell file each."""
-    from tpsim.format.io import write_atomic
     from tpsim.planning.closed_loop import episode_dicts, evaluate
 
     root.mkdir(parents=True, exist_ok=True)
@@ -53,7 +51,8 @@ def run_cells(env: str, density: float, episodes: int, predictors: tuple[str, ..
         for e, lg in zip(eps, logs, strict=True):
             e["min_ttc"] = float(min(min(lg.ttc, default=10.0), 10.0))
         cell = {**summary, "episodes_detail": eps, "cpu_count": os.cpu_count()}
-        write_atomic(_cell_path(root, env, density, p), to_json(cell, indent=1).encode())
+        path = _cell_path(root, env, density, p)
+        write_result(path.stem, cell, out=path.parent, indent=1, threads=1)
         print(f"{env} d{density:g} {p}: at fault {summary['at_fault_collision_rate']:.3f} "
               f"any {summary['collision_rate']:.3f} completion {summary['route_completion']:.2f} "
               f"ADE {summary['loop_ade']:.2f} ({summary['wall_s']:.0f} s)", flush=True)
@@ -136,9 +135,8 @@ def paired_table(cells: dict[str, dict], ref: str, rng: np.random.Generator) -> 
 
 
 def report(root: Path, out: Path) -> None:
-    """results/closed_loop.md, .json and closed_loop_ladder.png from the cell files under ``root``."""
-    from tpsim.format.io import write_atomic
-
+    """results/closed_loop.md, .json and closed_loop_ladder.png from the cell files under ``root``
+    (each cell keeps its own envelope, the command and commit that ran it)."""
     groups: dict[tuple[str, float], dict[str, dict]] = {}
     for f in sorted(root.glob("*.json")):
         c = json.loads(f.read_text())
@@ -157,8 +155,7 @@ def report(root: Path, out: Path) -> None:
     fig_path = out / "closed_loop_ladder.png"
     figure(groups, fig_path)
     rng = np.random.default_rng(0)
-    lines = [f"<!-- produced by: {COMMAND} --env ENV --density D --episodes N (per cell), then {COMMAND} --report -->",
-             "# Closed loop: the prediction-quality ladder", "",
+    lines = ["# Closed loop: the prediction-quality ladder", "",
              "The predictive speed planner (`tpsim.planning.predictive`: constant-acceleration candidates, then gap "
              "acceptance by creeping with a braking contingency) fed by each predictor, on the same seeds (0 .. N-1) "
              "of each env and density. Collisions are attributed after nuPlan's at-fault rules (`tpsim.planning.fault`). "
@@ -167,7 +164,7 @@ def report(root: Path, out: Path) -> None:
              "those agents then did (every predicted point whose agent was still there). Latency is wall time on "
              f"{os.cpu_count()} shared CPU cores and varies between runs; everything else is determined by the seeds.", "",
              f"![ladder]({fig_path.name})", ""]
-    payload: dict[str, Any] = {"command": COMMAND, "cells": []}
+    payload: dict[str, Any] = {"cells": []}
     for (env, dens), cells in sorted(groups.items()):
         n = {c["episodes"] for c in cells.values()}
         lines += [f"## {env}, density {dens:g} ({', '.join(map(str, sorted(n)))} episodes per predictor)", "",
@@ -188,9 +185,7 @@ def report(root: Path, out: Path) -> None:
             lines += ["", f"Wilson intervals of the at-fault rate, oracle {o[0]:.3f}-{o[1]:.3f} vs none {b[0]:.3f}-{b[1]:.3f}: "
                       + ("overlap." if intervals_overlap(tuple(o), tuple(b)) else "do not overlap.")]
         lines.append("")
-    out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
-    write_atomic(out / "closed_loop.json", to_json(payload, indent=1).encode())
+    write_result("closed_loop", payload, "\n".join(lines), out=out, indent=1, threads=1, files=[fig_path.name])
     print(f"wrote {out / 'closed_loop.md'}, {out / 'closed_loop.json'} and {fig_path}")
 
 
@@ -208,8 +203,8 @@ def main(argv: list[str] | None = None) -> int:
 
     torch.set_num_threads(1)  # TP in the loop on one thread (extra threads only spin on a shared machine)
     if not args.report:
-        run_cells(args.env, args.density, args.episodes, tuple(args.predictor or LADDER), args.cells)
-    report(args.cells, args.out)
+        run_cells(args.env, args.density, args.episodes, tuple(args.predictor or LADDER), resolve(args.cells))
+    report(resolve(args.cells), resolve(args.out))
     return 0
 
 

@@ -1,6 +1,6 @@
 """The traffic regime of the sweep scenarios over density: where does traffic still flow?
 
-Run: ``nice -n 10 .venv/bin/python -m benchmarks.density_regime`` (writes
+Run: ``nice -n 10 python -m benchmarks.density_regime`` (writes
 results/density_regime.md/.json; cells are cached under results/_scratch/density_regime).
 For each scenario, density and seed it simulates one sweep cell (``tpsim.sweep.cells``, the
 sweep's own generator and cache) and reports ``tpsim.datasets.regime.traffic_regime``: the
@@ -12,18 +12,16 @@ chosen from this table.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
-from pathlib import Path
 from typing import Any
 
+from benchmarks._result import RESULTS, write_result
 from tpsim.datasets.regime import JAMMED_SHARE, PAIRS, traffic_regime
 from tpsim.sweep.cells import Cell, ensure_cell
 from tpsim.sweep.evaluation import read_cell
 
-RESULTS = Path(__file__).resolve().parents[1] / "results"
 CACHE = RESULTS / "_scratch" / "density_regime" / "cells"
 DENSITIES = {
     "crossroad": (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0),
@@ -50,7 +48,6 @@ def _f(v: float | None, digits: int = 2) -> str:
 def markdown(rows: list[dict[str, Any]]) -> str:
     """The regime table: one line per (scenario, density), mean over seeds."""
     lines = [
-        "<!-- produced by: nice -n 10 .venv/bin/python -m benchmarks.density_regime -->",
         "# Traffic regime over density",
         "",
         f"Each line: mean over seeds {', '.join(map(str, SEEDS))} of cells of {DURATION:g} s simulated "
@@ -84,9 +81,7 @@ def main(workers: int = 2) -> list[dict[str, Any]]:
              for sc, dens in DENSITIES.items() for d in dens for s in SEEDS]
     with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
         rows = list(pool.map(measure, cells))
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "density_regime.json").write_text(json.dumps(rows, indent=1, sort_keys=True) + "\n", encoding="utf-8")
-    (RESULTS / "density_regime.md").write_text(markdown(rows), encoding="utf-8")
+    write_result("density_regime", {"rows": rows}, markdown(rows), indent=1, threads=1)
     return rows
 
 

@@ -10,7 +10,7 @@ cells), files written into ``--out`` after the command itself had died, and whet
 was printed. ``--baseline REV`` runs the same schedule on the code of git revision ``REV``
 (extracted with ``git archive``, the working tree is not touched) in the same session.
 
-Command: .venv/bin/python -m benchmarks.faults --runs 12 --seed 0 --baseline 2d64544
+Command: python -m benchmarks.faults --runs 12 --seed 0 --baseline 2d64544
          (writes results/faults.md and results/faults.json)
 """
 
@@ -30,10 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from tpsim.format.jsonio import to_json
+from benchmarks._result import ROOT, write_result
 
-ROOT = Path(__file__).resolve().parents[1]
-RESULTS = ROOT / "results"
 SIGNALS = {"SIGINT (group)": (signal.SIGINT, True, 130), "SIGTERM": (signal.SIGTERM, False, 143),
            "SIGKILL": (signal.SIGKILL, False, -signal.SIGKILL)}
 
@@ -161,8 +159,6 @@ def main() -> None:
                       f"{r['processes_left']} processes, {r['scratch_left']} scratch, {r['output_leftovers']} leftovers",
                       flush=True)
     md = ["# Fault injection: killed and interrupted runs", "",
-          f"<!-- command: python -m benchmarks.faults --runs {args.runs} --seed {args.seed} --max-delay {args.max_delay:g}"
-          f"{f' --baseline {args.baseline}' if args.baseline else ''} -->", "",
           f"{args.runs} runs per code version, alternating `tpsim generate` (SUMO crossroad, 1200 s) and `tpsim sweep` "
           f"(cv, crossroad, 2 densities x 2 seeds of 600 s, 2 workers); each gets one signal at a random delay in "
           f"[0.3, {args.max_delay:g}] s (same schedule for every version). Counted 15 s after the command ended.", ""]
@@ -175,9 +171,7 @@ def main() -> None:
            "after the command had exited. A signal that lands while the interpreter is still importing, before "
            "tpsim's `main()` has installed its SIGTERM handler, ends the command with the default action (-15): it "
            "has no worker and no output yet.", ""]
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "faults.md").write_text("\n".join(md))
-    (RESULTS / "faults.json").write_text(to_json({"schedule": schedule, "results": results}, indent=1))
+    write_result("faults", {"schedule": schedule, "results": results}, "\n".join(md), indent=1)
     print("\n".join(md))
 
 

@@ -2,7 +2,7 @@
 hw-intersection at density 1, with and without the observation model, and the issue's targets.
 
 Command (writes results/realism.md, results/realism.json and results/realism/<feature>.png):
-    nice -n 10 .venv/bin/python -m benchmarks.realism --observations none,apollo
+    nice -n 10 python -m benchmarks.realism --observations none,apollo
 
 Every scenario variant is simulated once by ``tpsim generate --scenario S --duration D --seed 1 --density 1``
 (300 s of crossroad, 180 s of hw-intersection) into a temporary folder; each observation spec is
@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from benchmarks._result import RESULTS, resolve, write_result
 from tpsim.cli.main import main as tpsim_main
 from tpsim.config import load_toml, to_toml
 from tpsim.datasets.realism import (
@@ -39,15 +40,13 @@ from tpsim.datasets.realism import (
 )
 from tpsim.datasets.realism_plots import write_figures
 from tpsim.datasets.splits import apollo_dir, load_split
-from tpsim.format.io import read_folder, write_atomic
-from tpsim.format.jsonio import write_json
+from tpsim.format.io import read_folder
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_tracks
 from tpsim.models.registry import make_predictor
 from tpsim.observation import observation_from_spec, observe
 from tpsim.simulators.scenario import find_scenario
 
-RESULTS = Path(__file__).resolve().parents[1] / "results"
 SEED = 1
 OBS_DRAWS = 4  # independent observation draws pooled per cell (see _observed)
 SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
@@ -215,6 +214,7 @@ def _targets(r: Realism, wsade: dict[str, float], real_test: float, cells: list[
 
 def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
     """Generate every cell, describe it, check the targets; write realism.md/.json and the figures."""
+    out_dir = resolve(out_dir)
     data_dir = apollo_dir() / "prediction_train"
     samples: dict[str, Samples] = {REAL: feature_samples(load_split(data_dir, "train"))}
     real_all = "real, all 53 files"
@@ -238,8 +238,6 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
     labels = [c.label for c in cells if c.variant in MAIN]
     figs = write_figures({k: samples[k] for k in (REAL, *labels)}, fig_dir)
     md = (
-        "<!-- produced by: nice -n 10 .venv/bin/python -m benchmarks.realism --observations "
-        f"{','.join(observations)} -->\n"
         "# Realism: real ApolloScape vs SUMO and highway-env (`tpsim.datasets.realism`)\n\n"
         f"Reference `{REAL}`: the 43 files of the fixed train split of prediction_train. Synthetic cells: "
         f"`tpsim generate --scenario S --duration D --seed {SEED} --density 1` seen through "
@@ -268,9 +266,7 @@ def run(observations: list[str], out_dir: Path) -> dict[str, Any]:
     data = {"realism": r.to_dict(), "cv_wsade": wsade, "cv_wsade_real_test": real_test, "targets": checks,
             "observations": observations, "seed": SEED, "obs_draws": OBS_DRAWS, "durations": SCENARIOS,
             "opt_ins": OPT_INS, "variants": VARIANTS}
-    out_dir.mkdir(parents=True, exist_ok=True)
-    write_json(out_dir / "realism.json", data)
-    write_atomic(out_dir / "realism.md", md.encode())
+    write_result("realism", data, md, out=out_dir, threads=1, files=[f"realism/{p.name}" for p in figs])
     print(md)
     return data
 

@@ -28,15 +28,14 @@ import json
 import statistics
 import subprocess
 import sys
-import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import torch
 
+from benchmarks._result import envelope, read_result, resolve, timed, write_result
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
-from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import write_json
 from tpsim.metrics.evaluation import evaluate_windows
 from tpsim.models.augment import observed_windows
@@ -132,10 +131,8 @@ def train_one(label: str, spec: tuple, seed: int, obs: int, pred: int, budget: B
     seconds_of = budget.long_duration if which == "mix10" else budget.duration
     groups = [sources["real"], *(sources[(s, seconds_of)] for s in SCENARIOS)] if mix else sources["real"]
     names = ["real train split", *(f"{s} seed {TRAIN_SEED}, {seconds_of:.0f} s" for s in SCENARIOS)] if mix else ["real train split"]
-    t0 = time.monotonic()
-    train(cfg, groups, run, progress=False, log=lambda m: print(f"  {label}: {m}", flush=True),
-          sources=[{"path": n, "split": "train"} for n in names])
-    seconds = time.monotonic() - t0
+    seconds = timed(train, cfg, groups, run, progress=False, log=lambda m: print(f"  {label}: {m}", flush=True),
+                    sources=[{"path": n, "split": "train"} for n in names]).best
     summary = json.loads(log.read_text())
     write_json(log, {**summary, "seconds": seconds})
     return run / "best.safetensors", seconds
@@ -267,9 +264,11 @@ def main() -> None:
                     help="after training, ship the seed of LABEL (e.g. 'TP mix') with the lowest validation ADE as "
                          "tpsim/pretrained/trafficpredict_o<obs>p<pred>.safetensors (float16) and score it again")
     args = ap.parse_args()
+    args.out, args.runs = resolve(args.out), resolve(args.runs)
+    env = envelope(threads=args.threads)
     if args.report_only:
-        doc = json.loads((args.out / "transfer.json").read_text())
-        write_atomic(args.out / "transfer.md", markdown(doc).encode())
+        doc = read_result(args.out / "transfer.json")
+        write_result("transfer", doc, markdown(doc), out=args.out, env=env)
         print((args.out / "transfer.md").read_text())
         return
     torch.set_num_threads(args.threads)
@@ -284,7 +283,7 @@ def main() -> None:
     gen_test = {s: generate(s, TEST_SEED, budget.duration, args.runs / "gen" / f"{s}_s{TEST_SEED}") for s in SCENARIOS}
     real_test = load_split(real, "test")
     json_path = args.out / "transfer.json"
-    doc = json.loads(json_path.read_text()) if json_path.exists() else {}
+    doc = read_result(json_path)
     from tpsim.observation.config import PRESETS_DIR
 
     doc.update({"apollo_preset": (PRESETS_DIR / "apollo.toml").read_text(),
@@ -298,9 +297,7 @@ def main() -> None:
         ap.error(f"--ship takes a TrafficPredict label of this run: {', '.join(k for k, v in trained.items() if v[0] == 'trafficpredict')}")
 
     def flush() -> None:
-        args.out.mkdir(parents=True, exist_ok=True)
-        write_json(json_path, doc)
-        write_atomic(args.out / "transfer.md", markdown(doc).encode())
+        write_result("transfer", doc, markdown(doc), out=args.out, env=env)
 
     for obs, pred in settings:
         key = f"{obs}/{pred}"

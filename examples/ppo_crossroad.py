@@ -199,8 +199,11 @@ def main(argv: list[str] | None = None) -> int:
               f"route completion {rows[name]['route_completion']:.2f}, progress {rows[name]['mean_progress']:.2f}", flush=True)
     plot(curves, args.out / "learning_curve.png")
     keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_episode_min_ttc")
+    from tpsim.format import provenance
+
     command = " ".join(["python examples/ppo_crossroad.py", *(argv if argv is not None else sys.argv[1:])])
-    lines = [f"<!-- produced by: {command} -->", f"# PPO on {ENV_ID}: {args.timesteps} timesteps, {args.n_envs} async envs, seed {args.seed}, "
+    env = provenance.envelope(command, files=["learning_curve.png"], root=Path(__file__).resolve().parents[1])
+    lines = [provenance.md_header(env), f"# PPO on {ENV_ID}: {args.timesteps} timesteps, {args.n_envs} async envs, seed {args.seed}, "
              f"evaluated on {args.eval_episodes} episodes from seed {args.eval_seed}", "",
              f"Collision penalty {args.collision_penalty:g} (the env's default: 10); observations and rewards normalised "
              "by VecNormalize. Rates with Wilson 95 % intervals, means with bootstrap 95 % intervals.", "",
@@ -209,7 +212,8 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(f"| {name} | " + " | ".join(f"{s[k]:.3f} [{s[k + '_ci95'][0]:.3f}, {s[k + '_ci95'][1]:.3f}]" for k in keys) + " |")
     (args.out / "ppo_crossroad.md").write_text("\n".join(lines) + "\n")
     (args.out / "ppo_crossroad.json").write_text(json.dumps({"args": {k: str(v) for k, v in vars(args).items()},
-                                                              "results": rows, "curves": curves}, indent=1) + "\n")
+                                                              "results": rows, "curves": curves, provenance.KEY: env},
+                                                             indent=1) + "\n")
     print(f"wrote {args.out}")
     return 0
 
