@@ -16,6 +16,7 @@ from pathlib import Path
 from tpsim.cli.main import main as cli
 
 OUT = Path("results/demo")
+SWEEP_OUT = Path("results/sweeps/demo")
 
 
 def _run(*args: str) -> None:
@@ -53,14 +54,23 @@ def sweep_step() -> None:
     from tpsim.sweep.run import run_demo_sweep
 
     print("\n$ tpsim sweep --config sweeps/demo.toml", flush=True)
-    run_demo_sweep(progress=False)
+    run_demo_sweep(SWEEP_OUT, progress=False)
 
 
 def main() -> int:
-    """Run every demo step in order."""
+    """Run every demo step in order; every result file it wrote gets its envelope (command ``make
+    demo``, see ``tpsim.format.provenance``)."""
+    import time
+
+    from tpsim.format.provenance import envelope, stamp_folder
+
+    start = time.time()
     real_data_step()
     synthetic_step()
     sweep_step()
+    env = envelope("make demo")  # after the runs: the threads are torch's as they ran
+    stamp_folder(OUT, env, since=start)  # what this run wrote, not what an earlier one left
+    stamp_folder(SWEEP_OUT, env, index="report.md", exclude=("cells/*", ".*"), since=start)
     print(f"\nDemo finished: evaluations in {OUT}/, sweep report in results/sweeps/demo/report.md")
     return 0
 

@@ -190,3 +190,36 @@ def covering_envelope(path: str | os.PathLike[str], top: str | os.PathLike[str])
         if folder == top or top not in folder.parents:
             return None
         folder = folder.parent
+
+
+def stamp_folder(folder: str | os.PathLike[str], env: dict[str, Any], index: str | None = None,
+                 exclude: Sequence[str] = (), since: float | None = None) -> list[Path]:
+    """Stamp every ``.md`` and JSON object under ``folder`` with ``env``; the other files (figures,
+    pages, tables, JSON lists) are named, as globs by folder and suffix, in the ``files`` of the
+    envelope of ``index`` (a ``.md`` file or JSON object in ``folder``, relative to it; default:
+    the first ``.md`` by name). ``exclude``: globs, relative to ``folder``, of what to leave alone
+    (a cache); ``since``: leave alone the files last modified before this time (``time.time()``),
+    i.e. those an earlier run wrote. Returns the files stamped, the index first."""
+    folder = Path(folder)
+    rel = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*")
+                 if p.is_file() and (since is None or p.stat().st_mtime >= since))
+    rel = [r for r in rel if not any(fnmatch.fnmatchcase(r, g) for g in exclude)]
+    if index is None:
+        index = next((r for r in rel if r.endswith(".md")), None)
+        if index is None:
+            raise ValueError(f"{folder}: no .md file to index the others")
+    others: list[str] = []
+    stamped: list[Path] = []
+    for r in rel:
+        if r == index:
+            continue
+        if stamp(folder / r, {k: v for k, v in env.items() if k != "files"}):
+            stamped.append(folder / r)
+        else:
+            parent, suffix = os.path.dirname(r), Path(r).suffix
+            glob = f"{parent}/*{suffix}" if parent else (f"*{suffix}" if suffix else r)
+            if glob not in others:
+                others.append(glob)
+    if not stamp(folder / index, {**env, "files": others} if others else env):
+        raise ValueError(f"{folder / index}: an index must be a .md file or a JSON object")
+    return [folder / index, *stamped]
