@@ -154,6 +154,8 @@ def stamp(path: str | os.PathLike[str], env: dict[str, Any]) -> bool:
     from tpsim.format.jsonio import to_json
 
     path = Path(path)
+    if path.suffix not in (".md", ".json"):
+        return False
     text = path.read_text(encoding="utf-8")
     if path.suffix == ".md":
         lines = text.split("\n")
