@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test install lint bench clean
+.PHONY: demo test install lint bench docs docs-serve clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -25,12 +25,20 @@ test: $(STAMP)
 	$(PY) -m ruff check tpsim tests benchmarks
 	$(PY) -m pytest
 
+# The documentation site (MkDocs, Material theme) from docs/ into site/; --strict: a broken link or
+# a missing page fails. The command pages and the results table are generated (docs/_hooks.py).
+docs: $(STAMP)
+	$(PY) -m mkdocs build --strict --site-dir site
+
+docs-serve: $(STAMP)
+	$(PY) -m mkdocs serve
+
 # The measurement benchmarks (minutes each, results/*.md); the long ones (accuracy, closed_loop,
-# sweeps: tens of minutes to hours) have their own commands in the README's results table.
+# sweeps: tens of minutes to hours) have their own commands, named in each result's envelope.
 BENCHMARKS := io_speed model_speed sumo_overhead stats_real_vs_synthetic
 
 bench: $(STAMP)
 	for b in $(BENCHMARKS); do nice -n 10 $(PY) -m benchmarks.$$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache
+	rm -rf $(VENV) build site *.egg-info .pytest_cache .ruff_cache
