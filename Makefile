@@ -28,10 +28,10 @@ test: $(STAMP)
 # The documentation site (MkDocs, Material theme) from docs/ into site/; --strict: a broken link or
 # a missing page fails. The command pages and the results table are generated (docs/_hooks.py).
 docs: $(STAMP)
-	$(PY) -m mkdocs build --strict --site-dir site
+	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs build --strict --site-dir site
 
 docs-serve: $(STAMP)
-	$(PY) -m mkdocs serve
+	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs serve
 
 # The measurement benchmarks (minutes each, results/*.md); the long ones (accuracy, closed_loop,
 # sweeps: tens of minutes to hours) have their own commands, named in each result's envelope.
