@@ -44,7 +44,9 @@ def main(argv: list[str] | None = None) -> None:
     torch.set_num_threads(args.threads)
     cfg = TrainConfig(model=args.model, epochs=args.epochs, max_batches=args.max_batches, **overrides)
     data = apollo_dir() / "prediction_train"
-    run = args.out / args.model
+    from benchmarks._result import resolve
+
+    run = resolve(args.out) / args.model
     train(cfg, load_split(data, "train"), run, progress=False)
     windows = [w for t in load_split(data, "test") for w in cut_windows(t, cfg.obs, cfg.pred)]
     model, header = load_model(run / "best.safetensors")
