@@ -41,6 +41,7 @@ SEE_ALSO = {
     "plan-eval": ("concepts/envs.md", "Envs and planners"),
 }
 _COMMANDS: list[tuple[str, str]] = []
+_HELP: dict[str, str] = {}  # command -> its --help text, read once per build
 
 
 def _help(*args: str) -> str:
@@ -70,10 +71,17 @@ def commands(text: str) -> list[tuple[str, str]]:
     return out
 
 
+def description(text: str) -> str:
+    """The paragraph between a command's usage line and its options: its full summary (the
+    ``Commands:`` list of ``tpsim --help`` cuts summaries short)."""
+    body = text.split("Options:", 1)[0].split("\n", 1)[1] if "\n" in text else ""
+    return " ".join(line.strip() for line in body.strip().splitlines())
+
+
 def command_page(name: str) -> str:
     """The page of one command: its summary, then its ``--help`` text."""
-    text = _help(name)
-    lines = [f"# tpsim {name}", "", dict(_COMMANDS).get(name, ""), "", "```text", f"$ tpsim {name} --help", text.rstrip(),
+    text = _HELP.get(name) or _help(name)
+    lines = [f"# tpsim {name}", "", description(text), "", "```text", f"$ tpsim {name} --help", text.rstrip(),
              "```", ""]
     if name in SEE_ALSO:
         page, title = SEE_ALSO[name]
@@ -84,7 +92,8 @@ def command_page(name: str) -> str:
 
 def on_config(config: Any) -> Any:
     """Find the commands, and fill the nav's "Commands" section with their pages."""
-    _COMMANDS[:] = commands(_help())
+    _HELP.update({name: _help(name) for name, _ in commands(_help())})
+    _COMMANDS[:] = [(name, description(text)) for name, text in _HELP.items()]
     pages = [{f"tpsim {n}": f"commands/{n}.md"} for n, _ in _COMMANDS]
     for entry in config["nav"] or []:
         if isinstance(entry, dict) and "Commands" in entry:
@@ -117,7 +126,7 @@ def _short(env: dict[str, Any]) -> tuple[str, str]:
     else:
         versions = env.get("versions") or {}
         libs = ", ".join(f"{k} {versions[k]}" for k in ("torch", "numpy", "eclipse-sumo", "highway-env") if k in versions)
-        kind = f"{env.get('cpu', '?')}, {env.get('threads', '?')} thread(s); {libs}"
+        kind = f"{env.get('cpu', '?')}, {env.get('threads', '?')} thread(s), load {env.get('load_1min', '?')}; {libs}"
         if env.get("dirty") is True:
             kind += "; uncommitted changes"
     return f"`{commit}` {date}", kind
@@ -144,8 +153,9 @@ def results_table() -> str:
         title = ""
         if head.suffix == ".md":
             title = next((ln[2:].strip() for ln in head.read_text(encoding="utf-8").splitlines() if ln.startswith("# ")), "")
+        shown = [p for p in paths if p.suffix in (".md", ".json")] or paths
         links = ", ".join(f"[{p.relative_to(results).as_posix()}](files/{p.relative_to(results).as_posix()})"
-                          for p in paths if p.suffix in (".md", ".json"))[:2000]
+                          for p in shown)
         if len(paths) > 4:
             links = (f"[{head.relative_to(results).as_posix()}](files/{head.relative_to(results).as_posix()}) "
                      f"and {len(paths) - 1} more files")
