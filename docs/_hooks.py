@@ -3,6 +3,8 @@
 - ``commands/<name>.md``: one page per command that ``tpsim --help`` lists, holding that
   command's own ``--help`` text (plain, 100 columns), filled into the nav's "Commands" section;
 - ``<!-- tpsim:command-list -->`` in a page: the list of those commands with their summaries;
+- ``<!-- tpsim:include NAME.md -->``: the body of ``results/NAME.md`` (its tables), headings one
+  level down, so a page quotes the numbers as the code last wrote them;
 - ``<!-- tpsim:results-table -->``: every file under ``results/`` grouped by result, with its
   title and envelope (command, commit, date; backfilled or measured with versions and CPU);
 - ``results/files/<path>``: the result files themselves (Markdown rendered with its envelope shown
@@ -178,8 +180,24 @@ def _envelope_box(markdown: str) -> str:
     return first + "\n" + box + rest
 
 
+def include(name: str) -> str:
+    """``results/<name>`` without its envelope line and title, headings one level down, and a
+    line saying which run wrote it."""
+    from tpsim.format import provenance
+
+    path = ROOT / "results" / name
+    lines = path.read_text(encoding="utf-8").splitlines()
+    env = provenance.parse_md_header(lines[0]) if lines else None
+    body = [ln for ln in lines[1 if env else 0:] if not ln.startswith("# ")]
+    body = ["#" + ln if ln.startswith("#") else ln for ln in body]
+    when, kind = _short(env) if env else ("", "no envelope")
+    source = f"*From [{name}](files/{name}), written by `{(env or {}).get('command', '?')}` at {when}; {kind}.*"
+    return "\n".join([source, "", *body]).strip() + "\n"
+
+
 def on_page_markdown(markdown: str, page: Any, config: Any, files: Files) -> str:
     """Fill the markers; show a result page's envelope."""
+    markdown = re.sub(r"<!-- tpsim:include (\S+) -->", lambda m: include(m.group(1)), markdown)
     if "<!-- tpsim:command-list -->" in markdown:
         listing = "\n".join(f"- [`tpsim {n}`]({n}.md): {s}" for n, s in _COMMANDS)
         markdown = markdown.replace("<!-- tpsim:command-list -->", listing)
