@@ -17,6 +17,9 @@ def test_ppo_example_trains_both_variants_and_evaluates(tmp_path):
     for r in data["results"].values():
         assert 0.0 <= r["route_completion"] <= 1.0 and r["episodes"] == 1
     assert (tmp_path / "learning_curve.png").stat().st_size > 0
+    assert data["envelope"]["command"].startswith("python examples/ppo_crossroad.py --timesteps 200")
+    assert data["envelope"]["files"] == ["learning_curve.png"]  # the figure is covered by it
+    assert (tmp_path / "ppo_crossroad.md").read_text().startswith("<!-- envelope: ")
 
 
 def test_without_predictions_the_observation_is_smaller():
