@@ -57,6 +57,8 @@ BACKFILL: dict[str, tuple[str, str | None]] = {
     "env_speed.json": ("nice -n 10 python -m benchmarks.env_speed", None),
     "faults.md": ("python -m benchmarks.faults --runs 12 --seed 0 --max-delay 10 --baseline 2d64544", None),
     "faults.json": ("python -m benchmarks.faults --runs 12 --seed 0 --max-delay 10 --baseline 2d64544", None),
+    "golden_drift.md": ("python -m benchmarks.golden_drift", None),
+    "golden_drift.json": ("python -m benchmarks.golden_drift", None),
     "ppo_crossroad": ("nice -n 19 python examples/ppo_crossroad.py --timesteps 60000 --eval-episodes 50 "
                       "--out results/ppo_crossroad", "ppo_crossroad.md"),
     "sweeps/density": ("nice -n 10 tpsim sweep --config sweeps/density.toml", "report.md"),
