@@ -23,6 +23,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import re
 import tomllib
 import types
 import typing
@@ -37,26 +38,30 @@ from tpsim.errors import TpsimError
 
 @dataclass(frozen=True)
 class Range:
-    """Finite bounds of a number: ``lo <= x <= hi`` (``lo < x`` with ``lo_open``).
+    """Finite bounds of a number: ``lo <= x <= hi`` (``lo < x`` with ``lo_open``, ``x < hi`` with
+    ``hi_open``).
 
     Used as ``Annotated[float, Range(0, 100, lo_open=True)]`` on dataclass fields or as the
-    value of ``merge``'s ``ranges``. NaN and infinities are always refused.
+    value of ``merge``'s ``ranges``. NaN and infinities are always refused (a knob that can be
+    unlimited is ``Annotated[float, Range(...)] | None``, ``None`` meaning unlimited).
     """
 
     lo: float
     hi: float
     lo_open: bool = False
+    hi_open: bool = False
 
     def describe(self) -> str:
         """``(0, 100]``-style text of the interval."""
         lo = "(" if self.lo_open else "["
-        return f"{lo}{_fmt(self.lo)}, {_fmt(self.hi)}]"
+        hi = ")" if self.hi_open else "]"
+        return f"{lo}{_fmt(self.lo)}, {_fmt(self.hi)}{hi}"
 
     def check(self, value: int | float, where: str) -> None:
         """Raise ``TpsimError("WHERE: ...")`` unless ``value`` is finite and inside the bounds."""
         if not math.isfinite(value):
             raise TpsimError(f"{where}: must be a finite number in {self.describe()}, not {value!r}")
-        if value > self.hi or value < self.lo or (self.lo_open and value == self.lo):
+        if value > self.hi or value < self.lo or (self.lo_open and value == self.lo) or (self.hi_open and value == self.hi):
             raise TpsimError(f"{where}: must be in {self.describe()}, not {value!r}")
 
 
@@ -76,6 +81,22 @@ def check_number(value: Any, where: str, rng: Range = DEFAULT_RANGE, *, integer:
         raise TpsimError(f"{where}: expected an integer, found {value!r}")
     rng.check(value, where)
     return value if integer else float(value)
+
+
+def split_numbers(text: str, where: str, rng: Range = DEFAULT_RANGE, *, integer: bool = False) -> list[int | float]:
+    """``"0.5,1,2"`` as numbers, each inside ``rng``; an empty item (``"0.5,,1"``), a word or a
+    number out of range raises ``TpsimError("WHERE ...")`` (``WHERE[i]`` for the item)."""
+    items = [v.strip() for v in text.split(",")]
+    if not text.strip() or any(not v for v in items):
+        raise TpsimError(f"{where}: {text!r} is not a comma-separated list of numbers (an empty item)")
+    out: list[int | float] = []
+    for i, v in enumerate(items):
+        try:
+            x: int | float = int(v) if integer else float(v)
+        except ValueError:
+            raise TpsimError(f"{where}: {text!r} is not a comma-separated list of numbers ({v!r})") from None
+        out.append(check_number(x, f"{where}[{i}]", rng, integer=integer))
+    return out
 
 
 # ---------------------------------------------------------------------------- TOML in
@@ -98,6 +119,44 @@ def load_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
         raise TpsimError(f"{path}: invalid TOML: {exc}") from None
 
 
+def key_line(text: str, key: str) -> int | None:
+    """The 1-based line of TOML ``text`` that sets dotted ``key`` (``vehicle.sigma_along``,
+    ``speeds[2]``), or of the nearest table or key above it that does (an inline table, a
+    ``[section]`` header); None when no line does. Plain ``key = value`` lines and
+    ``[table]`` / ``[[array]]`` headers are recognised, which is how config files are written."""
+    want = re.sub(r"\[\d+\]", "", key).split(".")
+    best, best_len, table = None, 0, []
+    for no, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        header = re.fullmatch(r"\[\[?\s*([^\]]+?)\s*\]\]?\s*(#.*)?", line)
+        if header:
+            table = [p.strip().strip('"') for p in header.group(1).split(".")]
+            path = table
+        else:
+            m = re.match(r"([A-Za-z0-9_\-.\" ]+?)\s*=", line)
+            if not m:
+                continue
+            path = [*table, *(p.strip().strip('"') for p in m.group(1).split("."))]
+        if len(path) > best_len and want[:len(path)] == path:
+            best, best_len = no, len(path)
+    return best
+
+
+def at_line(exc: TpsimError, path: str | os.PathLike[str]) -> TpsimError:
+    """``exc`` (``"PATH: key: what"``) as ``"PATH:LINE: key: what"`` when ``key``'s line in the
+    TOML file ``path`` is found (``key_line``), else ``exc`` itself."""
+    msg, prefix = str(exc), f"{path}: "
+    if not msg.startswith(prefix):
+        return exc
+    rest = msg[len(prefix):]
+    key = rest.split(":", 1)[0].split(" ", 1)[0]
+    try:
+        line = key_line(Path(path).read_text(encoding="utf-8"), key)
+    except (OSError, UnicodeDecodeError):
+        return exc
+    return TpsimError(f"{path}:{line}: {rest}") if line is not None else exc
+
+
 # ---------------------------------------------------------------------------- dataclass configs
 
 _NUMERIC = (int, float)
@@ -111,18 +170,29 @@ def _check_value(value: Any, hint: Any, source: str, key: str, rng: Range | None
         ranges = [e for e in extra if isinstance(e, Range)]
         return _check_value(value, base, source, key, ranges[0] if ranges else rng)
     if origin in (types.UnionType, typing.Union):
+        options = [o for o in typing.get_args(hint) if o is not type(None)]
+        if value is None:
+            if len(options) < len(typing.get_args(hint)):
+                return None
+            raise TpsimError(f"{where}: a value is required, found nothing")
+        # the options of the value's own kind first: their error is the one that explains
+        options.sort(key=lambda o: not _kind_matches(value, o))
         errors = []
-        for option in typing.get_args(hint):
-            if option is type(None):
-                if value is None:
-                    return None
-                continue
+        for option in options:
             try:
                 return _check_value(value, option, source, key, rng)
             except TpsimError as exc:
                 errors.append(str(exc))
         raise TpsimError(errors[0] if errors else f"{where}: unexpected value {value!r}")
+    if origin is typing.Literal:
+        allowed = typing.get_args(hint)
+        if value not in allowed or isinstance(value, bool) != isinstance(allowed[0], bool):
+            raise TpsimError(f"{where}: must be one of {', '.join(map(str, allowed))}, not {value!r}")
+        return value
     if dataclasses.is_dataclass(hint):
+        if isinstance(value, hint):  # built in code: check its fields where it is
+            check_in_place(value, source, f"{key}.")
+            return value
         return from_table(hint, value, source, f"{key}.")  # type: ignore[arg-type]
     if origin is dict:
         _, vhint = typing.get_args(hint)
@@ -154,6 +224,22 @@ def _check_value(value: Any, hint: Any, source: str, key: str, rng: Range | None
     return value
 
 
+def _kind_matches(value: Any, hint: Any) -> bool:
+    """Whether ``value`` is of the kind ``hint`` describes (a table, a list, a number, a string)."""
+    while typing.get_origin(hint) is typing.Annotated:
+        hint = typing.get_args(hint)[0]
+    origin = typing.get_origin(hint)
+    if origin is typing.Literal:
+        return value in typing.get_args(hint)
+    if dataclasses.is_dataclass(hint) or origin is dict:
+        return isinstance(value, dict)
+    if origin in (list, tuple):
+        return isinstance(value, list | tuple)
+    if hint in _NUMERIC:
+        return isinstance(value, int | float) and not isinstance(value, bool)
+    return isinstance(hint, type) and isinstance(value, hint)
+
+
 def from_table(cls: type, table: dict[str, Any], source: str, prefix: str = "") -> Any:
     """Build dataclass ``cls`` from a TOML table: missing keys take the defaults, unknown keys
     and wrongly typed or out-of-range values raise ``TpsimError("SOURCE: prefix.key: ...")``.
@@ -182,6 +268,19 @@ def from_table(cls: type, table: dict[str, Any], source: str, prefix: str = "") 
 def check_fields(obj: Any, source: str, prefix: str = "") -> Any:
     """Re-check every field of a dataclass built in code (``replace(cfg, duration=x)``); returns it."""
     return from_table(type(obj), to_table(obj, keep_none=True), source, prefix)
+
+
+def check_in_place(obj: Any, source: str, prefix: str = "") -> None:
+    """Check every field of dataclass ``obj`` against its annotation and ``Range`` and store the
+    checked value (ints of float fields become floats, lists of tuple fields tuples).
+
+    For a config built in code from keyword arguments (``TrainConfig(lr=...)``): call it from
+    ``__post_init__``; ``from_table`` would construct the class again.
+    """
+    hints = typing.get_type_hints(type(obj), include_extras=True)
+    for f in dataclasses.fields(obj):
+        if f.init:
+            object.__setattr__(obj, f.name, _check_value(getattr(obj, f.name), hints[f.name], source, f"{prefix}{f.name}"))
 
 
 def to_table(obj: Any, *, keep_none: bool = False) -> dict[str, Any]:

@@ -67,7 +67,7 @@ def test_train_mixes_sources(tiny_folder: Path, tmp_path: Path, capsys: pytest.C
     out = tmp_path / "mix"
     base = ["train", "--model", "ed", "--data", str(tiny_folder), "--data", str(gen), "--split", "all", "--epochs", "1",
             "--max-batches", "3", "--threads", "1", "--out", str(out), "--no-progress"]
-    assert main([*base, "--weights", "1"]) == 1
+    assert main([*base, "--weights", "1"]) == 2  # a usage error
     assert "1 weight(s) for 2 --data source(s)" in capsys.readouterr().err
     assert main([*base, "--weights", "0.7,0.3", "--observation", "apollo", "--scene-frame", "--reflect"]) == 0
     log = json.loads((out / "log.json").read_text())

@@ -25,9 +25,11 @@ def test_split_source_by_time_for_a_small_source() -> None:
 def test_parse_weights() -> None:
     assert parse_weights("3,1", 2) == (0.75, 0.25)
     assert parse_weights(None, 3) is None
-    for bad, msg in (("1", "1 weight"), ("a,b", "numbers"), ("0,0", "not all 0"), ("-1,2", ">= 0")):
+    for bad, msg in (("1", "1 weight"), ("a,b", "numbers"), ("0,0", "not all 0"), ("-1,2", r"\[0\]: must be in \[0, 1000000\]"),
+                     ("1e308,1e308", r"\[0\]: must be in"), ("1,,2", "empty item"), ("inf,1", "finite")):
         with pytest.raises(TpsimError, match=msg):
             parse_weights(bad, 2)
+    assert parse_weights("1e6,1e6", 2) == (0.5, 0.5)  # large weights normalise (1e308 gave [0.0, 0.0])
 
 
 def test_mixed_order_gives_each_source_its_share() -> None:

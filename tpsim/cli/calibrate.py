@@ -7,6 +7,10 @@ from typing import TYPE_CHECKING
 
 import typer
 
+from tpsim.cli.options import SEED_MAX
+
+ITERS_MAX = 100_000  # Nelder-Mead iterations: a bound far beyond the 150 a fit needs to converge
+
 if TYPE_CHECKING:
     from tpsim.observation.calibrate import Calibration
 
@@ -40,8 +44,9 @@ def calibrate(
     real_dir: Path = typer.Argument(..., help="Folder (or file) of real trajectory files, 10 columns."),
     split: str = typer.Option("all", "--split", help="train | test | all (the fixed split of tpsim.datasets)."),
     out: Path = typer.Option(Path("observation.toml"), "--out", "-o", help="Where to write the fitted TOML."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulated degradations the fit compares with."),
-    iters: int = typer.Option(150, "--iters", help="Nelder-Mead iterations per start and class (two starts and a restart)."),
+    seed: int = typer.Option(0, "--seed", min=0, max=SEED_MAX, help="Seed of the simulated degradations the fit compares with."),
+    iters: int = typer.Option(150, "--iters", min=1, max=ITERS_MAX,
+                              help="Nelder-Mead iterations per start and class (two starts and a restart)."),
 ) -> None:
     """Fit the observation model per class (noise, heading flips, boxes, misses, fragments, range)."""
     from tpsim.cli.common import print_table, require_data
@@ -51,10 +56,11 @@ def calibrate(
     from tpsim.format.tracks import CATEGORY_NAMES
     from tpsim.observation.calibrate import calibrate as fit
 
-    if iters < 1:
-        raise TpsimError(f"--iters must be at least 1, not {iters}")
     files = load_split(require_data(real_dir), split)
-    result = fit(files, seed=seed, iters=iters)
+    try:
+        result = fit(files, seed=seed, iters=iters)
+    except TpsimError as exc:  # too little data: say which
+        raise TpsimError(f"{real_dir}: {exc}") from None
     command = f"tpsim calibrate {real_dir} --split {split} --out {out} --seed {seed} --iters {iters}"
     out.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(out, render(result, command).encode())

@@ -7,15 +7,15 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, file_name, print_table, require_data, slug, write_result
-from tpsim.cli.options import SEED_MAX
+from tpsim.cli.options import HORIZON_MAX, SEED_MAX
 
 
 def evaluate(
     model: str = typer.Option("cv", "--model", "-m", help="Predictor name (still, cv, cv-window, kalman, trafficpredict, ...) or checkpoint path."),
     data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
     split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
-    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
-    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
     samples: int = typer.Option(0, min=0, help="Also report best-of-K ADE/FDE from K samples of the predicted distribution."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed for --samples."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),

@@ -10,6 +10,7 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, require_data
+from tpsim.cli.options import HORIZON_MAX
 from tpsim.errors import TpsimError
 
 CASES_CSV = "cases.csv"
@@ -25,8 +26,8 @@ def inspect(
     worst: int = typer.Option(None, min=1, help="Keep the N largest errors (default: 20, or every match of --where)."),
     where: str = typer.Option(None, help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (FIELD OP NUMBER joined by "and"; fields: the table\'s numeric columns, ade/fde = the first model\'s).'),
     versus: str = typer.Option(None, help="Rank by how much worse the first model is than this one (delta_ade)."),
-    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
-    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
     max_figures: int = typer.Option(50, min=0, help="Draw at most this many case figures."),
     out: Path = typer.Option(Path("runs/inspect"), help="Output folder: cases.csv, cases.md, index.html, figures/."),
     threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),

@@ -12,12 +12,14 @@ from collections.abc import Callable
 import typer
 
 from tpsim.config import Range
+from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.errors import TpsimError
 from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
 
-__all__ = ["DENSITY_RANGE", "DURATION_RANGE", "SEED_MAX", "SEED_RANGE", "number"]
+__all__ = ["DENSITY_RANGE", "DURATION_RANGE", "HORIZON_MAX", "SEED_MAX", "SEED_RANGE", "number"]
 
 SEED_MAX = int(SEED_RANGE.hi)
+HORIZON_MAX = int(HORIZON_RANGE.hi)  # --obs / --pred: the checkpoint header's bound
 
 
 def number(rng: Range) -> Callable[[float | None], float | None]:

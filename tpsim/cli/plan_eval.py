@@ -8,7 +8,6 @@ import typer
 
 from tpsim.cli.common import file_name, print_table, slug, write_result
 from tpsim.cli.options import DENSITY_RANGE, SEED_MAX, number
-from tpsim.config import Range
 
 
 def plan_eval(
@@ -17,7 +16,7 @@ def plan_eval(
     predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="First episode seed."),
-    density: float = typer.Option(1.0, callback=number(Range(0, DENSITY_RANGE.hi)), help="Traffic density factor."),
+    density: float = typer.Option(1.0, callback=number(DENSITY_RANGE), help="Traffic density factor."),
     max_steps: int = typer.Option(None, min=1, help="Cut episodes after this many 0.5 s steps [default: the env's time limit]."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
@@ -34,8 +33,9 @@ def plan_eval(
 
     if name is not None:
         file_name(name)
-    if env not in gym.registry:
-        raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
+    known = [i for i in gym.registry if i.startswith("tpsim/")]
+    if env not in known:  # another package's env (CartPole-v1) has no traffic for a planner
+        raise TpsimError(f"unknown env {env!r} (known: {', '.join(known)})")
     clips: list = []
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
                              planner=planner, progress=progress, render=render, clips=clips)

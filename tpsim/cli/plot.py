@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.options import SEED_MAX
+from tpsim.cli.options import HORIZON_MAX, SEED_MAX
 from tpsim.errors import TpsimError
 
 
@@ -17,8 +17,8 @@ def plot(
     sweep: Path = typer.Option(None, "--sweep", help="Redraw the summary figures of this sweep folder (from its table.json and details.json)."),
     out: Path = typer.Option(None, help="Output PNG [default: <data name>_overlay.png here; with --sweep: <sweep>/plots]."),
     windows: int = typer.Option(4, min=1, help="Windows to draw."),
-    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
-    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Picks the windows."),
 ) -> None:
     """Observed path, ground truth and each model's prediction, coloured by class, on a sample of windows."""

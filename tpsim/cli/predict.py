@@ -6,14 +6,15 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import HORIZON_MAX
 from tpsim.datasets.splits import require_data
 
 
 def predict(
     model: str = typer.Option("trafficpredict", "--model", "-m", help="Predictor name (cv, kalman, trafficpredict, ...) or checkpoint path."),
     data: Path = typer.Option(..., "--data", "-d", help="Trajectory file or folder (e.g. prediction_test/prediction_test.txt)."),
-    obs: int = typer.Option(6, min=1, help="Observed frames the model looks at (the last ones of each sequence)."),
-    pred: int = typer.Option(6, min=1, help="Frames to predict after each sequence."),
+    obs: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Observed frames the model looks at (the last ones of each sequence)."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Frames to predict after each sequence."),
     out: Path = typer.Option(..., help="Result file (one input file), or a folder for <name>_pred.txt per input file."),
     threads: int = typer.Option(1, min=1, help="CPU threads for torch (TP's operations are small: more threads pay "
                                "off only on an idle machine, see results/predict_speed.md)."),

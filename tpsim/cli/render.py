@@ -6,7 +6,9 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import HORIZON_MAX, number
 from tpsim.errors import TpsimError
+from tpsim.viz.animation import FPS_RANGE
 
 
 def render(
@@ -16,9 +18,9 @@ def render(
     frames: int = typer.Option(None, min=1, help="Frames to draw (default: all from --from)."),
     out: Path = typer.Option(..., help="Output clip: .gif (Pillow) or .mp4 (imageio-ffmpeg)."),
     ids: bool = typer.Option(False, "--ids", help="Label every agent with its object id."),
-    fps: float = typer.Option(2.0, min=0.1, help="Frames per second of the clip (2 = real time)."),
-    obs: int = typer.Option(4, min=1, help="Observed frames each prediction uses."),
-    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    fps: float = typer.Option(2.0, callback=number(FPS_RANGE), help="Frames per second of the clip (2 = real time)."),
+    obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames each prediction uses."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
     threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),
 ) -> None:
     """Draw every frame of a run (or a slice of it) with each model's prediction, on the road map where there is one."""

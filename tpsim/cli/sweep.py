@@ -5,28 +5,45 @@ from __future__ import annotations
 
 import shlex
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import typer
 
-from tpsim.cli.options import DURATION_RANGE, number
+from tpsim.cli.options import DURATION_RANGE, HORIZON_MAX, number
+from tpsim.errors import TpsimError
+from tpsim.sweep.config import SEED_COUNT_RANGE, WORKERS_RANGE, check_axis
+
+
+def _axis(key: str, flag: str) -> Callable[[str | None], str | None]:
+    """A typer callback: a comma-separated axis flag read as the sweep config reads it (exit 2 if not)."""
+
+    def check(value: str | None) -> str | None:
+        if value is not None:
+            try:
+                check_axis(key, value, flag)
+            except TpsimError as exc:
+                raise typer.BadParameter(str(exc)) from None
+        return value
+
+    return check
 
 
 def sweep(
     config: Path = typer.Option(None, "--config", "-c", help="Sweep TOML (see sweeps/*.toml); flags given here override it."),
     model: list[str] = typer.Option(None, "--model", "-m", help="Predictor name or checkpoint path (repeat for several)."),
     scenario: list[str] = typer.Option(None, "--scenario", "-s", help="Scenario name or TOML path (repeat for several)."),
-    density: str = typer.Option(None, help="Densities, comma-separated (1 = the scenario's own), e.g. 0.5,1,2,4."),
-    observation: str = typer.Option(None, help="Observation models, comma-separated, e.g. none,apollo,apollo*2 [default: none]."),
-    pedestrians: str = typer.Option(None, help="Pedestrian demand multipliers (x density), comma-separated, e.g. 0.5,1,2."),
-    bicycles: str = typer.Option(None, help="Bicycle demand multipliers (x density), comma-separated, e.g. 0.5,1,2."),
-    seeds: int = typer.Option(None, min=1, help="Seeds per (scenario, density): 0 .. N-1."),
+    density: str = typer.Option(None, callback=_axis("densities", "--density"), help="Densities, comma-separated (1 = the scenario's own), e.g. 0.5,1,2,4."),
+    observation: str = typer.Option(None, callback=_axis("observation", "--observation"), help="Observation models, comma-separated, e.g. none,apollo,apollo*2 [default: none]."),
+    pedestrians: str = typer.Option(None, callback=_axis("pedestrians", "--pedestrians"), help="Pedestrian demand multipliers (x density), comma-separated, e.g. 0.5,1,2."),
+    bicycles: str = typer.Option(None, callback=_axis("bicycles", "--bicycles"), help="Bicycle demand multipliers (x density), comma-separated, e.g. 0.5,1,2."),
+    seeds: int = typer.Option(None, min=1, max=int(SEED_COUNT_RANGE.hi), help="Seeds per (scenario, density): 0 .. N-1."),
     duration: float = typer.Option(None, callback=number(DURATION_RANGE), help="Simulated seconds per cell [default: the scenario's own]."),
-    obs: int = typer.Option(None, min=1, help="Observed frames (2 per second) [default: 4]."),
-    pred: int = typer.Option(None, min=1, help="Predicted frames [default: 6]."),
+    obs: int = typer.Option(None, min=1, max=HORIZON_MAX, help="Observed frames (2 per second) [default: 4]."),
+    pred: int = typer.Option(None, min=1, max=HORIZON_MAX, help="Predicted frames [default: 6]."),
     executor: str = typer.Option(None, help="local (process pool, the default) or ray."),
     ray_address: str = typer.Option(None, help="Address of an existing Ray cluster [default: start a local one]."),
-    workers: int = typer.Option(None, min=1, help="Worker processes / Ray CPUs [default: 2]."),
+    workers: int = typer.Option(None, min=1, max=int(WORKERS_RANGE.hi), help="Worker processes / Ray CPUs [default: 2]."),
     out: Path = typer.Option(None, help="Output folder [default: results/sweeps/<name>]."),
     real: bool = typer.Option(None, "--real/--no-real", help="Also score the models on the real test split [default: on]."),
     progress: bool = typer.Option(True, help="Show a progress bar."),

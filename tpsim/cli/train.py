@@ -7,8 +7,10 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, require_data
-from tpsim.cli.options import SEED_MAX, number
+from tpsim.cli.options import HORIZON_MAX, SEED_MAX, number
 from tpsim.config import Range
+from tpsim.errors import TpsimError
+from tpsim.observation import LEVEL_RANGE
 
 
 def train(
@@ -20,15 +22,16 @@ def train(
                                 "proportional to their windows]."),
     observation: str = typer.Option(None, help="Augment: observe each training file through this observation spec "
                                     "(e.g. apollo) at a random level per file and epoch."),
-    max_level: float = typer.Option(2.0, min=0.0, help="With --observation: levels are drawn from U(0, max-level)."),
-    exact_share: float = typer.Option(0.0, callback=number(Range(0, 1)), help="With --observation: the chance that a file "
-                                      "is left exact in an epoch instead (clean tracks to learn from as well)."),
+    max_level: float = typer.Option(None, callback=number(LEVEL_RANGE), help="With --observation: levels are drawn from "
+                                    "U(0, max-level) [default: 2]."),
+    exact_share: float = typer.Option(None, callback=number(Range(0, 1)), help="With --observation: the chance that a file "
+                                      "is left exact in an epoch instead (clean tracks to learn from as well) [default: 0]."),
     inputs: str = typer.Option("xy", help="Node inputs: xy (the paper's displacements) or xy+heading+size "
                                "(also the box heading and size)."),
     reflect: bool = typer.Option(False, help="Augment: mirror each training scene with probability 1/2 (with --scene-frame)."),
     epochs: int = typer.Option(10, min=1, help="Training epochs."),
-    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
-    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed (initialisation, order, augmentation)."),
     batch_size: int = typer.Option(8, min=1, help="Scenes per batch."),
     lr: float = typer.Option(1e-3, callback=number(Range(0, 10, lo_open=True)), help="Initial learning rate (staircase decay per epoch)."),
@@ -59,13 +62,18 @@ def train(
     from tpsim.models.zoo import KINDS
 
     if model not in KINDS:
-        from tpsim.errors import TpsimError
-
         raise TpsimError(f"unknown model {model!r} (choose from {', '.join(KINDS)})")
     from tpsim.models.sources import parse_weights
 
+    if observation is None:
+        for flag, value in (("--max-level", max_level), ("--exact-share", exact_share)):
+            if value is not None:
+                raise typer.BadParameter(f"{flag} applies to the observed files: give --observation too", param_hint=flag)
     paths = [require_data(d) for d in (data or [default_data()])]
-    shares = parse_weights(weights, len(paths))
+    try:
+        shares = parse_weights(weights, len(paths))
+    except TpsimError as exc:
+        raise typer.BadParameter(str(exc).removeprefix("--weights: "), param_hint="--weights") from None
     torch.set_num_threads(threads)
     out = out or Path("runs") / f"{model}_o{obs}p{pred}"
     hparams: dict = {"full_graph": True} if full_graph and KINDS[model][0] == "tp" else {}
@@ -78,7 +86,8 @@ def train(
     loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, weights=shares,
-                      observation=observation, observation_max_level=max_level, observation_exact_share=exact_share,
+                      observation=observation, observation_max_level=2.0 if max_level is None else max_level,
+                      observation_exact_share=exact_share or 0.0,
                       reflect=reflect, **loss)
     if not resume:
         check_output_folder(out, overwrite=overwrite, marker="config.json")

@@ -6,9 +6,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from tpsim.config import Range
 from tpsim.format.tracks import FRAME_DT, AgentType, Tracks
 
 SCORED_TYPES = (AgentType.SMALL_VEHICLE, AgentType.BIG_VEHICLE, AgentType.PEDESTRIAN, AgentType.BICYCLE)
+# observed / predicted frames (1000 = 500 s at 2 Hz): the one bound of every --obs / --pred flag,
+# sweep config and checkpoint header, checked before any array is sized by it
+HORIZON_RANGE = Range(1, 1000)
 
 
 @dataclass(frozen=True, eq=False)

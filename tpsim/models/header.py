@@ -9,17 +9,17 @@ allocated for it (the real model is only as large as the file).
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import torch
 
+from tpsim.config import Range, check_number
+from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.errors import TpsimError
 
 FORMAT = "tpsim-checkpoint/1"  # the header's ``format`` field
-HPARAM_INT = (1, 4096)  # sizes: hidden units, embeddings, grid cells per side
-HPARAM_FLOAT = (1e-6, 1e4)  # scales and lengths (correction_scale, cell [m])
-HORIZON = (1, 1000)  # obs / pred frames
+HPARAM_INT = Range(1, 4096)  # sizes: hidden units, embeddings, grid cells per side
+HPARAM_FLOAT = Range(1e-6, 1e4)  # scales and lengths (correction_scale, cell [m])
 DTYPES = {"float32": torch.float32, "float16": torch.float16}
 
 
@@ -36,17 +36,19 @@ def check_header(src: str, header: Any) -> dict[str, Any]:
         raise TpsimError(f"{src}: header field 'kind' is {kind!r}, not one of {', '.join(KINDS)}")
     for key in ("obs", "pred"):
         if key in header:
-            _int(src, key, header[key], HORIZON)
+            _number(src, key, header[key], HORIZON_RANGE, integer=True)
     for key in ("hparams", "training", "class_map"):
         if header.get(key) is not None and not isinstance(header[key], dict):
             raise TpsimError(f"{src}: header field {key!r} is a JSON {_json_type(header[key])}, not a table")
     if "dtype" in header and header["dtype"] not in DTYPES:
         raise TpsimError(f"{src}: header field 'dtype' is {header['dtype']!r} (expected {' or '.join(DTYPES)})")
-    _check_hparams(src, kind, header.get("hparams") or {})
+    check_hparams(src, kind, header.get("hparams") or {})
     return header
 
 
-def _check_hparams(src: str, kind: str, hparams: dict[str, Any]) -> None:
+def check_hparams(src: str, kind: str, hparams: dict[str, Any]) -> None:
+    """Every hyper-parameter of ``hparams`` known to ``kind`` and of its default's type, sizes in
+    ``HPARAM_INT`` and scales in ``HPARAM_FLOAT``, else a ``TpsimError`` naming ``src`` and the key."""
     from tpsim.models.zoo import hparam_defaults
 
     defaults = hparam_defaults(kind)
@@ -59,16 +61,18 @@ def _check_hparams(src: str, kind: str, hparams: dict[str, Any]) -> None:
             if not isinstance(value, bool):
                 raise TpsimError(f"{src}: header field {name!r} is {value!r}, not true/false")
         elif isinstance(default, int):
-            _int(src, name, value, HPARAM_INT)
+            _number(src, name, value, HPARAM_INT, integer=True)
         elif isinstance(default, float):
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-                    or not HPARAM_FLOAT[0] <= value <= HPARAM_FLOAT[1]:
-                raise TpsimError(f"{src}: header field {name!r} is {value!r}, not a number in [{HPARAM_FLOAT[0]:g}, {HPARAM_FLOAT[1]:g}]")
+            _number(src, name, value, HPARAM_FLOAT)
 
 
-def _int(src: str, name: str, value: Any, bounds: tuple[int, int]) -> None:
-    if isinstance(value, bool) or not isinstance(value, int) or not bounds[0] <= value <= bounds[1]:
-        raise TpsimError(f"{src}: header field {name!r} is {value!r}, not an integer in [{bounds[0]}, {bounds[1]}]")
+def _number(src: str, name: str, value: Any, rng: Range, integer: bool = False) -> None:
+    """``tpsim.config``'s number check, its message in the header's words."""
+    try:
+        check_number(value, name, rng, integer=integer)
+    except TpsimError:
+        what = "an integer" if integer else "a number"
+        raise TpsimError(f"{src}: header field {name!r} is {value!r}, not {what} in {rng.describe()}") from None
 
 
 def _json_type(value: Any) -> str:

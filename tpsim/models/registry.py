@@ -38,16 +38,24 @@ def available_predictors() -> list[str]:
     return sorted(_PHYSICS) + list(KINDS)
 
 
-def _learned(path: Path, name: str | None = None) -> Predictor:
+def _learned(path: Path, obs: int, pred: int, name: str | None = None) -> Predictor:
     from tpsim.models.checkpoint import load_model
     from tpsim.models.learned import LearnedPredictor
 
     model, header = load_model(path)
+    # an LSTM runs on any length, but a model used at a horizon it was not trained for gives
+    # numbers that belong to no experiment: refuse instead of scoring them without a word
+    for key, asked in (("obs", obs), ("pred", pred)):
+        trained = header.get(key)
+        if trained is not None and trained != asked:
+            raise TpsimError(f"{path}: the checkpoint was trained with {key} {trained}, not {asked}; "
+                             f"pass --{key} {trained} (or train a model for {key} {asked})")
     return LearnedPredictor(model, header, name=name)
 
 
 def make_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
-    """A predictor from a registered name or a checkpoint path."""
+    """A predictor from a registered name or a checkpoint path, for windows of ``obs`` observed and
+    ``pred`` predicted frames (a checkpoint trained for other ones is refused)."""
     if spec in _PHYSICS:
         return _PHYSICS[spec](obs, pred)
     from tpsim.models.zoo import KINDS
@@ -60,7 +68,7 @@ def make_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
                 f"no shipped {spec!r} checkpoint for obs {obs} / pred {pred} (shipped: {shipped}); "
                 f"train one with `tpsim train --model {spec} --obs {obs} --pred {pred}` and pass its path"
             )
-        return _learned(path, name=spec)
+        return _learned(path, obs, pred, name=spec)
     if Path(spec).suffix in (".pt", ".safetensors") or Path(spec).exists():
-        return _learned(Path(spec))
+        return _learned(Path(spec), obs, pred)
     raise TpsimError(f"unknown model {spec!r} (known: {', '.join(available_predictors())}, or a checkpoint path)")

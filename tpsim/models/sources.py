@@ -8,11 +8,13 @@ windows from each source (a source with fewer windows than its share is cycled t
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import replace
 
 import numpy as np
 
+from tpsim.config import Range, split_numbers
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import Tracks
 
@@ -44,19 +46,21 @@ def split_source(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks]
     return train, val
 
 
+WEIGHT_RANGE = Range(0, 1e6)  # one source's weight before normalising (bounded: a sum never overflows)
+
+
 def parse_weights(text: str | None, n_sources: int) -> tuple[float, ...] | None:
-    """``"0.7,0.3"`` -> ``(0.7, 0.3)`` normalised to sum 1; one weight per source, all >= 0, some > 0."""
+    """``"0.7,0.3"`` -> ``(0.7, 0.3)`` normalised to sum 1; one weight per source, each in
+    ``WEIGHT_RANGE``, some > 0."""
     if text is None:
         return None
-    try:
-        w = tuple(float(v) for v in text.split(","))
-    except ValueError:
-        raise TpsimError(f"--weights {text!r}: expected comma-separated numbers, e.g. 0.7,0.3") from None
+    w = split_numbers(text, "--weights", WEIGHT_RANGE)
     if len(w) != n_sources:
         raise TpsimError(f"--weights {text!r}: {len(w)} weight(s) for {n_sources} --data source(s)")
-    if any(not np.isfinite(v) or v < 0 for v in w) or sum(w) <= 0:
-        raise TpsimError(f"--weights {text!r}: weights must be finite, >= 0 and not all 0")
-    return tuple(v / sum(w) for v in w)
+    total = math.fsum(w)
+    if total <= 0:
+        raise TpsimError(f"--weights {text!r}: weights must be >= 0 and not all 0")
+    return tuple(v / total for v in w)
 
 
 def mixed_order(

@@ -12,12 +12,13 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import torch
 
-from tpsim.datasets.windows import Window, cut_windows
+from tpsim.config import Range, check_in_place, from_table
+from tpsim.datasets.windows import HORIZON_RANGE, Window, cut_windows
 from tpsim.errors import TpsimError
 from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import CATEGORY_NAMES, Category, Tracks, category_of
@@ -34,78 +35,83 @@ from tpsim.models.core import StepModel, gaussian_nll, loss_mask, observed_mask
 from tpsim.models.graph import graph_of_windows
 from tpsim.models.sources import mixed_order, split_source
 from tpsim.models.zoo import build_model
+from tpsim.observation import LEVEL_RANGE
+from tpsim.simulators.base import SEED_RANGE
 
 # the challenge's WSADE weights of vehicle, pedestrian, bicycle, in Category order
 CHALLENGE_WEIGHTS = tuple(CATEGORY_CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE))
 
 
+Share = Annotated[float, Range(0, 1)]  # a probability or a share of a whole
+Weight = Annotated[float, Range(0, 1e6)]  # a loss weight
+
+
 @dataclass
 class TrainConfig:
-    """Everything that defines a training run (saved as ``config.json`` next to the checkpoints)."""
+    """Everything that defines a training run (saved as ``config.json`` next to the checkpoints).
+
+    Every field is checked against its type and ``Range`` when the config is made
+    (``tpsim.config.check_in_place``): ``TpsimError("training config: key: ...")``.
+    """
 
     model: str = "trafficpredict"
-    obs: int = 4
-    pred: int = 6
-    epochs: int = 10
-    batch_size: int = 8  # scenes per batch (the paper's 8)
-    lr: float = 1e-3
-    lr_decay: float = 0.9  # staircase: lr * lr_decay ** (epoch // decay_every)
-    decay_every: int = 1
-    clip: float = 10.0  # gradients clipped to [-clip, clip]
-    seed: int = 0
-    teacher_start: float = 0.0  # probability a scene is teacher-forced, linear to teacher_end
-    teacher_end: float = 0.0
+    obs: Annotated[int, HORIZON_RANGE] = 4
+    pred: Annotated[int, HORIZON_RANGE] = 6
+    epochs: Annotated[int, Range(1, 100_000)] = 10
+    batch_size: Annotated[int, Range(1, 4096)] = 8  # scenes per batch (the paper's 8)
+    lr: Annotated[float, Range(0, 10, lo_open=True)] = 1e-3
+    lr_decay: Annotated[float, Range(0, 1, lo_open=True)] = 0.9  # staircase: lr * lr_decay ** (epoch // decay_every)
+    decay_every: Annotated[int, Range(1, 100_000)] = 1
+    clip: Annotated[float, Range(0, 1e6, lo_open=True)] = 10.0  # gradients clipped to [-clip, clip]
+    seed: Annotated[int, SEED_RANGE] = 0
+    teacher_start: Share = 0.0  # probability a scene is teacher-forced, linear to teacher_end
+    teacher_end: Share = 0.0
     rotate: bool = True  # random rotation of each training scene about its origin
-    val_every: int = 8  # train files with sorted index % val_every == val_every - 1 validate
-    max_minutes: float | None = None  # wall-clock cap; stops mid-epoch (not deterministic)
-    max_batches: int | None = None  # batches per epoch cap (deterministic)
-    nll_weight: float = 1.0  # loss = nll_weight * NLL + ade_weight * mean displacement error [m]
-    ade_weight: float = 1.0
+    val_every: Annotated[int, Range(1, 1000)] = 8  # train files with sorted index % val_every == val_every - 1 validate
+    max_minutes: Annotated[float, Range(0, 1e6)] | None = None  # wall-clock cap; stops mid-epoch (not deterministic)
+    max_batches: Annotated[int, Range(1, 10**9)] | None = None  # batches per epoch cap (deterministic)
+    nll_weight: Weight = 1.0  # loss = nll_weight * NLL + ade_weight * mean displacement error [m]
+    ade_weight: Weight = 1.0
     # False: the NLL trains only the output head's sigmas and rho (means and hidden states detached)
     # and the displacement error alone trains the network; with the NLL on everything (the paper's
     # loss) no model left constant velocity (results/tp_experiments.md)
     nll_trains_mean: bool = False
-    observed_weight: float = 0.0  # weight of the one-step NLL inside the observed frames
+    observed_weight: Weight = 0.0  # weight of the one-step NLL inside the observed frames
     # target share of the loss per class (vehicle, pedestrian, bicycle): the challenge's WSADE
     # weights (0.20, 0.58, 0.22); each point is weighted by share / (the class's share of training
     # points). None: every point alike (the default: the share did not help, see results/tp_experiments.md)
-    class_share: tuple[float, float, float] | None = None
+    class_share: tuple[Share, Share, Share] | None = None
     # validation score that picks the best epoch: "ade" (every future point alike) or "wsade" (the
     # per-class ADEs weighted by class_share, or by the challenge's weights when that is None)
-    select_by: str = "ade"
+    select_by: Literal["ade", "wsade"] = "ade"
     # decay of an exponential moving average of the weights, updated after every batch; the average
     # is what is validated and saved as best.safetensors (None: the weights themselves)
-    ema: float | None = None
+    ema: Annotated[float, Range(0, 1, lo_open=True, hi_open=True)] | None = None
     # share of each training source in every epoch (one per source, summing to 1); None: every
     # window of every source once, i.e. shares proportional to the sources' window counts
-    weights: tuple[float, ...] | None = None
+    weights: tuple[Share, ...] | None = None
     # augmentation: each training file observed through this observation spec (e.g. "apollo") at a
     # level drawn from U(0, observation_max_level) per file and epoch (None: the files as they are)
     observation: str | None = None
-    observation_max_level: float = 2.0
+    observation_max_level: Annotated[float, LEVEL_RANGE] = 2.0
     # probability that a file is left exact in an epoch instead: a U(0, 2) level is almost never
     # near 0, and a model that never sees clean tracks smooths them as if they were noisy
-    observation_exact_share: float = 0.0
-    observe_sources: tuple[int, ...] | None = None  # 0-based sources the observation applies to (None: all)
+    observation_exact_share: Share = 0.0
+    # 0-based sources the observation applies to (None: all)
+    observe_sources: tuple[Annotated[int, Range(0, 10_000)], ...] | None = None
     reflect: bool = False  # mirror each training scene with probability 1/2 (meant for scene frames)
     hparams: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> TrainConfig:
-        unknown = sorted(set(d) - set(cls.__dataclass_fields__))
-        if unknown:
-            raise TpsimError(f"unknown training option(s): {', '.join(unknown)}")
-        return cls(**d)
+        """A config from a table (``config.json``, a header's ``training.config``); unknown keys refused."""
+        return from_table(cls, d, "training config")
 
     def __post_init__(self) -> None:
-        if self.select_by not in ("ade", "wsade"):
-            raise TpsimError(f"select_by must be 'ade' or 'wsade', not {self.select_by!r}")
-        if not 0.0 <= self.observation_exact_share <= 1.0:
-            raise TpsimError(f"observation_exact_share must be a probability, not {self.observation_exact_share!r}")
-        if self.ema is not None and not 0.0 < self.ema < 1.0:
-            raise TpsimError(f"ema must be a decay between 0 and 1, not {self.ema!r}")
-        if self.weights is not None:
-            self.weights = tuple(float(w) for w in self.weights)
+        check_in_place(self, "training config")
+        from tpsim.models.header import check_hparams
+
+        check_hparams("training config", self.model, self.hparams)
         if self.observation is not None:
             from tpsim.observation import observation_from_spec
 
@@ -237,6 +243,31 @@ def source_summary(train_tracks: Sequence[Tracks], val_tracks: Sequence[Tracks],
             "val_windows": n_val, "rows": int(sum(len(t) for t in train_tracks) + sum(len(t) for t in val_tracks))}
 
 
+# what a resumed run may change: how far it goes (epochs are boundaries the schedule already has)
+RESUMABLE = ("epochs", "max_minutes")
+
+
+def resume_differences(prev: dict[str, Any], cfg: TrainConfig, sources: Sequence[dict[str, Any]]) -> list[str]:
+    """What differs between the run recorded in a checkpoint header's ``training`` table (``prev``)
+    and ``cfg`` with its data (``sources``, as ``source_summary`` describes them): ``"obs 4 -> 6"``."""
+    import json
+
+    def plain(v: Any) -> Any:  # tuples as JSON has them
+        return json.loads(json.dumps(v))
+
+    old, now = prev.get("config", {}), plain(asdict(cfg))
+    out = [f"{k} {old[k]!r} -> {v!r}" for k, v in now.items() if k not in RESUMABLE and k in old and old[k] != v]
+    before = prev.get("sources") or []
+    if len(before) != len(sources):
+        out.append(f"{len(before)} --data source(s) -> {len(sources)}")
+    for i, (a, b) in enumerate(zip(before, plain(list(sources)), strict=False), start=1):
+        for k in sorted(set(a) | set(b)):
+            if a.get(k) != b.get(k):
+                out.append(f"--data source {i}: {k} {a.get(k)!r} -> {b.get(k)!r}")
+                break
+    return out
+
+
 def train(
     cfg: TrainConfig,
     tracks: Sequence[Tracks] | Sequence[Sequence[Tracks]],
@@ -301,8 +332,10 @@ def train(
         meta, tensors = read_tensors(last_opt)
         _load_optim(opt, meta, tensors)
         prev = header.get("training", {})
-        if prev.get("config", {}).get("model") != cfg.model:
-            raise TpsimError(f"{out}: the run to resume trained {prev.get('config', {}).get('model')!r}, not {cfg.model!r}")
+        differences = resume_differences(prev, cfg, summary["sources"])
+        if differences:
+            raise TpsimError(f"{out}: cannot resume a run with other settings ({'; '.join(differences)}); "
+                             "give the run's own settings, or train into a new --out")
         summary.update({k: prev[k] for k in ("history", "best_epoch", "best_val_ade", "best_val_score", "epochs_done") if k in prev})
         start = int(summary["epochs_done"])
         log(f"resuming {cfg.model} after epoch {start}")

@@ -5,6 +5,7 @@ simulators, datasets and the CLI can all use it, and so that real clean data can
 """
 
 from tpsim.observation.config import (
+    LEVEL_RANGE,
     NONE,
     ClassNoise,
     ObservationConfig,
@@ -20,6 +21,7 @@ from tpsim.observation.config import (
 from tpsim.observation.model import Observation, observe, observe_with_truth
 
 __all__ = [
+    "LEVEL_RANGE",
     "NONE",
     "ClassNoise",
     "Observation",

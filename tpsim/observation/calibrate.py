@@ -32,6 +32,7 @@ from tpsim.observation.model import observe_with_truth
 
 _MEDIAN_ABS_NORMAL = 0.6745  # median |N(0, 1)|
 _FRAME_OFFSET = 100_000  # keeps the frames of different files apart once stacked
+MIN_CLASS_ROWS = 50  # rows of one class its position fit needs (a class with fewer is left exact)
 
 
 @dataclass(frozen=True)
@@ -138,14 +139,22 @@ def calibrate(files: Sequence[Tracks], *, seed: int = 0, iters: int = 150) -> Ca
         raise TpsimError("calibrate: no rows in the given files")
     if not all(f.has_box for f in files):
         raise TpsimError("calibrate: needs the 10-column layout (headings and boxes)")
+    per_class = np.bincount(np.concatenate([category_of(f.object_type) for f in files]), minlength=len(CATEGORY_NAMES))
+    if per_class.max() < MIN_CLASS_ROWS:
+        rows = ", ".join(f"{n} {name}" for n, name in zip(per_class, CATEGORY_NAMES, strict=True))
+        raise TpsimError(f"too little data to calibrate: {int(per_class.sum())} rows ({rows}); "
+                         f"a class needs at least {MIN_CLASS_ROWS} rows to fit its noise")
     real, prox, ranges = _stack(files)
     range_m = float(np.percentile(ranges, 99))
+    if not range_m > 0:
+        raise TpsimError("too little data to calibrate: no frame holds two agents apart, so the recorder's range "
+                         "(from the distances to each frame's centroid) comes out 0 m")
     detection, reid_after = _detection(files, range_m)
     cats = category_of(real.object_type)
     noises, fits = {}, {}
     for c, name in enumerate(CATEGORY_NAMES):
         mine = cats == c
-        if mine.sum() < 50:
+        if mine.sum() < MIN_CLASS_ROWS:
             noises[name] = ClassNoise()
             continue
         fit = fit_position(real.select(mine), prox.select(mine), ranges[mine], c, seed, iters)

@@ -11,53 +11,56 @@ from __future__ import annotations
 
 import math
 import os
-import tomllib
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal, get_args
 
+from tpsim.config import Range, at_line, check_in_place, from_table, load_toml, to_table
 from tpsim.errors import TpsimError
+from tpsim.format.io import MAX_ABS
 from tpsim.format.tracks import CATEGORY_NAMES
 
 PRESETS_DIR = Path(__file__).resolve().parent / "presets"
-RECORDER_MODES = ("none", "fixed", "moving")
+RecorderMode = Literal["none", "fixed", "moving"]
+RECORDER_MODES: tuple[str, ...] = get_args(RecorderMode)
+# the global level (a spec's *LEVEL, a file's ``level``, their product, train --max-level): 10 x a
+# calibrated model is already a sensor that misses or fragments most tracks
+LEVEL_RANGE = Range(0, 10)
+
+Metres = Annotated[float, Range(0, 100)]  # [m] a noise amplitude
+Seconds = Annotated[float, Range(0, 10)]  # [s] a time jitter
+Rate = Annotated[float, Range(0, 1)]  # [1/frame] a probability per frame
+Frames = Annotated[float, Range(1, 1e6)]  # [frames]
+Coordinate = Annotated[float, Range(-MAX_ABS, MAX_ABS)]  # [m] the format's bound
 
 
 @dataclass(frozen=True)
 class ClassNoise:
-    """Perception noise of one class; every value is >= 0 and finite; rates are per frame."""
+    """Perception noise of one class; every value is >= 0 and bounded (``tpsim.config.Range``); rates are per frame."""
 
     # temporally correlated position noise: an AR(1) process per axis in the box's heading frame
-    sigma_along: float = 0.0  # [m] stationary std along the heading
-    sigma_across: float = 0.0  # [m] stationary std across the heading
-    rho: float = 0.0  # lag-1 (one frame, 0.5 s) autocorrelation of that process, in [0, 1)
-    range_gain: float = 0.0  # [1/m] position noise amplitude x (1 + range_gain * range to recorder)
+    sigma_along: Metres = 0.0  # [m] stationary std along the heading
+    sigma_across: Metres = 0.0  # [m] stationary std across the heading
+    # lag-1 (one frame, 0.5 s) autocorrelation of that process
+    rho: Annotated[float, Range(0, 1, hi_open=True)] = 0.0
+    # [1/m] position noise amplitude x (1 + range_gain * range to recorder)
+    range_gain: Annotated[float, Range(0, 10)] = 0.0
     # along-track noise that grows with speed: the position is taken at t + tau, tau ~ N(0, time_jitter)
-    time_jitter: float = 0.0  # [s]
+    time_jitter: Seconds = 0.0  # [s]
     # heavy tail: with probability outlier_rate a row jumps along its heading by N(0, outlier_sigma)
     # and along its motion by v * N(0, outlier_time) (a frame stamped far from its true time)
-    outlier_rate: float = 0.0  # [1/frame]
-    outlier_sigma: float = 0.0  # [m]
-    outlier_time: float = 0.0  # [s]
+    outlier_rate: Rate = 0.0  # [1/frame]
+    outlier_sigma: Metres = 0.0  # [m]
+    outlier_time: Seconds = 0.0  # [s]
     # heading: white noise plus a two-state Markov chain "flipped by pi"
-    heading_sigma: float = 0.0  # [rad]
-    flip_on: float = 0.0  # [1/frame] probability of entering the flipped state
-    flip_off: float = 0.0  # [1/frame] probability of leaving it
+    heading_sigma: Annotated[float, Range(0, math.pi)] = 0.0  # [rad]
+    flip_on: Rate = 0.0  # [1/frame] probability of entering the flipped state
+    flip_off: Rate = 0.0  # [1/frame] probability of leaving it
     # box size: white relative jitter of length, width and height
-    size_sigma: float = 0.0  # [fraction of the true size]
+    size_sigma: Annotated[float, Range(0, 10)] = 0.0  # [fraction of the true size]
     # detection: independent misses (gaps) and track fragmentation (restart under a new id)
-    miss_rate: float = 0.0  # [1/frame]
-    fragment_rate: float = 0.0  # [1/frame] hazard that a track ends here and restarts as a new id
-
-    def check(self, where: str) -> None:
-        """Raise ``TpsimError("WHERE.key: ...")`` for a negative, non-finite or out-of-range value."""
-        for f in fields(self):
-            _check_number(getattr(self, f.name), f"{where}.{f.name}")
-        if self.rho >= 1.0:
-            raise TpsimError(f"{where}.rho: must be below 1, not {self.rho!r}")
-        for name in ("outlier_rate", "flip_on", "flip_off", "miss_rate", "fragment_rate"):
-            if getattr(self, name) > 1.0:
-                raise TpsimError(f"{where}.{name}: a probability per frame must be at most 1, not {getattr(self, name)!r}")
+    miss_rate: Rate = 0.0  # [1/frame]
+    fragment_rate: Rate = 0.0  # [1/frame] hazard that a track ends here and restarts as a new id
 
     def scaled(self, level: float) -> ClassNoise:
         """Amplitudes and rates times ``level`` (rates capped at 1, ``rho`` and ``range_gain`` kept)."""
@@ -90,26 +93,12 @@ class RecorderConfig:
     a sequence of drives, one per file), so it does not sit in a queue for a whole run.
     """
 
-    mode: str = "none"
-    range: float = math.inf  # [m]
-    position: tuple[float, float] = (0.0, 0.0)  # [m] of a fixed recorder
+    mode: RecorderMode = "none"
+    range: Annotated[float, Range(0, 1e5, lo_open=True)] | None = None  # [m]; None: unlimited
+    position: tuple[Coordinate, Coordinate] = (0.0, 0.0)  # [m] of a fixed recorder
     occlusion: bool = False
-    reid_after: float = math.inf  # [frames] a track unseen for longer comes back under a new id
-    ride: float = math.inf  # [frames] a moving recorder changes vehicle at the latest after this
-
-    def check(self, where: str) -> None:
-        """Raise ``TpsimError("WHERE.key: ...")`` for an unknown mode or a bad range."""
-        if self.mode not in RECORDER_MODES:
-            raise TpsimError(f"{where}.mode: unknown recorder mode {self.mode!r} (one of: {', '.join(RECORDER_MODES)})")
-        if math.isnan(self.range) or self.range <= 0:
-            raise TpsimError(f"{where}.range: must be a positive number of metres (inf = unlimited), not {self.range!r}")
-        if math.isnan(self.ride) or self.ride < 1:
-            raise TpsimError(f"{where}.ride: must be at least 1 frame (inf = until its vehicle leaves), not {self.ride!r}")
-        if math.isnan(self.reid_after) or self.reid_after < 1:
-            raise TpsimError(f"{where}.reid_after: must be at least 1 frame (inf = never), not {self.reid_after!r}")
-        for i, v in enumerate(self.position):
-            if not math.isfinite(v):
-                raise TpsimError(f"{where}.position[{i}]: must be finite, not {v!r}")
+    reid_after: Frames | None = None  # [frames] a track unseen for longer comes back under a new id; None: never
+    ride: Frames | None = None  # [frames] a moving recorder changes vehicle at the latest after this; None: when it leaves
 
 
 @dataclass(frozen=True)
@@ -121,15 +110,12 @@ class ObservationConfig:
     bicycle: ClassNoise = field(default_factory=ClassNoise)
     other: ClassNoise = field(default_factory=ClassNoise)
     recorder: RecorderConfig = field(default_factory=RecorderConfig)
-    level: float = 1.0
+    level: Annotated[float, LEVEL_RANGE] = 1.0
     name: str = "custom"  # what the spec called it ("none", "apollo*2", a path); not a parameter
 
-    def check(self, where: str) -> None:
-        """Validate every value; messages name the key (``WHERE: vehicle.sigma_along: ...``)."""
-        _check_number(self.level, f"{where}: level")
-        for name in CATEGORY_NAMES:
-            getattr(self, name).check(f"{where}: {name}")
-        self.recorder.check(f"{where}: recorder")
+    def check(self, source: str) -> None:
+        """Every value in its range (for a config built in code); messages name the key."""
+        check_in_place(self, source)
 
     def noise(self, category: int) -> ClassNoise:
         """The effective (level-scaled) noise of ``Category`` value ``category``."""
@@ -146,74 +132,25 @@ class ObservationConfig:
 NONE = ObservationConfig(level=0.0, name="none")
 
 
-def _check_number(v: Any, where: str) -> None:
-    if isinstance(v, bool) or not isinstance(v, int | float):
-        raise TpsimError(f"{where}: expected a number, found {v!r}")
-    if not math.isfinite(v):
-        raise TpsimError(f"{where}: must be finite, not {v!r}")
-    if v < 0:
-        raise TpsimError(f"{where}: must not be negative, not {v!r}")
-
-
-def _from_dataclass_table(cls: type, table: Any, source: str, prefix: str) -> Any:
-    if not isinstance(table, dict):
-        raise TpsimError(f"{source}: {prefix.rstrip('.')}: expected a table, found {table!r}")
-    known = {f.name: f for f in fields(cls)}
-    kwargs: dict[str, Any] = {}
-    for key, value in table.items():
-        if key not in known or key == "name":
-            names = ", ".join(sorted(k for k in known if k != "name"))
-            raise TpsimError(f"{source}: {prefix}{key}: unknown key (known: {names})")
-        default = getattr(cls(), key)
-        where = f"{source}: {prefix}{key}"
-        if isinstance(default, bool):
-            if not isinstance(value, bool):
-                raise TpsimError(f"{where}: expected true or false, found {value!r}")
-        elif isinstance(default, float):
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                raise TpsimError(f"{where}: expected a number, found {value!r}")
-            value = float(value)
-        elif isinstance(default, str):
-            if not isinstance(value, str):
-                raise TpsimError(f"{where}: expected a string, found {value!r}")
-        elif isinstance(default, tuple):
-            if not (isinstance(value, list | tuple) and len(value) == 2
-                    and all(isinstance(x, int | float) and not isinstance(x, bool) for x in value)):
-                raise TpsimError(f"{where}: expected two numbers [x, y], found {value!r}")
-            value = (float(value[0]), float(value[1]))
-        kwargs[key] = value
-    return cls(**kwargs)
-
-
 def config_from_table(
     table: dict[str, Any], source: str, base: ObservationConfig | None = None, prefix: str = ""
 ) -> ObservationConfig:
     """An ``ObservationConfig`` from a TOML table; keys given override ``base`` (default: all zero).
 
     Top-level keys: ``level`` and the tables ``vehicle``, ``pedestrian``, ``bicycle``, ``other``,
-    ``recorder``. Unknown keys, wrong types, negative or non-finite values raise
-    ``TpsimError("SOURCE: PREFIXtable.key: ...")`` (``prefix`` is the table's own key path,
-    e.g. ``"observation."`` inside a scenario file).
+    ``recorder``. Read by ``tpsim.config.from_table``: unknown keys, wrong types and values outside
+    their ``Range`` raise ``TpsimError("SOURCE: PREFIXtable.key: ...")`` (``prefix`` is the table's
+    own key path, e.g. ``"observation."`` inside a scenario file).
     """
-    base = base or ObservationConfig()
-    sections = (*CATEGORY_NAMES, "recorder")
-    out = base
+    if not isinstance(table, dict):
+        raise TpsimError(f"{source}: {prefix.rstrip('.') or 'top level'}: expected a table, found {table!r}")
+    merged = to_table(base or ObservationConfig(), keep_none=True)
+    del merged["name"]  # what a spec called it, not a key of a file
     for key, value in table.items():
-        if key == "level":
-            _check_number(value, f"{source}: {prefix}level")
-            out = replace(out, level=float(value))
-        elif key in sections:
-            cls = RecorderConfig if key == "recorder" else ClassNoise
-            given = _from_dataclass_table(cls, value, source, f"{prefix}{key}.")
-            merged = replace(getattr(out, key), **{k: getattr(given, k) for k in value})
-            out = replace(out, **{key: merged})
-        else:
-            raise TpsimError(f"{source}: {prefix}{key}: unknown key (known: level, {', '.join(sections)})")
-    check_where = f"{source}: {prefix.rstrip('.')}" if prefix else source
-    for name in CATEGORY_NAMES:
-        getattr(out, name).check(f"{check_where}{'.' if prefix else ': '}{name}")
-    out.recorder.check(f"{check_where}{'.' if prefix else ': '}recorder")
-    return out
+        if key not in merged:
+            raise TpsimError(f"{source}: {prefix}{key}: unknown key (known: {', '.join(merged)})")
+        merged[key] = {**merged[key], **value} if isinstance(value, dict) and isinstance(merged[key], dict) else value
+    return from_table(ObservationConfig, merged, source, prefix)
 
 
 def observation_from_table(table: dict[str, Any], source: str) -> ObservationConfig:
@@ -239,31 +176,23 @@ def observation_from_table(table: dict[str, Any], source: str) -> ObservationCon
 
 
 def config_to_table(config: ObservationConfig) -> dict[str, Any]:
-    """The TOML table of ``config`` (every parameter; ``name`` and unlimited (inf) values, which
-    are the defaults and TOML files do not carry, left out)."""
-    table: dict[str, Any] = {"level": config.level}
-    for name in (*CATEGORY_NAMES, "recorder"):
-        sub = getattr(config, name)
-        values = {f.name: getattr(sub, f.name) for f in fields(sub)}
-        table[name] = {k: list(v) if isinstance(v, tuple) else v for k, v in values.items()
-                       if not (isinstance(v, float) and math.isinf(v))}
-    return table
+    """The TOML table of ``config`` (every parameter; ``name`` and unlimited (``None``) values,
+    which are the defaults and TOML files do not carry, left out)."""
+    table = to_table(config)
+    del table["name"]
+    return {"level": table.pop("level"), **table}
 
 
 def load_config(path: str | os.PathLike[str]) -> ObservationConfig:
     """Read an observation TOML file (the output of ``tpsim calibrate`` or a hand-written one)."""
     path = Path(path)
+    if not path.exists():
+        raise TpsimError(f"{path}: no such observation file")
+    table = load_toml(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise TpsimError(f"{path}: no such observation file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise TpsimError(f"{path}: cannot read: {exc}") from None
-    try:
-        table = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise TpsimError(f"{path}: invalid TOML: {exc}") from None
-    return replace(config_from_table(table, str(path)), name=str(path))
+        return replace(config_from_table(table, str(path)), name=str(path))
+    except TpsimError as exc:
+        raise at_line(exc, path) from None
 
 
 def list_presets() -> list[str]:
@@ -292,14 +221,15 @@ def observation_from_spec(spec: str) -> ObservationConfig:
     base, star, factor = text.rpartition("*")
     if not star:
         base, factor = text, ""
-    if not base:
+    if not base.strip() or (star and not factor.strip()):
         raise TpsimError(f"observation spec {spec!r}: expected PRESET or PRESET*LEVEL (e.g. apollo*2)")
     config = preset(base.strip())
-    if factor:
+    if star:
         try:
             level = float(factor)
         except ValueError:
-            raise TpsimError(f"observation spec {spec!r}: level {factor!r} is not a number") from None
-        _check_number(level, f"observation spec {spec!r}: level")
+            raise TpsimError(f"observation spec {spec!r}: level {factor.strip()!r} is not a number") from None
+        LEVEL_RANGE.check(level, f"observation spec {spec!r}: level")
+        LEVEL_RANGE.check(config.level * level, f"observation spec {spec!r}: level {level:g} x the preset's {config.level:g}")
         config = replace(config, level=config.level * level)
     return replace(config, name=text)

@@ -9,6 +9,7 @@ config and seed give the same bytes.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -95,10 +96,12 @@ def observe_with_truth(
     heading = t.heading + w_head * p["heading_sigma"] + np.where(flipped, np.pi, 0.0)
     heading = np.mod(heading + np.pi, 2 * np.pi) - np.pi
     grow = np.maximum(1.0 + w_size * p["size_sigma"], _MIN_SIZE)
-    seen = ~ego & (rng_m <= rec.range) & (u_miss >= p["miss_rate"])
+    seen = ~ego & (u_miss >= p["miss_rate"])
+    if rec.range is not None:
+        seen &= rng_m <= rec.range
     if rec.occlusion and rec.mode != "none":
         seen &= ~occluded(t, rx, ry, seen)
-    new_id = _fragment(t, lay, seen, u_frag < p["fragment_rate"], rec.reid_after)
+    new_id = _fragment(t, lay, seen, u_frag < p["fragment_rate"], math.inf if rec.reid_after is None else rec.reid_after)
     keep = np.flatnonzero(seen)
     obs = Tracks.from_columns(
         frame=t.frame[keep], object_id=new_id[keep], object_type=t.object_type[keep],

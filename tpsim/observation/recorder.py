@@ -37,7 +37,7 @@ def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generat
     start_row = np.searchsorted(vi, np.arange(len(ids)))
     end_row = np.r_[start_row[1:], len(vi)] - 1
     sorted_f = vf[vorder]
-    ride = int(min(config.ride, frames[-1] - f0 + 1))
+    ride = int(frames[-1] - f0 + 1 if config.ride is None else min(config.ride, frames[-1] - f0 + 1))
     first = np.full(len(ids), np.iinfo(np.int64).max)
     last = np.full(len(ids), np.iinfo(np.int64).min)
     np.minimum.at(first, inv, vf)

@@ -10,17 +10,89 @@ written beside the results (``sweep.toml``, ``tpsim.config.to_toml``) so that
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
-from tpsim.config import Range, load_toml, to_toml
+from tpsim.config import Range, from_table, load_toml, split_numbers, to_table, to_toml
+from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.errors import TpsimError
 from tpsim.simulators.base import CLASS_DEMAND_RANGE, DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
 
-EXECUTORS = ("local", "ray")
-RANGES = {"obs": Range(1, 1000), "pred": Range(1, 1000), "workers": Range(1, 1024), "overlay_windows": Range(0, 1000),
-          "seed": SEED_RANGE}
+Executor = Literal["local", "ray"]
+EXECUTORS: tuple[str, ...] = ("local", "ray")
+SEED_COUNT_RANGE = Range(1, 1000)  # seeds = N: seeds 0 .. N-1 (each one a cell per scenario and density)
+WORKERS_RANGE = Range(1, 1024)
+OVERLAY_WINDOWS_RANGE = Range(0, 1000)
+Density = Annotated[float, DENSITY_RANGE]
+ClassDemand = Annotated[float, CLASS_DEMAND_RANGE]
+# the axes a sweep TOML (or a flag) may give as "a,b,c" text, and the range of their numbers
+NUMBER_AXES = {"densities": DENSITY_RANGE, "pedestrians": CLASS_DEMAND_RANGE, "bicycles": CLASS_DEMAND_RANGE}
+
+
+@dataclass(frozen=True)
+class SweepTable:
+    """Every key a sweep TOML may set, with its default, type and range (``tpsim.config.from_table``)."""
+
+    name: str | None = None  # default: the name of the out folder
+    models: list[str] = field(default_factory=lambda: ["cv"])
+    scenarios: list[str] = field(default_factory=lambda: ["crossroad"])
+    # for every scenario, or a table {scenario = [densities]} with one entry per scenario
+    densities: list[Density] | dict[str, list[Density]] = field(default_factory=lambda: [1.0])
+    observation: list[str] = field(default_factory=lambda: ["none"])  # tpsim.observation specs; "none" = exact tracks
+    pedestrians: list[ClassDemand] = field(default_factory=lambda: [1.0])  # pedestrian demand multipliers (x density)
+    bicycles: list[ClassDemand] = field(default_factory=lambda: [1.0])  # bicycle demand multipliers (x density)
+    seeds: Annotated[int, SEED_COUNT_RANGE] | list[Annotated[int, SEED_RANGE]] = 1  # a count n (seeds 0..n-1) or a list
+    duration: Annotated[float, DURATION_RANGE] | None = None  # [s] per cell; None: the scenario's own
+    obs: Annotated[int, HORIZON_RANGE] = 4
+    pred: Annotated[int, HORIZON_RANGE] = 6
+    executor: Executor = "local"
+    ray_address: str | None = None
+    workers: Annotated[int, WORKERS_RANGE] = 2
+    out: str | None = None  # default: results/sweeps/<name>
+    real_data: bool = True
+    real_split: Literal["train", "test", "all"] = "test"
+    real_dir: str | None = None
+    overlay_windows: Annotated[int, OVERLAY_WINDOWS_RANGE] = 4
+    seed: Annotated[int, SEED_RANGE] = 0
+
+    def check(self, source: str) -> None:
+        """What no single type says: non-empty lists without repeats, names, scenarios of ``densities``."""
+        for key in ("models", "scenarios", "observation", "pedestrians", "bicycles"):
+            _distinct(getattr(self, key), key, source)
+        if any(not v for v in (*self.models, *self.scenarios, *self.observation)):
+            empty = next(k for k in ("models", "scenarios", "observation") if any(not v for v in getattr(self, k)))
+            raise TpsimError(f"{source}: {empty}: an empty name")
+        if isinstance(self.densities, dict):
+            extra = sorted(set(self.densities) - set(self.scenarios))
+            if extra:
+                raise TpsimError(f"{source}: densities.{extra[0]}: not one of the scenarios ({', '.join(self.scenarios)})")
+            missing = [s for s in self.scenarios if s not in self.densities]
+            if missing:
+                raise TpsimError(f"{source}: densities: no entry for scenario {missing[0]!r}")
+            for sc in self.scenarios:
+                _distinct(self.densities[sc], f"densities.{sc}", source)
+        else:
+            _distinct(self.densities, "densities", source)
+        if isinstance(self.seeds, list):
+            _distinct(self.seeds, "seeds", source)
+        for key in ("ray_address", "real_dir", "name", "out"):
+            if getattr(self, key) == "":
+                raise TpsimError(f"{source}: {key}: must be a non-empty string")
+        from tpsim.observation import observation_from_spec
+
+        for spec in self.observation:
+            try:
+                observation_from_spec(spec)  # an unknown preset or a bad level fails before any cell
+            except TpsimError as exc:
+                raise TpsimError(f"{source}: observation: {exc}") from None
+
+
+def _distinct(values: list, key: str, source: str) -> None:
+    if not values:
+        raise TpsimError(f"{source}: {key}: must be a non-empty list")
+    if len(set(values)) != len(values):
+        raise TpsimError(f"{source}: {key}: must not repeat a value ({values!r})")
 
 
 @dataclass(frozen=True)
@@ -76,29 +148,8 @@ class Sweep:
 
 
 def default_config() -> dict[str, Any]:
-    """Every key a sweep TOML may set, with its default."""
-    return {
-        "name": None,  # default: the name of the out folder
-        "models": ["cv"],
-        "scenarios": ["crossroad"],
-        "densities": [1.0],  # for every scenario, or a table {scenario = [densities]} with one entry per scenario
-        "observation": ["none"],  # observation models (tpsim.observation specs); "none" = exact tracks
-        "pedestrians": [1.0],  # pedestrian demand multipliers (x density)
-        "bicycles": [1.0],  # bicycle demand multipliers (x density)
-        "seeds": 1,  # a count n (seeds 0..n-1) or an explicit list
-        "duration": None,
-        "obs": 4,
-        "pred": 6,
-        "executor": "local",
-        "ray_address": None,
-        "workers": 2,
-        "out": None,  # default: results/sweeps/<name>
-        "real_data": True,
-        "real_split": "test",
-        "real_dir": None,
-        "overlay_windows": 4,
-        "seed": 0,
-    }
+    """Every key a sweep TOML may set, with its default (``None``: decided from other keys)."""
+    return to_table(SweepTable(), keep_none=True)
 
 
 def load_sweep(path: str | Path) -> dict[str, Any]:
@@ -106,119 +157,55 @@ def load_sweep(path: str | Path) -> dict[str, Any]:
     return load_toml(path)
 
 
+def parse_axis(key: str, value: Any, where: str) -> Any:
+    """A sweep axis given as text (``"0.5,1,2"``, ``"none,apollo"``) or as one value as a list;
+    other values as they are.
+
+    Numbers are checked against the axis' range and an empty item (``"0.5,,1"``) is refused, so a
+    flag and a TOML value read alike.
+    """
+    if key in NUMBER_AXES and isinstance(value, int | float) and not isinstance(value, bool):
+        return [value]  # one value: an axis of one
+    if not isinstance(value, str):
+        return value
+    if key in NUMBER_AXES:
+        return split_numbers(value, where, NUMBER_AXES[key])
+    if key == "observation":
+        items = [v.strip() for v in value.split(",")]
+        if any(not v for v in items):
+            raise TpsimError(f"{where}: {value!r} is not a comma-separated list of specs (an empty item)")
+        return items
+    if key in ("models", "scenarios"):
+        return [value]
+    return value
+
+
+def check_axis(key: str, value: Any, where: str) -> list:
+    """``parse_axis`` plus what ``SweepTable.check`` asks of that axis alone: not empty, no repeats."""
+    values = parse_axis(key, value, where)
+    if not isinstance(values, list) or not values or len(set(values)) != len(values):
+        raise TpsimError(f"{where}: {value!r}: must be a non-empty list without repeats")
+    return values
+
+
 def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
-    """Merge ``user`` over ``default_config()`` and check every field; ``source`` names it in errors."""
-    defaults = default_config()
-    unknown = sorted(set(user) - set(defaults))
-    if unknown:
-        raise TpsimError(f"{source}: {unknown[0]}: unknown key (known: {', '.join(defaults)})")
-    cfg = {**defaults, **{k: v for k, v in user.items() if v is not None}}
-
-    def bad(key: str, why: str) -> TpsimError:
-        return TpsimError(f"{source}: {key} {why} (got {cfg[key]!r})")
-
-    models = _str_list(cfg["models"], "models", bad)
-    scenarios = _str_list(cfg["scenarios"], "scenarios", bad)
-    if isinstance(cfg["densities"], dict):
-        table = cfg["densities"]
-        extra = sorted(set(table) - set(scenarios))
-        if extra:
-            raise TpsimError(f"{source}: densities.{extra[0]}: not one of the scenarios ({', '.join(scenarios)})")
-        missing = [s for s in scenarios if s not in table]
-        if missing:
-            raise TpsimError(f"{source}: densities: no entry for scenario {missing[0]!r}")
-        densities = {s: _number_list(table[s], f"densities.{s}", lambda k, why: TpsimError(
-            f"{source}: {k} {why} (got {table[k.split('.', 1)[1]]!r})"), DENSITY_RANGE, source) for s in scenarios}
-    else:
-        shared = _number_list(cfg["densities"], "densities", bad, DENSITY_RANGE, source)
-        densities = dict.fromkeys(scenarios, shared)
-    pedestrians = _number_list(cfg["pedestrians"], "pedestrians", bad, CLASS_DEMAND_RANGE, source)
-    bicycles = _number_list(cfg["bicycles"], "bicycles", bad, CLASS_DEMAND_RANGE, source)
-    observation = _str_list(
-        [v.strip() for v in cfg["observation"].split(",")] if isinstance(cfg["observation"], str) else cfg["observation"],
-        "observation", bad,
-    )
-    from tpsim.observation import observation_from_spec
-
-    for spec in observation:
-        try:
-            observation_from_spec(spec)  # an unknown preset or a bad level fails before any cell
-        except TpsimError as exc:
-            raise TpsimError(f"{source}: observation: {exc}") from None
-    seeds = cfg["seeds"]
-    if isinstance(seeds, int) and not isinstance(seeds, bool):
-        if seeds < 1:
-            raise bad("seeds", "must be a count >= 1 or a list of seeds")
-        seeds = list(range(seeds))
-    if not isinstance(seeds, list) or not seeds or not all(
-        isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds
-    ) or len(set(seeds)) != len(seeds):
-        raise bad("seeds", "must be a count >= 1 or a list of distinct non-negative integers")
-    for i, s in enumerate(seeds):
-        SEED_RANGE.check(s, f"{source}: seeds[{i}]")
-    duration = cfg["duration"]
-    if duration is not None and (
-        not isinstance(duration, int | float) or isinstance(duration, bool) or not duration > 0
-    ):
-        raise bad("duration", "must be a positive number of seconds")
-    if duration is not None:
-        DURATION_RANGE.check(duration, f"{source}: duration")
-    for key in ("obs", "pred", "workers", "overlay_windows"):
-        v = cfg[key]
-        lo = 0 if key == "overlay_windows" else 1
-        if not isinstance(v, int) or isinstance(v, bool) or v < lo:
-            raise bad(key, f"must be an integer >= {lo}")
-        RANGES[key].check(v, f"{source}: {key}")
-    if not isinstance(cfg["seed"], int) or isinstance(cfg["seed"], bool):
-        raise bad("seed", "must be an integer")
-    RANGES["seed"].check(cfg["seed"], f"{source}: seed")
-    if cfg["executor"] not in EXECUTORS:
-        raise bad("executor", f"must be one of {', '.join(EXECUTORS)}")
-    for key in ("ray_address", "real_dir", "name", "out"):
-        if cfg[key] is not None and (not isinstance(cfg[key], str) or not cfg[key]):
-            raise bad(key, "must be a non-empty string")
-    if not isinstance(cfg["real_data"], bool):
-        raise bad("real_data", "must be true or false")
-    if cfg["real_split"] not in ("train", "test", "all"):
-        raise bad("real_split", "must be train, test or all")
-    name = cfg["name"] or (Path(cfg["out"]).name if cfg["out"] else "sweep")
-    out = cfg["out"] or f"results/sweeps/{name}"
+    """Merge ``user`` over the defaults (``SweepTable``) and check every field; ``source`` names it in errors."""
+    table = {k: v for k, v in user.items() if v is not None}
+    for k, v in list(table.items()):
+        if isinstance(v, dict) and k == "densities":
+            table[k] = {s: parse_axis(k, d, f"{source}: densities.{s}") for s, d in v.items()}
+        else:
+            table[k] = parse_axis(k, v, f"{source}: {k}")
+    cfg = from_table(SweepTable, table, source)
+    scenarios = cfg.scenarios
+    densities = cfg.densities if isinstance(cfg.densities, dict) else dict.fromkeys(scenarios, cfg.densities)
+    seeds = list(range(cfg.seeds)) if isinstance(cfg.seeds, int) else cfg.seeds
+    name = cfg.name or (Path(cfg.out).name if cfg.out else "sweep")
     return Sweep(
-        name=name, models=tuple(models), scenarios=tuple(scenarios),
-        densities=tuple((s, tuple(densities[s])) for s in scenarios), observation=tuple(observation),
-        pedestrians=tuple(float(v) for v in pedestrians), bicycles=tuple(float(v) for v in bicycles), seeds=tuple(seeds),
-        duration=None if duration is None else float(duration), obs=cfg["obs"], pred=cfg["pred"],
-        executor=cfg["executor"], ray_address=cfg["ray_address"], workers=cfg["workers"], out=out,
-        real_data=cfg["real_data"], real_split=cfg["real_split"], real_dir=cfg["real_dir"],
-        overlay_windows=cfg["overlay_windows"], seed=cfg["seed"],
+        name=name, models=tuple(cfg.models), scenarios=tuple(scenarios),
+        densities=tuple((s, tuple(float(d) for d in densities[s])) for s in scenarios), observation=tuple(cfg.observation),
+        pedestrians=tuple(cfg.pedestrians), bicycles=tuple(cfg.bicycles), seeds=tuple(seeds),
+        duration=cfg.duration, obs=cfg.obs, pred=cfg.pred, executor=cfg.executor, ray_address=cfg.ray_address,
+        workers=cfg.workers, out=cfg.out or f"results/sweeps/{name}", real_data=cfg.real_data,
+        real_split=cfg.real_split, real_dir=cfg.real_dir, overlay_windows=cfg.overlay_windows, seed=cfg.seed,
     )
-
-
-def _number_list(value: Any, key: str, bad: Any, rng: Range, source: str) -> list[float]:
-    """A list of distinct numbers within ``rng`` from a list, a number or "a,b,c"."""
-    if isinstance(value, str):
-        try:
-            value = [float(v) for v in value.split(",") if v.strip()]
-        except ValueError:
-            raise bad(key, "must be numbers separated by commas") from None
-    if isinstance(value, int | float) and not isinstance(value, bool):
-        value = [value]
-    if not isinstance(value, list) or not value or not all(isinstance(d, int | float) and not isinstance(d, bool)
-                                                           for d in value):
-        raise bad(key, "must be a non-empty list of numbers")
-    if len(set(value)) != len(value):
-        raise bad(key, "must not repeat a value")
-    for i, v in enumerate(value):
-        rng.check(v, f"{source}: {key}[{i}]")
-    return [float(v) for v in value]
-
-
-def _str_list(value: Any, key: str, bad: Any) -> list[str]:
-    if isinstance(value, str):
-        value = [value]
-    if not isinstance(value, list) or not value or not all(isinstance(v, str) and v for v in value):
-        raise bad(key, "must be a non-empty list of strings")
-    if len(set(value)) != len(value):
-        raise bad(key, "must not repeat an entry")
-    return list(value)
-

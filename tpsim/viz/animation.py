@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from tpsim.config import Range
 from tpsim.errors import TpsimError
 from tpsim.format.geometry import square_view
 from tpsim.format.roadmap import RoadMap
@@ -23,6 +24,7 @@ from tpsim.models.base import Predictor
 from tpsim.viz.style import CLASS_COLOURS, EGO_COLOUR, model_style
 
 FORMATS = (".gif", ".mp4")
+FPS_RANGE = Range(0.1, 100)  # [1/s] a GIF frame lasts a whole number of 10 ms: 100 fps is the fastest
 MP4_HINT = "writing .mp4 needs an encoder: pip install 'tpsim[video]' (imageio-ffmpeg), or write a .gif"
 
 
@@ -137,6 +139,7 @@ def write_clip(
         raise TpsimError(f"{out}: unknown clip format {out.suffix!r} (use {' or '.join(FORMATS)})")
     if not frames:
         raise TpsimError(f"{out}: nothing to draw (no frame)")
+    FPS_RANGE.check(fps, f"{out}: fps")
     if out.suffix == ".mp4":
         writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
         _use_imageio_ffmpeg()
