@@ -4,6 +4,7 @@ one line ``tpsim: error: ...`` (exit 1), never a traceback, and leaves no partia
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -12,6 +13,8 @@ from tests.conftest import TINY
 from tests.models.conftest import make_tracks
 from tpsim.cli.main import main
 from tpsim.format.io import write_tracks
+
+NOWHERE = "/nonexistent/tpsim-test"  # before a fix these cases ended on this path (exit 1), not after a run
 
 USAGE_CASES = {
     "bare tpsim": [],
@@ -43,6 +46,37 @@ USAGE_CASES = {
     "validate without path": ["validate"],
     "--workers 0": ["sweep", "--workers", "0"],
     "bool flag given a value": ["generate", "--overwrite=maybe"],
+    # issue 23, 1: --obs / --pred bounded on every command before any array is sized (1e9 set off the OOM killer)
+    "predict --obs 1e9": ["predict", "--data", "x", "--out", "o.txt", "--obs", "1000000000"],
+    "predict --pred 1e9": ["predict", "--data", "x", "--out", "o.txt", "--pred", "1000000000"],
+    "predict --pred 1001": ["predict", "--data", "x", "--out", "o.txt", "--pred", "1001"],
+    "render --obs 1001": ["render", "x", "--out", "a.gif", "--obs", "1001"],
+    "render --pred 1e6": ["render", "x", "--out", "a.gif", "--pred", "1000000"],
+    "evaluate --obs 1001": ["evaluate", "--data", NOWHERE, "--obs", "1001"],
+    "train --pred 1001": ["train", "--data", NOWHERE, "--pred", "1001"],
+    "inspect --obs 1001": ["inspect", "--model", "cv", "--data", NOWHERE, "--obs", "1001"],
+    "plot --pred 1001": ["plot", "--data", "x", "--pred", "1001"],
+    "sweep --obs 1001": ["sweep", "--config", f"{NOWHERE}.toml", "--obs", "1001"],
+    # 8: calibrate's seed in the same range as elsewhere, --iters a usage error
+    "calibrate --seed -1": ["calibrate", "x", "--seed", "-1"],
+    "calibrate --seed 1e23": ["calibrate", "x", "--seed", "99999999999999999999999"],
+    "calibrate --iters 0": ["calibrate", "x", "--iters", "0"],
+    # 17: weights bounded (1e308,1e308 recorded [0.0, 0.0]); observation knobs need --observation
+    "train --exact-share without --observation": ["train", "--data", NOWHERE, "--exact-share", "0.3"],
+    "train --max-level without --observation": ["train", "--data", NOWHERE, "--max-level", "1"],
+    "train --max-level 1e9": ["train", "--data", NOWHERE, "--observation", "apollo", "--max-level", "1e9"],
+    # 19: one range per knob, the same in every command
+    "render --fps inf": ["render", "x", "--out", "a.gif", "--fps", "inf"],
+    "render --fps 1e9": ["render", "x", "--out", "a.gif", "--fps", "1e9"],
+    "plan-eval --density 0": ["plan-eval", "--env", "nosuch", "--density", "0"],
+    "plan-eval --density 1e6": ["plan-eval", "--env", "nosuch", "--density", "1e6"],
+    "sweep --density 0.5,,1": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "0.5,,1"],
+    "sweep --density 1e6": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "1,1e6"],
+    "sweep --density 1,1": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "1,1"],
+    "sweep --pedestrians -1": ["sweep", "--config", f"{NOWHERE}.toml", "--pedestrians", "-1"],
+    "sweep --observation none,,apollo": ["sweep", "--config", f"{NOWHERE}.toml", "--observation", "none,,apollo"],
+    "sweep --seeds 1e9": ["sweep", "--config", f"{NOWHERE}.toml", "--seeds", "1000000000"],
+    "sweep --workers 1e6": ["sweep", "--config", f"{NOWHERE}.toml", "--workers", "1000000"],
 }
 
 
@@ -54,6 +88,21 @@ def test_usage_errors_exit_2_with_a_usage_line(case: str, capsys: pytest.Capture
     assert "Usage: tpsim" in (captured.out + captured.err if case == "bare tpsim" else captured.err)  # the help, for bare tpsim
     if case != "bare tpsim":
         assert captured.err.rstrip().splitlines()[-1].startswith("Error: ")
+
+
+@pytest.mark.parametrize(("weights", "message"), [
+    ("1e308,1e308", r"--weights\[0\]: must be in \[0, 1000000\]"),  # recorded as weights [0.0, 0.0]
+    ("1,,1", "empty item"),
+    ("1,nan", "finite"),
+])
+def test_train_weights_are_bounded_usage_errors(tmp_path: Path, weights: str, message: str,
+                                                capsys: pytest.CaptureFixture) -> None:
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert main(["train", "--data", str(empty), "--data", str(empty), "--weights", weights, "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err
+    assert re.search(message, err.splitlines()[-1]) and "Traceback" not in err
+    assert not (tmp_path / "r").exists()
 
 
 def _one_line_error(capsys: pytest.CaptureFixture, *fragments: str) -> str:

@@ -76,3 +76,24 @@ def test_train_mixes_sources(tiny_folder: Path, tmp_path: Path, capsys: pytest.C
     assert cfg["reflect"] and cfg["observation"] == "apollo" and cfg["weights"] == [0.7, 0.3]
     assert main([*base, "--observation", "nosuchpreset"]) == 1
     assert "nosuchpreset" in capsys.readouterr().err
+
+
+def test_resume_with_other_data_or_obs_is_refused(tiny_folder: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 23, 9: `train --resume` at another obs or on other --data mixed two runs in one folder."""
+    torch.set_num_threads(1)
+    other = tmp_path / "other"
+    other.mkdir()
+    for i in range(3):
+        write_tracks(make_tracks(seed=10 + i, source=f"o_{i}_frame.txt"), other / f"o_{i}_frame.txt")
+    out = tmp_path / "run"
+    base = ["train", "--model", "ed", "--split", "all", "--max-batches", "1", "--threads", "1", "--out", str(out), "--no-progress"]
+    assert main([*base, "--data", str(tiny_folder), "--epochs", "1"]) == 0
+    log = (out / "log.json").read_text()
+    capsys.readouterr()
+    assert main([*base, "--data", str(other), "--epochs", "2", "--resume"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"--data source 1: path '{tiny_folder}' -> '{other}'" in err
+    assert main([*base, "--data", str(tiny_folder), "--epochs", "2", "--obs", "3", "--resume"]) == 1
+    assert "obs 4 -> 3" in capsys.readouterr().err
+    assert (out / "log.json").read_text() == log  # the run is as it was
+    assert main([*base, "--data", str(tiny_folder), "--epochs", "2", "--resume"]) == 0

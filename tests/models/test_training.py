@@ -109,3 +109,43 @@ def test_a_stopped_run_says_so_in_its_checkpoint_and_log(tmp_path):
     header, _ = read_tensors(tmp_path / "run" / "last.safetensors")
     assert header["training"]["stopped_early"] == s["stopped_early"]
     assert json.loads((tmp_path / "run" / "log.json").read_text())["stopped_early"] == s["stopped_early"]
+
+
+def test_resume_refuses_other_settings_naming_what_differs(tmp_path):
+    """Issue 23, 9: a resume at another obs, or on other data, mixed settings in one run."""
+    import pytest
+
+    from tpsim.errors import TpsimError
+
+    quiet = {"progress": False, "log": lambda m: None}
+    train(_cfg(epochs=1), _tracks(), tmp_path / "r", **quiet)
+    before = (tmp_path / "r" / "last.safetensors").read_bytes()
+    with pytest.raises(TpsimError, match=r"cannot resume a run with other settings \(obs 4 -> 5[;)]"):
+        train(_cfg(epochs=2, obs=5), _tracks(), tmp_path / "r", resume=True, **quiet)
+    with pytest.raises(TpsimError, match=r"lr 0.01 -> 0.001"):
+        train(_cfg(epochs=2, lr=1e-3), _tracks(), tmp_path / "r", resume=True, **quiet)
+    other = [make_tracks(seed=i + 10, n_frames=30, source=f"tiny_{i}_frame.txt") for i in range(3)]
+    with pytest.raises(TpsimError, match=r"--data source 1: rows \d+ -> \d+"):
+        train(_cfg(epochs=2), other, tmp_path / "r", resume=True, **quiet)
+    assert (tmp_path / "r" / "last.safetensors").read_bytes() == before  # refused before anything is written
+    assert train(_cfg(epochs=2), _tracks(), tmp_path / "r", resume=True, **quiet)["epochs_done"] == 2  # epochs may grow
+
+
+def test_every_number_of_the_training_config_is_checked():
+    """Issue 23, 16: TrainConfig goes through tpsim.config; out-of-range values are refused naming the key."""
+    import math
+
+    import pytest
+
+    from tpsim.errors import TpsimError
+
+    for kw, msg in (({"obs": 5000}, r"obs: must be in \[1, 1000\]"), ({"lr": math.inf}, "lr: must be a finite"),
+                    ({"weights": (1e308, 0.5)}, r"weights\[0\]: must be in \[0, 1\]"),
+                    ({"observation_max_level": 1e9}, r"observation_max_level: must be in \[0, 10\]"),
+                    ({"hparams": {"node_hidden": 10**9}}, r"'hparams.node_hidden' is 1000000000, not an integer in \[1, 4096\]"),
+                    ({"seed": -1}, r"seed: must be in \[0, 2147483647\]"), ({"ema": 1.0}, r"ema: must be in \(0, 1\)")):
+        with pytest.raises(TpsimError, match=msg):
+            TrainConfig(**kw)
+    assert TrainConfig.from_dict({"obs": 6}).obs == 6
+    with pytest.raises(TpsimError, match="training config: nosuch: unknown key"):
+        TrainConfig.from_dict({"nosuch": 1})
