@@ -1,5 +1,7 @@
 import json
 
+import pytest
+
 from tpsim.cli.main import main
 
 
@@ -20,8 +22,12 @@ def test_plan_eval_writes_results(tmp_path, capsys):
     assert "at-fault collision rate" in out and "route completion" in out
 
 
-def test_plan_eval_unknown_env_is_a_one_line_error(tmp_path, capsys):
-    rc = main(["plan-eval", "--env", "tpsim/Nope-v0", "--episodes", "1", "--out", str(tmp_path)])
+@pytest.mark.parametrize("env", ["tpsim/Nope-v0", "CartPole-v1", "highway-v0"])
+def test_plan_eval_unknown_env_is_a_one_line_error(tmp_path, capsys, env):
+    """Another package's env (issue 23, 11: CartPole-v1 was an internal error, exit 70) is unknown too."""
+    rc = main(["plan-eval", "--env", env, "--episodes", "1", "--out", str(tmp_path)])
     assert rc == 1
-    assert "unknown env" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert err.startswith(f"tpsim: error: unknown env {env!r} (known: ") and err.count("\n") == 1
+    assert "tpsim/Crossroad-v0" in err and "CartPole" not in err.split("known:")[1]
     assert not list(tmp_path.iterdir())

@@ -99,3 +99,36 @@ def test_predict_challenge_test_file(tmp_path: Path) -> None:
     assert check_submission(test_file, out, 6) == 415
     assert len(read_tracks(out).frames) == 415 * 6
     assert main(["validate", str(out)]) == 0
+
+
+@pytest.mark.parametrize("out", ["two.txt/x.txt", "/dev/null"])
+def test_an_out_under_a_file_says_so(tmp_path: Path, out: str, capsys: pytest.CaptureFixture[str],
+                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    """Issue 23, 21: both said "File exists"; the message names the part of --out that is not a folder."""
+    monkeypatch.chdir(tmp_path)
+    Path("two.txt").write_text("0 1 1 0 0\n1 1 1 1 0\n")
+    assert main(["predict", "--model", "cv", "--data", "two.txt", "--out", out]) == 1
+    err = capsys.readouterr().err
+    blocker = "two.txt" if out.startswith("two") else "/dev/null"
+    assert err.startswith("tpsim: error: ") and err.count("\n") == 1
+    assert f"cannot create its folder: {blocker} is not a folder" in err and "File exists" not in err
+    assert Path("two.txt").read_text() == "0 1 1 0 0\n1 1 1 1 0\n"
+
+
+def test_a_failed_write_names_the_file(tmp_path: Path) -> None:
+    """Issue 23, 21: under `ulimit -f` the error was "File too large" with no path."""
+    import resource
+    import subprocess
+    import sys
+
+    data = tmp_path / "d.txt"
+    data.write_text("".join(f"{f} {i} 1 {i * 3 + f * 0.5:.3f} 0 0 4 2 1.5 0\n" for f in range(6) for i in range(30)))
+
+    def small_files() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+
+    res = subprocess.run([sys.executable, "-m", "tpsim.cli.main", "predict", "--model", "cv", "--data", str(data),
+                          "--pred", "100", "--out", str(tmp_path / "out.txt")],
+                         capture_output=True, text=True, preexec_fn=small_files, timeout=120)
+    assert res.returncode == 1 and res.stderr == f"tpsim: error: {tmp_path / 'out.txt'}: File too large\n", res.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["d.txt"]  # no partial file, no temporary

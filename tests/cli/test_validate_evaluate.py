@@ -65,3 +65,15 @@ def test_evaluate_real_cv_6_6(real_train: Path, tmp_path: Path, capsys: pytest.C
     assert "WSADE" in out and "WSFDE" in out
     d = json.loads((tmp_path / "cv_test_o6p6.json").read_text())
     assert d["sources"] == 10 and d["wsade"] > 0
+
+
+def test_validate_of_a_fifo_says_what_it_is(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 23, 21: a FIFO was reported as "no such file"."""
+    import os
+
+    fifo = tmp_path / "pipe.txt"
+    os.mkfifo(fifo)
+    assert main(["validate", str(fifo)]) == 1
+    assert capsys.readouterr().err == f"tpsim: error: {fifo}: not a regular file or a folder\n"
+    assert main(["validate", str(tmp_path / "nothing.txt")]) == 1
+    assert "no such file or folder" in capsys.readouterr().err

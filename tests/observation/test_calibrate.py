@@ -75,3 +75,14 @@ def test_cli_calibrate_on_real_files(real_train: Path, tmp_path: Path, capsys: p
     assert "real median" in capsys.readouterr().out
     assert main(["calibrate", str(tmp_path / "nothing"), "--out", str(tmp_path / "x.toml")]) == 1
     assert "no such file or folder" in capsys.readouterr().err and not (tmp_path / "x.toml").exists()
+
+
+@pytest.mark.parametrize("rows", [1, 40])
+def test_too_little_data_is_said_naming_the_file(tmp_path: Path, rows: int, capsys: pytest.CaptureFixture):
+    """Issue 23, 21: a 1-row file said "recorder.range: must be a positive number"."""
+    data = tmp_path / "few.txt"
+    data.write_text("".join(f"{f} 1 1 {f * 0.5:.3f} 0 0 4 2 1.5 0\n" for f in range(rows)))
+    assert main(["calibrate", str(data), "--out", str(tmp_path / "o.toml"), "--iters", "1"]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"tpsim: error: {data}: too little data to calibrate: {rows} rows ") and err.count("\n") == 1
+    assert "recorder" not in err and not (tmp_path / "o.toml").exists()

@@ -23,6 +23,7 @@ import numpy as np
 from highway_env.vehicle.controller import MDPVehicle
 from highway_env.vehicle.kinematics import Vehicle
 
+from tpsim.config import Range
 from tpsim.envs.ego import ego_observation, ego_reward, ego_space
 from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.errors import TpsimError
@@ -41,6 +42,16 @@ EGO_DEFAULTS: dict[str, Any] = {
     "path_ahead": 100.0,  # [m] of route given to the planner
     "comfort_weight": 0.1,
     "collision_penalty": 10.0,
+}
+# their bounds: the SUMO ego env's (``CrossroadConfig``), so both refuse v_ref 0 (a division in step())
+EGO_RANGES: dict[str, Range] = {
+    "episode_duration": Range(0, 3600, lo_open=True),  # [s]
+    "route_length": Range(1, 100_000),  # [m]
+    "v_ref": Range(0, 100, lo_open=True),  # [m/s]
+    "v_max": Range(0, 100, lo_open=True),  # [m/s]
+    "path_ahead": Range(1, 1000),  # [m]
+    "comfort_weight": Range(0, 1000),
+    "collision_penalty": Range(0, 1000),
 }
 
 
@@ -72,7 +83,7 @@ class EgoAccelMixin:
 
     def __init__(self, config: dict | None = None, render_mode: str | None = None, density: float = 1.0) -> None:
         where = f"{type(self).__name__} config"
-        merged = merge_config(self.default_config(), dict(config or {}), where)
+        merged = merge_config(self.default_config(), dict(config or {}), where, ranges=EGO_RANGES)
         super().__init__(scaled(merged, density, where), render_mode=render_mode)  # type: ignore[call-arg]
         self.density = density
 

@@ -170,6 +170,8 @@ def find_track_files(path: str | os.PathLike[str]) -> list[Path]:
     if path.is_file():
         return [path]
     if not path.is_dir():
+        if path.exists():  # a FIFO, a socket, a device: there, but nothing to read as a file
+            raise FormatError(str(path), 0, "not a regular file or a folder")
         raise FormatError(str(path), 0, "no such file or folder")
     files = [p for p in path.rglob("*") if p.is_file() and (p.name.endswith(".txt") or p.name.endswith(".txt.gz"))
              and GROUND_TRUTH_DIR not in p.relative_to(path).parts[:-1]]
@@ -205,7 +207,11 @@ def write_tracks(
     """
     path = Path(path)
     check_writable(tracks, path, layout)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):  # a part of the path is a file ("File exists" said nothing)
+        blocker = next(p for p in (path.parent, *path.parent.parents) if p.exists())
+        raise FormatError(str(path), 0, f"cannot create its folder: {blocker} is not a folder") from None
     data = format_tracks(tracks, layout, decimals).encode()
     if path.suffix == ".gz":
         data = gzip.compress(data, mtime=0)  # mtime=0: byte-identical output for identical input
@@ -274,6 +280,11 @@ def write_atomic(path: Path, data: bytes) -> None:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        if exc.filename is None:  # a failed write ("File too large", "No space left") names no file
+            raise OSError(exc.errno, exc.strerror, str(path)) from None
+        raise
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

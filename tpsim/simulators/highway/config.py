@@ -90,12 +90,14 @@ COUNTS = ("initial_flow_vehicles", "vehicles_count", "initial_vehicle_count")  #
 MAX_COUNT = 1000  # road users placed at reset per key after density
 
 
-def merge_config(defaults: dict[str, Any], table: dict[str, Any], where: str) -> dict[str, Any]:
-    """``table`` merged over ``defaults`` with tpsim's checks (unknown keys, kinds, ranges)."""
+def merge_config(defaults: dict[str, Any], table: dict[str, Any], where: str,
+                 ranges: dict[str, Range] | None = None) -> dict[str, Any]:
+    """``table`` merged over ``defaults`` with tpsim's checks (unknown keys, kinds, ranges);
+    ``ranges`` bounds keys a caller adds (an env's own) beside ``RANGES``."""
     reserved = [k for k in RESERVED if k in table]
     if reserved:
         raise TpsimError(f"{where}: {reserved[0]}: not a highway-env key here (reserved for tpsim's common table)")
-    return merge(defaults, table, where, ranges=RANGES, closed=CLOSED_TABLES)
+    return merge(defaults, table, where, ranges={**RANGES, **(ranges or {})}, closed=CLOSED_TABLES)
 
 
 def scaled(
