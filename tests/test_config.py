@@ -11,12 +11,25 @@ from typing import Annotated
 
 import pytest
 
-from tpsim.config import DEFAULT_RANGE, Range, from_table, merge, to_table, to_toml
+from tpsim.config import (
+    DEFAULT_RANGE,
+    Range,
+    check_in_place,
+    from_table,
+    key_line,
+    merge,
+    split_numbers,
+    to_table,
+    to_toml,
+)
+from tpsim.envs.sumo_ego import CrossroadConfig
 from tpsim.errors import TpsimError
+from tpsim.models.training import TrainConfig
+from tpsim.observation import ClassNoise, ObservationConfig, RecorderConfig
 from tpsim.simulators.base import CommonConfig
 from tpsim.simulators.scenario import resolve_scenario
 from tpsim.simulators.sumo.config import DemandConfig, SumoScenario, VTypeConfig
-from tpsim.sweep.config import resolve_sweep
+from tpsim.sweep.config import SweepTable, resolve_sweep
 
 
 @dataclasses.dataclass(frozen=True)
@@ -55,7 +68,8 @@ def test_a_numeric_field_without_a_range_is_a_programming_error() -> None:
         from_table(Unbounded, {"x": 2.0}, "f")
 
 
-@pytest.mark.parametrize("cls", [CommonConfig, SumoScenario, DemandConfig, VTypeConfig])
+@pytest.mark.parametrize("cls", [CommonConfig, SumoScenario, DemandConfig, VTypeConfig, ClassNoise, RecorderConfig,
+                                 ObservationConfig, SweepTable, TrainConfig, CrossroadConfig])
 def test_every_number_of_the_scenario_configs_is_bounded(cls: type) -> None:
     def numbers(hint: object) -> list[object]:
         args = typing.get_args(hint)
@@ -144,3 +158,50 @@ def test_sweep_densities_use_the_scenario_range() -> None:
         resolve_sweep({"densities": [1.0, 1e6]})
     with pytest.raises(TpsimError, match=r"duration: must be a finite"):
         resolve_sweep({"duration": math.inf})
+
+
+def test_one_config_path_no_module_parses_toml_or_checks_numbers_by_hand() -> None:
+    """Issue 23, 16: observation, sweep, training and header tables had parsers of their own beside
+    tpsim.config (so "no number is unbounded" held only half); only tpsim.config reads TOML now."""
+    root = Path(__file__).resolve().parents[1] / "tpsim"
+    readers = sorted(str(p.relative_to(root)) for p in root.rglob("*.py")
+                     if p.name != "config.py" or p.parent != root
+                     if "tomllib" in p.read_text(encoding="utf-8"))
+    assert readers == []
+    private = [("observation/config.py", "def _check_number"), ("observation/config.py", "def _from_dataclass_table"),
+               ("sweep/config.py", "def _number_list"), ("models/header.py", "def _int(")]
+    assert [(f, text) for f, text in private if text in (root / f).read_text(encoding="utf-8")] == []
+
+
+def test_range_open_upper_bound_literal_and_in_place_checks() -> None:
+    rng = Range(0, 1, hi_open=True)
+    assert rng.describe() == "[0, 1)"
+    rng.check(0.999, "x")
+    with pytest.raises(TpsimError, match=r"x: must be in \[0, 1\), not 1"):
+        rng.check(1, "x")
+
+    @dataclasses.dataclass
+    class Mode:
+        mode: typing.Literal["a", "b"] = "a"
+        rate: Annotated[float, Range(0, 2)] | None = None
+
+    with pytest.raises(TpsimError, match="f: mode: must be one of a, b, not 'c'"):
+        from_table(Mode, {"mode": "c"}, "f")
+    m = Mode(rate=1)
+    check_in_place(m, "f")
+    assert isinstance(m.rate, float)
+    m.rate = 3.0
+    with pytest.raises(TpsimError, match=r"f: rate: must be in \[0, 2\]"):
+        check_in_place(m, "f")
+
+
+def test_split_numbers_is_strict() -> None:
+    assert split_numbers(" 0.5, 1,2", "d", Range(0, 10)) == [0.5, 1.0, 2.0]
+    for text, msg in (("0.5,,1", "empty item"), ("", "empty item"), ("1,x", "'x'"), ("1,1e9", r"d\[1\]: must be in")):
+        with pytest.raises(TpsimError, match=msg):
+            split_numbers(text, "d", Range(0, 10))
+
+
+def test_key_line_finds_the_line_of_a_key() -> None:
+    text = 'a = 1\n[t]\nx = 2\n[t.u]\n"y" = [1, 2]\ninline = { z = 3 }\n'
+    assert [key_line(text, k) for k in ("a", "t.x", "t.u.y[1]", "t.u.inline.z", "t.nope", "b")] == [1, 3, 5, 6, 2, None]

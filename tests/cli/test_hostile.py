@@ -12,6 +12,7 @@ import pytest
 from tests.conftest import TINY
 from tests.models.conftest import make_tracks
 from tpsim.cli.main import main
+from tpsim.errors import TpsimError
 from tpsim.format.io import write_tracks
 
 NOWHERE = "/nonexistent/tpsim-test"  # before a fix these cases ended on this path (exit 1), not after a run
@@ -267,3 +268,42 @@ def test_a_bug_is_one_line_unless_debugging(tmp_path: Path, capsys: pytest.Captu
     monkeypatch.setenv("TPSIM_DEBUG", "1")
     with pytest.raises(ZeroDivisionError):
         main(["validate", str(tmp_path)])
+
+
+def test_the_readme_states_the_ranges_the_code_checks() -> None:
+    """Issue 23, 19: the README said density is in (0, 20] while the code allowed 100."""
+    from tpsim.datasets.windows import HORIZON_RANGE
+    from tpsim.observation import LEVEL_RANGE
+    from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
+    from tpsim.viz.animation import FPS_RANGE
+
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    text = " ".join(readme.split())
+    for stated in (f"`--density` in {DENSITY_RANGE.describe()} on every command",
+                   f"`--duration` in {DURATION_RANGE.describe()} s", f"seeds 0 .. 2^{int(SEED_RANGE.hi).bit_length()}-1",
+                   f"`--obs` / `--pred` {int(HORIZON_RANGE.lo)} .. {int(HORIZON_RANGE.hi)} frames",
+                   f"`--fps` in {FPS_RANGE.describe()}", f"observation levels in {LEVEL_RANGE.describe()}",
+                   f"a level in {LEVEL_RANGE.describe()}"):
+        assert stated in text, stated
+
+
+def test_the_horizon_bound_of_every_command_is_the_checkpoint_header_bound(capsys: pytest.CaptureFixture) -> None:
+    """One constant: a checkpoint header at obs 1001 is refused like --obs 1001 on every command."""
+    import typer.main
+
+    from tpsim.cli.main import app
+    from tpsim.datasets.windows import HORIZON_RANGE
+    from tpsim.models.header import check_header
+
+    group = typer.main.get_command(app)
+    bounded = {}
+    for name, command in group.commands.items():  # type: ignore[attr-defined]
+        for param in command.params:
+            if param.name in ("obs", "pred"):
+                where = param if hasattr(param, "max") else param.type  # typer's own option or click's IntRange
+                bounded[f"{name} --{param.name}"] = (where.min, where.max)
+    assert {"predict --obs", "render --pred", "evaluate --obs", "train --pred", "inspect --obs", "sweep --pred",
+            "plot --obs"} <= set(bounded)
+    assert set(bounded.values()) == {(HORIZON_RANGE.lo, HORIZON_RANGE.hi)}
+    with pytest.raises(TpsimError, match=r"'obs' is 1001, not an integer in \[1, 1000\]"):
+        check_header("m", {"format": "tpsim-checkpoint/1", "kind": "ed", "obs": int(HORIZON_RANGE.hi) + 1})

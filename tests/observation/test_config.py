@@ -132,21 +132,3 @@ def test_a_spec_level_times_the_file_level_is_bounded_too(tmp_path: Path):
     with pytest.raises(TpsimError, match=r"level 3 x the preset's 5: must be in \[0, 10\]"):
         observation_from_spec(f"{path}*3")
 
-
-def test_every_number_of_the_observation_config_is_bounded():
-    """The observation tables go through tpsim.config: every numeric field carries a Range."""
-    import dataclasses
-    import typing
-
-    from tpsim.config import Range
-    from tpsim.observation import ClassNoise, RecorderConfig
-
-    def unbounded(hint: object) -> bool:
-        args = typing.get_args(hint)
-        if typing.get_origin(hint) is typing.Annotated:
-            return not any(isinstance(a, Range) for a in args[1:])
-        return hint in (int, float) or any(unbounded(a) for a in args)
-
-    for cls in (ClassNoise, RecorderConfig, ObservationConfig):
-        hints = typing.get_type_hints(cls, include_extras=True)
-        assert [f.name for f in dataclasses.fields(cls) if unbounded(hints[f.name])] == [], cls

@@ -101,3 +101,29 @@ def test_committed_sweep_files_resolve() -> None:
     assert {p.name for p in files} >= {"density.toml", "demo.toml"}
     for p in files:
         resolve_sweep(load_sweep(p), str(p))
+
+
+@pytest.mark.parametrize(("key", "value", "message"), [
+    ("densities", "0.5,,1", "densities: '0.5,,1' is not a comma-separated list of numbers (an empty item)"),
+    ("pedestrians", "1,,", "an empty item"),
+    ("observation", "none,,apollo", "an empty item"),
+    ("seeds", 10**9, "seeds: must be in [1, 1000], not 1000000000"),  # was list(range(1e9))
+    ("seeds", [0, 2**40], "seeds[1]: must be in [0, 2147483647]"),
+    ("obs", 5000, "obs: must be in [1, 1000]"),  # the checkpoint header's bound
+    ("densities", {"crossroad": "0.5,,1"}, "densities.crossroad: '0.5,,1' is not a comma-separated list"),
+])
+def test_axes_are_strict_and_counts_bounded(key: str, value: object, message: str) -> None:
+    """Issue 23, 19: '0.5,,1' was read as 0.5,1; every count and number has the range of its knob."""
+    import re
+
+    with pytest.raises(TpsimError, match=re.escape(message)):
+        resolve_sweep({key: value})
+
+
+def test_a_bad_value_in_a_sweep_file_names_its_line(tmp_path: Path) -> None:
+    from tpsim.sweep.run import sweep_from_args
+
+    p = tmp_path / "s.toml"
+    p.write_text('models = ["cv"]\n\n[densities]\ncrossroad = [0.5, 1e6]\n')
+    with pytest.raises(TpsimError, match=r"s\.toml:4: densities\.crossroad\[1\]: must be in \(0, 100\]"):
+        sweep_from_args(p, {})

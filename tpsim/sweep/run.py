@@ -6,6 +6,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from tpsim.config import at_line
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
 from tpsim.sweep.cells import Cell, Generator
@@ -196,7 +197,10 @@ def sweep_from_args(config: Path | None, flags: dict[str, Any]) -> Sweep:
     """A sweep TOML (optional) with CLI flags (those not None) merged over it."""
     user = load_sweep(config) if config is not None else {}
     merged = {**user, **{k: v for k, v in flags.items() if v is not None}}
-    return resolve_sweep(merged, str(config) if config else "command line")
+    try:
+        return resolve_sweep(merged, str(config) if config else "command line")
+    except TpsimError as exc:  # a bad value of the file: its line too
+        raise (at_line(exc, config) if config is not None else exc) from None
 
 
 def run_demo_sweep(out: str | Path = "results/sweeps/demo", progress: bool = True,
