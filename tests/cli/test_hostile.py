@@ -58,6 +58,8 @@ USAGE_CASES = {
     "inspect --obs 1001": ["inspect", "--model", "cv", "--data", NOWHERE, "--obs", "1001"],
     "plot --pred 1001": ["plot", "--data", "x", "--pred", "1001"],
     "sweep --obs 1001": ["sweep", "--config", f"{NOWHERE}.toml", "--obs", "1001"],
+    "evaluate --samples 1e9": ["evaluate", "--data", NOWHERE, "--samples", "1000000000"],
+    "predict --threads 1e9": ["predict", "--data", "x", "--out", "o.txt", "--threads", "1000000000"],
     # 8: calibrate's seed in the same range as elsewhere, --iters a usage error
     "calibrate --seed -1": ["calibrate", "x", "--seed", "-1"],
     "calibrate --seed 1e23": ["calibrate", "x", "--seed", "99999999999999999999999"],

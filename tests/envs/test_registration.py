@@ -53,3 +53,16 @@ def test_async_vector_env_with_two_sumo_envs_steps():
     assert reward.shape == (2,) and obs["ego"].shape == (2, 4)
     assert not np.array_equal(obs["agent_xy"][0], obs["agent_xy"][1])  # two different simulations
     envs.close()
+
+
+@pytest.mark.parametrize("env_id", ["tpsim/Crossroad-v0", "tpsim/HighwayPredict-v0"])
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"pred": 10**9}, r"pred: must be in \[1, 1000\]"),  # the checkpoint header's bound, before any array
+    ({"obs": 0}, r"obs: must be in \[1, 1000\]"),
+    ({"k": 10**7}, r"k: must be in \[1, 1000\]"),
+])
+def test_sizes_are_bounded_before_the_env_is_made(env_id: str, kwargs: dict, message: str) -> None:
+    from tpsim.errors import TpsimError
+
+    with pytest.raises(TpsimError, match=message):
+        gym.make(env_id, predictor="cv", **kwargs)

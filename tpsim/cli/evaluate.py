@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, file_name, print_table, require_data, slug, write_result
-from tpsim.cli.options import HORIZON_MAX, SEED_MAX
+from tpsim.cli.options import HORIZON_MAX, SAMPLES_MAX, SEED_MAX
 
 
 def evaluate(
@@ -16,7 +16,7 @@ def evaluate(
     split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
     obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
-    samples: int = typer.Option(0, min=0, help="Also report best-of-K ADE/FDE from K samples of the predicted distribution."),
+    samples: int = typer.Option(0, min=0, max=SAMPLES_MAX, help="Also report best-of-K ADE/FDE from K samples of the predicted distribution."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed for --samples."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: <model>_<split>_o<obs>p<pred>]."),

@@ -10,7 +10,7 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, require_data
-from tpsim.cli.options import HORIZON_MAX
+from tpsim.cli.options import HORIZON_MAX, THREADS_MAX
 from tpsim.errors import TpsimError
 
 CASES_CSV = "cases.csv"
@@ -30,7 +30,7 @@ def inspect(
     pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
     max_figures: int = typer.Option(50, min=0, help="Draw at most this many case figures."),
     out: Path = typer.Option(Path("runs/inspect"), help="Output folder: cases.csv, cases.md, index.html, figures/."),
-    threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),
+    threads: int = typer.Option(1, min=1, max=THREADS_MAX, help="CPU threads for torch (learned models)."),
 ) -> None:
     """Find the cases with the largest errors (or the largest gap to --versus) and write a table and one figure per case."""
     from tpsim.datasets.splits import load_split

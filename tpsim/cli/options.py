@@ -16,10 +16,12 @@ from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.errors import TpsimError
 from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
 
-__all__ = ["DENSITY_RANGE", "DURATION_RANGE", "HORIZON_MAX", "SEED_MAX", "SEED_RANGE", "number"]
+__all__ = ["DENSITY_RANGE", "DURATION_RANGE", "HORIZON_MAX", "SAMPLES_MAX", "SEED_MAX", "SEED_RANGE", "THREADS_MAX", "number"]
 
 SEED_MAX = int(SEED_RANGE.hi)
 HORIZON_MAX = int(HORIZON_RANGE.hi)  # --obs / --pred: the checkpoint header's bound
+THREADS_MAX = 1024  # --threads
+SAMPLES_MAX = 1000  # --samples: K futures per agent are held at once
 
 
 def number(rng: Range) -> Callable[[float | None], float | None]:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.options import HORIZON_MAX
+from tpsim.cli.options import HORIZON_MAX, THREADS_MAX
 from tpsim.datasets.splits import require_data
 
 
@@ -16,7 +16,7 @@ def predict(
     obs: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Observed frames the model looks at (the last ones of each sequence)."),
     pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Frames to predict after each sequence."),
     out: Path = typer.Option(..., help="Result file (one input file), or a folder for <name>_pred.txt per input file."),
-    threads: int = typer.Option(1, min=1, help="CPU threads for torch (TP's operations are small: more threads pay "
+    threads: int = typer.Option(1, min=1, max=THREADS_MAX, help="CPU threads for torch (TP's operations are small: more threads pay "
                                "off only on an idle machine, see results/predict_speed.md)."),
 ) -> None:
     """Predict the frames after each run of consecutive frames for every agent of its last frame.

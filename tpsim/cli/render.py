@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.options import HORIZON_MAX, number
+from tpsim.cli.options import HORIZON_MAX, THREADS_MAX, number
 from tpsim.errors import TpsimError
 from tpsim.viz.animation import FPS_RANGE
 
@@ -21,7 +21,7 @@ def render(
     fps: float = typer.Option(2.0, callback=number(FPS_RANGE), help="Frames per second of the clip (2 = real time)."),
     obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames each prediction uses."),
     pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
-    threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),
+    threads: int = typer.Option(1, min=1, max=THREADS_MAX, help="CPU threads for torch (learned models)."),
 ) -> None:
     """Draw every frame of a run (or a slice of it) with each model's prediction, on the road map where there is one."""
     import sys

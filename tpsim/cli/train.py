@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from tpsim.cli.common import default_data, require_data
-from tpsim.cli.options import HORIZON_MAX, SEED_MAX, number
+from tpsim.cli.options import HORIZON_MAX, SEED_MAX, THREADS_MAX, number
 from tpsim.config import Range
 from tpsim.errors import TpsimError
 from tpsim.observation import LEVEL_RANGE
@@ -37,7 +37,7 @@ def train(
     lr: float = typer.Option(1e-3, callback=number(Range(0, 10, lo_open=True)), help="Initial learning rate (staircase decay per epoch)."),
     max_batches: int = typer.Option(None, min=1, help="Batches per epoch at most (a reproducible budget)."),
     max_minutes: float = typer.Option(None, callback=number(Range(0, 1e6, lo_open=True)), help="Stop after this many minutes (at the end of a batch; not reproducible)."),
-    threads: int = typer.Option(2, min=1, help="CPU threads for torch."),
+    threads: int = typer.Option(2, min=1, max=THREADS_MAX, help="CPU threads for torch."),
     full_graph: bool = typer.Option(False, help="Spatial edges between all agents instead of the class-pair radius (TP family)."),
     scene_frame: bool = typer.Option(False, help="The paper's scene-frame inputs instead of each agent's own frame."),
     paper_loss: bool = typer.Option(False, help="The paper's loss: Gaussian NLL on means and sigmas alike."),

@@ -9,6 +9,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from tpsim.config import Range, check_number
+from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.envs.history import History
 from tpsim.envs.road_users import RoadUsers, resample_path, road_user_source, to_ego_frame
 from tpsim.format.tracks import category_of
@@ -19,6 +21,14 @@ POS_LIMIT = 250.0  # [m] ego-frame coordinates are clipped to +-POS_LIMIT (finit
 VEL_LIMIT = 60.0  # [m/s]
 SIZE_LIMIT = 30.0  # [m]
 SIGMA_LIMIT = 100.0  # [m]
+K_RANGE = Range(1, 1000)  # agents reported
+
+
+def check_sizes(k: int, obs: int, pred: int) -> None:
+    """``k``, ``obs`` and ``pred`` in their ranges (``obs``/``pred``: the checkpoint header's), before
+    any array or env is made from them; else a ``TpsimError`` naming the argument."""
+    for name, value, rng in (("k", k, K_RANGE), ("obs", obs, HORIZON_RANGE), ("pred", pred, HORIZON_RANGE)):
+        check_number(value, f"PredictionObservation: {name}", rng, integer=True)
 
 
 def prediction_space(k: int, pred: int, path_points: int, base: spaces.Space | None) -> spaces.Dict:
@@ -99,6 +109,7 @@ class PredictionObservation(gym.ObservationWrapper):
         path_points: int = 32,
         path_step: float = 2.5,  # [m]
     ) -> None:
+        check_sizes(k, obs, pred)
         super().__init__(env)
         self.source = road_user_source(env)
         self.predictor = predictor

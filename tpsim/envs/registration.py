@@ -38,8 +38,10 @@ def _wrap(env: Any, predictor: str, k: int, obs: int, pred: int) -> Any:
 def make_crossroad(predictor: str = "cv", k: int = 8, obs: int = 4, pred: int = 6, density: float = 1.0,
                    config: dict | None = None, render_mode: str | None = None) -> Any:
     """``tpsim/Crossroad-v0``: the SUMO ego env (``tpsim.envs.sumo_ego``) with predictions."""
+    from tpsim.envs.observation import check_sizes
     from tpsim.envs.sumo_ego import CrossroadEnv
 
+    check_sizes(k, obs, pred)  # before SUMO starts
     return _wrap(CrossroadEnv({**(config or {}), "density": density}, render_mode=render_mode), predictor, k, obs, pred)
 
 
@@ -47,7 +49,9 @@ def make_highway(predictor: str = "cv", k: int = 8, obs: int = 4, pred: int = 6,
                  config: dict | None = None, render_mode: str | None = None) -> Any:
     """``tpsim/HighwayPredict-v0``: tpsim's mixed-traffic highway (``tpsim.envs.highway``) with predictions."""
     from tpsim.envs.highway import HighwayPredictEnv
+    from tpsim.envs.observation import check_sizes
 
+    check_sizes(k, obs, pred)
     return _wrap(HighwayPredictEnv(config, render_mode=render_mode, density=density), predictor, k, obs, pred)
 
 
@@ -55,7 +59,9 @@ def make_intersection(predictor: str = "cv", k: int = 8, obs: int = 4, pred: int
                       config: dict | None = None, render_mode: str | None = None) -> Any:
     """``tpsim/IntersectionPredict-v0``: tpsim's mixed-traffic junction with predictions."""
     from tpsim.envs.highway import IntersectionPredictEnv
+    from tpsim.envs.observation import check_sizes
 
+    check_sizes(k, obs, pred)
     return _wrap(IntersectionPredictEnv(config, render_mode=render_mode, density=density), predictor, k, obs, pred)
 
 
