@@ -67,7 +67,7 @@ def test_malformed_config_is_a_clear_error(tmp_path: Path, capsys: pytest.Captur
     assert err.startswith(f"tpsim: error: {bad}: invalid TOML") and "Traceback" not in err
     bad.write_text('models = ["cv"]\nscenario = ["crossroad"]\n')
     assert main(["sweep", "--config", str(bad)]) == 1
-    assert f"{bad}: scenario: unknown key" in capsys.readouterr().err
+    assert f"{bad}:2: scenario: unknown key" in capsys.readouterr().err  # the file, its line and the key
 
 
 def test_unknown_model_is_a_clear_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
