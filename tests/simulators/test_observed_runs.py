@@ -82,9 +82,11 @@ def _scenario(tmp_path: Path, observation: str) -> Path:
     [
         ('preset = "apollo"\n[observation.vehicle]\nsigma_alng = 0.1', "observation.vehicle.sigma_alng: unknown key"),
         ('preset = "apollo"\nnoise = 2', "observation.noise: unknown key"),
-        ('preset = "apollo"\n[observation.pedestrian]\nsigma_across = -0.2', "observation.pedestrian.sigma_across: must not be negative"),
-        ('preset = "apollo"\n[observation.bicycle]\ntime_jitter = nan', "observation.bicycle.time_jitter: must be finite"),
-        ('preset = "apollo"\nlevel = inf', "observation.level: must be finite"),
+        ('preset = "apollo"\n[observation.pedestrian]\nsigma_across = -0.2', r"observation.pedestrian.sigma_across: must be in \[0, 100\]"),
+        ('preset = "apollo"\n[observation.bicycle]\ntime_jitter = nan', "observation.bicycle.time_jitter: must be a finite number"),
+        ('preset = "apollo"\nlevel = inf', "observation.level: must be a finite number"),
+        ('preset = "apollo"\nlevel = 1e300', r"observation.level: must be in \[0, 10\]"),  # caught only when writing before
+        ('preset = "apollo"\n[observation.vehicle]\nsigma_along = 1e300', r"observation.vehicle.sigma_along: must be in \[0, 100\]"),
         ('preset = "venus"', "observation.preset: unknown observation preset 'venus'"),
     ],
 )
