@@ -15,8 +15,9 @@ previous output whole (*old*), the new one complete (*new*), or *mixed* / *lost*
 *none* or *complete*, else *partial*. ``--baseline REV`` runs the same schedule on the code of git
 revision ``REV`` (extracted with ``git archive``; the working tree is not touched) in the same session.
 
-Command: /work/bin/heavy .venv/bin/python -m benchmarks.faults --runs 24 --seed 0 --baseline 6848237
-         (writes results/faults.md and results/faults.json)
+Command: python -m benchmarks.faults --runs 24 --seed 0 --baseline 6848237
+         (writes results/faults.md and results/faults.json; about an hour; on the shared machine
+         through /work/bin/heavy)
 """
 
 from __future__ import annotations
@@ -39,11 +40,9 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks._result import ROOT, write_result
 from tpsim.datasets.splits import apollo_dir
-from tpsim.format.jsonio import to_json
 
-ROOT = Path(__file__).resolve().parents[1]
-RESULTS = ROOT / "results"
 SIGNALS = {"SIGINT (group)": (signal.SIGINT, True, 130), "SIGTERM": (signal.SIGTERM, False, 143),
            "SIGKILL": (signal.SIGKILL, False, -signal.SIGKILL)}
 SWEEP = ["sweep", "--scenario", "crossroad", "--density", "1", "--seeds", "1", "--duration", "60", "--workers", "2",
@@ -308,8 +307,6 @@ def main() -> None:
                       f"{r['processes_left']} processes, {r['scratch_left']} TMPDIR entries {r['scratch_names']}, "
                       f"{r['output_leftovers']} leftovers, state {r['state']}", flush=True)
     md = ["# Fault injection: killed and interrupted runs", "",
-          f"<!-- command: /work/bin/heavy .venv/bin/python -m benchmarks.faults --runs {args.runs} --seed {args.seed} "
-          f"--max-delay {args.max_delay:g}{f' --baseline {args.baseline}' if args.baseline else ''} -->", "",
           f"{args.runs} runs per code version, the commands in turn: `tpsim generate` (SUMO crossroad, 1200 s, new "
           "folder), `tpsim sweep` (cv, crossroad, 2 densities x 2 seeds of 600 s, 2 workers, new folder), a sweep rerun "
           "(a second model, kalman, into a complete one-cell sweep: cells reused, results rewritten), `tpsim train "
@@ -336,10 +333,8 @@ def main() -> None:
            "beside `--out` (named with its pid) is removed by the next write there. A signal that lands while the "
            "interpreter is still importing, before tpsim's `main()` has installed its SIGTERM handler, ends the "
            "command with the default action (-15): it has no worker and no output yet.", ""]
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "faults.md").write_text("\n".join(md))
-    (RESULTS / "faults.json").write_text(to_json({"schedule": schedule, "references": references, "results": results},
-                                                 indent=1))
+    write_result("faults", {"schedule": schedule, "references": references, "results": results}, "\n".join(md),
+                 indent=1)
     print("\n".join(md))
 
 

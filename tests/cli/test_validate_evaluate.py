@@ -119,3 +119,15 @@ def test_evaluate_reruns_into_its_results_folder(tmp_path: Path) -> None:
     assert main(args) == 0 and main([*args, "--name", "other"]) == 0 and main(args) == 0
     assert sorted(p.name for p in (tmp_path / "res").iterdir()) == ["cv_all_o4p6.json", "cv_all_o4p6.md",
                                                                     "other.json", "other.md"]
+
+
+def test_validate_of_a_fifo_says_what_it_is(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 23, 21: a FIFO was reported as "no such file"."""
+    import os
+
+    fifo = tmp_path / "pipe.txt"
+    os.mkfifo(fifo)
+    assert main(["validate", str(fifo)]) == 1
+    assert capsys.readouterr().err == f"tpsim: error: {fifo}: not a regular file or a folder\n"
+    assert main(["validate", str(tmp_path / "nothing.txt")]) == 1
+    assert "no such file or folder" in capsys.readouterr().err
