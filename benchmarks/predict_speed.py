@@ -30,8 +30,8 @@ MODELS = ("cv", "trafficpredict")
 def cli_seconds(model: str, data: Path, out: Path, threads: int) -> float:
     """Wall time [s] of one ``tpsim predict`` process."""
     return timed(subprocess.run, [sys.executable, "-m", "tpsim.cli.main", "predict", "--model", model, "--data",
-                                  str(data), "--obs", "6", "--pred", "6", "--out", str(out), "--threads", str(threads)],
-                 check=True, capture_output=True).best
+                                  str(data), "--obs", "6", "--pred", "6", "--out", str(out), "--threads", str(threads),
+                                  "--overwrite"], check=True, capture_output=True).best
 
 
 def forecast_seconds(model: str, data: Path) -> tuple[float, int]:

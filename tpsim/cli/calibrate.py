@@ -44,6 +44,7 @@ def calibrate(
     real_dir: Path = typer.Argument(..., help="Folder (or file) of real trajectory files, 10 columns."),
     split: str = typer.Option("all", "--split", help="train | test | all (the fixed split of tpsim.datasets)."),
     out: Path = typer.Option(Path("observation.toml"), "--out", "-o", help="Where to write the fitted TOML."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace --out if it exists."),
     seed: int = typer.Option(0, "--seed", min=0, max=SEED_MAX, help="Seed of the simulated degradations the fit compares with."),
     iters: int = typer.Option(150, "--iters", min=1, max=ITERS_MAX,
                               help="Nelder-Mead iterations per start and class (two starts and a restart)."),
@@ -52,18 +53,20 @@ def calibrate(
     from tpsim.cli.common import print_table, require_data
     from tpsim.datasets.splits import load_split
     from tpsim.errors import TpsimError
-    from tpsim.format.io import write_atomic
+    from tpsim.format.io import check_output_file, find_track_files, write_atomic
     from tpsim.format.tracks import CATEGORY_NAMES
     from tpsim.observation.calibrate import calibrate as fit
 
-    files = load_split(require_data(real_dir), split)
+    real_dir = require_data(real_dir)
+    target = check_output_file(out, overwrite=overwrite, inputs=find_track_files(real_dir))  # before the fit
+    files = load_split(real_dir, split)
     try:
         result = fit(files, seed=seed, iters=iters)
     except TpsimError as exc:  # too little data: say which
         raise TpsimError(f"{real_dir}: {exc}") from None
     command = f"tpsim calibrate {real_dir} --split {split} --out {out} --seed {seed} --iters {iters}"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(out, render(result, command).encode())
+    target.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(target, render(result, command).encode(), overwrite=overwrite)
     rows = []
     for name in CATEGORY_NAMES:
         r, s, f = result.cv_real[name], result.cv_smoothed[name], result.cv_refit[name]
