@@ -2,13 +2,14 @@
 observed, three simulation seeds per cell, against the real ApolloScape train split; TSTR; the
 issue's targets.
 
-Command (writes results/realism.md, results/realism.json and results/realism/*.png; generated
-data and trained models are kept under --runs and reused):
-    nice -n 10 .venv/bin/python -m benchmarks.realism     # (on the shared dev machine: /work/bin/heavy instead of nice -n 10)
+Command (writes results/realism.md, results/realism.json and results/realism/*.png through
+``benchmarks._result.write_result``, with the envelope; generated data and trained models are kept
+under --runs and reused):
+    nice -n 10 python -m benchmarks.realism     # (on the shared dev machine: /work/bin/heavy instead of nice -n 10)
 With calibrated scenarios ("after"): name the scenario files or behaviour overlays that
 ``tpsim generate --scenario`` takes, extra generate arguments per scenario, and the previous
 results to compare with (read before they are overwritten), e.g.
-    .venv/bin/python -m benchmarks.realism --scenario crossroad=crossroad.behaviour.toml \\
+    python -m benchmarks.realism --scenario crossroad=crossroad.behaviour.toml \\
         --scenario hw-intersection=hw-intersection.behaviour.toml --compare results/realism.json
 
 Per scenario and seed s (1, 2, 3): ``tpsim generate --scenario S --seed s --duration 600 --density 1
@@ -35,20 +36,21 @@ from typing import Any
 
 import torch
 
+from benchmarks._result import RESULTS, command_line, envelope, resolve, write_result
 from benchmarks.realism_targets import compare_markdown, headline, targets, targets_markdown
 from tpsim.datasets.splits import apollo_dir, load_split
+from tpsim.format import provenance
 from tpsim.format.io import read_folder, write_atomic
 from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.profile import PROFILE_MODELS
 from tpsim.metrics.realism_markdown import fmt, report_markdown
-from tpsim.metrics.realism_report import ReportConfig, Source, realism_report, write_report
+from tpsim.metrics.realism_report import ReportConfig, Source, realism_report, write_figures
 from tpsim.models.checkpoint import load_model
 from tpsim.models.learned import LearnedPredictor
 from tpsim.models.registry import make_predictor
 from tpsim.models.training import TrainConfig, train
 
-RESULTS = Path(__file__).resolve().parents[1] / "results"
 SCENARIOS = ("crossroad", "hw-intersection")
 TP_REAL, ED_REAL = "TP (real train)", "ED (real train)"
 CEILING = "real test split (ceiling)"
@@ -123,6 +125,7 @@ def tstr_markdown(t: dict[str, Any]) -> str:
 def run(args: argparse.Namespace) -> dict[str, Any]:
     """Generate, train, report; write the markdown, JSON and figures."""
     before = json.loads(Path(args.compare).read_text()) if args.compare else None
+    env = envelope(command_line(), threads=1)  # as the run starts: the commit and load it ran at
     torch.set_num_threads(1)
     specs = dict(SCENARIOS_DEFAULT)
     for item in args.scenario:
@@ -167,11 +170,13 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     report = realism_report(real_train, "real train", sources, cfg, predictors, log=lambda m: print(m, flush=True))
     setup = {"scenarios": specs, "extra": extras, "seeds": seeds, "duration_s": args.duration,
              "observation": args.observation, "observed_label": obs_label, "density": 1,
-             "command": " ".join(["nice -n 10 .venv/bin/python -m benchmarks.realism", *sys.argv[1:]])}
+             "command": env["command"]}
     doc = {"setup": setup, "report": report.doc, "tstr": tstr, "targets": targets(report.doc, tstr, seeds, obs_label),
            "headline": headline(report.doc, tstr, obs_label)}
     md = markdown(doc, before)
-    write_report(report, md, args.out, stem=args.stem, figures_dir=args.out / args.stem, json_doc=doc)
+    out = resolve(args.out)
+    figures = write_figures(report, out / args.stem)
+    write_result(args.stem, doc, md, out=out, env=env, files=[f"{args.stem}/{p.name}" for p in figures])
     print(md)
     return doc
 
@@ -182,7 +187,6 @@ def markdown(doc: dict[str, Any], before: dict[str, Any] | None = None) -> str:
     obs, extras = setup["observed_label"], setup["extra"]
     command = setup["command"]
     return "\n".join([
-        f"<!-- produced by: {command} -->",
         "# Realism at three levels: real ApolloScape vs SUMO crossroad and highway-env hw-intersection", "",
         f"Command: `{command}` (benchmarks/realism.py; the report's code is `tpsim realism`).", "",
         "Reference: the real train split (43 files of prediction_train); ceiling: the real test split (10 files). "
@@ -229,9 +233,11 @@ def _args() -> argparse.Namespace:
 if __name__ == "__main__":
     a = _args()
     if a.report_only:
-        saved = json.loads((a.out / f"{a.stem}.json").read_text())
+        out = resolve(a.out)
+        saved = json.loads((out / f"{a.stem}.json").read_text())
+        env = saved.pop(provenance.KEY)  # the run's own envelope: the numbers are that run's
         text = markdown(saved, json.loads(Path(a.compare).read_text()) if a.compare else None)
-        write_atomic(a.out / f"{a.stem}.md", text.encode())
+        write_atomic(out / f"{a.stem}.md", (provenance.md_header(env) + "\n" + text.rstrip("\n") + "\n").encode())
         print(text)
     else:
         run(a)

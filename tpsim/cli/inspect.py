@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import shutil
 import sys
-import tempfile
 from pathlib import Path
 
 import typer
 
 from tpsim.cli.common import default_data, require_data
+from tpsim.cli.options import HORIZON_MAX, THREADS_MAX
 from tpsim.errors import TpsimError
 
 CASES_CSV = "cases.csv"
@@ -25,11 +24,11 @@ def inspect(
     worst: int = typer.Option(None, min=1, help="Keep the N largest errors (default: 20, or every match of --where)."),
     where: str = typer.Option(None, help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (FIELD OP NUMBER joined by "and"; fields: the table\'s numeric columns, ade/fde = the first model\'s).'),
     versus: str = typer.Option(None, help="Rank by how much worse the first model is than this one (delta_ade)."),
-    obs: int = typer.Option(4, min=1, help="Observed frames (2 per second)."),
-    pred: int = typer.Option(6, min=1, help="Predicted frames."),
+    obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
     max_figures: int = typer.Option(50, min=0, help="Draw at most this many case figures."),
     out: Path = typer.Option(Path("runs/inspect"), help="Output folder: cases.csv, cases.md, index.html, figures/."),
-    threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),
+    threads: int = typer.Option(1, min=1, max=THREADS_MAX, help="CPU threads for torch (learned models)."),
 ) -> None:
     """Find the cases with the largest errors (or the largest gap to --versus) and write a table and one figure per case."""
     from tpsim.datasets.splits import load_split
@@ -98,9 +97,9 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
     """Everything into a hidden sibling folder, renamed into place when complete."""
     import csv
     import io
-    import os
 
-    from tpsim.format.io import replace_folder, umask_mode, write_atomic
+    from tpsim.format.io import write_atomic
+    from tpsim.format.outputs import staged_folder
     from tpsim.simulators.recording import FRAMES_PER_FILE
     from tpsim.viz.case import case_figure
     from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
@@ -108,10 +107,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
 
     cols = _columns(names, versus)
     rows = [c.row for c in chosen]
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
-    try:
-        os.chmod(tmp, umask_mode(folder=True))  # mkdtemp's 0700 would survive the rename
+    with staged_folder(out) as tmp:
         buf = io.StringIO()
         wr = csv.writer(buf, lineterminator="\n")
         wr.writerow(["rank", *cols, "figure"])
@@ -142,10 +138,6 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
         write_atomic(tmp / "cases.md", ("\n".join(md) + "\n").encode())
         page = cases_page(f"tpsim inspect: {', '.join(names)}", notes, cols, rows, figures)
         write_atomic(tmp / "index.html", page.encode())
-        replace_folder(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
 
 
 def register(app: typer.Typer) -> None:

@@ -76,7 +76,7 @@ def realism(
     from tpsim.cli.stats import _read
     from tpsim.datasets.splits import SPLITS
     from tpsim.errors import TpsimError
-    from tpsim.format.io import check_output_folder
+    from tpsim.format.outputs import check_output_folder
     from tpsim.metrics.realism_markdown import report_markdown
     from tpsim.metrics.realism_report import (
         ReportConfig,
@@ -94,7 +94,7 @@ def realism(
     cfg = ReportConfig(levels=tuple(v.strip() for v in levels.split(",") if v.strip()), seed=seed,
                        classifiers=tuple(c.strip() for c in classifier.split(",") if c.strip()),
                        max_per_side=max_windows, obs=obs, pred=pred, moving_speed=moving_speed)
-    check_output_folder(out, overwrite=overwrite, marker="realism.json")
+    check_output_folder(out, overwrite=overwrite, marker="realism.json")  # before any work
     predictors = _predictors(models, obs, pred) if "models" in cfg.levels else None
     reference = _read(real, split)
     ref_label = f"real {split}" if split != "all" else "real"
@@ -108,7 +108,7 @@ def realism(
     report = realism_report(reference, ref_label, srcs, cfg, predictors, log=lambda m: typer.echo(m, err=True))
     command = "tpsim realism " + " ".join([str(real), *sources, "--out", str(out), "--split", split])
     md = report_markdown(report.doc, title=f"Realism: {', '.join(s.label for s in srcs)} against {ref_label}", command=command)
-    write_report_folder(report, md, out, figures=figures)
+    write_report_folder(report, md, out, figures=figures, overwrite=overwrite)
     typer.echo(f"wrote {out / 'realism.md'}")
 
 

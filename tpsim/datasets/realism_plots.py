@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from tpsim.datasets.realism import CLASSES, FEATURES, Samples
+from tpsim.format.outputs import atomic_output
 
 BINS = 40
 TOP_PERCENTILE = 99.0  # the x range ends at this percentile of the pooled samples (long tails)
@@ -19,7 +20,7 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
 
     Each panel holds one class; each source is a step histogram normalised to a density over
     the same bins (0 to the pooled 99th percentile; larger values fall in the last bin).
-    Each file is written to a temporary name and renamed.
+    Each file is written to a temporary name of this process and renamed.
     """
     import matplotlib
 
@@ -49,10 +50,11 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
                 ax.legend(fontsize=6)
         fig.tight_layout()
         path = out / f"{name}.png"
-        tmp = out / f".{name}.png.tmp"
-        fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
-        plt.close(fig)
-        os.replace(tmp, path)
+        try:
+            with atomic_output(path, suffix=".png") as tmp:
+                fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
+        finally:
+            plt.close(fig)
         paths.append(path)
     return paths
 
@@ -60,7 +62,7 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
 def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]], lags: Sequence[int],
                            path: str | os.PathLike[str]) -> Path:
     """The structure function (median of |D2_L|^2 per lag, ``tpsim.datasets.structure``) of every
-    source, one log-log panel per class; written to a temporary name and renamed. ``structure``
+    source, one log-log panel per class; written through a temporary file. ``structure``
     maps a source's label to class -> one value per lag. Values below ``FLOOR`` (the files' 1 mm
     rounding: standing or perfectly smooth agents) are drawn at it, so that float dust does not
     stretch the axis over twenty decades."""
@@ -91,8 +93,7 @@ def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=6)
     fig.tight_layout()
-    tmp = path.with_name(f".{path.name}.tmp")
-    fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
+    with atomic_output(path, suffix=".png") as tmp:
+        fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
     plt.close(fig)
-    os.replace(tmp, path)
     return path

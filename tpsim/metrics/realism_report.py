@@ -20,8 +20,6 @@ can aggregate it and rewrite its markdown from the JSON alone.
 from __future__ import annotations
 
 import os
-import shutil
-import tempfile
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -205,8 +203,8 @@ def write_report(report: RealismReport, markdown: str, out_dir: str | os.PathLik
     """Write ``<stem>.md``, ``<stem>.json`` (``report.doc``, or ``json_doc`` that holds it) and (with
     ``figures``) the PNGs (into ``figures_dir``, default ``out_dir/figures``) each through a temporary
     file; returns the paths written."""
-    from tpsim.format.io import write_atomic
     from tpsim.format.jsonio import write_json
+    from tpsim.format.outputs import write_atomic
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -218,21 +216,16 @@ def write_report(report: RealismReport, markdown: str, out_dir: str | os.PathLik
     return paths
 
 
-def write_report_folder(report: RealismReport, markdown: str, out: str | os.PathLike[str], figures: bool = True) -> Path:
-    """``write_report`` into the folder ``out`` as a whole: built in a hidden sibling folder and renamed
-    into place, so that a failure leaves no partial output and ``out`` is never half old, half new."""
-    from tpsim.format.io import replace_folder
+def write_report_folder(report: RealismReport, markdown: str, out: str | os.PathLike[str], figures: bool = True,
+                        overwrite: bool = True) -> Path:
+    """``write_report`` into the folder ``out`` as a whole (``tpsim.format.outputs.staged_folder``):
+    built in a hidden sibling folder and renamed into place, so that a failure leaves no partial
+    output and ``out`` is never half old, half new."""
+    from tpsim.format.outputs import staged_folder
 
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.tmp-"))
-    try:
+    with staged_folder(out, overwrite=overwrite) as tmp:
         write_report(report, markdown, tmp, figures=figures)
-        replace_folder(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out
+    return Path(out)
 
 
 def write_figures(report: RealismReport, out_dir: Path) -> list[Path]:
