@@ -109,6 +109,22 @@ def _wsade(predictor: Any, tracks: list[Tracks]) -> float:
     return float(evaluate_tracks(predictor, tracks, obs=4, pred=6).wsade)
 
 
+def train_synthetic_test_real(synthetic: dict[str, tuple[list[list[Tracks]], list[str]]], tp_real: Any,
+                              real_test: list[Tracks], budget: dict[str, Any], runs: Path) -> dict[str, Any]:
+    """TSTR: per replicate (key -> its synthetic sources' files and names), TP trained on those files
+    only (reused from ``runs`` when done), scored on ``real_test``, beside ``tp_real`` (TP trained on
+    real data with the same ``budget``) and CV; WSADE at obs 4 / pred 6."""
+    syn: dict[str, Any] = {}
+    for key, (groups, names) in synthetic.items():
+        model, info = trained(f"TP-syn seed {key}", "trafficpredict", groups, names, budget, runs,
+                              "syn:" + ",".join(Path(p).name for p in names))
+        syn[key] = {"wsade": _wsade(model, real_test), **info}
+        print(f"TSTR seed {key}: {syn[key]['wsade']:.3f} m", flush=True)
+    return {"synthetic": syn, "tp_real": _wsade(tp_real, real_test), "cv": _wsade(make_predictor("cv"), real_test),
+            "budget": f"{budget['epochs']} epochs x {budget['batches']} batches of 8 scenes, training seed "
+                      f"{budget['train_seed']}, 1 torch thread"}
+
+
 def tstr_markdown(t: dict[str, Any]) -> str:
     """The TSTR table: WSADE on the real test split of TP trained on synthetic data only, per seed."""
     per = t["synthetic"]
@@ -149,16 +165,9 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     budget = {"epochs": args.epochs, "batches": args.batches, "train_seed": 0}
     tp_real, tp_info = trained(TP_REAL, "trafficpredict", [real_train], ["real train split"], budget, args.runs, "real")
     ed_real, ed_info = trained(ED_REAL, "ed", [real_train], ["real train split"], budget, args.runs, "real")
-    syn: dict[str, Any] = {}
-    for s in seeds:
-        names = [str(gen[(n, s)]) for n in SCENARIOS]
-        model, info = trained(f"TP-syn seed {s}", "trafficpredict", [observed[(n, s)] for n in SCENARIOS], names, budget,
-                              args.runs, "syn:" + ",".join(Path(p).name for p in names))
-        syn[str(s)] = {"wsade": _wsade(model, real_test), **info}
-        print(f"TSTR seed {s}: {syn[str(s)]['wsade']:.3f} m", flush=True)
-    tstr = {"synthetic": syn, "tp_real": _wsade(tp_real, real_test), "cv": _wsade(make_predictor("cv"), real_test),
-            "tp_real_info": tp_info, "ed_real_info": ed_info,
-            "budget": f"{args.epochs} epochs x {args.batches} batches of 8 scenes, training seed 0, 1 torch thread"}
+    synthetic = {str(s): ([observed[(n, s)] for n in SCENARIOS], [str(gen[(n, s)]) for n in SCENARIOS]) for s in seeds}
+    tstr = train_synthetic_test_real(synthetic, tp_real, real_test, budget, args.runs)
+    tstr.update(tp_real_info=tp_info, ed_real_info=ed_info)
     obs_label = "apollo" if args.observation != "scenario" else "observed"
     sources = [Source(CEILING, "ceiling", (tuple(real_test),), (f"{real} (test)",))]
     for n in SCENARIOS:

@@ -83,3 +83,22 @@ def test_bad_input_is_refused() -> None:
     ref = motion_windows([_walkers(0, 0.05, n_objects=3)]).of_class("pedestrian")
     with pytest.raises(ValueError, match="unknown classifier"):
         two_sample_test(ref, ref, classifier="svm")
+
+
+def test_real_against_real_is_the_floor_and_noise_is_seen(real_train) -> None:
+    # the real train split against the real test split: what a perfect simulator scores (the floor
+    # of results/realism.md, 0.56-0.63 there at 4000 windows); the same test split with 0.3 m of
+    # white position noise is told apart at once, so the floor is not a blind classifier's
+    import dataclasses
+
+    from tpsim.datasets.splits import load_split
+
+    train, test = load_split(real_train, "train"), load_split(real_train, "test")
+    rng = np.random.default_rng(0)
+    noisy = [dataclasses.replace(t, x=t.x + rng.normal(0, 0.3, len(t)), y=t.y + rng.normal(0, 0.3, len(t))) for t in test]
+    ref, same, other = motion_windows(train), motion_windows(test), motion_windows(noisy)
+    for cls in ("vehicle", "pedestrian", "bicycle"):
+        floor = two_sample_test(ref.of_class(cls), same.of_class(cls), seed=0, classifier="gbt", max_per_side=600)
+        assert floor.n_per_side == 600 and floor.auc < 0.70, (cls, floor)
+        seen = two_sample_test(ref.of_class(cls), other.of_class(cls), seed=0, classifier="gbt", max_per_side=600)
+        assert seen.auc > 0.90, (cls, seen)
