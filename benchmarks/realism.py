@@ -149,7 +149,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         if not sep or name not in SCENARIOS:
             raise SystemExit(f"--scenario {item!r}: NAME=SPEC with NAME one of {', '.join(SCENARIOS)}")
         specs[name] = spec
-    extras = {n: [] for n in SCENARIOS}
+    extras: dict[str, list[str]] = {n: [] for n in SCENARIOS}
     for item in args.extra:
         name, _, text = item.partition("=")
         if name not in SCENARIOS:
