@@ -30,13 +30,14 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from types import FrameType
 from typing import Any, TypeVar
 
 _PR_SET_PDEATHSIG = 1  # linux/prctl.h
 _WATCH_INTERVAL = 0.5  # [s] how often the watchdog checks the parent
+STOP_GRACE = 5.0  # [s] from SIGTERM to SIGKILL for a worker that runs no worker of its own
 _GRACE = 10.0  # [s] the watchdog waits this long for a clean stop before leaving anyway
 EXIT_STOPPED = 128 + signal.SIGTERM
 
@@ -201,14 +202,27 @@ def remove_scratch(pid: int) -> int:
     return removed
 
 
-def stop_process(proc: Any, grace: float = 5.0) -> None:
+def stop_process(proc: Any, grace: float = STOP_GRACE) -> None:
     """SIGTERM a ``multiprocessing.Process``, SIGKILL it after ``grace`` [s], then remove its scratch folders."""
-    if proc.pid is None:
-        return
-    if proc.is_alive():
-        proc.terminate()
-        proc.join(grace)
-    if proc.is_alive():
-        proc.kill()
-    proc.join()
-    remove_scratch(proc.pid)
+    stop_processes([proc], grace)
+
+
+def stop_processes(procs: Sequence[Any], grace: float = STOP_GRACE) -> None:
+    """``stop_process`` for several processes at once: one SIGTERM each, one shared ``grace`` [s].
+
+    A worker that runs a simulation worker of its own needs more than ``STOP_GRACE``: it first
+    stops that one, and a worker SIGKILLed half-way leaves its semaphores to the resource tracker,
+    which reports them as leaked on the user's terminal.
+    """
+    started = [p for p in procs if p.pid is not None]
+    for p in started:
+        if p.is_alive():
+            p.terminate()
+    deadline = time.monotonic() + grace
+    for p in started:
+        p.join(max(0.0, deadline - time.monotonic()))
+    for p in started:
+        if p.is_alive():
+            p.kill()
+        p.join()
+        remove_scratch(p.pid)

@@ -29,9 +29,10 @@ def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = No
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     from tpsim.simulators.lifetime import (
+        STOP_GRACE,
         call_until_stopped,
         spawning_workers,
-        stop_process,
+        stop_processes,
         tie_to_parent,
     )
 
@@ -51,8 +52,7 @@ def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = No
     except BaseException:
         processes = list(getattr(pool, "_processes", {}).values())  # the executor has no public handle
         pool.shutdown(wait=False, cancel_futures=True)
-        for proc in processes:
-            stop_process(proc)
+        stop_processes(processes, grace=2 * STOP_GRACE)  # each first stops its own simulation worker
         raise
     pool.shutdown(wait=True)
     return results  # type: ignore[return-value]
