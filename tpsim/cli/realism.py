@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.options import number
+from tpsim.cli.options import HORIZON_MAX, SEED_MAX, number
 from tpsim.config import Range
 
 DEFAULT_MODELS = "cv,kalman,cv-window,still"
@@ -63,9 +63,9 @@ def realism(
     classifier: str = typer.Option("gbt,mlp", "--classifier", help="Discriminator(s), comma-separated: gbt (gradient "
                                    "boosting) and/or mlp (a 2 x 64 MLP)."),
     max_windows: int = typer.Option(4000, "--max-windows", min=20, max=1_000_000, help="Motion windows per side and class at most."),
-    seed: int = typer.Option(0, "--seed", min=0, max=2**31 - 1, help="Seed of the discriminator (windows, folds, initialisation)."),
-    obs: int = typer.Option(4, "--obs", min=1, max=100, help="Observed frames of the profile's windows."),
-    pred: int = typer.Option(6, "--pred", min=1, max=100, help="Predicted frames of the profile's windows."),
+    seed: int = typer.Option(0, "--seed", min=0, max=SEED_MAX, help="Seed of the discriminator (windows, folds, initialisation)."),
+    obs: int = typer.Option(4, "--obs", min=1, max=HORIZON_MAX, help="Observed frames of the profile's windows."),
+    pred: int = typer.Option(6, "--pred", min=1, max=HORIZON_MAX, help="Predicted frames of the profile's windows."),
     moving_speed: float = typer.Option(0.5, "--moving-speed", callback=number(Range(0, 100)), help="Steps slower than this (m/s) count as standing."),
     figures: bool = typer.Option(True, "--figures/--no-figures", help="Write the figures."),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing report folder (one that tpsim realism wrote)."),
