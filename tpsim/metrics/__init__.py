@@ -1,5 +1,7 @@
-"""Scores: displacement errors per category (pure functions), whole-dataset evaluation, error strata."""
+"""Scores: displacement errors per category (pure functions), the ``Metric`` protocol and its registry,
+whole-dataset evaluation, error strata."""
 
+from tpsim.metrics.base import Column, Metric, MetricOutput
 from tpsim.metrics.displacement import (
     CATEGORY_WEIGHTS,
     DisplacementMetric,
@@ -12,19 +14,26 @@ from tpsim.metrics.evaluation import (
     evaluate_windows,
     predictions_to_tracks,
 )
+from tpsim.metrics.registry import METRICS, make_metrics, register_metric
 from tpsim.metrics.strata import STRATA, AgentStrata, StrataMetric, strata_errors, window_strata
 
 __all__ = [
     "CATEGORY_WEIGHTS",
+    "METRICS",
     "STRATA",
     "AgentStrata",
+    "Column",
     "DisplacementMetric",
     "EvalReport",
+    "Metric",
+    "MetricOutput",
     "StrataMetric",
     "displacement_errors",
     "evaluate_tracks",
     "evaluate_windows",
+    "make_metrics",
     "predictions_to_tracks",
+    "register_metric",
     "strata_errors",
     "weighted_score",
     "window_strata",

@@ -3,10 +3,15 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from typing import Any, ClassVar
 
 import numpy as np
 
+from tpsim.datasets.windows import Window
 from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, Category, category_of
+from tpsim.metrics.base import MAIN_SECTION, Column, fmt
+from tpsim.models.base import Prediction
 
 SCORED = (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)
 CATEGORY_WEIGHTS = CHALLENGE_WEIGHTS  # the challenge's weights (defined once, in tpsim.format.tracks)
@@ -80,3 +85,34 @@ class DisplacementMetric:
                 "per_step": [float(v) for v in per_step],
             }
         return out
+
+
+class DisplacementScore:
+    """The ``Metric`` of the report's main columns: ADE / FDE per category in metres and normalised
+    by the window's extent, the agent count, per-step errors, and WSADE / WSFDE over categories."""
+
+    name: ClassVar[str] = "displacement"
+    section: ClassVar[str] = MAIN_SECTION
+    needs: ClassVar[frozenset[str]] = frozenset({"mean"})
+
+    def __init__(self, pred: int, samples: int = 0) -> None:
+        self._metric = DisplacementMetric(pred)
+
+    def columns(self) -> list[Column]:
+        return [Column("ade", "ADE [m]"), Column("fde", "FDE [m]"), Column("ade_norm", "ADE [norm]", 4),
+                Column("fde_norm", "FDE [norm]", 4), Column("count", "agents", None)]
+
+    def update(self, window: Window, prediction: Prediction, draws: np.ndarray | None) -> None:
+        s = window.scored
+        self._metric.update(displacement_errors(prediction.mean[s], window.future[s]), window.object_type[s], window.extent)
+
+    def compute(self) -> dict[str, dict[str, Any]]:
+        return dict(self._metric.compute())
+
+    def summary(self, groups: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
+        return {f"ws{k}": weighted_score({g: v[k] for g, v in groups.items()})
+                for k in ("ade", "fde", "ade_norm", "fde_norm")}
+
+    def lines(self, summary: Mapping[str, Any]) -> list[str]:
+        return [f"WSADE {fmt(summary['wsade'])} m, WSFDE {fmt(summary['wsfde'])} m "
+                f"(normalised: {fmt(summary['wsade_norm'], 4)}, {fmt(summary['wsfde_norm'], 4)})."]

@@ -11,12 +11,9 @@ import numpy as np
 
 from tpsim.datasets.windows import Window, cut_windows
 from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, Tracks
-from tpsim.metrics.displacement import (
-    GROUPS,
-    DisplacementMetric,
-    displacement_errors,
-    weighted_score,
-)
+from tpsim.metrics.base import MAIN_SECTION, Column, MetricOutput, fmt
+from tpsim.metrics.displacement import GROUPS
+from tpsim.metrics.registry import make_metrics
 from tpsim.models.base import Prediction, Predictor
 
 NORMALISATION_NOTE = (
@@ -28,10 +25,11 @@ NORMALISATION_NOTE = (
 
 @dataclass
 class EvalReport:
-    """Scores of one model on one set of windows.
+    """Scores of one model on one set of windows: one ``MetricOutput`` per metric, in report order.
 
-    ``groups[g]`` holds ``ade, fde, ade_norm, fde_norm, count, per_step`` for g in vehicle,
-    pedestrian, bicycle, total; ``best_of`` the same for best-of-K samples (``samples > 0``).
+    ``groups[g]`` holds the main section's values (``ade, fde, ade_norm, fde_norm, count,
+    per_step`` and those of any other metric of section ``groups``) for g in vehicle, pedestrian,
+    bicycle, total; ``best_of`` the same for best-of-K samples (``samples > 0``).
     """
 
     model: str
@@ -39,18 +37,37 @@ class EvalReport:
     pred: int
     windows: int
     sources: int
-    groups: dict[str, dict[str, Any]]
+    outputs: list[MetricOutput]
     samples: int = 0
-    best_of: dict[str, dict[str, Any]] | None = None
     meta: dict[str, Any] = field(default_factory=dict)
+
+    def section(self, name: str) -> dict[str, dict[str, Any]] | None:
+        """The per-group values of every metric of section ``name`` (``None`` when none ran)."""
+        parts = [o.groups for o in self.outputs if o.metric.section == name]
+        if not parts:
+            return None
+        return {g: {k: v for p in parts for k, v in p.get(g, {}).items()} for g in GROUPS}
+
+    @property
+    def groups(self) -> dict[str, dict[str, Any]]:
+        return self.section(MAIN_SECTION) or {g: {} for g in GROUPS}
+
+    @property
+    def best_of(self) -> dict[str, dict[str, Any]] | None:
+        return self.section("best_of")
+
+    @property
+    def summary(self) -> dict[str, Any]:
+        """Every metric's aggregate numbers (``wsade``, ``wsfde``, ...), one dict."""
+        return {k: v for o in self.outputs for k, v in o.summary.items()}
 
     @property
     def wsade(self) -> float:
-        return weighted_score({g: v["ade"] for g, v in self.groups.items()})
+        return float(self.summary["wsade"])
 
     @property
     def wsfde(self) -> float:
-        return weighted_score({g: v["fde"] for g, v in self.groups.items()})
+        return float(self.summary["wsfde"])
 
     @property
     def per_step(self) -> dict[str, list[float]]:
@@ -64,38 +81,26 @@ class EvalReport:
     def _dict(self) -> dict[str, Any]:
         d: dict[str, Any] = {
             "model": self.model, "obs": self.obs, "pred": self.pred, "windows": self.windows,
-            "sources": self.sources, "groups": self.groups,
-            "wsade": self.wsade, "wsfde": self.wsfde,
-            "wsade_norm": weighted_score({g: v["ade_norm"] for g, v in self.groups.items()}),
-            "wsfde_norm": weighted_score({g: v["fde_norm"] for g, v in self.groups.items()}),
-            "normalisation": NORMALISATION_NOTE, **self.meta,
+            "sources": self.sources, "normalisation": NORMALISATION_NOTE, **self.meta,
         }
-        if self.best_of is not None:
-            d["samples"] = self.samples
-            d["best_of"] = self.best_of
-            d["best_of_wsade"] = weighted_score({g: v["ade"] for g, v in self.best_of.items()})
-            d["best_of_wsfde"] = weighted_score({g: v["fde"] for g, v in self.best_of.items()})
+        for name in dict.fromkeys(o.metric.section for o in self.outputs):
+            d[name] = self.section(name)
+        d.update(self.summary)
         return d
 
+    def _columns(self) -> list[tuple[str, Column]]:
+        return [(o.metric.section, c) for o in self.outputs for c in o.metric.columns()]
+
     def rows(self) -> list[list[str]]:
-        """Table rows: group, ADE, FDE, ADE norm, FDE norm, agents (+ best-of-K columns)."""
-        out = []
-        for g in GROUPS:
-            v = self.groups[g]
-            row = [g, _f(v["ade"]), _f(v["fde"]), _f(v["ade_norm"], 4), _f(v["fde_norm"], 4), str(v["count"])]
-            if self.best_of is not None:
-                row += [_f(self.best_of[g]["ade"]), _f(self.best_of[g]["fde"])]
-            out.append(row)
-        return out
+        """Table rows: group, then every metric's columns (ADE, FDE, ADE norm, FDE norm, agents, ...)."""
+        sections = {name: self.section(name) or {} for name, _ in self._columns()}
+        return [[g] + [fmt(sections[name][g].get(c.key), c.digits) for name, c in self._columns()] for g in GROUPS]
 
     def header(self) -> list[str]:
-        h = ["category", "ADE [m]", "FDE [m]", "ADE [norm]", "FDE [norm]", "agents"]
-        if self.best_of is not None:
-            h += [f"minADE@{self.samples} [m]", f"minFDE@{self.samples} [m]"]
-        return h
+        return ["category"] + [c.header for _, c in self._columns()]
 
     def to_markdown(self) -> str:
-        """A Markdown table with WSADE / WSFDE underneath."""
+        """A Markdown table with each metric's summary lines (WSADE / WSFDE, ...) underneath."""
         lines = [
             f"# {self.model}: obs {self.obs} / pred {self.pred} frames ({self.obs / 2:g} s / {self.pred / 2:g} s)",
             "",
@@ -105,14 +110,9 @@ class EvalReport:
             "|" + "---|" * len(self.header()),
         ]
         lines += ["| " + " | ".join(r) + " |" for r in self.rows()]
-        d = self._dict()
-        lines += [
-            "",
-            f"WSADE {_f(self.wsade)} m, WSFDE {_f(self.wsfde)} m "
-            f"(normalised: {_f(d['wsade_norm'], 4)}, {_f(d['wsfde_norm'], 4)}).",
-        ]
-        if self.best_of is not None:
-            lines.append(f"Best of {self.samples}: WSADE {_f(d['best_of_wsade'])} m, WSFDE {_f(d['best_of_wsfde'])} m.")
+        lines.append("")
+        for o in self.outputs:
+            lines += o.metric.lines(o.summary)
         weights = ", ".join(f"{CATEGORY_NAMES[c]} {w:.2f}" for c, w in CHALLENGE_WEIGHTS.items())
         lines += ["", f"Weights: {weights}. Units: {NORMALISATION_NOTE}.", ""]
         return "\n".join(lines)
@@ -128,10 +128,6 @@ def _no_nan(value: Any) -> Any:
     return value
 
 
-def _f(v: float | None, digits: int = 3) -> str:
-    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
-
-
 def evaluate_windows(
     predictor: Predictor,
     windows: Sequence[Window],
@@ -140,17 +136,20 @@ def evaluate_windows(
     progress: bool = False,
     batch_size: int = 64,
     predictions: list[Prediction] | None = None,
+    metrics: list[str] | None = None,
 ) -> EvalReport:
     """Score ``predictor`` on the scored agents of ``windows`` (all with the same obs / pred).
 
-    With ``samples = K > 0`` also best-of-K ADE / FDE from ``predictor.sample``. When
-    ``predictions`` is a list, the predictions are appended to it (for export).
+    Every registered metric (``tpsim.metrics.registry.METRICS``, or those named in ``metrics``)
+    sees every window; with ``samples = K > 0`` each window also gets K draws of
+    ``predictor.sample`` (best-of-K ADE / FDE). When ``predictions`` is a list, the predictions
+    are appended to it (for export).
     """
     if not windows:
         raise ValueError("no windows to evaluate")
     obs, pred = windows[0].obs, windows[0].pred
-    metric = DisplacementMetric(pred)
-    best = DisplacementMetric(pred) if samples > 0 else None
+    active = make_metrics(pred, samples, metrics)
+    draw = samples > 0 and any("samples" in m.needs for m in active)
     rng = np.random.default_rng(seed)
     bar = None
     if progress:
@@ -161,26 +160,23 @@ def evaluate_windows(
         chunk = windows[lo:lo + batch_size]
         preds = predictor.predict_batch([w.scene() for w in chunk], pred)
         for w, p in zip(chunk, preds, strict=True):
-            s = w.scored
-            metric.update(displacement_errors(p.mean[s], w.future[s]), w.object_type[s], w.extent)
-            if best is not None:
-                draws = predictor.sample(w.scene(), pred, samples, rng)[:, s]  # [K, n, pred, 2]
-                err = displacement_errors(draws, w.future[s][None])  # [K, n, pred]
-                pick = err.mean(axis=2).argmin(axis=0)
-                best_err = err[pick, np.arange(err.shape[1])]
-                # minFDE is taken over samples independently of minADE, as is customary
-                best_err[:, -1] = err[:, :, -1].min(axis=0)
-                best.update(best_err, w.object_type[s], w.extent)
+            # [K, n_scored, pred, 2], drawn once per window in window order (a seed replays them)
+            draws = predictor.sample(w.scene(), pred, samples, rng)[:, w.scored] if draw else None
+            for m in active:
+                m.update(w, p, draws)
         if predictions is not None:
             predictions.extend(preds)
         if bar is not None:
             bar.update(len(chunk))
     if bar is not None:
         bar.close()
+    outputs = []
+    for m in active:
+        groups = m.compute()
+        outputs.append(MetricOutput(m, groups, m.summary(groups)))
     return EvalReport(
         model=predictor.name, obs=obs, pred=pred, windows=len(windows),
-        sources=len({w.source for w in windows}), groups=metric.compute(), samples=samples,
-        best_of=best.compute() if best is not None else None,
+        sources=len({w.source for w in windows}), outputs=outputs, samples=samples,
     )
 
 
