@@ -7,6 +7,9 @@
   level down, so a page quotes the numbers as the code last wrote them;
 - ``<!-- tpsim:results-table -->``: every file under ``results/`` grouped by result, with its
   title and envelope (command, commit, date; backfilled or measured with versions and CPU);
+- ``<!-- tpsim:predictor-table -->`` / ``<!-- tpsim:metric-table -->``: the registered predictors
+  (``tpsim.models.kinds.PREDICTORS``) and metrics (``tpsim.metrics.registry.METRICS``) with
+  their help text and columns, so the docs list what ``--model`` and the report really take;
 - ``results/files/<path>``: the result files themselves (Markdown rendered with its envelope shown
   on top, figures, tables and pages as they are), so the site links to what the code wrote.
 """
@@ -195,6 +198,26 @@ def include(name: str) -> str:
     return "\n".join([source, "", *body]).strip() + "\n"
 
 
+def predictor_table() -> str:
+    """The registered predictors: name, kind, what it does."""
+    from tpsim.models.kinds import PREDICTORS
+
+    rows = [f"| `{n}` | {'learned' if s.learned else 'physics'} | {s.help} |" for n, s in PREDICTORS.items()]
+    return "\n".join(["| name | kind | what it does |", "|---|---|---|", *rows])
+
+
+def metric_table() -> str:
+    """The registered metrics: name, section, needs, columns (as ``tpsim evaluate`` with K samples shows them)."""
+    from tpsim.metrics.registry import METRICS
+
+    rows = []
+    for name, factory in METRICS.items():
+        m = factory(6, 20)
+        cols = ", ".join(c.header for c in m.columns())
+        rows.append(f"| `{name}` | `{m.section}` | {', '.join(sorted(m.needs))} | {cols} |")
+    return "\n".join(["| name | JSON section | needs | table columns (K = 20) |", "|---|---|---|---|", *rows])
+
+
 def on_page_markdown(markdown: str, page: Any, config: Any, files: Files) -> str:
     """Fill the markers; show a result page's envelope."""
     markdown = re.sub(r"<!-- tpsim:include (\S+) -->", lambda m: include(m.group(1)), markdown)
@@ -203,6 +226,10 @@ def on_page_markdown(markdown: str, page: Any, config: Any, files: Files) -> str
         markdown = markdown.replace("<!-- tpsim:command-list -->", listing)
     if "<!-- tpsim:results-table -->" in markdown:
         markdown = markdown.replace("<!-- tpsim:results-table -->", results_table())
+    if "<!-- tpsim:predictor-table -->" in markdown:
+        markdown = markdown.replace("<!-- tpsim:predictor-table -->", predictor_table())
+    if "<!-- tpsim:metric-table -->" in markdown:
+        markdown = markdown.replace("<!-- tpsim:metric-table -->", metric_table())
     if page.file.src_uri.startswith(FILES_URL + "/"):
         markdown = _envelope_box(markdown)
     return markdown

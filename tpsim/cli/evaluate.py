@@ -17,10 +17,11 @@ from tpsim.cli.common import (
     write_result,
 )
 from tpsim.cli.options import HORIZON_MAX, SAMPLES_MAX, SEED_MAX
+from tpsim.models.registry import model_help
 
 
 def evaluate(
-    model: str = typer.Option("cv", "--model", "-m", help="Predictor name (still, cv, cv-window, kalman, trafficpredict, ...) or checkpoint path."),
+    model: str = typer.Option("cv", "--model", "-m", help=f"Predictor name ({model_help()}) or checkpoint path."),
     data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
     split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
     obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),

@@ -8,10 +8,11 @@ import typer
 
 from tpsim.cli.options import HORIZON_MAX, THREADS_MAX
 from tpsim.datasets.splits import require_data
+from tpsim.models.registry import model_help
 
 
 def predict(
-    model: str = typer.Option("trafficpredict", "--model", "-m", help="Predictor name (cv, kalman, trafficpredict, ...) or checkpoint path."),
+    model: str = typer.Option("trafficpredict", "--model", "-m", help=f"Predictor name ({model_help()}) or checkpoint path."),
     data: Path = typer.Option(..., "--data", "-d", help="Trajectory file or folder (e.g. prediction_test/prediction_test.txt)."),
     obs: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Observed frames the model looks at (the last ones of each sequence)."),
     pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Frames to predict after each sequence."),

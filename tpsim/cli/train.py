@@ -12,11 +12,12 @@ from tpsim.cli.common import default_data, require_data
 from tpsim.cli.options import HORIZON_MAX, SEED_MAX, THREADS_MAX, number
 from tpsim.config import Range
 from tpsim.errors import TpsimError
+from tpsim.models.registry import model_help
 from tpsim.observation import LEVEL_RANGE
 
 
 def train(
-    model: str = typer.Option("trafficpredict", "--model", "-m", help="trafficpredict, tp-nocl, tp-nosa, ed, sl or sa."),
+    model: str = typer.Option("trafficpredict", "--model", "-m", help=f"{model_help(learned_only=True)}."),
     data: list[Path] = typer.Option(None, "--data", "-d", help="Trajectory file or folder; repeat to mix sources "
                                     "(real files, `tpsim generate` output, sweep cells) [default: $TPSIM_APOLLO_DIR/prediction_train]."),
     split: str = typer.Option("train", help="Files of each source to train on: train, test or all (validation is carved out of each)."),

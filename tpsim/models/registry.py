@@ -2,20 +2,14 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
 
 from tpsim.errors import TpsimError
 from tpsim.models.base import Predictor
-from tpsim.models.physics import ConstantVelocity, KalmanCV, StandStill
+from tpsim.models.kinds import PREDICTORS, PredictorSpec, learned_kinds, model_help
 
-# name -> factory(obs, pred); learned models resolve to checkpoints (see _learned below).
-_PHYSICS: dict[str, Callable[[int, int], Predictor]] = {
-    "still": lambda obs, pred: StandStill(),
-    "cv": lambda obs, pred: ConstantVelocity(window=False),
-    "cv-window": lambda obs, pred: ConstantVelocity(window=True),
-    "kalman": lambda obs, pred: KalmanCV(),
-}
+__all__ = ["PREDICTORS", "PredictorSpec", "available_predictors", "learned_kinds", "make_predictor", "model_help",
+           "pretrained_path", "shipped_checkpoints"]
 
 
 PRETRAINED_DIR = Path(__file__).resolve().parents[1] / "pretrained"
@@ -33,9 +27,7 @@ def shipped_checkpoints() -> list[str]:
 
 def available_predictors() -> list[str]:
     """Names ``make_predictor`` accepts besides checkpoint paths."""
-    from tpsim.models.zoo import KINDS
-
-    return sorted(_PHYSICS) + list(KINDS)
+    return sorted(k for k, s in PREDICTORS.items() if not s.learned) + learned_kinds()
 
 
 def _learned(path: Path, obs: int, pred: int, name: str | None = None) -> Predictor:
@@ -56,11 +48,10 @@ def _learned(path: Path, obs: int, pred: int, name: str | None = None) -> Predic
 def make_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
     """A predictor from a registered name or a checkpoint path, for windows of ``obs`` observed and
     ``pred`` predicted frames (a checkpoint trained for other ones is refused)."""
-    if spec in _PHYSICS:
-        return _PHYSICS[spec](obs, pred)
-    from tpsim.models.zoo import KINDS
-
-    if spec in KINDS:
+    entry = PREDICTORS.get(spec)
+    if entry is not None and entry.make is not None:
+        return entry.make(obs, pred)
+    if entry is not None:
         path = pretrained_path(spec, obs, pred)
         if not path.exists():
             shipped = ", ".join(shipped_checkpoints()) or "none"

@@ -1,36 +1,31 @@
-"""The learned model kinds by name and how to build each from its hyper-parameters."""
+"""How to build each learned model kind (``tpsim.models.kinds.PREDICTORS``) from its hyper-parameters."""
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
 from tpsim.errors import TpsimError
+from tpsim.models.kinds import PREDICTORS, learned_kinds
 
 if TYPE_CHECKING:  # torch stays out of `import tpsim.models`
     from tpsim.models.core import StepModel
 
-# kind -> (builder name, fixed hyper-parameters that define the variant)
-KINDS: dict[str, tuple[str, dict[str, Any]]] = {
-    "trafficpredict": ("tp", {}),
-    "tp-nocl": ("tp", {"category_layer": False}),
-    "tp-nosa": ("tp", {"self_attention": False}),
-    "ed": ("ed", {}),
-    "sl": ("sl", {}),
-    "sa": ("tp", {"category_layer": False, "per_class": False, "class_pairs": False}),
-}
-LABELS = {"trafficpredict": "TP", "tp-nocl": "TP-NoCL", "tp-nosa": "TP-NoSA", "ed": "ED", "sl": "SL", "sa": "SA"}
+# kind -> (builder family, fixed hyper-parameters that define the variant), display names: views of
+# the learned entries of tpsim.models.kinds.PREDICTORS (where a kind is added)
+KINDS: dict[str, tuple[str, dict[str, Any]]] = {k: (s.family, dict(s.fixed)) for k, s in PREDICTORS.items() if s.learned}
+LABELS = {k: s.label for k, s in PREDICTORS.items() if s.learned}
 
 
 def _family(kind: str) -> tuple[type, type, dict[str, Any]]:
     """(config class, model class, fixed hyper-parameters) of ``kind``."""
-    from tpsim.models.baselines import EDConfig, EncoderDecoder, SLConfig, SocialLSTM
-    from tpsim.models.trafficpredict import TPConfig, TrafficPredict
+    import importlib
 
-    if kind not in KINDS:
-        raise TpsimError(f"unknown model kind {kind!r} (choose from {', '.join(KINDS)})")
-    family, fixed = KINDS[kind]
-    config_cls, model_cls = {"tp": (TPConfig, TrafficPredict), "ed": (EDConfig, EncoderDecoder), "sl": (SLConfig, SocialLSTM)}[family]
-    return config_cls, model_cls, fixed
+    spec = PREDICTORS.get(kind)
+    if spec is None or not spec.learned:
+        raise TpsimError(f"unknown model kind {kind!r} (choose from {', '.join(learned_kinds())})")
+    module, config_name, model_name = spec.network.split(":")
+    mod = importlib.import_module(module)
+    return getattr(mod, config_name), getattr(mod, model_name), dict(spec.fixed)
 
 
 def hparam_names(kind: str) -> set[str]:
