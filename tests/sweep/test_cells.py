@@ -202,8 +202,25 @@ def test_the_libraries_versions_are_in_the_key(monkeypatch: pytest.MonkeyPatch) 
 
     import tpsim.sweep.cells as cells_mod
 
-    assert {"eclipse-sumo", "highway-env", "numpy"} <= set(cells_mod.LIBRARIES)
+    assert {"eclipse-sumo", "highway-env", "numpy"} <= set(cells_mod.fingerprinted_libraries())
     real = importlib.metadata.version
     before = cells_mod.generator_fingerprint.__wrapped__()
     monkeypatch.setattr(importlib.metadata, "version", lambda d: "0.0-test" if d == "numpy" else real(d))
     assert cells_mod.generator_fingerprint.__wrapped__() != before
+
+
+def test_a_backend_declares_the_libraries_its_cells_depend_on(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A new backend's distribution joins the key through its SIMULATORS entry alone."""
+    import importlib.metadata
+
+    import tpsim.sweep.cells as cells_mod
+    from tpsim.simulators.base import SIMULATORS, Backend
+
+    before = cells_mod.generator_fingerprint.__wrapped__()
+    monkeypatch.setitem(SIMULATORS, "toy", Backend("tpsim.simulators.sumo.backend:SUMO", libraries=("toy-sim",)))
+    assert cells_mod.fingerprinted_libraries()[-2:] == ("toy-sim", "numpy")
+    with_toy = cells_mod.generator_fingerprint.__wrapped__()
+    assert with_toy != before  # "toy-sim=none" is hashed in
+    real = importlib.metadata.version
+    monkeypatch.setattr(importlib.metadata, "version", lambda d: "9.9" if d == "toy-sim" else real(d))
+    assert cells_mod.generator_fingerprint.__wrapped__() != with_toy

@@ -3,6 +3,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
+import pytest
+
+from tpsim.format.roadmap import RoadMap
+from tpsim.simulators.base import SIMULATORS, Backend
 from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
 
 
@@ -37,3 +42,16 @@ def test_no_map_without_metadata(tmp_path: Path) -> None:
     (tmp_path / "metadata.json").write_text(json.dumps({"simulator": "sumo", "network": "nowhere.net.xml"}))
     assert map_for_run(tmp_path) is None
     assert minute_of("runs/cr/crossroad_12_frame.txt") == 12 and minute_of("result_9048_1_frame.txt") == 1
+
+
+def _toy_roadmap(meta: dict, folder: Path) -> RoadMap:
+    """A toy backend's map: one square road area (what its metadata names is ignored)."""
+    return RoadMap(areas=(("road", np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])),))
+
+
+def test_a_backend_declares_its_map_drawer(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    (tmp_path / "metadata.json").write_text(json.dumps({"simulator": "toy"}))
+    assert map_for_run(tmp_path) is None  # not registered yet
+    monkeypatch.setitem(SIMULATORS, "toy", Backend("tpsim.simulators.sumo.backend:SUMO", roadmap=f"{__name__}:_toy_roadmap"))
+    road = map_for_run(tmp_path / "toy_0_frame.txt")
+    assert road is not None and road.to_json() == _toy_roadmap({}, tmp_path).to_json()

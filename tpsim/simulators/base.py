@@ -37,12 +37,36 @@ from tpsim.observation import (
 )
 from tpsim.simulators.recording import write_run
 
-# The backends, by the name a scenario file's ``simulator`` key gives: "module:attribute" of a
-# ``Simulator``, imported on first use so that no simulator library loads before it is needed.
-SIMULATORS: dict[str, str] = {
-    "sumo": "tpsim.simulators.sumo.backend:SUMO",
-    "highway-env": "tpsim.simulators.highway.backend:HIGHWAY",
+
+@dataclass(frozen=True)
+class Backend:
+    """What the rest of tpsim needs to know of a backend, declared without importing it.
+
+    ``target`` is the ``"module:attribute"`` of its ``Simulator``; ``libraries`` the
+    distributions whose versions its recordings depend on (the sweep's cache key fingerprints
+    them, ``tpsim.sweep.cells.generator_fingerprint``); ``roadmap`` the ``"module:function"``
+    that gives the ``RoadMap`` of a run from ``(metadata, run folder)`` for figures and clips
+    (``tpsim.viz.maps.map_for_run``), or None when its runs store ``road.json`` (or have no map).
+    """
+
+    target: str
+    libraries: tuple[str, ...] = ()
+    roadmap: str | None = None
+
+
+# The backends, by the name a scenario file's ``simulator`` key gives, each imported on first use
+# so that no simulator library loads before it is needed.
+SIMULATORS: dict[str, Backend] = {
+    "sumo": Backend("tpsim.simulators.sumo.backend:SUMO", libraries=("eclipse-sumo", "libsumo", "sumolib"),
+                    roadmap="tpsim.simulators.sumo.roadmap:run_roadmap"),
+    "highway-env": Backend("tpsim.simulators.highway.backend:HIGHWAY", libraries=("highway-env", "gymnasium")),
 }
+
+
+def load_attribute(target: str) -> Any:
+    """The object a ``"module:attribute"`` names (the module imported now)."""
+    module, attr = target.split(":")
+    return getattr(importlib.import_module(module), attr)
 
 # ``observation`` is a table parsed by tpsim.observation (a preset plus overrides), kept beside
 # CommonConfig in ``Scenario.observation``
@@ -134,8 +158,8 @@ def get_simulator(name: str) -> Simulator:
     entry = SIMULATORS.get(name)
     if entry is None:
         raise TpsimError(f"unknown simulator {name!r} (one of: {', '.join(SIMULATORS)})")
-    module, attr = entry.split(":")
-    return getattr(importlib.import_module(module), attr)
+    simulator: Simulator = load_attribute(entry.target)
+    return simulator
 
 
 def check_arrivals(per_second: float, key: str, density: float, source: str) -> None:

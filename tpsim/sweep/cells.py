@@ -30,6 +30,7 @@ from tpsim import __version__
 from tpsim.errors import TpsimError
 from tpsim.format.jsonio import write_json
 from tpsim.format.outputs import temp_prefix, temp_stem
+from tpsim.simulators.base import SIMULATORS
 
 CELL_FILE = "cell.json"
 GENERATOR_CODE = ("format", "simulators", "observation")  # sub-packages whose code a cell's data depends on
@@ -148,14 +149,18 @@ def input_fingerprints(cell: Cell) -> list[list[str]] | None:
     return [[f.name, _sha256(f)] for f in files]
 
 
-LIBRARIES = ("eclipse-sumo", "libsumo", "sumolib", "highway-env", "gymnasium", "numpy")  # whose versions a cell depends on
+def fingerprinted_libraries() -> tuple[str, ...]:
+    """The distributions whose versions a cell depends on: those every backend declares
+    (``tpsim.simulators.base.Backend.libraries``), then numpy."""
+    return (*dict.fromkeys(lib for b in SIMULATORS.values() for lib in b.libraries), "numpy")
 
 
 @functools.cache
 def generator_fingerprint() -> str:
     """SHA-256 over the code that writes a cell (``tpsim/config.py``, ``tpsim/format/**``,
     ``tpsim/simulators/**``, ``tpsim/observation/**``: Python files and the TOML presets) and the
-    versions of the libraries it runs (``LIBRARIES``: SUMO, highway-env, gymnasium, numpy).
+    versions of the libraries it runs (``fingerprinted_libraries()``: those each backend declares,
+    and numpy).
 
     A change to a generator or to the observation model, or an upgrade of one of those libraries,
     invalidates every cached cell: cached data must be what the current code would write.
@@ -169,7 +174,7 @@ def generator_fingerprint() -> str:
         files += sorted(p for p in (package / sub).rglob("*") if p.suffix in (".py", ".toml") and p.is_file())
     for f in files:
         h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
-    for dist in LIBRARIES:
+    for dist in fingerprinted_libraries():
         try:
             h.update(f"{dist}={version(dist)}\0".encode())
         except PackageNotFoundError:

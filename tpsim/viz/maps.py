@@ -29,8 +29,9 @@ def run_folder(path: Path) -> Path:
 def map_for_run(path: Path) -> RoadMap | None:
     """The road map of the run holding ``path`` (a run folder or one of its files), or None.
 
-    A SUMO run names its network in ``metadata.json`` (looked up among the shipped networks,
-    then next to the run); a highway-env run stores ``road.json``. Real data has no map.
+    A run whose backend declares a ``roadmap`` (``tpsim.simulators.base.SIMULATORS``: SUMO looks
+    up the network its ``metadata.json`` names) gets that; a run that stores ``road.json``
+    (highway-env) gets it. Real data has no map.
     """
     folder = run_folder(Path(path))
     if (folder / ROAD_JSON).is_file():
@@ -42,15 +43,13 @@ def map_for_run(path: Path) -> RoadMap | None:
         meta = json.loads(meta_path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return None
-    if meta.get("simulator") != "sumo" or not meta.get("network"):
-        return None
-    from tpsim.simulators.sumo.roadmap import sumo_roadmap
-    from tpsim.simulators.sumo.tools import nets_dir
+    from tpsim.simulators.base import SIMULATORS, load_attribute
 
-    for candidate in (nets_dir() / meta["network"], folder / meta["network"]):
-        if candidate.is_file():
-            return sumo_roadmap(str(candidate))
-    return None
+    backend = SIMULATORS.get(meta.get("simulator")) if isinstance(meta, dict) else None
+    if backend is None or backend.roadmap is None:
+        return None
+    road: RoadMap | None = load_attribute(backend.roadmap)(meta, folder)
+    return road
 
 
 def minute_of(path: str | Path) -> int:

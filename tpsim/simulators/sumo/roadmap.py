@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -69,3 +70,17 @@ def sumo_roadmap(net_path: str) -> RoadMap:
     links = tuple((stops[k][0], tuple(sorted(stops[k][1]))) for k in keys)
     return RoadMap(areas=tuple(areas), lines=tuple(lines), signals=signals, source=str(Path(net_path)),
                    signal_links=links)
+
+
+def run_roadmap(meta: dict[str, Any], folder: Path) -> RoadMap | None:
+    """The map of a SUMO run from its ``metadata.json`` (``meta``): the network it names, looked up
+    among the shipped networks, then next to the run (``folder``); None when there is none."""
+    from tpsim.simulators.sumo.tools import nets_dir
+
+    network = meta.get("network")
+    if not isinstance(network, str) or not network:
+        return None
+    for candidate in (nets_dir() / network, folder / network):
+        if candidate.is_file():
+            return sumo_roadmap(str(candidate))
+    return None
