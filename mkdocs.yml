@@ -45,6 +45,7 @@ nav:
       - Figures, failure mining and clips: concepts/figures.md
   - Commands: []  # filled by docs/_hooks.py from `tpsim --help`
   - How-tos:
+      - How-tos and what they touch: howto/index.md
       - Add a simulator: howto/add-simulator.md
       - Add a predictor: howto/add-predictor.md
       - Add a metric: howto/add-metric.md

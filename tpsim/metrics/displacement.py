@@ -24,6 +24,15 @@ def displacement_errors(pred: np.ndarray, truth: np.ndarray) -> np.ndarray:
     return np.linalg.norm(np.asarray(pred) - np.asarray(truth), axis=-1)
 
 
+def group_masks(object_type: np.ndarray) -> dict[str, np.ndarray]:
+    """``{group: [N] bool}`` of agents with ApolloScape types ``object_type`` ``[N]``, for each of
+    ``GROUPS`` (``total``: every scored class), so a per-group metric sums over the same agents."""
+    cats = category_of(object_type)
+    out = {GROUPS[int(c)]: cats == c for c in SCORED}
+    out["total"] = np.isin(cats, SCORED)
+    return out
+
+
 def weighted_score(per_category: dict[str, float]) -> float:
     """The challenge's weighted sum (``CHALLENGE_WEIGHTS``: 0.20 vehicle + 0.58 pedestrian + 0.22 bicycle).
 
@@ -62,9 +71,7 @@ class DisplacementMetric:
         if errors.shape[1] != self.pred:
             raise ValueError(f"errors have {errors.shape[1]} steps, metric expects {self.pred}")
         norm = errors / np.broadcast_to(np.asarray(scale, dtype=np.float64), (len(errors),))[:, None]
-        cats = category_of(object_type)
-        for g in (*SCORED, 3):
-            sel = cats == g if g != 3 else np.isin(cats, SCORED)
+        for g, sel in enumerate(group_masks(object_type).values()):
             self._sum[g] += errors[sel].sum(axis=0)
             self._sum_norm[g] += norm[sel].sum(axis=0)
             self._count[g] += int(sel.sum())
