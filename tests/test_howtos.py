@@ -97,6 +97,13 @@ def test_the_metric_howto_gives_a_report_column(tmp_path: Path, capsys: pytest.C
     assert "| category | ADE [m] | FDE [m] | ADE [norm] | FDE [norm] | agents | MR@2m |" in md
     assert "| bicycle | - | - | - | - | 0 | - |" in md
     assert _evaluate(tmp_path, "cv", "cv")["groups"]["total"]["miss_rate"] == 0.0
+    # a sweep scores it too: the table's extra column (tpsim.sweep.tables.metric_columns)
+    from tpsim.format.io import read_tracks
+    from tpsim.sweep.evaluation import score_tracks
+
+    scores = score_tracks([read_tracks(tmp_path / "d.txt")], ("still",), 4, 4)["still"]
+    mr = scores["columns"]["miss_rate"]
+    assert [mr[g] for g in ("vehicle", "pedestrian", "total")] == [1.0, 0.0, 0.5] and math.isnan(mr["bicycle"])
 
 
 def test_the_predictor_howto_makes_a_model_evaluate_takes(tmp_path: Path, capsys: pytest.CaptureFixture[str],

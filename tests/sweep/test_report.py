@@ -106,3 +106,20 @@ def test_findings_follow_the_numbers() -> None:
     assert "## Headline: moving agents, per cell" in md
     assert "| x, density 4 | 42.0 ± 2.8 | 2.00 ± 0.28 | 4.00 ± 0.57 | 1.20 ± 0.28 | 2.40 ± 0.57 |" in md
     assert "| x, density 4 | 42.0 | 60 % | 6.0 | 0.0 | 1.0 | 2.0 | 3.0 | 4.0 | 5.0 | **jammed** (1 of 2) |" in md
+
+
+def test_another_metrics_columns_join_the_table_after_the_fixed_ones() -> None:
+    """A registered metric besides the displacement one (``columns`` of the scores) becomes table
+    columns, filled over all agents and empty in the strata."""
+    from tpsim.sweep.tables import COLUMNS, table_columns
+
+    with_mr = [{**r, "models": {m: {**s, "columns": {"miss_rate": {"vehicle": 0.25, "pedestrian": math.nan,
+                                                                  "bicycle": 1.0, "total": 0.4}}}
+                                for m, s in r["models"].items()}} for r in RESULTS]
+    rows = tidy_rows(with_mr, SWEEP.models)
+    assert table_columns(rows) == [*COLUMNS, "miss_rate"]
+    assert [r["miss_rate"] for r in rows[:4]] == [0.25, None, 1.0, 0.4]  # stratum "all"
+    assert all(r["miss_rate"] is None for r in rows if r["stratum"] != "all")
+    assert table_csv(rows).splitlines()[0].endswith(",jammed,miss_rate")
+    assert "x,1,none,1.0,1.0,0,cv,all,vehicle,1.0,2.0,1.0,2.0,3,10.0,0.2,6.0,False,0.25\n" in table_csv(rows)
+    assert table_columns(tidy_rows(RESULTS, SWEEP.models)) == list(COLUMNS)  # none: the table as before

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from tpsim.format.tracks import Tracks
+from tpsim.metrics.evaluation import EvalReport
 from tpsim.sweep.cells import Cell, Generator, ensure_cell
 
 
@@ -79,12 +80,19 @@ def _scores(groups: dict[str, dict[str, Any]]) -> dict[str, Any]:
     }
 
 
+def metric_columns(report: EvalReport) -> dict[str, dict[str, Any]]:
+    """``{column key: {group: value}}`` of every registered metric's table columns besides the
+    displacement metric's (which the strata break down): the sweep table's extra columns."""
+    return {c.key: {g: v.get(c.key) for g, v in o.groups.items()}
+            for o in report.outputs if o.metric.name != "displacement" for c in o.metric.columns()}
+
+
 def score_tracks(
     tracks: list[Tracks], models: tuple[str, ...], obs: int, pred: int, specs: tuple[str, ...] | None = None
 ) -> dict[str, Any]:
     """Per model name (loaded from ``specs`` when given): the ``EvalReport`` groups (ade, fde, count,
-    per_step ... per category), WSADE, WSFDE, and ``strata``: the same per error stratum
-    (``tpsim.metrics.strata.STRATA``).
+    per_step ... per category), WSADE, WSFDE, ``strata``: the same per error stratum
+    (``tpsim.metrics.strata.STRATA``), and ``columns``: the other registered metrics' values.
 
     A model that gets no window (no agent stays ``obs + pred`` frames) scores NaN with count 0.
     """
@@ -105,7 +113,7 @@ def score_tracks(
             sys.modules["torch"].set_num_threads(1)
         if not windows:
             empty = _scores(DisplacementMetric(pred).compute())
-            out[spec] = {**empty, "windows": 0, "strata": {name: empty for name in STRATA}}
+            out[spec] = {**empty, "windows": 0, "strata": {name: empty for name in STRATA}, "columns": {}}
             continue
         preds: list[Prediction] = []
         report = evaluate_windows(predictor, windows, predictions=preds)
@@ -115,6 +123,7 @@ def score_tracks(
         out[spec] = {
             **_scores(report.groups), "windows": report.windows,
             "strata": {name: _scores(groups) for name, groups in metric.compute().items()},
+            "columns": metric_columns(report),
         }
     return out
 

@@ -78,9 +78,18 @@ def cell_label(key: tuple) -> str:
     return series_label(key).replace(sc, f"{sc}, density {d:g}", 1)
 
 
+def metric_columns(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[str]:
+    """The columns after ``COLUMNS``: every other registered metric's (``columns`` of each
+    model's scores, ``tpsim.sweep.evaluation.metric_columns``), in the order they first appear."""
+    keys = (k for r in results for m in models for k in r["models"][m].get("columns", {}))
+    return [k for k in dict.fromkeys(keys) if k not in COLUMNS]
+
+
 def tidy_rows(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[dict[str, Any]]:
-    """One row per (task, model, stratum, category), in a fixed order (see ``COLUMNS``)."""
+    """One row per (task, model, stratum, category), in a fixed order (see ``COLUMNS``), then the
+    other metrics' columns (``metric_columns``: scored over all agents, so empty in the other strata)."""
     rows = []
+    extra = metric_columns(results, models)
     for r in sort_results(results):
         apf = _r(r["stats"]["agents_per_frame_mean"])
         reg = r["regime"]
@@ -96,6 +105,8 @@ def tidy_rows(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[
                         "scored_agents": int(v["count"]), "agents_per_frame": apf,
                         "stopped_vehicle_share": _r(reg["stopped_share"]),
                         "vehicle_moving_speed_m_s": _r(reg["vehicle_moving_speed_median"]), "jammed": reg["jammed"],
+                        **{k: _r(r["models"][m].get("columns", {}).get(k, {}).get(g)) if stratum == "all" else None
+                           for k in extra},
                     })
     return rows
 
@@ -120,12 +131,18 @@ def details(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[di
     return out
 
 
+def table_columns(rows: Sequence[dict[str, Any]]) -> list[str]:
+    """``COLUMNS``, then the other metrics' columns the rows carry."""
+    return [*COLUMNS, *(k for k in (rows[0] if rows else {}) if k not in COLUMNS)]
+
+
 def table_csv(rows: Sequence[dict[str, Any]]) -> str:
+    columns = table_columns(rows)
     buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=COLUMNS, lineterminator="\n")
+    w = csv.DictWriter(buf, fieldnames=columns, lineterminator="\n")
     w.writeheader()
     for row in rows:
-        w.writerow({k: "" if row[k] is None else row[k] for k in COLUMNS})
+        w.writerow({k: "" if row[k] is None else row[k] for k in columns})
     return buf.getvalue()
 
 
@@ -137,7 +154,7 @@ def write_tables(out: Path, rows: list[dict[str, Any]], det: list[dict[str, Any]
     """``table.csv``, ``table.json`` and ``details.json`` under ``out``, atomically."""
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "table.csv", table_csv(rows).encode())
-    write_json(out / "table.json", {"columns": list(COLUMNS), "rows": rows})
+    write_json(out / "table.json", {"columns": table_columns(rows), "rows": rows})
     write_json(out / "details.json", det)
     return [out / "table.csv", out / "table.json", out / "details.json"]
 
