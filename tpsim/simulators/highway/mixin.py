@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from highway_env.envs.common.abstract import AbstractEnv
@@ -62,6 +62,17 @@ class MixedTrafficMixin:
 
     ENV = ""
     SCENARIO_DEFAULTS: dict[str, Any] = {}
+    # Set by the highway-env ``AbstractEnv`` this is mixed into (declared for the type checker only:
+    # highway-env ships no types, so its objects are Any)
+    road: Any
+    vehicle: Any
+    controlled_vehicles: list[Any]
+    config: dict[str, Any]
+    np_random: np.random.Generator
+    time: float
+
+    if TYPE_CHECKING:  # the constructor of the AbstractEnv this is mixed into
+        def __init__(self, config: dict[str, Any] | None = None, render_mode: str | None = None) -> None: ...
 
     # -- configuration ---------------------------------------------------------------------
     @classmethod
@@ -141,10 +152,10 @@ class MixedTrafficMixin:
     # -- stepping --------------------------------------------------------------------------
     def step(self, action: Any) -> tuple:
         # AbstractEnv's step, not the intersection's: our _simulate already spawns and clears.
-        return AbstractEnv.step(self, action)  # type: ignore[arg-type]
+        return AbstractEnv.step(self, action)
 
     def _simulate(self, action: Any = None) -> None:
-        AbstractEnv._simulate(self, action)  # type: ignore[arg-type]
+        AbstractEnv._simulate(self, action)
         self._after_frame()
 
     def advance(self) -> None:

@@ -83,6 +83,7 @@ class Pedestrian(RoadObject):
     WIDTH = 0.5  # [m]
     HEIGHT = 1.7  # [m]
     CROSSING_SPEEDUP = 1.1  # people walk a little faster on a crossing
+    position: np.ndarray  # [2] m, highway-env's RoadObject's (declared for the type checker)
 
     def __init__(self, road: Any, route: PedestrianRoute, speed: float, segment: int = 0,
                  position: np.ndarray | None = None, wander: Wander | None = None,
@@ -123,9 +124,10 @@ class Pedestrian(RoadObject):
         self.position = self._on_route
         self._walk(dt)
         self._on_route = self.position
-        if self.speed > 0:  # a waiting walker stands where it is
+        rng = self._rng
+        if self.speed > 0 and rng is not None:  # a waiting walker stands where it is (a wanderer has an rng)
             w, a = self.wander, float(np.exp(-dt / self.wander.tau))
-            self._psi = self._psi * a + w.sigma * np.sqrt(1 - a * a) * float(self._rng.standard_normal())
+            self._psi = self._psi * a + w.sigma * np.sqrt(1 - a * a) * float(rng.standard_normal())
             # y points down in highway-env: (-sin, cos) of the heading is the walker's right
             right = np.array([-np.sin(self.heading), np.cos(self.heading)])
             self._offset = self._offset + (self.speed * np.sin(self._psi) * right - self._offset / w.tau) * dt

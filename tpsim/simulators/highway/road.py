@@ -34,6 +34,12 @@ STOPPED = 0.5  # [m/s] below this a vehicle counts as waiting
 class MixedRoadMixin:
     """Pedestrians, crosswalks and collision counts on top of a highway-env road."""
 
+    # Set by the highway-env ``Road`` this is mixed into (declared for the type checker only)
+    network: Any
+    vehicles: list[Any]
+    objects: list[Any]
+    neighbour_vehicles_connected_lanes: Any  # Road's method (vehicle, lane_index) -> (front, rear)
+
     def init_mixed(self, crosswalks: list[Crosswalk]) -> None:
         """Attach the crosswalks (matched to the straight lanes they cross) and empty counters."""
         self.pedestrians: list[Pedestrian] = []
@@ -252,13 +258,15 @@ def _overlap(a: Any, b: Any) -> bool:
 
 
 @cache
-def mixed_road_class(base: type[Road]) -> type:
+def mixed_road_class(base: type) -> type:
     """``MixedRoadMixin`` on top of highway-env's road class ``base``."""
     return type(f"Mixed{base.__name__}", (MixedRoadMixin, base), {})
 
 
 def make_mixed(road: Road, crosswalks: list[Crosswalk]) -> MixedRoadMixin:
     """Turn the road an environment just built into a mixed road, in place."""
-    road.__class__ = mixed_road_class(type(road))
-    road.init_mixed(crosswalks)  # type: ignore[attr-defined]
-    return road  # type: ignore[return-value]
+    base: type = type(road)
+    road.__class__ = mixed_road_class(base)
+    mixed: MixedRoadMixin = road
+    mixed.init_mixed(crosswalks)
+    return mixed

@@ -33,6 +33,7 @@ class MixedVehicle(IDMVehicle):
     HEIGHT: float = 1.5  # [m]
     KIND: str = "car"
     DESIRED_SPEED: tuple[float, float] = (8.0, 10.0)  # [m/s] range a new vehicle draws from
+    speed: float  # [m/s] highway-env's (declared for the type checker: highway-env ships no types)
     LANE_OFFSET: float = 0.0  # [m] lateral target in its lane, + = right
     CAN_PASS_IN_LANE: bool = True  # may pass a bicycle inside its own lane
     PASS_OFFSET: float = -0.8  # [m] lateral target while passing a bicycle in-lane
@@ -49,7 +50,7 @@ class MixedVehicle(IDMVehicle):
 
     # -- desired speed ---------------------------------------------------------------------
     @property
-    def target_speed(self) -> float:  # type: ignore[override]
+    def target_speed(self) -> float:
         return min(self._target_speed, self.desired_speed)
 
     @target_speed.setter
