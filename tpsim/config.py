@@ -189,11 +189,11 @@ def _check_value(value: Any, hint: Any, source: str, key: str, rng: Range | None
         if value not in allowed or isinstance(value, bool) != isinstance(allowed[0], bool):
             raise TpsimError(f"{where}: must be one of {', '.join(map(str, allowed))}, not {value!r}")
         return value
-    if dataclasses.is_dataclass(hint):
+    if isinstance(hint, type) and dataclasses.is_dataclass(hint):
         if isinstance(value, hint):  # built in code: check its fields where it is
             check_in_place(value, source, f"{key}.")
             return value
-        return from_table(hint, value, source, f"{key}.")  # type: ignore[arg-type]
+        return from_table(hint, value, source, f"{key}.")
     if origin is dict:
         _, vhint = typing.get_args(hint)
         if not isinstance(value, dict):

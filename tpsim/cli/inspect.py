@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -112,7 +113,7 @@ def _write(out: Path, chosen: list, windows: list, preds: dict, names: list[str]
         wr = csv.writer(buf, lineterminator="\n")
         wr.writerow(["rank", *cols, "figure"])
         figures: list[str | None] = []
-        roads: dict[str, object] = {}
+        roads: dict[str, tuple[Any, dict[str, list[str]] | None]] = {}  # source -> (RoadMap or None, signal states)
         for i, c in enumerate(chosen, start=1):
             fig = None
             if i <= max_figures:

@@ -136,7 +136,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_INTERRUPTED
     except shown as exc:
         if type(exc).__name__ == "NoArgsIsHelpError":  # bare `tpsim`: the help is the usage
-            text = exc.format_message()  # type: ignore[attr-defined]  (rich help prints itself, returns "")
+            # a click.UsageError: rich help prints itself and its message is ""
+            text = str(getattr(exc, "format_message", str)())
             if text.strip():
                 print(text, file=sys.stderr)
             return EXIT_USAGE

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -75,7 +76,8 @@ def _read_run(path: Path):  # noqa: ANN202  (Tracks)
         t = read_tracks(f)
         if len(t):
             frame = t.frame + minute_of(f) * FRAMES_PER_FILE
-            parts.append(Tracks.from_columns(**{**t.columns(), "frame": frame}, source=str(f)))
+            cols: dict[str, Any] = {**t.columns(), "frame": frame}
+            parts.append(Tracks.from_columns(**cols, source=str(f)))
     return Tracks.concat(parts, source=str(files[0]))
 
 

@@ -73,7 +73,7 @@ def _command(config: Path | None, flags: dict) -> str:
             parts.append("--real" if value else "--no-real")
         elif isinstance(value, list):
             for v in value:
-                parts += [names[key], str(v)]
+                parts += [names.get(key) or f"--{key.replace('_', '-')}", str(v)]
         else:
             parts += [names.get(key) or f"--{key.replace('_', '-')}", str(value)]
     return shlex.join(parts)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -87,7 +88,7 @@ def train(
         hparams["inputs"] = inputs
     if not shared_base and KINDS[model][0] == "tp":
         hparams["shared_base"] = False
-    loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
+    loss: dict[str, Any] = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, weights=shares,
                       observation=observation, observation_max_level=2.0 if max_level is None else max_level,

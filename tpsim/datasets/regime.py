@@ -86,13 +86,13 @@ def encounter_counts(tracks: Tracks, radius: np.ndarray | None = None) -> dict[s
     if len(t) == 0:
         return counts
     cat = category_of(t.object_type)
-    bounds = np.searchsorted(t.frame, np.r_[t.frame[0]:t.frame[-1] + 2])
+    bounds = np.asarray(np.searchsorted(t.frame, np.r_[t.frame[0]:t.frame[-1] + 2]))
     frames = np.arange(t.frame[0], t.frame[-1] + 1)
     before: set[tuple[int, int]] = set()
     n_cat = len(CATEGORY_NAMES)
     tally = np.zeros((n_cat, n_cat), dtype=np.int64)
     for k in range(len(frames)):
-        lo, hi = bounds[k], bounds[k + 1]
+        lo, hi = int(bounds[k]), int(bounds[k + 1])
         now: set[tuple[int, int]] = set()
         if hi - lo > 1:
             xy = np.stack([t.x[lo:hi], t.y[lo:hi]], axis=1)
@@ -105,24 +105,25 @@ def encounter_counts(tracks: Tracks, radius: np.ndarray | None = None) -> dict[s
                 if (int(ids[a]), int(ids[b])) not in before:
                     tally[c[a], c[b]] += 1
         before = now
-    for a in range(n_cat - 1):
-        for b in range(n_cat - 1):
-            if tally[a, b]:
-                counts[pair_name(a, b)] += int(tally[a, b])
+    for ca in range(n_cat - 1):
+        for cb in range(n_cat - 1):
+            if tally[ca, cb]:
+                counts[pair_name(ca, cb)] += int(tally[ca, cb])
     return counts
 
 
 def traffic_regime(tracks_list: Sequence[Tracks]) -> Regime:
     """The regime over several files (one recording each: ids are per file)."""
-    speeds, counts, minutes = [], dict.fromkeys(PAIRS, 0), 0.0
+    speeds: list[np.ndarray] = []
+    counts, minutes = dict.fromkeys(PAIRS, 0), 0.0
     for t in tracks_list:
         if len(t) == 0:
             continue
         minutes += (int(t.frame.max()) - int(t.frame.min()) + 1) * FRAME_DT / 60.0
         veh = category_of(t.object_type) == Category.VEHICLE
         speeds.append(row_speeds(t)[veh])
-        for k, v in encounter_counts(t).items():
-            counts[k] += v
+        for k, n in encounter_counts(t).items():
+            counts[k] += n
     v = np.concatenate(speeds) if speeds else np.zeros(0)
     v = v[np.isfinite(v)]
     moving = v[v >= STOPPED_SPEED]

@@ -9,6 +9,7 @@ import os
 import zlib
 from collections.abc import Callable, Iterable
 from pathlib import Path
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -104,9 +105,9 @@ def _numbered(text: str) -> list[tuple[int, str]]:
     return [(i + 1, ln) for i, ln in enumerate(text.splitlines()) if ln.strip()]
 
 
-def _raise_first_bad_line(src: str, numbered: list[tuple[int, str]]) -> None:
-    if not numbered:
-        return
+def _raise_first_bad_line(src: str, numbered: list[tuple[int, str]]) -> NoReturn:
+    if not numbered:  # (read_tracks refuses a file without rows before)
+        raise FormatError(src, 0, "no trajectory rows (the file is empty or holds blank lines only)")
     ncol = len(numbered[0][1].split())
     if ncol not in (10, 5):
         raise FormatError(src, numbered[0][0], f"expected 10 or 5 columns, found {ncol}")
@@ -165,7 +166,7 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
             src, linenos[second],
             f"object_id {oid[second]} appears twice in frame {frame[second]} (first on line {linenos[first]})",
         )
-    cols = dict(frame=frame, object_id=oid, object_type=otype, x=values[:, 3], y=values[:, 4])
+    cols: dict[str, Any] = dict(frame=frame, object_id=oid, object_type=otype, x=values[:, 3], y=values[:, 4])
     if values.shape[1] == 10:
         cols.update(z=values[:, 5], length=values[:, 6], width=values[:, 7], height=values[:, 8], heading=values[:, 9])
     return Tracks.from_columns(**cols, source=src)

@@ -76,8 +76,9 @@ class DisplacementMetric:
             self._sum_norm[g] += norm[sel].sum(axis=0)
             self._count[g] += int(sel.sum())
 
-    def compute(self) -> dict[str, dict[str, float]]:
-        """``{group: {ade, fde, ade_norm, fde_norm, count}}`` for vehicle, pedestrian, bicycle, total."""
+    def compute(self) -> dict[str, dict[str, Any]]:
+        """``{group: {ade, fde, ade_norm, fde_norm, count, per_step}}`` for vehicle, pedestrian,
+        bicycle, total (floats [m], count an int, per_step a list of floats)."""
         out = {}
         for g, name in enumerate(GROUPS):
             n = self._count[g]

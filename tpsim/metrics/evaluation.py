@@ -214,6 +214,6 @@ def predictions_to_tracks(windows: Sequence[Window], predictions: Sequence[Predi
         })
     out = []
     for source, parts in by_source.items():
-        cols = {k: np.concatenate([q[k] for q in parts]) for k in parts[0]}
+        cols: dict[str, Any] = {k: np.concatenate([q[k] for q in parts]) for k in parts[0]}
         out.append(Tracks.from_columns(**cols, source=source))
     return out

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
@@ -53,6 +54,12 @@ def _starts() -> list[np.ndarray]:
     return [_START.copy(), weak]
 
 
+def _with_noise(field: str, noise: ClassNoise) -> ObservationConfig:
+    """The default observation config with ``noise`` for the class ``field`` (vehicle, pedestrian, ...)."""
+    change: dict[str, Any] = {field: noise}
+    return replace(ObservationConfig(), **change)
+
+
 def _noise(theta: np.ndarray) -> ClassNoise:
     """Parameters from the unconstrained search vector (a scaled logistic per parameter)."""
     v = _LO + (_HI - _LO) / (1.0 + np.exp(-theta))
@@ -85,7 +92,7 @@ def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] |
     if cells is None:
         cells = [(i, j) for i in range(len(SPEED_BINS) - 1) for j in range(len(RANGE_BINS) - 1)
                  if ((sb == i) & (rb == j)).sum() >= MIN_CELL]
-    out = []
+    out: list[float] = []
     for i, j in cells:
         m = (sb == i) & (rb == j)
         for v in (d.along[m], d.across[m]):
@@ -159,7 +166,7 @@ def fit_position(real: Tracks, proxy: Tracks, ranges: np.ndarray, category: int,
     field = ("vehicle", "pedestrian", "bicycle", "other")[category]
 
     def loss(theta: np.ndarray) -> float:
-        cfg = replace(ObservationConfig(), **{field: _noise(theta)})
+        cfg = _with_noise(field, _noise(theta))
         obs = observe_with_truth(proxy, cfg, seed, ranges=ranges)
         stats, _ = summary(second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells)
         return float(np.sum(w * (stats - target) ** 2))
@@ -169,7 +176,7 @@ def fit_position(real: Tracks, proxy: Tracks, ranges: np.ndarray, category: int,
     fits = [nelder_mead(loss, start, iters=iters) for start in _starts()]
     theta, best = nelder_mead(loss, min(fits, key=lambda f: f[1])[0], iters=max(1, iters // 2))
     noise = _noise(theta)
-    cfg = replace(ObservationConfig(), **{field: noise})
+    cfg = _with_noise(field, noise)
     obs = observe_with_truth(proxy, cfg, seed, ranges=ranges)
     fitted, _ = summary(second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells)
     return PositionFit(noise=noise, loss=best, cells=cells, real=target, fitted=fitted)

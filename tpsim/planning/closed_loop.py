@@ -193,7 +193,8 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
     from tpsim.planning.predictive import PlannerConfig, PredictiveSpeedPlanner
 
     env = gym.make(env_id, predictor=predictor, density=density, **(env_kwargs or {}))
-    v_des = float(env.unwrapped.config["v_ref"] if isinstance(env.unwrapped.config, dict) else env.unwrapped.config.v_ref)
+    base: Any = env.unwrapped  # a tpsim ego env: its config is a dict (highway) or a dataclass (SUMO)
+    v_des = float(base.config["v_ref"] if isinstance(base.config, dict) else base.config.v_ref)
     pl = PredictiveSpeedPlanner(PlannerConfig(v_des=v_des))
     logs = []
     t0 = time.perf_counter()
@@ -204,9 +205,9 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
         seeds = tqdm(seeds, desc=f"{env_id} {predictor}", leave=False)
     try:
         for i, s in enumerate(seeds):
-            frames = [] if clips is not None and i < render else None
+            frames: list[Any] | None = [] if clips is not None and i < render else None
             logs.append(run_episode(env, pl, s, max_steps, frames))
-            if frames is not None:
+            if frames is not None and clips is not None:
                 from tpsim.planning.render import env_roadmap
 
                 clips.append((s, frames, env_roadmap(env)))

@@ -72,7 +72,7 @@ class TrackRecorder:
         """Everything recorded so far."""
         if not self._chunks:
             return Tracks.empty(source)
-        cols = {k: np.concatenate([c[k] for c in self._chunks]) for k in self._chunks[0]}
+        cols: dict[str, Any] = {k: np.concatenate([c[k] for c in self._chunks]) for k in self._chunks[0]}
         return Tracks.from_columns(**cols, source=source)
 
 

@@ -187,7 +187,7 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
     from tpsim.simulators.scenario import generate_scenario
 
     # An observed cell also keeps its ground truth (ground_truth/), on which its regime is measured.
-    observed = {"observation": cell.observation, "ground_truth": True} if cell.observation != "none" else {}
+    observed: dict[str, Any] = {"observation": cell.observation, "ground_truth": True} if cell.observation != "none" else {}
     return generate_scenario(
         cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed, out=out, progress=False,
         pedestrians=cell.pedestrians, bicycles=cell.bicycles, **observed,

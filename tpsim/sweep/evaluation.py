@@ -66,6 +66,8 @@ def load_task_tracks(task: Task) -> tuple[list[Tracks], list[Tracks], bool]:
         return read_cell(folder), read_cell(folder, truth=True), reused
     from tpsim.datasets.splits import load_split
 
+    if task.real_dir is None:
+        raise ValueError(f"task {task.label}: neither a cell nor the real data")
     return load_split(task.real_dir, task.real_split), [], False
 
 

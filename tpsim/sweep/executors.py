@@ -45,9 +45,10 @@ def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = No
         while pending:
             done, pending = wait(pending, return_when=FIRST_COMPLETED)
             for f in done:
-                results[futures[f]] = f.result()  # raises the task's error
+                result = f.result()  # raises the task's error
+                results[futures[f]] = result
                 if on_done is not None:
-                    on_done(results[futures[f]])
+                    on_done(result)
     except BaseException:
         processes = list(getattr(pool, "_processes", {}).values())  # the executor has no public handle
         pool.shutdown(wait=False, cancel_futures=True)
@@ -72,7 +73,7 @@ def run_ray(
         raise TpsimError("the ray executor needs Ray: pip install 'tpsim[ray]'") from None
     started = False
     if not ray.is_initialized():
-        quiet = {"log_to_driver": False, "configure_logging": False}
+        quiet: dict[str, Any] = {"log_to_driver": False, "configure_logging": False}
         try:
             if address:
                 ray.init(address=address, **quiet)

@@ -148,8 +148,8 @@ def findings(sweep: Sweep, rows: Sequence[dict[str, Any]], det: Sequence[dict[st
                            f"{'; '.join(comps)}.")
         real_det = next((d for d in det if d["real"]), None)
         if real_det is not None:
-            first = [d["per_step"][m0]["total"][0] for d in det if not d["real"] and d["density"] == ref[d["scenario"]]]
-            first = [v for v in first if v is not None]
+            one_step = [d["per_step"][m0]["total"][0] for d in det if not d["real"] and d["density"] == ref[d["scenario"]]]
+            first = [v for v in one_step if v is not None]
             rf = real_det["per_step"][m0]["total"][0]
             if first and rf is not None:
                 out.append(f"**Observation noise:** {m0}'s error one step (0.5 s) ahead, which mostly measures noise in "
@@ -159,8 +159,8 @@ def findings(sweep: Sweep, rows: Sequence[dict[str, Any]], det: Sequence[dict[st
         steps = [d["per_step_moving"][m]["total"] for d in det if not d["real"]]
         steps = [s for s in steps if s and s[0] is not None and s[-1] is not None]
         if steps:
-            first, last = float(np.mean([s[0] for s in steps])), float(np.mean([s[-1] for s in steps]))
-            if first > 0:
-                out.append(f"**Horizon, {m}, {st} agents:** mean error over synthetic cells {first:.2f} m at 0.5 s, "
-                           f"{last:.2f} m at {len(steps[0]) * 0.5:g} s (×{last / first:.1f}).")
+            head, last = float(np.mean([s[0] for s in steps])), float(np.mean([s[-1] for s in steps]))
+            if head > 0:
+                out.append(f"**Horizon, {m}, {st} agents:** mean error over synthetic cells {head:.2f} m at 0.5 s, "
+                           f"{last:.2f} m at {len(steps[0]) * 0.5:g} s (×{last / head:.1f}).")
     return out

@@ -7,7 +7,7 @@ The figure functions read the sweep's ``table.json`` rows and ``details.json`` r
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -228,7 +228,7 @@ def shown_agents(w: Any, max_agents: int) -> np.ndarray:
 
 
 def overlays(
-    windows: Sequence[Any], predictions: dict[str, Sequence[Any]], path: Path, title: str, max_agents: int = 6,
+    windows: Sequence[Any], predictions: Mapping[str, Sequence[Any]], path: Path, title: str, max_agents: int = 6,
     road: Any = None,
 ) -> Path:
     """Fig. 5-style panels drawn by ``tpsim.viz.case.draw_window``: per window, the observed path

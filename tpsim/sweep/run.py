@@ -46,7 +46,7 @@ def tasks_of(sweep: Sweep, generate: Generator | None = None) -> list[Task]:
     # Absolute paths: a Ray worker need not start in this process's working folder.
     cells_dir = str((sweep.out_dir / "cells").resolve())
     loads = tuple(str(Path(m).resolve()) if Path(m).exists() else m for m in sweep.models)
-    common = {"models": sweep.models, "model_specs": loads, "obs": sweep.obs, "pred": sweep.pred}
+    common: dict[str, Any] = {"models": sweep.models, "model_specs": loads, "obs": sweep.obs, "pred": sweep.pred}
     tasks = [Task(**common, cells_dir=cells_dir, cell=c, generate=generate) for c in cells_of(sweep)]
     if sweep.real_data:
         tasks.append(Task(**common, real_dir=str(real_data_dir(sweep).resolve()), real_split=sweep.real_split))

@@ -91,7 +91,7 @@ def draw_context_tracks(ax: Any, positions: np.ndarray, zorder: float = 2.0) -> 
     return lc
 
 
-def draw_ids(ax: Any, xy: np.ndarray, ids: Sequence[int], zorder: float = 7.0) -> list[Any]:
+def draw_ids(ax: Any, xy: np.ndarray, ids: Sequence[int] | np.ndarray, zorder: float = 7.0) -> list[Any]:
     """Object ids as small labels just above each agent."""
     return [ax.annotate(str(int(i)), (float(x), float(y)), xytext=(0, 4), textcoords="offset points",
                         fontsize=6, ha="center", zorder=zorder) for (x, y), i in zip(xy, ids, strict=True)]

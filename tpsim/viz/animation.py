@@ -114,7 +114,7 @@ def _pad_last_frame(t: Tracks) -> Tracks:
     also ends a window at the real last frame (the copy is never predicted or drawn)."""
     last = t.frame == t.frame.max()
     extra = t.select(last)
-    cols = {**extra.columns(), "frame": extra.frame + 1}
+    cols: dict[str, Any] = {**extra.columns(), "frame": extra.frame + 1}
     return Tracks.concat([t, Tracks.from_columns(**cols)], source=t.source)
 
 
@@ -144,7 +144,8 @@ def write_clip(
         raise TpsimError(f"{out}: nothing to draw (no frame)")
     FPS_RANGE.check(fps, f"{out}: fps")
     if out.suffix == ".mp4":
-        writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+        # matplotlib's stub says int; the writer passes fps on to ffmpeg's -r, which takes any rate
+        writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])  # type: ignore[arg-type]
         _use_imageio_ffmpeg()
     else:
         writer = _gif_writer(fps)
@@ -221,9 +222,12 @@ def _gif_writer(fps: float) -> Any:
     from PIL import Image
 
     class SharedPaletteWriter(PillowWriter):
+        _frames: list[Any]  # PillowWriter's own list of frames, made in its setup()
+
         def grab_frame(self, **savefig_kwargs: Any) -> None:
-            self.fig.canvas.draw()
-            buf = self.fig.canvas.buffer_rgba()
+            canvas: Any = self.fig.canvas  # an Agg canvas (savefig's); the base class declares no buffer_rgba
+            canvas.draw()
+            buf = canvas.buffer_rgba()
             self._frames.append(Image.frombuffer("RGBA", (buf.shape[1], buf.shape[0]), bytes(buf)).convert("RGB"))
 
         def finish(self) -> None:
@@ -238,7 +242,7 @@ def _gif_writer(fps: float) -> Any:
             out[0].save(self.outfile, save_all=True, append_images=out[1:], duration=int(1000 / self.fps), loop=0,
                         optimize=False)
 
-    return SharedPaletteWriter(fps=fps)
+    return SharedPaletteWriter(fps=fps)  # type: ignore[arg-type]  # the stub says int; Pillow's frame duration is 1000 / fps
 
 
 def _id_labels(ax: Any, f: ClipFrame) -> list[Any]:

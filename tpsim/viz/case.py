@@ -20,7 +20,7 @@ from tpsim.viz.style import CLASS_COLOURS, CONTEXT_COLOUR, model_style
 
 
 def draw_window(
-    ax: Any, w: Window, shown: Sequence[int], predictions: Mapping[str, Prediction], road: RoadMap | None = None,
+    ax: Any, w: Window, shown: Sequence[int] | np.ndarray, predictions: Mapping[str, Prediction], road: RoadMap | None = None,
     ellipses: bool = True, margin: float = 5.0, signals: list[str] | None = None,
 ) -> None:
     """Draw window ``w`` on ``ax``: the map (if any), every other agent's track in grey and
@@ -31,30 +31,30 @@ def draw_window(
     ``signals`` colours the map's traffic signals (their state at the last observed frame).
     """
     o = w.obs
-    shown = np.asarray(shown, dtype=np.int64)
+    shown_idx = np.asarray(shown, dtype=np.int64)
     cats = category_of(w.object_type)
     if road is not None:
         draw_map(ax, road, signals=signals)
-    others = np.setdiff1d(np.arange(len(w.object_id)), shown)
+    others = np.setdiff1d(np.arange(len(w.object_id)), shown_idx)
     draw_context_tracks(ax, w.positions[others])
     now = w.present[:, o - 1]
     size = w.size if w.size is not None else np.zeros((len(w.object_id), 2))
-    colours = [CLASS_COLOURS[int(c)] if i in set(shown.tolist()) else CONTEXT_COLOUR
+    colours = [CLASS_COLOURS[int(c)] if i in set(shown_idx.tolist()) else CONTEXT_COLOUR
                for i, c in zip(np.nonzero(now)[0], cats[now], strict=True)]
     draw_boxes(ax, w.positions[now, o - 1], _heading_now(w)[now], size[now, 0], size[now, 1], colours, zorder=5)
-    for a in shown:
+    for a in shown_idx:
         c = CLASS_COLOURS[int(cats[a])]
         p = w.positions[a]
         ax.plot(p[:o, 0], p[:o, 1], color=c, lw=2, marker=".", ms=4, zorder=6)
         ax.plot(p[o - 1:, 0], p[o - 1:, 1], color=c, lw=1.5, ls="--", zorder=6)
     for k, pr in enumerate(predictions.values()):
         _, marker, ls = model_style(k)
-        for a in shown:
+        for a in shown_idx:
             c = CLASS_COLOURS[int(cats[a])]
             draw_paths(ax, w.positions[a:a + 1, o - 1], pr.mean[a:a + 1], c, marker, ls, zorder=7)
             if ellipses and pr.gaussian is not None:
                 draw_ellipses(ax, pr.gaussian[a:a + 1], c)
-    pts = [w.positions[shown].reshape(-1, 2)] + [pr.mean[shown].reshape(-1, 2) for pr in predictions.values()]
+    pts = [w.positions[shown_idx].reshape(-1, 2)] + [pr.mean[shown_idx].reshape(-1, 2) for pr in predictions.values()]
     lo, hi = square_view(np.concatenate(pts), margin=margin)
     frame_axes(ax, lo, hi)
 
@@ -69,7 +69,7 @@ def legend_handles(models: Sequence[str], with_gaussian: bool = False) -> list[A
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    hs = [Line2D([], [], color="k", lw=2, marker=".", label="observed"),
+    hs: list[Any] = [Line2D([], [], color="k", lw=2, marker=".", label="observed"),
           Line2D([], [], color="k", ls="--", label="ground truth")]
     hs += [Line2D([], [], color="k", ls=model_style(k)[2], marker=model_style(k)[1], mfc="none", label=m)
            for k, m in enumerate(models)]

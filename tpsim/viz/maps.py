@@ -45,7 +45,7 @@ def map_for_run(path: Path) -> RoadMap | None:
         return None
     from tpsim.simulators.base import SIMULATORS, load_attribute
 
-    backend = SIMULATORS.get(meta.get("simulator")) if isinstance(meta, dict) else None
+    backend = SIMULATORS.get(str(meta.get("simulator"))) if isinstance(meta, dict) else None
     if backend is None or backend.roadmap is None:
         return None
     road: RoadMap | None = load_attribute(backend.roadmap)(meta, folder)
@@ -101,7 +101,7 @@ def draw_map(ax: Any, road: RoadMap, zorder: float = 0.0, signals: list[str] | N
     from matplotlib.collections import LineCollection, PolyCollection
 
     ax.set_facecolor(BACKGROUND)
-    artists = []
+    artists: list[Any] = []
     for i, kind in enumerate(AREA_KINDS):
         polys = [p for k, p in road.areas if k == kind]
         if not polys:

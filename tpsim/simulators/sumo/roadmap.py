@@ -61,7 +61,8 @@ def sumo_roadmap(net_path: str) -> RoadMap:
     for tls in net.getTrafficLights():
         for in_lane, _, link in tls.getConnections():
             if not in_lane.getEdge().getFunction():  # a road lane's stop line (not a crossing's)
-                key = tuple(float(v) for v in np.round(in_lane.getShape()[-1][:2], 2))
+                x, y = (float(v) for v in np.round(in_lane.getShape()[-1][:2], 2))
+                key = (x, y)
                 stops.setdefault(key, (tls.getID(), set()))[1].add(int(link))
     order = {k: i for i, k in enumerate(("junction", "road", "bike", "sidewalk", "walkingarea", "crossing"))}
     areas.sort(key=lambda a: order[a[0]])  # stable: network order within a kind
