@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test install lint bench docs docs-serve clean
+.PHONY: demo test install lint typecheck bench docs docs-serve clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,11 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(PY) -m ruff check tpsim tests benchmarks
 	$(PY) -m pytest
+
+# mypy over tpsim/ (config in pyproject.toml). Not yet part of `make test`: envs/ and models/ still
+# have errors (issue 26); it joins the test target when it reports none.
+typecheck: $(STAMP)
+	$(PY) -m mypy
 
 # The documentation site (MkDocs, Material theme) from docs/ into site/; --strict: a broken link or
 # a missing page fails. The command pages and the results table are generated (docs/_hooks.py).

@@ -27,6 +27,8 @@ class EncoderDecoder(StepModel):
     """Per-agent LSTM encoder over the observed displacements, LSTM decoder over its own output;
     no interaction and no class information."""
 
+    config: EDConfig
+
     kind = "ed"
 
     def __init__(self, config: EDConfig | None = None) -> None:
@@ -66,6 +68,7 @@ class SocialLSTM(StepModel):
     embedded social tensor: neighbours' previous hidden states summed per occupancy-grid cell."""
 
     kind = "sl"
+    config: SLConfig
 
     def __init__(self, config: SLConfig | None = None) -> None:
         super().__init__()

@@ -119,6 +119,11 @@ class StepModel(nn.Module):
 
     kind = "step"
     config: StepConfig
+    out: nn.Module  # the output head ([.., hidden] -> [.., 5]) each model builds
+
+    def hparams(self) -> dict[str, Any]:
+        """The hyper-parameters that rebuild this model (saved in its checkpoint)."""
+        raise NotImplementedError
 
     def zero_output(self, head: nn.Module) -> None:
         """Start at the constant-velocity prior with unit sigmas: the output head begins at zero

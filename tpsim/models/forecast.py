@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -55,6 +56,5 @@ def forecast_tracks(
         cols["object_type"].append(np.repeat(s.scene.object_type[cur], pred))
         cols["x"].append(mean[:, :, 0].ravel())
         cols["y"].append(mean[:, :, 1].ravel())
-    if not seqs:
-        return Tracks.from_columns(**{k: np.zeros(0) for k in cols}, source=tracks.source)
-    return Tracks.from_columns(**{k: np.concatenate(v) for k, v in cols.items()}, source=tracks.source)
+    out: dict[str, Any] = {k: np.concatenate(v) if seqs else np.zeros(0) for k, v in cols.items()}
+    return Tracks.from_columns(**out, source=tracks.source)

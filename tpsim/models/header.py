@@ -110,7 +110,8 @@ def check_shapes(src: str, kind: str, hparams: dict[str, Any], tensors: dict[str
     missing = sorted(set(shapes) - set(tensors))
     extra = sorted(set(tensors) - set(shapes))
     if missing or extra:
-        what = "; ".join(filter(None, [missing and f"missing {', '.join(missing[:3])}", extra and f"unexpected {', '.join(extra[:3])}"]))
+        what = "; ".join(part for part in (missing and f"missing {', '.join(missing[:3])}",
+                                           extra and f"unexpected {', '.join(extra[:3])}") if part)
         raise TpsimError(f"{src}: weights do not match model {kind!r}: {what}")
     for k, shape in shapes.items():
         if tuple(tensors[k].shape) != shape:

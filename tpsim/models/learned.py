@@ -36,8 +36,8 @@ class LearnedPredictor(Predictor):
 
     def _run(self, g: Graph, pred: int, generator: torch.Generator | None = None) -> tuple[np.ndarray, np.ndarray]:
         with torch.inference_mode():  # cheaper per operation than no_grad: no version counters
-            gauss, path = self.model.rollout(g, pred, generator=generator)
-        gauss, path = gauss.double().numpy(), path.double().numpy()  # [B, N, pred, 5], [B, N, pred, 2]
+            gauss_t, path_t = self.model.rollout(g, pred, generator=generator)
+        gauss, path = gauss_t.double().numpy(), path_t.double().numpy()  # [B, N, pred, 5], [B, N, pred, 2]
         gauss[..., :2] += g.origin[:, None, None, :]
         path += g.origin[:, None, None, :]
         gone = ~g.current.numpy()
@@ -66,6 +66,8 @@ class LearnedPredictor(Predictor):
             _, path = self._run(g, pred, generator=gen)
             return path[:, : scene.n_agents]
         gauss = self.predict(scene, pred).gaussian  # [N, pred, 5]
+        if gauss is None:  # (predict_batch always gives one)
+            raise ValueError(f"{self.name}: no Gaussian to sample from")
         z = rng.standard_normal((k, gauss.shape[0], 1, 2))
         sx, sy, rho = gauss[..., 2], gauss[..., 3], gauss[..., 4]
         x = sx * z[..., 0]

@@ -50,6 +50,7 @@ class TrafficPredict(StepModel):
     """The 4D-graph model over a padded ``Graph``; see the module docstring for the variants."""
 
     kind = "trafficpredict"
+    config: TPConfig
 
     def __init__(self, config: TPConfig | None = None) -> None:
         super().__init__()

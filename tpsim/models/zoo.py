@@ -16,7 +16,7 @@ KINDS: dict[str, tuple[str, dict[str, Any]]] = {k: (s.family, dict(s.fixed)) for
 LABELS = {k: s.label for k, s in PREDICTORS.items() if s.learned}
 
 
-def _family(kind: str) -> tuple[type, type, dict[str, Any]]:
+def _family(kind: str) -> tuple[type[Any], type[Any], dict[str, Any]]:
     """(config class, model class, fixed hyper-parameters) of ``kind``."""
     import importlib
 
