@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from tpsim.metrics.base import Metric
+from tpsim.metrics.base import NEEDS, Metric
 from tpsim.metrics.best_of import BestOfScore
 from tpsim.metrics.displacement import DisplacementScore
 
@@ -36,6 +36,9 @@ def make_metrics(pred: int, samples: int = 0, names: list[str] | None = None) ->
         if name not in METRICS:
             raise ValueError(f"unknown metric {name!r}; known: {', '.join(METRICS)}")
         metric = METRICS[name](pred, samples)
+        unknown = sorted(set(metric.needs) - NEEDS)
+        if unknown:
+            raise ValueError(f"metric {name!r} needs {', '.join(unknown)}; a metric can need {', '.join(sorted(NEEDS))}")
         if "samples" in metric.needs and samples <= 0:
             continue
         out.append(metric)
