@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -60,7 +61,8 @@ def sumo_roadmap(net_path: str) -> RoadMap:
     for tls in net.getTrafficLights():
         for in_lane, _, link in tls.getConnections():
             if not in_lane.getEdge().getFunction():  # a road lane's stop line (not a crossing's)
-                key = tuple(float(v) for v in np.round(in_lane.getShape()[-1][:2], 2))
+                x, y = (float(v) for v in np.round(in_lane.getShape()[-1][:2], 2))
+                key = (x, y)
                 stops.setdefault(key, (tls.getID(), set()))[1].add(int(link))
     order = {k: i for i, k in enumerate(("junction", "road", "bike", "sidewalk", "walkingarea", "crossing"))}
     areas.sort(key=lambda a: order[a[0]])  # stable: network order within a kind
@@ -69,3 +71,17 @@ def sumo_roadmap(net_path: str) -> RoadMap:
     links = tuple((stops[k][0], tuple(sorted(stops[k][1]))) for k in keys)
     return RoadMap(areas=tuple(areas), lines=tuple(lines), signals=signals, source=str(Path(net_path)),
                    signal_links=links)
+
+
+def run_roadmap(meta: dict[str, Any], folder: Path) -> RoadMap | None:
+    """The map of a SUMO run from its ``metadata.json`` (``meta``): the network it names, looked up
+    among the shipped networks, then next to the run (``folder``); None when there is none."""
+    from tpsim.simulators.sumo.tools import nets_dir
+
+    network = meta.get("network")
+    if not isinstance(network, str) or not network:
+        return None
+    for candidate in (nets_dir() / network, folder / network):
+        if candidate.is_file():
+            return sumo_roadmap(str(candidate))
+    return None
