@@ -18,7 +18,7 @@ def spread(values: Iterable[float | None]) -> tuple[float, float, float, float]:
     """Mean, standard deviation (ddof 1; NaN for one value), min and max of the finite ``values`` (NaN if none)."""
     v = np.array([x for x in values if x is not None and math.isfinite(x)], dtype=float)
     if len(v) == 0:
-        return (math.nan,) * 4  # type: ignore[return-value]
+        return (math.nan,) * 4
     sd = float(np.std(v, ddof=1)) if len(v) > 1 else math.nan
     return float(v.mean()), sd, float(v.min()), float(v.max())
 
