@@ -165,6 +165,13 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
 
 
 def main() -> None:
+    import sys
+
+    if "--matrix" in sys.argv[1:]:  # the accuracy matrix (results/accuracy.md): benchmarks/accuracy_matrix.py
+        from benchmarks.accuracy_matrix import main as matrix
+
+        matrix([a for a in sys.argv[1:] if a != "--matrix"])
+        return
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", type=Path, default=None)
     ap.add_argument("--settings", default="4/6,6/6")

@@ -1,7 +1,9 @@
 import numpy as np
+import pytest
 import torch
 
 from tests.models.conftest import TINY, make_tracks
+from tpsim.errors import TpsimError
 from tpsim.models.checkpoint import read_tensors
 from tpsim.models.training import TrainConfig, split_train_val, train
 
@@ -109,3 +111,26 @@ def test_a_stopped_run_says_so_in_its_checkpoint_and_log(tmp_path):
     header, _ = read_tensors(tmp_path / "run" / "last.safetensors")
     assert header["training"]["stopped_early"] == s["stopped_early"]
     assert json.loads((tmp_path / "run" / "log.json").read_text())["stopped_early"] == s["stopped_early"]
+
+
+def test_cosine_schedule_warms_up_then_decays():
+    from tpsim.models.training import learning_rate
+
+    cfg = TrainConfig(epochs=2, lr=1e-3, lr_schedule="cosine", warmup_batches=4, lr_min_ratio=0.1)
+    lrs = [learning_rate(cfg, e, b, 10) for e in range(2) for b in range(10)]
+    assert lrs[:4] == pytest.approx([2.5e-4, 5e-4, 7.5e-4, 1e-3])
+    assert all(a >= b for a, b in zip(lrs[3:], lrs[4:], strict=False))
+    assert lrs[-1] == pytest.approx(1e-4)
+    assert learning_rate(TrainConfig(lr=1e-3, lr_decay=0.5), 2, 7, 10) == pytest.approx(2.5e-4)  # staircase as before
+    with pytest.raises(TpsimError, match="lr_schedule"):
+        TrainConfig(lr_schedule="linear")
+
+
+def test_early_stopping_ends_the_run_and_says_why(tmp_path):
+    # a learning rate of 0 leaves the validation score where it is: no epoch after the first is better
+    s = train(_cfg(epochs=6, lr=0.0, patience=2), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    assert s["epochs_done"] == 3 and s["best_epoch"] == 1
+    assert "no better validation ade in 2 epochs" in s["stopped_early"]
+    header, _ = read_tensors(tmp_path / "run" / "last.safetensors")
+    assert header["training"]["stopped_early"] == s["stopped_early"]
+    assert {"ade_vehicle", "ade_pedestrian", "ade_bicycle"} <= set(s["history"][0])

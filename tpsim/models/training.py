@@ -39,6 +39,9 @@ from tpsim.models.zoo import build_model
 CHALLENGE_WEIGHTS = tuple(CATEGORY_CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE))
 
 
+LR_SCHEDULES = ("staircase", "cosine")
+
+
 @dataclass
 class TrainConfig:
     """Everything that defines a training run (saved as ``config.json`` next to the checkpoints)."""
@@ -89,6 +92,12 @@ class TrainConfig:
     observe_sources: tuple[int, ...] | None = None  # 0-based sources the observation applies to (None: all)
     reflect: bool = False  # mirror each training scene with probability 1/2 (meant for scene frames)
     hparams: dict[str, Any] = field(default_factory=dict)
+    # "staircase": lr * lr_decay ** (epoch // decay_every), set per epoch; "cosine": set per batch, a
+    # linear warm-up over warmup_batches, then a half cosine from lr to lr * lr_min_ratio at the last batch
+    lr_schedule: str = "staircase"
+    lr_min_ratio: float = 0.01
+    warmup_batches: int = 0
+    patience: int | None = None  # early stopping: stop after this many epochs without a better validation score
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> TrainConfig:
@@ -98,6 +107,10 @@ class TrainConfig:
         return cls(**d)
 
     def __post_init__(self) -> None:
+        if self.lr_schedule not in LR_SCHEDULES:
+            raise TpsimError(f"lr_schedule must be one of {', '.join(LR_SCHEDULES)}, not {self.lr_schedule!r}")
+        if self.patience is not None and self.patience < 1:
+            raise TpsimError(f"patience must be at least 1 epoch, not {self.patience!r}")
         if self.select_by not in ("ade", "wsade"):
             raise TpsimError(f"select_by must be 'ade' or 'wsade', not {self.select_by!r}")
         if not 0.0 <= self.observation_exact_share <= 1.0:
@@ -110,6 +123,18 @@ class TrainConfig:
             from tpsim.observation import observation_from_spec
 
             observation_from_spec(self.observation)  # an unknown spec fails before any training
+
+
+def learning_rate(cfg: TrainConfig, epoch: int, batch: int, n_batches: int) -> float:
+    """The learning rate of batch ``batch`` (0-based) of ``epoch`` under ``cfg.lr_schedule``."""
+    if cfg.lr_schedule == "staircase":
+        return cfg.lr * cfg.lr_decay ** (epoch // max(cfg.decay_every, 1))
+    step, total = epoch * n_batches + batch, max(cfg.epochs * n_batches, 1)
+    if step < cfg.warmup_batches:
+        return cfg.lr * (step + 1) / cfg.warmup_batches
+    frac = (step - cfg.warmup_batches) / max(total - 1 - cfg.warmup_batches, 1)
+    low = cfg.lr * cfg.lr_min_ratio
+    return low + 0.5 * (cfg.lr - low) * (1 + math.cos(math.pi * min(frac, 1.0)))
 
 
 def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks], list[Tracks]]:
@@ -325,7 +350,7 @@ def train(
         n_batches = min(n_batches, cfg.max_batches)
     for epoch in range(start, cfg.epochs):
         rng = np.random.default_rng([cfg.seed, epoch])
-        lr = cfg.lr * cfg.lr_decay ** (epoch // max(cfg.decay_every, 1))
+        lr = learning_rate(cfg, epoch, 0, n_batches)
         for group in opt.param_groups:
             group["lr"] = lr
         frac = epoch / max(cfg.epochs - 1, 1)
@@ -353,6 +378,9 @@ def train(
             refl = reflections(len(idx), rng) if cfg.reflect else None
             if len(idx) == 0:
                 break
+            if cfg.lr_schedule != "staircase":
+                for group in opt.param_groups:
+                    group["lr"] = learning_rate(cfg, epoch, bi, n_batches)
             loss, _, n = batch_loss(model, [epoch_w[i] for i in idx], cfg, rot, teacher, cw, refl)
             if n == 0:
                 continue
@@ -377,7 +405,7 @@ def train(
                else {"nll": nan, "ade": nan, "wsade": nan, "points": 0})
         rec = {"epoch": epoch + 1, "lr": lr, "teacher": p_teacher, "train_loss": tot / max(cnt, 1), "batches": cnt,
                "seconds": round(time.monotonic() - te, 1), "val_nll": val["nll"], "val_ade": val["ade"],
-               "val_wsade": val["wsade"]}
+               "val_wsade": val["wsade"], **{k: v for k, v in val.items() if k.startswith("ade_")}}
         summary["history"].append(rec)
         summary["epochs_done"] = epoch + 1
         if stopped:  # before the checkpoint header and log.json are written, so both record it
@@ -390,6 +418,10 @@ def train(
         if improved:
             summary["best_epoch"] = epoch + 1
             summary["best_val_ade"], summary["best_val_score"] = (val["ade"], score) if val_w else (None, None)
+        if cfg.patience is not None and not stopped and epoch + 1 - summary["best_epoch"] >= cfg.patience:
+            stopped = True
+            summary["stopped_early"] = (f"no better validation {cfg.select_by} in {cfg.patience} epochs after epoch "
+                                        f"{summary['best_epoch']} (stopped after epoch {epoch + 1})")
         header = make_header(model, cfg.obs, cfg.pred, summary, sources=summary["sources"], weights=summary["weights"])
         if improved:
             save_checkpoint(out / "best.safetensors", scored, header)

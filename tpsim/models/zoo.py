@@ -17,19 +17,29 @@ KINDS: dict[str, tuple[str, dict[str, Any]]] = {
     "ed": ("ed", {}),
     "sl": ("sl", {}),
     "sa": ("tp", {"category_layer": False, "per_class": False, "class_pairs": False}),
+    # direct forecasters with a residual head on a physics forecast (tpsim.models.direct)
+    "tp-res": ("tp-res", {}),
+    "stt": ("stt", {}),
+    "res-mlp": ("res-mlp", {}),
 }
-LABELS = {"trafficpredict": "TP", "tp-nocl": "TP-NoCL", "tp-nosa": "TP-NoSA", "ed": "ED", "sl": "SL", "sa": "SA"}
+LABELS = {"trafficpredict": "TP", "tp-nocl": "TP-NoCL", "tp-nosa": "TP-NoSA", "ed": "ED", "sl": "SL", "sa": "SA",
+          "tp-res": "TP-Res", "stt": "STT", "res-mlp": "Res-MLP"}
 
 
 def _family(kind: str) -> tuple[type, type, dict[str, Any]]:
     """(config class, model class, fixed hyper-parameters) of ``kind``."""
     from tpsim.models.baselines import EDConfig, EncoderDecoder, SLConfig, SocialLSTM
+    from tpsim.models.direct import DirectConfig, ResidualHead
+    from tpsim.models.residual_tp import ResidualTP, ResTPConfig
     from tpsim.models.trafficpredict import TPConfig, TrafficPredict
+    from tpsim.models.transformer import SpatioTemporalTransformer, STTConfig
 
     if kind not in KINDS:
         raise TpsimError(f"unknown model kind {kind!r} (choose from {', '.join(KINDS)})")
     family, fixed = KINDS[kind]
-    config_cls, model_cls = {"tp": (TPConfig, TrafficPredict), "ed": (EDConfig, EncoderDecoder), "sl": (SLConfig, SocialLSTM)}[family]
+    config_cls, model_cls = {"tp": (TPConfig, TrafficPredict), "ed": (EDConfig, EncoderDecoder), "sl": (SLConfig, SocialLSTM),
+                             "tp-res": (ResTPConfig, ResidualTP), "stt": (STTConfig, SpatioTemporalTransformer),
+                             "res-mlp": (DirectConfig, ResidualHead)}[family]
     return config_cls, model_cls, fixed
 
 
