@@ -179,9 +179,11 @@ def _mean_sd(vals: list[float]) -> tuple[float, float]:
 
 def rows_of(res: dict) -> dict[str, list[dict]]:
     """Label -> the score tables of its seeds (one entry for the physics and shipped rows)."""
-    out = {label: [s] for label, s in res["fixed"].items()}
-    for label, seeds in res["runs"].items():
-        out[label] = [r["scores"] for _, r in sorted(seeds.items())]
+    out = {label: [res["fixed"][label]] for label in ("CV", "Kalman") if label in res["fixed"]}
+    for label in MODELS:
+        if label in res["runs"]:
+            out[label] = [r["scores"] for _, r in sorted(res["runs"][label].items())]
+    out.update({label: [s] for label, s in res["fixed"].items() if label not in out})
     return out
 
 
