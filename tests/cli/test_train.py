@@ -76,3 +76,17 @@ def test_train_mixes_sources(tiny_folder: Path, tmp_path: Path, capsys: pytest.C
     assert cfg["reflect"] and cfg["observation"] == "apollo" and cfg["weights"] == [0.7, 0.3]
     assert main([*base, "--observation", "nosuchpreset"]) == 1
     assert "nosuchpreset" in capsys.readouterr().err
+
+
+def test_train_a_direct_model_with_cosine_schedule_and_patience(tiny_folder: Path, tmp_path: Path) -> None:
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    assert main(["train", "--model", "res-mlp", "--data", str(tiny_folder), "--split", "all", "--epochs", "3",
+                 "--max-batches", "2", "--threads", "1", "--out", str(out), "--no-progress", "--lr-schedule", "cosine",
+                 "--warmup", "1", "--patience", "2"]) == 0
+    cfg = json.loads((out / "config.json").read_text())
+    assert (cfg["lr_schedule"], cfg["warmup_batches"], cfg["patience"]) == ("cosine", 1, 2)
+    log = json.loads((out / "log.json").read_text())
+    assert log["history"][-1]["lr"] < log["history"][1]["lr"]
+    assert main(["train", "--model", "res-mlp", "--data", str(tiny_folder), "--out", str(tmp_path / "x"),
+                 "--lr-schedule", "linear"]) == 1

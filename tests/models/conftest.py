@@ -40,3 +40,18 @@ def make_tracks(n_frames: int = 24, seed: int = 0, source: str = "tiny_0_frame.t
 
 TINY = {"edge_hidden": 8, "node_hidden": 8, "embed": 8, "attention": 8}
 TINY_BASE = {"hidden": 8, "embed": 8}
+# direct forecasters (tpsim.models.direct): small encoders and heads
+TINY_DIRECT = {"tp-res": {**TINY, "head_hidden": 16}, "stt": {"d_model": 8, "heads": 2, "ff": 16, "head_hidden": 16},
+               "res-mlp": {"head_hidden": 16}}
+
+
+def tiny_hparams(kind: str) -> dict:
+    """Small hyper-parameters for any model kind of the zoo."""
+    from tpsim.models.zoo import KINDS
+
+    return TINY_DIRECT.get(kind) or (TINY if KINDS[kind][0] == "tp" else TINY_BASE)
+
+
+def output_layers(model) -> list:
+    """The layers that start at zero (so that an untrained model is constant velocity)."""
+    return [model.mean_out, model.spread_out] if hasattr(model, "mean_out") else [model.out]

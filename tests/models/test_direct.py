@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import torch
 
-from tests.models.conftest import TINY, make_tracks
+from tests.models.conftest import TINY_DIRECT as SMALL
+from tests.models.conftest import make_tracks
 from tpsim.datasets.windows import Scene, cut_windows
 from tpsim.errors import TpsimError
 from tpsim.models.checkpoint import load_model, make_header, save_checkpoint
@@ -15,8 +16,6 @@ from tpsim.models.training import TrainConfig, train
 from tpsim.models.zoo import build_model
 
 DIRECT = ["tp-res", "stt", "res-mlp"]
-SMALL = {"tp-res": {**TINY, "head_hidden": 16}, "stt": {"d_model": 8, "heads": 2, "ff": 16, "head_hidden": 16},
-         "res-mlp": {"head_hidden": 16}}
 
 
 def _model(kind: str, trained_look: bool = True, **extra):

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 import torch
 
-from tests.models.conftest import TINY, TINY_BASE, make_tracks
+from tests.models.conftest import TINY, make_tracks, output_layers, tiny_hparams
 from tpsim.datasets.windows import Scene, cut_windows
 from tpsim.models.learned import LearnedPredictor
 from tpsim.models.zoo import KINDS, build_model
@@ -10,10 +10,10 @@ from tpsim.models.zoo import KINDS, build_model
 
 def _predictor(kind: str, **extra) -> LearnedPredictor:
     torch.manual_seed(0)
-    hp = TINY if KINDS[kind][0] == "tp" else TINY_BASE
-    model = build_model(kind, {**hp, **extra})
-    for p in model.out.parameters():  # the head starts at zero (pure CV prior): make the network matter
-        torch.nn.init.normal_(p, std=0.2)
+    model = build_model(kind, {**tiny_hparams(kind), **extra})
+    for layer in output_layers(model):  # the head starts at zero (pure CV prior): make the network matter
+        for p in layer.parameters():
+            torch.nn.init.normal_(p, std=0.2)
     return LearnedPredictor(model)
 
 

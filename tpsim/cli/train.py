@@ -12,7 +12,8 @@ from tpsim.config import Range
 
 
 def train(
-    model: str = typer.Option("trafficpredict", "--model", "-m", help="trafficpredict, tp-nocl, tp-nosa, ed, sl or sa."),
+    model: str = typer.Option("trafficpredict", "--model", "-m", help="trafficpredict, tp-nocl, tp-nosa, ed, sl, sa, or a direct "
+                              "forecaster with a residual head on a physics forecast: tp-res, stt or res-mlp."),
     data: list[Path] = typer.Option(None, "--data", "-d", help="Trajectory file or folder; repeat to mix sources "
                                     "(real files, `tpsim generate` output, sweep cells) [default: $TPSIM_APOLLO_DIR/prediction_train]."),
     split: str = typer.Option("train", help="Files of each source to train on: train, test or all (validation is carved out of each)."),
@@ -42,6 +43,10 @@ def train(
                                      "(--no-shared-base: independent weights per class)."),
     ema: float = typer.Option(None, callback=number(Range(0, 1, lo_open=True)), help="Keep an exponential moving average of the weights with this decay "
                               "(e.g. 0.99) and validate and save the average."),
+    lr_schedule: str = typer.Option("staircase", help="staircase (lr x 0.9 per epoch) or cosine (per batch, after --warmup "
+                                    "batches, down to lr / 100 at the last batch)."),
+    warmup: int = typer.Option(0, min=0, help="With --lr-schedule cosine: batches of linear warm-up."),
+    patience: int = typer.Option(None, min=1, help="Stop after this many epochs without a better validation ADE."),
     out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
     resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
     overwrite: bool = typer.Option(False, help="Replace an existing run folder (one that tpsim train wrote)."),
@@ -79,7 +84,7 @@ def train(
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, weights=shares,
                       observation=observation, observation_max_level=max_level, observation_exact_share=exact_share,
-                      reflect=reflect, **loss)
+                      reflect=reflect, lr_schedule=lr_schedule, warmup_batches=warmup, patience=patience, **loss)
     if not resume:
         check_output_folder(out, overwrite=overwrite, marker="config.json")
     groups = [load_split(p, split) for p in paths]
