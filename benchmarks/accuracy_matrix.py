@@ -71,12 +71,12 @@ BUDGETS = {"full": Budget(), "probe": Budget(seeds=(0,), epochs=3, batches=100, 
            "smoke": Budget(seeds=(0,), epochs=1, batches=3, warmup=0, patience=1)}
 # label -> (model kind, hyper-parameters)
 MODELS = {
-    "TP": ("trafficpredict", {}),
+    "TP (paper)": ("trafficpredict", {}),
     "TP-Res": ("tp-res", {}),
     "STT": ("stt", {}),
     "Res-MLP": ("res-mlp", {}),
 }
-SHIPPABLE = ("TP", "TP-Res")  # the rows that may become the shipped trafficpredict checkpoint
+SHIPPABLE = ("TP (paper)", "TP-Res")  # the rows that may become the shipped trafficpredict checkpoint
 SHIPPED, BEFORE = "TP shipped", "TP shipped before"
 COLUMNS = ("real test", "real clean", "crossroad none", "crossroad apollo -> truth",
            "hw-intersection none", "hw-intersection apollo -> truth")
@@ -128,7 +128,7 @@ def config(kind: str, hparams: dict, seed: int, obs: int, pred: int, b: Budget) 
 
 
 def run_dir(runs: Path, label: str, obs: int, pred: int, seed: int) -> Path:
-    return runs / f"{label}_o{obs}p{pred}_s{seed}"
+    return runs / f"{MODELS[label][0]}_o{obs}p{pred}_s{seed}"
 
 
 def train_run(label: str, seed: int, obs: int, pred: int, b: Budget, data: tuple, runs: Path) -> Path:
@@ -208,7 +208,7 @@ def markdown(doc: dict) -> str:
              f"**Test sets**: the real test split; `real clean`: the same files smoothed (Savitzky-Golay, degree {SMOOTH['degree']} "
              f"over {SMOOTH['window']} frames, tpsim.datasets.smoothing), observed and future frames alike; synthetic traffic "
              f"at density 1, seed {TEST_SEED}, exact (`none`) and observed through `apollo`, scored against the exact future.", "",
-             "Cells: mean ± sd over seeds [m] and the ratio to CV on the same set. Rows: CV and Kalman (physics), TP (the "
+             "Cells: mean ± sd over seeds [m] and the ratio to CV on the same set. Rows: CV and Kalman (physics), TP (paper) (the "
              "paper's TrafficPredict, rolled out on its own means), TP-Res (TrafficPredict's graph as the encoder of a direct "
              "residual head on a physics forecast, tpsim.models.residual_tp), STT (the spatio-temporal transformer "
              "baseline with the same head, tpsim.models.transformer), Res-MLP (the head alone, no encoder), TP shipped "
@@ -277,7 +277,7 @@ def targets(res: dict) -> list[str]:
         return statistics.mean(s[column][key] for s in rows[label])
 
     out = ["Targets (mean of the seeds):", ""]
-    for label in ("TP", "TP-Res", "STT", "Res-MLP", SHIPPED):
+    for label in (*MODELS, SHIPPED):
         if label not in rows:
             continue
         real = mean(label, "real test") / cv["real test"]["wsade"]
@@ -288,7 +288,7 @@ def targets(res: dict) -> list[str]:
                    f"hw-intersection exact) {' / '.join(f'{v:.3f}' for v in clean)} x CV (target 1.00: "
                    f"{'met' if max(clean) <= 1.0 else 'not met'}).")
     if "STT" in rows:
-        for label in ("TP", "TP-Res", SHIPPED):
+        for label in ("TP (paper)", "TP-Res", SHIPPED):
             if label in rows:
                 d = mean(label, "real test") - mean("STT", "real test")
                 out.append(f"- {label} against STT on the real test split: {d:+.3f} m WSADE ({'better' if d < 0 else 'not better'}).")
