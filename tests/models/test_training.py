@@ -126,11 +126,66 @@ def test_cosine_schedule_warms_up_then_decays():
         TrainConfig(lr_schedule="linear")
 
 
-def test_early_stopping_ends_the_run_and_says_why(tmp_path):
-    # a learning rate of 0 leaves the validation score where it is: no epoch after the first is better
-    s = train(_cfg(epochs=6, lr=0.0, patience=2), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
-    assert s["epochs_done"] == 3 and s["best_epoch"] == 1
-    assert "no better validation ade in 2 epochs" in s["stopped_early"]
-    header, _ = read_tensors(tmp_path / "run" / "last.safetensors")
-    assert header["training"]["stopped_early"] == s["stopped_early"]
+def test_early_stopping_ends_the_run_and_keeps_the_best_epoch(tmp_path, monkeypatch):
+    import tpsim.models.training as training
+
+    # scripted validation scores: epoch 2 is the best, epochs 3-5 are not better, 6 would be
+    scores = iter([3.0, 2.0, 2.5, 2.1, 2.2, 1.0])
+    real = training.evaluate_loss
+
+    def scripted(*args, **kw):
+        val = real(*args, **kw)
+        ade = next(scores)
+        return {**val, "ade": ade, "wsade": ade}
+
+    monkeypatch.setattr(training, "evaluate_loss", scripted)
+    s = train(_cfg(epochs=6, patience=3), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    assert s["epochs_done"] == 5 and s["best_epoch"] == 2 and s["best_val_ade"] == 2.0
+    assert "no better validation ade in 3 epochs after epoch 2 (stopped after epoch 5)" == s["stopped_early"]
+    last, _ = read_tensors(tmp_path / "run" / "last.safetensors")
+    best, _ = read_tensors(tmp_path / "run" / "best.safetensors")
+    assert last["training"]["stopped_early"] == s["stopped_early"]
+    assert best["training"]["epochs_done"] == 2  # best.safetensors is the weights of epoch 2, not of the last
     assert {"ade_vehicle", "ade_pedestrian", "ade_bicycle"} <= set(s["history"][0])
+
+
+def test_resume_refuses_other_settings_naming_what_differs(tmp_path):
+    """Issue 23, 9: a resume at another obs, or on other data, mixed settings in one run."""
+    import pytest
+
+    from tpsim.errors import TpsimError
+
+    quiet = {"progress": False, "log": lambda m: None}
+    train(_cfg(epochs=1), _tracks(), tmp_path / "r", **quiet)
+    before = (tmp_path / "r" / "last.safetensors").read_bytes()
+    with pytest.raises(TpsimError, match=r"cannot resume a run with other settings \(obs 4 -> 5[;)]"):
+        train(_cfg(epochs=2, obs=5), _tracks(), tmp_path / "r", resume=True, **quiet)
+    with pytest.raises(TpsimError, match=r"lr 0.01 -> 0.001"):
+        train(_cfg(epochs=2, lr=1e-3), _tracks(), tmp_path / "r", resume=True, **quiet)
+    other = [make_tracks(seed=i + 10, n_frames=30, source=f"tiny_{i}_frame.txt") for i in range(3)]
+    with pytest.raises(TpsimError, match=r"--data source 1: rows \d+ -> \d+"):
+        train(_cfg(epochs=2), other, tmp_path / "r", resume=True, **quiet)
+    assert (tmp_path / "r" / "last.safetensors").read_bytes() == before  # refused before anything is written
+    assert train(_cfg(epochs=2), _tracks(), tmp_path / "r", resume=True, **quiet)["epochs_done"] == 2  # epochs may grow
+
+
+def test_every_number_of_the_training_config_is_checked():
+    """Issue 23, 16: TrainConfig goes through tpsim.config; out-of-range values are refused naming the key."""
+    import math
+
+    import pytest
+
+    from tpsim.errors import TpsimError
+
+    for kw, msg in (({"obs": 5000}, r"obs: must be in \[1, 1000\]"), ({"lr": math.inf}, "lr: must be a finite"),
+                    ({"weights": (1e308, 0.5)}, r"weights\[0\]: must be in \[0, 1\]"),
+                    ({"observation_max_level": 1e9}, r"observation_max_level: must be in \[0, 10\]"),
+                    ({"hparams": {"node_hidden": 10**9}}, r"'hparams.node_hidden' is 1000000000, not an integer in \[1, 4096\]"),
+                    ({"seed": -1}, r"seed: must be in \[0, 2147483647\]"), ({"ema": 1.0}, r"ema: must be in \(0, 1\)"),
+                    ({"lr_schedule": "linear"}, "lr_schedule"), ({"patience": 0}, r"patience: must be in \[1, 100000\]"),
+                    ({"warmup_batches": -1}, r"warmup_batches: must be in \[0, "), ({"lr_min_ratio": 2.0}, "lr_min_ratio")):
+        with pytest.raises(TpsimError, match=msg):
+            TrainConfig(**kw)
+    assert TrainConfig.from_dict({"obs": 6}).obs == 6
+    with pytest.raises(TpsimError, match="training config: nosuch: unknown key"):
+        TrainConfig.from_dict({"nosuch": 1})
