@@ -10,10 +10,11 @@ crossroad and highway-env hw-intersection (seed 1, 600 s each) with weights 0.6 
 files observed through `apollo` at a level drawn from U(0, 2) per file and epoch or left exact with
 probability 0.3. Validation: every 8th real train file and the last file of each synthetic source.
 
-Commands (the two settings side by side, one thread each; finished runs under --runs are reused):
-    /work/bin/heavy .venv/bin/python -m benchmarks.accuracy --matrix --settings 4/6 &
-    /work/bin/heavy .venv/bin/python -m benchmarks.accuracy --matrix --settings 6/6; wait
+Commands (one thread; both settings in one process, seed by seed, so that an interrupted run has every
+setting's first seeds; finished runs under --runs are reused):
+    .venv/bin/python -m benchmarks.accuracy --matrix --budget slot40
     .venv/bin/python -m benchmarks.accuracy --matrix --ship
+("full", the default, is the budget the matrix was designed for: 20 epochs of 150 batches.)
 ``--ship`` trains nothing: of the TrafficPredict rows (TP, TP-Res) and their seeds it takes the run with
 the lowest WSADE on the real validation files (the test split plays no part) and writes it as
 tpsim/pretrained/trafficpredict_o{obs}p{pred}.safetensors (float16); the row "TP shipped" is then rescored.
@@ -31,6 +32,7 @@ from pathlib import Path
 
 import torch
 
+from benchmarks._result import envelope, read_result, resolve, write_result
 from benchmarks.transfer import (
     MIX_WEIGHTS,
     SCENARIOS,
@@ -42,8 +44,7 @@ from benchmarks.transfer import (
 from tpsim.datasets.smoothing import smooth_tracks
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
-from tpsim.format.io import write_atomic
-from tpsim.format.jsonio import to_json, write_json
+from tpsim.format.jsonio import write_json
 from tpsim.metrics.evaluation import evaluate_windows
 from tpsim.models.checkpoint import load_model, read_tensors, save_checkpoint
 from tpsim.models.learned import LearnedPredictor
@@ -68,6 +69,8 @@ class Budget:
 
 
 BUDGETS = {"full": Budget(), "probe": Budget(seeds=(0,), epochs=3, batches=100, patience=3),
+           # what one CPU slot of the shared 2-core machine does in about 40 minutes (both settings, 3 seeds)
+           "slot40": Budget(epochs=8, batches=80, warmup=50, patience=3),
            "smoke": Budget(seeds=(0,), epochs=1, batches=3, warmup=0, patience=1)}
 # label -> (model kind, hyper-parameters)
 MODELS = {
@@ -135,11 +138,14 @@ def train_run(label: str, seed: int, obs: int, pred: int, b: Budget, data: tuple
     """Train ``label`` (or reuse its finished run); returns the run folder."""
     kind, hp = MODELS[label]
     run = run_dir(runs, label, obs, pred, seed)
+    cfg = config(kind, hp, seed, obs, pred, b)
     if (run / "done.json").exists():
+        if TrainConfig.from_dict(json.loads((run / "config.json").read_text())) != cfg:
+            raise SystemExit(f"{run}: a finished run with another budget or recipe; give another --runs")
         return run
     groups, names = data
     t0 = time.monotonic()
-    train(config(kind, hp, seed, obs, pred, b), groups, run, progress=False, log=lambda m: print(f"  {label} s{seed}: {m}", flush=True),
+    train(cfg, groups, run, progress=False, log=lambda m: print(f"  {label} s{seed}: {m}", flush=True),
           sources=[{"path": n, "split": "train"} for n in names])
     write_json(run / "done.json", {"seconds": time.monotonic() - t0})
     return run
@@ -336,16 +342,18 @@ def main(argv: list[str] | None = None) -> None:
     budget = BUDGETS[args.budget]
     if args.seeds is not None:
         budget = replace(budget, seeds=tuple(int(v) for v in args.seeds.split(",")))
+    args.out, args.runs, args.gen = resolve(args.out), resolve(args.runs), resolve(args.gen)
     json_path = args.out / "accuracy.json"
     args.out.mkdir(parents=True, exist_ok=True)
     args.runs.mkdir(parents=True, exist_ok=True)
+    env = envelope(threads=args.threads)  # the file's envelope names the run that wrote it last; each setting keeps its own
     ours: dict = {"settings": {}, "budget": asdict(budget), "budget_name": args.budget}
 
     def flush() -> dict:
-        # the settings run in separate processes: merge ours into the file under a lock
+        # runs may overlap (a --ship beside a training run): merge ours into the file under a lock
         with open(args.runs / "accuracy.lock", "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
-            doc = json.loads(json_path.read_text()) if json_path.exists() else {"settings": {}}
+            doc = read_result(json_path) or {"settings": {}}
             for key, res in ours["settings"].items():
                 base = doc["settings"].get(key, {"fixed": {}, "runs": {}})
                 runs = {**base.get("runs", {})}
@@ -354,13 +362,13 @@ def main(argv: list[str] | None = None) -> None:
                 doc["settings"][key] = {**base, **res, "fixed": {**base.get("fixed", {}), **res.get("fixed", {})}, "runs": runs}
             doc["settings"] = dict(sorted(doc["settings"].items()))
             doc["budget"] = ours.get("budget", doc.get("budget"))
-            write_atomic(json_path, to_json(doc).encode())
-            write_atomic(args.out / "accuracy.md", markdown(doc).encode())
+            doc["budget_name"] = ours.get("budget_name", doc.get("budget_name"))
             plot_curves(doc, args.out / "accuracy_curves.png")
+            write_result("accuracy", doc, markdown(doc), out=args.out, env=env, files=["accuracy_curves.png"])
             return doc
 
     if args.report_only or args.ship:
-        doc = json.loads(json_path.read_text())
+        doc = read_result(json_path)
         if args.ship:
             ship(doc, args.runs)
             for res in doc["settings"].values():
@@ -369,27 +377,30 @@ def main(argv: list[str] | None = None) -> None:
                 res["shipped_note"] = res["shipped"]["recipe"]
             ours = doc
         else:
-            ours = {"settings": {}, "budget": doc.get("budget")}
+            ours = {"settings": {}, "budget": doc.get("budget"), "budget_name": doc.get("budget_name")}
         flush()
         print((args.out / "accuracy.md").read_text())
         return
     data = sources(args.gen)
+    done = read_result(json_path).get("settings", {})
+    prepared = {}
     for setting in args.settings.split(","):
         obs, pred = (int(v) for v in setting.split("/"))
         key = f"{obs}/{pred}"
         sets = test_sets(obs, pred, args.gen)
-        val_w = real_validation(obs, pred)
+        prepared[key] = (obs, pred, sets, real_validation(obs, pred))
         res = ours["settings"].setdefault(key, {"obs": obs, "pred": pred, "windows": {c: len(w) for c, w in sets.items()},
-                                                "fixed": {}, "runs": {}})
+                                                "fixed": {}, "runs": {}, "envelope": env})
         for label, name in (("CV", "cv"), ("Kalman", "kalman")):
             res["fixed"][label] = score(make_predictor(name, obs, pred), sets)
-        done = json.loads(json_path.read_text())["settings"].get(key, {}) if json_path.exists() else {}
-        if BEFORE not in done.get("fixed", {}):
+        if BEFORE not in done.get(key, {}).get("fixed", {}):
             header, _ = read_tensors(pretrained_path("trafficpredict", obs, pred))
             res["fixed"][BEFORE] = score(make_predictor("trafficpredict", obs, pred), sets)
             res["before_note"] = str(header.get("recipe", "-"))
         flush()
-        for seed in budget.seeds:
+    for seed in budget.seeds:  # seed by seed over the settings: an interrupted run leaves whole seeds
+        for key, (obs, pred, sets, val_w) in prepared.items():
+            res = ours["settings"][key]
             for label in args.models.split(","):
                 run = train_run(label, seed, obs, pred, budget, data, args.runs)
                 rec = run_record(run, obs, pred, val_w, sets)
