@@ -50,6 +50,20 @@ def test_untrained_model_is_constant_velocity(kind, window):
     assert np.allclose(p.gaussian[cur][..., 2:4], 1.0) and np.allclose(p.gaussian[cur][..., 4], 0.0, atol=1e-6)
 
 
+@pytest.mark.parametrize("kind", DIRECT)
+def test_untrained_model_scores_as_constant_velocity(kind):
+    """Over every window of the fixture (agents entering, leaving, all classes): the same errors as cv."""
+    from tpsim.metrics.evaluation import evaluate_windows
+
+    windows = cut_windows(make_tracks(seed=3), 4, 6, stride=1)
+    a = evaluate_windows(LearnedPredictor(_model(kind, trained_look=False)), windows).to_dict()
+    b = evaluate_windows(ConstantVelocity(), windows).to_dict()
+    assert a["windows"] == b["windows"] and a["wsade"] == pytest.approx(b["wsade"], abs=1e-5)
+    for g in ("vehicle", "pedestrian", "bicycle"):
+        assert a["groups"][g]["ade"] == pytest.approx(b["groups"][g]["ade"], abs=1e-5)
+        assert a["groups"][g]["fde"] == pytest.approx(b["groups"][g]["fde"], abs=1e-5)
+
+
 def test_untrained_model_is_constant_velocity_across_a_gap():
     """CV's velocity spans a missing frame before the last one; so does the physics forecast."""
     s = _scene(2)
@@ -81,7 +95,7 @@ def test_rotation_and_translation_equivariance(kind):
     assert not np.allclose(ps.predict(s, 6).mean[cur] @ rot.T + shift, ps.predict(_turned(s, a, shift), 6).mean[cur], atol=2e-3)
 
 
-@pytest.mark.parametrize("kind", ["tp-res", "stt"])
+@pytest.mark.parametrize("kind", DIRECT)
 def test_permutation_equivariance_and_neighbours_matter(kind):
     s = _scene()
     perm = np.random.default_rng(1).permutation(s.n_agents)
@@ -90,6 +104,8 @@ def test_permutation_equivariance_and_neighbours_matter(kind):
     pr = LearnedPredictor(_model(kind))
     a, b = pr.predict(s, 6).mean, pr.predict(sp, 6).mean
     np.testing.assert_allclose(a[perm], b, atol=1e-4)
+    if kind == "res-mlp":  # no encoder: each agent from its own track
+        return
     # moving one neighbour changes an agent's encoding: the encoder sees interactions
     moved = s.positions.copy()
     moved[1] += np.array([0.0, 1.5])
@@ -128,19 +144,39 @@ def test_horizon_beyond_the_head_continues_at_constant_rate():
     np.testing.assert_allclose((p6[cur, 5] - p6[cur, 4]), (p6[cur, 4] - p6[cur, 3]), atol=1e-4)
 
 
-def test_noise_estimate_reads_jitter_off_the_track():
-    t = torch.arange(6, dtype=torch.float32)
-    clean = torch.stack([t * 2.0, 0 * t], 1).unsqueeze(0)
-    jitter = clean + torch.tensor([[0.0, 0.3], [0.0, -0.3]] * 3).unsqueeze(0)
+def test_noise_estimate_on_a_known_jittered_line():
+    """x = 2 m per frame, y alternating +-0.3 m: second differences are +-1.2 m, the line-fit residual
+    and the speed are numpy's least-squares fit's; a clean line reads zero."""
+    t = np.arange(6.0)
+    y = 0.3 * (-1.0) ** t
+    clean = torch.tensor(np.stack([2.0 * t, 0 * t], 1), dtype=torch.float32).unsqueeze(0)
+    jitter = torch.tensor(np.stack([2.0 * t, y], 1), dtype=torch.float32).unsqueeze(0)
     present = torch.ones(1, 6, dtype=torch.bool)
     cat = torch.zeros(1, dtype=torch.long)
-    f_clean = track_features(clean, present, None, cat, True)
-    f_noisy = track_features(jitter, present, None, cat, True)
-    n_clean = noise_features(clean - clean[:, -1:], present, f_clean.p_fit, f_clean.v_fit)
-    n_noisy = noise_features(jitter - jitter[:, -1:], present, f_noisy.p_fit, f_noisy.v_fit)
-    assert torch.allclose(n_clean, torch.zeros(1, 3), atol=1e-5)
-    assert (n_noisy > 0.1).all()
+
+    def noise(track):
+        f = track_features(track, present, None, cat, True)
+        return noise_features(track - track[:, -1:], present, f.p_fit, f.v_fit)[0].numpy(), f
+
+    n_clean, f_clean = noise(clean)
+    n_noisy, f_noisy = noise(jitter)
+    np.testing.assert_allclose(n_clean, 0.0, atol=1e-5)
     np.testing.assert_allclose(f_clean.v_fit.numpy(), [[2.0, 0.0]], atol=1e-5)  # metres per frame
+    slope, icpt = np.polyfit(t, y, 1)
+    res_rms = np.sqrt(np.mean((y - (slope * t + icpt)) ** 2))
+    acc_rms = np.sqrt(np.mean(np.diff(y, 2) ** 2))
+    assert acc_rms == pytest.approx(1.2)
+    np.testing.assert_allclose(f_noisy.v_fit.numpy(), [[2.0, slope]], atol=1e-5)
+    np.testing.assert_allclose(n_noisy, np.log1p([acc_rms, res_rms, acc_rms / (np.hypot(2.0, slope) + 0.1)]), rtol=1e-5)
+    # a missing middle frame: runs of three present frames only, the line through the other five
+    gappy = present.clone()
+    gappy[0, 2] = False
+    f = track_features(jitter, gappy, None, cat, True)
+    got = noise_features((jitter - jitter[:, -1:]) * gappy.unsqueeze(2), gappy, f.p_fit, f.v_fit)[0].numpy()
+    keep = np.array([0, 1, 3, 4, 5])
+    slope, icpt = np.polyfit(t[keep], y[keep], 1)
+    res_rms = np.sqrt(np.mean((y[keep] - (slope * t[keep] + icpt)) ** 2))
+    np.testing.assert_allclose(got[:2], np.log1p([np.sqrt(np.mean(np.diff(y[3:], 2) ** 2)), res_rms]), rtol=1e-5)
 
 
 def test_options_are_checked():
