@@ -317,7 +317,8 @@ def plot_curves(doc: dict, path: Path) -> None:
         ax.set_title(f"obs {res['obs']} / pred {res['pred']}")
         ax.set_xlabel("epoch")
         ax.set_ylabel("validation ADE [m]")
-        ax.legend()
+        if res["runs"]:
+            ax.legend()
     fig.tight_layout()
     tmp = path.with_suffix(".tmp.png")
     fig.savefig(tmp, dpi=90, metadata={"Software": None})
