@@ -29,9 +29,10 @@ def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = No
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     from tpsim.simulators.lifetime import (
+        STOP_GRACE,
         call_until_stopped,
         spawning_workers,
-        stop_process,
+        stop_processes,
         tie_to_parent,
     )
 
@@ -45,14 +46,14 @@ def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = No
         while pending:
             done, pending = wait(pending, return_when=FIRST_COMPLETED)
             for f in done:
-                results[futures[f]] = f.result()  # raises the task's error
+                result = f.result()  # raises the task's error
+                results[futures[f]] = result
                 if on_done is not None:
-                    on_done(results[futures[f]])
+                    on_done(result)
     except BaseException:
         processes = list(getattr(pool, "_processes", {}).values())  # the executor has no public handle
         pool.shutdown(wait=False, cancel_futures=True)
-        for proc in processes:
-            stop_process(proc)
+        stop_processes(processes, grace=2 * STOP_GRACE)  # each first stops its own simulation worker
         raise
     pool.shutdown(wait=True)
     return results  # type: ignore[return-value]
@@ -72,7 +73,7 @@ def run_ray(
         raise TpsimError("the ray executor needs Ray: pip install 'tpsim[ray]'") from None
     started = False
     if not ray.is_initialized():
-        quiet = {"log_to_driver": False, "configure_logging": False}
+        quiet: dict[str, Any] = {"log_to_driver": False, "configure_logging": False}
         try:
             if address:
                 ray.init(address=address, **quiet)
