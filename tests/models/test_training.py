@@ -1,7 +1,9 @@
 import numpy as np
+import pytest
 import torch
 
 from tests.models.conftest import TINY, make_tracks
+from tpsim.errors import TpsimError
 from tpsim.models.checkpoint import read_tensors
 from tpsim.models.training import TrainConfig, split_train_val, train
 
@@ -111,6 +113,42 @@ def test_a_stopped_run_says_so_in_its_checkpoint_and_log(tmp_path):
     assert json.loads((tmp_path / "run" / "log.json").read_text())["stopped_early"] == s["stopped_early"]
 
 
+def test_cosine_schedule_warms_up_then_decays():
+    from tpsim.models.training import learning_rate
+
+    cfg = TrainConfig(epochs=2, lr=1e-3, lr_schedule="cosine", warmup_batches=4, lr_min_ratio=0.1)
+    lrs = [learning_rate(cfg, e, b, 10) for e in range(2) for b in range(10)]
+    assert lrs[:4] == pytest.approx([2.5e-4, 5e-4, 7.5e-4, 1e-3])
+    assert all(a >= b for a, b in zip(lrs[3:], lrs[4:], strict=False))
+    assert lrs[-1] == pytest.approx(1e-4)
+    assert learning_rate(TrainConfig(lr=1e-3, lr_decay=0.5), 2, 7, 10) == pytest.approx(2.5e-4)  # staircase as before
+    with pytest.raises(TpsimError, match="lr_schedule"):
+        TrainConfig(lr_schedule="linear")
+
+
+def test_early_stopping_ends_the_run_and_keeps_the_best_epoch(tmp_path, monkeypatch):
+    import tpsim.models.training as training
+
+    # scripted validation scores: epoch 2 is the best, epochs 3-5 are not better, 6 would be
+    scores = iter([3.0, 2.0, 2.5, 2.1, 2.2, 1.0])
+    real = training.evaluate_loss
+
+    def scripted(*args, **kw):
+        val = real(*args, **kw)
+        ade = next(scores)
+        return {**val, "ade": ade, "wsade": ade}
+
+    monkeypatch.setattr(training, "evaluate_loss", scripted)
+    s = train(_cfg(epochs=6, patience=3), _tracks(), tmp_path / "run", progress=False, log=lambda m: None)
+    assert s["epochs_done"] == 5 and s["best_epoch"] == 2 and s["best_val_ade"] == 2.0
+    assert "no better validation ade in 3 epochs after epoch 2 (stopped after epoch 5)" == s["stopped_early"]
+    last, _ = read_tensors(tmp_path / "run" / "last.safetensors")
+    best, _ = read_tensors(tmp_path / "run" / "best.safetensors")
+    assert last["training"]["stopped_early"] == s["stopped_early"]
+    assert best["training"]["epochs_done"] == 2  # best.safetensors is the weights of epoch 2, not of the last
+    assert {"ade_vehicle", "ade_pedestrian", "ade_bicycle"} <= set(s["history"][0])
+
+
 def test_resume_refuses_other_settings_naming_what_differs(tmp_path):
     """Issue 23, 9: a resume at another obs, or on other data, mixed settings in one run."""
     import pytest
@@ -143,7 +181,9 @@ def test_every_number_of_the_training_config_is_checked():
                     ({"weights": (1e308, 0.5)}, r"weights\[0\]: must be in \[0, 1\]"),
                     ({"observation_max_level": 1e9}, r"observation_max_level: must be in \[0, 10\]"),
                     ({"hparams": {"node_hidden": 10**9}}, r"'hparams.node_hidden' is 1000000000, not an integer in \[1, 4096\]"),
-                    ({"seed": -1}, r"seed: must be in \[0, 2147483647\]"), ({"ema": 1.0}, r"ema: must be in \(0, 1\)")):
+                    ({"seed": -1}, r"seed: must be in \[0, 2147483647\]"), ({"ema": 1.0}, r"ema: must be in \(0, 1\)"),
+                    ({"lr_schedule": "linear"}, "lr_schedule"), ({"patience": 0}, r"patience: must be in \[1, 100000\]"),
+                    ({"warmup_batches": -1}, r"warmup_batches: must be in \[0, "), ({"lr_min_ratio": 2.0}, "lr_min_ratio")):
         with pytest.raises(TpsimError, match=msg):
             TrainConfig(**kw)
     assert TrainConfig.from_dict({"obs": 6}).obs == 6
