@@ -37,6 +37,7 @@ nav:
       - The trajectory format: concepts/format.md
       - Scenarios: concepts/scenarios.md
       - The observation model: concepts/observation.md
+      - Realism: concepts/realism.md
       - Predictors: concepts/predictors.md
       - Training: concepts/training.md
       - Metrics: concepts/metrics.md
