@@ -290,6 +290,77 @@ def deep_copy(value: Any) -> Any:
     return value
 
 
+def merge_tables(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """``over`` merged into a deep copy of ``base`` key by key, tables recursively (an overlay:
+    ``{"vtypes": {"car": {"sigma": 0.3}}}`` changes that one value and keeps the rest)."""
+    out = deep_copy(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = merge_tables(out[key], value)
+        else:
+            out[key] = deep_copy(value)
+    return out
+
+
+# ---------------------------------------------------------------------------- lines of keys
+
+
+def _header_path(text: str) -> list[str]:
+    return [p.strip().strip('"').strip("'") for p in text.split(".")]
+
+
+def key_lines(text: str) -> dict[str, int]:
+    """Dotted key path -> 1-based line of the TOML ``text`` where it is set (or its table opens).
+
+    A plain scanner for the files tpsim reads and writes (``[a.b]`` headers, ``key = value`` and
+    dotted ``a.b = value`` lines, comments); keys inside multi-line values or inline tables map
+    to the line their outer key starts on. Used to point an error at ``FILE:LINE``.
+    """
+    lines: dict[str, int] = {}
+    table: list[str] = []
+    for no, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        if line.startswith("["):
+            name = line.strip("[]").split("#")[0].strip().strip("[]")
+            table = _header_path(name)
+            for i in range(1, len(table) + 1):
+                lines.setdefault(".".join(table[:i]), no)
+            continue
+        key, eq, _ = line.partition("=")
+        if not eq or not key.strip() or key.strip()[0] in "\"'[{0123456789-+":
+            continue  # a continuation of a multi-line value
+        path = [*table, *_header_path(key.strip())]
+        for i in range(len(table) + 1, len(path) + 1):
+            lines.setdefault(".".join(path[:i]), no)
+    return lines
+
+
+def line_of(lines: dict[str, int], key: str) -> int | None:
+    """The line of ``key`` (``vtypes.car.sigma``, ``desired_speed.car[1]``) or of the nearest
+    table above it that ``lines`` (``key_lines``) knows; None when neither is there."""
+    key = key.split("[")[0]
+    while key:
+        if key in lines:
+            return lines[key]
+        key = key.rpartition(".")[0]
+    return None
+
+
+def with_line(exc: TpsimError, source: str, lines: dict[str, int]) -> TpsimError:
+    """``exc`` (``"SOURCE: key: what"``) as ``"SOURCE:LINE: key: what"`` when its key is found in
+    ``lines``; unchanged otherwise."""
+    text = str(exc)
+    head = f"{source}: "
+    if not text.startswith(head):
+        return exc
+    rest = text[len(head):]
+    key = rest.split(":", 1)[0].split(" ", 1)[0]
+    line = line_of(lines, key)
+    return exc if line is None else TpsimError(f"{source}:{line}: {rest}")
+
+
 # ---------------------------------------------------------------------------- TOML out
 
 

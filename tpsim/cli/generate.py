@@ -17,6 +17,7 @@ def generate(
     out: Path | None = typer.Option(None, "--out", "-o", help="Output folder (default: runs/<scenario>)."),
     net: Path | None = typer.Option(None, "--net", help="A SUMO .net.xml to run with random demand for every permitted class."),
     observation: str | None = typer.Option(None, "--observation", help="Observation model: none | apollo | PATH.toml, optionally *LEVEL (apollo*2); default: the scenario's [observation] table, else none."),
+    behaviour: str | None = typer.Option(None, "--behaviour", help="Behaviour overlay TOML (tpsim calibrate --behaviour) laid over the scenario, or none; default: the scenario's own behaviour key."),
     ground_truth: bool = typer.Option(False, "--ground-truth", help="Also write the exact tracks under OUT/ground_truth/ (same file names) with id_map.json."),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing output folder."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Show a progress bar."),
@@ -36,7 +37,7 @@ def generate(
     check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # fail before simulating, not after
     path = generate_scenario(
         scenario, duration=duration, density=density, seed=seed, out=out, overwrite=overwrite,
-        progress=progress, net=net, observation=observation, ground_truth=ground_truth,
+        progress=progress, net=net, observation=observation, ground_truth=ground_truth, behaviour=behaviour,
     )
     typer.echo(f"wrote {path}")
 

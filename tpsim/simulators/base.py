@@ -45,8 +45,8 @@ SIMULATORS: dict[str, str] = {
 }
 
 # ``observation`` is a table parsed by tpsim.observation (a preset plus overrides), kept beside
-# CommonConfig in ``Scenario.observation``
-COMMON_KEYS = ("simulator", "name", "seed", "duration", "density", "pedestrians", "bicycles", "observation")
+# CommonConfig in ``Scenario.observation``; ``behaviour`` names an overlay (tpsim.simulators.overlay)
+COMMON_KEYS = ("simulator", "name", "seed", "duration", "density", "pedestrians", "bicycles", "observation", "behaviour")
 _OBSERVATION_STREAM = 0x0B5E  # seeds the observation apart from the simulators' own streams
 SEED_RANGE = Range(0, 2**31 - 1)  # SUMO's --seed is a signed 32-bit integer
 DURATION_RANGE = Range(0, 86_400, lo_open=True)  # [s] up to a simulated day
@@ -90,6 +90,8 @@ class Scenario:
     pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
     bicycles: float = 1.0  # bicycle demand multiplier on top of density
     observation: ObservationConfig = NONE  # what a sensor sees of the ground truth (none: all of it)
+    behaviour: str = ""  # the behaviour overlay laid over the file (tpsim.simulators.overlay), "" for none
+    behaviour_sha256: str = ""  # of that overlay's bytes
 
     @property
     def frames(self) -> int:
@@ -114,6 +116,7 @@ class Simulator(Protocol):
     name: str  # the key in SIMULATORS
     default_seed: int | None  # seed when neither --seed nor the file gives one (None: draw one)
     default_duration: float  # [s] when neither --duration nor the file gives one
+    behaviour_keys: tuple[str, ...]  # the keys a behaviour overlay may set (tpsim.simulators.overlay)
 
     def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> Any:
         """The backend's resolved config from the file's non-common keys; ``common`` has seed and
@@ -198,6 +201,10 @@ def write_recording(
     if scenario.source:
         metadata["scenario_file"] = Path(scenario.source).name
     header = f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate --scenario <this file>"
+    if scenario.behaviour:
+        metadata["behaviour"] = {"file": Path(scenario.behaviour).name, "sha256": scenario.behaviour_sha256}
+        header += (f"\nwith the behaviour overlay {Path(scenario.behaviour).name} (sha256 {scenario.behaviour_sha256})"
+                   " merged in: its values are below")
     text = to_toml(resolved_table(scenario), header=header)
     return write_run(out, tracks, metadata, prefix=scenario.name, overwrite=overwrite,
                      extra_files={**recording.extra_files, "scenario.toml": text},

@@ -34,6 +34,7 @@ from tpsim.simulators.base import (
     get_simulator,
     write_recording,
 )
+from tpsim.simulators.overlay import Overlay, apply_overlay, load_overlay, refine_observation
 
 
 def scenarios_dir() -> Path:
@@ -91,6 +92,7 @@ def resolve_scenario(
     pedestrians: float | None = None,
     bicycles: float | None = None,
     observation: str | None = None,
+    behaviour: str | os.PathLike[str] | None = None,
 ) -> Scenario:
     """The scenario with every value decided: flags (when given) over the file over the backend.
 
@@ -100,6 +102,8 @@ def resolve_scenario(
     SUMO scenario in place of its network. A seed given nowhere is drawn once and recorded.
     ``observation`` (a spec: ``none``, ``apollo``, ``apollo*2``, ``obs.toml``) replaces the
     file's ``[observation]`` table (which is still checked); neither gives ``none``.
+    ``behaviour`` (a path, or ``"none"``) replaces the file's ``behaviour`` overlay
+    (``tpsim.simulators.overlay``; a path in the file is relative to the file).
     """
     for flag, value, rng in (("--duration", duration, DURATION_RANGE), ("--density", density, DENSITY_RANGE),
                              ("--seed", seed, SEED_RANGE), ("--pedestrians", pedestrians, CLASS_DEMAND_RANGE),
@@ -122,9 +126,11 @@ def resolve_scenario(
             if simulator != "sumo":
                 raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {simulator})")
             table["network"] = str(net)
+    overlay = _overlay(table, behaviour, Path(source))
     obs = observation_from_table(table.pop("observation", {}), str(source))
     if observation is not None:
         obs = observation_from_spec(observation)
+    obs = refine_observation(obs, overlay)
     common_table = {k: table.pop(k) for k in COMMON_KEYS if k in table}
     common = from_table(CommonConfig, common_table, str(source))
     sim = get_simulator(common.simulator)
@@ -138,11 +144,40 @@ def resolve_scenario(
         pedestrians=float(pedestrians if pedestrians is not None else common.pedestrians),
         bicycles=float(bicycles if bicycles is not None else common.bicycles),
     )
-    config = sim.build(table, decided, str(source))
+    config = sim.build(table, decided, str(source))  # the scenario alone first: its own errors name it
+    if overlay is not None:
+        try:
+            config = sim.build(apply_overlay(table, overlay), decided, str(source))
+        except TpsimError as exc:  # the scenario alone was fine: the overlay's values are not
+            raise overlay.error(exc, str(source)) from None
     return Scenario(name=str(decided.name), simulator=decided.simulator, seed=int(decided.seed or 0),
                     duration=float(decided.duration or 0.0), density=decided.density, config=config,
                     source=str(source), pedestrians=decided.pedestrians, bicycles=decided.bicycles,
-                    observation=obs)
+                    observation=obs, behaviour=str(overlay.path) if overlay else "",
+                    behaviour_sha256=overlay.sha256 if overlay else "")
+
+
+def behaviour_path(table: dict[str, Any], source: Path) -> Path | None:
+    """The overlay a scenario file's ``behaviour`` key names (relative to the file), or None."""
+    ref = table.get("behaviour")
+    if ref is None:
+        return None
+    if not isinstance(ref, str) or not ref:
+        raise TpsimError(f"{source}: behaviour: expected the path of a behaviour overlay, found {ref!r}")
+    path = Path(ref)
+    return path if path.is_absolute() else source.parent / path
+
+
+def _overlay(table: dict[str, Any], behaviour: str | os.PathLike[str] | None, source: Path) -> Overlay | None:
+    """Pop the file's ``behaviour`` key; load the overlay it names, or the one given (``none``: no overlay)."""
+    path = behaviour_path(table, source)
+    table.pop("behaviour", None)
+    if behaviour is not None:
+        path = None if str(behaviour) == "none" else Path(behaviour)
+    if path is None:
+        return None
+    simulator = str(table["simulator"])
+    return load_overlay(path, simulator, get_simulator(simulator).behaviour_keys)
 
 
 def generate_scenario(
@@ -159,6 +194,7 @@ def generate_scenario(
     bicycles: float | None = None,
     observation: str | None = None,
     ground_truth: bool = False,
+    behaviour: str | os.PathLike[str] | None = None,
 ) -> Path:
     """Simulate a scenario (see ``resolve_scenario``) and write its output folder; returns ``out``.
 
@@ -170,6 +206,7 @@ def generate_scenario(
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net,
-                                pedestrians=pedestrians, bicycles=bicycles, observation=observation)
+                                pedestrians=pedestrians, bicycles=bicycles, observation=observation,
+                                behaviour=behaviour)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
     return write_recording(out, scenario, recording, overwrite=overwrite, ground_truth=ground_truth)

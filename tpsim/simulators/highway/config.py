@@ -49,11 +49,31 @@ TPSIM_DEFAULTS: dict[str, Any] = {
     # [rad, s] walkers drift off their route (pedestrian.Wander): std of the deviation of their
     # direction and its correlation (and return) time; 0 rad walks the route exactly (as before)
     "pedestrian_wander": [0.0, 2.0],
+    # share of walkers who cross an arm away from its crosswalk, at an unmarked crossing point
+    # (JAYWALK_DISTANCES from the crosswalk), accepting the same gaps (hw-intersection only)
+    "pedestrian_jaywalk": 0.0,
+    # per vehicle kind, IDM and tpsim parameters over the kind's own (vehicles.BEHAVIOUR_KEYS):
+    # e.g. {car = {time_wanted = 1.2, accel_noise = 0.4}}; a key left out keeps the kind's value
+    "idm": {"car": {}, "truck": {}, "bus": {}, "bicycle": {}},
     "sidewalk_offset": 6.5,  # [m] sidewalk centre line from the road axis (2.5 m beyond the kerb)
     "sidewalk_length": 60.0,  # [m] how far out pedestrians start and end their walk
     "crosswalk_distance": 13.5,  # [m] crosswalk centre from the junction centre (junctions only)
 }
-CLOSED_TABLES = ("vehicle_mix", "desired_speed")
+CLOSED_TABLES = ("vehicle_mix", "desired_speed", "idm")
+# [unit] the keys of an ``idm`` kind table and their bounds (vehicles.BEHAVIOUR_KEYS says what each sets)
+IDM_RANGES: dict[str, Range] = {
+    "comfort_acc_max": Range(0.1, 10),  # [m/s^2] IDM's comfortable acceleration
+    "comfort_acc_min": Range(-20, -0.1),  # [m/s^2] IDM's comfortable deceleration (negative)
+    "time_wanted": Range(0.1, 5),  # [s] IDM's desired time gap
+    "jam_gap": Range(0.5, 20),  # [m] bumper-to-bumper standstill gap
+    "politeness": Range(0, 1),  # MOBIL
+    "lane_offset": Range(-2, 2),  # [m] lateral target in the lane, + = right
+    "accel_noise": Range(0, 5),  # [m/s^2] std of a drifting (Ornstein-Uhlenbeck) acceleration error
+    "accel_noise_tau": Range(0.1, 30),  # [s] its correlation time
+    "lateral_wander": Range(0, 2),  # [m] std of a drifting offset of the lateral target (weaving)
+    "lateral_wander_tau": Range(0.1, 30),  # [s] its correlation time
+}
+JAYWALK_ENVS = ("intersection",)
 # Keys of highway-env's own config a scenario file may not set: ``observation`` is the common
 # [observation] table of every simulator (tpsim.simulators.base), not highway-env's agent view.
 RESERVED = ("observation",)
@@ -75,6 +95,8 @@ RANGES: dict[str, Range] = {
     "pedestrians_per_minute": Range(0, 6000),  # [1/min]
     "pedestrian_speed": Range(0, 10),  # [m/s]
     "pedestrian_wander": Range(0, 60),  # [rad] and [s]; checked further in validate()
+    "pedestrian_jaywalk": Range(0, 1),
+    "idm": Range(-20, 60),  # each key's own range: validate()
     "sidewalk_offset": Range(0, 100),  # [m]
     "sidewalk_length": Range(0, 10_000),  # [m]
     "crosswalk_distance": Range(0, 10_000),  # [m]
@@ -145,6 +167,18 @@ def validate(c: dict[str, Any], where: str) -> None:
     ps = c["pedestrian_speed"]
     if len(ps) != 2 or ps[0] <= 0 or ps[1] < 0:
         raise TpsimError(f"{where}: pedestrian_speed must be [mean > 0, std >= 0]")
+    for kind, table in c["idm"].items():
+        if not isinstance(table, dict):
+            raise TpsimError(f"{where}: idm.{kind}: expected a table, found {table!r}")
+        for key, value in table.items():
+            rng = IDM_RANGES.get(key)
+            if rng is None:
+                raise TpsimError(f"{where}: idm.{kind}.{key}: unknown key (known: {', '.join(sorted(IDM_RANGES))})")
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise TpsimError(f"{where}: idm.{kind}.{key}: expected a number, found {value!r}")
+            rng.check(value, f"{where}: idm.{kind}.{key}")
+    if c["pedestrian_jaywalk"] > 0 and c["env"] not in JAYWALK_ENVS:
+        raise TpsimError(f"{where}: pedestrian_jaywalk: only {', '.join(JAYWALK_ENVS)} has crossings to jaywalk beside")
     pw = c["pedestrian_wander"]
     if len(pw) != 2 or not (0 <= pw[0] <= 1.5 and pw[1] > 0):
         raise TpsimError(f"{where}: pedestrian_wander must be [sigma in [0, 1.5] rad, tau > 0 s], not {pw!r}")

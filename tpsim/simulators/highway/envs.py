@@ -46,27 +46,48 @@ class HwIntersectionEnv(MixedTrafficMixin, IntersectionEnv):
         return ("il" in v.lane_index[0] and "o" in v.lane_index[1]
                 and v.lane.local_coordinates(v.position)[0] >= v.lane.length - 4 * Car.LENGTH)
 
+    # [m] beyond the crosswalk, where jaywalkers cross an arm (config pedestrian_jaywalk)
+    JAYWALK_DISTANCES = (8.0, 16.0, 24.0, 32.0)
+
     def _crosswalks(self) -> list[Crosswalk]:
+        """The four crosswalks (index = arm), then, with jaywalkers, the unmarked crossing points
+        of every arm (arm k's at ``4 + k * len(JAYWALK_DISTANCES) + j``)."""
         off, r = self.config["sidewalk_offset"], self.config["crosswalk_distance"]
         out = []
         for k in range(4):
             u, n = _arm_frame(k)
             out.append(Crosswalk(centre=r * u, across=n, half_length=off))
+        if self.config["pedestrian_jaywalk"] > 0:
+            for k in range(4):
+                u, n = _arm_frame(k)
+                out += [Crosswalk(centre=(r + d) * u, across=n, half_length=off, marked=False)
+                        for d in self.JAYWALK_DISTANCES if r + d < self.config["sidewalk_length"] - 2.0]
         return out
+
+    def _crossing_of(self, arm: int, rng: np.random.Generator) -> Crosswalk:
+        """Where a walker crosses ``arm``: its crosswalk, or (a jaywalker) an unmarked point on it."""
+        cws = self.road.crosswalks
+        share = self.config["pedestrian_jaywalk"]
+        if share > 0 and rng.uniform() < share:
+            unmarked = [cw for cw in cws[4:] if np.dot(cw.centre, _arm_frame(arm)[0]) > 0
+                        and abs(float(np.dot(cw.centre, _arm_frame(arm)[1]))) < 1e-6]
+            if unmarked:
+                return unmarked[int(rng.integers(len(unmarked)))]
+        return cws[arm]
 
     def _pedestrian_route(self, rng: np.random.Generator) -> PedestrianRoute:
         """In along one arm, across it, round the corner, maybe across the next arm, out."""
         off, far = self.config["sidewalk_offset"], self.config["sidewalk_length"]
         c = self.CORNER
-        cws = self.road.crosswalks
         a, s = int(rng.integers(4)), int(rng.choice([-1, 1]))
         u, n = _arm_frame(a)
         pts = [far * u + s * off * n]
         crossings = {}
         if rng.uniform() < 0.8:  # cross arm a first
-            pts.append(cws[a].kerb(s))
-            crossings[len(pts) - 1] = cws[a]
-            pts.append(cws[a].kerb(-s))
+            cw = self._crossing_of(a, rng)
+            pts.append(cw.kerb(s))
+            crossings[len(pts) - 1] = cw
+            pts.append(cw.kerb(-s))
             s = -s
         # round the corner on side s of arm a, onto arm b
         centre, radius = c * u + c * s * n, c - off
@@ -76,9 +97,10 @@ class HwIntersectionEnv(MixedTrafficMixin, IntersectionEnv):
         ub, nb = _arm_frame(b)
         sb = int(round(float(np.dot(nb, u))))
         if rng.uniform() < 0.4:  # and across arm b
-            pts.append(cws[b].kerb(sb))
-            crossings[len(pts) - 1] = cws[b]
-            pts.append(cws[b].kerb(-sb))
+            cw = self._crossing_of(b, rng)
+            pts.append(cw.kerb(sb))
+            crossings[len(pts) - 1] = cw
+            pts.append(cw.kerb(-sb))
             sb = -sb
         pts.append(far * ub + sb * off * nb)
         return PedestrianRoute(np.array(pts, dtype=float), crossings)

@@ -137,6 +137,9 @@ class MixedTrafficMixin:
     def _set_speed(self, v: MixedVehicle, kind: str, rng: np.random.Generator) -> None:
         lo, hi = self.config["desired_speed"][kind]
         v.set_desired_speed(rng.uniform(lo, hi))
+        params = self.config["idm"].get(kind)
+        if params:  # the scenario's behaviour of this kind (vehicles.BEHAVIOUR_KEYS); none: the kind's own
+            v.set_behaviour(params, self.tpsim_rng)
 
     # -- stepping --------------------------------------------------------------------------
     def step(self, action: Any) -> tuple:

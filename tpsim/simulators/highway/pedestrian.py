@@ -16,6 +16,9 @@ import numpy as np
 from highway_env.vehicle.objects import RoadObject
 
 from tpsim.format.tracks import AgentType
+from tpsim.simulators.wander import Wander, drift
+
+__all__ = ["Crosswalk", "Pedestrian", "PedestrianRoute", "Wander", "keep_right"]
 
 
 @dataclass
@@ -29,6 +32,7 @@ class Crosswalk:
     # (lane index, longitudinal coordinate of the crosswalk centre on that lane [m]); set by the road
     lanes: list[tuple[tuple[str, str, int], float]] = field(default_factory=list)
     users: set[int] = field(default_factory=set)  # ids of pedestrians committed to crossing
+    marked: bool = True  # False: a place where walkers cross without a crosswalk (jaywalking)
 
     def polygon(self, margin: float = 0.0) -> np.ndarray:
         """Corners [5, 2] (closed) of the strip, ``margin`` metres larger along the road [m]."""
@@ -60,18 +64,6 @@ def keep_right(points: np.ndarray, offset: float) -> np.ndarray:
     normals = np.vstack([right[:1], right[:-1] + right[1:], right[-1:]])
     normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-9)
     return points + offset * normals
-
-
-@dataclass(frozen=True)
-class Wander:
-    """A walker's drift off its route: its direction of travel deviates from the route's by an
-    angle psi, an Ornstein-Uhlenbeck process (std ``sigma`` [rad], correlation time ``tau``
-    [s]); the offset [m] this builds up from the route (a 2-D vector, so that corners stay
-    continuous) decays back with the same ``tau`` and never exceeds ``max_offset`` [m]."""
-
-    sigma: float = 0.0  # [rad]
-    tau: float = 2.0  # [s]
-    max_offset: float = 1.0  # [m]
 
 
 class Pedestrian(RoadObject):
@@ -124,14 +116,10 @@ class Pedestrian(RoadObject):
         self._walk(dt)
         self._on_route = self.position
         if self.speed > 0:  # a waiting walker stands where it is
-            w, a = self.wander, float(np.exp(-dt / self.wander.tau))
-            self._psi = self._psi * a + w.sigma * np.sqrt(1 - a * a) * float(self._rng.standard_normal())
             # y points down in highway-env: (-sin, cos) of the heading is the walker's right
             right = np.array([-np.sin(self.heading), np.cos(self.heading)])
-            self._offset = self._offset + (self.speed * np.sin(self._psi) * right - self._offset / w.tau) * dt
-            norm = float(np.linalg.norm(self._offset))
-            if norm > w.max_offset:
-                self._offset *= w.max_offset / norm
+            self._offset, self._psi = drift(self.wander, self._offset, self._psi, right, self.speed, dt,
+                                            float(self._rng.standard_normal()))
         self.position = self._on_route + self._offset
         moved = self.position - shown
         if float(np.linalg.norm(moved)) > 1e-6:

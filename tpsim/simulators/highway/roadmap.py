@@ -38,7 +38,8 @@ def highway_roadmap(env: Any) -> RoadMap:
             lines.append(("divider" if kind == LineType.STRIPED else "border", edge))
     areas += [("sidewalk", ribbon(seg * flip, SIDEWALK_WIDTH)) for seg in _sidewalk_segments(env.unwrapped)]
     for cw in getattr(road, "crosswalks", []):
-        areas.append(("crossing", cw.polygon()[:-1] * flip))
+        if getattr(cw, "marked", True):  # jaywalkers' crossing points are no crosswalk
+            areas.append(("crossing", cw.polygon()[:-1] * flip))
     return RoadMap(areas=tuple(areas), lines=tuple(lines))
 
 

@@ -25,9 +25,24 @@ from highway_env.vehicle.behavior import IDMVehicle
 
 from tpsim.format.tracks import AgentType
 
+# the keys of a scenario's ``idm.<kind>`` table (config.IDM_RANGES) -> the attribute each sets
+BEHAVIOUR_KEYS = {
+    "comfort_acc_max": "COMFORT_ACC_MAX", "comfort_acc_min": "COMFORT_ACC_MIN", "time_wanted": "TIME_WANTED",
+    "jam_gap": "JAM_GAP", "politeness": "POLITENESS", "lane_offset": "LANE_OFFSET",
+    "accel_noise": "ACCEL_NOISE", "accel_noise_tau": "ACCEL_NOISE_TAU",
+    "lateral_wander": "LATERAL_WANDER", "lateral_wander_tau": "LATERAL_WANDER_TAU",
+}
+
 
 class MixedVehicle(IDMVehicle):
-    """An IDM vehicle with a desired speed, a lane offset and pedestrian yielding."""
+    """An IDM vehicle with a desired speed, a lane offset and pedestrian yielding.
+
+    IDM drives at exactly the speed it wants; people do not. ``ACCEL_NOISE`` [m/s2] adds a
+    drifting error to the acceleration (an Ornstein-Uhlenbeck process with correlation time
+    ``ACCEL_NOISE_TAU`` [s]; it never moves a stopped vehicle off, and while IDM brakes hard it
+    may only add to the braking) and ``LATERAL_WANDER`` [m] one to the lateral target in the lane (weaving, time
+    ``LATERAL_WANDER_TAU``). Both are 0 by default; they draw from the vehicle's own generator.
+    """
 
     TPSIM_TYPE: int = int(AgentType.SMALL_VEHICLE)
     HEIGHT: float = 1.5  # [m]
@@ -39,13 +54,29 @@ class MixedVehicle(IDMVehicle):
     YIELD_TIME_GAP: float = 1.0  # [s] IDM time gap kept to a crosswalk being crossed
     YIELD_STOP_GAP: float = 1.5  # [m] stop this far before the crosswalk edge
     JAM_GAP: float = 5.0  # [m] bumper-to-bumper IDM jam distance
+    ACCEL_NOISE: float = 0.0  # [m/s2]
+    ACCEL_NOISE_TAU: float = 2.0  # [s]
+    LATERAL_WANDER: float = 0.0  # [m]
+    LATERAL_WANDER_TAU: float = 4.0  # [s]
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         self.desired_speed = float("inf")
         self.lateral_target = self.LANE_OFFSET
         self._passing: MixedVehicle | None = None
         self._passing_clear = False
+        self._noise_rng: np.random.Generator | None = None
+        self._accel_error = 0.0  # [m/s2]
+        self._lateral_error = 0.0  # [m]
         super().__init__(*args, **kwargs)
+
+    def set_behaviour(self, params: dict[str, float], rng: np.random.Generator) -> None:
+        """Set this vehicle's parameters from a scenario's ``idm.<kind>`` table (``BEHAVIOUR_KEYS``);
+        the noises, if on, draw from a generator spawned from ``rng`` (no draw from ``rng`` itself)."""
+        for key, value in params.items():
+            setattr(self, BEHAVIOUR_KEYS[key], float(value))
+        self.lateral_target = self.LANE_OFFSET
+        if self.ACCEL_NOISE > 0 or self.LATERAL_WANDER > 0:
+            self._noise_rng = rng.spawn(1)[0]
 
     # -- desired speed ---------------------------------------------------------------------
     @property
@@ -78,7 +109,14 @@ class MixedVehicle(IDMVehicle):
         if self.crashed:
             return
         self._update_passing()
+        if self._passing is None:
+            self.lateral_target += self._lateral_error
         super().act(action)
+        if self._accel_error and not (self.speed <= 0.1 and self.action["acceleration"] <= 0):
+            # a drifting error on top of IDM; while IDM brakes hard it may only add to the braking
+            a = self.action["acceleration"]
+            e = self._accel_error if a > -1.0 else min(self._accel_error, 0.0)
+            self.action["acceleration"] = float(np.clip(a + e, -self.ACC_MAX, self.ACC_MAX))
         yield_acc = getattr(self.road, "crosswalk_acceleration", None)
         if yield_acc is not None:
             a = yield_acc(self)
@@ -88,10 +126,18 @@ class MixedVehicle(IDMVehicle):
                 )
 
     def step(self, dt: float) -> None:
-        """highway-env's kinematics, without rolling backwards when IDM brakes at a standstill."""
+        """highway-env's kinematics, without rolling backwards when IDM brakes at a standstill;
+        then the noises (if any) drift by ``dt``."""
         super().step(dt)
         if self.speed < 0:
             self.speed = 0.0
+        rng = self._noise_rng
+        if rng is not None:
+            for attr, sigma, tau in (("_accel_error", self.ACCEL_NOISE, self.ACCEL_NOISE_TAU),
+                                     ("_lateral_error", self.LATERAL_WANDER, self.LATERAL_WANDER_TAU)):
+                if sigma > 0:
+                    a = float(np.exp(-dt / tau))
+                    setattr(self, attr, getattr(self, attr) * a + sigma * np.sqrt(1 - a * a) * float(rng.standard_normal()))
 
     def _update_passing(self) -> None:
         """Start, keep or end an in-lane pass of a slower bicycle ahead (single-lane roads only)."""

@@ -16,8 +16,10 @@ from tpsim.simulators.process import Progress, run_in_process
 from tpsim.simulators.sumo.config import SumoScenario, scenario_from_table
 from tpsim.simulators.sumo.runner import simulate, simulated_seconds, sumo_version
 from tpsim.simulators.sumo.tools import resolve_network
+from tpsim.simulators.wander import Wander, wander_tracks
 
 SIGNALS_FILE = "signals.json"
+_WANDER_STREAM = 0x3A1C  # seeds the walkers' drift apart from SUMO's and the observation's streams
 RATE_KEYS = ("vehicles_per_hour", "bicycles_per_hour", "pedestrians_crossing_per_hour", "pedestrians_along_per_hour")
 # the common multiplier (on top of density) of each class's rate keys
 CLASS_MULTIPLIER = {"bicycles_per_hour": "bicycles", "pedestrians_crossing_per_hour": "pedestrians",
@@ -40,6 +42,10 @@ class SumoSimulator:
     name = "sumo"
     default_seed: int | None = 0
     default_duration = 600.0  # [s]
+    # what a behaviour overlay (tpsim.simulators.overlay) may set: how road users move, not the
+    # network, demand or logging
+    behaviour_keys = ("vtypes", "signals", "pedestrian_model", "pedestrian_wander", "striping_dawdling",
+                      "lateral_resolution", "driverstate_probability", "driverstate_awareness")
 
     def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> tuple[SumoScenario, Path]:
         """``(SumoScenario, network file)``; the demand after density is bounded per key."""
@@ -64,6 +70,9 @@ class SumoSimulator:
             show_progress=progress, what=f"SUMO ({scenario.name})",
         )
         tracks = Tracks.from_columns(**result["columns"]) if result["columns"] else Tracks.empty()
+        sigma, tau = scen.pedestrian_wander
+        if sigma > 0:  # its own stream: the drift never shifts another random draw
+            tracks = wander_tracks(tracks, Wander(sigma=sigma, tau=tau), np.random.default_rng([scen.seed, _WANDER_STREAM]))
         types, counts = np.unique(tracks.object_type, return_counts=True)
         ids_per_type = {
             AgentType(int(t)).name.lower(): int(len(np.unique(tracks.object_id[tracks.object_type == t])))

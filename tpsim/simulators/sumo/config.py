@@ -48,6 +48,12 @@ class VTypeConfig:
     lc_sigma: Annotated[float, Range(0, 5)] | None = None
     jm_crossing_gap: Annotated[float, Range(0, 100)] | None = None  # [m] pedestrians: gap to vehicles when crossing
     desired_max_speed: Speed | None = None  # [m/s] SUMO desiredMaxSpeed (cruising speed where no limit binds)
+    # [s] Krauss sigmaStep: how long one random dawdling deceleration is held (default: one
+    # step, which averages out within a 0.5 s frame; longer holds give speed changes one can see)
+    sigma_step: Annotated[float, Range(0, 10, lo_open=True)] | None = None
+    impatience: Share | None = None  # junction model: willingness to force a minor-road gap, 0..1
+    jm_timegap_minor: Annotated[float, Range(0, 30)] | None = None  # [s] accepted time gap at a minor link
+    max_speed_lat: Annotated[float, Range(0, 10, lo_open=True)] | None = None  # [m/s] sublane: lateral speed
 
     def check(self, source: str) -> None:
         for name in ("length", "width", "height"):
@@ -55,6 +61,40 @@ class VTypeConfig:
                 raise TpsimError(f"{source}: vtypes: {name} must be positive, not {getattr(self, name)}")
         if self.speed_factor <= 0 or self.speed_dev < 0:
             raise TpsimError(f"{source}: vtypes: speed_factor must be > 0 and speed_dev >= 0")
+
+
+SIGNAL_PROGRAMS = ("network", "static", "actuated")
+
+
+@dataclass(frozen=True)
+class SignalConfig:
+    """Signal timing laid over the network's own traffic-light programs (the defaults keep them).
+
+    ``program``: ``network`` keeps each light's control type, ``static`` or ``actuated`` (SUMO's
+    gap-based control: a green ends early when no vehicle arrives) replaces it. Every green phase
+    (one that shows a green and no yellow) lasts ``green_scale`` times its built duration (the
+    start duration of an actuated one, which may run from ``min_green`` to ``max_green``);
+    ``yellow`` [s] sets every yellow phase. Written as one additional file of ``<tlLogic>``
+    elements (programID ``tpsim``), which SUMO makes the active programs.
+    """
+
+    program: str = "network"
+    green_scale: Annotated[float, Range(0.1, 10)] = 1.0
+    yellow: Annotated[float, Range(1, 20)] | None = None  # [s]; None keeps the network's
+    min_green: Annotated[float, Range(1, 300)] = 5.0  # [s] actuated greens
+    max_green: Annotated[float, Range(1, 300)] = 60.0  # [s]
+    offset: Annotated[float, Range(0, 3600)] | None = None  # [s] of every program; None keeps the network's
+
+    def check(self, source: str) -> None:
+        if self.program not in SIGNAL_PROGRAMS:
+            raise TpsimError(f"{source}: signals.program: must be one of {', '.join(SIGNAL_PROGRAMS)}, not {self.program!r}")
+        if self.min_green > self.max_green:
+            raise TpsimError(f"{source}: signals.min_green: must not exceed max_green ({self.max_green:g})")
+
+    @property
+    def is_default(self) -> bool:
+        """True when the network's programs run as built (no additional file)."""
+        return self.program == "network" and self.green_scale == 1.0 and self.yellow is None and self.offset is None
 
 
 @dataclass(frozen=True)
@@ -130,6 +170,12 @@ class SumoScenario:
     driverstate_awareness: Annotated[float, Range(0.1, 1)] = 1.0
     # SUMO --pedestrian.striping.dawdling: random slow-downs of striping pedestrians, 0..1
     striping_dawdling: Share | None = None
+    signals: SignalConfig = field(default_factory=SignalConfig)
+    # [rad, s] walkers drift off the line SUMO walks them along (tpsim.simulators.wander, as
+    # highway-env's): std of the deviation of their direction and its correlation time; applied
+    # to the logged paths (SUMO's pedestrian models have no such drift, and vehicles do not see
+    # it); 0 rad logs SUMO's paths as they are
+    pedestrian_wander: tuple[Annotated[float, Range(0, 1.5)], Annotated[float, Range(0.1, 60)]] = (0.0, 2.0)
     demand: DemandConfig = field(default_factory=DemandConfig)
     vtypes: dict[str, VTypeConfig] = field(default_factory=default_vtypes)
 

@@ -18,13 +18,15 @@ import numpy as np
 
 from tpsim.errors import TpsimError
 from tpsim.simulators.sumo.config import VCLASS, SumoScenario, VTypeConfig
+from tpsim.simulators.sumo.signals import write_signals
 
 _VTYPE_ATTRS = (
     ("length", "length"), ("width", "width"), ("height", "height"), ("max_speed", "maxSpeed"),
     ("speed_factor", "speedFactor"), ("speed_dev", "speedDev"), ("accel", "accel"), ("decel", "decel"),
     ("sigma", "sigma"), ("tau", "tau"), ("min_gap", "minGap"), ("car_follow_model", "carFollowModel"),
     ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"), ("lc_sigma", "lcSigma"),
-    ("jm_crossing_gap", "jmCrossingGap"), ("desired_max_speed", "desiredMaxSpeed"),
+    ("jm_crossing_gap", "jmCrossingGap"), ("desired_max_speed", "desiredMaxSpeed"), ("sigma_step", "sigmaStep"),
+    ("impatience", "impatience"), ("jm_timegap_minor", "jmTimegapMinor"), ("max_speed_lat", "maxSpeedLat"),
 )
 
 
@@ -35,6 +37,7 @@ class DemandInfo:
     route_file: Path
     od_pairs: dict[str, int] = field(default_factory=dict)  # class -> number of OD pairs used
     skipped: dict[str, str] = field(default_factory=dict)  # class -> why it has no demand
+    signals_file: Path | None = None  # the retimed traffic-light programs (sumo.signals), if any
 
 
 def read_net(path: Path) -> Any:
@@ -42,7 +45,7 @@ def read_net(path: Path) -> Any:
     import sumolib
 
     try:
-        return sumolib.net.readNet(str(path), withPedestrianConnections=True)
+        return sumolib.net.readNet(str(path), withPedestrianConnections=True, withPrograms=True)
     except Exception as exc:  # sumolib raises whatever its XML parser raises
         raise TpsimError(f"{path}: cannot read SUMO network: {exc}") from None
 
@@ -214,6 +217,7 @@ def write_demand(
     lines.append("</routes>")
     folder.mkdir(parents=True, exist_ok=True)
     info.route_file.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    info.signals_file = write_signals(net, scen.signals, folder)
     if not math.isfinite(end):
         raise TpsimError(f"{source}: duration and warmup must be finite")
     return info

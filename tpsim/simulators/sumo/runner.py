@@ -23,6 +23,7 @@ from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
 from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
 from tpsim.simulators.sumo.demand import write_demand
+from tpsim.simulators.sumo.signals import SIGNALS_FILE
 from tpsim.simulators.sumo.tools import sumo_binary
 
 _INVALID = -1e9  # SUMO reports INVALID_DOUBLE_VALUE (-2^30) for agents off the network (teleporting)
@@ -53,6 +54,9 @@ def sumo_command(
                 "--device.driverstate.initialAwareness", f"{scen.driverstate_awareness:g}"]
     if scen.striping_dawdling is not None:
         cmd += ["--pedestrian.striping.dawdling", f"{scen.striping_dawdling:g}"]
+    signals = route_file.parent / SIGNALS_FILE  # written beside the routes by write_demand when retimed
+    if not scen.signals.is_default:
+        cmd += ["--additional-files", str(signals)]
     return [*cmd, *extra]
 
 
