@@ -14,7 +14,7 @@ setup(
     package_dir=DATA,
     package_data={
         "tpsim": ["py.typed", "pretrained/*.safetensors", "pretrained/*.json", "observation/presets/*.toml"],
-        "tpsim._data.scenarios": ["*.toml"],
+        "tpsim._data.scenarios": ["*.toml", "behaviour/*.toml"],
         "tpsim._data.sumo_nets": ["*.xml", "*.netccfg", "README.md"],
     },
 )

@@ -37,13 +37,21 @@ def render(calibration: Calibration, command: str) -> str:
 
 
 def calibrate(
-    real_dir: Path = typer.Argument(..., help="Folder (or file) of real trajectory files, 10 columns."),
+    real_dir: Path = typer.Argument(None, help="Folder (or file) of real trajectory files, 10 columns (or give --behaviour)."),
     split: str = typer.Option("all", "--split", help="train | test | all (the fixed split of tpsim.datasets)."),
     out: Path = typer.Option(Path("observation.toml"), "--out", "-o", help="Where to write the fitted TOML."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulated degradations the fit compares with."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the simulated degradations (--behaviour: of the search)."),
     iters: int = typer.Option(150, "--iters", help="Nelder-Mead iterations per start and class (two starts and a restart)."),
+    behaviour: Path = typer.Option(None, "--behaviour", help="Fit SCENARIO's behaviour (and its observation model) to these real files instead; writes a behaviour overlay."),
+    scenario: str = typer.Option(None, "--scenario", "-s", help="With --behaviour: the scenario to fit (name or .toml path)."),
+    trials: int = typer.Option(150, "--trials", min=0, help="With --behaviour: search trials after the shipped behaviour."),
+    minutes: float = typer.Option(3.0, "--minutes", min=0.5, max=60.0, help="With --behaviour: simulated minutes per trial."),
+    workers: int = typer.Option(2, "--workers", min=1, max=64, help="With --behaviour: trials run at a time (processes)."),
+    observation: str = typer.Option("apollo", "--observation", help="With --behaviour: the observation preset fitted jointly (and refined by the overlay)."),
+    progress: bool = typer.Option(True, "--progress/--no-progress", help="With --behaviour: show a progress bar."),
 ) -> None:
-    """Fit the observation model per class (noise, heading flips, boxes, misses, fragments, range)."""
+    """Fit the observation model per class (noise, heading flips, boxes, misses, fragments, range),
+    or with --behaviour a scenario's behaviour jointly with it."""
     from tpsim.cli.common import print_table, require_data
     from tpsim.datasets.splits import load_split
     from tpsim.errors import TpsimError
@@ -51,6 +59,15 @@ def calibrate(
     from tpsim.format.tracks import CATEGORY_NAMES
     from tpsim.observation.calibrate import calibrate as fit
 
+    if behaviour is not None:
+        if real_dir is not None:
+            raise TpsimError("give the real files either as the argument or as --behaviour REAL, not both")
+        if scenario is None:
+            raise TpsimError("--behaviour needs --scenario (the scenario to fit)")
+        _behaviour(behaviour, split, scenario, out, seed, trials, minutes, workers, observation, progress)
+        return
+    if real_dir is None:
+        raise TpsimError("give the folder of real trajectory files (or --behaviour REAL --scenario S)")
     if iters < 1:
         raise TpsimError(f"--iters must be at least 1, not {iters}")
     files = load_split(require_data(real_dir), split)
@@ -66,6 +83,52 @@ def calibrate(
         f"CV one-step error [m], {len(files)} files ({split}): real vs the fitted model on smoothed real paths",
         ["class", "samples", "real median", "model median", "real p90", "model p90", "smoothed median"], rows,
     )
+    typer.echo(f"wrote {out}")
+
+
+def _behaviour(real: Path, split: str, scenario: str, out: Path, seed: int, trials: int, minutes: float,
+               workers: int, observation: str, progress: bool) -> None:
+    """``tpsim calibrate --behaviour``: search, write the overlay atomically, print the comparison."""
+    from tpsim.calibration.profile import CLASSES
+    from tpsim.calibration.report import render as render_overlay
+    from tpsim.calibration.search import Budget, calibrate_behaviour
+    from tpsim.cli.common import print_table, require_data
+    from tpsim.datasets.splits import load_split
+    from tpsim.format.io import write_atomic
+    from tpsim.simulators.scenario import resolve_scenario
+
+    resolve_scenario(scenario, duration=60.0)  # a bad scenario fails before any real file is read
+    files = load_split(require_data(real), split)
+    budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=trials + 1, desc=f"calibrate {scenario}", unit="trial")
+
+    def report(done: int, best: float) -> None:
+        if bar is not None:
+            bar.update(done - bar.n)
+            bar.set_postfix(best=f"{best:.3f}")
+
+    try:
+        result = calibrate_behaviour(files, scenario, budget=budget, observation=observation, progress=report)
+    finally:
+        if bar is not None:
+            bar.close()
+    command = (f"tpsim calibrate --behaviour {real} --split {split} --scenario {scenario} --out {out} "
+               f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} --observation {observation}")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(out, render_overlay(result, command).encode())
+    rows = []
+    for cls in CLASSES:
+        b, a = result.check_before.parts.get(cls, {}), result.check_after.parts.get(cls, {})
+        for f in sorted(b):
+            rows.append([cls, f, f"{b[f]:.3f}", f"{a.get(f, float('nan')):.3f}"])
+    print_table(f"profile distance per feature, check seed {seed + 2} (shipped -> fitted)",
+                ["class", "feature", "shipped", "fitted"], rows)
+    typer.echo(f"objective: shipped {result.check_before.loss:.3f} -> fitted {result.check_after.loss:.3f} "
+               f"(check seed); {result.wall_s:.0f} s")
     typer.echo(f"wrote {out}")
 
 

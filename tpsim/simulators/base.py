@@ -131,6 +131,11 @@ class Simulator(Protocol):
         """Simulate ``scenario`` (its ``config`` is what ``build`` returned)."""
         ...
 
+    def record(self, scenario: Scenario) -> Recording:
+        """Simulate ``scenario`` in this process, without a progress bar: for a caller that is a
+        worker process of its own (``run`` may spawn one)."""
+        ...
+
 
 def get_simulator(name: str) -> Simulator:
     """The backend registered as ``name`` (``"sumo"``, ``"highway-env"``)."""

@@ -34,7 +34,7 @@ from tpsim.simulators.base import (
     get_simulator,
     write_recording,
 )
-from tpsim.simulators.overlay import Overlay, apply_overlay, load_overlay, refine_observation
+from tpsim.simulators.overlay import apply_overlay, load_overlay, refine_observation
 
 
 def scenarios_dir() -> Path:
@@ -102,8 +102,8 @@ def resolve_scenario(
     SUMO scenario in place of its network. A seed given nowhere is drawn once and recorded.
     ``observation`` (a spec: ``none``, ``apollo``, ``apollo*2``, ``obs.toml``) replaces the
     file's ``[observation]`` table (which is still checked); neither gives ``none``.
-    ``behaviour`` (a path, or ``"none"``) replaces the file's ``behaviour`` overlay
-    (``tpsim.simulators.overlay``; a path in the file is relative to the file).
+    ``behaviour`` (a shipped overlay's name, a path, or ``"none"``) replaces the file's
+    ``behaviour`` overlay (``tpsim.simulators.overlay``; a path in the file is relative to the file).
     """
     for flag, value, rng in (("--duration", duration, DURATION_RANGE), ("--density", density, DENSITY_RANGE),
                              ("--seed", seed, SEED_RANGE), ("--pedestrians", pedestrians, CLASS_DEMAND_RANGE),
@@ -126,11 +126,10 @@ def resolve_scenario(
             if simulator != "sumo":
                 raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {simulator})")
             table["network"] = str(net)
-    overlay = _overlay(table, behaviour, Path(source))
+    overlay_path = _overlay_path(table, behaviour, Path(source))
     obs = observation_from_table(table.pop("observation", {}), str(source))
     if observation is not None:
         obs = observation_from_spec(observation)
-    obs = refine_observation(obs, overlay)
     common_table = {k: table.pop(k) for k in COMMON_KEYS if k in table}
     common = from_table(CommonConfig, common_table, str(source))
     sim = get_simulator(common.simulator)
@@ -145,6 +144,8 @@ def resolve_scenario(
         bicycles=float(bicycles if bicycles is not None else common.bicycles),
     )
     config = sim.build(table, decided, str(source))  # the scenario alone first: its own errors name it
+    overlay = None if overlay_path is None else load_overlay(overlay_path, decided.simulator, sim.behaviour_keys)
+    obs = refine_observation(obs, overlay)
     if overlay is not None:
         try:
             config = sim.build(apply_overlay(table, overlay), decided, str(source))
@@ -157,27 +158,47 @@ def resolve_scenario(
                     behaviour_sha256=overlay.sha256 if overlay else "")
 
 
-def behaviour_path(table: dict[str, Any], source: Path) -> Path | None:
-    """The overlay a scenario file's ``behaviour`` key names (relative to the file), or None."""
-    ref = table.get("behaviour")
+def behaviours_dir() -> Path:
+    """The shipped behaviour overlays' folder (``scenarios/behaviour/``)."""
+    return scenarios_dir() / "behaviour"
+
+
+def find_behaviour(name_or_path: str | os.PathLike[str], base: Path | None = None) -> Path:
+    """The overlay file of ``name_or_path``: a shipped overlay's name (``crossroad``:
+    ``scenarios/behaviour/crossroad.toml``) or a ``.toml`` path (relative to ``base``, a folder, if given)."""
+    text = str(name_or_path)
+    if text.endswith(".toml") or os.sep in text or "/" in text:
+        path = Path(text)
+        return path if path.is_absolute() or base is None else base / path
+    path = behaviours_dir() / f"{text}.toml"
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in behaviours_dir().glob("*.toml"))) or "none"
+        raise TpsimError(f"unknown behaviour overlay {text!r} (shipped: {known}; or a path to a .toml file)")
+    return path
+
+
+def _overlay_path(table: dict[str, Any], behaviour: str | os.PathLike[str] | None, source: Path) -> Path | None:
+    """Pop the file's ``behaviour`` key (a shipped overlay's name, or a path relative to the file);
+    the overlay to lay over it: that one, or the ``behaviour`` given (``"none"``: no overlay)."""
+    ref = table.pop("behaviour", None)
+    if behaviour is not None:
+        return None if str(behaviour) == "none" else find_behaviour(behaviour)
     if ref is None:
         return None
     if not isinstance(ref, str) or not ref:
-        raise TpsimError(f"{source}: behaviour: expected the path of a behaviour overlay, found {ref!r}")
-    path = Path(ref)
-    return path if path.is_absolute() else source.parent / path
+        raise TpsimError(f"{source}: behaviour: expected a behaviour overlay's name or path, found {ref!r}")
+    try:
+        return find_behaviour(ref, source.parent if source.suffix == ".toml" else None)
+    except TpsimError as exc:
+        raise TpsimError(f"{source}: behaviour: {exc}") from None
 
 
-def _overlay(table: dict[str, Any], behaviour: str | os.PathLike[str] | None, source: Path) -> Overlay | None:
-    """Pop the file's ``behaviour`` key; load the overlay it names, or the one given (``none``: no overlay)."""
-    path = behaviour_path(table, source)
-    table.pop("behaviour", None)
-    if behaviour is not None:
-        path = None if str(behaviour) == "none" else Path(behaviour)
-    if path is None:
-        return None
-    simulator = str(table["simulator"])
-    return load_overlay(path, simulator, get_simulator(simulator).behaviour_keys)
+def scenario_files(name_or_path: str | os.PathLike[str]) -> list[Path]:
+    """The files a scenario's traffic depends on beyond the code: its TOML file and the overlay
+    its ``behaviour`` key names, if any (sweep caches fingerprint them)."""
+    path = find_scenario(name_or_path)
+    table = load_toml(path)
+    return [path, *([p] if (p := _overlay_path(table, None, path)) is not None else [])]
 
 
 def generate_scenario(

@@ -112,16 +112,26 @@ def observation_fingerprint(spec: str) -> str | None:
 
 
 def scenario_fingerprint(spec: str) -> str | None:
-    """SHA-256 of the scenario's TOML file (found as ``generate_scenario`` finds it), None if none.
+    """SHA-256 of the scenario's TOML file (found as ``generate_scenario`` finds it) and of the
+    behaviour overlay it names, if any; None if there is no such file.
 
-    Editing a scenario file changes the key, so its cached cells are regenerated.
+    Editing a scenario file or its overlay changes the key, so its cached cells are regenerated.
     """
-    from tpsim.simulators.scenario import find_scenario
+    from tpsim.simulators.scenario import scenario_files
 
     try:
-        return hashlib.sha256(find_scenario(spec).read_bytes()).hexdigest()
+        files = scenario_files(spec)
     except TpsimError:
         return None  # not a scenario file (a test's own generator): the name alone is the key
+    if len(files) == 1:  # a scenario without an overlay keeps the key it always had
+        return hashlib.sha256(files[0].read_bytes()).hexdigest()
+    h = hashlib.sha256()
+    for f in files:
+        try:
+            h.update(f.read_bytes() + b"\0")
+        except OSError:
+            return None  # a missing overlay: generating the cell will say so
+    return h.hexdigest()
 
 
 @functools.cache

@@ -45,4 +45,9 @@ class HighwaySimulator:
         return Recording(tracks=tracks, metadata=meta, collisions=collisions, extra_files={"road.json": road_json})
 
 
+    def record(self, scenario: Scenario) -> Recording:
+        """Simulate in this process (as ``run`` does: highway-env needs no worker of its own)."""
+        return self.run(scenario, progress=False)
+
+
 HIGHWAY = HighwaySimulator()

@@ -69,32 +69,45 @@ class SumoSimulator:
             progress=Progress(total=simulated_seconds(scen), desc=f"sumo {scenario.name}", unit="sim s"),
             show_progress=progress, what=f"SUMO ({scenario.name})",
         )
-        tracks = Tracks.from_columns(**result["columns"]) if result["columns"] else Tracks.empty()
-        sigma, tau = scen.pedestrian_wander
-        if sigma > 0:  # its own stream: the drift never shifts another random draw
-            tracks = wander_tracks(tracks, Wander(sigma=sigma, tau=tau), np.random.default_rng([scen.seed, _WANDER_STREAM]))
-        types, counts = np.unique(tracks.object_type, return_counts=True)
-        ids_per_type = {
-            AgentType(int(t)).name.lower(): int(len(np.unique(tracks.object_id[tracks.object_type == t])))
-            for t in types
-        }
-        metadata = {
-            "simulator_version": sumo_version(),
-            "network": net_path.name,
-            "warmup_s": scen.warmup,
-            "step_length_s": scen.step_length,
-            "tracks_per_type": ids_per_type,
-            "rows_per_type": {AgentType(int(t)).name.lower(): int(n) for t, n in zip(types, counts, strict=True)},
-            "sumo_statistics": result["sumo"],
-            "teleports": result["sumo"]["teleports"],
-            "demand": result["demand"],
-        }
-        extra = {}
-        if result["signals"]:
-            # traffic-light states per logged frame (run frame = minute file k * 120 + frame id), for drawing
-            extra[SIGNALS_FILE] = json.dumps({"traffic_lights": result["signals"]}, sort_keys=True, allow_nan=False) + "\n"
-        return Recording(tracks=tracks, metadata=metadata, collisions=int(result["sumo"]["collisions"]),
-                         extra_files=extra)
+        return _recording(result, scen, net_path)
+
+    def record(self, scenario: Scenario) -> Recording:
+        """Simulate in this process: for a caller that is a worker process of its own (libsumo
+        holds one simulation per process; a crash takes this process)."""
+        scen, net_path = scenario.config
+        result = simulate(scen, str(net_path), density=scenario.density, source=scenario.source,
+                          pedestrians=scenario.pedestrians, bicycles=scenario.bicycles)
+        return _recording(result, scen, net_path)
+
+
+def _recording(result: dict[str, Any], scen: SumoScenario, net_path: Path) -> Recording:
+    """The ``Recording`` of what ``runner.simulate`` returned (walkers' drift applied)."""
+    tracks = Tracks.from_columns(**result["columns"]) if result["columns"] else Tracks.empty()
+    sigma, tau = scen.pedestrian_wander
+    if sigma > 0:  # its own stream: the drift never shifts another random draw
+        tracks = wander_tracks(tracks, Wander(sigma=sigma, tau=tau), np.random.default_rng([scen.seed, _WANDER_STREAM]))
+    types, counts = np.unique(tracks.object_type, return_counts=True)
+    ids_per_type = {
+        AgentType(int(t)).name.lower(): int(len(np.unique(tracks.object_id[tracks.object_type == t])))
+        for t in types
+    }
+    metadata = {
+        "simulator_version": sumo_version(),
+        "network": net_path.name,
+        "warmup_s": scen.warmup,
+        "step_length_s": scen.step_length,
+        "tracks_per_type": ids_per_type,
+        "rows_per_type": {AgentType(int(t)).name.lower(): int(n) for t, n in zip(types, counts, strict=True)},
+        "sumo_statistics": result["sumo"],
+        "teleports": result["sumo"]["teleports"],
+        "demand": result["demand"],
+    }
+    extra = {}
+    if result["signals"]:
+        # traffic-light states per logged frame (run frame = minute file k * 120 + frame id), for drawing
+        extra[SIGNALS_FILE] = json.dumps({"traffic_lights": result["signals"]}, sort_keys=True, allow_nan=False) + "\n"
+    return Recording(tracks=tracks, metadata=metadata, collisions=int(result["sumo"]["collisions"]),
+                     extra_files=extra)
 
 
 SUMO = SumoSimulator()

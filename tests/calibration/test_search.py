@@ -1,0 +1,88 @@
+"""Behaviour calibration: the profile distance, the search spaces' overlays, and a tiny search that
+improves on its start point and gives the same fit for the same seed."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tpsim.calibration.profile import MISSING, distance, profile
+from tpsim.calibration.search import Budget, calibrate_behaviour, run_trial
+from tpsim.calibration.space import SPACES, Param, overlay_table, start_point
+from tpsim.config import to_toml
+from tpsim.format.tracks import FRAME_DT, Tracks
+from tpsim.observation import observation_from_spec
+from tpsim.simulators.scenario import resolve_scenario
+
+TINY = """simulator = "sumo"
+network = "crossroad"
+warmup = 30.0
+log_radius = 60.0
+"""
+
+
+def _walk(speed: float, n: int = 60, otype: int = 3, oid: int = 1) -> Tracks:
+    t = np.arange(n) * FRAME_DT
+    z = np.zeros(n)
+    return Tracks.from_columns(frame=np.arange(n), object_id=np.full(n, oid), object_type=np.full(n, otype),
+                               x=speed * t + 0.05 * np.sin(t), y=z, z=z, length=z + 0.5, width=z + 0.5,
+                               height=z + 1.7, heading=z)
+
+
+def test_distance_is_zero_to_itself_and_counts_what_is_missing() -> None:
+    a = profile([_walk(1.3), _walk(4.0, otype=4, oid=2)])
+    d, parts = distance(a, a)
+    assert d == 0.0 and parts["pedestrian"]["speed"] == 0.0
+    faster = profile([_walk(2.6), _walk(4.0, otype=4, oid=2)])
+    assert distance(faster, a)[1]["pedestrian"]["speed"] == pytest.approx(np.log(2.8 / 1.5), rel=0.02)
+    no_bikes = profile([_walk(1.3)])
+    assert distance(no_bikes, a)[1]["bicycle"]["speed"] == MISSING  # the real data has bicycles, this has none
+    assert distance(a, no_bikes)[1]["bicycle"]["speed"] == 0.0  # the reference has none: nothing to match
+    stopped = profile([_walk(0.0), _walk(4.0, otype=4, oid=2)])
+    assert stopped.stop["pedestrian"] == 1.0 and a.stop["pedestrian"] == 0.0
+
+
+@pytest.mark.parametrize("scenario", ["crossroad", "hw-intersection"])
+def test_every_corner_of_the_space_is_a_valid_overlay(scenario: str, tmp_path: Path) -> None:
+    simulator = resolve_scenario(scenario, duration=10.0).simulator
+    space = SPACES[simulator]
+    obs = observation_from_spec("apollo")
+    corners = {
+        "start": start_point(space),
+        "low": {p.key: p.choices[0] if p.choices else p.lo for p in space},
+        "high": {p.key: p.choices[-1] if p.choices else p.hi for p in space},
+    }
+    for name, point in corners.items():
+        path = tmp_path / f"{name}.toml"
+        table = overlay_table(space, point, simulator, obs, scenario)
+        path.write_text(to_toml(table))
+        scen = resolve_scenario(scenario, duration=10.0, behaviour=path, observation="apollo")  # bounds are the backend's
+        assert scen.behaviour == str(path)
+    start = overlay_table(space, start_point(space), simulator, obs)
+    for cls in ("vehicle", "pedestrian", "bicycle"):  # scale 1 keeps the preset's noise
+        assert start["observation"][cls]["sigma_along"] == pytest.approx(getattr(obs, cls).sigma_along, rel=1e-4)
+
+
+SPACE = (
+    Param("vtypes.car.sigma", 0.0, 1.0, 0.5),
+    Param("vtypes.car.sigma_step", 0.1, 3.0, 0.1, log=True),
+    Param("signals.program", choices=("static", "actuated"), start="static"),
+)
+
+
+def test_a_tiny_search_improves_and_is_deterministic(tmp_path: Path) -> None:
+    scen = tmp_path / "tiny.toml"
+    scen.write_text(TINY)
+    # the "real" data: the same scenario with drivers who hold their dawdling for 1.5 s, observed
+    target = {"simulator": "sumo", "vtypes": {"car": {"sigma": 0.9, "sigma_step": 1.5}}, "signals": {"program": "actuated"}}
+    real, _ = run_trial(str(scen), target, seed=7, minutes=1.0, observation="apollo", draws=1)
+    budget = Budget(trials=5, seed=3, minutes=0.5, workers=2, draws=1)
+    fits = [calibrate_behaviour(real, str(scen), budget=budget, space=SPACE) for _ in range(2)]
+    a, b = fits
+    assert a.losses == b.losses and a.point == b.point and a.table == b.table  # same seed, same fit
+    assert len(a.losses) == 6 and a.losses[0] == a.start.loss
+    assert a.best.loss < a.start.loss  # better than where it started
+    assert a.table["simulator"] == "sumo" and a.table["scenario"] == "tiny"
+    assert set(a.table) >= {"vtypes", "signals"} and "observation" not in a.table  # the space scales no noise

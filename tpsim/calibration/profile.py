@@ -1,0 +1,98 @@
+"""What behaviour calibration matches: a per-class motion profile and its distance to the real one.
+
+A ``Profile`` holds, per class (vehicle, pedestrian, bicycle), the quantiles ``QUANTILES`` of
+
+- ``speed``: moving speed [m/s] (``tpsim.datasets.realism``),
+- ``accel``: |change of velocity| / dt [m/s^2] of frame triples,
+- ``heading_rate``: change of the direction of motion of moving agents [rad/s],
+- ``sf1`` .. ``sf6``: the structure function, |p(t+k) - 2 p(t) + p(t-k)| [m] at lags k = 1..6
+  frames (``tpsim.datasets.structure``): flat in k for sensor noise, growing with k for manoeuvring,
+
+and ``stop``: the share of its rows that stand (``tpsim.datasets.regime.row_speeds`` below 0.5 m/s,
+the real data's 26 % for vehicles). ``distance`` compares two profiles: per feature the mean
+absolute difference of log quantiles (``log(q + EPS)``: a factor, not metres, so that walkers and
+cars weigh alike), the stop share by its difference in units of ``STOP_SCALE``; per class the
+weighted mean over features, and the total the mean over classes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from tpsim.datasets.realism import feature_samples
+from tpsim.datasets.regime import STOPPED_SPEED, row_speeds
+from tpsim.datasets.structure import LAGS, structure_function
+from tpsim.format.tracks import Tracks, category_of
+
+CLASSES = ("vehicle", "pedestrian", "bicycle")
+QUANTILES = (10, 25, 50, 75, 90)
+# feature -> (EPS in its unit: below it a difference does not count, weight)
+FEATURES: dict[str, tuple[float, float]] = {
+    "speed": (0.2, 1.0),  # [m/s]
+    "accel": (0.1, 1.0),  # [m/s^2]
+    "heading_rate": (0.02, 1.0),  # [rad/s]
+    **{f"sf{k}": (0.02, 2.0 / len(LAGS)) for k in LAGS},  # [m]; the six lags weigh 2 together
+}
+STOP_SCALE = 0.10  # a stop share 10 points off counts as much as a feature a factor e off
+STOP_WEIGHT = 1.0
+MISSING = 3.0  # the distance of a feature (or stop share) one side has no sample of
+MIN_SAMPLES = 20  # fewer samples than this count as none
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Per class: feature -> ``[len(QUANTILES)]`` quantiles (None: too few samples), the stop
+    share (NaN: no row) and the number of rows."""
+
+    quantiles: dict[str, dict[str, np.ndarray | None]]
+    stop: dict[str, float]
+    rows: dict[str, int]
+
+    def median(self, cls: str, feature: str) -> float:
+        """The median of one feature (NaN when missing)."""
+        q = self.quantiles[cls][feature]
+        return float("nan") if q is None else float(q[QUANTILES.index(50)])
+
+
+def profile(tracks_list: Sequence[Tracks]) -> Profile:
+    """The profile of several files (each file's ids its own tracks)."""
+    files = [t for t in tracks_list if len(t)]
+    samples = feature_samples(files)
+    sf = structure_function(files)
+    quantiles: dict[str, dict[str, np.ndarray | None]] = {}
+    stop: dict[str, float] = {}
+    rows: dict[str, int] = {}
+    for ci, cls in enumerate(CLASSES):
+        per: dict[str, np.ndarray] = {f: samples[f][cls] for f in ("speed", "accel", "heading_rate")}
+        per.update({f"sf{k}": sf.samples[cls][j] for j, k in enumerate(sf.lags)})
+        quantiles[cls] = {f: (np.percentile(v, QUANTILES) if len(v) >= MIN_SAMPLES else None) for f, v in per.items()}
+        speeds = [row_speeds(t)[category_of(t.object_type) == ci] for t in files]
+        v = np.concatenate(speeds) if speeds else np.zeros(0)
+        v = v[np.isfinite(v)]
+        stop[cls] = float(np.mean(v < STOPPED_SPEED)) if len(v) >= MIN_SAMPLES else float("nan")
+        rows[cls] = int(sum(int((category_of(t.object_type) == ci).sum()) for t in files))
+    return Profile(quantiles=quantiles, stop=stop, rows=rows)
+
+
+def feature_distance(sim: np.ndarray | None, real: np.ndarray | None, eps: float) -> float:
+    """Mean |log(q_sim + eps) - log(q_real + eps)| over the quantiles; ``MISSING`` when one is None."""
+    if sim is None or real is None:
+        return MISSING if real is not None else 0.0
+    return float(np.mean(np.abs(np.log(sim + eps) - np.log(real + eps))))
+
+
+def distance(sim: Profile, real: Profile) -> tuple[float, dict[str, dict[str, float]]]:
+    """``(total, {class: {feature or "stop": distance}})`` of ``sim`` to ``real`` (see the module docstring)."""
+    parts: dict[str, dict[str, float]] = {}
+    totals = []
+    for cls in CLASSES:
+        d = {f: feature_distance(sim.quantiles[cls][f], real.quantiles[cls][f], eps) for f, (eps, _) in FEATURES.items()}
+        s, r = sim.stop[cls], real.stop[cls]
+        d["stop"] = (MISSING if np.isnan(s) else abs(s - r) / STOP_SCALE) if np.isfinite(r) else 0.0
+        weights = {f: w for f, (_, w) in FEATURES.items()} | {"stop": STOP_WEIGHT}
+        totals.append(sum(weights[f] * d[f] for f in d) / sum(weights.values()))
+        parts[cls] = d
+    return float(np.mean(totals)), parts

@@ -1,0 +1,56 @@
+"""The text of a fitted behaviour overlay: a header that says how it was made and how well it
+matches, then the overlay's TOML (``tpsim.config.to_toml``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tpsim.calibration.profile import CLASSES, Profile
+from tpsim.calibration.search import BehaviourFit, Evaluation
+from tpsim.config import to_toml
+
+SHOWN = ("speed", "accel", "heading_rate", "sf1", "sf3", "sf6")  # medians in the header; and the stop share
+
+
+def _median(p: Profile, cls: str, feature: str) -> str:
+    if feature == "stop":
+        v = p.stop[cls]
+        return "-" if not np.isfinite(v) else f"{v:.2f}"
+    v = p.median(cls, feature)
+    return "-" if not np.isfinite(v) else f"{v:.3g}"
+
+
+def _class_loss(ev: Evaluation, cls: str) -> str:
+    parts = ev.parts.get(cls)
+    return "-" if not parts else f"{np.mean(list(parts.values())):.3f}"
+
+
+def header_lines(fit: BehaviourFit, command: str) -> list[str]:
+    """The header comment lines (without ``#``)."""
+    b = fit.budget
+    lines = [
+        f"Behaviour overlay for {fit.scenario} ({fit.simulator}), fitted by `tpsim calibrate --behaviour` (tpsim/calibration/).",
+        f"command: {command}",
+        f"search: optuna TPE (seed {b.seed}), the shipped behaviour + {b.trials} trials, {b.minutes:g} min simulated per "
+        f"trial (seed {b.seed + 1}), {b.draws} observation draws, {b.workers} at a time; {fit.wall_s:.0f} s wall",
+        "objective (lower is better: per-class profile distance to the real data, tpsim/calibration/profile.py, "
+        "plus collisions per minute):",
+        f"  search seed {b.seed + 1}: shipped {fit.before.loss:.3f} -> fitted {fit.best.loss:.3f} "
+        f"(trial 0, the shipped values as an overlay: {fit.start.loss:.3f})",
+        f"  check seed {b.seed + 2}, not searched: shipped {fit.check_before.loss:.3f} -> fitted {fit.check_after.loss:.3f}; "
+        f"collisions per minute {fit.check_before.collisions_per_minute:.2f} -> {fit.check_after.collisions_per_minute:.2f}",
+        "medians on the check seed, observed: real | shipped | fitted (class distance shipped -> fitted)",
+    ]
+    for cls in CLASSES:
+        cells = [f"{f} {_median(fit.real, cls, f)} | {_median(fit.check_before.profile, cls, f)} | "
+                 f"{_median(fit.check_after.profile, cls, f)}" for f in (*SHOWN, "stop")]
+        lines.append(f"  {cls} ({_class_loss(fit.check_before, cls)} -> {_class_loss(fit.check_after, cls)}): "
+                     + "; ".join(cells[:4]))
+        lines.append("      " + "; ".join(cells[4:]))
+    lines.append("(sf k: median |p(t+k) - 2 p(t) + p(t-k)| [m], k frames; stop: share of standing rows)")
+    return lines
+
+
+def render(fit: BehaviourFit, command: str) -> str:
+    """The overlay file's text."""
+    return to_toml(fit.table, header="\n".join(header_lines(fit, command)))
