@@ -6,8 +6,8 @@ parameters), observes the ground truth ``draws`` times through the observation m
 refines, and scores the pooled tracks' ``profile`` against the real one (``profile.distance``)
 plus ``COLLISION_WEIGHT`` per collision or teleport per simulated minute (behaviour that only
 matches by crashing is no match). optuna's TPE sampler (seeded, multivariate) proposes the
-points; ``workers`` trials run at a time, each in a spawned process of its own, asked and told
-in a fixed order, so a seed gives the same fit. Trial 0 is the shipped behaviour
+points; ``workers`` trials run at a time in a pool of spawned processes, asked and told in a
+fixed order, so a seed gives the same fit. Trial 0 is the shipped behaviour
 (``space.start_point``). The fit is then checked on a second seed the search never saw.
 """
 
@@ -16,7 +16,6 @@ from __future__ import annotations
 import tempfile
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -97,22 +96,51 @@ def run_trial(scenario: str, overlay: dict[str, Any] | None, seed: int, minutes:
     return observed, bad / minutes
 
 
-def _evaluate(scenario: str, overlay: dict[str, Any] | None, seed: int, budget: Budget, observation: str,
-              real: Profile) -> Evaluation:
-    from tpsim.simulators.process import run_in_process
+def trial_profile(scenario: str, overlay: dict[str, Any] | None, seed: int, minutes: float, observation: str,
+                  draws: int) -> tuple[Profile, float]:
+    """``run_trial``'s tracks as a ``Profile`` (what a worker sends back: small), and its collisions per minute."""
+    tracks, bad = run_trial(scenario, overlay, seed, minutes, observation, draws)
+    return profile(tracks), bad
 
-    try:
-        tracks, bad = run_in_process(run_trial, scenario, overlay, seed, budget.minutes, observation, budget.draws,
-                                     what=f"calibration trial ({scenario})")
-    except TpsimError:  # the simulator refused or crashed on this point: the worst loss, and go on
-        if overlay is None:
-            raise
-        empty = profile([])
-        return Evaluation(loss=FAILED, distance=FAILED, parts={}, profile=empty, collisions_per_minute=float("nan"))
-    prof = profile(tracks)
-    d, parts = distance(prof, real)
-    return Evaluation(loss=d + COLLISION_WEIGHT * bad, distance=d, parts=parts, profile=prof,
-                      collisions_per_minute=bad)
+
+class _Workers:
+    """A pool of spawned processes that evaluate trials (imports paid once per process, not per
+    trial); a worker that dies (a simulator crash) fails its trials and the pool is rebuilt."""
+
+    def __init__(self, n: int) -> None:
+        self.n = n
+        self.pool = self._new()
+
+    def _new(self) -> Any:
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+
+        return ProcessPoolExecutor(max_workers=self.n, mp_context=mp.get_context("spawn"))
+
+    def submit(self, *args: Any) -> Any:
+        return self.pool.submit(trial_profile, *args)
+
+    def result(self, future: Any, overlay: dict[str, Any] | None, real: Profile) -> Evaluation:
+        """The evaluation of a finished trial; a failed trial (the simulator refused the point or
+        crashed) gets ``FAILED``, unless it was the shipped scenario (``overlay`` None), which raises."""
+        from concurrent.futures.process import BrokenProcessPool
+
+        try:
+            prof, bad = future.result()
+        except (TpsimError, BrokenProcessPool) as exc:
+            if isinstance(exc, BrokenProcessPool):
+                self.pool.shutdown(wait=False, cancel_futures=True)
+                self.pool = self._new()
+            if overlay is None:
+                raise TpsimError(f"calibrate --behaviour: the shipped scenario failed to run: {exc}") from None
+            return Evaluation(loss=FAILED, distance=FAILED, parts={}, profile=profile([]),
+                              collisions_per_minute=float("nan"))
+        d, parts = distance(prof, real)
+        return Evaluation(loss=d + COLLISION_WEIGHT * bad, distance=d, parts=parts, profile=prof,
+                          collisions_per_minute=bad)
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _suggest(trial: Any, p: Param) -> float | str:
@@ -155,28 +183,32 @@ def calibrate_behaviour(
     study.enqueue_trial(start)
     losses: list[float] = []
     evaluations: dict[int, Evaluation] = {}
-    with ThreadPoolExecutor(max_workers=budget.workers) as pool:
-        before = pool.submit(_evaluate, scenario, None, search_seed, budget, observation, real)
+    workers = _Workers(budget.workers)
+    args = (budget.minutes, observation, budget.draws)
+    try:
+        before = workers.submit(scenario, None, search_seed, *args)
         done = 0
         total = budget.trials + 1
         while done < total:
             batch = [study.ask() for _ in range(min(budget.workers, total - done))]
-            points = [{p.key: _suggest(t, p) for p in space} for t in batch]
-            futures = [pool.submit(_evaluate, scenario, table(pt), search_seed, budget, observation, real) for pt in points]
-            for t, f in zip(batch, futures, strict=True):
-                ev = f.result()
+            tables = [table({p.key: _suggest(t, p) for p in space}) for t in batch]
+            futures = [workers.submit(scenario, tb, search_seed, *args) for tb in tables]
+            for t, f, tb in zip(batch, futures, tables, strict=True):
+                ev = workers.result(f, tb, real)
                 study.tell(t, ev.loss)
                 evaluations[t.number] = ev
                 losses.append(ev.loss)
             done += len(batch)
             if progress is not None:
                 progress(done, min(losses))
-        before_ev = before.result()
+        before_ev = workers.result(before, None, real)
         best_trial = study.best_trial
         point = {p.key: best_trial.params[p.key] for p in space}
         fitted = table(point)
-        checks = [pool.submit(_evaluate, scenario, ov, check_seed, budget, observation, real) for ov in (None, fitted)]
-        check_before, check_after = (c.result() for c in checks)
+        checks = [(workers.submit(scenario, ov, check_seed, *args), ov) for ov in (None, fitted)]
+        check_before, check_after = (workers.result(f, ov, real) for f, ov in checks)
+    finally:
+        workers.close()
     return BehaviourFit(
         scenario=name, simulator=simulator, table=fitted, point=point, real=real, before=before_ev,
         start=evaluations[0], best=evaluations[best_trial.number], check_before=check_before,

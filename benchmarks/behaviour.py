@@ -1,0 +1,203 @@
+"""Behaviour calibration, before and after: the shipped scenarios without and with their fitted
+overlays (scenarios/behaviour/), seen through ``apollo``, against the real train split.
+
+Command (writes results/behaviour.md and results/behaviour.json):
+    /work/bin/heavy .venv/bin/python -m benchmarks.behaviour
+
+Cells: crossroad (300 s) and hw-intersection (180 s) at density 1, seeds 1, 2 and 3 (the
+calibration searched seed 1 and checked seed 2 on 3-minute runs; seed 3 it never saw), each
+``before`` (``--behaviour none``: the behaviour keys as the scenario file sets them, observed
+through the ``apollo`` preset) and ``after`` (the scenario's own overlay, observed through
+``apollo`` as the overlay refines it). The ground truth of each run is observed ``OBS_DRAWS``
+times (draw j of minute file k seeded by (seed, k, j)), pooled, as benchmarks/realism.py does.
+
+Per cell and class: the CV one-step median, the W1 distances of the CV one-step error and of
+|acceleration| to the real data as a share of the noise-free run's (the same behaviour with
+observation ``none``), the stop share (rows standing, ``tpsim.datasets.regime.row_speeds``) and the
+calibration's profile distance (``tpsim.calibration.profile``); then benchmarks/realism.py's 20
+checks (per scenario: median within 25 %, both W1 ratios at most 30 % per class, CV's WSADE at
+obs 4 / pred 6 within 30 % of its real test-split figure) per seed, and which hold on all three.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from benchmarks.realism import MEDIAN_TOL, W1_RATIO, WSADE_TOL
+from tpsim.calibration.profile import distance, profile
+from tpsim.datasets.realism import CLASSES, feature_samples, wasserstein_1d
+from tpsim.datasets.splits import apollo_dir, load_split
+from tpsim.format.io import read_folder, write_atomic
+from tpsim.format.jsonio import write_json
+from tpsim.format.tracks import Tracks
+from tpsim.metrics.evaluation import evaluate_tracks
+from tpsim.models.registry import make_predictor
+from tpsim.observation import observe
+from tpsim.simulators.scenario import generate_scenario, resolve_scenario
+
+RESULTS = Path(__file__).resolve().parents[1] / "results"
+SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
+SEEDS = (1, 2, 3)
+VARIANTS = {"before": "none", "after": None}  # --behaviour: none, or the scenario's own overlay
+OBS_DRAWS = 4
+COMMAND = "/work/bin/heavy .venv/bin/python -m benchmarks.behaviour"
+
+
+def _cv_wsade(tracks: list[Tracks]) -> float:
+    return float(evaluate_tracks(make_predictor("cv", 4, 6), tracks, obs=4, pred=6).wsade)
+
+
+def _stop(files: list[Tracks]) -> dict[str, float]:
+    return profile(files).stop
+
+
+def _cell(scenario: str, variant: str, seed: int, tmp: Path) -> dict[str, Any]:
+    """Generate one run (exact), observe it, and measure both."""
+    behaviour = VARIANTS[variant]
+    out = generate_scenario(scenario, duration=SCENARIOS[scenario], seed=seed, density=1.0, progress=False,
+                            out=tmp / f"{scenario}-{variant}-{seed}", behaviour=behaviour)
+    truth = read_folder(out)
+    obs = resolve_scenario(scenario, duration=SCENARIOS[scenario], seed=seed, observation="apollo",
+                           behaviour=behaviour).observation
+    seen = [observe(t, obs, np.random.default_rng([seed, k, j])) for j in range(OBS_DRAWS) for k, t in enumerate(truth)]
+    return {"truth": truth, "seen": seen, "overlay": resolve_scenario(scenario, duration=10.0, behaviour=behaviour).behaviour}
+
+
+def _checks(scenario: str, m: dict[str, Any], real: dict[str, Any]) -> list[dict[str, Any]]:
+    out = []
+    for c in CLASSES:
+        med, ref = m["cv_median"][c], real["cv_median"][c]
+        out.append({"target": f"CV one-step median, {c}: within {MEDIAN_TOL:.0%} of real",
+                    "value": med / ref - 1, "met": bool(abs(med / ref - 1) <= MEDIAN_TOL)})
+        for feat in ("cv_error", "accel"):
+            q = m["w1_ratio"][feat][c]
+            out.append({"target": f"W1 of {feat}, {c}: <= {W1_RATIO:.0%} of obs none", "value": q,
+                        "met": bool(q <= W1_RATIO)})
+    q = m["cv_wsade"] / real["cv_wsade_test"] - 1
+    out.append({"target": f"CV WSADE 4/6 within {WSADE_TOL:.0%} of real test", "value": q, "met": bool(abs(q) <= WSADE_TOL)})
+    return [{"scenario": scenario, **k} for k in out]
+
+
+def _measure(cell: dict[str, Any], real_samples: dict, real_profile: Any) -> dict[str, Any]:
+    seen, truth = feature_samples(cell["seen"]), feature_samples(cell["truth"])
+    w1 = {feat: {c: wasserstein_1d(seen[feat][c], real_samples[feat][c])
+                 / wasserstein_1d(truth[feat][c], real_samples[feat][c]) for c in CLASSES}
+          for feat in ("cv_error", "accel")}
+    prof = profile(cell["seen"])
+    d, parts = distance(prof, real_profile)
+    return {
+        "cv_median": {c: float(np.median(seen["cv_error"][c])) for c in CLASSES},
+        "w1_ratio": w1,
+        "stop": prof.stop,
+        "stop_exact": _stop(cell["truth"]),
+        "profile_distance": d,
+        "profile_distance_per_class": {c: float(np.mean(list(parts[c].values()))) for c in CLASSES},
+        "cv_wsade": _cv_wsade(cell["seen"]),
+        "overlay": cell["overlay"],
+    }
+
+
+def _fmt(v: float, pct: bool = False) -> str:
+    if v != v:
+        return "-"
+    return f"{v:+.0%}" if pct else f"{v:.3f}"
+
+
+def _markdown(data: dict[str, Any]) -> str:
+    real = data["real"]
+    cv = " / ".join(f"{real['cv_median'][c]:.3f}" for c in CLASSES)
+    stop = " / ".join(f"{real['stop'][c]:.2f}" for c in CLASSES)
+    md = (f"<!-- produced by: {COMMAND} -->\n"
+          "# Behaviour calibration: before and after (`tpsim calibrate --behaviour`)\n\n"
+          "The shipped scenarios without (`before`: `--behaviour none`, observed through the `apollo` preset) and "
+          "with (`after`: their overlay in scenarios/behaviour/, observed through `apollo` as the overlay refines it) "
+          f"the fitted behaviour, at density 1, seeds {', '.join(map(str, SEEDS))} (the calibration searched seed 1 "
+          "and checked seed 2 on 3-minute runs; it never saw seed 3), crossroad "
+          f"{SCENARIOS['crossroad']:g} s, hw-intersection {SCENARIOS['hw-intersection']:g} s, {OBS_DRAWS} observation "
+          "draws pooled per run (benchmarks/behaviour.py says how each number is made).\n\n"
+          f"Real train split: CV one-step median {cv} m, stop share {stop} (vehicle / pedestrian / bicycle); "
+          f"CV WSADE 4/6 on the real test split {real['cv_wsade_test']:.3f} m.\n\n")
+    for scen in SCENARIOS:
+        md += f"## {scen}\n\nOverlay: `{Path(data['cells'][scen]['after']['1']['overlay']).name}`. Cells: seed 1 / 2 / 3.\n\n"
+        md += "| class | measure | before | after |\n|---|---|---|---|\n"
+        rows = [("CV one-step median [m]", lambda m, c: m["cv_median"][c], False),
+                ("CV median vs real", lambda m, c: m["cv_median"][c] / real["cv_median"][c] - 1, True),
+                ("W1 CV error / noise-free", lambda m, c: m["w1_ratio"]["cv_error"][c], False),
+                ("W1 abs. acceleration / noise-free", lambda m, c: m["w1_ratio"]["accel"][c], False),
+                ("stop share, observed", lambda m, c: m["stop"][c], False),
+                ("stop share, exact", lambda m, c: m["stop_exact"][c], False),
+                ("profile distance", lambda m, c: m["profile_distance_per_class"][c], False)]
+        for c in CLASSES:
+            for label, get, pct in rows:
+                cells = []
+                for v in VARIANTS:
+                    cells.append(" / ".join(_fmt(get(data["cells"][scen][v][str(s)], c), pct) for s in SEEDS))
+                md += f"| {c} | {label} | {cells[0]} | {cells[1]} |\n"
+        for label, key in (("CV WSADE 4/6 [m]", "cv_wsade"), ("profile distance, all classes", "profile_distance")):
+            cells = [" / ".join(_fmt(data["cells"][scen][v][str(s)][key]) for s in SEEDS) for v in VARIANTS]
+            md += f"| all | {label} | {cells[0]} | {cells[1]} |\n"
+        md += "\n"
+    md += "## benchmarks/realism.py's 20 checks (observation `apollo`)\n\n| variant | seed 1 | seed 2 | seed 3 | on all three |\n|---|---|---|---|---|\n"
+    for v in VARIANTS:
+        per = [data["checks"][v][str(s)] for s in SEEDS]
+        allthree = sum(all(p[i]["met"] for p in per) for i in range(len(per[0])))
+        md += f"| {v} | " + " | ".join(f"{sum(k['met'] for k in p)} of {len(p)}" for p in per) + f" | {allthree} of {len(per[0])} |\n"
+    md += "\nPer check, seeds 1 / 2 / 3 (value: the median's or WSADE's relative miss, or the W1 ratio; 'y' met):\n\n"
+    md += "| scenario | target | before | after |\n|---|---|---|---|\n"
+    n = len(data["checks"]["before"]["1"])
+    for i in range(n):
+        k0 = data["checks"]["before"]["1"][i]
+        cells = []
+        for v in VARIANTS:
+            parts = []
+            for s in SEEDS:
+                k = data["checks"][v][str(s)][i]
+                pct = "median" in k["target"] or "WSADE" in k["target"]
+                shown = _fmt(k["value"], pct) if pct else f"{k['value']:.0%}"
+                parts.append(shown + (" y" if k["met"] else ""))
+            cells.append(" / ".join(parts))
+        md += f"| {k0['scenario']} | {k0['target']} | {cells[0]} | {cells[1]} |\n"
+    md += f"\nWall time of this benchmark: {data['wall_s']:.0f} s.\n"
+    return md
+
+
+def run(out_dir: Path) -> dict[str, Any]:
+    t0 = time.perf_counter()
+    data_dir = apollo_dir() / "prediction_train"
+    train = load_split(data_dir, "train")
+    real_samples = feature_samples(train)
+    real_profile = profile(train)
+    real = {"cv_median": {c: float(np.median(real_samples["cv_error"][c])) for c in CLASSES},
+            "stop": real_profile.stop, "cv_wsade_test": _cv_wsade(load_split(data_dir, "test"))}
+    cells: dict[str, dict[str, dict[str, Any]]] = {}
+    checks: dict[str, dict[str, list]] = {v: {} for v in VARIANTS}
+    with tempfile.TemporaryDirectory(prefix="tpsim-behaviour-") as tmp:
+        for scen in SCENARIOS:
+            cells[scen] = {}
+            for v in VARIANTS:
+                cells[scen][v] = {}
+                for s in SEEDS:
+                    print(f"{scen} {v} seed {s}", flush=True)
+                    m = _measure(_cell(scen, v, s, Path(tmp)), real_samples, real_profile)
+                    cells[scen][v][str(s)] = m
+                    checks[v].setdefault(str(s), []).extend(_checks(scen, m, real))
+    data = {"real": real, "cells": cells, "checks": checks, "seeds": list(SEEDS), "durations": SCENARIOS,
+            "obs_draws": OBS_DRAWS, "wall_s": time.perf_counter() - t0}
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_json(out_dir / "behaviour.json", data)
+    md = _markdown(data)
+    write_atomic(out_dir / "behaviour.md", md.encode())
+    print(md)
+    return data
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", type=Path, default=RESULTS, help="folder of behaviour.md/.json")
+    run(ap.parse_args().out)
