@@ -1,0 +1,67 @@
+"""SUMO behaviour keys of issue 22: retimed signals (an additional file SUMO makes active) and the
+new vType parameters."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tpsim.errors import TpsimError
+from tpsim.simulators.sumo.config import scenario_from_table
+from tpsim.simulators.sumo.demand import read_net, vtype_xml
+from tpsim.simulators.sumo.runner import sumo_command
+from tpsim.simulators.sumo.signals import signals_xml, write_signals
+from tpsim.simulators.sumo.tools import resolve_network
+
+BASE = {"network": "crossroad", "log_radius": 60.0, "warmup": 60.0}
+
+
+def _scen(table: dict):  # noqa: ANN202
+    return scenario_from_table({**BASE, **table}, "test.toml")
+
+
+def test_default_timing_writes_nothing_and_loads_nothing(tmp_path: Path) -> None:
+    scen = _scen({})
+    net = read_net(resolve_network("crossroad", None))
+    assert signals_xml(net, scen.signals) is None and write_signals(net, scen.signals, tmp_path) is None
+    assert "--additional-files" not in sumo_command(scen, Path("n"), tmp_path / "r.rou.xml", Path("s"))
+
+
+def test_retimed_programs_scale_greens_and_set_yellows(tmp_path: Path) -> None:
+    net = read_net(resolve_network("crossroad", None))
+    scen = _scen({"signals": {"program": "actuated", "green_scale": 1.5, "yellow": 4.0, "min_green": 10.0,
+                              "max_green": 70.0}})
+    path = write_signals(net, scen.signals, tmp_path)
+    text = path.read_text()
+    assert 'type="actuated" programID="tpsim"' in text
+    # crossroad: greens of 37 and 5 s (x 1.5), yellows of 3 s (set to 4)
+    assert '<phase duration="55.5" state="gGggGGgrrrrrrrgGggGGgrrrrrrrrGrG" minDur="10" maxDur="70"/>' in text
+    assert '<phase duration="7.5" state="gGggGGgrrrrrrrgGggGGgrrrrrrrrrrr" minDur="7.5" maxDur="70"/>' in text
+    assert text.count('duration="4"') == 2 and "minDur" not in text.split("yyyy")[0].splitlines()[-1]
+    cmd = sumo_command(scen, Path("n"), tmp_path / "r.rou.xml", Path("s"))
+    assert cmd[cmd.index("--additional-files") + 1] == str(path)
+    static = signals_xml(net, _scen({"signals": {"green_scale": 2.0}}).signals)
+    assert 'type="static"' in static and 'duration="74"' in static and "minDur" not in static
+
+
+@pytest.mark.parametrize(("signals", "key"), [
+    ({"program": "adaptive"}, "signals.program"),
+    ({"min_green": 50.0, "max_green": 20.0}, "signals.min_green"),
+    ({"green_scale": 0.0}, "signals.green_scale"),
+    ({"yellow": float("inf")}, "signals.yellow"),
+])
+def test_bad_signal_keys_are_named(signals: dict, key: str) -> None:
+    with pytest.raises(TpsimError, match=key):
+        _scen({"signals": signals})
+
+
+def test_new_vtype_parameters_reach_sumo() -> None:
+    scen = _scen({"vtypes": {"car": {"sigma_step": 1.5, "impatience": 0.3, "jm_timegap_minor": 2.0},
+                             "bicycle": {"max_speed_lat": 1.8}}})
+    car = vtype_xml("car", scen.vtypes["car"])
+    assert 'sigmaStep="1.5"' in car and 'impatience="0.3"' in car and 'jmTimegapMinor="2.0"' in car
+    assert 'maxSpeedLat="1.8"' in vtype_xml("bicycle", scen.vtypes["bicycle"])
+    assert "sigmaStep" not in vtype_xml("bus", scen.vtypes["bus"])
+    with pytest.raises(TpsimError, match="vtypes.car.impatience"):
+        _scen({"vtypes": {"car": {"impatience": 2.0}}})
