@@ -21,8 +21,9 @@ own checks (types and ranges), an error again naming the overlay's FILE:LINE. Th
 ``scenario.toml`` of a run holds the merged values, so it replays without the overlay.
 
 ``[observation]`` does not switch observation on: a run observed through the preset it names
-(``--observation apollo``, ``apollo*2``) takes the overlay's parameters in place of the preset's,
-at the run's level; a run observed otherwise, or not at all, ignores it.
+(``--observation apollo``, ``apollo*2``) takes the overlay's parameters in place of the preset's
+(the rest of the run's observation kept, its level too); a run observed otherwise, or not at all,
+ignores it.
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ from typing import Any
 
 from tpsim.config import key_lines, load_toml, merge_tables, with_line
 from tpsim.errors import TpsimError
-from tpsim.observation import ObservationConfig, observation_from_table
+from tpsim.observation import ObservationConfig, config_from_table, observation_from_table
 
 META_KEYS = ("simulator", "scenario")  # an overlay's own keys beside the behaviour keys
 OBSERVATION_KEY = "observation"
@@ -115,5 +116,6 @@ def refine_observation(observation: ObservationConfig, overlay: Overlay | None) 
     preset = overlay.observation.get("preset", "none")
     if _base(observation.name) != preset:
         return observation
-    refined = observation_from_table(overlay.observation, str(overlay.path))
-    return replace(refined, level=observation.level, name=observation.name)
+    rest = {k: v for k, v in overlay.observation.items() if k != "preset"}
+    refined = config_from_table(rest, str(overlay.path), base=observation, prefix="observation.")
+    return replace(refined, name=observation.name)
