@@ -124,6 +124,9 @@ def test_observation_is_refined_only_for_the_named_preset(tmp_path: Path) -> Non
         assert obs.pedestrian == apollo.pedestrian and obs.vehicle.rho == apollo.vehicle.rho
     assert resolve_scenario(scen, behaviour=overlay, observation="none").observation.is_identity
     assert resolve_scenario(scen, behaviour=overlay).observation.is_identity  # no observation asked for: none
+    own = _write(tmp_path, "own.toml", SCENARIO + '[observation]\npreset = "apollo"\n[observation.recorder]\nmode = "none"\n')
+    obs = resolve_scenario(own, behaviour=overlay).observation  # the file's own table, refined
+    assert obs.vehicle.sigma_along == 0.01 and obs.recorder.mode == "none"
 
 
 def test_a_run_with_an_overlay_replays_byte_identical(tmp_path: Path) -> None:
