@@ -61,3 +61,16 @@ def test_bad_pedestrian_wander_is_an_error_naming_the_key(value: list) -> None:
     with pytest.raises(TpsimError, match="pedestrian_wander"):
         resolve_config({"pedestrian_wander": value}, "hw-intersection")
     assert resolve_config({}, "hw-intersection")["pedestrian_wander"] == [0.0, 2.0]  # off by default
+
+
+def test_a_pausing_walker_stands_once_then_walks_on() -> None:
+    route = PedestrianRoute(np.array([[0.0, 0.0], [40.0, 0.0]]), {})
+    p = Pedestrian(None, route, 1.4, pause=(10.0, 5.0))  # type: ignore[arg-type]
+    xs = []
+    for _ in range(400):
+        p.step(DT)
+        xs.append(float(p.position[0]))
+    xs = np.array(xs)
+    still = np.flatnonzero((np.diff(xs) == 0.0) & (xs[1:] < 40.0))  # (it stands at the end too)
+    assert len(still) == pytest.approx(5.0 / DT, abs=2)  # 5 s standing, once
+    assert xs[still[0]] == pytest.approx(10.0, abs=0.2) and p.finished

@@ -65,3 +65,19 @@ def test_new_vtype_parameters_reach_sumo() -> None:
     assert "sigmaStep" not in vtype_xml("bus", scen.vtypes["bus"])
     with pytest.raises(TpsimError, match="vtypes.car.impatience"):
         _scen({"vtypes": {"car": {"impatience": 2.0}}})
+
+
+def test_pausing_walkers_stand_with_sumo_stop_stages(tmp_path: Path) -> None:
+    from tpsim.simulators.sumo.demand import PAUSE_FLOWS, write_demand
+
+    net_path = resolve_network("crossroad", None)
+    plain = write_demand(_scen({}), net_path, tmp_path / "plain").route_file.read_text()
+    assert "<stop" not in plain
+    text = write_demand(_scen({"pedestrian_pause": [0.5, 20.0]}), net_path, tmp_path / "pause").route_file.read_text()
+    stops = [line for line in text.splitlines() if "<stop" in line]
+    flows = [line for line in text.splitlines() if "<personFlow" in line]
+    assert len(stops) == PAUSE_FLOWS * (len(flows) - len(stops))  # each walk: itself, plus its pausing share
+    assert all('lane="' in s and 'duration="' in s for s in stops)
+    assert text.replace("\n", "") != plain.replace("\n", "")
+    with pytest.raises(TpsimError, match="pedestrian_pause"):
+        _scen({"pedestrian_pause": [1.5, 20.0]})

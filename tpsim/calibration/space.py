@@ -71,6 +71,8 @@ SUMO_SPACE: tuple[Param, ...] = (
     Param("vtypes.pedestrian.speed_factor", 0.6, 1.4, 1.0),
     Param("vtypes.pedestrian.speed_dev", 0.05, 0.6, 0.2),
     Param("striping_dawdling", 0.0, 1.0, 0.2),
+    Param("pedestrian_pause@0", 0.0, 0.6, 0.0),
+    Param("pedestrian_pause@1", 5.0, 60.0, 20.0, log=True),
     Param("pedestrian_wander@0", 0.0, 1.0, 0.0),
     Param("pedestrian_wander@1", 0.5, 10.0, 2.0, log=True),
     # signal timing: the stop share
@@ -101,6 +103,8 @@ HIGHWAY_SPACE: tuple[Param, ...] = (
     Param("pedestrian_wander@0", 0.0, 1.0, 0.0),
     Param("pedestrian_wander@1", 0.5, 10.0, 2.0, log=True),
     Param("pedestrian_jaywalk", 0.0, 0.6, 0.0),
+    Param("pedestrian_pause@0", 0.0, 0.6, 0.0),
+    Param("pedestrian_pause@1", 5.0, 60.0, 20.0, log=True),
     *_obs_params(),
 )
 

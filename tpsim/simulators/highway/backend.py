@@ -14,7 +14,8 @@ class HighwaySimulator:
     default_seed: int | None = None  # drawn once and recorded
     default_duration = 60.0  # [s]
     # what a behaviour overlay (tpsim.simulators.overlay) may set: how road users move, not the road or demand
-    behaviour_keys = ("idm", "desired_speed", "pedestrian_speed", "pedestrian_wander", "pedestrian_jaywalk")
+    behaviour_keys = ("idm", "desired_speed", "pedestrian_speed", "pedestrian_wander", "pedestrian_jaywalk",
+                      "pedestrian_pause")
 
     def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> dict[str, Any]:
         """The env's full config (highway-env's defaults, tpsim's, the file's), density checked."""

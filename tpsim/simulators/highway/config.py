@@ -52,6 +52,9 @@ TPSIM_DEFAULTS: dict[str, Any] = {
     # share of walkers who cross an arm away from its crosswalk, at an unmarked crossing point
     # (JAYWALK_DISTANCES from the crosswalk), accepting the same gaps (hw-intersection only)
     "pedestrian_jaywalk": 0.0,
+    # [share, s] walkers who stand a while on their way (not on a crossing): the share, and the mean
+    # of the (exponential) standing time; 0 walks on without stopping
+    "pedestrian_pause": [0.0, 20.0],
     # per vehicle kind, IDM and tpsim parameters over the kind's own (vehicles.BEHAVIOUR_KEYS):
     # e.g. {car = {time_wanted = 1.2, accel_noise = 0.4}}; a key left out keeps the kind's value
     "idm": {"car": {}, "truck": {}, "bus": {}, "bicycle": {}},
@@ -96,6 +99,7 @@ RANGES: dict[str, Range] = {
     "pedestrian_speed": Range(0, 10),  # [m/s]
     "pedestrian_wander": Range(0, 60),  # [rad] and [s]; checked further in validate()
     "pedestrian_jaywalk": Range(0, 1),
+    "pedestrian_pause": Range(0, 600),  # [share, s]; checked further in validate()
     "idm": Range(-20, 60),  # each key's own range: validate()
     "sidewalk_offset": Range(0, 100),  # [m]
     "sidewalk_length": Range(0, 10_000),  # [m]
@@ -179,6 +183,9 @@ def validate(c: dict[str, Any], where: str) -> None:
             rng.check(value, f"{where}: idm.{kind}.{key}")
     if c["pedestrian_jaywalk"] > 0 and c["env"] not in JAYWALK_ENVS:
         raise TpsimError(f"{where}: pedestrian_jaywalk: only {', '.join(JAYWALK_ENVS)} has crossings to jaywalk beside")
+    pp = c["pedestrian_pause"]
+    if len(pp) != 2 or not (0 <= pp[0] <= 1 and pp[1] >= 1):
+        raise TpsimError(f"{where}: pedestrian_pause must be [share in [0, 1], mean >= 1 s], not {pp!r}")
     pw = c["pedestrian_wander"]
     if len(pw) != 2 or not (0 <= pw[0] <= 1.5 and pw[1] > 0):
         raise TpsimError(f"{where}: pedestrian_wander must be [sigma in [0, 1.5] rad, tau > 0 s], not {pw!r}")

@@ -271,9 +271,16 @@ class MixedTrafficMixin:
             position = a + rng.uniform(0, 1) * (b - a)
         sigma, tau = self.config["pedestrian_wander"]
         wander = Wander(sigma=float(sigma), tau=float(tau)) if sigma > 0 else None
+        share, mean_pause = self.config["pedestrian_pause"]
+        pause = None
+        if share > 0:  # from a stream of its own, so that walkers' other draws stay as they were
+            prng = rng.spawn(1)[0]
+            length = float(np.sum(np.linalg.norm(np.diff(route.waypoints, axis=0), axis=1)))
+            if prng.uniform() < share:
+                pause = (float(prng.uniform(0.1, 0.6)) * length, float(prng.exponential(mean_pause)))
         # spawn() derives a stream without drawing from this one: with sigma = 0 nothing changes
         p = Pedestrian(self.road, route, speed, position=position, wander=wander,
-                       rng=rng.spawn(1)[0] if wander is not None else None)
+                       rng=rng.spawn(1)[0] if wander is not None else None, pause=pause)
         for o in self.road.pedestrians:
             if np.linalg.norm(o.position - p.position) < 1.0:
                 return None

@@ -78,7 +78,7 @@ class Pedestrian(RoadObject):
 
     def __init__(self, road: Any, route: PedestrianRoute, speed: float, segment: int = 0,
                  position: np.ndarray | None = None, wander: Wander | None = None,
-                 rng: np.random.Generator | None = None) -> None:
+                 rng: np.random.Generator | None = None, pause: tuple[float, float] | None = None) -> None:
         start = route.waypoints[segment] if position is None else position
         # road=None: a pedestrian is not on a lane; highway-env must not snap it to one.
         super().__init__(None, start, 0.0, 0.0)
@@ -100,6 +100,9 @@ class Pedestrian(RoadObject):
         self._on_route = np.asarray(self.position, dtype=np.float64).copy()
         self._offset = np.zeros(2)
         self._psi = 0.0
+        # (metres walked, seconds): stand that long once it has walked that far (not on a crossing)
+        self._pause = pause
+        self._walked = 0.0  # [m]
 
     def _segment_heading(self) -> float:
         wp = self.route.waypoints
@@ -107,7 +110,14 @@ class Pedestrian(RoadObject):
         return float(np.arctan2(d[1], d[0]))
 
     def step(self, dt: float) -> None:
-        """Walk ``dt`` seconds along the route (waiting at kerbs for a gap), wandering off it if set."""
+        """Walk ``dt`` seconds along the route (waiting at kerbs for a gap, standing a while if it
+        pauses), wandering off it if set."""
+        if self._pause is not None:
+            at, left = self._pause
+            if left > 0 and self._walked >= at and not self.committed and self.segment not in self.route.crossings:
+                self._pause = (at, left - dt)
+                self.speed = 0.0
+                return
         if self.wander is None:
             self._walk(dt)
             return
@@ -149,8 +159,10 @@ class Pedestrian(RoadObject):
             self.speed = speed
             if reach < dist:
                 self.position = self.position + to_go / dist * reach
+                self._walked += reach
                 return
             self.position = target.astype(np.float64).copy()
+            self._walked += dist
             budget -= dist / speed
             if cw is not None:
                 cw.users.discard(id(self))

@@ -44,7 +44,7 @@ class SumoSimulator:
     default_duration = 600.0  # [s]
     # what a behaviour overlay (tpsim.simulators.overlay) may set: how road users move, not the
     # network, demand or logging
-    behaviour_keys = ("vtypes", "signals", "pedestrian_model", "pedestrian_wander", "striping_dawdling",
+    behaviour_keys = ("vtypes", "signals", "pedestrian_model", "pedestrian_wander", "pedestrian_pause", "striping_dawdling",
                       "lateral_resolution", "driverstate_probability", "driverstate_awareness")
 
     def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> tuple[SumoScenario, Path]:

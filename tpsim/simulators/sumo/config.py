@@ -176,6 +176,10 @@ class SumoScenario:
     # to the logged paths (SUMO's pedestrian models have no such drift, and vehicles do not see
     # it); 0 rad logs SUMO's paths as they are
     pedestrian_wander: tuple[Annotated[float, Range(0, 1.5)], Annotated[float, Range(0.1, 60)]] = (0.0, 2.0)
+    # [share, s] walkers who stand a while on their way (SUMO's own stop stage of a person's plan,
+    # at a random point of their first edge): the share of every walk, and the mean of the
+    # (exponential) standing time; 0 walks on without stopping
+    pedestrian_pause: tuple[Share, Annotated[float, Range(1, 600)]] = (0.0, 20.0)
     demand: DemandConfig = field(default_factory=DemandConfig)
     vtypes: dict[str, VTypeConfig] = field(default_factory=default_vtypes)
 

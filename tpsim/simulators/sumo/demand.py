@@ -30,6 +30,10 @@ _VTYPE_ATTRS = (
 )
 
 
+PAUSE_FLOWS = 4  # flows per walk that stand a while: the quartile midpoints of an exponential duration
+_PAUSE_STREAM = 0x9A05  # seeds where pausing walkers stand
+
+
 @dataclass
 class DemandInfo:
     """What ``write_demand`` produced: the route file and what each class got."""
@@ -101,6 +105,14 @@ def auto_od_pairs(net: Any, vclass: str, max_pairs: int, rng: np.random.Generato
     return sorted(out)
 
 
+def sidewalk_lane(net: Any, edge: str) -> str:
+    """The id of ``edge``'s first lane reserved for pedestrians (else its first that allows them)."""
+    lanes = net.getEdge(edge).getLanes()
+    walk = [la for la in lanes if la.allows("pedestrian")]
+    only = [la for la in walk if not la.allows("passenger")]
+    return (only or walk or lanes)[0].getID()
+
+
 def along_edges(net: Any) -> list[str]:
     """Fringe edges with a sidewalk-like lane, for pedestrians walking along one road."""
     sources, sinks = fringe_edges(net, "pedestrian")
@@ -150,6 +162,29 @@ def write_demand(
     lines += [vtype_xml(name, vt) for name, vt in scen.vtypes.items()]
     lines += [vtype_xml(name, vt, vclass) for name, (vclass, vt) in (extra_vtypes or {}).items()]
 
+    share, mean_pause = scen.pedestrian_pause
+    pause_rng = np.random.default_rng([scen.seed, _PAUSE_STREAM])  # its own stream: OD sampling is unchanged
+
+    def walker_flows(fid: str, rate: float, walk: str, edge: str, rest: str, attrs: str) -> None:
+        """The flow of one walk; with pauses, a share of it split into ``PAUSE_FLOWS`` flows that
+        stand on ``edge`` for the quantiles of an exponential duration, then walk on (``rest``)."""
+        head = f'    <personFlow id="{fid}" type="pedestrian" begin="0" end="{end:g}"'
+        plain = rate * (1 - share)
+        if plain > 0:
+            lines.append(f'{head} period="exp({plain:.9g})"{attrs}>{walk}</personFlow>')
+        if share <= 0:
+            return
+        lane = sidewalk_lane(net, edge)
+        length = net.getEdge(edge).getLength()
+        for j in range(PAUSE_FLOWS):
+            pos = float(pause_rng.uniform(0.2, 0.8)) * length
+            wait = mean_pause * -math.log(1 - (j + 0.5) / PAUSE_FLOWS)
+            lines.append(
+                f'{head.replace(fid, f"{fid}_p{j}")} period="exp({rate * share / PAUSE_FLOWS:.9g})"{attrs}>'
+                f'<walk edges="{edge}" arrivalPos="{pos:.2f}"/><stop lane="{lane}" endPos="{pos:.2f}" '
+                f'duration="{wait:.1f}"/>{rest}</personFlow>'
+            )
+
     def flows(cls: str, per_hour: float, od: list[tuple[str, str, float]]) -> None:
         rate = per_hour * density / 3600.0  # [1/s] over all pairs
         if rate <= 0:
@@ -162,10 +197,7 @@ def write_demand(
         for i, (a, b, w) in enumerate(od):
             r = rate * w / total
             if cls == "pedestrian":
-                lines.append(
-                    f'    <personFlow id="ped_x{i}" type="pedestrian" begin="0" end="{end:g}" period="exp({r:.9g})">'
-                    f'<walk from="{a}" to="{b}"/></personFlow>'
-                )
+                walker_flows(f"ped_x{i}", r, f'<walk from="{a}" to="{b}"/>', a, f'<walk from="{a}" to="{b}"/>', "")
             else:
                 lines.append(
                     f'    <flow id="{cls}_{i}" type="{cls}" begin="0" end="{end:g}" period="exp({r:.9g})" '
@@ -205,10 +237,8 @@ def write_demand(
         rate = walking_along * density / 3600.0 / max(len(along), 1)
         for i, e in enumerate(along if rate > 0 else []):
             length = net.getEdge(e).getLength()
-            lines.append(
-                f'    <personFlow id="ped_a{i}" type="pedestrian" begin="0" end="{end:g}" period="exp({rate:.9g})" '
-                f'departPos="0"><walk edges="{e}" arrivalPos="{max(length - 0.5, 0.0):.2f}"/></personFlow>'
-            )
+            walk = f'<walk edges="{e}" arrivalPos="{max(length - 0.5, 0.0):.2f}"/>'
+            walker_flows(f"ped_a{i}", rate, walk, e, walk, ' departPos="0"')
         if along and rate > 0:
             info.od_pairs["pedestrian_along"] = len(along)
     if not info.od_pairs and info.skipped:  # demand was asked for, but the network carries none of it
