@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from tpsim.calibration.profile import MISSING, distance, profile
+from tpsim.calibration.report import render
 from tpsim.calibration.search import Budget, calibrate_behaviour, run_trial
 from tpsim.calibration.space import SPACES, Param, overlay_table, start_point
 from tpsim.config import to_toml
@@ -86,3 +87,10 @@ def test_a_tiny_search_improves_and_is_deterministic(tmp_path: Path) -> None:
     assert a.best.loss < a.start.loss  # better than where it started
     assert a.table["simulator"] == "sumo" and a.table["scenario"] == "tiny"
     assert set(a.table) >= {"vtypes", "signals"} and "observation" not in a.table  # the space scales no noise
+    # the written overlay: a header saying how it was made, and a file generate accepts
+    text = render(a, "tpsim calibrate --behaviour REAL ...")
+    assert text.startswith("# Behaviour overlay for tiny (sumo)") and "# command: tpsim calibrate --behaviour REAL" in text
+    path = tmp_path / "fitted.toml"
+    path.write_text(text)
+    scen_fitted = resolve_scenario(scen, duration=10.0, behaviour=path)
+    assert scen_fitted.config[0].vtypes["car"].sigma == a.table["vtypes"]["car"]["sigma"]

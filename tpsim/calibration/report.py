@@ -25,21 +25,32 @@ def _class_loss(ev: Evaluation, cls: str) -> str:
     return "-" if not parts else f"{np.mean(list(parts.values())):.3f}"
 
 
+def _marks(n: int) -> list[int]:
+    """1, then doubling, then n: where the header reports the best loss so far."""
+    out, k = [], 1
+    while k < n:
+        out.append(k)
+        k *= 2
+    return [*out, n] if n else []
+
+
 def header_lines(fit: BehaviourFit, command: str) -> list[str]:
     """The header comment lines (without ``#``)."""
     b = fit.budget
     lines = [
         f"Behaviour overlay for {fit.scenario} ({fit.simulator}), fitted by `tpsim calibrate --behaviour` (tpsim/calibration/).",
         f"command: {command}",
-        f"search: optuna TPE (seed {b.seed}), the shipped behaviour + {b.trials} trials, {b.minutes:g} min simulated per "
+        f"search: optuna TPE (seed {b.seed}), the uncalibrated behaviour + {b.trials} trials, {b.minutes:g} min simulated per "
         f"trial (seed {b.seed + 1}), {b.draws} observation draws, {b.workers} at a time; {fit.wall_s:.0f} s wall",
         "objective (lower is better: per-class profile distance to the real data, tpsim/calibration/profile.py, "
         "plus collisions per minute):",
-        f"  search seed {b.seed + 1}: shipped {fit.before.loss:.3f} -> fitted {fit.best.loss:.3f} "
-        f"(trial 0, the shipped values as an overlay: {fit.start.loss:.3f})",
-        f"  check seed {b.seed + 2}, not searched: shipped {fit.check_before.loss:.3f} -> fitted {fit.check_after.loss:.3f}; "
+        f"  search seed {b.seed + 1}: uncalibrated {fit.before.loss:.3f} -> fitted {fit.best.loss:.3f} "
+        f"(trial 0, the uncalibrated values as an overlay: {fit.start.loss:.3f})",
+        f"  check seed {b.seed + 2}, not searched: uncalibrated {fit.check_before.loss:.3f} -> fitted {fit.check_after.loss:.3f}; "
         f"collisions per minute {fit.check_before.collisions_per_minute:.2f} -> {fit.check_after.collisions_per_minute:.2f}",
-        "medians on the check seed, observed: real | shipped | fitted (class distance shipped -> fitted)",
+        "  best so far after n trials (search seed): " + ", ".join(
+            f"{n} {min(fit.losses[:n]):.3f}" for n in _marks(len(fit.losses))),
+        "medians on the check seed, observed: real | uncalibrated | fitted (class distance uncalibrated -> fitted)",
     ]
     for cls in CLASSES:
         cells = [f"{f} {_median(fit.real, cls, f)} | {_median(fit.check_before.profile, cls, f)} | "

@@ -7,7 +7,7 @@ refines, and scores the pooled tracks' ``profile`` against the real one (``profi
 plus ``COLLISION_WEIGHT`` per collision or teleport per simulated minute (behaviour that only
 matches by crashing is no match). optuna's TPE sampler (seeded, multivariate) proposes the
 points; ``workers`` trials run at a time in a pool of spawned processes, asked and told in a
-fixed order, so a seed gives the same fit. Trial 0 is the shipped behaviour
+fixed order, so a seed gives the same fit. Trial 0 is the uncalibrated behaviour (the scenario file's own keys, no overlay)
 (``space.start_point``). The fit is then checked on a second seed the search never saw.
 """
 
@@ -64,10 +64,10 @@ class BehaviourFit:
     table: dict[str, Any]  # the fitted overlay (meta keys, behaviour keys, [observation])
     point: dict[str, float | str]  # the best point of the space
     real: Profile
-    before: Evaluation  # the shipped scenario (no overlay), search seed
+    before: Evaluation  # the scenario file alone (no overlay), search seed
     start: Evaluation  # trial 0: the start point as an overlay
     best: Evaluation  # the best trial, search seed
-    check_before: Evaluation  # the shipped scenario on the check seed
+    check_before: Evaluation  # the scenario file alone on the check seed
     check_after: Evaluation  # the fitted overlay on the check seed
     losses: list[float] = field(default_factory=list)  # per trial, trial 0 first
     wall_s: float = 0.0
@@ -122,7 +122,7 @@ class _Workers:
 
     def result(self, future: Any, overlay: dict[str, Any] | None, real: Profile) -> Evaluation:
         """The evaluation of a finished trial; a failed trial (the simulator refused the point or
-        crashed) gets ``FAILED``, unless it was the shipped scenario (``overlay`` None), which raises."""
+        crashed) gets ``FAILED``, unless it was the scenario alone (``overlay`` None), which raises."""
         from concurrent.futures.process import BrokenProcessPool
 
         try:
@@ -132,7 +132,7 @@ class _Workers:
                 self.pool.shutdown(wait=False, cancel_futures=True)
                 self.pool = self._new()
             if overlay is None:
-                raise TpsimError(f"calibrate --behaviour: the shipped scenario failed to run: {exc}") from None
+                raise TpsimError(f"calibrate --behaviour: the scenario failed to run without an overlay: {exc}") from None
             return Evaluation(loss=FAILED, distance=FAILED, parts={}, profile=profile([]),
                               collisions_per_minute=float("nan"))
         d, parts = distance(prof, real)

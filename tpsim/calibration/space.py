@@ -7,7 +7,7 @@ kinds of path are assembled from several parameters: ``KEY@low``/``KEY@width`` o
 (``desired_speed.car``), ``KEY@0``/``KEY@1`` of a pair (``pedestrian_wander``), and the
 observation model's ``observation.CLASS.noise`` / ``.outliers``, multipliers of the named
 preset's position-noise amplitudes (sigma_along, sigma_across, time_jitter) and outlier rate,
-written out as that class's parameters. ``start`` is the value the shipped scenario runs with
+written out as that class's parameters. ``start`` is the value the scenario file runs with without an overlay
 (its own key, else the simulator's default for the class), so the first trial is today's
 behaviour. Bounds stay inside the backends' own ranges (a search outside them would be refused).
 """
@@ -112,7 +112,7 @@ SPACES: dict[str, tuple[Param, ...]] = {"sumo": SUMO_SPACE, "highway-env": HIGHW
 
 
 def start_point(space: tuple[Param, ...]) -> dict[str, float | str]:
-    """The shipped behaviour as a point of ``space``."""
+    """The uncalibrated behaviour (the scenario file's own, SUMO's or highway-env's defaults) as a point of ``space``."""
     return {p.key: p.start for p in space}
 
 

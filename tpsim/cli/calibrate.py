@@ -44,7 +44,7 @@ def calibrate(
     iters: int = typer.Option(150, "--iters", help="Nelder-Mead iterations per start and class (two starts and a restart)."),
     behaviour: Path = typer.Option(None, "--behaviour", help="Fit SCENARIO's behaviour (and its observation model) to these real files instead; writes a behaviour overlay."),
     scenario: str = typer.Option(None, "--scenario", "-s", help="With --behaviour: the scenario to fit (name or .toml path)."),
-    trials: int = typer.Option(150, "--trials", min=0, help="With --behaviour: search trials after the shipped behaviour."),
+    trials: int = typer.Option(150, "--trials", min=0, help="With --behaviour: search trials after the uncalibrated behaviour (the scenario without an overlay)."),
     minutes: float = typer.Option(3.0, "--minutes", min=0.5, max=60.0, help="With --behaviour: simulated minutes per trial."),
     workers: int = typer.Option(2, "--workers", min=1, max=64, help="With --behaviour: trials run at a time (processes)."),
     observation: str = typer.Option("apollo", "--observation", help="With --behaviour: the observation preset fitted jointly (and refined by the overlay)."),
@@ -125,9 +125,9 @@ def _behaviour(real: Path, split: str, scenario: str, out: Path, seed: int, tria
         b, a = result.check_before.parts.get(cls, {}), result.check_after.parts.get(cls, {})
         for f in sorted(b):
             rows.append([cls, f, f"{b[f]:.3f}", f"{a.get(f, float('nan')):.3f}"])
-    print_table(f"profile distance per feature, check seed {seed + 2} (shipped -> fitted)",
-                ["class", "feature", "shipped", "fitted"], rows)
-    typer.echo(f"objective: shipped {result.check_before.loss:.3f} -> fitted {result.check_after.loss:.3f} "
+    print_table(f"profile distance per feature, check seed {seed + 2} (uncalibrated -> fitted)",
+                ["class", "feature", "uncalibrated", "fitted"], rows)
+    typer.echo(f"objective: uncalibrated {result.check_before.loss:.3f} -> fitted {result.check_after.loss:.3f} "
                f"(check seed); {result.wall_s:.0f} s")
     typer.echo(f"wrote {out}")
 
