@@ -24,7 +24,7 @@ import numpy as np
 
 from tpsim.datasets.realism import feature_samples
 from tpsim.datasets.regime import STOPPED_SPEED, row_speeds
-from tpsim.datasets.structure import LAGS, structure_function
+from tpsim.datasets.structure import LAGS, d2_samples
 from tpsim.format.tracks import Tracks, category_of
 
 CLASSES = ("vehicle", "pedestrian", "bicycle")
@@ -61,13 +61,13 @@ def profile(tracks_list: Sequence[Tracks]) -> Profile:
     """The profile of several files (each file's ids its own tracks)."""
     files = [t for t in tracks_list if len(t)]
     samples = feature_samples(files)
-    sf = structure_function(files)
+    sf = d2_samples(files)
     quantiles: dict[str, dict[str, np.ndarray | None]] = {}
     stop: dict[str, float] = {}
     rows: dict[str, int] = {}
     for ci, cls in enumerate(CLASSES):
         per: dict[str, np.ndarray] = {f: samples[f][cls] for f in ("speed", "accel", "heading_rate")}
-        per.update({f"sf{k}": sf.samples[cls][j] for j, k in enumerate(sf.lags)})
+        per.update({f"sf{k}": sf[k][cls] for k in LAGS})
         quantiles[cls] = {f: (np.percentile(v, QUANTILES) if len(v) >= MIN_SAMPLES else None) for f, v in per.items()}
         speeds = [row_speeds(t)[category_of(t.object_type) == ci] for t in files]
         v = np.concatenate(speeds) if speeds else np.zeros(0)

@@ -1,119 +1,124 @@
-"""The structure function of positions: how the k-frame second difference grows with the lag k.
+"""The structure function of positions: how the second difference of a track grows with the lag.
 
-For a track sampled every ``FRAME_DT`` seconds, the lag-k second difference is
+For one object at frame t and a lag of L frames the second difference is
 
-    D_k(t) = p(t + k) - 2 p(t) + p(t - k)        [m]  (2-D; rows t - k, t, t + k of one track)
+    D2_L(t) = p(t + L) - 2 p(t) + p(t - L)    [m]
 
-(at k = 1 it is the constant-velocity one-step error). It separates the two things a predictor
-meets in recorded tracks: *sensor noise* and *manoeuvring*. White position noise of std s per
-axis gives E|D_k|^2 = 12 s^2 at every lag (flat in k; correlated noise rises to that level within
-a few lags), while a change of velocity builds up: constant acceleration a gives |D_k| = a (k dt)^2,
-a random (white) acceleration E|D_k|^2 ~ k^3. First differences are no use for this: they are
-dominated by the speed times the lag.
+i.e. the miss of a constant-velocity guess whose velocity is measured over the same L frames
+(p(t) + (p(t) - p(t - L)) against p(t + L)). Its mean square over objects and frames, per lag,
+is the (second-order) structure function ``S(L) = E|D2_L|^2`` [m^2]:
 
-``structure_function`` gives per class (vehicle, pedestrian, bicycle) the samples of |D_k| for
-lags 1..6 frames; ``StructureFunction.quantile`` and ``.mean_square`` summarise them, and
-``noise_floor`` splits the mean square into a flat part (what a sensor may account for) and a
-part that grows as k^3 (what the behaviour must account for).
+- white sensor noise of variance s^2 per axis gives ``S(L) = 12 s^2`` at every lag (three
+  independent draws with weights 1, -2, 1, on two axes): flat in the lag;
+- a constant acceleration a gives ``|D2_L| = a (L dt)^2``, so ``S`` grows as L^4; a velocity that
+  wanders as a random walk (manoeuvring) gives L^3;
+- noise correlated over a few frames rises at small lags and flattens beyond its correlation time.
+
+So the shape of ``S`` over lags 1-6 separates sensor noise (the floor) from manoeuvring (the
+growth), which a one-step statistic (``D2_1`` is the CV one-step error of
+``tpsim.datasets.realism``) cannot. ``growth`` sums the shape up in one number: the log-log slope
+from the first to the last lag (0 flat, 3-4 for manoeuvres).
+
+The median of ``|D2_L|^2`` is given beside the mean: the real data's rare id switches and jumps
+move the mean square by far more than the typical object's.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from tpsim.format.tracks import Tracks, category_of
 
-LAGS = (1, 2, 3, 4, 5, 6)  # [frames] 0.5 s to 3 s
-CLASSES = ("vehicle", "pedestrian", "bicycle")  # Category values 0, 1, 2
-GROWTH_POWER = 3.0  # E|D_k|^2 of a random-acceleration path grows as k^3
+LAGS = (1, 2, 3, 4, 5, 6)  # [frames]; 0.5 s to 3 s at 2 Hz
+CLASSES = ("vehicle", "pedestrian", "bicycle")  # Category values 0, 1, 2 (as tpsim.datasets.realism)
 
 
-def _by_track(t: Tracks) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    order = np.lexsort((t.frame, t.object_id))
-    return t.object_id[order], t.frame[order], np.stack([t.x[order], t.y[order]], axis=1), category_of(t.object_type[order])
-
-
-def lag_second_differences(t: Tracks, lag: int) -> tuple[np.ndarray, np.ndarray]:
-    """``(|D_lag| [n] in metres, category [n])`` over every row t of one file whose track has rows
-    at frames t - lag and t + lag (gaps in between are allowed: the frames, not the rows, count)."""
+def second_differences(tracks: Tracks, lag: int) -> tuple[np.ndarray, np.ndarray]:
+    """``D2_lag`` of every (object, frame t) with rows at t - lag, t and t + lag (frames between
+    may be missing): vectors ``[K, 2]`` [m] and the object's category ``[K]``."""
     if lag < 1:
-        raise ValueError(f"lag must be >= 1, not {lag}")
-    oid, frame, pos, cat = _by_track(t)
-    if len(oid) == 0:
-        return np.zeros(0), np.zeros(0, dtype=np.int64)
-    # row of (object, frame) by a sorted key, so that t +- lag is found even across gaps
-    key = oid * (int(frame.max()) + 2 * lag + 2) + frame
-    want_lo, want_hi = key - lag, key + lag
-    lo = np.searchsorted(key, want_lo)
-    hi = np.searchsorted(key, want_hi)
-    lo_ok = (lo < len(key)) & (key[np.minimum(lo, len(key) - 1)] == want_lo)
-    hi_ok = (hi < len(key)) & (key[np.minimum(hi, len(key) - 1)] == want_hi)
-    ok = lo_ok & hi_ok
-    i = np.flatnonzero(ok)
-    d = pos[hi[i]] - 2 * pos[i] + pos[lo[i]]
-    return np.hypot(d[:, 0], d[:, 1]), cat[i]
+        raise ValueError(f"lag must be at least 1 frame, not {lag}")
+    if len(tracks) == 0:
+        return np.zeros((0, 2)), np.zeros(0, dtype=np.int64)
+    _, rank = np.unique(tracks.object_id, return_inverse=True)
+    f0 = int(tracks.frame.min())
+    span = int(tracks.frame.max()) - f0 + 2 * lag + 1  # room for the probes t +- lag
+    key = rank.astype(np.int64) * span + (tracks.frame - f0 + lag)
+    order = np.argsort(key, kind="stable")
+    skey = key[order]
+
+    def find(k: np.ndarray) -> np.ndarray:
+        """Row (in ``order``) holding key ``k``, or -1."""
+        i = np.minimum(np.searchsorted(skey, k), len(skey) - 1)
+        return np.where(skey[i] == k, i, -1)
+
+    ahead, behind = find(skey + lag), find(skey - lag)
+    ok = (ahead >= 0) & (behind >= 0)
+    pos = np.stack([tracks.x[order], tracks.y[order]], axis=1)
+    d2 = pos[ahead[ok]] - 2.0 * pos[ok] + pos[behind[ok]]
+    return d2, category_of(tracks.object_type[order][ok])
+
+
+def d2_samples(tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS) -> dict[int, dict[str, np.ndarray]]:
+    """``|D2_lag|`` [m] per lag and class over several files (each file's ids are its own objects)."""
+    out: dict[int, dict[str, np.ndarray]] = {}
+    for lag in lags:
+        parts = [second_differences(t, lag) for t in tracks_list]
+        mag = np.concatenate([np.hypot(d[:, 0], d[:, 1]) for d, _ in parts]) if parts else np.zeros(0)
+        cat = np.concatenate([c for _, c in parts]) if parts else np.zeros(0, dtype=np.int64)
+        out[lag] = {cls: mag[cat == k] for k, cls in enumerate(CLASSES)}
+    return out
 
 
 @dataclass(frozen=True)
 class StructureFunction:
-    """Per class and lag the samples of |D_k| [m] (``samples[cls][j]`` for lag ``lags[j]``)."""
+    """Per class, over ``lags``: mean and median of ``|D2_L|^2`` [m^2] and how many samples each has."""
 
     lags: tuple[int, ...]
-    samples: dict[str, list[np.ndarray]]
+    mean_square: dict[str, np.ndarray]  # class -> [len(lags)] m^2 (NaN without samples)
+    median_square: dict[str, np.ndarray]  # class -> [len(lags)] m^2
+    count: dict[str, np.ndarray]  # class -> [len(lags)] int
 
-    def quantile(self, cls: str, q: float) -> np.ndarray:
-        """``[len(lags)]`` the ``q``-th percentile of |D_k| [m] per lag (NaN where no sample)."""
-        return np.array([np.percentile(s, q) if len(s) else np.nan for s in self.samples[cls]])
+    def growth(self, cls: str, median: bool = False) -> float:
+        """Log-log slope of S from the first to the last lag: 0 for white noise, 3-4 for manoeuvres."""
+        s = (self.median_square if median else self.mean_square)[cls]
+        if len(self.lags) < 2 or not (s[0] > 0 and s[-1] > 0):
+            return float("nan")
+        return math.log(s[-1] / s[0]) / math.log(self.lags[-1] / self.lags[0])
 
-    def mean_square(self, cls: str, clip: float = 99.0) -> np.ndarray:
-        """``[len(lags)]`` E|D_k|^2 [m^2] per lag, over the samples up to their ``clip``-th
-        percentile (a few metre-sized jumps of a real track would dominate the mean)."""
-        out = []
-        for s in self.samples[cls]:
-            if not len(s):
-                out.append(np.nan)
-                continue
-            lim = np.percentile(s, clip)
-            out.append(float(np.mean(np.minimum(s, lim) ** 2)))
-        return np.array(out)
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form (NaN as None)."""
 
-    def count(self, cls: str) -> np.ndarray:
-        """``[len(lags)]`` samples per lag."""
-        return np.array([len(s) for s in self.samples[cls]])
+        def clean(a: np.ndarray) -> list[float | None]:
+            return [float(v) if np.isfinite(v) else None for v in a]
+
+        def num(v: float) -> float | None:
+            return v if math.isfinite(v) else None
+
+        return {
+            "lags": list(self.lags),
+            "classes": {
+                c: {"mean_square": clean(self.mean_square[c]), "median_square": clean(self.median_square[c]),
+                    "count": [int(n) for n in self.count[c]], "growth": num(self.growth(c)),
+                    "growth_median": num(self.growth(c, median=True))}
+                for c in self.mean_square
+            },
+        }
 
 
 def structure_function(tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS) -> StructureFunction:
-    """The structure function over several files (each file's ids are its own tracks)."""
-    lags = tuple(int(k) for k in lags)
-    parts: dict[str, list[list[np.ndarray]]] = {c: [[] for _ in lags] for c in CLASSES}
-    for t in tracks_list:
-        if len(t) == 0:
-            continue
-        for j, k in enumerate(lags):
-            v, c = lag_second_differences(t, k)
-            for ci, name in enumerate(CLASSES):
-                parts[name][j].append(v[c == ci])
-    return StructureFunction(
-        lags=lags, samples={c: [np.concatenate(p) if p else np.zeros(0) for p in parts[c]] for c in CLASSES}
-    )
-
-
-def noise_floor(lags: Sequence[int], mean_square: np.ndarray, power: float = GROWTH_POWER) -> tuple[float, float]:
-    """``(flat [m^2], growth [m^2])``: the least-squares fit ``E|D_k|^2 = flat + growth * k^power``
-    over ``lags``, both parts non-negative. ``flat / 12`` is the variance per axis of white
-    position noise that would explain the flat part; the rest is manoeuvring."""
-    k = np.asarray(lags, dtype=np.float64)
-    y = np.asarray(mean_square, dtype=np.float64)
-    ok = np.isfinite(y)
-    if ok.sum() < 2:
-        return float("nan"), float("nan")
-    a = np.stack([np.ones(ok.sum()), k[ok] ** power], axis=1)
-    (flat, growth), *_ = np.linalg.lstsq(a, y[ok], rcond=None)
-    if flat < 0:  # all growth: refit through the origin
-        flat, growth = 0.0, float(np.dot(a[:, 1], y[ok]) / np.dot(a[:, 1], a[:, 1]))
-    elif growth < 0:  # all flat
-        flat, growth = float(np.mean(y[ok])), 0.0
-    return float(flat), float(growth)
+    """The structure function of positions per class over ``lags`` (see the module's docstring)."""
+    lags = tuple(int(v) for v in lags)
+    samples = d2_samples(tracks_list, lags)
+    mean_sq, median_sq, count = {}, {}, {}
+    for cls in CLASSES:
+        sq = [samples[lag][cls] ** 2 for lag in lags]
+        mean_sq[cls] = np.array([float(np.mean(s)) if len(s) else np.nan for s in sq])
+        median_sq[cls] = np.array([float(np.median(s)) if len(s) else np.nan for s in sq])
+        count[cls] = np.array([len(s) for s in sq], dtype=np.int64)
+    return StructureFunction(lags=lags, mean_square=mean_sq, median_square=median_sq, count=count)
