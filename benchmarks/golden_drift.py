@@ -1,8 +1,8 @@
 """How far the golden runs drift between CPU code paths, against the fixtures the tests pin.
 
-Command: .venv/bin/python -m benchmarks.golden_drift   (writes results/golden_drift.md and .json)
+Command: python -m benchmarks.golden_drift   (writes results/golden_drift.md and .json)
 Refresh the fixtures on purpose (after a change of what the simulators do):
-         .venv/bin/python -m benchmarks.golden_drift --refresh
+         python -m benchmarks.golden_drift --refresh
 
 Every run is a fresh process generating a golden scenario of tests/simulators/golden/:
 
@@ -27,17 +27,14 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 
+from benchmarks._result import ROOT, timed, write_result
 from tpsim.format.io import format_tracks, read_tracks, write_atomic
-from tpsim.format.jsonio import to_json
 
-ROOT = Path(__file__).resolve().parents[1]
 GOLDEN_DIR = ROOT / "tests" / "simulators" / "golden"
-RESULTS = ROOT / "results"
 ULP_SEEDS = (1, 2, 3, 4, 5, 6)
 DENSE = {
     "initial_vehicle_count = 4": "initial_vehicle_count = 10",
@@ -85,9 +82,7 @@ def _run(scenario: Path, out: Path, *, ulp: int | None = None, disable: str | No
     cmd = [sys.executable, "-m", "benchmarks.golden_drift", "--one", str(scenario), str(out)]
     if ulp is not None:
         cmd += ["--ulp", str(ulp)]
-    t0 = time.perf_counter()
-    subprocess.run(cmd, env=env, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - t0
+    return timed(subprocess.run, cmd, env=env, cwd=ROOT, check=True, stdout=subprocess.DEVNULL).best
 
 
 def _tracks(folder: Path):
@@ -192,12 +187,11 @@ def main() -> None:
 def _write(rows: list[dict], model: str, found: list[str], variants: list[str]) -> None:
     from tests.simulators.test_golden import TOLERANCE
 
-    command = ".venv/bin/python -m benchmarks.golden_drift"
     passed = [r for r in rows if "(dense)" not in r["scenario"]]
     lines = [
         "# Golden runs across CPU code paths",
         "",
-        f"Command: `{command}`. CPU: {model}; numpy {np.__version__} dispatch features found: "
+        f"CPU: {model}; numpy {np.__version__} dispatch features found: "
         f"{', '.join(f for f in found if f.startswith(('AVX', 'X86', 'FMA')))}.",
         "",
         f"Each run is compared with the committed fixture (tests/simulators/golden/) at the tests' tolerance "
@@ -223,11 +217,9 @@ def _write(rows: list[dict], model: str, found: list[str], variants: list[str]) 
         "above, and a denser highway-env run may part after a decision flips (the dense rows).",
         "",
     ]
-    RESULTS.mkdir(exist_ok=True)
-    write_atomic(RESULTS / "golden_drift.md", "\n".join(lines).encode())
-    payload = {"command": command, "cpu": model, "numpy": np.__version__, "features": found,
+    payload = {"cpu": model, "numpy": np.__version__, "features": found,
                "dispatch_variants": variants, "tolerance": TOLERANCE, "rows": rows}
-    write_atomic(RESULTS / "golden_drift.json", to_json(payload).encode())
+    write_result("golden_drift", payload, "\n".join(lines), threads=1)
     print("\n".join(lines))
 
 

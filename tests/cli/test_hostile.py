@@ -4,6 +4,7 @@ one line ``tpsim: error: ...`` (exit 1), never a traceback, and leaves no partia
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -11,7 +12,10 @@ import pytest
 from tests.conftest import TINY
 from tests.models.conftest import make_tracks
 from tpsim.cli.main import main
+from tpsim.errors import TpsimError
 from tpsim.format.io import write_tracks
+
+NOWHERE = "/nonexistent/tpsim-test"  # before a fix these cases ended on this path (exit 1), not after a run
 
 USAGE_CASES = {
     "bare tpsim": [],
@@ -43,6 +47,39 @@ USAGE_CASES = {
     "validate without path": ["validate"],
     "--workers 0": ["sweep", "--workers", "0"],
     "bool flag given a value": ["generate", "--overwrite=maybe"],
+    # issue 23, 1: --obs / --pred bounded on every command before any array is sized (1e9 set off the OOM killer)
+    "predict --obs 1e9": ["predict", "--data", "x", "--out", "o.txt", "--obs", "1000000000"],
+    "predict --pred 1e9": ["predict", "--data", "x", "--out", "o.txt", "--pred", "1000000000"],
+    "predict --pred 1001": ["predict", "--data", "x", "--out", "o.txt", "--pred", "1001"],
+    "render --obs 1001": ["render", "x", "--out", "a.gif", "--obs", "1001"],
+    "render --pred 1e6": ["render", "x", "--out", "a.gif", "--pred", "1000000"],
+    "evaluate --obs 1001": ["evaluate", "--data", NOWHERE, "--obs", "1001"],
+    "train --pred 1001": ["train", "--data", NOWHERE, "--pred", "1001"],
+    "inspect --obs 1001": ["inspect", "--model", "cv", "--data", NOWHERE, "--obs", "1001"],
+    "plot --pred 1001": ["plot", "--data", "x", "--pred", "1001"],
+    "sweep --obs 1001": ["sweep", "--config", f"{NOWHERE}.toml", "--obs", "1001"],
+    "evaluate --samples 1e9": ["evaluate", "--data", NOWHERE, "--samples", "1000000000"],
+    "predict --threads 1e9": ["predict", "--data", "x", "--out", "o.txt", "--threads", "1000000000"],
+    # 8: calibrate's seed in the same range as elsewhere, --iters a usage error
+    "calibrate --seed -1": ["calibrate", "x", "--seed", "-1"],
+    "calibrate --seed 1e23": ["calibrate", "x", "--seed", "99999999999999999999999"],
+    "calibrate --iters 0": ["calibrate", "x", "--iters", "0"],
+    # 17: weights bounded (1e308,1e308 recorded [0.0, 0.0]); observation knobs need --observation
+    "train --exact-share without --observation": ["train", "--data", NOWHERE, "--exact-share", "0.3"],
+    "train --max-level without --observation": ["train", "--data", NOWHERE, "--max-level", "1"],
+    "train --max-level 1e9": ["train", "--data", NOWHERE, "--observation", "apollo", "--max-level", "1e9"],
+    # 19: one range per knob, the same in every command
+    "render --fps inf": ["render", "x", "--out", "a.gif", "--fps", "inf"],
+    "render --fps 1e9": ["render", "x", "--out", "a.gif", "--fps", "1e9"],
+    "plan-eval --density 0": ["plan-eval", "--env", "nosuch", "--density", "0"],
+    "plan-eval --density 1e6": ["plan-eval", "--env", "nosuch", "--density", "1e6"],
+    "sweep --density 0.5,,1": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "0.5,,1"],
+    "sweep --density 1e6": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "1,1e6"],
+    "sweep --density 1,1": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "1,1"],
+    "sweep --pedestrians -1": ["sweep", "--config", f"{NOWHERE}.toml", "--pedestrians", "-1"],
+    "sweep --observation none,,apollo": ["sweep", "--config", f"{NOWHERE}.toml", "--observation", "none,,apollo"],
+    "sweep --seeds 1e9": ["sweep", "--config", f"{NOWHERE}.toml", "--seeds", "1000000000"],
+    "sweep --workers 1e6": ["sweep", "--config", f"{NOWHERE}.toml", "--workers", "1000000"],
 }
 
 
@@ -54,6 +91,21 @@ def test_usage_errors_exit_2_with_a_usage_line(case: str, capsys: pytest.Capture
     assert "Usage: tpsim" in (captured.out + captured.err if case == "bare tpsim" else captured.err)  # the help, for bare tpsim
     if case != "bare tpsim":
         assert captured.err.rstrip().splitlines()[-1].startswith("Error: ")
+
+
+@pytest.mark.parametrize(("weights", "message"), [
+    ("1e308,1e308", r"--weights\[0\]: must be in \[0, 1000000\]"),  # recorded as weights [0.0, 0.0]
+    ("1,,1", "empty item"),
+    ("1,nan", "finite"),
+])
+def test_train_weights_are_bounded_usage_errors(tmp_path: Path, weights: str, message: str,
+                                                capsys: pytest.CaptureFixture) -> None:
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert main(["train", "--data", str(empty), "--data", str(empty), "--weights", weights, "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err
+    assert re.search(message, err.splitlines()[-1]) and "Traceback" not in err
+    assert not (tmp_path / "r").exists()
 
 
 def _one_line_error(capsys: pytest.CaptureFixture, *fragments: str) -> str:
@@ -128,7 +180,7 @@ def _no_simulation(*args: object, **kwargs: object) -> None:
 
 
 @pytest.mark.parametrize("where", ["under a file", "a file with --overwrite", "foreign folder with --overwrite",
-                                   "unwritable place"])
+                                   "unwritable place", "a name too long"])
 def test_generate_refuses_its_out_before_simulating(tmp_path: Path, where: str, capsys: pytest.CaptureFixture,
                                                    monkeypatch: pytest.MonkeyPatch) -> None:
     import tpsim.simulators.scenario
@@ -142,6 +194,7 @@ def test_generate_refuses_its_out_before_simulating(tmp_path: Path, where: str, 
         "a file with --overwrite": (tmp_path / "file", ["--overwrite"], "exists and is not a folder"),
         "foreign folder with --overwrite": (tmp_path / "foreign", ["--overwrite"], "not an output folder tpsim wrote"),
         "unwritable place": (Path("/proc/tpsim-test/run"), [], "cannot write --out"),
+        "a name too long": (tmp_path / ("r" * 256), [], "--out: name too long (256 bytes"),
     }[where]
     assert main(["generate", "--scenario", "crossroad", "--out", str(out), "--no-progress", *extra]) == 1
     _one_line_error(capsys, fragment)
@@ -218,3 +271,85 @@ def test_a_bug_is_one_line_unless_debugging(tmp_path: Path, capsys: pytest.Captu
     monkeypatch.setenv("TPSIM_DEBUG", "1")
     with pytest.raises(ZeroDivisionError):
         main(["validate", str(tmp_path)])
+
+
+def test_a_long_out_name_is_written_whole(tmp_path: Path) -> None:
+    """A 250-character name is legal; the temporary sibling it is built in must be too (NAME_MAX)."""
+    out = tmp_path / ("r" * 250)
+    assert main(["generate", "--scenario", "hw-merge", "--duration", "2", "--seed", "1", "--out", str(out), "--no-progress"]) == 0
+    assert (out / "metadata.json").is_file() and [p.name for p in tmp_path.iterdir()] == [out.name]
+
+
+def test_sumos_own_error_lines_end_up_in_the_one_line_error(tmp_path: Path, capfd: pytest.CaptureFixture) -> None:
+    """SUMO writes ``Error: ...`` lines to file descriptor 2 of its worker; they must not reach the terminal."""
+    from tpsim.resources import data_dir
+
+    text = (data_dir("sumo_nets") / "crossroad.net.xml").read_text()
+    start = text.index('<edge id="')
+    end = text.index("</edge>", start) + len("</edge>")
+    bad = tmp_path / "dup.net.xml"  # sumolib reads it; SUMO refuses the repeated edge
+    bad.write_text(text[:end] + text[start:end] + text[end:])
+    assert main(["generate", "--net", str(bad), "--duration", "5", "--out", str(tmp_path / "run"), "--no-progress"]) == 1
+    err = capfd.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("tpsim: error: "), err
+    assert "SUMO could not load the scenario: Another edge with the id" in err
+
+
+def test_calibrate_checks_its_out_before_the_fit(tmp_path: Path, data: Path, capsys: pytest.CaptureFixture,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    import tpsim.observation.calibrate
+
+    def no_fit(*args: object, **kwargs: object) -> None:
+        raise AssertionError("fitted although --out is refused")
+
+    monkeypatch.setattr(tpsim.observation.calibrate, "calibrate", no_fit)
+    src = data / "t_0_frame.txt"
+    original = src.read_bytes()
+    (tmp_path / "obs.toml").write_text("precious")
+    for out, extra, fragment in ((src, ["--overwrite"], "is the input file"),
+                                 (tmp_path / "obs.toml", [], "exists (pass --overwrite"),
+                                 (Path("/proc/tpsim-test/obs.toml"), [], "cannot write --out")):
+        assert main(["calibrate", str(data), "--out", str(out), *extra]) == 1
+        assert ".tmp" not in _one_line_error(capsys, fragment)
+    assert src.read_bytes() == original and (tmp_path / "obs.toml").read_text() == "precious"
+
+
+def test_the_readme_states_the_ranges_the_code_checks() -> None:
+    """Issue 23, 19: the README said density is in (0, 20] while the code allowed 100 (the ranges
+    are stated in the docs' command index and observation page now)."""
+    from tpsim.datasets.windows import HORIZON_RANGE
+    from tpsim.observation import LEVEL_RANGE
+    from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
+    from tpsim.viz.animation import FPS_RANGE
+
+    docs = Path(__file__).resolve().parents[2] / "docs"
+    pages = [docs / "commands" / "index.md", docs / "concepts" / "observation.md"]
+    text = " ".join(" ".join(p.read_text(encoding="utf-8") for p in pages).split())
+    for stated in (f"`--density` in {DENSITY_RANGE.describe()} on every command",
+                   f"`--duration` in {DURATION_RANGE.describe()} s", f"seeds 0 .. 2^{int(SEED_RANGE.hi).bit_length()}-1",
+                   f"`--obs` / `--pred` {int(HORIZON_RANGE.lo)} .. {int(HORIZON_RANGE.hi)} frames",
+                   f"`--fps` in {FPS_RANGE.describe()}", f"observation levels in {LEVEL_RANGE.describe()}",
+                   f"a level in {LEVEL_RANGE.describe()}"):
+        assert stated in text, stated
+
+
+def test_the_horizon_bound_of_every_command_is_the_checkpoint_header_bound(capsys: pytest.CaptureFixture) -> None:
+    """One constant: a checkpoint header at obs 1001 is refused like --obs 1001 on every command."""
+    import typer.main
+
+    from tpsim.cli.main import app
+    from tpsim.datasets.windows import HORIZON_RANGE
+    from tpsim.models.header import check_header
+
+    group = typer.main.get_command(app)
+    bounded = {}
+    for name, command in group.commands.items():  # type: ignore[attr-defined]
+        for param in command.params:
+            if param.name in ("obs", "pred"):
+                where = param if hasattr(param, "max") else param.type  # typer's own option or click's IntRange
+                bounded[f"{name} --{param.name}"] = (where.min, where.max)
+    assert {"predict --obs", "render --pred", "evaluate --obs", "train --pred", "inspect --obs", "sweep --pred",
+            "plot --obs"} <= set(bounded)
+    assert set(bounded.values()) == {(HORIZON_RANGE.lo, HORIZON_RANGE.hi)}
+    with pytest.raises(TpsimError, match=r"'obs' is 1001, not an integer in \[1, 1000\]"):
+        check_header("m", {"format": "tpsim-checkpoint/1", "kind": "ed", "obs": int(HORIZON_RANGE.hi) + 1})

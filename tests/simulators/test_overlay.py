@@ -13,7 +13,7 @@ from tpsim.config import key_lines, line_of
 from tpsim.errors import TpsimError
 from tpsim.observation import observation_from_spec
 from tpsim.simulators.scenario import generate_scenario, resolve_scenario, scenario_files
-from tpsim.sweep.cells import scenario_fingerprint
+from tpsim.sweep.cells import Cell, input_fingerprints
 
 SCENARIO = """simulator = "sumo"
 network = "crossroad"
@@ -103,10 +103,11 @@ def test_overlay_merges_key_by_key_and_the_scenario_key_finds_it(tmp_path: Path)
     assert resolve_scenario(scen).behaviour == str(overlay)
     bare, _ = resolve_scenario(scen, behaviour="none").config
     assert bare.vtypes["car"].sigma == 0.5 and bare.signals.is_default
-    assert scenario_files(scen) == [scen, overlay]
-    before = scenario_fingerprint(str(scen))
+    assert {scen.resolve(), overlay.resolve()} <= set(scenario_files(scen))
+    cell = Cell(str(scen), 1.0, 0, None)
+    before = input_fingerprints(cell)
     overlay.write_text(OVERLAY.replace("sigma = 0.7", "sigma = 0.6"))
-    assert scenario_fingerprint(str(scen)) != before  # sweep caches see the overlay change
+    assert input_fingerprints(cell) != before  # sweep caches see the overlay change
     scen.write_text(text.replace("mine.toml", "missing.toml"))
     with pytest.raises(TpsimError, match="no such behaviour overlay"):
         resolve_scenario(scen)

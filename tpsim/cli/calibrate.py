@@ -7,6 +7,13 @@ from typing import TYPE_CHECKING
 
 import typer
 
+from tpsim.cli.options import SEED_MAX, number
+from tpsim.config import Range
+
+ITERS_MAX = 100_000  # Nelder-Mead iterations: a bound far beyond the 150 a fit needs to converge
+TRIALS_MAX = 100_000  # --behaviour search trials: each is minutes of simulation, so far beyond any budget
+MINUTES_RANGE = Range(0.5, 60.0)  # simulated minutes per trial: under 0.5 too few agents, over 60 hours per fit
+
 if TYPE_CHECKING:
     from tpsim.observation.calibrate import Calibration
 
@@ -40,12 +47,15 @@ def calibrate(
     real_dir: Path = typer.Argument(None, help="Folder (or file) of real trajectory files, 10 columns (or give --behaviour)."),
     split: str = typer.Option("all", "--split", help="train | test | all (the fixed split of tpsim.datasets)."),
     out: Path = typer.Option(Path("observation.toml"), "--out", "-o", help="Where to write the fitted TOML."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the simulated degradations (--behaviour: of the search)."),
-    iters: int = typer.Option(150, "--iters", help="Nelder-Mead iterations per start and class (two starts and a restart)."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace --out if it exists."),
+    seed: int = typer.Option(0, "--seed", min=0, max=SEED_MAX,
+                             help="Seed of the simulated degradations the fit compares with (--behaviour: of the search)."),
+    iters: int = typer.Option(150, "--iters", min=1, max=ITERS_MAX,
+                              help="Nelder-Mead iterations per start and class (two starts and a restart)."),
     behaviour: Path = typer.Option(None, "--behaviour", help="Fit SCENARIO's behaviour (and its observation model) to these real files instead; writes a behaviour overlay."),
     scenario: str = typer.Option(None, "--scenario", "-s", help="With --behaviour: the scenario to fit (name or .toml path)."),
-    trials: int = typer.Option(150, "--trials", min=0, help="With --behaviour: search trials after the uncalibrated behaviour (the scenario without an overlay)."),
-    minutes: float = typer.Option(3.0, "--minutes", min=0.5, max=60.0, help="With --behaviour: simulated minutes per trial."),
+    trials: int = typer.Option(150, "--trials", min=0, max=TRIALS_MAX, help="With --behaviour: search trials after the uncalibrated behaviour (the scenario without an overlay)."),
+    minutes: float = typer.Option(3.0, "--minutes", callback=number(MINUTES_RANGE), help="With --behaviour: simulated minutes per trial, in [0.5, 60]."),
     workers: int = typer.Option(2, "--workers", min=1, max=64, help="With --behaviour: trials run at a time (processes)."),
     observation: str = typer.Option("apollo", "--observation", help="With --behaviour: the observation preset fitted jointly (and refined by the overlay)."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="With --behaviour: show a progress bar."),
@@ -55,7 +65,7 @@ def calibrate(
     from tpsim.cli.common import print_table, require_data
     from tpsim.datasets.splits import load_split
     from tpsim.errors import TpsimError
-    from tpsim.format.io import write_atomic
+    from tpsim.format.io import check_output_file, find_track_files, write_atomic
     from tpsim.format.tracks import CATEGORY_NAMES
     from tpsim.observation.calibrate import calibrate as fit
 
@@ -64,17 +74,20 @@ def calibrate(
             raise TpsimError("give the real files either as the argument or as --behaviour REAL, not both")
         if scenario is None:
             raise TpsimError("--behaviour needs --scenario (the scenario to fit)")
-        _behaviour(behaviour, split, scenario, out, seed, trials, minutes, workers, observation, progress)
+        _behaviour(behaviour, split, scenario, out, overwrite, seed, trials, minutes, workers, observation, progress)
         return
     if real_dir is None:
         raise TpsimError("give the folder of real trajectory files (or --behaviour REAL --scenario S)")
-    if iters < 1:
-        raise TpsimError(f"--iters must be at least 1, not {iters}")
-    files = load_split(require_data(real_dir), split)
-    result = fit(files, seed=seed, iters=iters)
+    real_dir = require_data(real_dir)
+    target = check_output_file(out, overwrite=overwrite, inputs=find_track_files(real_dir))  # before the fit
+    files = load_split(real_dir, split)
+    try:
+        result = fit(files, seed=seed, iters=iters)
+    except TpsimError as exc:  # too little data: say which
+        raise TpsimError(f"{real_dir}: {exc}") from None
     command = f"tpsim calibrate {real_dir} --split {split} --out {out} --seed {seed} --iters {iters}"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(out, render(result, command).encode())
+    target.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(target, render(result, command).encode(), overwrite=overwrite)
     rows = []
     for name in CATEGORY_NAMES:
         r, s, f = result.cv_real[name], result.cv_smoothed[name], result.cv_refit[name]
@@ -86,19 +99,22 @@ def calibrate(
     typer.echo(f"wrote {out}")
 
 
-def _behaviour(real: Path, split: str, scenario: str, out: Path, seed: int, trials: int, minutes: float,
-               workers: int, observation: str, progress: bool) -> None:
+def _behaviour(real: Path, split: str, scenario: str, out: Path, overwrite: bool, seed: int, trials: int,
+               minutes: float, workers: int, observation: str, progress: bool) -> None:
     """``tpsim calibrate --behaviour``: search, write the overlay atomically, print the comparison."""
     from tpsim.calibration.profile import CLASSES
     from tpsim.calibration.report import render as render_overlay
     from tpsim.calibration.search import Budget, calibrate_behaviour
     from tpsim.cli.common import print_table, require_data
     from tpsim.datasets.splits import load_split
-    from tpsim.format.io import write_atomic
-    from tpsim.simulators.scenario import resolve_scenario
+    from tpsim.format.io import check_output_file, find_track_files, write_atomic
+    from tpsim.simulators.scenario import resolve_scenario, scenario_files
 
     resolve_scenario(scenario, duration=60.0)  # a bad scenario fails before any real file is read
-    files = load_split(require_data(real), split)
+    real = require_data(real)
+    # before the search: never an input (a real file, or a file the scenario reads, its overlay too)
+    target = check_output_file(out, overwrite=overwrite, inputs=[*find_track_files(real), *scenario_files(scenario)])
+    files = load_split(real, split)
     budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers)
     bar = None
     if progress:
@@ -118,8 +134,8 @@ def _behaviour(real: Path, split: str, scenario: str, out: Path, seed: int, tria
             bar.close()
     command = (f"tpsim calibrate --behaviour {real} --split {split} --scenario {scenario} --out {out} "
                f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} --observation {observation}")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(out, render_overlay(result, command).encode())
+    target.parent.mkdir(parents=True, exist_ok=True)
+    write_atomic(target, render_overlay(result, command).encode(), overwrite=overwrite)
     rows = []
     for cls in CLASSES:
         b, a = result.check_before.parts.get(cls, {}), result.check_after.parts.get(cls, {})

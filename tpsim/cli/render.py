@@ -6,7 +6,9 @@ from pathlib import Path
 
 import typer
 
+from tpsim.cli.options import HORIZON_MAX, THREADS_MAX, number
 from tpsim.errors import TpsimError
+from tpsim.viz.animation import FPS_RANGE
 
 
 def render(
@@ -15,11 +17,12 @@ def render(
     start: int = typer.Option(None, "--from", help="First frame id (default: the first frame)."),
     frames: int = typer.Option(None, min=1, help="Frames to draw (default: all from --from)."),
     out: Path = typer.Option(..., help="Output clip: .gif (Pillow) or .mp4 (imageio-ffmpeg)."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace --out if it exists."),
     ids: bool = typer.Option(False, "--ids", help="Label every agent with its object id."),
-    fps: float = typer.Option(2.0, min=0.1, help="Frames per second of the clip (2 = real time)."),
-    obs: int = typer.Option(4, min=1, help="Observed frames each prediction uses."),
-    pred: int = typer.Option(6, min=1, help="Predicted frames."),
-    threads: int = typer.Option(1, min=1, help="CPU threads for torch (learned models)."),
+    fps: float = typer.Option(2.0, callback=number(FPS_RANGE), help="Frames per second of the clip (2 = real time)."),
+    obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames each prediction uses."),
+    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
+    threads: int = typer.Option(1, min=1, max=THREADS_MAX, help="CPU threads for torch (learned models)."),
 ) -> None:
     """Draw every frame of a run (or a slice of it) with each model's prediction, on the road map where there is one."""
     import sys
@@ -30,6 +33,9 @@ def render(
 
     if out.suffix not in FORMATS:
         raise TpsimError(f"{out}: unknown clip format {out.suffix!r} (use {' or '.join(FORMATS)})")
+    from tpsim.format.io import check_output_file
+
+    target = check_output_file(out, overwrite=overwrite, inputs=[path] if path.is_file() else [])  # before the work
     predictors = {m: make_predictor(m, obs, pred) for m in dict.fromkeys(model or [])}
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(threads)
@@ -43,7 +49,7 @@ def render(
     lights = (lambda f: signal_colours(road, states, offset + f)) if road is not None and states else None
     clip = frames_from_tracks(tracks, predictors, start, frames, obs, pred, signals=lights)
     title = f"{path.name}" + (f": {', '.join(predictors)} predictions" if predictors else "")
-    write_clip(clip, out, road=road, fps=fps, ids=ids, title=title)
+    write_clip(clip, target, road=road, fps=fps, ids=ids, title=title, overwrite=overwrite)
     typer.echo(f"wrote {out} ({len(clip)} frames{', on the road map' if road is not None else ', no map'})")
 
 

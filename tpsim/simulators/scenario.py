@@ -193,14 +193,6 @@ def _overlay_path(table: dict[str, Any], behaviour: str | os.PathLike[str] | Non
         raise TpsimError(f"{source}: behaviour: {exc}") from None
 
 
-def scenario_files(name_or_path: str | os.PathLike[str]) -> list[Path]:
-    """The files a scenario's traffic depends on beyond the code: its TOML file and the overlay
-    its ``behaviour`` key names, if any (sweep caches fingerprint them)."""
-    path = find_scenario(name_or_path)
-    table = load_toml(path)
-    return [path, *([p] if (p := _overlay_path(table, None, path)) is not None else [])]
-
-
 def generate_scenario(
     name_or_path: str | os.PathLike[str] | None,
     *,
@@ -231,3 +223,49 @@ def generate_scenario(
                                 behaviour=behaviour)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
     return write_recording(out, scenario, recording, overwrite=overwrite, ground_truth=ground_truth)
+
+
+def referenced_files(obj: Any, base: Path | None = None) -> list[Path]:
+    """Every existing file named anywhere in ``obj`` (dataclasses, dicts, lists, tuples; ``Path``
+    values and strings), relative names tried against ``base`` first; resolved, sorted, distinct.
+
+    Generic on purpose: whatever file a backend's resolved config points at (a network, an
+    additional or behaviour file) is found without the backend listing it.
+    """
+    import dataclasses
+
+    found: set[Path] = set()
+
+    def visit(v: Any) -> None:
+        if dataclasses.is_dataclass(v) and not isinstance(v, type):
+            for f in dataclasses.fields(v):
+                visit(getattr(v, f.name))
+        elif isinstance(v, dict):
+            for x in v.values():
+                visit(x)
+        elif isinstance(v, list | tuple | set | frozenset):
+            for x in v:
+                visit(x)
+        elif isinstance(v, str | os.PathLike) and 0 < len(os.fspath(v)) < 4096 and "\0" not in os.fspath(v):
+            p = Path(v)
+            for candidate in ([base / p] if base is not None and not p.is_absolute() else []) + [p]:
+                try:
+                    if candidate.is_file():
+                        found.add(candidate.resolve())
+                        break
+                except OSError:  # a string that is no path (too long a component)
+                    continue
+
+    visit(obj)
+    return sorted(found)
+
+
+def scenario_files(name_or_path: str | os.PathLike[str], **flags: Any) -> list[Path]:
+    """The files a run of the scenario reads: its TOML file and every file the resolved ``Scenario``
+    names anywhere (its backend config, observation, overlays), found by ``referenced_files``.
+
+    ``flags`` are ``resolve_scenario``'s keywords (a density or an observation may change what is read).
+    """
+    scenario = resolve_scenario(name_or_path, **flags)
+    source = Path(scenario.source)
+    return sorted({source.resolve(), *referenced_files(scenario, source.parent)})

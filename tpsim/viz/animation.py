@@ -15,14 +15,17 @@ from typing import Any
 
 import numpy as np
 
+from tpsim.config import Range
 from tpsim.errors import TpsimError
 from tpsim.format.geometry import square_view
+from tpsim.format.outputs import atomic_output
 from tpsim.format.roadmap import RoadMap
 from tpsim.format.tracks import FRAME_DT, Tracks, category_of
 from tpsim.models.base import Predictor
 from tpsim.viz.style import CLASS_COLOURS, EGO_COLOUR, model_style
 
 FORMATS = (".gif", ".mp4")
+FPS_RANGE = Range(0.1, 100)  # [1/s] a GIF frame lasts a whole number of 10 ms: 100 fps is the fastest
 MP4_HINT = "writing .mp4 needs an encoder: pip install 'tpsim[video]' (imageio-ffmpeg), or write a .gif"
 
 
@@ -118,8 +121,10 @@ def _pad_last_frame(t: Tracks) -> Tracks:
 def write_clip(
     frames: Sequence[ClipFrame], out: Path, road: RoadMap | None = None, fps: float = 2.0, ids: bool = False,
     title: str = "", size: float = 6.0, dpi: int = 100, view: tuple[np.ndarray, np.ndarray] | None = None,
+    overwrite: bool = True,
 ) -> Path:
-    """Animate ``frames`` into ``out`` (``.gif`` or ``.mp4``), written to a temporary name and renamed.
+    """Animate ``frames`` into ``out`` (``.gif`` or ``.mp4``), written to a temporary name of this
+    process and published whole (without ``overwrite``, only if ``out`` still does not exist).
 
     The view is a square around every agent of every frame (or ``view`` = (lower-left,
     upper-right) [m]), at equal scale with a scale bar; ``fps`` 2 is real time.
@@ -137,6 +142,7 @@ def write_clip(
         raise TpsimError(f"{out}: unknown clip format {out.suffix!r} (use {' or '.join(FORMATS)})")
     if not frames:
         raise TpsimError(f"{out}: nothing to draw (no frame)")
+    FPS_RANGE.check(fps, f"{out}: fps")
     if out.suffix == ".mp4":
         writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
         _use_imageio_ffmpeg()
@@ -175,10 +181,9 @@ def write_clip(
         ax.set_title(title, fontsize=9)
     labels: list[Any] = []
     fig.tight_layout()
-    tmp = out.with_name(f".{out.stem}.tmp{out.suffix}")
     out.parent.mkdir(parents=True, exist_ok=True)
     try:
-        with writer.saving(fig, str(tmp), dpi):
+        with atomic_output(out, suffix=out.suffix, overwrite=overwrite) as tmp, writer.saving(fig, str(tmp), dpi):
             for f in frames:
                 colours = [CLASS_COLOURS[int(c)] for c in category_of(f.object_type)]
                 if 0 <= f.ego < len(colours):
@@ -199,10 +204,6 @@ def write_clip(
                     lab.remove()
                 labels = _id_labels(ax, f) if ids else []
                 writer.grab_frame()
-        tmp.replace(out)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
     finally:
         plt.close(fig)
     return out
