@@ -37,6 +37,7 @@ nav:
       - The trajectory format: concepts/format.md
       - Scenarios: concepts/scenarios.md
       - The observation model: concepts/observation.md
+      - Behaviour calibration: concepts/behaviour.md
       - Predictors: concepts/predictors.md
       - Training: concepts/training.md
       - Metrics: concepts/metrics.md
@@ -54,6 +55,7 @@ nav:
       - Accuracy on ApolloScape: results/accuracy.md
       - Transfer: results/transfer.md
       - Realism: results/realism.md
+      - Behaviour calibration: results/behaviour.md
       - Stress-test sweeps: results/sweeps.md
       - Closed loop: results/closed-loop.md
       - Failure cases: results/inspect.md

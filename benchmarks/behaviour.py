@@ -1,14 +1,14 @@
-"""Behaviour calibration, before and after: the shipped scenarios without and with their fitted
-overlays (scenarios/behaviour/), seen through ``apollo``, against the real train split.
+"""Behaviour calibration, before and after: scenarios without and with their fitted overlays
+(scenarios/behaviour/), seen through ``apollo``, against the real train split.
 
 Command (writes results/behaviour.md and results/behaviour.json):
-    /work/bin/heavy .venv/bin/python -m benchmarks.behaviour
+    /work/bin/heavy .venv/bin/python -m benchmarks.behaviour [--scenario crossroad=crossroad-apollo ...]
 
-Cells: crossroad (300 s) and hw-intersection (180 s) at density 1, seeds 1, 2 and 3 (the
-calibration searched seed 1 and checked seed 2 on 3-minute runs; seed 3 it never saw), each
+Cells: each scenario (crossroad 300 s, hw-intersection 180 s) at density 1, seeds 1, 2 and 3 (the
+calibration searched seed 1 and checked seed 2, see the overlay's header; seed 3 it never saw), each
 ``before`` (``--behaviour none``: the behaviour keys as the scenario file sets them, observed
-through the ``apollo`` preset) and ``after`` (the scenario's own overlay, observed through
-``apollo`` as the overlay refines it). The ground truth of each run is observed ``OBS_DRAWS``
+through the ``apollo`` preset) and ``after`` (the overlay, observed through ``apollo`` as the
+overlay refines it). The ground truth of each run is observed ``OBS_DRAWS``
 times (draw j of minute file k seeded by (seed, k, j)), pooled, as benchmarks/realism.py does.
 
 Per cell and class: the CV one-step median, the W1 distances of the CV one-step error and of
@@ -23,30 +23,28 @@ from __future__ import annotations
 
 import argparse
 import tempfile
-import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from benchmarks._result import RESULTS, timed, write_result
 from benchmarks.realism import MEDIAN_TOL, W1_RATIO, WSADE_TOL
 from tpsim.calibration.profile import distance, profile
 from tpsim.datasets.realism import CLASSES, feature_samples, wasserstein_1d
 from tpsim.datasets.splits import apollo_dir, load_split
-from tpsim.format.io import read_folder, write_atomic
-from tpsim.format.jsonio import write_json
+from tpsim.format.io import read_folder
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_tracks
 from tpsim.models.registry import make_predictor
 from tpsim.observation import observe
 from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 
-RESULTS = Path(__file__).resolve().parents[1] / "results"
-SCENARIOS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
+DURATIONS = {"crossroad": 300.0, "hw-intersection": 180.0}  # [s] logged
+OVERLAYS = {"crossroad": "crossroad-apollo"}  # scenario -> its fitted overlay (a shipped name or a path)
 SEEDS = (1, 2, 3)
-VARIANTS = {"before": "none", "after": None}  # --behaviour: none, or the scenario's own overlay
+VARIANTS = ("before", "after")  # --behaviour none, or the fitted overlay
 OBS_DRAWS = 4
-COMMAND = "/work/bin/heavy .venv/bin/python -m benchmarks.behaviour"
 
 
 def _cv_wsade(tracks: list[Tracks]) -> float:
@@ -57,13 +55,13 @@ def _stop(files: list[Tracks]) -> dict[str, float]:
     return profile(files).stop
 
 
-def _cell(scenario: str, variant: str, seed: int, tmp: Path) -> dict[str, Any]:
-    """Generate one run (exact), observe it, and measure both."""
-    behaviour = VARIANTS[variant]
-    out = generate_scenario(scenario, duration=SCENARIOS[scenario], seed=seed, density=1.0, progress=False,
+def _cell(scenario: str, behaviour: str, seed: int, tmp: Path) -> dict[str, Any]:
+    """Generate one run (exact) and observe it ``OBS_DRAWS`` times."""
+    variant = "before" if behaviour == "none" else "after"
+    out = generate_scenario(scenario, duration=DURATIONS[scenario], seed=seed, density=1.0, progress=False,
                             out=tmp / f"{scenario}-{variant}-{seed}", behaviour=behaviour)
     truth = read_folder(out)
-    obs = resolve_scenario(scenario, duration=SCENARIOS[scenario], seed=seed, observation="apollo",
+    obs = resolve_scenario(scenario, duration=DURATIONS[scenario], seed=seed, observation="apollo",
                            behaviour=behaviour).observation
     seen = [observe(t, obs, np.random.default_rng([seed, k, j])) for j in range(OBS_DRAWS) for k, t in enumerate(truth)]
     return {"truth": truth, "seen": seen, "overlay": resolve_scenario(scenario, duration=10.0, behaviour=behaviour).behaviour}
@@ -113,17 +111,17 @@ def _markdown(data: dict[str, Any]) -> str:
     real = data["real"]
     cv = " / ".join(f"{real['cv_median'][c]:.3f}" for c in CLASSES)
     stop = " / ".join(f"{real['stop'][c]:.2f}" for c in CLASSES)
-    md = (f"<!-- produced by: {COMMAND} -->\n"
-          "# Behaviour calibration: before and after (`tpsim calibrate --behaviour`)\n\n"
-          "The shipped scenarios without (`before`: `--behaviour none`, observed through the `apollo` preset) and "
-          "with (`after`: their overlay in scenarios/behaviour/, observed through `apollo` as the overlay refines it) "
+    scens = data["overlays"]
+    md = ("# Behaviour calibration: before and after (`tpsim calibrate --behaviour`)\n\n"
+          "Scenarios without (`before`: `--behaviour none`, observed through the `apollo` preset) and "
+          "with (`after`: the fitted overlay, observed through `apollo` as the overlay refines it) "
           f"the fitted behaviour, at density 1, seeds {', '.join(map(str, SEEDS))} (the calibration searched seed 1 "
-          "and checked seed 2 on 3-minute runs; it never saw seed 3), crossroad "
-          f"{SCENARIOS['crossroad']:g} s, hw-intersection {SCENARIOS['hw-intersection']:g} s, {OBS_DRAWS} observation "
-          "draws pooled per run (benchmarks/behaviour.py says how each number is made).\n\n"
+          "and checked seed 2; it never saw seed 3), "
+          + ", ".join(f"{s} {DURATIONS[s]:g} s with `{o}`" for s, o in scens.items())
+          + f", {OBS_DRAWS} observation draws pooled per run (benchmarks/behaviour.py says how each number is made).\n\n"
           f"Real train split: CV one-step median {cv} m, stop share {stop} (vehicle / pedestrian / bicycle); "
           f"CV WSADE 4/6 on the real test split {real['cv_wsade_test']:.3f} m.\n\n")
-    for scen in SCENARIOS:
+    for scen in scens:
         md += f"## {scen}\n\nOverlay: `{Path(data['cells'][scen]['after']['1']['overlay']).name}`. Cells: seed 1 / 2 / 3.\n\n"
         md += "| class | measure | before | after |\n|---|---|---|---|\n"
         rows = [("CV one-step median [m]", lambda m, c: m["cv_median"][c], False),
@@ -143,12 +141,16 @@ def _markdown(data: dict[str, Any]) -> str:
             cells = [" / ".join(_fmt(data["cells"][scen][v][str(s)][key]) for s in SEEDS) for v in VARIANTS]
             md += f"| all | {label} | {cells[0]} | {cells[1]} |\n"
         md += "\n"
-    md += "## benchmarks/realism.py's 20 checks (observation `apollo`)\n\n| variant | seed 1 | seed 2 | seed 3 | on all three |\n|---|---|---|---|---|\n"
+    head = ["variant", *(f"seed {s}" for s in SEEDS), "on all seeds"]
+    md += ("## benchmarks/realism.py's checks (observation `apollo`)\n\n| " + " | ".join(head) + " |\n"
+           + "|---" * len(head) + "|\n")
     for v in VARIANTS:
         per = [data["checks"][v][str(s)] for s in SEEDS]
         allthree = sum(all(p[i]["met"] for p in per) for i in range(len(per[0])))
         md += f"| {v} | " + " | ".join(f"{sum(k['met'] for k in p)} of {len(p)}" for p in per) + f" | {allthree} of {len(per[0])} |\n"
-    md += "\nPer check, seeds 1 / 2 / 3 (value: the median's or WSADE's relative miss, or the W1 ratio; 'y' met):\n\n"
+    md += ("\nThe W1 checks of the CV one-step error and of |acceleration| agree by construction (the CV one-step "
+           "error is |acceleration| times dt squared, and W1 scales with its values), so they are one check counted twice.\n")
+    md += f"\nPer check, seeds {' / '.join(map(str, SEEDS))} (value: the median's or WSADE's relative miss, or the W1 ratio; 'y' met):\n\n"
     md += "| scenario | target | before | after |\n|---|---|---|---|\n"
     n = len(data["checks"]["before"]["1"])
     for i in range(n):
@@ -167,8 +169,17 @@ def _markdown(data: dict[str, Any]) -> str:
     return md
 
 
-def run(out_dir: Path) -> dict[str, Any]:
-    t0 = time.perf_counter()
+def run(out_dir: Path, overlays: dict[str, str]) -> dict[str, Any]:
+    """Measure every (scenario, variant, seed) cell and write ``behaviour.json`` / ``.md`` to ``out_dir``."""
+    t = timed(_run, overlays)
+    data = {**t.value, "wall_s": t.best}
+    md = _markdown(data)
+    write_result("behaviour", data, md, out=out_dir, threads=1)
+    print(md)
+    return data
+
+
+def _run(overlays: dict[str, str]) -> dict[str, Any]:
     data_dir = apollo_dir() / "prediction_train"
     train = load_split(data_dir, "train")
     real_samples = feature_samples(train)
@@ -178,26 +189,30 @@ def run(out_dir: Path) -> dict[str, Any]:
     cells: dict[str, dict[str, dict[str, Any]]] = {}
     checks: dict[str, dict[str, list]] = {v: {} for v in VARIANTS}
     with tempfile.TemporaryDirectory(prefix="tpsim-behaviour-") as tmp:
-        for scen in SCENARIOS:
+        for scen, overlay in overlays.items():
             cells[scen] = {}
             for v in VARIANTS:
                 cells[scen][v] = {}
                 for s in SEEDS:
                     print(f"{scen} {v} seed {s}", flush=True)
-                    m = _measure(_cell(scen, v, s, Path(tmp)), real_samples, real_profile)
+                    m = _measure(_cell(scen, "none" if v == "before" else overlay, s, Path(tmp)), real_samples, real_profile)
                     cells[scen][v][str(s)] = m
                     checks[v].setdefault(str(s), []).extend(_checks(scen, m, real))
-    data = {"real": real, "cells": cells, "checks": checks, "seeds": list(SEEDS), "durations": SCENARIOS,
-            "obs_draws": OBS_DRAWS, "wall_s": time.perf_counter() - t0}
-    out_dir.mkdir(parents=True, exist_ok=True)
-    write_json(out_dir / "behaviour.json", data)
-    md = _markdown(data)
-    write_atomic(out_dir / "behaviour.md", md.encode())
-    print(md)
-    return data
+    return {"real": real, "cells": cells, "checks": checks, "seeds": list(SEEDS), "overlays": overlays,
+            "durations": {s: DURATIONS[s] for s in overlays}, "obs_draws": OBS_DRAWS}
+
+
+def _pair(text: str) -> tuple[str, str]:
+    scen, sep, overlay = text.partition("=")
+    if not sep or scen not in DURATIONS:
+        raise argparse.ArgumentTypeError(f"expected SCENARIO=OVERLAY with SCENARIO one of {', '.join(DURATIONS)}")
+    return scen, overlay
 
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", type=Path, default=RESULTS, help="folder of behaviour.md/.json")
-    run(ap.parse_args().out)
+    ap.add_argument("--scenario", type=_pair, action="append",
+                    help="SCENARIO=OVERLAY, repeatable (default: " + ", ".join(f"{k}={v}" for k, v in OVERLAYS.items()) + ")")
+    args = ap.parse_args()
+    run(args.out, dict(args.scenario) if args.scenario else dict(OVERLAYS))

@@ -81,3 +81,83 @@ def test_pausing_walkers_stand_with_sumo_stop_stages(tmp_path: Path) -> None:
     assert text.replace("\n", "") != plain.replace("\n", "")
     with pytest.raises(TpsimError, match="pedestrian_pause"):
         _scen({"pedestrian_pause": [1.5, 20.0]})
+
+
+_PROBE = """
+import json, sys
+import libsumo
+cmd = json.loads(sys.argv[1])
+libsumo.start(cmd)
+v, vt = libsumo.vehicle, libsumo.vehicletype
+for _ in range(2000):  # until a car is on the network
+    libsumo.simulationStep()
+    cars = [i for i in v.getIDList() if v.getTypeID(i) == "car"]
+    if cars:
+        break
+car = cars[0]
+print(json.dumps({
+    "sigma": vt.getImperfection("car"), "tau": vt.getTau("car"), "accel": vt.getAccel("car"),
+    "min_gap": vt.getMinGap("car"), "max_speed_lat": vt.getMaxSpeedLat("bicycle"),
+    "jm_timegap_minor": float(vt.getParameter("car", "junctionModel.jmTimegapMinor")),
+    "lc_sigma": float(v.getParameter(car, "laneChangeModel.lcSigma")), "impatience": v.getImpatience(car),
+    "programs": [libsumo.trafficlight.getProgram(t) for t in libsumo.trafficlight.getIDList()],
+}))
+libsumo.close()
+"""
+
+
+def test_behaviour_knobs_reach_the_running_simulation(tmp_path: Path) -> None:
+    """What SUMO itself reports (libsumo, in a process of its own) for the knobs an overlay sets."""
+    import json
+    import subprocess
+    import sys
+
+    from tpsim.simulators.sumo.demand import write_demand
+
+    knobs = {"sigma": 0.7, "tau": 1.3, "accel": 2.2, "min_gap": 3.1, "sigma_step": 1.5, "impatience": 0.3,
+             "jm_timegap_minor": 2.0, "lc_sigma": 0.4}
+    scen = _scen({"warmup": 10.0, "duration": 60.0, "lateral_resolution": 0.8, "signals": {"program": "actuated"},
+                  "vtypes": {"car": knobs, "bicycle": {"max_speed_lat": 1.8}}})
+    net = resolve_network("crossroad", None)
+    info = write_demand(scen, net, tmp_path)
+    cmd = sumo_command(scen, net, info.route_file, tmp_path / "stats.xml")
+    done = subprocess.run([sys.executable, "-c", _PROBE, json.dumps(cmd)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr  # SUMO accepted every attribute (sigmaStep included)
+    got = json.loads(done.stdout.strip().splitlines()[-1])
+    for key in ("sigma", "tau", "accel", "min_gap", "impatience", "jm_timegap_minor", "lc_sigma"):
+        assert got[key] == pytest.approx(knobs[key]), key
+    assert got["max_speed_lat"] == pytest.approx(1.8) and got["programs"] == ["tpsim"]  # the retimed program runs
+
+
+def _longest_stands(tracks) -> list[int]:  # noqa: ANN001
+    """Per walker, the longest run of frames it stands (moves under 5 cm a frame)."""
+    import numpy as np
+
+    out = []
+    for oid in np.unique(tracks.object_id[tracks.object_type == 3]):
+        m = tracks.object_id == oid
+        still = np.hypot(np.diff(tracks.x[m]), np.diff(tracks.y[m])) < 0.05
+        best = cur = 0
+        for s in still:
+            cur = cur + 1 if s else 0
+            best = max(best, cur)
+        out.append(best)
+    return out
+
+
+def test_pauses_show_in_the_recorded_walker_tracks(tmp_path: Path) -> None:
+    """SUMO's stop stages make walkers stand where the tracks are recorded (the whole network here:
+    the stops lie on each walk's first edge), beyond the standing at red lights both runs have."""
+    from tpsim.calibration.profile import profile
+    from tpsim.simulators.base import get_simulator
+    from tpsim.simulators.scenario import resolve_scenario
+
+    stands, stop = {}, {}
+    for name, pause in (("plain", "[0.0, 20.0]"), ("pausing", "[1.0, 30.0]")):
+        path = tmp_path / f"{name}.toml"
+        path.write_text(f'simulator = "sumo"\nnetwork = "crossroad"\nwarmup = 60.0\npedestrian_pause = {pause}\n')
+        tracks = get_simulator("sumo").record(resolve_scenario(path, duration=120.0, seed=3)).tracks
+        stands[name] = _longest_stands(tracks)
+        stop[name] = profile([tracks]).stop["pedestrian"]
+    long = {k: sum(s >= 20 for s in v) / len(v) for k, v in stands.items()}  # stood 10 s or more at once
+    assert stop["pausing"] > 1.5 * stop["plain"] and long["pausing"] > long["plain"] + 0.1, (stop, long)
