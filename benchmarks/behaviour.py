@@ -2,7 +2,7 @@
 (scenarios/behaviour/), seen through ``apollo``, against the real train split.
 
 Command (writes results/behaviour.md and results/behaviour.json):
-    /work/bin/heavy .venv/bin/python -m benchmarks.behaviour [--scenario crossroad=crossroad-apollo ...]
+    nice -n 10 python -m benchmarks.behaviour [--scenario crossroad=crossroad-apollo ...]   # about 30 s
 
 Cells: each scenario (crossroad 300 s, hw-intersection 180 s) at density 1, seeds 1, 2 and 3 (the
 calibration searched seed 1 and checked seed 2, see the overlay's header; seed 3 it never saw), each
