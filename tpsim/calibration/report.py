@@ -45,7 +45,7 @@ def header_lines(fit: BehaviourFit, command: str) -> list[str]:
         "objective (lower is better: per-class profile distance to the real data, tpsim/calibration/profile.py, "
         "plus collisions per minute):",
         f"  search seed {b.seed + 1}: uncalibrated {fit.before.loss:.3f} -> fitted {fit.best.loss:.3f} "
-        f"(trial 0, the start point as an overlay: {fit.start.loss:.3f}; it sets what the file leaves to SUMO, and buses and trucks share the cars' imperfections)",
+        f"(trial 0, the start point as an overlay: {fit.start.loss:.3f}; it sets what the file leaves to the simulator's defaults, and buses and trucks share the cars' imperfections)",
         f"  check seed {b.seed + 2}, not searched: uncalibrated {fit.check_before.loss:.3f} -> fitted {fit.check_after.loss:.3f}; "
         f"collisions per minute {fit.check_before.collisions_per_minute:.2f} -> {fit.check_after.collisions_per_minute:.2f}",
         "  best so far after n trials (search seed): " + ", ".join(
