@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -12,11 +13,12 @@ from tpsim.cli.common import default_data, require_data
 from tpsim.cli.options import HORIZON_MAX, SEED_MAX, THREADS_MAX, number
 from tpsim.config import Range
 from tpsim.errors import TpsimError
+from tpsim.models.registry import model_help
 from tpsim.observation import LEVEL_RANGE
 
 
 def train(
-    model: str = typer.Option("trafficpredict", "--model", "-m", help="trafficpredict, tp-nocl, tp-nosa, ed, sl or sa."),
+    model: str = typer.Option("trafficpredict", "--model", "-m", help=f"{model_help(learned_only=True)}."),
     data: list[Path] = typer.Option(None, "--data", "-d", help="Trajectory file or folder; repeat to mix sources "
                                     "(real files, `tpsim generate` output, sweep cells) [default: $TPSIM_APOLLO_DIR/prediction_train]."),
     split: str = typer.Option("train", help="Files of each source to train on: train, test or all (validation is carved out of each)."),
@@ -86,7 +88,7 @@ def train(
         hparams["inputs"] = inputs
     if not shared_base and KINDS[model][0] == "tp":
         hparams["shared_base"] = False
-    loss = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
+    loss: dict[str, Any] = {"nll_trains_mean": True, "ade_weight": 0.0} if paper_loss else {}
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, weights=shares,
                       observation=observation, observation_max_level=2.0 if max_level is None else max_level,
