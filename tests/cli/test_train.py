@@ -78,6 +78,38 @@ def test_train_mixes_sources(tiny_folder: Path, tmp_path: Path, capsys: pytest.C
     assert "nosuchpreset" in capsys.readouterr().err
 
 
+def test_train_a_direct_model_with_cosine_schedule_and_patience(tiny_folder: Path, tmp_path: Path) -> None:
+    torch.set_num_threads(1)
+    out = tmp_path / "run"
+    assert main(["train", "--model", "res-mlp", "--data", str(tiny_folder), "--split", "all", "--epochs", "3",
+                 "--max-batches", "2", "--threads", "1", "--out", str(out), "--no-progress", "--lr-schedule", "cosine",
+                 "--warmup", "1", "--patience", "2"]) == 0
+    cfg = json.loads((out / "config.json").read_text())
+    assert (cfg["lr_schedule"], cfg["warmup_batches"], cfg["patience"]) == ("cosine", 1, 2)
+    log = json.loads((out / "log.json").read_text())
+    assert log["history"][-1]["lr"] < log["history"][1]["lr"]
+    assert main(["train", "--model", "res-mlp", "--data", str(tiny_folder), "--out", str(tmp_path / "x"),
+                 "--lr-schedule", "linear"]) == 2  # a usage error, before any work
+    for flag, value in (("--warmup", "-1"), ("--patience", "0"), ("--patience", "100001")):
+        assert main(["train", "--model", "res-mlp", "--data", str(tiny_folder), "--out", str(tmp_path / "x"),
+                     flag, value]) == 2
+    assert not (tmp_path / "x").exists()
+
+
+def test_schedule_flags_declare_the_training_configs_bounds() -> None:
+    """The CLI's copies of TrainConfig's schedule bounds (the CLI module does not import torch) agree."""
+    import typing
+
+    from tpsim.cli import train as cli
+    from tpsim.models.training import TrainConfig
+
+    hints = typing.get_type_hints(TrainConfig, include_extras=True)
+    assert typing.get_args(hints["lr_schedule"]) == cli.LR_SCHEDULES
+    assert typing.get_args(hints["warmup_batches"])[1].hi == cli.WARMUP_MAX
+    patience = typing.get_args(typing.get_args(hints["patience"])[0])[1]
+    assert (patience.lo, patience.hi) == (1, cli.PATIENCE_MAX)
+
+
 def _snapshot(folder: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
 

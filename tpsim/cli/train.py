@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +15,23 @@ from tpsim.config import Range
 from tpsim.errors import TpsimError
 from tpsim.models.registry import model_help
 from tpsim.observation import LEVEL_RANGE
+
+# the schedule flags' bounds: TrainConfig's own (tpsim.models.training), which the CLI cannot import at
+# module level without torch
+LR_SCHEDULES = ("staircase", "cosine")
+WARMUP_MAX = 10**9
+PATIENCE_MAX = 100_000
+
+
+def one_of(choices: tuple[str, ...]) -> Callable[[str], str]:
+    """A typer callback accepting one of ``choices`` (a usage error, exit 2, otherwise)."""
+
+    def check(value: str) -> str:
+        if value not in choices:
+            raise typer.BadParameter(f"{value!r} is not one of {', '.join(choices)}")
+        return value
+
+    return check
 
 
 def train(
@@ -49,6 +66,10 @@ def train(
                                      "(--no-shared-base: independent weights per class)."),
     ema: float = typer.Option(None, callback=number(Range(0, 1, lo_open=True)), help="Keep an exponential moving average of the weights with this decay "
                               "(e.g. 0.99) and validate and save the average."),
+    lr_schedule: str = typer.Option("staircase", callback=one_of(LR_SCHEDULES), help="staircase (lr x 0.9 per epoch) or cosine (per batch, after --warmup "
+                                    "batches, down to lr / 100 at the last batch)."),
+    warmup: int = typer.Option(0, min=0, max=WARMUP_MAX, help="With --lr-schedule cosine: batches of linear warm-up."),
+    patience: int = typer.Option(None, min=1, max=PATIENCE_MAX, help="Stop after this many epochs without a better validation ADE."),
     out: Path = typer.Option(None, help="Run folder [default: runs/<model>_o<obs>p<pred>]."),
     resume: bool = typer.Option(False, help="Continue from last.safetensors in --out."),
     overwrite: bool = typer.Option(False, help="Replace an existing run folder (one that tpsim train wrote)."),
@@ -92,8 +113,8 @@ def train(
     cfg = TrainConfig(model=model, obs=obs, pred=pred, epochs=epochs, seed=seed, batch_size=batch_size, lr=lr,
                       max_batches=max_batches, max_minutes=max_minutes, ema=ema, hparams=hparams, weights=shares,
                       observation=observation, observation_max_level=2.0 if max_level is None else max_level,
-                      observation_exact_share=exact_share or 0.0,
-                      reflect=reflect, **loss)
+                      observation_exact_share=exact_share or 0.0, reflect=reflect,
+                      lr_schedule=lr_schedule, warmup_batches=warmup, patience=patience, **loss)
     if not resume:
         out = check_output_folder(out, overwrite=overwrite, marker="config.json")
     groups = [load_split(p, split) for p in paths]

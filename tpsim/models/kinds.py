@@ -57,6 +57,13 @@ PREDICTORS: dict[str, PredictorSpec] = {
     "sa": PredictorSpec("Social Attention (Vemula et al. 2018): the same graph code with shared weights, no class pairs, no category layer", network=_TP,
                         family="tp", fixed={"category_layer": False, "per_class": False, "class_pairs": False},
                         label="SA"),
+    # direct forecasters: every future step at once as a residual on a physics forecast (tpsim.models.direct)
+    "tp-res": PredictorSpec("TrafficPredict's graph as the encoder of a direct residual head on a physics forecast",
+                            network="tpsim.models.residual_tp:ResTPConfig:ResidualTP", family="tp-res", label="TP-Res"),
+    "stt": PredictorSpec("spatio-temporal transformer after S2TNet (Chen et al. 2021) with the same residual head",
+                         network="tpsim.models.transformer:STTConfig:SpatioTemporalTransformer", family="stt", label="STT"),
+    "res-mlp": PredictorSpec("the residual head alone, each agent from its own track",
+                             network="tpsim.models.direct:DirectConfig:ResidualHead", family="res-mlp", label="Res-MLP"),
 }
 
 
