@@ -34,6 +34,7 @@ from tpsim.simulators.base import (
     get_simulator,
     write_recording,
 )
+from tpsim.simulators.overlay import apply_overlay, load_overlay, refine_observation
 
 
 def scenarios_dir() -> Path:
@@ -91,6 +92,7 @@ def resolve_scenario(
     pedestrians: float | None = None,
     bicycles: float | None = None,
     observation: str | None = None,
+    behaviour: str | os.PathLike[str] | None = None,
 ) -> Scenario:
     """The scenario with every value decided: flags (when given) over the file over the backend.
 
@@ -100,6 +102,8 @@ def resolve_scenario(
     SUMO scenario in place of its network. A seed given nowhere is drawn once and recorded.
     ``observation`` (a spec: ``none``, ``apollo``, ``apollo*2``, ``obs.toml``) replaces the
     file's ``[observation]`` table (which is still checked); neither gives ``none``.
+    ``behaviour`` (a shipped overlay's name, a path, or ``"none"``) replaces the file's
+    ``behaviour`` overlay (``tpsim.simulators.overlay``; a path in the file is relative to the file).
     """
     for flag, value, rng in (("--duration", duration, DURATION_RANGE), ("--density", density, DENSITY_RANGE),
                              ("--seed", seed, SEED_RANGE), ("--pedestrians", pedestrians, CLASS_DEMAND_RANGE),
@@ -122,6 +126,7 @@ def resolve_scenario(
             if simulator != "sumo":
                 raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {simulator})")
             table["network"] = str(net)
+    overlay_path = _overlay_path(table, behaviour, Path(source))
     obs = observation_from_table(table.pop("observation", {}), str(source))
     if observation is not None:
         obs = observation_from_spec(observation)
@@ -138,11 +143,54 @@ def resolve_scenario(
         pedestrians=float(pedestrians if pedestrians is not None else common.pedestrians),
         bicycles=float(bicycles if bicycles is not None else common.bicycles),
     )
-    config = sim.build(table, decided, str(source))
+    config = sim.build(table, decided, str(source))  # the scenario alone first: its own errors name it
+    overlay = None if overlay_path is None else load_overlay(overlay_path, decided.simulator, sim.behaviour_keys)
+    obs = refine_observation(obs, overlay)
+    if overlay is not None:
+        try:
+            config = sim.build(apply_overlay(table, overlay), decided, str(source))
+        except TpsimError as exc:  # the scenario alone was fine: the overlay's values are not
+            raise overlay.error(exc, str(source)) from None
     return Scenario(name=str(decided.name), simulator=decided.simulator, seed=int(decided.seed or 0),
                     duration=float(decided.duration or 0.0), density=decided.density, config=config,
                     source=str(source), pedestrians=decided.pedestrians, bicycles=decided.bicycles,
-                    observation=obs)
+                    observation=obs, behaviour=str(overlay.path) if overlay else "",
+                    behaviour_sha256=overlay.sha256 if overlay else "")
+
+
+def behaviours_dir() -> Path:
+    """The shipped behaviour overlays' folder (``scenarios/behaviour/``)."""
+    return scenarios_dir() / "behaviour"
+
+
+def find_behaviour(name_or_path: str | os.PathLike[str], base: Path | None = None) -> Path:
+    """The overlay file of ``name_or_path``: a shipped overlay's name (``crossroad``:
+    ``scenarios/behaviour/crossroad.toml``) or a ``.toml`` path (relative to ``base``, a folder, if given)."""
+    text = str(name_or_path)
+    if text.endswith(".toml") or os.sep in text or "/" in text:
+        path = Path(text)
+        return path if path.is_absolute() or base is None else base / path
+    path = behaviours_dir() / f"{text}.toml"
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in behaviours_dir().glob("*.toml"))) or "none"
+        raise TpsimError(f"unknown behaviour overlay {text!r} (shipped: {known}; or a path to a .toml file)")
+    return path
+
+
+def _overlay_path(table: dict[str, Any], behaviour: str | os.PathLike[str] | None, source: Path) -> Path | None:
+    """Pop the file's ``behaviour`` key (a shipped overlay's name, or a path relative to the file);
+    the overlay to lay over it: that one, or the ``behaviour`` given (``"none"``: no overlay)."""
+    ref = table.pop("behaviour", None)
+    if behaviour is not None:
+        return None if str(behaviour) == "none" else find_behaviour(behaviour)
+    if ref is None:
+        return None
+    if not isinstance(ref, str) or not ref:
+        raise TpsimError(f"{source}: behaviour: expected a behaviour overlay's name or path, found {ref!r}")
+    try:
+        return find_behaviour(ref, source.parent if source.suffix == ".toml" else None)
+    except TpsimError as exc:
+        raise TpsimError(f"{source}: behaviour: {exc}") from None
 
 
 def generate_scenario(
@@ -159,6 +207,7 @@ def generate_scenario(
     bicycles: float | None = None,
     observation: str | None = None,
     ground_truth: bool = False,
+    behaviour: str | os.PathLike[str] | None = None,
 ) -> Path:
     """Simulate a scenario (see ``resolve_scenario``) and write its output folder; returns ``out``.
 
@@ -170,7 +219,8 @@ def generate_scenario(
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net,
-                                pedestrians=pedestrians, bicycles=bicycles, observation=observation)
+                                pedestrians=pedestrians, bicycles=bicycles, observation=observation,
+                                behaviour=behaviour)
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
     return write_recording(out, scenario, recording, overwrite=overwrite, ground_truth=ground_truth)
 

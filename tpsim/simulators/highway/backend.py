@@ -13,6 +13,9 @@ class HighwaySimulator:
     name = "highway-env"
     default_seed: int | None = None  # drawn once and recorded
     default_duration = 60.0  # [s]
+    # what a behaviour overlay (tpsim.simulators.overlay) may set: how road users move, not the road or demand
+    behaviour_keys = ("idm", "desired_speed", "pedestrian_speed", "pedestrian_wander", "pedestrian_jaywalk",
+                      "pedestrian_pause")
 
     def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> dict[str, Any]:
         """The env's full config (highway-env's defaults, tpsim's, the file's), density checked."""
@@ -41,6 +44,11 @@ class HighwaySimulator:
             pedestrians=scenario.pedestrians, bicycles=scenario.bicycles,
         )
         return Recording(tracks=tracks, metadata=meta, collisions=collisions, extra_files={"road.json": road_json})
+
+
+    def record(self, scenario: Scenario) -> Recording:
+        """Simulate in this process (as ``run`` does: highway-env needs no worker of its own)."""
+        return self.run(scenario, progress=False)
 
 
 HIGHWAY = HighwaySimulator()

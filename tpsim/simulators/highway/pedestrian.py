@@ -16,6 +16,9 @@ import numpy as np
 from highway_env.vehicle.objects import RoadObject
 
 from tpsim.format.tracks import AgentType
+from tpsim.simulators.wander import Wander, drift
+
+__all__ = ["Crosswalk", "Pedestrian", "PedestrianRoute", "Wander", "keep_right"]
 
 
 @dataclass
@@ -29,6 +32,7 @@ class Crosswalk:
     # (lane index, longitudinal coordinate of the crosswalk centre on that lane [m]); set by the road
     lanes: list[tuple[tuple[str, str, int], float]] = field(default_factory=list)
     users: set[int] = field(default_factory=set)  # ids of pedestrians committed to crossing
+    marked: bool = True  # False: a place where walkers cross without a crosswalk (jaywalking)
 
     def polygon(self, margin: float = 0.0) -> np.ndarray:
         """Corners [5, 2] (closed) of the strip, ``margin`` metres larger along the road [m]."""
@@ -62,18 +66,6 @@ def keep_right(points: np.ndarray, offset: float) -> np.ndarray:
     return points + offset * normals
 
 
-@dataclass(frozen=True)
-class Wander:
-    """A walker's drift off its route: its direction of travel deviates from the route's by an
-    angle psi, an Ornstein-Uhlenbeck process (std ``sigma`` [rad], correlation time ``tau``
-    [s]); the offset [m] this builds up from the route (a 2-D vector, so that corners stay
-    continuous) decays back with the same ``tau`` and never exceeds ``max_offset`` [m]."""
-
-    sigma: float = 0.0  # [rad]
-    tau: float = 2.0  # [s]
-    max_offset: float = 1.0  # [m]
-
-
 class Pedestrian(RoadObject):
     """A walker (type 3), 0.5 x 0.5 m, following a ``PedestrianRoute`` at its own speed."""
 
@@ -87,7 +79,7 @@ class Pedestrian(RoadObject):
 
     def __init__(self, road: Any, route: PedestrianRoute, speed: float, segment: int = 0,
                  position: np.ndarray | None = None, wander: Wander | None = None,
-                 rng: np.random.Generator | None = None) -> None:
+                 rng: np.random.Generator | None = None, pause: tuple[float, float] | None = None) -> None:
         start = route.waypoints[segment] if position is None else position
         # road=None: a pedestrian is not on a lane; highway-env must not snap it to one.
         super().__init__(None, start, 0.0, 0.0)
@@ -109,6 +101,9 @@ class Pedestrian(RoadObject):
         self._on_route = np.asarray(self.position, dtype=np.float64).copy()
         self._offset = np.zeros(2)
         self._psi = 0.0
+        # (metres walked, seconds): stand that long once it has walked that far (not on a crossing)
+        self._pause = pause
+        self._walked = 0.0  # [m]
 
     def _segment_heading(self) -> float:
         wp = self.route.waypoints
@@ -116,7 +111,14 @@ class Pedestrian(RoadObject):
         return float(np.arctan2(d[1], d[0]))
 
     def step(self, dt: float) -> None:
-        """Walk ``dt`` seconds along the route (waiting at kerbs for a gap), wandering off it if set."""
+        """Walk ``dt`` seconds along the route (waiting at kerbs for a gap, standing a while if it
+        pauses), wandering off it if set."""
+        if self._pause is not None:
+            at, left = self._pause
+            if left > 0 and self._walked >= at and not self.committed and self.segment not in self.route.crossings:
+                self._pause = (at, left - dt)
+                self.speed = 0.0
+                return
         if self.wander is None:
             self._walk(dt)
             return
@@ -126,14 +128,10 @@ class Pedestrian(RoadObject):
         self._on_route = self.position
         rng = self._rng
         if self.speed > 0 and rng is not None:  # a waiting walker stands where it is (a wanderer has an rng)
-            w, a = self.wander, float(np.exp(-dt / self.wander.tau))
-            self._psi = self._psi * a + w.sigma * np.sqrt(1 - a * a) * float(rng.standard_normal())
             # y points down in highway-env: (-sin, cos) of the heading is the walker's right
             right = np.array([-np.sin(self.heading), np.cos(self.heading)])
-            self._offset = self._offset + (self.speed * np.sin(self._psi) * right - self._offset / w.tau) * dt
-            norm = float(np.linalg.norm(self._offset))
-            if norm > w.max_offset:
-                self._offset *= w.max_offset / norm
+            self._offset, self._psi = drift(self.wander, self._offset, self._psi, right, self.speed, dt,
+                                            float(rng.standard_normal()))
         self.position = self._on_route + self._offset
         moved = self.position - shown
         if float(np.linalg.norm(moved)) > 1e-6:
@@ -163,8 +161,10 @@ class Pedestrian(RoadObject):
             self.speed = speed
             if reach < dist:
                 self.position = self.position + to_go / dist * reach
+                self._walked += reach
                 return
             self.position = target.astype(np.float64).copy()
+            self._walked += dist
             budget -= dist / speed
             if cw is not None:
                 cw.users.discard(id(self))
