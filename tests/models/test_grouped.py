@@ -200,7 +200,11 @@ def test_rollout_matches_the_reference_in_inference_and_training(kind, extra):
     args = {"teacher": torch.tensor([True, False]), "observed": True, "detach_spread": True}
     out_fast, _ = model.rollout(gw, 5, **args)
     out_ref = ref_rollout(model, gw, 5, **args)
-    keep_rows = gw.valid.unsqueeze(-1).expand(-1, -1, out_ref.shape[2])
+    # an output counts for the agents active in its frame (present while observed, then current): the
+    # rollout may leave the others' outputs anything finite (a frame computes only its active agents)
+    steps = out_ref.shape[2]
+    keep_rows = torch.stack([gw.present[:, :, min(t, gw.obs - 1)] for t in range(steps)], dim=2)
+    assert keep_rows.any() and not keep_rows[gw.valid.unsqueeze(-1).expand_as(keep_rows)].all()
     torch.testing.assert_close(out_fast[keep_rows], out_ref[keep_rows], **CLOSE)
     params = list(model.parameters())
     g_fast = torch.autograd.grad(out_fast[keep_rows].sum(), params, allow_unused=True)

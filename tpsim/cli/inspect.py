@@ -13,7 +13,7 @@ from tpsim.cli.common import default_data, require_data
 from tpsim.errors import TpsimError
 
 CASES_CSV = "cases.csv"
-BATCH = 32  # scenes per predict_batch call: smaller pads less, larger calls torch less often
+BATCH = 1024  # scenes per predict_batch call (a learned model packs them into forward calls by size)
 
 
 def inspect(

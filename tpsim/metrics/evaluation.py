@@ -138,13 +138,14 @@ def evaluate_windows(
     samples: int = 0,
     seed: int = 0,
     progress: bool = False,
-    batch_size: int = 64,
+    batch_size: int = 1024,
     predictions: list[Prediction] | None = None,
 ) -> EvalReport:
     """Score ``predictor`` on the scored agents of ``windows`` (all with the same obs / pred).
 
     With ``samples = K > 0`` also best-of-K ADE / FDE from ``predictor.sample``. When
-    ``predictions`` is a list, the predictions are appended to it (for export).
+    ``predictions`` is a list, the predictions are appended to it (for export). ``batch_size``
+    windows go to each ``predict_batch`` call (a learned model packs them into forward calls by size).
     """
     if not windows:
         raise ValueError("no windows to evaluate")
@@ -159,12 +160,13 @@ def evaluate_windows(
         bar = tqdm(total=len(windows), desc=f"evaluate {predictor.name}", unit="window", leave=False)
     for lo in range(0, len(windows), batch_size):
         chunk = windows[lo:lo + batch_size]
-        preds = predictor.predict_batch([w.scene() for w in chunk], pred)
-        for w, p in zip(chunk, preds, strict=True):
+        scenes = [w.scene() for w in chunk]
+        preds = predictor.predict_batch(scenes, pred)
+        for w, scene, p in zip(chunk, scenes, preds, strict=True):
             s = w.scored
             metric.update(displacement_errors(p.mean[s], w.future[s]), w.object_type[s], w.extent)
             if best is not None:
-                draws = predictor.sample(w.scene(), pred, samples, rng)[:, s]  # [K, n, pred, 2]
+                draws = predictor.sample(scene, pred, samples, rng, prediction=p)[:, s]  # [K, n, pred, 2]
                 err = displacement_errors(draws, w.future[s][None])  # [K, n, pred]
                 pick = err.mean(axis=2).argmin(axis=0)
                 best_err = err[pick, np.arange(err.shape[1])]

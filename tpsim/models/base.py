@@ -37,15 +37,18 @@ class Predictor(ABC):
         """Forecast several scenes; learned models override this to batch on tensors."""
         return [self.predict(s, pred) for s in scenes]
 
-    def sample(self, scene: Scene, pred: int, k: int, rng: np.random.Generator) -> np.ndarray:
-        """``[k, N, pred, 2]`` futures drawn from the predicted distribution.
+    def sample(
+        self, scene: Scene, pred: int, k: int, rng: np.random.Generator, prediction: Prediction | None = None
+    ) -> np.ndarray:
+        """``[k, N, pred, 2]`` futures drawn from the predicted distribution (``prediction``: this
+        predictor's forecast of ``scene``, when already made).
 
         The default draws one standard-normal pair per trajectory and applies it to every
         step's Gaussian, giving coherent paths (errors of a motion model grow along a path
         rather than jumping between steps); a model without a distribution returns its mean
         ``k`` times.
         """
-        p = self.predict(scene, pred)
+        p = prediction if prediction is not None else self.predict(scene, pred)
         if p.gaussian is None:
             return np.broadcast_to(p.mean, (k, *p.mean.shape)).copy()
         return sample_gaussian(p.gaussian, k, rng)

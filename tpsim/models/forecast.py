@@ -13,7 +13,7 @@ from tpsim.models.base import Prediction, Predictor
 
 
 def forecast_sequences(
-    predictor: Predictor, sequences: Sequence[ObservedSequence], pred: int, batch_size: int = 64
+    predictor: Predictor, sequences: Sequence[ObservedSequence], pred: int, batch_size: int = 1024
 ) -> list[Prediction]:
     """One ``Prediction`` per sequence (``mean`` ``[N, pred, 2]`` metres), in batches of ``batch_size`` scenes."""
     out: list[Prediction] = []
@@ -23,7 +23,7 @@ def forecast_sequences(
 
 
 def forecast_tracks(
-    predictor: Predictor, tracks: Tracks, obs: int, pred: int, batch_size: int = 64
+    predictor: Predictor, tracks: Tracks, obs: int, pred: int, batch_size: int = 1024
 ) -> Tracks:
     """The ``pred`` frames after each run of consecutive frames of ``tracks`` for every agent of the
     run's last frame, as result-layout ``Tracks`` (frame ids ``last + 1 .. last + pred``).

@@ -141,8 +141,10 @@ class MultiLinear(nn.Module):
 
 @dataclass(frozen=True, eq=False)
 class PreparedLSTM:
-    """An LSTM cell's weights for one rollout: the gates (in the order i, f, o, g) of ``[x, h]``
-    through one grouped map."""
+    """An LSTM cell's weights for one rollout: the gates of ``[x, h]`` through one grouped map, in the
+    order i, f, o, 2g (the cell-input gate's weights doubled, exactly): one sigmoid then covers all
+    four, as tanh(g) = 2 sigmoid(2g) - 1, and so does the state's tanh (a sigmoid costs a third of a
+    tanh per element here; the two differ by about 2e-7)."""
 
     gates: GroupedWeights
 
@@ -154,13 +156,10 @@ class PreparedLSTM:
         ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``)."""
         h, c = state
         gates = self.gates(torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping)
-        n = c.shape[1]
-        ifo, g = gates.split_with_sizes((3 * n, n), 1)  # the gates come as i, f, o, g
-        # split_with_sizes skips Tensor.split's Python wrapper, unsafe_chunk the bookkeeping for writes
-        # into its views (none are made)
-        i, f, o = torch.sigmoid(ifo).unsafe_chunk(3, 1)
-        c = torch.addcmul(f * c, i, torch.tanh(g))
-        return o * torch.tanh(c), c
+        # unsafe_chunk skips the bookkeeping for writes into its views (none are made)
+        i, f, o, g = torch.sigmoid(gates).unsafe_chunk(4, 1)
+        c = torch.addcmul(f * c - i, i, g, value=2.0)  # f c + i tanh(g)
+        return torch.addcmul(-o, o, torch.sigmoid(2.0 * c), value=2.0), c  # o tanh(c)
 
 
 class MultiLSTMCell(nn.Module):
@@ -181,10 +180,10 @@ class MultiLSTMCell(nn.Module):
         wx, bias = self.x2g.effective()
         wh, _ = self.h2g.effective()
         h = self.hidden
-        # gate columns reordered from i, f, g, o to i, f, o, g: one sigmoid covers three
+        # gate columns reordered from i, f, g, o to i, f, o, 2g (see PreparedLSTM)
         w = torch.cat([wx, wh], dim=1)
-        weight = torch.cat([w[..., : 2 * h], w[..., 3 * h:], w[..., 2 * h: 3 * h]], dim=2)
-        bias = torch.cat([bias[:, : 2 * h], bias[:, 3 * h:], bias[:, 2 * h: 3 * h]], dim=1)
+        weight = torch.cat([w[..., : 2 * h], w[..., 3 * h:], 2.0 * w[..., 2 * h: 3 * h]], dim=2)
+        bias = torch.cat([bias[:, : 2 * h], bias[:, 3 * h:], 2.0 * bias[:, 2 * h: 3 * h]], dim=1)
         return PreparedLSTM(GroupedWeights(weight.unbind(0), bias.unbind(0)))
 
     def forward(

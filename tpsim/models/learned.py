@@ -13,6 +13,21 @@ from tpsim.models.base import Prediction, Predictor
 from tpsim.models.core import StepModel
 from tpsim.models.graph import Graph, graph_of_scenes
 
+BATCH_ROWS = 2048  # padded agent rows per forward call: large products, states that stay in cache
+
+
+def size_batches(sizes: Sequence[int], rows: int) -> list[list[int]]:
+    """Indices of ``sizes`` (agents per scene) in batches sorted by size, each padding to at most
+    ``rows`` rows (``len(batch) * max(size)``; a scene larger than that alone)."""
+    order = np.argsort(np.asarray(sizes), kind="stable")
+    out: list[list[int]] = []
+    for i in order.tolist():
+        if out and (len(out[-1]) + 1) * max(sizes[i], 1) <= rows:
+            out[-1].append(i)
+        else:
+            out.append([i])
+    return out
+
 
 class LearnedPredictor(Predictor):
     """Predicts by rolling the model forward on its own means.
@@ -46,26 +61,33 @@ class LearnedPredictor(Predictor):
         return gauss, path
 
     def predict_batch(self, scenes: Sequence[Scene], pred: int) -> list[Prediction]:
+        """Forecast ``scenes`` in forward calls of up to ``BATCH_ROWS`` padded agent rows, scenes of
+        similar sizes together (sorted by agent count: little padding), returned in their order."""
         if not scenes:
             return []
-        gauss, _ = self._run(graph_of_scenes(scenes, self.model.radius()), pred)
-        res = []
-        for b, s in enumerate(scenes):
-            g = gauss[b, : s.n_agents]
-            res.append(Prediction(mean=g[..., :2].copy(), gaussian=g.copy()))
-        return res
+        res: list[Prediction | None] = [None] * len(scenes)
+        for chunk in size_batches([s.n_agents for s in scenes], BATCH_ROWS):
+            batch = [scenes[i] for i in chunk]
+            gauss, _ = self._run(graph_of_scenes(batch, self.model.radius()), pred)
+            for b, (i, s) in enumerate(zip(chunk, batch, strict=True)):
+                g = gauss[b, : s.n_agents]
+                res[i] = Prediction(mean=g[..., :2].copy(), gaussian=g.copy())
+        return res  # type: ignore[return-value]
 
     def predict(self, scene: Scene, pred: int) -> Prediction:
         return self.predict_batch([scene], pred)[0]
 
-    def sample(self, scene: Scene, pred: int, k: int, rng: np.random.Generator) -> np.ndarray:
-        """``[k, N, pred, 2]`` futures (NaN for agents not current); see the class docstring."""
+    def sample(
+        self, scene: Scene, pred: int, k: int, rng: np.random.Generator, prediction: Prediction | None = None
+    ) -> np.ndarray:
+        """``[k, N, pred, 2]`` futures (NaN for agents not current); see the class docstring (``prediction``:
+        this predictor's forecast of ``scene``, reused by path sampling)."""
         if self.sampling == "autoregressive":
             g = graph_of_scenes([scene], self.model.radius()).repeat(k)
             gen = torch.Generator().manual_seed(int(rng.integers(0, 2**62)))
             _, path = self._run(g, pred, generator=gen)
             return path[:, : scene.n_agents]
-        gauss = self.predict(scene, pred).gaussian  # [N, pred, 5]
+        gauss = (prediction if prediction is not None else self.predict(scene, pred)).gaussian  # [N, pred, 5]
         z = rng.standard_normal((k, gauss.shape[0], 1, 2))
         sx, sy, rho = gauss[..., 2], gauss[..., 3], gauss[..., 4]
         x = sx * z[..., 0]

@@ -96,20 +96,24 @@ class TrafficPredict(StepModel):
         pair_term = self.spa_emb.bias.expand(g.src.numel(), -1)
         if c.class_pairs:  # a one-hot times a matrix picks a column: once per rollout, not per frame
             pair_term = pair_term + w[:, 2:].t()[cls[g.src] * N_CLASSES + cls[g.dst]]
-        group = cls if self.groups > 1 else None
+        # small maps expanded per row pay at a few agents; past ROW_WEIGHTS_ROWS rows one product per group is cheaper
+        group = cls if self.groups > 1 and cls.numel() <= ROW_WEIGHTS_ROWS else None
         prep = {name: getattr(self, name).prepare(group) for name in ("tem_emb", "node_emb", "out")}
         prep.update({name: getattr(self, name).prepare() for name in ("tem_lstm", "node_lstm")})
+        onehot = super_of = None
         cat = {}
         if c.category_layer:
             onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
-            cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(), "onehot": onehot,
-                   **{name: prepare_linear(getattr(self, name)) for name in ("st_emb", "sup_emb", "guide")},
-                   "members_all": _members(onehot, None),
-                   "super_of": (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)}
-        present = g.present.reshape(-1, g.present.shape[-1])
-        on = torch.cat([present[:, : g.obs].all(dim=0), g.current.all().view(1)]).tolist()
+            super_of = (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)
+            cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(),
+                   **{name: prepare_linear(getattr(self, name)) for name in ("st_emb", "sup_emb", "guide")}}
+        present = g.present.reshape(-1, g.present.shape[-1])[:, : g.obs]
+        everyone = present.all(dim=0).tolist()
+        shared = {"grouping": grouping, "tem_emb": prep["tem_emb"], "node_emb": prep["node_emb"], "super_of": super_of}
+        rows = tuple(_Rows.of(present[:, t], everyone[t], cls, self.groups, onehot, **shared) for t in range(g.obs))
         slot, width = _edge_slots(g.src, g.batch * g.n)
-        return _Plan(grouping=grouping, all_observed=tuple(on[:-1]), all_current=on[-1], spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term, spa_lstm=self.spa_lstm.prepare(),
+        return _Plan(rows=rows, grouping=grouping, spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term,
+                     spa_lstm=self.spa_lstm.prepare(),
                      att_q=prepare_linear(self.att_q, 1 / math.sqrt(c.attention)), att_k=prepare_linear(self.att_k),
                      att_emb=prepare_linear(self.att_emb),
                      slot=slot, slot_width=width, **prep, **cat)
@@ -135,51 +139,53 @@ class TrafficPredict(StepModel):
     def step(self, state, g, t, rel, disp, active, edge_active, extra=None):
         c = self.config
         plan: _Plan = state["plan"]
-        grp = plan.grouping
+        rows = plan.rows_at(t, g.obs)  # the rows this frame computes (see ``_Rows``)
+        grp = rows.grouping
         m = disp.shape[0]
         relu = torch.relu
-        act = None if plan.everyone(t, g.obs) else active.unsqueeze(1)  # None: no state to keep
         # temporal edge (the agent's own motion), weights per class
-        x_in = node_input(disp, extra)
-        te = relu(plan.tem_emb(x_in, grp))
-        th, tc = plan.tem_lstm(te, (state["th"], state["tc"]), grp)
-        th, tc = masked(th, state["th"], act), masked(tc, state["tc"], act)
+        x_all = node_input(disp, extra)
+        x_in = rows.take(x_all)
+        te = relu(rows.tem_emb(x_in, grp))
+        th, tc = plan.tem_lstm(te, (rows.take(state["th"]), rows.take(state["tc"])), grp)
         # spatial edges, one shared set of weights; messages from dst to src. Only the edges active in
         # this frame are computed: the others keep their state and get no attention weight
         sh, sc = state["sh"], state["sc"]
-        big_h = torch.zeros(m, c.edge_hidden)
+        big_h = torch.zeros(th.shape[0], c.edge_hidden)
         on = edge_active.nonzero().squeeze(1) if g.src.numel() else g.src
         if on.numel():
             every = on.numel() == g.src.numel()
-            rows = (g.src, plan.slot, rel, plan.spa_pair, sh, sc)
-            src, slot, rel, pair, sh_on, sc_on = rows if every else tuple(x.index_select(0, on) for x in rows)
+            edges = (g.src, plan.slot, rel, plan.spa_pair, sh, sc)
+            src, slot, rel, pair, sh_on, sc_on = edges if every else tuple(x.index_select(0, on) for x in edges)
             se = relu(torch.addmm(pair, rel, plan.spa_rel))
             sh_on, sc_on = plan.spa_lstm(se, (sh_on, sc_on))
-            sh, sc = (sh_on, sc_on) if every else (sh.index_copy(0, on, sh_on), sc.index_copy(0, on, sc_on))
-            q = plan.att_q(th).index_select(0, src)
+            sh, sc = (sh_on, sc_on) if every else (_put(sh, on, sh_on), _put(sc, on, sc_on))
+            src_row = rows.local(src)  # an active edge's ends are active agents
+            q = plan.att_q(th).index_select(0, src_row)
             k = plan.att_k(sh_on)
             n_nb = torch.bincount(src, minlength=m).to(q.dtype)  # active edges per agent
             score = (q * k).sum(dim=1) * n_nb.index_select(0, src)
             w = _edge_softmax(score, slot, m, plan.slot_width)
-            big_h = big_h.index_add(0, src, w.unsqueeze(1) * sh_on)
+            big_h = big_h.index_add(0, src_row, w.unsqueeze(1) * sh_on)
         # instance node
-        moving = torch.cat([x_in, disp.ne(0).any(dim=1, keepdim=True).to(disp.dtype)], dim=1)
-        ei = relu(plan.node_emb(moving, grp))
+        moving = torch.cat([x_in, rows.take(disp).ne(0).any(dim=1, keepdim=True).to(disp.dtype)], dim=1)
+        ei = relu(rows.node_emb(moving, grp))
         ai = relu(plan.att_emb(torch.cat([th, big_h], dim=1)))
-        h1, cc = plan.node_lstm([ei, ai], (state["h"], state["c"]), grp)
-        new = {"plan": plan, "th": th, "tc": tc, "sh": sh, "sc": sc}
+        h1, cc = plan.node_lstm([ei, ai], (rows.take(state["h"]), rows.take(state["c"])), grp)
+        new = {"plan": plan, "th": rows.put(state["th"], th), "tc": rows.put(state["tc"], tc), "sh": sh, "sc": sc}
         if c.category_layer:
-            h2, cat_state = self._category(state, g, h1, cc, None if act is None else active)
+            h2, cat_state = self._category(state, g, h1, cc, rows)
             new.update(cat_state)
         else:
             h2 = h1
-        new["h"] = masked(h2, state["h"], act)
-        new["c"] = masked(cc, state["c"], act)
-        return new, h2
+        new["h"] = rows.put(state["h"], h2)
+        new["c"] = rows.put(state["c"], cc)
+        # the head reads every row: a compacted frame's inactive rows give their kept state
+        return new, h2 if rows.index is None else new["h"]
 
-    def _category(self, state, g, h1, cc, active):
+    def _category(self, state, g, h1, cc, rows: _Rows):
         """Super node per class per scene: instances -> super node -> guidance h2 per instance
-        (``active`` ``[M]``, ``None`` where every agent is).
+        (``h1``, ``cc`` the rows of ``rows``).
 
         Where every agent is active, a super node without members has no agent in its scene at all
         (padding agents are never present), so no agent ever reads its state: it is left unmasked
@@ -189,8 +195,8 @@ class TrafficPredict(StepModel):
         plan: _Plan = state["plan"]
         b, n = g.batch, g.n
         d = h1 * torch.softmax(cc, dim=1) if self.config.self_attention else h1
-        mean, ok, ok_col = plan.members_all if active is None else _members(plan.onehot, active)
-        f = torch.bmm(mean, d.view(b, n, -1)).reshape(b * N_CLASSES, -1)  # the mean of each class
+        mean, ok, ok_col = rows.members
+        f = torch.bmm(mean, rows.spread(d, b * n).view(b, n, -1)).reshape(b * N_CLASSES, -1)  # the mean of each class
         had = state["F_ok"]
         fresh = _both(ok, had)  # the super nodes with a previous mean to subtract (None: every one)
         fuu = f - state["F"]
@@ -200,7 +206,7 @@ class TrafficPredict(StepModel):
         uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
         vh, vc = plan.sup_lstm([torch.relu(plan.sup_emb(f)), uh], (state["vh"], state["vc"]))
         vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
-        h2 = torch.relu(plan.guide(torch.cat([h1, vh.index_select(0, plan.super_of)], dim=1)))
+        h2 = torch.relu(plan.guide(torch.cat([h1, vh.index_select(0, rows.super_of)], dim=1)))
         seen = None if ok is None or had is None else had | ok
         new = {"F": masked(f, state["F"], ok_col), "F_ok": seen, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
         return h2, new
@@ -247,20 +253,94 @@ def _members(onehot: torch.Tensor, active: torch.Tensor | None) -> tuple[torch.T
     return mean, ok, ok.unsqueeze(1)
 
 
+COMPACT_BELOW = 0.8  # share of active rows under which a frame computes only the active ones
+ROW_WEIGHTS_ROWS = 256  # rows up to which the small per-class maps come expanded per row (RowWeights)
+
+
+@dataclass(frozen=True, eq=False)
+class _Rows:
+    """The rows one frame computes, and how its results go back into the ``[M]`` states.
+
+    ``index`` ``None``: every row (``keep`` ``[M, 1]`` masks the states of the inactive ones, ``None``
+    where all are active). Otherwise only the active rows, ``index`` ``[A]`` sorted by class so that
+    the per-class maps need no permutation (``grouping``), ``local`` ``[M]`` each active row's place
+    among them: padding and absent agents, often most rows of a padded batch, then cost nothing in
+    the products. The per-row weights (``tem_emb``, ``node_emb``), each row's super node
+    (``super_of``) and the super nodes' members (``_members``) come restricted to these rows."""
+
+    index: torch.Tensor | None
+    keep: torch.Tensor | None
+    grouping: Grouping
+    tem_emb: GroupedWeights | RowWeights
+    node_emb: GroupedWeights | RowWeights
+    members: tuple[torch.Tensor | None, ...] | None
+    super_of: torch.Tensor | None
+    where: torch.Tensor | None = None
+
+    @classmethod
+    def of(cls, active: torch.Tensor, everyone: bool, group: torch.Tensor, groups: int, onehot: torch.Tensor | None,
+           grouping: Grouping, tem_emb: GroupedWeights | RowWeights, node_emb: GroupedWeights | RowWeights,
+           super_of: torch.Tensor | None) -> _Rows:
+        """The rows of a frame whose active agents are ``active`` ``[M]`` (``everyone``: all of them)."""
+        members = None if onehot is None else _members(onehot, None if everyone else active)
+        m = active.numel()
+        n_active = m if everyone else int(active.sum())
+        if everyone or n_active >= COMPACT_BELOW * m:
+            return cls(None, None if everyone else active.unsqueeze(1), grouping, tem_emb, node_emb, members, super_of)
+        index = active.nonzero().squeeze(1)
+        if groups > 1:
+            index = index.index_select(0, torch.argsort(group.index_select(0, index), stable=True))
+            counts = tuple(torch.bincount(group.index_select(0, index), minlength=groups).tolist())
+        else:
+            counts = (n_active,)
+        where = torch.zeros(m, dtype=torch.int64).index_copy(0, index, torch.arange(n_active))
+        return cls(index, None, Grouping(None, None, counts), _rows_of(tem_emb, index), _rows_of(node_emb, index),
+                   members, None if super_of is None else super_of.index_select(0, index), where)
+
+    def take(self, x: torch.Tensor) -> torch.Tensor:
+        """The computed rows of ``x`` ``[M, ...]``."""
+        return x if self.index is None else x.index_select(0, self.index)
+
+    def put(self, old: torch.Tensor, new: torch.Tensor) -> torch.Tensor:
+        """The state ``old`` ``[M, ...]`` updated with ``new`` on the computed rows where active (in
+        place where no gradient is recorded: a rollout never reads a state it has replaced)."""
+        if self.index is None:
+            return masked(new, old, self.keep)
+        return _put(old, self.index, new)
+
+    def spread(self, x: torch.Tensor, m: int) -> torch.Tensor:
+        """``[M, ...]``: the computed rows ``x`` in their places, zeros elsewhere."""
+        return x if self.index is None else x.new_zeros(m, *x.shape[1:]).index_copy(0, self.index, x)
+
+    def local(self, row: torch.Tensor) -> torch.Tensor:
+        """Where the (active) rows ``row`` lie among the computed ones."""
+        return row if self.where is None else self.where.index_select(0, row)
+
+
+def _put(old: torch.Tensor, index: torch.Tensor, new: torch.Tensor) -> torch.Tensor:
+    """``old`` with rows ``index`` replaced by ``new``: in place when no gradient is recorded."""
+    return old.index_copy(0, index, new) if torch.is_grad_enabled() else old.index_copy_(0, index, new)
+
+
+def _rows_of(w: GroupedWeights | RowWeights, index: torch.Tensor) -> GroupedWeights | RowWeights:
+    """A prepared map restricted to the rows ``index`` (weights per row are gathered; per group, kept)."""
+    if isinstance(w, RowWeights):
+        return RowWeights(w.weight.index_select(0, index), None if w.bias is None else w.bias.index_select(0, index))
+    return w
+
+
 @dataclass(frozen=True, eq=False)
 class _Plan:
-    """What every step of one rollout shares: the agents' grouping by class, whether all agents
-    are present in each observed frame and current, the per-class layers' prepared weights, the spatial-edge embedding split into its relative-position map ``spa_rel``
-    ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus bias ``spa_pair`` ``[E, embed]``,
-    the plain linear layers a frame uses, prepared (``prepare_linear``: no ``nn.Module`` call per frame;
-    ``att_q`` divided by sqrt(attention)), each edge's ``slot`` in the
-    table of ``_edge_softmax`` ``[M, slot_width]``, and for
-    the category layer each agent's class one-hot ``[B, N, K]``, the super nodes' members when all
-    agents are active (``_members``) and each agent's super node ``[M]``."""
+    """What every step of one rollout shares: the rows each observed frame computes (``_Rows``; the
+    predicted frames compute those of the last observed one), the agents' grouping by class, the
+    per-class layers' prepared weights, the spatial-edge embedding split into its relative-position
+    map ``spa_rel`` ``[2, embed]`` (divided by ``REL_SCALE``) and the constant class-pair term plus
+    bias ``spa_pair`` ``[E, embed]``, the plain linear layers a frame uses, prepared
+    (``prepare_linear``: no ``nn.Module`` call per frame; ``att_q`` divided by sqrt(attention)), and
+    each edge's ``slot`` in the table of ``_edge_softmax`` ``[M, slot_width]``."""
 
+    rows: tuple[_Rows, ...]
     grouping: Grouping
-    all_observed: tuple[bool, ...]
-    all_current: bool
     tem_emb: GroupedWeights | RowWeights
     tem_lstm: PreparedLSTM
     node_emb: GroupedWeights | RowWeights
@@ -279,11 +359,7 @@ class _Plan:
     st_emb: GroupedWeights | None = None
     sup_emb: GroupedWeights | None = None
     guide: GroupedWeights | None = None
-    onehot: torch.Tensor | None = None
-    members_all: tuple[torch.Tensor | None, ...] | None = None
-    super_of: torch.Tensor | None = None
 
-    def everyone(self, t: int, obs: int) -> bool:
-        """Whether every agent is active in frame ``t`` as the rollout feeds it (the present ones up
-        to ``obs - 1``, then the current ones)."""
-        return self.all_observed[t] if t < obs else self.all_current
+    def rows_at(self, t: int, obs: int) -> _Rows:
+        """The rows frame ``t`` computes: the agents present in it up to ``obs - 1``, then the current ones."""
+        return self.rows[min(t, obs - 1)]
