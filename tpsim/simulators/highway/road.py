@@ -19,6 +19,7 @@ from highway_env.road.lane import StraightLane
 from highway_env.road.road import Road
 from highway_env.vehicle.objects import Landmark, Obstacle
 
+from tpsim.simulators.highway.lanes import EPS, fast_lane_class, on_lane_candidates
 from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian
 
 VEHICLE_HORIZON = 120.0  # [m] how far along its path a vehicle looks for an occupied crosswalk
@@ -82,10 +83,32 @@ class MixedRoadMixin:
                     else:
                         kind = "vehicle_vehicle"
                     self.collision_pairs[kind].add(frozenset((self.uid(a), self.uid(b))))
-        for p in self.pedestrians:
-            for v in vehicles:
-                if _overlap(p, v):
-                    self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
+        walkers = self.pedestrians
+        if not walkers or not vehicles:
+            return
+        # _overlap's own distance test, vectorised with EPS to spare: the exact test runs on the rest
+        pw, pv = np.array([p.position for p in walkers]), np.array([v.position for v in vehicles])
+        reach = (np.array([p.diagonal for p in walkers])[:, None] + np.array([v.diagonal for v in vehicles])[None]) / 2
+        close = np.linalg.norm(pw[:, None] - pv[None], axis=-1) <= reach + EPS
+        for i, j in zip(*np.nonzero(close), strict=True):
+            p, v = walkers[i], vehicles[j]
+            if _overlap(p, v):
+                self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
+
+    def act(self) -> None:
+        """Every vehicle decides (highway-env's), with the road users' positions tabled once for
+        all their neighbour searches (nobody moves while they decide)."""
+        self._table = self._road_user_table()
+        try:
+            super().act()  # type: ignore[misc]
+        finally:
+            self._table = None
+
+    def _road_user_table(self) -> tuple[list[Any], np.ndarray]:
+        """The vehicles and objects a neighbour search looks at (landmarks left out), in highway-env's
+        order, and their positions ``[V, 2]``."""
+        users = [v for v in self.vehicles + self.objects if not isinstance(v, Landmark)]
+        return users, np.array([v.position for v in users], dtype=float).reshape(-1, 2)
 
     def neighbour_vehicles(self, vehicle: Any, lane_index: Any = None) -> tuple[Any, Any]:
         """The vehicles ahead of and behind ``vehicle`` on ``lane_index`` (highway-env's search).
@@ -95,13 +118,48 @@ class MixedRoadMixin:
         the segment after an intersection's exit lane is the same arm's entry lane, so a queue on
         the exit took the vehicles just spawned on the entry for its leaders, and the junction
         gridlocked within two minutes at density 1.
+
+        The exact test (highway-env's ``local_coordinates`` and ``on_lane``, in highway-env's order)
+        runs only on the road users that a vectorised test with a 1e-6 m margin finds possibly on a
+        searched lane (``lanes.on_lane_candidates``), so the answer is the same as testing everyone.
         """
         lane_index = lane_index or vehicle.lane_index
         if not lane_index:
             return None, None
+        lane = self.network.get_lane(lane_index)
+        s = lane.local_coordinates(vehicle.position)[0]
+        searched = self._searched_lanes(lane_index)
+        users, pos = getattr(self, "_table", None) or self._road_user_table()
+        maybe = np.zeros(len(users), dtype=bool)
+        for search_lane, _ in searched:
+            maybe |= on_lane_candidates(search_lane, pos, 1.0)
+        s_front = s_rear = None
+        v_front = v_rear = None
+        for k in np.flatnonzero(maybe).tolist():
+            v = users[k]
+            if v is vehicle:
+                continue
+            for search_lane, offset in searched:
+                s_v, lat_v = search_lane.local_coordinates(v.position)
+                if not search_lane.on_lane(v.position, s_v, lat_v, margin=1):
+                    continue
+                s_v += offset
+                if s <= s_v and (s_front is None or s_v <= s_front):
+                    s_front, v_front = s_v, v
+                if s_v < s and (s_rear is None or s_v > s_rear):
+                    s_rear, v_rear = s_v, v
+                break
+        return v_front, v_rear
+
+    def _searched_lanes(self, lane_index: Any) -> list[tuple[Any, float]]:
+        """The lanes ``neighbour_vehicles`` searches for ``lane_index`` with the offsets [m] of their
+        longitudinal coordinates (the network is fixed: worked out once per lane)."""
+        cache = self.__dict__.setdefault("_searched", {})
+        hit = cache.get(lane_index)
+        if hit is not None:
+            return hit
         net = self.network
         lane = net.get_lane(lane_index)
-        s = lane.local_coordinates(vehicle.position)[0]
         searched = [(lane, 0.0)]
         if self.neighbour_vehicles_connected_lanes:
             _from, _to, _id = lane_index
@@ -118,22 +176,32 @@ class MixedRoadMixin:
                     p = prev[min(_id, len(prev) - 1)]
                     if np.cos(p.heading_at(p.length) - start) > 0:
                         searched.append((p, -p.length))
-        s_front = s_rear = None
-        v_front = v_rear = None
-        for v in self.vehicles + self.objects:
-            if v is vehicle or isinstance(v, Landmark):
-                continue
-            for search_lane, offset in searched:
-                s_v, lat_v = search_lane.local_coordinates(v.position)
-                if not search_lane.on_lane(v.position, s_v, lat_v, margin=1):
-                    continue
-                s_v += offset
-                if s <= s_v and (s_front is None or s_v <= s_front):
-                    s_front, v_front = s_v, v
-                if s_v < s and (s_rear is None or s_v > s_rear):
-                    s_rear, v_rear = s_v, v
-                break
-        return v_front, v_rear
+        cache[lane_index] = searched
+        return searched
+
+    def enforce_road_rules(self) -> None:
+        """highway-env's ``RegulatedRoad.enforce_road_rules`` (the same decisions in the same order),
+        with each vehicle's constant-speed path predicted once instead of once per pair, and the
+        pairs whose paths never come within a vehicle length (vectorised, 1e-6 m margin) skipped
+        without the exact test."""
+        from highway_env.vehicle.controller import ControlledVehicle, MDPVehicle
+
+        for v in self.vehicles:
+            if getattr(v, "is_yielding", False):
+                if v.yield_timer >= self.YIELD_DURATION * self.REGULATION_FREQUENCY:
+                    v.target_speed = v.lane.speed_limit
+                    delattr(v, "color")
+                    v.is_yielding = False
+                else:
+                    v.yield_timer += 1
+        vehicles = self.vehicles
+        for i, j in conflicting_pairs(vehicles):  # the checks do not depend on who yields
+            yielding = self.respect_priorities(vehicles[i], vehicles[j])
+            if yielding is not None and isinstance(yielding, ControlledVehicle) and not isinstance(yielding, MDPVehicle):
+                yielding.color = self.YIELDING_COLOR
+                yielding.target_speed = 0
+                yielding.is_yielding = True
+                yielding.yield_timer = 0
 
     def collision_counts(self) -> dict[str, int]:
         """Distinct colliding pairs so far, by kind (bicycle pairs are not in vehicle_vehicle)."""
@@ -222,6 +290,35 @@ def path_distance(vehicle: Any, lane_index: tuple, s_target: float, horizon: flo
     return None
 
 
+CONFLICT_TIMES = np.arange(0.25, 3, 0.25)  # [s] highway-env's is_conflict_possible: horizon 3, step 0.25
+
+
+def conflicting_pairs(vehicles: list[Any]) -> list[tuple[int, int]]:
+    """The pairs ``(i, j)``, ``i < j``, in highway-env's order, for which ``RegulatedRoad.is_conflict_possible``
+    holds: each path predicted once, the pairs that never come within a vehicle length skipped."""
+    if len(vehicles) < 2:
+        return []
+    paths = [v.predict_trajectory_constant_speed(CONFLICT_TIMES) for v in vehicles]
+    xy = np.array([np.asarray(p[0], dtype=float) for p in paths])  # [V, T, 2]
+    length = np.array([v.LENGTH for v in vehicles], dtype=float)
+    near = (np.linalg.norm(xy[None, :] - xy[:, None], axis=-1) <= length[:, None, None] + EPS).any(axis=-1)
+    return [(i, j) for i in range(len(vehicles) - 1) for j in (np.flatnonzero(near[i, i + 1:]) + i + 1).tolist()
+            if _conflict(vehicles[i], vehicles[j], paths[i], paths[j])]
+
+
+def _conflict(v1: Any, v2: Any, path1: tuple, path2: tuple) -> bool:
+    """highway-env's ``RegulatedRoad.is_conflict_possible`` on the two vehicles' predicted paths."""
+    for position_1, heading_1, position_2, heading_2 in zip(*path1, *path2, strict=False):
+        if np.linalg.norm(position_2 - position_1) > v1.LENGTH:
+            continue
+        if utils.rotated_rectangles_intersect(
+            (position_1, 1.5 * v1.LENGTH, 0.9 * v1.WIDTH, heading_1),
+            (position_2, 1.5 * v2.LENGTH, 0.9 * v2.WIDTH, heading_2),
+        ):
+            return True
+    return False
+
+
 def _in_lane_within(lane: Any, walker: Pedestrian, horizon: float) -> bool:
     """Whether ``walker`` is on ``lane`` (give or take ``LANE_MARGIN``) or reaches it within
     ``horizon`` seconds at its current velocity: drivers wait for people on or heading into
@@ -260,5 +357,6 @@ def mixed_road_class(base: type[Road]) -> type:
 def make_mixed(road: Road, crosswalks: list[Crosswalk]) -> MixedRoadMixin:
     """Turn the road an environment just built into a mixed road, in place."""
     road.__class__ = mixed_road_class(type(road))
+    road.network.__class__ = fast_lane_class(type(road.network))  # the same answers, vectorised (lanes.py)
     road.init_mixed(crosswalks)  # type: ignore[attr-defined]
     return road  # type: ignore[return-value]
