@@ -186,12 +186,17 @@ def format_tracks(tracks: Tracks, layout: str = "full", decimals: int = 3) -> st
     if layout not in ("full", "result"):
         raise ValueError(f"layout must be 'full' or 'result', not {layout!r}")
     t = tracks.sorted()
-    f = f"{{:.{decimals}f}}"
     floats = [t.x, t.y] if layout == "result" else [t.x, t.y, t.z, t.length, t.width, t.height, t.heading]
     # Round once so that -0.000 never appears and the text is stable across platforms.
     floats = [np.round(c, decimals) + 0.0 for c in floats]
-    rows = zip(t.frame.tolist(), t.object_id.tolist(), t.object_type.tolist(), *(c.tolist() for c in floats), strict=True)
-    return "".join(f"{r[0]} {r[1]} {r[2]} " + " ".join(f.format(v) for v in r[3:]) + "\n" for r in rows)
+    cols = [t.frame.tolist(), t.object_id.tolist(), t.object_type.tolist(), *(c.tolist() for c in floats)]
+    row = " ".join(["%d"] * 3 + [f"%.{int(decimals)}f"] * len(floats)) + "\n"  # as str.format: repr rounding
+    # one % per block of rows: the formatting runs in C, not once per value in Python
+    out, block = [], 4096
+    for lo in range(0, len(t), block):
+        part = [v for r in zip(*(c[lo:lo + block] for c in cols), strict=True) for v in r]
+        out.append((row * (len(part) // len(cols))) % tuple(part))
+    return "".join(out)
 
 
 def write_tracks(

@@ -50,7 +50,7 @@ class TrackRecorder:
 
     def record(
         self,
-        frame: int,
+        frame: int | np.ndarray,
         keys: Sequence[Hashable],
         object_type: Sequence[int] | np.ndarray,
         x: Sequence[float] | np.ndarray,
@@ -61,12 +61,13 @@ class TrackRecorder:
         heading: Sequence[float] | np.ndarray,
         z: Sequence[float] | np.ndarray | None = None,
     ) -> None:
-        """Add one frame: centre positions [m], box sizes [m], heading [rad, CCW from +x]."""
+        """Add one frame (``frame`` an int), or rows of several (``frame`` ``[n]``, in the order their
+        keys are first seen): centre positions [m], box sizes [m], heading [rad, CCW from +x]."""
         n = len(keys)
         if n == 0:
             return
         self._chunks.append({
-            "frame": np.full(n, frame, dtype=np.int64),
+            "frame": np.broadcast_to(np.asarray(frame, dtype=np.int64), (n,)).copy(),
             "object_id": np.array([self.object_id(k) for k in keys], dtype=np.int64),
             "object_type": np.asarray(object_type, dtype=np.int64),
             "x": np.asarray(x, dtype=np.float64),

@@ -14,7 +14,7 @@ from tpsim.format.tracks import AgentType, Tracks
 from tpsim.simulators.base import COMMON_KEYS, CommonConfig, Recording, Scenario, check_arrivals
 from tpsim.simulators.process import Progress, run_in_process
 from tpsim.simulators.sumo.config import SumoScenario, scenario_from_table
-from tpsim.simulators.sumo.runner import simulate, simulated_seconds, sumo_version
+from tpsim.simulators.sumo.runner import simulate, simulated_seconds
 from tpsim.simulators.sumo.tools import resolve_network
 
 SIGNALS_FILE = "signals.json"
@@ -70,7 +70,7 @@ class SumoSimulator:
             for t in types
         }
         metadata = {
-            "simulator_version": sumo_version(),
+            "simulator_version": result["sumo_version"],  # from the worker: libsumo stays out of this process
             "network": net_path.name,
             "warmup_s": scen.warmup,
             "step_length_s": scen.step_length,

@@ -1,13 +1,16 @@
 """Run a SUMO scenario through libsumo and log every road user at 2 Hz.
 
 ``simulate`` runs in a worker process of its own (``tpsim.simulators.process``): libsumo holds
-one simulation per process and a SUMO crash kills its process. The state is read in bulk
-with variable subscriptions (position, angle, type) and ``getAllSubscriptionResults``;
-subscriptions are made once per agent, when it is first seen at a logged frame.
+one simulation per process and a SUMO crash kills its process. SUMO writes the road users'
+states itself, as its floating car data (``--fcd-output``, CSV, every ``FRAME_DT`` from the
+warm-up's end, positions and angles with 17 decimals: the doubles SUMO holds, as a subscription
+would return them), which is read in one pass after the run: no Python runs per agent and frame
+(``read_fcd``). Only the traffic lights are asked per logged frame.
 """
 
 from __future__ import annotations
 
+import csv
 import math
 import time
 import xml.etree.ElementTree as ET
@@ -95,17 +98,61 @@ class _TypeTable:
         return row
 
 
-def _frame_arrays(results: dict[str, dict[int, Any]], types: _TypeTable, c: Any) -> tuple[list, np.ndarray]:
-    """Subscription results -> keys and an ``[N, 8]`` array (type, x, y, angle, l, w, h, front)."""
-    keys, rows = [], []
-    for key, r in results.items():
-        x, y = r[c.VAR_POSITION]
-        if x < _INVALID:
-            continue
-        otype, length, width, height, front = types(r[c.VAR_TYPE])
-        keys.append(key)
-        rows.append((otype, x, y, r[c.VAR_ANGLE], length, width, height, front))
-    return keys, np.array(rows, dtype=np.float64).reshape(-1, 8)
+FCD_DECIMALS = 17  # SUMO's --precision for the floating car data: every double of a position or angle above 0.01
+
+
+def fcd_options(fcd: Path, scen: SumoScenario) -> list[str]:
+    """SUMO options that write the floating car data ``read_fcd`` reads (CSV by the file's suffix).
+
+    SUMO stamps a step's output with the time the step began: the state at ``t`` (as libsumo reports
+    it after ``simulation.step(t)``) is the row of ``t - step_length``."""
+    begin = scen.warmup - scen.step_length
+    return ["--fcd-output", str(fcd), "--fcd-output.attributes", "x,y,angle,type", "--device.fcd.period",
+            f"{FRAME_DT:g}", "--device.fcd.begin", f"{begin:.6f}", "--precision", str(FCD_DECIMALS)]
+
+
+def read_fcd(path: Path, scen: SumoScenario, n_frames: int) -> tuple[np.ndarray, list[str], list[str], np.ndarray]:
+    """SUMO's CSV floating car data -> ``frame`` ``[M]``, agent ids, vType ids and ``[M, 3]`` (x, y,
+    angle), rows in SUMO's order (by frame; vehicles by id, then persons), frames ``0 .. n_frames - 1``
+    (``FRAME_DT`` apart from the warm-up's end; see ``fcd_options``)."""
+    warmup = scen.warmup - scen.step_length
+    times, ids, kinds, xya = [], [], [], []
+    with open(path, newline="") as f:
+        rows = csv.reader(f, delimiter=";")
+        header = next(rows, [])
+        col = {name: k for k, name in enumerate(header)}
+        t, i, x, y, a, k = (col[c] for c in ("timestep_time", "vehicle_id", "vehicle_x", "vehicle_y",
+                                              "vehicle_angle", "vehicle_type"))
+        for r in rows:
+            if len(r) > k and r[i]:  # a timestep without anyone has its time only
+                times.append(r[t])
+                ids.append(r[i])
+                kinds.append(r[k])
+                xya.append((float(r[x]), float(r[y]), float(r[a])))
+    frame = np.rint((np.array(times, dtype=np.float64) - warmup) / FRAME_DT).astype(np.int64)
+    xya_a = np.array(xya, dtype=np.float64).reshape(-1, 3)
+    keep = (frame >= 0) & (frame < n_frames) & (xya_a[:, 0] > _INVALID)  # (SUMO leaves teleporting agents out)
+    pick = np.flatnonzero(keep).tolist()
+    return frame[keep], [ids[j] for j in pick], [kinds[j] for j in pick], xya_a[keep]
+
+
+def record_fcd(recorder: Any, path: Path, scen: SumoScenario, n_frames: int, types: _TypeTable) -> None:
+    """Log the floating car data of a run into ``recorder``: box centres, the log radius applied,
+    each frame's vehicles then persons by id (the order of libsumo's subscription results, which
+    numbered the agents before)."""
+    frame, ids, kinds, xya = read_fcd(path, scen, n_frames)
+    names, kind = np.unique(np.array(kinds, dtype=str), return_inverse=True)
+    table = np.array([types(k) for k in names.tolist()], dtype=np.float64).reshape(-1, 5)[kind]  # type, l, w, h, front
+    person = table[:, 4] == 0  # persons are reported at their centre
+    cx, cy, heading = sumo_to_centre(xya[:, 0], xya[:, 1], xya[:, 2], table[:, 1], table[:, 4])
+    order = np.lexsort((np.array(ids, dtype=str), person, frame))
+    if scen.log_radius > 0:
+        seen = np.hypot(cx - scen.log_centre[0], cy - scen.log_centre[1]) <= scen.log_radius
+        order = order[seen[order]]
+    # a person and a vehicle may share an id: the keys tell them apart
+    keys = [("p" if p else "v", ids[j]) for j, p in zip(order.tolist(), person[order].tolist(), strict=True)]
+    recorder.record(frame[order], keys, table[order, 0].astype(np.int64), cx[order], cy[order], table[order, 1],
+                    table[order, 2], table[order, 3], heading[order])
 
 
 def simulate(
@@ -125,15 +172,13 @@ def simulate(
     ``TrackRecorder``. With ``record=False`` it only steps SUMO (the benchmark's baseline).
     ``report(seconds)`` is called once per simulated second. Returns ``{"columns": {name:
     [M] array}, "signals": {traffic light id: [state string per logged frame]}, "sumo":
-    statistics, "demand": ..., "wall_s": ...}`` (a state string has one of SUMO's signal letters
+    statistics, "demand": ..., "wall_s": ..., "sumo_version": ...}`` (a state string has one of SUMO's signal letters
     ``rygGsuoO`` per controlled link, in link-index order).
     """
     import libsumo
 
     from tpsim.simulators.recording import TrackRecorder
 
-    c = libsumo.constants
-    variables = (c.VAR_POSITION, c.VAR_ANGLE, c.VAR_TYPE)
     n_frames = max(1, round(scen.duration / FRAME_DT))
     spf = scen.steps_per_frame
     warm_steps = round(scen.warmup / scen.step_length)
@@ -146,18 +191,17 @@ def simulate(
             scen, Path(net_path), folder, density=density, source=source, pedestrians=pedestrians, bicycles=bicycles
         )
         stats_file = folder / "statistics.xml"
+        fcd = folder / "fcd.csv"
+        extra = fcd_options(fcd, scen) if record else []
         try:
-            libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
+            libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file, extra))
         except libsumo.TraCIException as exc:
             raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
-        types = _TypeTable(libsumo)
         signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
-        seen_v: set[str] = set()
-        seen_p: set[str] = set()
         t0 = time.perf_counter()
         try:
             # Step straight to each logged frame (and to each second of the warm-up, for the
-            # progress bar): libsumo evaluates subscriptions once per step() call, not per step.
+            # progress bar); SUMO writes the road users itself (fcd_options)
             stops = sorted({*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)})
             done = 0
             for stop in stops:
@@ -168,30 +212,19 @@ def simulate(
                 done = stop
                 if not record or stop < warm_steps:
                     continue
-                frame = (stop - warm_steps) // spf
-                # subscribe newcomers once; SUMO drops a subscription when its agent leaves
-                for domain, seen in ((libsumo.vehicle, seen_v), (libsumo.person, seen_p)):
-                    for aid in domain.getIDList():
-                        if aid not in seen:
-                            seen.add(aid)
-                            domain.subscribe(aid, variables)
-                vkeys, v = _frame_arrays(libsumo.vehicle.getAllSubscriptionResults(), types, c)
-                pkeys, p = _frame_arrays(libsumo.person.getAllSubscriptionResults(), types, c)
-                a = np.concatenate([v, p])
-                keys = [("v", k) for k in vkeys] + [("p", k) for k in pkeys]
-                cx, cy, heading = sumo_to_centre(a[:, 1], a[:, 2], a[:, 3], a[:, 4], a[:, 7])
-                if scen.log_radius > 0:
-                    seen_now = np.hypot(cx - scen.log_centre[0], cy - scen.log_centre[1]) <= scen.log_radius
-                    keys = [k for k, s in zip(keys, seen_now, strict=True) if s]
-                    a, cx, cy, heading = a[seen_now], cx[seen_now], cy[seen_now], heading[seen_now]
-                recorder.record(frame, keys, a[:, 0].astype(np.int64), cx, cy, a[:, 4], a[:, 5], a[:, 6], heading)
                 for tl, states in signals.items():
                     states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
+            types = _TypeTable(libsumo)
+            for type_id in libsumo.vehicletype.getIDList():  # while SUMO runs: the data names vTypes only
+                types(type_id)
         except libsumo.TraCIException as exc:
             raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {exc}") from None
         finally:
             wall = time.perf_counter() - t0
             libsumo.close()
+        if record:
+            record_fcd(recorder, fcd, scen, n_frames, types)
+            wall = time.perf_counter() - t0
         stats = read_statistics(stats_file)
     return {
         "columns": recorder.tracks().columns() if record else {},
@@ -200,6 +233,7 @@ def simulate(
         "demand": {"od_pairs": info.od_pairs, "skipped": info.skipped},
         "wall_s": wall,
         "simulated_s": total_steps * scen.step_length,
+        "sumo_version": sumo_version(),
     }
 
 
