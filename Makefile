@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test install lint bench clean
+.PHONY: demo test install lint bench bench-speed clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,11 +26,18 @@ test: $(STAMP)
 	$(PY) -m pytest
 
 # The measurement benchmarks (minutes each, results/*.md); the long ones (accuracy, closed_loop,
-# sweeps: tens of minutes to hours) have their own commands in the README's results table.
-BENCHMARKS := io_speed model_speed sumo_overhead stats_real_vs_synthetic
+# sweeps: tens of minutes to hours) have their own commands in the README's results table. The speed
+# benchmarks time today's code (a git worktree of benchmarks/baseline.py's commit) beside the new;
+# on a shared machine give them the whole CPU, e.g. make bench BENCH_RUN="/work/bin/heavy --both".
+SPEED_BENCHMARKS := model_speed sumo_overhead hw_speed sweep_speed
+BENCHMARKS := io_speed $(SPEED_BENCHMARKS) stats_real_vs_synthetic
+BENCH_RUN ?= nice -n 10
 
 bench: $(STAMP)
-	for b in $(BENCHMARKS); do nice -n 10 $(PY) -m benchmarks.$$b || exit 1; done
+	for b in $(BENCHMARKS); do $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
+
+bench-speed: $(STAMP)
+	for b in $(SPEED_BENCHMARKS); do $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

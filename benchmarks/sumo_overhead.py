@@ -1,18 +1,18 @@
-"""Overhead of ``tpsim generate`` over bare SUMO stepping, and simulation speed.
+"""Overhead of ``tpsim generate`` over bare SUMO stepping, today's code beside the new, and simulation speed.
 
-Run: ``.venv/bin/python -m benchmarks.sumo_overhead`` (writes results/sumo_overhead.md/.json).
+Run: ``/work/bin/heavy --both .venv/bin/python -m benchmarks.sumo_overhead`` (writes results/sumo_overhead.md/.json).
 
 In one run and on the same scenario (``crossroad``, 600 s logged after a 120 s warm-up):
 - bare: a worker process builds the demand, starts libsumo and only steps it;
-- generate: ``generate_scenario`` end to end (worker, subscriptions, conversion, recording,
-  writing the files);
+- generate: ``generate_scenario`` end to end (worker, recording, conversion, writing the files),
+  with today's code (``baseline.BASELINE``, a git worktree) and with the new;
 - generate + apollo: the same with ``observation="apollo"`` (the observation model applied to
   the whole run, ground truth not written).
-All are timed from the caller, repeated and interleaved, the fastest of each kept. The ratios
-generate / bare and generate + apollo / bare are the overheads (target <= 1.10 for both).
-The observation step alone (``observe`` on the run's exact tracks) is timed too, and the stepping
-loops alone (inside the worker) are compared. Then simulated seconds per wall second at density
-1 and 4.
+Each runs in a fresh process (``speed_probe.py sumo``), timed from the caller, repeated and
+interleaved, the fastest of each kept. The ratios generate / bare are the overheads (target <= 1.10);
+the files of today's and the new generate are compared byte for byte. The observation step alone
+(``observe`` on the run's exact tracks) is timed too, and the stepping loops alone (inside the
+worker). Then simulated seconds per wall second at density 1 and 4.
 """
 
 from __future__ import annotations
@@ -41,19 +41,23 @@ def _timed(fn, *args, **kwargs) -> tuple[float, object]:
 
 
 def main() -> dict:
+    from benchmarks.baseline import BASELINE, load_note, probe, trees
+
+    where = trees()
+    new = where["new"]
     scen, net = resolve_scenario(SCENARIO, duration=DURATION).config
     sim_s = simulated_seconds(scen)
-    bare, gen, gen_obs, loop_bare, loop_rec = [], [], [], [], []
+    load_before = load_note()
+    runs: dict[str, list[dict]] = {"bare": [], "today": [], "new": [], "today_apollo": [], "new_apollo": []}
+    loop_bare, loop_rec = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        for i in range(REPEATS):
-            t, res = _timed(run_in_process, simulate, scen, str(net), record=False)
-            bare.append(t)
-            loop_bare.append(res["wall_s"])
-            t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, out=Path(tmp) / f"g{i}", progress=False)
-            gen.append(t)
-            t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, out=Path(tmp) / f"o{i}",
-                          progress=False, observation="apollo")
-            gen_obs.append(t)
+        for _ in range(REPEATS):
+            runs["bare"].append(probe(new, "sumo", "bare", "--duration", f"{DURATION:g}"))
+            for name, tree in where.items():
+                runs[name].append(probe(tree, "sumo", "generate", "--duration", f"{DURATION:g}"))
+                runs[f"{name}_apollo"].append(probe(tree, "sumo", "generate", "--duration", f"{DURATION:g}",
+                                                    "--observation", "apollo"))
+            loop_bare.append(run_in_process(simulate, scen, str(net), record=False)["wall_s"])
             res = run_in_process(simulate, scen, str(net), record=True)
             loop_rec.append(res["wall_s"])
         exact = Tracks.from_columns(**res["columns"])  # the last recording run's exact tracks
@@ -66,17 +70,29 @@ def main() -> dict:
             t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, density=density,
                           out=Path(tmp) / f"d{density:g}", progress=False)
             speed[f"{density:g}"] = {"wall_s": round(t, 3), "sim_s_per_wall_s": round(sim_s / t, 1)}
+    best = {k: min(r["wall_s"] for r in v) for k, v in runs.items()}
+    same = all(r["files"] == runs["today"][0]["files"] for r in runs["today"] + runs["new"])
+    same_apollo = all(r["files"] == runs["today_apollo"][0]["files"] for r in runs["today_apollo"] + runs["new_apollo"])
     data = {
         "scenario": SCENARIO,
         "duration_s": DURATION,
         "simulated_s": sim_s,
         "repeats": REPEATS,
-        "bare_wall_s": round(min(bare), 3),
-        "generate_wall_s": round(min(gen), 3),
-        "overhead_ratio": round(min(gen) / min(bare), 3),
-        "generate_apollo_wall_s": round(min(gen_obs), 3),
-        "apollo_overhead_ratio": round(min(gen_obs) / min(bare), 3),
-        "apollo_over_generate_ratio": round(min(gen_obs) / min(gen), 3),
+        "baseline": BASELINE,
+        "load_before": load_before,
+        "load_after": load_note(),
+        "bare_wall_s": round(best["bare"], 3),
+        "generate_today_wall_s": round(best["today"], 3),
+        "generate_wall_s": round(best["new"], 3),
+        "overhead_ratio_today": round(best["today"] / best["bare"], 3),
+        "overhead_ratio": round(best["new"] / best["bare"], 3),
+        "generate_apollo_today_wall_s": round(best["today_apollo"], 3),
+        "generate_apollo_wall_s": round(best["new_apollo"], 3),
+        "apollo_overhead_ratio_today": round(best["today_apollo"] / best["bare"], 3),
+        "apollo_overhead_ratio": round(best["new_apollo"] / best["bare"], 3),
+        "apollo_over_generate_ratio": round(best["new_apollo"] / best["new"], 3),
+        "identical_files": same,
+        "identical_files_apollo": same_apollo,
         "observe_s": round(min(obs_s), 4),
         "observe_rows_in": len(exact),
         "observe_rows_out": len(observed),
@@ -86,23 +102,32 @@ def main() -> dict:
         "sim_speed": speed,
     }
     md = [
-        "<!-- produced by: .venv/bin/python -m benchmarks.sumo_overhead -->",
+        "<!-- produced by: /work/bin/heavy --both .venv/bin/python -m benchmarks.sumo_overhead -->",
         "# SUMO overhead of `tpsim generate`",
         "",
-        f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, "
-        f"fastest of {REPEATS} interleaved runs each, 2-core shared machine.",
+        f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, fastest of {REPEATS} "
+        f"interleaved runs each, each in a fresh process; \"today\" is commit {BASELINE} (a git worktree), \"new\" this "
+        f"checkout. 2-core shared machine: {data['load_before']} before, {data['load_after']} after.",
+        "",
+        "| what | today [s] | new [s] |",
+        "|---|---:|---:|",
+        f"| bare SUMO stepping, in a worker (end to end) | {data['bare_wall_s']} | {data['bare_wall_s']} |",
+        f"| `tpsim generate` (end to end, files written) | {data['generate_today_wall_s']} | {data['generate_wall_s']} |",
+        f"| **overhead ratio** generate / bare (target <= 1.10) | {data['overhead_ratio_today']} | **{data['overhead_ratio']}** |",
+        f"| `tpsim generate --observation apollo` (end to end) | {data['generate_apollo_today_wall_s']} | {data['generate_apollo_wall_s']} |",
+        f"| **overhead ratio with apollo observation** (target <= 1.10) | {data['apollo_overhead_ratio_today']} | **{data['apollo_overhead_ratio']}** |",
+        "",
+        f"Output files of today's and the new generate: {'byte-identical' if same else 'DIFFERENT'} "
+        f"(with apollo observation: {'byte-identical' if same_apollo else 'DIFFERENT'}).",
+        "",
+        "New code alone:",
         "",
         "| what | wall [s] |",
         "|---|---:|",
-        f"| bare SUMO stepping, in a worker (end to end) | {data['bare_wall_s']} |",
-        f"| `tpsim generate` (end to end, files written) | {data['generate_wall_s']} |",
-        f"| **overhead ratio** (target <= 1.10) | **{data['overhead_ratio']}** |",
-        f"| `tpsim generate --observation apollo` (end to end) | {data['generate_apollo_wall_s']} |",
-        f"| **overhead ratio with apollo observation** (target <= 1.10) | **{data['apollo_overhead_ratio']}** |",
         f"| generate with apollo / generate without (the observation model's own share) | {data['apollo_over_generate_ratio']} |",
         f"| `observe` alone ({data['observe_rows_in']} exact rows -> {data['observe_rows_out']} observed) | {data['observe_s']} |",
         f"| stepping loop only, bare | {data['loop_bare_s']} |",
-        f"| stepping loop with subscriptions + recording | {data['loop_recording_s']} |",
+        f"| stepping loop with recording (SUMO's floating car data, read after the run) | {data['loop_recording_s']} |",
         f"| loop overhead ratio | {data['loop_overhead_ratio']} |",
         "",
         "| density | wall [s] | simulated s per wall s |",

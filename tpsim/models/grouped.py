@@ -143,8 +143,8 @@ class MultiLinear(nn.Module):
 class PreparedLSTM:
     """An LSTM cell's weights for one rollout: the gates of ``[x, h]`` through one grouped map, in the
     order i, f, o, 2g (the cell-input gate's weights doubled, exactly): one sigmoid then covers all
-    four, as tanh(g) = 2 sigmoid(2g) - 1, and so does the state's tanh (a sigmoid costs a third of a
-    tanh per element here; the two differ by about 2e-7)."""
+    four, as tanh(g) = 2 sigmoid(2g) - 1 (a sigmoid costs a third of a tanh per element here; the two
+    differ by about 2e-7), and a cell is seven operations."""
 
     gates: GroupedWeights
 
@@ -156,10 +156,11 @@ class PreparedLSTM:
         ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``)."""
         h, c = state
         gates = self.gates(torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping)
-        # unsafe_chunk skips the bookkeeping for writes into its views (none are made)
-        i, f, o, g = torch.sigmoid(gates).unsafe_chunk(4, 1)
+        # in place: the product's backward needs its inputs, not its output; unsafe_chunk skips the
+        # bookkeeping for writes into its views (none are made)
+        i, f, o, g = gates.sigmoid_().unsafe_chunk(4, 1)
         c = torch.addcmul(f * c - i, i, g, value=2.0)  # f c + i tanh(g)
-        return torch.addcmul(-o, o, torch.sigmoid(2.0 * c), value=2.0), c  # o tanh(c)
+        return o * torch.tanh(c), c
 
 
 class MultiLSTMCell(nn.Module):

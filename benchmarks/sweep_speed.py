@@ -1,0 +1,97 @@
+"""Sweep throughput on this machine's 2 cores: cells per hour of ``tpsim sweep`` with the local process
+pool and with Ray (2 workers each), for a sweep and for one twice its size, today's code (a git worktree
+of ``baseline.BASELINE``) beside the new.
+
+The sweep: CV and the shipped TrafficPredict scored on ``crossroad`` and ``hw-intersection`` at
+density 1, seen exactly and through the ``apollo`` observation model, 60 simulated seconds per cell;
+``--seeds`` seeds make the small sweep (4 cells per seed), twice as many the large one. Every run starts
+from an empty output folder (no cached cell) in a fresh ``tpsim sweep`` process, timed end to end
+(start-up, generation, scoring, tables, plots and report).
+
+Command: /work/bin/heavy --both .venv/bin/python -m benchmarks.sweep_speed   (writes results/sweep_speed.md and .json)
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from benchmarks.baseline import BASELINE, load_note, trees
+from tpsim.format.io import write_atomic
+from tpsim.format.jsonio import to_json
+
+SWEEP = ["--model", "cv", "--model", "trafficpredict", "--scenario", "crossroad", "--scenario", "hw-intersection",
+         "--density", "1", "--observation", "none,apollo", "--duration", "60", "--workers", "2", "--no-real",
+         "--no-progress"]
+CELLS_PER_SEED = 4
+
+
+def sweep_seconds(tree: Path, executor: str, seeds: int) -> float:
+    """Wall time [s] of one ``tpsim sweep`` process of ``tree``'s code into an empty folder."""
+    env = {**os.environ, "PYTHONPATH": str(tree)}
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "tpsim.cli.main", "sweep", *SWEEP, "--executor", executor,
+                        "--seeds", str(seeds), "--out", str(Path(tmp) / "sweep")], env=env, cwd=tmp, check=True,
+                       capture_output=True)
+        return time.perf_counter() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=Path("results"))
+    ap.add_argument("--seeds", type=int, default=2, help="seeds of the small sweep (the large one has twice as many)")
+    args = ap.parse_args()
+    res: dict = {"baseline": BASELINE, "load_before": load_note(), "sweep": SWEEP, "runs": []}
+    for seeds in (args.seeds, 2 * args.seeds):
+        for executor in ("local", "ray"):
+            for name, tree in trees().items():
+                wall = sweep_seconds(tree, executor, seeds)
+                cells = seeds * CELLS_PER_SEED
+                res["runs"].append({"code": name, "executor": executor, "cells": cells, "wall_s": wall,
+                                    "cells_per_hour": cells / wall * 3600})
+    res["load_after"] = load_note()
+    md = _markdown(res)
+    args.out.mkdir(parents=True, exist_ok=True)
+    write_atomic(args.out / "sweep_speed.json", to_json(res).encode())
+    write_atomic(args.out / "sweep_speed.md", md.encode())
+    print(md)
+
+
+def _markdown(r: dict) -> str:
+    runs = {(x["code"], x["executor"], x["cells"]): x for x in r["runs"]}
+    sizes = sorted({x["cells"] for x in r["runs"]})
+    lines = [
+        "# Sweep throughput",
+        "",
+        "Command: `/work/bin/heavy --both .venv/bin/python -m benchmarks.sweep_speed` (both CPU slots of the 2-core",
+        f"machine; other jobs may still run: {r['load_before']} before, {r['load_after']} after).",
+        "",
+        "`tpsim sweep " + " ".join(r["sweep"]) + " --executor E --seeds S`, end to end from an empty folder;",
+        f"\"today\" is commit {r['baseline']} (a git worktree), \"new\" this checkout.",
+        "",
+        "| executor | cells | today [s] | new [s] | today [cells/h] | new [cells/h] | new / today |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for executor in ("local", "ray"):
+        for n in sizes:
+            a, b = runs[("today", executor, n)], runs[("new", executor, n)]
+            lines.append(f"| {executor} | {n} | {a['wall_s']:.1f} | {b['wall_s']:.1f} | {a['cells_per_hour']:.0f} | "
+                         f"{b['cells_per_hour']:.0f} | {b['cells_per_hour'] / a['cells_per_hour']:.2f} |")
+    lines += ["", "Scaling (time of the large sweep / time of the small one; 2.00 is linear, less means the fixed "
+              "start-up is shared):"]
+    for code in ("today", "new"):
+        parts = [f"{e} {runs[(code, e, sizes[-1])]['wall_s'] / runs[(code, e, sizes[0])]['wall_s']:.2f}"
+                 for e in ("local", "ray")]
+        lines.append(f"- {code}: " + ", ".join(parts))
+    lines.append("")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    main()
