@@ -121,3 +121,28 @@ def test_real_data_loads(real_train: Path) -> None:
     for t in tracks:
         assert t.has_box and set(np.unique(t.object_type)) <= {1, 2, 3, 4, 5}
         assert np.all(np.diff(t.frame) >= 0)
+
+
+def test_format_matches_one_value_at_a_time() -> None:
+    """The block formatting writes what formatting each value alone writes (rounding, -0, big values)."""
+    import numpy as np
+
+    from tpsim.format.io import format_tracks
+    from tpsim.format.tracks import Tracks
+
+    rng = np.random.default_rng(0)
+    n = 9000  # more than one block
+    x = np.concatenate([rng.normal(0, 100, n - 6), [-0.0004, -0.0, 0.0005, 1e6 + 0.0005, -2.0005, 0.0015]])
+    t = Tracks.from_columns(frame=rng.integers(0, 1200, n), object_id=rng.integers(1, 5000, n),
+                            object_type=rng.integers(1, 6, n), x=x, y=rng.normal(0, 1e4, n),
+                            length=rng.uniform(0, 12, n), width=rng.uniform(0, 3, n), height=rng.uniform(0, 4, n),
+                            heading=rng.uniform(-np.pi, np.pi, n))
+    for layout, decimals in (("full", 3), ("result", 3), ("full", 1), ("full", 6)):
+        s = t.sorted()
+        floats = [s.x, s.y] if layout == "result" else [s.x, s.y, s.z, s.length, s.width, s.height, s.heading]
+        floats = [np.round(c, decimals) + 0.0 for c in floats]
+        f = f"{{:.{decimals}f}}"
+        ref = "".join(f"{r[0]} {r[1]} {r[2]} " + " ".join(f.format(v) for v in r[3:]) + "\n"
+                      for r in zip(s.frame.tolist(), s.object_id.tolist(), s.object_type.tolist(),
+                                   *(c.tolist() for c in floats), strict=True))
+        assert format_tracks(t, layout, decimals) == ref

@@ -129,3 +129,24 @@ def test_per_class_weights_with_a_shared_base(shared):
     opt.step()
     after = layer(x, torch.full((5,), 2)).detach()
     assert torch.equal(after, before[2]) != shared
+
+
+def test_size_batches_pack_by_size_within_the_budget():
+    from tpsim.models.learned import size_batches
+
+    sizes = [5, 40, 1, 17, 17, 90, 3, 0, 12]
+    batches = size_batches(sizes, 64)
+    assert sorted(i for b in batches for i in b) == list(range(len(sizes)))
+    for b in batches:
+        assert len(b) == 1 or len(b) * max(max(sizes[i] for i in b), 1) <= 64
+    flat = [sizes[i] for b in batches for i in b]
+    assert flat == sorted(sizes)
+
+
+def test_sampling_reuses_a_given_prediction():
+    s = _scene()
+    pr = _predictor("trafficpredict")
+    p = pr.predict(s, 6)
+    a = pr.sample(s, 6, 4, np.random.default_rng(2))
+    b = pr.sample(s, 6, 4, np.random.default_rng(2), prediction=p)
+    np.testing.assert_array_equal(a, b)
