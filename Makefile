@@ -30,7 +30,7 @@ test: $(STAMP)
 # benchmarks time today's code (a git worktree of benchmarks/baseline.py's commit) beside the new;
 # on a shared machine give them the whole CPU, e.g. make bench BENCH_RUN="/work/bin/heavy --both".
 SPEED_BENCHMARKS := model_speed sumo_overhead hw_speed sweep_speed
-BENCHMARKS := io_speed $(SPEED_BENCHMARKS) stats_real_vs_synthetic
+BENCHMARKS := io_speed model_speed sumo_overhead hw_speed sweep_speed stats_real_vs_synthetic
 BENCH_RUN ?= nice -n 10
 
 bench: $(STAMP)

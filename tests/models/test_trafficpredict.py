@@ -148,5 +148,5 @@ def test_sampling_reuses_a_given_prediction():
     pr = _predictor("trafficpredict")
     p = pr.predict(s, 6)
     a = pr.sample(s, 6, 4, np.random.default_rng(2))
-    b = pr.sample(s, 6, 4, np.random.default_rng(2), prediction=p)
+    b = pr.sample_prediction(p, s, 6, 4, np.random.default_rng(2))
     np.testing.assert_array_equal(a, b)

@@ -166,7 +166,7 @@ def evaluate_windows(
             s = w.scored
             metric.update(displacement_errors(p.mean[s], w.future[s]), w.object_type[s], w.extent)
             if best is not None:
-                draws = predictor.sample(scene, pred, samples, rng, prediction=p)[:, s]  # [K, n, pred, 2]
+                draws = predictor.sample_prediction(p, scene, pred, samples, rng)[:, s]  # [K, n, pred, 2]
                 err = displacement_errors(draws, w.future[s][None])  # [K, n, pred]
                 pick = err.mean(axis=2).argmin(axis=0)
                 best_err = err[pick, np.arange(err.shape[1])]

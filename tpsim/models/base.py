@@ -37,21 +37,27 @@ class Predictor(ABC):
         """Forecast several scenes; learned models override this to batch on tensors."""
         return [self.predict(s, pred) for s in scenes]
 
-    def sample(
-        self, scene: Scene, pred: int, k: int, rng: np.random.Generator, prediction: Prediction | None = None
-    ) -> np.ndarray:
-        """``[k, N, pred, 2]`` futures drawn from the predicted distribution (``prediction``: this
-        predictor's forecast of ``scene``, when already made).
+    def sample(self, scene: Scene, pred: int, k: int, rng: np.random.Generator) -> np.ndarray:
+        """``[k, N, pred, 2]`` futures drawn from the predicted distribution.
 
         The default draws one standard-normal pair per trajectory and applies it to every
         step's Gaussian, giving coherent paths (errors of a motion model grow along a path
         rather than jumping between steps); a model without a distribution returns its mean
         ``k`` times.
         """
-        p = prediction if prediction is not None else self.predict(scene, pred)
-        if p.gaussian is None:
-            return np.broadcast_to(p.mean, (k, *p.mean.shape)).copy()
-        return sample_gaussian(p.gaussian, k, rng)
+        return self.sample_prediction(self.predict(scene, pred), scene, pred, k, rng)
+
+    def sample_prediction(
+        self, prediction: Prediction, scene: Scene, pred: int, k: int, rng: np.random.Generator
+    ) -> np.ndarray:
+        """``sample`` given this predictor's ``prediction`` of ``scene`` (``evaluate`` has it from a
+        batch): the same draws without forecasting again where the samples come from the prediction
+        alone; a subclass that overrides ``sample`` is asked ``sample`` instead."""
+        if type(self).sample is not Predictor.sample:
+            return self.sample(scene, pred, k, rng)
+        if prediction.gaussian is None:
+            return np.broadcast_to(prediction.mean, (k, *prediction.mean.shape)).copy()
+        return sample_gaussian(prediction.gaussian, k, rng)
 
 
 def sample_gaussian(

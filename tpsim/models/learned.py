@@ -77,17 +77,22 @@ class LearnedPredictor(Predictor):
     def predict(self, scene: Scene, pred: int) -> Prediction:
         return self.predict_batch([scene], pred)[0]
 
-    def sample(
-        self, scene: Scene, pred: int, k: int, rng: np.random.Generator, prediction: Prediction | None = None
-    ) -> np.ndarray:
-        """``[k, N, pred, 2]`` futures (NaN for agents not current); see the class docstring (``prediction``:
-        this predictor's forecast of ``scene``, reused by path sampling)."""
+    def sample(self, scene: Scene, pred: int, k: int, rng: np.random.Generator) -> np.ndarray:
+        """``[k, N, pred, 2]`` futures (NaN for agents not current); see the class docstring."""
         if self.sampling == "autoregressive":
             g = graph_of_scenes([scene], self.model.radius()).repeat(k)
             gen = torch.Generator().manual_seed(int(rng.integers(0, 2**62)))
             _, path = self._run(g, pred, generator=gen)
             return path[:, : scene.n_agents]
-        gauss = (prediction if prediction is not None else self.predict(scene, pred)).gaussian  # [N, pred, 5]
+        return self.sample_prediction(self.predict(scene, pred), scene, pred, k, rng)
+
+    def sample_prediction(
+        self, prediction: Prediction, scene: Scene, pred: int, k: int, rng: np.random.Generator
+    ) -> np.ndarray:
+        """``sample`` given this predictor's ``prediction`` of ``scene`` (reused by path sampling)."""
+        if self.sampling == "autoregressive":
+            return self.sample(scene, pred, k, rng)
+        gauss = prediction.gaussian  # [N, pred, 5]
         z = rng.standard_normal((k, gauss.shape[0], 1, 2))
         sx, sy, rho = gauss[..., 2], gauss[..., 3], gauss[..., 4]
         x = sx * z[..., 0]
