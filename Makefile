@@ -34,10 +34,10 @@ BENCHMARKS := io_speed model_speed sumo_overhead hw_speed sweep_speed stats_real
 BENCH_RUN ?= nice -n 10
 
 bench: $(STAMP)
-	for b in $(BENCHMARKS); do $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
+	for b in $(BENCHMARKS); do BENCH_RUN='$(BENCH_RUN)' $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
 
 bench-speed: $(STAMP)
-	for b in $(SPEED_BENCHMARKS); do $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
+	for b in $(SPEED_BENCHMARKS); do BENCH_RUN='$(BENCH_RUN)' $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

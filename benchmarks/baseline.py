@@ -65,3 +65,10 @@ def load_note() -> str:
     except OSError:
         return "load unknown"
     return f"load averages {one:.1f} / {five:.1f} / {fifteen:.1f} (1 / 5 / 15 min) on {os.cpu_count()} cores"
+
+
+def command(module: str) -> str:
+    """How this benchmark was run, for the results file: ``$BENCH_RUN`` (the Makefile's, e.g. ``nice -n 10``
+    or this machine's ``/work/bin/heavy``) before ``.venv/bin/python -m benchmarks.<module>``."""
+    runner = os.environ.get("BENCH_RUN", "").strip()
+    return f"{runner + ' ' if runner else ''}.venv/bin/python -m benchmarks.{module}"

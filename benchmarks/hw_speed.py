@@ -8,7 +8,7 @@ speed work (``baseline.BASELINE``) plus the fixes that landed since, so that the
 same bytes. One run is one simulation: its frames depend on each other, so it is not split across
 processes (a sweep runs its cells in parallel instead).
 
-Command: /work/bin/heavy --both .venv/bin/python -m benchmarks.hw_speed   (writes results/hw_speed.md and .json)
+Command: .venv/bin/python -m benchmarks.hw_speed   (timed: give it the whole CPU; writes results/hw_speed.md and .json)
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from benchmarks.baseline import load_note, main_base, probe, trees
+from benchmarks.baseline import command, load_note, main_base, probe, trees
 from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import to_json
 
@@ -29,7 +29,7 @@ def main() -> None:
     args = ap.parse_args()
     base = main_base()
     where = trees(base)
-    res: dict = {"today": base, "duration_s": args.duration, "load_before": load_note(), "timed": {}, "profiled": {}}
+    res: dict = {"today": base, "command": command("hw_speed"), "duration_s": args.duration, "load_before": load_note(), "timed": {}, "profiled": {}}
     run = ("hw", "--duration", f"{args.duration:g}", "--seed", "1", "--observation", "apollo")
     for name, tree in where.items():
         res["timed"][name] = probe(tree, *run)
@@ -53,8 +53,8 @@ def _markdown(r: dict) -> str:
     lines = [
         "# highway-env generation speed",
         "",
-        "Command: `/work/bin/heavy --both .venv/bin/python -m benchmarks.hw_speed` (both CPU slots; other jobs may",
-        f"still run: {r['load_before']} before, {r['load_after']} after). `tpsim generate --scenario hw-intersection",
+        f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} before,",
+        f"{r['load_after']} after). `tpsim generate --scenario hw-intersection",
         f"--duration {r['duration_s']:g} --seed 1 --observation apollo`, in process; \"today\" is main at {r['today']} (without",
         "this branch), \"new\" this checkout, one after the other.",
         "",

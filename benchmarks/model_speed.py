@@ -6,7 +6,7 @@ reaches on the same shapes here (matrix products and LSTM cells of the model's s
 the new code's outputs are from today's (the predictions of every evaluation window, the losses of
 the timed training batches).
 
-Command: /work/bin/heavy --both .venv/bin/python -m benchmarks.model_speed   (writes results/model_speed.md and .json)
+Command: .venv/bin/python -m benchmarks.model_speed   (timed: give it the whole CPU; writes results/model_speed.md and .json)
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from benchmarks.baseline import BASELINE, load_note, probe, trees
+from benchmarks.baseline import BASELINE, command, load_note, probe, trees
 from tpsim.datasets.windows import Scene
 from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import to_json
@@ -109,7 +109,7 @@ def main() -> None:
     threads = [int(t) for t in args.threads.split(",")]
     where = trees()
     load_before = load_note()
-    res: dict = {"baseline": BASELINE, "threads": threads, "load_before": load_before, "peak": {}, "flops": {},
+    res: dict = {"baseline": BASELINE, "command": command("model_speed"), "threads": threads, "load_before": load_before, "peak": {}, "flops": {},
                  "latency": {}, "evaluate": {}, "epoch_by_threads": {}}
     for t in sorted({1, *threads}):
         res["peak"][str(t)] = peak(t)
@@ -162,8 +162,8 @@ def _markdown(r: dict) -> str:
     lines = [
         "# TrafficPredict speed",
         "",
-        "Command: `/work/bin/heavy --both .venv/bin/python -m benchmarks.model_speed` (both CPU slots of the 2-core",
-        f"machine; other jobs may still run: {r['load_before']} before, {r['load_after']} after). \"today\" is commit",
+        f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} before,",
+        f"{r['load_after']} after). \"today\" is commit",
         f"{r['baseline']} (a git worktree, imported in its own processes), \"new\" this checkout; each figure is the best of",
         "interleaved rounds. FLOPs are those of the matrix products (torch.utils.flop_counter; two per multiply-add).",
         "",

@@ -1,6 +1,6 @@
 """Overhead of ``tpsim generate`` over bare SUMO stepping, today's code beside the new, and simulation speed.
 
-Run: ``/work/bin/heavy --both .venv/bin/python -m benchmarks.sumo_overhead`` (writes results/sumo_overhead.md/.json).
+Run: ``.venv/bin/python -m benchmarks.sumo_overhead`` (timed: give it the whole CPU; writes results/sumo_overhead.md/.json).
 
 In one run and on the same scenario (``crossroad``, 600 s logged after a 120 s warm-up):
 - bare: a worker process builds the demand, starts libsumo and only steps it;
@@ -41,7 +41,7 @@ def _timed(fn, *args, **kwargs) -> tuple[float, object]:
 
 
 def main() -> dict:
-    from benchmarks.baseline import BASELINE, load_note, probe, trees
+    from benchmarks.baseline import BASELINE, command, load_note, probe, trees
 
     where = trees()
     new = where["new"]
@@ -102,7 +102,7 @@ def main() -> dict:
         "sim_speed": speed,
     }
     md = [
-        "<!-- produced by: /work/bin/heavy --both .venv/bin/python -m benchmarks.sumo_overhead -->",
+        f"<!-- produced by: {command('sumo_overhead')} -->",
         "# SUMO overhead of `tpsim generate`",
         "",
         f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, fastest of {REPEATS} "

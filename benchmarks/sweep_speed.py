@@ -8,7 +8,7 @@ density 1, seen exactly and through the ``apollo`` observation model, 60 simulat
 from an empty output folder (no cached cell) in a fresh ``tpsim sweep`` process, timed end to end
 (start-up, generation, scoring, tables, plots and report).
 
-Command: /work/bin/heavy --both .venv/bin/python -m benchmarks.sweep_speed   (writes results/sweep_speed.md and .json)
+Command: .venv/bin/python -m benchmarks.sweep_speed   (timed: give it the whole CPU; writes results/sweep_speed.md and .json)
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from benchmarks.baseline import BASELINE, load_note, trees
+from benchmarks.baseline import BASELINE, command, load_note, trees
 from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import to_json
 
@@ -47,7 +47,7 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--seeds", type=int, default=2, help="seeds of the small sweep (the large one has twice as many)")
     args = ap.parse_args()
-    res: dict = {"baseline": BASELINE, "load_before": load_note(), "sweep": SWEEP, "runs": []}
+    res: dict = {"baseline": BASELINE, "command": command("sweep_speed"), "load_before": load_note(), "sweep": SWEEP, "runs": []}
     for seeds in (args.seeds, 2 * args.seeds):
         for executor in ("local", "ray"):
             for name, tree in trees().items():
@@ -69,8 +69,8 @@ def _markdown(r: dict) -> str:
     lines = [
         "# Sweep throughput",
         "",
-        "Command: `/work/bin/heavy --both .venv/bin/python -m benchmarks.sweep_speed` (both CPU slots of the 2-core",
-        f"machine; other jobs may still run: {r['load_before']} before, {r['load_after']} after).",
+        f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} before,",
+        f"{r['load_after']} after).",
         "",
         "`tpsim sweep " + " ".join(r["sweep"]) + " --executor E --seeds S`, end to end from an empty folder;",
         f"\"today\" is commit {r['baseline']} (a git worktree), \"new\" this checkout.",
