@@ -12,7 +12,7 @@ from highway_env.vehicle.objects import Landmark
 
 from tpsim.simulators.highway import make_env
 from tpsim.simulators.highway.lanes import on_lane_candidates
-from tpsim.simulators.highway.road import conflicting_pairs
+from tpsim.simulators.highway.road import _RoadUsers, conflicting_pairs
 
 
 def _reference_neighbours(road, vehicle, lane_index):
@@ -43,10 +43,15 @@ def test_fast_searches_answer_as_highway_env(name):
     checked = conflicts = 0
     for _ in range(30):
         env.unwrapped.advance()
+        shared = _RoadUsers(road)
         vehicles = road.vehicles
         for v in vehicles:
             for index in {v.lane_index, v.target_lane_index}:
-                assert road.neighbour_vehicles(v, index) == _reference_neighbours(road, v, index)
+                ref = _reference_neighbours(road, v, index)
+                assert road.neighbour_vehicles(v, index) == ref
+                road._users = shared  # as while the vehicles decide: the users per lane kept for the step
+                assert road.neighbour_vehicles(v, index) == ref
+                road._users = None
             assert road.network.get_closest_lane_index(v.position, v.heading) == \
                 RoadNetwork.get_closest_lane_index(road.network, v.position, v.heading)
             assert road.network.get_closest_lane_index(v.position) == RoadNetwork.get_closest_lane_index(road.network, v.position)

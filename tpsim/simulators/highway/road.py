@@ -96,19 +96,13 @@ class MixedRoadMixin:
                 self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
 
     def act(self) -> None:
-        """Every vehicle decides (highway-env's), with the road users' positions tabled once for
-        all their neighbour searches (nobody moves while they decide)."""
-        self._table = self._road_user_table()
+        """Every vehicle decides (highway-env's). Nobody moves while they decide, so the road users
+        on a lane are worked out once for all the neighbour searches of this step (``_RoadUsers``)."""
+        self._users = _RoadUsers(self)
         try:
             super().act()  # type: ignore[misc]
         finally:
-            self._table = None
-
-    def _road_user_table(self) -> tuple[list[Any], np.ndarray]:
-        """The vehicles and objects a neighbour search looks at (landmarks left out), in highway-env's
-        order, and their positions ``[V, 2]``."""
-        users = [v for v in self.vehicles + self.objects if not isinstance(v, Landmark)]
-        return users, np.array([v.position for v in users], dtype=float).reshape(-1, 2)
+            self._users = None
 
     def neighbour_vehicles(self, vehicle: Any, lane_index: Any = None) -> tuple[Any, Any]:
         """The vehicles ahead of and behind ``vehicle`` on ``lane_index`` (highway-env's search).
@@ -119,9 +113,9 @@ class MixedRoadMixin:
         the exit took the vehicles just spawned on the entry for its leaders, and the junction
         gridlocked within two minutes at density 1.
 
-        The exact test (highway-env's ``local_coordinates`` and ``on_lane``, in highway-env's order)
-        runs only on the road users that a vectorised test with a 1e-6 m margin finds possibly on a
-        searched lane (``lanes.on_lane_candidates``), so the answer is the same as testing everyone.
+        Each road user is tested on the searched lanes in highway-env's order with highway-env's
+        ``local_coordinates`` and ``on_lane``; ``_RoadUsers`` keeps those answers per lane, so the
+        result is the same as testing everyone for every search.
         """
         lane_index = lane_index or vehicle.lane_index
         if not lane_index:
@@ -129,21 +123,18 @@ class MixedRoadMixin:
         lane = self.network.get_lane(lane_index)
         s = lane.local_coordinates(vehicle.position)[0]
         searched = self._searched_lanes(lane_index)
-        users, pos = getattr(self, "_table", None) or self._road_user_table()
-        maybe = np.zeros(len(users), dtype=bool)
-        for search_lane, _ in searched:
-            maybe |= on_lane_candidates(search_lane, pos, 1.0)
+        users = getattr(self, "_users", None) or _RoadUsers(self)
+        on = [users.on(search_lane) for search_lane, _ in searched]
         s_front = s_rear = None
         v_front = v_rear = None
-        for k in np.flatnonzero(maybe).tolist():
-            v = users[k]
+        for k in sorted(set().union(*on)):
+            v = users.users[k]
             if v is vehicle:
                 continue
-            for search_lane, offset in searched:
-                s_v, lat_v = search_lane.local_coordinates(v.position)
-                if not search_lane.on_lane(v.position, s_v, lat_v, margin=1):
+            for (_, offset), on_lane in zip(searched, on, strict=True):
+                if k not in on_lane:
                     continue
-                s_v += offset
+                s_v = on_lane[k] + offset
                 if s <= s_v and (s_front is None or s_v <= s_front):
                     s_front, v_front = s_v, v
                 if s_v < s and (s_rear is None or s_v > s_rear):
@@ -288,6 +279,31 @@ def path_distance(vehicle: Any, lane_index: tuple, s_target: float, horizon: flo
             return dist + s_target
         dist += net.graph[_from][_to][0].length
     return None
+
+
+class _RoadUsers:
+    """The vehicles and objects a neighbour search looks at (landmarks left out), in highway-env's
+    order, their positions, and per lane the ones on it (``on``)."""
+
+    def __init__(self, road: Any) -> None:
+        self.users = [v for v in road.vehicles + road.objects if not isinstance(v, Landmark)]
+        self.pos = np.array([v.position for v in self.users], dtype=float).reshape(-1, 2)
+        self._on: dict[int, dict[int, float]] = {}
+
+    def on(self, lane: Any) -> dict[int, float]:
+        """``{user index: longitudinal [m]}`` of the users on ``lane`` by highway-env's test
+        (``on_lane`` with margin 1), run on the candidates a vectorised test leaves
+        (``lanes.on_lane_candidates``, 1e-6 m to spare)."""
+        hit = self._on.get(id(lane))
+        if hit is None:
+            hit = {}
+            for k in np.flatnonzero(on_lane_candidates(lane, self.pos, 1.0)).tolist():
+                position = self.users[k].position
+                s_v, lat_v = lane.local_coordinates(position)
+                if lane.on_lane(position, s_v, lat_v, margin=1):
+                    hit[k] = s_v
+            self._on[id(lane)] = hit
+        return hit
 
 
 CONFLICT_TIMES = np.arange(0.25, 3, 0.25)  # [s] highway-env's is_conflict_possible: horizon 3, step 0.25
