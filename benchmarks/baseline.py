@@ -33,7 +33,9 @@ def baseline_tree(commit: str = BASELINE) -> Path:
 def probe(tree: Path, *args: str, timeout: float = 3600) -> dict[str, Any]:
     """Run ``speed_probe.py ARGS`` with ``tree``'s tpsim first on the import path, from a folder
     outside both trees (so that neither working folder shadows it); its JSON result."""
-    env = {**os.environ, "PYTHONPATH": str(tree)}
+    # torch's OpenMP threads sleep when idle instead of spinning: on a machine shared with other jobs a
+    # spinning thread takes the core another job needs (2 threads ran 7 x slower than 1 without this)
+    env = {**os.environ, "PYTHONPATH": str(tree), "OMP_WAIT_POLICY": os.environ.get("OMP_WAIT_POLICY", "PASSIVE")}
     with tempfile.TemporaryDirectory() as cwd:
         res = subprocess.run([sys.executable, str(PROBE), *args], env=env, cwd=cwd, capture_output=True, text=True,
                              timeout=timeout)
