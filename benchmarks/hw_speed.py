@@ -25,7 +25,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--duration", type=float, default=600.0)
-    ap.add_argument("--no-profile", action="store_true", help="time only (the profiled runs double the time)")
+    ap.add_argument("--profile-duration", type=float, default=600.0,
+                    help="simulated seconds of the profiled runs (0: none; they take as long again)")
     args = ap.parse_args()
     base = main_base()
     where = trees(base)
@@ -33,9 +34,11 @@ def main() -> None:
     run = ("hw", "--duration", f"{args.duration:g}", "--seed", "1", "--observation", "apollo")
     for name, tree in where.items():
         res["timed"][name] = probe(tree, *run)
-    if not args.no_profile:
+    if args.profile_duration > 0:
+        res["profile_duration_s"] = args.profile_duration
+        prof = ("hw", "--duration", f"{args.profile_duration:g}", "--seed", "1", "--observation", "apollo", "--profile")
         for name, tree in where.items():
-            res["profiled"][name] = probe(tree, *run, "--profile")
+            res["profiled"][name] = probe(tree, *prof)
     res["load_after"] = load_note()
     t, n = res["timed"]["today"], res["timed"]["new"]
     res["identical"] = t["files"] == n["files"] and bool(n["files"])
@@ -72,7 +75,7 @@ def _markdown(r: dict) -> str:
                        key=lambda k: -r["profiled"]["today"]["breakdown_s"].get(k, 0.0))
         tot = {name: sum(p["breakdown_s"].values()) for name, p in r["profiled"].items()}
         lines += [
-            "## Where the time goes (pyinstrument, 5 ms samples of wall time, separate profiled runs)",
+            f"## Where the time goes (pyinstrument, 5 ms samples of wall time, separate profiled runs of {r['profile_duration_s']:g} s)",
             "",
             "| part | today [s] | today [%] | new [s] | new [%] |",
             "|---|---:|---:|---:|---:|",
