@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test install lint bench bench-speed clean
+.PHONY: demo test install lint bench bench-speed docs docs-serve clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -25,8 +25,16 @@ test: $(STAMP)
 	$(PY) -m ruff check tpsim tests benchmarks
 	$(PY) -m pytest
 
+# The documentation site (MkDocs, Material theme) from docs/ into site/; --strict: a broken link or
+# a missing page fails. The command pages and the results table are generated (docs/_hooks.py).
+docs: $(STAMP)
+	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs build --strict --site-dir site
+
+docs-serve: $(STAMP)
+	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs serve
+
 # The measurement benchmarks (minutes each, results/*.md); the long ones (accuracy, closed_loop,
-# sweeps: tens of minutes to hours) have their own commands in the README's results table. The speed
+# sweeps: tens of minutes to hours) have their own commands, named in each result's envelope. The speed
 # benchmarks time today's code (a git worktree of benchmarks/baseline.py's commit) beside the new;
 # on a shared machine give them the whole CPU, e.g. make bench BENCH_RUN="/work/bin/heavy --both".
 SPEED_BENCHMARKS := model_speed sumo_overhead hw_speed sweep_speed
@@ -40,4 +48,4 @@ bench-speed: $(STAMP)
 	for b in $(SPEED_BENCHMARKS); do BENCH_RUN='$(BENCH_RUN)' $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache
+	rm -rf $(VENV) build site *.egg-info .pytest_cache .ruff_cache

@@ -70,7 +70,13 @@ def load_note() -> str:
 
 
 def command(module: str) -> str:
-    """How this benchmark was run, for the results file: ``$BENCH_RUN`` (the Makefile's, e.g. ``nice -n 10``
-    or this machine's ``/work/bin/heavy``) before ``.venv/bin/python -m benchmarks.<module>``."""
+    """How this benchmark was run, for its result's envelope: ``$BENCH_RUN`` (the Makefile's, e.g. ``nice -n 10``
+    or this machine's ``/work/bin/heavy --both``) before ``python -m benchmarks.<module> ARGS`` (this
+    process's arguments; ``module`` when it was not run with ``-m``)."""
+    from benchmarks._result import command_line
+
     runner = os.environ.get("BENCH_RUN", "").strip()
-    return f"{runner + ' ' if runner else ''}.venv/bin/python -m benchmarks.{module}"
+    line = command_line()
+    if not line.startswith("python -m benchmarks."):
+        line = f"python -m benchmarks.{module}"
+    return f"{runner + ' ' if runner else ''}{line}"

@@ -16,9 +16,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from benchmarks._result import write_result
 from benchmarks.baseline import command, load_note, main_base, probe, trees
-from tpsim.format.io import write_atomic
-from tpsim.format.jsonio import to_json
 
 
 def main() -> None:
@@ -45,9 +44,7 @@ def main() -> None:
     res["speedup_wall"] = t["wall_s"] / n["wall_s"]
     res["speedup_cpu"] = t["cpu_s"] / n["cpu_s"]
     md = _markdown(res)
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "hw_speed.json", to_json(res).encode())
-    write_atomic(args.out / "hw_speed.md", md.encode())
+    write_result("hw_speed", res, md, out=args.out, command=res["command"], threads=1)
     print(md)
 
 

@@ -6,14 +6,14 @@ reaches on the same shapes here (matrix products and LSTM cells of the model's s
 the new code's outputs are from today's (the predictions of every evaluation window, the losses of
 the timed training batches).
 
-Command: .venv/bin/python -m benchmarks.model_speed   (timed: give it the whole CPU; writes results/model_speed.md and .json)
+Command: python -m benchmarks.model_speed   (timed: give it the whole CPU, e.g. ``/work/bin/heavy --both``;
+writes results/model_speed.md and .json)
 """
 
 from __future__ import annotations
 
 import argparse
 import math
-import statistics
 import tempfile
 import time
 from pathlib import Path
@@ -21,10 +21,9 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from benchmarks._result import timed, write_result
 from benchmarks.baseline import BASELINE, command, load_note, probe, trees
 from tpsim.datasets.windows import Scene
-from tpsim.format.io import write_atomic
-from tpsim.format.jsonio import to_json
 
 # rows of the model's products: a 50-agent scene per class (12), its agents (50) and edges (156), a
 # training batch's edges (512) and a batched call's rows (2048); inputs 192 = 64 embedded + 128 hidden
@@ -47,18 +46,12 @@ def synthetic_scene(n: int = 50, obs: int = 4, seed: int = 0) -> Scene:
                  heading=np.tile(ang[:, None], (1, obs)))
 
 
-def latency_ms(predictor, scene: Scene, pred: int, repeats: int = 30, clock=time.perf_counter) -> float:
-    """Median time [ms] of ``predictor.predict`` on ``scene`` (after 3 warm-up calls) by ``clock``:
-    wall time, or ``time.thread_time`` for the CPU time of this thread alone (less sensitive to
-    other jobs on a shared machine)."""
-    for _ in range(3):
-        predictor.predict(scene, pred)
-    times = []
-    for _ in range(repeats):
-        t0 = clock()
-        predictor.predict(scene, pred)
-        times.append(clock() - t0)
-    return 1000 * statistics.median(times)
+def latency_ms(predictor, scene: Scene, pred: int, repeats: int = 30, thread_cpu: bool = False) -> float:
+    """Median time [ms] of ``predictor.predict`` on ``scene`` (after 3 warm-up calls): wall time,
+    or with ``thread_cpu`` the CPU time of this thread alone (less sensitive to other jobs on a
+    shared machine)."""
+    t = timed(predictor.predict, scene, pred, repeats=repeats, warmup=3)
+    return 1000 * (t.median_thread_cpu if thread_cpu else t.median)
 
 
 def _gflops(fn, flop: float, seconds: float = 0.3) -> float:
@@ -147,9 +140,7 @@ def main() -> None:
     best = min(res["epoch_by_threads"].values(), key=lambda d: d["new"]["epoch_s"])["new"]
     res["epoch"] = {"batches": best["batches"], "seconds": best["epoch_s"], "threads": best["threads"]}
     md = _markdown(res)
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "model_speed.json", to_json(res).encode())
-    write_atomic(args.out / "model_speed.md", md.encode())
+    write_result("model_speed", res, md, out=args.out, command=res["command"], threads=sorted({1, *threads}))
     print(md)
 
 

@@ -21,9 +21,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchmarks._result import write_result
 from benchmarks.baseline import BASELINE, command, load_note, trees
-from tpsim.format.io import write_atomic
-from tpsim.format.jsonio import to_json
 
 SWEEP = ["--model", "cv", "--model", "trafficpredict", "--scenario", "crossroad", "--scenario", "hw-intersection",
          "--density", "1", "--observation", "none,apollo", "--duration", "60", "--workers", "2", "--no-real",
@@ -57,9 +56,7 @@ def main() -> None:
                                     "cells_per_hour": cells / wall * 3600})
     res["load_after"] = load_note()
     md = _markdown(res)
-    args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "sweep_speed.json", to_json(res).encode())
-    write_atomic(args.out / "sweep_speed.md", md.encode())
+    write_result("sweep_speed", res, md, out=args.out, command=res["command"])
     print(md)
 
 

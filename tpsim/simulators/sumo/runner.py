@@ -26,7 +26,7 @@ from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
 from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
 from tpsim.simulators.sumo.demand import write_demand
-from tpsim.simulators.sumo.tools import sumo_binary
+from tpsim.simulators.sumo.tools import sumo_binary, sumo_messages
 
 _INVALID = -1e9  # SUMO reports INVALID_DOUBLE_VALUE (-2^30) for agents off the network (teleporting)
 
@@ -193,35 +193,38 @@ def simulate(
         stats_file = folder / "statistics.xml"
         fcd = folder / "fcd.csv"
         extra = fcd_options(fcd, scen) if record else []
-        try:
-            libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file, extra))
-        except libsumo.TraCIException as exc:
-            raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
-        signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
-        t0 = time.perf_counter()
-        try:
-            # Step straight to each logged frame (and to each second of the warm-up, for the
-            # progress bar); SUMO writes the road users itself (fcd_options)
-            stops = sorted({*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)})
-            done = 0
-            for stop in stops:
-                if stop > 0:
-                    libsumo.simulation.step(stop * scen.step_length)
-                if report is not None:
-                    report((stop - done) * scen.step_length)
-                done = stop
-                if not record or stop < warm_steps:
-                    continue
-                for tl, states in signals.items():
-                    states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
-            types = _TypeTable(libsumo)
-            for type_id in libsumo.vehicletype.getIDList():  # while SUMO runs: the data names vTypes only
-                types(type_id)
-        except libsumo.TraCIException as exc:
-            raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {exc}") from None
-        finally:
-            wall = time.perf_counter() - t0
-            libsumo.close()
+        with sumo_messages(folder / "sumo.log") as explain:  # SUMO's own error lines go into our one-line error
+            try:
+                libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file, extra))
+            except libsumo.TraCIException as exc:
+                raise SumoError(f"{source}: SUMO could not load the scenario: {explain(exc)}") from None
+            signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
+            t0 = time.perf_counter()
+            try:
+                # Step straight to each logged frame (and to each second of the warm-up, for the
+                # progress bar); SUMO writes the road users itself (fcd_options)
+                stops = sorted(
+                    {*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)}
+                )
+                done = 0
+                for stop in stops:
+                    if stop > 0:
+                        libsumo.simulation.step(stop * scen.step_length)
+                    if report is not None:
+                        report((stop - done) * scen.step_length)
+                    done = stop
+                    if not record or stop < warm_steps:
+                        continue
+                    for tl, states in signals.items():
+                        states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
+                types = _TypeTable(libsumo)
+                for type_id in libsumo.vehicletype.getIDList():  # while SUMO runs: the data names vTypes only
+                    types(type_id)
+            except libsumo.TraCIException as exc:
+                raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {explain(exc)}") from None
+            finally:
+                wall = time.perf_counter() - t0
+                libsumo.close()
         if record:
             record_fcd(recorder, fcd, scen, n_frames, types)
             wall = time.perf_counter() - t0
