@@ -103,7 +103,7 @@ def main() -> None:
     where = trees()
     load_before = load_note()
     res: dict = {"baseline": BASELINE, "command": command("model_speed"), "threads": threads, "load_before": load_before, "peak": {}, "flops": {},
-                 "latency": {}, "evaluate": {}, "epoch_by_threads": {}}
+                 "latency": {}, "evaluate": {}, "predict_batched": {}, "epoch_by_threads": {}}
     for t in sorted({1, *threads}):
         res["peak"][str(t)] = peak(t)
     for name, tree in where.items():
@@ -125,6 +125,11 @@ def main() -> None:
         with np.load(f"{tmp}/today_1.npz") as a, np.load(f"{tmp}/new_1.npz") as b:
             diff = max(float(np.nanmax(np.abs(a[k] - b[k]), initial=0.0)) for k in a.files)
     res["evaluate_max_abs_diff_m"] = diff
+    pb: dict = {name: [] for name in where}
+    for _ in range(args.rounds):
+        for name, tree in where.items():
+            pb[name].append(probe(tree, "predict", "--threads", "1"))
+    res["predict_batched"] = {name: _best(r, "batched_s") for name, r in pb.items()}
     for t in threads:
         runs = {name: [] for name in where}
         for _ in range(args.rounds):
@@ -199,6 +204,18 @@ def _markdown(r: dict) -> str:
               f"(padded batches of 64), new {fw_b / 1e6:.0f}. Target 1,000 windows/s.",
               f"Same results: WSADE today {one['today']['wsade']:.6f} m, new {one['new']['wsade']:.6f} m; largest "
               f"difference of a predicted position {r['evaluate_max_abs_diff_m']:.2e} m (stated tolerance 1e-3 m).", ""]
+    pb = r["predict_batched"]
+    lines += [
+        "## Batched against per-scene prediction (the same scenes, one thread)",
+        "",
+        "| code | windows | one `predict_batch` call [windows/s] | one `predict` per scene [windows/s] | batched / per scene | "
+        "largest difference [m] |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for name, d in pb.items():
+        lines.append(f"| {name} | {d['windows']} | {d['batched_windows_per_s']:.0f} | {d['per_scene_windows_per_s']:.0f} | "
+                     f"{d['batched_windows_per_s'] / d['per_scene_windows_per_s']:.2f} | {d['max_abs_diff_m']:.1e} |")
+    lines += [""]
     fb_a, fb_b = fl["today"]["train_batch"], fl["new"]["train_batch"]
     first = next(iter(ep.values()))["new"]
     lines += [

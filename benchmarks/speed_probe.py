@@ -144,6 +144,34 @@ def evaluate(args) -> dict:
             "wsfde": report.wsfde}
 
 
+def predict(args) -> dict:
+    """The shipped TP's forecasts of the real train folder's evaluation scenes (the windows of the
+    ``evaluate`` probe), in one ``predict_batch`` call and one ``predict`` call per scene: windows per
+    second of each (best of ``--repeats``) and the largest difference of a predicted position [m]."""
+    import numpy as np
+    import torch
+
+    from tpsim.datasets.splits import apollo_dir, load_split
+    from tpsim.datasets.windows import cut_windows
+    from tpsim.models.registry import make_predictor
+
+    torch.set_num_threads(args.threads)
+    pr = make_predictor("trafficpredict", 4, 6)
+    scenes = [w.scene() for t in load_split(apollo_dir() / "prediction_train", "all") for w in cut_windows(t, 4, 6)]
+    batched, single = math.inf, math.inf
+    for _ in range(args.repeats):
+        t0 = time.perf_counter()
+        a = pr.predict_batch(scenes, 6)
+        batched = min(batched, time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        b = [pr.predict(s, 6) for s in scenes]
+        single = min(single, time.perf_counter() - t0)
+    diff = max(float(np.nanmax(np.abs(x.mean - y.mean), initial=0.0)) for x, y in zip(a, b, strict=True))
+    return {"windows": len(scenes), "threads": args.threads, "batched_s": batched, "per_scene_s": single,
+            "batched_windows_per_s": len(scenes) / batched, "per_scene_windows_per_s": len(scenes) / single,
+            "max_abs_diff_m": diff}
+
+
 def flops(args) -> dict:
     """Floating-point operations of the products (``torch.utils.flop_counter``: matrix products,
     two per multiply-add; the element-wise work is not counted) that this code executes: one
@@ -301,6 +329,9 @@ def main() -> None:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--repeats", type=int, default=2)
     p.add_argument("--save", default=None)
+    p = sub.add_parser("predict")
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--repeats", type=int, default=2)
     p = sub.add_parser("flops")
     p.add_argument("--batches", type=int, default=20)
     p = sub.add_parser("hw")
@@ -314,7 +345,7 @@ def main() -> None:
     p.add_argument("--density", type=float, default=1.0)
     p.add_argument("--observation", default=None)
     args = ap.parse_args()
-    out = {"latency": latency, "epoch": epoch, "evaluate": evaluate, "flops": flops, "hw": hw, "sumo": sumo}[args.probe](args)
+    out = {"latency": latency, "epoch": epoch, "evaluate": evaluate, "predict": predict, "flops": flops, "hw": hw, "sumo": sumo}[args.probe](args)
     out["tpsim"] = os.path.dirname(os.path.dirname(sys.modules["tpsim"].__file__))
     print(json.dumps(out))
 
