@@ -291,6 +291,7 @@ def sumo(args) -> dict:
     """One crossroad run: ``bare`` (a worker that only steps SUMO) or ``generate`` (end to end,
     files written), wall time from the caller; the files' hashes for ``generate``."""
     import hashlib
+    import resource
     import tempfile
     from pathlib import Path
 
@@ -298,19 +299,23 @@ def sumo(args) -> dict:
     from tpsim.simulators.scenario import generate_scenario, resolve_scenario
     from tpsim.simulators.sumo.runner import simulate
 
+    def cpu() -> float:  # this process and its finished workers (SUMO runs in one), user + system
+        own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
     if args.mode == "bare":
         scen, net = resolve_scenario("crossroad", duration=args.duration, density=args.density).config
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu()
         res = run_in_process(simulate, scen, str(net), density=args.density, record=False)
-        return {"wall_s": time.perf_counter() - t0, "loop_s": res["wall_s"]}
+        return {"wall_s": time.perf_counter() - t0, "cpu_s": cpu() - c0, "loop_s": res["wall_s"]}
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "run"
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu()
         generate_scenario("crossroad", duration=args.duration, density=args.density, out=out, progress=False,
                           observation=args.observation)
-        wall = time.perf_counter() - t0
+        wall, used = time.perf_counter() - t0, cpu() - c0
         files = {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(out.rglob("*")) if p.is_file()}
-    return {"wall_s": wall, "files": files}
+    return {"wall_s": wall, "cpu_s": used, "files": files}
 
 
 def main() -> None:

@@ -69,6 +69,7 @@ def main() -> dict:
                           out=Path(tmp) / f"d{density:g}", progress=False)
             speed[f"{density:g}"] = {"wall_s": round(t, 3), "sim_s_per_wall_s": round(sim_s / t, 1)}
     best = {k: min(r["wall_s"] for r in v) for k, v in runs.items()}
+    cpu = {k: min(r["cpu_s"] for r in v) for k, v in runs.items()}
     same = all(r["files"] == runs["today"][0]["files"] for r in runs["today"] + runs["new"])
     same_apollo = all(r["files"] == runs["today_apollo"][0]["files"] for r in runs["today_apollo"] + runs["new_apollo"])
     data = {
@@ -89,6 +90,11 @@ def main() -> dict:
         "apollo_overhead_ratio_today": round(best["today_apollo"] / best["bare"], 3),
         "apollo_overhead_ratio": round(best["new_apollo"] / best["bare"], 3),
         "apollo_over_generate_ratio": round(best["new_apollo"] / best["new"], 3),
+        "cpu_s": {k: round(v, 3) for k, v in cpu.items()},
+        "cpu_overhead_ratio_today": round(cpu["today"] / cpu["bare"], 3),
+        "cpu_overhead_ratio": round(cpu["new"] / cpu["bare"], 3),
+        "cpu_apollo_overhead_ratio_today": round(cpu["today_apollo"] / cpu["bare"], 3),
+        "cpu_apollo_overhead_ratio": round(cpu["new_apollo"] / cpu["bare"], 3),
         "identical_files": same,
         "identical_files_apollo": same_apollo,
         "observe_s": round(min(obs_s), 4),
@@ -113,6 +119,13 @@ def main() -> dict:
         f"| **overhead ratio** generate / bare (target <= 1.10) | {data['overhead_ratio_today']} | **{data['overhead_ratio']}** |",
         f"| `tpsim generate --observation apollo` (end to end) | {data['generate_apollo_today_wall_s']} | {data['generate_apollo_wall_s']} |",
         f"| **overhead ratio with apollo observation** (target <= 1.10) | {data['apollo_overhead_ratio_today']} | **{data['apollo_overhead_ratio']}** |",
+        f"| CPU seconds (caller and worker, user + system): bare / generate / with apollo | {data['cpu_s']['bare']} / "
+        f"{data['cpu_s']['today']} / {data['cpu_s']['today_apollo']} | {data['cpu_s']['bare']} / {data['cpu_s']['new']} / "
+        f"{data['cpu_s']['new_apollo']} |",
+        f"| **overhead ratio by CPU seconds** generate / bare (less disturbed by other jobs) | "
+        f"{data['cpu_overhead_ratio_today']} | **{data['cpu_overhead_ratio']}** |",
+        f"| **overhead ratio by CPU seconds with apollo observation** | {data['cpu_apollo_overhead_ratio_today']} | "
+        f"**{data['cpu_apollo_overhead_ratio']}** |",
         "",
         f"Output files of today's and the new generate: {'byte-identical' if same else 'DIFFERENT'} "
         f"(with apollo observation: {'byte-identical' if same_apollo else 'DIFFERENT'}).",
