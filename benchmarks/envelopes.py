@@ -45,8 +45,8 @@ BACKFILL: dict[str, tuple[str, str | None]] = {
     "model_speed.json": ("nice -n 10 python -m benchmarks.model_speed --threads 1", None),
     "sumo_overhead.md": ("python -m benchmarks.sumo_overhead", None),
     "sumo_overhead.json": ("python -m benchmarks.sumo_overhead", None),
-    "realism.md": ("nice -n 10 python -m benchmarks.realism --observations none,apollo", None),
-    "realism.json": ("nice -n 10 python -m benchmarks.realism --observations none,apollo", None),
+    "realism.md": ("nice -n 10 python -m benchmarks.realism", None),
+    "realism.json": ("nice -n 10 python -m benchmarks.realism", None),
     "transfer.md": ('nice -n 10 python -m benchmarks.transfer --budget full --inputs-compare --ablations '
                     '--ship "TP mix10, exact 0.3"', None),
     "transfer.json": ('nice -n 10 python -m benchmarks.transfer --budget full --inputs-compare --ablations '

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -57,3 +57,43 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
             plt.close(fig)
         paths.append(path)
     return paths
+
+
+def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]], lags: Sequence[int],
+                           path: str | os.PathLike[str]) -> Path:
+    """The structure function (median of |D2_L|^2 per lag, ``tpsim.datasets.structure``) of every
+    source, one log-log panel per class; written through a temporary file. ``structure``
+    maps a source's label to class -> one value per lag. Values below ``FLOOR`` (the files' 1 mm
+    rounding: standing or perfectly smooth agents) are drawn at it, so that float dust does not
+    stretch the axis over twenty decades."""
+    import matplotlib
+
+    from tpsim.datasets.structure import FLOOR
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig, axes = plt.subplots(1, len(CLASSES), figsize=(4.2 * len(CLASSES), 3.4))
+    for ax, cls in zip(axes, CLASSES, strict=True):
+        for source, per in structure.items():
+            y = np.asarray(per[cls], dtype=float)
+            ok = np.isfinite(y)
+            if ok.any():
+                ax.plot(np.asarray(lags)[ok], np.maximum(y[ok], FLOOR), marker="o", markersize=3, linewidth=1.2,
+                        label=source)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xticks(list(lags), [str(v) for v in lags])
+        ax.set_ylim(bottom=FLOOR / 2)
+        ax.set_title(cls)
+        ax.set_xlabel("lag L [frames of 0.5 s]")
+        ax.set_ylabel("median |p(t+L) - 2p(t) + p(t-L)|^2 [m^2]")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=6)
+    fig.tight_layout()
+    with atomic_output(path, suffix=".png") as tmp:
+        fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return path
