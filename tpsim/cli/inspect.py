@@ -13,7 +13,7 @@ from tpsim.cli.options import HORIZON_MAX, THREADS_MAX
 from tpsim.errors import TpsimError
 
 CASES_CSV = "cases.csv"
-BATCH = 32  # scenes per predict_batch call: smaller pads less, larger calls torch less often
+BATCH = 1024  # scenes per predict_batch call (a learned model packs them into forward calls by size)
 
 
 def inspect(

@@ -134,7 +134,7 @@ def evaluate_windows(
     samples: int = 0,
     seed: int = 0,
     progress: bool = False,
-    batch_size: int = 64,
+    batch_size: int = 1024,
     predictions: list[Prediction] | None = None,
     metrics: list[str] | None = None,
 ) -> EvalReport:
@@ -142,8 +142,9 @@ def evaluate_windows(
 
     Every registered metric (``tpsim.metrics.registry.METRICS``, or those named in ``metrics``)
     sees every window; with ``samples = K > 0`` each window also gets K draws of
-    ``predictor.sample`` (best-of-K ADE / FDE). When ``predictions`` is a list, the predictions
-    are appended to it (for export).
+    ``predictor.sample_prediction`` (best-of-K ADE / FDE). When ``predictions`` is a list, the
+    predictions are appended to it (for export). ``batch_size`` windows go to each
+    ``predict_batch`` call (a learned model packs them into forward calls by size).
     """
     if not windows:
         raise ValueError("no windows to evaluate")
@@ -158,10 +159,11 @@ def evaluate_windows(
         bar = tqdm(total=len(windows), desc=f"evaluate {predictor.name}", unit="window", leave=False)
     for lo in range(0, len(windows), batch_size):
         chunk = windows[lo:lo + batch_size]
-        preds = predictor.predict_batch([w.scene() for w in chunk], pred)
-        for w, p in zip(chunk, preds, strict=True):
+        scenes = [w.scene() for w in chunk]
+        preds = predictor.predict_batch(scenes, pred)
+        for w, scene, p in zip(chunk, scenes, preds, strict=True):
             # [K, n_scored, pred, 2], drawn once per window in window order (a seed replays them)
-            draws = predictor.sample(w.scene(), pred, samples, rng)[:, w.scored] if draw else None
+            draws = predictor.sample_prediction(p, scene, pred, samples, rng)[:, w.scored] if draw else None
             for m in active:
                 m.update(w, p, draws)
         if predictions is not None:

@@ -19,6 +19,7 @@ from highway_env.road.lane import StraightLane
 from highway_env.road.road import Road
 from highway_env.vehicle.objects import Landmark, Obstacle
 
+from tpsim.simulators.highway.lanes import EPS, fast_lane_class, on_lane_candidates
 from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian
 
 VEHICLE_HORIZON = 120.0  # [m] how far along its path a vehicle looks for an occupied crosswalk
@@ -88,10 +89,26 @@ class MixedRoadMixin:
                     else:
                         kind = "vehicle_vehicle"
                     self.collision_pairs[kind].add(frozenset((self.uid(a), self.uid(b))))
-        for p in self.pedestrians:
-            for v in vehicles:
-                if _overlap(p, v):
-                    self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
+        walkers = self.pedestrians
+        if not walkers or not vehicles:
+            return
+        # _overlap's own distance test, vectorised with EPS to spare: the exact test runs on the rest
+        pw, pv = np.array([p.position for p in walkers]), np.array([v.position for v in vehicles])
+        reach = (np.array([p.diagonal for p in walkers])[:, None] + np.array([v.diagonal for v in vehicles])[None]) / 2
+        close = np.linalg.norm(pw[:, None] - pv[None], axis=-1) <= reach + EPS
+        for i, j in zip(*np.nonzero(close), strict=True):
+            p, v = walkers[i], vehicles[j]
+            if _overlap(p, v):
+                self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
+
+    def act(self) -> None:
+        """Every vehicle decides (highway-env's). Nobody moves while they decide, so the road users
+        on a lane are worked out once for all the neighbour searches of this step (``_RoadUsers``)."""
+        self._users = _RoadUsers(self)
+        try:
+            super().act()  # type: ignore[misc]
+        finally:
+            self._users = None
 
     def neighbour_vehicles(self, vehicle: Any, lane_index: Any = None) -> tuple[Any, Any]:
         """The vehicles ahead of and behind ``vehicle`` on ``lane_index`` (highway-env's search).
@@ -101,13 +118,45 @@ class MixedRoadMixin:
         the segment after an intersection's exit lane is the same arm's entry lane, so a queue on
         the exit took the vehicles just spawned on the entry for its leaders, and the junction
         gridlocked within two minutes at density 1.
+
+        Each road user is tested on the searched lanes in highway-env's order with highway-env's
+        ``local_coordinates`` and ``on_lane``; ``_RoadUsers`` keeps those answers per lane, so the
+        result is the same as testing everyone for every search.
         """
         lane_index = lane_index or vehicle.lane_index
         if not lane_index:
             return None, None
+        lane = self.network.get_lane(lane_index)
+        s = lane.local_coordinates(vehicle.position)[0]
+        searched = self._searched_lanes(lane_index)
+        users = getattr(self, "_users", None) or _RoadUsers(self)
+        on = [users.on(search_lane) for search_lane, _ in searched]
+        s_front = s_rear = None
+        v_front = v_rear = None
+        for k in sorted(set().union(*on)):
+            v = users.users[k]
+            if v is vehicle:
+                continue
+            for (_, offset), on_lane in zip(searched, on, strict=True):
+                if k not in on_lane:
+                    continue
+                s_v = on_lane[k] + offset
+                if s <= s_v and (s_front is None or s_v <= s_front):
+                    s_front, v_front = s_v, v
+                if s_v < s and (s_rear is None or s_v > s_rear):
+                    s_rear, v_rear = s_v, v
+                break
+        return v_front, v_rear
+
+    def _searched_lanes(self, lane_index: Any) -> list[tuple[Any, float]]:
+        """The lanes ``neighbour_vehicles`` searches for ``lane_index`` with the offsets [m] of their
+        longitudinal coordinates (the network is fixed: worked out once per lane)."""
+        cache = self.__dict__.setdefault("_searched", {})
+        hit = cache.get(lane_index)
+        if hit is not None:
+            return hit
         net = self.network
         lane = net.get_lane(lane_index)
-        s = lane.local_coordinates(vehicle.position)[0]
         searched = [(lane, 0.0)]
         if self.neighbour_vehicles_connected_lanes:
             _from, _to, _id = lane_index
@@ -124,22 +173,32 @@ class MixedRoadMixin:
                     p = prev[min(_id, len(prev) - 1)]
                     if np.cos(p.heading_at(p.length) - start) > 0:
                         searched.append((p, -p.length))
-        s_front = s_rear = None
-        v_front = v_rear = None
-        for v in self.vehicles + self.objects:
-            if v is vehicle or isinstance(v, Landmark):
-                continue
-            for search_lane, offset in searched:
-                s_v, lat_v = search_lane.local_coordinates(v.position)
-                if not search_lane.on_lane(v.position, s_v, lat_v, margin=1):
-                    continue
-                s_v += offset
-                if s <= s_v and (s_front is None or s_v <= s_front):
-                    s_front, v_front = s_v, v
-                if s_v < s and (s_rear is None or s_v > s_rear):
-                    s_rear, v_rear = s_v, v
-                break
-        return v_front, v_rear
+        cache[lane_index] = searched
+        return searched
+
+    def enforce_road_rules(self) -> None:
+        """highway-env's ``RegulatedRoad.enforce_road_rules`` (the same decisions in the same order),
+        with each vehicle's constant-speed path predicted once instead of once per pair, and the
+        pairs whose paths never come within a vehicle length (vectorised, 1e-6 m margin) skipped
+        without the exact test."""
+        from highway_env.vehicle.controller import ControlledVehicle, MDPVehicle
+
+        for v in self.vehicles:
+            if getattr(v, "is_yielding", False):
+                if v.yield_timer >= self.YIELD_DURATION * self.REGULATION_FREQUENCY:
+                    v.target_speed = v.lane.speed_limit
+                    delattr(v, "color")
+                    v.is_yielding = False
+                else:
+                    v.yield_timer += 1
+        vehicles = self.vehicles
+        for i, j in conflicting_pairs(vehicles):  # the checks do not depend on who yields
+            yielding = self.respect_priorities(vehicles[i], vehicles[j])
+            if yielding is not None and isinstance(yielding, ControlledVehicle) and not isinstance(yielding, MDPVehicle):
+                yielding.color = self.YIELDING_COLOR
+                yielding.target_speed = 0
+                yielding.is_yielding = True
+                yielding.yield_timer = 0
 
     def collision_counts(self) -> dict[str, int]:
         """Distinct colliding pairs so far, by kind (bicycle pairs are not in vehicle_vehicle)."""
@@ -228,6 +287,60 @@ def path_distance(vehicle: Any, lane_index: tuple, s_target: float, horizon: flo
     return None
 
 
+class _RoadUsers:
+    """The vehicles and objects a neighbour search looks at (landmarks left out), in highway-env's
+    order, their positions, and per lane the ones on it (``on``)."""
+
+    def __init__(self, road: Any) -> None:
+        self.users = [v for v in road.vehicles + road.objects if not isinstance(v, Landmark)]
+        self.pos = np.array([v.position for v in self.users], dtype=float).reshape(-1, 2)
+        self._on: dict[int, dict[int, float]] = {}
+
+    def on(self, lane: Any) -> dict[int, float]:
+        """``{user index: longitudinal [m]}`` of the users on ``lane`` by highway-env's test
+        (``on_lane`` with margin 1), run on the candidates a vectorised test leaves
+        (``lanes.on_lane_candidates``, 1e-6 m to spare)."""
+        hit = self._on.get(id(lane))
+        if hit is None:
+            hit = {}
+            for k in np.flatnonzero(on_lane_candidates(lane, self.pos, 1.0)).tolist():
+                position = self.users[k].position
+                s_v, lat_v = lane.local_coordinates(position)
+                if lane.on_lane(position, s_v, lat_v, margin=1):
+                    hit[k] = s_v
+            self._on[id(lane)] = hit
+        return hit
+
+
+CONFLICT_TIMES = np.arange(0.25, 3, 0.25)  # [s] highway-env's is_conflict_possible: horizon 3, step 0.25
+
+
+def conflicting_pairs(vehicles: list[Any]) -> list[tuple[int, int]]:
+    """The pairs ``(i, j)``, ``i < j``, in highway-env's order, for which ``RegulatedRoad.is_conflict_possible``
+    holds: each path predicted once, the pairs that never come within a vehicle length skipped."""
+    if len(vehicles) < 2:
+        return []
+    paths = [v.predict_trajectory_constant_speed(CONFLICT_TIMES) for v in vehicles]
+    xy = np.array([np.asarray(p[0], dtype=float) for p in paths])  # [V, T, 2]
+    length = np.array([v.LENGTH for v in vehicles], dtype=float)
+    near = (np.linalg.norm(xy[None, :] - xy[:, None], axis=-1) <= length[:, None, None] + EPS).any(axis=-1)
+    return [(i, j) for i in range(len(vehicles) - 1) for j in (np.flatnonzero(near[i, i + 1:]) + i + 1).tolist()
+            if _conflict(vehicles[i], vehicles[j], paths[i], paths[j])]
+
+
+def _conflict(v1: Any, v2: Any, path1: tuple, path2: tuple) -> bool:
+    """highway-env's ``RegulatedRoad.is_conflict_possible`` on the two vehicles' predicted paths."""
+    for position_1, heading_1, position_2, heading_2 in zip(*path1, *path2, strict=False):
+        if np.linalg.norm(position_2 - position_1) > v1.LENGTH:
+            continue
+        if utils.rotated_rectangles_intersect(
+            (position_1, 1.5 * v1.LENGTH, 0.9 * v1.WIDTH, heading_1),
+            (position_2, 1.5 * v2.LENGTH, 0.9 * v2.WIDTH, heading_2),
+        ):
+            return True
+    return False
+
+
 def _in_lane_within(lane: Any, walker: Pedestrian, horizon: float) -> bool:
     """Whether ``walker`` is on ``lane`` (give or take ``LANE_MARGIN``) or reaches it within
     ``horizon`` seconds at its current velocity: drivers wait for people on or heading into
@@ -267,6 +380,7 @@ def make_mixed(road: Road, crosswalks: list[Crosswalk]) -> MixedRoadMixin:
     """Turn the road an environment just built into a mixed road, in place."""
     base: type = type(road)
     road.__class__ = mixed_road_class(base)
+    road.network.__class__ = fast_lane_class(type(road.network))  # the same answers, vectorised (lanes.py)
     mixed: MixedRoadMixin = road
     mixed.init_mixed(crosswalks)
     return mixed
