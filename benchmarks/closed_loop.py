@@ -1,16 +1,20 @@
 """The prediction-quality ladder in closed loop: the predictive planner fed by oracle, TP, Kalman, CV,
-CV with 0.5 m / 1 m position noise and no prediction, on the same seeds.
+CV with 0.5 m / 1 m position noise and no prediction, on the same seeds, with exact perception and
+with the ``apollo`` observation model in the loop, on every scenario family.
 
-Commands (each cell lands in results/closed_loop/cells/ as soon as it is done, so a run can be
-split; ``--report`` assembles results/closed_loop.md, .json and the figure from the cells):
+Commands (a cell's chunks land in runs/closed_loop/chunks/ as they finish, so a run can be split
+or interrupted; a finished cell lands in results/closed_loop/cells/; ``report`` assembles
+results/closed_loop.md, .json and one figure per family from the cells):
 
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop --env tpsim/Crossroad-v0 --density 1 --episodes 100
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop --report
+    nice -n 10 .venv/bin/python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300
+    nice -n 10 .venv/bin/python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300 --predictor trafficpredict --overwrite   # rerun one cell (a new checkpoint)
+    nice -n 10 .venv/bin/python -m benchmarks.closed_loop report
 
-Baseline in the same run: ``none`` (agents assumed static). Differences to it are paired over
-the same seeds: a percentile bootstrap (2000 resamples, seeded) of the mean per-episode
-difference; "significant" means its 95 % interval excludes 0. Rates carry Wilson intervals,
-means bootstrap intervals (tpsim.planning.summary).
+``run`` takes ``--executor local|ray`` and ``--workers N`` (tpsim.sweep.executors). Baseline in the
+same run: ``cv``. Differences are paired over the same seeds: a percentile bootstrap (2000
+resamples, seeded) of the mean per-episode difference; "significant" means its 95 % interval
+excludes 0. Rates carry Wilson intervals, means bootstrap intervals. The score is nuPlan-style
+(``tpsim.planning.score``), its reference the oracle with exact perception on the same seed.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -25,193 +30,284 @@ import numpy as np
 
 from tpsim.errors import TpsimError
 from tpsim.format.jsonio import to_json
-from tpsim.metrics.intervals import bootstrap_ratio, intervals_overlap
-from tpsim.planning.summary import BOOTSTRAP_SEED
+from tpsim.metrics.intervals import bootstrap_mean, wilson
+from tpsim.planning.ladder import (
+    LADDER,
+    assemble,
+    chunks,
+    paired_difference,
+    run_chunk,
+    spearman,
+)
+from tpsim.planning.loop_ade import weighted_ade
+from tpsim.planning.score import episode_score
 
-LADDER = ("oracle", "trafficpredict", "kalman", "cv", "cv+noise0.5", "cv+noise1", "none")
 CELLS = Path("results/closed_loop/cells")
+CHUNKS = Path("runs/closed_loop")
 COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.closed_loop"
+PERCEPTIONS = ("none", "apollo")
+BASE = "cv"
 
 
-def _cell_path(root: Path, env: str, density: float, predictor: str) -> Path:
-    return root / f"{env.split('/')[-1]}_d{density:g}_{predictor.replace('+', '_')}.json"
-
-
-def run_cells(env: str, density: float, episodes: int, predictors: tuple[str, ...], root: Path) -> None:
-    """Evaluate every predictor on seeds ``0 .. episodes-1`` and write one cell file each."""
+def run(args: argparse.Namespace) -> None:
+    """Run every predictor's cell (missing chunks only, unless ``--overwrite``) and write the cell files."""
     from tpsim.format.io import write_atomic
-    from tpsim.planning.closed_loop import episode_dicts, evaluate
+    from tpsim.sweep.executors import run_tasks
 
-    root.mkdir(parents=True, exist_ok=True)
-    for p in predictors:
-        try:
-            summary, logs = evaluate(env, p, episodes, seed=0, density=density)
-        except TpsimError as exc:
-            print(f"{p}: not run ({exc})", flush=True)
-            continue
-        eps = episode_dicts(logs)
-        for e, lg in zip(eps, logs, strict=True):
-            e["min_ttc"] = float(min(min(lg.ttc, default=10.0), 10.0))
-        cell = {**summary, "episodes_detail": eps, "cpu_count": os.cpu_count()}
-        write_atomic(_cell_path(root, env, density, p), to_json(cell, indent=1).encode())
-        print(f"{env} d{density:g} {p}: at fault {summary['at_fault_collision_rate']:.3f} "
-              f"any {summary['collision_rate']:.3f} completion {summary['route_completion']:.2f} "
-              f"ADE {summary['loop_ade']:.2f} ({summary['wall_s']:.0f} s)", flush=True)
+    preds = tuple(args.predictor or LADDER)
+    tasks, cells = [], {}
+    for p in preds:
+        ts = chunks(args.env, args.family, args.observation, args.density, p, args.episodes, args.chunk, args.chunks)
+        cells[p] = ts
+        tasks += [t for t in ts if args.overwrite or not t.path.is_file()]
+    print(f"{len(tasks)} chunks to run ({sum(len(v) for v in cells.values()) - len(tasks)} cached)", flush=True)
 
+    def done(r: dict[str, Any]) -> None:
+        print(f"  {Path(r['path']).parent.name}/{Path(r['path']).name}: {r['wall_s']:.0f} s", flush=True)
 
-def _per_episode(cell: dict[str, Any], key: str, seeds: set[int] | None = None) -> np.ndarray:
-    e = [x for x in cell["episodes_detail"] if seeds is None or x["seed"] in seeds]
-    if key == "progress":
-        return np.array([min(x["progress"] / max(x["route_length"], 1e-6), 1.0) for x in e])
-    if key == "at_fault":
-        return np.array([float(x["collision"] and x["at_fault"]) for x in e])
-    return np.array([float(x[key]) for x in e])
+    if tasks:
+        run_tasks(tasks, args.executor, args.workers, args.ray_address, on_done=done, fn=run_chunk)
+    args.cells.mkdir(parents=True, exist_ok=True)
+    for ts in cells.values():
+        cell = assemble(ts)
+        write_atomic(args.cells / f"{ts[0].cell}.json", to_json(_rounded(cell), indent=1).encode())
+        print(f"{ts[0].cell}: at fault {cell['at_fault_collision_rate']:.3f}, completion {cell['route_completion']:.2f}, "
+              f"loop WSADE {cell['loop_wsade']:.2f}, jitter {cell['forecast_jitter']:.2f} ({cell['wall_s']:.0f} s)", flush=True)
 
 
-def paired_difference(a: np.ndarray, b: np.ndarray, rng: np.random.Generator, resamples: int = 2000) -> tuple[float, float, float]:
-    """Mean of ``a - b`` over paired episodes and its 95 % percentile-bootstrap interval."""
-    d = a - b
-    idx = rng.integers(0, d.size, size=(resamples, d.size))
-    means = d[idx].mean(axis=1)
-    return float(d.mean()), float(np.quantile(means, 0.025)), float(np.quantile(means, 0.975))
+def _rounded(x: Any) -> Any:
+    """Floats to 6 significant digits (cell files stay small; the report needs no more)."""
+    if isinstance(x, float):
+        return float(f"{x:.6g}")
+    if isinstance(x, dict):
+        return {k: _rounded(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_rounded(v) for v in x]
+    return x
 
 
-def _fmt(c: dict[str, Any], name: str, f: str = ".3f") -> str:
-    lo, hi = c[f"{name}_ci95"]
-    return f"{c[name]:{f}} [{lo:{f}}, {hi:{f}}]"
+# -- the report ---------------------------------------------------------------------------
+def _load(root: Path) -> dict[tuple[str, str, float], dict[str, dict[str, dict]]]:
+    """(env, family, density) -> perception -> predictor -> cell."""
+    out: dict[tuple[str, str, float], dict[str, dict[str, dict]]] = {}
+    for f in sorted(root.glob("*.json")):
+        c = json.loads(f.read_text())
+        out.setdefault((c["env"], c["scenario_family"], float(c["density"])), {}).setdefault(c["observation"], {})[c["predictor"]] = c
+    order = {p: i for i, p in enumerate(LADDER)}
+    for group in out.values():
+        for obs, cells in group.items():
+            group[obs] = dict(sorted(cells.items(), key=lambda kv: order.get(kv[0], 99)))
+    return out
 
 
-def figure(groups: dict[tuple[str, float], dict[str, dict]], path: Path) -> None:
-    """At-fault collision rate, mean episode min TTC and progress vs loop ADE, one point per predictor."""
+def _scores(cell: dict, reference: dict | None) -> dict[int, dict[str, float]]:
+    """seed -> score terms of every episode of ``cell`` against the reference cell's progress."""
+    ref = {e["seed"]: e["progress"] for e in reference["episodes_detail"]} if reference else {}
+    return {e["seed"]: episode_score(e, ref.get(e["seed"])) for e in cell["episodes_detail"]}
+
+
+def _fmt(v: float, ci: tuple[float, float] | list[float], f: str = ".3f") -> str:
+    return f"{v:{f}} [{ci[0]:{f}}, {ci[1]:{f}}]"
+
+
+def _diff(a: dict[int, float], b: dict[int, float], rng: np.random.Generator) -> tuple[float, float, float, int]:
+    seeds = sorted(set(a) & set(b))
+    m, lo, hi = paired_difference([a[s] for s in seeds], [b[s] for s in seeds], rng)
+    return m, lo, hi, len(seeds)
+
+
+def _sig(m: float, lo: float, hi: float) -> str:
+    s = f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]"
+    return f"**{s}**" if lo > 0 or hi < 0 else s
+
+
+def ladder_correlation(cells: dict[str, dict], scores: dict[str, dict[int, dict]], rng: np.random.Generator,
+                       resamples: int = 1000) -> tuple[float, float, float]:
+    """Spearman's rho between each predictor's loop WSADE and its mean score over the ladder, and a
+    95 % interval from resampling the seeds all of them ran (paired)."""
+    preds = list(cells)
+    seeds = sorted(set.intersection(*(set(scores[p]) for p in preds)))
+    if len(preds) < 3 or not seeds:
+        return float("nan"), float("nan"), float("nan")
+    ep = {p: {e["seed"]: e for e in cells[p]["episodes_detail"]} for p in preds}
+    sc = np.array([[scores[p][s]["score"] for s in seeds] for p in preds])  # [P, S]
+    tot = np.array([[ep[p][s]["ade_class_total"] for s in seeds] for p in preds])  # [P, S, 4]
+    cnt = np.array([[ep[p][s]["ade_class_count"] for s in seeds] for p in preds])
+
+    def rho(idx: np.ndarray) -> float:
+        w = [weighted_ade(tot[i, idx].sum(0), cnt[i, idx].sum(0)) for i in range(len(preds))]
+        return spearman(w, sc[:, idx].mean(1))
+
+    full = rho(np.arange(len(seeds)))
+    boots = [rho(rng.integers(0, len(seeds), len(seeds))) for _ in range(resamples)]
+    boots = [b for b in boots if np.isfinite(b)]
+    if not boots:
+        return full, float("nan"), float("nan")
+    return full, float(np.quantile(boots, 0.025)), float(np.quantile(boots, 0.975))
+
+
+def figure(title: str, rows: dict[str, dict[str, dict[str, Any]]], rhos: dict[str, tuple[float, float, float]], path: Path) -> None:
+    """Mean closed-loop score against the loop WSADE of the same predictions, one point per predictor
+    and perception (95 % intervals both ways)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    panels = (("at_fault_collision_rate", "at-fault collision rate"), ("mean_episode_min_ttc", "mean episode min TTC [s]"),
-              ("mean_progress", "route progress"))
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    fig, ax = plt.subplots(figsize=(7.5, 5))
     markers = dict(zip(LADDER, "o*sDv^x", strict=True))
-    for gi, ((env, dens), cells) in enumerate(sorted(groups.items())):
+    for gi, (obs, preds) in enumerate(rows.items()):
         colour = f"C{gi}"
-        for ax, (key, label) in zip(axes, panels, strict=True):
-            for p, c in cells.items():
-                x, (xlo, xhi) = c["loop_ade"], c["loop_ade_ci95"]
-                y, (ylo, yhi) = c[key], c[f"{key}_ci95"]
-                ax.errorbar([x], [y], xerr=[[max(x - xlo, 0)], [max(xhi - x, 0)]], yerr=[[max(y - ylo, 0)], [max(yhi - y, 0)]], color=colour,
-                            marker=markers.get(p, "o"), capsize=3, ls="none",
-                            label=f"{env.split('/')[-1]} d{dens:g} {p}" if key == panels[0][0] else None)
-                ax.annotate(p, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7, color=colour)
-            ax.set_xlabel("loop ADE of the predictions seen [m]")
-            ax.set_ylabel(label)
-            ax.grid(alpha=0.3)
-    fig.legend(loc="center right", fontsize=7)
-    fig.tight_layout(rect=(0, 0, 0.83, 1))
+        r = rhos.get(obs, (float("nan"),) * 3)
+        for p, v in preds.items():
+            x, (xlo, xhi), y, (ylo, yhi) = v["wsade"], v["wsade_ci"], v["score"], v["score_ci"]
+            ax.errorbar([x], [y], xerr=[[max(x - xlo, 0)], [max(xhi - x, 0)]], yerr=[[max(y - ylo, 0)], [max(yhi - y, 0)]],
+                        color=colour, marker=markers.get(p, "o"), capsize=3, ls="none")
+            ax.annotate(p, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7, color=colour)
+        ax.plot([], [], color=colour, marker="o", ls="none",
+                label=f"perception {obs}: Spearman {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}]")
+    ax.set_xscale("log")
+    ax.set_xlabel("open-loop WSADE of the predictions the planner saw [m] (log)")
+    ax.set_ylabel("closed-loop score (nuPlan-style, mean per episode)")
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
-def paired_table(cells: dict[str, dict], ref: str, rng: np.random.Generator) -> list[str]:
-    """Markdown lines: every predictor's paired differences to ``ref`` on the seeds both ran."""
-    base = cells[ref]
-    lines = ["", f"Paired differences to `{ref}` on the seeds both ran (mean [95 % bootstrap interval]; **bold**: "
-             "the interval excludes 0):", "", "| predictor | seeds | at-fault collision | progress | episode min TTC [s] |",
-             "|---|---|---|---|---|"]
-    base_seeds = {x["seed"] for x in base["episodes_detail"]}
-    significant: list[str] = []
-    for p, c in cells.items():
-        common = base_seeds & {x["seed"] for x in c["episodes_detail"]}
-        if p == ref or not common:
-            continue
-        row = []
-        for key in ("at_fault", "progress", "min_ttc"):
-            m, lo, hi = paired_difference(_per_episode(c, key, common), _per_episode(base, key, common), rng)
-            s = f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]"
-            row.append(f"**{s}**" if lo > 0 or hi < 0 else s)
-            if lo > 0 or hi < 0:
-                significant.append(f"{p} {key} {m:+.3f}")
-        lines.append(f"| {p} | {len(common)} | " + " | ".join(row) + " |")
-    return lines + ["", f"Significant paired differences to `{ref}`: " + ("; ".join(significant) or "none") + "."]
-
-
 def report(root: Path, out: Path) -> None:
-    """results/closed_loop.md, .json and closed_loop_ladder.png from the cell files under ``root``."""
+    """results/closed_loop.md, .json and results/closed_loop/<family>.png from the cell files."""
     from tpsim.format.io import write_atomic
 
-    groups: dict[tuple[str, float], dict[str, dict]] = {}
-    for f in sorted(root.glob("*.json")):
-        c = json.loads(f.read_text())
-        # the pooled ADE's interval from the episodes (cells written before summary.py bootstrapped the ratio)
-        e = c["episodes_detail"]
-        c["loop_ade_ci95"] = list(bootstrap_ratio(np.array([x["ade_total"] for x in e]), np.array([x["ade_count"] for x in e]),
-                                                  np.random.default_rng(BOOTSTRAP_SEED)))
-        groups.setdefault((c["env"], float(c["density"])), {})[c["predictor"]] = c
+    groups = _load(root)
     if not groups:
         raise TpsimError(f"no cells under {root}: run the benchmark first")
-    for g in groups.values():
-        order = {p: i for i, p in enumerate(LADDER)}
-        items = sorted(g.items(), key=lambda kv: order.get(kv[0], 99))
-        g.clear()
-        g.update(items)
-    fig_path = out / "closed_loop_ladder.png"
-    figure(groups, fig_path)
     rng = np.random.default_rng(0)
-    lines = [f"<!-- produced by: {COMMAND} --env ENV --density D --episodes N (per cell), then {COMMAND} --report -->",
-             "# Closed loop: the prediction-quality ladder", "",
-             "The predictive speed planner (`tpsim.planning.predictive`: constant-acceleration candidates, then gap "
-             "acceptance by creeping with a braking contingency) fed by each predictor, on the same seeds (0 .. N-1) "
-             "of each env and density. Collisions are attributed after nuPlan's at-fault rules (`tpsim.planning.fault`). "
-             "Rates: Wilson 95 % intervals over episodes (step shares over steps); means: bootstrap 95 % intervals over "
-             "episodes. Loop ADE: the predictions of the agents in the planner's observation, scored against what "
-             "those agents then did (every predicted point whose agent was still there). Latency is wall time on "
-             f"{os.cpu_count()} shared CPU cores and varies between runs; everything else is determined by the seeds.", "",
-             f"![ladder]({fig_path.name})", ""]
-    payload: dict[str, Any] = {"command": COMMAND, "cells": []}
-    for (env, dens), cells in sorted(groups.items()):
-        n = {c["episodes"] for c in cells.values()}
-        lines += [f"## {env}, density {dens:g} ({', '.join(map(str, sorted(n)))} episodes per predictor)", "",
-                  "| predictor | at-fault collisions | any collision | at fault: veh / ped / bic | route completion | progress "
-                  "| mean ep. min TTC [s] | loop ADE [m] | hard braking | latency [ms] |", "|---|---|---|---|---|---|---|---|---|---|"]
-        for p, c in cells.items():
-            af = c["at_fault_rate_by_class"]
-            lines.append(f"| {p} | {_fmt(c, 'at_fault_collision_rate')} | {_fmt(c, 'collision_rate')} | "
-                         f"{af['vehicle']:.3f} / {af['pedestrian']:.3f} / {af['bicycle']:.3f} | {_fmt(c, 'route_completion', '.2f')} | "
-                         f"{_fmt(c, 'mean_progress', '.2f')} | {_fmt(c, 'mean_episode_min_ttc', '.2f')} | "
-                         f"{_fmt(c, 'loop_ade', '.2f')} | {c['hard_braking_rate']:.3f} | {c['latency_ms_mean']:.1f} |")
-            payload["cells"].append({k: v for k, v in c.items() if k != "episodes_detail"})
-        for ref in ("none", "oracle"):
-            if ref in cells:
-                lines += paired_table(cells, ref, rng)
-        if "oracle" in cells and "none" in cells:
-            o, b = cells["oracle"]["at_fault_collision_rate_ci95"], cells["none"]["at_fault_collision_rate_ci95"]
-            lines += ["", f"Wilson intervals of the at-fault rate, oracle {o[0]:.3f}-{o[1]:.3f} vs none {b[0]:.3f}-{b[1]:.3f}: "
-                      + ("overlap." if intervals_overlap(tuple(o), tuple(b)) else "do not overlap.")]
-        lines.append("")
+    head = [f"<!-- produced by: {COMMAND} run --env ENV --family FAMILY --observation OBS --episodes N (per cell), "
+            f"then {COMMAND} report -->", "# Closed loop: the prediction-quality ladder, with perception in the loop", ""]
+    body: list[str] = []
+    headline = ["| env / family | perception | seeds | score TP - CV | score CV - none | at fault TP - CV | "
+                "at fault CV - none | Spearman (WSADE, score) |", "|---|---|---|---|---|---|---|---|"]
+    payload: dict[str, Any] = {"command": COMMAND, "groups": []}
+    for (env, fam, dens), by_obs in sorted(groups.items()):
+        reference = by_obs.get("none", {}).get("oracle")
+        body += [f"## {env}, `{fam}`, density {dens:g}", "", f"![{fam}](closed_loop/{env.split('/')[-1]}_{fam}.png)", ""]
+        rows: dict[str, dict[str, dict[str, Any]]] = {}
+        rhos: dict[str, tuple[float, float, float]] = {}
+        for obs in [o for o in PERCEPTIONS if o in by_obs] + [o for o in by_obs if o not in PERCEPTIONS]:
+            cells = by_obs[obs]
+            scores = {p: _scores(c, reference) for p, c in cells.items()}
+            rhos[obs] = ladder_correlation(cells, scores, rng)
+            rows[obs] = {}
+            n = sorted({c["episodes"] for c in cells.values()})
+            body += [f"### perception `{obs}` ({', '.join(map(str, n))} episodes per predictor)", "",
+                     "| predictor | score | at-fault collisions | any collision | route completion | progress | TTC >= 0.95 s | comfort "
+                     "| loop ADE [m] | loop WSADE [m] | forecast jitter [m] | latency [ms] |", "|---" * 13 + "|"]
+            for p, c in cells.items():
+                s = np.array([v["score"] for v in scores[p].values()])
+                ttc = int(sum(v["ttc"] for v in scores[p].values()))
+                comfort = np.array([v["comfort"] for v in scores[p].values()])
+                e = c["episodes_detail"]
+                tot, cnt = np.sum([x["ade_class_total"] for x in e], axis=0), np.sum([x["ade_class_count"] for x in e], axis=0)
+                wsade_boot = []
+                for _ in range(300):
+                    i = rng.integers(0, len(e), len(e))
+                    wsade_boot.append(weighted_ade(np.sum([e[j]["ade_class_total"] for j in i], 0), np.sum([e[j]["ade_class_count"] for j in i], 0)))
+                row = {"score": float(s.mean()), "score_ci": bootstrap_mean(s, rng), "wsade": weighted_ade(tot, cnt),
+                       "wsade_ci": (float(np.nanquantile(wsade_boot, 0.025)), float(np.nanquantile(wsade_boot, 0.975)))}
+                rows[obs][p] = row
+                body.append(f"| {p} | {_fmt(row['score'], row['score_ci'])} | {_fmt(c['at_fault_collision_rate'], c['at_fault_collision_rate_ci95'])} "
+                            f"| {_fmt(c['collision_rate'], c['collision_rate_ci95'])} | {_fmt(c['route_completion'], c['route_completion_ci95'], '.2f')} "
+                            f"| {_fmt(c['mean_progress'], c['mean_progress_ci95'], '.2f')} | {_fmt(ttc / len(s), wilson(ttc, len(s)), '.2f')} "
+                            f"| {comfort.mean():.3f} | {_fmt(c['loop_ade'], c['loop_ade_ci95'], '.2f')} | {row['wsade']:.2f} "
+                            f"| {_fmt(c['forecast_jitter'], c['forecast_jitter_ci95'], '.2f')} | {c['latency_ms_mean']:.1f} |")
+                payload["groups"].append({"env": env, "family": fam, "density": dens, "observation": obs, "predictor": p,
+                                          **{k: v for k, v in c.items() if k != "episodes_detail"}, **row})
+            body += ["", f"Spearman's rho between loop WSADE and mean score over the ladder: {rhos[obs][0]:+.2f} "
+                     f"[{rhos[obs][1]:+.2f}, {rhos[obs][2]:+.2f}] (seeds resampled; a good ladder has rho near -1).", ""]
+            if BASE in cells:
+                body += [f"Paired differences to `{BASE}` (mean [95 % bootstrap interval], **bold**: excludes 0):", "",
+                         "| predictor | seeds | score | at-fault collision | progress | comfort |", "|---|---|---|---|---|---|"]
+                for p in cells:
+                    if p == BASE:
+                        continue
+                    cols = []
+                    for key in ("score", "no_at_fault_collision", "progress", "comfort"):
+                        a = {k: v[key] for k, v in scores[p].items()}
+                        b = {k: v[key] for k, v in scores[BASE].items()}
+                        m, lo, hi, k = _diff(a, b, rng)
+                        if key == "no_at_fault_collision":  # as an at-fault rate: 1 - multiplier > 0
+                            m, lo, hi = -m, -hi, -lo
+                        cols.append(_sig(m, lo, hi))
+                    body.append(f"| {p} | {k} | " + " | ".join(cols) + " |")
+                body.append("")
+            hl = []
+            for a_name, b_name in (("trafficpredict", BASE), (BASE, "none")):
+                if a_name in cells and b_name in cells:
+                    sa = {k: v["score"] for k, v in scores[a_name].items()}
+                    sb = {k: v["score"] for k, v in scores[b_name].items()}
+                    m, lo, hi, k = _diff(sa, sb, rng)
+                    hl.append((_sig(m, lo, hi), k))
+                else:
+                    hl.append(("-", 0))
+            fa = []
+            for a_name, b_name in (("trafficpredict", BASE), (BASE, "none")):
+                if a_name in cells and b_name in cells:
+                    fa_ = {e["seed"]: float(e["collision"] and e["at_fault"]) for e in cells[a_name]["episodes_detail"]}
+                    fb_ = {e["seed"]: float(e["collision"] and e["at_fault"]) for e in cells[b_name]["episodes_detail"]}
+                    m, lo, hi, _ = _diff(fa_, fb_, rng)
+                    fa.append(_sig(m, lo, hi))
+                else:
+                    fa.append("-")
+            r = rhos[obs]
+            headline.append(f"| {env.split('/')[-1]} / {fam} | {obs} | {max(k for _, k in hl)} | {hl[0][0]} | {hl[1][0]} | {fa[0]} | {fa[1]} "
+                            f"| {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}] |")
+        figure(f"{env} / {fam} (density {dens:g}): score vs open-loop WSADE", rows, rhos,
+               out / "closed_loop" / f"{env.split('/')[-1]}_{fam}.png")
+    intro = (Path(__file__).with_name("closed_loop_intro.md").read_text() if Path(__file__).with_name("closed_loop_intro.md").is_file() else "")
+    lines = head + ([intro, ""] if intro else []) + ["## Headline: paired score differences and the open-loop / closed-loop correlation", "",
+                                                     *headline, "", *body]
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
-    write_atomic(out / "closed_loop.json", to_json(payload, indent=1).encode())
-    print(f"wrote {out / 'closed_loop.md'}, {out / 'closed_loop.json'} and {fig_path}")
+    write_atomic(out / "closed_loop.json", to_json(_rounded(payload), indent=1).encode())
+    print(f"wrote {out / 'closed_loop.md'} and {out / 'closed_loop.json'}")
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--env", default="tpsim/Crossroad-v0")
-    ap.add_argument("--density", type=float, default=1.0)
-    ap.add_argument("--episodes", type=int, default=100)
-    ap.add_argument("--predictor", action="append", help=f"predictors to run (default: {', '.join(LADDER)})")
-    ap.add_argument("--cells", type=Path, default=CELLS)
-    ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--report", action="store_true", help="only assemble the report from the cells")
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run the ladder's cells of one env, family and perception")
+    r.add_argument("--env", default="tpsim/Crossroad-v0")
+    r.add_argument("--family", required=True)
+    r.add_argument("--observation", default="none")
+    r.add_argument("--density", type=float, default=1.0)
+    r.add_argument("--episodes", type=int, default=300)
+    r.add_argument("--chunk", type=int, default=25, help="seeds per task")
+    r.add_argument("--predictor", action="append", help=f"predictors to run (default: {', '.join(LADDER)})")
+    r.add_argument("--executor", default="local", choices=("local", "ray"))
+    r.add_argument("--workers", type=int, default=1)
+    r.add_argument("--ray-address", default=None)
+    r.add_argument("--overwrite", action="store_true", help="rerun chunks already there")
+    r.add_argument("--chunks", type=Path, default=CHUNKS)
+    r.add_argument("--cells", type=Path, default=CELLS)
+    p = sub.add_parser("report", help="assemble results/closed_loop.md from the cells")
+    p.add_argument("--cells", type=Path, default=CELLS)
+    p.add_argument("--out", type=Path, default=Path("results"))
     args = ap.parse_args(argv)
-    import torch
-
-    torch.set_num_threads(1)  # TP in the loop on one thread (extra threads only spin on a shared machine)
-    if not args.report:
-        run_cells(args.env, args.density, args.episodes, tuple(args.predictor or LADDER), args.cells)
-    report(args.cells, args.out)
+    try:
+        if args.command == "run":
+            run(args)
+        else:
+            report(args.cells, args.out)
+    except TpsimError as exc:
+        print(f"closed_loop: error: {exc}", file=sys.stderr)
+        return 1
     return 0
 
 
 if __name__ == "__main__":
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
     raise SystemExit(main())

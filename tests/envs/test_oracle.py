@@ -4,7 +4,6 @@ import gymnasium as gym
 import numpy as np
 
 import tpsim  # noqa: F401
-from tpsim.envs.registration import _wrap
 from tpsim.envs.road_users import to_ego_frame
 
 
@@ -42,10 +41,28 @@ def _oracle_vs_truth(env, warm: int, tol: float, share: float, walker_tol: float
 
 
 def test_highway_oracle_equals_future_ground_truth():
-    from tpsim.envs.highway import IntersectionPredictEnv
-
-    env = _wrap(IntersectionPredictEnv(density=1.0), "oracle", k=8, obs=4, pred=6)
+    env = gym.make("tpsim/IntersectionPredict-v0", predictor="oracle", density=1.0)
     _oracle_vs_truth(env, warm=2, tol=1e-9, share=1.0)  # a deep copy replays exactly
+    env.close()
+
+
+def test_oracle_with_perception_forecasts_the_true_future_of_what_was_perceived():
+    """Perceived keys (fragments included) map back to the simulator's, whose future the oracle reads."""
+    env = gym.make("tpsim/IntersectionPredict-v0", predictor="oracle", density=1.0, observation="apollo*2")
+    env.reset(seed=1)
+    hold = np.zeros(1, np.float32)
+    w = env
+    while not hasattr(w, "history"):
+        w = w.env
+    errs = []
+    for _ in range(8):
+        seen, pred, ids = w.last_users, w.last_prediction, w.last_ids
+        rows = {int(i): r for r, i in enumerate(w.history.scene().object_id)}
+        env.step(hold)
+        now = dict(zip(w.last_truth.keys, w.last_truth.xy, strict=True))
+        errs += [np.abs(pred.mean[rows[int(i)], 0] - now[w.perception.true_key(k)]).max()
+                 for k, i in zip(seen.keys, ids, strict=True) if w.perception.true_key(k) in now]
+    assert len(errs) > 5 and max(errs) < 1e-9
     env.close()
 
 

@@ -1,4 +1,5 @@
-"""Every registered id passes gymnasium's and Stable-Baselines3's env checkers; make_vec works."""
+"""Every registered id, in every scenario family and with perception in the loop, passes gymnasium's
+and Stable-Baselines3's env checkers; make_vec works."""
 
 import warnings
 
@@ -8,19 +9,28 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import tpsim  # noqa: F401
-from tpsim.envs.registration import ENV_IDS
+from tpsim.envs.registration import ENV_IDS, ENV_SPECS
+
+CASES = [(s.id, f) for s in ENV_SPECS for f in s.families]
 
 
-@pytest.mark.parametrize("env_id", ENV_IDS)
-def test_env_checkers(env_id):
+@pytest.mark.parametrize(("env_id", "family"), CASES, ids=[f"{i.split('/')[-1]}-{f}" for i, f in CASES])
+def test_env_checkers(env_id, family):
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-    env = gym.make(env_id, predictor="cv", density=0.5)
+    env = gym.make(env_id, predictor="cv", density=0.5, scenario_family=family, observation="apollo")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # "env is wrapped" notes; errors still raise
         check_env(env, skip_render_check=True)
         sb3_check_env(env, warn=False)
     env.close()
+
+
+def test_unknown_family_is_refused_naming_the_known_ones():
+    from tpsim.errors import TpsimError
+
+    with pytest.raises(TpsimError, match="is not one of mixed, left_turn"):
+        gym.make("tpsim/Crossroad-v0", scenario_family="roundabout")
 
 
 def test_reregistration_is_a_no_op():

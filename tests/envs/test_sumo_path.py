@@ -18,7 +18,7 @@ def test_turning_ego_stays_on_its_route_polyline():
     # once skipped the second and cut the corner by metres, so the planner misplaced the ego
     import libsumo
 
-    env = CrossroadEnv({"density": 0.05})  # nearly empty: nothing to stop for
+    env = CrossroadEnv({"density": 0.05, "scenario_family": "left_turn"})  # nearly empty: nothing to stop for
     try:
         for seed in range(40):
             env.reset(seed=seed)
@@ -37,7 +37,7 @@ def test_turning_ego_stays_on_its_route_polyline():
             if term or trunc:
                 break
             on_internal += libsumo.vehicle.getLaneID("ego").startswith(":")
-            far = max(far, _distance_to_polyline(env._ego_centre()[0], env._path))
+            far = max(far, _distance_to_polyline(env.road_users().ego_xy, env.route.points))
         assert on_internal >= 3  # it did drive through the junction
         assert far < 0.5, f"the ego was {far:.2f} m off its route polyline"
     finally:

@@ -12,7 +12,9 @@ from tpsim.config import Range
 
 
 def plan_eval(
-    env: str = typer.Option("tpsim/Crossroad-v0", "--env", help="Gymnasium id (tpsim/Crossroad-v0, tpsim/HighwayPredict-v0, tpsim/IntersectionPredict-v0)."),
+    env: str = typer.Option("tpsim/Crossroad-v0", "--env", help="Gymnasium id (tpsim/Crossroad-v0, tpsim/IntersectionPredict-v0, tpsim/MergePredict-v0, tpsim/StreetPredict-v0, tpsim/HighwayPredict-v0)."),
+    family: str = typer.Option(None, "--family", help="Scenario family of the env (Crossroad: mixed, left_turn; IntersectionPredict: yielding, left_turn; MergePredict: dense_merge, cyclist_merge; StreetPredict: pedestrian_stepout) [default: the env's first]."),
+    observation: str = typer.Option("none", "--observation", help="Perception in the loop: none, apollo, apollo*2 or an observation TOML file (every other road user passes through it before the predictor and planner see it)."),
     planner: str = typer.Option("predictive", help="Planner: predictive."),
     predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
@@ -38,13 +40,17 @@ def plan_eval(
         raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
     clips: list = []
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
-                             planner=planner, progress=progress, render=render, clips=clips)
+                             planner=planner, progress=progress, render=render, clips=clips,
+                             observation=observation, scenario_family=family)
+    fam = summary["scenario_family"]
     rows = summary_rows(summary)
-    print_table(f"{planner} + {predictor} on {env}, density {density}: {episodes} episodes from seed {seed}", ["metric", "value"], rows)
-    name = name or slug(f"plan_{env.split('/')[-1]}_{predictor}_d{density:g}")
-    md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --planner {planner} --predictor {predictor} "
-                    f"--episodes {episodes} --seed {seed} --density {density:g} -->",
-                    f"# {planner} + {predictor} on {env} (density {density:g})", "", "| metric | value |", "|---|---|",
+    print_table(f"{planner} + {predictor} on {env} ({fam}), perception {observation}, density {density}: {episodes} episodes "
+                f"from seed {seed}", ["metric", "value"], rows)
+    name = name or slug(f"plan_{env.split('/')[-1]}_{fam}_{observation}_{predictor}_d{density:g}")
+    md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --family {fam} --observation {observation} --planner {planner} "
+                    f"--predictor {predictor} --episodes {episodes} --seed {seed} --density {density:g} -->",
+                    f"# {planner} + {predictor} on {env} ({fam}, perception {observation}, density {density:g})", "",
+                    "| metric | value |", "|---|---|",
                     *[f"| {a.strip()} | {b} |" for a, b in rows]]) + "\n"
     j, m = write_result(out, name, {**summary, "episodes_detail": episode_dicts(logs)}, md)
     typer.echo(f"wrote {j} and {m}")
@@ -90,6 +96,9 @@ def summary_rows(summary: dict) -> list[list[str]]:
         ["mean speed [m/s]", _ci(summary, "mean_speed", ".2f")],
         ["hard-braking rate", _ci(summary, "hard_braking_rate")],
         ["loop ADE [m]", _ci(summary, "loop_ade")],
+        ["loop WSADE [m]", f"{summary['loop_wsade']:.3f}"],
+        ["forecast jitter [m]", _ci(summary, "forecast_jitter")],
+        ["mean score (nuPlan-style, own reference)", f"{summary['mean_score']:.3f}"],
         ["predictor latency [ms/step]", f"{summary['latency_ms_mean']:.2f} (p95 {summary['latency_ms_p95']:.2f})"],
     ]
 

@@ -23,10 +23,10 @@ import numpy as np
 from highway_env.vehicle.controller import MDPVehicle
 from highway_env.vehicle.kinematics import Vehicle
 
-from tpsim.envs.ego import ego_observation, ego_reward, ego_space
+from tpsim.envs.episode import EgoEpisode, EpisodeRules, ego_space
 from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.errors import TpsimError
-from tpsim.format.tracks import FRAME_DT, AgentType
+from tpsim.format.tracks import AgentType
 from tpsim.simulators.highway.config import merge_config, scaled
 from tpsim.simulators.highway.envs import HwHighwayEnv, HwIntersectionEnv
 from tpsim.simulators.highway.records import road_users
@@ -41,6 +41,7 @@ EGO_DEFAULTS: dict[str, Any] = {
     "path_ahead": 100.0,  # [m] of route given to the planner
     "comfort_weight": 0.1,
     "collision_penalty": 10.0,
+    "scenario_family": "",  # the env's FAMILIES key ("" = its first)
 }
 
 
@@ -73,8 +74,20 @@ class EgoAccelMixin:
     def __init__(self, config: dict | None = None, render_mode: str | None = None, density: float = 1.0) -> None:
         where = f"{type(self).__name__} config"
         merged = merge_config(self.default_config(), dict(config or {}), where)
+        families = getattr(type(self), "FAMILIES", {"mixed": {}})
+        family = merged["scenario_family"] or next(iter(families))
+        if family not in families:
+            raise TpsimError(f"{where}: scenario_family: {family!r} is not one of {', '.join(families)}")
+        # a family's settings sit between the env's defaults and the user's own keys
+        merged = merge_config(merge_config(self.default_config(), {**families[family], "scenario_family": family}, where),
+                              dict(config or {}) | {"scenario_family": family}, where)
         super().__init__(scaled(merged, density, where), render_mode=render_mode)  # type: ignore[call-arg]
         self.density = density
+
+    @property
+    def scenario_family(self) -> str:
+        """The ``FAMILIES`` key this env runs."""
+        return str(self.config["scenario_family"])
 
     def define_spaces(self) -> None:
         super().define_spaces()  # type: ignore[misc]
@@ -89,12 +102,18 @@ class EgoAccelMixin:
         ego.__class__ = _AccelVehicle  # keep highway-env's vehicle, swap its controller
         ego.sim_dt = 1.0 / self.config["simulation_frequency"]
         ego.commanded_accel = 0.0
-        self._accel, self._progress, self._elapsed = 0.0, 0.0, 0.0
-        self._collided, self._other, self._arrived = False, -1, False
-        self._route_length = self._route_total()
+        c = self.config
+        rules = EpisodeRules(v_ref=c["v_ref"], duration=c["episode_duration"], comfort_weight=c["comfort_weight"],
+                             collision_penalty=c["collision_penalty"])
         self._ped_hits = set(self.road.collision_pairs["vehicle_pedestrian"])
+        self._users: RoadUsers | None = None
+        self._after_reset()
+        self.episode = EgoEpisode(rules, self._route_total(), self.road_users())
         self._ready = True
-        return self._ego_obs(), self._ego_info(0.0)
+        return self._ego_obs(), self.episode.info()
+
+    def _after_reset(self) -> None:
+        """What a scenario family sets up once the ego is on the road (nothing by default)."""
 
     def close(self) -> None:
         self._ready = False
@@ -110,53 +129,49 @@ class EgoAccelMixin:
         self.time += 1 / self.config["policy_frequency"]
         self._simulate(None)
         step = float(np.linalg.norm(np.asarray(ego.position) - before))
-        self._progress += step
-        self._elapsed += FRAME_DT
-        self._accel = a
-        self._check_collision()
-        self._arrived = not self._collided and self._has_arrived()
-        c = self.config
-        reward = ego_reward(step, a, self._collided, c["v_ref"], FRAME_DT, c["comfort_weight"], c["collision_penalty"])
-        terminated = bool(self._collided or self._arrived)
-        truncated = bool(not terminated and self._elapsed >= c["episode_duration"] - 1e-6)
-        return self._ego_obs(), reward, terminated, truncated, self._ego_info(step)
+        collided, other = self._collision()
+        arrived = not collided and self._has_arrived(self.episode.progress + step)
+        reward, terminated, truncated = self.episode.advance(step, a, collided, other, arrived, self.road_users())
+        return self._ego_obs(), reward, terminated, truncated, self.episode.info(step)
 
     # -- episode bookkeeping ----------------------------------------------------------------
-    def _check_collision(self) -> None:
+    def _collision(self) -> tuple[bool, int]:
+        """Whether the ego collided in the last step, and the AgentType of the other party."""
         ego = self.vehicle
         hits = self.road.collision_pairs["vehicle_pedestrian"]
         uid = self.road.uid(ego)
-        if any(uid in pair for pair in hits - self._ped_hits):
-            self._collided, self._other = True, int(AgentType.PEDESTRIAN)
+        new_ped = any(uid in pair for pair in hits - self._ped_hits)
         self._ped_hits = set(hits)
-        if ego.crashed and not self._collided:
-            self._collided = True
+        if new_ped:
+            return True, int(AgentType.PEDESTRIAN)
+        if ego.crashed and not self.episode.collided:
             others = [v for v in self.road.vehicles if v is not ego and v.crashed]
             if others:
                 near = min(others, key=lambda v: float(np.linalg.norm(v.position - ego.position)))
-                self._other = int(getattr(near, "TPSIM_TYPE", AgentType.SMALL_VEHICLE))
-            else:
-                self._other = int(AgentType.OTHER)
+                return True, int(getattr(near, "TPSIM_TYPE", AgentType.SMALL_VEHICLE))
+            return True, int(AgentType.OTHER)
+        return False, -1
 
     def _route_total(self) -> float:
         return float(self.config["route_length"])
 
-    def _has_arrived(self) -> bool:
-        return self._progress >= self._route_length
+    def _has_arrived(self, progress: float) -> bool:
+        return progress >= self.episode.route_length
 
     def _ego_obs(self) -> np.ndarray:
-        frac = self._progress / max(self._route_length, 1e-6)
-        return ego_observation(self.observation_space, self.vehicle.speed, self._accel, frac,
-                               self.config["episode_duration"] - self._elapsed)
-
-    def _ego_info(self, step: float) -> dict[str, Any]:
-        return {"collision": bool(self._collided), "collision_type": int(self._other), "arrived": bool(self._arrived),
-                "progress": float(self._progress), "step_progress": float(step),
-                "route_length": float(self._route_length), "accel": float(self._accel)}
+        return self.episode.observation(self.observation_space, self.vehicle.speed)
 
     # -- tpsim.envs.road_users protocol -----------------------------------------------------
     def road_users(self) -> RoadUsers:
-        """Every road user but the ego, right-handed frame (highway-env's y axis flipped)."""
+        """Every road user but the ego, right-handed frame (highway-env's y axis flipped); read
+        once per instant (the episode and the prediction wrapper share it)."""
+        cached = getattr(self, "_users", None)
+        if cached is not None and cached.time == float(self.time):
+            return cached
+        self._users = self._read_users()
+        return self._users
+
+    def _read_users(self) -> RoadUsers:
         ego = self.vehicle
         users = [u for u in road_users(self) if u.obj is not ego]
         n = len(users)
@@ -215,11 +230,14 @@ class EgoAccelMixin:
 class HighwayPredictEnv(EgoAccelMixin, HwHighwayEnv):
     """tpsim's hw-highway scenario with an agent-driven ego."""
 
+    FAMILIES: dict[str, dict[str, Any]] = {"mixed": {}}
+
     EGO_SCENARIO = {"route_length": 300.0, "v_ref": 25.0}
 
 
 class IntersectionPredictEnv(EgoAccelMixin, HwIntersectionEnv):
-    """tpsim's hw-intersection scenario with an agent-driven ego (highway-env picks its exit).
+    """tpsim's hw-intersection scenario with an agent-driven ego turning left (highway-env's
+    default destination ``o1``).
 
     With ``yield_to_ego`` (the default) the junction traffic yields to the ego in every conflict
     highway-env's regulation detects (``tpsim.envs.yielding``); ``False`` gives highway-env's
@@ -227,14 +245,21 @@ class IntersectionPredictEnv(EgoAccelMixin, HwIntersectionEnv):
     """
 
     EGO_SCENARIO = {"v_ref": 9.0, "v_max": 15.0, "episode_duration": 25.0, "yield_to_ego": True}
+    FAMILIES: dict[str, dict[str, Any]] = {
+        # highway-env's ego turns left (its default destination o1), and the junction traffic
+        # yields to it (tpsim.envs.yielding): the env as it was before families
+        "yielding": {},
+        # the same left turn across the oncoming arm, but nobody yields to the ego (highway-env's
+        # own regulation, and the ego's turn lane has the lower priority): it must judge the gap in
+        # front of each oncoming car from its forecast; a forecast too slow sends it into the car
+        "left_turn": {"yield_to_ego": False, "episode_duration": 30.0},
+    }
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
-        out = super().reset(seed=seed, options=options)
+    def _after_reset(self) -> None:
         if self.config["yield_to_ego"]:
             from tpsim.envs.yielding import yield_to_ego
 
             yield_to_ego(self.road, self.vehicle)
-        return out
 
     def _route_total(self) -> float:
         ego, net = self.vehicle, self.road.network
@@ -243,5 +268,5 @@ class IntersectionPredictEnv(EgoAccelMixin, HwIntersectionEnv):
         total = sum(net.get_lane(li).length for li in route[:-1]) if len(route) > 1 else 0.0
         return float(total - s0 + 25.0)  # highway-env's has_arrived: 25 m into the exit lane
 
-    def _has_arrived(self) -> bool:
+    def _has_arrived(self, progress: float) -> bool:
         return bool(self.has_arrived(self.vehicle))

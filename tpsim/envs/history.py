@@ -32,6 +32,7 @@ class History:
         """Forget everything (new episode)."""
         self._frames: deque[dict[int, tuple[float, float, float, int]]] = deque(maxlen=self.obs)
         self._ids: dict[Hashable, int] = {EGO_KEY: 0}
+        self._keys: list[Hashable] = [EGO_KEY]  # id -> key (ids are allocated in order)
 
     def object_id(self, key: Hashable, allocate: bool = True) -> int | None:
         """The id of ``key`` (``None`` for an unseen key when not ``allocate``)."""
@@ -39,6 +40,12 @@ class History:
         if oid is None and allocate:
             oid = self._ids[key] = len(self._ids)
         return oid
+
+    def key_of(self, object_id: int) -> Hashable | None:
+        """The key behind an id (``None`` if unknown)."""
+        if len(self._keys) != len(self._ids):
+            self._keys = list(self._ids)
+        return self._keys[object_id] if 0 <= object_id < len(self._keys) else None
 
     def push(self, users: RoadUsers) -> np.ndarray:
         """Add a snapshot; returns the ``[N]`` ids of ``users`` (ego excluded)."""

@@ -10,6 +10,7 @@ import numpy as np
 from gymnasium import spaces
 
 from tpsim.envs.history import History
+from tpsim.envs.perception import Perception
 from tpsim.envs.road_users import RoadUsers, resample_path, road_user_source, to_ego_frame
 from tpsim.format.tracks import category_of
 from tpsim.models.base import Prediction, Predictor
@@ -84,6 +85,11 @@ class PredictionObservation(gym.ObservationWrapper):
       ``pred_sigma`` ``[k, pred, 3]`` (sigma_x, sigma_y, rho) where ``has_sigma`` is 1;
     - ``valid`` ``[k]``.
 
+    With a ``perception`` (``tpsim.envs.perception``) every road user passes through the
+    observation model before anything else sees it: the history, the predictor and these keys
+    hold what the ego perceived (``last_users``); the simulator's truth stays in ``last_truth``
+    for collisions, fault and scoring.
+
     ``latencies`` holds the wall time [s] of every predictor call (kept out of ``info`` so
     seeded episodes stay identical).
     """
@@ -98,6 +104,7 @@ class PredictionObservation(gym.ObservationWrapper):
         radius: float = 60.0,  # [m] agents farther away are not reported
         path_points: int = 32,
         path_step: float = 2.5,  # [m]
+        perception: Perception | None = None,
     ) -> None:
         super().__init__(env)
         self.source = road_user_source(env)
@@ -105,31 +112,35 @@ class PredictionObservation(gym.ObservationWrapper):
         self.k, self.obs, self.pred = k, obs, pred
         self.radius, self.path_points, self.path_step = radius, path_points, path_step
         self.history = History(obs)
+        self.perception = perception or Perception("none")
         self.latencies: list[float] = []
-        self.last_users: RoadUsers | None = None
+        self.last_users: RoadUsers | None = None  # what the ego perceived
+        self.last_truth: RoadUsers | None = None  # what was there
         self.last_prediction: Prediction | None = None
         self.last_ids: np.ndarray = np.zeros(0, dtype=np.int64)
         self.last_scene_ids: np.ndarray = np.zeros(0, dtype=np.int64)  # rows of last_prediction
         bind = getattr(predictor, "bind", None)
         if callable(bind):
-            bind(self.source, self.history)
+            bind(self.source, self.history, self.perception.true_key)
         self.observation_space = prediction_space(k, pred, path_points, env.observation_space)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         self.history.reset()
+        self.perception.reset(seed)
         reseed = getattr(self.predictor, "reseed", None)
         if callable(reseed) and seed is not None:
             reseed(seed)  # a noisy predictor's noise depends on the episode, not on the order of episodes
         return super().reset(seed=seed, options=options)
 
     def observation(self, observation: Any) -> dict[str, np.ndarray]:
-        users = self.source.road_users()
+        truth = self.source.road_users()
+        users = self.perception.apply(truth)
         ids = self.history.push(users)
         scene = self.history.scene()
         t0 = time.perf_counter()
         prediction = self.predictor.predict(scene, self.pred)
         self.latencies.append(time.perf_counter() - t0)
-        self.last_users, self.last_prediction, self.last_ids = users, prediction, ids
+        self.last_users, self.last_truth, self.last_prediction, self.last_ids = users, truth, prediction, ids
         self.last_scene_ids = scene.object_id
         out = self._agents(users, ids, scene.object_id, prediction)
         base = self.env.observation_space

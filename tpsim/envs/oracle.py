@@ -12,6 +12,8 @@ the simulation during the lookahead keep their last seen position.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Hashable
+
 import numpy as np
 
 from tpsim.datasets.windows import Scene
@@ -30,6 +32,7 @@ class OraclePredictor(Predictor):
         self._source: LookaheadSource | None = None
         self._history: History | None = None
         self._plan: np.ndarray | None = None
+        self._true_key: Callable[[Hashable], Hashable] = lambda k: k
 
     def set_ego_plan(self, accels: np.ndarray) -> None:
         """The ego's planned accelerations ``[P]`` [m/s^2] from now, one per env step; the next
@@ -37,17 +40,26 @@ class OraclePredictor(Predictor):
         a = np.asarray(accels, dtype=np.float64).reshape(-1)
         self._plan = a if a.size else None
 
-    def bind(self, source: RoadUserSource, history: History) -> None:
-        """Attach the env to look ahead in and the history that numbers its road users."""
+    def bind(self, source: RoadUserSource, history: History, true_key: Callable[[Hashable], Hashable] | None = None) -> None:
+        """Attach the env to look ahead in and the history that numbers its road users;
+        ``true_key`` maps a history key (a perceived one, with perception in the loop) to the
+        simulator's key (identity by default)."""
         if not isinstance(source, LookaheadSource):
             raise TpsimError(f"{type(source).__name__}: env cannot look ahead, so it has no oracle predictor")
         self._source, self._history = source, history
+        self._true_key = true_key or (lambda k: k)
 
     def predict(self, scene: Scene, pred: int) -> Prediction:
         if self._source is None or self._history is None:
             raise TpsimError("oracle predictor is not bound to an env (wrap the env with PredictionObservation)")
-        row = {int(i): r for r, i in enumerate(scene.object_id)}
+        # scene row of every road user's simulator key (the ego is id 0)
+        row: dict[Hashable, int] = {}
+        for r, i in enumerate(scene.object_id.tolist()):
+            key = self._history.key_of(int(i))
+            if i != 0 and key is not None:
+                row[self._true_key(key)] = r
         mean = np.full((scene.n_agents, pred, 2), np.nan)
+        ego_row = int(np.searchsorted(scene.object_id, 0)) if (scene.object_id == 0).any() else None
         plan = None
         if self._plan is not None:
             rest = self._plan[1:] if self._plan.size > 1 else self._plan
@@ -55,11 +67,11 @@ class OraclePredictor(Predictor):
             self._plan = None  # a plan is used once: the next one comes with the next action
         for t, users in enumerate(self._source.lookahead(pred, plan)):
             for j, key in enumerate(users.keys):
-                oid = self._history.object_id(key, allocate=False)
-                if oid is not None and oid in row:
-                    mean[row[oid], t] = users.xy[j]
-            if 0 in row:
-                mean[row[0], t] = users.ego_xy
+                r = row.get(key)
+                if r is not None:
+                    mean[r, t] = users.xy[j]
+            if ego_row is not None:
+                mean[ego_row, t] = users.ego_xy
         # hold the last known position of agents that left (or of the first step: now)
         last = scene.positions[:, -1]
         for t in range(pred):

@@ -10,10 +10,11 @@ driven by SUMO, whose collision detection stays on (``--collision.action warn``,
 the library (``tpsim.simulators.sumo``): its default demand (``DemandConfig``) at ``density``
 between fringe edges, its vehicle types (made deterministic) and its command line.
 
-Reward per step: ``progress / (v_ref * dt) - 0.1 * (a / a_lim)^2 - 10 * collision`` where
-``progress`` [m] is the distance the ego covered along its route, ``a`` the commanded
-acceleration and ``a_lim`` the limit on its side (``A_MIN`` or ``A_MAX``).
-Terminated on a collision involving the ego or on arrival; truncated after ``duration`` s.
+Observation ``[4]``, reward, termination and ``info`` are every ego env's
+(``tpsim.envs.episode``); the road users are read with the recorder's own reader
+(``tpsim.simulators.sumo.frames``). ``scenario_family`` picks what the ego is asked to do
+(``FAMILIES``): ``mixed`` (a random route, the default) or ``left_turn`` (an unprotected left
+turn across oncoming traffic).
 
 libsumo holds one simulation per process and is not thread-safe: one ``CrossroadEnv`` may be
 running per process (a second one raises on ``reset``). Use
@@ -34,19 +35,18 @@ import numpy as np
 from gymnasium import spaces
 
 from tpsim.config import Range, from_table, to_table
-from tpsim.envs.ego import ego_observation, ego_reward, ego_space
-from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
+from tpsim.envs.episode import EgoEpisode, EpisodeRules, ego_space
+from tpsim.envs.road_users import RoadUsers, action_to_accel
+from tpsim.envs.route import sumo_route
 from tpsim.errors import TpsimError
-from tpsim.format.tracks import FRAME_DT, AgentType
+from tpsim.format.tracks import FRAME_DT
 from tpsim.simulators.base import DENSITY_RANGE
 from tpsim.simulators.sumo.config import (
-    VCLASS,
     DemandConfig,
     SumoScenario,
     VTypeConfig,
     default_vtypes,
 )
-from tpsim.simulators.sumo.convert import object_type_of_vclass
 
 EGO = "ego"
 SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
@@ -64,10 +64,39 @@ Weight = Annotated[float, Range(0, 1000)]
 
 
 @dataclass(frozen=True)
+class CrossroadFamily:
+    """What a scenario family asks of the ego and of the traffic around it.
+
+    ``turn``: the ego's routes (``""`` any, ``"l"`` left turns only, by sumolib's connection
+    direction); ``vehicles_per_hour`` [veh/h] at density 1 (``None``: the library's default);
+    ``through_weight``: weight of the straight origin-destination pairs against the turning ones
+    (1: the library's uniform pairs), so that oncoming traffic runs straight on.
+    """
+
+    turn: str = ""
+    vehicles_per_hour: float | None = None
+    through_weight: float = 1.0
+
+
+FAMILIES: dict[str, CrossroadFamily] = {
+    # a random route through the junction, the library's demand
+    "mixed": CrossroadFamily(),
+    # an unprotected left turn: the signal gives left turns and oncoming through traffic green
+    # together (netconvert's permissive 'g'), the ego has no right of way to lean on (speed mode
+    # 32), and the oncoming cars and bicycles keep coming. Whether the gap in front of the
+    # next oncoming car is long enough is a forecast of where that car will be in 2-3 s (and of
+    # the walkers on the crossing the ego turns into): a forecast too slow sends the ego into
+    # the car, one too fast or too jumpy keeps it waiting for the whole green.
+    "left_turn": CrossroadFamily(turn="l", vehicles_per_hour=900.0, through_weight=3.0),
+}
+
+
+@dataclass(frozen=True)
 class CrossroadConfig:
     """Settings of the SUMO ego env (``default_config()`` merged with the user's dict)."""
 
     network: str = "crossroad"  # sumo_nets/<name>.net.xml or a path
+    scenario_family: str = "mixed"  # a FAMILIES key
     density: Annotated[float, DENSITY_RANGE] = 1.0  # multiplies every demand rate of the SUMO DemandConfig
     duration: Annotated[float, Range(0, 3600, lo_open=True)] = 80.0  # [s] time limit (truncation): a 90 s signal cycle may hold the ego 45 s
     warmup: Annotated[float, Range(0, 3600)] = 40.0  # [s] simulated before the ego enters, so the junction is busy
@@ -82,6 +111,8 @@ class CrossroadConfig:
     def check(self, source: str) -> None:
         if abs(FRAME_DT / self.step_length - round(FRAME_DT / self.step_length)) > 1e-9:
             raise TpsimError(f"{source}: step_length must divide {FRAME_DT} s, not {self.step_length}")
+        if self.scenario_family not in FAMILIES:
+            raise TpsimError(f"{source}: scenario_family: {self.scenario_family!r} is not one of {', '.join(FAMILIES)}")
 
 
 def default_config() -> dict[str, Any]:
@@ -102,6 +133,15 @@ def _deterministic(vt: VTypeConfig, name: str) -> VTypeConfig:
     return replace(vt, speed_dev=0.0, sigma=0.0, desired_max_speed=vt.max_speed, lane_change_model="LC2013")
 
 
+def _turns(net: Any, edges: list[str]) -> str:
+    """sumolib's direction letters (``s``, ``l``, ``r``, ...) of the connections along ``edges``."""
+    out = ""
+    for a, b in zip(edges, edges[1:], strict=False):
+        conns = net.getEdge(a).getOutgoing().get(net.getEdge(b), [])
+        out += conns[0].getDirection().lower() if conns else "?"
+    return out
+
+
 class CrossroadEnv(gym.Env):
     """The ego drives one route through the crossroad; observation ``[4]``: speed [m/s],
     last acceleration [m/s^2], route progress [0-1], time left [s]."""
@@ -112,12 +152,15 @@ class CrossroadEnv(gym.Env):
         if render_mode is not None:
             raise TpsimError(f"Crossroad: render mode {render_mode!r} is not supported (none are)")
         self.config = make_config(config)
+        self.family = FAMILIES[self.config.scenario_family]
         self.render_mode = None
         c = self.config
         self.dt = FRAME_DT
         self.substeps = round(FRAME_DT / c.step_length)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.observation_space = ego_space(c.v_max, c.duration)
+        self.rules = EpisodeRules(v_ref=c.v_ref, duration=c.duration, comfort_weight=c.comfort_weight,
+                                  collision_penalty=c.collision_penalty)
         from tpsim.simulators.sumo.demand import auto_od_pairs, read_net
         from tpsim.simulators.sumo.tools import resolve_network
 
@@ -125,12 +168,21 @@ class CrossroadEnv(gym.Env):
         self._net = read_net(self.net_file)
         # the ego's routes: the library's fringe-to-fringe pairs for cars, as edge lists
         pairs = auto_od_pairs(self._net, "passenger", DemandConfig().max_od_pairs, np.random.default_rng(0))
-        self._routes = [self._edges(a, b) for a, b, _ in pairs]
+        routes = [self._edges(a, b) for a, b, _ in pairs]
+        self._od = [(a, b, self.family.through_weight if set(_turns(self._net, r)) <= {"s"} else 1.0)
+                    for (a, b, _), r in zip(pairs, routes, strict=True)]
+        self._routes = [r for r in routes if not self.family.turn or self.family.turn in _turns(self._net, r)]
         if not self._routes:
-            raise TpsimError(f"Crossroad: network {self.net_file.name} has no route for the ego")
+            raise TpsimError(f"Crossroad: network {self.net_file.name} has no route for the ego in family "
+                             f"{c.scenario_family!r}")
         self._tmp: str | None = None
         self._started = False
-        self._types: dict[str, tuple[int, float, float]] = {}  # SUMO vType id -> (AgentType, length, width)
+        self._reader: Any = None
+
+    @property
+    def scenario_family(self) -> str:
+        """The ``FAMILIES`` key this env runs."""
+        return self.config.scenario_family
 
     def _edges(self, a: str, b: str) -> list[str]:
         path, _ = self._net.getShortestPath(self._net.getEdge(a), self._net.getEdge(b), vClass="passenger")
@@ -138,18 +190,21 @@ class CrossroadEnv(gym.Env):
 
     # -- the libsumo simulation -------------------------------------------------------
     def scenario(self, seed: int) -> SumoScenario:
-        """The SUMO scenario of an episode: the library's default demand at ``density``, its
-        vehicle types made deterministic, and no sublanes or teleports.
+        """The SUMO scenario of an episode: the library's default demand at ``density`` (or the
+        family's), its vehicle types made deterministic, and no sublanes or teleports.
 
         Drivers are deterministic (sigma 0, no speed deviation): SUMO's saved state does not
         replay Krauss dawdling or per-agent speed factors, and the oracle's lookahead must match
         what then happens.
         """
-        c = self.config
+        c, fam = self.config, self.family
         vtypes = {k: _deterministic(vt, k) for k, vt in default_vtypes().items()}
+        demand = DemandConfig()
+        if fam.vehicles_per_hour is not None or fam.through_weight != 1.0:
+            demand = replace(demand, vehicles_per_hour=fam.vehicles_per_hour or demand.vehicles_per_hour, od=list(self._od))
         return SumoScenario(
             network=c.network, duration=c.duration + EPISODE_SLACK, warmup=c.warmup, step_length=c.step_length,
-            seed=seed, lateral_resolution=0.0, collision_action="warn", time_to_teleport=-1.0, vtypes=vtypes,
+            seed=seed, lateral_resolution=0.0, collision_action="warn", time_to_teleport=-1.0, vtypes=vtypes, demand=demand,
         )
 
     def _start(self, seed: int) -> None:
@@ -157,6 +212,7 @@ class CrossroadEnv(gym.Env):
         import libsumo
 
         from tpsim.simulators.sumo.demand import write_demand
+        from tpsim.simulators.sumo.frames import FrameReader
         from tpsim.simulators.sumo.runner import sumo_command
 
         if _ACTIVE is not None and _ACTIVE is not self:
@@ -172,13 +228,12 @@ class CrossroadEnv(gym.Env):
         ego = replace(scen.vtypes["car"], max_speed=self.config.v_max, desired_max_speed=self.config.v_max)
         info = write_demand(scen, self.net_file, Path(self._tmp), density=self.config.density, source="Crossroad",
                             net=self._net, extra_vtypes={EGO: ("passenger", ego)})
-        self._types = {name: (object_type_of_vclass(VCLASS[name]), vt.length, vt.width) for name, vt in scen.vtypes.items()}
-        self._types[EGO] = (object_type_of_vclass("passenger"), ego.length, ego.width)
         args = sumo_command(scen, self.net_file, info.route_file, Path(self._tmp) / "statistics.xml", extra=ENV_OPTIONS)
         if self._started and libsumo.simulation.isLoaded():
             libsumo.load(args[1:])
         else:
             libsumo.start(args)
+        self._reader = FrameReader(libsumo, speed=True)
         _ACTIVE, self._started = self, True
 
     def close(self) -> None:
@@ -212,62 +267,13 @@ class CrossroadEnv(gym.Env):
         libsumo.simulationStep()
         libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
-        self._path = self._route_polyline()
-        self._s = self._project(self._ego_centre()[0], 0.0, len(self._path_s))
-        self._s0 = self._s
-        self._route_length = float(self._path_s[-1] - self._s0)
-
-    def _route_polyline(self) -> np.ndarray:
-        """``[P, 2]`` lane centre lines the ego will drive (its lanes and the junction's internal lanes)."""
-        import libsumo
-
-        edges = libsumo.vehicle.getRoute(EGO)
-        lane = libsumo.vehicle.getLaneID(EGO)
-        pts = list(libsumo.lane.getShape(lane))
-        for nxt in edges[1:]:
-            links = [lk for lk in libsumo.lane.getLinks(lane) if libsumo.lane.getEdgeID(lk[0]) == nxt]
-            if not links:
-                break
-            via, lane = links[0][4], links[0][0]
-            # a connection with an internal junction (a turn that waits inside the junction)
-            # runs over several internal lanes: follow them all, or the path cuts the corner
-            while via:
-                pts += list(libsumo.lane.getShape(via))
-                inner = libsumo.lane.getLinks(via)
-                via = inner[0][4] if inner else ""
-            pts += list(libsumo.lane.getShape(lane))
-        p = np.array(pts, dtype=np.float64)
-        keep = np.concatenate([[True], np.linalg.norm(np.diff(p, axis=0), axis=1) > 1e-6])
-        p = p[keep]
-        self._path_s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])
-        return p
-
-    def _project(self, xy: np.ndarray, s_prev: float, window: int = 12) -> float:
-        """Arc length [m] of the point of the route closest to ``xy``, searching forward from ``s_prev``."""
-        p, s = self._path, self._path_s
-        i0 = max(int(np.searchsorted(s, s_prev)) - 1, 0)
-        i1 = min(i0 + window, len(p) - 1)
-        best, best_d = s_prev, np.inf
-        for i in range(i0, max(i1, i0 + 1)):
-            if i + 1 >= len(p):
-                break
-            a, b = p[i], p[i + 1]
-            ab = b - a
-            u = float(np.clip(np.dot(xy - a, ab) / max(np.dot(ab, ab), 1e-12), 0.0, 1.0))
-            d = float(np.linalg.norm(a + u * ab - xy))
-            if d < best_d:
-                best, best_d = s[i] + u * (s[i + 1] - s[i]), d
-        return max(best, s_prev)
-
-    def _ego_centre(self) -> tuple[np.ndarray, float]:
-        import libsumo
-
-        from tpsim.simulators.sumo.convert import sumo_to_centre
-
-        x, y = libsumo.vehicle.getPosition(EGO)
-        cx, cy, h = sumo_to_centre(np.array([x]), np.array([y]), np.array([libsumo.vehicle.getAngle(EGO)]),
-                                   np.array([self._types["ego"][1]]))
-        return np.array([cx[0], cy[0]]), float(h[0])
+        self.route = sumo_route(libsumo, EGO)
+        fr = self._reader.read()
+        e = fr.ids.index(EGO)
+        self._s = self._s0 = self.route.project(np.array([fr.x[e], fr.y[e]]), 0.0, len(self.route.s))
+        self._last_users = None
+        self._last_users = self.road_users()
+        self.episode = EgoEpisode(self.rules, self.route.length - self._s0, self._last_users)
 
     # -- gymnasium API --------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -280,14 +286,7 @@ class CrossroadEnv(gym.Env):
         for _ in range(round(c.warmup / c.step_length)):
             libsumo.simulationStep()
         self._insert_ego(rng)
-        self._t0 = libsumo.simulation.getTime()
-        self._accel = 0.0
-        self._collided = False
-        self._other: int = -1
-        self._arrived = False
-        self._last_users: RoadUsers | None = None
-        self._last_users = self.road_users()
-        return self._obs(), self._info(0.0)
+        return self._obs(), self.episode.info()
 
     def step(self, action: np.ndarray):
         import libsumo
@@ -297,8 +296,10 @@ class CrossroadEnv(gym.Env):
         c = self.config
         a = action_to_accel(action)  # before anything moves: a bad action leaves the env as it was
         s_before = self._s
-        done = self._collided or self._arrived
+        collided, other, arrived = False, -1, False
+        done = self.episode.done
         v = float(self._last_users.ego_speed) if self._last_users else 0.0
+        types = self._reader.types
         for _ in range(self.substeps):
             if done:
                 break
@@ -306,82 +307,49 @@ class CrossroadEnv(gym.Env):
             libsumo.vehicle.setSpeed(EGO, v)
             libsumo.simulationStep()
             for col in libsumo.simulation.getCollisions():
-                if EGO in (col.collider, col.victim):
-                    self._collided = True
-                    other_type = col.victimType if col.collider == EGO else col.colliderType
-                    self._other = int(self._types.get(other_type, (AgentType.OTHER,))[0])
+                if EGO in (col.collider, col.victim) and not collided:
+                    collided = True
+                    other = int(types(col.victimType if col.collider == EGO else col.colliderType)[0])
             if EGO not in libsumo.vehicle.getIDList():
-                self._arrived = not self._collided
-                done = True
-            done = done or self._collided
-        self._accel = a
-        if EGO in libsumo.vehicle.getIDList():
-            self._s = self._project(self._ego_centre()[0], self._s)
-        elif self._arrived:
-            self._s = self._s0 + self._route_length
-        self._last_users = self.road_users()
+                arrived, done = not collided, True
+            done = done or collided
+        if arrived:
+            self._s = self._s0 + self.episode.route_length
+        users = self._last_users = self.road_users()  # projects the ego onto its route
         progress = self._s - s_before
-        reward = ego_reward(progress, a, self._collided, c.v_ref, self.dt, c.comfort_weight, c.collision_penalty)
-        terminated = bool(self._collided or self._arrived)
-        truncated = bool(not terminated and self._elapsed() >= c.duration - 1e-6)
-        return self._obs(), float(reward), terminated, truncated, self._info(progress)
-
-    def _elapsed(self) -> float:
-        import libsumo
-
-        return float(libsumo.simulation.getTime() - self._t0)
+        reward, terminated, truncated = self.episode.advance(progress, a, collided, other, arrived, users)
+        return self._obs(), float(reward), terminated, truncated, self.episode.info(progress)
 
     def _obs(self) -> np.ndarray:
-        frac = (self._s - self._s0) / max(self._route_length, 1e-6)
-        return ego_observation(self.observation_space, self._last_users.ego_speed, self._accel, frac,
-                               self.config.duration - self._elapsed())
-
-    def _info(self, progress: float) -> dict[str, Any]:
-        return {
-            "collision": bool(self._collided), "collision_type": int(self._other), "arrived": bool(self._arrived),
-            "progress": float(self._s - self._s0), "step_progress": float(progress),
-            "route_length": float(self._route_length), "accel": float(self._accel),
-        }
+        return self.episode.observation(self.observation_space, self._last_users.ego_speed)
 
     # -- tpsim.envs.road_users protocol ---------------------------------------------
     def road_users(self) -> RoadUsers:
-        """Every vehicle and person now (ego excluded), box centres, right-handed frame."""
+        """Every vehicle and person now (ego excluded), box centres, right-handed frame; a fresh
+        read also moves the ego's route position (``_s``, never backwards) to where it is."""
         import libsumo
 
-        from tpsim.simulators.sumo.convert import sumo_to_centre
-
-        if self._last_users is not None and self._last_users.time == float(libsumo.simulation.getTime()):
+        now = float(libsumo.simulation.getTime())
+        if self._last_users is not None and self._last_users.time == now:
             return self._last_users  # step() just read this instant (the prediction wrapper asks again)
-        if EGO not in libsumo.vehicle.getIDList():
+        fr = self._reader.read()
+        try:
+            e = fr.ids.index(EGO)
+        except ValueError:
             if self._last_users is None:
-                raise TpsimError("Crossroad: no ego in the simulation")
+                raise TpsimError("Crossroad: no ego in the simulation") from None
             return self._last_users  # arrived or gone: the last pose stands
-        keys: list[str] = []
-        rows: list[tuple[float, float, float, float, float, float, int, bool]] = []
-        for vid in libsumo.vehicle.getIDList():
-            if vid == EGO:
-                continue
-            ty, ln, wd = self._types.get(libsumo.vehicle.getTypeID(vid), (int(AgentType.OTHER), 4.5, 1.8))
-            x, y = libsumo.vehicle.getPosition(vid)
-            rows.append((x, y, libsumo.vehicle.getAngle(vid), libsumo.vehicle.getSpeed(vid), ln, wd, ty, True))
-            keys.append(vid)
-        for pid in libsumo.person.getIDList():
-            ty, ln, wd = self._types["pedestrian"]
-            x, y = libsumo.person.getPosition(pid)
-            rows.append((x, y, libsumo.person.getAngle(pid), libsumo.person.getSpeed(pid), ln, wd, ty, False))
-            keys.append(pid)
-        arr = np.array([r[:6] for r in rows], dtype=np.float64).reshape(-1, 6)
-        cx, cy, heading = sumo_to_centre(arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 4], np.array([r[7] for r in rows], dtype=bool))
-        speed = arr[:, 3]
-        ego_xy, ego_h = self._ego_centre()
-        ahead = resample_path(self._path, self._s, 1.0, int(self.config.path_ahead) + 1)
+        others = np.ones(len(fr), dtype=bool)
+        others[e] = False
+        o = fr.select(others)
+        ego_xy = np.array([fr.x[e], fr.y[e]])
+        self._s = s = self.route.project(ego_xy, self._s)  # progress along the route never goes back
         return RoadUsers(
-            time=float(libsumo.simulation.getTime()), keys=tuple(keys),
-            object_type=np.array([r[6] for r in rows], dtype=np.int64), xy=np.stack([cx, cy], axis=1),
-            heading=heading, velocity=speed[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1),
-            length=arr[:, 4], width=arr[:, 5], ego_xy=ego_xy, ego_heading=ego_h,
-            ego_speed=float(libsumo.vehicle.getSpeed(EGO)), ego_length=self._types["ego"][1],
-            ego_width=self._types["ego"][2], ego_path=ahead, stop_distance=self._stop_distance(),
+            time=now, keys=tuple(o.ids), object_type=o.object_type, xy=np.stack([o.x, o.y], axis=1), heading=o.heading,
+            velocity=o.speed[:, None] * np.stack([np.cos(o.heading), np.sin(o.heading)], axis=1),
+            length=o.length, width=o.width, ego_xy=ego_xy, ego_heading=float(fr.heading[e]), ego_speed=float(fr.speed[e]),
+            ego_length=float(fr.length[e]), ego_width=float(fr.width[e]),
+            ego_path=self.route.ahead(s, 1.0, int(self.config.path_ahead) + 1), stop_distance=self._stop_distance(),
         )
 
     def _stop_distance(self) -> float:
@@ -443,7 +411,6 @@ class CrossroadEnv(gym.Env):
                     libsumo.vehicle.setSpeed(EGO, v)
                 libsumo.simulationStep()
             if EGO in libsumo.vehicle.getIDList():
-                self._s = self._project(self._ego_centre()[0], self._s)
                 self._last_users = self.road_users()
             out.append(self._last_users)
         return out
@@ -453,6 +420,7 @@ class CrossroadEnv(gym.Env):
         import libsumo
 
         libsumo.simulation.loadState(state)
+        self._reader.forget()
         libsumo.vehicle.setSpeedMode(EGO, SPEED_MODE_MANUAL)
         libsumo.vehicle.setLaneChangeMode(EGO, 0)
         libsumo.vehicle.setSpeed(EGO, ego_speed)

@@ -54,11 +54,17 @@ def ar1(layout: TrackLayout, rho: np.ndarray, white: np.ndarray) -> np.ndarray:
     """
     out = white.copy()
     a = np.where(layout.start, 0.0, rho ** layout.gap)
-    innov = np.sqrt(1.0 - a * a)
     for k in range(1, len(layout.by_rank)):
         p = layout.by_rank[k]
-        out[p] = a[p] * out[p - 1] + innov[p] * white[p]
+        out[p] = ar1_step(out[p - 1], a[p], white[p])
     return out
+
+
+def ar1_step(prev: np.ndarray, a: np.ndarray, white: np.ndarray) -> np.ndarray:
+    """One step of the unit-variance AR(1) of ``ar1``: ``a * prev + sqrt(1 - a^2) * white``
+    (``a = rho^gap``; ``a = 0`` starts a track at ``white``). The online observer
+    (``tpsim.observation.online``) takes the same step once per frame."""
+    return a * prev + np.sqrt(1.0 - a * a) * white
 
 
 def markov_flip(layout: TrackLayout, on: np.ndarray, off: np.ndarray, uniform: np.ndarray) -> np.ndarray:
@@ -68,15 +74,25 @@ def markov_flip(layout: TrackLayout, on: np.ndarray, off: np.ndarray, uniform: n
     are U(0, 1) draws in track order. A track starts in the chain's stationary distribution;
     over a gap of g frames a step is taken as g single-frame steps would be (closed form).
     """
-    total = on + off
-    pi = np.divide(on, total, out=np.zeros_like(on), where=total > 0)  # stationary P(flipped)
+    pi = flip_stationary(on, off)
     state = uniform < pi
+    total = on + off
     for k in range(1, len(layout.by_rank)):
         p = layout.by_rank[k]
-        lam = (1.0 - total[p]) ** layout.gap[p]  # memory left after gap frames
-        p_flipped = pi[p] + (state[p - 1].astype(np.float64) - pi[p]) * lam
-        state[p] = uniform[p] < p_flipped
+        state[p] = flip_step(state[p - 1], pi[p], (1.0 - total[p]) ** layout.gap[p], uniform[p])
     return state
+
+
+def flip_stationary(on: np.ndarray, off: np.ndarray) -> np.ndarray:
+    """The flip chain's stationary P(flipped) ``on / (on + off)`` (0 where both are 0)."""
+    total = on + off
+    return np.divide(on, total, out=np.zeros_like(on), where=total > 0)
+
+
+def flip_step(prev: np.ndarray, pi: np.ndarray, lam: np.ndarray, uniform: np.ndarray) -> np.ndarray:
+    """The flip chain's next state from ``prev`` (bool): ``lam = (1 - on - off)^gap`` is the memory
+    left after the gap, ``uniform`` U(0, 1) draws. Shared by ``markov_flip`` and the online observer."""
+    return uniform < pi + (prev.astype(np.float64) - pi) * lam
 
 
 def velocity(x: np.ndarray, frame: np.ndarray, lay: TrackLayout) -> np.ndarray:

@@ -10,6 +10,7 @@ config and seed give the same bytes.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from typing import NamedTuple
 
 import numpy as np
 
@@ -40,7 +41,7 @@ def observe(tracks: Tracks, config: ObservationConfig, rng: np.random.Generator 
     return observe_with_truth(tracks, config, rng).tracks
 
 
-def _params(config: ObservationConfig, cats: np.ndarray) -> dict[str, np.ndarray]:
+def row_params(config: ObservationConfig, cats: np.ndarray) -> dict[str, np.ndarray]:
     """Per-row effective parameters ``[M]`` (level applied) from the row categories."""
     table = [config.noise(c) for c in range(len(CATEGORY_NAMES))]
     return {f.name: np.array([getattr(t, f.name) for t in table])[cats] for f in fields(ClassNoise)}
@@ -68,7 +69,7 @@ def observe_with_truth(
     lay = TrackLayout.of(tracks)
     t = tracks.select(lay.order)  # track order from here on
     cats = category_of(t.object_type)
-    p = _params(config, cats)
+    p = row_params(config, cats)
     rec = config.recorder
     if rec.mode == "none":
         rx, ry, ego = t.x, t.y, np.zeros(m, dtype=bool)
@@ -81,20 +82,12 @@ def observe_with_truth(
     # parameter does not reshuffle the randomness of the others
     w_al, w_ac, w_tau, w_out, w_out_t, w_head, w_size = (rng.standard_normal(m) for _ in range(7))
     u_out, u_flip, u_miss, u_frag = (rng.random(m) for _ in range(4))
-    amp = 1.0 + p["range_gain"] * noise_range
-    e_al = ar1(lay, p["rho"], w_al) * p["sigma_along"] * amp
-    e_ac = ar1(lay, p["rho"], w_ac) * p["sigma_across"] * amp
-    outlier = u_out < p["outlier_rate"]
-    e_al += np.where(outlier, w_out * p["outlier_sigma"], 0.0)
-    c, s = np.cos(t.heading), np.sin(t.heading)
-    tau = (w_tau * p["time_jitter"] + np.where(outlier, w_out_t * p["outlier_time"], 0.0)) * FPS  # [frames]
     vx, vy = velocity(t.x, t.frame, lay), velocity(t.y, t.frame, lay)
-    x = t.x + c * e_al - s * e_ac + vx * tau
-    y = t.y + s * e_al + c * e_ac + vy * tau
     flipped = markov_flip(lay, p["flip_on"], p["flip_off"], u_flip)
-    heading = t.heading + w_head * p["heading_sigma"] + np.where(flipped, np.pi, 0.0)
-    heading = np.mod(heading + np.pi, 2 * np.pi) - np.pi
-    grow = np.maximum(1.0 + w_size * p["size_sigma"], _MIN_SIZE)
+    x, y, heading, grow = noisy_pose(
+        t.x, t.y, t.heading, vx, vy, ar1(lay, p["rho"], w_al), ar1(lay, p["rho"], w_ac), noise_range, flipped,
+        RowDraws(w_tau, w_out, w_out_t, w_head, w_size, u_out), p,
+    )
     seen = ~ego & (rng_m <= rec.range) & (u_miss >= p["miss_rate"])
     if rec.occlusion and rec.mode != "none":
         seen &= ~occluded(t, rx, ry, seen)
@@ -114,6 +107,44 @@ def observe_with_truth(
                                   x=obs.x, y=obs.y, source=tracks.source, sort=False)
     id_map = dict(zip(obs.object_id.tolist(), truth.object_id.tolist(), strict=True))
     return Observation(obs, truth, dict(sorted(id_map.items())))
+
+
+class RowDraws(NamedTuple):
+    """The white draws of one row's pose noise, all ``[M]``: standard normals for the time jitter,
+    the outlier jump and its time offset, the heading and the box size, and the outlier's uniform."""
+
+    w_tau: np.ndarray
+    w_out: np.ndarray
+    w_out_t: np.ndarray
+    w_head: np.ndarray
+    w_size: np.ndarray
+    u_out: np.ndarray
+
+
+def noisy_pose(
+    x: np.ndarray, y: np.ndarray, heading: np.ndarray, vx: np.ndarray, vy: np.ndarray, unit_al: np.ndarray,
+    unit_ac: np.ndarray, noise_range: np.ndarray, flipped: np.ndarray, d: RowDraws, p: dict[str, np.ndarray],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The observed pose of rows ``[M]``: ``(x, y, heading, size factor)``.
+
+    ``x, y`` [m] and ``heading`` [rad] are the truth, ``vx, vy`` its velocity [m/frame],
+    ``unit_al, unit_ac`` the unit-variance AR(1) states along / across the heading,
+    ``noise_range`` [m] the distance to the recorder, ``flipped`` the flip chain's state and
+    ``p`` the per-row parameters. One implementation for the offline model (whole tracks at
+    once) and the online observer (``tpsim.observation.online``, one frame at a time).
+    """
+    amp = 1.0 + p["range_gain"] * noise_range
+    e_al = unit_al * p["sigma_along"] * amp
+    e_ac = unit_ac * p["sigma_across"] * amp
+    outlier = d.u_out < p["outlier_rate"]
+    e_al += np.where(outlier, d.w_out * p["outlier_sigma"], 0.0)
+    c, s = np.cos(heading), np.sin(heading)
+    tau = (d.w_tau * p["time_jitter"] + np.where(outlier, d.w_out_t * p["outlier_time"], 0.0)) * FPS  # [frames]
+    ox = x + c * e_al - s * e_ac + vx * tau
+    oy = y + s * e_al + c * e_ac + vy * tau
+    oh = heading + d.w_head * p["heading_sigma"] + np.where(flipped, np.pi, 0.0)
+    oh = np.mod(oh + np.pi, 2 * np.pi) - np.pi
+    return ox, oy, oh, np.maximum(1.0 + d.w_size * p["size_sigma"], _MIN_SIZE)
 
 
 def _fragment(t: Tracks, lay: TrackLayout, seen: np.ndarray, cut: np.ndarray, reid_after: float) -> np.ndarray:

@@ -1,42 +1,48 @@
-"""Closed-loop runs of a planner in a tpsim env and their metrics (safety, progress, comfort, latency)."""
+"""Closed-loop runs of a planner in a tpsim env and their metrics (safety, progress, comfort,
+prediction error and consistency, latency). Everything is measured on the simulator's truth; the
+planner and the predictor see what the env's perception reported (``tpsim.envs.perception``)."""
 
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from tpsim.envs.fault import BEHIND_ANGLE, STOPPED_SPEED, discs
 from tpsim.envs.road_users import RoadUsers
-from tpsim.format.tracks import CATEGORY_NAMES, FRAME_DT, category_of
-from tpsim.planning.fault import Box, Verdict, classify
-from tpsim.planning.loop_ade import LoopADE
-from tpsim.planning.summary import HARD_BRAKE, TTC_CAP, summarize
+from tpsim.format.tracks import CATEGORY_NAMES, category_of
+from tpsim.planning.loop_ade import ForecastConsistency, LoopADE
+from tpsim.planning.score import ROUTE_CORRIDOR
+from tpsim.planning.summary import HARD_BRAKE, TTC_CAP, episode_dicts, summarize
 
-__all__ = ["HARD_BRAKE", "TTC_CAP", "EpisodeLog", "collision_verdict", "evaluate", "run_episode", "summarize", "time_to_collision"]
-
-
-def _discs(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Three discs per box along its axis: centres ``[N, 3, 2]`` and radius ``[N]`` (half the width)."""
-    off = np.maximum(length - width, 0.0)[:, None] / 2 * np.array([-1.0, 0.0, 1.0])  # [N, 3]
-    d = np.stack([np.cos(heading), np.sin(heading)], axis=1)  # [N, 2]
-    return xy[:, None, :] + off[..., None] * d[:, None, :], width / 2
+__all__ = ["HARD_BRAKE", "TTC_CAP", "EpisodeLog", "episode_dicts", "evaluate", "run_episode", "summarize", "time_to_collision"]
 
 
-def time_to_collision(users: RoadUsers) -> float:
+def time_to_collision(users: RoadUsers, ahead_only: bool = False) -> float:
     """[s] smallest constant-velocity time until the ego's box and any agent's box touch (inf if none).
 
     Boxes are three discs of half their width along their axis (a pedestrian is about one
-    disc); discs that already overlap give 0.
+    disc); discs that already overlap give 0. ``ahead_only`` is nuPlan's TTC: road users behind
+    the ego (their centre more than 150 degrees off its heading) are left out, and a standing
+    ego has none (inf).
     """
-    if len(users) == 0:
+    if len(users) == 0 or (ahead_only and users.ego_speed <= STOPPED_SPEED):
         return float("inf")
-    ec, er = _discs(users.ego_xy[None], np.array([users.ego_heading]), np.array([users.ego_length]),
-                    np.array([users.ego_width]))
-    ac, ar = _discs(users.xy, users.heading, users.length, users.width)
+    keep = np.ones(len(users), dtype=bool)
+    if ahead_only:
+        d = users.xy - users.ego_xy
+        f = np.array([np.cos(users.ego_heading), np.sin(users.ego_heading)])
+        cos = (d @ f) / np.maximum(np.linalg.norm(d, axis=1), 1e-9)
+        keep = np.arccos(np.clip(cos, -1.0, 1.0)) <= BEHIND_ANGLE
+        if not keep.any():
+            return float("inf")
+    ec, er = discs(users.ego_xy[None], np.array([users.ego_heading]), np.array([users.ego_length]),
+                   np.array([users.ego_width]))
+    ac, ar = discs(users.xy[keep], users.heading[keep], users.length[keep], users.width[keep])
     d = ac[:, None, :, :] - ec[0][None, :, None, :]  # [N, 3 ego, 3 agent, 2]
-    v = (users.velocity - users.ego_velocity)[:, None, None, :]
+    v = (users.velocity[keep] - users.ego_velocity)[:, None, None, :]
     r = (er[0] + ar)[:, None, None]
     a = (v**2).sum(axis=-1)
     b = 2 * (d * v).sum(axis=-1)
@@ -48,61 +54,51 @@ def time_to_collision(users: RoadUsers) -> float:
     return float(t.min())
 
 
+def distance_to_path(xy: np.ndarray, path: np.ndarray | None) -> float:
+    """[m] from ``xy`` ``[2]`` to the polyline ``path`` ``[M, 2]`` (0 without a path)."""
+    if path is None or len(path) < 2:
+        return 0.0
+    a, b = path[:-1], path[1:]
+    ab = b - a
+    u = np.clip(((xy - a) * ab).sum(axis=1) / np.maximum((ab * ab).sum(axis=1), 1e-12), 0.0, 1.0)
+    return float(np.linalg.norm(a + u[:, None] * ab - xy, axis=1).min())
+
+
 @dataclass
 class EpisodeLog:
-    """One episode: per-step TTC [s], speed [m/s], commanded acceleration [m/s^2], latency [s];
-    the collision (class of the other party, nuPlan kind, ego at fault) and the loop ADE sums."""
+    """One episode on the simulator's truth: per-step TTC [s] (all road users; ``score_ttc``
+    nuPlan's, ahead of a moving ego), speed [m/s], heading [rad], commanded acceleration
+    [m/s^2], latency [s]; the collision (class of the other party, nuPlan kind, ego at fault),
+    whether the ego stayed in its route corridor, the loop ADE sums (all and per Category) and
+    the forecasts' consistency sums."""
 
     seed: int
     ttc: list[float] = field(default_factory=list)
+    score_ttc: list[float] = field(default_factory=list)
     speed: list[float] = field(default_factory=list)
+    heading: list[float] = field(default_factory=list)
     accel: list[float] = field(default_factory=list)
     latency: list[float] = field(default_factory=list)
     collision: bool = False
     collision_type: int = -1
     other_class: str = ""  # CATEGORY_NAMES entry or "other"; "" without a collision
-    collision_kind: str = ""  # tpsim.planning.fault.CollisionKind value
+    collision_kind: str = ""  # tpsim.envs.fault.CollisionKind value
     at_fault: bool = False
     arrived: bool = False
+    drivable: bool = True
     progress: float = 0.0  # [m]
     route_length: float = 1.0  # [m]
     steps: int = 0
     ade_total: float = 0.0  # [m] summed over ade_count predicted points
     ade_count: int = 0
-
-
-def _other_party(users: RoadUsers, collision_type: int) -> int | None:
-    """Row of ``users`` the ego collided with: the nearest box (disc gap) of the reported class."""
-    if len(users) == 0:
-        return None
-    ac, ar = _discs(users.xy, users.heading, users.length, users.width)
-    ec, er = _discs(users.ego_xy[None], np.array([users.ego_heading]), np.array([users.ego_length]), np.array([users.ego_width]))
-    gap = (np.linalg.norm(ac[:, :, None, :] - ec[0][None, None], axis=-1) - ar[:, None, None] - er[0]).reshape(len(users), -1).min(axis=1)
-    if collision_type >= 1:
-        same = category_of(users.object_type) == category_of(np.array([collision_type]))[0]
-        if same.any():
-            gap = np.where(same, gap, np.inf)
-    return int(np.argmin(gap))
-
-
-def collision_verdict(before: RoadUsers, after: RoadUsers, collision_type: int, accel: float, dt: float) -> Verdict | None:
-    """nuPlan's verdict on the ego's collision logged in ``after`` (boxes at contact), with the
-    velocities of ``before`` (one step earlier; the ego's advanced by its commanded ``accel``)."""
-    j = _other_party(after, collision_type)
-    if j is None:
-        return None
-    v_ego = max(0.0, before.ego_speed + accel * dt)
-    ego = Box(after.ego_xy, after.ego_heading, after.ego_length, after.ego_width,
-              v_ego * np.array([np.cos(before.ego_heading), np.sin(before.ego_heading)]))
-    key = after.keys[j]
-    prev = {k: i for i, k in enumerate(before.keys)}.get(key)
-    vel = before.velocity[prev] if prev is not None else after.velocity[j]
-    other = Box(after.xy[j], float(after.heading[j]), float(after.length[j]), float(after.width[j]), vel)
-    return classify(ego, other)
+    ade_class_total: list[float] = field(default_factory=lambda: [0.0] * len(CATEGORY_NAMES))
+    ade_class_count: list[int] = field(default_factory=lambda: [0] * len(CATEGORY_NAMES))
+    jitter_total: float = 0.0  # [m] forecast consistency: movement of a forecast point between steps
+    jitter_count: int = 0
 
 
 def _forecasts(wrapper: Any) -> dict[Any, np.ndarray]:
-    """Key -> ``[pred, 2]`` world-frame forecast of the agents the wrapper put into the observation."""
+    """Perceived key -> ``[pred, 2]`` world-frame forecast of the agents the wrapper put into the observation."""
     users, p = wrapper.last_users, wrapper.last_prediction
     if users is None or p is None or len(users) == 0:
         return {}
@@ -112,17 +108,48 @@ def _forecasts(wrapper: Any) -> dict[Any, np.ndarray]:
     return {users.keys[j]: p.mean[r] for j, r in zip(sel, rows, strict=True) if np.isfinite(p.mean[r]).all()}
 
 
+class _Scores:
+    """The per-step measurements of an episode on the truth (loop ADE, consistency, TTC, route corridor)."""
+
+    def __init__(self, wrapper: Any, log: EpisodeLog) -> None:
+        self.wrapper, self.log = wrapper, log
+        self.ade = LoopADE(wrapper.pred)
+        self.jitter = ForecastConsistency()
+        self._path = None
+        self.update(first=True)
+
+    def update(self, first: bool = False) -> None:
+        w, log = self.wrapper, self.log
+        truth = w.last_truth
+        made = _forecasts(w)
+        self.ade.update(truth, {w.perception.true_key(k): f for k, f in made.items()})
+        self.jitter.update(made)
+        if not first:
+            log.ttc.append(time_to_collision(truth))
+            log.score_ttc.append(time_to_collision(truth, ahead_only=True))
+            log.drivable = log.drivable and distance_to_path(truth.ego_xy, self._path) <= ROUTE_CORRIDOR
+        log.speed.append(float(truth.ego_speed))
+        log.heading.append(float(truth.ego_heading))
+        self._path = truth.ego_path
+
+    def close(self) -> None:
+        log = self.log
+        log.ade_total, log.ade_count = self.ade.total, self.ade.count
+        log.ade_class_total, log.ade_class_count = self.ade.class_total.tolist(), self.ade.class_count.tolist()
+        log.jitter_total, log.jitter_count = self.jitter.total, self.jitter.count
+
+
 def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None,
                 frames: list[Any] | None = None) -> EpisodeLog:
     """Drive ``env`` (a ``PredictionObservation``-wrapped tpsim env) with ``planner.act(obs)``.
 
     When ``frames`` is a list, every step's clip frame (``tpsim.planning.render``) is appended.
+    ``speed`` and ``heading`` hold the start and every step after it; the other lists one value per step.
     """
     obs, info = env.reset(seed=seed)
     wrapper = _prediction_wrapper(env)
     log = EpisodeLog(seed=seed, route_length=float(info["route_length"]))
-    ade = LoopADE(wrapper.pred)
-    ade.update(wrapper.last_users, _forecasts(wrapper))
+    scores = _Scores(wrapper, log)
     reset_plan = getattr(planner, "reset", None)
     if callable(reset_plan):
         reset_plan()
@@ -136,29 +163,20 @@ def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None,
         share = getattr(wrapper.predictor, "set_ego_plan", None)
         if callable(share):  # a reactive oracle looks ahead with the ego following this plan
             share(planner.planned_accels())
-        before = wrapper.last_users
         obs, _, terminated, truncated, info = env.step(action)
-        users = wrapper.last_users
-        ade.update(users, _forecasts(wrapper))
-        log.ttc.append(time_to_collision(users))
-        log.speed.append(float(users.ego_speed))
+        scores.update()
         log.accel.append(float(info["accel"]))
         log.latency.append(float(wrapper.latencies[-1]))
         n += 1
-        if info["collision"] and not log.collision_kind:
-            verdict = collision_verdict(before, users, int(info["collision_type"]), float(info["accel"]), FRAME_DT)
-            if verdict is not None:
-                log.collision_kind, log.at_fault = verdict.kind.value, verdict.at_fault
         if terminated or truncated:
             break
+    scores.close()
     log.steps = n
     log.collision, log.collision_type = bool(info["collision"]), int(info["collision_type"])
+    log.collision_kind, log.at_fault = str(info["collision_kind"]), bool(info["at_fault"])
     if log.collision:
         log.other_class = CATEGORY_NAMES[int(category_of(np.array([log.collision_type]))[0])] if log.collision_type >= 1 else "other"
-        if not log.collision_kind:  # no road user to judge against: count it as the ego's
-            log.collision_kind, log.at_fault = "unknown", True
     log.arrived, log.progress = bool(info["arrived"]), float(info["progress"])
-    log.ade_total, log.ade_count = ade.total, ade.count
     return log
 
 
@@ -176,8 +194,12 @@ def _prediction_wrapper(env: Any) -> Any:
 def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density: float = 1.0,
              max_steps: int | None = None, planner: str = "predictive", progress: bool = False,
              env_kwargs: dict[str, Any] | None = None, render: int = 0,
-             clips: list[Any] | None = None) -> tuple[dict[str, Any], list[EpisodeLog]]:
+             clips: list[Any] | None = None, observation: str = "none",
+             scenario_family: str | None = None) -> tuple[dict[str, Any], list[EpisodeLog]]:
     """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) and summarize them.
+
+    ``observation`` is the perception in the loop (an observation spec: ``none``, ``apollo``,
+    ``apollo*2``, a TOML path); ``scenario_family`` one of the env's families (its default if None).
 
     With ``render = N`` and a list ``clips``, the first N episodes are recorded: ``clips`` gets
     ``(seed, frames, road map)`` per episode, for ``tpsim.viz.animation.write_clip``.
@@ -192,7 +214,11 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
         raise TpsimError(f"unknown planner {planner!r} (known: predictive)")
     from tpsim.planning.predictive import PlannerConfig, PredictiveSpeedPlanner
 
-    env = gym.make(env_id, predictor=predictor, density=density, **(env_kwargs or {}))
+    kwargs = dict(env_kwargs or {})
+    kwargs["observation"] = observation
+    if scenario_family is not None:
+        kwargs["scenario_family"] = scenario_family
+    env = gym.make(env_id, predictor=predictor, density=density, **kwargs)
     v_des = float(env.unwrapped.config["v_ref"] if isinstance(env.unwrapped.config, dict) else env.unwrapped.config.v_ref)
     pl = PredictiveSpeedPlanner(PlannerConfig(v_des=v_des))
     logs = []
@@ -214,12 +240,6 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
         env.close()
     summary = summarize(logs)
     summary.update({"env": env_id, "planner": planner, "predictor": predictor, "density": density,
+                    "observation": observation, "scenario_family": env.unwrapped.scenario_family,
                     "seed": seed, "max_steps": max_steps, "wall_s": time.perf_counter() - t0})
     return summary, logs
-
-
-def episode_dicts(logs: list[EpisodeLog]) -> list[dict[str, Any]]:
-    """Per-episode outcomes (no per-step lists) for result files."""
-    keep = ("seed", "collision", "collision_type", "other_class", "collision_kind", "at_fault", "arrived", "progress",
-            "route_length", "steps", "ade_total", "ade_count")
-    return [{k: v for k, v in asdict(lg).items() if k in keep} for lg in logs]

@@ -3,12 +3,15 @@
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from typing import Any
 
 import numpy as np
 
-from tpsim.format.tracks import CATEGORY_NAMES
+from tpsim.format.tracks import CATEGORY_NAMES, FRAME_DT
 from tpsim.metrics.intervals import bootstrap_mean, bootstrap_ratio, wilson
+from tpsim.planning.loop_ade import weighted_ade
+from tpsim.planning.score import comfort_share, episode_score
 
 TTC_CAP = 10.0  # [s] a TTC above this (or none) counts as this in averages
 HARD_BRAKE = -3.0  # [m/s^2] commanded accelerations at or below this are hard braking
@@ -64,6 +67,31 @@ def summarize(logs: list[Any], ttc_bound: float = 1.5) -> dict[str, Any]:
     out["loop_ade"] = ade_total / ade_count if ade_count else float("nan")
     out["loop_ade_points"] = int(ade_count)
     out["loop_ade_ci95"] = list(bootstrap_ratio(np.array([lg.ade_total for lg in logs]), np.array([lg.ade_count for lg in logs]), rng))
+    out["loop_wsade"] = weighted_ade(np.sum([lg.ade_class_total for lg in logs], axis=0), np.sum([lg.ade_class_count for lg in logs], axis=0)) if logs else float("nan")
+    jt, jc = sum(lg.jitter_total for lg in logs), sum(lg.jitter_count for lg in logs)
+    out["forecast_jitter"] = jt / jc if jc else float("nan")
+    out["forecast_jitter_ci95"] = list(bootstrap_ratio(np.array([lg.jitter_total for lg in logs]), np.array([lg.jitter_count for lg in logs]), rng))
+    scores = [episode_score(e, None)["score"] for e in episode_dicts(logs)]
+    _mean(out, "mean_score", scores, rng)
     out["latency_ms_mean"] = float(lat.mean() * 1e3) if lat.size else 0.0
     out["latency_ms_p95"] = float(np.percentile(lat, 95) * 1e3) if lat.size else 0.0
+    return out
+
+
+def episode_dicts(logs: list[Any]) -> list[dict[str, Any]]:
+    """Per-episode outcomes for result files: no per-step lists, but what the closed-loop score
+    (``tpsim.planning.score``) needs: the least nuPlan TTC, the comfortable share of steps and the
+    largest jerk and lateral acceleration."""
+    keep = ("seed", "collision", "collision_type", "other_class", "collision_kind", "at_fault", "arrived", "drivable",
+            "progress", "route_length", "steps", "ade_total", "ade_count", "ade_class_total", "ade_class_count",
+            "jitter_total", "jitter_count")
+    out = []
+    for lg in logs:
+        d = {k: v for k, v in asdict(lg).items() if k in keep}
+        share, jerk, lat = comfort_share(np.array(lg.speed), np.array(lg.heading), FRAME_DT)
+        d.update(min_ttc=float(min(min(lg.ttc, default=TTC_CAP), TTC_CAP)),
+                 min_score_ttc=float(min(min(lg.score_ttc, default=TTC_CAP), TTC_CAP)),
+                 comfort=share, max_jerk=jerk, max_lat_accel=lat,
+                 latency_ms=float(np.mean(lg.latency) * 1e3) if lg.latency else 0.0)
+        out.append(d)
     return out

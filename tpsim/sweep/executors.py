@@ -1,7 +1,9 @@
 """Where the tasks run: a local process pool, or Ray tasks on a local instance or a cluster.
 
 Both return the results in task order, so the tables built from them do not depend on the
-executor or on which task finished first.
+executor or on which task finished first. The task function defaults to a sweep cell's
+(``run_task``); any picklable module-level function of one argument runs the same way (the
+closed-loop ladder's chunks, ``tpsim.planning.ladder.run_chunk``).
 """
 
 from __future__ import annotations
@@ -10,13 +12,14 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from tpsim.errors import TpsimError
-from tpsim.sweep.evaluation import Task, run_task
+from tpsim.sweep.evaluation import run_task
 
 Progress = Callable[[dict[str, Any]], None]
+TaskFn = Callable[[Any], dict[str, Any]]
 
 
-def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = None) -> list[dict[str, Any]]:
-    """Run ``tasks`` in a ``ProcessPoolExecutor`` of ``workers`` spawned processes.
+def run_local(tasks: Sequence[Any], workers: int, on_done: Progress | None = None, fn: TaskFn = run_task) -> list[dict[str, Any]]:
+    """Run ``fn(task)`` for ``tasks`` in a ``ProcessPoolExecutor`` of ``workers`` spawned processes.
 
     Spawn, not fork: a forked child would inherit the parent's threads and simulator state. The
     workers are tied to this process (``tpsim.simulators.lifetime``): they ignore Ctrl-C and stop
@@ -40,7 +43,7 @@ def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = No
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=tie_to_parent, initargs=(os.getpid(),))
     try:
         with spawning_workers():  # the pool starts its processes on submit
-            futures = {pool.submit(call_until_stopped, run_task, t): i for i, t in enumerate(tasks)}
+            futures = {pool.submit(call_until_stopped, fn, t): i for i, t in enumerate(tasks)}
         pending = set(futures)
         while pending:
             done, pending = wait(pending, return_when=FIRST_COMPLETED)
@@ -59,9 +62,10 @@ def run_local(tasks: Sequence[Task], workers: int, on_done: Progress | None = No
 
 
 def run_ray(
-    tasks: Sequence[Task], workers: int, address: str | None = None, on_done: Progress | None = None
+    tasks: Sequence[Any], workers: int, address: str | None = None, on_done: Progress | None = None,
+    fn: TaskFn = run_task,
 ) -> list[dict[str, Any]]:
-    """Run ``tasks`` as Ray tasks (one CPU each) on ``address``, or on a local instance of ``workers`` CPUs.
+    """Run ``fn(task)`` for ``tasks`` as Ray tasks (one CPU each) on ``address``, or on a local instance of ``workers`` CPUs.
 
     A Ray instance this function starts is shut down at the end; a cluster it only connected
     to is left running. The cluster's workers must have tpsim installed.
@@ -82,7 +86,7 @@ def run_ray(
             raise TpsimError(f"cannot start Ray{f' at {address}' if address else ''}: {exc}") from None
         started = True
     try:
-        remote = ray.remote(num_cpus=1, max_retries=0)(run_task)
+        remote = ray.remote(num_cpus=1, max_retries=0)(fn)
         refs = [remote.remote(t) for t in tasks]
         index = {ref: i for i, ref in enumerate(refs)}
         results: list[dict[str, Any] | None] = [None] * len(tasks)
@@ -108,14 +112,14 @@ def run_ray(
 
 
 def run_tasks(
-    tasks: Sequence[Task], executor: str, workers: int, address: str | None = None,
-    on_done: Progress | None = None,
+    tasks: Sequence[Any], executor: str, workers: int, address: str | None = None,
+    on_done: Progress | None = None, fn: TaskFn = run_task,
 ) -> list[dict[str, Any]]:
     """Dispatch to ``run_local`` or ``run_ray``."""
     if executor == "local":
         if address:
             raise TpsimError("--ray-address needs --executor ray")
-        return run_local(tasks, workers, on_done)
+        return run_local(tasks, workers, on_done, fn)
     if executor == "ray":
-        return run_ray(tasks, workers, address, on_done)
+        return run_ray(tasks, workers, address, on_done, fn)
     raise TpsimError(f"unknown executor {executor!r} (choose local or ray)")

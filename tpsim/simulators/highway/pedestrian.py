@@ -83,6 +83,7 @@ class Pedestrian(RoadObject):
     WIDTH = 0.5  # [m]
     HEIGHT = 1.7  # [m]
     CROSSING_SPEEDUP = 1.1  # people walk a little faster on a crossing
+    accept_brake: float | None = None  # [m/s2] braking it expects of drivers before it steps out (None: the road's)
 
     def __init__(self, road: Any, route: PedestrianRoute, speed: float, segment: int = 0,
                  position: np.ndarray | None = None, wander: Wander | None = None,
@@ -145,7 +146,8 @@ class Pedestrian(RoadObject):
         while budget > 1e-9 and not self.finished:
             cw = self.route.crossings.get(self.segment)
             if cw is not None and not self.committed:
-                if not self.road.crosswalk_clear(cw):
+                clear = self.road.crosswalk_clear(cw) if self.accept_brake is None else self.road.crosswalk_clear(cw, self.accept_brake)
+                if not clear:
                     self.waiting = True
                     self.heading = self._segment_heading()
                     return

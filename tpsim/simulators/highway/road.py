@@ -172,8 +172,9 @@ class MixedRoadMixin:
                 acc = a if acc is None else min(acc, a)
         return acc
 
-    def crosswalk_clear(self, cw: Crosswalk) -> bool:
-        """Whether a pedestrian may step onto ``cw``: no vehicle on it, all others can stop."""
+    def crosswalk_clear(self, cw: Crosswalk, brake: float = COMFORT_BRAKE) -> bool:
+        """Whether a pedestrian may step onto ``cw``: no vehicle on it, all others can stop
+        braking at ``brake`` [m/s2] (a hasty walker accepts harder braking)."""
         strip = cw.polygon(margin=0.5)
         zero = np.zeros(2)
         for v in self.vehicles:
@@ -188,7 +189,7 @@ class MixedRoadMixin:
                     continue  # its rear is past the far edge
                 gap = d - v.LENGTH / 2
                 speed = max(v.speed, 0.0)
-                if gap < STOP_MARGIN or gap < speed * speed / (2 * COMFORT_BRAKE) + speed * REACTION_TIME + STOP_MARGIN:
+                if gap < STOP_MARGIN or gap < speed * speed / (2 * brake) + speed * REACTION_TIME + STOP_MARGIN:
                     return False
         return True
 

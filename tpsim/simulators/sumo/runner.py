@@ -2,8 +2,8 @@
 
 ``simulate`` runs in a worker process of its own (``tpsim.simulators.process``): libsumo holds
 one simulation per process and a SUMO crash kills its process. The state is read in bulk
-with variable subscriptions (position, angle, type) and ``getAllSubscriptionResults``;
-subscriptions are made once per agent, when it is first seen at a logged frame.
+by ``frames.FrameReader`` (variable subscriptions, made once per agent when it is first seen at
+a logged frame), the reader the ego env uses too.
 """
 
 from __future__ import annotations
@@ -21,11 +21,9 @@ from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
 from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
-from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
 from tpsim.simulators.sumo.demand import write_demand
+from tpsim.simulators.sumo.frames import FrameReader
 from tpsim.simulators.sumo.tools import sumo_binary
-
-_INVALID = -1e9  # SUMO reports INVALID_DOUBLE_VALUE (-2^30) for agents off the network (teleporting)
 
 
 class SumoError(TpsimError):
@@ -75,39 +73,6 @@ def read_statistics(path: Path) -> dict[str, Any]:
     }
 
 
-class _TypeTable:
-    """Per vType id: (object_type, length, width, height, reported-at-front), looked up once."""
-
-    def __init__(self, ls: Any) -> None:
-        self._ls = ls
-        self._cache: dict[str, tuple[int, float, float, float, bool]] = {}
-
-    def __call__(self, type_id: str) -> tuple[int, float, float, float, bool]:
-        row = self._cache.get(type_id)
-        if row is None:
-            vt = self._ls.vehicletype
-            vclass = vt.getVehicleClass(type_id)
-            row = (
-                object_type_of_vclass(vclass), vt.getLength(type_id), vt.getWidth(type_id),
-                vt.getHeight(type_id), vclass != "pedestrian",
-            )
-            self._cache[type_id] = row
-        return row
-
-
-def _frame_arrays(results: dict[str, dict[int, Any]], types: _TypeTable, c: Any) -> tuple[list, np.ndarray]:
-    """Subscription results -> keys and an ``[N, 8]`` array (type, x, y, angle, l, w, h, front)."""
-    keys, rows = [], []
-    for key, r in results.items():
-        x, y = r[c.VAR_POSITION]
-        if x < _INVALID:
-            continue
-        otype, length, width, height, front = types(r[c.VAR_TYPE])
-        keys.append(key)
-        rows.append((otype, x, y, r[c.VAR_ANGLE], length, width, height, front))
-    return keys, np.array(rows, dtype=np.float64).reshape(-1, 8)
-
-
 def simulate(
     scen: SumoScenario,
     net_path: str,
@@ -132,8 +97,6 @@ def simulate(
 
     from tpsim.simulators.recording import TrackRecorder
 
-    c = libsumo.constants
-    variables = (c.VAR_POSITION, c.VAR_ANGLE, c.VAR_TYPE)
     n_frames = max(1, round(scen.duration / FRAME_DT))
     spf = scen.steps_per_frame
     warm_steps = round(scen.warmup / scen.step_length)
@@ -150,10 +113,8 @@ def simulate(
             libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
         except libsumo.TraCIException as exc:
             raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
-        types = _TypeTable(libsumo)
+        reader = FrameReader(libsumo)
         signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
-        seen_v: set[str] = set()
-        seen_p: set[str] = set()
         t0 = time.perf_counter()
         try:
             # Step straight to each logged frame (and to each second of the warm-up, for the
@@ -169,22 +130,11 @@ def simulate(
                 if not record or stop < warm_steps:
                     continue
                 frame = (stop - warm_steps) // spf
-                # subscribe newcomers once; SUMO drops a subscription when its agent leaves
-                for domain, seen in ((libsumo.vehicle, seen_v), (libsumo.person, seen_p)):
-                    for aid in domain.getIDList():
-                        if aid not in seen:
-                            seen.add(aid)
-                            domain.subscribe(aid, variables)
-                vkeys, v = _frame_arrays(libsumo.vehicle.getAllSubscriptionResults(), types, c)
-                pkeys, p = _frame_arrays(libsumo.person.getAllSubscriptionResults(), types, c)
-                a = np.concatenate([v, p])
-                keys = [("v", k) for k in vkeys] + [("p", k) for k in pkeys]
-                cx, cy, heading = sumo_to_centre(a[:, 1], a[:, 2], a[:, 3], a[:, 4], a[:, 7])
+                fr = reader.read()
                 if scen.log_radius > 0:
-                    seen_now = np.hypot(cx - scen.log_centre[0], cy - scen.log_centre[1]) <= scen.log_radius
-                    keys = [k for k, s in zip(keys, seen_now, strict=True) if s]
-                    a, cx, cy, heading = a[seen_now], cx[seen_now], cy[seen_now], heading[seen_now]
-                recorder.record(frame, keys, a[:, 0].astype(np.int64), cx, cy, a[:, 4], a[:, 5], a[:, 6], heading)
+                    fr = fr.select(np.hypot(fr.x - scen.log_centre[0], fr.y - scen.log_centre[1]) <= scen.log_radius)
+                keys = [("p" if p else "v", k) for k, p in zip(fr.ids, fr.person.tolist(), strict=True)]
+                recorder.record(frame, keys, fr.object_type, fr.x, fr.y, fr.length, fr.width, fr.height, fr.heading)
                 for tl, states in signals.items():
                     states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
         except libsumo.TraCIException as exc:

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from tpsim.planning.fault import Box, CollisionKind, classify
+from tpsim.envs.fault import Box, CollisionKind, classify
 
 
 def car(x, y, heading_deg, speed, length=4.6, width=1.8):

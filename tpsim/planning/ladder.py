@@ -1,0 +1,137 @@
+"""The prediction-quality ladder in closed loop, at scale: cells of seeded episodes split into chunks
+that any executor can run (``tpsim.sweep.executors``: a process pool or Ray), cached on disk.
+
+A cell is (env, scenario family, perception, density, predictor) over seeds ``0 .. N-1``; its
+chunks are ``LadderTask`` s of ``chunk`` seeds each. ``run_chunk`` runs one and writes its full
+episode logs (per-step lists included) under ``chunks/`` (scratch, not for commits);
+``assemble`` turns a cell's chunks into the cell file: the summary over all its episodes
+(``tpsim.planning.summary``) and the per-episode outcomes (``closed_loop.episode_dicts``),
+which is what the report reads. Rerunning a cell reuses the chunks already there, unless
+told to overwrite them (a re-shipped checkpoint: the TP cells).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from tpsim.planning.closed_loop import EpisodeLog, episode_dicts, summarize
+
+LADDER = ("oracle", "trafficpredict", "kalman", "cv", "cv+noise0.5", "cv+noise1", "none")
+
+
+@dataclass(frozen=True)
+class LadderTask:
+    """One chunk of one cell: seeds ``first .. first + count - 1``; ``root`` is the cells folder."""
+
+    env: str
+    family: str
+    observation: str
+    density: float
+    predictor: str
+    first: int
+    count: int
+    root: str
+
+    @property
+    def cell(self) -> str:
+        """The cell's file stem: ``<Env>_<family>_<observation>_d<density>_<predictor>``."""
+        return cell_name(self.env, self.family, self.observation, self.density, self.predictor)
+
+    @property
+    def path(self) -> Path:
+        """This chunk's log file."""
+        return Path(self.root) / "chunks" / self.cell / f"seeds_{self.first:05d}_{self.first + self.count - 1:05d}.json"
+
+
+def cell_name(env: str, family: str, observation: str, density: float, predictor: str) -> str:
+    """A file stem for a cell (``+``, ``*`` and ``/`` spelled out)."""
+    obs = observation.replace("*", "x").replace("/", "_")
+    return f"{env.split('/')[-1]}_{family}_{obs}_d{density:g}_{predictor.replace('+', '_')}"
+
+
+def chunks(env: str, family: str, observation: str, density: float, predictor: str, episodes: int, chunk: int,
+           root: Path) -> list[LadderTask]:
+    """The chunks of a cell of ``episodes`` seeds (0 .. episodes-1)."""
+    return [LadderTask(env, family, observation, density, predictor, a, min(chunk, episodes - a), str(root))
+            for a in range(0, episodes, chunk)]
+
+
+def run_chunk(task: LadderTask) -> dict[str, Any]:
+    """Run one chunk (one CPU thread for torch) and write its logs; returns ``{"path", "wall_s"}``."""
+    import torch
+
+    from tpsim.format.io import write_atomic
+    from tpsim.format.jsonio import to_json
+    from tpsim.planning.closed_loop import evaluate
+
+    torch.set_num_threads(1)  # TP in the loop on one thread: extra threads only spin on a shared machine
+    summary, logs = evaluate(task.env, task.predictor, task.count, seed=task.first, density=task.density,
+                             observation=task.observation, scenario_family=task.family)
+    task.path.parent.mkdir(parents=True, exist_ok=True)
+    payload = {"task": asdict(task), "wall_s": summary["wall_s"], "logs": [asdict(lg) for lg in logs]}
+    write_atomic(task.path, to_json(payload).encode())
+    return {"path": str(task.path), "wall_s": summary["wall_s"]}
+
+
+def _log(d: dict[str, Any]) -> EpisodeLog:
+    """An ``EpisodeLog`` back from JSON, where an infinite TTC (no conflict) was written as null."""
+    for key in ("ttc", "score_ttc"):
+        d[key] = [float("inf") if v is None else v for v in d[key]]
+    return EpisodeLog(**d)
+
+
+def assemble(tasks: list[LadderTask]) -> dict[str, Any]:
+    """The cell file of one cell's chunks (all present): summary plus ``episodes_detail``."""
+    logs: list[EpisodeLog] = []
+    wall = 0.0
+    for t in sorted(tasks, key=lambda t: t.first):
+        data = json.loads(t.path.read_text())
+        logs += [_log(d) for d in data["logs"]]
+        wall += float(data["wall_s"])
+    t0 = tasks[0]
+    out = summarize(logs)
+    out.update({"env": t0.env, "scenario_family": t0.family, "observation": t0.observation, "density": t0.density,
+                "predictor": t0.predictor, "wall_s": wall, "episodes_detail": episode_dicts(logs)})
+    return out
+
+
+def ranks(x: Any) -> Any:
+    """Ranks 1..n of ``x`` ``[n]``, ties given their mean rank."""
+    import numpy as np
+
+    x = np.asarray(x, dtype=np.float64)
+    order = np.argsort(x, kind="stable")
+    r = np.empty(len(x))
+    r[order] = np.arange(1, len(x) + 1)
+    for v in np.unique(x):
+        same = x == v
+        if same.sum() > 1:
+            r[same] = r[same].mean()
+    return r
+
+
+def spearman(x: Any, y: Any) -> float:
+    """Spearman's rank correlation of ``x`` and ``y`` ``[n]`` (NaN if either is constant or n < 3)."""
+    import numpy as np
+
+    if len(x) < 3:
+        return float("nan")
+    rx, ry = ranks(x), ranks(y)
+    if rx.std() == 0 or ry.std() == 0:
+        return float("nan")
+    return float(np.corrcoef(rx, ry)[0, 1])
+
+
+def paired_difference(a: Any, b: Any, rng: Any, resamples: int = 2000) -> tuple[float, float, float]:
+    """Mean of ``a - b`` over paired episodes ``[n]`` and its 95 % percentile-bootstrap interval."""
+    import numpy as np
+
+    d = np.asarray(a, dtype=np.float64) - np.asarray(b, dtype=np.float64)
+    if d.size == 0:
+        return float("nan"), float("nan"), float("nan")
+    idx = rng.integers(0, d.size, size=(resamples, d.size))
+    means = d[idx].mean(axis=1)
+    return float(d.mean()), float(np.quantile(means, 0.025)), float(np.quantile(means, 0.975))
