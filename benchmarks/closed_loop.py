@@ -14,7 +14,9 @@ results/closed_loop.md, .json and one figure per family from the cells):
 same run: ``cv``. Differences are paired over the same seeds: a percentile bootstrap (2000
 resamples, seeded) of the mean per-episode difference; "significant" means its 95 % interval
 excludes 0. Rates carry Wilson intervals, means bootstrap intervals. The score is nuPlan-style
-(``tpsim.planning.score``), its reference the oracle with exact perception on the same seed.
+(``tpsim.planning.score``), its progress reference the oracle with the same perception on the same
+seed (the best this planner does with what it perceives; an oracle run with exact perception as
+well would cost another oracle cell per family).
 """
 
 from __future__ import annotations
@@ -193,13 +195,12 @@ def report(root: Path, out: Path) -> None:
                 "at fault CV - none | Spearman (WSADE, score) |", "|---|---|---|---|---|---|---|---|"]
     payload: dict[str, Any] = {"command": COMMAND, "groups": []}
     for (env, fam, dens), by_obs in sorted(groups.items()):
-        reference = by_obs.get("none", {}).get("oracle")
         body += [f"## {env}, `{fam}`, density {dens:g}", "", f"![{fam}](closed_loop/{env.split('/')[-1]}_{fam}.png)", ""]
         rows: dict[str, dict[str, dict[str, Any]]] = {}
         rhos: dict[str, tuple[float, float, float]] = {}
         for obs in [o for o in PERCEPTIONS if o in by_obs] + [o for o in by_obs if o not in PERCEPTIONS]:
             cells = by_obs[obs]
-            scores = {p: _scores(c, reference) for p, c in cells.items()}
+            scores = {p: _scores(c, cells.get("oracle")) for p, c in cells.items()}
             rhos[obs] = ladder_correlation(cells, scores, rng)
             rows[obs] = {}
             n = sorted({c["episodes"] for c in cells.values()})

@@ -1,11 +1,14 @@
 """Speed in the loop: TrafficPredict's latency per env step (all agents of a step in one batched
-call, one CPU thread) for 5-30 agents against CV, and each env's steps/s with CV predictions
-against the bare simulator stepping the same traffic (same seeds, same actions, same run).
+call, one CPU thread) for 5-30 agents against CV, each env's steps/s with CV predictions
+against the bare simulator stepping the same traffic (same seeds, same actions, same run), and
+the env with perception in the loop (``observation="apollo"``) against the same env without.
 
 Command: nice -n 10 .venv/bin/python -m benchmarks.env_speed   (writes results/env_speed.md and .json)
 
 Baselines in the same run: CV for the latency, the bare env (no prediction wrapper) for the
-stepping rate; the ratio is wrapped steps/s over bare steps/s.
+stepping rate (the ratio is wrapped steps/s over bare steps/s), and the env without perception
+for the perception's cost (its steps/s over the perceiving env's; target <= 1.2), measured in
+alternating rounds so that both see the same load.
 """
 
 from __future__ import annotations
@@ -20,9 +23,10 @@ import numpy as np
 from benchmarks.model_speed import latency_ms, synthetic_scene
 
 AGENTS = (5, 10, 20, 30)
-ENVS = ("tpsim/Crossroad-v0", "tpsim/IntersectionPredict-v0")
+ENVS = ("tpsim/Crossroad-v0", "tpsim/IntersectionPredict-v0", "tpsim/MergePredict-v0", "tpsim/StreetPredict-v0")
 COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.env_speed"
 TARGET_MS = 10.0  # issue 16: TrafficPredict per env step up to 30 agents
+TARGET_PERCEPTION = 1.2  # issue 24: the env with perception costs at most this many times the env without
 
 
 def steps_per_second(env, seeds: range, steps: int) -> float:
@@ -40,6 +44,35 @@ def steps_per_second(env, seeds: range, steps: int) -> float:
                 break
         total += time.perf_counter() - t0
     return n / total
+
+
+def perception_cost(env_id: str, episodes: int, steps: int) -> dict:
+    """Steps/s of ``env_id`` with CV predictions without and with ``apollo`` perception, in
+    alternating rounds on the same seeds and actions (wall and process CPU time)."""
+    import gymnasium as gym
+
+    action = np.array([0.1], dtype=np.float32)
+    specs = ("none", "apollo")
+    wall, cpu, n = dict.fromkeys(specs, 0.0), dict.fromkeys(specs, 0.0), dict.fromkeys(specs, 0)
+    for rnd in range(episodes):
+        for spec in specs if rnd % 2 == 0 else specs[::-1]:
+            env = gym.make(env_id, predictor="cv", observation=spec)  # one at a time: libsumo holds one simulation
+            env.reset(seed=rnd)
+            t0, c0 = time.perf_counter(), time.process_time()
+            for _ in range(steps):
+                _, _, term, trunc, _ = env.step(action)
+                n[spec] += 1
+                if term or trunc:
+                    break
+            wall[spec] += time.perf_counter() - t0
+            cpu[spec] += time.process_time() - c0
+            env.close()
+    out = {"env": env_id}
+    for spec in specs:
+        out[f"{spec}_steps_per_s"], out[f"{spec}_cpu_steps_per_s"] = n[spec] / wall[spec], n[spec] / cpu[spec]
+    out["cost_ratio"] = out["none_steps_per_s"] / out["apollo_steps_per_s"]
+    out["cpu_cost_ratio"] = out["none_cpu_steps_per_s"] / out["apollo_cpu_steps_per_s"]
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -65,8 +98,11 @@ def main(argv: list[str] | None = None) -> int:
         lat.append({"agents": n, "tp_ms": latency_ms(tp, scene, 6), "cv_ms": latency_ms(cv, scene, 6),
                     "tp_cpu_ms": latency_ms(tp, scene, 6, clock=time.thread_time)})
         print(f"{n} agents: TP {lat[-1]['tp_ms']:.2f} ms ({lat[-1]['tp_cpu_ms']:.2f} ms CPU), CV {lat[-1]['cv_ms']:.3f} ms", flush=True)
-    rates = []
+    rates, perc = [], []
     for env_id in ENVS:
+        perc.append(perception_cost(env_id, args.episodes, args.steps))
+        print(f"{env_id}: perception costs {perc[-1]['cost_ratio']:.2f} x (CPU {perc[-1]['cpu_cost_ratio']:.2f} x)", flush=True)
+    for env_id in ENVS[:2]:
         wrapped = gym.make(env_id, predictor="cv")
         seeds = range(args.episodes)
         r_wrapped = steps_per_second(wrapped, seeds, args.steps)
@@ -88,9 +124,15 @@ def main(argv: list[str] | None = None) -> int:
               f"<= {args.steps} steps, the same seeds and actions)", "",
               "| env | bare [steps/s] | with CV [steps/s] | ratio |", "|---|---|---|---|"]
     lines += [f"| {r['env']} | {r['bare_steps_per_s']:.1f} | {r['cv_steps_per_s']:.1f} | {r['ratio']:.2f} |" for r in rates]
+    lines += ["", f"## Perception in the loop: CV predictions without and with `apollo` perception ({args.episodes} alternating "
+              f"rounds x <= {args.steps} steps, the same seeds and actions)", "",
+              f"Target: the env with perception costs at most {TARGET_PERCEPTION:g} x the env without (steps/s without / with).", "",
+              "| env | without [steps/s] | with apollo [steps/s] | cost (wall) | cost (process CPU) |", "|---|---|---|---|---|"]
+    lines += [f"| {r['env']} | {r['none_steps_per_s']:.1f} | {r['apollo_steps_per_s']:.1f} | {r['cost_ratio']:.2f} | {r['cpu_cost_ratio']:.2f} |"
+              for r in perc]
     args.out.mkdir(parents=True, exist_ok=True)
     write_atomic(args.out / "env_speed.md", ("\n".join(lines) + "\n").encode())
-    write_atomic(args.out / "env_speed.json", to_json({"command": COMMAND, "latency": lat, "env": rates}, indent=1).encode())
+    write_atomic(args.out / "env_speed.json", to_json({"command": COMMAND, "latency": lat, "env": rates, "perception": perc}, indent=1).encode())
     print(f"wrote {args.out / 'env_speed.md'}")
     return 0
 

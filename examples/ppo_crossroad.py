@@ -1,10 +1,13 @@
-"""PPO on tpsim/Crossroad-v0 with and without the prediction features, same seeds.
+"""PPO on tpsim/Crossroad-v0 with and without the prediction features, perception in the loop, several seeds.
 
-Trains Stable-Baselines3's PPO twice on ``gymnasium.make_vec(..., vectorization_mode="async")``
-(one SUMO process per env): once seeing the K nearest road users *and* their CV-predicted
-futures (``pred_xy``, ``pred_sigma``), once with the predictions filtered out of the observation.
-Both runs use the same env seeds and the same PPO seed. Writes a learning-curve plot and
-evaluates both policies with ``tpsim plan-eval``'s metrics (``tpsim.planning.summary``).
+Trains Stable-Baselines3's PPO on ``gymnasium.make_vec(..., vectorization_mode="async")`` (one
+SUMO process per env), for each training seed twice: once seeing the K nearest road users *and*
+their predicted futures (``pred_xy``, ``pred_sigma``; CV by default), once with the predictions
+filtered out of the observation. Both variants of a seed use the same env seeds and the same PPO
+seed. The road users reach the policy (and the predictor) through the perception in the loop
+(``--observation``, default ``apollo``: noisy boxes, misses, fragments, range). Writes the learning
+curves (every seed, and the mean over seeds) and evaluates every policy with ``tpsim plan-eval``'s
+metrics (``tpsim.planning.summary``) on the same evaluation seeds.
 
 Two choices make the comparison meaningful. The collision penalty is raised from the env's 10 to
 100 (``--collision-penalty``): with 10, a crash costs less than the progress reward of waiting for a
@@ -14,7 +17,7 @@ speeds in m/s span very different ranges); the policy is evaluated on observatio
 the statistics it was trained with.
 
     pip install 'tpsim[rl]'
-    nice -n 10 python examples/ppo_crossroad.py --timesteps 60000 --eval-episodes 50 --out results/ppo_crossroad   # ~20 min on 2 cores
+    nice -n 10 python examples/ppo_crossroad.py --timesteps 60000 --seeds 0,1,2 --eval-episodes 50 --out results/ppo_crossroad
 
 Stable-Baselines3 steps its own ``VecEnv`` type, so ``SB3VecEnv`` below adapts gymnasium's
 vector env (same-step autoreset, the last observation handed over as SB3 expects).
@@ -25,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -122,13 +126,18 @@ class PolicyPlanner:
         return action
 
 
-def train(predictions: bool, timesteps: int, n_envs: int, seed: int, density: float,
-          collision_penalty: float) -> tuple[PPO, VecNormalize, list[tuple[int, float]]]:
+def env_kwargs(args: argparse.Namespace) -> dict[str, Any]:
+    """What every env of the example is made with (predictor, perception, family, density, penalty)."""
+    return {"predictor": args.predictor, "observation": args.observation, "scenario_family": args.family,
+            "density": args.density, "config": {"collision_penalty": args.collision_penalty}}
+
+
+def train(predictions: bool, timesteps: int, n_envs: int, seed: int,
+          kwargs: dict[str, Any]) -> tuple[PPO, VecNormalize, list[tuple[int, float]]]:
     """PPO trained on ``n_envs`` async crossroad envs (env seeds ``seed .. seed + n_envs - 1``); also
     returns the observation normalisation it was trained with."""
     venv = gym.make_vec(ENV_ID, num_envs=n_envs, vectorization_mode="async", wrappers=[observation_wrapper(predictions)],
-                        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP}, predictor="cv", density=density,
-                        config={"collision_penalty": collision_penalty})
+                        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP}, **kwargs)
     env = VecNormalize(VecMonitor(SB3VecEnv(venv)), norm_obs=True, norm_reward=True)
     env.seed(seed)
     n_steps = min(256, max(16, timesteps // n_envs))
@@ -140,14 +149,13 @@ def train(predictions: bool, timesteps: int, n_envs: int, seed: int, density: fl
     return model, env, curve.points
 
 
-def evaluate_policy(model: PPO, norm: VecNormalize, predictions: bool, episodes: int, seed: int, density: float,
-                    collision_penalty: float) -> dict[str, Any]:
+def evaluate_policy(model: PPO, norm: VecNormalize, predictions: bool, episodes: int, seed: int,
+                    kwargs: dict[str, Any]) -> dict[str, Any]:
     """plan-eval's metrics of the policy on seeds ``seed .. seed + episodes - 1``."""
     from tpsim.planning.closed_loop import run_episode
     from tpsim.planning.summary import summarize
 
-    env = observation_wrapper(predictions)(gym.make(ENV_ID, predictor="cv", density=density,
-                                                    config={"collision_penalty": collision_penalty}))
+    env = observation_wrapper(predictions)(gym.make(ENV_ID, **kwargs))
     try:
         logs = [run_episode(env, PolicyPlanner(model, norm), s) for s in range(seed, seed + episodes)]
     finally:
@@ -155,34 +163,63 @@ def evaluate_policy(model: PPO, norm: VecNormalize, predictions: bool, episodes:
     return summarize(logs)
 
 
-def plot(curves: dict[str, list[tuple[int, float]]], path: Path) -> None:
+def binned(points: list[tuple[int, float]], timesteps: int, bins: int = 20) -> np.ndarray:
+    """``[bins]`` mean episode return in equal slices of the training steps (NaN where none ended)."""
+    out = np.full(bins, np.nan)
+    if not points:
+        return out
+    t, r = np.array(points, dtype=np.float64).T
+    idx = np.minimum((t / max(timesteps, 1) * bins).astype(int), bins - 1)
+    for b in range(bins):
+        if (idx == b).any():
+            out[b] = r[idx == b].mean()
+    return out
+
+
+def plot(curves: dict[str, dict[int, list[tuple[int, float]]]], timesteps: int, path: Path) -> None:
+    """Every seed's binned learning curve (thin) and the mean over seeds (thick), per variant."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for name, pts in curves.items():
-        if pts:
-            t, r = np.array(pts).T
-            k = max(1, len(r) // 10)
-            smooth = np.convolve(r, np.ones(k) / k, mode="valid")
-            ax.plot(t[k - 1:], smooth, label=name)
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    bins = 20
+    x = (np.arange(bins) + 0.5) * timesteps / bins
+    for i, (name, seeds) in enumerate(curves.items()):
+        rows = [binned(pts, timesteps, bins) for pts in seeds.values()]
+        for row in rows:
+            ax.plot(x, row, color=f"C{i}", alpha=0.3, lw=1)
+        if rows:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # a bin in which no episode ended
+                mean = np.nanmean(np.array(rows), axis=0)
+            ax.plot(x, mean, color=f"C{i}", lw=2.5, label=f"{name} (mean of {len(rows)} seeds)")
     ax.set_xlabel("timesteps")
-    ax.set_ylabel("episode return (moving mean)")
-    if any(curves.values()):
-        ax.legend()
+    ax.set_ylabel("episode return (mean per 1/20 of training)")
+    if curves:
+        ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
+def flattening(points: list[tuple[int, float]], timesteps: int) -> tuple[float, float]:
+    """Mean return over the last fifth of training and its change from the fifth before (a curve
+    that has flattened changes by little against the spread of returns)."""
+    b = binned(points, timesteps, 5)
+    return float(b[-1]), float(b[-1] - b[-2])
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--timesteps", type=int, default=20000)
     ap.add_argument("--n-envs", type=int, default=2)
-    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--seeds", default="0", help="training seeds, comma-separated (each trains both variants)")
+    ap.add_argument("--predictor", default="cv", help="the predictor whose forecasts the policy sees")
+    ap.add_argument("--observation", default="apollo", help="perception in the loop: none, apollo, apollo*2, a TOML path")
+    ap.add_argument("--family", default="left_turn", help="the crossroad's scenario family: mixed or left_turn")
     ap.add_argument("--density", type=float, default=1.0)
     ap.add_argument("--eval-episodes", type=int, default=20)
     ap.add_argument("--eval-seed", type=int, default=1000, help="first evaluation seed (apart from training's)")
@@ -190,26 +227,42 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("runs/ppo_crossroad"))
     args = ap.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    curves, rows = {}, {}
-    for name, predictions in (("with predictions", True), ("without predictions", False)):
-        model, norm, curves[name] = train(predictions, args.timesteps, args.n_envs, args.seed, args.density, args.collision_penalty)
-        rows[name] = evaluate_policy(model, norm, predictions, args.eval_episodes, args.eval_seed, args.density,
-                                     args.collision_penalty)
-        print(f"{name}: at-fault collisions {rows[name]['at_fault_collision_rate']:.3f}, "
-              f"route completion {rows[name]['route_completion']:.2f}, progress {rows[name]['mean_progress']:.2f}", flush=True)
-    plot(curves, args.out / "learning_curve.png")
-    keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_episode_min_ttc")
+    seeds = [int(x) for x in str(args.seeds).split(",")]
+    kwargs = env_kwargs(args)
+    variants = (("with predictions", True), ("without predictions", False))
+    curves: dict[str, dict[int, list[tuple[int, float]]]] = {name: {} for name, _ in variants}
+    rows: dict[str, dict[int, dict[str, Any]]] = {name: {} for name, _ in variants}
+    for seed in seeds:
+        for name, predictions in variants:
+            model, norm, curves[name][seed] = train(predictions, args.timesteps, args.n_envs, seed, kwargs)
+            rows[name][seed] = evaluate_policy(model, norm, predictions, args.eval_episodes, args.eval_seed, kwargs)
+            r = rows[name][seed]
+            print(f"seed {seed}, {name}: at-fault collisions {r['at_fault_collision_rate']:.3f}, "
+                  f"route completion {r['route_completion']:.2f}, progress {r['mean_progress']:.2f}", flush=True)
+    plot(curves, args.timesteps, args.out / "learning_curve.png")
+    keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_score")
     command = " ".join(["python examples/ppo_crossroad.py", *(argv if argv is not None else sys.argv[1:])])
-    lines = [f"<!-- produced by: {command} -->", f"# PPO on {ENV_ID}: {args.timesteps} timesteps, {args.n_envs} async envs, seed {args.seed}, "
-             f"evaluated on {args.eval_episodes} episodes from seed {args.eval_seed}", "",
+    lines = [f"<!-- produced by: {command} -->",
+             f"# PPO on {ENV_ID} ({args.family}, perception {args.observation}): {args.timesteps} timesteps per run, "
+             f"{args.n_envs} async envs, training seeds {', '.join(map(str, seeds))}, evaluated on {args.eval_episodes} episodes "
+             f"from seed {args.eval_seed}", "",
              f"Collision penalty {args.collision_penalty:g} (the env's default: 10); observations and rewards normalised "
-             "by VecNormalize. Rates with Wilson 95 % intervals, means with bootstrap 95 % intervals.", "",
-             "| observation | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
-    for name, s in rows.items():
-        lines.append(f"| {name} | " + " | ".join(f"{s[k]:.3f} [{s[k + '_ci95'][0]:.3f}, {s[k + '_ci95'][1]:.3f}]" for k in keys) + " |")
+             f"by VecNormalize; the prediction features are {args.predictor}'s forecasts of the perceived road users. Rates with "
+             "Wilson 95 % intervals, means with bootstrap 95 % intervals over the evaluation episodes; `mean_score` is the "
+             "nuPlan-style score with the whole route as the progress reference.", "",
+             "| observation | seed | " + " | ".join(keys) + " | last fifth's return | its change from the fifth before |",
+             "|---" * (len(keys) + 4) + "|"]
+    for name in rows:
+        for seed, s in rows[name].items():
+            last, change = flattening(curves[name][seed], args.timesteps)
+            lines.append(f"| {name} | {seed} | " + " | ".join(f"{s[k]:.3f} [{s[k + '_ci95'][0]:.3f}, {s[k + '_ci95'][1]:.3f}]" for k in keys)
+                         + f" | {last:.1f} | {change:+.1f} |")
+    lines += ["", "Mean over seeds:", "", "| observation | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
+    for name in rows:
+        lines.append(f"| {name} | " + " | ".join(f"{np.mean([s[k] for s in rows[name].values()]):.3f}" for k in keys) + " |")
     (args.out / "ppo_crossroad.md").write_text("\n".join(lines) + "\n")
     (args.out / "ppo_crossroad.json").write_text(json.dumps({"args": {k: str(v) for k, v in vars(args).items()},
-                                                              "results": rows, "curves": curves}, indent=1) + "\n")
+                                                              "results": rows, "curves": curves}, indent=1, default=float) + "\n")
     print(f"wrote {args.out}")
     return 0
 

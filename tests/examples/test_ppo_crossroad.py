@@ -11,11 +11,14 @@ def test_ppo_example_trains_both_variants_and_evaluates(tmp_path):
     spec = importlib.util.spec_from_file_location("ppo_crossroad", EXAMPLE)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    assert mod.main(["--timesteps", "200", "--n-envs", "2", "--eval-episodes", "1", "--out", str(tmp_path)]) == 0
+    assert mod.main(["--timesteps", "200", "--n-envs", "2", "--eval-episodes", "1", "--seeds", "0,1",
+                     "--observation", "apollo", "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "ppo_crossroad.json").read_text())
     assert set(data["results"]) == {"with predictions", "without predictions"}
-    for r in data["results"].values():
-        assert 0.0 <= r["route_completion"] <= 1.0 and r["episodes"] == 1
+    for per_seed in data["results"].values():
+        assert set(per_seed) == {"0", "1"}
+        for r in per_seed.values():
+            assert 0.0 <= r["route_completion"] <= 1.0 and r["episodes"] == 1
     assert (tmp_path / "learning_curve.png").stat().st_size > 0
 
 

@@ -23,16 +23,29 @@ from tpsim.simulators.highway.mixin import Entry
 from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian, PedestrianRoute
 from tpsim.simulators.highway.vehicles import Bicycle, Car, MixedVehicle
 
+# [Hz] integration: three steps per 0.5 s frame (tpsim's scenarios use 10) keep vehicles within ~2 m a step at
+# these urban speeds, so no contact is stepped over, at 60 % of the cost (the ladder runs thousands of episodes)
+SIM_HZ = 6
 URBAN_SPEEDS = {"car": [11.0, 14.0], "truck": [9.0, 12.0], "bus": [9.0, 12.0], "bicycle": [4.0, 6.0]}
 
 
 class MergingBicycle(Bicycle):
-    """A rider who merges off an ending bike lane when the vehicle behind can brake at 3 m/s^2
-    (tpsim's ``Bicycle`` waits for 1 m/s^2): it cuts in, and the ego must see it coming."""
+    """A rider who merges off an ending bike lane as long as the vehicle behind can brake at
+    5 m/s^2 for it (tpsim's ``Bicycle`` waits until 1 m/s^2 will do): it cuts in, and the ego
+    must see it coming."""
 
     LANE_CHANGE_MIN_ACC_GAIN = 0.2  # [m/s2]
-    LANE_CHANGE_MAX_BRAKING_IMPOSED = 3.0  # [m/s2]
+    LANE_CHANGE_MAX_BRAKING_IMPOSED = 5.0  # [m/s2]
     LANE_CHANGE_DELAY = 1.0  # [s]
+
+
+class MergingCar(Car):
+    """A driver coming off the ramp, slower than the main road (8-11 m/s), who zips in as long as
+    the vehicle behind can brake at 4.5 m/s^2 (highway-env's MOBIL default: 2)."""
+
+    LANE_CHANGE_MAX_BRAKING_IMPOSED = 4.5  # [m/s2]
+    POLITENESS = 0.0
+    RAMP_SPEED = (8.0, 11.0)  # [m/s]
 
 
 class MergePredictEnv(EgoAccelMixin, HwMergeEnv):
@@ -40,22 +53,24 @@ class MergePredictEnv(EgoAccelMixin, HwMergeEnv):
     speeds; the ego drives the main road's right lane, into which the ramp merges.
 
     ``dense_merge``: cars, trucks and buses come off the ramp in a dense flow (twice a main lane's)
-    and zipper into the ego's lane by MOBIL, taking gaps in front of it. A forecast that misses a
+    at 8-11 m/s and zipper into the ego's lane by MOBIL, taking any gap the ego could brake for at
+    4.5 m/s^2. A forecast that misses a
     cut-in (a ramp car held to its lane) runs the ego into the car's rear; one that sees
     phantom cut-ins (noisy lateral velocities of cars beside it) brakes for nothing.
 
     ``cyclist_merge``: the ramp is a bike lane that ends; cyclists (4-6 m/s) merge into the ego's
-    lane (13 m/s) as soon as the ego could brake for them at 3 m/s^2. A late forecast means a hard
+    lane (13 m/s) as soon as the ego could brake for them at 5 m/s^2. A late forecast means a hard
     stop behind a rider or hitting one; a jumpy one, a ride of needless braking.
     """
 
-    EGO_SCENARIO = {"route_length": 330.0, "v_ref": 13.0, "v_max": 18.0, "episode_duration": 40.0}
+    EGO_SCENARIO = {"route_length": 250.0, "v_ref": 13.0, "v_max": 18.0, "episode_duration": 35.0}
+    EGO_X = 110.0  # [m] where the ego starts on the main road (the merge zone begins at 230 m)
     SPAWN_SPEED = 12.0  # [m/s]
     INITIAL_BICYCLE_SPREAD = 180.0  # [m] along the ramp at reset
     FAMILIES: dict[str, dict[str, Any]] = {
-        "dense_merge": {"desired_speed": URBAN_SPEEDS, "spawn_probability": 1.6, "initial_flow_vehicles": 10,
+        "dense_merge": {"simulation_frequency": SIM_HZ, "desired_speed": URBAN_SPEEDS, "spawn_probability": 1.6, "initial_flow_vehicles": 10,
                         "bicycles_per_minute": 0.0, "pedestrians_per_minute": 2.0},
-        "cyclist_merge": {"desired_speed": URBAN_SPEEDS, "spawn_probability": 0.5, "initial_flow_vehicles": 4,
+        "cyclist_merge": {"simulation_frequency": SIM_HZ, "desired_speed": URBAN_SPEEDS, "spawn_probability": 0.5, "initial_flow_vehicles": 4,
                           "bicycles_per_minute": 10.0, "pedestrians_per_minute": 2.0},
     }
     RAMP = ("j", "k", 0)
@@ -73,32 +88,47 @@ class MergePredictEnv(EgoAccelMixin, HwMergeEnv):
         v = super()._spawn_on(entry, kind, s, speed, rng)
         if isinstance(v, Bicycle):
             v.__class__ = MergingBicycle
+        elif type(v) is Car and entry.lane == self.RAMP:
+            v.__class__ = MergingCar
+            v.set_desired_speed(float(rng.uniform(*MergingCar.RAMP_SPEED)))
+            v.speed = min(v.speed, v.desired_speed)
         return v
 
     def _make_vehicles(self) -> None:
-        """The ego 30 m down the main road's right lane; the traffic is the mixin's flow."""
+        """The ego ``EGO_X`` down the main road's right lane; the traffic is the mixin's flow."""
         road = self.road
         lane = road.network.get_lane(("a", "b", 1))
-        ego = self.action_type.vehicle_class(road, lane.position(30.0, 0.0), speed=0.8 * self.config["v_ref"])
+        ego = self.action_type.vehicle_class(road, lane.position(self.EGO_X, 0.0), speed=0.8 * self.config["v_ref"])
         road.vehicles.append(ego)
         self.vehicle = ego
         self.controlled_vehicles = [ego]
 
 
 class ParkedCar(Vehicle):
-    """A car standing in the parking lane: it never moves, and tpsim's traffic does not touch it."""
+    """A car standing in the parking lane: it never moves, and tpsim's traffic does not touch it.
+
+    It checks no collisions itself (a moving vehicle's check still finds it), so highway-env's
+    pairwise collision loop skips the pairs of parked cars, and it has no kinematics to step."""
 
     TPSIM_TYPE = int(AgentType.SMALL_VEHICLE)
     KIND = "car"
     HEIGHT = 1.5  # [m]
+    STATIC = True  # the oracle's lookahead shares it instead of copying it
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.check_collisions = False
 
     def act(self, action: Any = None) -> None:
         self.action = {"steering": 0.0, "acceleration": 0.0}
 
+    def step(self, dt: float) -> None:
+        """Standing still: nothing changes."""
+
 
 class StreetPredictEnv(EgoAccelMixin, HwHighwayEnv):
-    """A straight urban street: the ego's lane beside a parking lane of standing cars, sidewalks on
-    both sides, crossings in the gaps between parked cars.
+    """A straight urban street: the ego's lane beside a parking lane, sidewalks on both sides, and
+    mid-block crossings in gaps between parked cars (two standing cars on either side of each).
 
     ``pedestrian_stepout``: walkers come along the sidewalk and step out between the parked cars
     to cross; half of them are hasty (they go when the ego could still stop at 4.5 m/s^2, not at
@@ -110,12 +140,13 @@ class StreetPredictEnv(EgoAccelMixin, HwHighwayEnv):
 
     EGO_SCENARIO = {"route_length": 280.0, "v_ref": 10.0, "v_max": 14.0, "episode_duration": 45.0}
     FAMILIES: dict[str, dict[str, Any]] = {
-        "pedestrian_stepout": {"lanes_count": 2, "vehicles_count": 3, "spawn_probability": 0.0,
+        "pedestrian_stepout": {"simulation_frequency": SIM_HZ, "lanes_count": 2, "vehicles_count": 3, "spawn_probability": 0.0,
                                "bicycles_per_minute": 0.0, "pedestrians_per_minute": 16.0, "sidewalk_length": 30.0,
                                "desired_speed": {**URBAN_SPEEDS, "car": [8.0, 10.0]}},
     }
     EGO_X = 40.0  # [m] where the ego starts
     CROSSINGS = tuple(range(75, 360, 35))  # [m] x of the crossings (gaps in the parked cars)
+    PARKED_PER_SIDE = 2
     HASTY_SHARE = 0.5
     HASTY_BRAKE = 4.5  # [m/s2]
     INITIAL_PEDESTRIAN_MINUTES = 0.3
@@ -144,15 +175,12 @@ class StreetPredictEnv(EgoAccelMixin, HwHighwayEnv):
             car.enable_lane_change = False
             road.vehicles.append(car)
         park, _, _ = self._geometry()
-        gaps = [(c - 3.5, c + 3.5) for c in self.CROSSINGS]  # [m] free around each crossing
-        x = 10.0
-        while x < self.CROSSINGS[-1] + 60.0:
-            length = Car.LENGTH
-            if not any(lo - length / 2 < x < hi + length / 2 for lo, hi in gaps):
-                road.vehicles.append(ParkedCar(road, np.array([x, park]), 0.0, 0.0))
-                x += length + float(rng.uniform(0.8, 2.5))
-            else:
-                x += 1.0
+        for c in self.CROSSINGS:  # two parked cars on each side of each crossing's gap
+            for side in (-1, 1):
+                x = c + side * (3.5 + Car.LENGTH / 2)
+                for _ in range(self.PARKED_PER_SIDE):
+                    road.vehicles.append(ParkedCar(road, np.array([x, park]), 0.0, 0.0))
+                    x += side * (Car.LENGTH + float(rng.uniform(0.8, 2.0)))
 
     def _populate(self) -> None:
         super()._populate()

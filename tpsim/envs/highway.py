@@ -5,7 +5,7 @@ buses, bicycles, pedestrians).
 The ego keeps highway-env's lane and route following (steering) and the agent commands its
 acceleration only (``Box([-1], [1])``, ``tpsim.envs.road_users.action_to_accel``), exactly as
 in the SUMO env; one env step is 0.5 s. Observation ``[4]`` and reward as
-``tpsim.envs.ego``. Terminated on a collision of the ego (with a vehicle, bicycle or
+``tpsim.envs.episode``. Terminated on a collision of the ego (with a vehicle, bicycle or
 pedestrian) or on arrival (``route_length`` metres driven on the highway; the exit reached at
 the intersection); truncated after ``duration`` seconds.
 
@@ -209,6 +209,9 @@ class EgoAccelMixin:
         ``ego_accel`` ``[steps]`` [m/s^2] (holding its speed if ``None``)."""
         # the road network and the renderer never change in a lookahead: share them
         memo: dict[int, Any] = {id(self.road.network): self.road.network, id(getattr(self, "viewer", None)): None}
+        for v in self.road.vehicles:  # road users that never change (parked cars) are shared too
+            if getattr(v, "STATIC", False):
+                memo[id(v)] = v
         sim = copy.deepcopy(self, memo)
         # tpsim's MixedVehicle copies keep pointing at the original road (cheap copies for
         # highway-env's own predictions): point them at the copy's road and road users

@@ -70,7 +70,11 @@ class OnlineObserver:
         self.config = config
         self.frame_dt = frame_dt
         table = [config.noise(c) for c in range(len(CATEGORY_NAMES))]
-        self._table = {f.name: np.array([getattr(t, f.name) for t in table]) for f in fields(ClassNoise)}
+        self._names = [f.name for f in fields(ClassNoise)]
+        tab = np.array([[getattr(t, name) for name in self._names] for t in table], dtype=np.float64)  # [4, F]
+        on, off = tab[:, self._names.index("flip_on")], tab[:, self._names.index("flip_off")]
+        # per category: the flip chain's stationary P(flipped) and its one-frame memory
+        self._table = np.column_stack([tab, flip_stationary(on, off), 1.0 - on - off])
         self.reset(seed)
 
     @property
@@ -128,17 +132,16 @@ class OnlineObserver:
             vel = np.asarray(velocity, dtype=np.float64).reshape(n, 2)
             return Perceived(np.arange(n), tuple((k, 0) for k in keys), xy, heading, length, width, vel)
         slots, new = self._slots(keys)
-        cats = category_of(np.asarray(object_type))
-        p = {name: v[cats] for name, v in self._table.items()}
+        cols = self._table[category_of(np.asarray(object_type))].T  # [F + 2, N]
+        p = dict(zip(self._names, cols, strict=False))
+        pi, memory = cols[-2], cols[-1]
         w = self._rng.standard_normal((7, n))
         u = self._rng.random((4, n))
         gap = np.where(new, 0, f - self._present[slots])
         a = np.where(new, 0.0, p["rho"] ** gap)
         unit_al = ar1_step(self._al[slots], a, w[0])
         unit_ac = ar1_step(self._ac[slots], a, w[1])
-        pi = flip_stationary(p["flip_on"], p["flip_off"])
-        lam = (1.0 - p["flip_on"] - p["flip_off"]) ** gap
-        flipped = np.where(new, u[1] < pi, flip_step(self._flip[slots], pi, lam, u[1]))
+        flipped = np.where(new, u[1] < pi, flip_step(self._flip[slots], pi, memory**gap, u[1]))
         self._al[slots], self._ac[slots], self._flip[slots], self._present[slots] = unit_al, unit_ac, flipped, f
         rec = self.config.recorder
         if rec.mode == "none" or recorder_xy is None:
@@ -157,7 +160,8 @@ class OnlineObserver:
         cut = (before >= 0) & ((u[3][rows] < p["fragment_rate"][rows]) | (f - before > rec.reid_after))
         self._segment[s] += cut
         same = (before >= 0) & ~cut
-        obs_xy = np.stack([ox[rows], oy[rows]], axis=1)
+        obs_xy = np.empty((len(rows), 2))
+        obs_xy[:, 0], obs_xy[:, 1] = ox[rows], oy[rows]
         dt = np.maximum(f - before, 1)[:, None] * self.frame_dt
         vel = np.where(same[:, None], (obs_xy - self._last_xy[s]) / dt, 0.0)
         self._seen[s], self._last_xy[s] = f, obs_xy

@@ -15,9 +15,9 @@
   ``MIN_REFERENCE_PROGRESS``); ``comfort`` the share of steps whose longitudinal jerk and
   lateral acceleration stay within nuPlan's bounds (``MAX_JERK``, ``MAX_LAT_ACCEL``).
 
-The reference ("expert" in nuPlan) is the same planner fed by the ``oracle`` predictor with exact
-perception, on the same seed (``benchmarks/closed_loop.py``); without one (``tpsim plan-eval``) it is
-the whole route. Two departures from nuPlan, both because of what an episode here
+The reference ("expert" in nuPlan) is the same planner fed by the ``oracle`` predictor on the same
+seed with the same perception (``benchmarks/closed_loop.py``); without one (``tpsim plan-eval``) it
+is the whole route. Two departures from nuPlan, both because of what an episode here
 is: nuPlan's comfort is one flag over six signals for the whole episode, and its longitudinal
 acceleration bounds ([-4.05, 2.40] m/s^2) fail nearly every episode of a planner whose
 candidates reach 3 and -6 m/s^2, so the flag would not separate anything; and speed-limit
