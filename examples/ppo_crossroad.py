@@ -226,6 +226,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--collision-penalty", type=float, default=100.0, help="the env's collision_penalty (its default: 10)")
     ap.add_argument("--out", type=Path, default=Path("runs/ppo_crossroad"))
     args = ap.parse_args(argv)
+    import torch
+
+    torch.set_num_threads(1)  # a small MLP: more threads only spin on a shared machine
     args.out.mkdir(parents=True, exist_ok=True)
     seeds = [int(x) for x in str(args.seeds).split(",")]
     kwargs = env_kwargs(args)
