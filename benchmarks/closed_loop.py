@@ -49,6 +49,30 @@ CHUNKS = Path("runs/closed_loop")
 COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.closed_loop"
 PERCEPTIONS = ("none", "apollo")
 BASE = "cv"
+INTRO = """The predictive speed planner (`tpsim.planning.predictive`: constant-acceleration candidates, then gap
+acceptance by creeping with a braking contingency) fed by each predictor of the ladder, on the same seeds
+(0 .. N-1) of each scenario family, with exact perception (`none`) and with the fitted ApolloScape observation
+model in the loop (`apollo`, `tpsim.envs.perception`: every other road user passes through it online, with
+AR(1) position noise, time jitter and outliers, heading noise and flips, box jitter, misses, fragments under
+new ids and a 61 m range around the ego, before the predictor and the planner see it). Collisions, fault,
+TTC, comfort and the loop errors are measured on the simulator's truth.
+
+The families (`scenario_family`; each one's doc in `tpsim/envs/` says why a wrong forecast costs there):
+`left_turn` on `tpsim/Crossroad-v0` (SUMO: an unprotected left turn across oncoming traffic, permissive
+green), `pedestrian_stepout` on `tpsim/StreetPredict-v0` (highway-env: walkers stepping out between parked
+cars, half of them hasty), `cyclist_merge` and `dense_merge` on `tpsim/MergePredict-v0` (highway-env: riders
+off an ending bike lane, and a dense ramp flow, cutting into the ego's lane).
+
+**Score** (`tpsim.planning.score`, after nuPlan's closed-loop score): multipliers for an at-fault collision
+(nuPlan's rules, `tpsim.envs.fault`: not at fault while the ego stands or when hit from behind), leaving the
+route corridor and not making progress; weighted TTC >= 0.95 s (5), progress against the oracle's on the same
+seed and perception (5) and the share of steps with jerk <= 4.13 m/s^3 and lateral acceleration <= 4.89 m/s^2
+(2). **Loop WSADE**: the challenge's weighted ADE of the forecasts the planner saw, scored against what the
+agents then did (open-loop error of the same predictions). **Forecast jitter**: how far a forecast for one
+instant moves from one step to the next (temporal consistency). Rates: Wilson 95 % intervals; means and paired
+differences: percentile bootstrap (2000 resamples) over episodes; Spearman's rho over the ladder with seeds
+resampled (1000). Latency is wall time on a shared machine and varies between runs; everything else is
+determined by the seeds."""
 
 
 def run(args: argparse.Namespace) -> None:
@@ -65,7 +89,7 @@ def run(args: argparse.Namespace) -> None:
     print(f"{len(tasks)} chunks to run ({sum(len(v) for v in cells.values()) - len(tasks)} cached)", flush=True)
 
     def done(r: dict[str, Any]) -> None:
-        print(f"  {Path(r['path']).parent.name}/{Path(r['path']).name}: {r['wall_s']:.0f} s", flush=True)
+        print(f"  {Path(r['path']).parent.name}/{Path(r['path']).name}: {r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU", flush=True)
 
     if tasks:
         run_tasks(tasks, args.executor, args.workers, args.ray_address, on_done=done, fn=run_chunk)
@@ -180,6 +204,37 @@ def figure(title: str, rows: dict[str, dict[str, dict[str, Any]]], rhos: dict[st
     plt.close(fig)
 
 
+def targets(groups: dict, rng: np.random.Generator) -> list[str]:
+    """Issue 24's targets, checked on the cells: significant TP - CV and CV - none score differences
+    with apollo perception in a family of each env kind (SUMO, highway-env), and the oracle's route
+    completion (>= 0.9) and at-fault rate (<= 0.02) at density 1 with exact perception."""
+    lines = ["## Targets", ""]
+    sig: dict[str, list[str]] = {"sumo": [], "highway-env": []}
+    for (env, fam, _dens), by_obs in sorted(groups.items()):
+        kind = "sumo" if "Crossroad" in env else "highway-env"
+        cells = by_obs.get("apollo", {})
+        if not all(p in cells for p in ("trafficpredict", BASE, "none", "oracle")):
+            continue
+        sc = {p: {k: v["score"] for k, v in _scores(cells[p], cells["oracle"]).items()} for p in ("trafficpredict", BASE, "none")}
+        d1, d2 = _diff(sc["trafficpredict"], sc[BASE], rng), _diff(sc[BASE], sc["none"], rng)
+        if (d1[1] > 0 or d1[2] < 0) and (d2[1] > 0 or d2[2] < 0):
+            sig[kind].append(f"{fam} (TP - CV {d1[0]:+.3f}, CV - none {d2[0]:+.3f})")
+    for kind, fams in sig.items():
+        lines.append(f"- apollo perception, {kind}: TP - CV and CV - none both significant in "
+                     + (", ".join(fams) + ": met" if fams else "no family: not met"))
+    for (env, fam, dens), by_obs in sorted(groups.items()):
+        o = by_obs.get("none", {}).get("oracle")
+        if o is None or dens != 1.0:
+            continue
+        ok = o["route_completion"] >= 0.9 and o["at_fault_collision_rate"] <= 0.02
+        lines.append(f"- oracle, perception none, {env.split('/')[-1]} / {fam}: completes "
+                     f"{_fmt(o['route_completion'], o['route_completion_ci95'], '.2f')}, at fault "
+                     f"{_fmt(o['at_fault_collision_rate'], o['at_fault_collision_rate_ci95'])} over {o['episodes']} episodes "
+                     "(targets >= 0.9, <= 0.02): "
+                     + ("met" if ok else "not met"))
+    return lines
+
+
 def report(root: Path, out: Path) -> None:
     """results/closed_loop.md, .json and results/closed_loop/<family>.png from the cell files."""
     from tpsim.format.io import write_atomic
@@ -268,9 +323,14 @@ def report(root: Path, out: Path) -> None:
                             f"| {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}] |")
         figure(f"{env} / {fam} (density {dens:g}): score vs open-loop WSADE", rows, rhos,
                out / "closed_loop" / f"{env.split('/')[-1]}_{fam}.png")
-    intro = (Path(__file__).with_name("closed_loop_intro.md").read_text() if Path(__file__).with_name("closed_loop_intro.md").is_file() else "")
-    lines = head + ([intro, ""] if intro else []) + ["## Headline: paired score differences and the open-loop / closed-loop correlation", "",
-                                                     *headline, "", *body]
+    every = [c for g in groups.values() for cells in g.values() for c in cells.values()]
+    cpu_h = sum(c.get("cpu_s", c["wall_s"]) for c in every) / 3600
+    wall_h = sum(c["wall_s"] for c in every) / 3600
+    budget = (f"Cost: {cpu_h:.1f} CPU hours ({wall_h:.1f} h of wall time in one worker, on {os.cpu_count()} cores "
+              f"shared with other jobs); {sum(c['episodes'] for c in every)} episodes in {len(every)} cells.")
+    lines = head + [INTRO, "", budget, "", "## Headline: paired score differences and the open-loop / closed-loop correlation", "",
+                    "Paired over the seeds both ran, mean [95 % bootstrap interval]; **bold**: the interval excludes 0.", "",
+                    *headline, "", *targets(groups, rng), "", *body]
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
     write_atomic(out / "closed_loop.json", to_json(_rounded(payload), indent=1).encode())

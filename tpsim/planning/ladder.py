@@ -13,6 +13,7 @@ told to overwrite them (a re-shipped checkpoint: the TP cells).
 from __future__ import annotations
 
 import json
+import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -68,12 +69,14 @@ def run_chunk(task: LadderTask) -> dict[str, Any]:
     from tpsim.planning.closed_loop import evaluate
 
     torch.set_num_threads(1)  # TP in the loop on one thread: extra threads only spin on a shared machine
+    c0 = time.process_time()
     summary, logs = evaluate(task.env, task.predictor, task.count, seed=task.first, density=task.density,
                              observation=task.observation, scenario_family=task.family)
+    cpu = time.process_time() - c0
     task.path.parent.mkdir(parents=True, exist_ok=True)
-    payload = {"task": asdict(task), "wall_s": summary["wall_s"], "logs": [asdict(lg) for lg in logs]}
+    payload = {"task": asdict(task), "wall_s": summary["wall_s"], "cpu_s": cpu, "logs": [asdict(lg) for lg in logs]}
     write_atomic(task.path, to_json(payload).encode())
-    return {"path": str(task.path), "wall_s": summary["wall_s"]}
+    return {"path": str(task.path), "wall_s": summary["wall_s"], "cpu_s": cpu}
 
 
 def _log(d: dict[str, Any]) -> EpisodeLog:
@@ -86,15 +89,16 @@ def _log(d: dict[str, Any]) -> EpisodeLog:
 def assemble(tasks: list[LadderTask]) -> dict[str, Any]:
     """The cell file of one cell's chunks (all present): summary plus ``episodes_detail``."""
     logs: list[EpisodeLog] = []
-    wall = 0.0
+    wall = cpu = 0.0
     for t in sorted(tasks, key=lambda t: t.first):
         data = json.loads(t.path.read_text())
         logs += [_log(d) for d in data["logs"]]
         wall += float(data["wall_s"])
+        cpu += float(data.get("cpu_s", data["wall_s"]))
     t0 = tasks[0]
     out = summarize(logs)
     out.update({"env": t0.env, "scenario_family": t0.family, "observation": t0.observation, "density": t0.density,
-                "predictor": t0.predictor, "wall_s": wall, "episodes_detail": episode_dicts(logs)})
+                "predictor": t0.predictor, "wall_s": wall, "cpu_s": cpu, "episodes_detail": episode_dicts(logs)})
     return out
 
 
