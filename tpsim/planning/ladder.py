@@ -13,7 +13,7 @@ told to overwrite them (a re-shipped checkpoint: the TP cells).
 from __future__ import annotations
 
 import json
-import time
+import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -60,6 +60,12 @@ def chunks(env: str, family: str, observation: str, density: float, predictor: s
             for a in range(0, episodes, chunk)]
 
 
+def _cpu() -> float:
+    """[s] CPU time of this process and of its finished children (the SUMO oracle's forked lookaheads)."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
 def run_chunk(task: LadderTask) -> dict[str, Any]:
     """Run one chunk (one CPU thread for torch) and write its logs; returns ``{"path", "wall_s"}``."""
     import torch
@@ -69,10 +75,10 @@ def run_chunk(task: LadderTask) -> dict[str, Any]:
     from tpsim.planning.closed_loop import evaluate
 
     torch.set_num_threads(1)  # TP in the loop on one thread: extra threads only spin on a shared machine
-    c0 = time.process_time()
+    c0 = _cpu()
     summary, logs = evaluate(task.env, task.predictor, task.count, seed=task.first, density=task.density,
                              observation=task.observation, scenario_family=task.family)
-    cpu = time.process_time() - c0
+    cpu = _cpu() - c0
     task.path.parent.mkdir(parents=True, exist_ok=True)
     payload = {"task": asdict(task), "wall_s": summary["wall_s"], "cpu_s": cpu, "logs": [asdict(lg) for lg in logs]}
     write_atomic(task.path, to_json(payload).encode())
