@@ -25,3 +25,22 @@ def test_plan_eval_unknown_env_is_a_one_line_error(tmp_path, capsys):
     assert rc == 1
     assert "unknown env" in capsys.readouterr().err
     assert not list(tmp_path.iterdir())
+
+
+def test_plan_eval_with_perception_and_a_family(tmp_path):
+    rc = main(["plan-eval", "--env", "tpsim/Crossroad-v0", "--family", "left_turn", "--observation", "apollo",
+               "--predictor", "kalman", "--episodes", "1", "--max-steps", "8", "--out", str(tmp_path), "--no-progress"])
+    assert rc == 0
+    data = json.loads((tmp_path / "plan_Crossroad-v0_left_turn_apollo_kalman_d1.json").read_text())
+    assert data["observation"] == "apollo" and data["scenario_family"] == "left_turn"
+    assert data["forecast_jitter"] > 0 and 0.0 <= data["mean_score"] <= 1.0
+    assert "produced by: tpsim plan-eval --env tpsim/Crossroad-v0 --family left_turn --observation apollo" in \
+        (tmp_path / "plan_Crossroad-v0_left_turn_apollo_kalman_d1.md").read_text()
+
+
+def test_plan_eval_unknown_family_or_observation_is_a_one_line_error(tmp_path, capsys):
+    assert main(["plan-eval", "--family", "roundabout", "--episodes", "1", "--out", str(tmp_path), "--no-progress"]) == 1
+    assert "scenario_family 'roundabout' is not one of mixed, left_turn" in capsys.readouterr().err
+    assert main(["plan-eval", "--observation", "nope", "--episodes", "1", "--out", str(tmp_path), "--no-progress"]) == 1
+    assert "unknown observation preset 'nope'" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())

@@ -24,3 +24,13 @@ def test_ray_address_needs_the_ray_executor() -> None:
 def test_unknown_executor() -> None:
     with pytest.raises(TpsimError, match="unknown executor 'dask'"):
         run_tasks([], "dask", 1)
+
+
+def square(x: int) -> dict:
+    """A task function other than a sweep cell's (module level: the spawned workers import it)."""
+    return {"x": x, "y": x * x}
+
+
+def test_any_task_function_runs_in_task_order() -> None:
+    out = run_tasks([3, 1, 2], "local", 2, fn=square)
+    assert [r["y"] for r in out] == [9, 1, 4]
