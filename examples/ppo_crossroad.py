@@ -18,6 +18,9 @@ the statistics it was trained with.
 
     pip install 'tpsim[rl]'
     nice -n 10 python examples/ppo_crossroad.py --timesteps 60000 --seeds 0,1,2 --eval-episodes 50 --out results/ppo_crossroad
+    # or one seed per job, then one report:
+    nice -n 10 python examples/ppo_crossroad.py --timesteps 100000 --seeds 0 --eval-episodes 50 --out runs/ppo/s0   # s1, s2
+    python examples/ppo_crossroad.py --combine runs/ppo/s0 runs/ppo/s1 runs/ppo/s2 --out results/ppo_crossroad
 
 Stable-Baselines3 steps its own ``VecEnv`` type, so ``SB3VecEnv`` below adapts gymnasium's
 vector env (same-step autoreset, the last observation handed over as SB3 expects).
@@ -225,7 +228,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--eval-seed", type=int, default=1000, help="first evaluation seed (apart from training's)")
     ap.add_argument("--collision-penalty", type=float, default=100.0, help="the env's collision_penalty (its default: 10)")
     ap.add_argument("--out", type=Path, default=Path("runs/ppo_crossroad"))
+    ap.add_argument("--combine", type=Path, nargs="+", help="only combine the reports of earlier runs (their --out folders)")
     args = ap.parse_args(argv)
+    if args.combine:
+        return combine(args.combine, args.out)
     import torch
 
     torch.set_num_threads(1)  # a small MLP: more threads only spin on a shared machine
@@ -242,31 +248,61 @@ def main(argv: list[str] | None = None) -> int:
             r = rows[name][seed]
             print(f"seed {seed}, {name}: at-fault collisions {r['at_fault_collision_rate']:.3f}, "
                   f"route completion {r['route_completion']:.2f}, progress {r['mean_progress']:.2f}", flush=True)
-    plot(curves, args.timesteps, args.out / "learning_curve.png")
-    keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_score")
     command = " ".join(["python examples/ppo_crossroad.py", *(argv if argv is not None else sys.argv[1:])])
-    lines = [f"<!-- produced by: {command} -->",
-             f"# PPO on {ENV_ID} ({args.family}, perception {args.observation}): {args.timesteps} timesteps per run, "
-             f"{args.n_envs} async envs, training seeds {', '.join(map(str, seeds))}, evaluated on {args.eval_episodes} episodes "
-             f"from seed {args.eval_seed}", "",
-             f"Collision penalty {args.collision_penalty:g} (the env's default: 10); observations and rewards normalised "
-             f"by VecNormalize; the prediction features are {args.predictor}'s forecasts of the perceived road users. Rates with "
+    write_outputs(args.out, {k: str(v) for k, v in vars(args).items()}, curves, rows, [command])
+    return 0
+
+
+def write_outputs(out: Path, args: dict[str, str], curves: dict, rows: dict, commands: list[str]) -> None:
+    """ppo_crossroad.md / .json and learning_curve.png of the runs in ``rows`` and ``curves``
+    (variant -> seed -> summary / (timestep, return) points); ``commands`` made them."""
+    timesteps = int(args["timesteps"])
+    plot(curves, timesteps, out / "learning_curve.png")
+    keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_score")
+    seeds = sorted({int(s) for per in rows.values() for s in per})
+    lines = [f"<!-- produced by: {' ; '.join(commands)} -->",
+             f"# PPO on {ENV_ID} ({args['family']}, perception {args['observation']}): {timesteps} timesteps per run, "
+             f"{args['n_envs']} async envs, training seeds {', '.join(map(str, seeds))}, evaluated on {args['eval_episodes']} "
+             f"episodes from seed {args['eval_seed']}", "",
+             f"Collision penalty {float(args['collision_penalty']):g} (the env's default: 10); observations and rewards normalised "
+             f"by VecNormalize; the prediction features are {args['predictor']}'s forecasts of the perceived road users. Rates with "
              "Wilson 95 % intervals, means with bootstrap 95 % intervals over the evaluation episodes; `mean_score` is the "
-             "nuPlan-style score with the whole route as the progress reference.", "",
-             "| observation | seed | " + " | ".join(keys) + " | last fifth's return | its change from the fifth before |",
+             "nuPlan-style score with the whole route as the progress reference. The last two columns: the mean training "
+             "return over the last fifth of the run and its change from the fifth before (a flat curve changes little).", "",
+             "| observation | seed | " + " | ".join(keys) + " | last fifth's return | its change |",
              "|---" * (len(keys) + 4) + "|"]
     for name in rows:
-        for seed, s in rows[name].items():
-            last, change = flattening(curves[name][seed], args.timesteps)
+        for seed, s in sorted(rows[name].items(), key=lambda kv: int(kv[0])):
+            last, change = flattening(curves[name][seed], timesteps)
             lines.append(f"| {name} | {seed} | " + " | ".join(f"{s[k]:.3f} [{s[k + '_ci95'][0]:.3f}, {s[k + '_ci95'][1]:.3f}]" for k in keys)
                          + f" | {last:.1f} | {change:+.1f} |")
     lines += ["", "Mean over seeds:", "", "| observation | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
     for name in rows:
         lines.append(f"| {name} | " + " | ".join(f"{np.mean([s[k] for s in rows[name].values()]):.3f}" for k in keys) + " |")
-    (args.out / "ppo_crossroad.md").write_text("\n".join(lines) + "\n")
-    (args.out / "ppo_crossroad.json").write_text(json.dumps({"args": {k: str(v) for k, v in vars(args).items()},
-                                                              "results": rows, "curves": curves}, indent=1, default=float) + "\n")
-    print(f"wrote {args.out}")
+    (out / "ppo_crossroad.md").write_text("\n".join(lines) + "\n")
+    (out / "ppo_crossroad.json").write_text(json.dumps({"args": args, "commands": commands, "results": rows, "curves": curves},
+                                                       indent=1, default=float) + "\n")
+    print(f"wrote {out}")
+
+
+def combine(folders: list[Path], out: Path) -> int:
+    """One report from runs of single seeds (each folder a ``--out`` of this script, same settings)."""
+    runs = [json.loads((f / "ppo_crossroad.json").read_text()) for f in folders]
+    keep = ("timesteps", "n_envs", "predictor", "observation", "family", "density", "eval_episodes", "eval_seed", "collision_penalty")
+    for r in runs[1:]:
+        diff = [k for k in keep if r["args"][k] != runs[0]["args"][k]]
+        if diff:
+            raise SystemExit(f"ppo_crossroad: runs differ in {', '.join(diff)}: cannot combine")
+    curves: dict = {}
+    rows: dict = {}
+    for r in runs:
+        for name, per in r["results"].items():
+            rows.setdefault(name, {}).update(per)
+            curves.setdefault(name, {}).update({k: [tuple(p) for p in v] for k, v in r["curves"][name].items()})
+    commands = [c for r in runs for c in r.get("commands", [])]
+    out.mkdir(parents=True, exist_ok=True)
+    write_outputs(out, runs[0]["args"], curves, rows,
+                  [*commands, "python examples/ppo_crossroad.py --combine " + " ".join(map(str, folders)) + f" --out {out}"])
     return 0
 
 

@@ -20,6 +20,10 @@ def test_ppo_example_trains_both_variants_and_evaluates(tmp_path):
         for r in per_seed.values():
             assert 0.0 <= r["route_completion"] <= 1.0 and r["episodes"] == 1
     assert (tmp_path / "learning_curve.png").stat().st_size > 0
+    # two single-seed runs combine into the same report
+    assert mod.main(["--combine", str(tmp_path), str(tmp_path), "--out", str(tmp_path / "both")]) == 0
+    both = json.loads((tmp_path / "both" / "ppo_crossroad.json").read_text())
+    assert both["results"] == data["results"] and "--combine" in (tmp_path / "both" / "ppo_crossroad.md").read_text()
 
 
 def test_without_predictions_the_observation_is_smaller():
