@@ -185,15 +185,16 @@ def figure(title: str, rows: dict[str, dict[str, dict[str, Any]]], rhos: dict[st
     for gi, (obs, preds) in enumerate(rows.items()):
         colour = f"C{gi}"
         r = rhos.get(obs, (float("nan"),) * 3)
-        for p, v in preds.items():
+        for i, (p, v) in enumerate(preds.items()):
             x, (xlo, xhi), y, (ylo, yhi) = v["wsade"], v["wsade_ci"], v["score"], v["score_ci"]
             ax.errorbar([x], [y], xerr=[[max(x - xlo, 0)], [max(xhi - x, 0)]], yerr=[[max(y - ylo, 0)], [max(yhi - y, 0)]],
                         color=colour, marker=markers.get(p, "o"), capsize=3, ls="none")
-            ax.annotate(p, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7, color=colour)
+            # labels staggered up and down the ladder, so that neighbours do not overwrite each other
+            ax.annotate(p, (x, y), textcoords="offset points", xytext=(5, 10 - 16 * (i % 3) + 4 * gi), fontsize=7, color=colour)
         ax.plot([], [], color=colour, marker="o", ls="none",
                 label=f"perception {obs}: Spearman {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}]")
-    ax.set_xscale("log")
-    ax.set_xlabel("open-loop WSADE of the predictions the planner saw [m] (log)")
+    ax.set_xlim(left=0.0)
+    ax.set_xlabel("open-loop WSADE of the predictions the planner saw [m]")
     ax.set_ylabel("closed-loop score (nuPlan-style, mean per episode)")
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
