@@ -6,9 +6,13 @@ Commands (a cell's chunks land in runs/closed_loop/chunks/ as they finish, so a 
 or interrupted; a finished cell lands in results/closed_loop/cells/; ``report`` assembles
 results/closed_loop.md, .json and one figure per family from the cells):
 
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300 --predictor trafficpredict --overwrite   # rerun one cell (a new checkpoint)
-    nice -n 10 .venv/bin/python -m benchmarks.closed_loop report
+    nice -n 10 python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300
+    nice -n 10 python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300 --predictor trafficpredict --overwrite   # rerun one cell (a new checkpoint)
+    nice -n 10 python -m benchmarks.closed_loop report
+    sh benchmarks/closed_loop_ladder.sh   # every family and perception at the committed budget, then the report
+
+A cell file keeps the envelope of the run that wrote it and its episodes one line each (a column
+list and rows), so that 300 episodes stay a few hundred lines.
 
 ``run`` takes ``--executor local|ray`` and ``--workers N`` (tpsim.sweep.executors). Baseline in the
 same run: ``cv``. Differences are paired over the same seeds: a percentile bootstrap (2000
@@ -22,7 +26,6 @@ well would cost another oracle cell per family).
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 from pathlib import Path
@@ -30,23 +33,25 @@ from typing import Any
 
 import numpy as np
 
+from benchmarks._result import RESULTS, ROOT, envelope, resolve, write_result
 from tpsim.errors import TpsimError
-from tpsim.format.jsonio import to_json
 from tpsim.metrics.intervals import bootstrap_mean, wilson
 from tpsim.planning.ladder import (
     LADDER,
     assemble,
+    cell_json,
     chunks,
     paired_difference,
+    read_cell,
     run_chunk,
     spearman,
 )
 from tpsim.planning.loop_ade import weighted_ade
 from tpsim.planning.score import episode_score
 
-CELLS = Path("results/closed_loop/cells")
-CHUNKS = Path("runs/closed_loop")
-COMMAND = "nice -n 10 .venv/bin/python -m benchmarks.closed_loop"
+CELLS = RESULTS / "closed_loop" / "cells"
+CHUNKS = ROOT / "runs" / "closed_loop"  # scratch (git-ignored): every episode's per-step logs
+COMMAND = "nice -n 10 python -m benchmarks.closed_loop"
 PERCEPTIONS = ("none", "apollo")
 BASE = "cv"
 INTRO = """The predictive speed planner (`tpsim.planning.predictive`: constant-acceleration candidates, then gap
@@ -80,6 +85,8 @@ def run(args: argparse.Namespace) -> None:
     from tpsim.format.io import write_atomic
     from tpsim.sweep.executors import run_tasks
 
+    args.chunks, args.cells = resolve(args.chunks), resolve(args.cells)
+
     preds = tuple(args.predictor or LADDER)
     tasks, cells = [], {}
     for p in preds:
@@ -96,7 +103,7 @@ def run(args: argparse.Namespace) -> None:
     args.cells.mkdir(parents=True, exist_ok=True)
     for ts in cells.values():
         cell = assemble(ts)
-        write_atomic(args.cells / f"{ts[0].cell}.json", to_json(_rounded(cell), indent=1).encode())
+        write_atomic(args.cells / f"{ts[0].cell}.json", cell_json(_rounded(cell), envelope(threads=1)).encode())
         print(f"{ts[0].cell}: at fault {cell['at_fault_collision_rate']:.3f}, completion {cell['route_completion']:.2f}, "
               f"loop WSADE {cell['loop_wsade']:.2f}, jitter {cell['forecast_jitter']:.2f} ({cell['wall_s']:.0f} s)", flush=True)
 
@@ -117,7 +124,7 @@ def _load(root: Path) -> dict[tuple[str, str, float], dict[str, dict[str, dict]]
     """(env, family, density) -> perception -> predictor -> cell."""
     out: dict[tuple[str, str, float], dict[str, dict[str, dict]]] = {}
     for f in sorted(root.glob("*.json")):
-        c = json.loads(f.read_text())
+        c = read_cell(f)
         out.setdefault((c["env"], c["scenario_family"], float(c["density"])), {}).setdefault(c["observation"], {})[c["predictor"]] = c
     order = {p: i for i, p in enumerate(LADDER)}
     for group in out.values():
@@ -238,18 +245,18 @@ def targets(groups: dict, rng: np.random.Generator) -> list[str]:
 
 def report(root: Path, out: Path) -> None:
     """results/closed_loop.md, .json and results/closed_loop/<family>.png from the cell files."""
-    from tpsim.format.io import write_atomic
-
     groups = _load(root)
     if not groups:
         raise TpsimError(f"no cells under {root}: run the benchmark first")
     rng = np.random.default_rng(0)
-    head = [f"<!-- produced by: {COMMAND} run --env ENV --family FAMILY --observation OBS --episodes N (per cell), "
-            f"then {COMMAND} report -->", "# Closed loop: the prediction-quality ladder, with perception in the loop", ""]
+    head = ["# Closed loop: the prediction-quality ladder, with perception in the loop", "",
+            f"Cells: `{COMMAND} run --env ENV --family FAMILY --observation OBS --episodes N` each (every cell file under "
+            "`closed_loop/cells/` keeps the envelope of the run that wrote it; `benchmarks/closed_loop_ladder.sh` runs the "
+            f"committed budget), then this report: `{COMMAND} report`.", ""]
     body: list[str] = []
     headline = ["| env / family | perception | seeds | score TP - CV | score CV - none | at fault TP - CV | "
                 "at fault CV - none | Spearman (WSADE, score) |", "|---|---|---|---|---|---|---|---|"]
-    payload: dict[str, Any] = {"command": COMMAND, "groups": []}
+    payload: dict[str, Any] = {"groups": []}
     for (env, fam, dens), by_obs in sorted(groups.items()):
         body += [f"## {env}, `{fam}`, density {dens:g}", "", f"![{fam}](closed_loop/{env.split('/')[-1]}_{fam}.png)", ""]
         rows: dict[str, dict[str, dict[str, Any]]] = {}
@@ -332,9 +339,7 @@ def report(root: Path, out: Path) -> None:
     lines = head + [INTRO, "", budget, "", "## Headline: paired score differences and the open-loop / closed-loop correlation", "",
                     "Paired over the seeds both ran, mean [95 % bootstrap interval]; **bold**: the interval excludes 0.", "",
                     *headline, "", *targets(groups, rng), "", *body]
-    out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "closed_loop.md", ("\n".join(lines) + "\n").encode())
-    write_atomic(out / "closed_loop.json", to_json(_rounded(payload), indent=1).encode())
+    write_result("closed_loop", _rounded(payload), "\n".join(lines), out=out, indent=1, threads=1, files=["closed_loop/*.png"])
     print(f"wrote {out / 'closed_loop.md'} and {out / 'closed_loop.json'}")
 
 
@@ -363,7 +368,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "run":
             run(args)
         else:
-            report(args.cells, args.out)
+            report(resolve(args.cells), resolve(args.out))
     except TpsimError as exc:
         print(f"closed_loop: error: {exc}", file=sys.stderr)
         return 1

@@ -260,7 +260,10 @@ def write_outputs(out: Path, args: dict[str, str], curves: dict, rows: dict, com
     plot(curves, timesteps, out / "learning_curve.png")
     keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_score")
     seeds = sorted({int(s) for per in rows.values() for s in per})
-    lines = [f"<!-- produced by: {' ; '.join(commands)} -->",
+    from tpsim.format import provenance
+
+    env = provenance.envelope(" ; ".join(commands), files=["learning_curve.png"], root=Path(__file__).resolve().parents[1])
+    lines = [provenance.md_header(env),
              f"# PPO on {ENV_ID} ({args['family']}, perception {args['observation']}): {timesteps} timesteps per run, "
              f"{args['n_envs']} async envs, training seeds {', '.join(map(str, seeds))}, evaluated on {args['eval_episodes']} "
              f"episodes from seed {args['eval_seed']}", "",
@@ -280,8 +283,8 @@ def write_outputs(out: Path, args: dict[str, str], curves: dict, rows: dict, com
     for name in rows:
         lines.append(f"| {name} | " + " | ".join(f"{np.mean([s[k] for s in rows[name].values()]):.3f}" for k in keys) + " |")
     (out / "ppo_crossroad.md").write_text("\n".join(lines) + "\n")
-    (out / "ppo_crossroad.json").write_text(json.dumps({"args": args, "commands": commands, "results": rows, "curves": curves},
-                                                       indent=1, default=float) + "\n")
+    (out / "ppo_crossroad.json").write_text(json.dumps({"args": args, "commands": commands, "results": rows, "curves": curves,
+                                                        provenance.KEY: env}, indent=1, default=float) + "\n")
     print(f"wrote {out}")
 
 

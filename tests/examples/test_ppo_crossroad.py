@@ -24,6 +24,10 @@ def test_ppo_example_trains_both_variants_and_evaluates(tmp_path):
     assert mod.main(["--combine", str(tmp_path), str(tmp_path), "--out", str(tmp_path / "both")]) == 0
     both = json.loads((tmp_path / "both" / "ppo_crossroad.json").read_text())
     assert both["results"] == data["results"] and "--combine" in (tmp_path / "both" / "ppo_crossroad.md").read_text()
+    assert data["envelope"]["command"].startswith("python examples/ppo_crossroad.py --timesteps 200")
+    assert "--combine" in both["envelope"]["command"] and both["envelope"]["files"] == ["learning_curve.png"]
+    assert data["envelope"]["files"] == ["learning_curve.png"]  # the figure is covered by it
+    assert (tmp_path / "ppo_crossroad.md").read_text().startswith("<!-- envelope: ")
 
 
 def test_without_predictions_the_observation_is_smaller():

@@ -5,7 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tpsim.planning.ladder import assemble, chunks, paired_difference, ranks, spearman
+from tpsim.planning.ladder import (
+    assemble,
+    cell_json,
+    chunks,
+    paired_difference,
+    ranks,
+    read_cell,
+    spearman,
+)
 from tpsim.planning.loop_ade import ForecastConsistency, weighted_ade
 
 
@@ -58,3 +66,14 @@ def test_a_chunked_cell_assembles_from_its_chunk_files(tmp_path, monkeypatch):
     assert cell["episodes"] == 4 and cell["route_completion"] == 0.5 and cell["wall_s"] == 2.0
     assert [e["seed"] for e in cell["episodes_detail"]] == [0, 1, 2, 3]
     assert cell["episodes_detail"][3]["progress"] == 13.0 and cell["episodes_detail"][0]["min_ttc"] == 2.0
+    # the cell file: one line per episode, read back to the same dicts, the envelope beside them
+    path = tmp_path / "cell.json"
+    path.write_text(cell_json(cell, {"command": "python -m benchmarks.closed_loop run"}))
+    back = read_cell(path)
+    import json
+
+    from tpsim.format.jsonio import to_json
+
+    assert back.pop("envelope") == {"command": "python -m benchmarks.closed_loop run"}
+    assert back == json.loads(to_json(cell))  # NaN (no forecast scored) as null, as everywhere
+    assert len(path.read_text().splitlines()) < len(cell) * 8 + len(cell["episodes_detail"]) + 5

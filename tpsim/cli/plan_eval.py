@@ -6,9 +6,8 @@ from pathlib import Path
 
 import typer
 
-from tpsim.cli.common import file_name, print_table, slug, write_result
+from tpsim.cli.common import check_results_folder, file_name, print_table, slug, write_result
 from tpsim.cli.options import DENSITY_RANGE, SEED_MAX, number
-from tpsim.config import Range
 
 
 def plan_eval(
@@ -19,10 +18,10 @@ def plan_eval(
     predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="First episode seed."),
-    density: float = typer.Option(1.0, callback=number(Range(0, DENSITY_RANGE.hi)), help="Traffic density factor."),
+    density: float = typer.Option(1.0, callback=number(DENSITY_RANGE), help="Traffic density factor."),
     max_steps: int = typer.Option(None, min=1, help="Cut episodes after this many 0.5 s steps [default: the env's time limit]."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
-    name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
+    name: str = typer.Option(None, help="Result name [default: plan_<env>_<family>_<observation>_<predictor>_d<density>]."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
     render: int = typer.Option(0, min=0, help="Record the first N episodes as GIF clips (ego, its plan, the predictions it saw) in <out>/<name>_clips/."),
 ) -> None:
@@ -31,13 +30,20 @@ def plan_eval(
     import gymnasium as gym
 
     import tpsim  # noqa: F401  (registers the ids)
+    from tpsim.envs.registration import SPECS
     from tpsim.errors import TpsimError
     from tpsim.planning.closed_loop import episode_dicts, evaluate
 
     if name is not None:
         file_name(name)
-    if env not in gym.registry:
-        raise TpsimError(f"unknown env {env!r} (tpsim's: {', '.join(i for i in gym.registry if i.startswith('tpsim/'))})")
+    known = [i for i in gym.registry if i.startswith("tpsim/")]
+    if env not in known:  # another package's env (CartPole-v1) has no traffic for a planner
+        raise TpsimError(f"unknown env {env!r} (known: {', '.join(known)})")
+    fam = family or SPECS[env].families[0]
+    if fam not in SPECS[env].families:  # before the results folder is checked
+        raise TpsimError(f"{env}: --family {fam!r} is not one of {', '.join(SPECS[env].families)}")
+    name = name or slug(f"plan_{env.split('/')[-1]}_{fam}_{observation}_{predictor}_d{density:g}")
+    out = check_results_folder(out, [name])  # before the episodes
     clips: list = []
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
                              planner=planner, progress=progress, render=render, clips=clips,
@@ -46,7 +52,6 @@ def plan_eval(
     rows = summary_rows(summary)
     print_table(f"{planner} + {predictor} on {env} ({fam}), perception {observation}, density {density}: {episodes} episodes "
                 f"from seed {seed}", ["metric", "value"], rows)
-    name = name or slug(f"plan_{env.split('/')[-1]}_{fam}_{observation}_{predictor}_d{density:g}")
     md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --family {fam} --observation {observation} --planner {planner} "
                     f"--predictor {predictor} --episodes {episodes} --seed {seed} --density {density:g} -->",
                     f"# {planner} + {predictor} on {env} ({fam}, perception {observation}, density {density:g})", "",

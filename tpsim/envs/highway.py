@@ -23,6 +23,7 @@ import numpy as np
 from highway_env.vehicle.controller import MDPVehicle
 from highway_env.vehicle.kinematics import Vehicle
 
+from tpsim.config import Range
 from tpsim.envs.episode import EgoEpisode, EpisodeRules, ego_space
 from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.errors import TpsimError
@@ -42,6 +43,16 @@ EGO_DEFAULTS: dict[str, Any] = {
     "comfort_weight": 0.1,
     "collision_penalty": 10.0,
     "scenario_family": "",  # the env's FAMILIES key ("" = its first)
+}
+# their bounds: the SUMO ego env's (``CrossroadConfig``), so both refuse v_ref 0 (a division in step())
+EGO_RANGES: dict[str, Range] = {
+    "episode_duration": Range(0, 3600, lo_open=True),  # [s]
+    "route_length": Range(1, 100_000),  # [m]
+    "v_ref": Range(0, 100, lo_open=True),  # [m/s]
+    "v_max": Range(0, 100, lo_open=True),  # [m/s]
+    "path_ahead": Range(1, 1000),  # [m]
+    "comfort_weight": Range(0, 1000),
+    "collision_penalty": Range(0, 1000),
 }
 
 
@@ -80,7 +91,7 @@ class EgoAccelMixin:
             raise TpsimError(f"{where}: scenario_family: {family!r} is not one of {', '.join(families)}")
         # a family's settings sit between the env's defaults and the user's own keys
         merged = merge_config(merge_config(self.default_config(), {**families[family], "scenario_family": family}, where),
-                              dict(config or {}) | {"scenario_family": family}, where)
+                              dict(config or {}) | {"scenario_family": family}, where, ranges=EGO_RANGES)
         super().__init__(scaled(merged, density, where), render_mode=render_mode)  # type: ignore[call-arg]
         self.density = density
 

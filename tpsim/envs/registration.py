@@ -59,15 +59,18 @@ def make_env(env_id: str, predictor: str = "cv", k: int = 8, obs: int = 4, pred:
              observation: str = "none", observation_level: float = 1.0, scenario_family: str | None = None,
              config: dict | None = None, render_mode: str | None = None) -> Any:
     """The ego env of ``env_id`` (an ``ENV_SPECS`` id) in ``PredictionObservation``."""
-    from tpsim.envs.observation import PredictionObservation
+    from tpsim.envs.observation import PredictionObservation, check_sizes
     from tpsim.envs.oracle import make_env_predictor
     from tpsim.envs.perception import Perception
     from tpsim.errors import TpsimError
 
+    check_sizes(k, obs, pred)  # before the simulator starts
     spec = SPECS[env_id]
     family = spec.families[0] if scenario_family is None else scenario_family
     if family not in spec.families:
         raise TpsimError(f"{env_id}: scenario_family {family!r} is not one of {', '.join(spec.families)}")
+    perception = Perception(observation, observation_level)  # a bad name or file fails before the simulator starts
+    predict = make_env_predictor(predictor, obs, pred)
     module, name = spec.entry.split(":")
     cls = getattr(importlib.import_module(module), name)
     cfg = {**(config or {}), "scenario_family": family}
@@ -75,5 +78,4 @@ def make_env(env_id: str, predictor: str = "cv", k: int = 8, obs: int = 4, pred:
         env = cls({**cfg, "density": density}, render_mode=render_mode)
     else:
         env = cls(cfg, render_mode=render_mode, density=density)
-    return PredictionObservation(env, make_env_predictor(predictor, obs, pred), k=k, obs=obs, pred=pred,
-                                 perception=Perception(observation, observation_level))
+    return PredictionObservation(env, predict, k=k, obs=obs, pred=pred, perception=perception)

@@ -24,7 +24,6 @@ running per process (a second one raises on ``reset``). Use
 from __future__ import annotations
 
 import os
-import shutil
 import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -41,12 +40,14 @@ from tpsim.envs.route import sumo_route
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
 from tpsim.simulators.base import DENSITY_RANGE
+from tpsim.simulators.lifetime import GuardedScratch
 from tpsim.simulators.sumo.config import (
     DemandConfig,
     SumoScenario,
     VTypeConfig,
     default_vtypes,
 )
+from tpsim.simulators.sumo.tools import sumo_messages
 
 EGO = "ego"
 SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
@@ -175,6 +176,7 @@ class CrossroadEnv(gym.Env):
         if not self._routes:
             raise TpsimError(f"Crossroad: network {self.net_file.name} has no route for the ego in family "
                              f"{c.scenario_family!r}")
+        self._scratch: GuardedScratch | None = None  # demand and statistics files, removed however the process ends
         self._tmp: str | None = None
         self._started = False
         self._reader: Any = None
@@ -221,7 +223,8 @@ class CrossroadEnv(gym.Env):
                 "or use gymnasium.make_vec(..., vectorization_mode='async')"
             )
         if self._tmp is None:
-            self._tmp = tempfile.mkdtemp(prefix="tpsim-crossroad-")
+            self._scratch = GuardedScratch("crossroad")
+            self._tmp = str(self._scratch.path)
         scen = self.scenario(seed)
         # the ego's type lives in the route file too: a loaded state (the lookahead) keeps only
         # what the input files define
@@ -229,10 +232,14 @@ class CrossroadEnv(gym.Env):
         info = write_demand(scen, self.net_file, Path(self._tmp), density=self.config.density, source="Crossroad",
                             net=self._net, extra_vtypes={EGO: ("passenger", ego)})
         args = sumo_command(scen, self.net_file, info.route_file, Path(self._tmp) / "statistics.xml", extra=ENV_OPTIONS)
-        if self._started and libsumo.simulation.isLoaded():
-            libsumo.load(args[1:])
-        else:
-            libsumo.start(args)
+        with sumo_messages(Path(self._tmp) / "sumo.log") as explain:  # SUMO's error lines into the error, not the terminal
+            try:
+                if self._started and libsumo.simulation.isLoaded():
+                    libsumo.load(args[1:])
+                else:
+                    libsumo.start(args)
+            except libsumo.TraCIException as exc:
+                raise TpsimError(f"Crossroad: SUMO could not load the episode: {explain(exc)}") from None
         self._reader = FrameReader(libsumo, speed=True)
         _ACTIVE, self._started = self, True
 
@@ -244,9 +251,10 @@ class CrossroadEnv(gym.Env):
             libsumo.close()
             _ACTIVE = None
         self._started = False
-        if self._tmp is not None:
-            shutil.rmtree(self._tmp, ignore_errors=True)
-            self._tmp = None
+        if self._scratch is not None:
+            self._scratch.cleanup()
+            self._scratch = None
+        self._tmp = None
 
     # -- the ego ----------------------------------------------------------------------
     def _insert_ego(self, rng: np.random.Generator) -> None:

@@ -9,6 +9,7 @@ config and seed give the same bytes.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 from typing import NamedTuple
 
@@ -88,10 +89,12 @@ def observe_with_truth(
         t.x, t.y, t.heading, vx, vy, ar1(lay, p["rho"], w_al), ar1(lay, p["rho"], w_ac), noise_range, flipped,
         RowDraws(w_tau, w_out, w_out_t, w_head, w_size, u_out), p,
     )
-    seen = ~ego & (rng_m <= rec.range) & (u_miss >= p["miss_rate"])
+    seen = ~ego & (u_miss >= p["miss_rate"])
+    if rec.range is not None:
+        seen &= rng_m <= rec.range
     if rec.occlusion and rec.mode != "none":
         seen &= ~occluded(t, rx, ry, seen)
-    new_id = _fragment(t, lay, seen, u_frag < p["fragment_rate"], rec.reid_after)
+    new_id = _fragment(t, lay, seen, u_frag < p["fragment_rate"], math.inf if rec.reid_after is None else rec.reid_after)
     keep = np.flatnonzero(seen)
     obs = Tracks.from_columns(
         frame=t.frame[keep], object_id=new_id[keep], object_type=t.object_type[keep],

@@ -33,6 +33,7 @@ the same perception.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, fields
 
@@ -151,13 +152,15 @@ class OnlineObserver:
         v_frame = np.asarray(velocity, dtype=np.float64).reshape(n, 2) * self.frame_dt  # [m/frame]
         ox, oy, oh, grow = noisy_pose(xy[:, 0], xy[:, 1], heading, v_frame[:, 0], v_frame[:, 1], unit_al, unit_ac, rng_m,
                                       flipped, RowDraws(w[2], w[3], w[4], w[5], w[6], u[0]), p)
-        seen = (rng_m <= rec.range) & (u[2] >= p["miss_rate"])
+        seen = u[2] >= p["miss_rate"]
+        if rec.range is not None:  # None: unlimited
+            seen &= rng_m <= rec.range
         if rec.occlusion and rec.mode != "none" and recorder_xy is not None and seen.sum() > 1:
             seen &= ~self._occluded(xy, heading, length, width, recorder_xy, seen)
         rows = np.flatnonzero(seen)
         s = slots[rows]
         before = self._seen[s]
-        cut = (before >= 0) & ((u[3][rows] < p["fragment_rate"][rows]) | (f - before > rec.reid_after))
+        cut = (before >= 0) & ((u[3][rows] < p["fragment_rate"][rows]) | (f - before > (math.inf if rec.reid_after is None else rec.reid_after)))
         self._segment[s] += cut
         same = (before >= 0) & ~cut
         obs_xy = np.empty((len(rows), 2))

@@ -6,7 +6,9 @@ chunks are ``LadderTask`` s of ``chunk`` seeds each. ``run_chunk`` runs one and 
 episode logs (per-step lists included) under ``chunks/`` (scratch, not for commits);
 ``assemble`` turns a cell's chunks into the cell file: the summary over all its episodes
 (``tpsim.planning.summary``) and the per-episode outcomes (``closed_loop.episode_dicts``),
-which is what the report reads. Rerunning a cell reuses the chunks already there, unless
+which is what the report reads. A cell file (``cell_json``) lists the episodes as a column list and
+one row per line, so that a 300-episode cell stays a few hundred lines; ``read_cell`` gives the
+rows back as dicts. Rerunning a cell reuses the chunks already there, unless
 told to overwrite them (a re-shipped checkpoint: the TP cells).
 """
 
@@ -106,6 +108,33 @@ def assemble(tasks: list[LadderTask]) -> dict[str, Any]:
     out.update({"env": t0.env, "scenario_family": t0.family, "observation": t0.observation, "density": t0.density,
                 "predictor": t0.predictor, "wall_s": wall, "cpu_s": cpu, "episodes_detail": episode_dicts(logs)})
     return out
+
+
+def cell_json(cell: dict[str, Any], envelope: dict[str, Any] | None = None) -> str:
+    """The text of a cell file: the summary keys (one per line), ``"envelope"`` if given, and
+    ``episodes_detail`` as ``{"columns": [...], "rows": [[...], ...]}`` with one episode per line."""
+    from tpsim.format.jsonio import to_json
+
+    eps = cell["episodes_detail"]
+    columns = sorted({k for e in eps for k in e})
+    head = {k: v for k, v in cell.items() if k != "episodes_detail"}
+    if envelope is not None:
+        head["envelope"] = envelope
+    mark = '"@episodes@"'  # a string no summary holds, replaced by the rows
+    text = to_json({**head, "episodes_detail": mark[1:-1]}, indent=1)
+    if text.count(mark) != 1:
+        raise ValueError("cell_json: the summary holds the placeholder")
+    rows = ",\n".join(to_json([e.get(k) for k in columns], indent=None).rstrip() for e in eps)
+    return text.replace(mark, '{"columns": ' + to_json(columns, indent=None).rstrip() + ', "rows": [\n' + rows + "\n]}")
+
+
+def read_cell(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """A cell file (``cell_json``) with ``episodes_detail`` back as a list of dicts."""
+    c = json.loads(Path(path).read_text(encoding="utf-8"))
+    d = c["episodes_detail"]
+    if isinstance(d, dict):
+        c["episodes_detail"] = [dict(zip(d["columns"], r, strict=True)) for r in d["rows"]]
+    return c
 
 
 def ranks(x: Any) -> Any:

@@ -23,7 +23,7 @@ from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
 from tpsim.simulators.sumo.demand import write_demand
 from tpsim.simulators.sumo.frames import FrameReader
-from tpsim.simulators.sumo.tools import sumo_binary
+from tpsim.simulators.sumo.tools import sumo_binary, sumo_messages
 
 
 class SumoError(TpsimError):
@@ -97,11 +97,6 @@ def simulate(
 
     from tpsim.simulators.recording import TrackRecorder
 
-    n_frames = max(1, round(scen.duration / FRAME_DT))
-    spf = scen.steps_per_frame
-    warm_steps = round(scen.warmup / scen.step_length)
-    total_steps = warm_steps + (n_frames - 1) * spf
-    steps_per_second = round(1.0 / scen.step_length)
     recorder = TrackRecorder()
     with scratch_dir("sumo") as tmp:
         folder = Path(tmp)
@@ -109,39 +104,19 @@ def simulate(
             scen, Path(net_path), folder, density=density, source=source, pedestrians=pedestrians, bicycles=bicycles
         )
         stats_file = folder / "statistics.xml"
-        try:
-            libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
-        except libsumo.TraCIException as exc:
-            raise SumoError(f"{source}: SUMO could not load the scenario: {exc}") from None
-        reader = FrameReader(libsumo)
-        signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
-        t0 = time.perf_counter()
-        try:
-            # Step straight to each logged frame (and to each second of the warm-up, for the
-            # progress bar): libsumo evaluates subscriptions once per step() call, not per step.
-            stops = sorted({*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)})
-            done = 0
-            for stop in stops:
-                if stop > 0:
-                    libsumo.simulation.step(stop * scen.step_length)
-                if report is not None:
-                    report((stop - done) * scen.step_length)
-                done = stop
-                if not record or stop < warm_steps:
-                    continue
-                frame = (stop - warm_steps) // spf
-                fr = reader.read()
-                if scen.log_radius > 0:
-                    fr = fr.select(np.hypot(fr.x - scen.log_centre[0], fr.y - scen.log_centre[1]) <= scen.log_radius)
-                keys = [("p" if p else "v", k) for k, p in zip(fr.ids, fr.person.tolist(), strict=True)]
-                recorder.record(frame, keys, fr.object_type, fr.x, fr.y, fr.length, fr.width, fr.height, fr.heading)
-                for tl, states in signals.items():
-                    states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
-        except libsumo.TraCIException as exc:
-            raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {exc}") from None
-        finally:
-            wall = time.perf_counter() - t0
-            libsumo.close()
+        with sumo_messages(folder / "sumo.log") as explain:  # SUMO's own error lines go into our one-line error
+            try:
+                libsumo.start(sumo_command(scen, Path(net_path), info.route_file, stats_file))
+            except libsumo.TraCIException as exc:
+                raise SumoError(f"{source}: SUMO could not load the scenario: {explain(exc)}") from None
+            t0 = time.perf_counter()
+            try:
+                signals = _step_and_log(libsumo, scen, recorder, record, report)
+            except libsumo.TraCIException as exc:
+                raise SumoError(f"{source}: SUMO failed at t={libsumo.simulation.getTime():g} s: {explain(exc)}") from None
+            finally:
+                wall = time.perf_counter() - t0
+                libsumo.close()
         stats = read_statistics(stats_file)
     return {
         "columns": recorder.tracks().columns() if record else {},
@@ -149,8 +124,42 @@ def simulate(
         "sumo": stats,
         "demand": {"od_pairs": info.od_pairs, "skipped": info.skipped},
         "wall_s": wall,
-        "simulated_s": total_steps * scen.step_length,
+        "simulated_s": (round(scen.warmup / scen.step_length) + (max(1, round(scen.duration / FRAME_DT)) - 1)
+                        * scen.steps_per_frame) * scen.step_length,
     }
+
+
+def _step_and_log(libsumo: Any, scen: SumoScenario, recorder: Any, record: bool,
+                  report: Callable[[float], None] | None) -> dict[str, list[str]]:
+    """Step the started simulation to its end, logging every agent at each frame; returns the signal states."""
+    n_frames = max(1, round(scen.duration / FRAME_DT))
+    spf = scen.steps_per_frame
+    warm_steps = round(scen.warmup / scen.step_length)
+    total_steps = warm_steps + (n_frames - 1) * spf
+    steps_per_second = round(1.0 / scen.step_length)
+    reader = FrameReader(libsumo)
+    signals: dict[str, list[str]] = {tl: [] for tl in libsumo.trafficlight.getIDList()}
+    # Step straight to each logged frame (and to each second of the warm-up, for the
+    # progress bar): libsumo evaluates subscriptions once per step() call, not per step.
+    stops = sorted({*range(steps_per_second, warm_steps, steps_per_second), *range(warm_steps, total_steps + 1, spf)})
+    done = 0
+    for stop in stops:
+        if stop > 0:
+            libsumo.simulation.step(stop * scen.step_length)
+        if report is not None:
+            report((stop - done) * scen.step_length)
+        done = stop
+        if not record or stop < warm_steps:
+            continue
+        frame = (stop - warm_steps) // spf
+        fr = reader.read()
+        if scen.log_radius > 0:
+            fr = fr.select(np.hypot(fr.x - scen.log_centre[0], fr.y - scen.log_centre[1]) <= scen.log_radius)
+        keys = [("p" if p else "v", k) for k, p in zip(fr.ids, fr.person.tolist(), strict=True)]
+        recorder.record(frame, keys, fr.object_type, fr.x, fr.y, fr.length, fr.width, fr.height, fr.heading)
+        for tl, states in signals.items():
+            states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
+    return signals
 
 
 def sumo_version() -> str:
