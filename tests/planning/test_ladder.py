@@ -77,3 +77,26 @@ def test_a_chunked_cell_assembles_from_its_chunk_files(tmp_path, monkeypatch):
     assert back.pop("envelope") == {"command": "python -m benchmarks.closed_loop run"}
     assert back == json.loads(to_json(cell))  # NaN (no forecast scored) as null, as everywhere
     assert len(path.read_text().splitlines()) < len(cell) * 8 + len(cell["episodes_detail"]) + 5
+
+
+def test_consistency_of_toy_predictors_on_a_straight_drive():
+    """CV on an agent driving straight at constant speed keeps its forecast of every instant (jitter
+    0); CV plus independent 1 m noise per axis moves it by sqrt(pi) * 1 m on average (the distance
+    between two draws), and the measure finds both."""
+    from tpsim.datasets.windows import Scene
+    from tpsim.models.noisy import NoisyPredictor
+    from tpsim.models.physics import ConstantVelocity
+
+    def scene(t: int) -> Scene:
+        frames = np.arange(t - 3, t + 1)[None, :, None] * np.array([4.0, 1.0])  # [1, 4, 2]: 8 m/s along (2, 0.5)
+        return Scene(positions=frames, present=np.ones((1, 4), bool), object_type=np.array([1]), object_id=np.array([7]),
+                     heading=np.full((1, 4), np.arctan2(1.0, 4.0)))
+
+    jitter = {}
+    for name, p in (("cv", ConstantVelocity()), ("noisy", NoisyPredictor(ConstantVelocity(), 1.0, seed=3))):
+        fc = ForecastConsistency()
+        for t in range(3, 400):
+            fc.update({7: p.predict(scene(t), 6).mean[0]})
+        jitter[name] = fc.mean
+    assert jitter["cv"] == pytest.approx(0.0, abs=1e-9)
+    assert jitter["noisy"] == pytest.approx(np.sqrt(np.pi), rel=0.05)
