@@ -335,7 +335,9 @@ def report(root: Path, out: Path) -> None:
     cpu_h = sum(c.get("cpu_s", c["wall_s"]) for c in every) / 3600
     wall_h = sum(c["wall_s"] for c in every) / 3600
     budget = (f"Cost: {cpu_h:.1f} CPU hours ({wall_h:.1f} h of wall time in one worker, on {os.cpu_count()} cores "
-              f"shared with other jobs); {sum(c['episodes'] for c in every)} episodes in {len(every)} cells.")
+              f"shared with other jobs); {sum(c['episodes'] for c in every)} episodes in {len(every)} cells. A cell's cost is "
+              "that of its chunks when they ran (a rerun reuses the chunks under runs/closed_loop/chunks/), its CPU time "
+              "including the SUMO oracle's forked lookaheads.")
     lines = head + [INTRO, "", budget, "", "## Headline: paired score differences and the open-loop / closed-loop correlation", "",
                     "Paired over the seeds both ran, mean [95 % bootstrap interval]; **bold**: the interval excludes 0.", "",
                     *headline, "", *targets(groups, rng), "", *body]
