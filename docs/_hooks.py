@@ -35,6 +35,7 @@ SEE_ALSO = {
     "validate": ("concepts/format.md", "The trajectory format"),
     "stats": ("concepts/scenarios.md", "Scenarios"),
     "calibrate": ("concepts/observation.md", "The observation model"),
+    "realism": ("concepts/realism.md", "Realism"),
     "generate": ("concepts/scenarios.md", "Scenarios"),
     "evaluate": ("concepts/metrics.md", "Metrics"),
     "predict": ("concepts/predictors.md", "Predictors"),
