@@ -24,7 +24,7 @@ def test_ego_keys_are_refused_at_construction(cls: type, key: str, value: float,
 
 
 def test_the_sumo_env_refuses_the_same_values() -> None:
-    assert set(EGO_RANGES) == set(EGO_DEFAULTS) - {"ego_policy"}
+    assert set(EGO_RANGES) == set(EGO_DEFAULTS) - {"ego_policy", "scenario_family"}  # not numbers
     for key in ("v_ref", "v_max", "path_ahead"):
         with pytest.raises(TpsimError, match=f"{key}: must be in"):
             from_table(CrossroadConfig, {key: 0.0}, "c")

@@ -11,7 +11,9 @@ from tpsim.cli.options import DENSITY_RANGE, SEED_MAX, number
 
 
 def plan_eval(
-    env: str = typer.Option("tpsim/Crossroad-v0", "--env", help="Gymnasium id (tpsim/Crossroad-v0, tpsim/HighwayPredict-v0, tpsim/IntersectionPredict-v0)."),
+    env: str = typer.Option("tpsim/Crossroad-v0", "--env", help="Gymnasium id (tpsim/Crossroad-v0, tpsim/IntersectionPredict-v0, tpsim/MergePredict-v0, tpsim/StreetPredict-v0, tpsim/HighwayPredict-v0)."),
+    family: str = typer.Option(None, "--family", help="Scenario family of the env (Crossroad: mixed, left_turn; IntersectionPredict: yielding, left_turn; MergePredict: dense_merge, cyclist_merge; StreetPredict: pedestrian_stepout) [default: the env's first]."),
+    observation: str = typer.Option("none", "--observation", help="Perception in the loop: none, apollo, apollo*2 or an observation TOML file (every other road user passes through it before the predictor and planner see it)."),
     planner: str = typer.Option("predictive", help="Planner: predictive."),
     predictor: str = typer.Option("cv", help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path."),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
@@ -19,7 +21,7 @@ def plan_eval(
     density: float = typer.Option(1.0, callback=number(DENSITY_RANGE), help="Traffic density factor."),
     max_steps: int = typer.Option(None, min=1, help="Cut episodes after this many 0.5 s steps [default: the env's time limit]."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
-    name: str = typer.Option(None, help="Result name [default: plan_<env>_<predictor>_d<density>]."),
+    name: str = typer.Option(None, help="Result name [default: plan_<env>_<family>_<observation>_<predictor>_d<density>]."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
     render: int = typer.Option(0, min=0, help="Record the first N episodes as GIF clips (ego, its plan, the predictions it saw) in <out>/<name>_clips/."),
 ) -> None:
@@ -28,6 +30,7 @@ def plan_eval(
     import gymnasium as gym
 
     import tpsim  # noqa: F401  (registers the ids)
+    from tpsim.envs.registration import SPECS
     from tpsim.errors import TpsimError
     from tpsim.planning.closed_loop import episode_dicts, evaluate
 
@@ -36,16 +39,23 @@ def plan_eval(
     known = [i for i in gym.registry if i.startswith("tpsim/")]
     if env not in known:  # another package's env (CartPole-v1) has no traffic for a planner
         raise TpsimError(f"unknown env {env!r} (known: {', '.join(known)})")
-    name = name or slug(f"plan_{env.split('/')[-1]}_{predictor}_d{density:g}")
+    fam = family or SPECS[env].families[0]
+    if fam not in SPECS[env].families:  # before the results folder is checked
+        raise TpsimError(f"{env}: --family {fam!r} is not one of {', '.join(SPECS[env].families)}")
+    name = name or slug(f"plan_{env.split('/')[-1]}_{fam}_{observation}_{predictor}_d{density:g}")
     out = check_results_folder(out, [name])  # before the episodes
     clips: list = []
     summary, logs = evaluate(env, predictor, episodes, seed=seed, density=density, max_steps=max_steps,
-                             planner=planner, progress=progress, render=render, clips=clips)
+                             planner=planner, progress=progress, render=render, clips=clips,
+                             observation=observation, scenario_family=family)
+    fam = summary["scenario_family"]
     rows = summary_rows(summary)
-    print_table(f"{planner} + {predictor} on {env}, density {density}: {episodes} episodes from seed {seed}", ["metric", "value"], rows)
-    md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --planner {planner} --predictor {predictor} "
-                    f"--episodes {episodes} --seed {seed} --density {density:g} -->",
-                    f"# {planner} + {predictor} on {env} (density {density:g})", "", "| metric | value |", "|---|---|",
+    print_table(f"{planner} + {predictor} on {env} ({fam}), perception {observation}, density {density}: {episodes} episodes "
+                f"from seed {seed}", ["metric", "value"], rows)
+    md = "\n".join([f"<!-- produced by: tpsim plan-eval --env {env} --family {fam} --observation {observation} --planner {planner} "
+                    f"--predictor {predictor} --episodes {episodes} --seed {seed} --density {density:g} -->",
+                    f"# {planner} + {predictor} on {env} ({fam}, perception {observation}, density {density:g})", "",
+                    "| metric | value |", "|---|---|",
                     *[f"| {a.strip()} | {b} |" for a, b in rows]]) + "\n"
     j, m = write_result(out, name, {**summary, "episodes_detail": episode_dicts(logs)}, md)
     typer.echo(f"wrote {j} and {m}")
@@ -91,6 +101,9 @@ def summary_rows(summary: dict) -> list[list[str]]:
         ["mean speed [m/s]", _ci(summary, "mean_speed", ".2f")],
         ["hard-braking rate", _ci(summary, "hard_braking_rate")],
         ["loop ADE [m]", _ci(summary, "loop_ade")],
+        ["loop WSADE [m]", f"{summary['loop_wsade']:.3f}"],
+        ["forecast jitter [m]", _ci(summary, "forecast_jitter")],
+        ["mean score (nuPlan-style, own reference)", f"{summary['mean_score']:.3f}"],
         ["predictor latency [ms/step]", f"{summary['latency_ms_mean']:.2f} (p95 {summary['latency_ms_p95']:.2f})"],
     ]
 

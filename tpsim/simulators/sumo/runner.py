@@ -5,7 +5,8 @@ one simulation per process and a SUMO crash kills its process. SUMO writes the r
 states itself, as its floating car data (``--fcd-output``, CSV, every ``FRAME_DT`` from the
 warm-up's end, positions and angles with 17 decimals: the doubles SUMO holds, as a subscription
 would return them), which is read in one pass after the run: no Python runs per agent and frame
-(``read_fcd``). Only the traffic lights are asked per logged frame.
+(``read_fcd``); the vType table and the conversions are those of ``frames``, which reads the
+running simulation for the ego env. Only the traffic lights are asked per logged frame.
 """
 
 from __future__ import annotations
@@ -24,12 +25,11 @@ from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
 from tpsim.simulators.lifetime import scratch_dir
 from tpsim.simulators.sumo.config import SumoScenario
-from tpsim.simulators.sumo.convert import object_type_of_vclass, sumo_to_centre
+from tpsim.simulators.sumo.convert import sumo_to_centre
 from tpsim.simulators.sumo.demand import write_demand
+from tpsim.simulators.sumo.frames import INVALID, TypeTable
 from tpsim.simulators.sumo.signals import SIGNALS_FILE
 from tpsim.simulators.sumo.tools import sumo_binary, sumo_messages
-
-_INVALID = -1e9  # SUMO reports INVALID_DOUBLE_VALUE (-2^30) for agents off the network (teleporting)
 
 
 class SumoError(TpsimError):
@@ -82,26 +82,6 @@ def read_statistics(path: Path) -> dict[str, Any]:
     }
 
 
-class _TypeTable:
-    """Per vType id: (object_type, length, width, height, reported-at-front), looked up once."""
-
-    def __init__(self, ls: Any) -> None:
-        self._ls = ls
-        self._cache: dict[str, tuple[int, float, float, float, bool]] = {}
-
-    def __call__(self, type_id: str) -> tuple[int, float, float, float, bool]:
-        row = self._cache.get(type_id)
-        if row is None:
-            vt = self._ls.vehicletype
-            vclass = vt.getVehicleClass(type_id)
-            row = (
-                object_type_of_vclass(vclass), vt.getLength(type_id), vt.getWidth(type_id),
-                vt.getHeight(type_id), vclass != "pedestrian",
-            )
-            self._cache[type_id] = row
-        return row
-
-
 FCD_DECIMALS = 17  # SUMO's --precision for the floating car data: every double of a position or angle above 0.01
 
 
@@ -135,12 +115,12 @@ def read_fcd(path: Path, scen: SumoScenario, n_frames: int) -> tuple[np.ndarray,
                 xya.append((float(r[x]), float(r[y]), float(r[a])))
     frame = np.rint((np.array(times, dtype=np.float64) - warmup) / FRAME_DT).astype(np.int64)
     xya_a = np.array(xya, dtype=np.float64).reshape(-1, 3)
-    keep = (frame >= 0) & (frame < n_frames) & (xya_a[:, 0] > _INVALID)  # (SUMO leaves teleporting agents out)
+    keep = (frame >= 0) & (frame < n_frames) & (xya_a[:, 0] > INVALID)  # (SUMO leaves teleporting agents out)
     pick = np.flatnonzero(keep).tolist()
     return frame[keep], [ids[j] for j in pick], [kinds[j] for j in pick], xya_a[keep]
 
 
-def record_fcd(recorder: Any, path: Path, scen: SumoScenario, n_frames: int, types: _TypeTable) -> None:
+def record_fcd(recorder: Any, path: Path, scen: SumoScenario, n_frames: int, types: TypeTable) -> None:
     """Log the floating car data of a run into ``recorder``: box centres, the log radius applied,
     each frame's vehicles then persons by id (the order of libsumo's subscription results, which
     numbered the agents before)."""
@@ -221,7 +201,7 @@ def simulate(
                         continue
                     for tl, states in signals.items():
                         states.append(libsumo.trafficlight.getRedYellowGreenState(tl))
-                types = _TypeTable(libsumo)
+                types = TypeTable(libsumo)
                 for type_id in libsumo.vehicletype.getIDList():  # while SUMO runs: the data names vTypes only
                     types(type_id)
             except libsumo.TraCIException as exc:
