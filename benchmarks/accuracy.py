@@ -28,11 +28,11 @@ from benchmarks._result import envelope, read_result, resolve, timed, write_resu
 from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
 from tpsim.metrics.evaluation import evaluate_windows
-from tpsim.models.checkpoint import load_model, save_checkpoint
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.registry import make_predictor, pretrained_path
-from tpsim.models.training import TrainConfig, train
-from tpsim.models.zoo import LABELS
+from tpsim.models.networks.zoo import LABELS
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.predictors.registry import make_predictor, pretrained_path
+from tpsim.models.training.checkpoint import load_model, save_checkpoint
+from tpsim.models.training.loop import TrainConfig, train
 
 LEARNED = ("ed", "sl", "sa", "tp-nocl", "tp-nosa", "trafficpredict")
 PHYSICS = ("still", "cv", "cv-window", "kalman")

@@ -46,11 +46,11 @@ from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
 from tpsim.format.jsonio import write_json
 from tpsim.metrics.evaluation import evaluate_windows
-from tpsim.models.checkpoint import load_model, read_tensors, save_checkpoint
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.registry import make_predictor, pretrained_path
-from tpsim.models.sources import split_source
-from tpsim.models.training import TrainConfig, train
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.predictors.registry import make_predictor, pretrained_path
+from tpsim.models.training.checkpoint import load_model, read_tensors, save_checkpoint
+from tpsim.models.training.loop import TrainConfig, train
+from tpsim.models.training.sources import split_source
 
 
 @dataclass(frozen=True)
@@ -216,8 +216,8 @@ def markdown(doc: dict) -> str:
              f"at density 1, seed {TEST_SEED}, exact (`none`) and observed through `apollo`, scored against the exact future.", "",
              "Cells: mean ± sd over seeds [m] and the ratio to CV on the same set. Rows: CV and Kalman (physics), TP (paper) (the "
              "paper's TrafficPredict, rolled out on its own means), TP-Res (TrafficPredict's graph as the encoder of a direct "
-             "residual head on a physics forecast, tpsim.models.residual_tp), STT (the spatio-temporal transformer "
-             "baseline with the same head, tpsim.models.transformer), Res-MLP (the head alone, no encoder), TP shipped "
+             "residual head on a physics forecast, tpsim.models.networks.residual_tp), STT (the spatio-temporal transformer "
+             "baseline with the same head, tpsim.models.networks.transformer), Res-MLP (the head alone, no encoder), TP shipped "
              "before (the checkpoint shipped when the matrix was first run) and TP shipped (the checkpoint shipped now).", ""]
     for res in doc["settings"].values():
         rows = rows_of(res)

@@ -36,7 +36,7 @@ from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.format.io import read_folder
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_tracks
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 from tpsim.observation import observe
 from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 

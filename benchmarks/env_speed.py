@@ -84,8 +84,8 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     import tpsim  # noqa: F401
-    from tpsim.models.physics import ConstantVelocity
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.physics import ConstantVelocity
+    from tpsim.models.predictors.registry import make_predictor
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("results"))

@@ -23,7 +23,7 @@ def main(argv: list[str] | None = None) -> None:
     from tpsim.datasets import apollo_dir, cut_windows, load_split
     from tpsim.format.tracks import CATEGORY_NAMES, category_of
     from tpsim.metrics.displacement import displacement_errors
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--models", default="cv,trafficpredict")

@@ -21,8 +21,8 @@ import torch
 from benchmarks._result import timed, write_result
 from tpsim.datasets.splits import apollo_dir
 from tpsim.format.io import read_tracks
-from tpsim.models.forecast import forecast_tracks
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.forecast import forecast_tracks
+from tpsim.models.predictors.registry import make_predictor
 
 MODELS = ("cv", "trafficpredict")
 

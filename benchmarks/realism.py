@@ -46,10 +46,10 @@ from tpsim.format.tracks import Tracks
 from tpsim.metrics.profile import PROFILE_MODELS
 from tpsim.metrics.realism_markdown import fmt, report_markdown
 from tpsim.metrics.realism_report import ReportConfig, Source, realism_report, write_figures
-from tpsim.models.checkpoint import load_model
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.registry import make_predictor
-from tpsim.models.training import TrainConfig, train
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.predictors.registry import make_predictor
+from tpsim.models.training.checkpoint import load_model
+from tpsim.models.training.loop import TrainConfig, train
 
 SCENARIOS = ("crossroad", "hw-intersection")
 TP_REAL, ED_REAL = "TP (real train)", "ED (real train)"

@@ -42,10 +42,10 @@ def latency(args) -> dict:
     """Median wall and thread-CPU time [ms] of one ``predict`` on an ``--agents`` scene."""
     import torch
 
-    from tpsim.models.learned import LearnedPredictor
-    from tpsim.models.physics import ConstantVelocity
-    from tpsim.models.registry import make_predictor
-    from tpsim.models.zoo import build_model
+    from tpsim.models.networks.zoo import build_model
+    from tpsim.models.predictors.learned import LearnedPredictor
+    from tpsim.models.predictors.physics import ConstantVelocity
+    from tpsim.models.predictors.registry import make_predictor
 
     torch.set_num_threads(args.threads)
     if args.model == "cv":
@@ -70,7 +70,7 @@ def latency(args) -> dict:
 
 def _train_windows():
     from tpsim.datasets.splits import apollo_dir, load_split
-    from tpsim.models.training import TrainConfig, split_train_val, windows_of
+    from tpsim.models.training.loop import TrainConfig, split_train_val, windows_of
 
     cfg = TrainConfig()
     tracks, _ = split_train_val(load_split(apollo_dir() / "prediction_train", "train"), cfg.val_every)
@@ -83,8 +83,8 @@ def epoch(args) -> dict:
     import numpy as np
     import torch
 
-    from tpsim.models.training import batch_loss
-    from tpsim.models.zoo import build_model
+    from tpsim.models.networks.zoo import build_model
+    from tpsim.models.training.loop import batch_loss
 
     torch.set_num_threads(args.threads)
     cfg, wins = _train_windows()
@@ -125,7 +125,7 @@ def evaluate(args) -> dict:
     from tpsim.datasets.splits import apollo_dir, load_split
     from tpsim.datasets.windows import cut_windows
     from tpsim.metrics.evaluation import evaluate_windows
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     torch.set_num_threads(args.threads)
     predictor = make_predictor("trafficpredict", 4, 6)
@@ -153,7 +153,7 @@ def predict(args) -> dict:
 
     from tpsim.datasets.splits import apollo_dir, load_split
     from tpsim.datasets.windows import cut_windows
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     torch.set_num_threads(args.threads)
     pr = make_predictor("trafficpredict", 4, 6)
@@ -184,9 +184,9 @@ def flops(args) -> dict:
     from tpsim.datasets.splits import apollo_dir, load_split
     from tpsim.datasets.windows import cut_windows
     from tpsim.metrics.evaluation import evaluate_windows
-    from tpsim.models.registry import make_predictor
-    from tpsim.models.training import batch_loss
-    from tpsim.models.zoo import build_model
+    from tpsim.models.networks.zoo import build_model
+    from tpsim.models.predictors.registry import make_predictor
+    from tpsim.models.training.loop import batch_loss
 
     torch.set_num_threads(1)
     pr = make_predictor("trafficpredict", 4, 6)

@@ -21,10 +21,10 @@ def main(argv: list[str] | None = None) -> None:
 
     from tpsim.datasets import apollo_dir, cut_windows, load_split
     from tpsim.metrics import evaluate_windows
-    from tpsim.models.checkpoint import load_model
-    from tpsim.models.learned import LearnedPredictor
-    from tpsim.models.physics import ConstantVelocity
-    from tpsim.models.training import TrainConfig, train
+    from tpsim.models.predictors.learned import LearnedPredictor
+    from tpsim.models.predictors.physics import ConstantVelocity
+    from tpsim.models.training.checkpoint import load_model
+    from tpsim.models.training.loop import TrainConfig, train
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("model")

@@ -38,11 +38,11 @@ from tpsim.datasets.splits import apollo_dir, load_split
 from tpsim.datasets.windows import cut_windows
 from tpsim.format.jsonio import write_json
 from tpsim.metrics.evaluation import evaluate_windows
-from tpsim.models.augment import observed_windows
-from tpsim.models.checkpoint import load_model, save_checkpoint
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.registry import make_predictor, pretrained_path
-from tpsim.models.training import TrainConfig, train
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.predictors.registry import make_predictor, pretrained_path
+from tpsim.models.training.augment import observed_windows
+from tpsim.models.training.checkpoint import load_model, save_checkpoint
+from tpsim.models.training.loop import TrainConfig, train
 from tpsim.observation import observation_from_spec
 
 
@@ -161,7 +161,7 @@ def ship(label: str, seeds: tuple[int, ...], obs: int, pred: int, runs: Path) ->
 
 def shipped_note(obs: int, pred: int) -> str:
     """What the shipped checkpoint scored in the table is, from its header."""
-    from tpsim.models.checkpoint import read_tensors
+    from tpsim.models.training.checkpoint import read_tensors
 
     header, _ = read_tensors(pretrained_path("trafficpredict", obs, pred))
     return str(header.get("recipe", "real train split only, 1200 batches (benchmarks/accuracy.py --ship)"))

@@ -41,7 +41,7 @@ def _naive_frames(run: Path, frames: int, out: Path) -> None:
     """The baseline: one new figure per frame, everything redrawn, saved as a PNG."""
     from tpsim.cli.render import _read_run
     from tpsim.format.tracks import category_of
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
     from tpsim.viz.agents import draw_boxes
     from tpsim.viz.animation import frames_from_tracks
     from tpsim.viz.axes import frame_axes

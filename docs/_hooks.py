@@ -8,7 +8,7 @@
 - ``<!-- tpsim:results-table -->``: every file under ``results/`` grouped by result, with its
   title and envelope (command, commit, date; backfilled or measured with versions and CPU);
 - ``<!-- tpsim:predictor-table -->`` / ``<!-- tpsim:metric-table -->``: the registered predictors
-  (``tpsim.models.kinds.PREDICTORS``) and metrics (``tpsim.metrics.registry.METRICS``) with
+  (``tpsim.models.predictors.kinds.PREDICTORS``) and metrics (``tpsim.metrics.registry.METRICS``) with
   their help text and columns, so the docs list what ``--model`` and the report really take;
 - ``results/files/<path>``: the result files themselves (Markdown rendered with its envelope shown
   on top, figures, tables and pages as they are), so the site links to what the code wrote.
@@ -201,7 +201,7 @@ def include(name: str) -> str:
 
 def predictor_table() -> str:
     """The registered predictors: name, kind, what it does."""
-    from tpsim.models.kinds import PREDICTORS
+    from tpsim.models.predictors.kinds import PREDICTORS
 
     rows = [f"| `{n}` | {'learned' if s.learned else 'physics'} | {s.help} |" for n, s in PREDICTORS.items()]
     return "\n".join(["| name | kind | what it does |", "|---|---|---|", *rows])

@@ -24,7 +24,7 @@ from tpsim.config import (
 )
 from tpsim.envs.sumo_ego import CrossroadConfig
 from tpsim.errors import TpsimError
-from tpsim.models.training import TrainConfig
+from tpsim.models.training.loop import TrainConfig
 from tpsim.observation import ClassNoise, ObservationConfig, RecorderConfig
 from tpsim.simulators.base import CommonConfig
 from tpsim.simulators.scenario import resolve_scenario
@@ -169,7 +169,7 @@ def test_one_config_path_no_module_parses_toml_or_checks_numbers_by_hand() -> No
                      if "tomllib" in p.read_text(encoding="utf-8"))
     assert readers == []
     private = [("observation/config.py", "def _check_number"), ("observation/config.py", "def _from_dataclass_table"),
-               ("sweep/config.py", "def _number_list"), ("models/header.py", "def _int(")]
+               ("sweep/config.py", "def _number_list"), ("models/training/header.py", "def _int(")]
     assert [(f, text) for f, text in private if text in (root / f).read_text(encoding="utf-8")] == []
 
 

@@ -20,9 +20,9 @@ from tpsim.datasets.windows import Scene, Window
 from tpsim.metrics.base import MAIN_SECTION, Column
 from tpsim.metrics.displacement import GROUPS, displacement_errors, group_masks
 from tpsim.metrics.registry import METRICS
-from tpsim.models.base import Prediction, Predictor
-from tpsim.models.kinds import PREDICTORS, PredictorSpec
-from tpsim.models.physics import last_positions, velocity
+from tpsim.models.predictors.base import Prediction, Predictor
+from tpsim.models.predictors.kinds import PREDICTORS, PredictorSpec
+from tpsim.models.predictors.physics import last_positions, velocity
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "howto"
 
@@ -116,7 +116,7 @@ def test_the_predictor_howto_makes_a_model_evaluate_takes(tmp_path: Path, capsys
     assert d["model"] == "half-cv"
     assert d["groups"]["vehicle"]["ade"] == pytest.approx(2.5) and d["groups"]["vehicle"]["fde"] == pytest.approx(4.0)
     assert d["groups"]["pedestrian"]["ade"] == pytest.approx(0.625)
-    from tpsim.models.registry import available_predictors, model_help
+    from tpsim.models.predictors.registry import available_predictors, model_help
 
     assert "half-cv" in available_predictors() and "half-cv" in model_help()
 

@@ -17,7 +17,7 @@ from benchmarks.realism_targets import headline, targets, targets_markdown
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_tracks
 from tpsim.metrics.realism_report import ReportConfig, Source, realism_report
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 
 
 def _files(seed: int, n: int, noise: float, frames: int = 24, turn: float = 0.1) -> list[Tracks]:

@@ -339,7 +339,7 @@ def test_the_horizon_bound_of_every_command_is_the_checkpoint_header_bound(capsy
 
     from tpsim.cli.main import app
     from tpsim.datasets.windows import HORIZON_RANGE
-    from tpsim.models.header import check_header
+    from tpsim.models.training.header import check_header
 
     group = typer.main.get_command(app)
     bounded = {}

@@ -133,7 +133,7 @@ def test_two_inputs_that_would_write_one_result_are_refused(tmp_path: Path, caps
 
 def test_output_paths_are_refused_before_any_work(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                                   monkeypatch: pytest.MonkeyPatch) -> None:
-    import tpsim.models.forecast
+    import tpsim.models.predictors.forecast
 
     data = _fixture(tmp_path)
     original = data.read_bytes()
@@ -142,7 +142,7 @@ def test_output_paths_are_refused_before_any_work(tmp_path: Path, capsys: pytest
     def no_work(*args: object, **kwargs: object) -> None:
         raise AssertionError("predicted although --out is refused")
 
-    monkeypatch.setattr(tpsim.models.forecast, "forecast_tracks", no_work)
+    monkeypatch.setattr(tpsim.models.predictors.forecast, "forecast_tracks", no_work)
     cases = {
         "the input itself": (data, "is the input file"),
         "an existing file": (tmp_path / "r.txt", "exists (pass --overwrite to replace it)"),

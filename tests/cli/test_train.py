@@ -50,7 +50,7 @@ def test_train_unknown_model_is_one_line_error(tiny_folder: Path, capsys: pytest
 
 
 def test_independent_class_weights_flag(tiny_folder: Path, tmp_path: Path) -> None:
-    from tpsim.models.checkpoint import load_model
+    from tpsim.models.training.checkpoint import load_model
 
     torch.set_num_threads(1)
     out = tmp_path / "run"
@@ -101,7 +101,7 @@ def test_schedule_flags_declare_the_training_configs_bounds() -> None:
     import typing
 
     from tpsim.cli import train as cli
-    from tpsim.models.training import TrainConfig
+    from tpsim.models.training.loop import TrainConfig
 
     hints = typing.get_type_hints(TrainConfig, include_extras=True)
     assert typing.get_args(hints["lr_schedule"]) == cli.LR_SCHEDULES
@@ -117,7 +117,7 @@ def _snapshot(folder: Path) -> dict[str, bytes]:
 def test_overwrite_keeps_the_old_run_until_the_new_one_is_complete(tiny_folder: Path, tmp_path: Path,
                                                                    monkeypatch: pytest.MonkeyPatch,
                                                                    capsys: pytest.CaptureFixture[str]) -> None:
-    import tpsim.models.training
+    import tpsim.models.training.loop
 
     torch.set_num_threads(1)
     out = tmp_path / "run"
@@ -132,17 +132,17 @@ def test_overwrite_keeps_the_old_run_until_the_new_one_is_complete(tiny_folder: 
     err = capsys.readouterr().err
     assert "no training window" in err and ".tmp" not in err, err
     assert _snapshot(out) == old
-    real = tpsim.models.training.train
+    real = tpsim.models.training.loop.train
 
     def interrupted(cfg, groups, folder, **kw):  # Ctrl-C in the middle of an epoch, files already written
         Path(folder).mkdir(parents=True, exist_ok=True)
         (Path(folder) / "config.json").write_text("{}")
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(tpsim.models.training, "train", interrupted)
+    monkeypatch.setattr(tpsim.models.training.loop, "train", interrupted)
     assert main([*base, "--data", str(tiny_folder), "--overwrite", "--seed", "1"]) == 130
     assert _snapshot(out) == old and sorted(p.name for p in tmp_path.iterdir()) == ["data", "run", "short"]
-    monkeypatch.setattr(tpsim.models.training, "train", real)
+    monkeypatch.setattr(tpsim.models.training.loop, "train", real)
     assert main([*base, "--data", str(tiny_folder), "--overwrite", "--seed", "1"]) == 0
     assert json.loads((out / "config.json").read_text())["seed"] == 1
     assert sorted(p.name for p in tmp_path.iterdir()) == ["data", "run", "short"]

@@ -7,7 +7,7 @@ from gymnasium import spaces
 from tpsim.envs.observation import PredictionObservation
 from tpsim.envs.road_users import RoadUsers
 from tpsim.format.tracks import AgentType
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 
 
 class ScriptedEnv(gym.Env):

@@ -11,7 +11,7 @@ from tpsim.envs.observation import PredictionObservation
 from tpsim.envs.perception import Perception
 from tpsim.envs.road_users import RoadUsers
 from tpsim.format.tracks import AgentType
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 
 
 class Convoy(gym.Env):

@@ -9,7 +9,7 @@ from tpsim.datasets.windows import cut_windows
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.cases import mine_cases, select_cases
 from tpsim.metrics.query import parse_where
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 
 
 def scene_tracks(turn_bike: bool = True) -> Tracks:

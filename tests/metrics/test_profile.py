@@ -9,7 +9,7 @@ import pytest
 
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.profile import PROFILE_MODELS, predictor_profile
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 
 
 def _tracks(curve: float) -> Tracks:

@@ -40,14 +40,14 @@ def make_tracks(n_frames: int = 24, seed: int = 0, source: str = "tiny_0_frame.t
 
 TINY = {"edge_hidden": 8, "node_hidden": 8, "embed": 8, "attention": 8}
 TINY_BASE = {"hidden": 8, "embed": 8}
-# direct forecasters (tpsim.models.direct): small encoders and heads
+# direct forecasters (tpsim.models.networks.direct): small encoders and heads
 TINY_DIRECT = {"tp-res": {**TINY, "head_hidden": 16}, "stt": {"d_model": 8, "heads": 2, "ff": 16, "head_hidden": 16},
                "res-mlp": {"head_hidden": 16}}
 
 
 def tiny_hparams(kind: str) -> dict:
     """Small hyper-parameters for any model kind of the zoo."""
-    from tpsim.models.zoo import KINDS
+    from tpsim.models.networks.zoo import KINDS
 
     return TINY_DIRECT.get(kind) or (TINY if KINDS[kind][0] == "tp" else TINY_BASE)
 

@@ -4,8 +4,8 @@ import numpy as np
 
 from tests.models.conftest import make_tracks
 from tpsim.datasets.windows import cut_windows
-from tpsim.models.augment import noisy_windows
-from tpsim.models.graph import graph_of_windows
+from tpsim.models.networks.graph import graph_of_windows
+from tpsim.models.training.augment import noisy_windows
 
 
 def _by_key(windows):

@@ -9,10 +9,10 @@ from tpsim.cli.main import main
 from tpsim.datasets.windows import cut_windows
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_tracks
-from tpsim.models.checkpoint import load_model, make_header, read_tensors, save_checkpoint
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.registry import make_predictor, pretrained_path
-from tpsim.models.zoo import build_model
+from tpsim.models.networks.zoo import build_model
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.predictors.registry import make_predictor, pretrained_path
+from tpsim.models.training.checkpoint import load_model, make_header, read_tensors, save_checkpoint
 
 
 class _Payload:

@@ -13,8 +13,8 @@ from safetensors.torch import save
 from tests.models.conftest import TINY_BASE
 from tpsim.cli.main import main
 from tpsim.errors import TpsimError
-from tpsim.models.checkpoint import load_model, make_header
-from tpsim.models.zoo import build_model
+from tpsim.models.networks.zoo import build_model
+from tpsim.models.training.checkpoint import load_model, make_header
 
 
 def _model_and_header() -> tuple[dict[str, torch.Tensor], dict]:

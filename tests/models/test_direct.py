@@ -8,12 +8,12 @@ from tests.models.conftest import TINY_DIRECT as SMALL
 from tests.models.conftest import make_tracks
 from tpsim.datasets.windows import Scene, cut_windows
 from tpsim.errors import TpsimError
-from tpsim.models.checkpoint import load_model, make_header, save_checkpoint
-from tpsim.models.direct import noise_features, track_features
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.physics import ConstantVelocity
-from tpsim.models.training import TrainConfig, train
-from tpsim.models.zoo import build_model
+from tpsim.models.networks.direct import noise_features, track_features
+from tpsim.models.networks.zoo import build_model
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.predictors.physics import ConstantVelocity
+from tpsim.models.training.checkpoint import load_model, make_header, save_checkpoint
+from tpsim.models.training.loop import TrainConfig, train
 
 DIRECT = ["tp-res", "stt", "res-mlp"]
 
@@ -115,8 +115,8 @@ def test_permutation_equivariance_and_neighbours_matter(kind):
 
 
 def _encoding(model, s: Scene) -> torch.Tensor:
-    from tpsim.models.direct import last_seen_frames
-    from tpsim.models.graph import graph_of_scenes
+    from tpsim.models.networks.direct import last_seen_frames
+    from tpsim.models.networks.graph import graph_of_scenes
 
     g = graph_of_scenes([s], model.radius())
     m = g.batch * g.n
@@ -189,7 +189,7 @@ def test_options_are_checked():
 
 
 def _graph():
-    from tpsim.models.graph import graph_of_windows
+    from tpsim.models.networks.graph import graph_of_windows
 
     return graph_of_windows(cut_windows(make_tracks(), 4, 6)[:2], None)
 

@@ -19,9 +19,9 @@ import pytest
 import torch
 
 from tests.models.test_frozen_outputs import ATOL, FROZEN, RTOL, SIZES, _model, scenes, windows
-from tpsim.models import trafficpredict as tp
-from tpsim.models.graph import graph_of_scenes
-from tpsim.models.training import TrainConfig, batch_loss
+from tpsim.models.networks import trafficpredict as tp
+from tpsim.models.networks.graph import graph_of_scenes
+from tpsim.models.training.loop import TrainConfig, batch_loss
 
 # (COMPACT_BELOW, ROW_WEIGHTS_ROWS): the shipped thresholds, then each path forced
 PATHS = {

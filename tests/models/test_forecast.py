@@ -5,9 +5,9 @@ import pytest
 
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import Tracks
-from tpsim.models.base import Prediction, Predictor
-from tpsim.models.forecast import forecast_tracks
-from tpsim.models.physics import ConstantVelocity
+from tpsim.models.predictors.base import Prediction, Predictor
+from tpsim.models.predictors.forecast import forecast_tracks
+from tpsim.models.predictors.physics import ConstantVelocity
 
 
 def _test_file(seqs: int = 3, obs: int = 6, gap: int = 6) -> Tracks:

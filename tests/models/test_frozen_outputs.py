@@ -19,9 +19,9 @@ import torch
 
 from tpsim.datasets.windows import Scene, Window, cut_windows
 from tpsim.format.tracks import Tracks
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.training import TrainConfig, batch_loss
-from tpsim.models.zoo import build_model
+from tpsim.models.networks.zoo import build_model
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.training.loop import TrainConfig, batch_loss
 
 FROZEN = Path(__file__).with_name("frozen_tp.npz")
 KINDS = ("trafficpredict", "tp-nocl", "sa")

@@ -4,7 +4,7 @@ import torch
 from tests.models.conftest import make_tracks
 from tpsim.datasets.proximity import default_radius
 from tpsim.datasets.windows import cut_windows
-from tpsim.models.graph import graph_of_scenes, graph_of_windows
+from tpsim.models.networks.graph import graph_of_scenes, graph_of_windows
 
 
 def test_padding_masks_and_entering_leaving_agents():

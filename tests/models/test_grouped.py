@@ -11,7 +11,7 @@ import torch
 
 from tests.models.conftest import TINY
 from tpsim.datasets.proximity import N_CLASSES
-from tpsim.models.core import (
+from tpsim.models.networks.core import (
     LOG_SIGMA_MAX,
     LOG_SIGMA_MIN,
     REL_SCALE,
@@ -20,9 +20,9 @@ from tpsim.models.core import (
     gaussian_to_scene,
     node_input,
 )
-from tpsim.models.graph import make_graph
-from tpsim.models.grouped import Grouping, MultiLinear, MultiLSTMCell
-from tpsim.models.zoo import build_model
+from tpsim.models.networks.graph import make_graph
+from tpsim.models.networks.grouped import Grouping, MultiLinear, MultiLSTMCell
+from tpsim.models.networks.zoo import build_model
 
 CLOSE = {"atol": 1e-5, "rtol": 1e-6}  # [m]: 1e-5 m, or a few float32 steps far from the scene's centre
 

@@ -8,8 +8,8 @@ import pytest
 from tests.models.test_trafficpredict import _predictor, _scene
 from tpsim.datasets.windows import Scene
 from tpsim.errors import TpsimError
-from tpsim.models.checkpoint import load_model, make_header, save_checkpoint
-from tpsim.models.zoo import build_model
+from tpsim.models.networks.zoo import build_model
+from tpsim.models.training.checkpoint import load_model, make_header, save_checkpoint
 
 RICH = {"inputs": "xy+heading+size"}
 

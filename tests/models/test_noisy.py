@@ -4,7 +4,7 @@ import pytest
 from tpsim.datasets.windows import Scene
 from tpsim.envs.oracle import make_env_predictor
 from tpsim.errors import TpsimError
-from tpsim.models.noisy import NoisyPredictor, parse_noisy
+from tpsim.models.predictors.noisy import NoisyPredictor, parse_noisy
 
 
 def _scene(n=50):

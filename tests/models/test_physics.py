@@ -6,7 +6,7 @@ import pytest
 from tpsim.datasets import Scene, load_split
 from tpsim.metrics import evaluate_tracks
 from tpsim.models import make_predictor
-from tpsim.models.physics import velocity
+from tpsim.models.predictors.physics import velocity
 
 
 def _scene(positions: np.ndarray, present: np.ndarray | None = None, types=None) -> Scene:

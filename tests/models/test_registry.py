@@ -10,9 +10,9 @@ import torch
 from tests.models.conftest import TINY_BASE
 from tpsim.cli.main import main
 from tpsim.errors import TpsimError
-from tpsim.models.checkpoint import make_header, save_checkpoint
-from tpsim.models.registry import make_predictor
-from tpsim.models.zoo import build_model
+from tpsim.models.networks.zoo import build_model
+from tpsim.models.predictors.registry import make_predictor
+from tpsim.models.training.checkpoint import make_header, save_checkpoint
 
 
 @pytest.fixture

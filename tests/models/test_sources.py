@@ -5,7 +5,7 @@ import pytest
 
 from tests.models.conftest import make_tracks
 from tpsim.errors import TpsimError
-from tpsim.models.sources import mixed_order, parse_weights, split_source
+from tpsim.models.training.sources import mixed_order, parse_weights, split_source
 
 
 def test_split_source_by_file_when_there_are_enough_files() -> None:

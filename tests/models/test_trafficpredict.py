@@ -4,8 +4,8 @@ import torch
 
 from tests.models.conftest import TINY, make_tracks, output_layers, tiny_hparams
 from tpsim.datasets.windows import Scene, cut_windows
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.zoo import KINDS, build_model
+from tpsim.models.networks.zoo import KINDS, build_model
+from tpsim.models.predictors.learned import LearnedPredictor
 
 
 def _predictor(kind: str, **extra) -> LearnedPredictor:
@@ -83,7 +83,7 @@ def test_full_graph_option_runs():
 
 
 def test_untrained_model_is_constant_velocity():
-    from tpsim.models.physics import ConstantVelocity
+    from tpsim.models.predictors.physics import ConstantVelocity
 
     s = cut_windows(make_tracks(), 4, 6, stride=1)[2].scene()
     torch.manual_seed(0)
@@ -117,7 +117,7 @@ def test_rotation_equivariance_in_agent_frames(kind):
 def test_per_class_weights_with_a_shared_base(shared):
     """With a shared base every class starts from the same map, and a batch with no row of a class
     still moves that class's map (through the base); without it the class's map stays put."""
-    from tpsim.models.grouped import MultiLinear
+    from tpsim.models.networks.grouped import MultiLinear
 
     torch.manual_seed(0)
     layer = MultiLinear(3, 2, groups=3, shared=shared)
@@ -132,7 +132,7 @@ def test_per_class_weights_with_a_shared_base(shared):
 
 
 def test_size_batches_pack_by_size_within_the_budget():
-    from tpsim.models.learned import size_batches
+    from tpsim.models.predictors.learned import size_batches
 
     sizes = [5, 40, 1, 17, 17, 90, 3, 0, 12]
     batches = size_batches(sizes, 64)

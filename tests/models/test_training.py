@@ -4,8 +4,8 @@ import torch
 
 from tests.models.conftest import TINY, make_tracks
 from tpsim.errors import TpsimError
-from tpsim.models.checkpoint import read_tensors
-from tpsim.models.training import TrainConfig, split_train_val, train
+from tpsim.models.training.checkpoint import read_tensors
+from tpsim.models.training.loop import TrainConfig, split_train_val, train
 
 
 def _tracks():
@@ -48,7 +48,7 @@ def test_validation_files_are_carved_from_train():
 def test_challenge_weights_match_the_metrics():
     from tpsim.format.tracks import Category
     from tpsim.metrics.displacement import CATEGORY_WEIGHTS
-    from tpsim.models.training import CHALLENGE_WEIGHTS
+    from tpsim.models.training.loop import CHALLENGE_WEIGHTS
 
     assert CHALLENGE_WEIGHTS == tuple(CATEGORY_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE))
 
@@ -114,7 +114,7 @@ def test_a_stopped_run_says_so_in_its_checkpoint_and_log(tmp_path):
 
 
 def test_cosine_schedule_warms_up_then_decays():
-    from tpsim.models.training import learning_rate
+    from tpsim.models.training.loop import learning_rate
 
     cfg = TrainConfig(epochs=2, lr=1e-3, lr_schedule="cosine", warmup_batches=4, lr_min_ratio=0.1)
     lrs = [learning_rate(cfg, e, b, 10) for e in range(2) for b in range(10)]
@@ -127,7 +127,7 @@ def test_cosine_schedule_warms_up_then_decays():
 
 
 def test_early_stopping_ends_the_run_and_keeps_the_best_epoch(tmp_path, monkeypatch):
-    import tpsim.models.training as training
+    import tpsim.models.training.loop as training
 
     # scripted validation scores: epoch 2 is the best, epochs 3-5 are not better, 6 would be
     scores = iter([3.0, 2.0, 2.5, 2.1, 2.2, 1.0])

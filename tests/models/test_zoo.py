@@ -9,10 +9,10 @@ import torch
 
 from tests.models.conftest import make_tracks, output_layers, tiny_hparams
 from tpsim.datasets.windows import cut_windows
-from tpsim.models.checkpoint import load_model, make_header, save_checkpoint
-from tpsim.models.learned import LearnedPredictor
-from tpsim.models.training import TrainConfig, batch_loss
-from tpsim.models.zoo import KINDS, build_model
+from tpsim.models.networks.zoo import KINDS, build_model
+from tpsim.models.predictors.learned import LearnedPredictor
+from tpsim.models.training.checkpoint import load_model, make_header, save_checkpoint
+from tpsim.models.training.loop import TrainConfig, batch_loss
 
 
 @pytest.mark.parametrize("kind", list(KINDS))

@@ -84,8 +84,8 @@ def test_consistency_of_toy_predictors_on_a_straight_drive():
     0); CV plus independent 1 m noise per axis moves it by sqrt(pi) * 1 m on average (the distance
     between two draws), and the measure finds both."""
     from tpsim.datasets.windows import Scene
-    from tpsim.models.noisy import NoisyPredictor
-    from tpsim.models.physics import ConstantVelocity
+    from tpsim.models.predictors.noisy import NoisyPredictor
+    from tpsim.models.predictors.physics import ConstantVelocity
 
     def scene(t: int) -> Scene:
         frames = np.arange(t - 3, t + 1)[None, :, None] * np.array([4.0, 1.0])  # [1, 4, 2]: 8 m/s along (2, 0.5)

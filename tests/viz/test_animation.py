@@ -8,7 +8,7 @@ import pytest
 from tpsim.datasets.windows import cut_windows
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import Tracks
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 from tpsim.viz.animation import frames_from_tracks, write_clip
 
 

@@ -6,7 +6,7 @@ import numpy as np
 
 from tpsim.datasets.windows import cut_windows
 from tpsim.format.tracks import Tracks
-from tpsim.models.registry import make_predictor
+from tpsim.models.predictors.registry import make_predictor
 from tpsim.simulators.sumo.roadmap import sumo_roadmap
 from tpsim.simulators.sumo.tools import nets_dir
 from tpsim.viz.case import case_figure, draw_window

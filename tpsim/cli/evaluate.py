@@ -17,7 +17,7 @@ from tpsim.cli.common import (
     write_result,
 )
 from tpsim.cli.options import HORIZON_MAX, SAMPLES_MAX, SEED_MAX
-from tpsim.models.registry import model_help
+from tpsim.models.predictors.registry import model_help
 
 
 def evaluate(
@@ -41,7 +41,7 @@ def evaluate(
     from tpsim.errors import TpsimError
     from tpsim.format.io import check_writable, find_track_files, read_tracks, write_tracks
     from tpsim.metrics.evaluation import evaluate_windows, predictions_to_tracks
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     if name is not None:
         file_name(name)

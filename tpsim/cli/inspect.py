@@ -37,7 +37,7 @@ def inspect(
     from tpsim.format.tracks import CATEGORY_NAMES
     from tpsim.metrics.cases import SITUATION_FIELDS, error_fields, mine_cases, select_cases
     from tpsim.metrics.query import parse_where
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     if category is not None and category not in CATEGORY_NAMES[:3]:
         raise TpsimError(f"--class: unknown class {category!r} (choose from {', '.join(CATEGORY_NAMES[:3])})")

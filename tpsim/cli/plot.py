@@ -41,7 +41,7 @@ def plot(
         typer.echo("wrote " + ", ".join(str(f) for f in figs))
         return
     from tpsim.format.io import check_output_file, find_track_files, read_folder
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     models = model or ["cv"]
     for m in models:

@@ -8,7 +8,7 @@ import typer
 
 from tpsim.cli.options import HORIZON_MAX, THREADS_MAX
 from tpsim.datasets.splits import require_data
-from tpsim.models.registry import model_help
+from tpsim.models.predictors.registry import model_help
 
 
 def predict(
@@ -29,8 +29,8 @@ def predict(
     from tpsim.cli.common import prediction_targets
     from tpsim.errors import TpsimError
     from tpsim.format.io import find_track_files, read_tracks, write_tracks
-    from tpsim.models.forecast import forecast_tracks
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.forecast import forecast_tracks
+    from tpsim.models.predictors.registry import make_predictor
 
     data = require_data(data)
     files = find_track_files(data)

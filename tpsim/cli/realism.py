@@ -34,7 +34,7 @@ def parse_source(spec: str, seeds: list[int] | None) -> tuple[str, list[str]]:
 def _predictors(spec: str, obs: int, pred: int) -> dict:
     """``cv,kalman,LABEL=PATH,...`` -> label -> Predictor (CV always first: the ratios' baseline)."""
     from tpsim.errors import TpsimError
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     items = [s.strip() for s in spec.split(",") if s.strip()]
     if "cv" not in items:

@@ -28,7 +28,7 @@ def render(
     """Draw every frame of a run (or a slice of it) with each model's prediction, on the road map where there is one."""
     import sys
 
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
     from tpsim.viz.animation import FORMATS, frames_from_tracks, write_clip
     from tpsim.viz.maps import map_for_run, minute_of, signal_colours, signal_states
 

@@ -13,10 +13,10 @@ from tpsim.cli.common import default_data, require_data
 from tpsim.cli.options import HORIZON_MAX, SEED_MAX, THREADS_MAX, number
 from tpsim.config import Range
 from tpsim.errors import TpsimError
-from tpsim.models.registry import model_help
+from tpsim.models.predictors.registry import model_help
 from tpsim.observation import LEVEL_RANGE
 
-# the schedule flags' bounds: TrainConfig's own (tpsim.models.training), which the CLI cannot import at
+# the schedule flags' bounds: TrainConfig's own (tpsim.models.training.loop), which the CLI cannot import at
 # module level without torch
 LR_SCHEDULES = ("staircase", "cosine")
 WARMUP_MAX = 10**9
@@ -83,13 +83,13 @@ def train(
     from tpsim.datasets.splits import load_split
     from tpsim.format.io import check_output_folder
     from tpsim.format.outputs import staged_folder
-    from tpsim.models.training import TrainConfig
-    from tpsim.models.training import train as run_training
-    from tpsim.models.zoo import KINDS
+    from tpsim.models.networks.zoo import KINDS
+    from tpsim.models.training.loop import TrainConfig
+    from tpsim.models.training.loop import train as run_training
 
     if model not in KINDS:
         raise TpsimError(f"unknown model {model!r} (choose from {', '.join(KINDS)})")
-    from tpsim.models.sources import parse_weights
+    from tpsim.models.training.sources import parse_weights
 
     if observation is None:
         for flag, value in (("--max-level", max_level), ("--exact-share", exact_share)):

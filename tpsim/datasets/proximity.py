@@ -1,6 +1,6 @@
 """Who is near whom: the neighbourhood radius per class pair, the one table of tpsim.
 
-TrafficPredict's spatial edges (``tpsim.models.graph``), the ``interacting`` error stratum
+TrafficPredict's spatial edges (``tpsim.models.networks.graph``), the ``interacting`` error stratum
 (``tpsim.metrics.strata``) and the close encounters of a sweep cell's regime
 (``tpsim.datasets.regime``) all use these radii, so "interacting" means the same everywhere.
 """

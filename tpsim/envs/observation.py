@@ -15,7 +15,7 @@ from tpsim.envs.history import History
 from tpsim.envs.perception import Perception
 from tpsim.envs.road_users import RoadUsers, resample_path, road_user_source, to_ego_frame
 from tpsim.format.tracks import category_of
-from tpsim.models.base import Prediction, Predictor
+from tpsim.models.predictors.base import Prediction, Predictor
 
 N_CLASSES = 4  # tpsim.format.Category: vehicle, pedestrian, bicycle, other
 POS_LIMIT = 250.0  # [m] ego-frame coordinates are clipped to +-POS_LIMIT (finite Box bounds)

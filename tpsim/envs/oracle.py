@@ -20,7 +20,7 @@ from tpsim.datasets.windows import Scene
 from tpsim.envs.history import History
 from tpsim.envs.road_users import LookaheadSource, RoadUserSource
 from tpsim.errors import TpsimError
-from tpsim.models.base import Prediction, Predictor
+from tpsim.models.predictors.base import Prediction, Predictor
 
 
 class OraclePredictor(Predictor):
@@ -86,8 +86,8 @@ def make_env_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
     means plus Gaussian noise of ``sigma`` metres) or any ``tpsim.models.make_predictor`` spec."""
     if spec == "oracle":
         return OraclePredictor()
-    from tpsim.models.noisy import NoisyPredictor, parse_noisy
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.noisy import NoisyPredictor, parse_noisy
+    from tpsim.models.predictors.registry import make_predictor
 
     noisy = parse_noisy(spec)
     if noisy is not None:

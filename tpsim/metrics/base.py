@@ -15,7 +15,7 @@ from typing import Any, ClassVar, Protocol
 import numpy as np
 
 from tpsim.datasets.windows import Window
-from tpsim.models.base import Prediction
+from tpsim.models.predictors.base import Prediction
 
 MAIN_SECTION = "groups"  # a metric whose section is this one adds its values to the main groups
 NEEDS = frozenset({"mean", "samples"})  # the predicted means; K draws per window (``--samples``)

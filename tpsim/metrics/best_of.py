@@ -10,7 +10,7 @@ import numpy as np
 from tpsim.datasets.windows import Window
 from tpsim.metrics.base import Column, fmt
 from tpsim.metrics.displacement import DisplacementMetric, displacement_errors, weighted_score
-from tpsim.models.base import Prediction
+from tpsim.models.predictors.base import Prediction
 
 
 class BestOfScore:

@@ -16,7 +16,7 @@ from tpsim.format.tracks import CATEGORY_NAMES, category_of
 from tpsim.metrics.displacement import displacement_errors
 from tpsim.metrics.query import Clause, matches
 from tpsim.metrics.strata import window_strata
-from tpsim.models.base import Prediction
+from tpsim.models.predictors.base import Prediction
 
 SITUATION_FIELDS = ("speed", "heading_change", "nn")
 

@@ -11,7 +11,7 @@ import numpy as np
 from tpsim.datasets.windows import Window
 from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, Category, category_of
 from tpsim.metrics.base import MAIN_SECTION, Column, fmt
-from tpsim.models.base import Prediction
+from tpsim.models.predictors.base import Prediction
 
 SCORED = (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)
 CATEGORY_WEIGHTS = CHALLENGE_WEIGHTS  # the challenge's weights (defined once, in tpsim.format.tracks)

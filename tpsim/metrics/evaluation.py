@@ -14,7 +14,7 @@ from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, Tracks
 from tpsim.metrics.base import MAIN_SECTION, Column, MetricOutput, fmt
 from tpsim.metrics.displacement import GROUPS
 from tpsim.metrics.registry import make_metrics
-from tpsim.models.base import Prediction, Predictor
+from tpsim.models.predictors.base import Prediction, Predictor
 
 NORMALISATION_NOTE = (
     "normalised = metres / extent, extent = larger side of the bounding box of all scored agents "

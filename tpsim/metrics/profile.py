@@ -16,7 +16,7 @@ from typing import Any
 from tpsim.datasets.windows import cut_windows
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import evaluate_windows
-from tpsim.models.base import Predictor
+from tpsim.models.predictors.base import Predictor
 
 PROFILE_MODELS = ("cv", "kalman", "cv-window", "still")  # the physics predictors of every profile
 BASELINE = "cv"

@@ -35,7 +35,7 @@ from tpsim.datasets.structure import LAGS, d2_samples, structure_function
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.profile import BASELINE, predictor_profile
-from tpsim.models.base import Predictor
+from tpsim.models.predictors.base import Predictor
 
 LEVELS = ("features", "discriminator", "models")
 ROLES = ("ceiling", "synthetic")

@@ -102,8 +102,8 @@ def score_tracks(
     from tpsim.metrics.displacement import DisplacementMetric, displacement_errors
     from tpsim.metrics.evaluation import evaluate_windows
     from tpsim.metrics.strata import STRATA, StrataMetric, window_strata
-    from tpsim.models.base import Prediction
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.base import Prediction
+    from tpsim.models.predictors.registry import make_predictor
 
     windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
     strata = [window_strata(w) for w in windows]  # the same for every model

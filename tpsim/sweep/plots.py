@@ -268,7 +268,7 @@ def overlay_figure(
     Returns None when the data has no window.
     """
     from tpsim.datasets.windows import cut_windows
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     all_windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
     chosen = select_windows(all_windows, windows, np.random.default_rng(seed))

@@ -28,7 +28,7 @@ def cells_of(sweep: Sweep) -> list[Cell]:
 
 def check_models(sweep: Sweep) -> None:
     """Build every model once here, so an unknown name fails before any simulation starts."""
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     for m in sweep.models:
         make_predictor(m, sweep.obs, sweep.pred)
@@ -177,8 +177,8 @@ def model_weights(sweep: Sweep) -> dict[str, str]:
     """``{model: "<file> (sha256 <hex>)"}`` for the learned models (shipped checkpoints or paths)."""
     import hashlib
 
-    from tpsim.models.registry import pretrained_path
-    from tpsim.models.zoo import KINDS
+    from tpsim.models.networks.zoo import KINDS
+    from tpsim.models.predictors.registry import pretrained_path
 
     out = {}
     for m in sweep.models:
@@ -257,7 +257,7 @@ def run_demo_sweep(out: str | Path = "results/sweeps/demo", progress: bool = Tru
 
     TrafficPredict is left out, with a message, when its shipped checkpoint is missing.
     """
-    from tpsim.models.registry import make_predictor
+    from tpsim.models.predictors.registry import make_predictor
 
     user = load_sweep(DEMO_CONFIG)
     models = []

@@ -21,7 +21,7 @@ from tpsim.format.geometry import square_view
 from tpsim.format.outputs import atomic_output
 from tpsim.format.roadmap import RoadMap
 from tpsim.format.tracks import FRAME_DT, Tracks, category_of
-from tpsim.models.base import Predictor
+from tpsim.models.predictors.base import Predictor
 from tpsim.viz.style import CLASS_COLOURS, EGO_COLOUR, model_style
 
 FORMATS = (".gif", ".mp4")

@@ -11,7 +11,7 @@ from tpsim.datasets.windows import Window
 from tpsim.format.geometry import square_view
 from tpsim.format.roadmap import RoadMap
 from tpsim.format.tracks import CATEGORY_NAMES, category_of
-from tpsim.models.base import Prediction
+from tpsim.models.predictors.base import Prediction
 from tpsim.viz.agents import draw_boxes, draw_context_tracks, drawn_heading
 from tpsim.viz.axes import frame_axes
 from tpsim.viz.maps import draw_map

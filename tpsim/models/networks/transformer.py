@@ -8,7 +8,7 @@ and values carrying the neighbour's position and displacement relative to the ag
 agent's frame, so the model is rotation- and translation-equivariant), a causal temporal
 convolution (S2TNet's TCN) and a feed-forward layer, each with a residual connection and layer
 norm. The encoding of the last observed frame, pooled with the mean over the observed frames,
-goes to tpsim's direct head (``tpsim.models.direct``), so it shares the residual output with
+goes to tpsim's direct head (``tpsim.models.networks.direct``), so it shares the residual output with
 ``tp-res`` and the comparison is between the encoders: S2TNet's transformer decoder is replaced
 by that head.
 """
@@ -21,8 +21,8 @@ import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES
-from tpsim.models.direct import DISP_SCALE, POS_SCALE, DirectConfig, DirectModel
-from tpsim.models.graph import Graph
+from tpsim.models.networks.direct import DISP_SCALE, POS_SCALE, DirectConfig, DirectModel
+from tpsim.models.networks.graph import Graph
 
 
 @dataclass

@@ -3,11 +3,11 @@
 A ``DirectModel`` encodes the observed frames of every agent (its subclass's ``encode``: TP's
 graph LSTMs, a transformer, or nothing) and maps that encoding, together with features of the
 agent's own observed track, to every future step in one go. The forecast is a physics forecast
-plus a learnt offset per step, both in the agent's frame (``tpsim.models.core.agent_frames``):
+plus a learnt offset per step, both in the agent's frame (``tpsim.models.networks.core.agent_frames``):
 
     mean_t = p_last + a_p (p_fit - p_last) + t (v_cv + a_v (v_fit - v_cv)) + offset_t
 
-``v_cv`` is constant velocity's (the last two observed points, as ``tpsim.models.physics``),
+``v_cv`` is constant velocity's (the last two observed points, as ``tpsim.models.predictors.physics``),
 ``p_fit`` / ``v_fit`` the least-squares line through the observed points at the last frame, and
 ``a_p``, ``a_v`` and the offsets come from one output layer that starts at zero: an untrained
 model is constant velocity exactly, and what it learns is how far to trust the track's last step
@@ -28,7 +28,7 @@ from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES
 from tpsim.errors import TpsimError
-from tpsim.models.core import (
+from tpsim.models.networks.core import (
     LOG_SIGMA_MAX,
     LOG_SIGMA_MIN,
     RHO_MAX,
@@ -38,7 +38,7 @@ from tpsim.models.core import (
     gaussian_to_scene,
     rotate,
 )
-from tpsim.models.graph import Graph
+from tpsim.models.networks.graph import Graph
 
 PHYSICS = ("cv", "cv+fit")  # the physics forecast: constant velocity, or a learnt blend with the line fit
 POS_SCALE = 10.0  # [m]: observed positions relative to the last one enter divided by this
@@ -107,7 +107,7 @@ def track_features(pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor |
     if rot is not None:
         loc = torch.einsum("mij,mtj->mti", rot, loc)
     steps = torch.arange(obs, device=pos.device)
-    # constant velocity as tpsim.models.physics.velocity(window=False): the latest present frame
+    # constant velocity as tpsim.models.predictors.physics.velocity(window=False): the latest present frame
     # before the last one, the gap counted
     before = torch.where(present & (steps < obs - 1), steps, -1).max(dim=1).values
     ok = present[:, -1] & (before >= 0)

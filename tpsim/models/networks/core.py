@@ -24,7 +24,7 @@ import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES
-from tpsim.models.graph import Graph
+from tpsim.models.networks.graph import Graph
 
 MIN_HEADING_STEP = 0.05  # [m]: shorter last displacements give the direction of the whole observation
 

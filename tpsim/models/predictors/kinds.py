@@ -1,5 +1,5 @@
 """Every predictor by name, one entry each: the table that ``--model``, ``tpsim train``'s kinds,
-the CLI help and the docs read (``tpsim.models.registry.make_predictor`` resolves names through it)."""
+the CLI help and the docs read (``tpsim.models.predictors.registry.make_predictor`` resolves names through it)."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from tpsim.models.base import Predictor
-from tpsim.models.physics import ConstantVelocity, KalmanCV, StandStill
+from tpsim.models.predictors.base import Predictor
+from tpsim.models.predictors.physics import ConstantVelocity, KalmanCV, StandStill
 
 
 @dataclass(frozen=True)
@@ -35,7 +35,7 @@ class PredictorSpec:
         return self.make is None
 
 
-_TP = "tpsim.models.trafficpredict:TPConfig:TrafficPredict"
+_TP = "tpsim.models.networks.trafficpredict:TPConfig:TrafficPredict"
 
 # Every predictor by name, one entry each, in the order the help and the docs list them.
 PREDICTORS: dict[str, PredictorSpec] = {
@@ -50,20 +50,20 @@ PREDICTORS: dict[str, PredictorSpec] = {
                              fixed={"category_layer": False}, label="TP-NoCL"),
     "tp-nosa": PredictorSpec("TrafficPredict with the category layer but without its self-attention", network=_TP, family="tp",
                              fixed={"self_attention": False}, label="TP-NoSA"),
-    "ed": PredictorSpec("RNN encoder-decoder, one agent at a time", network="tpsim.models.baselines:EDConfig:EncoderDecoder",
+    "ed": PredictorSpec("RNN encoder-decoder, one agent at a time", network="tpsim.models.networks.baselines:EDConfig:EncoderDecoder",
                         family="ed", label="ED"),
-    "sl": PredictorSpec("Social LSTM (Alahi et al. 2016): neighbours' hidden states summed on an occupancy grid", network="tpsim.models.baselines:SLConfig:SocialLSTM",
+    "sl": PredictorSpec("Social LSTM (Alahi et al. 2016): neighbours' hidden states summed on an occupancy grid", network="tpsim.models.networks.baselines:SLConfig:SocialLSTM",
                         family="sl", label="SL"),
     "sa": PredictorSpec("Social Attention (Vemula et al. 2018): the same graph code with shared weights, no class pairs, no category layer", network=_TP,
                         family="tp", fixed={"category_layer": False, "per_class": False, "class_pairs": False},
                         label="SA"),
-    # direct forecasters: every future step at once as a residual on a physics forecast (tpsim.models.direct)
+    # direct forecasters: every future step at once as a residual on a physics forecast (tpsim.models.networks.direct)
     "tp-res": PredictorSpec("TrafficPredict's graph as the encoder of a direct residual head on a physics forecast",
-                            network="tpsim.models.residual_tp:ResTPConfig:ResidualTP", family="tp-res", label="TP-Res"),
+                            network="tpsim.models.networks.residual_tp:ResTPConfig:ResidualTP", family="tp-res", label="TP-Res"),
     "stt": PredictorSpec("spatio-temporal transformer after S2TNet (Chen et al. 2021) with the same residual head",
-                         network="tpsim.models.transformer:STTConfig:SpatioTemporalTransformer", family="stt", label="STT"),
+                         network="tpsim.models.networks.transformer:STTConfig:SpatioTemporalTransformer", family="stt", label="STT"),
     "res-mlp": PredictorSpec("the residual head alone, each agent from its own track",
-                             network="tpsim.models.direct:DirectConfig:ResidualHead", family="res-mlp", label="Res-MLP"),
+                             network="tpsim.models.networks.direct:DirectConfig:ResidualHead", family="res-mlp", label="Res-MLP"),
 }
 
 

@@ -6,7 +6,7 @@ import numpy as np
 
 from tpsim.datasets.windows import Scene
 from tpsim.format.tracks import Category, category_of
-from tpsim.models.base import Prediction, Predictor
+from tpsim.models.predictors.base import Prediction, Predictor
 
 
 def last_positions(scene: Scene) -> np.ndarray:

@@ -21,8 +21,8 @@ from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import finite_or_none
 from tpsim.format.tracks import CLASS_MAP
-from tpsim.models.core import StepModel
-from tpsim.models.header import FORMAT, check_header, check_shapes, check_tensors
+from tpsim.models.networks.core import StepModel
+from tpsim.models.training.header import FORMAT, check_header, check_shapes, check_tensors
 
 
 def make_header(
@@ -127,10 +127,10 @@ LEGACY_OPTIONS = {"agent_frame": False, "correction_scale": 0.1, "shared_base": 
 def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]:
     """Rebuild the model of a checkpoint (float32, eval mode) and return it with its header.
 
-    The header and tensors are checked against ``tpsim.models.header``'s schema first, and the
+    The header and tensors are checked against ``tpsim.models.training.header``'s schema first, and the
     model's shapes against the tensors on the meta device, so nothing is allocated for a bad file.
     """
-    from tpsim.models.zoo import build_model, hparam_names
+    from tpsim.models.networks.zoo import build_model, hparam_names
 
     header, tensors = read_tensors(path)
     header = check_header(str(path), header)

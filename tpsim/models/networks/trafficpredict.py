@@ -14,9 +14,9 @@ import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES, default_radius
-from tpsim.models.core import REL_SCALE, StepConfig, StepModel, masked, node_input
-from tpsim.models.graph import Graph
-from tpsim.models.grouped import (
+from tpsim.models.networks.core import REL_SCALE, StepConfig, StepModel, masked, node_input
+from tpsim.models.networks.graph import Graph
+from tpsim.models.networks.grouped import (
     GroupedWeights,
     Grouping,
     MultiLinear,

@@ -23,18 +23,18 @@ from tpsim.errors import TpsimError
 from tpsim.format.jsonio import write_json
 from tpsim.format.tracks import CATEGORY_NAMES, Category, Tracks, category_of
 from tpsim.format.tracks import CHALLENGE_WEIGHTS as CATEGORY_CHALLENGE_WEIGHTS
-from tpsim.models.augment import noisy_windows, reflections
-from tpsim.models.checkpoint import (
+from tpsim.models.networks.core import StepModel, gaussian_nll, loss_mask, observed_mask
+from tpsim.models.networks.graph import graph_of_windows
+from tpsim.models.networks.zoo import build_model
+from tpsim.models.training.augment import noisy_windows, reflections
+from tpsim.models.training.checkpoint import (
     load_model,
     make_header,
     read_tensors,
     save_checkpoint,
     save_tensors,
 )
-from tpsim.models.core import StepModel, gaussian_nll, loss_mask, observed_mask
-from tpsim.models.graph import graph_of_windows
-from tpsim.models.sources import mixed_order, split_source
-from tpsim.models.zoo import build_model
+from tpsim.models.training.sources import mixed_order, split_source
 from tpsim.observation import LEVEL_RANGE
 from tpsim.simulators.base import SEED_RANGE
 
@@ -116,7 +116,7 @@ class TrainConfig:
 
     def __post_init__(self) -> None:
         check_in_place(self, "training config")
-        from tpsim.models.header import check_hparams
+        from tpsim.models.training.header import check_hparams
 
         check_hparams("training config", self.model, self.hparams)
         if self.observation is not None:
@@ -138,7 +138,7 @@ def learning_rate(cfg: TrainConfig, epoch: int, batch: int, n_batches: int) -> f
 
 
 def split_train_val(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks], list[Tracks]]:
-    """Carve validation out of one source's training files (``tpsim.models.sources.split_source``)."""
+    """Carve validation out of one source's training files (``tpsim.models.training.sources.split_source``)."""
     return split_source(tracks, val_every)
 
 

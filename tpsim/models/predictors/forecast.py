@@ -10,7 +10,7 @@ import numpy as np
 from tpsim.datasets.sequences import ObservedSequence, observed_sequences
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import Tracks
-from tpsim.models.base import Prediction, Predictor
+from tpsim.models.predictors.base import Prediction, Predictor
 
 
 def forecast_sequences(

@@ -25,7 +25,7 @@ DTYPES = {"float32": torch.float32, "float16": torch.float16}
 
 def check_header(src: str, header: Any) -> dict[str, Any]:
     """``header`` if it follows the schema, else a ``TpsimError`` naming ``src`` and the field."""
-    from tpsim.models.zoo import KINDS
+    from tpsim.models.networks.zoo import KINDS
 
     if not isinstance(header, dict):
         raise TpsimError(f"{src}: the checkpoint header is a JSON {_json_type(header)}, not a table")
@@ -49,7 +49,7 @@ def check_header(src: str, header: Any) -> dict[str, Any]:
 def check_hparams(src: str, kind: str, hparams: dict[str, Any]) -> None:
     """Every hyper-parameter of ``hparams`` known to ``kind`` and of its default's type, sizes in
     ``HPARAM_INT`` and scales in ``HPARAM_FLOAT``, else a ``TpsimError`` naming ``src`` and the key."""
-    from tpsim.models.zoo import hparam_defaults
+    from tpsim.models.networks.zoo import hparam_defaults
 
     defaults = hparam_defaults(kind)
     for key, value in hparams.items():
@@ -100,7 +100,7 @@ def check_tensors(src: str, tensors: Any, dtype: str | None) -> dict[str, torch.
 
 def check_shapes(src: str, kind: str, hparams: dict[str, Any], tensors: dict[str, torch.Tensor]) -> None:
     """Build ``kind`` on the meta device and compare its parameter shapes with ``tensors``."""
-    from tpsim.models.zoo import build_model
+    from tpsim.models.networks.zoo import build_model
 
     with torch.device("meta"):
         try:

@@ -1,5 +1,5 @@
 """TrafficPredict with a residual head (``tp-res``): the paper's 4D graph as the encoder of a direct
-forecaster (``tpsim.models.direct``).
+forecaster (``tpsim.models.networks.direct``).
 
 The instance layer (spatial and temporal edge LSTMs, attention, per-class node LSTMs) and the
 category layer run over the observed frames exactly as in ``TrafficPredict``; instead of rolling
@@ -14,9 +14,9 @@ from dataclasses import dataclass
 
 import torch
 
-from tpsim.models.direct import DirectConfig, DirectModel, observed_inputs
-from tpsim.models.graph import Graph
-from tpsim.models.trafficpredict import TPConfig, TrafficPredict
+from tpsim.models.networks.direct import DirectConfig, DirectModel, observed_inputs
+from tpsim.models.networks.graph import Graph
+from tpsim.models.networks.trafficpredict import TPConfig, TrafficPredict
 
 
 @dataclass

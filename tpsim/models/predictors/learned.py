@@ -9,9 +9,9 @@ import numpy as np
 import torch
 
 from tpsim.datasets.windows import Scene
-from tpsim.models.base import Prediction, Predictor
-from tpsim.models.core import StepModel
-from tpsim.models.graph import Graph, graph_of_scenes
+from tpsim.models.networks.core import StepModel
+from tpsim.models.networks.graph import Graph, graph_of_scenes
+from tpsim.models.predictors.base import Prediction, Predictor
 
 BATCH_ROWS = 2048  # padded agent rows per forward call: large products, states that stay in cache
 

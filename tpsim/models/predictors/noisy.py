@@ -9,7 +9,7 @@ import numpy as np
 
 from tpsim.datasets.windows import Scene
 from tpsim.errors import TpsimError
-from tpsim.models.base import Prediction, Predictor
+from tpsim.models.predictors.base import Prediction, Predictor
 
 _SPEC = re.compile(r"^(?P<base>.+)\+noise(?P<sigma>\d+(\.\d*)?)$")
 

@@ -1,6 +1,6 @@
 """The paper's learned baselines: RNN encoder-decoder (ED) and Social LSTM (SL, Alahi et al.
 2016). Social Attention (SA, Vemula et al. 2018) is ``TrafficPredict`` with shared weights and
-no category layer (see ``tpsim.models.zoo``)."""
+no category layer (see ``tpsim.models.networks.zoo``)."""
 
 from __future__ import annotations
 
@@ -12,9 +12,9 @@ import torch
 from torch import nn
 
 from tpsim.datasets.proximity import N_CLASSES
-from tpsim.models.core import StepConfig, StepModel, masked, node_input
-from tpsim.models.graph import Graph
-from tpsim.models.grouped import MultiLSTMCell
+from tpsim.models.networks.core import StepConfig, StepModel, masked, node_input
+from tpsim.models.networks.graph import Graph
+from tpsim.models.networks.grouped import MultiLSTMCell
 
 
 @dataclass

@@ -1,17 +1,17 @@
-"""How to build each learned model kind (``tpsim.models.kinds.PREDICTORS``) from its hyper-parameters."""
+"""How to build each learned model kind (``tpsim.models.predictors.kinds.PREDICTORS``) from its hyper-parameters."""
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
 from tpsim.errors import TpsimError
-from tpsim.models.kinds import PREDICTORS, learned_kinds
+from tpsim.models.predictors.kinds import PREDICTORS, learned_kinds
 
 if TYPE_CHECKING:  # torch stays out of `import tpsim.models`
-    from tpsim.models.core import StepModel
+    from tpsim.models.networks.core import StepModel
 
 # kind -> (builder family, fixed hyper-parameters that define the variant), display names: views of
-# the learned entries of tpsim.models.kinds.PREDICTORS (where a kind is added)
+# the learned entries of tpsim.models.predictors.kinds.PREDICTORS (where a kind is added)
 KINDS: dict[str, tuple[str, dict[str, Any]]] = {k: (s.family, dict(s.fixed)) for k, s in PREDICTORS.items() if s.learned}
 LABELS = {k: s.label for k, s in PREDICTORS.items() if s.learned}
 

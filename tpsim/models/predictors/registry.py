@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from tpsim.errors import TpsimError
-from tpsim.models.base import Predictor
-from tpsim.models.kinds import PREDICTORS, PredictorSpec, learned_kinds, model_help
+from tpsim.models.predictors.base import Predictor
+from tpsim.models.predictors.kinds import PREDICTORS, PredictorSpec, learned_kinds, model_help
 
 __all__ = ["PREDICTORS", "PredictorSpec", "available_predictors", "learned_kinds", "make_predictor", "model_help",
            "pretrained_path", "shipped_checkpoints"]
@@ -31,8 +31,8 @@ def available_predictors() -> list[str]:
 
 
 def _learned(path: Path, obs: int, pred: int, name: str | None = None) -> Predictor:
-    from tpsim.models.checkpoint import load_model
-    from tpsim.models.learned import LearnedPredictor
+    from tpsim.models.predictors.learned import LearnedPredictor
+    from tpsim.models.training.checkpoint import load_model
 
     model, header = load_model(path)
     # an LSTM runs on any length, but a model used at a horizon it was not trained for gives
