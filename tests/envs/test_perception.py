@@ -7,8 +7,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from tpsim.envs.observation import PredictionObservation
 from tpsim.envs.perception import Perception
+from tpsim.envs.predictions import PredictionObservation
 from tpsim.envs.road_users import RoadUsers
 from tpsim.format.tracks import AgentType
 from tpsim.models.predictors.registry import make_predictor

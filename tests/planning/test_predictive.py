@@ -1,6 +1,6 @@
 import numpy as np
 
-from tpsim.envs.observation import prediction_space
+from tpsim.envs.predictions import prediction_space
 from tpsim.envs.road_users import A_MIN, action_to_accel
 from tpsim.planning.closed_loop import evaluate, time_to_collision
 from tpsim.planning.predictive import PredictiveSpeedPlanner

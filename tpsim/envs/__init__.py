@@ -13,7 +13,7 @@ __all__ = ["ENV_IDS", "ENV_SPECS", "PredictionObservation", "register_envs"]
 
 def __getattr__(name: str):
     if name == "PredictionObservation":
-        from tpsim.envs.observation import PredictionObservation
+        from tpsim.envs.predictions import PredictionObservation
 
         return PredictionObservation
     raise AttributeError(name)

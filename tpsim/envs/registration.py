@@ -59,9 +59,9 @@ def make_env(env_id: str, predictor: str = "cv", k: int = 8, obs: int = 4, pred:
              observation: str = "none", observation_level: float = 1.0, scenario_family: str | None = None,
              config: dict | None = None, render_mode: str | None = None) -> Any:
     """The ego env of ``env_id`` (an ``ENV_SPECS`` id) in ``PredictionObservation``."""
-    from tpsim.envs.observation import PredictionObservation, check_sizes
     from tpsim.envs.oracle import make_env_predictor
     from tpsim.envs.perception import Perception
+    from tpsim.envs.predictions import PredictionObservation, check_sizes
     from tpsim.errors import TpsimError
 
     check_sizes(k, obs, pred)  # before the simulator starts

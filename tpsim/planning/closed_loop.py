@@ -181,7 +181,7 @@ def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None,
 
 
 def _prediction_wrapper(env: Any) -> Any:
-    from tpsim.envs.observation import PredictionObservation
+    from tpsim.envs.predictions import PredictionObservation
 
     e = env
     while not isinstance(e, PredictionObservation):

@@ -12,7 +12,7 @@ __all__ = ["PREDICTORS", "PredictorSpec", "available_predictors", "learned_kinds
            "pretrained_path", "shipped_checkpoints"]
 
 
-PRETRAINED_DIR = Path(__file__).resolve().parents[1] / "pretrained"
+PRETRAINED_DIR = Path(__file__).resolve().parents[2] / "pretrained"  # tpsim/pretrained
 
 
 def pretrained_path(kind: str, obs: int, pred: int) -> Path:

@@ -4,7 +4,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from tpsim.envs.observation import PredictionObservation
+from tpsim.envs.predictions import PredictionObservation
 from tpsim.envs.road_users import RoadUsers
 from tpsim.format.tracks import AgentType
 from tpsim.models.predictors.registry import make_predictor
