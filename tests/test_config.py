@@ -20,7 +20,6 @@ from tpsim.config import (
     merge,
     split_numbers,
     to_table,
-    to_toml,
 )
 from tpsim.envs.sumo_ego import CrossroadConfig
 from tpsim.errors import TpsimError
@@ -30,6 +29,7 @@ from tpsim.simulators.base import CommonConfig
 from tpsim.simulators.scenario import resolve_scenario
 from tpsim.simulators.sumo.config import DemandConfig, SumoScenario, VTypeConfig
 from tpsim.sweep.config import SweepTable, resolve_sweep
+from tpsim.toml_writer import to_toml
 
 
 @dataclasses.dataclass(frozen=True)

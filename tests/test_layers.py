@@ -12,7 +12,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1] / "tpsim"
 # lower rank = lower layer; the top layer's packages may import each other
-RANK = {"errors": 0, "config": 0, "resources": 0, "format": 1, "observation": 2, "simulators": 3, "datasets": 4, "models": 5,
+RANK = {"errors": 0, "config": 0, "toml_writer": 0, "resources": 0, "format": 1, "observation": 2, "simulators": 3, "datasets": 4, "models": 5,
         "metrics": 6, "viz": 7}
 TOP = 8
 

@@ -12,10 +12,10 @@ from tpsim.calibration.profile import MISSING, distance, profile
 from tpsim.calibration.report import render
 from tpsim.calibration.search import Budget, calibrate_behaviour, run_trial
 from tpsim.calibration.space import SPACES, Param, overlay_table, start_point
-from tpsim.config import to_toml
 from tpsim.format.tracks import FRAME_DT, Tracks
 from tpsim.observation import observation_from_spec
 from tpsim.simulators.scenario import resolve_scenario
+from tpsim.toml_writer import to_toml
 
 TINY = """simulator = "sumo"
 network = "crossroad"

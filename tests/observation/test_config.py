@@ -32,7 +32,7 @@ def test_presets_and_specs():
 
 
 def test_spec_from_path_and_round_trip(tmp_path: Path):
-    from tpsim.config import to_toml
+    from tpsim.toml_writer import to_toml
 
     apollo = observation_from_spec("apollo")
     path = tmp_path / "obs.toml"
@@ -84,7 +84,7 @@ def test_override_merges_into_base():
 
 
 def test_unlimited_values_round_trip_by_omission(tmp_path: Path):
-    from tpsim.config import to_toml
+    from tpsim.toml_writer import to_toml
 
     cfg = config_from_table({"vehicle": {"sigma_along": 0.2}, "recorder": {"mode": "moving"}}, "S")
     assert cfg.recorder.range is None  # unlimited

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from tpsim.config import to_toml
 from tpsim.errors import TpsimError
 from tpsim.simulators.scenario import (
     find_scenario,
@@ -16,6 +15,7 @@ from tpsim.simulators.scenario import (
     load_scenario,
 )
 from tpsim.simulators.sumo.config import default_config, scenario_from_table
+from tpsim.toml_writer import to_toml
 
 
 def test_shipped_sumo_scenarios_are_listed_and_load() -> None:

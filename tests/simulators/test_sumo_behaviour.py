@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tpsim.config import to_toml
 from tpsim.datasets.realism import feature_samples
 from tpsim.errors import TpsimError
 from tpsim.format.io import read_folder
@@ -15,6 +14,7 @@ from tpsim.simulators.scenario import generate_scenario
 from tpsim.simulators.sumo.config import scenario_from_table
 from tpsim.simulators.sumo.demand import vtype_xml
 from tpsim.simulators.sumo.runner import sumo_command
+from tpsim.toml_writer import to_toml
 
 BASE = {"network": "crossroad", "log_radius": 60.0, "warmup": 60.0}
 

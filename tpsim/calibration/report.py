@@ -1,5 +1,5 @@
 """The text of a fitted behaviour overlay: a header that says how it was made and how well it
-matches, then the overlay's TOML (``tpsim.config.to_toml``)."""
+matches, then the overlay's TOML (``tpsim.toml_writer.to_toml``)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import numpy as np
 
 from tpsim.calibration.profile import CLASSES, Profile
 from tpsim.calibration.search import BehaviourFit, Evaluation
-from tpsim.config import to_toml
+from tpsim.toml_writer import to_toml
 
 SHOWN = ("speed", "accel", "heading_rate", "sf1", "sf3", "sf6")  # medians in the header; and the stop share
 

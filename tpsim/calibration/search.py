@@ -24,9 +24,9 @@ import numpy as np
 
 from tpsim.calibration.profile import Profile, distance, profile
 from tpsim.calibration.space import SPACES, Param, overlay_table, start_point
-from tpsim.config import to_toml
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import Tracks
+from tpsim.toml_writer import to_toml
 
 COLLISION_WEIGHT = 0.05  # loss per collision (or SUMO teleport) per simulated minute
 FAILED = 100.0  # the loss of a trial whose simulation failed

@@ -25,9 +25,9 @@ def _g(v: float) -> float | int | bool | str | list:
 
 def render(calibration: Calibration, command: str) -> str:
     """The TOML text: a header naming the command and the fit's report, then the parameters."""
-    from tpsim.config import to_toml
     from tpsim.format.tracks import CATEGORY_NAMES
     from tpsim.observation import config_to_table
+    from tpsim.toml_writer import to_toml
 
     lines = [
         "# Observation model fitted by `tpsim calibrate` (see tpsim/observation/calibrate.py).",

@@ -25,7 +25,7 @@ from typing import Annotated, Any, Protocol
 
 import numpy as np
 
-from tpsim.config import Range, to_toml
+from tpsim.config import Range
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT, Tracks
 from tpsim.observation import (
@@ -36,6 +36,7 @@ from tpsim.observation import (
     observe_with_truth,
 )
 from tpsim.simulators.recording import write_run
+from tpsim.toml_writer import to_toml
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ bicycle multipliers x seeds, from TOML and/or CLI flags.
 Like highway-env's ``default_config()``, the user's dict is merged over the defaults; an
 unknown key is an error that names it, every number is range-checked with ``tpsim.config.Range``
 (densities, seeds and durations with the scenarios' own ranges), and the resolved config is
-written beside the results (``sweep.toml``, ``tpsim.config.to_toml``) so that
+written beside the results (``sweep.toml``, ``tpsim.toml_writer.to_toml``) so that
 ``tpsim sweep --config <out>/sweep.toml`` reruns exactly that sweep.
 """
 
@@ -14,10 +14,11 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from tpsim.config import Range, from_table, load_toml, split_numbers, to_table, to_toml
+from tpsim.config import Range, from_table, load_toml, split_numbers, to_table
 from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.errors import TpsimError
 from tpsim.simulators.base import CLASS_DEMAND_RANGE, DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
+from tpsim.toml_writer import to_toml
 
 Executor = Literal["local", "ray"]
 EXECUTORS: tuple[str, ...] = ("local", "ray")
