@@ -34,8 +34,8 @@ def to_toml(table: dict[str, Any], *, header: str = "", sort: bool = False, _pre
     """A table of scalars, lists and nested tables as TOML text; ``None`` values are left out.
 
     Keys keep their order (sorted with ``sort``); nested tables become ``[a.b]`` sections.
-    ``header`` lines are written first as ``# ...`` comments. ``tomllib.loads`` of the text
-    gives ``table`` back (minus the ``None`` values).
+    ``header`` lines are written first as ``# ...`` comments. Reading the text back
+    (``tpsim.config.load_toml``) gives ``table`` (minus the ``None`` values).
     """
     items = [(k, v) for k, v in (sorted(table.items()) if sort else table.items()) if v is not None]
     lines = [f"{k} = {_toml_value(v)}" for k, v in items if not isinstance(v, dict)]
