@@ -64,7 +64,9 @@ class Timing:
         return statistics.median(self.thread_cpu_s)
 
 
-def timed(fn: Callable[..., Any], *args: Any, repeats: int = 1, warmup: int = 0, **kwargs: Any) -> Timing:
+def timed(
+    fn: Callable[..., Any], *args: Any, repeats: int = 1, warmup: int = 0, **kwargs: Any
+) -> Timing:
     """Call ``fn(*args, **kwargs)`` ``warmup`` times untimed, then ``repeats`` times timed."""
     for _ in range(warmup):
         fn(*args, **kwargs)
@@ -103,15 +105,28 @@ def resolve(path: str | os.PathLike[str]) -> Path:
     return path if path.is_absolute() else ROOT / path
 
 
-def envelope(command: str | None = None, *, threads: int | Sequence[int] | None = None, files: Sequence[str] = ()) -> dict[str, Any]:
+def envelope(
+    command: str | None = None,
+    *,
+    threads: int | Sequence[int] | None = None,
+    files: Sequence[str] = (),
+) -> dict[str, Any]:
     """The envelope of a result of this run (``command`` defaults to ``command_line()``)."""
     return provenance.envelope(command or command_line(), threads=threads, files=files, root=ROOT)
 
 
-def write_result(name: str | os.PathLike[str], data: dict[str, Any], markdown: str | None = None, *,
-                 out: str | os.PathLike[str] = RESULTS, command: str | None = None,
-                 threads: int | Sequence[int] | None = None, files: Sequence[str] = (),
-                 env: dict[str, Any] | None = None, indent: int | None = 2) -> Path:
+def write_result(
+    name: str | os.PathLike[str],
+    data: dict[str, Any],
+    markdown: str | None = None,
+    *,
+    out: str | os.PathLike[str] = RESULTS,
+    command: str | None = None,
+    threads: int | Sequence[int] | None = None,
+    files: Sequence[str] = (),
+    env: dict[str, Any] | None = None,
+    indent: int | None = 2,
+) -> Path:
     """Write ``<out>/<name>.json`` (``data`` plus ``"envelope"``) and, when ``markdown`` is given,
     ``<out>/<name>.md`` (the envelope's header line, then ``markdown``), each atomically; ``out``
     relative to the repository root. ``env`` (from ``envelope()`` at the run's start, say) replaces
@@ -127,7 +142,10 @@ def write_result(name: str | os.PathLike[str], data: dict[str, Any], markdown: s
     path = folder / f"{name}.json"
     write_atomic(path, to_json({**data, provenance.KEY: env}, indent).encode())
     if markdown is not None:
-        write_atomic(folder / f"{name}.md", (provenance.md_header(env) + "\n" + markdown.rstrip("\n") + "\n").encode())
+        write_atomic(
+            folder / f"{name}.md",
+            (provenance.md_header(env) + "\n" + markdown.rstrip("\n") + "\n").encode(),
+        )
     return path
 
 

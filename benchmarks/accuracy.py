@@ -38,12 +38,19 @@ LEARNED = ("ed", "sl", "sa", "tp-nocl", "tp-nosa", "trafficpredict")
 PHYSICS = ("still", "cv", "cv-window", "kalman")
 CATS = ("pedestrian", "bicycle", "vehicle", "total")  # the paper's row order
 MAIN_SEED = 0
-MERGED = ("models", "training", "seeds")  # parts of a setting that a run adds to rather than replaces
+MERGED = (
+    "models",
+    "training",
+    "seeds",
+)  # parts of a setting that a run adds to rather than replaces
 
 
 def _seed_row(report: dict) -> dict:
-    return {"wsade": report["wsade"], "wsfde": report["wsfde"],
-            **{f"ade_{c}": report["groups"][c]["ade"] for c in ("vehicle", "pedestrian", "bicycle")}}
+    return {
+        "wsade": report["wsade"],
+        "wsfde": report["wsfde"],
+        **{f"ade_{c}": report["groups"][c]["ade"] for c in ("vehicle", "pedestrian", "bicycle")},
+    }
 
 
 def _table(results: dict[str, dict], models: list[str], key: str, digits: int) -> list[str]:
@@ -79,8 +86,10 @@ def _seed_stats(rows: dict) -> tuple[list[float], float, float]:
 def _seed_line(kind: str, rows: dict, cv: float) -> str:
     vals, mean, sd = _seed_stats(rows)
     peds = [rows[k]["ade_pedestrian"] for k in sorted(rows, key=int)]
-    return (f"| {LABELS.get(kind, kind)} ({', '.join(sorted(rows, key=int))}) | {' / '.join(f'{v:.3f}' for v in vals)} | "
-            f"{mean:.3f} | {sd:.3f} | {100 * (mean - cv) / cv:+.1f} % | {' / '.join(f'{v:.3f}' for v in peds)} |")
+    return (
+        f"| {LABELS.get(kind, kind)} ({', '.join(sorted(rows, key=int))}) | {' / '.join(f'{v:.3f}' for v in vals)} | "
+        f"{mean:.3f} | {sd:.3f} | {100 * (mean - cv) / cv:+.1f} % | {' / '.join(f'{v:.3f}' for v in peds)} |"
+    )
 
 
 def markdown(doc: dict) -> str:
@@ -100,22 +109,44 @@ def markdown(doc: dict) -> str:
     ]
     for res in doc["settings"].values():
         models = [m for m in (*LEARNED, *PHYSICS) if m in res["models"]]
-        lines += [f"## obs {res['obs']} / pred {res['pred']} frames ({res['obs'] / 2:g} s / {res['pred'] / 2:g} s)", "",
-                  f"{res['windows']} test windows.", "", "### metres", ""]
+        lines += [
+            f"## obs {res['obs']} / pred {res['pred']} frames ({res['obs'] / 2:g} s / {res['pred'] / 2:g} s)",
+            "",
+            f"{res['windows']} test windows.",
+            "",
+            "### metres",
+            "",
+        ]
         lines += _table(res["models"], models, "", 3)
         lines += ["", "### normalised (error / extent of the source file)", ""]
         lines += _table(res["models"], models, "_norm", 4)
-        train_rows = [f"| {LABELS.get(m, m)} | {res['training'][m]['batches']} | {res['training'][m]['epochs_done']} | {res['training'][m]['best_epoch']} | "
-                      f"{res['training'][m]['best_val_ade']:.3f} | {res['training'][m]['seconds']:.0f} |"
-                      for m in LEARNED if m in res.get("training", {})]
+        train_rows = [
+            f"| {LABELS.get(m, m)} | {res['training'][m]['batches']} | {res['training'][m]['epochs_done']} | {res['training'][m]['best_epoch']} | "
+            f"{res['training'][m]['best_val_ade']:.3f} | {res['training'][m]['seconds']:.0f} |"
+            for m in LEARNED
+            if m in res.get("training", {})
+        ]
         if train_rows:
-            lines += ["", "| model | batches | epochs | best epoch | val ADE [m] | train seconds |", "|---|---|---|---|---|---|", *train_rows]
-        seed_rows = [_seed_line(kind, _seeds_of(res, kind), res["models"]["cv"]["wsade"])
-                     for kind in LEARNED if len(_seeds_of(res, kind)) > 1]
+            lines += [
+                "",
+                "| model | batches | epochs | best epoch | val ADE [m] | train seconds |",
+                "|---|---|---|---|---|---|",
+                *train_rows,
+            ]
+        seed_rows = [
+            _seed_line(kind, _seeds_of(res, kind), res["models"]["cv"]["wsade"])
+            for kind in LEARNED
+            if len(_seeds_of(res, kind)) > 1
+        ]
         if seed_rows:
-            lines += ["", "### seeds (the same budget; seed 0 is the table's)", "",
-                      "| model | WSADE per seed [m] | mean | sd | mean vs CV | pedestrian ADE per seed [m] |",
-                      "|---|---|---|---|---|---|", *seed_rows]
+            lines += [
+                "",
+                "### seeds (the same budget; seed 0 is the table's)",
+                "",
+                "| model | WSADE per seed [m] | mean | sd | mean vs CV | pedestrian ADE per seed [m] |",
+                "|---|---|---|---|---|---|",
+                *seed_rows,
+            ]
         lines.append("")
     lines += ["## Closing note", ""] + doc.get("closing", []) + [""]
     return "\n".join(lines)
@@ -135,14 +166,23 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
             f"({100 * (tp - cv) / cv:+.1f} %; target -10 %: {'met' if tp <= 0.9 * cv else 'not met'}). "
             f"Ordering by WSADE: {order}."
         )
-        seeds = {kind: _seeds_of(res, kind) for kind in ("trafficpredict", *(k for k in LEARNED if k != "trafficpredict"))}
+        seeds = {
+            kind: _seeds_of(res, kind)
+            for kind in ("trafficpredict", *(k for k in LEARNED if k != "trafficpredict"))
+        }
         if len(seeds["trafficpredict"]) > 1:
             parts = []
             for kind, rows in seeds.items():
                 if len(rows) > 1:
                     vals, mean, sd = _seed_stats(rows)
-                    parts.append(f"{LABELS.get(kind, kind)} {mean:.3f} (sd {sd:.3f}, {100 * (mean - cv) / cv:+.1f} % vs CV)")
-            out.append(f"  Over seeds {', '.join(sorted(seeds['trafficpredict'], key=int))}, mean WSADE: " + ", ".join(parts) + ".")
+                    parts.append(
+                        f"{LABELS.get(kind, kind)} {mean:.3f} (sd {sd:.3f}, {100 * (mean - cv) / cv:+.1f} % vs CV)"
+                    )
+            out.append(
+                f"  Over seeds {', '.join(sorted(seeds['trafficpredict'], key=int))}, mean WSADE: "
+                + ", ".join(parts)
+                + "."
+            )
         paper = ms.get("tp-nosa", {}).get("wsade"), ms.get("tp-nocl", {}).get("wsade")
         if None not in paper:
             out.append(
@@ -164,7 +204,9 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
 def main() -> None:
     import sys
 
-    if "--matrix" in sys.argv[1:]:  # the accuracy matrix (results/accuracy.md): benchmarks/accuracy_matrix.py
+    if (
+        "--matrix" in sys.argv[1:]
+    ):  # the accuracy matrix (results/accuracy.md): benchmarks/accuracy_matrix.py
         from benchmarks.accuracy_matrix import main as matrix
 
         matrix([a for a in sys.argv[1:] if a != "--matrix"])
@@ -174,15 +216,33 @@ def main() -> None:
     ap.add_argument("--settings", default="4/6,6/6")
     ap.add_argument("--models", default=",".join(LEARNED))
     ap.add_argument("--epochs", type=int, default=12)
-    ap.add_argument("--batches-per-epoch", type=int, default=100, help="an 'epoch' here is this many batches")
-    ap.add_argument("--threads", type=int, default=2, help="torch threads (1 when two settings run side by side)")
+    ap.add_argument(
+        "--batches-per-epoch", type=int, default=100, help="an 'epoch' here is this many batches"
+    )
+    ap.add_argument(
+        "--threads",
+        type=int,
+        default=2,
+        help="torch threads (1 when two settings run side by side)",
+    )
     ap.add_argument("--teacher-start", type=float, default=0.0)
     ap.add_argument("--runs", type=Path, default=Path("runs/accuracy"))
     ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--seeds", default="0", help="training seeds; seed 0 fills the main table (and is the one --ship writes)")
-    ap.add_argument("--ship", action="store_true", help="copy the TP checkpoints into tpsim/pretrained (float16)")
-    ap.add_argument("--report-only", action="store_true",
-                    help="train nothing: rewrite apolloscape.md and the closing note from apolloscape.json and model_speed.json")
+    ap.add_argument(
+        "--seeds",
+        default="0",
+        help="training seeds; seed 0 fills the main table (and is the one --ship writes)",
+    )
+    ap.add_argument(
+        "--ship",
+        action="store_true",
+        help="copy the TP checkpoints into tpsim/pretrained (float16)",
+    )
+    ap.add_argument(
+        "--report-only",
+        action="store_true",
+        help="train nothing: rewrite apolloscape.md and the closing note from apolloscape.json and model_speed.json",
+    )
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     data = args.data or apollo_dir() / "prediction_train"
@@ -190,20 +250,25 @@ def main() -> None:
     models = [m for m in args.models.split(",") if m]
     seeds = [int(v) for v in args.seeds.split(",") if v]
     doc: dict = {
-        "data": str(data), "settings": {},
-        "training_note": (f"{args.epochs} epochs of {args.batches_per_epoch} batches of 8 scenes for every model (the same "
-                          f"budget for all, counted in batches so that the run is reproducible), on the train split minus "
-                          f"every 8th train file (validation); Adam lr 1e-3 with staircase decay 0.9 per epoch, gradient clip "
-                          f"10, inputs and outputs in each agent's frame, loss = mean displacement error of the rollout + "
-                          f"Gaussian NLL of the output head's sigmas (TrainConfig defaults), teacher forcing "
-                          f"{args.teacher_start} -> 0, seed {MAIN_SEED} (other seeds: the table of seeds); best epoch by "
-                          f"validation ADE."),
+        "data": str(data),
+        "settings": {},
+        "training_note": (
+            f"{args.epochs} epochs of {args.batches_per_epoch} batches of 8 scenes for every model (the same "
+            f"budget for all, counted in batches so that the run is reproducible), on the train split minus "
+            f"every 8th train file (validation); Adam lr 1e-3 with staircase decay 0.9 per epoch, gradient clip "
+            f"10, inputs and outputs in each agent's frame, loss = mean displacement error of the rollout + "
+            f"Gaussian NLL of the output head's sigmas (TrainConfig defaults), teacher forcing "
+            f"{args.teacher_start} -> 0, seed {MAIN_SEED} (other seeds: the table of seeds); best epoch by "
+            f"validation ADE."
+        ),
     }
     args.out, args.runs = resolve(args.out), resolve(args.runs)
     json_path, md_path = args.out / "apolloscape.json", args.out / "apolloscape.md"
     args.out.mkdir(parents=True, exist_ok=True)
     args.runs.mkdir(parents=True, exist_ok=True)
-    env = envelope(threads=args.threads)  # the file's envelope names the run that wrote it last; each setting keeps its own
+    env = envelope(
+        threads=args.threads
+    )  # the file's envelope names the run that wrote it last; each setting keeps its own
 
     def flush() -> None:
         # settings may run in separate processes: merge ours into what the file holds, under a lock
@@ -213,7 +278,11 @@ def main() -> None:
             settings = merged.get("settings", {})
             for key, ours in doc["settings"].items():
                 base = settings.get(key, {})
-                settings[key] = {**base, **ours, **{part: {**base.get(part, {}), **ours.get(part, {})} for part in MERGED}}
+                settings[key] = {
+                    **base,
+                    **ours,
+                    **{part: {**base.get(part, {}), **ours.get(part, {})} for part in MERGED},
+                }
                 for kind, rows in ours.get("seeds", {}).items():
                     settings[key]["seeds"][kind] = {**base.get("seeds", {}).get(kind, {}), **rows}
             full = {**doc, "settings": {k: settings[k] for k in sorted(settings)}}
@@ -229,8 +298,15 @@ def main() -> None:
     for setting in args.settings.split(","):
         obs, pred = (int(v) for v in setting.split("/"))
         windows = [w for t in test_tracks for w in cut_windows(t, obs, pred)]
-        res = doc["settings"][setting] = {"obs": obs, "pred": pred, "windows": len(windows), "models": {}, "training": {},
-                                          "seeds": {}, "envelope": env}
+        res = doc["settings"][setting] = {
+            "obs": obs,
+            "pred": pred,
+            "windows": len(windows),
+            "models": {},
+            "training": {},
+            "seeds": {},
+            "envelope": env,
+        }
         for name in PHYSICS:
             rep = evaluate_windows(make_predictor(name, obs, pred), windows)
             res["models"][name] = rep.to_dict()
@@ -238,26 +314,51 @@ def main() -> None:
         flush()
         for seed in seeds:
             for kind in models:
-                cfg = TrainConfig(model=kind, obs=obs, pred=pred, epochs=args.epochs, seed=seed,
-                                  max_batches=args.batches_per_epoch, teacher_start=args.teacher_start)
-                run = args.runs / (f"{kind}_o{obs}p{pred}" + ("" if seed == MAIN_SEED else f"_s{seed}"))
-                t = timed(train, cfg, train_tracks, run, progress=False,
-                          data={"source": "apolloscape prediction_train, split train"})
+                cfg = TrainConfig(
+                    model=kind,
+                    obs=obs,
+                    pred=pred,
+                    epochs=args.epochs,
+                    seed=seed,
+                    max_batches=args.batches_per_epoch,
+                    teacher_start=args.teacher_start,
+                )
+                run = args.runs / (
+                    f"{kind}_o{obs}p{pred}" + ("" if seed == MAIN_SEED else f"_s{seed}")
+                )
+                t = timed(
+                    train,
+                    cfg,
+                    train_tracks,
+                    run,
+                    progress=False,
+                    data={"source": "apolloscape prediction_train, split train"},
+                )
                 summary, seconds = t.value, t.best
                 model, header = load_model(run / "best.safetensors")
                 rep = evaluate_windows(LearnedPredictor(model, header, name=kind), windows)
                 res["seeds"].setdefault(kind, {})[str(seed)] = _seed_row(rep.to_dict())
-                print(f"{setting} {kind} seed {seed}: WSADE {rep.wsade:.3f} (cv {res['models']['cv']['wsade']:.3f})", flush=True)
+                print(
+                    f"{setting} {kind} seed {seed}: WSADE {rep.wsade:.3f} (cv {res['models']['cv']['wsade']:.3f})",
+                    flush=True,
+                )
                 if seed == MAIN_SEED:
                     res["models"][kind] = rep.to_dict()
-                    res["training"][kind] = {"epochs_done": summary["epochs_done"], "best_epoch": summary["best_epoch"],
-                                             "batches": sum(h["batches"] for h in summary["history"]),
-                                             "best_val_ade": summary["best_val_ade"], "seconds": seconds,
-                                             "history": summary["history"], "stopped_early": summary.get("stopped_early")}
+                    res["training"][kind] = {
+                        "epochs_done": summary["epochs_done"],
+                        "best_epoch": summary["best_epoch"],
+                        "batches": sum(h["batches"] for h in summary["history"]),
+                        "best_val_ade": summary["best_val_ade"],
+                        "seconds": seconds,
+                        "history": summary["history"],
+                        "stopped_early": summary.get("stopped_early"),
+                    }
                     if args.ship and kind == "trafficpredict":
                         target = pretrained_path(kind, obs, pred)
                         target.parent.mkdir(parents=True, exist_ok=True)
-                        save_checkpoint(target, model, {**header, "name": "trafficpredict"}, half=True)
+                        save_checkpoint(
+                            target, model, {**header, "name": "trafficpredict"}, half=True
+                        )
                 flush()
     flush()
     print(md_path.read_text())

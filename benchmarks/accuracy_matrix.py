@@ -68,10 +68,13 @@ class Budget:
     ema: float = 0.995
 
 
-BUDGETS = {"full": Budget(), "probe": Budget(seeds=(0,), epochs=3, batches=100, patience=3),
-           # what one CPU slot of the shared 2-core machine does in about 40 minutes (both settings, 3 seeds)
-           "slot40": Budget(epochs=8, batches=80, warmup=50, patience=3),
-           "smoke": Budget(seeds=(0,), epochs=1, batches=3, warmup=0, patience=1)}
+BUDGETS = {
+    "full": Budget(),
+    "probe": Budget(seeds=(0,), epochs=3, batches=100, patience=3),
+    # what one CPU slot of the shared 2-core machine does in about 40 minutes (both settings, 3 seeds)
+    "slot40": Budget(epochs=8, batches=80, warmup=50, patience=3),
+    "smoke": Budget(seeds=(0,), epochs=1, batches=3, warmup=0, patience=1),
+}
 # label -> (model kind, hyper-parameters)
 MODELS = {
     "TP (paper)": ("trafficpredict", {}),
@@ -79,12 +82,24 @@ MODELS = {
     "STT": ("stt", {}),
     "Res-MLP": ("res-mlp", {}),
 }
-SHIPPABLE = ("TP (paper)", "TP-Res")  # the rows that may become the shipped trafficpredict checkpoint
+SHIPPABLE = (
+    "TP (paper)",
+    "TP-Res",
+)  # the rows that may become the shipped trafficpredict checkpoint
 SHIPPED, BEFORE = "TP shipped", "TP shipped before"
-COLUMNS = ("real test", "real clean", "crossroad none", "crossroad apollo -> truth",
-           "hw-intersection none", "hw-intersection apollo -> truth")
+COLUMNS = (
+    "real test",
+    "real clean",
+    "crossroad none",
+    "crossroad apollo -> truth",
+    "hw-intersection none",
+    "hw-intersection apollo -> truth",
+)
 CLASSES = ("vehicle", "pedestrian", "bicycle")
-SMOOTH = {"window": 7, "degree": 2}  # the clean version of the real test split (tpsim.datasets.smoothing)
+SMOOTH = {
+    "window": 7,
+    "degree": 2,
+}  # the clean version of the real test split (tpsim.datasets.smoothing)
 
 
 def sources(gen: Path) -> tuple[list, list[str]]:
@@ -92,7 +107,9 @@ def sources(gen: Path) -> tuple[list, list[str]]:
     groups = [load_split(apollo_dir() / "prediction_train", "train")]
     names = ["real train split"]
     for s in SCENARIOS:
-        groups.append(load_split(generate(s, TRAIN_SEED, 600.0, gen / f"{s}_s{TRAIN_SEED}_600s"), "all"))
+        groups.append(
+            load_split(generate(s, TRAIN_SEED, 600.0, gen / f"{s}_s{TRAIN_SEED}_600s"), "all")
+        )
         names.append(f"{s} seed {TRAIN_SEED}, 600 s")
     return groups, names
 
@@ -102,7 +119,9 @@ def test_sets(obs: int, pred: int, gen_dir: Path) -> dict[str, list]:
     real = load_split(apollo_dir() / "prediction_train", "test")
     gen = {s: generate(s, TEST_SEED, 120.0, gen_dir / f"{s}_s{TEST_SEED}") for s in SCENARIOS}
     sets = build_test_sets(real, gen, obs, pred)
-    sets["real clean"] = [w for t in real for w in cut_windows(smooth_tracks(t, **SMOOTH), obs, pred)]
+    sets["real clean"] = [
+        w for t in real for w in cut_windows(smooth_tracks(t, **SMOOTH), obs, pred)
+    ]
     return {c: sets[c] for c in COLUMNS}
 
 
@@ -117,36 +136,64 @@ def score(predictor, sets: dict[str, list]) -> dict[str, dict]:
     out = {}
     for name, windows in sets.items():
         d = evaluate_windows(predictor, windows).to_dict()
-        out[name] = {"wsade": d["wsade"], "wsfde": d["wsfde"], "windows": d["windows"],
-                     **{f"{m}_{g}": d["groups"][g][m] for g in CLASSES for m in ("ade", "fde")}}
+        out[name] = {
+            "wsade": d["wsade"],
+            "wsfde": d["wsfde"],
+            "windows": d["windows"],
+            **{f"{m}_{g}": d["groups"][g][m] for g in CLASSES for m in ("ade", "fde")},
+        }
     return out
 
 
 def config(kind: str, hparams: dict, seed: int, obs: int, pred: int, b: Budget) -> TrainConfig:
     """The recipe and budget as a ``TrainConfig``."""
-    return TrainConfig(model=kind, obs=obs, pred=pred, epochs=b.epochs, max_batches=b.batches, seed=seed, lr=b.lr,
-                       lr_schedule="cosine", warmup_batches=b.warmup, patience=b.patience, ema=b.ema,
-                       hparams=hparams, weights=MIX_WEIGHTS, observation="apollo", observe_sources=(1, 2),
-                       observation_exact_share=0.3)
+    return TrainConfig(
+        model=kind,
+        obs=obs,
+        pred=pred,
+        epochs=b.epochs,
+        max_batches=b.batches,
+        seed=seed,
+        lr=b.lr,
+        lr_schedule="cosine",
+        warmup_batches=b.warmup,
+        patience=b.patience,
+        ema=b.ema,
+        hparams=hparams,
+        weights=MIX_WEIGHTS,
+        observation="apollo",
+        observe_sources=(1, 2),
+        observation_exact_share=0.3,
+    )
 
 
 def run_dir(runs: Path, label: str, obs: int, pred: int, seed: int) -> Path:
     return runs / f"{MODELS[label][0]}_o{obs}p{pred}_s{seed}"
 
 
-def train_run(label: str, seed: int, obs: int, pred: int, b: Budget, data: tuple, runs: Path) -> Path:
+def train_run(
+    label: str, seed: int, obs: int, pred: int, b: Budget, data: tuple, runs: Path
+) -> Path:
     """Train ``label`` (or reuse its finished run); returns the run folder."""
     kind, hp = MODELS[label]
     run = run_dir(runs, label, obs, pred, seed)
     cfg = config(kind, hp, seed, obs, pred, b)
     if (run / "done.json").exists():
         if TrainConfig.from_dict(json.loads((run / "config.json").read_text())) != cfg:
-            raise SystemExit(f"{run}: a finished run with another budget or recipe; give another --runs")
+            raise SystemExit(
+                f"{run}: a finished run with another budget or recipe; give another --runs"
+            )
         return run
     groups, names = data
     t0 = time.monotonic()
-    train(cfg, groups, run, progress=False, log=lambda m: print(f"  {label} s{seed}: {m}", flush=True),
-          sources=[{"path": n, "split": "train"} for n in names])
+    train(
+        cfg,
+        groups,
+        run,
+        progress=False,
+        log=lambda m: print(f"  {label} s{seed}: {m}", flush=True),
+        sources=[{"path": n, "split": "train"} for n in names],
+    )
     write_json(run / "done.json", {"seconds": time.monotonic() - t0})
     return run
 
@@ -157,26 +204,49 @@ def run_record(run: Path, obs: int, pred: int, val_windows: list, sets: dict) ->
     pr = LearnedPredictor(model, header)
     log = json.loads((run / "log.json").read_text())
     val = evaluate_windows(pr, val_windows).to_dict()
-    return {"scores": score(pr, sets), "real_val_wsade": val["wsade"], "real_val_ade": val["groups"]["total"]["ade"],
-            "history": [{k: h[k] for k in ("epoch", "lr", "train_loss", "val_ade", "val_wsade", "seconds")} for h in log["history"]],
-            "best_epoch": log["best_epoch"], "best_val_ade": log["best_val_ade"], "stopped_early": log.get("stopped_early"),
-            "batches": sum(h["batches"] for h in log["history"]),
-            "seconds": json.loads((run / "done.json").read_text())["seconds"]}
+    return {
+        "scores": score(pr, sets),
+        "real_val_wsade": val["wsade"],
+        "real_val_ade": val["groups"]["total"]["ade"],
+        "history": [
+            {k: h[k] for k in ("epoch", "lr", "train_loss", "val_ade", "val_wsade", "seconds")}
+            for h in log["history"]
+        ],
+        "best_epoch": log["best_epoch"],
+        "best_val_ade": log["best_val_ade"],
+        "stopped_early": log.get("stopped_early"),
+        "batches": sum(h["batches"] for h in log["history"]),
+        "seconds": json.loads((run / "done.json").read_text())["seconds"],
+    }
 
 
 def ship(doc: dict, runs: Path) -> None:
     """Write the TrafficPredict run with the lowest real validation WSADE of each setting as the shipped checkpoint."""
     for res in doc["settings"].values():
         obs, pred = res["obs"], res["pred"]
-        cands = {(label, seed): r["real_val_wsade"] for label in SHIPPABLE for seed, r in res["runs"].get(label, {}).items()}
+        cands = {
+            (label, seed): r["real_val_wsade"]
+            for label in SHIPPABLE
+            for seed, r in res["runs"].get(label, {}).items()
+        }
         label, seed = min(cands, key=cands.__getitem__)
         model, header = load_model(run_dir(runs, label, obs, pred, int(seed)) / "best.safetensors")
-        recipe = (f"benchmarks/accuracy_matrix.py row {label!r}, seed {seed} (lowest WSADE on the real validation files "
-                  f"of rows {', '.join(SHIPPABLE)} x seeds {sorted({s for _, s in cands})})")
-        save_checkpoint(pretrained_path("trafficpredict", obs, pred), model, {**header, "name": "trafficpredict", "recipe": recipe},
-                        half=True)
-        res["shipped"] = {"label": label, "seed": seed, "recipe": recipe,
-                          "candidates": {f"{k[0]} s{k[1]}": v for k, v in sorted(cands.items())}}
+        recipe = (
+            f"benchmarks/accuracy_matrix.py row {label!r}, seed {seed} (lowest WSADE on the real validation files "
+            f"of rows {', '.join(SHIPPABLE)} x seeds {sorted({s for _, s in cands})})"
+        )
+        save_checkpoint(
+            pretrained_path("trafficpredict", obs, pred),
+            model,
+            {**header, "name": "trafficpredict", "recipe": recipe},
+            half=True,
+        )
+        res["shipped"] = {
+            "label": label,
+            "seed": seed,
+            "recipe": recipe,
+            "candidates": {f"{k[0]} s{k[1]}": v for k, v in sorted(cands.items())},
+        }
 
 
 def _mean_sd(vals: list[float]) -> tuple[float, float]:
@@ -201,41 +271,89 @@ def cell(vals: list[float], ref: float | None, digits: int = 3) -> str:
 
 def markdown(doc: dict) -> str:
     b = doc["budget"]
-    lines = ["# Accuracy matrix", "", "Commands (benchmarks/accuracy_matrix.py):", "", "```",
-             *(line.strip() for line in __doc__.splitlines() if line.startswith("    /work/bin") or line.startswith("    .venv")),
-             "```", "", f"**Budget** (every learned model, every seed): {b['epochs']} epochs of {b['batches']} batches of 8 scenes at most, "
-             f"Adam with a cosine learning rate from {b['lr']:g} after {b['warmup']} warm-up batches, early stopping after "
-             f"{b['patience']} epochs without a better validation ADE, an exponential moving average of the weights (decay "
-             f"{b['ema']}) validated and kept; seeds {list(b['seeds'])}. The best epoch by validation ADE (pooled over the "
-             "three sources' validation files) is scored.", "",
-             "**Data**: the transfer recipe (benchmarks/transfer.py `TP mix10, exact 0.3`): real train split + crossroad + "
-             "hw-intersection (seed 1, 600 s each), weights 0.6 / 0.2 / 0.2, the synthetic files observed through `apollo` at "
-             "a U(0, 2) level per file and epoch or left exact with probability 0.3.", "",
-             f"**Test sets**: the real test split; `real clean`: the same files smoothed (Savitzky-Golay, degree {SMOOTH['degree']} "
-             f"over {SMOOTH['window']} frames, tpsim.datasets.smoothing), observed and future frames alike; synthetic traffic "
-             f"at density 1, seed {TEST_SEED}, exact (`none`) and observed through `apollo`, scored against the exact future.", "",
-             "Cells: mean ± sd over seeds [m] and the ratio to CV on the same set. Rows: CV and Kalman (physics), TP (paper) (the "
-             "paper's TrafficPredict, rolled out on its own means), TP-Res (TrafficPredict's graph as the encoder of a direct "
-             "residual head on a physics forecast, tpsim.models.networks.residual_tp), STT (the spatio-temporal transformer "
-             "baseline with the same head, tpsim.models.networks.transformer), Res-MLP (the head alone, no encoder), TP shipped "
-             "before (the checkpoint shipped when the matrix was first run) and TP shipped (the checkpoint shipped now).", ""]
+    lines = [
+        "# Accuracy matrix",
+        "",
+        "Commands (benchmarks/accuracy_matrix.py):",
+        "",
+        "```",
+        *(
+            line.strip()
+            for line in __doc__.splitlines()
+            if line.startswith("    /work/bin") or line.startswith("    .venv")
+        ),
+        "```",
+        "",
+        f"**Budget** (every learned model, every seed): {b['epochs']} epochs of {b['batches']} batches of 8 scenes at most, "
+        f"Adam with a cosine learning rate from {b['lr']:g} after {b['warmup']} warm-up batches, early stopping after "
+        f"{b['patience']} epochs without a better validation ADE, an exponential moving average of the weights (decay "
+        f"{b['ema']}) validated and kept; seeds {list(b['seeds'])}. The best epoch by validation ADE (pooled over the "
+        "three sources' validation files) is scored.",
+        "",
+        "**Data**: the transfer recipe (benchmarks/transfer.py `TP mix10, exact 0.3`): real train split + crossroad + "
+        "hw-intersection (seed 1, 600 s each), weights 0.6 / 0.2 / 0.2, the synthetic files observed through `apollo` at "
+        "a U(0, 2) level per file and epoch or left exact with probability 0.3.",
+        "",
+        f"**Test sets**: the real test split; `real clean`: the same files smoothed (Savitzky-Golay, degree {SMOOTH['degree']} "
+        f"over {SMOOTH['window']} frames, tpsim.datasets.smoothing), observed and future frames alike; synthetic traffic "
+        f"at density 1, seed {TEST_SEED}, exact (`none`) and observed through `apollo`, scored against the exact future.",
+        "",
+        "Cells: mean ± sd over seeds [m] and the ratio to CV on the same set. Rows: CV and Kalman (physics), TP (paper) (the "
+        "paper's TrafficPredict, rolled out on its own means), TP-Res (TrafficPredict's graph as the encoder of a direct "
+        "residual head on a physics forecast, tpsim.models.networks.residual_tp), STT (the spatio-temporal transformer "
+        "baseline with the same head, tpsim.models.networks.transformer), Res-MLP (the head alone, no encoder), TP shipped "
+        "before (the checkpoint shipped when the matrix was first run) and TP shipped (the checkpoint shipped now).",
+        "",
+    ]
     for res in doc["settings"].values():
         rows = rows_of(res)
         cv = rows["CV"][0]
-        lines += [f"## obs {res['obs']} / pred {res['pred']}", "", "WSADE [m]:", "",
-                  "| model | " + " | ".join(COLUMNS) + " |", "|---|" + "---|" * len(COLUMNS)]
+        lines += [
+            f"## obs {res['obs']} / pred {res['pred']}",
+            "",
+            "WSADE [m]:",
+            "",
+            "| model | " + " | ".join(COLUMNS) + " |",
+            "|---|" + "---|" * len(COLUMNS),
+        ]
         for label, seeds in rows.items():
-            lines.append(f"| {label} | " + " | ".join(
-                cell([s[c]["wsade"] for s in seeds], None if label == "CV" else cv[c]["wsade"]) for c in COLUMNS) + " |")
+            lines.append(
+                f"| {label} | "
+                + " | ".join(
+                    cell([s[c]["wsade"] for s in seeds], None if label == "CV" else cv[c]["wsade"])
+                    for c in COLUMNS
+                )
+                + " |"
+            )
         for column in COLUMNS:
-            lines += ["", f"Per class, {column} (ADE [m] per class, WSADE, WSFDE):", "",
-                      "| model | vehicle | pedestrian | bicycle | WSADE | WSFDE |", "|---|---|---|---|---|---|"]
+            lines += [
+                "",
+                f"Per class, {column} (ADE [m] per class, WSADE, WSFDE):",
+                "",
+                "| model | vehicle | pedestrian | bicycle | WSADE | WSFDE |",
+                "|---|---|---|---|---|---|",
+            ]
             for label, seeds in rows.items():
                 ref = None if label == "CV" else cv[column]
-                cells = [cell([s[column][f"ade_{g}"] for s in seeds], ref and ref[f"ade_{g}"]) for g in CLASSES]
-                cells += [cell([s[column][k] for s in seeds], ref and ref[k]) for k in ("wsade", "wsfde")]
+                cells = [
+                    cell([s[column][f"ade_{g}"] for s in seeds], ref and ref[f"ade_{g}"])
+                    for g in CLASSES
+                ]
+                cells += [
+                    cell([s[column][k] for s in seeds], ref and ref[k]) for k in ("wsade", "wsfde")
+                ]
                 lines.append(f"| {label} | " + " | ".join(cells) + " |")
-        lines += ["", *learning_curves(res), "", *training_table(res), "", *shipped_lines(res), "", *targets(res), ""]
+        lines += [
+            "",
+            *learning_curves(res),
+            "",
+            *training_table(res),
+            "",
+            *shipped_lines(res),
+            "",
+            *targets(res),
+            "",
+        ]
     return "\n".join(lines)
 
 
@@ -245,24 +363,44 @@ def learning_curves(res: dict) -> list[str]:
     if not labels:
         return []
     n = max(len(r["history"]) for seeds in res["runs"].values() for r in seeds.values())
-    lines = ["Learning curves: validation ADE [m] per epoch (mean over the seeds that ran it; early stopping ends a seed's "
-             "curve; figure: accuracy_curves.png):", "", "| epoch | " + " | ".join(labels) + " |", "|---|" + "---|" * len(labels)]
+    lines = [
+        "Learning curves: validation ADE [m] per epoch (mean over the seeds that ran it; early stopping ends a seed's "
+        "curve; figure: accuracy_curves.png):",
+        "",
+        "| epoch | " + " | ".join(labels) + " |",
+        "|---|" + "---|" * len(labels),
+    ]
     for e in range(n):
         cells = []
         for label in labels:
-            vals = [r["history"][e]["val_ade"] for r in res["runs"][label].values() if len(r["history"]) > e]
-            cells.append(f"{statistics.mean(vals):.3f}" + (f" ({len(vals)})" if len(vals) < len(res["runs"][label]) else "") if vals else "-")
+            vals = [
+                r["history"][e]["val_ade"]
+                for r in res["runs"][label].values()
+                if len(r["history"]) > e
+            ]
+            cells.append(
+                f"{statistics.mean(vals):.3f}"
+                + (f" ({len(vals)})" if len(vals) < len(res["runs"][label]) else "")
+                if vals
+                else "-"
+            )
         lines.append(f"| {e + 1} | " + " | ".join(cells) + " |")
     return lines
 
 
 def training_table(res: dict) -> list[str]:
-    lines = ["Training (wall seconds on the shared 2-core machine, one thread; batches run; best epoch; real validation WSADE):", "",
-             "| model | seed | batches | best epoch | stopped early | seconds | pooled val ADE | real val WSADE |", "|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "Training (wall seconds on the shared 2-core machine, one thread; batches run; best epoch; real validation WSADE):",
+        "",
+        "| model | seed | batches | best epoch | stopped early | seconds | pooled val ADE | real val WSADE |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for label, seeds in res["runs"].items():
         for seed, r in sorted(seeds.items()):
-            lines.append(f"| {label} | {seed} | {r['batches']} | {r['best_epoch']} | {'yes' if r['stopped_early'] else 'no'} | "
-                         f"{r['seconds']:.0f} | {r['best_val_ade']:.3f} | {r['real_val_wsade']:.3f} |")
+            lines.append(
+                f"| {label} | {seed} | {r['batches']} | {r['best_epoch']} | {'yes' if r['stopped_early'] else 'no'} | "
+                f"{r['seconds']:.0f} | {r['best_val_ade']:.3f} | {r['real_val_wsade']:.3f} |"
+            )
     return lines
 
 
@@ -271,7 +409,9 @@ def shipped_lines(res: dict) -> list[str]:
     if not s:
         return [f"{SHIPPED}: {res.get('shipped_note', '-')}."]
     cands = ", ".join(f"{k} {v:.3f}" for k, v in s["candidates"].items())
-    return [f"Shipped: {s['label']} seed {s['seed']}, the lowest real validation WSADE of the candidates ({cands})."]
+    return [
+        f"Shipped: {s['label']} seed {s['seed']}, the lowest real validation WSADE of the candidates ({cands})."
+    ]
 
 
 def targets(res: dict) -> list[str]:
@@ -287,17 +427,26 @@ def targets(res: dict) -> list[str]:
         if label not in rows:
             continue
         real = mean(label, "real test") / cv["real test"]["wsade"]
-        clean = [mean(label, c) / cv[c]["wsade"] for c in ("real clean", "crossroad none", "hw-intersection none")]
-        worse = [g for g in CLASSES if mean(label, "real test", f"ade_{g}") > cv["real test"][f"ade_{g}"]]
-        out.append(f"- {label}: real test {real:.3f} x CV (target 0.85: {'met' if real <= 0.85 else 'not met'}); classes "
-                   f"worse than CV on the real test split: {', '.join(worse) or 'none'}; clean sets (real clean, crossroad, "
-                   f"hw-intersection exact) {' / '.join(f'{v:.3f}' for v in clean)} x CV (target 1.00: "
-                   f"{'met' if max(clean) <= 1.0 else 'not met'}).")
+        clean = [
+            mean(label, c) / cv[c]["wsade"]
+            for c in ("real clean", "crossroad none", "hw-intersection none")
+        ]
+        worse = [
+            g for g in CLASSES if mean(label, "real test", f"ade_{g}") > cv["real test"][f"ade_{g}"]
+        ]
+        out.append(
+            f"- {label}: real test {real:.3f} x CV (target 0.85: {'met' if real <= 0.85 else 'not met'}); classes "
+            f"worse than CV on the real test split: {', '.join(worse) or 'none'}; clean sets (real clean, crossroad, "
+            f"hw-intersection exact) {' / '.join(f'{v:.3f}' for v in clean)} x CV (target 1.00: "
+            f"{'met' if max(clean) <= 1.0 else 'not met'})."
+        )
     if "STT" in rows:
         for label in ("TP (paper)", "TP-Res", SHIPPED):
             if label in rows:
                 d = mean(label, "real test") - mean("STT", "real test")
-                out.append(f"- {label} against STT on the real test split: {d:+.3f} m WSADE ({'better' if d < 0 else 'not better'}).")
+                out.append(
+                    f"- {label} against STT on the real test split: {d:+.3f} m WSADE ({'better' if d < 0 else 'not better'})."
+                )
     return out
 
 
@@ -312,8 +461,13 @@ def plot_curves(doc: dict, path: Path) -> None:
     for ax, res in zip(axes[0], settings, strict=True):
         for k, (label, seeds) in enumerate(res["runs"].items()):
             for j, (_, r) in enumerate(sorted(seeds.items())):
-                ax.plot([h["epoch"] for h in r["history"]], [h["val_ade"] for h in r["history"]], color=f"C{k}",
-                        alpha=0.8, label=label if j == 0 else None)
+                ax.plot(
+                    [h["epoch"] for h in r["history"]],
+                    [h["val_ade"] for h in r["history"]],
+                    color=f"C{k}",
+                    alpha=0.8,
+                    label=label if j == 0 else None,
+                )
         ax.set_title(f"obs {res['obs']} / pred {res['pred']}")
         ax.set_xlabel("epoch")
         ax.set_ylabel("validation ADE [m]")
@@ -335,9 +489,22 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--runs", type=Path, default=Path("runs/accuracy_matrix"))
     ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--gen", type=Path, default=Path("runs/transfer/gen"), help="generated traffic (shared with benchmarks.transfer)")
-    ap.add_argument("--ship", action="store_true", help="train nothing: ship from the finished runs and rescore (see above)")
-    ap.add_argument("--report-only", action="store_true", help="train nothing: rewrite accuracy.md from accuracy.json")
+    ap.add_argument(
+        "--gen",
+        type=Path,
+        default=Path("runs/transfer/gen"),
+        help="generated traffic (shared with benchmarks.transfer)",
+    )
+    ap.add_argument(
+        "--ship",
+        action="store_true",
+        help="train nothing: ship from the finished runs and rescore (see above)",
+    )
+    ap.add_argument(
+        "--report-only",
+        action="store_true",
+        help="train nothing: rewrite accuracy.md from accuracy.json",
+    )
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     budget = BUDGETS[args.budget]
@@ -347,7 +514,9 @@ def main(argv: list[str] | None = None) -> None:
     json_path = args.out / "accuracy.json"
     args.out.mkdir(parents=True, exist_ok=True)
     args.runs.mkdir(parents=True, exist_ok=True)
-    env = envelope(threads=args.threads)  # the file's envelope names the run that wrote it last; each setting keeps its own
+    env = envelope(
+        threads=args.threads
+    )  # the file's envelope names the run that wrote it last; each setting keeps its own
     ours: dict = {"settings": {}, "budget": asdict(budget), "budget_name": args.budget}
 
     def flush() -> dict:
@@ -360,12 +529,19 @@ def main(argv: list[str] | None = None) -> None:
                 runs = {**base.get("runs", {})}
                 for label, seeds in res.get("runs", {}).items():
                     runs[label] = {**runs.get(label, {}), **seeds}
-                doc["settings"][key] = {**base, **res, "fixed": {**base.get("fixed", {}), **res.get("fixed", {})}, "runs": runs}
+                doc["settings"][key] = {
+                    **base,
+                    **res,
+                    "fixed": {**base.get("fixed", {}), **res.get("fixed", {})},
+                    "runs": runs,
+                }
             doc["settings"] = dict(sorted(doc["settings"].items()))
             doc["budget"] = ours.get("budget", doc.get("budget"))
             doc["budget_name"] = ours.get("budget_name", doc.get("budget_name"))
             plot_curves(doc, args.out / "accuracy_curves.png")
-            write_result("accuracy", doc, markdown(doc), out=args.out, env=env, files=["accuracy_curves.png"])
+            write_result(
+                "accuracy", doc, markdown(doc), out=args.out, env=env, files=["accuracy_curves.png"]
+            )
             return doc
 
     if args.report_only or args.ship:
@@ -374,11 +550,17 @@ def main(argv: list[str] | None = None) -> None:
             ship(doc, args.runs)
             for res in doc["settings"].values():
                 sets = test_sets(res["obs"], res["pred"], args.gen)
-                res["fixed"][SHIPPED] = score(make_predictor("trafficpredict", res["obs"], res["pred"]), sets)
+                res["fixed"][SHIPPED] = score(
+                    make_predictor("trafficpredict", res["obs"], res["pred"]), sets
+                )
                 res["shipped_note"] = res["shipped"]["recipe"]
             ours = doc
         else:
-            ours = {"settings": {}, "budget": doc.get("budget"), "budget_name": doc.get("budget_name")}
+            ours = {
+                "settings": {},
+                "budget": doc.get("budget"),
+                "budget_name": doc.get("budget_name"),
+            }
         flush()
         print((args.out / "accuracy.md").read_text())
         return
@@ -390,8 +572,17 @@ def main(argv: list[str] | None = None) -> None:
         key = f"{obs}/{pred}"
         sets = test_sets(obs, pred, args.gen)
         prepared[key] = (obs, pred, sets, real_validation(obs, pred))
-        res = ours["settings"].setdefault(key, {"obs": obs, "pred": pred, "windows": {c: len(w) for c, w in sets.items()},
-                                                "fixed": {}, "runs": {}, "envelope": env})
+        res = ours["settings"].setdefault(
+            key,
+            {
+                "obs": obs,
+                "pred": pred,
+                "windows": {c: len(w) for c, w in sets.items()},
+                "fixed": {},
+                "runs": {},
+                "envelope": env,
+            },
+        )
         for label, name in (("CV", "cv"), ("Kalman", "kalman")):
             res["fixed"][label] = score(make_predictor(name, obs, pred), sets)
         if BEFORE not in done.get(key, {}).get("fixed", {}):
@@ -399,16 +590,21 @@ def main(argv: list[str] | None = None) -> None:
             res["fixed"][BEFORE] = score(make_predictor("trafficpredict", obs, pred), sets)
             res["before_note"] = str(header.get("recipe", "-"))
         flush()
-    for seed in budget.seeds:  # seed by seed over the settings: an interrupted run leaves whole seeds
+    for (
+        seed
+    ) in budget.seeds:  # seed by seed over the settings: an interrupted run leaves whole seeds
         for key, (obs, pred, sets, val_w) in prepared.items():
             res = ours["settings"][key]
             for label in args.models.split(","):
                 run = train_run(label, seed, obs, pred, budget, data, args.runs)
                 rec = run_record(run, obs, pred, val_w, sets)
                 res["runs"].setdefault(label, {})[str(seed)] = rec
-                print(f"{key} {label} seed {seed}: real test WSADE {rec['scores']['real test']['wsade']:.3f} "
-                      f"(CV {res['fixed']['CV']['real test']['wsade']:.3f}), real val WSADE {rec['real_val_wsade']:.3f}, "
-                      f"{rec['seconds']:.0f} s", flush=True)
+                print(
+                    f"{key} {label} seed {seed}: real test WSADE {rec['scores']['real test']['wsade']:.3f} "
+                    f"(CV {res['fixed']['CV']['real test']['wsade']:.3f}), real val WSADE {rec['real_val_wsade']:.3f}, "
+                    f"{rec['seconds']:.0f} s",
+                    flush=True,
+                )
                 flush()
     print((args.out / "accuracy.md").read_text())
 

@@ -17,7 +17,9 @@ from pathlib import Path
 from typing import Any
 
 REPO = Path(__file__).resolve().parents[1]
-BASELINE = "6848237"  # the commit of results/model_speed.md's 104 s epoch and sumo_overhead's 1.32 x
+BASELINE = (
+    "6848237"  # the commit of results/model_speed.md's 104 s epoch and sumo_overhead's 1.32 x
+)
 PROBE = Path(__file__).with_name("speed_probe.py")
 
 
@@ -25,8 +27,11 @@ def baseline_tree(commit: str = BASELINE) -> Path:
     """A worktree of ``commit`` (made once, detached, under the temporary folder)."""
     tree = Path(tempfile.gettempdir()) / f"tpsim_{commit}"
     if not (tree / "tpsim" / "__init__.py").is_file():
-        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "--force", str(tree), commit],
-                       check=True, capture_output=True)
+        subprocess.run(
+            ["git", "-C", str(REPO), "worktree", "add", "--detach", "--force", str(tree), commit],
+            check=True,
+            capture_output=True,
+        )
     return tree
 
 
@@ -35,10 +40,20 @@ def probe(tree: Path, *args: str, timeout: float = 3600) -> dict[str, Any]:
     outside both trees (so that neither working folder shadows it); its JSON result."""
     # torch's OpenMP threads sleep when idle instead of spinning: on a machine shared with other jobs a
     # spinning thread takes the core another job needs (2 threads ran 7 x slower than 1 without this)
-    env = {**os.environ, "PYTHONPATH": str(tree), "OMP_WAIT_POLICY": os.environ.get("OMP_WAIT_POLICY", "PASSIVE")}
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(tree),
+        "OMP_WAIT_POLICY": os.environ.get("OMP_WAIT_POLICY", "PASSIVE"),
+    }
     with tempfile.TemporaryDirectory() as cwd:
-        res = subprocess.run([sys.executable, str(PROBE), *args], env=env, cwd=cwd, capture_output=True, text=True,
-                             timeout=timeout)
+        res = subprocess.run(
+            [sys.executable, str(PROBE), *args],
+            env=env,
+            cwd=cwd,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+        )
     if res.returncode != 0:
         raise RuntimeError(f"probe {' '.join(args)} in {tree} failed:\n{res.stderr[-3000:]}")
     out = json.loads(res.stdout.strip().splitlines()[-1])
@@ -55,8 +70,12 @@ def trees(commit: str = BASELINE) -> dict[str, Path]:
 def main_base() -> str:
     """The short hash of the newest commit of ``main`` that this checkout has merged: today's code with
     everyone's changes but this branch's (behaviour fixes that landed since ``BASELINE`` included)."""
-    out = subprocess.run(["git", "-C", str(REPO), "merge-base", "HEAD", "main"], check=True, capture_output=True,
-                         text=True).stdout.strip()
+    out = subprocess.run(
+        ["git", "-C", str(REPO), "merge-base", "HEAD", "main"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.strip()
     return out[:7]
 
 

@@ -90,22 +90,43 @@ def run(args: argparse.Namespace) -> None:
     preds = tuple(args.predictor or LADDER)
     tasks, cells = [], {}
     for p in preds:
-        ts = chunks(args.env, args.family, args.observation, args.density, p, args.episodes, args.chunk, args.chunks)
+        ts = chunks(
+            args.env,
+            args.family,
+            args.observation,
+            args.density,
+            p,
+            args.episodes,
+            args.chunk,
+            args.chunks,
+        )
         cells[p] = ts
         tasks += [t for t in ts if args.overwrite or not t.path.is_file()]
-    print(f"{len(tasks)} chunks to run ({sum(len(v) for v in cells.values()) - len(tasks)} cached)", flush=True)
+    print(
+        f"{len(tasks)} chunks to run ({sum(len(v) for v in cells.values()) - len(tasks)} cached)",
+        flush=True,
+    )
 
     def done(r: dict[str, Any]) -> None:
-        print(f"  {Path(r['path']).parent.name}/{Path(r['path']).name}: {r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU", flush=True)
+        print(
+            f"  {Path(r['path']).parent.name}/{Path(r['path']).name}: {r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU",
+            flush=True,
+        )
 
     if tasks:
         run_tasks(tasks, args.executor, args.workers, args.ray_address, on_done=done, fn=run_chunk)
     args.cells.mkdir(parents=True, exist_ok=True)
     for ts in cells.values():
         cell = assemble(ts)
-        write_atomic(args.cells / f"{ts[0].cell}.json", cell_json(_rounded(cell), envelope(threads=1)).encode())
-        print(f"{ts[0].cell}: at fault {cell['at_fault_collision_rate']:.3f}, completion {cell['route_completion']:.2f}, "
-              f"loop WSADE {cell['loop_wsade']:.2f}, jitter {cell['forecast_jitter']:.2f} ({cell['wall_s']:.0f} s)", flush=True)
+        write_atomic(
+            args.cells / f"{ts[0].cell}.json",
+            cell_json(_rounded(cell), envelope(threads=1)).encode(),
+        )
+        print(
+            f"{ts[0].cell}: at fault {cell['at_fault_collision_rate']:.3f}, completion {cell['route_completion']:.2f}, "
+            f"loop WSADE {cell['loop_wsade']:.2f}, jitter {cell['forecast_jitter']:.2f} ({cell['wall_s']:.0f} s)",
+            flush=True,
+        )
 
 
 def _rounded(x: Any) -> Any:
@@ -125,7 +146,9 @@ def _load(root: Path) -> dict[tuple[str, str, float], dict[str, dict[str, dict]]
     out: dict[tuple[str, str, float], dict[str, dict[str, dict]]] = {}
     for f in sorted(root.glob("*.json")):
         c = read_cell(f)
-        out.setdefault((c["env"], c["scenario_family"], float(c["density"])), {}).setdefault(c["observation"], {})[c["predictor"]] = c
+        out.setdefault((c["env"], c["scenario_family"], float(c["density"])), {}).setdefault(
+            c["observation"], {}
+        )[c["predictor"]] = c
     order = {p: i for i, p in enumerate(LADDER)}
     for group in out.values():
         for obs, cells in group.items():
@@ -143,7 +166,9 @@ def _fmt(v: float, ci: tuple[float, float] | list[float], f: str = ".3f") -> str
     return f"{v:{f}} [{ci[0]:{f}}, {ci[1]:{f}}]"
 
 
-def _diff(a: dict[int, float], b: dict[int, float], rng: np.random.Generator) -> tuple[float, float, float, int]:
+def _diff(
+    a: dict[int, float], b: dict[int, float], rng: np.random.Generator
+) -> tuple[float, float, float, int]:
     seeds = sorted(set(a) & set(b))
     m, lo, hi = paired_difference([a[s] for s in seeds], [b[s] for s in seeds], rng)
     return m, lo, hi, len(seeds)
@@ -154,8 +179,12 @@ def _sig(m: float, lo: float, hi: float) -> str:
     return f"**{s}**" if lo > 0 or hi < 0 else s
 
 
-def ladder_correlation(cells: dict[str, dict], scores: dict[str, dict[int, dict]], rng: np.random.Generator,
-                       resamples: int = 1000) -> tuple[float, float, float]:
+def ladder_correlation(
+    cells: dict[str, dict],
+    scores: dict[str, dict[int, dict]],
+    rng: np.random.Generator,
+    resamples: int = 1000,
+) -> tuple[float, float, float]:
     """Spearman's rho between each predictor's loop WSADE and its mean score over the ladder, and a
     95 % interval from resampling the seeds all of them ran (paired)."""
     preds = list(cells)
@@ -179,7 +208,12 @@ def ladder_correlation(cells: dict[str, dict], scores: dict[str, dict[int, dict]
     return full, float(np.quantile(boots, 0.025)), float(np.quantile(boots, 0.975))
 
 
-def figure(title: str, rows: dict[str, dict[str, dict[str, Any]]], rhos: dict[str, tuple[float, float, float]], path: Path) -> None:
+def figure(
+    title: str,
+    rows: dict[str, dict[str, dict[str, Any]]],
+    rhos: dict[str, tuple[float, float, float]],
+    path: Path,
+) -> None:
     """Mean closed-loop score against the loop WSADE of the same predictions, one point per predictor
     and perception (95 % intervals both ways)."""
     import matplotlib
@@ -194,12 +228,33 @@ def figure(title: str, rows: dict[str, dict[str, dict[str, Any]]], rhos: dict[st
         r = rhos.get(obs, (float("nan"),) * 3)
         for i, (p, v) in enumerate(preds.items()):
             x, (xlo, xhi), y, (ylo, yhi) = v["wsade"], v["wsade_ci"], v["score"], v["score_ci"]
-            ax.errorbar([x], [y], xerr=[[max(x - xlo, 0)], [max(xhi - x, 0)]], yerr=[[max(y - ylo, 0)], [max(yhi - y, 0)]],
-                        color=colour, marker=markers.get(p, "o"), capsize=3, ls="none")
+            ax.errorbar(
+                [x],
+                [y],
+                xerr=[[max(x - xlo, 0)], [max(xhi - x, 0)]],
+                yerr=[[max(y - ylo, 0)], [max(yhi - y, 0)]],
+                color=colour,
+                marker=markers.get(p, "o"),
+                capsize=3,
+                ls="none",
+            )
             # labels staggered up and down the ladder, so that neighbours do not overwrite each other
-            ax.annotate(p, (x, y), textcoords="offset points", xytext=(5, 10 - 16 * (i % 3) + 4 * gi), fontsize=7, color=colour)
-        ax.plot([], [], color=colour, marker="o", ls="none",
-                label=f"perception {obs}: Spearman {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}]")
+            ax.annotate(
+                p,
+                (x, y),
+                textcoords="offset points",
+                xytext=(5, 10 - 16 * (i % 3) + 4 * gi),
+                fontsize=7,
+                color=colour,
+            )
+        ax.plot(
+            [],
+            [],
+            color=colour,
+            marker="o",
+            ls="none",
+            label=f"perception {obs}: Spearman {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}]",
+        )
     ax.set_xlim(left=0.0)
     ax.set_xlabel("open-loop WSADE of the predictions the planner saw [m]")
     ax.set_ylabel("closed-loop score (nuPlan-style, mean per episode)")
@@ -223,23 +278,29 @@ def targets(groups: dict, rng: np.random.Generator) -> list[str]:
         cells = by_obs.get("apollo", {})
         if not all(p in cells for p in ("trafficpredict", BASE, "none", "oracle")):
             continue
-        sc = {p: {k: v["score"] for k, v in _scores(cells[p], cells["oracle"]).items()} for p in ("trafficpredict", BASE, "none")}
+        sc = {
+            p: {k: v["score"] for k, v in _scores(cells[p], cells["oracle"]).items()}
+            for p in ("trafficpredict", BASE, "none")
+        }
         d1, d2 = _diff(sc["trafficpredict"], sc[BASE], rng), _diff(sc[BASE], sc["none"], rng)
         if (d1[1] > 0 or d1[2] < 0) and (d2[1] > 0 or d2[2] < 0):
             sig[kind].append(f"{fam} (TP - CV {d1[0]:+.3f}, CV - none {d2[0]:+.3f})")
     for kind, fams in sig.items():
-        lines.append(f"- apollo perception, {kind}: TP - CV and CV - none both significant in "
-                     + (", ".join(fams) + ": met" if fams else "no family: not met"))
+        lines.append(
+            f"- apollo perception, {kind}: TP - CV and CV - none both significant in "
+            + (", ".join(fams) + ": met" if fams else "no family: not met")
+        )
     for (env, fam, dens), by_obs in sorted(groups.items()):
         o = by_obs.get("none", {}).get("oracle")
         if o is None or dens != 1.0:
             continue
         ok = o["route_completion"] >= 0.9 and o["at_fault_collision_rate"] <= 0.02
-        lines.append(f"- oracle, perception none, {env.split('/')[-1]} / {fam}: completes "
-                     f"{_fmt(o['route_completion'], o['route_completion_ci95'], '.2f')}, at fault "
-                     f"{_fmt(o['at_fault_collision_rate'], o['at_fault_collision_rate_ci95'])} over {o['episodes']} episodes "
-                     "(targets >= 0.9, <= 0.02): "
-                     + ("met" if ok else "not met"))
+        lines.append(
+            f"- oracle, perception none, {env.split('/')[-1]} / {fam}: completes "
+            f"{_fmt(o['route_completion'], o['route_completion_ci95'], '.2f')}, at fault "
+            f"{_fmt(o['at_fault_collision_rate'], o['at_fault_collision_rate_ci95'])} over {o['episodes']} episodes "
+            "(targets >= 0.9, <= 0.02): " + ("met" if ok else "not met")
+        )
     return lines
 
 
@@ -249,52 +310,104 @@ def report(root: Path, out: Path) -> None:
     if not groups:
         raise TpsimError(f"no cells under {root}: run the benchmark first")
     rng = np.random.default_rng(0)
-    head = ["# Closed loop: the prediction-quality ladder, with perception in the loop", "",
-            f"Cells: `{COMMAND} run --env ENV --family FAMILY --observation OBS --episodes N` each (every cell file under "
-            "`closed_loop/cells/` keeps the envelope of the run that wrote it; `benchmarks/closed_loop_ladder.sh` runs the "
-            f"committed budget), then this report: `{COMMAND} report`.", ""]
+    head = [
+        "# Closed loop: the prediction-quality ladder, with perception in the loop",
+        "",
+        f"Cells: `{COMMAND} run --env ENV --family FAMILY --observation OBS --episodes N` each (every cell file under "
+        "`closed_loop/cells/` keeps the envelope of the run that wrote it; `benchmarks/closed_loop_ladder.sh` runs the "
+        f"committed budget), then this report: `{COMMAND} report`.",
+        "",
+    ]
     body: list[str] = []
-    headline = ["| env / family | perception | seeds | score TP - CV | score CV - none | at fault TP - CV | "
-                "at fault CV - none | Spearman (WSADE, score) |", "|---|---|---|---|---|---|---|---|"]
+    headline = [
+        "| env / family | perception | seeds | score TP - CV | score CV - none | at fault TP - CV | "
+        "at fault CV - none | Spearman (WSADE, score) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     payload: dict[str, Any] = {"groups": []}
     for (env, fam, dens), by_obs in sorted(groups.items()):
-        body += [f"## {env}, `{fam}`, density {dens:g}", "", f"![{fam}](closed_loop/{env.split('/')[-1]}_{fam}.png)", ""]
+        body += [
+            f"## {env}, `{fam}`, density {dens:g}",
+            "",
+            f"![{fam}](closed_loop/{env.split('/')[-1]}_{fam}.png)",
+            "",
+        ]
         rows: dict[str, dict[str, dict[str, Any]]] = {}
         rhos: dict[str, tuple[float, float, float]] = {}
-        for obs in [o for o in PERCEPTIONS if o in by_obs] + [o for o in by_obs if o not in PERCEPTIONS]:
+        for obs in [o for o in PERCEPTIONS if o in by_obs] + [
+            o for o in by_obs if o not in PERCEPTIONS
+        ]:
             cells = by_obs[obs]
             scores = {p: _scores(c, cells.get("oracle")) for p, c in cells.items()}
             rhos[obs] = ladder_correlation(cells, scores, rng)
             rows[obs] = {}
             n = sorted({c["episodes"] for c in cells.values()})
-            body += [f"### perception `{obs}` ({', '.join(map(str, n))} episodes per predictor)", "",
-                     "| predictor | score | at-fault collisions | any collision | route completion | progress | TTC >= 0.95 s | comfort "
-                     "| loop ADE [m] | loop WSADE [m] | forecast jitter [m] | latency [ms] |", "|---" * 13 + "|"]
+            body += [
+                f"### perception `{obs}` ({', '.join(map(str, n))} episodes per predictor)",
+                "",
+                "| predictor | score | at-fault collisions | any collision | route completion | progress | TTC >= 0.95 s | comfort "
+                "| loop ADE [m] | loop WSADE [m] | forecast jitter [m] | latency [ms] |",
+                "|---" * 13 + "|",
+            ]
             for p, c in cells.items():
                 s = np.array([v["score"] for v in scores[p].values()])
                 ttc = int(sum(v["ttc"] for v in scores[p].values()))
                 comfort = np.array([v["comfort"] for v in scores[p].values()])
                 e = c["episodes_detail"]
-                tot, cnt = np.sum([x["ade_class_total"] for x in e], axis=0), np.sum([x["ade_class_count"] for x in e], axis=0)
+                tot, cnt = (
+                    np.sum([x["ade_class_total"] for x in e], axis=0),
+                    np.sum([x["ade_class_count"] for x in e], axis=0),
+                )
                 wsade_boot = []
                 for _ in range(300):
                     i = rng.integers(0, len(e), len(e))
-                    wsade_boot.append(weighted_ade(np.sum([e[j]["ade_class_total"] for j in i], 0), np.sum([e[j]["ade_class_count"] for j in i], 0)))
-                row = {"score": float(s.mean()), "score_ci": bootstrap_mean(s, rng), "wsade": weighted_ade(tot, cnt),
-                       "wsade_ci": (float(np.nanquantile(wsade_boot, 0.025)), float(np.nanquantile(wsade_boot, 0.975)))}
+                    wsade_boot.append(
+                        weighted_ade(
+                            np.sum([e[j]["ade_class_total"] for j in i], 0),
+                            np.sum([e[j]["ade_class_count"] for j in i], 0),
+                        )
+                    )
+                row = {
+                    "score": float(s.mean()),
+                    "score_ci": bootstrap_mean(s, rng),
+                    "wsade": weighted_ade(tot, cnt),
+                    "wsade_ci": (
+                        float(np.nanquantile(wsade_boot, 0.025)),
+                        float(np.nanquantile(wsade_boot, 0.975)),
+                    ),
+                }
                 rows[obs][p] = row
-                body.append(f"| {p} | {_fmt(row['score'], row['score_ci'])} | {_fmt(c['at_fault_collision_rate'], c['at_fault_collision_rate_ci95'])} "
-                            f"| {_fmt(c['collision_rate'], c['collision_rate_ci95'])} | {_fmt(c['route_completion'], c['route_completion_ci95'], '.2f')} "
-                            f"| {_fmt(c['mean_progress'], c['mean_progress_ci95'], '.2f')} | {_fmt(ttc / len(s), wilson(ttc, len(s)), '.2f')} "
-                            f"| {comfort.mean():.3f} | {_fmt(c['loop_ade'], c['loop_ade_ci95'], '.2f')} | {row['wsade']:.2f} "
-                            f"| {_fmt(c['forecast_jitter'], c['forecast_jitter_ci95'], '.2f')} | {c['latency_ms_mean']:.1f} |")
-                payload["groups"].append({"env": env, "family": fam, "density": dens, "observation": obs, "predictor": p,
-                                          **{k: v for k, v in c.items() if k != "episodes_detail"}, **row})
-            body += ["", f"Spearman's rho between loop WSADE and mean score over the ladder: {rhos[obs][0]:+.2f} "
-                     f"[{rhos[obs][1]:+.2f}, {rhos[obs][2]:+.2f}] (seeds resampled; a good ladder has rho near -1).", ""]
+                body.append(
+                    f"| {p} | {_fmt(row['score'], row['score_ci'])} | {_fmt(c['at_fault_collision_rate'], c['at_fault_collision_rate_ci95'])} "
+                    f"| {_fmt(c['collision_rate'], c['collision_rate_ci95'])} | {_fmt(c['route_completion'], c['route_completion_ci95'], '.2f')} "
+                    f"| {_fmt(c['mean_progress'], c['mean_progress_ci95'], '.2f')} | {_fmt(ttc / len(s), wilson(ttc, len(s)), '.2f')} "
+                    f"| {comfort.mean():.3f} | {_fmt(c['loop_ade'], c['loop_ade_ci95'], '.2f')} | {row['wsade']:.2f} "
+                    f"| {_fmt(c['forecast_jitter'], c['forecast_jitter_ci95'], '.2f')} | {c['latency_ms_mean']:.1f} |"
+                )
+                payload["groups"].append(
+                    {
+                        "env": env,
+                        "family": fam,
+                        "density": dens,
+                        "observation": obs,
+                        "predictor": p,
+                        **{k: v for k, v in c.items() if k != "episodes_detail"},
+                        **row,
+                    }
+                )
+            body += [
+                "",
+                f"Spearman's rho between loop WSADE and mean score over the ladder: {rhos[obs][0]:+.2f} "
+                f"[{rhos[obs][1]:+.2f}, {rhos[obs][2]:+.2f}] (seeds resampled; a good ladder has rho near -1).",
+                "",
+            ]
             if BASE in cells:
-                body += [f"Paired differences to `{BASE}` (mean [95 % bootstrap interval], **bold**: excludes 0):", "",
-                         "| predictor | seeds | score | at-fault collision | progress | comfort |", "|---|---|---|---|---|---|"]
+                body += [
+                    f"Paired differences to `{BASE}` (mean [95 % bootstrap interval], **bold**: excludes 0):",
+                    "",
+                    "| predictor | seeds | score | at-fault collision | progress | comfort |",
+                    "|---|---|---|---|---|---|",
+                ]
                 for p in cells:
                     if p == BASE:
                         continue
@@ -303,7 +416,9 @@ def report(root: Path, out: Path) -> None:
                         a = {k: v[key] for k, v in scores[p].items()}
                         b = {k: v[key] for k, v in scores[BASE].items()}
                         m, lo, hi, k = _diff(a, b, rng)
-                        if key == "no_at_fault_collision":  # as an at-fault rate: 1 - multiplier > 0
+                        if (
+                            key == "no_at_fault_collision"
+                        ):  # as an at-fault rate: 1 - multiplier > 0
                             m, lo, hi = -m, -hi, -lo
                         cols.append(_sig(m, lo, hi))
                     body.append(f"| {p} | {k} | " + " | ".join(cols) + " |")
@@ -320,28 +435,62 @@ def report(root: Path, out: Path) -> None:
             fa = []
             for a_name, b_name in (("trafficpredict", BASE), (BASE, "none")):
                 if a_name in cells and b_name in cells:
-                    fa_ = {e["seed"]: float(e["collision"] and e["at_fault"]) for e in cells[a_name]["episodes_detail"]}
-                    fb_ = {e["seed"]: float(e["collision"] and e["at_fault"]) for e in cells[b_name]["episodes_detail"]}
+                    fa_ = {
+                        e["seed"]: float(e["collision"] and e["at_fault"])
+                        for e in cells[a_name]["episodes_detail"]
+                    }
+                    fb_ = {
+                        e["seed"]: float(e["collision"] and e["at_fault"])
+                        for e in cells[b_name]["episodes_detail"]
+                    }
                     m, lo, hi, _ = _diff(fa_, fb_, rng)
                     fa.append(_sig(m, lo, hi))
                 else:
                     fa.append("-")
             r = rhos[obs]
-            headline.append(f"| {env.split('/')[-1]} / {fam} | {obs} | {max(k for _, k in hl)} | {hl[0][0]} | {hl[1][0]} | {fa[0]} | {fa[1]} "
-                            f"| {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}] |")
-        figure(f"{env} / {fam} (density {dens:g}): score vs open-loop WSADE", rows, rhos,
-               out / "closed_loop" / f"{env.split('/')[-1]}_{fam}.png")
+            headline.append(
+                f"| {env.split('/')[-1]} / {fam} | {obs} | {max(k for _, k in hl)} | {hl[0][0]} | {hl[1][0]} | {fa[0]} | {fa[1]} "
+                f"| {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}] |"
+            )
+        figure(
+            f"{env} / {fam} (density {dens:g}): score vs open-loop WSADE",
+            rows,
+            rhos,
+            out / "closed_loop" / f"{env.split('/')[-1]}_{fam}.png",
+        )
     every = [c for g in groups.values() for cells in g.values() for c in cells.values()]
     cpu_h = sum(c.get("cpu_s", c["wall_s"]) for c in every) / 3600
     wall_h = sum(c["wall_s"] for c in every) / 3600
-    budget = (f"Cost: {cpu_h:.1f} CPU hours ({wall_h:.1f} h of wall time in one worker, on {os.cpu_count()} cores "
-              f"shared with other jobs); {sum(c['episodes'] for c in every)} episodes in {len(every)} cells. A cell's cost is "
-              "that of its chunks when they ran (a rerun reuses the chunks under runs/closed_loop/chunks/), its CPU time "
-              "including the SUMO oracle's forked lookaheads.")
-    lines = head + [INTRO, "", budget, "", "## Headline: paired score differences and the open-loop / closed-loop correlation", "",
-                    "Paired over the seeds both ran, mean [95 % bootstrap interval]; **bold**: the interval excludes 0.", "",
-                    *headline, "", *targets(groups, rng), "", *body]
-    write_result("closed_loop", _rounded(payload), "\n".join(lines), out=out, indent=1, threads=1, files=["closed_loop/*.png"])
+    budget = (
+        f"Cost: {cpu_h:.1f} CPU hours ({wall_h:.1f} h of wall time in one worker, on {os.cpu_count()} cores "
+        f"shared with other jobs); {sum(c['episodes'] for c in every)} episodes in {len(every)} cells. A cell's cost is "
+        "that of its chunks when they ran (a rerun reuses the chunks under runs/closed_loop/chunks/), its CPU time "
+        "including the SUMO oracle's forked lookaheads."
+    )
+    lines = head + [
+        INTRO,
+        "",
+        budget,
+        "",
+        "## Headline: paired score differences and the open-loop / closed-loop correlation",
+        "",
+        "Paired over the seeds both ran, mean [95 % bootstrap interval]; **bold**: the interval excludes 0.",
+        "",
+        *headline,
+        "",
+        *targets(groups, rng),
+        "",
+        *body,
+    ]
+    write_result(
+        "closed_loop",
+        _rounded(payload),
+        "\n".join(lines),
+        out=out,
+        indent=1,
+        threads=1,
+        files=["closed_loop/*.png"],
+    )
     print(f"wrote {out / 'closed_loop.md'} and {out / 'closed_loop.json'}")
 
 
@@ -355,7 +504,9 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--density", type=float, default=1.0)
     r.add_argument("--episodes", type=int, default=300)
     r.add_argument("--chunk", type=int, default=25, help="seeds per task")
-    r.add_argument("--predictor", action="append", help=f"predictors to run (default: {', '.join(LADDER)})")
+    r.add_argument(
+        "--predictor", action="append", help=f"predictors to run (default: {', '.join(LADDER)})"
+    )
     r.add_argument("--executor", default="local", choices=("local", "ray"))
     r.add_argument("--workers", type=int, default=1)
     r.add_argument("--ray-address", default=None)

@@ -37,8 +37,13 @@ def measure(cell: Cell) -> dict[str, Any]:
     tracks = read_cell(folder)
     rows = sum(len(t) for t in tracks)
     frames = sum(len(t.frames) for t in tracks)
-    return {"scenario": cell.scenario, "density": cell.density, "seed": cell.seed,
-            "agents_per_frame": rows / frames if frames else math.nan, **traffic_regime(tracks).to_dict()}
+    return {
+        "scenario": cell.scenario,
+        "density": cell.density,
+        "seed": cell.seed,
+        "agents_per_frame": rows / frames if frames else math.nan,
+        **traffic_regime(tracks).to_dict(),
+    }
 
 
 def _f(v: float | None, digits: int = 2) -> str:
@@ -56,7 +61,8 @@ def markdown(rows: list[dict[str, Any]]) -> str:
         "coming within its class-pair radius, per minute.",
         "",
         "| scenario | density | agents/frame | stopped vehicle frames | vehicle median moving speed [m/s] | jammed | "
-        + " | ".join(f"{p} /min" for p in PAIRS) + " |",
+        + " | ".join(f"{p} /min" for p in PAIRS)
+        + " |",
         "|" + "---|" * (6 + len(PAIRS)),
     ]
     keys = sorted({(r["scenario"], r["density"]) for r in rows})
@@ -68,17 +74,26 @@ def markdown(rows: list[dict[str, Any]]) -> str:
             return sum(v) / len(v) if v else math.nan
 
         jam = sum(r["jammed"] for r in mine)
-        cells = [sc, f"{d:g}", _f(mean(lambda r: r["agents_per_frame"]), 1),
-                 _f(mean(lambda r: r["stopped_share"])), _f(mean(lambda r: r["vehicle_moving_speed_median"]), 1),
-                 f"{jam} of {len(mine)}"]
+        cells = [
+            sc,
+            f"{d:g}",
+            _f(mean(lambda r: r["agents_per_frame"]), 1),
+            _f(mean(lambda r: r["stopped_share"])),
+            _f(mean(lambda r: r["vehicle_moving_speed_median"]), 1),
+            f"{jam} of {len(mine)}",
+        ]
         cells += [_f(mean(lambda r, p=p: r["encounters_per_minute"][p]), 1) for p in PAIRS]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
 def main(workers: int = 2) -> list[dict[str, Any]]:
-    cells = [Cell(scenario=sc, density=d, seed=s, duration=DURATION)
-             for sc, dens in DENSITIES.items() for d in dens for s in SEEDS]
+    cells = [
+        Cell(scenario=sc, density=d, seed=s, duration=DURATION)
+        for sc, dens in DENSITIES.items()
+        for d in dens
+        for s in SEEDS
+    ]
     with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
         rows = list(pool.map(measure, cells))
     write_result("density_regime", {"rows": rows}, markdown(rows), indent=1, threads=1)

@@ -30,42 +30,65 @@ from benchmarks._result import RESULTS, ROOT, envelope
 from tpsim.format import provenance
 
 # path under results/ -> (command, index of a folder). Commands as the files or the README named them.
-_ACCURACY = " ".join([
-    "python -m benchmarks.accuracy --settings 4/6 --threads 1 & python -m benchmarks.accuracy --settings 6/6 --threads 1;",
-    "wait; python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed --seeds 1,2 --threads 1 &",
-    "python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed --seeds 1,2 --threads 1; wait",
-])
+_ACCURACY = " ".join(
+    [
+        "python -m benchmarks.accuracy --settings 4/6 --threads 1 & python -m benchmarks.accuracy --settings 6/6 --threads 1;",
+        "wait; python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed --seeds 1,2 --threads 1 &",
+        "python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed --seeds 1,2 --threads 1; wait",
+    ]
+)
 BACKFILL: dict[str, tuple[str, str | None]] = {
     "apolloscape.md": (_ACCURACY, None),
     "apolloscape.json": (_ACCURACY, None),
-    "tp_experiments.md": ("python -m benchmarks.tp_experiment MODEL --epochs E --max-batches B --set FIELD=VALUE; "
-                          "python -m benchmarks.frame_probe; python -m benchmarks.error_breakdown --models M,M2 "
-                          "(a write-up of the printed outputs, see the file)", None),
+    "tp_experiments.md": (
+        "python -m benchmarks.tp_experiment MODEL --epochs E --max-batches B --set FIELD=VALUE; "
+        "python -m benchmarks.frame_probe; python -m benchmarks.error_breakdown --models M,M2 "
+        "(a write-up of the printed outputs, see the file)",
+        None,
+    ),
     "model_speed.md": ("nice -n 10 python -m benchmarks.model_speed --threads 1", None),
     "model_speed.json": ("nice -n 10 python -m benchmarks.model_speed --threads 1", None),
     "sumo_overhead.md": ("python -m benchmarks.sumo_overhead", None),
     "sumo_overhead.json": ("python -m benchmarks.sumo_overhead", None),
     "realism.md": ("nice -n 10 python -m benchmarks.realism", None),
     "realism.json": ("nice -n 10 python -m benchmarks.realism", None),
-    "transfer.md": ('nice -n 10 python -m benchmarks.transfer --budget full --inputs-compare --ablations '
-                    '--ship "TP mix10, exact 0.3"', None),
-    "transfer.json": ('nice -n 10 python -m benchmarks.transfer --budget full --inputs-compare --ablations '
-                      '--ship "TP mix10, exact 0.3"', None),
+    "transfer.md": (
+        "nice -n 10 python -m benchmarks.transfer --budget full --inputs-compare --ablations "
+        '--ship "TP mix10, exact 0.3"',
+        None,
+    ),
+    "transfer.json": (
+        "nice -n 10 python -m benchmarks.transfer --budget full --inputs-compare --ablations "
+        '--ship "TP mix10, exact 0.3"',
+        None,
+    ),
     "closed_loop.md": ("nice -n 10 python -m benchmarks.closed_loop --report", None),
     "closed_loop.json": ("nice -n 10 python -m benchmarks.closed_loop --report", None),
     "env_speed.md": ("nice -n 10 python -m benchmarks.env_speed", None),
     "env_speed.json": ("nice -n 10 python -m benchmarks.env_speed", None),
-    "faults.md": ("python -m benchmarks.faults --runs 12 --seed 0 --max-delay 10 --baseline 2d64544", None),
-    "faults.json": ("python -m benchmarks.faults --runs 12 --seed 0 --max-delay 10 --baseline 2d64544", None),
+    "faults.md": (
+        "python -m benchmarks.faults --runs 12 --seed 0 --max-delay 10 --baseline 2d64544",
+        None,
+    ),
+    "faults.json": (
+        "python -m benchmarks.faults --runs 12 --seed 0 --max-delay 10 --baseline 2d64544",
+        None,
+    ),
     "golden_drift.md": ("python -m benchmarks.golden_drift", None),
     "golden_drift.json": ("python -m benchmarks.golden_drift", None),
-    "ppo_crossroad": ("nice -n 19 python examples/ppo_crossroad.py --timesteps 60000 --eval-episodes 50 "
-                      "--out results/ppo_crossroad", "ppo_crossroad.md"),
+    "ppo_crossroad": (
+        "nice -n 19 python examples/ppo_crossroad.py --timesteps 60000 --eval-episodes 50 "
+        "--out results/ppo_crossroad",
+        "ppo_crossroad.md",
+    ),
     "sweeps/density": ("nice -n 10 tpsim sweep --config sweeps/density.toml", "report.md"),
     "sweeps/demo": ("make demo", "report.md"),
     "demo": ("make demo", None),
-    "inspect/tp_vs_cv": ("tpsim inspect --model trafficpredict --versus cv --data ../shared/data/apolloscape/prediction_train "
-                         "--split test --worst 12 --obs 4 --pred 6 --out results/inspect/tp_vs_cv", "cases.md"),
+    "inspect/tp_vs_cv": (
+        "tpsim inspect --model trafficpredict --versus cv --data ../shared/data/apolloscape/prediction_train "
+        "--split test --worst 12 --obs 4 --pred 6 --out results/inspect/tp_vs_cv",
+        "cases.md",
+    ),
 }
 # files whose figure the backfilled envelope stands for
 FIGURES = {"closed_loop.md": ["closed_loop_ladder.png"], "realism.md": ["realism/*.png"]}
@@ -73,7 +96,9 @@ CELLS = "closed_loop/cells"
 
 
 def _git(*args: str) -> str:
-    return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True).stdout.strip()
+    return subprocess.run(
+        ["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True
+    ).stdout.strip()
 
 
 def tracked_files() -> set[str]:
@@ -86,21 +111,35 @@ def result_files(results: Path = RESULTS) -> list[Path]:
     a dot-file (``.gitignore``)."""
     root = results.resolve()
     try:
-        rel = _git("ls-files", "--cached", "--others", "--exclude-standard", "--", str(root)).splitlines()
+        rel = _git(
+            "ls-files", "--cached", "--others", "--exclude-standard", "--", str(root)
+        ).splitlines()
         files = [ROOT / r for r in rel]
     except (OSError, subprocess.CalledProcessError):  # not a git checkout
         files = [p for p in root.rglob("*") if p.is_file()]
-    return sorted(p for p in files if p.is_file() and not any(part.startswith(".") for part in p.relative_to(root).parts))
+    return sorted(
+        p
+        for p in files
+        if p.is_file() and not any(part.startswith(".") for part in p.relative_to(root).parts)
+    )
 
 
 def backfill_envelope(path: Path, command: str, files: list[str] | None = None) -> dict[str, Any]:
     """The envelope of a result written before envelopes: commit and date from git, the rest not recorded."""
-    commit, date = _git("log", "-1", "--format=%H %cI", "--", str(path)).split() or (provenance.NOT_RECORDED,) * 2
+    commit, date = (
+        _git("log", "-1", "--format=%H %cI", "--", str(path)).split()
+        or (provenance.NOT_RECORDED,) * 2
+    )
     env: dict[str, Any] = {
-        "command": command, "commit": commit, "date": date, "backfilled": True,
-        "versions": provenance.NOT_RECORDED, "cpu": provenance.NOT_RECORDED, "threads": provenance.NOT_RECORDED,
+        "command": command,
+        "commit": commit,
+        "date": date,
+        "backfilled": True,
+        "versions": provenance.NOT_RECORDED,
+        "cpu": provenance.NOT_RECORDED,
+        "threads": provenance.NOT_RECORDED,
         "note": "added after the run by python -m benchmarks.envelopes backfill: commit and date are those of the "
-                "commit that last wrote the file; the run recorded no versions, CPU or threads",
+        "commit that last wrote the file; the run recorded no versions, CPU or threads",
     }
     if files:
         env["files"] = files
@@ -109,8 +148,10 @@ def backfill_envelope(path: Path, command: str, files: list[str] | None = None) 
 
 def _cell_command(cell: Path) -> str:
     c = json.loads(cell.read_text(encoding="utf-8"))
-    return (f"nice -n 10 python -m benchmarks.closed_loop --env {c['env']} --density {float(c['density']):g} "
-            f"--episodes {c['episodes']} --predictor {c['predictor']}")
+    return (
+        f"nice -n 10 python -m benchmarks.closed_loop --env {c['env']} --density {float(c['density']):g} "
+        f"--episodes {c['episodes']} --predictor {c['predictor']}"
+    )
 
 
 def backfill(results: Path = RESULTS) -> list[str]:
@@ -121,9 +162,15 @@ def backfill(results: Path = RESULTS) -> list[str]:
         if not path.exists():
             continue
         if path.is_dir():
-            missing = [p for p in result_files(path) if provenance.covering_envelope(p, path) is None]
-            if missing:  # a folder one command wrote: one envelope, from the last commit that touched it
-                provenance.stamp_folder(path, backfill_envelope(path, command), index=index, exclude=("cells/*",))
+            missing = [
+                p for p in result_files(path) if provenance.covering_envelope(p, path) is None
+            ]
+            if (
+                missing
+            ):  # a folder one command wrote: one envelope, from the last commit that touched it
+                provenance.stamp_folder(
+                    path, backfill_envelope(path, command), index=index, exclude=("cells/*",)
+                )
                 done.append(f"{rel}/ ({len(missing)} files without one)")
         elif provenance.read_envelope(path) is None:
             provenance.stamp(path, backfill_envelope(path, command, FIGURES.get(rel)))
@@ -169,7 +216,9 @@ def command_problems(command: str, tracked: set[str] | None = None) -> list[str]
         except ValueError as exc:
             problems.append(f"{part!r}: {exc}")
             continue
-        while words and (words[0] in _PREFIXES or "=" in words[0] or re.fullmatch(r"-n|-?\d+|--both", words[0])):
+        while words and (
+            words[0] in _PREFIXES or "=" in words[0] or re.fullmatch(r"-n|-?\d+|--both", words[0])
+        ):
             words = words[1:]
         if not words or words == ["wait"]:
             continue
@@ -187,11 +236,15 @@ def command_problems(command: str, tracked: set[str] | None = None) -> list[str]
             elif rest and rest[0] in tracked:
                 continue
             else:
-                problems.append(f"{part!r}: {rest[0] if rest else 'python'} is not a committed script")
+                problems.append(
+                    f"{part!r}: {rest[0] if rest else 'python'} is not a committed script"
+                )
                 continue
         if head == "tpsim":
             if not rest or rest[0] not in _cli_commands():
-                problems.append(f"{part!r}: not a tpsim command ({', '.join(sorted(_cli_commands()))})")
+                problems.append(
+                    f"{part!r}: not a tpsim command ({', '.join(sorted(_cli_commands()))})"
+                )
         elif head == "make":
             if not rest or rest[0] not in _make_targets():
                 problems.append(f"{part!r}: not a target of the Makefile")
@@ -208,7 +261,9 @@ def check(results: Path = RESULTS, tracked: set[str] | None = None) -> list[str]
         rel = path.relative_to(results)
         env = provenance.covering_envelope(path, results)
         if env is None:
-            problems.append(f"{rel}: no envelope (none of its own, and no .md/.json above names it in 'files')")
+            problems.append(
+                f"{rel}: no envelope (none of its own, and no .md/.json above names it in 'files')"
+            )
             continue
         missing = [f for f in provenance.FIELDS if f not in env]
         if missing:
@@ -225,7 +280,9 @@ def record(out: Path, command: list[str], index: str | None) -> int:
     env = envelope(shlex.join(command))
     env["recorded_by"] = "python -m benchmarks.envelopes record"
     argv = list(command)
-    if argv and argv[0] == "tpsim":  # this interpreter's tpsim (the checkout's), not whichever is on PATH
+    if (
+        argv and argv[0] == "tpsim"
+    ):  # this interpreter's tpsim (the checkout's), not whichever is on PATH
         argv = [sys.executable, "-m", "tpsim.cli.main", *argv[1:]]
     start = time.time()
     rc = subprocess.run(argv, cwd=ROOT).returncode
@@ -240,7 +297,11 @@ def main(argv: list[str] | None = None) -> int:
     sub = ap.add_subparsers(dest="what", required=True)
     rec = sub.add_parser("record", help="run a command and stamp what it wrote under --out")
     rec.add_argument("--out", type=Path, required=True)
-    rec.add_argument("--index", default=None, help="the .md that names the other files [default: the first by name]")
+    rec.add_argument(
+        "--index",
+        default=None,
+        help="the .md that names the other files [default: the first by name]",
+    )
     rec.add_argument("command", nargs=argparse.REMAINDER)
     sub.add_parser("backfill", help="stamp the listed results that have no envelope (from git)")
     sub.add_parser("check", help="list result files without a valid envelope")

@@ -48,19 +48,36 @@ def main(argv: list[str] | None = None) -> None:
         for wi, w in enumerate(windows):
             agents = np.nonzero(w.scored & (category_of(w.object_type) == cat))[0]
             # scored agents are present in every frame of the window: ADE = mean over the horizon
-            ade = [displacement_errors(pr[wi].mean[agents], w.future[agents]).mean(axis=1) for pr in preds]
+            ade = [
+                displacement_errors(pr[wi].mean[agents], w.future[agents]).mean(axis=1)
+                for pr in preds
+            ]
             for j, i in enumerate(agents):
                 for k in range(len(names)):
                     err[k].append(float(ade[k][j]))
-                speed = 2 * np.linalg.norm(np.diff(w.positions[i, :args.obs], axis=0), axis=1)
-                rows.append((Path(tracks.source).name, wi, int(w.object_id[i]), speed, [float(a[j]) for a in ade]))
+                speed = 2 * np.linalg.norm(np.diff(w.positions[i, : args.obs], axis=0), axis=1)
+                rows.append(
+                    (
+                        Path(tracks.source).name,
+                        wi,
+                        int(w.object_id[i]),
+                        speed,
+                        [float(a[j]) for a in ade],
+                    )
+                )
         if err[0]:
-            print(f"| {Path(tracks.source).name} | {len(err[0])} | " + " | ".join(f"{np.mean(e):.3f}" for e in err) + " |")
+            print(
+                f"| {Path(tracks.source).name} | {len(err[0])} | "
+                + " | ".join(f"{np.mean(e):.3f}" for e in err)
+                + " |"
+            )
     if len(names) >= 2 and rows:
         print(f"\nworst {args.worst} agents for {labels[1]} against {labels[0]}:")
         for f, wi, oid, speed, ade in sorted(rows, key=lambda r: r[4][0] - r[4][1])[: args.worst]:
-            print(f"  {f} window {wi} object {oid}: observed speeds {np.round(speed, 1).tolist()} m/s; ADE "
-                  + ", ".join(f"{lab} {v:.2f}" for lab, v in zip(labels, ade, strict=True)))
+            print(
+                f"  {f} window {wi} object {oid}: observed speeds {np.round(speed, 1).tolist()} m/s; ADE "
+                + ", ".join(f"{lab} {v:.2f}" for lab, v in zip(labels, ade, strict=True))
+            )
 
 
 if __name__ == "__main__":

@@ -21,7 +21,9 @@ from tpsim.datasets.windows import cut_windows
 from tpsim.format.tracks import CHALLENGE_WEIGHTS, Category
 
 OBS, PRED = 4, 6
-WEIGHTS = np.array([CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)])
+WEIGHTS = np.array(
+    [CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)]
+)
 
 
 def agents(split: str, stride: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -55,7 +57,10 @@ def features(x: np.ndarray, c: np.ndarray, rot: np.ndarray) -> np.ndarray:
     loc = np.einsum("nij,ntj->nti", rot, x - x[:, -1:])
     disp = np.diff(loc, axis=1)
     speed = np.linalg.norm(disp, axis=-1)
-    return np.concatenate([loc[:, :-1].reshape(len(x), -1), disp.reshape(len(x), -1), speed, speed**2, np.eye(3)[c]], 1)
+    return np.concatenate(
+        [loc[:, :-1].reshape(len(x), -1), disp.reshape(len(x), -1), speed, speed**2, np.eye(3)[c]],
+        1,
+    )
 
 
 def wsade(pred: np.ndarray, truth: np.ndarray, c: np.ndarray) -> float:
@@ -69,11 +74,18 @@ def run(agent: bool, epochs: int, train, test) -> None:
     (xt, yt, ct), (xe, ye, ce) = train, test
     rt, re = frames(xt, agent), frames(xe, agent)
     a = torch.tensor(features(xt, ct, rt), dtype=torch.float32)
-    b = torch.tensor(np.einsum("nij,ntj->nti", rt, yt - cv(xt)).reshape(len(xt), -1), dtype=torch.float32)
+    b = torch.tensor(
+        np.einsum("nij,ntj->nti", rt, yt - cv(xt)).reshape(len(xt), -1), dtype=torch.float32
+    )
     ae = torch.tensor(features(xe, ce, re), dtype=torch.float32)
     torch.manual_seed(0)
-    net = torch.nn.Sequential(torch.nn.Linear(a.shape[1], 128), torch.nn.ReLU(), torch.nn.Linear(128, 128),
-                              torch.nn.ReLU(), torch.nn.Linear(128, 2 * PRED))
+    net = torch.nn.Sequential(
+        torch.nn.Linear(a.shape[1], 128),
+        torch.nn.ReLU(),
+        torch.nn.Linear(128, 128),
+        torch.nn.ReLU(),
+        torch.nn.Linear(128, 2 * PRED),
+    )
     torch.nn.init.zeros_(net[-1].weight)
     torch.nn.init.zeros_(net[-1].bias)
     opt = torch.optim.Adam(net.parameters(), 1e-3)
@@ -81,7 +93,7 @@ def run(agent: bool, epochs: int, train, test) -> None:
     for epoch in range(epochs):
         perm = torch.randperm(len(a), generator=gen)
         for i in range(0, len(a), 256):
-            idx = perm[i:i + 256]
+            idx = perm[i : i + 256]
             loss = (net(a[idx]).view(-1, PRED, 2) - b[idx].view(-1, PRED, 2)).norm(dim=-1).mean()
             opt.zero_grad()
             loss.backward()
@@ -90,7 +102,10 @@ def run(agent: bool, epochs: int, train, test) -> None:
             with torch.no_grad():
                 off = net(ae).numpy().reshape(-1, PRED, 2)
             pred = cv(xe) + np.einsum("nji,ntj->nti", re, off)
-            print(f"frame={'agent' if agent else 'scene'} epoch {epoch + 1}: WSADE {wsade(pred, ye, ce):.3f} m", flush=True)
+            print(
+                f"frame={'agent' if agent else 'scene'} epoch {epoch + 1}: WSADE {wsade(pred, ye, ce):.3f} m",
+                flush=True,
+            )
 
 
 def main() -> None:
@@ -102,8 +117,10 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     train, test = agents("train", 1), agents("test", None)
-    print(f"{len(train[0])} training agents, {len(test[0])} test agents; "
-          f"constant velocity WSADE {wsade(cv(test[0]), test[1], test[2]):.3f} m")
+    print(
+        f"{len(train[0])} training agents, {len(test[0])} test agents; "
+        f"constant velocity WSADE {wsade(cv(test[0]), test[1], test[2]):.3f} m"
+    )
     for agent in (True, False):
         run(agent, args.epochs, train, test)
 

@@ -42,7 +42,20 @@ DENSE = {
     "pedestrians_per_minute = 8.0": "pedestrians_per_minute = 10.0",
 }
 # numpy's transcendental ufuncs whose SIMD implementations differ between CPUs
-NUDGED = ("sin", "cos", "tan", "arcsin", "arccos", "arctan", "arctan2", "exp", "log", "power", "hypot", "tanh")
+NUDGED = (
+    "sin",
+    "cos",
+    "tan",
+    "arcsin",
+    "arccos",
+    "arctan",
+    "arctan2",
+    "exp",
+    "log",
+    "power",
+    "hypot",
+    "tanh",
+)
 
 
 def _install_ulp_nudge(seed: int) -> None:
@@ -55,11 +68,16 @@ def _install_ulp_nudge(seed: int) -> None:
             r = f(*args, **kwargs)
             if isinstance(r, np.ndarray) and r.dtype == np.float64:
                 step = rng.integers(-1, 2, size=r.shape)
-                return np.where(step > 0, np.nextafter(r, np.inf), np.where(step < 0, np.nextafter(r, -np.inf), r))
+                return np.where(
+                    step > 0,
+                    np.nextafter(r, np.inf),
+                    np.where(step < 0, np.nextafter(r, -np.inf), r),
+                )
             if isinstance(r, float | np.floating):
                 step = int(rng.integers(-1, 2))
                 return type(r)(np.nextafter(r, np.inf * step) if step else r)
             return r
+
         return call
 
     for name in NUDGED:
@@ -135,7 +153,11 @@ def _dispatch_variants(found: list[str]) -> list[str]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--refresh", action="store_true", help="rewrite the golden fixtures from this machine's runs")
+    parser.add_argument(
+        "--refresh",
+        action="store_true",
+        help="rewrite the golden fixtures from this machine's runs",
+    )
     parser.add_argument("--one", nargs=2, metavar=("SCENARIO", "OUT"), help=argparse.SUPPRESS)
     parser.add_argument("--ulp", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -160,14 +182,25 @@ def main() -> None:
                 write_atomic(fixture, gzip.compress(format_tracks(base).encode(), mtime=0))
                 print(f"wrote {fixture.relative_to(ROOT)} ({len(base)} rows)")
             expected = read_tracks(GOLDEN_DIR / f"{name}_0_frame.txt.gz")
-            rows.append({"scenario": name, "run": "this machine", "seconds": round(seconds, 1), **_drift(expected, base, TOLERANCE)})
-            perturbations: list[tuple[str, dict]] = [(f"NPY_DISABLE_CPU_FEATURES={v}", {"disable": v}) for v in variants]
+            rows.append(
+                {
+                    "scenario": name,
+                    "run": "this machine",
+                    "seconds": round(seconds, 1),
+                    **_drift(expected, base, TOLERANCE),
+                }
+            )
+            perturbations: list[tuple[str, dict]] = [
+                (f"NPY_DISABLE_CPU_FEATURES={v}", {"disable": v}) for v in variants
+            ]
             if "highway" in scenario.read_text():
                 perturbations += [(f"ulp {k}", {"ulp": k}) for k in ULP_SEEDS]
             for label, how in perturbations:
                 out = tmp_dir / f"{name}-{len(rows)}"
                 _run(scenario, out, **how)
-                rows.append({"scenario": name, "run": label, **_drift(expected, _tracks(out), TOLERANCE)})
+                rows.append(
+                    {"scenario": name, "run": label, **_drift(expected, _tracks(out), TOLERANCE)}
+                )
             if "highway" in scenario.read_text():
                 text = scenario.read_text()
                 for a, b in DENSE.items():
@@ -180,7 +213,13 @@ def main() -> None:
                 for label, how in [(f"ulp {k}", {"ulp": k}) for k in ULP_SEEDS]:
                     out = tmp_dir / f"dense-{len(rows)}"
                     _run(dense, out, **how)
-                    rows.append({"scenario": f"{name} (dense)", "run": label, **_drift(dense_base, _tracks(out), TOLERANCE)})
+                    rows.append(
+                        {
+                            "scenario": f"{name} (dense)",
+                            "run": label,
+                            **_drift(dense_base, _tracks(out), TOLERANCE),
+                        }
+                    )
     _write(rows, model, found, variants)
 
 
@@ -204,7 +243,9 @@ def _write(rows: list[dict], model: str, found: list[str], variants: list[str]) 
     ]
     for r in rows:
         verdict = "agrees" if r["difference"] is None else r["difference"]
-        first = "-" if r["first_frame_beyond_tolerance"] is None else r["first_frame_beyond_tolerance"]
+        first = (
+            "-" if r["first_frame_beyond_tolerance"] is None else r["first_frame_beyond_tolerance"]
+        )
         lines.append(
             f"| {r['scenario']} | {r['run']} | {r['rows'][1]} | {r['rows_in_one_only']} | {r['max_position_m']:.4f} | "
             f"{r['max_heading_rad']:.4f} | {first} | {verdict} |"
@@ -217,8 +258,14 @@ def _write(rows: list[dict], model: str, found: list[str], variants: list[str]) 
         "above, and a denser highway-env run may part after a decision flips (the dense rows).",
         "",
     ]
-    payload = {"cpu": model, "numpy": np.__version__, "features": found,
-               "dispatch_variants": variants, "tolerance": TOLERANCE, "rows": rows}
+    payload = {
+        "cpu": model,
+        "numpy": np.__version__,
+        "features": found,
+        "dispatch_variants": variants,
+        "tolerance": TOLERANCE,
+        "rows": rows,
+    }
     write_result("golden_drift", payload, "\n".join(lines), threads=1)
     print("\n".join(lines))
 

@@ -24,18 +24,38 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--duration", type=float, default=600.0)
-    ap.add_argument("--profile-duration", type=float, default=600.0,
-                    help="simulated seconds of the profiled runs (0: none; they take as long again)")
+    ap.add_argument(
+        "--profile-duration",
+        type=float,
+        default=600.0,
+        help="simulated seconds of the profiled runs (0: none; they take as long again)",
+    )
     args = ap.parse_args()
     base = main_base()
     where = trees(base)
-    res: dict = {"today": base, "command": command("hw_speed"), "duration_s": args.duration, "load_before": load_note(), "timed": {}, "profiled": {}}
+    res: dict = {
+        "today": base,
+        "command": command("hw_speed"),
+        "duration_s": args.duration,
+        "load_before": load_note(),
+        "timed": {},
+        "profiled": {},
+    }
     run = ("hw", "--duration", f"{args.duration:g}", "--seed", "1", "--observation", "apollo")
     for name, tree in where.items():
         res["timed"][name] = probe(tree, *run)
     if args.profile_duration > 0:
         res["profile_duration_s"] = args.profile_duration
-        prof = ("hw", "--duration", f"{args.profile_duration:g}", "--seed", "1", "--observation", "apollo", "--profile")
+        prof = (
+            "hw",
+            "--duration",
+            f"{args.profile_duration:g}",
+            "--seed",
+            "1",
+            "--observation",
+            "apollo",
+            "--profile",
+        )
         for name, tree in where.items():
             res["profiled"][name] = probe(tree, *prof)
     res["load_after"] = load_note()
@@ -55,8 +75,8 @@ def _markdown(r: dict) -> str:
         "",
         f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} before,",
         f"{r['load_after']} after). `tpsim generate --scenario hw-intersection",
-        f"--duration {r['duration_s']:g} --seed 1 --observation apollo`, in process; \"today\" is main at {r['today']} (without",
-        "this branch), \"new\" this checkout, one after the other.",
+        f'--duration {r["duration_s"]:g} --seed 1 --observation apollo`, in process; "today" is main at {r["today"]} (without',
+        'this branch), "new" this checkout, one after the other.',
         "",
         "| | today | new | today / new |",
         "|---|---:|---:|---:|",
@@ -68,8 +88,10 @@ def _markdown(r: dict) -> str:
         "",
     ]
     if r["profiled"]:
-        parts = sorted({k for p in r["profiled"].values() for k in p["breakdown_s"]},
-                       key=lambda k: -r["profiled"]["today"]["breakdown_s"].get(k, 0.0))
+        parts = sorted(
+            {k for p in r["profiled"].values() for k in p["breakdown_s"]},
+            key=lambda k: -r["profiled"]["today"]["breakdown_s"].get(k, 0.0),
+        )
         tot = {name: sum(p["breakdown_s"].values()) for name, p in r["profiled"].items()}
         lines += [
             f"## Where the time goes (pyinstrument, 5 ms samples of wall time, separate profiled runs of {r['profile_duration_s']:g} s)",
@@ -79,10 +101,16 @@ def _markdown(r: dict) -> str:
         ]
         for k in parts:
             a, b = (r["profiled"][name]["breakdown_s"].get(k, 0.0) for name in ("today", "new"))
-            lines.append(f"| {k} | {a:.1f} | {100 * a / tot['today']:.0f} | {b:.1f} | {100 * b / tot['new']:.0f} |")
-        lines += [f"| total | {tot['today']:.1f} | 100 | {tot['new']:.1f} | 100 |", "",
-                  "A sample counts for the innermost listed call on its stack (benchmarks/speed_probe.py, HW_PARTS): "
-                  "the lane geometry a neighbour search computes counts as neighbour search.", ""]
+            lines.append(
+                f"| {k} | {a:.1f} | {100 * a / tot['today']:.0f} | {b:.1f} | {100 * b / tot['new']:.0f} |"
+            )
+        lines += [
+            f"| total | {tot['today']:.1f} | 100 | {tot['new']:.1f} | 100 |",
+            "",
+            "A sample counts for the innermost listed call on its stack (benchmarks/speed_probe.py, HW_PARTS): "
+            "the lane geometry a neighbour search computes counts as neighbour search.",
+            "",
+        ]
     return "\n".join(lines)
 
 

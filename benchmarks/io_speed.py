@@ -19,8 +19,10 @@ def main() -> None:
     tpsim_s = timed(read_folder, folder, repeats=5).best
     loadtxt_s = timed(lambda: [np.loadtxt(f) for f in files], repeats=5).best
     result = {
-        "files": len(files), "rows": rows,
-        "tpsim_read_folder_s": round(tpsim_s, 4), "numpy_loadtxt_s": round(loadtxt_s, 4),
+        "files": len(files),
+        "rows": rows,
+        "tpsim_read_folder_s": round(tpsim_s, 4),
+        "numpy_loadtxt_s": round(loadtxt_s, 4),
         "ratio_tpsim_over_loadtxt": round(tpsim_s / loadtxt_s, 3),
         "note": "best of 5; tpsim also validates every line (types, duplicates, frame order)",
     }

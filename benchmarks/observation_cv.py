@@ -38,13 +38,20 @@ def cv_errors(files: list[Tracks]) -> dict[str, dict[str, np.ndarray]]:
         errs.append(np.hypot(d.along, d.across))
         speeds.append(d.speed)
     c, e, s = np.concatenate(cats), np.concatenate(errs), np.concatenate(speeds)
-    return {name: {"all": e[c == k], "moving": e[(c == k) & (s >= MOVING)]} for k, name in enumerate(CLASSES)}
+    return {
+        name: {"all": e[c == k], "moving": e[(c == k) & (s >= MOVING)]}
+        for k, name in enumerate(CLASSES)
+    }
 
 
 def _q(e: np.ndarray) -> dict[str, float | int | None]:
     if not len(e):
         return {"median": None, "p90": None, "n": 0}
-    return {"median": round(float(np.median(e)), 3), "p90": round(float(np.percentile(e, 90)), 3), "n": int(len(e))}
+    return {
+        "median": round(float(np.median(e)), 3),
+        "p90": round(float(np.percentile(e, 90)), 3),
+        "n": int(len(e)),
+    }
 
 
 def main() -> dict:
@@ -52,10 +59,19 @@ def main() -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         for scenario, duration in RUNS:
             for obs in OBSERVATIONS:
-                out = generate_scenario(scenario, duration=duration, seed=1, observation=obs,
-                                        out=Path(tmp) / f"{scenario}-{obs}", progress=False)
+                out = generate_scenario(
+                    scenario,
+                    duration=duration,
+                    seed=1,
+                    observation=obs,
+                    out=Path(tmp) / f"{scenario}-{obs}",
+                    progress=False,
+                )
                 sets[f"{scenario} {obs}"] = cv_errors(load_split(out))
-    data = {name: {c: {k: _q(v) for k, v in per.items()} for c, per in s.items()} for name, s in sets.items()}
+    data = {
+        name: {c: {k: _q(v) for k, v in per.items()} for c, per in s.items()}
+        for name, s in sets.items()
+    }
     real = data["real train"]
     md = [
         "# CV one-step error: real vs simulated, without and with the `apollo` observation model",
@@ -66,8 +82,12 @@ def main() -> dict:
         "",
     ]
     for subset in ("all", "moving"):
-        md += [f"## {subset} agents", "", "| data | " + " | ".join(f"{c} median / p90 (n) | ratio" for c in CLASSES) + " |",
-               "|---|" + "---:|---:|" * len(CLASSES)]
+        md += [
+            f"## {subset} agents",
+            "",
+            "| data | " + " | ".join(f"{c} median / p90 (n) | ratio" for c in CLASSES) + " |",
+            "|---|" + "---:|---:|" * len(CLASSES),
+        ]
         for name, per in data.items():
             cells = []
             for c in CLASSES:
@@ -76,7 +96,11 @@ def main() -> dict:
                     cells += ["-", "-"]
                     continue
                 ratio = q["median"] / r["median"] if r["median"] else float("nan")
-                flag = "" if name.endswith("none") or name == "real train" else (" ok" if abs(ratio - 1) <= TOLERANCE else " **miss**")
+                flag = (
+                    ""
+                    if name.endswith("none") or name == "real train"
+                    else (" ok" if abs(ratio - 1) <= TOLERANCE else " **miss**")
+                )
                 cells += [f"{q['median']:.3f} / {q['p90']:.3f} ({q['n']})", f"{ratio:.2f}{flag}"]
             md.append(f"| {name} | " + " | ".join(cells) + " |")
         md.append("")

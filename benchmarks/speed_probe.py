@@ -34,8 +34,13 @@ def _scene(n: int, obs: int = 4, seed: int = 0):
     ang = rng.uniform(0, 2 * math.pi, n)
     v = speed[:, None] * np.stack([np.cos(ang), np.sin(ang)], axis=1)
     pos = start[:, None] + v[:, None] * (0.5 * np.arange(obs))[None, :, None]
-    return Scene(positions=pos, present=np.ones((n, obs), dtype=bool), object_type=types, object_id=np.arange(n),
-                 heading=np.tile(ang[:, None], (1, obs)))
+    return Scene(
+        positions=pos,
+        present=np.ones((n, obs), dtype=bool),
+        object_type=types,
+        object_id=np.arange(n),
+        heading=np.tile(ang[:, None], (1, obs)),
+    )
 
 
 def latency(args) -> dict:
@@ -64,8 +69,12 @@ def latency(args) -> dict:
         pr.predict(scene, 6)
         wall.append(time.perf_counter() - t0)
         cpu.append(time.thread_time() - c0)
-    return {"wall_ms": 1e3 * statistics.median(wall), "cpu_ms": 1e3 * statistics.median(cpu),
-            "best_wall_ms": 1e3 * min(wall), "best_cpu_ms": 1e3 * min(cpu)}
+    return {
+        "wall_ms": 1e3 * statistics.median(wall),
+        "cpu_ms": 1e3 * statistics.median(cpu),
+        "best_wall_ms": 1e3 * min(wall),
+        "best_cpu_ms": 1e3 * min(cpu),
+    }
 
 
 def _train_windows():
@@ -73,7 +82,9 @@ def _train_windows():
     from tpsim.models.training.loop import TrainConfig, split_train_val, windows_of
 
     cfg = TrainConfig()
-    tracks, _ = split_train_val(load_split(apollo_dir() / "prediction_train", "train"), cfg.val_every)
+    tracks, _ = split_train_val(
+        load_split(apollo_dir() / "prediction_train", "train"), cfg.val_every
+    )
     return cfg, windows_of(tracks, cfg.obs, cfg.pred, stride=1)
 
 
@@ -96,8 +107,10 @@ def epoch(args) -> dict:
     losses = []
 
     def batch(b: int) -> None:
-        idx = order[b * cfg.batch_size:(b + 1) * cfg.batch_size]
-        loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg, rng.uniform(0, 2 * np.pi, len(idx)))
+        idx = order[b * cfg.batch_size : (b + 1) * cfg.batch_size]
+        loss, _, _ = batch_loss(
+            model, [wins[i] for i in idx], cfg, rng.uniform(0, 2 * np.pi, len(idx))
+        )
         opt.zero_grad()
         loss.backward()
         torch.nn.utils.clip_grad_value_(model.parameters(), cfg.clip)
@@ -111,8 +124,16 @@ def epoch(args) -> dict:
         batch(b)
     wall, cpu = (time.perf_counter() - t0) / args.batches, (time.process_time() - c0) / args.batches
     total = math.ceil(len(wins) / cfg.batch_size)
-    return {"windows": len(wins), "batches": total, "measured": args.batches, "threads": args.threads,
-            "s_per_batch": wall, "cpu_s_per_batch": cpu, "epoch_s": wall * total, "losses": losses}
+    return {
+        "windows": len(wins),
+        "batches": total,
+        "measured": args.batches,
+        "threads": args.threads,
+        "s_per_batch": wall,
+        "cpu_s_per_batch": cpu,
+        "epoch_s": wall * total,
+        "losses": losses,
+    }
 
 
 def evaluate(args) -> dict:
@@ -129,19 +150,33 @@ def evaluate(args) -> dict:
 
     torch.set_num_threads(args.threads)
     predictor = make_predictor("trafficpredict", 4, 6)
-    windows = [w for t in load_split(apollo_dir() / "prediction_train", "all") for w in cut_windows(t, 4, 6)]
+    windows = [
+        w
+        for t in load_split(apollo_dir() / "prediction_train", "all")
+        for w in cut_windows(t, 4, 6)
+    ]
     loaded = time.perf_counter() - t_start
     best, best_cpu, report, preds = math.inf, math.inf, None, None
     for _ in range(args.repeats):
         preds = []
         t0, c0 = time.perf_counter(), time.process_time()
         report = evaluate_windows(predictor, windows, predictions=preds)
-        best, best_cpu = min(best, time.perf_counter() - t0), min(best_cpu, time.process_time() - c0)
+        best, best_cpu = (
+            min(best, time.perf_counter() - t0),
+            min(best_cpu, time.process_time() - c0),
+        )
     if args.save:
         np.savez_compressed(args.save, **{f"w{i}": p.mean for i, p in enumerate(preds)})
-    return {"windows": len(windows), "threads": args.threads, "seconds": best, "cpu_seconds": best_cpu,
-            "windows_per_s": len(windows) / best, "startup_and_loading_s": loaded, "wsade": report.wsade,
-            "wsfde": report.wsfde}
+    return {
+        "windows": len(windows),
+        "threads": args.threads,
+        "seconds": best,
+        "cpu_seconds": best_cpu,
+        "windows_per_s": len(windows) / best,
+        "startup_and_loading_s": loaded,
+        "wsade": report.wsade,
+        "wsfde": report.wsfde,
+    }
 
 
 def predict(args) -> dict:
@@ -157,7 +192,11 @@ def predict(args) -> dict:
 
     torch.set_num_threads(args.threads)
     pr = make_predictor("trafficpredict", 4, 6)
-    scenes = [w.scene() for t in load_split(apollo_dir() / "prediction_train", "all") for w in cut_windows(t, 4, 6)]
+    scenes = [
+        w.scene()
+        for t in load_split(apollo_dir() / "prediction_train", "all")
+        for w in cut_windows(t, 4, 6)
+    ]
     batched, single = math.inf, math.inf
     for _ in range(args.repeats):
         t0 = time.perf_counter()
@@ -166,10 +205,18 @@ def predict(args) -> dict:
         t0 = time.perf_counter()
         b = [pr.predict(s, 6) for s in scenes]
         single = min(single, time.perf_counter() - t0)
-    diff = max(float(np.nanmax(np.abs(x.mean - y.mean), initial=0.0)) for x, y in zip(a, b, strict=True))
-    return {"windows": len(scenes), "threads": args.threads, "batched_s": batched, "per_scene_s": single,
-            "batched_windows_per_s": len(scenes) / batched, "per_scene_windows_per_s": len(scenes) / single,
-            "max_abs_diff_m": diff}
+    diff = max(
+        float(np.nanmax(np.abs(x.mean - y.mean), initial=0.0)) for x, y in zip(a, b, strict=True)
+    )
+    return {
+        "windows": len(scenes),
+        "threads": args.threads,
+        "batched_s": batched,
+        "per_scene_s": single,
+        "batched_windows_per_s": len(scenes) / batched,
+        "per_scene_windows_per_s": len(scenes) / single,
+        "max_abs_diff_m": diff,
+    }
 
 
 def flops(args) -> dict:
@@ -195,7 +242,11 @@ def flops(args) -> dict:
         with FlopCounterMode(display=False) as fc:
             pr.predict(_scene(n), 6)
         out["predict"][str(n)] = fc.get_total_flops()
-    windows = [w for t in load_split(apollo_dir() / "prediction_train", "all") for w in cut_windows(t, 4, 6)]
+    windows = [
+        w
+        for t in load_split(apollo_dir() / "prediction_train", "all")
+        for w in cut_windows(t, 4, 6)
+    ]
     with FlopCounterMode(display=False) as fc:
         evaluate_windows(pr, windows)
     out["evaluate_per_window"] = fc.get_total_flops() / len(windows)
@@ -206,9 +257,11 @@ def flops(args) -> dict:
     order = rng.permutation(len(wins))
     total = 0
     for b in range(2, 2 + args.batches):
-        idx = order[b * cfg.batch_size:(b + 1) * cfg.batch_size]
+        idx = order[b * cfg.batch_size : (b + 1) * cfg.batch_size]
         with FlopCounterMode(display=False) as fc:
-            loss, _, _ = batch_loss(model, [wins[i] for i in idx], cfg, rng.uniform(0, 2 * np.pi, len(idx)))
+            loss, _, _ = batch_loss(
+                model, [wins[i] for i in idx], cfg, rng.uniform(0, 2 * np.pi, len(idx))
+            )
             model.zero_grad()
             loss.backward()
         total += fc.get_total_flops()
@@ -219,19 +272,46 @@ def flops(args) -> dict:
 # Where a highway-env run's time goes: a sample counts for the innermost of these calls on its stack
 # (path fragment, function names or None for any, part); what no call claims is start-up and other.
 HW_PARTS = (
-    ("/road.py", ("neighbour_vehicles",), "neighbour search: leader and follower per lane (tpsim's override)"),
-    ("/road.py", ("enforce_road_rules", "conflicting_pairs"), "junction regulation: conflicts, who yields"),
+    (
+        "/road.py",
+        ("neighbour_vehicles",),
+        "neighbour search: leader and follower per lane (tpsim's override)",
+    ),
+    (
+        "/road.py",
+        ("enforce_road_rules", "conflicting_pairs"),
+        "junction regulation: conflicts, who yields",
+    ),
     ("highway_env/road/regulation.py", None, "junction regulation: conflicts, who yields"),
     ("/road.py", ("get_closest_lane_index",), "lane lookup after every move (highway-env)"),
-    ("/lanes.py", ("get_closest_lane_index", "closest"), "lane lookup after every move (highway-env)"),
-    ("highway_env/vehicle/kinematics.py", ("step",), "vehicle kinematics and collisions (highway-env)"),
-    ("highway_env/vehicle/objects.py", ("handle_collisions",), "vehicle kinematics and collisions (highway-env)"),
+    (
+        "/lanes.py",
+        ("get_closest_lane_index", "closest"),
+        "lane lookup after every move (highway-env)",
+    ),
+    (
+        "highway_env/vehicle/kinematics.py",
+        ("step",),
+        "vehicle kinematics and collisions (highway-env)",
+    ),
+    (
+        "highway_env/vehicle/objects.py",
+        ("handle_collisions",),
+        "vehicle kinematics and collisions (highway-env)",
+    ),
     ("highway_env/vehicle/behavior.py", ("act",), "vehicle decisions: IDM, MOBIL, steering"),
     ("tpsim/simulators/highway/vehicles.py", ("act",), "vehicle decisions: IDM, MOBIL, steering"),
-    ("tpsim/simulators/highway/road.py", ("crosswalk_acceleration", "crosswalk_clear", "path_distance",
-                                          "_count_collisions"), "yielding to walkers, collision counts (tpsim)"),
+    (
+        "tpsim/simulators/highway/road.py",
+        ("crosswalk_acceleration", "crosswalk_clear", "path_distance", "_count_collisions"),
+        "yielding to walkers, collision counts (tpsim)",
+    ),
     ("tpsim/simulators/highway/pedestrian.py", None, "pedestrians (tpsim)"),
-    ("tpsim/simulators/highway/mixin.py", ("_after_frame", "_populate"), "spawning and clearing (tpsim)"),
+    (
+        "tpsim/simulators/highway/mixin.py",
+        ("_after_frame", "_populate"),
+        "spawning and clearing (tpsim)",
+    ),
     ("tpsim/simulators/highway/records.py", None, "recording: road users, tracks, files"),
     ("tpsim/simulators/recording.py", None, "recording: road users, tracks, files"),
     ("tpsim/simulators/base.py", ("write_recording",), "recording: road users, tracks, files"),
@@ -241,7 +321,14 @@ HW_PARTS = (
 
 def _hw_part(path: str, function: str) -> str | None:
     path = path.replace("\\", "/")
-    return next((label for key, names, label in HW_PARTS if key in path and (names is None or function in names)), None)
+    return next(
+        (
+            label
+            for key, names, label in HW_PARTS
+            if key in path and (names is None or function in names)
+        ),
+        None,
+    )
 
 
 def _hw_breakdown(root) -> dict:
@@ -275,12 +362,21 @@ def hw(args) -> dict:
         t0, c0 = time.perf_counter(), time.process_time()
         if profiler is not None:
             profiler.start()
-        generate_scenario("hw-intersection", duration=args.duration, seed=args.seed, out=out, progress=False,
-                          observation=args.observation)
+        generate_scenario(
+            "hw-intersection",
+            duration=args.duration,
+            seed=args.seed,
+            out=out,
+            progress=False,
+            observation=args.observation,
+        )
         if profiler is not None:
             profiler.stop()
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-        files = {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(out.rglob("*_frame.txt"))}
+        files = {
+            p.name: hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(out.rglob("*_frame.txt"))
+        }
     res = {"wall_s": wall, "cpu_s": cpu, "files": files}
     if profiler is not None:
         res["breakdown_s"] = _hw_breakdown(profiler.last_session.root_frame(trim_stem=False))
@@ -300,21 +396,36 @@ def sumo(args) -> dict:
     from tpsim.simulators.sumo.runner import simulate
 
     def cpu() -> float:  # this process and its finished workers (SUMO runs in one), user + system
-        own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        own, kids = (
+            resource.getrusage(resource.RUSAGE_SELF),
+            resource.getrusage(resource.RUSAGE_CHILDREN),
+        )
         return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 
     if args.mode == "bare":
-        scen, net = resolve_scenario("crossroad", duration=args.duration, density=args.density).config
+        scen, net = resolve_scenario(
+            "crossroad", duration=args.duration, density=args.density
+        ).config
         t0, c0 = time.perf_counter(), cpu()
         res = run_in_process(simulate, scen, str(net), density=args.density, record=False)
         return {"wall_s": time.perf_counter() - t0, "cpu_s": cpu() - c0, "loop_s": res["wall_s"]}
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "run"
         t0, c0 = time.perf_counter(), cpu()
-        generate_scenario("crossroad", duration=args.duration, density=args.density, out=out, progress=False,
-                          observation=args.observation)
+        generate_scenario(
+            "crossroad",
+            duration=args.duration,
+            density=args.density,
+            out=out,
+            progress=False,
+            observation=args.observation,
+        )
         wall, used = time.perf_counter() - t0, cpu() - c0
-        files = {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(out.rglob("*")) if p.is_file()}
+        files = {
+            p.name: hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(out.rglob("*"))
+            if p.is_file()
+        }
     return {"wall_s": wall, "cpu_s": used, "files": files}
 
 
@@ -350,7 +461,15 @@ def main() -> None:
     p.add_argument("--density", type=float, default=1.0)
     p.add_argument("--observation", default=None)
     args = ap.parse_args()
-    out = {"latency": latency, "epoch": epoch, "evaluate": evaluate, "predict": predict, "flops": flops, "hw": hw, "sumo": sumo}[args.probe](args)
+    out = {
+        "latency": latency,
+        "epoch": epoch,
+        "evaluate": evaluate,
+        "predict": predict,
+        "flops": flops,
+        "hw": hw,
+        "sumo": sumo,
+    }[args.probe](args)
     out["tpsim"] = os.path.dirname(os.path.dirname(sys.modules["tpsim"].__file__))
     print(json.dumps(out))
 

@@ -21,10 +21,16 @@ DURATION = 600.0  # [s]
 
 
 def main() -> dict:
-    named = {"real (ApolloScape train, 53 files)": compute_stats(read_folder(apollo_dir() / "prediction_train"))}
+    named = {
+        "real (ApolloScape train, 53 files)": compute_stats(
+            read_folder(apollo_dir() / "prediction_train")
+        )
+    }
     with tempfile.TemporaryDirectory() as tmp:
         for name in SCENARIOS:
-            out = generate_scenario(name, duration=DURATION, seed=0, out=Path(tmp) / name, progress=False)
+            out = generate_scenario(
+                name, duration=DURATION, seed=0, out=Path(tmp) / name, progress=False
+            )
             named[f"sumo {name}"] = compute_stats(read_folder(out))
     md = (
         "# Real vs synthetic traffic (`tpsim stats`)\n\n"

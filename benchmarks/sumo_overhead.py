@@ -46,15 +46,30 @@ def main() -> dict:
     scen, net = resolve_scenario(SCENARIO, duration=DURATION).config
     sim_s = simulated_seconds(scen)
     load_before = load_note()
-    runs: dict[str, list[dict]] = {"bare": [], "today": [], "new": [], "today_apollo": [], "new_apollo": []}
+    runs: dict[str, list[dict]] = {
+        "bare": [],
+        "today": [],
+        "new": [],
+        "today_apollo": [],
+        "new_apollo": [],
+    }
     loop_bare, loop_rec = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(REPEATS):
             runs["bare"].append(probe(new, "sumo", "bare", "--duration", f"{DURATION:g}"))
             for name, tree in where.items():
                 runs[name].append(probe(tree, "sumo", "generate", "--duration", f"{DURATION:g}"))
-                runs[f"{name}_apollo"].append(probe(tree, "sumo", "generate", "--duration", f"{DURATION:g}",
-                                                    "--observation", "apollo"))
+                runs[f"{name}_apollo"].append(
+                    probe(
+                        tree,
+                        "sumo",
+                        "generate",
+                        "--duration",
+                        f"{DURATION:g}",
+                        "--observation",
+                        "apollo",
+                    )
+                )
             loop_bare.append(run_in_process(simulate, scen, str(net), record=False)["wall_s"])
             res = run_in_process(simulate, scen, str(net), record=True)
             loop_rec.append(res["wall_s"])
@@ -65,13 +80,22 @@ def main() -> dict:
             obs_s.append(t)
         speed = {}
         for density in (1.0, 4.0):
-            t, _ = _timed(generate_scenario, SCENARIO, duration=DURATION, density=density,
-                          out=Path(tmp) / f"d{density:g}", progress=False)
+            t, _ = _timed(
+                generate_scenario,
+                SCENARIO,
+                duration=DURATION,
+                density=density,
+                out=Path(tmp) / f"d{density:g}",
+                progress=False,
+            )
             speed[f"{density:g}"] = {"wall_s": round(t, 3), "sim_s_per_wall_s": round(sim_s / t, 1)}
     best = {k: min(r["wall_s"] for r in v) for k, v in runs.items()}
     cpu = {k: min(r["cpu_s"] for r in v) for k, v in runs.items()}
     same = all(r["files"] == runs["today"][0]["files"] for r in runs["today"] + runs["new"])
-    same_apollo = all(r["files"] == runs["today_apollo"][0]["files"] for r in runs["today_apollo"] + runs["new_apollo"])
+    same_apollo = all(
+        r["files"] == runs["today_apollo"][0]["files"]
+        for r in runs["today_apollo"] + runs["new_apollo"]
+    )
     data = {
         "scenario": SCENARIO,
         "duration_s": DURATION,
@@ -109,7 +133,7 @@ def main() -> dict:
         "# SUMO overhead of `tpsim generate`",
         "",
         f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, fastest of {REPEATS} "
-        f"interleaved runs each, each in a fresh process; \"today\" is commit {BASELINE} (a git worktree), \"new\" this "
+        f'interleaved runs each, each in a fresh process; "today" is commit {BASELINE} (a git worktree), "new" this '
         f"checkout. 2-core shared machine: {data['load_before']} before, {data['load_after']} after.",
         "",
         "| what | today [s] | new [s] |",

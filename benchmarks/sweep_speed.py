@@ -24,9 +24,26 @@ from pathlib import Path
 from benchmarks._result import write_result
 from benchmarks.baseline import BASELINE, command, load_note, trees
 
-SWEEP = ["--model", "cv", "--model", "trafficpredict", "--scenario", "crossroad", "--scenario", "hw-intersection",
-         "--density", "1", "--observation", "none,apollo", "--duration", "60", "--workers", "2", "--no-real",
-         "--no-progress"]
+SWEEP = [
+    "--model",
+    "cv",
+    "--model",
+    "trafficpredict",
+    "--scenario",
+    "crossroad",
+    "--scenario",
+    "hw-intersection",
+    "--density",
+    "1",
+    "--observation",
+    "none,apollo",
+    "--duration",
+    "60",
+    "--workers",
+    "2",
+    "--no-real",
+    "--no-progress",
+]
 CELLS_PER_SEED = 4
 
 
@@ -35,25 +52,59 @@ def sweep_seconds(tree: Path, executor: str, seeds: int) -> float:
     env = {**os.environ, "PYTHONPATH": str(tree)}
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "tpsim.cli.main", "sweep", *SWEEP, "--executor", executor,
-                        "--seeds", str(seeds), "--out", str(Path(tmp) / "sweep")], env=env, cwd=tmp, check=True,
-                       capture_output=True)
+        subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "tpsim.cli.main",
+                "sweep",
+                *SWEEP,
+                "--executor",
+                executor,
+                "--seeds",
+                str(seeds),
+                "--out",
+                str(Path(tmp) / "sweep"),
+            ],
+            env=env,
+            cwd=tmp,
+            check=True,
+            capture_output=True,
+        )
         return time.perf_counter() - t0
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--seeds", type=int, default=2, help="seeds of the small sweep (the large one has twice as many)")
+    ap.add_argument(
+        "--seeds",
+        type=int,
+        default=2,
+        help="seeds of the small sweep (the large one has twice as many)",
+    )
     args = ap.parse_args()
-    res: dict = {"baseline": BASELINE, "command": command("sweep_speed"), "load_before": load_note(), "sweep": SWEEP, "runs": []}
+    res: dict = {
+        "baseline": BASELINE,
+        "command": command("sweep_speed"),
+        "load_before": load_note(),
+        "sweep": SWEEP,
+        "runs": [],
+    }
     for seeds in (args.seeds, 2 * args.seeds):
         for executor in ("local", "ray"):
             for name, tree in trees().items():
                 wall = sweep_seconds(tree, executor, seeds)
                 cells = seeds * CELLS_PER_SEED
-                res["runs"].append({"code": name, "executor": executor, "cells": cells, "wall_s": wall,
-                                    "cells_per_hour": cells / wall * 3600})
+                res["runs"].append(
+                    {
+                        "code": name,
+                        "executor": executor,
+                        "cells": cells,
+                        "wall_s": wall,
+                        "cells_per_hour": cells / wall * 3600,
+                    }
+                )
     res["load_after"] = load_note()
     md = _markdown(res)
     write_result("sweep_speed", res, md, out=args.out, command=res["command"])
@@ -69,8 +120,10 @@ def _markdown(r: dict) -> str:
         f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} before,",
         f"{r['load_after']} after).",
         "",
-        "`tpsim sweep " + " ".join(r["sweep"]) + " --executor E --seeds S`, end to end from an empty folder;",
-        f"\"today\" is commit {r['baseline']} (a git worktree), \"new\" this checkout.",
+        "`tpsim sweep "
+        + " ".join(r["sweep"])
+        + " --executor E --seeds S`, end to end from an empty folder;",
+        f'"today" is commit {r["baseline"]} (a git worktree), "new" this checkout.',
         "",
         "| executor | cells | today [s] | new [s] | today [cells/h] | new [cells/h] | new / today |",
         "|---|---:|---:|---:|---:|---:|---:|",
@@ -78,13 +131,20 @@ def _markdown(r: dict) -> str:
     for executor in ("local", "ray"):
         for n in sizes:
             a, b = runs[("today", executor, n)], runs[("new", executor, n)]
-            lines.append(f"| {executor} | {n} | {a['wall_s']:.1f} | {b['wall_s']:.1f} | {a['cells_per_hour']:.0f} | "
-                         f"{b['cells_per_hour']:.0f} | {b['cells_per_hour'] / a['cells_per_hour']:.2f} |")
-    lines += ["", "Scaling (time of the large sweep / time of the small one; 2.00 is linear, less means the fixed "
-              "start-up is shared):"]
+            lines.append(
+                f"| {executor} | {n} | {a['wall_s']:.1f} | {b['wall_s']:.1f} | {a['cells_per_hour']:.0f} | "
+                f"{b['cells_per_hour']:.0f} | {b['cells_per_hour'] / a['cells_per_hour']:.2f} |"
+            )
+    lines += [
+        "",
+        "Scaling (time of the large sweep / time of the small one; 2.00 is linear, less means the fixed "
+        "start-up is shared):",
+    ]
     for code in ("today", "new"):
-        parts = [f"{e} {runs[(code, e, sizes[-1])]['wall_s'] / runs[(code, e, sizes[0])]['wall_s']:.2f}"
-                 for e in ("local", "ray")]
+        parts = [
+            f"{e} {runs[(code, e, sizes[-1])]['wall_s'] / runs[(code, e, sizes[0])]['wall_s']:.2f}"
+            for e in ("local", "ray")
+        ]
         lines.append(f"- {code}: " + ", ".join(parts))
     lines.append("")
     return "\n".join(lines)

@@ -32,7 +32,12 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--max-batches", type=int, default=60)
     ap.add_argument("--set", action="append", default=[], metavar="FIELD=JSON")
     ap.add_argument("--out", type=Path, default=Path("runs/experiments"))
-    ap.add_argument("--threads", type=int, default=2, help="torch threads (1 when another job shares the 2 cores)")
+    ap.add_argument(
+        "--threads",
+        type=int,
+        default=2,
+        help="torch threads (1 when another job shares the 2 cores)",
+    )
     args = ap.parse_args(argv)
     known = {f.name for f in dataclasses.fields(TrainConfig)}
     overrides = {}
@@ -42,7 +47,9 @@ def main(argv: list[str] | None = None) -> None:
             ap.error(f"--set {key}: not a TrainConfig field ({', '.join(sorted(known))})")
         overrides[key] = json.loads(value)
     torch.set_num_threads(args.threads)
-    cfg = TrainConfig(model=args.model, epochs=args.epochs, max_batches=args.max_batches, **overrides)
+    cfg = TrainConfig(
+        model=args.model, epochs=args.epochs, max_batches=args.max_batches, **overrides
+    )
     data = apollo_dir() / "prediction_train"
     from benchmarks._result import resolve
 

@@ -27,7 +27,9 @@ RENDER_TARGET_S = 30.0
 MINE_TARGET_S = 20.0
 
 
-CPU: dict[str, float] = {}  # job -> CPU seconds of this process (the wall time's share that was ours)
+CPU: dict[
+    str, float
+] = {}  # job -> CPU seconds of this process (the wall time's share that was ours)
 
 
 def _timed(fn, name: str = "") -> float:  # noqa: ANN001
@@ -57,7 +59,14 @@ def _naive_frames(run: Path, frames: int, out: Path) -> None:
     for i, f in enumerate(clip):
         fig, ax = plt.subplots(figsize=(6, 6))
         draw_map(ax, road)
-        draw_boxes(ax, f.xy, f.heading, f.length, f.width, [CLASS_COLOURS[int(c)] for c in category_of(f.object_type)])
+        draw_boxes(
+            ax,
+            f.xy,
+            f.heading,
+            f.length,
+            f.width,
+            [CLASS_COLOURS[int(c)] for c in category_of(f.object_type)],
+        )
         draw_paths(ax, f.xy, f.predictions["cv"], "tab:orange", "o", ":")
         frame_axes(ax, lo, hi)
         save_png(fig, out / f"frame_{i:03d}.png")
@@ -76,31 +85,116 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         tmp_path = Path(tmp)
         run = tmp_path / "cr"
-        gen_s = _timed(lambda: cli(["generate", "--scenario", "crossroad", "--duration", "60", "--seed", "1",
-                                    "--out", str(run), "--no-progress"]))
+        gen_s = _timed(
+            lambda: cli(
+                [
+                    "generate",
+                    "--scenario",
+                    "crossroad",
+                    "--duration",
+                    "60",
+                    "--seed",
+                    "1",
+                    "--out",
+                    str(run),
+                    "--no-progress",
+                ]
+            )
+        )
         gif = tmp_path / "cr.gif"
-        render_s = _timed(lambda: cli(["render", str(run), "--model", "cv", "--frames", "120", "--out", str(gif)]), "render")
+        render_s = _timed(
+            lambda: cli(
+                ["render", str(run), "--model", "cv", "--frames", "120", "--out", str(gif)]
+            ),
+            "render",
+        )
         gif_mb = gif.stat().st_size / 1e6
         (tmp_path / "png").mkdir()
         naive_s = _timed(lambda: _naive_frames(run, 120, tmp_path / "png"), "naive")
         models = ["--model", "trafficpredict", "--model", "cv"]
-        cli(["evaluate", "--model", "cv", "--data", real, "--split", "test", "--out", str(tmp_path / "warm"), "--no-progress"])
-        eval_s = sum(_timed(lambda m=m: cli(["evaluate", "--model", m, "--data", real, "--split", "test",
-                                             "--out", str(tmp_path / "ev"), "--no-progress"]), f"evaluate {m}")
-                     for m in ("trafficpredict", "cv"))
+        cli(
+            [
+                "evaluate",
+                "--model",
+                "cv",
+                "--data",
+                real,
+                "--split",
+                "test",
+                "--out",
+                str(tmp_path / "warm"),
+                "--no-progress",
+            ]
+        )
+        eval_s = sum(
+            _timed(
+                lambda m=m: cli(
+                    [
+                        "evaluate",
+                        "--model",
+                        m,
+                        "--data",
+                        real,
+                        "--split",
+                        "test",
+                        "--out",
+                        str(tmp_path / "ev"),
+                        "--no-progress",
+                    ]
+                ),
+                f"evaluate {m}",
+            )
+            for m in ("trafficpredict", "cv")
+        )
         CPU["evaluate"] = CPU.pop("evaluate trafficpredict") + CPU.pop("evaluate cv")
-        mine_s = _timed(lambda: cli(["inspect", *models, "--data", real, "--split", "test", "--worst", "20",
-                                     "--out", str(tmp_path / "insp")]), "inspect")
-        mine_nofig_s = _timed(lambda: cli(["inspect", *models, "--data", real, "--split", "test", "--worst", "20",
-                                           "--max-figures", "0", "--out", str(tmp_path / "insp0")]), "inspect_nofig")
+        mine_s = _timed(
+            lambda: cli(
+                [
+                    "inspect",
+                    *models,
+                    "--data",
+                    real,
+                    "--split",
+                    "test",
+                    "--worst",
+                    "20",
+                    "--out",
+                    str(tmp_path / "insp"),
+                ]
+            ),
+            "inspect",
+        )
+        mine_nofig_s = _timed(
+            lambda: cli(
+                [
+                    "inspect",
+                    *models,
+                    "--data",
+                    real,
+                    "--split",
+                    "test",
+                    "--worst",
+                    "20",
+                    "--max-figures",
+                    "0",
+                    "--out",
+                    str(tmp_path / "insp0"),
+                ]
+            ),
+            "inspect_nofig",
+        )
     result = {
         "load_average_1min_at_start": round(load, 2),
         "sumo_generate_60s_s": round(gen_s, 2),
-        "render_120_frames_gif_s": round(render_s, 2), "gif_mb": round(gif_mb, 2),
-        "naive_png_per_frame_s": round(naive_s, 2), "ratio_render_over_naive": round(render_s / naive_s, 3),
+        "render_120_frames_gif_s": round(render_s, 2),
+        "gif_mb": round(gif_mb, 2),
+        "naive_png_per_frame_s": round(naive_s, 2),
+        "ratio_render_over_naive": round(render_s / naive_s, 3),
         "render_target_s": RENDER_TARGET_S,
-        "inspect_worst20_two_models_s": round(mine_s, 2), "inspect_without_figures_s": round(mine_nofig_s, 2),
-        "evaluate_two_models_s": round(eval_s, 2), "ratio_inspect_over_evaluate": round(mine_s / eval_s, 3),
+        "inspect_worst20_two_models_s": round(mine_s, 2),
+        "inspect_without_figures_s": round(mine_nofig_s, 2),
+        "evaluate_two_models_s": round(eval_s, 2),
+        "ratio_inspect_over_evaluate": round(mine_s / eval_s, 3),
         "mine_target_s": MINE_TARGET_S,
         "cpu_s": {k: round(v, 2) for k, v in CPU.items() if k},
     }

@@ -52,10 +52,21 @@ _HELP: dict[str, str] = {}  # command -> its --help text, read once per build
 
 def _help(*args: str) -> str:
     """``tpsim ARGS --help`` as a user's terminal would print it without colours."""
-    env = {**os.environ, "TYPER_USE_RICH": "0", "COLUMNS": "100", "TERM": "dumb",
-           "PYTHONPATH": os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
-    done = subprocess.run([sys.executable, "-m", "tpsim.cli.main", *args, "--help"], capture_output=True,
-                          text=True, env=env, cwd=ROOT, timeout=120)
+    env = {
+        **os.environ,
+        "TYPER_USE_RICH": "0",
+        "COLUMNS": "100",
+        "TERM": "dumb",
+        "PYTHONPATH": os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]),
+    }
+    done = subprocess.run(
+        [sys.executable, "-m", "tpsim.cli.main", *args, "--help"],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=ROOT,
+        timeout=120,
+    )
     if done.returncode != 0:
         raise RuntimeError(f"tpsim {' '.join(args)} --help failed: {done.stderr.strip()}")
     return done.stdout.rstrip() + "\n"
@@ -87,12 +98,24 @@ def description(text: str) -> str:
 def command_page(name: str) -> str:
     """The page of one command: its summary, then its ``--help`` text."""
     text = _HELP.get(name) or _help(name)
-    lines = [f"# tpsim {name}", "", description(text), "", "```text", f"$ tpsim {name} --help", text.rstrip(),
-             "```", ""]
+    lines = [
+        f"# tpsim {name}",
+        "",
+        description(text),
+        "",
+        "```text",
+        f"$ tpsim {name} --help",
+        text.rstrip(),
+        "```",
+        "",
+    ]
     if name in SEE_ALSO:
         page, title = SEE_ALSO[name]
         lines += [f"See also: [{title}](../{page}).", ""]
-    lines += ["Generated from the CLI's own help text when the site is built (`docs/_hooks.py`).", ""]
+    lines += [
+        "Generated from the CLI's own help text when the site is built (`docs/_hooks.py`).",
+        "",
+    ]
     return "\n".join(lines)
 
 
@@ -131,7 +154,11 @@ def _short(env: dict[str, Any]) -> tuple[str, str]:
         kind = "backfilled (versions, CPU: not recorded)"
     else:
         versions = env.get("versions") or {}
-        libs = ", ".join(f"{k} {versions[k]}" for k in ("torch", "numpy", "eclipse-sumo", "highway-env") if k in versions)
+        libs = ", ".join(
+            f"{k} {versions[k]}"
+            for k in ("torch", "numpy", "eclipse-sumo", "highway-env")
+            if k in versions
+        )
         kind = f"{env.get('cpu', '?')}, {env.get('threads', '?')} thread(s), load {env.get('load_1min', '?')}; {libs}"
         if env.get("dirty") is True:
             kind += "; uncommitted changes"
@@ -158,16 +185,29 @@ def results_table() -> str:
         env = provenance.covering_envelope(head, results) or {}
         title = ""
         if head.suffix == ".md":
-            title = next((ln[2:].strip() for ln in head.read_text(encoding="utf-8").splitlines() if ln.startswith("# ")), "")
+            title = next(
+                (
+                    ln[2:].strip()
+                    for ln in head.read_text(encoding="utf-8").splitlines()
+                    if ln.startswith("# ")
+                ),
+                "",
+            )
         shown = [p for p in paths if p.suffix in (".md", ".json")] or paths
-        links = ", ".join(f"[{p.relative_to(results).as_posix()}](files/{p.relative_to(results).as_posix()})"
-                          for p in shown)
+        links = ", ".join(
+            f"[{p.relative_to(results).as_posix()}](files/{p.relative_to(results).as_posix()})"
+            for p in shown
+        )
         if len(paths) > 4:
-            links = (f"[{head.relative_to(results).as_posix()}](files/{head.relative_to(results).as_posix()}) "
-                     f"and {len(paths) - 1} more files")
+            links = (
+                f"[{head.relative_to(results).as_posix()}](files/{head.relative_to(results).as_posix()}) "
+                f"and {len(paths) - 1} more files"
+            )
         when, kind = _short(env) if env else ("", "**no envelope**")
         command = str(env.get("command", "")).replace("|", "\\|")
-        rows.append(f"| {links} | {title.replace('|', chr(92) + '|')} | `{command}` | {when} | {kind} |")
+        rows.append(
+            f"| {links} | {title.replace('|', chr(92) + '|')} | `{command}` | {when} | {kind} |"
+        )
     return "\n".join(rows) + "\n"
 
 
@@ -179,8 +219,11 @@ def _envelope_box(markdown: str) -> str:
     if env is None:
         return markdown
     when, kind = _short(env)
-    box = (f'!!! info "Envelope"\n    Written by `{env.get("command", "")}` at {when}; {kind}.'
-           + (f' {env["note"]}.' if env.get("note") else "") + "\n\n")
+    box = (
+        f'!!! info "Envelope"\n    Written by `{env.get("command", "")}` at {when}; {kind}.'
+        + (f" {env['note']}." if env.get("note") else "")
+        + "\n\n"
+    )
     return first + "\n" + box + rest
 
 
@@ -192,7 +235,7 @@ def include(name: str) -> str:
     path = ROOT / "results" / name
     lines = path.read_text(encoding="utf-8").splitlines()
     env = provenance.parse_md_header(lines[0]) if lines else None
-    body = [ln for ln in lines[1 if env else 0:] if not ln.startswith("# ")]
+    body = [ln for ln in lines[1 if env else 0 :] if not ln.startswith("# ")]
     body = ["#" + ln if ln.startswith("#") else ln for ln in body]
     when, kind = _short(env) if env else ("", "no envelope")
     source = f"*From [{name}](files/{name}), written by `{(env or {}).get('command', '?')}` at {when}; {kind}.*"
@@ -203,7 +246,10 @@ def predictor_table() -> str:
     """The registered predictors: name, kind, what it does."""
     from tpsim.models.predictors.kinds import PREDICTORS
 
-    rows = [f"| `{n}` | {'learned' if s.learned else 'physics'} | {s.help} |" for n, s in PREDICTORS.items()]
+    rows = [
+        f"| `{n}` | {'learned' if s.learned else 'physics'} | {s.help} |"
+        for n, s in PREDICTORS.items()
+    ]
     return "\n".join(["| name | kind | what it does |", "|---|---|---|", *rows])
 
 
@@ -216,7 +262,9 @@ def metric_table() -> str:
         m = factory(6, 20)
         cols = ", ".join(c.header for c in m.columns())
         rows.append(f"| `{name}` | `{m.section}` | {', '.join(sorted(m.needs))} | {cols} |")
-    return "\n".join(["| name | JSON section | needs | table columns (K = 20) |", "|---|---|---|---|", *rows])
+    return "\n".join(
+        ["| name | JSON section | needs | table columns (K = 20) |", "|---|---|---|---|", *rows]
+    )
 
 
 def on_page_markdown(markdown: str, page: Any, config: Any, files: Files) -> str:

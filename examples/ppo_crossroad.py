@@ -131,20 +131,34 @@ class PolicyPlanner:
 
 def env_kwargs(args: argparse.Namespace) -> dict[str, Any]:
     """What every env of the example is made with (predictor, perception, family, density, penalty)."""
-    return {"predictor": args.predictor, "observation": args.observation, "scenario_family": args.family,
-            "density": args.density, "config": {"collision_penalty": args.collision_penalty}}
+    return {
+        "predictor": args.predictor,
+        "observation": args.observation,
+        "scenario_family": args.family,
+        "density": args.density,
+        "config": {"collision_penalty": args.collision_penalty},
+    }
 
 
-def train(predictions: bool, timesteps: int, n_envs: int, seed: int,
-          kwargs: dict[str, Any]) -> tuple[PPO, VecNormalize, list[tuple[int, float]]]:
+def train(
+    predictions: bool, timesteps: int, n_envs: int, seed: int, kwargs: dict[str, Any]
+) -> tuple[PPO, VecNormalize, list[tuple[int, float]]]:
     """PPO trained on ``n_envs`` async crossroad envs (env seeds ``seed .. seed + n_envs - 1``); also
     returns the observation normalisation it was trained with."""
-    venv = gym.make_vec(ENV_ID, num_envs=n_envs, vectorization_mode="async", wrappers=[observation_wrapper(predictions)],
-                        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP}, **kwargs)
+    venv = gym.make_vec(
+        ENV_ID,
+        num_envs=n_envs,
+        vectorization_mode="async",
+        wrappers=[observation_wrapper(predictions)],
+        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP},
+        **kwargs,
+    )
     env = VecNormalize(VecMonitor(SB3VecEnv(venv)), norm_obs=True, norm_reward=True)
     env.seed(seed)
     n_steps = min(256, max(16, timesteps // n_envs))
-    model = PPO("MlpPolicy", env, n_steps=n_steps, batch_size=n_steps * n_envs // 4, seed=seed, verbose=0)
+    model = PPO(
+        "MlpPolicy", env, n_steps=n_steps, batch_size=n_steps * n_envs // 4, seed=seed, verbose=0
+    )
     curve = Curve()
     model.learn(total_timesteps=timesteps, callback=curve)
     env.training = False  # frozen statistics from here on
@@ -152,15 +166,23 @@ def train(predictions: bool, timesteps: int, n_envs: int, seed: int,
     return model, env, curve.points
 
 
-def evaluate_policy(model: PPO, norm: VecNormalize, predictions: bool, episodes: int, seed: int,
-                    kwargs: dict[str, Any]) -> dict[str, Any]:
+def evaluate_policy(
+    model: PPO,
+    norm: VecNormalize,
+    predictions: bool,
+    episodes: int,
+    seed: int,
+    kwargs: dict[str, Any],
+) -> dict[str, Any]:
     """plan-eval's metrics of the policy on seeds ``seed .. seed + episodes - 1``."""
     from tpsim.planning.closed_loop import run_episode
     from tpsim.planning.summary import summarize
 
     env = observation_wrapper(predictions)(gym.make(ENV_ID, **kwargs))
     try:
-        logs = [run_episode(env, PolicyPlanner(model, norm), s) for s in range(seed, seed + episodes)]
+        logs = [
+            run_episode(env, PolicyPlanner(model, norm), s) for s in range(seed, seed + episodes)
+        ]
     finally:
         env.close()
     return summarize(logs)
@@ -219,16 +241,38 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--timesteps", type=int, default=20000)
     ap.add_argument("--n-envs", type=int, default=2)
-    ap.add_argument("--seeds", default="0", help="training seeds, comma-separated (each trains both variants)")
-    ap.add_argument("--predictor", default="cv", help="the predictor whose forecasts the policy sees")
-    ap.add_argument("--observation", default="apollo", help="perception in the loop: none, apollo, apollo*2, a TOML path")
-    ap.add_argument("--family", default="left_turn", help="the crossroad's scenario family: mixed or left_turn")
+    ap.add_argument(
+        "--seeds", default="0", help="training seeds, comma-separated (each trains both variants)"
+    )
+    ap.add_argument(
+        "--predictor", default="cv", help="the predictor whose forecasts the policy sees"
+    )
+    ap.add_argument(
+        "--observation",
+        default="apollo",
+        help="perception in the loop: none, apollo, apollo*2, a TOML path",
+    )
+    ap.add_argument(
+        "--family", default="left_turn", help="the crossroad's scenario family: mixed or left_turn"
+    )
     ap.add_argument("--density", type=float, default=1.0)
     ap.add_argument("--eval-episodes", type=int, default=20)
-    ap.add_argument("--eval-seed", type=int, default=1000, help="first evaluation seed (apart from training's)")
-    ap.add_argument("--collision-penalty", type=float, default=100.0, help="the env's collision_penalty (its default: 10)")
+    ap.add_argument(
+        "--eval-seed", type=int, default=1000, help="first evaluation seed (apart from training's)"
+    )
+    ap.add_argument(
+        "--collision-penalty",
+        type=float,
+        default=100.0,
+        help="the env's collision_penalty (its default: 10)",
+    )
     ap.add_argument("--out", type=Path, default=Path("runs/ppo_crossroad"))
-    ap.add_argument("--combine", type=Path, nargs="+", help="only combine the reports of earlier runs (their --out folders)")
+    ap.add_argument(
+        "--combine",
+        type=Path,
+        nargs="+",
+        help="only combine the reports of earlier runs (their --out folders)",
+    )
     args = ap.parse_args(argv)
     if args.combine:
         return combine(args.combine, args.out)
@@ -243,55 +287,115 @@ def main(argv: list[str] | None = None) -> int:
     rows: dict[str, dict[int, dict[str, Any]]] = {name: {} for name, _ in variants}
     for seed in seeds:
         for name, predictions in variants:
-            model, norm, curves[name][seed] = train(predictions, args.timesteps, args.n_envs, seed, kwargs)
-            rows[name][seed] = evaluate_policy(model, norm, predictions, args.eval_episodes, args.eval_seed, kwargs)
+            model, norm, curves[name][seed] = train(
+                predictions, args.timesteps, args.n_envs, seed, kwargs
+            )
+            rows[name][seed] = evaluate_policy(
+                model, norm, predictions, args.eval_episodes, args.eval_seed, kwargs
+            )
             r = rows[name][seed]
-            print(f"seed {seed}, {name}: at-fault collisions {r['at_fault_collision_rate']:.3f}, "
-                  f"route completion {r['route_completion']:.2f}, progress {r['mean_progress']:.2f}", flush=True)
-    command = " ".join(["python examples/ppo_crossroad.py", *(argv if argv is not None else sys.argv[1:])])
+            print(
+                f"seed {seed}, {name}: at-fault collisions {r['at_fault_collision_rate']:.3f}, "
+                f"route completion {r['route_completion']:.2f}, progress {r['mean_progress']:.2f}",
+                flush=True,
+            )
+    command = " ".join(
+        ["python examples/ppo_crossroad.py", *(argv if argv is not None else sys.argv[1:])]
+    )
     write_outputs(args.out, {k: str(v) for k, v in vars(args).items()}, curves, rows, [command])
     return 0
 
 
-def write_outputs(out: Path, args: dict[str, str], curves: dict, rows: dict, commands: list[str]) -> None:
+def write_outputs(
+    out: Path, args: dict[str, str], curves: dict, rows: dict, commands: list[str]
+) -> None:
     """ppo_crossroad.md / .json and learning_curve.png of the runs in ``rows`` and ``curves``
     (variant -> seed -> summary / (timestep, return) points); ``commands`` made them."""
     timesteps = int(args["timesteps"])
     plot(curves, timesteps, out / "learning_curve.png")
-    keys = ("at_fault_collision_rate", "collision_rate", "route_completion", "mean_progress", "mean_score")
+    keys = (
+        "at_fault_collision_rate",
+        "collision_rate",
+        "route_completion",
+        "mean_progress",
+        "mean_score",
+    )
     seeds = sorted({int(s) for per in rows.values() for s in per})
     from tpsim.format import provenance
 
-    env = provenance.envelope(" ; ".join(commands), files=["learning_curve.png"], root=Path(__file__).resolve().parents[1])
-    lines = [provenance.md_header(env),
-             f"# PPO on {ENV_ID} ({args['family']}, perception {args['observation']}): {timesteps} timesteps per run, "
-             f"{args['n_envs']} async envs, training seeds {', '.join(map(str, seeds))}, evaluated on {args['eval_episodes']} "
-             f"episodes from seed {args['eval_seed']}", "",
-             f"Collision penalty {float(args['collision_penalty']):g} (the env's default: 10); observations and rewards normalised "
-             f"by VecNormalize; the prediction features are {args['predictor']}'s forecasts of the perceived road users. Rates with "
-             "Wilson 95 % intervals, means with bootstrap 95 % intervals over the evaluation episodes; `mean_score` is the "
-             "nuPlan-style score with the whole route as the progress reference. The last two columns: the mean training "
-             "return over the last fifth of the run and its change from the fifth before (a flat curve changes little).", "",
-             "| observation | seed | " + " | ".join(keys) + " | last fifth's return | its change |",
-             "|---" * (len(keys) + 4) + "|"]
+    env = provenance.envelope(
+        " ; ".join(commands), files=["learning_curve.png"], root=Path(__file__).resolve().parents[1]
+    )
+    lines = [
+        provenance.md_header(env),
+        f"# PPO on {ENV_ID} ({args['family']}, perception {args['observation']}): {timesteps} timesteps per run, "
+        f"{args['n_envs']} async envs, training seeds {', '.join(map(str, seeds))}, evaluated on {args['eval_episodes']} "
+        f"episodes from seed {args['eval_seed']}",
+        "",
+        f"Collision penalty {float(args['collision_penalty']):g} (the env's default: 10); observations and rewards normalised "
+        f"by VecNormalize; the prediction features are {args['predictor']}'s forecasts of the perceived road users. Rates with "
+        "Wilson 95 % intervals, means with bootstrap 95 % intervals over the evaluation episodes; `mean_score` is the "
+        "nuPlan-style score with the whole route as the progress reference. The last two columns: the mean training "
+        "return over the last fifth of the run and its change from the fifth before (a flat curve changes little).",
+        "",
+        "| observation | seed | " + " | ".join(keys) + " | last fifth's return | its change |",
+        "|---" * (len(keys) + 4) + "|",
+    ]
     for name in rows:
         for seed, s in sorted(rows[name].items(), key=lambda kv: int(kv[0])):
             last, change = flattening(curves[name][seed], timesteps)
-            lines.append(f"| {name} | {seed} | " + " | ".join(f"{s[k]:.3f} [{s[k + '_ci95'][0]:.3f}, {s[k + '_ci95'][1]:.3f}]" for k in keys)
-                         + f" | {last:.1f} | {change:+.1f} |")
-    lines += ["", "Mean over seeds:", "", "| observation | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
+            lines.append(
+                f"| {name} | {seed} | "
+                + " | ".join(
+                    f"{s[k]:.3f} [{s[k + '_ci95'][0]:.3f}, {s[k + '_ci95'][1]:.3f}]" for k in keys
+                )
+                + f" | {last:.1f} | {change:+.1f} |"
+            )
+    lines += [
+        "",
+        "Mean over seeds:",
+        "",
+        "| observation | " + " | ".join(keys) + " |",
+        "|---" * (len(keys) + 1) + "|",
+    ]
     for name in rows:
-        lines.append(f"| {name} | " + " | ".join(f"{np.mean([s[k] for s in rows[name].values()]):.3f}" for k in keys) + " |")
+        lines.append(
+            f"| {name} | "
+            + " | ".join(f"{np.mean([s[k] for s in rows[name].values()]):.3f}" for k in keys)
+            + " |"
+        )
     (out / "ppo_crossroad.md").write_text("\n".join(lines) + "\n")
-    (out / "ppo_crossroad.json").write_text(json.dumps({"args": args, "commands": commands, "results": rows, "curves": curves,
-                                                        provenance.KEY: env}, indent=1, default=float) + "\n")
+    (out / "ppo_crossroad.json").write_text(
+        json.dumps(
+            {
+                "args": args,
+                "commands": commands,
+                "results": rows,
+                "curves": curves,
+                provenance.KEY: env,
+            },
+            indent=1,
+            default=float,
+        )
+        + "\n"
+    )
     print(f"wrote {out}")
 
 
 def combine(folders: list[Path], out: Path) -> int:
     """One report from runs of single seeds (each folder a ``--out`` of this script, same settings)."""
     runs = [json.loads((f / "ppo_crossroad.json").read_text()) for f in folders]
-    keep = ("timesteps", "n_envs", "predictor", "observation", "family", "density", "eval_episodes", "eval_seed", "collision_penalty")
+    keep = (
+        "timesteps",
+        "n_envs",
+        "predictor",
+        "observation",
+        "family",
+        "density",
+        "eval_episodes",
+        "eval_seed",
+        "collision_penalty",
+    )
     for r in runs[1:]:
         diff = [k for k in keep if r["args"][k] != runs[0]["args"][k]]
         if diff:
@@ -301,11 +405,23 @@ def combine(folders: list[Path], out: Path) -> int:
     for r in runs:
         for name, per in r["results"].items():
             rows.setdefault(name, {}).update(per)
-            curves.setdefault(name, {}).update({k: [tuple(p) for p in v] for k, v in r["curves"][name].items()})
+            curves.setdefault(name, {}).update(
+                {k: [tuple(p) for p in v] for k, v in r["curves"][name].items()}
+            )
     commands = [c for r in runs for c in r.get("commands", [])]
     out.mkdir(parents=True, exist_ok=True)
-    write_outputs(out, runs[0]["args"], curves, rows,
-                  [*commands, "python examples/ppo_crossroad.py --combine " + " ".join(map(str, folders)) + f" --out {out}"])
+    write_outputs(
+        out,
+        runs[0]["args"],
+        curves,
+        rows,
+        [
+            *commands,
+            "python examples/ppo_crossroad.py --combine "
+            + " ".join(map(str, folders))
+            + f" --out {out}",
+        ],
+    )
     return 0
 
 

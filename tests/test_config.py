@@ -39,17 +39,20 @@ class _Cfg:
     speeds: list[Annotated[float, Range(0, 50)]] = dataclasses.field(default_factory=list)
 
 
-@pytest.mark.parametrize(("key", "value", "message"), [
-    ("rate", math.nan, r"f: rate: must be a finite number in \(0, 10\], not nan"),
-    ("rate", math.inf, r"f: rate: must be a finite number"),
-    ("rate", 0.0, r"f: rate: must be in \(0, 10\], not 0.0"),
-    ("rate", 1e9, r"f: rate: must be in"),
-    ("rate", True, r"f: rate: expected a number"),
-    ("count", 2.5, r"f: count: expected an integer"),
-    ("count", -1, r"f: count: must be in \[0, 5\]"),
-    ("speeds", [1.0, -math.inf], r"f: speeds\[1\]: must be a finite number"),
-    ("colour", "red", r"f: colour: unknown key \(known: count, rate, speeds\)"),
-])
+@pytest.mark.parametrize(
+    ("key", "value", "message"),
+    [
+        ("rate", math.nan, r"f: rate: must be a finite number in \(0, 10\], not nan"),
+        ("rate", math.inf, r"f: rate: must be a finite number"),
+        ("rate", 0.0, r"f: rate: must be in \(0, 10\], not 0.0"),
+        ("rate", 1e9, r"f: rate: must be in"),
+        ("rate", True, r"f: rate: expected a number"),
+        ("count", 2.5, r"f: count: expected an integer"),
+        ("count", -1, r"f: count: must be in \[0, 5\]"),
+        ("speeds", [1.0, -math.inf], r"f: speeds\[1\]: must be a finite number"),
+        ("colour", "red", r"f: colour: unknown key \(known: count, rate, speeds\)"),
+    ],
+)
 def test_bad_values_are_named(key: str, value: object, message: str) -> None:
     with pytest.raises(TpsimError, match=message):
         from_table(_Cfg, {key: value}, "f")
@@ -68,8 +71,21 @@ def test_a_numeric_field_without_a_range_is_a_programming_error() -> None:
         from_table(Unbounded, {"x": 2.0}, "f")
 
 
-@pytest.mark.parametrize("cls", [CommonConfig, SumoScenario, DemandConfig, VTypeConfig, ClassNoise, RecorderConfig,
-                                 ObservationConfig, SweepTable, TrainConfig, CrossroadConfig])
+@pytest.mark.parametrize(
+    "cls",
+    [
+        CommonConfig,
+        SumoScenario,
+        DemandConfig,
+        VTypeConfig,
+        ClassNoise,
+        RecorderConfig,
+        ObservationConfig,
+        SweepTable,
+        TrainConfig,
+        CrossroadConfig,
+    ],
+)
 def test_every_number_of_the_scenario_configs_is_bounded(cls: type) -> None:
     def numbers(hint: object) -> list[object]:
         args = typing.get_args(hint)
@@ -103,14 +119,23 @@ def test_merge_refuses_unknown_keys_kinds_and_non_finite_nested_numbers() -> Non
 
 
 def test_writer_round_trips_and_refuses_non_finite() -> None:
-    table = {"a": 1, "b": 0.1, "s": 'say "hi"\\', "l": [1.5, 2], "n": None,
-             "t": {"x": True, "u": {"deep": [0.25]}}}
+    table = {
+        "a": 1,
+        "b": 0.1,
+        "s": 'say "hi"\\',
+        "l": [1.5, 2],
+        "n": None,
+        "t": {"x": True, "u": {"deep": [0.25]}},
+    }
     back = tomllib.loads(to_toml(table, header="two\nlines"))
     assert back == {k: v for k, v in table.items() if v is not None}
     assert to_toml(table).count("[t.u]") == 1
     with pytest.raises(TpsimError, match="non-finite"):
         to_toml({"x": math.nan})
-    assert from_table(SumoScenario, tomllib.loads(to_toml(to_table(SumoScenario()))), "f") == SumoScenario()
+    assert (
+        from_table(SumoScenario, tomllib.loads(to_toml(to_table(SumoScenario()))), "f")
+        == SumoScenario()
+    )
 
 
 def _scenario(tmp_path: Path, text: str) -> Path:
@@ -119,35 +144,68 @@ def _scenario(tmp_path: Path, text: str) -> Path:
     return p
 
 
-@pytest.mark.parametrize(("text", "message"), [
-    ('simulator = "sumo"\n[demand]\nvehicles_per_hour = inf\n', r"demand.vehicles_per_hour: must be a finite"),
-    ('simulator = "sumo"\n[demand]\nvehicles_per_hour = nan\n', r"demand.vehicles_per_hour: must be a finite"),
-    ('simulator = "sumo"\n[demand]\nvehicles_per_hour = 1e9\n', r"demand.vehicles_per_hour: must be in"),
-    ('simulator = "sumo"\nduration = inf\n', r"s.toml: duration: must be a finite"),
-    ('simulator = "sumo"\nwarmup = nan\n', r"s.toml: warmup: must be a finite"),
-    ('simulator = "sumo"\nstep_length = inf\n', r"s.toml: step_length: must be a finite"),
-    ('simulator = "sumo"\nlog_radius = nan\n', r"s.toml: log_radius: must be a finite"),
-    ('simulator = "sumo"\nlateral_resolution = -1.0\n', r"s.toml: lateral_resolution: must be in \[0, 10\]"),
-    ('simulator = "sumo"\ndensity = 1e6\n', r"s.toml: density: must be in \(0, 100\]"),
-    ('simulator = "sumo"\ndensity = 100\n[demand]\nvehicles_per_hour = 36000.0\n',
-     r"s.toml: demand.vehicles_per_hour: at density 100 this inserts 1e\+03 road users per second"),
-    ('simulator = "highway-env"\nenv = "merge"\nspawn_probability = nan\n', r"s.toml: spawn_probability: must be a finite"),
-    ('simulator = "highway-env"\nenv = "merge"\ndensity = 90\npedestrians_per_minute = 6000.0\n',
-     r"s.toml: pedestrians_per_minute: at density 90 this inserts"),
-    ('simulator = "highway-env"\nenv = "merge"\nobservation = { type = "Kinematics" }\n', r"s.toml: observation.type: unknown key"),
-    ('simulator = "highway-env"\nenv = "merge"\nseed = -3\n', r"s.toml: seed: must be in \[0, 2147483647\]"),
-])
-def test_hostile_scenario_numbers_are_refused_naming_the_key(tmp_path: Path, text: str, message: str) -> None:
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            'simulator = "sumo"\n[demand]\nvehicles_per_hour = inf\n',
+            r"demand.vehicles_per_hour: must be a finite",
+        ),
+        (
+            'simulator = "sumo"\n[demand]\nvehicles_per_hour = nan\n',
+            r"demand.vehicles_per_hour: must be a finite",
+        ),
+        (
+            'simulator = "sumo"\n[demand]\nvehicles_per_hour = 1e9\n',
+            r"demand.vehicles_per_hour: must be in",
+        ),
+        ('simulator = "sumo"\nduration = inf\n', r"s.toml: duration: must be a finite"),
+        ('simulator = "sumo"\nwarmup = nan\n', r"s.toml: warmup: must be a finite"),
+        ('simulator = "sumo"\nstep_length = inf\n', r"s.toml: step_length: must be a finite"),
+        ('simulator = "sumo"\nlog_radius = nan\n', r"s.toml: log_radius: must be a finite"),
+        (
+            'simulator = "sumo"\nlateral_resolution = -1.0\n',
+            r"s.toml: lateral_resolution: must be in \[0, 10\]",
+        ),
+        ('simulator = "sumo"\ndensity = 1e6\n', r"s.toml: density: must be in \(0, 100\]"),
+        (
+            'simulator = "sumo"\ndensity = 100\n[demand]\nvehicles_per_hour = 36000.0\n',
+            r"s.toml: demand.vehicles_per_hour: at density 100 this inserts 1e\+03 road users per second",
+        ),
+        (
+            'simulator = "highway-env"\nenv = "merge"\nspawn_probability = nan\n',
+            r"s.toml: spawn_probability: must be a finite",
+        ),
+        (
+            'simulator = "highway-env"\nenv = "merge"\ndensity = 90\npedestrians_per_minute = 6000.0\n',
+            r"s.toml: pedestrians_per_minute: at density 90 this inserts",
+        ),
+        (
+            'simulator = "highway-env"\nenv = "merge"\nobservation = { type = "Kinematics" }\n',
+            r"s.toml: observation.type: unknown key",
+        ),
+        (
+            'simulator = "highway-env"\nenv = "merge"\nseed = -3\n',
+            r"s.toml: seed: must be in \[0, 2147483647\]",
+        ),
+    ],
+)
+def test_hostile_scenario_numbers_are_refused_naming_the_key(
+    tmp_path: Path, text: str, message: str
+) -> None:
     with pytest.raises(TpsimError, match=message):
         resolve_scenario(_scenario(tmp_path, text))
 
 
-@pytest.mark.parametrize(("kwargs", "message"), [
-    ({"density": 1e6}, r"--density: must be in \(0, 100\]"),
-    ({"density": math.nan}, r"--density: must be a finite"),
-    ({"duration": math.inf}, r"--duration: must be a finite"),
-    ({"seed": -1}, r"--seed: must be in"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"density": 1e6}, r"--density: must be in \(0, 100\]"),
+        ({"density": math.nan}, r"--density: must be a finite"),
+        ({"duration": math.inf}, r"--duration: must be a finite"),
+        ({"seed": -1}, r"--seed: must be in"),
+    ],
+)
 def test_hostile_flags_are_refused(kwargs: dict, message: str) -> None:
     with pytest.raises(TpsimError, match=message):
         resolve_scenario("crossroad", **kwargs)
@@ -164,13 +222,22 @@ def test_one_config_path_no_module_parses_toml_or_checks_numbers_by_hand() -> No
     """Issue 23, 16: observation, sweep, training and header tables had parsers of their own beside
     tpsim.config (so "no number is unbounded" held only half); only tpsim.config reads TOML now."""
     root = Path(__file__).resolve().parents[1] / "tpsim"
-    readers = sorted(str(p.relative_to(root)) for p in root.rglob("*.py")
-                     if p.name != "config.py" or p.parent != root
-                     if "tomllib" in p.read_text(encoding="utf-8"))
+    readers = sorted(
+        str(p.relative_to(root))
+        for p in root.rglob("*.py")
+        if p.name != "config.py" or p.parent != root
+        if "tomllib" in p.read_text(encoding="utf-8")
+    )
     assert readers == []
-    private = [("observation/config.py", "def _check_number"), ("observation/config.py", "def _from_dataclass_table"),
-               ("sweep/config.py", "def _number_list"), ("models/training/header.py", "def _int(")]
-    assert [(f, text) for f, text in private if text in (root / f).read_text(encoding="utf-8")] == []
+    private = [
+        ("observation/config.py", "def _check_number"),
+        ("observation/config.py", "def _from_dataclass_table"),
+        ("sweep/config.py", "def _number_list"),
+        ("models/training/header.py", "def _int("),
+    ]
+    assert [
+        (f, text) for f, text in private if text in (root / f).read_text(encoding="utf-8")
+    ] == []
 
 
 def test_range_open_upper_bound_literal_and_in_place_checks() -> None:
@@ -197,11 +264,23 @@ def test_range_open_upper_bound_literal_and_in_place_checks() -> None:
 
 def test_split_numbers_is_strict() -> None:
     assert split_numbers(" 0.5, 1,2", "d", Range(0, 10)) == [0.5, 1.0, 2.0]
-    for text, msg in (("0.5,,1", "empty item"), ("", "empty item"), ("1,x", "'x'"), ("1,1e9", r"d\[1\]: must be in")):
+    for text, msg in (
+        ("0.5,,1", "empty item"),
+        ("", "empty item"),
+        ("1,x", "'x'"),
+        ("1,1e9", r"d\[1\]: must be in"),
+    ):
         with pytest.raises(TpsimError, match=msg):
             split_numbers(text, "d", Range(0, 10))
 
 
 def test_key_line_finds_the_line_of_a_key() -> None:
     text = 'a = 1\n[t]\nx = 2\n[t.u]\n"y" = [1, 2]\ninline = { z = 3 }\n'
-    assert [key_line(text, k) for k in ("a", "t.x", "t.u.y[1]", "t.u.inline.z", "t.nope", "b")] == [1, 3, 5, 6, 2, None]
+    assert [key_line(text, k) for k in ("a", "t.x", "t.u.y[1]", "t.u.inline.z", "t.nope", "b")] == [
+        1,
+        3,
+        5,
+        6,
+        2,
+        None,
+    ]

@@ -40,6 +40,10 @@ def test_the_demo_stamps_what_it_wrote(tmp_path: Path, monkeypatch) -> None:
     for path in (out / "cv_test_o4p6.json", out / "cv_test_o4p6.md", sweep / "report.md"):
         assert provenance.read_envelope(path)["command"] == "make demo"
     assert provenance.read_envelope(stale) is None
-    assert provenance.covering_envelope(sweep / "plots" / "a.png", tmp_path)["command"] == "make demo"
+    assert (
+        provenance.covering_envelope(sweep / "plots" / "a.png", tmp_path)["command"] == "make demo"
+    )
     assert provenance.covering_envelope(sweep / "details.json", tmp_path) is not None
-    assert provenance.read_envelope(sweep / "cells" / "c" / "cell.json") is None  # the cache is not a result
+    assert (
+        provenance.read_envelope(sweep / "cells" / "c" / "cell.json") is None
+    )  # the cache is not a result

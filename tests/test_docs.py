@@ -43,7 +43,10 @@ def test_the_command_pages_are_the_commands_of_the_cli() -> None:
 
 def test_the_command_list_is_read_from_help_text() -> None:
     text = "Usage: tpsim [OPTIONS]\n\nCommands:\n  generate   Simulate a scenario and\n             write files.\n  sweep      Run cells.\n\n"
-    assert _hooks().commands(text) == [("generate", "Simulate a scenario and write files."), ("sweep", "Run cells.")]
+    assert _hooks().commands(text) == [
+        ("generate", "Simulate a scenario and write files."),
+        ("sweep", "Run cells."),
+    ]
 
 
 def test_a_command_page_carries_the_full_summary() -> None:

@@ -47,8 +47,10 @@ class MissRate:
             self.agents[g] += int(sel.sum())
 
     def compute(self) -> dict[str, dict[str, Any]]:
-        return {g: {"miss_rate": self.missed[g] / self.agents[g] if self.agents[g] else math.nan}
-                for g in GROUPS}
+        return {
+            g: {"miss_rate": self.missed[g] / self.agents[g] if self.agents[g] else math.nan}
+            for g in GROUPS
+        }
 
     def summary(self, groups: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
         return {}
@@ -64,26 +66,51 @@ class HalfSpeed(Predictor):
 
     def predict(self, scene: Scene, pred: int) -> Prediction:
         steps = np.arange(1, pred + 1)[None, :, None] * scene.frame_dt
-        return Prediction(mean=last_positions(scene)[:, None] + 0.5 * velocity(scene, window=False)[:, None] * steps)
+        return Prediction(
+            mean=last_positions(scene)[:, None]
+            + 0.5 * velocity(scene, window=False)[:, None] * steps
+        )
 
 
 def _straight(tmp_path: Path) -> Path:
     """A car at 2 m per frame along x, a pedestrian at 0.5 m per frame along y, 12 frames."""
     data = tmp_path / "d.txt"
-    data.write_text("".join(f"{f} 1 1 {2.0 * f:.3f} 0 0 4 2 1.5 0\n{f} 2 3 0 {0.5 * f:.3f} 0 .5 .5 1.7 0\n" for f in range(12)))
+    data.write_text(
+        "".join(
+            f"{f} 1 1 {2.0 * f:.3f} 0 0 4 2 1.5 0\n{f} 2 3 0 {0.5 * f:.3f} 0 .5 .5 1.7 0\n"
+            for f in range(12)
+        )
+    )
     return data
 
 
 def _evaluate(tmp_path: Path, model: str, name: str) -> dict[str, Any]:
-    rc = main(["evaluate", "--model", model, "--data", str(_straight(tmp_path)), "--obs", "4", "--pred", "4",
-               "--out", str(tmp_path / "res"), "--name", name, "--no-progress"])
+    rc = main(
+        [
+            "evaluate",
+            "--model",
+            model,
+            "--data",
+            str(_straight(tmp_path)),
+            "--obs",
+            "4",
+            "--pred",
+            "4",
+            "--out",
+            str(tmp_path / "res"),
+            "--name",
+            name,
+            "--no-progress",
+        ]
+    )
     assert rc == 0
     result: dict[str, Any] = json.loads((tmp_path / "res" / f"{name}.json").read_text())
     return result
 
 
-def test_the_metric_howto_gives_a_report_column(tmp_path: Path, capsys: pytest.CaptureFixture[str],
-                                                monkeypatch: pytest.MonkeyPatch) -> None:
+def test_the_metric_howto_gives_a_report_column(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
     d = _evaluate(tmp_path, "still", "before")
     assert "miss_rate" not in d["groups"]["total"] and "MR@2m" not in capsys.readouterr().out
     monkeypatch.setitem(METRICS, "miss_rate", MissRate)  # the how-to's one registry line
@@ -103,32 +130,60 @@ def test_the_metric_howto_gives_a_report_column(tmp_path: Path, capsys: pytest.C
 
     scores = score_tracks([read_tracks(tmp_path / "d.txt")], ("still",), 4, 4)["still"]
     mr = scores["columns"]["miss_rate"]
-    assert [mr[g] for g in ("vehicle", "pedestrian", "total")] == [1.0, 0.0, 0.5] and math.isnan(mr["bicycle"])
+    assert [mr[g] for g in ("vehicle", "pedestrian", "total")] == [1.0, 0.0, 0.5] and math.isnan(
+        mr["bicycle"]
+    )
 
 
-def test_the_predictor_howto_makes_a_model_evaluate_takes(tmp_path: Path, capsys: pytest.CaptureFixture[str],
-                                                          monkeypatch: pytest.MonkeyPatch) -> None:
-    assert main(["evaluate", "--model", "half-cv", "--data", str(_straight(tmp_path)), "--out", str(tmp_path)]) == 1
+def test_the_predictor_howto_makes_a_model_evaluate_takes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    assert (
+        main(
+            [
+                "evaluate",
+                "--model",
+                "half-cv",
+                "--data",
+                str(_straight(tmp_path)),
+                "--out",
+                str(tmp_path),
+            ]
+        )
+        == 1
+    )
     assert "unknown model 'half-cv'" in capsys.readouterr().err
-    monkeypatch.setitem(PREDICTORS, "half-cv", PredictorSpec("half the last speed", make=lambda obs, pred: HalfSpeed()))
+    monkeypatch.setitem(
+        PREDICTORS,
+        "half-cv",
+        PredictorSpec("half the last speed", make=lambda obs, pred: HalfSpeed()),
+    )
     d = _evaluate(tmp_path, "half-cv", "half")
     # half the speed: the car falls behind 1, 2, 3, 4 m, the pedestrian 0.25 ... 1 m
     assert d["model"] == "half-cv"
-    assert d["groups"]["vehicle"]["ade"] == pytest.approx(2.5) and d["groups"]["vehicle"]["fde"] == pytest.approx(4.0)
+    assert d["groups"]["vehicle"]["ade"] == pytest.approx(2.5) and d["groups"]["vehicle"][
+        "fde"
+    ] == pytest.approx(4.0)
     assert d["groups"]["pedestrian"]["ade"] == pytest.approx(0.625)
     from tpsim.models.predictors.registry import available_predictors, model_help
 
     assert "half-cv" in available_predictors() and "half-cv" in model_help()
 
 
-@pytest.mark.parametrize(("page", "obj"), [("add-metric.md", MissRate), ("add-predictor.md", HalfSpeed)])
+@pytest.mark.parametrize(
+    ("page", "obj"), [("add-metric.md", MissRate), ("add-predictor.md", HalfSpeed)]
+)
 def test_the_howto_code_is_the_code_tested(page: str, obj: type) -> None:
     """The class the how-to shows is, line for line, the one this test registers."""
-    blocks = re.findall(r"```python\n(.*?)```", (DOCS / page).read_text(encoding="utf-8"), flags=re.S)
+    blocks = re.findall(
+        r"```python\n(.*?)```", (DOCS / page).read_text(encoding="utf-8"), flags=re.S
+    )
     assert textwrap.dedent(inspect.getsource(obj)) in [textwrap.dedent(b) for b in blocks]
 
 
 def test_the_howtos_name_the_registry_lines() -> None:
     assert '"miss_rate": MissRate,' in (DOCS / "add-metric.md").read_text(encoding="utf-8")
-    assert '"half-cv": PredictorSpec("half the last speed", make=lambda obs, pred: HalfSpeed()),' in (
-        DOCS / "add-predictor.md").read_text(encoding="utf-8")
+    assert (
+        '"half-cv": PredictorSpec("half the last speed", make=lambda obs, pred: HalfSpeed()),'
+        in (DOCS / "add-predictor.md").read_text(encoding="utf-8")
+    )

@@ -12,8 +12,19 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1] / "tpsim"
 # lower rank = lower layer; the top layer's packages may import each other
-RANK = {"errors": 0, "config": 0, "toml_writer": 0, "resources": 0, "format": 1, "observation": 2, "simulators": 3, "datasets": 4, "models": 5,
-        "metrics": 6, "viz": 7}
+RANK = {
+    "errors": 0,
+    "config": 0,
+    "toml_writer": 0,
+    "resources": 0,
+    "format": 1,
+    "observation": 2,
+    "simulators": 3,
+    "datasets": 4,
+    "models": 5,
+    "metrics": 6,
+    "viz": 7,
+}
 TOP = 8
 
 
@@ -33,7 +44,9 @@ def _graph() -> dict[str, set[str]]:
             targets: list[str] = []
             if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("tpsim"):
                 subs = [f"{node.module}.{a.name}" for a in node.names]
-                targets = [t for t in subs if t in mods] + ([node.module] if any(t not in mods for t in subs) else [])
+                targets = [t for t in subs if t in mods] + (
+                    [node.module] if any(t not in mods for t in subs) else []
+                )
             elif isinstance(node, ast.Import):
                 targets = [a.name for a in node.names]
             graph[m] |= {t for t in targets if t in mods and t not in (m, "tpsim")}
@@ -47,7 +60,9 @@ def _rank(module: str) -> int:
 
 def test_layers_import_downward_only() -> None:
     wrong = sorted(
-        f"{m} -> {t}" for m, targets in _graph().items() for t in targets
+        f"{m} -> {t}"
+        for m, targets in _graph().items()
+        for t in targets
         if _rank(t) > _rank(m) and _rank(m) < TOP
     )
     assert wrong == []
@@ -62,7 +77,7 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
         state[m] = 1
         for t in sorted(graph[m]):
             if state.get(t) == 1:
-                cycles.append([*path[path.index(t):], t])
+                cycles.append([*path[path.index(t) :], t])
             elif t not in state:
                 visit(t, [*path, t])
         state[m] = 2

@@ -10,8 +10,15 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 # import name -> distribution name, where they differ
-DIST = {"yaml": "pyyaml", "sumo": "eclipse-sumo", "highway_env": "highway-env", "stable_baselines3": "stable-baselines3",
-        "PIL": "pillow", "mpl_toolkits": "matplotlib", "sklearn": "scikit-learn"}
+DIST = {
+    "yaml": "pyyaml",
+    "sumo": "eclipse-sumo",
+    "highway_env": "highway-env",
+    "stable_baselines3": "stable-baselines3",
+    "PIL": "pillow",
+    "mpl_toolkits": "matplotlib",
+    "sklearn": "scikit-learn",
+}
 
 
 def _imported_top_level() -> set[str]:
@@ -28,8 +35,16 @@ def _imported_top_level() -> set[str]:
 def test_every_import_of_the_package_is_declared() -> None:
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     declared = {re.split(r"[<>=\[ ;]", d)[0].lower() for d in project["dependencies"]}
-    optional = {re.split(r"[<>=\[ ;]", d)[0].lower() for ds in project["optional-dependencies"].values() for d in ds}
-    missing = sorted(n for n in _imported_top_level() if DIST.get(n, n).replace("_", "-") not in declared | optional)
+    optional = {
+        re.split(r"[<>=\[ ;]", d)[0].lower()
+        for ds in project["optional-dependencies"].values()
+        for d in ds
+    }
+    missing = sorted(
+        n
+        for n in _imported_top_level()
+        if DIST.get(n, n).replace("_", "-") not in declared | optional
+    )
     assert missing == []
     assert "click" in declared  # tpsim.cli.main imports it: `pip install .` must bring it
 

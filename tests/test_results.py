@@ -49,20 +49,35 @@ def test_the_check_fails_on_an_envelope_lacking_a_field(tmp_path: Path) -> None:
     assert check(tmp_path, tracked=TRACKED) == ["r.json: the envelope lacks cpu"]
 
 
-@pytest.mark.parametrize("command", [
-    "python -m benchmarks.io_speed", "nice -n 10 .venv/bin/python -m benchmarks.io_speed --x 1",
-    "python examples/ppo_crossroad.py --out results/p", "tpsim sweep --config sweeps/density.toml", "make demo",
-    "python -m benchmarks.io_speed & python -m benchmarks.io_speed; wait",
-    "TPSIM_APOLLO_DIR=/data python -m benchmarks.io_speed (a remark)", "python -m tpsim.cli.main evaluate --model cv",
-])
+@pytest.mark.parametrize(
+    "command",
+    [
+        "python -m benchmarks.io_speed",
+        "nice -n 10 .venv/bin/python -m benchmarks.io_speed --x 1",
+        "python examples/ppo_crossroad.py --out results/p",
+        "tpsim sweep --config sweeps/density.toml",
+        "make demo",
+        "python -m benchmarks.io_speed & python -m benchmarks.io_speed; wait",
+        "TPSIM_APOLLO_DIR=/data python -m benchmarks.io_speed (a remark)",
+        "python -m tpsim.cli.main evaluate --model cv",
+    ],
+)
 def test_a_command_naming_committed_code_passes(command: str) -> None:
     assert command_problems(command, TRACKED) == []
 
 
-@pytest.mark.parametrize("command", [
-    "python -m benchmarks.not_committed", "python scratch.py", "tpsim frobnicate", "make nothing", "./run.sh",
-    "python -m benchmarks.io_speed; rm -rf results", "",
-])
+@pytest.mark.parametrize(
+    "command",
+    [
+        "python -m benchmarks.not_committed",
+        "python scratch.py",
+        "tpsim frobnicate",
+        "make nothing",
+        "./run.sh",
+        "python -m benchmarks.io_speed; rm -rf results",
+        "",
+    ],
+)
 def test_a_command_naming_anything_else_fails(command: str, tmp_path: Path) -> None:
     if not command:  # an empty command is caught by the check, not by the parser
         (tmp_path / "r.json").write_text(json.dumps({"envelope": provenance.envelope("")}))
@@ -72,14 +87,22 @@ def test_a_command_naming_anything_else_fails(command: str, tmp_path: Path) -> N
 
 
 def test_the_benchmarks_named_by_results_are_committed() -> None:
-    assert {"benchmarks/_result.py", "benchmarks/envelopes.py", "benchmarks/io_speed.py"} <= tracked_files()
+    assert {
+        "benchmarks/_result.py",
+        "benchmarks/envelopes.py",
+        "benchmarks/io_speed.py",
+    } <= tracked_files()
 
 
-def test_write_result_writes_both_files_with_one_envelope_relative_to_the_repository(tmp_path, monkeypatch) -> None:
+def test_write_result_writes_both_files_with_one_envelope_relative_to_the_repository(
+    tmp_path, monkeypatch
+) -> None:
     monkeypatch.chdir(tmp_path)  # the working folder must not matter
     assert _result.resolve("results") == _result.ROOT / "results"
     out = tmp_path / "out"
-    path = _result.write_result("speed", {"s": 1.5}, "# Speed\n", out=out, threads=1, files=["speed/*.png"])
+    path = _result.write_result(
+        "speed", {"s": 1.5}, "# Speed\n", out=out, threads=1, files=["speed/*.png"]
+    )
     data = json.loads(path.read_text())
     md = (out / "speed.md").read_text().splitlines()
     assert data["s"] == 1.5 and md[1] == "# Speed"
@@ -93,10 +116,17 @@ def test_write_result_writes_both_files_with_one_envelope_relative_to_the_reposi
 def test_timed_times_each_repeat_and_keeps_the_value() -> None:
     calls = []
     t = _result.timed(lambda x: calls.append(x) or x * 2, 21, repeats=3, warmup=2)
-    assert len(calls) == 5 and t.value == 42 and len(t.wall_s) == len(t.cpu_s) == len(t.thread_cpu_s) == 3
+    assert (
+        len(calls) == 5
+        and t.value == 42
+        and len(t.wall_s) == len(t.cpu_s) == len(t.thread_cpu_s) == 3
+    )
     assert t.best == min(t.wall_s) <= t.median and t.best_cpu >= 0
 
 
 def test_the_command_line_of_a_benchmark_is_its_module() -> None:
     script = str(_result.ROOT / "benchmarks" / "io_speed.py")
-    assert _result.command_line([script, "--out", "a b"]) == "python -m benchmarks.io_speed --out 'a b'"
+    assert (
+        _result.command_line([script, "--out", "a b"])
+        == "python -m benchmarks.io_speed --out 'a b'"
+    )

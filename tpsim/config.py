@@ -61,8 +61,15 @@ class Range:
     def check(self, value: int | float, where: str) -> None:
         """Raise ``TpsimError("WHERE: ...")`` unless ``value`` is finite and inside the bounds."""
         if not math.isfinite(value):
-            raise TpsimError(f"{where}: must be a finite number in {self.describe()}, not {value!r}")
-        if value > self.hi or value < self.lo or (self.lo_open and value == self.lo) or (self.hi_open and value == self.hi):
+            raise TpsimError(
+                f"{where}: must be a finite number in {self.describe()}, not {value!r}"
+            )
+        if (
+            value > self.hi
+            or value < self.lo
+            or (self.lo_open and value == self.lo)
+            or (self.hi_open and value == self.hi)
+        ):
             raise TpsimError(f"{where}: must be in {self.describe()}, not {value!r}")
 
 
@@ -74,28 +81,38 @@ def _fmt(x: float) -> str:
 DEFAULT_RANGE = Range(-1e9, 1e9)
 
 
-def check_number(value: Any, where: str, rng: Range = DEFAULT_RANGE, *, integer: bool = False) -> int | float:
+def check_number(
+    value: Any, where: str, rng: Range = DEFAULT_RANGE, *, integer: bool = False
+) -> int | float:
     """``value`` as a number inside ``rng`` (an int when ``integer``; ints are accepted as floats)."""
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise TpsimError(f"{where}: expected {'an integer' if integer else 'a number'}, found {value!r}")
+        raise TpsimError(
+            f"{where}: expected {'an integer' if integer else 'a number'}, found {value!r}"
+        )
     if integer and not isinstance(value, int):
         raise TpsimError(f"{where}: expected an integer, found {value!r}")
     rng.check(value, where)
     return value if integer else float(value)
 
 
-def split_numbers(text: str, where: str, rng: Range = DEFAULT_RANGE, *, integer: bool = False) -> list[int | float]:
+def split_numbers(
+    text: str, where: str, rng: Range = DEFAULT_RANGE, *, integer: bool = False
+) -> list[int | float]:
     """``"0.5,1,2"`` as numbers, each inside ``rng``; an empty item (``"0.5,,1"``), a word or a
     number out of range raises ``TpsimError("WHERE ...")`` (``WHERE[i]`` for the item)."""
     items = [v.strip() for v in text.split(",")]
     if not text.strip() or any(not v for v in items):
-        raise TpsimError(f"{where}: {text!r} is not a comma-separated list of numbers (an empty item)")
+        raise TpsimError(
+            f"{where}: {text!r} is not a comma-separated list of numbers (an empty item)"
+        )
     out: list[int | float] = []
     for i, v in enumerate(items):
         try:
             x: int | float = int(v) if integer else float(v)
         except ValueError:
-            raise TpsimError(f"{where}: {text!r} is not a comma-separated list of numbers ({v!r})") from None
+            raise TpsimError(
+                f"{where}: {text!r} is not a comma-separated list of numbers ({v!r})"
+            ) from None
         out.append(check_number(x, f"{where}[{i}]", rng, integer=integer))
     return out
 
@@ -138,7 +155,7 @@ def key_line(text: str, key: str) -> int | None:
             if not m:
                 continue
             path = [*table, *(p.strip().strip('"') for p in m.group(1).split("."))]
-        if len(path) > best_len and want[:len(path)] == path:
+        if len(path) > best_len and want[: len(path)] == path:
             best, best_len = no, len(path)
     return best
 
@@ -149,7 +166,7 @@ def at_line(exc: TpsimError, path: str | os.PathLike[str]) -> TpsimError:
     msg, prefix = str(exc), f"{path}: "
     if not msg.startswith(prefix):
         return exc
-    rest = msg[len(prefix):]
+    rest = msg[len(prefix) :]
     key = rest.split(":", 1)[0].split(" ", 1)[0]
     try:
         line = key_line(Path(path).read_text(encoding="utf-8"), key)
@@ -188,7 +205,9 @@ def _check_value(value: Any, hint: Any, source: str, key: str, rng: Range | None
     if origin is typing.Literal:
         allowed = typing.get_args(hint)
         if value not in allowed or isinstance(value, bool) != isinstance(allowed[0], bool):
-            raise TpsimError(f"{where}: must be one of {', '.join(map(str, allowed))}, not {value!r}")
+            raise TpsimError(
+                f"{where}: must be one of {', '.join(map(str, allowed))}, not {value!r}"
+            )
         return value
     if isinstance(hint, type) and dataclasses.is_dataclass(hint):
         if isinstance(value, hint):  # built in code: check its fields where it is
@@ -208,7 +227,8 @@ def _check_value(value: Any, hint: Any, source: str, key: str, rng: Range | None
             if len(value) != len(args):
                 raise TpsimError(f"{where}: expected {len(args)} items, found {len(value)}")
             return tuple(
-                _check_value(v, a, source, f"{key}[{i}]", rng) for i, (v, a) in enumerate(zip(value, args, strict=True))
+                _check_value(v, a, source, f"{key}[{i}]", rng)
+                for i, (v, a) in enumerate(zip(value, args, strict=True))
             )
         item = args[0] if args else Any
         out = [_check_value(v, item, source, f"{key}[{i}]", rng) for i, v in enumerate(value)]
@@ -249,12 +269,16 @@ def from_table(cls: type, table: dict[str, Any], source: str, prefix: str = "") 
     A ``check(source)`` method on ``cls``, if any, validates the values together afterwards.
     """
     if not isinstance(table, dict):
-        raise TpsimError(f"{source}: {prefix.rstrip('.') or 'top level'}: expected a table, found {table!r}")
+        raise TpsimError(
+            f"{source}: {prefix.rstrip('.') or 'top level'}: expected a table, found {table!r}"
+        )
     hints = typing.get_type_hints(cls, include_extras=True)
     names = [f.name for f in dataclasses.fields(cls) if f.init]
     unknown = [k for k in table if k not in names]
     if unknown:
-        raise TpsimError(f"{source}: {prefix}{unknown[0]}: unknown key (known: {', '.join(sorted(names))})")
+        raise TpsimError(
+            f"{source}: {prefix}{unknown[0]}: unknown key (known: {', '.join(sorted(names))})"
+        )
     kwargs = {k: _check_value(v, hints[k], source, f"{prefix}{k}") for k, v in table.items()}
     try:
         obj = cls(**kwargs)
@@ -281,7 +305,11 @@ def check_in_place(obj: Any, source: str, prefix: str = "") -> None:
     hints = typing.get_type_hints(type(obj), include_extras=True)
     for f in dataclasses.fields(obj):
         if f.init:
-            object.__setattr__(obj, f.name, _check_value(getattr(obj, f.name), hints[f.name], source, f"{prefix}{f.name}"))
+            object.__setattr__(
+                obj,
+                f.name,
+                _check_value(getattr(obj, f.name), hints[f.name], source, f"{prefix}{f.name}"),
+            )
 
 
 def to_table(obj: Any, *, keep_none: bool = False) -> dict[str, Any]:
@@ -297,7 +325,8 @@ def to_table(obj: Any, *, keep_none: bool = False) -> dict[str, Any]:
         return v
 
     return {
-        f.name: conv(getattr(obj, f.name)) for f in dataclasses.fields(obj)
+        f.name: conv(getattr(obj, f.name))
+        for f in dataclasses.fields(obj)
         if keep_none or getattr(obj, f.name) is not None
     }
 
@@ -309,7 +338,9 @@ def _same_kind(default: Any, value: Any) -> bool:
     if isinstance(default, bool) or isinstance(value, bool):
         return isinstance(default, bool) and isinstance(value, bool)
     if isinstance(default, int | float):
-        return isinstance(value, int | float) and (isinstance(default, float) or isinstance(value, int))
+        return isinstance(value, int | float) and (
+            isinstance(default, float) or isinstance(value, int)
+        )
     return isinstance(value, type(default))
 
 
@@ -348,7 +379,9 @@ def merge(
     ranges = ranges or {}
     out = deep_copy(defaults)
     if not isinstance(user, dict):
-        raise TpsimError(f"{source}: {prefix.rstrip('.') or 'top level'}: expected a table, found {user!r}")
+        raise TpsimError(
+            f"{source}: {prefix.rstrip('.') or 'top level'}: expected a table, found {user!r}"
+        )
     for key, value in user.items():
         full = f"{prefix}{key}"
         if key not in out:
@@ -358,7 +391,9 @@ def merge(
             if not isinstance(value, dict):
                 raise TpsimError(f"{source}: {full}: expected a table, found {value!r}")
             if full in closed:
-                out[key] = merge(default, value, source, ranges=ranges, closed=closed, prefix=f"{full}.")
+                out[key] = merge(
+                    default, value, source, ranges=ranges, closed=closed, prefix=f"{full}."
+                )
                 continue
             _check_numbers(value, f"{source}: {full}", _range_of(full, ranges))
             out[key] = {**default, **deep_copy(value)}
@@ -368,7 +403,11 @@ def merge(
                 f"{source}: {full}: expected {type(default).__name__}, found {type(value).__name__} ({value!r})"
             )
         _check_numbers(value, f"{source}: {full}", _range_of(full, ranges))
-        out[key] = float(value) if isinstance(default, float) and not isinstance(value, bool) else deep_copy(value)
+        out[key] = (
+            float(value)
+            if isinstance(default, float) and not isinstance(value, bool)
+            else deep_copy(value)
+        )
     return out
 
 
@@ -455,7 +494,7 @@ def with_line(exc: TpsimError, source: str, lines: dict[str, int]) -> TpsimError
     head = f"{source}: "
     if not text.startswith(head):
         return exc
-    rest = text[len(head):]
+    rest = text[len(head) :]
     key = rest.split(":", 1)[0].split(" ", 1)[0]
     line = line_of(lines, key)
     return exc if line is None else TpsimError(f"{source}:{line}: {rest}")

@@ -32,21 +32,57 @@ def real_data_step() -> bool:
 
     data = apollo_dir() / "prediction_train"
     if not data.is_dir():
-        print(f"\nNo ApolloScape data at {data}: skipping the real-data step.\nTo get it: {DOWNLOAD_HINT}.")
+        print(
+            f"\nNo ApolloScape data at {data}: skipping the real-data step.\nTo get it: {DOWNLOAD_HINT}."
+        )
         return False
     _run("validate", str(data))
     for model in ("cv", "kalman", "trafficpredict"):
-        _run("evaluate", "--model", model, "--data", str(data), "--split", "test", "--out", str(OUT), "--no-progress")
+        _run(
+            "evaluate",
+            "--model",
+            model,
+            "--data",
+            str(data),
+            "--split",
+            "test",
+            "--out",
+            str(OUT),
+            "--no-progress",
+        )
     return True
 
 
 def synthetic_step() -> None:
     """Generate one simulated minute of the SUMO crossroad and score CV and TP on it."""
     run = Path("runs/demo/crossroad")
-    _run("generate", "--scenario", "crossroad", "--duration", "60", "--seed", "1", "--out", str(run), "--overwrite", "--no-progress")
+    _run(
+        "generate",
+        "--scenario",
+        "crossroad",
+        "--duration",
+        "60",
+        "--seed",
+        "1",
+        "--out",
+        str(run),
+        "--overwrite",
+        "--no-progress",
+    )
     _run("stats", str(run))
     for model in ("cv", "trafficpredict"):
-        _run("evaluate", "--model", model, "--data", str(run), "--out", str(OUT), "--name", f"{model}_crossroad_o4p6", "--no-progress")
+        _run(
+            "evaluate",
+            "--model",
+            model,
+            "--data",
+            str(run),
+            "--out",
+            str(OUT),
+            "--name",
+            f"{model}_crossroad_o4p6",
+            "--no-progress",
+        )
 
 
 def sweep_step() -> None:

@@ -23,6 +23,8 @@ def data_dir(name: str) -> Path:
     if packaged.is_dir():
         # SUMO reads networks by path, so the data must be real files (wheels install unzipped)
         if not isinstance(packaged, Path):
-            raise TpsimError(f"tpsim's {name} are inside an archive ({packaged}); install tpsim unzipped")
+            raise TpsimError(
+                f"tpsim's {name} are inside an archive ({packaged}); install tpsim unzipped"
+            )
         return packaged
     return Path(__file__).resolve().parents[1] / name

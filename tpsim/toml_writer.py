@@ -30,7 +30,9 @@ def _toml_value(v: Any) -> str:
     raise TpsimError(f"cannot write {type(v).__name__} {v!r} to TOML")
 
 
-def to_toml(table: dict[str, Any], *, header: str = "", sort: bool = False, _prefix: str = "") -> str:
+def to_toml(
+    table: dict[str, Any], *, header: str = "", sort: bool = False, _prefix: str = ""
+) -> str:
     """A table of scalars, lists and nested tables as TOML text; ``None`` values are left out.
 
     Keys keep their order (sorted with ``sort``); nested tables become ``[a.b]`` sections.

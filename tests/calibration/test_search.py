@@ -27,9 +27,18 @@ log_radius = 60.0
 def _walk(speed: float, n: int = 60, otype: int = 3, oid: int = 1) -> Tracks:
     t = np.arange(n) * FRAME_DT
     z = np.zeros(n)
-    return Tracks.from_columns(frame=np.arange(n), object_id=np.full(n, oid), object_type=np.full(n, otype),
-                               x=speed * t + 0.05 * np.sin(t), y=z, z=z, length=z + 0.5, width=z + 0.5,
-                               height=z + 1.7, heading=z)
+    return Tracks.from_columns(
+        frame=np.arange(n),
+        object_id=np.full(n, oid),
+        object_type=np.full(n, otype),
+        x=speed * t + 0.05 * np.sin(t),
+        y=z,
+        z=z,
+        length=z + 0.5,
+        width=z + 0.5,
+        height=z + 1.7,
+        heading=z,
+    )
 
 
 def test_distance_is_zero_to_itself_and_counts_what_is_missing() -> None:
@@ -37,10 +46,16 @@ def test_distance_is_zero_to_itself_and_counts_what_is_missing() -> None:
     d, parts = distance(a, a)
     assert d == 0.0 and parts["pedestrian"]["speed"] == 0.0
     faster = profile([_walk(2.6), _walk(4.0, otype=4, oid=2)])
-    assert distance(faster, a)[1]["pedestrian"]["speed"] == pytest.approx(np.log(2.8 / 1.5), rel=0.02)
+    assert distance(faster, a)[1]["pedestrian"]["speed"] == pytest.approx(
+        np.log(2.8 / 1.5), rel=0.02
+    )
     no_bikes = profile([_walk(1.3)])
-    assert distance(no_bikes, a)[1]["bicycle"]["speed"] == MISSING  # the real data has bicycles, this has none
-    assert distance(a, no_bikes)[1]["bicycle"]["speed"] == 0.0  # the reference has none: nothing to match
+    assert (
+        distance(no_bikes, a)[1]["bicycle"]["speed"] == MISSING
+    )  # the real data has bicycles, this has none
+    assert (
+        distance(a, no_bikes)[1]["bicycle"]["speed"] == 0.0
+    )  # the reference has none: nothing to match
     stopped = profile([_walk(0.0), _walk(4.0, otype=4, oid=2)])
     assert stopped.stop["pedestrian"] == 1.0 and a.stop["pedestrian"] == 0.0
 
@@ -59,11 +74,15 @@ def test_every_corner_of_the_space_is_a_valid_overlay(scenario: str, tmp_path: P
         path = tmp_path / f"{name}.toml"
         table = overlay_table(space, point, simulator, obs, scenario)
         path.write_text(to_toml(table))
-        scen = resolve_scenario(scenario, duration=10.0, behaviour=path, observation="apollo")  # bounds are the backend's
+        scen = resolve_scenario(
+            scenario, duration=10.0, behaviour=path, observation="apollo"
+        )  # bounds are the backend's
         assert scen.behaviour == str(path)
     start = overlay_table(space, start_point(space), simulator, obs)
     for cls in ("vehicle", "pedestrian", "bicycle"):  # scale 1 keeps the preset's noise
-        assert start["observation"][cls]["sigma_along"] == pytest.approx(getattr(obs, cls).sigma_along, rel=1e-4)
+        assert start["observation"][cls]["sigma_along"] == pytest.approx(
+            getattr(obs, cls).sigma_along, rel=1e-4
+        )
 
 
 SPACE = (
@@ -77,7 +96,11 @@ def test_a_tiny_search_improves_and_is_deterministic(tmp_path: Path) -> None:
     scen = tmp_path / "tiny.toml"
     scen.write_text(TINY)
     # the "real" data: the same scenario with drivers who hold their dawdling for 1.5 s, observed
-    target = {"simulator": "sumo", "vtypes": {"car": {"sigma": 0.9, "sigma_step": 1.5}}, "signals": {"program": "actuated"}}
+    target = {
+        "simulator": "sumo",
+        "vtypes": {"car": {"sigma": 0.9, "sigma_step": 1.5}},
+        "signals": {"program": "actuated"},
+    }
     real, _ = run_trial(str(scen), target, seed=7, minutes=1.0, observation="apollo", draws=1)
     budget = Budget(trials=5, seed=3, minutes=0.5, workers=2, draws=1)
     fits = [calibrate_behaviour(real, str(scen), budget=budget, space=SPACE) for _ in range(2)]
@@ -86,10 +109,15 @@ def test_a_tiny_search_improves_and_is_deterministic(tmp_path: Path) -> None:
     assert len(a.losses) == 6 and a.losses[0] == a.start.loss
     assert a.best.loss < a.start.loss  # better than where it started
     assert a.table["simulator"] == "sumo" and a.table["scenario"] == "tiny"
-    assert set(a.table) >= {"vtypes", "signals"} and "observation" not in a.table  # the space scales no noise
+    assert (
+        set(a.table) >= {"vtypes", "signals"} and "observation" not in a.table
+    )  # the space scales no noise
     # the written overlay: a header saying how it was made, and a file generate accepts
     text = render(a, "tpsim calibrate --behaviour REAL ...")
-    assert text.startswith("# Behaviour overlay for tiny (sumo)") and "# command: tpsim calibrate --behaviour REAL" in text
+    assert (
+        text.startswith("# Behaviour overlay for tiny (sumo)")
+        and "# command: tpsim calibrate --behaviour REAL" in text
+    )
     path = tmp_path / "fitted.toml"
     path.write_text(text)
     scen_fitted = resolve_scenario(scen, duration=10.0, behaviour=path)

@@ -59,15 +59,37 @@ USAGE_CASES = {
     "plot --pred 1001": ["plot", "--data", "x", "--pred", "1001"],
     "sweep --obs 1001": ["sweep", "--config", f"{NOWHERE}.toml", "--obs", "1001"],
     "evaluate --samples 1e9": ["evaluate", "--data", NOWHERE, "--samples", "1000000000"],
-    "predict --threads 1e9": ["predict", "--data", "x", "--out", "o.txt", "--threads", "1000000000"],
+    "predict --threads 1e9": [
+        "predict",
+        "--data",
+        "x",
+        "--out",
+        "o.txt",
+        "--threads",
+        "1000000000",
+    ],
     # 8: calibrate's seed in the same range as elsewhere, --iters a usage error
     "calibrate --seed -1": ["calibrate", "x", "--seed", "-1"],
     "calibrate --seed 1e23": ["calibrate", "x", "--seed", "99999999999999999999999"],
     "calibrate --iters 0": ["calibrate", "x", "--iters", "0"],
     # 17: weights bounded (1e308,1e308 recorded [0.0, 0.0]); observation knobs need --observation
-    "train --exact-share without --observation": ["train", "--data", NOWHERE, "--exact-share", "0.3"],
+    "train --exact-share without --observation": [
+        "train",
+        "--data",
+        NOWHERE,
+        "--exact-share",
+        "0.3",
+    ],
     "train --max-level without --observation": ["train", "--data", NOWHERE, "--max-level", "1"],
-    "train --max-level 1e9": ["train", "--data", NOWHERE, "--observation", "apollo", "--max-level", "1e9"],
+    "train --max-level 1e9": [
+        "train",
+        "--data",
+        NOWHERE,
+        "--observation",
+        "apollo",
+        "--max-level",
+        "1e9",
+    ],
     # 19: one range per knob, the same in every command
     "render --fps inf": ["render", "x", "--out", "a.gif", "--fps", "inf"],
     "render --fps 1e9": ["render", "x", "--out", "a.gif", "--fps", "1e9"],
@@ -77,7 +99,13 @@ USAGE_CASES = {
     "sweep --density 1e6": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "1,1e6"],
     "sweep --density 1,1": ["sweep", "--config", f"{NOWHERE}.toml", "--density", "1,1"],
     "sweep --pedestrians -1": ["sweep", "--config", f"{NOWHERE}.toml", "--pedestrians", "-1"],
-    "sweep --observation none,,apollo": ["sweep", "--config", f"{NOWHERE}.toml", "--observation", "none,,apollo"],
+    "sweep --observation none,,apollo": [
+        "sweep",
+        "--config",
+        f"{NOWHERE}.toml",
+        "--observation",
+        "none,,apollo",
+    ],
     "sweep --seeds 1e9": ["sweep", "--config", f"{NOWHERE}.toml", "--seeds", "1000000000"],
     "sweep --workers 1e6": ["sweep", "--config", f"{NOWHERE}.toml", "--workers", "1000000"],
 }
@@ -88,21 +116,45 @@ def test_usage_errors_exit_2_with_a_usage_line(case: str, capsys: pytest.Capture
     assert main(USAGE_CASES[case]) == 2
     captured = capsys.readouterr()
     assert "Traceback" not in captured.err + captured.out
-    assert "Usage: tpsim" in (captured.out + captured.err if case == "bare tpsim" else captured.err)  # the help, for bare tpsim
+    assert "Usage: tpsim" in (
+        captured.out + captured.err if case == "bare tpsim" else captured.err
+    )  # the help, for bare tpsim
     if case != "bare tpsim":
         assert captured.err.rstrip().splitlines()[-1].startswith("Error: ")
 
 
-@pytest.mark.parametrize(("weights", "message"), [
-    ("1e308,1e308", r"--weights\[0\]: must be in \[0, 1000000\]"),  # recorded as weights [0.0, 0.0]
-    ("1,,1", "empty item"),
-    ("1,nan", "finite"),
-])
-def test_train_weights_are_bounded_usage_errors(tmp_path: Path, weights: str, message: str,
-                                                capsys: pytest.CaptureFixture) -> None:
+@pytest.mark.parametrize(
+    ("weights", "message"),
+    [
+        (
+            "1e308,1e308",
+            r"--weights\[0\]: must be in \[0, 1000000\]",
+        ),  # recorded as weights [0.0, 0.0]
+        ("1,,1", "empty item"),
+        ("1,nan", "finite"),
+    ],
+)
+def test_train_weights_are_bounded_usage_errors(
+    tmp_path: Path, weights: str, message: str, capsys: pytest.CaptureFixture
+) -> None:
     empty = tmp_path / "empty"
     empty.mkdir()
-    assert main(["train", "--data", str(empty), "--data", str(empty), "--weights", weights, "--out", str(tmp_path / "r")]) == 2
+    assert (
+        main(
+            [
+                "train",
+                "--data",
+                str(empty),
+                "--data",
+                str(empty),
+                "--weights",
+                weights,
+                "--out",
+                str(tmp_path / "r"),
+            ]
+        )
+        == 2
+    )
     err = capsys.readouterr().err
     assert re.search(message, err.splitlines()[-1]) and "Traceback" not in err
     assert not (tmp_path / "r").exists()
@@ -125,28 +177,65 @@ def data(tmp_path: Path) -> Path:
 
 
 @pytest.mark.parametrize("name", ["../../escape", "/abs/escape", "sub/x", "..", ".hidden", "a\\b"])
-def test_name_is_a_file_name_only(tmp_path: Path, data: Path, name: str, capsys: pytest.CaptureFixture) -> None:
+def test_name_is_a_file_name_only(
+    tmp_path: Path, data: Path, name: str, capsys: pytest.CaptureFixture
+) -> None:
     out = tmp_path / "res"
-    assert main(["evaluate", "--data", str(data), "--out", str(out), "--name", name, "--no-progress"]) == 1
+    assert (
+        main(["evaluate", "--data", str(data), "--out", str(out), "--name", name, "--no-progress"])
+        == 1
+    )
     _one_line_error(capsys, "must be a file name")
     assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["data"]
 
 
 def test_evaluate_json_is_strict(tmp_path: Path, data: Path) -> None:
     # one scored class only: the others' metrics have no value and must be null, not NaN
-    assert main(["evaluate", "--data", str(data), "--out", str(tmp_path / "res"), "--name", "r", "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "evaluate",
+                "--data",
+                str(data),
+                "--out",
+                str(tmp_path / "res"),
+                "--name",
+                "r",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     text = (tmp_path / "res" / "r.json").read_text()
     json.loads(text, parse_constant=lambda c: pytest.fail(f"JSON constant {c}"))
 
 
-def test_export_never_writes_rows_validate_rejects(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+def test_export_never_writes_rows_validate_rejects(
+    tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
     """An agent jumping across the bound is valid input, but its constant-velocity forecast is not."""
-    rows = [f"{f} 1 1 {x} 0.0 0 4 2 1.5 0\n" for f, x in enumerate([-9e6, -9e6, -9e6, 9e6] + [9e6] * 6)]
+    rows = [
+        f"{f} 1 1 {x} 0.0 0 4 2 1.5 0\n" for f, x in enumerate([-9e6, -9e6, -9e6, 9e6] + [9e6] * 6)
+    ]
     (tmp_path / "in.txt").write_text("".join(rows))
     assert main(["validate", str(tmp_path / "in.txt")]) == 0
     capsys.readouterr()
     res, exp = tmp_path / "res", tmp_path / "pred.txt"
-    assert main(["evaluate", "--data", str(tmp_path / "in.txt"), "--out", str(res), "--export", str(exp), "--no-progress"]) == 1
+    assert (
+        main(
+            [
+                "evaluate",
+                "--data",
+                str(tmp_path / "in.txt"),
+                "--out",
+                str(res),
+                "--export",
+                str(exp),
+                "--no-progress",
+            ]
+        )
+        == 1
+    )
     _one_line_error(capsys, "pred.txt: not written", "beyond +-1e+07")
     assert not exp.exists() and not res.exists()  # refused before anything was written
 
@@ -162,14 +251,25 @@ def test_validate_refusals(tmp_path: Path, capsys: pytest.CaptureFixture) -> Non
 
 
 @pytest.mark.parametrize("command", ["evaluate", "stats", "plot"])
-def test_corrupt_gzip_everywhere(tmp_path: Path, command: str, capsys: pytest.CaptureFixture) -> None:
+def test_corrupt_gzip_everywhere(
+    tmp_path: Path, command: str, capsys: pytest.CaptureFixture
+) -> None:
     import gzip
 
     data = gzip.compress(TINY.encode() * 50)
     (tmp_path / "bad.txt.gz").write_bytes(data[:15] + bytes(40) + data[55:])
-    args = {"evaluate": ["evaluate", "--data", str(tmp_path), "--out", str(tmp_path / "r"), "--no-progress"],
-            "stats": ["stats", str(tmp_path)],
-            "plot": ["plot", "--data", str(tmp_path), "--out", str(tmp_path / "p.png")]}[command]
+    args = {
+        "evaluate": [
+            "evaluate",
+            "--data",
+            str(tmp_path),
+            "--out",
+            str(tmp_path / "r"),
+            "--no-progress",
+        ],
+        "stats": ["stats", str(tmp_path)],
+        "plot": ["plot", "--data", str(tmp_path), "--out", str(tmp_path / "p.png")],
+    }[command]
     assert main(args) == 1
     _one_line_error(capsys, "bad.txt.gz: cannot read: ")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.txt.gz"]
@@ -179,10 +279,19 @@ def _no_simulation(*args: object, **kwargs: object) -> None:
     raise AssertionError("the simulation started although --out cannot be written")
 
 
-@pytest.mark.parametrize("where", ["under a file", "a file with --overwrite", "foreign folder with --overwrite",
-                                   "unwritable place", "a name too long"])
-def test_generate_refuses_its_out_before_simulating(tmp_path: Path, where: str, capsys: pytest.CaptureFixture,
-                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize(
+    "where",
+    [
+        "under a file",
+        "a file with --overwrite",
+        "foreign folder with --overwrite",
+        "unwritable place",
+        "a name too long",
+    ],
+)
+def test_generate_refuses_its_out_before_simulating(
+    tmp_path: Path, where: str, capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch
+) -> None:
     import tpsim.simulators.scenario
 
     monkeypatch.setattr(tpsim.simulators.scenario, "generate_scenario", _no_simulation)
@@ -191,32 +300,82 @@ def test_generate_refuses_its_out_before_simulating(tmp_path: Path, where: str, 
     (tmp_path / "foreign" / "notes.txt").write_text("precious")
     out, extra, fragment = {
         "under a file": (tmp_path / "file" / "run", [], "is not a folder"),
-        "a file with --overwrite": (tmp_path / "file", ["--overwrite"], "exists and is not a folder"),
-        "foreign folder with --overwrite": (tmp_path / "foreign", ["--overwrite"], "not an output folder tpsim wrote"),
+        "a file with --overwrite": (
+            tmp_path / "file",
+            ["--overwrite"],
+            "exists and is not a folder",
+        ),
+        "foreign folder with --overwrite": (
+            tmp_path / "foreign",
+            ["--overwrite"],
+            "not an output folder tpsim wrote",
+        ),
         "unwritable place": (Path("/proc/tpsim-test/run"), [], "cannot write --out"),
         "a name too long": (tmp_path / ("r" * 256), [], "--out: name too long (256 bytes"),
     }[where]
-    assert main(["generate", "--scenario", "crossroad", "--out", str(out), "--no-progress", *extra]) == 1
+    assert (
+        main(["generate", "--scenario", "crossroad", "--out", str(out), "--no-progress", *extra])
+        == 1
+    )
     _one_line_error(capsys, fragment)
-    assert (tmp_path / "file").read_text() == "precious" and (tmp_path / "foreign" / "notes.txt").read_text() == "precious"
+    assert (tmp_path / "file").read_text() == "precious" and (
+        tmp_path / "foreign" / "notes.txt"
+    ).read_text() == "precious"
 
 
 def test_empty_network_is_an_error(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     net = tmp_path / "empty.net.xml"
-    net.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<net version="1.20">\n'
-                   '    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,0.00,0.00" '
-                   'origBoundary="0.00,0.00,0.00,0.00" projParameter="!"/>\n</net>\n')
-    assert main(["generate", "--net", str(net), "--duration", "5", "--out", str(tmp_path / "run"), "--no-progress"]) == 1
+    net.write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n<net version="1.20">\n'
+        '    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,0.00,0.00" '
+        'origBoundary="0.00,0.00,0.00,0.00" projParameter="!"/>\n</net>\n'
+    )
+    assert (
+        main(
+            [
+                "generate",
+                "--net",
+                str(net),
+                "--duration",
+                "5",
+                "--out",
+                str(tmp_path / "run"),
+                "--no-progress",
+            ]
+        )
+        == 1
+    )
     _one_line_error(capsys, "has no route for any class")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["empty.net.xml"]
 
 
 def _train(data: Path, out: Path, *extra: str) -> int:
-    return main(["train", "--model", "ed", "--data", str(data), "--split", "all", "--epochs", "1", "--max-batches", "1",
-                 "--threads", "1", "--out", str(out), "--no-progress", *extra])
+    return main(
+        [
+            "train",
+            "--model",
+            "ed",
+            "--data",
+            str(data),
+            "--split",
+            "all",
+            "--epochs",
+            "1",
+            "--max-batches",
+            "1",
+            "--threads",
+            "1",
+            "--out",
+            str(out),
+            "--no-progress",
+            *extra,
+        ]
+    )
 
 
-def test_train_refusals_leave_no_folder(tmp_path: Path, data: Path, capsys: pytest.CaptureFixture) -> None:
+def test_train_refusals_leave_no_folder(
+    tmp_path: Path, data: Path, capsys: pytest.CaptureFixture
+) -> None:
     out = tmp_path / "run"
     assert _train(data, out) == 1  # one file: nothing to validate on
     _one_line_error(capsys, "too little data")
@@ -229,7 +388,9 @@ def test_train_refusals_leave_no_folder(tmp_path: Path, data: Path, capsys: pyte
     assert not out.exists()
 
 
-def test_train_refuses_existing_folders(tmp_path: Path, data: Path, capsys: pytest.CaptureFixture) -> None:
+def test_train_refuses_existing_folders(
+    tmp_path: Path, data: Path, capsys: pytest.CaptureFixture
+) -> None:
     write_tracks(make_tracks(seed=1, source="t_1_frame.txt"), data / "t_1_frame.txt")
     foreign = tmp_path / "foreign"
     foreign.mkdir()
@@ -241,7 +402,9 @@ def test_train_refuses_existing_folders(tmp_path: Path, data: Path, capsys: pyte
     (tmp_path / "file").write_text("precious")
     assert _train(data, tmp_path / "file", "--overwrite") == 1
     _one_line_error(capsys, "exists and is not a folder")
-    assert (foreign / "keep.txt").read_text() == "precious" and (tmp_path / "file").read_text() == "precious"
+    assert (foreign / "keep.txt").read_text() == "precious" and (
+        tmp_path / "file"
+    ).read_text() == "precious"
     run = tmp_path / "run"
     assert _train(data, run) == 0
     assert _train(data, run) == 1
@@ -251,14 +414,35 @@ def test_train_refuses_existing_folders(tmp_path: Path, data: Path, capsys: pyte
 
 def test_sweep_out_is_a_file(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     (tmp_path / "file").write_text("precious")
-    assert main(["sweep", "--model", "cv", "--scenario", "crossroad", "--density", "1", "--seeds", "1", "--duration", "10",
-                 "--no-real", "--out", str(tmp_path / "file"), "--no-progress"]) == 1
+    assert (
+        main(
+            [
+                "sweep",
+                "--model",
+                "cv",
+                "--scenario",
+                "crossroad",
+                "--density",
+                "1",
+                "--seeds",
+                "1",
+                "--duration",
+                "10",
+                "--no-real",
+                "--out",
+                str(tmp_path / "file"),
+                "--no-progress",
+            ]
+        )
+        == 1
+    )
     _one_line_error(capsys, "file")
     assert (tmp_path / "file").read_text() == "precious"
 
 
-def test_a_bug_is_one_line_unless_debugging(tmp_path: Path, capsys: pytest.CaptureFixture,
-                                            monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_bug_is_one_line_unless_debugging(
+    tmp_path: Path, capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch
+) -> None:
     import tpsim.format.io
 
     def broken(paths: object) -> None:
@@ -267,7 +451,10 @@ def test_a_bug_is_one_line_unless_debugging(tmp_path: Path, capsys: pytest.Captu
     monkeypatch.setattr(tpsim.format.io, "validate_paths", broken)
     assert main(["validate", str(tmp_path)]) == 70
     err = capsys.readouterr().err
-    assert err == "tpsim: internal error: ZeroDivisionError: oops second line (a bug in tpsim; TPSIM_DEBUG=1 shows the traceback)\n"
+    assert (
+        err
+        == "tpsim: internal error: ZeroDivisionError: oops second line (a bug in tpsim; TPSIM_DEBUG=1 shows the traceback)\n"
+    )
     monkeypatch.setenv("TPSIM_DEBUG", "1")
     with pytest.raises(ZeroDivisionError):
         main(["validate", str(tmp_path)])
@@ -276,11 +463,29 @@ def test_a_bug_is_one_line_unless_debugging(tmp_path: Path, capsys: pytest.Captu
 def test_a_long_out_name_is_written_whole(tmp_path: Path) -> None:
     """A 250-character name is legal; the temporary sibling it is built in must be too (NAME_MAX)."""
     out = tmp_path / ("r" * 250)
-    assert main(["generate", "--scenario", "hw-merge", "--duration", "2", "--seed", "1", "--out", str(out), "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "generate",
+                "--scenario",
+                "hw-merge",
+                "--duration",
+                "2",
+                "--seed",
+                "1",
+                "--out",
+                str(out),
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     assert (out / "metadata.json").is_file() and [p.name for p in tmp_path.iterdir()] == [out.name]
 
 
-def test_sumos_own_error_lines_end_up_in_the_one_line_error(tmp_path: Path, capfd: pytest.CaptureFixture) -> None:
+def test_sumos_own_error_lines_end_up_in_the_one_line_error(
+    tmp_path: Path, capfd: pytest.CaptureFixture
+) -> None:
     """SUMO writes ``Error: ...`` lines to file descriptor 2 of its worker; they must not reach the terminal."""
     from tpsim.resources import data_dir
 
@@ -289,14 +494,29 @@ def test_sumos_own_error_lines_end_up_in_the_one_line_error(tmp_path: Path, capf
     end = text.index("</edge>", start) + len("</edge>")
     bad = tmp_path / "dup.net.xml"  # sumolib reads it; SUMO refuses the repeated edge
     bad.write_text(text[:end] + text[start:end] + text[end:])
-    assert main(["generate", "--net", str(bad), "--duration", "5", "--out", str(tmp_path / "run"), "--no-progress"]) == 1
+    assert (
+        main(
+            [
+                "generate",
+                "--net",
+                str(bad),
+                "--duration",
+                "5",
+                "--out",
+                str(tmp_path / "run"),
+                "--no-progress",
+            ]
+        )
+        == 1
+    )
     err = capfd.readouterr().err
     assert err.count("\n") == 1 and err.startswith("tpsim: error: "), err
     assert "SUMO could not load the scenario: Another edge with the id" in err
 
 
-def test_calibrate_checks_its_out_before_the_fit(tmp_path: Path, data: Path, capsys: pytest.CaptureFixture,
-                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+def test_calibrate_checks_its_out_before_the_fit(
+    tmp_path: Path, data: Path, capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch
+) -> None:
     import tpsim.observation.calibrate
 
     def no_fit(*args: object, **kwargs: object) -> None:
@@ -306,9 +526,11 @@ def test_calibrate_checks_its_out_before_the_fit(tmp_path: Path, data: Path, cap
     src = data / "t_0_frame.txt"
     original = src.read_bytes()
     (tmp_path / "obs.toml").write_text("precious")
-    for out, extra, fragment in ((src, ["--overwrite"], "is the input file"),
-                                 (tmp_path / "obs.toml", [], "exists (pass --overwrite"),
-                                 (Path("/proc/tpsim-test/obs.toml"), [], "cannot write --out")):
+    for out, extra, fragment in (
+        (src, ["--overwrite"], "is the input file"),
+        (tmp_path / "obs.toml", [], "exists (pass --overwrite"),
+        (Path("/proc/tpsim-test/obs.toml"), [], "cannot write --out"),
+    ):
         assert main(["calibrate", str(data), "--out", str(out), *extra]) == 1
         assert ".tmp" not in _one_line_error(capsys, fragment)
     assert src.read_bytes() == original and (tmp_path / "obs.toml").read_text() == "precious"
@@ -325,15 +547,21 @@ def test_the_readme_states_the_ranges_the_code_checks() -> None:
     docs = Path(__file__).resolve().parents[2] / "docs"
     pages = [docs / "commands" / "index.md", docs / "concepts" / "observation.md"]
     text = " ".join(" ".join(p.read_text(encoding="utf-8") for p in pages).split())
-    for stated in (f"`--density` in {DENSITY_RANGE.describe()} on every command",
-                   f"`--duration` in {DURATION_RANGE.describe()} s", f"seeds 0 .. 2^{int(SEED_RANGE.hi).bit_length()}-1",
-                   f"`--obs` / `--pred` {int(HORIZON_RANGE.lo)} .. {int(HORIZON_RANGE.hi)} frames",
-                   f"`--fps` in {FPS_RANGE.describe()}", f"observation levels in {LEVEL_RANGE.describe()}",
-                   f"a level in {LEVEL_RANGE.describe()}"):
+    for stated in (
+        f"`--density` in {DENSITY_RANGE.describe()} on every command",
+        f"`--duration` in {DURATION_RANGE.describe()} s",
+        f"seeds 0 .. 2^{int(SEED_RANGE.hi).bit_length()}-1",
+        f"`--obs` / `--pred` {int(HORIZON_RANGE.lo)} .. {int(HORIZON_RANGE.hi)} frames",
+        f"`--fps` in {FPS_RANGE.describe()}",
+        f"observation levels in {LEVEL_RANGE.describe()}",
+        f"a level in {LEVEL_RANGE.describe()}",
+    ):
         assert stated in text, stated
 
 
-def test_the_horizon_bound_of_every_command_is_the_checkpoint_header_bound(capsys: pytest.CaptureFixture) -> None:
+def test_the_horizon_bound_of_every_command_is_the_checkpoint_header_bound(
+    capsys: pytest.CaptureFixture,
+) -> None:
     """One constant: a checkpoint header at obs 1001 is refused like --obs 1001 on every command."""
     import typer.main
 
@@ -346,10 +574,21 @@ def test_the_horizon_bound_of_every_command_is_the_checkpoint_header_bound(capsy
     for name, command in group.commands.items():  # type: ignore[attr-defined]
         for param in command.params:
             if param.name in ("obs", "pred"):
-                where = param if hasattr(param, "max") else param.type  # typer's own option or click's IntRange
+                where = (
+                    param if hasattr(param, "max") else param.type
+                )  # typer's own option or click's IntRange
                 bounded[f"{name} --{param.name}"] = (where.min, where.max)
-    assert {"predict --obs", "render --pred", "evaluate --obs", "train --pred", "inspect --obs", "sweep --pred",
-            "plot --obs"} <= set(bounded)
+    assert {
+        "predict --obs",
+        "render --pred",
+        "evaluate --obs",
+        "train --pred",
+        "inspect --obs",
+        "sweep --pred",
+        "plot --obs",
+    } <= set(bounded)
     assert set(bounded.values()) == {(HORIZON_RANGE.lo, HORIZON_RANGE.hi)}
     with pytest.raises(TpsimError, match=r"'obs' is 1001, not an integer in \[1, 1000\]"):
-        check_header("m", {"format": "tpsim-checkpoint/1", "kind": "ed", "obs": int(HORIZON_RANGE.hi) + 1})
+        check_header(
+            "m", {"format": "tpsim-checkpoint/1", "kind": "ed", "obs": int(HORIZON_RANGE.hi) + 1}
+        )

@@ -38,7 +38,11 @@ CASES = {
     "seed 2^40": ("crossroad", "seed", str(2**40)),
     "highway-env duration inf": ("hw-intersection", "duration", "inf"),
     "highway-env spawn_probability nan": ("hw-intersection", "spawn_probability", "nan"),
-    "highway-env initial_vehicle_count 1e9": ("hw-intersection", "initial_vehicle_count", "1000000000"),
+    "highway-env initial_vehicle_count 1e9": (
+        "hw-intersection",
+        "initial_vehicle_count",
+        "1000000000",
+    ),
     "highway-env pedestrians_per_minute inf": ("hw-intersection", "pedestrians_per_minute", "inf"),
     "highway-env bicycles_per_minute 1e9": ("hw-intersection", "bicycles_per_minute", "1e9"),
 }
@@ -58,8 +62,9 @@ def _no_simulation(*args: object, **kwargs: object) -> None:
 
 
 @pytest.mark.parametrize("case", list(CASES))
-def test_bad_number_in_a_scenario_names_the_key(tmp_path: Path, case: str, capsys: pytest.CaptureFixture,
-                                               monkeypatch: pytest.MonkeyPatch) -> None:
+def test_bad_number_in_a_scenario_names_the_key(
+    tmp_path: Path, case: str, capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch
+) -> None:
     for backend in ("sumo", "highway-env"):
         monkeypatch.setattr(get_simulator(backend), "run", _no_simulation)
     base, key, value = CASES[case]
@@ -73,11 +78,27 @@ def test_bad_number_in_a_scenario_names_the_key(tmp_path: Path, case: str, capsy
 
 
 @pytest.mark.parametrize("flags", [["--density", "100"], ["--density", "50"]])
-def test_demand_cap_names_the_key_for_an_allowed_density(tmp_path: Path, flags: list[str], capsys: pytest.CaptureFixture,
-                                                        monkeypatch: pytest.MonkeyPatch) -> None:
+def test_demand_cap_names_the_key_for_an_allowed_density(
+    tmp_path: Path, flags: list[str], capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch
+) -> None:
     """--density within its range can still ask for more arrivals per second than the cap."""
     monkeypatch.setattr(get_simulator("sumo"), "run", _no_simulation)
     path = _scenario(tmp_path, "crossroad", "vehicles_per_hour", "30000.0")
-    assert main(["generate", "--scenario", str(path), "--out", str(tmp_path / "run"), "--no-progress", *flags]) == 1
+    assert (
+        main(
+            [
+                "generate",
+                "--scenario",
+                str(path),
+                "--out",
+                str(tmp_path / "run"),
+                "--no-progress",
+                *flags,
+            ]
+        )
+        == 1
+    )
     err = capsys.readouterr().err
-    assert err.startswith("tpsim: error: ") and "vehicles_per_hour" in err and err.count("\n") == 1, err
+    assert (
+        err.startswith("tpsim: error: ") and "vehicles_per_hour" in err and err.count("\n") == 1
+    ), err

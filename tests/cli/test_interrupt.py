@@ -14,9 +14,33 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
-GENERATE = ["generate", "--scenario", "crossroad", "--duration", "3600", "--seed", "1", "--no-progress"]
-SWEEP = ["sweep", "--model", "cv", "--scenario", "crossroad", "--density", "1,2", "--seeds", "1", "--duration", "1800",
-         "--workers", "2", "--no-real", "--no-progress"]
+GENERATE = [
+    "generate",
+    "--scenario",
+    "crossroad",
+    "--duration",
+    "3600",
+    "--seed",
+    "1",
+    "--no-progress",
+]
+SWEEP = [
+    "sweep",
+    "--model",
+    "cv",
+    "--scenario",
+    "crossroad",
+    "--density",
+    "1,2",
+    "--seeds",
+    "1",
+    "--duration",
+    "1800",
+    "--workers",
+    "2",
+    "--no-real",
+    "--no-progress",
+]
 
 
 def _start(tmp_path: Path, command: list[str] = GENERATE) -> tuple[subprocess.Popen, Path, Path]:
@@ -27,12 +51,18 @@ def _start(tmp_path: Path, command: list[str] = GENERATE) -> tuple[subprocess.Po
     env = {**os.environ, "TMPDIR": str(scratch), "PYTHONPATH": str(ROOT)}
     proc = subprocess.Popen(
         [sys.executable, "-m", "tpsim.cli.main", *command, "--out", str(out)],
-        env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
         # as from a terminal: a shell's background job (how CI may run pytest) ignores SIGINT and passes that on
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     deadline = time.monotonic() + 60
-    while not list(scratch.glob("tpsim-sumo-*")):  # the worker made its scratch folder: SUMO is running
+    while not list(
+        scratch.glob("tpsim-sumo-*")
+    ):  # the worker made its scratch folder: SUMO is running
         assert proc.poll() is None, proc.communicate()
         assert time.monotonic() < deadline, "the SUMO worker did not start"
         time.sleep(0.05)
@@ -57,7 +87,9 @@ def _wait_group_gone(pgid: int, timeout: float = 20.0) -> bool:
 
 def test_ctrl_c_exits_130_with_one_line_and_leaves_nothing(tmp_path: Path) -> None:
     proc, scratch, out = _start(tmp_path)
-    os.killpg(proc.pid, signal.SIGINT)  # a terminal's Ctrl-C: every process of the group gets SIGINT
+    os.killpg(
+        proc.pid, signal.SIGINT
+    )  # a terminal's Ctrl-C: every process of the group gets SIGINT
     _, err = proc.communicate(timeout=30)
     assert proc.returncode == 130
     assert err == "tpsim: interrupted\n"
@@ -106,7 +138,9 @@ def _files(folder: Path) -> list[str]:
 
 
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
-def test_killed_or_interrupted_sweep_leaves_no_worker_and_writes_nothing_after(tmp_path: Path, sig: int) -> None:
+def test_killed_or_interrupted_sweep_leaves_no_worker_and_writes_nothing_after(
+    tmp_path: Path, sig: int
+) -> None:
     proc, scratch, out = _start(tmp_path, SWEEP)
     if sig == signal.SIGINT:
         os.killpg(proc.pid, sig)

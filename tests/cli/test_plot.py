@@ -14,7 +14,24 @@ def test_overlay_for_any_data(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     data = tmp_path / "data"
     write_tracks(fake_tracks(2.0, 0, 30.0), data / "a_0_frame.txt")
     png = tmp_path / "fig.png"
-    assert main(["plot", "--model", "cv", "--model", "kalman", "--data", str(data), "--out", str(png), "--windows", "3"]) == 0
+    assert (
+        main(
+            [
+                "plot",
+                "--model",
+                "cv",
+                "--model",
+                "kalman",
+                "--data",
+                str(data),
+                "--out",
+                str(png),
+                "--windows",
+                "3",
+            ]
+        )
+        == 0
+    )
     assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b"\x89PNG"
     assert f"wrote {png}" in capsys.readouterr().out
 
@@ -30,8 +47,17 @@ def test_redraw_a_sweep(tmp_path: Path) -> None:
     from tests.sweep.fakes import fake_generate
 
     out = tmp_path / "sw"
-    sweep = resolve_sweep({"scenarios": ["fakecross"], "densities": [1, 2], "duration": 30, "out": str(out),
-                           "real_data": False, "overlay_windows": 0, "workers": 1})
+    sweep = resolve_sweep(
+        {
+            "scenarios": ["fakecross"],
+            "densities": [1, 2],
+            "duration": 30,
+            "out": str(out),
+            "real_data": False,
+            "overlay_windows": 0,
+            "workers": 1,
+        }
+    )
     run_sweep(sweep, generate=fake_generate, progress=False)
     redo = tmp_path / "redo"
     assert main(["plot", "--sweep", str(out), "--out", str(redo)]) == 0

@@ -26,8 +26,15 @@ def check_submission(test_file: Path, result: Path, pred: int) -> int:
             f, i, typ = (int(float(v)) for v in line.split()[:3])
             frames[f][i] = typ
     ordered = sorted(frames)
-    last_frames = [f for k, f in enumerate(ordered) if k + 1 == len(ordered) or ordered[k + 1] != f + 1]
-    expected = {(f + s, i): typ for f in last_frames for i, typ in frames[f].items() for s in range(1, pred + 1)}
+    last_frames = [
+        f for k, f in enumerate(ordered) if k + 1 == len(ordered) or ordered[k + 1] != f + 1
+    ]
+    expected = {
+        (f + s, i): typ
+        for f in last_frames
+        for i, typ in frames[f].items()
+        for s in range(1, pred + 1)
+    }
     got: dict[tuple[int, int], int] = {}
     for line in result.read_text().splitlines():
         parts = line.split()
@@ -73,15 +80,37 @@ def test_predict_folder_writes_one_result_per_file(tmp_path: Path) -> None:
     folder.mkdir()
     (folder / "a.txt").write_text(data.read_text())
     (folder / "b.txt").write_text(data.read_text())
-    assert main(["predict", "--model", "cv", "--data", str(folder), "--obs", "4", "--pred", "3", "--out", str(tmp_path / "o")]) == 0
+    assert (
+        main(
+            [
+                "predict",
+                "--model",
+                "cv",
+                "--data",
+                str(folder),
+                "--obs",
+                "4",
+                "--pred",
+                "3",
+                "--out",
+                str(tmp_path / "o"),
+            ]
+        )
+        == 0
+    )
     for name in ("a", "b"):
         assert check_submission(folder / f"{name}.txt", tmp_path / "o" / f"{name}_pred.txt", 3) == 4
 
 
-def test_predict_bad_input_leaves_no_output(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_predict_bad_input_leaves_no_output(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     data = _fixture(tmp_path)
     out = tmp_path / "result.txt"
-    assert main(["predict", "--model", "cv", "--data", str(data), "--pred", "7", "--out", str(out)]) == 1
+    assert (
+        main(["predict", "--model", "cv", "--data", str(data), "--pred", "7", "--out", str(out)])
+        == 1
+    )
     assert "overlap the next sequence" in capsys.readouterr().err
     bad = tmp_path / "bad.txt"
     bad.write_text("0 1 1 1.0 x\n")
@@ -95,7 +124,10 @@ def test_predict_challenge_test_file(tmp_path: Path) -> None:
     if not test_file.is_file():
         pytest.skip(f"{test_file} not present")
     out = tmp_path / "result.txt"
-    assert main(["predict", "--model", "trafficpredict", "--data", str(test_file), "--out", str(out)]) == 0
+    assert (
+        main(["predict", "--model", "trafficpredict", "--data", str(test_file), "--out", str(out)])
+        == 0
+    )
     assert check_submission(test_file, out, 6) == 415
     assert len(read_tracks(out).frames) == 415 * 6
     assert main(["validate", str(out)]) == 0
@@ -110,10 +142,27 @@ def _one_line(capsys: pytest.CaptureFixture[str], *fragments: str) -> str:
 
 
 def _predict(data: Path, out: Path, *extra: str) -> int:
-    return main(["predict", "--model", "cv", "--data", str(data), "--obs", "4", "--pred", "3", "--out", str(out), *extra])
+    return main(
+        [
+            "predict",
+            "--model",
+            "cv",
+            "--data",
+            str(data),
+            "--obs",
+            "4",
+            "--pred",
+            "3",
+            "--out",
+            str(out),
+            *extra,
+        ]
+    )
 
 
-def test_two_inputs_that_would_write_one_result_are_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_two_inputs_that_would_write_one_result_are_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     import gzip
 
     folder = tmp_path / "in"
@@ -128,11 +177,14 @@ def test_two_inputs_that_would_write_one_result_are_refused(tmp_path: Path, caps
     assert _predict(folder, tmp_path / "o") == 0
     rows = capsys.readouterr().out
     written = sum(len(read_tracks(p)) for p in (tmp_path / "o").iterdir())
-    assert f", {written} rows ->" in rows and sorted(p.name for p in (tmp_path / "o").iterdir()) == ["a_pred.txt", "b_pred.txt"]
+    assert f", {written} rows ->" in rows and sorted(
+        p.name for p in (tmp_path / "o").iterdir()
+    ) == ["a_pred.txt", "b_pred.txt"]
 
 
-def test_output_paths_are_refused_before_any_work(tmp_path: Path, capsys: pytest.CaptureFixture[str],
-                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+def test_output_paths_are_refused_before_any_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
     import tpsim.models.predictors.forecast
 
     data = _fixture(tmp_path)
@@ -159,8 +211,9 @@ def test_output_paths_are_refused_before_any_work(tmp_path: Path, capsys: pytest
     _one_line(capsys, "not a regular file")
 
 
-def test_a_folder_needs_a_folder_out_and_in_place_reruns_skip_their_results(tmp_path: Path,
-                                                                           capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_folder_needs_a_folder_out_and_in_place_reruns_skip_their_results(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     folder = tmp_path / "in"
     folder.mkdir()
     (folder / "a.txt").write_text(_fixture(tmp_path).read_text())
@@ -169,10 +222,15 @@ def test_a_folder_needs_a_folder_out_and_in_place_reruns_skip_their_results(tmp_
     assert not (tmp_path / "res.txt").exists()
     assert _predict(folder, folder) == 0
     first = (folder / "a_pred.txt").read_bytes()
-    assert _predict(folder, folder) == 1  # the result is there: not read as an input, not replaced silently
+    assert (
+        _predict(folder, folder) == 1
+    )  # the result is there: not read as an input, not replaced silently
     _one_line(capsys, "a_pred.txt: exists (pass --overwrite")
     assert _predict(folder, folder, "--overwrite") == 0
-    assert sorted(p.name for p in folder.iterdir()) == ["a.txt", "a_pred.txt"] and (folder / "a_pred.txt").read_bytes() == first
+    assert (
+        sorted(p.name for p in folder.iterdir()) == ["a.txt", "a_pred.txt"]
+        and (folder / "a_pred.txt").read_bytes() == first
+    )
 
 
 def test_an_empty_input_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -183,10 +241,14 @@ def test_an_empty_input_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture
     assert not (tmp_path / "r.txt").exists()
 
 
-def test_a_long_input_name_fails_before_the_work(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_long_input_name_fails_before_the_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     folder = tmp_path / "in"
     folder.mkdir()
-    (folder / ("x" * 248 + ".txt")).write_text(_fixture(tmp_path).read_text())  # its result name has 257 bytes
+    (folder / ("x" * 248 + ".txt")).write_text(
+        _fixture(tmp_path).read_text()
+    )  # its result name has 257 bytes
     assert _predict(folder, tmp_path / "o") == 1
     _one_line(capsys, "name too long (257 bytes")
     assert not (tmp_path / "o").exists()
@@ -204,15 +266,20 @@ def test_a_symlinked_out_is_written_through(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("out", ["two.txt/x.txt", "/dev/null"])
-def test_an_out_under_a_file_says_so(tmp_path: Path, out: str, capsys: pytest.CaptureFixture[str],
-                                     monkeypatch: pytest.MonkeyPatch) -> None:
+def test_an_out_under_a_file_says_so(
+    tmp_path: Path, out: str, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
     """Issue 23, 21: both said "File exists"; the message says what --out is."""
     monkeypatch.chdir(tmp_path)
     Path("two.txt").write_text("0 1 1 0 0\n1 1 1 1 0\n")
     assert main(["predict", "--model", "cv", "--data", "two.txt", "--out", out]) == 1
     err = capsys.readouterr().err
     assert err.startswith("tpsim: error: ") and err.count("\n") == 1
-    said = "cannot create --out: two.txt is not a folder" if out.startswith("two") else "exists and is not a regular file"
+    said = (
+        "cannot create --out: two.txt is not a folder"
+        if out.startswith("two")
+        else "exists and is not a regular file"
+    )
     assert said in err and "File exists" not in err
     assert Path("two.txt").read_text() == "0 1 1 0 0\n1 1 1 1 0\n"
 
@@ -224,13 +291,37 @@ def test_a_failed_write_names_the_file(tmp_path: Path) -> None:
     import sys
 
     data = tmp_path / "d.txt"
-    data.write_text("".join(f"{f} {i} 1 {i * 3 + f * 0.5:.3f} 0 0 4 2 1.5 0\n" for f in range(6) for i in range(30)))
+    data.write_text(
+        "".join(
+            f"{f} {i} 1 {i * 3 + f * 0.5:.3f} 0 0 4 2 1.5 0\n" for f in range(6) for i in range(30)
+        )
+    )
 
     def small_files() -> None:
         resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
 
-    res = subprocess.run([sys.executable, "-m", "tpsim.cli.main", "predict", "--model", "cv", "--data", str(data),
-                          "--pred", "100", "--out", str(tmp_path / "out.txt")],
-                         capture_output=True, text=True, preexec_fn=small_files, timeout=120)
-    assert res.returncode == 1 and res.stderr == f"tpsim: error: {tmp_path / 'out.txt'}: cannot write: File too large\n", res.stderr
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "tpsim.cli.main",
+            "predict",
+            "--model",
+            "cv",
+            "--data",
+            str(data),
+            "--pred",
+            "100",
+            "--out",
+            str(tmp_path / "out.txt"),
+        ],
+        capture_output=True,
+        text=True,
+        preexec_fn=small_files,
+        timeout=120,
+    )
+    assert (
+        res.returncode == 1
+        and res.stderr == f"tpsim: error: {tmp_path / 'out.txt'}: cannot write: File too large\n"
+    ), res.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["d.txt"]  # no partial file, no temporary

@@ -22,11 +22,17 @@ def _write_folder(folder: Path, files: int, seed: int, noise: float) -> Path:
             otype = (1, 3, 4)[obj % 3]
             speed = {1: 2.0, 3: 0.6, 4: 1.5}[otype]
             ang = rng.uniform(0, 2 * np.pi) + np.cumsum(rng.normal(0, 0.1, 40))
-            pos = rng.uniform(0, 60, 2) + np.cumsum(speed * np.stack([np.cos(ang), np.sin(ang)], 1), 0)
+            pos = rng.uniform(0, 60, 2) + np.cumsum(
+                speed * np.stack([np.cos(ang), np.sin(ang)], 1), 0
+            )
             pos += rng.normal(0, noise, pos.shape)
-            lines += [f"{f} {obj + 1} {otype} {x:.3f} {y:.3f} 0 4 2 1.5 {a:.3f}"
-                      for f, ((x, y), a) in enumerate(zip(pos, ang, strict=True))]
-        (folder / f"f{i}.txt").write_text("\n".join(sorted(lines, key=lambda s: int(s.split()[0]))) + "\n")
+            lines += [
+                f"{f} {obj + 1} {otype} {x:.3f} {y:.3f} 0 4 2 1.5 {a:.3f}"
+                for f, ((x, y), a) in enumerate(zip(pos, ang, strict=True))
+            ]
+        (folder / f"f{i}.txt").write_text(
+            "\n".join(sorted(lines, key=lambda s: int(s.split()[0]))) + "\n"
+        )
     return folder
 
 
@@ -44,12 +50,24 @@ def _strict(path: Path) -> dict:
     return json.loads(path.read_text(), parse_constant=refuse)
 
 
-def test_realism_writes_three_levels_with_replicates(data: tuple[Path, Path, Path], tmp_path: Path,
-                                                    capsys: pytest.CaptureFixture) -> None:
+def test_realism_writes_three_levels_with_replicates(
+    data: tuple[Path, Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
     real, _, _ = data
     out = tmp_path / "report"
-    argv = ["realism", str(real), f"sim={tmp_path}/sim_s{{seed}}", "--seeds", "1,2", "--out", str(out),
-            "--max-windows", "20", "--models", "cv,kalman,still"]
+    argv = [
+        "realism",
+        str(real),
+        f"sim={tmp_path}/sim_s{{seed}}",
+        "--seeds",
+        "1,2",
+        "--out",
+        str(out),
+        "--max-windows",
+        "20",
+        "--models",
+        "cv,kalman,still",
+    ]
     assert main(argv) == 0
     doc = _strict(out / "realism.json")
     assert [s["label"] for s in doc["sources"]] == ["real test split (ceiling)", "sim"]
@@ -66,7 +84,14 @@ def test_realism_writes_three_levels_with_replicates(data: tuple[Path, Path, Pat
     assert prof["predictors"] == ["cv", "kalman", "still"]
     assert prof["sources"]["sim"][1]["ratio_to_cv"]["cv"] == 1.0
     md = (out / "realism.md").read_text()
-    for part in ("## Features", "## Discriminator", "## Models", "Structure function, pedestrian", "kalman / CV", "±"):
+    for part in (
+        "## Features",
+        "## Discriminator",
+        "## Models",
+        "Structure function, pedestrian",
+        "kalman / CV",
+        "±",
+    ):
         assert part in md
     figs = sorted(p.name for p in (out / "figures").iterdir())
     assert "structure.png" in figs and "cv_error.png" in figs
@@ -79,26 +104,67 @@ def test_realism_writes_three_levels_with_replicates(data: tuple[Path, Path, Pat
 def test_realism_one_level_and_split_all(data: tuple[Path, Path, Path], tmp_path: Path) -> None:
     real, s1, _ = data
     out = tmp_path / "r"
-    assert main(["realism", str(real), str(s1), "--out", str(out), "--split", "all", "--levels", "features",
-                 "--no-figures"]) == 0
+    assert (
+        main(
+            [
+                "realism",
+                str(real),
+                str(s1),
+                "--out",
+                str(out),
+                "--split",
+                "all",
+                "--levels",
+                "features",
+                "--no-figures",
+            ]
+        )
+        == 0
+    )
     doc = _strict(out / "realism.json")
-    assert [s["label"] for s in doc["sources"]] == [str(s1)]  # no ceiling when the reference is every file
+    assert [s["label"] for s in doc["sources"]] == [
+        str(s1)
+    ]  # no ceiling when the reference is every file
     assert "discriminator" not in doc and "models" not in doc and not (out / "figures").exists()
     first = (out / "realism.json").read_bytes()
-    assert main(["realism", str(real), str(s1), "--out", str(out), "--split", "all", "--levels", "features",
-                 "--no-figures", "--overwrite"]) == 0
+    assert (
+        main(
+            [
+                "realism",
+                str(real),
+                str(s1),
+                "--out",
+                str(out),
+                "--split",
+                "all",
+                "--levels",
+                "features",
+                "--no-figures",
+                "--overwrite",
+            ]
+        )
+        == 0
+    )
     assert (out / "realism.json").read_bytes() == first  # deterministic
 
 
-@pytest.mark.parametrize("extra, message", [
-    (["--levels", "features,vibes"], "unknown level"),
-    (["--split", "dev"], "unknown split"),
-    (["--classifier", "svm"], "unknown 'svm'"),
-    (["--models", "cv,nosuchmodel"], "unknown model"),
-    (["--seeds", "1,x"], "--seeds"),
-])
-def test_bad_options_are_one_line_errors(data: tuple[Path, Path, Path], tmp_path: Path, extra: list[str],
-                                         message: str, capsys: pytest.CaptureFixture) -> None:
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--levels", "features,vibes"], "unknown level"),
+        (["--split", "dev"], "unknown split"),
+        (["--classifier", "svm"], "unknown 'svm'"),
+        (["--models", "cv,nosuchmodel"], "unknown model"),
+        (["--seeds", "1,x"], "--seeds"),
+    ],
+)
+def test_bad_options_are_one_line_errors(
+    data: tuple[Path, Path, Path],
+    tmp_path: Path,
+    extra: list[str],
+    message: str,
+    capsys: pytest.CaptureFixture,
+) -> None:
     real, s1, _ = data
     out = tmp_path / "bad"
     assert main(["realism", str(real), str(s1), "--out", str(out), *extra]) == 1
@@ -107,7 +173,9 @@ def test_bad_options_are_one_line_errors(data: tuple[Path, Path, Path], tmp_path
     assert not out.exists()
 
 
-def test_bad_paths_leave_nothing(data: tuple[Path, Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+def test_bad_paths_leave_nothing(
+    data: tuple[Path, Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
     real, s1, _ = data
     out = tmp_path / "none"
     assert main(["realism", str(tmp_path / "nowhere"), str(s1), "--out", str(out)]) == 1

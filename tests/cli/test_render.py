@@ -11,12 +11,46 @@ def test_render_a_sumo_run_on_its_map(tmp_path: Path, capsys: pytest.CaptureFixt
     from PIL import Image
 
     run = tmp_path / "cr"
-    assert main(["generate", "--scenario", "crossroad", "--duration", "20", "--seed", "1", "--out", str(run),
-                 "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "generate",
+                "--scenario",
+                "crossroad",
+                "--duration",
+                "20",
+                "--seed",
+                "1",
+                "--out",
+                str(run),
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     gif = tmp_path / "cr.gif"
-    assert main(["render", str(run), "--model", "cv", "--from", "10", "--frames", "8", "--ids", "--out", str(gif)]) == 0
+    assert (
+        main(
+            [
+                "render",
+                str(run),
+                "--model",
+                "cv",
+                "--from",
+                "10",
+                "--frames",
+                "8",
+                "--ids",
+                "--out",
+                str(gif),
+            ]
+        )
+        == 0
+    )
     assert "(8 frames, on the road map)" in capsys.readouterr().out
-    assert (run / "signals.json").is_file()  # the crossroad has a traffic light; its states are logged
+    assert (
+        run / "signals.json"
+    ).is_file()  # the crossroad has a traffic light; its states are logged
     with Image.open(gif) as im:
         assert im.n_frames == 8
 
@@ -34,9 +68,12 @@ def test_render_errors(tiny_file: Path, tmp_path: Path, capsys: pytest.CaptureFi
     assert "(2 frames, no map)" in capsys.readouterr().out
 
 
-def test_render_checks_its_out_first_and_needs_overwrite(tiny_file: Path, tmp_path: Path,
-                                                        capsys: pytest.CaptureFixture[str],
-                                                        monkeypatch: pytest.MonkeyPatch) -> None:
+def test_render_checks_its_out_first_and_needs_overwrite(
+    tiny_file: Path,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     import tpsim.viz.animation
 
     gif = tmp_path / "a.gif"
@@ -61,7 +98,11 @@ def test_render_uses_a_temporary_name_of_its_own(tiny_file: Path, tmp_path: Path
     (tmp_path / ".a.tmp.gif").mkdir()
     (tmp_path / ".a.gif.tmp.png").mkdir()
     assert main(["render", str(tiny_file), "--out", str(tmp_path / "a.gif")]) == 0
-    assert sorted(p.name for p in tmp_path.iterdir() if p.name != tiny_file.name) == [".a.gif.tmp.png", ".a.tmp.gif", "a.gif"]
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name != tiny_file.name) == [
+        ".a.gif.tmp.png",
+        ".a.tmp.gif",
+        "a.gif",
+    ]
 
 
 def test_two_renders_into_one_new_file_have_one_winner(tiny_file: Path, tmp_path: Path) -> None:
@@ -77,9 +118,16 @@ def test_two_renders_into_one_new_file_have_one_winner(tiny_file: Path, tmp_path
         assert main(["render", str(src), "--out", str(solo[src])]) == 0
     out = tmp_path / "both.gif"
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
-    procs = {src: subprocess.Popen([sys.executable, "-m", "tpsim.cli.main", "render", str(src), "--out", str(out)],
-                                   env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-             for src in (tiny_file, other)}
+    procs = {
+        src: subprocess.Popen(
+            [sys.executable, "-m", "tpsim.cli.main", "render", str(src), "--out", str(out)],
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for src in (tiny_file, other)
+    }
     ends = {src: (p.wait(timeout=120), p.stderr.read()) for src, p in procs.items()}
     winners = [src for src, (rc, _) in ends.items() if rc == 0]
     assert len(winners) == 1, ends

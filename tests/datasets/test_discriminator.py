@@ -12,8 +12,14 @@ from tpsim.datasets.discriminator import WINDOW, discriminate, motion_windows, t
 from tpsim.format.tracks import Tracks
 
 
-def _walkers(seed: int, noise: float, n_objects: int = 60, frames: int = 40, object_type: int = 3,
-             box: float = 0.5) -> Tracks:
+def _walkers(
+    seed: int,
+    noise: float,
+    n_objects: int = 60,
+    frames: int = 40,
+    object_type: int = 3,
+    box: float = 0.5,
+) -> Tracks:
     """Pedestrian-like tracks: 1.3 m/s in a random direction that wanders, plus white position noise [m]."""
     rng = np.random.default_rng(seed)
     rows = []
@@ -24,30 +30,57 @@ def _walkers(seed: int, noise: float, n_objects: int = 60, frames: int = 40, obj
         rows.append((np.arange(frames), np.full(frames, k), pos, ang))
     f = np.concatenate([r[0] for r in rows])
     n = len(f)
-    return Tracks.from_columns(frame=f, object_id=np.concatenate([r[1] for r in rows]), object_type=np.full(n, object_type),
-                               x=np.concatenate([r[2][:, 0] for r in rows]), y=np.concatenate([r[2][:, 1] for r in rows]),
-                               length=np.full(n, box), width=np.full(n, box), heading=np.concatenate([r[3] for r in rows]))
+    return Tracks.from_columns(
+        frame=f,
+        object_id=np.concatenate([r[1] for r in rows]),
+        object_type=np.full(n, object_type),
+        x=np.concatenate([r[2][:, 0] for r in rows]),
+        y=np.concatenate([r[2][:, 1] for r in rows]),
+        length=np.full(n, box),
+        width=np.full(n, box),
+        heading=np.concatenate([r[3] for r in rows]),
+    )
 
 
 def test_windows_are_rotated_steps_of_one_object() -> None:
     # one object moving 1 m per frame north-east; another with a missing frame gives no window across it
     f = np.arange(WINDOW + 1)
-    a = Tracks.from_columns(frame=f, object_id=np.ones(len(f)), object_type=np.ones(len(f)), x=f / math.sqrt(2),
-                            y=f / math.sqrt(2), length=np.full(len(f), 4.0), width=np.full(len(f), 2.0),
-                            heading=np.full(len(f), math.pi / 4))
+    a = Tracks.from_columns(
+        frame=f,
+        object_id=np.ones(len(f)),
+        object_type=np.ones(len(f)),
+        x=f / math.sqrt(2),
+        y=f / math.sqrt(2),
+        length=np.full(len(f), 4.0),
+        width=np.full(len(f), 2.0),
+        heading=np.full(len(f), math.pi / 4),
+    )
     g = np.r_[np.arange(4), np.arange(5, 12)]
-    b = Tracks.from_columns(frame=g, object_id=np.full(len(g), 2), object_type=np.full(len(g), 3), x=g * 1.0,
-                            y=np.zeros(len(g)), length=np.ones(len(g)))
+    b = Tracks.from_columns(
+        frame=g,
+        object_id=np.full(len(g), 2),
+        object_type=np.full(len(g), 3),
+        x=g * 1.0,
+        y=np.zeros(len(g)),
+        length=np.ones(len(g)),
+    )
     w = motion_windows([Tracks.concat([a, b])])
-    assert w.features.shape == (2 + 0, 2 * (WINDOW - 1))  # object 1: starts 0 and 1; object 2: none (gap, then 7 frames)
-    np.testing.assert_allclose(w.features[:, :WINDOW - 1], 1.0, atol=1e-12)  # along the chord: 1 m per step
-    np.testing.assert_allclose(w.features[:, WINDOW - 1:], 0.0, atol=1e-12)  # across: nothing
+    assert w.features.shape == (
+        2 + 0,
+        2 * (WINDOW - 1),
+    )  # object 1: starts 0 and 1; object 2: none (gap, then 7 frames)
+    np.testing.assert_allclose(
+        w.features[:, : WINDOW - 1], 1.0, atol=1e-12
+    )  # along the chord: 1 m per step
+    np.testing.assert_allclose(w.features[:, WINDOW - 1 :], 0.0, atol=1e-12)  # across: nothing
     assert w.track.tolist() == [0, 0] and w.category.tolist() == [0, 0]
     wb = motion_windows([a], with_box=True)
     assert wb.features.shape == (2, 2 * (WINDOW - 1) + 4 * WINDOW)
-    box = wb.features[0, 2 * (WINDOW - 1):]
+    box = wb.features[0, 2 * (WINDOW - 1) :]
     np.testing.assert_allclose(box[:WINDOW], 4.0)  # lengths
-    np.testing.assert_allclose(box[2 * WINDOW:3 * WINDOW], 1.0, atol=1e-12)  # cos(heading - chord): aligned
+    np.testing.assert_allclose(
+        box[2 * WINDOW : 3 * WINDOW], 1.0, atol=1e-12
+    )  # cos(heading - chord): aligned
 
 
 def test_same_distribution_gives_half_and_different_gives_one() -> None:
@@ -61,7 +94,9 @@ def test_same_distribution_gives_half_and_different_gives_one() -> None:
         d = two_sample_test(ref, noisy, seed=0, classifier=clf, max_per_side=300)
         assert d.auc > 0.95, (clf, d)
     again = two_sample_test(ref, noisy, seed=0, max_per_side=300)
-    assert again.fold_auc == two_sample_test(ref, noisy, seed=0, max_per_side=300).fold_auc  # deterministic
+    assert (
+        again.fold_auc == two_sample_test(ref, noisy, seed=0, max_per_side=300).fold_auc
+    )  # deterministic
 
 
 def test_box_variant_sees_what_motion_does_not() -> None:
@@ -69,13 +104,20 @@ def test_box_variant_sees_what_motion_does_not() -> None:
     r = discriminate([_walkers(0, 0.05)], [_walkers(1, 0.05, box=0.9)], seed=0, max_per_side=400)
     assert r["motion"]["pedestrian"].auc < 0.65
     assert r["motion+box"]["pedestrian"].auc > 0.95
-    assert math.isnan(r["motion"]["vehicle"].auc) and r["motion"]["vehicle"].n_per_side == 0  # no vehicles: no test
+    assert (
+        math.isnan(r["motion"]["vehicle"].auc) and r["motion"]["vehicle"].n_per_side == 0
+    )  # no vehicles: no test
     assert r["motion"]["vehicle"].to_dict()["auc"] is None
 
 
 def test_bad_input_is_refused() -> None:
-    five = Tracks.from_columns(frame=np.arange(10), object_id=np.ones(10), object_type=np.ones(10), x=np.arange(10.0),
-                               y=np.zeros(10))
+    five = Tracks.from_columns(
+        frame=np.arange(10),
+        object_id=np.ones(10),
+        object_type=np.ones(10),
+        x=np.arange(10.0),
+        y=np.zeros(10),
+    )
     with pytest.raises(ValueError, match="no box columns"):
         motion_windows([five], with_box=True)
     with pytest.raises(ValueError, match="unknown variant"):
@@ -95,10 +137,19 @@ def test_real_against_real_is_the_floor_and_noise_is_seen(real_train) -> None:
 
     train, test = load_split(real_train, "train"), load_split(real_train, "test")
     rng = np.random.default_rng(0)
-    noisy = [dataclasses.replace(t, x=t.x + rng.normal(0, 0.3, len(t)), y=t.y + rng.normal(0, 0.3, len(t))) for t in test]
+    noisy = [
+        dataclasses.replace(
+            t, x=t.x + rng.normal(0, 0.3, len(t)), y=t.y + rng.normal(0, 0.3, len(t))
+        )
+        for t in test
+    ]
     ref, same, other = motion_windows(train), motion_windows(test), motion_windows(noisy)
     for cls in ("vehicle", "pedestrian", "bicycle"):
-        floor = two_sample_test(ref.of_class(cls), same.of_class(cls), seed=0, classifier="gbt", max_per_side=600)
+        floor = two_sample_test(
+            ref.of_class(cls), same.of_class(cls), seed=0, classifier="gbt", max_per_side=600
+        )
         assert floor.n_per_side == 600 and floor.auc < 0.70, (cls, floor)
-        seen = two_sample_test(ref.of_class(cls), other.of_class(cls), seed=0, classifier="gbt", max_per_side=600)
+        seen = two_sample_test(
+            ref.of_class(cls), other.of_class(cls), seed=0, classifier="gbt", max_per_side=600
+        )
         assert seen.auc > 0.90, (cls, seen)

@@ -23,9 +23,13 @@ def test_log_likelihood_is_the_smoothed_bin_probability() -> None:
     cand = np.array([0.5, 0.5, 1.5, 9.0])  # 9 is clipped into the last bin
     ll = histogram_log_likelihood(np.array([0.2, 1.2, 2.5, -4.0]), cand, edges)
     total = 4 + 3 * PSEUDOCOUNT
-    expect = np.log(np.array([2, 1, 1, 2]) + PSEUDOCOUNT) - math.log(total)  # -4 is clipped into the first bin
+    expect = np.log(np.array([2, 1, 1, 2]) + PSEUDOCOUNT) - math.log(
+        total
+    )  # -4 is clipped into the first bin
     np.testing.assert_allclose(ll, expect)
-    assert math.isclose(likelihood_score(np.array([0.2, 1.2]), cand, edges), math.exp(expect[:2].mean()))
+    assert math.isclose(
+        likelihood_score(np.array([0.2, 1.2]), cand, edges), math.exp(expect[:2].mean())
+    )
     assert math.isnan(likelihood_score(np.array([]), cand, edges))
     with pytest.raises(ValueError, match="edges"):
         histogram_log_likelihood(cand, cand, np.array([1.0]))
@@ -47,7 +51,9 @@ def test_a_matching_sample_scores_higher() -> None:
     edges = EDGES["cv_error"]
     scores = [likelihood_score(real, c, edges) for c in (same, smoother, exact)]
     assert scores[0] > scores[1] > scores[2]
-    assert scores[0] > 0.9 * likelihood_score(real, real, edges)  # as good as the sample itself, up to noise
+    assert scores[0] > 0.9 * likelihood_score(
+        real, real, edges
+    )  # as good as the sample itself, up to noise
     samples = {f: {c: real for c in CLASSES} for f in FEATURES}
     far = {f: {c: smoother for c in CLASSES} for f in FEATURES}
     out = feature_likelihoods(samples, far)

@@ -11,7 +11,9 @@ def _tracks(frames_ids: list[tuple[int, int]], has_box: bool = True) -> Tracks:
     f = np.array([a for a, _ in frames_ids])
     i = np.array([b for _, b in frames_ids])
     box = {"length": np.ones(len(f)), "heading": f * 0.1} if has_box else {}
-    return Tracks.from_columns(frame=f, object_id=i, object_type=np.ones(len(f)), x=f * 1.0, y=i * 1.0, source="s", **box)
+    return Tracks.from_columns(
+        frame=f, object_id=i, object_type=np.ones(len(f)), x=f * 1.0, y=i * 1.0, source="s", **box
+    )
 
 
 def test_frame_runs() -> None:
@@ -30,7 +32,9 @@ def test_observed_sequences_take_the_last_obs_frames_and_pad_short_runs() -> Non
     np.testing.assert_allclose(a.heading[0], [0.4, 0.5, 0.6, 0.7])
     # a run of two frames: the two earliest frames of the scene are padding
     assert list(b.object_id) == [1, 3]
-    np.testing.assert_array_equal(b.present, [[False, False, True, False], [False, False, False, True]])
+    np.testing.assert_array_equal(
+        b.present, [[False, False, True, False], [False, False, False, True]]
+    )
     np.testing.assert_array_equal(b.current, [False, True])
     assert np.isnan(b.positions[0, :2]).all()
 

@@ -16,7 +16,9 @@ def _tracks(noise: float, seed: int = 0) -> Tracks:
     x = np.concatenate([x1, np.array([1.0, 2.0, 3.0])]) + rng.normal(0, noise, len(frame))
     y = np.concatenate([y1, np.zeros(3)]) + rng.normal(0, noise, len(frame))
     oid = np.concatenate([np.ones(len(f1)), 2 * np.ones(3)])
-    return Tracks.from_columns(frame=frame, object_id=oid, object_type=np.ones(len(frame)), x=x, y=y, source="s")
+    return Tracks.from_columns(
+        frame=frame, object_id=oid, object_type=np.ones(len(frame)), x=x, y=y, source="s"
+    )
 
 
 def test_quadratic_motion_is_kept_exactly():

@@ -19,8 +19,14 @@ def _tracks() -> Tracks:
         rows.append((f, 2, 3, 0.5 * min(f, 2), 10.0))
     rows += [(0, 3, 4, 0.0, 20.0), (2, 3, 4, 4.0, 20.0)]
     a = np.array(rows, dtype=float)
-    return Tracks.from_columns(frame=a[:, 0], object_id=a[:, 1], object_type=a[:, 2], x=a[:, 3], y=a[:, 4],
-                               length=np.ones(len(a)))
+    return Tracks.from_columns(
+        frame=a[:, 0],
+        object_id=a[:, 1],
+        object_type=a[:, 2],
+        x=a[:, 3],
+        y=a[:, 4],
+        length=np.ones(len(a)),
+    )
 
 
 def test_known_answers() -> None:

@@ -9,7 +9,9 @@ from tpsim.format import Tracks
 
 def _tracks(rows: list[tuple[int, int, int, float, float]]) -> Tracks:
     f, i, t, x, y = (np.array(c) for c in zip(*rows, strict=True))
-    return Tracks.from_columns(frame=f, object_id=i, object_type=t, x=x, y=y, length=np.ones(len(f)))
+    return Tracks.from_columns(
+        frame=f, object_id=i, object_type=t, x=x, y=y, length=np.ones(len(f))
+    )
 
 
 def _scene_rows() -> list[tuple[int, int, int, float, float]]:

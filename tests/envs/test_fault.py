@@ -25,7 +25,12 @@ def car(x, y, heading_deg, speed, length=4.6, width=1.8):
         # a crossing car T-bones the side of the ego: lateral, the other closes, not the ego
         (car(0, 0, 0, 8), car(0.0, 2.2, -90, 8), CollisionKind.ACTIVE_LATERAL, False),
         # the ego drifts sideways into a slow car beside it: lateral, the ego closes
-        (Box(np.zeros(2), 0.0, 4.6, 1.8, np.array([6.0, 3.0])), car(-1.0, 1.9, 0, 5.5), CollisionKind.ACTIVE_LATERAL, True),
+        (
+            Box(np.zeros(2), 0.0, 4.6, 1.8, np.array([6.0, 3.0])),
+            car(-1.0, 1.9, 0, 5.5),
+            CollisionKind.ACTIVE_LATERAL,
+            True,
+        ),
     ],
 )
 def test_nuplan_collision_types(ego, other, kind, fault):

@@ -9,11 +9,23 @@ from tpsim.envs.road_users import RoadUsers
 
 def _users(n: int, path: bool) -> RoadUsers:
     rng = np.random.default_rng(n)
-    return RoadUsers(time=1.5 * n, keys=tuple(f"veh_{i}" for i in range(n)), object_type=np.arange(n) % 4 + 1,
-                     xy=rng.normal(size=(n, 2)), heading=rng.normal(size=n), velocity=rng.normal(size=(n, 2)),
-                     length=np.full(n, 4.6), width=np.full(n, 1.8), ego_xy=np.array([1.0, 2.0]), ego_heading=0.3,
-                     ego_speed=7.5, ego_length=4.6, ego_width=1.8, ego_path=rng.normal(size=(5, 2)) if path else None,
-                     stop_distance=float("inf") if path else 12.0)
+    return RoadUsers(
+        time=1.5 * n,
+        keys=tuple(f"veh_{i}" for i in range(n)),
+        object_type=np.arange(n) % 4 + 1,
+        xy=rng.normal(size=(n, 2)),
+        heading=rng.normal(size=n),
+        velocity=rng.normal(size=(n, 2)),
+        length=np.full(n, 4.6),
+        width=np.full(n, 1.8),
+        ego_xy=np.array([1.0, 2.0]),
+        ego_heading=0.3,
+        ego_speed=7.5,
+        ego_length=4.6,
+        ego_width=1.8,
+        ego_path=rng.normal(size=(5, 2)) if path else None,
+        stop_distance=float("inf") if path else 12.0,
+    )
 
 
 def test_encode_decode_round_trip():

@@ -11,14 +11,23 @@ from tpsim.errors import TpsimError
 
 
 @pytest.mark.parametrize("cls", [HighwayPredictEnv, IntersectionPredictEnv])
-@pytest.mark.parametrize(("key", "value", "message"), [
-    ("v_ref", 0.0, r"v_ref: must be in \(0, 100\]"),  # was accepted, then step() divided by zero
-    ("v_ref", -5.0, r"v_ref: must be in \(0, 100\]"),
-    ("v_max", 1e9, r"v_max: must be in \(0, 100\]"),
-    ("episode_duration", 0.0, r"episode_duration: must be in \(0, 3600\]"),
-    ("path_ahead", 0.0, r"path_ahead: must be in \[1, 1000\]"),
-])
-def test_ego_keys_are_refused_at_construction(cls: type, key: str, value: float, message: str) -> None:
+@pytest.mark.parametrize(
+    ("key", "value", "message"),
+    [
+        (
+            "v_ref",
+            0.0,
+            r"v_ref: must be in \(0, 100\]",
+        ),  # was accepted, then step() divided by zero
+        ("v_ref", -5.0, r"v_ref: must be in \(0, 100\]"),
+        ("v_max", 1e9, r"v_max: must be in \(0, 100\]"),
+        ("episode_duration", 0.0, r"episode_duration: must be in \(0, 3600\]"),
+        ("path_ahead", 0.0, r"path_ahead: must be in \[1, 1000\]"),
+    ],
+)
+def test_ego_keys_are_refused_at_construction(
+    cls: type, key: str, value: float, message: str
+) -> None:
     with pytest.raises(TpsimError, match=f"{cls.__name__} config: {message}"):
         cls(config={key: value})
 

@@ -47,7 +47,9 @@ def _bad_actions_then_close(env_id: str) -> None:
         for action, _ in BAD_ACTIONS.values():
             with pytest.raises(ValueError, match="action must"):
                 env.step(action)
-        obs, reward, *_ = env.step(np.array([0.5], dtype=np.float32))  # the refusals changed nothing
+        obs, reward, *_ = env.step(
+            np.array([0.5], dtype=np.float32)
+        )  # the refusals changed nothing
     assert np.isfinite(reward) and env.observation_space.contains(obs)
     env.close()
     with pytest.raises(TpsimError, match="needs reset"):

@@ -7,9 +7,13 @@ import tpsim  # noqa: F401
 from tpsim.envs.road_users import to_ego_frame
 
 
-def _oracle_vs_truth(env, warm: int, tol: float, share: float, walker_tol: float | None = None, seed: int = 1) -> None:
+def _oracle_vs_truth(
+    env, warm: int, tol: float, share: float, walker_tol: float | None = None, seed: int = 1
+) -> None:
     obs, _ = env.reset(seed=seed)
-    hold = np.zeros(1, np.float32)  # zero acceleration: the ego holds its speed, as the oracle assumes
+    hold = np.zeros(
+        1, np.float32
+    )  # zero acceleration: the ego holds its speed, as the oracle assumes
     for _ in range(warm):
         obs, *_ = env.step(hold)
     wrapper = env
@@ -48,7 +52,9 @@ def test_highway_oracle_equals_future_ground_truth():
 
 def test_oracle_with_perception_forecasts_the_true_future_of_what_was_perceived():
     """Perceived keys (fragments included) map back to the simulator's, whose future the oracle reads."""
-    env = gym.make("tpsim/IntersectionPredict-v0", predictor="oracle", density=1.0, observation="apollo*2")
+    env = gym.make(
+        "tpsim/IntersectionPredict-v0", predictor="oracle", density=1.0, observation="apollo*2"
+    )
     env.reset(seed=1)
     hold = np.zeros(1, np.float32)
     w = env
@@ -60,8 +66,11 @@ def test_oracle_with_perception_forecasts_the_true_future_of_what_was_perceived(
         rows = {int(i): r for r, i in enumerate(w.history.scene().object_id)}
         env.step(hold)
         now = dict(zip(w.last_truth.keys, w.last_truth.xy, strict=True))
-        errs += [np.abs(pred.mean[rows[int(i)], 0] - now[w.perception.true_key(k)]).max()
-                 for k, i in zip(seen.keys, ids, strict=True) if w.perception.true_key(k) in now]
+        errs += [
+            np.abs(pred.mean[rows[int(i)], 0] - now[w.perception.true_key(k)]).max()
+            for k, i in zip(seen.keys, ids, strict=True)
+            if w.perception.true_key(k) in now
+        ]
     assert len(errs) > 5 and max(errs) < 1e-9
     env.close()
 
@@ -104,6 +113,7 @@ def test_sumo_lookahead_leaves_the_episode_unchanged():
     plain, looked = run(False), run(True)
     assert sum(len(s) for s in plain) > 100
     assert [set(s) for s in plain] == [set(s) for s in looked]
-    dev = [np.hypot(*np.subtract(s[k], t[k])) for s, t in zip(plain, looked, strict=True) for k in s]
+    dev = [
+        np.hypot(*np.subtract(s[k], t[k])) for s, t in zip(plain, looked, strict=True) for k in s
+    ]
     assert max(dev) == 0.0
-

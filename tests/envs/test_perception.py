@@ -34,10 +34,19 @@ class Convoy(gym.Env):
         n = 10
         x = -40.0 + 8.0 * 0.5 * self.t + 8.0 * np.arange(n)
         return RoadUsers(
-            time=0.5 * self.t, keys=tuple(f"car{i}" for i in range(n)), object_type=np.full(n, AgentType.SMALL_VEHICLE),
-            xy=np.stack([x, np.full(n, 5.0)], axis=1), heading=np.zeros(n), velocity=np.tile([8.0, 0.0], (n, 1)),
-            length=np.full(n, 4.6), width=np.full(n, 1.8), ego_xy=np.zeros(2), ego_heading=0.0, ego_speed=0.0,
-            ego_length=4.6, ego_width=1.8,
+            time=0.5 * self.t,
+            keys=tuple(f"car{i}" for i in range(n)),
+            object_type=np.full(n, AgentType.SMALL_VEHICLE),
+            xy=np.stack([x, np.full(n, 5.0)], axis=1),
+            heading=np.zeros(n),
+            velocity=np.tile([8.0, 0.0], (n, 1)),
+            length=np.full(n, 4.6),
+            width=np.full(n, 1.8),
+            ego_xy=np.zeros(2),
+            ego_heading=0.0,
+            ego_speed=0.0,
+            ego_length=4.6,
+            ego_width=1.8,
         )
 
 
@@ -58,7 +67,9 @@ def test_same_seed_same_noise_and_the_truth_is_kept():
             np.testing.assert_array_equal(x[key], y[key])
     assert any(not np.array_equal(x["agent_xy"], y["agent_xy"]) for x, y in zip(a, c, strict=True))
     truth, seen = env.last_truth, env.last_users
-    assert truth.keys[0] == "car0" and all(isinstance(k, tuple) and k[0].startswith("car") for k in seen.keys)
+    assert truth.keys[0] == "car0" and all(
+        isinstance(k, tuple) and k[0].startswith("car") for k in seen.keys
+    )
     assert np.allclose(truth.xy[:, 1], 5.0)  # the truth is the simulator's, exact
     assert not np.allclose(seen.xy[:, 1], 5.0)  # what the ego saw is not
     assert all(env.perception.true_key(k) in truth.keys for k in seen.keys)
@@ -74,7 +85,9 @@ def test_none_is_exactly_the_env_without_perception():
     assert env.last_users is env.last_truth
     # the same seed with perception: the agent sees something else, the simulator's truth is the same
     seen, env_a = _episode("apollo", 1, 10)
-    assert any(not np.array_equal(x["agent_xy"], y["agent_xy"]) for x, y in zip(ref, seen, strict=True))
+    assert any(
+        not np.array_equal(x["agent_xy"], y["agent_xy"]) for x, y in zip(ref, seen, strict=True)
+    )
     np.testing.assert_array_equal(env_a.last_truth.xy, plain.last_truth.xy)
 
 
@@ -90,7 +103,13 @@ def test_noise_makes_cv_forecasts_worse_and_jumpier():
             env.step(np.zeros(1, np.float32))
             users, p = env.last_users, env.last_prediction
             rows = np.searchsorted(env.last_scene_ids, env.last_ids)
-            fc.update({k: p.mean[r] for k, r in zip(users.keys, rows, strict=True) if np.isfinite(p.mean[r]).all()})
+            fc.update(
+                {
+                    k: p.mean[r]
+                    for k, r in zip(users.keys, rows, strict=True)
+                    if np.isfinite(p.mean[r]).all()
+                }
+            )
         jit[spec] = fc.mean
     assert jit["none"] < 1e-9 < 0.1 < jit["apollo*2"]
 

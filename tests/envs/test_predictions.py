@@ -29,10 +29,19 @@ class ScriptedEnv(gym.Env):
     def road_users(self) -> RoadUsers:
         x = 0.0 + 1.4 * 0.5 * self.t
         return RoadUsers(
-            time=0.5 * self.t, keys=("walker",), object_type=np.array([AgentType.PEDESTRIAN]),
-            xy=np.array([[x, 15.0]]), heading=np.array([0.0]), velocity=np.array([[1.4, 0.0]]),
-            length=np.array([0.4]), width=np.array([0.5]), ego_xy=np.array([10.0, 5.0]),
-            ego_heading=np.pi / 2, ego_speed=0.0, ego_length=4.6, ego_width=1.8,
+            time=0.5 * self.t,
+            keys=("walker",),
+            object_type=np.array([AgentType.PEDESTRIAN]),
+            xy=np.array([[x, 15.0]]),
+            heading=np.array([0.0]),
+            velocity=np.array([[1.4, 0.0]]),
+            length=np.array([0.4]),
+            width=np.array([0.5]),
+            ego_xy=np.array([10.0, 5.0]),
+            ego_heading=np.pi / 2,
+            ego_speed=0.0,
+            ego_length=4.6,
+            ego_width=1.8,
         )
 
 

@@ -14,11 +14,15 @@ from tpsim.envs.registration import ENV_IDS, ENV_SPECS
 CASES = [(s.id, f) for s in ENV_SPECS for f in s.families]
 
 
-@pytest.mark.parametrize(("env_id", "family"), CASES, ids=[f"{i.split('/')[-1]}-{f}" for i, f in CASES])
+@pytest.mark.parametrize(
+    ("env_id", "family"), CASES, ids=[f"{i.split('/')[-1]}-{f}" for i, f in CASES]
+)
 def test_env_checkers(env_id, family):
     from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-    env = gym.make(env_id, predictor="cv", density=0.5, scenario_family=family, observation="apollo")
+    env = gym.make(
+        env_id, predictor="cv", density=0.5, scenario_family=family, observation="apollo"
+    )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # "env is wrapped" notes; errors still raise
         check_env(env, skip_render_check=True)
@@ -54,8 +58,14 @@ def test_second_sumo_env_in_one_process_is_refused():
 
 
 def test_async_vector_env_with_two_sumo_envs_steps():
-    envs = gym.make_vec("tpsim/Crossroad-v0", num_envs=2, vectorization_mode="async",
-                        vector_kwargs={"context": "fork"}, predictor="cv", density=0.5)
+    envs = gym.make_vec(
+        "tpsim/Crossroad-v0",
+        num_envs=2,
+        vectorization_mode="async",
+        vector_kwargs={"context": "fork"},
+        predictor="cv",
+        density=0.5,
+    )
     obs, _ = envs.reset(seed=[0, 1])
     assert obs["pred_xy"].shape == (2, 8, 6, 2)
     for _ in range(3):
@@ -66,11 +76,17 @@ def test_async_vector_env_with_two_sumo_envs_steps():
 
 
 @pytest.mark.parametrize("env_id", ["tpsim/Crossroad-v0", "tpsim/HighwayPredict-v0"])
-@pytest.mark.parametrize(("kwargs", "message"), [
-    ({"pred": 10**9}, r"pred: must be in \[1, 1000\]"),  # the checkpoint header's bound, before any array
-    ({"obs": 0}, r"obs: must be in \[1, 1000\]"),
-    ({"k": 10**7}, r"k: must be in \[1, 1000\]"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        (
+            {"pred": 10**9},
+            r"pred: must be in \[1, 1000\]",
+        ),  # the checkpoint header's bound, before any array
+        ({"obs": 0}, r"obs: must be in \[1, 1000\]"),
+        ({"k": 10**7}, r"k: must be in \[1, 1000\]"),
+    ],
+)
 def test_sizes_are_bounded_before_the_env_is_made(env_id: str, kwargs: dict, message: str) -> None:
     from tpsim.errors import TpsimError
 

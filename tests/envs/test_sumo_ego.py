@@ -46,8 +46,14 @@ def test_close_removes_the_scratch_folder_named_after_the_process(scratch: Path)
 
 @pytest.mark.parametrize("ending", ["raise", "sigkill"])
 def test_the_scratch_folder_goes_however_the_process_ends(scratch: Path, ending: str) -> None:
-    proc = subprocess.Popen([sys.executable, "-c", SCRIPT, ending], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env={**os.environ, "TMPDIR": str(scratch), "PYTHONPATH": str(ROOT)})
+    proc = subprocess.Popen(
+        [sys.executable, "-c", SCRIPT, ending],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "TMPDIR": str(scratch), "PYTHONPATH": str(ROOT)},
+    )
     assert proc.stdout.readline().strip() == "ready", proc.stderr.read()
     assert [p.name.split("-")[2] for p in scratch.iterdir()] == [str(proc.pid)]
     if ending == "sigkill":

@@ -18,14 +18,19 @@ def test_turning_ego_stays_on_its_route_polyline():
     # once skipped the second and cut the corner by metres, so the planner misplaced the ego
     import libsumo
 
-    env = CrossroadEnv({"density": 0.05, "scenario_family": "left_turn"})  # nearly empty: nothing to stop for
+    env = CrossroadEnv(
+        {"density": 0.05, "scenario_family": "left_turn"}
+    )  # nearly empty: nothing to stop for
     try:
         for seed in range(40):
             env.reset(seed=seed)
             lane = libsumo.vehicle.getLaneID("ego")
             left = [lk for lk in libsumo.lane.getLinks(lane) if lk[6] == "l" and lk[4]]
-            if left and libsumo.lane.getLinks(left[0][4])[0][4] and libsumo.vehicle.getRoute("ego")[1] == \
-                    libsumo.lane.getEdgeID(left[0][0]):
+            if (
+                left
+                and libsumo.lane.getLinks(left[0][4])[0][4]
+                and libsumo.vehicle.getRoute("ego")[1] == libsumo.lane.getEdgeID(left[0][0])
+            ):
                 break
         else:
             raise AssertionError("no seed gives a left turn through an internal junction")

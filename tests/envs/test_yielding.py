@@ -7,9 +7,13 @@ def test_junction_traffic_yields_to_the_ego_only_when_asked():
         env.reset(seed=0)
         road, ego = env.road, env.vehicle
         leader = road.neighbour_vehicles(ego)[0]
-        others = [v for v in road.vehicles if v is not ego and v is not leader and hasattr(v, "lane")]
+        others = [
+            v for v in road.vehicles if v is not ego and v is not leader and hasattr(v, "lane")
+        ]
         assert others
-        got = [road.respect_priorities(ego, v) for v in others] + [road.respect_priorities(v, ego) for v in others]
+        got = [road.respect_priorities(ego, v) for v in others] + [
+            road.respect_priorities(v, ego) for v in others
+        ]
         if flag:
             assert all(y is not ego for y in got)
         else:

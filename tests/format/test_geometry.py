@@ -6,7 +6,9 @@ from tpsim.format.geometry import box_corners, ellipse_params, nice_length, ribb
 
 
 def test_box_corners_turn_with_heading() -> None:
-    c = box_corners(np.array([[10.0, 5.0]]), np.array([np.pi / 2]), np.array([4.0]), np.array([2.0]))[0]
+    c = box_corners(
+        np.array([[10.0, 5.0]]), np.array([np.pi / 2]), np.array([4.0]), np.array([2.0])
+    )[0]
     # facing +y: the front corners are 2 m up, the right side is at +x
     np.testing.assert_allclose(c, [[11, 3], [11, 7], [9, 7], [9, 3]], atol=1e-12)
 
@@ -23,8 +25,15 @@ def test_ribbon_has_the_lane_width_also_at_a_bend() -> None:
 
 def test_ellipse_matches_the_covariance() -> None:
     rng = np.random.default_rng(0)
-    g = np.column_stack([np.zeros(20), np.zeros(20), rng.uniform(0.2, 3, 20), rng.uniform(0.2, 3, 20),
-                         rng.uniform(-0.9, 0.9, 20)])
+    g = np.column_stack(
+        [
+            np.zeros(20),
+            np.zeros(20),
+            rng.uniform(0.2, 3, 20),
+            rng.uniform(0.2, 3, 20),
+            rng.uniform(-0.9, 0.9, 20),
+        ]
+    )
     w, h, a = ellipse_params(g)
     for (_, _, sx, sy, rho), wi, hi, ai in zip(g, w, h, a, strict=True):
         cov = np.array([[sx * sx, rho * sx * sy], [rho * sx * sy, sy * sy]])

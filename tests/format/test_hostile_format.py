@@ -45,10 +45,22 @@ TEXT_CASES = {
     "x just beyond the bound": ([_row(x="10000000.5")], "position_x 1e+07 is beyond"),
     "x -1e8": ([_row(x="-1e8")], "position_x -1e+08 is beyond"),
     "heading 1e9": ([_row(heading="1e9")], "heading 1e+09 is beyond"),
-    "frame 2^32": ([_row(frame=str(2**32))], f"frame_id 4294967296 is beyond the supported bound {MAX_ID}"),
-    "frame 1e19": ([_row(frame="10000000000000000000")], "frame_id 10000000000000000000 is beyond the supported bound"),
-    "object id 2^32": ([_row(oid=str(2**32))], "object_id 4294967296 is beyond the supported bound"),
-    "two large distinct ids": ([_row(oid=str(2**32)), _row(oid=str(2**33))], "object_id 4294967296 is beyond"),
+    "frame 2^32": (
+        [_row(frame=str(2**32))],
+        f"frame_id 4294967296 is beyond the supported bound {MAX_ID}",
+    ),
+    "frame 1e19": (
+        [_row(frame="10000000000000000000")],
+        "frame_id 10000000000000000000 is beyond the supported bound",
+    ),
+    "object id 2^32": (
+        [_row(oid=str(2**32))],
+        "object_id 4294967296 is beyond the supported bound",
+    ),
+    "two large distinct ids": (
+        [_row(oid=str(2**32)), _row(oid=str(2**33))],
+        "object_id 4294967296 is beyond",
+    ),
     "object type 1e30": (["0 1 1e30 1 2 3 4 5 6 0\n"], "object_type 1e+30 is unknown"),
     "negative frame": ([_row(frame="-1")], "frame_id must be a non-negative integer"),
 }
@@ -67,10 +79,16 @@ def test_hostile_values_are_refused_with_the_line(tmp_path: Path, case: str) -> 
 def test_largest_supported_ids_are_read_exactly(tmp_path: Path) -> None:
     """At the bound: no false 'appears twice' (the old packed key overflowed), ids exact."""
     p = tmp_path / "f.txt"
-    p.write_text(_row(frame=str(MAX_ID - 1), oid=str(MAX_ID)) + _row(frame=str(MAX_ID - 1), oid=str(MAX_ID - 1))
-                 + _row(frame=str(MAX_ID), oid=str(MAX_ID)) + _row(frame=str(MAX_ID), oid="0", x=str(-MAX_ABS)))
+    p.write_text(
+        _row(frame=str(MAX_ID - 1), oid=str(MAX_ID))
+        + _row(frame=str(MAX_ID - 1), oid=str(MAX_ID - 1))
+        + _row(frame=str(MAX_ID), oid=str(MAX_ID))
+        + _row(frame=str(MAX_ID), oid="0", x=str(-MAX_ABS))
+    )
     t = read_tracks(p)
-    assert sorted(t.object_id.tolist()) == [0, MAX_ID - 1, MAX_ID, MAX_ID] and t.frame.max() == MAX_ID
+    assert (
+        sorted(t.object_id.tolist()) == [0, MAX_ID - 1, MAX_ID, MAX_ID] and t.frame.max() == MAX_ID
+    )
     assert t.x.min() == -MAX_ABS
 
 
@@ -99,14 +117,30 @@ def test_folder_without_trajectory_files_is_an_error(tmp_path: Path) -> None:
 
 
 def _tracks(**overrides: float) -> Tracks:
-    cols = {"frame": [0, 1], "object_id": [1, 1], "object_type": [1, 1], "x": [0.0, 1.0], "y": [0.0, 0.0]}
+    cols = {
+        "frame": [0, 1],
+        "object_id": [1, 1],
+        "object_type": [1, 1],
+        "x": [0.0, 1.0],
+        "y": [0.0, 0.0],
+    }
     for k, v in overrides.items():
         cols[k] = [cols[k][0], v]
     return Tracks.from_columns(**{k: np.asarray(v) for k, v in cols.items()})
 
 
-@pytest.mark.parametrize("column,value", [("x", np.nan), ("x", np.inf), ("y", -np.inf), ("x", 2e7), ("y", -1e300),
-                                          ("object_id", 2**32), ("frame", 2**40)])
+@pytest.mark.parametrize(
+    "column,value",
+    [
+        ("x", np.nan),
+        ("x", np.inf),
+        ("y", -np.inf),
+        ("x", 2e7),
+        ("y", -1e300),
+        ("object_id", 2**32),
+        ("frame", 2**40),
+    ],
+)
 def test_writer_refuses_what_the_reader_refuses(tmp_path: Path, column: str, value: float) -> None:
     out = tmp_path / "out.txt"
     with pytest.raises(FormatError, match="not written"):
@@ -117,15 +151,25 @@ def test_writer_refuses_what_the_reader_refuses(tmp_path: Path, column: str, val
 
 
 def test_json_is_strict() -> None:
-    data = {"a": float("nan"), "b": [float("inf"), -float("inf"), 1.5], "c": np.float32(np.nan), "d": np.arange(2),
-            "e": {"f": np.int64(3)}}
+    data = {
+        "a": float("nan"),
+        "b": [float("inf"), -float("inf"), 1.5],
+        "c": np.float32(np.nan),
+        "d": np.arange(2),
+        "e": {"f": np.int64(3)},
+    }
     text = to_json(data)
 
     def no_constants(name: str) -> None:
         raise AssertionError(f"non-standard JSON constant {name}")
 
-    assert json.loads(text, parse_constant=no_constants) == {"a": None, "b": [None, None, 1.5], "c": None, "d": [0, 1],
-                                                             "e": {"f": 3}}
+    assert json.loads(text, parse_constant=no_constants) == {
+        "a": None,
+        "b": [None, None, 1.5],
+        "c": None,
+        "d": [0, 1],
+        "e": {"f": 3},
+    }
 
 
 @pytest.mark.parametrize("umask", [0o022, 0o027, 0o077])
@@ -163,10 +207,16 @@ def test_output_folder_checks(tmp_path: Path) -> None:
     assert check_output_folder(ours, overwrite=True, marker="metadata.json") == ours
     assert check_output_folder(tmp_path / "new" / "deeper", overwrite=False, marker="metadata.json")
     assert f.read_text() == "precious" and (foreign / "thesis.tex").read_text() == "precious"
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "foreign", "ours"]  # no probe left
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "file",
+        "foreign",
+        "ours",
+    ]  # no probe left
 
 
-@pytest.mark.skipif(os.geteuid() == 0 and not Path("/proc/self").is_dir(), reason="needs a place root cannot write")
+@pytest.mark.skipif(
+    os.geteuid() == 0 and not Path("/proc/self").is_dir(), reason="needs a place root cannot write"
+)
 def test_output_folder_in_an_unwritable_place(tmp_path: Path) -> None:
     # /proc refuses new entries even to root; a chmod'ed folder would not stop root
     with pytest.raises(FormatError, match="cannot write --out"):
@@ -180,7 +230,9 @@ def test_a_file_without_rows_is_invalid(tmp_path: Path, text: str) -> None:
     with pytest.raises(FormatError, match=re.escape(f"{p}: no trajectory rows")):
         read_tracks(p)
     count, errors = validate_paths([tmp_path])
-    assert count == 1 and [str(e) for e in errors] == [f"{p}: no trajectory rows (the file is empty or holds blank lines only)"]
+    assert count == 1 and [str(e) for e in errors] == [
+        f"{p}: no trajectory rows (the file is empty or holds blank lines only)"
+    ]
     with pytest.raises(FormatError, match="not written: no rows"):
         write_tracks(Tracks.empty(), tmp_path / "out.txt")
     assert not (tmp_path / "out.txt").exists()
@@ -193,16 +245,22 @@ def test_a_huge_file_is_refused_before_it_is_read(tmp_path: Path) -> None:
     with open(p, "wb") as fh:  # a sparse file: 1 GiB on paper, nothing on disk
         fh.write(ROW.encode())
         fh.truncate(2**30)
-    with pytest.raises(FormatError, match=re.escape(f"{p}: larger than {MAX_FILE_BYTES // 2**20} MiB of text")):
+    with pytest.raises(
+        FormatError, match=re.escape(f"{p}: larger than {MAX_FILE_BYTES // 2**20} MiB of text")
+    ):
         read_tracks(p)
 
 
-def test_a_huge_gzip_is_refused_while_it_is_read(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_huge_gzip_is_refused_while_it_is_read(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     import tpsim.format.io
 
     monkeypatch.setattr(tpsim.format.io, "MAX_FILE_BYTES", 10 * len(ROW))
     p = tmp_path / "bomb.txt.gz"
-    p.write_bytes(gzip.compress((ROW * 11).encode()))  # small on disk, beyond the bound once inflated
+    p.write_bytes(
+        gzip.compress((ROW * 11).encode())
+    )  # small on disk, beyond the bound once inflated
     with pytest.raises(FormatError, match="larger than"):
         read_tracks(p)
     rows = "".join(_row(frame=str(f)) for f in range(10))

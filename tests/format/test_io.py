@@ -40,10 +40,15 @@ def test_round_trip_random_rows_on_mm_grid(tmp_path: Path) -> None:
     rng = np.random.default_rng(0)
     n = 500
     t = Tracks.from_columns(
-        frame=rng.integers(0, 50, n), object_id=np.arange(n), object_type=rng.integers(1, 6, n),
-        x=np.round(rng.uniform(-500, 500, n), 3), y=np.round(rng.uniform(-500, 500, n), 3),
-        z=np.round(rng.uniform(0, 2, n), 3), length=np.round(rng.uniform(0.3, 12, n), 3),
-        width=np.round(rng.uniform(0.3, 3, n), 3), height=np.round(rng.uniform(1, 4, n), 3),
+        frame=rng.integers(0, 50, n),
+        object_id=np.arange(n),
+        object_type=rng.integers(1, 6, n),
+        x=np.round(rng.uniform(-500, 500, n), 3),
+        y=np.round(rng.uniform(-500, 500, n), 3),
+        z=np.round(rng.uniform(0, 2, n), 3),
+        length=np.round(rng.uniform(0.3, 12, n), 3),
+        width=np.round(rng.uniform(0.3, 3, n), 3),
+        height=np.round(rng.uniform(1, 4, n), 3),
         heading=np.round(rng.uniform(-3.14, 3.14, n), 3),
     )
     back = read_tracks(write_tracks(t, tmp_path / "r.txt"))
@@ -79,7 +84,11 @@ LINE = "0 1 1 10.0 20.0 1.0 4.5 1.8 1.5 0.0"
         ([LINE, "1 1 1 10.0 nan 1.0 4.5 1.8 1.5 0.0"], 2, "position_y is nan"),
         ([LINE, "1 1 1 10.0 1.0 1.0 inf 1.8 1.5 0.0"], 2, "object_length is inf"),
         ([LINE, "1 1 9 10.0 1.0 1.0 4.5 1.8 1.5 0.0"], 2, "object_type 9 is unknown"),
-        ([LINE, "1 2 1 1 1 1 1 1 1 1", "1 2 3 1 1 1 1 1 1 1"], 3, "object_id 2 appears twice in frame 1 (first on line 2)"),
+        (
+            [LINE, "1 2 1 1 1 1 1 1 1 1", "1 2 3 1 1 1 1 1 1 1"],
+            3,
+            "object_id 2 appears twice in frame 1 (first on line 2)",
+        ),
         ([LINE, "3 2 1 1 1 1 1 1 1 1", "2 2 1 1 1 1 1 1 1 1"], 3, "frame_id 2 goes backwards"),
         ([LINE, "1.5 2 1 1 1 1 1 1 1 1"], 2, "frame_id must be a non-negative integer"),
         ([LINE, "1 -2 1 1 1 1 1 1 1 1"], 2, "object_id must be a non-negative integer"),
@@ -132,17 +141,37 @@ def test_format_matches_one_value_at_a_time() -> None:
 
     rng = np.random.default_rng(0)
     n = 9000  # more than one block
-    x = np.concatenate([rng.normal(0, 100, n - 6), [-0.0004, -0.0, 0.0005, 1e6 + 0.0005, -2.0005, 0.0015]])
-    t = Tracks.from_columns(frame=rng.integers(0, 1200, n), object_id=rng.integers(1, 5000, n),
-                            object_type=rng.integers(1, 6, n), x=x, y=rng.normal(0, 1e4, n),
-                            length=rng.uniform(0, 12, n), width=rng.uniform(0, 3, n), height=rng.uniform(0, 4, n),
-                            heading=rng.uniform(-np.pi, np.pi, n))
+    x = np.concatenate(
+        [rng.normal(0, 100, n - 6), [-0.0004, -0.0, 0.0005, 1e6 + 0.0005, -2.0005, 0.0015]]
+    )
+    t = Tracks.from_columns(
+        frame=rng.integers(0, 1200, n),
+        object_id=rng.integers(1, 5000, n),
+        object_type=rng.integers(1, 6, n),
+        x=x,
+        y=rng.normal(0, 1e4, n),
+        length=rng.uniform(0, 12, n),
+        width=rng.uniform(0, 3, n),
+        height=rng.uniform(0, 4, n),
+        heading=rng.uniform(-np.pi, np.pi, n),
+    )
     for layout, decimals in (("full", 3), ("result", 3), ("full", 1), ("full", 6)):
         s = t.sorted()
-        floats = [s.x, s.y] if layout == "result" else [s.x, s.y, s.z, s.length, s.width, s.height, s.heading]
+        floats = (
+            [s.x, s.y]
+            if layout == "result"
+            else [s.x, s.y, s.z, s.length, s.width, s.height, s.heading]
+        )
         floats = [np.round(c, decimals) + 0.0 for c in floats]
         f = f"{{:.{decimals}f}}"
-        ref = "".join(f"{r[0]} {r[1]} {r[2]} " + " ".join(f.format(v) for v in r[3:]) + "\n"
-                      for r in zip(s.frame.tolist(), s.object_id.tolist(), s.object_type.tolist(),
-                                   *(c.tolist() for c in floats), strict=True))
+        ref = "".join(
+            f"{r[0]} {r[1]} {r[2]} " + " ".join(f.format(v) for v in r[3:]) + "\n"
+            for r in zip(
+                s.frame.tolist(),
+                s.object_id.tolist(),
+                s.object_type.tolist(),
+                *(c.tolist() for c in floats),
+                strict=True,
+            )
+        )
         assert format_tracks(t, layout, decimals) == ref

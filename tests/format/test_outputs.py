@@ -42,7 +42,9 @@ def test_temporary_names_carry_the_pid_and_differ(tmp_path: Path) -> None:
         assert one != two and f".{os.getpid()}." in one.name
         one.write_bytes(b"one")
         two.write_bytes(b"two")
-    assert (tmp_path / "a.gif").read_bytes() == b"one"  # the last to finish (the outer block) wins, whole
+    assert (
+        tmp_path / "a.gif"
+    ).read_bytes() == b"one"  # the last to finish (the outer block) wins, whole
     assert [p.name for p in tmp_path.iterdir()] == ["a.gif"]
 
 
@@ -63,7 +65,9 @@ def test_a_race_for_a_new_name_has_one_winner(tmp_path: Path) -> None:
 def test_errors_name_the_users_path_not_a_temporary_one() -> None:
     with pytest.raises(FormatError) as info:
         write_atomic(Path("/proc/tpsim-test.txt"), b"x")  # /proc refuses new files even to root
-    assert str(info.value).startswith("/proc/tpsim-test.txt: cannot write") and ".tmp" not in str(info.value)
+    assert str(info.value).startswith("/proc/tpsim-test.txt: cannot write") and ".tmp" not in str(
+        info.value
+    )
 
 
 def test_output_file_checks(tmp_path: Path) -> None:
@@ -77,13 +81,21 @@ def test_output_file_checks(tmp_path: Path) -> None:
         "a device": (Path("/dev/null"), True, "not a regular file"),
         "under a file": (data / "x.txt", True, "is not a folder"),
         "a name too long": (tmp_path / ("x" * 256), True, "name too long (256 bytes"),
-        "a folder name too long": (tmp_path / ("y" * 300) / "r.txt", True, "name too long (300 bytes"),
+        "a folder name too long": (
+            tmp_path / ("y" * 300) / "r.txt",
+            True,
+            "name too long (300 bytes",
+        ),
     }
     for case, (out, overwrite, message) in cases.items():
         with pytest.raises(FormatError, match=message.replace("(", r"\(")):
-            check_output_file(out, overwrite=overwrite, inputs=[data] if case == "the input" else [])
+            check_output_file(
+                out, overwrite=overwrite, inputs=[data] if case == "the input" else []
+            )
         assert data.read_text() == "precious", case
-    assert check_output_file(tmp_path / "new" / "r.txt", overwrite=False) == tmp_path / "new" / "r.txt"
+    assert (
+        check_output_file(tmp_path / "new" / "r.txt", overwrite=False) == tmp_path / "new" / "r.txt"
+    )
     assert check_output_file(data, overwrite=True) == data
     assert sorted(p.name for p in tmp_path.iterdir()) == ["data.txt", "folder"]  # no probe left
 
@@ -108,7 +120,9 @@ def test_a_symlinked_output_is_written_through(tmp_path: Path) -> None:
 
 
 def test_stale_temporaries_of_dead_writers_go(tmp_path: Path) -> None:
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True
+    )
     pid = int(dead.stdout)
     out = tmp_path / "r.txt"
     (tmp_path / f".r.txt.{pid}.abc123.tmp").write_text("half")
@@ -122,11 +136,23 @@ def test_stale_temporaries_of_dead_writers_go(tmp_path: Path) -> None:
 def test_a_folder_is_written_by_one_process_at_a_time(tmp_path: Path) -> None:
     with exclusive(tmp_path, "sweep"):
         probe = subprocess.run(
-            [sys.executable, "-c", "import sys; from pathlib import Path; from tpsim.format.outputs import exclusive\n"
-             "try:\n    with exclusive(Path(sys.argv[1]), 'sweep'): pass\nexcept Exception as e: print(e)",
-             str(tmp_path)], capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])})
+            [
+                sys.executable,
+                "-c",
+                "import sys; from pathlib import Path; from tpsim.format.outputs import exclusive\n"
+                "try:\n    with exclusive(Path(sys.argv[1]), 'sweep'): pass\nexcept Exception as e: print(e)",
+                str(tmp_path),
+            ],
+            capture_output=True,
+            text=True,
+            env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])},
+        )
         assert "another tpsim sweep is writing into this folder" in probe.stdout, probe
     with exclusive(tmp_path, "sweep"):  # released
         pass
-    with pytest.raises(TpsimError, match="another tpsim sweep"), exclusive(tmp_path, "sweep"), exclusive(tmp_path, "sweep"):
+    with (
+        pytest.raises(TpsimError, match="another tpsim sweep"),
+        exclusive(tmp_path, "sweep"),
+        exclusive(tmp_path, "sweep"),
+    ):
         pass

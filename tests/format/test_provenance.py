@@ -34,7 +34,9 @@ def test_the_markdown_header_is_one_line_that_reads_back() -> None:
     assert provenance.parse_md_header(line) == env
 
 
-def test_stamp_puts_the_envelope_into_markdown_and_json_and_replaces_an_old_one(tmp_path: Path) -> None:
+def test_stamp_puts_the_envelope_into_markdown_and_json_and_replaces_an_old_one(
+    tmp_path: Path,
+) -> None:
     md, js, lst = tmp_path / "r.md", tmp_path / "r.json", tmp_path / "rows.json"
     md.write_text("# Title\n\ntext\n")
     js.write_text(json.dumps({"a": 1}, indent=1) + "\n")
@@ -46,14 +48,19 @@ def test_stamp_puts_the_envelope_into_markdown_and_json_and_replaces_an_old_one(
     assert md.read_text().splitlines()[1:] == ["# Title", "", "text"]
     assert provenance.read_envelope(md)["command"] == "two"
     assert provenance.read_envelope(js)["command"] == "one"
-    assert json.loads(js.read_text())["a"] == 1 and js.read_text().startswith("{\n \"a\"")  # indent kept
+    assert json.loads(js.read_text())["a"] == 1 and js.read_text().startswith(
+        '{\n "a"'
+    )  # indent kept
 
 
 def test_a_file_without_an_envelope_reads_none(tmp_path: Path) -> None:
     (tmp_path / "r.md").write_text("<!-- produced by: x -->\n# r\n")
     (tmp_path / "r.json").write_text('{"a": 1}')
     (tmp_path / "bad.json").write_text("{not json")
-    assert all(provenance.read_envelope(tmp_path / n) is None for n in ("r.md", "r.json", "bad.json", "none.md"))
+    assert all(
+        provenance.read_envelope(tmp_path / n) is None
+        for n in ("r.md", "r.json", "bad.json", "none.md")
+    )
 
 
 def test_a_figure_is_covered_by_an_index_above_it_that_names_it(tmp_path: Path) -> None:
@@ -61,7 +68,9 @@ def test_a_figure_is_covered_by_an_index_above_it_that_names_it(tmp_path: Path) 
     fig, other = tmp_path / "figs" / "a.png", tmp_path / "figs" / "b.gif"
     fig.write_bytes(b"png")
     other.write_bytes(b"gif")
-    (tmp_path / "report.md").write_text(provenance.md_header({**_env(), "files": ["figs/*.png"]}) + "\n# r\n")
+    (tmp_path / "report.md").write_text(
+        provenance.md_header({**_env(), "files": ["figs/*.png"]}) + "\n# r\n"
+    )
     assert provenance.covering_envelope(fig, tmp_path)["files"] == ["figs/*.png"]
     assert provenance.covering_envelope(other, tmp_path) is None
 
@@ -73,14 +82,25 @@ def test_stamp_folder_stamps_what_a_run_wrote_and_indexes_the_rest(tmp_path: Pat
     os.utime(old, (start - 100, start - 100))
     (tmp_path / "plots").mkdir()
     (tmp_path / "cells").mkdir()
-    for name, text in {"report.md": "# r\n", "table.json": '{"rows": []}', "details.json": "[1]",
-                       "table.csv": "a,b\n", "plots/x.png": "png", "cells/c.txt": "cache"}.items():
+    for name, text in {
+        "report.md": "# r\n",
+        "table.json": '{"rows": []}',
+        "details.json": "[1]",
+        "table.csv": "a,b\n",
+        "plots/x.png": "png",
+        "cells/c.txt": "cache",
+    }.items():
         (tmp_path / name).write_text(text)
-    stamped = provenance.stamp_folder(tmp_path, _env("make demo"), index="report.md", exclude=("cells/*",),
-                                      since=start)
+    stamped = provenance.stamp_folder(
+        tmp_path, _env("make demo"), index="report.md", exclude=("cells/*",), since=start
+    )
     assert [p.name for p in stamped] == ["report.md", "table.json"]
     assert provenance.read_envelope(old) is None  # left alone: an earlier run wrote it
-    assert sorted(provenance.read_envelope(tmp_path / "report.md")["files"]) == ["*.csv", "*.json", "plots/*.png"]
+    assert sorted(provenance.read_envelope(tmp_path / "report.md")["files"]) == [
+        "*.csv",
+        "*.json",
+        "plots/*.png",
+    ]
     for name in ("details.json", "table.csv", "plots/x.png"):
         assert provenance.covering_envelope(tmp_path / name, tmp_path)["command"] == "make demo"
     assert provenance.covering_envelope(tmp_path / "cells" / "c.txt", tmp_path) is None

@@ -10,8 +10,11 @@ from tpsim.format.roadmap import RoadMap, read_roadmap
 
 
 def test_round_trip(tmp_path: Path) -> None:
-    m = RoadMap(areas=(("road", np.array([[0, 0], [10, 0], [10, 3.2]])),), lines=(("divider", np.array([[0, 1.0], [10, 1.0]])),),
-                signals=np.array([[1.234, 5.678]]))
+    m = RoadMap(
+        areas=(("road", np.array([[0, 0], [10, 0], [10, 3.2]])),),
+        lines=(("divider", np.array([[0, 1.0], [10, 1.0]])),),
+        signals=np.array([[1.234, 5.678]]),
+    )
     p = tmp_path / "road.json"
     p.write_text(m.to_json())
     back = read_roadmap(p)

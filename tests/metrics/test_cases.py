@@ -24,8 +24,15 @@ def scene_tracks(turn_bike: bool = True) -> Tracks:
         else:
             rows.append((f, 3, 4, 6.0, -10.0 + 2.0 * (f - 3)))
     a = np.array(rows)
-    return Tracks.from_columns(frame=a[:, 0], object_id=a[:, 1], object_type=a[:, 2], x=a[:, 3], y=a[:, 4],
-                               length=np.full(len(a), 2.0), source="scene_0_frame.txt")
+    return Tracks.from_columns(
+        frame=a[:, 0],
+        object_id=a[:, 1],
+        object_type=a[:, 2],
+        x=a[:, 3],
+        y=a[:, 4],
+        length=np.full(len(a), 2.0),
+        source="scene_0_frame.txt",
+    )
 
 
 def mined(versus: str | None = None):  # noqa: ANN201
@@ -45,14 +52,26 @@ def test_rows_hold_each_agents_errors_and_situation() -> None:
     assert bike["fde_cv"] == pytest.approx(12 * math.sqrt(2))
     assert bike["ade"] == bike["ade_cv"]  # the first model's alias
     # speed and heading change as the error strata define them: net displacement over 4.5 s
-    assert car["speed"] == pytest.approx(10.0) and bike["speed"] == pytest.approx(math.hypot(6, 12) / 4.5)
-    assert bike["heading_change"] == pytest.approx(90.0) and car["heading_change"] == pytest.approx(0.0)
+    assert car["speed"] == pytest.approx(10.0) and bike["speed"] == pytest.approx(
+        math.hypot(6, 12) / 4.5
+    )
+    assert bike["heading_change"] == pytest.approx(90.0) and car["heading_change"] == pytest.approx(
+        0.0
+    )
     assert ped["heading_change"] == 0.0 and ped["speed"] == 0.0  # standing: no direction
-    assert ped["stratum"].startswith("stopped+straight+") and bike["stratum"].startswith("moving+turning+")
-    assert ped["nn"] == pytest.approx(math.hypot(6.0, 13.0))  # the bicycle at (6, -10) at the last observed frame
+    assert ped["stratum"].startswith("stopped+straight+") and bike["stratum"].startswith(
+        "moving+turning+"
+    )
+    assert ped["nn"] == pytest.approx(
+        math.hypot(6.0, 13.0)
+    )  # the bicycle at (6, -10) at the last observed frame
     assert car["nn"] == pytest.approx(math.hypot(9.0, 10.0))  # car (15, 0) to bicycle (6, -10)
     assert car["ade_still"] == pytest.approx(np.mean(5.0 * np.arange(1, 7)))
-    assert car["travel"] == pytest.approx(30.0) and car["travel_cv"] == pytest.approx(30.0) and car["travel_still"] == 0.0
+    assert (
+        car["travel"] == pytest.approx(30.0)
+        and car["travel_cv"] == pytest.approx(30.0)
+        and car["travel_still"] == 0.0
+    )
     assert bike["travel"] == pytest.approx(12.0) and bike["travel_cv"] == pytest.approx(12.0)
 
 
@@ -64,7 +83,9 @@ def test_selection_ranks_filters_and_compares() -> None:
     assert [c.row["agent"] for c in select_cases(cases, key="delta_ade")] == [3, 2, 1]
     assert cases[0].row["delta_ade"] == pytest.approx(-17.5)
     assert [c.row["agent"] for c in select_cases(cases, category="pedestrian")] == [2]
-    assert [c.row["agent"] for c in select_cases(cases, where=parse_where("speed > 5", ["speed"]))] == [1]
+    assert [
+        c.row["agent"] for c in select_cases(cases, where=parse_where("speed > 5", ["speed"]))
+    ] == [1]
     assert len(select_cases(cases, worst=1)) == 1
     assert [c.row["agent"] for c in select_cases(cases, stratum="turning")] == [3]
     assert [c.row["agent"] for c in select_cases(cases, stratum="stopped")] == [2]

@@ -42,9 +42,13 @@ def test_streaming_equals_one_shot() -> None:
 
 
 def test_weighted_score_challenge_weights() -> None:
-    assert weighted_score({"vehicle": 1.0, "pedestrian": 2.0, "bicycle": 3.0}) == pytest.approx(0.2 + 1.16 + 0.66)
+    assert weighted_score({"vehicle": 1.0, "pedestrian": 2.0, "bicycle": 3.0}) == pytest.approx(
+        0.2 + 1.16 + 0.66
+    )
     # a missing class is left out and the other weights rescaled
-    assert weighted_score({"vehicle": 1.0, "pedestrian": math.nan, "bicycle": 3.0}) == pytest.approx((0.2 + 0.66) / 0.42)
+    assert weighted_score(
+        {"vehicle": 1.0, "pedestrian": math.nan, "bicycle": 3.0}
+    ) == pytest.approx((0.2 + 0.66) / 0.42)
     assert math.isnan(weighted_score({}))
 
 

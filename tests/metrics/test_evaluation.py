@@ -14,9 +14,11 @@ from tpsim.models import Predictor, make_predictor
 def _straight(n_frames: int = 10) -> Tracks:
     f = np.arange(n_frames)
     rows = dict(
-        frame=np.r_[f, f], object_id=np.r_[np.full(n_frames, 1), np.full(n_frames, 2)],
+        frame=np.r_[f, f],
+        object_id=np.r_[np.full(n_frames, 1), np.full(n_frames, 2)],
         object_type=np.r_[np.full(n_frames, 1), np.full(n_frames, 3)],
-        x=np.r_[2.0 * f, np.zeros(n_frames)], y=np.r_[np.zeros(n_frames), 0.5 * f],
+        x=np.r_[2.0 * f, np.zeros(n_frames)],
+        y=np.r_[np.zeros(n_frames), 0.5 * f],
     )
     return Tracks.from_columns(**rows, length=np.ones(2 * n_frames), source="straight.txt")
 
@@ -75,13 +77,17 @@ def test_best_of_k_picks_the_closest_sample() -> None:
     assert r.best_of["total"]["fde"] == pytest.approx(0.0, abs=1e-12)
 
 
-def test_metrics_run_by_name_and_a_metric_needing_samples_waits_for_them(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_metrics_run_by_name_and_a_metric_needing_samples_waits_for_them(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     from tpsim.metrics.displacement import DisplacementScore
     from tpsim.metrics.registry import METRICS, make_metrics
 
     ws = cut_windows(_straight(), obs=4, pred=6)
     only = evaluate_windows(make_predictor("kalman"), ws, samples=3, metrics=["best_of"])
-    assert [o.metric.name for o in only.outputs] == ["best_of"] and only.header()[1] == "minADE@3 [m]"
+    assert [o.metric.name for o in only.outputs] == ["best_of"] and only.header()[
+        1
+    ] == "minADE@3 [m]"
     assert [m.name for m in make_metrics(6, 0)] == ["displacement"]  # best_of needs samples
     with pytest.raises(ValueError, match="unknown metric 'nope'"):
         make_metrics(6, 0, ["nope"])
@@ -90,7 +96,9 @@ def test_metrics_run_by_name_and_a_metric_needing_samples_waits_for_them(monkeyp
         needs = frozenset({"mean", "lidar"})
 
     monkeypatch.setitem(METRICS, "odd", NeedsOdd)
-    with pytest.raises(ValueError, match="metric 'odd' needs lidar; a metric can need mean, samples"):
+    with pytest.raises(
+        ValueError, match="metric 'odd' needs lidar; a metric can need mean, samples"
+    ):
         make_metrics(6, 0)
 
 
@@ -100,5 +108,14 @@ def test_the_report_columns_are_the_metrics_columns() -> None:
     assert r.header() == ["category"] + [c.header for o in r.outputs for c in o.metric.columns()]
     assert r.header()[-2:] == ["minADE@2 [m]", "minFDE@2 [m]"]
     assert all(len(row) == len(r.header()) for row in r.rows())
-    assert set(r.to_dict()) >= {"groups", "best_of", "wsade", "wsfde", "wsade_norm", "wsfde_norm", "samples",
-                                "best_of_wsade", "best_of_wsfde"}
+    assert set(r.to_dict()) >= {
+        "groups",
+        "best_of",
+        "wsade",
+        "wsfde",
+        "wsade_norm",
+        "wsfde_norm",
+        "samples",
+        "best_of_wsade",
+        "best_of_wsfde",
+    }

@@ -19,17 +19,20 @@ def test_parse_and_match() -> None:
     assert parse_where("ade_cv-window != -2.5", FIELDS) == (Clause("ade_cv-window", "!=", -2.5),)
 
 
-@pytest.mark.parametrize(("query", "message"), [
-    ("ade >", "incomplete comparison"),
-    ("ade > x", "expected a number at column 7"),
-    ("foo > 1", "unknown field 'foo' (known: ade, fde"),
-    ("ade > 1 or fde < 2", "expected 'and' at column 9"),
-    ("ade ! 3", "unexpected '! 3' at column 5"),
-    ("", "empty query"),
-    ("__import__('os').system('true') > 1", "unexpected"),
-    ("ade > 1 and", "incomplete comparison"),
-    ("3 < ade", "expected a field name at column 1"),
-])
+@pytest.mark.parametrize(
+    ("query", "message"),
+    [
+        ("ade >", "incomplete comparison"),
+        ("ade > x", "expected a number at column 7"),
+        ("foo > 1", "unknown field 'foo' (known: ade, fde"),
+        ("ade > 1 or fde < 2", "expected 'and' at column 9"),
+        ("ade ! 3", "unexpected '! 3' at column 5"),
+        ("", "empty query"),
+        ("__import__('os').system('true') > 1", "unexpected"),
+        ("ade > 1 and", "incomplete comparison"),
+        ("3 < ade", "expected a field name at column 1"),
+    ],
+)
 def test_bad_queries_say_where(query: str, message: str) -> None:
     with pytest.raises(TpsimError, match=message.replace("(", r"\(").replace(")", r"\)")):
         parse_where(query, FIELDS)

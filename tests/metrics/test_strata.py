@@ -17,16 +17,26 @@ OBS, PRED = 4, 6
 T = OBS + PRED
 
 
-def _window(paths: list[np.ndarray], types: list[int], present: list[np.ndarray] | None = None) -> Window:
+def _window(
+    paths: list[np.ndarray], types: list[int], present: list[np.ndarray] | None = None
+) -> Window:
     """A window of agents with positions ``[T, 2]`` each (NaN rows where ``present`` is False)."""
     pos = np.stack([np.asarray(p, dtype=float) for p in paths])
     pres = np.ones(pos.shape[:2], dtype=bool) if present is None else np.stack(present)
     pos[~pres] = np.nan
     otype = np.asarray(types)
     return Window(
-        source="made.txt", start_frame=0, obs=OBS, pred=PRED, object_id=np.arange(len(paths)), object_type=otype,
-        positions=pos, heading=np.full(pres.shape, np.nan), present=pres,
-        scored=pres.all(axis=1) & np.isin(otype, [1, 2, 3, 4]), extent=100.0,
+        source="made.txt",
+        start_frame=0,
+        obs=OBS,
+        pred=PRED,
+        object_id=np.arange(len(paths)),
+        object_type=otype,
+        positions=pos,
+        heading=np.full(pres.shape, np.nan),
+        present=pres,
+        scored=pres.all(axis=1) & np.isin(otype, [1, 2, 3, 4]),
+        extent=100.0,
     )
 
 
@@ -58,7 +68,9 @@ def test_turning_compares_observed_and_future_direction() -> None:
     slight = np.zeros((T, 2))
     a = 0.5 * TURNING_ANGLE
     slight[:OBS] = _line((1.0, 0.0))[:OBS]
-    slight[OBS:] = slight[OBS - 1] + np.arange(1, PRED + 1)[:, None] * np.array([math.cos(a), math.sin(a)])
+    slight[OBS:] = slight[OBS - 1] + np.arange(1, PRED + 1)[:, None] * np.array(
+        [math.cos(a), math.sin(a)]
+    )
     start = np.zeros((T, 2))
     start[OBS:] = np.arange(1, PRED + 1)[:, None] * np.array([0.0, 1.5])  # waits, then drives off
     paths = [turn + _far(0), slight + _far(1), start + _far(2), _line((1.0, 1.0), _far(3))]
@@ -75,9 +87,12 @@ def test_interacting_uses_the_class_pair_radius() -> None:
     r_pp, r_vp = PAIR_RADIUS[("pedestrian", "pedestrian")], PAIR_RADIUS[("vehicle", "pedestrian")]
     ped = _line((0.0, 0.0))
     paths = [
-        ped, ped + (r_pp - 0.5, 0.0),  # two pedestrians just inside their radius
-        ped + (0.0, 500.0), ped + (r_pp + 0.5, 500.0),  # two just outside it
-        ped + (0.0, 900.0), ped + (r_vp - 0.5, 900.0),  # a pedestrian and a car inside theirs
+        ped,
+        ped + (r_pp - 0.5, 0.0),  # two pedestrians just inside their radius
+        ped + (0.0, 500.0),
+        ped + (r_pp + 0.5, 500.0),  # two just outside it
+        ped + (0.0, 900.0),
+        ped + (r_vp - 0.5, 900.0),  # a pedestrian and a car inside theirs
     ]
     s = window_strata(_window(paths, [3, 3, 3, 3, 3, 1]))
     assert s.interacting.tolist() == [True, True, False, False, True, True]
@@ -109,9 +124,11 @@ def _scene_tracks() -> Tracks:
     f = np.arange(20)
     n = len(f)
     rows = dict(
-        frame=np.r_[f, f, f], object_id=np.r_[np.full(n, 1), np.full(n, 2), np.full(n, 3)],
+        frame=np.r_[f, f, f],
+        object_id=np.r_[np.full(n, 1), np.full(n, 2), np.full(n, 3)],
         object_type=np.r_[np.full(n, 1), np.full(n, 1), np.full(n, 3)],
-        x=np.r_[np.zeros(n), 5.0 * f, 0.5 * f], y=np.r_[np.zeros(n), np.full(n, 200.0), np.full(n, 2.0)],
+        x=np.r_[np.zeros(n), 5.0 * f, 0.5 * f],
+        y=np.r_[np.zeros(n), np.full(n, 200.0), np.full(n, 2.0)],
     )
     return Tracks.from_columns(**rows, length=np.ones(3 * n), source="scene.txt")
 
@@ -131,7 +148,9 @@ def test_strata_errors_split_the_overall_metric() -> None:
     assert res["moving"]["vehicle"]["ade"] == pytest.approx(5.0 * np.arange(1, PRED + 1).mean())
     # the pedestrian walks 2 m beside the parked car: interacting with it, and the car with it
     assert res["interacting"]["pedestrian"]["count"] == len(ws)
-    assert res["interacting"]["vehicle"]["count"] == len(ws) and res["free"]["vehicle"]["count"] == len(ws)
+    assert res["interacting"]["vehicle"]["count"] == len(ws) and res["free"]["vehicle"][
+        "count"
+    ] == len(ws)
     assert math.isnan(res["turning"]["total"]["ade"]) and res["turning"]["total"]["count"] == 0
 
 

@@ -33,16 +33,28 @@ def make_tracks(n_frames: int = 24, seed: int = 0, source: str = "tiny_0_frame.t
             y = p0[1] + v[1] * 0.5 * f + rng.normal(0, 0.05)
             rows.append((f, aid, typ, x, y))
     a = np.array(rows)
-    return Tracks.from_columns(frame=a[:, 0], object_id=a[:, 1], object_type=a[:, 2], x=a[:, 3], y=a[:, 4],
-                               length=np.full(len(a), 4.0), width=np.full(len(a), 2.0), height=np.full(len(a), 1.5),
-                               heading=np.zeros(len(a)), source=source)
+    return Tracks.from_columns(
+        frame=a[:, 0],
+        object_id=a[:, 1],
+        object_type=a[:, 2],
+        x=a[:, 3],
+        y=a[:, 4],
+        length=np.full(len(a), 4.0),
+        width=np.full(len(a), 2.0),
+        height=np.full(len(a), 1.5),
+        heading=np.zeros(len(a)),
+        source=source,
+    )
 
 
 TINY = {"edge_hidden": 8, "node_hidden": 8, "embed": 8, "attention": 8}
 TINY_BASE = {"hidden": 8, "embed": 8}
 # direct forecasters (tpsim.models.networks.direct): small encoders and heads
-TINY_DIRECT = {"tp-res": {**TINY, "head_hidden": 16}, "stt": {"d_model": 8, "heads": 2, "ff": 16, "head_hidden": 16},
-               "res-mlp": {"head_hidden": 16}}
+TINY_DIRECT = {
+    "tp-res": {**TINY, "head_hidden": 16},
+    "stt": {"d_model": 8, "heads": 2, "ff": 16, "head_hidden": 16},
+    "res-mlp": {"head_hidden": 16},
+}
 
 
 def tiny_hparams(kind: str) -> dict:

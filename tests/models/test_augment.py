@@ -34,11 +34,16 @@ def test_noisy_inputs_exact_futures() -> None:
             fut = w.present[k, 4:]
             np.testing.assert_allclose(w.positions[k, 4:][fut], c.positions[ck, 4:][fut])
             seen = w.present[k, :4]
-            moved += int((np.abs(w.positions[k, :4][seen] - c.positions[ck, :4][seen]) > 1e-9).any())
+            moved += int(
+                (np.abs(w.positions[k, :4][seen] - c.positions[ck, :4][seen]) > 1e-9).any()
+            )
             compared += 1
     assert compared > 50 and moved > compared // 2
     again = noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(3))
-    assert all(np.array_equal(a.positions, b.positions, equal_nan=True) for a, b in zip(noisy, again, strict=True))
+    assert all(
+        np.array_equal(a.positions, b.positions, equal_nan=True)
+        for a, b in zip(noisy, again, strict=True)
+    )
 
 
 def test_reflection_mirrors_about_the_origin() -> None:
@@ -56,13 +61,23 @@ def test_exact_share_leaves_some_files_exact() -> None:
 
     def is_exact(windows) -> bool:
         return len(windows) == len(clean) and all(
-            np.array_equal(a.positions, b.positions, equal_nan=True) for a, b in zip(clean, windows, strict=True))
+            np.array_equal(a.positions, b.positions, equal_nan=True)
+            for a, b in zip(clean, windows, strict=True)
+        )
 
-    draws = [noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(k), exact_share=0.5) for k in range(40)]
+    draws = [
+        noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(k), exact_share=0.5)
+        for k in range(40)
+    ]
     assert 10 <= sum(map(is_exact, draws)) <= 30  # about half of 40 draws
-    assert is_exact(noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(0), exact_share=1.0))
+    assert is_exact(
+        noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(0), exact_share=1.0)
+    )
     # without the share the random stream is the one runs made before the option existed
     plain = noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(5))
     zero = noisy_windows([t], "apollo", 2.0, 4, 6, np.random.default_rng(5), exact_share=0.0)
     assert not is_exact(plain)
-    assert all(np.array_equal(a.positions, b.positions, equal_nan=True) for a, b in zip(plain, zero, strict=True))
+    assert all(
+        np.array_equal(a.positions, b.positions, equal_nan=True)
+        for a, b in zip(plain, zero, strict=True)
+    )

@@ -41,7 +41,9 @@ def test_round_trip(tmp_path, kind, hp):
 def test_weights_only_pt_accepted_and_pickle_refused(tmp_path):
     model = build_model("ed", TINY_BASE)
     good = tmp_path / "good.pt"
-    torch.save({"header": json.dumps(make_header(model, 4, 6)), "state_dict": model.state_dict()}, good)
+    torch.save(
+        {"header": json.dumps(make_header(model, 4, 6)), "state_dict": model.state_dict()}, good
+    )
     assert load_model(good)[1]["kind"] == "ed"
     bad = tmp_path / "bad.pt"
     torch.save({"header": "{}", "state_dict": model.state_dict(), "evil": _Payload()}, bad)
@@ -64,7 +66,11 @@ def test_shipped_checkpoint_loads_and_predicts(obs):
     assert pretrained_path("trafficpredict", obs, 6).exists()
     p = make_predictor("trafficpredict", obs, 6)
     header, _ = read_tensors(pretrained_path("trafficpredict", obs, 6))
-    assert header["obs"] == obs and header["dtype"] == "float16" and header["training"]["data"]["train"]["files"]
+    assert (
+        header["obs"] == obs
+        and header["dtype"] == "float16"
+        and header["training"]["data"]["train"]["files"]
+    )
     s = cut_windows(make_tracks(), obs, 6)[0].scene()
     m = p.predict(s, 6).mean
     assert np.isfinite(m[s.current]).all()
@@ -79,11 +85,37 @@ def test_cli_train_then_evaluate(tmp_path):
     for i in range(2):
         write_tracks(make_tracks(seed=i, source=f"t{i}"), data / f"t_{i}_frame.txt")
     out = tmp_path / "run"
-    rc = main(["train", "--model", "ed", "--data", str(data), "--split", "all", "--epochs", "1",
-               "--out", str(out), "--no-progress"])
+    rc = main(
+        [
+            "train",
+            "--model",
+            "ed",
+            "--data",
+            str(data),
+            "--split",
+            "all",
+            "--epochs",
+            "1",
+            "--out",
+            str(out),
+            "--no-progress",
+        ]
+    )
     assert rc == 0 and (out / "best.safetensors").exists()
-    rc = main(["evaluate", "--model", str(out / "best.safetensors"), "--data", str(data), "--out", str(tmp_path / "res"),
-               "--no-progress", "--samples", "3"])
+    rc = main(
+        [
+            "evaluate",
+            "--model",
+            str(out / "best.safetensors"),
+            "--data",
+            str(data),
+            "--out",
+            str(tmp_path / "res"),
+            "--no-progress",
+            "--samples",
+            "3",
+        ]
+    )
     assert rc == 0
     assert main(["train", "--model", "nope", "--data", str(data)]) == 1
 
@@ -92,13 +124,17 @@ def test_checkpoint_from_before_agent_frames_keeps_its_frame(tmp_path):
     """A header whose hparams predate agent frames loads as the scene-frame model it was trained as."""
     model = build_model("ed", {**TINY_BASE, "agent_frame": False, "correction_scale": 0.1})
     header = make_header(model, 4, 6)
-    header["hparams"] = {k: v for k, v in header["hparams"].items() if k not in ("agent_frame", "correction_scale")}
+    header["hparams"] = {
+        k: v for k, v in header["hparams"].items() if k not in ("agent_frame", "correction_scale")
+    }
     path = tmp_path / "old.safetensors"
     save_checkpoint(path, model, header)
     loaded, _ = load_model(path)
     assert loaded.config.agent_frame is False and loaded.config.correction_scale == 0.1
     fresh = tmp_path / "new.safetensors"
-    save_checkpoint(fresh, build_model("ed", TINY_BASE), make_header(build_model("ed", TINY_BASE), 4, 6))
+    save_checkpoint(
+        fresh, build_model("ed", TINY_BASE), make_header(build_model("ed", TINY_BASE), 4, 6)
+    )
     assert load_model(fresh)[0].config.agent_frame is True
 
 

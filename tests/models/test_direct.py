@@ -21,7 +21,9 @@ DIRECT = ["tp-res", "stt", "res-mlp"]
 def _model(kind: str, trained_look: bool = True, **extra):
     torch.manual_seed(0)
     model = build_model(kind, {**SMALL[kind], **extra})
-    if trained_look:  # the output layers start at zero (pure physics forecast): make the network matter
+    if (
+        trained_look
+    ):  # the output layers start at zero (pure physics forecast): make the network matter
         for layer in (model.mean_out, model.spread_out):
             for p in layer.parameters():
                 torch.nn.init.normal_(p, std=0.2)
@@ -29,13 +31,20 @@ def _model(kind: str, trained_look: bool = True, **extra):
 
 
 def _scene(i: int = 9) -> Scene:
-    return cut_windows(make_tracks(), 4, 6, stride=1)[i].scene()  # window 9: agent 5 gone in the last observed frame
+    return cut_windows(make_tracks(), 4, 6, stride=1)[
+        i
+    ].scene()  # window 9: agent 5 gone in the last observed frame
 
 
 def _turned(s: Scene, a: float, shift=(0.0, 0.0)) -> Scene:
     rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
-    return Scene(positions=s.positions @ rot.T + np.asarray(shift), present=s.present, object_type=s.object_type,
-                 object_id=s.object_id, heading=s.heading)
+    return Scene(
+        positions=s.positions @ rot.T + np.asarray(shift),
+        present=s.present,
+        object_type=s.object_type,
+        object_id=s.object_id,
+        heading=s.heading,
+    )
 
 
 @pytest.mark.parametrize("kind", DIRECT)
@@ -47,7 +56,9 @@ def test_untrained_model_is_constant_velocity(kind, window):
     cur = s.current
     np.testing.assert_allclose(p.mean[cur], cv[cur], atol=2e-5)
     assert np.isnan(p.mean[~cur]).all()
-    assert np.allclose(p.gaussian[cur][..., 2:4], 1.0) and np.allclose(p.gaussian[cur][..., 4], 0.0, atol=1e-6)
+    assert np.allclose(p.gaussian[cur][..., 2:4], 1.0) and np.allclose(
+        p.gaussian[cur][..., 4], 0.0, atol=1e-6
+    )
 
 
 @pytest.mark.parametrize("kind", DIRECT)
@@ -71,7 +82,13 @@ def test_untrained_model_is_constant_velocity_across_a_gap():
     present[0, -2] = False
     pos = s.positions.copy()
     pos[0, -2] = np.nan
-    g = Scene(positions=pos, present=present, object_type=s.object_type, object_id=s.object_id, heading=s.heading)
+    g = Scene(
+        positions=pos,
+        present=present,
+        object_type=s.object_type,
+        object_id=s.object_id,
+        heading=s.heading,
+    )
     p = LearnedPredictor(_model("res-mlp", trained_look=False)).predict(g, 6).mean
     np.testing.assert_allclose(p[0], ConstantVelocity().predict(g, 6).mean[0], atol=2e-5)
 
@@ -88,19 +105,33 @@ def test_rotation_and_translation_equivariance(kind):
 
     def cov(g):
         sx, sy, r = g[..., 2], g[..., 3], g[..., 4]
-        return np.stack([np.stack([sx * sx, r * sx * sy], -1), np.stack([r * sx * sy, sy * sy], -1)], -2)
-    np.testing.assert_allclose(rot @ cov(p.gaussian[cur]) @ rot.T, cov(q.gaussian[cur]), rtol=1e-3, atol=1e-4)
+        return np.stack(
+            [np.stack([sx * sx, r * sx * sy], -1), np.stack([r * sx * sy, sy * sy], -1)], -2
+        )
+
+    np.testing.assert_allclose(
+        rot @ cov(p.gaussian[cur]) @ rot.T, cov(q.gaussian[cur]), rtol=1e-3, atol=1e-4
+    )
     # the same model in the scene's frame is not equivariant: the check above is not vacuous
     ps = LearnedPredictor(_model(kind, agent_frame=False))
-    assert not np.allclose(ps.predict(s, 6).mean[cur] @ rot.T + shift, ps.predict(_turned(s, a, shift), 6).mean[cur], atol=2e-3)
+    assert not np.allclose(
+        ps.predict(s, 6).mean[cur] @ rot.T + shift,
+        ps.predict(_turned(s, a, shift), 6).mean[cur],
+        atol=2e-3,
+    )
 
 
 @pytest.mark.parametrize("kind", DIRECT)
 def test_permutation_equivariance_and_neighbours_matter(kind):
     s = _scene()
     perm = np.random.default_rng(1).permutation(s.n_agents)
-    sp = Scene(positions=s.positions[perm], present=s.present[perm], object_type=s.object_type[perm],
-               object_id=s.object_id[perm], heading=s.heading[perm])
+    sp = Scene(
+        positions=s.positions[perm],
+        present=s.present[perm],
+        object_type=s.object_type[perm],
+        object_id=s.object_id[perm],
+        heading=s.heading[perm],
+    )
     pr = LearnedPredictor(_model(kind))
     a, b = pr.predict(s, 6).mean, pr.predict(sp, 6).mean
     np.testing.assert_allclose(a[perm], b, atol=1e-4)
@@ -109,7 +140,13 @@ def test_permutation_equivariance_and_neighbours_matter(kind):
     # moving one neighbour changes an agent's encoding: the encoder sees interactions
     moved = s.positions.copy()
     moved[1] += np.array([0.0, 1.5])
-    sm = Scene(positions=moved, present=s.present, object_type=s.object_type, object_id=s.object_id, heading=s.heading)
+    sm = Scene(
+        positions=moved,
+        present=s.present,
+        object_type=s.object_type,
+        object_id=s.object_id,
+        heading=s.heading,
+    )
     h, hm = _encoding(pr.model, s), _encoding(pr.model, sm)
     assert (h[0] - hm[0]).abs().max() > 1e-5  # float32 rounding is ~1e-7 here
 
@@ -120,7 +157,7 @@ def _encoding(model, s: Scene) -> torch.Tensor:
 
     g = graph_of_scenes([s], model.radius())
     m = g.batch * g.n
-    pos, present = g.pos.reshape(m, -1, 2)[:, :g.obs], g.present.reshape(m, -1)[:, :g.obs]
+    pos, present = g.pos.reshape(m, -1, 2)[:, : g.obs], g.present.reshape(m, -1)[:, : g.obs]
     rot, anchor = last_seen_frames(pos, present)
     with torch.no_grad():
         return model.encode(g, pos, present, rot, anchor)
@@ -167,16 +204,22 @@ def test_noise_estimate_on_a_known_jittered_line():
     acc_rms = np.sqrt(np.mean(np.diff(y, 2) ** 2))
     assert acc_rms == pytest.approx(1.2)
     np.testing.assert_allclose(f_noisy.v_fit.numpy(), [[2.0, slope]], atol=1e-5)
-    np.testing.assert_allclose(n_noisy, np.log1p([acc_rms, res_rms, acc_rms / (np.hypot(2.0, slope) + 0.1)]), rtol=1e-5)
+    np.testing.assert_allclose(
+        n_noisy, np.log1p([acc_rms, res_rms, acc_rms / (np.hypot(2.0, slope) + 0.1)]), rtol=1e-5
+    )
     # a missing middle frame: runs of three present frames only, the line through the other five
     gappy = present.clone()
     gappy[0, 2] = False
     f = track_features(jitter, gappy, None, cat, True)
-    got = noise_features((jitter - jitter[:, -1:]) * gappy.unsqueeze(2), gappy, f.p_fit, f.v_fit)[0].numpy()
+    got = noise_features((jitter - jitter[:, -1:]) * gappy.unsqueeze(2), gappy, f.p_fit, f.v_fit)[
+        0
+    ].numpy()
     keep = np.array([0, 1, 3, 4, 5])
     slope, icpt = np.polyfit(t[keep], y[keep], 1)
     res_rms = np.sqrt(np.mean((y[keep] - (slope * t[keep] + icpt)) ** 2))
-    np.testing.assert_allclose(got[:2], np.log1p([np.sqrt(np.mean(np.diff(y[3:], 2) ** 2)), res_rms]), rtol=1e-5)
+    np.testing.assert_allclose(
+        got[:2], np.log1p([np.sqrt(np.mean(np.diff(y[3:], 2) ** 2)), res_rms]), rtol=1e-5
+    )
 
 
 def test_options_are_checked():
@@ -200,7 +243,11 @@ def test_checkpoint_round_trip(tmp_path, kind):
     path = tmp_path / "m.safetensors"
     save_checkpoint(path, model, make_header(model, 4, 6), half=True)
     loaded, header = load_model(path)
-    assert header["kind"] == kind and header["hparams"] == model.hparams() and header["hparams"]["physics"] == "cv"
+    assert (
+        header["kind"] == kind
+        and header["hparams"] == model.hparams()
+        and header["hparams"]["physics"] == "cv"
+    )
     assert loaded.config == model.config
     s = _scene()
     a, b = LearnedPredictor(model).predict(s, 6).mean, LearnedPredictor(loaded).predict(s, 6).mean
@@ -210,8 +257,16 @@ def test_checkpoint_round_trip(tmp_path, kind):
 @pytest.mark.parametrize("kind", DIRECT)
 def test_tiny_training_lowers_the_loss(tmp_path, kind):
     tracks = [make_tracks(seed=i, source=f"tiny_{i}_frame.txt") for i in range(3)]
-    cfg = TrainConfig(model=kind, epochs=3, batch_size=4, lr=3e-3, hparams=SMALL[kind], val_every=3,
-                      lr_schedule="cosine", warmup_batches=2)
+    cfg = TrainConfig(
+        model=kind,
+        epochs=3,
+        batch_size=4,
+        lr=3e-3,
+        hparams=SMALL[kind],
+        val_every=3,
+        lr_schedule="cosine",
+        warmup_batches=2,
+    )
     s = train(cfg, tracks, tmp_path / "run", progress=False, log=lambda m: None)
     h = s["history"]
     assert h[-1]["train_loss"] < h[0]["train_loss"]

@@ -31,7 +31,10 @@ PATHS = {
     "active rows only, per-class products": (1.01, 0),
     "masked rows, per-class products": (0.0, 0),
 }
-KINDS = ("trafficpredict", "tp-nocl")  # the models built on tp.TrafficPredict (with and without category layer)
+KINDS = (
+    "trafficpredict",
+    "tp-nocl",
+)  # the models built on tp.TrafficPredict (with and without category layer)
 MODES = ("inference", "no_grad", "grad")
 
 
@@ -93,7 +96,9 @@ def test_every_path_matches_the_frozen_forward(kind, path, frozen):
     for mode in MODES:
         got, plan = _forward(kind, mode)
         assert got.shape[1] == n
-        np.testing.assert_allclose(got, want, rtol=RTOL, atol=ATOL, equal_nan=True, err_msg=f"{path}, {mode}")
+        np.testing.assert_allclose(
+            got, want, rtol=RTOL, atol=ATOL, equal_nan=True, err_msg=f"{path}, {mode}"
+        )
         outs[mode] = got
     compact = [r.index is not None for r in plan.rows]
     forced = PATHS[path][0]
@@ -113,9 +118,13 @@ def test_every_path_matches_the_frozen_training_step(kind, path, frozen):
     loss, _, cnt = batch_loss(model, windows(), TrainConfig(model=kind), rot)
     loss.backward()
     params = dict(model.named_parameters())
-    grad = np.array([[float(params[k].grad.sum()), float(params[k].grad.norm())] for k in sorted(params)])
+    grad = np.array(
+        [[float(params[k].grad.sum()), float(params[k].grad.norm())] for k in sorted(params)]
+    )
     assert np.abs(frozen[f"{kind}/grad"][:, 1]).max() > 0  # the pin holds a real gradient
-    np.testing.assert_allclose([float(loss.detach()), cnt], frozen[f"{kind}/loss"], rtol=RTOL, atol=0)
+    np.testing.assert_allclose(
+        [float(loss.detach()), cnt], frozen[f"{kind}/loss"], rtol=RTOL, atol=0
+    )
     np.testing.assert_allclose(grad, frozen[f"{kind}/grad"], rtol=1e-3, atol=1e-4, err_msg=path)
 
 

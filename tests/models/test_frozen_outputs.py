@@ -60,9 +60,18 @@ def _tracks(n: int, seed: int) -> Tracks:
                 rows.append((f, aid, typ, pos[0], pos[1], ang))
     a = np.array(rows)
     m = len(a)
-    return Tracks.from_columns(frame=a[:, 0], object_id=a[:, 1], object_type=a[:, 2], x=a[:, 3], y=a[:, 4],
-                               length=np.full(m, 4.0), width=np.full(m, 2.0), height=np.full(m, 1.5),
-                               heading=a[:, 5], source=f"frozen_{seed}_frame.txt")
+    return Tracks.from_columns(
+        frame=a[:, 0],
+        object_id=a[:, 1],
+        object_type=a[:, 2],
+        x=a[:, 3],
+        y=a[:, 4],
+        length=np.full(m, 4.0),
+        width=np.full(m, 2.0),
+        height=np.full(m, 1.5),
+        heading=a[:, 5],
+        source=f"frozen_{seed}_frame.txt",
+    )
 
 
 def windows() -> list[Window]:
@@ -95,7 +104,9 @@ def outputs() -> dict[str, np.ndarray]:
         names = [k for k, _ in sorted(model.named_parameters())]
         params = dict(model.named_parameters())
         out[f"{kind}/loss"] = np.array([float(loss.detach()), cnt])
-        out[f"{kind}/grad"] = np.array([[float(params[k].grad.sum()), float(params[k].grad.norm())] for k in names])
+        out[f"{kind}/grad"] = np.array(
+            [[float(params[k].grad.sum()), float(params[k].grad.norm())] for k in names]
+        )
     return out
 
 
@@ -127,8 +138,9 @@ def test_each_scene_alone_matches_the_batch(now):
     pr = LearnedPredictor(_model("trafficpredict"))
     for b, s in enumerate(scenes()):
         g = pr.predict(s, 6).gaussian
-        np.testing.assert_allclose(g, now["trafficpredict/gaussian"][b, : s.n_agents], rtol=RTOL, atol=ATOL,
-                                   equal_nan=True)
+        np.testing.assert_allclose(
+            g, now["trafficpredict/gaussian"][b, : s.n_agents], rtol=RTOL, atol=ATOL, equal_nan=True
+        )
 
 
 if __name__ == "__main__":  # (re)write the pin: run with the reference code first on the path

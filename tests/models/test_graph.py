@@ -38,4 +38,4 @@ def test_repeat_offsets_edges():
     g = graph_of_scenes([s], None)
     r = g.repeat(3)
     assert r.batch == 3 and r.src.numel() == 3 * g.src.numel()
-    assert torch.equal(r.src[g.src.numel():2 * g.src.numel()], g.src + g.n)
+    assert torch.equal(r.src[g.src.numel() : 2 * g.src.numel()], g.src + g.n)

@@ -24,7 +24,10 @@ from tpsim.models.networks.graph import make_graph
 from tpsim.models.networks.grouped import Grouping, MultiLinear, MultiLSTMCell
 from tpsim.models.networks.zoo import build_model
 
-CLOSE = {"atol": 1e-5, "rtol": 1e-6}  # [m]: 1e-5 m, or a few float32 steps far from the scene's centre
+CLOSE = {
+    "atol": 1e-5,
+    "rtol": 1e-6,
+}  # [m]: 1e-5 m, or a few float32 steps far from the scene's centre
 
 
 def ref_linear(layer: MultiLinear, x, group):
@@ -55,18 +58,24 @@ def ref_step(md, s, g, rel, disp, active, edge_active, extra):
     grp = cls if md.groups > 1 else torch.zeros_like(cls)
     m, src, dst = disp.shape[0], g.src, g.dst
     x_in = node_input(disp, extra)
-    th, tc = ref_lstm(md.tem_lstm, torch.relu(ref_linear(md.tem_emb, x_in, grp)), s["th"], s["tc"], grp)
+    th, tc = ref_lstm(
+        md.tem_lstm, torch.relu(ref_linear(md.tem_emb, x_in, grp)), s["th"], s["tc"], grp
+    )
     th, tc = keep(th, s["th"], active), keep(tc, s["tc"], active)
     feat = rel / REL_SCALE
     if c.class_pairs:
-        pair = torch.nn.functional.one_hot(cls[src] * N_CLASSES + cls[dst], N_CLASSES * N_CLASSES).float()
+        pair = torch.nn.functional.one_hot(
+            cls[src] * N_CLASSES + cls[dst], N_CLASSES * N_CLASSES
+        ).float()
         feat = torch.cat([feat, pair], dim=1)
     zero = torch.zeros_like(src)
     sh, sc = ref_lstm(md.spa_lstm, torch.relu(md.spa_emb(feat)), s["sh"], s["sc"], zero)
     sh, sc = keep(sh, s["sh"], edge_active), keep(sc, s["sc"], edge_active)
     q, k = md.att_q(th)[src], md.att_k(sh)
     n_nb = torch.zeros(m).index_add(0, src, edge_active.float())
-    score = torch.where(edge_active, (q * k).sum(dim=1) * n_nb[src] / math.sqrt(c.attention), torch.tensor(-1e30))
+    score = torch.where(
+        edge_active, (q * k).sum(dim=1) * n_nb[src] / math.sqrt(c.attention), torch.tensor(-1e30)
+    )
     mx = torch.full((m,), -1e30).scatter_reduce(0, src, score.detach(), "amax")
     ex = torch.where(edge_active, torch.exp(score - mx[src]), torch.zeros_like(score))
     w = ex / torch.zeros(m).index_add(0, src, ex)[src].clamp_min(1e-12)
@@ -80,19 +89,35 @@ def ref_step(md, s, g, rel, disp, active, edge_active, extra):
     if c.category_layer:
         b, n = g.batch, g.n
         d = h1 * torch.softmax(cc, dim=1) if c.self_attention else h1
-        onehot = torch.nn.functional.one_hot(g.category, N_CLASSES).float() * active.view(b, n, 1).float()
+        onehot = (
+            torch.nn.functional.one_hot(g.category, N_CLASSES).float()
+            * active.view(b, n, 1).float()
+        )
         cnt = onehot.sum(dim=1)
-        f = (torch.einsum("bnk,bnh->bkh", onehot, d.view(b, n, -1)) / cnt.clamp_min(1).unsqueeze(-1)).reshape(b * N_CLASSES, -1)
+        f = (
+            torch.einsum("bnk,bnh->bkh", onehot, d.view(b, n, -1)) / cnt.clamp_min(1).unsqueeze(-1)
+        ).reshape(b * N_CLASSES, -1)
         ok = (cnt > 0).reshape(-1)
         u = torch.zeros(b * N_CLASSES, dtype=torch.long)
         fuu = torch.where((ok & s["F_ok"]).unsqueeze(1), f - s["F"], torch.zeros_like(f))
         uh, uc = ref_lstm(md.st_lstm, torch.relu(md.st_emb(fuu)), s["uh"], s["uc"], u)
         uh, uc = keep(uh, s["uh"], ok), keep(uc, s["uc"], ok)
-        vh, vc = ref_lstm(md.sup_lstm, torch.cat([torch.relu(md.sup_emb(f)), uh], dim=1), s["vh"], s["vc"], u)
+        vh, vc = ref_lstm(
+            md.sup_lstm, torch.cat([torch.relu(md.sup_emb(f)), uh], dim=1), s["vh"], s["vc"], u
+        )
         vh, vc = keep(vh, s["vh"], ok), keep(vc, s["vc"], ok)
         idx = (torch.arange(b).view(b, 1) * N_CLASSES + g.category).reshape(-1)
         h2 = torch.relu(md.guide(torch.cat([h1, vh[idx]], dim=1)))
-        new.update({"F": keep(f, s["F"], ok), "F_ok": s["F_ok"] | ok, "uh": uh, "uc": uc, "vh": vh, "vc": vc})
+        new.update(
+            {
+                "F": keep(f, s["F"], ok),
+                "F_ok": s["F_ok"] | ok,
+                "uh": uh,
+                "uc": uc,
+                "vh": vh,
+                "vc": vc,
+            }
+        )
     new["h"], new["c"] = keep(h2, s["h"], active), keep(cc, s["c"], active)
     return new, h2
 
@@ -111,7 +136,12 @@ def ref_rollout(md, g, pred, teacher=None, observed=False, detach_spread=False):
     r = agent_frames(pos[:, :obs], present[:, :obs])
     ex = None if g.extra is None or md.config.inputs == "xy" else g.extra.reshape(m, t_all, -1)
     grp = g.category.reshape(-1) if md.groups > 1 else torch.zeros(m, dtype=torch.long)
-    prev, prev_ok, nxt, outs = torch.zeros(m, 2), torch.zeros(m, dtype=torch.bool), torch.zeros(m, 2), []
+    prev, prev_ok, nxt, outs = (
+        torch.zeros(m, 2),
+        torch.zeros(m, dtype=torch.bool),
+        torch.zeros(m, 2),
+        [],
+    )
     for t in range(obs + pred - 1):
         p, act = (pos[:, t], present[:, t]) if t < obs else (nxt, cur)
         if t >= obs and tf is not None and t < t_all:
@@ -129,7 +159,13 @@ def ref_rollout(md, g, pred, teacher=None, observed=False, detach_spread=False):
             raw = ref_linear(md.out, h, grp)
             if detach_spread:
                 raw = torch.cat([raw[:, :2], ref_linear(md.out, h.detach(), grp)[:, 2:]], dim=1)
-            spread = torch.cat([raw[:, 2:4].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(), RHO_MAX * torch.tanh(raw[:, 4:5])], 1)
+            spread = torch.cat(
+                [
+                    raw[:, 2:4].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(),
+                    RHO_MAX * torch.tanh(raw[:, 4:5]),
+                ],
+                1,
+            )
             mu = p + disp + rot(md.config.correction_scale * raw[:, :2], r.transpose(1, 2))
             outs.append(torch.cat([mu, gaussian_to_scene(spread, r)], dim=1))
             nxt = mu
@@ -142,7 +178,10 @@ def random_graph(seed: int, obs: int, frames: int, heading: bool = False):
     rng = np.random.default_rng(seed)
     pos, pres, types, heads = [], [], [], []
     for n in (9, 6):
-        p = rng.uniform(-8, 8, (n, 1, 2)) + rng.normal(0, 1.5, (n, 1, 2)) * np.arange(frames)[None, :, None]
+        p = (
+            rng.uniform(-8, 8, (n, 1, 2))
+            + rng.normal(0, 1.5, (n, 1, 2)) * np.arange(frames)[None, :, None]
+        )
         ok = rng.random((n, frames)) > 0.15
         ok[: n // 2, obs - 1] = True
         pos.append(np.where(ok[..., None], p, np.nan))
@@ -150,8 +189,15 @@ def random_graph(seed: int, obs: int, frames: int, heading: bool = False):
         types.append(rng.integers(1, 6, n))
         heads.append(rng.uniform(-3, 3, (n, frames)))
     radius = np.full((N_CLASSES, N_CLASSES), 9.0)
-    return make_graph(pos, pres, types, obs, radius, heading=heads if heading else None,
-                      size=[np.full((len(h), frames, 2), 3.0) for h in heads] if heading else None)
+    return make_graph(
+        pos,
+        pres,
+        types,
+        obs,
+        radius,
+        heading=heads if heading else None,
+        size=[np.full((len(h), frames, 2), 3.0) for h in heads] if heading else None,
+    )
 
 
 def tiny(kind: str, **extra):
@@ -171,7 +217,11 @@ def test_multilinear_and_lstm_match_a_loop_over_classes():
         for p in [*layer.parameters(), *cell.parameters()]:
             torch.nn.init.normal_(p)
         x, h, c = torch.randn(8, 6, requires_grad=True), torch.randn(8, 3), torch.randn(8, 3)
-        for fast in (layer(x, group), layer.prepare(group)(x), layer.prepare()(x, Grouping.of(group, 4))):
+        for fast in (
+            layer(x, group),
+            layer.prepare(group)(x),
+            layer.prepare()(x, Grouping.of(group, 4)),
+        ):
             ref = ref_linear(layer, x, group)
             torch.testing.assert_close(fast, ref, atol=1e-5, rtol=1e-5)
             g_fast = torch.autograd.grad(fast.square().sum(), [x, *layer.parameters()])
@@ -182,8 +232,15 @@ def test_multilinear_and_lstm_match_a_loop_over_classes():
             torch.testing.assert_close(a, b, atol=1e-6, rtol=1e-5)
 
 
-@pytest.mark.parametrize("kind,extra", [("trafficpredict", {}), ("tp-nosa", {}), ("sa", {}),
-                                        ("trafficpredict", {"inputs": "xy+heading+size"})])
+@pytest.mark.parametrize(
+    "kind,extra",
+    [
+        ("trafficpredict", {}),
+        ("tp-nosa", {}),
+        ("sa", {}),
+        ("trafficpredict", {"inputs": "xy+heading+size"}),
+    ],
+)
 def test_rollout_matches_the_reference_in_inference_and_training(kind, extra):
     model = tiny(kind, **extra)
     g = random_graph(1, obs=4, frames=4, heading=bool(extra))

@@ -10,8 +10,14 @@ from tpsim.models.predictors.noisy import NoisyPredictor, parse_noisy
 def _scene(n=50):
     t = np.arange(4)
     pos = np.stack([np.stack([t * 1.0 + i, np.full(4, float(i))], 1) for i in range(n)])
-    return Scene(positions=pos, present=np.ones((n, 4), bool), object_type=np.ones(n, np.int64),
-                 object_id=np.arange(n), heading=np.zeros((n, 4)), frame_dt=0.5)
+    return Scene(
+        positions=pos,
+        present=np.ones((n, 4), bool),
+        object_type=np.ones(n, np.int64),
+        object_id=np.arange(n),
+        heading=np.zeros((n, 4)),
+        frame_dt=0.5,
+    )
 
 
 def test_noise_has_the_asked_spread_and_is_reseedable():

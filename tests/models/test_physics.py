@@ -13,8 +13,11 @@ def _scene(positions: np.ndarray, present: np.ndarray | None = None, types=None)
     present = ~np.isnan(positions[..., 0]) if present is None else present
     n = positions.shape[0]
     return Scene(
-        positions=positions, present=present, object_type=np.array(types or [1] * n),
-        object_id=np.arange(n), heading=np.full(present.shape, np.nan),
+        positions=positions,
+        present=present,
+        object_type=np.array(types or [1] * n),
+        object_id=np.arange(n),
+        heading=np.full(present.shape, np.nan),
     )
 
 
@@ -51,7 +54,10 @@ def test_unknown_model_lists_known() -> None:
 
 def test_baselines_on_real_test_split(real_train) -> None:
     test = load_split(real_train, "test")
-    scores = {m: evaluate_tracks(make_predictor(m), test, 6, 6).wsade for m in ("still", "cv", "cv-window", "kalman")}
+    scores = {
+        m: evaluate_tracks(make_predictor(m), test, 6, 6).wsade
+        for m in ("still", "cv", "cv-window", "kalman")
+    }
     # moving agents make standing still clearly worse than any velocity model
     assert scores["cv"] < 0.8 * scores["still"]
     assert scores["kalman"] < scores["still"] and scores["cv-window"] < scores["still"]

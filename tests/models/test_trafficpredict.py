@@ -11,14 +11,18 @@ from tpsim.models.predictors.learned import LearnedPredictor
 def _predictor(kind: str, **extra) -> LearnedPredictor:
     torch.manual_seed(0)
     model = build_model(kind, {**tiny_hparams(kind), **extra})
-    for layer in output_layers(model):  # the head starts at zero (pure CV prior): make the network matter
+    for layer in output_layers(
+        model
+    ):  # the head starts at zero (pure CV prior): make the network matter
         for p in layer.parameters():
             torch.nn.init.normal_(p, std=0.2)
     return LearnedPredictor(model)
 
 
 def _scene() -> Scene:
-    return cut_windows(make_tracks(), 4, 6, stride=1)[9].scene()  # agent 5 gone in the last observed frame
+    return cut_windows(make_tracks(), 4, 6, stride=1)[
+        9
+    ].scene()  # agent 5 gone in the last observed frame
 
 
 @pytest.mark.parametrize("kind", list(KINDS))
@@ -36,8 +40,13 @@ def test_shapes_and_absent_agents(kind):
 def test_permutation_equivariance(kind):
     s = _scene()
     perm = np.random.default_rng(1).permutation(s.n_agents)
-    sp = Scene(positions=s.positions[perm], present=s.present[perm], object_type=s.object_type[perm],
-               object_id=s.object_id[perm], heading=s.heading[perm])
+    sp = Scene(
+        positions=s.positions[perm],
+        present=s.present[perm],
+        object_type=s.object_type[perm],
+        object_id=s.object_id[perm],
+        heading=s.heading[perm],
+    )
     pr = _predictor(kind)
     a, b = pr.predict(s, 6).mean, pr.predict(sp, 6).mean
     np.testing.assert_allclose(a[perm], b, atol=1e-4)
@@ -47,8 +56,13 @@ def test_permutation_equivariance(kind):
 def test_translation_invariance(kind):
     s = _scene()
     shift = np.array([12345.0, -678.0])
-    st = Scene(positions=s.positions + shift, present=s.present, object_type=s.object_type,
-               object_id=s.object_id, heading=s.heading)
+    st = Scene(
+        positions=s.positions + shift,
+        present=s.present,
+        object_type=s.object_type,
+        object_id=s.object_id,
+        heading=s.heading,
+    )
     pr = _predictor(kind)
     np.testing.assert_allclose(pr.predict(s, 6).mean + shift, pr.predict(st, 6).mean, atol=1e-3)
 
@@ -97,8 +111,13 @@ def test_rotation_equivariance_in_agent_frames(kind):
     s = _scene()
     a = 0.7
     rot = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
-    sr = Scene(positions=s.positions @ rot.T, present=s.present, object_type=s.object_type,
-               object_id=s.object_id, heading=s.heading)
+    sr = Scene(
+        positions=s.positions @ rot.T,
+        present=s.present,
+        object_type=s.object_type,
+        object_id=s.object_id,
+        heading=s.heading,
+    )
     pr = _predictor(kind)
     p, q = pr.predict(s, 6), pr.predict(sr, 6)
     cur = s.current
@@ -106,11 +125,18 @@ def test_rotation_equivariance_in_agent_frames(kind):
 
     def cov(g):
         sx, sy, r = g[..., 2], g[..., 3], g[..., 4]
-        return np.stack([np.stack([sx * sx, r * sx * sy], -1), np.stack([r * sx * sy, sy * sy], -1)], -2)
-    np.testing.assert_allclose(rot @ cov(p.gaussian[cur]) @ rot.T, cov(q.gaussian[cur]), rtol=1e-3, atol=1e-4)
+        return np.stack(
+            [np.stack([sx * sx, r * sx * sy], -1), np.stack([r * sx * sy, sy * sy], -1)], -2
+        )
+
+    np.testing.assert_allclose(
+        rot @ cov(p.gaussian[cur]) @ rot.T, cov(q.gaussian[cur]), rtol=1e-3, atol=1e-4
+    )
     # the scene-frame variant is not rotation-equivariant: the test above is not vacuous
     pr_scene = _predictor(kind, agent_frame=False)
-    assert not np.allclose(pr_scene.predict(s, 6).mean[cur] @ rot.T, pr_scene.predict(sr, 6).mean[cur], atol=1e-3)
+    assert not np.allclose(
+        pr_scene.predict(s, 6).mean[cur] @ rot.T, pr_scene.predict(sr, 6).mean[cur], atol=1e-3
+    )
 
 
 @pytest.mark.parametrize("shared", [True, False])

@@ -27,9 +27,18 @@ def test_one_training_step_and_checkpoint_round_trip(tmp_path, kind):
     opt.zero_grad()
     loss.backward()
     opt.step()
-    moved = [k for k, v in model.state_dict().items() if v.is_floating_point() and not torch.equal(v, before[k])]
+    moved = [
+        k
+        for k, v in model.state_dict().items()
+        if v.is_floating_point() and not torch.equal(v, before[k])
+    ]
     # the output layers start at zero; the first step must move them (and so the forecast)
-    assert any(k.startswith(name) for name, layer in model.named_children() if layer in output_layers(model) for k in moved)
+    assert any(
+        k.startswith(name)
+        for name, layer in model.named_children()
+        if layer in output_layers(model)
+        for k in moved
+    )
     scene = windows[1].scene()
     expected = LearnedPredictor(model).predict(scene, 6)
     header = make_header(model, 4, 6)

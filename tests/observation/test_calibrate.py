@@ -14,8 +14,15 @@ from tpsim.observation import ClassNoise, ObservationConfig, observation_from_sp
 from tpsim.observation.calibrate import calibrate
 
 KNOWN = ClassNoise(
-    sigma_along=0.12, sigma_across=0.06, rho=0.7, time_jitter=0.02, heading_sigma=0.05,
-    flip_on=0.05, flip_off=0.1, size_sigma=0.1, miss_rate=0.02,
+    sigma_along=0.12,
+    sigma_across=0.06,
+    rho=0.7,
+    time_jitter=0.02,
+    heading_sigma=0.05,
+    flip_on=0.05,
+    flip_off=0.1,
+    size_sigma=0.1,
+    miss_rate=0.02,
 )
 
 
@@ -28,11 +35,20 @@ def _clean_files(n_files: int, rng: np.random.Generator) -> list[Tracks]:
         speed, head = rng.uniform(0, 12, 41)[i], rng.uniform(-np.pi, np.pi, 41)[i]
         x0, y0 = rng.uniform(-30, 30, 41)[i], rng.uniform(-30, 30, 41)[i]
         d = speed * f * 0.5
-        files.append(Tracks.from_columns(
-            frame=f, object_id=i, object_type=np.ones(len(f)), x=x0 + d * np.cos(head), y=y0 + d * np.sin(head),
-            z=np.zeros(len(f)), length=np.full(len(f), 4.5), width=np.full(len(f), 1.9),
-            height=np.full(len(f), 1.5), heading=head,
-        ))
+        files.append(
+            Tracks.from_columns(
+                frame=f,
+                object_id=i,
+                object_type=np.ones(len(f)),
+                x=x0 + d * np.cos(head),
+                y=y0 + d * np.sin(head),
+                z=np.zeros(len(f)),
+                length=np.full(len(f), 4.5),
+                width=np.full(len(f), 1.9),
+                height=np.full(len(f), 1.5),
+                heading=head,
+            )
+        )
     return files
 
 
@@ -55,12 +71,18 @@ def test_calibrate_recovers_a_known_model():
     # the fitted model, re-applied to the smoothed paths, reproduces the CV one-step errors
     med, p90, n = cal.cv_real["vehicle"]
     refit_med, refit_p90, _ = cal.cv_refit["vehicle"]
-    assert n > 3000 and refit_med == pytest.approx(med, rel=0.15) and refit_p90 == pytest.approx(p90, rel=0.2)
+    assert (
+        n > 3000
+        and refit_med == pytest.approx(med, rel=0.15)
+        and refit_p90 == pytest.approx(p90, rel=0.2)
+    )
     assert cal.cv_smoothed["vehicle"][0] < 0.5 * med  # the smoothing did remove most of the noise
     assert "pedestrian" not in cal.position and cal.config.pedestrian == ClassNoise()
 
 
-def test_cli_calibrate_on_real_files(real_train: Path, tmp_path: Path, capsys: pytest.CaptureFixture):
+def test_cli_calibrate_on_real_files(
+    real_train: Path, tmp_path: Path, capsys: pytest.CaptureFixture
+):
     data = tmp_path / "real"
     data.mkdir()
     for f in sorted(real_train.glob("*.txt"))[:4]:
@@ -74,15 +96,22 @@ def test_cli_calibrate_on_real_files(real_train: Path, tmp_path: Path, capsys: p
     assert cfg.level == 2.0 and cfg.vehicle.sigma_along > 0 and cfg.pedestrian.flip_on > 0
     assert "real median" in capsys.readouterr().out
     assert main(["calibrate", str(tmp_path / "nothing"), "--out", str(tmp_path / "x.toml")]) == 1
-    assert "no such file or folder" in capsys.readouterr().err and not (tmp_path / "x.toml").exists()
+    assert (
+        "no such file or folder" in capsys.readouterr().err and not (tmp_path / "x.toml").exists()
+    )
 
 
 @pytest.mark.parametrize("rows", [1, 40])
-def test_too_little_data_is_said_naming_the_file(tmp_path: Path, rows: int, capsys: pytest.CaptureFixture):
+def test_too_little_data_is_said_naming_the_file(
+    tmp_path: Path, rows: int, capsys: pytest.CaptureFixture
+):
     """Issue 23, 21: a 1-row file said "recorder.range: must be a positive number"."""
     data = tmp_path / "few.txt"
     data.write_text("".join(f"{f} 1 1 {f * 0.5:.3f} 0 0 4 2 1.5 0\n" for f in range(rows)))
     assert main(["calibrate", str(data), "--out", str(tmp_path / "o.toml"), "--iters", "1"]) == 1
     err = capsys.readouterr().err
-    assert err.startswith(f"tpsim: error: {data}: too little data to calibrate: {rows} rows ") and err.count("\n") == 1
+    assert (
+        err.startswith(f"tpsim: error: {data}: too little data to calibrate: {rows} rows ")
+        and err.count("\n") == 1
+    )
     assert "recorder" not in err and not (tmp_path / "o.toml").exists()

@@ -14,9 +14,15 @@ from tpsim.observation.online import OnlineObserver
 def _frame(n: int, t: int, speed: float = 0.0) -> dict:
     """``n`` cars 10 m apart along y, driving +x at ``speed`` [m/s], at frame ``t``."""
     x = np.full(n, speed * 0.5 * t)
-    return {"keys": [f"car{i}" for i in range(n)], "object_type": np.ones(n, dtype=np.int64),
-            "xy": np.stack([x, 10.0 * np.arange(n)], axis=1), "heading": np.zeros(n), "length": np.full(n, 4.0),
-            "width": np.full(n, 2.0), "velocity": np.tile([speed, 0.0], (n, 1))}
+    return {
+        "keys": [f"car{i}" for i in range(n)],
+        "object_type": np.ones(n, dtype=np.int64),
+        "xy": np.stack([x, 10.0 * np.arange(n)], axis=1),
+        "heading": np.zeros(n),
+        "length": np.full(n, 4.0),
+        "width": np.full(n, 2.0),
+        "velocity": np.tile([speed, 0.0], (n, 1)),
+    }
 
 
 def _run(obs: OnlineObserver, frames: int, n: int = 50, speed: float = 0.0, recorder=None) -> list:
@@ -41,7 +47,11 @@ def test_same_seed_same_perception_other_seed_other():
         assert pa.keys == pb.keys
         np.testing.assert_array_equal(pa.xy, pb.xy)
         np.testing.assert_array_equal(pa.heading, pb.heading)
-    assert any(not np.array_equal(pa.xy, pc.xy) for pa, pc in zip(a, c, strict=False) if len(pa.xy) == len(pc.xy))
+    assert any(
+        not np.array_equal(pa.xy, pc.xy)
+        for pa, pc in zip(a, c, strict=False)
+        if len(pa.xy) == len(pc.xy)
+    )
     # reset starts the same noise again
     o = OnlineObserver(cfg, 3)
     _run(o, 5, 20, 8.0, np.zeros(2))
@@ -63,8 +73,12 @@ def test_ar1_noise_has_the_stationary_spread_and_the_lag_one_correlation():
 def test_the_processes_are_the_offline_models_steps():
     """One frame of the online AR(1) and flip chain is the offline recursion's step."""
     prev, w = np.array([0.5, -1.0]), np.array([0.2, 0.3])
-    np.testing.assert_allclose(ar1_step(prev, np.array([0.8, 0.0]), w), [0.8 * 0.5 + 0.6 * 0.2, 0.3])
-    assert flip_step(np.array([True]), np.array([0.5]), np.array([1.0]), np.array([0.99]))[0]  # full memory: stays
+    np.testing.assert_allclose(
+        ar1_step(prev, np.array([0.8, 0.0]), w), [0.8 * 0.5 + 0.6 * 0.2, 0.3]
+    )
+    assert flip_step(np.array([True]), np.array([0.5]), np.array([1.0]), np.array([0.99]))[
+        0
+    ]  # full memory: stays
     assert not flip_step(np.array([False]), np.array([0.5]), np.array([1.0]), np.array([0.0]))[0]
 
 
@@ -94,7 +108,11 @@ def test_range_and_reidentification_after_a_long_gap():
     rec = RecorderConfig(mode="moving", range=25.0, reid_after=3.0)
     o = OnlineObserver(replace(_cfg(rec, sigma_along=0.01), level=1.0), 0)
     near = o.observe(**_frame(5, 0), recorder_xy=np.zeros(2))
-    assert [k for k, _ in near.keys] == ["car0", "car1", "car2"]  # 0, 10, 20 m; 30 and 40 m out of range
+    assert [k for k, _ in near.keys] == [
+        "car0",
+        "car1",
+        "car2",
+    ]  # 0, 10, 20 m; 30 and 40 m out of range
     for _ in range(5):  # the ego drives away: car0 out of range for 5 frames
         o.observe(**_frame(5, 0), recorder_xy=np.array([0.0, 60.0]))
     back = o.observe(**_frame(5, 0), recorder_xy=np.zeros(2))

@@ -43,7 +43,9 @@ def test_forecast_consistency_and_weighted_ade():
     fc.update({"a": path + [4.0, 0.0]})
     assert fc.mean == pytest.approx((0 + 5 * 2.0) / 10)
     # vehicles 1 m, pedestrians 3 m, no bicycles: weights 0.20 / 0.58 renormalised
-    assert weighted_ade(np.array([10.0, 30.0, 0, 0]), np.array([10, 10, 0, 0])) == pytest.approx((0.2 * 1 + 0.58 * 3) / 0.78)
+    assert weighted_ade(np.array([10.0, 30.0, 0, 0]), np.array([10, 10, 0, 0])) == pytest.approx(
+        (0.2 * 1 + 0.58 * 3) / 0.78
+    )
 
 
 def test_a_chunked_cell_assembles_from_its_chunk_files(tmp_path, monkeypatch):
@@ -52,20 +54,38 @@ def test_a_chunked_cell_assembles_from_its_chunk_files(tmp_path, monkeypatch):
     from tpsim.planning import ladder
 
     def fake_evaluate(env, predictor, n, seed, **kw):
-        logs = [cl.EpisodeLog(seed=s, ttc=[float("inf"), 2.0], score_ttc=[float("inf")] * 2, speed=[5.0, 5.0, 5.0],
-                              heading=[0.0] * 3, accel=[0.0, 0.0], latency=[0.001, 0.001], progress=10.0 + s,
-                              route_length=20.0, steps=2, arrived=s % 2 == 0) for s in range(seed, seed + n)]
+        logs = [
+            cl.EpisodeLog(
+                seed=s,
+                ttc=[float("inf"), 2.0],
+                score_ttc=[float("inf")] * 2,
+                speed=[5.0, 5.0, 5.0],
+                heading=[0.0] * 3,
+                accel=[0.0, 0.0],
+                latency=[0.001, 0.001],
+                progress=10.0 + s,
+                route_length=20.0,
+                steps=2,
+                arrived=s % 2 == 0,
+            )
+            for s in range(seed, seed + n)
+        ]
         return {"wall_s": 1.0}, logs
 
     monkeypatch.setattr(cl, "evaluate", fake_evaluate)
     tasks = chunks("tpsim/Crossroad-v0", "left_turn", "apollo", 1.0, "cv", 4, 2, tmp_path)
-    assert [t.first for t in tasks] == [0, 2] and tasks[0].cell == "Crossroad-v0_left_turn_apollo_d1_cv"
+    assert [t.first for t in tasks] == [0, 2] and tasks[
+        0
+    ].cell == "Crossroad-v0_left_turn_apollo_d1_cv"
     for t in tasks:
         ladder.run_chunk(t)
     cell = assemble(tasks)
     assert cell["episodes"] == 4 and cell["route_completion"] == 0.5 and cell["wall_s"] == 2.0
     assert [e["seed"] for e in cell["episodes_detail"]] == [0, 1, 2, 3]
-    assert cell["episodes_detail"][3]["progress"] == 13.0 and cell["episodes_detail"][0]["min_ttc"] == 2.0
+    assert (
+        cell["episodes_detail"][3]["progress"] == 13.0
+        and cell["episodes_detail"][0]["min_ttc"] == 2.0
+    )
     # the cell file: one line per episode, read back to the same dicts, the envelope beside them
     path = tmp_path / "cell.json"
     path.write_text(cell_json(cell, {"command": "python -m benchmarks.closed_loop run"}))
@@ -88,12 +108,22 @@ def test_consistency_of_toy_predictors_on_a_straight_drive():
     from tpsim.models.predictors.physics import ConstantVelocity
 
     def scene(t: int) -> Scene:
-        frames = np.arange(t - 3, t + 1)[None, :, None] * np.array([4.0, 1.0])  # [1, 4, 2]: 8 m/s along (2, 0.5)
-        return Scene(positions=frames, present=np.ones((1, 4), bool), object_type=np.array([1]), object_id=np.array([7]),
-                     heading=np.full((1, 4), np.arctan2(1.0, 4.0)))
+        frames = np.arange(t - 3, t + 1)[None, :, None] * np.array(
+            [4.0, 1.0]
+        )  # [1, 4, 2]: 8 m/s along (2, 0.5)
+        return Scene(
+            positions=frames,
+            present=np.ones((1, 4), bool),
+            object_type=np.array([1]),
+            object_id=np.array([7]),
+            heading=np.full((1, 4), np.arctan2(1.0, 4.0)),
+        )
 
     jitter = {}
-    for name, p in (("cv", ConstantVelocity()), ("noisy", NoisyPredictor(ConstantVelocity(), 1.0, seed=3))):
+    for name, p in (
+        ("cv", ConstantVelocity()),
+        ("noisy", NoisyPredictor(ConstantVelocity(), 1.0, seed=3)),
+    ):
         fc = ForecastConsistency()
         for t in range(3, 400):
             fc.update({7: p.predict(scene(t), 6).mean[0]})

@@ -44,9 +44,21 @@ def test_crossing_walker_is_seen_only_with_its_predicted_motion():
 def test_ttc_head_on():
     from tpsim.envs.road_users import RoadUsers
 
-    u = RoadUsers(time=0.0, keys=("a",), object_type=np.array([1]), xy=np.array([[30.0, 0.0]]), heading=np.array([np.pi]),
-                  velocity=np.array([[-5.0, 0.0]]), length=np.array([4.6]), width=np.array([1.8]), ego_xy=np.zeros(2),
-                  ego_heading=0.0, ego_speed=5.0, ego_length=4.6, ego_width=1.8)
+    u = RoadUsers(
+        time=0.0,
+        keys=("a",),
+        object_type=np.array([1]),
+        xy=np.array([[30.0, 0.0]]),
+        heading=np.array([np.pi]),
+        velocity=np.array([[-5.0, 0.0]]),
+        length=np.array([4.6]),
+        width=np.array([1.8]),
+        ego_xy=np.zeros(2),
+        ego_heading=0.0,
+        ego_speed=5.0,
+        ego_length=4.6,
+        ego_width=1.8,
+    )
     assert abs(time_to_collision(u) - (30.0 - 4.6) / 10.0) < 0.05
 
 

@@ -49,8 +49,13 @@ class _Fake:
 
 
 def _recording() -> Recording:
-    t = Tracks.from_columns(frame=np.arange(4), object_id=np.ones(4, dtype=int), object_type=np.ones(4, dtype=int),
-                            x=np.zeros(4), y=np.zeros(4))
+    t = Tracks.from_columns(
+        frame=np.arange(4),
+        object_id=np.ones(4, dtype=int),
+        object_type=np.ones(4, dtype=int),
+        x=np.zeros(4),
+        y=np.zeros(4),
+    )
     return Recording(tracks=t, metadata={"own": 1}, collisions=2)
 
 
@@ -59,15 +64,34 @@ def test_write_recording_passes_every_track_through_the_observation_seam(
 ) -> None:
     scen = Scenario(name="fake", simulator="sumo", seed=5, duration=2.0, density=0.5, config=None)
     monkeypatch.setattr(base, "get_simulator", lambda name: _Fake())
-    monkeypatch.setattr(base, "observed_tracks",
-                        lambda t, s: Observation(Tracks.from_columns(**{**t.columns(), "x": t.x + s.seed}), t, {}))
+    monkeypatch.setattr(
+        base,
+        "observed_tracks",
+        lambda t, s: Observation(Tracks.from_columns(**{**t.columns(), "x": t.x + s.seed}), t, {}),
+    )
     out = write_recording(tmp_path / "o", scen, _recording())
     assert np.allclose(read_tracks(out / "fake_0_frame.txt").x, 5.0)
     meta = json.loads((out / "metadata.json").read_text())
-    assert {k: meta[k] for k in ("simulator", "scenario", "seed", "density", "duration_s", "collisions", "own")} == {
-        "simulator": "sumo", "scenario": "fake", "seed": 5, "density": 0.5, "duration_s": 2.0, "collisions": 2,
+    assert {
+        k: meta[k]
+        for k in ("simulator", "scenario", "seed", "density", "duration_s", "collisions", "own")
+    } == {
+        "simulator": "sumo",
+        "scenario": "fake",
+        "seed": 5,
+        "density": 0.5,
+        "duration_s": 2.0,
+        "collisions": 2,
         "own": 1,
     }
     resolved = tomllib.loads((out / "scenario.toml").read_text())
-    assert resolved == {"simulator": "sumo", "name": "fake", "seed": 5, "duration": 2.0, "density": 0.5,
-                        "pedestrians": 1.0, "bicycles": 1.0, "network": "none"}
+    assert resolved == {
+        "simulator": "sumo",
+        "name": "fake",
+        "seed": 5,
+        "duration": 2.0,
+        "density": 0.5,
+        "pedestrians": 1.0,
+        "bicycles": 1.0,
+        "network": "none",
+    }

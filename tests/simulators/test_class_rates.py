@@ -28,7 +28,9 @@ def _tracks_per_type(folder: Path) -> dict[int, int]:
 def test_sumo_multipliers_scale_pedestrians_and_bicycles(tmp_path: Path) -> None:
     common = {"duration": 60.0, "seed": 1, "progress": False}
     base = generate_scenario("crossroad", out=tmp_path / "base", **common)
-    more = generate_scenario("crossroad", out=tmp_path / "more", pedestrians=0.0, bicycles=3.0, **common)
+    more = generate_scenario(
+        "crossroad", out=tmp_path / "more", pedestrians=0.0, bicycles=3.0, **common
+    )
     a, b = _tracks_per_type(base), _tracks_per_type(more)
     assert a.get(PED, 0) > 0 and b.get(PED, 0) == 0
     assert b[BIC] > 1.5 * a[BIC]
@@ -53,8 +55,14 @@ def test_highway_scaled_rates() -> None:
 
 
 def test_highway_run_without_pedestrians(tmp_path: Path) -> None:
-    out = generate_scenario("hw-intersection", duration=20.0, seed=1, out=tmp_path / "hw", progress=False,
-                            pedestrians=0.0)
+    out = generate_scenario(
+        "hw-intersection",
+        duration=20.0,
+        seed=1,
+        out=tmp_path / "hw",
+        progress=False,
+        pedestrians=0.0,
+    )
     assert _tracks_per_type(out).get(PED, 0) == 0
     assert json.loads((out / "metadata.json").read_text())["pedestrians"] == 0.0
 

@@ -65,7 +65,9 @@ def test_golden_comparison_sees_a_real_change(name: str, tmp_path: Path) -> None
 
 
 @pytest.mark.parametrize(("name", "drop_seed"), [("crossroad", False), ("hw-intersection", True)])
-def test_resolved_scenario_replays_byte_identical(name: str, drop_seed: bool, tmp_path: Path) -> None:
+def test_resolved_scenario_replays_byte_identical(
+    name: str, drop_seed: bool, tmp_path: Path
+) -> None:
     """``tpsim generate --scenario <run>/scenario.toml`` reruns the same traffic, byte for byte on
     one machine, at the run's density, and with the seed it drew when none was given."""
     text = (GOLDEN_DIR / f"{name}.toml").read_text()

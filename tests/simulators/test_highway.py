@@ -18,7 +18,15 @@ from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 
 DURATION = 20.0  # [s] simulated per run
 SEED = 1
-ALL = {int(t) for t in (AgentType.SMALL_VEHICLE, AgentType.BIG_VEHICLE, AgentType.PEDESTRIAN, AgentType.BICYCLE)}
+ALL = {
+    int(t)
+    for t in (
+        AgentType.SMALL_VEHICLE,
+        AgentType.BIG_VEHICLE,
+        AgentType.PEDESTRIAN,
+        AgentType.BICYCLE,
+    )
+}
 VEHICLES = (int(AgentType.SMALL_VEHICLE), int(AgentType.BIG_VEHICLE), int(AgentType.BICYCLE))
 
 
@@ -53,7 +61,11 @@ def test_valid_format_classes_and_frames(runs: dict) -> None:
     # frames exactly 0.5 s apart: consecutive frame ids from 0, one per 0.5 s of DURATION
     assert np.array_equal(t.frames, np.arange(int(DURATION / 0.5)))
     assert meta["frame_dt_s"] == 0.5 and meta["seed"] == SEED and meta["scenario"] == runs["name"]
-    assert meta["duration_s"] == DURATION and meta["density"] == 1.0 and meta["simulator"] == "highway-env"
+    assert (
+        meta["duration_s"] == DURATION
+        and meta["density"] == 1.0
+        and meta["simulator"] == "highway-env"
+    )
     assert set(meta["collision_pairs"]) >= {"vehicle_vehicle", "vehicle_pedestrian"}
     assert meta["collisions"] == sum(meta["collision_pairs"].values())
     assert meta["simulator_version"]
@@ -73,7 +85,12 @@ def test_valid_format_classes_and_frames(runs: dict) -> None:
 def test_resolved_scenario_saved_and_reloadable(runs: dict) -> None:
     path = runs["a"] / "scenario.toml"
     table = tomllib.loads(path.read_text())
-    assert (table["simulator"], table["seed"], table["density"], table["name"]) == ("highway-env", SEED, 1.0, runs["name"])
+    assert (table["simulator"], table["seed"], table["density"], table["name"]) == (
+        "highway-env",
+        SEED,
+        1.0,
+        runs["name"],
+    )
     replay = resolve_scenario(path)
     assert replay.config["duration"] == DURATION and replay.config["env"] == runs["name"][3:]
     assert replay.config == resolve_scenario(runs["name"], duration=DURATION, seed=SEED).config
@@ -187,8 +204,18 @@ def test_cli_generate_hw_intersection(tmp_path: Path) -> None:
     from tpsim.cli.main import main
 
     out = tmp_path / "cli"
-    args = ["generate", "--scenario", "hw-intersection", "--duration", "10", "--seed", "3",
-            "--out", str(out), "--no-progress"]
+    args = [
+        "generate",
+        "--scenario",
+        "hw-intersection",
+        "--duration",
+        "10",
+        "--seed",
+        "3",
+        "--out",
+        str(out),
+        "--no-progress",
+    ]
     assert main(args) == 0
     t = _tracks(out)
     assert np.array_equal(t.frames, np.arange(20))

@@ -12,13 +12,19 @@ from tpsim.simulators.highway.roadmap import highway_roadmap
 from tpsim.simulators.highway.vehicles import Bicycle, Car
 
 
-@pytest.mark.parametrize(("table", "key"), [
-    ({"idm": {"cars": {}}}, "idm.cars"),
-    ({"idm": {"car": {"time_wanted": 0.0}}}, r"idm.car.time_wanted: must be in \[0.1, 5\]"),
-    ({"idm": {"car": {"colour": 1.0}}}, "idm.car.colour: unknown key"),
-    ({"idm": {"bicycle": {"accel_noise": "much"}}}, "idm.bicycle.accel_noise: expected a number"),
-    ({"pedestrian_jaywalk": 1.5}, "pedestrian_jaywalk"),
-])
+@pytest.mark.parametrize(
+    ("table", "key"),
+    [
+        ({"idm": {"cars": {}}}, "idm.cars"),
+        ({"idm": {"car": {"time_wanted": 0.0}}}, r"idm.car.time_wanted: must be in \[0.1, 5\]"),
+        ({"idm": {"car": {"colour": 1.0}}}, "idm.car.colour: unknown key"),
+        (
+            {"idm": {"bicycle": {"accel_noise": "much"}}},
+            "idm.bicycle.accel_noise: expected a number",
+        ),
+        ({"pedestrian_jaywalk": 1.5}, "pedestrian_jaywalk"),
+    ],
+)
 def test_bad_behaviour_keys_name_the_key(table: dict, key: str) -> None:
     with pytest.raises(TpsimError, match=key):
         resolve_config(table, "hw-intersection")
@@ -41,8 +47,15 @@ def _speeds(table: dict, frames: int = 24) -> tuple[dict[int, list[float]], obje
 
 
 def test_idm_table_sets_the_kind_and_its_drifts_move_the_speed() -> None:
-    _, env = _speeds({"idm": {"car": {"time_wanted": 0.9, "accel_noise": 0.8, "accel_noise_tau": 1.0},
-                              "bicycle": {"lateral_wander": 0.5, "lane_offset": 0.8}}}, frames=2)
+    _, env = _speeds(
+        {
+            "idm": {
+                "car": {"time_wanted": 0.9, "accel_noise": 0.8, "accel_noise_tau": 1.0},
+                "bicycle": {"lateral_wander": 0.5, "lane_offset": 0.8},
+            }
+        },
+        frames=2,
+    )
     cars = [v for v in env.unwrapped.road.vehicles if type(v) is Car]
     bikes = [v for v in env.unwrapped.road.vehicles if type(v) is Bicycle]
     assert cars and all(v.TIME_WANTED == 0.9 and v.ACCEL_NOISE == 0.8 for v in cars)

@@ -49,16 +49,25 @@ def test_fast_searches_answer_as_highway_env(name):
             for index in {v.lane_index, v.target_lane_index}:
                 ref = _reference_neighbours(road, v, index)
                 assert road.neighbour_vehicles(v, index) == ref
-                road._users = shared  # as while the vehicles decide: the users per lane kept for the step
+                road._users = (
+                    shared  # as while the vehicles decide: the users per lane kept for the step
+                )
                 assert road.neighbour_vehicles(v, index) == ref
                 road._users = None
-            assert road.network.get_closest_lane_index(v.position, v.heading) == \
-                RoadNetwork.get_closest_lane_index(road.network, v.position, v.heading)
-            assert road.network.get_closest_lane_index(v.position) == RoadNetwork.get_closest_lane_index(road.network, v.position)
+            assert road.network.get_closest_lane_index(
+                v.position, v.heading
+            ) == RoadNetwork.get_closest_lane_index(road.network, v.position, v.heading)
+            assert road.network.get_closest_lane_index(
+                v.position
+            ) == RoadNetwork.get_closest_lane_index(road.network, v.position)
             checked += 1
         if isinstance(road, RegulatedRoad):  # the junction's regulation (the roundabout has none)
-            pairs = [(i, j) for i in range(len(vehicles) - 1) for j in range(i + 1, len(vehicles))
-                     if RegulatedRoad.is_conflict_possible(vehicles[i], vehicles[j])]
+            pairs = [
+                (i, j)
+                for i in range(len(vehicles) - 1)
+                for j in range(i + 1, len(vehicles))
+                if RegulatedRoad.is_conflict_possible(vehicles[i], vehicles[j])
+            ]
             assert conflicting_pairs(vehicles) == pairs
             conflicts += len(pairs)
     env.close()
@@ -67,12 +76,21 @@ def test_fast_searches_answer_as_highway_env(name):
 
 def test_lane_candidates_never_miss_a_position_on_the_lane():
     rng = np.random.default_rng(0)
-    lanes = [StraightLane([0.0, 0.0], [30.0, 10.0]), CircularLane([5.0, -3.0], 12.0, 0.3, 2.5),
-             CircularLane([0.0, 0.0], 8.0, np.pi / 2, -np.pi, clockwise=False)]
+    lanes = [
+        StraightLane([0.0, 0.0], [30.0, 10.0]),
+        CircularLane([5.0, -3.0], 12.0, 0.3, 2.5),
+        CircularLane([0.0, 0.0], 8.0, np.pi / 2, -np.pi, clockwise=False),
+    ]
     pos = rng.uniform(-40, 40, (4000, 2))
     for lane in lanes:
-        pos_on = np.array([lane.position(s, lat) for s, lat in zip(rng.uniform(-6, lane.length + 6, 500),
-                                                                    rng.uniform(-3.1, 3.1, 500), strict=True)])
+        pos_on = np.array(
+            [
+                lane.position(s, lat)
+                for s, lat in zip(
+                    rng.uniform(-6, lane.length + 6, 500), rng.uniform(-3.1, 3.1, 500), strict=True
+                )
+            ]
+        )
         p = np.vstack([pos, pos_on])
         exact = np.array([lane.on_lane(q, *lane.local_coordinates(q), margin=1) for q in p])
         maybe = on_lane_candidates(lane, p, 1.0)

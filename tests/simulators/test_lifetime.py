@@ -36,9 +36,19 @@ def scratch(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     return tmp_path
 
 
-@pytest.mark.parametrize("how,error", [("return", None), ("raise", ValueError), ("exit", SimulationCrashed),
-                                       ("segfault", SimulationCrashed), ("hang", SimulationCrashed)])
-def test_no_scratch_folder_survives_the_worker(scratch: Path, how: str, error: type[BaseException] | None) -> None:
+@pytest.mark.parametrize(
+    "how,error",
+    [
+        ("return", None),
+        ("raise", ValueError),
+        ("exit", SimulationCrashed),
+        ("segfault", SimulationCrashed),
+        ("hang", SimulationCrashed),
+    ],
+)
+def test_no_scratch_folder_survives_the_worker(
+    scratch: Path, how: str, error: type[BaseException] | None
+) -> None:
     if error is None:
         assert Path(run_in_process(_scratch_then, how)).name.startswith("tpsim-sumo-")
     else:
@@ -49,10 +59,20 @@ def test_no_scratch_folder_survives_the_worker(scratch: Path, how: str, error: t
 
 
 def test_remove_scratch_takes_only_that_pid(scratch: Path) -> None:
-    for name in ("tpsim-sumo-123-a", "tpsim-crossroad-123-b", "tpsim-sumo-1234-c", "tpsim-sumo-12-d", "other-123-e"):
+    for name in (
+        "tpsim-sumo-123-a",
+        "tpsim-crossroad-123-b",
+        "tpsim-sumo-1234-c",
+        "tpsim-sumo-12-d",
+        "other-123-e",
+    ):
         (scratch / name).mkdir()
     assert remove_scratch(123) == 2
-    assert sorted(p.name for p in scratch.iterdir()) == ["other-123-e", "tpsim-sumo-12-d", "tpsim-sumo-1234-c"]
+    assert sorted(p.name for p in scratch.iterdir()) == [
+        "other-123-e",
+        "tpsim-sumo-12-d",
+        "tpsim-sumo-1234-c",
+    ]
 
 
 def test_a_killed_writers_hidden_folder_is_removed_by_the_next_write(tmp_path: Path) -> None:
@@ -66,7 +86,12 @@ def test_a_killed_writers_hidden_folder_is_removed_by_the_next_write(tmp_path: P
     for d in (dead, alive):
         d.mkdir()
         (d / "run_0_frame.txt").write_text("0 1 1 0")
-    tracks = Tracks.from_columns(frame=np.array([0, 1]), object_id=np.array([1, 1]), object_type=np.array([1, 1]),
-                                 x=np.array([0.0, 1.0]), y=np.array([0.0, 0.0]))
+    tracks = Tracks.from_columns(
+        frame=np.array([0, 1]),
+        object_id=np.array([1, 1]),
+        object_type=np.array([1, 1]),
+        x=np.array([0.0, 1.0]),
+        y=np.array([0.0, 0.0]),
+    )
     write_run(tmp_path / "run", tracks, {}, prefix="run")
     assert sorted(p.name for p in tmp_path.iterdir()) == [alive.name, "run"]

@@ -60,7 +60,10 @@ def test_bad_pedestrian_wander_is_an_error_naming_the_key(value: list) -> None:
 
     with pytest.raises(TpsimError, match="pedestrian_wander"):
         resolve_config({"pedestrian_wander": value}, "hw-intersection")
-    assert resolve_config({}, "hw-intersection")["pedestrian_wander"] == [0.0, 2.0]  # off by default
+    assert resolve_config({}, "hw-intersection")["pedestrian_wander"] == [
+        0.0,
+        2.0,
+    ]  # off by default
 
 
 def test_a_pausing_walker_stands_once_then_walks_on() -> None:

@@ -36,17 +36,34 @@ def _files(folder: Path) -> dict[str, bytes]:
 
 
 def test_all_four_classes_at_2hz(crossroad: Path, tracks: Tracks) -> None:
-    assert sorted(p.name for p in crossroad.iterdir()) == ["crossroad_0_frame.txt", "metadata.json", "scenario.toml",
-                                                       "signals.json"]
+    assert sorted(p.name for p in crossroad.iterdir()) == [
+        "crossroad_0_frame.txt",
+        "metadata.json",
+        "scenario.toml",
+        "signals.json",
+    ]
     assert set(np.unique(tracks.object_type)) == {1, 2, 3, 4}
-    assert np.array_equal(tracks.frames, np.arange(round(DURATION / FRAME_DT)))  # 0.5 s apart, none missing
+    assert np.array_equal(
+        tracks.frames, np.arange(round(DURATION / FRAME_DT))
+    )  # 0.5 s apart, none missing
     meta = json.loads((crossroad / "metadata.json").read_text())
     assert meta["frames"] == 120 and meta["seed"] == 1 and meta["density"] == 1.0
-    for key in ("collisions", "teleports", "simulator_version", "tpsim_version", "tracks_per_class", "agents_per_frame",
-                "duration_s", "frame_dt_s", "simulator"):
+    for key in (
+        "collisions",
+        "teleports",
+        "simulator_version",
+        "tpsim_version",
+        "tracks_per_class",
+        "agents_per_frame",
+        "duration_s",
+        "frame_dt_s",
+        "simulator",
+    ):
         assert key in meta
     assert meta["agents_per_frame"]["mean"] > 5
-    assert str(crossroad.parent) not in (crossroad / "metadata.json").read_text()  # no run-specific paths
+    assert (
+        str(crossroad.parent) not in (crossroad / "metadata.json").read_text()
+    )  # no run-specific paths
 
 
 def test_positions_inside_the_network(tracks: Tracks) -> None:
@@ -81,12 +98,16 @@ def test_headings_follow_the_motion_of_moving_vehicles(tracks: Tracks) -> None:
 def test_output_is_valid_and_byte_identical(crossroad: Path, tmp_path: Path) -> None:
     count, errors = validate_paths([crossroad])
     assert count == 1 and errors == []
-    again = generate_scenario("crossroad", duration=DURATION, seed=1, out=tmp_path / "again", progress=False)
+    again = generate_scenario(
+        "crossroad", duration=DURATION, seed=1, out=tmp_path / "again", progress=False
+    )
     assert _files(again) == _files(crossroad)
 
 
 def test_another_seed_and_density_give_other_traffic(tracks: Tracks, tmp_path: Path) -> None:
-    other = generate_scenario("crossroad", duration=DURATION, seed=2, density=2.0, out=tmp_path / "s2", progress=False)
+    other = generate_scenario(
+        "crossroad", duration=DURATION, seed=2, density=2.0, out=tmp_path / "s2", progress=False
+    )
     (t2,) = read_folder(other)
     assert not t2.equals(tracks)
     assert len(t2) > 1.3 * len(tracks)  # twice the demand: clearly more agent-frames
@@ -99,15 +120,30 @@ def test_saved_scenario_reproduces_the_run(crossroad: Path, tracks: Tracks, tmp_
 
 
 def _grid(tmp_path: Path, *extra: str) -> Path:
-    return netgenerate(tmp_path / "grid.net.xml", [
-        "--grid", "--grid.number", "2", "--grid.length", "80", "--grid.attach-length", "40",
-        "--default.lanenumber", "1", "--tls.guess", "true", *extra,
-    ])
+    return netgenerate(
+        tmp_path / "grid.net.xml",
+        [
+            "--grid",
+            "--grid.number",
+            "2",
+            "--grid.length",
+            "80",
+            "--grid.attach-length",
+            "40",
+            "--default.lanenumber",
+            "1",
+            "--tls.guess",
+            "true",
+            *extra,
+        ],
+    )
 
 
 def test_net_runs_a_users_network_with_random_demand(tmp_path: Path) -> None:
     net = _grid(tmp_path, "--sidewalks.guess", "--crossings.guess", "--bikelanes.guess")
-    out = generate_scenario(None, net=net, duration=40.0, seed=3, out=tmp_path / "out", progress=False)
+    out = generate_scenario(
+        None, net=net, duration=40.0, seed=3, out=tmp_path / "out", progress=False
+    )
     (t,) = read_folder(out)
     assert {1, 3, 4} <= set(np.unique(t.object_type))
     assert validate_paths([out])[1] == []
@@ -129,10 +165,18 @@ def test_net_without_sidewalks_leaves_pedestrians_out(tmp_path: Path) -> None:
 
 def test_sumo_errors_are_clear_and_leave_no_output(tmp_path: Path) -> None:
     scen = tmp_path / "bad.toml"
-    scen.write_text('simulator = "sumo"\nduration = 10.0\nwarmup = 0.0\n[vtypes.car]\ncar_follow_model = "Bogus"\n')
-    with pytest.raises(TpsimError, match="SUMO could not load the scenario: Unknown car following model 'Bogus'"):
+    scen.write_text(
+        'simulator = "sumo"\nduration = 10.0\nwarmup = 0.0\n[vtypes.car]\ncar_follow_model = "Bogus"\n'
+    )
+    with pytest.raises(
+        TpsimError, match="SUMO could not load the scenario: Unknown car following model 'Bogus'"
+    ):
         generate_scenario(scen, out=tmp_path / "bad", progress=False)
-    scen.write_text('simulator = "sumo"\nduration = 10.0\n[demand]\nod = [["N2C", "nowhere", 1.0]]\n')
+    scen.write_text(
+        'simulator = "sumo"\nduration = 10.0\n[demand]\nod = [["N2C", "nowhere", 1.0]]\n'
+    )
     with pytest.raises(TpsimError, match="edge 'nowhere' is not in the network"):
         generate_scenario(scen, out=tmp_path / "bad", progress=False)
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.toml"]  # no partial or temporary folder
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "bad.toml"
+    ]  # no partial or temporary folder

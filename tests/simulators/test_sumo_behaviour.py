@@ -27,21 +27,28 @@ def _command(table: dict) -> list[str]:
 def test_options_reach_sumo_only_when_set() -> None:
     plain = _command({})
     assert not any("driverstate" in a or "dawdling" in a for a in plain)
-    cmd = _command({"driverstate_probability": 0.5, "driverstate_awareness": 0.4, "striping_dawdling": 0.2})
+    cmd = _command(
+        {"driverstate_probability": 0.5, "driverstate_awareness": 0.4, "striping_dawdling": 0.2}
+    )
     i = cmd.index("--device.driverstate.probability")
-    assert cmd[i + 1] == "0.5" and cmd[cmd.index("--device.driverstate.initialAwareness") + 1] == "0.4"
+    assert (
+        cmd[i + 1] == "0.5" and cmd[cmd.index("--device.driverstate.initialAwareness") + 1] == "0.4"
+    )
     assert cmd[cmd.index("--pedestrian.striping.dawdling") + 1] == "0.2"
     scen = scenario_from_table({**BASE, "vtypes": {"car": {"lc_sigma": 0.6}}}, "test.toml")
     assert 'lcSigma="0.6"' in vtype_xml("car", scen.vtypes["car"])
     assert "lcSigma" not in vtype_xml("bus", scen.vtypes["bus"])
 
 
-@pytest.mark.parametrize(("table", "key"), [
-    ({"vtypes": {"car": {"lc_sigma": -0.1}}}, "vtypes.car.lc_sigma"),
-    ({"driverstate_probability": 1.5}, "driverstate_probability"),
-    ({"driverstate_awareness": 0.0}, "driverstate_awareness"),
-    ({"striping_dawdling": float("nan")}, "striping_dawdling"),
-])
+@pytest.mark.parametrize(
+    ("table", "key"),
+    [
+        ({"vtypes": {"car": {"lc_sigma": -0.1}}}, "vtypes.car.lc_sigma"),
+        ({"driverstate_probability": 1.5}, "driverstate_probability"),
+        ({"driverstate_awareness": 0.0}, "driverstate_awareness"),
+        ({"striping_dawdling": float("nan")}, "striping_dawdling"),
+    ],
+)
 def test_bad_values_name_the_key(table: dict, key: str) -> None:
     with pytest.raises(TpsimError, match=key.replace(".", r"\.")):
         scenario_from_table({**BASE, **table}, "test.toml")

@@ -21,8 +21,13 @@ def test_heading_is_ccw_from_x_in_half_open_interval() -> None:
 
 def test_front_bumper_moves_back_half_a_length() -> None:
     # a 4 m car heading east (SUMO 90 deg) with its front at x=10; a pedestrian is not moved
-    cx, cy, h = sumo_to_centre(np.array([10.0, 3.0]), np.array([5.0, 3.0]), np.array([90.0, 0.0]),
-                               np.array([4.0, 0.4]), np.array([True, False]))
+    cx, cy, h = sumo_to_centre(
+        np.array([10.0, 3.0]),
+        np.array([5.0, 3.0]),
+        np.array([90.0, 0.0]),
+        np.array([4.0, 0.4]),
+        np.array([True, False]),
+    )
     np.testing.assert_allclose(cx, [8.0, 3.0], atol=1e-12)
     np.testing.assert_allclose(cy, [5.0, 3.0], atol=1e-12)
     # heading north: the centre lies south of the front

@@ -26,9 +26,16 @@ def test_the_reader_matches_libsumo_getters_and_skips_nothing():
                 dom = libsumo.person if fr.person[i] else libsumo.vehicle
                 x, y = dom.getPosition(aid)
                 length = libsumo.vehicletype.getLength(dom.getTypeID(aid))
-                cx, cy, h = sumo_to_centre(np.array([x]), np.array([y]), np.array([dom.getAngle(aid)]), np.array([length]),
-                                           not fr.person[i])
-                np.testing.assert_allclose([fr.x[i], fr.y[i], fr.heading[i]], [cx[0], cy[0], h[0]], atol=1e-9)
+                cx, cy, h = sumo_to_centre(
+                    np.array([x]),
+                    np.array([y]),
+                    np.array([dom.getAngle(aid)]),
+                    np.array([length]),
+                    not fr.person[i],
+                )
+                np.testing.assert_allclose(
+                    [fr.x[i], fr.y[i], fr.heading[i]], [cx[0], cy[0], h[0]], atol=1e-9
+                )
                 assert fr.speed[i] == dom.getSpeed(aid) and fr.length[i] == length
     finally:
         env.close()

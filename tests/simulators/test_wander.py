@@ -12,12 +12,26 @@ def _tracks() -> Tracks:
     n = 240
     t = np.arange(n) * FRAME_DT
     z = np.zeros(n)
-    walker = dict(frame=np.arange(n), object_id=np.full(n, 1), object_type=np.full(n, 3), x=1.3 * t, y=z.copy())
-    car = dict(frame=np.arange(n), object_id=np.full(n, 2), object_type=np.full(n, 1), x=8.0 * t, y=z + 5)
+    walker = dict(
+        frame=np.arange(n),
+        object_id=np.full(n, 1),
+        object_type=np.full(n, 3),
+        x=1.3 * t,
+        y=z.copy(),
+    )
+    car = dict(
+        frame=np.arange(n), object_id=np.full(n, 2), object_type=np.full(n, 1), x=8.0 * t, y=z + 5
+    )
     cols = {k: np.concatenate([walker[k], car[k]]) for k in walker}
     m = 2 * n
-    return Tracks.from_columns(**cols, z=np.zeros(m), length=np.ones(m), width=np.ones(m), height=np.ones(m),
-                               heading=np.zeros(m))
+    return Tracks.from_columns(
+        **cols,
+        z=np.zeros(m),
+        length=np.ones(m),
+        width=np.ones(m),
+        height=np.ones(m),
+        heading=np.zeros(m),
+    )
 
 
 def test_walkers_drift_within_bounds_and_nobody_else_moves() -> None:
@@ -27,7 +41,9 @@ def test_walkers_drift_within_bounds_and_nobody_else_moves() -> None:
     walker = t.object_type == 3
     lateral = out.y[walker]
     assert np.abs(lateral).max() > 0.1 and np.abs(lateral).max() <= 1.0 + 1e-9
-    assert np.array_equal(out.x[~walker], t.x[~walker]) and np.array_equal(out.y[~walker], t.y[~walker])
+    assert np.array_equal(out.x[~walker], t.x[~walker]) and np.array_equal(
+        out.y[~walker], t.y[~walker]
+    )
     # a drift, not a jitter: the offset of one frame is mostly that of the frame before
     assert np.corrcoef(lateral[:-1], lateral[1:])[0, 1] > 0.9
     assert np.median(np.abs(np.diff(out.heading[walker]))) > 0.005  # the heading follows the drift

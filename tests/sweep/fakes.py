@@ -12,15 +12,22 @@ from tpsim.simulators.recording import write_run
 CALLS_FILE = "calls.log"  # each generation appends the cell name here (to count regenerations)
 
 
-def fake_tracks(density: float, seed: int, duration: float = 40.0, pedestrians: float = 1.0,
-                bicycles: float = 1.0) -> Tracks:
+def fake_tracks(
+    density: float,
+    seed: int,
+    duration: float = 40.0,
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
+) -> Tracks:
     """Cars, pedestrians and bicycles on gently curving paths; agent count grows with density,
     pedestrians and bicycles also with their multipliers."""
     rng = np.random.default_rng(seed)
     frames = int(duration * 2)
     n = max(2, int(round(2 * density)))
     types = [1] * n + [3] * int(round(n * pedestrians)) + [4] * int(round(n * bicycles))
-    cols: dict[str, list] = {k: [] for k in ("frame", "object_id", "object_type", "x", "y", "length")}
+    cols: dict[str, list] = {
+        k: [] for k in ("frame", "object_id", "object_type", "x", "y", "length")
+    }
     for a, otype in enumerate(types):
         speed = {1: 8.0, 3: 1.3, 4: 4.0}[otype] * rng.uniform(0.7, 1.3)  # [m/s]
         turn = rng.normal(0, 0.05)  # [rad/s]
@@ -46,9 +53,20 @@ def fake_generate(cell, out: Path) -> Path:
     # out is <sweep out>/cells/.<name>.*.partial/<name>: count beside cells/
     with open(out.parents[2] / CALLS_FILE, "a", encoding="utf-8") as fh:
         fh.write(cell.name + "\n")
-    tracks = fake_tracks(cell.density, cell.seed, cell.duration or 40.0, cell.pedestrians, cell.bicycles)
-    meta = {"scenario": cell.scenario, "density": cell.density, "seed": cell.seed, "duration_s": cell.duration,
-            **{k: v for k, v in (("pedestrians", cell.pedestrians), ("bicycles", cell.bicycles)) if v != 1.0}}
+    tracks = fake_tracks(
+        cell.density, cell.seed, cell.duration or 40.0, cell.pedestrians, cell.bicycles
+    )
+    meta = {
+        "scenario": cell.scenario,
+        "density": cell.density,
+        "seed": cell.seed,
+        "duration_s": cell.duration,
+        **{
+            k: v
+            for k, v in (("pedestrians", cell.pedestrians), ("bicycles", cell.bicycles))
+            if v != 1.0
+        },
+    }
     return write_run(out, tracks, meta, prefix=cell.label)
 
 
@@ -73,10 +91,21 @@ def observed_generate(cell, out: Path) -> Path:
     from dataclasses import replace
 
     out = Path(out)
-    exact = fake_tracks(cell.density, cell.seed, cell.duration or 40.0, cell.pedestrians, cell.bicycles)
+    exact = fake_tracks(
+        cell.density, cell.seed, cell.duration or 40.0, cell.pedestrians, cell.bicycles
+    )
     rng = np.random.default_rng(cell.seed)
-    noisy = replace(exact, x=exact.x + rng.normal(0, 0.3, len(exact)), y=exact.y + rng.normal(0, 0.3, len(exact)))
-    meta = {"scenario": cell.scenario, "density": cell.density, "seed": cell.seed, "duration_s": cell.duration}
+    noisy = replace(
+        exact,
+        x=exact.x + rng.normal(0, 0.3, len(exact)),
+        y=exact.y + rng.normal(0, 0.3, len(exact)),
+    )
+    meta = {
+        "scenario": cell.scenario,
+        "density": cell.density,
+        "seed": cell.seed,
+        "duration_s": cell.duration,
+    }
     write_run(out, noisy, meta, prefix=cell.label)
     write_run(out / "ground_truth", exact, meta, prefix=cell.label)
     return out

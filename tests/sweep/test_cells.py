@@ -29,7 +29,10 @@ def test_generated_once_then_reused(tmp_path: Path) -> None:
     folder, reused = ensure_cell(CELL, cells, fake_generate)
     assert not reused and folder == cells / CELL.name
     record = json.loads((folder / "cell.json").read_text())
-    assert record["key"] == CELL.key() and set(record["sha256"]) == {"metadata.json", "fakecross_0_frame.txt"}
+    assert record["key"] == CELL.key() and set(record["sha256"]) == {
+        "metadata.json",
+        "fakecross_0_frame.txt",
+    }
     folder2, reused2 = ensure_cell(CELL, cells, fake_generate)
     assert reused2 and folder2 == folder
     assert calls(tmp_path / "out") == [CELL.name]
@@ -94,7 +97,9 @@ def test_new_axes_in_name_and_key(tmp_path: Path) -> None:
     c = Cell("crossroad", 1.0, 2, 60.0, observation="apollo*2", pedestrians=0.5, bicycles=2.0)
     assert c.name == "crossroad_d1_oapollox2_p0.5_b2_s2"
     assert c.variant == "obs apollo*2, ped x0.5, bic x2"
-    assert Cell("crossroad", 1.0, 2, 60.0, observation="cfg/my obs.toml").name.startswith("crossroad_d1_omy-obs-")
+    assert Cell("crossroad", 1.0, 2, 60.0, observation="cfg/my obs.toml").name.startswith(
+        "crossroad_d1_omy-obs-"
+    )
     key = c.key()
     assert (key["observation"], key["pedestrians"], key["bicycles"]) == ("apollo*2", 0.5, 2.0)
     # a cached folder of another multiplier is not reused, even under the same name
@@ -127,7 +132,9 @@ def _emptied(path: Path) -> None:
     path.write_text("")
 
 
-@pytest.mark.parametrize("damage", [_cut_at_line, _cut_mid_line, _append_row, _emptied, Path.unlink])
+@pytest.mark.parametrize(
+    "damage", [_cut_at_line, _cut_mid_line, _append_row, _emptied, Path.unlink]
+)
 def test_damaged_cell_file_is_regenerated_to_the_same_bytes(tmp_path: Path, damage) -> None:
     cells = tmp_path / "out" / "cells"
     folder, _ = ensure_cell(CELL, cells, fake_generate)
@@ -161,7 +168,9 @@ def test_observation_files_of_one_name_in_two_folders_are_two_cells(tmp_path: Pa
     cells = tmp_path / "out" / "cells"
     for cell in (a, b):
         ensure_cell(cell, cells, fake_generate)
-    assert all(ensure_cell(cell, cells, fake_generate)[1] for cell in (a, b))  # both cached, side by side
+    assert all(
+        ensure_cell(cell, cells, fake_generate)[1] for cell in (a, b)
+    )  # both cached, side by side
 
 
 def test_the_key_covers_every_file_the_scenario_reads(tmp_path: Path) -> None:
@@ -171,14 +180,20 @@ def test_the_key_covers_every_file_the_scenario_reads(tmp_path: Path) -> None:
     net = tmp_path / "my.net.xml"
     net.write_bytes((data_dir("sumo_nets") / "crossroad.net.xml").read_bytes())
     scenario = tmp_path / "mine.toml"
-    scenario.write_text((data_dir("scenarios") / "crossroad.toml").read_text().replace('network = "crossroad"',
-                                                                                         'network = "my.net.xml"'))
+    scenario.write_text(
+        (data_dir("scenarios") / "crossroad.toml")
+        .read_text()
+        .replace('network = "crossroad"', 'network = "my.net.xml"')
+    )
     cell = Cell(str(scenario), 1.0, 0, 30.0)
     before = cell.key()
     assert [name for name, _ in before["input_sha256"]] == ["mine.toml", "my.net.xml"]
     net.write_bytes(net.read_bytes().replace(b'speed="11.11"', b'speed="11.10"', 1))
     after = cell.key()
-    assert after["scenario_sha256"] == before["scenario_sha256"] and after["input_sha256"] != before["input_sha256"]
+    assert (
+        after["scenario_sha256"] == before["scenario_sha256"]
+        and after["input_sha256"] != before["input_sha256"]
+    )
 
 
 def test_referenced_files_are_found_anywhere_in_a_config(tmp_path: Path) -> None:
@@ -193,8 +208,16 @@ def test_referenced_files_are_found_anywhere_in_a_config(tmp_path: Path) -> None
     class Inner:
         files: tuple = ("overlay.toml", "not-a-file.toml")
 
-    config = {"inner": Inner(), "nested": [{"add": tmp_path / "abs.xml"}], "name": "crossroad", "n": 3}
-    assert referenced_files(config, tmp_path) == [(tmp_path / "abs.xml").resolve(), (tmp_path / "overlay.toml").resolve()]
+    config = {
+        "inner": Inner(),
+        "nested": [{"add": tmp_path / "abs.xml"}],
+        "name": "crossroad",
+        "n": 3,
+    }
+    assert referenced_files(config, tmp_path) == [
+        (tmp_path / "abs.xml").resolve(),
+        (tmp_path / "overlay.toml").resolve(),
+    ]
 
 
 def test_the_libraries_versions_are_in_the_key(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -205,11 +228,15 @@ def test_the_libraries_versions_are_in_the_key(monkeypatch: pytest.MonkeyPatch) 
     assert {"eclipse-sumo", "highway-env", "numpy"} <= set(cells_mod.fingerprinted_libraries())
     real = importlib.metadata.version
     before = cells_mod.generator_fingerprint.__wrapped__()
-    monkeypatch.setattr(importlib.metadata, "version", lambda d: "0.0-test" if d == "numpy" else real(d))
+    monkeypatch.setattr(
+        importlib.metadata, "version", lambda d: "0.0-test" if d == "numpy" else real(d)
+    )
     assert cells_mod.generator_fingerprint.__wrapped__() != before
 
 
-def test_a_backend_declares_the_libraries_its_cells_depend_on(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_backend_declares_the_libraries_its_cells_depend_on(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     """A new backend's distribution joins the key through its SIMULATORS entry alone."""
     import importlib.metadata
 
@@ -217,10 +244,14 @@ def test_a_backend_declares_the_libraries_its_cells_depend_on(monkeypatch: pytes
     from tpsim.simulators.base import SIMULATORS, Backend
 
     before = cells_mod.generator_fingerprint.__wrapped__()
-    monkeypatch.setitem(SIMULATORS, "toy", Backend("tpsim.simulators.sumo.backend:SUMO", libraries=("toy-sim",)))
+    monkeypatch.setitem(
+        SIMULATORS, "toy", Backend("tpsim.simulators.sumo.backend:SUMO", libraries=("toy-sim",))
+    )
     assert cells_mod.fingerprinted_libraries()[-2:] == ("toy-sim", "numpy")
     with_toy = cells_mod.generator_fingerprint.__wrapped__()
     assert with_toy != before  # "toy-sim=none" is hashed in
     real = importlib.metadata.version
-    monkeypatch.setattr(importlib.metadata, "version", lambda d: "9.9" if d == "toy-sim" else real(d))
+    monkeypatch.setattr(
+        importlib.metadata, "version", lambda d: "9.9" if d == "toy-sim" else real(d)
+    )
     assert cells_mod.generator_fingerprint.__wrapped__() != with_toy

@@ -42,16 +42,23 @@ def test_gif_and_mp4(scene: Tracks, tmp_path: Path) -> None:
     assert gif.read_bytes() == again.read_bytes()
     mp4 = write_clip(frames, tmp_path / "c.mp4", size=3, dpi=60)
     assert mp4.read_bytes()[4:8] == b"ftyp"
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["c.gif", "c.mp4", "d.gif"]  # no temporary left
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "c.gif",
+        "c.mp4",
+        "d.gif",
+    ]  # no temporary left
     with pytest.raises(TpsimError, match="unknown clip format '.avi'"):
         write_clip(frames, tmp_path / "c.avi")
 
 
-def test_mp4_without_an_encoder_says_how_to_get_one(scene: Tracks, tmp_path: Path,
-                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+def test_mp4_without_an_encoder_says_how_to_get_one(
+    scene: Tracks, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     import sys
 
-    monkeypatch.setitem(sys.modules, "imageio_ffmpeg", None)  # as if the video extra were not installed
+    monkeypatch.setitem(
+        sys.modules, "imageio_ffmpeg", None
+    )  # as if the video extra were not installed
     frames = frames_from_tracks(scene, {})
     with pytest.raises(TpsimError, match=r"pip install 'tpsim\[video\]'"):
         write_clip(frames, tmp_path / "c.mp4")
@@ -64,7 +71,9 @@ def test_signal_colours_follow_the_frame(scene: Tracks, tmp_path: Path) -> None:
 
     run = fake_sumo_run(tmp_path)
     road, states = map_for_run(run), signal_states(run)
-    frames = frames_from_tracks(scene, {}, start=0, n=3, signals=lambda f: signal_colours(road, states, f))
+    frames = frames_from_tracks(
+        scene, {}, start=0, n=3, signals=lambda f: signal_colours(road, states, f)
+    )
     assert frames[0].signals.count("limegreen") == 6 and "limegreen" not in frames[1].signals
     assert set(frames[2].signals) == {"gold"}
     write_clip(frames, tmp_path / "s.gif", road=road, size=3, dpi=60)

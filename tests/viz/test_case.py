@@ -23,14 +23,22 @@ def test_window_on_the_map(scene: Tracks) -> None:
     road = sumo_roadmap(str(nets_dir() / "crossroad.net.xml"))
     fig, ax = pyplot().subplots()
     draw_window(ax, w, [2], preds, road)  # agent index 2: the bicycle
-    polys = [c for c in ax.collections if isinstance(c, PolyCollection) and not isinstance(c, EllipseCollection)]
+    polys = [
+        c
+        for c in ax.collections
+        if isinstance(c, PolyCollection) and not isinstance(c, EllipseCollection)
+    ]
     assert len(polys) == 6 + 1  # one per map area kind, then the agents' boxes
     boxes = polys[-1]
     assert len(boxes.get_paths()) == 3  # every agent present at the last observed frame
     faces = boxes.get_facecolors()[:, :3]
-    np.testing.assert_allclose(faces[2], to_rgba(CLASS_COLOURS[2])[:3])  # the shown bicycle: class colour
+    np.testing.assert_allclose(
+        faces[2], to_rgba(CLASS_COLOURS[2])[:3]
+    )  # the shown bicycle: class colour
     ell = [c for c in ax.collections if isinstance(c, EllipseCollection)]
-    assert len(ell) == 1 and len(ell[0].get_offsets()) == 6  # kalman only (cv has no Gaussian), one per step
+    assert (
+        len(ell) == 1 and len(ell[0].get_offsets()) == 6
+    )  # kalman only (cv has no Gaussian), one per step
     np.testing.assert_allclose(ell[0].get_offsets(), preds["kalman"].gaussian[2, :, :2])
     assert ax.get_aspect() == 1.0
     assert any(isinstance(a, AnchoredSizeBar) for a in ax.artists)

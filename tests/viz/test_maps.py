@@ -15,7 +15,9 @@ def fake_sumo_run(tmp_path: Path) -> Path:
     """A run folder naming the shipped crossroad network, with two logged signal states."""
     run = tmp_path / "run"
     run.mkdir()
-    (run / "metadata.json").write_text(json.dumps({"simulator": "sumo", "network": "crossroad.net.xml"}))
+    (run / "metadata.json").write_text(
+        json.dumps({"simulator": "sumo", "network": "crossroad.net.xml"})
+    )
     # links 0-13 (two arms) green, 14-27 red, then the reverse; 28-31 are the crossings'
     states = ["G" * 14 + "r" * 14 + "rrrr", "r" * 14 + "y" * 14 + "oooo"]
     (run / "signals.json").write_text(json.dumps({"traffic_lights": {"C": states}}))
@@ -39,19 +41,30 @@ def test_signal_states_colour_the_stop_lines(tmp_path: Path) -> None:
 
 def test_no_map_without_metadata(tmp_path: Path) -> None:
     assert map_for_run(tmp_path) is None
-    (tmp_path / "metadata.json").write_text(json.dumps({"simulator": "sumo", "network": "nowhere.net.xml"}))
+    (tmp_path / "metadata.json").write_text(
+        json.dumps({"simulator": "sumo", "network": "nowhere.net.xml"})
+    )
     assert map_for_run(tmp_path) is None
-    assert minute_of("runs/cr/crossroad_12_frame.txt") == 12 and minute_of("result_9048_1_frame.txt") == 1
+    assert (
+        minute_of("runs/cr/crossroad_12_frame.txt") == 12
+        and minute_of("result_9048_1_frame.txt") == 1
+    )
 
 
 def _toy_roadmap(meta: dict, folder: Path) -> RoadMap:
     """A toy backend's map: one square road area (what its metadata names is ignored)."""
-    return RoadMap(areas=(("road", np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])),))
+    return RoadMap(
+        areas=(("road", np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])),)
+    )
 
 
 def test_a_backend_declares_its_map_drawer(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     (tmp_path / "metadata.json").write_text(json.dumps({"simulator": "toy"}))
     assert map_for_run(tmp_path) is None  # not registered yet
-    monkeypatch.setitem(SIMULATORS, "toy", Backend("tpsim.simulators.sumo.backend:SUMO", roadmap=f"{__name__}:_toy_roadmap"))
+    monkeypatch.setitem(
+        SIMULATORS,
+        "toy",
+        Backend("tpsim.simulators.sumo.backend:SUMO", roadmap=f"{__name__}:_toy_roadmap"),
+    )
     road = map_for_run(tmp_path / "toy_0_frame.txt")
     assert road is not None and road.to_json() == _toy_roadmap({}, tmp_path).to_json()

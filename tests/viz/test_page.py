@@ -13,7 +13,14 @@ from tpsim.viz.page import cases_page
 
 ROWS = [
     {"file": "a.txt", "frame": 0, "agent": 5, "class": "vehicle", "ade": 1.5, "nn": 3.0},
-    {"file": "b.txt", "frame": 6, "agent": 2, "class": "pedestrian", "ade": 12.25, "nn": float("nan")},
+    {
+        "file": "b.txt",
+        "frame": 6,
+        "agent": 2,
+        "class": "pedestrian",
+        "ade": 12.25,
+        "nn": float("nan"),
+    },
     {"file": "c.txt", "frame": 12, "agent": 9, "class": "bicycle", "ade": 3.0, "nn": 1.0},
 ]
 COLUMNS = ["file", "frame", "agent", "class", "ade", "nn"]
@@ -34,7 +41,9 @@ var p = document.createElement('pre'); p.id = 'probe'; p.textContent = log.join(
 
 
 def _browser() -> str | None:
-    return next((b for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)), None)
+    return next(
+        (b for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)), None
+    )
 
 
 def _chromium(browser: str, *args: str) -> subprocess.CompletedProcess[str]:
@@ -45,7 +54,9 @@ def _chromium(browser: str, *args: str) -> subprocess.CompletedProcess[str]:
 def test_page_sorts_in_a_real_browser(tmp_path: Path) -> None:
     browser = _browser()
     if browser is None:
-        pytest.skip("no headless browser installed (apt-get install chromium) - the page's sorting is untested here")
+        pytest.skip(
+            "no headless browser installed (apt-get install chromium) - the page's sorting is untested here"
+        )
     page = cases_page("cases", ["a note"], COLUMNS, ROWS, [None, None, None])
     index = tmp_path / "index.html"
     index.write_text(page)

@@ -66,9 +66,14 @@ def profile(tracks_list: Sequence[Tracks]) -> Profile:
     stop: dict[str, float] = {}
     rows: dict[str, int] = {}
     for ci, cls in enumerate(CLASSES):
-        per: dict[str, np.ndarray] = {f: samples[f][cls] for f in ("speed", "accel", "heading_rate")}
+        per: dict[str, np.ndarray] = {
+            f: samples[f][cls] for f in ("speed", "accel", "heading_rate")
+        }
         per.update({f"sf{k}": sf[k][cls] for k in LAGS})
-        quantiles[cls] = {f: (np.percentile(v, QUANTILES) if len(v) >= MIN_SAMPLES else None) for f, v in per.items()}
+        quantiles[cls] = {
+            f: (np.percentile(v, QUANTILES) if len(v) >= MIN_SAMPLES else None)
+            for f, v in per.items()
+        }
         speeds = [row_speeds(t)[category_of(t.object_type) == ci] for t in files]
         v = np.concatenate(speeds) if speeds else np.zeros(0)
         v = v[np.isfinite(v)]
@@ -89,7 +94,10 @@ def distance(sim: Profile, real: Profile) -> tuple[float, dict[str, dict[str, fl
     parts: dict[str, dict[str, float]] = {}
     totals = []
     for cls in CLASSES:
-        d = {f: feature_distance(sim.quantiles[cls][f], real.quantiles[cls][f], eps) for f, (eps, _) in FEATURES.items()}
+        d = {
+            f: feature_distance(sim.quantiles[cls][f], real.quantiles[cls][f], eps)
+            for f, (eps, _) in FEATURES.items()
+        }
         s, r = sim.stop[cls], real.stop[cls]
         d["stop"] = (MISSING if np.isnan(s) else abs(s - r) / STOP_SCALE) if np.isfinite(r) else 0.0
         weights = {f: w for f, (_, w) in FEATURES.items()} | {"stop": STOP_WEIGHT}

@@ -9,7 +9,14 @@ from tpsim.calibration.profile import CLASSES, Profile
 from tpsim.calibration.search import BehaviourFit, Evaluation
 from tpsim.toml_writer import to_toml
 
-SHOWN = ("speed", "accel", "heading_rate", "sf1", "sf3", "sf6")  # medians in the header; and the stop share
+SHOWN = (
+    "speed",
+    "accel",
+    "heading_rate",
+    "sf1",
+    "sf3",
+    "sf6",
+)  # medians in the header; and the stop share
 
 
 def _median(p: Profile, cls: str, feature: str) -> str:
@@ -48,17 +55,24 @@ def header_lines(fit: BehaviourFit, command: str) -> list[str]:
         f"(trial 0, the start point as an overlay: {fit.start.loss:.3f}; it sets what the file leaves to the simulator's defaults, and buses and trucks share the cars' imperfections)",
         f"  check seed {b.seed + 2}, not searched: uncalibrated {fit.check_before.loss:.3f} -> fitted {fit.check_after.loss:.3f}; "
         f"collisions per minute {fit.check_before.collisions_per_minute:.2f} -> {fit.check_after.collisions_per_minute:.2f}",
-        "  best so far after n trials (search seed): " + ", ".join(
-            f"{n} {min(fit.losses[:n]):.3f}" for n in _marks(len(fit.losses))),
+        "  best so far after n trials (search seed): "
+        + ", ".join(f"{n} {min(fit.losses[:n]):.3f}" for n in _marks(len(fit.losses))),
         "medians on the check seed, observed: real | uncalibrated | fitted (class distance uncalibrated -> fitted)",
     ]
     for cls in CLASSES:
-        cells = [f"{f} {_median(fit.real, cls, f)} | {_median(fit.check_before.profile, cls, f)} | "
-                 f"{_median(fit.check_after.profile, cls, f)}" for f in (*SHOWN, "stop")]
-        lines.append(f"  {cls} ({_class_loss(fit.check_before, cls)} -> {_class_loss(fit.check_after, cls)}): "
-                     + "; ".join(cells[:4]))
+        cells = [
+            f"{f} {_median(fit.real, cls, f)} | {_median(fit.check_before.profile, cls, f)} | "
+            f"{_median(fit.check_after.profile, cls, f)}"
+            for f in (*SHOWN, "stop")
+        ]
+        lines.append(
+            f"  {cls} ({_class_loss(fit.check_before, cls)} -> {_class_loss(fit.check_after, cls)}): "
+            + "; ".join(cells[:4])
+        )
         lines.append("      " + "; ".join(cells[4:]))
-    lines.append("(sf k: median |p(t+k) - 2 p(t) + p(t-k)| [m], k frames; stop: share of standing rows)")
+    lines.append(
+        "(sf k: median |p(t+k) - 2 p(t) + p(t-k)| [m], k frames; stop: share of standing rows)"
+    )
     return lines
 
 

@@ -74,8 +74,14 @@ class BehaviourFit:
     budget: Budget = field(default_factory=Budget)
 
 
-def run_trial(scenario: str, overlay: dict[str, Any] | None, seed: int, minutes: float, observation: str,
-              draws: int) -> tuple[list[Tracks], float]:
+def run_trial(
+    scenario: str,
+    overlay: dict[str, Any] | None,
+    seed: int,
+    minutes: float,
+    observation: str,
+    draws: int,
+) -> tuple[list[Tracks], float]:
     """Simulate and observe one candidate (call it through ``run_in_process``): the observed
     tracks of each draw and the collisions (and SUMO teleports) per simulated minute."""
     from tpsim.observation import observe
@@ -87,17 +93,30 @@ def run_trial(scenario: str, overlay: dict[str, Any] | None, seed: int, minutes:
         if overlay is not None:
             path = Path(tmp) / "overlay.toml"
             path.write_text(to_toml(overlay), encoding="utf-8")
-        scen = resolve_scenario(scenario, duration=60.0 * minutes, seed=seed, observation=observation,
-                                behaviour=path if path is not None else "none")
+        scen = resolve_scenario(
+            scenario,
+            duration=60.0 * minutes,
+            seed=seed,
+            observation=observation,
+            behaviour=path if path is not None else "none",
+        )
     recording = get_simulator(scen.simulator).record(scen)
     bad = recording.collisions + int(recording.metadata.get("teleports", 0))
-    observed = [observe(recording.tracks, scen.observation, np.random.default_rng([seed, _DRAW_STREAM, j]))
-                for j in range(draws)]
+    observed = [
+        observe(recording.tracks, scen.observation, np.random.default_rng([seed, _DRAW_STREAM, j]))
+        for j in range(draws)
+    ]
     return observed, bad / minutes
 
 
-def trial_profile(scenario: str, overlay: dict[str, Any] | None, seed: int, minutes: float, observation: str,
-                  draws: int) -> tuple[Profile, float]:
+def trial_profile(
+    scenario: str,
+    overlay: dict[str, Any] | None,
+    seed: int,
+    minutes: float,
+    observation: str,
+    draws: int,
+) -> tuple[Profile, float]:
     """``run_trial``'s tracks as a ``Profile`` (what a worker sends back: small), and its collisions per minute."""
     tracks, bad = run_trial(scenario, overlay, seed, minutes, observation, draws)
     return profile(tracks), bad
@@ -132,12 +151,24 @@ class _Workers:
                 self.pool.shutdown(wait=False, cancel_futures=True)
                 self.pool = self._new()
             if overlay is None:
-                raise TpsimError(f"calibrate --behaviour: the scenario failed to run without an overlay: {exc}") from None
-            return Evaluation(loss=FAILED, distance=FAILED, parts={}, profile=profile([]),
-                              collisions_per_minute=float("nan"))
+                raise TpsimError(
+                    f"calibrate --behaviour: the scenario failed to run without an overlay: {exc}"
+                ) from None
+            return Evaluation(
+                loss=FAILED,
+                distance=FAILED,
+                parts={},
+                profile=profile([]),
+                collisions_per_minute=float("nan"),
+            )
         d, parts = distance(prof, real)
-        return Evaluation(loss=d + COLLISION_WEIGHT * bad, distance=d, parts=parts, profile=prof,
-                          collisions_per_minute=bad)
+        return Evaluation(
+            loss=d + COLLISION_WEIGHT * bad,
+            distance=d,
+            parts=parts,
+            profile=prof,
+            collisions_per_minute=bad,
+        )
 
     def close(self) -> None:
         self.pool.shutdown(wait=True, cancel_futures=True)
@@ -150,8 +181,13 @@ def _suggest(trial: Any, p: Param) -> float | str:
 
 
 def calibrate_behaviour(
-    real_files: Sequence[Tracks], scenario: str, *, budget: Budget = Budget(), observation: str = "apollo",
-    progress: Callable[[int, float], None] | None = None, space: tuple[Param, ...] | None = None,
+    real_files: Sequence[Tracks],
+    scenario: str,
+    *,
+    budget: Budget = Budget(),
+    observation: str = "apollo",
+    progress: Callable[[int, float], None] | None = None,
+    space: tuple[Param, ...] | None = None,
 ) -> BehaviourFit:
     """Fit ``scenario``'s behaviour (``space``, default ``space.SPACES`` of its simulator) and the
     observation model ``observation`` (a preset name) to ``real_files``; ``progress(trials done,
@@ -162,13 +198,17 @@ def calibrate_behaviour(
     from tpsim.simulators.scenario import resolve_scenario
 
     if budget.trials < 0 or budget.workers < 1 or budget.draws < 1 or budget.minutes <= 0:
-        raise TpsimError("calibrate --behaviour: trials >= 0, workers >= 1, draws >= 1 and minutes > 0 needed")
+        raise TpsimError(
+            "calibrate --behaviour: trials >= 0, workers >= 1, draws >= 1 and minutes > 0 needed"
+        )
     start_t = time.perf_counter()
     simulator = resolve_scenario(scenario, duration=60.0).simulator
     space = SPACES[simulator] if space is None else space
     preset = observation_from_spec(observation)
     if preset.is_identity or "*" in observation:
-        raise TpsimError(f"calibrate --behaviour: --observation must name a preset that observes (e.g. apollo), not {observation!r}")
+        raise TpsimError(
+            f"calibrate --behaviour: --observation must name a preset that observes (e.g. apollo), not {observation!r}"
+        )
     real = profile(real_files)
     search_seed, check_seed = budget.seed + 1, budget.seed + 2
     name = Path(scenario).stem if scenario.endswith(".toml") else scenario
@@ -177,7 +217,9 @@ def calibrate_behaviour(
         return overlay_table(space, point, simulator, preset, name)
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    sampler = optuna.samplers.TPESampler(seed=budget.seed, multivariate=True, n_startup_trials=max(10, budget.trials // 5))
+    sampler = optuna.samplers.TPESampler(
+        seed=budget.seed, multivariate=True, n_startup_trials=max(10, budget.trials // 5)
+    )
     study = optuna.create_study(direction="minimize", sampler=sampler)
     start = start_point(space)
     study.enqueue_trial(start)
@@ -210,7 +252,17 @@ def calibrate_behaviour(
     finally:
         workers.close()
     return BehaviourFit(
-        scenario=name, simulator=simulator, table=fitted, point=point, real=real, before=before_ev,
-        start=evaluations[0], best=evaluations[best_trial.number], check_before=check_before,
-        check_after=check_after, losses=losses, wall_s=time.perf_counter() - start_t, budget=budget,
+        scenario=name,
+        simulator=simulator,
+        table=fitted,
+        point=point,
+        real=real,
+        before=before_ev,
+        start=evaluations[0],
+        best=evaluations[best_trial.number],
+        check_before=check_before,
+        check_after=check_after,
+        losses=losses,
+        wall_s=time.perf_counter() - start_t,
+        budget=budget,
     )

@@ -38,8 +38,11 @@ class Param:
 
 
 def _obs_params() -> tuple[Param, ...]:
-    return tuple(Param(f"observation.{c}.{k}", 0.2, 1.5, 1.0) for c in ("vehicle", "pedestrian", "bicycle")
-                 for k in ("noise", "outliers"))
+    return tuple(
+        Param(f"observation.{c}.{k}", 0.2, 1.5, 1.0)
+        for c in ("vehicle", "pedestrian", "bicycle")
+        for k in ("noise", "outliers")
+    )
 
 
 _HEAVY = ("bus", "truck")
@@ -50,11 +53,20 @@ SUMO_SPACE: tuple[Param, ...] = (
     Param("vtypes.car.accel", 1.0, 4.5, 2.6),  # SUMO's passenger defaults where crossroad sets none
     Param("vtypes.car.decel", 2.0, 7.5, 4.5),
     Param("vtypes.car.sigma", 0.0, 1.0, 0.5, also=tuple(f"vtypes.{k}.sigma" for k in _HEAVY)),
-    Param("vtypes.car.sigma_step", 0.1, 3.0, 0.1, log=True, also=tuple(f"vtypes.{k}.sigma_step" for k in _HEAVY)),
+    Param(
+        "vtypes.car.sigma_step",
+        0.1,
+        3.0,
+        0.1,
+        log=True,
+        also=tuple(f"vtypes.{k}.sigma_step" for k in _HEAVY),
+    ),
     Param("vtypes.car.tau", 0.5, 2.0, 1.0),
     Param("vtypes.car.min_gap", 1.0, 4.0, 2.5),
     Param("vtypes.car.lc_sigma", 0.0, 1.5, 0.5, also=tuple(f"vtypes.{k}.lc_sigma" for k in _HEAVY)),
-    Param("vtypes.car.impatience", 0.0, 1.0, 0.0, also=tuple(f"vtypes.{k}.impatience" for k in _HEAVY)),
+    Param(
+        "vtypes.car.impatience", 0.0, 1.0, 0.0, also=tuple(f"vtypes.{k}.impatience" for k in _HEAVY)
+    ),
     Param("vtypes.car.jm_timegap_minor", 0.5, 3.0, 1.0),
     # riders: the real "bicyclists" are largely scooters and motorbikes (faster, weaving)
     Param("vtypes.bicycle.max_speed", 4.0, 14.0, 6.5),
@@ -87,8 +99,21 @@ HIGHWAY_SPACE: tuple[Param, ...] = (
     Param("idm.car.comfort_acc_min", -8.0, -1.0, -5.0),
     Param("idm.car.time_wanted", 0.5, 2.5, 1.5),
     Param("idm.car.accel_noise", 0.0, 2.0, 0.0, also=tuple(f"idm.{k}.accel_noise" for k in _HEAVY)),
-    Param("idm.car.accel_noise_tau", 0.5, 8.0, 2.0, log=True, also=tuple(f"idm.{k}.accel_noise_tau" for k in _HEAVY)),
-    Param("idm.car.lateral_wander", 0.0, 0.8, 0.0, also=tuple(f"idm.{k}.lateral_wander" for k in _HEAVY)),
+    Param(
+        "idm.car.accel_noise_tau",
+        0.5,
+        8.0,
+        2.0,
+        log=True,
+        also=tuple(f"idm.{k}.accel_noise_tau" for k in _HEAVY),
+    ),
+    Param(
+        "idm.car.lateral_wander",
+        0.0,
+        0.8,
+        0.0,
+        also=tuple(f"idm.{k}.lateral_wander" for k in _HEAVY),
+    ),
     Param("desired_speed.car@low", 3.0, 12.0, 8.0),
     Param("desired_speed.car@width", 0.5, 8.0, 2.0),  # the range is [low, low + width]
     Param("desired_speed.bicycle@low", 2.0, 8.0, 4.0),
@@ -128,8 +153,13 @@ def _round(v: Any) -> Any:
     return float(f"{v:.5g}") if isinstance(v, float) else v
 
 
-def overlay_table(space: tuple[Param, ...], point: dict[str, float | str], simulator: str,
-                  observation: ObservationConfig, scenario: str = "") -> dict[str, Any]:
+def overlay_table(
+    space: tuple[Param, ...],
+    point: dict[str, float | str],
+    simulator: str,
+    observation: ObservationConfig,
+    scenario: str = "",
+) -> dict[str, Any]:
     """The overlay table of ``point`` (``Param.key`` -> value): meta keys, behaviour keys and,
     when the space scales the observation model, ``[observation]`` with ``observation``'s
     parameters (``observation.name`` its preset) scaled per class."""
@@ -164,8 +194,11 @@ def overlay_table(space: tuple[Param, ...], point: dict[str, float | str], simul
             noise = dict(obs[cls])
             for keys, what in ((NOISE_KEYS, "noise"), (OUTLIER_KEYS, "outliers")):
                 for k in keys:
-                    noise[k] = _round(min(1.0, noise[k] * scales[cls].get(what, 1.0)) if k == "outlier_rate"
-                                      else noise[k] * scales[cls].get(what, 1.0))
+                    noise[k] = _round(
+                        min(1.0, noise[k] * scales[cls].get(what, 1.0))
+                        if k == "outlier_rate"
+                        else noise[k] * scales[cls].get(what, 1.0)
+                    )
             out[cls] = {k: noise[k] for k in (*NOISE_KEYS, *OUTLIER_KEYS)}
         table["observation"] = out
     return table

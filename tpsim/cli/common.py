@@ -9,8 +9,16 @@ from typing import Any
 from tpsim.datasets.splits import default_data, require_data
 from tpsim.errors import TpsimError
 
-__all__ = ["check_results_folder", "default_data", "file_name", "prediction_targets", "print_table", "require_data",
-           "slug", "write_result"]
+__all__ = [
+    "check_results_folder",
+    "default_data",
+    "file_name",
+    "prediction_targets",
+    "print_table",
+    "require_data",
+    "slug",
+    "write_result",
+]
 
 # files that mark a folder as another command's output: evaluate's results never go there
 OTHER_OUTPUTS = ("metadata.json", "config.json", "cell.json", "sweep.toml", "cases.csv")
@@ -23,8 +31,17 @@ def slug(text: str) -> str:
 
 def file_name(name: str, option: str = "--name") -> str:
     """``name`` if it is a plain file name (no folder part, not hidden, not ``.``/``..``), else a TpsimError."""
-    if not name or name in (".", "..") or name.startswith(".") or "/" in name or "\\" in name or "\0" in name:
-        raise TpsimError(f"{option} {name!r}: must be a file name, without a folder (use --out for the folder)")
+    if (
+        not name
+        or name in (".", "..")
+        or name.startswith(".")
+        or "/" in name
+        or "\\" in name
+        or "\0" in name
+    ):
+        raise TpsimError(
+            f"{option} {name!r}: must be a file name, without a folder (use --out for the folder)"
+        )
     return name
 
 
@@ -50,16 +67,22 @@ def check_results_folder(out_dir: Path, names: list[str], option: str = "--out")
 
     for name in names:
         file_name(name)
-    folder = check_output_folder(out_dir, overwrite=True, marker=is_results_folder, option=option,
-                                 expect="no <name>.json beside its <name>.md")
+    folder = check_output_folder(
+        out_dir,
+        overwrite=True,
+        marker=is_results_folder,
+        option=option,
+        expect="no <name>.json beside its <name>.md",
+    )
     for name in names:
         for suffix in (".json", ".md"):
             check_output_file(folder / f"{name}{suffix}", overwrite=True, option=option)
     return folder
 
 
-def prediction_targets(data: Path, files: list[Path], out: Path, *, overwrite: bool,
-                       option: str = "--out") -> tuple[list[Path], list[Path]]:
+def prediction_targets(
+    data: Path, files: list[Path], out: Path, *, overwrite: bool, option: str = "--out"
+) -> tuple[list[Path], list[Path]]:
     """``(inputs, targets)``: where each input file's predictions go, checked before any work.
 
     One input file (``data`` a file) goes to ``out`` itself, unless ``out`` is a folder (or a new
@@ -74,8 +97,10 @@ def prediction_targets(data: Path, files: list[Path], out: Path, *, overwrite: b
     folder = write_through(out)
     if data.is_dir():
         if folder.is_file() or (not folder.is_dir() and out.name.endswith((".txt", ".gz"))):
-            raise TpsimError(f"{out}: {option} must be a folder when --data is a folder (it gets one <name>_pred.txt "
-                             "per input file)")
+            raise TpsimError(
+                f"{out}: {option} must be a folder when --data is a folder (it gets one <name>_pred.txt "
+                "per input file)"
+            )
     elif not (folder.is_dir() or (not folder.exists() and out.suffix == "")):
         return files, [check_output_file(out, overwrite=overwrite, option=option, inputs=files)]
 
@@ -89,10 +114,15 @@ def prediction_targets(data: Path, files: list[Path], out: Path, *, overwrite: b
         other = seen.setdefault(target(f), f)
         if other != f:
             raise TpsimError(f"{other} and {f} would both write {target(f)}; rename one of them")
-    return inputs, [check_output_file(target(f), overwrite=overwrite, option=option, inputs=inputs) for f in inputs]
+    return inputs, [
+        check_output_file(target(f), overwrite=overwrite, option=option, inputs=inputs)
+        for f in inputs
+    ]
 
 
-def write_result(out_dir: Path, name: str, data: dict[str, Any], markdown: str) -> tuple[Path, Path]:
+def write_result(
+    out_dir: Path, name: str, data: dict[str, Any], markdown: str
+) -> tuple[Path, Path]:
     """Write ``<out_dir>/<name>.json`` (strict JSON) and ``.md`` atomically; ``name`` is a file name only.
 
     Callers check ``out_dir`` with ``check_results_folder`` before their work.

@@ -21,17 +21,34 @@ from tpsim.models.predictors.registry import model_help
 
 
 def evaluate(
-    model: str = typer.Option("cv", "--model", "-m", help=f"Predictor name ({model_help()}) or checkpoint path."),
-    data: Path = typer.Option(None, "--data", "-d", help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train]."),
-    split: str = typer.Option("all", help="Files to use: train, test (sorted index % 5 == 4) or all."),
+    model: str = typer.Option(
+        "cv", "--model", "-m", help=f"Predictor name ({model_help()}) or checkpoint path."
+    ),
+    data: Path = typer.Option(
+        None,
+        "--data",
+        "-d",
+        help="Trajectory file or folder [default: $TPSIM_APOLLO_DIR/prediction_train].",
+    ),
+    split: str = typer.Option(
+        "all", help="Files to use: train, test (sorted index % 5 == 4) or all."
+    ),
     obs: int = typer.Option(4, min=1, max=HORIZON_MAX, help="Observed frames (2 per second)."),
     pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Predicted frames."),
-    samples: int = typer.Option(0, min=0, max=SAMPLES_MAX, help="Also report best-of-K ADE/FDE from K samples of the predicted distribution."),
+    samples: int = typer.Option(
+        0,
+        min=0,
+        max=SAMPLES_MAX,
+        help="Also report best-of-K ADE/FDE from K samples of the predicted distribution.",
+    ),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="Seed for --samples."),
     out: Path = typer.Option(Path("results"), help="Folder for <name>.json and <name>.md."),
     name: str = typer.Option(None, help="Result name [default: <model>_<split>_o<obs>p<pred>]."),
-    export: Path = typer.Option(None, help="Also write the predictions in the ApolloScape result layout (a file for "
-                                "one input file, or a folder: <name>_pred.txt per input file)."),
+    export: Path = typer.Option(
+        None,
+        help="Also write the predictions in the ApolloScape result layout (a file for "
+        "one input file, or a folder: <name>_pred.txt per input file).",
+    ),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace --export files that exist."),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
@@ -54,24 +71,37 @@ def evaluate(
     out = check_results_folder(out, [name])  # every output is checked before the work
     targets = {}
     if export is not None:
-        files, paths = prediction_targets(data, files, export, overwrite=overwrite, option="--export")
+        files, paths = prediction_targets(
+            data, files, export, overwrite=overwrite, option="--export"
+        )
         targets = {str(f): p for f, p in zip(files, paths, strict=True)}
     tracks = [read_tracks(f) for f in files]
     windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
     if not windows:
-        raise TpsimError(f"{data}: no window of {obs}+{pred} frames with a scored agent in split {split!r}")
+        raise TpsimError(
+            f"{data}: no window of {obs}+{pred} frames with a scored agent in split {split!r}"
+        )
     collected: list = []
-    report = evaluate_windows(predictor, windows, samples=samples, seed=seed, progress=progress, predictions=collected)
+    report = evaluate_windows(
+        predictor, windows, samples=samples, seed=seed, progress=progress, predictions=collected
+    )
     report.meta.update({"data": str(data), "split": split})
     print_table(
         f"{report.model} on {data.name} ({split}): {report.windows} windows, obs {obs} / pred {pred}",
-        report.header(), report.rows(),
+        report.header(),
+        report.rows(),
     )
     typer.echo(f"WSADE {report.wsade:.3f} m  WSFDE {report.wsfde:.3f} m")
     if samples:
         d = report.to_dict()
-        typer.echo(f"best of {samples}: WSADE {d['best_of_wsade'] or float('nan'):.3f} m  WSFDE {d['best_of_wsfde'] or float('nan'):.3f} m")
-    exports = [(p, targets[p.source]) for p in predictions_to_tracks(windows, collected)] if export is not None else []
+        typer.echo(
+            f"best of {samples}: WSADE {d['best_of_wsade'] or float('nan'):.3f} m  WSFDE {d['best_of_wsfde'] or float('nan'):.3f} m"
+        )
+    exports = (
+        [(p, targets[p.source]) for p in predictions_to_tracks(windows, collected)]
+        if export is not None
+        else []
+    )
     for part, path in exports:  # refuse before writing anything: no file that validate would reject
         check_writable(part, path, layout="result")
     j, m = write_result(out, name, report.to_dict(), report.to_markdown())

@@ -56,8 +56,21 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-for _module in (validate, stats, realism, calibrate, generate, evaluate, predict, train, sweep, plot, inspect, render,
-                plan_eval):
+for _module in (
+    validate,
+    stats,
+    realism,
+    calibrate,
+    generate,
+    evaluate,
+    predict,
+    train,
+    sweep,
+    plot,
+    inspect,
+    render,
+    plan_eval,
+):
     _module.register(app)
 
 EXIT_USAGE = 2
@@ -74,7 +87,9 @@ def _version(value: bool) -> None:
 
 @app.callback()
 def _root(
-    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Print the version."),
+    version: bool = typer.Option(
+        False, "--version", callback=_version, is_eager=True, help="Print the version."
+    ),
 ) -> None:
     """tpsim: predict the trajectories of cars, trucks, bicycles and pedestrians."""
 
@@ -83,7 +98,11 @@ class Terminated(BaseException):
     """SIGTERM arrived; raised in the main thread so that every ``finally`` runs (temp paths go)."""
 
 
-def _exception_families() -> tuple[tuple[type[BaseException], ...], tuple[type[BaseException], ...], tuple[type[BaseException], ...]]:
+def _exception_families() -> tuple[
+    tuple[type[BaseException], ...],
+    tuple[type[BaseException], ...],
+    tuple[type[BaseException], ...],
+]:
     """(click-style exceptions with ``show()``, Exit-like, Abort-like) of typer and of click."""
     shown: list[type[BaseException]] = []
     exits: list[type[BaseException]] = [typer.Exit]
@@ -144,7 +163,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_USAGE
         if getattr(exc, "exit_code", 1) == EXIT_USAGE and getattr(exc, "ctx", None) is None:
             # raised by the parser before a context existed: still give the usage line
-            print(f"Usage: tpsim {_command_name(args)}[OPTIONS]\nTry 'tpsim --help' for help.\n", file=sys.stderr)
+            print(
+                f"Usage: tpsim {_command_name(args)}[OPTIONS]\nTry 'tpsim --help' for help.\n",
+                file=sys.stderr,
+            )
         exc.show()  # type: ignore[attr-defined]
         return int(getattr(exc, "exit_code", 1))
     except BrokenPipeError:  # `tpsim ... | head`: the reader left, nothing to report
@@ -156,8 +178,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except Exception as exc:  # a bug: one line by default, the traceback on request
         if os.environ.get("TPSIM_DEBUG"):
             raise
-        print(f"tpsim: internal error: {type(exc).__name__}: {_one_line(str(exc))} "
-              "(a bug in tpsim; TPSIM_DEBUG=1 shows the traceback)", file=sys.stderr)
+        print(
+            f"tpsim: internal error: {type(exc).__name__}: {_one_line(str(exc))} "
+            "(a bug in tpsim; TPSIM_DEBUG=1 shows the traceback)",
+            file=sys.stderr,
+        )
         return EXIT_INTERNAL
     finally:
         if in_main_thread:

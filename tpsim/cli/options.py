@@ -16,7 +16,16 @@ from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.errors import TpsimError
 from tpsim.simulators.base import DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
 
-__all__ = ["DENSITY_RANGE", "DURATION_RANGE", "HORIZON_MAX", "SAMPLES_MAX", "SEED_MAX", "SEED_RANGE", "THREADS_MAX", "number"]
+__all__ = [
+    "DENSITY_RANGE",
+    "DURATION_RANGE",
+    "HORIZON_MAX",
+    "SAMPLES_MAX",
+    "SEED_MAX",
+    "SEED_RANGE",
+    "THREADS_MAX",
+    "number",
+]
 
 SEED_MAX = int(SEED_RANGE.hi)
 HORIZON_MAX = int(HORIZON_RANGE.hi)  # --obs / --pred: the checkpoint header's bound
@@ -33,7 +42,9 @@ def number(rng: Range) -> Callable[[float | None], float | None]:
         try:
             rng.check(value, "value")
         except TpsimError:
-            raise typer.BadParameter(f"{value:g} is not a finite number in {rng.describe()}") from None
+            raise typer.BadParameter(
+                f"{value:g} is not a finite number in {rng.describe()}"
+            ) from None
         return value
 
     return check

@@ -12,15 +12,40 @@ from tpsim.models.predictors.registry import model_help
 
 
 def predict(
-    model: str = typer.Option("trafficpredict", "--model", "-m", help=f"Predictor name ({model_help()}) or checkpoint path."),
-    data: Path = typer.Option(..., "--data", "-d", help="Trajectory file or folder (e.g. prediction_test/prediction_test.txt)."),
-    obs: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Observed frames the model looks at (the last ones of each sequence)."),
-    pred: int = typer.Option(6, min=1, max=HORIZON_MAX, help="Frames to predict after each sequence."),
-    out: Path = typer.Option(..., help="Result file (one input file), or a folder for <name>_pred.txt per input file "
-                             "(a folder --data needs a folder)."),
+    model: str = typer.Option(
+        "trafficpredict",
+        "--model",
+        "-m",
+        help=f"Predictor name ({model_help()}) or checkpoint path.",
+    ),
+    data: Path = typer.Option(
+        ...,
+        "--data",
+        "-d",
+        help="Trajectory file or folder (e.g. prediction_test/prediction_test.txt).",
+    ),
+    obs: int = typer.Option(
+        6,
+        min=1,
+        max=HORIZON_MAX,
+        help="Observed frames the model looks at (the last ones of each sequence).",
+    ),
+    pred: int = typer.Option(
+        6, min=1, max=HORIZON_MAX, help="Frames to predict after each sequence."
+    ),
+    out: Path = typer.Option(
+        ...,
+        help="Result file (one input file), or a folder for <name>_pred.txt per input file "
+        "(a folder --data needs a folder).",
+    ),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace result files that exist."),
-    threads: int = typer.Option(1, min=1, max=THREADS_MAX, help="CPU threads for torch (TP's operations are small: more threads pay "
-                               "off only on an idle machine, see results/predict_speed.md)."),
+    threads: int = typer.Option(
+        1,
+        min=1,
+        max=THREADS_MAX,
+        help="CPU threads for torch (TP's operations are small: more threads pay "
+        "off only on an idle machine, see results/predict_speed.md).",
+    ),
 ) -> None:
     """Predict the frames after each run of consecutive frames for every agent of its last frame.
 
@@ -42,7 +67,9 @@ def predict(
         import torch
 
         torch.set_num_threads(threads)
-    results = [forecast_tracks(predictor, read_tracks(f), obs, pred) for f in files]  # all, before writing any
+    results = [
+        forecast_tracks(predictor, read_tracks(f), obs, pred) for f in files
+    ]  # all, before writing any
     for r, target in zip(results, targets, strict=True):
         write_tracks(r, target, layout="result", overwrite=overwrite)
     rows = sum(len(r) for r in results)

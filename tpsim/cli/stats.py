@@ -57,8 +57,14 @@ def _read(path: Path, split: str | None = None) -> list:
     return tracks
 
 
-def _realism(paths: list[Path], against: Path, split: str, moving_speed: float,
-             figures: Path | None, json_out: Path | None) -> None:
+def _realism(
+    paths: list[Path],
+    against: Path,
+    split: str,
+    moving_speed: float,
+    figures: Path | None,
+    json_out: Path | None,
+) -> None:
     from tpsim.datasets.realism import CLASSES, compare, feature_samples, realism_rows
 
     ref_name = f"{against} ({split})"
@@ -68,7 +74,11 @@ def _realism(paths: list[Path], against: Path, split: str, moving_speed: float,
     r = compare(samples, ref_name, moving_speed)
     for cls in CLASSES:
         header, rows = realism_rows(r, cls)
-        _print(f"tpsim stats --against: {cls} (moving: >= {moving_speed:g} m/s; W1 to {ref_name})", header, rows)
+        _print(
+            f"tpsim stats --against: {cls} (moving: >= {moving_speed:g} m/s; W1 to {ref_name})",
+            header,
+            rows,
+        )
     if figures is not None:
         from tpsim.datasets.realism_plots import write_figures
         from tpsim.format.outputs import staged_folder
@@ -82,17 +92,36 @@ def _realism(paths: list[Path], against: Path, split: str, moving_speed: float,
 
 
 def stats(
-    paths: list[Path] = typer.Argument(..., help="Trajectory files or folders; one column per path."),
-    moving_speed: float = typer.Option(0.5, "--moving-speed", callback=number(Range(0, 100)), help="Steps slower than this (m/s) count as standing (left out of speeds and heading changes)."),
-    json_out: Path | None = typer.Option(None, "--json", help="Also write the numbers as JSON to this file."),
+    paths: list[Path] = typer.Argument(
+        ..., help="Trajectory files or folders; one column per path."
+    ),
+    moving_speed: float = typer.Option(
+        0.5,
+        "--moving-speed",
+        callback=number(Range(0, 100)),
+        help="Steps slower than this (m/s) count as standing (left out of speeds and heading changes).",
+    ),
+    json_out: Path | None = typer.Option(
+        None, "--json", help="Also write the numbers as JSON to this file."
+    ),
     against: Path | None = typer.Option(
-        None, "--against", help="Reference data (e.g. the real prediction_train): print the realism features "
-        "per class and each path's 1-Wasserstein distance to it."),
-    split: str = typer.Option("all", "--split", help="Files of the --against reference: train, test or all."),
+        None,
+        "--against",
+        help="Reference data (e.g. the real prediction_train): print the realism features "
+        "per class and each path's 1-Wasserstein distance to it.",
+    ),
+    split: str = typer.Option(
+        "all", "--split", help="Files of the --against reference: train, test or all."
+    ),
     figures: Path | None = typer.Option(
-        None, "--figures", help="With --against: write one overlaid histogram per feature (PNG) into this folder "
-        "(new, or one --figures wrote: it is replaced)."),
-    overwrite: bool = typer.Option(False, "--overwrite", help="Replace the --json file if it exists."),
+        None,
+        "--figures",
+        help="With --against: write one overlaid histogram per feature (PNG) into this folder "
+        "(new, or one --figures wrote: it is replaced).",
+    ),
+    overwrite: bool = typer.Option(
+        False, "--overwrite", help="Replace the --json file if it exists."
+    ),
 ) -> None:
     """Print agents per frame, tracks and track length per class, speeds of moving agents, class shares;
     with --against, the realism features (speed, |acceleration|, heading change, CV one-step error,
@@ -106,12 +135,22 @@ def stats(
         raise TpsimError("--figures needs --against REAL")
     from tpsim.format.io import check_output_file, check_output_folder, find_track_files
 
-    inputs = [f for p in [*paths, *([against] if against is not None else [])] if p.exists() for f in find_track_files(p)]
+    inputs = [
+        f
+        for p in [*paths, *([against] if against is not None else [])]
+        if p.exists()
+        for f in find_track_files(p)
+    ]
     if json_out is not None:  # every output is checked before the work
         json_out = check_output_file(json_out, overwrite=overwrite, option="--json", inputs=inputs)
     if figures is not None:
-        figures = check_output_folder(figures, overwrite=True, marker=_is_figures_folder, option="--figures",
-                                      expect="it holds other files than the feature PNGs")
+        figures = check_output_folder(
+            figures,
+            overwrite=True,
+            marker=_is_figures_folder,
+            option="--figures",
+            expect="it holds other files than the feature PNGs",
+        )
     if against is not None:
         _realism(paths, against, split, moving_speed, figures, json_out)
         return

@@ -29,7 +29,11 @@ import numpy as np
 from tpsim.format.tracks import Tracks, category_of
 
 WINDOW = 8  # [frames] per motion window (7 steps, 3.5 s at 2 Hz)
-CLASSES = ("vehicle", "pedestrian", "bicycle")  # Category values 0, 1, 2 (as tpsim.datasets.realism)
+CLASSES = (
+    "vehicle",
+    "pedestrian",
+    "bicycle",
+)  # Category values 0, 1, 2 (as tpsim.datasets.realism)
 VARIANTS = ("motion", "motion+box")
 CLASSIFIERS = ("mlp", "gbt")
 FOLDS = 5
@@ -52,14 +56,18 @@ class MotionWindows:
         return MotionWindows(self.features[keep], self.category[keep], self.track[keep])
 
 
-def _windows_of(t: Tracks, window: int, with_box: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _windows_of(
+    t: Tracks, window: int, with_box: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Features, categories and object ranks of every window of ``window`` consecutive frames of one object."""
     order = np.lexsort((t.frame, t.object_id))
     oid, frame = t.object_id[order], t.frame[order]
     n = len(order) - window + 1
     if n <= 0:
         return np.zeros((0, 0)), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    start = np.flatnonzero((oid[window - 1:] == oid[:n]) & (frame[window - 1:] - frame[:n] == window - 1))
+    start = np.flatnonzero(
+        (oid[window - 1 :] == oid[:n]) & (frame[window - 1 :] - frame[:n] == window - 1)
+    )
     idx = start[:, None] + np.arange(window)[None, :]  # [K, window] rows of `order`
     pos = np.stack([t.x[order], t.y[order]], axis=1)[idx]  # [K, window, 2]
     chord = pos[:, -1] - pos[:, 0]
@@ -75,13 +83,17 @@ def _windows_of(t: Tracks, window: int, with_box: bool) -> tuple[np.ndarray, np.
     return np.concatenate(parts, axis=1), category_of(t.object_type[order][start]), rank[start]
 
 
-def motion_windows(tracks_list: Sequence[Tracks], window: int = WINDOW, with_box: bool = False) -> MotionWindows:
+def motion_windows(
+    tracks_list: Sequence[Tracks], window: int = WINDOW, with_box: bool = False
+) -> MotionWindows:
     """The motion windows of every file (variant ``motion``, or ``motion+box`` with ``with_box``)."""
     feats, cats, tracks = [], [], []
     offset = 0
     for t in tracks_list:
         if with_box and len(t) and not t.has_box:
-            raise ValueError(f"{t.source or 'tracks'}: no box columns (5-column file): no motion+box windows")
+            raise ValueError(
+                f"{t.source or 'tracks'}: no box columns (5-column file): no motion+box windows"
+            )
         f, c, r = _windows_of(t, window, with_box)
         if len(c):
             feats.append(f)
@@ -90,7 +102,9 @@ def motion_windows(tracks_list: Sequence[Tracks], window: int = WINDOW, with_box
             offset += int(r.max()) + 1
     width = 2 * (window - 1) + (4 * window if with_box else 0)
     if not feats:
-        return MotionWindows(np.zeros((0, width)), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64))
+        return MotionWindows(
+            np.zeros((0, width)), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+        )
     return MotionWindows(np.concatenate(feats), np.concatenate(cats), np.concatenate(tracks))
 
 
@@ -114,8 +128,12 @@ class TwoSampleTest:
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready form (NaN as None)."""
         auc, sd = self.auc, self.sd
-        return {"auc": auc if auc == auc else None, "sd": sd if sd == sd else None,
-                "fold_auc": list(self.fold_auc), "n_per_side": self.n_per_side}
+        return {
+            "auc": auc if auc == auc else None,
+            "sd": sd if sd == sd else None,
+            "fold_auc": list(self.fold_auc),
+            "n_per_side": self.n_per_side,
+        }
 
 
 def _classifier(kind: str, seed: int) -> Any:
@@ -124,8 +142,12 @@ def _classifier(kind: str, seed: int) -> Any:
         from sklearn.pipeline import make_pipeline
         from sklearn.preprocessing import StandardScaler
 
-        return make_pipeline(StandardScaler(), MLPClassifier(hidden_layer_sizes=(64, 64), max_iter=300,
-                                                             early_stopping=True, random_state=seed))
+        return make_pipeline(
+            StandardScaler(),
+            MLPClassifier(
+                hidden_layer_sizes=(64, 64), max_iter=300, early_stopping=True, random_state=seed
+            ),
+        )
     if kind == "gbt":
         from sklearn.ensemble import HistGradientBoostingClassifier
 
@@ -133,8 +155,14 @@ def _classifier(kind: str, seed: int) -> Any:
     raise ValueError(f"unknown classifier {kind!r} (choose from {', '.join(CLASSIFIERS)})")
 
 
-def two_sample_test(reference: MotionWindows, candidate: MotionWindows, seed: int = 0, classifier: str = "mlp",
-                    folds: int = FOLDS, max_per_side: int = MAX_PER_SIDE) -> TwoSampleTest:
+def two_sample_test(
+    reference: MotionWindows,
+    candidate: MotionWindows,
+    seed: int = 0,
+    classifier: str = "mlp",
+    folds: int = FOLDS,
+    max_per_side: int = MAX_PER_SIDE,
+) -> TwoSampleTest:
     """Cross-validated ROC AUC of ``classifier`` telling ``candidate`` windows (label 1) from
     ``reference`` ones (label 0), equal counts, folds grouped by track (see the module's docstring)."""
     import warnings
@@ -148,10 +176,14 @@ def two_sample_test(reference: MotionWindows, candidate: MotionWindows, seed: in
     if n < max(MIN_PER_SIDE, folds):
         return TwoSampleTest((), n)
     rng = np.random.default_rng([seed, n])
-    pick = [np.sort(rng.choice(len(side.track), n, replace=False)) for side in (reference, candidate)]
+    pick = [
+        np.sort(rng.choice(len(side.track), n, replace=False)) for side in (reference, candidate)
+    ]
     x = np.concatenate([reference.features[pick[0]], candidate.features[pick[1]]])
     y = np.r_[np.zeros(n, dtype=np.int64), np.ones(n, dtype=np.int64)]
-    groups = np.r_[reference.track[pick[0]], candidate.track[pick[1]] + int(reference.track.max()) + 1]
+    groups = np.r_[
+        reference.track[pick[0]], candidate.track[pick[1]] + int(reference.track.max()) + 1
+    ]
     x = np.nan_to_num(x, nan=0.0, posinf=0.0, neginf=0.0)
     aucs = []
     split = StratifiedGroupKFold(n_splits=folds, shuffle=True, random_state=seed)
@@ -168,8 +200,14 @@ def two_sample_test(reference: MotionWindows, candidate: MotionWindows, seed: in
     return TwoSampleTest(tuple(aucs), n)
 
 
-def discriminate(reference: Sequence[Tracks], candidate: Sequence[Tracks], seed: int = 0, classifier: str = "mlp",
-                 variants: Sequence[str] = VARIANTS, max_per_side: int = MAX_PER_SIDE) -> dict[str, dict[str, TwoSampleTest]]:
+def discriminate(
+    reference: Sequence[Tracks],
+    candidate: Sequence[Tracks],
+    seed: int = 0,
+    classifier: str = "mlp",
+    variants: Sequence[str] = VARIANTS,
+    max_per_side: int = MAX_PER_SIDE,
+) -> dict[str, dict[str, TwoSampleTest]]:
     """The two-sample test per variant and class: ``{variant: {class: TwoSampleTest}}``."""
     out: dict[str, dict[str, TwoSampleTest]] = {}
     for variant in variants:
@@ -177,6 +215,10 @@ def discriminate(reference: Sequence[Tracks], candidate: Sequence[Tracks], seed:
             raise ValueError(f"unknown variant {variant!r} (choose from {', '.join(VARIANTS)})")
         box = variant == "motion+box"
         ref, cand = motion_windows(reference, with_box=box), motion_windows(candidate, with_box=box)
-        out[variant] = {cls: two_sample_test(ref.of_class(cls), cand.of_class(cls), seed, classifier,
-                                             max_per_side=max_per_side) for cls in CLASSES}
+        out[variant] = {
+            cls: two_sample_test(
+                ref.of_class(cls), cand.of_class(cls), seed, classifier, max_per_side=max_per_side
+            )
+            for cls in CLASSES
+        }
     return out

@@ -53,8 +53,9 @@ EDGES: dict[str, np.ndarray] = {
 }
 
 
-def histogram_log_likelihood(values: np.ndarray, candidate: np.ndarray, edges: np.ndarray,
-                             pseudocount: float = PSEUDOCOUNT) -> np.ndarray:
+def histogram_log_likelihood(
+    values: np.ndarray, candidate: np.ndarray, edges: np.ndarray, pseudocount: float = PSEUDOCOUNT
+) -> np.ndarray:
     """Log-probability of each of ``values`` under the smoothed histogram of ``candidate`` over ``edges``."""
     edges = np.asarray(edges, dtype=np.float64)
     nb = len(edges) - 1
@@ -62,29 +63,44 @@ def histogram_log_likelihood(values: np.ndarray, candidate: np.ndarray, edges: n
         raise ValueError("edges must hold at least two values")
 
     def bins_of(x: np.ndarray) -> np.ndarray:
-        return np.clip(np.searchsorted(edges, np.asarray(x, dtype=np.float64).ravel(), side="right") - 1, 0, nb - 1)
+        return np.clip(
+            np.searchsorted(edges, np.asarray(x, dtype=np.float64).ravel(), side="right") - 1,
+            0,
+            nb - 1,
+        )
 
     counts = np.bincount(bins_of(candidate), minlength=nb).astype(np.float64) + pseudocount
     return np.log(counts / counts.sum())[bins_of(values)]
 
 
-def likelihood_score(values: np.ndarray, candidate: np.ndarray, edges: np.ndarray,
-                     pseudocount: float = PSEUDOCOUNT) -> float:
+def likelihood_score(
+    values: np.ndarray, candidate: np.ndarray, edges: np.ndarray, pseudocount: float = PSEUDOCOUNT
+) -> float:
     """``exp(mean log-likelihood)`` of ``values`` under ``candidate``'s histogram; NaN when either is empty."""
     if len(values) == 0 or len(candidate) == 0:
         return float("nan")
     return float(np.exp(np.mean(histogram_log_likelihood(values, candidate, edges, pseudocount))))
 
 
-def feature_likelihoods(reference: Samples, candidate: Samples,
-                        edges: Mapping[str, np.ndarray] = EDGES) -> dict[str, dict[str, float]]:
+def feature_likelihoods(
+    reference: Samples, candidate: Samples, edges: Mapping[str, np.ndarray] = EDGES
+) -> dict[str, dict[str, float]]:
     """Per feature of ``reference`` (that has edges) and class: the score of the reference's values
     under the candidate's histogram (``{feature: {class: score}}``)."""
-    return {f: {c: likelihood_score(reference[f][c], candidate[f][c], edges[f]) for c in CLASSES}
-            for f in reference if f in edges}
+    return {
+        f: {c: likelihood_score(reference[f][c], candidate[f][c], edges[f]) for c in CLASSES}
+        for f in reference
+        if f in edges
+    }
 
 
-def d2_likelihoods(reference: Mapping[int, Mapping[str, np.ndarray]], candidate: Mapping[int, Mapping[str, np.ndarray]],
-                   edges: np.ndarray = EDGES["d2"]) -> dict[int, dict[str, float]]:
+def d2_likelihoods(
+    reference: Mapping[int, Mapping[str, np.ndarray]],
+    candidate: Mapping[int, Mapping[str, np.ndarray]],
+    edges: np.ndarray = EDGES["d2"],
+) -> dict[int, dict[str, float]]:
     """Per lag and class the score of the reference's ``|D2_L|`` under the candidate's (``tpsim.datasets.structure.d2_samples``)."""
-    return {lag: {c: likelihood_score(reference[lag][c], candidate[lag][c], edges) for c in CLASSES} for lag in reference}
+    return {
+        lag: {c: likelihood_score(reference[lag][c], candidate[lag][c], edges) for c in CLASSES}
+        for lag in reference
+    }

@@ -17,8 +17,12 @@ OTHER_RADIUS = 10.0  # [m] any pair with an ``other`` (type 5) agent
 # Neighbourhood radius [m] per class pair (symmetric), in the spirit of Trajectron++: vehicles
 # interact over longer distances than pedestrians at 2 Hz.
 PAIR_RADIUS = {
-    ("vehicle", "vehicle"): 20.0, ("vehicle", "pedestrian"): 10.0, ("vehicle", "bicycle"): 15.0,
-    ("pedestrian", "pedestrian"): 5.0, ("pedestrian", "bicycle"): 7.5, ("bicycle", "bicycle"): 10.0,
+    ("vehicle", "vehicle"): 20.0,
+    ("vehicle", "pedestrian"): 10.0,
+    ("vehicle", "bicycle"): 15.0,
+    ("pedestrian", "pedestrian"): 5.0,
+    ("pedestrian", "bicycle"): 7.5,
+    ("bicycle", "bicycle"): 10.0,
 }
 SCORED_PAIRS = tuple(PAIR_RADIUS)  # the six pairs of scored classes, in a fixed order
 

@@ -121,10 +121,10 @@ def nearest_neighbour(t: Tracks) -> tuple[np.ndarray, np.ndarray]:
     for lo, n in zip(start, counts, strict=True):  # rows are sorted by frame
         if n < 2:
             continue
-        p = pos[lo:lo + n]
+        p = pos[lo : lo + n]
         d = np.hypot(p[:, None, 0] - p[None, :, 0], p[:, None, 1] - p[None, :, 1])
         np.fill_diagonal(d, np.inf)
-        dist[lo:lo + n] = d.min(axis=1)
+        dist[lo : lo + n] = d.min(axis=1)
     ok = np.isfinite(dist)
     return dist[ok], category_of(t.object_type)[ok]
 
@@ -160,7 +160,13 @@ class Summary:
 def _summary(x: np.ndarray, ref: np.ndarray) -> Summary:
     if len(x) == 0:
         return Summary(0, float("nan"), float("nan"), float("nan"), float("nan"))
-    return Summary(len(x), float(np.mean(x)), float(np.median(x)), float(np.percentile(x, 90)), wasserstein_1d(x, ref))
+    return Summary(
+        len(x),
+        float(np.mean(x)),
+        float(np.median(x)),
+        float(np.percentile(x, 90)),
+        wasserstein_1d(x, ref),
+    )
 
 
 @dataclass(frozen=True)
@@ -188,8 +194,13 @@ class Realism:
             "sources": list(self.sources),
             "features": {k: {"label": f.label, "unit": f.unit} for k, f in FEATURES.items()},
             "summaries": {
-                s: {c: {f: {k: clean(getattr(v, k)) for k in ("n", "mean", "median", "p90", "w1")} for f, v in fs.items()}
-                    for c, fs in cs.items()}
+                s: {
+                    c: {
+                        f: {k: clean(getattr(v, k)) for k in ("n", "mean", "median", "p90", "w1")}
+                        for f, v in fs.items()
+                    }
+                    for c, fs in cs.items()
+                }
                 for s, cs in self.summaries.items()
             },
         }
@@ -202,9 +213,12 @@ def compare(
     ref = samples[reference]
     names = (reference, *(s for s in samples if s != reference))
     summaries = {
-        s: {c: {f: _summary(samples[s][f][c], ref[f][c]) for f in FEATURES} for c in CLASSES} for s in names
+        s: {c: {f: _summary(samples[s][f][c], ref[f][c]) for f in FEATURES} for c in CLASSES}
+        for s in names
     }
-    return Realism(reference=reference, sources=names, summaries=summaries, moving_speed=moving_speed)
+    return Realism(
+        reference=reference, sources=names, summaries=summaries, moving_speed=moving_speed
+    )
 
 
 def _fmt(v: float, digits: int) -> str:
@@ -245,5 +259,7 @@ def realism_markdown(r: Realism) -> str:
         header, rows = realism_rows(r, cls)
         text += f"\n**{cls}** (W1 to `{r.reference}`)\n\n"
         text += "| " + " | ".join(header) + " |\n|---|" + "---:|" * (len(header) - 1) + "\n"
-        text += "".join("| " + " | ".join(c.replace("|", "\\|") for c in row) + " |\n" for row in rows)
+        text += "".join(
+            "| " + " | ".join(c.replace("|", "\\|") for c in row) + " |\n" for row in rows
+        )
     return text

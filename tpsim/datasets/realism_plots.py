@@ -41,8 +41,14 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
                 x = s[name][cls]
                 if len(x) == 0:
                     continue
-                ax.hist(np.clip(x, edges[0], edges[-1]), bins=edges, density=True, histtype="step",
-                        linewidth=1.4, label=f"{source} (n={len(x)})")
+                ax.hist(
+                    np.clip(x, edges[0], edges[-1]),
+                    bins=edges,
+                    density=True,
+                    histtype="step",
+                    linewidth=1.4,
+                    label=f"{source} (n={len(x)})",
+                )
             ax.set_title(cls)
             ax.set_xlabel(f"{feat.label} [{feat.unit}]" if feat.unit else feat.label)
             ax.set_ylabel("density")
@@ -59,8 +65,11 @@ def write_figures(samples: Mapping[str, Samples], out_dir: str | os.PathLike[str
     return paths
 
 
-def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]], lags: Sequence[int],
-                           path: str | os.PathLike[str]) -> Path:
+def write_structure_figure(
+    structure: Mapping[str, Mapping[str, Sequence[float]]],
+    lags: Sequence[int],
+    path: str | os.PathLike[str],
+) -> Path:
     """The structure function (median of |D2_L|^2 per lag, ``tpsim.datasets.structure``) of every
     source, one log-log panel per class; written through a temporary file. ``structure``
     maps a source's label to class -> one value per lag. Values below ``FLOOR`` (the files' 1 mm
@@ -81,8 +90,14 @@ def write_structure_figure(structure: Mapping[str, Mapping[str, Sequence[float]]
             y = np.asarray(per[cls], dtype=float)
             ok = np.isfinite(y)
             if ok.any():
-                ax.plot(np.asarray(lags)[ok], np.maximum(y[ok], FLOOR), marker="o", markersize=3, linewidth=1.2,
-                        label=source)
+                ax.plot(
+                    np.asarray(lags)[ok],
+                    np.maximum(y[ok], FLOOR),
+                    marker="o",
+                    markersize=3,
+                    linewidth=1.2,
+                    label=source,
+                )
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xticks(list(lags), [str(v) for v in lags])

@@ -50,10 +50,14 @@ class Regime:
         """JSON-ready (NaN becomes None), with ``jammed``."""
         d = asdict(self)
         d["jammed"] = self.jammed
-        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}
+        return {
+            k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()
+        }
 
 
-def row_speeds(tracks: Tracks, baseline: int = BASELINE_FRAMES, frame_dt: float = FRAME_DT) -> np.ndarray:
+def row_speeds(
+    tracks: Tracks, baseline: int = BASELINE_FRAMES, frame_dt: float = FRAME_DT
+) -> np.ndarray:
     """``[M]`` speed [m/s] of every row (in ``tracks``' row order) over up to ``baseline`` rows of
     its track either side; NaN for a track of one row."""
     order = np.lexsort((tracks.frame, tracks.object_id))
@@ -86,7 +90,7 @@ def encounter_counts(tracks: Tracks, radius: np.ndarray | None = None) -> dict[s
     if len(t) == 0:
         return counts
     cat = category_of(t.object_type)
-    bounds = np.asarray(np.searchsorted(t.frame, np.r_[t.frame[0]:t.frame[-1] + 2]))
+    bounds = np.asarray(np.searchsorted(t.frame, np.r_[t.frame[0] : t.frame[-1] + 2]))
     frames = np.arange(t.frame[0], t.frame[-1] + 1)
     before: set[tuple[int, int]] = set()
     n_cat = len(CATEGORY_NAMES)
@@ -128,8 +132,11 @@ def traffic_regime(tracks_list: Sequence[Tracks]) -> Regime:
     v = v[np.isfinite(v)]
     moving = v[v >= STOPPED_SPEED]
     return Regime(
-        minutes=minutes, vehicle_frames=int(len(v)),
+        minutes=minutes,
+        vehicle_frames=int(len(v)),
         stopped_share=float((v < STOPPED_SPEED).mean()) if len(v) else math.nan,
         vehicle_moving_speed_median=float(np.median(moving)) if len(moving) else math.nan,
-        encounters_per_minute={k: (c / minutes if minutes else math.nan) for k, c in counts.items()},
+        encounters_per_minute={
+            k: (c / minutes if minutes else math.nan) for k, c in counts.items()
+        },
     )

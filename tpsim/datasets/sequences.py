@@ -53,7 +53,15 @@ def observed_sequences(tracks: Tracks, obs: int) -> list[ObservedSequence]:
         start = last - obs + 1
         lo, hi = np.searchsorted(t.frame, [max(start, first), last + 1])
         g = agent_grid(t, np.arange(lo, hi), start, obs)
-        scene = Scene(positions=g.positions, present=g.present, object_type=g.object_type, object_id=g.object_id,
-                      heading=g.heading, box=g.box)
-        out.append(ObservedSequence(source=t.source, first_frame=first, last_frame=last, scene=scene))
+        scene = Scene(
+            positions=g.positions,
+            present=g.present,
+            object_type=g.object_type,
+            object_id=g.object_id,
+            heading=g.heading,
+            box=g.box,
+        )
+        out.append(
+            ObservedSequence(source=t.source, first_frame=first, last_frame=last, scene=scene)
+        )
     return out

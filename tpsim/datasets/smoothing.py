@@ -46,9 +46,9 @@ def _smooth_run(p: np.ndarray, window: int, degree: int) -> np.ndarray:
     centre = np.linalg.pinv(basis)[0]  # the fitted value at t = 0 as weights on the window
     out = np.empty_like(p)
     for k in range(2):
-        out[half:n - half, k] = np.convolve(p[:, k], centre[::-1], mode="valid")
+        out[half : n - half, k] = np.convolve(p[:, k], centre[::-1], mode="valid")
     out[:half] = _fit(p[:window], np.arange(window), degree)[:half]
-    out[n - half:] = _fit(p[n - window:], np.arange(window), degree)[window - half:]
+    out[n - half :] = _fit(p[n - window :], np.arange(window), degree)[window - half :]
     return out
 
 

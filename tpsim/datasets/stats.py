@@ -107,7 +107,11 @@ def compute_stats(tracks_list: Sequence[Tracks], moving_speed: float = MOVING_SP
         track_cats, track_counts, track_paths, row_cats = [empty], [empty], [np.zeros(0)], [empty]
     pf = np.concatenate(per_frame)
     sp, sp_cat = np.concatenate(speeds), category_of(np.concatenate(speed_types))
-    tc, tn, tp = np.concatenate(track_cats), np.concatenate(track_counts), np.concatenate(track_paths)
+    tc, tn, tp = (
+        np.concatenate(track_cats),
+        np.concatenate(track_counts),
+        np.concatenate(track_paths),
+    )
     rc = np.concatenate(row_cats)
     rows = len(rc)
     classes = {}
@@ -144,7 +148,8 @@ def stats_rows(stats: Sequence[DataStats]) -> tuple[list[str], list[list[str]]]:
     """Row labels and one column of formatted values per ``DataStats`` (for side-by-side tables)."""
     labels = ["files", "frames", "agents per frame (mean)", "agents per frame (max)"]
     cols: list[list[str]] = [
-        [str(s.files), str(s.frames), _fmt(s.agents_per_frame_mean), str(s.agents_per_frame_max)] for s in stats
+        [str(s.files), str(s.frames), _fmt(s.agents_per_frame_mean), str(s.agents_per_frame_max)]
+        for s in stats
     ]
     fields = (
         ("share of agent-frames", "share", 3),

@@ -37,7 +37,11 @@ from tpsim.format.tracks import Tracks, category_of
 LAGS = (1, 2, 3, 4, 5, 6)  # [frames]; 0.5 s to 3 s at 2 Hz
 # [m^2] below this S is the files' 1 mm rounding of positions, not motion: no growth is measured from it
 FLOOR = 1e-6
-CLASSES = ("vehicle", "pedestrian", "bicycle")  # Category values 0, 1, 2 (as tpsim.datasets.realism)
+CLASSES = (
+    "vehicle",
+    "pedestrian",
+    "bicycle",
+)  # Category values 0, 1, 2 (as tpsim.datasets.realism)
 
 
 def second_differences(tracks: Tracks, lag: int) -> tuple[np.ndarray, np.ndarray]:
@@ -66,12 +70,16 @@ def second_differences(tracks: Tracks, lag: int) -> tuple[np.ndarray, np.ndarray
     return d2, category_of(tracks.object_type[order][ok])
 
 
-def d2_samples(tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS) -> dict[int, dict[str, np.ndarray]]:
+def d2_samples(
+    tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS
+) -> dict[int, dict[str, np.ndarray]]:
     """``|D2_lag|`` [m] per lag and class over several files (each file's ids are its own objects)."""
     out: dict[int, dict[str, np.ndarray]] = {}
     for lag in lags:
         parts = [second_differences(t, lag) for t in tracks_list]
-        mag = np.concatenate([np.hypot(d[:, 0], d[:, 1]) for d, _ in parts]) if parts else np.zeros(0)
+        mag = (
+            np.concatenate([np.hypot(d[:, 0], d[:, 1]) for d, _ in parts]) if parts else np.zeros(0)
+        )
         cat = np.concatenate([c for _, c in parts]) if parts else np.zeros(0, dtype=np.int64)
         out[lag] = {cls: mag[cat == k] for k, cls in enumerate(CLASSES)}
     return out
@@ -102,9 +110,13 @@ class StructureFunction:
         return {
             "lags": list(self.lags),
             "classes": {
-                c: {"mean_square": clean(self.mean_square[c]), "median_square": clean(self.median_square[c]),
-                    "count": [int(n) for n in self.count[c]], "growth": num(self.growth(c)),
-                    "growth_median": num(self.growth(c, median=True))}
+                c: {
+                    "mean_square": clean(self.mean_square[c]),
+                    "median_square": clean(self.median_square[c]),
+                    "count": [int(n) for n in self.count[c]],
+                    "growth": num(self.growth(c)),
+                    "growth_median": num(self.growth(c, median=True)),
+                }
                 for c in self.mean_square
             },
         }
@@ -118,7 +130,9 @@ def growth(lags: Sequence[int], s: Sequence[float]) -> float:
     return math.log(s[-1] / s[0]) / math.log(lags[-1] / lags[0])
 
 
-def structure_function(tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS) -> StructureFunction:
+def structure_function(
+    tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS
+) -> StructureFunction:
     """The structure function of positions per class over ``lags`` (see the module's docstring)."""
     lags = tuple(int(v) for v in lags)
     samples = d2_samples(tracks_list, lags)

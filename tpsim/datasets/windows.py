@@ -9,7 +9,12 @@ import numpy as np
 from tpsim.config import Range
 from tpsim.format.tracks import FRAME_DT, AgentType, Tracks
 
-SCORED_TYPES = (AgentType.SMALL_VEHICLE, AgentType.BIG_VEHICLE, AgentType.PEDESTRIAN, AgentType.BICYCLE)
+SCORED_TYPES = (
+    AgentType.SMALL_VEHICLE,
+    AgentType.BIG_VEHICLE,
+    AgentType.PEDESTRIAN,
+    AgentType.BICYCLE,
+)
 # observed / predicted frames (1000 = 500 s at 2 Hz): the one bound of every --obs / --pred flag,
 # sweep config and checkpoint header, checked before any array is sized by it
 HORIZON_RANGE = Range(1, 1000)
@@ -79,15 +84,18 @@ class Window:
         """The observed part, as given to a predictor."""
         o = self.obs
         return Scene(
-            positions=self.positions[:, :o], present=self.present[:, :o], object_type=self.object_type,
-            object_id=self.object_id, heading=self.heading[:, :o],
+            positions=self.positions[:, :o],
+            present=self.present[:, :o],
+            object_type=self.object_type,
+            object_id=self.object_id,
+            heading=self.heading[:, :o],
             box=None if self.box is None else self.box[:, :o],
         )
 
     @property
     def future(self) -> np.ndarray:
         """``[N, pred, 2]`` ground-truth future positions (NaN where absent)."""
-        return self.positions[:, self.obs:]
+        return self.positions[:, self.obs :]
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,7 +173,15 @@ def cut_windows(
         rows = np.arange(lo, hi)
         g = agent_grid(t, rows, start, total)
         ids, agent, step, positions, heading, box, present, otype = (
-            g.object_id, g.agent, g.step, g.positions, g.heading, g.box, g.present, g.object_type)
+            g.object_id,
+            g.agent,
+            g.step,
+            g.positions,
+            g.heading,
+            g.box,
+            g.present,
+            g.object_type,
+        )
         n = len(ids)
         size = np.zeros((n, 2))
         # rows are in frame order, so the last assignment per agent wins: any row, then observed ones
@@ -175,9 +191,21 @@ def cut_windows(
         scored = present.all(axis=1) & np.isin(otype, SCORED_TYPES)
         if scored.sum() < min_scored:
             continue
-        windows.append(Window(
-            source=t.source, start_frame=start, obs=obs, pred=pred, object_id=ids, object_type=otype,
-            positions=positions, heading=heading, present=present, scored=scored, extent=extent,
-            size=size, box=box,
-        ))
+        windows.append(
+            Window(
+                source=t.source,
+                start_frame=start,
+                obs=obs,
+                pred=pred,
+                object_id=ids,
+                object_type=otype,
+                positions=positions,
+                heading=heading,
+                present=present,
+                scored=scored,
+                extent=extent,
+                size=size,
+                box=box,
+            )
+        )
     return windows

@@ -26,12 +26,22 @@ from tpsim.format.tracks import FRAME_DT
 
 def ego_space(v_max: float, duration: float) -> spaces.Box:
     """``[4]`` float32: speed [m/s], last acceleration [m/s^2], route progress [0-1], time left [s]."""
-    return spaces.Box(low=np.array([0.0, A_MIN, 0.0, 0.0], dtype=np.float32),
-                      high=np.array([v_max, A_MAX, 1.0, duration], dtype=np.float32), dtype=np.float32)
+    return spaces.Box(
+        low=np.array([0.0, A_MIN, 0.0, 0.0], dtype=np.float32),
+        high=np.array([v_max, A_MAX, 1.0, duration], dtype=np.float32),
+        dtype=np.float32,
+    )
 
 
-def ego_reward(progress: float, accel: float, collided: bool, v_ref: float, dt: float,
-               comfort_weight: float = 0.1, collision_penalty: float = 10.0) -> float:
+def ego_reward(
+    progress: float,
+    accel: float,
+    collided: bool,
+    v_ref: float,
+    dt: float,
+    comfort_weight: float = 0.1,
+    collision_penalty: float = 10.0,
+) -> float:
     """``progress / (v_ref * dt) - comfort_weight * (a / a_lim)^2 - collision_penalty * collided``.
 
     ``progress`` [m] along the route this step, ``accel`` [m/s^2] commanded, ``a_lim`` the
@@ -56,7 +66,9 @@ class EpisodeRules:
 class EgoEpisode:
     """One episode of an ego along a route of ``route_length`` metres (see the module doc)."""
 
-    def __init__(self, rules: EpisodeRules, route_length: float, users: RoadUsers | None = None) -> None:
+    def __init__(
+        self, rules: EpisodeRules, route_length: float, users: RoadUsers | None = None
+    ) -> None:
         self.rules = rules
         self.route_length = float(route_length)
         self.progress = 0.0  # [m]
@@ -71,8 +83,15 @@ class EgoEpisode:
         """Collided or arrived: the simulator should not move the ego any more."""
         return self.collided or self.arrived
 
-    def advance(self, step_progress: float, accel: float, collided: bool, other_type: int, arrived: bool,
-                users: RoadUsers | None = None) -> tuple[float, bool, bool]:
+    def advance(
+        self,
+        step_progress: float,
+        accel: float,
+        collided: bool,
+        other_type: int,
+        arrived: bool,
+        users: RoadUsers | None = None,
+    ) -> tuple[float, bool, bool]:
         """Account one step: ``step_progress`` [m] along the route, the commanded ``accel``
         [m/s^2], whether the ego collided (with an ``AgentType`` value ``other_type``, -1 if
         unknown) or arrived, and the true snapshot ``users`` after the step (for the verdict).
@@ -89,19 +108,36 @@ class EgoEpisode:
             if self._last is not None and users is not None:
                 verdict = collision_verdict(self._last, users, self.other_type, accel, r.dt)
             # no road user to judge against: count it as the ego's
-            self.collision_kind, self.at_fault = (verdict.kind.value, verdict.at_fault) if verdict else ("unknown", True)
+            self.collision_kind, self.at_fault = (
+                (verdict.kind.value, verdict.at_fault) if verdict else ("unknown", True)
+            )
         self.arrived = self.arrived or (arrived and not self.collided)
         if users is not None:
             self._last = users
-        reward = ego_reward(step_progress, accel, new_collision, r.v_ref, r.dt, r.comfort_weight, r.collision_penalty)
+        reward = ego_reward(
+            step_progress,
+            accel,
+            new_collision,
+            r.v_ref,
+            r.dt,
+            r.comfort_weight,
+            r.collision_penalty,
+        )
         terminated = self.done
         truncated = bool(not terminated and self.elapsed >= r.duration - 1e-6)
         return reward, terminated, truncated
 
     def observation(self, space: spaces.Box, speed: float) -> np.ndarray:
         """The ``[4]`` observation, clipped into ``space``."""
-        x = np.array([speed, self.accel, self.progress / max(self.route_length, 1e-6), self.rules.duration - self.elapsed],
-                     dtype=np.float32)
+        x = np.array(
+            [
+                speed,
+                self.accel,
+                self.progress / max(self.route_length, 1e-6),
+                self.rules.duration - self.elapsed,
+            ],
+            dtype=np.float32,
+        )
         return np.clip(x, space.low, space.high)
 
     def info(self, step_progress: float = 0.0) -> dict[str, Any]:
@@ -109,7 +145,13 @@ class EgoEpisode:
         (nuPlan's, "" without a collision), ``at_fault``, ``arrived``, ``progress`` [m],
         ``step_progress`` [m], ``route_length`` [m], ``accel`` [m/s^2]."""
         return {
-            "collision": bool(self.collided), "collision_type": int(self.other_type), "collision_kind": self.collision_kind,
-            "at_fault": bool(self.at_fault), "arrived": bool(self.arrived), "progress": float(self.progress),
-            "step_progress": float(step_progress), "route_length": float(self.route_length), "accel": float(self.accel),
+            "collision": bool(self.collided),
+            "collision_type": int(self.other_type),
+            "collision_kind": self.collision_kind,
+            "at_fault": bool(self.at_fault),
+            "arrived": bool(self.arrived),
+            "progress": float(self.progress),
+            "step_progress": float(step_progress),
+            "route_length": float(self.route_length),
+            "accel": float(self.accel),
         }

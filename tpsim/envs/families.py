@@ -26,7 +26,12 @@ from tpsim.simulators.highway.vehicles import Bicycle, Car, MixedVehicle
 # [Hz] integration: three steps per 0.5 s frame (tpsim's scenarios use 10) keep vehicles within ~2 m a step at
 # these urban speeds, so no contact is stepped over, at 60 % of the cost (the ladder runs thousands of episodes)
 SIM_HZ = 6
-URBAN_SPEEDS = {"car": [11.0, 14.0], "truck": [9.0, 12.0], "bus": [9.0, 12.0], "bicycle": [4.0, 6.0]}
+URBAN_SPEEDS = {
+    "car": [11.0, 14.0],
+    "truck": [9.0, 12.0],
+    "bus": [9.0, 12.0],
+    "bicycle": [4.0, 6.0],
+}
 
 
 class MergingBicycle(Bicycle):
@@ -68,10 +73,22 @@ class MergePredictEnv(EgoAccelMixin, HwMergeEnv):
     SPAWN_SPEED = 12.0  # [m/s]
     INITIAL_BICYCLE_SPREAD = 180.0  # [m] along the ramp at reset
     FAMILIES: dict[str, dict[str, Any]] = {
-        "dense_merge": {"simulation_frequency": SIM_HZ, "desired_speed": URBAN_SPEEDS, "spawn_probability": 1.6, "initial_flow_vehicles": 10,
-                        "bicycles_per_minute": 0.0, "pedestrians_per_minute": 2.0},
-        "cyclist_merge": {"simulation_frequency": SIM_HZ, "desired_speed": URBAN_SPEEDS, "spawn_probability": 0.5, "initial_flow_vehicles": 4,
-                          "bicycles_per_minute": 10.0, "pedestrians_per_minute": 2.0},
+        "dense_merge": {
+            "simulation_frequency": SIM_HZ,
+            "desired_speed": URBAN_SPEEDS,
+            "spawn_probability": 1.6,
+            "initial_flow_vehicles": 10,
+            "bicycles_per_minute": 0.0,
+            "pedestrians_per_minute": 2.0,
+        },
+        "cyclist_merge": {
+            "simulation_frequency": SIM_HZ,
+            "desired_speed": URBAN_SPEEDS,
+            "spawn_probability": 0.5,
+            "initial_flow_vehicles": 4,
+            "bicycles_per_minute": 10.0,
+            "pedestrians_per_minute": 2.0,
+        },
     }
     RAMP = ("j", "k", 0)
 
@@ -84,7 +101,9 @@ class MergePredictEnv(EgoAccelMixin, HwMergeEnv):
     def _bicycle_entries(self) -> list[Entry]:
         return [Entry(self.RAMP, 5.0)] if self.config["scenario_family"] == "cyclist_merge" else []
 
-    def _spawn_on(self, entry: Entry, kind: str, s: float, speed: float, rng: np.random.Generator) -> MixedVehicle | None:
+    def _spawn_on(
+        self, entry: Entry, kind: str, s: float, speed: float, rng: np.random.Generator
+    ) -> MixedVehicle | None:
         v = super()._spawn_on(entry, kind, s, speed, rng)
         if isinstance(v, Bicycle):
             v.__class__ = MergingBicycle
@@ -98,7 +117,9 @@ class MergePredictEnv(EgoAccelMixin, HwMergeEnv):
         """The ego ``EGO_X`` down the main road's right lane; the traffic is the mixin's flow."""
         road = self.road
         lane = road.network.get_lane(("a", "b", 1))
-        ego = self.action_type.vehicle_class(road, lane.position(self.EGO_X, 0.0), speed=0.8 * self.config["v_ref"])
+        ego = self.action_type.vehicle_class(
+            road, lane.position(self.EGO_X, 0.0), speed=0.8 * self.config["v_ref"]
+        )
         road.vehicles.append(ego)
         self.vehicle = ego
         self.controlled_vehicles = [ego]
@@ -140,9 +161,16 @@ class StreetPredictEnv(EgoAccelMixin, HwHighwayEnv):
 
     EGO_SCENARIO = {"route_length": 280.0, "v_ref": 10.0, "v_max": 14.0, "episode_duration": 45.0}
     FAMILIES: dict[str, dict[str, Any]] = {
-        "pedestrian_stepout": {"simulation_frequency": SIM_HZ, "lanes_count": 2, "vehicles_count": 3, "spawn_probability": 0.0,
-                               "bicycles_per_minute": 0.0, "pedestrians_per_minute": 16.0, "sidewalk_length": 30.0,
-                               "desired_speed": {**URBAN_SPEEDS, "car": [8.0, 10.0]}},
+        "pedestrian_stepout": {
+            "simulation_frequency": SIM_HZ,
+            "lanes_count": 2,
+            "vehicles_count": 3,
+            "spawn_probability": 0.0,
+            "bicycles_per_minute": 0.0,
+            "pedestrians_per_minute": 16.0,
+            "sidewalk_length": 30.0,
+            "desired_speed": {**URBAN_SPEEDS, "car": [8.0, 10.0]},
+        },
     }
     EGO_X = 40.0  # [m] where the ego starts
     CROSSINGS = tuple(range(75, 360, 35))  # [m] x of the crossings (gaps in the parked cars)
@@ -158,14 +186,22 @@ class StreetPredictEnv(EgoAccelMixin, HwHighwayEnv):
 
     def _crosswalks(self) -> list[Crosswalk]:
         park, right, left = self._geometry()
-        return [Crosswalk(centre=np.array([float(x), (right + left) / 2]), across=np.array([0.0, 1.0]),
-                          half_length=(right - left) / 2 - 1.0) for x in self.CROSSINGS]
+        return [
+            Crosswalk(
+                centre=np.array([float(x), (right + left) / 2]),
+                across=np.array([0.0, 1.0]),
+                half_length=(right - left) / 2 - 1.0,
+            )
+            for x in self.CROSSINGS
+        ]
 
     def _create_vehicles(self) -> None:
         """The ego in lane 0, a few cars ahead of it in the same lane, cars parked in lane 1."""
         road, rng = self.road, self.np_random
         lane0 = road.network.get_lane(("0", "1", 0))
-        ego = self.action_type.vehicle_class(road, lane0.position(self.EGO_X, 0.0), speed=0.8 * self.config["v_ref"])
+        ego = self.action_type.vehicle_class(
+            road, lane0.position(self.EGO_X, 0.0), speed=0.8 * self.config["v_ref"]
+        )
         road.vehicles.append(ego)
         self.controlled_vehicles = [ego]
         x = self.EGO_X

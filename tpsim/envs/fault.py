@@ -111,7 +111,9 @@ def classify(ego: Box, other: Box, tol: float = CONTACT_TOLERANCE) -> Verdict:
     return Verdict(CollisionKind.ACTIVE_LATERAL, ego_closing > other_closing)
 
 
-def discs(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def discs(
+    xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Three discs per box along its axis: centres ``[N, 3, 2]`` and radius ``[N]`` (half the width)."""
     off = np.maximum(length - width, 0.0)[:, None] / 2 * np.array([-1.0, 0.0, 1.0])  # [N, 3]
     d = np.stack([np.cos(heading), np.sin(heading)], axis=1)  # [N, 2]
@@ -123,8 +125,17 @@ def _other_party(users: RoadUsers, collision_type: int) -> int | None:
     if len(users) == 0:
         return None
     ac, ar = discs(users.xy, users.heading, users.length, users.width)
-    ec, er = discs(users.ego_xy[None], np.array([users.ego_heading]), np.array([users.ego_length]), np.array([users.ego_width]))
-    gap = (np.linalg.norm(ac[:, :, None, :] - ec[0][None, None], axis=-1) - ar[:, None, None] - er[0]).reshape(len(users), -1).min(axis=1)
+    ec, er = discs(
+        users.ego_xy[None],
+        np.array([users.ego_heading]),
+        np.array([users.ego_length]),
+        np.array([users.ego_width]),
+    )
+    gap = (
+        (np.linalg.norm(ac[:, :, None, :] - ec[0][None, None], axis=-1) - ar[:, None, None] - er[0])
+        .reshape(len(users), -1)
+        .min(axis=1)
+    )
     if collision_type >= 1:
         same = category_of(users.object_type) == category_of(np.array([collision_type]))[0]
         if same.any():
@@ -132,17 +143,26 @@ def _other_party(users: RoadUsers, collision_type: int) -> int | None:
     return int(np.argmin(gap))
 
 
-def collision_verdict(before: RoadUsers, after: RoadUsers, collision_type: int, accel: float, dt: float) -> Verdict | None:
+def collision_verdict(
+    before: RoadUsers, after: RoadUsers, collision_type: int, accel: float, dt: float
+) -> Verdict | None:
     """nuPlan's verdict on the ego's collision logged in ``after`` (boxes at contact), with the
     velocities of ``before`` (one step earlier; the ego's advanced by its commanded ``accel``)."""
     j = _other_party(after, collision_type)
     if j is None:
         return None
     v_ego = max(0.0, before.ego_speed + accel * dt)
-    ego = Box(after.ego_xy, after.ego_heading, after.ego_length, after.ego_width,
-              v_ego * np.array([np.cos(before.ego_heading), np.sin(before.ego_heading)]))
+    ego = Box(
+        after.ego_xy,
+        after.ego_heading,
+        after.ego_length,
+        after.ego_width,
+        v_ego * np.array([np.cos(before.ego_heading), np.sin(before.ego_heading)]),
+    )
     key = after.keys[j]
     prev = {k: i for i, k in enumerate(before.keys)}.get(key)
     vel = before.velocity[prev] if prev is not None else after.velocity[j]
-    other = Box(after.xy[j], float(after.heading[j]), float(after.length[j]), float(after.width[j]), vel)
+    other = Box(
+        after.xy[j], float(after.heading[j]), float(after.length[j]), float(after.width[j]), vel
+    )
     return classify(ego, other)

@@ -51,10 +51,14 @@ def decode(data: bytes) -> list[RoadUsers]:
         out = []
         for i in range(int(z["n"])):
             scal = dict(zip(_SCALARS, z[f"{i}.scalars"].tolist(), strict=True))
-            out.append(RoadUsers(
-                keys=tuple(str(k) for k in z[f"{i}.keys"]), **{name: z[f"{i}.{name}"] for name in _ARRAYS},
-                ego_path=z[f"{i}.ego_path"] if f"{i}.ego_path" in z.files else None, **scal,
-            ))
+            out.append(
+                RoadUsers(
+                    keys=tuple(str(k) for k in z[f"{i}.keys"]),
+                    **{name: z[f"{i}.{name}"] for name in _ARRAYS},
+                    ego_path=z[f"{i}.ego_path"] if f"{i}.ego_path" in z.files else None,
+                    **scal,
+                )
+            )
     return out
 
 

@@ -64,7 +64,13 @@ class _AccelVehicle(MDPVehicle):
 
     def act(self, action: Any = None) -> None:
         self.follow_road()
-        steering = float(np.clip(self.steering_control(self.target_lane_index), -self.MAX_STEERING_ANGLE, self.MAX_STEERING_ANGLE))
+        steering = float(
+            np.clip(
+                self.steering_control(self.target_lane_index),
+                -self.MAX_STEERING_ANGLE,
+                self.MAX_STEERING_ANGLE,
+            )
+        )
         # never reverse: stop exactly at zero speed
         accel = max(self.commanded_accel, -self.speed / self.sim_dt)
         Vehicle.act(self, {"steering": steering, "acceleration": accel})
@@ -82,16 +88,26 @@ class EgoAccelMixin:
         config.update(copy.deepcopy(getattr(cls, "EGO_SCENARIO", {})))
         return config
 
-    def __init__(self, config: dict | None = None, render_mode: str | None = None, density: float = 1.0) -> None:
+    def __init__(
+        self, config: dict | None = None, render_mode: str | None = None, density: float = 1.0
+    ) -> None:
         where = f"{type(self).__name__} config"
         merged = merge_config(self.default_config(), dict(config or {}), where)
         families = getattr(type(self), "FAMILIES", {"mixed": {}})
         family = merged["scenario_family"] or next(iter(families))
         if family not in families:
-            raise TpsimError(f"{where}: scenario_family: {family!r} is not one of {', '.join(families)}")
+            raise TpsimError(
+                f"{where}: scenario_family: {family!r} is not one of {', '.join(families)}"
+            )
         # a family's settings sit between the env's defaults and the user's own keys
-        merged = merge_config(merge_config(self.default_config(), {**families[family], "scenario_family": family}, where),
-                              dict(config or {}) | {"scenario_family": family}, where, ranges=EGO_RANGES)
+        merged = merge_config(
+            merge_config(
+                self.default_config(), {**families[family], "scenario_family": family}, where
+            ),
+            dict(config or {}) | {"scenario_family": family},
+            where,
+            ranges=EGO_RANGES,
+        )
         super().__init__(scaled(merged, density, where), render_mode=render_mode)  # type: ignore[call-arg]
         self.density = density
 
@@ -107,15 +123,21 @@ class EgoAccelMixin:
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.observation_space = ego_space(self.config["v_max"], self.config["episode_duration"])
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
+    def reset(
+        self, *, seed: int | None = None, options: dict | None = None
+    ) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed, options=options)  # type: ignore[misc]
         ego = self.vehicle
         ego.__class__ = _AccelVehicle  # keep highway-env's vehicle, swap its controller
         ego.sim_dt = 1.0 / self.config["simulation_frequency"]
         ego.commanded_accel = 0.0
         c = self.config
-        rules = EpisodeRules(v_ref=c["v_ref"], duration=c["episode_duration"], comfort_weight=c["comfort_weight"],
-                             collision_penalty=c["collision_penalty"])
+        rules = EpisodeRules(
+            v_ref=c["v_ref"],
+            duration=c["episode_duration"],
+            comfort_weight=c["comfort_weight"],
+            collision_penalty=c["collision_penalty"],
+        )
         self._ped_hits = set(self.road.collision_pairs["vehicle_pedestrian"])
         self._users: RoadUsers | None = None
         self._after_reset()
@@ -132,7 +154,9 @@ class EgoAccelMixin:
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
         if not getattr(self, "_ready", False):
-            raise TpsimError(f"{type(self).__name__}: step() needs reset() first (the env is new or closed)")
+            raise TpsimError(
+                f"{type(self).__name__}: step() needs reset() first (the env is new or closed)"
+            )
         a = action_to_accel(action)  # before anything moves: a bad action leaves the env as it was
         ego = self.vehicle
         ego.commanded_accel = a
@@ -142,7 +166,9 @@ class EgoAccelMixin:
         step = float(np.linalg.norm(np.asarray(ego.position) - before))
         collided, other = self._collision()
         arrived = not collided and self._has_arrived(self.episode.progress + step)
-        reward, terminated, truncated = self.episode.advance(step, a, collided, other, arrived, self.road_users())
+        reward, terminated, truncated = self.episode.advance(
+            step, a, collided, other, arrived, self.road_users()
+        )
         return self._ego_obs(), reward, terminated, truncated, self.episode.info(step)
 
     # -- episode bookkeeping ----------------------------------------------------------------
@@ -190,14 +216,21 @@ class EgoAccelMixin:
         speed = np.array([u.speed for u in users], dtype=np.float64)
         eh = -float(ego.heading)
         return RoadUsers(
-            time=float(self.time), keys=tuple(u.tpsim_id for u in users),
+            time=float(self.time),
+            keys=tuple(u.tpsim_id for u in users),
             object_type=np.array([u.object_type for u in users], dtype=np.int64),
-            xy=np.array([[u.x, u.y] for u in users], dtype=np.float64).reshape(n, 2), heading=heading,
-            velocity=(speed[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1)).reshape(n, 2),
+            xy=np.array([[u.x, u.y] for u in users], dtype=np.float64).reshape(n, 2),
+            heading=heading,
+            velocity=(
+                speed[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1)
+            ).reshape(n, 2),
             length=np.array([u.length for u in users], dtype=np.float64),
             width=np.array([u.width for u in users], dtype=np.float64),
-            ego_xy=np.array([ego.position[0], -ego.position[1]], dtype=np.float64), ego_heading=eh,
-            ego_speed=float(ego.speed), ego_length=float(ego.LENGTH), ego_width=float(ego.WIDTH),
+            ego_xy=np.array([ego.position[0], -ego.position[1]], dtype=np.float64),
+            ego_heading=eh,
+            ego_speed=float(ego.speed),
+            ego_length=float(ego.LENGTH),
+            ego_width=float(ego.WIDTH),
             ego_path=self._ego_path(),
         )
 
@@ -209,8 +242,10 @@ class EgoAccelMixin:
         if route[0] != ego.lane_index:
             route = [ego.lane_index, *[r for r in route if r != ego.lane_index]]
         s0 = float(ego.lane.local_coordinates(ego.position)[0])
-        pts = [net.position_heading_along_route(route, s0 + d, 0.0, ego.lane_index)[0]
-               for d in np.arange(0.0, self.config["path_ahead"] + 1.0, 5.0)]
+        pts = [
+            net.position_heading_along_route(route, s0 + d, 0.0, ego.lane_index)[0]
+            for d in np.arange(0.0, self.config["path_ahead"] + 1.0, 5.0)
+        ]
         p = np.array(pts, dtype=np.float64) * np.array([1.0, -1.0])
         p[0] = [ego.position[0], -ego.position[1]]
         return resample_path(p, 0.0, 1.0, int(self.config["path_ahead"]) + 1)
@@ -219,7 +254,10 @@ class EgoAccelMixin:
         """Snapshots after each of the next ``steps`` env steps of a deep copy, the ego driving
         ``ego_accel`` ``[steps]`` [m/s^2] (holding its speed if ``None``)."""
         # the road network and the renderer never change in a lookahead: share them
-        memo: dict[int, Any] = {id(self.road.network): self.road.network, id(getattr(self, "viewer", None)): None}
+        memo: dict[int, Any] = {
+            id(self.road.network): self.road.network,
+            id(getattr(self, "viewer", None)): None,
+        }
         for v in self.road.vehicles:  # road users that never change (parked cars) are shared too
             if getattr(v, "STATIC", False):
                 memo[id(v)] = v

@@ -51,10 +51,20 @@ class History:
         """Add a snapshot; returns the ``[N]`` ids of ``users`` (ego excluded)."""
         ids = np.array([self.object_id(k) for k in users.keys], dtype=np.int64)
         frame = {
-            int(i): (float(users.xy[j, 0]), float(users.xy[j, 1]), float(users.heading[j]), int(users.object_type[j]))
+            int(i): (
+                float(users.xy[j, 0]),
+                float(users.xy[j, 1]),
+                float(users.heading[j]),
+                int(users.object_type[j]),
+            )
             for j, i in enumerate(ids)
         }
-        frame[0] = (float(users.ego_xy[0]), float(users.ego_xy[1]), float(users.ego_heading), int(AgentType.SMALL_VEHICLE))
+        frame[0] = (
+            float(users.ego_xy[0]),
+            float(users.ego_xy[1]),
+            float(users.ego_heading),
+            int(AgentType.SMALL_VEHICLE),
+        )
         self._frames.append(frame)
         return ids
 
@@ -80,5 +90,11 @@ class History:
                 heading[r, offset + t] = h
                 present[r, offset + t] = True
                 otype[r] = ty
-        return Scene(positions=positions, present=present, object_type=otype,
-                     object_id=np.array(ids, dtype=np.int64), heading=heading, frame_dt=self.frame_dt)
+        return Scene(
+            positions=positions,
+            present=present,
+            object_type=otype,
+            object_id=np.array(ids, dtype=np.int64),
+            heading=heading,
+            frame_dt=self.frame_dt,
+        )

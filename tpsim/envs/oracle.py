@@ -40,18 +40,27 @@ class OraclePredictor(Predictor):
         a = np.asarray(accels, dtype=np.float64).reshape(-1)
         self._plan = a if a.size else None
 
-    def bind(self, source: RoadUserSource, history: History, true_key: Callable[[Hashable], Hashable] | None = None) -> None:
+    def bind(
+        self,
+        source: RoadUserSource,
+        history: History,
+        true_key: Callable[[Hashable], Hashable] | None = None,
+    ) -> None:
         """Attach the env to look ahead in and the history that numbers its road users;
         ``true_key`` maps a history key (a perceived one, with perception in the loop) to the
         simulator's key (identity by default)."""
         if not isinstance(source, LookaheadSource):
-            raise TpsimError(f"{type(source).__name__}: env cannot look ahead, so it has no oracle predictor")
+            raise TpsimError(
+                f"{type(source).__name__}: env cannot look ahead, so it has no oracle predictor"
+            )
         self._source, self._history = source, history
         self._true_key = true_key or (lambda k: k)
 
     def predict(self, scene: Scene, pred: int) -> Prediction:
         if self._source is None or self._history is None:
-            raise TpsimError("oracle predictor is not bound to an env (wrap the env with PredictionObservation)")
+            raise TpsimError(
+                "oracle predictor is not bound to an env (wrap the env with PredictionObservation)"
+            )
         # scene row of every road user's simulator key (the ego is id 0)
         row: dict[Hashable, int] = {}
         for r, i in enumerate(scene.object_id.tolist()):

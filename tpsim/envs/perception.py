@@ -23,7 +23,9 @@ from tpsim.envs.road_users import RoadUsers
 from tpsim.observation import observation_from_spec
 from tpsim.observation.online import OnlineObserver
 
-STREAM = 0x0B5E  # the perception's entry in the episode seed's SeedSequence (apart from the simulator's)
+STREAM = (
+    0x0B5E  # the perception's entry in the episode seed's SeedSequence (apart from the simulator's)
+)
 
 
 class Perception:
@@ -42,17 +44,37 @@ class Perception:
 
     def reset(self, seed: int | None) -> None:
         """New episode: seeded from ``seed``, or the next child of the last seed's stream (autoreset)."""
-        self._seq = np.random.SeedSequence([int(seed), STREAM]) if seed is not None else self._seq.spawn(1)[0]
+        self._seq = (
+            np.random.SeedSequence([int(seed), STREAM])
+            if seed is not None
+            else self._seq.spawn(1)[0]
+        )
         self.observer.reset(self._seq)
 
     def apply(self, truth: RoadUsers) -> RoadUsers:
         """The perceived snapshot of ``truth`` (keys ``(true key, segment)``; ego fields exact)."""
         if self.is_identity:
             return truth
-        p = self.observer.observe(truth.keys, truth.object_type, truth.xy, truth.heading, truth.length, truth.width,
-                                  truth.velocity, truth.ego_xy)
-        return replace(truth, keys=p.keys, object_type=truth.object_type[p.rows], xy=p.xy, heading=p.heading,
-                       velocity=p.velocity, length=p.length, width=p.width)
+        p = self.observer.observe(
+            truth.keys,
+            truth.object_type,
+            truth.xy,
+            truth.heading,
+            truth.length,
+            truth.width,
+            truth.velocity,
+            truth.ego_xy,
+        )
+        return replace(
+            truth,
+            keys=p.keys,
+            object_type=truth.object_type[p.rows],
+            xy=p.xy,
+            heading=p.heading,
+            velocity=p.velocity,
+            length=p.length,
+            width=p.width,
+        )
 
     def true_key(self, key: Hashable) -> Hashable:
         """The simulator key behind a reported key (the key itself without perception)."""

@@ -28,7 +28,11 @@ K_RANGE = Range(1, 1000)  # agents reported
 def check_sizes(k: int, obs: int, pred: int) -> None:
     """``k``, ``obs`` and ``pred`` in their ranges (``obs``/``pred``: the checkpoint header's), before
     any array or env is made from them; else a ``TpsimError`` naming the argument."""
-    for name, value, rng in (("k", k, K_RANGE), ("obs", obs, HORIZON_RANGE), ("pred", pred, HORIZON_RANGE)):
+    for name, value, rng in (
+        ("k", k, K_RANGE),
+        ("obs", obs, HORIZON_RANGE),
+        ("pred", pred, HORIZON_RANGE),
+    ):
         check_number(value, f"PredictionObservation: {name}", rng, integer=True)
 
 
@@ -48,19 +52,21 @@ def prediction_space(k: int, pred: int, path_points: int, base: spaces.Space | N
         entries.update(base.spaces)
     elif base is not None:
         entries["base"] = base
-    entries.update({
-        "ego": box((4,), POS_LIMIT, low=0.0),
-        "ego_path": box((path_points, 2), POS_LIMIT),
-        "agent_xy": box((k, 2), POS_LIMIT),
-        "agent_velocity": box((k, 2), VEL_LIMIT),
-        "agent_heading": box((k,), float(np.pi)),
-        "agent_size": box((k, 2), SIZE_LIMIT, low=0.0),
-        "agent_class": box((k, N_CLASSES), 1.0, low=0.0),
-        "pred_xy": box((k, pred, 2), POS_LIMIT),
-        "pred_sigma": box((k, pred, 3), SIGMA_LIMIT, low=-1.0),
-        "has_sigma": spaces.MultiBinary(1),
-        "valid": spaces.MultiBinary(k),
-    })
+    entries.update(
+        {
+            "ego": box((4,), POS_LIMIT, low=0.0),
+            "ego_path": box((path_points, 2), POS_LIMIT),
+            "agent_xy": box((k, 2), POS_LIMIT),
+            "agent_velocity": box((k, 2), VEL_LIMIT),
+            "agent_heading": box((k,), float(np.pi)),
+            "agent_size": box((k, 2), SIZE_LIMIT, low=0.0),
+            "agent_class": box((k, N_CLASSES), 1.0, low=0.0),
+            "pred_xy": box((k, pred, 2), POS_LIMIT),
+            "pred_sigma": box((k, pred, 3), SIGMA_LIMIT, low=-1.0),
+            "has_sigma": spaces.MultiBinary(1),
+            "valid": spaces.MultiBinary(k),
+        }
+    )
     return spaces.Dict(entries)
 
 
@@ -140,7 +146,9 @@ class PredictionObservation(gym.ObservationWrapper):
         self.perception.reset(seed)
         reseed = getattr(self.predictor, "reseed", None)
         if callable(reseed) and seed is not None:
-            reseed(seed)  # a noisy predictor's noise depends on the episode, not on the order of episodes
+            reseed(
+                seed
+            )  # a noisy predictor's noise depends on the episode, not on the order of episodes
         return super().reset(seed=seed, options=options)
 
     def observation(self, observation: Any) -> dict[str, np.ndarray]:
@@ -151,7 +159,12 @@ class PredictionObservation(gym.ObservationWrapper):
         t0 = time.perf_counter()
         prediction = self.predictor.predict(scene, self.pred)
         self.latencies.append(time.perf_counter() - t0)
-        self.last_users, self.last_truth, self.last_prediction, self.last_ids = users, truth, prediction, ids
+        self.last_users, self.last_truth, self.last_prediction, self.last_ids = (
+            users,
+            truth,
+            prediction,
+            ids,
+        )
         self.last_scene_ids = scene.object_id
         out = self._agents(users, ids, scene.object_id, prediction)
         base = self.env.observation_space
@@ -161,18 +174,30 @@ class PredictionObservation(gym.ObservationWrapper):
             out["base"] = np.array(observation, dtype=base.dtype, copy=True)
         return out
 
-    def _agents(self, users: RoadUsers, ids: np.ndarray, scene_ids: np.ndarray, p: Prediction) -> dict[str, np.ndarray]:
+    def _agents(
+        self, users: RoadUsers, ids: np.ndarray, scene_ids: np.ndarray, p: Prediction
+    ) -> dict[str, np.ndarray]:
         k, pred = self.k, self.pred
         ego_xy, ego_h = users.ego_xy, users.ego_heading
         f32 = np.float32
         out = {
-            "ego": np.clip(np.array([users.ego_speed, users.ego_length, users.ego_width, users.stop_distance]), 0.0, POS_LIMIT).astype(f32),
-            "ego_path": np.clip(to_ego_frame(self._path(users), ego_xy, ego_h), -POS_LIMIT, POS_LIMIT).astype(f32),
-            "agent_xy": np.zeros((k, 2), f32), "agent_velocity": np.zeros((k, 2), f32),
-            "agent_heading": np.zeros(k, f32), "agent_size": np.zeros((k, 2), f32),
-            "agent_class": np.zeros((k, N_CLASSES), f32), "pred_xy": np.zeros((k, pred, 2), f32),
+            "ego": np.clip(
+                np.array([users.ego_speed, users.ego_length, users.ego_width, users.stop_distance]),
+                0.0,
+                POS_LIMIT,
+            ).astype(f32),
+            "ego_path": np.clip(
+                to_ego_frame(self._path(users), ego_xy, ego_h), -POS_LIMIT, POS_LIMIT
+            ).astype(f32),
+            "agent_xy": np.zeros((k, 2), f32),
+            "agent_velocity": np.zeros((k, 2), f32),
+            "agent_heading": np.zeros(k, f32),
+            "agent_size": np.zeros((k, 2), f32),
+            "agent_class": np.zeros((k, N_CLASSES), f32),
+            "pred_xy": np.zeros((k, pred, 2), f32),
             "pred_sigma": np.zeros((k, pred, 3), f32),
-            "has_sigma": np.array([p.gaussian is not None], dtype=np.int8), "valid": np.zeros(k, np.int8),
+            "has_sigma": np.array([p.gaussian is not None], dtype=np.int8),
+            "valid": np.zeros(k, np.int8),
         }
         if len(users) == 0:
             return out
@@ -190,9 +215,15 @@ class PredictionObservation(gym.ObservationWrapper):
         c, s = np.cos(ego_h), np.sin(ego_h)
         vel = users.velocity[sel]
         out["agent_xy"][:n] = np.clip(to_ego_frame(cur, ego_xy, ego_h), -POS_LIMIT, POS_LIMIT)
-        out["agent_velocity"][:n] = np.clip(np.stack([c * vel[:, 0] + s * vel[:, 1], -s * vel[:, 0] + c * vel[:, 1]], 1), -VEL_LIMIT, VEL_LIMIT)
+        out["agent_velocity"][:n] = np.clip(
+            np.stack([c * vel[:, 0] + s * vel[:, 1], -s * vel[:, 0] + c * vel[:, 1]], 1),
+            -VEL_LIMIT,
+            VEL_LIMIT,
+        )
         out["agent_heading"][:n] = np.angle(np.exp(1j * (users.heading[sel] - ego_h)))
-        out["agent_size"][:n] = np.clip(np.stack([users.length[sel], users.width[sel]], 1), 0.0, SIZE_LIMIT)
+        out["agent_size"][:n] = np.clip(
+            np.stack([users.length[sel], users.width[sel]], 1), 0.0, SIZE_LIMIT
+        )
         out["agent_class"][np.arange(n), category_of(users.object_type[sel])] = 1.0
         out["pred_xy"][:n] = np.clip(to_ego_frame(mean, ego_xy, ego_h), -POS_LIMIT, POS_LIMIT)
         if p.gaussian is not None:

@@ -28,17 +28,47 @@ class EgoEnvSpec:
     max_steps: int  # env steps of 0.5 s in the env's time limit
     families: tuple[str, ...]
     render_modes: tuple[str, ...] = ()
-    kind: str = "highway"  # "sumo" (config dataclass, density in the config) or "highway" (config dict)
+    kind: str = (
+        "highway"  # "sumo" (config dataclass, density in the config) or "highway" (config dict)
+    )
 
 
 ENV_SPECS: tuple[EgoEnvSpec, ...] = (
-    EgoEnvSpec("tpsim/Crossroad-v0", "tpsim.envs.sumo_ego:CrossroadEnv", 160, ("mixed", "left_turn"), kind="sumo"),
-    EgoEnvSpec("tpsim/HighwayPredict-v0", "tpsim.envs.highway:HighwayPredictEnv", 60, ("mixed",), ("rgb_array",)),
-    EgoEnvSpec("tpsim/IntersectionPredict-v0", "tpsim.envs.highway:IntersectionPredictEnv", 60, ("yielding", "left_turn"),
-               ("rgb_array",)),
-    EgoEnvSpec("tpsim/MergePredict-v0", "tpsim.envs.families:MergePredictEnv", 60, ("dense_merge", "cyclist_merge"),
-               ("rgb_array",)),
-    EgoEnvSpec("tpsim/StreetPredict-v0", "tpsim.envs.families:StreetPredictEnv", 60, ("pedestrian_stepout",), ("rgb_array",)),
+    EgoEnvSpec(
+        "tpsim/Crossroad-v0",
+        "tpsim.envs.sumo_ego:CrossroadEnv",
+        160,
+        ("mixed", "left_turn"),
+        kind="sumo",
+    ),
+    EgoEnvSpec(
+        "tpsim/HighwayPredict-v0",
+        "tpsim.envs.highway:HighwayPredictEnv",
+        60,
+        ("mixed",),
+        ("rgb_array",),
+    ),
+    EgoEnvSpec(
+        "tpsim/IntersectionPredict-v0",
+        "tpsim.envs.highway:IntersectionPredictEnv",
+        60,
+        ("yielding", "left_turn"),
+        ("rgb_array",),
+    ),
+    EgoEnvSpec(
+        "tpsim/MergePredict-v0",
+        "tpsim.envs.families:MergePredictEnv",
+        60,
+        ("dense_merge", "cyclist_merge"),
+        ("rgb_array",),
+    ),
+    EgoEnvSpec(
+        "tpsim/StreetPredict-v0",
+        "tpsim.envs.families:StreetPredictEnv",
+        60,
+        ("pedestrian_stepout",),
+        ("rgb_array",),
+    ),
 )
 SPECS = {s.id: s for s in ENV_SPECS}
 ENV_IDS = tuple(SPECS)
@@ -52,12 +82,27 @@ def register_envs() -> None:
         if spec.id not in registry:
             creator = functools.partial(make_env, spec.id)
             creator.metadata = {"render_modes": list(spec.render_modes)}  # type: ignore[attr-defined]
-            register(id=spec.id, entry_point=creator, max_episode_steps=spec.max_steps + 10, kwargs={"predictor": "cv", "k": 8})
+            register(
+                id=spec.id,
+                entry_point=creator,
+                max_episode_steps=spec.max_steps + 10,
+                kwargs={"predictor": "cv", "k": 8},
+            )
 
 
-def make_env(env_id: str, predictor: str = "cv", k: int = 8, obs: int = 4, pred: int = 6, density: float = 1.0,
-             observation: str = "none", observation_level: float = 1.0, scenario_family: str | None = None,
-             config: dict | None = None, render_mode: str | None = None) -> Any:
+def make_env(
+    env_id: str,
+    predictor: str = "cv",
+    k: int = 8,
+    obs: int = 4,
+    pred: int = 6,
+    density: float = 1.0,
+    observation: str = "none",
+    observation_level: float = 1.0,
+    scenario_family: str | None = None,
+    config: dict | None = None,
+    render_mode: str | None = None,
+) -> Any:
     """The ego env of ``env_id`` (an ``ENV_SPECS`` id) in ``PredictionObservation``."""
     from tpsim.envs.oracle import make_env_predictor
     from tpsim.envs.perception import Perception
@@ -68,8 +113,12 @@ def make_env(env_id: str, predictor: str = "cv", k: int = 8, obs: int = 4, pred:
     spec = SPECS[env_id]
     family = spec.families[0] if scenario_family is None else scenario_family
     if family not in spec.families:
-        raise TpsimError(f"{env_id}: scenario_family {family!r} is not one of {', '.join(spec.families)}")
-    perception = Perception(observation, observation_level)  # a bad name or file fails before the simulator starts
+        raise TpsimError(
+            f"{env_id}: scenario_family {family!r} is not one of {', '.join(spec.families)}"
+        )
+    perception = Perception(
+        observation, observation_level
+    )  # a bad name or file fails before the simulator starts
     predict = make_env_predictor(predictor, obs, pred)
     module, name = spec.entry.split(":")
     cls = getattr(importlib.import_module(module), name)

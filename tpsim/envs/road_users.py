@@ -33,9 +33,13 @@ def action_to_accel(action: np.ndarray | float) -> float:
     try:
         a = np.asarray(action, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"action must be a number or an array of shape (1,), got {action!r}") from None
+        raise ValueError(
+            f"action must be a number or an array of shape (1,), got {action!r}"
+        ) from None
     if a.shape not in ((), (1,)):
-        raise ValueError(f"action must have shape (1,) (the action space is Box(-1, 1, (1,))), got shape {a.shape}")
+        raise ValueError(
+            f"action must have shape (1,) (the action space is Box(-1, 1, (1,))), got shape {a.shape}"
+        )
     u = float(a.reshape(-1)[0])
     if not np.isfinite(u):
         raise ValueError(f"action must be finite, got {u}")
@@ -73,7 +77,9 @@ class RoadUsers:
     ego_length: float  # [m]
     ego_width: float  # [m]
     ego_path: np.ndarray | None = None
-    stop_distance: float = float("inf")  # [m] to where the ego must stop (red light), inf if nowhere
+    stop_distance: float = float(
+        "inf"
+    )  # [m] to where the ego must stop (red light), inf if nowhere
 
     def __len__(self) -> int:
         return len(self.keys)
@@ -105,7 +111,9 @@ def road_user_source(env: object) -> RoadUserSource:
     """``env.unwrapped`` if it implements ``road_users()``, else a clear error."""
     base = getattr(env, "unwrapped", env)
     if not isinstance(base, RoadUserSource):
-        raise TpsimError(f"{type(base).__name__}: env has no road_users() method (see tpsim.envs.road_users)")
+        raise TpsimError(
+            f"{type(base).__name__}: env has no road_users() method (see tpsim.envs.road_users)"
+        )
     return base
 
 

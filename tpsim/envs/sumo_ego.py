@@ -50,13 +50,27 @@ from tpsim.simulators.sumo.config import (
 from tpsim.simulators.sumo.tools import sumo_messages
 
 EGO = "ego"
-SPEED_MODE_MANUAL = 32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
-EPISODE_SLACK = 60.0  # [s] demand and SUMO's --end beyond warm-up + duration (ego insertion, lookahead)
+SPEED_MODE_MANUAL = (
+    32  # bits 0-4 off (no safe speed, accel/decel limits, right of way, red lights); bit 5 on
+)
+EPISODE_SLACK = (
+    60.0  # [s] demand and SUMO's --end beyond warm-up + duration (ego insertion, lookahead)
+)
 # on top of the library's command line: collisions checked on junctions too and at zero gap;
 # saved states (the lookahead) carry the random number generators and the persons, and the
 # oracle's save / load must not round positions to 1 cm
-ENV_OPTIONS = ("--collision.check-junctions", "true", "--collision.mingap-factor", "0",
-               "--save-state.rng", "true", "--save-state.transportables", "true", "--save-state.precision", "6")
+ENV_OPTIONS = (
+    "--collision.check-junctions",
+    "true",
+    "--collision.mingap-factor",
+    "0",
+    "--save-state.rng",
+    "true",
+    "--save-state.transportables",
+    "true",
+    "--save-state.precision",
+    "6",
+)
 _ACTIVE: CrossroadEnv | None = None  # the env owning this process's libsumo simulation
 
 
@@ -98,9 +112,15 @@ class CrossroadConfig:
 
     network: str = "crossroad"  # sumo_nets/<name>.net.xml or a path
     scenario_family: str = "mixed"  # a FAMILIES key
-    density: Annotated[float, DENSITY_RANGE] = 1.0  # multiplies every demand rate of the SUMO DemandConfig
-    duration: Annotated[float, Range(0, 3600, lo_open=True)] = 80.0  # [s] time limit (truncation): a 90 s signal cycle may hold the ego 45 s
-    warmup: Annotated[float, Range(0, 3600)] = 40.0  # [s] simulated before the ego enters, so the junction is busy
+    density: Annotated[float, DENSITY_RANGE] = (
+        1.0  # multiplies every demand rate of the SUMO DemandConfig
+    )
+    duration: Annotated[float, Range(0, 3600, lo_open=True)] = (
+        80.0  # [s] time limit (truncation): a 90 s signal cycle may hold the ego 45 s
+    )
+    warmup: Annotated[float, Range(0, 3600)] = (
+        40.0  # [s] simulated before the ego enters, so the junction is busy
+    )
     step_length: Annotated[float, Range(0, 0.5, lo_open=True)] = 0.1  # [s] SUMO step
     ego_speed: Annotated[float, Range(0, 100)] = 8.0  # [m/s] speed at which the ego enters
     v_ref: Speed = 11.11  # [m/s] the speed the progress reward is normalised by (the limit)
@@ -111,9 +131,13 @@ class CrossroadConfig:
 
     def check(self, source: str) -> None:
         if abs(FRAME_DT / self.step_length - round(FRAME_DT / self.step_length)) > 1e-9:
-            raise TpsimError(f"{source}: step_length must divide {FRAME_DT} s, not {self.step_length}")
+            raise TpsimError(
+                f"{source}: step_length must divide {FRAME_DT} s, not {self.step_length}"
+            )
         if self.scenario_family not in FAMILIES:
-            raise TpsimError(f"{source}: scenario_family: {self.scenario_family!r} is not one of {', '.join(FAMILIES)}")
+            raise TpsimError(
+                f"{source}: scenario_family: {self.scenario_family!r} is not one of {', '.join(FAMILIES)}"
+            )
 
 
 def default_config() -> dict[str, Any]:
@@ -131,7 +155,9 @@ def _deterministic(vt: VTypeConfig, name: str) -> VTypeConfig:
     if name == "pedestrian":
         return replace(vt, speed_dev=0.0, desired_max_speed=vt.max_speed)
     # LC2013: SL2015 is the sublane model, and the env runs without sublanes
-    return replace(vt, speed_dev=0.0, sigma=0.0, desired_max_speed=vt.max_speed, lane_change_model="LC2013")
+    return replace(
+        vt, speed_dev=0.0, sigma=0.0, desired_max_speed=vt.max_speed, lane_change_model="LC2013"
+    )
 
 
 def _turns(net: Any, edges: list[str]) -> str:
@@ -149,7 +175,9 @@ class CrossroadEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, config: dict[str, Any] | None = None, render_mode: str | None = None) -> None:
+    def __init__(
+        self, config: dict[str, Any] | None = None, render_mode: str | None = None
+    ) -> None:
         if render_mode is not None:
             raise TpsimError(f"Crossroad: render mode {render_mode!r} is not supported (none are)")
         self.config = make_config(config)
@@ -160,23 +188,37 @@ class CrossroadEnv(gym.Env):
         self.substeps = round(FRAME_DT / c.step_length)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.observation_space = ego_space(c.v_max, c.duration)
-        self.rules = EpisodeRules(v_ref=c.v_ref, duration=c.duration, comfort_weight=c.comfort_weight,
-                                  collision_penalty=c.collision_penalty)
+        self.rules = EpisodeRules(
+            v_ref=c.v_ref,
+            duration=c.duration,
+            comfort_weight=c.comfort_weight,
+            collision_penalty=c.collision_penalty,
+        )
         from tpsim.simulators.sumo.demand import auto_od_pairs, read_net
         from tpsim.simulators.sumo.tools import resolve_network
 
         self.net_file = resolve_network(c.network)
         self._net = read_net(self.net_file)
         # the ego's routes: the library's fringe-to-fringe pairs for cars, as edge lists
-        pairs = auto_od_pairs(self._net, "passenger", DemandConfig().max_od_pairs, np.random.default_rng(0))
+        pairs = auto_od_pairs(
+            self._net, "passenger", DemandConfig().max_od_pairs, np.random.default_rng(0)
+        )
         routes = [self._edges(a, b) for a, b, _ in pairs]
-        self._od = [(a, b, self.family.through_weight if set(_turns(self._net, r)) <= {"s"} else 1.0)
-                    for (a, b, _), r in zip(pairs, routes, strict=True)]
-        self._routes = [r for r in routes if not self.family.turn or self.family.turn in _turns(self._net, r)]
+        self._od = [
+            (a, b, self.family.through_weight if set(_turns(self._net, r)) <= {"s"} else 1.0)
+            for (a, b, _), r in zip(pairs, routes, strict=True)
+        ]
+        self._routes = [
+            r for r in routes if not self.family.turn or self.family.turn in _turns(self._net, r)
+        ]
         if not self._routes:
-            raise TpsimError(f"Crossroad: network {self.net_file.name} has no route for the ego in family "
-                             f"{c.scenario_family!r}")
-        self._scratch: GuardedScratch | None = None  # demand and statistics files, removed however the process ends
+            raise TpsimError(
+                f"Crossroad: network {self.net_file.name} has no route for the ego in family "
+                f"{c.scenario_family!r}"
+            )
+        self._scratch: GuardedScratch | None = (
+            None  # demand and statistics files, removed however the process ends
+        )
         self._tmp: str | None = None
         self._started = False
         self._reader: Any = None
@@ -187,7 +229,9 @@ class CrossroadEnv(gym.Env):
         return self.config.scenario_family
 
     def _edges(self, a: str, b: str) -> list[str]:
-        path, _ = self._net.getShortestPath(self._net.getEdge(a), self._net.getEdge(b), vClass="passenger")
+        path, _ = self._net.getShortestPath(
+            self._net.getEdge(a), self._net.getEdge(b), vClass="passenger"
+        )
         return [e.getID() for e in path]
 
     # -- the libsumo simulation -------------------------------------------------------
@@ -203,10 +247,22 @@ class CrossroadEnv(gym.Env):
         vtypes = {k: _deterministic(vt, k) for k, vt in default_vtypes().items()}
         demand = DemandConfig()
         if fam.vehicles_per_hour is not None or fam.through_weight != 1.0:
-            demand = replace(demand, vehicles_per_hour=fam.vehicles_per_hour or demand.vehicles_per_hour, od=list(self._od))
+            demand = replace(
+                demand,
+                vehicles_per_hour=fam.vehicles_per_hour or demand.vehicles_per_hour,
+                od=list(self._od),
+            )
         return SumoScenario(
-            network=c.network, duration=c.duration + EPISODE_SLACK, warmup=c.warmup, step_length=c.step_length,
-            seed=seed, lateral_resolution=0.0, collision_action="warn", time_to_teleport=-1.0, vtypes=vtypes, demand=demand,
+            network=c.network,
+            duration=c.duration + EPISODE_SLACK,
+            warmup=c.warmup,
+            step_length=c.step_length,
+            seed=seed,
+            lateral_resolution=0.0,
+            collision_action="warn",
+            time_to_teleport=-1.0,
+            vtypes=vtypes,
+            demand=demand,
         )
 
     def _start(self, seed: int) -> None:
@@ -228,18 +284,37 @@ class CrossroadEnv(gym.Env):
         scen = self.scenario(seed)
         # the ego's type lives in the route file too: a loaded state (the lookahead) keeps only
         # what the input files define
-        ego = replace(scen.vtypes["car"], max_speed=self.config.v_max, desired_max_speed=self.config.v_max)
-        info = write_demand(scen, self.net_file, Path(self._tmp), density=self.config.density, source="Crossroad",
-                            net=self._net, extra_vtypes={EGO: ("passenger", ego)})
-        args = sumo_command(scen, self.net_file, info.route_file, Path(self._tmp) / "statistics.xml", extra=ENV_OPTIONS)
-        with sumo_messages(Path(self._tmp) / "sumo.log") as explain:  # SUMO's error lines into the error, not the terminal
+        ego = replace(
+            scen.vtypes["car"], max_speed=self.config.v_max, desired_max_speed=self.config.v_max
+        )
+        info = write_demand(
+            scen,
+            self.net_file,
+            Path(self._tmp),
+            density=self.config.density,
+            source="Crossroad",
+            net=self._net,
+            extra_vtypes={EGO: ("passenger", ego)},
+        )
+        args = sumo_command(
+            scen,
+            self.net_file,
+            info.route_file,
+            Path(self._tmp) / "statistics.xml",
+            extra=ENV_OPTIONS,
+        )
+        with sumo_messages(
+            Path(self._tmp) / "sumo.log"
+        ) as explain:  # SUMO's error lines into the error, not the terminal
             try:
                 if self._started and libsumo.simulation.isLoaded():
                     libsumo.load(args[1:])
                 else:
                     libsumo.start(args)
             except libsumo.TraCIException as exc:
-                raise TpsimError(f"Crossroad: SUMO could not load the episode: {explain(exc)}") from None
+                raise TpsimError(
+                    f"Crossroad: SUMO could not load the episode: {explain(exc)}"
+                ) from None
         self._reader = FrameReader(libsumo, speed=True)
         _ACTIVE, self._started = self, True
 
@@ -262,8 +337,15 @@ class CrossroadEnv(gym.Env):
 
         c = self.config
         libsumo.route.add("r_ego", self._routes[int(rng.integers(len(self._routes)))])
-        libsumo.vehicle.add(EGO, "r_ego", typeID=EGO, depart="now", departLane="best", departPos="5",
-                            departSpeed=str(c.ego_speed))
+        libsumo.vehicle.add(
+            EGO,
+            "r_ego",
+            typeID=EGO,
+            depart="now",
+            departLane="best",
+            departPos="5",
+            departSpeed=str(c.ego_speed),
+        )
         for _ in range(round(20.0 / c.step_length)):
             libsumo.simulationStep()
             if EGO in libsumo.vehicle.getIDList():
@@ -278,7 +360,9 @@ class CrossroadEnv(gym.Env):
         self.route = sumo_route(libsumo, EGO)
         fr = self._reader.read()
         e = fr.ids.index(EGO)
-        self._s = self._s0 = self.route.project(np.array([fr.x[e], fr.y[e]]), 0.0, len(self.route.s))
+        self._s = self._s0 = self.route.project(
+            np.array([fr.x[e], fr.y[e]]), 0.0, len(self.route.s)
+        )
         self._last_users = None
         self._last_users = self.road_users()
         self.episode = EgoEpisode(self.rules, self.route.length - self._s0, self._last_users)
@@ -317,7 +401,9 @@ class CrossroadEnv(gym.Env):
             for col in libsumo.simulation.getCollisions():
                 if EGO in (col.collider, col.victim) and not collided:
                     collided = True
-                    other = int(types(col.victimType if col.collider == EGO else col.colliderType)[0])
+                    other = int(
+                        types(col.victimType if col.collider == EGO else col.colliderType)[0]
+                    )
             if EGO not in libsumo.vehicle.getIDList():
                 arrived, done = not collided, True
             done = done or collided
@@ -325,7 +411,9 @@ class CrossroadEnv(gym.Env):
             self._s = self._s0 + self.episode.route_length
         users = self._last_users = self.road_users()  # projects the ego onto its route
         progress = self._s - s_before
-        reward, terminated, truncated = self.episode.advance(progress, a, collided, other, arrived, users)
+        reward, terminated, truncated = self.episode.advance(
+            progress, a, collided, other, arrived, users
+        )
         return self._obs(), float(reward), terminated, truncated, self.episode.info(progress)
 
     def _obs(self) -> np.ndarray:
@@ -339,7 +427,9 @@ class CrossroadEnv(gym.Env):
 
         now = float(libsumo.simulation.getTime())
         if self._last_users is not None and self._last_users.time == now:
-            return self._last_users  # step() just read this instant (the prediction wrapper asks again)
+            return (
+                self._last_users
+            )  # step() just read this instant (the prediction wrapper asks again)
         fr = self._reader.read()
         try:
             e = fr.ids.index(EGO)
@@ -351,13 +441,25 @@ class CrossroadEnv(gym.Env):
         others[e] = False
         o = fr.select(others)
         ego_xy = np.array([fr.x[e], fr.y[e]])
-        self._s = s = self.route.project(ego_xy, self._s)  # progress along the route never goes back
+        self._s = s = self.route.project(
+            ego_xy, self._s
+        )  # progress along the route never goes back
         return RoadUsers(
-            time=now, keys=tuple(o.ids), object_type=o.object_type, xy=np.stack([o.x, o.y], axis=1), heading=o.heading,
+            time=now,
+            keys=tuple(o.ids),
+            object_type=o.object_type,
+            xy=np.stack([o.x, o.y], axis=1),
+            heading=o.heading,
             velocity=o.speed[:, None] * np.stack([np.cos(o.heading), np.sin(o.heading)], axis=1),
-            length=o.length, width=o.width, ego_xy=ego_xy, ego_heading=float(fr.heading[e]), ego_speed=float(fr.speed[e]),
-            ego_length=float(fr.length[e]), ego_width=float(fr.width[e]),
-            ego_path=self.route.ahead(s, 1.0, int(self.config.path_ahead) + 1), stop_distance=self._stop_distance(),
+            length=o.length,
+            width=o.width,
+            ego_xy=ego_xy,
+            ego_heading=float(fr.heading[e]),
+            ego_speed=float(fr.speed[e]),
+            ego_length=float(fr.length[e]),
+            ego_width=float(fr.width[e]),
+            ego_path=self.route.ahead(s, 1.0, int(self.config.path_ahead) + 1),
+            stop_distance=self._stop_distance(),
         )
 
     def _stop_distance(self) -> float:

@@ -5,14 +5,18 @@ from __future__ import annotations
 import numpy as np
 
 
-def box_corners(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray) -> np.ndarray:
+def box_corners(
+    xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray
+) -> np.ndarray:
     """``[N, 4, 2]`` corners [m] of boxes centred at ``xy`` ``[N, 2]`` with yaw ``heading`` ``[N]`` [rad].
 
     Order: rear-right, front-right, front-left, rear-left (counter-clockwise).
     """
     c, s = np.cos(heading), np.sin(heading)
     hl, hw = np.asarray(length) / 2, np.asarray(width) / 2
-    local = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], dtype=float)  # [4, 2] in (length, width) units
+    local = np.array(
+        [[-1, -1], [1, -1], [1, 1], [-1, 1]], dtype=float
+    )  # [4, 2] in (length, width) units
     dx = local[None, :, 0] * hl[:, None]
     dy = local[None, :, 1] * hw[:, None]
     x = xy[:, None, 0] + dx * c[:, None] - dy * s[:, None]
@@ -51,7 +55,9 @@ def ellipse_params(gaussian: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.nda
     return 2 * vals[..., 1], 2 * vals[..., 0], angle
 
 
-def square_view(points: np.ndarray, margin: float = 5.0, min_half: float = 10.0) -> tuple[np.ndarray, np.ndarray]:
+def square_view(
+    points: np.ndarray, margin: float = 5.0, min_half: float = 10.0
+) -> tuple[np.ndarray, np.ndarray]:
     """(lower-left, upper-right) [m] of a square that holds the finite ``points`` ``[K, 2]``."""
     pts = np.asarray(points, dtype=float).reshape(-1, 2)
     pts = pts[np.isfinite(pts).all(axis=1)]

@@ -24,18 +24,43 @@ from tpsim.format.outputs import (  # re-exported: the writers' helpers live in 
 from tpsim.format.tracks import AgentType, Tracks
 
 __all__ = [
-    "FULL_COLUMNS", "GROUND_TRUTH_DIR", "MAX_ABS", "MAX_FILE_BYTES", "MAX_ID", "RESULT_COLUMNS", "check_output_file",
-    "check_output_folder", "check_writable", "find_track_files", "format_tracks", "read_folder", "read_tracks",
-    "replace_folder", "umask_mode", "validate_paths", "write_atomic", "write_tracks",
+    "FULL_COLUMNS",
+    "GROUND_TRUTH_DIR",
+    "MAX_ABS",
+    "MAX_FILE_BYTES",
+    "MAX_ID",
+    "RESULT_COLUMNS",
+    "check_output_file",
+    "check_output_folder",
+    "check_writable",
+    "find_track_files",
+    "format_tracks",
+    "read_folder",
+    "read_tracks",
+    "replace_folder",
+    "umask_mode",
+    "validate_paths",
+    "write_atomic",
+    "write_tracks",
 ]
 
 FULL_COLUMNS = (
-    "frame_id", "object_id", "object_type", "position_x", "position_y", "position_z",
-    "object_length", "object_width", "object_height", "heading",
+    "frame_id",
+    "object_id",
+    "object_type",
+    "position_x",
+    "position_y",
+    "position_z",
+    "object_length",
+    "object_width",
+    "object_height",
+    "heading",
 )
 RESULT_COLUMNS = FULL_COLUMNS[:5]  # the test and result layout
 _VALID_TYPES = {int(t) for t in AgentType}
-MAX_ID = 2**32 - 1  # frame_id and object_id: exact in float64, and what every reader of the format handles
+MAX_ID = (
+    2**32 - 1
+)  # frame_id and object_id: exact in float64, and what every reader of the format handles
 MAX_ABS = 1e7  # [m] (and rad) bound on every float column: 10,000 km is beyond any real scene
 _FLOAT_NAMES = ("x", "y", "z", "length", "width", "height", "heading")
 # [bytes] of text one trajectory file may hold (after decompression), so that reading it stays within a
@@ -50,7 +75,7 @@ def _read_bytes(path: Path) -> bytes:
     try:
         if path.suffix != ".gz" and path.stat().st_size > MAX_FILE_BYTES:
             raise FormatError(str(path), 0, too_big)
-        with (gzip.open(path, "rb") if path.suffix == ".gz" else open(path, "rb")) as fh:
+        with gzip.open(path, "rb") if path.suffix == ".gz" else open(path, "rb") as fh:
             data = fh.read(MAX_FILE_BYTES + 1)
     except FileNotFoundError:
         raise FormatError(str(path), 0, "no such file") from None
@@ -60,8 +85,12 @@ def _read_bytes(path: Path) -> bytes:
         raise FormatError(str(path), 0, too_big)
     nul = data.find(b"\0")
     if nul >= 0:
-        raise FormatError(str(path), data.count(b"\n", 0, nul) + 1, "holds a NUL byte (not a text file)")
-    if data.count(b"\r") != data.count(b"\r\n"):  # old Mac line ends: numpy's parser takes LF and CRLF only
+        raise FormatError(
+            str(path), data.count(b"\n", 0, nul) + 1, "holds a NUL byte (not a text file)"
+        )
+    if data.count(b"\r") != data.count(
+        b"\r\n"
+    ):  # old Mac line ends: numpy's parser takes LF and CRLF only
         data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
     return data
 
@@ -70,7 +99,9 @@ def _decode(path: Path, data: bytes) -> str:
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise FormatError(str(path), data.count(b"\n", 0, exc.start) + 1, f"cannot read: {exc}") from None
+        raise FormatError(
+            str(path), data.count(b"\n", 0, exc.start) + 1, f"cannot read: {exc}"
+        ) from None
 
 
 def read_tracks(path: str | os.PathLike[str]) -> Tracks:
@@ -89,11 +120,15 @@ def read_tracks(path: str | os.PathLike[str]) -> Tracks:
     data = _read_bytes(path)
     src = str(path)
     if not data.strip():
-        raise FormatError(src, 0, "no trajectory rows (the file is empty or holds blank lines only)")
+        raise FormatError(
+            src, 0, "no trajectory rows (the file is empty or holds blank lines only)"
+        )
     try:
         # numpy's C parser reads the bytes in chunks (no text copy); any irregularity falls through
         # to a line-by-line check of the decoded text
-        values = np.loadtxt(io.BytesIO(data), dtype=np.float64, comments=None, ndmin=2, encoding="utf-8")
+        values = np.loadtxt(
+            io.BytesIO(data), dtype=np.float64, comments=None, ndmin=2, encoding="utf-8"
+        )
     except (ValueError, UnicodeDecodeError):
         values = None
     if values is None or values.shape[1] not in (10, 5) or not np.isfinite(values).all():
@@ -107,7 +142,9 @@ def _numbered(text: str) -> list[tuple[int, str]]:
 
 def _raise_first_bad_line(src: str, numbered: list[tuple[int, str]]) -> NoReturn:
     if not numbered:  # (read_tracks refuses a file without rows before)
-        raise FormatError(src, 0, "no trajectory rows (the file is empty or holds blank lines only)")
+        raise FormatError(
+            src, 0, "no trajectory rows (the file is empty or holds blank lines only)"
+        )
     ncol = len(numbered[0][1].split())
     if ncol not in (10, 5):
         raise FormatError(src, numbered[0][0], f"expected 10 or 5 columns, found {ncol}")
@@ -115,7 +152,9 @@ def _raise_first_bad_line(src: str, numbered: list[tuple[int, str]]) -> NoReturn
     for lineno, ln in numbered:
         parts = ln.split()
         if len(parts) != ncol:
-            raise FormatError(src, lineno, f"expected {ncol} columns like the first line, found {len(parts)}")
+            raise FormatError(
+                src, lineno, f"expected {ncol} columns like the first line, found {len(parts)}"
+            )
         for name, part in zip(names, parts, strict=True):
             try:
                 v = float(part)
@@ -123,7 +162,9 @@ def _raise_first_bad_line(src: str, numbered: list[tuple[int, str]]) -> NoReturn
                 raise FormatError(src, lineno, f"{name} is not a number: {part!r}") from None
             if not math.isfinite(v):
                 raise FormatError(src, lineno, f"{name} is {part} (NaN or infinite)")
-    raise FormatError(src, 0, "cannot be parsed")  # pragma: no cover - loadtxt and the check disagree
+    raise FormatError(
+        src, 0, "cannot be parsed"
+    )  # pragma: no cover - loadtxt and the check disagree
 
 
 def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], list[int]]) -> Tracks:
@@ -132,30 +173,52 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
     bad = np.nonzero((ints != np.round(ints)).any(axis=1) | (ints[:, :2] < 0).any(axis=1))[0]
     if len(bad):
         row = bad[0]
-        col = int(np.nonzero((ints[row] != np.round(ints[row])) | (np.r_[ints[row, :2], 0] < 0))[0][0])
-        raise FormatError(src, line_numbers()[row], f"{FULL_COLUMNS[col]} must be a non-negative integer, found {values[row, col]:g}")
+        col = int(
+            np.nonzero((ints[row] != np.round(ints[row])) | (np.r_[ints[row, :2], 0] < 0))[0][0]
+        )
+        raise FormatError(
+            src,
+            line_numbers()[row],
+            f"{FULL_COLUMNS[col]} must be a non-negative integer, found {values[row, col]:g}",
+        )
     bad = np.nonzero((ints[:, :2] > MAX_ID).any(axis=1))[0]
     if len(bad):
         row = bad[0]
         col = int(np.nonzero(ints[row, :2] > MAX_ID)[0][0])
-        raise FormatError(src, line_numbers()[row], f"{FULL_COLUMNS[col]} {values[row, col]:.0f} is beyond the supported bound {MAX_ID} (2^32 - 1)")
+        raise FormatError(
+            src,
+            line_numbers()[row],
+            f"{FULL_COLUMNS[col]} {values[row, col]:.0f} is beyond the supported bound {MAX_ID} (2^32 - 1)",
+        )
     bad = np.nonzero(~np.isin(ints[:, 2], sorted(_VALID_TYPES)))[0]
     if len(bad):
-        raise FormatError(src, line_numbers()[bad[0]], f"object_type {values[bad[0], 2]:g} is unknown (expected 1-5)")
+        raise FormatError(
+            src,
+            line_numbers()[bad[0]],
+            f"object_type {values[bad[0], 2]:g} is unknown (expected 1-5)",
+        )
     floats = values[:, 3:]
     bad = np.nonzero((np.abs(floats) > MAX_ABS).any(axis=1))[0]
     if len(bad):
         row = bad[0]
         col = 3 + int(np.nonzero(np.abs(floats[row]) > MAX_ABS)[0][0])
         names = FULL_COLUMNS if values.shape[1] == 10 else RESULT_COLUMNS
-        raise FormatError(src, line_numbers()[row], f"{names[col]} {values[row, col]:g} is beyond the bound of +-{MAX_ABS:g}")
+        raise FormatError(
+            src,
+            line_numbers()[row],
+            f"{names[col]} {values[row, col]:g} is beyond the bound of +-{MAX_ABS:g}",
+        )
     frame = values[:, 0].astype(np.int64)
     oid = values[:, 1].astype(np.int64)
     otype = values[:, 2].astype(np.int64)
     back = np.nonzero(np.diff(frame) < 0)[0]
     if len(back):
         r = back[0] + 1
-        raise FormatError(src, line_numbers()[r], f"frame_id {frame[r]} goes backwards (previous line has {frame[r - 1]})")
+        raise FormatError(
+            src,
+            line_numbers()[r],
+            f"frame_id {frame[r]} goes backwards (previous line has {frame[r - 1]})",
+        )
     order = np.lexsort((oid, frame))  # stable; no packed key, which would overflow for large ids
     same = (np.diff(frame[order]) == 0) & (np.diff(oid[order]) == 0)
     dup = np.nonzero(same)[0]
@@ -163,16 +226,27 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
         first, second = sorted((order[dup[0]], order[dup[0] + 1]))
         linenos = line_numbers()
         raise FormatError(
-            src, linenos[second],
+            src,
+            linenos[second],
             f"object_id {oid[second]} appears twice in frame {frame[second]} (first on line {linenos[first]})",
         )
-    cols: dict[str, Any] = dict(frame=frame, object_id=oid, object_type=otype, x=values[:, 3], y=values[:, 4])
+    cols: dict[str, Any] = dict(
+        frame=frame, object_id=oid, object_type=otype, x=values[:, 3], y=values[:, 4]
+    )
     if values.shape[1] == 10:
-        cols.update(z=values[:, 5], length=values[:, 6], width=values[:, 7], height=values[:, 8], heading=values[:, 9])
+        cols.update(
+            z=values[:, 5],
+            length=values[:, 6],
+            width=values[:, 7],
+            height=values[:, 8],
+            heading=values[:, 9],
+        )
     return Tracks.from_columns(**cols, source=src)
 
 
-GROUND_TRUTH_DIR = "ground_truth"  # a run's exact tracks beside its observed ones: not the run's data
+GROUND_TRUTH_DIR = (
+    "ground_truth"  # a run's exact tracks beside its observed ones: not the run's data
+)
 
 
 def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "full") -> None:
@@ -181,7 +255,9 @@ def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "
     Writers call it before writing, so tpsim never writes a file its own validate rejects.
     """
     if len(tracks) == 0:
-        raise FormatError(str(path), 0, "not written: no rows (an empty file is not a trajectory file)")
+        raise FormatError(
+            str(path), 0, "not written: no rows (an empty file is not a trajectory file)"
+        )
     names = ("x", "y") if layout == "result" else _FLOAT_NAMES
     for name in names:
         col = getattr(tracks, name)
@@ -189,7 +265,8 @@ def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "
         if len(bad):
             r = bad[0]
             raise FormatError(
-                str(path), 0,
+                str(path),
+                0,
                 f"not written: row {r + 1} (frame {tracks.frame[r]}, object {tracks.object_id[r]}) has {name} = "
                 f"{col[r]:g}, not finite or beyond +-{MAX_ABS:g}",
             )
@@ -212,8 +289,13 @@ def find_track_files(path: str | os.PathLike[str]) -> list[Path]:
         if path.exists():  # a FIFO, a socket, a device: there, but nothing to read as a file
             raise FormatError(str(path), 0, "not a regular file or a folder")
         raise FormatError(str(path), 0, "no such file or folder")
-    files = [p for p in path.rglob("*") if p.is_file() and (p.name.endswith(".txt") or p.name.endswith(".txt.gz"))
-             and GROUND_TRUTH_DIR not in p.relative_to(path).parts[:-1]]
+    files = [
+        p
+        for p in path.rglob("*")
+        if p.is_file()
+        and (p.name.endswith(".txt") or p.name.endswith(".txt.gz"))
+        and GROUND_TRUTH_DIR not in p.relative_to(path).parts[:-1]
+    ]
     return sorted(files, key=lambda p: (p.name, str(p)))
 
 
@@ -227,21 +309,37 @@ def format_tracks(tracks: Tracks, layout: str = "full", decimals: int = 3) -> st
     if layout not in ("full", "result"):
         raise ValueError(f"layout must be 'full' or 'result', not {layout!r}")
     t = tracks.sorted()
-    floats = [t.x, t.y] if layout == "result" else [t.x, t.y, t.z, t.length, t.width, t.height, t.heading]
+    floats = (
+        [t.x, t.y]
+        if layout == "result"
+        else [t.x, t.y, t.z, t.length, t.width, t.height, t.heading]
+    )
     # Round once so that -0.000 never appears and the text is stable across platforms.
     floats = [np.round(c, decimals) + 0.0 for c in floats]
-    cols = [t.frame.tolist(), t.object_id.tolist(), t.object_type.tolist(), *(c.tolist() for c in floats)]
-    row = " ".join(["%d"] * 3 + [f"%.{int(decimals)}f"] * len(floats)) + "\n"  # as str.format: repr rounding
+    cols = [
+        t.frame.tolist(),
+        t.object_id.tolist(),
+        t.object_type.tolist(),
+        *(c.tolist() for c in floats),
+    ]
+    row = (
+        " ".join(["%d"] * 3 + [f"%.{int(decimals)}f"] * len(floats)) + "\n"
+    )  # as str.format: repr rounding
     # one % per block of rows: the formatting runs in C, not once per value in Python
     out, block = [], 4096
     for lo in range(0, len(t), block):
-        part = [v for r in zip(*(c[lo:lo + block] for c in cols), strict=True) for v in r]
+        part = [v for r in zip(*(c[lo : lo + block] for c in cols), strict=True) for v in r]
         out.append((row * (len(part) // len(cols))) % tuple(part))
     return "".join(out)
 
 
 def write_tracks(
-    tracks: Tracks, path: str | os.PathLike[str], layout: str = "full", decimals: int = 3, *, overwrite: bool = True,
+    tracks: Tracks,
+    path: str | os.PathLike[str],
+    layout: str = "full",
+    decimals: int = 3,
+    *,
+    overwrite: bool = True,
 ) -> Path:
     """Write ``tracks`` atomically (temporary file, then rename); ``.gz`` paths are gzipped.
 
@@ -254,9 +352,14 @@ def write_tracks(
     check_writable(tracks, path, layout)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-    except (FileExistsError, NotADirectoryError):  # a part of the path is a file ("File exists" said nothing)
+    except (
+        FileExistsError,
+        NotADirectoryError,
+    ):  # a part of the path is a file ("File exists" said nothing)
         blocker = next(p for p in (path.parent, *path.parent.parents) if p.exists())
-        raise FormatError(str(path), 0, f"cannot create its folder: {blocker} is not a folder") from None
+        raise FormatError(
+            str(path), 0, f"cannot create its folder: {blocker} is not a folder"
+        ) from None
     data = format_tracks(tracks, layout, decimals).encode()
     if path.suffix == ".gz":
         data = gzip.compress(data, mtime=0)  # mtime=0: byte-identical output for identical input
@@ -275,7 +378,9 @@ def validate_paths(paths: Iterable[str | os.PathLike[str]]) -> tuple[int, list[F
             errors.append(exc)
             continue
         if not files:
-            errors.append(FormatError(str(p), 0, "no trajectory files (*.txt, *.txt.gz) in this folder"))
+            errors.append(
+                FormatError(str(p), 0, "no trajectory files (*.txt, *.txt.gz) in this folder")
+            )
         for f in files:
             count += 1
             try:

@@ -31,8 +31,12 @@ from pathlib import Path
 
 from tpsim.errors import FormatError, TpsimError
 
-NAME_MAX = 255  # [bytes] of one path component (Linux, macOS); os.pathconf gives the file system's own
-_TEMP_RESERVE = 48  # [bytes] a temporary name adds: dots, pid, mkstemp's 8 random characters, ".tmp", a suffix
+NAME_MAX = (
+    255  # [bytes] of one path component (Linux, macOS); os.pathconf gives the file system's own
+)
+_TEMP_RESERVE = (
+    48  # [bytes] a temporary name adds: dots, pid, mkstemp's 8 random characters, ".tmp", a suffix
+)
 
 Marker = str | Callable[[Path], bool]
 
@@ -93,7 +97,11 @@ def _check_names(out: Path, shown: Path, option: str) -> None:
             break
         size = len(os.fsencode(part.name))
         if size > limit:
-            raise FormatError(str(shown), 0, f"{option}: name too long ({size} bytes; the file system takes at most {limit})")
+            raise FormatError(
+                str(shown),
+                0,
+                f"{option}: name too long ({size} bytes; the file system takes at most {limit})",
+            )
 
 
 def _nearest_existing_safe(path: Path) -> Path:
@@ -115,7 +123,9 @@ def _check_place(out: Path, shown: Path, option: str) -> None:
     try:  # a real write: a read-only mount or ACLs are not visible to os.access (nor to root)
         os.rmdir(tempfile.mkdtemp(dir=parent, prefix=".tpsim-probe-"))
     except OSError as exc:
-        raise FormatError(str(shown), 0, f"cannot write {option} into {parent}: {exc.strerror or exc}") from None
+        raise FormatError(
+            str(shown), 0, f"cannot write {option} into {parent}: {exc.strerror or exc}"
+        ) from None
 
 
 def same_path(a: str | os.PathLike[str], b: str | os.PathLike[str]) -> bool:
@@ -127,7 +137,10 @@ def same_path(a: str | os.PathLike[str], b: str | os.PathLike[str]) -> bool:
 
 
 def check_output_file(
-    out: str | os.PathLike[str], *, overwrite: bool, option: str = "--out",
+    out: str | os.PathLike[str],
+    *,
+    overwrite: bool,
+    option: str = "--out",
     inputs: Iterable[str | os.PathLike[str]] = (),
 ) -> Path:
     """Refuse an output file that cannot or may not be written, before any work; returns the path to write.
@@ -141,12 +154,16 @@ def check_output_file(
     target = write_through(shown)
     for src in inputs:
         if same_path(target, src):
-            raise FormatError(str(shown), 0, f"{option} is the input file {src}; choose another output name")
+            raise FormatError(
+                str(shown), 0, f"{option} is the input file {src}; choose another output name"
+            )
     if target.exists():
         if target.is_dir():
             raise FormatError(str(shown), 0, f"{option} is a folder; give a file name")
         if not target.is_file():
-            raise FormatError(str(shown), 0, f"{option} exists and is not a regular file; refusing to replace it")
+            raise FormatError(
+                str(shown), 0, f"{option} exists and is not a regular file; refusing to replace it"
+            )
         if not overwrite:
             raise FormatError(str(shown), 0, "exists (pass --overwrite to replace it)")
     _check_place(target, shown, option)
@@ -154,7 +171,12 @@ def check_output_file(
 
 
 def check_output_folder(
-    out: str | os.PathLike[str], *, overwrite: bool, marker: Marker, option: str = "--out", expect: str | None = None,
+    out: str | os.PathLike[str],
+    *,
+    overwrite: bool,
+    marker: Marker,
+    option: str = "--out",
+    expect: str | None = None,
 ) -> Path:
     """Refuse an output folder that cannot be written, before any work is done; returns the folder to write.
 
@@ -169,14 +191,22 @@ def check_output_folder(
     target = write_through(shown)
     if target.exists() or target.is_symlink():
         if not target.is_dir():
-            raise FormatError(str(shown), 0, f"{option} exists and is not a folder; refusing to replace it")
+            raise FormatError(
+                str(shown), 0, f"{option} exists and is not a folder; refusing to replace it"
+            )
         if not overwrite:
-            raise FormatError(str(shown), 0, "output folder exists (pass --overwrite to replace it)")
+            raise FormatError(
+                str(shown), 0, "output folder exists (pass --overwrite to replace it)"
+            )
         ours = marker(target) if callable(marker) else (target / marker).is_file()
         if not ours:
-            what = f"no {marker}" if isinstance(marker, str) else (expect or "not one of its outputs")
+            what = (
+                f"no {marker}" if isinstance(marker, str) else (expect or "not one of its outputs")
+            )
             verb = "replace it" if isinstance(marker, str) else "write into it"
-            raise FormatError(str(shown), 0, f"not an output folder tpsim wrote ({what}); refusing to {verb}")
+            raise FormatError(
+                str(shown), 0, f"not an output folder tpsim wrote ({what}); refusing to {verb}"
+            )
     _check_place(target, shown, option)
     return target
 
@@ -201,7 +231,13 @@ def publish(tmp: str | os.PathLike[str], path: Path, *, overwrite: bool = True) 
     except FileExistsError:
         raise FormatError(str(path), 0, "exists (pass --overwrite to replace it)") from None
     except OSError as exc:  # a file system without hard links: check, then rename
-        if exc.errno not in (errno.EPERM, errno.ENOTSUP, errno.EOPNOTSUPP, errno.EMLINK, errno.EXDEV):
+        if exc.errno not in (
+            errno.EPERM,
+            errno.ENOTSUP,
+            errno.EOPNOTSUPP,
+            errno.EMLINK,
+            errno.EXDEV,
+        ):
             raise
         if path.exists():
             raise FormatError(str(path), 0, "exists (pass --overwrite to replace it)") from None
@@ -211,7 +247,9 @@ def publish(tmp: str | os.PathLike[str], path: Path, *, overwrite: bool = True) 
 
 
 @contextlib.contextmanager
-def atomic_output(path: str | os.PathLike[str], suffix: str = "", *, overwrite: bool = True) -> Iterator[Path]:
+def atomic_output(
+    path: str | os.PathLike[str], suffix: str = "", *, overwrite: bool = True
+) -> Iterator[Path]:
     """A temporary path beside ``path`` to write to (for writers that take a file name); published on success.
 
     ``suffix`` ends the temporary name (``.png``: writers that pick the format by it). Any
@@ -219,7 +257,9 @@ def atomic_output(path: str | os.PathLike[str], suffix: str = "", *, overwrite: 
     """
     path = write_through(path)
     try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=temp_prefix(path.name), suffix=".tmp" + suffix)
+        fd, tmp = tempfile.mkstemp(
+            dir=path.parent, prefix=temp_prefix(path.name), suffix=".tmp" + suffix
+        )
         os.close(fd)
         os.chmod(tmp, umask_mode())
     except OSError as exc:
@@ -260,7 +300,9 @@ def replace_folder(tmp: Path, out: Path, *, overwrite: bool = True) -> None:
             os.rename(tmp, out)  # fails on a non-empty folder that appeared since the check
         except OSError as exc:
             if exc.errno in (errno.EEXIST, errno.ENOTEMPTY):
-                raise FormatError(str(out), 0, "output folder exists (pass --overwrite to replace it)") from None
+                raise FormatError(
+                    str(out), 0, "output folder exists (pass --overwrite to replace it)"
+                ) from None
             raise
     elif out.exists():
         trash = Path(tempfile.mkdtemp(dir=out.parent, prefix=temp_prefix(out.name), suffix=".old"))
@@ -348,8 +390,10 @@ def exclusive(folder: Path, what: str) -> Iterator[None]:
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise TpsimError(f"{folder}: another tpsim {what} is writing into this folder; wait for it to end "
-                             "or choose another --out") from None
+            raise TpsimError(
+                f"{folder}: another tpsim {what} is writing into this folder; wait for it to end "
+                "or choose another --out"
+            ) from None
         yield
     finally:
         os.close(fd)  # releases the lock

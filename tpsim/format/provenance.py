@@ -34,13 +34,26 @@ MD_SUFFIX = " -->"
 NOT_RECORDED = "not recorded"
 FIELDS = ("command", "commit", "date", "versions", "cpu", "threads")
 # the distributions whose versions can move a result (numbers, timings, simulated traffic)
-PACKAGES = ("tpsim", "numpy", "torch", "gymnasium", "highway-env", "eclipse-sumo", "libsumo", "sumolib",
-            "matplotlib", "stable-baselines3", "ray")
+PACKAGES = (
+    "tpsim",
+    "numpy",
+    "torch",
+    "gymnasium",
+    "highway-env",
+    "eclipse-sumo",
+    "libsumo",
+    "sumolib",
+    "matplotlib",
+    "stable-baselines3",
+    "ray",
+)
 
 
 def _git(root: Path, *args: str) -> str | None:
     try:
-        done = subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, timeout=30)
+        done = subprocess.run(
+            ["git", "-C", str(root), *args], capture_output=True, text=True, timeout=30
+        )
     except (OSError, subprocess.SubprocessError):
         return None
     return done.stdout.strip() if done.returncode == 0 else None
@@ -49,7 +62,9 @@ def _git(root: Path, *args: str) -> str | None:
 def cpu_model() -> str:
     """The CPU's model name (``/proc/cpuinfo``; ``platform.processor()`` elsewhere)."""
     try:
-        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8", errors="replace").splitlines():
+        for line in (
+            Path("/proc/cpuinfo").read_text(encoding="utf-8", errors="replace").splitlines()
+        ):
             if line.startswith("model name"):
                 return line.split(":", 1)[1].strip()
     except OSError:
@@ -61,7 +76,10 @@ def versions() -> dict[str, str]:
     """Python's version and each installed distribution of ``PACKAGES`` (absent ones left out)."""
     from tpsim import __version__
 
-    out = {"python": platform.python_version(), "tpsim": __version__}  # the code run, not what pip installed
+    out = {
+        "python": platform.python_version(),
+        "tpsim": __version__,
+    }  # the code run, not what pip installed
     for name in PACKAGES[1:]:
         try:
             out[name] = metadata.version(name)
@@ -80,15 +98,22 @@ def _threads(threads: int | Sequence[int] | None) -> int | list[int] | str:
     return NOT_RECORDED
 
 
-def envelope(command: str, *, threads: int | Sequence[int] | None = None, files: Sequence[str] = (),
-             root: str | os.PathLike[str] | None = None) -> dict[str, Any]:
+def envelope(
+    command: str,
+    *,
+    threads: int | Sequence[int] | None = None,
+    files: Sequence[str] = (),
+    root: str | os.PathLike[str] | None = None,
+) -> dict[str, Any]:
     """The envelope of a result written now by ``command`` from the checkout at ``root`` (default:
     the working folder). ``threads``: what the run used, a count or the counts it compared
     (default: torch's, when torch is loaded); ``files``: globs of the other files this result
     stands for (figures, pages, tables)."""
     root = Path(root) if root is not None else Path.cwd()
     commit = _git(root, "rev-parse", "HEAD")
-    status = _git(root, "status", "--porcelain", "--untracked-files=no", "--", ".", ":(exclude)results")
+    status = _git(
+        root, "status", "--porcelain", "--untracked-files=no", "--", ".", ":(exclude)results"
+    )
     env: dict[str, Any] = {
         "command": command,
         "commit": commit or NOT_RECORDED,
@@ -117,7 +142,7 @@ def parse_md_header(line: str) -> dict[str, Any] | None:
     if not (line.startswith(MD_PREFIX) and line.endswith(MD_SUFFIX)):
         return None
     try:
-        env = json.loads(line[len(MD_PREFIX):-len(MD_SUFFIX)])
+        env = json.loads(line[len(MD_PREFIX) : -len(MD_SUFFIX)])
     except ValueError:
         return None
     return env if isinstance(env, dict) else None
@@ -173,7 +198,9 @@ def stamp(path: str | os.PathLike[str], env: dict[str, Any]) -> bool:
     return False
 
 
-def covering_envelope(path: str | os.PathLike[str], top: str | os.PathLike[str]) -> dict[str, Any] | None:
+def covering_envelope(
+    path: str | os.PathLike[str], top: str | os.PathLike[str]
+) -> dict[str, Any] | None:
     """The envelope that stands for ``path``: its own, else that of a ``.md``/``.json`` file in its
     folder or a folder above it up to ``top`` whose ``files`` globs match it."""
     path, top = Path(path).resolve(), Path(top).resolve()
@@ -194,8 +221,13 @@ def covering_envelope(path: str | os.PathLike[str], top: str | os.PathLike[str])
         folder = folder.parent
 
 
-def stamp_folder(folder: str | os.PathLike[str], env: dict[str, Any], index: str | None = None,
-                 exclude: Sequence[str] = (), since: float | None = None) -> list[Path]:
+def stamp_folder(
+    folder: str | os.PathLike[str],
+    env: dict[str, Any],
+    index: str | None = None,
+    exclude: Sequence[str] = (),
+    since: float | None = None,
+) -> list[Path]:
     """Stamp every ``.md`` and JSON object under ``folder`` with ``env``; the other files (figures,
     pages, tables, JSON lists) are named, as globs by folder and suffix, in the ``files`` of the
     envelope of ``index`` (a ``.md`` file or JSON object in ``folder``, relative to it; default:
@@ -203,8 +235,11 @@ def stamp_folder(folder: str | os.PathLike[str], env: dict[str, Any], index: str
     (a cache); ``since``: leave alone the files last modified before this time (``time.time()``),
     i.e. those an earlier run wrote. Returns the files stamped, the index first."""
     folder = Path(folder)
-    rel = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*")
-                 if p.is_file() and (since is None or p.stat().st_mtime >= since))
+    rel = sorted(
+        p.relative_to(folder).as_posix()
+        for p in folder.rglob("*")
+        if p.is_file() and (since is None or p.stat().st_mtime >= since)
+    )
     rel = [r for r in rel if not any(fnmatch.fnmatchcase(r, g) for g in exclude)]
     if index is None:
         index = next((r for r in rel if r.endswith(".md")), None)

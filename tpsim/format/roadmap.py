@@ -40,14 +40,22 @@ class RoadMap:
 
     def to_json(self) -> str:
         """Deterministic JSON text (coordinates rounded to 1 cm)."""
+
         def pts(a: np.ndarray) -> list[list[float]]:
             return [[round(float(x), 2), round(float(y), 2)] for x, y in a]
 
-        return json.dumps({
-            "areas": [{"kind": k, "points": pts(p)} for k, p in self.areas],
-            "lines": [{"kind": k, "points": pts(p)} for k, p in self.lines],
-            "signals": pts(self.signals),
-        }, sort_keys=True, allow_nan=False) + "\n"
+        return (
+            json.dumps(
+                {
+                    "areas": [{"kind": k, "points": pts(p)} for k, p in self.areas],
+                    "lines": [{"kind": k, "points": pts(p)} for k, p in self.lines],
+                    "signals": pts(self.signals),
+                },
+                sort_keys=True,
+                allow_nan=False,
+            )
+            + "\n"
+        )
 
 
 def read_roadmap(path: str | os.PathLike[str]) -> RoadMap:

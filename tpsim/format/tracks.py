@@ -99,7 +99,13 @@ class Tracks:
             "x": np.asarray(x, dtype=np.float64),
             "y": np.asarray(y, dtype=np.float64),
         }
-        for name, value in (("z", z), ("length", length), ("width", width), ("height", height), ("heading", heading)):
+        for name, value in (
+            ("z", z),
+            ("length", length),
+            ("width", width),
+            ("height", height),
+            ("heading", heading),
+        ):
             cols[name] = zeros.copy() if value is None else np.asarray(value, dtype=np.float64)
         tracks = cls(**cols, has_box=has_box, source=source)
         return tracks.sorted() if sort else tracks
@@ -108,8 +114,13 @@ class Tracks:
     def empty(cls, source: str = "") -> Tracks:
         """Tracks with no rows."""
         return cls.from_columns(
-            frame=np.zeros(0), object_id=np.zeros(0), object_type=np.zeros(0), x=np.zeros(0),
-            y=np.zeros(0), length=np.zeros(0), source=source,
+            frame=np.zeros(0),
+            object_id=np.zeros(0),
+            object_type=np.zeros(0),
+            x=np.zeros(0),
+            y=np.zeros(0),
+            length=np.zeros(0),
+            source=source,
         )
 
     def __len__(self) -> int:
@@ -135,7 +146,9 @@ class Tracks:
         """Stack several tracks (their ids must not collide) into one, sorted."""
         if not parts:
             return Tracks.empty(source)
-        cols = {name: np.concatenate([getattr(p, name) for p in parts]) for name in parts[0].columns()}
+        cols = {
+            name: np.concatenate([getattr(p, name) for p in parts]) for name in parts[0].columns()
+        }
         return Tracks(**cols, has_box=all(p.has_box for p in parts), source=source).sorted()
 
     @property
@@ -199,4 +212,7 @@ class Tracks:
 def _rows_in(rows: np.ndarray, table: np.ndarray) -> np.ndarray:
     """Whether each ``[K, 2]`` integer row occurs in ``table`` ``[M, 2]``."""
     view = np.dtype([("a", np.int64), ("b", np.int64)])
-    return np.isin(np.ascontiguousarray(rows, np.int64).view(view).ravel(), np.ascontiguousarray(table, np.int64).view(view).ravel())
+    return np.isin(
+        np.ascontiguousarray(rows, np.int64).view(view).ravel(),
+        np.ascontiguousarray(table, np.int64).view(view).ravel(),
+    )

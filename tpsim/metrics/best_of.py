@@ -26,7 +26,10 @@ class BestOfScore:
         self._metric = DisplacementMetric(pred)
 
     def columns(self) -> list[Column]:
-        return [Column("ade", f"minADE@{self.samples} [m]"), Column("fde", f"minFDE@{self.samples} [m]")]
+        return [
+            Column("ade", f"minADE@{self.samples} [m]"),
+            Column("fde", f"minFDE@{self.samples} [m]"),
+        ]
 
     def update(self, window: Window, prediction: Prediction, draws: np.ndarray | None) -> None:
         if draws is None:
@@ -42,10 +45,14 @@ class BestOfScore:
         return dict(self._metric.compute())
 
     def summary(self, groups: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
-        return {"samples": self.samples,
-                "best_of_wsade": weighted_score({g: v["ade"] for g, v in groups.items()}),
-                "best_of_wsfde": weighted_score({g: v["fde"] for g, v in groups.items()})}
+        return {
+            "samples": self.samples,
+            "best_of_wsade": weighted_score({g: v["ade"] for g, v in groups.items()}),
+            "best_of_wsfde": weighted_score({g: v["fde"] for g, v in groups.items()}),
+        }
 
     def lines(self, summary: Mapping[str, Any]) -> list[str]:
-        return [f"Best of {self.samples}: WSADE {fmt(summary['best_of_wsade'])} m, "
-                f"WSFDE {fmt(summary['best_of_wsfde'])} m."]
+        return [
+            f"Best of {self.samples}: WSADE {fmt(summary['best_of_wsade'])} m, "
+            f"WSFDE {fmt(summary['best_of_wsfde'])} m."
+        ]

@@ -51,19 +51,34 @@ def situation(w: Window, agents: np.ndarray) -> dict[str, np.ndarray]:
     frame (NaN if alone) and ``stratum`` the agent's three strata joined by ``+``."""
     st = window_strata(w)
     masks = st.masks()
-    stratum = np.array(["+".join(name for name in ("stopped", "moving", "straight", "turning", "interacting", "free")
-                                 if masks[name][j]) for j in range(len(agents))], dtype=object)
+    stratum = np.array(
+        [
+            "+".join(
+                name
+                for name in ("stopped", "moving", "straight", "turning", "interacting", "free")
+                if masks[name][j]
+            )
+            for j in range(len(agents))
+        ],
+        dtype=object,
+    )
     o, p = w.obs, w.positions
     now = np.nonzero(w.present[:, o - 1])[0]
     d = np.linalg.norm(p[agents, o - 1][:, None] - p[now, o - 1][None], axis=-1)  # [n, m]
     d[agents[:, None] == now[None]] = np.inf
     nn = d.min(axis=1) if len(now) > 1 else np.full(len(agents), np.inf)
-    return {"speed": st.speed, "heading_change": np.degrees(st.heading_change),
-            "nn": np.where(np.isfinite(nn), nn, np.nan), "stratum": stratum}
+    return {
+        "speed": st.speed,
+        "heading_change": np.degrees(st.heading_change),
+        "nn": np.where(np.isfinite(nn), nn, np.nan),
+        "stratum": stratum,
+    }
 
 
 def mine_cases(
-    windows: Sequence[Window], predictions: Mapping[str, Sequence[Prediction]], versus: str | None = None,
+    windows: Sequence[Window],
+    predictions: Mapping[str, Sequence[Prediction]],
+    versus: str | None = None,
 ) -> list[Case]:
     """One ``Case`` per scored agent of every window, in window then agent order.
 
@@ -77,13 +92,18 @@ def mine_cases(
         s = np.nonzero(w.scored)[0]
         if len(s) == 0:
             continue
-        err = {m: displacement_errors(predictions[m][i].mean[s], w.future[s]) for m in models}  # [n, P]
+        err = {
+            m: displacement_errors(predictions[m][i].mean[s], w.future[s]) for m in models
+        }  # [n, P]
         sit = situation(w, s)
         cats = category_of(w.object_type[s])
         for j, a in enumerate(s):
             row: dict[str, Any] = {
-                "file": Path(w.source).name, "frame": int(w.start_frame), "agent": int(w.object_id[a]),
-                "class": CATEGORY_NAMES[int(cats[j])], "stratum": str(sit["stratum"][j]),
+                "file": Path(w.source).name,
+                "frame": int(w.start_frame),
+                "agent": int(w.object_id[a]),
+                "class": CATEGORY_NAMES[int(cats[j])],
+                "stratum": str(sit["stratum"][j]),
             }
             now = w.positions[a, w.obs - 1]
             for m in models:
@@ -103,20 +123,33 @@ def mine_cases(
 
 
 def select_cases(
-    cases: Iterable[Case], *, category: str | None = None, stratum: str | None = None,
-    where: Sequence[Clause] = (), worst: int | None = None, key: str = "ade",
+    cases: Iterable[Case],
+    *,
+    category: str | None = None,
+    stratum: str | None = None,
+    where: Sequence[Clause] = (),
+    worst: int | None = None,
+    key: str = "ade",
 ) -> list[Case]:
     """The cases of ``category`` and ``stratum`` that satisfy ``where``, largest ``key`` first
     (ties: file, frame, agent), at most ``worst`` of them. ``stratum`` is one of the names of
     ``tpsim.metrics.strata.STRATA`` (an agent is in three: speed, turning, interaction)."""
-    keep = [c for c in cases
-            if (category is None or c.row["class"] == category)
-            and (stratum is None or stratum == "all" or stratum in c.row["stratum"].split("+"))
-            and matches(where, c.row)]
+    keep = [
+        c
+        for c in cases
+        if (category is None or c.row["class"] == category)
+        and (stratum is None or stratum == "all" or stratum in c.row["stratum"].split("+"))
+        and matches(where, c.row)
+    ]
 
     def rank(c: Case) -> tuple[float, str, int, int]:
         v = c.row[key]
-        return (-v if not math.isnan(v) else math.inf, c.row["file"], c.row["frame"], c.row["agent"])
+        return (
+            -v if not math.isnan(v) else math.inf,
+            c.row["file"],
+            c.row["frame"],
+            c.row["agent"],
+        )
 
     keep.sort(key=rank)
     return keep if worst is None else keep[:worst]

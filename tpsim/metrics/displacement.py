@@ -14,7 +14,9 @@ from tpsim.metrics.base import MAIN_SECTION, Column, fmt
 from tpsim.models.predictors.base import Prediction
 
 SCORED = (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)
-CATEGORY_WEIGHTS = CHALLENGE_WEIGHTS  # the challenge's weights (defined once, in tpsim.format.tracks)
+CATEGORY_WEIGHTS = (
+    CHALLENGE_WEIGHTS  # the challenge's weights (defined once, in tpsim.format.tracks)
+)
 WEIGHTS_TEXT = " + ".join(f"{w:.2f} {CATEGORY_NAMES[c]}" for c, w in CHALLENGE_WEIGHTS.items())
 GROUPS = ("vehicle", "pedestrian", "bicycle", "total")
 
@@ -63,14 +65,18 @@ class DisplacementMetric:
         self._sum_norm = np.zeros((4, pred))
         self._count = np.zeros(4, dtype=np.int64)
 
-    def update(self, errors: np.ndarray, object_type: np.ndarray, scale: np.ndarray | float = 1.0) -> None:
+    def update(
+        self, errors: np.ndarray, object_type: np.ndarray, scale: np.ndarray | float = 1.0
+    ) -> None:
         """Add ``errors`` ``[N, pred]`` [m] of agents with ApolloScape types ``[N]``."""
         errors = np.asarray(errors, dtype=np.float64)
         if errors.size == 0:
             return
         if errors.shape[1] != self.pred:
             raise ValueError(f"errors have {errors.shape[1]} steps, metric expects {self.pred}")
-        norm = errors / np.broadcast_to(np.asarray(scale, dtype=np.float64), (len(errors),))[:, None]
+        norm = (
+            errors / np.broadcast_to(np.asarray(scale, dtype=np.float64), (len(errors),))[:, None]
+        )
         for g, sel in enumerate(group_masks(object_type).values()):
             self._sum[g] += errors[sel].sum(axis=0)
             self._sum_norm[g] += norm[sel].sum(axis=0)
@@ -107,20 +113,33 @@ class DisplacementScore:
         self._metric = DisplacementMetric(pred)
 
     def columns(self) -> list[Column]:
-        return [Column("ade", "ADE [m]"), Column("fde", "FDE [m]"), Column("ade_norm", "ADE [norm]", 4),
-                Column("fde_norm", "FDE [norm]", 4), Column("count", "agents", None)]
+        return [
+            Column("ade", "ADE [m]"),
+            Column("fde", "FDE [m]"),
+            Column("ade_norm", "ADE [norm]", 4),
+            Column("fde_norm", "FDE [norm]", 4),
+            Column("count", "agents", None),
+        ]
 
     def update(self, window: Window, prediction: Prediction, draws: np.ndarray | None) -> None:
         s = window.scored
-        self._metric.update(displacement_errors(prediction.mean[s], window.future[s]), window.object_type[s], window.extent)
+        self._metric.update(
+            displacement_errors(prediction.mean[s], window.future[s]),
+            window.object_type[s],
+            window.extent,
+        )
 
     def compute(self) -> dict[str, dict[str, Any]]:
         return dict(self._metric.compute())
 
     def summary(self, groups: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
-        return {f"ws{k}": weighted_score({g: v[k] for g, v in groups.items()})
-                for k in ("ade", "fde", "ade_norm", "fde_norm")}
+        return {
+            f"ws{k}": weighted_score({g: v[k] for g, v in groups.items()})
+            for k in ("ade", "fde", "ade_norm", "fde_norm")
+        }
 
     def lines(self, summary: Mapping[str, Any]) -> list[str]:
-        return [f"WSADE {fmt(summary['wsade'])} m, WSFDE {fmt(summary['wsfde'])} m "
-                f"(normalised: {fmt(summary['wsade_norm'], 4)}, {fmt(summary['wsfde_norm'], 4)})."]
+        return [
+            f"WSADE {fmt(summary['wsade'])} m, WSFDE {fmt(summary['wsfde'])} m "
+            f"(normalised: {fmt(summary['wsade_norm'], 4)}, {fmt(summary['wsfde_norm'], 4)})."
+        ]

@@ -80,8 +80,13 @@ class EvalReport:
 
     def _dict(self) -> dict[str, Any]:
         d: dict[str, Any] = {
-            "model": self.model, "obs": self.obs, "pred": self.pred, "windows": self.windows,
-            "sources": self.sources, "normalisation": NORMALISATION_NOTE, **self.meta,
+            "model": self.model,
+            "obs": self.obs,
+            "pred": self.pred,
+            "windows": self.windows,
+            "sources": self.sources,
+            "normalisation": NORMALISATION_NOTE,
+            **self.meta,
         }
         for name in dict.fromkeys(o.metric.section for o in self.outputs):
             d[name] = self.section(name)
@@ -94,7 +99,10 @@ class EvalReport:
     def rows(self) -> list[list[str]]:
         """Table rows: group, then every metric's columns (ADE, FDE, ADE norm, FDE norm, agents, ...)."""
         sections = {name: self.section(name) or {} for name, _ in self._columns()}
-        return [[g] + [fmt(sections[name][g].get(c.key), c.digits) for name, c in self._columns()] for g in GROUPS]
+        return [
+            [g] + [fmt(sections[name][g].get(c.key), c.digits) for name, c in self._columns()]
+            for g in GROUPS
+        ]
 
     def header(self) -> list[str]:
         return ["category"] + [c.header for _, c in self._columns()]
@@ -156,14 +164,20 @@ def evaluate_windows(
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=len(windows), desc=f"evaluate {predictor.name}", unit="window", leave=False)
+        bar = tqdm(
+            total=len(windows), desc=f"evaluate {predictor.name}", unit="window", leave=False
+        )
     for lo in range(0, len(windows), batch_size):
-        chunk = windows[lo:lo + batch_size]
+        chunk = windows[lo : lo + batch_size]
         scenes = [w.scene() for w in chunk]
         preds = predictor.predict_batch(scenes, pred)
         for w, scene, p in zip(chunk, scenes, preds, strict=True):
             # [K, n_scored, pred, 2], drawn once per window in window order (a seed replays them)
-            draws = predictor.sample_prediction(p, scene, pred, samples, rng)[:, w.scored] if draw else None
+            draws = (
+                predictor.sample_prediction(p, scene, pred, samples, rng)[:, w.scored]
+                if draw
+                else None
+            )
             for m in active:
                 m.update(w, p, draws)
         if predictions is not None:
@@ -177,8 +191,13 @@ def evaluate_windows(
         groups = m.compute()
         outputs.append(MetricOutput(m, groups, m.summary(groups)))
     return EvalReport(
-        model=predictor.name, obs=obs, pred=pred, windows=len(windows),
-        sources=len({w.source for w in windows}), outputs=outputs, samples=samples,
+        model=predictor.name,
+        obs=obs,
+        pred=pred,
+        windows=len(windows),
+        sources=len({w.source for w in windows}),
+        outputs=outputs,
+        samples=samples,
     )
 
 
@@ -196,7 +215,9 @@ def evaluate_tracks(
     return evaluate_windows(predictor, windows, **kwargs)
 
 
-def predictions_to_tracks(windows: Sequence[Window], predictions: Sequence[Prediction]) -> list[Tracks]:
+def predictions_to_tracks(
+    windows: Sequence[Window], predictions: Sequence[Prediction]
+) -> list[Tracks]:
     """Predictions of the scored agents in the ApolloScape result layout, one ``Tracks`` per source file.
 
     Frame ids continue the window's (start + obs + step), so a result file lines up with the
@@ -207,13 +228,15 @@ def predictions_to_tracks(windows: Sequence[Window], predictions: Sequence[Predi
         s = np.nonzero(w.scored)[0]
         steps = np.arange(w.pred)
         n = len(s)
-        by_source.setdefault(w.source, []).append({
-            "frame": np.repeat(w.start_frame + w.obs + steps[None], n, axis=0).ravel(),
-            "object_id": np.repeat(w.object_id[s], w.pred),
-            "object_type": np.repeat(w.object_type[s], w.pred),
-            "x": p.mean[s, :, 0].ravel(),
-            "y": p.mean[s, :, 1].ravel(),
-        })
+        by_source.setdefault(w.source, []).append(
+            {
+                "frame": np.repeat(w.start_frame + w.obs + steps[None], n, axis=0).ravel(),
+                "object_id": np.repeat(w.object_id[s], w.pred),
+                "object_type": np.repeat(w.object_type[s], w.pred),
+                "x": p.mean[s, :, 0].ravel(),
+                "y": p.mean[s, :, 1].ravel(),
+            }
+        )
     out = []
     for source, parts in by_source.items():
         cols: dict[str, Any] = {k: np.concatenate([q[k] for q in parts]) for k in parts[0]}

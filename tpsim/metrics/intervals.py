@@ -18,13 +18,16 @@ def wilson(successes: int, trials: int, z: float = Z95) -> tuple[float, float]:
     den = 1.0 + z * z / trials
     centre = (p + z * z / (2 * trials)) / den
     half = z * np.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / den
-    lo = 0.0 if successes == 0 else max(0.0, centre - half)  # exact at the bounds, no rounding residue
+    lo = (
+        0.0 if successes == 0 else max(0.0, centre - half)
+    )  # exact at the bounds, no rounding residue
     hi = 1.0 if successes == trials else min(1.0, centre + half)
     return (float(lo), float(hi))
 
 
-def bootstrap_mean(values: np.ndarray, rng: np.random.Generator, resamples: int = 2000,
-                   level: float = 0.95) -> tuple[float, float]:
+def bootstrap_mean(
+    values: np.ndarray, rng: np.random.Generator, resamples: int = 2000, level: float = 0.95
+) -> tuple[float, float]:
     """Percentile bootstrap interval ``(low, high)`` of the mean of ``values`` ``[n]``
     (resampling the n values with replacement ``resamples`` times)."""
     v = np.asarray(values, dtype=np.float64).reshape(-1)
@@ -36,11 +39,19 @@ def bootstrap_mean(values: np.ndarray, rng: np.random.Generator, resamples: int 
     return (float(np.quantile(means, a)), float(np.quantile(means, 1.0 - a)))
 
 
-def bootstrap_ratio(num: np.ndarray, den: np.ndarray, rng: np.random.Generator, resamples: int = 2000,
-                    level: float = 0.95) -> tuple[float, float]:
+def bootstrap_ratio(
+    num: np.ndarray,
+    den: np.ndarray,
+    rng: np.random.Generator,
+    resamples: int = 2000,
+    level: float = 0.95,
+) -> tuple[float, float]:
     """Percentile bootstrap interval of ``sum(num) / sum(den)`` over units ``[n]`` (e.g. the
     pooled error of episodes with ``den`` points each), resampling units with replacement."""
-    a, b = np.asarray(num, dtype=np.float64).reshape(-1), np.asarray(den, dtype=np.float64).reshape(-1)
+    a, b = (
+        np.asarray(num, dtype=np.float64).reshape(-1),
+        np.asarray(den, dtype=np.float64).reshape(-1),
+    )
     keep = b > 0
     a, b = a[keep], b[keep]
     if a.size == 0:

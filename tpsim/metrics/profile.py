@@ -30,7 +30,9 @@ class Profile:
     pred: int
     windows: int
     wsade: dict[str, float]  # predictor label -> WSADE [m]
-    ade: dict[str, dict[str, float]]  # predictor label -> class (vehicle, pedestrian, bicycle) -> ADE [m]
+    ade: dict[
+        str, dict[str, float]
+    ]  # predictor label -> class (vehicle, pedestrian, bicycle) -> ADE [m]
 
     def ratio(self, label: str, baseline: str = BASELINE) -> float:
         """``label``'s WSADE over ``baseline``'s (< 1: better than the baseline)."""
@@ -39,13 +41,19 @@ class Profile:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready form (ratios to the baseline included)."""
-        return {"obs": self.obs, "pred": self.pred, "windows": self.windows, "wsade": dict(self.wsade),
-                "ade": {k: dict(v) for k, v in self.ade.items()},
-                "ratio_to_cv": {k: self.ratio(k) for k in self.wsade}}
+        return {
+            "obs": self.obs,
+            "pred": self.pred,
+            "windows": self.windows,
+            "wsade": dict(self.wsade),
+            "ade": {k: dict(v) for k, v in self.ade.items()},
+            "ratio_to_cv": {k: self.ratio(k) for k in self.wsade},
+        }
 
 
-def predictor_profile(predictors: Mapping[str, Predictor], tracks: Sequence[Tracks], obs: int = 4,
-                      pred: int = 6) -> Profile:
+def predictor_profile(
+    predictors: Mapping[str, Predictor], tracks: Sequence[Tracks], obs: int = 4, pred: int = 6
+) -> Profile:
     """Score every predictor (label -> predictor; one of them labelled ``BASELINE`` for the ratios)
     on the same windows of ``tracks``."""
     windows = [w for t in tracks for w in cut_windows(t, obs, pred)]
@@ -55,6 +63,8 @@ def predictor_profile(predictors: Mapping[str, Predictor], tracks: Sequence[Trac
     for label, predictor in predictors.items():
         d = evaluate_windows(predictor, windows).to_dict()
         wsade[label] = float(d["wsade"]) if d["wsade"] is not None else float("nan")
-        ade[label] = {g: (float(d["groups"][g]["ade"]) if d["groups"][g]["ade"] is not None else float("nan"))
-                      for g in ("vehicle", "pedestrian", "bicycle")}
+        ade[label] = {
+            g: (float(d["groups"][g]["ade"]) if d["groups"][g]["ade"] is not None else float("nan"))
+            for g in ("vehicle", "pedestrian", "bicycle")
+        }
     return Profile(obs=obs, pred=pred, windows=len(windows), wsade=wsade, ade=ade)

@@ -20,10 +20,17 @@ from typing import Any
 from tpsim.errors import TpsimError
 
 _OPS: dict[str, Callable[[float, float], bool]] = {
-    "<=": operator.le, ">=": operator.ge, "==": operator.eq, "!=": operator.ne, "<": operator.lt, ">": operator.gt,
+    "<=": operator.le,
+    ">=": operator.ge,
+    "==": operator.eq,
+    "!=": operator.ne,
+    "<": operator.lt,
+    ">": operator.gt,
 }
-_TOKEN = re.compile(r"\s*(?:(?P<op><=|>=|==|!=|<|>)|(?P<num>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.-]))"
-                    r"|(?P<word>[A-Za-z_][\w.-]*))")
+_TOKEN = re.compile(
+    r"\s*(?:(?P<op><=|>=|==|!=|<|>)|(?P<num>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.-]))"
+    r"|(?P<word>[A-Za-z_][\w.-]*))"
+)
 
 
 @dataclass(frozen=True)
@@ -50,7 +57,9 @@ def _tokens(text: str) -> list[tuple[str, str, int]]:
         m = _TOKEN.match(text, pos)
         if m is None or m.end() == pos:
             col = pos + len(text[pos:]) - len(text[pos:].lstrip()) + 1
-            raise TpsimError(f"--where: unexpected {text[col - 1:col + 9]!r} at column {col} of {text!r}")
+            raise TpsimError(
+                f"--where: unexpected {text[col - 1 : col + 9]!r} at column {col} of {text!r}"
+            )
         kind = m.lastgroup or ""
         out.append((kind, m.group(kind), m.start(kind) + 1))
         pos = m.end()
@@ -62,12 +71,14 @@ def parse_where(text: str, fields: Iterable[str]) -> tuple[Clause, ...]:
     known = list(fields)
     toks = _tokens(text)
     if not toks:
-        raise TpsimError("--where: empty query (example: \"ade > 3 and speed < 1\")")
+        raise TpsimError('--where: empty query (example: "ade > 3 and speed < 1")')
     clauses, i = [], 0
     while True:
         if i + 3 > len(toks):
-            raise TpsimError(f"--where: incomplete comparison at the end of {text!r} (expected FIELD OP NUMBER)")
-        (k1, field, c1), (k2, op, c2), (k3, num, c3) = toks[i:i + 3]
+            raise TpsimError(
+                f"--where: incomplete comparison at the end of {text!r} (expected FIELD OP NUMBER)"
+            )
+        (k1, field, c1), (k2, op, c2), (k3, num, c3) = toks[i : i + 3]
         if k1 != "word" or field == "and":
             raise TpsimError(f"--where: expected a field name at column {c1} of {text!r}")
         if field not in known:

@@ -53,7 +53,9 @@ class Source:
 
     def __post_init__(self) -> None:
         if self.role not in ROLES:
-            raise TpsimError(f"source {self.label!r}: unknown role {self.role!r} (choose from {', '.join(ROLES)})")
+            raise TpsimError(
+                f"source {self.label!r}: unknown role {self.role!r} (choose from {', '.join(ROLES)})"
+            )
         if not self.replicates or any(len(r) == 0 for r in self.replicates):
             raise TpsimError(f"source {self.label!r}: no trajectory files")
 
@@ -64,7 +66,10 @@ class ReportConfig:
 
     levels: tuple[str, ...] = LEVELS
     seed: int = 0  # the discriminator's draw of windows, folds and initialisation
-    classifiers: tuple[str, ...] = ("gbt", "mlp")  # each runs the test; gbt was the stronger on every set tried
+    classifiers: tuple[str, ...] = (
+        "gbt",
+        "mlp",
+    )  # each runs the test; gbt was the stronger on every set tried
     max_per_side: int = MAX_PER_SIDE  # motion windows per side and class in the discriminator
     variants: tuple[str, ...] = VARIANTS
     obs: int = 4
@@ -75,13 +80,19 @@ class ReportConfig:
     def __post_init__(self) -> None:
         bad = [lv for lv in self.levels if lv not in LEVELS]
         if bad or not self.levels:
-            raise TpsimError(f"levels: unknown level(s) {', '.join(bad) or '(none given)'} (choose from {', '.join(LEVELS)})")
+            raise TpsimError(
+                f"levels: unknown level(s) {', '.join(bad) or '(none given)'} (choose from {', '.join(LEVELS)})"
+            )
         bad = [c for c in self.classifiers if c not in CLASSIFIERS]
         if bad or not self.classifiers:
-            raise TpsimError(f"classifier: unknown {', '.join(map(repr, bad)) or '(none given)'} (choose from {', '.join(CLASSIFIERS)})")
+            raise TpsimError(
+                f"classifier: unknown {', '.join(map(repr, bad)) or '(none given)'} (choose from {', '.join(CLASSIFIERS)})"
+            )
         bad = [v for v in self.variants if v not in VARIANTS]
         if bad:
-            raise TpsimError(f"variants: unknown {', '.join(bad)} (choose from {', '.join(VARIANTS)})")
+            raise TpsimError(
+                f"variants: unknown {', '.join(bad)} (choose from {', '.join(VARIANTS)})"
+            )
 
 
 @dataclass
@@ -90,7 +101,9 @@ class RealismReport:
 
     doc: dict[str, Any]
     samples: dict[str, Samples] = field(default_factory=dict)
-    structure: dict[str, dict[str, list[float]]] = field(default_factory=dict)  # label -> class -> S(L) median
+    structure: dict[str, dict[str, list[float]]] = field(
+        default_factory=dict
+    )  # label -> class -> S(L) median
 
 
 def _summaries(r: Any, label: str) -> dict[str, dict[str, dict[str, Any]]]:
@@ -102,8 +115,13 @@ def _pool(parts: Sequence[Samples]) -> Samples:
     return {f: {c: np.concatenate([p[f][c] for p in parts]) for c in CLASSES} for f in parts[0]}
 
 
-def _features(reference: Sequence[Tracks], sources: Sequence[Source], cfg: ReportConfig,
-              log: Callable[[str], None], report: RealismReport) -> dict[str, Any]:
+def _features(
+    reference: Sequence[Tracks],
+    sources: Sequence[Source],
+    cfg: ReportConfig,
+    log: Callable[[str], None],
+    report: RealismReport,
+) -> dict[str, Any]:
     ref_samples = feature_samples(reference, cfg.moving_speed)
     ref_d2 = d2_samples(reference, cfg.lags)
     ref_sf = structure_function(reference, cfg.lags)
@@ -111,8 +129,10 @@ def _features(reference: Sequence[Tracks], sources: Sequence[Source], cfg: Repor
     report.samples[ref_label] = ref_samples
     report.structure[ref_label] = {c: ref_sf.median_square[c].tolist() for c in CLASSES}
     own = compare({"ref": ref_samples}, "ref", cfg.moving_speed)
-    out: dict[str, Any] = {"reference": {"summaries": _summaries(own, "ref"), "structure": ref_sf.to_dict()},
-                           "sources": {}}
+    out: dict[str, Any] = {
+        "reference": {"summaries": _summaries(own, "ref"), "structure": ref_sf.to_dict()},
+        "sources": {},
+    }
     for src in sources:
         rows, pooled, sf_median = [], [], []
         for k, tracks in enumerate(src.replicates):
@@ -120,19 +140,33 @@ def _features(reference: Sequence[Tracks], sources: Sequence[Source], cfg: Repor
             s = feature_samples(tracks, cfg.moving_speed)
             sf = structure_function(tracks, cfg.lags)
             r = compare({"ref": ref_samples, "src": s}, "ref", cfg.moving_speed)
-            rows.append({"summaries": _summaries(r, "src"), "likelihood": feature_likelihoods(ref_samples, s),
-                         "structure": sf.to_dict(),
-                         "d2_likelihood": {str(lag): v for lag, v in d2_likelihoods(ref_d2, d2_samples(tracks, cfg.lags)).items()}})
+            rows.append(
+                {
+                    "summaries": _summaries(r, "src"),
+                    "likelihood": feature_likelihoods(ref_samples, s),
+                    "structure": sf.to_dict(),
+                    "d2_likelihood": {
+                        str(lag): v
+                        for lag, v in d2_likelihoods(ref_d2, d2_samples(tracks, cfg.lags)).items()
+                    },
+                }
+            )
             pooled.append(s)
             sf_median.append(sf.median_square)
         out["sources"][src.label] = rows
         report.samples[src.label] = _pool(pooled)
-        report.structure[src.label] = {c: np.mean([m[c] for m in sf_median], axis=0).tolist() for c in CLASSES}
+        report.structure[src.label] = {
+            c: np.mean([m[c] for m in sf_median], axis=0).tolist() for c in CLASSES
+        }
     return out
 
 
-def _discriminator(reference: Sequence[Tracks], sources: Sequence[Source], cfg: ReportConfig,
-                   log: Callable[[str], None]) -> dict[str, Any]:
+def _discriminator(
+    reference: Sequence[Tracks],
+    sources: Sequence[Source],
+    cfg: ReportConfig,
+    log: Callable[[str], None],
+) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for clf in cfg.classifiers:
         per: dict[str, Any] = {}
@@ -140,22 +174,43 @@ def _discriminator(reference: Sequence[Tracks], sources: Sequence[Source], cfg: 
             rows = []
             for k, tracks in enumerate(src.replicates):
                 log(f"discriminator ({clf}): {src.label} [{k + 1}/{len(src.replicates)}]")
-                tests = discriminate(reference, tracks, seed=cfg.seed, classifier=clf, variants=cfg.variants,
-                                     max_per_side=cfg.max_per_side)
-                rows.append({v: {c: t.to_dict() for c, t in by_class.items()} for v, by_class in tests.items()})
+                tests = discriminate(
+                    reference,
+                    tracks,
+                    seed=cfg.seed,
+                    classifier=clf,
+                    variants=cfg.variants,
+                    max_per_side=cfg.max_per_side,
+                )
+                rows.append(
+                    {
+                        v: {c: t.to_dict() for c, t in by_class.items()}
+                        for v, by_class in tests.items()
+                    }
+                )
             per[src.label] = rows
         out[clf] = per
     return out
 
 
-def _models(reference: Sequence[Tracks], sources: Sequence[Source], predictors: Mapping[str, Predictor],
-            cfg: ReportConfig, log: Callable[[str], None], ref_label: str) -> dict[str, Any]:
+def _models(
+    reference: Sequence[Tracks],
+    sources: Sequence[Source],
+    predictors: Mapping[str, Predictor],
+    cfg: ReportConfig,
+    log: Callable[[str], None],
+    ref_label: str,
+) -> dict[str, Any]:
     if BASELINE not in predictors:
-        raise TpsimError(f"models: the profile needs {BASELINE!r} among the predictors (the ratios' baseline)")
+        raise TpsimError(
+            f"models: the profile needs {BASELINE!r} among the predictors (the ratios' baseline)"
+        )
     log(f"models: {ref_label}")
-    out: dict[str, Any] = {"predictors": list(predictors),
-                           "reference": predictor_profile(predictors, reference, cfg.obs, cfg.pred).to_dict(),
-                           "sources": {}}
+    out: dict[str, Any] = {
+        "predictors": list(predictors),
+        "reference": predictor_profile(predictors, reference, cfg.obs, cfg.pred).to_dict(),
+        "sources": {},
+    }
     for src in sources:
         rows = []
         for k, tracks in enumerate(src.replicates):
@@ -165,9 +220,14 @@ def _models(reference: Sequence[Tracks], sources: Sequence[Source], predictors: 
     return out
 
 
-def realism_report(reference: Sequence[Tracks], reference_label: str, sources: Sequence[Source],
-                   cfg: ReportConfig = ReportConfig(), predictors: Mapping[str, Predictor] | None = None,
-                   log: Callable[[str], None] = lambda m: None) -> RealismReport:
+def realism_report(
+    reference: Sequence[Tracks],
+    reference_label: str,
+    sources: Sequence[Source],
+    cfg: ReportConfig = ReportConfig(),
+    predictors: Mapping[str, Predictor] | None = None,
+    log: Callable[[str], None] = lambda m: None,
+) -> RealismReport:
     """Compute the levels of ``cfg`` for every source against ``reference`` (see the module's docstring).
 
     ``predictors`` (label -> predictor, one labelled ``cv``) is needed for the ``models`` level.
@@ -176,14 +236,29 @@ def realism_report(reference: Sequence[Tracks], reference_label: str, sources: S
         raise TpsimError(f"{reference_label}: no trajectory files in the reference")
     labels = [s.label for s in sources]
     if len(set(labels)) != len(labels) or reference_label in labels:
-        raise TpsimError(f"source labels must differ from each other and from the reference: {', '.join(labels)}")
+        raise TpsimError(
+            f"source labels must differ from each other and from the reference: {', '.join(labels)}"
+        )
     doc: dict[str, Any] = {
         "reference": {"label": reference_label, "files": len(reference)},
-        "config": {**asdict(cfg), "levels": list(cfg.levels), "variants": list(cfg.variants), "lags": list(cfg.lags),
-                   "classifiers": list(cfg.classifiers)},
+        "config": {
+            **asdict(cfg),
+            "levels": list(cfg.levels),
+            "variants": list(cfg.variants),
+            "lags": list(cfg.lags),
+            "classifiers": list(cfg.classifiers),
+        },
         "features_meta": {k: {"label": f.label, "unit": f.unit} for k, f in FEATURES.items()},
-        "sources": [{"label": s.label, "role": s.role, "replicates": len(s.replicates), "paths": list(s.paths),
-                     "files": [len(r) for r in s.replicates]} for s in sources],
+        "sources": [
+            {
+                "label": s.label,
+                "role": s.role,
+                "replicates": len(s.replicates),
+                "paths": list(s.paths),
+                "files": [len(r) for r in s.replicates],
+            }
+            for s in sources
+        ],
     }
     report = RealismReport(doc)
     if "features" in cfg.levels:
@@ -197,9 +272,15 @@ def realism_report(reference: Sequence[Tracks], reference_label: str, sources: S
     return report
 
 
-def write_report(report: RealismReport, markdown: str, out_dir: str | os.PathLike[str], stem: str = "realism",
-                 figures_dir: str | os.PathLike[str] | None = None, figures: bool = True,
-                 json_doc: dict[str, Any] | None = None) -> list[Path]:
+def write_report(
+    report: RealismReport,
+    markdown: str,
+    out_dir: str | os.PathLike[str],
+    stem: str = "realism",
+    figures_dir: str | os.PathLike[str] | None = None,
+    figures: bool = True,
+    json_doc: dict[str, Any] | None = None,
+) -> list[Path]:
     """Write ``<stem>.md``, ``<stem>.json`` (``report.doc``, or ``json_doc`` that holds it) and (with
     ``figures``) the PNGs (into ``figures_dir``, default ``out_dir/figures``) each through a temporary
     file; returns the paths written."""
@@ -212,12 +293,19 @@ def write_report(report: RealismReport, markdown: str, out_dir: str | os.PathLik
     write_atomic(out / f"{stem}.md", markdown.encode("utf-8"))
     paths.append(out / f"{stem}.md")
     if figures:
-        paths += write_figures(report, Path(figures_dir) if figures_dir is not None else out / "figures")
+        paths += write_figures(
+            report, Path(figures_dir) if figures_dir is not None else out / "figures"
+        )
     return paths
 
 
-def write_report_folder(report: RealismReport, markdown: str, out: str | os.PathLike[str], figures: bool = True,
-                        overwrite: bool = True) -> Path:
+def write_report_folder(
+    report: RealismReport,
+    markdown: str,
+    out: str | os.PathLike[str],
+    figures: bool = True,
+    overwrite: bool = True,
+) -> Path:
     """``write_report`` into the folder ``out`` as a whole (``tpsim.format.outputs.staged_folder``):
     built in a hidden sibling folder and renamed into place, so that a failure leaves no partial
     output and ``out`` is never half old, half new."""
@@ -235,5 +323,9 @@ def write_figures(report: RealismReport, out_dir: Path) -> list[Path]:
 
     paths = feature_figures(report.samples, out_dir) if report.samples else []
     if report.structure:
-        paths.append(write_structure_figure(report.structure, report.doc["config"]["lags"], out_dir / "structure.png"))
+        paths.append(
+            write_structure_figure(
+                report.structure, report.doc["config"]["lags"], out_dir / "structure.png"
+            )
+        )
     return paths

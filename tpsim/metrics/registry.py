@@ -38,7 +38,9 @@ def make_metrics(pred: int, samples: int = 0, names: list[str] | None = None) ->
         metric = METRICS[name](pred, samples)
         unknown = sorted(set(metric.needs) - NEEDS)
         if unknown:
-            raise ValueError(f"metric {name!r} needs {', '.join(unknown)}; a metric can need {', '.join(sorted(NEEDS))}")
+            raise ValueError(
+                f"metric {name!r} needs {', '.join(unknown)}; a metric can need {', '.join(sorted(NEEDS))}"
+            )
         if "samples" in metric.needs and samples <= 0:
             continue
         out.append(metric)

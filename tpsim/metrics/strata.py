@@ -71,8 +71,13 @@ class AgentStrata:
         """``{stratum: [n] bool}`` for every name in ``STRATA``."""
         stopped, turning, inter = self.stopped, self.turning, self.interacting
         return {
-            "all": np.ones_like(stopped), "moving": ~stopped, "stopped": stopped,
-            "straight": ~turning, "turning": turning, "interacting": inter, "free": ~inter,
+            "all": np.ones_like(stopped),
+            "moving": ~stopped,
+            "stopped": stopped,
+            "straight": ~turning,
+            "turning": turning,
+            "interacting": inter,
+            "free": ~inter,
         }
 
 
@@ -100,17 +105,25 @@ def window_strata(
     speed = np.linalg.norm(own[:, -1] - own[:, 0], axis=-1) / max((t - 1) * frame_dt, frame_dt)
     split = max(window.obs - 1, 1) if t > 2 else 0
     before, after = own[:, split] - own[:, 0], own[:, -1] - own[:, split]
-    defined = (np.linalg.norm(before, axis=-1) >= MIN_CHORD) & (np.linalg.norm(after, axis=-1) >= MIN_CHORD)
+    defined = (np.linalg.norm(before, axis=-1) >= MIN_CHORD) & (
+        np.linalg.norm(after, axis=-1) >= MIN_CHORD
+    )
     heading = np.where(defined, _angle_between(before, after), 0.0)
     cat = category_of(window.object_type)
-    d = np.linalg.norm(own[:, None] - pos[None], axis=-1)  # [n, N, T], NaN where the other is absent
+    d = np.linalg.norm(
+        own[:, None] - pos[None], axis=-1
+    )  # [n, N, T], NaN where the other is absent
     d = np.where(np.isnan(d), np.inf, d)
     d[np.arange(len(s)), s] = np.inf  # not oneself
     ratio = d.min(axis=-1) / radius[cat[s][:, None], cat[None, :]]  # [n, N]
     proximity = ratio.min(axis=1) if ratio.shape[1] else np.full(len(s), np.inf)
     return AgentStrata(
-        object_type=window.object_type[s], speed=speed, heading_change=heading, proximity=proximity,
-        stopped_speed=stopped_speed, turning_angle=turning_angle,
+        object_type=window.object_type[s],
+        speed=speed,
+        heading_change=heading,
+        proximity=proximity,
+        stopped_speed=stopped_speed,
+        turning_angle=turning_angle,
     )
 
 
@@ -142,7 +155,9 @@ class StrataMetric:
         return {name: m.compute() for name, m in self._metrics.items()}
 
 
-def strata_errors(windows: Iterable[Window], means: Iterable[np.ndarray], pred: int, **strata_options: Any) -> dict[str, Any]:
+def strata_errors(
+    windows: Iterable[Window], means: Iterable[np.ndarray], pred: int, **strata_options: Any
+) -> dict[str, Any]:
     """ADE / FDE per stratum and class of predicted means (one ``[N, pred, 2]`` per window)."""
     metric = StrataMetric(pred, **strata_options)
     for w, m in zip(windows, means, strict=True):

@@ -52,8 +52,11 @@ def _stack(files: Sequence[Tracks]) -> tuple[Tracks, Tracks, np.ndarray]:
     parts, smooth_parts, ranges = [], [], []
     id_step = max(int(t.object_id.max()) for t in files if len(t)) + 1
     for k, t in enumerate(f for f in files if len(f)):
-        cols = {**t.columns(), "object_id": t.object_id + k * id_step,
-                "frame": t.frame - t.frame.min() + k * _FRAME_OFFSET}
+        cols = {
+            **t.columns(),
+            "object_id": t.object_id + k * id_step,
+            "frame": t.frame - t.frame.min() + k * _FRAME_OFFSET,
+        }
         u = Tracks.from_columns(**cols)
         parts.append(u)
         smooth_parts.append(smooth(u))
@@ -68,7 +71,11 @@ def _quantiles(cats: np.ndarray, err: np.ndarray) -> dict[str, tuple[float, floa
     out = {}
     for c, name in enumerate(CATEGORY_NAMES):
         e = err[cats == c]
-        out[name] = (float(np.median(e)), float(np.percentile(e, 90)), int(len(e))) if len(e) else (np.nan, np.nan, 0)
+        out[name] = (
+            (float(np.median(e)), float(np.percentile(e, 90)), int(len(e)))
+            if len(e)
+            else (np.nan, np.nan, 0)
+        )
     return out
 
 
@@ -92,15 +99,26 @@ def _heading_and_size(real: Tracks, prox: Tracks, cat: int) -> dict[str, float]:
     dh = np.angle(np.exp(1j * (r.heading[1:] - r.heading[:-1])))
     folded = np.abs(np.angle(np.exp(2j * dh)) / 2)  # modulo pi: flips do not count as turns
     both = pair[1:]
-    heading_sigma = float(np.median(folded[both]) / (_MEDIAN_ABS_NORMAL * np.sqrt(2))) if both.any() else 0.0
+    heading_sigma = (
+        float(np.median(folded[both]) / (_MEDIAN_ABS_NORMAL * np.sqrt(2))) if both.any() else 0.0
+    )
     size_step = np.zeros(len(r), dtype=bool)
     size_step[1:] = step & mine[1:] & (r.length[:-1] > 0)
     rel = r.length[size_step] / r.length[np.flatnonzero(size_step) - 1] - 1.0
-    size_sigma = float(np.median(np.abs(rel)) / (_MEDIAN_ABS_NORMAL * np.sqrt(2))) if len(rel) else 0.0
-    return {"heading_sigma": heading_sigma, "flip_on": flip_on, "flip_off": flip_off, "size_sigma": size_sigma}
+    size_sigma = (
+        float(np.median(np.abs(rel)) / (_MEDIAN_ABS_NORMAL * np.sqrt(2))) if len(rel) else 0.0
+    )
+    return {
+        "heading_sigma": heading_sigma,
+        "flip_on": flip_on,
+        "flip_off": flip_off,
+        "size_sigma": size_sigma,
+    }
 
 
-def _detection(files: Sequence[Tracks], range_m: float) -> tuple[dict[int, dict[str, float]], float]:
+def _detection(
+    files: Sequence[Tracks], range_m: float
+) -> tuple[dict[int, dict[str, float]], float]:
     """Per class miss_rate and fragment_rate, and the recorder's reid_after [frames]."""
     gaps, cats_g, ends, inner_rows = [], [], np.zeros(4), np.zeros(4)
     for t in files:
@@ -139,16 +157,22 @@ def calibrate(files: Sequence[Tracks], *, seed: int = 0, iters: int = 150) -> Ca
         raise TpsimError("calibrate: no rows in the given files")
     if not all(f.has_box for f in files):
         raise TpsimError("calibrate: needs the 10-column layout (headings and boxes)")
-    per_class = np.bincount(np.concatenate([category_of(f.object_type) for f in files]), minlength=len(CATEGORY_NAMES))
+    per_class = np.bincount(
+        np.concatenate([category_of(f.object_type) for f in files]), minlength=len(CATEGORY_NAMES)
+    )
     if per_class.max() < MIN_CLASS_ROWS:
         rows = ", ".join(f"{n} {name}" for n, name in zip(per_class, CATEGORY_NAMES, strict=True))
-        raise TpsimError(f"too little data to calibrate: {int(per_class.sum())} rows ({rows}); "
-                         f"a class needs at least {MIN_CLASS_ROWS} rows to fit its noise")
+        raise TpsimError(
+            f"too little data to calibrate: {int(per_class.sum())} rows ({rows}); "
+            f"a class needs at least {MIN_CLASS_ROWS} rows to fit its noise"
+        )
     real, prox, ranges = _stack(files)
     range_m = float(np.percentile(ranges, 99))
     if not range_m > 0:
-        raise TpsimError("too little data to calibrate: no frame holds two agents apart, so the recorder's range "
-                         "(from the distances to each frame's centroid) comes out 0 m")
+        raise TpsimError(
+            "too little data to calibrate: no frame holds two agents apart, so the recorder's range "
+            "(from the distances to each frame's centroid) comes out 0 m"
+        )
     detection, reid_after = _detection(files, range_m)
     cats = category_of(real.object_type)
     noises, fits = {}, {}
@@ -161,17 +185,31 @@ def calibrate(files: Sequence[Tracks], *, seed: int = 0, iters: int = 150) -> Ca
         fits[name] = fit
         noises[name] = replace(fit.noise, **_heading_and_size(real, prox, c), **detection[c])
     config = ObservationConfig(
-        **noises, recorder=RecorderConfig(mode="moving", range=round(range_m, 1), reid_after=reid_after,
-                                          ride=float(np.median([len(f.frames) for f in files]))),
-        level=1.0, name="calibrated",
+        **noises,
+        recorder=RecorderConfig(
+            mode="moving",
+            range=round(range_m, 1),
+            reid_after=reid_after,
+            ride=float(np.median([len(f.frames) for f in files])),
+        ),
+        level=1.0,
+        name="calibrated",
     )
     config.check("calibrate")
     # how well it matches: the fitted position noise re-applied to the smoothed paths (recorder
     # off: the real rows are already those a recorder saw; no misses: rows stay aligned)
-    refit_cfg = replace(config, recorder=RecorderConfig(), **{
-        n: replace(getattr(config, n), miss_rate=0.0, fragment_rate=0.0) for n in CATEGORY_NAMES})
+    refit_cfg = replace(
+        config,
+        recorder=RecorderConfig(),
+        **{
+            n: replace(getattr(config, n), miss_rate=0.0, fragment_rate=0.0) for n in CATEGORY_NAMES
+        },
+    )
     refit = observe_with_truth(prox, refit_cfg, seed, ranges=ranges)
     return Calibration(
-        config=config, position=fits, cv_real=_quantiles(*cv_one_step(real)),
-        cv_smoothed=_quantiles(*cv_one_step(prox)), cv_refit=_quantiles(*cv_one_step(refit.tracks)),
+        config=config,
+        position=fits,
+        cv_real=_quantiles(*cv_one_step(real)),
+        cv_smoothed=_quantiles(*cv_one_step(prox)),
+        cv_refit=_quantiles(*cv_one_step(refit.tracks)),
     )

@@ -77,7 +77,11 @@ class ClassNoise:
     @property
     def is_zero(self) -> bool:
         """True when this class is observed exactly."""
-        return all(getattr(self, f.name) == 0.0 for f in fields(self) if f.name not in ("rho", "range_gain"))
+        return all(
+            getattr(self, f.name) == 0.0
+            for f in fields(self)
+            if f.name not in ("rho", "range_gain")
+        )
 
 
 @dataclass(frozen=True)
@@ -97,8 +101,12 @@ class RecorderConfig:
     range: Annotated[float, Range(0, 1e5, lo_open=True)] | None = None  # [m]; None: unlimited
     position: tuple[Coordinate, Coordinate] = (0.0, 0.0)  # [m] of a fixed recorder
     occlusion: bool = False
-    reid_after: Frames | None = None  # [frames] a track unseen for longer comes back under a new id; None: never
-    ride: Frames | None = None  # [frames] a moving recorder changes vehicle at the latest after this; None: when it leaves
+    reid_after: Frames | None = (
+        None  # [frames] a track unseen for longer comes back under a new id; None: never
+    )
+    ride: Frames | None = (
+        None  # [frames] a moving recorder changes vehicle at the latest after this; None: when it leaves
+    )
 
 
 @dataclass(frozen=True)
@@ -126,7 +134,9 @@ class ObservationConfig:
         """True when ``observe`` returns its input unchanged (level 0, or no noise and no recorder)."""
         if self.level == 0.0:
             return True
-        return self.recorder.mode == "none" and all(getattr(self, n).is_zero for n in CATEGORY_NAMES)
+        return self.recorder.mode == "none" and all(
+            getattr(self, n).is_zero for n in CATEGORY_NAMES
+        )
 
 
 NONE = ObservationConfig(level=0.0, name="none")
@@ -143,13 +153,19 @@ def config_from_table(
     own key path, e.g. ``"observation."`` inside a scenario file).
     """
     if not isinstance(table, dict):
-        raise TpsimError(f"{source}: {prefix.rstrip('.') or 'top level'}: expected a table, found {table!r}")
+        raise TpsimError(
+            f"{source}: {prefix.rstrip('.') or 'top level'}: expected a table, found {table!r}"
+        )
     merged = to_table(base or ObservationConfig(), keep_none=True)
     del merged["name"]  # what a spec called it, not a key of a file
     for key, value in table.items():
         if key not in merged:
             raise TpsimError(f"{source}: {prefix}{key}: unknown key (known: {', '.join(merged)})")
-        merged[key] = {**merged[key], **value} if isinstance(value, dict) and isinstance(merged[key], dict) else value
+        merged[key] = (
+            {**merged[key], **value}
+            if isinstance(value, dict) and isinstance(merged[key], dict)
+            else value
+        )
     return from_table(ObservationConfig, merged, source, prefix)
 
 
@@ -161,7 +177,9 @@ def observation_from_table(table: dict[str, Any], source: str) -> ObservationCon
     rest = dict(table)
     spec = rest.pop("preset", "none")
     if not isinstance(spec, str):
-        raise TpsimError(f"{source}: observation.preset: expected a preset name or path, found {spec!r}")
+        raise TpsimError(
+            f"{source}: observation.preset: expected a preset name or path, found {spec!r}"
+        )
     try:
         base = observation_from_spec(spec)
     except TpsimError as exc:
@@ -208,7 +226,9 @@ def preset(name_or_path: str) -> ObservationConfig:
         return load_config(name_or_path)
     path = PRESETS_DIR / f"{name_or_path}.toml"
     if not path.is_file():
-        raise TpsimError(f"unknown observation preset {name_or_path!r} (known: {', '.join(list_presets())}; or a path to a .toml file)")
+        raise TpsimError(
+            f"unknown observation preset {name_or_path!r} (known: {', '.join(list_presets())}; or a path to a .toml file)"
+        )
     return replace(load_config(path), name=name_or_path)
 
 
@@ -222,14 +242,21 @@ def observation_from_spec(spec: str) -> ObservationConfig:
     if not star:
         base, factor = text, ""
     if not base.strip() or (star and not factor.strip()):
-        raise TpsimError(f"observation spec {spec!r}: expected PRESET or PRESET*LEVEL (e.g. apollo*2)")
+        raise TpsimError(
+            f"observation spec {spec!r}: expected PRESET or PRESET*LEVEL (e.g. apollo*2)"
+        )
     config = preset(base.strip())
     if star:
         try:
             level = float(factor)
         except ValueError:
-            raise TpsimError(f"observation spec {spec!r}: level {factor.strip()!r} is not a number") from None
+            raise TpsimError(
+                f"observation spec {spec!r}: level {factor.strip()!r} is not a number"
+            ) from None
         LEVEL_RANGE.check(level, f"observation spec {spec!r}: level")
-        LEVEL_RANGE.check(config.level * level, f"observation spec {spec!r}: level {level:g} x the preset's {config.level:g}")
+        LEVEL_RANGE.check(
+            config.level * level,
+            f"observation spec {spec!r}: level {level:g} x the preset's {config.level:g}",
+        )
         config = replace(config, level=config.level * level)
     return replace(config, name=text)

@@ -38,7 +38,9 @@ def _running(v: np.ndarray, lay: TrackLayout, window: int, stat: str) -> np.ndar
     end = np.ones(m, dtype=bool)
     end[:-1] = lay.start[1:]
     last = np.minimum.accumulate(np.where(end, pos, m - 1)[::-1])[::-1]
-    reach = np.minimum(np.minimum(pos - first, last - pos), half)  # symmetric, so turns are not shifted
+    reach = np.minimum(
+        np.minimum(pos - first, last - pos), half
+    )  # symmetric, so turns are not shifted
     offsets = np.arange(-half, half + 1)
     idx = np.clip(pos[:, None] + offsets[None, :], 0, max(m - 1, 0))
     vals = v[idx]
@@ -62,7 +64,9 @@ def smooth(tracks: Tracks, window: int = SMOOTH_WINDOW) -> Tracks:
     vx, vy = velocity(x, t.frame, lay), velocity(y, t.frame, lay)
     moving = np.hypot(vx, vy) / FRAME_DT >= MOVING
     heading = np.where(moving, np.arctan2(vy, vx), t.heading)
-    out = Tracks.from_columns(**{**t.columns(), "x": x, "y": y, "heading": heading}, source=tracks.source, sort=False)
+    out = Tracks.from_columns(
+        **{**t.columns(), "x": x, "y": y, "heading": heading}, source=tracks.source, sort=False
+    )
     back = np.empty_like(lay.order)
     back[lay.order] = np.arange(len(back))
     return out.select(back)
@@ -86,10 +90,16 @@ class SecondDifferences:
     frame: np.ndarray
 
 
-def second_differences(observed: Tracks, reference: Tracks, ranges: np.ndarray) -> SecondDifferences:
+def second_differences(
+    observed: Tracks, reference: Tracks, ranges: np.ndarray
+) -> SecondDifferences:
     """Second differences of ``observed`` in the frame of the row-aligned ``reference`` tracks."""
     lay = TrackLayout.of(observed)
-    o, r, rg = observed.select(lay.order), reference.select(lay.order), np.asarray(ranges)[lay.order]
+    o, r, rg = (
+        observed.select(lay.order),
+        reference.select(lay.order),
+        np.asarray(ranges)[lay.order],
+    )
     same = ~lay.start[1:-1] & ~lay.start[2:] if len(o) >= 3 else np.zeros(0, dtype=bool)
     ok = same & (lay.gap[1:-1] == 1) & (lay.gap[2:] == 1)
     mid = np.flatnonzero(ok) + 1
@@ -98,8 +108,13 @@ def second_differences(observed: Tracks, reference: Tracks, ranges: np.ndarray) 
     c, s = np.cos(r.heading[mid]), np.sin(r.heading[mid])
     speed = np.hypot(r.x[mid + 1] - r.x[mid - 1], r.y[mid + 1] - r.y[mid - 1]) / (2 * FRAME_DT)
     return SecondDifferences(
-        category=category_of(o.object_type[mid]), along=c * dx + s * dy, across=-s * dx + c * dy,
-        speed=speed, range=rg[mid], track=np.cumsum(lay.start)[mid], frame=o.frame[mid],
+        category=category_of(o.object_type[mid]),
+        along=c * dx + s * dy,
+        across=-s * dx + c * dy,
+        speed=speed,
+        range=rg[mid],
+        track=np.cumsum(lay.start)[mid],
+        frame=o.frame[mid],
     )
 
 
@@ -128,5 +143,10 @@ def residuals(tracks: Tracks) -> Residuals:
     t = tracks.select(lay.order)
     dx, dy = t.x - s.x, t.y - s.y
     c, n = np.cos(s.heading), np.sin(s.heading)
-    return Residuals(category=category_of(t.object_type), along=c * dx + n * dy, across=-n * dx + c * dy,
-                     track=np.cumsum(lay.start), frame=t.frame)
+    return Residuals(
+        category=category_of(t.object_type),
+        along=c * dx + n * dy,
+        across=-n * dx + c * dy,
+        track=np.cumsum(lay.start),
+        frame=t.frame,
+    )

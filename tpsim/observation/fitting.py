@@ -77,8 +77,9 @@ def _lag1(d: SecondDifferences | Residuals, v: np.ndarray) -> float:
     return float(np.corrcoef(a, b)[0, 1])
 
 
-def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] | None = None
-            ) -> tuple[np.ndarray, list[tuple[int, int]]]:
+def summary(
+    d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] | None = None
+) -> tuple[np.ndarray, list[tuple[int, int]]]:
     """The statistics vector and its cells: log median and p90 of |along| and |across| second
     differences per cell, the log ``POOLED_QUANTILES`` of the pooled 2-D error, the lag-1
     autocorrelations of along and across; then the same (pooled) of the smoothing residuals
@@ -90,8 +91,12 @@ def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] |
     sb = np.digitize(d.speed, SPEED_BINS) - 1
     rb = np.digitize(d.range, RANGE_BINS) - 1
     if cells is None:
-        cells = [(i, j) for i in range(len(SPEED_BINS) - 1) for j in range(len(RANGE_BINS) - 1)
-                 if ((sb == i) & (rb == j)).sum() >= MIN_CELL]
+        cells = [
+            (i, j)
+            for i in range(len(SPEED_BINS) - 1)
+            for j in range(len(RANGE_BINS) - 1)
+            if ((sb == i) & (rb == j)).sum() >= MIN_CELL
+        ]
     out: list[float] = []
     for i, j in cells:
         m = (sb == i) & (rb == j)
@@ -108,11 +113,18 @@ def summary(d: SecondDifferences, res: Residuals, cells: list[tuple[int, int]] |
 
 def _weights(n_cells: int) -> np.ndarray:
     lag = [AUTOCORR_WEIGHT, AUTOCORR_WEIGHT]
-    return np.r_[np.ones(4 * n_cells), np.full(len(POOLED_QUANTILES), OVERALL_WEIGHT), lag, np.ones(4), lag]
+    return np.r_[
+        np.ones(4 * n_cells), np.full(len(POOLED_QUANTILES), OVERALL_WEIGHT), lag, np.ones(4), lag
+    ]
 
 
-def nelder_mead(f: Callable[[np.ndarray], float], x0: np.ndarray, step: float = 0.5, iters: int = 200,
-                tol: float = 1e-4) -> tuple[np.ndarray, float]:
+def nelder_mead(
+    f: Callable[[np.ndarray], float],
+    x0: np.ndarray,
+    step: float = 0.5,
+    iters: int = 200,
+    tol: float = 1e-4,
+) -> tuple[np.ndarray, float]:
     """Minimise ``f`` from ``x0`` (standard reflection / expansion / contraction / shrink)."""
     n = len(x0)
     simplex = np.vstack([x0, x0 + step * np.eye(n)])
@@ -154,8 +166,9 @@ class PositionFit:
     fitted: np.ndarray  # the same of the degraded stand-ins
 
 
-def fit_position(real: Tracks, proxy: Tracks, ranges: np.ndarray, category: int, seed: int,
-                 iters: int = 200) -> PositionFit:
+def fit_position(
+    real: Tracks, proxy: Tracks, ranges: np.ndarray, category: int, seed: int, iters: int = 200
+) -> PositionFit:
     """Position-noise parameters of ``category`` so that ``observe(proxy)`` looks like ``real``.
 
     ``real`` and ``proxy`` (its smoothed paths) are row-aligned tracks of that class only, ids
@@ -168,7 +181,9 @@ def fit_position(real: Tracks, proxy: Tracks, ranges: np.ndarray, category: int,
     def loss(theta: np.ndarray) -> float:
         cfg = _with_noise(field, _noise(theta))
         obs = observe_with_truth(proxy, cfg, seed, ranges=ranges)
-        stats, _ = summary(second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells)
+        stats, _ = summary(
+            second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells
+        )
         return float(np.sum(w * (stats - target) ** 2))
 
     # two starts (a strongly and a weakly correlated noise: the search meets local minima along
@@ -178,5 +193,7 @@ def fit_position(real: Tracks, proxy: Tracks, ranges: np.ndarray, category: int,
     noise = _noise(theta)
     cfg = _with_noise(field, noise)
     obs = observe_with_truth(proxy, cfg, seed, ranges=ranges)
-    fitted, _ = summary(second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells)
+    fitted, _ = summary(
+        second_differences(obs.tracks, obs.truth, ranges), residuals(obs.tracks), cells
+    )
     return PositionFit(noise=noise, loss=best, cells=cells, real=target, fitted=fitted)

@@ -53,7 +53,7 @@ def ar1(layout: TrackLayout, rho: np.ndarray, white: np.ndarray) -> np.ndarray:
     as an Ornstein-Uhlenbeck process sampled at the frame times would be.
     """
     out = white.copy()
-    a = np.where(layout.start, 0.0, rho ** layout.gap)
+    a = np.where(layout.start, 0.0, rho**layout.gap)
     for k in range(1, len(layout.by_rank)):
         p = layout.by_rank[k]
         out[p] = ar1_step(out[p - 1], a[p], white[p])
@@ -67,7 +67,9 @@ def ar1_step(prev: np.ndarray, a: np.ndarray, white: np.ndarray) -> np.ndarray:
     return a * prev + np.sqrt(1.0 - a * a) * white
 
 
-def markov_flip(layout: TrackLayout, on: np.ndarray, off: np.ndarray, uniform: np.ndarray) -> np.ndarray:
+def markov_flip(
+    layout: TrackLayout, on: np.ndarray, off: np.ndarray, uniform: np.ndarray
+) -> np.ndarray:
     """A two-state Markov chain per track (bool ``[M]``, True = flipped), one step per frame.
 
     ``on`` / ``off`` [1/frame] are the probabilities to enter / leave the flipped state, ``uniform``

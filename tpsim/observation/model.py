@@ -49,7 +49,10 @@ def row_params(config: ObservationConfig, cats: np.ndarray) -> dict[str, np.ndar
 
 
 def observe_with_truth(
-    tracks: Tracks, config: ObservationConfig, rng: np.random.Generator | int, *,
+    tracks: Tracks,
+    config: ObservationConfig,
+    rng: np.random.Generator | int,
+    *,
     ranges: np.ndarray | None = None,
 ) -> Observation:
     """Degrade ``tracks`` (any source: simulated or real) by ``config``, seeded by ``rng``.
@@ -86,28 +89,58 @@ def observe_with_truth(
     vx, vy = velocity(t.x, t.frame, lay), velocity(t.y, t.frame, lay)
     flipped = markov_flip(lay, p["flip_on"], p["flip_off"], u_flip)
     x, y, heading, grow = noisy_pose(
-        t.x, t.y, t.heading, vx, vy, ar1(lay, p["rho"], w_al), ar1(lay, p["rho"], w_ac), noise_range, flipped,
-        RowDraws(w_tau, w_out, w_out_t, w_head, w_size, u_out), p,
+        t.x,
+        t.y,
+        t.heading,
+        vx,
+        vy,
+        ar1(lay, p["rho"], w_al),
+        ar1(lay, p["rho"], w_ac),
+        noise_range,
+        flipped,
+        RowDraws(w_tau, w_out, w_out_t, w_head, w_size, u_out),
+        p,
     )
     seen = ~ego & (u_miss >= p["miss_rate"])
     if rec.range is not None:
         seen &= rng_m <= rec.range
     if rec.occlusion and rec.mode != "none":
         seen &= ~occluded(t, rx, ry, seen)
-    new_id = _fragment(t, lay, seen, u_frag < p["fragment_rate"], math.inf if rec.reid_after is None else rec.reid_after)
+    new_id = _fragment(
+        t,
+        lay,
+        seen,
+        u_frag < p["fragment_rate"],
+        math.inf if rec.reid_after is None else rec.reid_after,
+    )
     keep = np.flatnonzero(seen)
     obs = Tracks.from_columns(
-        frame=t.frame[keep], object_id=new_id[keep], object_type=t.object_type[keep],
-        x=x[keep], y=y[keep], z=t.z[keep], length=(t.length * grow)[keep],
-        width=(t.width * grow)[keep], height=(t.height * grow)[keep], heading=heading[keep],
-        source=tracks.source, sort=False,
+        frame=t.frame[keep],
+        object_id=new_id[keep],
+        object_type=t.object_type[keep],
+        x=x[keep],
+        y=y[keep],
+        z=t.z[keep],
+        length=(t.length * grow)[keep],
+        width=(t.width * grow)[keep],
+        height=(t.height * grow)[keep],
+        heading=heading[keep],
+        source=tracks.source,
+        sort=False,
     )
     truth = t.select(keep)
     order = np.lexsort((obs.object_id, obs.frame))
     obs, truth = obs.select(order), truth.select(order)
     if not tracks.has_box:
-        obs = Tracks.from_columns(frame=obs.frame, object_id=obs.object_id, object_type=obs.object_type,
-                                  x=obs.x, y=obs.y, source=tracks.source, sort=False)
+        obs = Tracks.from_columns(
+            frame=obs.frame,
+            object_id=obs.object_id,
+            object_type=obs.object_type,
+            x=obs.x,
+            y=obs.y,
+            source=tracks.source,
+            sort=False,
+        )
     id_map = dict(zip(obs.object_id.tolist(), truth.object_id.tolist(), strict=True))
     return Observation(obs, truth, dict(sorted(id_map.items())))
 
@@ -125,8 +158,17 @@ class RowDraws(NamedTuple):
 
 
 def noisy_pose(
-    x: np.ndarray, y: np.ndarray, heading: np.ndarray, vx: np.ndarray, vy: np.ndarray, unit_al: np.ndarray,
-    unit_ac: np.ndarray, noise_range: np.ndarray, flipped: np.ndarray, d: RowDraws, p: dict[str, np.ndarray],
+    x: np.ndarray,
+    y: np.ndarray,
+    heading: np.ndarray,
+    vx: np.ndarray,
+    vy: np.ndarray,
+    unit_al: np.ndarray,
+    unit_ac: np.ndarray,
+    noise_range: np.ndarray,
+    flipped: np.ndarray,
+    d: RowDraws,
+    p: dict[str, np.ndarray],
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The observed pose of rows ``[M]``: ``(x, y, heading, size factor)``.
 
@@ -142,7 +184,9 @@ def noisy_pose(
     outlier = d.u_out < p["outlier_rate"]
     e_al += np.where(outlier, d.w_out * p["outlier_sigma"], 0.0)
     c, s = np.cos(heading), np.sin(heading)
-    tau = (d.w_tau * p["time_jitter"] + np.where(outlier, d.w_out_t * p["outlier_time"], 0.0)) * FPS  # [frames]
+    tau = (
+        d.w_tau * p["time_jitter"] + np.where(outlier, d.w_out_t * p["outlier_time"], 0.0)
+    ) * FPS  # [frames]
     ox = x + c * e_al - s * e_ac + vx * tau
     oy = y + s * e_al + c * e_ac + vy * tau
     oh = heading + d.w_head * p["heading_sigma"] + np.where(flipped, np.pi, 0.0)
@@ -150,7 +194,9 @@ def noisy_pose(
     return ox, oy, oh, np.maximum(1.0 + d.w_size * p["size_sigma"], _MIN_SIZE)
 
 
-def _fragment(t: Tracks, lay: TrackLayout, seen: np.ndarray, cut: np.ndarray, reid_after: float) -> np.ndarray:
+def _fragment(
+    t: Tracks, lay: TrackLayout, seen: np.ndarray, cut: np.ndarray, reid_after: float
+) -> np.ndarray:
     """Observed object id per row (track order): a new id after a cut or an unseen stretch.
 
     Among the seen rows of one true track, a new segment starts where ``cut`` holds or where

@@ -67,12 +67,19 @@ class Perceived:
 class OnlineObserver:
     """The observation model ``config`` applied frame by frame; ``reset(seed)`` starts an episode."""
 
-    def __init__(self, config: ObservationConfig, seed: int | np.random.SeedSequence = 0, frame_dt: float = FRAME_DT) -> None:
+    def __init__(
+        self,
+        config: ObservationConfig,
+        seed: int | np.random.SeedSequence = 0,
+        frame_dt: float = FRAME_DT,
+    ) -> None:
         self.config = config
         self.frame_dt = frame_dt
         table = [config.noise(c) for c in range(len(CATEGORY_NAMES))]
         self._names = [f.name for f in fields(ClassNoise)]
-        tab = np.array([[getattr(t, name) for name in self._names] for t in table], dtype=np.float64)  # [4, F]
+        tab = np.array(
+            [[getattr(t, name) for name in self._names] for t in table], dtype=np.float64
+        )  # [4, F]
         on, off = tab[:, self._names.index("flip_on")], tab[:, self._names.index("flip_off")]
         # per category: the flip chain's stationary P(flipped) and its one-frame memory
         self._table = np.column_stack([tab, flip_stationary(on, off), 1.0 - on - off])
@@ -109,7 +116,10 @@ class OnlineObserver:
         need = len(self._slot)
         if need > len(self._al):
             grow = max(need, 2 * len(self._al)) - len(self._al)
-            self._al, self._ac = np.concatenate([self._al, np.zeros(grow)]), np.concatenate([self._ac, np.zeros(grow)])
+            self._al, self._ac = (
+                np.concatenate([self._al, np.zeros(grow)]),
+                np.concatenate([self._ac, np.zeros(grow)]),
+            )
             self._flip = np.concatenate([self._flip, np.zeros(grow, dtype=bool)])
             self._present = np.concatenate([self._present, np.zeros(grow, dtype=np.int64)])
             self._seen = np.concatenate([self._seen, np.full(grow, -1, dtype=np.int64)])
@@ -118,8 +128,15 @@ class OnlineObserver:
         return out, new
 
     def observe(
-        self, keys: Sequence[Hashable], object_type: np.ndarray, xy: np.ndarray, heading: np.ndarray,
-        length: np.ndarray, width: np.ndarray, velocity: np.ndarray, recorder_xy: np.ndarray | None = None,
+        self,
+        keys: Sequence[Hashable],
+        object_type: np.ndarray,
+        xy: np.ndarray,
+        heading: np.ndarray,
+        length: np.ndarray,
+        width: np.ndarray,
+        velocity: np.ndarray,
+        recorder_xy: np.ndarray | None = None,
     ) -> Perceived:
         """The report for the next frame of the true road users ``keys`` (``N``; arrays ``[N]`` /
         ``[N, 2]``, velocity [m/s]) seen from ``recorder_xy`` ``[2]`` [m] (the ego)."""
@@ -131,7 +148,9 @@ class OnlineObserver:
         length, width = np.asarray(length, dtype=np.float64), np.asarray(width, dtype=np.float64)
         if self.is_identity or n == 0:
             vel = np.asarray(velocity, dtype=np.float64).reshape(n, 2)
-            return Perceived(np.arange(n), tuple((k, 0) for k in keys), xy, heading, length, width, vel)
+            return Perceived(
+                np.arange(n), tuple((k, 0) for k in keys), xy, heading, length, width, vel
+            )
         slots, new = self._slots(keys)
         cols = self._table[category_of(np.asarray(object_type))].T  # [F + 2, N]
         p = dict(zip(self._names, cols, strict=False))
@@ -143,15 +162,31 @@ class OnlineObserver:
         unit_al = ar1_step(self._al[slots], a, w[0])
         unit_ac = ar1_step(self._ac[slots], a, w[1])
         flipped = np.where(new, u[1] < pi, flip_step(self._flip[slots], pi, memory**gap, u[1]))
-        self._al[slots], self._ac[slots], self._flip[slots], self._present[slots] = unit_al, unit_ac, flipped, f
+        self._al[slots], self._ac[slots], self._flip[slots], self._present[slots] = (
+            unit_al,
+            unit_ac,
+            flipped,
+            f,
+        )
         rec = self.config.recorder
         if rec.mode == "none" or recorder_xy is None:
             rng_m = np.zeros(n)
         else:
             rng_m = np.hypot(xy[:, 0] - recorder_xy[0], xy[:, 1] - recorder_xy[1])
         v_frame = np.asarray(velocity, dtype=np.float64).reshape(n, 2) * self.frame_dt  # [m/frame]
-        ox, oy, oh, grow = noisy_pose(xy[:, 0], xy[:, 1], heading, v_frame[:, 0], v_frame[:, 1], unit_al, unit_ac, rng_m,
-                                      flipped, RowDraws(w[2], w[3], w[4], w[5], w[6], u[0]), p)
+        ox, oy, oh, grow = noisy_pose(
+            xy[:, 0],
+            xy[:, 1],
+            heading,
+            v_frame[:, 0],
+            v_frame[:, 1],
+            unit_al,
+            unit_ac,
+            rng_m,
+            flipped,
+            RowDraws(w[2], w[3], w[4], w[5], w[6], u[0]),
+            p,
+        )
         seen = u[2] >= p["miss_rate"]
         if rec.range is not None:  # None: unlimited
             seen &= rng_m <= rec.range
@@ -160,7 +195,10 @@ class OnlineObserver:
         rows = np.flatnonzero(seen)
         s = slots[rows]
         before = self._seen[s]
-        cut = (before >= 0) & ((u[3][rows] < p["fragment_rate"][rows]) | (f - before > (math.inf if rec.reid_after is None else rec.reid_after)))
+        cut = (before >= 0) & (
+            (u[3][rows] < p["fragment_rate"][rows])
+            | (f - before > (math.inf if rec.reid_after is None else rec.reid_after))
+        )
         self._segment[s] += cut
         same = (before >= 0) & ~cut
         obs_xy = np.empty((len(rows), 2))
@@ -169,14 +207,39 @@ class OnlineObserver:
         vel = np.where(same[:, None], (obs_xy - self._last_xy[s]) / dt, 0.0)
         self._seen[s], self._last_xy[s] = f, obs_xy
         seg = self._segment[s].tolist()
-        return Perceived(rows, tuple((keys[r], g) for r, g in zip(rows.tolist(), seg, strict=True)), obs_xy, oh[rows],
-                         length[rows] * grow[rows], width[rows] * grow[rows], vel)
+        return Perceived(
+            rows,
+            tuple((keys[r], g) for r, g in zip(rows.tolist(), seg, strict=True)),
+            obs_xy,
+            oh[rows],
+            length[rows] * grow[rows],
+            width[rows] * grow[rows],
+            vel,
+        )
 
     @staticmethod
-    def _occluded(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray, recorder_xy: np.ndarray,
-                  candidates: np.ndarray) -> np.ndarray:
+    def _occluded(
+        xy: np.ndarray,
+        heading: np.ndarray,
+        length: np.ndarray,
+        width: np.ndarray,
+        recorder_xy: np.ndarray,
+        candidates: np.ndarray,
+    ) -> np.ndarray:
         n = len(xy)
-        t = Tracks.from_columns(frame=np.zeros(n, dtype=np.int64), object_id=np.arange(1, n + 1), object_type=np.ones(n, dtype=np.int64),
-                                x=xy[:, 0], y=xy[:, 1], z=np.zeros(n), length=length, width=width, height=np.ones(n),
-                                heading=heading, sort=False)
-        return occluded(t, np.full(n, float(recorder_xy[0])), np.full(n, float(recorder_xy[1])), candidates)
+        t = Tracks.from_columns(
+            frame=np.zeros(n, dtype=np.int64),
+            object_id=np.arange(1, n + 1),
+            object_type=np.ones(n, dtype=np.int64),
+            x=xy[:, 0],
+            y=xy[:, 1],
+            z=np.zeros(n),
+            length=length,
+            width=width,
+            height=np.ones(n),
+            heading=heading,
+            sort=False,
+        )
+        return occluded(
+            t, np.full(n, float(recorder_xy[0])), np.full(n, float(recorder_xy[1])), candidates
+        )

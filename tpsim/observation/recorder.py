@@ -10,7 +10,9 @@ from tpsim.observation.config import RecorderConfig
 _PAIR_BUDGET = 2_000_000  # agent pairs per occlusion chunk (bounds memory at high densities)
 
 
-def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def recorder_path(
+    tracks: Tracks, config: RecorderConfig, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Recorder position per row and the ego rows: ``(rx [M], ry [M], is_ego bool [M])`` [m].
 
     ``fixed``: ``config.position`` everywhere. ``moving``: the recorder rides one vehicle; at
@@ -37,7 +39,9 @@ def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generat
     start_row = np.searchsorted(vi, np.arange(len(ids)))
     end_row = np.r_[start_row[1:], len(vi)] - 1
     sorted_f = vf[vorder]
-    ride = int(frames[-1] - f0 + 1 if config.ride is None else min(config.ride, frames[-1] - f0 + 1))
+    ride = int(
+        frames[-1] - f0 + 1 if config.ride is None else min(config.ride, frames[-1] - f0 + 1)
+    )
     first = np.full(len(ids), np.iinfo(np.int64).max)
     last = np.full(len(ids), np.iinfo(np.int64).min)
     np.minimum.at(first, inv, vf)
@@ -54,8 +58,16 @@ def recorder_path(tracks: Tracks, config: RecorderConfig, rng: np.random.Generat
             continue
         cand = np.flatnonzero(present)
         stop = np.minimum(last[cand], t + ride - 1)  # last frame of the ride on each candidate
-        ahead = np.array([driven[_row(sorted_f, start_row[c], end_row[c], e)] - driven[_row(sorted_f, start_row[c], end_row[c], t)]
-                          for c, e in zip(cand, stop, strict=True)]) + 1e-3  # [m] driven during the ride
+        ahead = (
+            np.array(
+                [
+                    driven[_row(sorted_f, start_row[c], end_row[c], e)]
+                    - driven[_row(sorted_f, start_row[c], end_row[c], t)]
+                    for c, e in zip(cand, stop, strict=True)
+                ]
+            )
+            + 1e-3
+        )  # [m] driven during the ride
         k = rng.choice(len(cand), p=ahead / ahead.sum())
         pick, end = cand[k], int(stop[k])
         ego_of_frame[t - f0 : end - f0 + 1] = pick
@@ -107,7 +119,9 @@ def occluded(tracks: Tracks, rx: np.ndarray, ry: np.ndarray, candidates: np.ndar
     bearing = np.arctan2(dy, dx)
     area = tracks.length[rows] * tracks.width[rows]
     phi = tracks.heading[rows] - bearing  # box heading relative to the line of sight
-    half = 0.5 * (np.abs(tracks.length[rows] * np.sin(phi)) + np.abs(tracks.width[rows] * np.cos(phi)))
+    half = 0.5 * (
+        np.abs(tracks.length[rows] * np.sin(phi)) + np.abs(tracks.width[rows] * np.cos(phi))
+    )
     ang = np.arctan2(half, np.maximum(dist, 1e-6))  # apparent half-width [rad]
     _, starts, counts = np.unique(tracks.frame[rows], return_index=True, return_counts=True)
     hidden = np.zeros(len(rows), dtype=bool)

@@ -17,7 +17,16 @@ from tpsim.planning.loop_ade import ForecastConsistency, LoopADE
 from tpsim.planning.score import ROUTE_CORRIDOR
 from tpsim.planning.summary import HARD_BRAKE, TTC_CAP, episode_dicts, summarize
 
-__all__ = ["HARD_BRAKE", "TTC_CAP", "EpisodeLog", "episode_dicts", "evaluate", "run_episode", "summarize", "time_to_collision"]
+__all__ = [
+    "HARD_BRAKE",
+    "TTC_CAP",
+    "EpisodeLog",
+    "episode_dicts",
+    "evaluate",
+    "run_episode",
+    "summarize",
+    "time_to_collision",
+]
 
 
 def time_to_collision(users: RoadUsers, ahead_only: bool = False) -> float:
@@ -38,8 +47,12 @@ def time_to_collision(users: RoadUsers, ahead_only: bool = False) -> float:
         keep = np.arccos(np.clip(cos, -1.0, 1.0)) <= BEHIND_ANGLE
         if not keep.any():
             return float("inf")
-    ec, er = discs(users.ego_xy[None], np.array([users.ego_heading]), np.array([users.ego_length]),
-                   np.array([users.ego_width]))
+    ec, er = discs(
+        users.ego_xy[None],
+        np.array([users.ego_heading]),
+        np.array([users.ego_length]),
+        np.array([users.ego_width]),
+    )
     ac, ar = discs(users.xy[keep], users.heading[keep], users.length[keep], users.width[keep])
     d = ac[:, None, :, :] - ec[0][None, :, None, :]  # [N, 3 ego, 3 agent, 2]
     v = (users.velocity[keep] - users.ego_velocity)[:, None, None, :]
@@ -49,7 +62,11 @@ def time_to_collision(users: RoadUsers, ahead_only: bool = False) -> float:
     c = (d**2).sum(axis=-1) - r**2
     disc = b**2 - 4 * a * c
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where((a > 1e-12) & (disc >= 0), (-b - np.sqrt(np.maximum(disc, 0))) / (2 * np.maximum(a, 1e-12)), np.inf)
+        t = np.where(
+            (a > 1e-12) & (disc >= 0),
+            (-b - np.sqrt(np.maximum(disc, 0))) / (2 * np.maximum(a, 1e-12)),
+            np.inf,
+        )
     t = np.where(c <= 0, 0.0, np.where(t >= 0, t, np.inf))
     return float(t.min())
 
@@ -93,7 +110,9 @@ class EpisodeLog:
     ade_count: int = 0
     ade_class_total: list[float] = field(default_factory=lambda: [0.0] * len(CATEGORY_NAMES))
     ade_class_count: list[int] = field(default_factory=lambda: [0] * len(CATEGORY_NAMES))
-    jitter_total: float = 0.0  # [m] forecast consistency: movement of a forecast point between steps
+    jitter_total: float = (
+        0.0  # [m] forecast consistency: movement of a forecast point between steps
+    )
     jitter_count: int = 0
 
 
@@ -105,7 +124,11 @@ def _forecasts(wrapper: Any) -> dict[Any, np.ndarray]:
     dist = np.linalg.norm(users.xy - users.ego_xy, axis=1)
     sel = [j for j in np.argsort(dist, kind="stable") if dist[j] <= wrapper.radius][: wrapper.k]
     rows = np.searchsorted(wrapper.last_scene_ids, wrapper.last_ids[sel]) if sel else []
-    return {users.keys[j]: p.mean[r] for j, r in zip(sel, rows, strict=True) if np.isfinite(p.mean[r]).all()}
+    return {
+        users.keys[j]: p.mean[r]
+        for j, r in zip(sel, rows, strict=True)
+        if np.isfinite(p.mean[r]).all()
+    }
 
 
 class _Scores:
@@ -127,7 +150,9 @@ class _Scores:
         if not first:
             log.ttc.append(time_to_collision(truth))
             log.score_ttc.append(time_to_collision(truth, ahead_only=True))
-            log.drivable = log.drivable and distance_to_path(truth.ego_xy, self._path) <= ROUTE_CORRIDOR
+            log.drivable = (
+                log.drivable and distance_to_path(truth.ego_xy, self._path) <= ROUTE_CORRIDOR
+            )
         log.speed.append(float(truth.ego_speed))
         log.heading.append(float(truth.ego_heading))
         self._path = truth.ego_path
@@ -135,12 +160,16 @@ class _Scores:
     def close(self) -> None:
         log = self.log
         log.ade_total, log.ade_count = self.ade.total, self.ade.count
-        log.ade_class_total, log.ade_class_count = self.ade.class_total.tolist(), self.ade.class_count.tolist()
+        log.ade_class_total, log.ade_class_count = (
+            self.ade.class_total.tolist(),
+            self.ade.class_count.tolist(),
+        )
         log.jitter_total, log.jitter_count = self.jitter.total, self.jitter.count
 
 
-def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None,
-                frames: list[Any] | None = None) -> EpisodeLog:
+def run_episode(
+    env: Any, planner: Any, seed: int, max_steps: int | None = None, frames: list[Any] | None = None
+) -> EpisodeLog:
     """Drive ``env`` (a ``PredictionObservation``-wrapped tpsim env) with ``planner.act(obs)``.
 
     When ``frames`` is a list, every step's clip frame (``tpsim.planning.render``) is appended.
@@ -175,7 +204,11 @@ def run_episode(env: Any, planner: Any, seed: int, max_steps: int | None = None,
     log.collision, log.collision_type = bool(info["collision"]), int(info["collision_type"])
     log.collision_kind, log.at_fault = str(info["collision_kind"]), bool(info["at_fault"])
     if log.collision:
-        log.other_class = CATEGORY_NAMES[int(category_of(np.array([log.collision_type]))[0])] if log.collision_type >= 1 else "other"
+        log.other_class = (
+            CATEGORY_NAMES[int(category_of(np.array([log.collision_type]))[0])]
+            if log.collision_type >= 1
+            else "other"
+        )
     log.arrived, log.progress = bool(info["arrived"]), float(info["progress"])
     return log
 
@@ -191,11 +224,21 @@ def _prediction_wrapper(env: Any) -> Any:
     return e
 
 
-def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density: float = 1.0,
-             max_steps: int | None = None, planner: str = "predictive", progress: bool = False,
-             env_kwargs: dict[str, Any] | None = None, render: int = 0,
-             clips: list[Any] | None = None, observation: str = "none",
-             scenario_family: str | None = None) -> tuple[dict[str, Any], list[EpisodeLog]]:
+def evaluate(
+    env_id: str,
+    predictor: str,
+    episodes: int,
+    seed: int = 0,
+    density: float = 1.0,
+    max_steps: int | None = None,
+    planner: str = "predictive",
+    progress: bool = False,
+    env_kwargs: dict[str, Any] | None = None,
+    render: int = 0,
+    clips: list[Any] | None = None,
+    observation: str = "none",
+    scenario_family: str | None = None,
+) -> tuple[dict[str, Any], list[EpisodeLog]]:
     """Run ``episodes`` seeded episodes (seeds ``seed, seed+1, ...``) and summarize them.
 
     ``observation`` is the perception in the loop (an observation spec: ``none``, ``apollo``,
@@ -219,7 +262,9 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
     if scenario_family is not None:
         kwargs["scenario_family"] = scenario_family
     env = gym.make(env_id, predictor=predictor, density=density, **kwargs)
-    base: Any = env.unwrapped  # a tpsim ego env: its config is a dict (highway) or a dataclass (SUMO)
+    base: Any = (
+        env.unwrapped
+    )  # a tpsim ego env: its config is a dict (highway) or a dataclass (SUMO)
     v_des = float(base.config["v_ref"] if isinstance(base.config, dict) else base.config.v_ref)
     pl = PredictiveSpeedPlanner(PlannerConfig(v_des=v_des))
     logs = []
@@ -240,7 +285,17 @@ def evaluate(env_id: str, predictor: str, episodes: int, seed: int = 0, density:
     finally:
         env.close()
     summary = summarize(logs)
-    summary.update({"env": env_id, "planner": planner, "predictor": predictor, "density": density,
-                    "observation": observation, "scenario_family": env.unwrapped.scenario_family,
-                    "seed": seed, "max_steps": max_steps, "wall_s": time.perf_counter() - t0})
+    summary.update(
+        {
+            "env": env_id,
+            "planner": planner,
+            "predictor": predictor,
+            "density": density,
+            "observation": observation,
+            "scenario_family": env.unwrapped.scenario_family,
+            "seed": seed,
+            "max_steps": max_steps,
+            "wall_s": time.perf_counter() - t0,
+        }
+    )
     return summary, logs

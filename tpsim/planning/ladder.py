@@ -46,7 +46,12 @@ class LadderTask:
     @property
     def path(self) -> Path:
         """This chunk's log file."""
-        return Path(self.root) / "chunks" / self.cell / f"seeds_{self.first:05d}_{self.first + self.count - 1:05d}.json"
+        return (
+            Path(self.root)
+            / "chunks"
+            / self.cell
+            / f"seeds_{self.first:05d}_{self.first + self.count - 1:05d}.json"
+        )
 
 
 def cell_name(env: str, family: str, observation: str, density: float, predictor: str) -> str:
@@ -55,11 +60,23 @@ def cell_name(env: str, family: str, observation: str, density: float, predictor
     return f"{env.split('/')[-1]}_{family}_{obs}_d{density:g}_{predictor.replace('+', '_')}"
 
 
-def chunks(env: str, family: str, observation: str, density: float, predictor: str, episodes: int, chunk: int,
-           root: Path) -> list[LadderTask]:
+def chunks(
+    env: str,
+    family: str,
+    observation: str,
+    density: float,
+    predictor: str,
+    episodes: int,
+    chunk: int,
+    root: Path,
+) -> list[LadderTask]:
     """The chunks of a cell of ``episodes`` seeds (0 .. episodes-1)."""
-    return [LadderTask(env, family, observation, density, predictor, a, min(chunk, episodes - a), str(root))
-            for a in range(0, episodes, chunk)]
+    return [
+        LadderTask(
+            env, family, observation, density, predictor, a, min(chunk, episodes - a), str(root)
+        )
+        for a in range(0, episodes, chunk)
+    ]
 
 
 def _cpu() -> float:
@@ -76,13 +93,27 @@ def run_chunk(task: LadderTask) -> dict[str, Any]:
     from tpsim.format.jsonio import to_json
     from tpsim.planning.closed_loop import evaluate
 
-    torch.set_num_threads(1)  # TP in the loop on one thread: extra threads only spin on a shared machine
+    torch.set_num_threads(
+        1
+    )  # TP in the loop on one thread: extra threads only spin on a shared machine
     c0 = _cpu()
-    summary, logs = evaluate(task.env, task.predictor, task.count, seed=task.first, density=task.density,
-                             observation=task.observation, scenario_family=task.family)
+    summary, logs = evaluate(
+        task.env,
+        task.predictor,
+        task.count,
+        seed=task.first,
+        density=task.density,
+        observation=task.observation,
+        scenario_family=task.family,
+    )
     cpu = _cpu() - c0
     task.path.parent.mkdir(parents=True, exist_ok=True)
-    payload = {"task": asdict(task), "wall_s": summary["wall_s"], "cpu_s": cpu, "logs": [asdict(lg) for lg in logs]}
+    payload = {
+        "task": asdict(task),
+        "wall_s": summary["wall_s"],
+        "cpu_s": cpu,
+        "logs": [asdict(lg) for lg in logs],
+    }
     write_atomic(task.path, to_json(payload).encode())
     return {"path": str(task.path), "wall_s": summary["wall_s"], "cpu_s": cpu}
 
@@ -105,8 +136,18 @@ def assemble(tasks: list[LadderTask]) -> dict[str, Any]:
         cpu += float(data.get("cpu_s", data["wall_s"]))
     t0 = tasks[0]
     out = summarize(logs)
-    out.update({"env": t0.env, "scenario_family": t0.family, "observation": t0.observation, "density": t0.density,
-                "predictor": t0.predictor, "wall_s": wall, "cpu_s": cpu, "episodes_detail": episode_dicts(logs)})
+    out.update(
+        {
+            "env": t0.env,
+            "scenario_family": t0.family,
+            "observation": t0.observation,
+            "density": t0.density,
+            "predictor": t0.predictor,
+            "wall_s": wall,
+            "cpu_s": cpu,
+            "episodes_detail": episode_dicts(logs),
+        }
+    )
     return out
 
 
@@ -125,7 +166,10 @@ def cell_json(cell: dict[str, Any], envelope: dict[str, Any] | None = None) -> s
     if text.count(mark) != 1:
         raise ValueError("cell_json: the summary holds the placeholder")
     rows = ",\n".join(to_json([e.get(k) for k in columns], indent=None).rstrip() for e in eps)
-    return text.replace(mark, '{"columns": ' + to_json(columns, indent=None).rstrip() + ', "rows": [\n' + rows + "\n]}")
+    return text.replace(
+        mark,
+        '{"columns": ' + to_json(columns, indent=None).rstrip() + ', "rows": [\n' + rows + "\n]}",
+    )
 
 
 def read_cell(path: str | os.PathLike[str]) -> dict[str, Any]:
@@ -164,7 +208,9 @@ def spearman(x: Any, y: Any) -> float:
     return float(np.corrcoef(rx, ry)[0, 1])
 
 
-def paired_difference(a: Any, b: Any, rng: Any, resamples: int = 2000) -> tuple[float, float, float]:
+def paired_difference(
+    a: Any, b: Any, rng: Any, resamples: int = 2000
+) -> tuple[float, float, float]:
     """Mean of ``a - b`` over paired episodes ``[n]`` and its 95 % percentile-bootstrap interval."""
     import numpy as np
 

@@ -18,8 +18,12 @@ from tpsim.format.tracks import FRAME_DT, Category
 def _default_margins() -> dict[int, tuple[float, float]]:
     # (longitudinal, lateral) clearance [m] beyond both boxes, per Category: vulnerable road
     # users get more room
-    return {Category.VEHICLE: (2.0, 0.4), Category.PEDESTRIAN: (4.0, 1.2), Category.BICYCLE: (3.0, 1.0),
-            Category.OTHER: (2.0, 0.5)}
+    return {
+        Category.VEHICLE: (2.0, 0.4),
+        Category.PEDESTRIAN: (4.0, 1.2),
+        Category.BICYCLE: (3.0, 1.0),
+        Category.OTHER: (2.0, 0.5),
+    }
 
 
 @dataclass
@@ -28,7 +32,18 @@ class PlannerConfig:
 
     v_des: float = 11.0  # [m/s] cruising speed wanted
     k_speed: float = 0.8  # [1/s] gain from speed error to wanted acceleration
-    candidates: tuple[float, ...] = (A_MAX, 2.0, 1.0, 0.5, 0.0, -1.0, -2.0, -3.0, -4.5, A_MIN)  # [m/s^2]
+    candidates: tuple[float, ...] = (
+        A_MAX,
+        2.0,
+        1.0,
+        0.5,
+        0.0,
+        -1.0,
+        -2.0,
+        -3.0,
+        -4.5,
+        A_MIN,
+    )  # [m/s^2]
     margins: dict[int, tuple[float, float]] = field(default_factory=_default_margins)
     stop_margin: float = 2.0  # [m] before a required stop (red light)
     dt: float = FRAME_DT  # [s] between predicted steps
@@ -69,7 +84,9 @@ class PredictiveSpeedPlanner:
         """``[P]`` [m/s^2] the profile behind the last action (empty before the first)."""
         return self._profile.copy()
 
-    def rollout(self, obs: dict[str, np.ndarray], accel: float | np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def rollout(
+        self, obs: dict[str, np.ndarray], accel: float | np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Ego centres ``[P, 2]``, headings ``[P]`` (ego frame) and distances driven ``[P]`` [m]
         at the ``P`` predicted steps under ``accel`` (a constant or one value per step ``[P]``;
         speed kept in ``[0, inf)``, the stop inside a step resolved exactly)."""
@@ -107,7 +124,9 @@ class PredictiveSpeedPlanner:
             # margins shrink to half at walking pace, so a creeping ego can pass close to a stopped car
             v_step = np.diff(np.concatenate([[0.0], s])) / c.dt  # [P] [m/s]
             scale = 0.5 + 0.5 * np.minimum(v_step / c.full_margin_speed, 1.0)
-            m = np.array([c.margins[int(k)] for k in cls])[:, :, None] * scale[None, None]  # [n, 2, P]
+            m = (
+                np.array([c.margins[int(k)] for k in cls])[:, :, None] * scale[None, None]
+            )  # [n, 2, P]
             fut = obs["pred_xy"][valid].astype(np.float64)  # [n, P, 2]
             d = fut - pos[None]
             ch, sh = np.cos(head)[None], np.sin(head)[None]
@@ -119,9 +138,12 @@ class PredictiveSpeedPlanner:
             cr, sr = np.abs(np.cos(rel)), np.abs(np.sin(rel))
             a1, a2 = length / 2 + m[:, 0], width / 2 + m[:, 1]
             b1, b2 = size[:, :1] / 2, size[:, 1:] / 2
-            near = ((np.abs(lon) < a1 + b1 * cr + b2 * sr) & (np.abs(lat) < a2 + b1 * sr + b2 * cr)
-                    & (np.abs(lon * np.cos(rel) + lat * np.sin(rel)) < a1 * cr + a2 * sr + b1)
-                    & (np.abs(-lon * np.sin(rel) + lat * np.cos(rel)) < a1 * sr + a2 * cr + b2))
+            near = (
+                (np.abs(lon) < a1 + b1 * cr + b2 * sr)
+                & (np.abs(lat) < a2 + b1 * sr + b2 * cr)
+                & (np.abs(lon * np.cos(rel) + lat * np.sin(rel)) < a1 * cr + a2 * sr + b1)
+                & (np.abs(-lon * np.sin(rel) + lat * np.cos(rel)) < a1 * sr + a2 * cr + b2)
+            )
             hit |= (near & (lon > -length / 2)).any(axis=0)
         return float(times[hit][0]) if hit.any() else float("inf")
 

@@ -29,7 +29,9 @@ def env_roadmap(env: Any) -> RoadMap | None:
     return None
 
 
-def episode_frame(wrapper: Any, planner: Any, obs: dict[str, np.ndarray], step: int, seed: int) -> ClipFrame:
+def episode_frame(
+    wrapper: Any, planner: Any, obs: dict[str, np.ndarray], step: int, seed: int
+) -> ClipFrame:
     """The clip frame of one step, after ``planner.act(obs)`` and before ``env.step``.
 
     ``wrapper`` is the env's ``PredictionObservation`` (its ``last_users``, ``last_ids`` and
@@ -44,7 +46,9 @@ def episode_frame(wrapper: Any, planner: Any, obs: dict[str, np.ndarray], step: 
     ego_xy, h = users.ego_xy, users.ego_heading
     local, _, _ = planner.rollout(obs, planner.last_accel)
     c, s = np.cos(h), np.sin(h)
-    plan = ego_xy + np.stack([c * local[:, 0] - s * local[:, 1], s * local[:, 0] + c * local[:, 1]], axis=1)
+    plan = ego_xy + np.stack(
+        [c * local[:, 0] - s * local[:, 1], s * local[:, 0] + c * local[:, 1]], axis=1
+    )
     pred = p.mean.shape[1]
     mean = np.full((n + 1, pred, 2), np.nan)
     trail = np.full((n + 1, scene.obs, 2), np.nan)

@@ -66,8 +66,16 @@ def episode_score(ep: Mapping[str, Any], reference_progress: float | None) -> di
         fault = 0.0 if ep.get("other_class", "") in VULNERABLE_OR_VEHICLE else 0.5
     else:
         fault = 1.0
-    ref = float(ep.get("route_length", ep["progress"])) if reference_progress is None else float(reference_progress)
-    ratio = 1.0 if ref < MIN_REFERENCE_PROGRESS else float(np.clip(float(ep["progress"]) / ref, 0.0, 1.0))
+    ref = (
+        float(ep.get("route_length", ep["progress"]))
+        if reference_progress is None
+        else float(reference_progress)
+    )
+    ratio = (
+        1.0
+        if ref < MIN_REFERENCE_PROGRESS
+        else float(np.clip(float(ep["progress"]) / ref, 0.0, 1.0))
+    )
     terms = {
         "no_at_fault_collision": fault,
         "drivable": 1.0 if ep.get("drivable", True) else 0.0,
@@ -77,5 +85,7 @@ def episode_score(ep: Mapping[str, Any], reference_progress: float | None) -> di
         "comfort": float(ep["comfort"]),
     }
     weighted = sum(WEIGHTS[k] * terms[k] for k in WEIGHTS) / sum(WEIGHTS.values())
-    terms["score"] = terms["no_at_fault_collision"] * terms["drivable"] * terms["making_progress"] * weighted
+    terms["score"] = (
+        terms["no_at_fault_collision"] * terms["drivable"] * terms["making_progress"] * weighted
+    )
     return terms

@@ -58,9 +58,14 @@ class Backend:
 # The backends, by the name a scenario file's ``simulator`` key gives, each imported on first use
 # so that no simulator library loads before it is needed.
 SIMULATORS: dict[str, Backend] = {
-    "sumo": Backend("tpsim.simulators.sumo.backend:SUMO", libraries=("eclipse-sumo", "libsumo", "sumolib"),
-                    roadmap="tpsim.simulators.sumo.roadmap:run_roadmap"),
-    "highway-env": Backend("tpsim.simulators.highway.backend:HIGHWAY", libraries=("highway-env", "gymnasium")),
+    "sumo": Backend(
+        "tpsim.simulators.sumo.backend:SUMO",
+        libraries=("eclipse-sumo", "libsumo", "sumolib"),
+        roadmap="tpsim.simulators.sumo.roadmap:run_roadmap",
+    ),
+    "highway-env": Backend(
+        "tpsim.simulators.highway.backend:HIGHWAY", libraries=("highway-env", "gymnasium")
+    ),
 }
 
 
@@ -69,14 +74,27 @@ def load_attribute(target: str) -> Any:
     module, attr = target.split(":")
     return getattr(importlib.import_module(module), attr)
 
+
 # ``observation`` is a table parsed by tpsim.observation (a preset plus overrides), kept beside
 # CommonConfig in ``Scenario.observation``; ``behaviour`` names an overlay (tpsim.simulators.overlay)
-COMMON_KEYS = ("simulator", "name", "seed", "duration", "density", "pedestrians", "bicycles", "observation", "behaviour")
+COMMON_KEYS = (
+    "simulator",
+    "name",
+    "seed",
+    "duration",
+    "density",
+    "pedestrians",
+    "bicycles",
+    "observation",
+    "behaviour",
+)
 _OBSERVATION_STREAM = 0x0B5E  # seeds the observation apart from the simulators' own streams
 SEED_RANGE = Range(0, 2**31 - 1)  # SUMO's --seed is a signed 32-bit integer
 DURATION_RANGE = Range(0, 86_400, lo_open=True)  # [s] up to a simulated day
 DENSITY_RANGE = Range(0, 100, lo_open=True)  # multiplier of the scenario's own demand
-CLASS_DEMAND_RANGE = Range(0, 100)  # pedestrian / bicycle demand multiplier on top of density (0: none)
+CLASS_DEMAND_RANGE = Range(
+    0, 100
+)  # pedestrian / bicycle demand multiplier on top of density (0: none)
 MAX_ARRIVALS_PER_S = 10.0  # [1/s] per demand key after density: beyond it a run only fills memory
 
 
@@ -87,17 +105,25 @@ class CommonConfig:
     simulator: str  # a key of SIMULATORS
     name: str | None = None  # output files are <name>_<k>_frame.txt; default: the file's stem
     seed: Annotated[int, SEED_RANGE] | None = None  # None: the backend's default, else drawn once
-    duration: Annotated[float, DURATION_RANGE] | None = None  # [s] logged; None: the backend's default
+    duration: Annotated[float, DURATION_RANGE] | None = (
+        None  # [s] logged; None: the backend's default
+    )
     density: Annotated[float, DENSITY_RANGE] = 1.0  # multiplies every demand rate
-    pedestrians: Annotated[float, CLASS_DEMAND_RANGE] = 1.0  # multiplies the pedestrian demand on top of density
-    bicycles: Annotated[float, CLASS_DEMAND_RANGE] = 1.0  # multiplies the bicycle demand on top of density
+    pedestrians: Annotated[float, CLASS_DEMAND_RANGE] = (
+        1.0  # multiplies the pedestrian demand on top of density
+    )
+    bicycles: Annotated[float, CLASS_DEMAND_RANGE] = (
+        1.0  # multiplies the bicycle demand on top of density
+    )
 
     def check(self, source: str) -> None:
         if self.simulator not in SIMULATORS:
             raise TpsimError(
                 f"{source}: simulator: unknown simulator {self.simulator!r} (one of: {', '.join(SIMULATORS)})"
             )
-        if self.name is not None and (not self.name or "/" in self.name or self.name.startswith(".")):
+        if self.name is not None and (
+            not self.name or "/" in self.name or self.name.startswith(".")
+        ):
             raise TpsimError(f"{source}: name: must be a plain file-name prefix, not {self.name!r}")
 
 
@@ -114,8 +140,12 @@ class Scenario:
     source: str = ""  # the file (or network) it came from, for messages and metadata
     pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
     bicycles: float = 1.0  # bicycle demand multiplier on top of density
-    observation: ObservationConfig = NONE  # what a sensor sees of the ground truth (none: all of it)
-    behaviour: str = ""  # the behaviour overlay laid over the file (tpsim.simulators.overlay), "" for none
+    observation: ObservationConfig = (
+        NONE  # what a sensor sees of the ground truth (none: all of it)
+    )
+    behaviour: str = (
+        ""  # the behaviour overlay laid over the file (tpsim.simulators.overlay), "" for none
+    )
     behaviour_sha256: str = ""  # of that overlay's bytes
 
     @property
@@ -129,7 +159,9 @@ class Recording:
     """What a backend's run returns: ground truth and the backend's own metadata."""
 
     tracks: Tracks  # every road user at 2 Hz, box centres, right-handed frame
-    metadata: dict[str, Any] = field(default_factory=dict)  # backend-specific keys (versions, counts)
+    metadata: dict[str, Any] = field(
+        default_factory=dict
+    )  # backend-specific keys (versions, counts)
     collisions: int = 0  # distinct collisions the simulator reported
     # name -> text written beside the trajectories for drawing (road.json, signals.json)
     extra_files: dict[str, str] = field(default_factory=dict)
@@ -141,7 +173,9 @@ class Simulator(Protocol):
     name: str  # the key in SIMULATORS
     default_seed: int | None  # seed when neither --seed nor the file gives one (None: draw one)
     default_duration: float  # [s] when neither --duration nor the file gives one
-    behaviour_keys: tuple[str, ...]  # the keys a behaviour overlay may set (tpsim.simulators.overlay)
+    behaviour_keys: tuple[
+        str, ...
+    ]  # the keys a behaviour overlay may set (tpsim.simulators.overlay)
 
     def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> Any:
         """The backend's resolved config from the file's non-common keys; ``common`` has seed and
@@ -182,12 +216,21 @@ def check_arrivals(per_second: float, key: str, density: float, source: str) -> 
 
 def resolved_table(scenario: Scenario) -> dict[str, Any]:
     """The resolved ``scenario.toml`` as a table: the common keys, then the backend's."""
-    common = {"simulator": scenario.simulator, "name": scenario.name, "seed": scenario.seed,
-              "duration": scenario.duration, "density": scenario.density,
-              "pedestrians": scenario.pedestrians, "bicycles": scenario.bicycles}
+    common = {
+        "simulator": scenario.simulator,
+        "name": scenario.name,
+        "seed": scenario.seed,
+        "duration": scenario.duration,
+        "density": scenario.density,
+        "pedestrians": scenario.pedestrians,
+        "bicycles": scenario.bicycles,
+    }
     table = {**common, **get_simulator(scenario.simulator).table(scenario.config)}
     if not scenario.observation.is_identity:  # none leaves today's file as it was
-        table["observation"] = {"preset": scenario.observation.name, **config_to_table(scenario.observation)}
+        table["observation"] = {
+            "preset": scenario.observation.name,
+            **config_to_table(scenario.observation),
+        }
     return table
 
 
@@ -216,7 +259,11 @@ def common_metadata(scenario: Scenario) -> dict[str, Any]:
 
 
 def write_recording(
-    out: str | os.PathLike[str], scenario: Scenario, recording: Recording, *, overwrite: bool = False,
+    out: str | os.PathLike[str],
+    scenario: Scenario,
+    recording: Recording,
+    *,
+    overwrite: bool = False,
     ground_truth: bool = False,
 ) -> Path:
     """Write a run's folder atomically: trajectory files, ``metadata.json``, ``scenario.toml``, the
@@ -224,18 +271,37 @@ def write_recording(
     (see ``write_run``)."""
     observed = observed_tracks(recording.tracks, scenario)
     tracks = observed.tracks
-    metadata = {**common_metadata(scenario), "collisions": recording.collisions, **recording.metadata}
+    metadata = {
+        **common_metadata(scenario),
+        "collisions": recording.collisions,
+        **recording.metadata,
+    }
     if not scenario.observation.is_identity:
-        metadata["observation"] = {"preset": scenario.observation.name, "level": scenario.observation.level,
-                                   "rows_exact": len(recording.tracks), "rows_observed": len(tracks)}
+        metadata["observation"] = {
+            "preset": scenario.observation.name,
+            "level": scenario.observation.level,
+            "rows_exact": len(recording.tracks),
+            "rows_observed": len(tracks),
+        }
     if scenario.source:
         metadata["scenario_file"] = Path(scenario.source).name
     header = f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate --scenario <this file>"
     if scenario.behaviour:
-        metadata["behaviour"] = {"file": Path(scenario.behaviour).name, "sha256": scenario.behaviour_sha256}
-        header += (f"\nwith the behaviour overlay {Path(scenario.behaviour).name} (sha256 {scenario.behaviour_sha256})"
-                   " merged in: its values are below")
+        metadata["behaviour"] = {
+            "file": Path(scenario.behaviour).name,
+            "sha256": scenario.behaviour_sha256,
+        }
+        header += (
+            f"\nwith the behaviour overlay {Path(scenario.behaviour).name} (sha256 {scenario.behaviour_sha256})"
+            " merged in: its values are below"
+        )
     text = to_toml(resolved_table(scenario), header=header)
-    return write_run(out, tracks, metadata, prefix=scenario.name, overwrite=overwrite,
-                     extra_files={**recording.extra_files, "scenario.toml": text},
-                     ground_truth=(recording.tracks, observed.id_map) if ground_truth else None)
+    return write_run(
+        out,
+        tracks,
+        metadata,
+        prefix=scenario.name,
+        overwrite=overwrite,
+        extra_files={**recording.extra_files, "scenario.toml": text},
+        ground_truth=(recording.tracks, observed.id_map) if ground_truth else None,
+    )

@@ -51,7 +51,9 @@ class WorkerStopped(BaseException):
 _in_task = 0  # > 0 while ``call_until_stopped`` runs a task in this process
 
 
-_stopping = False  # a first SIGTERM is unwinding the task: later ones must not cut its cleanup short
+_stopping = (
+    False  # a first SIGTERM is unwinding the task: later ones must not cut its cleanup short
+)
 
 
 def _stop(signum: int, frame: FrameType | None) -> None:
@@ -92,7 +94,9 @@ def tie_to_parent(parent_pid: int) -> None:
     _set_parent_death_signal(signal.SIGTERM)
     if os.getppid() != parent_pid:  # the parent died before the death signal was armed
         os._exit(EXIT_STOPPED)
-    threading.Thread(target=_watch, args=(parent_pid,), name="tpsim-parent-watchdog", daemon=True).start()
+    threading.Thread(
+        target=_watch, args=(parent_pid,), name="tpsim-parent-watchdog", daemon=True
+    ).start()
 
 
 def call_until_stopped(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
@@ -120,7 +124,9 @@ def leave_now() -> None:
     """
     import multiprocessing.util
 
-    run_finalizers = getattr(multiprocessing.util, "_run_finalizers", None)  # what a normal exit runs
+    run_finalizers = getattr(
+        multiprocessing.util, "_run_finalizers", None
+    )  # what a normal exit runs
     if run_finalizers is not None:
         try:
             run_finalizers(0)
@@ -155,8 +161,10 @@ def scratch_dir(kind: str) -> tempfile.TemporaryDirectory[str]:
 # The janitor waits for end of file on its stdin, which comes when its owner closes the pipe or
 # dies (the kernel closes the owner's descriptors), then removes the folder. ``-S``: no site
 # import, so it starts in milliseconds; SIGINT ignored: Ctrl-C reaches the whole process group.
-_JANITOR = ("import shutil, signal, sys\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
-            "sys.stdin.buffer.read()\nshutil.rmtree(sys.argv[1], ignore_errors=True)\n")
+_JANITOR = (
+    "import shutil, signal, sys\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+    "sys.stdin.buffer.read()\nshutil.rmtree(sys.argv[1], ignore_errors=True)\n"
+)
 
 
 class GuardedScratch:
@@ -172,9 +180,14 @@ class GuardedScratch:
         self.path = Path(self._dir.name)
         try:
             self._janitor: subprocess.Popen[bytes] | None = subprocess.Popen(
-                [sys.executable, "-S", "-c", _JANITOR, str(self.path)], stdin=subprocess.PIPE,
-                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        except OSError:  # no janitor (a sandbox without process creation): the other paths still clean up
+                [sys.executable, "-S", "-c", _JANITOR, str(self.path)],
+                stdin=subprocess.PIPE,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+        except (
+            OSError
+        ):  # no janitor (a sandbox without process creation): the other paths still clean up
             self._janitor = None
 
     def cleanup(self) -> None:

@@ -48,7 +48,9 @@ class Overlay:
     path: Path
     simulator: str
     table: dict[str, Any]  # the behaviour keys (no meta keys, no observation)
-    observation: dict[str, Any] | None  # ``[observation]``: ``preset`` plus parameters; None if absent
+    observation: (
+        dict[str, Any] | None
+    )  # ``[observation]``: ``preset`` plus parameters; None if absent
     sha256: str  # of the file's bytes (sweep caches and metadata)
     lines: dict[str, int]  # dotted key -> line, for errors
 
@@ -56,7 +58,7 @@ class Overlay:
         """An error of a table built from this overlay (``"SOURCE: key: ..."``) as ``"FILE:LINE: key: ..."``."""
         text = str(exc)
         head = f"{source}: "
-        moved = TpsimError(f"{self.path}: {text[len(head):]}") if text.startswith(head) else exc
+        moved = TpsimError(f"{self.path}: {text[len(head) :]}") if text.startswith(head) else exc
         return with_line(moved, str(self.path), self.lines)
 
 
@@ -94,8 +96,14 @@ def load_overlay(path: str | Path, simulator: str, behaviour_keys: tuple[str, ..
         if key not in behaviour_keys:
             known = ", ".join(sorted((*behaviour_keys, *META_KEYS, OBSERVATION_KEY)))
             raise fail(key, f"not a behaviour key of a {simulator} scenario (known: {known})")
-    return Overlay(path=path, simulator=simulator, table=table, observation=observation,
-                   sha256=hashlib.sha256(path.read_bytes()).hexdigest(), lines=lines)
+    return Overlay(
+        path=path,
+        simulator=simulator,
+        table=table,
+        observation=observation,
+        sha256=hashlib.sha256(path.read_bytes()).hexdigest(),
+        lines=lines,
+    )
 
 
 def apply_overlay(table: dict[str, Any], overlay: Overlay) -> dict[str, Any]:
@@ -108,7 +116,9 @@ def _base(spec: str) -> str:
     return (head if star else spec).strip()
 
 
-def refine_observation(observation: ObservationConfig, overlay: Overlay | None) -> ObservationConfig:
+def refine_observation(
+    observation: ObservationConfig, overlay: Overlay | None
+) -> ObservationConfig:
     """``observation`` with the overlay's ``[observation]`` parameters when it is the preset the
     overlay names (at any level); otherwise unchanged."""
     if overlay is None or overlay.observation is None or observation.is_identity:

@@ -62,12 +62,16 @@ class Progress:
     unit: str = "it"
 
 
-def _worker(fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool, parent: int) -> None:
+def _worker(
+    fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool, parent: int
+) -> None:
     tie_to_parent(parent)
     call_until_stopped(_run_and_report, fn, args, kwargs, q, with_report)
 
 
-def _run_and_report(fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool) -> None:
+def _run_and_report(
+    fn: Callable[..., Any], args: tuple, kwargs: dict, q: Any, with_report: bool
+) -> None:
     if with_report:
         kwargs = {**kwargs, "report": lambda advance: q.put(("progress", float(advance)))}
     try:
@@ -116,7 +120,9 @@ def run_in_process(
     """
     ctx = mp.get_context("spawn")
     q = ctx.Queue()
-    proc = ctx.Process(target=_worker, args=(fn, args, kwargs, q, progress is not None, os.getpid()), daemon=True)
+    proc = ctx.Process(
+        target=_worker, args=(fn, args, kwargs, q, progress is not None, os.getpid()), daemon=True
+    )
     bar = None
     if progress is not None and show_progress:
         from tqdm import tqdm
@@ -142,7 +148,9 @@ def run_in_process(
                         ) from None
                 elif timeout is not None and time.monotonic() - start > timeout:
                     stop_process(proc, grace=0.0)
-                    raise SimulationCrashed(f"{what} worker timed out after {timeout:g} s and was killed") from None
+                    raise SimulationCrashed(
+                        f"{what} worker timed out after {timeout:g} s and was killed"
+                    ) from None
                 else:
                     continue
             kind = msg[0]

@@ -56,24 +56,28 @@ class TrackRecorder:
         n = len(keys)
         if n == 0:
             return
-        self._chunks.append({
-            "frame": np.broadcast_to(np.asarray(frame, dtype=np.int64), (n,)).copy(),
-            "object_id": np.array([self.object_id(k) for k in keys], dtype=np.int64),
-            "object_type": np.asarray(object_type, dtype=np.int64),
-            "x": np.asarray(x, dtype=np.float64),
-            "y": np.asarray(y, dtype=np.float64),
-            "z": np.zeros(n) if z is None else np.asarray(z, dtype=np.float64),
-            "length": np.asarray(length, dtype=np.float64),
-            "width": np.asarray(width, dtype=np.float64),
-            "height": np.asarray(height, dtype=np.float64),
-            "heading": wrap_angle(np.asarray(heading, dtype=np.float64)),
-        })
+        self._chunks.append(
+            {
+                "frame": np.broadcast_to(np.asarray(frame, dtype=np.int64), (n,)).copy(),
+                "object_id": np.array([self.object_id(k) for k in keys], dtype=np.int64),
+                "object_type": np.asarray(object_type, dtype=np.int64),
+                "x": np.asarray(x, dtype=np.float64),
+                "y": np.asarray(y, dtype=np.float64),
+                "z": np.zeros(n) if z is None else np.asarray(z, dtype=np.float64),
+                "length": np.asarray(length, dtype=np.float64),
+                "width": np.asarray(width, dtype=np.float64),
+                "height": np.asarray(height, dtype=np.float64),
+                "heading": wrap_angle(np.asarray(heading, dtype=np.float64)),
+            }
+        )
 
     def tracks(self, source: str = "") -> Tracks:
         """Everything recorded so far."""
         if not self._chunks:
             return Tracks.empty(source)
-        cols: dict[str, Any] = {k: np.concatenate([c[k] for c in self._chunks]) for k in self._chunks[0]}
+        cols: dict[str, Any] = {
+            k: np.concatenate([c[k] for c in self._chunks]) for k in self._chunks[0]
+        }
         return Tracks.from_columns(**cols, source=source)
 
 
@@ -83,7 +87,9 @@ def wrap_angle(a: np.ndarray) -> np.ndarray:
     return np.where(w == -np.pi, np.pi, w)
 
 
-def minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE, first_frame: int | None = None) -> list[tuple[int, Tracks]]:
+def minutes(
+    tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE, first_frame: int | None = None
+) -> list[tuple[int, Tracks]]:
     """Cut a long run into ``(k, part)``: minute ``k`` of ``frames_per_file`` frames, frame ids
     restarting at 0; empty minutes are left out.
 
@@ -97,7 +103,14 @@ def minutes(tracks: Tracks, frames_per_file: int = FRAMES_PER_FILE, first_frame:
     out = []
     for k in np.unique(part):
         sub = tracks.select(part == k)
-        out.append((int(k), Tracks.from_columns(**{**sub.columns(), "frame": sub.frame - first - k * frames_per_file})))
+        out.append(
+            (
+                int(k),
+                Tracks.from_columns(
+                    **{**sub.columns(), "frame": sub.frame - first - k * frames_per_file}
+                ),
+            )
+        )
     return out
 
 
@@ -118,17 +131,26 @@ def _write_minutes(folder: Path, tracks: Tracks, prefix: str, first_frame: int |
 def summarize(tracks: Tracks) -> dict[str, Any]:
     """Counts per class and agents per frame, for the metadata file."""
     if len(tracks) == 0:
-        return {"frames": 0, "tracks": 0, "tracks_per_class": {}, "agents_per_frame": {"mean": 0.0, "max": 0}}
+        return {
+            "frames": 0,
+            "tracks": 0,
+            "tracks_per_class": {},
+            "agents_per_frame": {"mean": 0.0, "max": 0},
+        }
     cats = category_of(tracks.object_type)
     ids_per_class = {
-        name: int(len(np.unique(tracks.object_id[cats == c]))) for c, name in enumerate(CATEGORY_NAMES)
+        name: int(len(np.unique(tracks.object_id[cats == c])))
+        for c, name in enumerate(CATEGORY_NAMES)
     }
     _, per_frame = np.unique(tracks.frame, return_counts=True)
     return {
         "frames": int(len(per_frame)),
         "tracks": int(len(tracks.object_ids)),
         "tracks_per_class": ids_per_class,
-        "agents_per_frame": {"mean": round(float(per_frame.mean()), 3), "max": int(per_frame.max())},
+        "agents_per_frame": {
+            "mean": round(float(per_frame.mean()), 3),
+            "max": int(per_frame.max()),
+        },
     }
 
 
@@ -157,7 +179,9 @@ def write_run(
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")
     if len(tracks) == 0:
-        raise TpsimError(f"{out}: the simulation logged no road user; nothing written (more demand or a longer --duration?)")
+        raise TpsimError(
+            f"{out}: the simulation logged no road user; nothing written (more demand or a longer --duration?)"
+        )
     with staged_folder(out, overwrite=overwrite) as tmp:
         exact = tracks if ground_truth is None else ground_truth[0]
         first = int(exact.frame.min()) if len(exact) else None
@@ -165,7 +189,10 @@ def write_run(
         if ground_truth is not None:
             (tmp / GROUND_TRUTH_DIR).mkdir()
             _write_minutes(tmp / GROUND_TRUTH_DIR, exact, prefix, first)
-            write_json(tmp / GROUND_TRUTH_DIR / "id_map.json", {str(k): v for k, v in ground_truth[1].items()})
+            write_json(
+                tmp / GROUND_TRUTH_DIR / "id_map.json",
+                {str(k): v for k, v in ground_truth[1].items()},
+            )
         meta = {**metadata, "tpsim_version": __version__, **summarize(tracks), "files": files}
         write_json(tmp / "metadata.json", meta)
         for name, text in (extra_files or {}).items():

@@ -61,7 +61,9 @@ def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
     path = scenarios_dir() / f"{text}.toml"
     if not path.is_file():
         known = ", ".join(list_scenarios()) or "none"
-        raise TpsimError(f"unknown scenario {text!r} (known: {known}; or give a path to a .toml file)")
+        raise TpsimError(
+            f"unknown scenario {text!r} (known: {known}; or give a path to a .toml file)"
+        )
     return path
 
 
@@ -71,9 +73,13 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> tuple[str, str, dict[
     table = load_toml(path)
     sim = table.pop("simulator", None)
     if sim is None:
-        raise TpsimError(f"{path}: missing top-level key 'simulator' (one of: {', '.join(SIMULATORS)})")
+        raise TpsimError(
+            f"{path}: missing top-level key 'simulator' (one of: {', '.join(SIMULATORS)})"
+        )
     if sim not in SIMULATORS:
-        raise TpsimError(f"{path}: simulator: unknown simulator {sim!r} (one of: {', '.join(SIMULATORS)})")
+        raise TpsimError(
+            f"{path}: simulator: unknown simulator {sim!r} (one of: {', '.join(SIMULATORS)})"
+        )
     return path.stem, sim, table, path
 
 
@@ -105,26 +111,38 @@ def resolve_scenario(
     ``behaviour`` (a shipped overlay's name, a path, or ``"none"``) replaces the file's
     ``behaviour`` overlay (``tpsim.simulators.overlay``; a path in the file is relative to the file).
     """
-    for flag, value, rng in (("--duration", duration, DURATION_RANGE), ("--density", density, DENSITY_RANGE),
-                             ("--seed", seed, SEED_RANGE), ("--pedestrians", pedestrians, CLASS_DEMAND_RANGE),
-                             ("--bicycles", bicycles, CLASS_DEMAND_RANGE)):
+    for flag, value, rng in (
+        ("--duration", duration, DURATION_RANGE),
+        ("--density", density, DENSITY_RANGE),
+        ("--seed", seed, SEED_RANGE),
+        ("--pedestrians", pedestrians, CLASS_DEMAND_RANGE),
+        ("--bicycles", bicycles, CLASS_DEMAND_RANGE),
+    ):
         if value is not None:
             rng.check(value, flag)
     if name_or_path is None:
         if net is None:
-            raise TpsimError(f"give --scenario NAME (known: {', '.join(list_scenarios())}) or --net FILE.net.xml")
+            raise TpsimError(
+                f"give --scenario NAME (known: {', '.join(list_scenarios())}) or --net FILE.net.xml"
+            )
         net_path = Path(net)
         if not net_path.is_file():
             raise TpsimError(f"{net_path}: no such SUMO network file")
         name = net_path.name.split(".")[0] or "net"
-        table: dict[str, Any] = {"simulator": "sumo", "network": str(net_path), "random_demand": True}
+        table: dict[str, Any] = {
+            "simulator": "sumo",
+            "network": str(net_path),
+            "random_demand": True,
+        }
         source = net_path
     else:
         name, simulator, table, source = load_scenario(name_or_path)
         table["simulator"] = simulator
         if net is not None:
             if simulator != "sumo":
-                raise TpsimError(f"{source}: --net works with SUMO scenarios only (this one is {simulator})")
+                raise TpsimError(
+                    f"{source}: --net works with SUMO scenarios only (this one is {simulator})"
+                )
             table["network"] = str(net)
     overlay_path = _overlay_path(table, behaviour, Path(source))
     obs = observation_from_table(table.pop("observation", {}), str(source))
@@ -138,24 +156,41 @@ def resolve_scenario(
         common,
         name=common.name or name,
         seed=_draw_seed() if chosen is None else int(chosen),
-        duration=float(duration if duration is not None else common.duration or sim.default_duration),
+        duration=float(
+            duration if duration is not None else common.duration or sim.default_duration
+        ),
         density=float(density if density is not None else common.density),
         pedestrians=float(pedestrians if pedestrians is not None else common.pedestrians),
         bicycles=float(bicycles if bicycles is not None else common.bicycles),
     )
-    config = sim.build(table, decided, str(source))  # the scenario alone first: its own errors name it
-    overlay = None if overlay_path is None else load_overlay(overlay_path, decided.simulator, sim.behaviour_keys)
+    config = sim.build(
+        table, decided, str(source)
+    )  # the scenario alone first: its own errors name it
+    overlay = (
+        None
+        if overlay_path is None
+        else load_overlay(overlay_path, decided.simulator, sim.behaviour_keys)
+    )
     obs = refine_observation(obs, overlay)
     if overlay is not None:
         try:
             config = sim.build(apply_overlay(table, overlay), decided, str(source))
         except TpsimError as exc:  # the scenario alone was fine: the overlay's values are not
             raise overlay.error(exc, str(source)) from None
-    return Scenario(name=str(decided.name), simulator=decided.simulator, seed=int(decided.seed or 0),
-                    duration=float(decided.duration or 0.0), density=decided.density, config=config,
-                    source=str(source), pedestrians=decided.pedestrians, bicycles=decided.bicycles,
-                    observation=obs, behaviour=str(overlay.path) if overlay else "",
-                    behaviour_sha256=overlay.sha256 if overlay else "")
+    return Scenario(
+        name=str(decided.name),
+        simulator=decided.simulator,
+        seed=int(decided.seed or 0),
+        duration=float(decided.duration or 0.0),
+        density=decided.density,
+        config=config,
+        source=str(source),
+        pedestrians=decided.pedestrians,
+        bicycles=decided.bicycles,
+        observation=obs,
+        behaviour=str(overlay.path) if overlay else "",
+        behaviour_sha256=overlay.sha256 if overlay else "",
+    )
 
 
 def behaviours_dir() -> Path:
@@ -173,11 +208,15 @@ def find_behaviour(name_or_path: str | os.PathLike[str], base: Path | None = Non
     path = behaviours_dir() / f"{text}.toml"
     if not path.is_file():
         known = ", ".join(sorted(p.stem for p in behaviours_dir().glob("*.toml"))) or "none"
-        raise TpsimError(f"unknown behaviour overlay {text!r} (shipped: {known}; or a path to a .toml file)")
+        raise TpsimError(
+            f"unknown behaviour overlay {text!r} (shipped: {known}; or a path to a .toml file)"
+        )
     return path
 
 
-def _overlay_path(table: dict[str, Any], behaviour: str | os.PathLike[str] | None, source: Path) -> Path | None:
+def _overlay_path(
+    table: dict[str, Any], behaviour: str | os.PathLike[str] | None, source: Path
+) -> Path | None:
     """Pop the file's ``behaviour`` key (a shipped overlay's name, or a path relative to the file);
     the overlay to lay over it: that one, or the ``behaviour`` given (``"none"``: no overlay)."""
     ref = table.pop("behaviour", None)
@@ -186,7 +225,9 @@ def _overlay_path(table: dict[str, Any], behaviour: str | os.PathLike[str] | Non
     if ref is None:
         return None
     if not isinstance(ref, str) or not ref:
-        raise TpsimError(f"{source}: behaviour: expected a behaviour overlay's name or path, found {ref!r}")
+        raise TpsimError(
+            f"{source}: behaviour: expected a behaviour overlay's name or path, found {ref!r}"
+        )
     try:
         return find_behaviour(ref, source.parent if source.suffix == ".toml" else None)
     except TpsimError as exc:
@@ -218,9 +259,17 @@ def generate_scenario(
     ``observation``: the noisy files beside the true ones).
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
-    scenario = resolve_scenario(name_or_path, duration=duration, density=density, seed=seed, net=net,
-                                pedestrians=pedestrians, bicycles=bicycles, observation=observation,
-                                behaviour=behaviour)
+    scenario = resolve_scenario(
+        name_or_path,
+        duration=duration,
+        density=density,
+        seed=seed,
+        net=net,
+        pedestrians=pedestrians,
+        bicycles=bicycles,
+        observation=observation,
+        behaviour=behaviour,
+    )
     recording = get_simulator(scenario.simulator).run(scenario, progress=progress)
     return write_recording(out, scenario, recording, overwrite=overwrite, ground_truth=ground_truth)
 
@@ -246,7 +295,11 @@ def referenced_files(obj: Any, base: Path | None = None) -> list[Path]:
         elif isinstance(v, list | tuple | set | frozenset):
             for x in v:
                 visit(x)
-        elif isinstance(v, str | os.PathLike) and 0 < len(os.fspath(v)) < 4096 and "\0" not in os.fspath(v):
+        elif (
+            isinstance(v, str | os.PathLike)
+            and 0 < len(os.fspath(v)) < 4096
+            and "\0" not in os.fspath(v)
+        ):
             p = Path(v)
             for candidate in ([base / p] if base is not None and not p.is_absolute() else []) + [p]:
                 try:

@@ -29,8 +29,9 @@ class Wander:
     max_offset: float = 1.0  # [m]
 
 
-def drift(w: Wander, offset: np.ndarray, psi: float, side: np.ndarray, speed: float, dt: float,
-          z: float) -> tuple[np.ndarray, float]:
+def drift(
+    w: Wander, offset: np.ndarray, psi: float, side: np.ndarray, speed: float, dt: float, z: float
+) -> tuple[np.ndarray, float]:
     """One step of ``dt`` [s]: the new ``(offset [2] [m], psi [rad])`` of a walker at ``speed`` [m/s]
     whose unit vector to its right (or left: the process is symmetric) is ``side``; ``z`` is a
     standard normal draw."""
@@ -54,7 +55,9 @@ def wander_tracks(tracks: Tracks, w: Wander, rng: np.random.Generator) -> Tracks
     walkers = np.flatnonzero(tracks.object_type == AgentType.PEDESTRIAN)
     ids = tracks.object_id[walkers]
     order = walkers[np.lexsort((tracks.frame[walkers], ids))]
-    starts = np.flatnonzero(np.r_[True, tracks.object_id[order][1:] != tracks.object_id[order][:-1]])
+    starts = np.flatnonzero(
+        np.r_[True, tracks.object_id[order][1:] != tracks.object_id[order][:-1]]
+    )
     dt = FRAME_DT / SUBSTEPS
     for rows in np.split(order, starts[1:]):
         offset, psi = np.zeros(2), 0.0
@@ -62,13 +65,17 @@ def wander_tracks(tracks: Tracks, w: Wander, rng: np.random.Generator) -> Tracks
         for i in range(1, len(rows)):
             step = np.array([px[i] - px[i - 1], py[i] - py[i - 1]])
             length = float(np.hypot(*step))
-            if frames[i] - frames[i - 1] == 1 and length > 1e-6:  # standing (or after a gap): no drift
+            if (
+                frames[i] - frames[i - 1] == 1 and length > 1e-6
+            ):  # standing (or after a gap): no drift
                 u = step / length
                 side = np.array([u[1], -u[0]])
                 speed = length / FRAME_DT
                 before = offset
                 for _ in range(SUBSTEPS):
-                    offset, psi = drift(w, offset, psi, side, speed, dt, float(rng.standard_normal()))
+                    offset, psi = drift(
+                        w, offset, psi, side, speed, dt, float(rng.standard_normal())
+                    )
                 moved = step + offset - before
                 heading[rows[i]] = float(np.arctan2(moved[1], moved[0]))
             x[rows[i]] += offset[0]

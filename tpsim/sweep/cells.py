@@ -33,7 +33,11 @@ from tpsim.format.outputs import temp_prefix, temp_stem
 from tpsim.simulators.base import SIMULATORS
 
 CELL_FILE = "cell.json"
-GENERATOR_CODE = ("format", "simulators", "observation")  # sub-packages whose code a cell's data depends on
+GENERATOR_CODE = (
+    "format",
+    "simulators",
+    "observation",
+)  # sub-packages whose code a cell's data depends on
 PARTIAL_SUFFIX = ".partial"
 
 # generate(cell, out) writes the cell's data into the folder ``out`` (which must not exist yet).
@@ -62,7 +66,11 @@ class Cell:
         """The axes besides scenario and density that differ from their defaults, e.g.
         ``"obs apollo*2, ped x2"`` ("" for a plain cell)."""
         parts = [f"obs {self.observation}"] if self.observation != "none" else []
-        parts += [f"{k} x{v:g}" for k, v in (("ped", self.pedestrians), ("bic", self.bicycles)) if v != 1.0]
+        parts += [
+            f"{k} x{v:g}"
+            for k, v in (("ped", self.pedestrians), ("bic", self.bicycles))
+            if v != 1.0
+        ]
         return ", ".join(parts)
 
     @property
@@ -72,7 +80,9 @@ class Cell:
         parts = [f"{self.label}_d{self.density:g}"]
         if self.observation != "none":
             parts.append(f"o{observation_label(self.observation)}")
-        parts += [f"{k}{v:g}" for k, v in (("p", self.pedestrians), ("b", self.bicycles)) if v != 1.0]
+        parts += [
+            f"{k}{v:g}" for k, v in (("p", self.pedestrians), ("b", self.bicycles)) if v != 1.0
+        ]
         return "_".join([*parts, f"s{self.seed}"])
 
     def key(self) -> dict[str, Any]:
@@ -119,7 +129,11 @@ def observation_fingerprint(spec: str) -> str | None:
     """SHA-256 of an observation spec's TOML file (a path), None for a preset name (presets are
     part of the code fingerprint)."""
     head = Path(spec.rpartition("*")[0] if "*" in spec else spec)
-    return hashlib.sha256(head.read_bytes()).hexdigest() if head.suffix == ".toml" and head.is_file() else None
+    return (
+        hashlib.sha256(head.read_bytes()).hexdigest()
+        if head.suffix == ".toml" and head.is_file()
+        else None
+    )
 
 
 def scenario_fingerprint(spec: str) -> str | None:
@@ -142,8 +156,15 @@ def input_fingerprints(cell: Cell) -> list[list[str]] | None:
     from tpsim.simulators.scenario import scenario_files
 
     try:
-        files = scenario_files(cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed,
-                               pedestrians=cell.pedestrians, bicycles=cell.bicycles, observation=cell.observation)
+        files = scenario_files(
+            cell.scenario,
+            duration=cell.duration,
+            density=cell.density,
+            seed=cell.seed,
+            pedestrians=cell.pedestrians,
+            bicycles=cell.bicycles,
+            observation=cell.observation,
+        )
     except TpsimError:
         return None
     return [[f.name, _sha256(f)] for f in files]
@@ -171,7 +192,9 @@ def generator_fingerprint() -> str:
     h = hashlib.sha256()
     files = [package / "config.py"]
     for sub in GENERATOR_CODE:
-        files += sorted(p for p in (package / sub).rglob("*") if p.suffix in (".py", ".toml") and p.is_file())
+        files += sorted(
+            p for p in (package / sub).rglob("*") if p.suffix in (".py", ".toml") and p.is_file()
+        )
     for f in files:
         h.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes() + b"\0")
     for dist in fingerprinted_libraries():
@@ -187,10 +210,21 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
     from tpsim.simulators.scenario import generate_scenario
 
     # An observed cell also keeps its ground truth (ground_truth/), on which its regime is measured.
-    observed: dict[str, Any] = {"observation": cell.observation, "ground_truth": True} if cell.observation != "none" else {}
+    observed: dict[str, Any] = (
+        {"observation": cell.observation, "ground_truth": True}
+        if cell.observation != "none"
+        else {}
+    )
     return generate_scenario(
-        cell.scenario, duration=cell.duration, density=cell.density, seed=cell.seed, out=out, progress=False,
-        pedestrians=cell.pedestrians, bicycles=cell.bicycles, **observed,
+        cell.scenario,
+        duration=cell.duration,
+        density=cell.density,
+        seed=cell.seed,
+        out=out,
+        progress=False,
+        pedestrians=cell.pedestrians,
+        bicycles=cell.bicycles,
+        **observed,
     )
 
 
@@ -205,8 +239,11 @@ def _sha256(path: Path) -> str:
 def file_checksums(folder: Path) -> dict[str, str]:
     """SHA-256 of every file under ``folder`` (by relative path, so an observed cell's
     ``ground_truth/`` files too) except ``cell.json``."""
-    return {p.relative_to(folder).as_posix(): _sha256(p) for p in sorted(folder.rglob("*"))
-            if p.is_file() and p.relative_to(folder).as_posix() != CELL_FILE}
+    return {
+        p.relative_to(folder).as_posix(): _sha256(p)
+        for p in sorted(folder.rglob("*"))
+        if p.is_file() and p.relative_to(folder).as_posix() != CELL_FILE
+    }
 
 
 def cached_cell(folder: Path, cell: Cell) -> bool:
@@ -216,7 +253,11 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
         meta = json.loads((folder / "metadata.json").read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return False
-    if not isinstance(record, dict) or not isinstance(meta, dict) or record.get("key") != cell.key():
+    if (
+        not isinstance(record, dict)
+        or not isinstance(meta, dict)
+        or record.get("key") != cell.key()
+    ):
         return False
     sums = record.get("sha256")
     if not isinstance(sums, dict) or "metadata.json" not in sums:
@@ -230,16 +271,27 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
     for field in ("density", "seed"):
         if field in meta and meta[field] != getattr(cell, field):
             return False
-    for field in ("pedestrians", "bicycles"):  # (base.common_metadata; a test's generator may leave them out)
+    for field in (
+        "pedestrians",
+        "bicycles",
+    ):  # (base.common_metadata; a test's generator may leave them out)
         if meta.get(field, 1.0) != getattr(cell, field):
             return False
-    if cell.duration is not None and meta.get("duration_s") != cell.duration:  # [s] (base.common_metadata)
+    if (
+        cell.duration is not None and meta.get("duration_s") != cell.duration
+    ):  # [s] (base.common_metadata)
         return False
     files = meta.get("files")
-    return isinstance(files, list) and bool(files) and all(isinstance(f, str) and f in sums for f in files)
+    return (
+        isinstance(files, list)
+        and bool(files)
+        and all(isinstance(f, str) and f in sums for f in files)
+    )
 
 
-def ensure_cell(cell: Cell, cells_dir: Path, generate: Generator | None = None) -> tuple[Path, bool]:
+def ensure_cell(
+    cell: Cell, cells_dir: Path, generate: Generator | None = None
+) -> tuple[Path, bool]:
     """The folder of ``cell`` under ``cells_dir``, generating it unless cached; returns (folder, reused).
 
     Partial folders this cell left behind (an interrupted run) are deleted first; a stale
@@ -252,7 +304,9 @@ def ensure_cell(cell: Cell, cells_dir: Path, generate: Generator | None = None) 
         return final, True
     for stale in cells_dir.glob(f".{glob.escape(temp_stem(cell.name))}.*{PARTIAL_SUFFIX}"):
         shutil.rmtree(stale)
-    work = Path(tempfile.mkdtemp(dir=cells_dir, prefix=temp_prefix(cell.name), suffix=PARTIAL_SUFFIX))
+    work = Path(
+        tempfile.mkdtemp(dir=cells_dir, prefix=temp_prefix(cell.name), suffix=PARTIAL_SUFFIX)
+    )
     try:
         data = work / cell.name
         generate(cell, data)
@@ -260,7 +314,9 @@ def ensure_cell(cell: Cell, cells_dir: Path, generate: Generator | None = None) 
             raise TpsimError(f"{cell.name}: the generator wrote no metadata.json into {data}")
         write_json(data / CELL_FILE, {"key": cell.key(), "sha256": file_checksums(data)})
         if not cached_cell(data, cell):
-            raise TpsimError(f"{cell.name}: generated data does not match the cell (see {data}/metadata.json)")
+            raise TpsimError(
+                f"{cell.name}: generated data does not match the cell (see {data}/metadata.json)"
+            )
         if final.exists():
             old = work / f"{cell.name}.old"
             os.replace(final, old)

@@ -22,13 +22,19 @@ from tpsim.toml_writer import to_toml
 
 Executor = Literal["local", "ray"]
 EXECUTORS: tuple[str, ...] = ("local", "ray")
-SEED_COUNT_RANGE = Range(1, 1000)  # seeds = N: seeds 0 .. N-1 (each one a cell per scenario and density)
+SEED_COUNT_RANGE = Range(
+    1, 1000
+)  # seeds = N: seeds 0 .. N-1 (each one a cell per scenario and density)
 WORKERS_RANGE = Range(1, 1024)
 OVERLAY_WINDOWS_RANGE = Range(0, 1000)
 Density = Annotated[float, DENSITY_RANGE]
 ClassDemand = Annotated[float, CLASS_DEMAND_RANGE]
 # the axes a sweep TOML (or a flag) may give as "a,b,c" text, and the range of their numbers
-NUMBER_AXES = {"densities": DENSITY_RANGE, "pedestrians": CLASS_DEMAND_RANGE, "bicycles": CLASS_DEMAND_RANGE}
+NUMBER_AXES = {
+    "densities": DENSITY_RANGE,
+    "pedestrians": CLASS_DEMAND_RANGE,
+    "bicycles": CLASS_DEMAND_RANGE,
+}
 
 
 @dataclass(frozen=True)
@@ -40,11 +46,21 @@ class SweepTable:
     scenarios: list[str] = field(default_factory=lambda: ["crossroad"])
     # for every scenario, or a table {scenario = [densities]} with one entry per scenario
     densities: list[Density] | dict[str, list[Density]] = field(default_factory=lambda: [1.0])
-    observation: list[str] = field(default_factory=lambda: ["none"])  # tpsim.observation specs; "none" = exact tracks
-    pedestrians: list[ClassDemand] = field(default_factory=lambda: [1.0])  # pedestrian demand multipliers (x density)
-    bicycles: list[ClassDemand] = field(default_factory=lambda: [1.0])  # bicycle demand multipliers (x density)
-    seeds: Annotated[int, SEED_COUNT_RANGE] | list[Annotated[int, SEED_RANGE]] = 1  # a count n (seeds 0..n-1) or a list
-    duration: Annotated[float, DURATION_RANGE] | None = None  # [s] per cell; None: the scenario's own
+    observation: list[str] = field(
+        default_factory=lambda: ["none"]
+    )  # tpsim.observation specs; "none" = exact tracks
+    pedestrians: list[ClassDemand] = field(
+        default_factory=lambda: [1.0]
+    )  # pedestrian demand multipliers (x density)
+    bicycles: list[ClassDemand] = field(
+        default_factory=lambda: [1.0]
+    )  # bicycle demand multipliers (x density)
+    seeds: Annotated[int, SEED_COUNT_RANGE] | list[Annotated[int, SEED_RANGE]] = (
+        1  # a count n (seeds 0..n-1) or a list
+    )
+    duration: Annotated[float, DURATION_RANGE] | None = (
+        None  # [s] per cell; None: the scenario's own
+    )
     obs: Annotated[int, HORIZON_RANGE] = 4
     pred: Annotated[int, HORIZON_RANGE] = 6
     executor: Executor = "local"
@@ -62,12 +78,18 @@ class SweepTable:
         for key in ("models", "scenarios", "observation", "pedestrians", "bicycles"):
             _distinct(getattr(self, key), key, source)
         if any(not v for v in (*self.models, *self.scenarios, *self.observation)):
-            empty = next(k for k in ("models", "scenarios", "observation") if any(not v for v in getattr(self, k)))
+            empty = next(
+                k
+                for k in ("models", "scenarios", "observation")
+                if any(not v for v in getattr(self, k))
+            )
             raise TpsimError(f"{source}: {empty}: an empty name")
         if isinstance(self.densities, dict):
             extra = sorted(set(self.densities) - set(self.scenarios))
             if extra:
-                raise TpsimError(f"{source}: densities.{extra[0]}: not one of the scenarios ({', '.join(self.scenarios)})")
+                raise TpsimError(
+                    f"{source}: densities.{extra[0]}: not one of the scenarios ({', '.join(self.scenarios)})"
+                )
             missing = [s for s in self.scenarios if s not in self.densities]
             if missing:
                 raise TpsimError(f"{source}: densities: no entry for scenario {missing[0]!r}")
@@ -84,7 +106,9 @@ class SweepTable:
 
         for spec in self.observation:
             try:
-                observation_from_spec(spec)  # an unknown preset or a bad level fails before any cell
+                observation_from_spec(
+                    spec
+                )  # an unknown preset or a bad level fails before any cell
             except TpsimError as exc:
                 raise TpsimError(f"{source}: observation: {exc}") from None
 
@@ -105,7 +129,9 @@ class Sweep:
     scenarios: tuple[str, ...]  # scenario names or TOML paths (``generate_scenario`` specs)
     # traffic density multipliers (1 = the scenario's own) per scenario, in the order of ``scenarios``
     densities: tuple[tuple[str, tuple[float, ...]], ...]
-    observation: tuple[str, ...]  # observation model specs ("none", "apollo", "apollo*2", a TOML path)
+    observation: tuple[
+        str, ...
+    ]  # observation model specs ("none", "apollo", "apollo*2", a TOML path)
     pedestrians: tuple[float, ...]  # pedestrian demand multipliers on top of density
     bicycles: tuple[float, ...]  # bicycle demand multipliers on top of density
     seeds: tuple[int, ...]
@@ -139,7 +165,9 @@ class Sweep:
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         shared = self.shared_densities
-        d["densities"] = list(shared) if shared is not None else {s: list(v) for s, v in self.densities}
+        d["densities"] = (
+            list(shared) if shared is not None else {s: list(v) for s, v in self.densities}
+        )
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
     def to_toml(self) -> str:
@@ -174,7 +202,9 @@ def parse_axis(key: str, value: Any, where: str) -> Any:
     if key == "observation":
         items = [v.strip() for v in value.split(",")]
         if any(not v for v in items):
-            raise TpsimError(f"{where}: {value!r} is not a comma-separated list of specs (an empty item)")
+            raise TpsimError(
+                f"{where}: {value!r} is not a comma-separated list of specs (an empty item)"
+            )
         return items
     if key in ("models", "scenarios"):
         return [value]
@@ -199,14 +229,32 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
             table[k] = parse_axis(k, v, f"{source}: {k}")
     cfg = from_table(SweepTable, table, source)
     scenarios = cfg.scenarios
-    densities = cfg.densities if isinstance(cfg.densities, dict) else dict.fromkeys(scenarios, cfg.densities)
+    densities = (
+        cfg.densities
+        if isinstance(cfg.densities, dict)
+        else dict.fromkeys(scenarios, cfg.densities)
+    )
     seeds = list(range(cfg.seeds)) if isinstance(cfg.seeds, int) else cfg.seeds
     name = cfg.name or (Path(cfg.out).name if cfg.out else "sweep")
     return Sweep(
-        name=name, models=tuple(cfg.models), scenarios=tuple(scenarios),
-        densities=tuple((s, tuple(float(d) for d in densities[s])) for s in scenarios), observation=tuple(cfg.observation),
-        pedestrians=tuple(cfg.pedestrians), bicycles=tuple(cfg.bicycles), seeds=tuple(seeds),
-        duration=cfg.duration, obs=cfg.obs, pred=cfg.pred, executor=cfg.executor, ray_address=cfg.ray_address,
-        workers=cfg.workers, out=cfg.out or f"results/sweeps/{name}", real_data=cfg.real_data,
-        real_split=cfg.real_split, real_dir=cfg.real_dir, overlay_windows=cfg.overlay_windows, seed=cfg.seed,
+        name=name,
+        models=tuple(cfg.models),
+        scenarios=tuple(scenarios),
+        densities=tuple((s, tuple(float(d) for d in densities[s])) for s in scenarios),
+        observation=tuple(cfg.observation),
+        pedestrians=tuple(cfg.pedestrians),
+        bicycles=tuple(cfg.bicycles),
+        seeds=tuple(seeds),
+        duration=cfg.duration,
+        obs=cfg.obs,
+        pred=cfg.pred,
+        executor=cfg.executor,
+        ray_address=cfg.ray_address,
+        workers=cfg.workers,
+        out=cfg.out or f"results/sweeps/{name}",
+        real_data=cfg.real_data,
+        real_split=cfg.real_split,
+        real_dir=cfg.real_dir,
+        overlay_windows=cfg.overlay_windows,
+        seed=cfg.seed,
     )

@@ -24,7 +24,9 @@ class Task:
     """A synthetic cell (``cell`` set) or the real data (``real_dir`` set), and the models to score."""
 
     models: tuple[str, ...]  # as the user named them (the table's model column)
-    model_specs: tuple[str, ...]  # what make_predictor loads: the same, checkpoint paths made absolute
+    model_specs: tuple[
+        str, ...
+    ]  # what make_predictor loads: the same, checkpoint paths made absolute
     obs: int
     pred: int
     cells_dir: str = ""
@@ -43,7 +45,9 @@ def real_label(split: str) -> str:
     return f"apollo-{split}"
 
 
-GROUND_TRUTH_DIR = "ground_truth"  # an observed cell's exact tracks, same file names (tpsim.simulators.recording)
+GROUND_TRUTH_DIR = (
+    "ground_truth"  # an observed cell's exact tracks, same file names (tpsim.simulators.recording)
+)
 
 
 def read_cell(folder: Path, truth: bool = False) -> list[Tracks]:
@@ -76,7 +80,9 @@ def _scores(groups: dict[str, dict[str, Any]]) -> dict[str, Any]:
     from tpsim.metrics.displacement import weighted_score
 
     return {
-        "groups": {g: {k: v[k] for k in ("ade", "fde", "count", "per_step")} for g, v in groups.items()},
+        "groups": {
+            g: {k: v[k] for k in ("ade", "fde", "count", "per_step")} for g, v in groups.items()
+        },
         "wsade": weighted_score({g: v["ade"] for g, v in groups.items()}),
         "wsfde": weighted_score({g: v["fde"] for g, v in groups.items()}),
     }
@@ -85,12 +91,20 @@ def _scores(groups: dict[str, dict[str, Any]]) -> dict[str, Any]:
 def metric_columns(report: EvalReport) -> dict[str, dict[str, Any]]:
     """``{column key: {group: value}}`` of every registered metric's table columns besides the
     displacement metric's (which the strata break down): the sweep table's extra columns."""
-    return {c.key: {g: v.get(c.key) for g, v in o.groups.items()}
-            for o in report.outputs if o.metric.name != "displacement" for c in o.metric.columns()}
+    return {
+        c.key: {g: v.get(c.key) for g, v in o.groups.items()}
+        for o in report.outputs
+        if o.metric.name != "displacement"
+        for c in o.metric.columns()
+    }
 
 
 def score_tracks(
-    tracks: list[Tracks], models: tuple[str, ...], obs: int, pred: int, specs: tuple[str, ...] | None = None
+    tracks: list[Tracks],
+    models: tuple[str, ...],
+    obs: int,
+    pred: int,
+    specs: tuple[str, ...] | None = None,
 ) -> dict[str, Any]:
     """Per model name (loaded from ``specs`` when given): the ``EvalReport`` groups (ade, fde, count,
     per_step ... per category), WSADE, WSFDE, ``strata``: the same per error stratum
@@ -115,7 +129,12 @@ def score_tracks(
             sys.modules["torch"].set_num_threads(1)
         if not windows:
             empty = _scores(DisplacementMetric(pred).compute())
-            out[spec] = {**empty, "windows": 0, "strata": {name: empty for name in STRATA}, "columns": {}}
+            out[spec] = {
+                **empty,
+                "windows": 0,
+                "strata": {name: empty for name in STRATA},
+                "columns": {},
+            }
             continue
         preds: list[Prediction] = []
         report = evaluate_windows(predictor, windows, predictions=preds)
@@ -123,7 +142,8 @@ def score_tracks(
         for w, p, s in zip(windows, preds, strata, strict=True):
             metric.update_errors(displacement_errors(p.mean[w.scored], w.future[w.scored]), s)
         out[spec] = {
-            **_scores(report.groups), "windows": report.windows,
+            **_scores(report.groups),
+            "windows": report.windows,
             "strata": {name: _scores(groups) for name, groups in metric.compute().items()},
             "columns": metric_columns(report),
         }
@@ -157,6 +177,9 @@ def run_task(task: Task) -> dict[str, Any]:
         "stats": compute_stats(tracks).to_dict(),
         # the regime describes the traffic: measured on the ground truth where an observation model
         # degraded the tracks (its fragments and jitter would count as encounters and motion)
-        "regime": {**traffic_regime(truth or tracks).to_dict(), "measured_on": "ground truth" if truth else "tracks"},
+        "regime": {
+            **traffic_regime(truth or tracks).to_dict(),
+            "measured_on": "ground truth" if truth else "tracks",
+        },
         "models": scores,
     }

@@ -18,7 +18,9 @@ Progress = Callable[[dict[str, Any]], None]
 TaskFn = Callable[[Any], dict[str, Any]]
 
 
-def run_local(tasks: Sequence[Any], workers: int, on_done: Progress | None = None, fn: TaskFn = run_task) -> list[dict[str, Any]]:
+def run_local(
+    tasks: Sequence[Any], workers: int, on_done: Progress | None = None, fn: TaskFn = run_task
+) -> list[dict[str, Any]]:
     """Run ``fn(task)`` for ``tasks`` in a ``ProcessPoolExecutor`` of ``workers`` spawned processes.
 
     Spawn, not fork: a forked child would inherit the parent's threads and simulator state. The
@@ -41,7 +43,9 @@ def run_local(tasks: Sequence[Any], workers: int, on_done: Progress | None = Non
 
     ctx = multiprocessing.get_context("spawn")
     results: list[dict[str, Any] | None] = [None] * len(tasks)
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=tie_to_parent, initargs=(os.getpid(),))
+    pool = ProcessPoolExecutor(
+        max_workers=workers, mp_context=ctx, initializer=tie_to_parent, initargs=(os.getpid(),)
+    )
     try:
         with spawning_workers():  # the pool starts its processes on submit
             futures = {pool.submit(call_until_stopped, fn, t): i for i, t in enumerate(tasks)}
@@ -54,16 +58,23 @@ def run_local(tasks: Sequence[Any], workers: int, on_done: Progress | None = Non
                 if on_done is not None:
                     on_done(result)
     except BaseException:
-        processes = list(getattr(pool, "_processes", {}).values())  # the executor has no public handle
+        processes = list(
+            getattr(pool, "_processes", {}).values()
+        )  # the executor has no public handle
         pool.shutdown(wait=False, cancel_futures=True)
-        stop_processes(processes, grace=2 * STOP_GRACE)  # each first stops its own simulation worker
+        stop_processes(
+            processes, grace=2 * STOP_GRACE
+        )  # each first stops its own simulation worker
         raise
     pool.shutdown(wait=True)
     return results  # type: ignore[return-value]
 
 
 def run_ray(
-    tasks: Sequence[Any], workers: int, address: str | None = None, on_done: Progress | None = None,
+    tasks: Sequence[Any],
+    workers: int,
+    address: str | None = None,
+    on_done: Progress | None = None,
     fn: TaskFn = run_task,
 ) -> list[dict[str, Any]]:
     """Run ``fn(task)`` for ``tasks`` as Ray tasks (one CPU each) on ``address``, or on a local instance of ``workers`` CPUs.
@@ -84,7 +95,9 @@ def run_ray(
             else:
                 ray.init(num_cpus=workers, include_dashboard=False, **quiet)
         except (ConnectionError, RuntimeError, ValueError) as exc:
-            raise TpsimError(f"cannot start Ray{f' at {address}' if address else ''}: {exc}") from None
+            raise TpsimError(
+                f"cannot start Ray{f' at {address}' if address else ''}: {exc}"
+            ) from None
         started = True
     try:
         remote = ray.remote(num_cpus=1, max_retries=0)(fn)
@@ -113,8 +126,12 @@ def run_ray(
 
 
 def run_tasks(
-    tasks: Sequence[Any], executor: str, workers: int, address: str | None = None,
-    on_done: Progress | None = None, fn: TaskFn = run_task,
+    tasks: Sequence[Any],
+    executor: str,
+    workers: int,
+    address: str | None = None,
+    on_done: Progress | None = None,
+    fn: TaskFn = run_task,
 ) -> list[dict[str, Any]]:
     """Dispatch to ``run_local`` or ``run_ray``."""
     if executor == "local":

@@ -33,28 +33,47 @@ from tpsim.sweep.tables import (
 
 
 def _table(head: list[str], body: list[list[str]]) -> list[str]:
-    return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] + ["| " + " | ".join(r) + " |" for r in body]
+    return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] + [
+        "| " + " | ".join(r) + " |" for r in body
+    ]
 
 
 def regime_table(det: Sequence[dict[str, Any]]) -> list[str]:
     """Per cell (mean over seeds): agents per frame, stopped vehicle frames, vehicle moving speed,
     close encounters per minute by class pair, jammed."""
     regs = regimes(det)
-    head = ["cell", "agents/frame", "stopped vehicle frames", "vehicle median moving speed [m/s]",
-            *[f"{p} /min" for p in PAIRS], "jammed (seeds)"]
+    head = [
+        "cell",
+        "agents/frame",
+        "stopped vehicle frames",
+        "vehicle median moving speed [m/s]",
+        *[f"{p} /min" for p in PAIRS],
+        "jammed (seeds)",
+    ]
     body = []
     for k in sorted(regs, key=key_order):
         g = regs[k]
-        body.append([cell_label(k), f2(g["agents_per_frame"], 1), f"{100 * g['stopped_share']:.0f} %"
-                     if math.isfinite(g["stopped_share"]) else "-", f2(g["vehicle_moving_speed_median"], 1),
-                     *[f2(g["encounters_per_minute"][p], 1) for p in PAIRS],
-                     ("**jammed**" if g["jammed"] else "no") + f" ({g['jammed_seeds']} of {g['seeds']})"])
+        body.append(
+            [
+                cell_label(k),
+                f2(g["agents_per_frame"], 1),
+                f"{100 * g['stopped_share']:.0f} %" if math.isfinite(g["stopped_share"]) else "-",
+                f2(g["vehicle_moving_speed_median"], 1),
+                *[f2(g["encounters_per_minute"][p], 1) for p in PAIRS],
+                ("**jammed**" if g["jammed"] else "no") + f" ({g['jammed_seeds']} of {g['seeds']})",
+            ]
+        )
     return _table(head, body)
 
 
 def markdown(
-    sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]], command: str, figures: Sequence[Path],
-    weights: dict[str, str] | None = None, observations: dict[str, str] | None = None,
+    sweep: Sweep,
+    rows: list[dict[str, Any]],
+    det: list[dict[str, Any]],
+    command: str,
+    figures: Sequence[Path],
+    weights: dict[str, str] | None = None,
+    observations: dict[str, str] | None = None,
 ) -> str:
     """The report: command, setup, headline (moving agents, per cell, with its regime), findings,
     figures, tables; ``weights`` names each learned model's checkpoint file and its SHA-256,
@@ -62,8 +81,13 @@ def markdown(
     synth = [d for d in det if not d["real"]]
     dur = sweep.duration
     axes = [f"observation {', '.join(sweep.observation)}"]
-    axes += [f"{k} ×{', '.join(f'{v:g}' for v in vals)}" for k, vals in
-             (("pedestrian demand", sweep.pedestrians), ("bicycle demand", sweep.bicycles))]
+    axes += [
+        f"{k} ×{', '.join(f'{v:g}' for v in vals)}"
+        for k, vals in (
+            ("pedestrian demand", sweep.pedestrians),
+            ("bicycle demand", sweep.bicycles),
+        )
+    ]
     lines = [
         f"# Sweep `{sweep.name}`",
         "",
@@ -77,8 +101,12 @@ def markdown(
         f"{'; '.join(axes)}; seeds {', '.join(str(s) for s in sweep.seeds)}: {len(synth)} cells of "
         + (f"{dur:g} s simulated each." if dur else "the scenario's own duration each.")
         + "".join(f" Observation `{o}`: {f}." for o, f in (observations or {}).items()),
-        "- Real data: " + (f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for test)."
-                           if sweep.real_data else "not scored (real_data = false)."),
+        "- Real data: "
+        + (
+            f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for test)."
+            if sweep.real_data
+            else "not scored (real_data = false)."
+        ),
         f"- Errors in metres; WSADE/WSFDE = {WEIGHTS_TEXT}, weights "
         "rescaled over the classes present where one is absent (e.g. no pedestrians on a highway); ± is the sample standard "
         "deviation over seeds.",
@@ -87,8 +115,11 @@ def markdown(
         f"differs from its observed one by at least {TURNING_ANGLE:g} rad, *interacting* when another agent comes "
         "within its class pair's radius in the window. Regime (`tpsim.datasets.regime`): a cell is **jammed** when "
         f"more than {JAMMED_SHARE:.0%} of its vehicle frames stand (mean over seeds)"
-        + ("; the regime of a cell seen through an observation model is measured on its ground truth."
-           if any(d["regime"].get("measured_on") == "ground truth" for d in det) else "."),
+        + (
+            "; the regime of a cell seen through an observation model is measured on its ground truth."
+            if any(d["regime"].get("measured_on") == "ground truth" for d in det)
+            else "."
+        ),
         "",
         f"## Headline: {HEADLINE_STRATUM} agents, per cell",
         "",
@@ -101,12 +132,19 @@ def markdown(
     lines += ["", "## Traffic regime per cell (mean over seeds)", ""]
     lines += regime_table(det)
     keys = cell_keys(rows)
-    lines += ["", "## WSADE [m] by stratum (mean ± sd over seeds; scored agents summed over seeds in brackets)", ""]
+    lines += [
+        "",
+        "## WSADE [m] by stratum (mean ± sd over seeds; scored agents summed over seeds in brackets)",
+        "",
+    ]
     head = ["cell", "model", *STRATA]
     ws = {s: aggregate(rows, "wsade_m", stratum=s) for s in STRATA}
     n = {s: counts(rows, "total", s) for s in STRATA}
-    body = [[cell_label(k), m, *[f"{ms(ws[s][(*k, m)])} ({n[s][(*k, m)]})" for s in STRATA]]
-            for k in keys for m in sweep.models]
+    body = [
+        [cell_label(k), m, *[f"{ms(ws[s][(*k, m)])} ({n[s][(*k, m)]})" for s in STRATA]]
+        for k in keys
+        for m in sweep.models
+    ]
     lines += _table(head, body)
     lines += ["", "## WSADE / WSFDE [m] by cell, all agents (mean ± sd over seeds)", ""]
     wf, apf = aggregate(rows, "wsfde_m"), aggregate(rows, "agents_per_frame")
@@ -119,7 +157,11 @@ def markdown(
         body.append(cells)
     lines += _table(head, body)
     for stratum in ("all", HEADLINE_STRATUM):
-        lines += ["", f"## ADE / FDE [m] by class, {stratum} agents (mean over seeds; scored agents summed)", ""]
+        lines += [
+            "",
+            f"## ADE / FDE [m] by class, {stratum} agents (mean over seeds; scored agents summed)",
+            "",
+        ]
         head = ["cell", "model"] + [f"{g} {x}" for g in SCORED for x in ("ADE", "FDE", "n")]
         ade = {g: aggregate(rows, "ade_m", g, stratum) for g in SCORED}
         fde = {g: aggregate(rows, "fde_m", g, stratum) for g in SCORED}
@@ -132,16 +174,27 @@ def markdown(
                     cells += [f2(ade[g][(*k, m)][0]), f2(fde[g][(*k, m)][0]), str(cnt[g][(*k, m)])]
                 body.append(cells)
         lines += _table(head, body)
-    lines += ["", "## Traffic per cell (from `tpsim.datasets.stats`, moving steps only for speeds)", ""]
-    head = ["cell", "seed", "agents/frame (mean, max)"] + [f"{g} share, median speed [m/s]" for g in SCORED]
+    lines += [
+        "",
+        "## Traffic per cell (from `tpsim.datasets.stats`, moving steps only for speeds)",
+        "",
+    ]
+    head = ["cell", "seed", "agents/frame (mean, max)"] + [
+        f"{g} share, median speed [m/s]" for g in SCORED
+    ]
     body = []
     for d in det:
         s = d["stats"]
-        cells = [cell_label(cell_key(d)), "-" if d["seed"] is None else str(d["seed"]),
-                 f"{s['agents_per_frame_mean']:.1f}, {s['agents_per_frame_max']}"]
+        cells = [
+            cell_label(cell_key(d)),
+            "-" if d["seed"] is None else str(d["seed"]),
+            f"{s['agents_per_frame_mean']:.1f}, {s['agents_per_frame_max']}",
+        ]
         for g in SCORED:
             c = s["classes"][g]
-            cells.append(f"{c['share']:.2f}, {f2(c['speed_median'] if c['speed_median'] is not None else math.nan, 1)}")
+            cells.append(
+                f"{c['share']:.2f}, {f2(c['speed_median'] if c['speed_median'] is not None else math.nan, 1)}"
+            )
         body.append(cells)
     lines += _table(head, body)
     lines.append("")

@@ -20,9 +20,21 @@ DEMO_CONFIG = REPO / "sweeps" / "demo.toml"
 def cells_of(sweep: Sweep) -> list[Cell]:
     """Every (scenario, density, observation, pedestrians, bicycles, seed) of the sweep, in a fixed order."""
     return [
-        Cell(scenario=s, density=d, seed=k, duration=sweep.duration, observation=o, pedestrians=p, bicycles=b)
-        for s in sweep.scenarios for d in sweep.densities_of(s) for o in sweep.observation
-        for p in sweep.pedestrians for b in sweep.bicycles for k in sweep.seeds
+        Cell(
+            scenario=s,
+            density=d,
+            seed=k,
+            duration=sweep.duration,
+            observation=o,
+            pedestrians=p,
+            bicycles=b,
+        )
+        for s in sweep.scenarios
+        for d in sweep.densities_of(s)
+        for o in sweep.observation
+        for p in sweep.pedestrians
+        for b in sweep.bicycles
+        for k in sweep.seeds
     ]
 
 
@@ -46,28 +58,52 @@ def tasks_of(sweep: Sweep, generate: Generator | None = None) -> list[Task]:
     # Absolute paths: a Ray worker need not start in this process's working folder.
     cells_dir = str((sweep.out_dir / "cells").resolve())
     loads = tuple(str(Path(m).resolve()) if Path(m).exists() else m for m in sweep.models)
-    common: dict[str, Any] = {"models": sweep.models, "model_specs": loads, "obs": sweep.obs, "pred": sweep.pred}
-    tasks = [Task(**common, cells_dir=cells_dir, cell=c, generate=generate) for c in cells_of(sweep)]
+    common: dict[str, Any] = {
+        "models": sweep.models,
+        "model_specs": loads,
+        "obs": sweep.obs,
+        "pred": sweep.pred,
+    }
+    tasks = [
+        Task(**common, cells_dir=cells_dir, cell=c, generate=generate) for c in cells_of(sweep)
+    ]
     if sweep.real_data:
-        tasks.append(Task(**common, real_dir=str(real_data_dir(sweep).resolve()), real_split=sweep.real_split))
+        tasks.append(
+            Task(
+                **common, real_dir=str(real_data_dir(sweep).resolve()), real_split=sweep.real_split
+            )
+        )
     return tasks
 
 
 def _remove_empty_folders(root: Path) -> None:
     """Remove ``root`` and the folders under it that hold no file (deepest first)."""
-    for folder in sorted((p for p in root.rglob("*") if p.is_dir()), key=lambda p: len(p.parts), reverse=True):
+    for folder in sorted(
+        (p for p in root.rglob("*") if p.is_dir()), key=lambda p: len(p.parts), reverse=True
+    ):
         if not any(folder.iterdir()):
             folder.rmdir()
     if root.is_dir() and not any(root.iterdir()):
         root.rmdir()
 
 
-RESULTS = ("table.csv", "table.json", "details.json", "sweep.toml", "report.md", "plots")  # rewritten by every run
+RESULTS = (
+    "table.csv",
+    "table.json",
+    "details.json",
+    "sweep.toml",
+    "report.md",
+    "plots",
+)  # rewritten by every run
 
 
 def is_sweep_folder(folder: Path) -> bool:
     """Whether ``folder`` is empty or was written by a sweep (``sweep.toml`` or ``cells/``)."""
-    return (folder / "sweep.toml").is_file() or (folder / "cells").is_dir() or not any(folder.iterdir())
+    return (
+        (folder / "sweep.toml").is_file()
+        or (folder / "cells").is_dir()
+        or not any(folder.iterdir())
+    )
 
 
 def check_sweep(sweep: Sweep, generate: Generator | None = None) -> Path:
@@ -88,11 +124,14 @@ def check_sweep(sweep: Sweep, generate: Generator | None = None) -> Path:
     for sc in sweep.scenarios:
         other = labels.setdefault(scenario_label(sc), sc)
         if other != sc:
-            raise TpsimError(f"scenarios {other!r} and {sc!r} have the same name {scenario_label(sc)!r} "
-                             "(their cells and table rows would mix); rename one file")
+            raise TpsimError(
+                f"scenarios {other!r} and {sc!r} have the same name {scenario_label(sc)!r} "
+                "(their cells and table rows would mix); rename one file"
+            )
     check_models(sweep)
-    return check_output_folder(sweep.out_dir, overwrite=True, marker=is_sweep_folder,
-                               expect="no sweep.toml or cells/")
+    return check_output_folder(
+        sweep.out_dir, overwrite=True, marker=is_sweep_folder, expect="no sweep.toml or cells/"
+    )
 
 
 def run_sweep(
@@ -134,7 +173,9 @@ def run_sweep(
         try:
             results = run_tasks(tasks, sweep.executor, sweep.workers, sweep.ray_address, done)
         except BaseException:
-            if created:  # complete cells stay (a rerun resumes from them); a folder holding none goes
+            if (
+                created
+            ):  # complete cells stay (a rerun resumes from them); a folder holding none goes
                 _remove_empty_folders(out)
             raise
         finally:
@@ -143,16 +184,23 @@ def run_sweep(
         written, figures = _write_results(sweep, out, results, command)
     cells = [r for r in results if not r["real"]]
     summary = {
-        "out": str(out), "files": [str(p) for p in written], "cells": len(cells),
-        "reused": sum(r["reused"] for r in cells), "generated": sum(not r["reused"] for r in cells),
+        "out": str(out),
+        "files": [str(p) for p in written],
+        "cells": len(cells),
+        "reused": sum(r["reused"] for r in cells),
+        "generated": sum(not r["reused"] for r in cells),
     }
     if echo is not None:
-        echo(f"{len(cells)} cells ({summary['generated']} generated, {summary['reused']} cached); "
-             f"wrote {out / 'table.csv'}, {out / 'report.md'} and {len(figures)} figures in {out / 'plots'}")
+        echo(
+            f"{len(cells)} cells ({summary['generated']} generated, {summary['reused']} cached); "
+            f"wrote {out / 'table.csv'}, {out / 'report.md'} and {len(figures)} figures in {out / 'plots'}"
+        )
     return summary
 
 
-def _write_results(sweep: Sweep, out: Path, results: list[dict[str, Any]], command: str) -> tuple[list[Path], list[Path]]:
+def _write_results(
+    sweep: Sweep, out: Path, results: list[dict[str, Any]], command: str
+) -> tuple[list[Path], list[Path]]:
     """Tables, ``sweep.toml``, figures and report in a copy of ``out`` (cells linked), swapped in whole."""
     from tpsim.format.outputs import link_tree, staged_folder
     from tpsim.sweep import report, tables
@@ -167,10 +215,14 @@ def _write_results(sweep: Sweep, out: Path, results: list[dict[str, Any]], comma
         written = tables.write_tables(stage, rows, det)
         write_atomic(stage / "sweep.toml", sweep.to_toml().encode())
         figures = draw_figures(sweep, rows, det, stage / "plots")
-        report_md = report.markdown(sweep, rows, det, command, figures, model_weights(sweep), observation_files(sweep))
+        report_md = report.markdown(
+            sweep, rows, det, command, figures, model_weights(sweep), observation_files(sweep)
+        )
         write_atomic(stage / "report.md", report_md.encode())
         written += [stage / "sweep.toml", stage / "report.md", *figures]
-    return [out / p.relative_to(stage) for p in written], [out / p.relative_to(stage) for p in figures]
+    return [out / p.relative_to(stage) for p in written], [
+        out / p.relative_to(stage) for p in figures
+    ]
 
 
 def model_weights(sweep: Sweep) -> dict[str, str]:
@@ -184,7 +236,9 @@ def model_weights(sweep: Sweep) -> dict[str, str]:
     for m in sweep.models:
         path = pretrained_path(m, sweep.obs, sweep.pred) if m in KINDS else Path(m)
         if path.is_file():
-            shown = path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path
+            shown = (
+                path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path
+            )
             out[m] = f"`{shown}` (sha256 {hashlib.sha256(path.read_bytes()).hexdigest()[:16]})"
     return out
 
@@ -200,12 +254,16 @@ def observation_files(sweep: Sweep) -> dict[str, str]:
         head = spec.rpartition("*")[0] if "*" in spec else spec
         path = Path(head) if head.endswith(".toml") else PRESETS_DIR / f"{head}.toml"
         if head != "none" and path.is_file():
-            shown = path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path
+            shown = (
+                path.resolve().relative_to(REPO) if path.resolve().is_relative_to(REPO) else path
+            )
             out[spec] = f"`{shown}` (sha256 {hashlib.sha256(path.read_bytes()).hexdigest()[:16]})"
     return out
 
 
-def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]], pdir: Path | None = None) -> list[Path]:
+def draw_figures(
+    sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]], pdir: Path | None = None
+) -> list[Path]:
     """The sweep's figures under ``pdir`` (default ``<out>/plots``; older PNGs there are removed first)."""
     from tpsim.sweep import plots
     from tpsim.sweep.evaluation import read_cell
@@ -217,13 +275,25 @@ def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, A
     figs = plots.summary_figures(rows, det, pdir)
     if sweep.overlay_windows:
         for sc in sweep.scenarios:
-            cell = Cell(scenario=sc, density=max(sweep.densities_of(sc)), seed=sweep.seeds[0], duration=sweep.duration,
-                        observation=sweep.observation[-1], pedestrians=sweep.pedestrians[-1], bicycles=sweep.bicycles[-1])
+            cell = Cell(
+                scenario=sc,
+                density=max(sweep.densities_of(sc)),
+                seed=sweep.seeds[0],
+                duration=sweep.duration,
+                observation=sweep.observation[-1],
+                pedestrians=sweep.pedestrians[-1],
+                bicycles=sweep.bicycles[-1],
+            )
             tracks = read_cell(sweep.out_dir / "cells" / cell.name)
             f = plots.overlay_figure(
-                tracks, sweep.models, pdir / f"overlay_{cell.name}.png",
-                f"{cell.name}: observed (solid), ground truth (dashed), predictions", sweep.obs, sweep.pred,
-                sweep.overlay_windows, sweep.seed,
+                tracks,
+                sweep.models,
+                pdir / f"overlay_{cell.name}.png",
+                f"{cell.name}: observed (solid), ground truth (dashed), predictions",
+                sweep.obs,
+                sweep.pred,
+                sweep.overlay_windows,
+                sweep.seed,
             )
             figs += [f] if f else []
         if sweep.real_data:
@@ -232,9 +302,14 @@ def draw_figures(sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, A
 
             name = real_label(sweep.real_split)
             f = plots.overlay_figure(
-                load_split(real_data_dir(sweep), sweep.real_split), sweep.models, pdir / f"overlay_{name}.png",
-                f"{name} (real): observed (solid), ground truth (dashed), predictions", sweep.obs, sweep.pred,
-                sweep.overlay_windows, sweep.seed,
+                load_split(real_data_dir(sweep), sweep.real_split),
+                sweep.models,
+                pdir / f"overlay_{name}.png",
+                f"{name} (real): observed (solid), ground truth (dashed), predictions",
+                sweep.obs,
+                sweep.pred,
+                sweep.overlay_windows,
+                sweep.seed,
             )
             figs += [f] if f else []
     return figs
@@ -250,8 +325,11 @@ def sweep_from_args(config: Path | None, flags: dict[str, Any]) -> Sweep:
         raise (at_line(exc, config) if config is not None else exc) from None
 
 
-def run_demo_sweep(out: str | Path = "results/sweeps/demo", progress: bool = True,
-                   echo: Callable[[str], None] | None = print) -> dict[str, Any]:
+def run_demo_sweep(
+    out: str | Path = "results/sweeps/demo",
+    progress: bool = True,
+    echo: Callable[[str], None] | None = print,
+) -> dict[str, Any]:
     """The demo sweep of ``make demo``: ``sweeps/demo.toml`` (crossroad and hw-intersection, two
     densities, one seed, CV and the shipped TrafficPredict), report in ``results/sweeps/demo``.
 

@@ -20,10 +20,28 @@ from tpsim.format.jsonio import to_json
 from tpsim.metrics.strata import STRATA
 from tpsim.sweep.cells import Cell
 
-AXES = ("scenario", "density", "observation", "pedestrians", "bicycles")  # what makes a cell, besides its seed
+AXES = (
+    "scenario",
+    "density",
+    "observation",
+    "pedestrians",
+    "bicycles",
+)  # what makes a cell, besides its seed
 COLUMNS = (
-    *AXES, "seed", "model", "stratum", "category", "ade_m", "fde_m", "wsade_m", "wsfde_m",
-    "scored_agents", "agents_per_frame", "stopped_vehicle_share", "vehicle_moving_speed_m_s", "jammed",
+    *AXES,
+    "seed",
+    "model",
+    "stratum",
+    "category",
+    "ade_m",
+    "fde_m",
+    "wsade_m",
+    "wsfde_m",
+    "scored_agents",
+    "agents_per_frame",
+    "stopped_vehicle_share",
+    "vehicle_moving_speed_m_s",
+    "jammed",
 )
 CATEGORIES = ("vehicle", "pedestrian", "bicycle", "total")
 SCORED = CATEGORIES[:3]
@@ -46,8 +64,15 @@ def cell_key(r: dict[str, Any]) -> tuple:
 def key_order(key: tuple) -> tuple:
     """Sort key of a cell key: synthetic cells by their axes, the real data last."""
     sc, d, o, p, b = key
-    return (d is None, sc, d or 0.0, o not in (None, "none"), o or "", p if p is not None else 1.0,
-            b if b is not None else 1.0)
+    return (
+        d is None,
+        sc,
+        d or 0.0,
+        o not in (None, "none"),
+        o or "",
+        p if p is not None else 1.0,
+        b if b is not None else 1.0,
+    )
 
 
 def sort_results(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -66,7 +91,9 @@ def series_label(key: tuple) -> str:
     sc, d, o, p, b = key
     if d is None:
         return sc
-    variant = Cell(scenario=sc, density=d, seed=0, duration=None, observation=o, pedestrians=p, bicycles=b).variant
+    variant = Cell(
+        scenario=sc, density=d, seed=0, duration=None, observation=o, pedestrians=p, bicycles=b
+    ).variant
     return sc + (f", {variant}" if variant else "")
 
 
@@ -98,16 +125,30 @@ def tidy_rows(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[
                 s = r["models"][m]["strata"][stratum]
                 for g in CATEGORIES:
                     v = s["groups"][g]
-                    rows.append({
-                        **{a: r[a] for a in AXES}, "seed": r["seed"], "model": m, "stratum": stratum,
-                        "category": g, "ade_m": _r(v["ade"]), "fde_m": _r(v["fde"]),
-                        "wsade_m": _r(s["wsade"]), "wsfde_m": _r(s["wsfde"]),
-                        "scored_agents": int(v["count"]), "agents_per_frame": apf,
-                        "stopped_vehicle_share": _r(reg["stopped_share"]),
-                        "vehicle_moving_speed_m_s": _r(reg["vehicle_moving_speed_median"]), "jammed": reg["jammed"],
-                        **{k: _r(r["models"][m].get("columns", {}).get(k, {}).get(g)) if stratum == "all" else None
-                           for k in extra},
-                    })
+                    rows.append(
+                        {
+                            **{a: r[a] for a in AXES},
+                            "seed": r["seed"],
+                            "model": m,
+                            "stratum": stratum,
+                            "category": g,
+                            "ade_m": _r(v["ade"]),
+                            "fde_m": _r(v["fde"]),
+                            "wsade_m": _r(s["wsade"]),
+                            "wsfde_m": _r(s["wsfde"]),
+                            "scored_agents": int(v["count"]),
+                            "agents_per_frame": apf,
+                            "stopped_vehicle_share": _r(reg["stopped_share"]),
+                            "vehicle_moving_speed_m_s": _r(reg["vehicle_moving_speed_median"]),
+                            "jammed": reg["jammed"],
+                            **{
+                                k: _r(r["models"][m].get("columns", {}).get(k, {}).get(g))
+                                if stratum == "all"
+                                else None
+                                for k in extra
+                            },
+                        }
+                    )
     return rows
 
 
@@ -117,17 +158,39 @@ def details(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[di
     out = []
     for r in sort_results(results):
         regime = {k: _r(v) if isinstance(v, float) else v for k, v in r["regime"].items()}
-        regime["encounters_per_minute"] = {p: _r(v) for p, v in r["regime"]["encounters_per_minute"].items()}
-        out.append({
-            **{a: r[a] for a in AXES}, "seed": r["seed"], "cell": r["cell"], "real": r["real"],
-            "stats": r["stats"], "regime": regime,
-            "per_step": {m: {g: [_r(x) for x in r["models"][m]["groups"][g]["per_step"]] for g in CATEGORIES} for m in models},
-            "per_step_moving": {
-                m: {g: [_r(x) for x in r["models"][m]["strata"][HEADLINE_STRATUM]["groups"][g]["per_step"]] for g in CATEGORIES}
-                for m in models
-            },
-            "windows": {m: r["models"][m]["windows"] for m in models},
-        })
+        regime["encounters_per_minute"] = {
+            p: _r(v) for p, v in r["regime"]["encounters_per_minute"].items()
+        }
+        out.append(
+            {
+                **{a: r[a] for a in AXES},
+                "seed": r["seed"],
+                "cell": r["cell"],
+                "real": r["real"],
+                "stats": r["stats"],
+                "regime": regime,
+                "per_step": {
+                    m: {
+                        g: [_r(x) for x in r["models"][m]["groups"][g]["per_step"]]
+                        for g in CATEGORIES
+                    }
+                    for m in models
+                },
+                "per_step_moving": {
+                    m: {
+                        g: [
+                            _r(x)
+                            for x in r["models"][m]["strata"][HEADLINE_STRATUM]["groups"][g][
+                                "per_step"
+                            ]
+                        ]
+                        for g in CATEGORIES
+                    }
+                    for m in models
+                },
+                "windows": {m: r["models"][m]["windows"] for m in models},
+            }
+        )
     return out
 
 
@@ -160,6 +223,7 @@ def write_tables(out: Path, rows: list[dict[str, Any]], det: list[dict[str, Any]
 
 
 # ---- aggregation over seeds -------------------------------------------------------------------
+
 
 def stat(values: Sequence[float | None]) -> tuple[float, float, int]:
     """(mean, sample sd, n) of the non-missing values; NaN when none."""
@@ -203,10 +267,14 @@ def regimes(det: Sequence[dict[str, Any]]) -> dict[tuple, dict[str, Any]]:
         reg = [d["regime"] for d in ds]
         share = stat([g["stopped_share"] for g in reg])[0]
         out[k] = {
-            "seeds": len(ds), "jammed_seeds": sum(bool(g["jammed"]) for g in reg),
-            "stopped_share": share, "jammed": bool(share > JAMMED_SHARE),
+            "seeds": len(ds),
+            "jammed_seeds": sum(bool(g["jammed"]) for g in reg),
+            "stopped_share": share,
+            "jammed": bool(share > JAMMED_SHARE),
             "vehicle_moving_speed_median": stat([g["vehicle_moving_speed_median"] for g in reg])[0],
-            "encounters_per_minute": {p: stat([g["encounters_per_minute"][p] for g in reg])[0] for p in PAIRS},
+            "encounters_per_minute": {
+                p: stat([g["encounters_per_minute"][p] for g in reg])[0] for p in PAIRS
+            },
             "agents_per_frame": stat([d["stats"]["agents_per_frame_mean"] for d in ds])[0],
         }
     return out
@@ -227,5 +295,8 @@ def ms(s: tuple[float, float, int], digits: int = 2) -> str:
 
 def regime_text(reg: dict[str, Any]) -> str:
     """``35 % stopped vehicle frames, vehicle median moving speed 6.1 m/s`` (+ ``, JAMMED``)."""
-    return (f"{100 * reg['stopped_share']:.0f} % stopped vehicle frames, vehicle median moving speed "
-            f"{f2(reg['vehicle_moving_speed_median'], 1)} m/s" + (", **jammed**" if reg["jammed"] else ""))
+    return (
+        f"{100 * reg['stopped_share']:.0f} % stopped vehicle frames, vehicle median moving speed "
+        f"{f2(reg['vehicle_moving_speed_median'], 1)} m/s"
+        + (", **jammed**" if reg["jammed"] else "")
+    )

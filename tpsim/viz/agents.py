@@ -36,7 +36,9 @@ def drawn_heading(trail: np.ndarray, heading: np.ndarray) -> np.ndarray:
     return np.where(long_enough, np.arctan2(chord[:, 1], chord[:, 0]), h)
 
 
-def box_arrays(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def box_arrays(
+    xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Box corners ``[N, 4, 2]`` and heading marks ``[N, 2, 2]`` (centre to front) [m].
 
     Missing headings (NaN) draw as 0 rad; sizes below ``MIN_BOX`` are raised to it so every
@@ -51,23 +53,42 @@ def box_arrays(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: n
 
 
 def draw_boxes(
-    ax: Any, xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray,
-    colours: Sequence[Any], zorder: float = 5.0, alpha: float = 0.85,
+    ax: Any,
+    xy: np.ndarray,
+    heading: np.ndarray,
+    length: np.ndarray,
+    width: np.ndarray,
+    colours: Sequence[Any],
+    zorder: float = 5.0,
+    alpha: float = 0.85,
 ) -> tuple[Any, Any]:
     """Filled boxes and heading marks for ``N`` agents; returns the two collections (for clips)."""
     from matplotlib.collections import LineCollection, PolyCollection
 
     corners, marks = box_arrays(xy, heading, length, width)
-    boxes = PolyCollection(list(corners), facecolors=list(colours), edgecolors="k", linewidths=0.5,
-                           alpha=alpha, zorder=zorder)
+    boxes = PolyCollection(
+        list(corners),
+        facecolors=list(colours),
+        edgecolors="k",
+        linewidths=0.5,
+        alpha=alpha,
+        zorder=zorder,
+    )
     heads = LineCollection(list(marks), colors="k", linewidths=0.8, zorder=zorder + 0.1)
     ax.add_collection(boxes)
     ax.add_collection(heads)
     return boxes, heads
 
 
-def update_boxes(boxes: Any, heads: Any, xy: np.ndarray, heading: np.ndarray, length: np.ndarray,
-                 width: np.ndarray, colours: Sequence[Any]) -> None:
+def update_boxes(
+    boxes: Any,
+    heads: Any,
+    xy: np.ndarray,
+    heading: np.ndarray,
+    length: np.ndarray,
+    width: np.ndarray,
+    colours: Sequence[Any],
+) -> None:
     """Move the collections of ``draw_boxes`` to a new frame's agents."""
     corners, marks = box_arrays(xy, heading, length, width)
     boxes.set_verts(list(corners))
@@ -91,7 +112,19 @@ def draw_context_tracks(ax: Any, positions: np.ndarray, zorder: float = 2.0) -> 
     return lc
 
 
-def draw_ids(ax: Any, xy: np.ndarray, ids: Sequence[int] | np.ndarray, zorder: float = 7.0) -> list[Any]:
+def draw_ids(
+    ax: Any, xy: np.ndarray, ids: Sequence[int] | np.ndarray, zorder: float = 7.0
+) -> list[Any]:
     """Object ids as small labels just above each agent."""
-    return [ax.annotate(str(int(i)), (float(x), float(y)), xytext=(0, 4), textcoords="offset points",
-                        fontsize=6, ha="center", zorder=zorder) for (x, y), i in zip(xy, ids, strict=True)]
+    return [
+        ax.annotate(
+            str(int(i)),
+            (float(x), float(y)),
+            xytext=(0, 4),
+            textcoords="offset points",
+            fontsize=6,
+            ha="center",
+            zorder=zorder,
+        )
+        for (x, y), i in zip(xy, ids, strict=True)
+    ]

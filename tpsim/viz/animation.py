@@ -25,8 +25,12 @@ from tpsim.models.predictors.base import Predictor
 from tpsim.viz.style import CLASS_COLOURS, EGO_COLOUR, model_style
 
 FORMATS = (".gif", ".mp4")
-FPS_RANGE = Range(0.1, 100)  # [1/s] a GIF frame lasts a whole number of 10 ms: 100 fps is the fastest
-MP4_HINT = "writing .mp4 needs an encoder: pip install 'tpsim[video]' (imageio-ffmpeg), or write a .gif"
+FPS_RANGE = Range(
+    0.1, 100
+)  # [1/s] a GIF frame lasts a whole number of 10 ms: 100 fps is the fastest
+MP4_HINT = (
+    "writing .mp4 needs an encoder: pip install 'tpsim[video]' (imageio-ffmpeg), or write a .gif"
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -55,8 +59,14 @@ class ClipFrame:
 
 
 def frames_from_tracks(
-    tracks: Tracks, predictors: Mapping[str, Predictor], start: int | None = None, n: int | None = None,
-    obs: int = 4, pred: int = 6, batch: int = 32, signals: Callable[[int], list[str] | None] | None = None,
+    tracks: Tracks,
+    predictors: Mapping[str, Predictor],
+    start: int | None = None,
+    n: int | None = None,
+    obs: int = 4,
+    pred: int = 6,
+    batch: int = 32,
+    signals: Callable[[int], list[str] | None] | None = None,
 ) -> list[ClipFrame]:
     """Clip frames for frame ids ``start .. start + n - 1`` of ``tracks`` (default: all).
 
@@ -73,7 +83,9 @@ def frames_from_tracks(
     stop = int(frames[-1]) + 1 if n is None else start + int(n)
     wanted = frames[(frames >= start) & (frames < stop)]
     if len(wanted) == 0:
-        raise TpsimError(f"{tracks.source}: no frame in {start}..{stop - 1} (frames {frames[0]}..{frames[-1]})")
+        raise TpsimError(
+            f"{tracks.source}: no frame in {start}..{stop - 1} (frames {frames[0]}..{frames[-1]})"
+        )
     # windows of obs frames + 1 (their last frame unused) ending at every wanted frame
     sub = tracks.select((tracks.frame >= start - obs + 1) & (tracks.frame < stop))
     pad = _pad_last_frame(sub)
@@ -85,7 +97,7 @@ def frames_from_tracks(
     means: dict[str, dict[int, np.ndarray]] = {m: {} for m in predictors}
     for m, p in predictors.items():
         for lo in range(0, len(keys), batch):
-            chunk = keys[lo:lo + batch]
+            chunk = keys[lo : lo + batch]
             for f, pr in zip(chunk, p.predict_batch([scenes[f] for f in chunk], pred), strict=True):
                 means[m][f] = pr.mean
     out = []
@@ -100,12 +112,21 @@ def frames_from_tracks(
             trail = sc.positions[idx]
             for m in predictors:
                 preds[m] = means[m][f][idx]
-        out.append(ClipFrame(
-            frame=int(f), xy=tracks.positions[rows], heading=tracks.heading[rows], length=tracks.length[rows],
-            width=tracks.width[rows], object_type=tracks.object_type[rows], object_id=ids, trail=trail,
-            predictions=preds, label=f"{Path(tracks.source).name} frame {f} (t = {f * FRAME_DT:.1f} s)",
-            signals=signals(int(f)) if signals is not None else None,
-        ))
+        out.append(
+            ClipFrame(
+                frame=int(f),
+                xy=tracks.positions[rows],
+                heading=tracks.heading[rows],
+                length=tracks.length[rows],
+                width=tracks.width[rows],
+                object_type=tracks.object_type[rows],
+                object_id=ids,
+                trail=trail,
+                predictions=preds,
+                label=f"{Path(tracks.source).name} frame {f} (t = {f * FRAME_DT:.1f} s)",
+                signals=signals(int(f)) if signals is not None else None,
+            )
+        )
     return out
 
 
@@ -119,8 +140,15 @@ def _pad_last_frame(t: Tracks) -> Tracks:
 
 
 def write_clip(
-    frames: Sequence[ClipFrame], out: Path, road: RoadMap | None = None, fps: float = 2.0, ids: bool = False,
-    title: str = "", size: float = 6.0, dpi: int = 100, view: tuple[np.ndarray, np.ndarray] | None = None,
+    frames: Sequence[ClipFrame],
+    out: Path,
+    road: RoadMap | None = None,
+    fps: float = 2.0,
+    ids: bool = False,
+    title: str = "",
+    size: float = 6.0,
+    dpi: int = 100,
+    view: tuple[np.ndarray, np.ndarray] | None = None,
     overwrite: bool = True,
 ) -> Path:
     """Animate ``frames`` into ``out`` (``.gif`` or ``.mp4``), written to a temporary name of this
@@ -156,10 +184,14 @@ def write_clip(
         draw_map(ax, road, with_signals=False)
         lights = draw_signals(ax, road, frames[0].signals)
     if view is None:
-        view = square_view(np.concatenate([f.xy for f in frames] + [f.trail.reshape(-1, 2) for f in frames]),
-                           margin=5.0)
+        view = square_view(
+            np.concatenate([f.xy for f in frames] + [f.trail.reshape(-1, 2) for f in frames]),
+            margin=5.0,
+        )
     frame_axes(ax, *view)
-    boxes, heads = draw_boxes(ax, np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), [], zorder=5)
+    boxes, heads = draw_boxes(
+        ax, np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), [], zorder=5
+    )
     from matplotlib.collections import LineCollection
 
     trails = LineCollection([], linewidths=1.0, alpha=0.6, zorder=4)
@@ -168,28 +200,64 @@ def write_clip(
     lines = {}
     for k, m in enumerate(models):
         colour, marker, ls = model_style(k)
-        (lines[m],) = ax.plot([], [], color=colour, ls=ls, lw=1.0, marker=marker, ms=2, mfc="none", zorder=4.8,
-                              label=f"{m} prediction")
+        (lines[m],) = ax.plot(
+            [],
+            [],
+            color=colour,
+            ls=ls,
+            lw=1.0,
+            marker=marker,
+            ms=2,
+            mfc="none",
+            zorder=4.8,
+            label=f"{m} prediction",
+        )
     has_plan = any(f.plan is not None for f in frames)
-    (plan,) = ax.plot([], [], color=EGO_COLOUR, lw=2.5, alpha=0.7, zorder=4.5, label="ego plan" if has_plan else None)
+    (plan,) = ax.plot(
+        [],
+        [],
+        color=EGO_COLOUR,
+        lw=2.5,
+        alpha=0.7,
+        zorder=4.5,
+        label="ego plan" if has_plan else None,
+    )
     # a dot at every centre keeps pedestrians visible when a whole junction is in view
     dots = ax.scatter(np.zeros(0), np.zeros(0), s=5, zorder=5.5, linewidths=0)
     if models or has_plan:
         ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
-    text = ax.text(0.01, 0.99, "", transform=ax.transAxes, va="top", fontsize=8,
-                   bbox={"facecolor": "white", "alpha": 0.8, "lw": 0})
+    text = ax.text(
+        0.01,
+        0.99,
+        "",
+        transform=ax.transAxes,
+        va="top",
+        fontsize=8,
+        bbox={"facecolor": "white", "alpha": 0.8, "lw": 0},
+    )
     if title:
         ax.set_title(title, fontsize=9)
     labels: list[Any] = []
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     try:
-        with atomic_output(out, suffix=out.suffix, overwrite=overwrite) as tmp, writer.saving(fig, str(tmp), dpi):
+        with (
+            atomic_output(out, suffix=out.suffix, overwrite=overwrite) as tmp,
+            writer.saving(fig, str(tmp), dpi),
+        ):
             for f in frames:
                 colours = [CLASS_COLOURS[int(c)] for c in category_of(f.object_type)]
                 if 0 <= f.ego < len(colours):
                     colours[f.ego] = EGO_COLOUR
-                update_boxes(boxes, heads, f.xy, drawn_heading(f.trail, f.heading), f.length, f.width, colours)
+                update_boxes(
+                    boxes,
+                    heads,
+                    f.xy,
+                    drawn_heading(f.trail, f.heading),
+                    f.length,
+                    f.width,
+                    colours,
+                )
                 dots.set_offsets(f.xy)
                 dots.set_facecolors(colours)
                 trails.set_segments([t[np.isfinite(t).all(axis=1)] for t in f.trail])
@@ -225,10 +293,14 @@ def _gif_writer(fps: float) -> Any:
         _frames: list[Any]  # PillowWriter's own list of frames, made in its setup()
 
         def grab_frame(self, **savefig_kwargs: Any) -> None:
-            canvas: Any = self.fig.canvas  # an Agg canvas (savefig's); the base class declares no buffer_rgba
+            canvas: Any = (
+                self.fig.canvas
+            )  # an Agg canvas (savefig's); the base class declares no buffer_rgba
             canvas.draw()
             buf = canvas.buffer_rgba()
-            self._frames.append(Image.frombuffer("RGBA", (buf.shape[1], buf.shape[0]), bytes(buf)).convert("RGB"))
+            self._frames.append(
+                Image.frombuffer("RGBA", (buf.shape[1], buf.shape[0]), bytes(buf)).convert("RGB")
+            )
 
         def finish(self) -> None:
             frames = self._frames
@@ -239,8 +311,14 @@ def _gif_writer(fps: float) -> Any:
                 sheet.paste(im, (0, i * h))
             palette = sheet.quantize(colors=255, method=Image.Quantize.FASTOCTREE)
             out = [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in frames]
-            out[0].save(self.outfile, save_all=True, append_images=out[1:], duration=int(1000 / self.fps), loop=0,
-                        optimize=False)
+            out[0].save(
+                self.outfile,
+                save_all=True,
+                append_images=out[1:],
+                duration=int(1000 / self.fps),
+                loop=0,
+                optimize=False,
+            )
 
     return SharedPaletteWriter(fps=fps)  # type: ignore[arg-type]  # the stub says int; Pillow's frame duration is 1000 / fps
 

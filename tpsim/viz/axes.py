@@ -20,7 +20,17 @@ def frame_axes(ax: Any, lo: np.ndarray, hi: np.ndarray, ticks: bool = False) -> 
         ax.set_xticks([])
         ax.set_yticks([])
     length = nice_length(float(min(hi - lo)))
-    bar = AnchoredSizeBar(ax.transData, length, f"{length:g} m", "lower left", pad=0.4, borderpad=0.5,
-                          sep=3, frameon=True, size_vertical=length / 25, fontproperties={"size": 7})
+    bar = AnchoredSizeBar(
+        ax.transData,
+        length,
+        f"{length:g} m",
+        "lower left",
+        pad=0.4,
+        borderpad=0.5,
+        sep=3,
+        frameon=True,
+        size_vertical=length / 25,
+        fontproperties={"size": 7},
+    )
     bar.patch.set_alpha(0.8)
     ax.add_artist(bar)

@@ -10,8 +10,12 @@ from tpsim.format.roadmap import AREA_KINDS, RoadMap, read_roadmap
 
 # kind -> (face colour, hatch); roads and junctions share a colour so junctions read as road
 _AREA_STYLE = {
-    "junction": ("0.66", None), "road": ("0.66", None), "bike": ("#c2ad94", None),
-    "sidewalk": ("0.87", None), "walkingarea": ("0.87", None), "crossing": ("0.93", "////"),
+    "junction": ("0.66", None),
+    "road": ("0.66", None),
+    "bike": ("#c2ad94", None),
+    "sidewalk": ("0.87", None),
+    "walkingarea": ("0.87", None),
+    "crossing": ("0.93", "////"),
 }
 BACKGROUND = "#f4f6f1"
 ROAD_JSON = "road.json"
@@ -64,12 +68,17 @@ def signal_states(path: Path) -> dict[str, list[str]] | None:
     if not f.is_file():
         return None
     try:
-        return {str(k): list(v) for k, v in json.loads(f.read_text(encoding="utf-8"))["traffic_lights"].items()}
+        return {
+            str(k): list(v)
+            for k, v in json.loads(f.read_text(encoding="utf-8"))["traffic_lights"].items()
+        }
     except (OSError, ValueError, KeyError, AttributeError):
         return None
 
 
-def signal_colours(road: RoadMap, states: dict[str, list[str]] | None, run_frame: int) -> list[str] | None:
+def signal_colours(
+    road: RoadMap, states: dict[str, list[str]] | None, run_frame: int
+) -> list[str] | None:
     """Colour of each of ``road``'s signals at ``run_frame`` (green if any of its links is green,
     else yellow, else red; grey when off), or None when the run logged no states."""
     if not states or not road.signal_links:
@@ -79,20 +88,40 @@ def signal_colours(road: RoadMap, states: dict[str, list[str]] | None, run_frame
         seq = states.get(tl)
         state = seq[run_frame] if seq is not None and 0 <= run_frame < len(seq) else ""
         letters = {state[i] for i in links if i < len(state)}
-        out.append(next((c for chars, c in _SIGNAL_STATES if letters & set(chars)), "0.5" if letters else UNKNOWN_SIGNAL))
+        out.append(
+            next(
+                (c for chars, c in _SIGNAL_STATES if letters & set(chars)),
+                "0.5" if letters else UNKNOWN_SIGNAL,
+            )
+        )
     return out
 
 
-def draw_signals(ax: Any, road: RoadMap, colours: list[str] | None = None, zorder: float = 0.2) -> Any:
+def draw_signals(
+    ax: Any, road: RoadMap, colours: list[str] | None = None, zorder: float = 0.2
+) -> Any:
     """A square at each signal's stop line, in its state's colour (gold when unknown); None if no signal."""
     if not len(road.signals):
         return None
-    return ax.scatter(road.signals[:, 0], road.signals[:, 1], s=14, marker="s", c=colours or UNKNOWN_SIGNAL,
-                      edgecolors="k", linewidths=0.5, zorder=zorder)
+    return ax.scatter(
+        road.signals[:, 0],
+        road.signals[:, 1],
+        s=14,
+        marker="s",
+        c=colours or UNKNOWN_SIGNAL,
+        edgecolors="k",
+        linewidths=0.5,
+        zorder=zorder,
+    )
 
 
-def draw_map(ax: Any, road: RoadMap, zorder: float = 0.0, signals: list[str] | None = None,
-             with_signals: bool = True) -> list[Any]:
+def draw_map(
+    ax: Any,
+    road: RoadMap,
+    zorder: float = 0.0,
+    signals: list[str] | None = None,
+    with_signals: bool = True,
+) -> list[Any]:
     """Draw ``road`` on ``ax`` (one collection per kind, so a clip redraws it cheaply); returns the artists.
 
     ``signals`` colours the signals (see ``signal_colours``); ``with_signals=False`` leaves them
@@ -107,14 +136,22 @@ def draw_map(ax: Any, road: RoadMap, zorder: float = 0.0, signals: list[str] | N
         if not polys:
             continue
         face, hatch = _AREA_STYLE[kind]
-        pc = PolyCollection(polys, facecolors=face, edgecolors="0.5" if hatch else face, linewidths=0.3,
-                            hatch=hatch, zorder=zorder + 0.01 * i)
+        pc = PolyCollection(
+            polys,
+            facecolors=face,
+            edgecolors="0.5" if hatch else face,
+            linewidths=0.3,
+            hatch=hatch,
+            zorder=zorder + 0.01 * i,
+        )
         ax.add_collection(pc)
         artists.append(pc)
     for kind, style in (("divider", (0, (4, 4))), ("border", "-")):
         lines = [p for k, p in road.lines if k == kind]
         if lines:
-            lc = LineCollection(lines, colors="white", linewidths=0.8, linestyles=style, zorder=zorder + 0.1)
+            lc = LineCollection(
+                lines, colors="white", linewidths=0.8, linestyles=style, zorder=zorder + 0.1
+            )
             ax.add_collection(lc)
             artists.append(lc)
     if with_signals and len(road.signals):

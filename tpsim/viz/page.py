@@ -51,8 +51,13 @@ def format_value(v: Any, digits: int = 3) -> str:
     return str(v)
 
 
-def cases_page(title: str, notes: Sequence[str], columns: Sequence[str], rows: Sequence[dict[str, Any]],
-               figures: Sequence[str | None]) -> str:
+def cases_page(
+    title: str,
+    notes: Sequence[str],
+    columns: Sequence[str],
+    rows: Sequence[dict[str, Any]],
+    figures: Sequence[str | None],
+) -> str:
     """The page's HTML: ``notes`` as paragraphs, the table of ``rows`` (one per case, columns in
     order, a ``#`` column linking to the case's figure) and the ``figures`` (relative paths, one
     per row or None) inline below it."""
@@ -68,14 +73,28 @@ def cases_page(title: str, notes: Sequence[str], columns: Sequence[str], rows: S
             attr = f' data-v="{format_value(v, 6)}"' if num else ""
             cells.append(f"<td{attr}>{esc(format_value(v))}</td>")
         body.append("<tr>" + "".join(cells) + "</tr>")
-    figs = [f'<figure id="case-{i}"><img src="{esc(f)}" alt="case {i}"><figcaption>case {i}: '
-            f'{esc(rows[i - 1]["file"])} frame {rows[i - 1]["frame"]} agent {rows[i - 1]["agent"]}</figcaption></figure>'
-            for i, f in enumerate(figures, start=1) if f]
-    return "\n".join([
-        "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">', f"<title>{esc(title)}</title>",
-        f"<style>{_STYLE}</style></head><body>", f"<h1>{esc(title)}</h1>",
-        *[f"<p>{esc(n)}</p>" for n in notes],
-        '<table class="cases"><thead><tr>' + head + "</tr></thead><tbody>", *body, "</tbody></table>",
-        '<h2>Figures</h2><div class="figs">', *figs, "</div>",
-        f"<script>{_SCRIPT}</script>", "</body></html>", "",
-    ])
+    figs = [
+        f'<figure id="case-{i}"><img src="{esc(f)}" alt="case {i}"><figcaption>case {i}: '
+        f"{esc(rows[i - 1]['file'])} frame {rows[i - 1]['frame']} agent {rows[i - 1]['agent']}</figcaption></figure>"
+        for i, f in enumerate(figures, start=1)
+        if f
+    ]
+    return "\n".join(
+        [
+            "<!DOCTYPE html>",
+            '<html lang="en"><head><meta charset="utf-8">',
+            f"<title>{esc(title)}</title>",
+            f"<style>{_STYLE}</style></head><body>",
+            f"<h1>{esc(title)}</h1>",
+            *[f"<p>{esc(n)}</p>" for n in notes],
+            '<table class="cases"><thead><tr>' + head + "</tr></thead><tbody>",
+            *body,
+            "</tbody></table>",
+            '<h2>Figures</h2><div class="figs">',
+            *figs,
+            "</div>",
+            f"<script>{_SCRIPT}</script>",
+            "</body></html>",
+            "",
+        ]
+    )

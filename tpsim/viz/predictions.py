@@ -10,15 +10,30 @@ from tpsim.format.geometry import ellipse_params
 
 
 def draw_paths(
-    ax: Any, start: np.ndarray, mean: np.ndarray, colour: Any, marker: str, linestyle: Any,
-    zorder: float = 6.0, label: str | None = None,
+    ax: Any,
+    start: np.ndarray,
+    mean: np.ndarray,
+    colour: Any,
+    marker: str,
+    linestyle: Any,
+    zorder: float = 6.0,
+    label: str | None = None,
 ) -> Any:
     """Mean paths ``[N, P, 2]`` [m] joined to their last observed points ``start`` ``[N, 2]``.
 
     Drawn as one line with NaN breaks between agents, so a clip updates it with one call.
     """
-    (line,) = ax.plot(*path_xy(start, mean), color=colour, ls=linestyle, lw=1.3, marker=marker, ms=3,
-                      mfc="none", zorder=zorder, label=label)
+    (line,) = ax.plot(
+        *path_xy(start, mean),
+        color=colour,
+        ls=linestyle,
+        lw=1.3,
+        marker=marker,
+        ms=3,
+        mfc="none",
+        zorder=zorder,
+        label=label,
+    )
     return line
 
 
@@ -36,7 +51,18 @@ def draw_ellipses(ax: Any, gaussian: np.ndarray, colour: Any, zorder: float = 4.
     g = gaussian.reshape(-1, 5)
     g = g[np.isfinite(g).all(axis=1)]
     w, h, a = ellipse_params(g)
-    ec = EllipseCollection(w, h, a, units="xy", offsets=g[:, :2], offset_transform=ax.transData,
-                           facecolors=colour, edgecolors=colour, alpha=0.12, linewidths=0.6, zorder=zorder)
+    ec = EllipseCollection(
+        w,
+        h,
+        a,
+        units="xy",
+        offsets=g[:, :2],
+        offset_transform=ax.transData,
+        facecolors=colour,
+        edgecolors=colour,
+        alpha=0.12,
+        linewidths=0.6,
+        zorder=zorder,
+    )
     ax.add_collection(ec)
     return ec

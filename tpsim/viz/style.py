@@ -10,8 +10,13 @@ CLASS_COLOURS = {0: "tab:blue", 1: "tab:red", 2: "tab:green", 3: "0.6"}
 CONTEXT_COLOUR = "0.72"  # other agents' tracks
 EGO_COLOUR = "m"  # magenta: no class or model uses it
 DPI = 100
-_MODEL_STYLES = (("tab:orange", "o", ":"), ("tab:purple", "s", "-."), ("tab:brown", "^", (0, (1, 1))),
-                 ("tab:olive", "D", (0, (3, 1, 1, 1))), ("tab:cyan", "v", (0, (5, 2))))
+_MODEL_STYLES = (
+    ("tab:orange", "o", ":"),
+    ("tab:purple", "s", "-."),
+    ("tab:brown", "^", (0, (1, 1))),
+    ("tab:olive", "D", (0, (3, 1, 1, 1))),
+    ("tab:cyan", "v", (0, (5, 2))),
+)
 
 
 def model_style(i: int) -> tuple[str, str, Any]:
@@ -36,7 +41,9 @@ def save_png(fig: Any, path: Path, dpi: int = DPI) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     try:
-        with atomic_output(path, suffix=".png") as tmp:  # a name of this process: concurrent writers never share one
+        with atomic_output(
+            path, suffix=".png"
+        ) as tmp:  # a name of this process: concurrent writers never share one
             fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None})
     finally:
         pyplot().close(fig)

@@ -84,7 +84,9 @@ class SocialLSTM(StepModel):
 
     def radius(self):
         # edges must reach every cell of the grid: its half diagonal
-        return np.full((N_CLASSES, N_CLASSES), self.config.grid * self.config.cell / 2 * math.sqrt(2) + 1e-3)
+        return np.full(
+            (N_CLASSES, N_CLASSES), self.config.grid * self.config.cell / 2 * math.sqrt(2) + 1e-3
+        )
 
     def init_state(self, g: Graph) -> dict[str, torch.Tensor]:
         m = g.batch * g.n
@@ -103,7 +105,10 @@ class SocialLSTM(StepModel):
             slot = g.src * c.grid * c.grid + cell
             social = social.index_add(0, slot, hprev[g.dst] * inside.unsqueeze(1).to(hprev.dtype))
         social = social.view(m, -1)
-        x = torch.cat([torch.relu(self.emb(node_input(disp, extra))), torch.relu(self.pool_emb(social))], dim=1)
+        x = torch.cat(
+            [torch.relu(self.emb(node_input(disp, extra))), torch.relu(self.pool_emb(social))],
+            dim=1,
+        )
         h, cc = self.lstm(x, (hprev, state["c"]), torch.zeros(m, dtype=torch.long))
         h, cc = masked(h, hprev, active), masked(cc, state["c"], active)
         return {"h": h, "c": cc}, h

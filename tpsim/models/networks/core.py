@@ -26,7 +26,9 @@ from torch import nn
 from tpsim.datasets.proximity import N_CLASSES
 from tpsim.models.networks.graph import Graph
 
-MIN_HEADING_STEP = 0.05  # [m]: shorter last displacements give the direction of the whole observation
+MIN_HEADING_STEP = (
+    0.05  # [m]: shorter last displacements give the direction of the whole observation
+)
 
 DISP_SCALE = 1.0  # [m] per frame: displacements enter the networks in metres per 0.5 s
 REL_SCALE = 10.0  # [m]: relative positions on spatial edges are divided by this
@@ -40,7 +42,9 @@ def masked(new: torch.Tensor, old: torch.Tensor, mask: torch.Tensor | None) -> t
     ``None`` where it holds everywhere."""
     if mask is None:
         return new
-    return torch.where(mask if mask.dim() == new.dim() else mask.view(-1, *([1] * (new.dim() - 1))), new, old)
+    return torch.where(
+        mask if mask.dim() == new.dim() else mask.view(-1, *([1] * (new.dim() - 1))), new, old
+    )
 
 
 @dataclass
@@ -106,7 +110,9 @@ def rotate(v: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
 def gaussian_to_scene(local: torch.Tensor, rot: torch.Tensor) -> torch.Tensor:
     """``[M, 3]`` (sigma_x, sigma_y, rho) of a Gaussian in the agent frames -> the scene's frame."""
     sx, sy, rho = local[:, 0], local[:, 1], local[:, 2]
-    cov = torch.stack([torch.stack([sx * sx, rho * sx * sy], 1), torch.stack([rho * sx * sy, sy * sy], 1)], 1)
+    cov = torch.stack(
+        [torch.stack([sx * sx, rho * sx * sy], 1), torch.stack([rho * sx * sy, sy * sy], 1)], 1
+    )
     world = rot.transpose(1, 2) @ cov @ rot
     wx, wy = world[:, 0, 0].sqrt(), world[:, 1, 1].sqrt()
     # a narrow ellipse turned by 45 degrees has |rho| -> 1, where the NLL is ill-conditioned
@@ -139,8 +145,15 @@ class StepModel(nn.Module):
         raise NotImplementedError
 
     def step(
-        self, state: dict[str, Any], g: Graph, t: int, rel: torch.Tensor, disp: torch.Tensor,
-        active: torch.Tensor, edge_active: torch.Tensor, extra: torch.Tensor | None = None,
+        self,
+        state: dict[str, Any],
+        g: Graph,
+        t: int,
+        rel: torch.Tensor,
+        disp: torch.Tensor,
+        active: torch.Tensor,
+        edge_active: torch.Tensor,
+        extra: torch.Tensor | None = None,
     ) -> tuple[dict[str, Any], torch.Tensor]:
         """One frame: ``disp`` ``[M, 2]`` each agent's displacement [m], ``rel`` ``[E, 2]`` the
         position of ``dst`` relative to ``src`` [m] (both in the agent frames when ``agent_frame``),
@@ -155,8 +168,13 @@ class StepModel(nn.Module):
         return self.out(h)
 
     def rollout(
-        self, g: Graph, pred: int, teacher: torch.Tensor | None = None, generator: torch.Generator | None = None,
-        observed: bool = False, detach_spread: bool = False,
+        self,
+        g: Graph,
+        pred: int,
+        teacher: torch.Tensor | None = None,
+        generator: torch.Generator | None = None,
+        observed: bool = False,
+        detach_spread: bool = False,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """``([B, N, pred, 5], [B, N, pred, 2])``: the Gaussian (mu_x, mu_y, sigma_x, sigma_y, rho)
         of each future position given the previous ones, and the path taken (the means, or the
@@ -196,7 +214,9 @@ class StepModel(nn.Module):
             # from frame obs on both ends of the displacement are the current agents'
             moved = cur_col if t >= obs else (prev_ok & act).unsqueeze(1)
             disp = torch.where(moved, p - prev, zero)
-            rel = p.index_select(0, g.dst) - p.index_select(0, g.src)  # index_select: cheaper than p[g.dst]
+            rel = p.index_select(0, g.dst) - p.index_select(
+                0, g.src
+            )  # index_select: cheaper than p[g.dst]
             if t <= obs:  # from frame obs on the present agents stay the current ones
                 both = act.index_select(0, g.src) & act.index_select(0, g.dst)
             edge_act = both & (torch.linalg.vector_norm(rel, dim=1) < g.radius)
@@ -204,7 +224,9 @@ class StepModel(nn.Module):
             if ex is not None:  # predicted frames hold the last observed heading and size
                 e_t = ex[:, min(t, obs - 1)]
                 extra = torch.cat([rotate(e_t[:, :2], rot), e_t[:, 2:]], dim=1)
-            state, h = self.step(state, g, t, rotate(rel, rot_src), rotate(disp, rot), act, edge_act, extra)
+            state, h = self.step(
+                state, g, t, rotate(rel, rot_src), rotate(disp, rot), act, edge_act, extra
+            )
             prev, prev_ok = p, act
             if t >= obs - 1 or observed:
                 raw = self.head(h, g, state)
@@ -214,16 +236,30 @@ class StepModel(nn.Module):
                 raw_spreads.append(raw_spread)
             if t >= obs - 1:
                 # only sampling needs a step's spread inside the loop; otherwise all are turned at the end
-                nxt = mu if generator is None else _draw(torch.cat([mu, _spread(raw_spread.unsqueeze(1), rot)[:, 0]], 1), generator)
+                nxt = (
+                    mu
+                    if generator is None
+                    else _draw(
+                        torch.cat([mu, _spread(raw_spread.unsqueeze(1), rot)[:, 0]], 1), generator
+                    )
+                )
                 path.append(nxt)
-        out = torch.cat([torch.stack(mus, dim=1), _spread(torch.stack(raw_spreads, dim=1), rot)], dim=2)
+        out = torch.cat(
+            [torch.stack(mus, dim=1), _spread(torch.stack(raw_spreads, dim=1), rot)], dim=2
+        )
         return out.view(b, n, -1, 5), torch.stack(path, dim=1).view(b, n, pred, 2)
 
 
 def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
     """``[M, T, 3]`` (sigma_x, sigma_y, rho) in the scene's frame of the raw outputs ``raw`` ``[M, T, 3]``
     (log sigmas and rho before their limits, in the agent frames ``rot`` ``[M, 2, 2]``)."""
-    local = torch.cat([raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(), RHO_MAX * torch.tanh(raw[..., 2:3])], 2)
+    local = torch.cat(
+        [
+            raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(),
+            RHO_MAX * torch.tanh(raw[..., 2:3]),
+        ],
+        2,
+    )
     if rot is None:
         return local
     m, t, _ = local.shape
@@ -268,6 +304,6 @@ def loss_mask(g: Graph, pred: int) -> torch.Tensor:
     """``[B, N, pred]`` future positions that count in the loss: scored classes (not ``other``),
     current in the last observed frame and present at that future frame."""
     obs = g.obs
-    fut = g.present[:, :, obs:obs + pred]
+    fut = g.present[:, :, obs : obs + pred]
     keep = g.valid & g.current & (g.category < N_CLASSES - 1)
     return fut & keep.unsqueeze(-1)

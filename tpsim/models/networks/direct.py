@@ -40,7 +40,10 @@ from tpsim.models.networks.core import (
 )
 from tpsim.models.networks.graph import Graph
 
-PHYSICS = ("cv", "cv+fit")  # the physics forecast: constant velocity, or a learnt blend with the line fit
+PHYSICS = (
+    "cv",
+    "cv+fit",
+)  # the physics forecast: constant velocity, or a learnt blend with the line fit
 POS_SCALE = 10.0  # [m]: observed positions relative to the last one enter divided by this
 DISP_SCALE = 2.0  # [m per frame]: displacements and velocities enter divided by this
 
@@ -59,7 +62,9 @@ class DirectConfig(StepConfig):
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.physics not in PHYSICS:
-            raise TpsimError(f"unknown physics forecast {self.physics!r} (choose from {', '.join(PHYSICS)})")
+            raise TpsimError(
+                f"unknown physics forecast {self.physics!r} (choose from {', '.join(PHYSICS)})"
+            )
         if self.inputs != "xy":
             raise TpsimError(f"direct models take inputs 'xy' only, not {self.inputs!r}")
 
@@ -95,8 +100,14 @@ def last_seen_frames(pos: torch.Tensor, present: torch.Tensor) -> tuple[torch.Te
     return agent_frames(p, present.gather(1, idx_c) & (idx >= 0)), p[:, -1]
 
 
-def track_features(pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor | None, category: torch.Tensor,
-                   noise: bool, anchor: torch.Tensor | None = None) -> Track:
+def track_features(
+    pos: torch.Tensor,
+    present: torch.Tensor,
+    rot: torch.Tensor | None,
+    category: torch.Tensor,
+    noise: bool,
+    anchor: torch.Tensor | None = None,
+) -> Track:
     """``Track`` of the observed ``pos`` ``[M, obs, 2]`` (scene frame), ``present`` ``[M, obs]``,
     relative to ``anchor`` ``[M, 2]`` (default: the last observed frame's positions) and turned by
     ``rot`` ``[M, 2, 2]`` (``None``: the scene's axes), ``category`` ``[M]``."""
@@ -127,15 +138,23 @@ def track_features(pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor |
     p_fit = torch.where(fit_ok, xm - tm * slope, torch.zeros(m, 2))  # the line at t = 0
     both = present[:, 1:] & present[:, :-1]
     disp = (loc[:, 1:] - loc[:, :-1]) * both.unsqueeze(2).to(pos.dtype)
-    parts = [loc[:, :-1].reshape(m, -1) / POS_SCALE, disp.reshape(m, -1) / DISP_SCALE, pf,
-             v_cv / DISP_SCALE, v_fit / DISP_SCALE, p_fit]
+    parts = [
+        loc[:, :-1].reshape(m, -1) / POS_SCALE,
+        disp.reshape(m, -1) / DISP_SCALE,
+        pf,
+        v_cv / DISP_SCALE,
+        v_fit / DISP_SCALE,
+        p_fit,
+    ]
     if noise:
         parts.append(noise_features(loc, present, p_fit, v_fit))
     parts.append(nn.functional.one_hot(category, N_CLASSES).to(pos.dtype))
     return Track(feats=torch.cat(parts, dim=1), v_cv=v_cv, v_fit=v_fit, p_fit=p_fit)
 
 
-def noise_features(loc: torch.Tensor, present: torch.Tensor, p_fit: torch.Tensor, v_fit: torch.Tensor) -> torch.Tensor:
+def noise_features(
+    loc: torch.Tensor, present: torch.Tensor, p_fit: torch.Tensor, v_fit: torch.Tensor
+) -> torch.Tensor:
     """``[M, 3]``: log(1 + x) of the RMS second difference [m per frame^2] over runs of three present
     frames, of the RMS residual of the line fit [m], and of the first over the fitted speed (0 where
     there are too few frames)."""
@@ -175,26 +194,41 @@ class DirectModel(StepModel):
     def hparams(self) -> dict:
         return asdict(self.config)
 
-    def encode(self, g: Graph, pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor | None,
-               anchor: torch.Tensor) -> torch.Tensor:
+    def encode(
+        self,
+        g: Graph,
+        pos: torch.Tensor,
+        present: torch.Tensor,
+        rot: torch.Tensor | None,
+        anchor: torch.Tensor,
+    ) -> torch.Tensor:
         """``[M, encoder_width]`` per agent from the observed frames (``pos`` ``[M, obs, 2]``, scene
         frame; ``rot`` and ``anchor`` each agent's frame and last observed position, ``last_seen_frames``)."""
         return pos.new_zeros(pos.shape[0], 0)
 
     def rollout(
-        self, g: Graph, pred: int, teacher: torch.Tensor | None = None, generator: torch.Generator | None = None,
-        observed: bool = False, detach_spread: bool = False,
+        self,
+        g: Graph,
+        pred: int,
+        teacher: torch.Tensor | None = None,
+        generator: torch.Generator | None = None,
+        observed: bool = False,
+        detach_spread: bool = False,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """As ``StepModel.rollout``; ``teacher`` is ignored (nothing is fed back) and ``observed``
         is refused (a direct model makes no one-step predictions inside the observed frames). With
         ``generator`` each agent's path is one standard-normal pair through every step's Gaussian."""
         if observed:
-            raise TpsimError("direct models make no one-step predictions inside the observed frames (observed_weight must be 0)")
+            raise TpsimError(
+                "direct models make no one-step predictions inside the observed frames (observed_weight must be 0)"
+            )
         c = self.config
         b, n, t_all = g.present.shape
         m, obs = b * n, g.obs
         if obs > self.obs_slots:
-            raise TpsimError(f"direct models take at most {self.obs_slots} observed frames, not {obs}")
+            raise TpsimError(
+                f"direct models take at most {self.obs_slots} observed frames, not {obs}"
+            )
         pos = g.pos.reshape(m, t_all, 2)[:, :obs]
         present = g.present.reshape(m, t_all)[:, :obs]
         rot, anchor = last_seen_frames(pos, present)
@@ -225,7 +259,9 @@ class DirectModel(StepModel):
         if generator is not None:
             zs = torch.randn(m, 1, 2, generator=generator).expand(m, pred, 2)
             sx, sy, rho = spread[..., 0], spread[..., 1], spread[..., 2]
-            path = mean + torch.stack([sx * zs[..., 0], sy * (rho * zs[..., 0] + torch.sqrt(1 - rho**2) * zs[..., 1])], -1)
+            path = mean + torch.stack(
+                [sx * zs[..., 0], sy * (rho * zs[..., 0] + torch.sqrt(1 - rho**2) * zs[..., 1])], -1
+            )
         return gauss.view(b, n, pred, 5), path.reshape(b, n, pred, 2)
 
 
@@ -245,7 +281,13 @@ def _extend(x: torch.Tensor, pred: int, grow: bool = True) -> torch.Tensor:
 
 def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
     """``[M, T, 3]`` (sigma_x, sigma_y, rho), scene frame, of raw log sigmas and rho in the agent frames."""
-    local = torch.cat([raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(), RHO_MAX * torch.tanh(raw[..., 2:3])], 2)
+    local = torch.cat(
+        [
+            raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(),
+            RHO_MAX * torch.tanh(raw[..., 2:3]),
+        ],
+        2,
+    )
     if rot is None:
         return local
     m, t, _ = local.shape
@@ -279,4 +321,3 @@ class ResidualHead(DirectModel):
         super().__init__()
         self.config = config or DirectConfig()
         self._build_head()
-

@@ -61,10 +61,15 @@ class Graph:
         m = self.batch * self.n
         offs = torch.arange(k).repeat_interleave(self.src.numel()) * m
         return Graph(
-            pos=self.pos.repeat(k, 1, 1, 1), present=self.present.repeat(k, 1, 1),
-            category=self.category.repeat(k, 1), valid=self.valid.repeat(k, 1),
-            origin=np.tile(self.origin, (k, 1)), obs=self.obs,
-            src=self.src.repeat(k) + offs, dst=self.dst.repeat(k) + offs, radius=self.radius.repeat(k),
+            pos=self.pos.repeat(k, 1, 1, 1),
+            present=self.present.repeat(k, 1, 1),
+            category=self.category.repeat(k, 1),
+            valid=self.valid.repeat(k, 1),
+            origin=np.tile(self.origin, (k, 1)),
+            obs=self.obs,
+            src=self.src.repeat(k) + offs,
+            dst=self.dst.repeat(k) + offs,
+            radius=self.radius.repeat(k),
             extra=None if self.extra is None else self.extra.repeat(k, 1, 1, 1),
         )
 
@@ -108,7 +113,9 @@ def make_graph(
         rel[..., 1] *= np.where(np.asarray(reflect, dtype=bool), -1.0, 1.0)[:, None, None]
     if rotation is not None:
         c, s = np.cos(rotation)[:, None, None], np.sin(rotation)[:, None, None]
-        rel = np.stack([c * rel[..., 0] - s * rel[..., 1], s * rel[..., 0] + c * rel[..., 1]], axis=-1)
+        rel = np.stack(
+            [c * rel[..., 0] - s * rel[..., 1], s * rel[..., 0] + c * rel[..., 1]], axis=-1
+        )
     # candidate pairs: both present in some observed frame and within the class-pair radius there
     o = rel[:, :, :obs]
     both = pres[:, :, None, :obs] & pres[:, None, :, :obs]
@@ -122,10 +129,16 @@ def make_graph(
         keep = pair & (both & (d < r_pair[..., None])).any(axis=-1)
     b, i, j = np.nonzero(keep)
     extra = None if heading is None else _extra(heading, size, n, rotation, reflect)
-    return Graph(extra=extra,
-        pos=torch.from_numpy(rel.astype(np.float32)), present=torch.from_numpy(pres),
-        category=torch.from_numpy(cat.astype(np.int64)), valid=torch.from_numpy(valid), origin=origin, obs=obs,
-        src=torch.from_numpy(b * n + i), dst=torch.from_numpy(b * n + j),
+    return Graph(
+        extra=extra,
+        pos=torch.from_numpy(rel.astype(np.float32)),
+        present=torch.from_numpy(pres),
+        category=torch.from_numpy(cat.astype(np.int64)),
+        valid=torch.from_numpy(valid),
+        origin=origin,
+        obs=obs,
+        src=torch.from_numpy(b * n + i),
+        dst=torch.from_numpy(b * n + j),
         radius=torch.from_numpy(r_pair[b, i, j].astype(np.float32)),
     )
 
@@ -133,8 +146,13 @@ def make_graph(
 BOX_SCALE = (4.0, 2.0)  # [m]: box length and width enter the networks divided by these
 
 
-def _extra(heading: Sequence[np.ndarray], size: Sequence[np.ndarray | None] | None, n: int,
-           rotation: np.ndarray | None, reflect: np.ndarray | None) -> torch.Tensor:
+def _extra(
+    heading: Sequence[np.ndarray],
+    size: Sequence[np.ndarray | None] | None,
+    n: int,
+    rotation: np.ndarray | None,
+    reflect: np.ndarray | None,
+) -> torch.Tensor:
     """``[B, N, T, 4]`` heading vector and scaled box size (see ``Graph.extra``)."""
     h = _pad([np.asarray(a, dtype=np.float64) for a in heading], n, np.nan)
     if reflect is not None:
@@ -142,8 +160,10 @@ def _extra(heading: Sequence[np.ndarray], size: Sequence[np.ndarray | None] | No
     if rotation is not None:
         h = h + np.asarray(rotation)[:, None, None]
     vec = np.nan_to_num(np.stack([np.cos(h), np.sin(h)], axis=-1), nan=0.0)
-    sizes = [np.full((*np.shape(a), 2), np.nan) if s is None else np.asarray(s, dtype=np.float64)
-             for a, s in zip(heading, size if size is not None else [None] * len(heading), strict=True)]
+    sizes = [
+        np.full((*np.shape(a), 2), np.nan) if s is None else np.asarray(s, dtype=np.float64)
+        for a, s in zip(heading, size if size is not None else [None] * len(heading), strict=True)
+    ]
     box = np.nan_to_num(_pad(sizes, n, np.nan) / np.asarray(BOX_SCALE), nan=0.0)
     return torch.from_numpy(np.concatenate([vec, box], axis=-1).astype(np.float32))
 
@@ -151,18 +171,31 @@ def _extra(heading: Sequence[np.ndarray], size: Sequence[np.ndarray | None] | No
 def graph_of_scenes(scenes: Sequence[Scene], radius: np.ndarray | None) -> Graph:
     """Graph of the observed frames of ``scenes`` (all with the same ``obs``)."""
     return make_graph(
-        [s.positions for s in scenes], [s.present for s in scenes], [s.object_type for s in scenes],
-        scenes[0].obs, radius, heading=[s.heading for s in scenes], size=[s.box for s in scenes],
+        [s.positions for s in scenes],
+        [s.present for s in scenes],
+        [s.object_type for s in scenes],
+        scenes[0].obs,
+        radius,
+        heading=[s.heading for s in scenes],
+        size=[s.box for s in scenes],
     )
 
 
 def graph_of_windows(
-    windows: Sequence[Window], radius: np.ndarray | None, rotation: np.ndarray | None = None,
+    windows: Sequence[Window],
+    radius: np.ndarray | None,
+    rotation: np.ndarray | None = None,
     reflect: np.ndarray | None = None,
 ) -> Graph:
     """Graph of whole windows (observed + future frames), for training and validation."""
     return make_graph(
-        [w.positions for w in windows], [w.present for w in windows], [w.object_type for w in windows],
-        windows[0].obs, radius, rotation, reflect, heading=[w.heading for w in windows],
+        [w.positions for w in windows],
+        [w.present for w in windows],
+        [w.object_type for w in windows],
+        windows[0].obs,
+        radius,
+        rotation,
+        reflect,
+        heading=[w.heading for w in windows],
         size=[w.box for w in windows],
     )

@@ -58,14 +58,22 @@ class GroupedWeights:
         """``x`` ``[M, n_in]`` -> ``[M, n_out]``, row ``m`` through the map of its group (``grouping``
         may be left out for a single group)."""
         if len(self.weight) == 1:
-            return x @ self.weight[0] if self.bias is None else torch.addmm(self.bias[0], x, self.weight[0])
+            return (
+                x @ self.weight[0]
+                if self.bias is None
+                else torch.addmm(self.bias[0], x, self.weight[0])
+            )
         if grouping is None:
             raise ValueError(f"a map of {len(self.weight)} groups needs the rows' grouping")
         xs = x if grouping.perm is None else x.index_select(0, grouping.perm)
         parts = []
         for k, rows in enumerate(xs.split(grouping.counts)):
             if rows.shape[0]:
-                parts.append(rows @ self.weight[k] if self.bias is None else torch.addmm(self.bias[k], rows, self.weight[k]))
+                parts.append(
+                    rows @ self.weight[k]
+                    if self.bias is None
+                    else torch.addmm(self.bias[k], rows, self.weight[k])
+                )
         if not parts:
             return x.new_zeros(0, self.weight[0].shape[1])
         y = parts[0] if len(parts) == 1 else torch.cat(parts)
@@ -84,11 +92,17 @@ class RowWeights:
     def __call__(self, x: torch.Tensor, grouping: Grouping | None = None) -> torch.Tensor:
         """``x`` ``[M, n_in]`` (the rows the weights were expanded for) -> ``[M, n_out]``."""
         x = x.unsqueeze(1)
-        y = torch.bmm(x, self.weight) if self.bias is None else torch.baddbmm(self.bias, x, self.weight)
+        y = (
+            torch.bmm(x, self.weight)
+            if self.bias is None
+            else torch.baddbmm(self.bias, x, self.weight)
+        )
         return y.squeeze(1)
 
 
-ROW_WEIGHTS_MAX = 1024  # n_in * n_out up to which ``MultiLinear.prepare(group)`` expands the weights per row
+ROW_WEIGHTS_MAX = (
+    1024  # n_in * n_out up to which ``MultiLinear.prepare(group)`` expands the weights per row
+)
 
 
 class MultiLinear(nn.Module):
@@ -99,12 +113,16 @@ class MultiLinear(nn.Module):
     from, and keeps learning with, what all the rows teach.
     """
 
-    def __init__(self, n_in: int, n_out: int, groups: int, bias: bool = True, shared: bool = False) -> None:
+    def __init__(
+        self, n_in: int, n_out: int, groups: int, bias: bool = True, shared: bool = False
+    ) -> None:
         super().__init__()
         self.groups, self.n_out = groups, n_out
         bound = 1.0 / math.sqrt(n_in)
         self.weight = nn.Parameter(torch.empty(groups, n_in, n_out).uniform_(-bound, bound))
-        self.bias = nn.Parameter(torch.empty(groups, n_out).uniform_(-bound, bound)) if bias else None
+        self.bias = (
+            nn.Parameter(torch.empty(groups, n_out).uniform_(-bound, bound)) if bias else None
+        )
         self.shared_weight = self.shared_bias = None
         if shared and groups > 1:
             self.shared_weight = nn.Parameter(self.weight.detach()[0].clone())
@@ -149,13 +167,17 @@ class PreparedLSTM:
     gates: GroupedWeights
 
     def __call__(
-        self, x: torch.Tensor | Sequence[torch.Tensor], state: tuple[torch.Tensor, torch.Tensor],
+        self,
+        x: torch.Tensor | Sequence[torch.Tensor],
+        state: tuple[torch.Tensor, torch.Tensor],
         grouping: Grouping | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """``x`` ``[M, n_in]`` (or its parts, to be concatenated along the features), state ``(h, c)``
         ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``)."""
         h, c = state
-        gates = self.gates(torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping)
+        gates = self.gates(
+            torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping
+        )
         # in place: the product's backward needs its inputs, not its output; unsafe_chunk skips the
         # bookkeeping for writes into its views (none are made)
         i, f, o, g = gates.sigmoid_().unsafe_chunk(4, 1)
@@ -183,12 +205,15 @@ class MultiLSTMCell(nn.Module):
         h = self.hidden
         # gate columns reordered from i, f, g, o to i, f, o, 2g (see PreparedLSTM)
         w = torch.cat([wx, wh], dim=1)
-        weight = torch.cat([w[..., : 2 * h], w[..., 3 * h:], 2.0 * w[..., 2 * h: 3 * h]], dim=2)
-        bias = torch.cat([bias[:, : 2 * h], bias[:, 3 * h:], 2.0 * bias[:, 2 * h: 3 * h]], dim=1)
+        weight = torch.cat([w[..., : 2 * h], w[..., 3 * h :], 2.0 * w[..., 2 * h : 3 * h]], dim=2)
+        bias = torch.cat([bias[:, : 2 * h], bias[:, 3 * h :], 2.0 * bias[:, 2 * h : 3 * h]], dim=1)
         return PreparedLSTM(GroupedWeights(weight.unbind(0), bias.unbind(0)))
 
     def forward(
-        self, x: torch.Tensor, state: tuple[torch.Tensor, torch.Tensor], group: torch.Tensor | Grouping
+        self,
+        x: torch.Tensor,
+        state: tuple[torch.Tensor, torch.Tensor],
+        group: torch.Tensor | Grouping,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         return self.prepare()(x, state, _grouping(group, self.groups))
 
@@ -197,8 +222,12 @@ def prepare_linear(layer: nn.Linear, scale: float = 1.0) -> GroupedWeights:
     """``layer`` with its weight times ``scale`` as a one-group map for one rollout: its weight stored
     input-major like the prepared per-class maps, with which a small product costs less than through
     ``nn.functional.linear``'s output-major weight."""
+
     def build() -> GroupedWeights:
-        return GroupedWeights(((layer.weight * scale).t().contiguous(),), None if layer.bias is None else (layer.bias,))
+        return GroupedWeights(
+            ((layer.weight * scale).t().contiguous(),),
+            None if layer.bias is None else (layer.bias,),
+        )
 
     return _cached(layer, build, scale)
 
@@ -210,7 +239,11 @@ def _cached(module: nn.Module, build: Callable[[], T], tag: object = None) -> T:
     ``tag`` tells apart builds that differ in something besides the parameters."""
     if torch.is_grad_enabled():
         return build()
-    key = (torch.is_inference_mode_enabled(), tag, *((p.data_ptr(), p._version) for p in module.parameters()))
+    key = (
+        torch.is_inference_mode_enabled(),
+        tag,
+        *((p.data_ptr(), p._version) for p in module.parameters()),
+    )
     hit = module.__dict__.get("_prepared")
     if hit is None or hit[0] != key:
         hit = module.__dict__["_prepared"] = (key, build())

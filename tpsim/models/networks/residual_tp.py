@@ -40,8 +40,14 @@ class ResidualTP(DirectModel):
     def radius(self):
         return self.tp.radius()
 
-    def encode(self, g: Graph, pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor | None,
-               anchor: torch.Tensor) -> torch.Tensor:
+    def encode(
+        self,
+        g: Graph,
+        pos: torch.Tensor,
+        present: torch.Tensor,
+        rot: torch.Tensor | None,
+        anchor: torch.Tensor,
+    ) -> torch.Tensor:
         state = self.tp.init_state(g)
         h = pos.new_zeros(pos.shape[0], self.config.node_hidden)
         for t, rel, disp, act, edge_act in observed_inputs(g, pos, present, rot):

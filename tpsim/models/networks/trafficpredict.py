@@ -37,7 +37,9 @@ class TPConfig(StepConfig):
     attention: int = 64
     category_layer: bool = True
     self_attention: bool = True
-    per_class: bool = True  # node and temporal-edge LSTMs per class (False: shared, as Social Attention)
+    per_class: bool = (
+        True  # node and temporal-edge LSTMs per class (False: shared, as Social Attention)
+    )
     class_pairs: bool = True  # spatial-edge feature carries the encoding of the class pair
     full_graph: bool = False  # spatial edges between all pairs instead of the class-pair radius
     # each class's weights = weights common to all classes + the class's own offset (MultiLinear's
@@ -93,9 +95,13 @@ class TrafficPredict(StepModel):
         c = self.config
         cls = g.category.reshape(-1)
         grouping = Grouping.of(cls if self.groups > 1 else torch.zeros_like(cls), self.groups)
-        w = self.spa_emb.weight  # [embed, 2 + pairs]: the relative position, then the class pair's one-hot
+        w = (
+            self.spa_emb.weight
+        )  # [embed, 2 + pairs]: the relative position, then the class pair's one-hot
         pair_term = self.spa_emb.bias.expand(g.src.numel(), -1)
-        if c.class_pairs:  # a one-hot times a matrix picks a column: once per rollout, not per frame
+        if (
+            c.class_pairs
+        ):  # a one-hot times a matrix picks a column: once per rollout, not per frame
             pair_term = pair_term + w[:, 2:].t()[cls[g.src] * N_CLASSES + cls[g.dst]]
         # small maps expanded per row pay at a few agents; past ROW_WEIGHTS_ROWS rows one product per group is cheaper
         group = cls if self.groups > 1 and cls.numel() <= ROW_WEIGHTS_ROWS else None
@@ -106,18 +112,41 @@ class TrafficPredict(StepModel):
         if c.category_layer:
             onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
             super_of = (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)
-            cat = {"st_lstm": self.st_lstm.prepare(), "sup_lstm": self.sup_lstm.prepare(),
-                   **{name: prepare_linear(getattr(self, name)) for name in ("st_emb", "sup_emb", "guide")}}
+            cat = {
+                "st_lstm": self.st_lstm.prepare(),
+                "sup_lstm": self.sup_lstm.prepare(),
+                **{
+                    name: prepare_linear(getattr(self, name))
+                    for name in ("st_emb", "sup_emb", "guide")
+                },
+            }
         present = g.present.reshape(-1, g.present.shape[-1])[:, : g.obs]
         everyone = present.all(dim=0).tolist()
-        shared = {"grouping": grouping, "tem_emb": prep["tem_emb"], "node_emb": prep["node_emb"], "super_of": super_of}
-        rows = tuple(_Rows.of(present[:, t], everyone[t], cls, self.groups, onehot, **shared) for t in range(g.obs))
+        shared = {
+            "grouping": grouping,
+            "tem_emb": prep["tem_emb"],
+            "node_emb": prep["node_emb"],
+            "super_of": super_of,
+        }
+        rows = tuple(
+            _Rows.of(present[:, t], everyone[t], cls, self.groups, onehot, **shared)
+            for t in range(g.obs)
+        )
         slot, width = _edge_slots(g.src, g.batch * g.n)
-        return _Plan(rows=rows, grouping=grouping, spa_rel=w[:, :2].t() / REL_SCALE, spa_pair=pair_term,
-                     spa_lstm=self.spa_lstm.prepare(),
-                     att_q=prepare_linear(self.att_q, 1 / math.sqrt(c.attention)), att_k=prepare_linear(self.att_k),
-                     att_emb=prepare_linear(self.att_emb),
-                     slot=slot, slot_width=width, **prep, **cat)
+        return _Plan(
+            rows=rows,
+            grouping=grouping,
+            spa_rel=w[:, :2].t() / REL_SCALE,
+            spa_pair=pair_term,
+            spa_lstm=self.spa_lstm.prepare(),
+            att_q=prepare_linear(self.att_q, 1 / math.sqrt(c.attention)),
+            att_k=prepare_linear(self.att_k),
+            att_emb=prepare_linear(self.att_emb),
+            slot=slot,
+            slot_width=width,
+            **prep,
+            **cat,
+        )
 
     def init_state(self, g: Graph) -> dict[str, Any]:
         c = self.config
@@ -125,16 +154,25 @@ class TrafficPredict(StepModel):
         z = torch.zeros
         s = {
             "plan": self._plan(g),
-            "h": z(m, c.node_hidden), "c": z(m, c.node_hidden),
-            "th": z(m, c.edge_hidden), "tc": z(m, c.edge_hidden),
-            "sh": z(e, c.edge_hidden), "sc": z(e, c.edge_hidden),
+            "h": z(m, c.node_hidden),
+            "c": z(m, c.node_hidden),
+            "th": z(m, c.edge_hidden),
+            "tc": z(m, c.edge_hidden),
+            "sh": z(e, c.edge_hidden),
+            "sc": z(e, c.edge_hidden),
         }
         if c.category_layer:
             u = g.batch * N_CLASSES
-            s.update({
-                "F": z(u, c.node_hidden), "F_ok": z(u, dtype=torch.bool),
-                "uh": z(u, c.edge_hidden), "uc": z(u, c.edge_hidden), "vh": z(u, c.node_hidden), "vc": z(u, c.node_hidden),
-            })
+            s.update(
+                {
+                    "F": z(u, c.node_hidden),
+                    "F_ok": z(u, dtype=torch.bool),
+                    "uh": z(u, c.edge_hidden),
+                    "uc": z(u, c.edge_hidden),
+                    "vh": z(u, c.node_hidden),
+                    "vc": z(u, c.node_hidden),
+                }
+            )
         return s
 
     def step(self, state, g, t, rel, disp, active, edge_active, extra=None):
@@ -157,7 +195,9 @@ class TrafficPredict(StepModel):
         if on.numel():
             every = on.numel() == g.src.numel()
             edges = (g.src, plan.slot, rel, plan.spa_pair, sh, sc)
-            src, slot, rel, pair, sh_on, sc_on = edges if every else tuple(x.index_select(0, on) for x in edges)
+            src, slot, rel, pair, sh_on, sc_on = (
+                edges if every else tuple(x.index_select(0, on) for x in edges)
+            )
             se = relu(torch.addmm(pair, rel, plan.spa_rel))
             sh_on, sc_on = plan.spa_lstm(se, (sh_on, sc_on))
             sh, sc = (sh_on, sc_on) if every else (_put(sh, on, sh_on), _put(sc, on, sc_on))
@@ -169,11 +209,19 @@ class TrafficPredict(StepModel):
             w = _edge_softmax(score, slot, m, plan.slot_width)
             big_h = big_h.index_add(0, src_row, w.unsqueeze(1) * sh_on)
         # instance node
-        moving = torch.cat([x_in, rows.take(disp).ne(0).any(dim=1, keepdim=True).to(disp.dtype)], dim=1)
+        moving = torch.cat(
+            [x_in, rows.take(disp).ne(0).any(dim=1, keepdim=True).to(disp.dtype)], dim=1
+        )
         ei = relu(rows.node_emb(moving, grp))
         ai = relu(plan.att_emb(torch.cat([th, big_h], dim=1)))
         h1, cc = plan.node_lstm([ei, ai], (rows.take(state["h"]), rows.take(state["c"])), grp)
-        new = {"plan": plan, "th": rows.put(state["th"], th), "tc": rows.put(state["tc"], tc), "sh": sh, "sc": sc}
+        new = {
+            "plan": plan,
+            "th": rows.put(state["th"], th),
+            "tc": rows.put(state["tc"], tc),
+            "sh": sh,
+            "sc": sc,
+        }
         if c.category_layer:
             h2, cat_state = self._category(state, g, h1, cc, rows)
             new.update(cat_state)
@@ -197,7 +245,9 @@ class TrafficPredict(StepModel):
         b, n = g.batch, g.n
         d = h1 * torch.softmax(cc, dim=1) if self.config.self_attention else h1
         mean, ok, ok_col = rows.members
-        f = torch.bmm(mean, rows.spread(d, b * n).view(b, n, -1)).reshape(b * N_CLASSES, -1)  # the mean of each class
+        f = torch.bmm(mean, rows.spread(d, b * n).view(b, n, -1)).reshape(
+            b * N_CLASSES, -1
+        )  # the mean of each class
         had = state["F_ok"]
         fresh = _both(ok, had)  # the super nodes with a previous mean to subtract (None: every one)
         fuu = f - state["F"]
@@ -209,7 +259,14 @@ class TrafficPredict(StepModel):
         vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
         h2 = torch.relu(plan.guide(torch.cat([h1, vh.index_select(0, rows.super_of)], dim=1)))
         seen = None if ok is None or had is None else had | ok
-        new = {"F": masked(f, state["F"], ok_col), "F_ok": seen, "uh": uh, "uc": uc, "vh": vh, "vc": vc}
+        new = {
+            "F": masked(f, state["F"], ok_col),
+            "F_ok": seen,
+            "uh": uh,
+            "uc": uc,
+            "vh": vh,
+            "vc": vc,
+        }
         return h2, new
 
 
@@ -255,7 +312,9 @@ def _members(onehot: torch.Tensor, active: torch.Tensor | None) -> tuple[torch.T
 
 
 COMPACT_BELOW = 0.8  # share of active rows under which a frame computes only the active ones
-ROW_WEIGHTS_ROWS = 256  # rows up to which the small per-class maps come expanded per row (RowWeights)
+ROW_WEIGHTS_ROWS = (
+    256  # rows up to which the small per-class maps come expanded per row (RowWeights)
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -279,15 +338,32 @@ class _Rows:
     where: torch.Tensor | None = None
 
     @classmethod
-    def of(cls, active: torch.Tensor, everyone: bool, group: torch.Tensor, groups: int, onehot: torch.Tensor | None,
-           grouping: Grouping, tem_emb: GroupedWeights | RowWeights, node_emb: GroupedWeights | RowWeights,
-           super_of: torch.Tensor | None) -> _Rows:
+    def of(
+        cls,
+        active: torch.Tensor,
+        everyone: bool,
+        group: torch.Tensor,
+        groups: int,
+        onehot: torch.Tensor | None,
+        grouping: Grouping,
+        tem_emb: GroupedWeights | RowWeights,
+        node_emb: GroupedWeights | RowWeights,
+        super_of: torch.Tensor | None,
+    ) -> _Rows:
         """The rows of a frame whose active agents are ``active`` ``[M]`` (``everyone``: all of them)."""
         members = None if onehot is None else _members(onehot, None if everyone else active)
         m = active.numel()
         n_active = m if everyone else int(active.sum())
         if everyone or n_active >= COMPACT_BELOW * m:
-            return cls(None, None if everyone else active.unsqueeze(1), grouping, tem_emb, node_emb, members, super_of)
+            return cls(
+                None,
+                None if everyone else active.unsqueeze(1),
+                grouping,
+                tem_emb,
+                node_emb,
+                members,
+                super_of,
+            )
         index = active.nonzero().squeeze(1)
         if groups > 1:
             index = index.index_select(0, torch.argsort(group.index_select(0, index), stable=True))
@@ -295,8 +371,16 @@ class _Rows:
         else:
             counts = (n_active,)
         where = torch.zeros(m, dtype=torch.int64).index_copy(0, index, torch.arange(n_active))
-        return cls(index, None, Grouping(None, None, counts), _rows_of(tem_emb, index), _rows_of(node_emb, index),
-                   members, None if super_of is None else super_of.index_select(0, index), where)
+        return cls(
+            index,
+            None,
+            Grouping(None, None, counts),
+            _rows_of(tem_emb, index),
+            _rows_of(node_emb, index),
+            members,
+            None if super_of is None else super_of.index_select(0, index),
+            where,
+        )
 
     def take(self, x: torch.Tensor) -> torch.Tensor:
         """The computed rows of ``x`` ``[M, ...]``."""
@@ -311,7 +395,9 @@ class _Rows:
 
     def spread(self, x: torch.Tensor, m: int) -> torch.Tensor:
         """``[M, ...]``: the computed rows ``x`` in their places, zeros elsewhere."""
-        return x if self.index is None else x.new_zeros(m, *x.shape[1:]).index_copy(0, self.index, x)
+        return (
+            x if self.index is None else x.new_zeros(m, *x.shape[1:]).index_copy(0, self.index, x)
+        )
 
     def local(self, row: torch.Tensor) -> torch.Tensor:
         """Where the (active) rows ``row`` lie among the computed ones."""
@@ -320,13 +406,18 @@ class _Rows:
 
 def _put(old: torch.Tensor, index: torch.Tensor, new: torch.Tensor) -> torch.Tensor:
     """``old`` with rows ``index`` replaced by ``new``: in place when no gradient is recorded."""
-    return old.index_copy(0, index, new) if torch.is_grad_enabled() else old.index_copy_(0, index, new)
+    return (
+        old.index_copy(0, index, new) if torch.is_grad_enabled() else old.index_copy_(0, index, new)
+    )
 
 
 def _rows_of(w: GroupedWeights | RowWeights, index: torch.Tensor) -> GroupedWeights | RowWeights:
     """A prepared map restricted to the rows ``index`` (weights per row are gathered; per group, kept)."""
     if isinstance(w, RowWeights):
-        return RowWeights(w.weight.index_select(0, index), None if w.bias is None else w.bias.index_select(0, index))
+        return RowWeights(
+            w.weight.index_select(0, index),
+            None if w.bias is None else w.bias.index_select(0, index),
+        )
     return w
 
 

@@ -47,7 +47,9 @@ class SpatioTemporalTransformer(DirectModel):
         d = c.d_model
         self.embed = nn.Linear(5, d)  # position relative to the last one, displacement, present
         self.cls = nn.Embedding(N_CLASSES, d)
-        self.time = nn.Parameter(torch.zeros(16, d))  # frames counted back from the last observed one
+        self.time = nn.Parameter(
+            torch.zeros(16, d)
+        )  # frames counted back from the last observed one
         nn.init.normal_(self.time, std=0.02)
         self.blocks = nn.ModuleList(_Block(c) for _ in range(c.layers))
         self.encoder_width = 2 * d
@@ -58,14 +60,28 @@ class SpatioTemporalTransformer(DirectModel):
 
         return default_radius()
 
-    def encode(self, g: Graph, pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor | None,
-               anchor: torch.Tensor) -> torch.Tensor:
+    def encode(
+        self,
+        g: Graph,
+        pos: torch.Tensor,
+        present: torch.Tensor,
+        rot: torch.Tensor | None,
+        anchor: torch.Tensor,
+    ) -> torch.Tensor:
         m, obs = present.shape
         pf = present.to(pos.dtype).unsqueeze(2)
         loc = (pos - anchor.unsqueeze(1)) * pf
-        prev_ok = torch.cat([torch.zeros(m, 1, dtype=torch.bool), present[:, :-1] & present[:, 1:]], dim=1)
-        disp = torch.cat([torch.zeros(m, 1, 2), pos[:, 1:] - pos[:, :-1]], dim=1) * prev_ok.unsqueeze(2).to(pos.dtype)
-        loc_a, disp_a = (loc, disp) if rot is None else (torch.einsum("mij,mtj->mti", rot, loc), torch.einsum("mij,mtj->mti", rot, disp))
+        prev_ok = torch.cat(
+            [torch.zeros(m, 1, dtype=torch.bool), present[:, :-1] & present[:, 1:]], dim=1
+        )
+        disp = torch.cat(
+            [torch.zeros(m, 1, 2), pos[:, 1:] - pos[:, :-1]], dim=1
+        ) * prev_ok.unsqueeze(2).to(pos.dtype)
+        loc_a, disp_a = (
+            (loc, disp)
+            if rot is None
+            else (torch.einsum("mij,mtj->mti", rot, loc), torch.einsum("mij,mtj->mti", rot, disp))
+        )
         x = self.embed(torch.cat([loc_a / POS_SCALE, disp_a / DISP_SCALE, pf], dim=2))
         x = x + self.cls(g.category.reshape(m)).unsqueeze(1) + self.time[:obs].flip(0).unsqueeze(0)
         x = x * pf
@@ -75,10 +91,15 @@ class SpatioTemporalTransformer(DirectModel):
         rdisp = disp.index_select(0, dst) - disp.index_select(0, src)
         if rot is not None:
             r = rot.index_select(0, src)
-            rel, rdisp = torch.einsum("eij,etj->eti", r, rel), torch.einsum("eij,etj->eti", r, rdisp)
+            rel, rdisp = (
+                torch.einsum("eij,etj->eti", r, rel),
+                torch.einsum("eij,etj->eti", r, rdisp),
+            )
         on = present.index_select(0, src) & present.index_select(0, dst)
         on = on & (torch.linalg.vector_norm(rel, dim=2) < g.radius.unsqueeze(1))
-        geo = torch.cat([rel / POS_SCALE, rel.norm(dim=2, keepdim=True) / POS_SCALE, rdisp / DISP_SCALE], dim=2)
+        geo = torch.cat(
+            [rel / POS_SCALE, rel.norm(dim=2, keepdim=True) / POS_SCALE, rdisp / DISP_SCALE], dim=2
+        )
         for block in self.blocks:
             x = block(x, pf, src, dst, geo, on)
         last = x[:, -1]
@@ -104,16 +125,31 @@ class _Block(nn.Module):
         self.ff = nn.Sequential(nn.Linear(d, c.ff), nn.ReLU(), nn.Linear(c.ff, d))
         self.norm3 = nn.LayerNorm(d)
 
-    def forward(self, x: torch.Tensor, pf: torch.Tensor, src: torch.Tensor, dst: torch.Tensor,
-                geo: torch.Tensor, on: torch.Tensor) -> torch.Tensor:
+    def forward(
+        self,
+        x: torch.Tensor,
+        pf: torch.Tensor,
+        src: torch.Tensor,
+        dst: torch.Tensor,
+        geo: torch.Tensor,
+        on: torch.Tensor,
+    ) -> torch.Tensor:
         m, obs, d = x.shape
         x = self.norm1(x + self._spatial(x, src, dst, geo, on)) * pf
-        h = nn.functional.pad(x.transpose(1, 2), (self.kernel - 1, 0))  # causal: frame t sees t - k + 1 .. t
+        h = nn.functional.pad(
+            x.transpose(1, 2), (self.kernel - 1, 0)
+        )  # causal: frame t sees t - k + 1 .. t
         x = self.norm2(x + torch.relu(self.conv(h)).transpose(1, 2)) * pf
         return self.norm3(x + self.ff(x)) * pf
 
-    def _spatial(self, x: torch.Tensor, src: torch.Tensor, dst: torch.Tensor, geo: torch.Tensor,
-                 on: torch.Tensor) -> torch.Tensor:
+    def _spatial(
+        self,
+        x: torch.Tensor,
+        src: torch.Tensor,
+        dst: torch.Tensor,
+        geo: torch.Tensor,
+        on: torch.Tensor,
+    ) -> torch.Tensor:
         m, obs, d = x.shape
         hd = d // self.heads
         e, t = on.nonzero(as_tuple=True)
@@ -127,7 +163,8 @@ class _Block(nn.Module):
         score = (q * k).sum(2) / hd**0.5  # [E', heads]
         gid = i * obs + t
         top = score.new_full((m * obs, self.heads), -1e30).scatter_reduce(
-            0, gid.unsqueeze(1).expand_as(score), score, reduce="amax", include_self=True)
+            0, gid.unsqueeze(1).expand_as(score), score, reduce="amax", include_self=True
+        )
         w = torch.exp(score - top.index_select(0, gid))
         den = score.new_zeros(m * obs, self.heads).index_add(0, gid, w)
         w = w / den.index_select(0, gid)

@@ -12,7 +12,9 @@ if TYPE_CHECKING:  # torch stays out of `import tpsim.models`
 
 # kind -> (builder family, fixed hyper-parameters that define the variant), display names: views of
 # the learned entries of tpsim.models.predictors.kinds.PREDICTORS (where a kind is added)
-KINDS: dict[str, tuple[str, dict[str, Any]]] = {k: (s.family, dict(s.fixed)) for k, s in PREDICTORS.items() if s.learned}
+KINDS: dict[str, tuple[str, dict[str, Any]]] = {
+    k: (s.family, dict(s.fixed)) for k, s in PREDICTORS.items() if s.learned
+}
 LABELS = {k: s.label for k, s in PREDICTORS.items() if s.learned}
 
 
@@ -47,7 +49,9 @@ def build_model(kind: str, hparams: dict[str, Any] | None = None) -> StepModel:
     known = hparam_names(kind)
     unknown = sorted(set(params) - known)
     if unknown:
-        raise TpsimError(f"model {kind!r}: unknown hyper-parameter(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})")
+        raise TpsimError(
+            f"model {kind!r}: unknown hyper-parameter(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})"
+        )
     model = model_cls(config_cls(**params))
     model.kind = kind
     return model

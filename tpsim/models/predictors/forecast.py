@@ -19,7 +19,9 @@ def forecast_sequences(
     """One ``Prediction`` per sequence (``mean`` ``[N, pred, 2]`` metres), in batches of ``batch_size`` scenes."""
     out: list[Prediction] = []
     for lo in range(0, len(sequences), batch_size):
-        out.extend(predictor.predict_batch([s.scene for s in sequences[lo:lo + batch_size]], pred))
+        out.extend(
+            predictor.predict_batch([s.scene for s in sequences[lo : lo + batch_size]], pred)
+        )
     return out
 
 
@@ -41,15 +43,19 @@ def forecast_tracks(
                 f"sequence (frame {b.first_frame}); sequences must be at least {pred} frames apart"
             )
     preds = forecast_sequences(predictor, seqs, pred, batch_size)
-    cols: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "object_id", "object_type", "x", "y")}
+    cols: dict[str, list[np.ndarray]] = {
+        k: [] for k in ("frame", "object_id", "object_type", "x", "y")
+    }
     steps = np.arange(1, pred + 1)
     for s, p in zip(seqs, preds, strict=True):
         cur = np.nonzero(s.scene.current)[0]
         mean = p.mean[cur]
         bad = ~np.isfinite(mean).all(axis=(1, 2))
         if bad.any():
-            raise TpsimError(f"{tracks.source}: {predictor.name} gave no finite forecast for object "
-                             f"{int(s.scene.object_id[cur][bad][0])} after frame {s.last_frame}")
+            raise TpsimError(
+                f"{tracks.source}: {predictor.name} gave no finite forecast for object "
+                f"{int(s.scene.object_id[cur][bad][0])} after frame {s.last_frame}"
+            )
         n = len(cur)
         cols["frame"].append(np.tile(s.last_frame + steps, n))
         cols["object_id"].append(np.repeat(s.scene.object_id[cur], pred))

@@ -40,7 +40,11 @@ class LearnedPredictor(Predictor):
     """
 
     def __init__(
-        self, model: StepModel, header: dict[str, Any] | None = None, name: str | None = None, sampling: str = "path"
+        self,
+        model: StepModel,
+        header: dict[str, Any] | None = None,
+        name: str | None = None,
+        sampling: str = "path",
     ) -> None:
         if sampling not in ("path", "autoregressive"):
             raise ValueError(f"sampling must be 'path' or 'autoregressive', not {sampling!r}")
@@ -49,10 +53,15 @@ class LearnedPredictor(Predictor):
         self.header = header or {}
         self.name = name or self.header.get("name") or model.kind
 
-    def _run(self, g: Graph, pred: int, generator: torch.Generator | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def _run(
+        self, g: Graph, pred: int, generator: torch.Generator | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         with torch.inference_mode():  # cheaper per operation than no_grad: no version counters
             gauss_t, path_t = self.model.rollout(g, pred, generator=generator)
-        gauss, path = gauss_t.double().numpy(), path_t.double().numpy()  # [B, N, pred, 5], [B, N, pred, 2]
+        gauss, path = (
+            gauss_t.double().numpy(),
+            path_t.double().numpy(),
+        )  # [B, N, pred, 5], [B, N, pred, 2]
         gauss[..., :2] += g.origin[:, None, None, :]
         path += g.origin[:, None, None, :]
         gone = ~g.current.numpy()

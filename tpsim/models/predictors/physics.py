@@ -66,7 +66,12 @@ class ConstantVelocity(Predictor):
 
 
 # Process noise: white acceleration [m/s^2] per Category, measurement noise [m].
-_ACCEL_SIGMA = {Category.VEHICLE: 2.0, Category.PEDESTRIAN: 0.7, Category.BICYCLE: 1.2, Category.OTHER: 1.5}
+_ACCEL_SIGMA = {
+    Category.VEHICLE: 2.0,
+    Category.PEDESTRIAN: 0.7,
+    Category.BICYCLE: 1.2,
+    Category.OTHER: 1.5,
+}
 _MEAS_SIGMA = 0.15
 
 
@@ -86,7 +91,11 @@ class KalmanCV(Predictor):
         f[0, 2] = f[1, 3] = dt
         g = np.array([[dt**2 / 2, 0], [0, dt**2 / 2], [dt, 0], [0, dt]])
         q_unit = g @ g.T
-        acc = np.array([_ACCEL_SIGMA[Category(c)] for c in category_of(scene.object_type)]) if n else np.zeros(0)
+        acc = (
+            np.array([_ACCEL_SIGMA[Category(c)] for c in category_of(scene.object_type)])
+            if n
+            else np.zeros(0)
+        )
         q = acc[:, None, None] ** 2 * q_unit[None]
         r = np.eye(2) * _MEAS_SIGMA**2
         h = np.eye(2, 4)
@@ -107,8 +116,14 @@ class KalmanCV(Predictor):
             innov = z - x_pred[:, :2]
             x_upd = x_pred + (k @ innov[..., None])[..., 0]
             p_upd = (np.eye(4) - k @ h) @ p_pred
-            x = np.where(upd[:, None], x_upd, np.where(started[:, None] & ~seen[:, None], x_pred, x))
-            p = np.where(upd[:, None, None], p_upd, np.where(started[:, None, None] & ~seen[:, None, None], p_pred, p))
+            x = np.where(
+                upd[:, None], x_upd, np.where(started[:, None] & ~seen[:, None], x_pred, x)
+            )
+            p = np.where(
+                upd[:, None, None],
+                p_upd,
+                np.where(started[:, None, None] & ~seen[:, None, None], p_pred, p),
+            )
             started |= seen
         means = np.zeros((n, pred, 2))
         gauss = np.zeros((n, pred, 5))

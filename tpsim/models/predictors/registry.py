@@ -8,8 +8,16 @@ from tpsim.errors import TpsimError
 from tpsim.models.predictors.base import Predictor
 from tpsim.models.predictors.kinds import PREDICTORS, PredictorSpec, learned_kinds, model_help
 
-__all__ = ["PREDICTORS", "PredictorSpec", "available_predictors", "learned_kinds", "make_predictor", "model_help",
-           "pretrained_path", "shipped_checkpoints"]
+__all__ = [
+    "PREDICTORS",
+    "PredictorSpec",
+    "available_predictors",
+    "learned_kinds",
+    "make_predictor",
+    "model_help",
+    "pretrained_path",
+    "shipped_checkpoints",
+]
 
 
 PRETRAINED_DIR = Path(__file__).resolve().parents[2] / "pretrained"  # tpsim/pretrained
@@ -40,8 +48,10 @@ def _learned(path: Path, obs: int, pred: int, name: str | None = None) -> Predic
     for key, asked in (("obs", obs), ("pred", pred)):
         trained = header.get(key)
         if trained is not None and trained != asked:
-            raise TpsimError(f"{path}: the checkpoint was trained with {key} {trained}, not {asked}; "
-                             f"pass --{key} {trained} (or train a model for {key} {asked})")
+            raise TpsimError(
+                f"{path}: the checkpoint was trained with {key} {trained}, not {asked}; "
+                f"pass --{key} {trained} (or train a model for {key} {asked})"
+            )
     return LearnedPredictor(model, header, name=name)
 
 
@@ -62,4 +72,6 @@ def make_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
         return _learned(path, obs, pred, name=spec)
     if Path(spec).suffix in (".pt", ".safetensors") or Path(spec).exists():
         return _learned(Path(spec), obs, pred)
-    raise TpsimError(f"unknown model {spec!r} (known: {', '.join(available_predictors())}, or a checkpoint path)")
+    raise TpsimError(
+        f"unknown model {spec!r} (known: {', '.join(available_predictors())}, or a checkpoint path)"
+    )

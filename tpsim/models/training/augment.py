@@ -23,7 +23,12 @@ if TYPE_CHECKING:  # the observation model is imported when augmentation runs
 
 
 def observed_windows(
-    tracks: Tracks, config: ObservationConfig, seed: int, obs: int, pred: int, stride: int | None = None,
+    tracks: Tracks,
+    config: ObservationConfig,
+    seed: int,
+    obs: int,
+    pred: int,
+    stride: int | None = None,
     exact_future: bool = True,
 ) -> list[Window]:
     """Windows of ``tracks`` observed through ``config`` (seeded by ``seed``); with ``exact_future`` the
@@ -36,12 +41,19 @@ def observed_windows(
     if not exact_future:
         return seen
     exact = replace(o.tracks, x=o.truth.x, y=o.truth.y)
-    return [replace(w, positions=np.concatenate([w.positions[:, :obs], e.positions[:, obs:]], axis=1))
-            for w, e in zip(seen, cut_windows(exact, obs, pred, stride=stride), strict=True)]
+    return [
+        replace(w, positions=np.concatenate([w.positions[:, :obs], e.positions[:, obs:]], axis=1))
+        for w, e in zip(seen, cut_windows(exact, obs, pred, stride=stride), strict=True)
+    ]
 
 
 def noisy_windows(
-    tracks: Sequence[Tracks], spec: str, max_level: float, obs: int, pred: int, rng: np.random.Generator,
+    tracks: Sequence[Tracks],
+    spec: str,
+    max_level: float,
+    obs: int,
+    pred: int,
+    rng: np.random.Generator,
     exact_share: float = 0.0,
 ) -> list[Window]:
     """Stride-1 windows of every file of ``tracks`` observed through ``spec`` (e.g. ``"apollo"``)
@@ -58,7 +70,9 @@ def noisy_windows(
         if exact_share > 0.0 and rng.random() < exact_share:
             out.extend(cut_windows(t, obs, pred, stride=1))
             continue
-        out.extend(observed_windows(t, replace(base, level=base.level * level), seed, obs, pred, stride=1))
+        out.extend(
+            observed_windows(t, replace(base, level=base.level * level), seed, obs, pred, stride=1)
+        )
     return out
 
 

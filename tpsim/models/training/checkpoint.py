@@ -26,8 +26,12 @@ from tpsim.models.training.header import FORMAT, check_header, check_shapes, che
 
 
 def make_header(
-    model: StepModel, obs: int, pred: int, training: dict[str, Any] | None = None,
-    sources: list[dict[str, Any]] | None = None, weights: list[float] | None = None,
+    model: StepModel,
+    obs: int,
+    pred: int,
+    training: dict[str, Any] | None = None,
+    sources: list[dict[str, Any]] | None = None,
+    weights: list[float] | None = None,
 ) -> dict[str, Any]:
     """The JSON header describing ``model`` (everything needed to rebuild it, and its provenance).
 
@@ -38,8 +42,14 @@ def make_header(
     from tpsim import __version__
 
     header = {
-        "format": FORMAT, "kind": model.kind, "hparams": model.hparams(), "obs": obs, "pred": pred,
-        "class_map": CLASS_MAP, "tpsim_version": __version__, "training": training or {},
+        "format": FORMAT,
+        "kind": model.kind,
+        "hparams": model.hparams(),
+        "obs": obs,
+        "pred": pred,
+        "class_map": CLASS_MAP,
+        "tpsim_version": __version__,
+        "training": training or {},
         "inputs": getattr(model.config, "inputs", "xy"),
     }
     if sources is not None:
@@ -49,7 +59,9 @@ def make_header(
     return header
 
 
-def save_checkpoint(path: str | os.PathLike[str], model: StepModel, header: dict[str, Any], half: bool = False) -> None:
+def save_checkpoint(
+    path: str | os.PathLike[str], model: StepModel, header: dict[str, Any], half: bool = False
+) -> None:
     """Write ``model`` with ``header`` as safetensors, atomically; ``half`` stores float16 weights."""
     from safetensors.torch import save
 
@@ -58,15 +70,29 @@ def save_checkpoint(path: str | os.PathLike[str], model: StepModel, header: dict
         v = v.detach().contiguous()
         tensors[k] = v.half() if half and v.is_floating_point() else v
     header = {**header, "dtype": "float16" if half else "float32"}
-    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(finite_or_none(header), sort_keys=True, allow_nan=False)}))
+    write_atomic(
+        Path(path),
+        save(
+            tensors,
+            metadata={"tpsim": json.dumps(finite_or_none(header), sort_keys=True, allow_nan=False)},
+        ),
+    )
 
 
-def save_tensors(path: str | os.PathLike[str], tensors: dict[str, torch.Tensor], meta: dict[str, Any]) -> None:
+def save_tensors(
+    path: str | os.PathLike[str], tensors: dict[str, torch.Tensor], meta: dict[str, Any]
+) -> None:
     """Write a dict of tensors plus a JSON header (optimizer state for ``--resume``)."""
     from safetensors.torch import save
 
     tensors = {k: v.detach().contiguous() for k, v in tensors.items()}
-    write_atomic(Path(path), save(tensors, metadata={"tpsim": json.dumps(finite_or_none(meta), sort_keys=True, allow_nan=False)}))
+    write_atomic(
+        Path(path),
+        save(
+            tensors,
+            metadata={"tpsim": json.dumps(finite_or_none(meta), sort_keys=True, allow_nan=False)},
+        ),
+    )
 
 
 def read_tensors(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
@@ -97,7 +123,9 @@ def _read_pt(path: Path) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
     import zipfile
 
     if not zipfile.is_zipfile(path):
-        raise TpsimError(f"{path}: not a PyTorch checkpoint (torch.save writes a zip archive; this file is not one)")
+        raise TpsimError(
+            f"{path}: not a PyTorch checkpoint (torch.save writes a zip archive; this file is not one)"
+        )
     try:
         obj = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
@@ -106,12 +134,26 @@ def _read_pt(path: Path) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
             f"{path}: refused: the checkpoint carries a pickle payload that weights_only loading does not "
             f"allow ({first}); only tensors and plain containers are accepted"
         ) from None
-    except (RuntimeError, EOFError, OSError, ValueError, AttributeError, TypeError, IndexError) as exc:
+    except (
+        RuntimeError,
+        EOFError,
+        OSError,
+        ValueError,
+        AttributeError,
+        TypeError,
+        IndexError,
+    ) as exc:
         # plain text, a truncated archive, a foreign format: torch's message, on one line
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise TpsimError(f"{path}: cannot read checkpoint ({first})") from None
-    if not isinstance(obj, dict) or not isinstance(obj.get("header"), str) or not isinstance(obj.get("state_dict"), dict):
-        raise TpsimError(f"{path}: a .pt checkpoint must hold {{'header': json string, 'state_dict': tensors}}")
+    if (
+        not isinstance(obj, dict)
+        or not isinstance(obj.get("header"), str)
+        or not isinstance(obj.get("state_dict"), dict)
+    ):
+        raise TpsimError(
+            f"{path}: a .pt checkpoint must hold {{'header': json string, 'state_dict': tensors}}"
+        )
     try:
         header = json.loads(obj["header"])
     except json.JSONDecodeError as exc:
@@ -145,6 +187,8 @@ def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]
     try:
         model.load_state_dict(state, strict=True)
     except RuntimeError as exc:
-        raise TpsimError(f"{path}: weights do not match model {kind!r}: {str(exc).splitlines()[0]}") from None
+        raise TpsimError(
+            f"{path}: weights do not match model {kind!r}: {str(exc).splitlines()[0]}"
+        ) from None
     model.eval()
     return model, header

@@ -28,9 +28,13 @@ def check_header(src: str, header: Any) -> dict[str, Any]:
     from tpsim.models.networks.zoo import KINDS
 
     if not isinstance(header, dict):
-        raise TpsimError(f"{src}: the checkpoint header is a JSON {_json_type(header)}, not a table")
+        raise TpsimError(
+            f"{src}: the checkpoint header is a JSON {_json_type(header)}, not a table"
+        )
     if header.get("format") != FORMAT:
-        raise TpsimError(f"{src}: unsupported checkpoint format {header.get('format')!r} (expected {FORMAT})")
+        raise TpsimError(
+            f"{src}: unsupported checkpoint format {header.get('format')!r} (expected {FORMAT})"
+        )
     kind = header.get("kind")
     if not isinstance(kind, str) or kind not in KINDS:
         raise TpsimError(f"{src}: header field 'kind' is {kind!r}, not one of {', '.join(KINDS)}")
@@ -39,9 +43,13 @@ def check_header(src: str, header: Any) -> dict[str, Any]:
             _number(src, key, header[key], HORIZON_RANGE, integer=True)
     for key in ("hparams", "training", "class_map"):
         if header.get(key) is not None and not isinstance(header[key], dict):
-            raise TpsimError(f"{src}: header field {key!r} is a JSON {_json_type(header[key])}, not a table")
+            raise TpsimError(
+                f"{src}: header field {key!r} is a JSON {_json_type(header[key])}, not a table"
+            )
     if "dtype" in header and header["dtype"] not in DTYPES:
-        raise TpsimError(f"{src}: header field 'dtype' is {header['dtype']!r} (expected {' or '.join(DTYPES)})")
+        raise TpsimError(
+            f"{src}: header field 'dtype' is {header['dtype']!r} (expected {' or '.join(DTYPES)})"
+        )
     check_hparams(src, kind, header.get("hparams") or {})
     return header
 
@@ -54,7 +62,9 @@ def check_hparams(src: str, kind: str, hparams: dict[str, Any]) -> None:
     defaults = hparam_defaults(kind)
     for key, value in hparams.items():
         if key not in defaults:
-            raise TpsimError(f"{src}: unknown hyper-parameter {key!r} for model {kind!r} (known: {', '.join(sorted(defaults))})")
+            raise TpsimError(
+                f"{src}: unknown hyper-parameter {key!r} for model {kind!r} (known: {', '.join(sorted(defaults))})"
+            )
         default = defaults[key]
         name = f"hparams.{key}"
         if isinstance(default, bool):
@@ -72,13 +82,20 @@ def _number(src: str, name: str, value: Any, rng: Range, integer: bool = False) 
         check_number(value, name, rng, integer=integer)
     except TpsimError:
         what = "an integer" if integer else "a number"
-        raise TpsimError(f"{src}: header field {name!r} is {value!r}, not {what} in {rng.describe()}") from None
+        raise TpsimError(
+            f"{src}: header field {name!r} is {value!r}, not {what} in {rng.describe()}"
+        ) from None
 
 
 def _json_type(value: Any) -> str:
-    return {list: "list", type(None): "null", str: "string", bool: "boolean", int: "number", float: "number"}.get(
-        type(value), type(value).__name__
-    )
+    return {
+        list: "list",
+        type(None): "null",
+        str: "string",
+        bool: "boolean",
+        int: "number",
+        float: "number",
+    }.get(type(value), type(value).__name__)
 
 
 def check_tensors(src: str, tensors: Any, dtype: str | None) -> dict[str, torch.Tensor]:
@@ -88,9 +105,13 @@ def check_tensors(src: str, tensors: Any, dtype: str | None) -> dict[str, torch.
     allowed = {DTYPES[dtype]} if dtype in DTYPES else set(DTYPES.values())
     for name, t in tensors.items():
         if not isinstance(name, str) or not isinstance(t, torch.Tensor):
-            raise TpsimError(f"{src}: state_dict entry {name!r} is a {type(t).__name__}, not a tensor")
+            raise TpsimError(
+                f"{src}: state_dict entry {name!r} is a {type(t).__name__}, not a tensor"
+            )
         if t.dtype not in allowed:
-            raise TpsimError(f"{src}: tensor {name!r} has dtype {t.dtype} (expected {', '.join(map(str, sorted(allowed, key=str)))})")
+            raise TpsimError(
+                f"{src}: tensor {name!r} has dtype {t.dtype} (expected {', '.join(map(str, sorted(allowed, key=str)))})"
+            )
         if t.layout != torch.strided or t.is_quantized:
             raise TpsimError(f"{src}: tensor {name!r} is not a dense tensor")
         if not bool(torch.isfinite(t).all()):
@@ -98,7 +119,9 @@ def check_tensors(src: str, tensors: Any, dtype: str | None) -> dict[str, torch.
     return tensors
 
 
-def check_shapes(src: str, kind: str, hparams: dict[str, Any], tensors: dict[str, torch.Tensor]) -> None:
+def check_shapes(
+    src: str, kind: str, hparams: dict[str, Any], tensors: dict[str, torch.Tensor]
+) -> None:
     """Build ``kind`` on the meta device and compare its parameter shapes with ``tensors``."""
     from tpsim.models.networks.zoo import build_model
 
@@ -106,13 +129,23 @@ def check_shapes(src: str, kind: str, hparams: dict[str, Any], tensors: dict[str
         try:
             shapes = {k: tuple(v.shape) for k, v in build_model(kind, hparams).state_dict().items()}
         except (RuntimeError, ValueError, TypeError) as exc:
-            raise TpsimError(f"{src}: cannot build model {kind!r} from the header: {str(exc).splitlines()[0]}") from None
+            raise TpsimError(
+                f"{src}: cannot build model {kind!r} from the header: {str(exc).splitlines()[0]}"
+            ) from None
     missing = sorted(set(shapes) - set(tensors))
     extra = sorted(set(tensors) - set(shapes))
     if missing or extra:
-        what = "; ".join(part for part in (missing and f"missing {', '.join(missing[:3])}",
-                                           extra and f"unexpected {', '.join(extra[:3])}") if part)
+        what = "; ".join(
+            part
+            for part in (
+                missing and f"missing {', '.join(missing[:3])}",
+                extra and f"unexpected {', '.join(extra[:3])}",
+            )
+            if part
+        )
         raise TpsimError(f"{src}: weights do not match model {kind!r}: {what}")
     for k, shape in shapes.items():
         if tuple(tensors[k].shape) != shape:
-            raise TpsimError(f"{src}: weights do not match model {kind!r}: {k} has shape {tuple(tensors[k].shape)}, the header's model {shape}")
+            raise TpsimError(
+                f"{src}: weights do not match model {kind!r}: {k} has shape {tuple(tensors[k].shape)}, the header's model {shape}"
+            )

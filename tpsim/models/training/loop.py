@@ -39,7 +39,9 @@ from tpsim.observation import LEVEL_RANGE
 from tpsim.simulators.base import SEED_RANGE
 
 # the challenge's WSADE weights of vehicle, pedestrian, bicycle, in Category order
-CHALLENGE_WEIGHTS = tuple(CATEGORY_CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE))
+CHALLENGE_WEIGHTS = tuple(
+    CATEGORY_CHALLENGE_WEIGHTS[c] for c in (Category.VEHICLE, Category.PEDESTRIAN, Category.BICYCLE)
+)
 
 
 Share = Annotated[float, Range(0, 1)]  # a probability or a share of a whole
@@ -60,16 +62,24 @@ class TrainConfig:
     epochs: Annotated[int, Range(1, 100_000)] = 10
     batch_size: Annotated[int, Range(1, 4096)] = 8  # scenes per batch (the paper's 8)
     lr: Annotated[float, Range(0, 10, lo_open=True)] = 1e-3
-    lr_decay: Annotated[float, Range(0, 1, lo_open=True)] = 0.9  # staircase: lr * lr_decay ** (epoch // decay_every)
+    lr_decay: Annotated[float, Range(0, 1, lo_open=True)] = (
+        0.9  # staircase: lr * lr_decay ** (epoch // decay_every)
+    )
     decay_every: Annotated[int, Range(1, 100_000)] = 1
     clip: Annotated[float, Range(0, 1e6, lo_open=True)] = 10.0  # gradients clipped to [-clip, clip]
     seed: Annotated[int, SEED_RANGE] = 0
     teacher_start: Share = 0.0  # probability a scene is teacher-forced, linear to teacher_end
     teacher_end: Share = 0.0
     rotate: bool = True  # random rotation of each training scene about its origin
-    val_every: Annotated[int, Range(1, 1000)] = 8  # train files with sorted index % val_every == val_every - 1 validate
-    max_minutes: Annotated[float, Range(0, 1e6)] | None = None  # wall-clock cap; stops mid-epoch (not deterministic)
-    max_batches: Annotated[int, Range(1, 10**9)] | None = None  # batches per epoch cap (deterministic)
+    val_every: Annotated[int, Range(1, 1000)] = (
+        8  # train files with sorted index % val_every == val_every - 1 validate
+    )
+    max_minutes: Annotated[float, Range(0, 1e6)] | None = (
+        None  # wall-clock cap; stops mid-epoch (not deterministic)
+    )
+    max_batches: Annotated[int, Range(1, 10**9)] | None = (
+        None  # batches per epoch cap (deterministic)
+    )
     nll_weight: Weight = 1.0  # loss = nll_weight * NLL + ade_weight * mean displacement error [m]
     ade_weight: Weight = 1.0
     # False: the NLL trains only the output head's sigmas and rho (means and hidden states detached)
@@ -99,7 +109,9 @@ class TrainConfig:
     observation_exact_share: Share = 0.0
     # 0-based sources the observation applies to (None: all)
     observe_sources: tuple[Annotated[int, Range(0, 10_000)], ...] | None = None
-    reflect: bool = False  # mirror each training scene with probability 1/2 (meant for scene frames)
+    reflect: bool = (
+        False  # mirror each training scene with probability 1/2 (meant for scene frames)
+    )
     hparams: dict[str, Any] = field(default_factory=dict)
     # "staircase": lr * lr_decay ** (epoch // decay_every), set per epoch; "cosine": set per batch, a
     # linear warm-up over warmup_batches, then a half cosine from lr to lr * lr_min_ratio at the last batch
@@ -148,8 +160,13 @@ def windows_of(tracks: Sequence[Tracks], obs: int, pred: int, stride: int | None
 
 
 def batch_loss(
-    model: StepModel, windows: Sequence[Window], cfg: TrainConfig, rotation: np.ndarray | None = None,
-    teacher: torch.Tensor | None = None, class_weight: torch.Tensor | None = None, reflect: np.ndarray | None = None,
+    model: StepModel,
+    windows: Sequence[Window],
+    cfg: TrainConfig,
+    rotation: np.ndarray | None = None,
+    teacher: torch.Tensor | None = None,
+    class_weight: torch.Tensor | None = None,
+    reflect: np.ndarray | None = None,
 ) -> tuple[torch.Tensor, torch.Tensor, int]:
     """(loss, summed displacement error [m], count) over the loss positions of ``windows``.
 
@@ -162,20 +179,26 @@ def batch_loss(
     pred, ade_weight, nll_weight = cfg.pred, cfg.ade_weight, cfg.nll_weight
     observed_weight, nll_trains_mean = cfg.observed_weight, cfg.nll_trains_mean
     g = graph_of_windows(windows, model.radius(), rotation, reflect)
-    gauss, _ = model.rollout(g, pred, teacher=teacher, observed=observed_weight > 0, detach_spread=not nll_trains_mean)
+    gauss, _ = model.rollout(
+        g, pred, teacher=teacher, observed=observed_weight > 0, detach_spread=not nll_trains_mean
+    )
     if observed_weight > 0:
         o = g.obs - 1
         om = observed_mask(g)
-        obs_nll = gaussian_nll(gauss[:, :, :o], g.pos[:, :, 1:g.obs])[om].mean() if om.any() else 0.0
+        obs_nll = (
+            gaussian_nll(gauss[:, :, :o], g.pos[:, :, 1 : g.obs])[om].mean() if om.any() else 0.0
+        )
         gauss = gauss[:, :, o:]
-    target = g.pos[:, :, g.obs:g.obs + pred]
+    target = g.pos[:, :, g.obs : g.obs + pred]
     mask = loss_mask(g, pred)
     n = int(mask.sum())
     if n == 0:
         zero = gauss.sum() * 0
         return zero, zero.detach(), 0
     dist = (gauss[..., :2] - target).norm(dim=-1)[mask]
-    g_nll = gauss if nll_trains_mean else torch.cat([gauss[..., :2].detach(), gauss[..., 2:]], dim=-1)
+    g_nll = (
+        gauss if nll_trains_mean else torch.cat([gauss[..., :2].detach(), gauss[..., 2:]], dim=-1)
+    )
     if class_weight is None:
         nll = gaussian_nll(g_nll, target)[mask].mean()
         ade = dist.mean()
@@ -191,7 +214,10 @@ def batch_loss(
 
 
 def evaluate_loss(
-    model: StepModel, windows: Sequence[Window], pred: int, batch_size: int = 32,
+    model: StepModel,
+    windows: Sequence[Window],
+    pred: int,
+    batch_size: int = 32,
     weights: Sequence[float] = CHALLENGE_WEIGHTS,
 ) -> dict[str, float]:
     """Validation: mean NLL and ADE [m] of the rollout on its own means, the ADE per class, and
@@ -202,9 +228,9 @@ def evaluate_loss(
     err, cnt = np.zeros(3), np.zeros(3)
     with torch.no_grad():
         for lo in range(0, len(windows), batch_size):
-            g = graph_of_windows(windows[lo:lo + batch_size], model.radius())
+            g = graph_of_windows(windows[lo : lo + batch_size], model.radius())
             gauss, _ = model.rollout(g, pred)
-            target = g.pos[:, :, g.obs:g.obs + pred]
+            target = g.pos[:, :, g.obs : g.obs + pred]
             mask = loss_mask(g, pred)
             if not mask.any():
                 continue
@@ -218,17 +244,26 @@ def evaluate_loss(
     ade_c = np.where(cnt > 0, err / np.maximum(cnt, 1), np.nan)
     w = np.where(cnt > 0, np.asarray(weights, dtype=float), 0.0)
     wsade = float(np.nansum(w * ade_c) / w.sum()) if w.sum() > 0 else float("nan")
-    return {"nll": tot_nll / max(n, 1), "ade": float(err.sum() / max(n, 1)), "points": int(n), "wsade": wsade,
-            **{f"ade_{name}": float(v) for name, v in zip(CATEGORY_NAMES[:3], ade_c, strict=True)}}
+    return {
+        "nll": tot_nll / max(n, 1),
+        "ade": float(err.sum() / max(n, 1)),
+        "points": int(n),
+        "wsade": wsade,
+        **{f"ade_{name}": float(v) for name, v in zip(CATEGORY_NAMES[:3], ade_c, strict=True)},
+    }
 
 
 def _optim_tensors(opt: torch.optim.Optimizer) -> tuple[dict[str, torch.Tensor], dict[str, Any]]:
     sd = opt.state_dict()
-    tensors = {f"{i}.{k}": v for i, st in sd["state"].items() for k, v in st.items() if torch.is_tensor(v)}
+    tensors = {
+        f"{i}.{k}": v for i, st in sd["state"].items() for k, v in st.items() if torch.is_tensor(v)
+    }
     return tensors, {"param_groups": sd["param_groups"]}
 
 
-def _load_optim(opt: torch.optim.Optimizer, meta: dict[str, Any], tensors: dict[str, torch.Tensor]) -> None:
+def _load_optim(
+    opt: torch.optim.Optimizer, meta: dict[str, Any], tensors: dict[str, torch.Tensor]
+) -> None:
     state: dict[int, dict[str, torch.Tensor]] = {}
     for key, v in tensors.items():
         i, name = key.split(".", 1)
@@ -243,7 +278,7 @@ def class_weights(windows: Sequence[Window], share: Sequence[float] | None) -> t
     counts = np.zeros(3)
     for w in windows:
         cat = category_of(w.object_type)
-        fut = w.present[:, w.obs:].sum(axis=1) * w.present[:, w.obs - 1]
+        fut = w.present[:, w.obs :].sum(axis=1) * w.present[:, w.obs - 1]
         np.add.at(counts, cat[cat < 3], fut[cat < 3])
     freq = counts / max(counts.sum(), 1)
     weight = np.where(freq > 0, np.asarray(share) / np.maximum(freq, 1e-9), 0.0)
@@ -252,21 +287,37 @@ def class_weights(windows: Sequence[Window], share: Sequence[float] | None) -> t
 
 def data_summary(tracks: Sequence[Tracks]) -> dict[str, Any]:
     """What a model was trained on: file names and row counts (stored in the checkpoint)."""
-    return {"files": sorted(Path(t.source).name for t in tracks), "rows": int(sum(len(t) for t in tracks))}
+    return {
+        "files": sorted(Path(t.source).name for t in tracks),
+        "rows": int(sum(len(t) for t in tracks)),
+    }
 
 
-def source_summary(train_tracks: Sequence[Tracks], val_tracks: Sequence[Tracks], n_train: int, n_val: int,
-                   info: dict[str, Any] | None) -> dict[str, Any]:
+def source_summary(
+    train_tracks: Sequence[Tracks],
+    val_tracks: Sequence[Tracks],
+    n_train: int,
+    n_val: int,
+    info: dict[str, Any] | None,
+) -> dict[str, Any]:
     """One source of a training run as recorded in the checkpoint header."""
-    return {**(info or {}), "train_files": len(train_tracks), "val_files": len(val_tracks), "train_windows": n_train,
-            "val_windows": n_val, "rows": int(sum(len(t) for t in train_tracks) + sum(len(t) for t in val_tracks))}
+    return {
+        **(info or {}),
+        "train_files": len(train_tracks),
+        "val_files": len(val_tracks),
+        "train_windows": n_train,
+        "val_windows": n_val,
+        "rows": int(sum(len(t) for t in train_tracks) + sum(len(t) for t in val_tracks)),
+    }
 
 
 # what a resumed run may change: how far it goes (epochs are boundaries the schedule already has)
 RESUMABLE = ("epochs", "max_minutes")
 
 
-def resume_differences(prev: dict[str, Any], cfg: TrainConfig, sources: Sequence[dict[str, Any]]) -> list[str]:
+def resume_differences(
+    prev: dict[str, Any], cfg: TrainConfig, sources: Sequence[dict[str, Any]]
+) -> list[str]:
     """What differs between the run recorded in a checkpoint header's ``training`` table (``prev``)
     and ``cfg`` with its data (``sources``, as ``source_summary`` describes them): ``"obs 4 -> 6"``."""
     import json
@@ -275,7 +326,11 @@ def resume_differences(prev: dict[str, Any], cfg: TrainConfig, sources: Sequence
         return json.loads(json.dumps(v))
 
     old, now = prev.get("config", {}), plain(asdict(cfg))
-    out = [f"{k} {old[k]!r} -> {v!r}" for k, v in now.items() if k not in RESUMABLE and k in old and old[k] != v]
+    out = [
+        f"{k} {old[k]!r} -> {v!r}"
+        for k, v in now.items()
+        if k not in RESUMABLE and k in old and old[k] != v
+    ]
     before = prev.get("sources") or []
     if len(before) != len(sources):
         out.append(f"{len(before)} --data source(s) -> {len(sources)}")
@@ -305,7 +360,9 @@ def train(
     Returns the training summary stored in the checkpoints' header.
     """
     out = Path(out)
-    groups = [list(tracks)] if not tracks or isinstance(tracks[0], Tracks) else [list(s) for s in tracks]
+    groups = (
+        [list(tracks)] if not tracks or isinstance(tracks[0], Tracks) else [list(s) for s in tracks]
+    )
     if cfg.weights is not None and len(cfg.weights) != len(groups):
         raise TpsimError(f"{len(cfg.weights)} weight(s) for {len(groups)} training source(s)")
     splits = [split_source(g, cfg.val_every) for g in groups]
@@ -329,11 +386,23 @@ def train(
     infos = list(sources) if sources is not None else [None] * len(groups)
     shares = cfg.weights or tuple(c / sum(counts) for c in counts)
     summary: dict[str, Any] = {
-        "data": {**(data or {}), "train": data_summary(train_tracks), "val": data_summary(val_tracks),
-                 "train_windows": len(train_w), "val_windows": len(val_w)},
-        "sources": [source_summary(tr, va, c, v, i) for (tr, va), c, v, i in zip(splits, counts, part_val, infos, strict=True)],
+        "data": {
+            **(data or {}),
+            "train": data_summary(train_tracks),
+            "val": data_summary(val_tracks),
+            "train_windows": len(train_w),
+            "val_windows": len(val_w),
+        },
+        "sources": [
+            source_summary(tr, va, c, v, i)
+            for (tr, va), c, v, i in zip(splits, counts, part_val, infos, strict=True)
+        ],
         "weights": [round(w, 6) for w in shares],
-        "config": asdict(cfg), "history": [], "best_epoch": None, "best_val_ade": None, "best_val_score": None,
+        "config": asdict(cfg),
+        "history": [],
+        "best_epoch": None,
+        "best_val_ade": None,
+        "best_val_score": None,
         "epochs_done": 0,
     }
     with torch.random.fork_rng(devices=[]):
@@ -341,10 +410,16 @@ def train(
         model = build_model(cfg.model, cfg.hparams)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, betas=(0.9, 0.999))
     start = 0
-    last, last_opt, last_ema = out / "last.safetensors", out / "last.optim.safetensors", out / "last.ema.safetensors"
+    last, last_opt, last_ema = (
+        out / "last.safetensors",
+        out / "last.optim.safetensors",
+        out / "last.ema.safetensors",
+    )
     if resume:
         if not last.exists() or not last_opt.exists():
-            raise TpsimError(f"{out}: nothing to resume (no last.safetensors / last.optim.safetensors)")
+            raise TpsimError(
+                f"{out}: nothing to resume (no last.safetensors / last.optim.safetensors)"
+            )
         model, header = load_model(last)
         model.train()
         opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, betas=(0.9, 0.999))
@@ -353,9 +428,17 @@ def train(
         prev = header.get("training", {})
         differences = resume_differences(prev, cfg, summary["sources"])
         if differences:
-            raise TpsimError(f"{out}: cannot resume a run with other settings ({'; '.join(differences)}); "
-                             "give the run's own settings, or train into a new --out")
-        summary.update({k: prev[k] for k in ("history", "best_epoch", "best_val_ade", "best_val_score", "epochs_done") if k in prev})
+            raise TpsimError(
+                f"{out}: cannot resume a run with other settings ({'; '.join(differences)}); "
+                "give the run's own settings, or train into a new --out"
+            )
+        summary.update(
+            {
+                k: prev[k]
+                for k in ("history", "best_epoch", "best_val_ade", "best_val_score", "epochs_done")
+                if k in prev
+            }
+        )
         start = int(summary["epochs_done"])
         log(f"resuming {cfg.model} after epoch {start}")
     average = None
@@ -365,7 +448,9 @@ def train(
         average = AveragedModel(model, multi_avg_fn=get_ema_multi_avg_fn(cfg.ema), use_buffers=True)
         if resume and start > 0:
             if not last_ema.exists():
-                raise TpsimError(f"{out}: nothing to resume the weight average from (no last.ema.safetensors)")
+                raise TpsimError(
+                    f"{out}: nothing to resume the weight average from (no last.ema.safetensors)"
+                )
             average.module.load_state_dict(load_model(last_ema)[0].state_dict())
             average.n_averaged.fill_(1)  # the next update averages instead of copying
     scored = model if average is None else average.module
@@ -384,22 +469,44 @@ def train(
         p_teacher = cfg.teacher_start + (cfg.teacher_end - cfg.teacher_start) * frac
         epoch_w, epoch_counts = train_w, counts
         if cfg.observation is not None:
-            arng = np.random.default_rng([cfg.seed, epoch, 1])  # its own stream: the order stays the same
-            noisy = [noisy_windows(tr, cfg.observation, cfg.observation_max_level, cfg.obs, cfg.pred, arng,
-                                  cfg.observation_exact_share)
-                     if cfg.observe_sources is None or s in cfg.observe_sources else part_w[s] for s, tr in enumerate(parts)]
+            arng = np.random.default_rng(
+                [cfg.seed, epoch, 1]
+            )  # its own stream: the order stays the same
+            noisy = [
+                noisy_windows(
+                    tr,
+                    cfg.observation,
+                    cfg.observation_max_level,
+                    cfg.obs,
+                    cfg.pred,
+                    arng,
+                    cfg.observation_exact_share,
+                )
+                if cfg.observe_sources is None or s in cfg.observe_sources
+                else part_w[s]
+                for s, tr in enumerate(parts)
+            ]
             epoch_w, epoch_counts = [w for ws in noisy for w in ws], [len(ws) for ws in noisy]
-        total = min(n_batches * cfg.batch_size, len(epoch_w)) if cfg.weights is None else n_batches * cfg.batch_size
+        total = (
+            min(n_batches * cfg.batch_size, len(epoch_w))
+            if cfg.weights is None
+            else n_batches * cfg.batch_size
+        )
         order = mixed_order(epoch_counts, cfg.weights, total, rng)
         bar = None
         if progress:
             from tqdm import tqdm
 
-            bar = tqdm(total=n_batches, desc=f"{cfg.model} epoch {epoch + 1}/{cfg.epochs}", unit="batch", leave=False)
+            bar = tqdm(
+                total=n_batches,
+                desc=f"{cfg.model} epoch {epoch + 1}/{cfg.epochs}",
+                unit="batch",
+                leave=False,
+            )
         tot, cnt, stopped = 0.0, 0, False
         te = time.monotonic()
         for bi in range(n_batches):
-            idx = order[bi * cfg.batch_size:(bi + 1) * cfg.batch_size]
+            idx = order[bi * cfg.batch_size : (bi + 1) * cfg.batch_size]
             rot = rng.uniform(0, 2 * np.pi, len(idx)) if cfg.rotate else None
             teacher = torch.from_numpy(rng.random(len(idx)) < p_teacher)
             refl = reflections(len(idx), rng) if cfg.reflect else None
@@ -428,28 +535,57 @@ def train(
         if bar is not None:
             bar.close()
         nan = float("nan")
-        val = (evaluate_loss(scored, val_w, cfg.pred, weights=cfg.class_share or CHALLENGE_WEIGHTS) if val_w
-               else {"nll": nan, "ade": nan, "wsade": nan, "points": 0})
-        rec = {"epoch": epoch + 1, "lr": lr, "teacher": p_teacher, "train_loss": tot / max(cnt, 1), "batches": cnt,
-               "seconds": round(time.monotonic() - te, 1), "val_nll": val["nll"], "val_ade": val["ade"],
-               "val_wsade": val["wsade"], **{k: v for k, v in val.items() if k.startswith("ade_")}}
+        val = (
+            evaluate_loss(scored, val_w, cfg.pred, weights=cfg.class_share or CHALLENGE_WEIGHTS)
+            if val_w
+            else {"nll": nan, "ade": nan, "wsade": nan, "points": 0}
+        )
+        rec = {
+            "epoch": epoch + 1,
+            "lr": lr,
+            "teacher": p_teacher,
+            "train_loss": tot / max(cnt, 1),
+            "batches": cnt,
+            "seconds": round(time.monotonic() - te, 1),
+            "val_nll": val["nll"],
+            "val_ade": val["ade"],
+            "val_wsade": val["wsade"],
+            **{k: v for k, v in val.items() if k.startswith("ade_")},
+        }
         summary["history"].append(rec)
         summary["epochs_done"] = epoch + 1
         if stopped:  # before the checkpoint header and log.json are written, so both record it
             summary["stopped_early"] = f"max_minutes {cfg.max_minutes} reached in epoch {epoch + 1}"
-        log(f"{cfg.model} epoch {epoch + 1}: train loss {rec['train_loss']:.3f}  val nll {val['nll']:.3f}  "
-            f"val ADE {val['ade']:.3f} m  val WSADE {val['wsade']:.3f} m  ({rec['seconds']} s)")
+        log(
+            f"{cfg.model} epoch {epoch + 1}: train loss {rec['train_loss']:.3f}  val nll {val['nll']:.3f}  "
+            f"val ADE {val['ade']:.3f} m  val WSADE {val['wsade']:.3f} m  ({rec['seconds']} s)"
+        )
         score = val[cfg.select_by]
         best = summary.get("best_val_score")
         improved = best is None or (score == score and score < best) or not val_w
         if improved:
             summary["best_epoch"] = epoch + 1
-            summary["best_val_ade"], summary["best_val_score"] = (val["ade"], score) if val_w else (None, None)
-        if cfg.patience is not None and not stopped and epoch + 1 - summary["best_epoch"] >= cfg.patience:
+            summary["best_val_ade"], summary["best_val_score"] = (
+                (val["ade"], score) if val_w else (None, None)
+            )
+        if (
+            cfg.patience is not None
+            and not stopped
+            and epoch + 1 - summary["best_epoch"] >= cfg.patience
+        ):
             stopped = True
-            summary["stopped_early"] = (f"no better validation {cfg.select_by} in {cfg.patience} epochs after epoch "
-                                        f"{summary['best_epoch']} (stopped after epoch {epoch + 1})")
-        header = make_header(model, cfg.obs, cfg.pred, summary, sources=summary["sources"], weights=summary["weights"])
+            summary["stopped_early"] = (
+                f"no better validation {cfg.select_by} in {cfg.patience} epochs after epoch "
+                f"{summary['best_epoch']} (stopped after epoch {epoch + 1})"
+            )
+        header = make_header(
+            model,
+            cfg.obs,
+            cfg.pred,
+            summary,
+            sources=summary["sources"],
+            weights=summary["weights"],
+        )
         if improved:
             save_checkpoint(out / "best.safetensors", scored, header)
         save_checkpoint(last, model, header)

@@ -46,7 +46,9 @@ def split_source(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks]
     return train, val
 
 
-WEIGHT_RANGE = Range(0, 1e6)  # one source's weight before normalising (bounded: a sum never overflows)
+WEIGHT_RANGE = Range(
+    0, 1e6
+)  # one source's weight before normalising (bounded: a sum never overflows)
 
 
 def parse_weights(text: str | None, n_sources: int) -> tuple[float, ...] | None:

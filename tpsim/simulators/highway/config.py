@@ -41,7 +41,10 @@ TPSIM_DEFAULTS: dict[str, Any] = {
     "initial_flow_vehicles": 0,  # vehicles placed along the entry roads at reset (on top of highway-env's)
     "vehicle_mix": {"car": 0.8, "truck": 0.1, "bus": 0.1},  # shares of new vehicles
     "desired_speed": {  # [m/s] range each new road user draws its cruising speed from
-        "car": [8.0, 10.0], "truck": [6.0, 8.0], "bus": [6.0, 8.0], "bicycle": [4.0, 6.0],
+        "car": [8.0, 10.0],
+        "truck": [6.0, 8.0],
+        "bus": [6.0, 8.0],
+        "bicycle": [4.0, 6.0],
     },
     "bicycles_per_minute": 4.0,  # [1/min] mean bicycle arrivals
     "pedestrians_per_minute": 10.0,  # [1/min] mean pedestrian arrivals
@@ -105,8 +108,14 @@ RANGES: dict[str, Range] = {
     "sidewalk_length": Range(0, 10_000),  # [m]
     "crosswalk_distance": Range(0, 10_000),  # [m]
 }
-SCALED_BY_DENSITY = ("spawn_probability", "initial_flow_vehicles", "bicycles_per_minute", "pedestrians_per_minute",
-                     "vehicles_count", "initial_vehicle_count")
+SCALED_BY_DENSITY = (
+    "spawn_probability",
+    "initial_flow_vehicles",
+    "bicycles_per_minute",
+    "pedestrians_per_minute",
+    "vehicles_count",
+    "initial_vehicle_count",
+)
 # arrivals per second per unit of these keys, bounded after density (spawn_probability is
 # bounded by construction: at most one vehicle per frame)
 ARRIVALS_PER_S = {"bicycles_per_minute": 1 / 60, "pedestrians_per_minute": 1 / 60}
@@ -116,18 +125,28 @@ COUNTS = ("initial_flow_vehicles", "vehicles_count", "initial_vehicle_count")  #
 MAX_COUNT = 1000  # road users placed at reset per key after density
 
 
-def merge_config(defaults: dict[str, Any], table: dict[str, Any], where: str,
-                 ranges: dict[str, Range] | None = None) -> dict[str, Any]:
+def merge_config(
+    defaults: dict[str, Any],
+    table: dict[str, Any],
+    where: str,
+    ranges: dict[str, Range] | None = None,
+) -> dict[str, Any]:
     """``table`` merged over ``defaults`` with tpsim's checks (unknown keys, kinds, ranges);
     ``ranges`` bounds keys a caller adds (an env's own) beside ``RANGES``."""
     reserved = [k for k in RESERVED if k in table]
     if reserved:
-        raise TpsimError(f"{where}: {reserved[0]}: not a highway-env key here (reserved for tpsim's common table)")
+        raise TpsimError(
+            f"{where}: {reserved[0]}: not a highway-env key here (reserved for tpsim's common table)"
+        )
     return merge(defaults, table, where, ranges={**RANGES, **(ranges or {})}, closed=CLOSED_TABLES)
 
 
 def scaled(
-    config: dict[str, Any], density: float, where: str = "scenario", pedestrians: float = 1.0, bicycles: float = 1.0
+    config: dict[str, Any],
+    density: float,
+    where: str = "scenario",
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
 ) -> dict[str, Any]:
     """``config`` with vehicle spawning and pedestrian/bicycle rates multiplied by ``density``, and
     the pedestrian / bicycle rates further by ``pedestrians`` / ``bicycles``.
@@ -147,8 +166,10 @@ def scaled(
             if key in ARRIVALS_PER_S:
                 check_arrivals(out[key] * ARRIVALS_PER_S[key], key, density, where)
             elif key in COUNTS and out[key] > MAX_COUNT:
-                raise TpsimError(f"{where}: {key}: at density {density:g} this places {out[key]} road users "
-                                 f"(at most {MAX_COUNT})")
+                raise TpsimError(
+                    f"{where}: {key}: at density {density:g} this places {out[key]} road users "
+                    f"(at most {MAX_COUNT})"
+                )
     return out
 
 
@@ -160,7 +181,9 @@ def validate(c: dict[str, Any], where: str) -> None:
         raise TpsimError(f"{where}: simulation_frequency must be a positive multiple of 2")
     if not c["duration"] > 0:
         raise TpsimError(f"{where}: duration must be positive, not {c['duration']}")
-    if c["seed"] is not None and (isinstance(c["seed"], bool) or not isinstance(c["seed"], int) or c["seed"] < 0):
+    if c["seed"] is not None and (
+        isinstance(c["seed"], bool) or not isinstance(c["seed"], int) or c["seed"] < 0
+    ):
         raise TpsimError(f"{where}: seed must be a non-negative integer, not {c['seed']!r}")
     if c["ego_policy"] not in ("idm", "agent"):
         raise TpsimError(f"{where}: ego_policy must be 'idm' or 'agent', not {c['ego_policy']!r}")
@@ -169,7 +192,9 @@ def validate(c: dict[str, Any], where: str) -> None:
         raise TpsimError(f"{where}: vehicle_mix shares must be >= 0 and not all zero")
     for kind, rng in c["desired_speed"].items():
         if len(rng) != 2 or not 0 < rng[0] <= rng[1]:
-            raise TpsimError(f"{where}: desired_speed.{kind} must be [low, high] with 0 < low <= high")
+            raise TpsimError(
+                f"{where}: desired_speed.{kind} must be [low, high] with 0 < low <= high"
+            )
     ps = c["pedestrian_speed"]
     if len(ps) != 2 or ps[0] <= 0 or ps[1] < 0:
         raise TpsimError(f"{where}: pedestrian_speed must be [mean > 0, std >= 0]")
@@ -179,15 +204,23 @@ def validate(c: dict[str, Any], where: str) -> None:
         for key, value in table.items():
             rng = IDM_RANGES.get(key)
             if rng is None:
-                raise TpsimError(f"{where}: idm.{kind}.{key}: unknown key (known: {', '.join(sorted(IDM_RANGES))})")
+                raise TpsimError(
+                    f"{where}: idm.{kind}.{key}: unknown key (known: {', '.join(sorted(IDM_RANGES))})"
+                )
             if isinstance(value, bool) or not isinstance(value, int | float):
                 raise TpsimError(f"{where}: idm.{kind}.{key}: expected a number, found {value!r}")
             rng.check(value, f"{where}: idm.{kind}.{key}")
     if c["pedestrian_jaywalk"] > 0 and c["env"] not in JAYWALK_ENVS:
-        raise TpsimError(f"{where}: pedestrian_jaywalk: only {', '.join(JAYWALK_ENVS)} has crossings to jaywalk beside")
+        raise TpsimError(
+            f"{where}: pedestrian_jaywalk: only {', '.join(JAYWALK_ENVS)} has crossings to jaywalk beside"
+        )
     pp = c["pedestrian_pause"]
     if len(pp) != 2 or not (0 <= pp[0] <= 1 and pp[1] >= 1):
-        raise TpsimError(f"{where}: pedestrian_pause must be [share in [0, 1], mean >= 1 s], not {pp!r}")
+        raise TpsimError(
+            f"{where}: pedestrian_pause must be [share in [0, 1], mean >= 1 s], not {pp!r}"
+        )
     pw = c["pedestrian_wander"]
     if len(pw) != 2 or not (0 <= pw[0] <= 1.5 and pw[1] > 0):
-        raise TpsimError(f"{where}: pedestrian_wander must be [sigma in [0, 1.5] rad, tau > 0 s], not {pw!r}")
+        raise TpsimError(
+            f"{where}: pedestrian_wander must be [sigma in [0, 1.5] rad, tau > 0 s], not {pw!r}"
+        )

@@ -34,17 +34,27 @@ class HwIntersectionEnv(MixedTrafficMixin, IntersectionEnv):
     """A four-way junction (highway-env intersection-v0) with crosswalks on every arm."""
 
     ENV = "intersection"
-    SCENARIO_DEFAULTS = {"initial_vehicle_count": 10, "spawn_probability": 0.6,
-                         "crosswalk_distance": 13.5}
-    CORNER = AbstractLane.DEFAULT_WIDTH + 5 + AbstractLane.DEFAULT_WIDTH / 2  # [m] highway-env's outer_distance
+    SCENARIO_DEFAULTS = {
+        "initial_vehicle_count": 10,
+        "spawn_probability": 0.6,
+        "crosswalk_distance": 13.5,
+    }
+    CORNER = (
+        AbstractLane.DEFAULT_WIDTH + 5 + AbstractLane.DEFAULT_WIDTH / 2
+    )  # [m] highway-env's outer_distance
 
     def _entries(self) -> list[Entry]:
-        return [Entry((f"o{k}", f"ir{k}", 0), 5.0, tuple(f"o{j}" for j in range(4) if j != k))
-                for k in range(4)]
+        return [
+            Entry((f"o{k}", f"ir{k}", 0), 5.0, tuple(f"o{j}" for j in range(4) if j != k))
+            for k in range(4)
+        ]
 
     def _leaving(self, v: Any) -> bool:
-        return ("il" in v.lane_index[0] and "o" in v.lane_index[1]
-                and v.lane.local_coordinates(v.position)[0] >= v.lane.length - 4 * Car.LENGTH)
+        return (
+            "il" in v.lane_index[0]
+            and "o" in v.lane_index[1]
+            and v.lane.local_coordinates(v.position)[0] >= v.lane.length - 4 * Car.LENGTH
+        )
 
     # [m] beyond the crosswalk, where jaywalkers cross an arm (config pedestrian_jaywalk)
     JAYWALK_DISTANCES = (8.0, 16.0, 24.0, 32.0)
@@ -60,8 +70,11 @@ class HwIntersectionEnv(MixedTrafficMixin, IntersectionEnv):
         if self.config["pedestrian_jaywalk"] > 0:
             for k in range(4):
                 u, n = _arm_frame(k)
-                out += [Crosswalk(centre=(r + d) * u, across=n, half_length=off, marked=False)
-                        for d in self.JAYWALK_DISTANCES if r + d < self.config["sidewalk_length"] - 2.0]
+                out += [
+                    Crosswalk(centre=(r + d) * u, across=n, half_length=off, marked=False)
+                    for d in self.JAYWALK_DISTANCES
+                    if r + d < self.config["sidewalk_length"] - 2.0
+                ]
         return out
 
     def _crossing_of(self, arm: int, rng: np.random.Generator) -> Crosswalk:
@@ -69,8 +82,12 @@ class HwIntersectionEnv(MixedTrafficMixin, IntersectionEnv):
         cws = self.road.crosswalks
         share = self.config["pedestrian_jaywalk"]
         if share > 0 and rng.uniform() < share:
-            unmarked = [cw for cw in cws[4:] if np.dot(cw.centre, _arm_frame(arm)[0]) > 0
-                        and abs(float(np.dot(cw.centre, _arm_frame(arm)[1]))) < 1e-6]
+            unmarked = [
+                cw
+                for cw in cws[4:]
+                if np.dot(cw.centre, _arm_frame(arm)[0]) > 0
+                and abs(float(np.dot(cw.centre, _arm_frame(arm)[1]))) < 1e-6
+            ]
             if unmarked:
                 return unmarked[int(rng.integers(len(unmarked)))]
         return cws[arm]
@@ -111,9 +128,16 @@ class HwRoundaboutEnv(MixedTrafficMixin, RoundaboutEnv):
 
     ENV = "roundabout"
     SCENARIO_DEFAULTS = {
-        "spawn_probability": 0.35, "initial_flow_vehicles": 8, "crosswalk_distance": 55.0, "sidewalk_length": 110.0,
-        "desired_speed": {"car": [12.0, 16.0], "truck": [9.0, 12.0], "bus": [9.0, 12.0],
-                          "bicycle": [4.0, 6.0]},
+        "spawn_probability": 0.35,
+        "initial_flow_vehicles": 8,
+        "crosswalk_distance": 55.0,
+        "sidewalk_length": 110.0,
+        "desired_speed": {
+            "car": [12.0, 16.0],
+            "truck": [9.0, 12.0],
+            "bus": [9.0, 12.0],
+            "bicycle": [4.0, 6.0],
+        },
     }
     SPAWN_SPEED = 12.0  # [m/s]
     EXITS = ("exr", "sxr", "nxr", "wxr")
@@ -126,7 +150,11 @@ class HwRoundaboutEnv(MixedTrafficMixin, RoundaboutEnv):
         # highway-env's roundabout has no right of way at all; entering traffic yields to the ring.
         road = self.road
         road.give_way.clear()
-        ring = [v for v in road.vehicles if v.lane_index[0] in self.RING and v.lane_index[1] in self.RING]
+        ring = [
+            v
+            for v in road.vehicles
+            if v.lane_index[0] in self.RING and v.lane_index[1] in self.RING
+        ]
         for v in road.vehicles:
             idx = v.lane_index
             if idx[1] not in self.RING or idx[0] in self.RING:
@@ -150,11 +178,19 @@ class HwRoundaboutEnv(MixedTrafficMixin, RoundaboutEnv):
         return [Entry((f"{d}er", f"{d}es", 0), 5.0, self.EXITS) for d in self.SIDES]
 
     def _leaving(self, v: Any) -> bool:
-        return v.lane_index[1] in self.EXITS and v.lane.local_coordinates(v.position)[0] >= v.lane.length - 10
+        return (
+            v.lane_index[1] in self.EXITS
+            and v.lane.local_coordinates(v.position)[0] >= v.lane.length - 10
+        )
 
     def _arms(self) -> list[tuple[np.ndarray, np.ndarray]]:
         # access roads run along +y (south), +x (east), -y (north), -x (west) in highway-env's frame
-        us = [np.array([0.0, 1.0]), np.array([1.0, 0.0]), np.array([0.0, -1.0]), np.array([-1.0, 0.0])]
+        us = [
+            np.array([0.0, 1.0]),
+            np.array([1.0, 0.0]),
+            np.array([0.0, -1.0]),
+            np.array([-1.0, 0.0]),
+        ]
         return [(u, np.array([-u[1], u[0]])) for u in us]
 
     def _crosswalks(self) -> list[Crosswalk]:
@@ -202,10 +238,18 @@ class HwHighwayEnv(_StraightRoadMixin, HighwayEnv):
 
     ENV = "highway"
     SCENARIO_DEFAULTS = {
-        "lanes_count": 3, "vehicles_count": 30, "spawn_probability": 0.0,
-        "bicycles_per_minute": 3.0, "pedestrians_per_minute": 4.0, "sidewalk_length": 80.0,
-        "desired_speed": {"car": [22.0, 30.0], "truck": [20.0, 24.0], "bus": [20.0, 24.0],
-                          "bicycle": [4.0, 6.0]},
+        "lanes_count": 3,
+        "vehicles_count": 30,
+        "spawn_probability": 0.0,
+        "bicycles_per_minute": 3.0,
+        "pedestrians_per_minute": 4.0,
+        "sidewalk_length": 80.0,
+        "desired_speed": {
+            "car": [22.0, 30.0],
+            "truck": [20.0, 24.0],
+            "bus": [20.0, 24.0],
+            "bicycle": [4.0, 6.0],
+        },
     }
     INITIAL_PEDESTRIAN_MINUTES = 1.0
 
@@ -232,7 +276,10 @@ class HwHighwayEnv(_StraightRoadMixin, HighwayEnv):
         lo, hi = self._extent()
         w = AbstractLane.DEFAULT_WIDTH
         edge = 1.5 + w / 2
-        return [(-edge, lo, hi + 100.0), ((self.config["lanes_count"] - 1) * w + edge, lo, hi + 100.0)]
+        return [
+            (-edge, lo, hi + 100.0),
+            ((self.config["lanes_count"] - 1) * w + edge, lo, hi + 100.0),
+        ]
 
 
 class HwMergeEnv(_StraightRoadMixin, MergeEnv):
@@ -240,11 +287,17 @@ class HwMergeEnv(_StraightRoadMixin, MergeEnv):
 
     ENV = "merge"
     SCENARIO_DEFAULTS = {
-        "spawn_probability": 0.7, "initial_flow_vehicles": 6, "bicycles_per_minute": 6.0,
+        "spawn_probability": 0.7,
+        "initial_flow_vehicles": 6,
+        "bicycles_per_minute": 6.0,
         "pedestrians_per_minute": 6.0,
         "sidewalk_length": 80.0,
-        "desired_speed": {"car": [22.0, 28.0], "truck": [18.0, 22.0], "bus": [18.0, 22.0],
-                          "bicycle": [4.0, 6.0]},
+        "desired_speed": {
+            "car": [22.0, 28.0],
+            "truck": [18.0, 22.0],
+            "bus": [18.0, 22.0],
+            "bicycle": [4.0, 6.0],
+        },
     }
     SPAWN_SPEED = 20.0  # [m/s]
     END = ("c", "d")
@@ -259,7 +312,10 @@ class HwMergeEnv(_StraightRoadMixin, MergeEnv):
     INITIAL_BICYCLE_MINUTES = 1.0
 
     def _leaving(self, v: Any) -> bool:
-        return v.lane_index[:2] == self.END and v.lane.local_coordinates(v.position)[0] >= v.lane.length - 10
+        return (
+            v.lane_index[:2] == self.END
+            and v.lane.local_coordinates(v.position)[0] >= v.lane.length - 10
+        )
 
     def _sidewalks(self) -> list[tuple[float, float, float]]:
         w = AbstractLane.DEFAULT_WIDTH

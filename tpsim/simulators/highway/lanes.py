@@ -18,7 +18,9 @@ import numpy as np
 from highway_env import utils
 from highway_env.road.lane import CircularLane, StraightLane
 
-EPS = 1e-6  # [m, rad]: far above the rounding of these sums (1e-13 m at 1 km), far below any real gap
+EPS = (
+    1e-6  # [m, rad]: far above the rounding of these sums (1e-13 m at 1 km), far below any real gap
+)
 
 
 def on_lane_candidates(lane: Any, pos: np.ndarray, margin: float) -> np.ndarray:
@@ -33,7 +35,9 @@ def on_lane_candidates(lane: Any, pos: np.ndarray, margin: float) -> np.ndarray:
         turned = utils.wrap_to_pi(np.arctan2(d[:, 1], d[:, 0]) - lane.start_phase)
         lon = lane.direction * turned * lane.radius
         lat = lane.direction * (lane.radius - np.hypot(d[:, 0], d[:, 1]))
-        wrap = np.abs(np.abs(turned) - np.pi) < EPS  # where rounding may put the angle on either side
+        wrap = (
+            np.abs(np.abs(turned) - np.pi) < EPS
+        )  # where rounding may put the angle on either side
     else:
         return np.ones(len(pos), dtype=bool)
     across = np.abs(lat) <= lane.width / 2 + margin + EPS
@@ -45,7 +49,12 @@ class LaneTable:
     """The lanes of a road network in ``get_closest_lane_index``'s order, as arrays."""
 
     def __init__(self, network: Any) -> None:
-        self.indexes = [(f, t, i) for f, to in network.graph.items() for t, lanes in to.items() for i in range(len(lanes))]
+        self.indexes = [
+            (f, t, i)
+            for f, to in network.graph.items()
+            for t, lanes in to.items()
+            for i in range(len(lanes))
+        ]
         self.lanes = [network.graph[f][t][i] for f, t, i in self.indexes]
         n = len(self.lanes)
         self.straight = np.array([type(lane) is StraightLane for lane in self.lanes], dtype=bool)
@@ -60,11 +69,19 @@ class LaneTable:
         self.length = np.array([float(lane.length) for lane in self.lanes])
         for k, lane in enumerate(self.lanes):
             if self.straight[k]:
-                self.origin[k], self.along[k], self.across[k] = lane.start, lane.direction, lane.direction_lateral
+                self.origin[k], self.along[k], self.across[k] = (
+                    lane.start,
+                    lane.direction,
+                    lane.direction_lateral,
+                )
                 self.heading[k] = lane.heading
             elif self.circular[k]:
                 self.origin[k] = lane.center
-                self.radius[k], self.phase[k], self.turn[k] = lane.radius, lane.start_phase, lane.direction
+                self.radius[k], self.phase[k], self.turn[k] = (
+                    lane.radius,
+                    lane.start_phase,
+                    lane.direction,
+                )
 
     def closest(self, position: np.ndarray, heading: float | None) -> tuple[str, str, int]:
         """``RoadNetwork.get_closest_lane_index(position, heading)``: the exact distance of highway-env
@@ -79,9 +96,15 @@ class LaneTable:
         lat = np.where(self.straight, lat_s, lat_c)
         dist = np.abs(lat) + np.maximum(lon - self.length, 0) + np.maximum(-lon, 0)
         if heading is not None:
-            lane_heading = np.where(self.straight, self.heading, self.turn * lon / self.radius + self.phase + np.pi / 2 * self.turn)
+            lane_heading = np.where(
+                self.straight,
+                self.heading,
+                self.turn * lon / self.radius + self.phase + np.pi / 2 * self.turn,
+            )
             dist = dist + np.abs(utils.wrap_to_pi(heading - lane_heading))
-        unsure = ~(self.straight | self.circular) | (self.circular & (np.abs(np.abs(turned) - np.pi) < EPS))
+        unsure = ~(self.straight | self.circular) | (
+            self.circular & (np.abs(np.abs(turned) - np.pi) < EPS)
+        )
         if not np.isfinite(dist).all():
             unsure[:] = True
         best = dist[~unsure].min() if (~unsure).any() else np.inf

@@ -72,7 +72,10 @@ class MixedTrafficMixin:
     time: float
 
     if TYPE_CHECKING:  # the constructor of the AbstractEnv this is mixed into
-        def __init__(self, config: dict[str, Any] | None = None, render_mode: str | None = None) -> None: ...
+
+        def __init__(
+            self, config: dict[str, Any] | None = None, render_mode: str | None = None
+        ) -> None: ...
 
     # -- configuration ---------------------------------------------------------------------
     @classmethod
@@ -121,7 +124,11 @@ class MixedTrafficMixin:
                     kind = "car"
             self._set_speed(v, kind, self.np_random)
             self.spawned[kind] += 1
-        if self.config["ego_policy"] == "idm" and ego is not None and not isinstance(ego, MixedVehicle):
+        if (
+            self.config["ego_policy"] == "idm"
+            and ego is not None
+            and not isinstance(ego, MixedVehicle)
+        ):
             idm_ego = Car.create_from(ego)
             road.vehicles[road.vehicles.index(ego)] = idm_ego
             self.controlled_vehicles[self.controlled_vehicles.index(ego)] = idm_ego
@@ -130,9 +137,13 @@ class MixedTrafficMixin:
         for _ in range(self.config["initial_flow_vehicles"]):
             self._spawn_vehicle_flow(spread=self.INITIAL_VEHICLE_SPREAD)
         rng = self.tpsim_rng
-        for _ in range(rng.poisson(self.config["bicycles_per_minute"] * self.INITIAL_BICYCLE_MINUTES)):
+        for _ in range(
+            rng.poisson(self.config["bicycles_per_minute"] * self.INITIAL_BICYCLE_MINUTES)
+        ):
             self._spawn_bicycle(initial=True, tries=10)
-        for _ in range(rng.poisson(self.config["pedestrians_per_minute"] * self.INITIAL_PEDESTRIAN_MINUTES)):
+        for _ in range(
+            rng.poisson(self.config["pedestrians_per_minute"] * self.INITIAL_PEDESTRIAN_MINUTES)
+        ):
             self._spawn_pedestrian(initial=True)
 
     TOW_AFTER = 5.0  # [s] a crashed vehicle stays this long
@@ -149,7 +160,9 @@ class MixedTrafficMixin:
         lo, hi = self.config["desired_speed"][kind]
         v.set_desired_speed(rng.uniform(lo, hi))
         params = self.config["idm"].get(kind)
-        if params:  # the scenario's behaviour of this kind (vehicles.BEHAVIOUR_KEYS); none: the kind's own
+        if (
+            params
+        ):  # the scenario's behaviour of this kind (vehicles.BEHAVIOUR_KEYS); none: the kind's own
             v.set_behaviour(params, self.tpsim_rng)
 
     # -- stepping --------------------------------------------------------------------------
@@ -170,7 +183,9 @@ class MixedTrafficMixin:
         dt = 1 / self.config["policy_frequency"]
         self._clear()
         self._regulate()
-        if self._entries() and self.np_random.uniform() < min(1.0, self.config["spawn_probability"] * dt):
+        if self._entries() and self.np_random.uniform() < min(
+            1.0, self.config["spawn_probability"] * dt
+        ):
             self._spawn_vehicle_flow()
         rng = self.tpsim_rng
         for _ in range(rng.poisson(self.config["bicycles_per_minute"] / 60 * dt)):
@@ -186,8 +201,12 @@ class MixedTrafficMixin:
                 v.crashed_at = self.time
         # Crashed vehicles are towed away after a while, or they pile the whole queue up.
         road.vehicles = [
-            v for v in road.vehicles
-            if v in keep or not (self._leaving(v) or self.time - getattr(v, "crashed_at", self.time) > self.TOW_AFTER)
+            v
+            for v in road.vehicles
+            if v in keep
+            or not (
+                self._leaving(v) or self.time - getattr(v, "crashed_at", self.time) > self.TOW_AFTER
+            )
         ]
         for p in [p for p in road.pedestrians if p.finished or self._pedestrian_gone(p)]:
             road.remove_pedestrian(p)
@@ -222,7 +241,9 @@ class MixedTrafficMixin:
             if not entries:
                 return None
             entry = entries[int(rng.integers(len(entries)))]
-            s = entry.longitudinal + (rng.uniform(0, self.INITIAL_BICYCLE_SPREAD) if initial else 0.0)
+            s = entry.longitudinal + (
+                rng.uniform(0, self.INITIAL_BICYCLE_SPREAD) if initial else 0.0
+            )
             lo, hi = self.config["desired_speed"]["bicycle"]
             bike = self._spawn_on(entry, "bicycle", s, rng.uniform(lo, hi), rng)
             if bike is not None:
@@ -231,8 +252,9 @@ class MixedTrafficMixin:
 
     INITIAL_BICYCLE_SPREAD = 70.0  # [m] along the entry lane
 
-    def _spawn_on(self, entry: Entry, kind: str, s: float, speed: float,
-                  rng: np.random.Generator) -> MixedVehicle | None:
+    def _spawn_on(
+        self, entry: Entry, kind: str, s: float, speed: float, rng: np.random.Generator
+    ) -> MixedVehicle | None:
         cls = VEHICLE_CLASSES[kind]
         lane = self.road.network.get_lane(entry.lane)
         s = min(max(s, 0.0), lane.length - 1.0)
@@ -288,10 +310,20 @@ class MixedTrafficMixin:
             prng = rng.spawn(1)[0]
             length = float(np.sum(np.linalg.norm(np.diff(route.waypoints, axis=0), axis=1)))
             if prng.uniform() < share:
-                pause = (float(prng.uniform(0.1, 0.6)) * length, float(prng.exponential(mean_pause)))
+                pause = (
+                    float(prng.uniform(0.1, 0.6)) * length,
+                    float(prng.exponential(mean_pause)),
+                )
         # spawn() derives a stream without drawing from this one: with sigma = 0 nothing changes
-        p = Pedestrian(self.road, route, speed, position=position, wander=wander,
-                       rng=rng.spawn(1)[0] if wander is not None else None, pause=pause)
+        p = Pedestrian(
+            self.road,
+            route,
+            speed,
+            position=position,
+            wander=wander,
+            rng=rng.spawn(1)[0] if wander is not None else None,
+            pause=pause,
+        )
         for o in self.road.pedestrians:
             if np.linalg.norm(o.position - p.position) < 1.0:
                 return None
@@ -302,6 +334,7 @@ class MixedTrafficMixin:
     # -- what each scenario defines ----------------------------------------------------------
     def _regulate(self) -> None:
         """Right-of-way rules beyond highway-env's own, refreshed every frame."""
+
     def _entries(self) -> list[Entry]:
         return []
 

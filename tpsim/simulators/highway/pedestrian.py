@@ -38,8 +38,10 @@ class Crosswalk:
         """Corners [5, 2] (closed) of the strip, ``margin`` metres larger along the road [m]."""
         along = np.array([-self.across[1], self.across[0]])
         a, w = self.half_length, self.width / 2 + margin
-        corners = [self.centre + sa * a * self.across + sw * w * along
-                   for sa, sw in ((-1, -1), (-1, 1), (1, 1), (1, -1), (-1, -1))]
+        corners = [
+            self.centre + sa * a * self.across + sw * w * along
+            for sa, sw in ((-1, -1), (-1, 1), (1, 1), (1, -1), (-1, -1))
+        ]
         return np.array(corners)
 
     def kerb(self, side: int) -> np.ndarray:
@@ -75,12 +77,22 @@ class Pedestrian(RoadObject):
     WIDTH = 0.5  # [m]
     HEIGHT = 1.7  # [m]
     CROSSING_SPEEDUP = 1.1  # people walk a little faster on a crossing
-    accept_brake: float | None = None  # [m/s2] braking it expects of drivers before it steps out (None: the road's)
+    accept_brake: float | None = (
+        None  # [m/s2] braking it expects of drivers before it steps out (None: the road's)
+    )
     position: np.ndarray  # [2] m, highway-env's RoadObject's (declared for the type checker)
 
-    def __init__(self, road: Any, route: PedestrianRoute, speed: float, segment: int = 0,
-                 position: np.ndarray | None = None, wander: Wander | None = None,
-                 rng: np.random.Generator | None = None, pause: tuple[float, float] | None = None) -> None:
+    def __init__(
+        self,
+        road: Any,
+        route: PedestrianRoute,
+        speed: float,
+        segment: int = 0,
+        position: np.ndarray | None = None,
+        wander: Wander | None = None,
+        rng: np.random.Generator | None = None,
+        pause: tuple[float, float] | None = None,
+    ) -> None:
         start = route.waypoints[segment] if position is None else position
         # road=None: a pedestrian is not on a lane; highway-env must not snap it to one.
         super().__init__(None, start, 0.0, 0.0)
@@ -116,7 +128,12 @@ class Pedestrian(RoadObject):
         pauses), wandering off it if set."""
         if self._pause is not None:
             at, left = self._pause
-            if left > 0 and self._walked >= at and not self.committed and self.segment not in self.route.crossings:
+            if (
+                left > 0
+                and self._walked >= at
+                and not self.committed
+                and self.segment not in self.route.crossings
+            ):
                 self._pause = (at, left - dt)
                 self.speed = 0.0
                 return
@@ -128,11 +145,20 @@ class Pedestrian(RoadObject):
         self._walk(dt)
         self._on_route = self.position
         rng = self._rng
-        if self.speed > 0 and rng is not None:  # a waiting walker stands where it is (a wanderer has an rng)
+        if (
+            self.speed > 0 and rng is not None
+        ):  # a waiting walker stands where it is (a wanderer has an rng)
             # y points down in highway-env: (-sin, cos) of the heading is the walker's right
             right = np.array([-np.sin(self.heading), np.cos(self.heading)])
-            self._offset, self._psi = drift(self.wander, self._offset, self._psi, right, self.speed, dt,
-                                            float(rng.standard_normal()))
+            self._offset, self._psi = drift(
+                self.wander,
+                self._offset,
+                self._psi,
+                right,
+                self.speed,
+                dt,
+                float(rng.standard_normal()),
+            )
         self.position = self._on_route + self._offset
         moved = self.position - shown
         if float(np.linalg.norm(moved)) > 1e-6:
@@ -146,7 +172,11 @@ class Pedestrian(RoadObject):
         while budget > 1e-9 and not self.finished:
             cw = self.route.crossings.get(self.segment)
             if cw is not None and not self.committed:
-                clear = self.road.crosswalk_clear(cw) if self.accept_brake is None else self.road.crosswalk_clear(cw, self.accept_brake)
+                clear = (
+                    self.road.crosswalk_clear(cw)
+                    if self.accept_brake is None
+                    else self.road.crosswalk_clear(cw, self.accept_brake)
+                )
                 if not clear:
                     self.waiting = True
                     self.heading = self._segment_heading()

@@ -32,17 +32,19 @@ def road_users(env: Any) -> list[RoadUser]:
     road = env.unwrapped.road
     out = []
     for obj in [*road.vehicles, *road.pedestrians]:
-        out.append(RoadUser(
-            tpsim_id=road.uid(obj),
-            object_type=int(getattr(obj, "TPSIM_TYPE", 1)),
-            kind=getattr(obj, "KIND", "car"),
-            x=float(obj.position[0]),
-            y=-float(obj.position[1]),
-            length=float(obj.LENGTH),
-            width=float(obj.WIDTH),
-            height=float(getattr(obj, "HEIGHT", 1.5)),
-            heading=-float(obj.heading),
-            speed=float(obj.speed),
-            obj=obj,
-        ))
+        out.append(
+            RoadUser(
+                tpsim_id=road.uid(obj),
+                object_type=int(getattr(obj, "TPSIM_TYPE", 1)),
+                kind=getattr(obj, "KIND", "car"),
+                x=float(obj.position[0]),
+                y=-float(obj.position[1]),
+                length=float(obj.LENGTH),
+                width=float(obj.WIDTH),
+                height=float(getattr(obj, "HEIGHT", 1.5)),
+                heading=-float(obj.heading),
+                speed=float(obj.speed),
+                obj=obj,
+            )
+        )
     return out

@@ -28,7 +28,9 @@ COMFORT_BRAKE = 2.5  # [m/s2] a pedestrian only steps out if every vehicle can s
 REACTION_TIME = 0.8  # [s]
 STOP_MARGIN = 1.0  # [m] a vehicle this far or more before the crosswalk, stopped, lets people go
 LANE_MARGIN = 1.0  # [m] beside its lane a walker still makes a vehicle wait
-CLEAR_MARGIN = 1.5  # [s] a vehicle passes a walker's path only this long before the walker reaches it
+CLEAR_MARGIN = (
+    1.5  # [s] a vehicle passes a walker's path only this long before the walker reaches it
+)
 STOPPED = 0.5  # [m/s] below this a vehicle counts as waiting
 
 
@@ -48,7 +50,9 @@ class MixedRoadMixin:
         for cw in crosswalks:
             cw.lanes = _lanes_across(self.network, cw)
         self.collision_pairs: dict[str, set[frozenset[int]]] = {
-            "vehicle_vehicle": set(), "vehicle_bicycle": set(), "vehicle_pedestrian": set(),
+            "vehicle_vehicle": set(),
+            "vehicle_bicycle": set(),
+            "vehicle_pedestrian": set(),
             "vehicle_obstacle": set(),
         }
         self._next_uid = 1
@@ -80,7 +84,7 @@ class MixedRoadMixin:
         for i, a in enumerate(vehicles):
             if not a.crashed:
                 continue
-            for b in vehicles[i + 1:] + self.objects:
+            for b in vehicles[i + 1 :] + self.objects:
                 if _overlap(a, b):
                     if isinstance(b, Obstacle):
                         kind = "vehicle_obstacle"
@@ -94,12 +98,17 @@ class MixedRoadMixin:
             return
         # _overlap's own distance test, vectorised with EPS to spare: the exact test runs on the rest
         pw, pv = np.array([p.position for p in walkers]), np.array([v.position for v in vehicles])
-        reach = (np.array([p.diagonal for p in walkers])[:, None] + np.array([v.diagonal for v in vehicles])[None]) / 2
+        reach = (
+            np.array([p.diagonal for p in walkers])[:, None]
+            + np.array([v.diagonal for v in vehicles])[None]
+        ) / 2
         close = np.linalg.norm(pw[:, None] - pv[None], axis=-1) <= reach + EPS
         for i, j in zip(*np.nonzero(close), strict=True):
             p, v = walkers[i], vehicles[j]
             if _overlap(p, v):
-                self.collision_pairs["vehicle_pedestrian"].add(frozenset((self.uid(p), self.uid(v))))
+                self.collision_pairs["vehicle_pedestrian"].add(
+                    frozenset((self.uid(p), self.uid(v)))
+                )
 
     def act(self) -> None:
         """Every vehicle decides (highway-env's). Nobody moves while they decide, so the road users
@@ -194,7 +203,11 @@ class MixedRoadMixin:
         vehicles = self.vehicles
         for i, j in conflicting_pairs(vehicles):  # the checks do not depend on who yields
             yielding = self.respect_priorities(vehicles[i], vehicles[j])
-            if yielding is not None and isinstance(yielding, ControlledVehicle) and not isinstance(yielding, MDPVehicle):
+            if (
+                yielding is not None
+                and isinstance(yielding, ControlledVehicle)
+                and not isinstance(yielding, MDPVehicle)
+            ):
                 yielding.color = self.YIELDING_COLOR
                 yielding.target_speed = 0
                 yielding.is_yielding = True
@@ -230,8 +243,12 @@ class MixedRoadMixin:
                 if gap < -0.5:
                     continue  # already on it: clearing the crosswalk beats stopping on it
                 # the time it needs to be past the crosswalk, were it to go on at its speed
-                t_clear = (max(gap, 0.0) + cw.width + vehicle.LENGTH) / max(vehicle.speed, 2.0) + CLEAR_MARGIN
-                if not any(_in_lane_within(self.network.get_lane(lane_index), p, t_clear) for p in walkers):
+                t_clear = (max(gap, 0.0) + cw.width + vehicle.LENGTH) / max(
+                    vehicle.speed, 2.0
+                ) + CLEAR_MARGIN
+                if not any(
+                    _in_lane_within(self.network.get_lane(lane_index), p, t_clear) for p in walkers
+                ):
                     continue  # the walkers are on the other side and will not reach this lane in time
                 a = vehicle.yield_acceleration(max(gap, 0.0))
                 acc = a if acc is None else min(acc, a)
@@ -254,7 +271,10 @@ class MixedRoadMixin:
                     continue  # its rear is past the far edge
                 gap = d - v.LENGTH / 2
                 speed = max(v.speed, 0.0)
-                if gap < STOP_MARGIN or gap < speed * speed / (2 * brake) + speed * REACTION_TIME + STOP_MARGIN:
+                if (
+                    gap < STOP_MARGIN
+                    or gap < speed * speed / (2 * brake) + speed * REACTION_TIME + STOP_MARGIN
+                ):
                     return False
         return True
 
@@ -313,7 +333,9 @@ class _RoadUsers:
         return hit
 
 
-CONFLICT_TIMES = np.arange(0.25, 3, 0.25)  # [s] highway-env's is_conflict_possible: horizon 3, step 0.25
+CONFLICT_TIMES = np.arange(
+    0.25, 3, 0.25
+)  # [s] highway-env's is_conflict_possible: horizon 3, step 0.25
 
 
 def conflicting_pairs(vehicles: list[Any]) -> list[tuple[int, int]]:
@@ -324,9 +346,15 @@ def conflicting_pairs(vehicles: list[Any]) -> list[tuple[int, int]]:
     paths = [v.predict_trajectory_constant_speed(CONFLICT_TIMES) for v in vehicles]
     xy = np.array([np.asarray(p[0], dtype=float) for p in paths])  # [V, T, 2]
     length = np.array([v.LENGTH for v in vehicles], dtype=float)
-    near = (np.linalg.norm(xy[None, :] - xy[:, None], axis=-1) <= length[:, None, None] + EPS).any(axis=-1)
-    return [(i, j) for i in range(len(vehicles) - 1) for j in (np.flatnonzero(near[i, i + 1:]) + i + 1).tolist()
-            if _conflict(vehicles[i], vehicles[j], paths[i], paths[j])]
+    near = (np.linalg.norm(xy[None, :] - xy[:, None], axis=-1) <= length[:, None, None] + EPS).any(
+        axis=-1
+    )
+    return [
+        (i, j)
+        for i in range(len(vehicles) - 1)
+        for j in (np.flatnonzero(near[i, i + 1 :]) + i + 1).tolist()
+        if _conflict(vehicles[i], vehicles[j], paths[i], paths[j])
+    ]
 
 
 def _conflict(v1: Any, v2: Any, path1: tuple, path2: tuple) -> bool:
@@ -356,7 +384,10 @@ def _in_lane_within(lane: Any, walker: Pedestrian, horizon: float) -> bool:
 def _lanes_across(network: Any, cw: Crosswalk) -> list[tuple[tuple[str, str, int], float]]:
     lanes = []
     for index, lane in network.lanes_dict().items():
-        if not isinstance(lane, StraightLane) or abs(float(np.dot(lane.direction, cw.across))) > 0.3:
+        if (
+            not isinstance(lane, StraightLane)
+            or abs(float(np.dot(lane.direction, cw.across))) > 0.3
+        ):
             continue
         s, lat = lane.local_coordinates(cw.centre)
         if 0 <= s <= lane.length and abs(lat) <= cw.half_length:
@@ -381,7 +412,9 @@ def make_mixed(road: Road, crosswalks: list[Crosswalk]) -> MixedRoadMixin:
     """Turn the road an environment just built into a mixed road, in place."""
     base: type = type(road)
     road.__class__ = mixed_road_class(base)
-    road.network.__class__ = fast_lane_class(type(road.network))  # the same answers, vectorised (lanes.py)
+    road.network.__class__ = fast_lane_class(
+        type(road.network)
+    )  # the same answers, vectorised (lanes.py)
     mixed: MixedRoadMixin = road
     mixed.init_mixed(crosswalks)
     return mixed

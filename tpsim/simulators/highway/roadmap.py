@@ -26,7 +26,11 @@ def highway_roadmap(env: Any) -> RoadMap:
     areas: list[tuple[str, np.ndarray]] = []
     lines: list[tuple[str, np.ndarray]] = []
     for lane in road.network.lanes_list():
-        n = 2 if isinstance(lane, StraightLane) else max(3, math.ceil(lane.length / SAMPLE_STEP) + 1)
+        n = (
+            2
+            if isinstance(lane, StraightLane)
+            else max(3, math.ceil(lane.length / SAMPLE_STEP) + 1)
+        )
         s = np.linspace(0.0, lane.length, n)
         centre = np.array([lane.position(v, 0.0) for v in s]) * flip
         width = float(lane.width_at(0.0))
@@ -36,7 +40,10 @@ def highway_roadmap(env: Any) -> RoadMap:
                 continue
             edge = np.array([lane.position(v, (side - 0.5) * width) for v in s]) * flip
             lines.append(("divider" if kind == LineType.STRIPED else "border", edge))
-    areas += [("sidewalk", ribbon(seg * flip, SIDEWALK_WIDTH)) for seg in _sidewalk_segments(env.unwrapped)]
+    areas += [
+        ("sidewalk", ribbon(seg * flip, SIDEWALK_WIDTH))
+        for seg in _sidewalk_segments(env.unwrapped)
+    ]
     for cw in getattr(road, "crosswalks", []):
         if getattr(cw, "marked", True):  # jaywalkers' crossing points are no crosswalk
             areas.append(("crossing", cw.polygon()[:-1] * flip))
@@ -68,7 +75,7 @@ def _sidewalk_segments(base: Any) -> list[np.ndarray]:
         for i in range(len(r.waypoints) - 1):
             if i in r.crossings:
                 continue
-            seg = np.round(r.waypoints[i:i + 2], 1)
+            seg = np.round(r.waypoints[i : i + 2], 1)
             key = tuple(sorted(map(tuple, seg.tolist())))
             seen.setdefault(tuple(v for p in key for v in p), seg)
     return [seen[k] for k in sorted(seen)]

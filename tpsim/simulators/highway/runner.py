@@ -9,7 +9,10 @@ from tpsim.simulators.recording import TrackRecorder
 
 
 def make_env(
-    name: str, table: dict[str, Any] | None = None, density: float = 1.0, seed: int | None = None,
+    name: str,
+    table: dict[str, Any] | None = None,
+    density: float = 1.0,
+    seed: int | None = None,
     source: str = "",
 ) -> Any:
     """A reset highway-env env for scenario ``name`` (``hw-intersection`` ...) with mixed traffic.
@@ -22,12 +25,18 @@ def make_env(
     """
     from tpsim.simulators.highway.envs import resolve_config
 
-    return env_from_config(resolve_config(dict(table or {}), name, source), density, seed, source or name)
+    return env_from_config(
+        resolve_config(dict(table or {}), name, source), density, seed, source or name
+    )
 
 
 def env_from_config(
-    config: dict[str, Any], density: float, seed: int | None, where: str = "scenario",
-    pedestrians: float = 1.0, bicycles: float = 1.0,
+    config: dict[str, Any],
+    density: float,
+    seed: int | None,
+    where: str = "scenario",
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
 ) -> Any:
     """A reset env of a resolved config (``envs.resolve_config``) at ``density``, with the pedestrian
     and bicycle rates further multiplied by ``pedestrians`` and ``bicycles``."""
@@ -40,8 +49,16 @@ def env_from_config(
 
 
 def simulate(
-    config: dict[str, Any], *, name: str, frames: int, density: float, seed: int, progress: bool = False,
-    where: str = "scenario", pedestrians: float = 1.0, bicycles: float = 1.0,
+    config: dict[str, Any],
+    *,
+    name: str,
+    frames: int,
+    density: float,
+    seed: int,
+    progress: bool = False,
+    where: str = "scenario",
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
 ) -> tuple[Tracks, dict[str, Any], int, str]:
     """Run a resolved config for ``frames`` frames; returns (tracks, metadata, collisions, the
     road's ``RoadMap`` as JSON text for ``road.json``).

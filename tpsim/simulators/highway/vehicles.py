@@ -27,10 +27,16 @@ from tpsim.format.tracks import AgentType
 
 # the keys of a scenario's ``idm.<kind>`` table (config.IDM_RANGES) -> the attribute each sets
 BEHAVIOUR_KEYS = {
-    "comfort_acc_max": "COMFORT_ACC_MAX", "comfort_acc_min": "COMFORT_ACC_MIN", "time_wanted": "TIME_WANTED",
-    "jam_gap": "JAM_GAP", "politeness": "POLITENESS", "lane_offset": "LANE_OFFSET",
-    "accel_noise": "ACCEL_NOISE", "accel_noise_tau": "ACCEL_NOISE_TAU",
-    "lateral_wander": "LATERAL_WANDER", "lateral_wander_tau": "LATERAL_WANDER_TAU",
+    "comfort_acc_max": "COMFORT_ACC_MAX",
+    "comfort_acc_min": "COMFORT_ACC_MIN",
+    "time_wanted": "TIME_WANTED",
+    "jam_gap": "JAM_GAP",
+    "politeness": "POLITENESS",
+    "lane_offset": "LANE_OFFSET",
+    "accel_noise": "ACCEL_NOISE",
+    "accel_noise_tau": "ACCEL_NOISE_TAU",
+    "lateral_wander": "LATERAL_WANDER",
+    "lateral_wander_tau": "LATERAL_WANDER_TAU",
 }
 
 
@@ -134,11 +140,18 @@ class MixedVehicle(IDMVehicle):
             self.speed = 0.0
         rng = self._noise_rng
         if rng is not None:
-            for attr, sigma, tau in (("_accel_error", self.ACCEL_NOISE, self.ACCEL_NOISE_TAU),
-                                     ("_lateral_error", self.LATERAL_WANDER, self.LATERAL_WANDER_TAU)):
+            for attr, sigma, tau in (
+                ("_accel_error", self.ACCEL_NOISE, self.ACCEL_NOISE_TAU),
+                ("_lateral_error", self.LATERAL_WANDER, self.LATERAL_WANDER_TAU),
+            ):
                 if sigma > 0:
                     a = float(np.exp(-dt / tau))
-                    setattr(self, attr, getattr(self, attr) * a + sigma * np.sqrt(1 - a * a) * float(rng.standard_normal()))
+                    setattr(
+                        self,
+                        attr,
+                        getattr(self, attr) * a
+                        + sigma * np.sqrt(1 - a * a) * float(rng.standard_normal()),
+                    )
 
     def _update_passing(self) -> None:
         """Start, keep or end an in-lane pass of a slower bicycle ahead (single-lane roads only)."""
@@ -149,7 +162,9 @@ class MixedVehicle(IDMVehicle):
             return
         if self._passing is not None:
             bike = self._passing
-            if bike not in self.road.vehicles or self.lane_distance_to(bike) < -(self.LENGTH / 2 + bike.LENGTH / 2 + 2.0):
+            if bike not in self.road.vehicles or self.lane_distance_to(bike) < -(
+                self.LENGTH / 2 + bike.LENGTH / 2 + 2.0
+            ):
                 self._passing = None
         if self._passing is None:
             front, _ = self.road.neighbour_vehicles(self, self.lane_index)
@@ -166,7 +181,9 @@ class MixedVehicle(IDMVehicle):
             # Until the car has actually moved over, the bicycle stays its front vehicle.
             self._passing_clear = _laterally_clear(self, self._passing, margin=0.4)
 
-    def acceleration(self, ego_vehicle: Any, front_vehicle: Any = None, rear_vehicle: Any = None) -> float:
+    def acceleration(
+        self, ego_vehicle: Any, front_vehicle: Any = None, rear_vehicle: Any = None
+    ) -> float:
         if (
             ego_vehicle is self
             and self._passing is not None
@@ -176,14 +193,21 @@ class MixedVehicle(IDMVehicle):
             front_vehicle = _front_beyond(self, self._passing)
         return super().acceleration(ego_vehicle, front_vehicle, rear_vehicle)
 
-    def desired_gap(self, ego_vehicle: Any, front_vehicle: Any = None, projected: bool = True) -> float:
+    def desired_gap(
+        self, ego_vehicle: Any, front_vehicle: Any = None, projected: bool = True
+    ) -> float:
         """IDM's desired centre distance [m], counting both real lengths (highway-env assumes
         every vehicle is 5 m long, which lets a car run into the back of a bus)."""
         ab = -self.COMFORT_ACC_MAX * self.COMFORT_ACC_MIN
-        dv = (np.dot(ego_vehicle.velocity - front_vehicle.velocity, ego_vehicle.direction)
-              if projected else ego_vehicle.speed - front_vehicle.speed)
+        dv = (
+            np.dot(ego_vehicle.velocity - front_vehicle.velocity, ego_vehicle.direction)
+            if projected
+            else ego_vehicle.speed - front_vehicle.speed
+        )
         d0 = self.JAM_GAP + (ego_vehicle.LENGTH + front_vehicle.LENGTH) / 2
-        return float(d0 + ego_vehicle.speed * self.TIME_WANTED + ego_vehicle.speed * dv / (2 * np.sqrt(ab)))
+        return float(
+            d0 + ego_vehicle.speed * self.TIME_WANTED + ego_vehicle.speed * dv / (2 * np.sqrt(ab))
+        )
 
     def steering_control(self, target_lane_index: Any) -> float:
         """highway-env's lane-keeping controller, tracking ``lateral_target`` instead of 0."""
@@ -192,7 +216,9 @@ class MixedVehicle(IDMVehicle):
         lat -= self.lateral_target
         future_heading = target_lane.heading_at(long + self.speed * self.TAU_PURSUIT)
         lateral_speed_command = -self.KP_LATERAL * lat
-        heading_command = np.arcsin(np.clip(lateral_speed_command / utils.not_zero(self.speed), -1, 1))
+        heading_command = np.arcsin(
+            np.clip(lateral_speed_command / utils.not_zero(self.speed), -1, 1)
+        )
         heading_ref = future_heading + np.clip(heading_command, -np.pi / 4, np.pi / 4)
         heading_rate_command = self.KP_HEADING * utils.wrap_to_pi(heading_ref - self.heading)
         slip_angle = np.arcsin(
@@ -213,7 +239,9 @@ class MixedVehicle(IDMVehicle):
         ab = -self.COMFORT_ACC_MAX * self.COMFORT_ACC_MIN
         s_star = 0.5 + v * self.YIELD_TIME_GAP + v * v / (2 * np.sqrt(ab))
         v0 = utils.not_zero(min(self.target_speed, self.lane.speed_limit or np.inf))
-        return float(self.COMFORT_ACC_MAX * (1 - np.power(v / abs(v0), self.DELTA) - (s_star / gap) ** 2))
+        return float(
+            self.COMFORT_ACC_MAX * (1 - np.power(v / abs(v0), self.DELTA) - (s_star / gap) ** 2)
+        )
 
 
 def _laterally_clear(a: IDMVehicle, b: IDMVehicle, margin: float) -> bool:
@@ -300,4 +328,9 @@ class Bicycle(MixedVehicle):
     YIELD_STOP_GAP = 1.0  # [m]
 
 
-VEHICLE_CLASSES: dict[str, type[MixedVehicle]] = {"car": Car, "truck": Truck, "bus": Bus, "bicycle": Bicycle}
+VEHICLE_CLASSES: dict[str, type[MixedVehicle]] = {
+    "car": Car,
+    "truck": Truck,
+    "bus": Bus,
+    "bicycle": Bicycle,
+}

@@ -15,13 +15,21 @@ from tpsim.errors import TpsimError
 from tpsim.format.tracks import FRAME_DT
 
 CLASSES = ("car", "bus", "truck", "bicycle", "pedestrian")  # the vType ids tpsim writes
-VCLASS = {"car": "passenger", "bus": "bus", "truck": "truck", "bicycle": "bicycle", "pedestrian": "pedestrian"}
+VCLASS = {
+    "car": "passenger",
+    "bus": "bus",
+    "truck": "truck",
+    "bicycle": "bicycle",
+    "pedestrian": "pedestrian",
+}
 
 Size = Annotated[float, Range(0, 30, lo_open=True)]  # [m] a box side
 Speed = Annotated[float, Range(0, 100, lo_open=True)]  # [m/s]
 Accel = Annotated[float, Range(0, 50, lo_open=True)]  # [m/s^2]
 Share = Annotated[float, Range(0, 1)]
-PerHour = Annotated[float, Range(0, 36_000)]  # [1/h] at density 1; density scales it (see check_arrivals)
+PerHour = Annotated[
+    float, Range(0, 36_000)
+]  # [1/h] at density 1; density scales it (see check_arrivals)
 Weight = Annotated[float, Range(0, 1e6, lo_open=True)]
 Seconds = Annotated[float, Range(0, 86_400)]  # [s]
 
@@ -46,19 +54,29 @@ class VTypeConfig:
     lat_alignment: str | None = None  # preferred lateral position in the lane (sublane model)
     # [m] SL2015 lateral imperfection (lcSigma): drivers and riders drift within their lane
     lc_sigma: Annotated[float, Range(0, 5)] | None = None
-    jm_crossing_gap: Annotated[float, Range(0, 100)] | None = None  # [m] pedestrians: gap to vehicles when crossing
-    desired_max_speed: Speed | None = None  # [m/s] SUMO desiredMaxSpeed (cruising speed where no limit binds)
+    jm_crossing_gap: Annotated[float, Range(0, 100)] | None = (
+        None  # [m] pedestrians: gap to vehicles when crossing
+    )
+    desired_max_speed: Speed | None = (
+        None  # [m/s] SUMO desiredMaxSpeed (cruising speed where no limit binds)
+    )
     # [s] Krauss sigmaStep: how long one random dawdling deceleration is held (default: one
     # step, which averages out within a 0.5 s frame; longer holds give speed changes one can see)
     sigma_step: Annotated[float, Range(0, 10, lo_open=True)] | None = None
     impatience: Share | None = None  # junction model: willingness to force a minor-road gap, 0..1
-    jm_timegap_minor: Annotated[float, Range(0, 30)] | None = None  # [s] accepted time gap at a minor link
-    max_speed_lat: Annotated[float, Range(0, 10, lo_open=True)] | None = None  # [m/s] sublane: lateral speed
+    jm_timegap_minor: Annotated[float, Range(0, 30)] | None = (
+        None  # [s] accepted time gap at a minor link
+    )
+    max_speed_lat: Annotated[float, Range(0, 10, lo_open=True)] | None = (
+        None  # [m/s] sublane: lateral speed
+    )
 
     def check(self, source: str) -> None:
         for name in ("length", "width", "height"):
             if getattr(self, name) <= 0:
-                raise TpsimError(f"{source}: vtypes: {name} must be positive, not {getattr(self, name)}")
+                raise TpsimError(
+                    f"{source}: vtypes: {name} must be positive, not {getattr(self, name)}"
+                )
         if self.speed_factor <= 0 or self.speed_dev < 0:
             raise TpsimError(f"{source}: vtypes: speed_factor must be > 0 and speed_dev >= 0")
 
@@ -83,18 +101,29 @@ class SignalConfig:
     yellow: Annotated[float, Range(1, 20)] | None = None  # [s]; None keeps the network's
     min_green: Annotated[float, Range(1, 300)] = 5.0  # [s] actuated greens
     max_green: Annotated[float, Range(1, 300)] = 60.0  # [s]
-    offset: Annotated[float, Range(0, 3600)] | None = None  # [s] of every program; None keeps the network's
+    offset: Annotated[float, Range(0, 3600)] | None = (
+        None  # [s] of every program; None keeps the network's
+    )
 
     def check(self, source: str) -> None:
         if self.program not in SIGNAL_PROGRAMS:
-            raise TpsimError(f"{source}: signals.program: must be one of {', '.join(SIGNAL_PROGRAMS)}, not {self.program!r}")
+            raise TpsimError(
+                f"{source}: signals.program: must be one of {', '.join(SIGNAL_PROGRAMS)}, not {self.program!r}"
+            )
         if self.min_green > self.max_green:
-            raise TpsimError(f"{source}: signals.min_green: must not exceed max_green ({self.max_green:g})")
+            raise TpsimError(
+                f"{source}: signals.min_green: must not exceed max_green ({self.max_green:g})"
+            )
 
     @property
     def is_default(self) -> bool:
         """True when the network's programs run as built (no additional file)."""
-        return self.program == "network" and self.green_scale == 1.0 and self.yellow is None and self.offset is None
+        return (
+            self.program == "network"
+            and self.green_scale == 1.0
+            and self.yellow is None
+            and self.offset is None
+        )
 
 
 @dataclass(frozen=True)
@@ -115,19 +144,32 @@ class DemandConfig:
     od: list[tuple[str, str, Weight]] = field(default_factory=list)
     # [[from_edge, to_edge, weight], ...] for crossing pedestrians; empty: every fringe pair
     pedestrian_od: list[tuple[str, str, Weight]] = field(default_factory=list)
-    max_od_pairs: Annotated[int, Range(1, 10_000)] = 60  # automatic OD pairs kept per class (a random subset)
+    max_od_pairs: Annotated[int, Range(1, 10_000)] = (
+        60  # automatic OD pairs kept per class (a random subset)
+    )
 
     def check(self, source: str) -> None:
-        rates = ("vehicles_per_hour", "bicycles_per_hour", "pedestrians_crossing_per_hour", "pedestrians_along_per_hour")
+        rates = (
+            "vehicles_per_hour",
+            "bicycles_per_hour",
+            "pedestrians_crossing_per_hour",
+            "pedestrians_along_per_hour",
+        )
         for name in rates:
             if getattr(self, name) < 0:
                 raise TpsimError(f"{source}: demand.{name} must be >= 0, not {getattr(self, name)}")
-        if not (0 <= self.bus_share and 0 <= self.truck_share and self.bus_share + self.truck_share <= 1):
-            raise TpsimError(f"{source}: demand.bus_share and truck_share must be in [0, 1] and sum to <= 1")
+        if not (
+            0 <= self.bus_share and 0 <= self.truck_share and self.bus_share + self.truck_share <= 1
+        ):
+            raise TpsimError(
+                f"{source}: demand.bus_share and truck_share must be in [0, 1] and sum to <= 1"
+            )
         for key in ("od", "pedestrian_od"):
             for i, (_, _, w) in enumerate(getattr(self, key)):
                 if w <= 0:
-                    raise TpsimError(f"{source}: demand.{key}[{i}]: weight must be positive, not {w}")
+                    raise TpsimError(
+                        f"{source}: demand.{key}[{i}]: weight must be positive, not {w}"
+                    )
         if self.max_od_pairs < 1:
             raise TpsimError(f"{source}: demand.max_od_pairs must be >= 1")
 
@@ -135,13 +177,23 @@ class DemandConfig:
 def default_vtypes() -> dict[str, VTypeConfig]:
     """Box sizes near the real data's medians; speed factors tuned on the crossroad (see results/)."""
     return {
-        "car": VTypeConfig(length=4.6, width=1.8, height=1.5, speed_factor=0.9, speed_dev=0.15, sigma=0.5),
+        "car": VTypeConfig(
+            length=4.6, width=1.8, height=1.5, speed_factor=0.9, speed_dev=0.15, sigma=0.5
+        ),
         "bus": VTypeConfig(length=12.0, width=2.5, height=3.2, speed_factor=0.8, speed_dev=0.1),
         "truck": VTypeConfig(length=8.0, width=2.4, height=3.0, speed_factor=0.8, speed_dev=0.1),
         "bicycle": VTypeConfig(
-            length=1.7, width=0.65, height=1.7, max_speed=6.0, speed_factor=0.75, speed_dev=0.2, lat_alignment="arbitrary"
+            length=1.7,
+            width=0.65,
+            height=1.7,
+            max_speed=6.0,
+            speed_factor=0.75,
+            speed_dev=0.2,
+            lat_alignment="arbitrary",
         ),
-        "pedestrian": VTypeConfig(length=0.4, width=0.5, height=1.7, max_speed=1.6, speed_factor=0.85, speed_dev=0.2),
+        "pedestrian": VTypeConfig(
+            length=0.4, width=0.5, height=1.7, max_speed=1.6, speed_factor=0.85, speed_dev=0.2
+        ),
     }
 
 
@@ -149,21 +201,38 @@ def default_vtypes() -> dict[str, VTypeConfig]:
 class SumoScenario:
     """A SUMO scenario: network, timing, demand, vehicle types and model settings."""
 
-    network: str = "crossroad"  # name in sumo_nets/ or a .net.xml path (relative to the scenario file)
+    network: str = (
+        "crossroad"  # name in sumo_nets/ or a .net.xml path (relative to the scenario file)
+    )
     description: str = ""
-    duration: Annotated[float, Range(0, 86_400, lo_open=True)] = 600.0  # [s] logged after the warm-up
+    duration: Annotated[float, Range(0, 86_400, lo_open=True)] = (
+        600.0  # [s] logged after the warm-up
+    )
     warmup: Seconds = 120.0  # [s] simulated before logging starts, so the network fills up
-    step_length: Annotated[float, Range(0, 0.5, lo_open=True)] = 0.1  # [s] SUMO step; divides FRAME_DT
+    step_length: Annotated[float, Range(0, 0.5, lo_open=True)] = (
+        0.1  # [s] SUMO step; divides FRAME_DT
+    )
     seed: Annotated[int, Range(0, 2**31 - 1)] = 0  # SUMO --seed and tpsim's own demand sampling
-    lateral_resolution: Annotated[float, Range(0, 10)] = 0.8  # [m] sublane width (bicycles beside cars); 0 disables
-    pedestrian_model: str = "striping"  # SUMO --pedestrian.model: striping | nonInteracting | jupedsim
+    lateral_resolution: Annotated[float, Range(0, 10)] = (
+        0.8  # [m] sublane width (bicycles beside cars); 0 disables
+    )
+    pedestrian_model: str = (
+        "striping"  # SUMO --pedestrian.model: striping | nonInteracting | jupedsim
+    )
     collision_action: str = "warn"  # SUMO --collision.action: none | warn | teleport | remove
-    time_to_teleport: Annotated[float, Range(-1, 86_400)] = 120.0  # [s] SUMO --time-to-teleport; < 0 never
+    time_to_teleport: Annotated[float, Range(-1, 86_400)] = (
+        120.0  # [s] SUMO --time-to-teleport; < 0 never
+    )
     # a sensor's view like the real data's recording car: log only agents within log_radius
     # [m] of log_centre [m]; 0 logs the whole network
     log_radius: Annotated[float, Range(0, 1e5)] = 0.0
-    log_centre: tuple[Annotated[float, Range(-1e7, 1e7)], Annotated[float, Range(-1e7, 1e7)]] = (0.0, 0.0)
-    random_demand: bool = False  # ignore od lists; pick random fringe pairs for every permitted class
+    log_centre: tuple[Annotated[float, Range(-1e7, 1e7)], Annotated[float, Range(-1e7, 1e7)]] = (
+        0.0,
+        0.0,
+    )
+    random_demand: bool = (
+        False  # ignore od lists; pick random fringe pairs for every permitted class
+    )
     # SUMO's driverstate device (perception errors of headway and speeds that grow as awareness
     # falls): share of vehicles that carry one, and their awareness (1 = no error); 0 = no device
     driverstate_probability: Share = 0.0
@@ -175,7 +244,10 @@ class SumoScenario:
     # highway-env's): std of the deviation of their direction and its correlation time; applied
     # to the logged paths (SUMO's pedestrian models have no such drift, and vehicles do not see
     # it); 0 rad logs SUMO's paths as they are
-    pedestrian_wander: tuple[Annotated[float, Range(0, 1.5)], Annotated[float, Range(0.1, 60)]] = (0.0, 2.0)
+    pedestrian_wander: tuple[Annotated[float, Range(0, 1.5)], Annotated[float, Range(0.1, 60)]] = (
+        0.0,
+        2.0,
+    )
     # [share, s] walkers who stand a while on their way (SUMO's own stop stage of a person's plan,
     # at a random point of their first edge): the share of every walk, and the mean of the
     # (exponential) standing time; 0 walks on without stopping
@@ -188,14 +260,22 @@ class SumoScenario:
             raise TpsimError(f"{source}: duration must be > 0 and warmup >= 0")
         steps = FRAME_DT / self.step_length if self.step_length > 0 else 0.0
         if self.step_length <= 0 or abs(steps - round(steps)) > 1e-9:
-            raise TpsimError(f"{source}: step_length must divide {FRAME_DT} s (e.g. 0.1), not {self.step_length}")
+            raise TpsimError(
+                f"{source}: step_length must divide {FRAME_DT} s (e.g. 0.1), not {self.step_length}"
+            )
         unknown = sorted(set(self.vtypes) - set(CLASSES))
         if unknown:
-            raise TpsimError(f"{source}: vtypes.{unknown[0]}: unknown key (known: {', '.join(CLASSES)})")
+            raise TpsimError(
+                f"{source}: vtypes.{unknown[0]}: unknown key (known: {', '.join(CLASSES)})"
+            )
         if self.log_radius < 0:
-            raise TpsimError(f"{source}: log_radius must be >= 0 (0 logs everything), not {self.log_radius}")
+            raise TpsimError(
+                f"{source}: log_radius must be >= 0 (0 logs everything), not {self.log_radius}"
+            )
         if self.pedestrian_model not in ("striping", "nonInteracting", "jupedsim"):
-            raise TpsimError(f"{source}: pedestrian_model must be striping, nonInteracting or jupedsim")
+            raise TpsimError(
+                f"{source}: pedestrian_model must be striping, nonInteracting or jupedsim"
+            )
         if self.collision_action not in ("none", "warn", "teleport", "remove"):
             raise TpsimError(f"{source}: collision_action must be none, warn, teleport or remove")
 

@@ -48,7 +48,11 @@ def heading_from_sumo_angle(angle_deg: np.ndarray) -> np.ndarray:
 
 
 def sumo_to_centre(
-    x: np.ndarray, y: np.ndarray, angle_deg: np.ndarray, length: np.ndarray, front: np.ndarray | bool = True
+    x: np.ndarray,
+    y: np.ndarray,
+    angle_deg: np.ndarray,
+    length: np.ndarray,
+    front: np.ndarray | bool = True,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Convert SUMO positions ``[N]`` [m] and angles ``[N]`` [deg] to box centres and headings.
 

@@ -21,16 +21,33 @@ from tpsim.simulators.sumo.config import VCLASS, SumoScenario, VTypeConfig
 from tpsim.simulators.sumo.signals import write_signals
 
 _VTYPE_ATTRS = (
-    ("length", "length"), ("width", "width"), ("height", "height"), ("max_speed", "maxSpeed"),
-    ("speed_factor", "speedFactor"), ("speed_dev", "speedDev"), ("accel", "accel"), ("decel", "decel"),
-    ("sigma", "sigma"), ("tau", "tau"), ("min_gap", "minGap"), ("car_follow_model", "carFollowModel"),
-    ("lane_change_model", "laneChangeModel"), ("lat_alignment", "latAlignment"), ("lc_sigma", "lcSigma"),
-    ("jm_crossing_gap", "jmCrossingGap"), ("desired_max_speed", "desiredMaxSpeed"), ("sigma_step", "sigmaStep"),
-    ("impatience", "impatience"), ("jm_timegap_minor", "jmTimegapMinor"), ("max_speed_lat", "maxSpeedLat"),
+    ("length", "length"),
+    ("width", "width"),
+    ("height", "height"),
+    ("max_speed", "maxSpeed"),
+    ("speed_factor", "speedFactor"),
+    ("speed_dev", "speedDev"),
+    ("accel", "accel"),
+    ("decel", "decel"),
+    ("sigma", "sigma"),
+    ("tau", "tau"),
+    ("min_gap", "minGap"),
+    ("car_follow_model", "carFollowModel"),
+    ("lane_change_model", "laneChangeModel"),
+    ("lat_alignment", "latAlignment"),
+    ("lc_sigma", "lcSigma"),
+    ("jm_crossing_gap", "jmCrossingGap"),
+    ("desired_max_speed", "desiredMaxSpeed"),
+    ("sigma_step", "sigmaStep"),
+    ("impatience", "impatience"),
+    ("jm_timegap_minor", "jmTimegapMinor"),
+    ("max_speed_lat", "maxSpeedLat"),
 )
 
 
-PAUSE_FLOWS = 4  # flows per walk that stand a while: the quartile midpoints of an exponential duration
+PAUSE_FLOWS = (
+    4  # flows per walk that stand a while: the quartile midpoints of an exponential duration
+)
 _PAUSE_STREAM = 0x9A05  # seeds where pausing walkers stand
 
 
@@ -61,7 +78,9 @@ def _allows(edge: Any, vclass: str) -> bool:
 def has_sidewalks(net: Any) -> bool:
     """Whether some lane is reserved for pedestrians (allows them, forbids cars)."""
     return any(
-        lane.allows("pedestrian") and not lane.allows("passenger") for e in net.getEdges() for lane in e.getLanes()
+        lane.allows("pedestrian") and not lane.allows("passenger")
+        for e in net.getEdges()
+        for lane in e.getLanes()
     )
 
 
@@ -82,16 +101,22 @@ def fringe_edges(net: Any, vclass: str) -> tuple[list[Any], list[Any]]:
 
 
 def _same_road(a: Any, b: Any) -> bool:
-    return a.getID() == b.getID() or (a.getFromNode() == b.getToNode() and a.getToNode() == b.getFromNode())
+    return a.getID() == b.getID() or (
+        a.getFromNode() == b.getToNode() and a.getToNode() == b.getFromNode()
+    )
 
 
-def auto_od_pairs(net: Any, vclass: str, max_pairs: int, rng: np.random.Generator) -> list[tuple[str, str, float]]:
+def auto_od_pairs(
+    net: Any, vclass: str, max_pairs: int, rng: np.random.Generator
+) -> list[tuple[str, str, float]]:
     """Fringe-to-fringe pairs (different roads) with a route for ``vclass``; a random subset
     of at most ``max_pairs`` when there are more; weight 1 each."""
     walk = vclass == "pedestrian"
     sources, sinks = fringe_edges(net, vclass)
     if walk:  # pedestrians walk both ways, so every fringe edge is an origin and a destination
-        sources = sinks = sorted({e.getID(): e for e in sources + sinks}.values(), key=lambda e: e.getID())
+        sources = sinks = sorted(
+            {e.getID(): e for e in sources + sinks}.values(), key=lambda e: e.getID()
+        )
     pairs = [(a, b) for a in sources for b in sinks if not _same_road(a, b)]
     order = rng.permutation(len(pairs)) if len(pairs) > max_pairs else np.arange(len(pairs))
     out: list[tuple[str, str, float]] = []
@@ -126,7 +151,9 @@ def vtype_xml(name: str, vt: VTypeConfig, vclass: str | None = None) -> str:
     attrs = [f'id="{name}"', f'vClass="{vclass}"']
     for key, xml in _VTYPE_ATTRS:
         value = getattr(vt, key)
-        if value is None or (vclass == "pedestrian" and key in ("car_follow_model", "lane_change_model")):
+        if value is None or (
+            vclass == "pedestrian" and key in ("car_follow_model", "lane_change_model")
+        ):
             continue
         attrs.append(f"{xml}={quoteattr(str(value))}")
     return f"    <vType {' '.join(attrs)}/>"
@@ -140,8 +167,15 @@ def _check_edges(net: Any, od: list[tuple[str, str, float]], where: str) -> None
 
 
 def write_demand(
-    scen: SumoScenario, net_path: Path, folder: Path, *, density: float = 1.0, source: str = "scenario",
-    pedestrians: float = 1.0, bicycles: float = 1.0, net: Any = None,
+    scen: SumoScenario,
+    net_path: Path,
+    folder: Path,
+    *,
+    density: float = 1.0,
+    source: str = "scenario",
+    pedestrians: float = 1.0,
+    bicycles: float = 1.0,
+    net: Any = None,
     extra_vtypes: dict[str, tuple[str, VTypeConfig]] | None = None,
 ) -> DemandInfo:
     """Write ``folder/demand.rou.xml`` for ``scen`` on the network ``net_path``.
@@ -163,7 +197,9 @@ def write_demand(
     lines += [vtype_xml(name, vt, vclass) for name, (vclass, vt) in (extra_vtypes or {}).items()]
 
     share, mean_pause = scen.pedestrian_pause
-    pause_rng = np.random.default_rng([scen.seed, _PAUSE_STREAM])  # its own stream: OD sampling is unchanged
+    pause_rng = np.random.default_rng(
+        [scen.seed, _PAUSE_STREAM]
+    )  # its own stream: OD sampling is unchanged
 
     def walker_flows(fid: str, rate: float, walk: str, edge: str, rest: str, attrs: str) -> None:
         """The flow of one walk; with pauses, a share of it split into ``PAUSE_FLOWS`` flows that
@@ -197,7 +233,14 @@ def write_demand(
         for i, (a, b, w) in enumerate(od):
             r = rate * w / total
             if cls == "pedestrian":
-                walker_flows(f"ped_x{i}", r, f'<walk from="{a}" to="{b}"/>', a, f'<walk from="{a}" to="{b}"/>', "")
+                walker_flows(
+                    f"ped_x{i}",
+                    r,
+                    f'<walk from="{a}" to="{b}"/>',
+                    a,
+                    f'<walk from="{a}" to="{b}"/>',
+                    "",
+                )
             else:
                 lines.append(
                     f'    <flow id="{cls}_{i}" type="{cls}" begin="0" end="{end:g}" period="exp({r:.9g})" '
@@ -207,7 +250,11 @@ def write_demand(
     def vehicle_od(vclass: str) -> list[tuple[str, str, float]]:
         if d.od and not scen.random_demand:
             _check_edges(net, d.od, f"{source}: demand.od")
-            return [p for p in d.od if net.getShortestPath(net.getEdge(p[0]), net.getEdge(p[1]), vClass=vclass)[0]]
+            return [
+                p
+                for p in d.od
+                if net.getShortestPath(net.getEdge(p[0]), net.getEdge(p[1]), vClass=vclass)[0]
+            ]
         return auto_od_pairs(net, vclass, d.max_od_pairs, rng)
 
     motor = d.vehicles_per_hour
@@ -216,7 +263,10 @@ def write_demand(
     flows("truck", motor * d.truck_share, vehicle_od("truck"))
     flows("bicycle", d.bicycles_per_hour * bicycles, vehicle_od("bicycle"))
 
-    crossing, walking_along = d.pedestrians_crossing_per_hour * pedestrians, d.pedestrians_along_per_hour * pedestrians
+    crossing, walking_along = (
+        d.pedestrians_crossing_per_hour * pedestrians,
+        d.pedestrians_along_per_hour * pedestrians,
+    )
     walkers = crossing + walking_along
     if walkers > 0 and not has_sidewalks(net):
         if not scen.random_demand:
@@ -241,9 +291,13 @@ def write_demand(
             walker_flows(f"ped_a{i}", rate, walk, e, walk, ' departPos="0"')
         if along and rate > 0:
             info.od_pairs["pedestrian_along"] = len(along)
-    if not info.od_pairs and info.skipped:  # demand was asked for, but the network carries none of it
+    if (
+        not info.od_pairs and info.skipped
+    ):  # demand was asked for, but the network carries none of it
         reasons = "; ".join(f"{k}: {v}" for k, v in sorted(info.skipped.items()))
-        raise TpsimError(f"{source}: network {net_path.name} has no route for any class with demand ({reasons})")
+        raise TpsimError(
+            f"{source}: network {net_path.name} has no route for any class with demand ({reasons})"
+        )
     lines.append("</routes>")
     folder.mkdir(parents=True, exist_ok=True)
     info.route_file.write_text("\n".join(lines) + "\n", encoding="utf-8")

@@ -32,8 +32,11 @@ class TypeTable:
             vt = self._ls.vehicletype
             vclass = vt.getVehicleClass(type_id)
             row = (
-                object_type_of_vclass(vclass), vt.getLength(type_id), vt.getWidth(type_id),
-                vt.getHeight(type_id), vclass != "pedestrian",
+                object_type_of_vclass(vclass),
+                vt.getLength(type_id),
+                vt.getWidth(type_id),
+                vt.getHeight(type_id),
+                vclass != "pedestrian",
             )
             self._cache[type_id] = row
         return row
@@ -76,7 +79,12 @@ class FrameReader:
         c = ls.constants
         self._c = c
         self._speed = speed
-        self.variables = (c.VAR_POSITION, c.VAR_ANGLE, c.VAR_TYPE, *((c.VAR_SPEED,) if speed else ()))
+        self.variables = (
+            c.VAR_POSITION,
+            c.VAR_ANGLE,
+            c.VAR_TYPE,
+            *((c.VAR_SPEED,) if speed else ()),
+        )
         self.types = TypeTable(ls)
         self._seen: tuple[set[str], set[str]] = (set(), set())
 
@@ -101,8 +109,31 @@ class FrameReader:
                     continue
                 otype, length, width, height, front = self.types(r[c.VAR_TYPE])
                 ids.append(key)
-                rows.append((person, otype, x, y, r[c.VAR_ANGLE], length, width, height, front,
-                             r[c.VAR_SPEED] if self._speed else 0.0))
+                rows.append(
+                    (
+                        person,
+                        otype,
+                        x,
+                        y,
+                        r[c.VAR_ANGLE],
+                        length,
+                        width,
+                        height,
+                        front,
+                        r[c.VAR_SPEED] if self._speed else 0.0,
+                    )
+                )
         a = np.array(rows, dtype=np.float64).reshape(-1, 10)
         cx, cy, heading = sumo_to_centre(a[:, 2], a[:, 3], a[:, 4], a[:, 5], a[:, 8])
-        return Frame(ids, a[:, 0].astype(bool), a[:, 1].astype(np.int64), cx, cy, heading, a[:, 5], a[:, 6], a[:, 7], a[:, 9])
+        return Frame(
+            ids,
+            a[:, 0].astype(bool),
+            a[:, 1].astype(np.int64),
+            cx,
+            cy,
+            heading,
+            a[:, 5],
+            a[:, 6],
+            a[:, 7],
+            a[:, 9],
+        )

@@ -64,13 +64,21 @@ def sumo_roadmap(net_path: str) -> RoadMap:
                 x, y = (float(v) for v in np.round(in_lane.getShape()[-1][:2], 2))
                 key = (x, y)
                 stops.setdefault(key, (tls.getID(), set()))[1].add(int(link))
-    order = {k: i for i, k in enumerate(("junction", "road", "bike", "sidewalk", "walkingarea", "crossing"))}
+    order = {
+        k: i
+        for i, k in enumerate(("junction", "road", "bike", "sidewalk", "walkingarea", "crossing"))
+    }
     areas.sort(key=lambda a: order[a[0]])  # stable: network order within a kind
     keys = sorted(stops)
     signals = np.array(keys, dtype=float).reshape(-1, 2)
     links = tuple((stops[k][0], tuple(sorted(stops[k][1]))) for k in keys)
-    return RoadMap(areas=tuple(areas), lines=tuple(lines), signals=signals, source=str(Path(net_path)),
-                   signal_links=links)
+    return RoadMap(
+        areas=tuple(areas),
+        lines=tuple(lines),
+        signals=signals,
+        source=str(Path(net_path)),
+        signal_links=links,
+    )
 
 
 def run_roadmap(meta: dict[str, Any], folder: Path) -> RoadMap | None:

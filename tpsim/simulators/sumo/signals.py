@@ -35,8 +35,10 @@ def signals_xml(net: Any, signals: SignalConfig) -> str | None:
         prog = programs[sorted(programs)[0]]
         kind = prog.getType() if signals.program == "network" else signals.program
         offset = prog.getOffset() if signals.offset is None else signals.offset
-        lines.append(f"    <tlLogic id={quoteattr(tl.getID())} type={quoteattr(str(kind))} programID=\"{PROGRAM_ID}\" "
-                     f"offset=\"{float(offset):g}\">")
+        lines.append(
+            f'    <tlLogic id={quoteattr(tl.getID())} type={quoteattr(str(kind))} programID="{PROGRAM_ID}" '
+            f'offset="{float(offset):g}">'
+        )
         for ph in prog.getPhases():
             duration = float(ph.duration)
             extra = ""
@@ -46,7 +48,9 @@ def signals_xml(net: Any, signals: SignalConfig) -> str | None:
                     extra = f' minDur="{min(signals.min_green, duration):.6g}" maxDur="{max(signals.max_green, duration):.6g}"'
             elif signals.yellow is not None and any(c in "yY" for c in ph.state):
                 duration = signals.yellow
-            lines.append(f'        <phase duration="{duration:.6g}" state={quoteattr(ph.state)}{extra}/>')
+            lines.append(
+                f'        <phase duration="{duration:.6g}" state={quoteattr(ph.state)}{extra}/>'
+            )
         lines.append("    </tlLogic>")
     return "<additional>\n" + "\n".join(lines) + "\n</additional>\n"
 

@@ -24,7 +24,9 @@ def sumo_home() -> Path:
     try:
         import sumo
     except ImportError:
-        raise TpsimError("SUMO is not installed: pip install eclipse-sumo libsumo sumolib") from None
+        raise TpsimError(
+            "SUMO is not installed: pip install eclipse-sumo libsumo sumolib"
+        ) from None
     return Path(sumo.SUMO_HOME)
 
 
@@ -74,7 +76,9 @@ def sumo_messages(log: Path) -> Iterator[Callable[[BaseException], str]]:
             text = log.read_text(encoding="utf-8", errors="replace")
         except OSError:
             text = ""
-        errors = [ln.removeprefix("Error:").strip() for ln in text.splitlines() if ln.startswith("Error:")]
+        errors = [
+            ln.removeprefix("Error:").strip() for ln in text.splitlines() if ln.startswith("Error:")
+        ]
         return "; ".join(dict.fromkeys(e for e in errors if e)) or str(exc)
 
     try:
