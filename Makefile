@@ -22,7 +22,8 @@ demo: $(STAMP)
 	$(PY) -m tpsim.demo
 
 test: $(STAMP)
-	$(PY) -m ruff check tpsim tests benchmarks
+	$(PY) -m ruff check tpsim tests benchmarks examples docs
+	$(PY) -m ruff format --check tpsim tests benchmarks examples docs
 	$(PY) -m pytest
 
 # mypy over tpsim/ (config in pyproject.toml). Not yet part of `make test`: envs/ and models/ still
