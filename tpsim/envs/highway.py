@@ -56,6 +56,21 @@ EGO_RANGES: dict[str, Range] = {
 }
 
 
+def route_from_here(route: list[tuple] | None, lane_index: tuple) -> list[tuple]:
+    """The lanes of ``route`` from the ego's ``lane_index`` on, that lane first.
+
+    highway-env's route entries may leave the lane id ``None`` (any lane of that road) and are
+    dropped only as the ego leaves them, so an entry is the ego's lane when its road (``from``,
+    ``to``) is, and the entries up to it are behind the ego. Comparing whole indices instead put
+    the ego's lane in front of its own route entry, so the path ran on through the same lane
+    again, back behind the ego, once the lane ended (the planner then checked a path the ego
+    was not on). Off the route, the ego's lane comes first, then the route.
+    """
+    route = list(route or [])
+    here = [i for i, r in enumerate(route) if tuple(r[:2]) == tuple(lane_index[:2])]
+    return [lane_index, *route[here[0] + 1 :]] if here else [lane_index, *route]
+
+
 class _AccelVehicle(MDPVehicle):
     """highway-env's route-following ego, but the longitudinal command is an acceleration."""
 
@@ -238,9 +253,7 @@ class EgoAccelMixin:
         """``[M, 2]`` the ego's lane centre ahead along its route, 1 m apart, right-handed frame."""
         ego = self.vehicle
         net = self.road.network
-        route = ego.route or [ego.lane_index]
-        if route[0] != ego.lane_index:
-            route = [ego.lane_index, *[r for r in route if r != ego.lane_index]]
+        route = route_from_here(ego.route, ego.lane_index)
         s0 = float(ego.lane.local_coordinates(ego.position)[0])
         pts = [
             net.position_heading_along_route(route, s0 + d, 0.0, ego.lane_index)[0]
@@ -315,7 +328,7 @@ class IntersectionPredictEnv(EgoAccelMixin, HwIntersectionEnv):
 
     def _route_total(self) -> float:
         ego, net = self.vehicle, self.road.network
-        route = ego.route or [ego.lane_index]
+        route = route_from_here(ego.route, ego.lane_index)
         s0 = float(ego.lane.local_coordinates(ego.position)[0])
         total = sum(net.get_lane(li).length for li in route[:-1]) if len(route) > 1 else 0.0
         return float(total - s0 + 25.0)  # highway-env's has_arrived: 25 m into the exit lane
