@@ -40,6 +40,7 @@ from tpsim.planning.ladder import (
     LADDER,
     assemble,
     cell_json,
+    cell_name,
     chunks,
     paired_difference,
     read_cell,
@@ -90,6 +91,13 @@ def run(args: argparse.Namespace) -> None:
     preds = tuple(args.predictor or LADDER)
     tasks, cells = [], {}
     for p in preds:
+        name = cell_name(args.env, args.family, args.observation, args.density, p)
+        done_cell = args.cells / f"{name}.json"
+        if not args.overwrite and done_cell.is_file():
+            if read_cell(done_cell)["episodes"] == args.episodes:
+                # its chunks may be gone (runs/ is scratch): the cell file is the result
+                print(f"{name}: cell file there ({args.episodes} episodes), kept", flush=True)
+                continue
         ts = chunks(
             args.env,
             args.family,
