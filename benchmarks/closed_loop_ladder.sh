@@ -13,15 +13,13 @@ run() { python -m benchmarks.closed_loop run "$@"; }
 N=25     # seeds per cell where no larger run was paid for
 BIG=300  # seeds where a family can show a difference between predictors
 FIVE="--predictor oracle --predictor trafficpredict --predictor kalman --predictor cv --predictor none"
-# perception in the loop first (the issue's targets are about it); the families that can tell
-# predictors apart at BIG seeds for five rungs (the two noisy CVs at N)
+# perception in the loop first (the issue's targets are about it)
 run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes $BIG
-run --env tpsim/StreetPredict-v0 --family pedestrian_stepout --observation apollo --episodes $BIG $FIVE
-run --env tpsim/StreetPredict-v0 --family pedestrian_stepout --observation apollo --episodes $N \
-    --predictor cv+noise0.5 --predictor cv+noise1
 run --env tpsim/IntersectionPredict-v0 --family left_turn --observation apollo --episodes $N
 run --env tpsim/MergePredict-v0 --family dense_merge --observation apollo --episodes $N
 run --env tpsim/MergePredict-v0 --family cyclist_merge --observation apollo --episodes $N
+run --env tpsim/StreetPredict-v0 --family pedestrian_stepout --observation apollo --episodes $N \
+    --predictor cv+noise0.5 --predictor cv+noise1
 # exact perception: the oracle's targets (completion >= 0.9, at fault <= 0.02) on every family
 run --env tpsim/Crossroad-v0 --family left_turn --observation none --episodes $N
 for fam in "StreetPredict-v0 pedestrian_stepout" "IntersectionPredict-v0 left_turn" \
@@ -32,5 +30,11 @@ for fam in "StreetPredict-v0 pedestrian_stepout" "IntersectionPredict-v0 left_tu
     else
         run --env "tpsim/$1" --family "$2" --observation none --episodes $N --predictor oracle
     fi
+done
+# the street step-out can tell predictors apart at BIG seeds: five rungs, in stages of 100 seeds
+# (each stage's cells are complete; the next reuses its chunks)
+for n in 100 200 $BIG; do
+    run --env tpsim/StreetPredict-v0 --family pedestrian_stepout --observation apollo \
+        --episodes $n $FIVE
 done
 python -m benchmarks.closed_loop report
