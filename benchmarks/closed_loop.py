@@ -1,15 +1,20 @@
-"""The prediction-quality ladder in closed loop: the predictive planner fed by oracle, TP, Kalman, CV,
-CV with 0.5 m / 1 m position noise and no prediction, on the same seeds, with exact perception and
-with the ``apollo`` observation model in the loop, on every scenario family.
+"""The prediction-quality ladder in closed loop: the predictive planner fed by oracle, TP, Kalman,
+CV, CV with 0.5 m / 1 m position noise and no prediction, on the same seeds, with exact perception
+and with the ``apollo`` observation model in the loop, on every scenario family.
 
 Commands (a cell's chunks land in runs/closed_loop/chunks/ as they finish, so a run can be split
 or interrupted; a finished cell lands in results/closed_loop/cells/; ``report`` assembles
 results/closed_loop.md, .json and one figure per family from the cells):
 
-    nice -n 10 python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300
-    nice -n 10 python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 --family left_turn --observation apollo --episodes 300 --predictor trafficpredict --overwrite   # rerun one cell (a new checkpoint)
+    nice -n 10 python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 \\
+        --family left_turn --observation apollo --episodes 300
+    # rerun one cell (a new checkpoint):
+    nice -n 10 python -m benchmarks.closed_loop run --env tpsim/Crossroad-v0 \\
+        --family left_turn --observation apollo --episodes 300 --predictor trafficpredict \\
+        --overwrite
     nice -n 10 python -m benchmarks.closed_loop report
-    sh benchmarks/closed_loop_ladder.sh   # every family and perception at the committed budget, then the report
+    # every family and perception at the committed budget, then the report:
+    sh benchmarks/closed_loop_ladder.sh
 
 A cell file keeps the envelope of the run that wrote it and its episodes one line each (a column
 list and rows), so that 300 episodes stay a few hundred lines.
@@ -55,34 +60,38 @@ CHUNKS = ROOT / "runs" / "closed_loop"  # scratch (git-ignored): every episode's
 COMMAND = "nice -n 10 python -m benchmarks.closed_loop"
 PERCEPTIONS = ("none", "apollo")
 BASE = "cv"
-INTRO = """The predictive speed planner (`tpsim.planning.predictive`: constant-acceleration candidates, then gap
-acceptance by creeping with a braking contingency) fed by each predictor of the ladder, on the same seeds
-(0 .. N-1) of each scenario family, with exact perception (`none`) and with the fitted ApolloScape observation
-model in the loop (`apollo`, `tpsim.envs.perception`: every other road user passes through it online, with
-AR(1) position noise, time jitter and outliers, heading noise and flips, box jitter, misses, fragments under
-new ids and a 61 m range around the ego, before the predictor and the planner see it). Collisions, fault,
-TTC, comfort and the loop errors are measured on the simulator's truth.
+INTRO = """The predictive speed planner (`tpsim.planning.predictive`: constant-acceleration
+candidates, then gap acceptance by creeping with a braking contingency) fed by each predictor of the
+ladder, on the same seeds (0 .. N-1) of each scenario family, with exact perception (`none`) and
+with the fitted ApolloScape observation model in the loop (`apollo`, `tpsim.envs.perception`: every
+other road user passes through it online, with AR(1) position noise, time jitter and outliers,
+heading noise and flips, box jitter, misses, fragments under new ids and a 61 m range around the
+ego, before the predictor and the planner see it). Collisions, fault, TTC, comfort and the loop
+errors are measured on the simulator's truth.
 
-The families (`scenario_family`; each one's doc in `tpsim/envs/` says why a wrong forecast costs there):
-`left_turn` on `tpsim/Crossroad-v0` (SUMO: an unprotected left turn across oncoming traffic, permissive
-green), `pedestrian_stepout` on `tpsim/StreetPredict-v0` (highway-env: walkers stepping out between parked
-cars, half of them hasty), `cyclist_merge` and `dense_merge` on `tpsim/MergePredict-v0` (highway-env: riders
-off an ending bike lane, and a dense ramp flow, cutting into the ego's lane).
+The families (`scenario_family`; each one's doc in `tpsim/envs/` says why a wrong forecast costs
+there): `left_turn` on `tpsim/Crossroad-v0` (SUMO: an unprotected left turn across oncoming traffic,
+permissive green), `pedestrian_stepout` on `tpsim/StreetPredict-v0` (highway-env: walkers stepping
+out between parked cars, half of them hasty), `cyclist_merge` and `dense_merge` on
+`tpsim/MergePredict-v0` (highway-env: riders off an ending bike lane, and a dense ramp flow, cutting
+into the ego's lane).
 
-**Score** (`tpsim.planning.score`, after nuPlan's closed-loop score): multipliers for an at-fault collision
-(nuPlan's rules, `tpsim.envs.fault`: not at fault while the ego stands or when hit from behind), leaving the
-route corridor and not making progress; weighted TTC >= 0.95 s (5), progress against the oracle's on the same
-seed and perception (5) and the share of steps with jerk <= 4.13 m/s^3 and lateral acceleration <= 4.89 m/s^2
-(2). **Loop WSADE**: the challenge's weighted ADE of the forecasts the planner saw, scored against what the
-agents then did (open-loop error of the same predictions). **Forecast jitter**: how far a forecast for one
-instant moves from one step to the next (temporal consistency). Rates: Wilson 95 % intervals; means and paired
-differences: percentile bootstrap (2000 resamples) over episodes; Spearman's rho over the ladder with seeds
-resampled (1000). Latency is wall time on a shared machine and varies between runs; everything else is
+**Score** (`tpsim.planning.score`, after nuPlan's closed-loop score): multipliers for an at-fault
+collision (nuPlan's rules, `tpsim.envs.fault`: not at fault while the ego stands or when hit from
+behind), leaving the route corridor and not making progress; weighted TTC >= 0.95 s (5), progress
+against the oracle's on the same seed and perception (5) and the share of steps with jerk <= 4.13
+m/s^3 and lateral acceleration <= 4.89 m/s^2 (2). **Loop WSADE**: the challenge's weighted ADE of
+the forecasts the planner saw, scored against what the agents then did (open-loop error of the same
+predictions). **Forecast jitter**: how far a forecast for one instant moves from one step to the
+next (temporal consistency). Rates: Wilson 95 % intervals; means and paired differences: percentile
+bootstrap (2000 resamples) over episodes; Spearman's rho over the ladder with seeds resampled
+(1000). Latency is wall time on a shared machine and varies between runs; everything else is
 determined by the seeds."""
 
 
 def run(args: argparse.Namespace) -> None:
-    """Run every predictor's cell (missing chunks only, unless ``--overwrite``) and write the cell files."""
+    """Run every predictor's cell (missing chunks only, unless ``--overwrite``) and write the cell
+    files."""
     from tpsim.format.io import write_atomic
     from tpsim.sweep.executors import run_tasks
 
@@ -117,7 +126,8 @@ def run(args: argparse.Namespace) -> None:
 
     def done(r: dict[str, Any]) -> None:
         print(
-            f"  {Path(r['path']).parent.name}/{Path(r['path']).name}: {r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU",
+            f"  {Path(r['path']).parent.name}/{Path(r['path']).name}: "
+            f"{r['wall_s']:.0f} s wall, {r['cpu_s']:.0f} s CPU",
             flush=True,
         )
 
@@ -131,8 +141,9 @@ def run(args: argparse.Namespace) -> None:
             cell_json(_rounded(cell), envelope(threads=1)).encode(),
         )
         print(
-            f"{ts[0].cell}: at fault {cell['at_fault_collision_rate']:.3f}, completion {cell['route_completion']:.2f}, "
-            f"loop WSADE {cell['loop_wsade']:.2f}, jitter {cell['forecast_jitter']:.2f} ({cell['wall_s']:.0f} s)",
+            f"{ts[0].cell}: at fault {cell['at_fault_collision_rate']:.3f}, "
+            f"completion {cell['route_completion']:.2f}, loop WSADE {cell['loop_wsade']:.2f}, "
+            f"jitter {cell['forecast_jitter']:.2f} ({cell['wall_s']:.0f} s)",
             flush=True,
         )
 
@@ -222,8 +233,8 @@ def figure(
     rhos: dict[str, tuple[float, float, float]],
     path: Path,
 ) -> None:
-    """Mean closed-loop score against the loop WSADE of the same predictions, one point per predictor
-    and perception (95 % intervals both ways)."""
+    """Mean closed-loop score against the loop WSADE of the same predictions, one point per
+    predictor and perception (95 % intervals both ways)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -246,7 +257,8 @@ def figure(
                 capsize=3,
                 ls="none",
             )
-            # labels staggered up and down the ladder, so that neighbours do not overwrite each other
+            # labels staggered up and down the ladder, so that neighbours do not overwrite
+            # each other
             ax.annotate(
                 p,
                 (x, y),
@@ -306,7 +318,8 @@ def targets(groups: dict, rng: np.random.Generator) -> list[str]:
         lines.append(
             f"- oracle, perception none, {env.split('/')[-1]} / {fam}: completes "
             f"{_fmt(o['route_completion'], o['route_completion_ci95'], '.2f')}, at fault "
-            f"{_fmt(o['at_fault_collision_rate'], o['at_fault_collision_rate_ci95'])} over {o['episodes']} episodes "
+            f"{_fmt(o['at_fault_collision_rate'], o['at_fault_collision_rate_ci95'])} "
+            f"over {o['episodes']} episodes "
             "(targets >= 0.9, <= 0.02): " + ("met" if ok else "not met")
         )
     return lines
@@ -321,15 +334,16 @@ def report(root: Path, out: Path) -> None:
     head = [
         "# Closed loop: the prediction-quality ladder, with perception in the loop",
         "",
-        f"Cells: `{COMMAND} run --env ENV --family FAMILY --observation OBS --episodes N` each (every cell file under "
-        "`closed_loop/cells/` keeps the envelope of the run that wrote it; `benchmarks/closed_loop_ladder.sh` runs the "
-        f"committed budget), then this report: `{COMMAND} report`.",
+        f"Cells: `{COMMAND} run --env ENV --family FAMILY --observation OBS --episodes N` each "
+        "(every cell file under `closed_loop/cells/` keeps the envelope of the run that wrote it; "
+        "`sh benchmarks/closed_loop_ladder.sh` runs the committed budget), then "
+        f"this report: `{COMMAND} report`.",
         "",
     ]
     body: list[str] = []
     headline = [
-        "| env / family | perception | seeds | score TP - CV | score CV - none | at fault TP - CV | "
-        "at fault CV - none | Spearman (WSADE, score) |",
+        "| env / family | perception | seeds | score TP - CV | score CV - none "
+        "| at fault TP - CV | at fault CV - none | Spearman (WSADE, score) |",
         "|---|---|---|---|---|---|---|---|",
     ]
     payload: dict[str, Any] = {"groups": []}
@@ -353,8 +367,9 @@ def report(root: Path, out: Path) -> None:
             body += [
                 f"### perception `{obs}` ({', '.join(map(str, n))} episodes per predictor)",
                 "",
-                "| predictor | score | at-fault collisions | any collision | route completion | progress | TTC >= 0.95 s | comfort "
-                "| loop ADE [m] | loop WSADE [m] | forecast jitter [m] | latency [ms] |",
+                "| predictor | score | at-fault collisions | any collision | route completion "
+                "| progress | TTC >= 0.95 s | comfort | loop ADE [m] | loop WSADE [m] "
+                "| forecast jitter [m] | latency [ms] |",
                 "|---" * 13 + "|",
             ]
             for p, c in cells.items():
@@ -386,11 +401,16 @@ def report(root: Path, out: Path) -> None:
                 }
                 rows[obs][p] = row
                 body.append(
-                    f"| {p} | {_fmt(row['score'], row['score_ci'])} | {_fmt(c['at_fault_collision_rate'], c['at_fault_collision_rate_ci95'])} "
-                    f"| {_fmt(c['collision_rate'], c['collision_rate_ci95'])} | {_fmt(c['route_completion'], c['route_completion_ci95'], '.2f')} "
-                    f"| {_fmt(c['mean_progress'], c['mean_progress_ci95'], '.2f')} | {_fmt(ttc / len(s), wilson(ttc, len(s)), '.2f')} "
-                    f"| {comfort.mean():.3f} | {_fmt(c['loop_ade'], c['loop_ade_ci95'], '.2f')} | {row['wsade']:.2f} "
-                    f"| {_fmt(c['forecast_jitter'], c['forecast_jitter_ci95'], '.2f')} | {c['latency_ms_mean']:.1f} |"
+                    f"| {p} | {_fmt(row['score'], row['score_ci'])} "
+                    f"| {_fmt(c['at_fault_collision_rate'], c['at_fault_collision_rate_ci95'])} "
+                    f"| {_fmt(c['collision_rate'], c['collision_rate_ci95'])} "
+                    f"| {_fmt(c['route_completion'], c['route_completion_ci95'], '.2f')} "
+                    f"| {_fmt(c['mean_progress'], c['mean_progress_ci95'], '.2f')} "
+                    f"| {_fmt(ttc / len(s), wilson(ttc, len(s)), '.2f')} "
+                    f"| {comfort.mean():.3f} | {_fmt(c['loop_ade'], c['loop_ade_ci95'], '.2f')} "
+                    f"| {row['wsade']:.2f} "
+                    f"| {_fmt(c['forecast_jitter'], c['forecast_jitter_ci95'], '.2f')} "
+                    f"| {c['latency_ms_mean']:.1f} |"
                 )
                 payload["groups"].append(
                     {
@@ -405,13 +425,15 @@ def report(root: Path, out: Path) -> None:
                 )
             body += [
                 "",
-                f"Spearman's rho between loop WSADE and mean score over the ladder: {rhos[obs][0]:+.2f} "
-                f"[{rhos[obs][1]:+.2f}, {rhos[obs][2]:+.2f}] (seeds resampled; a good ladder has rho near -1).",
+                "Spearman's rho between loop WSADE and mean score over the ladder: "
+                f"{rhos[obs][0]:+.2f} [{rhos[obs][1]:+.2f}, {rhos[obs][2]:+.2f}] "
+                "(seeds resampled; a good ladder has rho near -1).",
                 "",
             ]
             if BASE in cells:
                 body += [
-                    f"Paired differences to `{BASE}` (mean [95 % bootstrap interval], **bold**: excludes 0):",
+                    f"Paired differences to `{BASE}` (mean [95 % bootstrap interval], **bold**: "
+                    "excludes 0):",
                     "",
                     "| predictor | seeds | score | at-fault collision | progress | comfort |",
                     "|---|---|---|---|---|---|",
@@ -457,7 +479,8 @@ def report(root: Path, out: Path) -> None:
                     fa.append("-")
             r = rhos[obs]
             headline.append(
-                f"| {env.split('/')[-1]} / {fam} | {obs} | {max(k for _, k in hl)} | {hl[0][0]} | {hl[1][0]} | {fa[0]} | {fa[1]} "
+                f"| {env.split('/')[-1]} / {fam} | {obs} | {max(k for _, k in hl)} "
+                f"| {hl[0][0]} | {hl[1][0]} | {fa[0]} | {fa[1]} "
                 f"| {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}] |"
             )
         figure(
@@ -470,10 +493,11 @@ def report(root: Path, out: Path) -> None:
     cpu_h = sum(c.get("cpu_s", c["wall_s"]) for c in every) / 3600
     wall_h = sum(c["wall_s"] for c in every) / 3600
     budget = (
-        f"Cost: {cpu_h:.1f} CPU hours ({wall_h:.1f} h of wall time in one worker, on {os.cpu_count()} cores "
-        f"shared with other jobs); {sum(c['episodes'] for c in every)} episodes in {len(every)} cells. A cell's cost is "
-        "that of its chunks when they ran (a rerun reuses the chunks under runs/closed_loop/chunks/), its CPU time "
-        "including the SUMO oracle's forked lookaheads."
+        f"Cost: {cpu_h:.1f} CPU hours ({wall_h:.1f} h of wall time in one worker, on "
+        f"{os.cpu_count()} cores shared with other jobs); {sum(c['episodes'] for c in every)} "
+        f"episodes in {len(every)} cells. A cell's cost is that of its chunks when they ran (a "
+        "rerun reuses the chunks under runs/closed_loop/chunks/), its CPU time including the SUMO "
+        "oracle's forked lookaheads."
     )
     lines = head + [
         INTRO,
@@ -482,7 +506,8 @@ def report(root: Path, out: Path) -> None:
         "",
         "## Headline: paired score differences and the open-loop / closed-loop correlation",
         "",
-        "Paired over the seeds both ran, mean [95 % bootstrap interval]; **bold**: the interval excludes 0.",
+        "Paired over the seeds both ran, mean [95 % bootstrap interval]; **bold**: the interval "
+        "excludes 0.",
         "",
         *headline,
         "",

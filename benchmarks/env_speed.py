@@ -118,14 +118,16 @@ def main(argv: list[str] | None = None) -> int:
             }
         )
         print(
-            f"{n} agents: TP {lat[-1]['tp_ms']:.2f} ms ({lat[-1]['tp_cpu_ms']:.2f} ms CPU), CV {lat[-1]['cv_ms']:.3f} ms",
+            f"{n} agents: TP {lat[-1]['tp_ms']:.2f} ms ({lat[-1]['tp_cpu_ms']:.2f} ms CPU), "
+            f"CV {lat[-1]['cv_ms']:.3f} ms",
             flush=True,
         )
     rates, perc = [], []
     for env_id in ENVS:
         perc.append(perception_cost(env_id, args.episodes, args.steps))
         print(
-            f"{env_id}: perception costs {perc[-1]['cost_ratio']:.2f} x (CPU {perc[-1]['cpu_cost_ratio']:.2f} x)",
+            f"{env_id}: perception costs {perc[-1]['cost_ratio']:.2f} x "
+            f"(CPU {perc[-1]['cpu_cost_ratio']:.2f} x)",
             flush=True,
         )
     for env_id in ENVS[:2]:
@@ -146,51 +148,58 @@ def main(argv: list[str] | None = None) -> int:
             }
         )
         print(
-            f"{env_id}: bare {r_bare:.1f} steps/s, with CV {r_wrapped:.1f} steps/s ({r_wrapped / r_bare:.2f} x)",
+            f"{env_id}: bare {r_bare:.1f} steps/s, with CV {r_wrapped:.1f} steps/s "
+            f"({r_wrapped / r_bare:.2f} x)",
             flush=True,
         )
     lines = [
         "# Speed in the loop",
         "",
-        f"On {os.cpu_count()} shared CPU cores (other jobs were running: compare within a table, not across runs).",
+        f"On {os.cpu_count()} shared CPU cores (other jobs were running: compare within a table, "
+        "not across runs).",
         "",
         "## Predictor latency per env step (one batched call for all agents, one thread)",
         "",
-        f"Median of 30 calls on a synthetic scene, obs 4 / pred 6. Target: TrafficPredict <= {TARGET_MS:g} ms per step "
-        "up to 30 agents. Wall time, and the CPU time of the predicting thread alone (what other jobs on the "
-        "machine inflate less).",
+        "Median of 30 calls on a synthetic scene, obs 4 / pred 6. Target: TrafficPredict "
+        f"<= {TARGET_MS:g} ms per step up to 30 agents. Wall time, and the CPU time of the "
+        "predicting thread alone (what other jobs on the machine inflate less).",
         "",
         "| agents | TrafficPredict [ms] | TrafficPredict CPU [ms] | CV [ms] | TP / CV |",
         "|---|---|---|---|---|",
     ]
     lines += [
-        f"| {r['agents']} | {r['tp_ms']:.2f} | {r['tp_cpu_ms']:.2f} | {r['cv_ms']:.3f} | {r['tp_ms'] / r['cv_ms']:.0f} |"
+        f"| {r['agents']} | {r['tp_ms']:.2f} | {r['tp_cpu_ms']:.2f} | {r['cv_ms']:.3f} "
+        f"| {r['tp_ms'] / r['cv_ms']:.0f} |"
         for r in lat
     ]
     lines += [
         "",
-        f"## Env steps per second, CV predictions vs the bare simulator ({args.episodes} episodes x "
-        f"<= {args.steps} steps, the same seeds and actions)",
+        "## Env steps per second, CV predictions vs the bare simulator "
+        f"({args.episodes} episodes x <= {args.steps} steps, the same seeds and actions)",
         "",
         "| env | bare [steps/s] | with CV [steps/s] | ratio |",
         "|---|---|---|---|",
     ]
     lines += [
-        f"| {r['env']} | {r['bare_steps_per_s']:.1f} | {r['cv_steps_per_s']:.1f} | {r['ratio']:.2f} |"
+        f"| {r['env']} | {r['bare_steps_per_s']:.1f} | {r['cv_steps_per_s']:.1f} "
+        f"| {r['ratio']:.2f} |"
         for r in rates
     ]
     lines += [
         "",
-        f"## Perception in the loop: CV predictions without and with `apollo` perception ({args.episodes} alternating "
-        f"rounds x <= {args.steps} steps, the same seeds and actions)",
+        "## Perception in the loop: CV predictions without and with `apollo` perception "
+        f"({args.episodes} alternating rounds x <= {args.steps} steps, the same seeds and "
+        "actions)",
         "",
-        f"Target: the env with perception costs at most {TARGET_PERCEPTION:g} x the env without (steps/s without / with).",
+        f"Target: the env with perception costs at most {TARGET_PERCEPTION:g} x the env without "
+        "(steps/s without / with).",
         "",
         "| env | without [steps/s] | with apollo [steps/s] | cost (wall) | cost (process CPU) |",
         "|---|---|---|---|---|",
     ]
     lines += [
-        f"| {r['env']} | {r['none_steps_per_s']:.1f} | {r['apollo_steps_per_s']:.1f} | {r['cost_ratio']:.2f} | {r['cpu_cost_ratio']:.2f} |"
+        f"| {r['env']} | {r['none_steps_per_s']:.1f} | {r['apollo_steps_per_s']:.1f} "
+        f"| {r['cost_ratio']:.2f} | {r['cpu_cost_ratio']:.2f} |"
         for r in perc
     ]
     write_result(

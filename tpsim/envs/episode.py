@@ -25,7 +25,8 @@ from tpsim.format.tracks import FRAME_DT
 
 
 def ego_space(v_max: float, duration: float) -> spaces.Box:
-    """``[4]`` float32: speed [m/s], last acceleration [m/s^2], route progress [0-1], time left [s]."""
+    """``[4]`` float32: speed [m/s], last acceleration [m/s^2], route progress [0-1], time left
+    [s]."""
     return spaces.Box(
         low=np.array([0.0, A_MIN, 0.0, 0.0], dtype=np.float32),
         high=np.array([v_max, A_MAX, 1.0, duration], dtype=np.float32),

@@ -23,8 +23,9 @@ from tpsim.simulators.highway.mixin import Entry
 from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian, PedestrianRoute
 from tpsim.simulators.highway.vehicles import Bicycle, Car, MixedVehicle
 
-# [Hz] integration: three steps per 0.5 s frame (tpsim's scenarios use 10) keep vehicles within ~2 m a step at
-# these urban speeds, so no contact is stepped over, at 60 % of the cost (the ladder runs thousands of episodes)
+# [Hz] integration: three steps per 0.5 s frame (tpsim's scenarios use 10) keep vehicles within
+# ~2 m a step at these urban speeds, so no contact is stepped over, at 60 % of the cost (the ladder
+# runs thousands of episodes)
 SIM_HZ = 6
 URBAN_SPEEDS = {
     "car": [11.0, 14.0],

@@ -10,7 +10,8 @@ nuPlan (``nuplan/planning/metrics/utils/collision_utils.py``) sorts every ego co
 - ``active_lateral``: anything else, a side contact. nuPlan blames the ego for these only while
   it straddles lanes; tpsim's egos never change lanes, so tpsim blames the ego when it moved
   into the other party: along the ego's lateral axis (towards the other) the ego's velocity
-  exceeds the other's velocity towards the ego. A car that sideswipes or T-bones a lane-keeping ego is at fault.
+  exceeds the other's velocity towards the ego. A car that sideswipes or T-bones a lane-keeping ego
+  is at fault.
 
 Inputs are the boxes at contact and the velocities just before it (a crashed simulator
 vehicle brakes or bounces, so its velocity after the crash says nothing).
@@ -72,7 +73,8 @@ class Verdict:
 
 
 def _segment_hits_box(p: np.ndarray, q: np.ndarray, box: Box, tol: float) -> bool:
-    """Whether the segment ``p``-``q`` meets ``box`` grown by ``tol`` on every side (slab clipping)."""
+    """Whether the segment ``p``-``q`` meets ``box`` grown by ``tol`` on every side (slab
+    clipping)."""
     f, left = box.axes()
     d = q - p
     rel = p - box.xy
@@ -91,7 +93,8 @@ def _segment_hits_box(p: np.ndarray, q: np.ndarray, box: Box, tol: float) -> boo
 
 
 def classify(ego: Box, other: Box, tol: float = CONTACT_TOLERANCE) -> Verdict:
-    """nuPlan's collision type of the ego with ``other`` and the ego's fault (see the module doc)."""
+    """nuPlan's collision type of the ego with ``other`` and the ego's fault (see the module
+    doc)."""
     if ego.speed <= STOPPED_SPEED:
         return Verdict(CollisionKind.STOPPED_EGO, False)
     if other.speed <= STOPPED_SPEED:
@@ -114,7 +117,8 @@ def classify(ego: Box, other: Box, tol: float = CONTACT_TOLERANCE) -> Verdict:
 def discs(
     xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Three discs per box along its axis: centres ``[N, 3, 2]`` and radius ``[N]`` (half the width)."""
+    """Three discs per box along its axis: centres ``[N, 3, 2]`` and radius ``[N]`` (half the
+    width)."""
     off = np.maximum(length - width, 0.0)[:, None] / 2 * np.array([-1.0, 0.0, 1.0])  # [N, 3]
     d = np.stack([np.cos(heading), np.sin(heading)], axis=1)  # [N, 2]
     return xy[:, None, :] + off[..., None] * d[:, None, :], width / 2

@@ -1,4 +1,5 @@
-"""Run a look into the future in a forked copy of this process, so the simulation itself is never touched.
+"""Run a look into the future in a forked copy of this process, so the simulation itself is never
+touched.
 
 SUMO's ``saveState``/``loadState`` round trip does not restore everything (in SUMO 1.28 the
 vehicles' junction entry times, eclipse-sumo/sumo#18248): after a load, two vehicles that

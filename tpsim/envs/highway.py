@@ -44,7 +44,8 @@ EGO_DEFAULTS: dict[str, Any] = {
     "collision_penalty": 10.0,
     "scenario_family": "",  # the env's FAMILIES key ("" = its first)
 }
-# their bounds: the SUMO ego env's (``CrossroadConfig``), so both refuse v_ref 0 (a division in step())
+# their bounds: the SUMO ego env's (``CrossroadConfig``), so both refuse v_ref 0 (a division
+# in step())
 EGO_RANGES: dict[str, Range] = {
     "episode_duration": Range(0, 3600, lo_open=True),  # [s]
     "route_length": Range(1, 100_000),  # [m]
@@ -123,7 +124,9 @@ class EgoAccelMixin:
             where,
             ranges=EGO_RANGES,
         )
-        super().__init__(scaled(merged, density, where), render_mode=render_mode)  # type: ignore[call-arg]
+        super().__init__(  # type: ignore[call-arg]
+            scaled(merged, density, where), render_mode=render_mode
+        )
         self.density = density
 
     @property

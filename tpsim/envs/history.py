@@ -72,7 +72,8 @@ class History:
         return len(self._frames)
 
     def scene(self) -> Scene:
-        """The observed ``Scene`` ``[N, obs, 2]`` (frames missing at an episode start are absent)."""
+        """The observed ``Scene`` ``[N, obs, 2]`` (frames missing at an episode start are
+        absent)."""
         if not self._frames:
             raise ValueError("history is empty: push a snapshot first")
         ids = sorted(set().union(*self._frames))

@@ -36,7 +36,8 @@ class OraclePredictor(Predictor):
 
     def set_ego_plan(self, accels: np.ndarray) -> None:
         """The ego's planned accelerations ``[P]`` [m/s^2] from now, one per env step; the next
-        forecast (made one step later) assumes the ego drives ``accels[1:]``, then holds the last."""
+        forecast (made one step later) assumes the ego drives ``accels[1:]``, then holds the
+        last."""
         a = np.asarray(accels, dtype=np.float64).reshape(-1)
         self._plan = a if a.size else None
 

@@ -29,7 +29,8 @@ STREAM = (
 
 
 class Perception:
-    """What the ego's perception reports of a ``RoadUsers`` snapshot; ``reset(seed)`` per episode."""
+    """What the ego's perception reports of a ``RoadUsers`` snapshot; ``reset(seed)`` per
+    episode."""
 
     def __init__(self, spec: str = "none", level: float = 1.0) -> None:
         config = observation_from_spec(spec)
@@ -43,7 +44,8 @@ class Perception:
         return self.observer.is_identity
 
     def reset(self, seed: int | None) -> None:
-        """New episode: seeded from ``seed``, or the next child of the last seed's stream (autoreset)."""
+        """New episode: seeded from ``seed``, or the next child of the last seed's stream
+        (autoreset)."""
         self._seq = (
             np.random.SeedSequence([int(seed), STREAM])
             if seed is not None

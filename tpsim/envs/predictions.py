@@ -1,4 +1,5 @@
-"""``PredictionObservation``: add the predicted futures of the K nearest road users to an env's observation."""
+"""``PredictionObservation``: add the predicted futures of the K nearest road users to an env's
+observation."""
 
 from __future__ import annotations
 
@@ -26,8 +27,8 @@ K_RANGE = Range(1, 1000)  # agents reported
 
 
 def check_sizes(k: int, obs: int, pred: int) -> None:
-    """``k``, ``obs`` and ``pred`` in their ranges (``obs``/``pred``: the checkpoint header's), before
-    any array or env is made from them; else a ``TpsimError`` naming the argument."""
+    """``k``, ``obs`` and ``pred`` in their ranges (``obs``/``pred``: the checkpoint header's),
+    before any array or env is made from them; else a ``TpsimError`` naming the argument."""
     for name, value, rng in (
         ("k", k, K_RANGE),
         ("obs", obs, HORIZON_RANGE),
@@ -71,7 +72,8 @@ def prediction_space(k: int, pred: int, path_points: int, base: spaces.Space | N
 
 
 def rotate_gaussian(g: np.ndarray, heading: float) -> np.ndarray:
-    """``[..., 3]`` (sigma_x, sigma_y, rho) in the ego frame of the world-frame Gaussians ``g`` ``[..., 5]``."""
+    """``[..., 3]`` (sigma_x, sigma_y, rho) in the ego frame of the world-frame Gaussians ``g``
+    ``[..., 5]``."""
     sx, sy, rho = g[..., 2], g[..., 3], g[..., 4]
     cxy = rho * sx * sy
     c, s = np.cos(heading), np.sin(heading)

@@ -38,7 +38,8 @@ def action_to_accel(action: np.ndarray | float) -> float:
         ) from None
     if a.shape not in ((), (1,)):
         raise ValueError(
-            f"action must have shape (1,) (the action space is Box(-1, 1, (1,))), got shape {a.shape}"
+            "action must have shape (1,) (the action space is Box(-1, 1, (1,))), "
+            f"got shape {a.shape}"
         )
     u = float(a.reshape(-1)[0])
     if not np.isfinite(u):
@@ -118,14 +119,16 @@ def road_user_source(env: object) -> RoadUserSource:
 
 
 def to_ego_frame(xy: np.ndarray, ego_xy: np.ndarray, ego_heading: float) -> np.ndarray:
-    """Points ``[..., 2]`` [m] in the ego frame: x forward, y to the left, origin at the ego centre."""
+    """Points ``[..., 2]`` [m] in the ego frame: x forward, y to the left, origin at the ego
+    centre."""
     c, s = np.cos(ego_heading), np.sin(ego_heading)
     d = np.asarray(xy, dtype=np.float64) - ego_xy
     return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
 
 
 def resample_path(points: np.ndarray, start: float, step: float, count: int) -> np.ndarray:
-    """``[count, 2]`` points of the polyline ``points`` ``[P, 2]`` at arc lengths ``start + i * step`` [m].
+    """``[count, 2]`` points of the polyline ``points`` ``[P, 2]`` at arc lengths ``start + i *
+    step`` [m].
 
     Beyond the polyline's end the last segment is extended straight.
     """

@@ -10,7 +10,8 @@ from tpsim.envs.road_users import resample_path
 
 
 class Route:
-    """A polyline ``points`` ``[P, 2]`` [m] (repeated points dropped) with its arc length ``s`` ``[P]``."""
+    """A polyline ``points`` ``[P, 2]`` [m] (repeated points dropped) with its arc length ``s``
+    ``[P]``."""
 
     def __init__(self, points: np.ndarray) -> None:
         p = np.asarray(points, dtype=np.float64)
@@ -44,7 +45,8 @@ class Route:
         return max(best, s_prev)
 
     def ahead(self, s: float, step: float, count: int) -> np.ndarray:
-        """``[count, 2]`` points from arc length ``s`` on, ``step`` metres apart (straight beyond the end)."""
+        """``[count, 2]`` points from arc length ``s`` on, ``step`` metres apart (straight beyond
+        the end)."""
         return resample_path(self.points, s, step, count)
 
 

@@ -136,7 +136,8 @@ class CrossroadConfig:
             )
         if self.scenario_family not in FAMILIES:
             raise TpsimError(
-                f"{source}: scenario_family: {self.scenario_family!r} is not one of {', '.join(FAMILIES)}"
+                f"{source}: scenario_family: {self.scenario_family!r} is not one of "
+                f"{', '.join(FAMILIES)}"
             )
 
 
@@ -146,7 +147,8 @@ def default_config() -> dict[str, Any]:
 
 
 def make_config(config: dict[str, Any] | None) -> CrossroadConfig:
-    """Merge ``config`` into the defaults; unknown keys and out-of-range values are errors naming the key."""
+    """Merge ``config`` into the defaults; unknown keys and out-of-range values are errors naming
+    the key."""
     return from_table(CrossroadConfig, dict(config or {}), "Crossroad config")
 
 
@@ -275,8 +277,8 @@ class CrossroadEnv(gym.Env):
 
         if _ACTIVE is not None and _ACTIVE is not self:
             raise TpsimError(
-                "libsumo runs one simulation per process and another CrossroadEnv holds it: close it, "
-                "or use gymnasium.make_vec(..., vectorization_mode='async')"
+                "libsumo runs one simulation per process and another CrossroadEnv holds it: "
+                "close it, or use gymnasium.make_vec(..., vectorization_mode='async')"
             )
         if self._tmp is None:
             self._scratch = GuardedScratch("crossroad")
@@ -473,7 +475,8 @@ class CrossroadEnv(gym.Env):
 
     def lookahead(self, steps: int, ego_accel: np.ndarray | None = None) -> list[RoadUsers]:
         """Snapshots after each of the next ``steps`` env steps with the ego driving ``ego_accel``
-        ``[steps]`` [m/s^2] (one per env step, applied as in ``step``), holding its speed if ``None``.
+        ``[steps]`` [m/s^2] (one per env step, applied as in ``step``), holding its speed if
+        ``None``.
 
         Where the platform can fork (``tpsim.envs.forked``), a forked copy of the process runs
         the simulation forward, so the episode is left exactly as it was and the forecast is
@@ -508,7 +511,8 @@ class CrossroadEnv(gym.Env):
         return out
 
     def _run_ahead(self, steps: int, ego_accel: np.ndarray | None) -> list[RoadUsers]:
-        """Step the simulation ``steps`` env steps with the ego driving ``ego_accel``; the snapshots."""
+        """Step the simulation ``steps`` env steps with the ego driving ``ego_accel``; the
+        snapshots."""
         import libsumo
 
         v = libsumo.vehicle.getSpeed(EGO)

@@ -1,4 +1,5 @@
-"""Junction traffic that reacts to the ego: highway-env's regulation with the ego as a priority road user.
+"""Junction traffic that reacts to the ego: highway-env's regulation with the ego as a priority road
+user.
 
 highway-env's ``RegulatedRoad`` checks every pair of vehicles for a possible conflict over the
 next 3 s (constant-speed paths) and makes the one on the lower-priority lane yield (target
@@ -25,7 +26,8 @@ from typing import Any
 
 
 class EgoPriorityMixin:
-    """Put before a ``RegulatedRoad`` subclass; ``priority_ego`` is the vehicle every other yields to."""
+    """Put before a ``RegulatedRoad`` subclass; ``priority_ego`` is the vehicle every other yields
+    to."""
 
     priority_ego: Any = None
 
@@ -50,6 +52,7 @@ def ego_priority_class(base: type) -> type:
 
 
 def yield_to_ego(road: Any, ego: Any) -> None:
-    """Make ``road`` (a ``RegulatedRoad``) resolve every conflict with ``ego`` in the ego's favour, in place."""
+    """Make ``road`` (a ``RegulatedRoad``) resolve every conflict with ``ego`` in the ego's favour,
+    in place."""
     road.__class__ = ego_priority_class(type(road))
     road.priority_ego = ego

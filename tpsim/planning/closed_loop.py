@@ -30,7 +30,8 @@ __all__ = [
 
 
 def time_to_collision(users: RoadUsers, ahead_only: bool = False) -> float:
-    """[s] smallest constant-velocity time until the ego's box and any agent's box touch (inf if none).
+    """[s] smallest constant-velocity time until the ego's box and any agent's box touch (inf if
+    none).
 
     Boxes are three discs of half their width along their axis (a pedestrian is about one
     disc); discs that already overlap give 0. ``ahead_only`` is nuPlan's TTC: road users behind
@@ -117,7 +118,8 @@ class EpisodeLog:
 
 
 def _forecasts(wrapper: Any) -> dict[Any, np.ndarray]:
-    """Perceived key -> ``[pred, 2]`` world-frame forecast of the agents the wrapper put into the observation."""
+    """Perceived key -> ``[pred, 2]`` world-frame forecast of the agents the wrapper put into the
+    observation."""
     users, p = wrapper.last_users, wrapper.last_prediction
     if users is None or p is None or len(users) == 0:
         return {}
@@ -132,7 +134,8 @@ def _forecasts(wrapper: Any) -> dict[Any, np.ndarray]:
 
 
 class _Scores:
-    """The per-step measurements of an episode on the truth (loop ADE, consistency, TTC, route corridor)."""
+    """The per-step measurements of an episode on the truth (loop ADE, consistency, TTC, route
+    corridor)."""
 
     def __init__(self, wrapper: Any, log: EpisodeLog) -> None:
         self.wrapper, self.log = wrapper, log
@@ -173,7 +176,8 @@ def run_episode(
     """Drive ``env`` (a ``PredictionObservation``-wrapped tpsim env) with ``planner.act(obs)``.
 
     When ``frames`` is a list, every step's clip frame (``tpsim.planning.render``) is appended.
-    ``speed`` and ``heading`` hold the start and every step after it; the other lists one value per step.
+    ``speed`` and ``heading`` hold the start and every step after it; the other lists one value per
+    step.
     """
     obs, info = env.reset(seed=seed)
     wrapper = _prediction_wrapper(env)
@@ -247,7 +251,8 @@ def evaluate(
     With ``render = N`` and a list ``clips``, the first N episodes are recorded: ``clips`` gets
     ``(seed, frames, road map)`` per episode, for ``tpsim.viz.animation.write_clip``.
 
-    Latency figures are wall time and vary between runs; every other figure is determined by the seeds.
+    Latency figures are wall time and vary between runs; every other figure is determined by the
+    seeds.
     """
     import gymnasium as gym
 

@@ -1,5 +1,6 @@
-"""The prediction-quality ladder in closed loop, at scale: cells of seeded episodes split into chunks
-that any executor can run (``tpsim.sweep.executors``: a process pool or Ray), cached on disk.
+"""The prediction-quality ladder in closed loop, at scale: cells of seeded episodes split into
+chunks that any executor can run (``tpsim.sweep.executors``: a process pool or Ray), cached on
+disk.
 
 A cell is (env, scenario family, perception, density, predictor) over seeds ``0 .. N-1``; its
 chunks are ``LadderTask`` s of ``chunk`` seeds each. ``run_chunk`` runs one and writes its full
@@ -80,13 +81,15 @@ def chunks(
 
 
 def _cpu() -> float:
-    """[s] CPU time of this process and of its finished children (the SUMO oracle's forked lookaheads)."""
+    """[s] CPU time of this process and of its finished children (the SUMO oracle's forked
+    lookaheads)."""
     t = os.times()
     return t.user + t.system + t.children_user + t.children_system
 
 
 def run_chunk(task: LadderTask) -> dict[str, Any]:
-    """Run one chunk (one CPU thread for torch) and write its logs; returns ``{"path", "wall_s"}``."""
+    """Run one chunk (one CPU thread for torch) and write its logs; returns ``{"path",
+    "wall_s"}``."""
     import torch
 
     from tpsim.format.io import write_atomic
@@ -153,7 +156,8 @@ def assemble(tasks: list[LadderTask]) -> dict[str, Any]:
 
 def cell_json(cell: dict[str, Any], envelope: dict[str, Any] | None = None) -> str:
     """The text of a cell file: the summary keys (one per line), ``"envelope"`` if given, and
-    ``episodes_detail`` as ``{"columns": [...], "rows": [[...], ...]}`` with one episode per line."""
+    ``episodes_detail`` as ``{"columns": [...], "rows": [[...], ...]}`` with one episode per
+    line."""
     from tpsim.format.jsonio import to_json
 
     eps = cell["episodes_detail"]
@@ -197,7 +201,8 @@ def ranks(x: Any) -> Any:
 
 
 def spearman(x: Any, y: Any) -> float:
-    """Spearman's rank correlation of ``x`` and ``y`` ``[n]`` (NaN if either is constant or n < 3)."""
+    """Spearman's rank correlation of ``x`` and ``y`` ``[n]`` (NaN if either is constant or n <
+    3)."""
     import numpy as np
 
     if len(x) < 3:

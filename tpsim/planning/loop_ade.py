@@ -1,5 +1,6 @@
-"""Open-loop error of the predictions a planner saw in closed loop, scored against what then happened,
-and their temporal consistency (how far a forecast for one instant moves from one step to the next)."""
+"""Open-loop error of the predictions a planner saw in closed loop, scored against what then
+happened, and their temporal consistency (how far a forecast for one instant moves from one step
+to the next)."""
 
 from __future__ import annotations
 

@@ -53,7 +53,8 @@ class PlannerConfig:
 
 
 class PredictiveSpeedPlanner:
-    """``act(obs) -> action`` for tpsim's ego envs (``Box([-1], [1])``); ``last_accel`` is the choice [m/s^2].
+    """``act(obs) -> action`` for tpsim's ego envs (``Box([-1], [1])``); ``last_accel`` is the
+    choice [m/s^2].
 
     Each step it scores acceleration profiles over the prediction horizon against every agent's
     predicted future (class-specific margins around both boxes; agents whose centre is behind
@@ -109,7 +110,8 @@ class PredictiveSpeedPlanner:
         return np.stack([x, y], axis=1), np.arctan2(d[:, 1], d[:, 0]), s
 
     def first_conflict(self, obs: dict[str, np.ndarray], accel: float | np.ndarray) -> float:
-        """Time [s] of the first predicted step where the ego under ``accel`` breaks a margin (inf if none)."""
+        """Time [s] of the first predicted step where the ego under ``accel`` breaks a margin (inf
+        if none)."""
         c = self.config
         pos, head, s = self.rollout(obs, accel)
         length, width, stop = float(obs["ego"][1]), float(obs["ego"][2]), float(obs["ego"][3])
@@ -121,7 +123,8 @@ class PredictiveSpeedPlanner:
         if valid.any():
             cls = obs["agent_class"][valid].argmax(axis=1)
             size = obs["agent_size"][valid].astype(np.float64)
-            # margins shrink to half at walking pace, so a creeping ego can pass close to a stopped car
+            # margins shrink to half at walking pace, so a creeping ego can pass close to a
+            # stopped car
             v_step = np.diff(np.concatenate([[0.0], s])) / c.dt  # [P] [m/s]
             scale = 0.5 + 0.5 * np.minimum(v_step / c.full_margin_speed, 1.0)
             m = (

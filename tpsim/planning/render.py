@@ -15,7 +15,8 @@ EGO_ID = 0  # the ego's label in clips (road users' ids start at 1)
 
 
 def env_roadmap(env: Any) -> RoadMap | None:
-    """The road map of a tpsim ego env: its SUMO network, or its highway-env road (None if neither)."""
+    """The road map of a tpsim ego env: its SUMO network, or its highway-env road (None if
+    neither)."""
     base = env.unwrapped
     net = getattr(base, "net_file", None)
     if net is not None:
@@ -68,5 +69,6 @@ def episode_frame(
         predictions={getattr(wrapper.predictor, "name", "prediction"): mean},
         ego=n,
         plan=np.vstack([ego_xy[None], plan]),
-        label=f"seed {seed} step {step}: ego {users.ego_speed:.1f} m/s, accel {planner.last_accel:+.1f} m/s²",
+        label=f"seed {seed} step {step}: ego {users.ego_speed:.1f} m/s, "
+        f"accel {planner.last_accel:+.1f} m/s²",
     )

@@ -42,8 +42,8 @@ def summarize(logs: list[Any], ttc_bound: float = 1.5) -> dict[str, Any]:
     """Metrics of ``EpisodeLog``s. Episode rates (collision, at-fault collision, per class of the
     other party, route completion) have Wilson intervals over episodes; step shares (TTC under
     ``ttc_bound``, hard braking) Wilson intervals over steps, which treat steps as independent and
-    are therefore too narrow; means (progress, episode minimum TTC, speed) bootstrap intervals over episodes, the
-    pooled loop ADE a bootstrap of its ratio over episodes."""
+    are therefore too narrow; means (progress, episode minimum TTC, speed) bootstrap intervals over
+    episodes, the pooled loop ADE a bootstrap of its ratio over episodes."""
     rng = np.random.default_rng(BOOTSTRAP_SEED)
     n = len(logs)
     ttc, accel, lat = (_steps(logs, name) for name in ("ttc", "accel", "latency"))
