@@ -92,3 +92,18 @@ def test_sizes_are_bounded_before_the_env_is_made(env_id: str, kwargs: dict, mes
 
     with pytest.raises(TpsimError, match=message):
         gym.make(env_id, predictor="cv", **kwargs)
+
+
+@pytest.mark.parametrize("spec", [s for s in ENV_SPECS if s.kind == "highway"], ids=lambda s: s.id)
+def test_the_time_limit_covers_every_familys_episode(spec) -> None:
+    # the street's gymnasium TimeLimit (60 + 10 steps) once cut its 45 s episodes at 35 s, so the
+    # oracle ran out of time 0.4 m before arrival while its observation still showed time left
+    import importlib
+
+    from tpsim.envs.highway import EGO_DEFAULTS
+
+    module, name = spec.entry.split(":")
+    cls = getattr(importlib.import_module(module), name)
+    for family in spec.families:
+        cfg = {**EGO_DEFAULTS, **cls.EGO_SCENARIO, **cls.FAMILIES[family]}
+        assert cfg["episode_duration"] / 0.5 <= spec.max_steps, (spec.id, family)

@@ -25,7 +25,9 @@ class EgoEnvSpec:
 
     id: str
     entry: str
-    max_steps: int  # env steps of 0.5 s in the env's time limit
+    # env steps of 0.5 s in the env's time limit (its longest episode_duration over 0.5 s;
+    # gymnasium's TimeLimit gets 10 more, so that the env's own truncation comes first)
+    max_steps: int
     families: tuple[str, ...]
     render_modes: tuple[str, ...] = ()
     kind: str = (
@@ -58,14 +60,14 @@ ENV_SPECS: tuple[EgoEnvSpec, ...] = (
     EgoEnvSpec(
         "tpsim/MergePredict-v0",
         "tpsim.envs.families:MergePredictEnv",
-        60,
+        70,
         ("dense_merge", "cyclist_merge"),
         ("rgb_array",),
     ),
     EgoEnvSpec(
         "tpsim/StreetPredict-v0",
         "tpsim.envs.families:StreetPredictEnv",
-        60,
+        90,
         ("pedestrian_stepout",),
         ("rgb_array",),
     ),
