@@ -103,9 +103,11 @@ def run(args: argparse.Namespace) -> None:
         name = cell_name(args.env, args.family, args.observation, args.density, p)
         done_cell = args.cells / f"{name}.json"
         if not args.overwrite and done_cell.is_file():
-            if read_cell(done_cell)["episodes"] == args.episodes:
-                # its chunks may be gone (runs/ is scratch): the cell file is the result
-                print(f"{name}: cell file there ({args.episodes} episodes), kept", flush=True)
+            have = read_cell(done_cell)["episodes"]
+            if have >= args.episodes:
+                # its chunks may be gone (runs/ is scratch): the cell file is the result, and one
+                # of more seeds holds these (a staged ladder asks for 100, 200, then 300)
+                print(f"{name}: cell file there ({have} episodes), kept", flush=True)
                 continue
         ts = chunks(
             args.env,

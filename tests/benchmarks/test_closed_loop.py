@@ -1,5 +1,6 @@
 """benchmarks/closed_loop.py's run command on fake episodes (no simulator): a finished cell file
-is kept when its chunks are gone, and a cell grown to more seeds runs only its new chunks."""
+(or one of more seeds) is kept when its chunks are gone, and a cell grown to more seeds runs only
+its new chunks."""
 
 from __future__ import annotations
 
@@ -87,3 +88,6 @@ def test_a_finished_cell_is_kept_and_a_grown_one_runs_its_new_chunks(tmp_path, m
     back = read_cell(cell)
     assert back["episodes"] == 6
     assert [e["seed"] for e in back["episodes_detail"]] == list(range(6))
+    shutil.rmtree(tmp_path / "chunks")
+    assert _run(tmp_path, 4) == 0 and ran == [0, 2, 0, 2, 4]  # a cell of more seeds is kept
+    assert read_cell(cell)["episodes"] == 6
