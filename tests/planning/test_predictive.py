@@ -69,3 +69,20 @@ def test_oracle_has_no_more_collisions_than_no_prediction():
     oracle, _ = evaluate("tpsim/Crossroad-v0", "oracle", 4, seed=0, **kw)
     assert oracle["collision_rate"] <= none["collision_rate"]
     assert oracle["episodes"] == none["episodes"] == 4
+
+
+def test_substeps_see_a_car_that_crosses_between_two_predicted_instants():
+    from tpsim.planning.predictive import PlannerConfig
+
+    # a car 5.6 m ahead crossing at 18 m/s: at the predicted instants (0.5 s, 1 s, ...) it is
+    # 4.5 m or more beside the ego's path, in between it is in front of the ego
+    obs = _obs(agent_xy=(5.6, 4.5), cls=0, speed=4.0, moving=(0.0, -18.0))
+    obs["agent_size"][0] = [4.6, 1.8]
+    obs["agent_heading"][0] = -np.pi / 2
+    once, sub = PredictiveSpeedPlanner(), PredictiveSpeedPlanner(PlannerConfig(substeps=4))
+    assert once.first_conflict(obs, 0.0) == float("inf")  # unseen between the samples
+    assert sub.first_conflict(obs, 0.0) == 0.25
+    # with one substep the checks are the predicted instants themselves, as before
+    walker = _obs(agent_xy=(20.0, 6.0), moving=(0.0, -2.5))
+    assert PredictiveSpeedPlanner(PlannerConfig(substeps=1)).plan(walker) == once.plan(walker)
+    assert np.allclose(once.rollout(walker, 1.0)[2], sub.rollout(walker, 1.0, 4)[2][3::4])

@@ -50,6 +50,12 @@ class PlannerConfig:
     fallback_brake: float = -5.0  # [m/s^2] the contingency: brake this hard after the first step
     creep_accel: float = 1.0  # [m/s^2] the strongest first step accepted on the contingency alone
     full_margin_speed: float = 5.0  # [m/s] margins are full from this ego speed, half at standstill
+    # conflict checks per predicted step: at 1 (the ladder's runs so far) only the predicted
+    # instants are checked, and a car crossing in front of the ego at 9 m/s sweeps 4.5 m
+    # between two of them unseen (junction seed 6, oracle, exact perception: an at-fault side
+    # collision); at k the ego's rollout and each forecast (from the agent's position now) are
+    # also checked k - 1 times in between, linearly interpolated
+    substeps: int = 1
 
 
 class PredictiveSpeedPlanner:
@@ -86,16 +92,16 @@ class PredictiveSpeedPlanner:
         return self._profile.copy()
 
     def rollout(
-        self, obs: dict[str, np.ndarray], accel: float | np.ndarray
+        self, obs: dict[str, np.ndarray], accel: float | np.ndarray, substeps: int = 1
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Ego centres ``[P, 2]``, headings ``[P]`` (ego frame) and distances driven ``[P]`` [m]
         at the ``P`` predicted steps under ``accel`` (a constant or one value per step ``[P]``;
         speed kept in ``[0, inf)``, the stop inside a step resolved exactly)."""
         pred = obs["pred_xy"].shape[1]
-        dt = self.config.dt
-        acc = np.broadcast_to(np.asarray(accel, dtype=np.float64), (pred,))
-        v, s_now, s = float(obs["ego"][0]), 0.0, np.zeros(pred)
-        for k in range(pred):
+        dt = self.config.dt / substeps
+        acc = np.repeat(np.broadcast_to(np.asarray(accel, dtype=np.float64), (pred,)), substeps)
+        v, s_now, s = float(obs["ego"][0]), 0.0, np.zeros(pred * substeps)
+        for k in range(pred * substeps):
             a = float(acc[k])
             tau = dt if a >= 0 or v + a * dt >= 0 else v / -a
             s_now += v * tau + 0.5 * a * tau**2
@@ -110,12 +116,14 @@ class PredictiveSpeedPlanner:
         return np.stack([x, y], axis=1), np.arctan2(d[:, 1], d[:, 0]), s
 
     def first_conflict(self, obs: dict[str, np.ndarray], accel: float | np.ndarray) -> float:
-        """Time [s] of the first predicted step where the ego under ``accel`` breaks a margin (inf
-        if none)."""
+        """Time [s] of the first checked instant (each predicted step, and ``substeps - 1`` in
+        between) where the ego under ``accel`` breaks a margin (inf if none)."""
         c = self.config
-        pos, head, s = self.rollout(obs, accel)
+        k_sub = int(c.substeps)
+        pos, head, s = self.rollout(obs, accel, k_sub)
         length, width, stop = float(obs["ego"][1]), float(obs["ego"][2]), float(obs["ego"][3])
-        times = c.dt * np.arange(1, len(s) + 1)
+        dt = c.dt / k_sub
+        times = dt * np.arange(1, len(s) + 1)
         hit = np.zeros(len(s), dtype=bool)
         # a required stop is a wall: the ego's front must stay stop_margin short of it
         hit |= s + length / 2 > stop - c.stop_margin
@@ -125,12 +133,18 @@ class PredictiveSpeedPlanner:
             size = obs["agent_size"][valid].astype(np.float64)
             # margins shrink to half at walking pace, so a creeping ego can pass close to a
             # stopped car
-            v_step = np.diff(np.concatenate([[0.0], s])) / c.dt  # [P] [m/s]
+            v_step = np.diff(np.concatenate([[0.0], s])) / dt  # [P] [m/s]
             scale = 0.5 + 0.5 * np.minimum(v_step / c.full_margin_speed, 1.0)
             m = (
                 np.array([c.margins[int(k)] for k in cls])[:, :, None] * scale[None, None]
             )  # [n, 2, P]
             fut = obs["pred_xy"][valid].astype(np.float64)  # [n, P, 2]
+            if k_sub > 1:  # from the agent's position now through every forecast point
+                knots = np.concatenate([obs["agent_xy"][valid][:, None].astype(np.float64), fut], 1)
+                w = (np.arange(1, k_sub + 1) / k_sub)[None, None, :, None]
+                fut = (knots[:, :-1, None] * (1 - w) + knots[:, 1:, None] * w).reshape(
+                    len(knots), -1, 2
+                )
             d = fut - pos[None]
             ch, sh = np.cos(head)[None], np.sin(head)[None]
             lon = ch * d[..., 0] + sh * d[..., 1]
