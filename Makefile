@@ -21,13 +21,13 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(PY) -m tpsim.demo
 
+# ruff (lint and format), mypy over tpsim/ (config in pyproject.toml; zero errors), then pytest.
 test: $(STAMP)
 	$(PY) -m ruff check tpsim tests benchmarks examples docs
 	$(PY) -m ruff format --check tpsim tests benchmarks examples docs
+	$(PY) -m mypy
 	$(PY) -m pytest
 
-# mypy over tpsim/ (config in pyproject.toml). Not yet part of `make test`: envs/ and models/ still
-# have errors (issue 26); it joins the test target when it reports none.
 typecheck: $(STAMP)
 	$(PY) -m mypy
 
@@ -54,4 +54,4 @@ bench-speed: $(STAMP)
 	for b in $(SPEED_BENCHMARKS); do BENCH_RUN='$(BENCH_RUN)' $(BENCH_RUN) $(PY) -m benchmarks.$$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) build site *.egg-info .pytest_cache .ruff_cache
+	rm -rf $(VENV) build site *.egg-info .pytest_cache .ruff_cache .mypy_cache

@@ -176,15 +176,15 @@ def overlay_table(
             scales.setdefault(cls, {})[what] = float(v)
         elif "@" in p.key:
             key, part = p.key.split("@")
-            pairs.setdefault(key, {})[part] = v
+            pairs.setdefault(key, {})[part] = float(v)  # a range's ends are numbers
         else:
             for k in (p.key, *p.also):
                 _set(table, k, v)
-    for key, part in pairs.items():
-        if "low" in part:  # a range: [low, low + width]
-            _set(table, key, [part["low"], _round(part["low"] + part["width"])])
+    for key, ends in pairs.items():
+        if "low" in ends:  # a range: [low, low + width]
+            _set(table, key, [ends["low"], _round(ends["low"] + ends["width"])])
         else:
-            _set(table, key, [part["0"], part["1"]])
+            _set(table, key, [ends["0"], ends["1"]])
     if scales:
         obs = config_to_table(observation)
         out: dict[str, Any] = {"preset": observation.name}

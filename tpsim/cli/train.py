@@ -5,7 +5,7 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, cast
 
 import typer
 
@@ -197,7 +197,8 @@ def train(
         observation_max_level=2.0 if max_level is None else max_level,
         observation_exact_share=exact_share or 0.0,
         reflect=reflect,
-        lr_schedule=lr_schedule,
+        # one_of(LR_SCHEDULES) let only these through
+        lr_schedule=cast(Literal["staircase", "cosine"], lr_schedule),
         warmup_batches=warmup,
         patience=patience,
         **loss,

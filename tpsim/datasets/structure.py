@@ -122,7 +122,7 @@ class StructureFunction:
         }
 
 
-def growth(lags: Sequence[int], s: Sequence[float]) -> float:
+def growth(lags: Sequence[int], s: Sequence[float] | np.ndarray) -> float:
     """Log-log slope of ``s`` [m^2] from the first lag to the last; NaN where ``s`` at the first lag is
     below ``FLOOR`` (the position rounding: standing or perfectly smooth agents) or not finite."""
     if len(lags) < 2 or not (s[0] >= FLOOR and s[-1] > 0):  # NaN fails both comparisons

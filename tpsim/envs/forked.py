@@ -41,7 +41,7 @@ def encode(snaps: list[RoadUsers]) -> bytes:
         if u.ego_path is not None:
             arrays[f"{i}.ego_path"] = np.asarray(u.ego_path)
     buf = io.BytesIO()
-    np.savez(buf, **arrays)
+    np.savez(buf, allow_pickle=False, **arrays)  # numbers only: nothing to unpickle on load
     return buf.getvalue()
 
 

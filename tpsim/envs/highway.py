@@ -17,7 +17,7 @@ its speed, and otherwise differs only where other road users react to the ego.
 from __future__ import annotations
 
 import copy
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from highway_env.vehicle.controller import MDPVehicle
@@ -80,6 +80,16 @@ class EgoAccelMixin:
     """Turns a tpsim highway-env scenario into an ego env (put it first among the bases)."""
 
     metadata = {"render_modes": ["rgb_array"]}
+    # Set by the highway-env ``AbstractEnv`` this is mixed into (declared for the type checker only:
+    # highway-env ships no types, so its objects are Any)
+    config: dict[str, Any]
+    vehicle: Any
+    road: Any
+    time: float
+
+    if TYPE_CHECKING:  # AbstractEnv's (through tpsim's MixedTrafficMixin): one simulation frame
+
+        def _simulate(self, action: Any = None) -> None: ...
 
     @classmethod
     def default_config(cls) -> dict:

@@ -76,9 +76,9 @@ class OraclePredictor(Predictor):
             self._plan = None  # a plan is used once: the next one comes with the next action
         for t, users in enumerate(self._source.lookahead(pred, plan)):
             for j, key in enumerate(users.keys):
-                r = row.get(key)
-                if r is not None:
-                    mean[r, t] = users.xy[j]
+                hit = row.get(key)
+                if hit is not None:
+                    mean[hit, t] = users.xy[j]
             if ego_row is not None:
                 mean[ego_row, t] = users.ego_xy
         # hold the last known position of agents that left (or of the first step: now)

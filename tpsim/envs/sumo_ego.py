@@ -174,6 +174,7 @@ class CrossroadEnv(gym.Env):
     last acceleration [m/s^2], route progress [0-1], time left [s]."""
 
     metadata = {"render_modes": []}
+    observation_space: spaces.Box  # ego_space's; gym.Env declares any Space
 
     def __init__(
         self, config: dict[str, Any] | None = None, render_mode: str | None = None
@@ -417,7 +418,8 @@ class CrossroadEnv(gym.Env):
         return self._obs(), float(reward), terminated, truncated, self.episode.info(progress)
 
     def _obs(self) -> np.ndarray:
-        return self.episode.observation(self.observation_space, self._last_users.ego_speed)
+        # the users step() or reset() just read (road_users() is cached per instant)
+        return self.episode.observation(self.observation_space, self.road_users().ego_speed)
 
     # -- tpsim.envs.road_users protocol ---------------------------------------------
     def road_users(self) -> RoadUsers:
@@ -522,7 +524,7 @@ class CrossroadEnv(gym.Env):
                 libsumo.simulationStep()
             if EGO in libsumo.vehicle.getIDList():
                 self._last_users = self.road_users()
-            out.append(self._last_users)
+            out.append(self.road_users())  # that read, or the last pose once the ego is gone
         return out
 
     def _load_state(self, state: str, ego_speed: float) -> None:

@@ -51,5 +51,5 @@ def ego_priority_class(base: type) -> type:
 
 def yield_to_ego(road: Any, ego: Any) -> None:
     """Make ``road`` (a ``RegulatedRoad``) resolve every conflict with ``ego`` in the ego's favour, in place."""
-    road.__class__ = ego_priority_class(type(road))
+    road.__class__ = ego_priority_class(road.__class__)
     road.priority_ego = ego

@@ -292,7 +292,7 @@ def evaluate(
             "predictor": predictor,
             "density": density,
             "observation": observation,
-            "scenario_family": env.unwrapped.scenario_family,
+            "scenario_family": base.scenario_family,
             "seed": seed,
             "max_steps": max_steps,
             "wall_s": time.perf_counter() - t0,

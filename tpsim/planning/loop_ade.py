@@ -9,7 +9,7 @@ from collections.abc import Hashable
 import numpy as np
 
 from tpsim.envs.road_users import RoadUsers
-from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, category_of
+from tpsim.format.tracks import CATEGORY_NAMES, CHALLENGE_WEIGHTS, Category, category_of
 
 
 class LoopADE:
@@ -51,7 +51,7 @@ def weighted_ade(class_total: np.ndarray, class_count: np.ndarray) -> float:
     """The challenge's WSADE of per-class sums ``[4]``: ``CHALLENGE_WEIGHTS`` over the classes that
     have points, renormalised to sum 1 (a family without walkers weighs its vehicles and bicycles
     only); NaN without points."""
-    w = np.array([CHALLENGE_WEIGHTS.get(c, 0.0) for c in range(len(CATEGORY_NAMES))])
+    w = np.array([CHALLENGE_WEIGHTS.get(c, 0.0) for c in Category])
     have = (np.asarray(class_count) > 0) & (w > 0)
     if not have.any():
         return float("nan")

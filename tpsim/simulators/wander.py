@@ -12,6 +12,7 @@ pedestrian rows of recorded ``Tracks`` (SUMO), at ``SUBSTEPS`` steps per frame.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -80,4 +81,5 @@ def wander_tracks(tracks: Tracks, w: Wander, rng: np.random.Generator) -> Tracks
                 heading[rows[i]] = float(np.arctan2(moved[1], moved[0]))
             x[rows[i]] += offset[0]
             y[rows[i]] += offset[1]
-    return Tracks.from_columns(**{**tracks.columns(), "x": x, "y": y, "heading": heading})
+    cols: dict[str, Any] = {**tracks.columns(), "x": x, "y": y, "heading": heading}
+    return Tracks.from_columns(**cols)

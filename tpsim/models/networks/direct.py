@@ -231,8 +231,8 @@ class DirectModel(StepModel):
             )
         pos = g.pos.reshape(m, t_all, 2)[:, :obs]
         present = g.present.reshape(m, t_all)[:, :obs]
-        rot, anchor = last_seen_frames(pos, present)
-        rot = rot if c.agent_frame else None
+        frame_rot, anchor = last_seen_frames(pos, present)
+        rot = frame_rot if c.agent_frame else None
         # pad the observation to obs_slots frames in front (absent), so one head serves every obs
         pad = self.obs_slots - obs
         pos_p = torch.cat([pos.new_zeros(m, pad, 2), pos], dim=1) if pad else pos

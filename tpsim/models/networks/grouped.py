@@ -123,11 +123,12 @@ class MultiLinear(nn.Module):
         self.bias = (
             nn.Parameter(torch.empty(groups, n_out).uniform_(-bound, bound)) if bias else None
         )
-        self.shared_weight = self.shared_bias = None
+        self.shared_weight: nn.Parameter | None = None
+        self.shared_bias: nn.Parameter | None = None
         if shared and groups > 1:
             self.shared_weight = nn.Parameter(self.weight.detach()[0].clone())
             nn.init.zeros_(self.weight)
-            if bias:
+            if self.bias is not None:
                 self.shared_bias = nn.Parameter(self.bias.detach()[0].clone())
                 nn.init.zeros_(self.bias)
 
@@ -136,10 +137,12 @@ class MultiLinear(nn.Module):
         return _cached(self, self._effective)
 
     def _effective(self) -> tuple[torch.Tensor, torch.Tensor | None]:
-        weight, bias = self.weight, self.bias
+        weight: torch.Tensor = self.weight
+        bias: torch.Tensor | None = self.bias
         if self.shared_weight is not None:
             weight = weight + self.shared_weight
-            bias = None if bias is None else bias + self.shared_bias
+            # a shared map with a bias has a shared bias (__init__)
+            bias = None if bias is None or self.shared_bias is None else bias + self.shared_bias
         return weight, bias
 
     def prepare(self, group: torch.Tensor | None = None) -> GroupedWeights | RowWeights:
@@ -202,6 +205,7 @@ class MultiLSTMCell(nn.Module):
     def _prepare(self) -> PreparedLSTM:
         wx, bias = self.x2g.effective()
         wh, _ = self.h2g.effective()
+        assert bias is not None  # x2g is built with a bias, h2g without
         h = self.hidden
         # gate columns reordered from i, f, g, o to i, f, o, 2g (see PreparedLSTM)
         w = torch.cat([wx, wh], dim=1)

@@ -28,6 +28,7 @@ class ResidualTP(DirectModel):
     """``TrafficPredict``'s graph over the observed frames, then the direct head."""
 
     kind = "tp-res"
+    config: ResTPConfig
 
     def __init__(self, config: ResTPConfig | None = None) -> None:
         super().__init__()

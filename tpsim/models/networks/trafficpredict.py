@@ -105,10 +105,12 @@ class TrafficPredict(StepModel):
             pair_term = pair_term + w[:, 2:].t()[cls[g.src] * N_CLASSES + cls[g.dst]]
         # small maps expanded per row pay at a few agents; past ROW_WEIGHTS_ROWS rows one product per group is cheaper
         group = cls if self.groups > 1 and cls.numel() <= ROW_WEIGHTS_ROWS else None
-        prep = {name: getattr(self, name).prepare(group) for name in ("tem_emb", "node_emb", "out")}
+        prep: dict[str, Any] = {
+            name: getattr(self, name).prepare(group) for name in ("tem_emb", "node_emb", "out")
+        }
         prep.update({name: getattr(self, name).prepare() for name in ("tem_lstm", "node_lstm")})
         onehot = super_of = None
-        cat = {}
+        cat: dict[str, Any] = {}
         if c.category_layer:
             onehot = nn.functional.one_hot(g.category, N_CLASSES).to(torch.float32)
             super_of = (torch.arange(g.batch).view(-1, 1) * N_CLASSES + g.category).reshape(-1)
@@ -242,6 +244,10 @@ class TrafficPredict(StepModel):
         ``F_ok`` marks the super nodes whose ``F`` holds a previous mean; ``None`` once every super
         node with members does (after a frame where every agent is active)."""
         plan: _Plan = state["plan"]
+        # a plan prepared with the category layer has its members and layers (see prepare)
+        assert rows.members is not None and rows.super_of is not None
+        assert plan.st_lstm is not None and plan.sup_lstm is not None and plan.guide is not None
+        assert plan.st_emb is not None and plan.sup_emb is not None
         b, n = g.batch, g.n
         d = h1 * torch.softmax(cc, dim=1) if self.config.self_attention else h1
         mean, ok, ok_col = rows.members
@@ -297,7 +303,11 @@ def _both(a: torch.Tensor | None, b: torch.Tensor | None) -> torch.Tensor | None
     return b if a is None else a if b is None else a & b
 
 
-def _members(onehot: torch.Tensor, active: torch.Tensor | None) -> tuple[torch.Tensor | None, ...]:
+# a super node's members: ``[B, K, N]`` weights, ``[B * K]`` and ``[B * K, 1]`` masks (or None, None)
+Members = tuple[torch.Tensor, torch.Tensor | None, torch.Tensor | None]
+
+
+def _members(onehot: torch.Tensor, active: torch.Tensor | None) -> Members:
     """The active instances of each super node (class per scene) given the one-hot ``[B, N, K]`` of
     the agents' classes and ``active`` ``[M]`` (``None``: all): ``[B, K, N]`` each member's weight
     in the mean (1 / their count), and ``[B * K]`` and ``[B * K, 1]`` whether there is any (both
@@ -333,7 +343,7 @@ class _Rows:
     grouping: Grouping
     tem_emb: GroupedWeights | RowWeights
     node_emb: GroupedWeights | RowWeights
-    members: tuple[torch.Tensor | None, ...] | None
+    members: Members | None
     super_of: torch.Tensor | None
     where: torch.Tensor | None = None
 

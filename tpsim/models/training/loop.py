@@ -12,7 +12,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, cast
 
 import numpy as np
 import torch
@@ -360,8 +360,10 @@ def train(
     Returns the training summary stored in the checkpoints' header.
     """
     out = Path(out)
-    groups = (
-        [list(tracks)] if not tracks or isinstance(tracks[0], Tracks) else [list(s) for s in tracks]
+    groups: list[list[Tracks]] = (
+        [cast(list[Tracks], list(tracks))]
+        if not tracks or isinstance(tracks[0], Tracks)
+        else [list(s) for s in cast(Sequence[Sequence[Tracks]], tracks)]
     )
     if cfg.weights is not None and len(cfg.weights) != len(groups):
         raise TpsimError(f"{len(cfg.weights)} weight(s) for {len(groups)} training source(s)")
@@ -453,7 +455,8 @@ def train(
                 )
             average.module.load_state_dict(load_model(last_ema)[0].state_dict())
             average.n_averaged.fill_(1)  # the next update averages instead of copying
-    scored = model if average is None else average.module
+    # torch types AveragedModel.module as any Module: it is the deep copy of ``model``
+    scored = model if average is None else cast(StepModel, average.module)
     write_json(out / "config.json", asdict(cfg))
     model.train()
     t0 = time.monotonic()

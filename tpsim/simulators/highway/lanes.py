@@ -116,8 +116,12 @@ class LaneTable:
 class FastLaneMixin:
     """``get_closest_lane_index`` through a ``LaneTable`` (rebuilt when the number of lanes changes)."""
 
+    # Set by the highway-env ``RoadNetwork`` this is mixed into (declared for the type checker
+    # only): start node -> end node -> the lanes between them
+    graph: dict[str, dict[str, list[Any]]]
+
     def get_closest_lane_index(self, position: np.ndarray, heading: float | None = None) -> Any:
-        n = sum(len(lanes) for to in self.graph.values() for lanes in to.values())  # type: ignore[attr-defined]
+        n = sum(len(lanes) for to in self.graph.values() for lanes in to.values())
         table = self.__dict__.get("_lane_table")
         if table is None or len(table.lanes) != n:
             table = self.__dict__["_lane_table"] = LaneTable(self)

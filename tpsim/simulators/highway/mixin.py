@@ -27,7 +27,6 @@ from tpsim.simulators.highway.pedestrian import (
     Wander,
     keep_right,
 )
-from tpsim.simulators.highway.records import RoadUser, road_users
 from tpsim.simulators.highway.road import make_mixed
 from tpsim.simulators.highway.vehicles import VEHICLE_CLASSES, Car, MixedVehicle
 
@@ -352,8 +351,3 @@ class MixedTrafficMixin:
 
     def _pedestrian_route(self, rng: np.random.Generator) -> PedestrianRoute | None:
         return None
-
-    # -- output ----------------------------------------------------------------------------
-    def road_users(self) -> list[RoadUser]:
-        """Every vehicle, bicycle and pedestrian now, in tpsim's right-handed frame."""
-        return road_users(self)

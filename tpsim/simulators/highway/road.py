@@ -42,6 +42,11 @@ class MixedRoadMixin:
     vehicles: list[Any]
     objects: list[Any]
     neighbour_vehicles_connected_lanes: Any  # Road's method (vehicle, lane_index) -> (front, rear)
+    # and, for enforce_road_rules, by highway-env's ``RegulatedRoad``
+    YIELD_DURATION: float  # [s]
+    REGULATION_FREQUENCY: int  # [Hz]
+    YIELDING_COLOR: Any
+    respect_priorities: Any  # RegulatedRoad's method (vehicle, vehicle) -> the one that yields
 
     def init_mixed(self, crosswalks: list[Crosswalk]) -> None:
         """Attach the crosswalks (matched to the straight lanes they cross) and empty counters."""
@@ -113,7 +118,7 @@ class MixedRoadMixin:
     def act(self) -> None:
         """Every vehicle decides (highway-env's). Nobody moves while they decide, so the road users
         on a lane are worked out once for all the neighbour searches of this step (``_RoadUsers``)."""
-        self._users = _RoadUsers(self)
+        self._users: _RoadUsers | None = _RoadUsers(self)
         try:
             super().act()  # type: ignore[misc]
         finally:
@@ -412,9 +417,8 @@ def make_mixed(road: Road, crosswalks: list[Crosswalk]) -> MixedRoadMixin:
     """Turn the road an environment just built into a mixed road, in place."""
     base: type = type(road)
     road.__class__ = mixed_road_class(base)
-    road.network.__class__ = fast_lane_class(
-        type(road.network)
-    )  # the same answers, vectorised (lanes.py)
+    # the same answers, vectorised (lanes.py)
+    road.network.__class__ = fast_lane_class(road.network.__class__)
     mixed: MixedRoadMixin = road
     mixed.init_mixed(crosswalks)
     return mixed

@@ -20,7 +20,7 @@ def make_env(
     ``table`` overrides the scenario's defaults (highway-env config keys plus tpsim's, see
     ``config.TPSIM_DEFAULTS``; ``{"ego_policy": "agent"}`` lets ``env.step(action)`` drive the
     ego). ``density`` scales vehicle spawning and bicycle/pedestrian rates. The env is a
-    ``gymnasium.Env``; ``env.road_users()`` lists every road user in tpsim's frame and
+    ``gymnasium.Env``; ``records.road_users(env)`` lists every road user in tpsim's frame and
     ``env.advance()`` steps one 0.5 s frame without an agent.
     """
     from tpsim.simulators.highway.envs import resolve_config
@@ -69,6 +69,7 @@ def simulate(
     import highway_env
     from tqdm import tqdm
 
+    from tpsim.simulators.highway.records import road_users
     from tpsim.simulators.highway.roadmap import highway_roadmap
 
     env = env_from_config(config, density, seed, where, pedestrians, bicycles)
@@ -76,7 +77,7 @@ def simulate(
     for frame in tqdm(range(frames), desc=name, unit="frame", disable=not progress, leave=False):
         if frame:
             env.advance()
-        users = env.road_users()
+        users = road_users(env)
         rec.record(
             frame,
             [u.tpsim_id for u in users],
