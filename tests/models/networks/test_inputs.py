@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.models.test_trafficpredict import _predictor, _scene
+from tests.models.networks.test_trafficpredict import _predictor, _scene
 from tpsim.datasets.windows import Scene
 from tpsim.errors import TpsimError
 from tpsim.models.networks.zoo import build_model
