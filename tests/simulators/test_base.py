@@ -16,7 +16,14 @@ from tpsim.format.io import read_tracks
 from tpsim.format.tracks import Tracks
 from tpsim.observation import Observation
 from tpsim.simulators import base
-from tpsim.simulators.base import SIMULATORS, Recording, Scenario, get_simulator, write_recording
+from tpsim.simulators.base import (
+    SIMULATORS,
+    CommonConfig,
+    Recording,
+    Scenario,
+    get_simulator,
+    write_recording,
+)
 
 
 def test_every_registered_backend_is_found_by_its_name() -> None:
@@ -62,7 +69,8 @@ def _recording() -> Recording:
 def test_write_recording_passes_every_track_through_the_observation_seam(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    scen = Scenario(name="fake", simulator="sumo", seed=5, duration=2.0, density=0.5, config=None)
+    common = CommonConfig("sumo", name="fake", seed=5, duration=2.0, density=0.5)
+    scen = Scenario(common=common, config=None)
     monkeypatch.setattr(base, "get_simulator", lambda name: _Fake())
     monkeypatch.setattr(
         base,
@@ -95,3 +103,40 @@ def test_write_recording_passes_every_track_through_the_observation_seam(
         "bicycles": 1.0,
         "network": "none",
     }
+
+
+def test_the_common_keys_and_written_common_part_are_commonconfigs_fields(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """``COMMON_KEYS``, the resolved table and the metadata follow ``CommonConfig``'s fields (a
+    field added there is a common key everywhere), and a ``Scenario`` refuses an undecided one."""
+    from dataclasses import fields
+
+    from tpsim.simulators.base import COMMON_KEYS, common_metadata, resolved_table
+
+    names = [f.name for f in fields(CommonConfig)]
+    assert list(COMMON_KEYS) == [*names, "observation", "behaviour"]
+    common = CommonConfig("highway-env", name="n", seed=3, duration=4.0, pedestrians=0.5)
+    scen = Scenario(common=common, config=None)
+    assert (scen.name, scen.seed, scen.duration, scen.pedestrians, scen.frames) == (
+        "n",
+        3,
+        4.0,
+        0.5,
+        8,
+    )
+    monkeypatch.setattr(base, "get_simulator", lambda name: _Fake())
+    assert list(resolved_table(scen)) == [*names, "network"]
+    meta = common_metadata(scen)
+    assert meta == {
+        "simulator": "highway-env",
+        "scenario": "n",
+        "seed": 3,
+        "duration_s": 4.0,
+        "density": 1.0,
+        "pedestrians": 0.5,
+        "bicycles": 1.0,
+        "frame_dt_s": 0.5,
+    }
+    with pytest.raises(ValueError, match="seed"):
+        Scenario(common=CommonConfig("sumo", name="n", duration=1.0), config=None)

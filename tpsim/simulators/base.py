@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import importlib
 import os
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Annotated, Any, Protocol
 
@@ -75,19 +75,6 @@ def load_attribute(target: str) -> Any:
     return getattr(importlib.import_module(module), attr)
 
 
-# ``observation`` is a table parsed by tpsim.observation (a preset plus overrides), kept beside
-# CommonConfig in ``Scenario.observation``; ``behaviour`` names an overlay (tpsim.simulators.overlay)
-COMMON_KEYS = (
-    "simulator",
-    "name",
-    "seed",
-    "duration",
-    "density",
-    "pedestrians",
-    "bicycles",
-    "observation",
-    "behaviour",
-)
 _OBSERVATION_STREAM = 0x0B5E  # seeds the observation apart from the simulators' own streams
 SEED_RANGE = Range(0, 2**31 - 1)  # SUMO's --seed is a signed 32-bit integer
 DURATION_RANGE = Range(0, 86_400, lo_open=True)  # [s] up to a simulated day
@@ -127,19 +114,22 @@ class CommonConfig:
             raise TpsimError(f"{source}: name: must be a plain file-name prefix, not {self.name!r}")
 
 
+# The scenario file's top-level keys: CommonConfig's fields, then ``observation`` (a table parsed
+# by tpsim.observation, a preset plus overrides, kept in ``Scenario.observation``) and
+# ``behaviour`` (the name of an overlay, tpsim.simulators.overlay)
+COMMON_KEYS = (*(f.name for f in fields(CommonConfig)), "observation", "behaviour")
+# metadata.json's names for the common keys that differ from the file's
+_METADATA_KEYS = {"name": "scenario", "duration": "duration_s"}
+
+
 @dataclass(frozen=True)
 class Scenario:
-    """A resolved scenario: the common part with every value decided, and the backend's config."""
+    """A resolved scenario: the common part with every value decided (``common``: name, seed and
+    duration set), the backend's config, and what the run is observed through."""
 
-    name: str  # prefix of the trajectory files
-    simulator: str
-    seed: int
-    duration: float  # [s] logged
-    density: float
+    common: CommonConfig
     config: Any  # the backend's resolved config (``Simulator.build``)
     source: str = ""  # the file (or network) it came from, for messages and metadata
-    pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
-    bicycles: float = 1.0  # bicycle demand multiplier on top of density
     observation: ObservationConfig = (
         NONE  # what a sensor sees of the ground truth (none: all of it)
     )
@@ -147,6 +137,43 @@ class Scenario:
         ""  # the behaviour overlay laid over the file (tpsim.simulators.overlay), "" for none
     )
     behaviour_sha256: str = ""  # of that overlay's bytes
+
+    def __post_init__(self) -> None:
+        c = self.common
+        if c.name is None or c.seed is None or c.duration is None:
+            raise ValueError(f"Scenario needs name, seed and duration decided, not {c}")
+
+    @property
+    def name(self) -> str:
+        """Prefix of the trajectory files."""
+        return str(self.common.name)
+
+    @property
+    def simulator(self) -> str:
+        return self.common.simulator
+
+    @property
+    def seed(self) -> int:
+        return int(self.common.seed or 0)
+
+    @property
+    def duration(self) -> float:
+        """[s] logged."""
+        return float(self.common.duration or 0.0)
+
+    @property
+    def density(self) -> float:
+        return self.common.density
+
+    @property
+    def pedestrians(self) -> float:
+        """Pedestrian demand multiplier on top of density."""
+        return self.common.pedestrians
+
+    @property
+    def bicycles(self) -> float:
+        """Bicycle demand multiplier on top of density."""
+        return self.common.bicycles
 
     @property
     def frames(self) -> int:
@@ -216,16 +243,7 @@ def check_arrivals(per_second: float, key: str, density: float, source: str) -> 
 
 def resolved_table(scenario: Scenario) -> dict[str, Any]:
     """The resolved ``scenario.toml`` as a table: the common keys, then the backend's."""
-    common = {
-        "simulator": scenario.simulator,
-        "name": scenario.name,
-        "seed": scenario.seed,
-        "duration": scenario.duration,
-        "density": scenario.density,
-        "pedestrians": scenario.pedestrians,
-        "bicycles": scenario.bicycles,
-    }
-    table = {**common, **get_simulator(scenario.simulator).table(scenario.config)}
+    table = {**asdict(scenario.common), **get_simulator(scenario.simulator).table(scenario.config)}
     if not scenario.observation.is_identity:  # none leaves today's file as it was
         table["observation"] = {
             "preset": scenario.observation.name,
@@ -245,17 +263,10 @@ def observed_tracks(tracks: Tracks, scenario: Scenario) -> Observation:
 
 
 def common_metadata(scenario: Scenario) -> dict[str, Any]:
-    """The metadata keys every run has, spelled the same for every backend."""
-    return {
-        "simulator": scenario.simulator,
-        "scenario": scenario.name,
-        "seed": scenario.seed,
-        "density": scenario.density,
-        "pedestrians": scenario.pedestrians,
-        "bicycles": scenario.bicycles,
-        "duration_s": scenario.duration,
-        "frame_dt_s": FRAME_DT,
-    }
+    """The metadata keys every run has, spelled the same for every backend: the common keys
+    (``_METADATA_KEYS`` renames two) and the frame interval."""
+    common = {_METADATA_KEYS.get(k, k): v for k, v in asdict(scenario.common).items()}
+    return {**common, "frame_dt_s": FRAME_DT}
 
 
 def write_recording(

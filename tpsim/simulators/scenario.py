@@ -178,15 +178,9 @@ def resolve_scenario(
         except TpsimError as exc:  # the scenario alone was fine: the overlay's values are not
             raise overlay.error(exc, str(source)) from None
     return Scenario(
-        name=str(decided.name),
-        simulator=decided.simulator,
-        seed=int(decided.seed or 0),
-        duration=float(decided.duration or 0.0),
-        density=decided.density,
+        common=decided,
         config=config,
         source=str(source),
-        pedestrians=decided.pedestrians,
-        bicycles=decided.bicycles,
         observation=obs,
         behaviour=str(overlay.path) if overlay else "",
         behaviour_sha256=overlay.sha256 if overlay else "",
