@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import pytest
+
 from tpsim.datasets.regime import PAIRS
 from tpsim.metrics.strata import STRATA
 from tpsim.sweep.config import resolve_sweep
@@ -218,3 +220,42 @@ def test_another_metrics_columns_join_the_table_after_the_fixed_ones() -> None:
     assert table_columns(tidy_rows(RESULTS, SWEEP.models)) == list(
         COLUMNS
     )  # none: the table as before
+
+
+def test_a_registered_metrics_columns_join_the_written_report(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """The report's columns come from the metric registry: its ADE / FDE tables are the
+    displacement metric's columns, and another registered metric's columns get a table of their
+    own, headed as the metric's ``Column`` says; without one the report has no such table."""
+    from tpsim.metrics.base import Column
+    from tpsim.metrics.registry import METRICS
+    from tpsim.sweep.report import stratum_columns
+
+    assert [c.key for c in stratum_columns(3)] == ["ade", "fde"]
+    det = details(RESULTS, SWEEP.models)
+    plain = markdown(SWEEP, tidy_rows(RESULTS, SWEEP.models), det, "tpsim sweep --test", [])
+    assert "Other metrics" not in plain
+
+    class MissRate:  # only its columns matter to the report
+        def __init__(self, pred: int, samples: int) -> None:
+            self.needs = frozenset({"mean"})
+
+        def columns(self) -> list[Column]:
+            return [Column("miss_rate", "miss rate", 2)]
+
+    monkeypatch.setitem(METRICS, "miss_rate", MissRate)
+    mr = {"vehicle": 0.25, "pedestrian": math.nan, "bicycle": 1.0, "total": 0.4}
+    with_mr = [
+        {**r, "models": {m: {**s, "columns": {"miss_rate": mr}} for m, s in r["models"].items()}}
+        for r in RESULTS
+    ]
+    md = markdown(SWEEP, tidy_rows(with_mr, SWEEP.models), det, "tpsim sweep --test", [])
+    before, after = plain.split("\n## Traffic per cell")  # the other tables as they were
+    assert md.startswith(before) and md.endswith("\n## Traffic per cell" + after)
+    assert "## Other metrics by class, all agents (mean over seeds)" in md
+    assert (
+        "| cell | model | vehicle miss rate | pedestrian miss rate | bicycle miss rate "
+        "| total miss rate |" in md
+    )
+    assert "| x, density 1 | cv | 0.25 | - | 1.00 | 0.40 |" in md

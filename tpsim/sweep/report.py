@@ -13,11 +13,15 @@ from pathlib import Path
 from typing import Any
 
 from tpsim.datasets.regime import JAMMED_SHARE, PAIRS, STOPPED_SPEED
+from tpsim.metrics.base import Column
 from tpsim.metrics.displacement import WEIGHTS_TEXT
+from tpsim.metrics.registry import METRICS, make_metrics
 from tpsim.metrics.strata import STRATA, TURNING_ANGLE
 from tpsim.sweep.config import Sweep
 from tpsim.sweep.findings import findings, headline
 from tpsim.sweep.tables import (
+    CATEGORIES,
+    COLUMNS,
     HEADLINE_STRATUM,
     SCORED,
     aggregate,
@@ -27,6 +31,7 @@ from tpsim.sweep.tables import (
     counts,
     f2,
     key_order,
+    metric_keys,
     ms,
     regimes,
 )
@@ -35,6 +40,43 @@ from tpsim.sweep.tables import (
 def _table(head: list[str], body: list[list[str]]) -> list[str]:
     return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] + [
         "| " + " | ".join(r) + " |" for r in body
+    ]
+
+
+def _short(column: Column) -> str:
+    """A column's header without its unit (the table's title gives it): ``ADE [m]`` -> ``ADE``."""
+    return column.header.split(" [")[0]
+
+
+def stratum_columns(pred: int) -> list[Column]:
+    """The displacement metric's columns (``tpsim.metrics.registry``) that the sweep table keeps
+    per stratum and class (``<key>_m``, weighted over the classes ``ws<key>_m``): ADE and FDE."""
+    metric = METRICS["displacement"](pred, 0)
+    return [c for c in metric.columns() if f"{c.key}_m" in COLUMNS and f"ws{c.key}_m" in COLUMNS]
+
+
+def metric_table(rows: Sequence[dict[str, Any]], models: Sequence[str], pred: int) -> list[str]:
+    """The other registered metrics' columns (``tpsim.sweep.tables.metric_keys``) per class, all
+    agents, mean over seeds, headed and rounded as the metric's ``Column`` says (no lines
+    when no such metric scored anything)."""
+    keys = metric_keys(rows)
+    if not keys:
+        return []
+    registered = {c.key: c for m in make_metrics(pred, samples=1) for c in m.columns()}
+    cols = [registered.get(k, Column(k, k)) for k in keys]
+    head = ["cell", "model"] + [f"{g} {c.header}" for c in cols for g in CATEGORIES]
+    means = {(c.key, g): aggregate(rows, c.key, g) for c in cols for g in CATEGORIES}
+    body = [
+        [cell_label(k), m]
+        + [f2(means[(c.key, g)][(*k, m)][0], c.digits or 0) for c in cols for g in CATEGORIES]
+        for k in cell_keys(rows)
+        for m in models
+    ]
+    return [
+        "",
+        "## Other metrics by class, all agents (mean over seeds)",
+        "",
+        *_table(head, body),
     ]
 
 
@@ -132,13 +174,17 @@ def markdown(
     lines += ["", "## Traffic regime per cell (mean over seeds)", ""]
     lines += regime_table(det)
     keys = cell_keys(rows)
+    scored = stratum_columns(sweep.pred)  # ADE, FDE: their names and order from the metric
+    first = scored[0]
+    ws_names = [f"WS{_short(c)}" for c in scored]
     lines += [
         "",
-        "## WSADE [m] by stratum (mean ± sd over seeds; scored agents summed over seeds in brackets)",
+        f"## {ws_names[0]} [m] by stratum (mean ± sd over seeds; scored agents summed over seeds "
+        "in brackets)",
         "",
     ]
     head = ["cell", "model", *STRATA]
-    ws = {s: aggregate(rows, "wsade_m", stratum=s) for s in STRATA}
+    ws = {s: aggregate(rows, f"ws{first.key}_m", stratum=s) for s in STRATA}
     n = {s: counts(rows, "total", s) for s in STRATA}
     body = [
         [cell_label(k), m, *[f"{ms(ws[s][(*k, m)])} ({n[s][(*k, m)]})" for s in STRATA]]
@@ -146,34 +192,44 @@ def markdown(
         for m in sweep.models
     ]
     lines += _table(head, body)
-    lines += ["", "## WSADE / WSFDE [m] by cell, all agents (mean ± sd over seeds)", ""]
-    wf, apf = aggregate(rows, "wsfde_m"), aggregate(rows, "agents_per_frame")
-    head = ["cell", "agents/frame"] + [f"{m} {k}" for m in sweep.models for k in ("WSADE", "WSFDE")]
+    lines += [
+        "",
+        f"## {' / '.join(ws_names)} [m] by cell, all agents (mean ± sd over seeds)",
+        "",
+    ]
+    weighted = {c.key: aggregate(rows, f"ws{c.key}_m") for c in scored}
+    apf = aggregate(rows, "agents_per_frame")
+    head = ["cell", "agents/frame"] + [f"{m} {x}" for m in sweep.models for x in ws_names]
     body = []
     for k in keys:
         cells = [cell_label(k), ms(apf[(*k, sweep.models[0])], 1)]
         for m in sweep.models:
-            cells += [ms(ws["all"][(*k, m)]), ms(wf[(*k, m)])]
+            cells += [ms(weighted[c.key][(*k, m)]) for c in scored]
         body.append(cells)
     lines += _table(head, body)
+    names = [_short(c) for c in scored]
     for stratum in ("all", HEADLINE_STRATUM):
         lines += [
             "",
-            f"## ADE / FDE [m] by class, {stratum} agents (mean over seeds; scored agents summed)",
+            f"## {' / '.join(names)} [m] by class, {stratum} agents (mean over seeds; scored "
+            "agents summed)",
             "",
         ]
-        head = ["cell", "model"] + [f"{g} {x}" for g in SCORED for x in ("ADE", "FDE", "n")]
-        ade = {g: aggregate(rows, "ade_m", g, stratum) for g in SCORED}
-        fde = {g: aggregate(rows, "fde_m", g, stratum) for g in SCORED}
+        head = ["cell", "model"] + [f"{g} {x}" for g in SCORED for x in (*names, "n")]
+        per = {
+            (c.key, g): aggregate(rows, f"{c.key}_m", g, stratum) for c in scored for g in SCORED
+        }
         cnt = {g: counts(rows, g, stratum) for g in SCORED}
         body = []
         for k in keys:
             for m in sweep.models:
                 cells = [cell_label(k), m]
                 for g in SCORED:
-                    cells += [f2(ade[g][(*k, m)][0]), f2(fde[g][(*k, m)][0]), str(cnt[g][(*k, m)])]
+                    cells += [f2(per[(c.key, g)][(*k, m)][0]) for c in scored]
+                    cells.append(str(cnt[g][(*k, m)]))
                 body.append(cells)
         lines += _table(head, body)
+    lines += metric_table(rows, sweep.models, sweep.pred)
     lines += [
         "",
         "## Traffic per cell (from `tpsim.datasets.stats`, moving steps only for speeds)",

@@ -194,9 +194,14 @@ def details(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[di
     return out
 
 
+def metric_keys(rows: Sequence[dict[str, Any]]) -> list[str]:
+    """The other metrics' columns the rows carry (after ``COLUMNS``), in order."""
+    return [k for k in (rows[0] if rows else {}) if k not in COLUMNS]
+
+
 def table_columns(rows: Sequence[dict[str, Any]]) -> list[str]:
     """``COLUMNS``, then the other metrics' columns the rows carry."""
-    return [*COLUMNS, *(k for k in (rows[0] if rows else {}) if k not in COLUMNS)]
+    return [*COLUMNS, *metric_keys(rows)]
 
 
 def table_csv(rows: Sequence[dict[str, Any]]) -> str:
