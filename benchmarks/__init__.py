@@ -1,1 +1,2 @@
-"""Benchmarks: each compares against a baseline in the same run and writes results/<name>.md/.json."""
+"""Benchmarks: each compares against a baseline in the same run and writes
+results/<name>.md/.json."""

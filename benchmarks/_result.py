@@ -100,7 +100,8 @@ def command_line(argv: Sequence[str] | None = None) -> str:
 
 
 def resolve(path: str | os.PathLike[str]) -> Path:
-    """``path`` as given when absolute, else relative to the repository root (not the working folder)."""
+    """``path`` as given when absolute, else relative to the repository root (not the working
+    folder)."""
     path = Path(path)
     return path if path.is_absolute() else ROOT / path
 

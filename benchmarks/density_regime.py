@@ -55,14 +55,16 @@ def markdown(rows: list[dict[str, Any]]) -> str:
     lines = [
         "# Traffic regime over density",
         "",
-        f"Each line: mean over seeds {', '.join(map(str, SEEDS))} of cells of {DURATION:g} s simulated "
-        "(`tpsim.datasets.regime`). Stopped = vehicle speed over ±1 s below 0.5 m/s; jammed = more than "
-        f"{JAMMED_SHARE:.0%} of vehicle frames stopped (in how many seeds); encounters = onsets of a pair "
+        f"Each line: mean over seeds {', '.join(map(str, SEEDS))} of cells of {DURATION:g} s "
+        "simulated "
+        "(`tpsim.datasets.regime`). Stopped = vehicle speed over ±1 s below 0.5 m/s; jammed = "
+        "more than "
+        f"{JAMMED_SHARE:.0%} of vehicle frames stopped (in how many seeds); encounters = onsets "
+        "of a pair "
         "coming within its class-pair radius, per minute.",
         "",
-        "| scenario | density | agents/frame | stopped vehicle frames | vehicle median moving speed [m/s] | jammed | "
-        + " | ".join(f"{p} /min" for p in PAIRS)
-        + " |",
+        "| scenario | density | agents/frame | stopped vehicle frames | vehicle median moving "
+        "speed [m/s] | jammed | " + " | ".join(f"{p} /min" for p in PAIRS) + " |",
         "|" + "---|" * (6 + len(PAIRS)),
     ]
     keys = sorted({(r["scenario"], r["density"]) for r in rows})

@@ -1,7 +1,8 @@
-"""Envelopes for result files that a benchmark's own writer does not stamp (tpsim.format.provenance).
+"""Envelopes for result files that a benchmark's own writer does not stamp
+(tpsim.format.provenance).
 
-    python -m benchmarks.envelopes record --out results/inspect/tp_vs_cv -- tpsim inspect ... --out results/inspect/tp_vs_cv
-    python -m benchmarks.envelopes backfill
+    python -m benchmarks.envelopes record --out results/inspect/tp_vs_cv -- tpsim inspect ... --out
+    results/inspect/tp_vs_cv python -m benchmarks.envelopes backfill
     python -m benchmarks.envelopes check
 
 ``record`` runs a command (a ``tpsim`` command writing into ``results/``, say) and stamps what it
@@ -29,12 +30,16 @@ from typing import Any
 from benchmarks._result import RESULTS, ROOT, envelope
 from tpsim.format import provenance
 
-# path under results/ -> (command, index of a folder). Commands as the files or the README named them.
+# path under results/ -> (command, index of a folder). Commands as the files or the README named
+# them.
 _ACCURACY = " ".join(
     [
-        "python -m benchmarks.accuracy --settings 4/6 --threads 1 & python -m benchmarks.accuracy --settings 6/6 --threads 1;",
-        "wait; python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed --seeds 1,2 --threads 1 &",
-        "python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed --seeds 1,2 --threads 1; wait",
+        "python -m benchmarks.accuracy --settings 4/6 --threads 1 & python -m benchmarks.accuracy "
+        "--settings 6/6 --threads 1;",
+        "wait; python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed --seeds "
+        "1,2 --threads 1 &",
+        "python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed --seeds 1,2 "
+        "--threads 1; wait",
     ]
 )
 BACKFILL: dict[str, tuple[str, str | None]] = {
@@ -85,7 +90,8 @@ BACKFILL: dict[str, tuple[str, str | None]] = {
     "sweeps/demo": ("make demo", "report.md"),
     "demo": ("make demo", None),
     "inspect/tp_vs_cv": (
-        "tpsim inspect --model trafficpredict --versus cv --data ../shared/data/apolloscape/prediction_train "
+        "tpsim inspect --model trafficpredict --versus cv --data "
+        "../shared/data/apolloscape/prediction_train "
         "--split test --worst 12 --obs 4 --pred 6 --out results/inspect/tp_vs_cv",
         "cases.md",
     ),
@@ -125,7 +131,8 @@ def result_files(results: Path = RESULTS) -> list[Path]:
 
 
 def backfill_envelope(path: Path, command: str, files: list[str] | None = None) -> dict[str, Any]:
-    """The envelope of a result written before envelopes: commit and date from git, the rest not recorded."""
+    """The envelope of a result written before envelopes: commit and date from git, the rest not
+    recorded."""
     commit, date = (
         _git("log", "-1", "--format=%H %cI", "--", str(path)).split()
         or (provenance.NOT_RECORDED,) * 2
@@ -138,7 +145,8 @@ def backfill_envelope(path: Path, command: str, files: list[str] | None = None) 
         "versions": provenance.NOT_RECORDED,
         "cpu": provenance.NOT_RECORDED,
         "threads": provenance.NOT_RECORDED,
-        "note": "added after the run by python -m benchmarks.envelopes backfill: commit and date are those of the "
+        "note": "added after the run by python -m benchmarks.envelopes backfill: commit and date "
+        "are those of the "
         "commit that last wrote the file; the run recorded no versions, CPU or threads",
     }
     if files:
@@ -149,13 +157,15 @@ def backfill_envelope(path: Path, command: str, files: list[str] | None = None) 
 def _cell_command(cell: Path) -> str:
     c = json.loads(cell.read_text(encoding="utf-8"))
     return (
-        f"nice -n 10 python -m benchmarks.closed_loop --env {c['env']} --density {float(c['density']):g} "
+        f"nice -n 10 python -m benchmarks.closed_loop --env {c['env']} --density "
+        f"{float(c['density']):g} "
         f"--episodes {c['episodes']} --predictor {c['predictor']}"
     )
 
 
 def backfill(results: Path = RESULTS) -> list[str]:
-    """Stamp every file of ``BACKFILL`` (and every closed-loop cell) that has no envelope; returns what it did."""
+    """Stamp every file of ``BACKFILL`` (and every closed-loop cell) that has no envelope; returns
+    what it did."""
     done = []
     for rel, (command, index) in BACKFILL.items():
         path = results / rel
@@ -276,7 +286,8 @@ def check(results: Path = RESULTS, tracked: set[str] | None = None) -> list[str]
 
 
 def record(out: Path, command: list[str], index: str | None) -> int:
-    """Run ``command``, then stamp what it wrote under ``out`` with the envelope made as it started."""
+    """Run ``command``, then stamp what it wrote under ``out`` with the envelope made as it
+    started."""
     env = envelope(shlex.join(command))
     env["recorded_by"] = "python -m benchmarks.envelopes record"
     argv = list(command)

@@ -1,12 +1,13 @@
 """Where a model gains or loses against another on the real test split: ADE of one class per test
 file, and the agents with the largest gap.
 
-Command: .venv/bin/python -m benchmarks.error_breakdown --models cv,trafficpredict,runs/accuracy/ed_o6p6/best.safetensors \\
+Command: .venv/bin/python -m benchmarks.error_breakdown --models
+cv,trafficpredict,runs/accuracy/ed_o6p6/best.safetensors \\
              --obs 6 [--category pedestrian] [--worst 5]
 
 The first model is the reference for the list of worst agents (gap = error of the second model minus
-the first's). Names are resolved as in ``tpsim evaluate --model``. Prints only (results/tp_experiments.md
-quotes it).
+the first's). Names are resolved as in ``tpsim evaluate --model``. Prints only
+(results/tp_experiments.md quotes it).
 """
 
 from __future__ import annotations
@@ -75,7 +76,8 @@ def main(argv: list[str] | None = None) -> None:
         print(f"\nworst {args.worst} agents for {labels[1]} against {labels[0]}:")
         for f, wi, oid, speed, ade in sorted(rows, key=lambda r: r[4][0] - r[4][1])[: args.worst]:
             print(
-                f"  {f} window {wi} object {oid}: observed speeds {np.round(speed, 1).tolist()} m/s; ADE "
+                f"  {f} window {wi} object {oid}: observed speeds {np.round(speed, 1).tolist()} "
+                "m/s; ADE "
                 + ", ".join(f"{lab} {v:.2f}" for lab, v in zip(labels, ade, strict=True))
             )
 

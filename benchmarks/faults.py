@@ -1,10 +1,11 @@
-"""Fault injection: start real tpsim commands, signal them at random points, count what is left behind.
+"""Fault injection: start real tpsim commands, signal them at random points, count what is left
+behind.
 
 Commands: ``generate`` (SUMO crossroad into a new folder), ``sweep`` (a new sweep), ``sweep-rerun``
-(a second model into a complete sweep: its cells are reused, its tables, plots and report rewritten),
-``train-overwrite`` (``train --overwrite`` over a complete run), ``render`` (a clip of a SUMO run)
-and ``predict`` (TrafficPredict on the challenge's test file). Each run starts the command in a
-process group of its own, with ``TMPDIR`` and ``--out`` in a fresh folder (the state a rerun
+(a second model into a complete sweep: its cells are reused, its tables, plots and report
+rewritten), ``train-overwrite`` (``train --overwrite`` over a complete run), ``render`` (a clip of a
+SUMO run) and ``predict`` (TrafficPredict on the challenge's test file). Each run starts the command
+in a process group of its own, with ``TMPDIR`` and ``--out`` in a fresh folder (the state a rerun
 replaces is copied in first), waits a random delay, then sends one of: SIGINT to the whole group (a
 terminal's Ctrl-C), SIGTERM to the command, SIGKILL to the command. It then counts: the exit status
 (expected 130, 143, -9), processes of the group still alive 15 s later, entries left in ``TMPDIR``
@@ -13,7 +14,8 @@ files or folders, ``.partial`` cells; a partial new output), files written into 
 command had died, whether a traceback was printed, and the state of the output: for a rerun, the
 previous output whole (*old*), the new one complete (*new*), or *mixed* / *lost*; for a new file,
 *none* or *complete*, else *partial*. ``--baseline REV`` runs the same schedule on the code of git
-revision ``REV`` (extracted with ``git archive``; the working tree is not touched) in the same session.
+revision ``REV`` (extracted with ``git archive``; the working tree is not touched) in the same
+session.
 
 Command: python -m benchmarks.faults --runs 24 --seed 0 --baseline 6848237
          (writes results/faults.md and results/faults.json; about an hour; on the shared machine
@@ -88,14 +90,16 @@ def _snapshot(folder: Path, names: tuple[str, ...] | None = None) -> dict[str, b
 
 @dataclass(frozen=True)
 class Kind:
-    """One command under test: how to prepare its fixtures (once per code version), its command line,
-    the state a run replaces (copied into the run's folder), and how to read the output afterwards."""
+    """One command under test: how to prepare its fixtures (once per code version), its command
+    line, the state a run replaces (copied into the run's folder), and how to read the output
+    afterwards."""
 
     command: Callable[[Path, Path], list[str]]  # (out, fixtures) -> tpsim arguments
+    # signals land in [5 %, 100 %] of an uninterrupted run's wall time (else [0.3, max-delay] s)
     prepare: Callable[[Path, Path, dict[str, str]], None] = lambda code, fix, env: None
     previous: str | None = None  # fixtures/<previous> is copied to --out before the run
     state: Callable[[Path, Path], str] = lambda out, fix: "-"
-    timed: bool = True  # signals land in [5 %, 100 %] of an uninterrupted run's wall time (else [0.3, max-delay] s)
+    timed: bool = True
 
 
 def _prepare_run(code: Path, fix: Path, env: dict[str, str]) -> None:
@@ -303,7 +307,8 @@ def _files(folder: Path) -> set[str]:
 
 
 def one_run(code: Path, fix: Path, kind: str, sig_name: str | None, delay: float) -> dict:
-    """Run, signal after ``delay`` [s] (``sig_name`` None: let it finish), and count what is left."""
+    """Run, signal after ``delay`` [s] (``sig_name`` None: let it finish), and count what is
+    left."""
     sig, to_group, expected = SIGNALS[sig_name] if sig_name is not None else (None, False, 0)
     spec = KINDS[kind]
     with tempfile.TemporaryDirectory(prefix="faults-") as tmp:
@@ -407,8 +412,10 @@ def _table(runs: list[dict]) -> list[str]:
     for r in runs:
         groups[(r["kind"], r["signal"])].append(r)
     lines = [
-        "| command | signal | runs | finished first | expected exit | processes left | TMPDIR entries left "
-        "| output leftovers | files written after death | tracebacks | output states | lost, mixed or partial |",
+        "| command | signal | runs | finished first | expected exit | processes left | TMPDIR "
+        "entries left "
+        "| output leftovers | files written after death | tracebacks | output states | lost, "
+        "mixed or partial |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
 
@@ -422,8 +429,10 @@ def _table(runs: list[dict]) -> list[str]:
         tot = {k: sum(r[k] for r in rs) for k in COUNTS}
         return (
             f"| {label} | {sig} | {len(rs)} | {sum(r['finished_first'] for r in rs)} | "
-            f"{sum(r['exit_ok'] for r in rs)}/{len(rs)} | {tot['processes_left']} | {tot['scratch_left']} | "
-            f"{tot['output_leftovers']} | {tot['written_after_death']} | {tot['traceback']} | {states} | "
+            f"{sum(r['exit_ok'] for r in rs)}/{len(rs)} | {tot['processes_left']} | "
+            f"{tot['scratch_left']} | "
+            f"{tot['output_leftovers']} | {tot['written_after_death']} | {tot['traceback']} | "
+            f"{states} | "
             f"{tot['bad_state']} |"
         )
 
@@ -457,7 +466,8 @@ def main() -> None:
     args = ap.parse_args()
     rng = np.random.default_rng(args.seed)
     kinds = args.kinds.split(",")
-    # (command, signal, u): u in [0, 1] places the signal in the run (see Kind.timed), the same for every version
+    # (command, signal, u): u in [0, 1] places the signal in the run (see Kind.timed), the same for
+    # every version
     schedule = [
         (
             kinds[i % len(kinds)],
@@ -486,7 +496,8 @@ def main() -> None:
                 ].timed:  # one uninterrupted run: its wall time, and a check of the "new" state
                     reference[kind] = one_run(code, fix, kind, None, 0.0)
                     print(
-                        f"[{label}] reference {kind}: {reference[kind]['wall_s']:.1f} s, exit {reference[kind]['exit']}, "
+                        f"[{label}] reference {kind}: {reference[kind]['wall_s']:.1f} s, exit "
+                        f"{reference[kind]['exit']}, "
                         f"state {reference[kind]['state']}",
                         flush=True,
                     )
@@ -501,22 +512,32 @@ def main() -> None:
                 r = one_run(code, fix, kind, sig, delay)
                 results[label].append(r)
                 print(
-                    f"[{label}] {i + 1}/{len(schedule)} {kind} {sig} at {delay:.1f} s: exit {r['exit']}, "
-                    f"{r['processes_left']} processes, {r['scratch_left']} TMPDIR entries {r['scratch_names']}, "
+                    f"[{label}] {i + 1}/{len(schedule)} {kind} {sig} at {delay:.1f} s: exit "
+                    f"{r['exit']}, "
+                    f"{r['processes_left']} processes, {r['scratch_left']} TMPDIR entries "
+                    f"{r['scratch_names']}, "
                     f"{r['output_leftovers']} leftovers, state {r['state']}",
                     flush=True,
                 )
     md = [
         "# Fault injection: killed and interrupted runs",
         "",
-        f"{args.runs} runs per code version, the commands in turn: `tpsim generate` (SUMO crossroad, 1200 s, new "
-        "folder), `tpsim sweep` (cv, crossroad, 2 densities x 2 seeds of 600 s, 2 workers, new folder), a sweep rerun "
-        "(a second model, kalman, into a complete one-cell sweep: cells reused, results rewritten), `tpsim train "
-        "--overwrite` (ed on the real train split, 3 epochs of 40 batches, over a complete run of another seed), "
-        "`tpsim render` (cv predictions, 120 frames of a SUMO run, new GIF) and `tpsim predict` (TrafficPredict on "
-        "prediction_test.txt, new file). Each gets one signal at a random point: generate and sweep in "
-        f"[0.3, {args.max_delay:g}] s (they run for minutes), the others in [5 %, 100 %] of the wall time of an "
-        "uninterrupted run of the same command by the same code version just before (the same schedule for every "
+        f"{args.runs} runs per code version, the commands in turn: `tpsim generate` (SUMO "
+        "crossroad, 1200 s, new "
+        "folder), `tpsim sweep` (cv, crossroad, 2 densities x 2 seeds of 600 s, 2 workers, new "
+        "folder), a sweep rerun "
+        "(a second model, kalman, into a complete one-cell sweep: cells reused, results "
+        "rewritten), `tpsim train "
+        "--overwrite` (ed on the real train split, 3 epochs of 40 batches, over a complete run of "
+        "another seed), "
+        "`tpsim render` (cv predictions, 120 frames of a SUMO run, new GIF) and `tpsim predict` "
+        "(TrafficPredict on "
+        "prediction_test.txt, new file). Each gets one signal at a random point: generate and "
+        "sweep in "
+        f"[0.3, {args.max_delay:g}] s (they run for minutes), the others in [5 %, 100 %] of the "
+        "wall time of an "
+        "uninterrupted run of the same command by the same code version just before (the same "
+        "schedule for every "
         "version). Counted 15 s after the command ended.",
         "",
     ]
@@ -527,7 +548,8 @@ def main() -> None:
             "",
             "Uninterrupted runs: "
             + "; ".join(
-                f"{k} {r['wall_s']:.1f} s (exit {r['exit']}, {r['state']}, {r['scratch_left']} TMPDIR entries)"
+                f"{k} {r['wall_s']:.1f} s (exit {r['exit']}, {r['state']}, {r['scratch_left']} "
+                "TMPDIR entries)"
                 for k, r in ref.items()
             )
             + ".",
@@ -536,17 +558,28 @@ def main() -> None:
             "",
         ]
     md += [
-        "Columns: *expected exit* = 130 for SIGINT, 143 for SIGTERM, -9 for SIGKILL (or the run finished before "
-        "the signal); *processes left* = processes of the command's group alive 15 s after it ended; *TMPDIR "
-        "entries* = `tpsim-*` scratch folders and torch's `torchinductor_*` left in TMPDIR; *output leftovers* = "
-        "hidden temporary files or folders beside or inside `--out`, `.partial` cells, and a partial new "
-        "generate or sweep folder; *files written after death* = files that appeared in `--out` after the command "
-        "had exited; *output states*: for the sweep rerun and `train --overwrite`, *old* (the previous output, "
-        "byte for byte), *new* (the new output, complete), *mixed* (parts of both) or *lost* (no output at all); "
-        "for render and predict, *none* or *complete* (a GIF of 120 frames, a result of 29,706 rows) or "
-        "*partial*. A SIGKILL cannot be cleaned up after by the process itself: the hidden temporary it leaves "
-        "beside `--out` (named with its pid) is removed by the next write there. A signal that lands while the "
-        "interpreter is still importing, before tpsim's `main()` has installed its SIGTERM handler, ends the "
+        "Columns: *expected exit* = 130 for SIGINT, 143 for SIGTERM, -9 for SIGKILL (or the run "
+        "finished before "
+        "the signal); *processes left* = processes of the command's group alive 15 s after it "
+        "ended; *TMPDIR "
+        "entries* = `tpsim-*` scratch folders and torch's `torchinductor_*` left in TMPDIR; "
+        "*output leftovers* = "
+        "hidden temporary files or folders beside or inside `--out`, `.partial` cells, and a "
+        "partial new "
+        "generate or sweep folder; *files written after death* = files that appeared in `--out` "
+        "after the command "
+        "had exited; *output states*: for the sweep rerun and `train --overwrite`, *old* (the "
+        "previous output, "
+        "byte for byte), *new* (the new output, complete), *mixed* (parts of both) or *lost* (no "
+        "output at all); "
+        "for render and predict, *none* or *complete* (a GIF of 120 frames, a result of 29,706 "
+        "rows) or "
+        "*partial*. A SIGKILL cannot be cleaned up after by the process itself: the hidden "
+        "temporary it leaves "
+        "beside `--out` (named with its pid) is removed by the next write there. A signal that "
+        "lands while the "
+        "interpreter is still importing, before tpsim's `main()` has installed its SIGTERM "
+        "handler, ends the "
         "command with the default action (-15): it has no worker and no output yet.",
         "",
     ]

@@ -103,7 +103,8 @@ def run(agent: bool, epochs: int, train, test) -> None:
                 off = net(ae).numpy().reshape(-1, PRED, 2)
             pred = cv(xe) + np.einsum("nji,ntj->nti", re, off)
             print(
-                f"frame={'agent' if agent else 'scene'} epoch {epoch + 1}: WSADE {wsade(pred, ye, ce):.3f} m",
+                f"frame={'agent' if agent else 'scene'} epoch {epoch + 1}: WSADE "
+                f"{wsade(pred, ye, ce):.3f} m",
                 flush=True,
             )
 

@@ -233,12 +233,16 @@ def _write(rows: list[dict], model: str, found: list[str], variants: list[str]) 
         f"CPU: {model}; numpy {np.__version__} dispatch features found: "
         f"{', '.join(f for f in found if f.startswith(('AVX', 'X86', 'FMA')))}.",
         "",
-        f"Each run is compared with the committed fixture (tests/simulators/golden/) at the tests' tolerance "
-        f"{TOLERANCE:g} m / rad (the files round to 1 mm, so a value on a rounding edge moves by 1 mm). "
-        f"{sum(r['difference'] is None for r in passed)} of {len(passed)} golden runs agree with their fixture. "
+        "Each run is compared with the committed fixture (tests/simulators/golden/) at the "
+        "tests' tolerance "
+        f"{TOLERANCE:g} m / rad (the files round to 1 mm, so a value on a rounding edge moves by "
+        "1 mm). "
+        f"{sum(r['difference'] is None for r in passed)} of {len(passed)} golden runs agree with "
+        "their fixture. "
         "The dense rows compare a denser hw-intersection with its own unperturbed run.",
         "",
-        "| scenario | run | rows | rows in one only | max position diff [m] | max heading diff [rad] | first frame beyond tolerance | verdict |",
+        "| scenario | run | rows | rows in one only | max position diff [m] | max heading diff "
+        "[rad] | first frame beyond tolerance | verdict |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
@@ -247,14 +251,18 @@ def _write(rows: list[dict], model: str, found: list[str], variants: list[str]) 
             "-" if r["first_frame_beyond_tolerance"] is None else r["first_frame_beyond_tolerance"]
         )
         lines.append(
-            f"| {r['scenario']} | {r['run']} | {r['rows'][1]} | {r['rows_in_one_only']} | {r['max_position_m']:.4f} | "
+            f"| {r['scenario']} | {r['run']} | {r['rows'][1]} | {r['rows_in_one_only']} | "
+            f"{r['max_position_m']:.4f} | "
             f"{r['max_heading_rad']:.4f} | {first} | {verdict} |"
         )
     lines += [
         "",
-        "What is byte-identical and what is not: on one machine with the same library versions every run "
-        "is byte-identical (the tests replay runs and compare bytes). Across CPUs, numpy's transcendental "
-        "functions may differ in the last bits; the golden runs are then identical within the tolerance "
+        "What is byte-identical and what is not: on one machine with the same library versions "
+        "every run "
+        "is byte-identical (the tests replay runs and compare bytes). Across CPUs, numpy's "
+        "transcendental "
+        "functions may differ in the last bits; the golden runs are then identical within the "
+        "tolerance "
         "above, and a denser highway-env run may part after a decision flips (the dense rows).",
         "",
     ]

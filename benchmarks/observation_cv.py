@@ -76,8 +76,10 @@ def main() -> dict:
     md = [
         "# CV one-step error: real vs simulated, without and with the `apollo` observation model",
         "",
-        "Median / p90 [m] of |x(t+1) - 2 x(t) + x(t-1)| per class (n = samples); density 1, seed 1;",
-        "crossroad 300 s (SUMO), hw-intersection 180 s (highway-env). Moving: smoothed speed >= 0.5 m/s.",
+        "Median / p90 [m] of |x(t+1) - 2 x(t) + x(t-1)| per class (n = samples); density 1, seed "
+        "1;",
+        "crossroad 300 s (SUMO), hw-intersection 180 s (highway-env). Moving: smoothed speed >= "
+        "0.5 m/s.",
         f"Ratio = median / real median; target with apollo: within {TOLERANCE:.0%} (0.75-1.25).",
         "",
     ]

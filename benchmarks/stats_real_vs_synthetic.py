@@ -35,7 +35,8 @@ def main() -> dict:
     md = (
         "# Real vs synthetic traffic (`tpsim stats`)\n\n"
         f"SUMO scenarios: {DURATION:g} s logged, seed 0, density 1. Speeds are over steps between "
-        f"consecutive frames of one agent, moving only (>= {MOVING_SPEED} m/s). Track durations and "
+        f"consecutive frames of one agent, moving only (>= {MOVING_SPEED} m/s). Track durations "
+        "and "
         "paths count what is logged: the real data sees agents only within the perception range "
         "of the recording car; SUMO logs the whole network, except the crossroad, which logs only "
         "agents within 60 m of its centre (`log_radius`).\n\n" + stats_markdown(named)

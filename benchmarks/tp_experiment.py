@@ -1,4 +1,5 @@
-"""One training experiment of results/tp_experiments.md: train, then score against CV on the test split.
+"""One training experiment of results/tp_experiments.md: train, then score against CV on the test
+split.
 
 Command: .venv/bin/python -m benchmarks.tp_experiment trafficpredict --epochs 3 --max-batches 60 \\
              [--set ade_weight=1.0 --set lr=3e-4 ...]   (any TrainConfig field, value as JSON)

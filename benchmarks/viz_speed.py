@@ -199,6 +199,26 @@ def main() -> None:
         "cpu_s": {k: round(v, 2) for k, v in CPU.items() if k},
     }
     c = CPU
+    render_row = " | ".join(
+        [
+            f"`tpsim render` crossroad d1, 120 frames -> GIF ({gif_mb:.1f} MB)",
+            f"{render_s:.1f} ({c['render']:.1f})",
+            "a new figure per frame, saved as PNG",
+            f"{naive_s:.1f} ({c['naive']:.1f})",
+            f"{render_s / naive_s:.2f}",
+            f"< {RENDER_TARGET_S:g} s: {'met' if render_s < RENDER_TARGET_S else 'NOT met'}",
+        ]
+    )
+    inspect_row = " | ".join(
+        [
+            "`tpsim inspect` real test split, TP + CV, worst 20 with figures and page",
+            f"{mine_s:.1f} ({c['inspect']:.1f})",
+            "`tpsim evaluate` TP, then CV, same split",
+            f"{eval_s:.1f} ({c['evaluate']:.1f})",
+            f"{mine_s / eval_s:.2f}",
+            f"< {MINE_TARGET_S:g} s: {'met' if mine_s < MINE_TARGET_S else 'NOT met'}",
+        ]
+    )
     md = f"""# Clip and failure-mining speed
 
 One CPU, torch 1 thread; load average {load:.2f} at the start on a shared 2-core machine, so
@@ -209,8 +229,8 @@ includes waiting for the CPU; the CPU time is what one free core would need).
 
 | job | seconds | baseline (same run) | seconds | ratio (wall) | target |
 |---|---|---|---|---|---|
-| `tpsim render` crossroad d1, 120 frames -> GIF ({gif_mb:.1f} MB) | {render_s:.1f} ({c["render"]:.1f}) | a new figure per frame, saved as PNG | {naive_s:.1f} ({c["naive"]:.1f}) | {render_s / naive_s:.2f} | < {RENDER_TARGET_S:g} s: {"met" if render_s < RENDER_TARGET_S else "NOT met"} |
-| `tpsim inspect` real test split, TP + CV, worst 20 with figures and page | {mine_s:.1f} ({c["inspect"]:.1f}) | `tpsim evaluate` TP, then CV, same split | {eval_s:.1f} ({c["evaluate"]:.1f}) | {mine_s / eval_s:.2f} | < {MINE_TARGET_S:g} s: {"met" if mine_s < MINE_TARGET_S else "NOT met"} |
+| {render_row} |
+| {inspect_row} |
 | `tpsim inspect` as above, no figures | {mine_nofig_s:.1f} ({c["inspect_nofig"]:.1f}) | | | | |
 
 Both commands run in-process (imports and model loading after the first call are warm). The

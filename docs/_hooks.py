@@ -8,8 +8,8 @@
 - ``<!-- tpsim:results-table -->``: every file under ``results/`` grouped by result, with its
   title and envelope (command, commit, date; backfilled or measured with versions and CPU);
 - ``<!-- tpsim:predictor-table -->`` / ``<!-- tpsim:metric-table -->``: the registered predictors
-  (``tpsim.models.predictors.kinds.PREDICTORS``) and metrics (``tpsim.metrics.registry.METRICS``) with
-  their help text and columns, so the docs list what ``--model`` and the report really take;
+  (``tpsim.models.predictors.kinds.PREDICTORS``) and metrics (``tpsim.metrics.registry.METRICS``)
+  with their help text and columns, so the docs list what ``--model`` and the report really take;
 - ``results/files/<path>``: the result files themselves (Markdown rendered with its envelope shown
   on top, figures, tables and pages as they are), so the site links to what the code wrote.
 """
@@ -159,7 +159,10 @@ def _short(env: dict[str, Any]) -> tuple[str, str]:
             for k in ("torch", "numpy", "eclipse-sumo", "highway-env")
             if k in versions
         )
-        kind = f"{env.get('cpu', '?')}, {env.get('threads', '?')} thread(s), load {env.get('load_1min', '?')}; {libs}"
+        kind = (
+            f"{env.get('cpu', '?')}, {env.get('threads', '?')} thread(s), load "
+            f"{env.get('load_1min', '?')}; {libs}"
+        )
         if env.get("dirty") is True:
             kind += "; uncommitted changes"
     return f"`{commit}` {date}", kind
@@ -199,10 +202,8 @@ def results_table() -> str:
             for p in shown
         )
         if len(paths) > 4:
-            links = (
-                f"[{head.relative_to(results).as_posix()}](files/{head.relative_to(results).as_posix()}) "
-                f"and {len(paths) - 1} more files"
-            )
+            rel = head.relative_to(results).as_posix()
+            links = f"[{rel}](files/{rel}) and {len(paths) - 1} more files"
         when, kind = _short(env) if env else ("", "**no envelope**")
         command = str(env.get("command", "")).replace("|", "\\|")
         rows.append(
@@ -238,7 +239,10 @@ def include(name: str) -> str:
     body = [ln for ln in lines[1 if env else 0 :] if not ln.startswith("# ")]
     body = ["#" + ln if ln.startswith("#") else ln for ln in body]
     when, kind = _short(env) if env else ("", "no envelope")
-    source = f"*From [{name}](files/{name}), written by `{(env or {}).get('command', '?')}` at {when}; {kind}.*"
+    source = (
+        f"*From [{name}](files/{name}), written by `{(env or {}).get('command', '?')}` at "
+        f"{when}; {kind}.*"
+    )
     return "\n".join([source, "", *body]).strip() + "\n"
 
 
@@ -254,7 +258,8 @@ def predictor_table() -> str:
 
 
 def metric_table() -> str:
-    """The registered metrics: name, section, needs, columns (as ``tpsim evaluate`` with K samples shows them)."""
+    """The registered metrics: name, section, needs, columns (as ``tpsim evaluate`` with K samples
+    shows them)."""
     from tpsim.metrics.registry import METRICS
 
     rows = []

@@ -170,14 +170,16 @@ def _scenario(tmp_path: Path, text: str) -> Path:
         ('simulator = "sumo"\ndensity = 1e6\n', r"s.toml: density: must be in \(0, 100\]"),
         (
             'simulator = "sumo"\ndensity = 100\n[demand]\nvehicles_per_hour = 36000.0\n',
-            r"s.toml: demand.vehicles_per_hour: at density 100 this inserts 1e\+03 road users per second",
+            r"s.toml: demand.vehicles_per_hour: at density 100 this inserts 1e\+03 road users per "
+            r"second",
         ),
         (
             'simulator = "highway-env"\nenv = "merge"\nspawn_probability = nan\n',
             r"s.toml: spawn_probability: must be a finite",
         ),
         (
-            'simulator = "highway-env"\nenv = "merge"\ndensity = 90\npedestrians_per_minute = 6000.0\n',
+            'simulator = "highway-env"\nenv = "merge"\ndensity = 90\npedestrians_per_minute = '
+            "6000.0\n",
             r"s.toml: pedestrians_per_minute: at density 90 this inserts",
         ),
         (

@@ -42,7 +42,10 @@ def test_the_command_pages_are_the_commands_of_the_cli() -> None:
 
 
 def test_the_command_list_is_read_from_help_text() -> None:
-    text = "Usage: tpsim [OPTIONS]\n\nCommands:\n  generate   Simulate a scenario and\n             write files.\n  sweep      Run cells.\n\n"
+    text = (
+        "Usage: tpsim [OPTIONS]\n\nCommands:\n  generate   Simulate a scenario and\n           "
+        "  write files.\n  sweep      Run cells.\n\n"
+    )
     assert _hooks().commands(text) == [
         ("generate", "Simulate a scenario and write files."),
         ("sweep", "Run cells."),
@@ -50,5 +53,8 @@ def test_the_command_list_is_read_from_help_text() -> None:
 
 
 def test_a_command_page_carries_the_full_summary() -> None:
-    text = "Usage: tpsim generate [OPTIONS]\n\n  Simulate a scenario and write one\n  file per minute.\n\nOptions:\n  --seed <int>\n"
+    text = (
+        "Usage: tpsim generate [OPTIONS]\n\n  Simulate a scenario and write one\n  file per "
+        "minute.\n\nOptions:\n  --seed <int>\n"
+    )
     assert _hooks().description(text) == "Simulate a scenario and write one file per minute."

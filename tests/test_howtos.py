@@ -115,7 +115,8 @@ def test_the_metric_howto_gives_a_report_column(
     assert "miss_rate" not in d["groups"]["total"] and "MR@2m" not in capsys.readouterr().out
     monkeypatch.setitem(METRICS, "miss_rate", MissRate)  # the how-to's one registry line
     d = _evaluate(tmp_path, "still", "still")
-    # standing still, the car is 8 m off after 4 frames (a miss), the pedestrian exactly 2 m (not one)
+    # standing still, the car is 8 m off after 4 frames (a miss), the pedestrian exactly 2 m (not
+    # one)
     assert [d["groups"][g]["miss_rate"] for g in GROUPS] == [1.0, 0.0, None, 0.5]
     assert d["groups"]["vehicle"]["ade"] == pytest.approx(5.0)  # the other columns are unchanged
     out = capsys.readouterr().out

@@ -1,9 +1,9 @@
 """tpsim: trajectory prediction of heterogeneous traffic.
 
 Layers, each importing only from those above it in this list (``tests/test_layers.py``):
-``errors``, ``config`` (TOML configs), ``toml_writer``, ``resources`` (shipped data) -> ``format`` (the trajectory
-text format) -> ``observation`` (sensor model) -> ``simulators`` (SUMO, highway-env) ->
-``datasets`` (windows, splits) -> ``models`` (predictors) -> ``metrics`` (scores) ->
+``errors``, ``config`` (TOML configs), ``toml_writer``, ``resources`` (shipped data) -> ``format``
+(the trajectory text format) -> ``observation`` (sensor model) -> ``simulators`` (SUMO, highway-env)
+-> ``datasets`` (windows, splits) -> ``models`` (predictors) -> ``metrics`` (scores) ->
 ``cli`` / ``envs`` / ``sweep`` on top.
 """
 

@@ -84,7 +84,8 @@ DEFAULT_RANGE = Range(-1e9, 1e9)
 def check_number(
     value: Any, where: str, rng: Range = DEFAULT_RANGE, *, integer: bool = False
 ) -> int | float:
-    """``value`` as a number inside ``rng`` (an int when ``integer``; ints are accepted as floats)."""
+    """``value`` as a number inside ``rng`` (an int when ``integer``; ints are accepted as
+    floats)."""
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise TpsimError(
             f"{where}: expected {'an integer' if integer else 'a number'}, found {value!r}"
@@ -121,7 +122,8 @@ def split_numbers(
 
 
 def load_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
-    """Parse a TOML file; a syntax error names the file and line (``FILE: ... (at line L, ...)``)."""
+    """Parse a TOML file; a syntax error names the file and line (``FILE: ... (at line L,
+    ...)``)."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -291,7 +293,8 @@ def from_table(cls: type, table: dict[str, Any], source: str, prefix: str = "") 
 
 
 def check_fields(obj: Any, source: str, prefix: str = "") -> Any:
-    """Re-check every field of a dataclass built in code (``replace(cfg, duration=x)``); returns it."""
+    """Re-check every field of a dataclass built in code (``replace(cfg, duration=x)``); returns
+    it."""
     return from_table(type(obj), to_table(obj, keep_none=True), source, prefix)
 
 
@@ -313,7 +316,8 @@ def check_in_place(obj: Any, source: str, prefix: str = "") -> None:
 
 
 def to_table(obj: Any, *, keep_none: bool = False) -> dict[str, Any]:
-    """The TOML table of a dataclass config (``None`` values left out unless ``keep_none``; tuples as lists)."""
+    """The TOML table of a dataclass config (``None`` values left out unless ``keep_none``; tuples
+    as lists)."""
 
     def conv(v: Any) -> Any:
         if dataclasses.is_dataclass(v):
@@ -400,7 +404,8 @@ def merge(
             continue
         if default is not None and not _same_kind(default, value):
             raise TpsimError(
-                f"{source}: {full}: expected {type(default).__name__}, found {type(value).__name__} ({value!r})"
+                f"{source}: {full}: expected {type(default).__name__}, found "
+                f"{type(value).__name__} ({value!r})"
             )
         _check_numbers(value, f"{source}: {full}", _range_of(full, ranges))
         out[key] = (

@@ -33,7 +33,8 @@ def real_data_step() -> bool:
     data = apollo_dir() / "prediction_train"
     if not data.is_dir():
         print(
-            f"\nNo ApolloScape data at {data}: skipping the real-data step.\nTo get it: {DOWNLOAD_HINT}."
+            f"\nNo ApolloScape data at {data}: skipping the real-data step.\nTo get it: "
+            f"{DOWNLOAD_HINT}."
         )
         return False
     _run("validate", str(data))

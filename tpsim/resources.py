@@ -1,4 +1,5 @@
-"""Where the shipped data lives: ``scenarios/`` and ``sumo_nets/``, as package data or in a checkout.
+"""Where the shipped data lives: ``scenarios/`` and ``sumo_nets/``, as package data or in a
+checkout.
 
 An installed wheel carries both folders under ``tpsim/_data/`` (``setup.py``) and they are found
 through ``importlib.resources``; in a source checkout (editable installs, ``PYTHONPATH``) they are
@@ -16,7 +17,8 @@ SHIPPED = ("scenarios", "sumo_nets")
 
 
 def data_dir(name: str) -> Path:
-    """The folder of shipped data ``name`` (``"scenarios"`` or ``"sumo_nets"``) on the file system."""
+    """The folder of shipped data ``name`` (``"scenarios"`` or ``"sumo_nets"``) on the file
+    system."""
     if name not in SHIPPED:
         raise ValueError(f"no shipped data folder {name!r} (known: {', '.join(SHIPPED)})")
     packaged = resources.files("tpsim") / "_data" / name

@@ -21,7 +21,8 @@ from tpsim.models.predictors.registry import make_predictor
 
 
 def _files(seed: int, n: int, noise: float, frames: int = 24, turn: float = 0.1) -> list[Tracks]:
-    """``n`` files of ``frames`` frames: 3 agents of each of the types 1, 3 and 4 on wandering paths."""
+    """``n`` files of ``frames`` frames: 3 agents of each of the types 1, 3 and 4 on wandering
+    paths."""
     rng = np.random.default_rng(seed)
     out = []
     for _ in range(n):

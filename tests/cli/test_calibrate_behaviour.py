@@ -60,8 +60,8 @@ def test_a_tiny_calibration_writes_an_overlay_generate_accepts(
     text = out.read_text()
     assert text.startswith("# Behaviour overlay for tiny (sumo)")
     assert (
-        f"# command: tpsim calibrate --behaviour {real} --split all --scenario {scen} --out {out} --trials 2 --seed 4"
-        in text
+        f"# command: tpsim calibrate --behaviour {real} --split all --scenario {scen} --out {out} "
+        "--trials 2 --seed 4" in text
     )
     assert "the uncalibrated behaviour + 2 trials" in text and "check seed 6, not searched" in text
     table = tomllib.loads(text)

@@ -1,5 +1,5 @@
-"""The CLI's exception boundary: every hostile command line or input ends in a usage error (exit 2) or
-one line ``tpsim: error: ...`` (exit 1), never a traceback, and leaves no partial output."""
+"""The CLI's exception boundary: every hostile command line or input ends in a usage error (exit 2)
+or one line ``tpsim: error: ...`` (exit 1), never a traceback, and leaves no partial output."""
 
 from __future__ import annotations
 
@@ -15,7 +15,8 @@ from tpsim.cli.main import main
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_tracks
 
-NOWHERE = "/nonexistent/tpsim-test"  # before a fix these cases ended on this path (exit 1), not after a run
+# before a fix these cases ended on this path (exit 1), not after a run
+NOWHERE = "/nonexistent/tpsim-test"
 
 USAGE_CASES = {
     "bare tpsim": [],
@@ -47,7 +48,8 @@ USAGE_CASES = {
     "validate without path": ["validate"],
     "--workers 0": ["sweep", "--workers", "0"],
     "bool flag given a value": ["generate", "--overwrite=maybe"],
-    # issue 23, 1: --obs / --pred bounded on every command before any array is sized (1e9 set off the OOM killer)
+    # issue 23, 1: --obs / --pred bounded on every command before any array is sized (1e9 set off
+    # the OOM killer)
     "predict --obs 1e9": ["predict", "--data", "x", "--out", "o.txt", "--obs", "1000000000"],
     "predict --pred 1e9": ["predict", "--data", "x", "--out", "o.txt", "--pred", "1000000000"],
     "predict --pred 1001": ["predict", "--data", "x", "--out", "o.txt", "--pred", "1001"],
@@ -213,7 +215,8 @@ def test_evaluate_json_is_strict(tmp_path: Path, data: Path) -> None:
 def test_export_never_writes_rows_validate_rejects(
     tmp_path: Path, capsys: pytest.CaptureFixture
 ) -> None:
-    """An agent jumping across the bound is valid input, but its constant-velocity forecast is not."""
+    """An agent jumping across the bound is valid input, but its constant-velocity forecast is
+    not."""
     rows = [
         f"{f} 1 1 {x} 0.0 0 4 2 1.5 0\n" for f, x in enumerate([-9e6, -9e6, -9e6, 9e6] + [9e6] * 6)
     ]
@@ -452,8 +455,8 @@ def test_a_bug_is_one_line_unless_debugging(
     assert main(["validate", str(tmp_path)]) == 70
     err = capsys.readouterr().err
     assert (
-        err
-        == "tpsim: internal error: ZeroDivisionError: oops second line (a bug in tpsim; TPSIM_DEBUG=1 shows the traceback)\n"
+        err == "tpsim: internal error: ZeroDivisionError: oops second line (a bug in tpsim; "
+        "TPSIM_DEBUG=1 shows the traceback)\n"
     )
     monkeypatch.setenv("TPSIM_DEBUG", "1")
     with pytest.raises(ZeroDivisionError):
@@ -461,7 +464,8 @@ def test_a_bug_is_one_line_unless_debugging(
 
 
 def test_a_long_out_name_is_written_whole(tmp_path: Path) -> None:
-    """A 250-character name is legal; the temporary sibling it is built in must be too (NAME_MAX)."""
+    """A 250-character name is legal; the temporary sibling it is built in must be too
+    (NAME_MAX)."""
     out = tmp_path / ("r" * 250)
     assert (
         main(
@@ -486,7 +490,8 @@ def test_a_long_out_name_is_written_whole(tmp_path: Path) -> None:
 def test_sumos_own_error_lines_end_up_in_the_one_line_error(
     tmp_path: Path, capfd: pytest.CaptureFixture
 ) -> None:
-    """SUMO writes ``Error: ...`` lines to file descriptor 2 of its worker; they must not reach the terminal."""
+    """SUMO writes ``Error: ...`` lines to file descriptor 2 of its worker; they must not reach the
+    terminal."""
     from tpsim.resources import data_dir
 
     text = (data_dir("sumo_nets") / "crossroad.net.xml").read_text()

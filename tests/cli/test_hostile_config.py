@@ -1,4 +1,5 @@
-"""Non-finite or absurd numbers in a scenario file: one line naming the key, before anything is simulated."""
+"""Non-finite or absurd numbers in a scenario file: one line naming the key, before anything is
+simulated."""
 
 from __future__ import annotations
 

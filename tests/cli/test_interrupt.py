@@ -1,4 +1,5 @@
-"""A real ``tpsim generate`` in a subprocess, interrupted or killed: exit code, processes and files left."""
+"""A real ``tpsim generate`` in a subprocess, interrupted or killed: exit code, processes and files
+left."""
 
 from __future__ import annotations
 
@@ -56,7 +57,8 @@ def _start(tmp_path: Path, command: list[str] = GENERATE) -> tuple[subprocess.Po
         stderr=subprocess.PIPE,
         text=True,
         start_new_session=True,
-        # as from a terminal: a shell's background job (how CI may run pytest) ignores SIGINT and passes that on
+        # as from a terminal: a shell's background job (how CI may run pytest) ignores SIGINT and
+        # passes that on
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     deadline = time.monotonic() + 60

@@ -49,7 +49,8 @@ def test_plan_eval_writes_results(tmp_path, capsys):
 
 @pytest.mark.parametrize("env", ["tpsim/Nope-v0", "CartPole-v1", "highway-v0"])
 def test_plan_eval_unknown_env_is_a_one_line_error(tmp_path, capsys, env):
-    """Another package's env (issue 23, 11: CartPole-v1 was an internal error, exit 70) is unknown too."""
+    """Another package's env (issue 23, 11: CartPole-v1 was an internal error, exit 70) is unknown
+    too."""
     rc = main(["plan-eval", "--env", env, "--episodes", "1", "--out", str(tmp_path)])
     assert rc == 1
     err = capsys.readouterr().err
@@ -84,8 +85,8 @@ def test_plan_eval_with_perception_and_a_family(tmp_path):
     assert data["observation"] == "apollo" and data["scenario_family"] == "left_turn"
     assert data["forecast_jitter"] > 0 and 0.0 <= data["mean_score"] <= 1.0
     assert (
-        "produced by: tpsim plan-eval --env tpsim/Crossroad-v0 --family left_turn --observation apollo"
-        in (tmp_path / "plan_Crossroad-v0_left_turn_apollo_kalman_d1.md").read_text()
+        "produced by: tpsim plan-eval --env tpsim/Crossroad-v0 --family left_turn --observation "
+        "apollo" in (tmp_path / "plan_Crossroad-v0_left_turn_apollo_kalman_d1.md").read_text()
     )
 
 

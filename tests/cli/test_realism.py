@@ -13,7 +13,8 @@ from tpsim.cli.realism import parse_source
 
 
 def _write_folder(folder: Path, files: int, seed: int, noise: float) -> Path:
-    """``files`` one-minute files of 40 frames: 4 agents of each of the types 1, 3, 4 walking with noise."""
+    """``files`` one-minute files of 40 frames: 4 agents of each of the types 1, 3, 4 walking with
+    noise."""
     folder.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
     for i in range(files):

@@ -238,7 +238,8 @@ def test_train_a_direct_model_with_cosine_schedule_and_patience(
 
 
 def test_schedule_flags_declare_the_training_configs_bounds() -> None:
-    """The CLI's copies of TrainConfig's schedule bounds (the CLI module does not import torch) agree."""
+    """The CLI's copies of TrainConfig's schedule bounds (the CLI module does not import torch)
+    agree."""
     import typing
 
     from tpsim.cli import train as cli
@@ -327,7 +328,8 @@ def test_overwrite_keeps_the_old_run_until_the_new_one_is_complete(
 
 
 def test_train_leaves_no_torch_cache_in_tmpdir(tiny_folder: Path, tmp_path: Path) -> None:
-    """torch creates $TMPDIR/torchinductor_<user> when an optimizer is first built (a fresh process)."""
+    """torch creates $TMPDIR/torchinductor_<user> when an optimizer is first built (a fresh
+    process)."""
     import os
     import subprocess
     import sys
@@ -369,7 +371,8 @@ def test_train_leaves_no_torch_cache_in_tmpdir(tiny_folder: Path, tmp_path: Path
 def test_resume_with_other_data_or_obs_is_refused(
     tiny_folder: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    """Issue 23, 9: `train --resume` at another obs or on other --data mixed two runs in one folder."""
+    """Issue 23, 9: `train --resume` at another obs or on other --data mixed two runs in one
+    folder."""
     torch.set_num_threads(1)
     other = tmp_path / "other"
     other.mkdir()

@@ -20,7 +20,8 @@ def _walkers(
     object_type: int = 3,
     box: float = 0.5,
 ) -> Tracks:
-    """Pedestrian-like tracks: 1.3 m/s in a random direction that wanders, plus white position noise [m]."""
+    """Pedestrian-like tracks: 1.3 m/s in a random direction that wanders, plus white position noise
+    [m]."""
     rng = np.random.default_rng(seed)
     rows = []
     for k in range(n_objects):
@@ -43,7 +44,8 @@ def _walkers(
 
 
 def test_windows_are_rotated_steps_of_one_object() -> None:
-    # one object moving 1 m per frame north-east; another with a missing frame gives no window across it
+    # one object moving 1 m per frame north-east; another with a missing frame gives no window
+    # across it
     f = np.arange(WINDOW + 1)
     a = Tracks.from_columns(
         frame=f,

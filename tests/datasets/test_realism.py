@@ -1,4 +1,5 @@
-"""Realism features and the exact 1-D Wasserstein distance on hand-made tracks with known answers."""
+"""Realism features and the exact 1-D Wasserstein distance on hand-made tracks with known
+answers."""
 
 from __future__ import annotations
 
@@ -70,7 +71,8 @@ def test_features_of_a_constructed_track() -> None:
     s = feature_samples([_tracks(ped + car)])
     p = {name: s[name]["pedestrian"] for name in FEATURES}
     np.testing.assert_allclose(p["speed"], [1.0, 1.0, 1.0, 1.0])
-    # triples centred on frames 1, 2, 3: straight, the corner (|dv| = sqrt(2) m/s), straight after it
+    # triples centred on frames 1, 2, 3: straight, the corner (|dv| = sqrt(2) m/s), straight after
+    # it
     np.testing.assert_allclose(np.sort(p["cv_error"]), [0.0, 0.0, math.sqrt(2) * FRAME_DT])
     np.testing.assert_allclose(np.sort(p["accel"]), [0.0, 0.0, math.sqrt(2) / FRAME_DT])
     np.testing.assert_allclose(np.sort(p["heading_rate"]), [0.0, 0.0, (math.pi / 2) / FRAME_DT])

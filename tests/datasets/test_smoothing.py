@@ -38,7 +38,8 @@ def test_jitter_is_reduced_and_runs_are_not_mixed():
         before.append(np.abs(noisy.x - clean.x)[one].mean())
         after.append(np.abs(smooth_tracks(noisy).x - clean.x)[one].mean())
     assert np.mean(after) < 0.8 * np.mean(before)
-    # agent 2 (3 frames, shorter than the window) gets one quadratic through its own points: exact on 3 points
+    # agent 2 (3 frames, shorter than the window) gets one quadratic through its own points: exact
+    # on 3 points
     two = noisy.object_id == 2
     np.testing.assert_allclose(smooth_tracks(noisy).x[two], noisy.x[two], atol=1e-9)
 

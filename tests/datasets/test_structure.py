@@ -85,7 +85,8 @@ def test_white_noise_is_flat_in_the_lag() -> None:
 
 
 def test_a_turning_track_grows_with_the_lag() -> None:
-    # a circle of radius 20 m at 1 rad per 20 frames (5 m/s at 2 Hz): |D2_L| = 2 R (1 - cos(L w)) ~ R (L w)^2
+    # a circle of radius 20 m at 1 rad per 20 frames (5 m/s at 2 Hz): |D2_L| = 2 R (1 - cos(L w)) ~
+    # R (L w)^2
     w, r = 1 / 20, 20.0
     a = w * np.arange(200)
     sf = structure_function([_track(np.stack([r * np.cos(a), r * np.sin(a)], axis=1))])

@@ -1,4 +1,5 @@
-"""The ego-episode core every tpsim ego env shares: progress, time limit, reward, collision verdict, info."""
+"""The ego-episode core every tpsim ego env shares: progress, time limit, reward, collision verdict,
+info."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Bad actions and use after close: a clear error from every registered env, never NaN or a crash inside."""
+"""Bad actions and use after close: a clear error from every registered env, never NaN or a crash
+inside."""
 
 from __future__ import annotations
 
@@ -39,7 +40,8 @@ def test_action_to_accel_accepts_scalars_and_clips() -> None:
 
 
 def _bad_actions_then_close(env_id: str) -> None:
-    """The checks of the test below (module level: the SUMO env runs them in a worker of its own)."""
+    """The checks of the test below (module level: the SUMO env runs them in a worker of its
+    own)."""
     env = gym.make(env_id, predictor="none", density=0.3).unwrapped
     env.reset(seed=0)
     with warnings.catch_warnings():

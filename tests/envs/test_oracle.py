@@ -51,7 +51,8 @@ def test_highway_oracle_equals_future_ground_truth():
 
 
 def test_oracle_with_perception_forecasts_the_true_future_of_what_was_perceived():
-    """Perceived keys (fragments included) map back to the simulator's, whose future the oracle reads."""
+    """Perceived keys (fragments included) map back to the simulator's, whose future the oracle
+    reads."""
     env = gym.make(
         "tpsim/IntersectionPredict-v0", predictor="oracle", density=1.0, observation="apollo*2"
     )

@@ -83,7 +83,8 @@ def test_none_is_exactly_the_env_without_perception():
         for key in x:
             np.testing.assert_array_equal(x[key], y[key])
     assert env.last_users is env.last_truth
-    # the same seed with perception: the agent sees something else, the simulator's truth is the same
+    # the same seed with perception: the agent sees something else, the simulator's truth is the
+    # same
     seen, env_a = _episode("apollo", 1, 10)
     assert any(
         not np.array_equal(x["agent_xy"], y["agent_xy"]) for x, y in zip(ref, seen, strict=True)

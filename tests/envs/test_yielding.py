@@ -17,7 +17,8 @@ def test_junction_traffic_yields_to_the_ego_only_when_asked():
         if flag:
             assert all(y is not ego for y in got)
         else:
-            # highway-env's own rule makes the ego the yielding one for some pairs (the test is not vacuous)
+            # highway-env's own rule makes the ego the yielding one for some pairs (the test is not
+            # vacuous)
             assert any(y is ego for y in got)
         env.close()
 

@@ -1,4 +1,5 @@
-"""Hostile trajectory files and values: one ``FILE:LINE: what`` error each; writers refuse what readers refuse."""
+"""Hostile trajectory files and values: one ``FILE:LINE: what`` error each; writers refuse what
+readers refuse."""
 
 from __future__ import annotations
 

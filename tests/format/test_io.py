@@ -133,7 +133,8 @@ def test_real_data_loads(real_train: Path) -> None:
 
 
 def test_format_matches_one_value_at_a_time() -> None:
-    """The block formatting writes what formatting each value alone writes (rounding, -0, big values)."""
+    """The block formatting writes what formatting each value alone writes (rounding, -0, big
+    values)."""
     import numpy as np
 
     from tpsim.format.io import format_tracks

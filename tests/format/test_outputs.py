@@ -1,5 +1,5 @@
-"""Output paths: checked before work, unique temporary names within NAME_MAX, published whole, errors that
-name the user's path."""
+"""Output paths: checked before work, unique temporary names within NAME_MAX, published whole,
+errors that name the user's path."""
 
 from __future__ import annotations
 
@@ -49,7 +49,8 @@ def test_temporary_names_carry_the_pid_and_differ(tmp_path: Path) -> None:
 
 
 def test_a_race_for_a_new_name_has_one_winner(tmp_path: Path) -> None:
-    """Two writers that both found the name free: the first to finish publishes, the other is told it exists."""
+    """Two writers that both found the name free: the first to finish publishes, the other is told
+    it exists."""
     out = tmp_path / "clip.gif"
     first = atomic_output(out, overwrite=False)
     second = atomic_output(out, overwrite=False)
@@ -140,7 +141,8 @@ def test_a_folder_is_written_by_one_process_at_a_time(tmp_path: Path) -> None:
                 sys.executable,
                 "-c",
                 "import sys; from pathlib import Path; from tpsim.format.outputs import exclusive\n"
-                "try:\n    with exclusive(Path(sys.argv[1]), 'sweep'): pass\nexcept Exception as e: print(e)",
+                "try:\n    with exclusive(Path(sys.argv[1]), 'sweep'): pass\nexcept Exception as "
+                "e: print(e)",
                 str(tmp_path),
             ],
             capture_output=True,

@@ -1,4 +1,5 @@
-"""Envelopes: made, written into Markdown and JSON, read back, and found for files that cannot hold one."""
+"""Envelopes: made, written into Markdown and JSON, read back, and found for files that cannot hold
+one."""
 
 from __future__ import annotations
 

@@ -16,7 +16,8 @@ def test_displacement_errors_hand_computed() -> None:
 
 def test_ade_fde_per_category_and_total() -> None:
     m = DisplacementMetric(pred=2)
-    # vehicle errors [1, 3], small and big vehicle pooled; pedestrian [2, 2]; bicycle [0, 4]; type 5 ignored
+    # vehicle errors [1, 3], small and big vehicle pooled; pedestrian [2, 2]; bicycle [0, 4]; type 5
+    # ignored
     errors = np.array([[1.0, 3.0], [1.0, 3.0], [2.0, 2.0], [0.0, 4.0], [100.0, 100.0]])
     m.update(errors, np.array([1, 2, 3, 4, 5]), scale=np.array([10.0, 10.0, 10.0, 10.0, 10.0]))
     r = m.compute()

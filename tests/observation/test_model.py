@@ -22,7 +22,8 @@ from tpsim.observation import (
 def _lines(
     n_agents: int, n_frames: int, *, speed: float = 0.0, heading: float = 0.0, otype: int = 1
 ) -> Tracks:
-    """``n_agents`` agents 10 m apart driving at ``speed`` [m/s] along ``heading`` for ``n_frames``."""
+    """``n_agents`` agents 10 m apart driving at ``speed`` [m/s] along ``heading`` for
+    ``n_frames``."""
     f, i = np.meshgrid(np.arange(n_frames), np.arange(1, n_agents + 1), indexing="ij")
     f, i = f.ravel(), i.ravel()
     d = speed * f * 0.5

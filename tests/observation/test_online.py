@@ -93,7 +93,8 @@ def test_flips_misses_fragments_and_velocities():
     segments = {k for f in frames for k in f.keys}
     assert len(segments) > 40 + 300 * 40 * 0.8 * 0.05 * 0.7  # fragments continue under new keys
     assert all(k[0].startswith("car") for k in segments)  # the true key stays recoverable
-    # a tracker's velocity: exact for a key seen in consecutive frames (no position noise), 0 when new
+    # a tracker's velocity: exact for a key seen in consecutive frames (no position noise), 0 when
+    # new
     last = {}
     for t, f in enumerate(frames):
         for k, v in zip(f.keys, f.velocity, strict=True):

@@ -1,4 +1,5 @@
-"""The ladder's statistics (Spearman, paired bootstrap), consistency and WSADE, and a chunked cell round trip."""
+"""The ladder's statistics (Spearman, paired bootstrap), consistency and WSADE, and a chunked cell
+round trip."""
 
 from __future__ import annotations
 
@@ -37,7 +38,8 @@ def test_forecast_consistency_and_weighted_ade():
     fc = ForecastConsistency()
     path = np.stack([np.arange(1, 7) * 1.0, np.zeros(6)], axis=1)
     fc.update({"a": path})
-    # one step later the same instants are one index earlier: a forecast shifted by 1 m is the same forecast
+    # one step later the same instants are one index earlier: a forecast shifted by 1 m is the same
+    # forecast
     fc.update({"a": path + [1.0, 0.0], "b": path})
     assert fc.mean == pytest.approx(0.0) and fc.count == 5
     fc.update({"a": path + [4.0, 0.0]})

@@ -26,7 +26,8 @@ def test_recorded_episode_frames() -> None:
         np.testing.assert_allclose(f.plan[0], f.xy[f.ego])  # the plan starts at the ego
         assert f.predictions["cv"].shape == (n, 6, 2)
         assert np.isnan(f.predictions["cv"][f.ego]).all()  # nobody predicts the ego
-    # the ego drives along its plan: the next frame's ego lies on the segment to the first planned point
+    # the ego drives along its plan: the next frame's ego lies on the segment to the first planned
+    # point
     a, b = frames[0], frames[1]
     step = np.linalg.norm(b.xy[b.ego] - a.xy[a.ego])
     assert step == pytest.approx(np.linalg.norm(a.plan[1] - a.plan[0]), abs=0.5)

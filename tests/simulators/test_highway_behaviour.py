@@ -1,4 +1,5 @@
-"""highway-env behaviour keys: the ``idm`` table per vehicle kind (with its drifts) and jaywalkers."""
+"""highway-env behaviour keys: the ``idm`` table per vehicle kind (with its drifts) and
+jaywalkers."""
 
 from __future__ import annotations
 

@@ -42,7 +42,8 @@ def test_an_exit_queue_does_not_follow_the_entry_lane_of_its_arm(road) -> None:
 
 
 def _walker_on(road, cw, at: float, direction: int) -> Pedestrian:
-    """A committed walker ``at`` metres from the crosswalk's centre, walking towards ``direction``."""
+    """A committed walker ``at`` metres from the crosswalk's centre, walking towards
+    ``direction``."""
     start, end = (
         cw.centre - direction * cw.half_length * cw.across,
         cw.centre + direction * cw.half_length * cw.across,

@@ -53,7 +53,8 @@ def test_no_scratch_folder_survives_the_worker(
         assert Path(run_in_process(_scratch_then, how)).name.startswith("tpsim-sumo-")
     else:
         with pytest.raises(error):
-            # only the hanging worker needs the short timeout; a loaded machine takes seconds to spawn
+            # only the hanging worker needs the short timeout; a loaded machine takes seconds to
+            # spawn
             run_in_process(_scratch_then, how, timeout=1.5 if how == "hang" else 120)
     assert list(scratch.iterdir()) == []
 

@@ -1,4 +1,5 @@
-"""``generate`` with an observation model: SUMO and highway-env, the [observation] table, ground truth."""
+"""``generate`` with an observation model: SUMO and highway-env, the [observation] table, ground
+truth."""
 
 from __future__ import annotations
 

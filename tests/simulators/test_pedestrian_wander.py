@@ -1,4 +1,5 @@
-"""highway-env pedestrians wandering off their route (``pedestrian_wander``), on a hand-made route."""
+"""highway-env pedestrians wandering off their route (``pedestrian_wander``), on a hand-made
+route."""
 
 from __future__ import annotations
 

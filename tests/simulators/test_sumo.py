@@ -166,7 +166,8 @@ def test_net_without_sidewalks_leaves_pedestrians_out(tmp_path: Path) -> None:
 def test_sumo_errors_are_clear_and_leave_no_output(tmp_path: Path) -> None:
     scen = tmp_path / "bad.toml"
     scen.write_text(
-        'simulator = "sumo"\nduration = 10.0\nwarmup = 0.0\n[vtypes.car]\ncar_follow_model = "Bogus"\n'
+        'simulator = "sumo"\nduration = 10.0\nwarmup = 0.0\n[vtypes.car]\ncar_follow_model = '
+        '"Bogus"\n'
     )
     with pytest.raises(
         TpsimError, match="SUMO could not load the scenario: Unknown car following model 'Bogus'"

@@ -1,4 +1,5 @@
-"""SUMO behaviour options of issue 14: lateral imperfection, driverstate device, striping dawdling."""
+"""SUMO behaviour options of issue 14: lateral imperfection, driverstate device, striping
+dawdling."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Reading SUMO's floating car data (``runner.read_fcd``, ``runner.record_fcd``) on hand-written files."""
+"""Reading SUMO's floating car data (``runner.read_fcd``, ``runner.record_fcd``) on hand-written
+files."""
 
 from __future__ import annotations
 

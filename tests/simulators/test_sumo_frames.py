@@ -1,4 +1,5 @@
-"""The one SUMO frame reader (recorder and ego env): bulk subscriptions give what the per-agent getters give."""
+"""The one SUMO frame reader (recorder and ego env): bulk subscriptions give what the per-agent
+getters give."""
 
 from __future__ import annotations
 

@@ -134,7 +134,8 @@ print(json.dumps({
     "sigma": vt.getImperfection("car"), "tau": vt.getTau("car"), "accel": vt.getAccel("car"),
     "min_gap": vt.getMinGap("car"), "max_speed_lat": vt.getMaxSpeedLat("bicycle"),
     "jm_timegap_minor": float(vt.getParameter("car", "junctionModel.jmTimegapMinor")),
-    "lc_sigma": float(v.getParameter(car, "laneChangeModel.lcSigma")), "impatience": v.getImpatience(car),
+    "lc_sigma": float(v.getParameter(car, "laneChangeModel.lcSigma")),
+    "impatience": v.getImpatience(car),
     "programs": [libsumo.trafficlight.getProgram(t) for t in libsumo.trafficlight.getIDList()],
 }))
 libsumo.close()
@@ -210,7 +211,8 @@ def test_pauses_show_in_the_recorded_walker_tracks(tmp_path: Path) -> None:
     for name, pause in (("plain", "[0.0, 20.0]"), ("pausing", "[1.0, 30.0]")):
         path = tmp_path / f"{name}.toml"
         path.write_text(
-            f'simulator = "sumo"\nnetwork = "crossroad"\nwarmup = 60.0\npedestrian_pause = {pause}\n'
+            'simulator = "sumo"\nnetwork = "crossroad"\nwarmup = 60.0\npedestrian_pause = '
+            f"{pause}\n"
         )
         tracks = get_simulator("sumo").record(resolve_scenario(path, duration=120.0, seed=3)).tracks
         stands[name] = _longest_stands(tracks)

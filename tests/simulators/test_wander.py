@@ -1,4 +1,5 @@
-"""Walkers' drift applied to recorded tracks (SUMO's walkers): bounded, smooth, seeded, walkers only."""
+"""Walkers' drift applied to recorded tracks (SUMO's walkers): bounded, smooth, seeded, walkers
+only."""
 
 from __future__ import annotations
 

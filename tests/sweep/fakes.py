@@ -1,4 +1,5 @@
-"""A tiny seeded traffic generator for sweep tests that need no simulator (cache, resume, report)."""
+"""A tiny seeded traffic generator for sweep tests that need no simulator (cache, resume,
+report)."""
 
 from __future__ import annotations
 
@@ -86,8 +87,8 @@ def fail_dense_generate(cell, out: Path) -> Path:
 
 
 def observed_generate(cell, out: Path) -> Path:
-    """Like ``fake_generate``, but writes jittered tracks with the exact ones under ``ground_truth/``
-    (the layout of an observed run)."""
+    """Like ``fake_generate``, but writes jittered tracks with the exact ones under
+    ``ground_truth/`` (the layout of an observed run)."""
     from dataclasses import replace
 
     out = Path(out)

@@ -145,7 +145,8 @@ def test_committed_sweep_files_resolve() -> None:
     ],
 )
 def test_axes_are_strict_and_counts_bounded(key: str, value: object, message: str) -> None:
-    """Issue 23, 19: '0.5,,1' was read as 0.5,1; every count and number has the range of its knob."""
+    """Issue 23, 19: '0.5,,1' was read as 0.5,1; every count and number has the range of its
+    knob."""
     import re
 
     with pytest.raises(TpsimError, match=re.escape(message)):

@@ -1,4 +1,5 @@
-"""Executor dispatch and errors (the identical-tables check runs both executors in tests/cli/test_sweep.py)."""
+"""Executor dispatch and errors (the identical-tables check runs both executors in
+tests/cli/test_sweep.py)."""
 
 from __future__ import annotations
 

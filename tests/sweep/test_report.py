@@ -143,7 +143,8 @@ def test_headline_compares_models_per_cell_on_moving_agents() -> None:
     rows = tidy_rows(RESULTS, SWEEP.models)
     det = details(RESULTS, SWEEP.models)
     text = "\n".join(headline(SWEEP, rows, det))
-    # moving: cv 2.0 at density 1 (both seeds), 4.0 at density 4; tp 2.0 at 1 (mean of 1.8, 2.2), 2.4 at 4
+    # moving: cv 2.0 at density 1 (both seeds), 4.0 at density 4; tp 2.0 at 1 (mean of 1.8, 2.2),
+    # 2.4 at 4
     assert (
         "tp has the lower WSADE in 1 of 2 synthetic cells (flowing: 0 of 1; jammed: 1 of 1)" in text
     )
@@ -162,13 +163,14 @@ def test_findings_follow_the_numbers() -> None:
     assert "**x, density 1 → 4** (agents per frame 10.0 → 42.0; 20 % stopped vehicle frames" in text
     assert "WSADE on moving agents cv 2.00 → 4.00 m (×2.00); tp 2.00 → 2.40 m (×1.20)" in text
     assert (
-        "real apollo-test WSADE 3.00 m moving, 1.50 m all; x at density 1: 2.00 m moving, 1.00 m all"
-        in text
+        "real apollo-test WSADE 3.00 m moving, 1.50 m all; x at density 1: 2.00 m moving, 1.00 m "
+        "all" in text
     )
-    # moving per_step = [ws, 2 ws, 3 ws] with ws = 2 * WSADE(all): cv at 0.5 s: mean of 2, 2, 4.4, 3.6
+    # moving per_step = [ws, 2 ws, 3 ws] with ws = 2 * WSADE(all): cv at 0.5 s: mean of 2, 2, 4.4,
+    # 3.6
     assert (
-        "**Horizon, cv, moving agents:** mean error over synthetic cells 1.50 m at 0.5 s, 4.50 m at 1.5 s (×3.0)"
-        in text
+        "**Horizon, cv, moving agents:** mean error over synthetic cells 1.50 m at 0.5 s, 4.50 m "
+        "at 1.5 s (×3.0)" in text
     )
     assert "0.50 m synthetic (the density nearest 1, mean over cells) vs 0.75 m real" in text
     md = markdown(SWEEP, rows, det, "tpsim sweep --test", [])
@@ -178,8 +180,8 @@ def test_findings_follow_the_numbers() -> None:
         in md
     )
     assert (
-        "| x, density 4 | 42.0 | 60 % | 6.0 | 0.0 | 1.0 | 2.0 | 3.0 | 4.0 | 5.0 | **jammed** (1 of 2) |"
-        in md
+        "| x, density 4 | 42.0 | 60 % | 6.0 | 0.0 | 1.0 | 2.0 | 3.0 | 4.0 | 5.0 | **jammed** (1 "
+        "of 2) |" in md
     )
 
 

@@ -184,7 +184,8 @@ def test_pedestrian_and_bicycle_axes_make_their_own_cells(tmp_path: Path) -> Non
     assert bic[(2.0, 0.0)] == 0 and bic[(2.0, 1.0)] > 0
     report = (out / "report.md").read_text()
     assert "fakecross, density 1, ped x2, bic x0" in report
-    # the multipliers are part of the cache key: a rerun reuses every cell, a new value makes a new one
+    # the multipliers are part of the cache key: a rerun reuses every cell, a new value makes a new
+    # one
     again = run_sweep(sweep, generate=fake_generate, progress=False)
     assert (again["reused"], again["generated"]) == (2, 0)
 

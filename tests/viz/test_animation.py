@@ -23,7 +23,8 @@ def test_predictions_are_refreshed_every_frame(scene: Tracks) -> None:
         expect = cv.predict(w[0].scene(), 6).mean if w else None
         if expect is not None:
             np.testing.assert_allclose(f.predictions["cv"], expect)
-    # the last frame has no future but is predicted too; the turning bicycle's forecast goes +y there
+    # the last frame has no future but is predicted too; the turning bicycle's forecast goes +y
+    # there
     last = frames[-1].predictions["cv"][2]
     assert np.all(np.diff(last[:, 1]) > 0) and np.allclose(np.diff(last[:, 0]), 0)
     sliced = frames_from_tracks(scene, {"cv": cv}, start=5, n=3)

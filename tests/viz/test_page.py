@@ -36,7 +36,8 @@ clickHeader('ade'); log.push('ade_up=' + agents());
 clickHeader('ade'); log.push('ade_down=' + agents());
 clickHeader('class'); log.push('class_up=' + agents());
 clickHeader('nn'); log.push('nn_up=' + agents());
-var p = document.createElement('pre'); p.id = 'probe'; p.textContent = log.join(';'); document.body.appendChild(p);
+var p = document.createElement('pre'); p.id = 'probe'; p.textContent = log.join(';');
+document.body.appendChild(p);
 </script></body>"""
 
 
@@ -55,7 +56,8 @@ def test_page_sorts_in_a_real_browser(tmp_path: Path) -> None:
     browser = _browser()
     if browser is None:
         pytest.skip(
-            "no headless browser installed (apt-get install chromium) - the page's sorting is untested here"
+            "no headless browser installed (apt-get install chromium) - the page's sorting is "
+            "untested here"
         )
     page = cases_page("cases", ["a note"], COLUMNS, ROWS, [None, None, None])
     index = tmp_path / "index.html"

@@ -46,7 +46,8 @@ def render(calibration: Calibration, command: str) -> str:
             calibration.cv_refit[name],
         )
         lines.append(
-            f"#   {name:10s} {r[0]:.3f} / {r[1]:.3f} | {s[0]:.3f} / {s[1]:.3f} | {f[0]:.3f} / {f[1]:.3f}  (n={r[2]})"
+            f"#   {name:10s} {r[0]:.3f} / {r[1]:.3f} | {s[0]:.3f} / {s[1]:.3f} | {f[0]:.3f} / "
+            f"{f[1]:.3f}  (n={r[2]})"
         )
     table = config_to_table(calibration.config)
     table = {
@@ -72,7 +73,8 @@ def calibrate(
         "--seed",
         min=0,
         max=SEED_MAX,
-        help="Seed of the simulated degradations the fit compares with (--behaviour: of the search).",
+        help="Seed of the simulated degradations the fit compares with (--behaviour: of the "
+        "search).",
     ),
     iters: int = typer.Option(
         150,
@@ -84,7 +86,8 @@ def calibrate(
     behaviour: Path = typer.Option(
         None,
         "--behaviour",
-        help="Fit SCENARIO's behaviour (and its observation model) to these real files instead; writes a behaviour overlay.",
+        help="Fit SCENARIO's behaviour (and its observation model) to these real files instead; "
+        "writes a behaviour overlay.",
     ),
     scenario: str = typer.Option(
         None, "--scenario", "-s", help="With --behaviour: the scenario to fit (name or .toml path)."
@@ -94,7 +97,8 @@ def calibrate(
         "--trials",
         min=0,
         max=TRIALS_MAX,
-        help="With --behaviour: search trials after the uncalibrated behaviour (the scenario without an overlay).",
+        help="With --behaviour: search trials after the uncalibrated behaviour (the scenario "
+        "without an overlay).",
     ),
     minutes: float = typer.Option(
         3.0,
@@ -108,7 +112,8 @@ def calibrate(
     observation: str = typer.Option(
         "apollo",
         "--observation",
-        help="With --behaviour: the observation preset fitted jointly (and refined by the overlay).",
+        help="With --behaviour: the observation preset fitted jointly (and refined by the "
+        "overlay).",
     ),
     progress: bool = typer.Option(
         True, "--progress/--no-progress", help="With --behaviour: show a progress bar."
@@ -177,7 +182,8 @@ def calibrate(
             ]
         )
     print_table(
-        f"CV one-step error [m], {len(files)} files ({split}): real vs the fitted model on smoothed real paths",
+        f"CV one-step error [m], {len(files)} files ({split}): real vs the fitted model on "
+        "smoothed real paths",
         [
             "class",
             "samples",
@@ -205,7 +211,8 @@ def _behaviour(
     observation: str,
     progress: bool,
 ) -> None:
-    """``tpsim calibrate --behaviour``: search, write the overlay atomically, print the comparison."""
+    """``tpsim calibrate --behaviour``: search, write the overlay atomically, print the
+    comparison."""
     from tpsim.calibration.profile import CLASSES
     from tpsim.calibration.report import render as render_overlay
     from tpsim.calibration.search import Budget, calibrate_behaviour
@@ -242,7 +249,8 @@ def _behaviour(
             bar.close()
     command = (
         f"tpsim calibrate --behaviour {real} --split {split} --scenario {scenario} --out {out} "
-        f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} --observation {observation}"
+        f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} --observation "
+        f"{observation}"
     )
     target.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(target, render_overlay(result, command).encode(), overwrite=overwrite)
@@ -257,7 +265,8 @@ def _behaviour(
         rows,
     )
     typer.echo(
-        f"objective: uncalibrated {result.check_before.loss:.3f} -> fitted {result.check_after.loss:.3f} "
+        f"objective: uncalibrated {result.check_before.loss:.3f} -> fitted "
+        f"{result.check_after.loss:.3f} "
         f"(check seed); {result.wall_s:.0f} s"
     )
     typer.echo(f"wrote {out}")

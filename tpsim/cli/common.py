@@ -30,7 +30,8 @@ def slug(text: str) -> str:
 
 
 def file_name(name: str, option: str = "--name") -> str:
-    """``name`` if it is a plain file name (no folder part, not hidden, not ``.``/``..``), else a TpsimError."""
+    """``name`` if it is a plain file name (no folder part, not hidden, not ``.``/``..``), else a
+    TpsimError."""
     if (
         not name
         or name in (".", "..")
@@ -46,8 +47,8 @@ def file_name(name: str, option: str = "--name") -> str:
 
 
 def is_results_folder(folder: Path) -> bool:
-    """Whether ``folder`` is empty or holds results: a ``<name>.json`` beside its ``<name>.md`` (what
-    ``write_result`` writes), and none of the files that mark another command's output."""
+    """Whether ``folder`` is empty or holds results: a ``<name>.json`` beside its ``<name>.md``
+    (what ``write_result`` writes), and none of the files that mark another command's output."""
     names = {p.name for p in folder.iterdir()}
     if not names:
         return True
@@ -57,7 +58,8 @@ def is_results_folder(folder: Path) -> bool:
 
 
 def check_results_folder(out_dir: Path, names: list[str], option: str = "--out") -> Path:
-    """Refuse, before any work, a results folder ``write_result`` may not write ``names`` into; returns it.
+    """Refuse, before any work, a results folder ``write_result`` may not write ``names`` into;
+    returns it.
 
     ``out_dir`` is new, empty, or a results folder (``is_results_folder``); a same-named result
     there is replaced (a rerun), anything else of that name is refused. A generate, train, sweep
@@ -86,10 +88,11 @@ def prediction_targets(
     """``(inputs, targets)``: where each input file's predictions go, checked before any work.
 
     One input file (``data`` a file) goes to ``out`` itself, unless ``out`` is a folder (or a new
-    name without a suffix); a folder ``data`` needs a folder ``out``, with one ``<name>_pred.txt`` per input file.
-    Refused: two inputs that would write one file (``a.txt`` and ``a.txt.gz``), an output that is
-    an input, a target that exists without ``overwrite``. Inputs that are themselves the targets of
-    other inputs (an earlier run's results, when ``out`` is the data folder) are left out.
+    name without a suffix); a folder ``data`` needs a folder ``out``, with one ``<name>_pred.txt``
+    per input file. Refused: two inputs that would write one file (``a.txt`` and ``a.txt.gz``), an
+    output that is an input, a target that exists without ``overwrite``. Inputs that are themselves
+    the targets of other inputs (an earlier run's results, when ``out`` is the data folder) are left
+    out.
     """
     from tpsim.format.io import check_output_file
     from tpsim.format.outputs import same_path, write_through
@@ -98,7 +101,8 @@ def prediction_targets(
     if data.is_dir():
         if folder.is_file() or (not folder.is_dir() and out.name.endswith((".txt", ".gz"))):
             raise TpsimError(
-                f"{out}: {option} must be a folder when --data is a folder (it gets one <name>_pred.txt "
+                f"{out}: {option} must be a folder when --data is a folder (it gets one "
+                "<name>_pred.txt "
                 "per input file)"
             )
     elif not (folder.is_dir() or (not folder.exists() and out.suffix == "")):
@@ -123,7 +127,8 @@ def prediction_targets(
 def write_result(
     out_dir: Path, name: str, data: dict[str, Any], markdown: str
 ) -> tuple[Path, Path]:
-    """Write ``<out_dir>/<name>.json`` (strict JSON) and ``.md`` atomically; ``name`` is a file name only.
+    """Write ``<out_dir>/<name>.json`` (strict JSON) and ``.md`` atomically; ``name`` is a file name
+    only.
 
     Callers check ``out_dir`` with ``check_results_folder`` before their work.
     """

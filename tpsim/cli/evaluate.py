@@ -87,7 +87,8 @@ def evaluate(
     )
     report.meta.update({"data": str(data), "split": split})
     print_table(
-        f"{report.model} on {data.name} ({split}): {report.windows} windows, obs {obs} / pred {pred}",
+        f"{report.model} on {data.name} ({split}): {report.windows} windows, obs {obs} / pred "
+        f"{pred}",
         report.header(),
         report.rows(),
     )
@@ -95,7 +96,8 @@ def evaluate(
     if samples:
         d = report.to_dict()
         typer.echo(
-            f"best of {samples}: WSADE {d['best_of_wsade'] or float('nan'):.3f} m  WSFDE {d['best_of_wsfde'] or float('nan'):.3f} m"
+            f"best of {samples}: WSADE {d['best_of_wsade'] or float('nan'):.3f} m  WSFDE "
+            f"{d['best_of_wsfde'] or float('nan'):.3f} m"
         )
     exports = (
         [(p, targets[p.source]) for p in predictions_to_tracks(windows, collected)]

@@ -40,17 +40,20 @@ def generate(
     observation: str | None = typer.Option(
         None,
         "--observation",
-        help="Observation model: none | apollo | PATH.toml, optionally *LEVEL (apollo*2); default: the scenario's [observation] table, else none.",
+        help="Observation model: none | apollo | PATH.toml, optionally *LEVEL (apollo*2); "
+        "default: the scenario's [observation] table, else none.",
     ),
     behaviour: str | None = typer.Option(
         None,
         "--behaviour",
-        help="Behaviour overlay TOML (tpsim calibrate --behaviour) laid over the scenario, or none; default: the scenario's own behaviour key.",
+        help="Behaviour overlay TOML (tpsim calibrate --behaviour) laid over the scenario, or "
+        "none; default: the scenario's own behaviour key.",
     ),
     ground_truth: bool = typer.Option(
         False,
         "--ground-truth",
-        help="Also write the exact tracks under OUT/ground_truth/ (same file names) with id_map.json.",
+        help="Also write the exact tracks under OUT/ground_truth/ (same file names) with "
+        "id_map.json.",
     ),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing output folder."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Show a progress bar."),

@@ -1,4 +1,5 @@
-"""``tpsim inspect``: the windows and agents where predictions fail most, as a table, figures and a page."""
+"""``tpsim inspect``: the windows and agents where predictions fail most, as a table, figures and a
+page."""
 
 from __future__ import annotations
 
@@ -40,14 +41,16 @@ def inspect(
     stratum: str = typer.Option(
         None,
         "--stratum",
-        help="Only agents of this error stratum: moving, stopped, straight, turning, interacting or free.",
+        help="Only agents of this error stratum: moving, stopped, straight, turning, interacting "
+        "or free.",
     ),
     worst: int = typer.Option(
         None, min=1, help="Keep the N largest errors (default: 20, or every match of --where)."
     ),
     where: str = typer.Option(
         None,
-        help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (FIELD OP NUMBER joined by "and"; fields: the table\'s numeric columns, ade/fde = the first model\'s).',
+        help='Keep cases where this holds, e.g. "ade > 3 and speed < 1" (FIELD OP NUMBER joined '
+        "by \"and\"; fields: the table's numeric columns, ade/fde = the first model's).",
     ),
     versus: str = typer.Option(
         None, help="Rank by how much worse the first model is than this one (delta_ade)."
@@ -62,7 +65,8 @@ def inspect(
         1, min=1, max=THREADS_MAX, help="CPU threads for torch (learned models)."
     ),
 ) -> None:
-    """Find the cases with the largest errors (or the largest gap to --versus) and write a table and one figure per case."""
+    """Find the cases with the largest errors (or the largest gap to --versus) and write a table and
+    one figure per case."""
     from tpsim.datasets.splits import load_split
     from tpsim.datasets.windows import cut_windows
     from tpsim.format.tracks import CATEGORY_NAMES
@@ -89,7 +93,8 @@ def inspect(
     clauses = parse_where(where, fields) if where is not None else ()
     if out.exists() and not (out / CASES_CSV).is_file():
         raise TpsimError(
-            f"{out}: exists and is not an inspect output folder (no {CASES_CSV}); choose another --out"
+            f"{out}: exists and is not an inspect output folder (no {CASES_CSV}); choose another "
+            "--out"
         )
     from tpsim.format.io import check_output_folder
 
@@ -141,15 +146,20 @@ def inspect(
     )
     notes = [
         f"Produced by: {command}",
-        f"{len(chosen)} of {len(cases)} scored agents in {len(windows)} windows (obs {obs} / pred {pred}) of "
-        f"{data} (split {split}); ranked by {'delta_ade' if versus else 'ade'} ({what}), largest first."
+        f"{len(chosen)} of {len(cases)} scored agents in {len(windows)} windows (obs {obs} / pred "
+        f"{pred}) of "
+        f"{data} (split {split}); ranked by {'delta_ade' if versus else 'ade'} ({what}), largest "
+        "first."
         + (f" Class: {category}." if category else "")
         + (f" Stratum: {stratum}." if stratum else "")
         + (f" Where: {where}." if where else ""),
-        "ade/fde [m]: per model; stratum, speed [m/s] (mean over the window) and heading_change [deg] "
+        "ade/fde [m]: per model; stratum, speed [m/s] (mean over the window) and heading_change "
+        "[deg] "
         "(observed vs future chord, 0 when either is under 0.5 m) as the error strata define them "
-        "(tpsim.metrics.strata); travel [m]: distance from the last observed to the last true point, "
-        "travel_<model> the same for the model's forecast; nn [m]: nearest other agent at the last observed frame.",
+        "(tpsim.metrics.strata); travel [m]: distance from the last observed to the last true "
+        "point, "
+        "travel_<model> the same for the model's forecast; nn [m]: nearest other agent at the "
+        "last observed frame.",
     ]
     _write(out, chosen, windows, preds, names, versus, notes, max_figures)
     typer.echo(

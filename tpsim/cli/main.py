@@ -50,7 +50,8 @@ from tpsim.errors import TpsimError
 
 app = typer.Typer(
     name="tpsim",
-    help="Trajectory prediction of heterogeneous traffic: real data, SUMO and highway-env, TrafficPredict.",
+    help="Trajectory prediction of heterogeneous traffic: real data, SUMO and highway-env, "
+    "TrafficPredict.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
@@ -129,7 +130,8 @@ def _on_sigterm(signum: int, frame: FrameType | None) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the CLI on ``argv`` (default ``sys.argv[1:]``); returns the exit status (see the module docstring)."""
+    """Run the CLI on ``argv`` (default ``sys.argv[1:]``); returns the exit status (see the module
+    docstring)."""
     args = list(sys.argv[1:] if argv is None else argv)
     shown, exits, aborts = _exception_families()
     command = typer.main.get_command(app)
@@ -203,7 +205,8 @@ def _is_main_thread() -> bool:
 
 
 def _one_line(text: str) -> str:
-    """A message on one line: later lines are joined (a message must never look like a traceback)."""
+    """A message on one line: later lines are joined (a message must never look like a
+    traceback)."""
     return " ".join(part.strip() for part in text.strip().splitlines() if part.strip())
 
 

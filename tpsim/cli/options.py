@@ -1,4 +1,5 @@
-"""Command-line numbers checked with the config module's ranges: out of range is a usage error (exit 2).
+"""Command-line numbers checked with the config module's ranges: out of range is a usage error (exit
+2).
 
 One number type (``tpsim.config.Range``) bounds both scenario keys and flags; typer's own
 ``min``/``max`` let NaN through (every comparison with NaN is false) and accept ``inf``, so float
@@ -34,7 +35,8 @@ SAMPLES_MAX = 1000  # --samples: K futures per agent are held at once
 
 
 def number(rng: Range) -> Callable[[float | None], float | None]:
-    """A typer callback accepting a float inside ``rng`` (finite); None (the flag not given) passes."""
+    """A typer callback accepting a float inside ``rng`` (finite); None (the flag not given)
+    passes."""
 
     def check(value: float | None) -> float | None:
         if value is None:

@@ -14,22 +14,27 @@ def plan_eval(
     env: str = typer.Option(
         "tpsim/Crossroad-v0",
         "--env",
-        help="Gymnasium id (tpsim/Crossroad-v0, tpsim/IntersectionPredict-v0, tpsim/MergePredict-v0, tpsim/StreetPredict-v0, tpsim/HighwayPredict-v0).",
+        help="Gymnasium id (tpsim/Crossroad-v0, tpsim/IntersectionPredict-v0, "
+        "tpsim/MergePredict-v0, tpsim/StreetPredict-v0, tpsim/HighwayPredict-v0).",
     ),
     family: str = typer.Option(
         None,
         "--family",
-        help="Scenario family of the env (Crossroad: mixed, left_turn; IntersectionPredict: yielding, left_turn; MergePredict: dense_merge, cyclist_merge; StreetPredict: pedestrian_stepout) [default: the env's first].",
+        help="Scenario family of the env (Crossroad: mixed, left_turn; IntersectionPredict: "
+        "yielding, left_turn; MergePredict: dense_merge, cyclist_merge; StreetPredict: "
+        "pedestrian_stepout) [default: the env's first].",
     ),
     observation: str = typer.Option(
         "none",
         "--observation",
-        help="Perception in the loop: none, apollo, apollo*2 or an observation TOML file (every other road user passes through it before the predictor and planner see it).",
+        help="Perception in the loop: none, apollo, apollo*2 or an observation TOML file (every "
+        "other road user passes through it before the predictor and planner see it).",
     ),
     planner: str = typer.Option("predictive", help="Planner: predictive."),
     predictor: str = typer.Option(
         "cv",
-        help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint path.",
+        help="none (agents static), still, cv, kalman, trafficpredict, oracle or a checkpoint "
+        "path.",
     ),
     episodes: int = typer.Option(50, min=1, help="Episodes (seeds seed, seed+1, ...)."),
     seed: int = typer.Option(0, min=0, max=SEED_MAX, help="First episode seed."),
@@ -50,11 +55,13 @@ def plan_eval(
     render: int = typer.Option(
         0,
         min=0,
-        help="Record the first N episodes as GIF clips (ego, its plan, the predictions it saw) in <out>/<name>_clips/.",
+        help="Record the first N episodes as GIF clips (ego, its plan, the predictions it saw) in "
+        "<out>/<name>_clips/.",
     ),
 ) -> None:
-    """Run the planner for --episodes seeded episodes and print at-fault and total collision rates (by class of the
-    other party, nuPlan's fault rules), route completion, progress, TTC, comfort and latency, with 95 % intervals."""
+    """Run the planner for --episodes seeded episodes and print at-fault and total collision rates
+    (by class of the other party, nuPlan's fault rules), route completion, progress, TTC, comfort
+    and latency, with 95 % intervals."""
     import gymnasium as gym
 
     import tpsim  # noqa: F401  (registers the ids)
@@ -90,7 +97,8 @@ def plan_eval(
     fam = summary["scenario_family"]
     rows = summary_rows(summary)
     print_table(
-        f"{planner} + {predictor} on {env} ({fam}), perception {observation}, density {density}: {episodes} episodes "
+        f"{planner} + {predictor} on {env} ({fam}), perception {observation}, density {density}: "
+        f"{episodes} episodes "
         f"from seed {seed}",
         ["metric", "value"],
         rows,
@@ -98,9 +106,12 @@ def plan_eval(
     md = (
         "\n".join(
             [
-                f"<!-- produced by: tpsim plan-eval --env {env} --family {fam} --observation {observation} --planner {planner} "
-                f"--predictor {predictor} --episodes {episodes} --seed {seed} --density {density:g} -->",
-                f"# {planner} + {predictor} on {env} ({fam}, perception {observation}, density {density:g})",
+                f"<!-- produced by: tpsim plan-eval --env {env} --family {fam} --observation "
+                f"{observation} --planner {planner} "
+                f"--predictor {predictor} --episodes {episodes} --seed {seed} --density "
+                f"{density:g} -->",
+                f"# {planner} + {predictor} on {env} ({fam}, perception {observation}, density "
+                f"{density:g})",
                 "",
                 "| metric | value |",
                 "|---|---|",

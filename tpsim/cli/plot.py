@@ -21,7 +21,8 @@ def plot(
     sweep: Path = typer.Option(
         None,
         "--sweep",
-        help="Redraw the summary figures of this sweep folder (from its table.json and details.json).",
+        help="Redraw the summary figures of this sweep folder (from its table.json and "
+        "details.json).",
     ),
     out: Path = typer.Option(
         None,
@@ -35,7 +36,8 @@ def plot(
         False, "--overwrite", help="Replace --out if it exists (with --data)."
     ),
 ) -> None:
-    """Observed path, ground truth and each model's prediction, coloured by class, on a sample of windows."""
+    """Observed path, ground truth and each model's prediction, coloured by class, on a sample of
+    windows."""
     from tpsim.sweep import plots
 
     if (data is None) == (sweep is None):

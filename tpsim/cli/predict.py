@@ -1,4 +1,5 @@
-"""``tpsim predict``: forecast beyond every observed sequence of a file, in the challenge's result layout."""
+"""``tpsim predict``: forecast beyond every observed sequence of a file, in the challenge's result
+layout."""
 
 from __future__ import annotations
 

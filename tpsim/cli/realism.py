@@ -14,8 +14,8 @@ DEFAULT_MODELS = "cv,kalman,cv-window,still"
 
 
 def parse_source(spec: str, seeds: list[int] | None) -> tuple[str, list[str]]:
-    """``[LABEL=]PATH[,PATH...]`` -> (label, paths); ``{seed}`` in a path is expanded with every seed
-    of ``seeds`` (the replicates of one cell); the label defaults to the spec itself."""
+    """``[LABEL=]PATH[,PATH...]`` -> (label, paths); ``{seed}`` in a path is expanded with every
+    seed of ``seeds`` (the replicates of one cell); the label defaults to the spec itself."""
     from tpsim.errors import TpsimError
 
     label, sep, rest = spec.partition("=")
@@ -32,7 +32,8 @@ def parse_source(spec: str, seeds: list[int] | None) -> tuple[str, list[str]]:
 
 
 def _predictors(spec: str, obs: int, pred: int) -> dict:
-    """``cv,kalman,LABEL=PATH,...`` -> label -> Predictor (CV always first: the ratios' baseline)."""
+    """``cv,kalman,LABEL=PATH,...`` -> label -> Predictor (CV always first: the ratios'
+    baseline)."""
     from tpsim.errors import TpsimError
     from tpsim.models.predictors.registry import make_predictor
 
@@ -118,9 +119,10 @@ def realism(
         help="Replace an existing report folder (one that tpsim realism wrote).",
     ),
 ) -> None:
-    """Compare synthetic traffic with real traffic at three levels: feature distributions (W1, WOSAC-style
-    likelihood, structure function), a classifier two-sample test on motion windows, and the predictor
-    profile (WSADE ratio to CV). Every source may have replicates; numbers come with their spread."""
+    """Compare synthetic traffic with real traffic at three levels: feature distributions (W1,
+    WOSAC-style likelihood, structure function), a classifier two-sample test on motion windows, and
+    the predictor profile (WSADE ratio to CV). Every source may have replicates; numbers come with
+    their spread."""
     from tpsim.cli.stats import _read
     from tpsim.datasets.splits import SPLITS
     from tpsim.errors import TpsimError

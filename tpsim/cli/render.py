@@ -1,4 +1,5 @@
-"""``tpsim render``: animate a run (boxes, predictions refreshed every frame) on its map into a GIF or MP4."""
+"""``tpsim render``: animate a run (boxes, predictions refreshed every frame) on its map into a GIF
+or MP4."""
 
 from __future__ import annotations
 
@@ -35,7 +36,8 @@ def render(
         1, min=1, max=THREADS_MAX, help="CPU threads for torch (learned models)."
     ),
 ) -> None:
-    """Draw every frame of a run (or a slice of it) with each model's prediction, on the road map where there is one."""
+    """Draw every frame of a run (or a slice of it) with each model's prediction, on the road map
+    where there is one."""
     import sys
 
     from tpsim.models.predictors.registry import make_predictor

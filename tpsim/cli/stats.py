@@ -36,7 +36,8 @@ def _write_json(path: Path, data: dict[str, Any]) -> None:
 
 
 def _is_figures_folder(folder: Path) -> bool:
-    """Whether ``folder`` holds nothing but the figures ``--figures`` writes (one PNG per realism feature)."""
+    """Whether ``folder`` holds nothing but the figures ``--figures`` writes (one PNG per realism
+    feature)."""
     from tpsim.datasets.realism import FEATURES
 
     return all(p.name in {f"{name}.png" for name in FEATURES} for p in folder.iterdir())
@@ -99,7 +100,8 @@ def stats(
         0.5,
         "--moving-speed",
         callback=number(Range(0, 100)),
-        help="Steps slower than this (m/s) count as standing (left out of speeds and heading changes).",
+        help="Steps slower than this (m/s) count as standing (left out of speeds and heading "
+        "changes).",
     ),
     json_out: Path | None = typer.Option(
         None, "--json", help="Also write the numbers as JSON to this file."
@@ -123,9 +125,10 @@ def stats(
         False, "--overwrite", help="Replace the --json file if it exists."
     ),
 ) -> None:
-    """Print agents per frame, tracks and track length per class, speeds of moving agents, class shares;
-    with --against, the realism features (speed, |acceleration|, heading change, CV one-step error,
-    nearest neighbour, track duration, gaps) per class and their W1 distance to the reference."""
+    """Print agents per frame, tracks and track length per class, speeds of moving agents, class
+    shares; with --against, the realism features (speed, |acceleration|, heading change, CV one-step
+    error, nearest neighbour, track duration, gaps) per class and their W1 distance to the
+    reference."""
     from tpsim.datasets.splits import SPLITS
     from tpsim.errors import TpsimError
 

@@ -16,7 +16,8 @@ from tpsim.sweep.config import SEED_COUNT_RANGE, WORKERS_RANGE, check_axis
 
 
 def _axis(key: str, flag: str) -> Callable[[str | None], str | None]:
-    """A typer callback: a comma-separated axis flag read as the sweep config reads it (exit 2 if not)."""
+    """A typer callback: a comma-separated axis flag read as the sweep config reads it (exit 2 if
+    not)."""
 
     def check(value: str | None) -> str | None:
         if value is not None:
@@ -84,7 +85,8 @@ def sweep(
     ),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
-    """Generate each cell (cached), score every model on it, write table.csv/json, report.md and plots."""
+    """Generate each cell (cached), score every model on it, write table.csv/json, report.md and
+    plots."""
     from tpsim.sweep.run import run_sweep, sweep_from_args
 
     flags = {

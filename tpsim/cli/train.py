@@ -16,7 +16,8 @@ from tpsim.errors import TpsimError
 from tpsim.models.predictors.registry import model_help
 from tpsim.observation import LEVEL_RANGE
 
-# the schedule flags' bounds: TrainConfig's own (tpsim.models.training.loop), which the CLI cannot import at
+# the schedule flags' bounds: TrainConfig's own (tpsim.models.training.loop), which the CLI cannot
+# import at
 # module level without torch
 LR_SCHEDULES = ("staircase", "cosine")
 WARMUP_MAX = 10**9
@@ -43,11 +44,13 @@ def train(
         "--data",
         "-d",
         help="Trajectory file or folder; repeat to mix sources "
-        "(real files, `tpsim generate` output, sweep cells) [default: $TPSIM_APOLLO_DIR/prediction_train].",
+        "(real files, `tpsim generate` output, sweep cells) [default: "
+        "$TPSIM_APOLLO_DIR/prediction_train].",
     ),
     split: str = typer.Option(
         "train",
-        help="Files of each source to train on: train, test or all (validation is carved out of each).",
+        help="Files of each source to train on: train, test or all (validation is carved out of "
+        "each).",
     ),
     weights: str = typer.Option(
         None,
@@ -141,7 +144,8 @@ def train(
     ),
     progress: bool = typer.Option(True, help="Show a progress bar."),
 ) -> None:
-    """Train a model; keeps best.safetensors (lowest validation ADE) and last.safetensors in --out."""
+    """Train a model; keeps best.safetensors (lowest validation ADE) and last.safetensors in
+    --out."""
     import shutil
 
     import torch
@@ -246,13 +250,15 @@ def train(
                     )  # nothing to resume: leave no folder behind
                 raise
     typer.echo(
-        f"best epoch {summary['best_epoch']} (validation ADE {summary['best_val_ade']}) -> {out / 'best.safetensors'}"
+        f"best epoch {summary['best_epoch']} (validation ADE {summary['best_val_ade']}) -> "
+        f"{out / 'best.safetensors'}"
     )
 
 
 @contextlib.contextmanager
 def private_torch_cache() -> Iterator[None]:
-    """Point torch's compile cache at a scratch folder of this process, removed however the process ends.
+    """Point torch's compile cache at a scratch folder of this process, removed however the process
+    ends.
 
     Building an optimizer imports ``torch._dynamo``, which creates ``$TMPDIR/torchinductor_<user>``
     (left behind for good) although tpsim compiles nothing. A ``TORCHINDUCTOR_CACHE_DIR`` the user

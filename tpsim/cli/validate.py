@@ -12,7 +12,8 @@ from tpsim.errors import TpsimError
 def validate(
     paths: list[Path] = typer.Argument(..., help="Trajectory files or folders to check."),
 ) -> None:
-    """Check trajectory files (.txt or .txt.gz, 10 or 5 columns); report each problem as FILE:LINE: what."""
+    """Check trajectory files (.txt or .txt.gz, 10 or 5 columns); report each problem as FILE:LINE:
+    what."""
     from tpsim.format.io import validate_paths
 
     count, errors = validate_paths(paths)

@@ -59,7 +59,8 @@ class MotionWindows:
 def _windows_of(
     t: Tracks, window: int, with_box: bool
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Features, categories and object ranks of every window of ``window`` consecutive frames of one object."""
+    """Features, categories and object ranks of every window of ``window`` consecutive frames of one
+    object."""
     order = np.lexsort((t.frame, t.object_id))
     oid, frame = t.object_id[order], t.frame[order]
     n = len(order) - window + 1
@@ -86,7 +87,8 @@ def _windows_of(
 def motion_windows(
     tracks_list: Sequence[Tracks], window: int = WINDOW, with_box: bool = False
 ) -> MotionWindows:
-    """The motion windows of every file (variant ``motion``, or ``motion+box`` with ``with_box``)."""
+    """The motion windows of every file (variant ``motion``, or ``motion+box`` with
+    ``with_box``)."""
     feats, cats, tracks = [], [], []
     offset = 0
     for t in tracks_list:
@@ -164,7 +166,8 @@ def two_sample_test(
     max_per_side: int = MAX_PER_SIDE,
 ) -> TwoSampleTest:
     """Cross-validated ROC AUC of ``classifier`` telling ``candidate`` windows (label 1) from
-    ``reference`` ones (label 0), equal counts, folds grouped by track (see the module's docstring)."""
+    ``reference`` ones (label 0), equal counts, folds grouped by track (see the module's
+    docstring)."""
     import warnings
 
     from sklearn.exceptions import ConvergenceWarning
@@ -191,7 +194,8 @@ def two_sample_test(
         if len(np.unique(y[test])) < 2 or len(np.unique(y[train])) < 2:
             continue  # a fold with one label (too few tracks on a side) has no AUC
         model = _classifier(classifier, seed)
-        # one thread: the same sums in the same order on every run (and no OpenMP spinning on a busy machine)
+        # one thread: the same sums in the same order on every run (and no OpenMP spinning on a busy
+        # machine)
         with warnings.catch_warnings(), threadpool_limits(limits=1):
             warnings.simplefilter("ignore", ConvergenceWarning)
             model.fit(x[train], y[train])

@@ -56,7 +56,8 @@ EDGES: dict[str, np.ndarray] = {
 def histogram_log_likelihood(
     values: np.ndarray, candidate: np.ndarray, edges: np.ndarray, pseudocount: float = PSEUDOCOUNT
 ) -> np.ndarray:
-    """Log-probability of each of ``values`` under the smoothed histogram of ``candidate`` over ``edges``."""
+    """Log-probability of each of ``values`` under the smoothed histogram of ``candidate`` over
+    ``edges``."""
     edges = np.asarray(edges, dtype=np.float64)
     nb = len(edges) - 1
     if nb < 1:
@@ -76,7 +77,8 @@ def histogram_log_likelihood(
 def likelihood_score(
     values: np.ndarray, candidate: np.ndarray, edges: np.ndarray, pseudocount: float = PSEUDOCOUNT
 ) -> float:
-    """``exp(mean log-likelihood)`` of ``values`` under ``candidate``'s histogram; NaN when either is empty."""
+    """``exp(mean log-likelihood)`` of ``values`` under ``candidate``'s histogram; NaN when either
+    is empty."""
     if len(values) == 0 or len(candidate) == 0:
         return float("nan")
     return float(np.exp(np.mean(histogram_log_likelihood(values, candidate, edges, pseudocount))))
@@ -99,7 +101,8 @@ def d2_likelihoods(
     candidate: Mapping[int, Mapping[str, np.ndarray]],
     edges: np.ndarray = EDGES["d2"],
 ) -> dict[int, dict[str, float]]:
-    """Per lag and class the score of the reference's ``|D2_L|`` under the candidate's (``tpsim.datasets.structure.d2_samples``)."""
+    """Per lag and class the score of the reference's ``|D2_L|`` under the candidate's
+    (``tpsim.datasets.structure.d2_samples``)."""
     return {
         lag: {c: likelihood_score(reference[lag][c], candidate[lag][c], edges) for c in CLASSES}
         for lag in reference

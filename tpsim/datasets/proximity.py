@@ -28,7 +28,8 @@ SCORED_PAIRS = tuple(PAIR_RADIUS)  # the six pairs of scored classes, in a fixed
 
 
 def default_radius() -> np.ndarray:
-    """``[4, 4]`` neighbourhood radius [m] by (Category, Category); ``OTHER_RADIUS`` for pairs with ``other``."""
+    """``[4, 4]`` neighbourhood radius [m] by (Category, Category); ``OTHER_RADIUS`` for pairs with
+    ``other``."""
     r = np.full((N_CLASSES, N_CLASSES), OTHER_RADIUS)
     for (a, b), v in PAIR_RADIUS.items():
         i, j = CATEGORY_NAMES.index(a), CATEGORY_NAMES.index(b)

@@ -114,7 +114,8 @@ def _motion(t: Tracks, moving_speed: float) -> dict[str, tuple[np.ndarray, np.nd
 
 
 def nearest_neighbour(t: Tracks) -> tuple[np.ndarray, np.ndarray]:
-    """Per row with another agent in its frame: the distance [m] to the nearest one, and its category."""
+    """Per row with another agent in its frame: the distance [m] to the nearest one, and its
+    category."""
     frames, start, counts = np.unique(t.frame, return_index=True, return_counts=True)
     dist = np.full(len(t), np.nan)
     pos = np.stack([t.x, t.y], axis=1)
@@ -130,7 +131,8 @@ def nearest_neighbour(t: Tracks) -> tuple[np.ndarray, np.ndarray]:
 
 
 def feature_samples(tracks_list: Sequence[Tracks], moving_speed: float = MOVING_SPEED) -> Samples:
-    """Samples of every feature per class over several files (each file's ids are its own tracks)."""
+    """Samples of every feature per class over several files (each file's ids are its own
+    tracks)."""
     parts: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {name: [] for name in FEATURES}
     for t in tracks_list:
         if len(t) == 0:
@@ -148,7 +150,8 @@ def feature_samples(tracks_list: Sequence[Tracks], moving_speed: float = MOVING_
 
 @dataclass(frozen=True)
 class Summary:
-    """One feature of one class of one source: sample count, mean, median, p90, W1 to the reference."""
+    """One feature of one class of one source: sample count, mean, median, p90, W1 to the
+    reference."""
 
     n: int
     mean: float
@@ -171,7 +174,8 @@ def _summary(x: np.ndarray, ref: np.ndarray) -> Summary:
 
 @dataclass(frozen=True)
 class Realism:
-    """Per source, class and feature the ``Summary``; ``reference`` names the source compared against."""
+    """Per source, class and feature the ``Summary``; ``reference`` names the source compared
+    against."""
 
     reference: str
     sources: tuple[str, ...]  # the reference first

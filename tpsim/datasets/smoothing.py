@@ -18,7 +18,8 @@ from tpsim.format.tracks import Tracks
 
 
 def smooth_tracks(tracks: Tracks, window: int = 7, degree: int = 2) -> Tracks:
-    """``tracks`` with each agent's x, y smoothed along its runs of consecutive frames (see the module)."""
+    """``tracks`` with each agent's x, y smoothed along its runs of consecutive frames (see the
+    module)."""
     if window < 1 or window % 2 == 0:
         raise ValueError(f"window must be a positive odd number of frames, not {window}")
     if not 0 <= degree < window:
@@ -53,7 +54,8 @@ def _smooth_run(p: np.ndarray, window: int, degree: int) -> np.ndarray:
 
 
 def _fit(p: np.ndarray, t: np.ndarray, degree: int) -> np.ndarray:
-    """The least-squares polynomial of ``degree`` through ``p`` ``[L, 2]`` at times ``t``, evaluated there."""
+    """The least-squares polynomial of ``degree`` through ``p`` ``[L, 2]`` at times ``t``, evaluated
+    there."""
     basis = np.vander(t.astype(float), degree + 1, increasing=True)
     coef, *_ = np.linalg.lstsq(basis, p, rcond=None)
     return basis @ coef

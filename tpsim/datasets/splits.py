@@ -18,7 +18,8 @@ DOWNLOAD_HINT = (
 
 
 def apollo_dir() -> Path:
-    """``$TPSIM_APOLLO_DIR``, else ``../shared/data/apolloscape`` (from the working folder, then the repo)."""
+    """``$TPSIM_APOLLO_DIR``, else ``../shared/data/apolloscape`` (from the working folder, then the
+    repo)."""
     env = os.environ.get("TPSIM_APOLLO_DIR")
     if env:
         return Path(env)
@@ -41,7 +42,8 @@ def require_data(path: Path) -> Path:
 
 
 def split_files(files: list[Path], split: str) -> list[Path]:
-    """The files of ``split``: sorted by name, the file with 0-based index i is test when i % 5 == 4."""
+    """The files of ``split``: sorted by name, the file with 0-based index i is test when i % 5 ==
+    4."""
     if split not in SPLITS:
         raise TpsimError(f"unknown split {split!r} (choose from {', '.join(SPLITS)})")
     files = sorted(files, key=lambda p: p.name)

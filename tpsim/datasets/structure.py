@@ -35,7 +35,8 @@ import numpy as np
 from tpsim.format.tracks import Tracks, category_of
 
 LAGS = (1, 2, 3, 4, 5, 6)  # [frames]; 0.5 s to 3 s at 2 Hz
-# [m^2] below this S is the files' 1 mm rounding of positions, not motion: no growth is measured from it
+# [m^2] below this S is the files' 1 mm rounding of positions, not motion: no growth is measured
+# from it
 FLOOR = 1e-6
 CLASSES = (
     "vehicle",
@@ -73,7 +74,8 @@ def second_differences(tracks: Tracks, lag: int) -> tuple[np.ndarray, np.ndarray
 def d2_samples(
     tracks_list: Sequence[Tracks], lags: Sequence[int] = LAGS
 ) -> dict[int, dict[str, np.ndarray]]:
-    """``|D2_lag|`` [m] per lag and class over several files (each file's ids are its own objects)."""
+    """``|D2_lag|`` [m] per lag and class over several files (each file's ids are its own
+    objects)."""
     out: dict[int, dict[str, np.ndarray]] = {}
     for lag in lags:
         parts = [second_differences(t, lag) for t in tracks_list]
@@ -87,7 +89,8 @@ def d2_samples(
 
 @dataclass(frozen=True)
 class StructureFunction:
-    """Per class, over ``lags``: mean and median of ``|D2_L|^2`` [m^2] and how many samples each has."""
+    """Per class, over ``lags``: mean and median of ``|D2_L|^2`` [m^2] and how many samples each
+    has."""
 
     lags: tuple[int, ...]
     mean_square: dict[str, np.ndarray]  # class -> [len(lags)] m^2 (NaN without samples)
@@ -95,7 +98,8 @@ class StructureFunction:
     count: dict[str, np.ndarray]  # class -> [len(lags)] int
 
     def growth(self, cls: str, median: bool = False) -> float:
-        """Log-log slope of S from the first to the last lag: 0 for white noise, 3-4 for manoeuvres."""
+        """Log-log slope of S from the first to the last lag: 0 for white noise, 3-4 for
+        manoeuvres."""
         return growth(self.lags, (self.median_square if median else self.mean_square)[cls])
 
     def to_dict(self) -> dict[str, Any]:
@@ -123,8 +127,9 @@ class StructureFunction:
 
 
 def growth(lags: Sequence[int], s: Sequence[float] | np.ndarray) -> float:
-    """Log-log slope of ``s`` [m^2] from the first lag to the last; NaN where ``s`` at the first lag is
-    below ``FLOOR`` (the position rounding: standing or perfectly smooth agents) or not finite."""
+    """Log-log slope of ``s`` [m^2] from the first lag to the last; NaN where ``s`` at the first lag
+    is below ``FLOOR`` (the position rounding: standing or perfectly smooth agents) or not
+    finite."""
     if len(lags) < 2 or not (s[0] >= FLOOR and s[-1] > 0):  # NaN fails both comparisons
         return float("nan")
     return math.log(s[-1] / s[0]) / math.log(lags[-1] / lags[0])

@@ -48,7 +48,8 @@ class Scene:
 
     @property
     def current(self) -> np.ndarray:
-        """``[N]`` bool: agents present in the last observed frame (those a predictor must forecast)."""
+        """``[N]`` bool: agents present in the last observed frame (those a predictor must
+        forecast)."""
         return self.present[:, -1]
 
 
@@ -118,7 +119,8 @@ class AgentGrid:
 
 
 def agent_grid(t: Tracks, rows: np.ndarray, start: int, length: int) -> AgentGrid:
-    """Lay the ``rows`` of sorted tracks ``t`` (frames ``start`` .. ``start + length - 1``) out per agent."""
+    """Lay the ``rows`` of sorted tracks ``t`` (frames ``start`` .. ``start + length - 1``) out per
+    agent."""
     ids, agent = np.unique(t.object_id[rows], return_inverse=True)
     step = t.frame[rows] - start
     n = len(ids)
@@ -184,7 +186,8 @@ def cut_windows(
         )
         n = len(ids)
         size = np.zeros((n, 2))
-        # rows are in frame order, so the last assignment per agent wins: any row, then observed ones
+        # rows are in frame order, so the last assignment per agent wins: any row, then observed
+        # ones
         for sel in (slice(None), step < obs):
             size[agent[sel], 0] = t.length[rows][sel]
             size[agent[sel], 1] = t.width[rows][sel]

@@ -8,7 +8,8 @@ import numpy as np
 def box_corners(
     xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray
 ) -> np.ndarray:
-    """``[N, 4, 2]`` corners [m] of boxes centred at ``xy`` ``[N, 2]`` with yaw ``heading`` ``[N]`` [rad].
+    """``[N, 4, 2]`` corners [m] of boxes centred at ``xy`` ``[N, 2]`` with yaw ``heading`` ``[N]``
+    [rad].
 
     Order: rear-right, front-right, front-left, rear-left (counter-clockwise).
     """
@@ -25,7 +26,8 @@ def box_corners(
 
 
 def ribbon(shape: np.ndarray, width: float) -> np.ndarray:
-    """``[2K, 2]`` polygon of a polyline ``shape`` ``[K, 2]`` widened to ``width`` [m] (mitred joints)."""
+    """``[2K, 2]`` polygon of a polyline ``shape`` ``[K, 2]`` widened to ``width`` [m] (mitred
+    joints)."""
     p = np.asarray(shape, dtype=float)
     if len(p) < 2:
         return np.zeros((0, 2))

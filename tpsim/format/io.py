@@ -63,15 +63,21 @@ MAX_ID = (
 )  # frame_id and object_id: exact in float64, and what every reader of the format handles
 MAX_ABS = 1e7  # [m] (and rad) bound on every float column: 10,000 km is beyond any real scene
 _FLOAT_NAMES = ("x", "y", "z", "length", "width", "height", "heading")
-# [bytes] of text one trajectory file may hold (after decompression), so that reading it stays within a
-# few times this in memory: 50x the largest file tpsim writes (a simulated minute of dense traffic) and
+# [bytes] of text one trajectory file may hold (after decompression), so that reading it stays
+# within a
+# few times this in memory: 50x the largest file tpsim writes (a simulated minute of dense traffic)
+# and
 # 60x the largest real one (prediction_test.txt, 4 MB)
 MAX_FILE_BYTES = 256 * 2**20
 
 
 def _read_bytes(path: Path) -> bytes:
-    """The bytes of ``path`` (gzip transparent): at most ``MAX_FILE_BYTES``, without NUL bytes, lines ending in LF or CRLF."""
-    too_big = f"larger than {MAX_FILE_BYTES // 2**20} MiB of text, the bound of one trajectory file (split it)"
+    """The bytes of ``path`` (gzip transparent): at most ``MAX_FILE_BYTES``, without NUL bytes,
+    lines ending in LF or CRLF."""
+    too_big = (
+        f"larger than {MAX_FILE_BYTES // 2**20} MiB of text, the bound of one trajectory "
+        "file (split it)"
+    )
     try:
         if path.suffix != ".gz" and path.stat().st_size > MAX_FILE_BYTES:
             raise FormatError(str(path), 0, too_big)
@@ -188,7 +194,8 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
         raise FormatError(
             src,
             line_numbers()[row],
-            f"{FULL_COLUMNS[col]} {values[row, col]:.0f} is beyond the supported bound {MAX_ID} (2^32 - 1)",
+            f"{FULL_COLUMNS[col]} {values[row, col]:.0f} is beyond the supported bound {MAX_ID} "
+            "(2^32 - 1)",
         )
     bad = np.nonzero(~np.isin(ints[:, 2], sorted(_VALID_TYPES)))[0]
     if len(bad):
@@ -228,7 +235,8 @@ def _checked_tracks(src: str, values: np.ndarray, line_numbers: Callable[[], lis
         raise FormatError(
             src,
             linenos[second],
-            f"object_id {oid[second]} appears twice in frame {frame[second]} (first on line {linenos[first]})",
+            f"object_id {oid[second]} appears twice in frame {frame[second]} (first on line "
+            f"{linenos[first]})",
         )
     cols: dict[str, Any] = dict(
         frame=frame, object_id=oid, object_type=otype, x=values[:, 3], y=values[:, 4]
@@ -250,7 +258,8 @@ GROUND_TRUTH_DIR = (
 
 
 def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "full") -> None:
-    """Raise ``FormatError`` naming ``path`` if ``tracks`` hold a row that ``read_tracks`` would refuse.
+    """Raise ``FormatError`` naming ``path`` if ``tracks`` hold a row that ``read_tracks`` would
+    refuse.
 
     Writers call it before writing, so tpsim never writes a file its own validate rejects.
     """
@@ -267,7 +276,8 @@ def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "
             raise FormatError(
                 str(path),
                 0,
-                f"not written: row {r + 1} (frame {tracks.frame[r]}, object {tracks.object_id[r]}) has {name} = "
+                f"not written: row {r + 1} (frame {tracks.frame[r]}, object "
+                f"{tracks.object_id[r]}) has {name} = "
                 f"{col[r]:g}, not finite or beyond +-{MAX_ABS:g}",
             )
     for name in ("frame", "object_id"):
@@ -277,7 +287,8 @@ def check_writable(tracks: Tracks, path: str | os.PathLike[str], layout: str = "
 
 
 def find_track_files(path: str | os.PathLike[str]) -> list[Path]:
-    """``path`` itself if it is a file, else the ``*.txt`` / ``*.txt.gz`` files under it, sorted by name.
+    """``path`` itself if it is a file, else the ``*.txt`` / ``*.txt.gz`` files under it, sorted by
+    name.
 
     ``ground_truth/`` folders below ``path`` are skipped (they repeat an observed run's agents
     exactly); read one by naming it.

@@ -18,7 +18,8 @@ import numpy as np
 
 
 def finite_or_none(obj: Any) -> Any:
-    """``obj`` with every non-finite float replaced by None, numpy values made plain (recursively)."""
+    """``obj`` with every non-finite float replaced by None, numpy values made plain
+    (recursively)."""
     if isinstance(obj, dict):
         return {k: finite_or_none(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):

@@ -42,7 +42,8 @@ Marker = str | Callable[[Path], bool]
 
 
 def umask_mode(folder: bool = False) -> int:
-    """The mode a plain ``open``/``mkdir`` would give under the current umask (0o644 / 0o755 for 022).
+    """The mode a plain ``open``/``mkdir`` would give under the current umask (0o644 / 0o755 for
+    022).
 
     ``mkstemp``/``mkdtemp`` create 0o600 / 0o700 whatever the umask; outputs renamed into place
     get this mode instead, like any other file the user creates.
@@ -61,7 +62,8 @@ def _cut(name: str, limit: int) -> str:
 
 
 def temp_stem(name: str) -> str:
-    """``name`` as temporary names beside it spell it (cut to leave room for the rest within ``NAME_MAX``)."""
+    """``name`` as temporary names beside it spell it (cut to leave room for the rest within
+    ``NAME_MAX``)."""
     return _cut(name, NAME_MAX - _TEMP_RESERVE)
 
 
@@ -71,7 +73,8 @@ def temp_prefix(name: str) -> str:
 
 
 def name_max(folder: Path) -> int:
-    """The longest file name [bytes] the file system of ``folder`` (or its nearest existing ancestor) takes."""
+    """The longest file name [bytes] the file system of ``folder`` (or its nearest existing
+    ancestor) takes."""
     try:
         return int(os.pathconf(_nearest_existing(folder), "PC_NAME_MAX"))
     except (OSError, ValueError, AttributeError):
@@ -79,7 +82,8 @@ def name_max(folder: Path) -> int:
 
 
 def write_through(path: str | os.PathLike[str]) -> Path:
-    """``path``, or the target of ``path`` when it is a symbolic link (outputs replace the target)."""
+    """``path``, or the target of ``path`` when it is a symbolic link (outputs replace the
+    target)."""
     path = Path(path)
     return Path(os.path.realpath(path)) if path.is_symlink() else path
 
@@ -89,7 +93,8 @@ def _nearest_existing(path: Path) -> Path:
 
 
 def _check_names(out: Path, shown: Path, option: str) -> None:
-    """Every component of ``out`` still to be made fits the file system (before anything asks it about ``out``)."""
+    """Every component of ``out`` still to be made fits the file system (before anything asks it
+    about ``out``)."""
     parent = _nearest_existing_safe(out)
     limit = name_max(parent)
     for part in (out, *out.parents):
@@ -105,7 +110,8 @@ def _check_names(out: Path, shown: Path, option: str) -> None:
 
 
 def _nearest_existing_safe(path: Path) -> Path:
-    """The nearest existing ancestor of ``path`` (``path`` itself if it exists), even where a name is too long."""
+    """The nearest existing ancestor of ``path`` (``path`` itself if it exists), even where a name
+    is too long."""
     for part in (path, *path.parents):
         try:
             if part.exists():
@@ -143,7 +149,8 @@ def check_output_file(
     option: str = "--out",
     inputs: Iterable[str | os.PathLike[str]] = (),
 ) -> Path:
-    """Refuse an output file that cannot or may not be written, before any work; returns the path to write.
+    """Refuse an output file that cannot or may not be written, before any work; returns the path to
+    write.
 
     Refused: a folder, something that is not a regular file, an existing file without
     ``overwrite``, one of ``inputs``, a name too long, a place that cannot be written. A
@@ -178,7 +185,8 @@ def check_output_folder(
     option: str = "--out",
     expect: str | None = None,
 ) -> Path:
-    """Refuse an output folder that cannot be written, before any work is done; returns the folder to write.
+    """Refuse an output folder that cannot be written, before any work is done; returns the folder
+    to write.
 
     ``out`` may not exist (its nearest existing ancestor must be a writable folder), or be a folder
     that tpsim wrote (it holds the file ``marker``, or ``marker(folder)`` is true; ``expect`` says
@@ -216,13 +224,15 @@ def _cannot_write(path: Path, exc: OSError) -> FormatError:
 
 
 def _about(exc: OSError, tmp: str | Path) -> bool:
-    """Whether ``exc`` concerns the temporary ``tmp`` (or names no file), not some input read meanwhile."""
+    """Whether ``exc`` concerns the temporary ``tmp`` (or names no file), not some input read
+    meanwhile."""
     names = [n for n in (exc.filename, getattr(exc, "filename2", None)) if n]
     return not names or any(os.fsdecode(n).startswith(os.fspath(tmp)) for n in names)
 
 
 def publish(tmp: str | os.PathLike[str], path: Path, *, overwrite: bool = True) -> None:
-    """Move the finished file ``tmp`` to ``path``: a rename (``overwrite``), else a link that fails if ``path`` exists."""
+    """Move the finished file ``tmp`` to ``path``: a rename (``overwrite``), else a link that fails
+    if ``path`` exists."""
     if overwrite:
         os.replace(tmp, path)
         return
@@ -250,7 +260,8 @@ def publish(tmp: str | os.PathLike[str], path: Path, *, overwrite: bool = True) 
 def atomic_output(
     path: str | os.PathLike[str], suffix: str = "", *, overwrite: bool = True
 ) -> Iterator[Path]:
-    """A temporary path beside ``path`` to write to (for writers that take a file name); published on success.
+    """A temporary path beside ``path`` to write to (for writers that take a file name); published
+    on success.
 
     ``suffix`` ends the temporary name (``.png``: writers that pick the format by it). Any
     failure removes the temporary file; an ``OSError`` is reported naming ``path``.
@@ -278,7 +289,8 @@ def atomic_output(
 
 
 def write_atomic(path: str | os.PathLike[str], data: bytes, *, overwrite: bool = True) -> None:
-    """Write bytes to ``path`` through a temporary file in the same folder, then publish it (umask's mode).
+    """Write bytes to ``path`` through a temporary file in the same folder, then publish it (umask's
+    mode).
 
     Without ``overwrite`` an existing ``path`` is an error (checked atomically, see ``publish``).
     """
@@ -287,7 +299,8 @@ def write_atomic(path: str | os.PathLike[str], data: bytes, *, overwrite: bool =
 
 
 def replace_folder(tmp: Path, out: Path, *, overwrite: bool = True) -> None:
-    """Move the finished folder ``tmp`` to ``out``, replacing an existing ``out`` (same file system).
+    """Move the finished folder ``tmp`` to ``out``, replacing an existing ``out`` (same file
+    system).
 
     The old folder is first renamed aside, so ``out`` is at every moment either the old or the new
     complete folder (or, for the instant between two renames, the old one under a hidden name).
@@ -353,7 +366,8 @@ def _alive(pid: int) -> bool:
 
 
 def remove_stale_temporaries(out: Path) -> int:
-    """Delete temporary siblings of ``out`` (files or folders) left by a writer that was killed; returns how many.
+    """Delete temporary siblings of ``out`` (files or folders) left by a writer that was killed;
+    returns how many.
 
     Only a SIGKILL in the middle of a write leaves one (every other ending removes it); the
     writer's pid is in the name, so what a running writer is building is left alone.
@@ -400,7 +414,8 @@ def exclusive(folder: Path, what: str) -> Iterator[None]:
 
 
 def link_tree(src: Path, dst: Path, skip: Callable[[Path], bool] = lambda p: False) -> None:
-    """Recreate the folder ``src`` as ``dst`` with hard links to its files (copies where links fail).
+    """Recreate the folder ``src`` as ``dst`` with hard links to its files (copies where links
+    fail).
 
     Entries for which ``skip(path)`` is true are left out (with everything below them).
     """

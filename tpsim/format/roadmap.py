@@ -25,7 +25,8 @@ LINE_KINDS = ("divider", "border")  # dashed line between lanes of one road; sol
 class RoadMap:
     """Polygons ``areas`` (kind, ``[K, 2]`` m), polylines ``lines`` (kind, ``[K, 2]`` m) and traffic
     signal positions ``signals`` ``[S, 2]`` m (stop lines of signal-controlled lanes);
-    ``signal_links[i]`` = (traffic light id, its link indices) that signal ``i`` shows, where known."""
+    ``signal_links[i]`` = (traffic light id, its link indices) that signal ``i`` shows, where
+    known."""
 
     areas: tuple[tuple[str, np.ndarray], ...]
     lines: tuple[tuple[str, np.ndarray], ...] = ()
@@ -59,7 +60,8 @@ class RoadMap:
 
 
 def read_roadmap(path: str | os.PathLike[str]) -> RoadMap:
-    """Read a ``road.json`` written by ``RoadMap.to_json``; a bad file is a ``TpsimError`` naming it."""
+    """Read a ``road.json`` written by ``RoadMap.to_json``; a bad file is a ``TpsimError`` naming
+    it."""
     path = Path(path)
     try:
         d = json.loads(path.read_text(encoding="utf-8"))

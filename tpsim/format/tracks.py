@@ -187,11 +187,17 @@ class Tracks:
             in_b = _rows_in(both, keys_b)
             k = int(np.flatnonzero(in_a != in_b)[0])
             side = "expected only" if in_a[k] else "actual only"
-            return f"frame {both[k, 0]}, agent {both[k, 1]}: row {side} ({len(self)} vs {len(other)} rows)"
+            return (
+                f"frame {both[k, 0]}, agent {both[k, 1]}: row {side} ({len(self)} vs "
+                f"{len(other)} rows)"
+            )
         bad = np.flatnonzero(self.object_type != other.object_type)
         if len(bad):
             i = int(bad[0])
-            return f"frame {self.frame[i]}, agent {self.object_id[i]}: type {self.object_type[i]} vs {other.object_type[i]}"
+            return (
+                f"frame {self.frame[i]}, agent {self.object_id[i]}: type {self.object_type[i]} "
+                f"vs {other.object_type[i]}"
+            )
         first: tuple[int, str, float] | None = None
         for name in _FLOAT_COLUMNS:
             d = np.abs(getattr(self, name) - getattr(other, name))
@@ -206,7 +212,10 @@ class Tracks:
             return None
         i, name, d = first
         a, b = getattr(self, name)[i], getattr(other, name)[i]
-        return f"frame {self.frame[i]}, agent {self.object_id[i]}: {name} {a:.6g} vs {b:.6g} (|d| {d:.3g} > {atol:g})"
+        return (
+            f"frame {self.frame[i]}, agent {self.object_id[i]}: {name} {a:.6g} vs {b:.6g} (|d| "
+            f"{d:.3g} > {atol:g})"
+        )
 
 
 def _rows_in(rows: np.ndarray, table: np.ndarray) -> np.ndarray:

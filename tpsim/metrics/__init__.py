@@ -1,5 +1,5 @@
-"""Scores: displacement errors per category (pure functions), the ``Metric`` protocol and its registry,
-whole-dataset evaluation, error strata."""
+"""Scores: displacement errors per category (pure functions), the ``Metric`` protocol and its
+registry, whole-dataset evaluation, error strata."""
 
 from tpsim.metrics.base import Column, Metric, MetricOutput
 from tpsim.metrics.displacement import (

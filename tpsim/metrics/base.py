@@ -32,7 +32,8 @@ class Column:
 
 
 class Metric(Protocol):
-    """A streaming score over windows: ``update`` per window, ``compute`` and ``summary`` at the end.
+    """A streaming score over windows: ``update`` per window, ``compute`` and ``summary`` at the
+    end.
 
     ``needs`` declares what ``update`` reads: ``"mean"`` (``prediction.mean``) and/or
     ``"samples"`` (``draws`` ``[K, n_scored, pred, 2]``, drawn once per window and shared by every
@@ -68,7 +69,8 @@ class Metric(Protocol):
 
 
 def fmt(v: float | None, digits: int | None = 3) -> str:
-    """A table cell: ``-`` for a missing value (NaN or None), ``digits`` decimals (``None``: as is)."""
+    """A table cell: ``-`` for a missing value (NaN or None), ``digits`` decimals (``None``: as
+    is)."""
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "-"
     return str(v) if digits is None else f"{v:.{digits}f}"

@@ -31,10 +31,10 @@ class Case:
 
 
 def error_fields(models: Sequence[str], versus: str | None = None) -> list[str]:
-    """Numeric error columns: ``ade_<m>``, ``fde_<m>`` per model; ``ade``/``fde`` (the first model's);
-    with ``versus``: ``delta_ade``/``delta_fde`` = first model minus ``versus``; ``travel`` and
-    ``travel_<m>``: the true and each model's distance [m] from the last observed point to the
-    last predicted one (a model that is too slow has ``travel_<m>`` < ``travel``)."""
+    """Numeric error columns: ``ade_<m>``, ``fde_<m>`` per model; ``ade``/``fde`` (the first
+    model's); with ``versus``: ``delta_ade``/``delta_fde`` = first model minus ``versus``;
+    ``travel`` and ``travel_<m>``: the true and each model's distance [m] from the last observed
+    point to the last predicted one (a model that is too slow has ``travel_<m>`` < ``travel``)."""
     out = ["ade", "fde"]
     if versus is not None:
         out += ["delta_ade", "delta_fde"]

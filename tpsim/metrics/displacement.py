@@ -36,7 +36,8 @@ def group_masks(object_type: np.ndarray) -> dict[str, np.ndarray]:
 
 
 def weighted_score(per_category: dict[str, float]) -> float:
-    """The challenge's weighted sum (``CHALLENGE_WEIGHTS``: 0.20 vehicle + 0.58 pedestrian + 0.22 bicycle).
+    """The challenge's weighted sum (``CHALLENGE_WEIGHTS``: 0.20 vehicle + 0.58 pedestrian + 0.22
+    bicycle).
 
     Categories with no scored agent (NaN) are left out and the remaining weights rescaled to
     sum to 1, so data without pedestrians (a highway) still gets a score; on data with all

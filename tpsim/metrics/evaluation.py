@@ -97,7 +97,8 @@ class EvalReport:
         return [(o.metric.section, c) for o in self.outputs for c in o.metric.columns()]
 
     def rows(self) -> list[list[str]]:
-        """Table rows: group, then every metric's columns (ADE, FDE, ADE norm, FDE norm, agents, ...)."""
+        """Table rows: group, then every metric's columns (ADE, FDE, ADE norm, FDE norm, agents,
+        ...)."""
         sections = {name: self.section(name) or {} for name, _ in self._columns()}
         return [
             [g] + [fmt(sections[name][g].get(c.key), c.digits) for name, c in self._columns()]
@@ -110,7 +111,8 @@ class EvalReport:
     def to_markdown(self) -> str:
         """A Markdown table with each metric's summary lines (WSADE / WSFDE, ...) underneath."""
         lines = [
-            f"# {self.model}: obs {self.obs} / pred {self.pred} frames ({self.obs / 2:g} s / {self.pred / 2:g} s)",
+            f"# {self.model}: obs {self.obs} / pred {self.pred} frames ({self.obs / 2:g} s / "
+            f"{self.pred / 2:g} s)",
             "",
             f"{self.windows} windows from {self.sources} files.",
             "",
@@ -218,7 +220,8 @@ def evaluate_tracks(
 def predictions_to_tracks(
     windows: Sequence[Window], predictions: Sequence[Prediction]
 ) -> list[Tracks]:
-    """Predictions of the scored agents in the ApolloScape result layout, one ``Tracks`` per source file.
+    """Predictions of the scored agents in the ApolloScape result layout, one ``Tracks`` per source
+    file.
 
     Frame ids continue the window's (start + obs + step), so a result file lines up with the
     file it was predicted from.

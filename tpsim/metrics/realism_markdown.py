@@ -15,7 +15,8 @@ VPB = " / ".join(CLASSES)  # how a "v / p / b" cell reads
 
 
 def spread(values: Iterable[float | None]) -> tuple[float, float, float, float]:
-    """Mean, standard deviation (ddof 1; NaN for one value), min and max of the finite ``values`` (NaN if none)."""
+    """Mean, standard deviation (ddof 1; NaN for one value), min and max of the finite ``values``
+    (NaN if none)."""
     v = np.array([x for x in values if x is not None and math.isfinite(x)], dtype=float)
     if len(v) == 0:
         return (math.nan,) * 4
@@ -53,7 +54,8 @@ def _name(feature: str) -> str:
 
 
 def features_markdown(doc: dict[str, Any]) -> str:
-    """Medians, W1 and likelihoods per feature; the structure function and its per-lag likelihood."""
+    """Medians, W1 and likelihoods per feature; the structure function and its per-lag
+    likelihood."""
     feats, ref = doc["features"], doc["reference"]["label"]
     labels = _labels(doc)
     out = []
@@ -128,7 +130,8 @@ def features_markdown(doc: dict[str, Any]) -> str:
     )
     out.append(
         f"**Likelihood of `{ref}`'s values under each source's histogram** ({VPB}; WOSAC-style, "
-        "exp(mean log-probability), tpsim/datasets/likelihood.py; higher is closer, the ceiling row is the "
+        "exp(mean log-probability), tpsim/datasets/likelihood.py; higher is closer, the ceiling "
+        "row is the "
         "best a simulator can expect)\n\n" + _table(["feature", *labels], rows)
     )
     lags = doc["config"]["lags"]
@@ -173,8 +176,10 @@ def features_markdown(doc: dict[str, Any]) -> str:
             for lag in lags
         ]
         out.append(
-            f"**Structure function, {cls}**: median of \\|p(t+L) - 2 p(t) + p(t-L)\\|^2 [m^2] per lag L "
-            "(white sensor noise: flat; manoeuvring: grows; tpsim/datasets/structure.py), then the likelihood "
+            f"**Structure function, {cls}**: median of \\|p(t+L) - 2 p(t) + p(t-L)\\|^2 [m^2] per "
+            "lag L "
+            "(white sensor noise: flat; manoeuvring: grows; tpsim/datasets/structure.py), then "
+            "the likelihood "
             f"of `{ref}`'s \\|D2_L\\| under each source's histogram\n\n"
             + _table(["lag", ref, *labels], rows)
         )
@@ -182,7 +187,8 @@ def features_markdown(doc: dict[str, Any]) -> str:
 
 
 def discriminator_markdown(doc: dict[str, Any]) -> str:
-    """Per classifier and variant: the ROC AUC per class and source (mean over replicates ±sd; the folds' sd)."""
+    """Per classifier and variant: the ROC AUC per class and source (mean over replicates ±sd; the
+    folds' sd)."""
     cfg = doc["config"]
     out = []
     for clf, disc in doc["discriminator"].items():
@@ -202,10 +208,13 @@ def discriminator_markdown(doc: dict[str, Any]) -> str:
                 f"`{doc['reference']['label']}`\n\n" + _table(["source", *CLASSES], rows)
             )
     note = (
-        f"Classifiers: `gbt` gradient boosting, `mlp` 2 x 64 MLP; {cfg['max_per_side']} windows per side at most "
+        f"Classifiers: `gbt` gradient boosting, `mlp` 2 x 64 MLP; {cfg['max_per_side']} windows "
+        "per side at most "
         "(equal counts), 5-fold cross-validation grouped by track, seed "
-        f"{cfg['seed']} (tpsim/datasets/discriminator.py). `±`: over the source's replicates; `folds ±`: the "
-        "mean standard deviation of the 5 fold AUCs; n: windows per side (the smallest over replicates)."
+        f"{cfg['seed']} (tpsim/datasets/discriminator.py). `±`: over the source's replicates; "
+        "`folds ±`: the "
+        "mean standard deviation of the 5 fold AUCs; n: windows per side (the smallest over "
+        "replicates)."
     )
     return "\n".join(out) + "\n" + note + "\n"
 

@@ -54,7 +54,8 @@ class Source:
     def __post_init__(self) -> None:
         if self.role not in ROLES:
             raise TpsimError(
-                f"source {self.label!r}: unknown role {self.role!r} (choose from {', '.join(ROLES)})"
+                f"source {self.label!r}: unknown role {self.role!r} (choose from "
+                f"{', '.join(ROLES)})"
             )
         if not self.replicates or any(len(r) == 0 for r in self.replicates):
             raise TpsimError(f"source {self.label!r}: no trajectory files")
@@ -81,12 +82,14 @@ class ReportConfig:
         bad = [lv for lv in self.levels if lv not in LEVELS]
         if bad or not self.levels:
             raise TpsimError(
-                f"levels: unknown level(s) {', '.join(bad) or '(none given)'} (choose from {', '.join(LEVELS)})"
+                f"levels: unknown level(s) {', '.join(bad) or '(none given)'} (choose from "
+                f"{', '.join(LEVELS)})"
             )
         bad = [c for c in self.classifiers if c not in CLASSIFIERS]
         if bad or not self.classifiers:
             raise TpsimError(
-                f"classifier: unknown {', '.join(map(repr, bad)) or '(none given)'} (choose from {', '.join(CLASSIFIERS)})"
+                f"classifier: unknown {', '.join(map(repr, bad)) or '(none given)'} (choose from "
+                f"{', '.join(CLASSIFIERS)})"
             )
         bad = [v for v in self.variants if v not in VARIANTS]
         if bad:
@@ -228,7 +231,8 @@ def realism_report(
     predictors: Mapping[str, Predictor] | None = None,
     log: Callable[[str], None] = lambda m: None,
 ) -> RealismReport:
-    """Compute the levels of ``cfg`` for every source against ``reference`` (see the module's docstring).
+    """Compute the levels of ``cfg`` for every source against ``reference`` (see the module's
+    docstring).
 
     ``predictors`` (label -> predictor, one labelled ``cv``) is needed for the ``models`` level.
     """
@@ -281,9 +285,9 @@ def write_report(
     figures: bool = True,
     json_doc: dict[str, Any] | None = None,
 ) -> list[Path]:
-    """Write ``<stem>.md``, ``<stem>.json`` (``report.doc``, or ``json_doc`` that holds it) and (with
-    ``figures``) the PNGs (into ``figures_dir``, default ``out_dir/figures``) each through a temporary
-    file; returns the paths written."""
+    """Write ``<stem>.md``, ``<stem>.json`` (``report.doc``, or ``json_doc`` that holds it) and
+    (with ``figures``) the PNGs (into ``figures_dir``, default ``out_dir/figures``) each through a
+    temporary file; returns the paths written."""
     from tpsim.format.jsonio import write_json
     from tpsim.format.outputs import write_atomic
 
@@ -317,7 +321,8 @@ def write_report_folder(
 
 
 def write_figures(report: RealismReport, out_dir: Path) -> list[Path]:
-    """The feature histograms (one PNG per feature) and the structure function (``structure.png``)."""
+    """The feature histograms (one PNG per feature) and the structure function
+    (``structure.png``)."""
     from tpsim.datasets.realism_plots import write_figures as feature_figures
     from tpsim.datasets.realism_plots import write_structure_figure
 

@@ -39,7 +39,8 @@ def make_metrics(pred: int, samples: int = 0, names: list[str] | None = None) ->
         unknown = sorted(set(metric.needs) - NEEDS)
         if unknown:
             raise ValueError(
-                f"metric {name!r} needs {', '.join(unknown)}; a metric can need {', '.join(sorted(NEEDS))}"
+                f"metric {name!r} needs {', '.join(unknown)}; a metric can need "
+                f"{', '.join(sorted(NEEDS))}"
             )
         if "samples" in metric.needs and samples <= 0:
             continue

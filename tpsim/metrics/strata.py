@@ -144,14 +144,16 @@ class StrataMetric:
             self._metrics[name].update(errors[mask], strata.object_type[mask])
 
     def update(self, window: Window, mean: np.ndarray) -> AgentStrata:
-        """Score the predicted means ``[N, pred, 2]`` of all agents of ``window``; returns its strata."""
+        """Score the predicted means ``[N, pred, 2]`` of all agents of ``window``; returns its
+        strata."""
         s = window.scored
         strata = window_strata(window, **self.options)
         self.update_errors(displacement_errors(mean[s], window.future[s]), strata)
         return strata
 
     def compute(self) -> dict[str, dict[str, dict[str, Any]]]:
-        """``{stratum: {group: {ade, fde, count, ...}}}`` (``DisplacementMetric.compute`` per stratum)."""
+        """``{stratum: {group: {ade, fde, count, ...}}}`` (``DisplacementMetric.compute`` per
+        stratum)."""
         return {name: m.compute() for name, m in self._metrics.items()}
 
 

@@ -170,7 +170,8 @@ def calibrate(files: Sequence[Tracks], *, seed: int = 0, iters: int = 150) -> Ca
     range_m = float(np.percentile(ranges, 99))
     if not range_m > 0:
         raise TpsimError(
-            "too little data to calibrate: no frame holds two agents apart, so the recorder's range "
+            "too little data to calibrate: no frame holds two agents apart, so the recorder's "
+            "range "
             "(from the distances to each frame's centroid) comes out 0 m"
         )
     detection, reid_after = _detection(files, range_m)

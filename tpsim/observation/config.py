@@ -36,7 +36,8 @@ Coordinate = Annotated[float, Range(-MAX_ABS, MAX_ABS)]  # [m] the format's boun
 
 @dataclass(frozen=True)
 class ClassNoise:
-    """Perception noise of one class; every value is >= 0 and bounded (``tpsim.config.Range``); rates are per frame."""
+    """Perception noise of one class; every value is >= 0 and bounded (``tpsim.config.Range``);
+    rates are per frame."""
 
     # temporally correlated position noise: an AR(1) process per axis in the box's heading frame
     sigma_along: Metres = 0.0  # [m] stationary std along the heading
@@ -45,7 +46,8 @@ class ClassNoise:
     rho: Annotated[float, Range(0, 1, hi_open=True)] = 0.0
     # [1/m] position noise amplitude x (1 + range_gain * range to recorder)
     range_gain: Annotated[float, Range(0, 10)] = 0.0
-    # along-track noise that grows with speed: the position is taken at t + tau, tau ~ N(0, time_jitter)
+    # along-track noise that grows with speed: the position is taken at t + tau, tau ~ N(0,
+    # time_jitter)
     time_jitter: Seconds = 0.0  # [s]
     # heavy tail: with probability outlier_rate a row jumps along its heading by N(0, outlier_sigma)
     # and along its motion by v * N(0, outlier_time) (a frame stamped far from its true time)
@@ -63,7 +65,8 @@ class ClassNoise:
     fragment_rate: Rate = 0.0  # [1/frame] hazard that a track ends here and restarts as a new id
 
     def scaled(self, level: float) -> ClassNoise:
-        """Amplitudes and rates times ``level`` (rates capped at 1, ``rho`` and ``range_gain`` kept)."""
+        """Amplitudes and rates times ``level`` (rates capped at 1, ``rho`` and ``range_gain``
+        kept)."""
         kept = {"rho", "range_gain"}
         rates = {"outlier_rate", "flip_on", "flip_off", "miss_rate", "fragment_rate"}
         out = {}
@@ -86,7 +89,8 @@ class ClassNoise:
 
 @dataclass(frozen=True)
 class RecorderConfig:
-    """Who records: nobody (``none``: everything is seen), a ``fixed`` point or a ``moving`` vehicle.
+    """Who records: nobody (``none``: everything is seen), a ``fixed`` point or a ``moving``
+    vehicle.
 
     ``moving`` rides along one vehicle of the traffic (ApolloScape's set-up: a car in the
     traffic, itself not in the data); when it leaves, the next vehicle then present is taken.
@@ -101,12 +105,11 @@ class RecorderConfig:
     range: Annotated[float, Range(0, 1e5, lo_open=True)] | None = None  # [m]; None: unlimited
     position: tuple[Coordinate, Coordinate] = (0.0, 0.0)  # [m] of a fixed recorder
     occlusion: bool = False
+    # [frames] a moving recorder changes vehicle at the latest after this; None: when it leaves
     reid_after: Frames | None = (
         None  # [frames] a track unseen for longer comes back under a new id; None: never
     )
-    ride: Frames | None = (
-        None  # [frames] a moving recorder changes vehicle at the latest after this; None: when it leaves
-    )
+    ride: Frames | None = None
 
 
 @dataclass(frozen=True)
@@ -131,7 +134,8 @@ class ObservationConfig:
 
     @property
     def is_identity(self) -> bool:
-        """True when ``observe`` returns its input unchanged (level 0, or no noise and no recorder)."""
+        """True when ``observe`` returns its input unchanged (level 0, or no noise and no
+        recorder)."""
         if self.level == 0.0:
             return True
         return self.recorder.mode == "none" and all(
@@ -227,13 +231,15 @@ def preset(name_or_path: str) -> ObservationConfig:
     path = PRESETS_DIR / f"{name_or_path}.toml"
     if not path.is_file():
         raise TpsimError(
-            f"unknown observation preset {name_or_path!r} (known: {', '.join(list_presets())}; or a path to a .toml file)"
+            f"unknown observation preset {name_or_path!r} (known: {', '.join(list_presets())}; or "
+            "a path to a .toml file)"
         )
     return replace(load_config(path), name=name_or_path)
 
 
 def observation_from_spec(spec: str) -> ObservationConfig:
-    """The config a spec string names: ``PRESET`` or ``PRESET*LEVEL`` (``"apollo*2"``, ``"obs.toml*0.5"``).
+    """The config a spec string names: ``PRESET`` or ``PRESET*LEVEL`` (``"apollo*2"``,
+    ``"obs.toml*0.5"``).
 
     ``LEVEL`` multiplies the preset's own level; ``none`` at any level is the identity.
     """

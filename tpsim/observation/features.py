@@ -30,7 +30,8 @@ def centroid_range(tracks: Tracks) -> np.ndarray:
 
 
 def _running(v: np.ndarray, lay: TrackLayout, window: int, stat: str) -> np.ndarray:
-    """A centred running median or mean over ``window`` rows of each track (shrinking at its ends)."""
+    """A centred running median or mean over ``window`` rows of each track (shrinking at its
+    ends)."""
     m = len(v)
     half = window // 2
     pos = np.arange(m)
@@ -119,7 +120,8 @@ def second_differences(
 
 
 def cv_one_step(tracks: Tracks) -> tuple[np.ndarray, np.ndarray]:
-    """``(category [K], error [K] m)``: |x_{t+1} - (2 x_t - x_{t-1})| over consecutive-frame triples."""
+    """``(category [K], error [K] m)``: |x_{t+1} - (2 x_t - x_{t-1})| over consecutive-frame
+    triples."""
     d = second_differences(tracks, tracks, np.zeros(len(tracks)))
     return d.category, np.hypot(d.along, d.across)
 

@@ -55,7 +55,8 @@ def _starts() -> list[np.ndarray]:
 
 
 def _with_noise(field: str, noise: ClassNoise) -> ObservationConfig:
-    """The default observation config with ``noise`` for the class ``field`` (vehicle, pedestrian, ...)."""
+    """The default observation config with ``noise`` for the class ``field`` (vehicle, pedestrian,
+    ...)."""
     change: dict[str, Any] = {field: noise}
     return replace(ObservationConfig(), **change)
 
@@ -67,7 +68,8 @@ def _noise(theta: np.ndarray) -> ClassNoise:
 
 
 def _lag1(d: SecondDifferences | Residuals, v: np.ndarray) -> float:
-    """Autocorrelation of ``v`` between consecutive frames of the same track (clipped at its q95)."""
+    """Autocorrelation of ``v`` between consecutive frames of the same track (clipped at its
+    q95)."""
     nxt = (d.track[1:] == d.track[:-1]) & (d.frame[1:] - d.frame[:-1] == 1)
     if nxt.sum() < 10:
         return 0.0

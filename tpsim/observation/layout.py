@@ -1,4 +1,5 @@
-"""Rows of ``Tracks`` grouped by track: the index arrays every vectorised step of the model shares."""
+"""Rows of ``Tracks`` grouped by track: the index arrays every vectorised step of the model
+shares."""
 
 from __future__ import annotations
 
@@ -93,13 +94,14 @@ def flip_stationary(on: np.ndarray, off: np.ndarray) -> np.ndarray:
 
 def flip_step(prev: np.ndarray, pi: np.ndarray, lam: np.ndarray, uniform: np.ndarray) -> np.ndarray:
     """The flip chain's next state from ``prev`` (bool): ``lam = (1 - on - off)^gap`` is the memory
-    left after the gap, ``uniform`` U(0, 1) draws. Shared by ``markov_flip`` and the online observer."""
+    left after the gap, ``uniform`` U(0, 1) draws. Shared by ``markov_flip`` and the online
+    observer."""
     return uniform < pi + (prev.astype(np.float64) - pi) * lam
 
 
 def velocity(x: np.ndarray, frame: np.ndarray, lay: TrackLayout) -> np.ndarray:
-    """Finite-difference velocity [m/frame] per row in track order (central inside a track, one-sided
-    at its ends, 0 for one-row tracks)."""
+    """Finite-difference velocity [m/frame] per row in track order (central inside a track,
+    one-sided at its ends, 0 for one-row tracks)."""
     m = len(x)
     pos = np.arange(m)
     end = np.ones(m, dtype=bool)

@@ -38,7 +38,8 @@ class Observation:
 
 
 def observe(tracks: Tracks, config: ObservationConfig, rng: np.random.Generator | int) -> Tracks:
-    """The observed version of ``tracks`` (sorted by frame, object id); see ``observe_with_truth``."""
+    """The observed version of ``tracks`` (sorted by frame, object id); see
+    ``observe_with_truth``."""
     return observe_with_truth(tracks, config, rng).tracks
 
 
@@ -147,7 +148,8 @@ def observe_with_truth(
 
 class RowDraws(NamedTuple):
     """The white draws of one row's pose noise, all ``[M]``: standard normals for the time jitter,
-    the outlier jump and its time offset, the heading and the box size, and the outlier's uniform."""
+    the outlier jump and its time offset, the heading and the box size, and the outlier's
+    uniform."""
 
     w_tau: np.ndarray
     w_out: np.ndarray

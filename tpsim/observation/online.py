@@ -1,4 +1,5 @@
-"""``OnlineObserver``: the observation model run causally, one frame at a time (perception in the loop).
+"""``OnlineObserver``: the observation model run causally, one frame at a time (perception in the
+loop).
 
 A closed loop cannot degrade a finished track file: the planner must act on what a perception
 stack reports *now*, from what it saw so far. ``OnlineObserver.observe`` takes the true road
@@ -65,7 +66,8 @@ class Perceived:
 
 
 class OnlineObserver:
-    """The observation model ``config`` applied frame by frame; ``reset(seed)`` starts an episode."""
+    """The observation model ``config`` applied frame by frame; ``reset(seed)`` starts an
+    episode."""
 
     def __init__(
         self,

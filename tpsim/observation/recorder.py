@@ -86,7 +86,8 @@ def recorder_path(
 
 
 def _row(frames: np.ndarray, lo: int, hi: int, frame: int) -> int:
-    """The last row in ``frames[lo:hi + 1]`` (one vehicle's sorted frames) at or before ``frame``."""
+    """The last row in ``frames[lo:hi + 1]`` (one vehicle's sorted frames) at or before
+    ``frame``."""
     return lo + max(0, int(np.searchsorted(frames[lo : hi + 1], frame, side="right")) - 1)
 
 

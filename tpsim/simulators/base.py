@@ -2,10 +2,10 @@
 registry of backends by name, and the one path from recorded ground truth to an output folder.
 
 A scenario file is flat TOML. Its *common* keys (``CommonConfig``: ``simulator``, ``name``,
-``seed``, ``duration``, ``density``, ``pedestrians``, ``bicycles``) mean the same for every backend; every other key belongs to
-the backend named by ``simulator`` and is checked by it (``Simulator.build``). A run's resolved
-``scenario.toml`` holds both parts, so ``tpsim generate --scenario <run>/scenario.toml`` replays
-it byte for byte.
+``seed``, ``duration``, ``density``, ``pedestrians``, ``bicycles``) mean the same for every backend;
+every other key belongs to the backend named by ``simulator`` and is checked by it
+(``Simulator.build``). A run's resolved ``scenario.toml`` holds both parts, so ``tpsim generate
+--scenario <run>/scenario.toml`` replays it byte for byte.
 
 The recorder seam: a backend's ``run`` returns a ``Recording`` (ground-truth ``Tracks`` of every
 road user at 2 Hz plus its own metadata) and never writes files. ``write_recording`` is the only
@@ -106,7 +106,8 @@ class CommonConfig:
     def check(self, source: str) -> None:
         if self.simulator not in SIMULATORS:
             raise TpsimError(
-                f"{source}: simulator: unknown simulator {self.simulator!r} (one of: {', '.join(SIMULATORS)})"
+                f"{source}: simulator: unknown simulator {self.simulator!r} (one of: "
+                f"{', '.join(SIMULATORS)})"
             )
         if self.name is not None and (
             not self.name or "/" in self.name or self.name.startswith(".")
@@ -236,7 +237,8 @@ def check_arrivals(per_second: float, key: str, density: float, source: str) -> 
     """Refuse a demand of more than ``MAX_ARRIVALS_PER_S`` arrivals per second after density."""
     if per_second > MAX_ARRIVALS_PER_S:
         raise TpsimError(
-            f"{source}: {key}: at density {density:g} this inserts {per_second:.3g} road users per second "
+            f"{source}: {key}: at density {density:g} this inserts {per_second:.3g} road users "
+            "per second "
             f"(at most {MAX_ARRIVALS_PER_S:g} per key)"
         )
 
@@ -296,14 +298,18 @@ def write_recording(
         }
     if scenario.source:
         metadata["scenario_file"] = Path(scenario.source).name
-    header = f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate --scenario <this file>"
+    header = (
+        f"resolved scenario {scenario.name!r} as simulated; replay: tpsim generate "
+        "--scenario <this file>"
+    )
     if scenario.behaviour:
         metadata["behaviour"] = {
             "file": Path(scenario.behaviour).name,
             "sha256": scenario.behaviour_sha256,
         }
         header += (
-            f"\nwith the behaviour overlay {Path(scenario.behaviour).name} (sha256 {scenario.behaviour_sha256})"
+            f"\nwith the behaviour overlay {Path(scenario.behaviour).name} (sha256 "
+            f"{scenario.behaviour_sha256})"
             " merged in: its values are below"
         )
     text = to_toml(resolved_table(scenario), header=header)

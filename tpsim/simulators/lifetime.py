@@ -59,11 +59,14 @@ _stopping = (
 def _stop(signum: int, frame: FrameType | None) -> None:
     global _stopping
     if _stopping:
-        return  # the parent-death signal and the watchdog both send one; the watchdog's grace bounds the wait
+        # the parent-death signal and the watchdog both send one; the watchdog's grace bounds the
+        # wait
+        return
     if _in_task:
         _stopping = True
         raise WorkerStopped()  # unwinds the task: its ``finally`` blocks clean up
-    leave_now()  # idle (between tasks, starting up): nothing to clean, and no traceback from the pool's loop
+    # idle (between tasks, starting up): nothing to clean, and no traceback from the pool's loop
+    leave_now()
 
 
 def _set_parent_death_signal(sig: int) -> bool:
@@ -88,7 +91,8 @@ def _watch(parent_pid: int) -> None:
 
 
 def tie_to_parent(parent_pid: int) -> None:
-    """Make this (worker) process stop when ``parent_pid`` dies or sends SIGTERM (see the module docstring)."""
+    """Make this (worker) process stop when ``parent_pid`` dies or sends SIGTERM (see the module
+    docstring)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _stop)
     _set_parent_death_signal(signal.SIGTERM)
@@ -100,7 +104,8 @@ def tie_to_parent(parent_pid: int) -> None:
 
 
 def call_until_stopped(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
-    """``fn(*args, **kwargs)``; a ``WorkerStopped`` ends the process quietly once ``finally`` blocks ran.
+    """``fn(*args, **kwargs)``; a ``WorkerStopped`` ends the process quietly once ``finally`` blocks
+    ran.
 
     Executors (``ProcessPoolExecutor``) catch every exception of a task and send it back; a stopped
     worker must not report anything, nor take its next task.
@@ -120,7 +125,8 @@ def leave_now() -> None:
     """End a stopped worker at once, but release its multiprocessing semaphores first.
 
     ``os._exit`` skips the finalizers that unlink them; the resource tracker would then report
-    "leaked semaphore objects" on the terminal after the command has already said it was interrupted.
+    "leaked semaphore objects" on the terminal after the command has already said it was
+    interrupted.
     """
     import multiprocessing.util
 
@@ -154,7 +160,8 @@ def spawning_workers() -> Iterator[None]:
 
 
 def scratch_dir(kind: str) -> tempfile.TemporaryDirectory[str]:
-    """A temporary folder ``tpsim-<kind>-<pid>-*`` owned by this process (see ``remove_scratch``)."""
+    """A temporary folder ``tpsim-<kind>-<pid>-*`` owned by this process (see
+    ``remove_scratch``)."""
     return tempfile.TemporaryDirectory(prefix=f"tpsim-{kind}-{os.getpid()}-")
 
 
@@ -216,7 +223,8 @@ def remove_scratch(pid: int) -> int:
 
 
 def stop_process(proc: Any, grace: float = STOP_GRACE) -> None:
-    """SIGTERM a ``multiprocessing.Process``, SIGKILL it after ``grace`` [s], then remove its scratch folders."""
+    """SIGTERM a ``multiprocessing.Process``, SIGKILL it after ``grace`` [s], then remove its
+    scratch folders."""
     stop_processes([proc], grace)
 
 

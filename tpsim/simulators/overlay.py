@@ -55,7 +55,8 @@ class Overlay:
     lines: dict[str, int]  # dotted key -> line, for errors
 
     def error(self, exc: TpsimError, source: str) -> TpsimError:
-        """An error of a table built from this overlay (``"SOURCE: key: ..."``) as ``"FILE:LINE: key: ..."``."""
+        """An error of a table built from this overlay (``"SOURCE: key: ..."``) as ``"FILE:LINE:
+        key: ..."``."""
         text = str(exc)
         head = f"{source}: "
         moved = TpsimError(f"{self.path}: {text[len(head) :]}") if text.startswith(head) else exc
@@ -63,7 +64,8 @@ class Overlay:
 
 
 def load_overlay(path: str | Path, simulator: str, behaviour_keys: tuple[str, ...]) -> Overlay:
-    """Read the overlay at ``path`` for a ``simulator`` scenario whose backend takes ``behaviour_keys``."""
+    """Read the overlay at ``path`` for a ``simulator`` scenario whose backend takes
+    ``behaviour_keys``."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")

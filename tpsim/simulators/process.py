@@ -9,7 +9,8 @@ way the worker can die into an exception in the caller:
   it cannot be pickled), with the worker's traceback text attached as ``__cause__``;
 - the worker dies (segfault, abort, ``os._exit``, killed): ``SimulationCrashed``;
 - it runs past ``timeout``: the worker is killed and ``SimulationCrashed`` is raised;
-- the caller is interrupted (Ctrl-C) or killed: the worker stops too (``tpsim.simulators.lifetime``).
+- the caller is interrupted (Ctrl-C) or killed: the worker stops too
+(``tpsim.simulators.lifetime``).
 
 Whatever the ending, the worker's scratch folders (``lifetime.scratch_dir``) are removed.
 

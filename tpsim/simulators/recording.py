@@ -1,4 +1,5 @@
-"""Log simulated road users at 2 Hz into ``Tracks`` and write an output folder like the real data."""
+"""Log simulated road users at 2 Hz into ``Tracks`` and write an output folder like the real
+data."""
 
 from __future__ import annotations
 
@@ -51,8 +52,9 @@ class TrackRecorder:
         heading: Sequence[float] | np.ndarray,
         z: Sequence[float] | np.ndarray | None = None,
     ) -> None:
-        """Add one frame (``frame`` an int), or rows of several (``frame`` ``[n]``, in the order their
-        keys are first seen): centre positions [m], box sizes [m], heading [rad, CCW from +x]."""
+        """Add one frame (``frame`` an int), or rows of several (``frame`` ``[n]``, in the order
+        their keys are first seen): centre positions [m], box sizes [m], heading [rad, CCW from
+        +x]."""
         n = len(keys)
         if n == 0:
             return
@@ -173,14 +175,16 @@ def write_run(
     same file names (minutes cut on the exact run's frames, so both line up) and
     ``ground_truth/id_map.json``. Everything is written into a temporary sibling folder that is
     renamed into place only when complete, so a crash never leaves a partial output (a SIGKILL
-    leaves the hidden sibling, which the next write removes: ``tpsim.format.outputs.staged_folder``).
-    ``out`` is checked by ``check_output_folder``: an existing folder is replaced only with
-    ``overwrite`` and only if tpsim wrote it (it has a ``metadata.json``).
+    leaves the hidden sibling, which the next write removes:
+    ``tpsim.format.outputs.staged_folder``). ``out`` is checked by ``check_output_folder``: an
+    existing folder is replaced only with ``overwrite`` and only if tpsim wrote it (it has a
+    ``metadata.json``).
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")
     if len(tracks) == 0:
         raise TpsimError(
-            f"{out}: the simulation logged no road user; nothing written (more demand or a longer --duration?)"
+            f"{out}: the simulation logged no road user; nothing written (more demand or a longer "
+            "--duration?)"
         )
     with staged_folder(out, overwrite=overwrite) as tmp:
         exact = tracks if ground_truth is None else ground_truth[0]

@@ -68,7 +68,8 @@ def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
 
 
 def load_scenario(name_or_path: str | os.PathLike[str]) -> tuple[str, str, dict[str, Any], Path]:
-    """``(file stem, simulator, the file's table without 'simulator', file)`` of a scenario, unresolved."""
+    """``(file stem, simulator, the file's table without 'simulator', file)`` of a scenario,
+    unresolved."""
     path = find_scenario(name_or_path)
     table = load_toml(path)
     sim = table.pop("simulator", None)
@@ -109,7 +110,8 @@ def resolve_scenario(
     ``observation`` (a spec: ``none``, ``apollo``, ``apollo*2``, ``obs.toml``) replaces the
     file's ``[observation]`` table (which is still checked); neither gives ``none``.
     ``behaviour`` (a shipped overlay's name, a path, or ``"none"``) replaces the file's
-    ``behaviour`` overlay (``tpsim.simulators.overlay``; a path in the file is relative to the file).
+    ``behaviour`` overlay (``tpsim.simulators.overlay``; a path in the file is relative to the
+    file).
     """
     for flag, value, rng in (
         ("--duration", duration, DURATION_RANGE),
@@ -194,7 +196,8 @@ def behaviours_dir() -> Path:
 
 def find_behaviour(name_or_path: str | os.PathLike[str], base: Path | None = None) -> Path:
     """The overlay file of ``name_or_path``: a shipped overlay's name (``crossroad``:
-    ``scenarios/behaviour/crossroad.toml``) or a ``.toml`` path (relative to ``base``, a folder, if given)."""
+    ``scenarios/behaviour/crossroad.toml``) or a ``.toml`` path (relative to ``base``, a folder, if
+    given)."""
     text = str(name_or_path)
     if text.endswith(".toml") or os.sep in text or "/" in text:
         path = Path(text)
@@ -247,10 +250,10 @@ def generate_scenario(
     """Simulate a scenario (see ``resolve_scenario``) and write its output folder; returns ``out``.
 
     Writes ``<name>_<k>_frame.txt`` per simulated minute, ``metadata.json`` and the resolved
-    ``scenario.toml`` atomically. ``out`` is checked first (``tpsim.format.io.check_output_folder``):
-    an existing folder is replaced only with ``overwrite`` and only if tpsim wrote it.
-    ``ground_truth`` also writes the exact tracks under ``ground_truth/`` (useful with an
-    ``observation``: the noisy files beside the true ones).
+    ``scenario.toml`` atomically. ``out`` is checked first
+    (``tpsim.format.io.check_output_folder``): an existing folder is replaced only with
+    ``overwrite`` and only if tpsim wrote it. ``ground_truth`` also writes the exact tracks under
+    ``ground_truth/`` (useful with an ``observation``: the noisy files beside the true ones).
     """
     out = check_output_folder(out, overwrite=overwrite, marker="metadata.json")  # before simulating
     scenario = resolve_scenario(
@@ -311,7 +314,8 @@ def scenario_files(name_or_path: str | os.PathLike[str], **flags: Any) -> list[P
     """The files a run of the scenario reads: its TOML file and every file the resolved ``Scenario``
     names anywhere (its backend config, observation, overlays), found by ``referenced_files``.
 
-    ``flags`` are ``resolve_scenario``'s keywords (a density or an observation may change what is read).
+    ``flags`` are ``resolve_scenario``'s keywords (a density or an observation may change what is
+    read).
     """
     scenario = resolve_scenario(name_or_path, **flags)
     source = Path(scenario.source)

@@ -33,8 +33,8 @@ class Wander:
 def drift(
     w: Wander, offset: np.ndarray, psi: float, side: np.ndarray, speed: float, dt: float, z: float
 ) -> tuple[np.ndarray, float]:
-    """One step of ``dt`` [s]: the new ``(offset [2] [m], psi [rad])`` of a walker at ``speed`` [m/s]
-    whose unit vector to its right (or left: the process is symmetric) is ``side``; ``z`` is a
+    """One step of ``dt`` [s]: the new ``(offset [2] [m], psi [rad])`` of a walker at ``speed``
+    [m/s] whose unit vector to its right (or left: the process is symmetric) is ``side``; ``z`` is a
     standard normal draw."""
     a = float(np.exp(-dt / w.tau))
     psi = psi * a + w.sigma * np.sqrt(1 - a * a) * z

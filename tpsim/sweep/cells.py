@@ -206,7 +206,8 @@ def generator_fingerprint() -> str:
 
 
 def generate_with_scenarios(cell: Cell, out: Path) -> Path:
-    """The default generator: ``tpsim.simulators.scenario.generate_scenario`` (SUMO or highway-env)."""
+    """The default generator: ``tpsim.simulators.scenario.generate_scenario`` (SUMO or
+    highway-env)."""
     from tpsim.simulators.scenario import generate_scenario
 
     # An observed cell also keeps its ground truth (ground_truth/), on which its regime is measured.
@@ -247,7 +248,8 @@ def file_checksums(folder: Path) -> dict[str, str]:
 
 
 def cached_cell(folder: Path, cell: Cell) -> bool:
-    """Whether ``folder`` holds complete, unaltered data for exactly ``cell`` (see the module docstring)."""
+    """Whether ``folder`` holds complete, unaltered data for exactly ``cell`` (see the module
+    docstring)."""
     try:
         record = json.loads((folder / CELL_FILE).read_text(encoding="utf-8"))
         meta = json.loads((folder / "metadata.json").read_text(encoding="utf-8"))
@@ -292,7 +294,8 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
 def ensure_cell(
     cell: Cell, cells_dir: Path, generate: Generator | None = None
 ) -> tuple[Path, bool]:
-    """The folder of ``cell`` under ``cells_dir``, generating it unless cached; returns (folder, reused).
+    """The folder of ``cell`` under ``cells_dir``, generating it unless cached; returns (folder,
+    reused).
 
     Partial folders this cell left behind (an interrupted run) are deleted first; a stale
     folder (a different key) is replaced only once the new data is complete.

@@ -39,7 +39,8 @@ NUMBER_AXES = {
 
 @dataclass(frozen=True)
 class SweepTable:
-    """Every key a sweep TOML may set, with its default, type and range (``tpsim.config.from_table``)."""
+    """Every key a sweep TOML may set, with its default, type and range
+    (``tpsim.config.from_table``)."""
 
     name: str | None = None  # default: the name of the out folder
     models: list[str] = field(default_factory=lambda: ["cv"])
@@ -74,7 +75,8 @@ class SweepTable:
     seed: Annotated[int, SEED_RANGE] = 0
 
     def check(self, source: str) -> None:
-        """What no single type says: non-empty lists without repeats, names, scenarios of ``densities``."""
+        """What no single type says: non-empty lists without repeats, names, scenarios of
+        ``densities``."""
         for key in ("models", "scenarios", "observation", "pedestrians", "bicycles"):
             _distinct(getattr(self, key), key, source)
         if any(not v for v in (*self.models, *self.scenarios, *self.observation)):
@@ -88,7 +90,8 @@ class SweepTable:
             extra = sorted(set(self.densities) - set(self.scenarios))
             if extra:
                 raise TpsimError(
-                    f"{source}: densities.{extra[0]}: not one of the scenarios ({', '.join(self.scenarios)})"
+                    f"{source}: densities.{extra[0]}: not one of the scenarios "
+                    f"({', '.join(self.scenarios)})"
                 )
             missing = [s for s in self.scenarios if s not in self.densities]
             if missing:
@@ -127,7 +130,8 @@ class Sweep:
     name: str
     models: tuple[str, ...]  # predictor names or checkpoint paths (``make_predictor`` specs)
     scenarios: tuple[str, ...]  # scenario names or TOML paths (``generate_scenario`` specs)
-    # traffic density multipliers (1 = the scenario's own) per scenario, in the order of ``scenarios``
+    # traffic density multipliers (1 = the scenario's own) per scenario, in the order of
+    # ``scenarios``
     densities: tuple[tuple[str, tuple[float, ...]], ...]
     observation: tuple[
         str, ...
@@ -172,7 +176,10 @@ class Sweep:
 
     def to_toml(self) -> str:
         """The resolved config as TOML (``None`` fields are left out: they mean the default)."""
-        header = "Resolved sweep config, written by tpsim sweep; rerun with tpsim sweep --config <this file>"
+        header = (
+            "Resolved sweep config, written by tpsim sweep; rerun with tpsim sweep --config "
+            "<this file>"
+        )
         return to_toml(self.to_dict(), header=header)
 
 
@@ -212,7 +219,8 @@ def parse_axis(key: str, value: Any, where: str) -> Any:
 
 
 def check_axis(key: str, value: Any, where: str) -> list:
-    """``parse_axis`` plus what ``SweepTable.check`` asks of that axis alone: not empty, no repeats."""
+    """``parse_axis`` plus what ``SweepTable.check`` asks of that axis alone: not empty, no
+    repeats."""
     values = parse_axis(key, value, where)
     if not isinstance(values, list) or not values or len(set(values)) != len(values):
         raise TpsimError(f"{where}: {value!r}: must be a non-empty list without repeats")
@@ -220,7 +228,8 @@ def check_axis(key: str, value: Any, where: str) -> list:
 
 
 def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
-    """Merge ``user`` over the defaults (``SweepTable``) and check every field; ``source`` names it in errors."""
+    """Merge ``user`` over the defaults (``SweepTable``) and check every field; ``source`` names it
+    in errors."""
     table = {k: v for k, v in user.items() if v is not None}
     for k, v in list(table.items()):
         if isinstance(v, dict) and k == "densities":

@@ -21,7 +21,8 @@ from tpsim.sweep.cells import Cell, Generator, ensure_cell
 
 @dataclass(frozen=True)
 class Task:
-    """A synthetic cell (``cell`` set) or the real data (``real_dir`` set), and the models to score."""
+    """A synthetic cell (``cell`` set) or the real data (``real_dir`` set), and the models to
+    score."""
 
     models: tuple[str, ...]  # as the user named them (the table's model column)
     model_specs: tuple[
@@ -76,7 +77,8 @@ def load_task_tracks(task: Task) -> tuple[list[Tracks], list[Tracks], bool]:
 
 
 def _scores(groups: dict[str, dict[str, Any]]) -> dict[str, Any]:
-    """``{"groups": {g: {ade, fde, count, per_step}}, "wsade", "wsfde"}`` of ``DisplacementMetric`` groups."""
+    """``{"groups": {g: {ade, fde, count, per_step}}, "wsade", "wsfde"}`` of ``DisplacementMetric``
+    groups."""
     from tpsim.metrics.displacement import weighted_score
 
     return {
@@ -106,8 +108,8 @@ def score_tracks(
     pred: int,
     specs: tuple[str, ...] | None = None,
 ) -> dict[str, Any]:
-    """Per model name (loaded from ``specs`` when given): the ``EvalReport`` groups (ade, fde, count,
-    per_step ... per category), WSADE, WSFDE, ``strata``: the same per error stratum
+    """Per model name (loaded from ``specs`` when given): the ``EvalReport`` groups (ade, fde,
+    count, per_step ... per category), WSADE, WSFDE, ``strata``: the same per error stratum
     (``tpsim.metrics.strata.STRATA``), and ``columns``: the other registered metrics' values.
 
     A model that gets no window (no agent stays ``obs + pred`` frames) scores NaN with count 0.
@@ -151,7 +153,8 @@ def score_tracks(
 
 
 def run_task(task: Task) -> dict[str, Any]:
-    """Generate or load the task's data, score every model; a plain dict (see ``report.tidy_rows``)."""
+    """Generate or load the task's data, score every model; a plain dict (see
+    ``report.tidy_rows``)."""
     from tpsim.datasets.regime import traffic_regime
     from tpsim.datasets.stats import compute_stats
     from tpsim.errors import TpsimError

@@ -77,7 +77,8 @@ def run_ray(
     on_done: Progress | None = None,
     fn: TaskFn = run_task,
 ) -> list[dict[str, Any]]:
-    """Run ``fn(task)`` for ``tasks`` as Ray tasks (one CPU each) on ``address``, or on a local instance of ``workers`` CPUs.
+    """Run ``fn(task)`` for ``tasks`` as Ray tasks (one CPU each) on ``address``, or on a local
+    instance of ``workers`` CPUs.
 
     A Ray instance this function starts is shut down at the end; a cluster it only connected
     to is left running. The cluster's workers must have tpsim installed.

@@ -65,9 +65,12 @@ def headline(
         if not ratios:
             continue
         text = (
-            f"**{m} vs {m0}, {st} agents:** {m} has the lower WSADE in {won[False][0] + won[True][0]} of "
-            f"{won[False][1] + won[True][1]} synthetic cells (flowing: {won[False][0]} of {won[False][1]}; "
-            f"jammed: {won[True][0]} of {won[True][1]}); geometric mean ratio ×{math.exp(np.mean(np.log(ratios))):.3f}."
+            f"**{m} vs {m0}, {st} agents:** {m} has the lower WSADE in "
+            f"{won[False][0] + won[True][0]} of "
+            f"{won[False][1] + won[True][1]} synthetic cells (flowing: {won[False][0]} of "
+            f"{won[False][1]}; "
+            f"jammed: {won[True][0]} of {won[True][1]}); geometric mean ratio "
+            f"×{math.exp(np.mean(np.log(ratios))):.3f}."
         )
         for k in keys:
             if k[1] is None:
@@ -110,7 +113,8 @@ def headline(
 
 
 def _series(keys: Sequence[tuple]) -> list[tuple]:
-    """The synthetic cells grouped by everything but density: (scenario, observation, pedestrians, bicycles)."""
+    """The synthetic cells grouped by everything but density: (scenario, observation, pedestrians,
+    bicycles)."""
     return sorted(
         {(k[0], *k[2:]) for k in keys if k[1] is not None},
         key=lambda s: key_order((s[0], 0.0, *s[1:])),
@@ -120,7 +124,8 @@ def _series(keys: Sequence[tuple]) -> list[tuple]:
 def findings(
     sweep: Sweep, rows: Sequence[dict[str, Any]], det: Sequence[dict[str, Any]]
 ) -> list[str]:
-    """Findings beyond the headline: trends over density, the hardest class, synthetic vs real, horizon."""
+    """Findings beyond the headline: trends over density, the hardest class, synthetic vs real,
+    horizon."""
     out: list[str] = []
     st = HEADLINE_STRATUM
     keys = cell_keys(rows)
@@ -146,8 +151,10 @@ def findings(
                     parts.append(f"{m} {a:.2f} → {b:.2f} m (×{b / a:.2f})")
             if parts:
                 out.append(
-                    f"**{series_label((s[0], 1.0, *s[1:]))}, density {lo:g} → {hi:g}** (agents per frame {f2(regs[kl]['agents_per_frame'], 1)} → "
-                    f"{f2(regs[kh]['agents_per_frame'], 1)}; {regime_text(regs[kl])} → {regime_text(regs[kh])}): "
+                    f"**{series_label((s[0], 1.0, *s[1:]))}, density {lo:g} → {hi:g}** (agents "
+                    f"per frame {f2(regs[kl]['agents_per_frame'], 1)} → "
+                    f"{f2(regs[kh]['agents_per_frame'], 1)}; {regime_text(regs[kl])} → "
+                    f"{regime_text(regs[kh])}): "
                     f"WSADE on {st} agents {'; '.join(parts)}."
                 )
         per_cat = {
@@ -170,7 +177,8 @@ def findings(
             txt = ", ".join(f"{g} {present[g][0]:.2f} m" for g in SCORED if g in present)
             absent = [g for g in SCORED if g not in present]
             out.append(
-                f"**{series_label((s[0], 1.0, *s[1:]))}, {m0} ADE by class on {st} agents** (mean over cells): {txt}; hardest: {hard}"
+                f"**{series_label((s[0], 1.0, *s[1:]))}, {m0} ADE by class on {st} agents** (mean "
+                f"over cells): {txt}; hardest: {hard}"
                 + (f"; no scored {', '.join(absent)}." if absent else ".")
             )
     if real:
@@ -190,7 +198,8 @@ def findings(
                 )
                 if math.isfinite(a):
                     comps.append(
-                        f"{series_label(k)} at density {ref[s[0]]:g}: {a:.2f} m moving, {f2(b)} m all"
+                        f"{series_label(k)} at density {ref[s[0]]:g}: {a:.2f} m moving, {f2(b)} m "
+                        "all"
                     )
             rv_m, rv = (
                 ws_m.get((*rk, m), (math.nan,) * 3)[0],
@@ -198,7 +207,8 @@ def findings(
             )
             if comps:
                 out.append(
-                    f"**Synthetic vs real, {m}:** real {rk[0]} WSADE {f2(rv_m)} m moving, {f2(rv)} m all; "
+                    f"**Synthetic vs real, {m}:** real {rk[0]} WSADE {f2(rv_m)} m moving, "
+                    f"{f2(rv)} m all; "
                     f"{'; '.join(comps)}."
                 )
         real_det = next((d for d in det if d["real"]), None)
@@ -212,8 +222,10 @@ def findings(
             rf = real_det["per_step"][m0]["total"][0]
             if first and rf is not None:
                 out.append(
-                    f"**Observation noise:** {m0}'s error one step (0.5 s) ahead, which mostly measures noise in "
-                    f"the observed positions: {np.mean(first):.2f} m synthetic (the density nearest 1, mean over "
+                    f"**Observation noise:** {m0}'s error one step (0.5 s) ahead, which mostly "
+                    "measures noise in "
+                    f"the observed positions: {np.mean(first):.2f} m synthetic (the density "
+                    "nearest 1, mean over "
                     f"cells) vs {rf:.2f} m real."
                 )
     for m in sweep.models:
@@ -226,7 +238,8 @@ def findings(
             )
             if head > 0:
                 out.append(
-                    f"**Horizon, {m}, {st} agents:** mean error over synthetic cells {head:.2f} m at 0.5 s, "
+                    f"**Horizon, {m}, {st} agents:** mean error over synthetic cells {head:.2f} m "
+                    "at 0.5 s, "
                     f"{last:.2f} m at {len(steps[0]) * 0.5:g} s (×{last / head:.1f})."
                 )
     return out

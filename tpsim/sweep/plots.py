@@ -68,7 +68,8 @@ def summary_figures(
 def error_vs_density(
     rows: Sequence[dict[str, Any]], path: Path, metric: str = "ade", agents: str = "all agents"
 ) -> Path:
-    """Rows: scenarios; columns: the three classes and the weighted score. Mean over seeds, bar = min..max.
+    """Rows: scenarios; columns: the three classes and the weighted score. Mean over seeds, bar =
+    min..max.
 
     The real-data score of each model is a dashed horizontal line of the model's colour.
     """
@@ -225,7 +226,8 @@ def regime_per_cell(det: Sequence[dict[str, Any]], path: Path) -> Path:
 def _per_cell(
     det: Sequence[dict[str, Any]], path: Path, panels: Sequence[tuple[str, Any]], title: str
 ) -> Path:
-    """One panel per ``(title, fn(detail))``: the value against density per series, real data dashed."""
+    """One panel per ``(title, fn(detail))``: the value against density per series, real data
+    dashed."""
     plt = _pyplot()
     synth = sorted({d["scenario"] for d in det if not d["real"]})
     real = [d for d in det if d["real"]]
@@ -268,7 +270,8 @@ def _per_cell(
 
 
 def select_windows(windows: Sequence[Any], n: int, rng: np.random.Generator) -> list[Any]:
-    """``n`` windows drawn without replacement, preferring those with >= 2 scored agents that move."""
+    """``n`` windows drawn without replacement, preferring those with >= 2 scored agents that
+    move."""
 
     def moving(w: Any) -> int:
         s = w.scored
@@ -352,7 +355,8 @@ def overlay_figure(
     windows: int = 4,
     seed: int = 0,
 ) -> Path | None:
-    """Cut windows from ``tracks``, pick ``windows`` of them with ``seed``, predict with every model, draw.
+    """Cut windows from ``tracks``, pick ``windows`` of them with ``seed``, predict with every
+    model, draw.
 
     Returns None when the data has no window.
     """

@@ -130,35 +130,48 @@ def markdown(
             ("bicycle demand", sweep.bicycles),
         )
     ]
+    per_scenario = "; ".join(
+        f"{s} " + ", ".join(f"{d:g}" for d in sweep.densities_of(s)) for s in sweep.scenarios
+    )
     lines = [
         f"# Sweep `{sweep.name}`",
         "",
-        f"Produced by `{command}` (resolved config: `sweep.toml`; tables: `table.csv`, `table.json`; "
-        "per-step errors, traffic statistics and regimes: `details.json`). Regenerate with the same command.",
+        f"Produced by `{command}` (resolved config: `sweep.toml`; tables: `table.csv`, "
+        "`table.json`; "
+        "per-step errors, traffic statistics and regimes: `details.json`). Regenerate with the "
+        "same command.",
         "",
         f"- Models: {', '.join(f'`{m}`' for m in sweep.models)}; observe {sweep.obs} frames "
         f"({sweep.obs / 2:g} s), predict {sweep.pred} frames ({sweep.pred / 2:g} s)."
         + "".join(f" `{m}` weights: {w}." for m, w in (weights or {}).items()),
-        f"- Scenarios and densities: {'; '.join(f'{s} ' + ', '.join(f'{d:g}' for d in sweep.densities_of(s)) for s in sweep.scenarios)}; "
+        "- Scenarios and densities: "
+        f"{per_scenario}; "
         f"{'; '.join(axes)}; seeds {', '.join(str(s) for s in sweep.seeds)}: {len(synth)} cells of "
         + (f"{dur:g} s simulated each." if dur else "the scenario's own duration each.")
         + "".join(f" Observation `{o}`: {f}." for o, f in (observations or {}).items()),
         "- Real data: "
         + (
-            f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for test)."
+            f"ApolloScape trajectory files, `{sweep.real_split}` split (sorted index % 5 == 4 for "
+            "test)."
             if sweep.real_data
             else "not scored (real_data = false)."
         ),
         f"- Errors in metres; WSADE/WSFDE = {WEIGHTS_TEXT}, weights "
-        "rescaled over the classes present where one is absent (e.g. no pedestrians on a highway); ± is the sample standard "
+        "rescaled over the classes present where one is absent (e.g. no pedestrians on a "
+        "highway); ± is the sample standard "
         "deviation over seeds.",
-        f"- Strata (`tpsim.metrics.strata`): an agent is *moving* when its mean speed over the window (net "
-        f"displacement over the observed and predicted frames) is at least {STOPPED_SPEED:g} m/s, *turning* when its future direction "
-        f"differs from its observed one by at least {TURNING_ANGLE:g} rad, *interacting* when another agent comes "
-        "within its class pair's radius in the window. Regime (`tpsim.datasets.regime`): a cell is **jammed** when "
+        "- Strata (`tpsim.metrics.strata`): an agent is *moving* when its mean speed over the "
+        "window (net "
+        f"displacement over the observed and predicted frames) is at least {STOPPED_SPEED:g} m/s, "
+        "*turning* when its future direction "
+        f"differs from its observed one by at least {TURNING_ANGLE:g} rad, *interacting* when "
+        "another agent comes "
+        "within its class pair's radius in the window. Regime (`tpsim.datasets.regime`): a cell "
+        "is **jammed** when "
         f"more than {JAMMED_SHARE:.0%} of its vehicle frames stand (mean over seeds)"
         + (
-            "; the regime of a cell seen through an observation model is measured on its ground truth."
+            "; the regime of a cell seen through an observation model is measured on its ground "
+            "truth."
             if any(d["regime"].get("measured_on") == "ground truth" for d in det)
             else "."
         ),
@@ -249,7 +262,8 @@ def markdown(
         for g in SCORED:
             c = s["classes"][g]
             cells.append(
-                f"{c['share']:.2f}, {f2(c['speed_median'] if c['speed_median'] is not None else math.nan, 1)}"
+                f"{c['share']:.2f}, "
+                f"{f2(c['speed_median'] if c['speed_median'] is not None else math.nan, 1)}"
             )
         body.append(cells)
     lines += _table(head, body)

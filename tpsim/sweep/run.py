@@ -18,7 +18,8 @@ DEMO_CONFIG = REPO / "sweeps" / "demo.toml"
 
 
 def cells_of(sweep: Sweep) -> list[Cell]:
-    """Every (scenario, density, observation, pedestrians, bicycles, seed) of the sweep, in a fixed order."""
+    """Every (scenario, density, observation, pedestrians, bicycles, seed) of the sweep, in a fixed
+    order."""
     return [
         Cell(
             scenario=s,
@@ -47,7 +48,8 @@ def check_models(sweep: Sweep) -> None:
 
 
 def real_data_dir(sweep: Sweep) -> Path:
-    """The real data folder of the sweep (``real_dir`` or ``$TPSIM_APOLLO_DIR/prediction_train``)."""
+    """The real data folder of the sweep (``real_dir`` or
+    ``$TPSIM_APOLLO_DIR/prediction_train``)."""
     from tpsim.datasets.splits import default_data, require_data
 
     return require_data(Path(sweep.real_dir) if sweep.real_dir else default_data())
@@ -193,7 +195,8 @@ def run_sweep(
     if echo is not None:
         echo(
             f"{len(cells)} cells ({summary['generated']} generated, {summary['reused']} cached); "
-            f"wrote {out / 'table.csv'}, {out / 'report.md'} and {len(figures)} figures in {out / 'plots'}"
+            f"wrote {out / 'table.csv'}, {out / 'report.md'} and {len(figures)} figures in "
+            f"{out / 'plots'}"
         )
     return summary
 
@@ -201,7 +204,8 @@ def run_sweep(
 def _write_results(
     sweep: Sweep, out: Path, results: list[dict[str, Any]], command: str
 ) -> tuple[list[Path], list[Path]]:
-    """Tables, ``sweep.toml``, figures and report in a copy of ``out`` (cells linked), swapped in whole."""
+    """Tables, ``sweep.toml``, figures and report in a copy of ``out`` (cells linked), swapped in
+    whole."""
     from tpsim.format.outputs import link_tree, staged_folder
     from tpsim.sweep import report, tables
 
@@ -226,7 +230,8 @@ def _write_results(
 
 
 def model_weights(sweep: Sweep) -> dict[str, str]:
-    """``{model: "<file> (sha256 <hex>)"}`` for the learned models (shipped checkpoints or paths)."""
+    """``{model: "<file> (sha256 <hex>)"}`` for the learned models (shipped checkpoints or
+    paths)."""
     import hashlib
 
     from tpsim.models.networks.zoo import KINDS
@@ -264,7 +269,8 @@ def observation_files(sweep: Sweep) -> dict[str, str]:
 def draw_figures(
     sweep: Sweep, rows: list[dict[str, Any]], det: list[dict[str, Any]], pdir: Path | None = None
 ) -> list[Path]:
-    """The sweep's figures under ``pdir`` (default ``<out>/plots``; older PNGs there are removed first)."""
+    """The sweep's figures under ``pdir`` (default ``<out>/plots``; older PNGs there are removed
+    first)."""
     from tpsim.sweep import plots
     from tpsim.sweep.evaluation import read_cell
 

@@ -76,7 +76,8 @@ def key_order(key: tuple) -> tuple:
 
 
 def sort_results(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Synthetic cells by (scenario, density, observation, pedestrians, bicycles, seed), then the real data."""
+    """Synthetic cells by (scenario, density, observation, pedestrians, bicycles, seed), then the
+    real data."""
     return sorted(results, key=lambda r: (*key_order(cell_key(r)), r["seed"] or 0))
 
 
@@ -98,7 +99,8 @@ def series_label(key: tuple) -> str:
 
 
 def cell_label(key: tuple) -> str:
-    """``crossroad, density 1, obs apollo`` for a synthetic cell, ``apollo-test (real)`` for the real data."""
+    """``crossroad, density 1, obs apollo`` for a synthetic cell, ``apollo-test (real)`` for the
+    real data."""
     sc, d = key[0], key[1]
     if d is None:
         return f"{sc} (real)"
@@ -114,7 +116,8 @@ def metric_columns(results: Sequence[dict[str, Any]], models: Sequence[str]) -> 
 
 def tidy_rows(results: Sequence[dict[str, Any]], models: Sequence[str]) -> list[dict[str, Any]]:
     """One row per (task, model, stratum, category), in a fixed order (see ``COLUMNS``), then the
-    other metrics' columns (``metric_columns``: scored over all agents, so empty in the other strata)."""
+    other metrics' columns (``metric_columns``: scored over all agents, so empty in the other
+    strata)."""
     rows = []
     extra = metric_columns(results, models)
     for r in sort_results(results):
@@ -241,7 +244,8 @@ def stat(values: Sequence[float | None]) -> tuple[float, float, int]:
 def aggregate(
     rows: Sequence[dict[str, Any]], field: str, category: str = "total", stratum: str = "all"
 ) -> dict[tuple, tuple[float, float, int]]:
-    """``{(*cell_key, model): (mean, sd, n)}`` of ``field`` over seeds, for one category and stratum."""
+    """``{(*cell_key, model): (mean, sd, n)}`` of ``field`` over seeds, for one category and
+    stratum."""
     groups: dict[tuple, list[float | None]] = {}
     for r in rows:
         if r["category"] == category and r["stratum"] == stratum:

@@ -1,4 +1,5 @@
-"""Clips: agents' boxes frame by frame on the map, with every model's prediction refreshed each frame.
+"""Clips: agents' boxes frame by frame on the map, with every model's prediction refreshed each
+frame.
 
 One drawing path for every source: a sequence of ``ClipFrame`` (built from a trajectory file
 by ``frames_from_tracks`` or from a closed-loop episode) goes to ``write_clip``, which draws the

@@ -10,7 +10,8 @@ from tpsim.format.geometry import nice_length
 
 
 def frame_axes(ax: Any, lo: np.ndarray, hi: np.ndarray, ticks: bool = False) -> None:
-    """Limit ``ax`` to the box ``lo``..``hi`` [m] at equal axis scale and add a scale bar (lower left)."""
+    """Limit ``ax`` to the box ``lo``..``hi`` [m] at equal axis scale and add a scale bar (lower
+    left)."""
     from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
     ax.set_xlim(lo[0], hi[0])

@@ -1,4 +1,5 @@
-"""A window drawn on its map: observed path, ground truth, every model's prediction, the others as context."""
+"""A window drawn on its map: observed path, ground truth, every model's prediction, the others as
+context."""
 
 from __future__ import annotations
 
@@ -80,7 +81,8 @@ def draw_window(
 
 
 def _heading_now(w: Window) -> np.ndarray:
-    """``[N]`` yaw [rad] to draw at the last observed frame (``drawn_heading`` of the observed path)."""
+    """``[N]`` yaw [rad] to draw at the last observed frame (``drawn_heading`` of the observed
+    path)."""
     return drawn_heading(w.positions[:, : w.obs], w.heading[:, w.obs - 1])
 
 

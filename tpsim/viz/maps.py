@@ -1,4 +1,5 @@
-"""The road map under a figure: which map a run has, and drawing it (lanes, sidewalks, crossings, signals)."""
+"""The road map under a figure: which map a run has, and drawing it (lanes, sidewalks, crossings,
+signals)."""
 
 from __future__ import annotations
 
@@ -63,7 +64,8 @@ def minute_of(path: str | Path) -> int:
 
 
 def signal_states(path: Path) -> dict[str, list[str]] | None:
-    """Traffic light id -> SUMO state string per run frame, from the run holding ``path`` (or None)."""
+    """Traffic light id -> SUMO state string per run frame, from the run holding ``path`` (or
+    None)."""
     f = run_folder(Path(path)) / SIGNALS_JSON
     if not f.is_file():
         return None
@@ -100,7 +102,8 @@ def signal_colours(
 def draw_signals(
     ax: Any, road: RoadMap, colours: list[str] | None = None, zorder: float = 0.2
 ) -> Any:
-    """A square at each signal's stop line, in its state's colour (gold when unknown); None if no signal."""
+    """A square at each signal's stop line, in its state's colour (gold when unknown); None if no
+    signal."""
     if not len(road.signals):
         return None
     return ax.scatter(
@@ -122,7 +125,8 @@ def draw_map(
     signals: list[str] | None = None,
     with_signals: bool = True,
 ) -> list[Any]:
-    """Draw ``road`` on ``ax`` (one collection per kind, so a clip redraws it cheaply); returns the artists.
+    """Draw ``road`` on ``ax`` (one collection per kind, so a clip redraws it cheaply); returns the
+    artists.
 
     ``signals`` colours the signals (see ``signal_colours``); ``with_signals=False`` leaves them
     to the caller (a clip recolours them every frame).

@@ -14,7 +14,8 @@ document.querySelectorAll('table.cases th').forEach(function (th, col) {
     var body = th.closest('table').tBodies[0];
     var rows = Array.prototype.slice.call(body.rows);
     var asc = th.getAttribute('data-order') !== 'asc';
-    th.closest('tr').querySelectorAll('th').forEach(function (h) { h.removeAttribute('data-order'); });
+    th.closest('tr').querySelectorAll('th').forEach(function (h) {
+      h.removeAttribute('data-order'); });
     th.setAttribute('data-order', asc ? 'asc' : 'desc');
     function val(r) { var c = r.cells[col]; var v = c.getAttribute('data-v');
       return v === null ? c.textContent : (v === '' ? NaN : parseFloat(v)); }
@@ -75,7 +76,8 @@ def cases_page(
         body.append("<tr>" + "".join(cells) + "</tr>")
     figs = [
         f'<figure id="case-{i}"><img src="{esc(f)}" alt="case {i}"><figcaption>case {i}: '
-        f"{esc(rows[i - 1]['file'])} frame {rows[i - 1]['frame']} agent {rows[i - 1]['agent']}</figcaption></figure>"
+        f"{esc(rows[i - 1]['file'])} frame {rows[i - 1]['frame']} agent "
+        f"{rows[i - 1]['agent']}</figcaption></figure>"
         for i, f in enumerate(figures, start=1)
         if f
     ]

@@ -1,4 +1,5 @@
-"""Predicted paths: each model's mean per step and, where the model gives one, its 1-sigma ellipses."""
+"""Predicted paths: each model's mean per step and, where the model gives one, its 1-sigma
+ellipses."""
 
 from __future__ import annotations
 
@@ -38,7 +39,8 @@ def draw_paths(
 
 
 def path_xy(start: np.ndarray, mean: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """x and y of ``draw_paths``'s single polyline: per agent its start and steps, then a NaN break."""
+    """x and y of ``draw_paths``'s single polyline: per agent its start and steps, then a NaN
+    break."""
     n = len(mean)
     pts = np.concatenate([start[:, None], mean, np.full((n, 1, 2), np.nan)], axis=1).reshape(-1, 2)
     return pts[:, 0], pts[:, 1]

@@ -1,4 +1,5 @@
-"""The one home of tpsim's figure style: class colours, model styles, the Agg backend, PNG saving."""
+"""The one home of tpsim's figure style: class colours, model styles, the Agg backend, PNG
+saving."""
 
 from __future__ import annotations
 
@@ -35,7 +36,8 @@ def pyplot() -> Any:
 
 
 def save_png(fig: Any, path: Path, dpi: int = DPI) -> Path:
-    """Write ``fig`` to ``path`` atomically, without a timestamp (same figure, same bytes); closes it."""
+    """Write ``fig`` to ``path`` atomically, without a timestamp (same figure, same bytes); closes
+    it."""
     from tpsim.format.outputs import atomic_output
 
     path = Path(path)

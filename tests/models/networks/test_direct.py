@@ -1,4 +1,5 @@
-"""The direct forecasters (tp-res, stt, res-mlp): CV when untrained, equivariance, checkpoints, training."""
+"""The direct forecasters (tp-res, stt, res-mlp): CV when untrained, equivariance, checkpoints,
+training."""
 
 import numpy as np
 import pytest
@@ -63,7 +64,8 @@ def test_untrained_model_is_constant_velocity(kind, window):
 
 @pytest.mark.parametrize("kind", DIRECT)
 def test_untrained_model_scores_as_constant_velocity(kind):
-    """Over every window of the fixture (agents entering, leaving, all classes): the same errors as cv."""
+    """Over every window of the fixture (agents entering, leaving, all classes): the same errors as
+    cv."""
     from tpsim.metrics.evaluation import evaluate_windows
 
     windows = cut_windows(make_tracks(seed=3), 4, 6, stride=1)
@@ -182,8 +184,8 @@ def test_horizon_beyond_the_head_continues_at_constant_rate():
 
 
 def test_noise_estimate_on_a_known_jittered_line():
-    """x = 2 m per frame, y alternating +-0.3 m: second differences are +-1.2 m, the line-fit residual
-    and the speed are numpy's least-squares fit's; a clean line reads zero."""
+    """x = 2 m per frame, y alternating +-0.3 m: second differences are +-1.2 m, the line-fit
+    residual and the speed are numpy's least-squares fit's; a clean line reads zero."""
     t = np.arange(6.0)
     y = 0.3 * (-1.0) ** t
     clean = torch.tensor(np.stack([2.0 * t, 0 * t], 1), dtype=torch.float32).unsqueeze(0)

@@ -18,7 +18,15 @@ import numpy as np
 import pytest
 import torch
 
-from tests.models.networks.test_frozen_outputs import ATOL, FROZEN, RTOL, SIZES, _model, scenes, windows
+from tests.models.networks.test_frozen_outputs import (
+    ATOL,
+    FROZEN,
+    RTOL,
+    SIZES,
+    _model,
+    scenes,
+    windows,
+)
 from tpsim.models.networks import trafficpredict as tp
 from tpsim.models.networks.graph import graph_of_scenes
 from tpsim.models.training.loop import TrainConfig, batch_loss

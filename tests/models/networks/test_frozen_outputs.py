@@ -1,11 +1,11 @@
 """The learned models' outputs pinned to a frozen copy made by the code before the speed work.
 
-``frozen_tp.npz`` was written by this module (``python -m tests.models.networks.test_frozen_outputs``)
-with the code of commit 6848237 on the import path: the Gaussians of a padded batch of scenes
-of 3 to 60 agents (agents entering late, leaving early, of every class), and the loss and the
-gradient of one training batch. A faster forward or backward must give the same numbers within
-``RTOL`` / ``ATOL`` (float32 products of other shapes round differently in the last bits; nine
-recurrent steps grow that to about 1e-6 relative here).
+``frozen_tp.npz`` was written by this module (``python -m
+tests.models.networks.test_frozen_outputs``) with the code of commit 6848237 on the import path: the
+Gaussians of a padded batch of scenes of 3 to 60 agents (agents entering late, leaving early, of
+every class), and the loss and the gradient of one training batch. A faster forward or backward must
+give the same numbers within ``RTOL`` / ``ATOL`` (float32 products of other shapes round differently
+in the last bits; nine recurrent steps grow that to about 1e-6 relative here).
 """
 
 from __future__ import annotations

@@ -252,13 +252,16 @@ def test_rollout_matches_the_reference_in_inference_and_training(kind, extra):
     cur = g.current
     torch.testing.assert_close(fast[cur], ref[cur], **CLOSE)
     assert torch.equal(fast, again)
-    # training: a whole window, half the scenes teacher-forced, observed one-step terms, spread detached
+    # training: a whole window, half the scenes teacher-forced, observed one-step terms, spread
+    # detached
     gw = random_graph(2, obs=4, frames=9, heading=bool(extra))
     args = {"teacher": torch.tensor([True, False]), "observed": True, "detach_spread": True}
     out_fast, _ = model.rollout(gw, 5, **args)
     out_ref = ref_rollout(model, gw, 5, **args)
-    # an output counts for the agents active in its frame (present while observed, then current): the
-    # rollout may leave the others' outputs anything finite (a frame computes only its active agents)
+    # an output counts for the agents active in its frame (present while observed, then current):
+    # the
+    # rollout may leave the others' outputs anything finite (a frame computes only its active
+    # agents)
     steps = out_ref.shape[2]
     keep_rows = torch.stack([gw.present[:, :, min(t, gw.obs - 1)] for t in range(steps)], dim=2)
     assert keep_rows.any() and not keep_rows[gw.valid.unsqueeze(-1).expand_as(keep_rows)].all()

@@ -1,4 +1,5 @@
-"""``inputs = "xy+heading+size"``: the box heading and size reach the networks, in the agent's frame."""
+"""``inputs = "xy+heading+size"``: the box heading and size reach the networks, in the agent's
+frame."""
 
 from __future__ import annotations
 

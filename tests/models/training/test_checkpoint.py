@@ -121,7 +121,8 @@ def test_cli_train_then_evaluate(tmp_path):
 
 
 def test_checkpoint_from_before_agent_frames_keeps_its_frame(tmp_path):
-    """A header whose hparams predate agent frames loads as the scene-frame model it was trained as."""
+    """A header whose hparams predate agent frames loads as the scene-frame model it was trained
+    as."""
     model = build_model("ed", {**TINY_BASE, "agent_frame": False, "correction_scale": 0.1})
     header = make_header(model, 4, 6)
     header["hparams"] = {

@@ -237,7 +237,8 @@ def test_resume_refuses_other_settings_naming_what_differs(tmp_path):
 
 
 def test_every_number_of_the_training_config_is_checked():
-    """Issue 23, 16: TrainConfig goes through tpsim.config; out-of-range values are refused naming the key."""
+    """Issue 23, 16: TrainConfig goes through tpsim.config; out-of-range values are refused naming
+    the key."""
     import math
 
     import pytest

@@ -15,7 +15,8 @@ SCENARIOS = ("hw-intersection", "hw-roundabout", "hw-highway", "hw-merge")
 def make_env(
     name: str, table: dict[str, Any] | None = None, density: float = 1.0, seed: int | None = None
 ) -> Any:
-    """A reset ``gymnasium.Env`` for scenario ``name`` with mixed traffic (see ``runner.make_env``)."""
+    """A reset ``gymnasium.Env`` for scenario ``name`` with mixed traffic (see
+    ``runner.make_env``)."""
     from tpsim.simulators.highway.runner import make_env as _make_env
 
     return _make_env(name, table, density, seed)

@@ -1,4 +1,5 @@
-"""The highway-env backend of ``tpsim.simulators.base.Simulator`` (highway-env imported on first use)."""
+"""The highway-env backend of ``tpsim.simulators.base.Simulator`` (highway-env imported on first
+use)."""
 
 from __future__ import annotations
 
@@ -13,7 +14,8 @@ class HighwaySimulator:
     name = "highway-env"
     default_seed: int | None = None  # drawn once and recorded
     default_duration = 60.0  # [s]
-    # what a behaviour overlay (tpsim.simulators.overlay) may set: how road users move, not the road or demand
+    # what a behaviour overlay (tpsim.simulators.overlay) may set: how road users move, not the road
+    # or demand
     behaviour_keys = (
         "idm",
         "desired_speed",

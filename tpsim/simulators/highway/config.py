@@ -38,7 +38,8 @@ TPSIM_DEFAULTS: dict[str, Any] = {
     "neighbour_vehicles_connected_lanes": True,
     "ego_policy": "idm",  # "idm": the ego is one more IDM car; "agent": env.step(action) drives it
     "spawn_probability": 0.6,  # [1/s] chance per second that a new vehicle enters
-    "initial_flow_vehicles": 0,  # vehicles placed along the entry roads at reset (on top of highway-env's)
+    # vehicles placed along the entry roads at reset (on top of highway-env's)
+    "initial_flow_vehicles": 0,
     "vehicle_mix": {"car": 0.8, "truck": 0.1, "bus": 0.1},  # shares of new vehicles
     "desired_speed": {  # [m/s] range each new road user draws its cruising speed from
         "car": [8.0, 10.0],
@@ -66,7 +67,8 @@ TPSIM_DEFAULTS: dict[str, Any] = {
     "crosswalk_distance": 13.5,  # [m] crosswalk centre from the junction centre (junctions only)
 }
 CLOSED_TABLES = ("vehicle_mix", "desired_speed", "idm")
-# [unit] the keys of an ``idm`` kind table and their bounds (vehicles.BEHAVIOUR_KEYS says what each sets)
+# [unit] the keys of an ``idm`` kind table and their bounds (vehicles.BEHAVIOUR_KEYS says what each
+# sets)
 IDM_RANGES: dict[str, Range] = {
     "comfort_acc_max": Range(0.1, 10),  # [m/s^2] IDM's comfortable acceleration
     "comfort_acc_min": Range(-20, -0.1),  # [m/s^2] IDM's comfortable deceleration (negative)
@@ -136,7 +138,8 @@ def merge_config(
     reserved = [k for k in RESERVED if k in table]
     if reserved:
         raise TpsimError(
-            f"{where}: {reserved[0]}: not a highway-env key here (reserved for tpsim's common table)"
+            f"{where}: {reserved[0]}: not a highway-env key here (reserved for tpsim's common "
+            "table)"
         )
     return merge(defaults, table, where, ranges={**RANGES, **(ranges or {})}, closed=CLOSED_TABLES)
 
@@ -205,14 +208,16 @@ def validate(c: dict[str, Any], where: str) -> None:
             rng = IDM_RANGES.get(key)
             if rng is None:
                 raise TpsimError(
-                    f"{where}: idm.{kind}.{key}: unknown key (known: {', '.join(sorted(IDM_RANGES))})"
+                    f"{where}: idm.{kind}.{key}: unknown key (known: "
+                    f"{', '.join(sorted(IDM_RANGES))})"
                 )
             if isinstance(value, bool) or not isinstance(value, int | float):
                 raise TpsimError(f"{where}: idm.{kind}.{key}: expected a number, found {value!r}")
             rng.check(value, f"{where}: idm.{kind}.{key}")
     if c["pedestrian_jaywalk"] > 0 and c["env"] not in JAYWALK_ENVS:
         raise TpsimError(
-            f"{where}: pedestrian_jaywalk: only {', '.join(JAYWALK_ENVS)} has crossings to jaywalk beside"
+            f"{where}: pedestrian_jaywalk: only {', '.join(JAYWALK_ENVS)} has crossings to "
+            "jaywalk beside"
         )
     pp = c["pedestrian_pause"]
     if len(pp) != 2 or not (0 <= pp[0] <= 1 and pp[1] >= 1):

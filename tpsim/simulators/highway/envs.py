@@ -1,4 +1,5 @@
-"""hw-intersection, hw-roundabout, hw-highway, hw-merge: highway-env environments with mixed traffic.
+"""hw-intersection, hw-roundabout, hw-highway, hw-merge: highway-env environments with mixed
+traffic.
 
 Each scenario is a subclass of a highway-env environment (``IntersectionEnv``, ``RoundaboutEnv``,
 ``HighwayEnv``, ``MergeEnv``) with ``MixedTrafficMixin`` (``mixin.py``) in front; ``ENVS`` is the
@@ -78,7 +79,8 @@ class HwIntersectionEnv(MixedTrafficMixin, IntersectionEnv):
         return out
 
     def _crossing_of(self, arm: int, rng: np.random.Generator) -> Crosswalk:
-        """Where a walker crosses ``arm``: its crosswalk, or (a jaywalker) an unmarked point on it."""
+        """Where a walker crosses ``arm``: its crosswalk, or (a jaywalker) an unmarked point on
+        it."""
         cws = self.road.crosswalks
         share = self.config["pedestrian_jaywalk"]
         if share > 0 and rng.uniform() < share:
@@ -234,7 +236,8 @@ class _StraightRoadMixin(MixedTrafficMixin):
 
 
 class HwHighwayEnv(_StraightRoadMixin, HighwayEnv):
-    """highway-v0: a straight multi-lane motorway, bicycles in the right lane, walkers on the verge."""
+    """highway-v0: a straight multi-lane motorway, bicycles in the right lane, walkers on the
+    verge."""
 
     ENV = "highway"
     SCENARIO_DEFAULTS = {

@@ -1,4 +1,5 @@
-"""Vectorised tests on highway-env's lanes that skip, exactly, what its per-object tests would reject.
+"""Vectorised tests on highway-env's lanes that skip, exactly, what its per-object tests would
+reject.
 
 highway-env answers "which lane is this vehicle on" and "who is on this lane" one lane or one road
 user at a time in Python (``RoadNetwork.get_closest_lane_index`` and the neighbour search call
@@ -84,9 +85,9 @@ class LaneTable:
                 )
 
     def closest(self, position: np.ndarray, heading: float | None) -> tuple[str, str, int]:
-        """``RoadNetwork.get_closest_lane_index(position, heading)``: the exact distance of highway-env
-        (``distance_with_heading``) on the lanes whose vectorised distance is within ``2 EPS`` of the
-        smallest, the first of the smallest."""
+        """``RoadNetwork.get_closest_lane_index(position, heading)``: the exact distance of
+        highway-env (``distance_with_heading``) on the lanes whose vectorised distance is within ``2
+        EPS`` of the smallest, the first of the smallest."""
         d = np.asarray(position, dtype=float) - self.origin
         lon_s, lat_s = (d * self.along).sum(axis=1), (d * self.across).sum(axis=1)
         turned = utils.wrap_to_pi(np.arctan2(d[:, 1], d[:, 0]) - self.phase)
@@ -114,7 +115,8 @@ class LaneTable:
 
 
 class FastLaneMixin:
-    """``get_closest_lane_index`` through a ``LaneTable`` (rebuilt when the number of lanes changes)."""
+    """``get_closest_lane_index`` through a ``LaneTable`` (rebuilt when the number of lanes
+    changes)."""
 
     # Set by the highway-env ``RoadNetwork`` this is mixed into (declared for the type checker
     # only): start node -> end node -> the lanes between them

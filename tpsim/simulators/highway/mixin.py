@@ -108,7 +108,8 @@ class MixedTrafficMixin:
         self._populate()
 
     def _populate(self) -> None:
-        """Give highway-env's vehicles kinds and speeds, set the ego up, add bicycles and walkers."""
+        """Give highway-env's vehicles kinds and speeds, set the ego up, add bicycles and
+        walkers."""
         road = self.road
         ego = self.vehicle
         for i, v in enumerate(list(road.vehicles)):

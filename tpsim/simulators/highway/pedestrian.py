@@ -29,7 +29,8 @@ class Crosswalk:
     across: np.ndarray  # [2] unit vector across the road
     half_length: float  # [m] from the centre to each kerb
     width: float = 3.0  # [m] along the road
-    # (lane index, longitudinal coordinate of the crosswalk centre on that lane [m]); set by the road
+    # (lane index, longitudinal coordinate of the crosswalk centre on that lane [m]); set by the
+    # road
     lanes: list[tuple[tuple[str, str, int], float]] = field(default_factory=list)
     users: set[int] = field(default_factory=set)  # ids of pedestrians committed to crossing
     marked: bool = True  # False: a place where walkers cross without a crosswalk (jaywalking)

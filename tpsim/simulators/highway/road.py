@@ -101,7 +101,8 @@ class MixedRoadMixin:
         walkers = self.pedestrians
         if not walkers or not vehicles:
             return
-        # _overlap's own distance test, vectorised with EPS to spare: the exact test runs on the rest
+        # _overlap's own distance test, vectorised with EPS to spare: the exact test runs on the
+        # rest
         pw, pv = np.array([p.position for p in walkers]), np.array([v.position for v in vehicles])
         reach = (
             np.array([p.diagonal for p in walkers])[:, None]
@@ -117,7 +118,8 @@ class MixedRoadMixin:
 
     def act(self) -> None:
         """Every vehicle decides (highway-env's). Nobody moves while they decide, so the road users
-        on a lane are worked out once for all the neighbour searches of this step (``_RoadUsers``)."""
+        on a lane are worked out once for all the neighbour searches of this step
+        (``_RoadUsers``)."""
         self._users: _RoadUsers | None = _RoadUsers(self)
         try:
             super().act()  # type: ignore[misc]
@@ -163,8 +165,8 @@ class MixedRoadMixin:
         return v_front, v_rear
 
     def _searched_lanes(self, lane_index: Any) -> list[tuple[Any, float]]:
-        """The lanes ``neighbour_vehicles`` searches for ``lane_index`` with the offsets [m] of their
-        longitudinal coordinates (the network is fixed: worked out once per lane)."""
+        """The lanes ``neighbour_vehicles`` searches for ``lane_index`` with the offsets [m] of
+        their longitudinal coordinates (the network is fixed: worked out once per lane)."""
         cache = self.__dict__.setdefault("_searched", {})
         hit = cache.get(lane_index)
         if hit is not None:
@@ -191,9 +193,9 @@ class MixedRoadMixin:
         return searched
 
     def enforce_road_rules(self) -> None:
-        """highway-env's ``RegulatedRoad.enforce_road_rules`` (the same decisions in the same order),
-        with each vehicle's constant-speed path predicted once instead of once per pair, and the
-        pairs whose paths never come within a vehicle length (vectorised, 1e-6 m margin) skipped
+        """highway-env's ``RegulatedRoad.enforce_road_rules`` (the same decisions in the same
+        order), with each vehicle's constant-speed path predicted once instead of once per pair, and
+        the pairs whose paths never come within a vehicle length (vectorised, 1e-6 m margin) skipped
         without the exact test."""
         from highway_env.vehicle.controller import ControlledVehicle, MDPVehicle
 
@@ -252,9 +254,11 @@ class MixedRoadMixin:
                     vehicle.speed, 2.0
                 ) + CLEAR_MARGIN
                 if not any(
-                    _in_lane_within(self.network.get_lane(lane_index), p, t_clear) for p in walkers
+                    # the walkers are on the other side and will not reach this lane in time
+                    _in_lane_within(self.network.get_lane(lane_index), p, t_clear)
+                    for p in walkers
                 ):
-                    continue  # the walkers are on the other side and will not reach this lane in time
+                    continue
                 a = vehicle.yield_acceleration(max(gap, 0.0))
                 acc = a if acc is None else min(acc, a)
         return acc
@@ -344,8 +348,9 @@ CONFLICT_TIMES = np.arange(
 
 
 def conflicting_pairs(vehicles: list[Any]) -> list[tuple[int, int]]:
-    """The pairs ``(i, j)``, ``i < j``, in highway-env's order, for which ``RegulatedRoad.is_conflict_possible``
-    holds: each path predicted once, the pairs that never come within a vehicle length skipped."""
+    """The pairs ``(i, j)``, ``i < j``, in highway-env's order, for which
+    ``RegulatedRoad.is_conflict_possible`` holds: each path predicted once, the pairs that never
+    come within a vehicle length skipped."""
     if len(vehicles) < 2:
         return []
     paths = [v.predict_trajectory_constant_speed(CONFLICT_TIMES) for v in vehicles]

@@ -1,4 +1,5 @@
-"""A highway-env road's lanes, lane markings and tpsim's crosswalks as a ``RoadMap`` (tpsim's frame)."""
+"""A highway-env road's lanes, lane markings and tpsim's crosswalks as a ``RoadMap`` (tpsim's
+frame)."""
 
 from __future__ import annotations
 

@@ -38,8 +38,8 @@ def env_from_config(
     pedestrians: float = 1.0,
     bicycles: float = 1.0,
 ) -> Any:
-    """A reset env of a resolved config (``envs.resolve_config``) at ``density``, with the pedestrian
-    and bicycle rates further multiplied by ``pedestrians`` and ``bicycles``."""
+    """A reset env of a resolved config (``envs.resolve_config``) at ``density``, with the
+    pedestrian and bicycle rates further multiplied by ``pedestrians`` and ``bicycles``."""
     from tpsim.simulators.highway.config import scaled
     from tpsim.simulators.highway.envs import ENVS
 

@@ -7,9 +7,9 @@ additions shared through ``MixedVehicle``:
   resets ``target_speed`` to the lane's speed limit after a vehicle has yielded);
 - a lateral offset in the lane (bicycles keep to the right, cars shift left to pass a bicycle
   inside a single lane without touching it);
-- yielding to pedestrians: the road (``road.MixedRoadMixin``) knows which crosswalk lanes are occupied, and
-  each vehicle caps its IDM acceleration by the IDM term of a stopped virtual obstacle just
-  before the first occupied crosswalk on its path.
+- yielding to pedestrians: the road (``road.MixedRoadMixin``) knows which crosswalk lanes are
+  occupied, and each vehicle caps its IDM acceleration by the IDM term of a stopped virtual obstacle
+  just before the first occupied crosswalk on its path.
 
 Coordinates are highway-env's (y down); lateral offsets are positive to the driver's right.
 """
@@ -46,8 +46,9 @@ class MixedVehicle(IDMVehicle):
     IDM drives at exactly the speed it wants; people do not. ``ACCEL_NOISE`` [m/s2] adds a
     drifting error to the acceleration (an Ornstein-Uhlenbeck process with correlation time
     ``ACCEL_NOISE_TAU`` [s]; it never moves a stopped vehicle off, and while IDM brakes hard it
-    may only add to the braking) and ``LATERAL_WANDER`` [m] one to the lateral target in the lane (weaving, time
-    ``LATERAL_WANDER_TAU``). Both are 0 by default; they draw from the vehicle's own generator.
+    may only add to the braking) and ``LATERAL_WANDER`` [m] one to the lateral target in the lane
+    (weaving, time ``LATERAL_WANDER_TAU``). Both are 0 by default; they draw from the vehicle's own
+    generator.
     """
 
     TPSIM_TYPE: int = int(AgentType.SMALL_VEHICLE)
@@ -77,8 +78,9 @@ class MixedVehicle(IDMVehicle):
         super().__init__(*args, **kwargs)
 
     def set_behaviour(self, params: dict[str, float], rng: np.random.Generator) -> None:
-        """Set this vehicle's parameters from a scenario's ``idm.<kind>`` table (``BEHAVIOUR_KEYS``);
-        the noises, if on, draw from a generator spawned from ``rng`` (no draw from ``rng`` itself)."""
+        """Set this vehicle's parameters from a scenario's ``idm.<kind>`` table
+        (``BEHAVIOUR_KEYS``); the noises, if on, draw from a generator spawned from ``rng`` (no draw
+        from ``rng`` itself)."""
         for key, value in params.items():
             setattr(self, BEHAVIOUR_KEYS[key], float(value))
         self.lateral_target = self.LANE_OFFSET
@@ -231,7 +233,8 @@ class MixedVehicle(IDMVehicle):
         return float(np.clip(steering_angle, -self.MAX_STEERING_ANGLE, self.MAX_STEERING_ANGLE))
 
     def yield_acceleration(self, gap: float) -> float:
-        """IDM acceleration [m/s2] towards a stopped obstacle ``gap`` metres ahead of the front bumper."""
+        """IDM acceleration [m/s2] towards a stopped obstacle ``gap`` metres ahead of the front
+        bumper."""
         v = max(self.speed, 0.0)
         gap = gap - self.YIELD_STOP_GAP
         if gap <= 0.1:
