@@ -303,7 +303,7 @@ def _both(a: torch.Tensor | None, b: torch.Tensor | None) -> torch.Tensor | None
     return b if a is None else a if b is None else a & b
 
 
-# a super node's members: ``[B, K, N]`` weights, ``[B * K]`` and ``[B * K, 1]`` masks (or None, None)
+# a super node's members: ``[B, K, N]`` weights, ``[B * K]`` and ``[B * K, 1]`` masks (or two Nones)
 Members = tuple[torch.Tensor, torch.Tensor | None, torch.Tensor | None]
 
 
