@@ -1,11 +1,12 @@
-"""``inputs = "xy+heading+size"``: the box heading and size reach the networks, in the agent's frame."""
+"""``inputs = "xy+heading+size"``: the box heading and size reach the networks, in the agent's
+frame."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from tests.models.test_trafficpredict import _predictor, _scene
+from tests.models.networks.test_trafficpredict import _predictor, _scene
 from tpsim.datasets.windows import Scene
 from tpsim.errors import TpsimError
 from tpsim.models.networks.zoo import build_model
