@@ -480,11 +480,12 @@ def report(root: Path, out: Path) -> None:
                 else:
                     fa.append("-")
             r = rhos[obs]
-            headline.append(
-                f"| {env.split('/')[-1]} / {fam} | {obs} | {max(k for _, k in hl)} "
-                f"| {hl[0][0]} | {hl[1][0]} | {fa[0]} | {fa[1]} "
-                f"| {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}] |"
-            )
+            if max(k for _, k in hl) > 0:  # not a perception run for the oracle alone
+                headline.append(
+                    f"| {env.split('/')[-1]} / {fam} | {obs} | {max(k for _, k in hl)} "
+                    f"| {hl[0][0]} | {hl[1][0]} | {fa[0]} | {fa[1]} "
+                    f"| {r[0]:+.2f} [{r[1]:+.2f}, {r[2]:+.2f}] |"
+                )
         figure(
             f"{env} / {fam} (density {dens:g}): score vs open-loop WSADE",
             rows,
