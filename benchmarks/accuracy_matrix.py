@@ -13,6 +13,7 @@ probability 0.3. Validation: every 8th real train file and the last file of each
 Commands (one thread; both settings in one process, seed by seed, so that an interrupted run has every
 setting's first seeds; finished runs under --runs are reused):
     .venv/bin/python -m benchmarks.accuracy --matrix --budget slot40
+    .venv/bin/python -m benchmarks.accuracy --matrix --budget slot70 --models TP-Res,STT
     .venv/bin/python -m benchmarks.accuracy --matrix --ship
 ("full", the default, is the budget the matrix was designed for: 20 epochs of 150 batches.)
 ``--ship`` trains nothing: of the TrafficPredict rows (TP, TP-Res) and their seeds it takes the run with
@@ -73,6 +74,8 @@ BUDGETS = {
     "probe": Budget(seeds=(0,), epochs=3, batches=100, patience=3),
     # what one CPU slot of the shared 2-core machine does in about 40 minutes (both settings, 3 seeds)
     "slot40": Budget(epochs=8, batches=80, warmup=50, patience=3),
+    # what one CPU slot does in about 70 minutes for TP-Res and STT (both settings, 3 seeds)
+    "slot70": Budget(epochs=12, batches=150, warmup=100, patience=4),
     "smoke": Budget(seeds=(0,), epochs=1, batches=3, warmup=0, patience=1),
 }
 # label -> (model kind, hyper-parameters)
