@@ -192,3 +192,25 @@ def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]
         ) from None
     model.eval()
     return model, header
+
+
+def optimiser_tensors(
+    opt: torch.optim.Optimizer,
+) -> tuple[dict[str, torch.Tensor], dict[str, Any]]:
+    """An optimiser's state as tensors and the rest (for ``save_tensors``)."""
+    sd = opt.state_dict()
+    tensors = {
+        f"{i}.{k}": v for i, st in sd["state"].items() for k, v in st.items() if torch.is_tensor(v)
+    }
+    return tensors, {"param_groups": sd["param_groups"]}
+
+
+def load_optimiser(
+    opt: torch.optim.Optimizer, meta: dict[str, Any], tensors: dict[str, torch.Tensor]
+) -> None:
+    """Load into ``opt`` the state ``optimiser_tensors`` gave (as ``read_tensors`` reads it)."""
+    state: dict[int, dict[str, torch.Tensor]] = {}
+    for key, v in tensors.items():
+        i, name = key.split(".", 1)
+        state.setdefault(int(i), {})[name] = v
+    opt.load_state_dict({"state": state, "param_groups": meta["param_groups"]})
