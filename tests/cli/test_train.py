@@ -24,7 +24,9 @@ def tiny_folder(tmp_path: Path) -> Path:
     return folder
 
 
-@pytest.mark.parametrize("flags", [[], ["--scene-frame", "--paper-loss", "--ema", "0.9"]])
+@pytest.mark.parametrize(
+    "flags", [[], ["--scene-frame", "--paper-loss", "--ema", "0.9"], ["--swa-start", "2"]]
+)
 def test_train_then_evaluate(
     tiny_folder: Path, tmp_path: Path, flags: list[str], capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -56,6 +58,8 @@ def test_train_then_evaluate(
     assert cfg["hparams"].get("agent_frame", True) == ("--scene-frame" not in flags)
     assert cfg["ema"] == (0.9 if "--ema" in flags else None)
     assert (out / "last.ema.safetensors").exists() == ("--ema" in flags)
+    assert cfg["swa_start"] == (2 if "--swa-start" in flags else None)
+    assert (out / "last.swa.safetensors").exists() == ("--swa-start" in flags)
     log = json.loads((out / "log.json").read_text())
     assert [h["batches"] for h in log["history"]] == [2, 2]
     capsys.readouterr()

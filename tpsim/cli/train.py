@@ -119,6 +119,13 @@ def train(
         help="Keep an exponential moving average of the weights with this decay "
         "(e.g. 0.99) and validate and save the average.",
     ),
+    swa_start: int = typer.Option(
+        None,
+        min=1,
+        max=PATIENCE_MAX,
+        help="Checkpoint averaging: from this epoch on, validate and save the mean of the "
+        "weights at the end of every epoch (exclusive with --ema).",
+    ),
     lr_schedule: str = typer.Option(
         "staircase",
         callback=one_of(LR_SCHEDULES),
@@ -191,6 +198,7 @@ def train(
         max_batches=max_batches,
         max_minutes=max_minutes,
         ema=ema,
+        swa_start=swa_start,
         hparams=hparams,
         weights=shares,
         observation=observation,

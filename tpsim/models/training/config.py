@@ -8,6 +8,7 @@ from typing import Annotated, Any, Literal
 
 from tpsim.config import Range, check_in_place, from_table
 from tpsim.datasets.windows import HORIZON_RANGE
+from tpsim.errors import TpsimError
 from tpsim.observation import LEVEL_RANGE
 from tpsim.simulators.base import SEED_RANGE
 
@@ -60,6 +61,10 @@ class TrainConfig:
     # decay of an exponential moving average of the weights, updated after every batch; the average
     # is what is validated and saved as best.safetensors (None: the weights themselves)
     ema: Annotated[float, Range(0, 1, lo_open=True, hi_open=True)] | None = None
+    # checkpoint averaging (stochastic weight averaging): from this epoch (1-based) on, the mean of
+    # the weights at the end of every epoch is what is validated and saved (None: no such average;
+    # exclusive with ema)
+    swa_start: Annotated[int, Range(1, 100_000)] | None = None
     # share of each training source in every epoch (one per source, summing to 1); None: every
     # window of every source once, i.e. shares proportional to the sources' window counts
     weights: tuple[Share, ...] | None = None
@@ -94,6 +99,10 @@ class TrainConfig:
         from tpsim.models.training.header import check_hparams
 
         check_hparams("training config", self.model, self.hparams)
+        if self.ema is not None and self.swa_start is not None:
+            raise TpsimError(
+                "training config: ema and swa_start: give one weight average, not both"
+            )
         if self.observation is not None:
             from tpsim.observation import observation_from_spec
 

@@ -31,7 +31,14 @@ from tpsim.format.tracks import Tracks
 from tpsim.models.networks.core import StepModel
 from tpsim.models.networks.zoo import build_model
 from tpsim.models.training.augment import noisy_windows, reflections
-from tpsim.models.training.averaging import EMA_FILE, resume_average, weight_average
+from tpsim.models.training.averaging import (
+    after_batch,
+    after_epoch,
+    average_file,
+    averaged,
+    resume_average,
+    weight_average,
+)
 from tpsim.models.training.checkpoint import (
     load_model,
     load_optimiser,
@@ -175,8 +182,8 @@ class Run:
 
     @property
     def scored(self) -> StepModel:
-        """The weights that are validated and kept: the average where there is one."""
-        return self.model if self.average is None else self.average.module
+        """The weights that are validated and kept: the average once there is one."""
+        return self.average.module if averaged(self.average) else self.model
 
 
 def _adam(cfg: TrainConfig, model: StepModel) -> torch.optim.Optimizer:
@@ -217,8 +224,8 @@ def resume_run(
     start = int(summary["epochs_done"])
     log(f"resuming {cfg.model} after epoch {start}")
     average = weight_average(cfg, model)
-    if average is not None and start > 0:
-        resume_average(average, out)
+    if average is not None:
+        resume_average(cfg, average, out, start)
     return Run(model, opt, average, start)
 
 
@@ -280,9 +287,9 @@ def train_epoch(
     class_weight: torch.Tensor | None = None,
     progress: bool = False,
 ) -> EpochStats:
-    """``n_batches`` optimiser steps on ``windows`` (mixed from the sources by ``cfg.weights``),
-    each followed by an update of the weight average; stops early once ``cfg.max_minutes`` have
-    passed since ``t0``."""
+    """``n_batches`` optimiser steps on ``windows`` (mixed from the sources by ``cfg.weights``), each
+    followed by an update of the moving average (``cfg.ema``) and the epoch by one of the checkpoint
+    average (``cfg.swa_start``); stops early once ``cfg.max_minutes`` have passed since ``t0``."""
     rng = np.random.default_rng([cfg.seed, epoch])
     lr = learning_rate(cfg, epoch, 0, n_batches)
     _set_lr(run.opt, lr)
@@ -319,8 +326,7 @@ def train_epoch(
         loss.backward()
         torch.nn.utils.clip_grad_value_(run.model.parameters(), cfg.clip)
         run.opt.step()
-        if run.average is not None:
-            run.average.update_parameters(run.model)
+        after_batch(cfg, run.average, run.model)
         tot += float(loss.detach())
         cnt += 1
         if bar is not None:
@@ -331,6 +337,7 @@ def train_epoch(
             break
     if bar is not None:
         bar.close()
+    after_epoch(cfg, run.average, run.model, epoch)
     return EpochStats(lr, p_teacher, tot / max(cnt, 1), cnt, te, stopped)
 
 
@@ -405,7 +412,7 @@ def write_checkpoints(
         save_checkpoint(out / "best.safetensors", run.scored, header)
     save_checkpoint(out / LAST, run.model, header)
     if run.average is not None:
-        save_checkpoint(out / EMA_FILE, run.scored, header)
+        save_checkpoint(out / average_file(cfg), run.scored, header)
     tensors, meta = optimiser_tensors(run.opt)
     save_tensors(out / LAST_OPTIM, tensors, meta)
     write_json(out / "log.json", summary)
@@ -425,9 +432,9 @@ def train(
     lists, described by ``sources``, one dict each, e.g. ``{"path": ..., "split": ...}``).
 
     Writes ``last.safetensors``, ``last.optim.safetensors``, ``best.safetensors`` (lowest
-    validation score), ``config.json`` and ``log.json`` under ``out`` (with ``cfg.ema`` also
-    ``last.ema.safetensors``, the running average that resuming continues). Returns the training
-    summary stored in the checkpoints' header.
+    validation score), ``config.json`` and ``log.json`` under ``out`` (with ``cfg.ema`` or
+    ``cfg.swa_start`` also ``last.ema.safetensors`` or ``last.swa.safetensors``, the average that
+    resuming continues). Returns the training summary stored in the checkpoints' header.
     """
     out = Path(out)
     d = prepare_data(cfg, tracks, data, sources)
