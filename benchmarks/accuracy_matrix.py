@@ -1,24 +1,32 @@
-"""The accuracy matrix (results/accuracy.md, .json, accuracy_curves.png): CV, Kalman, TrafficPredict as in
-the paper, TrafficPredict with the residual head (tp-res), the spatio-temporal transformer baseline (stt)
-and the residual head alone (res-mlp), each learned model trained for 3 seeds on the same data with the
-same budget; scored per class at obs 4 / pred 6 and 6 / 6 on the real test split, on a clean version of
-it (smoothed, scored against the smoothed future), and on synthetic traffic exact and observed through
-`apollo` (scored against the exact future).
+r"""The accuracy matrix (results/accuracy.md, .json, accuracy_curves.png).
 
-Data (the transfer recipe, benchmarks/transfer.py "TP mix10, exact 0.3"): the real train split, SUMO
-crossroad and highway-env hw-intersection (seed 1, 600 s each) with weights 0.6 / 0.2 / 0.2, the synthetic
-files observed through `apollo` at a level drawn from U(0, 2) per file and epoch or left exact with
-probability 0.3. Validation: every 8th real train file and the last file of each synthetic source.
+CV, Kalman, TrafficPredict as in the paper, TrafficPredict with the residual head (tp-res), the
+spatio-temporal transformer baseline (stt) and the residual head alone (res-mlp), each learned
+model trained for 3 seeds on the same data with the same budget; scored per class at obs 4 / pred 6
+and 6 / 6 on the real test split, on a clean version of it (smoothed, scored against the smoothed
+future), and on synthetic traffic exact and observed through `apollo` (scored against the exact
+future).
 
-Commands (one thread; both settings in one process, seed by seed, so that an interrupted run has every
-setting's first seeds; finished runs under --runs are reused):
+Data (the transfer recipe, benchmarks/transfer.py "TP mix10, exact 0.3"): the real train split,
+SUMO crossroad and highway-env hw-intersection (seed 1, 600 s each) with weights 0.6 / 0.2 / 0.2,
+the synthetic files observed through `apollo` at a level drawn from U(0, 2) per file and epoch or
+left exact with probability 0.3. Validation: every 8th real train file and the last file of each
+synthetic source.
+
+Commands (one thread; both settings in one process, seed by seed, so that an interrupted run has
+every setting's first seeds; finished runs under --runs are reused; each budget has its own rows,
+``label [budget]``):
     .venv/bin/python -m benchmarks.accuracy --matrix --budget slot40
-    .venv/bin/python -m benchmarks.accuracy --matrix --budget slot70 --models TP-Res,STT
-    .venv/bin/python -m benchmarks.accuracy --matrix --ship
+    .venv/bin/python -m benchmarks.accuracy --matrix --budget slot70 --models TP-Res,STT \
+        --runs runs/accuracy_matrix_slot70 --finished-only
+    .venv/bin/python -m benchmarks.accuracy --matrix --ship --budget slot70 \
+        --runs runs/accuracy_matrix_slot70
 ("full", the default, is the budget the matrix was designed for: 20 epochs of 150 batches.)
-``--ship`` trains nothing: of the TrafficPredict rows (TP, TP-Res) and their seeds it takes the run with
-the lowest WSADE on the real validation files (the test split plays no part) and writes it as
-tpsim/pretrained/trafficpredict_o{obs}p{pred}.safetensors (float16); the row "TP shipped" is then rescored.
+``--finished-only`` trains nothing: it scores the finished runs under --runs and skips the others.
+``--ship`` trains nothing: of the TrafficPredict rows (TP, TP-Res) of ``--budget`` and their seeds
+it takes the run with the lowest WSADE on the real validation files (the test split plays no part)
+and writes it as tpsim/pretrained/trafficpredict_o{obs}p{pred}.safetensors (float16); the row
+"TP shipped" is then rescored.
 """
 
 from __future__ import annotations
@@ -56,9 +64,10 @@ from tpsim.models.training.sources import split_source
 
 @dataclass(frozen=True)
 class Budget:
-    """What every learned model gets: ``epochs`` of ``batches`` batches of 8 scenes, a cosine learning
-    rate from ``lr`` after ``warmup`` batches, early stopping after ``patience`` epochs without a better
-    validation ADE, and an exponential moving average of the weights (decay ``ema``) validated and kept."""
+    """What every learned model gets: ``epochs`` of ``batches`` batches of 8 scenes, a cosine
+    learning rate from ``lr`` after ``warmup`` batches, early stopping after ``patience`` epochs
+    without a better validation ADE, and an exponential moving average of the weights (decay
+    ``ema``) validated and kept."""
 
     seeds: tuple[int, ...] = (0, 1, 2)
     epochs: int = 20
@@ -174,13 +183,39 @@ def run_dir(runs: Path, label: str, obs: int, pred: int, seed: int) -> Path:
     return runs / f"{MODELS[label][0]}_o{obs}p{pred}_s{seed}"
 
 
+def row_name(label: str, budget: str) -> str:
+    """The matrix row of ``label``'s runs under ``budget`` (runs of several budgets share it)."""
+    return f"{label} [{budget}]"
+
+
+def label_of(row: str) -> tuple[str, str]:
+    """(model label, budget name) of a row that ``row_name`` named."""
+    label, _, budget = row.rpartition(" [")
+    return label, budget.removesuffix("]")
+
+
+def run_rows(res: dict) -> list[str]:
+    """The learned rows of a setting, in ``MODELS`` order, then by budget."""
+    return sorted(res["runs"], key=lambda r: (list(MODELS).index(label_of(r)[0]), r))
+
+
 def train_run(
-    label: str, seed: int, obs: int, pred: int, b: Budget, data: tuple, runs: Path
-) -> Path:
-    """Train ``label`` (or reuse its finished run); returns the run folder."""
+    label: str,
+    seed: int,
+    obs: int,
+    pred: int,
+    b: Budget,
+    data: tuple,
+    runs: Path,
+    finished_only: bool = False,
+) -> Path | None:
+    """Train ``label`` (or reuse its finished run); returns the run folder (``None``: not
+    finished and ``finished_only``)."""
     kind, hp = MODELS[label]
     run = run_dir(runs, label, obs, pred, seed)
     cfg = config(kind, hp, seed, obs, pred, b)
+    if finished_only and not (run / "done.json").exists():
+        return None
     if (run / "done.json").exists():
         if TrainConfig.from_dict(json.loads((run / "config.json").read_text())) != cfg:
             raise SystemExit(
@@ -223,20 +258,23 @@ def run_record(run: Path, obs: int, pred: int, val_windows: list, sets: dict) ->
     }
 
 
-def ship(doc: dict, runs: Path) -> None:
-    """Write the TrafficPredict run with the lowest real validation WSADE of each setting as the shipped checkpoint."""
+def ship(doc: dict, runs: Path, budget: str) -> None:
+    """Write the TrafficPredict run of ``budget`` (its runs under ``runs``) with the lowest real
+    validation WSADE of each setting as the shipped checkpoint."""
     for res in doc["settings"].values():
         obs, pred = res["obs"], res["pred"]
+        rows = [row_name(label, budget) for label in SHIPPABLE]
         cands = {
-            (label, seed): r["real_val_wsade"]
-            for label in SHIPPABLE
-            for seed, r in res["runs"].get(label, {}).items()
+            (row, seed): r["real_val_wsade"]
+            for row in rows
+            for seed, r in res["runs"].get(row, {}).items()
         }
-        label, seed = min(cands, key=cands.__getitem__)
+        row, seed = min(cands, key=cands.__getitem__)
+        label = label_of(row)[0]
         model, header = load_model(run_dir(runs, label, obs, pred, int(seed)) / "best.safetensors")
         recipe = (
-            f"benchmarks/accuracy_matrix.py row {label!r}, seed {seed} (lowest WSADE on the real validation files "
-            f"of rows {', '.join(SHIPPABLE)} x seeds {sorted({s for _, s in cands})})"
+            f"benchmarks/accuracy_matrix.py row {row!r}, seed {seed} (lowest WSADE on the real "
+            f"validation files of rows {', '.join(rows)} x seeds {sorted({s for _, s in cands})})"
         )
         save_checkpoint(
             pretrained_path("trafficpredict", obs, pred),
@@ -245,7 +283,7 @@ def ship(doc: dict, runs: Path) -> None:
             half=True,
         )
         res["shipped"] = {
-            "label": label,
+            "label": row,
             "seed": seed,
             "recipe": recipe,
             "candidates": {f"{k[0]} s{k[1]}": v for k, v in sorted(cands.items())},
@@ -259,9 +297,8 @@ def _mean_sd(vals: list[float]) -> tuple[float, float]:
 def rows_of(res: dict) -> dict[str, list[dict]]:
     """Label -> the score tables of its seeds (one entry for the physics and shipped rows)."""
     out = {label: [res["fixed"][label]] for label in ("CV", "Kalman") if label in res["fixed"]}
-    for label in MODELS:
-        if label in res["runs"]:
-            out[label] = [r["scores"] for _, r in sorted(res["runs"][label].items())]
+    for row in run_rows(res):
+        out[row] = [r["scores"] for _, r in sorted(res["runs"][row].items())]
     out.update({label: [s] for label, s in res["fixed"].items() if label not in out})
     return out
 
@@ -272,26 +309,40 @@ def cell(vals: list[float], ref: float | None, digits: int = 3) -> str:
     return text + (f" ({m / ref:.3f} x)" if ref else "")
 
 
+def commands() -> list[str]:
+    """The commands of this module's docstring (continued lines kept)."""
+    out: list[str] = []
+    for line in __doc__.splitlines():
+        if line.startswith("    .venv") or (out and out[-1].endswith("\\") and line[:8].isspace()):
+            out.append(line[4:])
+    return out
+
+
+def budget_lines(budgets: dict[str, dict]) -> list[str]:
+    """One line per budget that a row ran (``[name]`` in the row's label)."""
+    return [
+        f"- `[{name}]`: {b['epochs']} epochs of {b['batches']} batches of 8 scenes at most, Adam "
+        f"with a cosine learning rate from {b['lr']:g} after {b['warmup']} warm-up batches, early "
+        f"stopping after {b['patience']} epochs without a better validation ADE, an exponential "
+        f"moving average of the weights (decay {b['ema']}) validated and kept."
+        for name, b in sorted(budgets.items())
+    ]
+
+
 def markdown(doc: dict) -> str:
-    b = doc["budget"]
     lines = [
         "# Accuracy matrix",
         "",
         "Commands (benchmarks/accuracy_matrix.py):",
         "",
         "```",
-        *(
-            line.strip()
-            for line in __doc__.splitlines()
-            if line.startswith("    /work/bin") or line.startswith("    .venv")
-        ),
+        *commands(),
         "```",
         "",
-        f"**Budget** (every learned model, every seed): {b['epochs']} epochs of {b['batches']} batches of 8 scenes at most, "
-        f"Adam with a cosine learning rate from {b['lr']:g} after {b['warmup']} warm-up batches, early stopping after "
-        f"{b['patience']} epochs without a better validation ADE, an exponential moving average of the weights (decay "
-        f"{b['ema']}) validated and kept; seeds {list(b['seeds'])}. The best epoch by validation ADE (pooled over the "
-        "three sources' validation files) is scored.",
+        "**Budgets** (every seed of a row; the seeds are those of the training table). The best "
+        "epoch by validation ADE (pooled over the three sources' validation files) is scored.",
+        "",
+        *budget_lines(doc.get("budgets", {})),
         "",
         "**Data**: the transfer recipe (benchmarks/transfer.py `TP mix10, exact 0.3`): real train split + crossroad + "
         "hw-intersection (seed 1, 600 s each), weights 0.6 / 0.2 / 0.2, the synthetic files observed through `apollo` at "
@@ -362,7 +413,7 @@ def markdown(doc: dict) -> str:
 
 def learning_curves(res: dict) -> list[str]:
     """Validation ADE per epoch (pooled validation files, the EMA weights), mean over seeds."""
-    labels = list(res["runs"])
+    labels = run_rows(res)
     if not labels:
         return []
     n = max(len(r["history"]) for seeds in res["runs"].values() for r in seeds.values())
@@ -398,8 +449,8 @@ def training_table(res: dict) -> list[str]:
         "| model | seed | batches | best epoch | stopped early | seconds | pooled val ADE | real val WSADE |",
         "|---|---|---|---|---|---|---|---|",
     ]
-    for label, seeds in res["runs"].items():
-        for seed, r in sorted(seeds.items()):
+    for label in run_rows(res):
+        for seed, r in sorted(res["runs"][label].items()):
             lines.append(
                 f"| {label} | {seed} | {r['batches']} | {r['best_epoch']} | {'yes' if r['stopped_early'] else 'no'} | "
                 f"{r['seconds']:.0f} | {r['best_val_ade']:.3f} | {r['real_val_wsade']:.3f} |"
@@ -426,7 +477,7 @@ def targets(res: dict) -> list[str]:
         return statistics.mean(s[column][key] for s in rows[label])
 
     out = ["Targets (mean of the seeds):", ""]
-    for label in (*MODELS, SHIPPED):
+    for label in (*run_rows(res), SHIPPED):
         if label not in rows:
             continue
         real = mean(label, "real test") / cv["real test"]["wsade"]
@@ -443,12 +494,15 @@ def targets(res: dict) -> list[str]:
             f"hw-intersection exact) {' / '.join(f'{v:.3f}' for v in clean)} x CV (target 1.00: "
             f"{'met' if max(clean) <= 1.0 else 'not met'})."
         )
-    if "STT" in rows:
-        for label in ("TP (paper)", "TP-Res", SHIPPED):
+    for stt in (r for r in run_rows(res) if label_of(r)[0] == "STT"):
+        budget = label_of(stt)[1]
+        tp = [row_name(label, budget) for label in ("TP (paper)", "TP-Res")]
+        for label in (*tp, SHIPPED):
             if label in rows:
-                d = mean(label, "real test") - mean("STT", "real test")
+                d = mean(label, "real test") - mean(stt, "real test")
+                verdict = "better" if d < 0 else "not better"
                 out.append(
-                    f"- {label} against STT on the real test split: {d:+.3f} m WSADE ({'better' if d < 0 else 'not better'})."
+                    f"- {label} against {stt} on the real test split: {d:+.3f} m WSADE ({verdict})."
                 )
     return out
 
@@ -462,7 +516,8 @@ def plot_curves(doc: dict, path: Path) -> None:
     settings = list(doc["settings"].values())
     fig, axes = plt.subplots(1, len(settings), figsize=(6 * len(settings), 4), squeeze=False)
     for ax, res in zip(axes[0], settings, strict=True):
-        for k, (label, seeds) in enumerate(res["runs"].items()):
+        for k, label in enumerate(run_rows(res)):
+            seeds = res["runs"][label]
             for j, (_, r) in enumerate(sorted(seeds.items())):
                 ax.plot(
                     [h["epoch"] for h in r["history"]],
@@ -504,6 +559,11 @@ def main(argv: list[str] | None = None) -> None:
         help="train nothing: ship from the finished runs and rescore (see above)",
     )
     ap.add_argument(
+        "--finished-only",
+        action="store_true",
+        help="train nothing: score the finished runs under --runs, skip the others",
+    )
+    ap.add_argument(
         "--report-only",
         action="store_true",
         help="train nothing: rewrite accuracy.md from accuracy.json",
@@ -520,7 +580,7 @@ def main(argv: list[str] | None = None) -> None:
     env = envelope(
         threads=args.threads
     )  # the file's envelope names the run that wrote it last; each setting keeps its own
-    ours: dict = {"settings": {}, "budget": asdict(budget), "budget_name": args.budget}
+    ours: dict = {"settings": {}, "budgets": {args.budget: asdict(budget)}}
 
     def flush() -> dict:
         # runs may overlap (a --ship beside a training run): merge ours into the file under a lock
@@ -538,9 +598,12 @@ def main(argv: list[str] | None = None) -> None:
                     "fixed": {**base.get("fixed", {}), **res.get("fixed", {})},
                     "runs": runs,
                 }
+            for res in doc["settings"].values():  # rows from before each budget had its own
+                res["runs"] = {k: v for k, v in res["runs"].items() if label_of(k)[1]}
             doc["settings"] = dict(sorted(doc["settings"].items()))
-            doc["budget"] = ours.get("budget", doc.get("budget"))
-            doc["budget_name"] = ours.get("budget_name", doc.get("budget_name"))
+            doc["budgets"] = {**doc.get("budgets", {}), **ours.get("budgets", {})}
+            for key in ("budget", "budget_name"):
+                doc.pop(key, None)
             plot_curves(doc, args.out / "accuracy_curves.png")
             write_result(
                 "accuracy", doc, markdown(doc), out=args.out, env=env, files=["accuracy_curves.png"]
@@ -550,7 +613,7 @@ def main(argv: list[str] | None = None) -> None:
     if args.report_only or args.ship:
         doc = read_result(json_path)
         if args.ship:
-            ship(doc, args.runs)
+            ship(doc, args.runs, args.budget)
             for res in doc["settings"].values():
                 sets = test_sets(res["obs"], res["pred"], args.gen)
                 res["fixed"][SHIPPED] = score(
@@ -559,11 +622,7 @@ def main(argv: list[str] | None = None) -> None:
                 res["shipped_note"] = res["shipped"]["recipe"]
             ours = doc
         else:
-            ours = {
-                "settings": {},
-                "budget": doc.get("budget"),
-                "budget_name": doc.get("budget_name"),
-            }
+            ours = {"settings": {}, "budgets": {}}
         flush()
         print((args.out / "accuracy.md").read_text())
         return
@@ -599,9 +658,11 @@ def main(argv: list[str] | None = None) -> None:
         for key, (obs, pred, sets, val_w) in prepared.items():
             res = ours["settings"][key]
             for label in args.models.split(","):
-                run = train_run(label, seed, obs, pred, budget, data, args.runs)
+                run = train_run(label, seed, obs, pred, budget, data, args.runs, args.finished_only)
+                if run is None:
+                    continue
                 rec = run_record(run, obs, pred, val_w, sets)
-                res["runs"].setdefault(label, {})[str(seed)] = rec
+                res["runs"].setdefault(row_name(label, args.budget), {})[str(seed)] = rec
                 print(
                     f"{key} {label} seed {seed}: real test WSADE {rec['scores']['real test']['wsade']:.3f} "
                     f"(CV {res['fixed']['CV']['real test']['wsade']:.3f}), real val WSADE {rec['real_val_wsade']:.3f}, "
