@@ -3,16 +3,18 @@
 A ``DirectModel`` encodes the observed frames of every agent (its subclass's ``encode``: TP's
 graph LSTMs, a transformer, or nothing) and maps that encoding, together with features of the
 agent's own observed track, to every future step in one go. The forecast is a physics forecast
-plus a learnt offset per step, both in the agent's frame (``tpsim.models.networks.core.agent_frames``):
+plus a learnt offset per step, both in the agent's frame
+(``tpsim.models.networks.core.agent_frames``):
 
     mean_t = p_last + a_p (p_fit - p_last) + t (v_cv + a_v (v_fit - v_cv)) + offset_t
 
-``v_cv`` is constant velocity's (the last two observed points, as ``tpsim.models.predictors.physics``),
-``p_fit`` / ``v_fit`` the least-squares line through the observed points at the last frame, and
-``a_p``, ``a_v`` and the offsets come from one output layer that starts at zero: an untrained
-model is constant velocity exactly, and what it learns is how far to trust the track's last step
-against its smoothed line, and where to leave it. Nothing is fed back, so a correction is not
-integrated into a speed (the rollout models' failure on tracks with one kink).
+``v_cv`` is constant velocity's (the last two observed points, as
+``tpsim.models.predictors.physics``), ``p_fit`` / ``v_fit`` the least-squares line through the
+observed points at the last frame, and ``a_p``, ``a_v`` and the offsets come from one output layer
+that starts at zero: an untrained model is constant velocity exactly, and what it learns is how far
+to trust the track's last step against its smoothed line, and where to leave it. Nothing is fed
+back, so a correction is not integrated into a speed (the rollout models' failure on tracks with one
+kink).
 
 The track features include a per-agent noise estimate over the observed frames (the RMS of the
 second differences and of the line fit's residuals, ``noise_input``): the same kink is a glitch on
@@ -87,10 +89,10 @@ def n_track_features(obs: int, noise: bool) -> int:
 
 
 def last_seen_frames(pos: torch.Tensor, present: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-    """``([M, 2, 2], [M, 2])``: each agent's frame (``agent_frames``) and position at its last present
-    observed frame. For the current agents that is ``agent_frames`` itself; an agent that left
-    earlier gets the frame of its track up to then (``agent_frames`` would give it the scene's axes,
-    and its features, which its neighbours read, would then turn with the scene)."""
+    """``([M, 2, 2], [M, 2])``: each agent's frame (``agent_frames``) and position at its last
+    present observed frame. For the current agents that is ``agent_frames`` itself; an agent that
+    left earlier gets the frame of its track up to then (``agent_frames`` would give it the scene's
+    axes, and its features, which its neighbours read, would then turn with the scene)."""
     m, obs = present.shape
     steps = torch.arange(obs)
     last = torch.where(present, steps, -1).max(dim=1).values.clamp_min(0)
@@ -118,8 +120,8 @@ def track_features(
     if rot is not None:
         loc = torch.einsum("mij,mtj->mti", rot, loc)
     steps = torch.arange(obs, device=pos.device)
-    # constant velocity as tpsim.models.predictors.physics.velocity(window=False): the latest present frame
-    # before the last one, the gap counted
+    # constant velocity as tpsim.models.predictors.physics.velocity(window=False): the latest
+    # present frame before the last one, the gap counted
     before = torch.where(present & (steps < obs - 1), steps, -1).max(dim=1).values
     ok = present[:, -1] & (before >= 0)
     rows = torch.arange(m, device=pos.device)
@@ -155,9 +157,9 @@ def track_features(
 def noise_features(
     loc: torch.Tensor, present: torch.Tensor, p_fit: torch.Tensor, v_fit: torch.Tensor
 ) -> torch.Tensor:
-    """``[M, 3]``: log(1 + x) of the RMS second difference [m per frame^2] over runs of three present
-    frames, of the RMS residual of the line fit [m], and of the first over the fitted speed (0 where
-    there are too few frames)."""
+    """``[M, 3]``: log(1 + x) of the RMS second difference [m per frame^2] over runs of three
+    present frames, of the RMS residual of the line fit [m], and of the first over the fitted speed
+    (0 where there are too few frames)."""
     m, obs = present.shape
     pf = present.to(loc.dtype)
     if obs >= 3:
@@ -203,7 +205,8 @@ class DirectModel(StepModel):
         anchor: torch.Tensor,
     ) -> torch.Tensor:
         """``[M, encoder_width]`` per agent from the observed frames (``pos`` ``[M, obs, 2]``, scene
-        frame; ``rot`` and ``anchor`` each agent's frame and last observed position, ``last_seen_frames``)."""
+        frame; ``rot`` and ``anchor`` each agent's frame and last observed position,
+        ``last_seen_frames``)."""
         return pos.new_zeros(pos.shape[0], 0)
 
     def rollout(
@@ -217,10 +220,12 @@ class DirectModel(StepModel):
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """As ``StepModel.rollout``; ``teacher`` is ignored (nothing is fed back) and ``observed``
         is refused (a direct model makes no one-step predictions inside the observed frames). With
-        ``generator`` each agent's path is one standard-normal pair through every step's Gaussian."""
+        ``generator`` each agent's path is one standard-normal pair through every step's
+        Gaussian."""
         if observed:
             raise TpsimError(
-                "direct models make no one-step predictions inside the observed frames (observed_weight must be 0)"
+                "direct models make no one-step predictions inside the observed frames "
+                "(observed_weight must be 0)"
             )
         c = self.config
         b, n, t_all = g.present.shape
@@ -280,7 +285,8 @@ def _extend(x: torch.Tensor, pred: int, grow: bool = True) -> torch.Tensor:
 
 
 def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
-    """``[M, T, 3]`` (sigma_x, sigma_y, rho), scene frame, of raw log sigmas and rho in the agent frames."""
+    """``[M, T, 3]`` (sigma_x, sigma_y, rho), scene frame, of raw log sigmas and rho in the agent
+    frames."""
     local = torch.cat(
         [
             raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(),
@@ -295,8 +301,9 @@ def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
 
 
 def observed_inputs(g: Graph, pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor | None):
-    """Per observed frame ``t``: ``(t, rel, disp, active, edge_active)`` as ``StepModel.rollout`` feeds a
-    step model (``rel`` and ``disp`` turned into the agent frames), for encoders built of step models."""
+    """Per observed frame ``t``: ``(t, rel, disp, active, edge_active)`` as ``StepModel.rollout``
+    feeds a step model (``rel`` and ``disp`` turned into the agent frames), for encoders built of
+    step models."""
     m, obs = present.shape
     rot_src = None if rot is None else rot.index_select(0, g.src)
     prev = torch.zeros(m, 2)

@@ -1,1 +1,2 @@
-"""Training the networks: the loop, several sources, augmentation, and the self-describing checkpoints it writes."""
+"""Training the networks: the loop, several sources, augmentation, and the self-describing
+checkpoints it writes."""

@@ -31,9 +31,9 @@ def observed_windows(
     stride: int | None = None,
     exact_future: bool = True,
 ) -> list[Window]:
-    """Windows of ``tracks`` observed through ``config`` (seeded by ``seed``); with ``exact_future`` the
-    future frames hold the exact positions of the observed rows (the ground truth to score against),
-    otherwise the observed ones. ``stride`` as in ``cut_windows``."""
+    """Windows of ``tracks`` observed through ``config`` (seeded by ``seed``); with ``exact_future``
+    the future frames hold the exact positions of the observed rows (the ground truth to score
+    against), otherwise the observed ones. ``stride`` as in ``cut_windows``."""
     from tpsim.observation import observe_with_truth
 
     o = observe_with_truth(tracks, config, seed)
@@ -77,5 +77,6 @@ def noisy_windows(
 
 
 def reflections(n: int, rng: np.random.Generator) -> np.ndarray:
-    """``[n]`` bool: which of ``n`` training scenes to mirror (y -> -y about the scene's origin), each with probability 1/2."""
+    """``[n]`` bool: which of ``n`` training scenes to mirror (y -> -y about the scene's origin),
+    each with probability 1/2."""
     return rng.random(n) < 0.5

@@ -62,7 +62,8 @@ def make_header(
 def save_checkpoint(
     path: str | os.PathLike[str], model: StepModel, header: dict[str, Any], half: bool = False
 ) -> None:
-    """Write ``model`` with ``header`` as safetensors, atomically; ``half`` stores float16 weights."""
+    """Write ``model`` with ``header`` as safetensors, atomically; ``half`` stores float16
+    weights."""
     from safetensors.torch import save
 
     tensors = {}
@@ -96,7 +97,8 @@ def save_tensors(
 
 
 def read_tensors(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
-    """``(header, tensors)`` of a checkpoint file (``.safetensors``, or ``.pt`` with weights only)."""
+    """``(header, tensors)`` of a checkpoint file (``.safetensors``, or ``.pt`` with weights
+    only)."""
     path = Path(path)
     if not path.is_file():
         raise TpsimError(f"{path}: no such checkpoint file")
@@ -124,15 +126,16 @@ def _read_pt(path: Path) -> tuple[dict[str, Any], dict[str, torch.Tensor]]:
 
     if not zipfile.is_zipfile(path):
         raise TpsimError(
-            f"{path}: not a PyTorch checkpoint (torch.save writes a zip archive; this file is not one)"
+            f"{path}: not a PyTorch checkpoint (torch.save writes a zip archive; this file is "
+            "not one)"
         )
     try:
         obj = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else "unsupported object"
         raise TpsimError(
-            f"{path}: refused: the checkpoint carries a pickle payload that weights_only loading does not "
-            f"allow ({first}); only tensors and plain containers are accepted"
+            f"{path}: refused: the checkpoint carries a pickle payload that weights_only loading "
+            f"does not allow ({first}); only tensors and plain containers are accepted"
         ) from None
     except (
         RuntimeError,
@@ -169,8 +172,9 @@ LEGACY_OPTIONS = {"agent_frame": False, "correction_scale": 0.1, "shared_base": 
 def load_model(path: str | os.PathLike[str]) -> tuple[StepModel, dict[str, Any]]:
     """Rebuild the model of a checkpoint (float32, eval mode) and return it with its header.
 
-    The header and tensors are checked against ``tpsim.models.training.header``'s schema first, and the
-    model's shapes against the tensors on the meta device, so nothing is allocated for a bad file.
+    The header and tensors are checked against ``tpsim.models.training.header``'s schema first, and
+    the model's shapes against the tensors on the meta device, so nothing is allocated for a bad
+    file.
     """
     from tpsim.models.networks.zoo import build_model, hparam_names
 

@@ -56,14 +56,16 @@ def check_header(src: str, header: Any) -> dict[str, Any]:
 
 def check_hparams(src: str, kind: str, hparams: dict[str, Any]) -> None:
     """Every hyper-parameter of ``hparams`` known to ``kind`` and of its default's type, sizes in
-    ``HPARAM_INT`` and scales in ``HPARAM_FLOAT``, else a ``TpsimError`` naming ``src`` and the key."""
+    ``HPARAM_INT`` and scales in ``HPARAM_FLOAT``, else a ``TpsimError`` naming ``src`` and the
+    key."""
     from tpsim.models.networks.zoo import hparam_defaults
 
     defaults = hparam_defaults(kind)
     for key, value in hparams.items():
         if key not in defaults:
             raise TpsimError(
-                f"{src}: unknown hyper-parameter {key!r} for model {kind!r} (known: {', '.join(sorted(defaults))})"
+                f"{src}: unknown hyper-parameter {key!r} for model {kind!r} "
+                f"(known: {', '.join(sorted(defaults))})"
             )
         default = defaults[key]
         name = f"hparams.{key}"
@@ -110,7 +112,8 @@ def check_tensors(src: str, tensors: Any, dtype: str | None) -> dict[str, torch.
             )
         if t.dtype not in allowed:
             raise TpsimError(
-                f"{src}: tensor {name!r} has dtype {t.dtype} (expected {', '.join(map(str, sorted(allowed, key=str)))})"
+                f"{src}: tensor {name!r} has dtype {t.dtype} "
+                f"(expected {', '.join(map(str, sorted(allowed, key=str)))})"
             )
         if t.layout != torch.strided or t.is_quantized:
             raise TpsimError(f"{src}: tensor {name!r} is not a dense tensor")
@@ -147,5 +150,6 @@ def check_shapes(
     for k, shape in shapes.items():
         if tuple(tensors[k].shape) != shape:
             raise TpsimError(
-                f"{src}: weights do not match model {kind!r}: {k} has shape {tuple(tensors[k].shape)}, the header's model {shape}"
+                f"{src}: weights do not match model {kind!r}: {k} has shape "
+                f"{tuple(tensors[k].shape)}, the header's model {shape}"
             )

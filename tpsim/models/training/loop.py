@@ -287,9 +287,10 @@ def train_epoch(
     class_weight: torch.Tensor | None = None,
     progress: bool = False,
 ) -> EpochStats:
-    """``n_batches`` optimiser steps on ``windows`` (mixed from the sources by ``cfg.weights``), each
-    followed by an update of the moving average (``cfg.ema``) and the epoch by one of the checkpoint
-    average (``cfg.swa_start``); stops early once ``cfg.max_minutes`` have passed since ``t0``."""
+    """``n_batches`` optimiser steps on ``windows`` (mixed from the sources by ``cfg.weights``),
+    each followed by an update of the moving average (``cfg.ema``) and the epoch by one of the
+    checkpoint average (``cfg.swa_start``); stops early once ``cfg.max_minutes`` have passed since
+    ``t0``."""
     rng = np.random.default_rng([cfg.seed, epoch])
     lr = learning_rate(cfg, epoch, 0, n_batches)
     _set_lr(run.opt, lr)

@@ -35,11 +35,11 @@ def batch_loss(
 ) -> tuple[torch.Tensor, torch.Tensor, int]:
     """(loss, summed displacement error [m], count) over the loss positions of ``windows``.
 
-    The loss is ``cfg.nll_weight`` times the mean Gaussian NLL plus ``cfg.ade_weight`` times the mean
-    displacement error of the means, plus ``cfg.observed_weight`` times the one-step NLL inside the
-    observed frames. Without ``cfg.nll_trains_mean`` the NLL sees the means and the network's hidden
-    states detached, so it fits only the output head's sigmas and rho and the displacement error
-    alone trains the network.
+    The loss is ``cfg.nll_weight`` times the mean Gaussian NLL plus ``cfg.ade_weight`` times the
+    mean displacement error of the means, plus ``cfg.observed_weight`` times the one-step NLL inside
+    the observed frames. Without ``cfg.nll_trains_mean`` the NLL sees the means and the network's
+    hidden states detached, so it fits only the output head's sigmas and rho and the displacement
+    error alone trains the network.
     """
     pred, ade_weight, nll_weight = cfg.pred, cfg.ade_weight, cfg.nll_weight
     observed_weight, nll_trains_mean = cfg.observed_weight, cfg.nll_trains_mean
@@ -119,7 +119,8 @@ def evaluate_loss(
 
 
 def class_weights(windows: Sequence[Window], share: Sequence[float] | None) -> torch.Tensor | None:
-    """``[4]`` loss weight per Category so that each scored class gets ``share`` of the loss (0 for other)."""
+    """``[4]`` loss weight per Category so that each scored class gets ``share`` of the loss (0 for
+    other)."""
     if share is None:
         return None
     counts = np.zeros(3)

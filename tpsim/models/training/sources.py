@@ -24,7 +24,8 @@ def split_source(tracks: Sequence[Tracks], val_every: int) -> tuple[list[Tracks]
 
     With at least ``val_every`` files, every ``val_every``-th file by sorted source name validates;
     with fewer but at least two, the last file; with one (a short generated run) the last
-    ``1 / val_every`` of its frames validates and the rest trains, so that every source is validated on.
+    ``1 / val_every`` of its frames validates and the rest trains, so that every source is validated
+    on.
     """
     order = sorted(range(len(tracks)), key=lambda i: tracks[i].source)
     if val_every <= 1:

@@ -46,7 +46,8 @@ def resume_differences(
     prev: dict[str, Any], cfg: TrainConfig, sources: Sequence[dict[str, Any]]
 ) -> list[str]:
     """What differs between the run recorded in a checkpoint header's ``training`` table (``prev``)
-    and ``cfg`` with its data (``sources``, as ``source_summary`` describes them): ``"obs 4 -> 6"``."""
+    and ``cfg`` with its data (``sources``, as ``source_summary`` describes them), e.g.
+    ``"obs 4 -> 6"``."""
 
     def plain(v: Any) -> Any:  # tuples as JSON has them
         return json.loads(json.dumps(v))
