@@ -1,18 +1,20 @@
-"""Accuracy on the real ApolloScape data: train TP, TP-NoCL, TP-NoSA, ED, SL, SA on the train
+r"""Accuracy on the real ApolloScape data: train TP, TP-NoCL, TP-NoSA, ED, SL, SA on the train
 split, score them and the physics baselines on the test split (paper's Table 2 layout).
 
 Command (the two settings run side by side, one thread each, on the 2-core machine):
     .venv/bin/python -m benchmarks.model_speed
     .venv/bin/python -m benchmarks.accuracy --settings 4/6 --threads 1 &
     .venv/bin/python -m benchmarks.accuracy --settings 6/6 --threads 1; wait
-    .venv/bin/python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed --seeds 1,2 --threads 1 &
-    .venv/bin/python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed --seeds 1,2 --threads 1; wait
+    .venv/bin/python -m benchmarks.accuracy --settings 4/6 --models trafficpredict,ed \
+        --seeds 1,2 --threads 1 &
+    .venv/bin/python -m benchmarks.accuracy --settings 6/6 --models trafficpredict,ed \
+        --seeds 1,2 --threads 1; wait
 (writes results/apolloscape.md and .json, merging what each run adds into what the file holds, the
 runs under runs/accuracy/). Seed 0 fills the main table; every seed, 0 included, goes into the
 table of seeds. ``--ship`` would write seed 0's TP, trained on real data only, as the shipped
 checkpoints tpsim/pretrained/trafficpredict_o{4,6}p6.safetensors; they were made that way until
-the transfer benchmark's recipe beat it (``benchmarks.transfer --ship``). The training budget is a number of
-batches, not a wall-clock time, so the run is reproducible.
+the transfer benchmark's recipe beat it (``benchmarks.transfer --ship``). The training budget is a
+number of batches, not a wall-clock time, so the run is reproducible.
 """
 
 from __future__ import annotations
@@ -87,9 +89,25 @@ def _seed_line(kind: str, rows: dict, cv: float) -> str:
     vals, mean, sd = _seed_stats(rows)
     peds = [rows[k]["ade_pedestrian"] for k in sorted(rows, key=int)]
     return (
-        f"| {LABELS.get(kind, kind)} ({', '.join(sorted(rows, key=int))}) | {' / '.join(f'{v:.3f}' for v in vals)} | "
-        f"{mean:.3f} | {sd:.3f} | {100 * (mean - cv) / cv:+.1f} % | {' / '.join(f'{v:.3f}' for v in peds)} |"
+        f"| {LABELS.get(kind, kind)} ({', '.join(sorted(rows, key=int))}) | "
+        f"{' / '.join(f'{v:.3f}' for v in vals)} | {mean:.3f} | {sd:.3f} | "
+        f"{100 * (mean - cv) / cv:+.1f} % | {' / '.join(f'{v:.3f}' for v in peds)} |"
     )
+
+
+def doc_commands(doc: str) -> list[str]:
+    """The commands of a benchmark's docstring: its lines that start with ``    .venv/``, each with
+    the lines that continue it (after a trailing backslash)."""
+    out: list[str] = []
+    for line in doc.splitlines():
+        if line.startswith("    .venv/") or (out and out[-1].endswith("\\") and line[:8].isspace()):
+            out.append(line[4:])
+    return out
+
+
+def commands() -> list[str]:
+    """This module's commands."""
+    return doc_commands(__doc__)
 
 
 def markdown(doc: dict) -> str:
@@ -99,7 +117,7 @@ def markdown(doc: dict) -> str:
         "Commands (benchmarks/accuracy.py):",
         "",
         "```",
-        *(line.strip() for line in __doc__.splitlines() if line.startswith("    .venv/")),
+        *commands(),
         "```",
         "",
         f"Training: {doc['training_note']}",
@@ -110,7 +128,8 @@ def markdown(doc: dict) -> str:
     for res in doc["settings"].values():
         models = [m for m in (*LEARNED, *PHYSICS) if m in res["models"]]
         lines += [
-            f"## obs {res['obs']} / pred {res['pred']} frames ({res['obs'] / 2:g} s / {res['pred'] / 2:g} s)",
+            f"## obs {res['obs']} / pred {res['pred']} frames ({res['obs'] / 2:g} s / "
+            f"{res['pred'] / 2:g} s)",
             "",
             f"{res['windows']} test windows.",
             "",
@@ -121,7 +140,8 @@ def markdown(doc: dict) -> str:
         lines += ["", "### normalised (error / extent of the source file)", ""]
         lines += _table(res["models"], models, "_norm", 4)
         train_rows = [
-            f"| {LABELS.get(m, m)} | {res['training'][m]['batches']} | {res['training'][m]['epochs_done']} | {res['training'][m]['best_epoch']} | "
+            f"| {LABELS.get(m, m)} | {res['training'][m]['batches']} | "
+            f"{res['training'][m]['epochs_done']} | {res['training'][m]['best_epoch']} | "
             f"{res['training'][m]['best_val_ade']:.3f} | {res['training'][m]['seconds']:.0f} |"
             for m in LEARNED
             if m in res.get("training", {})
@@ -143,7 +163,8 @@ def markdown(doc: dict) -> str:
                 "",
                 "### seeds (the same budget; seed 0 is the table's)",
                 "",
-                "| model | WSADE per seed [m] | mean | sd | mean vs CV | pedestrian ADE per seed [m] |",
+                "| model | WSADE per seed [m] | mean | sd | mean vs CV | pedestrian ADE per seed "
+                "[m] |",
                 "|---|---|---|---|---|---|",
                 *seed_rows,
             ]
@@ -162,9 +183,9 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
         ranked = sorted((m for m in ms), key=lambda m: ms[m]["wsade"])
         order = " < ".join(f"{LABELS.get(m, m)} {ms[m]['wsade']:.3f}" for m in ranked)
         out.append(
-            f"- obs {res['obs']} / pred {res['pred']}: TP WSADE {tp:.3f} m vs constant velocity {cv:.3f} m "
-            f"({100 * (tp - cv) / cv:+.1f} %; target -10 %: {'met' if tp <= 0.9 * cv else 'not met'}). "
-            f"Ordering by WSADE: {order}."
+            f"- obs {res['obs']} / pred {res['pred']}: TP WSADE {tp:.3f} m vs constant velocity "
+            f"{cv:.3f} m ({100 * (tp - cv) / cv:+.1f} %; target -10 %: "
+            f"{'met' if tp <= 0.9 * cv else 'not met'}). Ordering by WSADE: {order}."
         )
         seeds = {
             kind: _seeds_of(res, kind)
@@ -176,7 +197,8 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
                 if len(rows) > 1:
                     vals, mean, sd = _seed_stats(rows)
                     parts.append(
-                        f"{LABELS.get(kind, kind)} {mean:.3f} (sd {sd:.3f}, {100 * (mean - cv) / cv:+.1f} % vs CV)"
+                        f"{LABELS.get(kind, kind)} {mean:.3f} (sd {sd:.3f}, "
+                        f"{100 * (mean - cv) / cv:+.1f} % vs CV)"
                     )
             out.append(
                 f"  Over seeds {', '.join(sorted(seeds['trafficpredict'], key=int))}, mean WSADE: "
@@ -185,18 +207,20 @@ def closing(doc: dict, speed: dict | None) -> list[str]:
             )
         paper = ms.get("tp-nosa", {}).get("wsade"), ms.get("tp-nocl", {}).get("wsade")
         if None not in paper:
+            beats = all(tp < ms[m]["wsade"] for m in ("ed", "sl", "sa") if m in ms)
             out.append(
-                f"  Paper's ordering TP < TP-NoSA < TP-NoCL: {'holds' if tp < paper[0] < paper[1] else 'does not hold'}; "
-                f"TP better than ED, SL and SA: "
-                f"{'yes' if all(tp < ms[m]['wsade'] for m in ('ed', 'sl', 'sa') if m in ms) else 'no'}."
+                "  Paper's ordering TP < TP-NoSA < TP-NoCL: "
+                f"{'holds' if tp < paper[0] < paper[1] else 'does not hold'}; TP better than ED, "
+                f"SL and SA: {'yes' if beats else 'no'}."
             )
     if speed:
         out.append(
-            f"- Speed (results/model_speed.md): one scene of 50 agents, obs 4 / pred 6, one CPU thread: "
-            f"{speed['latency_ms']['neighbourhood']:.1f} ms with the class-pair neighbourhood, "
-            f"{speed['latency_ms']['full']:.1f} ms with the full graph (target 50 ms); one epoch of the real "
-            f"train split ({speed['epoch']['batches']} batches of 8 scenes, {speed['epoch'].get('threads', 2)} thread(s)): {speed['epoch']['seconds']:.0f} s "
-            f"(target 120 s)."
+            "- Speed (results/model_speed.md): one scene of 50 agents, obs 4 / pred 6, one CPU "
+            f"thread: {speed['latency_ms']['neighbourhood']:.1f} ms with the class-pair "
+            f"neighbourhood, {speed['latency_ms']['full']:.1f} ms with the full graph (target 50 "
+            f"ms); one epoch of the real train split ({speed['epoch']['batches']} batches of 8 "
+            f"scenes, {speed['epoch'].get('threads', 2)} thread(s)): "
+            f"{speed['epoch']['seconds']:.0f} s (target 120 s)."
         )
     return out
 
@@ -241,7 +265,8 @@ def main() -> None:
     ap.add_argument(
         "--report-only",
         action="store_true",
-        help="train nothing: rewrite apolloscape.md and the closing note from apolloscape.json and model_speed.json",
+        help="train nothing: rewrite apolloscape.md and the closing note from apolloscape.json "
+        "and model_speed.json",
     )
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
@@ -253,13 +278,13 @@ def main() -> None:
         "data": str(data),
         "settings": {},
         "training_note": (
-            f"{args.epochs} epochs of {args.batches_per_epoch} batches of 8 scenes for every model (the same "
-            f"budget for all, counted in batches so that the run is reproducible), on the train split minus "
-            f"every 8th train file (validation); Adam lr 1e-3 with staircase decay 0.9 per epoch, gradient clip "
-            f"10, inputs and outputs in each agent's frame, loss = mean displacement error of the rollout + "
-            f"Gaussian NLL of the output head's sigmas (TrainConfig defaults), teacher forcing "
-            f"{args.teacher_start} -> 0, seed {MAIN_SEED} (other seeds: the table of seeds); best epoch by "
-            f"validation ADE."
+            f"{args.epochs} epochs of {args.batches_per_epoch} batches of 8 scenes for every model "
+            "(the same budget for all, counted in batches so that the run is reproducible), on "
+            "the train split minus every 8th train file (validation); Adam lr 1e-3 with staircase "
+            "decay 0.9 per epoch, gradient clip 10, inputs and outputs in each agent's frame, "
+            "loss = mean displacement error of the rollout + Gaussian NLL of the output head's "
+            f"sigmas (TrainConfig defaults), teacher forcing {args.teacher_start} -> 0, seed "
+            f"{MAIN_SEED} (other seeds: the table of seeds); best epoch by validation ADE."
         ),
     }
     args.out, args.runs = resolve(args.out), resolve(args.runs)
@@ -339,7 +364,8 @@ def main() -> None:
                 rep = evaluate_windows(LearnedPredictor(model, header, name=kind), windows)
                 res["seeds"].setdefault(kind, {})[str(seed)] = _seed_row(rep.to_dict())
                 print(
-                    f"{setting} {kind} seed {seed}: WSADE {rep.wsade:.3f} (cv {res['models']['cv']['wsade']:.3f})",
+                    f"{setting} {kind} seed {seed}: WSADE {rep.wsade:.3f} (cv "
+                    f"{res['models']['cv']['wsade']:.3f})",
                     flush=True,
                 )
                 if seed == MAIN_SEED:

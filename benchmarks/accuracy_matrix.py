@@ -81,7 +81,8 @@ class Budget:
 BUDGETS = {
     "full": Budget(),
     "probe": Budget(seeds=(0,), epochs=3, batches=100, patience=3),
-    # what one CPU slot of the shared 2-core machine does in about 40 minutes (both settings, 3 seeds)
+    # what one CPU slot of the shared 2-core machine does in about 40 minutes (both settings,
+    # 3 seeds)
     "slot40": Budget(epochs=8, batches=80, warmup=50, patience=3),
     # what one CPU slot does in about 70 minutes for TP-Res and STT (both settings, 3 seeds)
     "slot70": Budget(epochs=12, batches=150, warmup=100, patience=4),
@@ -138,7 +139,8 @@ def test_sets(obs: int, pred: int, gen_dir: Path) -> dict[str, list]:
 
 
 def real_validation(obs: int, pred: int) -> list:
-    """Windows of the real validation files (carved from the train split as training carves them)."""
+    """Windows of the real validation files (carved from the train split as training carves
+    them)."""
     _, val = split_source(load_split(apollo_dir() / "prediction_train", "train"), 8)
     return [w for t in val for w in cut_windows(t, obs, pred)]
 
@@ -237,7 +239,8 @@ def train_run(
 
 
 def run_record(run: Path, obs: int, pred: int, val_windows: list, sets: dict) -> dict:
-    """Scores of a finished run: the test columns, the real validation files and its training log."""
+    """Scores of a finished run: the test columns, the real validation files and its training
+    log."""
     model, header = load_model(run / "best.safetensors")
     pr = LearnedPredictor(model, header)
     log = json.loads((run / "log.json").read_text())
@@ -310,12 +313,10 @@ def cell(vals: list[float], ref: float | None, digits: int = 3) -> str:
 
 
 def commands() -> list[str]:
-    """The commands of this module's docstring (continued lines kept)."""
-    out: list[str] = []
-    for line in __doc__.splitlines():
-        if line.startswith("    .venv") or (out and out[-1].endswith("\\") and line[:8].isspace()):
-            out.append(line[4:])
-    return out
+    """This module's commands."""
+    from benchmarks.accuracy import doc_commands
+
+    return doc_commands(__doc__)
 
 
 def budget_lines(budgets: dict[str, dict]) -> list[str]:
@@ -344,19 +345,24 @@ def markdown(doc: dict) -> str:
         "",
         *budget_lines(doc.get("budgets", {})),
         "",
-        "**Data**: the transfer recipe (benchmarks/transfer.py `TP mix10, exact 0.3`): real train split + crossroad + "
-        "hw-intersection (seed 1, 600 s each), weights 0.6 / 0.2 / 0.2, the synthetic files observed through `apollo` at "
-        "a U(0, 2) level per file and epoch or left exact with probability 0.3.",
+        "**Data**: the transfer recipe (benchmarks/transfer.py `TP mix10, exact 0.3`): real "
+        "train split + crossroad + hw-intersection (seed 1, 600 s each), weights 0.6 / 0.2 / "
+        "0.2, the synthetic files observed through `apollo` at a U(0, 2) level per file and "
+        "epoch or left exact with probability 0.3.",
         "",
-        f"**Test sets**: the real test split; `real clean`: the same files smoothed (Savitzky-Golay, degree {SMOOTH['degree']} "
-        f"over {SMOOTH['window']} frames, tpsim.datasets.smoothing), observed and future frames alike; synthetic traffic "
-        f"at density 1, seed {TEST_SEED}, exact (`none`) and observed through `apollo`, scored against the exact future.",
+        "**Test sets**: the real test split; `real clean`: the same files smoothed "
+        f"(Savitzky-Golay, degree {SMOOTH['degree']} over {SMOOTH['window']} frames, "
+        "tpsim.datasets.smoothing), observed and future frames alike; synthetic traffic at "
+        f"density 1, seed {TEST_SEED}, exact (`none`) and observed through `apollo`, scored "
+        "against the exact future.",
         "",
-        "Cells: mean ± sd over seeds [m] and the ratio to CV on the same set. Rows: CV and Kalman (physics), TP (paper) (the "
-        "paper's TrafficPredict, rolled out on its own means), TP-Res (TrafficPredict's graph as the encoder of a direct "
-        "residual head on a physics forecast, tpsim.models.networks.residual_tp), STT (the spatio-temporal transformer "
-        "baseline with the same head, tpsim.models.networks.transformer), Res-MLP (the head alone, no encoder), TP shipped "
-        "before (the checkpoint shipped when the matrix was first run) and TP shipped (the checkpoint shipped now).",
+        "Cells: mean ± sd over seeds [m] and the ratio to CV on the same set. Rows: CV and "
+        "Kalman (physics), TP (paper) (the paper's TrafficPredict, rolled out on its own means), "
+        "TP-Res (TrafficPredict's graph as the encoder of a direct residual head on a physics "
+        "forecast, tpsim.models.networks.residual_tp), STT (the spatio-temporal transformer "
+        "baseline with the same head, tpsim.models.networks.transformer), Res-MLP (the head "
+        "alone, no encoder), TP shipped before (the checkpoint shipped when the matrix was first "
+        "run) and TP shipped (the checkpoint shipped now).",
         "",
     ]
     for res in doc["settings"].values():
@@ -418,8 +424,8 @@ def learning_curves(res: dict) -> list[str]:
         return []
     n = max(len(r["history"]) for seeds in res["runs"].values() for r in seeds.values())
     lines = [
-        "Learning curves: validation ADE [m] per epoch (mean over the seeds that ran it; early stopping ends a seed's "
-        "curve; figure: accuracy_curves.png):",
+        "Learning curves: validation ADE [m] per epoch (mean over the seeds that ran it; early "
+        "stopping ends a seed's curve; figure: accuracy_curves.png):",
         "",
         "| epoch | " + " | ".join(labels) + " |",
         "|---|" + "---|" * len(labels),
@@ -444,16 +450,19 @@ def learning_curves(res: dict) -> list[str]:
 
 def training_table(res: dict) -> list[str]:
     lines = [
-        "Training (wall seconds on the shared 2-core machine, one thread; batches run; best epoch; real validation WSADE):",
+        "Training (wall seconds on the shared 2-core machine, one thread; batches run; best "
+        "epoch; real validation WSADE):",
         "",
-        "| model | seed | batches | best epoch | stopped early | seconds | pooled val ADE | real val WSADE |",
+        "| model | seed | batches | best epoch | stopped early | seconds | pooled val ADE | real "
+        "val WSADE |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for label in run_rows(res):
         for seed, r in sorted(res["runs"][label].items()):
             lines.append(
-                f"| {label} | {seed} | {r['batches']} | {r['best_epoch']} | {'yes' if r['stopped_early'] else 'no'} | "
-                f"{r['seconds']:.0f} | {r['best_val_ade']:.3f} | {r['real_val_wsade']:.3f} |"
+                f"| {label} | {seed} | {r['batches']} | {r['best_epoch']} | "
+                f"{'yes' if r['stopped_early'] else 'no'} | {r['seconds']:.0f} | "
+                f"{r['best_val_ade']:.3f} | {r['real_val_wsade']:.3f} |"
             )
     return lines
 
@@ -464,7 +473,8 @@ def shipped_lines(res: dict) -> list[str]:
         return [f"{SHIPPED}: {res.get('shipped_note', '-')}."]
     cands = ", ".join(f"{k} {v:.3f}" for k, v in s["candidates"].items())
     return [
-        f"Shipped: {s['label']} seed {s['seed']}, the lowest real validation WSADE of the candidates ({cands})."
+        f"Shipped: {s['label']} seed {s['seed']}, the lowest real validation WSADE of the "
+        f"candidates ({cands})."
     ]
 
 
@@ -489,8 +499,9 @@ def targets(res: dict) -> list[str]:
             g for g in CLASSES if mean(label, "real test", f"ade_{g}") > cv["real test"][f"ade_{g}"]
         ]
         out.append(
-            f"- {label}: real test {real:.3f} x CV (target 0.85: {'met' if real <= 0.85 else 'not met'}); classes "
-            f"worse than CV on the real test split: {', '.join(worse) or 'none'}; clean sets (real clean, crossroad, "
+            f"- {label}: real test {real:.3f} x CV (target 0.85: "
+            f"{'met' if real <= 0.85 else 'not met'}); classes worse than CV on the real test "
+            f"split: {', '.join(worse) or 'none'}; clean sets (real clean, crossroad, "
             f"hw-intersection exact) {' / '.join(f'{v:.3f}' for v in clean)} x CV (target 1.00: "
             f"{'met' if max(clean) <= 1.0 else 'not met'})."
         )
@@ -664,9 +675,10 @@ def main(argv: list[str] | None = None) -> None:
                 rec = run_record(run, obs, pred, val_w, sets)
                 res["runs"].setdefault(row_name(label, args.budget), {})[str(seed)] = rec
                 print(
-                    f"{key} {label} seed {seed}: real test WSADE {rec['scores']['real test']['wsade']:.3f} "
-                    f"(CV {res['fixed']['CV']['real test']['wsade']:.3f}), real val WSADE {rec['real_val_wsade']:.3f}, "
-                    f"{rec['seconds']:.0f} s",
+                    f"{key} {label} seed {seed}: real test WSADE "
+                    f"{rec['scores']['real test']['wsade']:.3f} (CV "
+                    f"{res['fixed']['CV']['real test']['wsade']:.3f}), real val WSADE "
+                    f"{rec['real_val_wsade']:.3f}, {rec['seconds']:.0f} s",
                     flush=True,
                 )
                 flush()
