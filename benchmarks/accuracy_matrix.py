@@ -609,10 +609,17 @@ def main(argv: list[str] | None = None) -> None:
                     "fixed": {**base.get("fixed", {}), **res.get("fixed", {})},
                     "runs": runs,
                 }
-            for res in doc["settings"].values():  # rows from before each budget had its own
-                res["runs"] = {k: v for k, v in res["runs"].items() if label_of(k)[1]}
+            old = doc.get("budget_name")  # rows from before each budget had its own: that one's
+            for res in doc["settings"].values():
+                res["runs"] = {
+                    k if label_of(k)[1] else row_name(k, old): v for k, v in res["runs"].items()
+                }
             doc["settings"] = dict(sorted(doc["settings"].items()))
-            doc["budgets"] = {**doc.get("budgets", {}), **ours.get("budgets", {})}
+            doc["budgets"] = {
+                **({old: doc["budget"]} if old else {}),
+                **doc.get("budgets", {}),
+                **ours.get("budgets", {}),
+            }
             for key in ("budget", "budget_name"):
                 doc.pop(key, None)
             plot_curves(doc, args.out / "accuracy_curves.png")
