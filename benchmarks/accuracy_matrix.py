@@ -191,9 +191,9 @@ def row_name(label: str, budget: str) -> str:
 
 
 def label_of(row: str) -> tuple[str, str]:
-    """(model label, budget name) of a row that ``row_name`` named."""
-    label, _, budget = row.rpartition(" [")
-    return label, budget.removesuffix("]")
+    """(model label, budget name) of a row that ``row_name`` named (budget "": a bare label)."""
+    label, sep, budget = row.rpartition(" [")
+    return (label, budget.removesuffix("]")) if sep else (row, "")
 
 
 def run_rows(res: dict) -> list[str]:
