@@ -18,7 +18,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import torch
@@ -111,8 +111,10 @@ def prepare_data(
 ) -> TrainingData:
     """Carve validation from each source and cut the windows; ``TpsimError`` if there is nothing to
     train or, with ``val_every`` > 1, nothing to validate on."""
-    groups = (
-        [list(tracks)] if not tracks or isinstance(tracks[0], Tracks) else [list(s) for s in tracks]
+    groups: list[list[Tracks]] = (
+        [cast(list[Tracks], list(tracks))]
+        if not tracks or isinstance(tracks[0], Tracks)
+        else [list(s) for s in cast(Sequence[Sequence[Tracks]], tracks)]
     )
     if cfg.weights is not None and len(cfg.weights) != len(groups):
         raise TpsimError(f"{len(cfg.weights)} weight(s) for {len(groups)} training source(s)")
@@ -183,7 +185,10 @@ class Run:
     @property
     def scored(self) -> StepModel:
         """The weights that are validated and kept: the average once there is one."""
-        return self.average.module if averaged(self.average) else self.model
+        if self.average is None or not averaged(self.average):
+            return self.model
+        # torch types AveragedModel.module as any Module: it is the deep copy of ``model``
+        return cast(StepModel, self.average.module)
 
 
 def _adam(cfg: TrainConfig, model: StepModel) -> torch.optim.Optimizer:
