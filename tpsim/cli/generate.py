@@ -3,10 +3,24 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
 from tpsim.cli.options import DENSITY_RANGE, DURATION_RANGE, SEED_MAX, number
+from tpsim.simulators.base import CLASS_DEMAND_RANGE
+
+
+def _class_demand(plural: str) -> Any:
+    """The ``--pedestrians`` / ``--bicycles`` option: one class's demand multiplier
+    (``CommonConfig`` field ``plural``) on top of ``--density``."""
+    return typer.Option(
+        None,
+        f"--{plural}",
+        callback=number(CLASS_DEMAND_RANGE),
+        help=f"Multiply the {plural[:-1]} demand by this factor on top of --density; 0: no "
+        f"{plural} (default: the scenario's, 1).",
+    )
 
 
 def generate(
@@ -28,6 +42,8 @@ def generate(
         callback=number(DENSITY_RANGE),
         help="Multiply every class's demand by this factor (default: the scenario's, 1).",
     ),
+    pedestrians: float | None = _class_demand("pedestrians"),
+    bicycles: float | None = _class_demand("bicycles"),
     seed: int | None = typer.Option(
         None, "--seed", min=0, max=SEED_MAX, help="Random seed (default: the scenario's)."
     ),
@@ -77,6 +93,8 @@ def generate(
         scenario,
         duration=duration,
         density=density,
+        pedestrians=pedestrians,
+        bicycles=bicycles,
         seed=seed,
         out=out,
         overwrite=overwrite,
