@@ -255,3 +255,51 @@ def test_a_backend_declares_the_libraries_its_cells_depend_on(
         importlib.metadata, "version", lambda d: "9.9" if d == "toy-sim" else real(d)
     )
     assert cells_mod.generator_fingerprint.__wrapped__() != with_toy
+
+
+def test_the_cache_key_is_the_one_cells_were_cached_under() -> None:
+    """The key derived from CommonConfig's fields is, key for key, the hand-written one: a
+    changed key would rerun every cached cell."""
+    c = Cell("fakecross", 0.5, 3, 20.0, observation="apollo*2", pedestrians=0.5, bicycles=2.0)
+    key = c.key()
+    assert sorted(key) == sorted(
+        [
+            "scenario",
+            "scenario_sha256",
+            "input_sha256",
+            "density",
+            "seed",
+            "duration",
+            "observation",
+            "observation_sha256",
+            "pedestrians",
+            "bicycles",
+            "tpsim_version",
+            "generator_sha256",
+        ]
+    )
+    axes = ("scenario", "density", "seed", "duration", "observation", "pedestrians", "bicycles")
+    assert [key[k] for k in axes] == ["fakecross", 0.5, 3, 20.0, "apollo*2", 0.5, 2.0]
+    assert c.common() == {
+        "seed": 3,
+        "duration": 20.0,
+        "density": 0.5,
+        "pedestrians": 0.5,
+        "bicycles": 2.0,
+    }
+
+
+def test_cell_and_sweep_cover_the_common_fields_they_derive() -> None:
+    """A class demand added to CommonConfig needs a field in Cell, SweepTable and Sweep (the
+    rest is derived); this names the one missing."""
+    from dataclasses import fields
+
+    from tpsim.simulators.base import CommonConfig
+    from tpsim.sweep.cells import CELL_COMMON, CLASS_DEMANDS
+    from tpsim.sweep.config import Sweep, SweepTable
+
+    assert CLASS_DEMANDS == ("pedestrians", "bicycles")
+    assert set(CELL_COMMON) == {f.name for f in fields(CommonConfig)} - {"simulator", "name"}
+    assert set(CELL_COMMON) <= {f.name for f in fields(Cell)}
+    for cls in (SweepTable, Sweep):
+        assert set(CLASS_DEMANDS) <= {f.name for f in fields(cls)}, cls

@@ -21,8 +21,9 @@ import os
 import re
 import shutil
 import tempfile
+import typing
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +31,7 @@ from tpsim import __version__
 from tpsim.errors import TpsimError
 from tpsim.format.jsonio import write_json
 from tpsim.format.outputs import temp_prefix, temp_stem
-from tpsim.simulators.base import SIMULATORS
+from tpsim.simulators.base import CLASS_DEMAND_RANGE, SIMULATORS, CommonConfig
 
 CELL_FILE = "cell.json"
 GENERATOR_CODE = (
@@ -39,6 +40,19 @@ GENERATOR_CODE = (
     "observation",
 )  # sub-packages whose code a cell's data depends on
 PARTIAL_SUFFIX = ".partial"
+
+# CommonConfig's fields that a cell sets (the scenario file decides the simulator and the name)
+CELL_COMMON: tuple[str, ...] = tuple(
+    f.name for f in fields(CommonConfig) if f.name not in ("simulator", "name")
+)
+# the class demand multipliers among them (bounded by CLASS_DEMAND_RANGE): ``pedestrians``,
+# ``bicycles``; a cell's name and variant show those that differ from CommonConfig's default
+CLASS_DEMANDS: tuple[str, ...] = tuple(
+    name
+    for name, hint in typing.get_type_hints(CommonConfig, include_extras=True).items()
+    if CLASS_DEMAND_RANGE in getattr(hint, "__metadata__", ())
+)
+COMMON_DEFAULTS: dict[str, Any] = {f.name: f.default for f in fields(CommonConfig)}
 
 # generate(cell, out) writes the cell's data into the folder ``out`` (which must not exist yet).
 Generator = Callable[["Cell", Path], Any]
@@ -56,6 +70,16 @@ class Cell:
     pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
     bicycles: float = 1.0  # bicycle demand multiplier on top of density
 
+    def common(self) -> dict[str, Any]:
+        """The scenario's common keys this cell sets (``CELL_COMMON``), as ``generate_scenario``
+        takes them."""
+        return {k: getattr(self, k) for k in CELL_COMMON}
+
+    def _demands(self) -> list[tuple[str, float]]:
+        """``(name, multiplier)`` of each class demand that differs from its default."""
+        out = [(k, getattr(self, k)) for k in CLASS_DEMANDS]
+        return [(k, v) for k, v in out if v != COMMON_DEFAULTS[k]]
+
     @property
     def label(self) -> str:
         """The scenario's short name (a path's file stem)."""
@@ -66,11 +90,7 @@ class Cell:
         """The axes besides scenario and density that differ from their defaults, e.g.
         ``"obs apollo*2, ped x2"`` ("" for a plain cell)."""
         parts = [f"obs {self.observation}"] if self.observation != "none" else []
-        parts += [
-            f"{k} x{v:g}"
-            for k, v in (("ped", self.pedestrians), ("bic", self.bicycles))
-            if v != 1.0
-        ]
+        parts += [f"{k[:3]} x{v:g}" for k, v in self._demands()]  # ped x2, bic x0.5
         return ", ".join(parts)
 
     @property
@@ -80,9 +100,7 @@ class Cell:
         parts = [f"{self.label}_d{self.density:g}"]
         if self.observation != "none":
             parts.append(f"o{observation_label(self.observation)}")
-        parts += [
-            f"{k}{v:g}" for k, v in (("p", self.pedestrians), ("b", self.bicycles)) if v != 1.0
-        ]
+        parts += [f"{k[0]}{v:g}" for k, v in self._demands()]  # p2, b0.5
         return "_".join([*parts, f"s{self.seed}"])
 
     def key(self) -> dict[str, Any]:
@@ -93,13 +111,9 @@ class Cell:
             "scenario": self.scenario,
             "scenario_sha256": scenario_fingerprint(self.scenario),
             "input_sha256": input_fingerprints(self),
-            "density": self.density,
-            "seed": self.seed,
-            "duration": self.duration,
+            **self.common(),  # density, seed, duration, pedestrians, bicycles
             "observation": self.observation,
             "observation_sha256": observation_fingerprint(self.observation),
-            "pedestrians": self.pedestrians,
-            "bicycles": self.bicycles,
             "tpsim_version": __version__,
             "generator_sha256": generator_fingerprint(),
         }
@@ -156,15 +170,7 @@ def input_fingerprints(cell: Cell) -> list[list[str]] | None:
     from tpsim.simulators.scenario import scenario_files
 
     try:
-        files = scenario_files(
-            cell.scenario,
-            duration=cell.duration,
-            density=cell.density,
-            seed=cell.seed,
-            pedestrians=cell.pedestrians,
-            bicycles=cell.bicycles,
-            observation=cell.observation,
-        )
+        files = scenario_files(cell.scenario, **cell.common(), observation=cell.observation)
     except TpsimError:
         return None
     return [[f.name, _sha256(f)] for f in files]
@@ -216,17 +222,7 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
         if cell.observation != "none"
         else {}
     )
-    return generate_scenario(
-        cell.scenario,
-        duration=cell.duration,
-        density=cell.density,
-        seed=cell.seed,
-        out=out,
-        progress=False,
-        pedestrians=cell.pedestrians,
-        bicycles=cell.bicycles,
-        **observed,
-    )
+    return generate_scenario(cell.scenario, **cell.common(), out=out, progress=False, **observed)
 
 
 def _sha256(path: Path) -> str:
@@ -273,11 +269,8 @@ def cached_cell(folder: Path, cell: Cell) -> bool:
     for field in ("density", "seed"):
         if field in meta and meta[field] != getattr(cell, field):
             return False
-    for field in (
-        "pedestrians",
-        "bicycles",
-    ):  # (base.common_metadata; a test's generator may leave them out)
-        if meta.get(field, 1.0) != getattr(cell, field):
+    for field in CLASS_DEMANDS:  # (base.common_metadata; a test's generator may leave them out)
+        if meta.get(field, COMMON_DEFAULTS[field]) != getattr(cell, field):
             return False
     if (
         cell.duration is not None and meta.get("duration_s") != cell.duration

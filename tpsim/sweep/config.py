@@ -18,6 +18,7 @@ from tpsim.config import Range, from_table, load_toml, split_numbers, to_table
 from tpsim.datasets.windows import HORIZON_RANGE
 from tpsim.errors import TpsimError
 from tpsim.simulators.base import CLASS_DEMAND_RANGE, DENSITY_RANGE, DURATION_RANGE, SEED_RANGE
+from tpsim.sweep.cells import CLASS_DEMANDS
 from tpsim.toml_writer import to_toml
 
 Executor = Literal["local", "ray"]
@@ -30,11 +31,7 @@ OVERLAY_WINDOWS_RANGE = Range(0, 1000)
 Density = Annotated[float, DENSITY_RANGE]
 ClassDemand = Annotated[float, CLASS_DEMAND_RANGE]
 # the axes a sweep TOML (or a flag) may give as "a,b,c" text, and the range of their numbers
-NUMBER_AXES = {
-    "densities": DENSITY_RANGE,
-    "pedestrians": CLASS_DEMAND_RANGE,
-    "bicycles": CLASS_DEMAND_RANGE,
-}
+NUMBER_AXES = {"densities": DENSITY_RANGE, **dict.fromkeys(CLASS_DEMANDS, CLASS_DEMAND_RANGE)}
 
 
 @dataclass(frozen=True)
@@ -77,7 +74,7 @@ class SweepTable:
     def check(self, source: str) -> None:
         """What no single type says: non-empty lists without repeats, names, scenarios of
         ``densities``."""
-        for key in ("models", "scenarios", "observation", "pedestrians", "bicycles"):
+        for key in ("models", "scenarios", "observation", *CLASS_DEMANDS):
             _distinct(getattr(self, key), key, source)
         if any(not v for v in (*self.models, *self.scenarios, *self.observation)):
             empty = next(
@@ -251,8 +248,7 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
         scenarios=tuple(scenarios),
         densities=tuple((s, tuple(float(d) for d in densities[s])) for s in scenarios),
         observation=tuple(cfg.observation),
-        pedestrians=tuple(cfg.pedestrians),
-        bicycles=tuple(cfg.bicycles),
+        **{k: tuple(getattr(cfg, k)) for k in CLASS_DEMANDS},
         seeds=tuple(seeds),
         duration=cfg.duration,
         obs=cfg.obs,

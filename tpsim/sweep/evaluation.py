@@ -16,7 +16,7 @@ from typing import Any
 
 from tpsim.format.tracks import Tracks
 from tpsim.metrics.evaluation import EvalReport
-from tpsim.sweep.cells import Cell, Generator, ensure_cell
+from tpsim.sweep.cells import CLASS_DEMANDS, Cell, Generator, ensure_cell
 
 
 @dataclass(frozen=True)
@@ -170,8 +170,7 @@ def run_task(task: Task) -> dict[str, Any]:
         "scenario": cell.label if cell else real_label(task.real_split),
         "density": cell.density if cell else None,
         "observation": cell.observation if cell else None,
-        "pedestrians": cell.pedestrians if cell else None,
-        "bicycles": cell.bicycles if cell else None,
+        **{k: getattr(cell, k) if cell else None for k in CLASS_DEMANDS},
         "variant": cell.variant if cell else "",
         "seed": cell.seed if cell else None,
         "cell": task.label,

@@ -17,6 +17,7 @@ from tpsim.metrics.base import Column
 from tpsim.metrics.displacement import WEIGHTS_TEXT
 from tpsim.metrics.registry import METRICS, make_metrics
 from tpsim.metrics.strata import STRATA, TURNING_ANGLE
+from tpsim.sweep.cells import CLASS_DEMANDS
 from tpsim.sweep.config import Sweep
 from tpsim.sweep.findings import findings, headline
 from tpsim.sweep.tables import (
@@ -125,10 +126,7 @@ def markdown(
     axes = [f"observation {', '.join(sweep.observation)}"]
     axes += [
         f"{k} ×{', '.join(f'{v:g}' for v in vals)}"
-        for k, vals in (
-            ("pedestrian demand", sweep.pedestrians),
-            ("bicycle demand", sweep.bicycles),
-        )
+        for k, vals in ((f"{d[:-1]} demand", getattr(sweep, d)) for d in CLASS_DEMANDS)
     ]
     per_scenario = "; ".join(
         f"{s} " + ", ".join(f"{d:g}" for d in sweep.densities_of(s)) for s in sweep.scenarios

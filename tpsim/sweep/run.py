@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -9,7 +10,7 @@ from typing import Any
 from tpsim.config import at_line
 from tpsim.errors import TpsimError
 from tpsim.format.io import write_atomic
-from tpsim.sweep.cells import Cell, Generator
+from tpsim.sweep.cells import CLASS_DEMANDS, Cell, Generator
 from tpsim.sweep.config import Sweep, load_sweep, resolve_sweep
 from tpsim.sweep.evaluation import Task
 
@@ -27,14 +28,12 @@ def cells_of(sweep: Sweep) -> list[Cell]:
             seed=k,
             duration=sweep.duration,
             observation=o,
-            pedestrians=p,
-            bicycles=b,
+            **dict(zip(CLASS_DEMANDS, demands, strict=True)),
         )
         for s in sweep.scenarios
         for d in sweep.densities_of(s)
         for o in sweep.observation
-        for p in sweep.pedestrians
-        for b in sweep.bicycles
+        for demands in itertools.product(*(getattr(sweep, k) for k in CLASS_DEMANDS))
         for k in sweep.seeds
     ]
 
@@ -287,8 +286,7 @@ def draw_figures(
                 seed=sweep.seeds[0],
                 duration=sweep.duration,
                 observation=sweep.observation[-1],
-                pedestrians=sweep.pedestrians[-1],
-                bicycles=sweep.bicycles[-1],
+                **{k: getattr(sweep, k)[-1] for k in CLASS_DEMANDS},
             )
             tracks = read_cell(sweep.out_dir / "cells" / cell.name)
             f = plots.overlay_figure(

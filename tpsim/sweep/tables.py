@@ -18,15 +18,10 @@ from tpsim.datasets.regime import PAIRS
 from tpsim.format.io import write_atomic
 from tpsim.format.jsonio import to_json
 from tpsim.metrics.strata import STRATA
-from tpsim.sweep.cells import Cell
+from tpsim.sweep.cells import CLASS_DEMANDS, COMMON_DEFAULTS, Cell
 
-AXES = (
-    "scenario",
-    "density",
-    "observation",
-    "pedestrians",
-    "bicycles",
-)  # what makes a cell, besides its seed
+# what makes a cell, besides its seed (the class demands: pedestrians, bicycles)
+AXES = ("scenario", "density", "observation", *CLASS_DEMANDS)
 COLUMNS = (
     *AXES,
     "seed",
@@ -63,15 +58,17 @@ def cell_key(r: dict[str, Any]) -> tuple:
 
 def key_order(key: tuple) -> tuple:
     """Sort key of a cell key: synthetic cells by their axes, the real data last."""
-    sc, d, o, p, b = key
+    sc, d, o, *demands = key
     return (
         d is None,
         sc,
         d or 0.0,
         o not in (None, "none"),
         o or "",
-        p if p is not None else 1.0,
-        b if b is not None else 1.0,
+        *(
+            COMMON_DEFAULTS[k] if v is None else v
+            for k, v in zip(CLASS_DEMANDS, demands, strict=True)
+        ),
     )
 
 
@@ -89,11 +86,16 @@ def cell_keys(rows: Sequence[dict[str, Any]]) -> list[tuple]:
 def series_label(key: tuple) -> str:
     """A cell's scenario and variant without its density (``crossroad, obs apollo``): the line a
     plot over density draws; the real data's name for the real data."""
-    sc, d, o, p, b = key
+    sc, d, o, *demands = key
     if d is None:
         return sc
     variant = Cell(
-        scenario=sc, density=d, seed=0, duration=None, observation=o, pedestrians=p, bicycles=b
+        scenario=sc,
+        density=d,
+        seed=0,
+        duration=None,
+        observation=o,
+        **dict(zip(CLASS_DEMANDS, demands, strict=True)),
     ).variant
     return sc + (f", {variant}" if variant else "")
 
