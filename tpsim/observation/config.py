@@ -9,16 +9,16 @@ scaled: ``"apollo*2"``.
 
 from __future__ import annotations
 
-import math
 import os
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, make_dataclass, replace
 from pathlib import Path
-from typing import Annotated, Any, Literal, get_args
+from typing import TYPE_CHECKING, Annotated, Any, Literal, get_args
 
 from tpsim.config import Range, at_line, check_in_place, from_table, load_toml, to_table
 from tpsim.errors import TpsimError
 from tpsim.format.io import MAX_ABS
 from tpsim.format.tracks import CATEGORY_NAMES
+from tpsim.observation import registry
 
 PRESETS_DIR = Path(__file__).resolve().parent / "presets"
 RecorderMode = Literal["none", "fixed", "moving"]
@@ -27,64 +27,57 @@ RECORDER_MODES: tuple[str, ...] = get_args(RecorderMode)
 # calibrated model is already a sensor that misses or fragments most tracks
 LEVEL_RANGE = Range(0, 10)
 
-Metres = Annotated[float, Range(0, 100)]  # [m] a noise amplitude
-Seconds = Annotated[float, Range(0, 10)]  # [s] a time jitter
-Rate = Annotated[float, Range(0, 1)]  # [1/frame] a probability per frame
 Frames = Annotated[float, Range(1, 1e6)]  # [frames]
 Coordinate = Annotated[float, Range(-MAX_ABS, MAX_ABS)]  # [m] the format's bound
 
 
-@dataclass(frozen=True)
-class ClassNoise:
-    """Perception noise of one class; every value is >= 0 and bounded (``tpsim.config.Range``);
-    rates are per frame."""
+class NoiseBase:
+    """What every ``ClassNoise`` does; its fields are the registered terms' parameters."""
 
-    # temporally correlated position noise: an AR(1) process per axis in the box's heading frame
-    sigma_along: Metres = 0.0  # [m] stationary std along the heading
-    sigma_across: Metres = 0.0  # [m] stationary std across the heading
-    # lag-1 (one frame, 0.5 s) autocorrelation of that process
-    rho: Annotated[float, Range(0, 1, hi_open=True)] = 0.0
-    # [1/m] position noise amplitude x (1 + range_gain * range to recorder)
-    range_gain: Annotated[float, Range(0, 10)] = 0.0
-    # along-track noise that grows with speed: the position is taken at t + tau, tau ~ N(0,
-    # time_jitter)
-    time_jitter: Seconds = 0.0  # [s]
-    # heavy tail: with probability outlier_rate a row jumps along its heading by N(0, outlier_sigma)
-    # and along its motion by v * N(0, outlier_time) (a frame stamped far from its true time)
-    outlier_rate: Rate = 0.0  # [1/frame]
-    outlier_sigma: Metres = 0.0  # [m]
-    outlier_time: Seconds = 0.0  # [s]
-    # heading: white noise plus a two-state Markov chain "flipped by pi"
-    heading_sigma: Annotated[float, Range(0, math.pi)] = 0.0  # [rad]
-    flip_on: Rate = 0.0  # [1/frame] probability of entering the flipped state
-    flip_off: Rate = 0.0  # [1/frame] probability of leaving it
-    # box size: white relative jitter of length, width and height
-    size_sigma: Annotated[float, Range(0, 10)] = 0.0  # [fraction of the true size]
-    # detection: independent misses (gaps) and track fragmentation (restart under a new id)
-    miss_rate: Rate = 0.0  # [1/frame]
-    fragment_rate: Rate = 0.0  # [1/frame] hazard that a track ends here and restarts as a new id
+    if TYPE_CHECKING:  # the fields are made from the registry below
+
+        def __init__(self, **values: float) -> None: ...
+
+        def __getattr__(self, name: str) -> float: ...
 
     def scaled(self, level: float) -> ClassNoise:
-        """Amplitudes and rates times ``level`` (rates capped at 1, ``rho`` and ``range_gain``
-        kept)."""
-        kept = {"rho", "range_gain"}
-        rates = {"outlier_rate", "flip_on", "flip_off", "miss_rate", "fragment_rate"}
+        """Amplitudes and rates times ``level`` (rates capped at 1, shapes such as ``rho`` and
+        ``range_gain`` kept)."""
         out = {}
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if f.name not in kept:
-                v = min(1.0, v * level) if f.name in rates else v * level
-            out[f.name] = v
+        for p in registry.params():
+            v = getattr(self, p.name)
+            if p.scale == "rate":
+                v = min(1.0, v * level)
+            elif p.scale == "amplitude":
+                v = v * level
+            out[p.name] = v
         return ClassNoise(**out)
 
     @property
     def is_zero(self) -> bool:
-        """True when this class is observed exactly."""
-        return all(
-            getattr(self, f.name) == 0.0
-            for f in fields(self)
-            if f.name not in ("rho", "range_gain")
-        )
+        """True when this class is observed exactly (every amplitude and rate 0)."""
+        return all(getattr(self, p.name) == 0.0 for p in registry.params() if p.scale != "shape")
+
+
+def _class_noise() -> type[NoiseBase]:
+    return make_dataclass(
+        "ClassNoise",
+        [(p.name, p.hint, field(default=p.default)) for p in registry.params()],
+        bases=(NoiseBase,),
+        frozen=True,
+        namespace={  # the module too (pickle finds the class by it)
+            "__module__": __name__,
+            "__doc__": "Perception noise of one class: one field per parameter of the "
+            "registered terms (tpsim.observation.registry), each >= 0 and bounded "
+            "(tpsim.config.Range); rates are per frame.",
+        },
+    )
+
+
+if TYPE_CHECKING:
+    ClassNoise = NoiseBase
+else:
+    ClassNoise = _class_noise()
 
 
 @dataclass(frozen=True)

@@ -1,26 +1,26 @@
 """``observe``: exact tracks -> what a perception stack on a recorder would have logged.
 
-One vectorised pass over all rows (numpy only): the recorder and its range, occlusion, AR(1)
-position noise in the heading frame, speed-proportional time jitter, along-track outliers,
-heading noise and pi flips, box-size jitter, missed detections and track fragmentation.
-Every random draw comes from the generator passed in, in a fixed order, so the same tracks,
-config and seed give the same bytes.
+One vectorised pass over all rows (numpy only): the recorder (its path, range and occlusion),
+the two processes with memory run over each track (the AR(1) position states, the heading-flip
+chain), then every registered term (``tpsim.observation.registry``: position noise, time
+jitter, outliers, heading, box size, misses, fragmentation). Every random draw comes from the
+generator passed in, in a fixed order (``registry.draw_order``), so the same tracks, config and
+seed give the same bytes.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
-from typing import NamedTuple
+from dataclasses import dataclass
 
 import numpy as np
 
 from tpsim.format.tracks import CATEGORY_NAMES, FPS, Tracks, category_of
-from tpsim.observation.config import ClassNoise, ObservationConfig
+from tpsim.observation import registry
+from tpsim.observation.config import ObservationConfig
 from tpsim.observation.layout import TrackLayout, ar1, markov_flip, velocity
 from tpsim.observation.recorder import occluded, recorder_path
-
-_MIN_SIZE = 0.1  # a jittered box keeps at least this fraction of its true size
+from tpsim.observation.terms.base import Rows
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,7 +46,7 @@ def observe(tracks: Tracks, config: ObservationConfig, rng: np.random.Generator 
 def row_params(config: ObservationConfig, cats: np.ndarray) -> dict[str, np.ndarray]:
     """Per-row effective parameters ``[M]`` (level applied) from the row categories."""
     table = [config.noise(c) for c in range(len(CATEGORY_NAMES))]
-    return {f.name: np.array([getattr(t, f.name) for t in table])[cats] for f in fields(ClassNoise)}
+    return {p.name: np.array([getattr(t, p.name) for t in table])[cats] for p in registry.params()}
 
 
 def observe_with_truth(
@@ -83,26 +83,24 @@ def observe_with_truth(
         rx, ry, ego = recorder_path(t, rec, rng)
         rng_m = np.hypot(t.x - rx, t.y - ry)
     noise_range = rng_m if ranges is None else np.asarray(ranges, dtype=np.float64)[lay.order]
-    # every draw below happens for every row, whatever the parameters, so that changing one
-    # parameter does not reshuffle the randomness of the others
-    w_al, w_ac, w_tau, w_out, w_out_t, w_head, w_size = (rng.standard_normal(m) for _ in range(7))
-    u_out, u_flip, u_miss, u_frag = (rng.random(m) for _ in range(4))
-    vx, vy = velocity(t.x, t.frame, lay), velocity(t.y, t.frame, lay)
-    flipped = markov_flip(lay, p["flip_on"], p["flip_off"], u_flip)
-    x, y, heading, grow = noisy_pose(
-        t.x,
-        t.y,
-        t.heading,
-        vx,
-        vy,
-        ar1(lay, p["rho"], w_al),
-        ar1(lay, p["rho"], w_ac),
-        noise_range,
-        flipped,
-        RowDraws(w_tau, w_out, w_out_t, w_head, w_size, u_out),
-        p,
+    # every draw happens for every row, whatever the parameters, so that changing one parameter
+    # does not reshuffle the randomness of the others
+    d = registry.draw(rng, m)
+    rows = Rows(
+        x=t.x,
+        y=t.y,
+        heading=t.heading,
+        vx=velocity(t.x, t.frame, lay),
+        vy=velocity(t.y, t.frame, lay),
+        noise_range=noise_range,
+        unit_al=ar1(lay, p["rho"], d["w_al"]),
+        unit_ac=ar1(lay, p["rho"], d["w_ac"]),
+        flipped=markov_flip(lay, p["flip_on"], p["flip_off"], d["u_flip"]),
+        p=p,
+        d=d,
     )
-    seen = ~ego & (u_miss >= p["miss_rate"])
+    x, y, heading, grow = apply_terms(rows)
+    seen = ~ego & rows.seen
     if rec.range is not None:
         seen &= rng_m <= rec.range
     if rec.occlusion and rec.mode != "none":
@@ -111,7 +109,7 @@ def observe_with_truth(
         t,
         lay,
         seen,
-        u_frag < p["fragment_rate"],
+        rows.cut,
         math.inf if rec.reid_after is None else rec.reid_after,
     )
     keep = np.flatnonzero(seen)
@@ -146,54 +144,23 @@ def observe_with_truth(
     return Observation(obs, truth, dict(sorted(id_map.items())))
 
 
-class RowDraws(NamedTuple):
-    """The white draws of one row's pose noise, all ``[M]``: standard normals for the time jitter,
-    the outlier jump and its time offset, the heading and the box size, and the outlier's
-    uniform."""
+def apply_terms(rows: Rows) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Every registered term applied to ``rows`` (which then hold ``seen`` and ``cut``), and the
+    observed pose ``(x, y, heading, size factor)`` ``[M]`` that their effects give.
 
-    w_tau: np.ndarray
-    w_out: np.ndarray
-    w_out_t: np.ndarray
-    w_head: np.ndarray
-    w_size: np.ndarray
-    u_out: np.ndarray
-
-
-def noisy_pose(
-    x: np.ndarray,
-    y: np.ndarray,
-    heading: np.ndarray,
-    vx: np.ndarray,
-    vy: np.ndarray,
-    unit_al: np.ndarray,
-    unit_ac: np.ndarray,
-    noise_range: np.ndarray,
-    flipped: np.ndarray,
-    d: RowDraws,
-    p: dict[str, np.ndarray],
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The observed pose of rows ``[M]``: ``(x, y, heading, size factor)``.
-
-    ``x, y`` [m] and ``heading`` [rad] are the truth, ``vx, vy`` its velocity [m/frame],
-    ``unit_al, unit_ac`` the unit-variance AR(1) states along / across the heading,
-    ``noise_range`` [m] the distance to the recorder, ``flipped`` the flip chain's state and
-    ``p`` the per-row parameters. One implementation for the offline model (whole tracks at
-    once) and the online observer (``tpsim.observation.online``, one frame at a time).
+    The position moves by the error along / across the true heading and along the velocity by
+    ``v * tau``; the heading is wrapped to [-pi, pi). One implementation for the offline model
+    (whole tracks at once) and the online observer (``tpsim.observation.online``, one frame at
+    a time).
     """
-    amp = 1.0 + p["range_gain"] * noise_range
-    e_al = unit_al * p["sigma_along"] * amp
-    e_ac = unit_ac * p["sigma_across"] * amp
-    outlier = d.u_out < p["outlier_rate"]
-    e_al += np.where(outlier, d.w_out * p["outlier_sigma"], 0.0)
-    c, s = np.cos(heading), np.sin(heading)
-    tau = (
-        d.w_tau * p["time_jitter"] + np.where(outlier, d.w_out_t * p["outlier_time"], 0.0)
-    ) * FPS  # [frames]
-    ox = x + c * e_al - s * e_ac + vx * tau
-    oy = y + s * e_al + c * e_ac + vy * tau
-    oh = heading + d.w_head * p["heading_sigma"] + np.where(flipped, np.pi, 0.0)
-    oh = np.mod(oh + np.pi, 2 * np.pi) - np.pi
-    return ox, oy, oh, np.maximum(1.0 + d.w_size * p["size_sigma"], _MIN_SIZE)
+    for term in registry.TERMS.values():
+        term.apply(rows)
+    c, s = np.cos(rows.heading), np.sin(rows.heading)
+    tau = rows.tau * FPS  # [frames]
+    ox = rows.x + c * rows.e_al - s * rows.e_ac + rows.vx * tau
+    oy = rows.y + s * rows.e_al + c * rows.e_ac + rows.vy * tau
+    oh = np.mod(rows.heading_obs + np.pi, 2 * np.pi) - np.pi
+    return ox, oy, oh, rows.grow
 
 
 def _fragment(

@@ -5,8 +5,9 @@ A closed loop cannot degrade a finished track file: the planner must act on what
 stack reports *now*, from what it saw so far. ``OnlineObserver.observe`` takes the true road
 users of one frame and returns what the stack reports for it, carrying per road user the same
 processes as the offline model (``tpsim.observation.model``), with the same parameters
-(``ObservationConfig``, level included) and the same per-row functions (``noisy_pose``,
-``ar1_step``, ``flip_step``):
+(``ObservationConfig``, level included), the same registered terms
+(``tpsim.observation.registry``, through ``apply_terms``) and the same steps of the processes
+with memory (``ar1_step``, ``flip_step``):
 
 - the AR(1) position noise along / across the heading, one step per frame, its amplitude times
   ``1 + range_gain * range`` from the recorder; time jitter and outliers along the motion;
@@ -27,24 +28,26 @@ time jitter uses the central-difference velocity (the next frame too); and its `
 recorder picks the vehicle to ride by the distance it drives during the coming ride. None of
 that is causal. Both share the per-row processes and parameters; only the driver differs.
 
-Every draw comes from the observer's generator in a fixed order (per frame: seven normals and
-four uniforms for each true road user, in input order), so the same seed and the same truth give
-the same perception.
+Every draw comes from the observer's generator in a fixed order (per frame: the terms' draws in
+``registry.draw_order``, seven normals and four uniforms, each for every true road user in input
+order), so the same seed and the same truth give the same perception.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Hashable, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from tpsim.format.tracks import CATEGORY_NAMES, FRAME_DT, Tracks, category_of
-from tpsim.observation.config import ClassNoise, ObservationConfig
+from tpsim.observation import registry
+from tpsim.observation.config import ObservationConfig
 from tpsim.observation.layout import ar1_step, flip_stationary, flip_step
-from tpsim.observation.model import RowDraws, noisy_pose
+from tpsim.observation.model import apply_terms
 from tpsim.observation.recorder import occluded
+from tpsim.observation.terms.base import Rows
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,7 +81,7 @@ class OnlineObserver:
         self.config = config
         self.frame_dt = frame_dt
         table = [config.noise(c) for c in range(len(CATEGORY_NAMES))]
-        self._names = [f.name for f in fields(ClassNoise)]
+        self._names = [p.name for p in registry.params()]
         tab = np.array(
             [[getattr(t, name) for name in self._names] for t in table], dtype=np.float64
         )  # [4, F]
@@ -157,13 +160,13 @@ class OnlineObserver:
         cols = self._table[category_of(np.asarray(object_type))].T  # [F + 2, N]
         p = dict(zip(self._names, cols, strict=False))
         pi, memory = cols[-2], cols[-1]
-        w = self._rng.standard_normal((7, n))
-        u = self._rng.random((4, n))
+        d = registry.draw(self._rng, n)
         gap = np.where(new, 0, f - self._present[slots])
         a = np.where(new, 0.0, p["rho"] ** gap)
-        unit_al = ar1_step(self._al[slots], a, w[0])
-        unit_ac = ar1_step(self._ac[slots], a, w[1])
-        flipped = np.where(new, u[1] < pi, flip_step(self._flip[slots], pi, memory**gap, u[1]))
+        unit_al = ar1_step(self._al[slots], a, d["w_al"])
+        unit_ac = ar1_step(self._ac[slots], a, d["w_ac"])
+        u_flip = d["u_flip"]
+        flipped = np.where(new, u_flip < pi, flip_step(self._flip[slots], pi, memory**gap, u_flip))
         self._al[slots], self._ac[slots], self._flip[slots], self._present[slots] = (
             unit_al,
             unit_ac,
@@ -176,20 +179,21 @@ class OnlineObserver:
         else:
             rng_m = np.hypot(xy[:, 0] - recorder_xy[0], xy[:, 1] - recorder_xy[1])
         v_frame = np.asarray(velocity, dtype=np.float64).reshape(n, 2) * self.frame_dt  # [m/frame]
-        ox, oy, oh, grow = noisy_pose(
-            xy[:, 0],
-            xy[:, 1],
-            heading,
-            v_frame[:, 0],
-            v_frame[:, 1],
-            unit_al,
-            unit_ac,
-            rng_m,
-            flipped,
-            RowDraws(w[2], w[3], w[4], w[5], w[6], u[0]),
-            p,
+        terms = Rows(
+            x=xy[:, 0],
+            y=xy[:, 1],
+            heading=heading,
+            vx=v_frame[:, 0],
+            vy=v_frame[:, 1],
+            noise_range=rng_m,
+            unit_al=unit_al,
+            unit_ac=unit_ac,
+            flipped=flipped,
+            p=p,
+            d=d,
         )
-        seen = u[2] >= p["miss_rate"]
+        ox, oy, oh, grow = apply_terms(terms)
+        seen = terms.seen
         if rec.range is not None:  # None: unlimited
             seen &= rng_m <= rec.range
         if rec.occlusion and rec.mode != "none" and recorder_xy is not None and seen.sum() > 1:
@@ -198,7 +202,7 @@ class OnlineObserver:
         s = slots[rows]
         before = self._seen[s]
         cut = (before >= 0) & (
-            (u[3][rows] < p["fragment_rate"][rows])
+            terms.cut[rows]
             | (f - before > (math.inf if rec.reid_after is None else rec.reid_after))
         )
         self._segment[s] += cut
