@@ -51,6 +51,7 @@ nav:
       - Add a simulator: howto/add-simulator.md
       - Add a predictor: howto/add-predictor.md
       - Add a metric: howto/add-metric.md
+      - Add an observation-model term: howto/add-observation-term.md
       - Add a scenario: howto/add-scenario.md
   - Results:
       - All result files: results/index.md

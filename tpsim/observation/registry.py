@@ -28,7 +28,7 @@ TERMS: dict[str, Term] = {
 
 # The order of the draws that shipped files and goldens were made with (seven normals, then four
 # uniforms); draws of terms added later follow, in registry order, so that adding a term leaves
-# the draws of the others, and with its parameters at 0 every output, as they were.
+# the draws of the others as they were, and with its parameters at 0 every observed track.
 PINNED_DRAWS = (
     *("w_al", "w_ac", "w_tau", "w_out", "w_out_t", "w_head", "w_size"),
     *("u_out", "u_flip", "u_miss", "u_frag"),
