@@ -34,12 +34,6 @@ Coordinate = Annotated[float, Range(-MAX_ABS, MAX_ABS)]  # [m] the format's boun
 class NoiseBase:
     """What every ``ClassNoise`` does; its fields are the registered terms' parameters."""
 
-    if TYPE_CHECKING:  # the fields are made from the registry below
-
-        def __init__(self, **values: float) -> None: ...
-
-        def __getattr__(self, name: str) -> float: ...
-
     def scaled(self, level: float) -> ClassNoise:
         """Amplitudes and rates times ``level`` (rates capped at 1, shapes such as ``rho`` and
         ``range_gain`` kept)."""
@@ -74,8 +68,14 @@ def _class_noise() -> type[NoiseBase]:
     )
 
 
-if TYPE_CHECKING:
-    ClassNoise = NoiseBase
+if TYPE_CHECKING:  # what a type checker sees: a dataclass whose fields are the parameters
+
+    @dataclass(frozen=True)
+    class ClassNoise(NoiseBase):
+        def __init__(self, **values: float) -> None: ...
+
+        def __getattr__(self, name: str) -> float: ...
+
 else:
     ClassNoise = _class_noise()
 
