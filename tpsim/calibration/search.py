@@ -1,8 +1,9 @@
 """Behaviour calibration: fit a scenario's behaviour keys and its observation model to real tracks.
 
 Each trial lays a candidate overlay (``space.overlay_table``) over the scenario, simulates
-``minutes`` of it with one fixed seed (common random numbers: the trials differ only by their
-parameters), observes the ground truth ``draws`` times through the observation model the overlay
+``minutes`` of it with each of ``runs`` fixed seeds (common random numbers: the trials differ only
+by their parameters; more than one seed, so that a point that jams one demand draw of the
+signals loses), observes the ground truth ``draws`` times through the observation model the overlay
 refines, and scores the pooled tracks' ``profile`` against the real one (``profile.distance``)
 plus ``COLLISION_WEIGHT`` per collision or teleport per simulated minute (behaviour that only
 matches by crashing is no match). optuna's TPE sampler (seeded, multivariate) proposes the
@@ -38,10 +39,23 @@ class Budget:
     """How much the search may spend."""
 
     trials: int = 150  # trials after the start point
-    seed: int = 0  # of the sampler; the simulation seed of the search is ``seed + 1``, the check's ``seed + 2``
-    minutes: float = 3.0  # [min] simulated (logged) per trial
+    # of the sampler; the simulation seeds of the search are ``search_seeds``, the check's
+    # ``check_seeds``
+    seed: int = 0
+    minutes: float = 3.0  # [min] simulated (logged) per trial and seed
+    runs: int = 1  # simulation seeds pooled per trial
     workers: int = 2  # trials at a time (processes)
     draws: int = 2  # observation draws pooled per trial
+
+    @property
+    def search_seeds(self) -> tuple[int, ...]:
+        """``seed + 1``, then ``seed + 11``, ``seed + 21``, ...: ``seed + 2`` stays the check's."""
+        return tuple(self.seed + 1 + 10 * j for j in range(self.runs))
+
+    @property
+    def check_seeds(self) -> tuple[int, ...]:
+        """``seed + 2``, then ``seed + 12``, ...: never searched."""
+        return tuple(self.seed + 2 + 10 * j for j in range(self.runs))
 
 
 @dataclass(frozen=True)
@@ -112,14 +126,20 @@ def run_trial(
 def trial_profile(
     scenario: str,
     overlay: dict[str, Any] | None,
-    seed: int,
+    seeds: Sequence[int],
     minutes: float,
     observation: str,
     draws: int,
 ) -> tuple[Profile, float]:
-    """``run_trial``'s tracks as a ``Profile`` (what a worker sends back: small), and its collisions per minute."""
-    tracks, bad = run_trial(scenario, overlay, seed, minutes, observation, draws)
-    return profile(tracks), bad
+    """``run_trial``'s tracks of every seed, pooled, as a ``Profile`` (what a worker sends back:
+    small), and the collisions per simulated minute."""
+    tracks: list[Tracks] = []
+    bad = []
+    for seed in seeds:
+        t, b = run_trial(scenario, overlay, seed, minutes, observation, draws)
+        tracks += t
+        bad.append(b)
+    return profile(tracks), float(np.mean(bad))
 
 
 class _Workers:
@@ -197,9 +217,16 @@ def calibrate_behaviour(
     from tpsim.observation import observation_from_spec
     from tpsim.simulators.scenario import resolve_scenario
 
-    if budget.trials < 0 or budget.workers < 1 or budget.draws < 1 or budget.minutes <= 0:
+    if (
+        budget.trials < 0
+        or budget.workers < 1
+        or budget.draws < 1
+        or budget.runs < 1
+        or budget.minutes <= 0
+    ):
         raise TpsimError(
-            "calibrate --behaviour: trials >= 0, workers >= 1, draws >= 1 and minutes > 0 needed"
+            "calibrate --behaviour: trials >= 0, workers >= 1, draws >= 1, runs >= 1 and "
+            "minutes > 0 needed"
         )
     start_t = time.perf_counter()
     simulator = resolve_scenario(scenario, duration=60.0).simulator
@@ -210,7 +237,7 @@ def calibrate_behaviour(
             f"calibrate --behaviour: --observation must name a preset that observes (e.g. apollo), not {observation!r}"
         )
     real = profile(real_files)
-    search_seed, check_seed = budget.seed + 1, budget.seed + 2
+    search_seed, check_seed = budget.search_seeds, budget.check_seeds
     name = Path(scenario).stem if scenario.endswith(".toml") else scenario
 
     def table(point: dict[str, float | str]) -> dict[str, Any]:

@@ -105,6 +105,13 @@ def calibrate(
     workers: int = typer.Option(
         2, "--workers", min=1, max=64, help="With --behaviour: trials run at a time (processes)."
     ),
+    runs: int = typer.Option(
+        1,
+        "--runs",
+        min=1,
+        max=8,
+        help="With --behaviour: simulation seeds pooled per trial (seed+1, seed+11, ...).",
+    ),
     observation: str = typer.Option(
         "apollo",
         "--observation",
@@ -142,6 +149,7 @@ def calibrate(
             workers,
             observation,
             progress,
+            runs,
         )
         return
     if real_dir is None:
@@ -204,6 +212,7 @@ def _behaviour(
     workers: int,
     observation: str,
     progress: bool,
+    runs: int = 1,
 ) -> None:
     """``tpsim calibrate --behaviour``: search, write the overlay atomically, print the comparison."""
     from tpsim.calibration.profile import CLASSES
@@ -221,7 +230,7 @@ def _behaviour(
         out, overwrite=overwrite, inputs=[*find_track_files(real), *scenario_files(scenario)]
     )
     files = load_split(real, split)
-    budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers)
+    budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers, runs=runs)
     bar = None
     if progress:
         from tqdm import tqdm
@@ -242,7 +251,9 @@ def _behaviour(
             bar.close()
     command = (
         f"tpsim calibrate --behaviour {real} --split {split} --scenario {scenario} --out {out} "
-        f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} --observation {observation}"
+        f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} "
+        + (f"--runs {runs} " if runs > 1 else "")
+        + f"--observation {observation}"
     )
     target.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(target, render_overlay(result, command).encode(), overwrite=overwrite)
@@ -252,7 +263,7 @@ def _behaviour(
         for f in sorted(b):
             rows.append([cls, f, f"{b[f]:.3f}", f"{a.get(f, float('nan')):.3f}"])
     print_table(
-        f"profile distance per feature, check seed {seed + 2} (uncalibrated -> fitted)",
+        f"profile distance per feature, check seeds {budget.check_seeds} (uncalibrated -> fitted)",
         ["class", "feature", "uncalibrated", "fitted"],
         rows,
     )

@@ -159,6 +159,22 @@ def vtype_xml(name: str, vt: VTypeConfig, vclass: str | None = None) -> str:
     return f"    <vType {' '.join(attrs)}/>"
 
 
+def pause_span(net: Any, edge: str, scen: SumoScenario) -> tuple[float, float]:
+    """Where on ``edge`` (shares of its length) walkers pause: 0.2-0.8 of it, cut to the part
+    within ``log_radius`` of ``log_centre`` when the scenario logs only there (a walker who stands
+    out of sight adds nothing to the recording); the whole 0.2-0.8 when no part is."""
+    if scen.log_radius <= 0:
+        return 0.2, 0.8
+    from sumolib.geomhelper import positionAtShapeOffset
+
+    e = net.getEdge(edge)
+    shares = np.linspace(0.2, 0.8, 61)
+    shape = e.getShape()
+    xy = np.array([positionAtShapeOffset(shape, float(f) * e.getLength()) for f in shares])
+    inside = shares[np.hypot(*(xy - np.asarray(scen.log_centre)).T) <= scen.log_radius]
+    return (float(inside.min()), float(inside.max())) if len(inside) else (0.2, 0.8)
+
+
 def _check_edges(net: Any, od: list[tuple[str, str, float]], where: str) -> None:
     for a, b, _ in od:
         for e in (a, b):
@@ -212,8 +228,9 @@ def write_demand(
             return
         lane = sidewalk_lane(net, edge)
         length = net.getEdge(edge).getLength()
+        lo, hi = pause_span(net, edge, scen)
         for j in range(PAUSE_FLOWS):
-            pos = float(pause_rng.uniform(0.2, 0.8)) * length
+            pos = float(pause_rng.uniform(lo, hi)) * length
             wait = mean_pause * -math.log(1 - (j + 0.5) / PAUSE_FLOWS)
             lines.append(
                 f'{head.replace(fid, f"{fid}_p{j}")} period="exp({rate * share / PAUSE_FLOWS:.9g})"{attrs}>'
