@@ -2,7 +2,7 @@
 (scenarios/behaviour/), seen through ``apollo``, against the real train split.
 
 Command (writes results/behaviour.md and results/behaviour.json):
-    nice -n 10 python -m benchmarks.behaviour [--scenario crossroad=crossroad-apollo ...]   # about 30 s
+    /work/bin/heavy python -m benchmarks.behaviour [--scenario crossroad=crossroad-apollo ...]
 
 Cells: each scenario (crossroad 300 s, hw-intersection 180 s) at density 1, seeds 1, 2 and 3 (the
 calibration searched seed 1 and checked seed 2, see the overlay's header; seed 3 it never saw), each
@@ -153,17 +153,21 @@ def _markdown(data: dict[str, Any]) -> str:
     scens = data["overlays"]
     md = (
         "# Behaviour calibration: before and after (`tpsim calibrate --behaviour`)\n\n"
-        "Scenarios without (`before`: `--behaviour none`, observed through the `apollo` preset) and "
+        "Scenarios without (`before`: `--behaviour none`, observed through the `apollo` preset) "
+        "and "
         "with (`after`: the fitted overlay, observed through `apollo` as the overlay refines it) "
-        f"the fitted behaviour, at density 1, seeds {', '.join(map(str, SEEDS))} (the calibration searched seed 1 "
-        "and checked seed 2; it never saw seed 3), "
+        f"the fitted behaviour, at density 1, seeds {', '.join(map(str, SEEDS))} (the "
+        "calibration searched seeds 1 and 11 and checked 2 and 12; it never saw seed 3), "
         + ", ".join(f"{s} {DURATIONS[s]:g} s with `{o}`" for s, o in scens.items())
-        + f", {OBS_DRAWS} observation draws pooled per run (benchmarks/behaviour.py says how each number is made).\n\n"
-        f"Real train split: CV one-step median {cv} m, stop share {stop} (vehicle / pedestrian / bicycle); "
+        + f", {OBS_DRAWS} observation draws pooled per run (benchmarks/behaviour.py says how "
+        "each number is made).\n\n"
+        f"Real train split: CV one-step median {cv} m, stop share {stop} "
+        "(vehicle / pedestrian / bicycle); "
         f"CV WSADE 4/6 on the real test split {real['cv_wsade_test']:.3f} m.\n\n"
     )
     for scen in scens:
-        md += f"## {scen}\n\nOverlay: `{Path(data['cells'][scen]['after']['1']['overlay']).name}`. Cells: seed 1 / 2 / 3.\n\n"
+        overlay = Path(data["cells"][scen]["after"]["1"]["overlay"]).name
+        md += f"## {scen}\n\nOverlay: `{overlay}`. Cells: seed 1 / 2 / 3.\n\n"
         md += "| class | measure | before | after |\n|---|---|---|---|\n"
         rows = [
             ("CV one-step median [m]", lambda m, c: m["cv_median"][c], False),
@@ -209,10 +213,14 @@ def _markdown(data: dict[str, Any]) -> str:
             + f" | {allthree} of {len(per[0])} |\n"
         )
     md += (
-        "\nThe W1 checks of the CV one-step error and of |acceleration| agree by construction (the CV one-step "
-        "error is |acceleration| times dt squared, and W1 scales with its values), so they are one check counted twice.\n"
+        "\nThe W1 checks of the CV one-step error and of |acceleration| agree by construction "
+        "(the CV one-step error is |acceleration| times dt squared, and W1 scales with its "
+        "values), so they are one check counted twice.\n"
     )
-    md += f"\nPer check, seeds {' / '.join(map(str, SEEDS))} (value: the median's or WSADE's relative miss, or the W1 ratio; 'y' met):\n\n"
+    md += (
+        f"\nPer check, seeds {' / '.join(map(str, SEEDS))} (value: the median's or WSADE's "
+        "relative miss, or the W1 ratio; 'y' met):\n\n"
+    )
     md += "| scenario | target | before | after |\n|---|---|---|---|\n"
     n = len(data["checks"]["before"]["1"])
     for i in range(n):
@@ -232,7 +240,8 @@ def _markdown(data: dict[str, Any]) -> str:
 
 
 def run(out_dir: Path, overlays: dict[str, str]) -> dict[str, Any]:
-    """Measure every (scenario, variant, seed) cell and write ``behaviour.json`` / ``.md`` to ``out_dir``."""
+    """Measure every (scenario, variant, seed) cell and write ``behaviour.json`` / ``.md`` to
+    ``out_dir``."""
     t = timed(_run, overlays)
     data = {**t.value, "wall_s": t.best}
     md = _markdown(data)

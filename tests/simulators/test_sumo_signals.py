@@ -118,6 +118,31 @@ def test_pausing_walkers_stand_with_sumo_stop_stages(tmp_path: Path) -> None:
         _scen({"pedestrian_pause": [1.5, 20.0]})
 
 
+def test_walkers_pause_where_the_log_sees_them(tmp_path: Path) -> None:
+    """With a log radius, every stop lies within it (a pause out of sight records nothing);
+    without one, anywhere in the middle of the edge."""
+    import math
+    import re
+
+    from sumolib.geomhelper import positionAtShapeOffset
+
+    from tpsim.simulators.sumo.demand import pause_span, write_demand
+
+    net_path = resolve_network("crossroad", None)
+    net = read_net(net_path)
+    seen = _scen({"pedestrian_pause": [0.5, 20.0]})
+    text = write_demand(seen, net_path, tmp_path / "seen").route_file.read_text()
+    stops = re.findall(r'<stop lane="([^"]+)_\d+" endPos="([0-9.]+)"', text)
+    assert stops
+    for edge, pos in stops:
+        x, y = positionAtShapeOffset(net.getEdge(edge).getShape(), float(pos))
+        assert math.hypot(x, y) <= 60.0 + 1.0, (edge, pos)
+    everywhere = _scen({"pedestrian_pause": [0.5, 20.0], "log_radius": 0.0})
+    assert pause_span(net, stops[0][0], everywhere) == (0.2, 0.8)
+    lo, hi = pause_span(net, stops[0][0], seen)
+    assert 0.2 <= lo < hi <= 0.8 and (lo, hi) != (0.2, 0.8)
+
+
 _PROBE = """
 import json, sys
 import libsumo

@@ -73,7 +73,7 @@ class Profile:
         return float("nan") if q is None else float(q[QUANTILES.index(50)])
 
     def slope(self, cls: str) -> float:
-        """``sf_slope``: log-log slope of the median ``|D2_L|^2`` over ``LAGS`` (NaN when missing)."""
+        """``sf_slope``: log-log slope of the median ``|D2_L|^2`` over ``LAGS`` (NaN: missing)."""
         return growth(LAGS, [self.median(cls, f"sf{k}") ** 2 for k in LAGS])
 
 
@@ -126,14 +126,16 @@ def profile(tracks_list: Sequence[Tracks]) -> Profile:
 
 
 def feature_distance(sim: np.ndarray | None, real: np.ndarray | None, eps: float) -> float:
-    """Mean |log(q_sim + eps) - log(q_real + eps)| over the quantiles; ``MISSING`` when one is None."""
+    """Mean |log(q_sim + eps) - log(q_real + eps)| over the quantiles; ``MISSING`` when one is
+    None."""
     if sim is None or real is None:
         return MISSING if real is not None else 0.0
     return float(np.mean(np.abs(np.log(sim + eps) - np.log(real + eps))))
 
 
 def distance(sim: Profile, real: Profile) -> tuple[float, dict[str, dict[str, float]]]:
-    """``(total, {class: {feature or "stop": distance}})`` of ``sim`` to ``real`` (see the module docstring)."""
+    """``(total, {class: {feature, "sf_slope" or "stop": distance}})`` of ``sim`` to ``real``
+    (see the module docstring)."""
     parts: dict[str, dict[str, float]] = {}
     totals = []
     for cls in CLASSES:

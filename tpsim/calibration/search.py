@@ -8,8 +8,9 @@ refines, and scores the pooled tracks' ``profile`` against the real one (``profi
 plus ``COLLISION_WEIGHT`` per collision or teleport per simulated minute (behaviour that only
 matches by crashing is no match). optuna's TPE sampler (seeded, multivariate) proposes the
 points; ``workers`` trials run at a time in a pool of spawned processes, asked and told in a
-fixed order, so a seed gives the same fit. Trial 0 is the uncalibrated behaviour (the scenario file's own keys, no overlay)
-(``space.start_point``). The fit is then checked on a second seed the search never saw.
+fixed order, so a seed gives the same fit. Trial 0 is the uncalibrated behaviour (the scenario
+file's own keys, no overlay) (``space.start_point``). The fit is then checked on seeds the
+search never saw (``Budget.check_seeds``).
 """
 
 from __future__ import annotations
@@ -161,7 +162,8 @@ class _Workers:
 
     def result(self, future: Any, overlay: dict[str, Any] | None, real: Profile) -> Evaluation:
         """The evaluation of a finished trial; a failed trial (the simulator refused the point or
-        crashed) gets ``FAILED``, unless it was the scenario alone (``overlay`` None), which raises."""
+        crashed) gets ``FAILED``, unless it was the scenario alone (``overlay`` None), which
+        raises."""
         from concurrent.futures.process import BrokenProcessPool
 
         try:
@@ -234,7 +236,8 @@ def calibrate_behaviour(
     preset = observation_from_spec(observation)
     if preset.is_identity or "*" in observation:
         raise TpsimError(
-            f"calibrate --behaviour: --observation must name a preset that observes (e.g. apollo), not {observation!r}"
+            "calibrate --behaviour: --observation must name a preset that observes "
+            f"(e.g. apollo), not {observation!r}"
         )
     real = profile(real_files)
     search_seed, check_seed = budget.search_seeds, budget.check_seeds

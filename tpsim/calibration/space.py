@@ -7,9 +7,10 @@ kinds of path are assembled from several parameters: ``KEY@low``/``KEY@width`` o
 (``desired_speed.car``), ``KEY@0``/``KEY@1`` of a pair (``pedestrian_wander``), and the
 observation model's ``observation.CLASS.noise`` / ``.outliers``, multipliers of the named
 preset's position-noise amplitudes (sigma_along, sigma_across, time_jitter) and outlier rate,
-written out as that class's parameters. ``start`` is the value the scenario file runs with without an overlay
-(its own key, else the simulator's default for the class), so the first trial is today's
-behaviour. Bounds stay inside the backends' own ranges (a search outside them would be refused).
+written out as that class's parameters. ``start`` is the value the scenario file runs with
+without an overlay (its own key, else the simulator's default for the class), so the first trial
+is today's behaviour. Bounds stay inside the backends' own ranges (a search outside them would be
+refused).
 """
 
 from __future__ import annotations
@@ -26,7 +27,8 @@ OUTLIER_KEYS = ("outlier_rate",)  # scaled by observation.CLASS.outliers
 
 @dataclass(frozen=True)
 class Param:
-    """One fitted parameter: a float in [lo, hi] (``log``: sampled on a log scale) or one of ``choices``."""
+    """One fitted parameter: a float in [lo, hi] (``log``: sampled on a log scale) or one of
+    ``choices``."""
 
     key: str
     lo: float = 0.0
@@ -137,7 +139,8 @@ SPACES: dict[str, tuple[Param, ...]] = {"sumo": SUMO_SPACE, "highway-env": HIGHW
 
 
 def start_point(space: tuple[Param, ...]) -> dict[str, float | str]:
-    """The uncalibrated behaviour (the scenario file's own, SUMO's or highway-env's defaults) as a point of ``space``."""
+    """The uncalibrated behaviour (the scenario file's own, SUMO's or highway-env's defaults) as
+    a point of ``space``."""
     return {p.key: p.start for p in space}
 
 

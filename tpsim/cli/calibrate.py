@@ -225,10 +225,11 @@ def _behaviour(
 
     resolve_scenario(scenario, duration=60.0)  # a bad scenario fails before any real file is read
     real = require_data(real)
-    # before the search: never an input (a real file, or a file the scenario reads, its overlay too)
-    target = check_output_file(
-        out, overwrite=overwrite, inputs=[*find_track_files(real), *scenario_files(scenario)]
-    )
+    # before the search: never an input (a real file, or a file the scenario reads); the
+    # scenario's own overlay is no input (every trial names its own, the uncalibrated run none),
+    # so a refit may replace it
+    read = scenario_files(scenario, behaviour="none")
+    target = check_output_file(out, overwrite=overwrite, inputs=[*find_track_files(real), *read])
     files = load_split(real, split)
     budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers, runs=runs)
     bar = None
@@ -268,8 +269,8 @@ def _behaviour(
         rows,
     )
     typer.echo(
-        f"objective: uncalibrated {result.check_before.loss:.3f} -> fitted {result.check_after.loss:.3f} "
-        f"(check seed); {result.wall_s:.0f} s"
+        f"objective: uncalibrated {result.check_before.loss:.3f} -> fitted "
+        f"{result.check_after.loss:.3f} (check seeds); {result.wall_s:.0f} s"
     )
     typer.echo(f"wrote {out}")
 
