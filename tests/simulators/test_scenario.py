@@ -13,6 +13,7 @@ from tpsim.simulators.scenario import (
     generate_scenario,
     list_scenarios,
     load_scenario,
+    resolve_scenario,
 )
 from tpsim.simulators.sumo.config import default_config, scenario_from_table
 from tpsim.toml_writer import to_toml
@@ -24,7 +25,10 @@ def test_shipped_sumo_scenarios_are_listed_and_load() -> None:
         assert name in names
         _, sim, table, path = load_scenario(name)
         assert sim == "sumo"
+        overlay = table.pop("behaviour", None)  # the scenario's own key, not the backend's
         scenario_from_table(table, str(path))  # strict: raises on any unknown key
+        if overlay is not None:  # and the overlay it names loads over it (its keys checked)
+            assert resolve_scenario(name, duration=10.0).behaviour.endswith(f"{overlay}.toml")
 
 
 def test_unknown_scenario_lists_the_known_ones() -> None:

@@ -187,7 +187,13 @@ def test_the_key_covers_every_file_the_scenario_reads(tmp_path: Path) -> None:
     )
     cell = Cell(str(scenario), 1.0, 0, 30.0)
     before = cell.key()
-    assert [name for name, _ in before["input_sha256"]] == ["mine.toml", "my.net.xml"]
+    # the shipped crossroad names its behaviour overlay: it is read, so it is in the key
+    names = sorted(name for name, _ in before["input_sha256"])
+    assert names == ["crossroad-apollo.toml", "mine.toml", "my.net.xml"]
+    plain = Cell(str(scenario), 1.0, 0, 30.0, behaviour="none")
+    assert sorted(n for n, _ in plain.key()["input_sha256"]) == ["mine.toml", "my.net.xml"]
+    assert plain.key()["behaviour"] == "none" and "behaviour" not in before
+    assert plain.name == "mine_d1_hnone_s0" and cell.name == "mine_d1_s0"
     net.write_bytes(net.read_bytes().replace(b'speed="11.11"', b'speed="11.10"', 1))
     after = cell.key()
     assert (

@@ -62,6 +62,12 @@ def sweep(
     seeds: int = typer.Option(
         None, min=1, max=int(SEED_COUNT_RANGE.hi), help="Seeds per (scenario, density): 0 .. N-1."
     ),
+    behaviour: str = typer.Option(
+        None,
+        "--behaviour",
+        help="Behaviour overlay of every scenario (a shipped name, a .toml path, or none: the "
+        "scenario file's own keys alone) [default: each scenario's own behaviour key].",
+    ),
     duration: float = typer.Option(
         None,
         callback=number(DURATION_RANGE),
@@ -95,6 +101,7 @@ def sweep(
         "pedestrians": pedestrians,
         "bicycles": bicycles,
         "seeds": seeds,
+        "behaviour": behaviour,
         "duration": duration,
         "obs": obs,
         "pred": pred,

@@ -55,6 +55,8 @@ class Cell:
     observation: str = "none"  # observation model spec ("none": the simulator's exact tracks)
     pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
     bicycles: float = 1.0  # bicycle demand multiplier on top of density
+    # behaviour overlay (a shipped name, a path, "none"); None: the scenario's own behaviour key
+    behaviour: str | None = None
 
     @property
     def label(self) -> str:
@@ -71,6 +73,7 @@ class Cell:
             for k, v in (("ped", self.pedestrians), ("bic", self.bicycles))
             if v != 1.0
         ]
+        parts += [f"behaviour {self.behaviour}"] if self.behaviour is not None else []
         return ", ".join(parts)
 
     @property
@@ -83,6 +86,8 @@ class Cell:
         parts += [
             f"{k}{v:g}" for k, v in (("p", self.pedestrians), ("b", self.bicycles)) if v != 1.0
         ]
+        if self.behaviour is not None:
+            parts.append(f"h{observation_label(self.behaviour)}")
         return "_".join([*parts, f"s{self.seed}"])
 
     def key(self) -> dict[str, Any]:
@@ -102,6 +107,9 @@ class Cell:
             "bicycles": self.bicycles,
             "tpsim_version": __version__,
             "generator_sha256": generator_fingerprint(),
+            # only when given: the keys of cells that follow their scenario's own key stay as
+            # they were (the overlay's content is in input_sha256 either way)
+            **({"behaviour": self.behaviour} if self.behaviour is not None else {}),
         }
 
 
@@ -164,6 +172,7 @@ def input_fingerprints(cell: Cell) -> list[list[str]] | None:
             pedestrians=cell.pedestrians,
             bicycles=cell.bicycles,
             observation=cell.observation,
+            behaviour=cell.behaviour,
         )
     except TpsimError:
         return None
@@ -224,6 +233,7 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
         progress=False,
         pedestrians=cell.pedestrians,
         bicycles=cell.bicycles,
+        behaviour=cell.behaviour,
         **observed,
     )
 

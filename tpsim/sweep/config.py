@@ -55,6 +55,9 @@ class SweepTable:
     bicycles: list[ClassDemand] = field(
         default_factory=lambda: [1.0]
     )  # bicycle demand multipliers (x density)
+    # the behaviour overlay of every scenario (a shipped name, a path, or "none": the scenario
+    # file's own keys alone); None: each scenario's own ``behaviour`` key
+    behaviour: str | None = None
     seeds: Annotated[int, SEED_COUNT_RANGE] | list[Annotated[int, SEED_RANGE]] = (
         1  # a count n (seeds 0..n-1) or a list
     )
@@ -147,6 +150,7 @@ class Sweep:
     real_dir: str | None  # None = $TPSIM_APOLLO_DIR/prediction_train
     overlay_windows: int  # windows per trajectory-overlay figure
     seed: int  # picks the overlay windows
+    behaviour: str | None = None  # overlay of every scenario ("none"); None: each one's own
 
     @property
     def out_dir(self) -> Path:
@@ -245,6 +249,7 @@ def resolve_sweep(user: dict[str, Any], source: str = "sweep config") -> Sweep:
         pedestrians=tuple(cfg.pedestrians),
         bicycles=tuple(cfg.bicycles),
         seeds=tuple(seeds),
+        behaviour=cfg.behaviour,
         duration=cfg.duration,
         obs=cfg.obs,
         pred=cfg.pred,

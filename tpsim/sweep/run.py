@@ -28,6 +28,7 @@ def cells_of(sweep: Sweep) -> list[Cell]:
             observation=o,
             pedestrians=p,
             bicycles=b,
+            behaviour=sweep.behaviour,
         )
         for s in sweep.scenarios
         for d in sweep.densities_of(s)
@@ -283,6 +284,7 @@ def draw_figures(
                 observation=sweep.observation[-1],
                 pedestrians=sweep.pedestrians[-1],
                 bicycles=sweep.bicycles[-1],
+                behaviour=sweep.behaviour,
             )
             tracks = read_cell(sweep.out_dir / "cells" / cell.name)
             f = plots.overlay_figure(
