@@ -24,7 +24,10 @@ GOLDEN = ("crossroad", "hw-intersection")
 TOLERANCE = 2e-3  # [m], [rad]: 1 mm of the files' rounding, plus what other CPUs' numpy moves
 # A real change of behaviour, one per golden scenario: the comparison must see it.
 CHANGED = {
-    "crossroad": ("speed_factor = 0.8\nspeed_dev = 0.25", "speed_factor = 0.82\nspeed_dev = 0.25"),
+    "crossroad": (
+        "speed_factor = 0.69639\nspeed_dev = 0.21286",
+        "speed_factor = 0.71639\nspeed_dev = 0.21286",
+    ),
     "hw-intersection": ("car = [8.0, 10.0]", "car = [8.0, 10.3]"),
 }
 
