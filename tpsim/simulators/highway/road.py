@@ -42,6 +42,11 @@ class MixedRoadMixin:
     vehicles: list[Any]
     objects: list[Any]
     neighbour_vehicles_connected_lanes: Any  # Road's method (vehicle, lane_index) -> (front, rear)
+    # and, for enforce_road_rules, by highway-env's ``RegulatedRoad``
+    YIELD_DURATION: float  # [s]
+    REGULATION_FREQUENCY: int  # [Hz]
+    YIELDING_COLOR: Any
+    respect_priorities: Any  # RegulatedRoad's method (vehicle, vehicle) -> the one that yields
 
     def init_mixed(self, crosswalks: list[Crosswalk]) -> None:
         """Attach the crosswalks (matched to the straight lanes they cross) and empty counters."""
@@ -96,7 +101,8 @@ class MixedRoadMixin:
         walkers = self.pedestrians
         if not walkers or not vehicles:
             return
-        # _overlap's own distance test, vectorised with EPS to spare: the exact test runs on the rest
+        # _overlap's own distance test, vectorised with EPS to spare: the exact test runs on the
+        # rest
         pw, pv = np.array([p.position for p in walkers]), np.array([v.position for v in vehicles])
         reach = (
             np.array([p.diagonal for p in walkers])[:, None]
@@ -112,8 +118,9 @@ class MixedRoadMixin:
 
     def act(self) -> None:
         """Every vehicle decides (highway-env's). Nobody moves while they decide, so the road users
-        on a lane are worked out once for all the neighbour searches of this step (``_RoadUsers``)."""
-        self._users = _RoadUsers(self)
+        on a lane are worked out once for all the neighbour searches of this step
+        (``_RoadUsers``)."""
+        self._users: _RoadUsers | None = _RoadUsers(self)
         try:
             super().act()  # type: ignore[misc]
         finally:
@@ -158,8 +165,8 @@ class MixedRoadMixin:
         return v_front, v_rear
 
     def _searched_lanes(self, lane_index: Any) -> list[tuple[Any, float]]:
-        """The lanes ``neighbour_vehicles`` searches for ``lane_index`` with the offsets [m] of their
-        longitudinal coordinates (the network is fixed: worked out once per lane)."""
+        """The lanes ``neighbour_vehicles`` searches for ``lane_index`` with the offsets [m] of
+        their longitudinal coordinates (the network is fixed: worked out once per lane)."""
         cache = self.__dict__.setdefault("_searched", {})
         hit = cache.get(lane_index)
         if hit is not None:
@@ -186,9 +193,9 @@ class MixedRoadMixin:
         return searched
 
     def enforce_road_rules(self) -> None:
-        """highway-env's ``RegulatedRoad.enforce_road_rules`` (the same decisions in the same order),
-        with each vehicle's constant-speed path predicted once instead of once per pair, and the
-        pairs whose paths never come within a vehicle length (vectorised, 1e-6 m margin) skipped
+        """highway-env's ``RegulatedRoad.enforce_road_rules`` (the same decisions in the same
+        order), with each vehicle's constant-speed path predicted once instead of once per pair, and
+        the pairs whose paths never come within a vehicle length (vectorised, 1e-6 m margin) skipped
         without the exact test."""
         from highway_env.vehicle.controller import ControlledVehicle, MDPVehicle
 
@@ -247,9 +254,11 @@ class MixedRoadMixin:
                     vehicle.speed, 2.0
                 ) + CLEAR_MARGIN
                 if not any(
-                    _in_lane_within(self.network.get_lane(lane_index), p, t_clear) for p in walkers
+                    # the walkers are on the other side and will not reach this lane in time
+                    _in_lane_within(self.network.get_lane(lane_index), p, t_clear)
+                    for p in walkers
                 ):
-                    continue  # the walkers are on the other side and will not reach this lane in time
+                    continue
                 a = vehicle.yield_acceleration(max(gap, 0.0))
                 acc = a if acc is None else min(acc, a)
         return acc
@@ -339,8 +348,9 @@ CONFLICT_TIMES = np.arange(
 
 
 def conflicting_pairs(vehicles: list[Any]) -> list[tuple[int, int]]:
-    """The pairs ``(i, j)``, ``i < j``, in highway-env's order, for which ``RegulatedRoad.is_conflict_possible``
-    holds: each path predicted once, the pairs that never come within a vehicle length skipped."""
+    """The pairs ``(i, j)``, ``i < j``, in highway-env's order, for which
+    ``RegulatedRoad.is_conflict_possible`` holds: each path predicted once, the pairs that never
+    come within a vehicle length skipped."""
     if len(vehicles) < 2:
         return []
     paths = [v.predict_trajectory_constant_speed(CONFLICT_TIMES) for v in vehicles]
@@ -412,9 +422,8 @@ def make_mixed(road: Road, crosswalks: list[Crosswalk]) -> MixedRoadMixin:
     """Turn the road an environment just built into a mixed road, in place."""
     base: type = type(road)
     road.__class__ = mixed_road_class(base)
-    road.network.__class__ = fast_lane_class(
-        type(road.network)
-    )  # the same answers, vectorised (lanes.py)
+    # the same answers, vectorised (lanes.py)
+    road.network.__class__ = fast_lane_class(road.network.__class__)
     mixed: MixedRoadMixin = road
     mixed.init_mixed(crosswalks)
     return mixed
