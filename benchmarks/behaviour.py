@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from benchmarks._result import RESULTS, timed, write_result
-from benchmarks.realism import MEDIAN_TOL, W1_RATIO, WSADE_TOL
+from benchmarks.realism_targets import MEDIAN_TOL, W1_RATIO, WSADE_TOL
 from tpsim.calibration.profile import distance, profile
 from tpsim.datasets.realism import CLASSES, feature_samples, wasserstein_1d
 from tpsim.datasets.splits import apollo_dir, load_split
