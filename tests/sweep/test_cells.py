@@ -261,3 +261,16 @@ def test_a_backend_declares_the_libraries_its_cells_depend_on(
         importlib.metadata, "version", lambda d: "9.9" if d == "toy-sim" else real(d)
     )
     assert cells_mod.generator_fingerprint.__wrapped__() != with_toy
+
+
+def test_a_sweep_behaviour_reaches_every_cell() -> None:
+    """``behaviour`` (sweep TOML or --behaviour) is every cell's overlay; without it each cell
+    follows its scenario's own key (None)."""
+    from tpsim.sweep.config import resolve_sweep
+    from tpsim.sweep.run import cells_of
+
+    plain = cells_of(resolve_sweep({"scenarios": ["crossroad"], "seeds": 2}))
+    assert plain and all(c.behaviour is None for c in plain)
+    none = cells_of(resolve_sweep({"scenarios": ["crossroad"], "seeds": 2, "behaviour": "none"}))
+    assert [c.behaviour for c in none] == ["none", "none"]
+    assert {c.name for c in none}.isdisjoint(c.name for c in plain)
