@@ -187,7 +187,13 @@ def test_the_key_covers_every_file_the_scenario_reads(tmp_path: Path) -> None:
     )
     cell = Cell(str(scenario), 1.0, 0, 30.0)
     before = cell.key()
-    assert [name for name, _ in before["input_sha256"]] == ["mine.toml", "my.net.xml"]
+    # the shipped crossroad names its behaviour overlay: it is read, so it is in the key
+    names = sorted(name for name, _ in before["input_sha256"])
+    assert names == ["crossroad-apollo.toml", "mine.toml", "my.net.xml"]
+    plain = Cell(str(scenario), 1.0, 0, 30.0, behaviour="none")
+    assert sorted(n for n, _ in plain.key()["input_sha256"]) == ["mine.toml", "my.net.xml"]
+    assert plain.key()["behaviour"] == "none" and "behaviour" not in before
+    assert plain.name == "mine_d1_hnone_s0" and cell.name == "mine_d1_s0"
     net.write_bytes(net.read_bytes().replace(b'speed="11.11"', b'speed="11.10"', 1))
     after = cell.key()
     assert (
@@ -303,3 +309,16 @@ def test_cell_and_sweep_cover_the_common_fields_they_derive() -> None:
     assert set(CELL_COMMON) <= {f.name for f in fields(Cell)}
     for cls in (SweepTable, Sweep):
         assert set(CLASS_DEMANDS) <= {f.name for f in fields(cls)}, cls
+
+
+def test_a_sweep_behaviour_reaches_every_cell() -> None:
+    """``behaviour`` (sweep TOML or --behaviour) is every cell's overlay; without it each cell
+    follows its scenario's own key (None)."""
+    from tpsim.sweep.config import resolve_sweep
+    from tpsim.sweep.run import cells_of
+
+    plain = cells_of(resolve_sweep({"scenarios": ["crossroad"], "seeds": 2}))
+    assert plain and all(c.behaviour is None for c in plain)
+    none = cells_of(resolve_sweep({"scenarios": ["crossroad"], "seeds": 2, "behaviour": "none"}))
+    assert [c.behaviour for c in none] == ["none", "none"]
+    assert {c.name for c in none}.isdisjoint(c.name for c in plain)

@@ -109,6 +109,13 @@ def calibrate(
     workers: int = typer.Option(
         2, "--workers", min=1, max=64, help="With --behaviour: trials run at a time (processes)."
     ),
+    runs: int = typer.Option(
+        1,
+        "--runs",
+        min=1,
+        max=8,
+        help="With --behaviour: simulation seeds pooled per trial (seed+1, seed+11, ...).",
+    ),
     observation: str = typer.Option(
         "apollo",
         "--observation",
@@ -147,6 +154,7 @@ def calibrate(
             workers,
             observation,
             progress,
+            runs,
         )
         return
     if real_dir is None:
@@ -210,6 +218,7 @@ def _behaviour(
     workers: int,
     observation: str,
     progress: bool,
+    runs: int = 1,
 ) -> None:
     """``tpsim calibrate --behaviour``: search, write the overlay atomically, print the
     comparison."""
@@ -223,12 +232,13 @@ def _behaviour(
 
     resolve_scenario(scenario, duration=60.0)  # a bad scenario fails before any real file is read
     real = require_data(real)
-    # before the search: never an input (a real file, or a file the scenario reads, its overlay too)
-    target = check_output_file(
-        out, overwrite=overwrite, inputs=[*find_track_files(real), *scenario_files(scenario)]
-    )
+    # before the search: never an input (a real file, or a file the scenario reads); the
+    # scenario's own overlay is no input (every trial names its own, the uncalibrated run none),
+    # so a refit may replace it
+    read = scenario_files(scenario, behaviour="none")
+    target = check_output_file(out, overwrite=overwrite, inputs=[*find_track_files(real), *read])
     files = load_split(real, split)
-    budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers)
+    budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers, runs=runs)
     bar = None
     if progress:
         from tqdm import tqdm
@@ -249,8 +259,9 @@ def _behaviour(
             bar.close()
     command = (
         f"tpsim calibrate --behaviour {real} --split {split} --scenario {scenario} --out {out} "
-        f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} --observation "
-        f"{observation}"
+        f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} "
+        + (f"--runs {runs} " if runs > 1 else "")
+        + f"--observation {observation}"
     )
     target.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(target, render_overlay(result, command).encode(), overwrite=overwrite)
@@ -260,14 +271,13 @@ def _behaviour(
         for f in sorted(b):
             rows.append([cls, f, f"{b[f]:.3f}", f"{a.get(f, float('nan')):.3f}"])
     print_table(
-        f"profile distance per feature, check seed {seed + 2} (uncalibrated -> fitted)",
+        f"profile distance per feature, check seeds {budget.check_seeds} (uncalibrated -> fitted)",
         ["class", "feature", "uncalibrated", "fitted"],
         rows,
     )
     typer.echo(
         f"objective: uncalibrated {result.check_before.loss:.3f} -> fitted "
-        f"{result.check_after.loss:.3f} "
-        f"(check seed); {result.wall_s:.0f} s"
+        f"{result.check_after.loss:.3f} (check seeds); {result.wall_s:.0f} s"
     )
     typer.echo(f"wrote {out}")
 

@@ -69,6 +69,8 @@ class Cell:
     observation: str = "none"  # observation model spec ("none": the simulator's exact tracks)
     pedestrians: float = 1.0  # pedestrian demand multiplier on top of density
     bicycles: float = 1.0  # bicycle demand multiplier on top of density
+    # behaviour overlay (a shipped name, a path, "none"); None: the scenario's own behaviour key
+    behaviour: str | None = None
 
     def common(self) -> dict[str, Any]:
         """The scenario's common keys this cell sets (``CELL_COMMON``), as ``generate_scenario``
@@ -91,6 +93,7 @@ class Cell:
         ``"obs apollo*2, ped x2"`` ("" for a plain cell)."""
         parts = [f"obs {self.observation}"] if self.observation != "none" else []
         parts += [f"{k[:3]} x{v:g}" for k, v in self._demands()]  # ped x2, bic x0.5
+        parts += [f"behaviour {self.behaviour}"] if self.behaviour is not None else []
         return ", ".join(parts)
 
     @property
@@ -101,6 +104,8 @@ class Cell:
         if self.observation != "none":
             parts.append(f"o{observation_label(self.observation)}")
         parts += [f"{k[0]}{v:g}" for k, v in self._demands()]  # p2, b0.5
+        if self.behaviour is not None:
+            parts.append(f"h{observation_label(self.behaviour)}")
         return "_".join([*parts, f"s{self.seed}"])
 
     def key(self) -> dict[str, Any]:
@@ -116,6 +121,9 @@ class Cell:
             "observation_sha256": observation_fingerprint(self.observation),
             "tpsim_version": __version__,
             "generator_sha256": generator_fingerprint(),
+            # only when given: the keys of cells that follow their scenario's own key stay as
+            # they were (the overlay's content is in input_sha256 either way)
+            **({"behaviour": self.behaviour} if self.behaviour is not None else {}),
         }
 
 
@@ -170,7 +178,12 @@ def input_fingerprints(cell: Cell) -> list[list[str]] | None:
     from tpsim.simulators.scenario import scenario_files
 
     try:
-        files = scenario_files(cell.scenario, **cell.common(), observation=cell.observation)
+        files = scenario_files(
+            cell.scenario,
+            **cell.common(),
+            observation=cell.observation,
+            behaviour=cell.behaviour,
+        )
     except TpsimError:
         return None
     return [[f.name, _sha256(f)] for f in files]
@@ -222,7 +235,14 @@ def generate_with_scenarios(cell: Cell, out: Path) -> Path:
         if cell.observation != "none"
         else {}
     )
-    return generate_scenario(cell.scenario, **cell.common(), out=out, progress=False, **observed)
+    return generate_scenario(
+        cell.scenario,
+        **cell.common(),
+        out=out,
+        progress=False,
+        behaviour=cell.behaviour,
+        **observed,
+    )
 
 
 def _sha256(path: Path) -> str:

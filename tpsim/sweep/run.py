@@ -29,6 +29,7 @@ def cells_of(sweep: Sweep) -> list[Cell]:
             duration=sweep.duration,
             observation=o,
             **dict(zip(CLASS_DEMANDS, demands, strict=True)),
+            behaviour=sweep.behaviour,
         )
         for s in sweep.scenarios
         for d in sweep.densities_of(s)
@@ -287,6 +288,7 @@ def draw_figures(
                 duration=sweep.duration,
                 observation=sweep.observation[-1],
                 **{k: getattr(sweep, k)[-1] for k in CLASS_DEMANDS},
+                behaviour=sweep.behaviour,
             )
             tracks = read_cell(sweep.out_dir / "cells" / cell.name)
             f = plots.overlay_figure(
