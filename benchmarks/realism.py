@@ -60,18 +60,24 @@ def _fingerprint(*parts: Any) -> str:
     return hashlib.sha256(json.dumps(parts, sort_keys=True, default=str).encode()).hexdigest()[:10]
 
 
-def _scenario_fingerprint(spec: str) -> str:
-    """What the generated data depends on besides the arguments: the scenario file's bytes."""
-    from tpsim.simulators.scenario import find_scenario
+def _scenario_fingerprint(spec: str, extra: list[str] | None = None) -> str:
+    """What the generated data depends on besides the arguments: the bytes of every file a run
+    reads (the scenario file, its behaviour overlay, a --behaviour given in ``extra``...)."""
+    from tpsim.simulators.scenario import scenario_files
 
+    behaviour = None
+    args = list(extra or [])
+    if "--behaviour" in args[:-1]:
+        behaviour = args[args.index("--behaviour") + 1]
     try:
-        return hashlib.sha256(Path(find_scenario(spec)).read_bytes()).hexdigest()[:10]
-    except Exception:  # an overlay the finder does not know: its own bytes, if it is a file
+        files = scenario_files(spec, duration=60.0, behaviour=behaviour)
+    except Exception:  # a spec the finder does not know: its own bytes, if it is a file
         return (
             hashlib.sha256(Path(spec).read_bytes()).hexdigest()[:10]
             if Path(spec).is_file()
             else spec
         )
+    return _fingerprint([[f.name, hashlib.sha256(f.read_bytes()).hexdigest()] for f in files])
 
 
 def generate(
@@ -93,7 +99,7 @@ def generate(
         "--ground-truth",
         *extra,
     ]
-    out = runs / "gen" / f"{name}_{_fingerprint(argv, _scenario_fingerprint(spec))}_s{seed}"
+    out = runs / "gen" / f"{name}_{_fingerprint(argv, _scenario_fingerprint(spec, extra))}_s{seed}"
     if not (out / "metadata.json").exists():
         print(f"generating {name} seed {seed}: tpsim {' '.join(argv)}", flush=True)
         done = subprocess.run(

@@ -94,9 +94,13 @@ SUMO_SPACE: tuple[Param, ...] = (
     *_obs_params(),
 )
 
+# highway-env: what moves the motion profile (speed, |dv|, heading rate, the structure function,
+# stop share). Left at the scenario's values: IDM's comfortable deceleration and the riders'
+# acceleration (the profile barely sees them), the riders' weaving time, jaywalking (where walkers
+# cross, not how they move); the riders drift with the cars' correlation time. 23 parameters
+# (28 before): a 30-minute fit affords a hundred-odd trials of highway-env, not SUMO's 500.
 HIGHWAY_SPACE: tuple[Param, ...] = (
     Param("idm.car.comfort_acc_max", 1.0, 6.0, 3.0),  # highway-env's IDMVehicle values
-    Param("idm.car.comfort_acc_min", -8.0, -1.0, -5.0),
     Param("idm.car.time_wanted", 0.5, 2.5, 1.5),
     Param("idm.car.accel_noise", 0.0, 2.0, 0.0, also=tuple(f"idm.{k}.accel_noise" for k in _HEAVY)),
     Param(
@@ -105,7 +109,7 @@ HIGHWAY_SPACE: tuple[Param, ...] = (
         8.0,
         2.0,
         log=True,
-        also=tuple(f"idm.{k}.accel_noise_tau" for k in _HEAVY),
+        also=tuple(f"idm.{k}.accel_noise_tau" for k in (*_HEAVY, "bicycle")),
     ),
     Param(
         "idm.car.lateral_wander",
@@ -118,16 +122,12 @@ HIGHWAY_SPACE: tuple[Param, ...] = (
     Param("desired_speed.car@width", 0.5, 8.0, 2.0),  # the range is [low, low + width]
     Param("desired_speed.bicycle@low", 2.0, 8.0, 4.0),
     Param("desired_speed.bicycle@width", 0.5, 8.0, 2.0),
-    Param("idm.bicycle.comfort_acc_max", 0.5, 4.0, 1.0),
     Param("idm.bicycle.accel_noise", 0.0, 2.0, 0.0),
-    Param("idm.bicycle.accel_noise_tau", 0.5, 8.0, 2.0, log=True),
     Param("idm.bicycle.lateral_wander", 0.0, 1.0, 0.0),
-    Param("idm.bicycle.lateral_wander_tau", 0.5, 8.0, 4.0, log=True),
     Param("pedestrian_speed@0", 0.9, 2.0, 1.35),
     Param("pedestrian_speed@1", 0.05, 0.6, 0.12),
     Param("pedestrian_wander@0", 0.0, 1.0, 0.0),
     Param("pedestrian_wander@1", 0.5, 10.0, 2.0, log=True),
-    Param("pedestrian_jaywalk", 0.0, 0.6, 0.0),
     Param("pedestrian_pause@0", 0.0, 0.6, 0.0),
     Param("pedestrian_pause@1", 5.0, 60.0, 20.0, log=True),
     *_obs_params(),
