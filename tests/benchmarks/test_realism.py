@@ -169,3 +169,19 @@ def test_targets_and_markdown_from_a_three_level_report() -> None:
         assert part in md, part
     before = realism.markdown(doc, before=doc)
     assert "## Before and after" in before
+
+
+def test_generated_data_is_keyed_on_the_overlay_a_scenario_names(tmp_path: Path) -> None:
+    """A refitted overlay regenerates the cached cells: the key hashes every file a run reads."""
+    overlay = tmp_path / "fit.toml"
+    overlay.write_text('simulator = "highway-env"\n[idm.car]\ntime_wanted = 1.2\n')
+    scenario = tmp_path / "hw.toml"
+    scenario.write_text('simulator = "highway-env"\nenv = "intersection"\nbehaviour = "fit.toml"\n')
+    first = realism._scenario_fingerprint(str(scenario))
+    assert realism._scenario_fingerprint(str(scenario)) == first
+    overlay.write_text('simulator = "highway-env"\n[idm.car]\ntime_wanted = 1.3\n')
+    second = realism._scenario_fingerprint(str(scenario))
+    assert second != first
+    other = tmp_path / "other.toml"
+    other.write_text('simulator = "highway-env"\n[idm.car]\ntime_wanted = 2.0\n')
+    assert realism._scenario_fingerprint(str(scenario), ["--behaviour", str(other)]) != second

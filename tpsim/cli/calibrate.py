@@ -216,10 +216,10 @@ def _behaviour(
 
     resolve_scenario(scenario, duration=60.0)  # a bad scenario fails before any real file is read
     real = require_data(real)
-    # before the search: never an input (a real file, or a file the scenario reads). The scenario's
-    # own overlay is not one: every trial replaces it, so a refit may overwrite the shipped overlay.
-    inputs = [*find_track_files(real), *scenario_files(scenario, behaviour="none")]
-    target = check_output_file(out, overwrite=overwrite, inputs=inputs)
+    # before the search: never an input (a real file, or a file the scenario reads, its overlay too)
+    target = check_output_file(
+        out, overwrite=overwrite, inputs=[*find_track_files(real), *scenario_files(scenario)]
+    )
     files = load_split(real, split)
     budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers)
     bar = None
@@ -243,7 +243,6 @@ def _behaviour(
     command = (
         f"tpsim calibrate --behaviour {real} --split {split} --scenario {scenario} --out {out} "
         f"--trials {trials} --seed {seed} --minutes {minutes:g} --workers {workers} --observation {observation}"
-        + (" --overwrite" if overwrite else "")
     )
     target.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(target, render_overlay(result, command).encode(), overwrite=overwrite)
