@@ -25,7 +25,7 @@ TOLERANCE = 2e-3  # [m], [rad]: 1 mm of the files' rounding, plus what other CPU
 # A real change of behaviour, one per golden scenario: the comparison must see it.
 CHANGED = {
     "crossroad": ("speed_factor = 0.8\nspeed_dev = 0.25", "speed_factor = 0.82\nspeed_dev = 0.25"),
-    "hw-intersection": ("car = [8.0, 10.0]", "car = [8.0, 10.3]"),
+    "hw-intersection": ("car = [8.7055, 10.253]", "car = [8.7055, 10.553]"),
 }
 
 

@@ -216,10 +216,11 @@ def _behaviour(
 
     resolve_scenario(scenario, duration=60.0)  # a bad scenario fails before any real file is read
     real = require_data(real)
-    # before the search: never an input (a real file, or a file the scenario reads, its overlay too)
-    target = check_output_file(
-        out, overwrite=overwrite, inputs=[*find_track_files(real), *scenario_files(scenario)]
-    )
+    # before the search: never an input (a real file, or a file the scenario reads); the
+    # scenario's own overlay is no input (every trial names its own, the uncalibrated run none),
+    # so a refit may replace it
+    read = scenario_files(scenario, behaviour="none")
+    target = check_output_file(out, overwrite=overwrite, inputs=[*find_track_files(real), *read])
     files = load_split(real, split)
     budget = Budget(trials=trials, seed=seed, minutes=minutes, workers=workers)
     bar = None
