@@ -5,7 +5,8 @@ issue's targets.
 Command (writes results/realism.md, results/realism.json and results/realism/*.png through
 ``benchmarks._result.write_result``, with the envelope; generated data and trained models are kept
 under --runs and reused):
-    nice -n 10 python -m benchmarks.realism     # (on the shared dev machine: /work/bin/heavy instead of nice -n 10)
+    nice -n 10 python -m benchmarks.realism
+(on the shared dev machine: /work/bin/heavy instead of nice -n 10; about 45-50 CPU-minutes).
 With calibrated scenarios ("after"): name the scenario files or behaviour overlays that
 ``tpsim generate --scenario`` takes, extra generate arguments per scenario, and the previous
 results to compare with (read before they are overwritten), e.g.
@@ -83,7 +84,8 @@ def _scenario_fingerprint(spec: str, extra: list[str] | None = None) -> str:
 def generate(
     name: str, spec: str, extra: list[str], seed: int, duration: float, observation: str, runs: Path
 ) -> Path:
-    """``tpsim generate`` of one scenario and seed into runs/gen (kept and reused); returns the folder."""
+    """``tpsim generate`` of one scenario and seed into runs/gen (kept and reused); returns the
+    folder."""
     obs_args = [] if observation == "scenario" else ["--observation", observation]
     argv = [
         "generate",
@@ -130,7 +132,8 @@ def trained(
     runs: Path,
     key: str,
 ) -> tuple[LearnedPredictor, dict[str, Any]]:
-    """Train ``kind`` on ``groups`` (or reuse the finished run under runs/models); the predictor and its log."""
+    """Train ``kind`` on ``groups`` (or reuse the finished run under runs/models); the predictor
+    and its log."""
     tc = TrainConfig(
         model=kind,
         obs=4,
@@ -175,9 +178,9 @@ def train_synthetic_test_real(
     budget: dict[str, Any],
     runs: Path,
 ) -> dict[str, Any]:
-    """TSTR: per replicate (key -> its synthetic sources' files and names), TP trained on those files
-    only (reused from ``runs`` when done), scored on ``real_test``, beside ``tp_real`` (TP trained on
-    real data with the same ``budget``) and CV; WSADE at obs 4 / pred 6."""
+    """TSTR: per replicate (key -> its synthetic sources' files and names), TP trained on those
+    files only (reused from ``runs`` when done), scored on ``real_test``, beside ``tp_real`` (TP
+    trained on real data with the same ``budget``) and CV; WSADE at obs 4 / pred 6."""
     syn: dict[str, Any] = {}
     for key, (groups, names) in synthetic.items():
         model, info = trained(
@@ -195,17 +198,21 @@ def train_synthetic_test_real(
         "synthetic": syn,
         "tp_real": _wsade(tp_real, real_test),
         "cv": _wsade(make_predictor("cv"), real_test),
-        "budget": f"{budget['epochs']} epochs x {budget['batches']} batches of 8 scenes, training seed "
+        "budget": f"{budget['epochs']} epochs x {budget['batches']} batches of 8 scenes, "
+        f"training seed "
         f"{budget['train_seed']}, 1 torch thread",
     }
 
 
 def tstr_markdown(t: dict[str, Any]) -> str:
-    """The TSTR table: WSADE on the real test split of TP trained on synthetic data only, per seed."""
+    """The TSTR table: WSADE on the real test split of TP trained on synthetic data only, per
+    seed."""
     per = t["synthetic"]
     rows = [
-        f"| TP trained on synthetic only (crossroad + hw-intersection, observed), seeds {', '.join(per)} | "
-        f"{fmt([v['wsade'] for v in per.values()])} | {fmt([v['wsade'] / t['tp_real'] for v in per.values()])} | "
+        "| TP trained on synthetic only (crossroad + hw-intersection, observed), seeds "
+        f"{', '.join(per)} | "
+        f"{fmt([v['wsade'] for v in per.values()])} | "
+        f"{fmt([v['wsade'] / t['tp_real'] for v in per.values()])} | "
         f"{fmt([v['wsade'] / t['cv'] for v in per.values()])} |",
         f"| {TP_REAL}, same budget | {t['tp_real']:.3f} | 1.000 | {t['tp_real'] / t['cv']:.3f} |",
         f"| CV | {t['cv']:.3f} | {t['cv'] / t['tp_real']:.3f} | 1.000 |",
@@ -314,18 +321,22 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def markdown(doc: dict[str, Any], before: dict[str, Any] | None = None) -> str:
-    """results/realism.md from the benchmark's JSON (``before``: a previous run's, set beside it)."""
+    """results/realism.md from the benchmark's JSON (``before``: a previous run's, set beside
+    it)."""
     setup, seeds = doc["setup"], doc["setup"]["seeds"]
     obs, extras = setup["observed_label"], setup["extra"]
     command = setup["command"]
     return "\n".join(
         [
-            "# Realism at three levels: real ApolloScape vs SUMO crossroad and highway-env hw-intersection",
+            "# Realism at three levels: real ApolloScape vs SUMO crossroad and highway-env "
+            "hw-intersection",
             "",
             f"Command: `{command}` (benchmarks/realism.py; the report's code is `tpsim realism`).",
             "",
-            "Reference: the real train split (43 files of prediction_train); ceiling: the real test split (10 files). "
-            f"Synthetic cells: `tpsim generate --scenario S --seed s --duration {setup['duration_s']:g} --density 1 "
+            "Reference: the real train split (43 files of prediction_train); ceiling: the real "
+            "test split (10 files). "
+            "Synthetic cells: `tpsim generate --scenario S --seed s "
+            f"--duration {setup['duration_s']:g} --density 1 "
             + (
                 ""
                 if setup["observation"] == "scenario"
@@ -339,7 +350,8 @@ def markdown(doc: dict[str, Any], before: dict[str, Any] | None = None) -> str:
                 f"{k} = `{v}`" + (f" `{' '.join(extras[k])}`" if extras[k] else "")
                 for k, v in setup["scenarios"].items()
             )
-            + f". Every number is the mean over the {len(seeds)} seeds, ± their standard deviation.",
+            + f". Every number is the mean over the {len(seeds)} seeds, "
+            "± their standard deviation.",
             "",
             "## Targets (issue 22)",
             "",
@@ -384,14 +396,16 @@ def _args() -> argparse.Namespace:
         action="append",
         default=[],
         metavar="NAME=SPEC",
-        help="the --scenario of `tpsim generate` for crossroad or hw-intersection (a file or overlay)",
+        help="the --scenario of `tpsim generate` for crossroad or hw-intersection "
+        "(a file or overlay)",
     )
     ap.add_argument(
         "--extra",
         action="append",
         default=[],
         metavar="NAME=ARGS",
-        help="more `tpsim generate` arguments for one scenario (quoted), e.g. hw-intersection='--behaviour f.toml'",
+        help="more `tpsim generate` arguments for one scenario (quoted), "
+        "e.g. hw-intersection='--behaviour f.toml'",
     )
     ap.add_argument(
         "--observation",

@@ -1,11 +1,13 @@
-"""Issue 22's targets on a realism benchmark run (benchmarks/realism.py), per seed, and the sentences
-that say which is furthest off and why, computed from the report's numbers.
+"""Issue 22's targets on a realism benchmark run (benchmarks/realism.py), per seed, and the
+sentences that say which is furthest off and why, computed from the report's numbers.
 
 Targets (on the observed cells, i.e. what a user stress-tests with):
 - discriminator: ROC AUC on motion windows <= 0.65 per class, by every classifier (the larger AUC
   of gbt and mlp counts);
-- profile: Kalman / CV and TP (real train) / CV within 0.05 of the same ratio on the real test split;
-- TSTR: TP trained on synthetic data only at most 10 % worse than TP trained on the real train split;
+- profile: Kalman / CV and TP (real train) / CV within 0.05 of the same ratio on the real test
+  split;
+- TSTR: TP trained on synthetic data only at most 10 % worse than TP trained on the real train
+  split;
 - features (issue 14's 20 checks): CV one-step median per class within 25 % of the real train
   split's; W1 of the CV one-step error and of |acceleration| at most 30 % of the exact run's (same
   seed); CV's WSADE within 30 % of its real test-split figure.
@@ -180,7 +182,8 @@ def _why(check: dict[str, Any], doc: dict[str, Any], checks: list[dict[str, Any]
         aucs = [c for c in checks if c["family"] == "discriminator"]
         worst = max(aucs, key=lambda c: np.mean(c["values"])) if aucs else None
         return (
-            "a model learns only what the synthetic sets show; the discriminator tells their motion from the real "
+            "a model learns only what the synthetic sets show; the discriminator tells their "
+            "motion from the real "
             + (
                 f"with AUC up to {np.mean(worst['values']):.2f} ({worst['cell']}, {worst['cls']})"
                 if worst
@@ -206,11 +209,13 @@ def _why(check: dict[str, Any], doc: dict[str, Any], checks: list[dict[str, Any]
         if loss:
             f = max(loss, key=loss.__getitem__)
             text += (
-                f"of the motion features the furthest from the real one is {f} (likelihood {math.exp(-loss[f]):.2f} x the ceiling's, "
+                f"of the motion features the furthest from the real one is {f} "
+                f"(likelihood {math.exp(-loss[f]):.2f} x the ceiling's, "
                 f"{loss[f]:.2f} nats lost per value); "
             )
         text += (
-            f"the structure function is {s1:.2f} x the real one at lag 1 and {s6:.2f} x at lag 6, growth "
+            f"the structure function is {s1:.2f} x the real one at lag 1 and {s6:.2f} x at lag 6, "
+            "growth "
             f"{g:.2f} against the real {ref['growth_median']:.2f} ("
             + (
                 "flatter: more of the motion is white noise a filter removes"
@@ -245,7 +250,8 @@ def targets_markdown(
                 for v, m in zip(c["values"], c["met"], strict=True)
             )
             text.append(
-                f"| {c['cell']} | {c['target'].replace('|', chr(92) + '|')} | {fmt(c['values'], d)} | {vals} | "
+                f"| {c['cell']} | {c['target'].replace('|', chr(92) + '|')} | "
+                f"{fmt(c['values'], d)} | {vals} | "
                 f"{c['met_seeds']} of {len(seeds)} |"
             )
         text.append("")
@@ -255,7 +261,8 @@ def targets_markdown(
             worst = max(missed, key=lambda c: float(np.mean(c["miss"])))
             text.append(
                 f"**Furthest off**: {worst['family']}, {worst['cell']}: {worst['target']}: "
-                f"{fmt(worst['values'], worst['digits'])}, {np.mean(worst['miss']):.1f} tolerances from the "
+                f"{fmt(worst['values'], worst['digits'])}, {np.mean(worst['miss']):.1f} "
+                "tolerances from the "
                 f"target. Why (from the feature level): {_why(worst, doc, checks)}.\n"
             )
             for fam in ("discriminator", "profile", "tstr", "features"):
@@ -264,7 +271,8 @@ def targets_markdown(
                     w = max(rows, key=lambda c: float(np.mean(c["miss"])))
                     if w is not worst:
                         text.append(
-                            f"- furthest {fam} miss: {w['cell']}: {w['target']}: {fmt(w['values'], w['digits'])} "
+                            f"- furthest {fam} miss: {w['cell']}: {w['target']}: "
+                            f"{fmt(w['values'], w['digits'])} "
                             f"({np.mean(w['miss']):.1f} tolerances). Why: {_why(w, doc, checks)}."
                         )
         else:
@@ -330,6 +338,6 @@ def compare_markdown(before: dict[str, Any], after: dict[str, Any]) -> str:
         ]
     )
     return (
-        "| statistic (vehicle / pedestrian / bicycle where per class) | before | after |\n|---|---|---|\n"
-        + "".join(f"| {r[0]} | {r[1]} | {r[2]} |\n" for r in rows)
+        "| statistic (vehicle / pedestrian / bicycle where per class) | before | after |\n"
+        "|---|---|---|\n" + "".join(f"| {r[0]} | {r[1]} | {r[2]} |\n" for r in rows)
     )
