@@ -28,7 +28,7 @@ CHANGED = {
         "speed_factor = 0.69639\nspeed_dev = 0.21286",
         "speed_factor = 0.71639\nspeed_dev = 0.21286",
     ),
-    "hw-intersection": ("car = [8.0, 10.0]", "car = [8.0, 10.3]"),
+    "hw-intersection": ("car = [8.7055, 10.253]", "car = [8.7055, 10.553]"),
 }
 
 
