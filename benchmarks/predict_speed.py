@@ -105,9 +105,11 @@ def main() -> None:
             "",
             "On a 2-core machine shared with other jobs: the figures are upper bounds.",
             "",
-            f"`{data.name}`, obs 6 / pred 6, median of {args.repeats} runs; the ratio is TP / CV at the same thread count.",
+            f"`{data.name}`, obs 6 / pred 6, median of {args.repeats} runs; "
+            "the ratio is TP / CV at the same thread count.",
             "",
-            "| model | torch threads | `tpsim predict` process [s] | forecasting alone [s] | ratio TP / CV (process, forecasting) | predicted frames | rows |",
+            "| model | torch threads | `tpsim predict` process [s] | forecasting alone [s] "
+            "| ratio TP / CV (process, forecasting) | predicted frames | rows |",
             "|---|---|---|---|---|---|---|",
             *(
                 f"| {r['model']} | {r['threads']} | {r['cli_s']:.2f} | {r['forecast_s']:.3f} | "
@@ -120,8 +122,10 @@ def main() -> None:
                 for r in res["runs"]
             ),
             "",
-            "Target: the shipped TP under 30 s for the whole process. `tpsim predict` uses 1 thread by default"
-            " (`--threads`): on a machine shared with other jobs, torch's extra threads wait on each other.",
+            "Target: the shipped TP under 30 s for the whole process. "
+            "`tpsim predict` uses 1 thread by default"
+            " (`--threads`): on a machine shared with other jobs, "
+            "torch's extra threads wait on each other.",
             "",
         ]
     )

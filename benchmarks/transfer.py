@@ -6,19 +6,22 @@ train split only, TP on the mix (real train split + SUMO crossroad + highway-env
 seed 1, 2 min each, weights 0.6/0.2/0.2, the synthetic sources observed through `apollo` at a
 level drawn from U(0, 2) per file and epoch), ED on the same mix, TP on the "mix10" (the same with
 10 min of each simulator) where a synthetic file is left exact with probability 0.3 per epoch, and
-with ``--inputs-compare`` TP on the real split with ``inputs = "xy+heading+size"``. Test sets: the real
-test split; crossroad and hw-intersection at density 1 with seed 101 (no training run used it),
+with ``--inputs-compare`` TP on the real split with ``inputs = "xy+heading+size"``. Test sets: the
+real test split; crossroad and hw-intersection at density 1 with seed 101 (no training run used it),
 observed through `none`, through `apollo` (scored against the observed futures) and through
 `apollo` scored against the exact futures ("apollo -> truth").
 
 Commands (write results/transfer.md and .json; finished training runs under --runs are reused):
-  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget reduced --inputs-compare   # about 30 CPU-minutes
-  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare      # about 2 CPU-hours
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget reduced --inputs-compare
+      # about 30 CPU-minutes
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare
+      # about 2 CPU-hours
 The inputs comparison (``--inputs-compare``) and the recipe's ablations (``--ablations``: mix10
 without the exact share, and with 0.5) train the first seed of the budget only. With
 ``--ship LABEL`` the seed of LABEL with the lowest validation ADE becomes the shipped TP of each
 setting. The shipped checkpoints were made by
-  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare --ablations --ship "TP mix10, exact 0.3"
+  nice -n 10 .venv/bin/python -m benchmarks.transfer --budget full --inputs-compare --ablations
+      --ship "TP mix10, exact 0.3"
 """
 
 from __future__ import annotations
@@ -160,7 +163,8 @@ def train_one(
     sources: dict,
     runs: Path,
 ) -> tuple[Path, float]:
-    """Train (or reuse a finished run of) ``label``; returns its best checkpoint and the training seconds."""
+    """Train (or reuse a finished run of) ``label``; returns its best checkpoint and the training
+    seconds."""
     kind, which, hp, options = spec
     run = run_dir(runs, label, obs, pred, seed)
     log = run / "log.json"
@@ -226,7 +230,10 @@ def ship(label: str, seeds: tuple[int, ...], obs: int, pred: int, runs: Path) ->
     }
     seed = min(val, key=val.__getitem__)
     model, header = load_model(run_dir(runs, label, obs, pred, seed) / "best.safetensors")
-    recipe = f"benchmarks/transfer.py label {label!r}, seed {seed} (lowest validation ADE of seeds {list(seeds)})"
+    recipe = (
+        f"benchmarks/transfer.py label {label!r}, seed {seed} "
+        f"(lowest validation ADE of seeds {list(seeds)})"
+    )
     save_checkpoint(
         pretrained_path("trafficpredict", obs, pred),
         model,
@@ -259,23 +266,33 @@ def markdown(doc: dict) -> str:
     lines = [
         "# Transfer: real and synthetic test sets",
         "",
-        f"Command: `nice -n 10 .venv/bin/python -m benchmarks.transfer --budget {doc['budget_name']}"
+        "Command: `nice -n 10 .venv/bin/python -m benchmarks.transfer "
+        f"--budget {doc['budget_name']}"
         + (" --inputs-compare" if doc.get("inputs_compare") else "")
         + (" --ablations" if doc.get("ablations") else "")
         + (f' --ship "{doc["ship"]}"' if doc.get("ship") else "")
         + "`",
         "",
-        f"**Budget: {doc['budget_name']}** — seeds {list(b['seeds'])}, {b['epochs']} epochs of {b['batches']} batches of 8 scenes "
-        f"per trained model ({b['epochs'] * b['batches']} batches; the shipped TP had 1200), synthetic sources of "
+        f"**Budget: {doc['budget_name']}** — seeds {list(b['seeds'])}, "
+        f"{b['epochs']} epochs of {b['batches']} batches of 8 scenes "
+        f"per trained model ({b['epochs'] * b['batches']} batches; the shipped TP had 1200), "
+        "synthetic sources of "
         f"{b['duration']:.0f} s. {doc['budget_note']}",
         "",
-        "WSADE [m] per test set (mean ± sd over seeds where there are several), and the change against CV on the same set. "
-        "Mix = real train split + crossroad + hw-intersection (seed 1) with weights 0.6/0.2/0.2, the synthetic sources "
-        "observed through `apollo` at a random level in [0, 2] per file and epoch (futures exact); mix10 = the same with "
-        "10 min of each simulator instead of 2, and `exact 0.3`: a synthetic file is left exact with probability 0.3 per epoch. "
-        "Test synthetic traffic: density 1, seed 101; `apollo` is scored against the observed futures, "
-        "`apollo -> truth` against the exact ones. The `apollo` preset used is stored in transfer.json "
-        f"(`apollo_preset`): {doc.get('apollo_preset_note', 'tpsim/observation/presets/apollo.toml when this ran')}.",
+        "WSADE [m] per test set (mean ± sd over seeds where there are several), "
+        "and the change against CV on the same set. "
+        "Mix = real train split + crossroad + hw-intersection (seed 1) with weights 0.6/0.2/0.2, "
+        "the synthetic sources "
+        "observed through `apollo` at a random level in [0, 2] per file and epoch (futures exact); "
+        "mix10 = the same with "
+        "10 min of each simulator instead of 2, and `exact 0.3`: "
+        "a synthetic file is left exact with probability 0.3 per epoch. "
+        "Test synthetic traffic: density 1, seed 101; "
+        "`apollo` is scored against the observed futures, "
+        "`apollo -> truth` against the exact ones. "
+        "The `apollo` preset used is stored in transfer.json "
+        "(`apollo_preset`): "
+        f"{doc.get('apollo_preset_note', 'tpsim/observation/presets/apollo.toml when this ran')}.",
         "",
     ]
     for res in doc["settings"].values():
@@ -298,7 +315,8 @@ def markdown(doc: dict) -> str:
             "",
             "ADE per class [m] on the real test split and on crossroad (none):",
             "",
-            "| model | real vehicle | real pedestrian | real bicycle | crossroad vehicle | crossroad pedestrian | crossroad bicycle |",
+            "| model | real vehicle | real pedestrian | real bicycle "
+            "| crossroad vehicle | crossroad pedestrian | crossroad bicycle |",
             "|---|---|---|---|---|---|---|",
         ]
         for label, m in res["models"].items():
@@ -355,7 +373,8 @@ def summary(res: dict) -> list[str]:
         }
         synth = [v for c, v in changes.items() if c != "real test"]
         out.append(
-            f"- {a} against {b}: real test {changes['real test']:+.1f} %, synthetic sets {min(synth):+.1f} % to "
+            f"- {a} against {b}: real test {changes['real test']:+.1f} %, "
+            f"synthetic sets {min(synth):+.1f} % to "
             f"{max(synth):+.1f} % (mean {statistics.mean(synth):+.1f} %)."
         )
     for label in models:
@@ -369,12 +388,15 @@ def summary(res: dict) -> list[str]:
     rich, plain = models.get("TP real, xy+heading+size"), models.get("TP real")
     if rich and plain:
         same = set(rich["seeds"]) & set(plain["seeds"])
-        per = ", ".join(
-            f"{g} {100 * (_mean(rich, 'real test', f'ade_{g}', same) / _mean(plain, 'real test', f'ade_{g}', same) - 1):+.1f} %"
+        ratio = {
+            g: _mean(rich, "real test", f"ade_{g}", same)
+            / _mean(plain, "real test", f"ade_{g}", same)
             for g in ("vehicle", "pedestrian", "bicycle")
-        )
+        }
+        per = ", ".join(f"{g} {100 * (r - 1):+.1f} %" for g, r in ratio.items())
         out.append(
-            f"- Heading and size as inputs, ADE per class on the real test split against xy on the same "
+            "- Heading and size as inputs, ADE per class on the real test split "
+            "against xy on the same "
             f"seed{'s' if len(same) > 1 else ''} ({', '.join(sorted(same))}): {per}."
         )
     return ["Summary (computed from the table above):", "", *out] if out else []
@@ -406,7 +428,8 @@ def main() -> None:
         "--ship",
         default=None,
         metavar="LABEL",
-        help="after training, ship the seed of LABEL (e.g. 'TP mix') with the lowest validation ADE as "
+        help="after training, ship the seed of LABEL (e.g. 'TP mix') "
+        "with the lowest validation ADE as "
         "tpsim/pretrained/trafficpredict_o<obs>p<pred>.safetensors (float16) and score it again",
     )
     args = ap.parse_args()
@@ -463,7 +486,8 @@ def main() -> None:
             "ablations": args.ablations,
             "ship": args.ship,
             "settings": doc.get("settings", {}),
-            "budget_note": "A reduced budget: the trained models are far from converged and are compared at equal "
+            "budget_note": "A reduced budget: the trained models are far from converged "
+            "and are compared at equal "
             "budget with each other, not with the shipped TP."
             if args.budget == "reduced"
             else "",
@@ -478,7 +502,8 @@ def main() -> None:
         args.ship not in trained or trained[args.ship][0] != "trafficpredict"
     ):
         ap.error(
-            f"--ship takes a TrafficPredict label of this run: {', '.join(k for k, v in trained.items() if v[0] == 'trafficpredict')}"
+            "--ship takes a TrafficPredict label of this run: "
+            f"{', '.join(k for k, v in trained.items() if v[0] == 'trafficpredict')}"
         )
 
     def flush() -> None:
@@ -498,7 +523,8 @@ def main() -> None:
             res["models"][label] = {"seeds": {"-": score(make_predictor(name, obs, pred), sets)}}
             res["shipped_note"] = shipped_note(obs, pred)
             print(
-                f"{key} {label}: real test WSADE {res['models'][label]['seeds']['-']['real test']['wsade']:.3f}",
+                f"{key} {label}: real test WSADE "
+                f"{res['models'][label]['seeds']['-']['real test']['wsade']:.3f}",
                 flush=True,
             )
             flush()
@@ -512,7 +538,8 @@ def main() -> None:
                 res["models"].setdefault(label, {"seeds": {}})["seeds"][str(seed)] = row
                 res["train_seconds"][f"{label} s{seed}"] = seconds
                 print(
-                    f"{key} {label} seed {seed}: real test WSADE {row['real test']['wsade']:.3f} ({seconds:.0f} s)",
+                    f"{key} {label} seed {seed}: real test WSADE {row['real test']['wsade']:.3f} "
+                    f"({seconds:.0f} s)",
                     flush=True,
                 )
                 flush()

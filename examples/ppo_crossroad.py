@@ -1,4 +1,5 @@
-"""PPO on tpsim/Crossroad-v0 with and without the prediction features, perception in the loop, several seeds.
+"""PPO on tpsim/Crossroad-v0 with and without the prediction features, perception in the loop,
+several seeds.
 
 Trains Stable-Baselines3's PPO on ``gymnasium.make_vec(..., vectorization_mode="async")`` (one
 SUMO process per env), for each training seed twice: once seeing the K nearest road users *and*
@@ -17,10 +18,13 @@ speeds in m/s span very different ranges); the policy is evaluated on observatio
 the statistics it was trained with.
 
     pip install 'tpsim[rl]'
-    nice -n 10 python examples/ppo_crossroad.py --timesteps 60000 --seeds 0,1,2 --eval-episodes 50 --out results/ppo_crossroad
+    nice -n 10 python examples/ppo_crossroad.py --timesteps 60000 --seeds 0,1,2 --eval-episodes 50
+        --out results/ppo_crossroad
     # or one seed per job, then one report:
-    nice -n 10 python examples/ppo_crossroad.py --timesteps 100000 --seeds 0 --eval-episodes 50 --out runs/ppo/s0   # s1, s2
-    python examples/ppo_crossroad.py --combine runs/ppo/s0 runs/ppo/s1 runs/ppo/s2 --out results/ppo_crossroad
+    nice -n 10 python examples/ppo_crossroad.py --timesteps 100000 --seeds 0 --eval-episodes 50
+        --out runs/ppo/s0   # s1, s2
+    python examples/ppo_crossroad.py --combine runs/ppo/s0 runs/ppo/s1 runs/ppo/s2
+        --out results/ppo_crossroad
 
 Stable-Baselines3 steps its own ``VecEnv`` type, so ``SB3VecEnv`` below adapts gymnasium's
 vector env (same-step autoreset, the last observation handed over as SB3 expects).
@@ -62,7 +66,8 @@ def observation_wrapper(predictions: bool):
 
 
 class SB3VecEnv(VecEnv):
-    """Stable-Baselines3's ``VecEnv`` interface over a gymnasium ``VectorEnv`` in same-step autoreset."""
+    """Stable-Baselines3's ``VecEnv`` interface over a gymnasium ``VectorEnv`` in same-step
+    autoreset."""
 
     def __init__(self, venv: gym.vector.VectorEnv) -> None:
         self.venv = venv
@@ -119,7 +124,8 @@ class Curve(BaseCallback):
 
 
 class PolicyPlanner:
-    """A trained policy behind the planner interface of ``tpsim.planning.closed_loop.run_episode``."""
+    """A trained policy behind the planner interface of
+    ``tpsim.planning.closed_loop.run_episode``."""
 
     def __init__(self, model: PPO, norm: VecNormalize) -> None:
         self.model, self.norm = model, norm
@@ -130,7 +136,8 @@ class PolicyPlanner:
 
 
 def env_kwargs(args: argparse.Namespace) -> dict[str, Any]:
-    """What every env of the example is made with (predictor, perception, family, density, penalty)."""
+    """What every env of the example is made with (predictor, perception, family, density,
+    penalty)."""
     return {
         "predictor": args.predictor,
         "observation": args.observation,
@@ -143,8 +150,8 @@ def env_kwargs(args: argparse.Namespace) -> dict[str, Any]:
 def train(
     predictions: bool, timesteps: int, n_envs: int, seed: int, kwargs: dict[str, Any]
 ) -> tuple[PPO, VecNormalize, list[tuple[int, float]]]:
-    """PPO trained on ``n_envs`` async crossroad envs (env seeds ``seed .. seed + n_envs - 1``); also
-    returns the observation normalisation it was trained with."""
+    """PPO trained on ``n_envs`` async crossroad envs (env seeds ``seed .. seed + n_envs - 1``);
+    also returns the observation normalisation it was trained with."""
     venv = gym.make_vec(
         ENV_ID,
         num_envs=n_envs,
@@ -189,7 +196,8 @@ def evaluate_policy(
 
 
 def binned(points: list[tuple[int, float]], timesteps: int, bins: int = 20) -> np.ndarray:
-    """``[bins]`` mean episode return in equal slices of the training steps (NaN where none ended)."""
+    """``[bins]`` mean episode return in equal slices of the training steps (NaN where none
+    ended)."""
     out = np.full(bins, np.nan)
     if not points:
         return out
@@ -328,15 +336,22 @@ def write_outputs(
     )
     lines = [
         provenance.md_header(env),
-        f"# PPO on {ENV_ID} ({args['family']}, perception {args['observation']}): {timesteps} timesteps per run, "
-        f"{args['n_envs']} async envs, training seeds {', '.join(map(str, seeds))}, evaluated on {args['eval_episodes']} "
+        f"# PPO on {ENV_ID} ({args['family']}, perception {args['observation']}): "
+        f"{timesteps} timesteps per run, "
+        f"{args['n_envs']} async envs, training seeds {', '.join(map(str, seeds))}, "
+        f"evaluated on {args['eval_episodes']} "
         f"episodes from seed {args['eval_seed']}",
         "",
-        f"Collision penalty {float(args['collision_penalty']):g} (the env's default: 10); observations and rewards normalised "
-        f"by VecNormalize; the prediction features are {args['predictor']}'s forecasts of the perceived road users. Rates with "
-        "Wilson 95 % intervals, means with bootstrap 95 % intervals over the evaluation episodes; `mean_score` is the "
-        "nuPlan-style score with the whole route as the progress reference. The last two columns: the mean training "
-        "return over the last fifth of the run and its change from the fifth before (a flat curve changes little).",
+        f"Collision penalty {float(args['collision_penalty']):g} (the env's default: 10); "
+        "observations and rewards normalised "
+        f"by VecNormalize; the prediction features are {args['predictor']}'s forecasts "
+        "of the perceived road users. Rates with "
+        "Wilson 95 % intervals, means with bootstrap 95 % intervals over the evaluation episodes; "
+        "`mean_score` is the "
+        "nuPlan-style score with the whole route as the progress reference. "
+        "The last two columns: the mean training "
+        "return over the last fifth of the run and its change from the fifth before "
+        "(a flat curve changes little).",
         "",
         "| observation | seed | " + " | ".join(keys) + " | last fifth's return | its change |",
         "|---" * (len(keys) + 4) + "|",
@@ -383,7 +398,8 @@ def write_outputs(
 
 
 def combine(folders: list[Path], out: Path) -> int:
-    """One report from runs of single seeds (each folder a ``--out`` of this script, same settings)."""
+    """One report from runs of single seeds (each folder a ``--out`` of this script, same
+    settings)."""
     runs = [json.loads((f / "ppo_crossroad.json").read_text()) for f in folders]
     keep = (
         "timesteps",
