@@ -230,6 +230,14 @@ def test_multilinear_and_lstm_match_a_loop_over_classes():
                 torch.testing.assert_close(a, b, atol=1e-5, rtol=1e-5)
         for a, b in zip(cell(x, (h, c), group), ref_lstm(cell, x, h, c, group), strict=True):
             torch.testing.assert_close(a, b, atol=1e-6, rtol=1e-5)
+        # the zero state (a rollout's first frame) skips the recurrent product: same cell
+        zero = torch.zeros(8, 3)
+        fast0 = cell.prepare()([x[:, :2], x[:, 2:]], None, Grouping.of(group, 4))
+        for a, b in zip(fast0, ref_lstm(cell, x, zero, zero, group), strict=True):
+            torch.testing.assert_close(a, b, atol=1e-6, rtol=1e-5)
+        (g_x,) = torch.autograd.grad(fast0[0].square().sum(), [x])
+        (g_ref,) = torch.autograd.grad(ref_lstm(cell, x, zero, zero, group)[0].square().sum(), [x])
+        torch.testing.assert_close(g_x, g_ref, atol=1e-5, rtol=1e-5)
 
 
 @pytest.mark.parametrize(

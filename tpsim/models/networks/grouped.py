@@ -165,23 +165,28 @@ class PreparedLSTM:
     differ by about 2e-7), and a cell is seven operations."""
 
     gates: GroupedWeights
+    gates_x: GroupedWeights  # the rows of ``gates`` that multiply ``x`` (for a zero state)
 
     def __call__(
         self,
         x: torch.Tensor | Sequence[torch.Tensor],
-        state: tuple[torch.Tensor, torch.Tensor],
+        state: tuple[torch.Tensor, torch.Tensor] | None,
         grouping: Grouping | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """``x`` ``[M, n_in]`` (or its parts, to be concatenated along the features), state ``(h, c)``
-        ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``)."""
-        h, c = state
-        gates = self.gates(
-            torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping
-        )
+        ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``). ``state`` ``None``
+        is the zero state (a rollout's first frame): the gates then come from ``x`` alone, a third
+        to two thirds of the product saved."""
+        parts = [x] if isinstance(x, torch.Tensor) else list(x)
+        if state is None:
+            gates = self.gates_x(parts[0] if len(parts) == 1 else torch.cat(parts, dim=1), grouping)
+        else:
+            gates = self.gates(torch.cat([*parts, state[0]], dim=1), grouping)
         # in place: the product's backward needs its inputs, not its output; unsafe_chunk skips the
         # bookkeeping for writes into its views (none are made)
         i, f, o, g = gates.sigmoid_().unsafe_chunk(4, 1)
-        c = torch.addcmul(f * c - i, i, g, value=2.0)  # f c + i tanh(g)
+        # f c + i tanh(g); with c = 0 the first term is exactly -i either way
+        c = torch.addcmul(-i if state is None else f * state[1] - i, i, g, value=2.0)
         return o * torch.tanh(c), c
 
 
@@ -207,7 +212,12 @@ class MultiLSTMCell(nn.Module):
         w = torch.cat([wx, wh], dim=1)
         weight = torch.cat([w[..., : 2 * h], w[..., 3 * h :], 2.0 * w[..., 2 * h : 3 * h]], dim=2)
         bias = torch.cat([bias[:, : 2 * h], bias[:, 3 * h :], 2.0 * bias[:, 2 * h : 3 * h]], dim=1)
-        return PreparedLSTM(GroupedWeights(weight.unbind(0), bias.unbind(0)))
+        per_group, biases = weight.unbind(0), bias.unbind(0)
+        n_in = wx.shape[1]
+        return PreparedLSTM(
+            GroupedWeights(per_group, biases),
+            GroupedWeights(tuple(w[:n_in] for w in per_group), biases),
+        )
 
     def forward(
         self,

@@ -160,6 +160,7 @@ class TrafficPredict(StepModel):
             "tc": z(m, c.edge_hidden),
             "sh": z(e, c.edge_hidden),
             "sc": z(e, c.edge_hidden),
+            "zero": True,  # every state is zero (the first frame skips their products)
         }
         if c.category_layer:
             u = g.batch * N_CLASSES
@@ -186,7 +187,10 @@ class TrafficPredict(StepModel):
         x_all = node_input(disp, extra)
         x_in = rows.take(x_all)
         te = relu(rows.tem_emb(x_in, grp))
-        th, tc = plan.tem_lstm(te, (rows.take(state["th"]), rows.take(state["tc"])), grp)
+        zero = state["zero"]
+        th, tc = plan.tem_lstm(
+            te, None if zero else (rows.take(state["th"]), rows.take(state["tc"])), grp
+        )
         # spatial edges, one shared set of weights; messages from dst to src. Only the edges active in
         # this frame are computed: the others keep their state and get no attention weight
         sh, sc = state["sh"], state["sc"]
@@ -199,7 +203,7 @@ class TrafficPredict(StepModel):
                 edges if every else tuple(x.index_select(0, on) for x in edges)
             )
             se = relu(torch.addmm(pair, rel, plan.spa_rel))
-            sh_on, sc_on = plan.spa_lstm(se, (sh_on, sc_on))
+            sh_on, sc_on = plan.spa_lstm(se, None if zero else (sh_on, sc_on))
             sh, sc = (sh_on, sc_on) if every else (_put(sh, on, sh_on), _put(sc, on, sc_on))
             src_row = rows.local(src)  # an active edge's ends are active agents
             q = plan.att_q(th).index_select(0, src_row)
@@ -214,9 +218,12 @@ class TrafficPredict(StepModel):
         )
         ei = relu(rows.node_emb(moving, grp))
         ai = relu(plan.att_emb(torch.cat([th, big_h], dim=1)))
-        h1, cc = plan.node_lstm([ei, ai], (rows.take(state["h"]), rows.take(state["c"])), grp)
+        h1, cc = plan.node_lstm(
+            [ei, ai], None if zero else (rows.take(state["h"]), rows.take(state["c"])), grp
+        )
         new = {
             "plan": plan,
+            "zero": False,
             "th": rows.put(state["th"], th),
             "tc": rows.put(state["tc"], tc),
             "sh": sh,
@@ -253,9 +260,14 @@ class TrafficPredict(StepModel):
         fuu = f - state["F"]
         if fresh is not None:
             fuu = torch.where(fresh.unsqueeze(1), fuu, torch.zeros_like(fuu))
-        uh, uc = plan.st_lstm(torch.relu(plan.st_emb(fuu)), (state["uh"], state["uc"]))
+        zero = state["zero"]
+        uh, uc = plan.st_lstm(
+            torch.relu(plan.st_emb(fuu)), None if zero else (state["uh"], state["uc"])
+        )
         uh, uc = masked(uh, state["uh"], ok_col), masked(uc, state["uc"], ok_col)
-        vh, vc = plan.sup_lstm([torch.relu(plan.sup_emb(f)), uh], (state["vh"], state["vc"]))
+        vh, vc = plan.sup_lstm(
+            [torch.relu(plan.sup_emb(f)), uh], None if zero else (state["vh"], state["vc"])
+        )
         vh, vc = masked(vh, state["vh"], ok_col), masked(vc, state["vc"], ok_col)
         h2 = torch.relu(plan.guide(torch.cat([h1, vh.index_select(0, rows.super_of)], dim=1)))
         seen = None if ok is None or had is None else had | ok
