@@ -1,8 +1,8 @@
 """Today's code beside the new: a ``git worktree`` of the commit before the speed work, and probes
 (``speed_probe.py``) run against either tree in a fresh process.
 
-``BASELINE`` is the commit the speed benchmarks compare against (the code of issue 25's figures). The
-worktree is made under the system's temporary folder on first use and reused after; it is a
+``BASELINE`` is the commit the speed benchmarks compare against (the code of issue 25's figures).
+The worktree is made under the system's temporary folder on first use and reused after; it is a
 checkout of committed files only, so it cannot hold anything of this checkout.
 """
 
@@ -38,8 +38,9 @@ def baseline_tree(commit: str = BASELINE) -> Path:
 def probe(tree: Path, *args: str, timeout: float = 3600) -> dict[str, Any]:
     """Run ``speed_probe.py ARGS`` with ``tree``'s tpsim first on the import path, from a folder
     outside both trees (so that neither working folder shadows it); its JSON result."""
-    # torch's OpenMP threads sleep when idle instead of spinning: on a machine shared with other jobs a
-    # spinning thread takes the core another job needs (2 threads ran 7 x slower than 1 without this)
+    # torch's OpenMP threads sleep when idle instead of spinning: on a machine shared with other
+    # jobs a spinning thread takes the core another job needs (2 threads ran 7 x slower than 1
+    # without this)
     env = {
         **os.environ,
         "PYTHONPATH": str(tree),
@@ -68,8 +69,9 @@ def trees(commit: str = BASELINE) -> dict[str, Path]:
 
 
 def main_base() -> str:
-    """The short hash of the newest commit of ``main`` that this checkout has merged: today's code with
-    everyone's changes but this branch's (behaviour fixes that landed since ``BASELINE`` included)."""
+    """The short hash of the newest commit of ``main`` that this checkout has merged: today's code
+    with everyone's changes but this branch's (behaviour fixes that landed since ``BASELINE``
+    included)."""
     out = subprocess.run(
         ["git", "-C", str(REPO), "merge-base", "HEAD", "main"],
         check=True,
@@ -85,13 +87,17 @@ def load_note() -> str:
         one, five, fifteen = os.getloadavg()
     except OSError:
         return "load unknown"
-    return f"load averages {one:.1f} / {five:.1f} / {fifteen:.1f} (1 / 5 / 15 min) on {os.cpu_count()} cores"
+    return (
+        f"load averages {one:.1f} / {five:.1f} / {fifteen:.1f} (1 / 5 / 15 min) "
+        f"on {os.cpu_count()} cores"
+    )
 
 
 def command(module: str) -> str:
-    """How this benchmark was run, for its result's envelope: ``$BENCH_RUN`` (the Makefile's, e.g. ``nice -n 10``
-    or this machine's ``/work/bin/heavy --both``) before ``python -m benchmarks.<module> ARGS`` (this
-    process's arguments; ``module`` when it was not run with ``-m``)."""
+    """How this benchmark was run, for its result's envelope: ``$BENCH_RUN`` (the Makefile's, e.g.
+    ``nice -n 10`` or this machine's ``/work/bin/heavy --both``) before
+    ``python -m benchmarks.<module> ARGS`` (this process's arguments; ``module`` when it was not
+    run with ``-m``)."""
     from benchmarks._result import command_line
 
     runner = os.environ.get("BENCH_RUN", "").strip()

@@ -1,14 +1,15 @@
-"""Generation speed of the highway-env junction (``hw-intersection``, 600 simulated seconds, seed 1, seen
-through the ``apollo`` observation model, as a sweep cell or a training-data build makes it): today's
-code against the new in the same run, the output files compared byte for byte, and where the time goes
-(pyinstrument, by part: ``speed_probe.HW_PARTS``).
+"""Generation speed of the highway-env junction (``hw-intersection``, 600 simulated seconds, seed 1,
+seen through the ``apollo`` observation model, as a sweep cell or a training-data build makes it):
+today's code against the new in the same run, the output files compared byte for byte, and where the
+time goes (pyinstrument, by part: ``speed_probe.HW_PARTS``).
 
-"Today" is the newest ``main`` this checkout has merged (``baseline.main_base``): the commit before the
-speed work (``baseline.BASELINE``) plus the fixes that landed since, so that the same seed must give the
-same bytes. One run is one simulation: its frames depend on each other, so it is not split across
-processes (a sweep runs its cells in parallel instead).
+"Today" is the newest ``main`` this checkout has merged (``baseline.main_base``): the commit before
+the speed work (``baseline.BASELINE``) plus the fixes that landed since, so that the same seed must
+give the same bytes. One run is one simulation: its frames depend on each other, so it is not split
+across processes (a sweep runs its cells in parallel instead).
 
-Command: .venv/bin/python -m benchmarks.hw_speed   (timed: give it the whole CPU; writes results/hw_speed.md and .json)
+Command: .venv/bin/python -m benchmarks.hw_speed   (timed: give it the whole CPU; writes
+results/hw_speed.md and .json)
 """
 
 from __future__ import annotations
@@ -73,9 +74,11 @@ def _markdown(r: dict) -> str:
     lines = [
         "# highway-env generation speed",
         "",
-        f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} before,",
+        f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} "
+        "before,",
         f"{r['load_after']} after). `tpsim generate --scenario hw-intersection",
-        f'--duration {r["duration_s"]:g} --seed 1 --observation apollo`, in process; "today" is main at {r["today"]} (without',
+        f'--duration {r["duration_s"]:g} --seed 1 --observation apollo`, in process; "today" is '
+        f"main at {r['today']} (without",
         'this branch), "new" this checkout, one after the other.',
         "",
         "| | today | new | today / new |",
@@ -83,7 +86,8 @@ def _markdown(r: dict) -> str:
         f"| wall [s] | {t['wall_s']:.1f} | {n['wall_s']:.1f} | **{r['speedup_wall']:.2f}** |",
         f"| CPU [s] | {t['cpu_s']:.1f} | {n['cpu_s']:.1f} | {r['speedup_cpu']:.2f} |",
         "",
-        f"Output: {len(n['files'])} trajectory files, {'byte-identical' if r['identical'] else 'DIFFERENT'} to today's "
+        f"Output: {len(n['files'])} trajectory files, "
+        f"{'byte-identical' if r['identical'] else 'DIFFERENT'} to today's "
         "(SHA-256 of every file). Target: at least 2 x faster, same bytes.",
         "",
     ]
@@ -94,7 +98,8 @@ def _markdown(r: dict) -> str:
         )
         tot = {name: sum(p["breakdown_s"].values()) for name, p in r["profiled"].items()}
         lines += [
-            f"## Where the time goes (pyinstrument, 5 ms samples of wall time, separate profiled runs of {r['profile_duration_s']:g} s)",
+            "## Where the time goes (pyinstrument, 5 ms samples of wall time, separate profiled "
+            f"runs of {r['profile_duration_s']:g} s)",
             "",
             "| part | today [s] | today [%] | new [s] | new [%] |",
             "|---|---:|---:|---:|---:|",
@@ -102,12 +107,14 @@ def _markdown(r: dict) -> str:
         for k in parts:
             a, b = (r["profiled"][name]["breakdown_s"].get(k, 0.0) for name in ("today", "new"))
             lines.append(
-                f"| {k} | {a:.1f} | {100 * a / tot['today']:.0f} | {b:.1f} | {100 * b / tot['new']:.0f} |"
+                f"| {k} | {a:.1f} | {100 * a / tot['today']:.0f} | {b:.1f} | "
+                f"{100 * b / tot['new']:.0f} |"
             )
         lines += [
             f"| total | {tot['today']:.1f} | 100 | {tot['new']:.1f} | 100 |",
             "",
-            "A sample counts for the innermost listed call on its stack (benchmarks/speed_probe.py, HW_PARTS): "
+            "A sample counts for the innermost listed call on its stack "
+            "(benchmarks/speed_probe.py, HW_PARTS): "
             "the lane geometry a neighbour search computes counts as neighbour search.",
             "",
         ]

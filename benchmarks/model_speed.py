@@ -1,13 +1,13 @@
-"""Speed of TrafficPredict against the machine's own limits, today's code (``baseline.BASELINE``) beside
-the new one in the same run: single-scene latency (one thread), batched ``evaluate`` on the real
-data (windows per second), one training epoch of the real train split, each at 1 and 2 threads;
+"""Speed of TrafficPredict against the machine's own limits, today's code (``baseline.BASELINE``)
+beside the new one in the same run: single-scene latency (one thread), batched ``evaluate`` on the
+real data (windows per second), one training epoch of the real train split, each at 1 and 2 threads;
 the floating-point operations of each (``speed_probe.py flops``) against the peak that torch
 reaches on the same shapes here (matrix products and LSTM cells of the model's sizes), and how far
 the new code's outputs are from today's (the predictions of every evaluation window, the losses of
 the timed training batches).
 
-Command: python -m benchmarks.model_speed   (timed: give it the whole CPU, e.g. ``/work/bin/heavy --both``;
-writes results/model_speed.md and .json)
+Command: python -m benchmarks.model_speed   (timed: give it the whole CPU, e.g. ``/work/bin/heavy
+--both``; writes results/model_speed.md and .json)
 """
 
 from __future__ import annotations
@@ -26,7 +26,8 @@ from benchmarks.baseline import BASELINE, command, load_note, probe, trees
 from tpsim.datasets.windows import Scene
 
 # rows of the model's products: a 50-agent scene per class (12), its agents (50) and edges (156), a
-# training batch's edges (512) and a batched call's rows (2048); inputs 192 = 64 embedded + 128 hidden
+# training batch's edges (512) and a batched call's rows (2048); inputs 192 = 64 embedded + 128
+# hidden
 PEAK_ROWS = (12, 50, 156, 512, 2048)
 PEAK_MAPS = ((192, 512), (192, 256))
 
@@ -62,7 +63,8 @@ def latency_ms(
 
 
 def _gflops(fn, flop: float, seconds: float = 0.3) -> float:
-    """Best GFLOP/s of ``fn`` (``flop`` operations a call) over 5 rounds of about ``seconds`` each."""
+    """Best GFLOP/s of ``fn`` (``flop`` operations a call) over 5 rounds of about ``seconds``
+    each."""
     for _ in range(3):
         fn()
     t0 = time.perf_counter()
@@ -204,10 +206,13 @@ def _markdown(r: dict) -> str:
     lines = [
         "# TrafficPredict speed",
         "",
-        f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} before,",
+        f"Command: `{r['command']}` (a 2-core machine shared with other jobs: {r['load_before']} "
+        "before,",
         f'{r["load_after"]} after). "today" is commit',
-        f'{r["baseline"]} (a git worktree, imported in its own processes), "new" this checkout; each figure is the best of',
-        "interleaved rounds. FLOPs are those of the matrix products (torch.utils.flop_counter; two per multiply-add).",
+        f'{r["baseline"]} (a git worktree, imported in its own processes), "new" this checkout; '
+        "each figure is the best of",
+        "interleaved rounds. FLOPs are those of the matrix products (torch.utils.flop_counter; "
+        "two per multiply-add).",
         "",
         "## Peak on the model's shapes (this machine, torch " + torch.__version__ + ")",
         "",
@@ -216,7 +221,8 @@ def _markdown(r: dict) -> str:
     ]
     for t, p in pk.items():
         lines.append(
-            f"| {t} | {max(p['addmm'].values()):.1f} GFLOP/s | {max(p['lstm_cell'].values()):.1f} GFLOP/s | {p['best']:.1f} GFLOP/s |"
+            f"| {t} | {max(p['addmm'].values()):.1f} GFLOP/s | {max(p['lstm_cell'].values()):.1f} "
+            f"GFLOP/s | {p['best']:.1f} GFLOP/s |"
         )
     lines += [
         "",
@@ -243,7 +249,8 @@ def _markdown(r: dict) -> str:
     lines += [
         "",
         f"CPU time of the calling thread (wall time, less robust to other jobs: today "
-        f"{lat['today']['tp']['wall_ms']:.2f} ms, new {lat['new']['tp']['wall_ms']:.2f} ms). Target 10 ms.",
+        f"{lat['today']['tp']['wall_ms']:.2f} ms, new {lat['new']['tp']['wall_ms']:.2f} ms). "
+        "Target 10 ms.",
         "MFLOP per call by scene size: "
         + ", ".join(f"{k} agents {v / 1e6:.0f}" for k, v in fl["new"]["predict"].items())
         + ".",
@@ -260,51 +267,65 @@ def _markdown(r: dict) -> str:
         a, b = d["today"], d["new"]
         lines.append(
             f"| {t} | {b['windows']} | {a['windows_per_s']:.0f} | {b['windows_per_s']:.0f} | "
-            f"{b['windows_per_s'] / a['windows_per_s']:.2f} | {frac(fw_b * b['windows_per_s'] / 1e9, int(t))} |"
+            f"{b['windows_per_s'] / a['windows_per_s']:.2f} | "
+            f"{frac(fw_b * b['windows_per_s'] / 1e9, int(t))} |"
         )
     one = ev[next(iter(ev))]
     lines += [
         "",
         f"Scoring alone (`evaluate_windows`), net of start-up, reading and model loading "
-        f"({one['new']['startup_and_loading_s']:.1f} s, timed apart). MFLOP per window: today {fw_a / 1e6:.0f} "
+        f"({one['new']['startup_and_loading_s']:.1f} s, timed apart). MFLOP per window: today "
+        f"{fw_a / 1e6:.0f} "
         f"(padded batches of 64), new {fw_b / 1e6:.0f}. Target 1,000 windows/s.",
-        f"Same results: WSADE today {one['today']['wsade']:.6f} m, new {one['new']['wsade']:.6f} m; largest "
-        f"difference of a predicted position {r['evaluate_max_abs_diff_m']:.2e} m (stated tolerance 1e-3 m).",
+        f"Same results: WSADE today {one['today']['wsade']:.6f} m, new {one['new']['wsade']:.6f} "
+        "m; largest "
+        f"difference of a predicted position {r['evaluate_max_abs_diff_m']:.2e} m (stated "
+        "tolerance 1e-3 m).",
         "",
     ]
     pb = r["predict_batched"]
     lines += [
         "## Batched against per-scene prediction (the same scenes, one thread)",
         "",
-        "| code | windows | one `predict_batch` call [windows/s] | one `predict` per scene [windows/s] | batched / per scene | "
+        "| code | windows | one `predict_batch` call [windows/s] | one `predict` per scene "
+        "[windows/s] | batched / per scene | "
         "largest difference [m] |",
         "|---|---:|---:|---:|---:|---:|",
     ]
     for name, d in pb.items():
         lines.append(
-            f"| {name} | {d['windows']} | {d['batched_windows_per_s']:.0f} | {d['per_scene_windows_per_s']:.0f} | "
-            f"{d['batched_windows_per_s'] / d['per_scene_windows_per_s']:.2f} | {d['max_abs_diff_m']:.1e} |"
+            f"| {name} | {d['windows']} | {d['batched_windows_per_s']:.0f} | "
+            f"{d['per_scene_windows_per_s']:.0f} | "
+            f"{d['batched_windows_per_s'] / d['per_scene_windows_per_s']:.2f} | "
+            f"{d['max_abs_diff_m']:.1e} |"
         )
     lines += [""]
     fb_a, fb_b = fl["today"]["train_batch"], fl["new"]["train_batch"]
     first = next(iter(ep.values()))["new"]
     lines += [
-        f"## Training epoch of the real train split ({first['windows']} windows, {first['batches']} batches of 8, the default loss, Adam)",
+        f"## Training epoch of the real train split ({first['windows']} windows, "
+        f"{first['batches']} batches of 8, the default loss, Adam)",
         "",
-        "| threads | today [ms/batch] | new [ms/batch] | today [s/epoch] | new [s/epoch] | new / today | new achieved |",
+        "| threads | today [ms/batch] | new [ms/batch] | today [s/epoch] | new [s/epoch] | new / "
+        "today | new achieved |",
         "|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for t, d in ep.items():
         a, b = d["today"], d["new"]
         lines.append(
-            f"| {t} | {1e3 * a['s_per_batch']:.0f} | {1e3 * b['s_per_batch']:.0f} | {a['epoch_s']:.0f} | "
-            f"{b['epoch_s']:.0f} | {b['s_per_batch'] / a['s_per_batch']:.2f} | {frac(fb_b / b['s_per_batch'] / 1e9, int(t))} |"
+            f"| {t} | {1e3 * a['s_per_batch']:.0f} | {1e3 * b['s_per_batch']:.0f} | "
+            f"{a['epoch_s']:.0f} | "
+            f"{b['epoch_s']:.0f} | {b['s_per_batch'] / a['s_per_batch']:.2f} | "
+            f"{frac(fb_b / b['s_per_batch'] / 1e9, int(t))} |"
         )
     lines += [
         "",
-        f"Mean of {first['measured']} batches after 2 untimed ones, extrapolated. GFLOP per batch (forward and "
-        f"backward): today {fb_a / 1e9:.2f} (padded rows), new {fb_b / 1e9:.2f}. Target 50 s on 2 threads.",
-        f"Same training: the {first['measured'] + 2} losses differ by at most {r['epoch_loss_max_rel_diff']:.1e} "
+        f"Mean of {first['measured']} batches after 2 untimed ones, extrapolated. GFLOP per batch "
+        "(forward and "
+        f"backward): today {fb_a / 1e9:.2f} (padded rows), new {fb_b / 1e9:.2f}. Target 50 s on 2 "
+        "threads.",
+        f"Same training: the {first['measured'] + 2} losses differ by at most "
+        f"{r['epoch_loss_max_rel_diff']:.1e} "
         "(relative; stated tolerance 1e-4).",
         "",
     ]

@@ -1,10 +1,10 @@
 """Timing probes that run against whichever tpsim is first on the import path (run as a script).
 
 The speed benchmarks (``model_speed``, ``hw_speed``, ``sumo_overhead``) run each probe once with
-this checkout and once with a ``git worktree`` of the commit before the speed work (``baseline.py``),
-in fresh processes, so that today's code and the new one are timed side by side in one run. A
-probe uses only the API both have, prints one JSON line and writes nothing else (except where
-``--save`` names a file for the predictions).
+this checkout and once with a ``git worktree`` of the commit before the speed work
+(``baseline.py``), in fresh processes, so that today's code and the new one are timed side by side
+in one run. A probe uses only the API both have, prints one JSON line and writes nothing else
+(except where ``--save`` names a file for the predictions).
 
 Usage: python benchmarks/speed_probe.py PROBE [options]   (PYTHONPATH chooses the tpsim)
 """
@@ -181,8 +181,9 @@ def evaluate(args) -> dict:
 
 def predict(args) -> dict:
     """The shipped TP's forecasts of the real train folder's evaluation scenes (the windows of the
-    ``evaluate`` probe), in one ``predict_batch`` call and one ``predict`` call per scene: windows per
-    second of each (best of ``--repeats``) and the largest difference of a predicted position [m]."""
+    ``evaluate`` probe), in one ``predict_batch`` call and one ``predict`` call per scene: windows
+    per second of each (best of ``--repeats``) and the largest difference of a predicted position
+    [m]."""
     import numpy as np
     import torch
 
@@ -344,8 +345,8 @@ def _hw_breakdown(root) -> dict:
 
 
 def hw(args) -> dict:
-    """``generate_scenario`` of hw-intersection for ``--duration`` s: wall and CPU time, file hashes;
-    with ``--profile`` under pyinstrument, and where the time went (``HW_PARTS``)."""
+    """``generate_scenario`` of hw-intersection for ``--duration`` s: wall and CPU time, file
+    hashes; with ``--profile`` under pyinstrument, and where the time went (``HW_PARTS``)."""
     import hashlib
     import tempfile
     from pathlib import Path

@@ -1,7 +1,8 @@
-"""Overhead of ``tpsim generate`` over bare SUMO stepping, today's code beside the new, and simulation speed.
+"""Overhead of ``tpsim generate`` over bare SUMO stepping, today's code beside the new, and
+simulation speed.
 
-Run: ``python -m benchmarks.sumo_overhead`` (timed: give it the whole CPU, e.g. ``/work/bin/heavy --both``;
-writes results/sumo_overhead.md/.json).
+Run: ``python -m benchmarks.sumo_overhead`` (timed: give it the whole CPU, e.g. ``/work/bin/heavy
+--both``; writes results/sumo_overhead.md/.json).
 
 In one run and on the same scenario (``crossroad``, 600 s logged after a 120 s warm-up):
 - bare: a worker process builds the demand, starts libsumo and only steps it;
@@ -10,9 +11,9 @@ In one run and on the same scenario (``crossroad``, 600 s logged after a 120 s w
 - generate + apollo: the same with ``observation="apollo"`` (the observation model applied to
   the whole run, ground truth not written).
 Each runs in a fresh process (``speed_probe.py sumo``), timed from the caller, repeated and
-interleaved, the fastest of each kept. The ratios generate / bare are the overheads (target <= 1.10);
-the files of today's and the new generate are compared byte for byte. The observation step alone
-(``observe`` on the run's exact tracks) is timed too, and the stepping loops alone (inside the
+interleaved, the fastest of each kept. The ratios generate / bare are the overheads (target <=
+1.10); the files of today's and the new generate are compared byte for byte. The observation step
+alone (``observe`` on the run's exact tracks) is timed too, and the stepping loops alone (inside the
 worker). Then simulated seconds per wall second at density 1 and 4.
 """
 
@@ -132,36 +133,51 @@ def main() -> dict:
     md = [
         "# SUMO overhead of `tpsim generate`",
         "",
-        f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, fastest of {REPEATS} "
-        f'interleaved runs each, each in a fresh process; "today" is commit {BASELINE} (a git worktree), "new" this '
-        f"checkout. 2-core shared machine: {data['load_before']} before, {data['load_after']} after.",
+        f"Scenario `{SCENARIO}`, {DURATION:g} s logged ({sim_s:g} s simulated), density 1, "
+        f"fastest of {REPEATS} "
+        f'interleaved runs each, each in a fresh process; "today" is commit {BASELINE} (a git '
+        'worktree), "new" this '
+        f"checkout. 2-core shared machine: {data['load_before']} before, {data['load_after']} "
+        "after.",
         "",
         "| what | today [s] | new [s] |",
         "|---|---:|---:|",
-        f"| bare SUMO stepping, in a worker (end to end) | {data['bare_wall_s']} | {data['bare_wall_s']} |",
-        f"| `tpsim generate` (end to end, files written) | {data['generate_today_wall_s']} | {data['generate_wall_s']} |",
-        f"| **overhead ratio** generate / bare (target <= 1.10) | {data['overhead_ratio_today']} | **{data['overhead_ratio']}** |",
-        f"| `tpsim generate --observation apollo` (end to end) | {data['generate_apollo_today_wall_s']} | {data['generate_apollo_wall_s']} |",
-        f"| **overhead ratio with apollo observation** (target <= 1.10) | {data['apollo_overhead_ratio_today']} | **{data['apollo_overhead_ratio']}** |",
-        f"| CPU seconds (caller and worker, user + system): bare / generate / with apollo | {data['cpu_s']['bare']} / "
-        f"{data['cpu_s']['today']} / {data['cpu_s']['today_apollo']} | {data['cpu_s']['bare']} / {data['cpu_s']['new']} / "
+        f"| bare SUMO stepping, in a worker (end to end) | {data['bare_wall_s']} | "
+        f"{data['bare_wall_s']} |",
+        f"| `tpsim generate` (end to end, files written) | {data['generate_today_wall_s']} | "
+        f"{data['generate_wall_s']} |",
+        f"| **overhead ratio** generate / bare (target <= 1.10) | {data['overhead_ratio_today']} "
+        f"| **{data['overhead_ratio']}** |",
+        "| `tpsim generate --observation apollo` (end to end) | "
+        f"{data['generate_apollo_today_wall_s']} | {data['generate_apollo_wall_s']} |",
+        "| **overhead ratio with apollo observation** (target <= 1.10) | "
+        f"{data['apollo_overhead_ratio_today']} | **{data['apollo_overhead_ratio']}** |",
+        "| CPU seconds (caller and worker, user + system): bare / generate / with apollo | "
+        f"{data['cpu_s']['bare']} / "
+        f"{data['cpu_s']['today']} / {data['cpu_s']['today_apollo']} | {data['cpu_s']['bare']} / "
+        f"{data['cpu_s']['new']} / "
         f"{data['cpu_s']['new_apollo']} |",
         f"| **overhead ratio by CPU seconds** generate / bare (less disturbed by other jobs) | "
         f"{data['cpu_overhead_ratio_today']} | **{data['cpu_overhead_ratio']}** |",
-        f"| **overhead ratio by CPU seconds with apollo observation** | {data['cpu_apollo_overhead_ratio_today']} | "
+        "| **overhead ratio by CPU seconds with apollo observation** | "
+        f"{data['cpu_apollo_overhead_ratio_today']} | "
         f"**{data['cpu_apollo_overhead_ratio']}** |",
         "",
-        f"Output files of today's and the new generate: {'byte-identical' if same else 'DIFFERENT'} "
+        "Output files of today's and the new generate: "
+        f"{'byte-identical' if same else 'DIFFERENT'} "
         f"(with apollo observation: {'byte-identical' if same_apollo else 'DIFFERENT'}).",
         "",
         "New code alone:",
         "",
         "| what | wall [s] |",
         "|---|---:|",
-        f"| generate with apollo / generate without (the observation model's own share) | {data['apollo_over_generate_ratio']} |",
-        f"| `observe` alone ({data['observe_rows_in']} exact rows -> {data['observe_rows_out']} observed) | {data['observe_s']} |",
+        "| generate with apollo / generate without (the observation model's own share) | "
+        f"{data['apollo_over_generate_ratio']} |",
+        f"| `observe` alone ({data['observe_rows_in']} exact rows -> {data['observe_rows_out']} "
+        f"observed) | {data['observe_s']} |",
         f"| stepping loop only, bare | {data['loop_bare_s']} |",
-        f"| stepping loop with recording (SUMO's floating car data, read after the run) | {data['loop_recording_s']} |",
+        "| stepping loop with recording (SUMO's floating car data, read after the run) | "
+        f"{data['loop_recording_s']} |",
         f"| loop overhead ratio | {data['loop_overhead_ratio']} |",
         "",
         "| density | wall [s] | simulated s per wall s |",

@@ -1,5 +1,5 @@
-"""Building blocks shared by the learned models (the per-class layers are in ``grouped``): masked updates, the
-step-by-step rollout and the Gaussian NLL.
+"""Building blocks shared by the learned models (the per-class layers are in ``grouped``): masked
+updates, the step-by-step rollout and the Gaussian NLL.
 
 A learned model is a ``StepModel``: ``init_state`` and ``step`` advance every agent of a padded
 batch by one frame; ``rollout`` drives the steps over the observed frames and then feeds the
@@ -53,12 +53,14 @@ class StepConfig:
 
     agent_frame: bool = True  # inputs and outputs in each agent's frame (see the module docstring)
     # [m per unit of raw output]. The correction is integrated twice over a rollout (it changes the
-    # displacement fed back); in scene frames with the paper's NLL, 0.1 was needed to keep Adam's first
-    # steps from throwing the model off the CV prior; in agent frames 1.0 trains faster and stays stable
+    # displacement fed back); in scene frames with the paper's NLL, 0.1 was needed to keep Adam's
+    # first steps from throwing the model off the CV prior; in agent frames 1.0 trains faster and
+    # stays stable
     correction_scale: float = 1.0
     # what each agent's node sees per frame besides its displacement (INPUTS): "xy" the paper's
-    # displacement only; "xy+heading+size" also its box heading (a unit vector, in the agent's frame)
-    # and box length and width; in predicted frames the last observed heading and size are held
+    # displacement only; "xy+heading+size" also its box heading (a unit vector, in the agent's
+    # frame) and box length and width; in predicted frames the last observed heading and size are
+    # held
     inputs: str = "xy"
 
     def __post_init__(self) -> None:
@@ -87,7 +89,8 @@ def agent_frames(pos: torch.Tensor, present: torch.Tensor) -> torch.Tensor:
 
     ``pos`` ``[M, obs, 2]``, ``present`` ``[M, obs]``. The agent's x axis is its last observed
     displacement, or, when that is shorter than ``MIN_HEADING_STEP`` or missing, the displacement
-    from its first to its last observed position; an agent that has not moved keeps the scene's axes.
+    from its first to its last observed position; an agent that has not moved keeps the scene's
+    axes.
     """
     m, obs = present.shape
     d = torch.zeros(m, 2)
@@ -103,7 +106,8 @@ def agent_frames(pos: torch.Tensor, present: torch.Tensor) -> torch.Tensor:
 
 
 def rotate(v: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
-    """``rot @ v`` row by row (``v`` ``[M, 2]``, ``rot`` ``[M, 2, 2]``); ``v`` itself when ``rot`` is None."""
+    """``rot @ v`` row by row (``v`` ``[M, 2]``, ``rot`` ``[M, 2, 2]``); ``v`` itself when ``rot``
+    is None."""
     return v if rot is None else torch.bmm(rot, v.unsqueeze(2)).squeeze(2)
 
 
@@ -121,7 +125,8 @@ def gaussian_to_scene(local: torch.Tensor, rot: torch.Tensor) -> torch.Tensor:
 
 
 class StepModel(nn.Module):
-    """A model advanced one frame at a time over a ``Graph``; subclasses give ``init_state``/``step``."""
+    """A model advanced one frame at a time over a ``Graph``; subclasses give
+    ``init_state``/``step``."""
 
     kind = "step"
     config: StepConfig
@@ -157,8 +162,8 @@ class StepModel(nn.Module):
     ) -> tuple[dict[str, Any], torch.Tensor]:
         """One frame: ``disp`` ``[M, 2]`` each agent's displacement [m], ``rel`` ``[E, 2]`` the
         position of ``dst`` relative to ``src`` [m] (both in the agent frames when ``agent_frame``),
-        ``active`` ``[M]``, ``edge_active`` ``[E]``, ``extra`` ``[M, n_inputs - 2]`` the further node
-        inputs (``None`` for ``inputs = "xy"``); returns the new state and ``[M, H]`` the final
+        ``active`` ``[M]``, ``edge_active`` ``[E]``, ``extra`` ``[M, n_inputs - 2]`` the further
+        node inputs (``None`` for ``inputs = "xy"``); returns the new state and ``[M, H]`` the final
         hidden state, which ``head`` maps to the outputs."""
         raise NotImplementedError
 
@@ -184,8 +189,8 @@ class StepModel(nn.Module):
         trains the output head only, not the network.
 
         After the observed frames the model is fed its own means; with ``teacher`` ``[B]`` bool the
-        true positions (where present in ``g.pos``) of those scenes instead; with ``generator`` a draw
-        from each step's Gaussian (autoregressive sampling).
+        true positions (where present in ``g.pos``) of those scenes instead; with ``generator`` a
+        draw from each step's Gaussian (autoregressive sampling).
         """
         b, n, t_all = g.present.shape
         m, obs = b * n, g.obs
@@ -235,7 +240,8 @@ class StepModel(nn.Module):
                 mus.append(mu)
                 raw_spreads.append(raw_spread)
             if t >= obs - 1:
-                # only sampling needs a step's spread inside the loop; otherwise all are turned at the end
+                # only sampling needs a step's spread inside the loop; otherwise all are turned at
+                # the end
                 nxt = (
                     mu
                     if generator is None
@@ -251,8 +257,9 @@ class StepModel(nn.Module):
 
 
 def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
-    """``[M, T, 3]`` (sigma_x, sigma_y, rho) in the scene's frame of the raw outputs ``raw`` ``[M, T, 3]``
-    (log sigmas and rho before their limits, in the agent frames ``rot`` ``[M, 2, 2]``)."""
+    """``[M, T, 3]`` (sigma_x, sigma_y, rho) in the scene's frame of the raw outputs ``raw``
+    ``[M, T, 3]`` (log sigmas and rho before their limits, in the agent frames ``rot``
+    ``[M, 2, 2]``)."""
     local = torch.cat(
         [
             raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(),
@@ -291,8 +298,8 @@ def gaussian_nll(g5: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
 
 
 def observed_mask(g: Graph) -> torch.Tensor:
-    """``[B, N, obs - 1]`` one-step targets inside the observed frames: frame t + 1 of a scored-class
-    agent present at t - 1, t and t + 1 (so its input displacement is real)."""
+    """``[B, N, obs - 1]`` one-step targets inside the observed frames: frame t + 1 of a
+    scored-class agent present at t - 1, t and t + 1 (so its input displacement is real)."""
     pr = g.present[:, :, : g.obs]
     ok = pr[:, :, 1:].clone()
     ok[:, :, 1:] &= pr[:, :, 1:-1] & pr[:, :, :-2]

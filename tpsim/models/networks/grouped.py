@@ -55,8 +55,8 @@ class GroupedWeights:
     bias: tuple[torch.Tensor, ...] | None
 
     def __call__(self, x: torch.Tensor, grouping: Grouping | None = None) -> torch.Tensor:
-        """``x`` ``[M, n_in]`` -> ``[M, n_out]``, row ``m`` through the map of its group (``grouping``
-        may be left out for a single group)."""
+        """``x`` ``[M, n_in]`` -> ``[M, n_out]``, row ``m`` through the map of its group
+        (``grouping`` may be left out for a single group)."""
         if len(self.weight) == 1:
             return (
                 x @ self.weight[0]
@@ -132,7 +132,8 @@ class MultiLinear(nn.Module):
                 nn.init.zeros_(self.bias)
 
     def effective(self) -> tuple[torch.Tensor, torch.Tensor | None]:
-        """``([K, n_in, n_out], [K, n_out] | None)``: each group's weight and bias, base included."""
+        """``([K, n_in, n_out], [K, n_out] | None)``: each group's weight and bias, base
+        included."""
         return _cached(self, self._effective)
 
     def _effective(self) -> tuple[torch.Tensor, torch.Tensor | None]:
@@ -159,10 +160,10 @@ class MultiLinear(nn.Module):
 
 @dataclass(frozen=True, eq=False)
 class PreparedLSTM:
-    """An LSTM cell's weights for one rollout: the gates of ``[x, h]`` through one grouped map, in the
-    order i, f, o, 2g (the cell-input gate's weights doubled, exactly): one sigmoid then covers all
-    four, as tanh(g) = 2 sigmoid(2g) - 1 (a sigmoid costs a third of a tanh per element here; the two
-    differ by about 2e-7), and a cell is seven operations."""
+    """An LSTM cell's weights for one rollout: the gates of ``[x, h]`` through one grouped map, in
+    the order i, f, o, 2g (the cell-input gate's weights doubled, exactly): one sigmoid then covers
+    all four, as tanh(g) = 2 sigmoid(2g) - 1 (a sigmoid costs a third of a tanh per element here;
+    the two differ by about 2e-7), and a cell is seven operations."""
 
     gates: GroupedWeights
     gates_x: GroupedWeights  # the rows of ``gates`` that multiply ``x`` (for a zero state)
@@ -173,10 +174,10 @@ class PreparedLSTM:
         state: tuple[torch.Tensor, torch.Tensor] | None,
         grouping: Grouping | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
-        """``x`` ``[M, n_in]`` (or its parts, to be concatenated along the features), state ``(h, c)``
-        ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``). ``state`` ``None``
-        is the zero state (a rollout's first frame): the gates then come from ``x`` alone, a third
-        to two thirds of the product saved."""
+        """``x`` ``[M, n_in]`` (or its parts, to be concatenated along the features), state
+        ``(h, c)`` ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``).
+        ``state`` ``None`` is the zero state (a rollout's first frame): the gates then come from
+        ``x`` alone, a third to two thirds of the product saved."""
         parts = [x] if isinstance(x, torch.Tensor) else list(x)
         if state is None:
             gates = self.gates_x(parts[0] if len(parts) == 1 else torch.cat(parts, dim=1), grouping)
@@ -191,8 +192,8 @@ class PreparedLSTM:
 
 
 class MultiLSTMCell(nn.Module):
-    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)`` ``[M, H]``
-    (``shared``: as in ``MultiLinear``)."""
+    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)``
+    ``[M, H]`` (``shared``: as in ``MultiLinear``)."""
 
     def __init__(self, n_in: int, hidden: int, groups: int, shared: bool = False) -> None:
         super().__init__()
@@ -229,9 +230,9 @@ class MultiLSTMCell(nn.Module):
 
 
 def prepare_linear(layer: nn.Linear, scale: float = 1.0) -> GroupedWeights:
-    """``layer`` with its weight times ``scale`` as a one-group map for one rollout: its weight stored
-    input-major like the prepared per-class maps, with which a small product costs less than through
-    ``nn.functional.linear``'s output-major weight."""
+    """``layer`` with its weight times ``scale`` as a one-group map for one rollout: its weight
+    stored input-major like the prepared per-class maps, with which a small product costs less than
+    through ``nn.functional.linear``'s output-major weight."""
 
     def build() -> GroupedWeights:
         return GroupedWeights(

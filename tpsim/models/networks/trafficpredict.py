@@ -103,7 +103,8 @@ class TrafficPredict(StepModel):
             c.class_pairs
         ):  # a one-hot times a matrix picks a column: once per rollout, not per frame
             pair_term = pair_term + w[:, 2:].t()[cls[g.src] * N_CLASSES + cls[g.dst]]
-        # small maps expanded per row pay at a few agents; past ROW_WEIGHTS_ROWS rows one product per group is cheaper
+        # small maps expanded per row pay at a few agents; past ROW_WEIGHTS_ROWS rows one product
+        # per group is cheaper
         group = cls if self.groups > 1 and cls.numel() <= ROW_WEIGHTS_ROWS else None
         prep = {name: getattr(self, name).prepare(group) for name in ("tem_emb", "node_emb", "out")}
         prep.update({name: getattr(self, name).prepare() for name in ("tem_lstm", "node_lstm")})
@@ -191,8 +192,8 @@ class TrafficPredict(StepModel):
         th, tc = plan.tem_lstm(
             te, None if zero else (rows.take(state["th"]), rows.take(state["tc"])), grp
         )
-        # spatial edges, one shared set of weights; messages from dst to src. Only the edges active in
-        # this frame are computed: the others keep their state and get no attention weight
+        # spatial edges, one shared set of weights; messages from dst to src. Only the edges active
+        # in this frame are computed: the others keep their state and get no attention weight
         sh, sc = state["sh"], state["sc"]
         big_h = torch.zeros(th.shape[0], c.edge_hidden)
         on = edge_active.nonzero().squeeze(1) if g.src.numel() else g.src
@@ -298,8 +299,9 @@ def _edge_slots(src: torch.Tensor, m: int) -> tuple[torch.Tensor, int]:
 
 
 def _edge_softmax(score: torch.Tensor, slot: torch.Tensor, m: int, width: int) -> torch.Tensor:
-    """Softmax of ``score`` ``[E']`` over each agent's edges, given the edges' ``slot`` ``[E']`` (from
-    ``_edge_slots``); empty cells hold -1e30, whose weight is exactly 0 beside any real score."""
+    """Softmax of ``score`` ``[E']`` over each agent's edges, given the edges' ``slot`` ``[E']``
+    (from ``_edge_slots``); empty cells hold -1e30, whose weight is exactly 0 beside any real
+    score."""
     table = score.new_full((m * width,), -1e30).index_copy(0, slot, score)
     return torch.softmax(table.view(m, width), dim=1).view(-1).index_select(0, slot)
 
@@ -333,12 +335,13 @@ ROW_WEIGHTS_ROWS = (
 class _Rows:
     """The rows one frame computes, and how its results go back into the ``[M]`` states.
 
-    ``index`` ``None``: every row (``keep`` ``[M, 1]`` masks the states of the inactive ones, ``None``
-    where all are active). Otherwise only the active rows, ``index`` ``[A]`` sorted by class so that
-    the per-class maps need no permutation (``grouping``), ``local`` ``[M]`` each active row's place
-    among them: padding and absent agents, often most rows of a padded batch, then cost nothing in
-    the products. The per-row weights (``tem_emb``, ``node_emb``), each row's super node
-    (``super_of``) and the super nodes' members (``_members``) come restricted to these rows."""
+    ``index`` ``None``: every row (``keep`` ``[M, 1]`` masks the states of the inactive ones,
+    ``None`` where all are active). Otherwise only the active rows, ``index`` ``[A]`` sorted by
+    class so that the per-class maps need no permutation (``grouping``), ``local`` ``[M]`` each
+    active row's place among them: padding and absent agents, often most rows of a padded batch,
+    then cost nothing in the products. The per-row weights (``tem_emb``, ``node_emb``), each row's
+    super node (``super_of``) and the super nodes' members (``_members``) come restricted to these
+    rows."""
 
     index: torch.Tensor | None
     keep: torch.Tensor | None
@@ -362,7 +365,8 @@ class _Rows:
         node_emb: GroupedWeights | RowWeights,
         super_of: torch.Tensor | None,
     ) -> _Rows:
-        """The rows of a frame whose active agents are ``active`` ``[M]`` (``everyone``: all of them)."""
+        """The rows of a frame whose active agents are ``active`` ``[M]`` (``everyone``: all of
+        them)."""
         members = None if onehot is None else _members(onehot, None if everyone else active)
         m = active.numel()
         n_active = m if everyone else int(active.sum())
@@ -424,7 +428,8 @@ def _put(old: torch.Tensor, index: torch.Tensor, new: torch.Tensor) -> torch.Ten
 
 
 def _rows_of(w: GroupedWeights | RowWeights, index: torch.Tensor) -> GroupedWeights | RowWeights:
-    """A prepared map restricted to the rows ``index`` (weights per row are gathered; per group, kept)."""
+    """A prepared map restricted to the rows ``index`` (weights per row are gathered; per group,
+    kept)."""
     if isinstance(w, RowWeights):
         return RowWeights(
             w.weight.index_select(0, index),
@@ -465,5 +470,6 @@ class _Plan:
     guide: GroupedWeights | None = None
 
     def rows_at(self, t: int, obs: int) -> _Rows:
-        """The rows frame ``t`` computes: the agents present in it up to ``obs - 1``, then the current ones."""
+        """The rows frame ``t`` computes: the agents present in it up to ``obs - 1``, then the
+        current ones."""
         return self.rows[min(t, obs - 1)]

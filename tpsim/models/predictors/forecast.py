@@ -16,7 +16,8 @@ from tpsim.models.predictors.base import Prediction, Predictor
 def forecast_sequences(
     predictor: Predictor, sequences: Sequence[ObservedSequence], pred: int, batch_size: int = 1024
 ) -> list[Prediction]:
-    """One ``Prediction`` per sequence (``mean`` ``[N, pred, 2]`` metres), in batches of ``batch_size`` scenes."""
+    """One ``Prediction`` per sequence (``mean`` ``[N, pred, 2]`` metres), in batches of
+    ``batch_size`` scenes."""
     out: list[Prediction] = []
     for lo in range(0, len(sequences), batch_size):
         out.extend(
@@ -32,14 +33,15 @@ def forecast_tracks(
     run's last frame, as result-layout ``Tracks`` (frame ids ``last + 1 .. last + pred``).
 
     Raises ``TpsimError`` if a run's predicted frames are frames of the file (runs must be separated
-    by at least ``pred`` missing frames, as in the challenge's test file) or if the predictor leaves an
-    agent without a finite position.
+    by at least ``pred`` missing frames, as in the challenge's test file) or if the predictor leaves
+    an agent without a finite position.
     """
     seqs = observed_sequences(tracks, obs)
     for a, b in zip(seqs, seqs[1:], strict=False):
         if b.first_frame <= a.last_frame + pred:
             raise TpsimError(
-                f"{tracks.source}: the {pred} frames to predict after frame {a.last_frame} overlap the next "
+                f"{tracks.source}: the {pred} frames to predict after frame {a.last_frame} "
+                "overlap the next "
                 f"sequence (frame {b.first_frame}); sequences must be at least {pred} frames apart"
             )
     preds = forecast_sequences(predictor, seqs, pred, batch_size)

@@ -1,5 +1,6 @@
 """Every predictor by name, one entry each: the table that ``--model``, ``tpsim train``'s kinds,
-the CLI help and the docs read (``tpsim.models.predictors.registry.make_predictor`` resolves names through it)."""
+the CLI help and the docs read (``tpsim.models.predictors.registry.make_predictor`` resolves names
+through it)."""
 
 from __future__ import annotations
 
@@ -51,7 +52,8 @@ PREDICTORS: dict[str, PredictorSpec] = {
         make=lambda obs, pred: ConstantVelocity(window=True),
     ),
     "kalman": PredictorSpec(
-        "constant-velocity Kalman filter with class-specific process noise; gives a Gaussian per step",
+        "constant-velocity Kalman filter with class-specific process noise; gives a Gaussian per "
+        "step",
         make=lambda obs, pred: KalmanCV(),
     ),
     "trafficpredict": PredictorSpec(
@@ -87,13 +89,15 @@ PREDICTORS: dict[str, PredictorSpec] = {
         label="SL",
     ),
     "sa": PredictorSpec(
-        "Social Attention (Vemula et al. 2018): the same graph code with shared weights, no class pairs, no category layer",
+        "Social Attention (Vemula et al. 2018): the same graph code with shared weights, no class "
+        "pairs, no category layer",
         network=_TP,
         family="tp",
         fixed={"category_layer": False, "per_class": False, "class_pairs": False},
         label="SA",
     ),
-    # direct forecasters: every future step at once as a residual on a physics forecast (tpsim.models.networks.direct)
+    # direct forecasters: every future step at once as a residual on a physics forecast
+    # (tpsim.models.networks.direct)
     "tp-res": PredictorSpec(
         "TrafficPredict's graph as the encoder of a direct residual head on a physics forecast",
         network="tpsim.models.networks.residual_tp:ResTPConfig:ResidualTP",

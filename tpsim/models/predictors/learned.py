@@ -98,7 +98,8 @@ class LearnedPredictor(Predictor):
     def sample_prediction(
         self, prediction: Prediction, scene: Scene, pred: int, k: int, rng: np.random.Generator
     ) -> np.ndarray:
-        """``sample`` given this predictor's ``prediction`` of ``scene`` (reused by path sampling)."""
+        """``sample`` given this predictor's ``prediction`` of ``scene`` (reused by path
+        sampling)."""
         if self.sampling == "autoregressive":
             return self.sample(scene, pred, k, rng)
         gauss = prediction.gaussian  # [N, pred, 5]

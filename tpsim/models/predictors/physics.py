@@ -1,4 +1,5 @@
-"""Physics baselines: stand-still, constant velocity (two variants) and a constant-velocity Kalman filter."""
+"""Physics baselines: stand-still, constant velocity (two variants) and a constant-velocity Kalman
+filter."""
 
 from __future__ import annotations
 
@@ -54,7 +55,8 @@ class StandStill(Predictor):
 
 
 class ConstantVelocity(Predictor):
-    """Constant velocity from the last two observed frames (``window=False``) or the whole window."""
+    """Constant velocity from the last two observed frames (``window=False``) or the whole
+    window."""
 
     def __init__(self, window: bool = False) -> None:
         self.window = window

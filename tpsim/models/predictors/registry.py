@@ -67,7 +67,8 @@ def make_predictor(spec: str, obs: int = 4, pred: int = 6) -> Predictor:
             shipped = ", ".join(shipped_checkpoints()) or "none"
             raise TpsimError(
                 f"no shipped {spec!r} checkpoint for obs {obs} / pred {pred} (shipped: {shipped}); "
-                f"train one with `tpsim train --model {spec} --obs {obs} --pred {pred}` and pass its path"
+                f"train one with `tpsim train --model {spec} --obs {obs} --pred {pred}` and pass "
+                "its path"
             )
         return _learned(path, obs, pred, name=spec)
     if Path(spec).suffix in (".pt", ".safetensors") or Path(spec).exists():

@@ -155,7 +155,8 @@ def _recording(result: dict[str, Any], scen: SumoScenario, net_path: Path) -> Re
     }
     extra = {}
     if result["signals"]:
-        # traffic-light states per logged frame (run frame = minute file k * 120 + frame id), for drawing
+        # traffic-light states per logged frame (run frame = minute file k * 120 + frame id), for
+        # drawing
         extra[SIGNALS_FILE] = (
             json.dumps({"traffic_lights": result["signals"]}, sort_keys=True, allow_nan=False)
             + "\n"

@@ -108,7 +108,8 @@ class SignalConfig:
     def check(self, source: str) -> None:
         if self.program not in SIGNAL_PROGRAMS:
             raise TpsimError(
-                f"{source}: signals.program: must be one of {', '.join(SIGNAL_PROGRAMS)}, not {self.program!r}"
+                f"{source}: signals.program: must be one of {', '.join(SIGNAL_PROGRAMS)}, not "
+                f"{self.program!r}"
             )
         if self.min_green > self.max_green:
             raise TpsimError(
@@ -175,7 +176,8 @@ class DemandConfig:
 
 
 def default_vtypes() -> dict[str, VTypeConfig]:
-    """Box sizes near the real data's medians; speed factors tuned on the crossroad (see results/)."""
+    """Box sizes near the real data's medians; speed factors tuned on the crossroad (see
+    results/)."""
     return {
         "car": VTypeConfig(
             length=4.6, width=1.8, height=1.5, speed_factor=0.9, speed_dev=0.15, sigma=0.5

@@ -38,12 +38,14 @@ OBJECT_TYPE_OF_VCLASS: dict[str, int] = {
 
 
 def object_type_of_vclass(vclass: str) -> int:
-    """The ``AgentType`` value of a SUMO vehicle class (``"passenger"`` -> 1, ... ``"ship"`` -> 5)."""
+    """The ``AgentType`` value of a SUMO vehicle class (``"passenger"`` -> 1, ... ``"ship"`` ->
+    5)."""
     return int(OBJECT_TYPE_OF_VCLASS.get(vclass, AgentType.OTHER))
 
 
 def heading_from_sumo_angle(angle_deg: np.ndarray) -> np.ndarray:
-    """``[N]`` SUMO angles [deg, clockwise from north] -> headings [rad, CCW from +x] in (-pi, pi]."""
+    """``[N]`` SUMO angles [deg, clockwise from north] -> headings [rad, CCW from +x] in (-pi,
+    pi]."""
     return wrap_angle(np.pi / 2 - np.radians(np.asarray(angle_deg, dtype=np.float64)))
 
 

@@ -62,7 +62,8 @@ class DemandInfo:
 
 
 def read_net(path: Path) -> Any:
-    """The network as a ``sumolib.net.Net`` (with sidewalk/crossing connections for walking routes)."""
+    """The network as a ``sumolib.net.Net`` (with sidewalk/crossing connections for walking
+    routes)."""
     import sumolib
 
     try:
@@ -90,7 +91,8 @@ def _no_normal(conns: dict) -> bool:
 
 
 def fringe_edges(net: Any, vclass: str) -> tuple[list[Any], list[Any]]:
-    """Edges permitting ``vclass`` where traffic can enter (no incoming road) and leave (no outgoing).
+    """Edges permitting ``vclass`` where traffic can enter (no incoming road) and leave (no
+    outgoing).
 
     On networks without dead ends (a closed grid) every permitting edge is a candidate.
     """
@@ -131,7 +133,8 @@ def auto_od_pairs(
 
 
 def sidewalk_lane(net: Any, edge: str) -> str:
-    """The id of ``edge``'s first lane reserved for pedestrians (else its first that allows them)."""
+    """The id of ``edge``'s first lane reserved for pedestrians (else its first that allows
+    them)."""
     lanes = net.getEdge(edge).getLanes()
     walk = [la for la in lanes if la.allows("pedestrian")]
     only = [la for la in walk if not la.allows("passenger")]
@@ -216,8 +219,10 @@ def write_demand(
             pos = float(pause_rng.uniform(0.2, 0.8)) * length
             wait = mean_pause * -math.log(1 - (j + 0.5) / PAUSE_FLOWS)
             lines.append(
-                f'{head.replace(fid, f"{fid}_p{j}")} period="exp({rate * share / PAUSE_FLOWS:.9g})"{attrs}>'
-                f'<walk edges="{edge}" arrivalPos="{pos:.2f}"/><stop lane="{lane}" endPos="{pos:.2f}" '
+                f"{head.replace(fid, f'{fid}_p{j}')} "
+                f'period="exp({rate * share / PAUSE_FLOWS:.9g})"{attrs}>'
+                f'<walk edges="{edge}" arrivalPos="{pos:.2f}"/><stop lane="{lane}" '
+                f'endPos="{pos:.2f}" '
                 f'duration="{wait:.1f}"/>{rest}</personFlow>'
             )
 
@@ -243,7 +248,8 @@ def write_demand(
                 )
             else:
                 lines.append(
-                    f'    <flow id="{cls}_{i}" type="{cls}" begin="0" end="{end:g}" period="exp({r:.9g})" '
+                    f'    <flow id="{cls}_{i}" type="{cls}" begin="0" end="{end:g}" '
+                    f'period="exp({r:.9g})" '
                     f'from="{a}" to="{b}" departLane="best" departSpeed="desired"/>'
                 )
 
@@ -271,8 +277,10 @@ def write_demand(
     if walkers > 0 and not has_sidewalks(net):
         if not scen.random_demand:
             raise TpsimError(
-                f"{source}: the scenario asks for pedestrians but network {net_path.name} has no sidewalks "
-                "(lanes reserved for pedestrians); rebuild it with sidewalks (netconvert --sidewalks.guess "
+                f"{source}: the scenario asks for pedestrians but network {net_path.name} has no "
+                "sidewalks "
+                "(lanes reserved for pedestrians); rebuild it with sidewalks (netconvert "
+                "--sidewalks.guess "
                 "--crossings.guess) or set demand.pedestrians_*_per_hour = 0"
             )
         info.skipped["pedestrian"] = "the network has no sidewalks"

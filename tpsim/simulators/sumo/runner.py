@@ -113,7 +113,8 @@ def read_statistics(path: Path) -> dict[str, Any]:
     }
 
 
-FCD_DECIMALS = 17  # SUMO's --precision for the floating car data: every double of a position or angle above 0.01
+# SUMO's --precision for the floating car data: every double of a position or angle above 0.01
+FCD_DECIMALS = 17
 
 
 def fcd_options(fcd: Path, scen: SumoScenario) -> list[str]:
@@ -140,8 +141,8 @@ def read_fcd(
     path: Path, scen: SumoScenario, n_frames: int
 ) -> tuple[np.ndarray, list[str], list[str], np.ndarray]:
     """SUMO's CSV floating car data -> ``frame`` ``[M]``, agent ids, vType ids and ``[M, 3]`` (x, y,
-    angle), rows in SUMO's order (by frame; vehicles by id, then persons), frames ``0 .. n_frames - 1``
-    (``FRAME_DT`` apart from the warm-up's end; see ``fcd_options``)."""
+    angle), rows in SUMO's order (by frame; vehicles by id, then persons), frames ``0 .. n_frames -
+    1`` (``FRAME_DT`` apart from the warm-up's end; see ``fcd_options``)."""
     warmup = scen.warmup - scen.step_length
     times, ids, kinds, xya = [], [], [], []
     with open(path, newline="") as f:
@@ -226,8 +227,8 @@ def simulate(
     ``TrackRecorder``. With ``record=False`` it only steps SUMO (the benchmark's baseline).
     ``report(seconds)`` is called once per simulated second. Returns ``{"columns": {name:
     [M] array}, "signals": {traffic light id: [state string per logged frame]}, "sumo":
-    statistics, "demand": ..., "wall_s": ..., "sumo_version": ...}`` (a state string has one of SUMO's signal letters
-    ``rygGsuoO`` per controlled link, in link-index order).
+    statistics, "demand": ..., "wall_s": ..., "sumo_version": ...}`` (a state string has one of
+    SUMO's signal letters ``rygGsuoO`` per controlled link, in link-index order).
     """
     import libsumo
 

@@ -1,4 +1,5 @@
-"""Signal timing of a SUMO scenario: the network's traffic-light programs, retimed, as an additional file.
+"""Signal timing of a SUMO scenario: the network's traffic-light programs, retimed, as an additional
+file.
 
 The network's own programs (read with sumolib) are rewritten with the scenario's ``SignalConfig``
 under programID ``tpsim``; SUMO makes the program it loads last the active one, so the file
@@ -36,7 +37,8 @@ def signals_xml(net: Any, signals: SignalConfig) -> str | None:
         kind = prog.getType() if signals.program == "network" else signals.program
         offset = prog.getOffset() if signals.offset is None else signals.offset
         lines.append(
-            f'    <tlLogic id={quoteattr(tl.getID())} type={quoteattr(str(kind))} programID="{PROGRAM_ID}" '
+            f"    <tlLogic id={quoteattr(tl.getID())} type={quoteattr(str(kind))} "
+            f'programID="{PROGRAM_ID}" '
             f'offset="{float(offset):g}">'
         )
         for ph in prog.getPhases():
@@ -45,7 +47,8 @@ def signals_xml(net: Any, signals: SignalConfig) -> str | None:
             if is_green(ph.state):
                 duration *= signals.green_scale
                 if kind == "actuated":
-                    extra = f' minDur="{min(signals.min_green, duration):.6g}" maxDur="{max(signals.max_green, duration):.6g}"'
+                    lo, hi = min(signals.min_green, duration), max(signals.max_green, duration)
+                    extra = f' minDur="{lo:.6g}" maxDur="{hi:.6g}"'
             elif signals.yellow is not None and any(c in "yY" for c in ph.state):
                 duration = signals.yellow
             lines.append(
@@ -57,7 +60,8 @@ def signals_xml(net: Any, signals: SignalConfig) -> str | None:
 
 def write_signals(net: Any, signals: SignalConfig, folder: Path) -> Path | None:
     """Write ``folder/SIGNALS_FILE`` for ``signals`` (see ``signals_xml``); its path, or None for
-    the default timing (``runner.sumo_command`` loads the file exactly when the timing is not the default)."""
+    the default timing (``runner.sumo_command`` loads the file exactly when the timing is not the
+    default)."""
     text = signals_xml(net, signals)
     if text is None:
         return None

@@ -20,7 +20,8 @@ def nets_dir() -> Path:
 
 
 def sumo_home() -> Path:
-    """``$SUMO_HOME`` of the ``eclipse-sumo`` wheel (binaries under ``bin/``, scripts under ``tools/``)."""
+    """``$SUMO_HOME`` of the ``eclipse-sumo`` wheel (binaries under ``bin/``, scripts under
+    ``tools/``)."""
     try:
         import sumo
     except ImportError:
@@ -59,8 +60,8 @@ def sumo_messages(log: Path) -> Iterator[Callable[[BaseException], str]]:
     """While the block runs, what libsumo writes to this process's stderr (its ``Error: ...`` lines,
     several per failure) goes to ``log`` instead of the user's terminal.
 
-    Yields ``explain(exc)``: SUMO's own error lines, joined on one line, else ``str(exc)`` (libsumo's
-    exception often says only "Process Error"). The file descriptor is redirected, not
+    Yields ``explain(exc)``: SUMO's own error lines, joined on one line, else ``str(exc)``
+    (libsumo's exception often says only "Process Error"). The file descriptor is redirected, not
     ``sys.stderr``: SUMO is C++ and writes to descriptor 2 directly.
     """
     sys.stderr.flush()
