@@ -21,7 +21,12 @@ from tpsim.models.networks.core import (
     node_input,
 )
 from tpsim.models.networks.graph import make_graph
-from tpsim.models.networks.grouped import Grouping, MultiLinear, MultiLSTMCell
+from tpsim.models.networks.grouped import (
+    SIGMOID_TANH_MIN,
+    Grouping,
+    MultiLinear,
+    MultiLSTMCell,
+)
 from tpsim.models.networks.zoo import build_model
 
 CLOSE = {
@@ -293,3 +298,21 @@ def test_kept_weights_follow_an_optimiser_step():
     ref = ref_rollout(model, g, 3).detach()
     assert not torch.allclose(after, before)
     torch.testing.assert_close(after[g.current], ref[g.current], **CLOSE)
+
+
+def test_lstm_cell_on_a_large_state_matches_the_reference():
+    # from SIGMOID_TANH_MIN elements on, tanh(c) is taken as 2 sigmoid(2c) - 1
+    torch.manual_seed(1)
+    cell = MultiLSTMCell(6, 80, 3, shared=True)
+    for p in cell.parameters():
+        torch.nn.init.normal_(p, std=0.5)
+    group = torch.randint(0, 3, (64,))
+    x, h, c = torch.randn(64, 6, requires_grad=True), torch.randn(64, 80), torch.randn(64, 80)
+    assert c.numel() >= SIGMOID_TANH_MIN
+    fast, ref = cell(x, (h, c), group), ref_lstm(cell, x, h, c, group)
+    for a, b in zip(fast, ref, strict=True):  # (cell states up to about 4 here)
+        torch.testing.assert_close(a, b, atol=1e-5, rtol=1e-5)
+    g_fast = torch.autograd.grad(fast[0].square().sum(), [x, *cell.parameters()])
+    g_ref = torch.autograd.grad(ref[0].square().sum(), [x, *cell.parameters()])
+    for a, b in zip(g_fast, g_ref, strict=True):
+        torch.testing.assert_close(a, b, atol=1e-4, rtol=1e-4)

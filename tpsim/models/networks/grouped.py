@@ -158,6 +158,11 @@ class MultiLinear(nn.Module):
         return self.prepare()(x, _grouping(group, self.groups))
 
 
+# elements of a cell state from which its tanh is taken through a sigmoid (four operations instead
+# of two: below this the per-operation overhead costs more than tanh's own work)
+SIGMOID_TANH_MIN = 4096
+
+
 @dataclass(frozen=True, eq=False)
 class PreparedLSTM:
     """An LSTM cell's weights for one rollout: the gates of ``[x, h]`` through one grouped map, in
@@ -188,7 +193,10 @@ class PreparedLSTM:
         i, f, o, g = gates.sigmoid_().unsafe_chunk(4, 1)
         # f c + i tanh(g); with c = 0 the first term is exactly -i either way
         c = torch.addcmul(-i if state is None else f * state[1] - i, i, g, value=2.0)
-        return o * torch.tanh(c), c
+        if c.numel() < SIGMOID_TANH_MIN:
+            return o * torch.tanh(c), c
+        # o tanh(c) = 2 o sigmoid(2c) - o: half the time of tanh on large states (as for the gates)
+        return torch.addcmul(-o, o, (c * 2.0).sigmoid_(), value=2.0), c
 
 
 class MultiLSTMCell(nn.Module):
