@@ -19,6 +19,26 @@ import statistics
 import sys
 import time
 
+# modules that moved since baseline.BASELINE (tpsim.models split into networks/, predictors/ and
+# training/): a probe imports whichever of the two paths the tree it runs against has
+MOVED = {
+    "tpsim.models.networks.zoo": "tpsim.models.zoo",
+    "tpsim.models.predictors.learned": "tpsim.models.learned",
+    "tpsim.models.predictors.physics": "tpsim.models.physics",
+    "tpsim.models.predictors.registry": "tpsim.models.registry",
+    "tpsim.models.training.loop": "tpsim.models.training",
+}
+
+
+def _module(name: str):
+    """``name`` imported, or its path before the move (``MOVED``) in an older tree."""
+    import importlib
+
+    try:
+        return importlib.import_module(name)
+    except ModuleNotFoundError:
+        return importlib.import_module(MOVED[name])
+
 
 def _scene(n: int, obs: int = 4, seed: int = 0):
     """``n`` agents of mixed classes on a 100 m x 100 m patch at class-typical speeds (as
@@ -47,10 +67,10 @@ def latency(args) -> dict:
     """Median wall and thread-CPU time [ms] of one ``predict`` on an ``--agents`` scene."""
     import torch
 
-    from tpsim.models.networks.zoo import build_model
-    from tpsim.models.predictors.learned import LearnedPredictor
-    from tpsim.models.predictors.physics import ConstantVelocity
-    from tpsim.models.predictors.registry import make_predictor
+    build_model = _module("tpsim.models.networks.zoo").build_model
+    LearnedPredictor = _module("tpsim.models.predictors.learned").LearnedPredictor
+    ConstantVelocity = _module("tpsim.models.predictors.physics").ConstantVelocity
+    make_predictor = _module("tpsim.models.predictors.registry").make_predictor
 
     torch.set_num_threads(args.threads)
     if args.model == "cv":
@@ -79,7 +99,12 @@ def latency(args) -> dict:
 
 def _train_windows():
     from tpsim.datasets.splits import apollo_dir, load_split
-    from tpsim.models.training.loop import TrainConfig, split_train_val, windows_of
+
+    TrainConfig, split_train_val, windows_of = (
+        _module("tpsim.models.training.loop").TrainConfig,
+        _module("tpsim.models.training.loop").split_train_val,
+        _module("tpsim.models.training.loop").windows_of,
+    )
 
     cfg = TrainConfig()
     tracks, _ = split_train_val(
@@ -94,8 +119,8 @@ def epoch(args) -> dict:
     import numpy as np
     import torch
 
-    from tpsim.models.networks.zoo import build_model
-    from tpsim.models.training.loop import batch_loss
+    build_model = _module("tpsim.models.networks.zoo").build_model
+    batch_loss = _module("tpsim.models.training.loop").batch_loss
 
     torch.set_num_threads(args.threads)
     cfg, wins = _train_windows()
@@ -146,7 +171,8 @@ def evaluate(args) -> dict:
     from tpsim.datasets.splits import apollo_dir, load_split
     from tpsim.datasets.windows import cut_windows
     from tpsim.metrics.evaluation import evaluate_windows
-    from tpsim.models.predictors.registry import make_predictor
+
+    make_predictor = _module("tpsim.models.predictors.registry").make_predictor
 
     torch.set_num_threads(args.threads)
     predictor = make_predictor("trafficpredict", 4, 6)
@@ -189,7 +215,8 @@ def predict(args) -> dict:
 
     from tpsim.datasets.splits import apollo_dir, load_split
     from tpsim.datasets.windows import cut_windows
-    from tpsim.models.predictors.registry import make_predictor
+
+    make_predictor = _module("tpsim.models.predictors.registry").make_predictor
 
     torch.set_num_threads(args.threads)
     pr = make_predictor("trafficpredict", 4, 6)
@@ -232,9 +259,10 @@ def flops(args) -> dict:
     from tpsim.datasets.splits import apollo_dir, load_split
     from tpsim.datasets.windows import cut_windows
     from tpsim.metrics.evaluation import evaluate_windows
-    from tpsim.models.networks.zoo import build_model
-    from tpsim.models.predictors.registry import make_predictor
-    from tpsim.models.training.loop import batch_loss
+
+    build_model = _module("tpsim.models.networks.zoo").build_model
+    make_predictor = _module("tpsim.models.predictors.registry").make_predictor
+    batch_loss = _module("tpsim.models.training.loop").batch_loss
 
     torch.set_num_threads(1)
     pr = make_predictor("trafficpredict", 4, 6)
