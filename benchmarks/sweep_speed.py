@@ -100,6 +100,11 @@ def main() -> None:
         "sweep": SWEEP,
         "runs": [],
     }
+    # untimed: the first sweep of a run paid for cold caches (bytecode, imports from disk) and took
+    # longer than the timed one of twice its size after it (results/sweep_speed.md of a245d2b)
+    for name, tree in trees().items():
+        if name in codes:
+            sweep_seconds(tree, "local", 1)
     for seeds in (args.seeds, 2 * args.seeds):
         for executor in ("local", "ray"):
             for name, tree in trees().items():
