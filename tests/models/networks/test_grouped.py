@@ -21,7 +21,12 @@ from tpsim.models.networks.core import (
     node_input,
 )
 from tpsim.models.networks.graph import make_graph
-from tpsim.models.networks.grouped import Grouping, MultiLinear, MultiLSTMCell
+from tpsim.models.networks.grouped import (
+    SIGMOID_TANH_MIN,
+    Grouping,
+    MultiLinear,
+    MultiLSTMCell,
+)
 from tpsim.models.networks.zoo import build_model
 
 CLOSE = {
@@ -230,6 +235,14 @@ def test_multilinear_and_lstm_match_a_loop_over_classes():
                 torch.testing.assert_close(a, b, atol=1e-5, rtol=1e-5)
         for a, b in zip(cell(x, (h, c), group), ref_lstm(cell, x, h, c, group), strict=True):
             torch.testing.assert_close(a, b, atol=1e-6, rtol=1e-5)
+        # the zero state (a rollout's first frame) skips the recurrent product: same cell
+        zero = torch.zeros(8, 3)
+        fast0 = cell.prepare()([x[:, :2], x[:, 2:]], None, Grouping.of(group, 4))
+        for a, b in zip(fast0, ref_lstm(cell, x, zero, zero, group), strict=True):
+            torch.testing.assert_close(a, b, atol=1e-6, rtol=1e-5)
+        (g_x,) = torch.autograd.grad(fast0[0].square().sum(), [x])
+        (g_ref,) = torch.autograd.grad(ref_lstm(cell, x, zero, zero, group)[0].square().sum(), [x])
+        torch.testing.assert_close(g_x, g_ref, atol=1e-5, rtol=1e-5)
 
 
 @pytest.mark.parametrize(
@@ -288,3 +301,21 @@ def test_kept_weights_follow_an_optimiser_step():
     ref = ref_rollout(model, g, 3).detach()
     assert not torch.allclose(after, before)
     torch.testing.assert_close(after[g.current], ref[g.current], **CLOSE)
+
+
+def test_lstm_cell_on_a_large_state_matches_the_reference():
+    # from SIGMOID_TANH_MIN elements on, tanh(c) is taken as 2 sigmoid(2c) - 1
+    torch.manual_seed(1)
+    cell = MultiLSTMCell(6, 80, 3, shared=True)
+    for p in cell.parameters():
+        torch.nn.init.normal_(p, std=0.5)
+    group = torch.randint(0, 3, (64,))
+    x, h, c = torch.randn(64, 6, requires_grad=True), torch.randn(64, 80), torch.randn(64, 80)
+    assert c.numel() >= SIGMOID_TANH_MIN
+    fast, ref = cell(x, (h, c), group), ref_lstm(cell, x, h, c, group)
+    for a, b in zip(fast, ref, strict=True):  # (cell states up to about 4 here)
+        torch.testing.assert_close(a, b, atol=1e-5, rtol=1e-5)
+    g_fast = torch.autograd.grad(fast[0].square().sum(), [x, *cell.parameters()])
+    g_ref = torch.autograd.grad(ref[0].square().sum(), [x, *cell.parameters()])
+    for a, b in zip(g_fast, g_ref, strict=True):
+        torch.testing.assert_close(a, b, atol=1e-4, rtol=1e-4)

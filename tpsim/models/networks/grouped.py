@@ -55,8 +55,8 @@ class GroupedWeights:
     bias: tuple[torch.Tensor, ...] | None
 
     def __call__(self, x: torch.Tensor, grouping: Grouping | None = None) -> torch.Tensor:
-        """``x`` ``[M, n_in]`` -> ``[M, n_out]``, row ``m`` through the map of its group (``grouping``
-        may be left out for a single group)."""
+        """``x`` ``[M, n_in]`` -> ``[M, n_out]``, row ``m`` through the map of its group
+        (``grouping`` may be left out for a single group)."""
         if len(self.weight) == 1:
             return (
                 x @ self.weight[0]
@@ -133,7 +133,8 @@ class MultiLinear(nn.Module):
                 nn.init.zeros_(self.bias)
 
     def effective(self) -> tuple[torch.Tensor, torch.Tensor | None]:
-        """``([K, n_in, n_out], [K, n_out] | None)``: each group's weight and bias, base included."""
+        """``([K, n_in, n_out], [K, n_out] | None)``: each group's weight and bias, base
+        included."""
         return _cached(self, self._effective)
 
     def _effective(self) -> tuple[torch.Tensor, torch.Tensor | None]:
@@ -160,37 +161,50 @@ class MultiLinear(nn.Module):
         return self.prepare()(x, _grouping(group, self.groups))
 
 
+# elements of a cell state from which its tanh is taken through a sigmoid (four operations instead
+# of two: below this the per-operation overhead costs more than tanh's own work)
+SIGMOID_TANH_MIN = 4096
+
+
 @dataclass(frozen=True, eq=False)
 class PreparedLSTM:
-    """An LSTM cell's weights for one rollout: the gates of ``[x, h]`` through one grouped map, in the
-    order i, f, o, 2g (the cell-input gate's weights doubled, exactly): one sigmoid then covers all
-    four, as tanh(g) = 2 sigmoid(2g) - 1 (a sigmoid costs a third of a tanh per element here; the two
-    differ by about 2e-7), and a cell is seven operations."""
+    """An LSTM cell's weights for one rollout: the gates of ``[x, h]`` through one grouped map, in
+    the order i, f, o, 2g (the cell-input gate's weights doubled, exactly): one sigmoid then covers
+    all four, as tanh(g) = 2 sigmoid(2g) - 1 (a sigmoid costs a third of a tanh per element here;
+    the two differ by about 2e-7), and a cell is seven operations."""
 
     gates: GroupedWeights
+    gates_x: GroupedWeights  # the rows of ``gates`` that multiply ``x`` (for a zero state)
 
     def __call__(
         self,
         x: torch.Tensor | Sequence[torch.Tensor],
-        state: tuple[torch.Tensor, torch.Tensor],
+        state: tuple[torch.Tensor, torch.Tensor] | None,
         grouping: Grouping | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
-        """``x`` ``[M, n_in]`` (or its parts, to be concatenated along the features), state ``(h, c)``
-        ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``)."""
-        h, c = state
-        gates = self.gates(
-            torch.cat([x, h] if isinstance(x, torch.Tensor) else [*x, h], dim=1), grouping
-        )
+        """``x`` ``[M, n_in]`` (or its parts, to be concatenated along the features), state
+        ``(h, c)`` ``[M, H]`` -> the new ``(h, c)`` (``grouping`` as in ``GroupedWeights``).
+        ``state`` ``None`` is the zero state (a rollout's first frame): the gates then come from
+        ``x`` alone, a third to two thirds of the product saved."""
+        parts = [x] if isinstance(x, torch.Tensor) else list(x)
+        if state is None:
+            gates = self.gates_x(parts[0] if len(parts) == 1 else torch.cat(parts, dim=1), grouping)
+        else:
+            gates = self.gates(torch.cat([*parts, state[0]], dim=1), grouping)
         # in place: the product's backward needs its inputs, not its output; unsafe_chunk skips the
         # bookkeeping for writes into its views (none are made)
         i, f, o, g = gates.sigmoid_().unsafe_chunk(4, 1)
-        c = torch.addcmul(f * c - i, i, g, value=2.0)  # f c + i tanh(g)
-        return o * torch.tanh(c), c
+        # f c + i tanh(g); with c = 0 the first term is exactly -i either way
+        c = torch.addcmul(-i if state is None else f * state[1] - i, i, g, value=2.0)
+        if c.numel() < SIGMOID_TANH_MIN:
+            return o * torch.tanh(c), c
+        # o tanh(c) = 2 o sigmoid(2c) - o: half the time of tanh on large states (as for the gates)
+        return torch.addcmul(-o, o, (c * 2.0).sigmoid_(), value=2.0), c
 
 
 class MultiLSTMCell(nn.Module):
-    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)`` ``[M, H]``
-    (``shared``: as in ``MultiLinear``)."""
+    """An LSTM cell with ``K`` sets of weights chosen per row (per class), state ``(h, c)``
+    ``[M, H]`` (``shared``: as in ``MultiLinear``)."""
 
     def __init__(self, n_in: int, hidden: int, groups: int, shared: bool = False) -> None:
         super().__init__()
@@ -211,7 +225,12 @@ class MultiLSTMCell(nn.Module):
         w = torch.cat([wx, wh], dim=1)
         weight = torch.cat([w[..., : 2 * h], w[..., 3 * h :], 2.0 * w[..., 2 * h : 3 * h]], dim=2)
         bias = torch.cat([bias[:, : 2 * h], bias[:, 3 * h :], 2.0 * bias[:, 2 * h : 3 * h]], dim=1)
-        return PreparedLSTM(GroupedWeights(weight.unbind(0), bias.unbind(0)))
+        per_group, biases = weight.unbind(0), bias.unbind(0)
+        n_in = wx.shape[1]
+        return PreparedLSTM(
+            GroupedWeights(per_group, biases),
+            GroupedWeights(tuple(w[:n_in] for w in per_group), biases),
+        )
 
     def forward(
         self,
@@ -223,9 +242,9 @@ class MultiLSTMCell(nn.Module):
 
 
 def prepare_linear(layer: nn.Linear, scale: float = 1.0) -> GroupedWeights:
-    """``layer`` with its weight times ``scale`` as a one-group map for one rollout: its weight stored
-    input-major like the prepared per-class maps, with which a small product costs less than through
-    ``nn.functional.linear``'s output-major weight."""
+    """``layer`` with its weight times ``scale`` as a one-group map for one rollout: its weight
+    stored input-major like the prepared per-class maps, with which a small product costs less than
+    through ``nn.functional.linear``'s output-major weight."""
 
     def build() -> GroupedWeights:
         return GroupedWeights(
