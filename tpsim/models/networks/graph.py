@@ -57,7 +57,8 @@ class Graph:
         return self.present[:, :, self.obs - 1]
 
     def repeat(self, k: int) -> Graph:
-        """The batch repeated ``k`` times along ``B`` (scene-major), for drawing ``k`` samples at once."""
+        """The batch repeated ``k`` times along ``B`` (scene-major), for drawing ``k`` samples at
+        once."""
         m = self.batch * self.n
         offs = torch.arange(k).repeat_interleave(self.src.numel()) * m
         return Graph(

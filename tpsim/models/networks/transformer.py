@@ -8,8 +8,8 @@ and values carrying the neighbour's position and displacement relative to the ag
 agent's frame, so the model is rotation- and translation-equivariant), a causal temporal
 convolution (S2TNet's TCN) and a feed-forward layer, each with a residual connection and layer
 norm. The encoding of the last observed frame, pooled with the mean over the observed frames,
-goes to tpsim's direct head (``tpsim.models.networks.direct``), so it shares the residual output with
-``tp-res`` and the comparison is between the encoders: S2TNet's transformer decoder is replaced
+goes to tpsim's direct head (``tpsim.models.networks.direct``), so it shares the residual output
+with ``tp-res`` and the comparison is between the encoders: S2TNet's transformer decoder is replaced
 by that head.
 """
 
@@ -85,7 +85,8 @@ class SpatioTemporalTransformer(DirectModel):
         x = self.embed(torch.cat([loc_a / POS_SCALE, disp_a / DISP_SCALE, pf], dim=2))
         x = x + self.cls(g.category.reshape(m)).unsqueeze(1) + self.time[:obs].flip(0).unsqueeze(0)
         x = x * pf
-        # per edge and frame: the neighbour's position and displacement relative to the agent, in its frame
+        # per edge and frame: the neighbour's position and displacement relative to the agent, in
+        # its frame
         src, dst = g.src, g.dst
         rel = pos.index_select(0, dst) - pos.index_select(0, src)  # [E, obs, 2]
         rdisp = disp.index_select(0, dst) - disp.index_select(0, src)

@@ -1,4 +1,5 @@
-"""How to build each learned model kind (``tpsim.models.predictors.kinds.PREDICTORS``) from its hyper-parameters."""
+"""How to build each learned model kind (``tpsim.models.predictors.kinds.PREDICTORS``) from its
+hyper-parameters."""
 
 from __future__ import annotations
 
@@ -50,7 +51,8 @@ def build_model(kind: str, hparams: dict[str, Any] | None = None) -> StepModel:
     unknown = sorted(set(params) - known)
     if unknown:
         raise TpsimError(
-            f"model {kind!r}: unknown hyper-parameter(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})"
+            f"model {kind!r}: unknown hyper-parameter(s) {', '.join(unknown)} "
+            f"(known: {', '.join(sorted(known))})"
         )
     model = model_cls(config_cls(**params))
     model.kind = kind
