@@ -11,7 +11,7 @@ from tpsim.errors import TpsimError
 from tpsim.format.io import read_folder
 from tpsim.format.tracks import AgentType
 from tpsim.simulators.highway.config import scaled
-from tpsim.simulators.highway.envs import resolve_config
+from tpsim.simulators.highway.scenario_envs import resolve_config
 from tpsim.simulators.scenario import generate_scenario
 
 PED, BIC = int(AgentType.PEDESTRIAN), int(AgentType.BICYCLE)

@@ -13,7 +13,7 @@ from tpsim.errors import TpsimError
 from tpsim.format.io import find_track_files, read_tracks
 from tpsim.format.tracks import AgentType, Tracks
 from tpsim.simulators.highway import SCENARIOS, make_env, road_users
-from tpsim.simulators.highway.envs import resolve_config
+from tpsim.simulators.highway.scenario_envs import resolve_config
 from tpsim.simulators.scenario import generate_scenario, resolve_scenario
 
 DURATION = 20.0  # [s] simulated per run

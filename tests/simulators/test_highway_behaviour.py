@@ -8,8 +8,8 @@ import pytest
 
 from tpsim.errors import TpsimError
 from tpsim.simulators.highway import make_env
-from tpsim.simulators.highway.envs import resolve_config
 from tpsim.simulators.highway.roadmap import highway_roadmap
+from tpsim.simulators.highway.scenario_envs import resolve_config
 from tpsim.simulators.highway.vehicles import Bicycle, Car
 
 

@@ -57,7 +57,7 @@ def test_wander_needs_a_generator() -> None:
 @pytest.mark.parametrize("value", [[-0.1, 2.0], [0.3, 0.0], [2.0, 2.0], [0.3], [float("nan"), 2.0]])
 def test_bad_pedestrian_wander_is_an_error_naming_the_key(value: list) -> None:
     from tpsim.errors import TpsimError
-    from tpsim.simulators.highway.envs import resolve_config
+    from tpsim.simulators.highway.scenario_envs import resolve_config
 
     with pytest.raises(TpsimError, match="pedestrian_wander"):
         resolve_config({"pedestrian_wander": value}, "hw-intersection")

@@ -18,9 +18,9 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from tpsim.envs.highway import EgoAccelMixin, _AccelVehicle
 from tpsim.format.tracks import AgentType
-from tpsim.simulators.highway.envs import HwHighwayEnv, HwMergeEnv
 from tpsim.simulators.highway.mixin import Entry
 from tpsim.simulators.highway.pedestrian import Crosswalk, Pedestrian, PedestrianRoute
+from tpsim.simulators.highway.scenario_envs import HwHighwayEnv, HwMergeEnv
 from tpsim.simulators.highway.vehicles import Bicycle, Car, MixedVehicle
 
 # [Hz] integration: three steps per 0.5 s frame (tpsim's scenarios use 10) keep vehicles within

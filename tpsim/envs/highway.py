@@ -1,5 +1,5 @@
 """``tpsim/HighwayPredict-v0`` and ``tpsim/IntersectionPredict-v0``: an agent-driven ego in tpsim's
-mixed-traffic highway-env scenarios (``tpsim.simulators.highway.envs``: cars, trucks,
+mixed-traffic highway-env scenarios (``tpsim.simulators.highway.scenario_envs``: cars, trucks,
 buses, bicycles, pedestrians).
 
 The ego keeps highway-env's lane and route following (steering) and the agent commands its
@@ -29,8 +29,8 @@ from tpsim.envs.road_users import RoadUsers, action_to_accel, resample_path
 from tpsim.errors import TpsimError
 from tpsim.format.tracks import AgentType
 from tpsim.simulators.highway.config import merge_config, scaled
-from tpsim.simulators.highway.envs import HwHighwayEnv, HwIntersectionEnv
 from tpsim.simulators.highway.records import road_users
+from tpsim.simulators.highway.scenario_envs import HwHighwayEnv, HwIntersectionEnv
 
 # tpsim's keys on top of the scenario's (units in comments)
 EGO_DEFAULTS: dict[str, Any] = {

@@ -9,7 +9,7 @@ from tpsim.simulators.base import COMMON_KEYS, CommonConfig, Recording, Scenario
 
 
 class HighwaySimulator:
-    """tpsim's mixed-traffic highway-env scenarios (``envs.ENVS``), run in this process."""
+    """tpsim's mixed-traffic highway-env scenarios (``scenario_envs.ENVS``), run in this process."""
 
     name = "highway-env"
     default_seed: int | None = None  # drawn once and recorded
@@ -28,7 +28,7 @@ class HighwaySimulator:
     def build(self, table: dict[str, Any], common: CommonConfig, source: str) -> dict[str, Any]:
         """The env's full config (highway-env's defaults, tpsim's, the file's), density checked."""
         from tpsim.simulators.highway.config import scaled
-        from tpsim.simulators.highway.envs import resolve_config
+        from tpsim.simulators.highway.scenario_envs import resolve_config
 
         config = resolve_config(
             {**table, "duration": common.duration, "seed": common.seed}, common.name or "", source

@@ -3,8 +3,8 @@
 The road is highway-env's, vehicles are highway-env's IDM/MOBIL models (``vehicles.py``: cars,
 trucks, buses, bicycles), and the mixin adds a continuous vehicle/bicycle flow, pedestrians on
 sidewalks and crosswalks (``pedestrian.py``) and yielding (``road.py``). A scenario
-(``envs.py``) is a subclass of a highway-env environment with the mixin in front and overrides
-the hooks at the end (entries, crosswalks, pedestrian routes, ...). Coordinates inside are
+(``scenario_envs.py``) is a subclass of a highway-env environment with the mixin in front and
+overrides the hooks at the end (entries, crosswalks, pedestrian routes, ...). Coordinates inside are
 highway-env's (y down); ``records.road_users`` converts to tpsim's right-handed frame.
 """
 

@@ -23,7 +23,7 @@ def make_env(
     ``gymnasium.Env``; ``records.road_users(env)`` lists every road user in tpsim's frame and
     ``env.advance()`` steps one 0.5 s frame without an agent.
     """
-    from tpsim.simulators.highway.envs import resolve_config
+    from tpsim.simulators.highway.scenario_envs import resolve_config
 
     return env_from_config(
         resolve_config(dict(table or {}), name, source), density, seed, source or name
@@ -38,10 +38,10 @@ def env_from_config(
     pedestrians: float = 1.0,
     bicycles: float = 1.0,
 ) -> Any:
-    """A reset env of a resolved config (``envs.resolve_config``) at ``density``, with the
+    """A reset env of a resolved config (``scenario_envs.resolve_config``) at ``density``, with the
     pedestrian and bicycle rates further multiplied by ``pedestrians`` and ``bicycles``."""
     from tpsim.simulators.highway.config import scaled
-    from tpsim.simulators.highway.envs import ENVS
+    from tpsim.simulators.highway.scenario_envs import ENVS
 
     env = ENVS[config["env"]](config=scaled(config, density, where, pedestrians, bicycles))
     env.reset(seed=seed)
