@@ -16,6 +16,7 @@ RANK = {
     "errors": 0,
     "config": 0,
     "toml_writer": 0,
+    "toml_lines": 0,
     "resources": 0,
     "format": 1,
     "observation": 2,
