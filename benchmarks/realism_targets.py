@@ -306,6 +306,16 @@ def headline(doc: dict[str, Any], tstr: dict[str, Any], obs: str) -> dict[str, A
     return out
 
 
+TSTR_ORDER = ("synthetic", "tp_real", "cv")  # the order of compare_markdown's TSTR row
+
+
+def _kalman_tp(ratios: dict[str, float]) -> str:
+    """``"Kalman / TP"`` ratios of one profile cell, by name: a JSON file read back has its keys
+    sorted, so the order of ``values()`` is not the order the report names."""
+    tp = next(v for k, v in ratios.items() if k != "kalman")
+    return f"{ratios['kalman']:.3f} / {tp:.3f}"
+
+
 def compare_markdown(before: dict[str, Any], after: dict[str, Any]) -> str:
     """Headline numbers of a previous run (``before``) beside this one's."""
     b, a = before.get("headline"), after["headline"]
@@ -326,15 +336,15 @@ def compare_markdown(before: dict[str, Any], after: dict[str, Any]) -> str:
             rows.append(
                 [
                     f"Kalman / CV, TP / CV: {cell}",
-                    " / ".join(f"{v:.3f}" for v in b["profile"][cell].values()),
-                    " / ".join(f"{v:.3f}" for v in a["profile"][cell].values()),
+                    _kalman_tp(b["profile"][cell]),
+                    _kalman_tp(a["profile"][cell]),
                 ]
             )
     rows.append(
         [
             "TSTR WSADE [m]: synthetic-only TP / TP real / CV",
-            " / ".join(f"{v:.3f}" for v in b["tstr"].values()),
-            " / ".join(f"{v:.3f}" for v in a["tstr"].values()),
+            " / ".join(f"{b['tstr'][k]:.3f}" for k in TSTR_ORDER),
+            " / ".join(f"{a['tstr'][k]:.3f}" for k in TSTR_ORDER),
         ]
     )
     return (

@@ -186,3 +186,21 @@ def test_generated_data_is_keyed_on_the_overlay_a_scenario_names(tmp_path: Path)
     other = tmp_path / "other.toml"
     other.write_text('simulator = "highway-env"\n[idm.car]\ntime_wanted = 2.0\n')
     assert realism._scenario_fingerprint(str(scenario), ["--behaviour", str(other)]) != second
+
+
+def test_the_before_and_after_table_names_each_number_by_its_key() -> None:
+    """A --compare file is JSON read back with sorted keys: the before column must still put
+    Kalman before TP and the TSTR numbers in the row's order (it once printed them swapped)."""
+    from benchmarks.realism_targets import compare_markdown
+
+    after = {
+        "headline": {
+            "auc": {},
+            "profile": {"real test split": {"kalman": 0.99, "TP (real train)": 0.94}},
+            "tstr": {"synthetic": 1.5, "tp_real": 1.1, "cv": 1.2},
+        }
+    }
+    before = json.loads(json.dumps(after, sort_keys=True))
+    table = compare_markdown(before, after)
+    assert "| Kalman / CV, TP / CV: real test split | 0.990 / 0.940 | 0.990 / 0.940 |" in table
+    assert "| 1.500 / 1.100 / 1.200 | 1.500 / 1.100 / 1.200 |" in table
