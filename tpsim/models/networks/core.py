@@ -246,17 +246,18 @@ class StepModel(nn.Module):
                     mu
                     if generator is None
                     else _draw(
-                        torch.cat([mu, _spread(raw_spread.unsqueeze(1), rot)[:, 0]], 1), generator
+                        torch.cat([mu, scene_spread(raw_spread.unsqueeze(1), rot)[:, 0]], 1),
+                        generator,
                     )
                 )
                 path.append(nxt)
         out = torch.cat(
-            [torch.stack(mus, dim=1), _spread(torch.stack(raw_spreads, dim=1), rot)], dim=2
+            [torch.stack(mus, dim=1), scene_spread(torch.stack(raw_spreads, dim=1), rot)], dim=2
         )
         return out.view(b, n, -1, 5), torch.stack(path, dim=1).view(b, n, pred, 2)
 
 
-def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
+def scene_spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
     """``[M, T, 3]`` (sigma_x, sigma_y, rho) in the scene's frame of the raw outputs ``raw``
     ``[M, T, 3]`` (log sigmas and rho before their limits, in the agent frames ``rot``
     ``[M, 2, 2]``)."""

@@ -31,14 +31,11 @@ from torch import nn
 from tpsim.datasets.proximity import N_CLASSES
 from tpsim.errors import TpsimError
 from tpsim.models.networks.core import (
-    LOG_SIGMA_MAX,
-    LOG_SIGMA_MIN,
-    RHO_MAX,
     StepConfig,
     StepModel,
     agent_frames,
-    gaussian_to_scene,
     rotate,
+    scene_spread,
 )
 from tpsim.models.networks.graph import Graph
 
@@ -258,7 +255,7 @@ class DirectModel(StepModel):
         if rot is not None:
             local = torch.einsum("mji,mtj->mti", rot, local)
         mean = pos[:, -1:] + local
-        spread = _spread(_extend(spread_raw, pred, grow=False), rot)
+        spread = scene_spread(_extend(spread_raw, pred, grow=False), rot)
         gauss = torch.cat([mean, spread], dim=2)
         path = mean
         if generator is not None:
@@ -282,22 +279,6 @@ def _extend(x: torch.Tensor, pred: int, grow: bool = True) -> torch.Tensor:
     extra = torch.arange(1, pred - h + 1, dtype=x.dtype).view(1, -1, 1)
     rate = (x[:, -1:] - x[:, -2:-1]) if grow and h >= 2 else torch.zeros_like(x[:, -1:])
     return torch.cat([x, x[:, -1:] + extra * rate], dim=1)
-
-
-def _spread(raw: torch.Tensor, rot: torch.Tensor | None) -> torch.Tensor:
-    """``[M, T, 3]`` (sigma_x, sigma_y, rho), scene frame, of raw log sigmas and rho in the agent
-    frames."""
-    local = torch.cat(
-        [
-            raw[..., :2].clamp(LOG_SIGMA_MIN, LOG_SIGMA_MAX).exp(),
-            RHO_MAX * torch.tanh(raw[..., 2:3]),
-        ],
-        2,
-    )
-    if rot is None:
-        return local
-    m, t, _ = local.shape
-    return gaussian_to_scene(local.reshape(m * t, 3), rot.repeat_interleave(t, dim=0)).view(m, t, 3)
 
 
 def observed_inputs(g: Graph, pos: torch.Tensor, present: torch.Tensor, rot: torch.Tensor | None):
